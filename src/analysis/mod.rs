@@ -1,0 +1,114 @@
+//! Stage 3: analyses. Each kind is one file here implementing [`Analysis`] and one line in the
+//! [`kinds!`] registry below, which generates the kind names and the kind-first deserializer.
+//!
+//! An analysis returns numbers (`data`, written to results.json verbatim) and presentation blocks
+//! (tables and figures as plain data); only `plot` and `report` turn those into markup.
+
+use crate::error::Result;
+use crate::model::GearParams;
+use crate::plot::Plot;
+use crate::spec::CheckCtx;
+
+/// What every analysis kind implements.
+pub trait Analysis {
+    /// Validates the kind's parameters against the gear (called once, by `spec::check`).
+    fn check(&self, ctx: &CheckCtx) -> Result<()>;
+    /// Runs the analysis.
+    fn run(&self, ctx: &RunCtx) -> Result<Output>;
+}
+
+/// What `run` receives.
+pub struct RunCtx<'a> {
+    /// The gear as specified.
+    pub gear: &'a GearParams,
+    /// `over`: the parameter path and its values.
+    pub over: Option<&'a (String, Vec<f64>)>,
+}
+
+/// One case of an analysis: the gear with the `over` value applied.
+pub struct Case {
+    /// The `over` value, if any.
+    pub value: Option<f64>,
+    /// The gear for this case.
+    pub gear: GearParams,
+}
+
+impl RunCtx<'_> {
+    /// The cases to run: one per `over` value, or the gear itself.
+    pub fn cases(&self) -> Result<Vec<Case>> {
+        match self.over {
+            None => Ok(vec![Case {
+                value: None,
+                gear: self.gear.clone(),
+            }]),
+            Some((path, values)) => values
+                .iter()
+                .map(|&v| {
+                    let mut gear = self.gear.clone();
+                    gear.set(path, v).map_err(crate::error::Error::Numerical)?;
+                    Ok(Case {
+                        value: Some(v),
+                        gear,
+                    })
+                })
+                .collect(),
+        }
+    }
+}
+
+/// A table: column headers carry their units; cells are already formatted (by `num`).
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct Table {
+    /// Caption.
+    pub caption: String,
+    /// Column headers, with units.
+    pub columns: Vec<String>,
+    /// Rows of formatted cells.
+    pub rows: Vec<Vec<String>>,
+}
+
+/// A presentation block of an analysis's section, in display order.
+#[derive(Debug, Clone)]
+pub enum Block {
+    /// A paragraph of plain text.
+    Text(String),
+    /// A table.
+    Table(Table),
+    /// A group of figures shown side by side, with one caption.
+    Figures {
+        /// Caption of the group.
+        caption: String,
+        /// The plots.
+        plots: Vec<Plot>,
+    },
+}
+
+/// The result of an analysis.
+#[derive(Debug, Clone)]
+pub struct Output {
+    /// Kind-specific numbers for results.json (after `id` and `kind`).
+    pub data: serde_json::Map<String, serde_json::Value>,
+    /// What the report shows.
+    pub blocks: Vec<Block>,
+}
+
+macro_rules! kinds {
+    ($($name:ident),* $(,)?) => {
+        $(pub mod $name;)*
+        /// Every analysis kind, as written in specs.
+        pub const KIND_NAMES: &[&str] = &[$(stringify!($name)),*];
+        /// Deserializes the parameters of `kind` from the rest of its map.
+        pub(crate) fn deserialize_kind<'de, A: serde::de::MapAccess<'de>>(
+            kind: &str,
+            rest: crate::spec::analyses::Rest<'_, A>,
+        ) -> std::result::Result<Box<dyn Analysis>, A::Error> {
+            match kind {
+                $(stringify!($name) => Ok(Box::new(crate::spec::analyses::kind_params::<$name::Spec, A>(rest)?)),)*
+                other => Err(serde::de::Error::custom(format!("unknown analysis kind `{other}`"))),
+            }
+        }
+    };
+}
+
+// The registry: one line per analysis kind.
+kinds!(modal);

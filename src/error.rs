@@ -1,0 +1,128 @@
+//! Typed errors of every stage. A [`Diagnostic`] says *where* (file, line, column and the field path),
+//! *what*, and gives a `hint:`; only `main.rs` prints them or turns them into exit codes.
+
+use std::fmt;
+use std::path::PathBuf;
+
+/// A position in a source file, 1-based; `line == 0` means "unknown".
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Pos {
+    /// 1-based line.
+    pub line: u64,
+    /// 1-based column.
+    pub column: u64,
+}
+
+impl Pos {
+    /// Converts a serde-saphyr location.
+    pub(crate) fn from_location(l: &serde_saphyr::Location) -> Pos {
+        Pos {
+            line: l.line(),
+            column: l.column(),
+        }
+    }
+}
+
+/// One error in a user's file, with enough context to fix it without reading the source code.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Diagnostic {
+    /// The file the error is in.
+    pub file: String,
+    /// Where in that file.
+    pub pos: Pos,
+    /// The field path, e.g. `gear.carrier.mass` or `analyses[1].frame`.
+    pub path: String,
+    /// What is wrong (lowercase, no trailing period).
+    pub message: String,
+    /// What is allowed, or how to fix it.
+    pub hint: Option<String>,
+    /// The offending source line with a caret under the column, when known.
+    pub snippet: Option<String>,
+}
+
+impl fmt::Display for Diagnostic {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.file)?;
+        if self.pos.line > 0 {
+            write!(f, ":{}:{}", self.pos.line, self.pos.column)?;
+        }
+        write!(f, ": ")?;
+        if !self.path.is_empty() {
+            write!(f, "`{}`: ", self.path)?;
+        }
+        write!(f, "{}", self.message)?;
+        if let Some(s) = &self.snippet {
+            write!(f, "\n{s}")?;
+        }
+        if let Some(h) = &self.hint {
+            write!(f, "\n  hint: {h}")?;
+        }
+        Ok(())
+    }
+}
+
+/// Every error gearlab returns.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// The spec (or a data file) is malformed or asks for something impossible.
+    #[error("{0}")]
+    Spec(Box<Diagnostic>),
+    /// A file could not be read or written.
+    #[error("{path}: {what}: {source}")]
+    Io {
+        /// The file or folder.
+        path: PathBuf,
+        /// What gearlab was doing.
+        what: &'static str,
+        /// The operating system's error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// A numerical method failed (eigen-solver, singular matrix, non-convergence).
+    #[error("{0}")]
+    Numerical(String),
+    /// A report template failed to render (a bug in a template, not in the user's spec).
+    #[error("report template: {0}")]
+    Template(String),
+    /// One or more analyses failed; the report was still written.
+    #[error("{0} analysis(es) failed; see the report")]
+    AnalysesFailed(usize),
+}
+
+impl Error {
+    /// Shorthand for an I/O error.
+    pub(crate) fn io(
+        path: impl Into<PathBuf>,
+        what: &'static str,
+        source: std::io::Error,
+    ) -> Error {
+        Error::Io {
+            path: path.into(),
+            what,
+            source,
+        }
+    }
+}
+
+/// The result type of the library.
+pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+/// Renders `line` of `source` with a caret under `column`, compiler style.
+pub(crate) fn snippet(source: &str, pos: Pos) -> Option<String> {
+    if pos.line == 0 {
+        return None;
+    }
+    let text = source.lines().nth(pos.line as usize - 1)?;
+    let num = pos.line.to_string();
+    let pad = " ".repeat(num.len());
+    let caret_at: usize = text
+        .chars()
+        .take(pos.column.saturating_sub(1) as usize)
+        .map(|c| if c == '\t' { 4 } else { 1 })
+        .sum();
+    let shown = text.replace('\t', "    ");
+    Some(format!(
+        "{pad} |\n{num} | {shown}\n{pad} | {}^",
+        " ".repeat(caret_at)
+    ))
+}

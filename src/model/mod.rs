@@ -1,0 +1,349 @@
+//! Stage 2: the planetary model. From validated [`GearParams`] it builds the Lin & Parker lumped-parameter
+//! matrices (thesis ch. 3, app. A) in the fixed or the rotating (carrier) frame, for any number of planets
+//! at any angles, with isotropic or anisotropic bearings and viscous or hysteretic damping.
+//!
+//! Every stiffness and damping matrix is assembled as Σ k·b·bᵀ over the deflection vectors of the meshes and
+//! pins (eqs. 3.3, 3.8, 3.42, 3.43, in the form of `shared/notes/conventions.md`), so it is symmetric by
+//! construction; the appendix matrices, which carry sign and index typos, are not used.
+
+pub mod modes;
+mod params;
+
+pub use params::{Axis, Body, Damping, GearParams, Mesh, Planets};
+
+use faer::Mat;
+
+/// Which body a degree of freedom belongs to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum BodyId {
+    /// The carrier.
+    Carrier,
+    /// The ring gear.
+    Ring,
+    /// The sun gear.
+    Sun,
+    /// Planet `n` (1-based).
+    Planet(usize),
+}
+
+impl BodyId {
+    /// The name used in specs and reports: carrier, ring, sun, planet1, ...
+    pub fn name(&self) -> String {
+        match self {
+            BodyId::Carrier => "carrier".into(),
+            BodyId::Ring => "ring".into(),
+            BodyId::Sun => "sun".into(),
+            BodyId::Planet(n) => format!("planet{n}"),
+        }
+    }
+    /// True for carrier, ring and sun.
+    pub fn is_central(&self) -> bool {
+        !matches!(self, BodyId::Planet(_))
+    }
+}
+
+/// The direction of a degree of freedom: x, y, u for the central members; for planets x is radial (ζ),
+/// y tangential (η), u the rotation times the base radius.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Dir {
+    /// x (planets: radial ζ).
+    X,
+    /// y (planets: tangential η).
+    Y,
+    /// u = r·θ, rotation as a displacement along the base circle.
+    U,
+}
+
+impl Dir {
+    /// The name used in specs and reports.
+    pub fn name(&self, planet: bool) -> &'static str {
+        match (self, planet) {
+            (Dir::X, false) => "x",
+            (Dir::Y, false) => "y",
+            (Dir::X, true) => "radial",
+            (Dir::Y, true) => "tangential",
+            (Dir::U, _) => "u",
+        }
+    }
+}
+
+/// One degree of freedom.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Dof {
+    /// Its body.
+    pub body: BodyId,
+    /// Its direction.
+    pub dir: Dir,
+}
+
+impl Dof {
+    /// `sun.x`, `planet1.tangential`, ...
+    pub fn label(&self) -> String {
+        format!(
+            "{}.{}",
+            self.body.name(),
+            self.dir.name(!self.body.is_central())
+        )
+    }
+}
+
+/// Reference frame of the equations of motion.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Frame {
+    /// Ground-fixed frame, eq. 3.23 (no speed terms).
+    Fixed,
+    /// Frame rotating with the carrier, eq. 3.50 (Coriolis Ω·G, damping cross term Ω·K_d, centripetal −Ω²·K_Ω).
+    Rotating,
+}
+
+impl Frame {
+    /// The spec word.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Frame::Fixed => "fixed",
+            Frame::Rotating => "rotating",
+        }
+    }
+}
+
+/// A linear second-order system M q'' + C q' + (K + i·K_h) q = f; K_h is the hysteretic part.
+#[derive(Debug, Clone)]
+pub struct SecondOrder {
+    /// Mass matrix.
+    pub m: Mat<f64>,
+    /// Viscous (and gyroscopic) matrix.
+    pub c: Mat<f64>,
+    /// Stiffness matrix.
+    pub k: Mat<f64>,
+    /// Hysteretic stiffness (loss factor × stiffness), if any.
+    pub kh: Option<Mat<f64>>,
+}
+
+impl SecondOrder {
+    /// Number of degrees of freedom.
+    pub fn n(&self) -> usize {
+        self.m.nrows()
+    }
+    /// True when C and K_h vanish and the problem is a symmetric generalized eigenproblem.
+    pub fn is_conservative_symmetric(&self) -> bool {
+        let n = self.n();
+        let c_zero = (0..n).all(|i| (0..n).all(|j| self.c[(i, j)] == 0.0));
+        let k_sym = (0..n).all(|i| (0..i).all(|j| self.k[(i, j)] == self.k[(j, i)]));
+        c_zero && self.kh.is_none() && k_sym
+    }
+}
+
+/// The speed-independent matrices of a gear, from which any frame and speed is formed.
+#[derive(Debug, Clone)]
+pub struct GearModel {
+    /// The degrees of freedom, in matrix order.
+    pub dofs: Vec<Dof>,
+    /// Planet angles ψ_n in radians.
+    pub psi: Vec<f64>,
+    /// M (diagonal).
+    pub m: Mat<f64>,
+    /// K_b + K_m.
+    pub k: Mat<f64>,
+    /// Hysteretic stiffness Σ η·k·b·bᵀ (zero when no loss factor is given).
+    pub kh: Mat<f64>,
+    /// Viscous damping C (diagonal per body for the bearings, plus any mesh damping).
+    pub c: Mat<f64>,
+    /// Gyroscopic matrix G: [[0, −2m], [2m, 0]] on every translational pair.
+    pub g: Mat<f64>,
+    /// Damping cross term K_d: [[0, −c_x], [c_y, 0]] on every translational pair.
+    pub kd: Mat<f64>,
+    /// Centripetal matrix K_Ω: diag(m, m, 0) on every body.
+    pub k_omega: Mat<f64>,
+    /// True when some central bearing is anisotropic (the rotating frame is then time-periodic).
+    pub anisotropic_central: bool,
+}
+
+impl GearModel {
+    /// Number of degrees of freedom.
+    pub fn n(&self) -> usize {
+        self.dofs.len()
+    }
+
+    /// Index of a degree of freedom, if the body exists.
+    pub fn index(&self, body: BodyId, dir: Dir) -> Option<usize> {
+        self.dofs
+            .iter()
+            .position(|d| d.body == body && d.dir == dir)
+    }
+
+    /// The equations of motion in `frame` at carrier speed `omega` (rad/s); `coriolis = false` drops the
+    /// velocity-proportional speed term Ω·G (the thesis's eq. 3.72 reading).
+    pub fn system(&self, frame: Frame, omega: f64, coriolis: bool) -> SecondOrder {
+        let has_kh = (0..self.n()).any(|i| self.kh[(i, i)] != 0.0);
+        let kh = has_kh.then(|| self.kh.clone());
+        match frame {
+            Frame::Fixed => SecondOrder {
+                m: self.m.clone(),
+                c: self.c.clone(),
+                k: self.k.clone(),
+                kh,
+            },
+            Frame::Rotating => {
+                let g = if coriolis { omega } else { 0.0 };
+                let c = &self.c + &self.g * faer::Scale(g);
+                let k = &self.k + &self.kd * faer::Scale(omega)
+                    - &self.k_omega * faer::Scale(omega * omega);
+                SecondOrder {
+                    m: self.m.clone(),
+                    c,
+                    k,
+                    kh,
+                }
+            }
+        }
+    }
+}
+
+/// Builds the model of `p`.
+pub fn build(p: &GearParams) -> GearModel {
+    let psi: Vec<f64> = p
+        .planet_angles_deg()
+        .iter()
+        .map(|a| a.to_radians())
+        .collect();
+    let mut bodies = vec![BodyId::Carrier];
+    if !p.remove_ring {
+        bodies.push(BodyId::Ring);
+    }
+    bodies.push(BodyId::Sun);
+    bodies.extend((1..=psi.len()).map(BodyId::Planet));
+    let dofs: Vec<Dof> = bodies
+        .iter()
+        .flat_map(|&body| [Dir::X, Dir::Y, Dir::U].map(|dir| Dof { body, dir }))
+        .collect();
+    let n = dofs.len();
+    let at = |body: BodyId, dir: Dir| dofs.iter().position(|d| d.body == body && d.dir == dir);
+    let mut m = Mat::<f64>::zeros(n, n);
+    let mut k = Mat::<f64>::zeros(n, n);
+    let mut kh = Mat::<f64>::zeros(n, n);
+    let mut c = Mat::<f64>::zeros(n, n);
+    let mut g = Mat::<f64>::zeros(n, n);
+    let mut kd = Mat::<f64>::zeros(n, n);
+    let mut k_omega = Mat::<f64>::zeros(n, n);
+
+    // k·b·bᵀ for a sparse deflection vector b given as (index, coefficient) pairs.
+    fn add(mat: &mut Mat<f64>, value: f64, b: &[(usize, f64)]) {
+        if value == 0.0 {
+            return;
+        }
+        for &(i, bi) in b {
+            for &(j, bj) in b {
+                mat[(i, j)] += value * bi * bj;
+            }
+        }
+    }
+
+    for &body in &bodies {
+        let par = p.body(body);
+        let (ix, iy, iu) = (
+            at(body, Dir::X).unwrap(),
+            at(body, Dir::Y).unwrap(),
+            at(body, Dir::U).unwrap(),
+        );
+        m[(ix, ix)] = par.mass;
+        m[(iy, iy)] = par.mass;
+        m[(iu, iu)] = par.inertia_r2;
+        // Coriolis and centripetal terms act on every translational pair, planets included (eq. 3.54).
+        g[(ix, iy)] = -2.0 * par.mass;
+        g[(iy, ix)] = 2.0 * par.mass;
+        k_omega[(ix, ix)] = par.mass;
+        k_omega[(iy, iy)] = par.mass;
+        let (cx, cy, cu) = (par.x.c(par.mass), par.y.c(par.mass), par.u.c(par.mass));
+        kd[(ix, iy)] = -cx;
+        kd[(iy, ix)] = cy;
+        c[(ix, ix)] += cx;
+        c[(iy, iy)] += cy;
+        c[(iu, iu)] += cu;
+        if body.is_central() {
+            // Central bearings act on the body's own coordinates.
+            for (i, axis) in [(ix, &par.x), (iy, &par.y), (iu, &par.u)] {
+                add(&mut k, axis.k, &[(i, 1.0)]);
+                add(&mut kh, axis.k * axis.loss_factor, &[(i, 1.0)]);
+            }
+        } else {
+            // Planet torsional support (normally zero) acts on u_n directly.
+            add(&mut k, par.u.k, &[(iu, 1.0)]);
+            add(&mut kh, par.u.k * par.u.loss_factor, &[(iu, 1.0)]);
+        }
+    }
+
+    let (as_, ar) = (p.alpha_sun_deg.to_radians(), p.alpha_ring_deg.to_radians());
+    let (cx, cy, cu) = (
+        at(BodyId::Carrier, Dir::X).unwrap(),
+        at(BodyId::Carrier, Dir::Y).unwrap(),
+        at(BodyId::Carrier, Dir::U).unwrap(),
+    );
+    let (sx, sy, su) = (
+        at(BodyId::Sun, Dir::X).unwrap(),
+        at(BodyId::Sun, Dir::Y).unwrap(),
+        at(BodyId::Sun, Dir::U).unwrap(),
+    );
+    let ring = at(BodyId::Ring, Dir::X).map(|rx| (rx, rx + 1, rx + 2));
+    let pl = &p.planet;
+    for (i, &ps) in psi.iter().enumerate() {
+        let body = BodyId::Planet(i + 1);
+        let (z, h, u) = (
+            at(body, Dir::X).unwrap(),
+            at(body, Dir::Y).unwrap(),
+            at(body, Dir::U).unwrap(),
+        );
+        // Sun–planet mesh deflection δ_sn.
+        let b_sn = [
+            (sx, -(ps - as_).sin()),
+            (sy, (ps - as_).cos()),
+            (su, 1.0),
+            (z, -as_.sin()),
+            (h, -as_.cos()),
+            (u, 1.0),
+        ];
+        add(&mut k, p.sun_planet.k, &b_sn);
+        add(&mut kh, p.sun_planet.k * p.sun_planet.loss_factor, &b_sn);
+        add(&mut c, p.sun_planet.c, &b_sn);
+        // Ring–planet mesh deflection δ_rn.
+        if let Some((rx, ry, ru)) = ring {
+            let b_rn = [
+                (rx, -(ps + ar).sin()),
+                (ry, (ps + ar).cos()),
+                (ru, 1.0),
+                (z, ar.sin()),
+                (h, -ar.cos()),
+                (u, -1.0),
+            ];
+            add(&mut k, p.ring_planet.k, &b_rn);
+            add(&mut kh, p.ring_planet.k * p.ring_planet.loss_factor, &b_rn);
+            add(&mut c, p.ring_planet.c, &b_rn);
+        }
+        // Planet pin deflections: radial δ_nr and tangential δ_nt, relative to the carrier.
+        let b_r = [(cx, ps.cos()), (cy, ps.sin()), (z, -1.0)];
+        let b_t = [(cx, -ps.sin()), (cy, ps.cos()), (h, -1.0), (cu, 1.0)];
+        add(&mut k, pl.x.k, &b_r);
+        add(&mut kh, pl.x.k * pl.x.loss_factor, &b_r);
+        add(&mut k, pl.y.k, &b_t);
+        add(&mut kh, pl.y.k * pl.y.loss_factor, &b_t);
+    }
+
+    let anisotropic_central = [&p.carrier, &p.ring, &p.sun]
+        .iter()
+        .any(|b| b.x.k != b.y.k || b.x.c(b.mass) != b.y.c(b.mass));
+    GearModel {
+        dofs,
+        psi,
+        m,
+        k,
+        kh,
+        c,
+        g,
+        kd,
+        k_omega,
+        anisotropic_central,
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,280 @@
+//! Validated physical parameters of a planetary gear: what the spec stage produces and the model consumes.
+
+use super::BodyId;
+
+/// Viscous damping of one support axis: a coefficient, or a damping ratio converted by eq. 4.20,
+/// c = 2ζ√(k·m) with m the body's mass (the thesis applies it with the mass to torsion too: 661 N·s/m).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Damping {
+    /// No viscous damping.
+    None,
+    /// A coefficient in N·s/m.
+    Coefficient(f64),
+    /// A damping ratio ζ.
+    Ratio(f64),
+}
+
+/// One support axis of a body: stiffness, viscous damping and hysteretic loss factor.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Axis {
+    /// Stiffness, N/m.
+    pub k: f64,
+    /// Viscous damping.
+    pub damping: Damping,
+    /// Hysteretic loss factor η (stiffness k·(1 + iη)).
+    pub loss_factor: f64,
+}
+
+impl Axis {
+    /// A bare spring.
+    pub fn spring(k: f64) -> Axis {
+        Axis {
+            k,
+            damping: Damping::None,
+            loss_factor: 0.0,
+        }
+    }
+    /// The viscous coefficient (N·s/m) for a body of `mass`.
+    pub fn c(&self, mass: f64) -> f64 {
+        match self.damping {
+            Damping::None => 0.0,
+            Damping::Coefficient(c) => c,
+            Damping::Ratio(z) => 2.0 * z * (self.k * mass).sqrt(),
+        }
+    }
+}
+
+/// One body: mass, I/r², and its supports. For planets x/y are the radial/tangential pin and u a torsional
+/// support (normally none); for central members x/y the bearing and u the torsional support.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Body {
+    /// Mass, kg.
+    pub mass: f64,
+    /// I/r², kg.
+    pub inertia_r2: f64,
+    /// x (planets: radial) support.
+    pub x: Axis,
+    /// y (planets: tangential) support.
+    pub y: Axis,
+    /// Torsional support acting on u.
+    pub u: Axis,
+}
+
+/// A mesh (all planets share it): stiffness, viscous damping along the line of action, loss factor.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Mesh {
+    /// Mesh stiffness, N/m.
+    pub k: f64,
+    /// Viscous mesh damping, N·s/m.
+    pub c: f64,
+    /// Hysteretic loss factor.
+    pub loss_factor: f64,
+}
+
+/// How the planets are placed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Planets {
+    /// N planets equally spaced, ψ_1 = 0.
+    Equal(usize),
+    /// Explicit angles in degrees, counter-clockwise from x.
+    Angles(Vec<f64>),
+}
+
+/// The validated gear.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GearParams {
+    /// Planet placement.
+    pub planets: Planets,
+    /// Sun–planet pressure angle α_s, degrees.
+    pub alpha_sun_deg: f64,
+    /// Ring–planet pressure angle α_r, degrees.
+    pub alpha_ring_deg: f64,
+    /// Carrier.
+    pub carrier: Body,
+    /// Ring.
+    pub ring: Body,
+    /// Sun.
+    pub sun: Body,
+    /// Every planet.
+    pub planet: Body,
+    /// Sun–planet mesh.
+    pub sun_planet: Mesh,
+    /// Ring–planet mesh.
+    pub ring_planet: Mesh,
+    /// Model variant without the ring (its three DOFs and the ring–planet meshes deleted; thesis 4.5).
+    pub remove_ring: bool,
+}
+
+/// Every numeric path that [`GearParams::set`] accepts, for error messages.
+pub const SETTABLE: &str = "gear.planets, gear.pressure_angle_deg, gear.pressure_angle_deg.{sun,ring}, \
+gear.{carrier,ring,sun,planet}.{mass,inertia_r2}, gear.{carrier,ring,sun,planet}.bearing.{k,kx,ky,c,cx,cy,damping_ratio,loss_factor}, \
+gear.{carrier,ring,sun,planet}.torsion.{k,c,damping_ratio,loss_factor}, gear.mesh.{sun_planet,ring_planet}.{k,c,loss_factor}";
+
+impl GearParams {
+    /// Planet angles in degrees.
+    pub fn planet_angles_deg(&self) -> Vec<f64> {
+        match &self.planets {
+            Planets::Equal(n) => (0..*n).map(|i| 360.0 * i as f64 / *n as f64).collect(),
+            Planets::Angles(a) => a.clone(),
+        }
+    }
+
+    /// Number of planets.
+    pub fn planet_count(&self) -> usize {
+        match &self.planets {
+            Planets::Equal(n) => *n,
+            Planets::Angles(a) => a.len(),
+        }
+    }
+
+    /// The parameters of a body (all planets share `planet`).
+    pub fn body(&self, id: BodyId) -> &Body {
+        match id {
+            BodyId::Carrier => &self.carrier,
+            BodyId::Ring => &self.ring,
+            BodyId::Sun => &self.sun,
+            BodyId::Planet(_) => &self.planet,
+        }
+    }
+
+    /// Sets the parameter at a spec path such as `gear.mesh.sun_planet.k` (used by `over`, fits and studies).
+    /// The caller validates the value's range; this only knows the paths.
+    pub fn set(&mut self, path: &str, value: f64) -> Result<(), String> {
+        let unknown =
+            || format!("`{path}` is not a parameter that can be varied; allowed: {SETTABLE}");
+        let parts: Vec<&str> = path.split('.').collect();
+        if parts.first() != Some(&"gear") {
+            return Err(unknown());
+        }
+        match parts[1..] {
+            ["planets"] => {
+                if value.fract() != 0.0 || !(1.0..=crate::spec::MAX_PLANETS as f64).contains(&value)
+                {
+                    return Err(format!(
+                        "`{path}` must be a whole number from 1 to {}, got {value}",
+                        crate::spec::MAX_PLANETS
+                    ));
+                }
+                self.planets = Planets::Equal(value as usize);
+            }
+            ["pressure_angle_deg"] => {
+                self.alpha_sun_deg = value;
+                self.alpha_ring_deg = value;
+            }
+            ["pressure_angle_deg", "sun"] => self.alpha_sun_deg = value,
+            ["pressure_angle_deg", "ring"] => self.alpha_ring_deg = value,
+            ["mesh", mesh, field] => {
+                let m = match mesh {
+                    "sun_planet" => &mut self.sun_planet,
+                    "ring_planet" => &mut self.ring_planet,
+                    _ => return Err(unknown()),
+                };
+                match field {
+                    "k" => m.k = value,
+                    "c" => m.c = value,
+                    "loss_factor" => m.loss_factor = value,
+                    _ => return Err(unknown()),
+                }
+            }
+            [body, field] | [body, _, field]
+                if ["carrier", "ring", "sun", "planet"].contains(&body) =>
+            {
+                let b = match body {
+                    "carrier" => &mut self.carrier,
+                    "ring" => &mut self.ring,
+                    "sun" => &mut self.sun,
+                    _ => &mut self.planet,
+                };
+                let axes: Vec<&mut Axis> = match (parts.len(), parts.get(2).copied()) {
+                    (3, _) => {
+                        match field {
+                            "mass" => b.mass = value,
+                            "inertia_r2" => b.inertia_r2 = value,
+                            _ => return Err(unknown()),
+                        }
+                        return Ok(());
+                    }
+                    (4, Some("bearing")) => match field {
+                        "kx" | "cx" => vec![&mut b.x],
+                        "ky" | "cy" => vec![&mut b.y],
+                        _ => vec![&mut b.x, &mut b.y],
+                    },
+                    (4, Some("torsion")) => vec![&mut b.u],
+                    _ => return Err(unknown()),
+                };
+                for a in axes {
+                    match field {
+                        "k" | "kx" | "ky" => a.k = value,
+                        "c" | "cx" | "cy" => a.damping = Damping::Coefficient(value),
+                        "damping_ratio" => a.damping = Damping::Ratio(value),
+                        "loss_factor" => a.loss_factor = value,
+                        _ => return Err(unknown()),
+                    }
+                }
+            }
+            _ => return Err(unknown()),
+        }
+        Ok(())
+    }
+
+    /// Reads the parameter at a spec path (the inverse of [`GearParams::set`]; x is read for a `k` pair).
+    pub fn get(&self, path: &str) -> Result<f64, String> {
+        let mut probe = self.clone();
+        // Setting a sentinel and finding which field changed would be clumsy; read directly instead.
+        let parts: Vec<&str> = path.split('.').collect();
+        probe.set(path, 1.0)?; // validates the path
+        let v = match parts[1..] {
+            ["planets"] => self.planet_count() as f64,
+            ["pressure_angle_deg"] | ["pressure_angle_deg", "sun"] => self.alpha_sun_deg,
+            ["pressure_angle_deg", "ring"] => self.alpha_ring_deg,
+            ["mesh", mesh, field] => {
+                let m = if mesh == "sun_planet" {
+                    &self.sun_planet
+                } else {
+                    &self.ring_planet
+                };
+                match field {
+                    "k" => m.k,
+                    "c" => m.c,
+                    _ => m.loss_factor,
+                }
+            }
+            [body, field] => {
+                let b = self.body_by_name(body);
+                if field == "mass" {
+                    b.mass
+                } else {
+                    b.inertia_r2
+                }
+            }
+            [body, group, field] => {
+                let b = self.body_by_name(body);
+                let a = match (group, field) {
+                    ("torsion", _) => &b.u,
+                    (_, "ky" | "cy") => &b.y,
+                    _ => &b.x,
+                };
+                match field {
+                    "k" | "kx" | "ky" => a.k,
+                    "c" | "cx" | "cy" => a.c(b.mass),
+                    "damping_ratio" => match a.damping {
+                        Damping::Ratio(z) => z,
+                        _ => a.c(b.mass) / (2.0 * (a.k * b.mass).sqrt()),
+                    },
+                    _ => a.loss_factor,
+                }
+            }
+            _ => unreachable!("validated by set"),
+        };
+        Ok(v)
+    }
+
+    fn body_by_name(&self, name: &str) -> &Body {
+        match name {
+            "carrier" => &self.carrier,
+            "ring" => &self.ring,
+            "sun" => &self.sun,
+            _ => &self.planet,
+        }
+    }
+}

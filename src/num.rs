@@ -1,0 +1,71 @@
+//! The only number formatters: every number a report shows passes through here, so the same value is
+//! always written the same way and NaN or infinity never reaches a report.
+
+/// Fixed decimals; "—" for a non-finite value; no "-0.0".
+pub fn fixed(x: f64, decimals: usize) -> String {
+    if !x.is_finite() {
+        return "—".into();
+    }
+    let s = format!("{x:.decimals$}");
+    if s.trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
+        s.trim_start_matches('-').to_string()
+    } else {
+        s
+    }
+}
+
+/// `sig` significant figures, switching to scientific notation outside 1e-3…1e6.
+pub fn sig(x: f64, sig: usize) -> String {
+    if !x.is_finite() {
+        return "—".into();
+    }
+    if x == 0.0 {
+        return "0".into();
+    }
+    let mag = x.abs().log10().floor() as i32;
+    if !(-3..6).contains(&mag) {
+        let s = format!("{:.*e}", sig.saturating_sub(1), x);
+        // 1.250e7 → 1.25×10⁷ is nicer to read but harder to copy; keep e-notation, trimmed.
+        return match s.split_once('e') {
+            Some((m, e)) => format!("{}e{}", trim_zeros(m), e),
+            None => s,
+        };
+    }
+    let decimals = (sig as i32 - 1 - mag).max(0) as usize;
+    fixed(x, decimals)
+}
+
+fn trim_zeros(m: &str) -> &str {
+    if m.contains('.') {
+        m.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        m
+    }
+}
+
+/// A finite number for JSON, or 0 for a non-finite one (results.json never carries NaN).
+pub fn json(x: f64) -> f64 {
+    if x.is_finite() {
+        x
+    } else {
+        0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    #[test]
+    fn formats() {
+        assert_eq!(fixed(743.249, 1), "743.2");
+        assert_eq!(fixed(-0.0001, 1), "0.0");
+        assert_eq!(fixed(f64::NAN, 1), "—");
+        assert_eq!(sig(1.25e7, 3), "1.25e7");
+        assert_eq!(sig(0.01, 2), "0.010");
+        assert_eq!(sig(5.43, 3), "5.43");
+        assert_eq!(sig(100000000.0, 3), "1e8");
+    }
+}

@@ -1,0 +1,93 @@
+//! The only module that talks to faer: eigenproblems and linear solves. Everything above works with plain
+//! `Vec`s of `f64`/[`C64`] and `faer::Mat`.
+
+use crate::error::{Error, Result};
+use crate::model::SecondOrder;
+use faer::linalg::solvers::Solve;
+use faer::{Mat, Side};
+
+/// Complex double.
+pub type C64 = num_complex::Complex<f64>;
+
+/// A solution of the symmetric-definite problem K φ = ω² M φ.
+#[derive(Debug, Clone)]
+pub struct SymModes {
+    /// Eigenvalues ω² in ascending order.
+    pub omega2: Vec<f64>,
+    /// Mass-normalised mode shapes (φᵀ M φ = 1), one column per eigenvalue.
+    pub shapes: Mat<f64>,
+}
+
+/// Solves K φ = ω² M φ for symmetric K and symmetric positive-definite M (Cholesky of M, then a
+/// symmetric eigenproblem: the standard reduction, since faer has no generalized symmetric solver).
+pub fn sym_definite(k: &Mat<f64>, m: &Mat<f64>) -> Result<SymModes> {
+    let llt = m
+        .llt(Side::Lower)
+        .map_err(|_| Error::Numerical("the mass matrix is not positive definite".into()))?;
+    let l = llt.L().to_owned();
+    // A = L⁻¹ K L⁻ᵀ = L⁻¹ (L⁻¹ K)ᵀ, since K is symmetric.
+    let mut x = k.clone();
+    l.solve_lower_triangular_in_place(x.as_mut());
+    let mut a = x.transpose().to_owned();
+    l.solve_lower_triangular_in_place(a.as_mut());
+    // Symmetrise against rounding so the solver sees an exactly symmetric matrix.
+    let a = (&a + a.transpose()) * faer::Scale(0.5);
+    let evd = a
+        .self_adjoint_eigen(Side::Lower)
+        .map_err(|e| Error::Numerical(format!("symmetric eigensolver failed: {e:?}")))?;
+    let omega2: Vec<f64> = (0..a.nrows()).map(|i| evd.S()[i]).collect();
+    let mut shapes = evd.U().to_owned();
+    l.transpose()
+        .solve_upper_triangular_in_place(shapes.as_mut());
+    Ok(SymModes { omega2, shapes })
+}
+
+/// One eigenpair of the first-order (state-space) form.
+#[derive(Debug, Clone)]
+pub struct Pole {
+    /// The eigenvalue s (rad/s).
+    pub s: C64,
+    /// Displacement part of the eigenvector (the first n of 2n components), unnormalised.
+    pub shape: Vec<C64>,
+}
+
+/// All 2n eigenpairs of M q'' + C q' + (K + iK_h) q = 0 through the state matrix
+/// A = [[0, I], [−M⁻¹K, −M⁻¹C]] (eq. 3.71b); complex arithmetic only when K_h is present.
+pub fn state_space(sys: &SecondOrder) -> Result<Vec<Pole>> {
+    let n = sys.n();
+    let lu = sys.m.partial_piv_lu();
+    let minv_k = lu.solve(&sys.k);
+    let minv_c = lu.solve(&sys.c);
+    if !(0..n).all(|i| (0..n).all(|j| minv_k[(i, j)].is_finite() && minv_c[(i, j)].is_finite())) {
+        return Err(Error::Numerical("the mass matrix is singular".into()));
+    }
+    let eig = match &sys.kh {
+        None => {
+            let a = Mat::<f64>::from_fn(2 * n, 2 * n, |i, j| match (i < n, j < n) {
+                (true, true) => 0.0,
+                (true, false) => f64::from(i + n == j),
+                (false, true) => -minv_k[(i - n, j)],
+                (false, false) => -minv_c[(i - n, j - n)],
+            });
+            a.eigen()
+        }
+        Some(kh) => {
+            let minv_kh = lu.solve(kh);
+            let a = Mat::<C64>::from_fn(2 * n, 2 * n, |i, j| match (i < n, j < n) {
+                (true, true) => C64::new(0.0, 0.0),
+                (true, false) => C64::new(f64::from(i + n == j), 0.0),
+                (false, true) => -C64::new(minv_k[(i - n, j)], minv_kh[(i - n, j)]),
+                (false, false) => C64::new(-minv_c[(i - n, j - n)], 0.0),
+            });
+            a.eigen()
+        }
+    }
+    .map_err(|e| Error::Numerical(format!("eigensolver did not converge: {e:?}")))?;
+    let (s, u) = (eig.S(), eig.U());
+    Ok((0..2 * n)
+        .map(|j| Pole {
+            s: s[j],
+            shape: (0..n).map(|i| u[(i, j)]).collect(),
+        })
+        .collect())
+}

@@ -1,0 +1,312 @@
+//! Figures as plain data, and the one SVG writer (plotters, SVG backend only: no font metrics, so the
+//! output is byte-identical on every machine).
+
+use plotters::prelude::*;
+
+/// Colours, one per mode type (and reused for series), consistent across every figure of a report.
+pub const PALETTE: [RGBColor; 8] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(23, 190, 207),
+];
+
+/// A figure.
+#[derive(Debug, Clone)]
+pub enum Plot {
+    /// A drawing of the gear displaced by a mode.
+    ModeShape(ModeShape),
+    /// An x–y chart.
+    Xy(XyPlot),
+}
+
+/// What a body looks like in a mode-shape drawing.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Shape {
+    /// A circle (ring, sun, planet).
+    Circle,
+    /// The carrier: drawn as the polygon through the planet pins.
+    Carrier,
+}
+
+/// One body in a mode-shape drawing, in drawing units (ring radius 1).
+#[derive(Debug, Clone)]
+pub struct BodyDraw {
+    /// Name (for the legend).
+    pub name: String,
+    /// How it is drawn.
+    pub shape: Shape,
+    /// Nominal centre.
+    pub centre: (f64, f64),
+    /// Drawn radius.
+    pub radius: f64,
+    /// Displacement of the centre (already scaled).
+    pub shift: (f64, f64),
+    /// Rotation in radians (already scaled).
+    pub turn: f64,
+    /// Colour index into [`PALETTE`].
+    pub colour: usize,
+}
+
+/// A gear displaced by a mode; `pins` are the carrier's pin points (nominal).
+#[derive(Debug, Clone)]
+pub struct ModeShape {
+    /// Title (mode number and frequency).
+    pub title: String,
+    /// Second title line (type, multiplicity).
+    pub subtitle: String,
+    /// The bodies.
+    pub bodies: Vec<BodyDraw>,
+    /// Nominal pin points of the carrier.
+    pub pins: Vec<(f64, f64)>,
+}
+
+/// How a series is drawn.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Style {
+    /// Connected line.
+    Line,
+    /// Markers only.
+    Points,
+    /// Line with markers.
+    LinePoints,
+}
+
+/// One series of an x–y chart.
+#[derive(Debug, Clone)]
+pub struct Series {
+    /// Legend label.
+    pub name: String,
+    /// Colour index into [`PALETTE`].
+    pub colour: usize,
+    /// Points.
+    pub points: Vec<(f64, f64)>,
+    /// Style.
+    pub style: Style,
+}
+
+/// An x–y chart with units on both axes.
+#[derive(Debug, Clone)]
+pub struct XyPlot {
+    /// Title.
+    pub title: String,
+    /// x-axis label with unit.
+    pub x_label: String,
+    /// y-axis label with unit.
+    pub y_label: String,
+    /// The series.
+    pub series: Vec<Series>,
+}
+
+const FONT: &str = "sans-serif";
+
+/// Renders a plot to an SVG string.
+pub fn svg(plot: &Plot) -> String {
+    let mut out = String::new();
+    let r = match plot {
+        Plot::ModeShape(m) => mode_shape(m, &mut out),
+        Plot::Xy(p) => xy(p, &mut out),
+    };
+    match r {
+        Ok(()) => out,
+        Err(e) => format!("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"300\" height=\"40\"><text x=\"4\" y=\"20\">plot failed: {}</text></svg>", crate::report::escape(&e)),
+    }
+}
+
+fn circle_points(c: (f64, f64), r: f64) -> Vec<(f64, f64)> {
+    (0..=72)
+        .map(|i| {
+            let t = std::f64::consts::TAU * i as f64 / 72.0;
+            (c.0 + r * t.cos(), c.1 + r * t.sin())
+        })
+        .collect()
+}
+
+type DrawResult = Result<(), String>;
+
+fn mode_shape(m: &ModeShape, out: &mut String) -> DrawResult {
+    let size = (320u32, 350u32);
+    {
+        let root = SVGBackend::with_string(out, size).into_drawing_area();
+        let (top, body) = root.split_vertically(46);
+        top.draw(&Text::new(
+            m.title.clone(),
+            (10, 6),
+            (FONT, 16).into_font().color(&BLACK),
+        ))
+        .map_err(|e| e.to_string())?;
+        top.draw(&Text::new(
+            m.subtitle.clone(),
+            (10, 26),
+            (FONT, 13).into_font().color(&RGBColor(90, 90, 90)),
+        ))
+        .map_err(|e| e.to_string())?;
+        let mut chart = ChartBuilder::on(&body)
+            .margin(6)
+            .build_cartesian_2d(-1.2f64..1.2f64, -1.2f64..1.2f64)
+            .map_err(|e| e.to_string())?;
+        let grey = RGBColor(190, 190, 190);
+        // Undeformed gear, light grey.
+        for b in &m.bodies {
+            if b.shape == Shape::Circle {
+                chart
+                    .draw_series(LineSeries::new(
+                        circle_points(b.centre, b.radius),
+                        grey.stroke_width(1),
+                    ))
+                    .map_err(|e| e.to_string())?;
+            }
+        }
+        for b in &m.bodies {
+            let col = PALETTE[b.colour % PALETTE.len()];
+            let c = (b.centre.0 + b.shift.0, b.centre.1 + b.shift.1);
+            match b.shape {
+                Shape::Circle => {
+                    chart
+                        .draw_series(LineSeries::new(
+                            circle_points(c, b.radius),
+                            col.stroke_width(2),
+                        ))
+                        .map_err(|e| e.to_string())?;
+                    // A radial tick shows the rotation.
+                    let tick = vec![
+                        c,
+                        (c.0 + b.radius * b.turn.cos(), c.1 + b.radius * b.turn.sin()),
+                    ];
+                    chart
+                        .draw_series(LineSeries::new(tick, col.stroke_width(2)))
+                        .map_err(|e| e.to_string())?;
+                }
+                Shape::Carrier => {
+                    let (s, co) = b.turn.sin_cos();
+                    let mut pts: Vec<(f64, f64)> = m
+                        .pins
+                        .iter()
+                        .map(|&(x, y)| (c.0 + co * x - s * y, c.1 + s * x + co * y))
+                        .collect();
+                    let nominal: Vec<(f64, f64)> = m
+                        .pins
+                        .iter()
+                        .copied()
+                        .chain(m.pins.first().copied())
+                        .collect();
+                    chart
+                        .draw_series(LineSeries::new(nominal, grey.stroke_width(1)))
+                        .map_err(|e| e.to_string())?;
+                    if let Some(&p) = pts.first() {
+                        pts.push(p);
+                    }
+                    for &p in &pts {
+                        chart
+                            .draw_series(LineSeries::new(vec![c, p], col.stroke_width(1)))
+                            .map_err(|e| e.to_string())?;
+                    }
+                    chart
+                        .draw_series(LineSeries::new(pts, col.stroke_width(2)))
+                        .map_err(|e| e.to_string())?;
+                    chart
+                        .draw_series(std::iter::once(Circle::new(c, 3, col.filled())))
+                        .map_err(|e| e.to_string())?;
+                }
+            }
+        }
+        root.present().map_err(|e| e.to_string())?;
+    }
+    Ok(())
+}
+
+fn nice_range(lo: f64, hi: f64) -> (f64, f64) {
+    if !(lo.is_finite() && hi.is_finite()) {
+        return (0.0, 1.0);
+    }
+    if hi - lo <= 0.0 {
+        let d = if lo == 0.0 { 1.0 } else { lo.abs() * 0.1 };
+        return (lo - d, hi + d);
+    }
+    let pad = 0.05 * (hi - lo);
+    (lo - pad, hi + pad)
+}
+
+fn xy(p: &XyPlot, out: &mut String) -> DrawResult {
+    let pts = p
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter())
+        .filter(|(x, y)| x.is_finite() && y.is_finite());
+    let (mut x0, mut x1, mut y0, mut y1) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for &(x, y) in pts {
+        x0 = x0.min(x);
+        x1 = x1.max(x);
+        y0 = y0.min(y);
+        y1 = y1.max(y);
+    }
+    let (x0, x1) = nice_range(x0, x1);
+    let (y0, y1) = nice_range(y0.min(0.0), y1);
+    {
+        let root = SVGBackend::with_string(out, (640, 420)).into_drawing_area();
+        let mut chart = ChartBuilder::on(&root)
+            .caption(&p.title, (FONT, 17))
+            .margin(12)
+            .x_label_area_size(44)
+            .y_label_area_size(64)
+            .build_cartesian_2d(x0..x1, y0..y1)
+            .map_err(|e| e.to_string())?;
+        chart
+            .configure_mesh()
+            .x_desc(&p.x_label)
+            .y_desc(&p.y_label)
+            .label_style((FONT, 13))
+            .axis_desc_style((FONT, 14))
+            .light_line_style(RGBColor(235, 235, 235))
+            .draw()
+            .map_err(|e| e.to_string())?;
+        for s in &p.series {
+            let col = PALETTE[s.colour % PALETTE.len()];
+            let data: Vec<(f64, f64)> = s
+                .points
+                .iter()
+                .copied()
+                .filter(|(x, y)| x.is_finite() && y.is_finite())
+                .collect();
+            if matches!(s.style, Style::Line | Style::LinePoints) {
+                chart
+                    .draw_series(LineSeries::new(data.clone(), col.stroke_width(2)))
+                    .map_err(|e| e.to_string())?
+                    .label(s.name.clone())
+                    .legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 16, y)], col.stroke_width(2))
+                    });
+            }
+            if matches!(s.style, Style::Points | Style::LinePoints) {
+                let ann = chart
+                    .draw_series(data.iter().map(|&q| Circle::new(q, 4, col.filled())))
+                    .map_err(|e| e.to_string())?;
+                if s.style == Style::Points {
+                    ann.label(s.name.clone())
+                        .legend(move |(x, y)| Circle::new((x + 8, y), 4, col.filled()));
+                }
+            }
+        }
+        if p.series.len() > 1 {
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::UpperLeft)
+                .background_style(WHITE.mix(0.85))
+                .border_style(RGBColor(200, 200, 200))
+                .label_font((FONT, 13))
+                .draw()
+                .map_err(|e| e.to_string())?;
+        }
+        root.present().map_err(|e| e.to_string())?;
+    }
+    Ok(())
+}

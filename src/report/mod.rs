@@ -1,0 +1,444 @@
+//! Stage 4: the report. Results → view structs → minijinja templates → files. Everything is written to a
+//! temporary folder beside the target and renamed into place, so a crash never leaves a half-written
+//! report and never destroys the previous good one.
+
+use crate::analysis::{Block, Output, Table};
+use crate::error::{Error, Result};
+use crate::model::{Axis, GearParams};
+use crate::num;
+use crate::plot;
+use minijinja::{context, Environment, UndefinedBehavior};
+use serde::Serialize;
+use serde_json::{json, Value};
+use std::path::{Path, PathBuf};
+
+/// The outcome of one analysis.
+pub struct AnalysisReport {
+    /// Its id.
+    pub id: String,
+    /// Its kind.
+    pub kind: String,
+    /// Its output, or the error that stopped it (the other analyses still run).
+    pub result: std::result::Result<Output, String>,
+}
+
+/// Everything a report shows.
+pub struct Report {
+    /// Title.
+    pub title: String,
+    /// Description.
+    pub description: Option<String>,
+    /// What the spec reproduces.
+    pub reproduces: Option<String>,
+    /// The spec's file name.
+    pub spec_name: String,
+    /// The spec's text.
+    pub spec_text: String,
+    /// The gear.
+    pub gear: GearParams,
+    /// Per-analysis outcomes.
+    pub analyses: Vec<AnalysisReport>,
+}
+
+/// HTML-escapes text (for the few places that write markup outside the templates).
+pub fn escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&#39;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+impl Report {
+    /// results.json: every number the report shows.
+    pub fn results_json(&self) -> Value {
+        let analyses: Vec<Value> = self
+            .analyses
+            .iter()
+            .map(|a| {
+                let mut o = serde_json::Map::new();
+                o.insert("id".into(), json!(a.id));
+                o.insert("kind".into(), json!(a.kind));
+                match &a.result {
+                    Ok(out) => o.extend(out.data.clone()),
+                    Err(e) => {
+                        o.insert("error".into(), json!(e));
+                    }
+                }
+                Value::Object(o)
+            })
+            .collect();
+        json!({
+            "gearlab_version": env!("CARGO_PKG_VERSION"),
+            "title": self.title,
+            "spec": self.spec_name,
+            "analyses": analyses,
+        })
+    }
+}
+
+#[derive(Serialize)]
+struct BlockView {
+    kind: &'static str,
+    text: String,
+    number: usize,
+    caption: String,
+    columns: Vec<String>,
+    rows: Vec<Vec<String>>,
+    svgs: Vec<String>,
+    csv: String,
+    files: Vec<String>,
+}
+
+#[derive(Serialize)]
+struct SectionView {
+    anchor: String,
+    id: String,
+    kind: String,
+    error: Option<String>,
+    blocks: Vec<BlockView>,
+}
+
+fn parameter_table(g: &GearParams) -> Table {
+    let axis = |a: &Axis, m: f64| -> (String, String) {
+        (
+            num::sig(a.k, 4),
+            if a.c(m) == 0.0 {
+                "0".into()
+            } else {
+                num::sig(a.c(m), 4)
+            },
+        )
+    };
+    let mut rows = Vec::new();
+    for (name, b) in [
+        ("carrier", &g.carrier),
+        ("ring", &g.ring),
+        ("sun", &g.sun),
+        ("planet", &g.planet),
+    ] {
+        if name == "ring" && g.remove_ring {
+            rows.push(vec![
+                name.into(),
+                "removed from the model".into(),
+                String::new(),
+                String::new(),
+                String::new(),
+                String::new(),
+                String::new(),
+                String::new(),
+                String::new(),
+            ]);
+            continue;
+        }
+        let (kx, cx) = axis(&b.x, b.mass);
+        let (ky, cy) = axis(&b.y, b.mass);
+        let (ku, cu) = axis(&b.u, b.mass);
+        rows.push(vec![
+            name.into(),
+            num::sig(b.mass, 4),
+            num::sig(b.inertia_r2, 4),
+            kx,
+            ky,
+            cx,
+            cy,
+            ku,
+            cu,
+        ]);
+    }
+    Table {
+        caption: "Body parameters (for planets x is the radial and y the tangential pin direction)"
+            .into(),
+        columns: [
+            "Body",
+            "Mass (kg)",
+            "I/r² (kg)",
+            "k_x (N/m)",
+            "k_y (N/m)",
+            "c_x (N·s/m)",
+            "c_y (N·s/m)",
+            "k_u (N/m)",
+            "c_u (N·s/m)",
+        ]
+        .map(String::from)
+        .to_vec(),
+        rows,
+    }
+}
+
+fn gear_table(g: &GearParams) -> Table {
+    let angles: Vec<String> = g
+        .planet_angles_deg()
+        .iter()
+        .map(|a| num::sig(*a, 5))
+        .collect();
+    let mut rows = vec![
+        vec![
+            "Planets".into(),
+            format!("{} at {}°", g.planet_count(), angles.join("°, ")),
+        ],
+        vec![
+            "Pressure angle, sun–planet / ring–planet (°)".into(),
+            format!(
+                "{} / {}",
+                num::sig(g.alpha_sun_deg, 4),
+                num::sig(g.alpha_ring_deg, 4)
+            ),
+        ],
+        vec![
+            "Sun–planet mesh stiffness (N/m)".into(),
+            num::sig(g.sun_planet.k, 4),
+        ],
+    ];
+    if !g.remove_ring {
+        rows.push(vec![
+            "Ring–planet mesh stiffness (N/m)".into(),
+            num::sig(g.ring_planet.k, 4),
+        ]);
+    }
+    for (name, m) in [
+        ("Sun–planet", &g.sun_planet),
+        ("Ring–planet", &g.ring_planet),
+    ] {
+        if m.c != 0.0 {
+            rows.push(vec![
+                format!("{name} mesh damping (N·s/m)"),
+                num::sig(m.c, 4),
+            ]);
+        }
+        if m.loss_factor != 0.0 {
+            rows.push(vec![
+                format!("{name} mesh loss factor"),
+                num::sig(m.loss_factor, 4),
+            ]);
+        }
+    }
+    Table {
+        caption: "Gear layout and meshes".into(),
+        columns: vec!["Parameter".into(), "Value".into()],
+        rows,
+    }
+}
+
+fn csv(t: &Table) -> String {
+    let cell = |s: &str| {
+        if s.contains([',', '"', '\n']) {
+            format!("\"{}\"", s.replace('"', "\"\""))
+        } else {
+            s.to_string()
+        }
+    };
+    let mut out = t
+        .columns
+        .iter()
+        .map(|c| cell(c))
+        .collect::<Vec<_>>()
+        .join(",");
+    out.push('\n');
+    for r in &t.rows {
+        out.push_str(&r.iter().map(|c| cell(c)).collect::<Vec<_>>().join(","));
+        out.push('\n');
+    }
+    out
+}
+
+/// Files of a rendered report, relative to its folder.
+pub struct Rendered {
+    /// (relative path, contents).
+    pub files: Vec<(String, Vec<u8>)>,
+}
+
+fn env() -> Environment<'static> {
+    let mut env = Environment::new();
+    env.set_undefined_behavior(UndefinedBehavior::Strict);
+    env.add_template("report.html", include_str!("../../templates/report.html"))
+        .expect("built-in template parses");
+    env.add_template("block.html", include_str!("../../templates/block.html"))
+        .expect("built-in template parses");
+    env.add_template("style.css", include_str!("../../templates/style.css"))
+        .expect("built-in template parses");
+    env
+}
+
+/// Today's date (UTC) as YYYY-MM-DD; `SOURCE_DATE_EPOCH` overrides the clock for reproducible reports.
+fn today() -> String {
+    let secs = std::env::var("SOURCE_DATE_EPOCH")
+        .ok()
+        .and_then(|s| s.parse::<i64>().ok())
+        .unwrap_or_else(|| {
+            std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map(|d| d.as_secs() as i64)
+                .unwrap_or(0)
+        });
+    // Civil from days (H. Hinnant's algorithm).
+    let z = secs.div_euclid(86_400) + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z - era * 146_097;
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = doy - (153 * mp + 2) / 5 + 1;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 };
+    let y = yoe + era * 400 + i64::from(m <= 2);
+    format!("{y:04}-{m:02}-{d:02}")
+}
+
+/// Renders the report's files: index.html, results.json, one SVG per figure and one CSV per table.
+pub fn render(r: &Report) -> Result<Rendered> {
+    let mut files = Vec::new();
+    let (mut table_no, mut fig_no) = (0usize, 0usize);
+    let mut table_view = |t: &Table, files: &mut Vec<(String, Vec<u8>)>| {
+        table_no += 1;
+        let c = csv(t);
+        let name = format!("tables/table-{table_no}.csv");
+        files.push((name.clone(), c.clone().into_bytes()));
+        BlockView {
+            kind: "table",
+            text: String::new(),
+            number: table_no,
+            caption: t.caption.clone(),
+            columns: t.columns.clone(),
+            rows: t.rows.clone(),
+            svgs: vec![],
+            csv: name,
+            files: vec![],
+        }
+    };
+    let params = vec![
+        table_view(&gear_table(&r.gear), &mut files),
+        table_view(&parameter_table(&r.gear), &mut files),
+    ];
+    let mut sections = Vec::new();
+    for a in &r.analyses {
+        let mut blocks = Vec::new();
+        if let Ok(out) = &a.result {
+            for b in &out.blocks {
+                blocks.push(match b {
+                    Block::Text(t) => BlockView {
+                        kind: "text",
+                        text: t.clone(),
+                        number: 0,
+                        caption: String::new(),
+                        columns: vec![],
+                        rows: vec![],
+                        svgs: vec![],
+                        csv: String::new(),
+                        files: vec![],
+                    },
+                    Block::Table(t) => table_view(t, &mut files),
+                    Block::Figures { caption, plots } => {
+                        fig_no += 1;
+                        let svgs: Vec<String> = plots.iter().map(plot::svg).collect();
+                        let names: Vec<String> = (0..svgs.len())
+                            .map(|i| format!("figures/figure-{fig_no}-{}.svg", i + 1))
+                            .collect();
+                        for (n, s) in names.iter().zip(&svgs) {
+                            files.push((n.clone(), s.clone().into_bytes()));
+                        }
+                        BlockView {
+                            kind: "figures",
+                            text: String::new(),
+                            number: fig_no,
+                            caption: caption.clone(),
+                            columns: vec![],
+                            rows: vec![],
+                            svgs,
+                            csv: String::new(),
+                            files: names,
+                        }
+                    }
+                });
+            }
+        }
+        sections.push(SectionView {
+            anchor: format!(
+                "a-{}",
+                a.id.chars()
+                    .map(|c| if c.is_ascii_alphanumeric() { c } else { '-' })
+                    .collect::<String>()
+            ),
+            id: a.id.clone(),
+            kind: a.kind.clone(),
+            error: a.result.as_ref().err().cloned(),
+            blocks,
+        });
+    }
+    let env = env();
+    let css = env
+        .get_template("style.css")
+        .and_then(|t| t.render(context! {}))
+        .map_err(|e| Error::Template(e.to_string()))?;
+    let html = env
+        .get_template("report.html")
+        .and_then(|t| {
+            t.render(context! {
+                title => &r.title,
+                description => &r.description,
+                reproduces => &r.reproduces,
+                version => env!("CARGO_PKG_VERSION"),
+                date => today(),
+                spec_name => &r.spec_name,
+                spec_text => &r.spec_text,
+                params => minijinja::value::Serde(&params),
+                sections => minijinja::value::Serde(&sections),
+                css => css,
+            })
+        })
+        .map_err(|e| Error::Template(format!("{e:#}")))?;
+    let mut json = serde_json::to_string_pretty(&r.results_json())
+        .map_err(|e| Error::Numerical(e.to_string()))?;
+    json.push('\n');
+    files.insert(0, ("results.json".into(), json.into_bytes()));
+    files.insert(0, ("index.html".into(), html.into_bytes()));
+    Ok(Rendered { files })
+}
+
+/// Writes the files into `out` atomically: a temporary sibling folder is filled, then renamed over `out`.
+pub fn write(rendered: &Rendered, out: &Path) -> Result<()> {
+    let parent = out
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| PathBuf::from("."));
+    std::fs::create_dir_all(&parent)
+        .map_err(|e| Error::io(&parent, "cannot create the output folder", e))?;
+    let name = out
+        .file_name()
+        .map(|n| n.to_string_lossy().to_string())
+        .unwrap_or_else(|| "report".into());
+    let tmp = parent.join(format!(".{name}.tmp-{}", std::process::id()));
+    let old = parent.join(format!(".{name}.old-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&tmp);
+    let result = (|| {
+        for (rel, bytes) in &rendered.files {
+            let p = tmp.join(rel);
+            if let Some(d) = p.parent() {
+                std::fs::create_dir_all(d)
+                    .map_err(|e| Error::io(d, "cannot create a folder", e))?;
+            }
+            std::fs::write(&p, bytes).map_err(|e| Error::io(&p, "cannot write", e))?;
+        }
+        if out.exists() {
+            std::fs::rename(out, &old)
+                .map_err(|e| Error::io(out, "cannot move the previous report aside", e))?;
+        }
+        if let Err(e) = std::fs::rename(&tmp, out) {
+            let _ = std::fs::rename(&old, out);
+            return Err(Error::io(out, "cannot move the new report into place", e));
+        }
+        let _ = std::fs::remove_dir_all(&old);
+        Ok(())
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_dir_all(&tmp);
+    }
+    result
+}

@@ -1,0 +1,198 @@
+//! The `analyses:` list. Each item is read `kind`-first: the keys common to every kind (`id`, `over`) may
+//! stand anywhere; once `kind` is read, the rest of the map streams into that kind's own struct, so errors
+//! inside it keep their exact line and column (serde's internally tagged enums would lose them).
+
+use super::{Source, S};
+use crate::analysis::{self, Analysis};
+use crate::error::Result;
+use crate::model::GearParams;
+use serde::de::{self, DeserializeSeed, IntoDeserializer, MapAccess, Visitor};
+use serde::{Deserialize, Deserializer};
+use std::fmt;
+
+/// `over: {path, values}`: repeat the analysis for each value of one parameter.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OverSpec {
+    /// A parameter path, e.g. `gear.planets`.
+    pub path: S<String>,
+    /// The values.
+    pub values: S<Vec<f64>>,
+}
+
+impl OverSpec {
+    /// Checks the path and every value against the gear.
+    pub fn check(&self, src: &Source, gear: &GearParams, at: &str) -> Result<(String, Vec<f64>)> {
+        if self.values.value.is_empty() {
+            return Err(src.error(
+                &self.values,
+                format!("{at}.values"),
+                "needs at least one value",
+                None,
+            ));
+        }
+        for &v in &self.values.value {
+            let mut g = gear.clone();
+            if let Err(msg) = g.set(&self.path.value, v) {
+                let at_value = if msg.contains("not a parameter") {
+                    (&self.path, "path")
+                } else {
+                    (&self.path, "values")
+                };
+                return Err(src.error(at_value.0, format!("{at}.{}", at_value.1), msg, None));
+            }
+            if let Err(msg) = super::gear::validate_params(&g) {
+                return Err(src.error(
+                    &self.values,
+                    format!("{at}.values"),
+                    format!("value {v} is not allowed: {msg}"),
+                    None,
+                ));
+            }
+        }
+        Ok((self.path.value.clone(), self.values.value.clone()))
+    }
+}
+
+/// One analysis as written.
+pub struct AnalysisSpec {
+    /// Its id.
+    pub id: S<String>,
+    /// Its kind.
+    pub kind: S<String>,
+    /// `over`, if given.
+    pub over: Option<OverSpec>,
+    /// The kind's own parameters, already deserialized.
+    pub params: Box<dyn Analysis>,
+}
+
+impl fmt::Debug for AnalysisSpec {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("AnalysisSpec")
+            .field("id", &self.id.value)
+            .field("kind", &self.kind.value)
+            .finish()
+    }
+}
+
+/// Keys every analysis accepts, whatever its kind.
+const COMMON: &[&str] = &["id", "kind", "over"];
+
+#[derive(Default)]
+struct Common {
+    id: Option<S<String>>,
+    over: Option<OverSpec>,
+}
+
+impl Common {
+    fn take<'de, A: MapAccess<'de>>(&mut self, key: &str, map: &mut A) -> Result<bool, A::Error> {
+        match key {
+            "id" if self.id.is_none() => self.id = Some(map.next_value()?),
+            "over" if self.over.is_none() => self.over = Some(map.next_value()?),
+            "id" | "over" => return Err(de::Error::custom(format!("duplicate field `{key}`"))),
+            _ => return Ok(false),
+        }
+        Ok(true)
+    }
+}
+
+impl<'de> Deserialize<'de> for AnalysisSpec {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_map(ItemVisitor)
+    }
+}
+
+struct ItemVisitor;
+
+impl<'de> Visitor<'de> for ItemVisitor {
+    type Value = AnalysisSpec;
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("an analysis: a map with `id` and `kind`")
+    }
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<AnalysisSpec, A::Error> {
+        let mut common = Common::default();
+        loop {
+            let Some(key) = map.next_key::<String>()? else {
+                return Err(de::Error::custom(format!(
+                    "missing field `kind`; kinds: {}",
+                    analysis::KIND_NAMES.join(", ")
+                )));
+            };
+            if key == "kind" {
+                let kind: S<String> = map.next_value()?;
+                if !analysis::KIND_NAMES.contains(&kind.value.as_str()) {
+                    return Err(de::Error::custom(format!(
+                        "unknown analysis kind `{}`, expected one of {}",
+                        kind.value,
+                        analysis::KIND_NAMES.join(", ")
+                    )));
+                }
+                let params = analysis::deserialize_kind(
+                    &kind.value,
+                    Rest {
+                        map: &mut map,
+                        common: &mut common,
+                    },
+                )?;
+                let id = common
+                    .id
+                    .take()
+                    .ok_or_else(|| de::Error::missing_field("id"))?;
+                return Ok(AnalysisSpec {
+                    id,
+                    kind,
+                    over: common.over.take(),
+                    params,
+                });
+            }
+            if !common.take(&key, &mut map)? {
+                return Err(de::Error::custom(format!(
+                    "`kind` must come before `{key}` (only {} may stand before it)",
+                    COMMON
+                        .iter()
+                        .filter(|k| **k != "kind")
+                        .map(|k| format!("`{k}`"))
+                        .collect::<Vec<_>>()
+                        .join(" and ")
+                )));
+            }
+        }
+    }
+}
+
+/// The rest of an analysis map after `kind`, with the common keys filtered out.
+pub(crate) struct Rest<'a, A> {
+    map: &'a mut A,
+    common: &'a mut Common,
+}
+
+impl<'de, A: MapAccess<'de>> MapAccess<'de> for Rest<'_, A> {
+    type Error = A::Error;
+    fn next_key_seed<K: DeserializeSeed<'de>>(
+        &mut self,
+        seed: K,
+    ) -> Result<Option<K::Value>, A::Error> {
+        loop {
+            let Some(key) = self.map.next_key::<String>()? else {
+                return Ok(None);
+            };
+            if key == "kind" {
+                return Err(de::Error::duplicate_field("kind"));
+            }
+            if !self.common.take(&key, self.map)? {
+                let d: de::value::StringDeserializer<A::Error> = key.into_deserializer();
+                return seed.deserialize(d).map(Some);
+            }
+        }
+    }
+    fn next_value_seed<V: DeserializeSeed<'de>>(&mut self, seed: V) -> Result<V::Value, A::Error> {
+        self.map.next_value_seed(seed)
+    }
+}
+
+/// Deserializes a kind's own struct from the rest of the map (used by the registry).
+pub(crate) fn kind_params<'de, T: Deserialize<'de>, A: MapAccess<'de>>(
+    rest: Rest<'_, A>,
+) -> Result<T, A::Error> {
+    T::deserialize(de::value::MapAccessDeserializer::new(rest))
+}

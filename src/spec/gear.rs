@@ -1,0 +1,565 @@
+//! The `gear:` section: YAML types and their validation into [`GearParams`].
+
+use super::{Source, MAX_PLANETS, S};
+use crate::error::Result;
+use crate::model::{Axis, Body, Damping, GearParams, Mesh, Planets};
+use serde::de::{self, MapAccess, Visitor};
+use serde::{Deserialize, Deserializer};
+use std::fmt;
+
+/// `gear:`
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GearSpec {
+    /// Number of equally spaced planets.
+    #[serde(default)]
+    pub planets: Option<S<i64>>,
+    /// Explicit planet angles (degrees, counter-clockwise from x); instead of `planets`.
+    #[serde(default)]
+    pub planet_angles_deg: Option<S<Vec<f64>>>,
+    /// Pressure angle: one number or `{sun, ring}`.
+    pub pressure_angle_deg: S<PressureAngleSpec>,
+    /// Carrier.
+    pub carrier: BodySpec,
+    /// Ring.
+    pub ring: BodySpec,
+    /// Sun.
+    pub sun: BodySpec,
+    /// The planets (all alike).
+    pub planet: BodySpec,
+    /// Meshes.
+    pub mesh: MeshesSpec,
+    /// Bodies removed from the model (only `ring` may be removed: the thesis's sun–planet test, 4.5).
+    #[serde(default)]
+    pub remove: Option<Vec<S<String>>>,
+}
+
+/// `pressure_angle_deg: 20` or `{sun: 20, ring: 21}`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PressureAngleSpec {
+    /// α_s, degrees.
+    pub sun: f64,
+    /// α_r, degrees.
+    pub ring: f64,
+}
+
+impl<'de> Deserialize<'de> for PressureAngleSpec {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = PressureAngleSpec;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a number of degrees or a map {sun: degrees, ring: degrees}")
+            }
+            fn visit_f64<E: de::Error>(self, v: f64) -> Result<Self::Value, E> {
+                Ok(PressureAngleSpec { sun: v, ring: v })
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<Self::Value, E> {
+                self.visit_f64(v as f64)
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<Self::Value, E> {
+                self.visit_f64(v as f64)
+            }
+            fn visit_map<A: MapAccess<'de>>(self, mut m: A) -> Result<Self::Value, A::Error> {
+                let (mut sun, mut ring) = (None, None);
+                while let Some(k) = m.next_key::<String>()? {
+                    match k.as_str() {
+                        "sun" if sun.is_none() => sun = Some(m.next_value::<f64>()?),
+                        "ring" if ring.is_none() => ring = Some(m.next_value::<f64>()?),
+                        "sun" | "ring" => {
+                            return Err(de::Error::duplicate_field(if k == "sun" {
+                                "sun"
+                            } else {
+                                "ring"
+                            }))
+                        }
+                        other => return Err(de::Error::unknown_field(other, &["sun", "ring"])),
+                    }
+                }
+                match (sun, ring) {
+                    (Some(sun), Some(ring)) => Ok(PressureAngleSpec { sun, ring }),
+                    (None, _) => Err(de::Error::missing_field("sun")),
+                    (_, None) => Err(de::Error::missing_field("ring")),
+                }
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+/// A body: carrier, ring, sun or planet.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BodySpec {
+    /// Mass, kg.
+    pub mass: S<f64>,
+    /// I/r², kg (the thesis tables' form).
+    pub inertia_r2: S<f64>,
+    /// Translational bearing (planets: the pin, x radial and y tangential).
+    #[serde(default)]
+    pub bearing: Option<BearingSpec>,
+    /// Torsional support on u (N/m directly in the u coordinate, as the thesis's tables are read).
+    #[serde(default)]
+    pub torsion: Option<TorsionSpec>,
+}
+
+/// `bearing: {k}` or `{kx, ky}`, with damping `{c}`/`{cx, cy}` or `damping_ratio`, and `loss_factor`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BearingSpec {
+    /// Isotropic stiffness, N/m.
+    #[serde(default)]
+    pub k: Option<S<f64>>,
+    /// x (planets: radial) stiffness, N/m.
+    #[serde(default)]
+    pub kx: Option<S<f64>>,
+    /// y (planets: tangential) stiffness, N/m.
+    #[serde(default)]
+    pub ky: Option<S<f64>>,
+    /// Isotropic viscous damping, N·s/m.
+    #[serde(default)]
+    pub c: Option<S<f64>>,
+    /// x viscous damping, N·s/m.
+    #[serde(default)]
+    pub cx: Option<S<f64>>,
+    /// y viscous damping, N·s/m.
+    #[serde(default)]
+    pub cy: Option<S<f64>>,
+    /// Damping ratio ζ, converted by eq. 4.20: c = 2ζ√(k·m).
+    #[serde(default)]
+    pub damping_ratio: Option<S<f64>>,
+    /// Hysteretic loss factor η.
+    #[serde(default)]
+    pub loss_factor: Option<S<f64>>,
+}
+
+/// `torsion: {k, c | damping_ratio, loss_factor}`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TorsionSpec {
+    /// Stiffness in the u coordinate, N/m.
+    pub k: S<f64>,
+    /// Viscous damping, N·s/m.
+    #[serde(default)]
+    pub c: Option<S<f64>>,
+    /// Damping ratio ζ, c = 2ζ√(k·m) with the body's mass (eq. 4.20; reproduces the thesis's 661 N·s/m).
+    #[serde(default)]
+    pub damping_ratio: Option<S<f64>>,
+    /// Hysteretic loss factor.
+    #[serde(default)]
+    pub loss_factor: Option<S<f64>>,
+}
+
+/// `mesh:`
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MeshesSpec {
+    /// Sun–planet mesh.
+    pub sun_planet: MeshSpec,
+    /// Ring–planet mesh (may be omitted only when the ring is removed).
+    #[serde(default)]
+    pub ring_planet: Option<MeshSpec>,
+}
+
+/// One mesh.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MeshSpec {
+    /// Mesh stiffness, N/m.
+    pub k: S<f64>,
+    /// Viscous damping along the line of action, N·s/m.
+    #[serde(default)]
+    pub c: Option<S<f64>>,
+    /// Hysteretic loss factor.
+    #[serde(default)]
+    pub loss_factor: Option<S<f64>>,
+}
+
+/// Checks a number: finite, and positive (`strict`) or non-negative.
+fn number(src: &Source, v: &S<f64>, path: &str, strict: bool, what: &str) -> Result<f64> {
+    let x = v.value;
+    let ok = x.is_finite() && if strict { x > 0.0 } else { x >= 0.0 };
+    if ok {
+        Ok(x)
+    } else {
+        let need = if strict {
+            "a positive"
+        } else {
+            "a non-negative"
+        };
+        Err(src.error(
+            v,
+            path,
+            format!("must be {need} finite number, got {x}"),
+            Some(what.to_string()),
+        ))
+    }
+}
+
+fn opt(src: &Source, v: &Option<S<f64>>, path: &str, what: &str) -> Result<Option<f64>> {
+    v.as_ref()
+        .map(|v| number(src, v, path, false, what))
+        .transpose()
+}
+
+impl BearingSpec {
+    fn check(&self, src: &Source, at: &str) -> Result<(Axis, Axis)> {
+        let p = |f: &str| format!("{at}.{f}");
+        let stiff = "stiffness in N/m";
+        let (kx, ky) = match (&self.k, &self.kx, &self.ky) {
+            (Some(k), None, None) => {
+                let k = number(src, k, &p("k"), false, stiff)?;
+                (k, k)
+            }
+            (None, Some(x), Some(y)) => (
+                number(src, x, &p("kx"), false, stiff)?,
+                number(src, y, &p("ky"), false, stiff)?,
+            ),
+            (Some(k), _, _) => {
+                return Err(src.error(
+                    k,
+                    p("k"),
+                    "give either `k` or both `kx` and `ky`, not both",
+                    Some("`k` is the isotropic stiffness; `kx`/`ky` an anisotropic pair".into()),
+                ))
+            }
+            (None, Some(v), None) | (None, None, Some(v)) => {
+                return Err(src.error(
+                    v,
+                    at,
+                    "an anisotropic bearing needs both `kx` and `ky`",
+                    Some("or give one isotropic `k`".into()),
+                ))
+            }
+            (None, None, None) => (0.0, 0.0),
+        };
+        let damp = "damping in N·s/m";
+        let ratio = opt(
+            src,
+            &self.damping_ratio,
+            &p("damping_ratio"),
+            "a damping ratio, e.g. 0.01",
+        )?;
+        let (dx, dy) = match (&self.c, &self.cx, &self.cy, ratio) {
+            (None, None, None, None) => (Damping::None, Damping::None),
+            (None, None, None, Some(z)) => (Damping::Ratio(z), Damping::Ratio(z)),
+            (Some(c), None, None, None) => {
+                let c = number(src, c, &p("c"), false, damp)?;
+                (Damping::Coefficient(c), Damping::Coefficient(c))
+            }
+            (None, Some(x), Some(y), None) => (
+                Damping::Coefficient(number(src, x, &p("cx"), false, damp)?),
+                Damping::Coefficient(number(src, y, &p("cy"), false, damp)?),
+            ),
+            (None, Some(v), None, None) | (None, None, Some(v), None) => {
+                return Err(src.error(
+                    v,
+                    at,
+                    "anisotropic damping needs both `cx` and `cy`",
+                    Some("or give one isotropic `c`".into()),
+                ))
+            }
+            _ => {
+                let first = self
+                    .c
+                    .as_ref()
+                    .or(self.cx.as_ref())
+                    .or(self.cy.as_ref())
+                    .or(self.damping_ratio.as_ref())
+                    .expect("some damping key is set");
+                return Err(src.error(
+                    first,
+                    at,
+                    "give damping once: `c`, or `cx` and `cy`, or `damping_ratio`",
+                    None,
+                ));
+            }
+        };
+        let loss = opt(
+            src,
+            &self.loss_factor,
+            &p("loss_factor"),
+            "a loss factor, e.g. 0.02",
+        )?
+        .unwrap_or(0.0);
+        Ok((
+            Axis {
+                k: kx,
+                damping: dx,
+                loss_factor: loss,
+            },
+            Axis {
+                k: ky,
+                damping: dy,
+                loss_factor: loss,
+            },
+        ))
+    }
+}
+
+impl TorsionSpec {
+    fn check(&self, src: &Source, at: &str) -> Result<Axis> {
+        let k = number(
+            src,
+            &self.k,
+            &format!("{at}.k"),
+            false,
+            "torsional stiffness in N/m in the u coordinate",
+        )?;
+        let c = opt(src, &self.c, &format!("{at}.c"), "damping in N·s/m")?;
+        let z = opt(
+            src,
+            &self.damping_ratio,
+            &format!("{at}.damping_ratio"),
+            "a damping ratio, e.g. 0.01",
+        )?;
+        let damping = match (c, z) {
+            (None, None) => Damping::None,
+            (Some(c), None) => Damping::Coefficient(c),
+            (None, Some(z)) => Damping::Ratio(z),
+            (Some(_), Some(_)) => {
+                return Err(src.error(
+                    self.c.as_ref().expect("c is set"),
+                    at,
+                    "give either `c` or `damping_ratio`, not both",
+                    None,
+                ))
+            }
+        };
+        let loss = opt(
+            src,
+            &self.loss_factor,
+            &format!("{at}.loss_factor"),
+            "a loss factor",
+        )?
+        .unwrap_or(0.0);
+        Ok(Axis {
+            k,
+            damping,
+            loss_factor: loss,
+        })
+    }
+}
+
+impl BodySpec {
+    fn check(&self, src: &Source, at: &str) -> Result<Body> {
+        let mass = number(
+            src,
+            &self.mass,
+            &format!("{at}.mass"),
+            true,
+            "a mass in kg; a zero or negative mass makes the mass matrix singular",
+        )?;
+        let inertia_r2 = number(
+            src,
+            &self.inertia_r2,
+            &format!("{at}.inertia_r2"),
+            true,
+            "I/r² in kg; zero makes the mass matrix singular",
+        )?;
+        let (x, y) = match &self.bearing {
+            Some(b) => b.check(src, &format!("{at}.bearing"))?,
+            None => (Axis::spring(0.0), Axis::spring(0.0)),
+        };
+        let u = match &self.torsion {
+            Some(t) => t.check(src, &format!("{at}.torsion"))?,
+            None => Axis::spring(0.0),
+        };
+        Ok(Body {
+            mass,
+            inertia_r2,
+            x,
+            y,
+            u,
+        })
+    }
+}
+
+impl MeshSpec {
+    fn check(&self, src: &Source, at: &str) -> Result<Mesh> {
+        Ok(Mesh {
+            k: number(
+                src,
+                &self.k,
+                &format!("{at}.k"),
+                false,
+                "mesh stiffness in N/m",
+            )?,
+            c: opt(src, &self.c, &format!("{at}.c"), "damping in N·s/m")?.unwrap_or(0.0),
+            loss_factor: opt(
+                src,
+                &self.loss_factor,
+                &format!("{at}.loss_factor"),
+                "a loss factor",
+            )?
+            .unwrap_or(0.0),
+        })
+    }
+}
+
+impl GearSpec {
+    /// Validates the gear.
+    pub fn check(&self, src: &Source) -> Result<GearParams> {
+        let planets = match (&self.planets, &self.planet_angles_deg) {
+            (Some(n), None) => {
+                if n.value < 1 || n.value > MAX_PLANETS as i64 {
+                    return Err(src.error(
+                        n,
+                        "gear.planets",
+                        format!("must be from 1 to {MAX_PLANETS}, got {}", n.value),
+                        Some("the number of equally spaced planets".into()),
+                    ));
+                }
+                Planets::Equal(n.value as usize)
+            }
+            (None, Some(a)) => {
+                let angles = &a.value;
+                if angles.is_empty() || angles.len() > MAX_PLANETS {
+                    return Err(src.error(
+                        a,
+                        "gear.planet_angles_deg",
+                        format!("needs 1 to {MAX_PLANETS} angles, got {}", angles.len()),
+                        None,
+                    ));
+                }
+                if let Some(x) = angles.iter().find(|x| !x.is_finite()) {
+                    return Err(src.error(
+                        a,
+                        "gear.planet_angles_deg",
+                        format!("angles must be finite numbers of degrees, got {x}"),
+                        None,
+                    ));
+                }
+                for i in 0..angles.len() {
+                    for j in 0..i {
+                        let d = (angles[i] - angles[j]).rem_euclid(360.0);
+                        if d.min(360.0 - d) < 1e-6 {
+                            return Err(src.error(
+                                a,
+                                "gear.planet_angles_deg",
+                                format!(
+                                    "planets {} and {} coincide ({}° and {}°)",
+                                    j + 1,
+                                    i + 1,
+                                    angles[j],
+                                    angles[i]
+                                ),
+                                Some("each planet needs its own angle".into()),
+                            ));
+                        }
+                    }
+                }
+                Planets::Angles(angles.clone())
+            }
+            (Some(n), Some(_)) => {
+                return Err(src.error(
+                    n,
+                    "gear.planets",
+                    "give either `planets` or `planet_angles_deg`, not both",
+                    None,
+                ))
+            }
+            (None, None) => {
+                return Err(src.error(
+                    &self.pressure_angle_deg,
+                    "gear",
+                    "missing `planets` (or `planet_angles_deg`)",
+                    Some("e.g. `planets: 4` for four equally spaced planets".into()),
+                ))
+            }
+        };
+        let pa = &self.pressure_angle_deg;
+        for (v, name) in [(pa.value.sun, "sun"), (pa.value.ring, "ring")] {
+            if !(v.is_finite() && (0.0..90.0).contains(&v)) {
+                return Err(src.error(
+                    pa,
+                    "gear.pressure_angle_deg",
+                    format!("the {name} pressure angle must be from 0 to 90 degrees, got {v}"),
+                    Some("standard gears use 20°; Lin & Parker 24.6°".into()),
+                ));
+            }
+        }
+        let mut remove_ring = false;
+        for r in self.remove.iter().flatten() {
+            match r.value.as_str() {
+                "ring" => remove_ring = true,
+                other => {
+                    return Err(src.error(
+                        r,
+                        "gear.remove",
+                        format!("cannot remove `{other}`"),
+                        Some(
+                            "only `ring` can be removed (the sun–planet test of thesis 4.5)".into(),
+                        ),
+                    ))
+                }
+            }
+        }
+        let ring_planet = match &self.mesh.ring_planet {
+            Some(m) => m.check(src, "gear.mesh.ring_planet")?,
+            None if remove_ring => Mesh {
+                k: 0.0,
+                c: 0.0,
+                loss_factor: 0.0,
+            },
+            None => {
+                return Err(src.error(
+                    &self.mesh.sun_planet.k,
+                    "gear.mesh",
+                    "missing `ring_planet`",
+                    Some("give `ring_planet: {k: ...}`, or `remove: [ring]`".into()),
+                ))
+            }
+        };
+        let p = GearParams {
+            planets,
+            alpha_sun_deg: pa.value.sun,
+            alpha_ring_deg: pa.value.ring,
+            carrier: self.carrier.check(src, "gear.carrier")?,
+            ring: self.ring.check(src, "gear.ring")?,
+            sun: self.sun.check(src, "gear.sun")?,
+            planet: self.planet.check(src, "gear.planet")?,
+            sun_planet: self.mesh.sun_planet.check(src, "gear.mesh.sun_planet")?,
+            ring_planet,
+            remove_ring,
+        };
+        Ok(p)
+    }
+}
+
+/// Checks a gear after a parameter was changed by `over`, a fit or a study: the same rules as the spec.
+pub fn validate_params(p: &GearParams) -> std::result::Result<(), String> {
+    let bodies = [
+        ("carrier", &p.carrier),
+        ("ring", &p.ring),
+        ("sun", &p.sun),
+        ("planet", &p.planet),
+    ];
+    for (name, b) in bodies {
+        if !(b.mass.is_finite() && b.mass > 0.0)
+            || !(b.inertia_r2.is_finite() && b.inertia_r2 > 0.0)
+        {
+            return Err(format!("the {name}'s mass and inertia_r2 must be positive"));
+        }
+        for a in [&b.x, &b.y, &b.u] {
+            let c = a.c(b.mass);
+            if !(a.k.is_finite() && a.k >= 0.0 && c.is_finite() && c >= 0.0 && a.loss_factor >= 0.0)
+            {
+                return Err(format!(
+                    "the {name}'s stiffness, damping and loss factor must be non-negative"
+                ));
+            }
+        }
+    }
+    for m in [&p.sun_planet, &p.ring_planet] {
+        if !(m.k.is_finite() && m.k >= 0.0 && m.c >= 0.0 && m.loss_factor >= 0.0) {
+            return Err("mesh stiffness and damping must be non-negative".into());
+        }
+    }
+    for a in [p.alpha_sun_deg, p.alpha_ring_deg] {
+        if !(a.is_finite() && (0.0..90.0).contains(&a)) {
+            return Err("pressure angles must be from 0 to 90 degrees".into());
+        }
+    }
+    Ok(())
+}

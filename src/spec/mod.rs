@@ -1,0 +1,294 @@
+//! Stage 1: the spec. YAML-facing types (`*Spec`, unknown keys rejected, values carrying their source
+//! position), [`load`] to parse a file, and [`check`] to validate it once into a [`Plan`] that the rest
+//! of the pipeline trusts.
+
+pub(crate) mod analyses;
+mod gear;
+
+pub use analyses::{AnalysisSpec, OverSpec};
+pub use gear::GearSpec;
+
+use crate::analysis::Analysis;
+use crate::error::{snippet, Diagnostic, Error, Pos, Result};
+use crate::model::GearParams;
+use serde::Deserialize;
+use serde_saphyr::Spanned;
+use std::cell::RefCell;
+use std::path::{Path, PathBuf};
+
+/// The largest number of planets a spec may ask for.
+pub const MAX_PLANETS: usize = 64;
+
+/// A value with its position in the spec.
+pub type S<T> = Spanned<T>;
+
+/// The whole spec file.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpecFile {
+    /// Report title.
+    pub title: S<String>,
+    /// Free text shown under the title.
+    #[serde(default)]
+    pub description: Option<String>,
+    /// What the spec reproduces (thesis table or figure), shown in the report.
+    #[serde(default)]
+    pub reproduces: Option<String>,
+    /// The gear.
+    pub gear: Option<GearSpec>,
+    /// The analyses to run, in order.
+    pub analyses: Vec<AnalysisSpec>,
+}
+
+/// A parsed spec with its source, for positions in later errors.
+pub struct Source {
+    /// Path as given by the user.
+    pub path: PathBuf,
+    /// File contents.
+    pub text: String,
+}
+
+impl Source {
+    /// A diagnostic at the position of a spanned value.
+    pub fn error<T>(
+        &self,
+        at: &S<T>,
+        path: impl Into<String>,
+        message: impl Into<String>,
+        hint: Option<String>,
+    ) -> Error {
+        self.error_at(Pos::from_location(&at.referenced), path, message, hint)
+    }
+
+    /// A diagnostic at a position.
+    pub fn error_at(
+        &self,
+        pos: Pos,
+        path: impl Into<String>,
+        message: impl Into<String>,
+        hint: Option<String>,
+    ) -> Error {
+        Error::Spec(Box::new(Diagnostic {
+            file: self.path.display().to_string(),
+            pos,
+            path: path.into(),
+            message: message.into(),
+            hint,
+            snippet: snippet(&self.text, pos),
+        }))
+    }
+}
+
+/// One analysis, validated.
+pub struct PlannedAnalysis {
+    /// The user's id (unique in the spec).
+    pub id: String,
+    /// The kind name.
+    pub kind: String,
+    /// `over`: the parameter path and its values.
+    pub over: Option<(String, Vec<f64>)>,
+    /// The analysis itself.
+    pub analysis: Box<dyn Analysis>,
+}
+
+/// A validated spec: what `run` executes.
+pub struct Plan {
+    /// Where it came from.
+    pub source: Source,
+    /// Title.
+    pub title: String,
+    /// Description.
+    pub description: Option<String>,
+    /// What it reproduces.
+    pub reproduces: Option<String>,
+    /// The gear.
+    pub gear: GearParams,
+    /// The analyses.
+    pub analyses: Vec<PlannedAnalysis>,
+}
+
+/// Reads and parses a spec file.
+pub fn load(path: &Path) -> Result<(Source, SpecFile)> {
+    let text =
+        std::fs::read_to_string(path).map_err(|e| Error::io(path, "cannot read the spec", e))?;
+    let source = Source {
+        path: path.to_path_buf(),
+        text,
+    };
+    let spec = parse(&source)?;
+    Ok((source, spec))
+}
+
+/// Parses spec text (YAML) into [`SpecFile`], with errors carrying file, line, column and field path.
+pub fn parse(source: &Source) -> Result<SpecFile> {
+    let opts = serde_saphyr::options! { strict_booleans: true };
+    let path = RefCell::new(String::new());
+    let text = source.text.as_str();
+    let r = serde_saphyr::with_deserializer_from_str_with_options(text, opts, |de| {
+        serde_path_to_error::deserialize::<_, SpecFile>(de).map_err(|e| {
+            *path.borrow_mut() = e.path().to_string();
+            e.into_inner()
+        })
+    });
+    r.map_err(|e| {
+        let pos = e
+            .location()
+            .map(|l| Pos::from_location(&l))
+            .unwrap_or_default();
+        let mut message = e.without_snippet().to_string();
+        // serde-saphyr prefixes "error: line L column C: "; the position is shown separately.
+        if let Some(rest) = message.strip_prefix("error: ") {
+            message = rest.to_string();
+        }
+        if let Some(i) = message.find(": ").filter(|_| message.starts_with("line ")) {
+            message = message[i + 2..].to_string();
+        }
+        let path = path.into_inner().replace(".?", "").replace('?', "");
+        let hint = hint_for(&message);
+        source.error_at(pos, path, message, hint)
+    })
+}
+
+/// A hint for common parse errors.
+fn hint_for(message: &str) -> Option<String> {
+    if message.contains("invalid floating point")
+        || message.contains("expected f64")
+        || message.contains("invalid type: string")
+    {
+        Some("numbers are plain SI values without units, e.g. `k: 1.0e8` for 100 MN/m".into())
+    } else if message.contains("duplicate mapping key") {
+        Some("each key may appear once in a mapping".into())
+    } else if message.contains("tab") {
+        Some("indent YAML with spaces, not tabs".into())
+    } else if message.contains("unknown field") {
+        did_you_mean(message)
+    } else {
+        None
+    }
+}
+
+/// "did you mean" for `unknown field `x`, expected one of a, b, c`.
+fn did_you_mean(message: &str) -> Option<String> {
+    let got = message.split('`').nth(1)?;
+    let list = message.split("expected ").nth(1)?;
+    let best = list
+        .split([',', ' ', '`'])
+        .filter(|s| !s.is_empty() && *s != "one" && *s != "of" && *s != "or")
+        .map(|c| (strsim(got, c), c))
+        .min()?;
+    (best.0 <= 2 + got.len() / 4).then(|| format!("did you mean `{}`?", best.1))
+}
+
+/// Levenshtein distance (short keys only).
+fn strsim(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut cur = vec![i + 1];
+        for (j, &cb) in b.iter().enumerate() {
+            cur.push(
+                (prev[j] + usize::from(ca != cb))
+                    .min(prev[j + 1] + 1)
+                    .min(cur[j] + 1),
+            );
+        }
+        prev = cur;
+    }
+    prev[b.len()]
+}
+
+/// Validates a parsed spec into a [`Plan`].
+pub fn check(source: Source, spec: SpecFile) -> Result<Plan> {
+    let Some(gear_spec) = &spec.gear else {
+        return Err(source.error_at(
+            Pos { line: 1, column: 1 },
+            "gear",
+            "the spec has no `gear:` section",
+            Some(
+                "describe the gear: planets, pressure_angle_deg, carrier, ring, sun, planet, mesh"
+                    .into(),
+            ),
+        ));
+    };
+    let gear = gear_spec.check(&source)?;
+    if spec.analyses.is_empty() {
+        return Err(source.error(
+            &spec.title,
+            "analyses",
+            "the spec lists no analyses",
+            Some(format!(
+                "add e.g. `- {{id: modes, kind: modal}}`; kinds: {}",
+                crate::analysis::KIND_NAMES.join(", ")
+            )),
+        ));
+    }
+    let mut analyses = Vec::new();
+    let mut seen = std::collections::BTreeSet::new();
+    for (i, a) in spec.analyses.into_iter().enumerate() {
+        let at = format!("analyses[{i}]");
+        if a.id.value.trim().is_empty() {
+            return Err(source.error(
+                &a.id,
+                format!("{at}.id"),
+                "the id is empty",
+                Some("give each analysis a short unique id, e.g. `modes`".into()),
+            ));
+        }
+        if !seen.insert(a.id.value.clone()) {
+            return Err(source.error(
+                &a.id,
+                format!("{at}.id"),
+                format!("the id `{}` is used twice", a.id.value),
+                Some("ids must be unique within a spec".into()),
+            ));
+        }
+        let over = match &a.over {
+            None => None,
+            Some(o) => Some(o.check(&source, &gear, &format!("{at}.over"))?),
+        };
+        let ctx = CheckCtx {
+            source: &source,
+            gear: &gear,
+            at: &at,
+        };
+        a.params.check(&ctx)?;
+        analyses.push(PlannedAnalysis {
+            id: a.id.value,
+            kind: a.kind.value,
+            over,
+            analysis: a.params,
+        });
+    }
+    Ok(Plan {
+        title: spec.title.value,
+        description: spec.description,
+        reproduces: spec.reproduces,
+        gear,
+        analyses,
+        source,
+    })
+}
+
+/// What an analysis's `check` receives.
+pub struct CheckCtx<'a> {
+    /// The spec source, to build located errors.
+    pub source: &'a Source,
+    /// The validated gear.
+    pub gear: &'a GearParams,
+    /// The analysis's path, e.g. `analyses[2]`.
+    pub at: &'a str,
+}
+
+impl CheckCtx<'_> {
+    /// An error at a spanned value of this analysis; `field` is appended to the analysis path.
+    pub fn error<T>(
+        &self,
+        at: &S<T>,
+        field: &str,
+        message: impl Into<String>,
+        hint: impl Into<Option<String>>,
+    ) -> Error {
+        self.source
+            .error(at, format!("{}.{field}", self.at), message, hint.into())
+    }
+}
