@@ -16,10 +16,7 @@ pub struct Pos {
 impl Pos {
     /// Converts a serde-saphyr location.
     pub(crate) fn from_location(l: &serde_saphyr::Location) -> Pos {
-        Pos {
-            line: l.line(),
-            column: l.column(),
-        }
+        Pos { line: l.line(), column: l.column() }
     }
 }
 
@@ -91,16 +88,8 @@ pub enum Error {
 
 impl Error {
     /// Shorthand for an I/O error.
-    pub(crate) fn io(
-        path: impl Into<PathBuf>,
-        what: &'static str,
-        source: std::io::Error,
-    ) -> Error {
-        Error::Io {
-            path: path.into(),
-            what,
-            source,
-        }
+    pub(crate) fn io(path: impl Into<PathBuf>, what: &'static str, source: std::io::Error) -> Error {
+        Error::Io { path: path.into(), what, source }
     }
 }
 
@@ -115,14 +104,8 @@ pub(crate) fn snippet(source: &str, pos: Pos) -> Option<String> {
     let text = source.lines().nth(pos.line as usize - 1)?;
     let num = pos.line.to_string();
     let pad = " ".repeat(num.len());
-    let caret_at: usize = text
-        .chars()
-        .take(pos.column.saturating_sub(1) as usize)
-        .map(|c| if c == '\t' { 4 } else { 1 })
-        .sum();
+    let caret_at: usize =
+        text.chars().take(pos.column.saturating_sub(1) as usize).map(|c| if c == '\t' { 4 } else { 1 }).sum();
     let shown = text.replace('\t', "    ");
-    Some(format!(
-        "{pad} |\n{num} | {shown}\n{pad} | {}^",
-        " ".repeat(caret_at)
-    ))
+    Some(format!("{pad} |\n{num} | {shown}\n{pad} | {}^", " ".repeat(caret_at)))
 }

@@ -35,10 +35,7 @@ pub fn execute(plan: &spec::Plan) -> report::Report {
         .analyses
         .iter()
         .map(|a| {
-            let ctx = RunCtx {
-                gear: &plan.gear,
-                over: a.over.as_ref(),
-            };
+            let ctx = RunCtx { gear: &plan.gear, over: a.over.as_ref() };
             report::AnalysisReport {
                 id: a.id.clone(),
                 kind: a.kind.clone(),
@@ -50,12 +47,7 @@ pub fn execute(plan: &spec::Plan) -> report::Report {
         title: plan.title.clone(),
         description: plan.description.clone(),
         reproduces: plan.reproduces.clone(),
-        spec_name: plan
-            .source
-            .path
-            .file_name()
-            .map(|n| n.to_string_lossy().to_string())
-            .unwrap_or_default(),
+        spec_name: plan.source.path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default(),
         spec_text: plan.source.text.clone(),
         gear: plan.gear.clone(),
         analyses,
@@ -65,19 +57,10 @@ pub fn execute(plan: &spec::Plan) -> report::Report {
 /// Where `gearlab run` writes a spec's report by default: `reports/<name>` beside the `specs/` folder the
 /// spec is in, or `reports/<name>` in the spec's own folder otherwise.
 pub fn default_out(spec: &Path) -> PathBuf {
-    let stem = spec
-        .file_stem()
-        .map(|s| s.to_string_lossy().to_string())
-        .unwrap_or_else(|| "report".into());
-    let dir = spec
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
+    let stem = spec.file_stem().map(|s| s.to_string_lossy().to_string()).unwrap_or_else(|| "report".into());
+    let dir = spec.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
     if dir.file_name().is_some_and(|n| n == "specs") {
-        dir.parent()
-            .unwrap_or(Path::new("."))
-            .join("reports")
-            .join(stem)
+        dir.parent().unwrap_or(Path::new(".")).join("reports").join(stem)
     } else {
         dir.join("reports").join(stem)
     }
@@ -97,17 +80,11 @@ pub struct RunSummary {
 pub fn run(spec_path: &Path, out: Option<&Path>) -> Result<RunSummary> {
     let plan = plan(spec_path)?;
     let report = execute(&plan);
-    let out = out
-        .map(Path::to_path_buf)
-        .unwrap_or_else(|| default_out(spec_path));
+    let out = out.map(Path::to_path_buf).unwrap_or_else(|| default_out(spec_path));
     let rendered = report::render(&report)?;
     report::write(&rendered, &out)?;
     let failed = report.analyses.iter().filter(|a| a.result.is_err()).count();
-    Ok(RunSummary {
-        out,
-        report,
-        failed,
-    })
+    Ok(RunSummary { out, report, failed })
 }
 
 /// The shipped specs in a folder, sorted by name.

@@ -51,11 +51,7 @@ fn code(e: &Error) -> u8 {
     }
 }
 
-fn run_one(
-    spec: &std::path::Path,
-    out: Option<&std::path::Path>,
-    quiet: bool,
-) -> Result<(), Error> {
+fn run_one(spec: &std::path::Path, out: Option<&std::path::Path>, quiet: bool) -> Result<(), Error> {
     let t = std::time::Instant::now();
     let s = gearlab::run(spec, out)?;
     if !quiet {
@@ -65,12 +61,7 @@ fn run_one(
                 Err(e) => eprintln!("  FAILED  {} ({}): {e}", a.id, a.kind),
             }
         }
-        eprintln!(
-            "{}: {} analyses in {:.2} s",
-            spec.display(),
-            s.report.analyses.len(),
-            t.elapsed().as_secs_f64()
-        );
+        eprintln!("{}: {} analyses in {:.2} s", spec.display(), s.report.analyses.len(), t.elapsed().as_secs_f64());
         println!("{}", s.out.join("index.html").display());
     }
     if s.failed > 0 {

@@ -7,10 +7,7 @@ pub fn fixed(x: f64, decimals: usize) -> String {
         return "—".into();
     }
     let s = format!("{x:.decimals$}");
-    if s.trim_start_matches('-')
-        .chars()
-        .all(|c| c == '0' || c == '.')
-    {
+    if s.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
         s.trim_start_matches('-').to_string()
     } else {
         s

@@ -37,19 +37,13 @@ impl RunCtx<'_> {
     /// The cases to run: one per `over` value, or the gear itself.
     pub fn cases(&self) -> Result<Vec<Case>> {
         match self.over {
-            None => Ok(vec![Case {
-                value: None,
-                gear: self.gear.clone(),
-            }]),
+            None => Ok(vec![Case { value: None, gear: self.gear.clone() }]),
             Some((path, values)) => values
                 .iter()
                 .map(|&v| {
                     let mut gear = self.gear.clone();
                     gear.set(path, v).map_err(crate::error::Error::Numerical)?;
-                    Ok(Case {
-                        value: Some(v),
-                        gear,
-                    })
+                    Ok(Case { value: Some(v), gear })
                 })
                 .collect(),
         }

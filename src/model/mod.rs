@@ -79,11 +79,7 @@ pub struct Dof {
 impl Dof {
     /// `sun.x`, `planet1.tangential`, ...
     pub fn label(&self) -> String {
-        format!(
-            "{}.{}",
-            self.body.name(),
-            self.dir.name(!self.body.is_central())
-        )
+        format!("{}.{}", self.body.name(), self.dir.name(!self.body.is_central()))
     }
 }
 
@@ -167,9 +163,7 @@ impl GearModel {
 
     /// Index of a degree of freedom, if the body exists.
     pub fn index(&self, body: BodyId, dir: Dir) -> Option<usize> {
-        self.dofs
-            .iter()
-            .position(|d| d.body == body && d.dir == dir)
+        self.dofs.iter().position(|d| d.body == body && d.dir == dir)
     }
 
     /// The equations of motion in `frame` at carrier speed `omega` (rad/s); `coriolis = false` drops the
@@ -178,23 +172,12 @@ impl GearModel {
         let has_kh = (0..self.n()).any(|i| self.kh[(i, i)] != 0.0);
         let kh = has_kh.then(|| self.kh.clone());
         match frame {
-            Frame::Fixed => SecondOrder {
-                m: self.m.clone(),
-                c: self.c.clone(),
-                k: self.k.clone(),
-                kh,
-            },
+            Frame::Fixed => SecondOrder { m: self.m.clone(), c: self.c.clone(), k: self.k.clone(), kh },
             Frame::Rotating => {
                 let g = if coriolis { omega } else { 0.0 };
                 let c = &self.c + &self.g * faer::Scale(g);
-                let k = &self.k + &self.kd * faer::Scale(omega)
-                    - &self.k_omega * faer::Scale(omega * omega);
-                SecondOrder {
-                    m: self.m.clone(),
-                    c,
-                    k,
-                    kh,
-                }
+                let k = &self.k + &self.kd * faer::Scale(omega) - &self.k_omega * faer::Scale(omega * omega);
+                SecondOrder { m: self.m.clone(), c, k, kh }
             }
         }
     }
@@ -202,21 +185,15 @@ impl GearModel {
 
 /// Builds the model of `p`.
 pub fn build(p: &GearParams) -> GearModel {
-    let psi: Vec<f64> = p
-        .planet_angles_deg()
-        .iter()
-        .map(|a| a.to_radians())
-        .collect();
+    let psi: Vec<f64> = p.planet_angles_deg().iter().map(|a| a.to_radians()).collect();
     let mut bodies = vec![BodyId::Carrier];
     if !p.remove_ring {
         bodies.push(BodyId::Ring);
     }
     bodies.push(BodyId::Sun);
     bodies.extend((1..=psi.len()).map(BodyId::Planet));
-    let dofs: Vec<Dof> = bodies
-        .iter()
-        .flat_map(|&body| [Dir::X, Dir::Y, Dir::U].map(|dir| Dof { body, dir }))
-        .collect();
+    let dofs: Vec<Dof> =
+        bodies.iter().flat_map(|&body| [Dir::X, Dir::Y, Dir::U].map(|dir| Dof { body, dir })).collect();
     let n = dofs.len();
     let at = |body: BodyId, dir: Dir| dofs.iter().position(|d| d.body == body && d.dir == dir);
     let mut m = Mat::<f64>::zeros(n, n);
@@ -241,11 +218,7 @@ pub fn build(p: &GearParams) -> GearModel {
 
     for &body in &bodies {
         let par = p.body(body);
-        let (ix, iy, iu) = (
-            at(body, Dir::X).unwrap(),
-            at(body, Dir::Y).unwrap(),
-            at(body, Dir::U).unwrap(),
-        );
+        let (ix, iy, iu) = (at(body, Dir::X).unwrap(), at(body, Dir::Y).unwrap(), at(body, Dir::U).unwrap());
         m[(ix, ix)] = par.mass;
         m[(iy, iy)] = par.mass;
         m[(iu, iu)] = par.inertia_r2;
@@ -279,42 +252,23 @@ pub fn build(p: &GearParams) -> GearModel {
         at(BodyId::Carrier, Dir::Y).unwrap(),
         at(BodyId::Carrier, Dir::U).unwrap(),
     );
-    let (sx, sy, su) = (
-        at(BodyId::Sun, Dir::X).unwrap(),
-        at(BodyId::Sun, Dir::Y).unwrap(),
-        at(BodyId::Sun, Dir::U).unwrap(),
-    );
+    let (sx, sy, su) =
+        (at(BodyId::Sun, Dir::X).unwrap(), at(BodyId::Sun, Dir::Y).unwrap(), at(BodyId::Sun, Dir::U).unwrap());
     let ring = at(BodyId::Ring, Dir::X).map(|rx| (rx, rx + 1, rx + 2));
     let pl = &p.planet;
     for (i, &ps) in psi.iter().enumerate() {
         let body = BodyId::Planet(i + 1);
-        let (z, h, u) = (
-            at(body, Dir::X).unwrap(),
-            at(body, Dir::Y).unwrap(),
-            at(body, Dir::U).unwrap(),
-        );
+        let (z, h, u) = (at(body, Dir::X).unwrap(), at(body, Dir::Y).unwrap(), at(body, Dir::U).unwrap());
         // Sun–planet mesh deflection δ_sn.
-        let b_sn = [
-            (sx, -(ps - as_).sin()),
-            (sy, (ps - as_).cos()),
-            (su, 1.0),
-            (z, -as_.sin()),
-            (h, -as_.cos()),
-            (u, 1.0),
-        ];
+        let b_sn =
+            [(sx, -(ps - as_).sin()), (sy, (ps - as_).cos()), (su, 1.0), (z, -as_.sin()), (h, -as_.cos()), (u, 1.0)];
         add(&mut k, p.sun_planet.k, &b_sn);
         add(&mut kh, p.sun_planet.k * p.sun_planet.loss_factor, &b_sn);
         add(&mut c, p.sun_planet.c, &b_sn);
         // Ring–planet mesh deflection δ_rn.
         if let Some((rx, ry, ru)) = ring {
-            let b_rn = [
-                (rx, -(ps + ar).sin()),
-                (ry, (ps + ar).cos()),
-                (ru, 1.0),
-                (z, ar.sin()),
-                (h, -ar.cos()),
-                (u, -1.0),
-            ];
+            let b_rn =
+                [(rx, -(ps + ar).sin()), (ry, (ps + ar).cos()), (ru, 1.0), (z, ar.sin()), (h, -ar.cos()), (u, -1.0)];
             add(&mut k, p.ring_planet.k, &b_rn);
             add(&mut kh, p.ring_planet.k * p.ring_planet.loss_factor, &b_rn);
             add(&mut c, p.ring_planet.c, &b_rn);
@@ -328,21 +282,15 @@ pub fn build(p: &GearParams) -> GearModel {
         add(&mut kh, pl.y.k * pl.y.loss_factor, &b_t);
     }
 
-    let anisotropic_central = [&p.carrier, &p.ring, &p.sun]
-        .iter()
-        .any(|b| b.x.k != b.y.k || b.x.c(b.mass) != b.y.c(b.mass));
-    GearModel {
-        dofs,
-        psi,
-        m,
-        k,
-        kh,
-        c,
-        g,
-        kd,
-        k_omega,
-        anisotropic_central,
+    // Σ k·b·bᵀ is symmetric in exact arithmetic; make it so in floating point too (k·bᵢ·bⱼ and k·bⱼ·bᵢ
+    // can differ in the last bit), so the symmetric solver is chosen and results are reproducible.
+    for a in [&mut k, &mut kh, &mut c] {
+        let t = a.transpose().to_owned();
+        *a = (&*a + &t) * faer::Scale(0.5);
     }
+    let anisotropic_central =
+        [&p.carrier, &p.ring, &p.sun].iter().any(|b| b.x.k != b.y.k || b.x.c(b.mass) != b.y.c(b.mass));
+    GearModel { dofs, psi, m, k, kh, c, g, kd, k_omega, anisotropic_central }
 }
 
 #[cfg(test)]

@@ -90,11 +90,7 @@ pub fn classify(model: &GearModel, shape: &[C64]) -> ModeType {
 
 /// Scales a shape so its largest component is exactly +1 (a defined sign and phase, for determinism).
 pub fn normalise(shape: &mut [C64]) {
-    let Some(big) = shape
-        .iter()
-        .copied()
-        .max_by(|a, b| a.norm_sqr().total_cmp(&b.norm_sqr()))
-    else {
+    let Some(big) = shape.iter().copied().max_by(|a, b| a.norm_sqr().total_cmp(&b.norm_sqr())) else {
         return;
     };
     if big.norm_sqr() == 0.0 {
@@ -102,11 +98,7 @@ pub fn normalise(shape: &mut [C64]) {
     }
     // Ties in magnitude (symmetric planets) are broken by the lowest index for determinism.
     let max = big.norm();
-    let first = shape
-        .iter()
-        .copied()
-        .find(|c| c.norm() >= max * (1.0 - 1e-9))
-        .unwrap_or(big);
+    let first = shape.iter().copied().find(|c| c.norm() >= max * (1.0 - 1e-9)).unwrap_or(big);
     let inv = first.inv();
     for c in shape.iter_mut() {
         *c *= inv;
@@ -132,59 +124,28 @@ pub fn solve(model: &GearModel, sys: &SecondOrder, rel_tol: f64) -> Result<(Vec<
             .map(|(j, &w2)| {
                 // |ω²| below 1e-12 of the largest is a rigid-body mode: exactly 0 Hz.
                 let w2 = if w2.abs() <= 1e-12 * top { 0.0 } else { w2 };
-                let shape: Vec<C64> = (0..sys.n())
-                    .map(|i| C64::new(r.shapes[(i, j)], 0.0))
-                    .collect();
+                let shape: Vec<C64> = (0..sys.n()).map(|i| C64::new(r.shapes[(i, j)], 0.0)).collect();
                 let (pole, f) = if w2 >= 0.0 {
                     (C64::new(0.0, w2.sqrt()), w2.sqrt() / std::f64::consts::TAU)
                 } else {
                     (C64::new((-w2).sqrt(), 0.0), 0.0)
                 };
-                mode_from(
-                    model,
-                    pole,
-                    f,
-                    if w2 < 0.0 { -1.0 } else { 0.0 },
-                    shape,
-                    w2 < 0.0,
-                )
+                mode_from(model, pole, f, if w2 < 0.0 { -1.0 } else { 0.0 }, shape, w2 < 0.0)
             })
             .collect::<Vec<_>>();
         (modes, Solver::Symmetric)
     } else {
-        (
-            from_poles(model, numerics::state_space(sys)?),
-            Solver::StateSpace,
-        )
+        (from_poles(model, numerics::state_space(sys)?), Solver::StateSpace)
     };
-    modes.sort_by(|a, b| {
-        a.frequency_hz
-            .total_cmp(&b.frequency_hz)
-            .then(b.pole.re.total_cmp(&a.pole.re))
-    });
+    modes.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz).then(b.pole.re.total_cmp(&a.pole.re)));
     group(&mut modes, rel_tol);
     Ok((modes, solver))
 }
 
-fn mode_from(
-    model: &GearModel,
-    pole: C64,
-    f: f64,
-    zeta: f64,
-    mut shape: Vec<C64>,
-    real_pair: bool,
-) -> Mode {
+fn mode_from(model: &GearModel, pole: C64, f: f64, zeta: f64, mut shape: Vec<C64>, real_pair: bool) -> Mode {
     normalise(&mut shape);
     let kind = classify(model, &shape);
-    Mode {
-        frequency_hz: f,
-        damping_ratio: zeta,
-        pole,
-        kind,
-        multiplicity: 1,
-        shape,
-        real_pair,
-    }
+    Mode { frequency_hz: f, damping_ratio: zeta, pole, kind, multiplicity: 1, shape, real_pair }
 }
 
 /// Turns 2n state-space poles into n modes: one per complex-conjugate pair (Im s > 0), and one per pair of
@@ -192,26 +153,16 @@ fn mode_from(
 /// s₁s₂ = ωₙ², s₁ + s₂ = −2ζωₙ (−1 marks a divergent pair with a positive pole).
 pub fn from_poles(model: &GearModel, poles: Vec<numerics::Pole>) -> Vec<Mode> {
     let scale = poles.iter().fold(0.0f64, |a, p| a.max(p.s.norm())).max(1.0);
-    let is_real = |s: C64| s.im.abs() <= 1e-9 * scale;
+    // A double zero (rigid-body) eigenvalue is a Jordan block: rounding splits it by ~√ε·|A|.
+    let is_real = |s: C64| s.im.abs() <= 1e-7 * scale;
     let mut modes = Vec::new();
     let mut reals = Vec::new();
     for p in poles {
         if is_real(p.s) {
             reals.push(p);
         } else if p.s.im > 0.0 {
-            let zeta = if p.s.norm() > 0.0 {
-                -p.s.re / p.s.norm()
-            } else {
-                0.0
-            };
-            modes.push(mode_from(
-                model,
-                p.s,
-                p.s.im / std::f64::consts::TAU,
-                zeta,
-                p.shape,
-                false,
-            ));
+            let zeta = if p.s.norm() > 0.0 { -p.s.re / p.s.norm() } else { 0.0 };
+            modes.push(mode_from(model, p.s, p.s.im / std::f64::consts::TAU, zeta, p.shape, false));
         }
     }
     reals.sort_by(|a, b| b.s.re.total_cmp(&a.s.re));
@@ -238,12 +189,8 @@ pub fn from_poles(model: &GearModel, poles: Vec<numerics::Pole>) -> Vec<Mode> {
 /// Sets multiplicities: consecutive modes whose frequencies agree within `rel_tol` (relative to the larger;
 /// frequencies below 1e-9 of the largest count as equal zeros) form one group.
 pub fn group(modes: &mut [Mode], rel_tol: f64) {
-    let top = modes
-        .iter()
-        .fold(0.0f64, |a, m| a.max(m.frequency_hz.abs()));
-    let same = |a: f64, b: f64| {
-        (a - b).abs() <= rel_tol * a.abs().max(b.abs()) || a.abs().max(b.abs()) <= 1e-9 * top
-    };
+    let top = modes.iter().fold(0.0f64, |a, m| a.max(m.frequency_hz.abs()));
+    let same = |a: f64, b: f64| (a - b).abs() <= rel_tol * a.abs().max(b.abs()) || a.abs().max(b.abs()) <= 1e-9 * top;
     let mut start = 0;
     while start < modes.len() {
         let mut end = start + 1;

@@ -28,11 +28,7 @@ pub struct Axis {
 impl Axis {
     /// A bare spring.
     pub fn spring(k: f64) -> Axis {
-        Axis {
-            k,
-            damping: Damping::None,
-            loss_factor: 0.0,
-        }
+        Axis { k, damping: Damping::None, loss_factor: 0.0 }
     }
     /// The viscous coefficient (N·s/m) for a body of `mass`.
     pub fn c(&self, mass: f64) -> f64 {
@@ -140,16 +136,14 @@ impl GearParams {
     /// Sets the parameter at a spec path such as `gear.mesh.sun_planet.k` (used by `over`, fits and studies).
     /// The caller validates the value's range; this only knows the paths.
     pub fn set(&mut self, path: &str, value: f64) -> Result<(), String> {
-        let unknown =
-            || format!("`{path}` is not a parameter that can be varied; allowed: {SETTABLE}");
+        let unknown = || format!("`{path}` is not a parameter that can be varied; allowed: {SETTABLE}");
         let parts: Vec<&str> = path.split('.').collect();
         if parts.first() != Some(&"gear") {
             return Err(unknown());
         }
         match parts[1..] {
             ["planets"] => {
-                if value.fract() != 0.0 || !(1.0..=crate::spec::MAX_PLANETS as f64).contains(&value)
-                {
+                if value.fract() != 0.0 || !(1.0..=crate::spec::MAX_PLANETS as f64).contains(&value) {
                     return Err(format!(
                         "`{path}` must be a whole number from 1 to {}, got {value}",
                         crate::spec::MAX_PLANETS
@@ -176,9 +170,7 @@ impl GearParams {
                     _ => return Err(unknown()),
                 }
             }
-            [body, field] | [body, _, field]
-                if ["carrier", "ring", "sun", "planet"].contains(&body) =>
-            {
+            [body, field] | [body, _, field] if ["carrier", "ring", "sun", "planet"].contains(&body) => {
                 let b = match body {
                     "carrier" => &mut self.carrier,
                     "ring" => &mut self.ring,
@@ -228,11 +220,7 @@ impl GearParams {
             ["pressure_angle_deg"] | ["pressure_angle_deg", "sun"] => self.alpha_sun_deg,
             ["pressure_angle_deg", "ring"] => self.alpha_ring_deg,
             ["mesh", mesh, field] => {
-                let m = if mesh == "sun_planet" {
-                    &self.sun_planet
-                } else {
-                    &self.ring_planet
-                };
+                let m = if mesh == "sun_planet" { &self.sun_planet } else { &self.ring_planet };
                 match field {
                     "k" => m.k,
                     "c" => m.c,

@@ -133,18 +133,10 @@ fn mode_shape(m: &ModeShape, out: &mut String) -> DrawResult {
     {
         let root = SVGBackend::with_string(out, size).into_drawing_area();
         let (top, body) = root.split_vertically(46);
-        top.draw(&Text::new(
-            m.title.clone(),
-            (10, 6),
-            (FONT, 16).into_font().color(&BLACK),
-        ))
-        .map_err(|e| e.to_string())?;
-        top.draw(&Text::new(
-            m.subtitle.clone(),
-            (10, 26),
-            (FONT, 13).into_font().color(&RGBColor(90, 90, 90)),
-        ))
-        .map_err(|e| e.to_string())?;
+        top.draw(&Text::new(m.title.clone(), (10, 6), (FONT, 16).into_font().color(&BLACK)))
+            .map_err(|e| e.to_string())?;
+        top.draw(&Text::new(m.subtitle.clone(), (10, 26), (FONT, 13).into_font().color(&RGBColor(90, 90, 90))))
+            .map_err(|e| e.to_string())?;
         let mut chart = ChartBuilder::on(&body)
             .margin(6)
             .build_cartesian_2d(-1.2f64..1.2f64, -1.2f64..1.2f64)
@@ -154,10 +146,7 @@ fn mode_shape(m: &ModeShape, out: &mut String) -> DrawResult {
         for b in &m.bodies {
             if b.shape == Shape::Circle {
                 chart
-                    .draw_series(LineSeries::new(
-                        circle_points(b.centre, b.radius),
-                        grey.stroke_width(1),
-                    ))
+                    .draw_series(LineSeries::new(circle_points(b.centre, b.radius), grey.stroke_width(1)))
                     .map_err(|e| e.to_string())?;
             }
         }
@@ -167,36 +156,18 @@ fn mode_shape(m: &ModeShape, out: &mut String) -> DrawResult {
             match b.shape {
                 Shape::Circle => {
                     chart
-                        .draw_series(LineSeries::new(
-                            circle_points(c, b.radius),
-                            col.stroke_width(2),
-                        ))
+                        .draw_series(LineSeries::new(circle_points(c, b.radius), col.stroke_width(2)))
                         .map_err(|e| e.to_string())?;
                     // A radial tick shows the rotation.
-                    let tick = vec![
-                        c,
-                        (c.0 + b.radius * b.turn.cos(), c.1 + b.radius * b.turn.sin()),
-                    ];
-                    chart
-                        .draw_series(LineSeries::new(tick, col.stroke_width(2)))
-                        .map_err(|e| e.to_string())?;
+                    let tick = vec![c, (c.0 + b.radius * b.turn.cos(), c.1 + b.radius * b.turn.sin())];
+                    chart.draw_series(LineSeries::new(tick, col.stroke_width(2))).map_err(|e| e.to_string())?;
                 }
                 Shape::Carrier => {
                     let (s, co) = b.turn.sin_cos();
-                    let mut pts: Vec<(f64, f64)> = m
-                        .pins
-                        .iter()
-                        .map(|&(x, y)| (c.0 + co * x - s * y, c.1 + s * x + co * y))
-                        .collect();
-                    let nominal: Vec<(f64, f64)> = m
-                        .pins
-                        .iter()
-                        .copied()
-                        .chain(m.pins.first().copied())
-                        .collect();
-                    chart
-                        .draw_series(LineSeries::new(nominal, grey.stroke_width(1)))
-                        .map_err(|e| e.to_string())?;
+                    let mut pts: Vec<(f64, f64)> =
+                        m.pins.iter().map(|&(x, y)| (c.0 + co * x - s * y, c.1 + s * x + co * y)).collect();
+                    let nominal: Vec<(f64, f64)> = m.pins.iter().copied().chain(m.pins.first().copied()).collect();
+                    chart.draw_series(LineSeries::new(nominal, grey.stroke_width(1))).map_err(|e| e.to_string())?;
                     if let Some(&p) = pts.first() {
                         pts.push(p);
                     }
@@ -205,12 +176,8 @@ fn mode_shape(m: &ModeShape, out: &mut String) -> DrawResult {
                             .draw_series(LineSeries::new(vec![c, p], col.stroke_width(1)))
                             .map_err(|e| e.to_string())?;
                     }
-                    chart
-                        .draw_series(LineSeries::new(pts, col.stroke_width(2)))
-                        .map_err(|e| e.to_string())?;
-                    chart
-                        .draw_series(std::iter::once(Circle::new(c, 3, col.filled())))
-                        .map_err(|e| e.to_string())?;
+                    chart.draw_series(LineSeries::new(pts, col.stroke_width(2))).map_err(|e| e.to_string())?;
+                    chart.draw_series(std::iter::once(Circle::new(c, 3, col.filled()))).map_err(|e| e.to_string())?;
                 }
             }
         }
@@ -232,17 +199,8 @@ fn nice_range(lo: f64, hi: f64) -> (f64, f64) {
 }
 
 fn xy(p: &XyPlot, out: &mut String) -> DrawResult {
-    let pts = p
-        .series
-        .iter()
-        .flat_map(|s| s.points.iter())
-        .filter(|(x, y)| x.is_finite() && y.is_finite());
-    let (mut x0, mut x1, mut y0, mut y1) = (
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-    );
+    let pts = p.series.iter().flat_map(|s| s.points.iter()).filter(|(x, y)| x.is_finite() && y.is_finite());
+    let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
     for &(x, y) in pts {
         x0 = x0.min(x);
         x1 = x1.max(x);
@@ -271,28 +229,21 @@ fn xy(p: &XyPlot, out: &mut String) -> DrawResult {
             .map_err(|e| e.to_string())?;
         for s in &p.series {
             let col = PALETTE[s.colour % PALETTE.len()];
-            let data: Vec<(f64, f64)> = s
-                .points
-                .iter()
-                .copied()
-                .filter(|(x, y)| x.is_finite() && y.is_finite())
-                .collect();
+            let data: Vec<(f64, f64)> =
+                s.points.iter().copied().filter(|(x, y)| x.is_finite() && y.is_finite()).collect();
             if matches!(s.style, Style::Line | Style::LinePoints) {
                 chart
                     .draw_series(LineSeries::new(data.clone(), col.stroke_width(2)))
                     .map_err(|e| e.to_string())?
                     .label(s.name.clone())
-                    .legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 16, y)], col.stroke_width(2))
-                    });
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], col.stroke_width(2)));
             }
             if matches!(s.style, Style::Points | Style::LinePoints) {
                 let ann = chart
                     .draw_series(data.iter().map(|&q| Circle::new(q, 4, col.filled())))
                     .map_err(|e| e.to_string())?;
                 if s.style == Style::Points {
-                    ann.label(s.name.clone())
-                        .legend(move |(x, y)| Circle::new((x + 8, y), 4, col.filled()));
+                    ann.label(s.name.clone()).legend(move |(x, y)| Circle::new((x + 8, y), 4, col.filled()));
                 }
             }
         }

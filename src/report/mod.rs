@@ -108,22 +108,10 @@ struct SectionView {
 
 fn parameter_table(g: &GearParams) -> Table {
     let axis = |a: &Axis, m: f64| -> (String, String) {
-        (
-            num::sig(a.k, 4),
-            if a.c(m) == 0.0 {
-                "0".into()
-            } else {
-                num::sig(a.c(m), 4)
-            },
-        )
+        (num::sig(a.k, 4), if a.c(m) == 0.0 { "0".into() } else { num::sig(a.c(m), 4) })
     };
     let mut rows = Vec::new();
-    for (name, b) in [
-        ("carrier", &g.carrier),
-        ("ring", &g.ring),
-        ("sun", &g.sun),
-        ("planet", &g.planet),
-    ] {
+    for (name, b) in [("carrier", &g.carrier), ("ring", &g.ring), ("sun", &g.sun), ("planet", &g.planet)] {
         if name == "ring" && g.remove_ring {
             rows.push(vec![
                 name.into(),
@@ -141,21 +129,10 @@ fn parameter_table(g: &GearParams) -> Table {
         let (kx, cx) = axis(&b.x, b.mass);
         let (ky, cy) = axis(&b.y, b.mass);
         let (ku, cu) = axis(&b.u, b.mass);
-        rows.push(vec![
-            name.into(),
-            num::sig(b.mass, 4),
-            num::sig(b.inertia_r2, 4),
-            kx,
-            ky,
-            cx,
-            cy,
-            ku,
-            cu,
-        ]);
+        rows.push(vec![name.into(), num::sig(b.mass, 4), num::sig(b.inertia_r2, 4), kx, ky, cx, cy, ku, cu]);
     }
     Table {
-        caption: "Body parameters (for planets x is the radial and y the tangential pin direction)"
-            .into(),
+        caption: "Body parameters (for planets x is the radial and y the tangential pin direction)".into(),
         columns: [
             "Body",
             "Mass (kg)",
@@ -174,57 +151,27 @@ fn parameter_table(g: &GearParams) -> Table {
 }
 
 fn gear_table(g: &GearParams) -> Table {
-    let angles: Vec<String> = g
-        .planet_angles_deg()
-        .iter()
-        .map(|a| num::sig(*a, 5))
-        .collect();
+    let angles: Vec<String> = g.planet_angles_deg().iter().map(|a| num::sig(*a, 5)).collect();
     let mut rows = vec![
-        vec![
-            "Planets".into(),
-            format!("{} at {}°", g.planet_count(), angles.join("°, ")),
-        ],
+        vec!["Planets".into(), format!("{} at {}°", g.planet_count(), angles.join("°, "))],
         vec![
             "Pressure angle, sun–planet / ring–planet (°)".into(),
-            format!(
-                "{} / {}",
-                num::sig(g.alpha_sun_deg, 4),
-                num::sig(g.alpha_ring_deg, 4)
-            ),
+            format!("{} / {}", num::sig(g.alpha_sun_deg, 4), num::sig(g.alpha_ring_deg, 4)),
         ],
-        vec![
-            "Sun–planet mesh stiffness (N/m)".into(),
-            num::sig(g.sun_planet.k, 4),
-        ],
+        vec!["Sun–planet mesh stiffness (N/m)".into(), num::sig(g.sun_planet.k, 4)],
     ];
     if !g.remove_ring {
-        rows.push(vec![
-            "Ring–planet mesh stiffness (N/m)".into(),
-            num::sig(g.ring_planet.k, 4),
-        ]);
+        rows.push(vec!["Ring–planet mesh stiffness (N/m)".into(), num::sig(g.ring_planet.k, 4)]);
     }
-    for (name, m) in [
-        ("Sun–planet", &g.sun_planet),
-        ("Ring–planet", &g.ring_planet),
-    ] {
+    for (name, m) in [("Sun–planet", &g.sun_planet), ("Ring–planet", &g.ring_planet)] {
         if m.c != 0.0 {
-            rows.push(vec![
-                format!("{name} mesh damping (N·s/m)"),
-                num::sig(m.c, 4),
-            ]);
+            rows.push(vec![format!("{name} mesh damping (N·s/m)"), num::sig(m.c, 4)]);
         }
         if m.loss_factor != 0.0 {
-            rows.push(vec![
-                format!("{name} mesh loss factor"),
-                num::sig(m.loss_factor, 4),
-            ]);
+            rows.push(vec![format!("{name} mesh loss factor"), num::sig(m.loss_factor, 4)]);
         }
     }
-    Table {
-        caption: "Gear layout and meshes".into(),
-        columns: vec!["Parameter".into(), "Value".into()],
-        rows,
-    }
+    Table { caption: "Gear layout and meshes".into(), columns: vec!["Parameter".into(), "Value".into()], rows }
 }
 
 fn csv(t: &Table) -> String {
@@ -235,12 +182,7 @@ fn csv(t: &Table) -> String {
             s.to_string()
         }
     };
-    let mut out = t
-        .columns
-        .iter()
-        .map(|c| cell(c))
-        .collect::<Vec<_>>()
-        .join(",");
+    let mut out = t.columns.iter().map(|c| cell(c)).collect::<Vec<_>>().join(",");
     out.push('\n');
     for r in &t.rows {
         out.push_str(&r.iter().map(|c| cell(c)).collect::<Vec<_>>().join(","));
@@ -258,26 +200,17 @@ pub struct Rendered {
 fn env() -> Environment<'static> {
     let mut env = Environment::new();
     env.set_undefined_behavior(UndefinedBehavior::Strict);
-    env.add_template("report.html", include_str!("../../templates/report.html"))
-        .expect("built-in template parses");
-    env.add_template("block.html", include_str!("../../templates/block.html"))
-        .expect("built-in template parses");
-    env.add_template("style.css", include_str!("../../templates/style.css"))
-        .expect("built-in template parses");
+    env.add_template("report.html", include_str!("../../templates/report.html")).expect("built-in template parses");
+    env.add_template("block.html", include_str!("../../templates/block.html")).expect("built-in template parses");
+    env.add_template("style.css", include_str!("../../templates/style.css")).expect("built-in template parses");
     env
 }
 
 /// Today's date (UTC) as YYYY-MM-DD; `SOURCE_DATE_EPOCH` overrides the clock for reproducible reports.
 fn today() -> String {
-    let secs = std::env::var("SOURCE_DATE_EPOCH")
-        .ok()
-        .and_then(|s| s.parse::<i64>().ok())
-        .unwrap_or_else(|| {
-            std::time::SystemTime::now()
-                .duration_since(std::time::UNIX_EPOCH)
-                .map(|d| d.as_secs() as i64)
-                .unwrap_or(0)
-        });
+    let secs = std::env::var("SOURCE_DATE_EPOCH").ok().and_then(|s| s.parse::<i64>().ok()).unwrap_or_else(|| {
+        std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_secs() as i64).unwrap_or(0)
+    });
     // Civil from days (H. Hinnant's algorithm).
     let z = secs.div_euclid(86_400) + 719_468;
     let era = z.div_euclid(146_097);
@@ -312,10 +245,7 @@ pub fn render(r: &Report) -> Result<Rendered> {
             files: vec![],
         }
     };
-    let params = vec![
-        table_view(&gear_table(&r.gear), &mut files),
-        table_view(&parameter_table(&r.gear), &mut files),
-    ];
+    let params = vec![table_view(&gear_table(&r.gear), &mut files), table_view(&parameter_table(&r.gear), &mut files)];
     let mut sections = Vec::new();
     for a in &r.analyses {
         let mut blocks = Vec::new();
@@ -337,9 +267,8 @@ pub fn render(r: &Report) -> Result<Rendered> {
                     Block::Figures { caption, plots } => {
                         fig_no += 1;
                         let svgs: Vec<String> = plots.iter().map(plot::svg).collect();
-                        let names: Vec<String> = (0..svgs.len())
-                            .map(|i| format!("figures/figure-{fig_no}-{}.svg", i + 1))
-                            .collect();
+                        let names: Vec<String> =
+                            (0..svgs.len()).map(|i| format!("figures/figure-{fig_no}-{}.svg", i + 1)).collect();
                         for (n, s) in names.iter().zip(&svgs) {
                             files.push((n.clone(), s.clone().into_bytes()));
                         }
@@ -361,9 +290,7 @@ pub fn render(r: &Report) -> Result<Rendered> {
         sections.push(SectionView {
             anchor: format!(
                 "a-{}",
-                a.id.chars()
-                    .map(|c| if c.is_ascii_alphanumeric() { c } else { '-' })
-                    .collect::<String>()
+                a.id.chars().map(|c| if c.is_ascii_alphanumeric() { c } else { '-' }).collect::<String>()
             ),
             id: a.id.clone(),
             kind: a.kind.clone(),
@@ -393,8 +320,7 @@ pub fn render(r: &Report) -> Result<Rendered> {
             })
         })
         .map_err(|e| Error::Template(format!("{e:#}")))?;
-    let mut json = serde_json::to_string_pretty(&r.results_json())
-        .map_err(|e| Error::Numerical(e.to_string()))?;
+    let mut json = serde_json::to_string_pretty(&r.results_json()).map_err(|e| Error::Numerical(e.to_string()))?;
     json.push('\n');
     files.insert(0, ("results.json".into(), json.into_bytes()));
     files.insert(0, ("index.html".into(), html.into_bytes()));
@@ -403,17 +329,10 @@ pub fn render(r: &Report) -> Result<Rendered> {
 
 /// Writes the files into `out` atomically: a temporary sibling folder is filled, then renamed over `out`.
 pub fn write(rendered: &Rendered, out: &Path) -> Result<()> {
-    let parent = out
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .map(Path::to_path_buf)
-        .unwrap_or_else(|| PathBuf::from("."));
-    std::fs::create_dir_all(&parent)
-        .map_err(|e| Error::io(&parent, "cannot create the output folder", e))?;
-    let name = out
-        .file_name()
-        .map(|n| n.to_string_lossy().to_string())
-        .unwrap_or_else(|| "report".into());
+    let parent =
+        out.parent().filter(|p| !p.as_os_str().is_empty()).map(Path::to_path_buf).unwrap_or_else(|| PathBuf::from("."));
+    std::fs::create_dir_all(&parent).map_err(|e| Error::io(&parent, "cannot create the output folder", e))?;
+    let name = out.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_else(|| "report".into());
     let tmp = parent.join(format!(".{name}.tmp-{}", std::process::id()));
     let old = parent.join(format!(".{name}.old-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&tmp);
@@ -421,14 +340,12 @@ pub fn write(rendered: &Rendered, out: &Path) -> Result<()> {
         for (rel, bytes) in &rendered.files {
             let p = tmp.join(rel);
             if let Some(d) = p.parent() {
-                std::fs::create_dir_all(d)
-                    .map_err(|e| Error::io(d, "cannot create a folder", e))?;
+                std::fs::create_dir_all(d).map_err(|e| Error::io(d, "cannot create a folder", e))?;
             }
             std::fs::write(&p, bytes).map_err(|e| Error::io(&p, "cannot write", e))?;
         }
         if out.exists() {
-            std::fs::rename(out, &old)
-                .map_err(|e| Error::io(out, "cannot move the previous report aside", e))?;
+            std::fs::rename(out, &old).map_err(|e| Error::io(out, "cannot move the previous report aside", e))?;
         }
         if let Err(e) = std::fs::rename(&tmp, out) {
             let _ = std::fs::rename(&old, out);

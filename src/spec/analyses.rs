@@ -24,21 +24,13 @@ impl OverSpec {
     /// Checks the path and every value against the gear.
     pub fn check(&self, src: &Source, gear: &GearParams, at: &str) -> Result<(String, Vec<f64>)> {
         if self.values.value.is_empty() {
-            return Err(src.error(
-                &self.values,
-                format!("{at}.values"),
-                "needs at least one value",
-                None,
-            ));
+            return Err(src.error(&self.values, format!("{at}.values"), "needs at least one value", None));
         }
         for &v in &self.values.value {
             let mut g = gear.clone();
             if let Err(msg) = g.set(&self.path.value, v) {
-                let at_value = if msg.contains("not a parameter") {
-                    (&self.path, "path")
-                } else {
-                    (&self.path, "values")
-                };
+                let at_value =
+                    if msg.contains("not a parameter") { (&self.path, "path") } else { (&self.path, "values") };
                 return Err(src.error(at_value.0, format!("{at}.{}", at_value.1), msg, None));
             }
             if let Err(msg) = super::gear::validate_params(&g) {
@@ -62,16 +54,14 @@ pub struct AnalysisSpec {
     pub kind: S<String>,
     /// `over`, if given.
     pub over: Option<OverSpec>,
-    /// The kind's own parameters, already deserialized.
-    pub params: Box<dyn Analysis>,
+    /// The kind's own parameters, already deserialized; `None` for an unknown kind (reported by `check`
+    /// at the kind's position).
+    pub params: Option<Box<dyn Analysis>>,
 }
 
 impl fmt::Debug for AnalysisSpec {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.debug_struct("AnalysisSpec")
-            .field("id", &self.id.value)
-            .field("kind", &self.kind.value)
-            .finish()
+        f.debug_struct("AnalysisSpec").field("id", &self.id.value).field("kind", &self.kind.value).finish()
     }
 }
 
@@ -120,40 +110,19 @@ impl<'de> Visitor<'de> for ItemVisitor {
             };
             if key == "kind" {
                 let kind: S<String> = map.next_value()?;
-                if !analysis::KIND_NAMES.contains(&kind.value.as_str()) {
-                    return Err(de::Error::custom(format!(
-                        "unknown analysis kind `{}`, expected one of {}",
-                        kind.value,
-                        analysis::KIND_NAMES.join(", ")
-                    )));
-                }
-                let params = analysis::deserialize_kind(
-                    &kind.value,
-                    Rest {
-                        map: &mut map,
-                        common: &mut common,
-                    },
-                )?;
-                let id = common
-                    .id
-                    .take()
-                    .ok_or_else(|| de::Error::missing_field("id"))?;
-                return Ok(AnalysisSpec {
-                    id,
-                    kind,
-                    over: common.over.take(),
-                    params,
-                });
+                let params = if analysis::KIND_NAMES.contains(&kind.value.as_str()) {
+                    Some(analysis::deserialize_kind(&kind.value, Rest { map: &mut map, common: &mut common })?)
+                } else {
+                    while map.next_entry::<de::IgnoredAny, de::IgnoredAny>()?.is_some() {}
+                    None
+                };
+                let id = common.id.take().ok_or_else(|| de::Error::missing_field("id"))?;
+                return Ok(AnalysisSpec { id, kind, over: common.over.take(), params });
             }
             if !common.take(&key, &mut map)? {
                 return Err(de::Error::custom(format!(
                     "`kind` must come before `{key}` (only {} may stand before it)",
-                    COMMON
-                        .iter()
-                        .filter(|k| **k != "kind")
-                        .map(|k| format!("`{k}`"))
-                        .collect::<Vec<_>>()
-                        .join(" and ")
+                    COMMON.iter().filter(|k| **k != "kind").map(|k| format!("`{k}`")).collect::<Vec<_>>().join(" and ")
                 )));
             }
         }
@@ -168,10 +137,7 @@ pub(crate) struct Rest<'a, A> {
 
 impl<'de, A: MapAccess<'de>> MapAccess<'de> for Rest<'_, A> {
     type Error = A::Error;
-    fn next_key_seed<K: DeserializeSeed<'de>>(
-        &mut self,
-        seed: K,
-    ) -> Result<Option<K::Value>, A::Error> {
+    fn next_key_seed<K: DeserializeSeed<'de>>(&mut self, seed: K) -> Result<Option<K::Value>, A::Error> {
         loop {
             let Some(key) = self.map.next_key::<String>()? else {
                 return Ok(None);
@@ -191,8 +157,6 @@ impl<'de, A: MapAccess<'de>> MapAccess<'de> for Rest<'_, A> {
 }
 
 /// Deserializes a kind's own struct from the rest of the map (used by the registry).
-pub(crate) fn kind_params<'de, T: Deserialize<'de>, A: MapAccess<'de>>(
-    rest: Rest<'_, A>,
-) -> Result<T, A::Error> {
+pub(crate) fn kind_params<'de, T: Deserialize<'de>, A: MapAccess<'de>>(rest: Rest<'_, A>) -> Result<T, A::Error> {
     T::deserialize(de::value::MapAccessDeserializer::new(rest))
 }

@@ -67,11 +67,7 @@ impl<'de> Deserialize<'de> for PressureAngleSpec {
                         "sun" if sun.is_none() => sun = Some(m.next_value::<f64>()?),
                         "ring" if ring.is_none() => ring = Some(m.next_value::<f64>()?),
                         "sun" | "ring" => {
-                            return Err(de::Error::duplicate_field(if k == "sun" {
-                                "sun"
-                            } else {
-                                "ring"
-                            }))
+                            return Err(de::Error::duplicate_field(if k == "sun" { "sun" } else { "ring" }))
                         }
                         other => return Err(de::Error::unknown_field(other, &["sun", "ring"])),
                     }
@@ -182,24 +178,13 @@ fn number(src: &Source, v: &S<f64>, path: &str, strict: bool, what: &str) -> Res
     if ok {
         Ok(x)
     } else {
-        let need = if strict {
-            "a positive"
-        } else {
-            "a non-negative"
-        };
-        Err(src.error(
-            v,
-            path,
-            format!("must be {need} finite number, got {x}"),
-            Some(what.to_string()),
-        ))
+        let need = if strict { "a positive" } else { "a non-negative" };
+        Err(src.error(v, path, format!("must be {need} finite number, got {x}"), Some(what.to_string())))
     }
 }
 
 fn opt(src: &Source, v: &Option<S<f64>>, path: &str, what: &str) -> Result<Option<f64>> {
-    v.as_ref()
-        .map(|v| number(src, v, path, false, what))
-        .transpose()
+    v.as_ref().map(|v| number(src, v, path, false, what)).transpose()
 }
 
 impl BearingSpec {
@@ -211,10 +196,9 @@ impl BearingSpec {
                 let k = number(src, k, &p("k"), false, stiff)?;
                 (k, k)
             }
-            (None, Some(x), Some(y)) => (
-                number(src, x, &p("kx"), false, stiff)?,
-                number(src, y, &p("ky"), false, stiff)?,
-            ),
+            (None, Some(x), Some(y)) => {
+                (number(src, x, &p("kx"), false, stiff)?, number(src, y, &p("ky"), false, stiff)?)
+            }
             (Some(k), _, _) => {
                 return Err(src.error(
                     k,
@@ -234,12 +218,7 @@ impl BearingSpec {
             (None, None, None) => (0.0, 0.0),
         };
         let damp = "damping in N·s/m";
-        let ratio = opt(
-            src,
-            &self.damping_ratio,
-            &p("damping_ratio"),
-            "a damping ratio, e.g. 0.01",
-        )?;
+        let ratio = opt(src, &self.damping_ratio, &p("damping_ratio"), "a damping ratio, e.g. 0.01")?;
         let (dx, dy) = match (&self.c, &self.cx, &self.cy, ratio) {
             (None, None, None, None) => (Damping::None, Damping::None),
             (None, None, None, Some(z)) => (Damping::Ratio(z), Damping::Ratio(z)),
@@ -267,52 +246,19 @@ impl BearingSpec {
                     .or(self.cy.as_ref())
                     .or(self.damping_ratio.as_ref())
                     .expect("some damping key is set");
-                return Err(src.error(
-                    first,
-                    at,
-                    "give damping once: `c`, or `cx` and `cy`, or `damping_ratio`",
-                    None,
-                ));
+                return Err(src.error(first, at, "give damping once: `c`, or `cx` and `cy`, or `damping_ratio`", None));
             }
         };
-        let loss = opt(
-            src,
-            &self.loss_factor,
-            &p("loss_factor"),
-            "a loss factor, e.g. 0.02",
-        )?
-        .unwrap_or(0.0);
-        Ok((
-            Axis {
-                k: kx,
-                damping: dx,
-                loss_factor: loss,
-            },
-            Axis {
-                k: ky,
-                damping: dy,
-                loss_factor: loss,
-            },
-        ))
+        let loss = opt(src, &self.loss_factor, &p("loss_factor"), "a loss factor, e.g. 0.02")?.unwrap_or(0.0);
+        Ok((Axis { k: kx, damping: dx, loss_factor: loss }, Axis { k: ky, damping: dy, loss_factor: loss }))
     }
 }
 
 impl TorsionSpec {
     fn check(&self, src: &Source, at: &str) -> Result<Axis> {
-        let k = number(
-            src,
-            &self.k,
-            &format!("{at}.k"),
-            false,
-            "torsional stiffness in N/m in the u coordinate",
-        )?;
+        let k = number(src, &self.k, &format!("{at}.k"), false, "torsional stiffness in N/m in the u coordinate")?;
         let c = opt(src, &self.c, &format!("{at}.c"), "damping in N·s/m")?;
-        let z = opt(
-            src,
-            &self.damping_ratio,
-            &format!("{at}.damping_ratio"),
-            "a damping ratio, e.g. 0.01",
-        )?;
+        let z = opt(src, &self.damping_ratio, &format!("{at}.damping_ratio"), "a damping ratio, e.g. 0.01")?;
         let damping = match (c, z) {
             (None, None) => Damping::None,
             (Some(c), None) => Damping::Coefficient(c),
@@ -326,18 +272,8 @@ impl TorsionSpec {
                 ))
             }
         };
-        let loss = opt(
-            src,
-            &self.loss_factor,
-            &format!("{at}.loss_factor"),
-            "a loss factor",
-        )?
-        .unwrap_or(0.0);
-        Ok(Axis {
-            k,
-            damping,
-            loss_factor: loss,
-        })
+        let loss = opt(src, &self.loss_factor, &format!("{at}.loss_factor"), "a loss factor")?.unwrap_or(0.0);
+        Ok(Axis { k, damping, loss_factor: loss })
     }
 }
 
@@ -365,34 +301,16 @@ impl BodySpec {
             Some(t) => t.check(src, &format!("{at}.torsion"))?,
             None => Axis::spring(0.0),
         };
-        Ok(Body {
-            mass,
-            inertia_r2,
-            x,
-            y,
-            u,
-        })
+        Ok(Body { mass, inertia_r2, x, y, u })
     }
 }
 
 impl MeshSpec {
     fn check(&self, src: &Source, at: &str) -> Result<Mesh> {
         Ok(Mesh {
-            k: number(
-                src,
-                &self.k,
-                &format!("{at}.k"),
-                false,
-                "mesh stiffness in N/m",
-            )?,
+            k: number(src, &self.k, &format!("{at}.k"), false, "mesh stiffness in N/m")?,
             c: opt(src, &self.c, &format!("{at}.c"), "damping in N·s/m")?.unwrap_or(0.0),
-            loss_factor: opt(
-                src,
-                &self.loss_factor,
-                &format!("{at}.loss_factor"),
-                "a loss factor",
-            )?
-            .unwrap_or(0.0),
+            loss_factor: opt(src, &self.loss_factor, &format!("{at}.loss_factor"), "a loss factor")?.unwrap_or(0.0),
         })
     }
 }
@@ -437,13 +355,7 @@ impl GearSpec {
                             return Err(src.error(
                                 a,
                                 "gear.planet_angles_deg",
-                                format!(
-                                    "planets {} and {} coincide ({}° and {}°)",
-                                    j + 1,
-                                    i + 1,
-                                    angles[j],
-                                    angles[i]
-                                ),
+                                format!("planets {} and {} coincide ({}° and {}°)", j + 1, i + 1, angles[j], angles[i]),
                                 Some("each planet needs its own angle".into()),
                             ));
                         }
@@ -488,20 +400,14 @@ impl GearSpec {
                         r,
                         "gear.remove",
                         format!("cannot remove `{other}`"),
-                        Some(
-                            "only `ring` can be removed (the sun–planet test of thesis 4.5)".into(),
-                        ),
+                        Some("only `ring` can be removed (the sun–planet test of thesis 4.5)".into()),
                     ))
                 }
             }
         }
         let ring_planet = match &self.mesh.ring_planet {
             Some(m) => m.check(src, "gear.mesh.ring_planet")?,
-            None if remove_ring => Mesh {
-                k: 0.0,
-                c: 0.0,
-                loss_factor: 0.0,
-            },
+            None if remove_ring => Mesh { k: 0.0, c: 0.0, loss_factor: 0.0 },
             None => {
                 return Err(src.error(
                     &self.mesh.sun_planet.k,
@@ -529,25 +435,15 @@ impl GearSpec {
 
 /// Checks a gear after a parameter was changed by `over`, a fit or a study: the same rules as the spec.
 pub fn validate_params(p: &GearParams) -> std::result::Result<(), String> {
-    let bodies = [
-        ("carrier", &p.carrier),
-        ("ring", &p.ring),
-        ("sun", &p.sun),
-        ("planet", &p.planet),
-    ];
+    let bodies = [("carrier", &p.carrier), ("ring", &p.ring), ("sun", &p.sun), ("planet", &p.planet)];
     for (name, b) in bodies {
-        if !(b.mass.is_finite() && b.mass > 0.0)
-            || !(b.inertia_r2.is_finite() && b.inertia_r2 > 0.0)
-        {
+        if !(b.mass.is_finite() && b.mass > 0.0) || !(b.inertia_r2.is_finite() && b.inertia_r2 > 0.0) {
             return Err(format!("the {name}'s mass and inertia_r2 must be positive"));
         }
         for a in [&b.x, &b.y, &b.u] {
             let c = a.c(b.mass);
-            if !(a.k.is_finite() && a.k >= 0.0 && c.is_finite() && c >= 0.0 && a.loss_factor >= 0.0)
-            {
-                return Err(format!(
-                    "the {name}'s stiffness, damping and loss factor must be non-negative"
-                ));
+            if !(a.k.is_finite() && a.k >= 0.0 && c.is_finite() && c >= 0.0 && a.loss_factor >= 0.0) {
+                return Err(format!("the {name}'s stiffness, damping and loss factor must be non-negative"));
             }
         }
     }

@@ -109,12 +109,8 @@ pub struct Plan {
 
 /// Reads and parses a spec file.
 pub fn load(path: &Path) -> Result<(Source, SpecFile)> {
-    let text =
-        std::fs::read_to_string(path).map_err(|e| Error::io(path, "cannot read the spec", e))?;
-    let source = Source {
-        path: path.to_path_buf(),
-        text,
-    };
+    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, "cannot read the spec", e))?;
+    let source = Source { path: path.to_path_buf(), text };
     let spec = parse(&source)?;
     Ok((source, spec))
 }
@@ -131,10 +127,7 @@ pub fn parse(source: &Source) -> Result<SpecFile> {
         })
     });
     r.map_err(|e| {
-        let pos = e
-            .location()
-            .map(|l| Pos::from_location(&l))
-            .unwrap_or_default();
+        let pos = e.location().map(|l| Pos::from_location(&l)).unwrap_or_default();
         let mut message = e.without_snippet().to_string();
         // serde-saphyr prefixes "error: line L column C: "; the position is shown separately.
         if let Some(rest) = message.strip_prefix("error: ") {
@@ -143,7 +136,18 @@ pub fn parse(source: &Source) -> Result<SpecFile> {
         if let Some(i) = message.find(": ").filter(|_| message.starts_with("line ")) {
             message = message[i + 2..].to_string();
         }
+        // serde-saphyr repeats the position at the end; it is shown separately.
+        if let Some(i) = message.rfind(" at line ") {
+            if message[i..].contains(", column ") {
+                message.truncate(i);
+            }
+        }
+        message = message.replace(", set DuplicateKeyPolicy in Options if acceptable", "");
+        if message == "invalid floating point" {
+            message = "expected a number".into();
+        }
         let path = path.into_inner().replace(".?", "").replace('?', "");
+        let path = path.strip_suffix(".value").unwrap_or(&path).to_string();
         let hint = hint_for(&message);
         source.error_at(pos, path, message, hint)
     })
@@ -151,7 +155,7 @@ pub fn parse(source: &Source) -> Result<SpecFile> {
 
 /// A hint for common parse errors.
 fn hint_for(message: &str) -> Option<String> {
-    if message.contains("invalid floating point")
+    if message.contains("expected a number")
         || message.contains("expected f64")
         || message.contains("invalid type: string")
     {
@@ -160,7 +164,7 @@ fn hint_for(message: &str) -> Option<String> {
         Some("each key may appear once in a mapping".into())
     } else if message.contains("tab") {
         Some("indent YAML with spaces, not tabs".into())
-    } else if message.contains("unknown field") {
+    } else if message.contains("unknown field") || message.contains("unknown variant") {
         did_you_mean(message)
     } else {
         None
@@ -171,11 +175,12 @@ fn hint_for(message: &str) -> Option<String> {
 fn did_you_mean(message: &str) -> Option<String> {
     let got = message.split('`').nth(1)?;
     let list = message.split("expected ").nth(1)?;
-    let best = list
-        .split([',', ' ', '`'])
-        .filter(|s| !s.is_empty() && *s != "one" && *s != "of" && *s != "or")
-        .map(|c| (strsim(got, c), c))
-        .min()?;
+    closest(got, list.split([',', ' ', '`']).filter(|s| !s.is_empty() && *s != "one" && *s != "of" && *s != "or"))
+}
+
+/// "did you mean `x`?" for the candidate closest to `got`, if it is close enough.
+pub(crate) fn closest<'a>(got: &str, candidates: impl Iterator<Item = &'a str>) -> Option<String> {
+    let best = candidates.map(|c| (strsim(got, c), c)).min()?;
     (best.0 <= 2 + got.len() / 4).then(|| format!("did you mean `{}`?", best.1))
 }
 
@@ -186,11 +191,7 @@ fn strsim(a: &str, b: &str) -> usize {
     for (i, ca) in a.chars().enumerate() {
         let mut cur = vec![i + 1];
         for (j, &cb) in b.iter().enumerate() {
-            cur.push(
-                (prev[j] + usize::from(ca != cb))
-                    .min(prev[j + 1] + 1)
-                    .min(cur[j] + 1),
-            );
+            cur.push((prev[j] + usize::from(ca != cb)).min(prev[j + 1] + 1).min(cur[j] + 1));
         }
         prev = cur;
     }
@@ -204,10 +205,7 @@ pub fn check(source: Source, spec: SpecFile) -> Result<Plan> {
             Pos { line: 1, column: 1 },
             "gear",
             "the spec has no `gear:` section",
-            Some(
-                "describe the gear: planets, pressure_angle_deg, carrier, ring, sun, planet, mesh"
-                    .into(),
-            ),
+            Some("describe the gear: planets, pressure_angle_deg, carrier, ring, sun, planet, mesh".into()),
         ));
     };
     let gear = gear_spec.check(&source)?;
@@ -216,10 +214,7 @@ pub fn check(source: Source, spec: SpecFile) -> Result<Plan> {
             &spec.title,
             "analyses",
             "the spec lists no analyses",
-            Some(format!(
-                "add e.g. `- {{id: modes, kind: modal}}`; kinds: {}",
-                crate::analysis::KIND_NAMES.join(", ")
-            )),
+            Some(format!("add e.g. `- {{id: modes, kind: modal}}`; kinds: {}", crate::analysis::KIND_NAMES.join(", "))),
         ));
     }
     let mut analyses = Vec::new();
@@ -246,18 +241,22 @@ pub fn check(source: Source, spec: SpecFile) -> Result<Plan> {
             None => None,
             Some(o) => Some(o.check(&source, &gear, &format!("{at}.over"))?),
         };
-        let ctx = CheckCtx {
-            source: &source,
-            gear: &gear,
-            at: &at,
+        let ctx = CheckCtx { source: &source, gear: &gear, at: &at };
+        let Some(params) = a.params else {
+            let kinds = crate::analysis::KIND_NAMES.join(", ");
+            let hint = match closest(&a.kind.value, crate::analysis::KIND_NAMES.iter().copied()) {
+                Some(h) => format!("{h} kinds: {kinds}"),
+                None => format!("kinds: {kinds}"),
+            };
+            return Err(source.error(
+                &a.kind,
+                format!("{at}.kind"),
+                format!("unknown analysis kind `{}`", a.kind.value),
+                Some(hint),
+            ));
         };
-        a.params.check(&ctx)?;
-        analyses.push(PlannedAnalysis {
-            id: a.id.value,
-            kind: a.kind.value,
-            over,
-            analysis: a.params,
-        });
+        params.check(&ctx)?;
+        analyses.push(PlannedAnalysis { id: a.id.value, kind: a.kind.value, over, analysis: params });
     }
     Ok(Plan {
         title: spec.title.value,
@@ -288,7 +287,6 @@ impl CheckCtx<'_> {
         message: impl Into<String>,
         hint: impl Into<Option<String>>,
     ) -> Error {
-        self.source
-            .error(at, format!("{}.{field}", self.at), message, hint.into())
+        self.source.error(at, format!("{}.{field}", self.at), message, hint.into())
     }
 }

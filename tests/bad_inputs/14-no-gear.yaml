@@ -1,0 +1,3 @@
+title: no gear
+analyses:
+  - {id: modes, kind: modal}
