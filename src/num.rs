@@ -35,6 +35,19 @@ pub fn sig(x: f64, sig: usize) -> String {
     fixed(x, decimals)
 }
 
+/// Up to `sig` significant figures with trailing zeros dropped: 3, 90, 0.432, 1.25e7.
+pub fn short(x: f64) -> String {
+    let s = sig(x, 6);
+    if s.contains('e') {
+        return s;
+    }
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
 fn trim_zeros(m: &str) -> &str {
     if m.contains('.') {
         m.trim_end_matches('0').trim_end_matches('.')
@@ -64,5 +77,9 @@ mod tests {
         assert_eq!(sig(0.01, 2), "0.010");
         assert_eq!(sig(5.43, 3), "5.43");
         assert_eq!(sig(100000000.0, 3), "1e8");
+        assert_eq!(short(3.0), "3");
+        assert_eq!(short(90.0), "90");
+        assert_eq!(short(0.432), "0.432");
+        assert_eq!(short(1.25e7), "1.25e7");
     }
 }

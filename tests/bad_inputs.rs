@@ -9,7 +9,11 @@ use std::path::Path;
 #[test]
 fn every_bad_spec_gets_its_exact_error() {
     let dir = Path::new("tests/bad_inputs");
-    let mut specs: Vec<_> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().path()).filter(|p| p.extension().is_some_and(|x| x == "yaml")).collect();
+    let mut specs: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
+        .collect();
     specs.sort();
     assert!(specs.len() >= 10);
     let bless = std::env::var_os("GEARLAB_BLESS").is_some();
@@ -25,7 +29,11 @@ fn every_bad_spec_gets_its_exact_error() {
             }
             Err(e) => panic!("{}: not a spec error: {e}", spec.display()),
         };
-        assert!(seen.insert(text.lines().next().unwrap().split_once(": ").unwrap().1.to_string()), "{}: same error as another case", spec.display());
+        assert!(
+            seen.insert(text.lines().next().unwrap().split_once(": ").unwrap().1.to_string()),
+            "{}: same error as another case",
+            spec.display()
+        );
         let expect = spec.with_extension("err");
         if bless {
             std::fs::write(&expect, format!("{text}\n")).unwrap();
@@ -53,7 +61,10 @@ fn the_binary_exits_2_without_a_panic_on_a_bad_spec() {
 
 #[test]
 fn a_missing_spec_file_is_an_io_error_with_exit_3() {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_gearlab")).args(["validate", "tests/bad_inputs/no-such-file.yaml"]).output().unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_gearlab"))
+        .args(["validate", "tests/bad_inputs/no-such-file.yaml"])
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(3));
     assert!(String::from_utf8_lossy(&out.stderr).contains("no-such-file.yaml: cannot read the spec"));
 }

@@ -140,10 +140,10 @@ impl Analysis for Spec {
                 let want = self.shapes_case.as_ref().map(|s| s.value);
                 let pick = cases.iter().find(|(v, _, _)| want.is_none() || *v == want).unwrap_or(&cases[0]);
                 let (v, m, modes) = pick;
-                blocks.push(Block::Text(format!("Mode shapes below are for {path} = {}.", num::sig(v.unwrap_or(0.0), 6))));
+                blocks.push(Block::Text(format!("Mode shapes below are for {path} = {}.", num::short(v.unwrap_or(0.0)))));
                 blocks.push(shapes_block(m, modes, self.shape_list(modes.len())));
                 for (v, _, modes) in &cases {
-                    blocks.push(Block::Table(modes_table(modes, &format!("All modes for {path} = {}", num::sig(v.unwrap_or(0.0), 6)), solver)));
+                    blocks.push(Block::Table(modes_table(modes, &format!("All modes for {path} = {}", num::short(v.unwrap_or(0.0))), solver)));
                 }
             }
         }
@@ -241,7 +241,7 @@ const TYPES: [ModeType; 4] = [ModeType::Rotational, ModeType::Translational, Mod
 /// Table 3-2's layout: rows grouped by mode type, one column per `over` value, each distinct frequency once.
 fn over_table(path: &str, cases: &[(Option<f64>, GearModel, Vec<Mode>)]) -> Table {
     let mut columns = vec!["Mode type".to_string(), "Multiplicity".into()];
-    columns.extend(cases.iter().map(|(v, _, _)| format!("{path} = {} (Hz)", num::sig(v.unwrap_or(0.0), 6))));
+    columns.extend(cases.iter().map(|(v, _, _)| format!("{} = {} (Hz)", param_label(path), num::short(v.unwrap_or(0.0)))));
     let mut rows = Vec::new();
     for kind in TYPES {
         let lists: Vec<Vec<&Mode>> = cases.iter().map(|(_, _, m)| distinct(m, kind)).collect();
@@ -270,6 +270,15 @@ fn over_plot(path: &str, cases: &[(Option<f64>, GearModel, Vec<Mode>)]) -> Plot 
         })
         .collect();
     Plot::Xy(XyPlot { title: "Natural frequencies by mode type".into(), x_label: path.into(), y_label: "Frequency (Hz)".into(), series })
+}
+
+/// A short label for a parameter path in table headers: `gear.planets` reads as N.
+fn param_label(path: &str) -> &str {
+    if path == "gear.planets" {
+        "N"
+    } else {
+        path
+    }
 }
 
 /// Colour index of a mode type, the same in every figure.

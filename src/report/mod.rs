@@ -151,7 +151,7 @@ fn parameter_table(g: &GearParams) -> Table {
 }
 
 fn gear_table(g: &GearParams) -> Table {
-    let angles: Vec<String> = g.planet_angles_deg().iter().map(|a| num::sig(*a, 5)).collect();
+    let angles: Vec<String> = g.planet_angles_deg().iter().map(|a| num::short(*a)).collect();
     let mut rows = vec![
         vec!["Planets".into(), format!("{} at {}°", g.planet_count(), angles.join("°, "))],
         vec![

@@ -437,7 +437,7 @@ impl GearSpec {
 pub fn validate_params(p: &GearParams) -> std::result::Result<(), String> {
     let bodies = [("carrier", &p.carrier), ("ring", &p.ring), ("sun", &p.sun), ("planet", &p.planet)];
     for (name, b) in bodies {
-        if !(b.mass.is_finite() && b.mass > 0.0) || !(b.inertia_r2.is_finite() && b.inertia_r2 > 0.0) {
+        if !(b.mass.is_finite() && b.mass > 0.0 && b.inertia_r2.is_finite() && b.inertia_r2 > 0.0) {
             return Err(format!("the {name}'s mass and inertia_r2 must be positive"));
         }
         for a in [&b.x, &b.y, &b.u] {
