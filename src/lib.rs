@@ -16,6 +16,7 @@ pub mod model;
 pub mod num;
 pub mod numerics;
 pub mod plot;
+pub mod progress;
 pub mod report;
 pub mod spec;
 

@@ -269,7 +269,7 @@ fn over_plot(path: &str, cases: &[(Option<f64>, GearModel, Vec<Mode>)]) -> Plot 
             (!points.is_empty()).then(|| Series { name: kind.name().into(), colour: ci, points, style: Style::Points })
         })
         .collect();
-    Plot::Xy(XyPlot { title: "Natural frequencies by mode type".into(), x_label: path.into(), y_label: "Frequency (Hz)".into(), series })
+    Plot::Xy(XyPlot::new("Natural frequencies by mode type", path, "Frequency (Hz)", series))
 }
 
 /// A short label for a parameter path in table headers: `gear.planets` reads as N.

@@ -9,7 +9,7 @@
 pub mod modes;
 mod params;
 
-pub use params::{Axis, Body, Damping, GearParams, Mesh, Planets};
+pub use params::{Axis, Body, Damping, GearParams, Mesh, PlanetDamping, Planets};
 
 use faer::Mat;
 
@@ -151,6 +151,9 @@ pub struct GearModel {
     pub kd: Mat<f64>,
     /// Centripetal matrix K_Ω: diag(m, m, 0) on every body.
     pub k_omega: Mat<f64>,
+    /// Geometric stiffness of the centrifugal pin preload per Ω²: m_p·(b b̃ᵀ) terms that turn the planets'
+    /// tangential centripetal term −Ω²m_p·η_n² into −Ω²m_p·(η_n − u_c)²; zero unless enabled.
+    pub k_preload: Mat<f64>,
     /// True when some central bearing is anisotropic (the rotating frame is then time-periodic).
     pub anisotropic_central: bool,
 }
@@ -176,7 +179,8 @@ impl GearModel {
             Frame::Rotating => {
                 let g = if coriolis { omega } else { 0.0 };
                 let c = &self.c + &self.g * faer::Scale(g);
-                let k = &self.k + &self.kd * faer::Scale(omega) - &self.k_omega * faer::Scale(omega * omega);
+                let k = &self.k + &self.kd * faer::Scale(omega) - &self.k_omega * faer::Scale(omega * omega)
+                    + &self.k_preload * faer::Scale(omega * omega);
                 SecondOrder { m: self.m.clone(), c, k, kh }
             }
         }
@@ -203,6 +207,7 @@ pub fn build(p: &GearParams) -> GearModel {
     let mut g = Mat::<f64>::zeros(n, n);
     let mut kd = Mat::<f64>::zeros(n, n);
     let mut k_omega = Mat::<f64>::zeros(n, n);
+    let mut k_preload = Mat::<f64>::zeros(n, n);
 
     // k·b·bᵀ for a sparse deflection vector b given as (index, coefficient) pairs.
     fn add(mat: &mut Mat<f64>, value: f64, b: &[(usize, f64)]) {
@@ -228,11 +233,14 @@ pub fn build(p: &GearParams) -> GearModel {
         k_omega[(ix, ix)] = par.mass;
         k_omega[(iy, iy)] = par.mass;
         let (cx, cy, cu) = (par.x.c(par.mass), par.y.c(par.mass), par.u.c(par.mass));
-        kd[(ix, iy)] = -cx;
-        kd[(iy, ix)] = cy;
-        c[(ix, ix)] += cx;
-        c[(iy, iy)] += cy;
         c[(iu, iu)] += cu;
+        // Relative planet damping acts on the pin deflections (added with the pins below), without Ω·K_d.
+        if body.is_central() || p.planet_damping == PlanetDamping::Ground {
+            kd[(ix, iy)] = -cx;
+            kd[(iy, ix)] = cy;
+            c[(ix, ix)] += cx;
+            c[(iy, iy)] += cy;
+        }
         if body.is_central() {
             // Central bearings act on the body's own coordinates.
             for (i, axis) in [(ix, &par.x), (iy, &par.y), (iu, &par.u)] {
@@ -280,6 +288,16 @@ pub fn build(p: &GearParams) -> GearModel {
         add(&mut kh, pl.x.k * pl.x.loss_factor, &b_r);
         add(&mut k, pl.y.k, &b_t);
         add(&mut kh, pl.y.k * pl.y.loss_factor, &b_t);
+        if p.planet_damping == PlanetDamping::Relative {
+            add(&mut c, pl.x.c(pl.mass), &b_r);
+            add(&mut c, pl.y.c(pl.mass), &b_t);
+        }
+        if p.centrifugal_preload {
+            // m_p[(η − u_c)² − η²] = m_p(u_c² − 2η·u_c): the preload reaction turns with the carrier.
+            k_preload[(cu, cu)] -= pl.mass;
+            k_preload[(h, cu)] += pl.mass;
+            k_preload[(cu, h)] += pl.mass;
+        }
     }
 
     // Σ k·b·bᵀ is symmetric in exact arithmetic; make it so in floating point too (k·bᵢ·bⱼ and k·bⱼ·bᵢ
@@ -290,7 +308,7 @@ pub fn build(p: &GearParams) -> GearModel {
     }
     let anisotropic_central =
         [&p.carrier, &p.ring, &p.sun].iter().any(|b| b.x.k != b.y.k || b.x.c(b.mass) != b.y.c(b.mass));
-    GearModel { dofs, psi, m, k, kh, c, g, kd, k_omega, anisotropic_central }
+    GearModel { dofs, psi, m, k, kh, c, g, kd, k_omega, k_preload, anisotropic_central }
 }
 
 #[cfg(test)]

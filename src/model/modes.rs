@@ -203,3 +203,108 @@ pub fn group(modes: &mut [Mode], rel_tol: f64) {
         start = end;
     }
 }
+
+/// Modal assurance criterion of two (complex) shapes: |aᴴb|² / (|a|²|b|²), 1 for the same shape.
+pub fn mac(a: &[C64], b: &[C64]) -> f64 {
+    let (mut ab, mut aa, mut bb) = (C64::new(0.0, 0.0), 0.0, 0.0);
+    for (x, y) in a.iter().zip(b) {
+        ab += x.conj() * y;
+        aa += x.norm_sqr();
+        bb += y.norm_sqr();
+    }
+    if aa == 0.0 || bb == 0.0 {
+        0.0
+    } else {
+        ab.norm_sqr() / (aa * bb)
+    }
+}
+
+/// Orders `next` so that entry i continues branch i of `prev`: pairs are taken greedily by descending
+/// score, the MAC of the shapes less a penalty for the jump from the frequency each branch was heading to
+/// (`predicted`, e.g. linearly extrapolated), so crossing branches go straight through and veering ones
+/// follow their shapes.
+pub fn track(prev: &[Mode], predicted: &[f64], next: Vec<Mode>) -> Vec<Mode> {
+    let n = prev.len().min(next.len());
+    let fscale = prev.iter().chain(next.iter()).fold(0.0f64, |a, m| a.max(m.frequency_hz)).max(1e-9);
+    let mut pairs = Vec::with_capacity(prev.len() * next.len());
+    for (i, p) in prev.iter().enumerate() {
+        for (j, q) in next.iter().enumerate() {
+            let jump = (predicted[i] - q.frequency_hz).abs() / fscale;
+            pairs.push((mac(&p.shape, &q.shape) - 10.0 * jump, i, j));
+        }
+    }
+    pairs.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
+    let mut taken_i = vec![false; prev.len()];
+    let mut taken_j = vec![false; next.len()];
+    let mut order = vec![usize::MAX; prev.len()];
+    let mut left = n;
+    for (_, i, j) in pairs {
+        if left == 0 {
+            break;
+        }
+        if !taken_i[i] && !taken_j[j] {
+            taken_i[i] = true;
+            taken_j[j] = true;
+            order[i] = j;
+            left -= 1;
+        }
+    }
+    let mut slots: Vec<Option<Mode>> = next.into_iter().map(Some).collect();
+    order.into_iter().filter(|&j| j != usize::MAX).map(|j| slots[j].take().expect("each mode assigned once")).collect()
+}
+
+/// Modes at each carrier speed (rpm) of `speeds`, tracked as branches: `result[s][b]` is branch b at
+/// speed s. Between requested speeds the sweep is refined to steps of at most `max_step_rpm` so tracking
+/// never has to jump far. `tick` is called once per solved speed (for progress bars).
+pub fn sweep(
+    model: &GearModel,
+    frame: super::Frame,
+    speeds_rpm: &[f64],
+    coriolis: bool,
+    max_step_rpm: f64,
+    tick: &(dyn Fn() + Sync),
+) -> Result<Vec<Vec<Mode>>> {
+    use rayon::prelude::*;
+    // The refined grid and, for each requested speed, its index in it.
+    let mut grid: Vec<f64> = Vec::new();
+    let mut at = Vec::with_capacity(speeds_rpm.len());
+    for (k, &s) in speeds_rpm.iter().enumerate() {
+        if k > 0 {
+            let prev = speeds_rpm[k - 1];
+            let steps = ((s - prev).abs() / max_step_rpm).ceil().max(1.0) as usize;
+            for i in 1..steps {
+                grid.push(prev + (s - prev) * i as f64 / steps as f64);
+            }
+        }
+        at.push(grid.len());
+        grid.push(s);
+    }
+    let solved: Vec<Vec<Mode>> = grid
+        .par_iter()
+        .map(|&rpm| {
+            let om = rpm * std::f64::consts::TAU / 60.0;
+            let r = solve(model, &model.system(frame, om, coriolis), 1e-6).map(|(m, _)| m);
+            tick();
+            r
+        })
+        .collect::<Result<_>>()?;
+    let mut tracked: Vec<Vec<Mode>> = Vec::with_capacity(grid.len());
+    for (k, modes) in solved.into_iter().enumerate() {
+        let next = if k == 0 {
+            modes
+        } else {
+            let prev = &tracked[k - 1];
+            let predicted: Vec<f64> = if k >= 2 {
+                let pp = &tracked[k - 2];
+                let r = (grid[k] - grid[k - 1]) / (grid[k - 1] - grid[k - 2]).abs().max(1e-12)
+                    * (grid[k - 1] - grid[k - 2]).signum();
+                prev.iter().zip(pp).map(|(a, b)| a.frequency_hz + r * (a.frequency_hz - b.frequency_hz)).collect()
+            } else {
+                prev.iter().map(|m| m.frequency_hz).collect()
+            };
+            track(prev, &predicted, modes)
+        };
+        tracked.push(next);
+    }
+    Ok(at.into_iter().map(|i| tracked[i].clone()).collect())
+}

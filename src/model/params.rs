@@ -76,6 +76,17 @@ pub enum Planets {
     Angles(Vec<f64>),
 }
 
+/// Where the planet-pin dampers act (matters in the rotating frame).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PlanetDamping {
+    /// The thesis's model: each planet damped in its own coordinates against the ground, with the damping
+    /// cross term Ω·K_d on the planets too (reproduces the thesis, Table 7-1).
+    Ground,
+    /// Physically consistent: the dampers act on the pin deflection relative to the carrier; K_d only on
+    /// the central members.
+    Relative,
+}
+
 /// The validated gear.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GearParams {
@@ -99,6 +110,12 @@ pub struct GearParams {
     pub ring_planet: Mesh,
     /// Model variant without the ring (its three DOFs and the ring–planet meshes deleted; thesis 4.5).
     pub remove_ring: bool,
+    /// Planet damping model.
+    pub planet_damping: PlanetDamping,
+    /// Add the geometric stiffness of the centrifugal preload of the planet pins (m_p·Ω² acting on the
+    /// tangential pin deflection instead of the absolute planet motion), which removes the thesis model's
+    /// spurious divergence of the rigid-body mode in the rotating frame.
+    pub centrifugal_preload: bool,
 }
 
 /// Every numeric path that [`GearParams::set`] accepts, for error messages.

@@ -21,6 +21,8 @@ pub(crate) fn lin_parker(n: usize) -> GearParams {
         sun_planet: Mesh { k: 5e8, c: 0.0, loss_factor: 0.0 },
         ring_planet: Mesh { k: 5e8, c: 0.0, loss_factor: 0.0 },
         remove_ring: false,
+        planet_damping: PlanetDamping::Ground,
+        centrifugal_preload: false,
     }
 }
 
@@ -190,4 +192,30 @@ fn damping_ratio_converts_by_eq_4_20() {
     assert!((a.c(4.30) - 661.0).abs() < 0.5);
     let a = Axis { k: 0.965e6, damping: Damping::Ratio(0.01), loss_factor: 0.0 };
     assert!((a.c(1.0) - 19.65).abs() < 0.005);
+}
+
+#[test]
+fn tracker_follows_shapes_through_a_crossing() {
+    // Two uncoupled oscillators whose frequencies cross: sorted by frequency they swap, tracked they don't.
+    use crate::numerics::C64;
+    let mode = |f: f64, which: usize| modes::Mode {
+        frequency_hz: f,
+        damping_ratio: 0.0,
+        pole: C64::new(0.0, f),
+        kind: ModeType::Mixed,
+        multiplicity: 1,
+        shape: (0..2).map(|i| C64::new(f64::from(i == which), 0.0)).collect(),
+        real_pair: false,
+    };
+    let mut prev = vec![mode(10.0, 0), mode(20.0, 1)];
+    for step in 1..=20 {
+        let t = step as f64;
+        let (fa, fb) = (10.0 + t, 20.0 - t);
+        let mut next = vec![mode(fa, 0), mode(fb, 1)];
+        next.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
+        let predicted: Vec<f64> = prev.iter().map(|m| m.frequency_hz).collect();
+        prev = modes::track(&prev, &predicted, next);
+        assert_eq!(prev[0].shape[0].re, 1.0, "step {step}");
+        assert!((prev[0].frequency_hz - fa).abs() < 1e-12);
+    }
 }

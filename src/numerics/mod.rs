@@ -86,3 +86,24 @@ pub fn state_space(sys: &SecondOrder) -> Result<Vec<Pole>> {
     let (s, u) = (eig.S(), eig.U());
     Ok((0..2 * n).map(|j| Pole { s: s[j], shape: (0..n).map(|i| u[(i, j)]).collect() }).collect())
 }
+
+/// Receptance columns at circular frequency ω (rad/s): solves (K − ω²M + iωC + iK_h) x = e_j for every
+/// excitation coordinate j in `inputs`; returns one response vector per input.
+pub fn receptance(sys: &SecondOrder, omega: f64, inputs: &[usize]) -> Result<Vec<Vec<C64>>> {
+    let n = sys.n();
+    let d = Mat::<C64>::from_fn(n, n, |i, j| {
+        let kh = sys.kh.as_ref().map_or(0.0, |k| k[(i, j)]);
+        C64::new(sys.k[(i, j)] - omega * omega * sys.m[(i, j)], omega * sys.c[(i, j)] + kh)
+    });
+    let lu = d.partial_piv_lu();
+    let rhs = Mat::<C64>::from_fn(n, inputs.len(), |i, j| C64::new(f64::from(i == inputs[j]), 0.0));
+    let x = lu.solve(&rhs);
+    let cols: Vec<Vec<C64>> = (0..inputs.len()).map(|j| (0..n).map(|i| x[(i, j)]).collect()).collect();
+    if cols.iter().flatten().any(|c| !(c.re.is_finite() && c.im.is_finite())) {
+        return Err(Error::Numerical(format!(
+            "the dynamic stiffness is singular at {:.6} Hz (an undamped resonance or a rigid-body mode at 0 Hz)",
+            omega / std::f64::consts::TAU
+        )));
+    }
+    Ok(cols)
+}

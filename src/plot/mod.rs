@@ -100,6 +100,43 @@ pub struct XyPlot {
     pub y_label: String,
     /// The series.
     pub series: Vec<Series>,
+    /// Fixed x range (default: the data's).
+    pub x_range: Option<(f64, f64)>,
+    /// Fixed y range (default: the data's, from 0).
+    pub y_range: Option<(f64, f64)>,
+}
+
+impl XyPlot {
+    /// A chart with ranges taken from the data.
+    pub fn new(
+        title: impl Into<String>,
+        x_label: impl Into<String>,
+        y_label: impl Into<String>,
+        series: Vec<Series>,
+    ) -> XyPlot {
+        XyPlot {
+            title: title.into(),
+            x_label: x_label.into(),
+            y_label: y_label.into(),
+            series,
+            x_range: None,
+            y_range: None,
+        }
+    }
+}
+
+/// Splits a polyline into the runs of points inside the window (so lines never leave the plot area).
+fn runs_inside(points: &[(f64, f64)], x: (f64, f64), y: (f64, f64)) -> Vec<Vec<(f64, f64)>> {
+    let mut out = vec![Vec::new()];
+    for &(px, py) in points {
+        if px.is_finite() && py.is_finite() && px >= x.0 && px <= x.1 && py >= y.0 && py <= y.1 {
+            out.last_mut().expect("never empty").push((px, py));
+        } else if !out.last().expect("never empty").is_empty() {
+            out.push(Vec::new());
+        }
+    }
+    out.retain(|r| !r.is_empty());
+    out
 }
 
 const FONT: &str = "sans-serif";
@@ -207,8 +244,8 @@ fn xy(p: &XyPlot, out: &mut String) -> DrawResult {
         y0 = y0.min(y);
         y1 = y1.max(y);
     }
-    let (x0, x1) = nice_range(x0, x1);
-    let (y0, y1) = nice_range(y0.min(0.0), y1);
+    let (x0, x1) = p.x_range.unwrap_or_else(|| nice_range(x0, x1));
+    let (y0, y1) = p.y_range.unwrap_or_else(|| nice_range(y0.min(0.0), y1));
     {
         let root = SVGBackend::with_string(out, (640, 420)).into_drawing_area();
         let mut chart = ChartBuilder::on(&root)
@@ -229,14 +266,16 @@ fn xy(p: &XyPlot, out: &mut String) -> DrawResult {
             .map_err(|e| e.to_string())?;
         for s in &p.series {
             let col = PALETTE[s.colour % PALETTE.len()];
-            let data: Vec<(f64, f64)> =
-                s.points.iter().copied().filter(|(x, y)| x.is_finite() && y.is_finite()).collect();
+            let runs = runs_inside(&s.points, (x0, x1), (y0, y1));
+            let data: Vec<(f64, f64)> = runs.iter().flatten().copied().collect();
             if matches!(s.style, Style::Line | Style::LinePoints) {
-                chart
-                    .draw_series(LineSeries::new(data.clone(), col.stroke_width(2)))
-                    .map_err(|e| e.to_string())?
-                    .label(s.name.clone())
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], col.stroke_width(2)));
+                for (k, run) in runs.into_iter().enumerate() {
+                    let a = chart.draw_series(LineSeries::new(run, col.stroke_width(2))).map_err(|e| e.to_string())?;
+                    if k == 0 {
+                        a.label(s.name.clone())
+                            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], col.stroke_width(2)));
+                    }
+                }
             }
             if matches!(s.style, Style::Points | Style::LinePoints) {
                 let ann = chart
@@ -247,7 +286,7 @@ fn xy(p: &XyPlot, out: &mut String) -> DrawResult {
                 }
             }
         }
-        if p.series.len() > 1 {
+        if p.series.len() > 1 && p.series.len() <= 16 {
             chart
                 .configure_series_labels()
                 .position(SeriesLabelPosition::UpperLeft)

@@ -2,7 +2,7 @@
 
 use super::{Source, MAX_PLANETS, S};
 use crate::error::Result;
-use crate::model::{Axis, Body, Damping, GearParams, Mesh, Planets};
+use crate::model::{Axis, Body, Damping, GearParams, Mesh, PlanetDamping, Planets};
 use serde::de::{self, MapAccess, Visitor};
 use serde::{Deserialize, Deserializer};
 use std::fmt;
@@ -32,6 +32,22 @@ pub struct GearSpec {
     /// Bodies removed from the model (only `ring` may be removed: the thesis's sun–planet test, 4.5).
     #[serde(default)]
     pub remove: Option<Vec<S<String>>>,
+    /// `ground` (the thesis's model, default) or `relative` (planet dampers on the pin deflections).
+    #[serde(default)]
+    pub planet_damping: Option<PlanetDampingSpec>,
+    /// Add the centrifugal preload's geometric stiffness on the planet pins (default false, as the thesis).
+    #[serde(default)]
+    pub centrifugal_preload: Option<bool>,
+}
+
+/// `planet_damping:` values.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum PlanetDampingSpec {
+    /// Ground-referenced (thesis).
+    Ground,
+    /// Relative to the carrier.
+    Relative,
 }
 
 /// `pressure_angle_deg: 20` or `{sun: 20, ring: 21}`.
@@ -428,6 +444,11 @@ impl GearSpec {
             sun_planet: self.mesh.sun_planet.check(src, "gear.mesh.sun_planet")?,
             ring_planet,
             remove_ring,
+            planet_damping: match self.planet_damping {
+                Some(PlanetDampingSpec::Relative) => PlanetDamping::Relative,
+                _ => PlanetDamping::Ground,
+            },
+            centrifugal_preload: self.centrifugal_preload.unwrap_or(false),
         };
         Ok(p)
     }

@@ -4,6 +4,7 @@
 
 pub(crate) mod analyses;
 mod gear;
+pub mod values;
 
 pub use analyses::{AnalysisSpec, OverSpec};
 pub use gear::GearSpec;

@@ -1,0 +1,329 @@
+//! `kind: campbell` — natural frequencies against carrier speed in the rotating frame with Coriolis and
+//! centripetal terms (thesis 3.4.1, 3.4.3, 4.8; figures 3-20, 3-21, 4-20). Modes are tracked across speed
+//! by their shapes (MAC), so crossing and veering branches keep their identity and colour; the report
+//! states which degenerate (translational) pairs split and by how much, and where excitation lines
+//! (carrier orders, mesh harmonics) cross a branch.
+
+use super::modal::type_colour;
+use super::{Analysis, Block, Output, RunCtx, Table};
+use crate::error::Result;
+use crate::model::modes::{self, Mode};
+use crate::model::{self, Frame};
+use crate::num;
+use crate::plot::{Plot, Series, Style, XyPlot};
+use crate::progress::Progress;
+use crate::spec::values::{check_grid, Grid};
+use crate::spec::{CheckCtx, S};
+use serde::Deserialize;
+use serde_json::json;
+
+/// `campbell` parameters.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Spec {
+    /// The carrier speeds (rpm), e.g. `{from: 0, to: 20000, points: 201}`.
+    pub speed_rpm: S<Grid>,
+    /// Keep the Coriolis term (default true).
+    #[serde(default)]
+    pub coriolis: Option<bool>,
+    /// Speeds at which the table lists every branch and its change from the first speed (added to the grid).
+    #[serde(default)]
+    pub table_speeds_rpm: Option<S<Vec<f64>>>,
+    /// Excitation lines.
+    #[serde(default)]
+    pub excitations: Option<ExcitationsSpec>,
+    /// A zoomed second plot.
+    #[serde(default)]
+    pub zoom: Option<ZoomSpec>,
+    /// Largest speed step used internally for tracking (default: the grid's own step, at most 100 rpm).
+    #[serde(default)]
+    pub max_step_rpm: Option<S<f64>>,
+    /// Frequencies at the first speed closer than this (relative) count as one group whose splitting is
+    /// reported (default 1e-6: exactly repeated modes; e.g. 0.01 for the test rig's 162.5/162.9 Hz pair).
+    #[serde(default)]
+    pub split_rel_tol: Option<S<f64>>,
+    /// Highest frequency shown in the full map (default: all branches).
+    #[serde(default)]
+    pub max_frequency_hz: Option<S<f64>>,
+}
+
+/// Excitation lines: multiples of the carrier rotation frequency and of the mesh frequency Z_ring·f_c.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ExcitationsSpec {
+    /// Carrier orders k: lines f = k·f_c.
+    #[serde(default)]
+    pub carrier_orders: Vec<f64>,
+    /// Mesh harmonics h: lines f = h·Z_ring·f_c (needs `ring_teeth`).
+    #[serde(default)]
+    pub mesh_harmonics: Vec<f64>,
+    /// Ring teeth Z_ring.
+    #[serde(default)]
+    pub ring_teeth: Option<S<u32>>,
+}
+
+/// `zoom: {speed_rpm: [a, b], frequency_hz: [lo, hi]}`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ZoomSpec {
+    /// Speed window.
+    pub speed_rpm: S<[f64; 2]>,
+    /// Frequency window.
+    pub frequency_hz: S<[f64; 2]>,
+}
+
+impl Spec {
+    fn grid(&self) -> Vec<f64> {
+        let mut g = self.speed_rpm.value.values();
+        if let Some(t) = &self.table_speeds_rpm {
+            g.extend(t.value.iter().copied());
+        }
+        g.sort_by(f64::total_cmp);
+        g.dedup_by(|a, b| (*a - *b).abs() <= 1e-9 * a.abs().max(1.0));
+        g
+    }
+    fn lines(&self) -> Vec<(String, f64)> {
+        let mut v = Vec::new();
+        if let Some(e) = &self.excitations {
+            for &k in &e.carrier_orders {
+                v.push((format!("{}× carrier", num::short(k)), k));
+            }
+            if let Some(z) = &e.ring_teeth {
+                for &h in &e.mesh_harmonics {
+                    v.push((format!("{}× mesh (Z_ring = {})", num::short(h), z.value), h * z.value as f64));
+                }
+            }
+        }
+        v
+    }
+}
+
+fn check_window(ctx: &CheckCtx, w: &S<[f64; 2]>, field: &str) -> Result<()> {
+    if !(w.value[0].is_finite() && w.value[1].is_finite() && w.value[0] < w.value[1]) {
+        return Err(ctx.error(w, field, format!("needs [low, high] with low < high, got [{}, {}]", w.value[0], w.value[1]), None));
+    }
+    Ok(())
+}
+
+impl Analysis for Spec {
+    fn check(&self, ctx: &CheckCtx) -> Result<()> {
+        check_grid(ctx, &self.speed_rpm, "speed_rpm", -1e6, 1e6, 200_000, "rpm")?;
+        if model::build(ctx.gear).anisotropic_central {
+            return Err(ctx.error(&self.speed_rpm, "speed_rpm", "anisotropic central bearings make the rotating-frame equations time-periodic, not time-invariant", Some("a Campbell diagram needs isotropic central bearings (`k`, `c`)".into())));
+        }
+        if let Some(t) = &self.table_speeds_rpm {
+            if let Some(x) = t.value.iter().find(|x| !x.is_finite() || x.abs() > 1e6) {
+                return Err(ctx.error(t, "table_speeds_rpm", format!("{x} is not a carrier speed in rpm"), None));
+            }
+        }
+        if let Some(e) = &self.excitations {
+            if !e.mesh_harmonics.is_empty() && e.ring_teeth.is_none() {
+                return Err(ctx.error(&self.speed_rpm, "excitations.ring_teeth", "mesh harmonics need the ring's number of teeth", Some("add `ring_teeth: 185` (mesh frequency = Z_ring × carrier frequency, ring fixed)".into())));
+            }
+            if let Some(z) = &e.ring_teeth {
+                if z.value == 0 {
+                    return Err(ctx.error(z, "excitations.ring_teeth", "must be at least 1", None));
+                }
+            }
+        }
+        if let Some(z) = &self.zoom {
+            check_window(ctx, &z.speed_rpm, "zoom.speed_rpm")?;
+            check_window(ctx, &z.frequency_hz, "zoom.frequency_hz")?;
+        }
+        if let Some(s) = &self.max_step_rpm {
+            if !(s.value > 0.0 && s.value.is_finite()) {
+                return Err(ctx.error(s, "max_step_rpm", "must be a positive speed step in rpm", None));
+            }
+        }
+        if let Some(t) = &self.split_rel_tol {
+            if !(t.value > 0.0 && t.value < 0.2) {
+                return Err(ctx.error(t, "split_rel_tol", format!("must be between 0 and 0.2, got {}", t.value), None));
+            }
+        }
+        if let Some(f) = &self.max_frequency_hz {
+            if !(f.value > 0.0 && f.value.is_finite()) {
+                return Err(ctx.error(f, "max_frequency_hz", "must be a positive frequency", None));
+            }
+        }
+        Ok(())
+    }
+
+    fn run(&self, ctx: &RunCtx) -> Result<Output> {
+        let m = model::build(ctx.gear);
+        let grid = self.grid();
+        let coriolis = self.coriolis.unwrap_or(true);
+        let default_step = match &self.speed_rpm.value {
+            Grid::Range { from, to, points } => ((to - from) / (*points as f64 - 1.0)).abs(),
+            Grid::List(_) => 100.0,
+        };
+        let step = self.max_step_rpm.as_ref().map(|s| s.value).unwrap_or(default_step.min(100.0));
+        let bar = Progress::new(grid.len(), "campbell");
+        let tracked = modes::sweep(&m, Frame::Rotating, &grid, coriolis, step, &|| bar.tick())?;
+        drop(bar);
+        let nb = tracked[0].len();
+        let freq = |b: usize| -> Vec<f64> { tracked.iter().map(|ms| ms[b].frequency_hz).collect() };
+        let first = &tracked[0];
+        let top = tracked.len() - 1;
+
+        // Degenerate groups at the first speed and how they split at the last.
+        let mut splits = Vec::new();
+        let mut b = 0;
+        let mut sorted: Vec<usize> = (0..nb).collect();
+        sorted.sort_by(|&i, &j| first[i].frequency_hz.total_cmp(&first[j].frequency_hz));
+        let tol = self.split_rel_tol.as_ref().map(|t| t.value).unwrap_or(1e-6);
+        while b < nb {
+            let lead = &first[sorted[b]];
+            let mut mult = 1;
+            while b + mult < nb && (first[sorted[b + mult]].frequency_hz - first[sorted[b + mult - 1]].frequency_hz).abs() <= tol * first[sorted[b + mult]].frequency_hz {
+                mult += 1;
+            }
+            if mult >= 2 && lead.frequency_hz > 0.0 {
+                let members: Vec<usize> = sorted[b..(b + mult).min(nb)].to_vec();
+                let at_top: Vec<f64> = members.iter().map(|&i| tracked[top][i].frequency_hz).collect();
+                let lo = at_top.iter().copied().fold(f64::INFINITY, f64::min);
+                let hi = at_top.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                splits.push((members, lead.frequency_hz, lead.kind, at_top, hi - lo));
+            }
+            b += mult;
+        }
+
+        let lines = self.lines();
+        let mut crossings = Vec::new();
+        for (name, order) in &lines {
+            for bi in 0..nb {
+                let f = freq(bi);
+                for k in 1..grid.len() {
+                    let line = |s: f64| order * s / 60.0;
+                    let (d0, d1) = (f[k - 1] - line(grid[k - 1]), f[k] - line(grid[k]));
+                    if f[k - 1] > 0.0 && f[k] > 0.0 && d0 != 0.0 && d0.signum() != d1.signum() {
+                        let t = d0 / (d0 - d1);
+                        let s = grid[k - 1] + t * (grid[k] - grid[k - 1]);
+                        crossings.push((name.clone(), bi, s, line(s)));
+                    }
+                }
+            }
+        }
+        crossings.sort_by(|a, b| a.2.total_cmp(&b.2));
+
+        let mut data = serde_json::Map::new();
+        data.insert("frame".into(), json!("rotating"));
+        data.insert("coriolis".into(), json!(coriolis));
+        data.insert("speeds_rpm".into(), json!(grid));
+        data.insert(
+            "branches".into(),
+            json!((0..nb).map(|b| json!({"type": first[b].kind, "frequency_hz_at_start": num::json(first[b].frequency_hz), "frequencies_hz": freq(b).into_iter().map(num::json).collect::<Vec<_>>()})).collect::<Vec<_>>()),
+        );
+        data.insert(
+            "splits".into(),
+            json!(splits.iter().map(|(mem, f0, kind, at_top, d)| json!({"branches": mem, "type": kind, "frequency_hz_at_start": f0, "frequencies_hz_at_top": at_top, "split_hz": d})).collect::<Vec<_>>()),
+        );
+        data.insert(
+            "crossings".into(),
+            json!(crossings.iter().map(|(n, b, s, f)| json!({"excitation": n, "branch": b, "speed_rpm": s, "frequency_hz": f})).collect::<Vec<_>>()),
+        );
+
+        let mut blocks = vec![Block::Text(format!(
+            "Rotating frame{}, {} speeds from {} to {} rpm; {} branches tracked by mode-shape correlation (MAC) with steps of at most {} rpm.",
+            if coriolis { " with Coriolis and centripetal terms" } else { " with centripetal terms only" },
+            grid.len(),
+            num::short(grid[0]),
+            num::short(grid[top]),
+            nb,
+            num::short(step)
+        ))];
+        let top_rpm = grid[top];
+        let split_rows: Vec<Vec<String>> = splits
+            .iter()
+            .map(|(mem, f0, kind, at_top, d)| {
+                let mut f = at_top.clone();
+                f.sort_by(f64::total_cmp);
+                vec![
+                    num::fixed(*f0, 1),
+                    kind.name().into(),
+                    mem.len().to_string(),
+                    f.iter().map(|x| num::fixed(*x, 1)).collect::<Vec<_>>().join(" / "),
+                    num::fixed(*d, 2),
+                ]
+            })
+            .collect();
+        if !split_rows.is_empty() {
+            let all_trans = splits.iter().all(|s| s.2 == modes::ModeType::Translational);
+            blocks.push(Block::Text(format!(
+                "{} groups of repeated (or, with split_rel_tol, close) frequencies at {} rpm; at {} rpm they split as listed{}.",
+                splits.len(),
+                num::short(grid[0]),
+                num::short(top_rpm),
+                if all_trans { " — every one of them a translational pair, as the thesis states (3.4.3)" } else { "" }
+            )));
+            blocks.push(Block::Table(Table {
+                caption: format!("Splitting of repeated modes between {} and {} rpm", num::short(grid[0]), num::short(top_rpm)),
+                columns: vec![format!("Frequency at {} rpm (Hz)", num::short(grid[0])), "Type".into(), "Modes in group".into(), format!("Frequencies at {} rpm (Hz)", num::short(top_rpm)), "Split (Hz)".into()],
+                rows: split_rows,
+            }));
+        }
+        if let Some(t) = &self.table_speeds_rpm {
+            let idx: Vec<usize> = t.value.iter().filter_map(|s| grid.iter().position(|g| (g - s).abs() <= 1e-9 * s.abs().max(1.0))).collect();
+            let mut columns = vec!["Branch".to_string(), "Type".into(), format!("At {} rpm (Hz)", num::short(grid[0]))];
+            for &i in &idx {
+                columns.push(format!("At {} rpm (Hz)", num::short(grid[i])));
+                columns.push("Change (%)".into());
+            }
+            let mut order: Vec<usize> = (0..nb).collect();
+            order.sort_by(|&a, &b| first[a].frequency_hz.total_cmp(&first[b].frequency_hz));
+            let rows = order
+                .iter()
+                .map(|&b| {
+                    let f0 = first[b].frequency_hz;
+                    let mut r = vec![(b + 1).to_string(), first[b].kind.name().into(), num::fixed(f0, 2)];
+                    for &i in &idx {
+                        let f = tracked[i][b].frequency_hz;
+                        r.push(num::fixed(f, 2));
+                        r.push(if f0 > 0.0 { num::fixed(100.0 * (f - f0) / f0, 3) } else { "—".into() });
+                    }
+                    r
+                })
+                .collect();
+            blocks.push(Block::Table(Table { caption: "Branches at selected speeds and their change from the first speed".into(), columns, rows }));
+            data.insert(
+                "table".into(),
+                json!(idx.iter().map(|&i| json!({"speed_rpm": grid[i], "frequencies_hz": (0..nb).map(|b| num::json(tracked[i][b].frequency_hz)).collect::<Vec<_>>()})).collect::<Vec<_>>()),
+            );
+        }
+        if !crossings.is_empty() {
+            blocks.push(Block::Table(Table {
+                caption: "Critical speeds: where an excitation line crosses a branch".into(),
+                columns: vec!["Excitation".into(), "Branch".into(), "Type".into(), "Speed (rpm)".into(), "Frequency (Hz)".into()],
+                rows: crossings.iter().map(|(n, b, s, f)| vec![n.clone(), (b + 1).to_string(), first[*b].kind.name().into(), num::fixed(*s, 1), num::fixed(*f, 2)]).collect(),
+            }));
+        }
+        let fmax = self.max_frequency_hz.as_ref().map(|f| f.value);
+        let mut plots = vec![Plot::Xy(self.map(&grid, &tracked, &lines, None, fmax))];
+        if let Some(z) = &self.zoom {
+            plots.push(Plot::Xy(self.map(&grid, &tracked, &lines, Some(z), fmax)));
+        }
+        blocks.push(Block::Figures { caption: "Campbell diagram: tracked branches coloured by mode type (blue rotational, red translational, green planet), excitation lines in brown".into(), plots });
+        Ok(Output { data, blocks })
+    }
+}
+
+impl Spec {
+    fn map(&self, grid: &[f64], tracked: &[Vec<Mode>], lines: &[(String, f64)], zoom: Option<&ZoomSpec>, fmax: Option<f64>) -> XyPlot {
+        let nb = tracked[0].len();
+        let mut series: Vec<Series> = (0..nb)
+            .map(|b| Series {
+                name: format!("branch {} ({})", b + 1, tracked[0][b].kind.name()),
+                colour: type_colour(tracked[0][b].kind),
+                points: grid.iter().zip(tracked).map(|(&s, ms)| (s, ms[b].frequency_hz)).collect(),
+                style: Style::Line,
+            })
+            .collect();
+        for (name, order) in lines {
+            series.push(Series { name: name.clone(), colour: 5, points: vec![(grid[0], order * grid[0] / 60.0), (grid[grid.len() - 1], order * grid[grid.len() - 1] / 60.0)], style: Style::Line });
+        }
+        let mut p = XyPlot::new(if zoom.is_some() { "Campbell diagram (zoom)" } else { "Campbell diagram" }, "Carrier speed (rpm)", "Frequency (Hz)", series);
+        p.x_range = Some(zoom.map(|z| (z.speed_rpm.value[0], z.speed_rpm.value[1])).unwrap_or((grid[0], grid[grid.len() - 1])));
+        let top = tracked.iter().flatten().fold(0.0f64, |a, m| a.max(m.frequency_hz));
+        p.y_range = Some(zoom.map(|z| (z.frequency_hz.value[0], z.frequency_hz.value[1])).unwrap_or((0.0, fmax.unwrap_or(top * 1.05).max(1e-9))));
+        p
+    }
+}

@@ -1,0 +1,201 @@
+//! `kind: frf` — receptances (displacement per unit force) between chosen coordinates over a frequency
+//! range, at one or more carrier speeds (thesis 4.8, figures 4-16…4-19), magnitude in dB re 1 m/N and
+//! phase, with the resonance peaks listed. Viscous damping, Coriolis (Ω·G) and hysteretic loss factors all
+//! enter the dynamic stiffness K − ω²M + iω·C + i·K_h.
+
+use super::modal::{check_frame_speed, FrameSpec};
+use super::{Analysis, Block, Output, RunCtx, Table};
+use crate::error::Result;
+use crate::model::{self, Frame};
+use crate::num;
+use crate::numerics::{self, C64};
+use crate::plot::{Plot, Series, Style, XyPlot};
+use crate::progress::Progress;
+use crate::spec::values::{check_grid, CoordSpec, Grid};
+use crate::spec::{CheckCtx, S};
+use serde::Deserialize;
+use serde_json::json;
+
+/// `frf` parameters.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Spec {
+    /// `rotating` (default) or `fixed`.
+    #[serde(default)]
+    pub frame: Option<S<FrameSpec>>,
+    /// Carrier speeds, rpm (default [0]).
+    #[serde(default)]
+    pub speeds_rpm: Option<S<Grid>>,
+    /// Frequencies, Hz, e.g. `{from: 1, to: 400, points: 800}`.
+    pub frequency_hz: S<Grid>,
+    /// Point receptances: each coordinate excited and measured at itself.
+    #[serde(default)]
+    pub points: Vec<CoordSpec>,
+    /// Transfer receptances.
+    #[serde(default)]
+    pub transfers: Vec<TransferSpec>,
+    /// Keep the Coriolis term (default true).
+    #[serde(default)]
+    pub coriolis: Option<bool>,
+    /// Minimum prominence of a listed peak, dB (default 1).
+    #[serde(default)]
+    pub peak_prominence_db: Option<S<f64>>,
+}
+
+/// A transfer receptance.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TransferSpec {
+    /// Where the displacement is taken.
+    pub response: CoordSpec,
+    /// Where the unit force acts.
+    pub excitation: CoordSpec,
+}
+
+impl Spec {
+    fn frame(&self) -> Frame {
+        self.frame.as_ref().map(|f| f.value.frame()).unwrap_or(Frame::Rotating)
+    }
+    fn speeds(&self) -> Vec<f64> {
+        self.speeds_rpm.as_ref().map(|g| g.value.values()).unwrap_or_else(|| vec![0.0])
+    }
+    /// (response, excitation) DOF indices and labels.
+    fn curves(&self, ctx_gear: &crate::model::GearParams) -> Vec<(usize, usize, String)> {
+        let m = model::build(ctx_gear);
+        let idx = |c: &CoordSpec| c.index(&m);
+        let mut v = Vec::new();
+        for p in &self.points {
+            if let Some(i) = idx(p) {
+                v.push((i, i, m.dofs[i].label()));
+            }
+        }
+        for t in &self.transfers {
+            if let (Some(r), Some(e)) = (idx(&t.response), idx(&t.excitation)) {
+                v.push((r, e, format!("{} / {}", m.dofs[r].label(), m.dofs[e].label())));
+            }
+        }
+        v
+    }
+}
+
+/// Peaks of a magnitude curve (dB): local maxima at least `prominence` dB above the lowest point between
+/// them and the next higher curve point on each side, refined by a parabola through three points.
+pub fn peaks(f: &[f64], db: &[f64], prominence: f64) -> Vec<(f64, f64)> {
+    let mut out = Vec::new();
+    for i in 1..db.len().saturating_sub(1) {
+        if !(db[i] > db[i - 1] && db[i] >= db[i + 1]) {
+            continue;
+        }
+        let left = db[..i].iter().rev().take_while(|&&x| x <= db[i]).fold(db[i], |a, &x| a.min(x));
+        let right = db[i + 1..].iter().take_while(|&&x| x <= db[i]).fold(db[i], |a, &x| a.min(x));
+        if db[i] - left.max(right) < prominence {
+            continue;
+        }
+        let (a, b, c) = (db[i - 1], db[i], db[i + 1]);
+        let den = a - 2.0 * b + c;
+        let t = if den != 0.0 { (0.5 * (a - c) / den).clamp(-0.5, 0.5) } else { 0.0 };
+        let h = f[i + 1] - f[i];
+        out.push((f[i] + t * h, b - 0.25 * (a - c) * t));
+    }
+    out
+}
+
+impl Analysis for Spec {
+    fn check(&self, ctx: &CheckCtx) -> Result<()> {
+        let frame = self.frame();
+        if let Some(s) = &self.speeds_rpm {
+            check_grid(ctx, s, "speeds_rpm", -1e6, 1e6, 100, "rpm")?;
+            for v in s.value.values() {
+                let sp = serde_saphyr::Spanned { value: v, referenced: s.referenced, defined: s.defined };
+                check_frame_speed(ctx, frame, Some(&sp))?;
+            }
+        }
+        check_grid(ctx, &self.frequency_hz, "frequency_hz", 0.0, 1e7, 100_000, "Hz")?;
+        let m = model::build(ctx.gear);
+        for (i, p) in self.points.iter().enumerate() {
+            p.resolve(ctx, &m, &format!("points[{i}]"))?;
+        }
+        for (i, t) in self.transfers.iter().enumerate() {
+            t.response.resolve(ctx, &m, &format!("transfers[{i}].response"))?;
+            t.excitation.resolve(ctx, &m, &format!("transfers[{i}].excitation"))?;
+        }
+        if self.points.is_empty() && self.transfers.is_empty() {
+            return Err(ctx.error(&self.frequency_hz, "points", "no receptance asked for", Some("list `points: [{body: sun, dir: x}]` or `transfers: [{response: …, excitation: …}]`".into())));
+        }
+        Ok(())
+    }
+
+    fn run(&self, ctx: &RunCtx) -> Result<Output> {
+        let m = model::build(ctx.gear);
+        let frame = self.frame();
+        let speeds = self.speeds();
+        let freqs = self.frequency_hz.value.values();
+        let curves = self.curves(ctx.gear);
+        let inputs: Vec<usize> = {
+            let mut v: Vec<usize> = curves.iter().map(|c| c.1).collect();
+            v.sort_unstable();
+            v.dedup();
+            v
+        };
+        let prom = self.peak_prominence_db.as_ref().map(|p| p.value).unwrap_or(1.0);
+        let bar = Progress::new(speeds.len() * freqs.len(), "frf");
+        // h[speed][curve][frequency]
+        let mut h: Vec<Vec<Vec<C64>>> = Vec::new();
+        for &rpm in &speeds {
+            let sys = m.system(frame, rpm * std::f64::consts::TAU / 60.0, self.coriolis.unwrap_or(true));
+            let cols: Vec<Vec<Vec<C64>>> = {
+                use rayon::prelude::*;
+                freqs
+                    .par_iter()
+                    .map(|&f| {
+                        let r = numerics::receptance(&sys, f * std::f64::consts::TAU, &inputs);
+                        bar.tick();
+                        r
+                    })
+                    .collect::<Result<_>>()?
+            };
+            h.push(curves.iter().map(|(r, e, _)| {
+                let j = inputs.iter().position(|i| i == e).expect("input listed");
+                cols.iter().map(|c| c[j][*r]).collect()
+            }).collect());
+        }
+        drop(bar);
+        let db = |c: C64| 20.0 * c.norm().max(1e-300).log10();
+        let mut data = serde_json::Map::new();
+        data.insert("frame".into(), json!(frame.name()));
+        data.insert("speeds_rpm".into(), json!(speeds));
+        data.insert("frequencies_hz".into(), json!(freqs));
+        let mut json_curves = Vec::new();
+        let mut rows = Vec::new();
+        let mut plots = Vec::new();
+        for (ci, (_, _, label)) in curves.iter().enumerate() {
+            let mut per_speed = Vec::new();
+            let mut series = Vec::new();
+            for (si, &rpm) in speeds.iter().enumerate() {
+                let mags: Vec<f64> = h[si][ci].iter().map(|&c| db(c)).collect();
+                let phase: Vec<f64> = h[si][ci].iter().map(|c| num::json(c.arg().to_degrees())).collect();
+                let pk = peaks(&freqs, &mags, prom);
+                rows.push(vec![label.clone(), num::short(rpm), pk.iter().map(|p| num::fixed(p.0, 2)).collect::<Vec<_>>().join(", ")]);
+                per_speed.push(json!({"speed_rpm": rpm, "peaks_hz": pk.iter().map(|p| p.0).collect::<Vec<_>>(), "peaks_db": pk.iter().map(|p| p.1).collect::<Vec<_>>(), "magnitude_db": mags.iter().map(|&x| num::json(x)).collect::<Vec<_>>(), "phase_deg": phase}));
+                series.push(Series { name: format!("{} rpm", num::short(rpm)), colour: si, points: freqs.iter().copied().zip(mags).collect(), style: Style::Line });
+            }
+            json_curves.push(json!({"label": label, "speeds": per_speed}));
+            plots.push(Plot::Xy(XyPlot::new(format!("Receptance {label}"), "Frequency (Hz)", "Receptance (dB re 1 m/N)", series)));
+        }
+        data.insert("curves".into(), json!(json_curves));
+        let blocks = vec![
+            Block::Text(format!(
+                "Receptances H = x/F from the dynamic stiffness K − ω²M + iωC + iK_h in the {} frame{}; {} frequencies from {} to {} Hz. Peaks are local maxima at least {} dB prominent, refined by a parabola.",
+                frame.name(),
+                if frame == Frame::Rotating { " (Coriolis, damping cross and centripetal terms at each speed)" } else { "" },
+                freqs.len(),
+                num::short(freqs[0]),
+                num::short(freqs[freqs.len() - 1]),
+                num::short(prom)
+            )),
+            Block::Table(Table { caption: "Receptance peaks".into(), columns: vec!["Receptance".into(), "Speed (rpm)".into(), "Peaks (Hz)".into()], rows }),
+            Block::Figures { caption: "Receptance magnitude, one colour per carrier speed (cf. thesis figures 4-16 to 4-19)".into(), plots },
+        ];
+        Ok(Output { data, blocks })
+    }
+}

@@ -1,0 +1,173 @@
+//! `kind: pole_map` — the damped poles in the s-plane at several carrier speeds (thesis 4.9, figure 4-21),
+//! with every right-half-plane pole flagged and classified (real divergence or oscillatory flutter, and
+//! which mode it belongs to), and a stability summary: the threshold speeds found by bisection.
+//!
+//! The thesis claims stability up to 2000 rpm. In its own model that is false: the rigid-body mode becomes
+//! a real divergent pole s ≈ +0.3·Ω for every Ω > 0 (the −Ω²·m_p centripetal term acts on a mode with no
+//! stiffness). The report shows and explains it; `gear.centrifugal_preload: true` removes it.
+
+use super::{Analysis, Block, Output, RunCtx, Table};
+use crate::error::Result;
+use crate::model::modes::{self, Mode, ModeType};
+use crate::model::{self, Frame, GearModel};
+use crate::num;
+use crate::plot::{Plot, Series, Style, XyPlot};
+use crate::spec::values::{check_grid, Grid};
+use crate::spec::{CheckCtx, S};
+use serde::Deserialize;
+use serde_json::json;
+
+/// `pole_map` parameters.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Spec {
+    /// Carrier speeds, rpm.
+    pub speeds_rpm: S<Grid>,
+    /// Keep the Coriolis term (default true).
+    #[serde(default)]
+    pub coriolis: Option<bool>,
+    /// Search for threshold speeds up to this speed (default twice the highest listed speed).
+    #[serde(default)]
+    pub search_to_rpm: Option<S<f64>>,
+    /// Scan step of the threshold search, rpm (default 10; refined by bisection to 0.01 rpm).
+    #[serde(default)]
+    pub search_step_rpm: Option<S<f64>>,
+}
+
+/// Growth rates below this fraction of the largest |s| count as zero (rounding of a double zero pole).
+const REL_ZERO: f64 = 1e-7;
+
+fn rad_s(rpm: f64) -> f64 {
+    rpm * std::f64::consts::TAU / 60.0
+}
+
+fn modes_at(m: &GearModel, rpm: f64, coriolis: bool) -> Result<Vec<Mode>> {
+    Ok(modes::solve(m, &m.system(Frame::Rotating, rad_s(rpm), coriolis), 1e-6)?.0)
+}
+
+/// Right-half-plane modes: (is_real, growth rate Re(s), the mode).
+fn unstable(modes: &[Mode]) -> Vec<&Mode> {
+    let scale = modes.iter().fold(1.0f64, |a, m| a.max(m.pole.norm()));
+    modes.iter().filter(|m| m.pole.re > REL_ZERO * scale).collect()
+}
+
+/// The first speed in (from, to] at which `bad` holds, by a scan with `step` and bisection to 0.01 rpm.
+fn threshold(from: f64, to: f64, step: f64, bad: &dyn Fn(f64) -> Result<bool>) -> Result<Option<f64>> {
+    let mut lo = from;
+    let mut s = from;
+    while s < to {
+        let next = (s + step).min(to);
+        if bad(next)? {
+            let mut hi = next;
+            while hi - lo > 0.01 {
+                let mid = 0.5 * (lo + hi);
+                if bad(mid)? {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            return Ok(Some(hi));
+        }
+        lo = next;
+        s = next;
+    }
+    Ok(None)
+}
+
+impl Analysis for Spec {
+    fn check(&self, ctx: &CheckCtx) -> Result<()> {
+        check_grid(ctx, &self.speeds_rpm, "speeds_rpm", 0.0, 1e6, 1000, "rpm")?;
+        if model::build(ctx.gear).anisotropic_central {
+            return Err(ctx.error(&self.speeds_rpm, "speeds_rpm", "anisotropic central bearings make the rotating-frame equations time-periodic", Some("use isotropic bearings in the rotating frame".into())));
+        }
+        for (v, f) in [(&self.search_to_rpm, "search_to_rpm"), (&self.search_step_rpm, "search_step_rpm")] {
+            if let Some(v) = v {
+                if !(v.value > 0.0 && v.value <= 1e6) {
+                    return Err(ctx.error(v, f, format!("must be a positive speed up to 1e6 rpm, got {}", v.value), None));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn run(&self, ctx: &RunCtx) -> Result<Output> {
+        let m = model::build(ctx.gear);
+        let coriolis = self.coriolis.unwrap_or(true);
+        let speeds = self.speeds_rpm.value.values();
+        let per_speed: Vec<Vec<Mode>> = speeds.iter().map(|&s| modes_at(&m, s, coriolis)).collect::<Result<_>>()?;
+        let all_poles = |rpm: f64| -> Result<Vec<num_complex::Complex<f64>>> {
+            let mut p: Vec<_> = crate::numerics::state_space(&m.system(Frame::Rotating, rad_s(rpm), coriolis))?.into_iter().map(|p| p.s).collect();
+            p.sort_by(|a, b| a.im.total_cmp(&b.im).then(a.re.total_cmp(&b.re)));
+            Ok(p)
+        };
+        let poles: Vec<Vec<[f64; 2]>> = speeds.iter().map(|&s| all_poles(s).map(|v| v.iter().map(|c| [num::json(c.re), num::json(c.im)]).collect())).collect::<Result<_>>()?;
+
+        // Flag and classify right-half-plane poles.
+        let mut flagged = Vec::new();
+        for (k, ms) in per_speed.iter().enumerate() {
+            for md in unstable(ms) {
+                let kind = if md.real_pair { "divergence (real pole)" } else { "flutter (oscillatory)" };
+                flagged.push((speeds[k], md.pole, kind, md.kind, md.frequency_hz));
+            }
+        }
+        let top = speeds.iter().copied().fold(0.0f64, f64::max);
+        let to = self.search_to_rpm.as_ref().map(|s| s.value).unwrap_or((2.0 * top).max(1.0));
+        let step = self.search_step_rpm.as_ref().map(|s| s.value).unwrap_or(10.0);
+        let oscillatory = threshold(0.0, to, step, &|s| Ok(unstable(&modes_at(&m, s, coriolis)?).iter().any(|md| !md.real_pair)))?;
+        let divergence = threshold(0.0, to, step, &|s| Ok(unstable(&modes_at(&m, s, coriolis)?).iter().any(|md| md.real_pair)))?;
+
+        let mut data = serde_json::Map::new();
+        data.insert("frame".into(), json!("rotating"));
+        data.insert("speeds_rpm".into(), json!(speeds));
+        data.insert("poles".into(), json!(poles));
+        data.insert(
+            "unstable".into(),
+            json!(flagged.iter().map(|(s, p, k, t, f)| json!({"speed_rpm": s, "pole": [p.re, p.im], "kind": k, "mode_type": t, "frequency_hz": f})).collect::<Vec<_>>()),
+        );
+        data.insert("stability".into(), json!({"search_to_rpm": to, "first_oscillatory_instability_rpm": oscillatory, "first_divergence_rpm": divergence}));
+
+        let mut blocks = vec![Block::Text(format!(
+            "Poles s of the rotating-frame equations{} at {} speeds. A pole with Re(s) > 0 grows: a real one is a divergence, a complex one a flutter-type instability.",
+            if coriolis { " with Coriolis, damping cross and centripetal terms" } else { "" },
+            speeds.len()
+        ))];
+        let mut summary = match oscillatory {
+            Some(s) => format!("The first oscillatory pole crosses into the right half-plane at {} rpm (bisection to 0.01 rpm).", num::fixed(s, 1)),
+            None => format!("No oscillatory pole crosses into the right half-plane up to {} rpm.", num::short(to)),
+        };
+        match divergence {
+            Some(s) if s < step => summary.push_str(&format!(" A real pole is positive at every speed above 0 rpm: a divergence (resolved down to {} rpm, where its growth rate reaches the numerical resolution).", num::sig(s, 2))),
+            Some(s) => summary.push_str(&format!(" A real divergent pole appears at {} rpm.", num::fixed(s, 1))),
+            None => summary.push_str(&format!(" No real pole becomes positive up to {} rpm.", num::short(to))),
+        }
+        blocks.push(Block::Text(summary));
+        let rigid: Vec<_> = flagged.iter().filter(|f| f.2.starts_with("divergence") && f.3 == ModeType::Rotational && f.0 > 0.0).collect();
+        if !rigid.is_empty() {
+            let ratios: Vec<String> = rigid.iter().map(|f| format!("s = +{} s⁻¹ at {} rpm ({}·Ω)", num::sig(f.1.re, 3), num::short(f.0), num::fixed(f.1.re / rad_s(f.0), 3))).collect();
+            blocks.push(Block::Text(format!(
+                "The divergent pole belongs to the rigid-body rotational mode: {}. Its cause is the centripetal term −Ω²·m_p acting on the planets' tangential motion, which this mode carries with no restoring stiffness (no torsional support on carrier and sun). This contradicts the thesis's statement (section 4.9) that the system is stable up to 2000 rpm. Physically it is an artefact: the centrifugal preload m_p·Ω²·r_c of the planet pins turns with the carrier and cancels it. Set `gear.centrifugal_preload: true` to include that geometric stiffness, under which this pole vanishes (the relative planet-damping model alone, `gear.planet_damping: relative`, does not remove it).",
+                ratios.join("; ")
+            )));
+        }
+        if !flagged.is_empty() {
+            blocks.push(Block::Table(Table {
+                caption: "Right-half-plane poles at the listed speeds".into(),
+                columns: vec!["Speed (rpm)".into(), "Re(s) (1/s)".into(), "Im(s) (rad/s)".into(), "Instability".into(), "Mode type".into()],
+                rows: flagged.iter().map(|(s, p, k, t, _)| vec![num::short(*s), num::sig(p.re, 4), num::fixed(p.im, 2), k.to_string(), t.name().into()]).collect(),
+            }));
+        }
+        let series: Vec<Series> = speeds
+            .iter()
+            .zip(&poles)
+            .enumerate()
+            .map(|(k, (s, p))| Series { name: format!("{} rpm", num::short(*s)), colour: k, points: p.iter().filter(|q| q[1] >= 0.0).map(|q| (q[0], q[1])).collect(), style: Style::Points })
+            .collect();
+        let mut zoom = XyPlot::new("Poles near the imaginary axis", "Re(s) (1/s)", "Im(s) (rad/s)", series.clone());
+        let reach = flagged.iter().fold(30.0f64, |a, f| a.max(1.2 * f.1.re));
+        zoom.x_range = Some((-reach, reach));
+        let full = XyPlot::new("Poles in the s-plane (upper half)", "Re(s) (1/s)", "Im(s) (rad/s)", series);
+        blocks.push(Block::Figures { caption: "Pole maps: all poles with Im(s) ≥ 0, one colour per carrier speed (cf. thesis figure 4-21)".into(), plots: vec![Plot::Xy(full), Plot::Xy(zoom)] });
+        Ok(Output { data, blocks })
+    }
+}

@@ -1,0 +1,162 @@
+//! Speed-dependent analyses against the thesis's statements (chapter 3.4, 4.7–4.9) and
+//! `shared/notes/conventions.md`, on the shipped specs `campbell-four-planet` and `test-rig-speed`.
+
+use gearlab::model::modes::{self, ModeType};
+use gearlab::model::{self, Frame};
+use serde_json::Value;
+use std::path::Path;
+
+fn run(spec: &Path) -> Value {
+    let plan = gearlab::plan(spec).expect("valid spec");
+    let r = gearlab::execute(&plan);
+    for a in &r.analyses {
+        assert!(a.result.is_ok(), "{}: {:?}", a.id, a.result.as_ref().err());
+    }
+    r.results_json()
+}
+
+fn analysis(r: &Value, id: &str) -> Value {
+    r["analyses"].as_array().unwrap().iter().find(|a| a["id"] == id).unwrap().clone()
+}
+
+fn f64s(v: &Value) -> Vec<f64> {
+    v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
+}
+
+/// A copy of a shipped spec with one line added after the `mesh:` line of the gear.
+fn variant(spec: &str, extra: &str) -> tempfile::TempDir {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(format!("specs/{spec}.yaml")).unwrap();
+    let text = text.replacen("\n  mesh:", &format!("\n  {extra}\n  mesh:"), 1);
+    std::fs::write(dir.path().join("spec.yaml"), text).unwrap();
+    dir
+}
+
+#[test]
+fn four_planet_campbell_splits_every_translational_pair_and_nothing_else() {
+    let r = run(Path::new("specs/campbell-four-planet.yaml"));
+    let c = analysis(&r, "campbell");
+    let splits = c["splits"].as_array().unwrap();
+    // Lin & Parker N = 4: six translational pairs; the planet modes have multiplicity N − 3 = 1.
+    assert_eq!(splits.len(), 6);
+    assert!(splits.iter().all(|s| s["type"] == "translational"));
+    // Section 3.4.3 / figure 3-21: 727.3 Hz becomes 711.9 and 742.6 Hz at 1000 rpm.
+    let table = c["table"].as_array().unwrap();
+    let at = |rpm: f64| {
+        table.iter().find(|t| t["speed_rpm"].as_f64().unwrap() == rpm).map(|t| f64s(&t["frequencies_hz"])).unwrap()
+    };
+    let f1000 = at(1000.0);
+    let b = splits[0]["branches"].as_array().unwrap().iter().map(|x| x.as_u64().unwrap() as usize).collect::<Vec<_>>();
+    assert!((splits[0]["frequency_hz_at_start"].as_f64().unwrap() - 727.3).abs() < 0.05);
+    let mut pair = [f1000[b[0]], f1000[b[1]]];
+    pair.sort_by(f64::total_cmp);
+    assert!((pair[0] - 711.9).abs() < 0.05 && (pair[1] - 742.6).abs() < 0.05, "{pair:?}");
+    // Rotational and planet modes do not split and change only slightly: at most about 0.02 % at
+    // 2000 rpm, 0.13 % at 5000 rpm and 2 % at 20000 rpm (the numbers the report states).
+    let branches = c["branches"].as_array().unwrap();
+    for (rpm, bound) in [(2000.0, 0.025), (5000.0, 0.135), (20000.0, 2.05)] {
+        let f = at(rpm);
+        let worst = branches
+            .iter()
+            .enumerate()
+            .filter(|(_, br)| br["type"] != "translational" && br["frequency_hz_at_start"].as_f64().unwrap() > 0.0)
+            .map(|(i, br)| {
+                100.0
+                    * ((f[i] - br["frequency_hz_at_start"].as_f64().unwrap())
+                        / br["frequency_hz_at_start"].as_f64().unwrap())
+                    .abs()
+            })
+            .fold(0.0f64, f64::max);
+        assert!(worst < bound && worst > 0.5 * bound, "{rpm} rpm: largest change {worst} %");
+    }
+}
+
+#[test]
+fn test_rig_statements_of_chapter_4() {
+    let r = run(Path::new("specs/test-rig-speed.yaml"));
+    // At 0 rpm the rotating frame equals the fixed frame (to 1e-9 relative).
+    let frames = analysis(&r, "frames");
+    for m in frames["modes"].as_array().unwrap() {
+        let f0 = m["fixed_hz"].as_f64().unwrap();
+        let rot0 = m["rotating"][0]["frequency_hz"].as_f64().unwrap();
+        assert!((f0 - rot0).abs() <= 1e-9 * f0.max(1.0), "{f0} vs {rot0}");
+    }
+    // The 162.5/162.9 Hz pair splits apart with speed (figure 4-20).
+    let camp = analysis(&r, "campbell-zoom");
+    let s = &camp["splits"].as_array().unwrap()[0];
+    assert!((s["frequency_hz_at_start"].as_f64().unwrap() - 162.5).abs() < 0.05);
+    assert!(s["split_hz"].as_f64().unwrap() > 10.0);
+    // Sun receptance (figures 4-18): the peak near 105.7 Hz moves down by about 4–5 Hz at 500 rpm and the
+    // one near 113.7 Hz moves up.
+    let frf = analysis(&r, "receptances");
+    let sun = frf["curves"].as_array().unwrap().iter().find(|c| c["label"] == "sun.x").unwrap();
+    let peaks = |k: usize| f64s(&sun["speeds"][k]["peaks_hz"]);
+    let near = |p: &[f64], f: f64| p.iter().copied().min_by(|a, b| (a - f).abs().total_cmp(&(b - f).abs())).unwrap();
+    let (a0, b0) = (near(&peaks(0), 105.7), near(&peaks(0), 113.7));
+    let (a1, b1) = (near(&peaks(1), 101.0), near(&peaks(1), 118.0));
+    assert!((a0 - 105.7).abs() < 1.0 && (b0 - 113.7).abs() < 0.5, "{a0} {b0}");
+    assert!(a0 - a1 > 3.5 && a0 - a1 < 5.5, "moved down by {}", a0 - a1);
+    assert!(b1 > b0 + 1.0, "{b0} → {b1}");
+    // Modal damping of the modes above 900 Hz is constant with speed to 1 % (figure 4-14).
+    let damping = analysis(&r, "damping");
+    for m in damping["modes"].as_array().unwrap() {
+        if m["frequency_hz_at_0"].as_f64().unwrap() > 900.0 {
+            let z = f64s(&m["damping_ratio"]);
+            for x in &z {
+                assert!((x - z[0]).abs() <= 0.01 * z[0], "{z:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn the_thesis_stability_claim_is_false_in_its_own_model() {
+    // conventions.md: the rigid-body mode becomes a real divergent pole s ≈ +0.3·Ω for every Ω > 0
+    // (+17.6 s⁻¹ at 500 rpm, +60.2 at 2000), all oscillatory poles stay stable to 2000 rpm, and the first
+    // oscillatory crossing is near 2840 rpm.
+    let r = run(Path::new("specs/test-rig-speed.yaml"));
+    let p = analysis(&r, "poles");
+    let unstable = p["unstable"].as_array().unwrap();
+    let speeds: Vec<f64> = unstable.iter().map(|u| u["speed_rpm"].as_f64().unwrap()).collect();
+    assert_eq!(speeds, vec![500.0, 1000.0, 1500.0, 2000.0]);
+    for u in unstable {
+        assert_eq!(u["kind"], "divergence (real pole)");
+        assert_eq!(u["mode_type"], "rotational");
+        let om = u["speed_rpm"].as_f64().unwrap() * std::f64::consts::TAU / 60.0;
+        let re = u["pole"][0].as_f64().unwrap();
+        assert!(re / om > 0.25 && re / om < 0.36, "{re} at {om}");
+        assert_eq!(u["pole"][1].as_f64().unwrap(), 0.0);
+    }
+    assert!((unstable[0]["pole"][0].as_f64().unwrap() - 17.6).abs() < 0.05);
+    assert!((unstable[3]["pole"][0].as_f64().unwrap() - 60.2).abs() < 0.05);
+    let st = &p["stability"];
+    let osc = st["first_oscillatory_instability_rpm"].as_f64().unwrap();
+    assert!((osc - 2840.0).abs() < 10.0, "{osc}");
+    assert!(st["first_divergence_rpm"].as_f64().unwrap() < 10.0);
+    // With the centrifugal preload of the pins the divergence disappears over the listed speeds.
+    let dir = variant("test-rig-speed", "centrifugal_preload: true");
+    let r = run(&dir.path().join("spec.yaml"));
+    let p = analysis(&r, "poles");
+    assert!(p["unstable"].as_array().unwrap().is_empty(), "{}", p["unstable"]);
+    assert!(p["stability"]["first_divergence_rpm"].as_f64().unwrap() > 2000.0);
+}
+
+#[test]
+fn crossing_branches_keep_their_identity() {
+    // In the two-planet test rig the rotational branch from 34.7 Hz and the translational one from 44.0 Hz
+    // cross below 2000 rpm; the 180° symmetry decouples them at every speed, so a correct tracker keeps
+    // each branch's type all the way through.
+    let plan = gearlab::plan(Path::new("specs/test-rig-speed.yaml")).unwrap();
+    let m = model::build(&plan.gear);
+    let speeds: Vec<f64> = (0..=80).map(|i| 25.0 * i as f64).collect();
+    let tracked = modes::sweep(&m, Frame::Rotating, &speeds, true, 25.0, &|| {}).unwrap();
+    let find = |f: f64| tracked[0].iter().position(|md| (md.frequency_hz - f).abs() < 0.1).unwrap();
+    let (rot, tra) = (find(34.67), find(44.05));
+    for (k, ms) in tracked.iter().enumerate() {
+        assert_eq!(ms[rot].kind, ModeType::Rotational, "{} rpm", speeds[k]);
+        assert_eq!(ms[tra].kind, ModeType::Translational, "{} rpm", speeds[k]);
+    }
+    let last = tracked.last().unwrap();
+    assert!(tracked[0][rot].frequency_hz < tracked[0][tra].frequency_hz);
+    assert!(last[rot].frequency_hz > last[tra].frequency_hz, "the branches cross");
+}
