@@ -64,8 +64,9 @@ impl Analysis for Spec {
             .enumerate()
             .map(|(i, &b)| {
                 let mut r = vec![(i + 1).to_string(), num::fixed(first[b].frequency_hz, 2), first[b].kind.name().into()];
-                for s in 0..speeds.len() {
-                    let md = &tracked[s][b];
+                for ms in &tracked {
+                    let md = &ms[b];
+
                     r.push(if md.real_pair && md.damping_ratio < 0.0 { "divergent".into() } else { num::fixed(md.damping_ratio, 5) });
                 }
                 r

@@ -86,7 +86,7 @@ pub fn check_grid(
         Err(ctx.error(g, field, msg, Some(format!("a list like [0, 500, 1000] or a range like {{from: 0, to: 2000, points: 201}}, in {unit}, from {lo} to {hi}"))))
     };
     if let Grid::Range { from, to, points } = &g.value {
-        if !(from < to) || *points < 2 {
+        if from >= to || from.is_nan() || to.is_nan() || *points < 2 {
             return bad(format!(
                 "a range needs from < to and at least 2 points (got from {from}, to {to}, points {points})"
             ));
