@@ -246,7 +246,7 @@ pub fn check(source: Source, spec: SpecFile) -> Result<Plan> {
         let Some(params) = a.params else {
             let kinds = crate::analysis::KIND_NAMES.join(", ");
             let hint = match closest(&a.kind.value, crate::analysis::KIND_NAMES.iter().copied()) {
-                Some(h) => format!("{h} kinds: {kinds}"),
+                Some(h) => h,
                 None => format!("kinds: {kinds}"),
             };
             return Err(source.error(
