@@ -166,6 +166,9 @@ impl Analysis for Spec {
         let mut zoom = XyPlot::new("Poles near the imaginary axis", "Re(s) (1/s)", "Im(s) (rad/s)", series.clone());
         let reach = flagged.iter().fold(30.0f64, |a, f| a.max(1.2 * f.1.re));
         zoom.x_range = Some((-reach, reach));
+        let mut ims: Vec<f64> = poles.iter().flatten().map(|q| q[1]).filter(|&im| im > 0.0).collect();
+        ims.sort_by(f64::total_cmp);
+        zoom.y_range = Some((0.0, ims.get(ims.len() / 2).copied().unwrap_or(1.0) * 1.2));
         let full = XyPlot::new("Poles in the s-plane (upper half)", "Re(s) (1/s)", "Im(s) (rad/s)", series);
         blocks.push(Block::Figures { caption: "Pole maps: all poles with Im(s) ≥ 0, one colour per carrier speed (cf. thesis figure 4-21)".into(), plots: vec![Plot::Xy(full), Plot::Xy(zoom)] });
         Ok(Output { data, blocks })

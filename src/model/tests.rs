@@ -219,3 +219,23 @@ fn tracker_follows_shapes_through_a_crossing() {
         assert!((prev[0].frequency_hz - fa).abs() < 1e-12);
     }
 }
+
+#[test]
+fn hysteretic_receptance_peak_is_one_over_k_eta() {
+    // SDOF with stiffness k(1 + iη): |H(ω_n)| = 1/(kη) exactly at ω_n = √(k/m).
+    let (m, k, eta) = (2.0, 8.0e6, 0.02);
+    let sys = SecondOrder {
+        m: Mat::from_fn(1, 1, |_, _| m),
+        c: Mat::zeros(1, 1),
+        k: Mat::from_fn(1, 1, |_, _| k),
+        kh: Some(Mat::from_fn(1, 1, |_, _| k * eta)),
+    };
+    let h = numerics::receptance(&sys, (k / m).sqrt(), &[0]).unwrap();
+    assert!((h[0][0].norm() - 1.0 / (k * eta)).abs() < 1e-12 / (k * eta));
+    // And the state-space pole: s² = −(k/m)(1 + iη).
+    let p = numerics::state_space(&sys).unwrap();
+    for pole in p {
+        let s2 = pole.s * pole.s;
+        assert!((s2 + numerics::C64::new(k / m, k / m * eta)).norm() < 1e-9 * k / m);
+    }
+}

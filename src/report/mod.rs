@@ -191,6 +191,42 @@ fn csv(t: &Table) -> String {
     out
 }
 
+/// Pretty JSON with arrays of plain values on one line: readable, diffable, and a third of the size of
+/// one number per line.
+pub fn json_text(v: &Value, indent: usize, out: &mut String) {
+    let pad = |n: usize| "  ".repeat(n);
+    match v {
+        Value::Object(o) if !o.is_empty() => {
+            out.push_str("{\n");
+            for (i, (k, x)) in o.iter().enumerate() {
+                out.push_str(&pad(indent + 1));
+                out.push_str(&Value::String(k.clone()).to_string());
+                out.push_str(": ");
+                json_text(x, indent + 1, out);
+                out.push_str(if i + 1 < o.len() { ",\n" } else { "\n" });
+            }
+            out.push_str(&pad(indent));
+            out.push('}');
+        }
+        Value::Array(a)
+            if a.iter().any(|x| {
+                x.is_object()
+                    || x.is_array() && x.as_array().is_some_and(|y| y.iter().any(|z| z.is_object() || z.is_array()))
+            }) =>
+        {
+            out.push_str("[\n");
+            for (i, x) in a.iter().enumerate() {
+                out.push_str(&pad(indent + 1));
+                json_text(x, indent + 1, out);
+                out.push_str(if i + 1 < a.len() { ",\n" } else { "\n" });
+            }
+            out.push_str(&pad(indent));
+            out.push(']');
+        }
+        other => out.push_str(&other.to_string()),
+    }
+}
+
 /// Files of a rendered report, relative to its folder.
 pub struct Rendered {
     /// (relative path, contents).
@@ -320,7 +356,8 @@ pub fn render(r: &Report) -> Result<Rendered> {
             })
         })
         .map_err(|e| Error::Template(format!("{e:#}")))?;
-    let mut json = serde_json::to_string_pretty(&r.results_json()).map_err(|e| Error::Numerical(e.to_string()))?;
+    let mut json = String::new();
+    json_text(&r.results_json(), 0, &mut json);
     json.push('\n');
     files.insert(0, ("results.json".into(), json.into_bytes()));
     files.insert(0, ("index.html".into(), html.into_bytes()));
