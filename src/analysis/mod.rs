@@ -105,4 +105,4 @@ macro_rules! kinds {
 }
 
 // The registry: one line per analysis kind.
-kinds!(modal, frame_comparison, campbell, damping_vs_speed, pole_map, frf);
+kinds!(modal, frame_comparison, campbell, damping_vs_speed, pole_map, frf, kinematics);

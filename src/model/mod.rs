@@ -9,7 +9,7 @@
 pub mod modes;
 mod params;
 
-pub use params::{Axis, Body, Damping, GearParams, Mesh, PlanetDamping, Planets};
+pub use params::{Axis, Body, Damping, GearParams, Mesh, PlanetDamping, Planets, Teeth};
 
 use faer::Mat;
 

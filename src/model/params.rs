@@ -87,6 +87,17 @@ pub enum PlanetDamping {
     Relative,
 }
 
+/// Numbers of teeth.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Teeth {
+    /// Sun teeth Z_s.
+    pub sun: u32,
+    /// Planet teeth Z_p.
+    pub planet: u32,
+    /// Ring teeth Z_r.
+    pub ring: u32,
+}
+
 /// The validated gear.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GearParams {
@@ -116,6 +127,10 @@ pub struct GearParams {
     /// tangential pin deflection instead of the absolute planet motion), which removes the thesis model's
     /// spurious divergence of the rigid-body mode in the rotating frame.
     pub centrifugal_preload: bool,
+    /// Numbers of teeth, when given (kinematics, mesh frequency).
+    pub teeth: Option<Teeth>,
+    /// Module in mm, when given (diameters, contact ratios).
+    pub module_mm: Option<f64>,
 }
 
 /// Every numeric path that [`GearParams::set`] accepts, for error messages.

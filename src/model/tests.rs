@@ -23,6 +23,8 @@ pub(crate) fn lin_parker(n: usize) -> GearParams {
         remove_ring: false,
         planet_damping: PlanetDamping::Ground,
         centrifugal_preload: false,
+        teeth: None,
+        module_mm: None,
     }
 }
 

@@ -1,6 +1,9 @@
 //! The only module that talks to faer: eigenproblems and linear solves. Everything above works with plain
 //! `Vec`s of `f64`/[`C64`] and `faer::Mat`.
 
+pub mod ode;
+pub mod spectral;
+
 use crate::error::{Error, Result};
 use crate::model::SecondOrder;
 use faer::linalg::solvers::Solve;

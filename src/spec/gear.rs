@@ -2,7 +2,7 @@
 
 use super::{Source, MAX_PLANETS, S};
 use crate::error::Result;
-use crate::model::{Axis, Body, Damping, GearParams, Mesh, PlanetDamping, Planets};
+use crate::model::{Axis, Body, Damping, GearParams, Mesh, PlanetDamping, Planets, Teeth};
 use serde::de::{self, MapAccess, Visitor};
 use serde::{Deserialize, Deserializer};
 use std::fmt;
@@ -38,6 +38,24 @@ pub struct GearSpec {
     /// Add the centrifugal preload's geometric stiffness on the planet pins (default false, as the thesis).
     #[serde(default)]
     pub centrifugal_preload: Option<bool>,
+    /// Numbers of teeth `{sun, planet, ring}` (kinematics, mesh frequency).
+    #[serde(default)]
+    pub teeth: Option<S<TeethSpec>>,
+    /// Module in mm.
+    #[serde(default)]
+    pub module_mm: Option<S<f64>>,
+}
+
+/// `teeth: {sun, planet, ring}`.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TeethSpec {
+    /// Z_s.
+    pub sun: u32,
+    /// Z_p.
+    pub planet: u32,
+    /// Z_r.
+    pub ring: u32,
 }
 
 /// `planet_damping:` values.
@@ -449,6 +467,34 @@ impl GearSpec {
                 _ => PlanetDamping::Ground,
             },
             centrifugal_preload: self.centrifugal_preload.unwrap_or(false),
+            teeth: match &self.teeth {
+                None => None,
+                Some(t) => {
+                    let v = t.value;
+                    if v.sun < 3
+                        || v.planet < 3
+                        || v.ring < 3
+                        || v.sun > 100_000
+                        || v.planet > 100_000
+                        || v.ring > 100_000
+                    {
+                        return Err(src.error(
+                            t,
+                            "gear.teeth",
+                            format!(
+                                "tooth counts must be from 3 to 100000, got sun {}, planet {}, ring {}",
+                                v.sun, v.planet, v.ring
+                            ),
+                            None,
+                        ));
+                    }
+                    Some(Teeth { sun: v.sun, planet: v.planet, ring: v.ring })
+                }
+            },
+            module_mm: match &self.module_mm {
+                None => None,
+                Some(m) => Some(number(src, m, "gear.module_mm", true, "the module in mm, e.g. 1.5")?),
+            },
         };
         Ok(p)
     }
