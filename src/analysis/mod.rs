@@ -68,6 +68,15 @@ pub enum Block {
     Text(String),
     /// A table.
     Table(Table),
+    /// A file written beside the report (e.g. a simulated recording), linked from it.
+    File {
+        /// Path relative to the report folder.
+        path: String,
+        /// What it is.
+        caption: String,
+        /// Contents.
+        contents: Vec<u8>,
+    },
     /// A group of figures shown side by side, with one caption.
     Figures {
         /// Caption of the group.
@@ -105,4 +114,4 @@ macro_rules! kinds {
 }
 
 // The registry: one line per analysis kind.
-kinds!(modal, frame_comparison, campbell, damping_vs_speed, pole_map, frf, kinematics);
+kinds!(modal, frame_comparison, campbell, damping_vs_speed, pole_map, frf, kinematics, forced_response);

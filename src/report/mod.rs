@@ -300,6 +300,20 @@ pub fn render(r: &Report) -> Result<Rendered> {
                         files: vec![],
                     },
                     Block::Table(t) => table_view(t, &mut files),
+                    Block::File { path, caption, contents } => {
+                        files.push((path.clone(), contents.clone()));
+                        BlockView {
+                            kind: "file",
+                            text: caption.clone(),
+                            number: 0,
+                            caption: String::new(),
+                            columns: vec![],
+                            rows: vec![],
+                            svgs: vec![],
+                            csv: path.clone(),
+                            files: vec![],
+                        }
+                    }
                     Block::Figures { caption, plots } => {
                         fig_no += 1;
                         let svgs: Vec<String> = plots.iter().map(plot::svg).collect();

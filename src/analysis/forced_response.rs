@@ -1,0 +1,366 @@
+//! `kind: forced_response` — response to transmission error at the mesh frequency (thesis 5.3, eqs. 5.1–5.6):
+//! the exact steady state in the frequency domain (receptance times force) for the mesh harmonic and any
+//! higher harmonics, and the time-domain response from rest by Dormand–Prince (eq. 5.1, as the thesis's
+//! ode45), its acceleration histories and Welch PSDs (figures 5-15, 5-16). The simulated accelerations can
+//! be written as a recording (CSV) that signal analyses read.
+
+use super::modal::{check_frame_speed, FrameSpec};
+use super::{Analysis, Block, Output, RunCtx, Table};
+use crate::error::{Error, Result};
+use crate::model::excitation::{te_force, ForceConvention, MeshKind, Phasing};
+use crate::model::{self, Frame};
+use crate::num;
+use crate::numerics::ode::{integrate, Tolerances};
+use crate::numerics::spectral::Welch;
+use crate::numerics::C64;
+use crate::plot::{Plot, Series, Style, XyPlot};
+use crate::spec::values::CoordSpec;
+use crate::spec::{CheckCtx, S};
+use faer::linalg::solvers::Solve;
+use faer::Mat;
+use serde::Deserialize;
+use serde_json::json;
+
+/// `transmission_error:` — e(t) = E·sin(h·ω_m·t) on chosen meshes and planets.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TeSpec {
+    /// Amplitude E, m (section 5.3: 1.05×10⁻³ mm = 1.05e-6 m).
+    pub amplitude_m: S<f64>,
+    /// Meshes carrying the error (default both).
+    #[serde(default)]
+    pub meshes: Option<Vec<MeshKind>>,
+    /// Planets (1-based; default all).
+    #[serde(default)]
+    pub planets: Option<S<Vec<usize>>>,
+    /// `in_phase` (default, the thesis) or `mesh` (each planet delayed by its mesh phase; needs teeth).
+    #[serde(default)]
+    pub phasing: Option<Phasing>,
+    /// `consistent` (default) or `printed` (the thesis's eqs. 5.3–5.5).
+    #[serde(default)]
+    pub force: Option<ForceConvention>,
+}
+
+/// `time_domain:` options.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TimeSpec {
+    /// Simulated time from rest, s.
+    pub duration_s: S<f64>,
+    /// Output sample rate, Hz.
+    pub sample_rate_hz: S<f64>,
+    /// Welch resolution of the PSDs, Hz (default 2).
+    #[serde(default)]
+    pub psd_resolution_hz: Option<S<f64>>,
+    /// The steady amplitude is fitted over this final fraction of the record (default 0.25).
+    #[serde(default)]
+    pub fit_fraction: Option<S<f64>>,
+    /// Write the accelerations as `recordings/<id>.csv` beside the report.
+    #[serde(default)]
+    pub write_recording: Option<bool>,
+}
+
+/// `forced_response` parameters.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Spec {
+    /// `rotating` (default, as section 5.3) or `fixed`.
+    #[serde(default)]
+    pub frame: Option<S<FrameSpec>>,
+    /// Carrier speed, rpm (sets the mesh frequency Z_ring·Ω_c/60).
+    pub speed_rpm: S<f64>,
+    /// The error.
+    pub transmission_error: TeSpec,
+    /// Mesh harmonics h with their relative amplitudes (default `[1]`, amplitude 1).
+    #[serde(default)]
+    pub harmonics: Option<S<Vec<u32>>>,
+    /// Relative amplitudes of the harmonics (default all 1).
+    #[serde(default)]
+    pub harmonic_amplitudes: Option<S<Vec<f64>>>,
+    /// Coordinates whose response is reported.
+    pub responses: Vec<CoordSpec>,
+    /// The time-domain simulation (omit for steady state only).
+    #[serde(default)]
+    pub time_domain: Option<TimeSpec>,
+    /// Keep the Coriolis term (default true).
+    #[serde(default)]
+    pub coriolis: Option<bool>,
+}
+
+impl Spec {
+    fn frame(&self) -> Frame {
+        self.frame.as_ref().map(|f| f.value.frame()).unwrap_or(Frame::Rotating)
+    }
+    fn harmonics(&self) -> Vec<(u32, f64)> {
+        let h = self.harmonics.as_ref().map(|h| h.value.clone()).unwrap_or_else(|| vec![1]);
+        let a = self.harmonic_amplitudes.as_ref().map(|a| a.value.clone()).unwrap_or_default();
+        h.iter().enumerate().map(|(i, &h)| (h, a.get(i).copied().unwrap_or(1.0))).collect()
+    }
+}
+
+fn positive(ctx: &CheckCtx, v: &S<f64>, field: &str, what: &str) -> Result<()> {
+    if v.value.is_finite() && v.value > 0.0 {
+        Ok(())
+    } else {
+        Err(ctx.error(v, field, format!("must be a positive {what}, got {}", v.value), None))
+    }
+}
+
+/// Least-squares amplitude and phase of a sinusoid at `w` (rad/s) in samples (t, x), with the other listed
+/// frequencies fitted alongside so harmonics do not leak into each other.
+fn fit_sines(t: &[f64], x: &[f64], ws: &[f64]) -> Vec<C64> {
+    let m = 2 * ws.len();
+    let a = Mat::<f64>::from_fn(t.len(), m, |i, j| {
+        let w = ws[j / 2];
+        if j % 2 == 0 { (w * t[i]).sin() } else { (w * t[i]).cos() }
+    });
+    let b = Mat::<f64>::from_fn(t.len(), 1, |i, _| x[i]);
+    let ata = a.transpose() * &a;
+    let atb = a.transpose() * &b;
+    let sol = ata.partial_piv_lu().solve(&atb);
+    // x ≈ s·sin + c·cos = Im((s + i·c)·e^{iwt}).
+    (0..ws.len()).map(|k| C64::new(sol[(2 * k, 0)], sol[(2 * k + 1, 0)])).collect()
+}
+
+impl Analysis for Spec {
+    fn check(&self, ctx: &CheckCtx) -> Result<()> {
+        check_frame_speed(ctx, self.frame(), Some(&self.speed_rpm))?;
+        if ctx.gear.teeth.is_none() {
+            return Err(ctx.error(&self.speed_rpm, "speed_rpm", "the mesh frequency needs the numbers of teeth", Some("add `teeth: {sun, planet, ring}` to `gear:`".into())));
+        }
+        if self.speed_rpm.value == 0.0 {
+            return Err(ctx.error(&self.speed_rpm, "speed_rpm", "at 0 rpm there is no mesh excitation", Some("give the carrier speed, e.g. 100".into())));
+        }
+        positive(ctx, &self.transmission_error.amplitude_m, "transmission_error.amplitude_m", "amplitude in m")?;
+        let n = ctx.gear.planet_count();
+        if let Some(p) = &self.transmission_error.planets {
+            if p.value.is_empty() || p.value.iter().any(|&k| k < 1 || k > n) {
+                return Err(ctx.error(p, "transmission_error.planets", format!("planets are numbered 1 to {n}"), None));
+            }
+        }
+        if let Some(h) = &self.harmonics {
+            if h.value.is_empty() || h.value.iter().any(|&k| k == 0 || k > 50) {
+                return Err(ctx.error(h, "harmonics", "harmonics are whole numbers from 1 to 50", None));
+            }
+            if let Some(a) = &self.harmonic_amplitudes {
+                if a.value.len() != h.value.len() || a.value.iter().any(|x| !x.is_finite() || *x < 0.0) {
+                    return Err(ctx.error(a, "harmonic_amplitudes", "needs one non-negative amplitude per harmonic", None));
+                }
+            }
+        }
+        let m = model::build(ctx.gear);
+        for (i, r) in self.responses.iter().enumerate() {
+            r.resolve(ctx, &m, &format!("responses[{i}]"))?;
+        }
+        if let Some(td) = &self.time_domain {
+            positive(ctx, &td.duration_s, "time_domain.duration_s", "duration in s")?;
+            positive(ctx, &td.sample_rate_hz, "time_domain.sample_rate_hz", "sample rate in Hz")?;
+            let samples = td.duration_s.value * td.sample_rate_hz.value;
+            if samples > 2.0e6 {
+                return Err(ctx.error(&td.duration_s, "time_domain.duration_s", format!("{samples:.0} samples is more than the 2,000,000 allowed"), Some("shorten the duration or lower the sample rate".into())));
+            }
+            let hmax = self.harmonics().iter().map(|h| h.0).max().unwrap_or(1) as f64;
+            let t = ctx.gear.teeth.expect("checked");
+            let fm = t.ring as f64 * self.speed_rpm.value.abs() / 60.0;
+            if td.sample_rate_hz.value <= 2.0 * hmax * fm {
+                return Err(ctx.error(&td.sample_rate_hz, "time_domain.sample_rate_hz", format!("must exceed twice the highest excited frequency ({} Hz)", num::fixed(hmax * fm, 1)), None));
+            }
+            if let Some(r) = &td.psd_resolution_hz {
+                positive(ctx, r, "time_domain.psd_resolution_hz", "resolution in Hz")?;
+                if r.value * td.duration_s.value < 2.0 {
+                    return Err(ctx.error(r, "time_domain.psd_resolution_hz", "the record is shorter than two Welch segments at this resolution", Some(format!("use at least {} Hz", num::sig(2.0 / td.duration_s.value, 3)))));
+                }
+            }
+            if let Some(f) = &td.fit_fraction {
+                if !(f.value > 0.0 && f.value <= 0.9) {
+                    return Err(ctx.error(f, "time_domain.fit_fraction", "must be between 0 and 0.9", None));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn run(&self, ctx: &RunCtx) -> Result<Output> {
+        let g = ctx.gear;
+        let m = model::build(g);
+        let frame = self.frame();
+        let rpm = self.speed_rpm.value;
+        let omega_c = rpm * std::f64::consts::TAU / 60.0;
+        let teeth = g.teeth.ok_or_else(|| Error::Numerical("no teeth".into()))?;
+        let fm = teeth.ring as f64 * rpm.abs() / 60.0;
+        let wm = std::f64::consts::TAU * fm;
+        let sys = m.system(frame, omega_c, self.coriolis.unwrap_or(true));
+        let te = &self.transmission_error;
+        let meshes = te.meshes.clone().unwrap_or_else(|| vec![MeshKind::SunPlanet, MeshKind::RingPlanet]);
+        let planets = te.planets.as_ref().map(|p| p.value.clone()).unwrap_or_else(|| (1..=g.planet_count()).collect());
+        let phasing = te.phasing.unwrap_or(Phasing::InPhase);
+        let convention = te.force.unwrap_or(ForceConvention::Consistent);
+        let harmonics = self.harmonics();
+        let idx: Vec<usize> = self.responses.iter().filter_map(|r| r.index(&m)).collect();
+        let labels: Vec<String> = idx.iter().map(|&i| m.dofs[i].label()).collect();
+
+        // Steady state: X_h = H(h·ω_m)·F_h for each harmonic.
+        let n = m.n();
+        let mut forces = Vec::new();
+        let mut steady = Vec::new();
+        for &(h, rel) in &harmonics {
+            let f: Vec<C64> = te_force(&m, g, &meshes, &planets, te.amplitude_m.value * rel, h, phasing, convention, false);
+            let w = h as f64 * wm;
+            let d = Mat::<C64>::from_fn(n, n, |i, j| {
+                let kh = sys.kh.as_ref().map_or(0.0, |k| k[(i, j)]);
+                C64::new(sys.k[(i, j)] - w * w * sys.m[(i, j)], w * sys.c[(i, j)] + kh)
+            });
+            let rhs = Mat::<C64>::from_fn(n, 1, |i, _| f[i]);
+            let x = d.partial_piv_lu().solve(&rhs);
+            let xs: Vec<C64> = (0..n).map(|i| x[(i, 0)]).collect();
+            if xs.iter().any(|c| !c.re.is_finite() || !c.im.is_finite()) {
+                return Err(Error::Numerical(format!("the dynamic stiffness is singular at {} Hz", num::fixed(h as f64 * fm, 2))));
+            }
+            steady.push((h, w, xs));
+            forces.push(f);
+        }
+        let mut data = serde_json::Map::new();
+        data.insert("frame".into(), json!(frame.name()));
+        data.insert("speed_rpm".into(), json!(rpm));
+        data.insert("mesh_frequency_hz".into(), json!(fm));
+        data.insert("force_convention".into(), json!(convention));
+        let mut ss_json = Vec::new();
+        let mut ss_rows = Vec::new();
+        for (h, w, xs) in &steady {
+            for (k, &i) in idx.iter().enumerate() {
+                let x = xs[i];
+                ss_json.push(json!({"body": m.dofs[i].body.name(), "dir": m.dofs[i].dir.name(!m.dofs[i].body.is_central()), "harmonic": h, "frequency_hz": w / std::f64::consts::TAU, "amplitude_m": x.norm(), "phase_rad": x.arg(), "acceleration_amplitude_m_s2": w * w * x.norm()}));
+                ss_rows.push(vec![labels[k].clone(), h.to_string(), num::fixed(w / std::f64::consts::TAU, 2), num::sig(x.norm(), 4), num::fixed(x.arg(), 4), num::sig(w * w * x.norm(), 4)]);
+            }
+        }
+        data.insert("steady_state".into(), json!(ss_json));
+        let mut blocks = vec![Block::Text(format!(
+            "Transmission error e(t) = {} m·sin(h·ω_m·t) on the {} mesh(es) of planet(s) {}, {}, with the {} force vector{}; {} frame at {} rpm, mesh frequency f_m = Z_ring·Ω_c/60 = {} Hz.",
+            num::sig(te.amplitude_m.value, 4),
+            meshes.iter().map(|m| if *m == MeshKind::SunPlanet { "sun–planet" } else { "ring–planet" }).collect::<Vec<_>>().join(" and "),
+            planets.iter().map(|p| p.to_string()).collect::<Vec<_>>().join(", "),
+            if phasing == Phasing::Mesh { "each planet delayed by its mesh phase" } else { "all planets in phase" },
+            if convention == ForceConvention::Consistent { "consistent (F = −k·e·b, from the mesh deflection)" } else { "thesis-printed (eqs. 5.3–5.5)" },
+            if convention == ForceConvention::Printed { ", which is not consistent with the model's mesh deflections" } else { "" },
+            frame.name(),
+            num::short(rpm),
+            num::fixed(fm, 2)
+        ))];
+        blocks.push(Block::Table(Table {
+            caption: "Steady-state response (exact, frequency domain): x(t) = A·sin(h·ω_m·t + φ)".into(),
+            columns: vec!["Coordinate".into(), "Harmonic".into(), "Frequency (Hz)".into(), "Amplitude A (m)".into(), "Phase φ (rad)".into(), "Acceleration amplitude (m/s²)".into()],
+            rows: ss_rows,
+        }));
+
+        if let Some(td) = &self.time_domain {
+            let (dur, fs) = (td.duration_s.value, td.sample_rate_hz.value);
+            let ns = (dur * fs).round() as usize;
+            let times: Vec<f64> = (1..=ns).map(|i| i as f64 / fs).collect();
+            let lu = sys.m.partial_piv_lu();
+            let mk = lu.solve(&sys.k);
+            let mc = lu.solve(&sys.c);
+            let mf: Vec<(f64, Vec<C64>)> = steady
+                .iter()
+                .zip(&forces)
+                .map(|((_, w, _), f)| {
+                    let re = Mat::<f64>::from_fn(n, 1, |i, _| f[i].re);
+                    let im = Mat::<f64>::from_fn(n, 1, |i, _| f[i].im);
+                    let (a, b) = (lu.solve(&re), lu.solve(&im));
+                    (*w, (0..n).map(|i| C64::new(a[(i, 0)], b[(i, 0)])).collect())
+                })
+                .collect();
+            let accel = |t: f64, y: &[f64], out: &mut [f64]| {
+                for i in 0..n {
+                    let mut a = 0.0;
+                    for (w, f) in &mf {
+                        // Im(F·e^{iwt})
+                        let (s, c) = (w * t).sin_cos();
+                        a += f[i].re * s + f[i].im * c;
+                    }
+                    for j in 0..n {
+                        a -= mk[(i, j)] * y[j] + mc[(i, j)] * y[n + j];
+                    }
+                    out[i] = a;
+                }
+            };
+            let mut rhs = |t: f64, y: &[f64], dy: &mut [f64]| {
+                dy[..n].copy_from_slice(&y[n..]);
+                accel(t, y, &mut dy[n..]);
+            };
+            let scale = steady.iter().flat_map(|(_, _, x)| x.iter()).fold(0.0f64, |a, c| a.max(c.norm())).max(1e-300);
+            let tol = Tolerances { rtol: 1e-8, atol: 1e-8 * scale, max_steps: 50_000_000 };
+            let ys = integrate(&mut rhs, 0.0, &vec![0.0; 2 * n], &times, tol)?;
+            let mut acc = vec![vec![0.0; ns]; idx.len()];
+            let mut disp = vec![vec![0.0; ns]; idx.len()];
+            let mut a_all = vec![0.0; n];
+            for (s, (t, y)) in times.iter().zip(&ys).enumerate() {
+                accel(*t, y, &mut a_all);
+                for (k, &i) in idx.iter().enumerate() {
+                    acc[k][s] = a_all[i];
+                    disp[k][s] = y[i];
+                }
+            }
+            let frac = td.fit_fraction.as_ref().map(|f| f.value).unwrap_or(0.25);
+            let from = ((1.0 - frac) * ns as f64) as usize;
+            let ws: Vec<f64> = steady.iter().map(|s| s.1).collect();
+            let mut amp_rows = Vec::new();
+            let mut amp_json = Vec::new();
+            for (k, &i) in idx.iter().enumerate() {
+                let fit = fit_sines(&times[from..], &disp[k][from..], &ws);
+                for (hk, (h, _, xs)) in steady.iter().enumerate() {
+                    let (a_td, a_ss) = (fit[hk].norm(), xs[i].norm());
+                    let diff = if a_ss > 0.0 { 100.0 * (a_td - a_ss) / a_ss } else { 0.0 };
+                    amp_rows.push(vec![labels[k].clone(), h.to_string(), num::sig(a_ss, 5), num::sig(a_td, 5), num::fixed(diff, 3)]);
+                    amp_json.push(json!({"coordinate": labels[k], "harmonic": h, "steady_state_m": a_ss, "time_domain_m": a_td, "difference_percent": diff}));
+                }
+            }
+            let welch = Welch::for_resolution(fs, td.psd_resolution_hz.as_ref().map(|r| r.value).unwrap_or(2.0));
+            let freqs = welch.frequencies();
+            let psds: Vec<Vec<f64>> = acc.iter().map(|a| welch.psd(a)).collect();
+            let peak = |p: &[f64]| freqs.iter().zip(p).skip(1).fold((0.0, 0.0), |b, (f, v)| if *v > b.1 { (*f, *v) } else { b });
+            data.insert(
+                "time_domain".into(),
+                json!({
+                    "duration_s": dur, "sample_rate_hz": fs, "fit_from_s": times[from],
+                    "amplitude_after_transient_m": amp_json.iter().map(|a| a["time_domain_m"].clone()).collect::<Vec<_>>(),
+                    "amplitudes": amp_json,
+                    "psd": {"frequencies_hz": freqs, "resolution_hz": welch.fs / welch.nperseg as f64, "channels": labels.iter().zip(&psds).map(|(l, p)| json!({"coordinate": l, "psd_m2_s4_per_hz": p, "peak_hz": peak(p).0})).collect::<Vec<_>>()},
+                }),
+            );
+            blocks.push(Block::Text(format!(
+                "Time domain: eq. 5.1 integrated from rest for {} s by Dormand–Prince 5(4) (rtol 1e-8), sampled at {} Hz. The steady amplitude is fitted by least squares over the last {} % of the record and compared with the exact steady state.",
+                num::short(dur), num::short(fs), num::short(100.0 * frac)
+            )));
+            blocks.push(Block::Table(Table { caption: "Steady-state against time-domain amplitude after the transient".into(), columns: vec!["Coordinate".into(), "Harmonic".into(), "Steady state (m)".into(), "Time domain (m)".into(), "Difference (%)".into()], rows: amp_rows }));
+            let show = ns.min((0.25 * fs) as usize).max(2);
+            let hist = labels.iter().zip(&acc).enumerate().map(|(k, (l, a))| Plot::Xy(XyPlot::new(format!("Acceleration {l}, first {} s", num::short(show as f64 / fs)), "Time (s)", "Acceleration (m/s²)", vec![Series { name: l.clone(), colour: k, points: times.iter().copied().zip(a.iter().copied()).take(show).collect(), style: Style::Line }]))).collect();
+            blocks.push(Block::Figures { caption: "Acceleration from rest: the transient at the natural frequencies, then the steady mesh response".into(), plots: hist });
+            let psd_plots = labels
+                .iter()
+                .zip(&psds)
+                .enumerate()
+                .map(|(k, (l, p))| {
+                    Plot::Xy(XyPlot::new(format!("PSD of acceleration {l}"), "Frequency (Hz)", "PSD (dB re 1 (m/s²)²/Hz)", vec![Series { name: l.clone(), colour: k, points: freqs.iter().copied().zip(p.iter().map(|v| 10.0 * v.max(1e-300).log10())).skip(1).collect(), style: Style::Line }]))
+                })
+                .collect();
+            blocks.push(Block::Figures { caption: format!("Welch PSDs of the accelerations (Hamming, 50 % overlap, {} Hz resolution; cf. thesis figures 5-15, 5-16): the mesh frequency dominates, the transient shows the natural frequencies", num::short(welch.fs / welch.nperseg as f64)), plots: psd_plots });
+            if td.write_recording.unwrap_or(false) {
+                let mut csv = String::from("t");
+                for l in &labels {
+                    csv.push(',');
+                    csv.push_str(&l.replace('.', "_"));
+                }
+                csv.push('\n');
+                for (s, t) in times.iter().enumerate() {
+                    csv.push_str(&format!("{t}"));
+                    for a in &acc {
+                        csv.push_str(&format!(",{}", a[s]));
+                    }
+                    csv.push('\n');
+                }
+                blocks.push(Block::File { path: "recordings/accelerations.csv".into(), caption: "Simulated accelerations (m/s²) as a recording, time in s".into(), contents: csv.into_bytes() });
+            }
+        }
+        Ok(Output { data, blocks })
+    }
+}
