@@ -3,6 +3,9 @@
 
 use crate::error::{Error, Result};
 
+/// The right-hand side f(t, y, dy) of y' = f(t, y), writing the derivative into `dy`.
+pub type Rhs<'a> = dyn FnMut(f64, &[f64], &mut [f64]) + 'a;
+
 /// Tolerances and limits of [`integrate`].
 #[derive(Debug, Clone, Copy)]
 pub struct Tolerances {
@@ -31,7 +34,7 @@ const E: [f64; 7] =
 /// Integrates y' = f(t, y) from `t0`, `y0` and returns y at each of `times` (ascending, ≥ t0).
 /// `f(t, y, dy)` writes the derivative into `dy`.
 pub fn integrate(
-    f: &mut dyn FnMut(f64, &[f64], &mut [f64]),
+    f: &mut Rhs,
     t0: f64,
     y0: &[f64],
     times: &[f64],

@@ -76,7 +76,7 @@ impl Welch {
         let scale = 1.0 / (self.fs * w.iter().map(|v| v * v).sum::<f64>());
         let nb = self.nperseg / 2 + 1;
         let nseg = ffts.first().map_or(0, |s| s.len()).max(1) as f64;
-        let even = self.nperseg % 2 == 0;
+        let even = self.nperseg.is_multiple_of(2);
         let m = channels.len();
         let mut s = vec![vec![vec![C64::new(0.0, 0.0); nb]; m]; m];
         for i in 0..m {
