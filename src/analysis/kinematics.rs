@@ -361,6 +361,33 @@ impl Analysis for Spec {
             blocks.push(Block::Table(Table { caption: format!("{}: mesh frequencies from the measured speeds", op.label), columns, rows }));
         }
         data.insert("operating_points".into(), json!(op_json));
+        // Mesh frequency against carrier speed: eq. 6.1 as a line, the measured points of each table.
+        let mut series = Vec::new();
+        let unit = speeds(t, fixed, input, 1.0).expect("checked");
+        let mut cmax = 1.5 * sp.carrier.abs();
+        for (k, op) in self.operating_points.iter().enumerate() {
+            let per = match op.member.value {
+                Member::Carrier => unit.carrier,
+                Member::Sun => unit.sun,
+                Member::Ring => unit.ring,
+                Member::Planet => unit.planet,
+            };
+            if let Some(mm) = &op.measured_mesh_hz {
+                let pts: Vec<(f64, f64)> = op.rpm.value.iter().zip(&mm.value).map(|(r, f)| ((r / per.abs()) * unit.carrier.signum(), *f)).collect();
+                cmax = pts.iter().fold(cmax, |a, p| a.max(1.1 * p.0.abs()));
+                series.push(crate::plot::Series { name: format!("measured, {}", op.label), colour: k + 1, points: pts, style: crate::plot::Style::Points });
+            }
+        }
+        let line: Vec<(f64, f64)> = (0..=50).map(|i| {
+            let c = cmax * i as f64 / 50.0;
+            let s = speeds(t, fixed, input, c / unit.carrier.abs().max(1e-300)).expect("checked");
+            (c, mesh_hz(t, &s))
+        }).collect();
+        series.insert(0, crate::plot::Series { name: "eq. 6.1: Z_ring·|Ω_r − Ω_c|/60".into(), colour: 0, points: line, style: crate::plot::Style::Line });
+        blocks.push(Block::Figures {
+            caption: "Mesh frequency against carrier speed: eq. 6.1 and the frequencies read off the measured spectra".into(),
+            plots: vec![crate::plot::Plot::Xy(crate::plot::XyPlot::new("Mesh frequency against carrier speed", "Carrier speed (rpm)", "Mesh frequency (Hz)", series))],
+        });
         Ok(Output { data, blocks })
     }
 }
