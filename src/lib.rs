@@ -36,7 +36,7 @@ pub fn execute(plan: &spec::Plan) -> report::Report {
         .analyses
         .iter()
         .map(|a| {
-            let ctx = RunCtx { gear: &plan.gear, over: a.over.as_ref() };
+            let ctx = RunCtx { plant: &plan.plant, over: a.over.as_ref() };
             report::AnalysisReport {
                 id: a.id.clone(),
                 kind: a.kind.clone(),
@@ -50,7 +50,7 @@ pub fn execute(plan: &spec::Plan) -> report::Report {
         reproduces: plan.reproduces.clone(),
         spec_name: plan.source.path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default(),
         spec_text: plan.source.text.clone(),
-        gear: plan.gear.clone(),
+        plant: plan.plant.clone(),
         analyses,
     }
 }

@@ -109,11 +109,11 @@ fn steady_state_and_time_domain_agree_to_one_percent() {
 fn in_phase_errors_on_both_planets_give_no_translation() {
     // conventions.md: in-phase transmission error on both planets gives exactly zero x, y response.
     let plan = gearlab::plan(Path::new("specs/test-rig-forced.yaml")).unwrap();
-    let m = model::build(&plan.gear);
+    let m = model::build(plan.gear().unwrap());
     let sys = m.system(Frame::Fixed, 0.0, true);
     let f = te_force(
         &m,
-        &plan.gear,
+        plan.gear().unwrap(),
         &[MeshKind::SunPlanet, MeshKind::RingPlanet],
         &[1, 2],
         1e-6,

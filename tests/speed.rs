@@ -147,7 +147,7 @@ fn crossing_branches_keep_their_identity() {
     // cross below 2000 rpm; the 180° symmetry decouples them at every speed, so a correct tracker keeps
     // each branch's type all the way through.
     let plan = gearlab::plan(Path::new("specs/test-rig-speed.yaml")).unwrap();
-    let m = model::build(&plan.gear);
+    let m = model::build(plan.gear().unwrap());
     let speeds: Vec<f64> = (0..=80).map(|i| 25.0 * i as f64).collect();
     let tracked = modes::sweep(&m, Frame::Rotating, &speeds, true, 25.0, &|| {}).unwrap();
     let find = |f: f64| tracked[0].iter().position(|md| (md.frequency_hz - f).abs() < 0.1).unwrap();

@@ -108,7 +108,7 @@ fn check_window(ctx: &CheckCtx, w: &S<[f64; 2]>, field: &str) -> Result<()> {
 impl Analysis for Spec {
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         check_grid(ctx, &self.speed_rpm, "speed_rpm", -1e6, 1e6, 200_000, "rpm")?;
-        if model::build(ctx.gear).anisotropic_central {
+        if model::build(ctx.gear()?).anisotropic_central {
             return Err(ctx.error(&self.speed_rpm, "speed_rpm", "anisotropic central bearings make the rotating-frame equations time-periodic, not time-invariant", Some("a Campbell diagram needs isotropic central bearings (`k`, `c`)".into())));
         }
         if let Some(t) = &self.table_speeds_rpm {
@@ -149,7 +149,7 @@ impl Analysis for Spec {
     }
 
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
-        let m = model::build(ctx.gear);
+        let m = model::build(ctx.gear()?);
         let grid = self.grid();
         let coriolis = self.coriolis.unwrap_or(true);
         let default_step = match &self.speed_rpm.value {

@@ -26,14 +26,14 @@ pub struct Spec {
 impl Analysis for Spec {
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         check_grid(ctx, &self.speeds_rpm, "speeds_rpm", -1e6, 1e6, 1000, "rpm")?;
-        if model::build(ctx.gear).anisotropic_central {
+        if model::build(ctx.gear()?).anisotropic_central {
             return Err(ctx.error(&self.speeds_rpm, "speeds_rpm", "anisotropic central bearings make the rotating-frame equations time-periodic", Some("use isotropic bearings in the rotating frame".into())));
         }
         Ok(())
     }
 
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
-        let m = model::build(ctx.gear);
+        let m = model::build(ctx.gear()?);
         let speeds = self.speeds_rpm.value.values();
         let coriolis = self.coriolis.unwrap_or(true);
         let tracked = modes::sweep(&m, Frame::Rotating, &speeds, coriolis, 25.0, &|| {})?;

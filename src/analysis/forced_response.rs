@@ -125,14 +125,14 @@ fn fit_sines(t: &[f64], x: &[f64], ws: &[f64]) -> Vec<C64> {
 impl Analysis for Spec {
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         check_frame_speed(ctx, self.frame(), Some(&self.speed_rpm))?;
-        if ctx.gear.teeth.is_none() {
+        if ctx.gear()?.teeth.is_none() {
             return Err(ctx.error(&self.speed_rpm, "speed_rpm", "the mesh frequency needs the numbers of teeth", Some("add `teeth: {sun, planet, ring}` to `gear:`".into())));
         }
         if self.speed_rpm.value == 0.0 {
             return Err(ctx.error(&self.speed_rpm, "speed_rpm", "at 0 rpm there is no mesh excitation", Some("give the carrier speed, e.g. 100".into())));
         }
         positive(ctx, &self.transmission_error.amplitude_m, "transmission_error.amplitude_m", "amplitude in m")?;
-        let n = ctx.gear.planet_count();
+        let n = ctx.gear()?.planet_count();
         if let Some(p) = &self.transmission_error.planets {
             if p.value.is_empty() || p.value.iter().any(|&k| k < 1 || k > n) {
                 return Err(ctx.error(p, "transmission_error.planets", format!("planets are numbered 1 to {n}"), None));
@@ -148,7 +148,7 @@ impl Analysis for Spec {
                 }
             }
         }
-        let m = model::build(ctx.gear);
+        let m = model::build(ctx.gear()?);
         for (i, r) in self.responses.iter().enumerate() {
             r.resolve(ctx, &m, &format!("responses[{i}]"))?;
         }
@@ -160,7 +160,7 @@ impl Analysis for Spec {
                 return Err(ctx.error(&td.duration_s, "time_domain.duration_s", format!("{samples:.0} samples is more than the 2,000,000 allowed"), Some("shorten the duration or lower the sample rate".into())));
             }
             let hmax = self.harmonics().iter().map(|h| h.0).max().unwrap_or(1) as f64;
-            let t = ctx.gear.teeth.expect("checked");
+            let t = ctx.gear()?.teeth.expect("checked");
             let fm = t.ring as f64 * self.speed_rpm.value.abs() / 60.0;
             if td.sample_rate_hz.value <= 2.0 * hmax * fm {
                 return Err(ctx.error(&td.sample_rate_hz, "time_domain.sample_rate_hz", format!("must exceed twice the highest excited frequency ({} Hz)", num::fixed(hmax * fm, 1)), None));
@@ -181,7 +181,7 @@ impl Analysis for Spec {
     }
 
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
-        let g = ctx.gear;
+        let g = ctx.gear()?;
         let m = model::build(g);
         let frame = self.frame();
         let rpm = self.speed_rpm.value;

@@ -27,7 +27,7 @@ impl Analysis for Spec {
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         if let Some(s) = &self.speeds_rpm {
             check_grid(ctx, s, "speeds_rpm", -1e6, 1e6, 100, "rpm")?;
-            if s.value.values().iter().any(|v| *v != 0.0) && model::build(ctx.gear).anisotropic_central {
+            if s.value.values().iter().any(|v| *v != 0.0) && model::build(ctx.gear()?).anisotropic_central {
                 return Err(ctx.error(s, "speeds_rpm", "anisotropic central bearings make the rotating-frame equations time-periodic", Some("compare frames at 0 rpm only, or use isotropic bearings".into())));
             }
         }
@@ -35,7 +35,7 @@ impl Analysis for Spec {
     }
 
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
-        let m = model::build(ctx.gear);
+        let m = model::build(ctx.gear()?);
         let mut speeds = vec![0.0];
         if let Some(s) = &self.speeds_rpm {
             speeds.extend(s.value.values().into_iter().filter(|v| *v != 0.0));

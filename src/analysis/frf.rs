@@ -111,7 +111,7 @@ impl Analysis for Spec {
             }
         }
         check_grid(ctx, &self.frequency_hz, "frequency_hz", 0.0, 1e7, 100_000, "Hz")?;
-        let m = model::build(ctx.gear);
+        let m = model::build(ctx.gear()?);
         for (i, p) in self.points.iter().enumerate() {
             p.resolve(ctx, &m, &format!("points[{i}]"))?;
         }
@@ -126,11 +126,11 @@ impl Analysis for Spec {
     }
 
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
-        let m = model::build(ctx.gear);
+        let m = model::build(ctx.gear()?);
         let frame = self.frame();
         let speeds = self.speeds();
         let freqs = self.frequency_hz.value.values();
-        let curves = self.curves(ctx.gear);
+        let curves = self.curves(ctx.gear()?);
         let inputs: Vec<usize> = {
             let mut v: Vec<usize> = curves.iter().map(|c| c.1).collect();
             v.sort_unstable();

@@ -157,7 +157,7 @@ fn teeth(g: &GearParams) -> Option<Teeth> {
 
 impl Analysis for Spec {
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
-        let Some(_) = teeth(ctx.gear) else {
+        let Some(_) = teeth(ctx.gear()?) else {
             return Err(ctx.error(&self.fixed, "fixed", "kinematics needs the numbers of teeth", Some("add `teeth: {sun: 95, planet: 45, ring: 185}` (and `module_mm`) to `gear:`".into())));
         };
         if self.fixed.value == Member::Planet || self.input.member.value == Member::Planet {
@@ -191,7 +191,7 @@ impl Analysis for Spec {
     }
 
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
-        let g = ctx.gear;
+        let g = ctx.gear()?;
         let t = teeth(g).ok_or_else(|| crate::error::Error::Numerical("no teeth".into()))?;
         let n = g.planet_count();
         let (fixed, input, rpm) = (self.fixed.value, self.input.member.value, self.input.rpm.value);

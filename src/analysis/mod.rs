@@ -19,8 +19,8 @@ pub trait Analysis {
 
 /// What `run` receives.
 pub struct RunCtx<'a> {
-    /// The gear as specified.
-    pub gear: &'a GearParams,
+    /// The gear or system as specified.
+    pub plant: &'a crate::spec::Plant,
     /// `over`: the parameter path and its values.
     pub over: Option<&'a (String, Vec<f64>)>,
 }
@@ -34,14 +34,22 @@ pub struct Case {
 }
 
 impl RunCtx<'_> {
+    /// The gear (checked to exist by the analysis's `check`).
+    pub fn gear(&self) -> Result<&GearParams> {
+        match self.plant {
+            crate::spec::Plant::Gear(g) => Ok(g),
+            crate::spec::Plant::System(_) => Err(crate::error::Error::Numerical("this analysis needs a gear".into())),
+        }
+    }
+
     /// The cases to run: one per `over` value, or the gear itself.
     pub fn cases(&self) -> Result<Vec<Case>> {
         match self.over {
-            None => Ok(vec![Case { value: None, gear: self.gear.clone() }]),
+            None => Ok(vec![Case { value: None, gear: self.gear()?.clone() }]),
             Some((path, values)) => values
                 .iter()
                 .map(|&v| {
-                    let mut gear = self.gear.clone();
+                    let mut gear = self.gear()?.clone();
                     gear.set(path, v).map_err(crate::error::Error::Numerical)?;
                     Ok(Case { value: Some(v), gear })
                 })

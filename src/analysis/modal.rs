@@ -77,7 +77,7 @@ pub(crate) fn check_frame_speed(ctx: &CheckCtx, frame: Frame, speed: Option<&S<f
     if frame == Frame::Fixed && s.value != 0.0 {
         return Err(ctx.error(s, "speed_rpm", "the fixed-frame equations (eq. 3.23) have no speed terms", Some("use `frame: rotating` to include Coriolis and centripetal terms, or drop `speed_rpm`".into())));
     }
-    if frame == Frame::Rotating && s.value != 0.0 && model::build(ctx.gear).anisotropic_central {
+    if frame == Frame::Rotating && s.value != 0.0 && model::build(ctx.gear()?).anisotropic_central {
         return Err(ctx.error(s, "speed_rpm", "anisotropic central bearings make the rotating-frame equations time-periodic, not time-invariant", Some("use isotropic bearings (`k`, `c`) in the rotating frame, or `frame: fixed` (the thesis evaluates anisotropic cases only in the fixed frame)".into())));
     }
     Ok(())
@@ -92,7 +92,7 @@ impl Analysis for Spec {
             }
         }
         if let Some(s) = &self.shapes {
-            let n = model::build(ctx.gear).n() as i64;
+            let n = model::build(ctx.gear()?).n() as i64;
             if let Some(bad) = s.value.iter().find(|&&i| i < 1 || i > n) {
                 return Err(ctx.error(s, "shapes", format!("mode {bad} does not exist; this gear has modes 1 to {n}"), None));
             }

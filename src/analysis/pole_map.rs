@@ -78,7 +78,7 @@ fn threshold(from: f64, to: f64, step: f64, bad: &dyn Fn(f64) -> Result<bool>) -
 impl Analysis for Spec {
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         check_grid(ctx, &self.speeds_rpm, "speeds_rpm", 0.0, 1e6, 1000, "rpm")?;
-        if model::build(ctx.gear).anisotropic_central {
+        if model::build(ctx.gear()?).anisotropic_central {
             return Err(ctx.error(&self.speeds_rpm, "speeds_rpm", "anisotropic central bearings make the rotating-frame equations time-periodic", Some("use isotropic bearings in the rotating frame".into())));
         }
         for (v, f) in [(&self.search_to_rpm, "search_to_rpm"), (&self.search_step_rpm, "search_step_rpm")] {
@@ -92,7 +92,7 @@ impl Analysis for Spec {
     }
 
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
-        let m = model::build(ctx.gear);
+        let m = model::build(ctx.gear()?);
         let coriolis = self.coriolis.unwrap_or(true);
         let speeds = self.speeds_rpm.value.values();
         let per_speed: Vec<Vec<Mode>> = speeds.iter().map(|&s| modes_at(&m, s, coriolis)).collect::<Result<_>>()?;

@@ -34,8 +34,8 @@ pub struct Report {
     pub spec_name: String,
     /// The spec's text.
     pub spec_text: String,
-    /// The gear.
-    pub gear: GearParams,
+    /// The gear or system.
+    pub plant: crate::spec::Plant,
     /// Per-analysis outcomes.
     pub analyses: Vec<AnalysisReport>,
 }
@@ -174,6 +174,22 @@ fn gear_table(g: &GearParams) -> Table {
     Table { caption: "Gear layout and meshes".into(), columns: vec!["Parameter".into(), "Value".into()], rows }
 }
 
+fn system_table(s: &crate::model::SecondOrder) -> Table {
+    let n = s.n();
+    let row = |name: &str, a: &faer::Mat<f64>, i: usize| -> Vec<String> {
+        let mut r = vec![if i == 0 { name.to_string() } else { String::new() }];
+        r.extend((0..n).map(|j| num::sig(a[(i, j)], 5)));
+        r
+    };
+    let mut rows = Vec::new();
+    for (name, a) in [("M (kg)", &s.m), ("C (N·s/m)", &s.c), ("K (N/m)", &s.k)] {
+        rows.extend((0..n).map(|i| row(name, a, i)));
+    }
+    let mut columns = vec!["Matrix".to_string()];
+    columns.extend((1..=n).map(|j| format!("q{j}")));
+    Table { caption: "System matrices".into(), columns, rows }
+}
+
 fn csv(t: &Table) -> String {
     let cell = |s: &str| {
         if s.contains([',', '"', '\n']) {
@@ -281,7 +297,12 @@ pub fn render(r: &Report) -> Result<Rendered> {
             files: vec![],
         }
     };
-    let params = vec![table_view(&gear_table(&r.gear), &mut files), table_view(&parameter_table(&r.gear), &mut files)];
+    let params = match &r.plant {
+        crate::spec::Plant::Gear(g) => {
+            vec![table_view(&gear_table(g), &mut files), table_view(&parameter_table(g), &mut files)]
+        }
+        crate::spec::Plant::System(s) => vec![table_view(&system_table(s), &mut files)],
+    };
     let mut sections = Vec::new();
     for a in &r.analyses {
         let mut blocks = Vec::new();

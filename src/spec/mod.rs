@@ -4,10 +4,12 @@
 
 pub(crate) mod analyses;
 mod gear;
+mod system;
 pub mod values;
 
 pub use analyses::{AnalysisSpec, OverSpec};
 pub use gear::GearSpec;
+pub use system::SystemSpec;
 
 use crate::analysis::Analysis;
 use crate::error::{snippet, Diagnostic, Error, Pos, Result};
@@ -36,7 +38,11 @@ pub struct SpecFile {
     #[serde(default)]
     pub reproduces: Option<String>,
     /// The gear.
+    #[serde(default)]
     pub gear: Option<GearSpec>,
+    /// A plain M, C, K system instead of a gear (section 7.1.1).
+    #[serde(default)]
+    pub system: Option<SystemSpec>,
     /// The analyses to run, in order.
     pub analyses: Vec<AnalysisSpec>,
 }
@@ -102,10 +108,20 @@ pub struct Plan {
     pub description: Option<String>,
     /// What it reproduces.
     pub reproduces: Option<String>,
-    /// The gear.
-    pub gear: GearParams,
+    /// The gear, or a plain system.
+    pub plant: Plant,
     /// The analyses.
     pub analyses: Vec<PlannedAnalysis>,
+}
+
+impl Plan {
+    /// The gear, if the spec describes one.
+    pub fn gear(&self) -> Option<&GearParams> {
+        match &self.plant {
+            Plant::Gear(g) => Some(g),
+            Plant::System(_) => None,
+        }
+    }
 }
 
 /// Reads and parses a spec file.
@@ -201,15 +217,21 @@ fn strsim(a: &str, b: &str) -> usize {
 
 /// Validates a parsed spec into a [`Plan`].
 pub fn check(source: Source, spec: SpecFile) -> Result<Plan> {
-    let Some(gear_spec) = &spec.gear else {
-        return Err(source.error_at(
-            Pos { line: 1, column: 1 },
-            "gear",
-            "the spec has no `gear:` section",
-            Some("describe the gear: planets, pressure_angle_deg, carrier, ring, sun, planet, mesh".into()),
-        ));
+    let plant = match (&spec.gear, &spec.system) {
+        (Some(g), None) => Plant::Gear(g.check(&source)?),
+        (None, Some(sys)) => Plant::System(sys.check(&source)?),
+        (Some(_), Some(sys)) => {
+            return Err(source.error(&sys.mass, "system", "give either `gear:` or `system:`, not both", None));
+        }
+        (None, None) => {
+            return Err(source.error_at(
+                Pos { line: 1, column: 1 },
+                "gear",
+                "the spec has no `gear:` section",
+                Some("describe the gear: planets, pressure_angle_deg, carrier, ring, sun, planet, mesh (or a plain `system: {mass, damping, stiffness}`)".into()),
+            ));
+        }
     };
-    let gear = gear_spec.check(&source)?;
     if spec.analyses.is_empty() {
         return Err(source.error(
             &spec.title,
@@ -240,9 +262,19 @@ pub fn check(source: Source, spec: SpecFile) -> Result<Plan> {
         }
         let over = match &a.over {
             None => None,
-            Some(o) => Some(o.check(&source, &gear, &format!("{at}.over"))?),
+            Some(o) => match &plant {
+                Plant::Gear(gear) => Some(o.check(&source, gear, &format!("{at}.over"))?),
+                Plant::System(_) => {
+                    return Err(source.error(
+                        &o.path,
+                        format!("{at}.over"),
+                        "`over` varies gear parameters; this spec has a plain `system:`",
+                        None,
+                    ))
+                }
+            },
         };
-        let ctx = CheckCtx { source: &source, gear: &gear, at: &at };
+        let ctx = CheckCtx { source: &source, plant: &plant, at: &at, kind: &a.kind };
         let Some(params) = a.params else {
             let kinds = crate::analysis::KIND_NAMES.join(", ");
             let hint = match closest(&a.kind.value, crate::analysis::KIND_NAMES.iter().copied()) {
@@ -263,7 +295,7 @@ pub fn check(source: Source, spec: SpecFile) -> Result<Plan> {
         title: spec.title.value,
         description: spec.description,
         reproduces: spec.reproduces,
-        gear,
+        plant,
         analyses,
         source,
     })
@@ -273,13 +305,37 @@ pub fn check(source: Source, spec: SpecFile) -> Result<Plan> {
 pub struct CheckCtx<'a> {
     /// The spec source, to build located errors.
     pub source: &'a Source,
-    /// The validated gear.
-    pub gear: &'a GearParams,
+    /// The validated gear or system.
+    pub plant: &'a Plant,
     /// The analysis's path, e.g. `analyses[2]`.
     pub at: &'a str,
+    /// The analysis's `kind` (for errors about the analysis as a whole).
+    pub kind: &'a S<String>,
+}
+
+/// What the analyses run on: a gear, or a plain second-order system.
+#[derive(Debug, Clone)]
+pub enum Plant {
+    /// A planetary gear.
+    Gear(GearParams),
+    /// `system: {mass, damping, stiffness}`.
+    System(crate::model::SecondOrder),
 }
 
 impl CheckCtx<'_> {
+    /// The gear, or an error at the analysis's kind when the spec has a plain `system:`.
+    pub fn gear(&self) -> Result<&GearParams> {
+        match self.plant {
+            Plant::Gear(g) => Ok(g),
+            Plant::System(_) => Err(self.error(
+                self.kind,
+                "kind",
+                format!("`{}` needs a `gear:`; this spec has a plain `system:`", self.kind.value),
+                Some("plain systems support `pole_placement`".into()),
+            )),
+        }
+    }
+
     /// An error at a spanned value of this analysis; `field` is appended to the analysis path.
     pub fn error<T>(
         &self,
