@@ -13,6 +13,10 @@ use crate::spec::CheckCtx;
 pub trait Analysis {
     /// Validates the kind's parameters against the gear (called once, by `spec::check`).
     fn check(&self, ctx: &CheckCtx) -> Result<()>;
+    /// Whether the kind needs a gear (most do); a kind that also runs on a plain `system:` says false.
+    fn needs_gear(&self) -> bool {
+        true
+    }
     /// Runs the analysis.
     fn run(&self, ctx: &RunCtx) -> Result<Output>;
 }
@@ -122,4 +126,15 @@ macro_rules! kinds {
 }
 
 // The registry: one line per analysis kind.
-kinds!(modal, frame_comparison, campbell, damping_vs_speed, pole_map, frf, kinematics, forced_response);
+kinds!(
+    modal,
+    frame_comparison,
+    campbell,
+    damping_vs_speed,
+    pole_map,
+    frf,
+    kinematics,
+    forced_response,
+    pole_placement,
+    actuator_comparison
+);

@@ -6,6 +6,7 @@
 //! pins (eqs. 3.3, 3.8, 3.42, 3.43, in the form of `shared/notes/conventions.md`), so it is symmetric by
 //! construction; the appendix matrices, which carry sign and index typos, are not used.
 
+pub mod control;
 pub mod excitation;
 pub mod modes;
 mod params;

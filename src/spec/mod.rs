@@ -288,6 +288,9 @@ pub fn check(source: Source, spec: SpecFile) -> Result<Plan> {
                 Some(hint),
             ));
         };
+        if params.needs_gear() {
+            ctx.gear()?;
+        }
         params.check(&ctx)?;
         analyses.push(PlannedAnalysis { id: a.id.value, kind: a.kind.value, over, analysis: params });
     }
@@ -315,6 +318,7 @@ pub struct CheckCtx<'a> {
 
 /// What the analyses run on: a gear, or a plain second-order system.
 #[derive(Debug, Clone)]
+#[allow(clippy::large_enum_variant)] // a plan holds exactly one plant
 pub enum Plant {
     /// A planetary gear.
     Gear(GearParams),

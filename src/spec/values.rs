@@ -103,76 +103,125 @@ pub fn check_grid(
 }
 
 /// A coordinate of the model: `{body: sun, dir: x}`; planets are `planet1`…`planetN` with directions
-/// `radial` (= x), `tangential` (= y) or `u`.
+/// `radial` (= x), `tangential` (= y) or `u`. For a plain `system:` spec, `{dof: 1}` (1-based); `dof`
+/// also works for gears (in the DOF order of results.json).
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CoordSpec {
     /// carrier, ring, sun, planet1, …
-    pub body: S<String>,
+    #[serde(default)]
+    pub body: Option<S<String>>,
     /// x, y, u (planets also radial, tangential).
-    pub dir: S<String>,
+    #[serde(default)]
+    pub dir: Option<S<String>>,
+    /// A DOF number, 1-based.
+    #[serde(default)]
+    pub dof: Option<S<usize>>,
 }
 
 /// Why a coordinate does not exist.
 enum Missing {
+    Form,
+    Dof(usize, usize),
     Body(String),
     Dir(String, bool),
     Removed,
 }
 
 impl CoordSpec {
-    fn lookup(&self, model: &GearModel) -> std::result::Result<(BodyId, Dir, usize), Missing> {
-        let n = model.psi.len();
-        let body = match self.body.value.as_str() {
-            "carrier" => BodyId::Carrier,
-            "ring" => BodyId::Ring,
-            "sun" => BodyId::Sun,
-            s => match s.strip_prefix("planet").and_then(|k| k.parse::<usize>().ok()) {
-                Some(k) if (1..=n).contains(&k) => BodyId::Planet(k),
-                _ => return Err(Missing::Body(s.to_string())),
-            },
-        };
-        let planet = !body.is_central();
-        let dir = match (self.dir.value.as_str(), planet) {
-            ("x", _) | ("radial", true) => Dir::X,
-            ("y", _) | ("tangential", true) => Dir::Y,
-            ("u", _) => Dir::U,
-            (d, _) => return Err(Missing::Dir(d.to_string(), planet)),
-        };
-        model.index(body, dir).map(|i| (body, dir, i)).ok_or(Missing::Removed)
+    fn lookup_in(&self, model: Option<&GearModel>, n: usize) -> std::result::Result<usize, Missing> {
+        match (&self.dof, &self.body, &self.dir, model) {
+            (Some(d), None, None, _) => {
+                if (1..=n).contains(&d.value) {
+                    Ok(d.value - 1)
+                } else {
+                    Err(Missing::Dof(d.value, n))
+                }
+            }
+            (None, Some(b), Some(d), Some(model)) => {
+                let np = model.psi.len();
+                let body = match b.value.as_str() {
+                    "carrier" => BodyId::Carrier,
+                    "ring" => BodyId::Ring,
+                    "sun" => BodyId::Sun,
+                    s => match s.strip_prefix("planet").and_then(|k| k.parse::<usize>().ok()) {
+                        Some(k) if (1..=np).contains(&k) => BodyId::Planet(k),
+                        _ => return Err(Missing::Body(s.to_string())),
+                    },
+                };
+                let planet = !body.is_central();
+                let dir = match (d.value.as_str(), planet) {
+                    ("x", _) | ("radial", true) => Dir::X,
+                    ("y", _) | ("tangential", true) => Dir::Y,
+                    ("u", _) => Dir::U,
+                    (other, _) => return Err(Missing::Dir(other.to_string(), planet)),
+                };
+                model.index(body, dir).ok_or(Missing::Removed)
+            }
+            _ => Err(Missing::Form),
+        }
     }
 
     /// The DOF index in `model`, if the coordinate exists (checked once by [`CoordSpec::resolve`]).
     pub fn index(&self, model: &GearModel) -> Option<usize> {
-        self.lookup(model).ok().map(|x| x.2)
+        self.lookup_in(Some(model), model.n()).ok()
     }
 
-    /// The body and direction, checked against the model.
-    pub fn resolve(&self, ctx: &CheckCtx, model: &GearModel, field: &str) -> Result<(BodyId, Dir)> {
-        let n = model.psi.len();
-        match self.lookup(model) {
-            Ok((b, d, _)) => Ok((b, d)),
+    /// The DOF index in a gear model (`Some`) or a plain system of `n` DOFs (`None`), if it exists.
+    pub fn index_in(&self, model: Option<&GearModel>, n: usize) -> Option<usize> {
+        self.lookup_in(model, n).ok()
+    }
+
+    /// Checks the coordinate against the model (`None`: a plain system of `n` DOFs) and returns its index.
+    pub fn resolve_in(&self, ctx: &CheckCtx, model: Option<&GearModel>, n: usize, field: &str) -> Result<usize> {
+        let np = model.map_or(0, |m| m.psi.len());
+        let at_body = || self.body.as_ref().or(self.dir.as_ref());
+        match self.lookup_in(model, n) {
+            Ok(i) => Ok(i),
+            Err(Missing::Form) => {
+                let hint = if model.is_some() {
+                    "write `{body: sun, dir: x}` or `{dof: 7}`"
+                } else {
+                    "a plain system's coordinates are `{dof: 1}` … by number"
+                };
+                let msg = "a coordinate needs `body` and `dir`, or `dof` alone";
+                Err(match (at_body(), &self.dof) {
+                    (Some(b), _) => ctx.error(b, field, msg, Some(hint.into())),
+                    (None, Some(d)) => ctx.error(d, field, msg, Some(hint.into())),
+                    (None, None) => ctx.error(ctx.kind, field, msg, Some(hint.into())),
+                })
+            }
+            Err(Missing::Dof(d, n)) => Err(ctx.error(
+                self.dof.as_ref().expect("dof given"),
+                &format!("{field}.dof"),
+                format!("DOF {d} does not exist; DOFs are 1 to {n}"),
+                None,
+            )),
             Err(Missing::Body(s)) => Err(ctx.error(
-                &self.body,
+                self.body.as_ref().expect("body given"),
                 &format!("{field}.body"),
                 format!("no body `{s}` in this gear"),
-                Some(format!("bodies: carrier, ring, sun, planet1 … planet{n}")),
+                Some(format!("bodies: carrier, ring, sun, planet1 … planet{np}")),
             )),
             Err(Missing::Dir(d, planet)) => {
                 let allowed = if planet { "x (radial), y (tangential), u" } else { "x, y, u" };
                 Err(ctx.error(
-                    &self.dir,
+                    self.dir.as_ref().expect("dir given"),
                     &format!("{field}.dir"),
                     format!("unknown direction `{d}`"),
                     Some(format!("directions: {allowed}")),
                 ))
             }
-            Err(Missing::Removed) => Err(ctx.error(
-                &self.body,
-                &format!("{field}.body"),
-                format!("`{}` is removed from this model", self.body.value),
-                None,
-            )),
+            Err(Missing::Removed) => {
+                let b = self.body.as_ref().expect("body given");
+                Err(ctx.error(b, &format!("{field}.body"), format!("`{}` is removed from this model", b.value), None))
+            }
         }
+    }
+
+    /// Checks the coordinate against a gear model.
+    pub fn resolve(&self, ctx: &CheckCtx, model: &GearModel, field: &str) -> Result<(BodyId, Dir)> {
+        let i = self.resolve_in(ctx, Some(model), model.n(), field)?;
+        Ok((model.dofs[i].body, model.dofs[i].dir))
     }
 }

@@ -1,0 +1,174 @@
+//! `kind: actuator_comparison` — where to actuate (thesis 7.5.3): the same poles assigned with each
+//! candidate set of actuators; the candidates ranked by total active control power (∫ Σ|P_active| dω over
+//! the frequency range) and peak control force, and the recommended location stated.
+
+use super::pole_placement::{control_loop, effort, excitation_vector, is_stable, plant_system, select, ExcitationSpec, Feedback};
+use super::{Analysis, Block, Output, RunCtx, Table};
+use crate::error::{Error, Result};
+use crate::model::control::{self, Gains, Solution};
+use crate::model::{self, Frame};
+use crate::num;
+use crate::numerics::C64;
+use crate::plot::{Plot, Series, Style, XyPlot};
+use crate::spec::values::{check_grid, CoordSpec, Grid};
+use crate::spec::{CheckCtx, Plant, S};
+use serde::Deserialize;
+use serde_json::json;
+
+/// `actuator_comparison` parameters.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Spec {
+    /// Candidate actuator sets.
+    pub candidates: Vec<Vec<CoordSpec>>,
+    /// Poles to assign with every candidate, rad/s.
+    pub assign_poles: S<Vec<String>>,
+    /// `[displacement, velocity]` (default both).
+    #[serde(default)]
+    pub feedback: Option<S<Vec<Feedback>>>,
+    /// Excitation for the effort (as in `pole_placement`).
+    pub excitation: ExcitationSpec,
+    /// Frequencies, rad/s.
+    pub frequency_rad_s: S<Grid>,
+    /// Random starts per candidate (default 24).
+    #[serde(default)]
+    pub starts: Option<usize>,
+    /// The primary ranking metric (default `peak_force`, the actuator's rating); the others break ties and
+    /// are reported beside it.
+    #[serde(default)]
+    pub rank_by: Option<RankBy>,
+}
+
+/// Ranking metrics.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum RankBy {
+    /// Largest control force over the frequency range.
+    PeakForce,
+    /// ∫ Σ |P_active| dω.
+    ActivePower,
+    /// ∫ Σ mean-square force dω.
+    MeanSquareForce,
+}
+
+impl Analysis for Spec {
+    fn check(&self, ctx: &CheckCtx) -> Result<()> {
+        let Plant::Gear(g) = ctx.plant else {
+            return Err(ctx.error(ctx.kind, "kind", "`actuator_comparison` needs a `gear:`", None));
+        };
+        let m = model::build(g);
+        if self.candidates.len() < 2 {
+            return Err(ctx.error(ctx.kind, "candidates", "needs at least two candidate actuator sets to compare", None));
+        }
+        let pairs = self.assign_poles.value.len();
+        for (i, c) in self.candidates.iter().enumerate() {
+            for (k, a) in c.iter().enumerate() {
+                a.resolve(ctx, &m, &format!("candidates[{i}][{k}]"))?;
+            }
+            let per = match &self.feedback {
+                Some(f) => usize::from(f.value.contains(&Feedback::Displacement)) + usize::from(f.value.contains(&Feedback::Velocity)),
+                None => 2,
+            };
+            if c.len() * per != 2 * pairs {
+                return Err(ctx.error(&self.assign_poles, &format!("candidates[{i}]"), format!("{} actuator(s) need {} pole pair(s), {pairs} given", c.len(), c.len() * per / 2), None));
+            }
+        }
+        for s in &self.assign_poles.value {
+            match super::pole_placement::parse_pole(s) {
+                Some((z, true)) if z.re < 0.0 => {}
+                _ => return Err(ctx.error(&self.assign_poles, "assign_poles", format!("`{s}` is not a left-half-plane complex pole pair like \"-7 ± 265i\""), None)),
+            }
+        }
+        check_grid(ctx, &self.frequency_rad_s, "frequency_rad_s", 0.0, 1e8, 200_000, "rad/s")?;
+        if self.excitation.transmission_error.is_none() && self.excitation.force.is_none() {
+            return Err(ctx.error(ctx.kind, "excitation", "needs an excitation", None));
+        }
+        Ok(())
+    }
+
+    fn run(&self, ctx: &RunCtx) -> Result<Output> {
+        let poles: Vec<C64> = self.assign_poles.value.iter().filter_map(|s| super::pole_placement::parse_pole(s).map(|p| p.0)).collect();
+        let fb = match &self.feedback {
+            None => (true, true),
+            Some(f) => (f.value.contains(&Feedback::Displacement), f.value.contains(&Feedback::Velocity)),
+        };
+        let freqs = self.frequency_rad_s.value.values();
+        let (model, sys) = plant_system(ctx.plant, Frame::Fixed, 0.0, true);
+        let n = sys.n();
+        let mut rows = Vec::new();
+        let mut results = Vec::new();
+        let mut plots = Vec::new();
+        for (ci, cand) in self.candidates.iter().enumerate() {
+            let lp = control_loop(model.as_ref(), n, cand, 0.0, fb);
+            let labels: Vec<String> = lp.inputs.iter().map(|&i| model.as_ref().map(|m| m.dofs[i].label()).unwrap_or_default()).collect();
+            let name = labels.join(" + ");
+            let m = lp.m();
+            let ha: Vec<_> = poles.iter().map(|&mu| control::actuated_receptance(&sys, &lp.inputs, mu)).collect::<Result<_>>()?;
+            let scale = control::scales(&ha, &poles);
+            let mut starts = vec![Gains { stiffness: vec![0.0; m], damping: vec![0.0; m] }];
+            starts.extend(control::random_starts(&lp, scale, self.starts.unwrap_or(24), 1));
+            let (sols, scale) = control::solve(&sys, &lp, &poles, &starts, 1e-9)?;
+            let judged: Vec<(Solution, bool)> = sols.into_iter().map(|s| {
+                let st = control::closed_loop_poles(&sys, &lp, &s.gains).map(|p| is_stable(&p)).unwrap_or(false);
+                (s, st)
+            }).collect();
+            let Some((pick, _)) = select(&judged, false, scale) else {
+                return Err(Error::Numerical(format!("no solution for the candidate {name}")));
+            };
+            let g = judged[pick].0.gains.clone();
+            let (f, per, _) = excitation_vector(ctx.plant, model.as_ref(), n, &self.excitation);
+            let e = effort(&sys, &lp, &g, &f, &freqs, per);
+            let dw: Vec<f64> = (0..freqs.len()).map(|i| if i + 1 < freqs.len() { freqs[i + 1] - freqs[i] } else { 0.0 }).collect();
+            let total_active: f64 = e.active.iter().map(|a| a.iter().zip(&dw).map(|(p, d)| p.abs() * d).sum::<f64>()).sum();
+            let peak_force = e.force.iter().flatten().fold(0.0f64, |a, b| a.max(*b));
+            let ms: f64 = e.mean_square.iter().map(|a| a.iter().zip(&dw).map(|(p, d)| p * d).sum::<f64>()).sum();
+            rows.push((ci, name.clone(), g.clone(), total_active, peak_force, ms, judged[pick].1));
+            results.push(json!({"actuators": labels, "gains": {"stiffness": g.stiffness, "damping": g.damping}, "stable": judged[pick].1, "total_active_power": total_active, "peak_force_n": peak_force, "integrated_mean_square_force": ms, "solutions_found": judged.len()}));
+            plots.push(Series { name: name.clone(), colour: ci, points: freqs.iter().enumerate().map(|(i, &w)| (w, e.active.iter().map(|a| a[i].abs()).sum::<f64>())).collect(), style: Style::Line });
+        }
+        let rank_by = self.rank_by.unwrap_or(RankBy::PeakForce);
+        let key = |r: &(usize, String, Gains, f64, f64, f64, bool), by: RankBy| match by {
+            RankBy::PeakForce => r.4,
+            RankBy::ActivePower => r.3,
+            RankBy::MeanSquareForce => r.5,
+        };
+        let mut order: Vec<usize> = (0..rows.len()).collect();
+        order.sort_by(|&a, &b| {
+            key(&rows[a], rank_by).total_cmp(&key(&rows[b], rank_by)).then(rows[a].3.total_cmp(&rows[b].3)).then(rows[a].4.total_cmp(&rows[b].4))
+        });
+        let best = &rows[order[0]];
+        let metric_name = |by: RankBy| match by {
+            RankBy::PeakForce => "peak control force",
+            RankBy::ActivePower => "total active control power",
+            RankBy::MeanSquareForce => "integrated mean-square control force",
+        };
+        let mut verdicts = Vec::new();
+        for by in [RankBy::PeakForce, RankBy::ActivePower, RankBy::MeanSquareForce] {
+            let w = (0..rows.len()).min_by(|&a, &b| key(&rows[a], by).total_cmp(&key(&rows[b], by))).expect("candidates");
+            let worst = (0..rows.len()).max_by(|&a, &b| key(&rows[a], by).total_cmp(&key(&rows[b], by))).expect("candidates");
+            let ratio = key(&rows[worst], by) / key(&rows[w], by).max(1e-300);
+            verdicts.push(format!("by {} {} is best ({}× less than {})", metric_name(by), rows[w].1, num::sig(ratio, 3), rows[worst].1));
+        }
+        let mut data = serde_json::Map::new();
+        data.insert("candidates".into(), json!(results));
+        data.insert("ranking".into(), json!(order));
+        data.insert("recommended".into(), json!(best.1));
+        data.insert("rank_by".into(), json!(metric_name(rank_by)));
+        let blocks = vec![
+            Block::Text(format!(
+                "Each candidate receives the same assigned poles ({}); gains by the pole-placement selection rule; effort over {} to {} rad/s. Ranked by {}: recommended location {}. The metrics need not agree: {}. (The thesis, section 7.7, concludes that the carrier, with the softer bearing, is the better place.)",
+                self.assign_poles.value.join(", "), num::short(freqs[0]), num::short(freqs[freqs.len() - 1]), metric_name(rank_by), best.1, verdicts.join("; ")
+            )),
+            Block::Table(Table {
+                caption: "Candidate actuator locations, best first".into(),
+                columns: vec!["Rank".into(), "Actuators".into(), "Displacement gains (N/m)".into(), "Velocity gains (N·s/m)".into(), "Total active power (W·rad/s)".into(), "Peak force (N)".into(), "∫ mean-square force dω (N²·rad/s)".into(), "Stable".into()],
+                rows: order.iter().enumerate().map(|(r, &i)| {
+                    let (_, name, g, ta, pf, ms, st) = &rows[i];
+                    vec![(r + 1).to_string(), name.clone(), g.stiffness.iter().map(|x| num::sig(*x, 5)).collect::<Vec<_>>().join(", "), g.damping.iter().map(|x| num::sig(*x, 5)).collect::<Vec<_>>().join(", "), num::sig(*ta, 4), num::sig(*pf, 4), num::sig(*ms, 4), if *st { "yes".into() } else { "no".into() }]
+                }).collect(),
+            }),
+            Block::Figures { caption: "Total |active control power| of each candidate against frequency".into(), plots: vec![Plot::Xy(XyPlot::new("Active control power by actuator location", "Frequency (rad/s)", "Σ |P_active| (W)", plots))] },
+        ];
+        Ok(Output { data, blocks })
+    }
+}

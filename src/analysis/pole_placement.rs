@@ -1,0 +1,684 @@
+//! `kind: pole_placement` — active vibration control by receptance-based pole placement (thesis chapter 7,
+//! appendix E): actuators on chosen coordinates with collocated sensors, diagonal displacement and velocity
+//! gains solved so that chosen poles are closed-loop poles, in the fixed frame or the rotating frame at
+//! several speeds; every solution validated by the closed-loop state matrix; the control effort (force,
+//! mean-square force, active and reactive power, eqs. 7.33–7.36, 7.38–7.41) under transmission-error
+//! excitation. Also the forward problem: closed-loop poles from given gains, and against speed.
+
+use super::modal::FrameSpec;
+use super::{Analysis, Block, Output, RunCtx, Table};
+use crate::error::{Error, Result};
+use crate::model::control::{self, ControlLoop, Gains, Solution};
+use crate::model::excitation::{te_force, ForceConvention, MeshKind, Phasing};
+use crate::model::{self, Dir, Frame, GearModel, SecondOrder};
+use crate::num;
+use crate::numerics::C64;
+use crate::plot::{Plot, Series, Style, XyPlot};
+use crate::spec::values::{check_grid, CoordSpec, Grid};
+use crate::spec::{CheckCtx, Plant, S};
+use faer::linalg::solvers::Solve;
+use faer::Mat;
+use serde::Deserialize;
+use serde_json::{json, Value};
+
+/// `gains: {stiffness: [...], damping: [...]}` (diagonals).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GainsSpec {
+    /// Displacement gains G, N/m.
+    pub stiffness: S<Vec<f64>>,
+    /// Velocity gains F, N·s/m.
+    pub damping: S<Vec<f64>>,
+}
+
+impl GainsSpec {
+    fn gains(&self) -> Gains {
+        Gains { stiffness: self.stiffness.value.clone(), damping: self.damping.value.clone() }
+    }
+    fn check(&self, ctx: &CheckCtx, field: &str, m: usize) -> Result<()> {
+        for (v, f) in [(&self.stiffness, "stiffness"), (&self.damping, "damping")] {
+            if v.value.len() != m || v.value.iter().any(|x| !x.is_finite()) {
+                return Err(ctx.error(v, &format!("{field}.{f}"), format!("needs {m} finite gains, one per actuator"), None));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Feedback kinds.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum Feedback {
+    /// Displacement feedback (gains G, N/m).
+    Displacement,
+    /// Velocity feedback (gains F, N·s/m).
+    Velocity,
+}
+
+/// Transmission-error excitation for the effort computation (eq. 7.11).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TeExcitation {
+    /// The mesh.
+    pub mesh: MeshKind,
+    /// The planet (1-based), or `planets` for several.
+    #[serde(default)]
+    pub planet: Option<S<usize>>,
+    /// Error amplitude, m.
+    pub amplitude_m: S<f64>,
+    /// `consistent` (default) or `printed` (eq. 7.11 as printed, to reproduce chapter 7).
+    #[serde(default)]
+    pub force: Option<ForceConvention>,
+    /// Leave out k·e: forces per unit mesh force (how the thesis's "absolute" forces were computed).
+    #[serde(default)]
+    pub unit_force: Option<bool>,
+}
+
+/// A unit harmonic force on one coordinate (for plain systems).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PointForce {
+    /// Where.
+    pub at: CoordSpec,
+    /// Amplitude, N.
+    pub amplitude_n: S<f64>,
+}
+
+/// `excitation:`
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ExcitationSpec {
+    /// Transmission error at a mesh.
+    #[serde(default)]
+    pub transmission_error: Option<TeExcitation>,
+    /// A harmonic point force.
+    #[serde(default)]
+    pub force: Option<PointForce>,
+}
+
+/// `pole_placement` parameters.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Spec {
+    /// `fixed` (default) or `rotating`.
+    #[serde(default)]
+    pub frame: Option<S<FrameSpec>>,
+    /// Rotating frame: carrier speeds, rpm (one case each).
+    #[serde(default)]
+    pub speed_rpm: Option<S<Grid>>,
+    /// Actuated coordinates (sensors collocated).
+    pub actuators: Vec<CoordSpec>,
+    /// Poles to assign, rad/s, e.g. "-7 ± 265i" (conjugates implied).
+    #[serde(default)]
+    pub assign_poles: Option<S<Vec<String>>>,
+    /// Forward problem: the gains whose closed-loop poles are wanted.
+    #[serde(default)]
+    pub gains: Option<GainsSpec>,
+    /// `[displacement, velocity]` (default both).
+    #[serde(default)]
+    pub feedback: Option<S<Vec<Feedback>>>,
+    /// A start for the solver; its solution is selected when it converges.
+    #[serde(default)]
+    pub initial_gains: Option<GainsSpec>,
+    /// Number of random starts besides zero gains and `initial_gains` (default 24).
+    #[serde(default)]
+    pub starts: Option<usize>,
+    /// Seed of the random starts (default 1).
+    #[serde(default)]
+    pub seed: Option<u64>,
+    /// Excitation for the control effort.
+    #[serde(default)]
+    pub excitation: Option<ExcitationSpec>,
+    /// Frequencies for the effort spectra, rad/s.
+    #[serde(default)]
+    pub frequency_rad_s: Option<S<Grid>>,
+    /// Closed-loop poles against carrier speed at the (first case's) gains, rpm (figure 7-18).
+    #[serde(default)]
+    pub speed_sweep_rpm: Option<S<Grid>>,
+    /// Keep the Coriolis term (default true).
+    #[serde(default)]
+    pub coriolis: Option<bool>,
+}
+
+/// Parses "-7 ± 265i", "-7+-265i", "-7 + 265i", "-2.5" (a real pole) into s.
+pub fn parse_pole(s: &str) -> Option<(C64, bool)> {
+    let t: String = s.chars().filter(|c| !c.is_whitespace()).collect();
+    let t = t.replace('j', "i").replace("+-", "±").replace("-+", "±");
+    let (re, im, pair) = if let Some((a, b)) = t.split_once('±') {
+        (a.to_string(), b.trim_end_matches('i').to_string(), true)
+    } else if t.ends_with('i') {
+        let body = &t[..t.len() - 1];
+        let pos = body.char_indices().skip(1).filter(|(_, c)| *c == '+' || *c == '-').filter(|(i, _)| !body[..*i].ends_with(['e', 'E'])).map(|(i, _)| i).last()?;
+        (body[..pos].to_string(), body[pos..].trim_start_matches('+').to_string(), true)
+    } else {
+        (t.clone(), "0".into(), false)
+    };
+    let (re, im): (f64, f64) = (re.parse().ok()?, im.parse().ok()?);
+    (re.is_finite() && im.is_finite()).then_some((C64::new(re, im.abs()), pair && im != 0.0))
+}
+
+impl Spec {
+    fn frame(&self) -> Frame {
+        self.frame.as_ref().map(|f| f.value.frame()).unwrap_or(Frame::Fixed)
+    }
+    fn speeds(&self) -> Vec<f64> {
+        match self.frame() {
+            Frame::Fixed => vec![0.0],
+            Frame::Rotating => self.speed_rpm.as_ref().map(|s| s.value.values()).unwrap_or_else(|| vec![0.0]),
+        }
+    }
+    fn feedback(&self) -> (bool, bool) {
+        match &self.feedback {
+            None => (true, true),
+            Some(f) => (f.value.contains(&Feedback::Displacement), f.value.contains(&Feedback::Velocity)),
+        }
+    }
+    fn poles(&self) -> Vec<C64> {
+        self.assign_poles.as_ref().map(|p| p.value.iter().filter_map(|s| parse_pole(s).map(|x| x.0)).collect()).unwrap_or_default()
+    }
+}
+
+/// The plant's model (for gears) and its system in `frame` at `rpm`.
+pub(crate) fn plant_system(plant: &Plant, frame: Frame, rpm: f64, coriolis: bool) -> (Option<GearModel>, SecondOrder) {
+    match plant {
+        Plant::Gear(g) => {
+            let m = model::build(g);
+            let s = m.system(frame, rpm * std::f64::consts::TAU / 60.0, coriolis);
+            (Some(m), s)
+        }
+        Plant::System(s) => (None, s.clone()),
+    }
+}
+
+/// The loop: actuated DOFs and the J matrix of eq. 7.25 (x/y pairs of the same central body).
+pub(crate) fn control_loop(model: Option<&GearModel>, n: usize, actuators: &[CoordSpec], omega: f64, fb: (bool, bool)) -> ControlLoop {
+    let inputs: Vec<usize> = actuators.iter().filter_map(|a| a.index_in(model, n)).collect();
+    let m = inputs.len();
+    let mut j = vec![vec![0.0; m]; m];
+    if let Some(md) = model {
+        for a in 0..m {
+            for b in 0..m {
+                let (da, db) = (md.dofs[inputs[a]], md.dofs[inputs[b]]);
+                if da.body == db.body && da.body.is_central() && da.dir == Dir::X && db.dir == Dir::Y {
+                    j[a][b] = -1.0;
+                    j[b][a] = 1.0;
+                }
+            }
+        }
+    }
+    ControlLoop { inputs, j, omega, displacement: fb.0, velocity: fb.1 }
+}
+
+/// Effort spectra and summary of one case.
+pub(crate) struct Effort {
+    /// Per actuator: |y| open loop, |y| closed loop, |u|, P_active, P_reactive, mean-square force.
+    pub open: Vec<Vec<f64>>,
+    pub closed: Vec<Vec<f64>>,
+    pub force: Vec<Vec<f64>>,
+    pub active: Vec<Vec<f64>>,
+    pub reactive: Vec<Vec<f64>>,
+    pub mean_square: Vec<Vec<f64>>,
+    /// Force normalisation (k·E, or 1).
+    pub per: f64,
+}
+
+/// The excitation force vector and the mesh force k·E it stands for.
+pub(crate) fn excitation_vector(plant: &Plant, model: Option<&GearModel>, n: usize, ex: &ExcitationSpec) -> (Vec<C64>, f64, String) {
+    if let (Some(te), Plant::Gear(g), Some(m)) = (&ex.transmission_error, plant, model) {
+        let planet = te.planet.as_ref().map(|p| p.value).unwrap_or(1);
+        let unit = te.unit_force.unwrap_or(false);
+        let conv = te.force.unwrap_or(ForceConvention::Consistent);
+        let f = te_force(m, g, &[te.mesh], &[planet], te.amplitude_m.value, 1, Phasing::InPhase, conv, unit);
+        let k = if te.mesh == MeshKind::SunPlanet { g.sun_planet.k } else { g.ring_planet.k };
+        let per = k * te.amplitude_m.value;
+        let desc = format!(
+            "transmission error {} m at the {} mesh of planet {planet} ({} force vector{}), mesh force k·E = {} N",
+            num::sig(te.amplitude_m.value, 4),
+            if te.mesh == MeshKind::SunPlanet { "sun–planet" } else { "ring–planet" },
+            if conv == ForceConvention::Printed { "the thesis's printed eq. 7.11" } else { "the consistent" },
+            if unit { ", per unit mesh force: k·E left out, as the thesis's \"absolute\" forces" } else { "" },
+            num::sig(per, 4)
+        );
+        return (f, if unit { 1.0 } else { per }, desc);
+    }
+    if let Some(pf) = &ex.force {
+        let mut f = vec![C64::new(0.0, 0.0); n];
+        if let Some(i) = pf.at.index_in(model, n) {
+            f[i] = C64::new(pf.amplitude_n.value, 0.0);
+        }
+        return (f, pf.amplitude_n.value, format!("a harmonic force of {} N", num::sig(pf.amplitude_n.value, 4)));
+    }
+    (vec![C64::new(0.0, 0.0); n], 1.0, "none".into())
+}
+
+fn solve_at(sys: &SecondOrder, f: &[C64], w: f64) -> Vec<C64> {
+    let n = sys.n();
+    let s = C64::new(0.0, w);
+    let d = Mat::<C64>::from_fn(n, n, |i, j| {
+        let kh = sys.kh.as_ref().map_or(0.0, |k| k[(i, j)]);
+        s * s * sys.m[(i, j)] + s * sys.c[(i, j)] + C64::new(sys.k[(i, j)], kh)
+    });
+    let rhs = Mat::<C64>::from_fn(n, 1, |i, _| f[i]);
+    let x = d.partial_piv_lu().solve(&rhs);
+    (0..n).map(|i| x[(i, 0)]).collect()
+}
+
+/// Open- and closed-loop actuated displacement, control force and power at frequency w (rad/s).
+pub(crate) fn effort_at(sys: &SecondOrder, lp: &ControlLoop, g: &Gains, f: &[C64], w: f64) -> Vec<[f64; 6]> {
+    let cl = lp.closed(sys, g);
+    let (qo, qc) = (solve_at(sys, f, w), solve_at(&cl, f, w));
+    let s = C64::new(0.0, w);
+    let y: Vec<C64> = lp.inputs.iter().map(|&i| qc[i]).collect();
+    let k = lp.gain_matrix(g, s);
+    (0..lp.m())
+        .map(|a| {
+            let mut u = C64::new(0.0, 0.0);
+            for (b, yb) in y.iter().enumerate() {
+                u -= k[(a, b)] * yb;
+            }
+            // P = ½·u·conj(s·y) (eq. 7.33 with u = −(G + sF)·D·q): Re active, Im reactive.
+            let p = 0.5 * u * (s * y[a]).conj();
+            let fin = |x: f64| if x.is_finite() { x } else { 0.0 };
+            [fin(qo[lp.inputs[a]].norm()), fin(y[a].norm()), fin(u.norm()), fin(p.re), fin(p.im), fin(0.5 * u.norm_sqr())]
+        })
+        .collect()
+}
+
+pub(crate) fn effort(sys: &SecondOrder, lp: &ControlLoop, g: &Gains, f: &[C64], freqs: &[f64], per: f64) -> Effort {
+    let m = lp.m();
+    let mut e = Effort { open: vec![vec![]; m], closed: vec![vec![]; m], force: vec![vec![]; m], active: vec![vec![]; m], reactive: vec![vec![]; m], mean_square: vec![vec![]; m], per };
+    use rayon::prelude::*;
+    let rows: Vec<Vec<[f64; 6]>> = freqs.par_iter().map(|&w| effort_at(sys, lp, g, f, w)).collect();
+    for r in rows {
+        for (a, v) in r.iter().enumerate() {
+            e.open[a].push(v[0]);
+            e.closed[a].push(v[1]);
+            e.force[a].push(v[2]);
+            e.active[a].push(v[3]);
+            e.reactive[a].push(v[4]);
+            e.mean_square[a].push(v[5]);
+        }
+    }
+    e
+}
+
+/// The selection rule among several solutions: the user's start if it converged; else stable ones, then
+/// those with every gain positive, then the least Σ(|g|/g₀ + |f|/f₀).
+pub(crate) fn select(sols: &[(Solution, bool)], user_start: bool, scale: (f64, f64)) -> Option<(usize, &'static str)> {
+    if user_start {
+        if let Some(i) = sols.iter().position(|(s, _)| s.start == 0) {
+            return Some((i, "the solution reached from `initial_gains`"));
+        }
+    }
+    let cost = |s: &Solution| s.gains.stiffness.iter().map(|g| g.abs() / scale.0).sum::<f64>() + s.gains.damping.iter().map(|f| f.abs() / scale.1).sum::<f64>();
+    let positive = |s: &Solution| s.gains.stiffness.iter().chain(&s.gains.damping).all(|g| *g >= 0.0);
+    let mut idx: Vec<usize> = (0..sols.len()).collect();
+    idx.sort_by(|&a, &b| {
+        let (sa, sb) = (&sols[a], &sols[b]);
+        sb.1.cmp(&sa.1).then(positive(&sb.0).cmp(&positive(&sa.0))).then(cost(&sa.0).total_cmp(&cost(&sb.0)))
+    });
+    idx.first().map(|&i| (i, "stable first, then all gains positive, then the least total gain"))
+}
+
+/// True when no closed-loop pole has Re(s) > 1e-7·max|s| (the rigid-body double zero counts as stable).
+pub(crate) fn is_stable(poles: &[C64]) -> bool {
+    let scale = poles.iter().fold(1.0f64, |a, p| a.max(p.norm()));
+    poles.iter().all(|p| p.re <= 1e-7 * scale)
+}
+
+fn nearest(p: C64, set: &[C64]) -> C64 {
+    set.iter().copied().min_by(|a, b| (a - p).norm().total_cmp(&(b - p).norm())).unwrap_or(p)
+}
+
+fn fmt_pole(p: C64) -> String {
+    if p.im.abs() > 0.0 {
+        format!("{} ± {}i", num::sig(p.re, 5), num::sig(p.im.abs(), 5))
+    } else {
+        num::sig(p.re, 5)
+    }
+}
+
+impl Analysis for Spec {
+    fn needs_gear(&self) -> bool {
+        false
+    }
+
+    fn check(&self, ctx: &CheckCtx) -> Result<()> {
+        let frame = self.frame();
+        let (model, n) = match ctx.plant {
+            Plant::Gear(g) => {
+                let m = model::build(g);
+                let n = m.n();
+                (Some(m), n)
+            }
+            Plant::System(s) => (None, s.n()),
+        };
+        if frame == Frame::Rotating {
+            let Plant::Gear(g) = ctx.plant else {
+                return Err(ctx.error(ctx.kind, "frame", "a plain system has no rotating frame", None));
+            };
+            if let Some(s) = &self.speed_rpm {
+                check_grid(ctx, s, "speed_rpm", -1e6, 1e6, 100, "rpm")?;
+                if model::build(g).anisotropic_central && s.value.values().iter().any(|v| *v != 0.0) {
+                    return Err(ctx.error(s, "speed_rpm", "anisotropic central bearings make the rotating frame time-periodic", None));
+                }
+            }
+        }
+        if self.actuators.is_empty() {
+            return Err(ctx.error(ctx.kind, "actuators", "no actuators", Some("e.g. `actuators: [{body: sun, dir: x}, {body: sun, dir: y}]`".into())));
+        }
+        let mut seen = Vec::new();
+        for (i, a) in self.actuators.iter().enumerate() {
+            let k = a.resolve_in(ctx, model.as_ref(), n, &format!("actuators[{i}]"))?;
+            if seen.contains(&k) {
+                return Err(ctx.error(ctx.kind, &format!("actuators[{i}]"), "the same coordinate is actuated twice", None));
+            }
+            seen.push(k);
+        }
+        let m = self.actuators.len();
+        if let Some(f) = &self.feedback {
+            if f.value.is_empty() {
+                return Err(ctx.error(f, "feedback", "needs displacement, velocity or both", None));
+            }
+        }
+        let lp = control_loop(model.as_ref(), n, &self.actuators, 0.0, self.feedback());
+        match (&self.assign_poles, &self.gains) {
+            (Some(p), None) => {
+                for s in &p.value {
+                    match parse_pole(s) {
+                        None => return Err(ctx.error(p, "assign_poles", format!("cannot read the pole `{s}`"), Some("write poles in rad/s like \"-7 ± 265i\" (conjugate implied) or \"-2.5\"".into()))),
+                        Some((z, _)) if z.re >= 0.0 => {
+                            return Err(ctx.error(p, "assign_poles", format!("the pole `{s}` is not in the left half-plane"), Some("an assigned pole must have a negative real part, or the closed loop is unstable".into())))
+                        }
+                        Some((z, pair)) if !pair || z.im == 0.0 => {
+                            return Err(ctx.error(p, "assign_poles", format!("the pole `{s}` is real"), Some("assign complex-conjugate pairs: each gives the two real equations that one actuator's pair of gains needs".into())))
+                        }
+                        _ => {}
+                    }
+                }
+                let pairs = p.value.len();
+                if 2 * pairs != lp.unknowns() {
+                    return Err(ctx.error(p, "assign_poles", format!("{pairs} pole pair(s) give {} equations, but {m} actuator(s) with {} feedback have {} unknown gains", 2 * pairs, if lp.displacement && lp.velocity { "displacement and velocity" } else { "one kind of" }, lp.unknowns()), Some(format!("assign {} pole pair(s)", lp.unknowns() / 2))));
+                }
+            }
+            (None, Some(g)) => g.check(ctx, "gains", m)?,
+            (Some(p), Some(_)) => return Err(ctx.error(p, "assign_poles", "give either `assign_poles` (solve for gains) or `gains` (compute poles), not both", None)),
+            (None, None) => return Err(ctx.error(ctx.kind, "assign_poles", "nothing to do", Some("give `assign_poles` to solve for gains, or `gains` to compute closed-loop poles".into()))),
+        }
+        if let Some(g) = &self.initial_gains {
+            g.check(ctx, "initial_gains", m)?;
+        }
+        if let Some(s) = self.starts {
+            if s > 10_000 {
+                return Err(ctx.error(ctx.kind, "starts", "at most 10000 starts", None));
+            }
+        }
+        if let Some(f) = &self.frequency_rad_s {
+            check_grid(ctx, f, "frequency_rad_s", 0.0, 1e8, 200_000, "rad/s")?;
+        }
+        if let Some(s) = &self.speed_sweep_rpm {
+            if !matches!(ctx.plant, Plant::Gear(_)) {
+                return Err(ctx.error(s, "speed_sweep_rpm", "a plain system has no carrier speed", None));
+            }
+            check_grid(ctx, s, "speed_sweep_rpm", -1e6, 1e6, 10_000, "rpm")?;
+        }
+        if let Some(ex) = &self.excitation {
+            if let Some(te) = &ex.transmission_error {
+                if !matches!(ctx.plant, Plant::Gear(_)) {
+                    return Err(ctx.error(&te.amplitude_m, "excitation.transmission_error", "a plain system has no meshes", Some("use `force: {at: {dof: 1}, amplitude_n: 1}`".into())));
+                }
+                if !(te.amplitude_m.value.is_finite() && te.amplitude_m.value > 0.0) {
+                    return Err(ctx.error(&te.amplitude_m, "excitation.transmission_error.amplitude_m", "must be a positive amplitude in m", None));
+                }
+                if let (Some(p), Plant::Gear(g)) = (&te.planet, ctx.plant) {
+                    if p.value < 1 || p.value > g.planet_count() {
+                        return Err(ctx.error(p, "excitation.transmission_error.planet", format!("planets are 1 to {}", g.planet_count()), None));
+                    }
+                }
+            }
+            if let Some(pf) = &ex.force {
+                pf.at.resolve_in(ctx, model.as_ref(), n, "excitation.force.at")?;
+            }
+        }
+        Ok(())
+    }
+
+    fn run(&self, ctx: &RunCtx) -> Result<Output> {
+        let frame = self.frame();
+        let coriolis = self.coriolis.unwrap_or(true);
+        let poles = self.poles();
+        let mut cases = Vec::new();
+        let mut blocks = Vec::new();
+        let mut first_gains: Option<Gains> = None;
+        let freqs = self.frequency_rad_s.as_ref().map(|f| f.value.values());
+        for rpm in self.speeds() {
+            let omega = rpm * std::f64::consts::TAU / 60.0;
+            let (model, sys) = plant_system(ctx.plant, frame, rpm, coriolis);
+            let n = sys.n();
+            let lp = control_loop(model.as_ref(), n, &self.actuators, if frame == Frame::Rotating { omega } else { 0.0 }, self.feedback());
+            let labels: Vec<String> = lp.inputs.iter().map(|&i| model.as_ref().map(|m| m.dofs[i].label()).unwrap_or_else(|| format!("q{}", i + 1))).collect();
+            let mut open: Vec<C64> = crate::numerics::state_space(&sys)?.into_iter().map(|p| p.s).collect();
+            open.sort_by(|a, b| a.im.total_cmp(&b.im).then(a.re.total_cmp(&b.re)));
+            let (chosen, rule, others) = if let Some(g) = &self.gains {
+                (g.gains(), "the given gains (forward problem)".to_string(), Vec::new())
+            } else {
+                let m = lp.m();
+                let zero = Gains { stiffness: vec![0.0; m], damping: vec![0.0; m] };
+                let mut starts = Vec::new();
+                let user = self.initial_gains.as_ref().map(|g| g.gains());
+                if let Some(u) = &user {
+                    starts.push(u.clone());
+                }
+                starts.push(zero);
+                let ha: Vec<Mat<C64>> = poles.iter().map(|&mu| control::actuated_receptance(&sys, &lp.inputs, mu)).collect::<Result<_>>()?;
+                let scale = control::scales(&ha, &poles);
+                starts.extend(control::random_starts(&lp, scale, self.starts.unwrap_or(24), self.seed.unwrap_or(1)));
+                let (sols, scale) = control::solve(&sys, &lp, &poles, &starts, 1e-9)?;
+                if sols.is_empty() {
+                    return Err(Error::Numerical(format!(
+                        "pole placement at {} rpm did not converge from any of {} starts (largest accepted |det| 1e-9); try other poles, more `starts`, or `initial_gains` near a solution",
+                        num::short(rpm),
+                        starts.len()
+                    )));
+                }
+                let judged: Vec<(Solution, bool)> = sols
+                    .into_iter()
+                    .map(|s| {
+                        let st = control::closed_loop_poles(&sys, &lp, &s.gains).map(|p| is_stable(&p)).unwrap_or(false);
+                        (s, st)
+                    })
+                    .collect();
+                let (pick, why) = select(&judged, user.is_some(), scale).expect("at least one solution");
+                let others: Vec<(Gains, bool)> = judged.iter().enumerate().filter(|(i, _)| *i != pick).map(|(_, (s, st))| (s.gains.clone(), *st)).collect();
+                (judged[pick].0.gains.clone(), why.to_string(), others)
+            };
+            let closed = control::closed_loop_poles(&sys, &lp, &chosen)?;
+            let achieved: Vec<C64> = poles.iter().map(|&p| nearest(p, &closed)).collect();
+            let stable = is_stable(&closed);
+            // Which open-loop poles moved: pair each closed-loop pole with the nearest unused open-loop pole.
+            let mut used = vec![false; open.len()];
+            let mut moved = Vec::new();
+            let upper: Vec<C64> = closed.iter().copied().filter(|p| p.im >= 0.0).collect();
+            for &c in &upper {
+                if let Some((k, &o)) = open.iter().enumerate().filter(|(k, o)| !used[*k] && o.im >= 0.0).min_by(|a, b| (a.1 - c).norm().total_cmp(&(b.1 - c).norm())) {
+                    used[k] = true;
+                    // Moved: by more than 0.1 % (the control also nudges far poles by tiny amounts).
+                    if (o - c).norm() > 1e-3 * o.norm().max(1.0) {
+                        moved.push((o, c));
+                    }
+                }
+            }
+            moved.sort_by(|a, b| a.0.im.total_cmp(&b.0.im));
+            let mut case = serde_json::Map::new();
+            case.insert("frame".into(), json!(frame.name()));
+            case.insert("speed_rpm".into(), json!(rpm));
+            case.insert("actuators".into(), json!(labels));
+            case.insert("gains".into(), json!({"stiffness": chosen.stiffness, "damping": chosen.damping}));
+            case.insert("selection".into(), json!(rule));
+            case.insert("assigned_poles".into(), json!(poles.iter().map(|p| [p.re, p.im]).collect::<Vec<_>>()));
+            case.insert("achieved_poles".into(), json!(achieved.iter().map(|p| [p.re, p.im]).collect::<Vec<_>>()));
+            case.insert("closed_loop_poles".into(), json!(closed.iter().map(|p| [p.re, p.im]).collect::<Vec<_>>()));
+            case.insert("open_loop_poles".into(), json!(open.iter().map(|p| [p.re, p.im]).collect::<Vec<_>>()));
+            case.insert("stable".into(), json!(stable));
+            case.insert("moved_poles".into(), json!(moved.iter().map(|(o, c)| json!({"open": [o.re, o.im], "closed": [c.re, c.im]})).collect::<Vec<_>>()));
+            case.insert("other_solutions".into(), json!(others.iter().map(|(g, st)| json!({"stiffness": g.stiffness, "damping": g.damping, "stable": st})).collect::<Vec<_>>()));
+
+            let title = match frame {
+                Frame::Fixed => "fixed frame".to_string(),
+                Frame::Rotating => format!("rotating frame, {} rpm", num::short(rpm)),
+            };
+            blocks.push(Block::Text(format!(
+                "{}: actuators on {} with collocated sensors; gains chosen as {}. Closed loop {}.",
+                title[..1].to_uppercase() + &title[1..],
+                labels.join(", "),
+                rule,
+                if stable { "stable (no pole with Re(s) > 0)" } else { "UNSTABLE: some closed-loop pole has Re(s) > 0 (see the pole map)" }
+            )));
+            let mut grows = vec![vec!["Displacement gain G (N/m)".to_string()], vec!["Velocity gain F (N·s/m)".to_string()]];
+            for a in 0..lp.m() {
+                grows[0].push(num::sig(chosen.stiffness[a], 6));
+                grows[1].push(num::sig(chosen.damping[a], 6));
+            }
+            let mut gcols = vec!["Gain".to_string()];
+            gcols.extend(labels.iter().cloned());
+            blocks.push(Block::Table(Table { caption: format!("Feedback gains ({title})"), columns: gcols.clone(), rows: grows }));
+            if !poles.is_empty() {
+                blocks.push(Block::Table(Table {
+                    caption: format!("Assigned against achieved poles, from the closed-loop state matrix (eq. {}) ({title})", if frame == Frame::Fixed { "7.32" } else { "7.37" }),
+                    columns: vec!["Assigned (rad/s)".into(), "Achieved (rad/s)".into(), "Relative error".into()],
+                    rows: poles.iter().zip(&achieved).map(|(p, a)| vec![fmt_pole(*p), fmt_pole(*a), num::sig((a - p).norm() / p.norm(), 2)]).collect(),
+                }));
+            }
+            blocks.push(Block::Table(Table {
+                caption: format!("Open-loop poles moved by the control ({title})"),
+                columns: vec!["Open loop (rad/s)".into(), "Closed loop (rad/s)".into()],
+                rows: moved.iter().map(|(o, c)| vec![fmt_pole(*o), fmt_pole(*c)]).collect(),
+            }));
+            if !others.is_empty() {
+                let mut cols = vec!["#".to_string(), "Stable".into()];
+                cols.extend(labels.iter().map(|l| format!("G {l} (N/m)")));
+                cols.extend(labels.iter().map(|l| format!("F {l} (N·s/m)")));
+                blocks.push(Block::Table(Table {
+                    caption: format!("Other real solutions found ({} starts; the diagonal-gain equations are multi-affine and have several) ({title})", self.starts.unwrap_or(24) + 1 + usize::from(self.initial_gains.is_some())),
+                    columns: cols,
+                    rows: others.iter().enumerate().map(|(i, (g, st))| {
+                        let mut r = vec![(i + 1).to_string(), if *st { "yes".into() } else { "no".into() }];
+                        r.extend(g.stiffness.iter().map(|x| num::sig(*x, 5)));
+                        r.extend(g.damping.iter().map(|x| num::sig(*x, 5)));
+                        r
+                    }).collect(),
+                }));
+            }
+            // s-plane: open against closed loop (figures 7-8, 7-14, 7-21).
+            let pts = |v: &[C64]| v.iter().filter(|p| p.im >= 0.0).map(|p| (p.re, p.im)).collect::<Vec<_>>();
+            let mut series = vec![
+                Series { name: "open loop".into(), colour: 0, points: pts(&open), style: Style::Points },
+                Series { name: "closed loop".into(), colour: 1, points: pts(&closed), style: Style::Points },
+            ];
+            if !poles.is_empty() {
+                series.push(Series { name: "assigned".into(), colour: 2, points: pts(&poles), style: Style::Points });
+            }
+            let mut plots = vec![Plot::Xy(XyPlot::new(format!("Poles, {title}"), "Re(s) (1/s)", "Im(s) (rad/s)", series.clone()))];
+            let top = poles.iter().fold(0.0f64, |a, p| a.max(p.im)).max(1.0) * 1.5;
+            let mut zoom = XyPlot::new(format!("Poles near the assigned ones, {title}"), "Re(s) (1/s)", "Im(s) (rad/s)", series);
+            let left = closed.iter().chain(&open).filter(|p| p.im >= 0.0 && p.im <= top).fold(-1.0f64, |a, p| a.min(p.re));
+            zoom.x_range = Some((1.2 * left, 0.2 * -left));
+            zoom.y_range = Some((0.0, top));
+            plots.push(Plot::Xy(zoom));
+            blocks.push(Block::Figures { caption: format!("Open-loop and closed-loop poles in the s-plane ({title})"), plots });
+
+            if let (Some(freqs), Some(ex)) = (&freqs, &self.excitation) {
+                let (f, per, desc) = excitation_vector(ctx.plant, model.as_ref(), n, ex);
+                let e = effort(&sys, &lp, &chosen, &f, freqs, per);
+                let at_poles: Vec<Vec<[f64; 6]>> = poles.iter().map(|p| effort_at(&sys, &lp, &chosen, &f, p.im.abs())).collect();
+                let mut rows = Vec::new();
+                for (p, vals) in poles.iter().zip(&at_poles) {
+                    for (a, v) in vals.iter().enumerate() {
+                        rows.push(vec![num::fixed(p.im.abs(), 2), labels[a].clone(), num::sig(v[0], 4), num::sig(v[1], 4), num::sig(v[2], 5), num::sig(v[2] / e.per, 4), num::sig(v[5], 4), num::sig(v[3], 4), num::sig(v[4], 4)]);
+                    }
+                }
+                blocks.push(Block::Text(format!("Control effort under {desc}.")));
+                blocks.push(Block::Table(Table {
+                    caption: format!("Control effort at the assigned pole frequencies ({title})"),
+                    columns: vec!["ω (rad/s)".into(), "Actuator".into(), "|y| open loop (m)".into(), "|y| closed loop (m)".into(), "|u| (N)".into(), "|u| / (k·E)".into(), "Mean-square force (N²)".into(), "Active power (W)".into(), "Reactive power (W)".into()],
+                    rows,
+                }));
+                let plot_per = |title_: &str, ylab: &str, data: &[Vec<f64>], extra: Option<&[Vec<f64>]>| -> Vec<Plot> {
+                    (0..lp.m())
+                        .map(|a| {
+                            let mut s = vec![Series { name: if extra.is_some() { "closed loop".into() } else { labels[a].clone() }, colour: 1, points: freqs.iter().copied().zip(data[a].iter().copied()).collect(), style: Style::Line }];
+                            if let Some(x) = extra {
+                                s.insert(0, Series { name: "open loop".into(), colour: 0, points: freqs.iter().copied().zip(x[a].iter().copied()).collect(), style: Style::Line });
+                            }
+                            Plot::Xy(XyPlot::new(format!("{title_}, {}", labels[a]), "Frequency (rad/s)", ylab, s))
+                        })
+                        .collect()
+                };
+                let db = |v: &Vec<Vec<f64>>| v.iter().map(|c| c.iter().map(|x| 20.0 * x.max(1e-300).log10()).collect()).collect::<Vec<Vec<f64>>>();
+                blocks.push(Block::Figures { caption: format!("Displacement at the actuated coordinates with and without control, dB re 1 m ({title}; cf. figures 7-7, 7-13, 7-19)"), plots: plot_per("Displacement", "Displacement (dB re 1 m)", &db(&e.closed), Some(&db(&e.open))) });
+                blocks.push(Block::Figures { caption: format!("Control force amplitude |u| ({title}; cf. figures 7-9, 7-15)"), plots: plot_per("Control force", "|u| (N)", &e.force, None) });
+                blocks.push(Block::Figures { caption: format!("Active control power (negative: the actuator absorbs energy) ({title}; cf. figures 7-10, 7-12, 7-16)"), plots: plot_per("Active power", "Power (W)", &e.active, None) });
+                case.insert(
+                    "effort".into(),
+                    json!({
+                        "excitation": desc,
+                        "frequencies_rad_s": freqs,
+                        "open_loop_displacement_m": e.open, "closed_loop_displacement_m": e.closed,
+                        "force_n": e.force, "mean_square_force": e.mean_square, "active_power": e.active, "reactive_power": e.reactive,
+                        "at_assigned_poles": poles.iter().zip(&at_poles).map(|(p, v)| json!({"frequency_rad_s": p.im.abs(), "force_n": v.iter().map(|x| x[2]).collect::<Vec<_>>(), "mean_square_force": v.iter().map(|x| x[5]).collect::<Vec<_>>(), "active_power": v.iter().map(|x| x[3]).collect::<Vec<_>>(), "reactive_power": v.iter().map(|x| x[4]).collect::<Vec<_>>()})).collect::<Vec<_>>(),
+                    }),
+                );
+            }
+            if first_gains.is_none() {
+                first_gains = Some(chosen.clone());
+            }
+            cases.push(Value::Object(case));
+        }
+        let mut data = serde_json::Map::new();
+        data.insert("cases".into(), json!(cases));
+        if let (Some(sw), Some(g)) = (&self.speed_sweep_rpm, &first_gains) {
+            let speeds = sw.value.values();
+            let mut sweep = Vec::new();
+            let mut re_pts = Vec::new();
+            let mut im_pts = Vec::new();
+            for &rpm in &speeds {
+                let (model, sys) = plant_system(ctx.plant, Frame::Rotating, rpm, coriolis);
+                let lp = control_loop(model.as_ref(), sys.n(), &self.actuators, rpm * std::f64::consts::TAU / 60.0, self.feedback());
+                let p = control::closed_loop_poles(&sys, &lp, g)?;
+                for q in p.iter().filter(|q| q.im > 0.0) {
+                    re_pts.push((rpm, q.re));
+                    im_pts.push((rpm, q.im));
+                }
+                sweep.push(json!({"speed_rpm": rpm, "poles": p.iter().map(|q| [q.re, q.im]).collect::<Vec<_>>()}));
+            }
+            data.insert("speed_sweep".into(), json!(sweep));
+            blocks.push(Block::Figures {
+                caption: "Closed-loop poles against carrier speed at fixed gains (cf. figure 7-18)".into(),
+                plots: vec![
+                    Plot::Xy(XyPlot::new("Real part of the closed-loop poles", "Carrier speed (rpm)", "Re(s) (1/s)", vec![Series { name: "poles".into(), colour: 1, points: re_pts, style: Style::Points }])),
+                    Plot::Xy(XyPlot::new("Imaginary part of the closed-loop poles", "Carrier speed (rpm)", "Im(s) (rad/s)", vec![Series { name: "poles".into(), colour: 0, points: im_pts, style: Style::Points }])),
+                ],
+            });
+        }
+        if frame == Frame::Rotating {
+            blocks.insert(0, Block::Text("Rotating frame: the control law is u = −(G + Ω·F·J + s·F)·D·q (eq. 7.24), J coupling the x and y velocity gains of each actuated central body. The same constant diagonal gains cannot be time-invariant in both frames when they are anisotropic; like the thesis, this uses the same B, G and F in both.".into()));
+        }
+        Ok(Output { data, blocks })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::parse_pole;
+    #[test]
+    fn parses_poles() {
+        let p = parse_pole("-7 ± 265i").unwrap();
+        assert_eq!((p.0.re, p.0.im, p.1), (-7.0, 265.0, true));
+        let p = parse_pole("-15.661+-800i").unwrap();
+        assert_eq!((p.0.re, p.0.im), (-15.661, 800.0));
+        let p = parse_pole("-2.5e1 - 3e2i").unwrap();
+        assert_eq!((p.0.re, p.0.im), (-25.0, 300.0));
+        assert!(!parse_pole("-3").unwrap().1);
+        assert!(parse_pole("abc").is_none());
+    }
+}
