@@ -495,17 +495,30 @@ impl Analysis for Spec {
             let closed = control::closed_loop_poles(&sys, &lp, &chosen)?;
             let achieved: Vec<C64> = poles.iter().map(|&p| nearest(p, &closed)).collect();
             let stable = is_stable(&closed);
-            // Which open-loop poles moved: pair each closed-loop pole with the nearest unused open-loop pole.
-            let mut used = vec![false; open.len()];
+            // Which open-loop poles moved: pair open- and closed-loop poles (upper half-plane) by mode-shape
+            // correlation (MAC), then distance, so each closed-loop pole is traced to the mode it came from.
+            let up = |v: Vec<crate::numerics::Pole>| v.into_iter().filter(|p| p.s.im >= 0.0).collect::<Vec<_>>();
+            let uo = up(crate::numerics::state_space(&sys)?);
+            let uc = up(crate::numerics::state_space(&lp.closed(&sys, &chosen))?);
+            let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
+            for (i, o) in uo.iter().enumerate() {
+                for (j, c) in uc.iter().enumerate() {
+                    let score = model::modes::mac(&o.shape, &c.shape) - 0.5 * (o.s - c.s).norm() / o.s.norm().max(1.0);
+                    pairs.push((score, i, j));
+                }
+            }
+            pairs.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
+            let (mut used_o, mut used_c) = (vec![false; uo.len()], vec![false; uc.len()]);
             let mut moved = Vec::new();
-            let upper: Vec<C64> = closed.iter().copied().filter(|p| p.im >= 0.0).collect();
-            for &c in &upper {
-                if let Some((k, &o)) = open.iter().enumerate().filter(|(k, o)| !used[*k] && o.im >= 0.0).min_by(|a, b| (a.1 - c).norm().total_cmp(&(b.1 - c).norm())) {
-                    used[k] = true;
-                    // Moved: by more than 0.1 % (the control also nudges far poles by tiny amounts).
-                    if (o - c).norm() > 1e-3 * o.norm().max(1.0) {
-                        moved.push((o, c));
-                    }
+            for (_, i, j) in pairs {
+                if used_o[i] || used_c[j] {
+                    continue;
+                }
+                used_o[i] = true;
+                used_c[j] = true;
+                // Moved: by more than 0.1 % (the control also nudges far poles by tiny amounts).
+                if (uo[i].s - uc[j].s).norm() > 1e-3 * uo[i].s.norm().max(1.0) {
+                    moved.push((uo[i].s, uc[j].s));
                 }
             }
             moved.sort_by(|a, b| a.0.im.total_cmp(&b.0.im));
