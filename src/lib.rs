@@ -17,6 +17,7 @@ pub mod num;
 pub mod numerics;
 pub mod plot;
 pub mod progress;
+pub mod recording;
 pub mod report;
 pub mod spec;
 
@@ -36,7 +37,7 @@ pub fn execute(plan: &spec::Plan) -> report::Report {
         .analyses
         .iter()
         .map(|a| {
-            let ctx = RunCtx { plant: &plan.plant, over: a.over.as_ref() };
+            let ctx = RunCtx { plant: &plan.plant, recordings: &plan.recordings, over: a.over.as_ref() };
             report::AnalysisReport {
                 id: a.id.clone(),
                 kind: a.kind.clone(),

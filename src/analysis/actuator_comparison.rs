@@ -93,7 +93,7 @@ impl Analysis for Spec {
             Some(f) => (f.value.contains(&Feedback::Displacement), f.value.contains(&Feedback::Velocity)),
         };
         let freqs = self.frequency_rad_s.value.values();
-        let (model, sys) = plant_system(ctx.plant, Frame::Fixed, 0.0, true);
+        let (model, sys) = plant_system(ctx.plant, Frame::Fixed, 0.0, true)?;
         let n = sys.n();
         let mut rows = Vec::new();
         let mut results = Vec::new();

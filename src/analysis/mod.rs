@@ -25,6 +25,8 @@ pub trait Analysis {
 pub struct RunCtx<'a> {
     /// The gear or system as specified.
     pub plant: &'a crate::spec::Plant,
+    /// The loaded recordings.
+    pub recordings: &'a [crate::recording::Recording],
     /// `over`: the parameter path and its values.
     pub over: Option<&'a (String, Vec<f64>)>,
 }
@@ -42,7 +44,7 @@ impl RunCtx<'_> {
     pub fn gear(&self) -> Result<&GearParams> {
         match self.plant {
             crate::spec::Plant::Gear(g) => Ok(g),
-            crate::spec::Plant::System(_) => Err(crate::error::Error::Numerical("this analysis needs a gear".into())),
+            _ => Err(crate::error::Error::Numerical("this analysis needs a gear".into())),
         }
     }
 
@@ -136,5 +138,7 @@ kinds!(
     kinematics,
     forced_response,
     pole_placement,
-    actuator_comparison
+    actuator_comparison,
+    spectra,
+    pca,
 );

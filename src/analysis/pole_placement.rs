@@ -179,14 +179,15 @@ impl Spec {
 }
 
 /// The plant's model (for gears) and its system in `frame` at `rpm`.
-pub(crate) fn plant_system(plant: &Plant, frame: Frame, rpm: f64, coriolis: bool) -> (Option<GearModel>, SecondOrder) {
+pub(crate) fn plant_system(plant: &Plant, frame: Frame, rpm: f64, coriolis: bool) -> Result<(Option<GearModel>, SecondOrder)> {
     match plant {
         Plant::Gear(g) => {
             let m = model::build(g);
             let s = m.system(frame, rpm * std::f64::consts::TAU / 60.0, coriolis);
-            (Some(m), s)
+            Ok((Some(m), s))
         }
-        Plant::System(s) => (None, s.clone()),
+        Plant::System(s) => Ok((None, s.clone())),
+        Plant::None => Err(Error::Numerical("pole placement needs a gear or a system".into())),
     }
 }
 
@@ -352,6 +353,7 @@ impl Analysis for Spec {
                 (Some(m), n)
             }
             Plant::System(s) => (None, s.n()),
+            Plant::None => return Err(ctx.error(ctx.kind, "kind", "pole placement needs a `gear:` or a `system:`", None)),
         };
         if frame == Frame::Rotating {
             let Plant::Gear(g) = ctx.plant else {
@@ -453,7 +455,7 @@ impl Analysis for Spec {
         let freqs = self.frequency_rad_s.as_ref().map(|f| f.value.values());
         for rpm in self.speeds() {
             let omega = rpm * std::f64::consts::TAU / 60.0;
-            let (model, sys) = plant_system(ctx.plant, frame, rpm, coriolis);
+            let (model, sys) = plant_system(ctx.plant, frame, rpm, coriolis)?;
             let n = sys.n();
             let lp = control_loop(model.as_ref(), n, &self.actuators, if frame == Frame::Rotating { omega } else { 0.0 }, self.feedback());
             let labels: Vec<String> = lp.inputs.iter().map(|&i| model.as_ref().map(|m| m.dofs[i].label()).unwrap_or_else(|| format!("q{}", i + 1))).collect();
@@ -655,7 +657,7 @@ impl Analysis for Spec {
             let mut re_pts = Vec::new();
             let mut im_pts = Vec::new();
             for &rpm in &speeds {
-                let (model, sys) = plant_system(ctx.plant, Frame::Rotating, rpm, coriolis);
+                let (model, sys) = plant_system(ctx.plant, Frame::Rotating, rpm, coriolis)?;
                 let lp = control_loop(model.as_ref(), sys.n(), &self.actuators, rpm * std::f64::consts::TAU / 60.0, self.feedback());
                 let p = control::closed_loop_poles(&sys, &lp, g)?;
                 for q in p.iter().filter(|q| q.im > 0.0) {

@@ -104,6 +104,8 @@ pub struct XyPlot {
     pub x_range: Option<(f64, f64)>,
     /// Fixed y range (default: the data's, from 0).
     pub y_range: Option<(f64, f64)>,
+    /// Vertical marker lines (x, label), drawn thin and grey.
+    pub markers: Vec<(f64, String)>,
 }
 
 impl XyPlot {
@@ -121,6 +123,7 @@ impl XyPlot {
             series,
             x_range: None,
             y_range: None,
+            markers: Vec::new(),
         }
     }
 }
@@ -264,6 +267,24 @@ fn xy(p: &XyPlot, out: &mut String) -> DrawResult {
             .light_line_style(RGBColor(235, 235, 235))
             .draw()
             .map_err(|e| e.to_string())?;
+        for (x, label) in &p.markers {
+            if *x < x0 || *x > x1 {
+                continue;
+            }
+            let grey = RGBColor(150, 150, 150);
+            chart
+                .draw_series(LineSeries::new(vec![(*x, y0), (*x, y1)], grey.stroke_width(1)))
+                .map_err(|e| e.to_string())?;
+            if !label.is_empty() {
+                chart
+                    .draw_series(std::iter::once(Text::new(
+                        label.clone(),
+                        (*x, y1),
+                        (FONT, 10).into_font().color(&grey),
+                    )))
+                    .map_err(|e| e.to_string())?;
+            }
+        }
         for s in &p.series {
             let col = PALETTE[s.colour % PALETTE.len()];
             let runs = runs_inside(&s.points, (x0, x1), (y0, y1));

@@ -302,6 +302,7 @@ pub fn render(r: &Report) -> Result<Rendered> {
             vec![table_view(&gear_table(g), &mut files), table_view(&parameter_table(g), &mut files)]
         }
         crate::spec::Plant::System(s) => vec![table_view(&system_table(s), &mut files)],
+        crate::spec::Plant::None => vec![],
     };
     let mut sections = Vec::new();
     for a in &r.analyses {

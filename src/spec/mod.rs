@@ -4,6 +4,7 @@
 
 pub(crate) mod analyses;
 mod gear;
+pub mod recordings;
 mod system;
 pub mod values;
 
@@ -43,6 +44,9 @@ pub struct SpecFile {
     /// A plain M, C, K system instead of a gear (section 7.1.1).
     #[serde(default)]
     pub system: Option<SystemSpec>,
+    /// Measured or simulated recordings.
+    #[serde(default)]
+    pub recordings: Vec<recordings::RecordingSpec>,
     /// The analyses to run, in order.
     pub analyses: Vec<AnalysisSpec>,
 }
@@ -110,6 +114,8 @@ pub struct Plan {
     pub reproduces: Option<String>,
     /// The gear, or a plain system.
     pub plant: Plant,
+    /// The loaded recordings.
+    pub recordings: Vec<crate::recording::Recording>,
     /// The analyses.
     pub analyses: Vec<PlannedAnalysis>,
 }
@@ -119,7 +125,7 @@ impl Plan {
     pub fn gear(&self) -> Option<&GearParams> {
         match &self.plant {
             Plant::Gear(g) => Some(g),
-            Plant::System(_) => None,
+            _ => None,
         }
     }
 }
@@ -223,6 +229,7 @@ pub fn check(source: Source, spec: SpecFile) -> Result<Plan> {
         (Some(_), Some(sys)) => {
             return Err(source.error(&sys.mass, "system", "give either `gear:` or `system:`, not both", None));
         }
+        (None, None) if !spec.recordings.is_empty() => Plant::None,
         (None, None) => {
             return Err(source.error_at(
                 Pos { line: 1, column: 1 },
@@ -232,6 +239,19 @@ pub fn check(source: Source, spec: SpecFile) -> Result<Plan> {
             ));
         }
     };
+    let mut recs = Vec::new();
+    let mut rec_ids = std::collections::BTreeSet::new();
+    for (i, r) in spec.recordings.iter().enumerate() {
+        if !rec_ids.insert(r.id.value.clone()) {
+            return Err(source.error(
+                &r.id,
+                format!("recordings[{i}].id"),
+                format!("the id `{}` is used twice", r.id.value),
+                None,
+            ));
+        }
+        recs.push(r.load(&source, &format!("recordings[{i}]"))?);
+    }
     if spec.analyses.is_empty() {
         return Err(source.error(
             &spec.title,
@@ -264,7 +284,7 @@ pub fn check(source: Source, spec: SpecFile) -> Result<Plan> {
             None => None,
             Some(o) => match &plant {
                 Plant::Gear(gear) => Some(o.check(&source, gear, &format!("{at}.over"))?),
-                Plant::System(_) => {
+                _ => {
                     return Err(source.error(
                         &o.path,
                         format!("{at}.over"),
@@ -274,7 +294,7 @@ pub fn check(source: Source, spec: SpecFile) -> Result<Plan> {
                 }
             },
         };
-        let ctx = CheckCtx { source: &source, plant: &plant, at: &at, kind: &a.kind };
+        let ctx = CheckCtx { source: &source, plant: &plant, at: &at, kind: &a.kind, recordings: &recs };
         let Some(params) = a.params else {
             let kinds = crate::analysis::KIND_NAMES.join(", ");
             let hint = match closest(&a.kind.value, crate::analysis::KIND_NAMES.iter().copied()) {
@@ -300,6 +320,7 @@ pub fn check(source: Source, spec: SpecFile) -> Result<Plan> {
         reproduces: spec.reproduces,
         plant,
         analyses,
+        recordings: recs,
         source,
     })
 }
@@ -314,6 +335,8 @@ pub struct CheckCtx<'a> {
     pub at: &'a str,
     /// The analysis's `kind` (for errors about the analysis as a whole).
     pub kind: &'a S<String>,
+    /// The loaded recordings.
+    pub recordings: &'a [crate::recording::Recording],
 }
 
 /// What the analyses run on: a gear, or a plain second-order system.
@@ -324,6 +347,8 @@ pub enum Plant {
     Gear(GearParams),
     /// `system: {mass, damping, stiffness}`.
     System(crate::model::SecondOrder),
+    /// Neither: a signals-only spec (recordings and signal analyses).
+    None,
 }
 
 impl CheckCtx<'_> {
@@ -331,6 +356,12 @@ impl CheckCtx<'_> {
     pub fn gear(&self) -> Result<&GearParams> {
         match self.plant {
             Plant::Gear(g) => Ok(g),
+            Plant::None => Err(self.error(
+                self.kind,
+                "kind",
+                format!("`{}` needs a `gear:`; this spec has only recordings", self.kind.value),
+                Some("signals-only specs support `spectra` and `pca`".into()),
+            )),
             Plant::System(_) => Err(self.error(
                 self.kind,
                 "kind",

@@ -1,0 +1,328 @@
+//! Measured (or simulated) multichannel recordings (thesis chapter 6): CSV (header or not; comma, semicolon
+//! or whitespace separated) and WAV files, read in one streaming pass that keeps only the requested columns;
+//! irregular time stamps resampled onto a uniform grid by linear interpolation (as MATLAB's interp1 in the
+//! thesis), with the achieved against the nominal rate reported.
+
+pub mod simulate;
+
+use crate::error::{Diagnostic, Error, Pos, Result};
+use std::collections::BTreeMap;
+use std::io::BufRead;
+use std::path::Path;
+
+/// A loaded recording: uniformly sampled channels.
+#[derive(Debug, Clone)]
+pub struct Recording {
+    /// The spec's id.
+    pub id: String,
+    /// Sample rate of `channels`, Hz.
+    pub sample_rate_hz: f64,
+    /// The mean rate of the raw time stamps (before resampling), Hz, when the file had a time column.
+    pub achieved_rate_hz: Option<f64>,
+    /// Channel names and samples, in spec order.
+    pub channels: Vec<(String, Vec<f64>)>,
+    /// Operating condition (e.g. carrier_rpm, load_ohm).
+    pub condition: BTreeMap<String, f64>,
+    /// Where it came from (file name or "simulated").
+    pub source: String,
+}
+
+impl Recording {
+    /// A channel by name.
+    pub fn channel(&self, name: &str) -> Option<&[f64]> {
+        self.channels.iter().find(|c| c.0 == name).map(|c| c.1.as_slice())
+    }
+}
+
+/// How to read a file.
+pub struct ReadSpec<'a> {
+    /// Time column (name or 1-based number), or `None` with `sample_rate_hz`.
+    pub time_column: Option<&'a str>,
+    /// Sample rate for files without a time column.
+    pub sample_rate_hz: Option<f64>,
+    /// (channel name, column name or 1-based number).
+    pub channels: &'a [(String, String)],
+    /// Resample to this rate (default: the nominal rate).
+    pub resample_hz: Option<f64>,
+    /// Largest number of rows accepted.
+    pub max_rows: usize,
+}
+
+fn file_error(path: &Path, line: u64, message: impl Into<String>, hint: Option<&str>) -> Error {
+    let line = line.max(1);
+    Error::Spec(Box::new(Diagnostic {
+        file: path.display().to_string(),
+        pos: Pos { line, column: 1 },
+        path: String::new(),
+        message: message.into(),
+        hint: hint.map(str::to_string),
+        snippet: None,
+    }))
+}
+
+fn split(line: &str) -> Vec<&str> {
+    if line.contains(',') {
+        line.split(',').map(str::trim).collect()
+    } else if line.contains(';') {
+        line.split(';').map(str::trim).collect()
+    } else {
+        line.split_whitespace().collect()
+    }
+}
+
+/// Reads a CSV file: returns (time or None, columns in `spec.channels` order).
+pub fn read_csv(path: &Path, spec: &ReadSpec) -> Result<(Option<Vec<f64>>, Vec<Vec<f64>>)> {
+    let file = std::fs::File::open(path).map_err(|e| Error::io(path, "cannot open the recording", e))?;
+    let reader = std::io::BufReader::with_capacity(1 << 20, file);
+    let mut header: Option<Vec<String>> = None;
+    let mut idx: Vec<usize> = Vec::new();
+    let mut t_idx: Option<usize> = None;
+    let mut time = Vec::new();
+    let mut cols: Vec<Vec<f64>> = vec![Vec::new(); spec.channels.len()];
+    let mut rows = 0usize;
+    let mut width = 0usize;
+    let mut last_line = 1u64;
+    // The file line of each time stamp, to point at a non-increasing one.
+    let mut time_lines: Vec<u64> = Vec::new();
+    for (n, line) in reader.split(b'\n').enumerate() {
+        let lineno = n as u64 + 1;
+        let raw = line.map_err(|e| Error::io(path, "cannot read the recording", e))?;
+        let Ok(text) = std::str::from_utf8(&raw) else {
+            return Err(file_error(
+                path,
+                lineno,
+                "this is not a text (CSV) file: the line is not UTF-8",
+                Some("give a CSV of numbers, or a .wav file"),
+            ));
+        };
+        if text.contains('\0') {
+            return Err(file_error(
+                path,
+                lineno,
+                "this is not a text (CSV) file: it contains NUL bytes",
+                Some("give a CSV of numbers, or a .wav file"),
+            ));
+        }
+        let text = text.trim_end_matches('\r');
+        if text.trim().is_empty() || text.trim_start().starts_with('#') {
+            continue;
+        }
+        let fields = split(text);
+        if header.is_none() && idx.is_empty() {
+            // The first row: a header if any field is not a number.
+            let is_header = fields.iter().any(|f| f.parse::<f64>().is_err());
+            let names: Vec<String> = if is_header {
+                fields.iter().map(|f| f.trim_matches('"').to_string()).collect()
+            } else {
+                (1..=fields.len()).map(|i| i.to_string()).collect()
+            };
+            width = names.len();
+            let find = |c: &str| -> Option<usize> {
+                names
+                    .iter()
+                    .position(|n| n == c)
+                    .or_else(|| c.parse::<usize>().ok().filter(|&k| k >= 1 && k <= names.len()).map(|k| k - 1))
+            };
+            for (name, col) in spec.channels {
+                match find(col) {
+                    Some(i) => idx.push(i),
+                    None => {
+                        let have = if is_header { names.join(", ") } else { format!("columns 1 to {}", names.len()) };
+                        return Err(file_error(
+                            path,
+                            lineno,
+                            format!("channel `{name}` asks for column `{col}`, which is not in the file"),
+                            Some(&format!("the file has {have}")),
+                        ));
+                    }
+                }
+            }
+            if let Some(tc) = spec.time_column {
+                t_idx = Some(find(tc).ok_or_else(|| {
+                    file_error(
+                        path,
+                        lineno,
+                        format!("the time column `{tc}` is not in the file"),
+                        Some(&format!("the file has {}", names.join(", "))),
+                    )
+                })?);
+            }
+            if is_header {
+                header = Some(names);
+                continue;
+            }
+            header = Some(names);
+        }
+        if fields.len() != width {
+            return Err(file_error(
+                path,
+                lineno,
+                format!("has {} fields where the first row has {width}", fields.len()),
+                Some("every row needs the same number of columns"),
+            ));
+        }
+        let num = |k: usize| -> Result<f64> {
+            let f = fields[k];
+            match f.parse::<f64>() {
+                Ok(v) if v.is_finite() => Ok(v),
+                _ => Err(file_error(
+                    path,
+                    lineno,
+                    format!("column {} holds `{f}`, not a finite number", k + 1),
+                    Some("missing values, NaN and text are not allowed in recordings"),
+                )),
+            }
+        };
+        if let Some(ti) = t_idx {
+            time.push(num(ti)?);
+            time_lines.push(lineno);
+        }
+        last_line = lineno;
+        for (c, &k) in idx.iter().enumerate() {
+            cols[c].push(num(k)?);
+        }
+        rows += 1;
+        if rows > spec.max_rows {
+            return Err(file_error(
+                path,
+                lineno,
+                format!("has more than {} rows", spec.max_rows),
+                Some("split the recording or raise the limit"),
+            ));
+        }
+    }
+    if rows < 2 {
+        return Err(file_error(
+            path,
+            last_line,
+            if rows == 0 { "the recording is empty".to_string() } else { "the recording has a single row".to_string() },
+            Some("a recording needs at least two samples"),
+        ));
+    }
+    if t_idx.is_some() {
+        if let Some(k) = (1..time.len()).find(|&k| time[k] <= time[k - 1]) {
+            return Err(file_error(
+                path,
+                time_lines[k],
+                format!("time is not increasing at sample {} ({} after {})", k + 1, time[k], time[k - 1]),
+                Some("sort the rows by time and remove duplicates"),
+            ));
+        }
+    }
+    Ok((t_idx.map(|_| time), cols))
+}
+
+/// Reads a WAV file: (sample rate, channels in `spec.channels` order; column = 1-based channel number).
+pub fn read_wav(path: &Path, spec: &ReadSpec) -> Result<(f64, Vec<Vec<f64>>)> {
+    let mut r = hound::WavReader::open(path)
+        .map_err(|e| file_error(path, 0, format!("cannot read the WAV file: {e}"), None))?;
+    let h = r.spec();
+    let nch = h.channels as usize;
+    let mut idx = Vec::new();
+    for (name, col) in spec.channels {
+        match col.parse::<usize>().ok().filter(|&k| k >= 1 && k <= nch) {
+            Some(k) => idx.push(k - 1),
+            None => {
+                return Err(file_error(
+                    path,
+                    0,
+                    format!("channel `{name}` asks for `{col}`; the WAV file has channels 1 to {nch}"),
+                    None,
+                ))
+            }
+        }
+    }
+    if r.len() as usize / nch.max(1) > spec.max_rows {
+        return Err(file_error(path, 0, format!("has more than {} samples per channel", spec.max_rows), None));
+    }
+    let mut cols = vec![Vec::new(); idx.len()];
+    let scale = match h.sample_format {
+        hound::SampleFormat::Float => 1.0,
+        hound::SampleFormat::Int => 1.0 / (1u64 << (h.bits_per_sample.max(1) - 1)) as f64,
+    };
+    let mut push = |k: usize, v: f64| {
+        let ch = k % nch;
+        for (c, &i) in idx.iter().enumerate() {
+            if i == ch {
+                cols[c].push(v);
+            }
+        }
+    };
+    match h.sample_format {
+        hound::SampleFormat::Float => {
+            for (k, s) in r.samples::<f32>().enumerate() {
+                push(k, s.map_err(|e| file_error(path, 0, format!("corrupt WAV data: {e}"), None))? as f64);
+            }
+        }
+        hound::SampleFormat::Int => {
+            for (k, s) in r.samples::<i32>().enumerate() {
+                push(k, s.map_err(|e| file_error(path, 0, format!("corrupt WAV data: {e}"), None))? as f64 * scale);
+            }
+        }
+    }
+    if cols.first().map_or(0, |c| c.len()) < 2 {
+        return Err(file_error(path, 0, "the WAV file has fewer than two samples", None));
+    }
+    Ok((h.sample_rate as f64, cols))
+}
+
+/// Linear interpolation of (t, x) onto t0 + k/fs for k = 0.. while ≤ t_end (MATLAB's interp1).
+pub fn resample(t: &[f64], x: &[f64], fs: f64) -> Vec<f64> {
+    let (t0, t1) = (t[0], t[t.len() - 1]);
+    let n = ((t1 - t0) * fs).floor() as usize + 1;
+    let mut out = Vec::with_capacity(n);
+    let mut j = 0;
+    for k in 0..n {
+        let tk = t0 + k as f64 / fs;
+        while j + 2 < t.len() && t[j + 1] < tk {
+            j += 1;
+        }
+        let (ta, tb) = (t[j], t[(j + 1).min(t.len() - 1)]);
+        let w = if tb > ta { ((tk - ta) / (tb - ta)).clamp(0.0, 1.0) } else { 0.0 };
+        out.push(x[j] + w * (x[(j + 1).min(x.len() - 1)] - x[j]));
+    }
+    out
+}
+
+/// Loads a recording file into uniformly sampled channels.
+pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, f64>) -> Result<Recording> {
+    let is_wav = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("wav"));
+    let names: Vec<String> = spec.channels.iter().map(|c| c.0.clone()).collect();
+    let (fs, achieved, cols) = if is_wav {
+        let (fs, cols) = read_wav(path, spec)?;
+        match spec.resample_hz {
+            Some(r) if (r - fs).abs() > 1e-9 * fs => {
+                let t: Vec<f64> = (0..cols[0].len()).map(|k| k as f64 / fs).collect();
+                (r, Some(fs), cols.iter().map(|c| resample(&t, c, r)).collect())
+            }
+            _ => (fs, None, cols),
+        }
+    } else {
+        let (time, cols) = read_csv(path, spec)?;
+        match time {
+            Some(t) => {
+                let achieved = (t.len() - 1) as f64 / (t[t.len() - 1] - t[0]);
+                let fs = spec.resample_hz.unwrap_or(achieved);
+                (fs, Some(achieved), cols.iter().map(|c| resample(&t, c, fs)).collect())
+            }
+            None => {
+                let fs = spec.sample_rate_hz.unwrap_or(1.0);
+                match spec.resample_hz {
+                    Some(r) if (r - fs).abs() > 1e-9 * fs => {
+                        let t: Vec<f64> = (0..cols[0].len()).map(|k| k as f64 / fs).collect();
+                        (r, None, cols.iter().map(|c| resample(&t, c, r)).collect())
+                    }
+                    _ => (fs, None, cols),
+                }
+            }
+        }
+    };
+    Ok(Recording {
+        id: id.to_string(),
+        sample_rate_hz: fs,
+        achieved_rate_hz: achieved,
+        channels: names.into_iter().zip(cols).collect(),
+        condition,
+        source: path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default(),
+    })
+}

@@ -1,0 +1,373 @@
+//! The `recordings:` section: measured files or simulated signals, validated and loaded once.
+
+use super::{Source, S};
+use crate::error::{Error, Result};
+use crate::recording::simulate::{self, Source as Sig};
+use crate::recording::{self, ReadSpec, Recording};
+use serde::de::{self, MapAccess, Visitor};
+use serde::{Deserialize, Deserializer};
+use std::collections::BTreeMap;
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+/// A column reference: a header name or a 1-based column number.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Column(pub String);
+
+impl<'de> Deserialize<'de> for Column {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl Visitor<'_> for V {
+            type Value = Column;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a column name or a 1-based column number")
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<Column, E> {
+                Ok(Column(v.to_string()))
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<Column, E> {
+                Ok(Column(v.to_string()))
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<Column, E> {
+                Ok(Column(v.to_string()))
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+/// A map that keeps the order of the YAML (channel order matters in reports).
+#[derive(Debug, Clone, Default)]
+pub struct Ordered<T>(pub Vec<(String, T)>);
+
+impl<'de, T: Deserialize<'de>> Deserialize<'de> for Ordered<T> {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V<T>(std::marker::PhantomData<T>);
+        impl<'de, T: Deserialize<'de>> Visitor<'de> for V<T> {
+            type Value = Ordered<T>;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a map")
+            }
+            fn visit_map<A: MapAccess<'de>>(self, mut m: A) -> Result<Ordered<T>, A::Error> {
+                let mut v: Vec<(String, T)> = Vec::new();
+                while let Some((k, x)) = m.next_entry::<String, T>()? {
+                    if v.iter().any(|e| e.0 == k) {
+                        return Err(de::Error::custom(format!("duplicate key `{k}`")));
+                    }
+                    v.push((k, x));
+                }
+                Ok(Ordered(v))
+            }
+        }
+        d.deserialize_map(V(std::marker::PhantomData))
+    }
+}
+
+/// Source kinds of `simulate`.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum SourceKind {
+    /// A sinusoid, optionally amplitude-modulated.
+    Sine,
+    /// Noise in a narrow band.
+    Narrowband,
+    /// Broadband white noise.
+    Noise,
+}
+
+/// `am: {frequency_hz, depth}`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AmSpec {
+    /// Modulation frequency, Hz.
+    pub frequency_hz: f64,
+    /// Depth (0…1).
+    pub depth: f64,
+}
+
+/// One simulated source.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SourceSpec {
+    /// Name (for the report).
+    pub name: String,
+    /// Kind.
+    pub kind: S<SourceKind>,
+    /// Sine frequency, Hz.
+    #[serde(default)]
+    pub frequency_hz: Option<f64>,
+    /// Amplitude (sine) or RMS (noise).
+    pub amplitude: S<f64>,
+    /// Sine phase, degrees.
+    #[serde(default)]
+    pub phase_deg: Option<f64>,
+    /// Amplitude modulation of a sine.
+    #[serde(default)]
+    pub am: Option<AmSpec>,
+    /// Narrow-band centre, Hz.
+    #[serde(default)]
+    pub centre_hz: Option<f64>,
+    /// Narrow-band bandwidth, Hz.
+    #[serde(default)]
+    pub bandwidth_hz: Option<f64>,
+}
+
+/// `simulate:` a recording from sources and a mixing matrix.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SimulateSpec {
+    /// Sample rate, Hz.
+    pub sample_rate_hz: S<f64>,
+    /// Duration, s.
+    pub duration_s: S<f64>,
+    /// Seed (default 1).
+    #[serde(default)]
+    pub seed: Option<u64>,
+    /// The sources.
+    pub sources: Vec<SourceSpec>,
+    /// Channel name → one weight per source.
+    pub mixing: S<Ordered<Vec<f64>>>,
+}
+
+/// One recording.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RecordingSpec {
+    /// Its id.
+    pub id: S<String>,
+    /// A CSV or WAV file, relative to the spec's folder.
+    #[serde(default)]
+    pub file: Option<S<String>>,
+    /// Or simulated signals.
+    #[serde(default)]
+    pub simulate: Option<SimulateSpec>,
+    /// Time column (name or number); or give `sample_rate_hz`.
+    #[serde(default)]
+    pub time_column: Option<S<Column>>,
+    /// Sample rate of a file without time column, Hz.
+    #[serde(default)]
+    pub sample_rate_hz: Option<S<f64>>,
+    /// Channel name → column (name or number).
+    #[serde(default)]
+    pub channels: Option<S<Ordered<Column>>>,
+    /// Resample to this rate, Hz.
+    #[serde(default)]
+    pub resample_hz: Option<S<f64>>,
+    /// Operating condition: numbers such as carrier_rpm, load_ohm.
+    #[serde(default)]
+    pub condition: Option<BTreeMap<String, f64>>,
+    /// Allow a relative path that leaves the spec's folder (`..`).
+    #[serde(default)]
+    pub allow_outside_spec_folder: Option<bool>,
+}
+
+/// The largest number of samples per channel accepted (about 100 MB of CSV per channel).
+pub const MAX_SAMPLES: usize = 20_000_000;
+
+fn positive(src: &Source, v: &S<f64>, path: &str, what: &str) -> Result<f64> {
+    if v.value.is_finite() && v.value > 0.0 {
+        Ok(v.value)
+    } else {
+        Err(src.error(v, path, format!("must be a positive {what}, got {}", v.value), None))
+    }
+}
+
+/// Resolves a data file relative to the spec, refusing to leave the spec's folder unless allowed.
+fn resolve(src: &Source, f: &S<String>, at: &str, allow: bool) -> Result<PathBuf> {
+    let given = Path::new(&f.value);
+    let base = src.path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let path = if given.is_absolute() { given.to_path_buf() } else { base.join(given) };
+    let canon = path.canonicalize().map_err(|e| {
+        src.error(
+            f,
+            format!("{at}.file"),
+            format!("cannot open `{}`: {e}", path.display()),
+            Some("the path is relative to the spec's folder".into()),
+        )
+    })?;
+    if !given.is_absolute() && !allow {
+        let root = base.canonicalize().map_err(|e| Error::io(base, "cannot resolve the spec's folder", e))?;
+        if !canon.starts_with(&root) {
+            return Err(src.error(
+                f,
+                format!("{at}.file"),
+                format!("`{}` lies outside the spec's folder", f.value),
+                Some(
+                    "move the data next to the spec, give an absolute path, or set `allow_outside_spec_folder: true`"
+                        .into(),
+                ),
+            ));
+        }
+    }
+    // Read (and report) the path as the user wrote it, relative to where gearlab runs: messages stay the
+    // same on every machine.
+    Ok(path)
+}
+
+impl RecordingSpec {
+    /// Validates and loads (or simulates) the recording.
+    pub fn load(&self, src: &Source, at: &str) -> Result<Recording> {
+        let condition = self.condition.clone().unwrap_or_default();
+        if let Some((k, v)) = condition.iter().find(|(_, v)| !v.is_finite()) {
+            return Err(src.error(
+                &self.id,
+                format!("{at}.condition.{k}"),
+                format!("must be a finite number, got {v}"),
+                None,
+            ));
+        }
+        match (&self.file, &self.simulate) {
+            (Some(f), None) => {
+                let path = resolve(src, f, at, self.allow_outside_spec_folder.unwrap_or(false))?;
+                let Some(ch) = &self.channels else {
+                    return Err(src.error(
+                        f,
+                        format!("{at}.channels"),
+                        "name the channels to read",
+                        Some(
+                            "e.g. `channels: {carrier_radial: ax, carrier_tangential: ay}` (column names or numbers)"
+                                .into(),
+                        ),
+                    ));
+                };
+                if ch.value.0.is_empty() {
+                    return Err(src.error(ch, format!("{at}.channels"), "needs at least one channel", None));
+                }
+                let is_wav = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("wav"));
+                if !is_wav && self.time_column.is_none() && self.sample_rate_hz.is_none() {
+                    return Err(src.error(
+                        f,
+                        format!("{at}.time_column"),
+                        "give `time_column` or `sample_rate_hz`",
+                        None,
+                    ));
+                }
+                let fs = self
+                    .sample_rate_hz
+                    .as_ref()
+                    .map(|s| positive(src, s, &format!("{at}.sample_rate_hz"), "sample rate in Hz"))
+                    .transpose()?;
+                let rs = self
+                    .resample_hz
+                    .as_ref()
+                    .map(|s| positive(src, s, &format!("{at}.resample_hz"), "sample rate in Hz"))
+                    .transpose()?;
+                let chans: Vec<(String, String)> = ch.value.0.iter().map(|(n, c)| (n.clone(), c.0.clone())).collect();
+                let tc = self.time_column.as_ref().map(|t| t.value.0.clone());
+                let spec = ReadSpec {
+                    time_column: tc.as_deref(),
+                    sample_rate_hz: fs,
+                    channels: &chans,
+                    resample_hz: rs,
+                    max_rows: MAX_SAMPLES,
+                };
+                recording::load(&self.id.value, &path, &spec, condition).map_err(|e| match e {
+                    Error::Spec(mut d) if d.path.is_empty() => {
+                        d.path = format!("{at}.file");
+                        Error::Spec(d)
+                    }
+                    other => other,
+                })
+            }
+            (None, Some(sim)) => {
+                let fs =
+                    positive(src, &sim.sample_rate_hz, &format!("{at}.simulate.sample_rate_hz"), "sample rate in Hz")?;
+                let dur = positive(src, &sim.duration_s, &format!("{at}.simulate.duration_s"), "duration in s")?;
+                let n = (fs * dur).round() as usize;
+                if n < 2 || n > MAX_SAMPLES {
+                    return Err(src.error(
+                        &sim.duration_s,
+                        format!("{at}.simulate.duration_s"),
+                        format!("{n} samples; allowed 2 to {MAX_SAMPLES}"),
+                        None,
+                    ));
+                }
+                let mut list = Vec::new();
+                for (k, s) in sim.sources.iter().enumerate() {
+                    let p = format!("{at}.simulate.sources[{k}]");
+                    let amp = s.amplitude.value;
+                    if !(amp.is_finite() && amp >= 0.0) {
+                        return Err(src.error(
+                            &s.amplitude,
+                            format!("{p}.amplitude"),
+                            "must be a non-negative number",
+                            None,
+                        ));
+                    }
+                    let need = |v: Option<f64>, name: &str| -> Result<f64> {
+                        match v {
+                            Some(x) if x.is_finite() && x > 0.0 && x < fs / 2.0 => Ok(x),
+                            Some(x) => Err(src.error(
+                                &s.kind,
+                                format!("{p}.{name}"),
+                                format!("must be between 0 and the Nyquist frequency {} Hz, got {x}", fs / 2.0),
+                                None,
+                            )),
+                            None => Err(src.error(
+                                &s.kind,
+                                format!("{p}.{name}"),
+                                format!("a {:?} source needs `{name}`", s.kind.value).to_lowercase(),
+                                None,
+                            )),
+                        }
+                    };
+                    list.push(match s.kind.value {
+                        SourceKind::Sine => Sig::Sine {
+                            frequency_hz: need(s.frequency_hz, "frequency_hz")?,
+                            amplitude: amp,
+                            phase_rad: s.phase_deg.unwrap_or(0.0).to_radians(),
+                            am: s.am.as_ref().map(|a| (a.frequency_hz, a.depth)),
+                        },
+                        SourceKind::Narrowband => Sig::NarrowBand {
+                            centre_hz: need(s.centre_hz, "centre_hz")?,
+                            bandwidth_hz: need(s.bandwidth_hz, "bandwidth_hz")?,
+                            amplitude: amp,
+                        },
+                        SourceKind::Noise => Sig::Noise { amplitude: amp },
+                    });
+                }
+                if list.is_empty() {
+                    return Err(src.error(
+                        &sim.sample_rate_hz,
+                        format!("{at}.simulate.sources"),
+                        "needs at least one source",
+                        None,
+                    ));
+                }
+                for (name, row) in &sim.mixing.value.0 {
+                    if row.len() != list.len() || row.iter().any(|w| !w.is_finite()) {
+                        return Err(src.error(
+                            &sim.mixing,
+                            format!("{at}.simulate.mixing.{name}"),
+                            format!("needs {} finite weights, one per source", list.len()),
+                            None,
+                        ));
+                    }
+                }
+                if sim.mixing.value.0.is_empty() {
+                    return Err(src.error(
+                        &sim.mixing,
+                        format!("{at}.simulate.mixing"),
+                        "needs at least one channel",
+                        None,
+                    ));
+                }
+                let s = simulate::sources(&list, fs, n, sim.seed.unwrap_or(1));
+                let rows: Vec<Vec<f64>> = sim.mixing.value.0.iter().map(|r| r.1.clone()).collect();
+                let ch = simulate::mix(&s, &rows);
+                Ok(Recording {
+                    id: self.id.value.clone(),
+                    sample_rate_hz: fs,
+                    achieved_rate_hz: None,
+                    channels: sim.mixing.value.0.iter().map(|r| r.0.clone()).zip(ch).collect(),
+                    condition,
+                    source: "simulated".into(),
+                })
+            }
+            (Some(f), Some(_)) => {
+                Err(src.error(f, format!("{at}.file"), "give either `file` or `simulate`, not both", None))
+            }
+            (None, None) => Err(src.error(&self.id, at, "needs `file` or `simulate`", None)),
+        }
+    }
+}

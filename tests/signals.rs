@@ -1,0 +1,231 @@
+//! Recordings and signal analyses (thesis chapter 6): readers, resampling, the PCA oracle, and the shipped
+//! specs `spinning-test` and `pca-carrier-planet`.
+
+use gearlab::analysis::pca::pca;
+use gearlab::numerics::spectral::Welch;
+use gearlab::recording::simulate::{mix, sources, Source};
+use gearlab::recording::{load, resample, ReadSpec};
+use serde_json::Value;
+use std::collections::BTreeMap;
+use std::path::Path;
+
+fn results(spec: &str) -> Value {
+    let plan = gearlab::plan(Path::new(&format!("specs/{spec}.yaml"))).unwrap();
+    let r = gearlab::execute(&plan);
+    for a in &r.analyses {
+        assert!(a.result.is_ok(), "{}: {:?}", a.id, a.result.as_ref().err());
+    }
+    r.results_json()
+}
+
+/// A random orthonormal m×m matrix (Gram–Schmidt of seeded numbers).
+fn orthonormal(m: usize, seed: u64) -> Vec<Vec<f64>> {
+    let mut s = seed;
+    let mut next = || {
+        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    let mut cols: Vec<Vec<f64>> = Vec::new();
+    while cols.len() < m {
+        let mut v: Vec<f64> = (0..m).map(|_| next()).collect();
+        for c in &cols {
+            let d: f64 = v.iter().zip(c).map(|(a, b)| a * b).sum();
+            for (x, y) in v.iter_mut().zip(c) {
+                *x -= d * y;
+            }
+        }
+        let n = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        if n > 1e-6 {
+            cols.push(v.into_iter().map(|x| x / n).collect());
+        }
+    }
+    // mixing[channel][source] = column `source`.
+    (0..m).map(|i| (0..m).map(|k| cols[k][i]).collect()).collect()
+}
+
+#[test]
+fn pca_recovers_uncorrelated_sources_and_orthonormal_mixing() {
+    for seed in [1u64, 2, 3, 4] {
+        let m = 3;
+        let a = orthonormal(m, seed);
+        // Broadband sources of variances 9, 4, 1: eigenvalues must be 2σ²/fs (one-sided white density),
+        // eigenvectors the mixing columns.
+        let fs = 1000.0;
+        let n = 400_000;
+        let src = sources(
+            &[Source::Noise { amplitude: 3.0 }, Source::Noise { amplitude: 2.0 }, Source::Noise { amplitude: 1.0 }],
+            fs,
+            n,
+            seed,
+        );
+        let x = mix(&src, &a);
+        let refs: Vec<&[f64]> = x.iter().map(|c| c.as_slice()).collect();
+        let w = Welch::for_resolution(fs, 15.625);
+        let p = pca(&w, &refs).unwrap();
+        let inner: Vec<usize> = (1..p.frequencies.len() - 1).collect();
+        for (j, var) in [9.0, 4.0, 1.0].iter().enumerate() {
+            let mean = inner.iter().map(|&k| p.eigenvalues[k][j]).sum::<f64>() / inner.len() as f64;
+            let want = 2.0 * var / fs;
+            assert!((mean - want).abs() < 0.05 * want, "seed {seed}, PC{}: {mean} vs {want}", j + 1);
+            // |⟨v_j, a_j⟩|² averaged over frequency ≈ 1 (phase is free).
+            let mac = inner
+                .iter()
+                .map(|&k| {
+                    let v = &p.vectors[k][j];
+                    let dot: num_complex::Complex<f64> = (0..m).map(|i| v[i].conj() * a[i][j]).sum();
+                    dot.norm_sqr()
+                })
+                .sum::<f64>()
+                / inner.len() as f64;
+            assert!(mac > 0.97, "seed {seed}, PC{}: MAC {mac}", j + 1);
+        }
+        // Virtual coherences sum to 1 over the components, for every channel and frequency.
+        for i in 0..m {
+            for k in 0..p.frequencies.len() {
+                let s: f64 = (0..m).map(|j| p.virtual_coherence[i][j][k]).sum();
+                assert!((s - 1.0).abs() < 1e-9, "channel {i}, bin {k}: {s}");
+            }
+        }
+    }
+}
+
+#[test]
+fn pca_of_a_sinusoid_is_rank_one_with_the_mixing_column() {
+    let a = orthonormal(4, 9);
+    let fs = 1024.0;
+    let n = 65_536;
+    let src = sources(
+        &[
+            Source::Sine { frequency_hz: 64.0, amplitude: 1.0, phase_rad: 0.3, am: None },
+            Source::Sine { frequency_hz: 200.0, amplitude: 0.5, phase_rad: 1.0, am: None },
+            Source::Noise { amplitude: 1e-4 },
+            Source::Noise { amplitude: 1e-4 },
+        ],
+        fs,
+        n,
+        5,
+    );
+    let x = mix(&src, &a);
+    let refs: Vec<&[f64]> = x.iter().map(|c| c.as_slice()).collect();
+    let w = Welch::for_resolution(fs, 4.0);
+    let p = pca(&w, &refs).unwrap();
+    for (f0, col) in [(64.0, 0usize), (200.0, 1)] {
+        let k = p.frequencies.iter().position(|f| (*f - f0).abs() < 1e-9).unwrap();
+        let v = &p.vectors[k][0];
+        let dot: num_complex::Complex<f64> = (0..4).map(|i| v[i].conj() * a[i][col]).sum();
+        assert!((dot.norm() - 1.0).abs() < 1e-6, "{f0} Hz: |⟨v, a⟩| = {}", dot.norm());
+        assert!(p.eigenvalues[k][1] < 1e-6 * p.eigenvalues[k][0]);
+    }
+}
+
+#[test]
+fn resampling_is_linear_interpolation() {
+    // Jittered time stamps of a linear signal: linear interpolation is exact.
+    let t: Vec<f64> = (0..1000).map(|k| k as f64 / 1000.0 + 0.0003 * ((k * 7919) % 13) as f64 / 13.0).collect();
+    let x: Vec<f64> = t.iter().map(|t| 3.0 * t - 1.0).collect();
+    let y = resample(&t, &x, 800.0);
+    for (k, v) in y.iter().enumerate() {
+        let tk = t[0] + k as f64 / 800.0;
+        assert!((v - (3.0 * tk - 1.0)).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn csv_dialects_and_wav_load_alike() {
+    let dir = tempfile::tempdir().unwrap();
+    let rows: Vec<(f64, f64, f64)> = (0..50).map(|k| (k as f64 / 100.0, (k as f64).sin(), (k as f64).cos())).collect();
+    let write = |name: &str, sep: &str, header: bool| {
+        let mut s = String::new();
+        if header {
+            s.push_str(&format!("time{sep}ax{sep}ay\n"));
+        }
+        for r in &rows {
+            s.push_str(&format!("{}{sep}{}{sep}{}\n", r.0, r.1, r.2));
+        }
+        let p = dir.path().join(name);
+        std::fs::write(&p, s).unwrap();
+        p
+    };
+    let named = vec![("a".to_string(), "ax".to_string()), ("b".to_string(), "ay".to_string())];
+    let numbered = vec![("a".to_string(), "2".to_string()), ("b".to_string(), "3".to_string())];
+    let mut loaded = Vec::new();
+    for (file, cols, tc) in [
+        (write("comma.csv", ",", true), &named, "time"),
+        (write("semi.csv", ";", true), &named, "time"),
+        (write("space.txt", "  ", false), &numbered, "1"),
+    ] {
+        let spec =
+            ReadSpec { time_column: Some(tc), sample_rate_hz: None, channels: cols, resample_hz: None, max_rows: 1000 };
+        loaded.push(load("r", &file, &spec, BTreeMap::new()).unwrap());
+    }
+    for r in &loaded {
+        assert!((r.sample_rate_hz - 100.0).abs() < 1e-9);
+        assert_eq!(r.channels[0].1.len(), 50);
+        for (k, v) in r.channels[1].1.iter().enumerate() {
+            assert!((v - (k as f64).cos()).abs() < 1e-12);
+        }
+    }
+    // WAV (float), channels by number.
+    let wav = dir.path().join("r.wav");
+    let mut w = hound::WavWriter::create(
+        &wav,
+        hound::WavSpec {
+            channels: 2,
+            sample_rate: 100,
+            bits_per_sample: 32,
+            sample_format: hound::SampleFormat::Float,
+        },
+    )
+    .unwrap();
+    for r in &rows {
+        w.write_sample(r.1 as f32).unwrap();
+        w.write_sample(r.2 as f32).unwrap();
+    }
+    w.finalize().unwrap();
+    let chans = vec![("b".to_string(), "2".to_string())];
+    let r = load(
+        "w",
+        &wav,
+        &ReadSpec { time_column: None, sample_rate_hz: None, channels: &chans, resample_hz: None, max_rows: 1000 },
+        BTreeMap::new(),
+    )
+    .unwrap();
+    assert_eq!(r.sample_rate_hz, 100.0);
+    assert!((r.channels[0].1[7] - 7f64.cos()).abs() < 1e-6);
+}
+
+#[test]
+fn spinning_test_mesh_peaks_follow_eq_6_1() {
+    let r = results("spinning-test");
+    let a = &r["analyses"][0];
+    let recs = a["recordings"].as_array().unwrap();
+    assert_eq!(recs.len(), 6);
+    for rec in recs {
+        let rpm = rec["condition"]["carrier_rpm"].as_f64().unwrap();
+        for (ch, peak) in rec["mesh_peak"].as_object().unwrap() {
+            let f = peak["frequency_hz"].as_f64().unwrap();
+            assert!((f - 185.0 * rpm / 60.0).abs() <= 1.0, "{} {ch}: {f}", rec["id"]);
+        }
+    }
+    // The mesh level grows with load in the simulation (as the thesis's carrier radial response does).
+    let lvl: Vec<f64> = recs.iter().map(|r| r["mesh_peak"]["carrier_radial"]["level_db"].as_f64().unwrap()).collect();
+    assert!(lvl.windows(2).all(|w| w[1] > w[0]), "{lvl:?}");
+}
+
+#[test]
+fn pca_names_the_carrier_at_rotation_and_the_planet_at_the_mesh() {
+    let r = results("pca-carrier-planet");
+    let p = r["analyses"].as_array().unwrap().iter().find(|a| a["id"] == "sources").unwrap();
+    let bands = p["bands"].as_array().unwrap();
+    let band = |n: &str| bands.iter().find(|b| b["band"] == n).unwrap();
+    assert_eq!(band("rotation")["dominant_component"], 1);
+    assert_eq!(band("rotation")["channel"], "carrier_radial");
+    assert_eq!(band("mesh")["channel"], "planet_x");
+    assert!((band("mesh")["peak_hz"].as_f64().unwrap() - 317.65).abs() <= 1.0);
+    assert_eq!(p["channels"].as_array().unwrap().len(), 4);
+    // Eigenvalues descending at every frequency.
+    for ev in p["eigenvalues"].as_array().unwrap() {
+        let v: Vec<f64> = ev.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+        assert!(v.windows(2).all(|w| w[0] >= w[1]));
+    }
+}
