@@ -70,8 +70,11 @@ fn split(line: &str) -> Vec<&str> {
     }
 }
 
+/// The time stamps (if the file has a time column) and the channel columns, in `ReadSpec::channels` order.
+pub type Columns = (Option<Vec<f64>>, Vec<Vec<f64>>);
+
 /// Reads a CSV file: returns (time or None, columns in `spec.channels` order).
-pub fn read_csv(path: &Path, spec: &ReadSpec) -> Result<(Option<Vec<f64>>, Vec<Vec<f64>>)> {
+pub fn read_csv(path: &Path, spec: &ReadSpec) -> Result<Columns> {
     let file = std::fs::File::open(path).map_err(|e| Error::io(path, "cannot open the recording", e))?;
     let reader = std::io::BufReader::with_capacity(1 << 20, file);
     let mut header: Option<Vec<String>> = None;

@@ -274,7 +274,7 @@ impl RecordingSpec {
                     positive(src, &sim.sample_rate_hz, &format!("{at}.simulate.sample_rate_hz"), "sample rate in Hz")?;
                 let dur = positive(src, &sim.duration_s, &format!("{at}.simulate.duration_s"), "duration in s")?;
                 let n = (fs * dur).round() as usize;
-                if n < 2 || n > MAX_SAMPLES {
+                if !(2..=MAX_SAMPLES).contains(&n) {
                     return Err(src.error(
                         &sim.duration_s,
                         format!("{at}.simulate.duration_s"),
