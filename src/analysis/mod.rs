@@ -141,4 +141,7 @@ kinds!(
     actuator_comparison,
     spectra,
     pca,
+    fit,
+    sensitivity,
+    validation,
 );

@@ -9,7 +9,7 @@ mod system;
 pub mod values;
 
 pub use analyses::{AnalysisSpec, OverSpec};
-pub use gear::GearSpec;
+pub use gear::{validate_params, GearSpec};
 pub use system::SystemSpec;
 
 use crate::analysis::Analysis;

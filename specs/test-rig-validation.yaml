@@ -1,0 +1,33 @@
+# Predicted against measured natural frequencies of the two-planet test rig (thesis Table 5-9).
+title: Test rig, predicted against measured (Table 5-9)
+description: >
+  Fixed-frame predictions with the anisotropic bearings of Table 4-4 beside the natural frequencies
+  measured by modal testing (chapter 5), with the % difference as Table 5-9 defines it
+  (|predicted − measured| / measured).
+reproduces: Thesis Table 5-9
+gear:
+  planet_angles_deg: [0, 180]
+  pressure_angle_deg: 20
+  carrier: {mass: 1.00, inertia_r2: 2.41, bearing: {kx: 0.50e6, ky: 1.43e6}}
+  ring:    {mass: 4.30, inertia_r2: 6.22, bearing: {kx: 16.4e6, ky: 16.4e6}, torsion: {k: 2.54e8}}
+  sun:     {mass: 2.00, inertia_r2: 1.00, bearing: {kx: 0.68e6, ky: 1.35e6}}
+  # Planet pins isotropic 3.82e4 N/m (Table 4-6); planet mass 0.432 kg (printed 0.43), I/r² 0.23.
+  planet:  {mass: 0.432, inertia_r2: 0.23, bearing: {k: 3.82e4}}
+  mesh:    {sun_planet: {k: 1.25e7}, ring_planet: {k: 1.25e7}}
+analyses:
+  - id: table-5-9
+    kind: validation
+    measured:
+      - {mode: 5, hz: 90.66}
+      - {mode: 6, hz: 143.70}
+      - {mode: 7, hz: 143.70}
+      - {mode: 8, hz: 187.64}
+      - {mode: 9, hz: 275.00}
+      - {mode: 10, hz: 356.64}
+      - {mode: 12, hz: 1117.00}
+      - {mode: 13, hz: 1341.23}
+      - {mode: 14, hz: 1640.57}
+      - {mode: 15, hz: 1984.00}
+  - id: sensitivity
+    kind: sensitivity
+    parameters: [gear.mesh.sun_planet.k, gear.sun.bearing.kx, gear.planet.bearing.k]

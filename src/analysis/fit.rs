@@ -1,0 +1,385 @@
+//! `kind: fit` — model parameters fitted to measured natural frequencies (thesis 4.5, eq. 4.19, figure 4-13,
+//! tables B1/B2): ε = Σ (ω_exp − ω_pred)² / ω_pred², each measured frequency paired with the nearest
+//! predicted one (or given mode numbers). One parameter (with any tied to it): a coarse grid over the
+//! bounds (log-spaced by default) finds the global basin, then Brent's method (argmin) polishes it; several
+//! parameters: Nelder–Mead (argmin) in the scaled coordinates from the best grid point, because ε is cheap,
+//! non-smooth where the pairing switches, and gradient-free simplex steps cope with that.
+
+use super::{Analysis, Block, Output, RunCtx, Table};
+use crate::error::{Error, Result};
+use crate::model::{self, modes, Frame, GearParams};
+use crate::num;
+use crate::plot::{Plot, Series, Style, XyPlot};
+use crate::spec::{CheckCtx, S};
+use argmin::core::{CostFunction, Executor};
+use argmin::solver::brent::BrentOpt;
+use argmin::solver::neldermead::NelderMead;
+use serde::Deserialize;
+use serde_json::json;
+
+/// One fitted parameter.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ParamSpec {
+    /// Spec path, e.g. `gear.mesh.sun_planet.k`.
+    pub path: S<String>,
+    /// Paths set to the same value.
+    #[serde(default)]
+    pub tie: Vec<S<String>>,
+    /// [lower, upper].
+    pub bounds: S<[f64; 2]>,
+    /// `log` (default) or `linear`.
+    #[serde(default)]
+    pub scale: Option<Scale>,
+}
+
+/// Search scale.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum Scale {
+    /// Logarithmic.
+    Log,
+    /// Linear.
+    Linear,
+}
+
+/// `pairing: nearest` or `{modes: [2, 5, 6, 12]}`.
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+pub enum PairingSpec {
+    /// `nearest`.
+    Word(String),
+    /// Explicit 1-based mode numbers.
+    Modes {
+        /// Mode numbers (1-based, in frequency order).
+        modes: Vec<usize>,
+    },
+}
+
+/// `model: {remove: [ring]}`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VariantSpec {
+    /// Bodies to remove (only `ring`).
+    #[serde(default)]
+    pub remove: Vec<S<String>>,
+}
+
+/// `fit` parameters.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Spec {
+    /// The parameters.
+    pub parameters: Vec<ParamSpec>,
+    /// Measured natural frequencies, Hz.
+    pub measured_hz: S<Vec<f64>>,
+    /// Pairing rule (default nearest).
+    #[serde(default)]
+    pub pairing: Option<PairingSpec>,
+    /// Model variant for this analysis.
+    #[serde(default)]
+    pub model: Option<VariantSpec>,
+    /// Curves of ε over the first parameter for subsets of the measured frequencies (1-based), figure 4-13.
+    #[serde(default)]
+    pub curves: Option<S<Vec<Vec<usize>>>>,
+    /// Grid points per parameter (default 61).
+    #[serde(default)]
+    pub grid_points: Option<usize>,
+    /// Also tabulate the paired predictions at these values of the (first) parameter.
+    #[serde(default)]
+    pub evaluate_at: Option<S<Vec<f64>>>,
+}
+
+/// Frequencies (Hz, > 0, ascending) of a gear.
+pub(crate) fn frequencies(g: &GearParams) -> Result<Vec<f64>> {
+    let m = model::build(g);
+    Ok(modes::solve(&m, &m.system(Frame::Fixed, 0.0, true), 1e-6)?.0.into_iter().map(|md| md.frequency_hz).collect())
+}
+
+/// Pairs measured with predicted frequencies: nearest (each measured to the closest non-zero predicted
+/// one, as the thesis does) or by mode number.
+pub(crate) fn pair(measured: &[f64], predicted: &[f64], modes: Option<&[usize]>) -> Pairs {
+    match modes {
+        Some(ix) => measured.iter().zip(ix).filter_map(|(&m, &i)| predicted.get(i - 1).map(|&p| (m, p, i))).collect(),
+        None => measured
+            .iter()
+            .map(|&m| {
+                let (i, p) = predicted.iter().enumerate().filter(|(_, p)| **p > 0.0).min_by(|a, b| (a.1 - m).abs().total_cmp(&(b.1 - m).abs())).map(|(i, p)| (i, *p)).unwrap_or((0, f64::NAN));
+                (m, p, i + 1)
+            })
+            .collect(),
+    }
+}
+
+/// (measured, predicted, mode number) pairs.
+pub(crate) type Pairs = Vec<(f64, f64, usize)>;
+
+/// Eq. 4.19.
+pub(crate) fn epsilon(pairs: &[(f64, f64, usize)]) -> f64 {
+    pairs.iter().map(|(m, p, _)| (m - p).powi(2) / (p * p)).sum()
+}
+
+struct Problem<'a> {
+    spec: &'a Spec,
+    base: &'a GearParams,
+    subset: Option<Vec<usize>>,
+}
+
+impl Problem<'_> {
+    fn to_value(&self, k: usize, u: f64) -> f64 {
+        let p = &self.spec.parameters[k];
+        let [lo, hi] = p.bounds.value;
+        let u = u.clamp(0.0, 1.0);
+        match p.scale.unwrap_or(Scale::Log) {
+            Scale::Log => (lo.ln() + u * (hi.ln() - lo.ln())).exp(),
+            Scale::Linear => lo + u * (hi - lo),
+        }
+    }
+    fn gear(&self, values: &[f64]) -> Result<GearParams> {
+        let mut g = self.base.clone();
+        for (p, &v) in self.spec.parameters.iter().zip(values) {
+            g.set(&p.path.value, v).map_err(Error::Numerical)?;
+            for t in &p.tie {
+                g.set(&t.value, v).map_err(Error::Numerical)?;
+            }
+        }
+        Ok(g)
+    }
+    fn eval(&self, values: &[f64]) -> Result<(f64, Pairs)> {
+        let f = frequencies(&self.gear(values)?)?;
+        let measured: Vec<f64> = match &self.subset {
+            Some(s) => s.iter().map(|&i| self.spec.measured_hz.value[i - 1]).collect(),
+            None => self.spec.measured_hz.value.clone(),
+        };
+        let modes = match &self.spec.pairing {
+            Some(PairingSpec::Modes { modes }) => Some(match &self.subset {
+                Some(s) => s.iter().map(|&i| modes[i - 1]).collect::<Vec<_>>(),
+                None => modes.clone(),
+            }),
+            _ => None,
+        };
+        let pairs = pair(&measured, &f, modes.as_deref());
+        Ok((epsilon(&pairs), pairs))
+    }
+}
+
+impl CostFunction for Problem<'_> {
+    type Param = Vec<f64>;
+    type Output = f64;
+    fn cost(&self, u: &Vec<f64>) -> std::result::Result<f64, argmin::core::Error> {
+        let v: Vec<f64> = u.iter().enumerate().map(|(k, &x)| self.to_value(k, x)).collect();
+        // Outside the box the simplex sees a steep wall (values are clamped, the penalty keeps it inside).
+        let pen: f64 = u.iter().map(|x| (x.clamp(0.0, 1.0) - x).powi(2)).sum::<f64>() * 1e3;
+        self.eval(&v).map(|r| r.0 + pen).map_err(|e| argmin::core::Error::msg(e.to_string()))
+    }
+}
+
+struct OneD<'a>(&'a Problem<'a>);
+
+impl CostFunction for OneD<'_> {
+    type Param = f64;
+    type Output = f64;
+    fn cost(&self, u: &f64) -> std::result::Result<f64, argmin::core::Error> {
+        self.0.cost(&vec![*u])
+    }
+}
+
+impl Spec {
+    fn variant(&self, g: &GearParams) -> GearParams {
+        let mut g = g.clone();
+        if self.model.as_ref().is_some_and(|m| m.remove.iter().any(|r| r.value == "ring")) {
+            g.remove_ring = true;
+        }
+        g
+    }
+}
+
+impl Analysis for Spec {
+    fn check(&self, ctx: &CheckCtx) -> Result<()> {
+        let g = self.variant(ctx.gear()?);
+        if self.parameters.is_empty() {
+            return Err(ctx.error(&self.measured_hz, "parameters", "no parameter to fit", None));
+        }
+        for (i, p) in self.parameters.iter().enumerate() {
+            for path in std::iter::once(&p.path).chain(&p.tie) {
+                let mut t = g.clone();
+                if let Err(e) = t.set(&path.value, p.bounds.value[0]) {
+                    return Err(ctx.error(path, &format!("parameters[{i}].path"), e, None));
+                }
+            }
+            let [lo, hi] = p.bounds.value;
+            let log = p.scale.unwrap_or(Scale::Log) == Scale::Log;
+            if !(lo.is_finite() && hi.is_finite() && lo < hi) || (log && lo <= 0.0) {
+                return Err(ctx.error(&p.bounds, &format!("parameters[{i}].bounds"), format!("needs [lower, upper] with lower < upper{}", if log { " and lower > 0 on a log scale" } else { "" }), None));
+            }
+            for v in [lo, hi] {
+                let mut t = g.clone();
+                let _ = t.set(&p.path.value, v);
+                if let Err(e) = crate::spec::validate_params(&t) {
+                    return Err(ctx.error(&p.bounds, &format!("parameters[{i}].bounds"), format!("{v} is not allowed: {e}"), None));
+                }
+            }
+        }
+        if self.measured_hz.value.is_empty() || self.measured_hz.value.iter().any(|f| !(f.is_finite() && *f > 0.0)) {
+            return Err(ctx.error(&self.measured_hz, "measured_hz", "needs positive frequencies in Hz", None));
+        }
+        let n = model::build(&g).n();
+        match &self.pairing {
+            Some(PairingSpec::Word(w)) if w != "nearest" => return Err(ctx.error(&self.measured_hz, "pairing", format!("unknown pairing `{w}`"), Some("`nearest`, or `{modes: [2, 5, 6]}`".into()))),
+            Some(PairingSpec::Modes { modes }) if modes.len() != self.measured_hz.value.len() || modes.iter().any(|&m| m < 1 || m > n) => {
+                return Err(ctx.error(&self.measured_hz, "pairing.modes", format!("needs one mode number (1 to {n}) per measured frequency"), None));
+            }
+            _ => {}
+        }
+        if let Some(c) = &self.curves {
+            let nm = self.measured_hz.value.len();
+            if c.value.iter().flatten().any(|&i| i < 1 || i > nm) || c.value.iter().any(|s| s.is_empty()) {
+                return Err(ctx.error(c, "curves", format!("subsets of measured frequencies are lists of numbers 1 to {nm}"), None));
+            }
+        }
+        for r in self.model.iter().flat_map(|m| &m.remove) {
+            if r.value != "ring" {
+                return Err(ctx.error(r, "model.remove", format!("cannot remove `{}`", r.value), Some("only `ring` can be removed".into())));
+            }
+        }
+        Ok(())
+    }
+
+    fn run(&self, ctx: &RunCtx) -> Result<Output> {
+        let base = self.variant(ctx.gear()?);
+        let np = self.parameters.len();
+        let pr = Problem { spec: self, base: &base, subset: None };
+        let gp = self.grid_points.unwrap_or(61).max(5);
+        // Coarse grid (full for one parameter; per-axis through the centre otherwise).
+        let grid: Vec<f64> = (0..gp).map(|i| i as f64 / (gp - 1) as f64).collect();
+        let (best_u, curve) = if np == 1 {
+            let costs: Vec<f64> = grid.iter().map(|&u| pr.cost(&vec![u]).unwrap_or(f64::INFINITY)).collect();
+            let i = (0..gp).min_by(|&a, &b| costs[a].total_cmp(&costs[b])).expect("grid");
+            let (a, b) = (grid[i.saturating_sub(1)], grid[(i + 1).min(gp - 1)]);
+            let solver = BrentOpt::new(a, b).set_tolerance(1e-12, 1e-14);
+            let res = Executor::new(OneD(&pr), solver).configure(|s| s.max_iters(200)).run().map_err(|e| Error::Numerical(format!("Brent's method failed: {e}")))?;
+            let u = res.state().best_param.unwrap_or(grid[i]);
+            let u = if pr.cost(&vec![u]).unwrap_or(f64::INFINITY) <= costs[i] { u } else { grid[i] };
+            (vec![u], Some(costs))
+        } else {
+            let mut x0 = vec![0.5; np];
+            for k in 0..np {
+                let best = grid.iter().copied().min_by(|&a, &b| {
+                    let mut xa = x0.clone();
+                    xa[k] = a;
+                    let mut xb = x0.clone();
+                    xb[k] = b;
+                    pr.cost(&xa).unwrap_or(f64::INFINITY).total_cmp(&pr.cost(&xb).unwrap_or(f64::INFINITY))
+                });
+                x0[k] = best.unwrap_or(0.5);
+            }
+            let mut simplex = vec![x0.clone()];
+            for k in 0..np {
+                let mut v = x0.clone();
+                v[k] = (v[k] + 0.1).min(1.0);
+                simplex.push(v);
+            }
+            let solver = NelderMead::new(simplex).with_sd_tolerance(1e-12).map_err(|e| Error::Numerical(e.to_string()))?;
+            let res = Executor::new(Problem { spec: self, base: &base, subset: None }, solver).configure(|s| s.max_iters(2000)).run().map_err(|e| Error::Numerical(format!("Nelder–Mead failed: {e}")))?;
+            (res.state().best_param.clone().unwrap_or(x0).into_iter().map(|u| u.clamp(0.0, 1.0)).collect(), None)
+        };
+        let values: Vec<f64> = best_u.iter().enumerate().map(|(k, &u)| pr.to_value(k, u)).collect();
+        let (eps, pairs) = pr.eval(&values)?;
+        let at_bound: Vec<bool> = best_u.iter().map(|u| *u < 1e-6 || *u > 1.0 - 1e-6).collect();
+        // Flat: the objective changes by less than 1e-9 over ±10 % of the scaled range.
+        let flat: Vec<bool> = (0..np)
+            .map(|k| {
+                let probe = |d: f64| {
+                    let mut u = best_u.clone();
+                    u[k] = (u[k] + d).clamp(0.0, 1.0);
+                    pr.cost(&u).unwrap_or(eps)
+                };
+                (probe(0.1) - eps).abs().max((probe(-0.1) - eps).abs()) < 1e-9 * eps.max(1e-12)
+            })
+            .collect();
+        let mut data = serde_json::Map::new();
+        data.insert(
+            "parameters".into(),
+            json!(self.parameters.iter().zip(&values).zip(&at_bound).map(|((p, v), b)| json!({"path": p.path.value, "tie": p.tie.iter().map(|t| t.value.clone()).collect::<Vec<_>>(), "value": v, "lower": p.bounds.value[0], "upper": p.bounds.value[1], "at_bound": b})).collect::<Vec<_>>()),
+        );
+        data.insert("objective".into(), json!(eps));
+        data.insert("residuals".into(), json!(pairs.iter().map(|(m, p, i)| json!({"measured_hz": m, "predicted_hz": p, "mode": i})).collect::<Vec<_>>()));
+        let mut blocks = vec![Block::Text(format!(
+            "Minimising ε = Σ(ω_exp − ω_pred)²/ω_pred² (eq. 4.19) over {} measured frequencies{}, pairing {}. {}",
+            self.measured_hz.value.len(),
+            if base.remove_ring { " with the ring removed from the model (thesis 4.5)" } else { "" },
+            match &self.pairing {
+                Some(PairingSpec::Modes { .. }) => "by the given mode numbers",
+                _ => "each measured frequency with the nearest predicted one",
+            },
+            if np == 1 { format!("A {gp}-point grid over the bounds, then Brent's method.") } else { format!("Per-axis {gp}-point grids, then Nelder–Mead.") }
+        ))];
+        let mut rows: Vec<Vec<String>> = self.parameters.iter().zip(&values).zip(&at_bound).map(|((p, v), b)| {
+            let mut name = p.path.value.clone();
+            if !p.tie.is_empty() {
+                name.push_str(&format!(" (= {})", p.tie.iter().map(|t| t.value.as_str()).collect::<Vec<_>>().join(", ")));
+            }
+            vec![name, num::sig(*v, 4), format!("[{}, {}]", num::sig(p.bounds.value[0], 3), num::sig(p.bounds.value[1], 3)), if *b { "AT A BOUND: widen the bounds".into() } else { "inside".into() }]
+        }).collect();
+        // The decade grid the thesis effectively used (10⁶, 10⁷, …), for one log-scaled parameter.
+        if np == 1 && self.parameters[0].scale.unwrap_or(Scale::Log) == Scale::Log {
+            let [lo, hi] = self.parameters[0].bounds.value;
+            let decades: Vec<f64> = (lo.log10().ceil() as i32..=hi.log10().floor() as i32).map(|e| 10f64.powi(e)).collect();
+            if let Some((d, e)) = decades.iter().map(|&d| (d, pr.eval(&[d]).map(|r| r.0).unwrap_or(f64::INFINITY))).min_by(|a, b| a.1.total_cmp(&b.1)) {
+                data.insert("decade_grid".into(), json!({"value": d, "objective": e}));
+                rows.push(vec![format!("{} on a decade grid", self.parameters[0].path.value), num::sig(d, 4), "ε = ".to_string() + &num::sig(e, 4), "what a grid of powers of ten returns".into()]);
+            }
+        }
+        blocks.push(Block::Table(Table { caption: format!("Fitted parameters (ε = {})", num::sig(eps, 4)), columns: vec!["Parameter".into(), "Value".into(), "Bounds".into(), "Note".into()], rows }));
+        if flat.iter().any(|f| *f) {
+            blocks.push(Block::Text("Warning: the objective is flat around the minimum for some parameter: the measured frequencies do not determine it.".into()));
+        }
+        blocks.push(Block::Table(Table {
+            caption: "Measured against predicted frequencies at the fit".into(),
+            columns: vec!["Measured (Hz)".into(), "Predicted (Hz)".into(), "Mode".into(), "Difference (%)".into(), "Contribution to ε".into()],
+            rows: pairs.iter().map(|(m, p, i)| vec![num::fixed(*m, 2), num::fixed(*p, 2), i.to_string(), num::fixed(100.0 * (m - p) / p, 2), num::sig((m - p).powi(2) / (p * p), 3)]).collect(),
+        }));
+        // Every model frequency across the measured range at the fit, so missing modes are visible.
+        let all = frequencies(&pr.gear(&values)?)?;
+        let top = self.measured_hz.value.iter().fold(0.0f64, |a, b| a.max(*b));
+        let listed: Vec<f64> = all.iter().copied().filter(|f| *f > 0.0 && *f <= 1.5 * top).collect();
+        data.insert("model_frequencies_hz".into(), json!(listed));
+        blocks.push(Block::Text(format!("Model frequencies up to 1.5× the highest measured one at the fit: {} Hz.", listed.iter().map(|f| num::fixed(*f, 1)).collect::<Vec<_>>().join(", "))));
+        if let Some(at) = &self.evaluate_at {
+            let mut ev_json = Vec::new();
+            for &v in &at.value {
+                let mut vals = values.clone();
+                vals[0] = v;
+                let (e, pp) = pr.eval(&vals)?;
+                blocks.push(Block::Table(Table {
+                    caption: format!("Paired predictions at {} = {} (ε = {})", self.parameters[0].path.value, num::sig(v, 4), num::sig(e, 4)),
+                    columns: vec!["Measured (Hz)".into(), "Predicted (Hz)".into(), "Mode".into()],
+                    rows: pp.iter().map(|(m, p, i)| vec![num::fixed(*m, 2), num::fixed(*p, 1), i.to_string()]).collect(),
+                }));
+                ev_json.push(json!({"value": v, "objective": e, "predicted_hz": pp.iter().map(|q| q.1).collect::<Vec<_>>()}));
+            }
+            data.insert("evaluated".into(), json!(ev_json));
+        }
+        if let Some(costs) = curve {
+            let xs: Vec<f64> = grid.iter().map(|&u| pr.to_value(0, u)).collect();
+            let mut series = vec![Series { name: format!("all {} frequencies", self.measured_hz.value.len()), colour: 1, points: xs.iter().copied().zip(costs.iter().copied()).collect(), style: Style::Line }];
+            let mut curves_json = vec![json!({"subset": (1..=self.measured_hz.value.len()).collect::<Vec<_>>(), "objective": costs})];
+            for (ci, sub) in self.curves.iter().flat_map(|c| c.value.iter()).enumerate() {
+                let p = Problem { spec: self, base: &base, subset: Some(sub.clone()) };
+                let c: Vec<f64> = grid.iter().map(|&u| p.cost(&vec![u]).unwrap_or(f64::INFINITY)).collect();
+                series.push(Series { name: format!("frequencies {}", sub.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(", ")), colour: 2 + ci, points: xs.iter().copied().zip(c.iter().copied()).collect(), style: Style::Line });
+                curves_json.push(json!({"subset": sub, "objective": c}));
+            }
+            let log_x: Vec<Series> = series.into_iter().map(|mut s| {
+                s.points = s.points.into_iter().map(|(x, y)| (x.log10(), y)).collect();
+                s
+            }).collect();
+            data.insert("curve".into(), json!({"values": xs, "objective": curves_json[0]["objective"], "subsets": curves_json}));
+            blocks.push(Block::Figures {
+                caption: "The objective ε against the parameter (cf. figure 4-13), one line per set of measured frequencies".into(),
+                plots: vec![Plot::Xy(XyPlot::new("Fit objective", format!("log10({})", self.parameters[0].path.value), "ε (–)", log_x))],
+            });
+        }
+        Ok(Output { data, blocks })
+    }
+}

@@ -1,0 +1,165 @@
+//! `kind: sensitivity` — d(frequency)/d(parameter) of every mode (thesis 5.2, figure 5-14): analytic
+//! eigenvalue derivatives of the undamped problem, dλ = φᵀ(dK − λ·dM)φ for mass-normalised φ (for a
+//! repeated frequency, the eigenvalues of that form over the whole group), checked against central finite
+//! differences; and the frequencies against a parameter over a range.
+
+use super::{Analysis, Block, Output, RunCtx, Table};
+use crate::error::{Error, Result};
+use crate::model::{self, Frame, GearParams};
+use crate::num;
+use crate::numerics::sym_definite;
+use crate::plot::{Plot, Series, Style, XyPlot};
+use crate::spec::values::{check_grid, Grid};
+use crate::spec::{CheckCtx, S};
+use faer::{Mat, Side};
+use serde::Deserialize;
+use serde_json::json;
+
+/// `sensitivity` parameters.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Spec {
+    /// Parameter paths.
+    pub parameters: S<Vec<String>>,
+    /// Frequencies against the first parameter over these values (figure 5-14).
+    #[serde(default)]
+    pub range: Option<S<Grid>>,
+}
+
+fn matrices(g: &GearParams) -> (Mat<f64>, Mat<f64>) {
+    let m = model::build(g);
+    let s = m.system(Frame::Fixed, 0.0, true);
+    (s.k, s.m)
+}
+
+/// (ω², dω²/dp) of every mode at `g` for parameter `path` (relative step 1e-6 for dK, dM, which are linear
+/// in stiffness and mass parameters, so the difference is exact up to rounding).
+pub fn derivatives(g: &GearParams, path: &str) -> Result<(Vec<f64>, Vec<f64>)> {
+    let (k, m) = matrices(g);
+    let r = sym_definite(&k, &m)?;
+    let p0 = g.get(path).map_err(Error::Numerical)?;
+    let h = 1e-6 * p0.abs().max(1e-12);
+    let (mut gp, mut gm) = (g.clone(), g.clone());
+    gp.set(path, p0 + h).map_err(Error::Numerical)?;
+    gm.set(path, p0 - h).map_err(Error::Numerical)?;
+    let ((kp, mp), (km, mm)) = (matrices(&gp), matrices(&gm));
+    let dk = (&kp - &km) * faer::Scale(0.5 / h);
+    let dm = (&mp - &mm) * faer::Scale(0.5 / h);
+    let n = k.nrows();
+    let top = r.omega2.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+    let mut d = vec![0.0; n];
+    let mut i = 0;
+    while i < n {
+        let mut j = i + 1;
+        while j < n && (r.omega2[j] - r.omega2[i]).abs() <= 1e-8 * r.omega2[i].abs().max(1e-12 * top) {
+            j += 1;
+        }
+        // Degenerate perturbation: eigenvalues of Φᵀ(dK − λ dM)Φ over the group.
+        let lam = r.omega2[i];
+        let g = Mat::<f64>::from_fn(j - i, j - i, |a, b| {
+            let (pa, pb) = (i + a, i + b);
+            let mut s = 0.0;
+            for x in 0..n {
+                for y in 0..n {
+                    s += r.shapes[(x, pa)] * (dk[(x, y)] - lam * dm[(x, y)]) * r.shapes[(y, pb)];
+                }
+            }
+            s
+        });
+        let g = (&g + g.transpose()) * faer::Scale(0.5);
+        let ev = g.self_adjoint_eigenvalues(Side::Lower).map_err(|e| Error::Numerical(format!("{e:?}")))?;
+        for (a, v) in ev.into_iter().enumerate() {
+            d[i + a] = v;
+        }
+        i = j;
+    }
+    Ok((r.omega2, d))
+}
+
+/// df/dp in Hz per parameter unit from (ω², dω²/dp); 0 for a rigid-body mode.
+pub fn dfdp(w2: f64, dw2: f64) -> f64 {
+    if w2 > 0.0 {
+        dw2 / (4.0 * std::f64::consts::PI * w2.sqrt())
+    } else {
+        0.0
+    }
+}
+
+impl Analysis for Spec {
+    fn check(&self, ctx: &CheckCtx) -> Result<()> {
+        let g = ctx.gear()?;
+        if self.parameters.value.is_empty() {
+            return Err(ctx.error(&self.parameters, "parameters", "needs at least one parameter path", None));
+        }
+        for p in &self.parameters.value {
+            match g.get(p) {
+                Err(e) => return Err(ctx.error(&self.parameters, "parameters", e, None)),
+                Ok(v) if v == 0.0 || p == "gear.planets" => return Err(ctx.error(&self.parameters, "parameters", format!("`{p}` is {v}: derivatives need a non-zero continuous parameter"), None)),
+                _ => {}
+            }
+        }
+        if let Some(r) = &self.range {
+            check_grid(ctx, r, "range", f64::MIN_POSITIVE, 1e15, 2000, "the parameter's unit")?;
+        }
+        Ok(())
+    }
+
+    fn run(&self, ctx: &RunCtx) -> Result<Output> {
+        let g = ctx.gear()?;
+        let mut rows = Vec::new();
+        let mut json_rows = Vec::new();
+        let mut worst = 0.0f64;
+        for p in &self.parameters.value {
+            let (w2, d) = derivatives(g, p)?;
+            // Finite-difference check of the frequencies.
+            let p0 = g.get(p).map_err(Error::Numerical)?;
+            let h = 1e-4 * p0.abs();
+            let (mut a, mut b) = (g.clone(), g.clone());
+            a.set(p, p0 + h).map_err(Error::Numerical)?;
+            b.set(p, p0 - h).map_err(Error::Numerical)?;
+            let fa = super::fit::frequencies(&a)?;
+            let fb = super::fit::frequencies(&b)?;
+            // Differences are measured against the largest sensitivity to this parameter: modes that barely
+            // depend on it have derivatives at the level of rounding noise.
+            let big = w2.iter().zip(&d).map(|(&l, &dl)| dfdp(l, dl).abs()).fold(0.0f64, f64::max).max(1e-300);
+            for (i, (&l, &dl)) in w2.iter().zip(&d).enumerate() {
+                let f = if l > 0.0 { l.sqrt() / std::f64::consts::TAU } else { 0.0 };
+                let an = dfdp(l, dl);
+                let fd = (fa[i] - fb[i]) / (2.0 * h);
+                if f > 1e-6 {
+                    worst = worst.max((an - fd).abs() / big);
+                }
+                let norm = an * p0 / f.max(1e-300);
+                rows.push(vec![p.clone(), (i + 1).to_string(), num::fixed(f, 2), num::sig(an, 4), num::sig(fd, 4), if f > 0.0 { num::fixed(norm, 4) } else { "—".into() }]);
+                json_rows.push(json!({"parameter": p, "mode": i + 1, "frequency_hz": f, "dfdp": an, "dfdp_finite_difference": fd, "normalised": if f > 0.0 { norm } else { 0.0 }}));
+            }
+        }
+        let mut data = serde_json::Map::new();
+        data.insert("derivatives".into(), json!(json_rows));
+        data.insert("max_relative_difference_to_finite_differences".into(), json!(worst));
+        let mut blocks = vec![
+            Block::Text(format!("Analytic derivatives dλ = φᵀ(dK − λ·dM)φ of the undamped fixed-frame problem, df = dλ/(4π√λ); the normalised sensitivity (p/f)·df/dp is the % change of the frequency per % change of the parameter. Central finite differences (±0.01 %) agree to {} of the largest sensitivity.", num::sig(worst, 2))),
+            Block::Table(Table { caption: "Sensitivity of every natural frequency".into(), columns: vec!["Parameter".into(), "Mode".into(), "Frequency (Hz)".into(), "df/dp analytic (Hz per unit)".into(), "df/dp finite difference".into(), "(p/f)·df/dp (–)".into()], rows }),
+        ];
+        if let Some(r) = &self.range {
+            let p = &self.parameters.value[0];
+            let xs = r.value.values();
+            let mut curves: Vec<Vec<(f64, f64)>> = Vec::new();
+            for &x in &xs {
+                let mut gg = g.clone();
+                gg.set(p, x).map_err(Error::Numerical)?;
+                let f = super::fit::frequencies(&gg)?;
+                if curves.is_empty() {
+                    curves = vec![Vec::new(); f.len()];
+                }
+                for (i, v) in f.iter().enumerate() {
+                    curves[i].push((x.log10(), *v));
+                }
+            }
+            data.insert("range".into(), json!({"parameter": p, "values": xs, "frequencies_hz": curves.iter().map(|c| c.iter().map(|q| q.1).collect::<Vec<_>>()).collect::<Vec<_>>()}));
+            let series = curves.into_iter().enumerate().map(|(i, pts)| Series { name: format!("mode {}", i + 1), colour: i, points: pts, style: Style::Line }).collect();
+            blocks.push(Block::Figures { caption: format!("Natural frequencies (sorted) against {p} (cf. figure 5-14)"), plots: vec![Plot::Xy(XyPlot::new("Frequencies against the parameter", format!("log10({p})"), "Frequency (Hz)", series))] });
+        }
+        Ok(Output { data, blocks })
+    }
+}
