@@ -58,9 +58,21 @@ impl Analysis for Spec {
         let diffs: Vec<f64> = json_rows.iter().filter_map(|r| r["difference_percent"].as_f64()).collect();
         let mean = diffs.iter().sum::<f64>() / diffs.len().max(1) as f64;
         data.insert("mean_difference_percent".into(), json!(mean));
+        let pts: Vec<(f64, f64)> = json_rows.iter().filter_map(|r| Some((r["measured_hz"].as_f64()?, r["predicted_hz"].as_f64()?))).collect();
+        let top = pts.iter().fold(1.0f64, |a, p| a.max(p.0).max(p.1)) * 1.05;
+        let plot = crate::plot::XyPlot::new(
+            "Predicted against measured natural frequencies",
+            "Measured (Hz)",
+            "Predicted (Hz)",
+            vec![
+                crate::plot::Series { name: "equality".into(), colour: 7, points: vec![(0.0, 0.0), (top, top)], style: crate::plot::Style::Line },
+                crate::plot::Series { name: "modes".into(), colour: 0, points: pts, style: crate::plot::Style::Points },
+            ],
+        );
         Ok(Output {
             data,
             blocks: vec![
+                Block::Figures { caption: "Predicted against measured frequencies; points on the line agree".into(), plots: vec![crate::plot::Plot::Xy(plot)] },
                 Block::Text(format!("Fixed-frame predictions against {} measured natural frequencies; mean difference {} %.", diffs.len(), num::fixed(mean, 2))),
                 Block::Table(Table { caption: "Predicted and measured natural frequencies (the layout of thesis Table 5-9)".into(), columns: vec!["Mode".into(), "Predicted (Hz)".into(), "Type".into(), "Measured (Hz)".into(), "Difference (%)".into()], rows }),
             ],
