@@ -37,7 +37,12 @@ pub fn execute(plan: &spec::Plan) -> report::Report {
         .analyses
         .iter()
         .map(|a| {
-            let ctx = RunCtx { plant: &plan.plant, recordings: &plan.recordings, over: a.over.as_ref() };
+            let ctx = RunCtx {
+                plant: &plan.plant,
+                recordings: &plan.recordings,
+                spec_path: &plan.source.path,
+                over: a.over.as_ref(),
+            };
             report::AnalysisReport {
                 id: a.id.clone(),
                 kind: a.kind.clone(),

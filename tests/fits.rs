@@ -111,3 +111,73 @@ fn two_parameter_fit_recovers_known_values() {
     assert!((kp - 5.0e4).abs() < 0.01 * 5.0e4, "{kp}");
     assert!(r["analyses"][0]["objective"].as_f64().unwrap() < 1e-8);
 }
+
+fn write_frf(path: &Path, f: &[f64], h: &[(f64, f64)]) {
+    let mut s = String::from("frequency_hz,re,im\n");
+    for (x, (re, im)) in f.iter().zip(h) {
+        s.push_str(&format!("{x},{re:e},{im:e}\n"));
+    }
+    std::fs::write(path, s).unwrap();
+}
+
+#[test]
+fn bearing_stiffness_and_modal_parameters_recover_known_values() {
+    // Noise-free synthetic receptances: recovered to 0.5 % (0.1 % for frequencies).
+    let dir = tempfile::tempdir().unwrap();
+    let f: Vec<f64> = (0..1191).map(|i| 5.0 + 0.5 * i as f64).collect();
+    let tau = std::f64::consts::TAU;
+    let (k, m, eta) = (0.965e6, 1.0, 0.02);
+    let sdof: Vec<(f64, f64)> = f
+        .iter()
+        .map(|x| {
+            let w = tau * x;
+            let d = num_complex::Complex::new(k - m * w * w, k * eta).inv();
+            (d.re, d.im)
+        })
+        .collect();
+    write_frf(&dir.path().join("b.csv"), &f, &sdof);
+    let modes = [(92.0, 0.03, 1.0e-6), (195.0, 0.02, 0.6e-6), (311.0, 0.015, 0.3e-6)];
+    let multi: Vec<(f64, f64)> = f
+        .iter()
+        .map(|x| {
+            let w2 = (tau * x).powi(2);
+            let h: num_complex::Complex<f64> = modes
+                .iter()
+                .map(|&(fr, e, s): &(f64, f64, f64)| {
+                    let wr2 = (tau * fr).powi(2);
+                    num_complex::Complex::new(s * wr2, 0.0) / num_complex::Complex::new(wr2 - w2, e * wr2)
+                })
+                .sum();
+            (h.re, h.im)
+        })
+        .collect();
+    write_frf(&dir.path().join("m.csv"), &f, &multi);
+    let spec = std::fs::read_to_string("specs/frf-identification.yaml")
+        .unwrap()
+        .replace("data/carrier_bearing_frf.csv", "b.csv")
+        .replace("data/sun_point_frf.csv", "m.csv");
+    std::fs::write(dir.path().join("s.yaml"), spec).unwrap();
+    for (file, tol_k, tol_eta, tol_f) in [
+        (dir.path().join("s.yaml"), 0.005, 0.005, 0.001),
+        (Path::new("specs/frf-identification.yaml").to_path_buf(), 0.02, 0.06, 0.005),
+    ] {
+        // The shipped file carries 5 % complex noise: stiffness and mass to 2 %, loss factors to 6 %.
+        let r = results(&file);
+        let b = analysis(&r, "carrier-bearing");
+        let got = |key: &str| b[key].as_f64().unwrap();
+        assert!(
+            (got("stiffness_n_per_m") - k).abs() <= tol_k * k,
+            "{}: k {}",
+            file.display(),
+            got("stiffness_n_per_m")
+        );
+        assert!((got("mass_kg") - m).abs() <= tol_k * m, "m {}", got("mass_kg"));
+        assert!((got("loss_factor") - eta).abs() <= tol_eta * eta, "eta {}", got("loss_factor"));
+        let ms = analysis(&r, "sun-modes")["modes"].as_array().unwrap().clone();
+        for (md, (fr, e, _)) in ms.iter().zip(modes) {
+            let (gf, ge) = (md["natural_frequency_hz"].as_f64().unwrap(), md["loss_factor"].as_f64().unwrap());
+            assert!((gf - fr).abs() <= tol_f * fr, "{}: {gf} vs {fr}", file.display());
+            assert!((ge - e).abs() <= tol_eta * e, "{}: η {ge} vs {e}", file.display());
+        }
+    }
+}

@@ -27,6 +27,8 @@ pub struct RunCtx<'a> {
     pub plant: &'a crate::spec::Plant,
     /// The loaded recordings.
     pub recordings: &'a [crate::recording::Recording],
+    /// The spec file (data paths are relative to its folder).
+    pub spec_path: &'a std::path::Path,
     /// `over`: the parameter path and its values.
     pub over: Option<&'a (String, Vec<f64>)>,
 }
@@ -109,6 +111,8 @@ pub struct Output {
     pub blocks: Vec<Block>,
 }
 
+mod measured_frf;
+
 macro_rules! kinds {
     ($($name:ident),* $(,)?) => {
         $(pub mod $name;)*
@@ -144,4 +148,6 @@ kinds!(
     fit,
     sensitivity,
     validation,
+    bearing_stiffness,
+    modal_parameters,
 );

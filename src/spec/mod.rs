@@ -229,15 +229,8 @@ pub fn check(source: Source, spec: SpecFile) -> Result<Plan> {
         (Some(_), Some(sys)) => {
             return Err(source.error(&sys.mass, "system", "give either `gear:` or `system:`, not both", None));
         }
-        (None, None) if !spec.recordings.is_empty() => Plant::None,
-        (None, None) => {
-            return Err(source.error_at(
-                Pos { line: 1, column: 1 },
-                "gear",
-                "the spec has no `gear:` section",
-                Some("describe the gear: planets, pressure_angle_deg, carrier, ring, sun, planet, mesh (or a plain `system: {mass, damping, stiffness}`)".into()),
-            ));
-        }
+        // A signals-only or data-only spec: analyses that need a gear say so at their `kind`.
+        (None, None) => Plant::None,
     };
     let mut recs = Vec::new();
     let mut rec_ids = std::collections::BTreeSet::new();
@@ -359,8 +352,8 @@ impl CheckCtx<'_> {
             Plant::None => Err(self.error(
                 self.kind,
                 "kind",
-                format!("`{}` needs a `gear:`; this spec has only recordings", self.kind.value),
-                Some("signals-only specs support `spectra` and `pca`".into()),
+                format!("`{}` needs a `gear:`, and this spec has none", self.kind.value),
+                Some("describe the gear: planets, pressure_angle_deg, carrier, ring, sun, planet, mesh; without a gear only `spectra`, `pca`, `bearing_stiffness` and `modal_parameters` run".into()),
             )),
             Plant::System(_) => Err(self.error(
                 self.kind,

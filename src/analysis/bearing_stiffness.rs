@@ -1,0 +1,126 @@
+//! `kind: bearing_stiffness` — a bearing's stiffness from a measured point receptance (thesis 4.4,
+//! figure 4-8): the stiffness line below resonance and the mass line above it. The dynamic stiffness
+//! D = 1/H of a body on its bearing is k − m·ω² (+ i·k·η), so k and m follow from a linear least-squares fit
+//! of Re D (|D| with magnitudes only) against ω² over both bands; the loss factor from Im D / k. The thesis's
+//! own estimate (mean receptance over the stiffness band, inverted) is reported beside it. The SDOF model is
+//! overlaid on the measurement.
+
+use super::measured_frf::FrfFile;
+use super::{Analysis, Block, Output, RunCtx, Table};
+use crate::error::{Error, Result};
+use crate::num;
+use crate::numerics::C64;
+use crate::plot::{Plot, Series, Style, XyPlot};
+use crate::spec::{CheckCtx, S};
+use serde::Deserialize;
+use serde_json::json;
+
+/// `bearing_stiffness` parameters.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Spec {
+    /// The measured FRF.
+    pub frf: FrfFile,
+    /// Band of the stiffness line, Hz (thesis: 20–50 Hz).
+    pub stiffness_band_hz: S<[f64; 2]>,
+    /// Band of the mass line, Hz (optional, above the resonance).
+    #[serde(default)]
+    pub mass_band_hz: Option<S<[f64; 2]>>,
+}
+
+impl Analysis for Spec {
+    fn needs_gear(&self) -> bool {
+        false
+    }
+
+    fn check(&self, ctx: &CheckCtx) -> Result<()> {
+        self.frf.check(ctx, "frf")?;
+        for (b, name) in [(Some(&self.stiffness_band_hz), "stiffness_band_hz"), (self.mass_band_hz.as_ref(), "mass_band_hz")] {
+            if let Some(b) = b {
+                if !(b.value[0] >= 0.0 && b.value[0] < b.value[1]) {
+                    return Err(ctx.error(b, name, "needs [low, high] in Hz with low < high", None));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn run(&self, ctx: &RunCtx) -> Result<Output> {
+        let m = self.frf.load(ctx.spec_path)?;
+        let inside = |b: &[f64; 2]| (0..m.f.len()).filter(|&k| m.f[k] >= b[0] && m.f[k] <= b[1] && m.f[k] > 0.0).collect::<Vec<_>>();
+        let sb = inside(&self.stiffness_band_hz.value);
+        let mb = self.mass_band_hz.as_ref().map(|b| inside(&b.value)).unwrap_or_default();
+        if sb.len() < 2 {
+            return Err(Error::Numerical("fewer than two FRF points in the stiffness band".into()));
+        }
+        let d: Vec<C64> = m.h.iter().map(|h| if h.norm() > 0.0 { h.inv() } else { C64::new(0.0, 0.0) }).collect();
+        // Least squares for Re D (or |D|, signed by side of resonance) = k − m ω².
+        let sign = |k: usize| if mb.contains(&k) { -1.0 } else { 1.0 };
+        let pts: Vec<(f64, f64)> = sb.iter().chain(&mb).map(|&k| {
+            let w2 = (std::f64::consts::TAU * m.f[k]).powi(2);
+            (w2, if m.complex { d[k].re } else { sign(k) * d[k].norm() })
+        }).collect();
+        let n = pts.len() as f64;
+        let (sx, sy) = (pts.iter().map(|p| p.0).sum::<f64>(), pts.iter().map(|p| p.1).sum::<f64>());
+        let (sxx, sxy) = (pts.iter().map(|p| p.0 * p.0).sum::<f64>(), pts.iter().map(|p| p.0 * p.1).sum::<f64>());
+        let det = n * sxx - sx * sx;
+        let (k, mass) = if det.abs() > 0.0 && !mb.is_empty() || det.abs() > 0.0 && pts.len() > 2 {
+            let slope = (n * sxy - sx * sy) / det;
+            ((sy - slope * sx) / n, -slope)
+        } else {
+            (sy / n, 0.0)
+        };
+        // The loss factor from the resonance (the stiffness line's Im D is buried in noise at η ~ 0.01):
+        // an SDOF fit over ±6 % around the receptance peak.
+        let eta = if m.complex {
+            let pk = (0..m.f.len()).max_by(|&a, &b| m.h[a].norm().total_cmp(&m.h[b].norm())).unwrap_or(0);
+            let fp = m.f[pk];
+            let idx: Vec<usize> = (0..m.f.len()).filter(|&i| m.f[i] >= 0.94 * fp && m.f[i] <= 1.06 * fp).collect();
+            let (f, h): (Vec<f64>, Vec<C64>) = idx.iter().map(|&i| (m.f[i], m.h[i])).unzip();
+            super::modal_parameters::rational_fit(&f, &h).map(|r| r.1).unwrap_or(0.0)
+        } else {
+            0.0
+        };
+        let thesis_k = 1.0 / (sb.iter().map(|&i| m.h[i].norm()).sum::<f64>() / sb.len() as f64);
+        let fn_hz = if mass > 0.0 && k > 0.0 { (k / mass).sqrt() / std::f64::consts::TAU } else { 0.0 };
+        let model: Vec<(f64, f64)> = m.f.iter().map(|&f| {
+            let w = std::f64::consts::TAU * f;
+            (f, 20.0 * (C64::new(k - mass * w * w, k * eta).inv().norm()).max(1e-300).log10())
+        }).collect();
+        let meas: Vec<(f64, f64)> = m.f.iter().zip(&m.h).map(|(&f, h)| (f, 20.0 * h.norm().max(1e-300).log10())).collect();
+        let mut data = serde_json::Map::new();
+        data.insert("stiffness_n_per_m".into(), json!(k));
+        data.insert("mass_kg".into(), json!(mass));
+        data.insert("loss_factor".into(), json!(eta));
+        data.insert("natural_frequency_hz".into(), json!(fn_hz));
+        data.insert("mean_receptance_stiffness_n_per_m".into(), json!(thesis_k));
+        let blocks = vec![
+            Block::Text(format!(
+                "Dynamic stiffness D = 1/H fitted as k − m·ω² over the stiffness band {}–{} Hz{} ({} points{}).",
+                num::short(self.stiffness_band_hz.value[0]), num::short(self.stiffness_band_hz.value[1]),
+                self.mass_band_hz.as_ref().map(|b| format!(" and the mass band {}–{} Hz", num::short(b.value[0]), num::short(b.value[1]))).unwrap_or_default(),
+                pts.len(),
+                if m.complex { ", real part; loss factor from an SDOF fit around the resonance peak" } else { ", magnitudes" }
+            )),
+            Block::Table(Table {
+                caption: "Identified single-degree-of-freedom parameters".into(),
+                columns: vec!["Quantity".into(), "Value".into()],
+                rows: vec![
+                    vec!["Stiffness k (N/m)".into(), num::sig(k, 5)],
+                    vec!["Effective mass m (kg)".into(), num::sig(mass, 5)],
+                    vec!["Natural frequency √(k/m)/2π (Hz)".into(), num::fixed(fn_hz, 2)],
+                    vec!["Loss factor η (–)".into(), num::sig(eta, 4)],
+                    vec!["Thesis's estimate: 1 / mean |H| over the stiffness band (N/m)".into(), num::sig(thesis_k, 5)],
+                ],
+            }),
+            Block::Figures {
+                caption: "Measured receptance with the identified SDOF model (cf. figure 4-8)".into(),
+                plots: vec![Plot::Xy(XyPlot::new("Point receptance", "Frequency (Hz)", "Receptance (dB re 1 m/N)", vec![
+                    Series { name: "measured".into(), colour: 0, points: meas, style: Style::Line },
+                    Series { name: "SDOF model".into(), colour: 1, points: model, style: Style::Line },
+                ]))],
+            },
+        ];
+        Ok(Output { data, blocks })
+    }
+}

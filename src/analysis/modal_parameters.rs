@@ -1,0 +1,229 @@
+//! `kind: modal_parameters` — natural frequency, loss factor, modal diameter and phase of each resonance of
+//! a measured receptance by the SDOF circle fit (thesis 5.1, Tables 5-1…5-8, figures 5-3/5-4; Ewins'
+//! method): near a hysteretically damped resonance the Nyquist plot of the receptance is a circle. A
+//! least-squares (Kåsa) circle through the points of each band; the natural frequency where the angle
+//! around the centre sweeps fastest against ω²; the loss factor from points either side,
+//! η = (ω_b² − ω_a²) / (ω_r²·(tan(θ_a/2) + tan(θ_b/2))); the modal constant A = D·ω_r²·η.
+
+use super::measured_frf::FrfFile;
+use super::{Analysis, Block, Output, RunCtx, Table};
+use crate::error::{Error, Result};
+use crate::num;
+use crate::numerics::C64;
+use crate::plot::{Plot, Series, Style, XyPlot};
+use crate::spec::recordings::Ordered;
+use crate::spec::{CheckCtx, S};
+use faer::linalg::solvers::{Solve, SolveLstsq};
+use faer::Mat;
+use serde::Deserialize;
+use serde_json::json;
+
+/// `modal_parameters` parameters.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Spec {
+    /// The measured FRF (complex).
+    pub frf: FrfFile,
+    /// Bands around each resonance, e.g. `{mode 1: [85, 100]}`.
+    pub bands: S<Ordered<[f64; 2]>>,
+}
+
+/// One circle-fit result.
+#[derive(Debug, Clone)]
+pub struct CircleFit {
+    /// Natural frequency, Hz.
+    pub frequency_hz: f64,
+    /// Loss factor.
+    pub loss_factor: f64,
+    /// Modal diameter, m/N.
+    pub diameter: f64,
+    /// Phase of the diameter, rad.
+    pub phase_rad: f64,
+    /// Modal constant A = D·ω_r²·η.
+    pub modal_constant: f64,
+    /// Circle centre and radius.
+    pub centre: C64,
+    /// Radius.
+    pub radius: f64,
+}
+
+/// SDOF-plus-residual fit H = A/(λ − ω²) + R with λ = ω_r²(1 + iη), linear in (λ, C = A + λR, R):
+/// H·λ − C + R·ω² = H·ω², solved in least squares. Returns (ω_r², η, A).
+pub fn rational_fit(f: &[f64], h: &[C64]) -> Result<(f64, f64, C64)> {
+    let n = h.len();
+    let w2: Vec<f64> = f.iter().map(|x| (std::f64::consts::TAU * x).powi(2)).collect();
+    let scale = w2.iter().fold(0.0f64, |a, b| a.max(*b)).max(1e-300);
+    // Columns scaled to comparable size (ω² by its maximum).
+    let a = Mat::<C64>::from_fn(n, 3, |i, j| match j {
+        0 => h[i],
+        1 => C64::new(-1.0 / scale, 0.0),
+        _ => C64::new(w2[i] / scale, 0.0),
+    });
+    let b = Mat::<C64>::from_fn(n, 1, |i, _| h[i] * (w2[i] / scale));
+    // Columns to unit norm, then QR least squares (the normal equations lose the small modes).
+    let norms: Vec<f64> = (0..3).map(|j| (0..n).map(|i| a[(i, j)].norm_sqr()).sum::<f64>().sqrt().max(1e-300)).collect();
+    let an = Mat::<C64>::from_fn(n, 3, |i, j| a[(i, j)] / norms[j]);
+    let y = an.qr().solve_lstsq(&b);
+    let x = Mat::<C64>::from_fn(3, 1, |j, _| y[(j, 0)] / norms[j]);
+    let lam = x[(0, 0)] * scale;
+    if !(lam.re > 0.0 && lam.re.is_finite() && lam.im.is_finite()) {
+        return Err(Error::Numerical("the SDOF fit found no resonance in the band".into()));
+    }
+    let r = x[(2, 0)];
+    Ok((lam.re, lam.im / lam.re, x[(1, 0)] - lam * r))
+}
+
+/// Circle fit of the points (f Hz, H) of one resonance.
+pub fn circle_fit(f: &[f64], h: &[C64]) -> Result<CircleFit> {
+    let n = h.len();
+    if n < 5 {
+        return Err(Error::Numerical("a circle fit needs at least 5 points in the band".into()));
+    }
+    // x² + y² + D x + E y + F = 0 in least squares.
+    let a = Mat::<f64>::from_fn(n, 3, |i, j| match j {
+        0 => h[i].re,
+        1 => h[i].im,
+        _ => 1.0,
+    });
+    let b = Mat::<f64>::from_fn(n, 1, |i, _| -(h[i].norm_sqr()));
+    let sol = (a.transpose() * &a).partial_piv_lu().solve(&(a.transpose() * &b));
+    let centre = C64::new(-sol[(0, 0)] / 2.0, -sol[(1, 0)] / 2.0);
+    let radius = (centre.norm_sqr() - sol[(2, 0)]).max(0.0).sqrt();
+    let w2: Vec<f64> = f.iter().map(|x| (std::f64::consts::TAU * x).powi(2)).collect();
+    let theta: Vec<f64> = h.iter().map(|z| (z - centre).arg()).collect();
+    // Sweep rate of the angle against ω² between neighbours; the resonance is at its maximum.
+    let mut best = (0usize, 0.0);
+    for k in 0..n - 1 {
+        let mut d = theta[k + 1] - theta[k];
+        while d > std::f64::consts::PI {
+            d -= std::f64::consts::TAU;
+        }
+        while d < -std::f64::consts::PI {
+            d += std::f64::consts::TAU;
+        }
+        let rate = d.abs() / (w2[k + 1] - w2[k]).max(1e-300);
+        if rate > best.1 {
+            best = (k, rate);
+        }
+    }
+    let k = best.0;
+    let wr2 = 0.5 * (w2[k] + w2[k + 1]);
+    // The resonance point on the circle: interpolate the angle between the two points.
+    let zr = 0.5 * (h[k] + h[k + 1]);
+    let tr = (zr - centre).arg();
+    let ang = |z: C64| {
+        let mut d = (z - centre).arg() - tr;
+        while d > std::f64::consts::PI {
+            d -= std::f64::consts::TAU;
+        }
+        while d < -std::f64::consts::PI {
+            d += std::f64::consts::TAU;
+        }
+        d.abs()
+    };
+    // Average η over pairs of points below/above the resonance (skipping the two nearest).
+    let mut etas = Vec::new();
+    for i in 0..k.saturating_sub(0) {
+        for j in (k + 2)..n {
+            let (ta, tb) = (ang(h[i]), ang(h[j]));
+            if ta > 0.3 && tb > 0.3 && ta < 2.6 && tb < 2.6 {
+                etas.push((w2[j] - w2[i]) / (wr2 * ((ta / 2.0).tan() + (tb / 2.0).tan())));
+            }
+        }
+    }
+    if etas.is_empty() {
+        return Err(Error::Numerical("the band holds too few points either side of the resonance for a loss factor; widen it".into()));
+    }
+    etas.sort_by(f64::total_cmp);
+    let eta_angles = etas[etas.len() / 2];
+    // The angle-spacing estimates are limited by the frequency grid; the linear SDOF fit through the same
+    // points is exact for a hysteretic mode plus a constant residual, so it gives ω_r and η.
+    let (wr2, eta) = match rational_fit(f, h) {
+        Ok((w, e, _)) if e > 0.0 => (w, e),
+        _ => (wr2, eta_angles),
+    };
+    let diameter = 2.0 * radius;
+    Ok(CircleFit {
+        frequency_hz: wr2.sqrt() / std::f64::consts::TAU,
+        loss_factor: eta,
+        diameter,
+        phase_rad: (zr - centre).arg() + 0.0,
+        modal_constant: diameter * wr2 * eta,
+        centre,
+        radius,
+    })
+}
+
+impl Analysis for Spec {
+    fn needs_gear(&self) -> bool {
+        false
+    }
+
+    fn check(&self, ctx: &CheckCtx) -> Result<()> {
+        self.frf.check(ctx, "frf")?;
+        if self.frf.real.is_none() {
+            return Err(ctx.error(&self.frf.file, "frf", "a circle fit needs the phase: give `real` and `imag` columns", None));
+        }
+        for (name, [lo, hi]) in &self.bands.value.0 {
+            if !(lo.is_finite() && *lo >= 0.0 && lo < hi) {
+                return Err(ctx.error(&self.bands, &format!("bands.{name}"), "needs [low, high] in Hz", None));
+            }
+        }
+        if self.bands.value.0.is_empty() {
+            return Err(ctx.error(&self.bands, "bands", "needs at least one band", None));
+        }
+        Ok(())
+    }
+
+    fn run(&self, ctx: &RunCtx) -> Result<Output> {
+        let m = self.frf.load(ctx.spec_path)?;
+        let mut rows = Vec::new();
+        let mut out = Vec::new();
+        let mut plots = Vec::new();
+        for (bi, (name, [lo, hi])) in self.bands.value.0.iter().enumerate() {
+            let idx: Vec<usize> = (0..m.f.len()).filter(|&k| m.f[k] >= *lo && m.f[k] <= *hi).collect();
+            let f: Vec<f64> = idx.iter().map(|&k| m.f[k]).collect();
+            let h: Vec<C64> = idx.iter().map(|&k| m.h[k]).collect();
+            let c = circle_fit(&f, &h).map_err(|e| Error::Numerical(format!("band `{name}`: {e}")))?;
+            rows.push(vec![name.clone(), format!("{}–{}", num::short(*lo), num::short(*hi)), num::fixed(c.frequency_hz, 2), num::sig(c.loss_factor, 4), num::sig(c.diameter, 4), num::fixed(c.phase_rad.to_degrees(), 1), num::sig(c.modal_constant, 4)]);
+            out.push(json!({"band": name, "natural_frequency_hz": c.frequency_hz, "loss_factor": c.loss_factor, "modal_diameter": c.diameter, "phase_deg": c.phase_rad.to_degrees(), "modal_constant": c.modal_constant}));
+            let circle: Vec<(f64, f64)> = (0..=72).map(|i| {
+                let t = std::f64::consts::TAU * i as f64 / 72.0;
+                (c.centre.re + c.radius * t.cos(), c.centre.im + c.radius * t.sin())
+            }).collect();
+            plots.push(Plot::Xy(XyPlot::new(format!("Nyquist plot, {name}"), "Re H (m/N)", "Im H (m/N)", vec![
+                Series { name: "measured".into(), colour: bi, points: h.iter().map(|z| (z.re, z.im)).collect(), style: Style::Points },
+                Series { name: "fitted circle".into(), colour: 7, points: circle, style: Style::Line },
+            ])));
+        }
+        let mut data = serde_json::Map::new();
+        data.insert("modes".into(), json!(out));
+        Ok(Output {
+            data,
+            blocks: vec![
+                Block::Text("Per band: a least-squares (Kåsa) circle through the receptance points gives the modal diameter and its phase; the natural frequency and loss factor come from a linear least-squares fit of H = A/(ω_r²(1 + iη) − ω²) + R through the same points (exact for a hysteretic mode with a constant residual, and free of the frequency-grid limit of the classic angle-spacing estimate, which is used only if that fit fails).".into()),
+                Block::Table(Table { caption: "Modal parameters by circle fit (cf. Tables 5-1 to 5-8)".into(), columns: vec!["Band".into(), "Range (Hz)".into(), "Natural frequency (Hz)".into(), "Loss factor (–)".into(), "Modal diameter (m/N)".into(), "Phase (°)".into(), "Modal constant A (1/kg)".into()], rows }),
+                Block::Figures { caption: "Nyquist plots with the fitted circles (cf. figures 5-3, 5-4)".into(), plots },
+            ],
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    #[test]
+    fn rational_fit_is_exact_on_a_hysteretic_mode_with_residual() {
+        let (fr, eta, a) = (92.0f64, 0.03, 1.0e-6 * (std::f64::consts::TAU * 92.0).powi(2));
+        let f: Vec<f64> = (0..25).map(|i| 86.0 + 0.5 * i as f64).collect();
+        let h: Vec<C64> = f.iter().map(|x| {
+            let w2 = (std::f64::consts::TAU * x).powi(2);
+            let wr2 = (std::f64::consts::TAU * fr).powi(2);
+            C64::new(a, 0.0) / C64::new(wr2 - w2, eta * wr2) + C64::new(2e-7, -1e-8)
+        }).collect();
+        let (w, e, _) = rational_fit(&f, &h).unwrap();
+        eprintln!("{} {}", w.sqrt() / std::f64::consts::TAU, e);
+        assert!((w.sqrt() / std::f64::consts::TAU - fr).abs() < 1e-6 * fr);
+        assert!((e - eta).abs() < 1e-6 * eta);
+    }
+}
