@@ -39,42 +39,15 @@ pub enum Phasing {
     Mesh,
 }
 
-/// The deflection vector b of a mesh of planet `n` (1-based), as (index, coefficient) pairs.
+/// The deflection vector b of a mesh of planet `n` (1-based), as (index, coefficient) pairs: the same
+/// vector that builds the mesh stiffness.
 pub fn mesh_vector(model: &GearModel, p: &GearParams, mesh: MeshKind, n: usize) -> Vec<(usize, f64)> {
-    let psi = model.psi[n - 1];
-    let pl = BodyId::Planet(n);
-    let at = |b, d| model.index(b, d);
-    let (z, h, u) = (at(pl, Dir::X), at(pl, Dir::Y), at(pl, Dir::U));
-    let mut v = Vec::new();
-    let mut push = |i: Option<usize>, c: f64| {
-        if let Some(i) = i {
-            v.push((i, c));
-        }
-    };
-    match mesh {
-        MeshKind::SunPlanet => {
-            let a = p.alpha_sun_deg.to_radians();
-            push(at(BodyId::Sun, Dir::X), -(psi - a).sin());
-            push(at(BodyId::Sun, Dir::Y), (psi - a).cos());
-            push(at(BodyId::Sun, Dir::U), 1.0);
-            push(z, -a.sin());
-            push(h, -a.cos());
-            push(u, 1.0);
-        }
-        MeshKind::RingPlanet => {
-            let a = p.alpha_ring_deg.to_radians();
-            if at(BodyId::Ring, Dir::X).is_none() {
-                return Vec::new();
-            }
-            push(at(BodyId::Ring, Dir::X), -(psi + a).sin());
-            push(at(BodyId::Ring, Dir::Y), (psi + a).cos());
-            push(at(BodyId::Ring, Dir::U), 1.0);
-            push(z, a.sin());
-            push(h, -a.cos());
-            push(u, -1.0);
-        }
+    let alpha = match mesh {
+        MeshKind::SunPlanet => p.alpha_sun_deg,
+        MeshKind::RingPlanet => p.alpha_ring_deg,
     }
-    v
+    .to_radians();
+    super::mesh_deflection(&|b, d| model.index(b, d), mesh, model.psi[n - 1], alpha, n)
 }
 
 /// The thesis's printed force vector per unit k·e (eqs. 5.3–5.5, 7.11).

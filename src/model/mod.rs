@@ -8,6 +8,8 @@
 
 pub mod control;
 pub mod excitation;
+
+use excitation::MeshKind;
 pub mod modes;
 mod params;
 
@@ -189,6 +191,36 @@ impl GearModel {
     }
 }
 
+/// The deflection vector b of planet n's mesh (δ = b·q; eqs. 3.3, 3.8 in the form of conventions.md) as
+/// (DOF index, coefficient) pairs, from a DOF lookup; empty for the ring mesh when the ring is removed.
+pub fn mesh_deflection(
+    at: &dyn Fn(BodyId, Dir) -> Option<usize>,
+    mesh: MeshKind,
+    psi: f64,
+    alpha: f64,
+    n: usize,
+) -> Vec<(usize, f64)> {
+    let pl = BodyId::Planet(n);
+    let (central, coeffs) = match mesh {
+        // δ_sn = −x_s sin(ψ − α_s) + y_s cos(ψ − α_s) + u_s − ζ sin α_s − η cos α_s + u_n
+        MeshKind::SunPlanet => {
+            (BodyId::Sun, [-(psi - alpha).sin(), (psi - alpha).cos(), 1.0, -alpha.sin(), -alpha.cos(), 1.0])
+        }
+        // δ_rn = −x_r sin(ψ + α_r) + y_r cos(ψ + α_r) + u_r + ζ sin α_r − η cos α_r − u_n
+        MeshKind::RingPlanet => {
+            (BodyId::Ring, [-(psi + alpha).sin(), (psi + alpha).cos(), 1.0, alpha.sin(), -alpha.cos(), -1.0])
+        }
+    };
+    if at(central, Dir::X).is_none() {
+        return Vec::new();
+    }
+    [(central, Dir::X), (central, Dir::Y), (central, Dir::U), (pl, Dir::X), (pl, Dir::Y), (pl, Dir::U)]
+        .iter()
+        .zip(coeffs)
+        .filter_map(|(&(b, d), c)| at(b, d).map(|i| (i, c)))
+        .collect()
+}
+
 /// Builds the model of `p`.
 pub fn build(p: &GearParams) -> GearModel {
     let psi: Vec<f64> = p.planet_angles_deg().iter().map(|a| a.to_radians()).collect();
@@ -262,26 +294,17 @@ pub fn build(p: &GearParams) -> GearModel {
         at(BodyId::Carrier, Dir::Y).unwrap(),
         at(BodyId::Carrier, Dir::U).unwrap(),
     );
-    let (sx, sy, su) =
-        (at(BodyId::Sun, Dir::X).unwrap(), at(BodyId::Sun, Dir::Y).unwrap(), at(BodyId::Sun, Dir::U).unwrap());
-    let ring = at(BodyId::Ring, Dir::X).map(|rx| (rx, rx + 1, rx + 2));
     let pl = &p.planet;
     for (i, &ps) in psi.iter().enumerate() {
         let body = BodyId::Planet(i + 1);
-        let (z, h, u) = (at(body, Dir::X).unwrap(), at(body, Dir::Y).unwrap(), at(body, Dir::U).unwrap());
-        // Sun–planet mesh deflection δ_sn.
-        let b_sn =
-            [(sx, -(ps - as_).sin()), (sy, (ps - as_).cos()), (su, 1.0), (z, -as_.sin()), (h, -as_.cos()), (u, 1.0)];
-        add(&mut k, p.sun_planet.k, &b_sn);
-        add(&mut kh, p.sun_planet.k * p.sun_planet.loss_factor, &b_sn);
-        add(&mut c, p.sun_planet.c, &b_sn);
-        // Ring–planet mesh deflection δ_rn.
-        if let Some((rx, ry, ru)) = ring {
-            let b_rn =
-                [(rx, -(ps + ar).sin()), (ry, (ps + ar).cos()), (ru, 1.0), (z, ar.sin()), (h, -ar.cos()), (u, -1.0)];
-            add(&mut k, p.ring_planet.k, &b_rn);
-            add(&mut kh, p.ring_planet.k * p.ring_planet.loss_factor, &b_rn);
-            add(&mut c, p.ring_planet.c, &b_rn);
+        let (z, h) = (at(body, Dir::X).unwrap(), at(body, Dir::Y).unwrap());
+        for (mesh, par, alpha) in
+            [(MeshKind::SunPlanet, &p.sun_planet, as_), (MeshKind::RingPlanet, &p.ring_planet, ar)]
+        {
+            let b = mesh_deflection(&at, mesh, ps, alpha, i + 1);
+            add(&mut k, par.k, &b);
+            add(&mut kh, par.k * par.loss_factor, &b);
+            add(&mut c, par.c, &b);
         }
         // Planet pin deflections: radial δ_nr and tangential δ_nt, relative to the carrier.
         let b_r = [(cx, ps.cos()), (cy, ps.sin()), (z, -1.0)];
