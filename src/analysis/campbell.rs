@@ -108,9 +108,7 @@ fn check_window(ctx: &CheckCtx, w: &S<[f64; 2]>, field: &str) -> Result<()> {
 impl Analysis for Spec {
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         check_grid(ctx, &self.speed_rpm, "speed_rpm", -1e6, 1e6, 200_000, "rpm")?;
-        if model::build(ctx.gear()?).anisotropic_central {
-            return Err(ctx.error(&self.speed_rpm, "speed_rpm", "anisotropic central bearings make the rotating-frame equations time-periodic, not time-invariant", Some("a Campbell diagram needs isotropic central bearings (`k`, `c`)".into())));
-        }
+        super::modal::check_isotropic(ctx, &self.speed_rpm, "speed_rpm")?;
         if let Some(t) = &self.table_speeds_rpm {
             if let Some(x) = t.value.iter().find(|x| !x.is_finite() || x.abs() > 1e6) {
                 return Err(ctx.error(t, "table_speeds_rpm", format!("{x} is not a carrier speed in rpm"), None));

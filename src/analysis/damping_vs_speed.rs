@@ -26,9 +26,7 @@ pub struct Spec {
 impl Analysis for Spec {
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         check_grid(ctx, &self.speeds_rpm, "speeds_rpm", -1e6, 1e6, 1000, "rpm")?;
-        if model::build(ctx.gear()?).anisotropic_central {
-            return Err(ctx.error(&self.speeds_rpm, "speeds_rpm", "anisotropic central bearings make the rotating-frame equations time-periodic", Some("use isotropic bearings in the rotating frame".into())));
-        }
+        super::modal::check_isotropic(ctx, &self.speeds_rpm, "speeds_rpm")?;
         Ok(())
     }
 

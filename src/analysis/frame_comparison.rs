@@ -27,8 +27,8 @@ impl Analysis for Spec {
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         if let Some(s) = &self.speeds_rpm {
             check_grid(ctx, s, "speeds_rpm", -1e6, 1e6, 100, "rpm")?;
-            if s.value.values().iter().any(|v| *v != 0.0) && model::build(ctx.gear()?).anisotropic_central {
-                return Err(ctx.error(s, "speeds_rpm", "anisotropic central bearings make the rotating-frame equations time-periodic", Some("compare frames at 0 rpm only, or use isotropic bearings".into())));
+            if s.value.values().iter().any(|v| *v != 0.0) {
+                super::modal::check_isotropic(ctx, s, "speeds_rpm")?;
             }
         }
         Ok(())

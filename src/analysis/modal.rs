@@ -68,6 +68,15 @@ impl Spec {
     }
 }
 
+/// The rotating frame at non-zero speed needs isotropic central bearings: anisotropic ones make the
+/// equations time-periodic. Shared by every analysis that uses the rotating frame.
+pub(crate) fn check_isotropic<T>(ctx: &CheckCtx, at: &S<T>, field: &str) -> Result<()> {
+    if model::build(ctx.gear()?).anisotropic_central {
+        return Err(ctx.error(at, field, "anisotropic central bearings make the rotating-frame equations time-periodic, not time-invariant", Some("use isotropic bearings (`k`, `c`) in the rotating frame, or `frame: fixed` (the thesis evaluates anisotropic cases only in the fixed frame)".into())));
+    }
+    Ok(())
+}
+
 /// Checks frame/speed combinations shared by every analysis that solves modes at a speed.
 pub(crate) fn check_frame_speed(ctx: &CheckCtx, frame: Frame, speed: Option<&S<f64>>) -> Result<()> {
     let Some(s) = speed else { return Ok(()) };
@@ -77,8 +86,8 @@ pub(crate) fn check_frame_speed(ctx: &CheckCtx, frame: Frame, speed: Option<&S<f
     if frame == Frame::Fixed && s.value != 0.0 {
         return Err(ctx.error(s, "speed_rpm", "the fixed-frame equations (eq. 3.23) have no speed terms", Some("use `frame: rotating` to include Coriolis and centripetal terms, or drop `speed_rpm`".into())));
     }
-    if frame == Frame::Rotating && s.value != 0.0 && model::build(ctx.gear()?).anisotropic_central {
-        return Err(ctx.error(s, "speed_rpm", "anisotropic central bearings make the rotating-frame equations time-periodic, not time-invariant", Some("use isotropic bearings (`k`, `c`) in the rotating frame, or `frame: fixed` (the thesis evaluates anisotropic cases only in the fixed frame)".into())));
+    if frame == Frame::Rotating && s.value != 0.0 {
+        check_isotropic(ctx, s, "speed_rpm")?;
     }
     Ok(())
 }

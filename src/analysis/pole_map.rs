@@ -78,9 +78,7 @@ fn threshold(from: f64, to: f64, step: f64, bad: &dyn Fn(f64) -> Result<bool>) -
 impl Analysis for Spec {
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         check_grid(ctx, &self.speeds_rpm, "speeds_rpm", 0.0, 1e6, 1000, "rpm")?;
-        if model::build(ctx.gear()?).anisotropic_central {
-            return Err(ctx.error(&self.speeds_rpm, "speeds_rpm", "anisotropic central bearings make the rotating-frame equations time-periodic", Some("use isotropic bearings in the rotating frame".into())));
-        }
+        super::modal::check_isotropic(ctx, &self.speeds_rpm, "speeds_rpm")?;
         for (v, f) in [(&self.search_to_rpm, "search_to_rpm"), (&self.search_step_rpm, "search_step_rpm")] {
             if let Some(v) = v {
                 if !(v.value > 0.0 && v.value <= 1e6) {

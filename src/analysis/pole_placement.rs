@@ -356,13 +356,13 @@ impl Analysis for Spec {
             Plant::None => return Err(ctx.error(ctx.kind, "kind", "pole placement needs a `gear:` or a `system:`", None)),
         };
         if frame == Frame::Rotating {
-            let Plant::Gear(g) = ctx.plant else {
+            let Plant::Gear(_) = ctx.plant else {
                 return Err(ctx.error(ctx.kind, "frame", "a plain system has no rotating frame", None));
             };
             if let Some(s) = &self.speed_rpm {
                 check_grid(ctx, s, "speed_rpm", -1e6, 1e6, 100, "rpm")?;
-                if model::build(g).anisotropic_central && s.value.values().iter().any(|v| *v != 0.0) {
-                    return Err(ctx.error(s, "speed_rpm", "anisotropic central bearings make the rotating frame time-periodic", None));
+                if s.value.values().iter().any(|v| *v != 0.0) {
+                    super::modal::check_isotropic(ctx, s, "speed_rpm")?;
                 }
             }
         }
