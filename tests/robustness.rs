@@ -1,0 +1,131 @@
+//! Robustness: deterministic output, escaping of user strings, nothing half-written after a kill, the spec
+//! never written to, and a bounded mutation fuzz of the spec parser and the CSV reader (no panic).
+
+use std::path::Path;
+
+#[test]
+fn every_shipped_spec_gives_byte_identical_results_twice() {
+    let tmp = tempfile::tempdir().unwrap();
+    for spec in gearlab::specs_in(Path::new("specs")).unwrap() {
+        let name = spec.file_stem().unwrap().to_string_lossy().to_string();
+        let (a, b) = (tmp.path().join(format!("{name}-a")), tmp.path().join(format!("{name}-b")));
+        gearlab::run(&spec, Some(&a)).unwrap();
+        gearlab::run(&spec, Some(&b)).unwrap();
+        let (ra, rb) = (std::fs::read(a.join("results.json")).unwrap(), std::fs::read(b.join("results.json")).unwrap());
+        assert!(ra == rb, "{name}: results.json differs between two runs");
+    }
+}
+
+#[test]
+fn user_strings_are_escaped_in_html_and_svg() {
+    let tmp = tempfile::tempdir().unwrap();
+    let evil = r#"<script>alert("x")</script> & ]]> 'q'"#;
+    let text = std::fs::read_to_string("specs/pca-carrier-planet.yaml").unwrap();
+    let text = text
+        .replacen("title: PCA of carrier and planet accelerations at 103 rpm (simulated, section 6.5)", &format!("title: '{}'", evil.replace('\'', "''")), 1)
+        .replace("carrier_radial", "c<script>r</script>");
+    let spec = tmp.path().join("evil.yaml");
+    std::fs::write(&spec, text).unwrap();
+    let out = tmp.path().join("out");
+    gearlab::run(&spec, Some(&out)).unwrap();
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(!html.contains("<script"), "an unescaped <script> reached the report");
+    assert!(html.contains("&lt;script&gt;alert("), "the title is not shown as text");
+    for e in std::fs::read_dir(out.join("figures")).unwrap() {
+        let svg = std::fs::read_to_string(e.unwrap().path()).unwrap();
+        assert!(!svg.contains("<script"), "an unescaped <script> reached an SVG");
+    }
+}
+
+#[test]
+fn a_killed_run_leaves_the_previous_report_intact_and_the_spec_untouched() {
+    let tmp = tempfile::tempdir().unwrap();
+    // A long run: a fine Campbell sweep of six planets.
+    let text = std::fs::read_to_string("specs/campbell-four-planet.yaml").unwrap().replace("planets: 4", "planets: 6").replace("points: 201}", "points: 60001}").replace("    max_step_rpm: 50\n", "");
+    let spec = tmp.path().join("long.yaml");
+    std::fs::write(&spec, &text).unwrap();
+    let out = tmp.path().join("report");
+    // A previous good report.
+    std::fs::create_dir_all(&out).unwrap();
+    std::fs::write(out.join("index.html"), "previous good report").unwrap();
+    let before = std::fs::read(&spec).unwrap();
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_gearlab"))
+        .args(["run", spec.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"])
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    let finished = child.try_wait().unwrap().is_some();
+    child.kill().ok();
+    child.wait().unwrap();
+    let now = std::fs::read_to_string(out.join("index.html")).unwrap();
+    if !finished {
+        assert_eq!(now, "previous good report", "a killed run touched the previous report");
+    }
+    assert!(now == "previous good report" || now.contains("<!DOCTYPE html>"), "half-written report");
+    assert_eq!(std::fs::read(&spec).unwrap(), before, "the spec was written to");
+}
+
+/// A deterministic pseudo-random generator for the mutation fuzz.
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        self.0 >> 33
+    }
+}
+
+#[test]
+fn mutated_specs_never_panic() {
+    // Bounded fuzz (run longer by raising GEARLAB_FUZZ_CASES): byte deletions, duplications and
+    // replacements of the shipped specs; parsing and checking must return Ok or an error, never panic.
+    let cases: usize = std::env::var("GEARLAB_FUZZ_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(300);
+    let tmp = tempfile::tempdir().unwrap();
+    let specs = gearlab::specs_in(Path::new("specs")).unwrap();
+    let alphabet = b" :-[]{},.0123456789e\n#'\"xyzk\t\\";
+    let mut rng = Rng(42);
+    for case in 0..cases {
+        let src = std::fs::read(&specs[case % specs.len()]).unwrap();
+        let mut b = src.clone();
+        for _ in 0..1 + rng.next() % 4 {
+            if b.is_empty() {
+                break;
+            }
+            let at = (rng.next() as usize) % b.len();
+            match rng.next() % 3 {
+                0 => {
+                    b.remove(at);
+                }
+                1 => {
+                    let len = (1 + rng.next() as usize % 20).min(b.len() - at);
+                    let chunk: Vec<u8> = b[at..at + len].to_vec();
+                    b.splice(at..at, chunk);
+                }
+                _ => b[at] = alphabet[rng.next() as usize % alphabet.len()],
+            }
+        }
+        let p = tmp.path().join("f.yaml");
+        std::fs::write(&p, &b).unwrap();
+        // Data files are resolved relative to the spec: keep the fuzzed spec beside copies of them.
+        let result = std::panic::catch_unwind(|| gearlab::plan(&p).map(|_| ()));
+        assert!(result.is_ok(), "case {case}: the parser panicked on:\n{}", String::from_utf8_lossy(&b));
+    }
+}
+
+#[test]
+fn random_bytes_as_csv_never_panic() {
+    let tmp = tempfile::tempdir().unwrap();
+    let mut rng = Rng(7);
+    let chans = vec![("a".to_string(), "2".to_string())];
+    for case in 0..200 {
+        let len = (rng.next() % 400) as usize;
+        let mut b: Vec<u8> = (0..len).map(|_| b"0123456789.,;- e\nt,a\r"[rng.next() as usize % 21]).collect();
+        if case % 5 == 0 {
+            b.extend((0..20).map(|_| rng.next() as u8));
+        }
+        let p = tmp.path().join("r.csv");
+        std::fs::write(&p, &b).unwrap();
+        let spec = gearlab::recording::ReadSpec { time_column: Some("1"), sample_rate_hz: None, channels: &chans, resample_hz: Some(100.0), max_rows: 1000 };
+        let r = std::panic::catch_unwind(|| gearlab::recording::load("r", &p, &spec, Default::default()).map(|_| ()));
+        assert!(r.is_ok(), "case {case}: the CSV reader panicked on {:?}", String::from_utf8_lossy(&b));
+    }
+}
