@@ -159,9 +159,9 @@ fn bearing_stiffness_and_modal_parameters_recover_known_values() {
     std::fs::write(dir.path().join("s.yaml"), spec).unwrap();
     for (file, tol_k, tol_eta, tol_f) in [
         (dir.path().join("s.yaml"), 0.005, 0.005, 0.001),
-        (Path::new("specs/frf-identification.yaml").to_path_buf(), 0.02, 0.06, 0.005),
+        (Path::new("specs/frf-identification.yaml").to_path_buf(), 0.02, 0.02, 0.005),
     ] {
-        // The shipped file carries 5 % complex noise: stiffness and mass to 2 %, loss factors to 6 %.
+        // The shipped file carries 5 % complex noise: stiffness, mass and loss factors to 2 %.
         let r = results(&file);
         let b = analysis(&r, "carrier-bearing");
         let got = |key: &str| b[key].as_f64().unwrap();

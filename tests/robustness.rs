@@ -22,7 +22,11 @@ fn user_strings_are_escaped_in_html_and_svg() {
     let evil = r#"<script>alert("x")</script> & ]]> 'q'"#;
     let text = std::fs::read_to_string("specs/pca-carrier-planet.yaml").unwrap();
     let text = text
-        .replacen("title: PCA of carrier and planet accelerations at 103 rpm (simulated, section 6.5)", &format!("title: '{}'", evil.replace('\'', "''")), 1)
+        .replacen(
+            "title: PCA of carrier and planet accelerations at 103 rpm (simulated, section 6.5)",
+            &format!("title: '{}'", evil.replace('\'', "''")),
+            1,
+        )
         .replace("carrier_radial", "c<script>r</script>");
     let spec = tmp.path().join("evil.yaml");
     std::fs::write(&spec, text).unwrap();
@@ -41,7 +45,11 @@ fn user_strings_are_escaped_in_html_and_svg() {
 fn a_killed_run_leaves_the_previous_report_intact_and_the_spec_untouched() {
     let tmp = tempfile::tempdir().unwrap();
     // A long run: a fine Campbell sweep of six planets.
-    let text = std::fs::read_to_string("specs/campbell-four-planet.yaml").unwrap().replace("planets: 4", "planets: 6").replace("points: 201}", "points: 60001}").replace("    max_step_rpm: 50\n", "");
+    let text = std::fs::read_to_string("specs/campbell-four-planet.yaml")
+        .unwrap()
+        .replace("planets: 4", "planets: 6")
+        .replace("points: 201}", "points: 60001}")
+        .replace("    max_step_rpm: 50\n", "");
     let spec = tmp.path().join("long.yaml");
     std::fs::write(&spec, &text).unwrap();
     let out = tmp.path().join("report");
@@ -124,7 +132,13 @@ fn random_bytes_as_csv_never_panic() {
         }
         let p = tmp.path().join("r.csv");
         std::fs::write(&p, &b).unwrap();
-        let spec = gearlab::recording::ReadSpec { time_column: Some("1"), sample_rate_hz: None, channels: &chans, resample_hz: Some(100.0), max_rows: 1000 };
+        let spec = gearlab::recording::ReadSpec {
+            time_column: Some("1"),
+            sample_rate_hz: None,
+            channels: &chans,
+            resample_hz: Some(100.0),
+            max_rows: 1000,
+        };
         let r = std::panic::catch_unwind(|| gearlab::recording::load("r", &p, &spec, Default::default()).map(|_| ()));
         assert!(r.is_ok(), "case {case}: the CSV reader panicked on {:?}", String::from_utf8_lossy(&b));
     }

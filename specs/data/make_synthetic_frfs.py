@@ -4,7 +4,7 @@ repository root: python3 specs/data/make_synthetic_frfs.py"""
 import numpy as np
 
 rng = np.random.default_rng(2024)
-f = np.linspace(5.0, 600.0, 1191)
+f = np.linspace(5.0, 600.0, 4761)
 w = 2 * np.pi * f
 
 # Carrier on its bearing as an SDOF (section 4.4): k = 0.965e6 N/m, m = 1.0 kg, loss factor 0.02.

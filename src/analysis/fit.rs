@@ -90,10 +90,19 @@ pub struct Spec {
     pub evaluate_at: Option<S<Vec<f64>>>,
 }
 
-/// Frequencies (Hz, > 0, ascending) of a gear.
-pub(crate) fn frequencies(g: &GearParams) -> Result<Vec<f64>> {
+/// The undamped fixed-frame modes of a gear (the natural frequencies that fits and validations compare:
+/// the thesis's predictions are undamped).
+pub(crate) fn undamped_modes(g: &GearParams) -> Result<Vec<modes::Mode>> {
     let m = model::build(g);
-    Ok(modes::solve(&m, &m.system(Frame::Fixed, 0.0, true), 1e-6)?.0.into_iter().map(|md| md.frequency_hz).collect())
+    let mut sys = m.system(Frame::Fixed, 0.0, true);
+    sys.c = faer::Mat::zeros(sys.n(), sys.n());
+    sys.kh = None;
+    Ok(modes::solve(&m, &sys, 1e-6)?.0)
+}
+
+/// Undamped natural frequencies (Hz, ascending) of a gear.
+pub(crate) fn frequencies(g: &GearParams) -> Result<Vec<f64>> {
+    Ok(undamped_modes(g)?.into_iter().map(|md| md.frequency_hz).collect())
 }
 
 /// Pairs measured with predicted frequencies: nearest (each measured to the closest non-zero predicted

@@ -4,7 +4,7 @@
 
 use super::{Analysis, Block, Output, RunCtx, Table};
 use crate::error::Result;
-use crate::model::{self, modes, Frame};
+use crate::model::{self, Frame};
 use crate::num;
 use crate::spec::{CheckCtx, S};
 use serde::Deserialize;
@@ -20,12 +20,25 @@ pub struct Measured {
     pub hz: S<f64>,
 }
 
+/// A measured point receptance to overlay on the model's.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Overlay {
+    /// The measured FRF.
+    pub frf: super::measured_frf::FrfFile,
+    /// The coordinate it was measured at (point receptance).
+    pub at: crate::spec::values::CoordSpec,
+}
+
 /// `validation` parameters.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
     /// Measured frequencies by mode.
     pub measured: Vec<Measured>,
+    /// Measured receptances overlaid on the model's (fixed frame, the spec's damping).
+    #[serde(default)]
+    pub receptances: Vec<Overlay>,
 }
 
 impl Analysis for Spec {
@@ -39,12 +52,16 @@ impl Analysis for Spec {
                 return Err(ctx.error(&m.hz, &format!("measured[{i}].hz"), "must be a positive frequency in Hz", None));
             }
         }
+        for (i, o) in self.receptances.iter().enumerate() {
+            o.frf.check(ctx, &format!("receptances[{i}].frf"))?;
+            o.at.resolve(ctx, &model::build(ctx.gear()?), &format!("receptances[{i}].at"))?;
+        }
         Ok(())
     }
 
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
         let m = model::build(ctx.gear()?);
-        let (ms, _) = modes::solve(&m, &m.system(Frame::Fixed, 0.0, true), 1e-6)?;
+        let ms = super::fit::undamped_modes(ctx.gear()?)?;
         let mut rows = Vec::new();
         let mut json_rows = Vec::new();
         for (i, md) in ms.iter().enumerate() {
@@ -69,13 +86,43 @@ impl Analysis for Spec {
                 crate::plot::Series { name: "modes".into(), colour: 0, points: pts, style: crate::plot::Style::Points },
             ],
         );
+        let mut overlays = Vec::new();
+        let sys = m.system(Frame::Fixed, 0.0, true);
+        for o in &self.receptances {
+            let meas = o.frf.load(ctx.spec_path)?;
+            let Some(i) = o.at.index(&m) else { continue };
+            let mut pred = Vec::new();
+            for &f in &meas.f {
+                if f <= 0.0 {
+                    continue;
+                }
+                let h = crate::numerics::receptance(&sys, std::f64::consts::TAU * f, &[i])?;
+                pred.push((f, 20.0 * h[0][i].norm().max(1e-300).log10()));
+            }
+            let label = m.dofs[i].label();
+            overlays.push(crate::plot::Plot::Xy(crate::plot::XyPlot::new(
+                format!("Point receptance {label}"),
+                "Frequency (Hz)",
+                "Receptance (dB re 1 m/N)",
+                vec![
+                    crate::plot::Series { name: "measured".into(), colour: 0, points: meas.f.iter().zip(&meas.h).map(|(f, h)| (*f, 20.0 * h.norm().max(1e-300).log10())).collect(), style: crate::plot::Style::Line },
+                    crate::plot::Series { name: "model".into(), colour: 1, points: pred, style: crate::plot::Style::Line },
+                ],
+            )));
+        }
+        let mut blocks = vec![Block::Figures { caption: "Predicted against measured frequencies; points on the line agree".into(), plots: vec![crate::plot::Plot::Xy(plot)] }];
+        if !overlays.is_empty() {
+            blocks.push(Block::Figures { caption: "Measured against predicted point receptances (fixed frame, the spec's damping; cf. figures 5-10 to 5-13)".into(), plots: overlays });
+        }
         Ok(Output {
             data,
             blocks: vec![
-                Block::Figures { caption: "Predicted against measured frequencies; points on the line agree".into(), plots: vec![crate::plot::Plot::Xy(plot)] },
-                Block::Text(format!("Fixed-frame predictions against {} measured natural frequencies; mean difference {} %.", diffs.len(), num::fixed(mean, 2))),
+                Block::Text(format!("Undamped fixed-frame predictions against {} measured natural frequencies; mean difference {} %.", diffs.len(), num::fixed(mean, 2))),
                 Block::Table(Table { caption: "Predicted and measured natural frequencies (the layout of thesis Table 5-9)".into(), columns: vec!["Mode".into(), "Predicted (Hz)".into(), "Type".into(), "Measured (Hz)".into(), "Difference (%)".into()], rows }),
-            ],
+            ]
+            .into_iter()
+            .chain(blocks)
+            .collect(),
         })
     }
 }
