@@ -15,7 +15,7 @@ fn every_bad_spec_gets_its_exact_error() {
         .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
         .collect();
     specs.sort();
-    assert!(specs.len() >= 10);
+    assert!(specs.len() >= 60, "the catalogue has {} cases", specs.len());
     let bless = std::env::var_os("GEARLAB_BLESS").is_some();
     let mut seen = BTreeSet::new();
     let mut failures = Vec::new();

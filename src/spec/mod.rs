@@ -169,6 +169,12 @@ pub fn parse(source: &Source) -> Result<SpecFile> {
         if message == "invalid floating point" {
             message = "expected a number".into();
         }
+        if message == "expected string scalar" {
+            message = "expected a single value here, not a list or a map".into();
+        }
+        if message == "invalid i64" || message == "invalid u64" {
+            message = "expected a whole number".into();
+        }
         let path = path.into_inner().replace(".?", "").replace('?', "");
         let path = path.strip_suffix(".value").unwrap_or(&path).to_string();
         let hint = hint_for(&message);
