@@ -143,3 +143,29 @@ fn random_bytes_as_csv_never_panic() {
         assert!(r.is_ok(), "case {case}: the CSV reader panicked on {:?}", String::from_utf8_lossy(&b));
     }
 }
+
+#[test]
+fn a_numerical_failure_is_reported_and_the_other_analyses_still_run() {
+    // The undamped gear's dynamic stiffness is singular at 0 Hz (the rigid-body mode): the receptance fails,
+    // the report says why, the modal analysis still runs, and the exit code is 1.
+    let tmp = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string("specs/lin-parker-two-planet.yaml").unwrap();
+    let text = text.split("analyses:").next().unwrap().to_string()
+        + "analyses:\n  - {id: h, kind: frf, frame: fixed, frequency_hz: [0, 100], points: [{body: sun, dir: u}]}\n  - {id: modes, kind: modal}\n";
+    let spec = tmp.path().join("fail.yaml");
+    std::fs::write(&spec, text).unwrap();
+    let out = tmp.path().join("out");
+    let run = std::process::Command::new(env!("CARGO_BIN_EXE_gearlab"))
+        .args(["run", spec.to_str().unwrap(), "--out", out.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert_eq!(run.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(stderr.contains("FAILED  h (frf)") && stderr.contains("singular at 0"), "{stderr}");
+    let results: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    assert!(results["analyses"][0]["error"].as_str().unwrap().contains("rigid-body"));
+    assert_eq!(results["analyses"][1]["modes"].as_array().unwrap().len(), 15);
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(html.contains("This analysis failed"));
+}

@@ -102,7 +102,10 @@ pub fn receptance(sys: &SecondOrder, omega: f64, inputs: &[usize]) -> Result<Vec
     let rhs = Mat::<C64>::from_fn(n, inputs.len(), |i, j| C64::new(f64::from(i == inputs[j]), 0.0));
     let x = lu.solve(&rhs);
     let cols: Vec<Vec<C64>> = (0..inputs.len()).map(|j| (0..n).map(|i| x[(i, j)]).collect()).collect();
-    if cols.iter().flatten().any(|c| !(c.re.is_finite() && c.im.is_finite())) {
+    // |x|·|D| far beyond any physical quality factor means D is singular up to rounding.
+    let dmax = (0..n).flat_map(|i| (0..n).map(move |j| (i, j))).fold(0.0f64, |a, (i, j)| a.max(d[(i, j)].norm()));
+    let xmax = cols.iter().flatten().fold(0.0f64, |a, c| a.max(c.norm()));
+    if cols.iter().flatten().any(|c| !(c.re.is_finite() && c.im.is_finite())) || xmax * dmax > 1e12 {
         return Err(Error::Numerical(format!(
             "the dynamic stiffness is singular at {:.6} Hz (an undamped resonance or a rigid-body mode at 0 Hz)",
             omega / std::f64::consts::TAU
