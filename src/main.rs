@@ -52,6 +52,7 @@ fn code(e: &Error) -> u8 {
 }
 
 fn run_one(spec: &std::path::Path, out: Option<&std::path::Path>, quiet: bool) -> Result<(), Error> {
+    gearlab::progress::set_quiet(quiet);
     let t = std::time::Instant::now();
     let s = gearlab::run(spec, out)?;
     if !quiet {
