@@ -2,7 +2,7 @@
 //! candidate set of actuators; the candidates ranked by total active control power (∫ Σ|P_active| dω over
 //! the frequency range) and peak control force, and the recommended location stated.
 
-use super::pole_placement::{control_loop, effort, excitation_vector, is_stable, plant_system, select, ExcitationSpec, Feedback};
+use super::pole_placement::{control_loop, effort, excitation_vector, feedback_flags, is_stable, plant_system, select, ExcitationSpec, Feedback};
 use super::{Analysis, Block, Output, RunCtx, Table};
 use crate::error::{Error, Result};
 use crate::model::control::{self, Gains, Solution};
@@ -65,10 +65,8 @@ impl Analysis for Spec {
             for (k, a) in c.iter().enumerate() {
                 a.resolve(ctx, &m, &format!("candidates[{i}][{k}]"))?;
             }
-            let per = match &self.feedback {
-                Some(f) => usize::from(f.value.contains(&Feedback::Displacement)) + usize::from(f.value.contains(&Feedback::Velocity)),
-                None => 2,
-            };
+            let (d, v) = feedback_flags(self.feedback.as_ref());
+            let per = usize::from(d) + usize::from(v);
             if c.len() * per != 2 * pairs {
                 return Err(ctx.error(&self.assign_poles, &format!("candidates[{i}]"), format!("{} actuator(s) need {} pole pair(s), {pairs} given", c.len(), c.len() * per / 2), None));
             }
@@ -88,10 +86,7 @@ impl Analysis for Spec {
 
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
         let poles: Vec<C64> = self.assign_poles.value.iter().filter_map(|s| super::pole_placement::parse_pole(s).map(|p| p.0)).collect();
-        let fb = match &self.feedback {
-            None => (true, true),
-            Some(f) => (f.value.contains(&Feedback::Displacement), f.value.contains(&Feedback::Velocity)),
-        };
+        let fb = feedback_flags(self.feedback.as_ref());
         let freqs = self.frequency_rad_s.value.values();
         let (model, sys) = plant_system(ctx.plant, Frame::Fixed, 0.0, true)?;
         let n = sys.n();

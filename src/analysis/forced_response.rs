@@ -206,13 +206,7 @@ impl Analysis for Spec {
         for &(h, rel) in &harmonics {
             let f: Vec<C64> = te_force(&m, g, &meshes, &planets, te.amplitude_m.value * rel, h, phasing, convention, false);
             let w = h as f64 * wm;
-            let d = Mat::<C64>::from_fn(n, n, |i, j| {
-                let kh = sys.kh.as_ref().map_or(0.0, |k| k[(i, j)]);
-                C64::new(sys.k[(i, j)] - w * w * sys.m[(i, j)], w * sys.c[(i, j)] + kh)
-            });
-            let rhs = Mat::<C64>::from_fn(n, 1, |i, _| f[i]);
-            let x = d.partial_piv_lu().solve(&rhs);
-            let xs: Vec<C64> = (0..n).map(|i| x[(i, 0)]).collect();
+            let xs = crate::numerics::solve_harmonic(&sys, C64::new(0.0, w), &f);
             if xs.iter().any(|c| !c.re.is_finite() || !c.im.is_finite()) {
                 return Err(Error::Numerical(format!("the dynamic stiffness is singular at {} Hz", num::fixed(h as f64 * fm, 2))));
             }

@@ -103,6 +103,16 @@ pub struct Speeds {
 }
 
 impl Speeds {
+    /// The speed of one member (planet: absolute).
+    pub fn of(&self, m: Member) -> f64 {
+        match m {
+            Member::Carrier => self.carrier,
+            Member::Sun => self.sun,
+            Member::Ring => self.ring,
+            Member::Planet => self.planet,
+        }
+    }
+
     /// Planet spin relative to the carrier.
     pub fn planet_relative(&self) -> f64 {
         self.planet - self.carrier
@@ -279,13 +289,8 @@ impl Analysis for Spec {
         if let Some(p) = &self.input_power_w {
             let w = |rpm: f64| rpm * std::f64::consts::TAU / 60.0;
             let output = [Member::Carrier, Member::Sun, Member::Ring].into_iter().find(|m| *m != fixed && *m != input).expect("three members");
-            let speed_of = |m: Member| match m {
-                Member::Carrier => sp.carrier,
-                Member::Sun => sp.sun,
-                _ => sp.ring,
-            };
-            let t_in = p.value / w(speed_of(input));
-            let t_out = -p.value / w(speed_of(output));
+            let t_in = p.value / w(sp.of(input));
+            let t_out = -p.value / w(sp.of(output));
             let t_fix = -(t_in + t_out);
             data.insert("torques_nm".into(), json!({input.name(): t_in, output.name(): t_out, fixed.name(): t_fix}));
             data.insert("powers_w".into(), json!({"input": p.value, "output": -p.value}));
@@ -334,12 +339,7 @@ impl Analysis for Spec {
             for (i, &r) in op.rpm.value.iter().enumerate() {
                 // The carrier speed that gives the measured member speed, with the same fixed member.
                 let unit = speeds(t, fixed, input, 1.0).expect("checked");
-                let per = match op.member.value {
-                    Member::Carrier => unit.carrier,
-                    Member::Sun => unit.sun,
-                    Member::Ring => unit.ring,
-                    Member::Planet => unit.planet,
-                };
+                let per = unit.of(op.member.value);
                 // Tachometers read magnitudes: a measured planet speed is |Ω_p|.
                 let s = speeds(t, fixed, input, r / per.abs()).expect("checked");
                 let f = mesh_hz(t, &s);
@@ -366,12 +366,7 @@ impl Analysis for Spec {
         let unit = speeds(t, fixed, input, 1.0).expect("checked");
         let mut cmax = 1.5 * sp.carrier.abs();
         for (k, op) in self.operating_points.iter().enumerate() {
-            let per = match op.member.value {
-                Member::Carrier => unit.carrier,
-                Member::Sun => unit.sun,
-                Member::Ring => unit.ring,
-                Member::Planet => unit.planet,
-            };
+            let per = unit.of(op.member.value);
             if let Some(mm) = &op.measured_mesh_hz {
                 let pts: Vec<(f64, f64)> = op.rpm.value.iter().zip(&mm.value).map(|(r, f)| ((r / per.abs()) * unit.carrier.signum(), *f)).collect();
                 cmax = pts.iter().fold(cmax, |a, p| a.max(1.1 * p.0.abs()));

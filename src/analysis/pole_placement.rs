@@ -16,7 +16,6 @@ use crate::numerics::C64;
 use crate::plot::{Plot, Series, Style, XyPlot};
 use crate::spec::values::{check_grid, CoordSpec, Grid};
 use crate::spec::{CheckCtx, Plant, S};
-use faer::linalg::solvers::Solve;
 use faer::Mat;
 use serde::Deserialize;
 use serde_json::{json, Value};
@@ -140,6 +139,14 @@ pub struct Spec {
     pub coriolis: Option<bool>,
 }
 
+/// (displacement, velocity) feedback used; both when `feedback` is not given.
+pub(crate) fn feedback_flags(f: Option<&S<Vec<Feedback>>>) -> (bool, bool) {
+    match f {
+        None => (true, true),
+        Some(f) => (f.value.contains(&Feedback::Displacement), f.value.contains(&Feedback::Velocity)),
+    }
+}
+
 /// Parses "-7 ± 265i", "-7+-265i", "-7 + 265i", "-2.5" (a real pole) into s.
 pub fn parse_pole(s: &str) -> Option<(C64, bool)> {
     let t: String = s.chars().filter(|c| !c.is_whitespace()).collect();
@@ -168,10 +175,7 @@ impl Spec {
         }
     }
     fn feedback(&self) -> (bool, bool) {
-        match &self.feedback {
-            None => (true, true),
-            Some(f) => (f.value.contains(&Feedback::Displacement), f.value.contains(&Feedback::Velocity)),
-        }
+        feedback_flags(self.feedback.as_ref())
     }
     fn poles(&self) -> Vec<C64> {
         self.assign_poles.as_ref().map(|p| p.value.iter().filter_map(|s| parse_pole(s).map(|x| x.0)).collect()).unwrap_or_default()
@@ -252,23 +256,11 @@ pub(crate) fn excitation_vector(plant: &Plant, model: Option<&GearModel>, n: usi
     (vec![C64::new(0.0, 0.0); n], 1.0, "none".into())
 }
 
-fn solve_at(sys: &SecondOrder, f: &[C64], w: f64) -> Vec<C64> {
-    let n = sys.n();
-    let s = C64::new(0.0, w);
-    let d = Mat::<C64>::from_fn(n, n, |i, j| {
-        let kh = sys.kh.as_ref().map_or(0.0, |k| k[(i, j)]);
-        s * s * sys.m[(i, j)] + s * sys.c[(i, j)] + C64::new(sys.k[(i, j)], kh)
-    });
-    let rhs = Mat::<C64>::from_fn(n, 1, |i, _| f[i]);
-    let x = d.partial_piv_lu().solve(&rhs);
-    (0..n).map(|i| x[(i, 0)]).collect()
-}
-
 /// Open- and closed-loop actuated displacement, control force and power at frequency w (rad/s).
 pub(crate) fn effort_at(sys: &SecondOrder, lp: &ControlLoop, g: &Gains, f: &[C64], w: f64) -> Vec<[f64; 6]> {
     let cl = lp.closed(sys, g);
-    let (qo, qc) = (solve_at(sys, f, w), solve_at(&cl, f, w));
     let s = C64::new(0.0, w);
+    let (qo, qc) = (crate::numerics::solve_harmonic(sys, s, f), crate::numerics::solve_harmonic(&cl, s, f));
     let y: Vec<C64> = lp.inputs.iter().map(|&i| qc[i]).collect();
     let k = lp.gain_matrix(g, s);
     (0..lp.m())

@@ -107,10 +107,7 @@ impl ControlLoop {
 /// H_a(μ) = D·(μ²M + μC + K)⁻¹·B, the open-loop receptance between the actuated coordinates.
 pub fn actuated_receptance(sys: &SecondOrder, inputs: &[usize], mu: C64) -> Result<Mat<C64>> {
     let n = sys.n();
-    let d = Mat::<C64>::from_fn(n, n, |i, j| {
-        let kh = sys.kh.as_ref().map_or(0.0, |k| k[(i, j)]);
-        mu * mu * sys.m[(i, j)] + mu * sys.c[(i, j)] + C64::new(sys.k[(i, j)], kh)
-    });
+    let d = numerics::dynamic_stiffness(sys, mu);
     let rhs = Mat::<C64>::from_fn(n, inputs.len(), |i, j| C64::new(f64::from(i == inputs[j]), 0.0));
     let x = d.partial_piv_lu().solve(&rhs);
     let h = Mat::from_fn(inputs.len(), inputs.len(), |a, b| x[(inputs[a], b)]);

@@ -90,14 +90,27 @@ pub fn state_space(sys: &SecondOrder) -> Result<Vec<Pole>> {
     Ok((0..2 * n).map(|j| Pole { s: s[j], shape: (0..n).map(|i| u[(i, j)]).collect() }).collect())
 }
 
+/// The dynamic stiffness s²M + sC + K + iK_h at a complex frequency s (s = iω for harmonic motion).
+pub fn dynamic_stiffness(sys: &SecondOrder, s: C64) -> Mat<C64> {
+    let n = sys.n();
+    Mat::<C64>::from_fn(n, n, |i, j| {
+        let kh = sys.kh.as_ref().map_or(0.0, |k| k[(i, j)]);
+        s * s * sys.m[(i, j)] + s * sys.c[(i, j)] + C64::new(sys.k[(i, j)], kh)
+    })
+}
+
+/// The response x to a harmonic force F·e^{st}: (s²M + sC + K + iK_h)·x = F.
+pub fn solve_harmonic(sys: &SecondOrder, s: C64, f: &[C64]) -> Vec<C64> {
+    let rhs = Mat::<C64>::from_fn(sys.n(), 1, |i, _| f[i]);
+    let x = dynamic_stiffness(sys, s).partial_piv_lu().solve(&rhs);
+    (0..sys.n()).map(|i| x[(i, 0)]).collect()
+}
+
 /// Receptance columns at circular frequency ω (rad/s): solves (K − ω²M + iωC + iK_h) x = e_j for every
 /// excitation coordinate j in `inputs`; returns one response vector per input.
 pub fn receptance(sys: &SecondOrder, omega: f64, inputs: &[usize]) -> Result<Vec<Vec<C64>>> {
     let n = sys.n();
-    let d = Mat::<C64>::from_fn(n, n, |i, j| {
-        let kh = sys.kh.as_ref().map_or(0.0, |k| k[(i, j)]);
-        C64::new(sys.k[(i, j)] - omega * omega * sys.m[(i, j)], omega * sys.c[(i, j)] + kh)
-    });
+    let d = dynamic_stiffness(sys, C64::new(0.0, omega));
     let lu = d.partial_piv_lu();
     let rhs = Mat::<C64>::from_fn(n, inputs.len(), |i, j| C64::new(f64::from(i == inputs[j]), 0.0));
     let x = lu.solve(&rhs);
