@@ -81,6 +81,9 @@ pub enum Error {
     /// A report template failed to render (a bug in a template, not in the user's spec).
     #[error("report template: {0}")]
     Template(String),
+    /// The command line asks for something impossible (e.g. shards that do not fit together).
+    #[error("{0}")]
+    Usage(String),
     /// One or more analyses failed; the report was still written.
     #[error("{0} analysis(es) failed; see the report")]
     AnalysesFailed(usize),

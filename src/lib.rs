@@ -23,7 +23,16 @@ pub mod spec;
 
 use analysis::RunCtx;
 use error::{Error, Result};
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+
+/// The SHA-256 of a spec's text, in hex: names the exact spec a report or a partial result came from.
+pub fn spec_hash(text: &str) -> String {
+    use sha2::Digest;
+    sha2::Sha256::digest(text.as_bytes()).iter().map(|b| format!("{b:02x}")).collect()
+}
 
 /// Loads and validates a spec.
 pub fn plan(path: &Path) -> Result<spec::Plan> {
@@ -33,6 +42,11 @@ pub fn plan(path: &Path) -> Result<spec::Plan> {
 
 /// Runs every analysis of a plan; an analysis that fails is recorded and the others still run.
 pub fn execute(plan: &spec::Plan) -> report::Report {
+    execute_with(plan, None)
+}
+
+/// [`execute`], with the merged partial results of sharded analyses (by analysis id, in shard order).
+fn execute_with(plan: &spec::Plan, parts: Option<&BTreeMap<String, Vec<Value>>>) -> report::Report {
     let analyses = plan
         .analyses
         .iter()
@@ -46,7 +60,11 @@ pub fn execute(plan: &spec::Plan) -> report::Report {
             report::AnalysisReport {
                 id: a.id.clone(),
                 kind: a.kind.clone(),
-                result: a.analysis.run(&ctx).map_err(|e| e.to_string()),
+                result: match parts.and_then(|p| p.get(&a.id)) {
+                    Some(p) => a.analysis.run_merged(&ctx, p),
+                    None => a.analysis.run(&ctx),
+                }
+                .map_err(|e| e.to_string()),
             }
         })
         .collect();
@@ -103,4 +121,169 @@ pub fn specs_in(dir: &Path) -> Result<Vec<PathBuf>> {
         .collect();
     v.sort();
     Ok(v)
+}
+
+/// A partial result written by `gearlab run --shard K/N`.
+#[derive(Debug, Serialize, Deserialize)]
+pub struct Part {
+    /// The gearlab version that wrote it.
+    pub gearlab: String,
+    /// The spec, as an absolute path.
+    pub spec: PathBuf,
+    /// The SHA-256 of the spec text.
+    pub spec_sha256: String,
+    /// This shard, 0-based.
+    pub shard: u64,
+    /// The number of shards.
+    pub of: u64,
+    /// Each sharded analysis's part, by analysis id.
+    pub analyses: BTreeMap<String, Value>,
+}
+
+/// Parses `K/N` (0 ≤ K < N).
+pub fn parse_shard(s: &str) -> Result<(u64, u64)> {
+    let bad = || {
+        Error::Usage(format!("--shard `{s}`: expected K/N with 0 ≤ K < N, e.g. `--shard 3/100` (K is 0-based, as $SLURM_ARRAY_TASK_ID with --array=0-99)"))
+    };
+    let (k, n) = s.split_once('/').ok_or_else(bad)?;
+    let (k, n): (u64, u64) = (k.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
+    if n == 0 || k >= n {
+        return Err(bad());
+    }
+    Ok((k, n))
+}
+
+/// `gearlab run SPEC --shard K/N`: computes shard `k` of `n` of every sharded analysis (`study`) and
+/// writes `part-K-of-N.json` into `out_dir` (default: `<report folder>-parts`). Returns its path.
+pub fn run_shard(spec_path: &Path, k: u64, n: u64, out_dir: Option<&Path>) -> Result<PathBuf> {
+    let plan = plan(spec_path)?;
+    let mut analyses = BTreeMap::new();
+    for a in &plan.analyses {
+        let ctx = RunCtx {
+            plant: &plan.plant,
+            recordings: &plan.recordings,
+            spec_path: &plan.source.path,
+            over: a.over.as_ref(),
+        };
+        if a.analysis.shards() {
+            let part =
+                a.analysis.run_part(&ctx, k, n).map_err(|e| Error::Numerical(format!("analysis `{}`: {e}", a.id)))?;
+            analyses.insert(a.id.clone(), part);
+        }
+    }
+    if analyses.is_empty() {
+        return Err(Error::Usage(format!(
+            "{}: no analysis of this spec shards (only `study` does); run it without --shard",
+            spec_path.display()
+        )));
+    }
+    let spec = std::fs::canonicalize(spec_path).map_err(|e| Error::io(spec_path, "cannot resolve the spec path", e))?;
+    let part = Part {
+        gearlab: env!("CARGO_PKG_VERSION").into(),
+        spec,
+        spec_sha256: spec_hash(&plan.source.text),
+        shard: k,
+        of: n,
+        analyses,
+    };
+    let dir = out_dir.map(Path::to_path_buf).unwrap_or_else(|| {
+        let d = default_out(spec_path);
+        d.with_file_name(format!(
+            "{}-parts",
+            d.file_name().map(|f| f.to_string_lossy().to_string()).unwrap_or_default()
+        ))
+    });
+    let width = (n - 1).to_string().len();
+    let file = dir.join(format!("part-{k:0width$}-of-{n}.json"));
+    let text = serde_json::to_string(&part)
+        .map_err(|e| Error::Numerical(format!("cannot serialise the partial result: {e}")))?;
+    report::write_file_atomic(&file, text.as_bytes())?;
+    Ok(file)
+}
+
+/// `gearlab merge OUT PART...`: checks that the parts are every shard of one spec exactly once, then writes
+/// the same report as an unsharded run into `out`.
+pub fn merge(out: &Path, part_files: &[PathBuf]) -> Result<RunSummary> {
+    if part_files.is_empty() {
+        return Err(Error::Usage("merge: give the partial results (part-*.json) to merge".into()));
+    }
+    let mut parts: Vec<(PathBuf, Part)> = Vec::new();
+    for f in part_files {
+        let text = std::fs::read_to_string(f).map_err(|e| Error::io(f, "cannot read the partial result", e))?;
+        let p: Part = serde_json::from_str(&text)
+            .map_err(|e| Error::Usage(format!("{}: not a gearlab partial result ({e})", f.display())))?;
+        parts.push((f.clone(), p));
+    }
+    let (first_file, first) = (&parts[0].0, &parts[0].1);
+    let mut by_shard: BTreeMap<u64, &PathBuf> = BTreeMap::new();
+    for (f, p) in &parts {
+        if p.spec_sha256 != first.spec_sha256 || p.of != first.of {
+            return Err(Error::Usage(format!(
+                "{} is shard {}/{} of spec {} ({}), but {} is shard {}/{} of {} ({}); merge parts of one run only",
+                f.display(),
+                p.shard,
+                p.of,
+                p.spec.display(),
+                &p.spec_sha256[..12.min(p.spec_sha256.len())],
+                first_file.display(),
+                first.shard,
+                first.of,
+                first.spec.display(),
+                &first.spec_sha256[..12.min(first.spec_sha256.len())]
+            )));
+        }
+        if p.shard >= p.of {
+            return Err(Error::Usage(format!("{}: shard {} of {} does not exist", f.display(), p.shard, p.of)));
+        }
+        if let Some(other) = by_shard.insert(p.shard, f) {
+            return Err(Error::Usage(format!(
+                "shard {}/{} is given twice: {} and {}",
+                p.shard,
+                p.of,
+                other.display(),
+                f.display()
+            )));
+        }
+    }
+    let missing: Vec<String> = (0..first.of).filter(|k| !by_shard.contains_key(k)).map(|k| k.to_string()).collect();
+    if !missing.is_empty() {
+        let shown = if missing.len() > 20 {
+            format!("{} … ({} in all)", missing[..20].join(", "), missing.len())
+        } else {
+            missing.join(", ")
+        };
+        return Err(Error::Usage(format!(
+            "{} of {} shards are missing: {shown}; rerun them with --shard K/{}",
+            missing.len(),
+            first.of,
+            first.of
+        )));
+    }
+    let plan = plan(&first.spec)?;
+    if spec_hash(&plan.source.text) != first.spec_sha256 {
+        return Err(Error::Usage(format!(
+            "{} has changed since the shards ran (its SHA-256 differs); rerun every shard",
+            first.spec.display()
+        )));
+    }
+    parts.sort_by_key(|p| p.1.shard);
+    let mut merged: BTreeMap<String, Vec<Value>> = BTreeMap::new();
+    for a in plan.analyses.iter() {
+        if a.analysis.shards() {
+            let mut v = Vec::new();
+            for (f, p) in &parts {
+                v.push(
+                    p.analyses.get(&a.id).cloned().ok_or_else(|| {
+                        Error::Usage(format!("{}: holds no part of analysis `{}`", f.display(), a.id))
+                    })?,
+                );
+            }
+            merged.insert(a.id.clone(), v);
+        }
+    }
+    let report = execute_with(&plan, Some(&merged));
+    let rendered = report::render(&report)?;
+    report::write(&rendered, out)?;
+    let failed = report.analyses.iter().filter(|a| a.result.is_err()).count();
+    Ok(RunSummary { out: out.to_path_buf(), report, failed })
 }

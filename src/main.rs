@@ -25,6 +25,21 @@ enum Cmd {
         /// Print nothing but errors.
         #[arg(long, short)]
         quiet: bool,
+        /// Compute only shard K of N (0 ≤ K < N) of every `study` and write a partial result
+        /// (part-K-of-N.json, into --out or <report folder>-parts); combine them with `gearlab merge`.
+        #[arg(long, value_name = "K/N")]
+        shard: Option<String>,
+    },
+    /// Combine the partial results of `run --shard K/N` into the report a single run gives.
+    Merge {
+        /// Output folder of the report.
+        out: PathBuf,
+        /// The partial results, every shard exactly once.
+        #[arg(required = true)]
+        parts: Vec<PathBuf>,
+        /// Print nothing but errors.
+        #[arg(long, short)]
+        quiet: bool,
     },
     /// Parse and check a spec without computing anything.
     Validate {
@@ -45,7 +60,7 @@ enum Cmd {
 /// Exit codes: 0 success, 1 an analysis failed (report written), 2 invalid spec, 3 I/O or internal error.
 fn code(e: &Error) -> u8 {
     match e {
-        Error::Spec(_) => 2,
+        Error::Spec(_) | Error::Usage(_) => 2,
         Error::AnalysesFailed(_) => 1,
         _ => 3,
     }
@@ -74,7 +89,27 @@ fn run_one(spec: &std::path::Path, out: Option<&std::path::Path>, quiet: bool) -
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.cmd {
-        Cmd::Run { spec, out, quiet } => run_one(&spec, out.as_deref(), quiet),
+        Cmd::Run { spec, out, quiet, shard: Some(shard) } => {
+            gearlab::progress::set_quiet(quiet);
+            gearlab::parse_shard(&shard).and_then(|(k, n)| gearlab::run_shard(&spec, k, n, out.as_deref())).map(|f| {
+                if !quiet {
+                    println!("{}", f.display());
+                }
+            })
+        }
+        Cmd::Run { spec, out, quiet, shard: None } => run_one(&spec, out.as_deref(), quiet),
+        Cmd::Merge { out, parts, quiet } => {
+            gearlab::progress::set_quiet(quiet);
+            gearlab::merge(&out, &parts).and_then(|s| {
+                if !quiet {
+                    println!("{}", s.out.join("index.html").display());
+                }
+                if s.failed > 0 {
+                    return Err(Error::AnalysesFailed(s.failed));
+                }
+                Ok(())
+            })
+        }
         Cmd::Validate { spec } => gearlab::plan(&spec).map(|p| {
             println!("{}: valid ({} analyses)", spec.display(), p.analyses.len());
         }),

@@ -19,6 +19,19 @@ pub trait Analysis {
     }
     /// Runs the analysis.
     fn run(&self, ctx: &RunCtx) -> Result<Output>;
+    /// Whether the kind shards (`run --shard K/N`); one that does not runs whole at `merge`.
+    fn shards(&self) -> bool {
+        false
+    }
+    /// Sharding: computes part `k` of `n` of the work as JSON (called only when [`Analysis::shards`]).
+    fn run_part(&self, _ctx: &RunCtx, _k: u64, _n: u64) -> Result<serde_json::Value> {
+        Err(crate::error::Error::Numerical("this analysis kind does not shard".into()))
+    }
+    /// `merge`: the result from every part `run_part` produced, in shard order; gives the same output as
+    /// `run`.
+    fn run_merged(&self, ctx: &RunCtx, _parts: &[serde_json::Value]) -> Result<Output> {
+        self.run(ctx)
+    }
 }
 
 /// What `run` receives.
@@ -150,4 +163,5 @@ kinds!(
     validation,
     bearing_stiffness,
     modal_parameters,
+    study,
 );

@@ -74,6 +74,8 @@ pub enum Style {
     Points,
     /// Line with markers.
     LinePoints,
+    /// Small markers only (scatter plots of many points).
+    Dots,
 }
 
 /// One series of an x–y chart.
@@ -292,22 +294,24 @@ fn xy(p: &XyPlot, out: &mut String) -> DrawResult {
             if matches!(s.style, Style::Line | Style::LinePoints) {
                 for (k, run) in runs.into_iter().enumerate() {
                     let a = chart.draw_series(LineSeries::new(run, col.stroke_width(2))).map_err(|e| e.to_string())?;
-                    if k == 0 {
+                    if k == 0 && !s.name.is_empty() {
                         a.label(s.name.clone())
                             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], col.stroke_width(2)));
                     }
                 }
             }
-            if matches!(s.style, Style::Points | Style::LinePoints) {
+            if matches!(s.style, Style::Points | Style::LinePoints | Style::Dots) {
+                let r = if s.style == Style::Dots { 2 } else { 4 };
                 let ann = chart
-                    .draw_series(data.iter().map(|&q| Circle::new(q, 4, col.filled())))
+                    .draw_series(data.iter().map(|&q| Circle::new(q, r, col.filled())))
                     .map_err(|e| e.to_string())?;
-                if s.style == Style::Points {
+                if matches!(s.style, Style::Points | Style::Dots) && !s.name.is_empty() {
                     ann.label(s.name.clone()).legend(move |(x, y)| Circle::new((x + 8, y), 4, col.filled()));
                 }
             }
         }
-        if p.series.len() > 1 && p.series.len() <= 16 {
+        let named = p.series.iter().filter(|s| !s.name.is_empty()).count();
+        if named > 1 && named <= 16 {
             chart
                 .configure_series_labels()
                 .position(SeriesLabelPosition::UpperLeft)

@@ -400,6 +400,19 @@ pub fn render(r: &Report) -> Result<Rendered> {
     Ok(Rendered { files })
 }
 
+/// Writes one file atomically: to a temporary name beside it, then renamed into place.
+pub fn write_file_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, "cannot create the output folder", e))?;
+    let name = path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default();
+    let tmp = dir.join(format!(".{name}.tmp-{}", std::process::id()));
+    std::fs::write(&tmp, bytes).map_err(|e| Error::io(&tmp, "cannot write", e))?;
+    std::fs::rename(&tmp, path).map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        Error::io(path, "cannot move the new file into place", e)
+    })
+}
+
 /// Writes the files into `out` atomically: a temporary sibling folder is filled, then renamed over `out`.
 pub fn write(rendered: &Rendered, out: &Path) -> Result<()> {
     let parent =

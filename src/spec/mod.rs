@@ -176,7 +176,7 @@ pub fn parse(source: &Source) -> Result<SpecFile> {
             message = "expected a whole number".into();
         }
         let path = path.into_inner().replace(".?", "").replace('?', "");
-        let path = path.strip_suffix(".value").unwrap_or(&path).to_string();
+        let path = path.strip_suffix(".value").unwrap_or(&path).replace(".value[", "[").replace(".value.", ".");
         let hint = hint_for(&message);
         source.error_at(pos, path, message, hint)
     })

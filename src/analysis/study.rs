@@ -1,0 +1,1174 @@
+//! `kind: study` — design studies beyond the thesis's single-point analyses: a parameter grid and/or a
+//! Monte Carlo sample over gear parameters, the natural frequencies of every case (tracked by mode type
+//! and order within the type, not by sorted index), their statistics, the influence of each random
+//! parameter, and the risk that a mesh or carrier harmonic meets a resonance anywhere in the operating
+//! speed range.
+//!
+//! Cases are numbered `g·samples + i` (grid combination g, draw i). Draw i's random values come from
+//! ChaCha8 seeded with `seed`, stream i, so every case is reproducible on its own: `--shard K/N` computes
+//! the cases with number ≡ K (mod N) and `merge` reassembles exactly the same list, hence the same report.
+
+use super::kinematics::{self, Member};
+use super::modal::{type_colour, FrameSpec};
+use super::{Analysis, Block, Output, RunCtx, Table};
+use crate::error::{Error, Result};
+use crate::model::modes::{self, ModeType};
+use crate::model::{self, Frame, GearParams};
+use crate::num;
+use crate::plot::{Plot, Series, Style, XyPlot};
+use crate::spec::{validate_params, CheckCtx, S};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, StandardNormal};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use serde_json::{json, Value};
+use std::collections::BTreeMap;
+
+/// The most cases one study may ask for (grid combinations × samples).
+const MAX_CASES: u64 = 10_000_000;
+
+/// `study` parameters.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Spec {
+    /// The varied parameters: random (`dist`) or grid (`values`) axes.
+    pub vary: S<Vec<VarySpec>>,
+    /// Random draws per grid combination (default 1000 with a random axis, 1 for a pure grid).
+    #[serde(default)]
+    pub samples: Option<S<u64>>,
+    /// Seed of the random draws (default 0).
+    #[serde(default)]
+    pub seed: Option<u64>,
+    /// The analysis run for every case: `{kind: modal, frame, speed_rpm, coriolis}`.
+    pub analysis: InnerSpec,
+    /// The operating range and the excitation harmonics for the resonance risk.
+    #[serde(default)]
+    pub operating_range: Option<RangeSpec>,
+    /// Relative margin around a natural frequency that counts as resonance (default 0.05, i.e. ±5 %).
+    #[serde(default)]
+    pub margin: Option<S<f64>>,
+    /// Observed resonances to set beside the study (e.g. a measured peak at a speed).
+    #[serde(default)]
+    pub observed: Vec<ObservedSpec>,
+    /// Write every case as `study-<id>-samples.csv` beside the report (default false).
+    #[serde(default)]
+    pub write_samples: Option<bool>,
+}
+
+/// One varied parameter.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VarySpec {
+    /// A parameter path, e.g. `gear.mesh.sun_planet.k`.
+    #[serde(default)]
+    pub path: Option<S<String>>,
+    /// Several paths that take the same value (e.g. both mesh stiffnesses).
+    #[serde(default)]
+    pub paths: Option<S<Vec<String>>>,
+    /// A distribution (random axis).
+    #[serde(default)]
+    pub dist: Option<S<DistSpec>>,
+    /// Grid values (grid axis).
+    #[serde(default)]
+    pub values: Option<S<Vec<f64>>>,
+    /// A short name for tables and plots (default: the path).
+    #[serde(default)]
+    pub label: Option<String>,
+}
+
+/// A distribution.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(rename_all = "lowercase", deny_unknown_fields)]
+pub enum DistSpec {
+    /// Log-normal with a median and a coefficient of variation (std / mean).
+    Lognormal {
+        /// Median.
+        median: f64,
+        /// Coefficient of variation.
+        cv: f64,
+    },
+    /// Uniform on [low, high].
+    Uniform(f64, f64),
+}
+
+/// The analysis run per case.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InnerSpec {
+    /// Must be `modal`.
+    pub kind: S<String>,
+    /// `fixed` (default) or `rotating`.
+    #[serde(default)]
+    pub frame: Option<S<FrameSpec>>,
+    /// Carrier speed, rpm (rotating frame).
+    #[serde(default)]
+    pub speed_rpm: Option<S<f64>>,
+    /// Keep the Coriolis term (default true).
+    #[serde(default)]
+    pub coriolis: Option<bool>,
+}
+
+/// `operating_range: {carrier_rpm: [lo, hi], harmonics: {mesh: [...], carrier: [...]}, fixed}`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RangeSpec {
+    /// Carrier speed range, rpm.
+    pub carrier_rpm: S<Vec<f64>>,
+    /// Excitation harmonics.
+    pub harmonics: HarmonicsSpec,
+    /// The fixed member (default ring); the carrier is driven.
+    #[serde(default)]
+    pub fixed: Option<S<Member>>,
+}
+
+/// Harmonic orders of the mesh frequency and of the carrier rotation.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HarmonicsSpec {
+    /// Mesh harmonics (need `gear.teeth`).
+    #[serde(default)]
+    pub mesh: Option<S<Vec<u32>>>,
+    /// Carrier rotation harmonics.
+    #[serde(default)]
+    pub carrier: Option<S<Vec<u32>>>,
+}
+
+/// An observed resonance.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObservedSpec {
+    /// Carrier speed, rpm.
+    pub carrier_rpm: S<f64>,
+    /// Frequency, Hz.
+    pub frequency_hz: S<f64>,
+    /// What it is.
+    #[serde(default)]
+    pub label: Option<String>,
+}
+
+/// One axis of the design.
+#[derive(Debug, Clone)]
+enum Draw {
+    Grid(Vec<f64>),
+    Lognormal { mu: f64, sigma: f64 },
+    Uniform(f64, f64),
+}
+
+#[derive(Debug, Clone)]
+struct Axis {
+    paths: Vec<String>,
+    draw: Draw,
+    name: Option<String>,
+}
+
+impl Axis {
+    /// The parameter path(s), as in results.json.
+    fn path(&self) -> String {
+        self.paths.join(" = ")
+    }
+    /// The name in tables and plots.
+    fn label(&self) -> String {
+        self.name.clone().unwrap_or_else(|| self.path())
+    }
+    fn describe(&self) -> String {
+        match &self.draw {
+            Draw::Grid(v) => format!("grid: {}", v.iter().map(|x| num::short(*x)).collect::<Vec<_>>().join(", ")),
+            Draw::Lognormal { mu, sigma } => {
+                format!("log-normal, median {}, cv {}", num::sig(mu.exp(), 4), num::sig(((sigma * sigma).exp() - 1.0).sqrt(), 3))
+            }
+            Draw::Uniform(a, b) => format!("uniform on [{}, {}]", num::sig(*a, 4), num::sig(*b, 4)),
+        }
+    }
+}
+
+/// The validated design.
+#[derive(Debug, Clone)]
+struct Design {
+    axes: Vec<Axis>,
+    samples: u64,
+    seed: u64,
+    /// Grid combinations, each a value per grid axis (one empty combination without grid axes).
+    grid: Vec<Vec<f64>>,
+}
+
+impl Design {
+    fn cases(&self) -> u64 {
+        self.grid.len() as u64 * self.samples
+    }
+    fn random_axes(&self) -> Vec<usize> {
+        (0..self.axes.len()).filter(|&a| !matches!(self.axes[a].draw, Draw::Grid(_))).collect()
+    }
+    fn grid_axes(&self) -> Vec<usize> {
+        (0..self.axes.len()).filter(|&a| matches!(self.axes[a].draw, Draw::Grid(_))).collect()
+    }
+    /// The value of every axis for case `c`, in axis order.
+    fn values(&self, c: u64) -> Vec<f64> {
+        let (g, i) = ((c / self.samples) as usize, c % self.samples);
+        let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
+        rng.set_stream(i);
+        let mut grid = self.grid[g].iter();
+        self.axes
+            .iter()
+            .map(|a| match a.draw {
+                Draw::Grid(_) => *grid.next().expect("one value per grid axis"),
+                Draw::Uniform(lo, hi) => lo + (hi - lo) * rng.random::<f64>(),
+                Draw::Lognormal { mu, sigma } => {
+                    let z: f64 = StandardNormal.sample(&mut rng);
+                    (mu + sigma * z).exp()
+                }
+            })
+            .collect()
+    }
+    /// The gear of case `c`.
+    fn gear(&self, base: &GearParams, values: &[f64]) -> std::result::Result<GearParams, String> {
+        let mut g = base.clone();
+        for (a, &v) in self.axes.iter().zip(values) {
+            for p in &a.paths {
+                g.set(p, v)?;
+            }
+        }
+        validate_params(&g)?;
+        Ok(g)
+    }
+}
+
+/// The natural frequencies of one case: distinct frequencies (one per multiplicity group) with their
+/// types, ascending; rigid-body (0 Hz) modes left out.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct CaseResult(pub u64, pub Vec<f64>, pub Vec<(ModeType, f64)>);
+
+/// What the per-case analysis needs.
+struct Inner {
+    frame: Frame,
+    omega: f64,
+    coriolis: bool,
+}
+
+impl Inner {
+    fn modes(&self, gear: &GearParams) -> Result<Vec<(ModeType, f64)>> {
+        let m = model::build(gear);
+        let (modes, _) = modes::solve(&m, &m.system(self.frame, self.omega, self.coriolis), 1e-6)?;
+        let mut out = Vec::new();
+        let mut j = 0;
+        while j < modes.len() {
+            let md = &modes[j];
+            if md.frequency_hz > 0.0 {
+                out.push((md.kind, md.frequency_hz));
+            }
+            j += md.multiplicity.max(1);
+        }
+        Ok(out)
+    }
+}
+
+/// An excitation: order × base frequency, base = β·carrier rpm.
+#[derive(Debug, Clone)]
+struct Harmonic {
+    name: String,
+    order: f64,
+    /// Base frequency per carrier rpm, Hz/rpm.
+    beta: f64,
+    mesh: bool,
+}
+
+impl Harmonic {
+    fn hz(&self, rpm: f64) -> f64 {
+        self.order * self.beta * rpm
+    }
+}
+
+impl Spec {
+    fn margin(&self) -> f64 {
+        self.margin.as_ref().map(|m| m.value).unwrap_or(0.05)
+    }
+
+    fn inner(&self) -> Inner {
+        let frame = self.analysis.frame.as_ref().map(|f| f.value.frame()).unwrap_or(Frame::Fixed);
+        let rpm = self.analysis.speed_rpm.as_ref().map(|s| s.value).unwrap_or(0.0);
+        Inner { frame, omega: rpm * std::f64::consts::TAU / 60.0, coriolis: self.analysis.coriolis.unwrap_or(true) }
+    }
+
+    fn design(&self) -> Design {
+        let axes: Vec<Axis> = self
+            .vary
+            .value
+            .iter()
+            .map(|v| {
+                let paths = match (&v.path, &v.paths) {
+                    (Some(p), _) => vec![p.value.clone()],
+                    (None, Some(p)) => p.value.clone(),
+                    (None, None) => Vec::new(),
+                };
+                let draw = match (&v.dist, &v.values) {
+                    (Some(d), _) => match d.value {
+                        DistSpec::Lognormal { median, cv } => {
+                            Draw::Lognormal { mu: median.ln(), sigma: (1.0 + cv * cv).ln().sqrt() }
+                        }
+                        DistSpec::Uniform(a, b) => Draw::Uniform(a, b),
+                    },
+                    (None, Some(vals)) => Draw::Grid(vals.value.clone()),
+                    (None, None) => Draw::Grid(Vec::new()),
+                };
+                Axis { paths, draw, name: v.label.clone() }
+            })
+            .collect();
+        let mut grid = vec![Vec::new()];
+        for a in &axes {
+            if let Draw::Grid(vals) = &a.draw {
+                grid = grid.iter().flat_map(|g| vals.iter().map(move |&v| [g.clone(), vec![v]].concat())).collect();
+            }
+        }
+        let has_random = axes.iter().any(|a| !matches!(a.draw, Draw::Grid(_)));
+        let samples = self.samples.as_ref().map(|s| s.value).unwrap_or(if has_random { 1000 } else { 1 });
+        Design { axes, samples, seed: self.seed.unwrap_or(0), grid }
+    }
+
+    fn harmonics(&self, gear: &GearParams) -> Vec<Harmonic> {
+        let Some(r) = &self.operating_range else { return Vec::new() };
+        let mut out = Vec::new();
+        if let (Some(h), Some(t)) = (&r.harmonics.mesh, gear.teeth) {
+            let fixed = r.fixed.as_ref().map(|f| f.value).unwrap_or(Member::Ring);
+            let beta = kinematics::speeds(t, fixed, Member::Carrier, 1.0).map(|s| kinematics::mesh_hz(t, &s)).unwrap_or(0.0);
+            for &o in &h.value {
+                out.push(Harmonic { name: format!("{o}× mesh"), order: o as f64, beta, mesh: true });
+            }
+        }
+        if let Some(h) = &r.harmonics.carrier {
+            for &o in &h.value {
+                out.push(Harmonic { name: format!("{o}× carrier"), order: o as f64, beta: 1.0 / 60.0, mesh: false });
+            }
+        }
+        out
+    }
+
+    fn range(&self) -> Option<(f64, f64)> {
+        self.operating_range.as_ref().map(|r| (r.carrier_rpm.value[0], r.carrier_rpm.value[1]))
+    }
+
+    /// Computes the cases with number ≡ k (mod n), in order.
+    fn compute(&self, ctx: &RunCtx, k: u64, n: u64) -> Result<Vec<CaseResult>> {
+        let base = ctx.gear()?;
+        let design = self.design();
+        let inner = self.inner();
+        let total = design.cases();
+        let mine: Vec<u64> = (k..total).step_by(n as usize).collect();
+        let bar = crate::progress::Progress::new(mine.len(), "study");
+        mine.par_iter()
+            .map(|&c| {
+                let values = design.values(c);
+                let gear = design.gear(base, &values).map_err(|e| {
+                    Error::Numerical(format!("case {c} ({}): {e}", describe_values(&design, &values)))
+                })?;
+                let modes = inner.modes(&gear)?;
+                bar.tick();
+                Ok(CaseResult(c, values, modes))
+            })
+            .collect()
+    }
+}
+
+fn describe_values(d: &Design, values: &[f64]) -> String {
+    d.axes.iter().zip(values).map(|(a, v)| format!("{} = {}", a.label(), num::sig(*v, 6))).collect::<Vec<_>>().join(", ")
+}
+
+impl Analysis for Spec {
+    fn check(&self, ctx: &CheckCtx) -> Result<()> {
+        let gear = ctx.gear()?;
+        if self.vary.value.is_empty() {
+            return Err(ctx.error(&self.vary, "vary", "lists no parameters", Some("e.g. `- {path: gear.mesh.sun_planet.k, dist: {uniform: [1.0e7, 1.5e7]}}`".into())));
+        }
+        for (i, v) in self.vary.value.iter().enumerate() {
+            let at = format!("vary[{i}]");
+            let (paths, err_at): (Vec<String>, Box<dyn Fn(String) -> Error + '_>) = match (&v.path, &v.paths) {
+                (Some(p), None) => (vec![p.value.clone()], Box::new(|m| ctx.error(p, &format!("{at}.path"), m, None))),
+                (None, Some(ps)) if !ps.value.is_empty() => (ps.value.clone(), Box::new(|m| ctx.error(ps, &format!("{at}.paths"), m, None))),
+                _ => return Err(ctx.error(&self.vary, &at, "give either `path` (one parameter) or `paths` (parameters that take the same value)", None)),
+            };
+            let mut probe_values: Vec<f64> = Vec::new();
+            match (&v.dist, &v.values) {
+                (Some(d), None) => match d.value {
+                    DistSpec::Lognormal { median, cv } => {
+                        if !(median.is_finite() && median > 0.0 && cv.is_finite() && cv > 0.0 && cv <= 10.0) {
+                            return Err(ctx.error(d, &format!("{at}.dist.lognormal"), format!("needs a positive median and a cv between 0 and 10, got median {median}, cv {cv}"), Some("cv 0.2 is a 20 % coefficient of variation".into())));
+                        }
+                        probe_values.push(median);
+                    }
+                    DistSpec::Uniform(a, b) => {
+                        if !(a.is_finite() && b.is_finite() && a < b) {
+                            return Err(ctx.error(d, &format!("{at}.dist.uniform"), format!("needs [low, high] with low < high, got [{a}, {b}]"), None));
+                        }
+                        probe_values.extend([a, b]);
+                    }
+                },
+                (None, Some(vals)) => {
+                    if vals.value.is_empty() {
+                        return Err(ctx.error(vals, &format!("{at}.values"), "needs at least one value", None));
+                    }
+                    probe_values.extend(vals.value.iter().copied());
+                }
+                (Some(d), Some(_)) => return Err(ctx.error(d, &at, "give either `dist` (a random axis) or `values` (a grid axis), not both", None)),
+                (None, None) => return Err(ctx.error(&self.vary, &at, "needs `dist` (a random axis) or `values` (a grid axis)", Some("e.g. `dist: {lognormal: {median: 1.25e7, cv: 0.2}}`, `dist: {uniform: [3.0e4, 4.6e4]}` or `values: [2, 3, 4]`".into()))),
+            }
+            for p in &paths {
+                for &x in &probe_values {
+                    let mut g = gear.clone();
+                    if let Err(msg) = g.set(p, x) {
+                        return Err(err_at(msg));
+                    }
+                    if let Err(msg) = validate_params(&g) {
+                        return Err(err_at(format!("value {x} is not allowed: {msg}")));
+                    }
+                }
+            }
+        }
+        let design = self.design();
+        if let Some(s) = &self.samples {
+            if s.value == 0 {
+                return Err(ctx.error(s, "samples", "must be at least 1", None));
+            }
+        }
+        if design.cases() > MAX_CASES {
+            let at = self.samples.as_ref().map(|s| s.referenced);
+            let msg = format!("{} grid combinations × {} samples = {} cases; at most {MAX_CASES} are allowed", design.grid.len(), design.samples, design.cases());
+            return Err(match (&self.samples, at) {
+                (Some(s), Some(_)) => ctx.error(s, "samples", msg, Some("split the grid over several studies (each can be sharded)".into())),
+                _ => ctx.error(&self.vary, "vary", msg, None),
+            });
+        }
+        if self.analysis.kind.value != "modal" {
+            return Err(ctx.error(&self.analysis.kind, "analysis.kind", format!("a study runs `modal` for every case; `{}` is not supported here", self.analysis.kind.value), Some("use `analysis: {kind: modal, frame: fixed}`; the resonance risk over speed comes from `operating_range`".into())));
+        }
+        let frame = self.analysis.frame.as_ref().map(|f| f.value.frame()).unwrap_or(Frame::Fixed);
+        super::modal::check_frame_speed(ctx, frame, self.analysis.speed_rpm.as_ref())?;
+        if let Some(m) = &self.margin {
+            if !(m.value > 0.0 && m.value < 0.5) {
+                return Err(ctx.error(m, "margin", format!("must be a relative margin between 0 and 0.5, got {}", m.value), Some("0.05 counts excitations within ±5 % of a natural frequency".into())));
+            }
+        }
+        if let Some(r) = &self.operating_range {
+            let v = &r.carrier_rpm.value;
+            if v.len() != 2 || !(v[0].is_finite() && v[1].is_finite() && 0.0 <= v[0] && v[0] < v[1] && v[1] <= 1e6) {
+                return Err(ctx.error(&r.carrier_rpm, "operating_range.carrier_rpm", "needs [low, high] carrier speeds in rpm with 0 ≤ low < high", Some("e.g. `carrier_rpm: [77, 132]`".into())));
+            }
+            if let Some(f) = &r.fixed {
+                if !matches!(f.value, Member::Ring | Member::Sun) {
+                    return Err(ctx.error(f, "operating_range.fixed", "the carrier is the driven member here; the fixed one must be `ring` or `sun`", None));
+                }
+            }
+            for (h, name) in [(&r.harmonics.mesh, "mesh"), (&r.harmonics.carrier, "carrier")] {
+                if let Some(h) = h {
+                    if h.value.is_empty() || h.value.contains(&0) || h.value.iter().any(|&o| o > 1000) {
+                        return Err(ctx.error(h, &format!("operating_range.harmonics.{name}"), "needs harmonic orders from 1 to 1000", None));
+                    }
+                }
+            }
+            match (&r.harmonics.mesh, &r.harmonics.carrier) {
+                (None, None) => return Err(ctx.error(&r.carrier_rpm, "operating_range.harmonics", "lists no harmonics", Some("e.g. `harmonics: {mesh: [1, 2], carrier: [1]}`".into()))),
+                (Some(h), _) if gear.teeth.is_none() => {
+                    return Err(ctx.error(h, "operating_range.harmonics.mesh", "mesh harmonics need the numbers of teeth", Some("add `teeth: {sun: 95, planet: 45, ring: 185}` to the gear".into())));
+                }
+                _ => {}
+            }
+        }
+        for (i, o) in self.observed.iter().enumerate() {
+            if !(o.frequency_hz.value.is_finite() && o.frequency_hz.value > 0.0) {
+                return Err(ctx.error(&o.frequency_hz, &format!("observed[{i}].frequency_hz"), "must be a positive frequency in Hz", None));
+            }
+            if !(o.carrier_rpm.value.is_finite() && o.carrier_rpm.value >= 0.0) {
+                return Err(ctx.error(&o.carrier_rpm, &format!("observed[{i}].carrier_rpm"), "must be a carrier speed ≥ 0 rpm", None));
+            }
+        }
+        Ok(())
+    }
+
+    fn run(&self, ctx: &RunCtx) -> Result<Output> {
+        let cases = self.compute(ctx, 0, 1)?;
+        self.summarise(ctx, cases)
+    }
+
+    fn shards(&self) -> bool {
+        true
+    }
+
+    fn run_part(&self, ctx: &RunCtx, k: u64, n: u64) -> Result<Value> {
+        self.compute(ctx, k, n).map(|c| json!({ "cases": c }))
+    }
+
+    fn run_merged(&self, ctx: &RunCtx, parts: &[Value]) -> Result<Output> {
+        let mut cases: Vec<CaseResult> = Vec::new();
+        for p in parts {
+            let c: Vec<CaseResult> = serde_json::from_value(p.get("cases").cloned().unwrap_or(Value::Null))
+                .map_err(|e| Error::Numerical(format!("a partial result is malformed: {e}")))?;
+            cases.extend(c);
+        }
+        cases.sort_by_key(|c| c.0);
+        let total = self.design().cases();
+        let complete = cases.len() as u64 == total && cases.iter().enumerate().all(|(i, c)| c.0 == i as u64);
+        if !complete {
+            return Err(Error::Numerical(format!(
+                "the partial results hold {} cases of {total}, or some twice; every shard must be merged exactly once",
+                cases.len()
+            )));
+        }
+        self.summarise(ctx, cases)
+    }
+}
+
+/// A mode tracked across cases: grid combination, type and order within the type (1-based).
+type ModeKey = (usize, ModeType, usize);
+
+fn mode_label(kind: ModeType, order: usize) -> String {
+    format!("{} {order}", kind.name())
+}
+
+/// Summary statistics of one tracked mode.
+struct ModeStats {
+    key: ModeKey,
+    /// (case position in the case list, frequency), in case order.
+    values: Vec<(usize, f64)>,
+    mean: f64,
+    std: f64,
+    q: [f64; 3],
+    min: f64,
+    max: f64,
+    nominal: Option<f64>,
+}
+
+/// The `p`-quantile of sorted data, linear interpolation between order statistics (numpy's default).
+pub fn quantile(sorted: &[f64], p: f64) -> f64 {
+    if sorted.is_empty() {
+        return 0.0;
+    }
+    let h = (sorted.len() - 1) as f64 * p;
+    let (lo, frac) = (h.floor() as usize, h - h.floor());
+    if lo + 1 < sorted.len() {
+        sorted[lo] + frac * (sorted[lo + 1] - sorted[lo])
+    } else {
+        sorted[lo]
+    }
+}
+
+/// Ranks 1..n with ties given their mean rank.
+fn ranks(x: &[f64]) -> Vec<f64> {
+    let mut idx: Vec<usize> = (0..x.len()).collect();
+    idx.sort_by(|&a, &b| x[a].total_cmp(&x[b]).then(a.cmp(&b)));
+    let mut r = vec![0.0; x.len()];
+    let mut i = 0;
+    while i < idx.len() {
+        let mut j = i;
+        while j + 1 < idx.len() && x[idx[j + 1]] == x[idx[i]] {
+            j += 1;
+        }
+        let mean = (i + j) as f64 / 2.0 + 1.0;
+        for &k in &idx[i..=j] {
+            r[k] = mean;
+        }
+        i = j + 1;
+    }
+    r
+}
+
+/// Pearson correlation; 0 when either side is constant.
+fn pearson(x: &[f64], y: &[f64]) -> f64 {
+    let n = x.len() as f64;
+    if x.len() < 2 {
+        return 0.0;
+    }
+    let (mx, my) = (x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
+    let (mut sxy, mut sxx, mut syy) = (0.0, 0.0, 0.0);
+    for (a, b) in x.iter().zip(y) {
+        sxy += (a - mx) * (b - my);
+        sxx += (a - mx) * (a - mx);
+        syy += (b - my) * (b - my);
+    }
+    if sxx <= 0.0 || syy <= 0.0 {
+        0.0
+    } else {
+        sxy / (sxx * syy).sqrt()
+    }
+}
+
+/// Spearman's rank correlation; 0 when either side is constant up to rounding (varies by less than 1e-9
+/// of its mean), whose ranks would only order rounding noise.
+pub fn spearman(x: &[f64], y: &[f64]) -> f64 {
+    let flat = |v: &[f64]| {
+        let (lo, hi) = v.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &a| (l.min(a), h.max(a)));
+        hi - lo <= 1e-9 * lo.abs().max(hi.abs())
+    };
+    if x.len() < 2 || flat(x) || flat(y) {
+        return 0.0;
+    }
+    pearson(&ranks(x), &ranks(y))
+}
+
+/// The resonance risk of one tracked mode under one harmonic.
+struct Risk {
+    mode: usize,
+    harmonic: usize,
+    probability: f64,
+    worst_rpm: f64,
+    peak_probability: f64,
+    /// Per speed of the grid: the fraction of cases within the margin.
+    at_speed: Vec<f64>,
+}
+
+const SPEED_POINTS: usize = 241;
+
+impl Spec {
+    fn summarise(&self, ctx: &RunCtx, cases: Vec<CaseResult>) -> Result<Output> {
+        let gear = ctx.gear()?;
+        let design = self.design();
+        let inner = self.inner();
+        let margin = self.margin();
+        let random = design.random_axes();
+        let grid_axes = design.grid_axes();
+        let harmonics = self.harmonics(gear);
+        // Tracked modes: by grid combination, type and order within the type.
+        let mut by_key: BTreeMap<ModeKey, Vec<(usize, f64)>> = BTreeMap::new();
+        for (ci, c) in cases.iter().enumerate() {
+            let g = (c.0 / design.samples) as usize;
+            let mut order: BTreeMap<ModeType, usize> = BTreeMap::new();
+            for &(kind, f) in &c.2 {
+                let o = order.entry(kind).or_insert(0);
+                *o += 1;
+                by_key.entry((g, kind, *o)).or_default().push((ci, f));
+            }
+        }
+        // Nominal frequencies: the spec's gear with each grid combination applied.
+        let mut nominal: BTreeMap<ModeKey, f64> = BTreeMap::new();
+        for (g, combo) in design.grid.iter().enumerate() {
+            let mut ng = gear.clone();
+            for (&a, &v) in grid_axes.iter().zip(combo) {
+                for p in &design.axes[a].paths {
+                    ng.set(p, v).map_err(Error::Numerical)?;
+                }
+            }
+            let mut order: BTreeMap<ModeType, usize> = BTreeMap::new();
+            for (kind, f) in inner.modes(&ng)? {
+                let o = order.entry(kind).or_insert(0);
+                *o += 1;
+                nominal.insert((g, kind, *o), f);
+            }
+        }
+        let mut stats: Vec<ModeStats> = by_key
+            .into_iter()
+            .map(|(key, values)| {
+                let n = values.len() as f64;
+                let mean = values.iter().map(|v| v.1).sum::<f64>() / n;
+                let var = if values.len() > 1 {
+                    values.iter().map(|v| (v.1 - mean).powi(2)).sum::<f64>() / (n - 1.0)
+                } else {
+                    0.0
+                };
+                let mut sorted: Vec<f64> = values.iter().map(|v| v.1).collect();
+                sorted.sort_by(f64::total_cmp);
+                ModeStats {
+                    key,
+                    mean,
+                    std: var.sqrt(),
+                    q: [quantile(&sorted, 0.05), quantile(&sorted, 0.5), quantile(&sorted, 0.95)],
+                    min: sorted[0],
+                    max: sorted[sorted.len() - 1],
+                    nominal: nominal.get(&key).copied(),
+                    values,
+                }
+            })
+            .collect();
+        stats.sort_by(|a, b| a.key.0.cmp(&b.key.0).then(a.q[1].total_cmp(&b.q[1])).then(a.key.cmp(&b.key)));
+
+        // Influence: Spearman's ρ of each random parameter with each mode's frequency.
+        let influence: Vec<Vec<f64>> = stats
+            .iter()
+            .map(|s| {
+                let y: Vec<f64> = s.values.iter().map(|v| v.1).collect();
+                random
+                    .iter()
+                    .map(|&a| {
+                        let x: Vec<f64> = s.values.iter().map(|v| cases[v.0].1[a]).collect();
+                        spearman(&x, &y)
+                    })
+                    .collect()
+            })
+            .collect();
+
+        // Resonance risk over the operating range.
+        let mut risks: Vec<Risk> = Vec::new();
+        let mut any_hit: Vec<Vec<bool>> = vec![vec![false; cases.len()]; harmonics.len()];
+        let speeds: Vec<f64> = match self.range() {
+            Some((lo, hi)) => (0..SPEED_POINTS).map(|j| lo + (hi - lo) * j as f64 / (SPEED_POINTS - 1) as f64).collect(),
+            None => Vec::new(),
+        };
+        if let Some((lo, hi)) = self.range() {
+            let ds = (hi - lo) / (SPEED_POINTS - 1) as f64;
+            for (mi, s) in stats.iter().enumerate() {
+                for (hi_, h) in harmonics.iter().enumerate() {
+                    let rate = h.order * h.beta; // Hz per rpm
+                    if rate <= 0.0 {
+                        continue;
+                    }
+                    let mut hits = 0usize;
+                    let mut diff = vec![0i64; SPEED_POINTS + 1];
+                    for &(ci, f) in &s.values {
+                        let (a, b) = (f * (1.0 - margin) / rate, f * (1.0 + margin) / rate);
+                        if b >= lo && a <= hi {
+                            hits += 1;
+                            any_hit[hi_][ci] = true;
+                            let j0 = ((a - lo) / ds).ceil().max(0.0) as usize;
+                            let j1 = (((b - lo) / ds).floor() as i64).min(SPEED_POINTS as i64 - 1);
+                            if j1 >= 0 && j0 as i64 <= j1 {
+                                diff[j0] += 1;
+                                diff[j1 as usize + 1] -= 1;
+                            }
+                        }
+                    }
+                    let n = s.values.len() as f64;
+                    let mut run = 0i64;
+                    let at_speed: Vec<f64> = (0..SPEED_POINTS)
+                        .map(|j| {
+                            run += diff[j];
+                            run as f64 / n
+                        })
+                        .collect();
+                    // The most likely speed; among equally likely ones, where the excitation is nearest the median.
+                    let peak = at_speed.iter().copied().fold(0.0f64, f64::max);
+                    let best = (0..SPEED_POINTS)
+                        .filter(|&j| at_speed[j] == peak)
+                        .min_by(|&a, &b| (rate * speeds[a] - s.q[1]).abs().total_cmp(&(rate * speeds[b] - s.q[1]).abs()))
+                        .unwrap_or(0);
+                    let worst_rpm = if peak > 0.0 { speeds[best] } else { (s.q[1] / rate).clamp(lo, hi) };
+                    risks.push(Risk { mode: mi, harmonic: hi_, probability: hits as f64 / n, worst_rpm, peak_probability: peak, at_speed });
+                }
+            }
+        }
+
+        // results.json
+        let label = |s: &ModeStats| mode_label(s.key.1, s.key.2);
+        let grid_json = |g: usize| -> Value {
+            let mut o = serde_json::Map::new();
+            for (&a, &v) in grid_axes.iter().zip(&design.grid[g]) {
+                o.insert(design.axes[a].path(), json!(v));
+            }
+            Value::Object(o)
+        };
+        let has_grid = !grid_axes.is_empty();
+        let mut data = serde_json::Map::new();
+        data.insert("samples".into(), json!(design.samples));
+        data.insert("cases".into(), json!(cases.len()));
+        data.insert("seed".into(), json!(design.seed));
+        data.insert("frame".into(), json!(inner.frame.name()));
+        data.insert(
+            "parameters".into(),
+            json!(design.axes.iter().map(|a| json!({"path": a.path(), "label": a.label(), "distribution": a.describe()})).collect::<Vec<_>>()),
+        );
+        data.insert("margin".into(), json!(margin));
+        let modes_json: Vec<Value> = stats
+            .iter()
+            .map(|s| {
+                let mut o = serde_json::Map::new();
+                if has_grid {
+                    o.insert("grid".into(), grid_json(s.key.0));
+                }
+                o.insert("type".into(), json!(s.key.1));
+                o.insert("order".into(), json!(s.key.2));
+                o.insert("count".into(), json!(s.values.len()));
+                o.insert("nominal_hz".into(), s.nominal.map(|v| json!(num::json(v))).unwrap_or(Value::Null));
+                for (k, v) in [("mean_hz", s.mean), ("std_hz", s.std), ("q05_hz", s.q[0]), ("q50_hz", s.q[1]), ("q95_hz", s.q[2]), ("min_hz", s.min), ("max_hz", s.max)] {
+                    o.insert(k.into(), json!(num::json(v)));
+                }
+                Value::Object(o)
+            })
+            .collect();
+        data.insert("modes".into(), Value::Array(modes_json));
+        let mut infl_json = Vec::new();
+        for (mi, s) in stats.iter().enumerate() {
+            let total: f64 = influence[mi].iter().map(|r| r * r).sum();
+            for (ai, &a) in random.iter().enumerate() {
+                let r = influence[mi][ai];
+                let mut o = serde_json::Map::new();
+                if has_grid {
+                    o.insert("grid".into(), grid_json(s.key.0));
+                }
+                o.insert("path".into(), json!(design.axes[a].path()));
+                o.insert("mode".into(), json!(label(s)));
+                o.insert("value".into(), json!(num::json(r)));
+                o.insert("share".into(), json!(num::json(if total > 0.0 { r * r / total } else { 0.0 })));
+                infl_json.push(Value::Object(o));
+            }
+        }
+        data.insert("influence".into(), Value::Array(infl_json));
+        let res_json: Vec<Value> = risks
+            .iter()
+            .map(|r| {
+                let s = &stats[r.mode];
+                let mut o = serde_json::Map::new();
+                if has_grid {
+                    o.insert("grid".into(), grid_json(s.key.0));
+                }
+                o.insert("mode".into(), json!(label(s)));
+                o.insert("harmonic".into(), json!(harmonics[r.harmonic].name));
+                o.insert("probability".into(), json!(num::json(r.probability)));
+                o.insert("worst_rpm".into(), json!(num::json(r.worst_rpm)));
+                o.insert("peak_probability".into(), json!(num::json(r.peak_probability)));
+                Value::Object(o)
+            })
+            .collect();
+        data.insert("resonance".into(), Value::Array(res_json));
+        let n_cases = cases.len().max(1) as f64;
+        let any: Vec<f64> = any_hit.iter().map(|h| h.iter().filter(|&&b| b).count() as f64 / n_cases).collect();
+        if !harmonics.is_empty() {
+            data.insert(
+                "any_mode".into(),
+                json!(harmonics.iter().zip(&any).map(|(h, p)| json!({"harmonic": h.name, "probability": num::json(*p)})).collect::<Vec<_>>()),
+            );
+        }
+        let observed = self.observations(&stats, &harmonics, margin);
+        if !observed.is_empty() {
+            data.insert("observed".into(), Value::Array(observed.iter().map(|o| o.json.clone()).collect()));
+        }
+
+        // The report.
+        let mut blocks = Vec::new();
+        blocks.push(Block::Text(format!(
+            "{} case{} ({} grid combination{} × {} sample{}, seed {}); for each case the {} modes are solved and \
+             every distinct natural frequency is tracked by its mode type and its order within that type \
+             (\"translational 3\" is the third translational frequency), not by its place in the sorted list. \
+             Rigid-body (0 Hz) modes are left out. Quantiles interpolate linearly between order statistics; \
+             influence is Spearman's rank correlation ρ between a parameter and a frequency, and its share is \
+             ρ² over the sum of ρ² of that mode.",
+            cases.len(),
+            if cases.len() == 1 { "" } else { "s" },
+            design.grid.len(),
+            if design.grid.len() == 1 { "" } else { "s" },
+            design.samples,
+            if design.samples == 1 { "" } else { "s" },
+            design.seed,
+            match inner.frame {
+                Frame::Fixed => "fixed-frame".to_string(),
+                Frame::Rotating => format!("rotating-frame ({} rpm)", num::short(inner.omega * 60.0 / std::f64::consts::TAU)),
+            }
+        )));
+        blocks.push(Block::Table(Table {
+            caption: "Varied parameters".into(),
+            columns: vec!["Parameter".into(), "Nominal".into(), "Variation".into(), "Drawn: min".into(), "Drawn: max".into()],
+            rows: design
+                .axes
+                .iter()
+                .enumerate()
+                .map(|(a, ax)| {
+                    let (lo, hi) = cases.iter().map(|c| c.1[a]).fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| (l.min(v), h.max(v)));
+                    let nominal = gear.get(&ax.paths[0]).map(|v| num::sig(v, 4)).unwrap_or_default();
+                    vec![ax.label(), nominal, ax.describe(), num::sig(lo, 4), num::sig(hi, 4)]
+                })
+                .collect(),
+        }));
+        let mut cols: Vec<String> = Vec::new();
+        if has_grid {
+            cols.push("Grid".into());
+        }
+        cols.extend(["Mode".to_string(), "Nominal (Hz)".into(), "Mean (Hz)".into(), "Std (Hz)".into(), "5 % (Hz)".into(), "50 % (Hz)".into(), "95 % (Hz)".into()]);
+        if !random.is_empty() {
+            cols.push("Most influential (ρ)".into());
+        }
+        let grid_text = |g: usize| -> String {
+            grid_axes.iter().zip(&design.grid[g]).map(|(&a, v)| format!("{} = {}", design.axes[a].label(), num::short(*v))).collect::<Vec<_>>().join(", ")
+        };
+        let rows = stats
+            .iter()
+            .enumerate()
+            .map(|(mi, s)| {
+                let mut r = Vec::new();
+                if has_grid {
+                    r.push(grid_text(s.key.0));
+                }
+                r.push(label(s));
+                r.push(s.nominal.map(|v| num::fixed(v, 1)).unwrap_or_default());
+                r.extend([s.mean, s.std, s.q[0], s.q[1], s.q[2]].iter().map(|v| num::fixed(*v, 1)));
+                if !random.is_empty() {
+                    let best = (0..random.len()).max_by(|&a, &b| influence[mi][a].abs().total_cmp(&influence[mi][b].abs()).then(b.cmp(&a)));
+                    r.push(best.map(|b| format!("{} ({})", design.axes[random[b]].label(), num::fixed(influence[mi][b], 2))).unwrap_or_default());
+                }
+                r
+            })
+            .collect();
+        blocks.push(Block::Table(Table { caption: "Natural frequencies over the cases, by mode type and order".into(), columns: cols, rows }));
+        if let Some((lo, hi)) = self.range() {
+            blocks.push(Block::Figures {
+                caption: format!("Campbell interference map over the operating range: each mode's 5–95 % band (two lines in its type's colour: blue rotational, red translational, green planet), excitation harmonics in brown (mesh) and pink (carrier); resonance counts within ±{} % of a natural frequency", num::short(margin * 100.0)),
+                plots: vec![interference_plot(&stats, &harmonics, &self.observed, (lo, hi))],
+            });
+            blocks.push(Block::Text(risk_text(&stats, &harmonics, &risks, &any, margin, &grid_text, has_grid)));
+            let hit: Vec<&Risk> = risks.iter().filter(|r| r.probability > 0.0).collect();
+            if !hit.is_empty() {
+                let mut cols = Vec::new();
+                if has_grid {
+                    cols.push("Grid".to_string());
+                }
+                cols.extend(["Mode".to_string(), "Harmonic".into(), "Probability (%)".into(), "Worst speed (rpm)".into(), "Probability at the worst speed (%)".into(), "Mode 5–95 % (Hz)".into()]);
+                let rows = hit
+                    .iter()
+                    .map(|r| {
+                        let s = &stats[r.mode];
+                        let mut row = Vec::new();
+                        if has_grid {
+                            row.push(grid_text(s.key.0));
+                        }
+                        row.extend([label(s), harmonics[r.harmonic].name.clone(), num::fixed(100.0 * r.probability, 2), num::fixed(r.worst_rpm, 1), num::fixed(100.0 * r.peak_probability, 2), format!("{}–{}", num::fixed(s.q[0], 1), num::fixed(s.q[2], 1))]);
+                        row
+                    })
+                    .collect();
+                blocks.push(Block::Table(Table { caption: "Resonance risk: the probability that a harmonic comes within the margin of the mode somewhere in the operating range, and the speed where that is most likely".into(), columns: cols, rows }));
+                let plots = hit
+                    .iter()
+                    .take(6)
+                    .map(|r| {
+                        let s = &stats[r.mode];
+                        let pts: Vec<(f64, f64)> = speeds.iter().zip(&r.at_speed).map(|(&x, &p)| (x, 100.0 * p)).collect();
+                        let mut p = XyPlot::new(format!("{} × {}", label(s), harmonics[r.harmonic].name), "Carrier speed (rpm)", "Probability of resonance (%)", vec![Series { name: String::new(), colour: type_colour(s.key.1), points: pts, style: Style::Line }]);
+                        p.x_range = Some((lo, hi));
+                        p.y_range = Some((0.0, (100.0 * r.peak_probability * 1.15).clamp(1.0, 100.0)));
+                        Plot::Xy(p)
+                    })
+                    .collect();
+                blocks.push(Block::Figures { caption: "Probability of resonance against carrier speed".into(), plots });
+            }
+        }
+        for o in &observed {
+            blocks.push(Block::Text(o.text.clone()));
+        }
+        let shown = self.highlighted(&stats, &risks, &observed);
+        if !shown.is_empty() {
+            blocks.push(Block::Figures { caption: "Distribution of the natural frequencies of the highlighted modes (30 equal bins between the smallest and largest value)".into(), plots: shown.iter().map(|&mi| histogram(&stats[mi])).collect() });
+            if !random.is_empty() {
+                for &mi in &shown {
+                    let s = &stats[mi];
+                    let step = s.values.len().div_ceil(500).max(1);
+                    let plots = random
+                        .iter()
+                        .enumerate()
+                        .map(|(ai, &a)| {
+                            let pts: Vec<(f64, f64)> = s.values.iter().step_by(step).map(|v| (cases[v.0].1[a], v.1)).collect();
+                            let mut p = XyPlot::new(format!("{}: ρ = {}", label(s), num::fixed(influence[mi][ai], 2)), design.axes[a].label(), "Frequency (Hz)", vec![Series { name: String::new(), colour: type_colour(s.key.1), points: pts, style: Style::Dots }]);
+                            p.y_range = Some(pad(s.min, s.max));
+                            Plot::Xy(p)
+                        })
+                        .collect();
+                    blocks.push(Block::Figures { caption: format!("{} against each random parameter (every {step}. case shown)", label(s)), plots });
+                }
+            }
+        }
+        if !random.is_empty() {
+            let mut cols = vec!["Mode".to_string()];
+            if has_grid {
+                cols.insert(0, "Grid".into());
+            }
+            for &a in &random {
+                cols.push(format!("ρ: {}", design.axes[a].label()));
+                cols.push("share (%)".into());
+            }
+            let rows = stats
+                .iter()
+                .enumerate()
+                .map(|(mi, s)| {
+                    let total: f64 = influence[mi].iter().map(|r| r * r).sum();
+                    let mut row = Vec::new();
+                    if has_grid {
+                        row.push(grid_text(s.key.0));
+                    }
+                    row.push(label(s));
+                    for r in &influence[mi] {
+                        row.push(num::fixed(*r, 3));
+                        row.push(num::fixed(if total > 0.0 { 100.0 * r * r / total } else { 0.0 }, 1));
+                    }
+                    row
+                })
+                .collect();
+            blocks.push(Block::Table(Table { caption: "Influence of each random parameter on each mode (Spearman's ρ and its share of Σρ²)".into(), columns: cols, rows }));
+        }
+        if self.write_samples.unwrap_or(false) {
+            blocks.push(samples_csv(&design, &cases));
+        }
+        Ok(Output { data, blocks })
+    }
+
+    fn highlighted(&self, stats: &[ModeStats], risks: &[Risk], observed: &[Observation]) -> Vec<usize> {
+        let mut order: Vec<usize> = Vec::new();
+        let mut by_risk: Vec<&Risk> = risks.iter().filter(|r| r.probability > 0.0).collect();
+        by_risk.sort_by(|a, b| b.probability.total_cmp(&a.probability).then(a.mode.cmp(&b.mode)));
+        order.extend(by_risk.iter().map(|r| r.mode));
+        order.extend(observed.iter().filter_map(|o| o.nearest));
+        order.extend(0..stats.len());
+        let mut seen = std::collections::BTreeSet::new();
+        order.into_iter().filter(|m| seen.insert(*m)).take(4).collect()
+    }
+
+    fn observations(&self, stats: &[ModeStats], harmonics: &[Harmonic], margin: f64) -> Vec<Observation> {
+        self.observed
+            .iter()
+            .map(|o| {
+                let (rpm, f0) = (o.carrier_rpm.value, o.frequency_hz.value);
+                let what = o.label.clone().unwrap_or_else(|| format!("the observed resonance at {} Hz, {} rpm", num::short(f0), num::short(rpm)));
+                let within: Vec<(usize, f64)> = stats
+                    .iter()
+                    .enumerate()
+                    .map(|(mi, s)| (mi, s.values.iter().filter(|v| (v.1 - f0).abs() <= margin * v.1).count() as f64 / s.values.len() as f64))
+                    .collect();
+                let nearest = stats.iter().enumerate().min_by(|a, b| (a.1.q[1] - f0).abs().total_cmp(&(b.1.q[1] - f0).abs())).map(|(i, _)| i);
+                let exc = harmonics.iter().min_by(|a, b| (a.hz(rpm) - f0).abs().total_cmp(&(b.hz(rpm) - f0).abs()));
+                let exc_text = match exc {
+                    Some(h) => format!("At {} rpm the {} excitation is at {} Hz ({:+.1} % from the observed {} Hz).", num::short(rpm), h.name, num::fixed(h.hz(rpm), 1), 100.0 * (h.hz(rpm) - f0) / f0, num::short(f0)),
+                    None => String::new(),
+                };
+                let best = within.iter().copied().max_by(|a, b| a.1.total_cmp(&b.1).then(b.0.cmp(&a.0)));
+                let verdict = match (best, nearest) {
+                    (Some((mi, p)), _) if p > 0.0 => {
+                        let s = &stats[mi];
+                        format!("{} lies within ±{} % of {} Hz in {} % of the cases (its 5–95 % band is {}–{} Hz): with this uncertainty the model can explain {what}.", cap(&mode_label(s.key.1, s.key.2)), num::short(margin * 100.0), num::short(f0), num::fixed(100.0 * p, 2), num::fixed(s.q[0], 1), num::fixed(s.q[2], 1))
+                    }
+                    (_, Some(mi)) => {
+                        let s = &stats[mi];
+                        format!("No mode comes within ±{} % of {} Hz in any case. The nearest, {}, spans {}–{} Hz over all cases (5–95 %: {}–{} Hz): with this uncertainty the model cannot explain {what}; a mode at that frequency needs parameters outside the varied ranges, or a part of the rig the model leaves out.", num::short(margin * 100.0), num::short(f0), mode_label(s.key.1, s.key.2), num::fixed(s.min, 1), num::fixed(s.max, 1), num::fixed(s.q[0], 1), num::fixed(s.q[2], 1))
+                    }
+                    _ => "No modes to compare with.".into(),
+                };
+                let text = format!("Observed: {what}. {exc_text} {verdict}");
+                let json = json!({
+                    "carrier_rpm": rpm,
+                    "frequency_hz": f0,
+                    "nearest_mode": nearest.map(|i| mode_label(stats[i].key.1, stats[i].key.2)),
+                    "modes_within_margin": within.iter().filter(|w| w.1 > 0.0).map(|&(mi, p)| json!({"mode": mode_label(stats[mi].key.1, stats[mi].key.2), "probability": num::json(p)})).collect::<Vec<_>>(),
+                    "explained": best.is_some_and(|b| b.1 > 0.0),
+                });
+                Observation { nearest, text, json }
+            })
+            .collect()
+    }
+}
+
+struct Observation {
+    nearest: Option<usize>,
+    text: String,
+    json: Value,
+}
+
+fn cap(s: &str) -> String {
+    let mut c = s.chars();
+    c.next().map(|f| f.to_uppercase().collect::<String>() + c.as_str()).unwrap_or_default()
+}
+
+fn pad(lo: f64, hi: f64) -> (f64, f64) {
+    let d = (hi - lo).max(1e-9 * hi.abs().max(1.0));
+    (lo - 0.05 * d, hi + 0.05 * d)
+}
+
+fn risk_text(stats: &[ModeStats], harmonics: &[Harmonic], risks: &[Risk], any: &[f64], margin: f64, grid_text: &dyn Fn(usize) -> String, has_grid: bool) -> String {
+    let mut parts = Vec::new();
+    for (h, p) in harmonics.iter().zip(any) {
+        let hit: Vec<String> = risks
+            .iter()
+            .filter(|r| harmonics[r.harmonic].name == h.name && r.probability > 0.0)
+            .map(|r| {
+                let s = &stats[r.mode];
+                let g = if has_grid { format!(" [{}]", grid_text(s.key.0)) } else { String::new() };
+                format!("{}{g} {} %", mode_label(s.key.1, s.key.2), num::fixed(100.0 * r.probability, 1))
+            })
+            .collect();
+        parts.push(if hit.is_empty() {
+            format!("the {} excitation never comes within ±{} % of a natural frequency in any case", h.name, num::short(margin * 100.0))
+        } else {
+            format!("the {} excitation meets a resonance in {} % of the cases ({})", h.name, num::fixed(100.0 * p, 1), hit.join(", "))
+        });
+    }
+    format!("Over the operating range, {}.", parts.join("; "))
+}
+
+fn interference_plot(stats: &[ModeStats], harmonics: &[Harmonic], observed: &[ObservedSpec], (lo, hi): (f64, f64)) -> Plot {
+    let top = harmonics.iter().map(|h| h.hz(hi)).fold(0.0f64, f64::max) * 1.15;
+    let mut series = Vec::new();
+    let mut named = std::collections::BTreeSet::new();
+    for s in stats.iter().filter(|s| s.q[0] <= top) {
+        for (k, q) in [s.q[0], s.q[2]].into_iter().enumerate() {
+            let name = if k == 0 && named.insert(s.key.1) { format!("{} (5–95 %)", s.key.1.name()) } else { String::new() };
+            series.push(Series { name, colour: type_colour(s.key.1), points: vec![(lo, q), (hi, q)], style: Style::Line });
+        }
+    }
+    for h in harmonics {
+        series.push(Series { name: h.name.clone(), colour: if h.mesh { 5 } else { 6 }, points: vec![(lo, h.hz(lo)), (hi, h.hz(hi))], style: Style::Line });
+    }
+    if !observed.is_empty() {
+        series.push(Series { name: "observed".into(), colour: 4, points: observed.iter().map(|o| (o.carrier_rpm.value, o.frequency_hz.value)).collect(), style: Style::Points });
+    }
+    let mut p = XyPlot::new("Natural-frequency bands and excitation harmonics", "Carrier speed (rpm)", "Frequency (Hz)", series);
+    p.x_range = Some((lo, hi));
+    p.y_range = Some((0.0, top.max(1.0)));
+    Plot::Xy(p)
+}
+
+fn histogram(s: &ModeStats) -> Plot {
+    const BINS: usize = 30;
+    // A mode that does not move (up to rounding) is one bar at its mean, on a ±1 % axis.
+    let flat = s.max - s.min <= 1e-9 * s.max.abs();
+    let (lo, hi) = if flat { (s.mean, s.mean) } else { (s.min, s.max) };
+    let w = (hi - lo) / BINS as f64;
+    let mut counts = vec![0usize; BINS];
+    for v in &s.values {
+        let b = if w > 0.0 { (((v.1 - lo) / w) as usize).min(BINS - 1) } else { 0 };
+        counts[b] += 1;
+    }
+    let mut pts = vec![(lo, 0.0)];
+    for (b, &c) in counts.iter().enumerate() {
+        let (x0, x1) = (lo + w * b as f64, lo + w * (b + 1) as f64);
+        pts.extend([(x0, c as f64), (x1, c as f64)]);
+    }
+    pts.push((hi, 0.0));
+    let top = counts.iter().copied().max().unwrap_or(1) as f64;
+    let mut p = XyPlot::new(mode_label(s.key.1, s.key.2), "Frequency (Hz)", "Cases (count)", vec![Series { name: String::new(), colour: type_colour(s.key.1), points: pts, style: Style::Line }]);
+    p.x_range = Some(if flat { (0.99 * lo, 1.01 * hi) } else { pad(lo, hi) });
+    p.y_range = Some((0.0, top * 1.1));
+    Plot::Xy(p)
+}
+
+fn samples_csv(d: &Design, cases: &[CaseResult]) -> Block {
+    let mut keys: Vec<(ModeType, usize)> = Vec::new();
+    for c in cases {
+        let mut order: BTreeMap<ModeType, usize> = BTreeMap::new();
+        for &(k, _) in &c.2 {
+            let o = order.entry(k).or_insert(0);
+            *o += 1;
+            if !keys.contains(&(k, *o)) {
+                keys.push((k, *o));
+            }
+        }
+    }
+    keys.sort();
+    let mut out = String::from("case");
+    for a in &d.axes {
+        out.push(',');
+        out.push_str(&a.label());
+    }
+    for (k, o) in &keys {
+        out.push_str(&format!(",{} (Hz)", mode_label(*k, *o)));
+    }
+    out.push('\n');
+    for c in cases {
+        out.push_str(&c.0.to_string());
+        for v in &c.1 {
+            out.push_str(&format!(",{v}"));
+        }
+        let mut order: BTreeMap<ModeType, usize> = BTreeMap::new();
+        let mut row: BTreeMap<(ModeType, usize), f64> = BTreeMap::new();
+        for &(k, f) in &c.2 {
+            let o = order.entry(k).or_insert(0);
+            *o += 1;
+            row.insert((k, *o), f);
+        }
+        for key in &keys {
+            out.push(',');
+            if let Some(f) = row.get(key) {
+                out.push_str(&f.to_string());
+            }
+        }
+        out.push('\n');
+    }
+    Block::File { path: "study/samples.csv".into(), caption: "Every case: the varied values and the natural frequencies by type and order".into(), contents: out.into_bytes() }
+}

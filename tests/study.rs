@@ -1,0 +1,350 @@
+//! `kind: study`: sampling, statistics, resonance risk and sharding. Sharded runs are separate processes
+//! (as a job array runs them); merging them must give byte-identical results to one run.
+
+use gearlab::model::modes::{self, ModeType};
+use gearlab::model::{self, Frame, GearParams};
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const RIG: &str = r#"
+gear:
+  planets: 2
+  pressure_angle_deg: 20
+  teeth: {sun: 95, planet: 45, ring: 185}
+  carrier: {mass: 1.00, inertia_r2: 2.41, bearing: {k: 0.965e6}}
+  ring:    {mass: 4.30, inertia_r2: 6.22, bearing: {k: 1.64e7}, torsion: {k: 2.54e8}}
+  sun:     {mass: 2.00, inertia_r2: 1.00, bearing: {k: 1.02e6}}
+  planet:  {mass: 0.432, inertia_r2: 0.23, bearing: {k: 3.82e4}}
+  mesh:    {sun_planet: {k: 1.25e7}, ring_planet: {k: 1.25e7}}
+"#;
+
+fn spec(dir: &Path, name: &str, analyses: &str) -> PathBuf {
+    let p = dir.join(format!("{name}.yaml"));
+    std::fs::write(&p, format!("title: {name}\n{RIG}analyses:\n{analyses}")).unwrap();
+    p
+}
+
+fn gearlab(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_gearlab")).args(args).output().unwrap()
+}
+
+fn results(dir: &Path) -> Value {
+    serde_json::from_str(&std::fs::read_to_string(dir.join("results.json")).unwrap()).unwrap()
+}
+
+fn study(r: &Value) -> &Value {
+    &r["analyses"][0]
+}
+
+fn mode<'a>(s: &'a Value, label: &str) -> &'a Value {
+    s["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|m| format!("{} {}", m["type"].as_str().unwrap(), m["order"]) == label)
+        .unwrap_or_else(|| panic!("no mode {label}"))
+}
+
+/// The distinct non-zero frequencies of a gear by (type, order), as the study tracks them.
+fn tracked(g: &GearParams) -> Vec<(ModeType, usize, f64)> {
+    let m = model::build(g);
+    let (ms, _) = modes::solve(&m, &m.system(Frame::Fixed, 0.0, true), 1e-6).unwrap();
+    let mut out: Vec<(ModeType, usize, f64)> = Vec::new();
+    let mut j = 0;
+    while j < ms.len() {
+        if ms[j].frequency_hz > 0.0 {
+            let order = out.iter().filter(|o| o.0 == ms[j].kind).count() + 1;
+            out.push((ms[j].kind, order, ms[j].frequency_hz));
+        }
+        j += ms[j].multiplicity;
+    }
+    out
+}
+
+fn rig(dir: &Path) -> GearParams {
+    let p = spec(dir, "probe", "  - {id: m, kind: modal}\n");
+    gearlab::plan(&p).unwrap().gear().unwrap().clone()
+}
+
+const SHARDED: &str = r#"  - id: u
+    kind: study
+    vary:
+      - {paths: [gear.mesh.sun_planet.k, gear.mesh.ring_planet.k], dist: {lognormal: {median: 1.25e7, cv: 0.2}}}
+      - {path: gear.planet.bearing.k, dist: {uniform: [3.0e4, 4.6e4]}}
+      - {path: gear.planets, values: [2, 3]}
+    samples: 301
+    seed: 11
+    analysis: {kind: modal, frame: fixed}
+    operating_range: {carrier_rpm: [77, 132], harmonics: {mesh: [1, 2], carrier: [1]}}
+  - {id: plain, kind: modal}
+"#;
+
+#[test]
+fn shards_run_as_separate_processes_merge_to_byte_identical_results() {
+    let t = tempfile::tempdir().unwrap();
+    let s = spec(t.path(), "sharded", SHARDED);
+    let whole = t.path().join("whole");
+    let run = gearlab(&["run", s.to_str().unwrap(), "--out", whole.to_str().unwrap(), "-q"]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let parts = t.path().join("parts");
+    let children: Vec<_> = (0..4)
+        .map(|k| {
+            Command::new(env!("CARGO_BIN_EXE_gearlab"))
+                .args(["run", s.to_str().unwrap(), "--shard", &format!("{k}/4"), "--out", parts.to_str().unwrap()])
+                .output()
+                .unwrap()
+        })
+        .collect();
+    let mut files = Vec::new();
+    for c in children {
+        assert!(c.status.success(), "{}", String::from_utf8_lossy(&c.stderr));
+        files.push(String::from_utf8(c.stdout).unwrap().trim().to_string());
+    }
+    assert_eq!(files[2], parts.join("part-2-of-4.json").to_str().unwrap());
+    let merged = t.path().join("merged");
+    // Parts in any order.
+    let mut args = vec!["merge", merged.to_str().unwrap(), "-q"];
+    args.extend(files.iter().rev().map(String::as_str));
+    let m = gearlab(&args);
+    assert!(m.status.success(), "{}", String::from_utf8_lossy(&m.stderr));
+    let a = std::fs::read(whole.join("results.json")).unwrap();
+    let b = std::fs::read(merged.join("results.json")).unwrap();
+    assert!(a == b, "merged results.json differs from the single run");
+    assert_eq!(std::fs::read(whole.join("index.html")).unwrap(), std::fs::read(merged.join("index.html")).unwrap());
+    let r = results(&whole);
+    assert_eq!(study(&r)["cases"], 602);
+    // Every grid combination is tracked on its own: two planets have 14 distinct non-zero frequencies.
+    let n2 = study(&r)["modes"].as_array().unwrap().iter().filter(|m| m["grid"]["gear.planets"] == 2.0).count();
+    assert_eq!(n2, 14);
+
+    // A missing shard and a duplicated shard are errors naming the shards, exit code 2.
+    let miss = gearlab(&["merge", t.path().join("x").to_str().unwrap(), &files[0], &files[2], &files[3]]);
+    assert_eq!(miss.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&miss.stderr);
+    assert!(err.contains("1 of 4 shards are missing: 1;"), "{err}");
+    let dup = gearlab(&[
+        "merge",
+        t.path().join("x").to_str().unwrap(),
+        &files[0],
+        &files[1],
+        &files[1],
+        &files[2],
+        &files[3],
+    ]);
+    assert_eq!(dup.status.code(), Some(2));
+    assert!(
+        String::from_utf8_lossy(&dup.stderr).contains("shard 1/4 is given twice"),
+        "{}",
+        String::from_utf8_lossy(&dup.stderr)
+    );
+    assert!(!t.path().join("x").exists(), "a failed merge wrote a report");
+
+    // Parts of different shard counts do not mix.
+    let other =
+        gearlab(&["run", s.to_str().unwrap(), "--shard", "0/2", "--out", t.path().join("p2").to_str().unwrap()]);
+    assert!(other.status.success());
+    let other_file = String::from_utf8(other.stdout).unwrap().trim().to_string();
+    let mix = gearlab(&["merge", t.path().join("x").to_str().unwrap(), &files[0], &other_file]);
+    assert_eq!(mix.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&mix.stderr).contains("merge parts of one run only"));
+
+    // A spec edited after the shards ran is refused.
+    std::fs::write(&s, std::fs::read_to_string(&s).unwrap().replace("seed: 11", "seed: 12")).unwrap();
+    let x = t.path().join("x");
+    let mut args = vec!["merge", x.to_str().unwrap()];
+    args.extend(files.iter().map(String::as_str));
+    let changed = gearlab(&args);
+    assert_eq!(changed.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&changed.stderr).contains("has changed since the shards ran"));
+
+    // Bad shard arguments.
+    for bad in ["4/4", "1", "a/b", "0/0"] {
+        let o = gearlab(&["run", s.to_str().unwrap(), "--shard", bad]);
+        assert_eq!(o.status.code(), Some(2), "{bad}");
+        assert!(String::from_utf8_lossy(&o.stderr).contains("expected K/N"), "{bad}");
+    }
+}
+
+fn type_7(sorted: &[f64], p: f64) -> f64 {
+    let h = (sorted.len() - 1) as f64 * p;
+    let lo = h.floor() as usize;
+    if lo + 1 < sorted.len() {
+        sorted[lo] + (h - lo as f64) * (sorted[lo + 1] - sorted[lo])
+    } else {
+        sorted[lo]
+    }
+}
+
+#[test]
+fn statistics_follow_from_the_cases_and_the_median_of_a_monotone_mode_is_the_mode_at_the_median() {
+    let t = tempfile::tempdir().unwrap();
+    let s = spec(
+        t.path(),
+        "stats",
+        "  - id: u\n    kind: study\n    vary:\n      - {path: gear.planet.bearing.k, dist: {uniform: [3.0e4, 4.6e4]}}\n    samples: 2001\n    seed: 3\n    analysis: {kind: modal}\n    write_samples: true\n",
+    );
+    let out = t.path().join("out");
+    assert!(gearlab(&["run", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]).status.success());
+    let r = results(&out);
+    let st = study(&r);
+    let csv = std::fs::read_to_string(out.join("study/samples.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|c| c.parse().unwrap()).collect()).collect();
+    assert_eq!(rows.len(), 2001);
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap_or_else(|| panic!("no column {name}"));
+    let k: Vec<f64> = rows.iter().map(|r| r[col("gear.planet.bearing.k")]).collect();
+    // Uniform draws: inside the bounds, mean within 4σ of the middle (σ = width/√12/√n).
+    assert!(k.iter().all(|&v| (3.0e4..4.6e4).contains(&v)));
+    let mean_k = k.iter().sum::<f64>() / k.len() as f64;
+    assert!((mean_k - 3.8e4).abs() < 4.0 * 1.6e4 / 12f64.sqrt() / (2001f64).sqrt(), "{mean_k}");
+    let f: Vec<f64> = rows.iter().map(|r| r[col("rotational 1 (Hz)")]).collect();
+    let m = mode(st, "rotational 1");
+    let n = f.len() as f64;
+    let mean = f.iter().sum::<f64>() / n;
+    let sd = (f.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+    let mut sorted = f.clone();
+    sorted.sort_by(f64::total_cmp);
+    for (key, want) in [
+        ("mean_hz", mean),
+        ("std_hz", sd),
+        ("q05_hz", type_7(&sorted, 0.05)),
+        ("q50_hz", type_7(&sorted, 0.5)),
+        ("q95_hz", type_7(&sorted, 0.95)),
+    ] {
+        let got = m[key].as_f64().unwrap();
+        assert!((got - want).abs() <= 1e-12 * want.abs(), "{key}: {got} vs {want}");
+    }
+    // The rotational 1 frequency rises monotonically with k_p, so its median (the 1001st of 2001 values)
+    // is exactly the frequency of the gear at the median k_p.
+    let mut ks = k.clone();
+    ks.sort_by(f64::total_cmp);
+    let mut g = rig(t.path());
+    g.set("gear.planet.bearing.k", ks[1000]).unwrap();
+    let at_median = tracked(&g).into_iter().find(|m| m.0 == ModeType::Rotational && m.1 == 1).unwrap().2;
+    let q50 = m["q50_hz"].as_f64().unwrap();
+    assert!((q50 - at_median).abs() <= 1e-9 * at_median, "{q50} vs {at_median}");
+    // Influence: ρ = 1 for a monotone dependence (ties aside), share 100 %.
+    let infl = st["influence"].as_array().unwrap().iter().find(|i| i["mode"] == "rotational 1").unwrap();
+    assert!((infl["value"].as_f64().unwrap() - 1.0).abs() < 1e-12, "{infl}");
+    // The ring-dominated translational 3 does not depend on k_p at all: ρ is 0, not rank noise.
+    let flat = st["influence"].as_array().unwrap().iter().find(|i| i["mode"] == "translational 3").unwrap();
+    assert_eq!(flat["value"].as_f64().unwrap(), 0.0, "{flat}");
+}
+
+#[test]
+fn lognormal_draws_have_the_asked_median_and_cv() {
+    let t = tempfile::tempdir().unwrap();
+    let s = spec(
+        t.path(),
+        "lognormal",
+        "  - id: u\n    kind: study\n    vary:\n      - {path: gear.mesh.sun_planet.k, dist: {lognormal: {median: 1.25e7, cv: 0.2}}}\n    samples: 20000\n    seed: 5\n    analysis: {kind: modal}\n    write_samples: true\n",
+    );
+    let out = t.path().join("out");
+    assert!(gearlab(&["run", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]).status.success());
+    let csv = std::fs::read_to_string(out.join("study/samples.csv")).unwrap();
+    let mut k: Vec<f64> = csv.lines().skip(1).map(|l| l.split(',').nth(1).unwrap().parse().unwrap()).collect();
+    let n = k.len() as f64;
+    let mean = k.iter().sum::<f64>() / n;
+    let sd = (k.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+    k.sort_by(f64::total_cmp);
+    // Sampling error of the median ≈ 1.25·σ/√n ≈ 0.18 %, of the cv ≈ 0.5 %·cv: 1 % and 3 % are > 5σ.
+    assert!((type_7(&k, 0.5) / 1.25e7 - 1.0).abs() < 0.01, "median {}", type_7(&k, 0.5));
+    assert!((sd / mean / 0.2 - 1.0).abs() < 0.03, "cv {}", sd / mean);
+}
+
+#[test]
+fn resonance_probability_matches_the_analytic_fraction_of_the_parameter_range() {
+    // 1× carrier over 1000–2000 rpm sweeps 16.7–33.3 Hz; rotational 1 (≈31–38 Hz) is within ±5 % of it
+    // somewhere iff f·0.95 ≤ 33.33 Hz. f rises with k_p, so the probability is the fraction of the
+    // uniform k_p range below the k* where f(k*) = 33.33/0.95 Hz.
+    let t = tempfile::tempdir().unwrap();
+    let s = spec(
+        t.path(),
+        "risk",
+        "  - id: u\n    kind: study\n    vary:\n      - {path: gear.planet.bearing.k, dist: {uniform: [3.0e4, 4.6e4]}}\n    samples: 20000\n    seed: 9\n    analysis: {kind: modal}\n    operating_range: {carrier_rpm: [1000, 2000], harmonics: {carrier: [1]}}\n",
+    );
+    let out = t.path().join("out");
+    assert!(gearlab(&["run", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]).status.success());
+    let r = results(&out);
+    let risk = study(&r)["resonance"].as_array().unwrap().iter().find(|x| x["mode"] == "rotational 1").unwrap().clone();
+    let target = 2000.0 / 60.0 / 0.95;
+    let mut g = rig(t.path());
+    let f_at = |g: &mut GearParams, k: f64| {
+        g.set("gear.planet.bearing.k", k).unwrap();
+        tracked(g).into_iter().find(|m| m.0 == ModeType::Rotational && m.1 == 1).unwrap().2
+    };
+    let (mut lo, mut hi) = (3.0e4, 4.6e4);
+    assert!(f_at(&mut g, lo) < target && f_at(&mut g, hi) > target);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if f_at(&mut g, mid) < target {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let p = (lo - 3.0e4) / 1.6e4;
+    let got = risk["probability"].as_f64().unwrap();
+    let sigma = (p * (1.0 - p) / 20000.0).sqrt();
+    assert!((got - p).abs() < 4.0 * sigma, "probability {got} vs analytic {p} (σ {sigma})");
+    // The most likely speed is where 1× carrier meets the lowest frequencies: the top of the range.
+    assert!(risk["worst_rpm"].as_f64().unwrap() > 1900.0, "{risk}");
+}
+
+#[test]
+fn a_pure_grid_gives_each_grid_point_its_exact_modal_frequencies() {
+    let t = tempfile::tempdir().unwrap();
+    let s = spec(t.path(), "grid", "  - id: u\n    kind: study\n    vary:\n      - {path: gear.planets, values: [3, 4, 5]}\n    analysis: {kind: modal}\n");
+    let out = t.path().join("out");
+    assert!(gearlab(&["run", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]).status.success());
+    let r = results(&out);
+    let st = study(&r);
+    assert_eq!(st["cases"], 3);
+    for n in [3usize, 4, 5] {
+        let mut g = rig(t.path());
+        g.set("gear.planets", n as f64).unwrap();
+        let want = tracked(&g);
+        let got: Vec<&Value> =
+            st["modes"].as_array().unwrap().iter().filter(|m| m["grid"]["gear.planets"] == n as f64).collect();
+        assert_eq!(got.len(), want.len(), "N = {n}");
+        for (kind, order, f) in want {
+            let m = got.iter().find(|m| m["type"] == serde_json::json!(kind) && m["order"] == order).unwrap();
+            for key in ["mean_hz", "q05_hz", "q50_hz", "q95_hz", "nominal_hz"] {
+                assert!((m[key].as_f64().unwrap() - f).abs() <= 1e-12 * f, "N = {n} {kind:?} {order} {key}");
+            }
+            assert_eq!(m["std_hz"], 0.0);
+        }
+    }
+}
+
+#[test]
+fn the_shipped_uncertainty_study_cannot_explain_the_355_hz_resonance() {
+    // With ±20 % on the mesh and planet bearing stiffnesses the rig's modes near the mesh frequency
+    // (298.7 and 310.8 Hz) barely move; the 1× mesh line (237–407 Hz over 77–132 rpm) crosses both in
+    // every case, and no mode comes within ±5 % of 355 Hz.
+    let t = tempfile::tempdir().unwrap();
+    let out = t.path().join("u");
+    assert!(gearlab(&["run", "specs/test-rig-uncertainty.yaml", "--out", out.to_str().unwrap(), "-q"])
+        .status
+        .success());
+    let r = results(&out);
+    let st = study(&r);
+    assert_eq!(st["samples"], 20000);
+    assert_eq!(st["observed"][0]["explained"], false);
+    assert_eq!(st["observed"][0]["nearest_mode"], "translational 7");
+    let risk = |m: &str, h: &str| {
+        st["resonance"].as_array().unwrap().iter().find(|x| x["mode"] == m && x["harmonic"] == h).unwrap()
+            ["probability"]
+            .as_f64()
+            .unwrap()
+    };
+    assert_eq!(risk("translational 6", "1× mesh"), 1.0);
+    assert_eq!(risk("translational 7", "1× mesh"), 1.0);
+    assert_eq!(risk("rotational 3", "2× mesh"), 0.0);
+    // The nominal column is the thesis's Table 4-7 (to its printed 0.1 Hz).
+    for (label, hz) in [("translational 6", 298.7), ("translational 7", 310.8), ("rotational 3", 959.7)] {
+        assert!((mode(st, label)["nominal_hz"].as_f64().unwrap() - hz).abs() < 0.05, "{label}");
+    }
+}
