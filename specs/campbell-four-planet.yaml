@@ -17,6 +17,9 @@ gear:
   mesh:    {sun_planet: {k: 5.0e8}, ring_planet: {k: 5.0e8}}
 analyses:
   - id: campbell
+    expect:
+      # Figures 3-20/3-21: all six translational pairs split with speed.
+      splits[*].type: [translational, translational, translational, translational, translational, translational]
     kind: campbell
     speed_rpm: {from: 0, to: 20000, points: 201}
     table_speeds_rpm: [1000, 2000, 5000, 20000]

@@ -11,11 +11,22 @@ description: >
 reproduces: Thesis sections 4.4 and 5.1 (methods), with synthetic data
 analyses:
   - id: carrier-bearing
+    expect:
+      # The synthetic FRF was made with k = 0.965e6 N/m (Table 4-6's carrier bearing), m = 1 kg, η = 0.02
+      # (specs/data/make_synthetic_frfs.py); with its 5 % noise all three come back within 2 %.
+      stiffness_n_per_m: 0.965e6
+      mass_kg: 1.0
+      loss_factor: 0.02
+      rel_tol: 0.02
     kind: bearing_stiffness
     frf: {file: data/carrier_bearing_frf.csv, frequency: frequency_hz, real: re, imag: im}
     stiffness_band_hz: [20, 50]
     mass_band_hz: [300, 500]
   - id: sun-modes
+    expect:
+      # The synthetic modes: 92 Hz (η 0.03), 195 Hz (η 0.02), 311 Hz (η 0.015).
+      modes[*].natural_frequency_hz: {value: [92.0, 195.0, 311.0], rel_tol: 0.005}
+      modes[*].loss_factor: {value: [0.03, 0.02, 0.015], rel_tol: 0.02}
     kind: modal_parameters
     frf: {file: data/sun_point_frf.csv, frequency: frequency_hz, real: re, imag: im}
     bands: {mode 1: [86, 98], mode 2: [187, 203], mode 3: [302, 320]}

@@ -20,6 +20,19 @@ gear:
   mesh:    {sun_planet: {k: 5.0e8}, ring_planet: {k: 5.0e8}}
 analyses:
   - id: modes
+    expect:
+      # Thesis Table 3-2, printed to whole hertz: each value must round to the printed one.
+      cases[0].modes[type=rotational].frequency_hz: [0, 1476, 1930, 2658, 7463, 11775]
+      cases[0].modes[type=translational].frequency_hz: [743, 743, 1102, 1102, 1896, 1896, 2276, 2276, 6986, 6986, 9648, 9648]
+      cases[1].modes[type=rotational].frequency_hz: [0, 1537, 1971, 2626, 7774, 13071]
+      cases[1].modes[type=translational].frequency_hz: [727, 727, 1091, 1091, 1893, 1893, 2343, 2343, 7190, 7190, 10438, 10438]
+      cases[2].modes[type=rotational].frequency_hz: [0, 1567, 2006, 2615, 8065, 14253]
+      cases[2].modes[type=translational].frequency_hz: [710, 710, 1072, 1072, 1888, 1888, 2425, 2425, 7382, 7382, 11172, 11172]
+      cases[3].modes[type=rotational].frequency_hz: [0, 1581, 2033, 2624, 8343, 15346]
+      cases[3].modes[type=translational].frequency_hz: [693, 693, 1049, 1049, 1885, 1885, 2514, 2514, 7567, 7567, 11862, 11862]
+      cases[3].modes[type=planet].frequency_hz: [1808, 1808, 1808, 5964, 5964, 5964, 6982, 6982, 6982]
+      abs_tol: 0.5
+      rel_tol: 0
     kind: modal
     frame: rotating
     speed_rpm: 0
@@ -27,6 +40,19 @@ analyses:
     shapes_case: 4
     shapes: [1, 2, 6, 7, 8, 10]
   - id: modes-fixed
+    expect:
+      # Thesis Table 3-2, printed to whole hertz: each value must round to the printed one.
+      cases[0].modes[type=rotational].frequency_hz: [0, 1476, 1930, 2658, 7463, 11775]
+      cases[0].modes[type=translational].frequency_hz: [743, 743, 1102, 1102, 1896, 1896, 2276, 2276, 6986, 6986, 9648, 9648]
+      cases[1].modes[type=rotational].frequency_hz: [0, 1537, 1971, 2626, 7774, 13071]
+      cases[1].modes[type=translational].frequency_hz: [727, 727, 1091, 1091, 1893, 1893, 2343, 2343, 7190, 7190, 10438, 10438]
+      cases[2].modes[type=rotational].frequency_hz: [0, 1567, 2006, 2615, 8065, 14253]
+      cases[2].modes[type=translational].frequency_hz: [710, 710, 1072, 1072, 1888, 1888, 2425, 2425, 7382, 7382, 11172, 11172]
+      cases[3].modes[type=rotational].frequency_hz: [0, 1581, 2033, 2624, 8343, 15346]
+      cases[3].modes[type=translational].frequency_hz: [693, 693, 1049, 1049, 1885, 1885, 2514, 2514, 7567, 7567, 11862, 11862]
+      cases[3].modes[type=planet].frequency_hz: [1808, 1808, 1808, 5964, 5964, 5964, 6982, 6982, 6982]
+      abs_tol: 0.5
+      rel_tol: 0
     kind: modal
     frame: fixed
     over: {path: gear.planets, values: [3, 4, 5, 6]}

@@ -15,6 +15,12 @@ gear:
   mesh:    {sun_planet: {k: 5.0e8}, ring_planet: {k: 5.0e8}}
 analyses:
   - id: modes
+    expect:
+      # Thesis Table 3-3, printed to whole hertz.
+      modes[*].frequency_hz: [0, 594, 805, 1038, 1129, 1362, 1890, 1975, 2254, 2516, 2714, 7124, 7190, 10329, 10438]
+      modes[*].type: [rotational, translational, translational, translational, translational, rotational, rotational, translational, translational, translational, rotational, rotational, translational, rotational, translational]
+      abs_tol: 0.5
+      rel_tol: 0
     kind: modal
     frame: rotating
     speed_rpm: 0

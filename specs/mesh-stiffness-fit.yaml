@@ -19,6 +19,12 @@ gear:
   mesh:    {sun_planet: {k: 1.25e7}, ring_planet: {k: 1.25e7}}
 analyses:
   - id: sun-planet-fit
+    expect:
+      # Section 4.5: the continuous minimum of eq. 4.19 over table B1's modes is 6.17e6 N/m (±1 %); a decade
+      # grid gives the thesis's 1e7, where the ring-less model gives B1's predicted column within 2 %.
+      parameters[0].value: {value: 6.17e6, rel_tol: 0.01}
+      decade_grid.value: {value: 1.0e7, rel_tol: 0}
+      evaluated[0].predicted_hz: {value: [51.0, 92.0, 121.9, 1394], rel_tol: 0.02}
     kind: fit
     parameters:
       - {path: gear.mesh.sun_planet.k, tie: [gear.mesh.ring_planet.k], bounds: [1.0e6, 1.0e9], scale: log}

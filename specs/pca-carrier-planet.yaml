@@ -45,6 +45,12 @@ analyses:
     resolution_hz: 1
     max_frequency_hz: 400
   - id: sources
+    expect:
+      # Section 6.5: one principal component dominates each band of the simulated recording; its peaks sit at
+      # the simulated sources (carrier rotation 1.72 Hz, resonance 85 Hz, mesh 317.6 Hz = 185 × 103/60) within
+      # the 1 Hz resolution.
+      bands[*].dominant_component: [1, 1, 1]
+      bands[*].peak_hz: {value: [1.72, 85, 317.58], abs_tol: 1.0, rel_tol: 0}
     kind: pca
     recording: carrier-planet-103rpm
     channels: [carrier_radial, carrier_tangential, planet_x, planet_y]

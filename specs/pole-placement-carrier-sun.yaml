@@ -18,6 +18,12 @@ gear:
   mesh:    {sun_planet: {k: 1.25e7}, ring_planet: {k: 1.25e7}}
 analyses:
   - id: carrier-sun-fixed
+    expect:
+      # Section 7.6.1, the thesis's solution branch (conventions.md): G ≈ diag(123664, 128828, 11541, 285335),
+      # F ≈ diag(49.90, 49.73, 68.02, 93.63).
+      cases[0].gains.stiffness: [123664, 128828, 11541, 285335]
+      cases[0].gains.damping: [49.90, 49.73, 68.02, 93.63]
+      rel_tol: 0.0005
     kind: pole_placement
     frame: fixed
     actuators: [{body: carrier, dir: x}, {body: carrier, dir: y}, {body: sun, dir: x}, {body: sun, dir: y}]

@@ -17,6 +17,13 @@ gear:
   mesh:    {sun_planet: {k: 1.25e7}, ring_planet: {k: 1.25e7}}
 analyses:
   - id: carrier-fixed
+    expect:
+      # Section 7.5.3: gains and control forces for the carrier actuators, fixed frame.
+      cases[0].gains.stiffness: [-493260.6, -404534.0]
+      cases[0].gains.damping: [303.527, 12.0084]
+      cases[0].effort.at_assigned_poles[0].force_n[0]: 15.588
+      cases[0].effort.at_assigned_poles[1].force_n[1]: 1.0407
+      rel_tol: 0.0005
     kind: pole_placement
     frame: fixed
     actuators: [{body: carrier, dir: x}, {body: carrier, dir: y}]
@@ -54,6 +61,9 @@ analyses:
     initial_gains: {stiffness: [-4.9332e5, -4.0455e5], damping: [303.46, 12.0327]}
     speed_sweep_rpm: {from: 0, to: 2000, points: 81}
   - id: where-to-actuate
+    expect:
+      # Section 7.5.3's conclusion: the carrier is the better place for the actuators.
+      recommended: carrier.x + carrier.y
     kind: actuator_comparison
     candidates:
       - [{body: sun, dir: x}, {body: sun, dir: y}]

@@ -19,6 +19,13 @@ gear:
   mesh:    {sun_planet: {k: 1.25e7}, ring_planet: {k: 1.25e7}}
 analyses:
   - id: sun-fixed
+    expect:
+      # Section 7.5.1: gains and control forces for the sun actuators, fixed frame (printed to 5 figures).
+      cases[0].gains.stiffness: [0.28162e6, -0.87076e6]
+      cases[0].gains.damping[1]: 9.4773
+      cases[0].effort.at_assigned_poles[0].force_n[1]: 115.25
+      cases[0].effort.at_assigned_poles[1].force_n[0]: 2.283
+      rel_tol: 0.0005
     kind: pole_placement
     frame: fixed
     actuators: [{body: sun, dir: x}, {body: sun, dir: y}]

@@ -143,6 +143,12 @@ recordings:
         planet_y:           [0.1, 0.1, 0.9, 0.9, 0.3, 1.0]
 analyses:
   - id: spectra
+    expect:
+      # Eq. 6.1: the mesh peak of every recording sits at Z_ring × carrier speed (the measured speeds of Table
+      # 6-1), within the 1 Hz resolution.
+      recordings[*].mesh_peak.carrier_radial.frequency_hz: [360.75, 274.42, 280.58, 302.17, 333.0, 357.67]
+      abs_tol: 1.0
+      rel_tol: 0
     kind: spectra
     recordings: [load-0-ohm, load-10-ohm, load-23_5-ohm, load-33-ohm, load-47-ohm, load-100-ohm]
     resolution_hz: 1

@@ -18,6 +18,11 @@ gear:
   mesh:    {sun_planet: {k: 1.25e7}, ring_planet: {k: 1.25e7}}
 analyses:
   - id: modes
+    expect:
+      # Thesis Table 5-9, predicted column, within 0.25 %.
+      modes[*].frequency_hz: [0, 34.6, 42.3, 46.1, 92.0, 121.9, 122.9, 195.4, 298.8, 310.9, 959.7, 1237.3, 1311.1, 1778.8, 1830.5]
+      modes[*].type: [rotational, rotational, translational, rotational, translational, translational, translational, translational, translational, translational, rotational, translational, rotational, translational, rotational]
+      rel_tol: 0.0025
     kind: modal
     frame: fixed
     shapes: [3, 5, 6, 10]

@@ -20,6 +20,10 @@ gear:
   mesh:    {sun_planet: {k: 1.25e7}, ring_planet: {k: 1.25e7}}
 analyses:
   - id: te-response
+    expect:
+      # Section 5.3: mesh frequency at 100 rpm (Z_ring × carrier speed); the time-domain response agrees with
+      # the exact steady state.
+      mesh_frequency_hz: {value: 308.3, abs_tol: 0.05}
     kind: forced_response
     frame: rotating
     speed_rpm: 100

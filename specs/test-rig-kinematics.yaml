@@ -20,6 +20,15 @@ gear:
   mesh:    {sun_planet: {k: 1.25e7}, ring_planet: {k: 1.25e7}}
 analyses:
   - id: kinematics
+    expect:
+      # Section 4.3 (Tables 4-1 to 4-3, eqs. 4.1-4.14) at 100 rpm carrier, ring fixed; textbook contact ratios.
+      ratios.carrier_to_sun: {value: 0.3393, abs_tol: 0.00005}
+      ratios.sun_to_carrier: {value: 2.947, abs_tol: 0.0005}
+      speeds_rpm.planet_absolute: {value: -311.111, abs_tol: 0.0005}
+      mesh_frequency_hz: {value: 308.3, abs_tol: 0.05}
+      contact_ratio.sun_planet: {value: 1.791, abs_tol: 0.0005}
+      contact_ratio.ring_planet: {value: 1.903, abs_tol: 0.0005}
+      checks.ring_equals_sun_plus_two_planets: true
     kind: kinematics
     fixed: ring
     input: {member: carrier, rpm: 100}

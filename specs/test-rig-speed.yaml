@@ -26,6 +26,12 @@ analyses:
     kind: damping_vs_speed
     speeds_rpm: [0, 500, 1000, 1500, 2000]
   - id: poles
+    expect:
+      # Section 4.9: the thesis's stability claim is false; the rigid-body rotational mode diverges (real pole
+      # 17.6 s⁻¹ at 500 rpm) from the lowest speeds on.
+      unstable[0].kind: divergence (real pole)
+      unstable[0].mode_type: rotational
+      unstable[0].pole[0]: {value: 17.6, abs_tol: 0.05}
     kind: pole_map
     speeds_rpm: [0, 500, 1000, 1500, 2000]
     search_to_rpm: 4000

@@ -23,6 +23,11 @@ gear:
   mesh:    {sun_planet: {k: 1.25e7}, ring_planet: {k: 1.25e7}}
 analyses:
   - id: uncertainty
+    expect:
+      # The nominal column is thesis Table 4-7 (rigid-body mode left out, mode 12 as in test-rig.yaml); the
+      # model cannot explain the 355 Hz resonance with this uncertainty.
+      modes[*].nominal_hz: {value: [34.7, 44.0, 46.1, 105.7, 113.7, 162.5, 162.9, 298.7, 310.8, 959.7, 1237.2, 1311.1, 1778.8, 1830.5], abs_tol: 0.06, rel_tol: 0}
+      observed[0].explained: false
     kind: study
     vary:
       - {paths: [gear.mesh.sun_planet.k, gear.mesh.ring_planet.k], label: mesh stiffness k_sp = k_rp, dist: {uniform: [1.0e7, 1.5e7]}}

@@ -17,6 +17,12 @@ gear:
   mesh:    {sun_planet: {k: 1.25e7}, ring_planet: {k: 1.25e7}}
 analyses:
   - id: table-5-9
+    expect:
+      # Thesis Table 5-9, % difference column, to 0.25 percentage points.
+      rows[4..10].difference_percent: [1.48, 15.17, 14.47, 4.14, 8.65, 12.83]
+      rows[11..15].difference_percent: [10.77, 2.25, 8.43, 7.74]
+      abs_tol: 0.25
+      rel_tol: 0
     kind: validation
     measured:
       - {mode: 5, hz: 90.66}

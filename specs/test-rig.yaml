@@ -19,11 +19,25 @@ gear:
   mesh:    {sun_planet: {k: 1.25e7}, ring_planet: {k: 1.25e7}}
 analyses:
   - id: modes
+    expect:
+      # Thesis Table 4-7, printed to 0.1 Hz ("44" printed to whole hertz, mode 12 is 1237.146 Hz with the
+      # readings that reproduce every other digit: 0.05 Hz covers the rounding, 0.06 Hz that one value).
+      modes[*].frequency_hz: [0, 34.7, 44.0, 46.1, 105.7, 113.7, 162.5, 162.9, 298.7, 310.8, 959.7, 1237.2, 1311.1, 1778.8, 1830.5]
+      modes[*].type: [rotational, rotational, translational, rotational, translational, translational, translational, translational, translational, translational, rotational, translational, rotational, translational, rotational]
+      abs_tol: 0.06
+      rel_tol: 0
     kind: modal
     frame: rotating
     speed_rpm: 0
     shapes: [2, 3, 5, 7]
   - id: modes-fixed
+    expect:
+      # Thesis Table 4-7, printed to 0.1 Hz ("44" printed to whole hertz, mode 12 is 1237.146 Hz with the
+      # readings that reproduce every other digit: 0.05 Hz covers the rounding, 0.06 Hz that one value).
+      modes[*].frequency_hz: [0, 34.7, 44.0, 46.1, 105.7, 113.7, 162.5, 162.9, 298.7, 310.8, 959.7, 1237.2, 1311.1, 1778.8, 1830.5]
+      modes[*].type: [rotational, rotational, translational, rotational, translational, translational, translational, translational, translational, translational, rotational, translational, rotational, translational, rotational]
+      abs_tol: 0.06
+      rel_tol: 0
     kind: modal
     frame: fixed
     shapes: []

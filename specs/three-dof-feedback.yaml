@@ -20,6 +20,11 @@ analyses:
     excitation: {force: {at: {dof: 1}, amplitude_n: 1}}
     frequency_rad_s: {from: 0.05, to: 4, points: 400}
   - id: receptance-method
+    expect:
+      # Section 7.2.1: the receptance method's gains for the 3-DOF example (printed to 4 figures).
+      cases[0].gains.stiffness: [0.5, 0.6997]
+      cases[0].gains.damping: [0.6999, 0.4000]
+      rel_tol: 0.0005
     kind: pole_placement
     actuators: [{dof: 1}, {dof: 3}]
     assign_poles: ["-0.0707 ± 0.5777i", "-0.8545 ± 2.8143i"]

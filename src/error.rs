@@ -84,6 +84,9 @@ pub enum Error {
     /// The command line asks for something impossible (e.g. shards that do not fit together).
     #[error("{0}")]
     Usage(String),
+    /// One or more expectations of `expect:` blocks failed; the report was still written.
+    #[error("{0} expectation(s) failed; see the report")]
+    ExpectationsFailed(usize),
     /// One or more analyses failed; the report was still written.
     #[error("{0} analysis(es) failed; see the report")]
     AnalysesFailed(usize),

@@ -12,6 +12,7 @@
 
 pub mod analysis;
 pub mod error;
+pub mod expect;
 pub mod model;
 pub mod num;
 pub mod numerics;
@@ -57,15 +58,21 @@ fn execute_with(plan: &spec::Plan, parts: Option<&BTreeMap<String, Vec<Value>>>)
                 spec_path: &plan.source.path,
                 over: a.over.as_ref(),
             };
-            report::AnalysisReport {
-                id: a.id.clone(),
-                kind: a.kind.clone(),
-                result: match parts.and_then(|p| p.get(&a.id)) {
-                    Some(p) => a.analysis.run_merged(&ctx, p),
-                    None => a.analysis.run(&ctx),
-                }
-                .map_err(|e| e.to_string()),
+            let t = std::time::Instant::now();
+            let result = match parts.and_then(|p| p.get(&a.id)) {
+                Some(p) => a.analysis.run_merged(&ctx, p),
+                None => a.analysis.run(&ctx),
             }
+            .map_err(|e| e.to_string());
+            let seconds = t.elapsed().as_secs_f64();
+            let expectations = match &a.expect {
+                None => Vec::new(),
+                Some(e) => {
+                    let obj = result.as_ref().ok().map(|out| report::analysis_json(&a.id, &a.kind, out));
+                    e.evaluate(obj.as_ref())
+                }
+            };
+            report::AnalysisReport { id: a.id.clone(), kind: a.kind.clone(), result, expectations, seconds }
         })
         .collect();
     report::Report {
@@ -74,6 +81,7 @@ fn execute_with(plan: &spec::Plan, parts: Option<&BTreeMap<String, Vec<Value>>>)
         reproduces: plan.reproduces.clone(),
         spec_name: plan.source.path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default(),
         spec_text: plan.source.text.clone(),
+        spec_sha256: spec_hash(&plan.source.text),
         plant: plan.plant.clone(),
         analyses,
     }
@@ -101,6 +109,22 @@ pub struct RunSummary {
     pub failed: usize,
 }
 
+impl RunSummary {
+    fn new(out: PathBuf, report: report::Report) -> RunSummary {
+        let failed = report.analyses.iter().filter(|a| a.result.is_err()).count();
+        RunSummary { out, report, failed }
+    }
+
+    /// The expectations that failed, with their analysis ids.
+    pub fn failed_expectations(&self) -> Vec<(&str, &expect::Check)> {
+        self.report
+            .analyses
+            .iter()
+            .flat_map(|a| a.expectations.iter().filter(|c| !c.pass).map(move |c| (a.id.as_str(), c)))
+            .collect()
+    }
+}
+
 /// `gearlab run`: plan, execute, render and write.
 pub fn run(spec_path: &Path, out: Option<&Path>) -> Result<RunSummary> {
     let plan = plan(spec_path)?;
@@ -108,8 +132,7 @@ pub fn run(spec_path: &Path, out: Option<&Path>) -> Result<RunSummary> {
     let out = out.map(Path::to_path_buf).unwrap_or_else(|| default_out(spec_path));
     let rendered = report::render(&report)?;
     report::write(&rendered, &out)?;
-    let failed = report.analyses.iter().filter(|a| a.result.is_err()).count();
-    Ok(RunSummary { out, report, failed })
+    Ok(RunSummary::new(out, report))
 }
 
 /// The shipped specs in a folder, sorted by name.
@@ -284,6 +307,80 @@ pub fn merge(out: &Path, part_files: &[PathBuf]) -> Result<RunSummary> {
     let report = execute_with(&plan, Some(&merged));
     let rendered = report::render(&report)?;
     report::write(&rendered, out)?;
-    let failed = report.analyses.iter().filter(|a| a.result.is_err()).count();
-    Ok(RunSummary { out: out.to_path_buf(), report, failed })
+    Ok(RunSummary::new(out.to_path_buf(), report))
+}
+
+/// Writes the gallery `index.html` of published reports into the folder that holds them (the parent of
+/// their report folders; `reports/` when there are none). Returns its path.
+pub fn write_gallery(done: &[(PathBuf, RunSummary)]) -> Result<PathBuf> {
+    let dir = done
+        .first()
+        .and_then(|(_, s)| s.out.parent().map(Path::to_path_buf))
+        .unwrap_or_else(|| PathBuf::from("reports"));
+    let entries: Vec<report::GalleryEntry> = done
+        .iter()
+        .map(|(spec, s)| {
+            let (passed, total) = s.report.expectation_counts();
+            let folder = s.out.file_name().map(|f| f.to_string_lossy().to_string()).unwrap_or_default();
+            report::GalleryEntry {
+                href: format!("{folder}/index.html"),
+                spec: spec.file_name().map(|f| f.to_string_lossy().to_string()).unwrap_or_default(),
+                title: s.report.title.clone(),
+                reproduces: s.report.reproduces.clone().unwrap_or_default(),
+                analyses: s.report.analyses.len(),
+                failed: s.failed,
+                passed,
+                total,
+            }
+        })
+        .collect();
+    let html = report::gallery(&entries)?;
+    let path = dir.join("index.html");
+    report::write_file_atomic(&path, html.as_bytes())?;
+    Ok(path)
+}
+
+/// `gearlab new NAME`: writes a commented starter spec (`NAME.yaml` unless NAME ends in .yaml/.yml);
+/// refuses to overwrite. Returns its path.
+pub fn new_spec(name: &Path) -> Result<PathBuf> {
+    let path = if name.extension().is_some_and(|e| e == "yaml" || e == "yml") {
+        name.to_path_buf()
+    } else {
+        let mut p = name.as_os_str().to_owned();
+        p.push(".yaml");
+        PathBuf::from(p)
+    };
+    if path.exists() {
+        return Err(Error::Usage(format!(
+            "{} exists; choose another name (gearlab new never overwrites)",
+            path.display()
+        )));
+    }
+    let stem = path.file_stem().map(|s| s.to_string_lossy().to_string()).unwrap_or_else(|| "study".into());
+    let title: String = stem.replace(['-', '_'], " ");
+    let text = include_str!("../templates/starter.yaml")
+        .replace("__FILE__", &path.display().to_string())
+        .replace("__TITLE__", &spec::yaml_string(&title));
+    if let Some(d) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(d).map_err(|e| Error::io(d, "cannot create the folder", e))?;
+    }
+    // create_new: never overwrite, even if the file appeared since the check.
+    use std::io::Write;
+    let mut f = std::fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .open(&path)
+        .map_err(|e| Error::io(&path, "cannot create the spec", e))?;
+    f.write_all(text.as_bytes()).map_err(|e| Error::io(&path, "cannot write the spec", e))?;
+    Ok(path)
+}
+
+/// `gearlab schema`: the JSON Schema (draft-07) of a spec, generated from the spec types.
+pub fn schema() -> String {
+    let g = schemars::generate::SchemaSettings::draft07().into_generator();
+    let mut s = g.into_root_schema_for::<spec::SpecFile>().to_value();
+    if let Some(o) = s.as_object_mut() {
+        o.insert("title".into(), serde_json::json!("gearlab spec"));
+    }
+    serde_json::to_string_pretty(&s).unwrap_or_default()
 }

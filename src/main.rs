@@ -25,6 +25,12 @@ enum Cmd {
         /// Print nothing but errors.
         #[arg(long, short)]
         quiet: bool,
+        /// Exit 0 even when an expectation of an `expect:` block fails (the report still shows it).
+        #[arg(long)]
+        no_fail: bool,
+        /// Print results.json to stdout instead of the report path.
+        #[arg(long)]
+        json: bool,
         /// Compute only shard K of N (0 ≤ K < N) of every `study` and write a partial result
         /// (part-K-of-N.json, into --out or <report folder>-parts); combine them with `gearlab merge`.
         #[arg(long, value_name = "K/N")]
@@ -41,12 +47,20 @@ enum Cmd {
         #[arg(long, short)]
         quiet: bool,
     },
+    /// Write a commented starter spec NAME.yaml (never overwrites a file).
+    New {
+        /// The name (or path) of the new spec.
+        name: PathBuf,
+    },
+    /// Print the JSON Schema (draft-07) of the spec, for editors with yaml-language-server.
+    Schema,
     /// Parse and check a spec without computing anything.
     Validate {
         /// The spec file.
         spec: PathBuf,
     },
-    /// Regenerate the report of every spec in a folder (default specs/) into reports/.
+    /// Regenerate the report of every spec in a folder (default specs/) into reports/, and the gallery
+    /// reports/index.html.
     Publish {
         /// The specs folder.
         #[arg(default_value = "specs")]
@@ -54,34 +68,73 @@ enum Cmd {
         /// Print nothing but errors.
         #[arg(long, short)]
         quiet: bool,
+        /// Exit 0 even when an expectation fails.
+        #[arg(long)]
+        no_fail: bool,
     },
 }
 
-/// Exit codes: 0 success, 1 an analysis failed (report written), 2 invalid spec, 3 I/O or internal error.
+/// Exit codes: 0 success, 1 an analysis failed (report written), 2 invalid spec or arguments, 3 I/O or
+/// internal error, 4 an expectation failed (report written).
 fn code(e: &Error) -> u8 {
     match e {
         Error::Spec(_) | Error::Usage(_) => 2,
         Error::AnalysesFailed(_) => 1,
+        Error::ExpectationsFailed(_) => 4,
         _ => 3,
     }
 }
 
-fn run_one(spec: &std::path::Path, out: Option<&std::path::Path>, quiet: bool) -> Result<(), Error> {
-    gearlab::progress::set_quiet(quiet);
+/// Output options of `run`.
+#[derive(Clone, Copy)]
+struct Opts {
+    quiet: bool,
+    json: bool,
+}
+
+/// Prints one line per analysis (status, time, expectations) to stderr.
+fn print_summary(spec: &std::path::Path, s: &gearlab::RunSummary, seconds: f64) {
+    for a in &s.report.analyses {
+        let passed = a.expectations.iter().filter(|c| c.pass).count();
+        let exp = if a.expectations.is_empty() {
+            String::new()
+        } else {
+            format!("  expectations {passed}/{}", a.expectations.len())
+        };
+        match &a.result {
+            Ok(_) => eprintln!("  ok      {:<28} {:<20} {:>8.3} s{exp}", a.id, a.kind, a.seconds),
+            Err(e) => eprintln!("  FAILED  {:<28} {:<20} {:>8.3} s{exp}: {e}", a.id, a.kind, a.seconds),
+        }
+    }
+    for (id, c) in s.failed_expectations() {
+        eprintln!("  error: {}", gearlab::expect::failure(id, c));
+    }
+    eprintln!("{}: {} analyses in {:.2} s", spec.display(), s.report.analyses.len(), seconds);
+}
+
+fn run_one(spec: &std::path::Path, out: Option<&std::path::Path>, o: Opts) -> Result<gearlab::RunSummary, Error> {
+    gearlab::progress::set_quiet(o.quiet);
     let t = std::time::Instant::now();
     let s = gearlab::run(spec, out)?;
-    if !quiet {
-        for a in &s.report.analyses {
-            match &a.result {
-                Ok(_) => eprintln!("  ok      {} ({})", a.id, a.kind),
-                Err(e) => eprintln!("  FAILED  {} ({}): {e}", a.id, a.kind),
-            }
-        }
-        eprintln!("{}: {} analyses in {:.2} s", spec.display(), s.report.analyses.len(), t.elapsed().as_secs_f64());
+    if !o.quiet {
+        print_summary(spec, &s, t.elapsed().as_secs_f64());
+    }
+    if o.json {
+        println!("{}", s.report.results_json_text());
+    } else if !o.quiet {
         println!("{}", s.out.join("index.html").display());
     }
+    Ok(s)
+}
+
+/// The error for a summary: failed analyses first, then failed expectations (unless `--no-fail`).
+fn verdict(s: &gearlab::RunSummary, no_fail: bool) -> Result<(), Error> {
     if s.failed > 0 {
         return Err(Error::AnalysesFailed(s.failed));
+    }
+    let n = s.failed_expectations().len();
+    if n > 0 && !no_fail {
+        return Err(Error::ExpectationsFailed(n));
     }
     Ok(())
 }
@@ -89,7 +142,7 @@ fn run_one(spec: &std::path::Path, out: Option<&std::path::Path>, quiet: bool) -
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.cmd {
-        Cmd::Run { spec, out, quiet, shard: Some(shard) } => {
+        Cmd::Run { spec, out, quiet, shard: Some(shard), .. } => {
             gearlab::progress::set_quiet(quiet);
             gearlab::parse_shard(&shard).and_then(|(k, n)| gearlab::run_shard(&spec, k, n, out.as_deref())).map(|f| {
                 if !quiet {
@@ -97,29 +150,50 @@ fn main() -> ExitCode {
                 }
             })
         }
-        Cmd::Run { spec, out, quiet, shard: None } => run_one(&spec, out.as_deref(), quiet),
+        Cmd::Run { spec, out, quiet, no_fail, json, shard: None } => {
+            run_one(&spec, out.as_deref(), Opts { quiet, json }).and_then(|s| verdict(&s, no_fail))
+        }
         Cmd::Merge { out, parts, quiet } => {
             gearlab::progress::set_quiet(quiet);
             gearlab::merge(&out, &parts).and_then(|s| {
                 if !quiet {
                     println!("{}", s.out.join("index.html").display());
                 }
-                if s.failed > 0 {
-                    return Err(Error::AnalysesFailed(s.failed));
-                }
-                Ok(())
+                verdict(&s, false)
             })
+        }
+        Cmd::New { name } => gearlab::new_spec(&name).map(|p| {
+            println!("{}", p.display());
+            eprintln!("wrote {}; run it with `gearlab run {}`", p.display(), p.display());
+        }),
+        Cmd::Schema => {
+            println!("{}", gearlab::schema());
+            Ok(())
         }
         Cmd::Validate { spec } => gearlab::plan(&spec).map(|p| {
             println!("{}: valid ({} analyses)", spec.display(), p.analyses.len());
         }),
-        Cmd::Publish { specs, quiet } => gearlab::specs_in(&specs).and_then(|list| {
+        Cmd::Publish { specs, quiet, no_fail } => gearlab::specs_in(&specs).and_then(|list| {
             let mut first_err = None;
-            for s in list {
-                if let Err(e) = run_one(&s, None, quiet) {
-                    eprintln!("error: {e}");
-                    first_err.get_or_insert(e);
+            let mut done = Vec::new();
+            for s in &list {
+                match run_one(s, None, Opts { quiet, json: false }) {
+                    Ok(summary) => {
+                        if let Err(e) = verdict(&summary, no_fail) {
+                            eprintln!("error: {}: {e}", s.display());
+                            first_err.get_or_insert(e);
+                        }
+                        done.push((s.clone(), summary));
+                    }
+                    Err(e) => {
+                        eprintln!("error: {e}");
+                        first_err.get_or_insert(e);
+                    }
                 }
+            }
+            let gallery = gearlab::write_gallery(&done)?;
+            if !quiet {
+                println!("{}", gallery.display());
             }
             first_err.map_or(Ok(()), Err)
         }),
@@ -127,7 +201,7 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            if !matches!(e, Error::AnalysesFailed(_)) {
+            if !matches!(e, Error::AnalysesFailed(_) | Error::ExpectationsFailed(_)) {
                 eprintln!("error: {e}");
             }
             ExitCode::from(code(&e))

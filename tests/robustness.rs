@@ -161,7 +161,10 @@ fn a_numerical_failure_is_reported_and_the_other_analyses_still_run() {
         .unwrap();
     assert_eq!(run.status.code(), Some(1));
     let stderr = String::from_utf8_lossy(&run.stderr);
-    assert!(stderr.contains("FAILED  h (frf)") && stderr.contains("singular at 0"), "{stderr}");
+    assert!(
+        stderr.lines().any(|l| l.starts_with("  FAILED  h ") && l.contains(" frf ") && l.contains("singular at 0")),
+        "{stderr}"
+    );
     let results: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
     assert!(results["analyses"][0]["error"].as_str().unwrap().contains("rigid-body"));

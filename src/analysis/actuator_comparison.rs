@@ -16,7 +16,7 @@ use serde::Deserialize;
 use serde_json::json;
 
 /// `actuator_comparison` parameters.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
     /// Candidate actuator sets.
@@ -40,7 +40,7 @@ pub struct Spec {
 }
 
 /// Ranking metrics.
-#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum RankBy {
     /// Largest control force over the frequency range.

@@ -18,7 +18,7 @@ use serde::Deserialize;
 use serde_json::json;
 
 /// `campbell` parameters.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
     /// The carrier speeds (rpm), e.g. `{from: 0, to: 20000, points: 201}`.
@@ -48,7 +48,7 @@ pub struct Spec {
 }
 
 /// Excitation lines: multiples of the carrier rotation frequency and of the mesh frequency Z_ring·f_c.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ExcitationsSpec {
     /// Carrier orders k: lines f = k·f_c.
@@ -63,7 +63,7 @@ pub struct ExcitationsSpec {
 }
 
 /// `zoom: {speed_rpm: [a, b], frequency_hz: [lo, hi]}`.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ZoomSpec {
     /// Speed window.

@@ -13,7 +13,7 @@ use serde::Deserialize;
 use serde_json::json;
 
 /// `damping_vs_speed` parameters.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
     /// Carrier speeds, rpm (the first is the reference, normally 0).

@@ -18,7 +18,7 @@ use serde::Deserialize;
 use serde_json::json;
 
 /// One fitted parameter.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ParamSpec {
     /// Spec path, e.g. `gear.mesh.sun_planet.k`.
@@ -34,7 +34,7 @@ pub struct ParamSpec {
 }
 
 /// Search scale.
-#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq, schemars::JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum Scale {
     /// Logarithmic.
@@ -44,7 +44,7 @@ pub enum Scale {
 }
 
 /// `pairing: nearest` or `{modes: [2, 5, 6, 12]}`.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(untagged)]
 pub enum PairingSpec {
     /// `nearest`.
@@ -57,7 +57,7 @@ pub enum PairingSpec {
 }
 
 /// `model: {remove: [ring]}`.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct VariantSpec {
     /// Bodies to remove (only `ring`).
@@ -66,7 +66,7 @@ pub struct VariantSpec {
 }
 
 /// `fit` parameters.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
     /// The parameters.

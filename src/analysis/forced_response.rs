@@ -22,7 +22,7 @@ use serde::Deserialize;
 use serde_json::json;
 
 /// `transmission_error:` — e(t) = E·sin(h·ω_m·t) on chosen meshes and planets.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct TeSpec {
     /// Amplitude E, m (section 5.3: 1.05×10⁻³ mm = 1.05e-6 m).
@@ -42,7 +42,7 @@ pub struct TeSpec {
 }
 
 /// `time_domain:` options.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct TimeSpec {
     /// Simulated time from rest, s.
@@ -61,7 +61,7 @@ pub struct TimeSpec {
 }
 
 /// `forced_response` parameters.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
     /// `rotating` (default, as section 5.3) or `fixed`.

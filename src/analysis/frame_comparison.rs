@@ -12,7 +12,7 @@ use serde::Deserialize;
 use serde_json::json;
 
 /// `frame_comparison` parameters.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
     /// Rotating-frame carrier speeds, rpm (0 is always included first).

@@ -17,7 +17,7 @@ use serde::Deserialize;
 use serde_json::json;
 
 /// `frf` parameters.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
     /// `rotating` (default) or `fixed`.
@@ -43,7 +43,7 @@ pub struct Spec {
 }
 
 /// A transfer receptance.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct TransferSpec {
     /// Where the displacement is taken.
@@ -106,7 +106,7 @@ impl Analysis for Spec {
         if let Some(s) = &self.speeds_rpm {
             check_grid(ctx, s, "speeds_rpm", -1e6, 1e6, 100, "rpm")?;
             for v in s.value.values() {
-                let sp = serde_saphyr::Spanned { value: v, referenced: s.referenced, defined: s.defined };
+                let sp = crate::spec::S { value: v, referenced: s.referenced, defined: s.defined };
                 check_frame_speed(ctx, frame, Some(&sp))?;
             }
         }

@@ -18,7 +18,7 @@ use serde::Deserialize;
 use serde_json::json;
 
 /// A member of the gear train.
-#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq, schemars::JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum Member {
     /// Carrier.
@@ -43,7 +43,7 @@ impl Member {
 }
 
 /// `input: {member, rpm}`.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct InputSpec {
     /// The driven member.
@@ -53,7 +53,7 @@ pub struct InputSpec {
 }
 
 /// Measured speeds of one member, with the mesh frequencies seen in the spectra (Tables 6-1…6-4).
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct OperatingPoints {
     /// A caption, e.g. "Table 6-1 (carrier)".
@@ -68,7 +68,7 @@ pub struct OperatingPoints {
 }
 
 /// `kinematics` parameters.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
     /// The fixed member: ring (planetary), sun (solar) or carrier (star).

@@ -9,7 +9,7 @@ use serde::Deserialize;
 use std::path::{Path, PathBuf};
 
 /// What the file holds.
-#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq, schemars::JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum Quantity {
     /// Displacement per force, m/N.
@@ -21,7 +21,7 @@ pub enum Quantity {
 }
 
 /// `frf: {file, frequency, real, imag | magnitude, quantity}`.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct FrfFile {
     /// CSV file relative to the spec.

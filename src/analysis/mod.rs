@@ -131,6 +131,10 @@ macro_rules! kinds {
         $(pub mod $name;)*
         /// Every analysis kind, as written in specs.
         pub const KIND_NAMES: &[&str] = &[$(stringify!($name)),*];
+        /// The JSON Schema of every kind's parameters, by kind name.
+        pub(crate) fn kind_schemas(g: &mut schemars::SchemaGenerator) -> Vec<(&'static str, schemars::Schema)> {
+            vec![$((stringify!($name), <$name::Spec as schemars::JsonSchema>::json_schema(g))),*]
+        }
         /// Deserializes the parameters of `kind` from the rest of its map.
         pub(crate) fn deserialize_kind<'de, A: serde::de::MapAccess<'de>>(
             kind: &str,

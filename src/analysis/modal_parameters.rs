@@ -19,7 +19,7 @@ use serde::Deserialize;
 use serde_json::json;
 
 /// `modal_parameters` parameters.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
     /// The measured FRF (complex).

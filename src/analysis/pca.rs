@@ -18,7 +18,7 @@ use serde::Deserialize;
 use serde_json::json;
 
 /// `pca` parameters.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
     /// The recording.

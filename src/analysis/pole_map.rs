@@ -18,7 +18,7 @@ use serde::Deserialize;
 use serde_json::json;
 
 /// `pole_map` parameters.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
     /// Carrier speeds, rpm.

@@ -21,7 +21,7 @@ use serde::Deserialize;
 use serde_json::{json, Value};
 
 /// `gains: {stiffness: [...], damping: [...]}` (diagonals).
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct GainsSpec {
     /// Displacement gains G, N/m.
@@ -45,7 +45,7 @@ impl GainsSpec {
 }
 
 /// Feedback kinds.
-#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq, schemars::JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum Feedback {
     /// Displacement feedback (gains G, N/m).
@@ -55,7 +55,7 @@ pub enum Feedback {
 }
 
 /// Transmission-error excitation for the effort computation (eq. 7.11).
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct TeExcitation {
     /// The mesh.
@@ -74,7 +74,7 @@ pub struct TeExcitation {
 }
 
 /// A unit harmonic force on one coordinate (for plain systems).
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct PointForce {
     /// Where.
@@ -84,7 +84,7 @@ pub struct PointForce {
 }
 
 /// `excitation:`
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ExcitationSpec {
     /// Transmission error at a mesh.
@@ -96,7 +96,7 @@ pub struct ExcitationSpec {
 }
 
 /// `pole_placement` parameters.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
     /// `fixed` (default) or `rotating`.

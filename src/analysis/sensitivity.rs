@@ -16,7 +16,7 @@ use serde::Deserialize;
 use serde_json::json;
 
 /// `sensitivity` parameters.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
     /// Parameter paths.

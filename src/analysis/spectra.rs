@@ -15,7 +15,7 @@ use serde::Deserialize;
 use serde_json::json;
 
 /// `spectra` parameters.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
     /// Recording ids.

@@ -29,7 +29,7 @@ use std::collections::BTreeMap;
 const MAX_CASES: u64 = 10_000_000;
 
 /// `study` parameters.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
     /// The varied parameters: random (`dist`) or grid (`values`) axes.
@@ -57,7 +57,7 @@ pub struct Spec {
 }
 
 /// One varied parameter.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct VarySpec {
     /// A parameter path, e.g. `gear.mesh.sun_planet.k`.
@@ -78,7 +78,7 @@ pub struct VarySpec {
 }
 
 /// A distribution.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "lowercase", deny_unknown_fields)]
 pub enum DistSpec {
     /// Log-normal with a median and a coefficient of variation (std / mean).
@@ -93,7 +93,7 @@ pub enum DistSpec {
 }
 
 /// The analysis run per case.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct InnerSpec {
     /// Must be `modal`.
@@ -110,7 +110,7 @@ pub struct InnerSpec {
 }
 
 /// `operating_range: {carrier_rpm: [lo, hi], harmonics: {mesh: [...], carrier: [...]}, fixed}`.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct RangeSpec {
     /// Carrier speed range, rpm.
@@ -123,7 +123,7 @@ pub struct RangeSpec {
 }
 
 /// Harmonic orders of the mesh frequency and of the carrier rotation.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct HarmonicsSpec {
     /// Mesh harmonics (need `gear.teeth`).
@@ -135,7 +135,7 @@ pub struct HarmonicsSpec {
 }
 
 /// An observed resonance.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ObservedSpec {
     /// Carrier speed, rpm.
@@ -235,7 +235,7 @@ impl Design {
 
 /// The natural frequencies of one case: distinct frequencies (one per multiplicity group) with their
 /// types, ascending; rigid-body (0 Hz) modes left out.
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq, schemars::JsonSchema)]
 pub struct CaseResult(pub u64, pub Vec<f64>, pub Vec<(ModeType, f64)>);
 
 /// What the per-case analysis needs.

@@ -11,7 +11,7 @@ use serde::Deserialize;
 use serde_json::json;
 
 /// One measured frequency, attached to a predicted mode number.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Measured {
     /// Predicted mode (1-based, frequency order).
@@ -21,7 +21,7 @@ pub struct Measured {
 }
 
 /// A measured point receptance to overlay on the model's.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Overlay {
     /// The measured FRF.
@@ -31,7 +31,7 @@ pub struct Overlay {
 }
 
 /// `validation` parameters.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
     /// Measured frequencies by mode.

@@ -10,7 +10,7 @@ use super::{BodyId, Dir, GearModel, GearParams};
 use crate::numerics::C64;
 
 /// Which mesh.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize, serde::Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum MeshKind {
     /// Sun–planet.
@@ -20,7 +20,7 @@ pub enum MeshKind {
 }
 
 /// Which force vector.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize, serde::Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum ForceConvention {
     /// F = −k·e·b, consistent with the mesh deflection (default).
@@ -30,7 +30,7 @@ pub enum ForceConvention {
 }
 
 /// Planet phasing of the transmission error.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize, serde::Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum Phasing {
     /// Every planet's error in phase (the thesis's assumption).

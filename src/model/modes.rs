@@ -6,7 +6,9 @@ use crate::error::Result;
 use crate::numerics::{self, C64};
 
 /// The Lin & Parker mode classes, decided by which central-member coordinates move.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, PartialOrd, Ord)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, PartialOrd, Ord, schemars::JsonSchema,
+)]
 #[serde(rename_all = "lowercase")]
 pub enum ModeType {
     /// Central members rotate only (x, y of carrier, ring, sun at rest).

@@ -20,6 +20,19 @@ pub struct AnalysisReport {
     pub kind: String,
     /// Its output, or the error that stopped it (the other analyses still run).
     pub result: std::result::Result<Output, String>,
+    /// Its `expect:` checks.
+    pub expectations: Vec<crate::expect::Check>,
+    /// Wall time of the analysis, s (shown on the terminal only: reports stay reproducible).
+    pub seconds: f64,
+}
+
+/// The object of one analysis in results.json (without its expectations).
+pub fn analysis_json(id: &str, kind: &str, out: &Output) -> Value {
+    let mut o = serde_json::Map::new();
+    o.insert("id".into(), json!(id));
+    o.insert("kind".into(), json!(kind));
+    o.extend(out.data.clone());
+    Value::Object(o)
 }
 
 /// Everything a report shows.
@@ -34,6 +47,8 @@ pub struct Report {
     pub spec_name: String,
     /// The spec's text.
     pub spec_text: String,
+    /// SHA-256 of the spec's text.
+    pub spec_sha256: String,
     /// The gear or system.
     pub plant: crate::spec::Plant,
     /// Per-analysis outcomes.
@@ -63,24 +78,42 @@ impl Report {
             .analyses
             .iter()
             .map(|a| {
-                let mut o = serde_json::Map::new();
-                o.insert("id".into(), json!(a.id));
-                o.insert("kind".into(), json!(a.kind));
-                match &a.result {
-                    Ok(out) => o.extend(out.data.clone()),
-                    Err(e) => {
-                        o.insert("error".into(), json!(e));
-                    }
+                let mut o = match &a.result {
+                    Ok(out) => analysis_json(&a.id, &a.kind, out),
+                    Err(e) => json!({"id": a.id, "kind": a.kind, "error": e}),
+                };
+                if !a.expectations.is_empty() {
+                    o["expectations"] = Value::Array(a.expectations.iter().map(|c| c.json()).collect());
                 }
-                Value::Object(o)
+                o
             })
             .collect();
-        json!({
+        let (passed, total) = self.expectation_counts();
+        let mut top = json!({
             "gearlab_version": env!("CARGO_PKG_VERSION"),
             "title": self.title,
             "spec": self.spec_name,
-            "analyses": analyses,
-        })
+            "spec_sha256": self.spec_sha256,
+        });
+        if total > 0 {
+            top["expectations"] = json!({"passed": passed, "total": total});
+        }
+        top["analyses"] = Value::Array(analyses);
+        top
+    }
+
+    /// results.json as written.
+    pub fn results_json_text(&self) -> String {
+        let mut json = String::new();
+        json_text(&self.results_json(), 0, &mut json);
+        json
+    }
+
+    /// (passed, total) expectations over every analysis.
+    pub fn expectation_counts(&self) -> (usize, usize) {
+        let all = self.analyses.iter().flat_map(|a| a.expectations.iter());
+        let total = all.clone().count();
+        (all.filter(|c| c.pass).count(), total)
     }
 }
 
@@ -103,6 +136,8 @@ struct SectionView {
     id: String,
     kind: String,
     error: Option<String>,
+    expect_passed: usize,
+    expect_total: usize,
     blocks: Vec<BlockView>,
 }
 
@@ -255,7 +290,50 @@ fn env() -> Environment<'static> {
     env.add_template("report.html", include_str!("../../templates/report.html")).expect("built-in template parses");
     env.add_template("block.html", include_str!("../../templates/block.html")).expect("built-in template parses");
     env.add_template("style.css", include_str!("../../templates/style.css")).expect("built-in template parses");
+    env.add_template("gallery.html", include_str!("../../templates/gallery.html")).expect("built-in template parses");
     env
+}
+
+/// One report in the gallery.
+#[derive(Debug, Serialize)]
+pub struct GalleryEntry {
+    /// Link relative to the gallery, e.g. `test-rig/index.html`.
+    pub href: String,
+    /// Spec file name.
+    pub spec: String,
+    /// Title.
+    pub title: String,
+    /// What it reproduces.
+    pub reproduces: String,
+    /// Number of analyses.
+    pub analyses: usize,
+    /// Failed analyses.
+    pub failed: usize,
+    /// Expectations passed.
+    pub passed: usize,
+    /// Expectations in all.
+    pub total: usize,
+}
+
+/// The gallery page `reports/index.html`.
+pub fn gallery(entries: &[GalleryEntry]) -> Result<String> {
+    let env = env();
+    let css = env
+        .get_template("style.css")
+        .and_then(|t| t.render(context! {}))
+        .map_err(|e| Error::Template(e.to_string()))?;
+    env.get_template("gallery.html")
+        .and_then(|t| {
+            t.render(context! {
+                version => env!("CARGO_PKG_VERSION"),
+                date => today(),
+                css => css,
+                reports => minijinja::value::Serde(entries),
+                passed => entries.iter().map(|e| e.passed).sum::<usize>(),
+                total => entries.iter().map(|e| e.total).sum::<usize>(),
+            })
+        })
+        .map_err(|e| Error::Template(format!("{e:#}")))
 }
 
 /// Today's date (UTC) as YYYY-MM-DD; `SOURCE_DATE_EPOCH` overrides the clock for reproducible reports.
@@ -307,6 +385,24 @@ pub fn render(r: &Report) -> Result<Rendered> {
     let mut sections = Vec::new();
     for a in &r.analyses {
         let mut blocks = Vec::new();
+        let passed = a.expectations.iter().filter(|c| c.pass).count();
+        if !a.expectations.is_empty() {
+            let t = Table {
+                caption: format!(
+                    "Expectations from the spec's `expect:` block: {passed} of {} pass",
+                    a.expectations.len()
+                ),
+                columns: vec![
+                    "Selector".into(),
+                    "Expected".into(),
+                    "Computed".into(),
+                    "Tolerance".into(),
+                    "Result".into(),
+                ],
+                rows: a.expectations.iter().map(|c| c.row()).collect(),
+            };
+            blocks.push(table_view(&t, &mut files));
+        }
         if let Ok(out) = &a.result {
             for b in &out.blocks {
                 blocks.push(match b {
@@ -367,6 +463,8 @@ pub fn render(r: &Report) -> Result<Rendered> {
             id: a.id.clone(),
             kind: a.kind.clone(),
             error: a.result.as_ref().err().cloned(),
+            expect_passed: passed,
+            expect_total: a.expectations.len(),
             blocks,
         });
     }
@@ -386,14 +484,16 @@ pub fn render(r: &Report) -> Result<Rendered> {
                 date => today(),
                 spec_name => &r.spec_name,
                 spec_text => &r.spec_text,
+                spec_sha256 => &r.spec_sha256,
+                expect_passed => r.expectation_counts().0,
+                expect_total => r.expectation_counts().1,
                 params => minijinja::value::Serde(&params),
                 sections => minijinja::value::Serde(&sections),
                 css => css,
             })
         })
         .map_err(|e| Error::Template(format!("{e:#}")))?;
-    let mut json = String::new();
-    json_text(&r.results_json(), 0, &mut json);
+    let mut json = r.results_json_text();
     json.push('\n');
     files.insert(0, ("results.json".into(), json.into_bytes()));
     files.insert(0, ("index.html".into(), html.into_bytes()));

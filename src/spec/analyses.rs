@@ -11,7 +11,7 @@ use serde::{Deserialize, Deserializer};
 use std::fmt;
 
 /// `over: {path, values}`: repeat the analysis for each value of one parameter.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct OverSpec {
     /// A parameter path, e.g. `gear.planets`.
@@ -54,6 +54,8 @@ pub struct AnalysisSpec {
     pub kind: S<String>,
     /// `over`, if given.
     pub over: Option<OverSpec>,
+    /// `expect`, if given.
+    pub expect: Option<crate::expect::ExpectSpec>,
     /// The kind's own parameters, already deserialized; `None` for an unknown kind (reported by `check`
     /// at the kind's position).
     pub params: Option<Box<dyn Analysis>>,
@@ -65,13 +67,63 @@ impl fmt::Debug for AnalysisSpec {
     }
 }
 
+impl schemars::JsonSchema for AnalysisSpec {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "Analysis".into()
+    }
+    fn json_schema(g: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        let over = g.subschema_for::<OverSpec>();
+        let expect = schemars::json_schema!({
+            "description": "Values the results must reproduce: selector (e.g. `modes[0..6].frequency_hz`, `modes[type=rotational].frequency_hz`) → expected value or list; `rel_tol` (default 1e-3) and `abs_tol` (default 1e-9) apply to all; a value may also be {value, rel_tol, abs_tol}",
+            "type": "object",
+            "properties": {"rel_tol": {"type": "number", "minimum": 0}, "abs_tol": {"type": "number", "minimum": 0}},
+            "additionalProperties": {"oneOf": [
+                {"type": ["number", "string", "boolean"]},
+                {"type": "array", "items": {"type": ["number", "string", "boolean"]}},
+                {"type": "object", "required": ["value"], "additionalProperties": false,
+                 "properties": {"value": {}, "rel_tol": {"type": "number", "minimum": 0}, "abs_tol": {"type": "number", "minimum": 0}}}
+            ]}
+        });
+        let variants: Vec<serde_json::Value> = analysis::kind_schemas(g)
+            .into_iter()
+            .map(|(name, s)| {
+                let mut v = s.to_value();
+                if let Some(o) = v.as_object_mut() {
+                    let props = o.entry("properties").or_insert_with(|| serde_json::json!({}));
+                    if let Some(p) = props.as_object_mut() {
+                        p.insert("kind".into(), serde_json::json!({"const": name}));
+                        p.insert("id".into(), serde_json::json!({"type": "string", "description": "A short unique id; the report's section name"}));
+                        p.insert("over".into(), over.clone().to_value());
+                        p.insert("expect".into(), expect.clone().to_value());
+                    }
+                    let req = o.entry("required").or_insert_with(|| serde_json::json!([]));
+                    if let Some(r) = req.as_array_mut() {
+                        r.insert(0, serde_json::json!("kind"));
+                        r.insert(0, serde_json::json!("id"));
+                    }
+                    o.insert("title".into(), serde_json::json!(format!("kind: {name}")));
+                }
+                v
+            })
+            .collect();
+        let kinds: Vec<&str> = analysis::KIND_NAMES.to_vec();
+        schemars::json_schema!({
+            "type": "object",
+            "required": ["id", "kind"],
+            "properties": {"kind": {"enum": kinds}},
+            "oneOf": variants
+        })
+    }
+}
+
 /// Keys every analysis accepts, whatever its kind.
-const COMMON: &[&str] = &["id", "kind", "over"];
+const COMMON: &[&str] = &["id", "kind", "over", "expect"];
 
 #[derive(Default)]
 struct Common {
     id: Option<S<String>>,
     over: Option<OverSpec>,
+    expect: Option<crate::expect::ExpectSpec>,
 }
 
 impl Common {
@@ -79,7 +131,8 @@ impl Common {
         match key {
             "id" if self.id.is_none() => self.id = Some(map.next_value()?),
             "over" if self.over.is_none() => self.over = Some(map.next_value()?),
-            "id" | "over" => return Err(de::Error::custom(format!("duplicate field `{key}`"))),
+            "expect" if self.expect.is_none() => self.expect = Some(map.next_value()?),
+            "id" | "over" | "expect" => return Err(de::Error::custom(format!("duplicate field `{key}`"))),
             _ => return Ok(false),
         }
         Ok(true)
@@ -117,12 +170,12 @@ impl<'de> Visitor<'de> for ItemVisitor {
                     None
                 };
                 let id = common.id.take().ok_or_else(|| de::Error::missing_field("id"))?;
-                return Ok(AnalysisSpec { id, kind, over: common.over.take(), params });
+                return Ok(AnalysisSpec { id, kind, over: common.over.take(), expect: common.expect.take(), params });
             }
             if !common.take(&key, &mut map)? {
                 return Err(de::Error::custom(format!(
                     "`kind` must come before `{key}` (only {} may stand before it)",
-                    COMMON.iter().filter(|k| **k != "kind").map(|k| format!("`{k}`")).collect::<Vec<_>>().join(" and ")
+                    COMMON.iter().filter(|k| **k != "kind").map(|k| format!("`{k}`")).collect::<Vec<_>>().join(", ")
                 )));
             }
         }

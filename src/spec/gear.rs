@@ -8,7 +8,7 @@ use serde::{Deserialize, Deserializer};
 use std::fmt;
 
 /// `gear:`
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct GearSpec {
     /// Number of equally spaced planets.
@@ -47,7 +47,7 @@ pub struct GearSpec {
 }
 
 /// `teeth: {sun, planet, ring}`.
-#[derive(Debug, Clone, Copy, Deserialize)]
+#[derive(Debug, Clone, Copy, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct TeethSpec {
     /// Z_s.
@@ -59,7 +59,7 @@ pub struct TeethSpec {
 }
 
 /// `planet_damping:` values.
-#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq, schemars::JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum PlanetDampingSpec {
     /// Ground-referenced (thesis).
@@ -75,6 +75,22 @@ pub struct PressureAngleSpec {
     pub sun: f64,
     /// α_r, degrees.
     pub ring: f64,
+}
+
+impl schemars::JsonSchema for PressureAngleSpec {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "PressureAngle".into()
+    }
+    fn json_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        schemars::json_schema!({
+            "description": "Pressure angle in degrees, or {sun, ring} when the meshes differ",
+            "oneOf": [
+                {"type": "number"},
+                {"type": "object", "additionalProperties": false, "required": ["sun", "ring"],
+                 "properties": {"sun": {"type": "number"}, "ring": {"type": "number"}}}
+            ]
+        })
+    }
 }
 
 impl<'de> Deserialize<'de> for PressureAngleSpec {
@@ -118,7 +134,7 @@ impl<'de> Deserialize<'de> for PressureAngleSpec {
 }
 
 /// A body: carrier, ring, sun or planet.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct BodySpec {
     /// Mass, kg.
@@ -134,7 +150,7 @@ pub struct BodySpec {
 }
 
 /// `bearing: {k}` or `{kx, ky}`, with damping `{c}`/`{cx, cy}` or `damping_ratio`, and `loss_factor`.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct BearingSpec {
     /// Isotropic stiffness, N/m.
@@ -164,7 +180,7 @@ pub struct BearingSpec {
 }
 
 /// `torsion: {k, c | damping_ratio, loss_factor}`.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct TorsionSpec {
     /// Stiffness in the u coordinate, N/m.
@@ -181,7 +197,7 @@ pub struct TorsionSpec {
 }
 
 /// `mesh:`
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct MeshesSpec {
     /// Sun–planet mesh.
@@ -192,7 +208,7 @@ pub struct MeshesSpec {
 }
 
 /// One mesh.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct MeshSpec {
     /// Mesh stiffness, N/m.

@@ -16,18 +16,46 @@ use crate::analysis::Analysis;
 use crate::error::{snippet, Diagnostic, Error, Pos, Result};
 use crate::model::GearParams;
 use serde::Deserialize;
-use serde_saphyr::Spanned;
+use serde_saphyr::{Location, Spanned};
 use std::cell::RefCell;
 use std::path::{Path, PathBuf};
 
 /// The largest number of planets a spec may ask for.
 pub const MAX_PLANETS: usize = 64;
 
-/// A value with its position in the spec.
-pub type S<T> = Spanned<T>;
+/// A value with its position in the spec (serde-saphyr's `Spanned`, plus a JSON Schema that is the
+/// value's own).
+#[derive(Debug, Clone, PartialEq)]
+pub struct S<T> {
+    /// The value.
+    pub value: T,
+    /// Where it is referenced (an alias's use, or the value itself).
+    pub referenced: Location,
+    /// Where it is defined.
+    pub defined: Location,
+}
+
+impl<'de, T: Deserialize<'de>> Deserialize<'de> for S<T> {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        let s = Spanned::<T>::deserialize(d)?;
+        Ok(S { value: s.value, referenced: s.referenced, defined: s.defined })
+    }
+}
+
+impl<T: schemars::JsonSchema> schemars::JsonSchema for S<T> {
+    fn inline_schema() -> bool {
+        true
+    }
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        T::schema_name()
+    }
+    fn json_schema(g: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        g.subschema_for::<T>()
+    }
+}
 
 /// The whole spec file.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SpecFile {
     /// Report title.
@@ -100,6 +128,8 @@ pub struct PlannedAnalysis {
     pub over: Option<(String, Vec<f64>)>,
     /// The analysis itself.
     pub analysis: Box<dyn Analysis>,
+    /// Its `expect:` block.
+    pub expect: Option<crate::expect::Expectations>,
 }
 
 /// A validated spec: what `run` executes.
@@ -311,7 +341,8 @@ pub fn check(source: Source, spec: SpecFile) -> Result<Plan> {
             ctx.gear()?;
         }
         params.check(&ctx)?;
-        analyses.push(PlannedAnalysis { id: a.id.value, kind: a.kind.value, over, analysis: params });
+        let expect = a.expect.as_ref().map(|e| e.check(&source, &at)).transpose()?;
+        analyses.push(PlannedAnalysis { id: a.id.value, kind: a.kind.value, over, analysis: params, expect });
     }
     Ok(Plan {
         title: spec.title.value,
@@ -379,5 +410,19 @@ impl CheckCtx<'_> {
         hint: impl Into<Option<String>>,
     ) -> Error {
         self.source.error(at, format!("{}.{field}", self.at), message, hint.into())
+    }
+}
+
+/// A string as a YAML scalar: plain when safe, double-quoted (JSON escapes are valid YAML) otherwise.
+pub fn yaml_string(s: &str) -> String {
+    let plain = !s.is_empty()
+        && s.chars().all(|c| c.is_alphanumeric() || " -_.()".contains(c))
+        && !s.starts_with(|c: char| c == '-' || c == ' ' || c.is_ascii_digit())
+        && !s.ends_with(' ')
+        && !["true", "false", "null", "yes", "no", "on", "off", "~"].contains(&s.to_ascii_lowercase().as_str());
+    if plain {
+        s.to_string()
+    } else {
+        serde_json::to_string(s).unwrap_or_else(|_| "\"spec\"".into())
     }
 }

@@ -8,7 +8,7 @@ use faer::{Mat, Side};
 use serde::Deserialize;
 
 /// `system: {mass, damping, stiffness}` (square matrices, rows as lists).
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SystemSpec {
     /// Mass matrix, kg.

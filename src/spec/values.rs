@@ -23,6 +23,22 @@ pub enum Grid {
     },
 }
 
+impl schemars::JsonSchema for Grid {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "Grid".into()
+    }
+    fn json_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        schemars::json_schema!({
+            "description": "A list of values, or an evenly spaced range {from, to, points}",
+            "oneOf": [
+                {"type": "array", "items": {"type": "number"}},
+                {"type": "object", "additionalProperties": false, "required": ["from", "to", "points"],
+                 "properties": {"from": {"type": "number"}, "to": {"type": "number"}, "points": {"type": "integer", "minimum": 2}}}
+            ]
+        })
+    }
+}
+
 impl<'de> Deserialize<'de> for Grid {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         struct V;
@@ -105,7 +121,7 @@ pub fn check_grid(
 /// A coordinate of the model: `{body: sun, dir: x}`; planets are `planet1`…`planetN` with directions
 /// `radial` (= x), `tangential` (= y) or `u`. For a plain `system:` spec, `{dof: 1}` (1-based); `dof`
 /// also works for gears (in the DOF order of results.json).
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct CoordSpec {
     /// carrier, ring, sun, planet1, …

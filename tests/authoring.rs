@@ -1,0 +1,158 @@
+//! Authoring and publishing: `expect:` blocks and exit codes, `--json`, `gearlab new`, `gearlab schema`,
+//! and the `publish` gallery.
+
+use serde_json::Value;
+use std::path::Path;
+use std::process::Command;
+
+fn gearlab(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_gearlab")).args(args).output().unwrap()
+}
+
+const GEAR: &str = "gear:
+  planets: 3
+  pressure_angle_deg: 24.6
+  carrier: {mass: 5.43, inertia_r2: 6.29, bearing: {k: 1.0e8}}
+  ring:    {mass: 2.35, inertia_r2: 3.00, bearing: {k: 1.0e8}, torsion: {k: 1.0e9}}
+  sun:     {mass: 0.40, inertia_r2: 0.39, bearing: {k: 1.0e8}}
+  planet:  {mass: 0.66, inertia_r2: 0.61, bearing: {k: 1.0e8}}
+  mesh:    {sun_planet: {k: 5.0e8}, ring_planet: {k: 5.0e8}}
+";
+
+fn spec_with(dir: &Path, expect: &str) -> std::path::PathBuf {
+    let p = dir.join("e.yaml");
+    std::fs::write(
+        &p,
+        format!("title: expectations\n{GEAR}analyses:\n  - id: modes\n    kind: modal\n    expect:\n{expect}"),
+    )
+    .unwrap();
+    p
+}
+
+#[test]
+fn a_failed_expectation_is_reported_and_exits_4_unless_no_fail() {
+    let t = tempfile::tempdir().unwrap();
+    // Table 3-2, N = 3: rotational 1476 and 1930 Hz, translational pairs 743 and 1102 Hz; 1500 is wrong.
+    let s = spec_with(
+        t.path(),
+        "      modes[type=rotational].frequency_hz[0..3]: [0, 1476, 1930]\n      modes[1..5].frequency_hz: [743, 743, 1102, 1500]\n      modes[1].type: translational\n      rel_tol: 0.0005\n",
+    );
+    let out = t.path().join("r");
+    let o = gearlab(&["run", s.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(4), "{}", String::from_utf8_lossy(&o.stderr));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("expectations 2/3"), "{err}");
+    assert!(
+        err.contains(
+            "`modes` expectation `modes[1..5].frequency_hz` (line 15) failed: 1 of 4 outside the tolerance (element 3)"
+        ),
+        "{err}"
+    );
+    let r: Value = serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    assert_eq!(r["expectations"], serde_json::json!({"passed": 2, "total": 3}));
+    let ex = r["analyses"][0]["expectations"].as_array().unwrap();
+    assert_eq!(ex.iter().map(|e| e["pass"].as_bool().unwrap()).collect::<Vec<_>>(), vec![true, false, true]);
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(html.contains("Expectations:</strong> 2 of 3 pass — 1 FAILED"), "summary missing");
+    assert!(html.contains("FAIL: 1 of 4 outside the tolerance"), "row missing");
+    assert!(html.contains(&gearlab::spec_hash(&std::fs::read_to_string(&s).unwrap())), "spec hash missing");
+    let o = gearlab(&["run", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "--no-fail", "-q"]);
+    assert_eq!(o.status.code(), Some(0));
+    // A selector that matches nothing fails with the fields that exist.
+    let s = spec_with(t.path(), "      mode[0].frequency_hz: 0\n");
+    let o = gearlab(&["run", s.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(4));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("`mode` does not exist (fields here: id, kind, frame"));
+}
+
+#[test]
+fn json_prints_results_json_to_stdout() {
+    let t = tempfile::tempdir().unwrap();
+    let s = spec_with(t.path(), "      modes[0].frequency_hz: 0\n");
+    let out = t.path().join("r");
+    let o = gearlab(&["run", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "--json", "-q"]);
+    assert!(o.status.success());
+    let file = std::fs::read_to_string(out.join("results.json")).unwrap();
+    assert_eq!(String::from_utf8(o.stdout).unwrap(), file);
+}
+
+#[test]
+fn new_writes_a_commented_starter_that_runs_and_never_overwrites() {
+    let t = tempfile::tempdir().unwrap();
+    let name = t.path().join("my-first_gear");
+    let o = gearlab(&["new", name.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let file = t.path().join("my-first_gear.yaml");
+    let text = std::fs::read_to_string(&file).unwrap();
+    assert!(text.starts_with("# yaml-language-server: $schema="));
+    assert!(text.contains("title: my first gear\n"));
+    assert!(text.lines().filter(|l| l.trim_start().starts_with('#')).count() >= 10, "not commented");
+    let run = gearlab(&["run", file.to_str().unwrap(), "--out", t.path().join("r").to_str().unwrap(), "-q"]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let again = gearlab(&["new", file.to_str().unwrap()]);
+    assert_eq!(again.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&again.stderr).contains("exists"));
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), text);
+}
+
+#[test]
+fn the_schema_covers_every_kind_and_the_committed_copy_is_current() {
+    let o = gearlab(&["schema"]);
+    assert!(o.status.success());
+    let text = String::from_utf8(o.stdout).unwrap();
+    let s: Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(s["$schema"], "http://json-schema.org/draft-07/schema#");
+    let defs = &s["definitions"];
+    let analysis = &defs["Analysis"];
+    let kinds: Vec<&str> = analysis["oneOf"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v["properties"]["kind"]["const"].as_str().unwrap())
+        .collect();
+    assert_eq!(kinds, gearlab::analysis::KIND_NAMES);
+    // Unknown keys are errors in editors too.
+    assert_eq!(s["additionalProperties"], false);
+    for v in analysis["oneOf"].as_array().unwrap() {
+        assert_eq!(v["additionalProperties"], false, "{}", v["title"]);
+        assert!(v["properties"]["expect"].is_object() && v["properties"]["id"].is_object());
+    }
+    let committed = std::fs::read_to_string("schema/gearlab.schema.json").unwrap();
+    assert_eq!(
+        committed, text,
+        "schema/gearlab.schema.json is stale: `cargo run --release -- schema > schema/gearlab.schema.json`"
+    );
+}
+
+#[test]
+fn publish_writes_every_report_and_a_gallery_with_relative_links() {
+    let t = tempfile::tempdir().unwrap();
+    let specs = t.path().join("specs");
+    std::fs::create_dir(&specs).unwrap();
+    for s in ["test-rig", "lin-parker-two-planet"] {
+        std::fs::copy(format!("specs/{s}.yaml"), specs.join(format!("{s}.yaml"))).unwrap();
+    }
+    let o = gearlab(&["publish", specs.to_str().unwrap(), "-q"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let gallery = std::fs::read_to_string(t.path().join("reports/index.html")).unwrap();
+    // minijinja escapes `/` as `&#x2f;` in attributes; browsers decode it.
+    let gallery = gallery.replace("&#x2f;", "/");
+    let hrefs: Vec<&str> = gallery.split("href=\"").skip(1).map(|h| h.split('"').next().unwrap()).collect();
+    assert_eq!(hrefs, vec!["lin-parker-two-planet/index.html", "test-rig/index.html"]);
+    for h in hrefs {
+        assert!(t.path().join("reports").join(h).is_file(), "{h}");
+    }
+    assert!(gallery.contains("Thesis Table 4-7"));
+    assert!(gallery.contains("4/4 pass") && gallery.contains("2/2 pass"), "expectation status missing");
+}
+
+#[test]
+fn the_shipped_gallery_is_current() {
+    // reports/index.html is regenerated by `gearlab publish`; its rows follow the shipped specs.
+    let g = std::fs::read_to_string("reports/index.html").unwrap().replace("&#x2f;", "/");
+    for s in gearlab::specs_in(Path::new("specs")).unwrap() {
+        let name = s.file_stem().unwrap().to_string_lossy().to_string();
+        assert!(g.contains(&format!("href=\"{name}/index.html\"")), "{name} missing from reports/index.html");
+    }
+    assert!(!g.contains("fail\">"), "a shipped report fails an expectation");
+}
