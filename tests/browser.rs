@@ -1,0 +1,216 @@
+//! Shipped reports in a real browser (headless Chromium, Debian's `chromium`): the page loads without
+//! console messages, every figure is a non-empty SVG with visible text, the table of contents resolves, and
+//! at 1280 px and 390 px the page does not overflow horizontally (tables scroll inside their own box).
+//! Screenshots at both widths are kept in `target/browser/`.
+//!
+//! `.ci/run` installs Chromium when missing and sets GEARLAB_REQUIRE_BROWSER=1, so there a missing browser
+//! fails; elsewhere the test says that it was skipped. GEARLAB_CHROMIUM names another binary.
+
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn browser() -> Option<PathBuf> {
+    if let Some(p) = std::env::var_os("GEARLAB_CHROMIUM") {
+        return Some(PathBuf::from(p));
+    }
+    let path = std::env::var_os("PATH")?;
+    ["chromium", "chromium-browser", "google-chrome", "google-chrome-stable"]
+        .iter()
+        .flat_map(|b| std::env::split_paths(&path).map(move |d| d.join(b)))
+        .find(|p| p.is_file())
+}
+
+fn chromium(bin: &Path, profile: &Path, args: &[&str]) -> std::process::Output {
+    Command::new(bin)
+        .args(["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-quic"])
+        .args(["--disable-background-networking", "--disable-component-update", "--disable-sync", "--hide-scrollbars"])
+        .arg(format!("--user-data-dir={}", profile.display()))
+        .args(args)
+        .output()
+        .expect("chromium runs")
+}
+
+const HARNESS: &str = r##"<!DOCTYPE html><html><body><pre id="result">pending</pre>
+<script>
+const url = "__URL__";
+const widths = [1280, 390];
+const out = {};
+let left = widths.length;
+for (const w of widths) {
+  const f = document.createElement('iframe');
+  f.style.width = w + 'px'; f.style.height = '900px'; f.style.border = '0';
+  f.onload = () => {
+    try {
+      const d = f.contentDocument;
+      const svgs = [...d.querySelectorAll('figure svg')];
+      const links = [...d.querySelectorAll('nav.toc a[href^="#"]')];
+      out[w] = {
+        figures: svgs.length,
+        empty: svgs.filter(s => { const b = s.getBoundingClientRect(); return !(b.width > 0 && b.height > 0 && s.childElementCount > 0); }).length,
+        without_text: svgs.filter(s => ![...s.querySelectorAll('text')].some(t => t.textContent.trim() && t.getBBox().width > 0)).length,
+        toc: links.length,
+        broken: links.filter(a => !d.getElementById(decodeURIComponent(a.getAttribute('href').slice(1)))).map(a => a.getAttribute('href')),
+        local_links: [...d.querySelectorAll('a[href]')].map(a => a.getAttribute('href')).filter(h => !h.startsWith('#')),
+        scroll_width: d.documentElement.scrollWidth,
+        client_width: d.documentElement.clientWidth,
+        title: d.title,
+      };
+    } catch (e) { out[w] = {error: String(e)}; }
+    if (--left === 0) document.getElementById('result').textContent = JSON.stringify(out);
+  };
+  f.src = url;
+  document.body.appendChild(f);
+}
+</script></body></html>"##;
+
+fn check(bin: &Path, dir: &Path, report: &Path, name: &str, has_toc: bool) -> Vec<String> {
+    let mut problems = Vec::new();
+    let report = std::fs::canonicalize(report).unwrap();
+    let url = format!("file://{}", report.display());
+    let harness = dir.join(format!("harness-{name}.html"));
+    std::fs::write(&harness, HARNESS.replace("__URL__", &url)).unwrap();
+    let profile = tempfile::tempdir().unwrap();
+    let o = chromium(
+        bin,
+        profile.path(),
+        &[
+            "--allow-file-access-from-files",
+            "--enable-logging=stderr",
+            "--v=0",
+            "--virtual-time-budget=30000",
+            "--dump-dom",
+            &format!("file://{}", harness.display()),
+        ],
+    );
+    let dom = String::from_utf8_lossy(&o.stdout);
+    let json = dom
+        .split("<pre id=\"result\">")
+        .nth(1)
+        .and_then(|s| s.split("</pre>").next())
+        .unwrap_or("")
+        .replace("&amp;", "&")
+        .replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&quot;", "\"");
+    let r: Value = match serde_json::from_str(&json) {
+        Ok(v) => v,
+        Err(_) => {
+            return vec![format!(
+                "{name}: the harness produced no result ({json:?}); stderr: {}",
+                String::from_utf8_lossy(&o.stderr)
+            )]
+        }
+    };
+    // The reports have no scripts: any console message from the report page is an error.
+    for l in String::from_utf8_lossy(&o.stderr).lines() {
+        if l.contains(":CONSOLE") && l.contains(report.to_str().unwrap()) {
+            problems.push(format!("{name}: console: {l}"));
+        }
+    }
+    for w in ["1280", "390"] {
+        let v = &r[w];
+        if let Some(e) = v.get("error") {
+            problems.push(format!("{name} at {w} px: {e}"));
+            continue;
+        }
+        let n = |k: &str| v[k].as_u64().unwrap_or(u64::MAX);
+        if has_toc && n("figures") == 0 {
+            problems.push(format!("{name} at {w} px: no figures"));
+        }
+        if n("empty") != 0 || n("without_text") != 0 {
+            problems.push(format!(
+                "{name} at {w} px: {} empty SVGs, {} without visible text",
+                n("empty"),
+                n("without_text")
+            ));
+        }
+        if has_toc && n("toc") < 2 {
+            problems.push(format!("{name} at {w} px: the table of contents has {} links", n("toc")));
+        }
+        if !v["broken"].as_array().is_some_and(|b| b.is_empty()) {
+            problems.push(format!("{name} at {w} px: table-of-contents links that do not resolve: {}", v["broken"]));
+        }
+        if n("scroll_width") > n("client_width") {
+            problems.push(format!(
+                "{name} at {w} px: horizontal overflow, {} px of content in {} px",
+                n("scroll_width"),
+                n("client_width")
+            ));
+        }
+        for h in v["local_links"].as_array().into_iter().flatten().filter_map(|h| h.as_str()) {
+            let target = report.parent().unwrap().join(h.replace("&#x2f;", "/"));
+            if !h.contains("://") && !target.exists() {
+                problems.push(format!("{name}: link {h} does not resolve to a file"));
+            }
+        }
+    }
+    for w in [1280, 390] {
+        let png = dir.join(format!("{name}-{w}.png"));
+        let profile = tempfile::tempdir().unwrap();
+        chromium(
+            bin,
+            profile.path(),
+            &[&format!("--window-size={w},2400"), &format!("--screenshot={}", png.display()), &url],
+        );
+        if std::fs::metadata(&png).map(|m| m.len()).unwrap_or(0) < 10_000 {
+            problems.push(format!("{name}: no screenshot at {w} px"));
+        }
+    }
+    problems
+}
+
+#[test]
+fn shipped_reports_render_in_a_real_browser() {
+    let Some(bin) = browser() else {
+        assert!(
+            std::env::var_os("GEARLAB_REQUIRE_BROWSER").is_none(),
+            "GEARLAB_REQUIRE_BROWSER is set but no Chromium was found (apt-get install chromium)"
+        );
+        eprintln!(
+            "SKIPPED: no Chromium on PATH (apt-get install chromium, or GEARLAB_CHROMIUM=...); .ci/run installs it"
+        );
+        return;
+    };
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).parent().unwrap().join("browser");
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut problems = Vec::new();
+    for name in ["test-rig", "test-rig-uncertainty", "pole-placement-carrier", "test-rig-speed"] {
+        problems.extend(check(&bin, &dir, &Path::new("reports").join(name).join("index.html"), name, true));
+    }
+    problems.extend(check(&bin, &dir, Path::new("reports/index.html"), "gallery", false));
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+#[test]
+fn the_browser_checks_catch_a_broken_page() {
+    let Some(bin) = browser() else {
+        assert!(
+            std::env::var_os("GEARLAB_REQUIRE_BROWSER").is_none(),
+            "GEARLAB_REQUIRE_BROWSER is set but no Chromium was found"
+        );
+        eprintln!("SKIPPED: no Chromium on PATH");
+        return;
+    };
+    let t = tempfile::tempdir().unwrap();
+    let page = t.path().join("index.html");
+    std::fs::write(
+        &page,
+        r##"<!DOCTYPE html><html><head><title>bad</title></head><body>
+<nav class="toc"><a href="#here">here</a><a href="#missing">missing</a></nav><section id="here"></section>
+<figure class="plots"><svg xmlns="http://www.w3.org/2000/svg" width="300" height="100"><rect width="10" height="10"/></svg></figure>
+<div style="width: 2000px">wide</div><a href="tables/none.csv">CSV</a>
+<script>console.error("boom")</script></body></html>"##,
+    )
+    .unwrap();
+    let problems = check(&bin, t.path(), &page, "broken", true).join("\n");
+    for want in [
+        "console: ",
+        "1 without visible text",
+        "do not resolve: [\"#missing\"]",
+        "horizontal overflow",
+        "tables/none.csv does not resolve",
+    ] {
+        assert!(problems.contains(want), "`{want}` not caught:\n{problems}");
+    }
+}
