@@ -15,5 +15,12 @@ for f in sorted(glob.glob('sys.argv[2] + "/*.yaml"')):
         for e in errs[:3]:
             print(f, list(e.path), e.message[:300])
             for c in sorted(e.context or [], key=lambda c: len(list(c.path)))[:0]: print('   ', list(c.path), c.message[:200])
-print(f"{bad} invalid spec(s)" if bad else "every spec validates against the schema")
+# The schema must also reject what gearlab rejects: an unknown key and an unknown analysis kind.
+d=yaml.load(open(sorted(glob.glob(sys.argv[2] + "/*.yaml"))[0]),Loader=L)
+d['gear']['carrier']['mas']=1.0
+if v.is_valid(d): print("the schema accepts an unknown key"); bad+=1
+d=yaml.load(open(sorted(glob.glob(sys.argv[2] + "/*.yaml"))[0]),Loader=L)
+d['analyses'][0]['kind']='modall'
+if v.is_valid(d): print("the schema accepts an unknown kind"); bad+=1
+print(f"{bad} problem(s)" if bad else "every spec validates against the schema, and bad keys and kinds are rejected")
 sys.exit(1 if bad else 0)
