@@ -95,7 +95,7 @@ impl Analysis for Spec {
         let speeds = self.speeds_rpm.value.values();
         let per_speed: Vec<Vec<Mode>> = speeds.iter().map(|&s| modes_at(&m, s, coriolis)).collect::<Result<_>>()?;
         let all_poles = |rpm: f64| -> Result<Vec<num_complex::Complex<f64>>> {
-            let mut p: Vec<_> = crate::numerics::state_space(&m.system(Frame::Rotating, rad_s(rpm), coriolis))?.into_iter().map(|p| p.s).collect();
+            let mut p: Vec<_> = crate::model::cyclic::eigenvalues(&m, &m.system(Frame::Rotating, rad_s(rpm), coriolis))?;
             p.sort_by(|a, b| a.im.total_cmp(&b.im).then(a.re.total_cmp(&b.re)));
             Ok(p)
         };

@@ -7,6 +7,7 @@
 //! construction; the appendix matrices, which carry sign and index typos, are not used.
 
 pub mod control;
+pub mod cyclic;
 pub mod excitation;
 
 use excitation::MeshKind;
@@ -160,6 +161,9 @@ pub struct GearModel {
     pub k_preload: Mat<f64>,
     /// True when some central bearing is anisotropic (the rotating frame is then time-periodic).
     pub anisotropic_central: bool,
+    /// The cyclic-symmetry blocks of equally spaced planets, used to solve state-space eigenproblems
+    /// block by block.
+    pub cyclic: Option<cyclic::Blocks>,
 }
 
 impl GearModel {
@@ -333,7 +337,9 @@ pub fn build(p: &GearParams) -> GearModel {
     }
     let anisotropic_central =
         [&p.carrier, &p.ring, &p.sun].iter().any(|b| b.x.k != b.y.k || b.x.c(b.mass) != b.y.c(b.mass));
-    GearModel { dofs, psi, m, k, kh, c, g, kd, k_omega, k_preload, anisotropic_central }
+    let mut model = GearModel { dofs, psi, m, k, kh, c, g, kd, k_omega, k_preload, anisotropic_central, cyclic: None };
+    model.cyclic = cyclic::Blocks::of(&model);
+    model
 }
 
 #[cfg(test)]

@@ -137,11 +137,31 @@ pub fn solve(model: &GearModel, sys: &SecondOrder, rel_tol: f64) -> Result<(Vec<
             .collect::<Vec<_>>();
         (modes, Solver::Symmetric)
     } else {
-        (from_poles(model, numerics::state_space(sys)?), Solver::StateSpace)
+        (from_poles(model, super::cyclic::state_space(model, sys)?), Solver::StateSpace)
     };
     modes.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz).then(b.pole.re.total_cmp(&a.pole.re)));
     group(&mut modes, rel_tol);
     Ok((modes, solver))
+}
+
+/// [`solve`] for `model.system(frame, omega, coriolis)`; a state-space problem of a cyclic gear is solved
+/// block by block from the stored blocks, without forming and transforming the full system (the path of
+/// Campbell sweeps).
+pub fn solve_at(
+    model: &GearModel,
+    frame: super::Frame,
+    omega: f64,
+    coriolis: bool,
+    rel_tol: f64,
+) -> Result<(Vec<Mode>, Solver)> {
+    let sys = model.system(frame, omega, coriolis);
+    if sys.is_conservative_symmetric() || model.cyclic.is_none() {
+        return solve(model, &sys, rel_tol);
+    }
+    let mut modes = from_poles(model, super::cyclic::state_space_at(model, frame, omega, coriolis)?);
+    modes.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz).then(b.pole.re.total_cmp(&a.pole.re)));
+    group(&mut modes, rel_tol);
+    Ok((modes, Solver::StateSpace))
 }
 
 fn mode_from(model: &GearModel, pole: C64, f: f64, zeta: f64, mut shape: Vec<C64>, real_pair: bool) -> Mode {
@@ -285,7 +305,7 @@ pub fn sweep(
         .par_iter()
         .map(|&rpm| {
             let om = rpm * std::f64::consts::TAU / 60.0;
-            let r = solve(model, &model.system(frame, om, coriolis), 1e-6).map(|(m, _)| m);
+            let r = solve_at(model, frame, om, coriolis, 1e-6).map(|(m, _)| m);
             tick();
             r
         })

@@ -51,9 +51,15 @@ pub struct Pole {
     pub shape: Vec<C64>,
 }
 
-/// All 2n eigenpairs of M q'' + C q' + (K + iK_h) q = 0 through the state matrix
-/// A = [[0, I], [−M⁻¹K, −M⁻¹C]] (eq. 3.71b); complex arithmetic only when K_h is present.
-pub fn state_space(sys: &SecondOrder) -> Result<Vec<Pole>> {
+/// The balanced state matrix of M q'' + C q' + (K + iK_h) q = 0: A = [[0, w0·I], [−M⁻¹K/w0, −M⁻¹C]]
+/// (eq. 3.71b with the state [q; q'/w0], w0² the largest diagonal of M⁻¹K: A's blocks then have comparable
+/// norms, which keeps repeated eigenvalues accurate to ~1e-12 instead of ~1e-8).
+enum StateMatrix {
+    Real(Mat<f64>),
+    Complex(Mat<C64>),
+}
+
+fn state_matrix(sys: &SecondOrder) -> Result<StateMatrix> {
     let n = sys.n();
     let lu = sys.m.partial_piv_lu();
     let minv_k = lu.solve(&sys.k);
@@ -61,33 +67,58 @@ pub fn state_space(sys: &SecondOrder) -> Result<Vec<Pole>> {
     if !(0..n).all(|i| (0..n).all(|j| minv_k[(i, j)].is_finite() && minv_c[(i, j)].is_finite())) {
         return Err(Error::Numerical("the mass matrix is singular".into()));
     }
-    // Balance the state as [q; q'/w0] with w0² the largest diagonal of M⁻¹K: A's blocks then have
-    // comparable norms, which keeps repeated eigenvalues accurate to ~1e-12 instead of ~1e-8.
     let w0 = (0..n).map(|i| minv_k[(i, i)].abs()).fold(0.0f64, f64::max).sqrt().max(1.0);
-    let eig = match &sys.kh {
-        None => {
-            let a = Mat::<f64>::from_fn(2 * n, 2 * n, |i, j| match (i < n, j < n) {
-                (true, true) => 0.0,
-                (true, false) => w0 * f64::from(i + n == j),
-                (false, true) => -minv_k[(i - n, j)] / w0,
-                (false, false) => -minv_c[(i - n, j - n)],
-            });
-            a.eigen()
-        }
+    Ok(match &sys.kh {
+        None => StateMatrix::Real(Mat::<f64>::from_fn(2 * n, 2 * n, |i, j| match (i < n, j < n) {
+            (true, true) => 0.0,
+            (true, false) => w0 * f64::from(i + n == j),
+            (false, true) => -minv_k[(i - n, j)] / w0,
+            (false, false) => -minv_c[(i - n, j - n)],
+        })),
         Some(kh) => {
             let minv_kh = lu.solve(kh);
-            let a = Mat::<C64>::from_fn(2 * n, 2 * n, |i, j| match (i < n, j < n) {
+            StateMatrix::Complex(Mat::<C64>::from_fn(2 * n, 2 * n, |i, j| match (i < n, j < n) {
                 (true, true) => C64::new(0.0, 0.0),
                 (true, false) => C64::new(w0 * f64::from(i + n == j), 0.0),
                 (false, true) => -C64::new(minv_k[(i - n, j)], minv_kh[(i - n, j)]) / w0,
                 (false, false) => C64::new(-minv_c[(i - n, j - n)], 0.0),
-            });
-            a.eigen()
+            }))
         }
+    })
+}
+
+fn not_converged(e: impl std::fmt::Debug) -> Error {
+    Error::Numerical(format!("eigensolver did not converge: {e:?}"))
+}
+
+/// All 2n eigenpairs of M q'' + C q' + (K + iK_h) q = 0 through the state matrix (eq. 3.71b); complex
+/// arithmetic only when K_h is present.
+pub fn state_space(sys: &SecondOrder) -> Result<Vec<Pole>> {
+    let n = sys.n();
+    let eig = match state_matrix(sys)? {
+        StateMatrix::Real(a) => a.eigen(),
+        StateMatrix::Complex(a) => a.eigen(),
     }
-    .map_err(|e| Error::Numerical(format!("eigensolver did not converge: {e:?}")))?;
+    .map_err(not_converged)?;
     let (s, u) = (eig.S(), eig.U());
     Ok((0..2 * n).map(|j| Pole { s: s[j], shape: (0..n).map(|i| u[(i, j)]).collect() }).collect())
+}
+
+/// The 2n eigenvalues only, of the same state matrix as [`state_space`]. A real state matrix goes to
+/// nalgebra's real Schur form (Francis double-shift QR), which at the sizes of gear models (≤ 60 states)
+/// is about twice as fast as faer's eigenvalue routine, tuned for large matrices; a complex one
+/// (hysteretic damping) to faer.
+pub fn state_space_eigenvalues(sys: &SecondOrder) -> Result<Vec<C64>> {
+    match state_matrix(sys)? {
+        StateMatrix::Real(a) => {
+            let n = a.nrows();
+            let m = nalgebra::DMatrix::<f64>::from_fn(n, n, |i, j| a[(i, j)]);
+            let schur = nalgebra::linalg::Schur::try_new(m, f64::EPSILON, 1000 * n.max(1))
+                .ok_or_else(|| Error::Numerical("eigensolver (real Schur) did not converge".into()))?;
+            Ok(schur.complex_eigenvalues().iter().map(|c| C64::new(c.re, c.im)).collect())
+        }
+        StateMatrix::Complex(a) => a.eigenvalues().map_err(not_converged),
+    }
 }
 
 /// The dynamic stiffness s²M + sC + K + iK_h at a complex frequency s (s = iω for harmonic motion).

@@ -1,0 +1,172 @@
+#!/usr/bin/env python3
+"""The numpy/scipy peer of benches/compare.rs: the same workloads on the same matrices, timed the same way
+(best of a few runs), one BLAS thread (the caller sets OPENBLAS_NUM_THREADS=1). Prints JSON to stdout.
+Usage: peer.py INPUTS.json GEARLAB_BINARY"""
+import json, os, resource, shutil, subprocess, sys, tempfile, time
+import numpy as np
+import scipy
+import scipy.linalg
+import scipy.optimize
+import scipy.signal
+
+inp = json.load(open(sys.argv[1]))
+gearlab = sys.argv[2]
+out = {"versions": f"numpy {np.__version__}, scipy {scipy.__version__}, Python {sys.version.split()[0]}"}
+
+
+def best(f, reps=2):
+    t = float("inf")
+    r = None
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        r = f()
+        t = min(t, time.perf_counter() - t0)
+    return t, r
+
+
+# 5. gearlab publish of every shipped spec in a scratch copy: wall time and peak memory (getrusage). First,
+# while this process is small: the child's peak RSS counts its pre-exec fork of this interpreter.
+tmp = tempfile.mkdtemp()
+shutil.copytree("specs", os.path.join(tmp, "specs"))
+t0 = time.perf_counter()
+r = subprocess.run([gearlab, "publish", os.path.join(tmp, "specs"), "-q", "--no-fail"], capture_output=True, text=True)
+dt = time.perf_counter() - t0
+rss = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0
+out["publish"] = {"seconds": dt, "max_rss_mb": rss, "ok": r.returncode == 0, "specs": len([f for f in os.listdir("specs") if f.endswith(".yaml")])}
+shutil.rmtree(tmp)
+
+# 1. Campbell: the balanced state matrix of the rotating-frame system at each speed, as gearlab forms it.
+c = inp["campbell"]
+M, C, G, K, Kd, Ko, Kp = (np.array(c[k]) for k in ("M", "C", "G", "K", "Kd", "Komega", "Kpre"))
+rpm = np.array(c["rpm"])
+n = M.shape[0]
+Minv = np.linalg.inv(M)
+
+
+def state(om):
+    k = K + om * Kd - om * om * Ko + om * om * Kp
+    cc = C + om * G
+    mk, mc = Minv @ k, Minv @ cc
+    w0 = max(1.0, np.sqrt(np.abs(np.diag(mk)).max()))
+    a = np.zeros((2 * n, 2 * n))
+    a[:n, n:] = w0 * np.eye(n)
+    a[n:, :n] = -mk / w0
+    a[n:, n:] = -mc
+    return a
+
+
+oms = rpm * 2 * np.pi / 60
+
+
+def eigvals_loop():
+    return [np.sort(ev[ev.imag > 0].imag) / (2 * np.pi) for ev in (np.linalg.eigvals(state(o)) for o in oms)]
+
+
+def eigvals_batched():
+    return np.linalg.eigvals(np.stack([state(o) for o in oms]))
+
+
+def eig_track_loop():
+    # eig with vectors, shapes normalised, mode-type test on the central members, MAC tracking.
+    prev = None
+    tracked = []
+    for o in oms:
+        s, v = np.linalg.eig(state(o))
+        keep = s.imag > 0
+        s, v = s[keep], v[:n, keep]
+        order = np.argsort(s.imag)
+        s, v = s[order], v[:, order]
+        v = v / v[np.abs(v).argmax(axis=0), np.arange(v.shape[1])]
+        central_u = np.abs(v[[2, 5, 8], :]).max(axis=0)
+        central_xy = np.abs(v[[0, 1, 3, 4, 6, 7], :]).max(axis=0)
+        kinds = np.where(central_xy < 1e-6, 0, np.where(central_u < 1e-6, 1, 2))
+        if prev is not None:
+            mac = np.abs(prev.conj().T @ v) ** 2 / np.outer((np.abs(prev) ** 2).sum(0), (np.abs(v) ** 2).sum(0))
+            perm = np.full(mac.shape[0], -1)
+            used = set()
+            for i in np.argsort(-mac.max(axis=1)):
+                for j in np.argsort(-mac[i]):
+                    if j not in used:
+                        perm[i] = j
+                        used.add(j)
+                        break
+            s, v, kinds = s[perm], v[:, perm], kinds[perm]
+        prev = v
+        tracked.append((s, kinds))
+    return tracked
+
+
+out["campbell_eigvals_loop"], ev = best(eigvals_loop)
+out["campbell_eigvals_batched"], _ = best(eigvals_batched)
+out["campbell_eig_track_loop"], _ = best(eig_track_loop, 1)
+mid = ev[len(ev) // 2]
+want = np.array(c["first_frequencies_hz"])
+out["campbell_max_rel_diff_to_gearlab"] = float(np.max(np.abs(mid - want) / np.maximum(np.abs(want), 1.0)))
+
+# 2. Modal: scipy.linalg.eigh(K, M) with vectors, as many times as gearlab.
+m = inp["modal"]
+Km, Mm = np.array(m["K"]), np.array(m["M"])
+out["modal_eigh_loop"], _ = best(lambda: [scipy.linalg.eigh(Km, Mm)[0][1] for _ in range(m["reps"])])
+
+# 3. PCA: the 4×4 cross-spectral matrix (16 CSDs, Hamming, 50 % overlap, constant detrend, density, as
+# gearlab's Welch), a Hermitian eig per frequency, virtual coherence of every component with every channel.
+p = json.load(open(inp["pca"]["file"]))
+fs, x = p["fs"], np.array(p["channels"])
+nper = int(round(fs / inp["pca"]["resolution_hz"]))
+
+
+def pca():
+    ch = x.shape[0]
+    f, _ = scipy.signal.csd(x[0], x[0], fs=fs, window="hamming", nperseg=nper, noverlap=nper // 2)
+    S = np.empty((len(f), ch, ch), dtype=complex)
+    for i in range(ch):
+        for j in range(ch):
+            S[:, i, j] = scipy.signal.csd(x[i], x[j], fs=fs, window="hamming", nperseg=nper, noverlap=nper // 2)[1]
+    w, v = np.linalg.eigh(S)
+    w, v = w[:, ::-1], v[:, :, ::-1]
+    diag = np.real(np.einsum("fii->fi", S))
+    vc = np.abs(v) ** 2 * w[:, None, :] / diag[:, :, None]
+    return w, vc
+
+
+out["pca"], _ = best(pca, 3)
+
+# 4. Pole placement: det(I + H_a(mu) K(mu)) = 0 at each assigned pole, solved by fsolve from the same start.
+pp = inp["pole_placement"]
+Mp, Cp, Kp_ = (np.array(pp[k]) for k in ("M", "C", "K"))
+res = []
+for case in pp["cases"]:
+    idx = case["inputs"]
+    poles = [complex(a, b) for a, b in case["poles"]]
+    mm = len(idx)
+
+    def ha(mu):
+        d = mu * mu * Mp + mu * Cp + Kp_
+        rhs = np.zeros((Mp.shape[0], mm), dtype=complex)
+        rhs[idx, range(mm)] = 1
+        return np.linalg.solve(d, rhs)[idx, :]
+
+    def solve():
+        H = [ha(mu) for mu in poles]  # as gearlab: the receptances once, then the iteration
+
+        def eqs(z):
+            g, f = z[:mm], z[mm:]
+            r = []
+            for h, mu in zip(H, poles):
+                d = np.linalg.det(np.eye(mm) + h @ np.diag(g + mu * f))
+                r += [d.real, d.imag]
+            return r
+
+        z0 = np.array(case["start"][0] + case["start"][1], dtype=float)
+        return scipy.optimize.fsolve(eqs, z0, xtol=1e-13, full_output=True)
+
+    t, (z, info, ier, msg) = best(solve, 20)
+    got = case.get("gearlab_gains")
+    diff = None
+    if got is not None:
+        g = np.array(got[0] + got[1])
+        diff = float(np.max(np.abs(z - g) / np.maximum(np.abs(g), 1e-12)))
+    res.append({"name": case["name"], "seconds": t, "converged": bool(ier == 1), "evaluations": int(info["nfev"]), "max_rel_diff_to_gearlab": diff})
+out["pole_placement"] = res
+
+print(json.dumps(out))

@@ -1,0 +1,369 @@
+//! `cargo bench --bench compare`: gearlab's heavy paths beside the same work in numpy/scipy, in one run.
+//!
+//! Workloads (issue #7): 1. Campbell sweep of the Lin & Parker gear with N = 6 (27 DOF, state size 54) over
+//! 10,000 speeds, eigenvalues only and with eigenvectors + mode-type classification + tracking;
+//! 2. 10,000 undamped symmetric modal solves of the same gear; 3. PCA of 4 × 96,000 samples at 1 Hz
+//! resolution; 4. receptance pole placement with 2 and 4 actuators on the test rig; 5. `gearlab publish`
+//! of every shipped spec: wall time and peak memory.
+//!
+//! gearlab runs on one thread first (rayon and faer pinned to one), then on all cores for workload 1. The
+//! peer, `bench/peer.py`, gets the same matrices through `target/bench/inputs.json` and runs with
+//! OPENBLAS_NUM_THREADS=1 (two BLAS threads on two cores make numpy's small eigensolves far slower, which
+//! would flatter gearlab). The table goes to stdout and `bench/RESULTS.md`. Nothing here is asserted.
+
+use gearlab::model::control::{self, ControlLoop, Gains};
+use gearlab::model::{self, modes, BodyId, Dir, Frame, GearModel};
+use gearlab::numerics::{self, spectral::Welch, C64};
+use serde_json::{json, Value};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
+
+const SPEEDS: usize = 10_000;
+const MODAL_REPS: usize = 10_000;
+
+fn time<T>(reps: usize, mut f: impl FnMut() -> T) -> (f64, T) {
+    // Best of `reps` runs (the first also warms caches).
+    let mut best = f64::INFINITY;
+    let mut out = None;
+    for _ in 0..reps {
+        let t = Instant::now();
+        let r = f();
+        best = best.min(t.elapsed().as_secs_f64());
+        out = Some(r);
+    }
+    (best, out.expect("reps ≥ 1"))
+}
+
+fn mat_json(m: &faer::Mat<f64>) -> Value {
+    json!((0..m.nrows()).map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect::<Vec<_>>()).collect::<Vec<_>>())
+}
+
+fn six_planets() -> GearModel {
+    let mut g =
+        gearlab::plan(Path::new("specs/lin-parker-1999.yaml")).expect("shipped spec").gear().expect("a gear").clone();
+    g.set("gear.planets", 6.0).expect("settable");
+    model::build(&g)
+}
+
+fn speeds() -> Vec<f64> {
+    (0..SPEEDS).map(|i| 10_000.0 * i as f64 / (SPEEDS - 1) as f64).collect()
+}
+
+fn campbell_eigenvalues(m: &GearModel, rpm: &[f64]) -> Vec<Vec<f64>> {
+    use rayon::prelude::*;
+    rpm.par_iter()
+        .map(|&r| {
+            let sys = m.system(Frame::Rotating, r * std::f64::consts::TAU / 60.0, true);
+            let mut f: Vec<f64> = model::cyclic::eigenvalues(m, &sys)
+                .expect("converges")
+                .iter()
+                .filter(|s| s.im > 0.0)
+                .map(|s| s.im / std::f64::consts::TAU)
+                .collect();
+            f.sort_by(f64::total_cmp);
+            f
+        })
+        .collect()
+}
+
+fn campbell_tracked(m: &GearModel, rpm: &[f64]) -> usize {
+    let step = rpm[1] - rpm[0];
+    modes::sweep(m, Frame::Rotating, rpm, true, step * 1.0001, &|| {}).expect("converges").len()
+}
+
+/// Peak single-core double-precision GFLOP/s of a 384×384 matrix product (faer, one thread): the scale for
+/// the dense-eigensolver floor.
+fn peak_gflops() -> f64 {
+    let n = 384;
+    let a = faer::Mat::<f64>::from_fn(n, n, |i, j| ((i * 7 + j * 3) % 11) as f64 - 5.0);
+    let b = a.transpose().to_owned();
+    let (t, c) = time(5, || &a * &b);
+    std::hint::black_box(c);
+    2.0 * (n * n * n) as f64 / t / 1e9
+}
+
+struct Row {
+    workload: String,
+    gearlab_s: f64,
+    peer_s: Option<f64>,
+    peer_name: String,
+    note: String,
+}
+
+fn main() {
+    let quick = std::env::args().any(|a| a == "--quick");
+    let (speeds_n, modal_n) = if quick { (1000, 1000) } else { (SPEEDS, MODAL_REPS) };
+    let out = PathBuf::from("target/bench");
+    std::fs::create_dir_all(&out).expect("target/bench");
+    let cores = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
+    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().expect("pool");
+    faer::set_global_parallelism(faer::Par::Seq);
+    let mut rows: Vec<Row> = Vec::new();
+    let m6 = six_planets();
+    let rpm: Vec<f64> = speeds().into_iter().step_by(SPEEDS / speeds_n).take(speeds_n).collect();
+    let gflops = peak_gflops();
+    let n_state = 2 * m6.n();
+    let floor_vals = 10.0 * (n_state as f64).powi(3) / (gflops * 1e9);
+    let floor_vecs = 25.0 * (n_state as f64).powi(3) / (gflops * 1e9);
+
+    // 1. Campbell.
+    eprintln!("1. Campbell, N = 6, {speeds_n} speeds");
+    let (t1, vals) = one.install(|| time(2, || campbell_eigenvalues(&m6, &rpm)));
+    let (t1p, _) = time(2, || campbell_eigenvalues(&m6, &rpm));
+    let (t1v, n_tracked) = one.install(|| time(1, || campbell_tracked(&m6, &rpm)));
+    let (t1vp, _) = time(1, || campbell_tracked(&m6, &rpm));
+    assert_eq!(n_tracked, rpm.len());
+    // Exactness of the eigenvalues-only path against the full eigen-decomposition (to 1e-9 relative).
+    let mut worst = 0.0f64;
+    for (k, &r) in rpm.iter().enumerate().step_by((rpm.len() / 50).max(1)) {
+        let sys = m6.system(Frame::Rotating, r * std::f64::consts::TAU / 60.0, true);
+        let mut full: Vec<f64> = numerics::state_space(&sys)
+            .expect("converges")
+            .iter()
+            .filter(|p| p.s.im > 0.0)
+            .map(|p| p.s.im / std::f64::consts::TAU)
+            .collect();
+        full.sort_by(f64::total_cmp);
+        // Above 1 Hz: the rigid-body double zero splits by rounding (±1e-4 Hz) in either method.
+        let (a, b): (Vec<f64>, Vec<f64>) =
+            (full.into_iter().filter(|f| *f > 1.0).collect(), vals[k].iter().copied().filter(|f| *f > 1.0).collect());
+        assert_eq!(a.len(), b.len());
+        for (a, b) in a.iter().zip(&b) {
+            worst = worst.max((a - b).abs() / a);
+        }
+    }
+
+    // 2. Modal.
+    eprintln!("2. modal, N = 6, {modal_n} symmetric solves");
+    let sys0 = m6.system(Frame::Fixed, 0.0, true);
+    let (t2, _) = one.install(|| {
+        time(2, || (0..modal_n).map(|_| numerics::sym_definite(&sys0.k, &sys0.m).expect("SPD").omega2[1]).sum::<f64>())
+    });
+
+    // 3. PCA.
+    eprintln!("3. PCA, 4 × 96000");
+    let fs = 1600.0;
+    let samples = 96_000;
+    let channels: Vec<Vec<f64>> = (0..4)
+        .map(|c| {
+            (0..samples)
+                .map(|i| {
+                    let t = i as f64 / fs;
+                    (std::f64::consts::TAU * 317.5 * t).sin() * (1.0 + c as f64 * 0.3)
+                        + 0.3 * (std::f64::consts::TAU * 85.0 * t + c as f64).sin()
+                        + 0.05 * (((i * 7919 + c * 104729) % 1000) as f64 / 500.0 - 1.0)
+                })
+                .collect()
+        })
+        .collect();
+    std::fs::write(out.join("pca.json"), json!({"fs": fs, "channels": channels}).to_string()).expect("write");
+    let refs: Vec<&[f64]> = channels.iter().map(|c| c.as_slice()).collect();
+    let w = Welch::for_resolution(fs, 1.0);
+    let (t3, pca) = one.install(|| time(3, || gearlab::analysis::pca::pca(&w, &refs).expect("pca")));
+    std::hint::black_box(&pca);
+
+    // 4. Pole placement on the test rig, fixed frame: sun (2 actuators) and carrier + sun (4).
+    eprintln!("4. pole placement");
+    let rig = gearlab::plan(Path::new("specs/pole-placement-carrier-sun.yaml")).expect("shipped spec");
+    let rig_model = model::build(rig.gear().expect("a gear"));
+    let rig_sys = rig_model.system(Frame::Fixed, 0.0, true);
+    let idx = |b, d| rig_model.index(b, d).expect("dof");
+    let cases = [
+        (
+            "2 actuators (sun x, y)",
+            vec![idx(BodyId::Sun, Dir::X), idx(BodyId::Sun, Dir::Y)],
+            vec![C64::new(-7.0, 265.0), C64::new(-15.661, 800.0)],
+            Gains { stiffness: vec![2.0e5, -6.0e5], damping: vec![25.0, 7.0] },
+        ),
+        (
+            "4 actuators (carrier, sun x, y)",
+            vec![
+                idx(BodyId::Carrier, Dir::X),
+                idx(BodyId::Carrier, Dir::Y),
+                idx(BodyId::Sun, Dir::X),
+                idx(BodyId::Sun, Dir::Y),
+            ],
+            vec![
+                C64::new(-2.9588, 278.11),
+                C64::new(-23.326, 705.97),
+                C64::new(-27.170, 762.17),
+                C64::new(-34.651, 1081.7),
+            ],
+            Gains { stiffness: vec![1.0e5, 1.0e5, 1.0e4, 2.5e5], damping: vec![40.0, 40.0, 60.0, 80.0] },
+        ),
+    ];
+    let mut pp_inputs = Vec::new();
+    let mut pp_times = Vec::new();
+    for (name, inputs, poles, start) in &cases {
+        let lp = ControlLoop {
+            inputs: inputs.clone(),
+            j: vec![vec![0.0; inputs.len()]; inputs.len()],
+            omega: 0.0,
+            displacement: true,
+            velocity: true,
+        };
+        let (t, sol) = one.install(|| {
+            time(20, || control::solve(&rig_sys, &lp, poles, std::slice::from_ref(start), 1e-9).expect("solves"))
+        });
+        let g = sol.0.first().map(|s| s.gains.clone());
+        pp_times.push((name.to_string(), t, g.clone()));
+        pp_inputs.push(json!({"name": name, "inputs": inputs, "poles": poles.iter().map(|p| [p.re, p.im]).collect::<Vec<_>>(), "start": [start.stiffness, start.damping], "gearlab_gains": g.map(|g| [g.stiffness, g.damping])}));
+    }
+
+    // Inputs for the peer.
+    let inputs = json!({
+        "campbell": {"M": mat_json(&m6.m), "C": mat_json(&m6.c), "G": mat_json(&m6.g), "K": mat_json(&m6.k), "Kd": mat_json(&m6.kd), "Komega": mat_json(&m6.k_omega), "Kpre": mat_json(&m6.k_preload), "rpm": rpm, "first_frequencies_hz": vals[rpm.len() / 2]},
+        "modal": {"M": mat_json(&sys0.m), "K": mat_json(&sys0.k), "reps": modal_n},
+        "pca": {"file": out.join("pca.json"), "resolution_hz": 1.0},
+        "pole_placement": {"M": mat_json(&rig_sys.m), "C": mat_json(&rig_sys.c), "K": mat_json(&rig_sys.k), "cases": pp_inputs},
+    });
+    std::fs::write(out.join("inputs.json"), inputs.to_string()).expect("write inputs");
+
+    // 5. publish, in a copy of specs/ (so reports/ is untouched), with wall time and peak memory measured
+    // by the peer script's helper (getrusage of the child).
+    eprintln!("peer: bench/peer.py (numpy/scipy, OPENBLAS_NUM_THREADS=1)");
+    let bin = std::env::var("GEARLAB_BIN").unwrap_or_else(|_| "target/release/gearlab".into());
+    let peer = Command::new("python3")
+        .args(["bench/peer.py", out.join("inputs.json").to_str().expect("utf-8"), &bin])
+        .env("OPENBLAS_NUM_THREADS", "1")
+        .env("OMP_NUM_THREADS", "1")
+        .env("MKL_NUM_THREADS", "1")
+        .output();
+    let peer: Value = match peer {
+        Ok(o) if o.status.success() => serde_json::from_slice(&o.stdout).unwrap_or(Value::Null),
+        Ok(o) => {
+            eprintln!("peer failed: {}", String::from_utf8_lossy(&o.stderr));
+            Value::Null
+        }
+        Err(e) => {
+            eprintln!("peer not run: {e}");
+            Value::Null
+        }
+    };
+    let p = |k: &str| peer.get(k).and_then(|v| v.as_f64());
+    let per = |t: f64, n: usize| format!("{:.1} µs/point", 1e6 * t / n as f64);
+    rows.push(Row {
+        workload: format!("1a. Campbell N=6, {speeds_n} speeds, eigenvalues, 1 core"),
+        gearlab_s: t1,
+        peer_s: p("campbell_eigvals_loop"),
+        peer_name: "numpy.linalg.eigvals, loop".into(),
+        note: format!(
+            "{}; dense floor {:.1} µs; max rel. diff to full eig {:.1e}; numpy batched {}",
+            per(t1, rpm.len()),
+            1e6 * floor_vals,
+            worst,
+            p("campbell_eigvals_batched").map(|x| format!("{x:.3} s")).unwrap_or("—".into())
+        ),
+    });
+    rows.push(Row {
+        workload: format!("1a'. same, {cores} cores (rayon over speeds)"),
+        gearlab_s: t1p,
+        peer_s: p("campbell_eigvals_loop"),
+        peer_name: "numpy.linalg.eigvals, loop".into(),
+        note: format!("{}; {:.2}× the 1-core time", per(t1p, rpm.len()), t1 / t1p),
+    });
+    rows.push(Row {
+        workload: "1b. Campbell, eigenvectors + types + tracking, 1 core".into(),
+        gearlab_s: t1v,
+        peer_s: p("campbell_eig_track_loop"),
+        peer_name: "numpy.linalg.eig + MAC tracking, loop".into(),
+        note: format!("{}; dense floor {:.1} µs (vectors); target 20 µs", per(t1v, rpm.len()), 1e6 * floor_vecs),
+    });
+    rows.push(Row {
+        workload: format!("1b'. same, {cores} cores"),
+        gearlab_s: t1vp,
+        peer_s: p("campbell_eig_track_loop"),
+        peer_name: "numpy.linalg.eig + MAC tracking, loop".into(),
+        note: format!("{}; {:.2}× the 1-core time", per(t1vp, rpm.len()), t1v / t1vp),
+    });
+    rows.push(Row {
+        workload: format!("2. modal N=6, {modal_n} × eigh(K, M), 1 core"),
+        gearlab_s: t2,
+        peer_s: p("modal_eigh_loop"),
+        peer_name: "scipy.linalg.eigh(K, M), loop".into(),
+        note: per(t2, modal_n).replace("point", "solve"),
+    });
+    rows.push(Row {
+        workload: "3. PCA 4 × 96000, 1 Hz: CSD + eig + virtual coherence, 1 core".into(),
+        gearlab_s: t3,
+        peer_s: p("pca"),
+        peer_name: "scipy.signal.csd ×16 + numpy.linalg.eigh".into(),
+        note: format!("{} frequencies", pca.eigenvalues.len()),
+    });
+    for (k, (name, t, g)) in pp_times.iter().enumerate() {
+        let agree = peer
+            .get("pole_placement")
+            .and_then(|v| v.get(k))
+            .and_then(|v| v.get("max_rel_diff_to_gearlab"))
+            .and_then(|v| v.as_f64());
+        rows.push(Row {
+            workload: format!("4. pole placement, {name}, 1 core"),
+            gearlab_s: *t,
+            peer_s: peer
+                .get("pole_placement")
+                .and_then(|v| v.get(k))
+                .and_then(|v| v.get("seconds"))
+                .and_then(|v| v.as_f64()),
+            peer_name: "scipy.optimize.fsolve, same equations and start".into(),
+            note: format!(
+                "Levenberg–Marquardt + Newton polish; gains {}; peer's gains differ by {}",
+                if g.is_some() { "found" } else { "NOT found" },
+                agree.map(|a| format!("{a:.1e} rel.")).unwrap_or("—".into())
+            ),
+        });
+    }
+    let publish = peer.get("publish");
+    if let Some(pb) = publish {
+        rows.push(Row {
+            workload: format!("5. gearlab publish, every shipped spec ({} specs), {cores} cores", pb["specs"]),
+            gearlab_s: pb["seconds"].as_f64().unwrap_or(0.0),
+            peer_s: None,
+            peer_name: "—".into(),
+            note: format!("peak memory {:.0} MB; targets < 5 s, < 200 MB", pb["max_rss_mb"].as_f64().unwrap_or(0.0)),
+        });
+    }
+
+    // The table.
+    let cpu = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|c| {
+            c.lines()
+                .find(|l| l.starts_with("model name"))
+                .map(|l| l.split(':').nth(1).unwrap_or("").trim().to_string())
+        })
+        .unwrap_or_else(|| "unknown CPU".into());
+    let mut md = String::new();
+    md.push_str("# Benchmarks: gearlab beside numpy/scipy\n\n");
+    md.push_str(&format!(
+        "Written by `cargo bench --bench compare` (or `bench/compare.sh`){}.\n\n",
+        if quick { " with --quick (1/10 sizes)" } else { "" }
+    ));
+    md.push_str(&format!(
+        "- machine: {cpu}, {cores} cores; single-core matmul peak measured {gflops:.1} GFLOP/s (faer, 384×384)\n"
+    ));
+    md.push_str(&format!(
+        "- peer: {} (OPENBLAS_NUM_THREADS=1)\n",
+        peer.get("versions").and_then(|v| v.as_str()).unwrap_or("not run")
+    ));
+    md.push_str(&format!("- dense floor for one 54×54 eig at that peak: {:.1} µs eigenvalues (10n³ flops), {:.1} µs with vectors (25n³)\n\n", 1e6 * floor_vals, 1e6 * floor_vecs));
+    md.push_str("| workload | gearlab (s) | peer (s) | peer / gearlab | peer | notes |\n| --- | ---: | ---: | ---: | --- | --- |\n");
+    for r in &rows {
+        let ratio = r.peer_s.map(|p| format!("{:.1}×", p / r.gearlab_s)).unwrap_or("—".into());
+        md.push_str(&format!(
+            "| {} | {:.4} | {} | {} | {} | {} |\n",
+            r.workload,
+            r.gearlab_s,
+            r.peer_s.map(|p| format!("{p:.4}")).unwrap_or("—".into()),
+            ratio,
+            r.peer_name,
+            r.note
+        ));
+    }
+    println!("{md}");
+    if !quick {
+        let notes = std::fs::read_to_string("bench/NOTES.md").unwrap_or_default();
+        std::fs::write("bench/RESULTS.md", format!("{md}\n{notes}")).expect("write bench/RESULTS.md");
+        eprintln!("wrote bench/RESULTS.md");
+    }
+}
