@@ -95,7 +95,18 @@ impl Analysis for Spec {
         let speeds = self.speeds_rpm.value.values();
         let per_speed: Vec<Vec<Mode>> = speeds.iter().map(|&s| modes_at(&m, s, coriolis)).collect::<Result<_>>()?;
         let all_poles = |rpm: f64| -> Result<Vec<num_complex::Complex<f64>>> {
-            let mut p: Vec<_> = crate::model::cyclic::eigenvalues(&m, &m.system(Frame::Rotating, rad_s(rpm), coriolis))?;
+            let mut p: Vec<_> = crate::model::cyclic::eigenvalues_at(&m, Frame::Rotating, rad_s(rpm), coriolis)?;
+            // Parts below 1e-11 of the largest pole are rounding (the rigid-body double zero splits by
+            // ~√ε·|A| in any method): written as 0 so reports do not carry noise.
+            let scale = p.iter().fold(1.0f64, |a, s| a.max(s.norm()));
+            for s in p.iter_mut() {
+                if s.re.abs() < 1e-11 * scale {
+                    s.re = 0.0;
+                }
+                if s.im.abs() < 1e-11 * scale {
+                    s.im = 0.0;
+                }
+            }
             p.sort_by(|a, b| a.im.total_cmp(&b.im).then(a.re.total_cmp(&b.re)));
             Ok(p)
         };

@@ -376,6 +376,28 @@ mod tests {
     }
 
     #[test]
+    fn a_campbell_sweep_labels_its_branches_the_same_with_and_without_the_blocks() {
+        let fast = build(&gear(4, false));
+        let mut dense = fast.clone();
+        dense.cyclic = None;
+        let speeds: Vec<f64> = (0..=20).map(|i| 500.0 * i as f64).collect();
+        let a = crate::model::modes::sweep(&fast, Frame::Rotating, &speeds, true, 100.0, &|| {}).unwrap();
+        let b = crate::model::modes::sweep(&dense, Frame::Rotating, &speeds, true, 100.0, &|| {}).unwrap();
+        for (k, (x, y)) in a.iter().zip(&b).enumerate() {
+            for (j, (p, q)) in x.iter().zip(y).enumerate() {
+                let tol = 1e-8 * p.frequency_hz.max(1.0);
+                assert!(
+                    (p.frequency_hz - q.frequency_hz).abs() <= tol,
+                    "{} rpm branch {j}: {} vs {}",
+                    speeds[k],
+                    p.frequency_hz,
+                    q.frequency_hz
+                );
+            }
+        }
+    }
+
+    #[test]
     fn unequal_spacing_is_not_cyclic_and_a_broken_symmetry_falls_back() {
         let mut g = gear(3, false);
         g.planets = crate::model::Planets::Angles(vec![0.0, 100.0, 240.0]);

@@ -144,6 +144,38 @@ pub fn solve(model: &GearModel, sys: &SecondOrder, rel_tol: f64) -> Result<(Vec<
     Ok((modes, solver))
 }
 
+/// Branches that start together (a repeated frequency at the first speed, whose eigenvectors are any basis
+/// of the eigenspace) are ordered by their frequency where they first separate, so the labelling of a split
+/// pair does not depend on rounding.
+fn canonical_order(tracked: &mut [Vec<Mode>]) {
+    let Some(first) = tracked.first() else { return };
+    let mut groups = Vec::new();
+    let mut i = 0;
+    while i < first.len() {
+        let m = first[i].multiplicity.max(1);
+        if m > 1 && i + m <= first.len() {
+            groups.push(i..i + m);
+        }
+        i += m;
+    }
+    for g in groups {
+        let Some(k) = (1..tracked.len()).find(|&k| {
+            let f: Vec<f64> = g.clone().map(|b| tracked[k][b].frequency_hz).collect();
+            f.iter().any(|x| (x - f[0]).abs() > 1e-9 * f[0].abs().max(1.0))
+        }) else {
+            continue;
+        };
+        let mut order: Vec<usize> = g.clone().collect();
+        order.sort_by(|&a, &b| tracked[k][a].frequency_hz.total_cmp(&tracked[k][b].frequency_hz).then(a.cmp(&b)));
+        for row in tracked.iter_mut() {
+            let picked: Vec<Mode> = order.iter().map(|&b| row[b].clone()).collect();
+            for (slot, m) in g.clone().zip(picked) {
+                row[slot] = m;
+            }
+        }
+    }
+}
+
 /// [`solve`] for `model.system(frame, omega, coriolis)`; a state-space problem of a cyclic gear is solved
 /// block by block from the stored blocks, without forming and transforming the full system (the path of
 /// Campbell sweeps).
@@ -328,5 +360,6 @@ pub fn sweep(
         };
         tracked.push(next);
     }
+    canonical_order(&mut tracked);
     Ok(at.into_iter().map(|i| tracked[i].clone()).collect())
 }
