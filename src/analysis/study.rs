@@ -518,6 +518,19 @@ impl Analysis for Spec {
 /// A mode tracked across cases: grid combination, type and order within the type (1-based).
 type ModeKey = (usize, ModeType, usize);
 
+/// Ascending (type, frequency) pairs with each one's order within its type (1-based): the tracking key.
+fn by_type_order(modes: &[(ModeType, f64)]) -> Vec<(ModeType, usize, f64)> {
+    let mut order: BTreeMap<ModeType, usize> = BTreeMap::new();
+    modes
+        .iter()
+        .map(|&(kind, f)| {
+            let o = order.entry(kind).or_insert(0);
+            *o += 1;
+            (kind, *o, f)
+        })
+        .collect()
+}
+
 fn mode_label(kind: ModeType, order: usize) -> String {
     format!("{} {order}", kind.name())
 }
@@ -628,11 +641,8 @@ impl Spec {
         let mut by_key: BTreeMap<ModeKey, Vec<(usize, f64)>> = BTreeMap::new();
         for (ci, c) in cases.iter().enumerate() {
             let g = (c.0 / design.samples) as usize;
-            let mut order: BTreeMap<ModeType, usize> = BTreeMap::new();
-            for &(kind, f) in &c.2 {
-                let o = order.entry(kind).or_insert(0);
-                *o += 1;
-                by_key.entry((g, kind, *o)).or_default().push((ci, f));
+            for (kind, o, f) in by_type_order(&c.2) {
+                by_key.entry((g, kind, o)).or_default().push((ci, f));
             }
         }
         // Nominal frequencies: the spec's gear with each grid combination applied.
@@ -644,11 +654,8 @@ impl Spec {
                     ng.set(p, v).map_err(Error::Numerical)?;
                 }
             }
-            let mut order: BTreeMap<ModeType, usize> = BTreeMap::new();
-            for (kind, f) in inner.modes(&ng)? {
-                let o = order.entry(kind).or_insert(0);
-                *o += 1;
-                nominal.insert((g, kind, *o), f);
+            for (kind, o, f) in by_type_order(&inner.modes(&ng)?) {
+                nominal.insert((g, kind, o), f);
             }
         }
         let mut stats: Vec<ModeStats> = by_key
@@ -1131,12 +1138,9 @@ fn histogram(s: &ModeStats) -> Plot {
 fn samples_csv(d: &Design, cases: &[CaseResult]) -> Block {
     let mut keys: Vec<(ModeType, usize)> = Vec::new();
     for c in cases {
-        let mut order: BTreeMap<ModeType, usize> = BTreeMap::new();
-        for &(k, _) in &c.2 {
-            let o = order.entry(k).or_insert(0);
-            *o += 1;
-            if !keys.contains(&(k, *o)) {
-                keys.push((k, *o));
+        for (k, o, _) in by_type_order(&c.2) {
+            if !keys.contains(&(k, o)) {
+                keys.push((k, o));
             }
         }
     }
@@ -1155,13 +1159,7 @@ fn samples_csv(d: &Design, cases: &[CaseResult]) -> Block {
         for v in &c.1 {
             out.push_str(&format!(",{v}"));
         }
-        let mut order: BTreeMap<ModeType, usize> = BTreeMap::new();
-        let mut row: BTreeMap<(ModeType, usize), f64> = BTreeMap::new();
-        for &(k, f) in &c.2 {
-            let o = order.entry(k).or_insert(0);
-            *o += 1;
-            row.insert((k, *o), f);
-        }
+        let row: BTreeMap<(ModeType, usize), f64> = by_type_order(&c.2).into_iter().map(|(k, o, f)| ((k, o), f)).collect();
         for key in &keys {
             out.push(',');
             if let Some(f) = row.get(key) {
