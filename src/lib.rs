@@ -46,18 +46,25 @@ pub fn execute(plan: &spec::Plan) -> report::Report {
     execute_with(plan, None)
 }
 
+/// What an analysis of a plan runs with.
+fn run_ctx<'a>(plan: &'a spec::Plan, a: &'a spec::PlannedAnalysis) -> RunCtx<'a> {
+    RunCtx { plant: &plan.plant, recordings: &plan.recordings, spec_path: &plan.source.path, over: a.over.as_ref() }
+}
+
+/// Renders a report and writes it atomically into `out`.
+fn write_report(report: report::Report, out: PathBuf) -> Result<RunSummary> {
+    let rendered = report::render(&report)?;
+    report::write(&rendered, &out)?;
+    Ok(RunSummary::new(out, report))
+}
+
 /// [`execute`], with the merged partial results of sharded analyses (by analysis id, in shard order).
 fn execute_with(plan: &spec::Plan, parts: Option<&BTreeMap<String, Vec<Value>>>) -> report::Report {
     let analyses = plan
         .analyses
         .iter()
         .map(|a| {
-            let ctx = RunCtx {
-                plant: &plan.plant,
-                recordings: &plan.recordings,
-                spec_path: &plan.source.path,
-                over: a.over.as_ref(),
-            };
+            let ctx = run_ctx(plan, a);
             let t = std::time::Instant::now();
             let result = match parts.and_then(|p| p.get(&a.id)) {
                 Some(p) => a.analysis.run_merged(&ctx, p),
@@ -130,9 +137,7 @@ pub fn run(spec_path: &Path, out: Option<&Path>) -> Result<RunSummary> {
     let plan = plan(spec_path)?;
     let report = execute(&plan);
     let out = out.map(Path::to_path_buf).unwrap_or_else(|| default_out(spec_path));
-    let rendered = report::render(&report)?;
-    report::write(&rendered, &out)?;
-    Ok(RunSummary::new(out, report))
+    write_report(report, out)
 }
 
 /// The shipped specs in a folder, sorted by name.
@@ -182,12 +187,7 @@ pub fn run_shard(spec_path: &Path, k: u64, n: u64, out_dir: Option<&Path>) -> Re
     let plan = plan(spec_path)?;
     let mut analyses = BTreeMap::new();
     for a in &plan.analyses {
-        let ctx = RunCtx {
-            plant: &plan.plant,
-            recordings: &plan.recordings,
-            spec_path: &plan.source.path,
-            over: a.over.as_ref(),
-        };
+        let ctx = run_ctx(&plan, a);
         if a.analysis.shards() {
             let part =
                 a.analysis.run_part(&ctx, k, n).map_err(|e| Error::Numerical(format!("analysis `{}`: {e}", a.id)))?;
@@ -305,9 +305,7 @@ pub fn merge(out: &Path, part_files: &[PathBuf]) -> Result<RunSummary> {
         }
     }
     let report = execute_with(&plan, Some(&merged));
-    let rendered = report::render(&report)?;
-    report::write(&rendered, out)?;
-    Ok(RunSummary::new(out.to_path_buf(), report))
+    write_report(report, out.to_path_buf())
 }
 
 /// Writes the gallery `index.html` of published reports into the folder that holds them (the parent of
