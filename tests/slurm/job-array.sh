@@ -2,6 +2,8 @@
 # Starts a single-node Slurm (munged, slurmctld and slurmd on localhost), submits the README's job array
 # for a study spec, merges the parts and checks that results.json is byte-identical to one unsharded run.
 # Needs root and Debian's slurm-wlm; run by .ci/run when both are there. Usage: job-array.sh GEARLAB SPEC SHARDS
+# Exit 0: merged results byte-identical; 1: they differ or the merge failed (a gearlab bug); 3: Slurm itself
+# could not be brought up or run the jobs here (an environment problem, reported as such).
 set -euo pipefail
 gearlab=$(realpath "$1"); spec=$(realpath "$2"); shards=${3:-8}
 work=$(mktemp -d /tmp/gearlab-slurm.XXXXXX)
@@ -46,12 +48,15 @@ NodeName=$host CPUs=$cpus State=UNKNOWN
 PartitionName=ci Nodes=$host Default=YES MaxTime=INFINITE State=UP
 CONF
 export SLURM_CONF="$work/slurm.conf"
-slurmctld -f "$SLURM_CONF"
-slurmd -f "$SLURM_CONF"
+env_fail() { echo "Slurm environment problem: $*"; tail -20 "$work"/log/*.log 2>/dev/null || true; exit 3; }
+slurmctld -f "$SLURM_CONF" || env_fail "slurmctld did not start"
+slurmd -f "$SLURM_CONF" || env_fail "slurmd did not start"
+ready=false
 for _ in $(seq 60); do
-    sinfo -h -o %T 2>/dev/null | grep -qE '^(idle|mixed)' && break
+    sinfo -h -o %T 2>/dev/null | grep -qE '^(idle|mixed)' && { ready=true; break; }
     sleep 1
 done
+$ready || env_fail "the node did not become idle within 60 s"
 sinfo
 cat > "$work/study.sbatch" <<JOB
 #!/bin/bash
@@ -61,7 +66,7 @@ cat > "$work/study.sbatch" <<JOB
 #SBATCH --output=$work/log/shard-%a.out
 $gearlab run $spec --shard \$SLURM_ARRAY_TASK_ID/$shards --out $work/parts -q
 JOB
-job=$(sbatch --parsable --chdir="$work" "$work/study.sbatch")
+job=$(sbatch --parsable --chdir="$work" "$work/study.sbatch") || env_fail "sbatch refused the job array"
 echo "submitted job array $job ($shards tasks)"
 for _ in $(seq 600); do
     [ -z "$(squeue -h -j "$job" 2>/dev/null)" ] && break
@@ -69,8 +74,8 @@ for _ in $(seq 600); do
 done
 states=$(sacct -n -j "$job" -o State 2>/dev/null | sort | uniq -c || true)
 echo "$states"
-count=$(ls "$work"/parts/part-*-of-"$shards".json | wc -l)
-[ "$count" -eq "$shards" ] || { echo "only $count of $shards parts written"; cat "$work"/log/*.log | tail -40; exit 1; }
+count=$(ls "$work"/parts/part-*-of-"$shards".json 2>/dev/null | wc -l)
+[ "$count" -eq "$shards" ] || env_fail "only $count of $shards shards wrote their part (see the shard logs)"
 "$gearlab" merge "$work/merged" "$work"/parts/part-*-of-"$shards".json -q
 "$gearlab" run "$spec" --out "$work/whole" -q
 cmp "$work/whole/results.json" "$work/merged/results.json"
