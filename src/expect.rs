@@ -251,42 +251,33 @@ pub struct Check {
     pub worst_rel: f64,
 }
 
+/// `[i]` or `[a..b]` of a list; `what` says what the list is, for errors ("`x` has 3 elements").
+fn slice<'a>(list: &[&'a Value], s: &Step, what: &str) -> Result<Vec<&'a Value>, String> {
+    match *s {
+        Step::Index(i) => list.get(i).map(|v| vec![*v]).ok_or_else(|| format!("{what}, no [{i}]")),
+        Step::Range(lo, hi) if hi <= list.len() => Ok(list[lo..hi].to_vec()),
+        Step::Range(_, hi) => Err(format!("{what}, not {hi}")),
+        _ => Ok(list.to_vec()),
+    }
+}
+
 fn select<'a>(v: &'a Value, steps: &[Step]) -> Result<(Vec<&'a Value>, bool), String> {
     let mut cur = vec![v];
     let mut many = false;
     let mut at = String::new();
     for s in steps {
-        let mut next = Vec::new();
         // An index or a range applies to each selected list, or, after a selection of several values that
         // are not lists (e.g. `modes[type=rotational].frequency_hz[0..3]`), to that selection.
-        if let Step::Index(_) | Step::Range(..) = s {
-            if many && !cur.iter().all(|c| c.is_array()) {
-                let all: Vec<&Value> = cur.clone();
-                let pick = |i: usize| {
-                    all.get(i).copied().ok_or_else(|| format!("`{at}` selects {} values, no [{i}]", all.len()))
-                };
-                match s {
-                    Step::Index(i) => {
-                        cur = vec![pick(*i)?];
-                        many = false;
-                    }
-                    Step::Range(lo, hi) => {
-                        if *hi > all.len() {
-                            return Err(format!("`{at}` selects {} values, not {hi}", all.len()));
-                        }
-                        cur = all[*lo..*hi].to_vec();
-                    }
-                    _ => unreachable!(),
-                }
-                at = match s {
-                    Step::Index(i) => format!("{at}[{i}]"),
-                    Step::Range(a, b) => format!("{at}[{a}..{b}]"),
-                    _ => at,
-                };
-                continue;
+        let on_selection = matches!(s, Step::Index(_) | Step::Range(..)) && many && !cur.iter().all(|c| c.is_array());
+        let mut next = Vec::new();
+        if on_selection {
+            next = slice(&cur, s, &format!("`{at}` selects {} values", cur.len()))?;
+            if let Step::Index(_) = s {
+                many = false;
             }
         }
-        for c in cur {
+        let each = if on_selection { Vec::new() } else { cur };
+        for c in each {
             match s {
                 Step::Field(f) => next.push(c.get(f).ok_or_else(|| {
                     let keys =
@@ -297,16 +288,9 @@ fn select<'a>(v: &'a Value, steps: &[Step]) -> Result<(Vec<&'a Value>, bool), St
                         if keys.is_empty() { String::new() } else { format!(" (fields here: {keys})") }
                     )
                 })?),
-                Step::Index(i) => {
-                    let a = c.as_array().ok_or_else(|| format!("`{at}` is not a list"))?;
-                    next.push(a.get(*i).ok_or_else(|| format!("`{at}` has {} elements, no [{i}]", a.len()))?);
-                }
-                Step::Range(lo, hi) => {
-                    let a = c.as_array().ok_or_else(|| format!("`{at}` is not a list"))?;
-                    if *hi > a.len() {
-                        return Err(format!("`{at}` has {} elements, not {hi}", a.len()));
-                    }
-                    next.extend(&a[*lo..*hi]);
+                Step::Index(_) | Step::Range(..) => {
+                    let a: Vec<&Value> = c.as_array().ok_or_else(|| format!("`{at}` is not a list"))?.iter().collect();
+                    next.extend(slice(&a, s, &format!("`{at}` has {} elements", a.len()))?);
                 }
                 Step::All => next.extend(c.as_array().ok_or_else(|| format!("`{at}` is not a list"))?.iter()),
                 Step::Filter(f, want) => {

@@ -9,7 +9,7 @@
 //! in T before the blocks are used; otherwise the caller solves it densely. A 54-state eigenproblem of a
 //! six-planet gear becomes problems of 24, 12, 12 and 6 states: about a ninth of the flops.
 
-use super::{BodyId, Dir, Frame, GearModel, SecondOrder};
+use super::{BodyId, Dir, Frame, GearModel, SecondOrder, SpeedTerms};
 use crate::error::Result;
 use crate::numerics::{self, Pole, C64};
 use faer::Mat;
@@ -52,6 +52,11 @@ fn equally_spaced(psi: &[f64]) -> bool {
 
 fn transform(t: &Mat<f64>, a: &Mat<f64>) -> Mat<f64> {
     t.transpose() * a * t
+}
+
+/// The square sub-matrix of `a` on the indices `idx`.
+fn sub(a: &Mat<f64>, idx: &[usize]) -> Mat<f64> {
+    Mat::from_fn(idx.len(), idx.len(), |i, j| a[(idx[i], idx[j])])
 }
 
 fn max_abs(a: &Mat<f64>) -> f64 {
@@ -149,7 +154,6 @@ impl Blocks {
         if blocks.len() < 2 {
             return None;
         }
-        let sub = |a: &Mat<f64>, idx: &[usize]| Mat::from_fn(idx.len(), idx.len(), |i, j| a[(idx[i], idx[j])]);
         let has_kh = (0..n).any(|i| model.kh[(i, i)] != 0.0);
         let parts = blocks
             .iter()
@@ -172,18 +176,18 @@ impl Blocks {
     fn system(&self, frame: Frame, omega: f64, coriolis: bool) -> Vec<SecondOrder> {
         self.parts
             .iter()
-            .map(|p| match frame {
-                Frame::Fixed => SecondOrder { m: p.m.clone(), c: p.c.clone(), k: p.k.clone(), kh: p.kh.clone() },
-                Frame::Rotating => {
-                    let g = if coriolis { omega } else { 0.0 };
-                    SecondOrder {
-                        m: p.m.clone(),
-                        c: &p.c + &p.g * faer::Scale(g),
-                        k: &p.k + &p.kd * faer::Scale(omega) - &p.k_omega * faer::Scale(omega * omega)
-                            + &p.k_preload * faer::Scale(omega * omega),
-                        kh: p.kh.clone(),
-                    }
+            .map(|p| {
+                SpeedTerms {
+                    m: &p.m,
+                    c: &p.c,
+                    g: &p.g,
+                    k: &p.k,
+                    kd: &p.kd,
+                    k_omega: &p.k_omega,
+                    k_preload: &p.k_preload,
+                    kh: p.kh.as_ref(),
                 }
+                .at(frame, omega, coriolis)
             })
             .collect()
     }
@@ -221,7 +225,6 @@ impl Blocks {
                 }
             }
         }
-        let sub = |a: &Mat<f64>, idx: &[usize]| Mat::from_fn(idx.len(), idx.len(), |i, j| a[(idx[i], idx[j])]);
         Some(
             self.blocks
                 .iter()

@@ -181,14 +181,45 @@ impl GearModel {
     /// velocity-proportional speed term Ω·G (the thesis's eq. 3.72 reading).
     pub fn system(&self, frame: Frame, omega: f64, coriolis: bool) -> SecondOrder {
         let has_kh = (0..self.n()).any(|i| self.kh[(i, i)] != 0.0);
-        let kh = has_kh.then(|| self.kh.clone());
+        SpeedTerms {
+            m: &self.m,
+            c: &self.c,
+            g: &self.g,
+            k: &self.k,
+            kd: &self.kd,
+            k_omega: &self.k_omega,
+            k_preload: &self.k_preload,
+            kh: has_kh.then_some(&self.kh),
+        }
+        .at(frame, omega, coriolis)
+    }
+}
+
+/// The matrices from which the equations of motion at any speed are formed (the whole model's, or one
+/// cyclic block's in the Fourier basis).
+pub(crate) struct SpeedTerms<'a> {
+    pub m: &'a Mat<f64>,
+    pub c: &'a Mat<f64>,
+    pub g: &'a Mat<f64>,
+    pub k: &'a Mat<f64>,
+    pub kd: &'a Mat<f64>,
+    pub k_omega: &'a Mat<f64>,
+    pub k_preload: &'a Mat<f64>,
+    pub kh: Option<&'a Mat<f64>>,
+}
+
+impl SpeedTerms<'_> {
+    /// M q'' + (C + Ω·G) q' + (K + Ω·K_d − Ω²·K_Ω + Ω²·K_pre) q = 0 in the rotating frame (eq. 3.50), the
+    /// speed-free M, C, K in the fixed frame (eq. 3.23).
+    pub fn at(&self, frame: Frame, omega: f64, coriolis: bool) -> SecondOrder {
+        let kh = self.kh.cloned();
         match frame {
             Frame::Fixed => SecondOrder { m: self.m.clone(), c: self.c.clone(), k: self.k.clone(), kh },
             Frame::Rotating => {
                 let g = if coriolis { omega } else { 0.0 };
-                let c = &self.c + &self.g * faer::Scale(g);
-                let k = &self.k + &self.kd * faer::Scale(omega) - &self.k_omega * faer::Scale(omega * omega)
-                    + &self.k_preload * faer::Scale(omega * omega);
+                let c = self.c + self.g * faer::Scale(g);
+                let k = self.k + self.kd * faer::Scale(omega) - self.k_omega * faer::Scale(omega * omega)
+                    + self.k_preload * faer::Scale(omega * omega);
                 SecondOrder { m: self.m.clone(), c, k, kh }
             }
         }

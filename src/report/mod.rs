@@ -294,6 +294,11 @@ fn env() -> Environment<'static> {
     env
 }
 
+/// The stylesheet shared by reports and the gallery, inlined into each page.
+fn style(env: &Environment) -> Result<String> {
+    env.get_template("style.css").and_then(|t| t.render(context! {})).map_err(|e| Error::Template(e.to_string()))
+}
+
 /// One report in the gallery.
 #[derive(Debug, Serialize)]
 pub struct GalleryEntry {
@@ -318,10 +323,7 @@ pub struct GalleryEntry {
 /// The gallery page `reports/index.html`.
 pub fn gallery(entries: &[GalleryEntry]) -> Result<String> {
     let env = env();
-    let css = env
-        .get_template("style.css")
-        .and_then(|t| t.render(context! {}))
-        .map_err(|e| Error::Template(e.to_string()))?;
+    let css = style(&env)?;
     env.get_template("gallery.html")
         .and_then(|t| {
             t.render(context! {
@@ -469,10 +471,7 @@ pub fn render(r: &Report) -> Result<Rendered> {
         });
     }
     let env = env();
-    let css = env
-        .get_template("style.css")
-        .and_then(|t| t.render(context! {}))
-        .map_err(|e| Error::Template(e.to_string()))?;
+    let css = style(&env)?;
     let html = env
         .get_template("report.html")
         .and_then(|t| {
