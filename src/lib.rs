@@ -37,8 +37,13 @@ pub fn spec_hash(text: &str) -> String {
 
 /// Loads and validates a spec.
 pub fn plan(path: &Path) -> Result<spec::Plan> {
+    plan_with(path, spec::CheckOptions::default())
+}
+
+/// [`plan`] with options from the command line (e.g. `--max-memory`).
+pub fn plan_with(path: &Path, opts: spec::CheckOptions) -> Result<spec::Plan> {
     let (source, parsed) = spec::load(path)?;
-    spec::check(source, parsed)
+    spec::check_with(source, parsed, opts)
 }
 
 /// Runs every analysis of a plan; an analysis that fails is recorded and the others still run.
@@ -48,7 +53,13 @@ pub fn execute(plan: &spec::Plan) -> report::Report {
 
 /// What an analysis of a plan runs with.
 fn run_ctx<'a>(plan: &'a spec::Plan, a: &'a spec::PlannedAnalysis) -> RunCtx<'a> {
-    RunCtx { plant: &plan.plant, recordings: &plan.recordings, spec_path: &plan.source.path, over: a.over.as_ref() }
+    RunCtx {
+        plant: &plan.plant,
+        recordings: &plan.recordings,
+        spec_path: &plan.source.path,
+        over: a.over.as_ref(),
+        limits: &plan.limits,
+    }
 }
 
 /// Renders a report and writes it atomically into `out`.
@@ -132,13 +143,23 @@ impl RunSummary {
     }
 }
 
-/// `gearlab run`: plan, execute, render and write.
+/// `gearlab run`: plan, check that the output folder may be written (before anything is computed),
+/// execute, render and write.
 pub fn run(spec_path: &Path, out: Option<&Path>) -> Result<RunSummary> {
-    let plan = plan(spec_path)?;
-    let report = execute(&plan);
+    run_with(spec_path, out, spec::CheckOptions::default())
+}
+
+/// [`run`] with options from the command line.
+pub fn run_with(spec_path: &Path, out: Option<&Path>, opts: spec::CheckOptions) -> Result<RunSummary> {
+    let plan = plan_with(spec_path, opts)?;
     let out = out.map(Path::to_path_buf).unwrap_or_else(|| default_out(spec_path));
+    report::check_out(&out, &plan.inputs())?;
+    let report = execute(&plan);
     write_report(report, out)
 }
+
+/// How a partial result begins: a file that begins otherwise is not replaced by `--shard`.
+const PART_SIGNATURE: &[u8] = b"{\"gearlab\":\"";
 
 /// The shipped specs in a folder, sorted by name.
 pub fn specs_in(dir: &Path) -> Result<Vec<PathBuf>> {
@@ -156,7 +177,8 @@ pub fn specs_in(dir: &Path) -> Result<Vec<PathBuf>> {
 pub struct Part {
     /// The gearlab version that wrote it.
     pub gearlab: String,
-    /// The spec, as an absolute path.
+    /// The spec the shard ran, as an absolute path (for people: `merge` reads the spec it is given and
+    /// checks its hash, never this path).
     pub spec: PathBuf,
     /// The SHA-256 of the spec text.
     pub spec_sha256: String,
@@ -185,6 +207,9 @@ pub fn parse_shard(s: &str) -> Result<(u64, u64)> {
 /// writes `part-K-of-N.json` into `out_dir` (default: `<report folder>-parts`). Returns its path.
 pub fn run_shard(spec_path: &Path, k: u64, n: u64, out_dir: Option<&Path>) -> Result<PathBuf> {
     let plan = plan(spec_path)?;
+    if let Some(d) = out_dir.filter(|d| d.symlink_metadata().is_ok_and(|m| !m.is_dir())) {
+        return Err(Error::Usage(format!("--out {}: is a file, not a folder for partial results", d.display())));
+    }
     let mut analyses = BTreeMap::new();
     for a in &plan.analyses {
         let ctx = run_ctx(&plan, a);
@@ -220,39 +245,51 @@ pub fn run_shard(spec_path: &Path, k: u64, n: u64, out_dir: Option<&Path>) -> Re
     let file = dir.join(format!("part-{k:0width$}-of-{n}.json"));
     let text = serde_json::to_string(&part)
         .map_err(|e| Error::Numerical(format!("cannot serialise the partial result: {e}")))?;
-    report::write_file_atomic(&file, text.as_bytes())?;
+    report::write_file_atomic(&file, text.as_bytes(), PART_SIGNATURE)?;
     Ok(file)
 }
 
-/// `gearlab merge OUT PART...`: checks that the parts are every shard of one spec exactly once, then writes
-/// the same report as an unsharded run into `out`.
-pub fn merge(out: &Path, part_files: &[PathBuf]) -> Result<RunSummary> {
+/// `gearlab merge OUT --spec SPEC PART...`: checks that the parts are every shard of this spec exactly once
+/// (by the SHA-256 of the spec the merge command is given — never a path taken from a part), that each
+/// holds only its own cases with the inputs the seeded design gives and physical numbers, then writes the
+/// same report as an unsharded run into `out`.
+pub fn merge(out: &Path, spec_path: &Path, part_files: &[PathBuf]) -> Result<RunSummary> {
     if part_files.is_empty() {
         return Err(Error::Usage("merge: give the partial results (part-*.json) to merge".into()));
     }
+    let plan = plan(spec_path)?;
+    let mut inputs = plan.inputs();
+    inputs.extend(part_files.iter().cloned());
+    report::check_out(out, &inputs)?;
+    let hash = spec_hash(&plan.source.text);
+    let short = |h: &str| h.chars().take(12).collect::<String>();
     let mut parts: Vec<(PathBuf, Part)> = Vec::new();
     for f in part_files {
-        let text = std::fs::read_to_string(f).map_err(|e| Error::io(f, "cannot read the partial result", e))?;
+        let text = spec::read_text(f, 1 << 30, "partial result")?;
         let p: Part = serde_json::from_str(&text)
             .map_err(|e| Error::Usage(format!("{}: not a gearlab partial result ({e})", f.display())))?;
+        if p.spec_sha256 != hash {
+            return Err(Error::Usage(format!(
+                "{}: is a partial result of another spec (SHA-256 {}), not of {} ({}); merge the parts of this spec, \
+                 and rerun every shard if the spec has changed",
+                f.display(),
+                short(&p.spec_sha256),
+                spec_path.display(),
+                short(&hash)
+            )));
+        }
         parts.push((f.clone(), p));
     }
-    let (first_file, first) = (&parts[0].0, &parts[0].1);
+    let (first_file, of) = (parts[0].0.clone(), parts[0].1.of);
     let mut by_shard: BTreeMap<u64, &PathBuf> = BTreeMap::new();
     for (f, p) in &parts {
-        if p.spec_sha256 != first.spec_sha256 || p.of != first.of {
+        if p.of != of {
             return Err(Error::Usage(format!(
-                "{} is shard {}/{} of spec {} ({}), but {} is shard {}/{} of {} ({}); merge parts of one run only",
+                "{} is shard {}/{}, but {} is one of {of} shards; merge the parts of one run only",
                 f.display(),
                 p.shard,
                 p.of,
-                p.spec.display(),
-                &p.spec_sha256[..12.min(p.spec_sha256.len())],
-                first_file.display(),
-                first.shard,
-                first.of,
-                first.spec.display(),
-                &first.spec_sha256[..12.min(first.spec_sha256.len())]
+                first_file.display()
             )));
         }
         if p.shard >= p.of {
@@ -268,41 +305,43 @@ pub fn merge(out: &Path, part_files: &[PathBuf]) -> Result<RunSummary> {
             )));
         }
     }
-    let missing: Vec<String> = (0..first.of).filter(|k| !by_shard.contains_key(k)).map(|k| k.to_string()).collect();
-    if !missing.is_empty() {
-        let shown = if missing.len() > 20 {
-            format!("{} … ({} in all)", missing[..20].join(", "), missing.len())
-        } else {
-            missing.join(", ")
-        };
+    let n_missing = of - by_shard.len() as u64;
+    if n_missing > 0 {
+        // The first few missing shards, without enumerating all of a forged count.
+        let shown: Vec<String> =
+            (0..of).filter(|k| !by_shard.contains_key(k)).take(20).map(|k| k.to_string()).collect();
+        let more = if n_missing > shown.len() as u64 { format!(" … ({n_missing} in all)") } else { String::new() };
         return Err(Error::Usage(format!(
-            "{} of {} shards are missing: {shown}; rerun them with --shard K/{}",
-            missing.len(),
-            first.of,
-            first.of
-        )));
-    }
-    let plan = plan(&first.spec)?;
-    if spec_hash(&plan.source.text) != first.spec_sha256 {
-        return Err(Error::Usage(format!(
-            "{} has changed since the shards ran (its SHA-256 differs); rerun every shard",
-            first.spec.display()
+            "{n_missing} of {of} shards are missing: {}{more}; rerun them with --shard K/{of}",
+            shown.join(", ")
         )));
     }
     parts.sort_by_key(|p| p.1.shard);
     let mut merged: BTreeMap<String, Vec<Value>> = BTreeMap::new();
-    for a in plan.analyses.iter() {
-        if a.analysis.shards() {
-            let mut v = Vec::new();
-            for (f, p) in &parts {
-                v.push(
-                    p.analyses.get(&a.id).cloned().ok_or_else(|| {
-                        Error::Usage(format!("{}: holds no part of analysis `{}`", f.display(), a.id))
-                    })?,
-                );
-            }
-            merged.insert(a.id.clone(), v);
+    for (f, p) in &parts {
+        if let Some(id) =
+            p.analyses.keys().find(|id| !plan.analyses.iter().any(|a| a.analysis.shards() && &a.id == *id))
+        {
+            return Err(Error::Usage(format!(
+                "{}: holds analysis `{id}`, which this spec does not shard",
+                f.display()
+            )));
         }
+    }
+    for a in plan.analyses.iter().filter(|a| a.analysis.shards()) {
+        let ctx = run_ctx(&plan, a);
+        let mut v = Vec::new();
+        for (f, p) in &parts {
+            let part = p
+                .analyses
+                .get(&a.id)
+                .ok_or_else(|| Error::Usage(format!("{}: holds no part of analysis `{}`", f.display(), a.id)))?;
+            a.analysis
+                .verify_part(&ctx, p.shard, p.of, part)
+                .map_err(|m| Error::Usage(format!("{}: analysis `{}`: {m}", f.display(), a.id)))?;
+            v.push(part.clone());
+        }
+        merged.insert(a.id.clone(), v);
     }
     let report = execute_with(&plan, Some(&merged));
     write_report(report, out.to_path_buf())
@@ -321,7 +360,7 @@ pub fn write_gallery(done: &[(PathBuf, RunSummary)]) -> Result<PathBuf> {
             let (passed, total) = s.report.expectation_counts();
             let folder = s.out.file_name().map(|f| f.to_string_lossy().to_string()).unwrap_or_default();
             report::GalleryEntry {
-                href: format!("{folder}/index.html"),
+                href: format!("./{}/index.html", url_path_segment(&folder)),
                 spec: spec.file_name().map(|f| f.to_string_lossy().to_string()).unwrap_or_default(),
                 title: s.report.title.clone(),
                 reproduces: s.report.reproduces.clone().unwrap_or_default(),
@@ -334,13 +373,33 @@ pub fn write_gallery(done: &[(PathBuf, RunSummary)]) -> Result<PathBuf> {
         .collect();
     let html = report::gallery(&entries)?;
     let path = dir.join("index.html");
-    report::write_file_atomic(&path, html.as_bytes())?;
+    report::write_file_atomic(&path, html.as_bytes(), report::GALLERY_SIGNATURE.as_bytes())?;
     Ok(path)
+}
+
+/// A path segment percent-encoded (RFC 3986: only unreserved characters stay), so a link built from it is
+/// always relative: no scheme (`javascript:`), host or query can appear.
+pub fn url_path_segment(s: &str) -> String {
+    s.bytes()
+        .map(|b| {
+            if b.is_ascii_alphanumeric() || b"-._~".contains(&b) {
+                (b as char).to_string()
+            } else {
+                format!("%{b:02X}")
+            }
+        })
+        .collect()
 }
 
 /// `gearlab new NAME`: writes a commented starter spec (`NAME.yaml` unless NAME ends in .yaml/.yml);
 /// refuses to overwrite. Returns its path.
 pub fn new_spec(name: &Path) -> Result<PathBuf> {
+    if name.to_string_lossy().chars().any(char::is_control) {
+        return Err(Error::Usage(format!(
+            "{:?}: a spec name may not hold line breaks or other control characters",
+            name.display().to_string()
+        )));
+    }
     let path = if name.extension().is_some_and(|e| e == "yaml" || e == "yml") {
         name.to_path_buf()
     } else {

@@ -5,6 +5,11 @@ use gearlab::error::Error;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+/// `eprintln!` that never panics on a closed stderr.
+macro_rules! tell_fmt {
+    ($($t:tt)*) => { tell(&format!($($t)*)) };
+}
+
 /// Planetary-gear vibration experiments: YAML spec in, HTML report out.
 #[derive(Parser)]
 #[command(name = "gearlab", version, about)]
@@ -31,6 +36,13 @@ enum Cmd {
         /// Print results.json to stdout instead of the report path.
         #[arg(long)]
         json: bool,
+        /// Put the generation date into the report (default: none, so reruns are byte-identical;
+        /// `SOURCE_DATE_EPOCH` also sets it).
+        #[arg(long)]
+        stamp: bool,
+        /// Memory budget of one analysis, MiB (overrides `limits.memory_mib`; default 1024).
+        #[arg(long, value_name = "MIB")]
+        max_memory: Option<f64>,
         /// Compute only shard K of N (0 ≤ K < N) of every `study` and write a partial result
         /// (part-K-of-N.json, into --out or <report folder>-parts); combine them with `gearlab merge`.
         #[arg(long, value_name = "K/N")]
@@ -40,6 +52,9 @@ enum Cmd {
     Merge {
         /// Output folder of the report.
         out: PathBuf,
+        /// The spec the shards ran (its SHA-256 must match every part's).
+        #[arg(long)]
+        spec: PathBuf,
         /// The partial results, every shard exactly once.
         #[arg(required = true)]
         parts: Vec<PathBuf>,
@@ -71,6 +86,9 @@ enum Cmd {
         /// Exit 0 even when an expectation fails.
         #[arg(long)]
         no_fail: bool,
+        /// Put the generation date into the reports and the gallery.
+        #[arg(long)]
+        stamp: bool,
     },
 }
 
@@ -90,6 +108,7 @@ fn code(e: &Error) -> u8 {
 struct Opts {
     quiet: bool,
     json: bool,
+    max_memory: Option<f64>,
 }
 
 /// Prints one line per analysis (status, time, expectations) to stderr.
@@ -102,29 +121,49 @@ fn print_summary(spec: &std::path::Path, s: &gearlab::RunSummary, seconds: f64) 
             format!("  expectations {passed}/{}", a.expectations.len())
         };
         match &a.result {
-            Ok(_) => eprintln!("  ok      {:<28} {:<20} {:>8.3} s{exp}", a.id, a.kind, a.seconds),
-            Err(e) => eprintln!("  FAILED  {:<28} {:<20} {:>8.3} s{exp}: {e}", a.id, a.kind, a.seconds),
+            Ok(_) => tell_fmt!("  ok      {:<28} {:<20} {:>8.3} s{exp}", a.id, a.kind, a.seconds),
+            Err(e) => tell_fmt!("  FAILED  {:<28} {:<20} {:>8.3} s{exp}: {e}", a.id, a.kind, a.seconds),
         }
     }
     for (id, c) in s.failed_expectations() {
-        eprintln!("  error: {}", gearlab::expect::failure(id, c));
+        tell_fmt!("  error: {}", gearlab::expect::failure(id, c));
     }
-    eprintln!("{}: {} analyses in {:.2} s", spec.display(), s.report.analyses.len(), seconds);
+    tell_fmt!("{}: {} analyses in {:.2} s", spec.display(), s.report.analyses.len(), seconds);
 }
 
 fn run_one(spec: &std::path::Path, out: Option<&std::path::Path>, o: Opts) -> Result<gearlab::RunSummary, Error> {
     gearlab::progress::set_quiet(o.quiet);
     let t = std::time::Instant::now();
-    let s = gearlab::run(spec, out)?;
+    let s = gearlab::run_with(spec, out, gearlab::spec::CheckOptions { max_memory_mib: o.max_memory })?;
     if !o.quiet {
         print_summary(spec, &s, t.elapsed().as_secs_f64());
     }
     if o.json {
-        println!("{}", s.report.results_json_text());
+        say(&s.report.results_json_text());
     } else if !o.quiet {
-        println!("{}", s.out.join("index.html").display());
+        say(&s.out.join("index.html").display().to_string());
     }
     Ok(s)
+}
+
+/// Prints a line to stdout. A closed pipe (`| head`) ends the program quietly with exit 0, as Unix tools
+/// do; any other write error (a full disk) ends it with a message and exit 3. Never a panic.
+fn say(line: &str) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    if let Err(e) = writeln!(out, "{line}").and_then(|()| out.flush()) {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(0);
+        }
+        tell(&format!("error: cannot write to standard output: {e}"));
+        std::process::exit(3);
+    }
+}
+
+/// Prints a line to stderr; a stderr that cannot be written to is ignored (there is no one to tell).
+fn tell(line: &str) {
+    use std::io::Write;
+    let _ = writeln!(std::io::stderr().lock(), "{line}");
 }
 
 /// The error for a summary: failed analyses first, then failed expectations (unless `--no-fail`).
@@ -146,54 +185,56 @@ fn main() -> ExitCode {
             gearlab::progress::set_quiet(quiet);
             gearlab::parse_shard(&shard).and_then(|(k, n)| gearlab::run_shard(&spec, k, n, out.as_deref())).map(|f| {
                 if !quiet {
-                    println!("{}", f.display());
+                    say(&f.display().to_string());
                 }
             })
         }
-        Cmd::Run { spec, out, quiet, no_fail, json, shard: None } => {
-            run_one(&spec, out.as_deref(), Opts { quiet, json }).and_then(|s| verdict(&s, no_fail))
+        Cmd::Run { spec, out, quiet, no_fail, json, max_memory, stamp, shard: None } => {
+            gearlab::report::set_stamp(stamp);
+            run_one(&spec, out.as_deref(), Opts { quiet, json, max_memory }).and_then(|s| verdict(&s, no_fail))
         }
-        Cmd::Merge { out, parts, quiet } => {
+        Cmd::Merge { out, spec, parts, quiet } => {
             gearlab::progress::set_quiet(quiet);
-            gearlab::merge(&out, &parts).and_then(|s| {
+            gearlab::merge(&out, &spec, &parts).and_then(|s| {
                 if !quiet {
-                    println!("{}", s.out.join("index.html").display());
+                    say(&s.out.join("index.html").display().to_string());
                 }
                 verdict(&s, false)
             })
         }
         Cmd::New { name } => gearlab::new_spec(&name).map(|p| {
-            println!("{}", p.display());
-            eprintln!("wrote {}; run it with `gearlab run {}`", p.display(), p.display());
+            say(&p.display().to_string());
+            tell(&format!("wrote {}; run it with `gearlab run {}`", p.display(), p.display()));
         }),
         Cmd::Schema => {
-            println!("{}", gearlab::schema());
+            say(&gearlab::schema());
             Ok(())
         }
         Cmd::Validate { spec } => gearlab::plan(&spec).map(|p| {
-            println!("{}: valid ({} analyses)", spec.display(), p.analyses.len());
+            say(&format!("{}: valid ({} analyses)", spec.display(), p.analyses.len()));
         }),
-        Cmd::Publish { specs, quiet, no_fail } => gearlab::specs_in(&specs).and_then(|list| {
+        Cmd::Publish { specs, quiet, no_fail, stamp } => gearlab::specs_in(&specs).and_then(|list| {
+            gearlab::report::set_stamp(stamp);
             let mut first_err = None;
             let mut done = Vec::new();
             for s in &list {
-                match run_one(s, None, Opts { quiet, json: false }) {
+                match run_one(s, None, Opts { quiet, json: false, max_memory: None }) {
                     Ok(summary) => {
                         if let Err(e) = verdict(&summary, no_fail) {
-                            eprintln!("error: {}: {e}", s.display());
+                            tell(&format!("error: {}: {e}", s.display()));
                             first_err.get_or_insert(e);
                         }
                         done.push((s.clone(), summary));
                     }
                     Err(e) => {
-                        eprintln!("error: {e}");
+                        tell(&format!("error: {e}"));
                         first_err.get_or_insert(e);
                     }
                 }
             }
             let gallery = gearlab::write_gallery(&done)?;
             if !quiet {
-                println!("{}", gallery.display());
+                say(&gallery.display().to_string());
             }
             first_err.map_or(Ok(()), Err)
         }),
@@ -202,7 +243,7 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             if !matches!(e, Error::AnalysesFailed(_) | Error::ExpectationsFailed(_)) {
-                eprintln!("error: {e}");
+                tell(&format!("error: {e}"));
             }
             ExitCode::from(code(&e))
         }

@@ -65,6 +65,19 @@ pub fn json(x: f64) -> f64 {
     }
 }
 
+/// One CSV cell: quoted when it holds a separator, quote or line break (RFC 4180), and never a formula a
+/// spreadsheet would run: text that begins with `=`, `+`, `-`, `@`, a tab or a carriage return (and is not
+/// a number) gets a leading `'` (OWASP's rule against CSV injection).
+pub fn csv_cell(s: &str) -> String {
+    let risky = s.starts_with(['=', '+', '-', '@', '\t', '\r']) && s.trim().parse::<f64>().is_err();
+    let s = if risky { format!("'{s}") } else { s.to_string() };
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -138,7 +138,7 @@ fn publish_writes_every_report_and_a_gallery_with_relative_links() {
     // minijinja escapes `/` as `&#x2f;` in attributes; browsers decode it.
     let gallery = gallery.replace("&#x2f;", "/");
     let hrefs: Vec<&str> = gallery.split("href=\"").skip(1).map(|h| h.split('"').next().unwrap()).collect();
-    assert_eq!(hrefs, vec!["lin-parker-two-planet/index.html", "test-rig/index.html"]);
+    assert_eq!(hrefs, vec!["./lin-parker-two-planet/index.html", "./test-rig/index.html"]);
     for h in hrefs {
         assert!(t.path().join("reports").join(h).is_file(), "{h}");
     }
@@ -152,7 +152,7 @@ fn the_shipped_gallery_is_current() {
     let g = std::fs::read_to_string("reports/index.html").unwrap().replace("&#x2f;", "/");
     for s in gearlab::specs_in(Path::new("specs")).unwrap() {
         let name = s.file_stem().unwrap().to_string_lossy().to_string();
-        assert!(g.contains(&format!("href=\"{name}/index.html\"")), "{name} missing from reports/index.html");
+        assert!(g.contains(&format!("href=\"./{name}/index.html\"")), "{name} missing from reports/index.html");
     }
     assert!(!g.contains("fail\">"), "a shipped report fails an expectation");
 }

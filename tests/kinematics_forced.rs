@@ -1,7 +1,7 @@
 //! Kinematics (thesis section 4.3, Tables 4-1…4-3, 6-1…6-4) and the forced response to transmission error
 //! (section 5.3), on the shipped specs `test-rig-kinematics` and `test-rig-forced`.
 
-use gearlab::model::excitation::{te_force, ForceConvention, MeshKind, Phasing};
+use gearlab::model::excitation::{te_force, ForceConvention, MeshKind};
 use gearlab::model::{self, Frame};
 use gearlab::numerics::C64;
 use serde_json::Value;
@@ -118,7 +118,7 @@ fn in_phase_errors_on_both_planets_give_no_translation() {
         &[1, 2],
         1e-6,
         1,
-        Phasing::InPhase,
+        None,
         ForceConvention::Consistent,
         false,
     );

@@ -48,7 +48,7 @@ fn a_killed_run_leaves_the_previous_report_intact_and_the_spec_untouched() {
     let text = std::fs::read_to_string("specs/campbell-four-planet.yaml")
         .unwrap()
         .replace("planets: 4", "planets: 6")
-        .replace("points: 201}", "points: 60001}")
+        .replace("points: 201}", "points: 20001}")
         .replace("    max_step_rpm: 50\n", "");
     let spec = tmp.path().join("long.yaml");
     std::fs::write(&spec, &text).unwrap();
@@ -56,6 +56,7 @@ fn a_killed_run_leaves_the_previous_report_intact_and_the_spec_untouched() {
     // A previous good report.
     std::fs::create_dir_all(&out).unwrap();
     std::fs::write(out.join("index.html"), "previous good report").unwrap();
+    std::fs::write(out.join(gearlab::report::MARKER), "").unwrap();
     let before = std::fs::read(&spec).unwrap();
     let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_gearlab"))
         .args(["run", spec.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"])
@@ -138,6 +139,7 @@ fn random_bytes_as_csv_never_panic() {
             channels: &chans,
             resample_hz: Some(100.0),
             max_rows: 1000,
+            max_bytes: 1 << 20,
         };
         let r = std::panic::catch_unwind(|| gearlab::recording::load("r", &p, &spec, Default::default()).map(|_| ()));
         assert!(r.is_ok(), "case {case}: the CSV reader panicked on {:?}", String::from_utf8_lossy(&b));

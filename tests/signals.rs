@@ -154,8 +154,14 @@ fn csv_dialects_and_wav_load_alike() {
         (write("semi.csv", ";", true), &named, "time"),
         (write("space.txt", "  ", false), &numbered, "1"),
     ] {
-        let spec =
-            ReadSpec { time_column: Some(tc), sample_rate_hz: None, channels: cols, resample_hz: None, max_rows: 1000 };
+        let spec = ReadSpec {
+            time_column: Some(tc),
+            sample_rate_hz: None,
+            channels: cols,
+            resample_hz: None,
+            max_rows: 1000,
+            max_bytes: 1 << 30,
+        };
         loaded.push(load("r", &file, &spec, BTreeMap::new()).unwrap());
     }
     for r in &loaded {
@@ -186,7 +192,14 @@ fn csv_dialects_and_wav_load_alike() {
     let r = load(
         "w",
         &wav,
-        &ReadSpec { time_column: None, sample_rate_hz: None, channels: &chans, resample_hz: None, max_rows: 1000 },
+        &ReadSpec {
+            time_column: None,
+            sample_rate_hz: None,
+            channels: &chans,
+            resample_hz: None,
+            max_rows: 1000,
+            max_bytes: 1 << 30,
+        },
         BTreeMap::new(),
     )
     .unwrap();

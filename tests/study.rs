@@ -104,7 +104,8 @@ fn shards_run_as_separate_processes_merge_to_byte_identical_results() {
     assert_eq!(files[2], parts.join("part-2-of-4.json").to_str().unwrap());
     let merged = t.path().join("merged");
     // Parts in any order.
-    let mut args = vec!["merge", merged.to_str().unwrap(), "-q"];
+    let sp = s.to_str().unwrap();
+    let mut args = vec!["merge", merged.to_str().unwrap(), "--spec", sp, "-q"];
     args.extend(files.iter().rev().map(String::as_str));
     let m = gearlab(&args);
     assert!(m.status.success(), "{}", String::from_utf8_lossy(&m.stderr));
@@ -119,13 +120,15 @@ fn shards_run_as_separate_processes_merge_to_byte_identical_results() {
     assert_eq!(n2, 14);
 
     // A missing shard and a duplicated shard are errors naming the shards, exit code 2.
-    let miss = gearlab(&["merge", t.path().join("x").to_str().unwrap(), &files[0], &files[2], &files[3]]);
+    let miss = gearlab(&["merge", t.path().join("x").to_str().unwrap(), "--spec", sp, &files[0], &files[2], &files[3]]);
     assert_eq!(miss.status.code(), Some(2));
     let err = String::from_utf8_lossy(&miss.stderr);
     assert!(err.contains("1 of 4 shards are missing: 1;"), "{err}");
     let dup = gearlab(&[
         "merge",
         t.path().join("x").to_str().unwrap(),
+        "--spec",
+        sp,
         &files[0],
         &files[1],
         &files[1],
@@ -145,18 +148,95 @@ fn shards_run_as_separate_processes_merge_to_byte_identical_results() {
         gearlab(&["run", s.to_str().unwrap(), "--shard", "0/2", "--out", t.path().join("p2").to_str().unwrap()]);
     assert!(other.status.success());
     let other_file = String::from_utf8(other.stdout).unwrap().trim().to_string();
-    let mix = gearlab(&["merge", t.path().join("x").to_str().unwrap(), &files[0], &other_file]);
+    let mix = gearlab(&["merge", t.path().join("x").to_str().unwrap(), "--spec", sp, &files[0], &other_file]);
     assert_eq!(mix.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&mix.stderr).contains("merge parts of one run only"));
+    assert!(String::from_utf8_lossy(&mix.stderr).contains("parts of one run only"));
+
+    // Forged parts are refused, naming the part file, and no report is written: fabricated frequencies,
+    // non-finite ones, a case that belongs to another shard, parameters the seeded design does not give,
+    // an empty parameter list.
+    let x = t.path().join("x");
+    let original = std::fs::read_to_string(&files[1]).unwrap();
+    let part: serde_json::Value = serde_json::from_str(&original).unwrap();
+    let forge = |what: &str, f: &dyn Fn(&mut serde_json::Value)| {
+        let mut p = part.clone();
+        f(&mut p["analyses"]["u"]["cases"]);
+        std::fs::write(&files[1], serde_json::to_string(&p).unwrap()).unwrap();
+        let mut args = vec!["merge", x.to_str().unwrap(), "--spec", sp];
+        args.extend(files.iter().map(String::as_str));
+        let o = gearlab(&args);
+        let err = String::from_utf8_lossy(&o.stderr).to_string();
+        assert_eq!(o.status.code(), Some(2), "{what}: {err}");
+        assert!(err.contains(&files[1]) && !err.contains("panicked"), "{what}: {err}");
+        assert!(!x.exists(), "{what}: a forged part gave a report");
+        err
+    };
+    let e = forge("355 Hz everywhere", &|c| {
+        for case in c.as_array_mut().unwrap() {
+            for m in case[2].as_array_mut().unwrap() {
+                m[1] = serde_json::json!(355.0);
+            }
+        }
+    });
+    assert!(e.contains("differ from the model") || e.contains("ascending"), "{e}");
+    let e = forge("1e308", &|c| c[0][2][0][1] = serde_json::json!(-1e308));
+    assert!(e.contains("is not a natural frequency"), "{e}");
+    let e = forge("foreign case", &|c| c[0][0] = serde_json::json!(0));
+    assert!(e.contains("is not case 1 of shard 1/4"), "{e}");
+    let e = forge("other parameters", &|c| c[0][1][0] = serde_json::json!(1.0e7));
+    assert!(e.contains("not the ones the seeded design gives"), "{e}");
+    let e = forge("params: []", &|c| c[0][1] = serde_json::json!([]));
+    assert!(e.contains("not the ones the seeded design gives"), "{e}");
+    let e = forge("missing cases", &|c| {
+        c.as_array_mut().unwrap().pop();
+    });
+    assert!(e.contains("shard 1 of 4 has"), "{e}");
+    std::fs::write(&files[1], &original).unwrap();
+    // A part whose `spec` field names another spec (with that spec's hash) is refused: merge reads only the
+    // spec it is given.
+    let other_spec = spec(t.path(), "other", &SHARDED.replace("seed: 11", "seed: 99"));
+    let mut p = part.clone();
+    p["spec"] = serde_json::json!(other_spec.to_str().unwrap());
+    p["spec_sha256"] = serde_json::json!(gearlab::spec_hash(&std::fs::read_to_string(&other_spec).unwrap()));
+    std::fs::write(&files[1], serde_json::to_string(&p).unwrap()).unwrap();
+    let mut args = vec!["merge", x.to_str().unwrap(), "--spec", sp];
+    args.extend(files.iter().map(String::as_str));
+    let o = gearlab(&args);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("is a partial result of another spec"));
+    std::fs::write(&files[1], &original).unwrap();
+    // A forged shard count is refused at once, without enumerating it.
+    let mut p = part.clone();
+    p["of"] = serde_json::json!(1_000_000_000_000u64);
+    std::fs::write(&files[1], serde_json::to_string(&p).unwrap()).unwrap();
+    let o = gearlab(&["merge", x.to_str().unwrap(), "--spec", sp, &files[1]]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("999999999999 of 1000000000000 shards are missing"));
+    std::fs::write(&files[1], &original).unwrap();
+    // Merging into the folder that holds the parts is refused and the parts survive.
+    let mut args = vec!["merge", parts.to_str().unwrap(), "--spec", sp];
+    args.extend(files.iter().map(String::as_str));
+    let o = gearlab(&args);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("gearlab did not write"),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(files.iter().all(|f| std::path::Path::new(f).exists()));
+    // `--shard` never overwrites a file gearlab did not write.
+    std::fs::write(parts.join("part-3-of-4.json"), "my notes").unwrap();
+    let o = gearlab(&["run", sp, "--shard", "3/4", "--out", parts.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(std::fs::read_to_string(parts.join("part-3-of-4.json")).unwrap(), "my notes");
 
     // A spec edited after the shards ran is refused.
     std::fs::write(&s, std::fs::read_to_string(&s).unwrap().replace("seed: 11", "seed: 12")).unwrap();
-    let x = t.path().join("x");
-    let mut args = vec!["merge", x.to_str().unwrap()];
+    let mut args = vec!["merge", x.to_str().unwrap(), "--spec", sp];
     args.extend(files.iter().map(String::as_str));
     let changed = gearlab(&args);
     assert_eq!(changed.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&changed.stderr).contains("has changed since the shards ran"));
+    assert!(String::from_utf8_lossy(&changed.stderr).contains("is a partial result of another spec"));
 
     // Bad shard arguments.
     for bad in ["4/4", "1", "a/b", "0/0"] {

@@ -10,6 +10,7 @@ use crate::model::{self, Frame};
 use crate::num;
 use crate::numerics::C64;
 use crate::plot::{Plot, Series, Style, XyPlot};
+use crate::spec::budget::{self, Cost};
 use crate::spec::values::{check_grid, CoordSpec, Grid};
 use crate::spec::{CheckCtx, Plant, S};
 use serde::Deserialize;
@@ -52,6 +53,12 @@ pub enum RankBy {
 }
 
 impl Analysis for Spec {
+    fn cost(&self, ctx: &CheckCtx) -> Cost {
+        let count = self.candidates.len() as f64 * self.frequency_rad_s.value.len() as f64;
+        let (bytes, flops) = budget::solve_cost(count, ctx.dofs(), 12.0);
+        Cost::of(&self.frequency_rad_s, "frequency_rad_s", bytes, flops, format!("{} candidates × {} frequencies of a {} DOF model", self.candidates.len(), self.frequency_rad_s.value.len(), ctx.dofs()))
+    }
+
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         let Plant::Gear(g) = ctx.plant else {
             return Err(ctx.error(ctx.kind, "kind", "`actuator_comparison` needs a `gear:`", None));

@@ -33,6 +33,10 @@ impl Analysis for Spec {
         false
     }
 
+    fn inputs(&self, spec_path: &std::path::Path) -> Vec<std::path::PathBuf> {
+        vec![self.frf.path(spec_path)]
+    }
+
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         self.frf.check(ctx, "frf")?;
         for (b, name) in [(Some(&self.stiffness_band_hz), "stiffness_band_hz"), (self.mass_band_hz.as_ref(), "mass_band_hz")] {
@@ -46,7 +50,7 @@ impl Analysis for Spec {
     }
 
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
-        let m = self.frf.load(ctx.spec_path)?;
+        let m = self.frf.load(ctx.spec_path, ctx.limits.file_bytes)?;
         let inside = |b: &[f64; 2]| (0..m.f.len()).filter(|&k| m.f[k] >= b[0] && m.f[k] <= b[1] && m.f[k] > 0.0).collect::<Vec<_>>();
         let sb = inside(&self.stiffness_band_hz.value);
         let mb = self.mass_band_hz.as_ref().map(|b| inside(&b.value)).unwrap_or_default();

@@ -12,6 +12,7 @@ use crate::model::{self, Frame};
 use crate::num;
 use crate::plot::{Plot, Series, Style, XyPlot};
 use crate::progress::Progress;
+use crate::spec::budget::{self, Cost};
 use crate::spec::values::{check_grid, Grid};
 use crate::spec::{CheckCtx, S};
 use serde::Deserialize;
@@ -73,6 +74,15 @@ pub struct ZoomSpec {
 }
 
 impl Spec {
+    /// The largest speed step of the tracking sweep, rpm.
+    fn step(&self) -> f64 {
+        let default_step = match &self.speed_rpm.value {
+            Grid::Range { from, to, points } => ((to - from) / (*points as f64 - 1.0)).abs(),
+            Grid::List(_) => 100.0,
+        };
+        self.max_step_rpm.as_ref().map(|s| s.value).unwrap_or(default_step.min(100.0))
+    }
+
     fn grid(&self) -> Vec<f64> {
         let mut g = self.speed_rpm.value.values();
         if let Some(t) = &self.table_speeds_rpm {
@@ -106,6 +116,16 @@ fn check_window(ctx: &CheckCtx, w: &S<[f64; 2]>, field: &str) -> Result<()> {
 }
 
 impl Analysis for Spec {
+    fn cost(&self, ctx: &CheckCtx) -> Cost {
+        let grid = self.grid();
+        let step = self.step();
+        let count = budget::refined_count(&grid, step);
+        let (bytes, flops) = budget::eigen_cost(count, ctx.dofs());
+        let field = if self.max_step_rpm.is_some() { "max_step_rpm" } else { "speed_rpm" };
+        let at = self.max_step_rpm.as_ref().map_or(self.speed_rpm.referenced, |s| s.referenced);
+        Cost::of(&S { value: (), referenced: at, defined: at }, field, bytes, flops, format!("{count:.0} speeds (tracking steps of at most {step} rpm) × {} modes of a {} DOF model", 2 * ctx.dofs(), ctx.dofs()))
+    }
+
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         check_grid(ctx, &self.speed_rpm, "speed_rpm", -1e6, 1e6, 200_000, "rpm")?;
         super::modal::check_isotropic(ctx, &self.speed_rpm, "speed_rpm")?;
@@ -150,11 +170,7 @@ impl Analysis for Spec {
         let m = model::build(ctx.gear()?);
         let grid = self.grid();
         let coriolis = self.coriolis.unwrap_or(true);
-        let default_step = match &self.speed_rpm.value {
-            Grid::Range { from, to, points } => ((to - from) / (*points as f64 - 1.0)).abs(),
-            Grid::List(_) => 100.0,
-        };
-        let step = self.max_step_rpm.as_ref().map(|s| s.value).unwrap_or(default_step.min(100.0));
+        let step = self.step();
         let bar = Progress::new(grid.len(), "campbell");
         let tracked = modes::sweep(&m, Frame::Rotating, &grid, coriolis, step, &|| bar.tick())?;
         drop(bar);

@@ -7,6 +7,7 @@ use crate::error::Result;
 use crate::model::{self, modes, Frame};
 use crate::num;
 use crate::plot::{Plot, Series, Style, XyPlot};
+use crate::spec::budget::{self, Cost};
 use crate::spec::values::{check_grid, Grid};
 use crate::spec::{CheckCtx, S};
 use serde::Deserialize;
@@ -24,6 +25,12 @@ pub struct Spec {
 }
 
 impl Analysis for Spec {
+    fn cost(&self, ctx: &CheckCtx) -> Cost {
+        let count = budget::refined_count(&self.speeds_rpm.value.values(), 100.0);
+        let (bytes, flops) = budget::eigen_cost(count, ctx.dofs());
+        Cost::of(&self.speeds_rpm, "speeds_rpm", bytes, flops, format!("{count:.0} speeds (tracked in steps of 100 rpm) of a {} DOF model", ctx.dofs()))
+    }
+
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         check_grid(ctx, &self.speeds_rpm, "speeds_rpm", -1e6, 1e6, 1000, "rpm")?;
         super::modal::check_isotropic(ctx, &self.speeds_rpm, "speeds_rpm")?;

@@ -10,6 +10,7 @@ use crate::error::{Error, Result};
 use crate::model::{self, modes, Frame, GearParams};
 use crate::num;
 use crate::plot::{Plot, Series, Style, XyPlot};
+use crate::spec::budget::{self, Cost};
 use crate::spec::{CheckCtx, S};
 use argmin::core::{CostFunction, Executor};
 use argmin::solver::brent::BrentOpt;
@@ -65,6 +66,9 @@ pub struct VariantSpec {
     pub remove: Vec<S<String>>,
 }
 
+/// The most grid points per fitted parameter.
+const MAX_GRID_POINTS: usize = 10_000;
+
 /// `fit` parameters.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
@@ -84,7 +88,7 @@ pub struct Spec {
     pub curves: Option<S<Vec<Vec<usize>>>>,
     /// Grid points per parameter (default 61).
     #[serde(default)]
-    pub grid_points: Option<usize>,
+    pub grid_points: Option<S<usize>>,
     /// Also tabulate the paired predictions at these values of the (first) parameter.
     #[serde(default)]
     pub evaluate_at: Option<S<Vec<f64>>>,
@@ -204,7 +208,25 @@ impl Spec {
 }
 
 impl Analysis for Spec {
+    fn cost(&self, ctx: &CheckCtx) -> Cost {
+        let gp = self.grid_points.as_ref().map_or(61, |g| g.value).max(5) as f64;
+        let np = self.parameters.len() as f64;
+        // The coarse grid per axis, then at most a few thousand optimiser evaluations.
+        let count = gp * np.max(1.0) + 4000.0;
+        let (bytes, flops) = budget::eigen_cost(1.0, ctx.dofs());
+        let detail = format!("{count:.0} eigenproblems of a {} DOF model", ctx.dofs());
+        match &self.grid_points {
+            Some(g) => Cost::of(g, "grid_points", bytes + gp * 8.0 * np, flops * count, detail),
+            None => Cost { bytes, flops: flops * count, driver: None, detail },
+        }
+    }
+
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
+        if let Some(g) = &self.grid_points {
+            if !(5..=MAX_GRID_POINTS).contains(&g.value) {
+                return Err(ctx.error(g, "grid_points", format!("must be 5 to {MAX_GRID_POINTS}, got {}", g.value), None));
+            }
+        }
         let g = self.variant(ctx.gear()?);
         if self.parameters.is_empty() {
             return Err(ctx.error(&self.measured_hz, "parameters", "no parameter to fit", None));
@@ -258,7 +280,7 @@ impl Analysis for Spec {
         let base = self.variant(ctx.gear()?);
         let np = self.parameters.len();
         let pr = Problem { spec: self, base: &base, subset: None };
-        let gp = self.grid_points.unwrap_or(61).max(5);
+        let gp = self.grid_points.as_ref().map_or(61, |g| g.value).max(5);
         // Coarse grid (full for one parameter; per-axis through the centre otherwise).
         let grid: Vec<f64> = (0..gp).map(|i| i as f64 / (gp - 1) as f64).collect();
         let (best_u, curve) = if np == 1 {

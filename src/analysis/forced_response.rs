@@ -4,10 +4,11 @@
 //! ode45), its acceleration histories and Welch PSDs (figures 5-15, 5-16). The simulated accelerations can
 //! be written as a recording (CSV) that signal analyses read.
 
-use super::modal::{check_frame_speed, FrameSpec};
+use super::kinematics::{self, InputSpec, Member, Speeds};
+use super::modal::{check_isotropic, FrameSpec};
 use super::{Analysis, Block, Output, RunCtx, Table};
 use crate::error::{Error, Result};
-use crate::model::excitation::{te_force, ForceConvention, MeshKind, Phasing};
+use crate::model::excitation::{mesh_phase, te_force, ForceConvention, MeshKind, MeshSense, Phasing};
 use crate::model::{self, Frame};
 use crate::num;
 use crate::numerics::ode::{integrate, Tolerances};
@@ -15,6 +16,7 @@ use crate::numerics::spectral::Welch;
 use crate::numerics::C64;
 use crate::plot::{Plot, Series, Style, XyPlot};
 use crate::spec::values::CoordSpec;
+use crate::spec::budget::{self, Cost};
 use crate::spec::{CheckCtx, S};
 use faer::linalg::solvers::Solve;
 use faer::Mat;
@@ -64,11 +66,20 @@ pub struct TimeSpec {
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
-    /// `rotating` (default, as section 5.3) or `fixed`.
+    /// `rotating` (default, as section 5.3) or `fixed` (no speed terms in the equations; the speed sets
+    /// only the mesh frequency).
     #[serde(default)]
     pub frame: Option<S<FrameSpec>>,
-    /// Carrier speed, rpm (sets the mesh frequency Z_ring·Ω_c/60).
-    pub speed_rpm: S<f64>,
+    /// Carrier speed, rpm, counter-clockwise positive (ring or sun fixed); or give `input`.
+    #[serde(default)]
+    pub speed_rpm: Option<S<f64>>,
+    /// The fixed member: `ring` (default, a planetary train), `sun` (solar) or `carrier` (star).
+    #[serde(default)]
+    pub fixed: Option<S<Member>>,
+    /// The driven member and its speed (rpm, counter-clockwise positive), instead of `speed_rpm`; needed
+    /// for a star train, whose carrier does not turn.
+    #[serde(default)]
+    pub input: Option<InputSpec>,
     /// The error.
     pub transmission_error: TeSpec,
     /// Mesh harmonics h with their relative amplitudes (default `[1]`, amplitude 1).
@@ -88,6 +99,26 @@ pub struct Spec {
 }
 
 impl Spec {
+    /// The driven member, its speed, and where to point an error about it.
+    fn drive(&self) -> Option<(Member, &S<f64>)> {
+        match (&self.speed_rpm, &self.input) {
+            (Some(s), None) => Some((Member::Carrier, s)),
+            (None, Some(i)) => Some((i.member.value, &i.rpm)),
+            _ => None,
+        }
+    }
+
+    fn fixed(&self) -> Member {
+        self.fixed.as_ref().map_or(Member::Ring, |f| f.value)
+    }
+
+    /// The speeds of every member (rpm) at this operating point.
+    fn speeds(&self, g: &crate::model::GearParams) -> Result<Speeds> {
+        let t = g.teeth.ok_or_else(|| Error::Numerical("no teeth".into()))?;
+        let (member, rpm) = self.drive().ok_or_else(|| Error::Numerical("no speed".into()))?;
+        kinematics::speeds(t, self.fixed(), member, rpm.value).ok_or_else(|| Error::Numerical("inconsistent members".into()))
+    }
+
     fn frame(&self) -> Frame {
         self.frame.as_ref().map(|f| f.value.frame()).unwrap_or(Frame::Rotating)
     }
@@ -95,6 +126,14 @@ impl Spec {
         let h = self.harmonics.as_ref().map(|h| h.value.clone()).unwrap_or_else(|| vec![1]);
         let a = self.harmonic_amplitudes.as_ref().map(|a| a.value.clone()).unwrap_or_default();
         h.iter().enumerate().map(|(i, &h)| (h, a.get(i).copied().unwrap_or(1.0))).collect()
+    }
+}
+
+fn lead_word(sign: f64) -> &'static str {
+    if sign >= 0.0 {
+        "lead"
+    } else {
+        "lag"
     }
 }
 
@@ -123,13 +162,53 @@ fn fit_sines(t: &[f64], x: &[f64], ws: &[f64]) -> Vec<C64> {
 }
 
 impl Analysis for Spec {
+    fn cost(&self, ctx: &CheckCtx) -> Cost {
+        let Ok(g) = ctx.gear() else { return Cost::default() };
+        let m = model::build(g);
+        let n = m.n() as f64;
+        let Some(td) = &self.time_domain else {
+            let (bytes, flops) = budget::solve_cost(self.harmonics().len() as f64, m.n(), n);
+            return Cost { bytes, flops, driver: None, detail: "the steady state".into() };
+        };
+        let (dur, fs) = (td.duration_s.value, td.sample_rate_hz.value);
+        let samples = dur * fs;
+        // Dormand–Prince keeps every output state; its step is bounded by stability at the highest
+        // natural frequency (|h·ω| ≲ 3.3), whatever the output rate.
+        let steps = samples.max(dur * budget::omega_max(&m) / 3.0);
+        let bytes = samples * (2.0 * n * 8.0 + 24.0 + 8.0 * 6.0 * self.responses.len() as f64);
+        let flops = steps * 7.0 * 2.0 * (2.0 * n).powi(2);
+        Cost::of(&td.duration_s, "time_domain.duration_s", bytes, flops, format!("{samples:.0} samples and ≈ {steps:.3e} integrator steps of a {n} DOF model"))
+    }
+
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
-        check_frame_speed(ctx, self.frame(), Some(&self.speed_rpm))?;
-        if ctx.gear()?.teeth.is_none() {
-            return Err(ctx.error(&self.speed_rpm, "speed_rpm", "the mesh frequency needs the numbers of teeth", Some("add `teeth: {sun, planet, ring}` to `gear:`".into())));
+        let (member, rpm) = match (&self.speed_rpm, &self.input) {
+            (Some(s), Some(_)) => return Err(ctx.error(s, "speed_rpm", "give `speed_rpm` (the carrier's) or `input: {member, rpm}`, not both", None)),
+            (None, None) => return Err(ctx.error(ctx.kind, "speed_rpm", "needs the operating speed: `speed_rpm` (the carrier's) or `input: {member, rpm}`", Some("e.g. `speed_rpm: 100`; for a star train `fixed: carrier` with `input: {member: sun, rpm: 1000}`".into()))),
+            _ => self.drive().expect("one of them"),
+        };
+        let fixed = self.fixed();
+        let fixed_at = self.fixed.as_ref().map(|f| f.referenced).unwrap_or(rpm.referenced);
+        let at_fixed = S { value: (), referenced: fixed_at, defined: fixed_at };
+        if fixed == Member::Planet || member == Member::Planet {
+            return Err(ctx.error(&at_fixed, "fixed", "the fixed and the driven member must be the carrier, the sun or the ring", None));
         }
-        if self.speed_rpm.value == 0.0 {
-            return Err(ctx.error(&self.speed_rpm, "speed_rpm", "at 0 rpm there is no mesh excitation", Some("give the carrier speed, e.g. 100".into())));
+        if member == fixed {
+            let hint = if fixed == Member::Carrier { "a star train (carrier fixed): give `input: {member: sun, rpm: …}` instead of `speed_rpm`" } else { "drive another member" };
+            return Err(ctx.error(rpm, if self.input.is_some() { "input.member" } else { "speed_rpm" }, format!("the {} is fixed and cannot be driven", fixed.name()), Some(hint.into())));
+        }
+        let field = if self.input.is_some() { "input.rpm" } else { "speed_rpm" };
+        if !rpm.value.is_finite() || rpm.value.abs() > 1e6 {
+            return Err(ctx.error(rpm, field, format!("must be a finite speed up to 1e6 rpm, got {}", rpm.value), None));
+        }
+        if ctx.gear()?.teeth.is_none() {
+            return Err(ctx.error(rpm, field, "the mesh frequency needs the numbers of teeth", Some("add `teeth: {sun, planet, ring}` to `gear:`".into())));
+        }
+        if rpm.value == 0.0 {
+            return Err(ctx.error(rpm, field, "at 0 rpm there is no mesh excitation", Some("give the operating speed, e.g. 100".into())));
+        }
+        let carrier_rpm = self.speeds(ctx.gear()?)?.carrier;
+        if self.frame() == Frame::Rotating && carrier_rpm != 0.0 {
+            check_isotropic(ctx, rpm, field)?;
         }
         positive(ctx, &self.transmission_error.amplitude_m, "transmission_error.amplitude_m", "amplitude in m")?;
         let n = ctx.gear()?.planet_count();
@@ -161,7 +240,7 @@ impl Analysis for Spec {
             }
             let hmax = self.harmonics().iter().map(|h| h.0).max().unwrap_or(1) as f64;
             let t = ctx.gear()?.teeth.expect("checked");
-            let fm = t.ring as f64 * self.speed_rpm.value.abs() / 60.0;
+            let fm = kinematics::mesh_hz(t, &self.speeds(ctx.gear()?)?);
             if td.sample_rate_hz.value <= 2.0 * hmax * fm {
                 return Err(ctx.error(&td.sample_rate_hz, "time_domain.sample_rate_hz", format!("must exceed twice the highest excited frequency ({} Hz)", num::fixed(hmax * fm, 1)), None));
             }
@@ -184,16 +263,20 @@ impl Analysis for Spec {
         let g = ctx.gear()?;
         let m = model::build(g);
         let frame = self.frame();
-        let rpm = self.speed_rpm.value;
+        let sp = self.speeds(g)?;
+        let rpm = sp.carrier;
         let omega_c = rpm * std::f64::consts::TAU / 60.0;
         let teeth = g.teeth.ok_or_else(|| Error::Numerical("no teeth".into()))?;
-        let fm = teeth.ring as f64 * rpm.abs() / 60.0;
+        let fm = kinematics::mesh_hz(teeth, &sp);
         let wm = std::f64::consts::TAU * fm;
-        let sys = m.system(frame, omega_c, self.coriolis.unwrap_or(true));
+        // The fixed frame has no speed terms (eq. 3.23); the speed sets the mesh frequency only.
+        let sys = m.system(frame, if frame == Frame::Rotating { omega_c } else { 0.0 }, self.coriolis.unwrap_or(true));
+        let sense = MeshSense::from_speeds(sp.carrier, sp.sun, sp.ring);
         let te = &self.transmission_error;
         let meshes = te.meshes.clone().unwrap_or_else(|| vec![MeshKind::SunPlanet, MeshKind::RingPlanet]);
         let planets = te.planets.as_ref().map(|p| p.value.clone()).unwrap_or_else(|| (1..=g.planet_count()).collect());
         let phasing = te.phasing.unwrap_or(Phasing::InPhase);
+        let phases = (phasing == Phasing::Mesh).then_some(sense);
         let convention = te.force.unwrap_or(ForceConvention::Consistent);
         let harmonics = self.harmonics();
         let idx: Vec<usize> = self.responses.iter().filter_map(|r| r.index(&m)).collect();
@@ -204,7 +287,7 @@ impl Analysis for Spec {
         let mut forces = Vec::new();
         let mut steady = Vec::new();
         for &(h, rel) in &harmonics {
-            let f: Vec<C64> = te_force(&m, g, &meshes, &planets, te.amplitude_m.value * rel, h, phasing, convention, false);
+            let f: Vec<C64> = te_force(&m, g, &meshes, &planets, te.amplitude_m.value * rel, h, phases, convention, false);
             let w = h as f64 * wm;
             let xs = crate::numerics::solve_harmonic(&sys, C64::new(0.0, w), &f);
             if xs.iter().any(|c| !c.re.is_finite() || !c.im.is_finite()) {
@@ -216,7 +299,13 @@ impl Analysis for Spec {
         let mut data = serde_json::Map::new();
         data.insert("frame".into(), json!(frame.name()));
         data.insert("speed_rpm".into(), json!(rpm));
+        data.insert("fixed".into(), json!(self.fixed().name()));
+        data.insert("speeds_rpm".into(), json!({"carrier": sp.carrier, "sun": sp.sun, "ring": sp.ring}));
         data.insert("mesh_frequency_hz".into(), json!(fm));
+        if let Some(sense) = phases {
+            let lead = |mesh| planets.iter().map(|&n| mesh_phase(g, mesh, n, sense)).collect::<Vec<_>>();
+            data.insert("mesh_phase_lead_cycles".into(), json!({"ring_planet": lead(MeshKind::RingPlanet), "sun_planet": lead(MeshKind::SunPlanet)}));
+        }
         data.insert("force_convention".into(), json!(convention));
         let mut ss_json = Vec::new();
         let mut ss_rows = Vec::new();
@@ -229,15 +318,17 @@ impl Analysis for Spec {
         }
         data.insert("steady_state".into(), json!(ss_json));
         let mut blocks = vec![Block::Text(format!(
-            "Transmission error e(t) = {} m·sin(h·ω_m·t) on the {} mesh(es) of planet(s) {}, {}, with the {} force vector{}; {} frame at {} rpm, mesh frequency f_m = Z_ring·Ω_c/60 = {} Hz.",
+            "Transmission error e(t) = {} m·sin(h·ω_m·t) on the {} mesh(es) of planet(s) {}, {}, with the {} force vector{}; {} at carrier {} rpm (sun {} rpm, ring {} rpm; counter-clockwise positive), mesh frequency f_m = Z_ring·|Ω_r − Ω_c|/60 = {} Hz.",
             num::sig(te.amplitude_m.value, 4),
             meshes.iter().map(|m| if *m == MeshKind::SunPlanet { "sun–planet" } else { "ring–planet" }).collect::<Vec<_>>().join(" and "),
             planets.iter().map(|p| p.to_string()).collect::<Vec<_>>().join(", "),
-            if phasing == Phasing::Mesh { "each planet delayed by its mesh phase" } else { "all planets in phase" },
+            if phasing == Phasing::Mesh { format!("each planet shifted by its mesh phase (ring meshes {} and sun meshes {} planet 1 by Z·ψ_n/2π of a mesh cycle, as the meshes turn at these speeds)", lead_word(sense.ring), lead_word(sense.sun)) } else { "all planets in phase".to_string() },
             if convention == ForceConvention::Consistent { "consistent (F = −k·e·b, from the mesh deflection)" } else { "thesis-printed (eqs. 5.3–5.5)" },
             if convention == ForceConvention::Printed { ", which is not consistent with the model's mesh deflections" } else { "" },
-            frame.name(),
+            if frame == Frame::Rotating { "rotating frame".to_string() } else { "fixed frame (no speed terms in the equations, eq. 3.23; the speed sets only the mesh frequency)".to_string() },
             num::short(rpm),
+            num::short(sp.sun),
+            num::short(sp.ring),
             num::fixed(fm, 2)
         ))];
         blocks.push(Block::Table(Table {

@@ -6,6 +6,7 @@ use super::{Analysis, Block, Output, RunCtx, Table};
 use crate::error::Result;
 use crate::model::{self, modes, Frame};
 use crate::num;
+use crate::spec::budget::{self, Cost};
 use crate::spec::values::{check_grid, Grid};
 use crate::spec::{CheckCtx, S};
 use serde::Deserialize;
@@ -24,6 +25,12 @@ pub struct Spec {
 }
 
 impl Analysis for Spec {
+    fn cost(&self, ctx: &CheckCtx) -> Cost {
+        let count = 2.0 * self.speeds_rpm.as_ref().map_or(1, |s| s.value.len()) as f64;
+        let (bytes, flops) = budget::eigen_cost(count, ctx.dofs());
+        Cost { bytes, flops, driver: None, detail: format!("{count:.0} eigenproblems of a {} DOF model", ctx.dofs()) }
+    }
+
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         if let Some(s) = &self.speeds_rpm {
             check_grid(ctx, s, "speeds_rpm", -1e6, 1e6, 100, "rpm")?;

@@ -11,6 +11,7 @@ use crate::num;
 use crate::numerics::{self, C64};
 use crate::plot::{Plot, Series, Style, XyPlot};
 use crate::progress::Progress;
+use crate::spec::budget::{self, Cost};
 use crate::spec::values::{check_grid, CoordSpec, Grid};
 use crate::spec::{CheckCtx, S};
 use serde::Deserialize;
@@ -101,6 +102,14 @@ pub fn peaks(f: &[f64], db: &[f64], prominence: f64) -> Vec<(f64, f64)> {
 }
 
 impl Analysis for Spec {
+    fn cost(&self, ctx: &CheckCtx) -> Cost {
+        let speeds = self.speeds_rpm.as_ref().map_or(1, |s| s.value.len()) as f64;
+        let freqs = self.frequency_hz.value.len() as f64;
+        let kept = (self.points.len() + self.transfers.len()) as f64 * 3.0;
+        let (bytes, flops) = budget::solve_cost(speeds * freqs, ctx.dofs(), kept);
+        Cost::of(&self.frequency_hz, "frequency_hz", bytes, flops, format!("{speeds:.0} speeds × {freqs:.0} frequencies of a {} DOF model", ctx.dofs()))
+    }
+
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         let frame = self.frame();
         if let Some(s) = &self.speeds_rpm {

@@ -32,7 +32,8 @@ pub enum Member {
 }
 
 impl Member {
-    fn name(self) -> &'static str {
+    /// The spec word.
+    pub fn name(self) -> &'static str {
         match self {
             Member::Carrier => "carrier",
             Member::Sun => "sun",
@@ -80,10 +81,10 @@ pub struct Spec {
     pub input_power_w: Option<S<f64>>,
     /// Mesh harmonics listed with sidebands (default 3).
     #[serde(default)]
-    pub mesh_harmonics: Option<u32>,
+    pub mesh_harmonics: Option<S<u32>>,
     /// Sideband orders k in h·f_m ± k·f (default 3).
     #[serde(default)]
-    pub sideband_orders: Option<u32>,
+    pub sideband_orders: Option<S<u32>>,
     /// Measured operating points.
     #[serde(default)]
     pub operating_points: Vec<OperatingPoints>,
@@ -167,6 +168,11 @@ fn teeth(g: &GearParams) -> Option<Teeth> {
 
 impl Analysis for Spec {
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
+        for (v, field, max) in [(&self.mesh_harmonics, "mesh_harmonics", 1000), (&self.sideband_orders, "sideband_orders", 100)] {
+            if let Some(v) = v.as_ref().filter(|v| v.value > max) {
+                return Err(ctx.error(v, field, format!("must be at most {max}, got {}", v.value), None));
+            }
+        }
         let Some(_) = teeth(ctx.gear()?) else {
             return Err(ctx.error(&self.fixed, "fixed", "kinematics needs the numbers of teeth", Some("add `teeth: {sun: 95, planet: 45, ring: 185}` (and `module_mm`) to `gear:`".into())));
         };
@@ -260,8 +266,8 @@ impl Analysis for Spec {
         data.insert("checks".into(), json!({"ring_equals_sun_plus_two_planets": ok_teeth, "equal_spacing_assembly": assembly, "planets_in_phase": in_phase, "mesh_phase_ring": phases.iter().map(|p| p.0).collect::<Vec<_>>(), "mesh_phase_sun": phases.iter().map(|p| p.1).collect::<Vec<_>>()}));
 
         // Sidebands.
-        let h_max = self.mesh_harmonics.unwrap_or(3).max(1);
-        let k_max = self.sideband_orders.unwrap_or(3);
+        let h_max = self.mesh_harmonics.as_ref().map_or(3, |h| h.value).max(1);
+        let k_max = self.sideband_orders.as_ref().map_or(3, |k| k.value);
         let f_sun_rel = (sp.sun - sp.carrier).abs() / 60.0;
         let f_pl_rel = sp.planet_relative().abs() / 60.0;
         let mut sb_rows = Vec::new();

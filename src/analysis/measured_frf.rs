@@ -53,7 +53,8 @@ pub struct Measured {
 }
 
 impl FrfFile {
-    fn path(&self, ctx_spec: &Path) -> PathBuf {
+    /// The file, relative to the spec's folder.
+    pub fn path(&self, ctx_spec: &Path) -> PathBuf {
         let base = ctx_spec.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
         base.join(&self.file.value)
     }
@@ -64,19 +65,22 @@ impl FrfFile {
             return Err(ctx.error(&self.file, field, "give `real` and `imag` columns, or `magnitude`", None));
         }
         let p = Path::new(&self.file.value);
-        if p.is_absolute() || p.components().any(|c| matches!(c, std::path::Component::ParentDir)) {
+        let at = format!("{}.{field}.file", ctx.at);
+        if p.is_absolute() {
             return Err(ctx.error(
                 &self.file,
                 &format!("{field}.file"),
-                "the FRF file must lie in the spec's folder (no absolute path or `..`)",
+                "the FRF file must lie in the spec's folder (no absolute path)",
                 None,
             ));
         }
-        self.load(&ctx.source.path).map(|_| ())
+        // The same resolution as recordings: links resolved before the containment check, regular files only.
+        crate::spec::recordings::resolve(ctx.source, &self.file, &at, false)?;
+        self.load(&ctx.source.path, ctx.limits.file_bytes).map(|_| ())
     }
 
     /// Reads the file.
-    pub fn load(&self, spec_path: &Path) -> Result<Measured> {
+    pub fn load(&self, spec_path: &Path, max_bytes: u64) -> Result<Measured> {
         let cols: Vec<(String, String)> = match (&self.real, &self.imag, &self.magnitude) {
             (Some(r), Some(i), _) => vec![("re".into(), r.clone()), ("im".into(), i.clone())],
             (_, _, Some(m)) => vec![("mag".into(), m.clone())],
@@ -89,6 +93,7 @@ impl FrfFile {
             channels: &cols,
             resample_hz: None,
             max_rows: 10_000_000,
+            max_bytes,
         };
         let (f, c) = read_csv(&path, &spec)?;
         let f = f.unwrap_or_default();

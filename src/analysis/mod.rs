@@ -13,6 +13,15 @@ use crate::spec::CheckCtx;
 pub trait Analysis {
     /// Validates the kind's parameters against the gear (called once, by `spec::check`).
     fn check(&self, ctx: &CheckCtx) -> Result<()>;
+    /// What the analysis will cost (memory, work), estimated at check time from the spec and the model's
+    /// size; [`crate::spec::CheckCtx::within_budget`] refuses a cost over the budget.
+    fn cost(&self, _ctx: &CheckCtx) -> crate::spec::budget::Cost {
+        crate::spec::budget::Cost::default()
+    }
+    /// The files the analysis reads (relative to the spec's folder resolved), so that no report replaces them.
+    fn inputs(&self, _spec_path: &std::path::Path) -> Vec<std::path::PathBuf> {
+        Vec::new()
+    }
     /// Whether the kind needs a gear (most do); a kind that also runs on a plain `system:` says false.
     fn needs_gear(&self) -> bool {
         true
@@ -26,6 +35,17 @@ pub trait Analysis {
     /// Sharding: computes part `k` of `n` of the work as JSON (called only when [`Analysis::shards`]).
     fn run_part(&self, _ctx: &RunCtx, _k: u64, _n: u64) -> Result<serde_json::Value> {
         Err(crate::error::Error::Numerical("this analysis kind does not shard".into()))
+    }
+    /// `merge`: checks one part (shard `k` of `n`) before it is trusted: which cases it holds, that their
+    /// inputs are the ones this spec gives, that its numbers are physical. The message names what is wrong.
+    fn verify_part(
+        &self,
+        _ctx: &RunCtx,
+        _k: u64,
+        _n: u64,
+        _part: &serde_json::Value,
+    ) -> std::result::Result<(), String> {
+        Ok(())
     }
     /// `merge`: the result from every part `run_part` produced, in shard order; gives the same output as
     /// `run`.
@@ -44,6 +64,8 @@ pub struct RunCtx<'a> {
     pub spec_path: &'a std::path::Path,
     /// `over`: the parameter path and its values.
     pub over: Option<&'a (String, Vec<f64>)>,
+    /// The work budget.
+    pub limits: &'a crate::spec::budget::Limits,
 }
 
 /// One case of an analysis: the gear with the `over` value applied.

@@ -8,6 +8,7 @@ use crate::model::modes::{self, Mode, ModeType, Solver};
 use crate::model::{self, BodyId, Dir, Frame, GearModel};
 use crate::num;
 use crate::plot::{BodyDraw, ModeShape, Plot, Series, Shape, Style, XyPlot};
+use crate::spec::budget::{self, Cost};
 use crate::spec::{CheckCtx, S};
 use serde::Deserialize;
 use serde_json::{json, Value};
@@ -93,11 +94,25 @@ pub(crate) fn check_frame_speed(ctx: &CheckCtx, frame: Frame, speed: Option<&S<f
 }
 
 impl Analysis for Spec {
+    fn cost(&self, ctx: &CheckCtx) -> Cost {
+        let (bytes, flops) = budget::eigen_cost(1.0, ctx.dofs());
+        Cost { bytes, flops, driver: None, detail: format!("one eigenproblem of a {} DOF model", ctx.dofs()) }
+    }
+
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         check_frame_speed(ctx, self.frame(), self.speed_rpm.as_ref())?;
         if let Some(t) = &self.multiplicity_rel_tol {
             if !(t.value > 0.0 && t.value < 0.1) {
                 return Err(ctx.error(t, "multiplicity_rel_tol", format!("must be between 0 and 0.1, got {}", t.value), Some("1e-6 groups numerically equal frequencies".into())));
+            }
+        }
+        if let Some(c) = &self.shapes_case {
+            match ctx.over {
+                None => return Err(ctx.error(c, "shapes_case", "`shapes_case` picks one `over` value; this analysis has no `over`", None)),
+                Some((path, values)) if !values.contains(&c.value) => {
+                    return Err(ctx.error(c, "shapes_case", format!("{} is not one of the `over` values of {path}", c.value), Some(format!("one of {}", values.iter().take(12).map(|v| num::short(*v)).collect::<Vec<_>>().join(", ")))));
+                }
+                _ => {}
             }
         }
         if let Some(s) = &self.shapes {

@@ -159,6 +159,10 @@ impl Analysis for Spec {
         false
     }
 
+    fn inputs(&self, spec_path: &std::path::Path) -> Vec<std::path::PathBuf> {
+        vec![self.frf.path(spec_path)]
+    }
+
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         self.frf.check(ctx, "frf")?;
         if self.frf.real.is_none() {
@@ -176,7 +180,7 @@ impl Analysis for Spec {
     }
 
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
-        let m = self.frf.load(ctx.spec_path)?;
+        let m = self.frf.load(ctx.spec_path, ctx.limits.file_bytes)?;
         let mut rows = Vec::new();
         let mut out = Vec::new();
         let mut plots = Vec::new();

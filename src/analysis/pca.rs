@@ -85,6 +85,18 @@ impl Analysis for Spec {
         false
     }
 
+    fn cost(&self, ctx: &CheckCtx) -> crate::spec::budget::Cost {
+        let Some(r) = ctx.recordings.iter().find(|r| r.id == self.recording.value) else { return Default::default() };
+        let m = self.channels.as_ref().map_or(r.channels.len(), |c| c.value.len()) as f64;
+        let nf = (r.sample_rate_hz / self.resolution_hz.value.max(1e-300) / 2.0 + 1.0).min(1e12);
+        // Per frequency: the cross-spectral matrix, its eigenvectors (complex and magnitudes) and the
+        // virtual coherences.
+        let bytes = nf * m * m * (16.0 * 3.0 + 8.0 * 2.0);
+        let segments = r.channels.first().map_or(0.0, |c| c.1.len() as f64) / (nf * 2.0) * 2.0;
+        let flops = nf * (30.0 * m.powi(3) + segments * m * m * 8.0);
+        crate::spec::budget::Cost::of(&self.resolution_hz, "resolution_hz", bytes, flops, format!("{nf:.0} frequencies × {m:.0}² channel pairs"))
+    }
+
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         let ids = S { value: vec![self.recording.value.clone()], referenced: self.recording.referenced, defined: self.recording.defined };
         let r = check_recordings(ctx, &ids, "recording")?[0];

@@ -12,6 +12,7 @@ use crate::model::modes::{self, Mode, ModeType};
 use crate::model::{self, Frame, GearModel};
 use crate::num;
 use crate::plot::{Plot, Series, Style, XyPlot};
+use crate::spec::budget::{self, Cost};
 use crate::spec::values::{check_grid, Grid};
 use crate::spec::{CheckCtx, S};
 use serde::Deserialize;
@@ -76,6 +77,16 @@ fn threshold(from: f64, to: f64, step: f64, bad: &dyn Fn(f64) -> Result<bool>) -
 }
 
 impl Analysis for Spec {
+    fn cost(&self, ctx: &CheckCtx) -> Cost {
+        let to = self.search_to_rpm.as_ref().map_or(0.0, |s| s.value.abs());
+        let step = self.search_step_rpm.as_ref().map_or(100.0, |s| s.value.abs()).max(1e-300);
+        let count = self.speeds_rpm.value.len() as f64 + (to / step).ceil() + 200.0;
+        let (bytes, flops) = budget::eigen_cost(count, ctx.dofs());
+        let field = if self.search_step_rpm.is_some() { "search_step_rpm" } else { "speeds_rpm" };
+        let at = self.search_step_rpm.as_ref().map_or(self.speeds_rpm.referenced, |s| s.referenced);
+        Cost::of(&S { value: (), referenced: at, defined: at }, field, bytes, flops, format!("{count:.0} eigenproblems of a {} DOF model", ctx.dofs()))
+    }
+
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         check_grid(ctx, &self.speeds_rpm, "speeds_rpm", 0.0, 1e6, 1000, "rpm")?;
         super::modal::check_isotropic(ctx, &self.speeds_rpm, "speeds_rpm")?;

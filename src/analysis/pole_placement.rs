@@ -9,11 +9,12 @@ use super::modal::FrameSpec;
 use super::{Analysis, Block, Output, RunCtx, Table};
 use crate::error::{Error, Result};
 use crate::model::control::{self, ControlLoop, Gains, Solution};
-use crate::model::excitation::{te_force, ForceConvention, MeshKind, Phasing};
+use crate::model::excitation::{te_force, ForceConvention, MeshKind};
 use crate::model::{self, Dir, Frame, GearModel, SecondOrder};
 use crate::num;
 use crate::numerics::C64;
 use crate::plot::{Plot, Series, Style, XyPlot};
+use crate::spec::budget::{self, Cost};
 use crate::spec::values::{check_grid, CoordSpec, Grid};
 use crate::spec::{CheckCtx, Plant, S};
 use faer::Mat;
@@ -233,7 +234,7 @@ pub(crate) fn excitation_vector(plant: &Plant, model: Option<&GearModel>, n: usi
         let planet = te.planet.as_ref().map(|p| p.value).unwrap_or(1);
         let unit = te.unit_force.unwrap_or(false);
         let conv = te.force.unwrap_or(ForceConvention::Consistent);
-        let f = te_force(m, g, &[te.mesh], &[planet], te.amplitude_m.value, 1, Phasing::InPhase, conv, unit);
+        let f = te_force(m, g, &[te.mesh], &[planet], te.amplitude_m.value, 1, None, conv, unit);
         let k = if te.mesh == MeshKind::SunPlanet { g.sun_planet.k } else { g.ring_planet.k };
         let per = k * te.amplitude_m.value;
         let desc = format!(
@@ -334,6 +335,21 @@ fn fmt_pole(p: C64) -> String {
 impl Analysis for Spec {
     fn needs_gear(&self) -> bool {
         false
+    }
+
+    fn cost(&self, ctx: &CheckCtx) -> Cost {
+        let n = ctx.dofs();
+        let speeds = self.speed_rpm.as_ref().map_or(1, |s| s.value.len()) as f64;
+        let freqs = self.frequency_rad_s.as_ref().map_or(0, |f| f.value.len()) as f64;
+        let sweep = self.speed_sweep_rpm.as_ref().map_or(0, |s| s.value.len()) as f64;
+        let (b1, f1) = budget::solve_cost(speeds * freqs.max(1.0), n, 6.0 * self.actuators.len() as f64);
+        let (b2, f2) = budget::eigen_cost(speeds * (sweep + 50.0), n);
+        let detail = format!("{speeds:.0} speeds × ({freqs:.0} frequencies + {sweep:.0} sweep speeds) of a {n} DOF model");
+        match (&self.frequency_rad_s, &self.speed_sweep_rpm) {
+            (Some(f), _) if f1 >= f2 => Cost::of(f, "frequency_rad_s", b1 + b2, f1 + f2, detail),
+            (_, Some(s)) => Cost::of(s, "speed_sweep_rpm", b1 + b2, f1 + f2, detail),
+            _ => Cost { bytes: b1 + b2, flops: f1 + f2, driver: None, detail },
+        }
     }
 
     fn check(&self, ctx: &CheckCtx) -> Result<()> {

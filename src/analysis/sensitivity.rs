@@ -9,6 +9,7 @@ use crate::model::{self, Frame, GearParams};
 use crate::num;
 use crate::numerics::sym_definite;
 use crate::plot::{Plot, Series, Style, XyPlot};
+use crate::spec::budget::{self, Cost};
 use crate::spec::values::{check_grid, Grid};
 use crate::spec::{CheckCtx, S};
 use faer::{Mat, Side};
@@ -86,6 +87,13 @@ pub fn dfdp(w2: f64, dw2: f64) -> f64 {
 }
 
 impl Analysis for Spec {
+    fn cost(&self, ctx: &CheckCtx) -> Cost {
+        let points = self.range.as_ref().map_or(0, |r| r.value.len()) as f64;
+        let count = self.parameters.value.len() as f64 * (points + 4.0);
+        let (bytes, flops) = budget::eigen_cost(count, ctx.dofs());
+        Cost::of(&self.parameters, "parameters", bytes, flops, format!("{count:.0} eigenproblems of a {} DOF model", ctx.dofs()))
+    }
+
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         let g = ctx.gear()?;
         if self.parameters.value.is_empty() {

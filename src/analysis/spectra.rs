@@ -36,7 +36,7 @@ pub struct Spec {
     pub detrend: Option<bool>,
     /// Mesh harmonics marked (default 2).
     #[serde(default)]
-    pub mesh_harmonics: Option<u32>,
+    pub mesh_harmonics: Option<S<u32>>,
     /// Mark the gear's fixed-frame natural frequencies (default true when the spec has a gear).
     #[serde(default)]
     pub mark_modes: Option<bool>,
@@ -109,6 +109,9 @@ impl Analysis for Spec {
     }
 
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
+        if let Some(h) = self.mesh_harmonics.as_ref().filter(|h| h.value > 1000) {
+            return Err(ctx.error(h, "mesh_harmonics", format!("must be at most 1000, got {}", h.value), None));
+        }
         let recs = check_recordings(ctx, &self.recordings, "recordings")?;
         for r in &recs {
             check_welch(ctx, r, &self.resolution_hz)?;
@@ -209,7 +212,7 @@ impl Analysis for Spec {
             }));
         }
         let fmax = self.max_frequency_hz.as_ref().map(|m| m.value).unwrap_or(w.fs / 2.0);
-        let mut markers: Vec<(f64, String)> = recs.first().map(|r| gear_markers(ctx.plant, r, self.mesh_harmonics.unwrap_or(2))).unwrap_or_default();
+        let mut markers: Vec<(f64, String)> = recs.first().map(|r| gear_markers(ctx.plant, r, self.mesh_harmonics.as_ref().map_or(2, |h| h.value))).unwrap_or_default();
         markers.extend(modes_hz.iter().filter(|m| **m <= fmax).map(|m| (*m, String::new())));
         let plots = channels
             .iter()

@@ -16,6 +16,7 @@ use crate::model::modes::{self, ModeType};
 use crate::model::{self, Frame, GearParams};
 use crate::num;
 use crate::plot::{Plot, Series, Style, XyPlot};
+use crate::spec::budget::Cost;
 use crate::spec::{validate_params, CheckCtx, S};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -27,6 +28,8 @@ use std::collections::BTreeMap;
 
 /// The most cases one study may ask for (grid combinations × samples).
 const MAX_CASES: u64 = 10_000_000;
+/// The largest number of grid combinations (each gets its own statistics).
+const MAX_GRID: u64 = 10_000;
 
 /// `study` parameters.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
@@ -188,13 +191,21 @@ struct Design {
     axes: Vec<Axis>,
     samples: u64,
     seed: u64,
-    /// Grid combinations, each a value per grid axis (one empty combination without grid axes).
+    /// Grid combinations, each a value per grid axis (one empty combination without grid axes); built
+    /// only when there are at most [`MAX_GRID`] of them.
     grid: Vec<Vec<f64>>,
+    /// The number of grid combinations (`None`: beyond 64 bits).
+    grid_total: Option<u64>,
 }
 
 impl Design {
+    /// The number of cases, `None` beyond 64 bits.
+    fn total(&self) -> Option<u64> {
+        self.grid_total.and_then(|g| g.checked_mul(self.samples))
+    }
+    /// The number of cases of a checked design.
     fn cases(&self) -> u64 {
-        self.grid.len() as u64 * self.samples
+        self.total().unwrap_or(u64::MAX)
     }
     fn random_axes(&self) -> Vec<usize> {
         (0..self.axes.len()).filter(|&a| !matches!(self.axes[a].draw, Draw::Grid(_))).collect()
@@ -313,15 +324,20 @@ impl Spec {
                 Axis { paths, draw, name: v.label.clone() }
             })
             .collect();
+        let sizes: Vec<u64> =
+            axes.iter().filter_map(|a| if let Draw::Grid(v) = &a.draw { Some(v.len() as u64) } else { None }).collect();
+        let grid_total = crate::spec::budget::checked_count(&sizes);
         let mut grid = vec![Vec::new()];
-        for a in &axes {
-            if let Draw::Grid(vals) = &a.draw {
-                grid = grid.iter().flat_map(|g| vals.iter().map(move |&v| [g.clone(), vec![v]].concat())).collect();
+        if grid_total.is_some_and(|g| g <= MAX_GRID) {
+            for a in &axes {
+                if let Draw::Grid(vals) = &a.draw {
+                    grid = grid.iter().flat_map(|g| vals.iter().map(move |&v| [g.clone(), vec![v]].concat())).collect();
+                }
             }
         }
         let has_random = axes.iter().any(|a| !matches!(a.draw, Draw::Grid(_)));
         let samples = self.samples.as_ref().map(|s| s.value).unwrap_or(if has_random { 1000 } else { 1 });
-        Design { axes, samples, seed: self.seed.unwrap_or(0), grid }
+        Design { axes, samples, seed: self.seed.unwrap_or(0), grid, grid_total }
     }
 
     fn harmonics(&self, gear: &GearParams) -> Vec<Harmonic> {
@@ -428,9 +444,14 @@ impl Analysis for Spec {
                 return Err(ctx.error(s, "samples", "must be at least 1", None));
             }
         }
-        if design.cases() > MAX_CASES {
+        if design.grid_total.is_none_or(|g| g > MAX_GRID) {
+            let n = design.grid_total.map_or("more than 2^64".to_string(), |g| g.to_string());
+            return Err(ctx.error(&self.vary, "vary", format!("the grid axes make {n} combinations; at most {MAX_GRID} are allowed"), Some("each grid combination gets its own statistics: use fewer grid values, or random axes (`dist`) for wide ranges".into())));
+        }
+        if design.total().is_none_or(|c| c > MAX_CASES) {
             let at = self.samples.as_ref().map(|s| s.referenced);
-            let msg = format!("{} grid combinations × {} samples = {} cases; at most {MAX_CASES} are allowed", design.grid.len(), design.samples, design.cases());
+            let total = design.total().map_or("more than 2^64".to_string(), |c| c.to_string());
+            let msg = format!("{} grid combinations × {} samples = {total} cases; at most {MAX_CASES} are allowed", design.grid.len(), design.samples);
             return Err(match (&self.samples, at) {
                 (Some(s), Some(_)) => ctx.error(s, "samples", msg, Some("split the grid over several studies (each can be sharded)".into())),
                 _ => ctx.error(&self.vary, "vary", msg, None),
@@ -489,6 +510,66 @@ impl Analysis for Spec {
 
     fn shards(&self) -> bool {
         true
+    }
+
+    fn cost(&self, ctx: &CheckCtx) -> Cost {
+        let n = ctx.dofs() as f64;
+        let cases = self.design().cases() as f64;
+        let states = 2.0 * n;
+        // Per case: one eigenproblem (≈ 30·s³), and the frequencies with their types and the case's
+        // values kept for the statistics (and their sorted copies).
+        let bytes = cases * (states * 40.0 + self.vary.value.len() as f64 * 16.0 + 96.0);
+        let flops = cases * 30.0 * states.powi(3);
+        match &self.samples {
+            Some(s) => Cost::of(s, "samples", bytes, flops, format!("{} cases of a {} DOF model", cases, n)),
+            None => Cost::of(&self.vary, "vary", bytes, flops, format!("{} cases of a {} DOF model", cases, n)),
+        }
+    }
+
+    fn verify_part(&self, ctx: &RunCtx, k: u64, n: u64, part: &Value) -> std::result::Result<(), String> {
+        let cases: Vec<CaseResult> = serde_json::from_value(part.get("cases").cloned().unwrap_or(Value::Null))
+            .map_err(|e| format!("the part is malformed: {e}"))?;
+        let design = self.design();
+        let total = design.cases();
+        let expected = if k < total { (total - k).div_ceil(n) } else { 0 };
+        if cases.len() as u64 != expected {
+            return Err(format!("holds {} cases; shard {k} of {n} has {expected}", cases.len()));
+        }
+        for (i, c) in cases.iter().enumerate() {
+            let want = k + i as u64 * n;
+            if c.0 != want {
+                return Err(format!("case {} is not case {want} of shard {k}/{n} (cases k, k+n, k+2n, … in order)", c.0));
+            }
+            let values = design.values(c.0);
+            if c.1.len() != values.len() || c.1.iter().zip(&values).any(|(a, b)| a.to_bits() != b.to_bits()) {
+                return Err(format!("case {}: its parameters are not the ones the seeded design gives for it", c.0));
+            }
+            if c.2.is_empty() {
+                return Err(format!("case {}: holds no natural frequency", c.0));
+            }
+            if let Some((_, f)) = c.2.iter().find(|(_, f)| !(f.is_finite() && *f > 0.0 && *f < 1e9)) {
+                return Err(format!("case {}: frequency {f} Hz is not a natural frequency (finite, positive)", c.0));
+            }
+            if c.2.windows(2).any(|w| w[1].1 < w[0].1) {
+                return Err(format!("case {}: the frequencies are not in ascending order", c.0));
+            }
+        }
+        // Spot checks: the first, middle and last case recomputed (three eigenproblems) must agree.
+        let base = ctx.gear().map_err(|e| e.to_string())?;
+        let inner = self.inner();
+        let mut picks: Vec<usize> = if cases.is_empty() { vec![] } else { vec![0, cases.len() / 2, cases.len() - 1] };
+        picks.dedup();
+        for i in picks {
+            let c = &cases[i];
+            let gear = design.gear(base, &c.1).map_err(|e| format!("case {}: {e}", c.0))?;
+            let modes = inner.modes(&gear).map_err(|e| format!("case {}: {e}", c.0))?;
+            let agree = modes.len() == c.2.len()
+                && modes.iter().zip(&c.2).all(|(a, b)| a.0 == b.0 && (a.1 - b.1).abs() <= 1e-9 * a.1.abs().max(1.0));
+            if !agree {
+                return Err(format!("case {}: its frequencies differ from the model's (recomputed to check the part)", c.0));
+            }
+        }
+        Ok(())
     }
 
     fn run_part(&self, ctx: &RunCtx, k: u64, n: u64) -> Result<Value> {
@@ -1148,7 +1229,7 @@ fn samples_csv(d: &Design, cases: &[CaseResult]) -> Block {
     let mut out = String::from("case");
     for a in &d.axes {
         out.push(',');
-        out.push_str(&a.label());
+        out.push_str(&num::csv_cell(&a.label()));
     }
     for (k, o) in &keys {
         out.push_str(&format!(",{} (Hz)", mode_label(*k, *o)));

@@ -42,6 +42,10 @@ pub struct Spec {
 }
 
 impl Analysis for Spec {
+    fn inputs(&self, spec_path: &std::path::Path) -> Vec<std::path::PathBuf> {
+        self.receptances.iter().map(|o| o.frf.path(spec_path)).collect()
+    }
+
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         let n = model::build(ctx.gear()?).n();
         for (i, m) in self.measured.iter().enumerate() {
@@ -89,7 +93,7 @@ impl Analysis for Spec {
         let mut overlays = Vec::new();
         let sys = m.system(Frame::Fixed, 0.0, true);
         for o in &self.receptances {
-            let meas = o.frf.load(ctx.spec_path)?;
+            let meas = o.frf.load(ctx.spec_path, ctx.limits.file_bytes)?;
             let Some(i) = o.at.index(&m) else { continue };
             let mut pred = Vec::new();
             for &f in &meas.f {

@@ -35,8 +35,42 @@ pub enum ForceConvention {
 pub enum Phasing {
     /// Every planet's error in phase (the thesis's assumption).
     InPhase,
-    /// Each planet delayed by its mesh phase: Z_ring·ψ_n/2π (ring) or −Z_sun·ψ_n/2π (sun), needs teeth.
+    /// Each planet's error shifted by its mesh phase, from the tooth counts, the planet angles and the
+    /// direction in which each mesh turns (see [`MeshSense`]); needs teeth.
     Mesh,
+}
+
+/// The direction in which each mesh's engagement advances: the sign of Ω_c − Ω_r for the ring meshes and
+/// of Ω_c − Ω_s for the sun meshes (speeds counter-clockwise positive, the sense of ψ_n).
+///
+/// Planet n sits at the absolute angle θ_c + ψ_n. Its ring–planet contact has passed
+/// Z_r·(θ_c + ψ_n − θ_r)/2π ring teeth: planet 1's count plus Z_r·ψ_n/2π. While that count grows
+/// (Ω_c > Ω_r: a counter-clockwise carrier in a fixed ring) planet n's mesh function runs ahead of planet
+/// 1's by Z_r·ψ_n/2π of a mesh cycle (a lead); while it falls it runs behind (a lag). The sun–planet
+/// count is Z_s·(θ_c + ψ_n − θ_s)/2π: with the sun turning faster than the carrier (Ω_c < Ω_s, every
+/// forward-driven planetary or star train) planet n's sun mesh lags planet 1's by Z_s·ψ_n/2π.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MeshSense {
+    /// sign(Ω_c − Ω_r): +1, −1 (0 when the ring mesh does not turn).
+    pub ring: f64,
+    /// sign(Ω_c − Ω_s).
+    pub sun: f64,
+}
+
+impl MeshSense {
+    /// From the absolute speeds of carrier, sun and ring (any unit, counter-clockwise positive).
+    pub fn from_speeds(carrier: f64, sun: f64, ring: f64) -> MeshSense {
+        let sign = |x: f64| {
+            if x > 0.0 {
+                1.0
+            } else if x < 0.0 {
+                -1.0
+            } else {
+                0.0
+            }
+        };
+        MeshSense { ring: sign(carrier - ring), sun: sign(carrier - sun) }
+    }
 }
 
 /// The deflection vector b of a mesh of planet `n` (1-based), as (index, coefficient) pairs: the same
@@ -74,19 +108,23 @@ fn printed_vector(model: &GearModel, p: &GearParams, mesh: MeshKind, n: usize) -
     v
 }
 
-/// Mesh phase of planet n as a fraction of a mesh cycle.
-pub fn mesh_phase(p: &GearParams, mesh: MeshKind, n: usize) -> f64 {
+/// The lead of planet n's mesh over planet 1's, as a fraction of a mesh cycle in [0, 1): ±Z·ψ_n/2π with
+/// the sign of the mesh's [`MeshSense`] (a lag of γ is a lead of 1 − γ).
+pub fn mesh_phase(p: &GearParams, mesh: MeshKind, n: usize, sense: MeshSense) -> f64 {
     let Some(t) = p.teeth else { return 0.0 };
     let psi = p.planet_angles_deg()[n - 1] / 360.0;
-    match mesh {
-        MeshKind::RingPlanet => (t.ring as f64 * psi).rem_euclid(1.0),
-        MeshKind::SunPlanet => (-(t.sun as f64) * psi).rem_euclid(1.0),
-    }
+    let lead = match mesh {
+        MeshKind::RingPlanet => sense.ring * t.ring as f64 * psi,
+        MeshKind::SunPlanet => sense.sun * t.sun as f64 * psi,
+    };
+    // + 0.0 turns −0 into 0 for reports.
+    lead.rem_euclid(1.0) + 0.0
 }
 
 /// Complex force amplitude of harmonic `harmonic` for errors of amplitude `amplitude` (m) on the given
-/// meshes and planets: the force is Im(F·e^{i·h·ω_m·t}). `unit_force` leaves out k·e (the thesis's "per
-/// unit mesh force" reading of chapter 7).
+/// meshes and planets: the force is Im(F·e^{i·h·ω_m·t}); planet 1's error is e·sin(h·ω_m·t), and with
+/// `phases` (mesh phasing) planet n's leads it by its [`mesh_phase`] γ_n: a factor e^{+i·2π·h·γ_n}.
+/// `unit_force` leaves out k·e (the thesis's "per unit mesh force" reading of chapter 7).
 #[allow(clippy::too_many_arguments)]
 pub fn te_force(
     model: &GearModel,
@@ -95,7 +133,7 @@ pub fn te_force(
     planets: &[usize],
     amplitude: f64,
     harmonic: u32,
-    phasing: Phasing,
+    phases: Option<MeshSense>,
     convention: ForceConvention,
     unit_force: bool,
 ) -> Vec<C64> {
@@ -107,11 +145,8 @@ pub fn te_force(
         };
         let scale = if unit_force { 1.0 } else { k * amplitude };
         for &n in planets {
-            let phase = match phasing {
-                Phasing::InPhase => 0.0,
-                Phasing::Mesh => mesh_phase(p, mesh, n),
-            };
-            let rot = C64::from_polar(1.0, -std::f64::consts::TAU * harmonic as f64 * phase);
+            let phase = phases.map_or(0.0, |sense| mesh_phase(p, mesh, n, sense));
+            let rot = C64::from_polar(1.0, std::f64::consts::TAU * harmonic as f64 * phase);
             let (b, sign) = match convention {
                 ForceConvention::Consistent => (mesh_vector(model, p, mesh, n), -1.0),
                 ForceConvention::Printed => (printed_vector(model, p, mesh, n), 1.0),

@@ -25,6 +25,8 @@ pub struct Recording {
     pub condition: BTreeMap<String, f64>,
     /// Where it came from (file name or "simulated").
     pub source: String,
+    /// The file read, if any.
+    pub file: Option<std::path::PathBuf>,
 }
 
 impl Recording {
@@ -46,6 +48,37 @@ pub struct ReadSpec<'a> {
     pub resample_hz: Option<f64>,
     /// Largest number of rows accepted.
     pub max_rows: usize,
+    /// Largest file accepted, bytes.
+    pub max_bytes: u64,
+}
+
+/// The largest magnitude a sample may have: beyond it squares and sums overflow (a PSD of ±1e308 is
+/// all zeros or infinite), so such a value is a corrupt file, not a measurement.
+pub const MAX_ABS_SAMPLE: f64 = 1e100;
+/// The highest sample rate accepted, Hz (instrument DAQs stay far below).
+pub const MAX_SAMPLE_RATE_HZ: f64 = 1e7;
+
+/// Opens a data file that must be a regular file of at most `max_bytes` (checked before it is opened, so a
+/// FIFO or a device never blocks and a huge file is refused at once).
+fn open_data(path: &Path, max_bytes: u64) -> Result<std::fs::File> {
+    let meta = std::fs::metadata(path).map_err(|e| Error::io(path, "cannot open the data file", e))?;
+    if !meta.is_file() {
+        return Err(file_error(
+            path,
+            0,
+            "is not a regular file (a folder, FIFO or device)",
+            Some("give a CSV or WAV file"),
+        ));
+    }
+    if meta.len() > max_bytes {
+        return Err(file_error(
+            path,
+            0,
+            format!("is {} MiB, larger than the {} MiB allowed", meta.len() >> 20, max_bytes >> 20),
+            Some("split the file, or raise the limit with `limits: {file_mib: N}` in the spec"),
+        ));
+    }
+    std::fs::File::open(path).map_err(|e| Error::io(path, "cannot open the data file", e))
 }
 
 fn file_error(path: &Path, line: u64, message: impl Into<String>, hint: Option<&str>) -> Error {
@@ -75,8 +108,10 @@ pub type Columns = (Option<Vec<f64>>, Vec<Vec<f64>>);
 
 /// Reads a CSV file: returns (time or None, columns in `spec.channels` order).
 pub fn read_csv(path: &Path, spec: &ReadSpec) -> Result<Columns> {
-    let file = std::fs::File::open(path).map_err(|e| Error::io(path, "cannot open the recording", e))?;
-    let reader = std::io::BufReader::with_capacity(1 << 20, file);
+    use std::io::Read;
+    let file = open_data(path, spec.max_bytes)?;
+    let mut reader = std::io::BufReader::with_capacity(1 << 20, file);
+    let max_line = crate::spec::budget::MAX_LINE_BYTES;
     let mut header: Option<Vec<String>> = None;
     let mut idx: Vec<usize> = Vec::new();
     let mut t_idx: Option<usize> = None;
@@ -87,9 +122,33 @@ pub fn read_csv(path: &Path, spec: &ReadSpec) -> Result<Columns> {
     let mut last_line = 1u64;
     // The file line of each time stamp, to point at a non-increasing one.
     let mut time_lines: Vec<u64> = Vec::new();
-    for (n, line) in reader.split(b'\n').enumerate() {
-        let lineno = n as u64 + 1;
-        let raw = line.map_err(|e| Error::io(path, "cannot read the recording", e))?;
+    let mut raw = Vec::new();
+    let mut lineno = 0u64;
+    loop {
+        raw.clear();
+        let got = (&mut reader)
+            .take(max_line as u64 + 1)
+            .read_until(b'\n', &mut raw)
+            .map_err(|e| Error::io(path, "cannot read the recording", e))?;
+        if got == 0 {
+            break;
+        }
+        lineno += 1;
+        if raw.len() > max_line && raw.last() != Some(&b'\n') {
+            return Err(file_error(
+                path,
+                lineno,
+                format!("the line is longer than {} kiB; this is not a CSV of numbers", max_line >> 10),
+                Some("give a CSV of numbers, or a .wav file"),
+            ));
+        }
+        if raw.last() == Some(&b'\n') {
+            raw.pop();
+        }
+        if lineno == 1 && raw.starts_with(&[0xef, 0xbb, 0xbf]) {
+            // A UTF-8 byte-order mark (spreadsheet exports) is not part of the first header.
+            raw.drain(..3);
+        }
         let Ok(text) = std::str::from_utf8(&raw) else {
             return Err(file_error(
                 path,
@@ -167,7 +226,13 @@ pub fn read_csv(path: &Path, spec: &ReadSpec) -> Result<Columns> {
         let num = |k: usize| -> Result<f64> {
             let f = fields[k];
             match f.parse::<f64>() {
-                Ok(v) if v.is_finite() => Ok(v),
+                Ok(v) if v.is_finite() && v.abs() <= MAX_ABS_SAMPLE => Ok(v),
+                Ok(v) if v.is_finite() => Err(file_error(
+                    path,
+                    lineno,
+                    format!("column {} holds {v:e}, beyond ±{MAX_ABS_SAMPLE:e}", k + 1),
+                    Some("such a value overflows every power spectrum; the file is corrupt or in the wrong unit"),
+                )),
                 _ => Err(file_error(
                     path,
                     lineno,
@@ -217,9 +282,18 @@ pub fn read_csv(path: &Path, spec: &ReadSpec) -> Result<Columns> {
 
 /// Reads a WAV file: (sample rate, channels in `spec.channels` order; column = 1-based channel number).
 pub fn read_wav(path: &Path, spec: &ReadSpec) -> Result<(f64, Vec<Vec<f64>>)> {
-    let mut r = hound::WavReader::open(path)
+    let file = open_data(path, spec.max_bytes)?;
+    let mut r = hound::WavReader::new(std::io::BufReader::new(file))
         .map_err(|e| file_error(path, 0, format!("cannot read the WAV file: {e}"), None))?;
     let h = r.spec();
+    if h.sample_rate == 0 || h.sample_rate as f64 > MAX_SAMPLE_RATE_HZ {
+        return Err(file_error(
+            path,
+            0,
+            format!("declares a sample rate of {} Hz; allowed 1 Hz to {MAX_SAMPLE_RATE_HZ:e} Hz", h.sample_rate),
+            Some("the WAV header is corrupt"),
+        ));
+    }
     let nch = h.channels as usize;
     let mut idx = Vec::new();
     for (name, col) in spec.channels {
@@ -254,7 +328,16 @@ pub fn read_wav(path: &Path, spec: &ReadSpec) -> Result<(f64, Vec<Vec<f64>>)> {
     match h.sample_format {
         hound::SampleFormat::Float => {
             for (k, s) in r.samples::<f32>().enumerate() {
-                push(k, s.map_err(|e| file_error(path, 0, format!("corrupt WAV data: {e}"), None))? as f64);
+                let v = s.map_err(|e| file_error(path, 0, format!("corrupt WAV data: {e}"), None))? as f64;
+                if !(v.is_finite() && v.abs() <= MAX_ABS_SAMPLE) {
+                    return Err(file_error(
+                        path,
+                        0,
+                        format!("sample {} of channel {} is {v}, not a finite number", k / nch + 1, k % nch + 1),
+                        Some("NaN and infinite samples are not allowed in recordings"),
+                    ));
+                }
+                push(k, v);
             }
         }
         hound::SampleFormat::Int => {
@@ -269,10 +352,17 @@ pub fn read_wav(path: &Path, spec: &ReadSpec) -> Result<(f64, Vec<Vec<f64>>)> {
     Ok((h.sample_rate as f64, cols))
 }
 
-/// Linear interpolation of (t, x) onto t0 + k/fs for k = 0.. while ≤ t_end (MATLAB's interp1).
+/// The number of samples of [`resample`] onto `fs` over the span `t0..=t1`, if it is at most `max`.
+pub fn resampled_len(t0: f64, t1: f64, fs: f64, max: usize) -> Option<usize> {
+    let n = ((t1 - t0) * fs).floor() + 1.0;
+    (n.is_finite() && n >= 1.0 && n <= max as f64).then_some(n as usize)
+}
+
+/// Linear interpolation of (t, x) onto t0 + k/fs for k = 0.. while ≤ t_end (MATLAB's interp1). The
+/// caller bounds the length with [`resampled_len`].
 pub fn resample(t: &[f64], x: &[f64], fs: f64) -> Vec<f64> {
     let (t0, t1) = (t[0], t[t.len() - 1]);
-    let n = ((t1 - t0) * fs).floor() as usize + 1;
+    let n = resampled_len(t0, t1, fs, usize::MAX).unwrap_or(0);
     let mut out = Vec::with_capacity(n);
     let mut j = 0;
     for k in 0..n {
@@ -291,10 +381,29 @@ pub fn resample(t: &[f64], x: &[f64], fs: f64) -> Vec<f64> {
 pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, f64>) -> Result<Recording> {
     let is_wav = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("wav"));
     let names: Vec<String> = spec.channels.iter().map(|c| c.0.clone()).collect();
+    // The resampled length is bounded before anything is allocated for it.
+    let bounded = |t0: f64, t1: f64, fs: f64, what: &str| -> Result<()> {
+        match resampled_len(t0, t1, fs, spec.max_rows) {
+            Some(_) => Ok(()),
+            None => Err(file_error(
+                path,
+                0,
+                format!(
+                    "{what}: {} s at {fs} Hz would be {:.3e} samples; at most {} are allowed",
+                    t1 - t0,
+                    ((t1 - t0) * fs).floor() + 1.0,
+                    spec.max_rows
+                ),
+                Some("choose a lower `resample_hz`, or check the time stamps"),
+            )),
+        }
+    };
     let (fs, achieved, cols) = if is_wav {
         let (fs, cols) = read_wav(path, spec)?;
         match spec.resample_hz {
             Some(r) if (r - fs).abs() > 1e-9 * fs => {
+                let span = (cols[0].len() - 1) as f64 / fs;
+                bounded(0.0, span, r, "resampling")?;
                 let t: Vec<f64> = (0..cols[0].len()).map(|k| k as f64 / fs).collect();
                 (r, Some(fs), cols.iter().map(|c| resample(&t, c, r)).collect())
             }
@@ -304,14 +413,29 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
         let (time, cols) = read_csv(path, spec)?;
         match time {
             Some(t) => {
-                let achieved = (t.len() - 1) as f64 / (t[t.len() - 1] - t[0]);
+                let (t0, t1) = (t[0], t[t.len() - 1]);
+                let achieved = (t.len() - 1) as f64 / (t1 - t0);
+                if !(achieved.is_finite() && achieved <= MAX_SAMPLE_RATE_HZ) {
+                    return Err(file_error(
+                        path,
+                        0,
+                        format!(
+                            "the {} time stamps span {:e} s: a mean rate of {achieved:e} Hz, which no instrument records",
+                            t.len(),
+                            t1 - t0
+                        ),
+                        Some("the time column must be in seconds; check `time_column`"),
+                    ));
+                }
                 let fs = spec.resample_hz.unwrap_or(achieved);
+                bounded(t0, t1, fs, "resampling")?;
                 (fs, Some(achieved), cols.iter().map(|c| resample(&t, c, fs)).collect())
             }
             None => {
                 let fs = spec.sample_rate_hz.unwrap_or(1.0);
                 match spec.resample_hz {
                     Some(r) if (r - fs).abs() > 1e-9 * fs => {
+                        bounded(0.0, (cols[0].len() - 1) as f64 / fs, r, "resampling")?;
                         let t: Vec<f64> = (0..cols[0].len()).map(|k| k as f64 / fs).collect();
                         (r, None, cols.iter().map(|c| resample(&t, c, r)).collect())
                     }
@@ -327,5 +451,6 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
         channels: names.into_iter().zip(cols).collect(),
         condition,
         source: path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default(),
+        file: Some(path.to_path_buf()),
     })
 }

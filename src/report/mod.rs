@@ -10,7 +10,9 @@ use crate::plot;
 use minijinja::{context, Environment, UndefinedBehavior};
 use serde::Serialize;
 use serde_json::{json, Value};
-use std::path::{Path, PathBuf};
+
+mod out;
+pub use out::{check_out, is_report_dir, write, write_file_atomic, Rendered, MARKER};
 
 /// The outcome of one analysis.
 pub struct AnalysisReport {
@@ -226,13 +228,7 @@ fn system_table(s: &crate::model::SecondOrder) -> Table {
 }
 
 fn csv(t: &Table) -> String {
-    let cell = |s: &str| {
-        if s.contains([',', '"', '\n']) {
-            format!("\"{}\"", s.replace('"', "\"\""))
-        } else {
-            s.to_string()
-        }
-    };
+    let cell = num::csv_cell;
     let mut out = t.columns.iter().map(|c| cell(c)).collect::<Vec<_>>().join(",");
     out.push('\n');
     for r in &t.rows {
@@ -278,12 +274,6 @@ pub fn json_text(v: &Value, indent: usize, out: &mut String) {
     }
 }
 
-/// Files of a rendered report, relative to its folder.
-pub struct Rendered {
-    /// (relative path, contents).
-    pub files: Vec<(String, Vec<u8>)>,
-}
-
 fn env() -> Environment<'static> {
     let mut env = Environment::new();
     env.set_undefined_behavior(UndefinedBehavior::Strict);
@@ -320,6 +310,10 @@ pub struct GalleryEntry {
     pub total: usize,
 }
 
+/// How the gallery page begins (up to its generator line): an `index.html` that begins otherwise is not
+/// gearlab's and is never replaced.
+pub const GALLERY_SIGNATURE: &str = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<meta name=\"generator\" content=\"gearlab ";
+
 /// The gallery page `reports/index.html`.
 pub fn gallery(entries: &[GalleryEntry]) -> Result<String> {
     let env = env();
@@ -338,9 +332,22 @@ pub fn gallery(entries: &[GalleryEntry]) -> Result<String> {
         .map_err(|e| Error::Template(format!("{e:#}")))
 }
 
-/// Today's date (UTC) as YYYY-MM-DD; `SOURCE_DATE_EPOCH` overrides the clock for reproducible reports.
-fn today() -> String {
-    let secs = std::env::var("SOURCE_DATE_EPOCH").ok().and_then(|s| s.parse::<i64>().ok()).unwrap_or_else(|| {
+static STAMP: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Puts the generation date into reports (`--stamp`). Without it (and without `SOURCE_DATE_EPOCH`) a
+/// report holds no date, so the same spec and the same gearlab give byte-identical folders.
+pub fn set_stamp(on: bool) {
+    STAMP.store(on, std::sync::atomic::Ordering::Relaxed);
+}
+
+/// The generation date (UTC) as YYYY-MM-DD when asked for: `SOURCE_DATE_EPOCH` (as reproducible-build
+/// tools set it) or `--stamp` (today); otherwise none.
+fn today() -> Option<String> {
+    let epoch = std::env::var("SOURCE_DATE_EPOCH").ok().and_then(|s| s.parse::<i64>().ok());
+    if epoch.is_none() && !STAMP.load(std::sync::atomic::Ordering::Relaxed) {
+        return None;
+    }
+    let secs = epoch.unwrap_or_else(|| {
         std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_secs() as i64).unwrap_or(0)
     });
     // Civil from days (H. Hinnant's algorithm).
@@ -353,7 +360,7 @@ fn today() -> String {
     let d = doy - (153 * mp + 2) / 5 + 1;
     let m = if mp < 10 { mp + 3 } else { mp - 9 };
     let y = yoe + era * 400 + i64::from(m <= 2);
-    format!("{y:04}-{m:02}-{d:02}")
+    Some(format!("{y:04}-{m:02}-{d:02}"))
 }
 
 /// Renders the report's files: index.html, results.json, one SVG per figure and one CSV per table.
@@ -497,50 +504,4 @@ pub fn render(r: &Report) -> Result<Rendered> {
     files.insert(0, ("results.json".into(), json.into_bytes()));
     files.insert(0, ("index.html".into(), html.into_bytes()));
     Ok(Rendered { files })
-}
-
-/// Writes one file atomically: to a temporary name beside it, then renamed into place.
-pub fn write_file_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, "cannot create the output folder", e))?;
-    let name = path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default();
-    let tmp = dir.join(format!(".{name}.tmp-{}", std::process::id()));
-    std::fs::write(&tmp, bytes).map_err(|e| Error::io(&tmp, "cannot write", e))?;
-    std::fs::rename(&tmp, path).map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        Error::io(path, "cannot move the new file into place", e)
-    })
-}
-
-/// Writes the files into `out` atomically: a temporary sibling folder is filled, then renamed over `out`.
-pub fn write(rendered: &Rendered, out: &Path) -> Result<()> {
-    let parent =
-        out.parent().filter(|p| !p.as_os_str().is_empty()).map(Path::to_path_buf).unwrap_or_else(|| PathBuf::from("."));
-    std::fs::create_dir_all(&parent).map_err(|e| Error::io(&parent, "cannot create the output folder", e))?;
-    let name = out.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_else(|| "report".into());
-    let tmp = parent.join(format!(".{name}.tmp-{}", std::process::id()));
-    let old = parent.join(format!(".{name}.old-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&tmp);
-    let result = (|| {
-        for (rel, bytes) in &rendered.files {
-            let p = tmp.join(rel);
-            if let Some(d) = p.parent() {
-                std::fs::create_dir_all(d).map_err(|e| Error::io(d, "cannot create a folder", e))?;
-            }
-            std::fs::write(&p, bytes).map_err(|e| Error::io(&p, "cannot write", e))?;
-        }
-        if out.exists() {
-            std::fs::rename(out, &old).map_err(|e| Error::io(out, "cannot move the previous report aside", e))?;
-        }
-        if let Err(e) = std::fs::rename(&tmp, out) {
-            let _ = std::fs::rename(&old, out);
-            return Err(Error::io(out, "cannot move the new report into place", e));
-        }
-        let _ = std::fs::remove_dir_all(&old);
-        Ok(())
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_dir_all(&tmp);
-    }
-    result
 }

@@ -10,6 +10,9 @@ use serde::de::{self, DeserializeSeed, IntoDeserializer, MapAccess, Visitor};
 use serde::{Deserialize, Deserializer};
 use std::fmt;
 
+/// The largest number of `over` values.
+pub const MAX_OVER: usize = 10_000;
+
 /// `over: {path, values}`: repeat the analysis for each value of one parameter.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
@@ -25,6 +28,14 @@ impl OverSpec {
     pub fn check(&self, src: &Source, gear: &GearParams, at: &str) -> Result<(String, Vec<f64>)> {
         if self.values.value.is_empty() {
             return Err(src.error(&self.values, format!("{at}.values"), "needs at least one value", None));
+        }
+        if self.values.value.len() > MAX_OVER {
+            return Err(src.error(
+                &self.values,
+                format!("{at}.values"),
+                format!("has {} values; at most {MAX_OVER} are allowed", self.values.value.len()),
+                Some("for a large design, use `kind: study` (grid or Monte Carlo, shardable)".into()),
+            ));
         }
         for &v in &self.values.value {
             let mut g = gear.clone();

@@ -3,6 +3,7 @@
 //! of the pipeline trusts.
 
 pub(crate) mod analyses;
+pub mod budget;
 mod gear;
 pub mod recordings;
 mod system;
@@ -77,6 +78,9 @@ pub struct SpecFile {
     pub recordings: Vec<recordings::RecordingSpec>,
     /// The analyses to run, in order.
     pub analyses: Vec<AnalysisSpec>,
+    /// The work budget (memory, floating-point work, data-file size) over the defaults.
+    #[serde(default)]
+    pub limits: Option<budget::LimitsSpec>,
 }
 
 /// A parsed spec with its source, for positions in later errors.
@@ -148,9 +152,21 @@ pub struct Plan {
     pub recordings: Vec<crate::recording::Recording>,
     /// The analyses.
     pub analyses: Vec<PlannedAnalysis>,
+    /// The work budget in force.
+    pub limits: budget::Limits,
 }
 
 impl Plan {
+    /// Every file the plan reads: the spec, recordings and data files of analyses.
+    pub fn inputs(&self) -> Vec<PathBuf> {
+        let mut v = vec![self.source.path.clone()];
+        v.extend(self.recordings.iter().filter_map(|r| r.file.clone()));
+        for a in &self.analyses {
+            v.extend(a.analysis.inputs(&self.source.path));
+        }
+        v
+    }
+
     /// The gear, if the spec describes one.
     pub fn gear(&self) -> Option<&GearParams> {
         match &self.plant {
@@ -162,10 +178,34 @@ impl Plan {
 
 /// Reads and parses a spec file.
 pub fn load(path: &Path) -> Result<(Source, SpecFile)> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, "cannot read the spec", e))?;
+    let text = read_text(path, budget::MAX_SPEC_BYTES, "spec")?;
     let source = Source { path: path.to_path_buf(), text };
     let spec = parse(&source)?;
     Ok((source, spec))
+}
+
+/// Reads a text file that must be a regular file of at most `max` bytes (a FIFO, a device or a folder is
+/// refused before it is opened, so nothing blocks or reads without end).
+pub fn read_text(path: &Path, max: u64, what: &'static str) -> Result<String> {
+    use std::io::Read;
+    let meta = std::fs::metadata(path).map_err(|e| Error::io(path, "cannot read the spec", e))?;
+    if !meta.is_file() {
+        return Err(Error::Usage(format!(
+            "{}: the {what} is not a regular file (a folder, FIFO or device); give a file",
+            path.display()
+        )));
+    }
+    let f = std::fs::File::open(path).map_err(|e| Error::io(path, "cannot read the spec", e))?;
+    let mut bytes = Vec::new();
+    f.take(max + 1).read_to_end(&mut bytes).map_err(|e| Error::io(path, "cannot read the spec", e))?;
+    if bytes.len() as u64 > max {
+        return Err(Error::Usage(format!(
+            "{}: the {what} is larger than {} MiB; a spec is a short text file",
+            path.display(),
+            max >> 20
+        )));
+    }
+    String::from_utf8(bytes).map_err(|_| Error::Usage(format!("{}: the {what} is not UTF-8 text", path.display())))
 }
 
 /// Parses spec text (YAML) into [`SpecFile`], with errors carrying file, line, column and field path.
@@ -257,8 +297,24 @@ fn strsim(a: &str, b: &str) -> usize {
     prev[b.len()]
 }
 
+/// Options of [`check`] from outside the spec (the command line).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct CheckOptions {
+    /// `--max-memory`, MiB: overrides `limits.memory_mib`.
+    pub max_memory_mib: Option<f64>,
+}
+
 /// Validates a parsed spec into a [`Plan`].
 pub fn check(source: Source, spec: SpecFile) -> Result<Plan> {
+    check_with(source, spec, CheckOptions::default())
+}
+
+/// [`check`] with options from the command line.
+pub fn check_with(source: Source, spec: SpecFile, opts: CheckOptions) -> Result<Plan> {
+    let limits = match &spec.limits {
+        Some(l) => l.check(&source, opts.max_memory_mib)?,
+        None => budget::LimitsSpec::default().check(&source, opts.max_memory_mib)?,
+    };
     let plant = match (&spec.gear, &spec.system) {
         (Some(g), None) => Plant::Gear(g.check(&source)?),
         (None, Some(sys)) => Plant::System(sys.check(&source)?),
@@ -279,7 +335,7 @@ pub fn check(source: Source, spec: SpecFile) -> Result<Plan> {
                 None,
             ));
         }
-        recs.push(r.load(&source, &format!("recordings[{i}]"))?);
+        recs.push(r.load(&source, &format!("recordings[{i}]"), &limits)?);
     }
     if spec.analyses.is_empty() {
         return Err(source.error(
@@ -323,7 +379,15 @@ pub fn check(source: Source, spec: SpecFile) -> Result<Plan> {
                 }
             },
         };
-        let ctx = CheckCtx { source: &source, plant: &plant, at: &at, kind: &a.kind, recordings: &recs };
+        let ctx = CheckCtx {
+            source: &source,
+            plant: &plant,
+            at: &at,
+            kind: &a.kind,
+            recordings: &recs,
+            limits: &limits,
+            over: over.as_ref(),
+        };
         let Some(params) = a.params else {
             let kinds = crate::analysis::KIND_NAMES.join(", ");
             let hint = match closest(&a.kind.value, crate::analysis::KIND_NAMES.iter().copied()) {
@@ -341,6 +405,8 @@ pub fn check(source: Source, spec: SpecFile) -> Result<Plan> {
             ctx.gear()?;
         }
         params.check(&ctx)?;
+        let cases = over.as_ref().map_or(1, |o: &(String, Vec<f64>)| o.1.len());
+        ctx.within_budget(&params.cost(&ctx).times(cases as f64, &format!("{cases} `over` values")))?;
         let expect = a.expect.as_ref().map(|e| e.check(&source, &at)).transpose()?;
         analyses.push(PlannedAnalysis { id: a.id.value, kind: a.kind.value, over, analysis: params, expect });
     }
@@ -352,6 +418,7 @@ pub fn check(source: Source, spec: SpecFile) -> Result<Plan> {
         analyses,
         recordings: recs,
         source,
+        limits,
     })
 }
 
@@ -367,6 +434,10 @@ pub struct CheckCtx<'a> {
     pub kind: &'a S<String>,
     /// The loaded recordings.
     pub recordings: &'a [crate::recording::Recording],
+    /// The work budget.
+    pub limits: &'a budget::Limits,
+    /// `over`: the parameter path and its values.
+    pub over: Option<&'a (String, Vec<f64>)>,
 }
 
 /// What the analyses run on: a gear, or a plain second-order system.
@@ -382,6 +453,15 @@ pub enum Plant {
 }
 
 impl CheckCtx<'_> {
+    /// The number of coordinates (DOFs) of the model (0 without a gear or system).
+    pub fn dofs(&self) -> usize {
+        match self.plant {
+            Plant::Gear(g) => crate::model::build(g).n(),
+            Plant::System(s) => s.n(),
+            Plant::None => 0,
+        }
+    }
+
     /// The gear, or an error at the analysis's kind when the spec has a plain `system:`.
     pub fn gear(&self) -> Result<&GearParams> {
         match self.plant {

@@ -182,6 +182,13 @@ pub struct RecordingSpec {
 /// The largest number of samples per channel accepted (about 100 MB of CSV per channel).
 pub const MAX_SAMPLES: usize = 20_000_000;
 
+/// The most samples per channel the memory budget allows for `channels` channels (raw and resampled, and
+/// a time column), at most [`MAX_SAMPLES`].
+fn max_samples(limits: &super::budget::Limits, channels: usize) -> usize {
+    let per_sample = 8.0 * 2.0 * (channels as f64 + 1.0);
+    ((limits.memory_bytes / per_sample) as usize).min(MAX_SAMPLES)
+}
+
 fn positive(src: &Source, v: &S<f64>, path: &str, what: &str) -> Result<f64> {
     if v.value.is_finite() && v.value > 0.0 {
         Ok(v.value)
@@ -190,15 +197,34 @@ fn positive(src: &Source, v: &S<f64>, path: &str, what: &str) -> Result<f64> {
     }
 }
 
-/// Resolves a data file relative to the spec, refusing to leave the spec's folder unless allowed.
-fn resolve(src: &Source, f: &S<String>, at: &str, allow: bool) -> Result<PathBuf> {
+/// A sample rate: positive and at most [`recording::MAX_SAMPLE_RATE_HZ`].
+fn rate(src: &Source, v: &S<f64>, path: &str) -> Result<f64> {
+    let fs = positive(src, v, path, "sample rate in Hz")?;
+    if fs > recording::MAX_SAMPLE_RATE_HZ {
+        return Err(src.error(
+            v,
+            path,
+            format!(
+                "{fs} Hz is beyond the {:e} Hz that any vibration instrument records",
+                recording::MAX_SAMPLE_RATE_HZ
+            ),
+            Some("sample rates are in Hz, e.g. 1600".into()),
+        ));
+    }
+    Ok(fs)
+}
+
+/// Resolves a data file relative to the spec (links resolved before the containment check), refusing to
+/// leave the spec's folder unless allowed, and anything but a regular file (a FIFO, device or folder is
+/// refused before it is opened). `at` is the field path of the file.
+pub(crate) fn resolve(src: &Source, f: &S<String>, at: &str, allow: bool) -> Result<PathBuf> {
     let given = Path::new(&f.value);
     let base = src.path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
     let path = if given.is_absolute() { given.to_path_buf() } else { base.join(given) };
     let canon = path.canonicalize().map_err(|e| {
         src.error(
             f,
-            format!("{at}.file"),
+            at.to_string(),
             format!("cannot open `{}`: {e}", path.display()),
             Some("the path is relative to the spec's folder".into()),
         )
@@ -208,7 +234,7 @@ fn resolve(src: &Source, f: &S<String>, at: &str, allow: bool) -> Result<PathBuf
         if !canon.starts_with(&root) {
             return Err(src.error(
                 f,
-                format!("{at}.file"),
+                at.to_string(),
                 format!("`{}` lies outside the spec's folder", f.value),
                 Some(
                     "move the data next to the spec, give an absolute path, or set `allow_outside_spec_folder: true`"
@@ -217,6 +243,14 @@ fn resolve(src: &Source, f: &S<String>, at: &str, allow: bool) -> Result<PathBuf
             ));
         }
     }
+    if !canon.is_file() {
+        return Err(src.error(
+            f,
+            at.to_string(),
+            format!("`{}` is not a regular file (a folder, FIFO or device)", f.value),
+            Some("give a data file; gearlab does not read pipes or devices".into()),
+        ));
+    }
     // Read (and report) the path as the user wrote it, relative to where gearlab runs: messages stay the
     // same on every machine.
     Ok(path)
@@ -224,7 +258,7 @@ fn resolve(src: &Source, f: &S<String>, at: &str, allow: bool) -> Result<PathBuf
 
 impl RecordingSpec {
     /// Validates and loads (or simulates) the recording.
-    pub fn load(&self, src: &Source, at: &str) -> Result<Recording> {
+    pub fn load(&self, src: &Source, at: &str, limits: &super::budget::Limits) -> Result<Recording> {
         let condition = self.condition.clone().unwrap_or_default();
         if let Some((k, v)) = condition.iter().find(|(_, v)| !v.is_finite()) {
             return Err(src.error(
@@ -236,7 +270,7 @@ impl RecordingSpec {
         }
         match (&self.file, &self.simulate) {
             (Some(f), None) => {
-                let path = resolve(src, f, at, self.allow_outside_spec_folder.unwrap_or(false))?;
+                let path = resolve(src, f, &format!("{at}.file"), self.allow_outside_spec_folder.unwrap_or(false))?;
                 let Some(ch) = &self.channels else {
                     return Err(src.error(
                         f,
@@ -260,16 +294,9 @@ impl RecordingSpec {
                         None,
                     ));
                 }
-                let fs = self
-                    .sample_rate_hz
-                    .as_ref()
-                    .map(|s| positive(src, s, &format!("{at}.sample_rate_hz"), "sample rate in Hz"))
-                    .transpose()?;
-                let rs = self
-                    .resample_hz
-                    .as_ref()
-                    .map(|s| positive(src, s, &format!("{at}.resample_hz"), "sample rate in Hz"))
-                    .transpose()?;
+                let fs =
+                    self.sample_rate_hz.as_ref().map(|s| rate(src, s, &format!("{at}.sample_rate_hz"))).transpose()?;
+                let rs = self.resample_hz.as_ref().map(|s| rate(src, s, &format!("{at}.resample_hz"))).transpose()?;
                 let chans: Vec<(String, String)> = ch.value.0.iter().map(|(n, c)| (n.clone(), c.0.clone())).collect();
                 let tc = self.time_column.as_ref().map(|t| t.value.0.clone());
                 let spec = ReadSpec {
@@ -277,7 +304,8 @@ impl RecordingSpec {
                     sample_rate_hz: fs,
                     channels: &chans,
                     resample_hz: rs,
-                    max_rows: MAX_SAMPLES,
+                    max_rows: max_samples(limits, chans.len()),
+                    max_bytes: limits.file_bytes,
                 };
                 recording::load(&self.id.value, &path, &spec, condition).map_err(|e| match e {
                     Error::Spec(mut d) if d.path.is_empty() => {
@@ -288,18 +316,19 @@ impl RecordingSpec {
                 })
             }
             (None, Some(sim)) => {
-                let fs =
-                    positive(src, &sim.sample_rate_hz, &format!("{at}.simulate.sample_rate_hz"), "sample rate in Hz")?;
+                let fs = rate(src, &sim.sample_rate_hz, &format!("{at}.simulate.sample_rate_hz"))?;
                 let dur = positive(src, &sim.duration_s, &format!("{at}.simulate.duration_s"), "duration in s")?;
-                let n = (fs * dur).round() as usize;
-                if !(2..=MAX_SAMPLES).contains(&n) {
+                let nf = (fs * dur).round();
+                let max = max_samples(limits, sim.mixing.value.0.len() + sim.sources.len());
+                if !(nf >= 2.0 && nf <= max as f64) {
                     return Err(src.error(
                         &sim.duration_s,
                         format!("{at}.simulate.duration_s"),
-                        format!("{n} samples; allowed 2 to {MAX_SAMPLES}"),
+                        format!("{nf:.0} samples; allowed 2 to {max}"),
                         None,
                     ));
                 }
+                let n = nf as usize;
                 let mut list = Vec::new();
                 for (k, s) in sim.sources.iter().enumerate() {
                     let p = format!("{at}.simulate.sources[{k}]");
@@ -329,6 +358,41 @@ impl RecordingSpec {
                             )),
                         }
                     };
+                    let finite = |v: Option<f64>, name: &str| -> Result<()> {
+                        match v {
+                            Some(x) if !x.is_finite() => Err(src.error(
+                                &s.kind,
+                                format!("{p}.{name}"),
+                                format!("must be a finite number, got {x}"),
+                                None,
+                            )),
+                            _ => Ok(()),
+                        }
+                    };
+                    finite(s.phase_deg, "phase_deg")?;
+                    if let Some(am) = &s.am {
+                        finite(Some(am.frequency_hz), "am.frequency_hz")?;
+                        if !(am.frequency_hz >= 0.0 && am.frequency_hz < fs / 2.0) {
+                            return Err(src.error(
+                                &s.kind,
+                                format!("{p}.am.frequency_hz"),
+                                format!(
+                                    "must be between 0 and the Nyquist frequency {} Hz, got {}",
+                                    fs / 2.0,
+                                    am.frequency_hz
+                                ),
+                                None,
+                            ));
+                        }
+                        if !(am.depth.is_finite() && (0.0..=1.0).contains(&am.depth)) {
+                            return Err(src.error(
+                                &s.kind,
+                                format!("{p}.am.depth"),
+                                format!("must be a modulation depth from 0 to 1, got {}", am.depth),
+                                None,
+                            ));
+                        }
+                    }
                     list.push(match s.kind.value {
                         SourceKind::Sine => Sig::Sine {
                             frequency_hz: need(s.frequency_hz, "frequency_hz")?,
@@ -380,6 +444,7 @@ impl RecordingSpec {
                     channels: sim.mixing.value.0.iter().map(|r| r.0.clone()).zip(ch).collect(),
                     condition,
                     source: "simulated".into(),
+                    file: None,
                 })
             }
             (Some(f), Some(_)) => {

@@ -76,6 +76,19 @@ impl<'de> Deserialize<'de> for Grid {
 }
 
 impl Grid {
+    /// The number of values (without building them).
+    pub fn len(&self) -> usize {
+        match self {
+            Grid::List(v) => v.len(),
+            Grid::Range { points, .. } => (*points).max(2),
+        }
+    }
+
+    /// Whether there are no values.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
     /// The values.
     pub fn values(&self) -> Vec<f64> {
         match self {
@@ -108,10 +121,10 @@ pub fn check_grid(
             ));
         }
     }
-    let v = g.value.values();
-    if v.is_empty() || v.len() > max_points {
-        return bad(format!("needs 1 to {max_points} values, got {}", v.len()));
+    if g.value.is_empty() || g.value.len() > max_points {
+        return bad(format!("needs 1 to {max_points} values, got {}", g.value.len()));
     }
+    let v = g.value.values();
     if let Some(x) = v.iter().find(|x| !(x.is_finite() && **x >= lo && **x <= hi)) {
         return bad(format!("value {x} is out of range"));
     }

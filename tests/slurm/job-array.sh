@@ -76,7 +76,7 @@ states=$(sacct -n -j "$job" -o State 2>/dev/null | sort | uniq -c || true)
 echo "$states"
 count=$(ls "$work"/parts/part-*-of-"$shards".json 2>/dev/null | wc -l)
 [ "$count" -eq "$shards" ] || env_fail "only $count of $shards shards wrote their part (see the shard logs)"
-"$gearlab" merge "$work/merged" "$work"/parts/part-*-of-"$shards".json -q
+"$gearlab" merge "$work/merged" --spec "$spec" "$work"/parts/part-*-of-"$shards".json -q
 "$gearlab" run "$spec" --out "$work/whole" -q
 cmp "$work/whole/results.json" "$work/merged/results.json"
 echo "slurm job array of $shards shards merged: results.json byte-identical to the unsharded run"

@@ -1,0 +1,256 @@
+//! Where reports go, and what gearlab may replace there. The rule: gearlab replaces only what it made
+//! itself. Every report folder carries the marker file [`MARKER`]; an existing `--out` is replaced only
+//! when it carries the marker (or is an empty folder), never when it is a file, a link, a folder that
+//! holds an input of the run, or any other folder. The new report is written into a hidden sibling and
+//! swapped into place (an atomic exchange where the system has one), so a report stays at `--out` at every
+//! instant; what a killed run leaves behind (`.NAME.tmp-PID`, `.NAME.old-PID`) is cleaned, or restored, by
+//! the next run into the same place.
+
+use crate::error::{Error, Result};
+use std::path::{Path, PathBuf};
+
+/// The marker file in every report folder gearlab writes.
+pub const MARKER: &str = ".gearlab-report";
+const MARKER_TEXT: &str =
+    "This folder was written by gearlab. `gearlab run --out` replaces a folder only when this file is in it.\n";
+
+/// Whether `dir` is a report folder gearlab wrote (it holds the marker as a regular file).
+pub fn is_report_dir(dir: &Path) -> bool {
+    dir.join(MARKER).symlink_metadata().is_ok_and(|m| m.is_file())
+}
+
+fn is_empty_dir(dir: &Path) -> bool {
+    std::fs::read_dir(dir).is_ok_and(|mut d| d.next().is_none())
+}
+
+/// `out` made absolute, with its existing part resolved (links, `.`, `..`), so its parent and name are
+/// those of the folder that is really replaced.
+fn resolved(out: &Path) -> Result<PathBuf> {
+    let abs = std::path::absolute(out).map_err(|e| Error::io(out, "cannot resolve the output path", e))?;
+    if abs.symlink_metadata().is_ok() {
+        // A link itself is refused by `check_out`; the rest resolves to the real folder.
+        if abs.symlink_metadata().is_ok_and(|m| m.file_type().is_symlink()) {
+            return Ok(abs);
+        }
+        return abs.canonicalize().map_err(|e| Error::io(out, "cannot resolve the output path", e));
+    }
+    // Resolve the longest existing ancestor and append the rest.
+    let mut rest = Vec::new();
+    let mut cur = abs.as_path();
+    while cur.symlink_metadata().is_err() {
+        match (cur.parent(), cur.file_name()) {
+            (Some(p), Some(n)) => {
+                rest.push(n.to_owned());
+                cur = p;
+            }
+            _ => return Ok(abs.clone()),
+        }
+    }
+    let mut p = cur.canonicalize().map_err(|e| Error::io(cur, "cannot resolve the output path", e))?;
+    for n in rest.iter().rev() {
+        p.push(n);
+    }
+    Ok(p)
+}
+
+/// Checks that a report may be written to `out` without losing anything: `out` does not exist, or is a
+/// report folder gearlab wrote, or an empty folder; and it holds none of `inputs` (the spec, data files,
+/// partial results). Anything else is a usage error (exit 2) and nothing is touched.
+pub fn check_out(out: &Path, inputs: &[PathBuf]) -> Result<()> {
+    let refuse = |why: String| -> Result<()> {
+        Err(Error::Usage(format!("output folder {}: {why}; nothing was written", out.display())))
+    };
+    let target = resolved(out)?;
+    if target.file_name().is_none() {
+        return refuse("is a file-system root; give a new folder for the report, e.g. `--out reports/run1`".into());
+    }
+    match std::fs::symlink_metadata(&target) {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+        Err(e) => return Err(Error::io(out, "cannot inspect the output folder", e)),
+        Ok(m) if m.file_type().is_symlink() => {
+            return refuse("is a symbolic link; gearlab does not replace links (give the folder itself)".into())
+        }
+        Ok(m) if !m.is_dir() => {
+            return refuse("is a file, not a report folder; gearlab never replaces a file with a report".into())
+        }
+        Ok(_) => {
+            if !is_report_dir(&target) && !is_empty_dir(&target) {
+                return refuse(format!(
+                    "is a folder that gearlab did not write (it has no {MARKER} file), and the report would \
+                     replace everything in it; give a new folder, e.g. `--out {}`",
+                    Path::new(out).join("report").display()
+                ));
+            }
+        }
+    }
+    for i in inputs {
+        let Ok(ic) = i.canonicalize() else { continue };
+        if ic.starts_with(&target) {
+            return refuse(format!("holds {}, an input of this command, which the report would replace", i.display()));
+        }
+    }
+    Ok(())
+}
+
+/// Whether a process with this id is running (where the system tells; elsewhere: assume it is).
+fn alive(pid: u32) -> bool {
+    if Path::new("/proc/self").exists() {
+        Path::new("/proc").join(pid.to_string()).exists()
+    } else {
+        true
+    }
+}
+
+/// The `.NAME.<tag>-PID` siblings of `name` in `parent` whose process has ended.
+fn stale(parent: &Path, name: &str, tag: &str) -> Vec<PathBuf> {
+    let prefix = format!(".{name}.{tag}-");
+    let Ok(rd) = std::fs::read_dir(parent) else { return Vec::new() };
+    let mut v: Vec<PathBuf> = rd
+        .filter_map(|e| e.ok())
+        .filter_map(|e| {
+            let f = e.file_name().to_string_lossy().to_string();
+            let pid: u32 = f.strip_prefix(&prefix)?.parse().ok()?;
+            (pid != std::process::id() && !alive(pid)).then(|| e.path())
+        })
+        .collect();
+    v.sort();
+    v
+}
+
+/// Cleans what killed runs left beside `out`: a report moved aside (`.old-PID`) is restored when `out` is
+/// missing, otherwise removed; unfinished reports (`.tmp-PID`) are removed. Only folders with the marker.
+fn recover(parent: &Path, name: &str, out: &Path) {
+    for old in stale(parent, name, "old") {
+        if !is_report_dir(&old) {
+            continue;
+        }
+        if out.symlink_metadata().is_err() && std::fs::rename(&old, out).is_ok() {
+            continue;
+        }
+        let _ = std::fs::remove_dir_all(&old);
+    }
+    for tmp in stale(parent, name, "tmp") {
+        let m = tmp.symlink_metadata();
+        if m.as_ref().is_ok_and(|m| m.is_dir()) && is_report_dir(&tmp) {
+            let _ = std::fs::remove_dir_all(&tmp);
+        } else if m.is_ok_and(|m| m.is_file()) {
+            // A file written by `write_file_atomic` of a process that has ended.
+            let _ = std::fs::remove_file(&tmp);
+        }
+    }
+}
+
+/// Exchanges two paths atomically where the system can (Linux `renameat2(RENAME_EXCHANGE)`); `false` when
+/// it cannot, and nothing happened.
+fn exchange(a: &Path, b: &Path) -> bool {
+    #[cfg(target_os = "linux")]
+    {
+        rustix::fs::renameat_with(rustix::fs::CWD, a, rustix::fs::CWD, b, rustix::fs::RenameFlags::EXCHANGE).is_ok()
+    }
+    #[cfg(not(target_os = "linux"))]
+    {
+        let _ = (a, b);
+        false
+    }
+}
+
+/// Files of a rendered report, relative to its folder.
+pub struct Rendered {
+    /// (relative path, contents).
+    pub files: Vec<(String, Vec<u8>)>,
+}
+
+/// Writes the files into `out`: a hidden sibling is filled (the marker first), then swapped into place.
+/// Call [`check_out`] first; this re-checks that an existing `out` is a report folder or empty.
+pub fn write(rendered: &Rendered, out: &Path) -> Result<()> {
+    let target = resolved(out)?;
+    let (Some(parent), Some(name)) = (target.parent(), target.file_name()) else {
+        return Err(Error::Usage(format!("output folder {}: names no folder", out.display())));
+    };
+    let name = name.to_string_lossy().to_string();
+    std::fs::create_dir_all(parent).map_err(|e| Error::io(parent, "cannot create the output folder", e))?;
+    recover(parent, &name, &target);
+    check_out(&target, &[])?;
+    let tmp = parent.join(format!(".{name}.tmp-{}", std::process::id()));
+    if tmp.symlink_metadata().is_ok() {
+        if !is_report_dir(&tmp) {
+            return Err(Error::Usage(format!("{} exists and gearlab did not write it; remove it", tmp.display())));
+        }
+        std::fs::remove_dir_all(&tmp).map_err(|e| Error::io(&tmp, "cannot remove an unfinished report", e))?;
+    }
+    let fill = || -> Result<()> {
+        std::fs::create_dir(&tmp).map_err(|e| Error::io(&tmp, "cannot create a folder", e))?;
+        let marker = tmp.join(MARKER);
+        std::fs::write(&marker, MARKER_TEXT).map_err(|e| Error::io(&marker, "cannot write", e))?;
+        for (rel, bytes) in &rendered.files {
+            let p = tmp.join(rel);
+            if let Some(d) = p.parent() {
+                std::fs::create_dir_all(d).map_err(|e| Error::io(d, "cannot create a folder", e))?;
+            }
+            std::fs::write(&p, bytes).map_err(|e| Error::io(&p, "cannot write", e))?;
+        }
+        Ok(())
+    };
+    if let Err(e) = fill() {
+        let _ = std::fs::remove_dir_all(&tmp);
+        return Err(e);
+    }
+    if target.symlink_metadata().is_err() {
+        return std::fs::rename(&tmp, &target).map_err(|e| {
+            let _ = std::fs::remove_dir_all(&tmp);
+            Error::io(out, "cannot move the new report into place", e)
+        });
+    }
+    if exchange(&tmp, &target) {
+        // `tmp` now holds the previous report (it had the marker, or was empty).
+        if is_report_dir(&tmp) || is_empty_dir(&tmp) {
+            let _ = std::fs::remove_dir_all(&tmp);
+        }
+        return Ok(());
+    }
+    // No atomic exchange: move the old report aside only now that the new one is complete, and put it
+    // back if the new one cannot take its place (a later run restores it if this one is killed between).
+    let old = parent.join(format!(".{name}.old-{}", std::process::id()));
+    if let Err(e) = std::fs::rename(&target, &old) {
+        let _ = std::fs::remove_dir_all(&tmp);
+        return Err(Error::io(out, "cannot move the previous report aside", e));
+    }
+    if let Err(e) = std::fs::rename(&tmp, &target) {
+        let _ = std::fs::rename(&old, &target);
+        let _ = std::fs::remove_dir_all(&tmp);
+        return Err(Error::io(out, "cannot move the new report into place", e));
+    }
+    let _ = std::fs::remove_dir_all(&old);
+    Ok(())
+}
+
+/// Writes one file atomically: to a temporary name beside it, then renamed into place. An existing file
+/// is replaced only when it begins with `signature` (a file gearlab wrote); anything else is an error.
+pub fn write_file_atomic(path: &Path, bytes: &[u8], signature: &[u8]) -> Result<()> {
+    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, "cannot create the output folder", e))?;
+    let name = path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default();
+    recover(dir, &name, path);
+    if let Ok(m) = path.symlink_metadata() {
+        let ours = m.is_file() && {
+            use std::io::Read;
+            let mut head = vec![0u8; signature.len()];
+            std::fs::File::open(path).and_then(|mut f| f.read_exact(&mut head)).is_ok() && head == signature
+        };
+        if !ours {
+            return Err(Error::Usage(format!(
+                "{} exists and is not a file gearlab wrote; gearlab never overwrites it (move it, or choose another place)",
+                path.display()
+            )));
+        }
+    }
+    let tmp = dir.join(format!(".{name}.tmp-{}", std::process::id()));
+    std::fs::write(&tmp, bytes).map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        Error::io(&tmp, "cannot write", e)
+    })?;
+    std::fs::rename(&tmp, path).map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        Error::io(path, "cannot move the new file into place", e)
+    })
+}

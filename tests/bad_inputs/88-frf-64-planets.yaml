@@ -1,0 +1,16 @@
+title: 88-frf-64-planets
+gear:
+  planets: 64
+  pressure_angle_deg: 24.6
+  carrier: {mass: 5.43, inertia_r2: 6.29, bearing: {k: 1.0e8}}
+  ring:    {mass: 2.35, inertia_r2: 3.00, bearing: {k: 1.0e8}, torsion: {k: 1.0e9}}
+  sun:     {mass: 0.40, inertia_r2: 0.39, bearing: {k: 1.0e8}}
+  planet:  {mass: 0.66, inertia_r2: 0.61, bearing: {k: 1.0e8}}
+  mesh:    {sun_planet: {k: 5.0e8}, ring_planet: {k: 5.0e8}}
+  teeth: {sun: 29, planet: 24, ring: 79}
+analyses:
+  - id: h
+    kind: frf
+    speeds_rpm: {from: 0, to: 1000, points: 100}
+    frequency_hz: {from: 1, to: 2000, points: 100000}
+    points: [{body: sun, dir: x}]

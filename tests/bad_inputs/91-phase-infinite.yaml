@@ -1,0 +1,11 @@
+title: 91-phase-infinite
+recordings:
+  - id: r
+    simulate:
+      sample_rate_hz: 1600
+      duration_s: 4
+      sources:
+        - {name: s, kind: sine, frequency_hz: 100, amplitude: 1, phase_deg: .inf}
+      mixing: {a: [1]}
+analyses:
+  - {id: psd, kind: spectra, recordings: [r], resolution_hz: 1}
