@@ -52,6 +52,9 @@ analyses:
     actuators: [{body: carrier, dir: x}, {body: carrier, dir: y}]
     assign_poles: ["-7.0617 ± 259.58i", "-30.819 ± 809.75i"]
     initial_gains: {stiffness: [-4.9322e5, -4.0468e5], damping: [303.51, 12.0025]}
+    # The control force also in the fixed frame, where stationary actuators stand (sections 1.4, 7.8).
+    excitation: {transmission_error: {mesh: sun_planet, planet: 1, amplitude_m: 1.05e-3, force: printed, unit_force: true}}
+    frequency_rad_s: {from: 1, to: 2000, points: 1000}
   - id: carrier-rotating-1000
     kind: pole_placement
     frame: rotating
@@ -59,6 +62,8 @@ analyses:
     actuators: [{body: carrier, dir: x}, {body: carrier, dir: y}]
     assign_poles: ["-7.2383 ± 242.82i", "-58.474 ± 853.38i"]
     initial_gains: {stiffness: [-4.9332e5, -4.0455e5], damping: [303.46, 12.0327]}
+    excitation: {transmission_error: {mesh: sun_planet, planet: 1, amplitude_m: 1.05e-3, force: printed, unit_force: true}}
+    frequency_rad_s: {from: 1, to: 2000, points: 1000}
     speed_sweep_rpm: {from: 0, to: 2000, points: 81}
   - id: where-to-actuate
     expect:

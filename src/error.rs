@@ -64,6 +64,9 @@ pub enum Error {
     /// The spec (or a data file) is malformed or asks for something impossible.
     #[error("{0}")]
     Spec(Box<Diagnostic>),
+    /// Several independent errors in one spec, each located.
+    #[error("{}", many(.0))]
+    Many(Vec<Error>),
     /// A file could not be read or written.
     #[error("{path}: {what}: {source}")]
     Io {
@@ -97,6 +100,11 @@ impl Error {
     pub(crate) fn io(path: impl Into<PathBuf>, what: &'static str, source: std::io::Error) -> Error {
         Error::Io { path: path.into(), what, source }
     }
+}
+
+fn many(errors: &[Error]) -> String {
+    let list: Vec<String> = errors.iter().map(|e| e.to_string()).collect();
+    format!("{}\n\n{} errors in the spec", list.join("\n\nerror: "), errors.len())
 }
 
 /// The result type of the library.

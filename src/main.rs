@@ -97,6 +97,7 @@ enum Cmd {
 fn code(e: &Error) -> u8 {
     match e {
         Error::Spec(_) | Error::Usage(_) => 2,
+        Error::Many(v) => v.first().map_or(2, code),
         Error::AnalysesFailed(_) => 1,
         Error::ExpectationsFailed(_) => 4,
         _ => 3,

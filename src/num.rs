@@ -65,6 +65,11 @@ pub fn json(x: f64) -> f64 {
     }
 }
 
+/// "1 group", "3 groups": a count with the right number.
+pub fn count(n: usize, one: &str, many: &str) -> String {
+    format!("{n} {}", if n == 1 { one } else { many })
+}
+
 /// One CSV cell: quoted when it holds a separator, quote or line break (RFC 4180), and never a formula a
 /// spreadsheet would run: text that begins with `=`, `+`, `-`, `@`, a tab or a carriage return (and is not
 /// a number) gets a leading `'` (OWASP's rule against CSV injection).

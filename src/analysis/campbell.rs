@@ -55,10 +55,10 @@ pub struct ExcitationsSpec {
     /// Carrier orders k: lines f = k·f_c.
     #[serde(default)]
     pub carrier_orders: Vec<f64>,
-    /// Mesh harmonics h: lines f = h·Z_ring·f_c (needs `ring_teeth`).
+    /// Mesh harmonics h: lines f = h·Z_ring·f_c (Z_ring from `ring_teeth`, else `gear.teeth.ring`).
     #[serde(default)]
-    pub mesh_harmonics: Vec<f64>,
-    /// Ring teeth Z_ring.
+    pub mesh_harmonics: Option<S<Vec<f64>>>,
+    /// Ring teeth Z_ring (default `gear.teeth.ring`).
     #[serde(default)]
     pub ring_teeth: Option<S<u32>>,
 }
@@ -92,15 +92,16 @@ impl Spec {
         g.dedup_by(|a, b| (*a - *b).abs() <= 1e-9 * a.abs().max(1.0));
         g
     }
-    fn lines(&self) -> Vec<(String, f64)> {
+    /// The excitation lines: (name, order in carrier rotations); `gear_ring` is `gear.teeth.ring`.
+    fn lines(&self, gear_ring: Option<u32>) -> Vec<(String, f64)> {
         let mut v = Vec::new();
         if let Some(e) = &self.excitations {
             for &k in &e.carrier_orders {
                 v.push((format!("{}× carrier", num::short(k)), k));
             }
-            if let Some(z) = &e.ring_teeth {
-                for &h in &e.mesh_harmonics {
-                    v.push((format!("{}× mesh (Z_ring = {})", num::short(h), z.value), h * z.value as f64));
+            if let (Some(z), Some(h)) = (e.ring_teeth.as_ref().map(|z| z.value).or(gear_ring), &e.mesh_harmonics) {
+                for &h in &h.value {
+                    v.push((format!("{}× mesh (Z_ring = {z})", num::short(h)), h * z as f64));
                 }
             }
         }
@@ -135,8 +136,13 @@ impl Analysis for Spec {
             }
         }
         if let Some(e) = &self.excitations {
-            if !e.mesh_harmonics.is_empty() && e.ring_teeth.is_none() {
-                return Err(ctx.error(&self.speed_rpm, "excitations.ring_teeth", "mesh harmonics need the ring's number of teeth", Some("add `ring_teeth: 185` (mesh frequency = Z_ring × carrier frequency, ring fixed)".into())));
+            if let Some(h) = e.mesh_harmonics.as_ref().filter(|h| !h.value.is_empty()) {
+                if e.ring_teeth.is_none() && ctx.gear()?.teeth.is_none() {
+                    return Err(ctx.error(h, "excitations.mesh_harmonics", "mesh harmonics need the ring's number of teeth", Some("give `gear.teeth: {sun, planet, ring}`, or `excitations.ring_teeth` (mesh frequency = Z_ring × carrier frequency, ring fixed)".into())));
+                }
+                if let Some(x) = h.value.iter().find(|x| !(x.is_finite() && **x > 0.0 && **x <= 1000.0)) {
+                    return Err(ctx.error(h, "excitations.mesh_harmonics", format!("harmonic orders are positive numbers up to 1000, got {x}"), None));
+                }
             }
             if let Some(z) = &e.ring_teeth {
                 if z.value == 0 {
@@ -201,7 +207,7 @@ impl Analysis for Spec {
             b += mult;
         }
 
-        let lines = self.lines();
+        let lines = self.lines(ctx.gear()?.teeth.map(|t| t.ring));
         let mut crossings = Vec::new();
         for (name, order) in &lines {
             for bi in 0..nb {
@@ -263,8 +269,8 @@ impl Analysis for Spec {
         if !split_rows.is_empty() {
             let all_trans = splits.iter().all(|s| s.2 == modes::ModeType::Translational);
             blocks.push(Block::Text(format!(
-                "{} groups of repeated (or, with split_rel_tol, close) frequencies at {} rpm; at {} rpm they split as listed{}.",
-                splits.len(),
+                "{} of repeated (or, with split_rel_tol, close) frequencies at {} rpm; at {} rpm they split as listed{}.",
+                num::count(splits.len(), "group", "groups"),
                 num::short(grid[0]),
                 num::short(top_rpm),
                 if all_trans { " — every one of them a translational pair, as the thesis states (3.4.3)" } else { "" }

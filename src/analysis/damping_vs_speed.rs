@@ -26,9 +26,9 @@ pub struct Spec {
 
 impl Analysis for Spec {
     fn cost(&self, ctx: &CheckCtx) -> Cost {
-        let count = budget::refined_count(&self.speeds_rpm.value.values(), 100.0);
+        let count = budget::refined_count(&self.speeds_rpm.value.values(), 25.0);
         let (bytes, flops) = budget::eigen_cost(count, ctx.dofs());
-        Cost::of(&self.speeds_rpm, "speeds_rpm", bytes, flops, format!("{count:.0} speeds (tracked in steps of 100 rpm) of a {} DOF model", ctx.dofs()))
+        Cost::of(&self.speeds_rpm, "speeds_rpm", bytes, flops, format!("{count:.0} speeds (tracked in steps of 25 rpm) of a {} DOF model", ctx.dofs()))
     }
 
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
@@ -42,6 +42,7 @@ impl Analysis for Spec {
         let speeds = self.speeds_rpm.value.values();
         let coriolis = self.coriolis.unwrap_or(true);
         let tracked = modes::sweep(&m, Frame::Rotating, &speeds, coriolis, 25.0, &|| {})?;
+        let stab: Vec<Vec<modes::Stability>> = tracked.iter().map(|ms| modes::stabilities(ms)).collect();
         let first = &tracked[0];
         let mut order: Vec<usize> = (0..first.len()).collect();
         order.sort_by(|&a, &b| first[a].frequency_hz.total_cmp(&first[b].frequency_hz).then(first[b].damping_ratio.total_cmp(&first[a].damping_ratio)));
@@ -58,7 +59,7 @@ impl Analysis for Spec {
                     "type": first[b].kind,
                     "frequencies_hz": (0..speeds.len()).map(|s| num::json(tracked[s][b].frequency_hz)).collect::<Vec<_>>(),
                     "damping_ratio": (0..speeds.len()).map(|s| num::json(zeta(s, b))).collect::<Vec<_>>(),
-                    "divergent": (0..speeds.len()).map(|s| tracked[s][b].pole.re > 0.0 && tracked[s][b].real_pair).collect::<Vec<_>>(),
+                    "stability": (0..speeds.len()).map(|s| stab[s][b]).collect::<Vec<_>>(),
                 }))
                 .collect::<Vec<_>>()),
         );
@@ -69,10 +70,12 @@ impl Analysis for Spec {
             .enumerate()
             .map(|(i, &b)| {
                 let mut r = vec![(i + 1).to_string(), num::fixed(first[b].frequency_hz, 2), first[b].kind.name().into()];
-                for ms in &tracked {
+                for (s, ms) in tracked.iter().enumerate() {
                     let md = &ms[b];
-
-                    r.push(if md.real_pair && md.damping_ratio < 0.0 { "divergent".into() } else { num::fixed(md.damping_ratio, 5) });
+                    r.push(match stab[s][b] {
+                        st @ (modes::Stability::RigidBody | modes::Stability::Divergence) if md.real_pair => st.word().into(),
+                        _ => num::fixed(md.damping_ratio, 5),
+                    });
                 }
                 r
             })
@@ -86,7 +89,7 @@ impl Analysis for Spec {
             })
             .collect();
         let blocks = vec![
-            Block::Text("Modal damping ratios ζ = −Re(s)/|s| (eq. 4.24) from the rotating-frame state-space poles; modes are numbered by frequency at the first speed and tracked across speed by their shapes. A real pole pair (the rigid-body mode) has no damping ratio; it is marked divergent where one pole is positive (see the pole map).".into()),
+            Block::Text("Modal damping ratios ζ = −Re(s)/|s| (eq. 4.24) from the rotating-frame state-space poles; modes are numbered by frequency at the first speed and tracked across speed by their shapes. A real pole pair has no damping ratio to show where it is a rigid-body pole (|s| below 1e-6 of the largest pole) or a divergence (a positive real pole, see the pole map); the same classification is used by every analysis of the report.".into()),
             Block::Table(Table { caption: "Modal damping ratio of every mode against carrier speed".into(), columns, rows }),
             Block::Figures { caption: "Modal damping ratio against mode number, one line per carrier speed (cf. thesis figure 4-14)".into(), plots: vec![Plot::Xy(XyPlot::new("Modal damping ratio against carrier speed", "Mode number", "Damping ratio ζ (–)", series))] },
         ];

@@ -145,6 +145,12 @@ fn positive(ctx: &CheckCtx, v: &S<f64>, field: &str, what: &str) -> Result<()> {
     }
 }
 
+/// The second-order system the time domain integrates: `sys` with its damping replaced by `c` (the
+/// hysteretic part turned into its viscous equivalent).
+fn sys_td(sys: &crate::model::SecondOrder, c: &Mat<f64>) -> crate::model::SecondOrder {
+    crate::model::SecondOrder { m: sys.m.clone(), c: c.clone(), k: sys.k.clone(), kh: None }
+}
+
 /// Least-squares amplitude and phase of a sinusoid at `w` (rad/s) in samples (t, x), with the other listed
 /// frequencies fitted alongside so harmonics do not leak into each other.
 fn fit_sines(t: &[f64], x: &[f64], ws: &[f64]) -> Vec<C64> {
@@ -343,7 +349,14 @@ impl Analysis for Spec {
             let times: Vec<f64> = (1..=ns).map(|i| i as f64 / fs).collect();
             let lu = sys.m.partial_piv_lu();
             let mk = lu.solve(&sys.k);
-            let mc = lu.solve(&sys.c);
+            // Hysteretic damping i·K_h has no time-domain form; at the excitation frequency ω it is the
+            // viscous C_eq = K_h/ω (exact for a steady sinusoid at ω), taken at the lowest excited harmonic.
+            let w_eq = steady.iter().map(|s| s.1).fold(f64::INFINITY, f64::min);
+            let c_td = match &sys.kh {
+                Some(kh) => &sys.c + kh * faer::Scale(1.0 / w_eq),
+                None => sys.c.clone(),
+            };
+            let mc = lu.solve(&c_td);
             let mf: Vec<(f64, Vec<C64>)> = steady
                 .iter()
                 .zip(&forces)
@@ -385,6 +398,13 @@ impl Analysis for Spec {
                     disp[k][s] = y[i];
                 }
             }
+            // A time history is a response only where the model is stable: any right-half-plane pole grows
+            // from rest and dominates the record; the coordinates its mode moves are marked.
+            let (poles, _) = crate::model::modes::solve(&m, &sys_td(&sys, &c_td), 1e-6)?;
+            let stab = crate::model::modes::stabilities(&poles);
+            let growing: Vec<(&crate::model::modes::Mode, crate::model::modes::Stability)> =
+                poles.iter().zip(stab).filter(|(_, s)| s.unstable()).collect();
+            let diverges = |i: usize| growing.iter().any(|(md, _)| md.shape[i].norm() > 1e-6);
             let frac = td.fit_fraction.as_ref().map(|f| f.value).unwrap_or(0.25);
             let from = ((1.0 - frac) * ns as f64) as usize;
             let ws: Vec<f64> = steady.iter().map(|s| s.1).collect();
@@ -394,9 +414,14 @@ impl Analysis for Spec {
                 let fit = fit_sines(&times[from..], &disp[k][from..], &ws);
                 for (hk, (h, _, xs)) in steady.iter().enumerate() {
                     let (a_td, a_ss) = (fit[hk].norm(), xs[i].norm());
+                    if diverges(i) {
+                        amp_rows.push(vec![labels[k].clone(), h.to_string(), num::sig(a_ss, 5), "diverges".into(), "—".into()]);
+                        amp_json.push(json!({"coordinate": labels[k], "harmonic": h, "steady_state_m": a_ss, "time_domain_m": null, "difference_percent": null, "diverges": true}));
+                        continue;
+                    }
                     let diff = if a_ss > 0.0 { 100.0 * (a_td - a_ss) / a_ss } else { 0.0 };
                     amp_rows.push(vec![labels[k].clone(), h.to_string(), num::sig(a_ss, 5), num::sig(a_td, 5), num::fixed(diff, 3)]);
-                    amp_json.push(json!({"coordinate": labels[k], "harmonic": h, "steady_state_m": a_ss, "time_domain_m": a_td, "difference_percent": diff}));
+                    amp_json.push(json!({"coordinate": labels[k], "harmonic": h, "steady_state_m": a_ss, "time_domain_m": a_td, "difference_percent": diff, "diverges": false}));
                 }
             }
             let welch = Welch::for_resolution(fs, td.psd_resolution_hz.as_ref().map(|r| r.value).unwrap_or(2.0));
@@ -407,15 +432,29 @@ impl Analysis for Spec {
                 "time_domain".into(),
                 json!({
                     "duration_s": dur, "sample_rate_hz": fs, "fit_from_s": times[from],
+                    "hysteretic_equivalent_viscous_at_rad_s": sys.kh.as_ref().map(|_| w_eq),
+                    "unstable_poles": growing.iter().map(|(md, st)| json!({"pole": [md.pole.re, md.pole.im], "stability": st, "mode_type": md.kind, "frequency_hz": md.frequency_hz})).collect::<Vec<_>>(),
                     "amplitude_after_transient_m": amp_json.iter().map(|a| a["time_domain_m"].clone()).collect::<Vec<_>>(),
                     "amplitudes": amp_json,
                     "psd": {"frequencies_hz": freqs, "resolution_hz": welch.fs / welch.nperseg as f64, "channels": labels.iter().zip(&psds).map(|(l, p)| json!({"coordinate": l, "psd_m2_s4_per_hz": p, "peak_hz": peak(p).0})).collect::<Vec<_>>()},
                 }),
             );
             blocks.push(Block::Text(format!(
-                "Time domain: eq. 5.1 integrated from rest for {} s by Dormand–Prince 5(4) (rtol 1e-8), sampled at {} Hz. The steady amplitude is fitted by least squares over the last {} % of the record and compared with the exact steady state.",
-                num::short(dur), num::short(fs), num::short(100.0 * frac)
+                "Time domain: eq. 5.1 integrated from rest for {} s by Dormand–Prince 5(4) (rtol 1e-8), sampled at {} Hz. The steady amplitude is fitted by least squares over the last {} % of the record and compared with the exact steady state.{}",
+                num::short(dur), num::short(fs), num::short(100.0 * frac),
+                if sys.kh.is_some() { format!(" The hysteretic (loss-factor) damping i·K_h is integrated as the equivalent viscous damping K_h/ω at ω = {} rad/s ({} Hz), the lowest excited frequency: exact for the steady response at that frequency, an approximation for the transient and for higher harmonics.", num::sig(w_eq, 6), num::fixed(w_eq / std::f64::consts::TAU, 2)) } else { String::new() }
             )));
+            if !growing.is_empty() {
+                let list: Vec<String> = growing.iter().map(|(md, st)| format!("s = {} {} {}i s⁻¹ ({}, {} mode{})", num::sig(md.pole.re, 4), if md.pole.im < 0.0 { "−" } else { "+" }, num::sig(md.pole.im.abs(), 4), st.word(), md.kind.name(), if md.frequency_hz > 0.0 { format!(" at {} Hz", num::fixed(md.frequency_hz, 2)) } else { String::new() })).collect();
+                let rate = growing.iter().map(|g| g.0.pole.re).fold(0.0, f64::max);
+                blocks.push(Block::Text(format!(
+                    "Warning: the model is unstable at this operating point — {}. Its motion grows as e^({}·t) from rest, so over {} s the record is dominated by it: the coordinates this mode moves are marked \"diverges\" below instead of showing an amplitude after the transient, which does not exist. {}",
+                    list.join("; "),
+                    num::sig(rate, 4),
+                    num::short(dur),
+                    if growing.iter().any(|g| g.1 == crate::model::modes::Stability::Divergence && g.0.kind == crate::model::modes::ModeType::Rotational) && !g.centrifugal_preload { "The divergent rotational pole is the thesis model's centripetal artefact (see the pole map); `gear.centrifugal_preload: true` adds the pins' geometric stiffness that removes it." } else { "" }
+                )));
+            }
             blocks.push(Block::Table(Table { caption: "Steady-state against time-domain amplitude after the transient".into(), columns: vec!["Coordinate".into(), "Harmonic".into(), "Steady state (m)".into(), "Time domain (m)".into(), "Difference (%)".into()], rows: amp_rows }));
             let show = ns.min((0.25 * fs) as usize).max(2);
             let hist = labels.iter().zip(&acc).enumerate().map(|(k, (l, a))| Plot::Xy(XyPlot::new(format!("Acceleration {l}, first {} s", num::short(show as f64 / fs)), "Time (s)", "Acceleration (m/s²)", vec![Series { name: l.clone(), colour: k, points: times.iter().copied().zip(a.iter().copied()).take(show).collect(), style: Style::Line }]))).collect();

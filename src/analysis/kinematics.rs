@@ -213,16 +213,25 @@ impl Analysis for Spec {
         let (fixed, input, rpm) = (self.fixed.value, self.input.member.value, self.input.rpm.value);
         let sp = speeds(t, fixed, input, rpm).ok_or_else(|| crate::error::Error::Numerical("inconsistent members".into()))?;
         let fm = mesh_hz(t, &sp);
-        let fc_rel = (sp.ring - sp.carrier).abs() / 60.0;
-        let fpp = n as f64 * fc_rel;
+        // The planets ride on the carrier: a fixed transducer sees them pass at N·|Ω_c| (none in a star
+        // train); relative to the ring they pass at N·|Ω_r − Ω_c|.
+        let fc = sp.carrier.abs() / 60.0;
+        let fpp = n as f64 * fc;
+        let fpp_ring = n as f64 * (sp.ring - sp.carrier).abs() / 60.0;
+        let output = [Member::Carrier, Member::Sun, Member::Ring].into_iter().find(|m| *m != fixed && *m != input).expect("three members");
         let mut data = serde_json::Map::new();
         data.insert("fixed".into(), json!(fixed.name()));
         data.insert("input".into(), json!({"member": input.name(), "rpm": rpm}));
+        data.insert("output".into(), json!(output.name()));
         data.insert("speeds_rpm".into(), json!({"carrier": sp.carrier, "sun": sp.sun, "ring": sp.ring, "planet_absolute": sp.planet, "planet_relative": sp.planet_relative()}));
-        let ratio = |a: f64, b: f64| if b != 0.0 { a / b } else { 0.0 };
-        data.insert("ratios".into(), json!({"carrier_to_sun": ratio(sp.carrier, sp.sun), "sun_to_carrier": ratio(sp.sun, sp.carrier), "carrier_to_planet": ratio(sp.carrier, sp.planet), "planet_to_carrier": ratio(sp.planet, sp.carrier)}));
+        // A ratio to a member that does not turn does not exist: null in JSON, "—" in the report.
+        let ratio = |a: f64, b: f64| (b != 0.0).then(|| a / b);
+        let shown = |r: Option<f64>, d: usize| r.map_or_else(|| "—".to_string(), |v| num::fixed(v, d));
+        let io = ratio(sp.of(input), sp.of(output));
+        data.insert("ratios".into(), json!({"input_to_output": io, "carrier_to_sun": ratio(sp.carrier, sp.sun), "sun_to_carrier": ratio(sp.sun, sp.carrier), "carrier_to_planet": ratio(sp.carrier, sp.planet), "planet_to_carrier": ratio(sp.planet, sp.carrier)}));
         data.insert("mesh_frequency_hz".into(), json!(fm));
         data.insert("planet_pass_frequency_hz".into(), json!(fpp));
+        data.insert("planet_pass_relative_to_ring_hz".into(), json!(fpp_ring));
         let mut blocks = Vec::new();
         let speed_rows = vec![
             vec!["Carrier".into(), num::fixed(sp.carrier, 3), num::fixed(sp.carrier / 60.0, 4)],
@@ -237,33 +246,45 @@ impl Analysis for Spec {
             _ => "star (carrier fixed)",
         };
         blocks.push(Block::Text(format!(
-            "A {kind} train with Z_sun = {}, Z_planet = {}, Z_ring = {} and {n} planets; the {} is driven at {} rpm. Speed ratios: carrier/sun = {}, sun/carrier = {}, carrier/planet = {} (planet/carrier = {}). Mesh frequency f_m = Z_ring·|Ω_r − Ω_c|/60 = {} Hz; planet-pass frequency N·|Ω_r − Ω_c|/60 = {} Hz.",
-            t.sun, t.planet, t.ring, input.name(), num::short(rpm),
-            num::fixed(ratio(sp.carrier, sp.sun), 4), num::fixed(ratio(sp.sun, sp.carrier), 3), num::fixed(ratio(sp.carrier, sp.planet), 3), num::fixed(ratio(sp.planet, sp.carrier), 3),
-            num::fixed(fm, 2), num::fixed(fpp, 3)
+            "A {kind} train with Z_sun = {}, Z_planet = {}, Z_ring = {} and {n} planets; the {} is driven at {} rpm and the {} is the output: input/output speed ratio {}. Speed ratios: carrier/sun = {}, sun/carrier = {}, carrier/planet = {} (planet/carrier = {}); — where the member divided by does not turn. Mesh frequency f_m = Z_ring·|Ω_r − Ω_c|/60 = {} Hz; planet-pass frequency at a fixed transducer N·|Ω_c|/60 = {} Hz (relative to the ring N·|Ω_r − Ω_c|/60 = {} Hz).",
+            t.sun, t.planet, t.ring, input.name(), num::short(rpm), output.name(), shown(io, 4),
+            shown(ratio(sp.carrier, sp.sun), 4), shown(ratio(sp.sun, sp.carrier), 3), shown(ratio(sp.carrier, sp.planet), 3), shown(ratio(sp.planet, sp.carrier), 3),
+            num::fixed(fm, 2), num::fixed(fpp, 3), num::fixed(fpp_ring, 3)
         )));
-        blocks.push(Block::Table(Table { caption: "Speeds of the members (signed: positive in the carrier's sense when the carrier is driven forwards)".into(), columns: vec!["Member".into(), "Speed (rpm)".into(), "Rotation frequency (Hz)".into()], rows: speed_rows }));
+        blocks.push(Block::Table(Table { caption: "Speeds of the members (signed, counter-clockwise positive)".into(), columns: vec!["Member".into(), "Speed (rpm)".into(), "Rotation frequency (Hz)".into()], rows: speed_rows }));
 
-        // Tooth-count and assembly conditions, mesh phasing (section 6.5.6).
+        // Tooth-count and assembly conditions, mesh phasing (section 6.5.6), for any planet angles.
         let ok_teeth = t.ring == t.sun + 2 * t.planet;
-        let assembly = (t.sun + t.ring) % n as u32 == 0;
-
         let angles = g.planet_angles_deg();
-        let phases: Vec<(f64, f64)> = angles.iter().map(|a| (((t.ring as f64) * a / 360.0).rem_euclid(1.0) + 0.0, ((-(t.sun as f64)) * a / 360.0).rem_euclid(1.0) + 0.0)).collect();
-        let in_phase = t.ring % n as u32 == 0;
+        let whole = |x: f64| (x - x.round()).abs() < 1e-9 * x.abs().max(1.0);
+        // Planet n assembles at ψ_n when (Z_s + Z_r)·ψ_n/2π is whole; the planets mesh in phase when
+        // Z_r·ψ_n/2π and Z_s·ψ_n/2π are whole for every n.
+        let assembles: Vec<bool> = angles.iter().map(|a| whole((t.sun + t.ring) as f64 * a / 360.0)).collect();
+        let assembly = assembles.iter().all(|&b| b);
+        let in_phase = angles.iter().all(|a| whole(t.ring as f64 * a / 360.0) && whole(t.sun as f64 * a / 360.0));
+        let sense = crate::model::excitation::MeshSense::from_speeds(sp.carrier, sp.sun, sp.ring);
+        let phases: Vec<(f64, f64)> = (1..=n)
+            .map(|k| {
+                (
+                    crate::model::excitation::mesh_phase(g, crate::model::excitation::MeshKind::RingPlanet, k, sense),
+                    crate::model::excitation::mesh_phase(g, crate::model::excitation::MeshKind::SunPlanet, k, sense),
+                )
+            })
+            .collect();
+        let equal = matches!(g.planets, crate::model::Planets::Equal(_));
         blocks.push(Block::Text(format!(
-            "Checks: Z_ring = Z_sun + 2·Z_planet is {} ({} vs {}); equal spacing of {n} planets needs (Z_sun + Z_ring)/N whole: {} ({}/{n} = {}). Z_ring/N = {}: the planets mesh {}.",
+            "Checks: Z_ring = Z_sun + 2·Z_planet is {} ({} vs {}); planet n can be assembled at ψ_n when (Z_sun + Z_ring)·ψ_n/360° is whole: {}{}. The planets mesh {}.",
             if ok_teeth { "satisfied" } else { "NOT satisfied" }, t.ring, t.sun + 2 * t.planet,
-            if assembly { "yes" } else { "no" }, t.sun + t.ring, num::short((t.sun + t.ring) as f64 / n as f64),
-            num::short(t.ring as f64 / n as f64),
-            if in_phase { "in phase (all planets at the same point of the mesh cycle)" } else { "out of phase (sequentially phased): their mesh forces partly cancel" }
+            if assembly { "yes for every planet".to_string() } else { format!("no for planet(s) {}", assembles.iter().enumerate().filter(|(_, b)| !**b).map(|(i, _)| (i + 1).to_string()).collect::<Vec<_>>().join(", ")) },
+            if equal { format!(" (for {n} equally spaced planets: (Z_sun + Z_ring)/N = {}/{n} = {})", t.sun + t.ring, num::short((t.sun + t.ring) as f64 / n as f64)) } else { String::new() },
+            if in_phase { "in phase (Z_ring·ψ_n/360° and Z_sun·ψ_n/360° whole for every planet: all at the same point of the mesh cycle)" } else { "out of phase (sequentially phased): their mesh forces partly cancel" }
         )));
         blocks.push(Block::Table(Table {
-            caption: "Mesh phase of each planet relative to planet 1, as a fraction of a mesh cycle".into(),
-            columns: vec!["Planet".into(), "Angle (°)".into(), "Ring–planet phase (cycles)".into(), "Sun–planet phase (cycles)".into()],
-            rows: phases.iter().enumerate().map(|(i, (r, s))| vec![(i + 1).to_string(), num::short(angles[i]), num::fixed(*r, 3), num::fixed(*s, 3)]).collect(),
+            caption: format!("Mesh phase of each planet: its lead over planet 1 as a fraction of a mesh cycle, for the directions the meshes turn here (ring meshes {} by Z_ring·ψ_n/360°, sun meshes {} by Z_sun·ψ_n/360°)", if sense.ring >= 0.0 { "lead" } else { "lag" }, if sense.sun >= 0.0 { "lead" } else { "lag" }),
+            columns: vec!["Planet".into(), "Angle (°)".into(), "Ring–planet lead (cycles)".into(), "Sun–planet lead (cycles)".into(), "Assembles".into()],
+            rows: phases.iter().enumerate().map(|(i, (r, s))| vec![(i + 1).to_string(), num::short(angles[i]), num::fixed(*r, 3), num::fixed(*s, 3), if assembles[i] { "yes".into() } else { "no".into() }]).collect(),
         }));
-        data.insert("checks".into(), json!({"ring_equals_sun_plus_two_planets": ok_teeth, "equal_spacing_assembly": assembly, "planets_in_phase": in_phase, "mesh_phase_ring": phases.iter().map(|p| p.0).collect::<Vec<_>>(), "mesh_phase_sun": phases.iter().map(|p| p.1).collect::<Vec<_>>()}));
+        data.insert("checks".into(), json!({"ring_equals_sun_plus_two_planets": ok_teeth, "equal_spacing_assembly": assembly, "assembles": assembles, "planets_in_phase": in_phase, "mesh_phase_ring": phases.iter().map(|p| p.0).collect::<Vec<_>>(), "mesh_phase_sun": phases.iter().map(|p| p.1).collect::<Vec<_>>()}));
 
         // Sidebands.
         let h_max = self.mesh_harmonics.as_ref().map_or(3, |h| h.value).max(1);
@@ -276,7 +297,7 @@ impl Analysis for Spec {
             let fh = h as f64 * fm;
             let mut row = vec![h.to_string(), num::fixed(fh, 2)];
             let mut lists = Vec::new();
-            for (name, f) in [("carrier", fc_rel), ("sun (relative)", f_sun_rel), ("planet (relative)", f_pl_rel)] {
+            for (name, f) in [("carrier", fc), ("sun (relative)", f_sun_rel), ("planet (relative)", f_pl_rel)] {
                 let v: Vec<f64> = (1..=k_max).flat_map(|k| [fh - k as f64 * f, fh + k as f64 * f]).collect();
                 row.push(v.iter().map(|x| num::fixed(*x, 1)).collect::<Vec<_>>().join(", "));
                 lists.push(json!({"rotation": name, "frequencies_hz": v}));
@@ -286,7 +307,7 @@ impl Analysis for Spec {
         }
         data.insert("sidebands".into(), json!(sb_json));
         blocks.push(Block::Table(Table {
-            caption: format!("Mesh harmonics h·f_m and their sidebands h·f_m ± k·f_rot, k = 1…{k_max} (rotation frequencies relative to the carrier; multiples of N·f_carrier are planet-pass sidebands)"),
+            caption: format!("Mesh harmonics h·f_m and their sidebands h·f_m ± k·f_rot, k = 1…{k_max} (the carrier, which carries the planets, at its absolute rotation — none when it is fixed; sun and planet relative to the carrier; multiples of N·f_carrier are planet-pass sidebands)"),
             columns: vec!["h".into(), "h·f_m (Hz)".into(), "± k·f_carrier (Hz)".into(), "± k·f_sun,rel (Hz)".into(), "± k·f_planet,rel (Hz)".into()],
             rows: sb_rows,
         }));
@@ -294,7 +315,6 @@ impl Analysis for Spec {
         // Torques and powers: lossless, equilibrium T_c + T_s + T_r = 0, power balance Σ T·Ω = 0.
         if let Some(p) = &self.input_power_w {
             let w = |rpm: f64| rpm * std::f64::consts::TAU / 60.0;
-            let output = [Member::Carrier, Member::Sun, Member::Ring].into_iter().find(|m| *m != fixed && *m != input).expect("three members");
             let t_in = p.value / w(sp.of(input));
             let t_out = -p.value / w(sp.of(output));
             let t_fix = -(t_in + t_out);

@@ -201,6 +201,7 @@ fn describe(frame: Frame, rpm: f64, coriolis: bool, solver: Solver) -> String {
 }
 
 fn modes_json(modes: &[Mode]) -> Value {
+    let stab = modes::stabilities(modes);
     Value::Array(
         modes
             .iter()
@@ -210,6 +211,7 @@ fn modes_json(modes: &[Mode]) -> Value {
                 o.insert("index".into(), json!(i + 1));
                 o.insert("frequency_hz".into(), json!(num::json(m.frequency_hz)));
                 o.insert("damping_ratio".into(), json!(num::json(m.damping_ratio)));
+                o.insert("stability".into(), json!(stab[i]));
                 o.insert("type".into(), json!(m.kind));
                 o.insert("multiplicity".into(), json!(m.multiplicity));
                 o.insert("pole".into(), json!([num::json(m.pole.re), num::json(m.pole.im)]));
@@ -227,15 +229,20 @@ fn modes_table(modes: &[Mode], caption: &str, solver: Solver) -> Table {
     let mut columns = vec!["Mode".to_string(), "Frequency (Hz)".into()];
     if solver == Solver::StateSpace {
         columns.push("Damping ratio (–)".into());
+        columns.push("Stability".into());
     }
     columns.extend(["Type".to_string(), "Multiplicity".into()]);
+    let stab = modes::stabilities(modes);
     let rows = modes
         .iter()
         .enumerate()
         .map(|(i, m)| {
             let mut r = vec![(i + 1).to_string(), num::fixed(m.frequency_hz, 2)];
             if solver == Solver::StateSpace {
-                r.push(if m.real_pair && m.damping_ratio < 0.0 { "divergent".into() } else { num::fixed(m.damping_ratio, 5) });
+                // A rigid-body or divergent real pair has no damping ratio to show.
+                let none = m.real_pair && matches!(stab[i], modes::Stability::RigidBody | modes::Stability::Divergence);
+                r.push(if none { "—".into() } else { num::fixed(m.damping_ratio, 5) });
+                r.push(stab[i].word().into());
             }
             r.push(m.kind.name().into());
             r.push(m.multiplicity.to_string());

@@ -8,7 +8,7 @@
 
 use super::{Analysis, Block, Output, RunCtx, Table};
 use crate::error::Result;
-use crate::model::modes::{self, Mode, ModeType};
+use crate::model::modes::{self, Mode, ModeType, Stability};
 use crate::model::{self, Frame, GearModel};
 use crate::num;
 use crate::plot::{Plot, Series, Style, XyPlot};
@@ -35,9 +35,6 @@ pub struct Spec {
     pub search_step_rpm: Option<S<f64>>,
 }
 
-/// Growth rates below this fraction of the largest |s| count as zero (rounding of a double zero pole).
-const REL_ZERO: f64 = 1e-7;
-
 fn rad_s(rpm: f64) -> f64 {
     rpm * std::f64::consts::TAU / 60.0
 }
@@ -47,9 +44,9 @@ fn modes_at(m: &GearModel, rpm: f64, coriolis: bool) -> Result<Vec<Mode>> {
 }
 
 /// Right-half-plane modes: (is_real, growth rate Re(s), the mode).
-fn unstable(modes: &[Mode]) -> Vec<&Mode> {
-    let scale = modes.iter().fold(1.0f64, |a, m| a.max(m.pole.norm()));
-    modes.iter().filter(|m| m.pole.re > REL_ZERO * scale).collect()
+/// The growing poles, with their class (the classification every analysis shares).
+fn unstable(modes: &[Mode]) -> Vec<(&Mode, Stability)> {
+    modes.iter().zip(modes::stabilities(modes)).filter(|(_, s)| s.unstable()).collect()
 }
 
 /// The first speed in (from, to] at which `bad` holds, by a scan with `step` and bisection to 0.01 rpm.
@@ -126,16 +123,16 @@ impl Analysis for Spec {
         // Flag and classify right-half-plane poles.
         let mut flagged = Vec::new();
         for (k, ms) in per_speed.iter().enumerate() {
-            for md in unstable(ms) {
-                let kind = if md.real_pair { "divergence (real pole)" } else { "flutter (oscillatory)" };
+            for (md, st) in unstable(ms) {
+                let kind = if st == Stability::Divergence { "divergence (real pole)" } else { "flutter (oscillatory)" };
                 flagged.push((speeds[k], md.pole, kind, md.kind, md.frequency_hz));
             }
         }
         let top = speeds.iter().copied().fold(0.0f64, f64::max);
         let to = self.search_to_rpm.as_ref().map(|s| s.value).unwrap_or((2.0 * top).max(1.0));
         let step = self.search_step_rpm.as_ref().map(|s| s.value).unwrap_or(10.0);
-        let oscillatory = threshold(0.0, to, step, &|s| Ok(unstable(&modes_at(&m, s, coriolis)?).iter().any(|md| !md.real_pair)))?;
-        let divergence = threshold(0.0, to, step, &|s| Ok(unstable(&modes_at(&m, s, coriolis)?).iter().any(|md| md.real_pair)))?;
+        let oscillatory = threshold(0.0, to, step, &|s| Ok(unstable(&modes_at(&m, s, coriolis)?).iter().any(|u| u.1 == Stability::Flutter)))?;
+        let divergence = threshold(0.0, to, step, &|s| Ok(unstable(&modes_at(&m, s, coriolis)?).iter().any(|u| u.1 == Stability::Divergence)))?;
 
         let mut data = serde_json::Map::new();
         data.insert("frame".into(), json!("rotating"));

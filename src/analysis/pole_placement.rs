@@ -257,19 +257,91 @@ pub(crate) fn excitation_vector(plant: &Plant, model: Option<&GearModel>, n: usi
     (vec![C64::new(0.0, 0.0); n], 1.0, "none".into())
 }
 
-/// Open- and closed-loop actuated displacement, control force and power at frequency w (rad/s).
-pub(crate) fn effort_at(sys: &SecondOrder, lp: &ControlLoop, g: &Gains, f: &[C64], w: f64) -> Vec<[f64; 6]> {
+/// The closed-loop actuated displacements y and control forces u = −(G + Ω·F·J + s·F)·y at frequency w
+/// (rad/s), as complex amplitudes of Im(· e^{iwt}) in the frame of the equations.
+pub(crate) fn actuation_at(sys: &SecondOrder, lp: &ControlLoop, g: &Gains, f: &[C64], w: f64) -> (Vec<C64>, Vec<C64>) {
     let cl = lp.closed(sys, g);
     let s = C64::new(0.0, w);
-    let (qo, qc) = (crate::numerics::solve_harmonic(sys, s, f), crate::numerics::solve_harmonic(&cl, s, f));
+    let qc = crate::numerics::solve_harmonic(&cl, s, f);
     let y: Vec<C64> = lp.inputs.iter().map(|&i| qc[i]).collect();
     let k = lp.gain_matrix(g, s);
+    let u = (0..lp.m()).map(|a| y.iter().enumerate().fold(C64::new(0.0, 0.0), |acc, (b, yb)| acc - k[(a, b)] * yb)).collect();
+    (y, u)
+}
+
+/// A rotating-frame x/y actuator pair seen from the fixed frame, where actuators stand: the rotating
+/// force (u_x, u_y) turned by the carrier angle Ωt. With u = Im(U·e^{iωt}) and z = u_x + i·u_y, the fixed
+/// force is Z = e^{iΩt}·z = A₊·e^{i(ω+Ω)t} + A₋·e^{−i(ω−Ω)t}, A₊ = (U_x + iU_y)/2i, A₋ = −(Ū_x + iŪ_y)/2i:
+/// lines at ω + Ω and |ω − Ω| with amplitudes |U_x + iU_y|/2 and |U_x − iU_y|/2 in each fixed direction
+/// (for a counter-clockwise carrier, Ω > 0).
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct FixedFrameForce {
+    /// Excitation frequency ω, rad/s.
+    pub frequency_rad_s: f64,
+    /// The lines: (frequency rad/s, amplitude N in each fixed direction), ω + Ω first.
+    pub lines: Vec<(f64, f64)>,
+    /// Largest fixed-frame force in X and in Y (the two lines in phase), N.
+    pub peak_n: f64,
+    /// RMS force in X and in Y, N.
+    pub rms_n: f64,
+    /// Mean power the stationary actuator pair delivers to the body (its force times the body's
+    /// fixed-frame velocity), W.
+    pub mean_power_w: f64,
+    /// Mean power in the rotating frame, ½·Re(u·conj(iω·y)) summed over the pair, W.
+    pub rotating_mean_power_w: f64,
+    /// The rotating-frame force amplitudes U_x, U_y as [re, im] (u = Im(U·e^{iωt})), N.
+    pub rotating_force_n: [[f64; 2]; 2],
+}
+
+/// [`FixedFrameForce`] of the pair (U_x, U_y) with displacements (Y_x, Y_y) at ω, carrier speed Ω (rad/s).
+pub fn fixed_frame_force(w: f64, omega: f64, u: (C64, C64), y: (C64, C64)) -> FixedFrameForce {
+    let i = C64::new(0.0, 1.0);
+    let two_i = C64::new(0.0, 2.0);
+    let plus = |a: C64, b: C64| (a + i * b) / two_i;
+    let minus = |a: C64, b: C64| -(a.conj() + i * b.conj()) / two_i;
+    let (ap, am) = (plus(u.0, u.1), minus(u.0, u.1));
+    let (bp, bm) = (plus(y.0, y.1), minus(y.0, y.1));
+    let (np, nm) = (w + omega, -(w - omega));
+    // Mean of Re(Z_F·conj(Z_V)), Z_V = Σ iν·B·e^{iνt}: the cross terms average out when ν₊ ≠ ν₋.
+    let mut power = (ap * (i * np * bp).conj()).re + (am * (i * nm * bm).conj()).re;
+    if (np - nm).abs() <= 1e-12 * np.abs().max(1.0) {
+        power += (ap * (i * nm * bm).conj()).re + (am * (i * np * bp).conj()).re;
+    }
+    let rot = 0.5 * ((u.0 * (i * w * y.0).conj()).re + (u.1 * (i * w * y.1).conj()).re);
+    FixedFrameForce {
+        frequency_rad_s: w,
+        lines: vec![(np.abs(), ap.norm()), (nm.abs(), am.norm())],
+        peak_n: ap.norm() + am.norm(),
+        rms_n: ((ap.norm_sqr() + am.norm_sqr()) / 2.0).sqrt(),
+        mean_power_w: power,
+        rotating_mean_power_w: rot,
+        rotating_force_n: [[u.0.re, u.0.im], [u.1.re, u.1.im]],
+    }
+}
+
+/// The x/y actuator pairs on one central body: (label, index of x, index of y) into the loop's inputs.
+fn xy_pairs(model: Option<&GearModel>, lp: &ControlLoop) -> Vec<(String, usize, usize)> {
+    let Some(md) = model else { return Vec::new() };
+    let mut v = Vec::new();
+    for a in 0..lp.m() {
+        for b in 0..lp.m() {
+            let (da, db) = (md.dofs[lp.inputs[a]], md.dofs[lp.inputs[b]]);
+            if da.body == db.body && da.body.is_central() && da.dir == Dir::X && db.dir == Dir::Y {
+                v.push((da.body.name().to_string(), a, b));
+            }
+        }
+    }
+    v
+}
+
+/// Open- and closed-loop actuated displacement, control force and power at frequency w (rad/s).
+pub(crate) fn effort_at(sys: &SecondOrder, lp: &ControlLoop, g: &Gains, f: &[C64], w: f64) -> Vec<[f64; 6]> {
+    let s = C64::new(0.0, w);
+    let qo = crate::numerics::solve_harmonic(sys, s, f);
+    let (y, us) = actuation_at(sys, lp, g, f, w);
     (0..lp.m())
         .map(|a| {
-            let mut u = C64::new(0.0, 0.0);
-            for (b, yb) in y.iter().enumerate() {
-                u -= k[(a, b)] * yb;
-            }
+            let u = us[a];
             // P = ½·u·conj(s·y) (eq. 7.33 with u = −(G + sF)·D·q): Re active, Im reactive.
             let p = 0.5 * u * (s * y[a]).conj();
             let fin = |x: f64| if x.is_finite() { x } else { 0.0 };
@@ -641,9 +713,36 @@ impl Analysis for Spec {
                 blocks.push(Block::Figures { caption: format!("Displacement at the actuated coordinates with and without control, dB re 1 m ({title}; cf. figures 7-7, 7-13, 7-19)"), plots: plot_per("Displacement", "Displacement (dB re 1 m)", &db(&e.closed), Some(&db(&e.open))) });
                 blocks.push(Block::Figures { caption: format!("Control force amplitude |u| ({title}; cf. figures 7-9, 7-15)"), plots: plot_per("Control force", "|u| (N)", &e.force, None) });
                 blocks.push(Block::Figures { caption: format!("Active control power (negative: the actuator absorbs energy) ({title}; cf. figures 7-10, 7-12, 7-16)"), plots: plot_per("Active power", "Power (W)", &e.active, None) });
+                let pairs = if frame == Frame::Rotating && omega != 0.0 { xy_pairs(model.as_ref(), &lp) } else { Vec::new() };
+                let mut fixed_json = Vec::new();
+                for (body, ax, ay) in &pairs {
+                    let at = |w: f64| {
+                        let (y, u) = actuation_at(&sys, &lp, &chosen, &f, w);
+                        fixed_frame_force(w, omega, (u[*ax], u[*ay]), (y[*ax], y[*ay]))
+                    };
+                    let at_poles: Vec<FixedFrameForce> = poles.iter().map(|p| at(p.im.abs())).collect();
+                    let sweep: Vec<FixedFrameForce> = freqs.iter().map(|&w| at(w)).collect();
+                    blocks.push(Block::Table(Table {
+                        caption: format!("Fixed-frame forces of the {body} actuators (where stationary actuators stand): the rotating-frame force turned by the carrier angle Ωt, Ω = {} rad/s, gives lines at ω + Ω and |ω − Ω| ({title})", num::sig(omega, 5)),
+                        columns: vec!["ω (rad/s)".into(), "ω + Ω (rad/s)".into(), "Amplitude (N)".into(), "|ω − Ω| (rad/s)".into(), "Amplitude (N)".into(), "Peak per direction (N)".into(), "RMS per direction (N)".into(), "Mean power, fixed frame (W)".into(), "Mean power, rotating frame (W)".into()],
+                        rows: at_poles.iter().map(|x| vec![num::fixed(x.frequency_rad_s, 2), num::fixed(x.lines[0].0, 2), num::sig(x.lines[0].1, 5), num::fixed(x.lines[1].0, 2), num::sig(x.lines[1].1, 5), num::sig(x.peak_n, 5), num::sig(x.rms_n, 5), num::sig(x.mean_power_w, 4), num::sig(x.rotating_mean_power_w, 4)]).collect(),
+                    }));
+                    blocks.push(Block::Figures {
+                        caption: format!("Spectrum of the fixed-frame force of the {body} actuators: each excitation frequency ω gives a line at ω + Ω and one at |ω − Ω| ({title})"),
+                        plots: vec![Plot::Xy(XyPlot::new(format!("Fixed-frame {body} actuator force, {title}"), "Frequency in the fixed frame (rad/s)", "Amplitude per direction (N)", vec![
+                            Series { name: "ω + Ω line".into(), colour: 0, points: sweep.iter().map(|x| x.lines[0]).collect(), style: Style::Line },
+                            Series { name: "|ω − Ω| line".into(), colour: 1, points: sweep.iter().map(|x| x.lines[1]).collect(), style: Style::Line },
+                        ]))],
+                    });
+                    fixed_json.push(json!({"body": body, "carrier_rad_s": omega, "at_assigned_poles": at_poles, "sweep": {"lines_plus": sweep.iter().map(|x| x.lines[0]).collect::<Vec<_>>(), "lines_minus": sweep.iter().map(|x| x.lines[1]).collect::<Vec<_>>(), "peak_n": sweep.iter().map(|x| x.peak_n).collect::<Vec<_>>(), "mean_power_w": sweep.iter().map(|x| x.mean_power_w).collect::<Vec<_>>()}}));
+                }
+                if !pairs.is_empty() {
+                    blocks.push(Block::Text("Frames: the gains, displacements, |u| and powers above are in the rotating frame, where the equations are written; actuators cannot turn with the gear (sections 1.4, 7.8), so the fixed-frame table and spectrum give the force a stationary actuator must apply — the same force vector turned by the carrier angle — and the power it delivers.".into()));
+                }
                 case.insert(
                     "effort".into(),
                     json!({
+                        "fixed_frame_actuators": fixed_json,
                         "excitation": desc,
                         "frequencies_rad_s": freqs,
                         "open_loop_displacement_m": e.open, "closed_loop_displacement_m": e.closed,

@@ -1041,7 +1041,7 @@ impl Spec {
                             Plot::Xy(p)
                         })
                         .collect();
-                    blocks.push(Block::Figures { caption: format!("{} against each random parameter (every {step}. case shown)", label(s)), plots });
+                    blocks.push(Block::Figures { caption: format!("{} against each random parameter ({})", label(s), if step == 1 { "every case".to_string() } else { format!("one case in {step} shown") }), plots });
                 }
             }
         }

@@ -353,13 +353,32 @@ pub fn build(p: &GearParams) -> GearModel {
             add(&mut c, pl.y.c(pl.mass), &b_t);
         }
         if p.centrifugal_preload {
-            // m_p[(η − u_c)² − η²] = m_p(u_c² − 2η·u_c): the preload reaction turns with the carrier.
+            // The pin preload F = m_p·Ω²·r_c is an internal force pair between pin and planet along the
+            // carrier's radial line, which turns with the carrier (θ_c = u_c/r_c). Its potential
+            // F·e(ψ + θ_c)·(d_planet − d_pin) to second order, with the pin moved by the carrier's
+            // translation t and rotation, is m_p·Ω²·(η·u_c − t_t·u_c − u_c²/2), t_t = −x_c sin ψ + y_c cos ψ
+            // the carrier translation along the pin's tangent: the centripetal −Ω²m_p·η² of the planet's
+            // tangential motion then acts as −Ω²m_p·(η − u_c)², and a carrier translation/rotation coupling
+            // −m_p·Ω²·t_t·u_c remains (it cancels over equally spaced planets, not for custom angles).
             k_preload[(cu, cu)] -= pl.mass;
             k_preload[(h, cu)] += pl.mass;
             k_preload[(cu, h)] += pl.mass;
+            for (idx, coef) in [(cx, ps.sin()), (cy, -ps.cos())] {
+                k_preload[(idx, cu)] += pl.mass * coef;
+                k_preload[(cu, idx)] += pl.mass * coef;
+            }
         }
     }
 
+    // The carrier coupling of the preload sums to zero over equally spaced planets: make it exactly zero
+    // (rounding of Σ sin ψ_n), so the cyclic structure is exact.
+    for i in 0..n {
+        for j in 0..n {
+            if k_preload[(i, j)].abs() < 1e-12 * pl.mass {
+                k_preload[(i, j)] = 0.0;
+            }
+        }
+    }
     // Σ k·b·bᵀ is symmetric in exact arithmetic; make it so in floating point too (k·bᵢ·bⱼ and k·bⱼ·bᵢ
     // can differ in the last bit), so the symmetric solver is chosen and results are reproducible.
     for a in [&mut k, &mut kh, &mut c] {

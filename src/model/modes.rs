@@ -33,6 +33,71 @@ impl ModeType {
     }
 }
 
+/// How a pole behaves: the one classification every analysis uses (`modal`, `pole_map`,
+/// `damping_vs_speed`, `forced_response`), so the same pole gets the same word everywhere in a report.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, schemars::JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Stability {
+    /// |s| within [`RIGID_BODY_REL`] of the largest |s| of the system: a free (rigid-body) motion.
+    RigidBody,
+    /// Re(s) ≤ [`GROWTH_REL`]·max|s|: decays or persists.
+    Stable,
+    /// A real pole with Re(s) > [`GROWTH_REL`]·max|s|: grows without oscillating.
+    Divergence,
+    /// A complex pole with Re(s) > [`GROWTH_REL`]·max|s|: an oscillation that grows.
+    Flutter,
+}
+
+/// Poles with |s| below this fraction of the largest |s| of the system are rigid-body poles: a free
+/// rotation's double zero is split by rounding of order √ε·|A| ≈ 1.5e-8·|A| in any eigensolver, so
+/// anything below 1e-6 of the largest pole is indistinguishable from it.
+pub const RIGID_BODY_REL: f64 = 1e-6;
+/// Growth rates Re(s) above this fraction of the largest |s| make a pole unstable.
+pub const GROWTH_REL: f64 = 1e-7;
+
+impl Stability {
+    /// The class of `pole` in a system whose largest |s| is `scale`.
+    pub fn of(pole: C64, scale: f64) -> Stability {
+        if pole.norm() <= RIGID_BODY_REL * scale {
+            Stability::RigidBody
+        } else if pole.re > GROWTH_REL * scale {
+            if pole.im.abs() <= GROWTH_REL * scale {
+                Stability::Divergence
+            } else {
+                Stability::Flutter
+            }
+        } else {
+            Stability::Stable
+        }
+    }
+
+    /// The word in reports.
+    pub fn word(&self) -> &'static str {
+        match self {
+            Stability::RigidBody => "rigid body",
+            Stability::Stable => "stable",
+            Stability::Divergence => "divergence",
+            Stability::Flutter => "flutter",
+        }
+    }
+
+    /// True for a growing pole.
+    pub fn unstable(&self) -> bool {
+        matches!(self, Stability::Divergence | Stability::Flutter)
+    }
+}
+
+/// The largest |s| of a set of modes (at least 1): the scale of [`Stability::of`].
+pub fn pole_scale(modes: &[Mode]) -> f64 {
+    modes.iter().fold(1.0f64, |a, m| a.max(m.pole.norm()))
+}
+
+/// The stability of every mode of one system.
+pub fn stabilities(modes: &[Mode]) -> Vec<Stability> {
+    let scale = pole_scale(modes);
+    modes.iter().map(|m| Stability::of(m.pole, scale)).collect()
+}
+
 /// Which eigensolver produced the modes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "snake_case")]

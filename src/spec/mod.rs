@@ -309,36 +309,58 @@ pub fn check(source: Source, spec: SpecFile) -> Result<Plan> {
     check_with(source, spec, CheckOptions::default())
 }
 
-/// [`check`] with options from the command line.
+/// [`check`] with options from the command line. Independent errors are all reported (as a compiler
+/// does): the gear, each recording and each analysis is checked on its own; an analysis that needs a gear
+/// whose check failed is skipped, since its errors would follow from the gear's.
 pub fn check_with(source: Source, spec: SpecFile, opts: CheckOptions) -> Result<Plan> {
+    let mut errors: Vec<Error> = Vec::new();
     let limits = match &spec.limits {
-        Some(l) => l.check(&source, opts.max_memory_mib)?,
-        None => budget::LimitsSpec::default().check(&source, opts.max_memory_mib)?,
-    };
+        Some(l) => l.check(&source, opts.max_memory_mib),
+        None => budget::LimitsSpec::default().check(&source, opts.max_memory_mib),
+    }
+    .unwrap_or_else(|e| {
+        errors.push(e);
+        budget::Limits::default()
+    });
     let plant = match (&spec.gear, &spec.system) {
-        (Some(g), None) => Plant::Gear(g.check(&source)?),
-        (None, Some(sys)) => Plant::System(sys.check(&source)?),
+        (Some(g), None) => g.check(&source).map(Plant::Gear),
+        (None, Some(sys)) => sys.check(&source).map(Plant::System),
         (Some(_), Some(sys)) => {
-            return Err(source.error(&sys.mass, "system", "give either `gear:` or `system:`, not both", None));
+            Err(source.error(&sys.mass, "system", "give either `gear:` or `system:`, not both", None))
         }
         // A signals-only or data-only spec: analyses that need a gear say so at their `kind`.
-        (None, None) => Plant::None,
+        (None, None) => Ok(Plant::None),
+    };
+    let (plant, plant_ok) = match plant {
+        Ok(p) => (p, true),
+        Err(e) => {
+            errors.push(e);
+            (Plant::None, false)
+        }
     };
     let mut recs = Vec::new();
     let mut rec_ids = std::collections::BTreeSet::new();
+    let mut recs_ok = true;
     for (i, r) in spec.recordings.iter().enumerate() {
         if !rec_ids.insert(r.id.value.clone()) {
-            return Err(source.error(
+            errors.push(source.error(
                 &r.id,
                 format!("recordings[{i}].id"),
                 format!("the id `{}` is used twice", r.id.value),
                 None,
             ));
+            continue;
         }
-        recs.push(r.load(&source, &format!("recordings[{i}]"), &limits)?);
+        match r.load(&source, &format!("recordings[{i}]"), &limits) {
+            Ok(rec) => recs.push(rec),
+            Err(e) => {
+                errors.push(e);
+                recs_ok = false;
+            }
+        }
     }
     if spec.analyses.is_empty() {
-        return Err(source.error(
+        errors.push(source.error(
             &spec.title,
             "analyses",
             "the spec lists no analyses",
@@ -349,77 +371,113 @@ pub fn check_with(source: Source, spec: SpecFile, opts: CheckOptions) -> Result<
     let mut seen = std::collections::BTreeSet::new();
     for (i, a) in spec.analyses.into_iter().enumerate() {
         let at = format!("analyses[{i}]");
-        if a.id.value.trim().is_empty() {
-            return Err(source.error(
-                &a.id,
-                format!("{at}.id"),
-                "the id is empty",
-                Some("give each analysis a short unique id, e.g. `modes`".into()),
-            ));
+        let ctx = Inputs { source: &source, plant: &plant, plant_ok, recs: &recs, recs_ok, limits: &limits };
+        match check_analysis(&ctx, a, &at, &mut seen) {
+            Ok(Some(p)) => analyses.push(p),
+            Ok(None) => {}
+            Err(e) => errors.push(e),
         }
-        if !seen.insert(a.id.value.clone()) {
-            return Err(source.error(
-                &a.id,
-                format!("{at}.id"),
-                format!("the id `{}` is used twice", a.id.value),
-                Some("ids must be unique within a spec".into()),
-            ));
-        }
-        let over = match &a.over {
-            None => None,
-            Some(o) => match &plant {
-                Plant::Gear(gear) => Some(o.check(&source, gear, &format!("{at}.over"))?),
-                _ => {
-                    return Err(source.error(
-                        &o.path,
-                        format!("{at}.over"),
-                        "`over` varies gear parameters; this spec has a plain `system:`",
-                        None,
-                    ))
-                }
-            },
-        };
-        let ctx = CheckCtx {
-            source: &source,
-            plant: &plant,
-            at: &at,
-            kind: &a.kind,
-            recordings: &recs,
-            limits: &limits,
-            over: over.as_ref(),
-        };
-        let Some(params) = a.params else {
-            let kinds = crate::analysis::KIND_NAMES.join(", ");
-            let hint = match closest(&a.kind.value, crate::analysis::KIND_NAMES.iter().copied()) {
-                Some(h) => h,
-                None => format!("kinds: {kinds}"),
-            };
-            return Err(source.error(
-                &a.kind,
-                format!("{at}.kind"),
-                format!("unknown analysis kind `{}`", a.kind.value),
-                Some(hint),
-            ));
-        };
-        if params.needs_gear() {
-            ctx.gear()?;
-        }
-        params.check(&ctx)?;
-        let cases = over.as_ref().map_or(1, |o: &(String, Vec<f64>)| o.1.len());
-        ctx.within_budget(&params.cost(&ctx).times(cases as f64, &format!("{cases} `over` values")))?;
-        let expect = a.expect.as_ref().map(|e| e.check(&source, &at)).transpose()?;
-        analyses.push(PlannedAnalysis { id: a.id.value, kind: a.kind.value, over, analysis: params, expect });
     }
-    Ok(Plan {
-        title: spec.title.value,
-        description: spec.description,
-        reproduces: spec.reproduces,
-        plant,
-        analyses,
-        recordings: recs,
+    match errors.len() {
+        0 => Ok(Plan {
+            title: spec.title.value,
+            description: spec.description,
+            reproduces: spec.reproduces,
+            plant,
+            analyses,
+            recordings: recs,
+            source,
+            limits,
+        }),
+        1 => Err(errors.remove(0)),
+        _ => Err(Error::Many(errors)),
+    }
+}
+
+/// What every analysis is checked against.
+struct Inputs<'a> {
+    source: &'a Source,
+    plant: &'a Plant,
+    /// False when the gear (or system) had errors: analyses that need it are not checked.
+    plant_ok: bool,
+    recs: &'a [crate::recording::Recording],
+    /// False when a recording had errors.
+    recs_ok: bool,
+    limits: &'a budget::Limits,
+}
+
+/// Checks one analysis; `Ok(None)` when it cannot be checked because the gear or a recording it needs
+/// failed its own check (already reported).
+fn check_analysis(
+    inp: &Inputs,
+    a: AnalysisSpec,
+    at: &str,
+    seen: &mut std::collections::BTreeSet<String>,
+) -> Result<Option<PlannedAnalysis>> {
+    let source = inp.source;
+    if a.id.value.trim().is_empty() {
+        return Err(source.error(
+            &a.id,
+            format!("{at}.id"),
+            "the id is empty",
+            Some("give each analysis a short unique id, e.g. `modes`".into()),
+        ));
+    }
+    if !seen.insert(a.id.value.clone()) {
+        return Err(source.error(
+            &a.id,
+            format!("{at}.id"),
+            format!("the id `{}` is used twice", a.id.value),
+            Some("ids must be unique within a spec".into()),
+        ));
+    }
+    let Some(params) = a.params else {
+        let kinds = crate::analysis::KIND_NAMES.join(", ");
+        let hint = match closest(&a.kind.value, crate::analysis::KIND_NAMES.iter().copied()) {
+            Some(h) => h,
+            None => format!("kinds: {kinds}"),
+        };
+        return Err(source.error(
+            &a.kind,
+            format!("{at}.kind"),
+            format!("unknown analysis kind `{}`", a.kind.value),
+            Some(hint),
+        ));
+    };
+    let expect = a.expect.as_ref().map(|e| e.check(source, at)).transpose()?;
+    if !inp.plant_ok || (!inp.recs_ok && !params.needs_gear()) {
+        return Ok(None);
+    }
+    let over = match &a.over {
+        None => None,
+        Some(o) => match inp.plant {
+            Plant::Gear(gear) => Some(o.check(source, gear, &format!("{at}.over"))?),
+            _ => {
+                return Err(source.error(
+                    &o.path,
+                    format!("{at}.over"),
+                    "`over` varies gear parameters; this spec has no `gear:`",
+                    None,
+                ))
+            }
+        },
+    };
+    let ctx = CheckCtx {
         source,
-        limits,
-    })
+        plant: inp.plant,
+        at,
+        kind: &a.kind,
+        recordings: inp.recs,
+        limits: inp.limits,
+        over: over.as_ref(),
+    };
+    if params.needs_gear() {
+        ctx.gear()?;
+    }
+    params.check(&ctx)?;
+    let cases = over.as_ref().map_or(1, |o: &(String, Vec<f64>)| o.1.len());
+    ctx.within_budget(&params.cost(&ctx).times(cases as f64, &format!("{cases} `over` values")))?;
+    Ok(Some(PlannedAnalysis { id: a.id.value, kind: a.kind.value, over, analysis: params, expect }))
 }
 
 /// What an analysis's `check` receives.
