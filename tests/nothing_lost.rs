@@ -361,3 +361,59 @@ fn no_catalogue_spec_aborts_under_a_2_gib_address_space() {
         );
     }
 }
+
+#[test]
+fn huge_sparse_files_and_endless_lines_are_refused_without_reading_them() {
+    let t = tempfile::tempdir().unwrap();
+    // A 5 GB sparse file: refused by its size at once (nothing is read).
+    let big = t.path().join("big.csv");
+    std::fs::File::create(&big).unwrap().set_len(5_000_000_000).unwrap();
+    // One 2 MiB line: refused at the line limit, not buffered whole.
+    let long = t.path().join("long.csv");
+    std::fs::write(&long, format!("t,a\n0,{}\n", "1".repeat(2 << 20))).unwrap();
+    for (file, want) in
+        [("big.csv", "larger than the 2048 MiB allowed"), ("long.csv", "the line is longer than 1024 kiB")]
+    {
+        let spec = t.path().join("s.yaml");
+        std::fs::write(
+            &spec,
+            format!("title: s\nrecordings:\n  - {{id: r, file: {file}, time_column: t, channels: {{a: a}}}}\nanalyses:\n  - {{id: p, kind: spectra, recordings: [r], resolution_hz: 1}}\n"),
+        )
+        .unwrap();
+        let start = std::time::Instant::now();
+        let o = Command::new("sh")
+            .arg("-c")
+            .arg(format!("ulimit -v 2097152; exec '{}' validate '{}'", env!("CARGO_BIN_EXE_gearlab"), spec.display()))
+            .output()
+            .unwrap();
+        assert!(start.elapsed() < std::time::Duration::from_secs(5), "{file} took {:?}", start.elapsed());
+        assert_eq!(o.status.code(), Some(2), "{file}: {}", err(&o));
+        assert!(err(&o).contains(want), "{file}: {}", err(&o));
+    }
+}
+
+#[test]
+fn a_silent_channel_has_no_mesh_peak_rather_than_one_at_minus_3000_db() {
+    let t = tempfile::tempdir().unwrap();
+    let mut csv = String::from("t,a\n");
+    for i in 0..8000 {
+        csv.push_str(&format!("{},0\n", i as f64 / 1600.0));
+    }
+    std::fs::write(t.path().join("zero.csv"), csv).unwrap();
+    let rig = std::fs::read_to_string("specs/test-rig-forced.yaml").unwrap();
+    let gear = &rig[rig.find("gear:").unwrap()..rig.find("analyses:").unwrap()];
+    let spec = t.path().join("s.yaml");
+    std::fs::write(
+        &spec,
+        format!("title: s\n{gear}recordings:\n  - {{id: r, file: zero.csv, time_column: t, channels: {{a: a}}, condition: {{carrier_rpm: 100}}}}\nanalyses:\n  - {{id: p, kind: spectra, recordings: [r], resolution_hz: 1}}\n"),
+    )
+    .unwrap();
+    let out = t.path().join("o");
+    let o = gearlab(&["run", spec.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]);
+    assert!(o.status.success(), "{}", err(&o));
+    let r = std::fs::read_to_string(out.join("results.json")).unwrap();
+    assert!(!r.contains("-3000") && !r.contains("-2999"), "a −3000 dB level reached results.json");
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(!html.contains("-3000") && !html.contains("−3000"));
+    assert!(r.contains("the PSD is zero near the mesh frequency"), "the silent channel is not explained");
+}

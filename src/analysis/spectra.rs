@@ -162,7 +162,12 @@ impl Analysis for Spec {
                 let db: Vec<f64> = p.iter().map(|v| 10.0 * v.max(1e-300).log10()).collect();
                 if let Some(fm) = fm {
                     let (lo, hi) = (0.95 * fm, 1.05 * fm);
-                    if let Some((k, _)) = f.iter().enumerate().filter(|(_, v)| **v >= lo && **v <= hi).max_by(|a, b| p[a.0].total_cmp(&p[b.0])) {
+                    let band = f.iter().enumerate().filter(|(_, v)| **v >= lo && **v <= hi).max_by(|a, b| p[a.0].total_cmp(&p[b.0]));
+                    if band.is_some_and(|(k, _)| p[k] <= 0.0) {
+                        // No power in the band (a silent channel): there is no peak to report, not one at −3000 dB.
+                        mesh_json.insert(c.clone(), json!({"frequency_hz": null, "level_db": null, "predicted_hz": fm, "note": "the PSD is zero near the mesh frequency"}));
+                        rows.push(vec![r.id.clone(), c.clone(), num::fixed(fm, 2), "—".into(), "no signal".into(), String::new()]);
+                    } else if let Some((k, _)) = band {
                         mesh_json.insert(c.clone(), json!({"frequency_hz": f[k], "level_db": db[k], "predicted_hz": fm}));
                         let near: Vec<String> = modes_hz
                             .iter()
@@ -177,7 +182,8 @@ impl Analysis for Spec {
                         rows.push(vec![r.id.clone(), c.clone(), num::fixed(fm, 2), num::fixed(f[k], 2), num::fixed(db[k], 1), near.join("; ")]);
                     }
                 }
-                per_channel[ci].push(Series { name: r.id.clone(), colour: ri, points: f.iter().copied().zip(db.iter().copied()).skip(1).collect(), style: Style::Line });
+                // Zero PSD values have no level in dB: left out of the plot rather than drawn at −3000 dB.
+                per_channel[ci].push(Series { name: r.id.clone(), colour: ri, points: f.iter().copied().zip(db.iter().copied()).zip(&p).skip(1).filter(|(_, v)| **v > 0.0).map(|(x, _)| x).collect(), style: Style::Line });
                 chans.insert(c.clone(), json!(p.iter().map(|v| num::json(*v)).collect::<Vec<_>>()));
             }
             rec_json.push(json!({"id": r.id, "sample_rate_hz": r.sample_rate_hz, "achieved_rate_hz": r.achieved_rate_hz, "condition": r.condition, "channels": chans, "mesh_peak": mesh_json}));

@@ -34,6 +34,18 @@ const E: [f64; 7] =
 /// Integrates y' = f(t, y) from `t0`, `y0` and returns y at each of `times` (ascending, ≥ t0).
 /// `f(t, y, dy)` writes the derivative into `dy`.
 pub fn integrate(f: &mut Rhs, t0: f64, y0: &[f64], times: &[f64], tol: Tolerances) -> Result<Vec<Vec<f64>>> {
+    integrate_with(f, t0, y0, times, tol, &|| {})
+}
+
+/// [`integrate`], calling `tick` after each output time (for a progress bar).
+pub fn integrate_with(
+    f: &mut Rhs,
+    t0: f64,
+    y0: &[f64],
+    times: &[f64],
+    tol: Tolerances,
+    tick: &dyn Fn(),
+) -> Result<Vec<Vec<f64>>> {
     let n = y0.len();
     let mut y = y0.to_vec();
     let mut t = t0;
@@ -101,6 +113,7 @@ pub fn integrate(f: &mut Rhs, t0: f64, y0: &[f64], times: &[f64], tol: Tolerance
             }
         }
         out.push(y.clone());
+        tick();
     }
     Ok(out)
 }
