@@ -56,13 +56,10 @@ fn trim_zeros(m: &str) -> &str {
     }
 }
 
-/// A finite number for JSON, or 0 for a non-finite one (results.json never carries NaN).
-pub fn json(x: f64) -> f64 {
-    if x.is_finite() {
-        x
-    } else {
-        0.0
-    }
+/// A number for JSON: `null` for a non-finite one (results.json never carries NaN, and a missing value
+/// never reads as a real 0).
+pub fn json(x: f64) -> Option<f64> {
+    x.is_finite().then_some(x)
 }
 
 /// "1 group", "3 groups": a count with the right number.

@@ -287,8 +287,12 @@ fn csv_cells_never_carry_a_formula_and_gallery_links_never_carry_a_scheme() {
     let o = gearlab(&["run", spec.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q", "--no-fail"]);
     assert!(o.status.code() == Some(0) || o.status.code() == Some(1), "{}", err(&o));
     let mut seen = 0;
-    for e in std::fs::read_dir(out.join("tables")).unwrap() {
-        let text = std::fs::read_to_string(e.unwrap().path()).unwrap();
+    let tables: Vec<PathBuf> = std::fs::read_dir(out.join("tables"))
+        .unwrap()
+        .flat_map(|d| std::fs::read_dir(d.unwrap().path()).unwrap().map(|e| e.unwrap().path()))
+        .collect();
+    for path in tables {
+        let text = std::fs::read_to_string(path).unwrap();
         for line in text.lines() {
             for cell in line.split(',') {
                 let c = cell.trim_start_matches('"');

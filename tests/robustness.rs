@@ -35,9 +35,14 @@ fn user_strings_are_escaped_in_html_and_svg() {
     let html = std::fs::read_to_string(out.join("index.html")).unwrap();
     assert!(!html.contains("<script"), "an unescaped <script> reached the report");
     assert!(html.contains("&lt;script&gt;alert("), "the title is not shown as text");
-    for e in std::fs::read_dir(out.join("figures")).unwrap() {
-        let svg = std::fs::read_to_string(e.unwrap().path()).unwrap();
-        assert!(!svg.contains("<script"), "an unescaped <script> reached an SVG");
+    for d in std::fs::read_dir(out.join("figures")).unwrap() {
+        for e in std::fs::read_dir(d.unwrap().path()).unwrap() {
+            let p = e.unwrap().path();
+            if p.extension().is_some_and(|x| x == "svg") {
+                let svg = std::fs::read_to_string(p).unwrap();
+                assert!(!svg.contains("<script"), "an unescaped <script> reached an SVG");
+            }
+        }
     }
 }
 

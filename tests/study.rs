@@ -268,7 +268,7 @@ fn statistics_follow_from_the_cases_and_the_median_of_a_monotone_mode_is_the_mod
     assert!(gearlab(&["run", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]).status.success());
     let r = results(&out);
     let st = study(&r);
-    let csv = std::fs::read_to_string(out.join("study/samples.csv")).unwrap();
+    let csv = std::fs::read_to_string(out.join("files/u/study/samples.csv")).unwrap();
     let mut lines = csv.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
     let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|c| c.parse().unwrap()).collect()).collect();
@@ -323,7 +323,7 @@ fn lognormal_draws_have_the_asked_median_and_cv() {
     );
     let out = t.path().join("out");
     assert!(gearlab(&["run", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]).status.success());
-    let csv = std::fs::read_to_string(out.join("study/samples.csv")).unwrap();
+    let csv = std::fs::read_to_string(out.join("files/u/study/samples.csv")).unwrap();
     let mut k: Vec<f64> = csv.lines().skip(1).map(|l| l.split(',').nth(1).unwrap().parse().unwrap()).collect();
     let n = k.len() as f64;
     let mean = k.iter().sum::<f64>() / n;

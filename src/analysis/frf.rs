@@ -182,7 +182,7 @@ impl Analysis for Spec {
             let mut series = Vec::new();
             for (si, &rpm) in speeds.iter().enumerate() {
                 let mags: Vec<f64> = h[si][ci].iter().map(|&c| db(c)).collect();
-                let phase: Vec<f64> = h[si][ci].iter().map(|c| num::json(c.arg().to_degrees())).collect();
+                let phase: Vec<Option<f64>> = h[si][ci].iter().map(|c| num::json(c.arg().to_degrees())).collect();
                 let pk = peaks(&freqs, &mags, prom);
                 rows.push(vec![label.clone(), num::short(rpm), pk.iter().map(|p| num::fixed(p.0, 2)).collect::<Vec<_>>().join(", ")]);
                 per_speed.push(json!({"speed_rpm": rpm, "peaks_hz": pk.iter().map(|p| p.0).collect::<Vec<_>>(), "peaks_db": pk.iter().map(|p| p.1).collect::<Vec<_>>(), "magnitude_db": mags.iter().map(|&x| num::json(x)).collect::<Vec<_>>(), "phase_deg": phase}));

@@ -118,7 +118,7 @@ impl Analysis for Spec {
             p.sort_by(|a, b| a.im.total_cmp(&b.im).then(a.re.total_cmp(&b.re)));
             Ok(p)
         };
-        let poles: Vec<Vec<[f64; 2]>> = speeds.iter().map(|&s| all_poles(s).map(|v| v.iter().map(|c| [num::json(c.re), num::json(c.im)]).collect())).collect::<Result<_>>()?;
+        let poles: Vec<Vec<[f64; 2]>> = speeds.iter().map(|&s| all_poles(s).map(|v| v.iter().map(|c| [c.re, c.im]).collect())).collect::<Result<_>>()?;
 
         // Flag and classify right-half-plane poles.
         let mut flagged = Vec::new();

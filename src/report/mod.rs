@@ -130,6 +130,8 @@ struct BlockView {
     svgs: Vec<String>,
     csv: String,
     files: Vec<String>,
+    /// The figure-data CSVs, one per plot.
+    data: Vec<String>,
 }
 
 #[derive(Serialize)]
@@ -363,14 +365,126 @@ fn today() -> Option<String> {
     Some(format!("{y:04}-{m:02}-{d:02}"))
 }
 
-/// Renders the report's files: index.html, results.json, one SVG per figure and one CSV per table.
+/// A folder name for an analysis id: ASCII letters, digits, `-` and `_` kept, anything else `-`; made
+/// unique among the report's folders.
+fn slug(id: &str, taken: &mut std::collections::BTreeSet<String>) -> String {
+    let mut s: String =
+        id.chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '-' }).collect();
+    while s.contains("--") {
+        s = s.replace("--", "-");
+    }
+    let s = s.trim_matches('-').to_string();
+    let base = if s.is_empty() || s == "gear" { format!("analysis-{s}") } else { s };
+    let mut name = base.clone();
+    let mut k = 2;
+    while !taken.insert(name.clone()) {
+        name = format!("{base}-{k}");
+        k += 1;
+    }
+    name
+}
+
+/// An axis label as an ASCII snake_case CSV header with its unit: "Frequency (Hz)" → `frequency_hz`,
+/// "Acceleration (m/s²)" → `acceleration_m_s2`, "ζ at 0 rpm (–)" → `zeta_at_0_rpm`.
+pub fn snake(label: &str) -> String {
+    let mut out = String::new();
+    for c in label.chars() {
+        let rep: &str = match c {
+            'ζ' => "zeta",
+            'η' => "eta",
+            'ω' | 'Ω' => "omega",
+            'ψ' => "psi",
+            'ρ' => "rho",
+            'ε' => "epsilon",
+            'μ' => "u",
+            'α' => "alpha",
+            'δ' => "delta",
+            'φ' => "phi",
+            'θ' => "theta",
+            '²' => "2",
+            '³' => "3",
+            '⁻' => "_inv_",
+            '¹' => "",
+            '%' => "percent",
+            '°' => "deg",
+            '±' => "pm",
+            _ if c.is_ascii_alphanumeric() => {
+                out.push(c.to_ascii_lowercase());
+                continue;
+            }
+            _ => "_",
+        };
+        out.push_str(rep);
+    }
+    let mut s = String::new();
+    for part in out.split('_').filter(|p| !p.is_empty()) {
+        if !s.is_empty() {
+            s.push('_');
+        }
+        s.push_str(part);
+    }
+    if s.is_empty() {
+        "value".into()
+    } else {
+        s
+    }
+}
+
+/// A number for a data CSV: shortest round-trip text; empty for a missing (non-finite) value.
+fn data_cell(x: f64) -> String {
+    if x.is_finite() {
+        format!("{x}")
+    } else {
+        String::new()
+    }
+}
+
+/// The numbers a plot shows, as a tidy CSV: one row per point (`series`, x, y) for a chart, one row per
+/// body for a mode-shape drawing.
+pub fn plot_csv(p: &plot::Plot) -> String {
+    let mut out = String::new();
+    match p {
+        plot::Plot::Xy(x) => {
+            let (xs, ys) = (snake(&x.x_label), snake(&x.y_label));
+            let ys = if ys == xs { format!("{ys}_y") } else { ys };
+            out.push_str(&format!("series,{xs},{ys}\n"));
+            for s in &x.series {
+                for (a, b) in &s.points {
+                    out.push_str(&format!("{},{},{}\n", num::csv_cell(&s.name), data_cell(*a), data_cell(*b)));
+                }
+            }
+        }
+        plot::Plot::ModeShape(m) => {
+            out.push_str("body,centre_x,centre_y,radius,shift_x,shift_y,turn_rad\n");
+            for b in &m.bodies {
+                out.push_str(&format!(
+                    "{},{},{},{},{},{},{}\n",
+                    num::csv_cell(&b.name),
+                    data_cell(b.centre.0),
+                    data_cell(b.centre.1),
+                    data_cell(b.radius),
+                    data_cell(b.shift.0),
+                    data_cell(b.shift.1),
+                    data_cell(b.turn)
+                ));
+            }
+        }
+    }
+    out
+}
+
+/// Renders the report's files: index.html, results.json, and per analysis (in a folder named by its id,
+/// so no two analyses write the same path and adding one renames no other file)
+/// `tables/<id>/table-K.csv`, `figures/<id>/figure-K-J.svg` with the numbers of each plot in
+/// `figures/<id>/figure-K-J.csv`, and `files/<id>/…` (e.g. a simulated recording). The gear's own tables are
+/// `tables/gear/`. Table and figure numbers in the page run through the report.
 pub fn render(r: &Report) -> Result<Rendered> {
     let mut files = Vec::new();
     let (mut table_no, mut fig_no) = (0usize, 0usize);
-    let mut table_view = |t: &Table, files: &mut Vec<(String, Vec<u8>)>| {
+    let mut table_view = |t: &Table, dir: &str, key: usize, files: &mut Vec<(String, Vec<u8>)>| {
         table_no += 1;
         let c = csv(t);
-        let name = format!("tables/table-{table_no}.csv");
+        let name = format!("tables/{dir}/table-{key}.csv");
         files.push((name.clone(), c.clone().into_bytes()));
         BlockView {
             kind: "table",
@@ -382,17 +496,24 @@ pub fn render(r: &Report) -> Result<Rendered> {
             svgs: vec![],
             csv: name,
             files: vec![],
+            data: vec![],
         }
     };
     let params = match &r.plant {
         crate::spec::Plant::Gear(g) => {
-            vec![table_view(&gear_table(g), &mut files), table_view(&parameter_table(g), &mut files)]
+            vec![
+                table_view(&gear_table(g), "gear", 1, &mut files),
+                table_view(&parameter_table(g), "gear", 2, &mut files),
+            ]
         }
-        crate::spec::Plant::System(s) => vec![table_view(&system_table(s), &mut files)],
+        crate::spec::Plant::System(s) => vec![table_view(&system_table(s), "gear", 1, &mut files)],
         crate::spec::Plant::None => vec![],
     };
+    let mut taken = std::collections::BTreeSet::from(["gear".to_string()]);
     let mut sections = Vec::new();
     for a in &r.analyses {
+        let dir = slug(&a.id, &mut taken);
+        let (mut t_key, mut f_key) = (0usize, 0usize);
         let mut blocks = Vec::new();
         let passed = a.expectations.iter().filter(|c| c.pass).count();
         if !a.expectations.is_empty() {
@@ -410,7 +531,7 @@ pub fn render(r: &Report) -> Result<Rendered> {
                 ],
                 rows: a.expectations.iter().map(|c| c.row()).collect(),
             };
-            blocks.push(table_view(&t, &mut files));
+            blocks.push(table_view(&t, &dir, 0, &mut files));
         }
         if let Ok(out) = &a.result {
             for b in &out.blocks {
@@ -425,10 +546,15 @@ pub fn render(r: &Report) -> Result<Rendered> {
                         svgs: vec![],
                         csv: String::new(),
                         files: vec![],
+                        data: vec![],
                     },
-                    Block::Table(t) => table_view(t, &mut files),
+                    Block::Table(t) => {
+                        t_key += 1;
+                        table_view(t, &dir, t_key, &mut files)
+                    }
                     Block::File { path, caption, contents } => {
-                        files.push((path.clone(), contents.clone()));
+                        let name = format!("files/{dir}/{path}");
+                        files.push((name.clone(), contents.clone()));
                         BlockView {
                             kind: "file",
                             text: caption.clone(),
@@ -437,17 +563,23 @@ pub fn render(r: &Report) -> Result<Rendered> {
                             columns: vec![],
                             rows: vec![],
                             svgs: vec![],
-                            csv: path.clone(),
+                            csv: name,
                             files: vec![],
+                            data: vec![],
                         }
                     }
                     Block::Figures { caption, plots } => {
                         fig_no += 1;
+                        f_key += 1;
                         let svgs: Vec<String> = plots.iter().map(plot::svg).collect();
-                        let names: Vec<String> =
-                            (0..svgs.len()).map(|i| format!("figures/figure-{fig_no}-{}.svg", i + 1)).collect();
+                        let stem = |j: usize| format!("figures/{dir}/figure-{f_key}-{}", j + 1);
+                        let names: Vec<String> = (0..svgs.len()).map(|j| format!("{}.svg", stem(j))).collect();
+                        let data: Vec<String> = (0..svgs.len()).map(|j| format!("{}.csv", stem(j))).collect();
                         for (n, s) in names.iter().zip(&svgs) {
                             files.push((n.clone(), s.clone().into_bytes()));
+                        }
+                        for (n, p) in data.iter().zip(plots) {
+                            files.push((n.clone(), plot_csv(p).into_bytes()));
                         }
                         BlockView {
                             kind: "figures",
@@ -459,6 +591,7 @@ pub fn render(r: &Report) -> Result<Rendered> {
                             svgs,
                             csv: String::new(),
                             files: names,
+                            data,
                         }
                     }
                 });

@@ -1,0 +1,96 @@
+//! The report folder: files named by the analysis id (two analyses never write the same path; adding one
+//! renames no other file), a tidy data CSV beside every figure, non-finite values as `null`.
+
+use std::path::Path;
+
+fn run(spec: &Path, out: &Path) {
+    let s = gearlab::run(spec, Some(out)).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(s.failed, 0);
+}
+
+#[test]
+fn two_forced_responses_keep_both_recordings_and_links() {
+    let t = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string("specs/test-rig-forced.yaml").unwrap();
+    let (head, analysis) = text.split_at(text.find("  - id: te-response").unwrap());
+    let second = analysis
+        .replace("id: te-response", "id: te-response-200")
+        .replace("speed_rpm: 100", "speed_rpm: 200")
+        .replace("value: 308.3", "value: 616.7");
+    let spec = t.path().join("two.yaml");
+    std::fs::write(&spec, format!("{head}{analysis}{second}")).unwrap();
+    let out = t.path().join("o");
+    run(&spec, &out);
+    let a = out.join("files/te-response/recordings/accelerations.csv");
+    let b = out.join("files/te-response-200/recordings/accelerations.csv");
+    assert!(a.is_file() && b.is_file(), "both recordings are kept");
+    assert_ne!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap().replace("&#x2f;", "/");
+    assert!(html.contains("href=\"files/te-response/recordings/accelerations.csv\""));
+    assert!(html.contains("href=\"files/te-response-200/recordings/accelerations.csv\""));
+    // Adding an analysis renames no file of the first one.
+    let alone = t.path().join("one.yaml");
+    std::fs::write(&alone, &text).unwrap();
+    let o1 = t.path().join("o1");
+    run(&alone, &o1);
+    for rel in ["figures/te-response/figure-1-1.svg", "tables/te-response/table-1.csv", "tables/gear/table-1.csv"] {
+        assert_eq!(std::fs::read(o1.join(rel)).unwrap(), std::fs::read(out.join(rel)).unwrap(), "{rel}");
+    }
+}
+
+#[test]
+fn every_figure_has_a_numeric_data_csv_with_snake_case_headers() {
+    let t = tempfile::tempdir().unwrap();
+    for spec in ["specs/lin-parker-1999.yaml", "specs/test-rig-forced.yaml", "specs/campbell-four-planet.yaml"] {
+        let out = t.path().join(Path::new(spec).file_stem().unwrap());
+        run(Path::new(spec), &out);
+        let mut n = 0;
+        for dir in std::fs::read_dir(out.join("figures")).unwrap() {
+            for f in std::fs::read_dir(dir.unwrap().path()).unwrap() {
+                let p = f.unwrap().path();
+                if p.extension().is_some_and(|e| e == "svg") {
+                    assert!(p.with_extension("csv").is_file(), "{} has no data CSV", p.display());
+                    continue;
+                }
+                let text = std::fs::read_to_string(&p).unwrap();
+                let mut lines = text.lines();
+                let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+                for h in &header {
+                    assert!(
+                        h.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_') && !h.is_empty(),
+                        "{}: header {h:?}",
+                        p.display()
+                    );
+                }
+                for line in lines {
+                    // The first column names the series or body; the rest are numbers or empty.
+                    for cell in line.rsplitn(header.len(), ',').take(header.len() - 1) {
+                        assert!(
+                            cell.is_empty() || cell.parse::<f64>().is_ok_and(f64::is_finite),
+                            "{}: {cell:?} in {line:?}",
+                            p.display()
+                        );
+                    }
+                }
+                n += 1;
+            }
+        }
+        assert!(n > 0, "{spec}: no figure data");
+    }
+    assert_eq!(gearlab::report::snake("Frequency (Hz)"), "frequency_hz");
+    assert_eq!(gearlab::report::snake("Acceleration (m/s²)"), "acceleration_m_s2");
+    assert_eq!(gearlab::report::snake("ζ at 0 rpm (–)"), "zeta_at_0_rpm");
+}
+
+#[test]
+fn a_non_finite_value_is_null_never_zero() {
+    assert_eq!(gearlab::num::json(f64::NAN), None);
+    assert_eq!(
+        serde_json::json!([gearlab::num::json(f64::INFINITY), gearlab::num::json(2.5)]).to_string(),
+        "[null,2.5]"
+    );
+    // serde_json writes a non-finite f64 as null too (the diverging time-domain amplitudes of
+    // truthful_physics.rs reach results.json that way).
+    let v: serde_json::Value = serde_json::json!({"x": f64::NAN});
+    assert_eq!(v.to_string(), "{\"x\":null}");
+}
