@@ -175,10 +175,10 @@ impl GearParams {
         }
         match parts[1..] {
             ["planets"] => {
-                if value.fract() != 0.0 || !(1.0..=crate::spec::MAX_PLANETS as f64).contains(&value) {
+                if value.fract() != 0.0 || !(1.0..=super::MAX_PLANETS as f64).contains(&value) {
                     return Err(format!(
                         "`{path}` must be a whole number from 1 to {}, got {value}",
-                        crate::spec::MAX_PLANETS
+                        super::MAX_PLANETS
                     ));
                 }
                 self.planets = Planets::Equal(value as usize);

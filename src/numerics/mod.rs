@@ -5,9 +5,35 @@ pub mod ode;
 pub mod spectral;
 
 use crate::error::{Error, Result};
-use crate::model::SecondOrder;
 use faer::linalg::solvers::Solve;
 use faer::{Mat, Side};
+
+/// A linear second-order system M q'' + C q' + (K + i·K_h) q = f; K_h is the hysteretic part.
+#[derive(Debug, Clone)]
+pub struct SecondOrder {
+    /// Mass matrix.
+    pub m: Mat<f64>,
+    /// Viscous (and gyroscopic) matrix.
+    pub c: Mat<f64>,
+    /// Stiffness matrix.
+    pub k: Mat<f64>,
+    /// Hysteretic stiffness (loss factor × stiffness), if any.
+    pub kh: Option<Mat<f64>>,
+}
+
+impl SecondOrder {
+    /// Number of degrees of freedom.
+    pub fn n(&self) -> usize {
+        self.m.nrows()
+    }
+    /// True when C and K_h vanish and the problem is a symmetric generalized eigenproblem.
+    pub fn is_conservative_symmetric(&self) -> bool {
+        let n = self.n();
+        let c_zero = (0..n).all(|i| (0..n).all(|j| self.c[(i, j)] == 0.0));
+        let k_sym = (0..n).all(|i| (0..i).all(|j| self.k[(i, j)] == self.k[(j, i)]));
+        c_zero && self.kh.is_none() && k_sym
+    }
+}
 
 /// Complex double.
 pub type C64 = num_complex::Complex<f64>;

@@ -155,7 +155,7 @@ pub fn svg(plot: &Plot) -> String {
     };
     match r {
         Ok(()) => out,
-        Err(e) => format!("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"300\" height=\"40\"><text x=\"4\" y=\"20\">plot failed: {}</text></svg>", crate::report::escape(&e)),
+        Err(e) => format!("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"300\" height=\"40\"><text x=\"4\" y=\"20\">plot failed: {}</text></svg>", escape(&e)),
     }
 }
 
@@ -324,4 +324,20 @@ fn xy(p: &XyPlot, out: &mut String) -> DrawResult {
         root.present().map_err(|e| e.to_string())?;
     }
     Ok(())
+}
+
+/// HTML-escapes text (for the few places that write markup outside the templates).
+pub fn escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&#39;"),
+            c => out.push(c),
+        }
+    }
+    out
 }

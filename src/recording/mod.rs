@@ -55,6 +55,8 @@ pub struct ReadSpec<'a> {
 /// The largest magnitude a sample may have: beyond it squares and sums overflow (a PSD of ±1e308 is
 /// all zeros or infinite), so such a value is a corrupt file, not a measurement.
 pub const MAX_ABS_SAMPLE: f64 = 1e100;
+/// The longest line a text data file may have, bytes.
+pub const MAX_LINE_BYTES: usize = 1 << 20;
 /// The highest sample rate accepted, Hz (instrument DAQs stay far below).
 pub const MAX_SAMPLE_RATE_HZ: f64 = 1e7;
 
@@ -111,7 +113,7 @@ pub fn read_csv(path: &Path, spec: &ReadSpec) -> Result<Columns> {
     use std::io::Read;
     let file = open_data(path, spec.max_bytes)?;
     let mut reader = std::io::BufReader::with_capacity(1 << 20, file);
-    let max_line = crate::spec::budget::MAX_LINE_BYTES;
+    let max_line = MAX_LINE_BYTES;
     let mut header: Option<Vec<String>> = None;
     let mut idx: Vec<usize> = Vec::new();
     let mut t_idx: Option<usize> = None;

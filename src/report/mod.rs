@@ -57,21 +57,7 @@ pub struct Report {
     pub analyses: Vec<AnalysisReport>,
 }
 
-/// HTML-escapes text (for the few places that write markup outside the templates).
-pub fn escape(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&#39;"),
-            c => out.push(c),
-        }
-    }
-    out
-}
+pub use crate::plot::escape;
 
 impl Report {
     /// results.json: every number the report shows.

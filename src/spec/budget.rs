@@ -14,7 +14,7 @@ pub const DEFAULT_WORK_GFLOP: f64 = 3000.0;
 /// Default largest data file (recording, FRF), MiB.
 pub const DEFAULT_FILE_MIB: f64 = 2048.0;
 /// The longest line a text data file may have, bytes.
-pub const MAX_LINE_BYTES: usize = 1 << 20;
+pub use crate::recording::MAX_LINE_BYTES;
 /// The largest spec file, bytes.
 pub const MAX_SPEC_BYTES: u64 = 16 << 20;
 

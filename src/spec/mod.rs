@@ -22,7 +22,7 @@ use std::cell::RefCell;
 use std::path::{Path, PathBuf};
 
 /// The largest number of planets a spec may ask for.
-pub const MAX_PLANETS: usize = 64;
+pub use crate::model::MAX_PLANETS;
 
 /// A value with its position in the spec (serde-saphyr's `Spanned`, plus a JSON Schema that is the
 /// value's own).
