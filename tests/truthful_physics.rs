@@ -441,3 +441,29 @@ fn fixed_frame_actuator_forces_are_the_rotated_rotating_frame_force() {
     }
     assert_eq!(checked, 4, "the 500 and 1000 rpm carrier cases, two assigned poles each");
 }
+
+#[test]
+fn a_loss_factor_is_integrated_as_its_viscous_equivalent_at_the_mesh_frequency() {
+    // The steady state uses i·K_h exactly; the time domain integrates K_h/ω_m, which gives the same steady
+    // response at ω_m, so the two agree to the integrator's accuracy (they differed by 0.13 % when the
+    // time domain left the loss factor out).
+    let t = tempfile::tempdir().unwrap();
+    let s = rig_forced(true).replace(
+        "mesh:    {sun_planet: {k: 1.25e7}, ring_planet: {k: 1.25e7}}",
+        "mesh:    {sun_planet: {k: 1.25e7, loss_factor: 0.05}, ring_planet: {k: 1.25e7, loss_factor: 0.05}}",
+    );
+    assert!(s.contains("loss_factor: 0.05"));
+    let r = results(&write(t.path(), "eta", &s), &t.path().join("o"));
+    let td = &r["analyses"][0]["time_domain"];
+    let w = td["hysteretic_equivalent_viscous_at_rad_s"].as_f64().unwrap();
+    assert!((w - TAU * 308.333).abs() < 0.01, "{w}");
+    for a in td["amplitudes"].as_array().unwrap() {
+        let d = a["difference_percent"].as_f64().unwrap();
+        // The carrier's rotation carries a slow, lightly damped transient over the 4 s record (0.39 % with
+        // or without the loss factor); every other coordinate agrees to the integrator's accuracy.
+        let tol = if a["coordinate"] == "carrier.u" { 1.0 } else { 0.02 };
+        assert!(d.abs() < tol, "{}: {d} %", a["coordinate"]);
+    }
+    let html = std::fs::read_to_string(t.path().join("o/index.html")).unwrap().replace("&#x2f;", "/");
+    assert!(html.contains("equivalent viscous damping K_h/ω"));
+}

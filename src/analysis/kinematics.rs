@@ -298,8 +298,9 @@ impl Analysis for Spec {
             let mut row = vec![h.to_string(), num::fixed(fh, 2)];
             let mut lists = Vec::new();
             for (name, f) in [("carrier", fc), ("sun (relative)", f_sun_rel), ("planet (relative)", f_pl_rel)] {
-                let v: Vec<f64> = (1..=k_max).flat_map(|k| [fh - k as f64 * f, fh + k as f64 * f]).collect();
-                row.push(v.iter().map(|x| num::fixed(*x, 1)).collect::<Vec<_>>().join(", "));
+                // A member that does not turn modulates nothing: no sidebands (a star train's carrier).
+                let v: Vec<f64> = if f > 0.0 { (1..=k_max).flat_map(|k| [fh - k as f64 * f, fh + k as f64 * f]).collect() } else { Vec::new() };
+                row.push(if v.is_empty() { "—".into() } else { v.iter().map(|x| num::fixed(*x, 1)).collect::<Vec<_>>().join(", ") });
                 lists.push(json!({"rotation": name, "frequencies_hz": v}));
             }
             sb_rows.push(row);

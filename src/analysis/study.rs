@@ -516,9 +516,10 @@ impl Analysis for Spec {
         let n = ctx.dofs() as f64;
         let cases = self.design().cases() as f64;
         let states = 2.0 * n;
-        // Per case: one eigenproblem (≈ 30·s³), and the frequencies with their types and the case's
-        // values kept for the statistics (and their sorted copies).
-        let bytes = cases * (states * 40.0 + self.vary.value.len() as f64 * 16.0 + 96.0);
+        // Per case: one eigenproblem (≈ 30·s³), and the n frequencies with their types and the case's
+        // values kept for the statistics, with their sorted copies (≈ 32·n + 16 per axis + 96 bytes; a
+        // 10-million-case study of the 18-DOF rig was measured at 3.8 GiB, this estimates 6.4 GiB).
+        let bytes = cases * (32.0 * n + self.vary.value.len() as f64 * 16.0 + 96.0);
         let flops = cases * 30.0 * states.powi(3);
         match &self.samples {
             Some(s) => Cost::of(s, "samples", bytes, flops, format!("{} cases of a {} DOF model", cases, n)),
