@@ -247,9 +247,37 @@ pub fn parse(source: &Source) -> Result<SpecFile> {
         }
         let path = path.into_inner().replace(".?", "").replace('?', "");
         let path = path.strip_suffix(".value").unwrap_or(&path).replace(".value[", "[").replace(".value.", ".");
+        if let Some(e) = indentation_slip(source, &message, pos, &path) {
+            return e;
+        }
         let hint = hint_for(&message);
         source.error_at(pos, path, message, hint)
     })
+}
+
+/// A field reported missing that stands in the file at another indentation than its siblings (an
+/// indentation slip): the error points at that line instead of at the end of the mapping.
+fn indentation_slip(source: &Source, message: &str, pos: Pos, path: &str) -> Option<Error> {
+    let field = message.strip_prefix("missing field `")?.split('`').next()?;
+    let lines: Vec<&str> = source.text.lines().collect();
+    let indent = |l: &str| l.len() - l.trim_start_matches(' ').len();
+    let sibling = lines.get(pos.line.checked_sub(1)? as usize).map(|l| indent(l))?;
+    let (i, line) = lines.iter().enumerate().find(|(_, l)| {
+        let t = l.trim_start_matches(' ');
+        (t.starts_with(&format!("{field}:")) || t.starts_with(&format!("- {field}:"))) && indent(l) != sibling
+    })?;
+    let at = Pos { line: i as u64 + 1, column: indent(line) as u64 + 1 };
+    let spaces = |n: usize| if n == 1 { "1 space".to_string() } else { format!("{n} spaces") };
+    Some(source.error_at(
+        at,
+        if path.is_empty() { field.to_string() } else { format!("{path}.{field}") },
+        format!(
+            "`{field}` is indented by {} where the other keys of this mapping are indented by {}, so it is not read as one of them",
+            spaces(indent(line)),
+            spaces(sibling)
+        ),
+        Some(format!("YAML nests by indentation: align `{field}:` with its siblings ({})", spaces(sibling))),
+    ))
 }
 
 /// A hint for common parse errors.
