@@ -160,3 +160,40 @@ fn crossing_branches_keep_their_identity() {
     assert!(tracked[0][rot].frequency_hz < tracked[0][tra].frequency_hz);
     assert!(last[rot].frequency_hz > last[tra].frequency_hz, "the branches cross");
 }
+
+#[test]
+fn modal_superposition_receptances_equal_the_direct_solve() {
+    // FRFs from one eigen-decomposition per speed (issue "Speed at scale"): every receptance of the test
+    // rig at 800 frequencies and five speeds, against a dynamic-stiffness solve per frequency, to 1e-9 of
+    // the largest receptance at each frequency.
+    let plan = gearlab::plan(Path::new("specs/test-rig-speed.yaml")).unwrap();
+    let m = model::build(plan.gear().unwrap());
+    let inputs: Vec<usize> = (0..m.n()).collect();
+    for rpm in [0.0, 250.0, 500.0, 750.0, 1000.0] {
+        let sys = m.system(Frame::Rotating, rpm * std::f64::consts::TAU / 60.0, true);
+        let e = gearlab::numerics::ModalReceptance::new(&sys, &inputs)
+            .unwrap()
+            .expect("viscous damping: the expansion applies");
+        let mut worst = 0.0f64;
+        for k in 0..800 {
+            let w = std::f64::consts::TAU * (1.0 + 399.0 * k as f64 / 799.0);
+            let direct = gearlab::numerics::receptance(&sys, w, &inputs).unwrap();
+            let modal = e.at(w);
+            let scale = direct.iter().flatten().fold(0.0f64, |a, c| a.max(c.norm()));
+            for (a, b) in direct.iter().flatten().zip(modal.iter().flatten()) {
+                worst = worst.max((a - b).norm() / scale);
+            }
+        }
+        assert!(worst < 1e-9, "{rpm} rpm: {worst:e}");
+    }
+    // Hysteretic damping has no frequency-independent state matrix: the direct solve stays.
+    let mut g = plan.gear().unwrap().clone();
+    g.set("gear.mesh.sun_planet.loss_factor", 0.02).unwrap();
+    let mh = model::build(&g);
+    let sys = mh.system(Frame::Fixed, 0.0, true);
+    assert!(gearlab::numerics::ModalReceptance::new(&sys, &inputs).unwrap().is_none());
+    // The report says which method gave each speed's receptances.
+    let r = run(Path::new("specs/test-rig-speed.yaml"));
+    let frf = r["analyses"].as_array().unwrap().iter().find(|a| a["kind"] == "frf").unwrap();
+    assert!(frf["method"].as_array().unwrap().iter().all(|m| m == "modal"), "{}", frf["method"]);
+}

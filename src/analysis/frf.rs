@@ -101,6 +101,29 @@ pub fn peaks(f: &[f64], db: &[f64], prominence: f64) -> Vec<(f64, f64)> {
     out
 }
 
+/// Largest error of the modal expansion against the direct solve that is accepted.
+const MODAL_TOL: f64 = 1e-9;
+
+/// The modal expansion of the receptances, when it applies and reproduces the direct solve to
+/// [`MODAL_TOL`] at the grid frequencies nearest to every lightly damped pole and at both ends of the grid
+/// (where an expansion goes wrong first); `None` means: solve directly at every frequency.
+fn modal_expansion(sys: &crate::model::SecondOrder, inputs: &[usize], freqs: &[f64]) -> Result<Option<numerics::ModalReceptance>> {
+    if freqs.len() < 8 {
+        return Ok(None);
+    }
+    let Some(e) = numerics::ModalReceptance::new(sys, inputs)? else { return Ok(None) };
+    let ws: Vec<f64> = freqs.iter().map(|f| f * std::f64::consts::TAU).collect();
+    let nearest = |w: f64| ws.iter().copied().min_by(|a, b| (a - w).abs().total_cmp(&(b - w).abs())).unwrap_or(w);
+    let mut check: Vec<f64> = vec![ws[0], ws[ws.len() - 1]];
+    check.extend(e.poles().iter().filter(|p| p.im > 0.0 && -p.re < 0.2 * p.norm()).map(|p| nearest(p.im)));
+    check.sort_by(f64::total_cmp);
+    check.dedup();
+    match e.check(sys, inputs, &check) {
+        Ok(err) if err <= MODAL_TOL => Ok(Some(e)),
+        _ => Ok(None),
+    }
+}
+
 impl Analysis for Spec {
     fn cost(&self, ctx: &CheckCtx) -> Cost {
         let speeds = self.speeds_rpm.as_ref().map_or(1, |s| s.value.len()) as f64;
@@ -150,14 +173,21 @@ impl Analysis for Spec {
         let bar = Progress::new(speeds.len() * freqs.len(), "frf");
         // h[speed][curve][frequency]
         let mut h: Vec<Vec<Vec<C64>>> = Vec::new();
+        let mut methods = Vec::new();
         for &rpm in &speeds {
             let sys = m.system(frame, rpm * std::f64::consts::TAU / 60.0, self.coriolis.unwrap_or(true));
+            let modal = modal_expansion(&sys, &inputs, &freqs)?;
+            methods.push(if modal.is_some() { "modal" } else { "direct" });
             let cols: Vec<Vec<Vec<C64>>> = {
                 use rayon::prelude::*;
                 freqs
                     .par_iter()
                     .map(|&f| {
-                        let r = numerics::receptance(&sys, f * std::f64::consts::TAU, &inputs);
+                        let w = f * std::f64::consts::TAU;
+                        let r = match &modal {
+                            Some(e) => Ok(e.at(w)),
+                            None => numerics::receptance(&sys, w, &inputs),
+                        };
                         bar.tick();
                         r
                     })
@@ -174,6 +204,7 @@ impl Analysis for Spec {
         data.insert("frame".into(), json!(frame.name()));
         data.insert("speeds_rpm".into(), json!(speeds));
         data.insert("frequencies_hz".into(), json!(freqs));
+        data.insert("method".into(), json!(methods));
         let mut json_curves = Vec::new();
         let mut rows = Vec::new();
         let mut plots = Vec::new();
@@ -194,12 +225,17 @@ impl Analysis for Spec {
         data.insert("curves".into(), json!(json_curves));
         let blocks = vec![
             Block::Text(format!(
-                "Receptances H = x/F from the dynamic stiffness K − ω²M + iωC + iK_h in the {} frame{}; {} frequencies from {} to {} Hz. Peaks are local maxima at least {} dB prominent, refined by a parabola.",
+                "Receptances H = x/F = (K − ω²M + iωC + iK_h)⁻¹ in the {} frame{}; {} frequencies from {} to {} Hz, {}. Peaks are local maxima at least {} dB prominent, refined by a parabola.",
                 frame.name(),
                 if frame == Frame::Rotating { " (Coriolis, damping cross and centripetal terms at each speed)" } else { "" },
                 freqs.len(),
                 num::short(freqs[0]),
                 num::short(freqs[freqs.len() - 1]),
+                match (methods.iter().filter(|m| **m == "modal").count(), methods.len()) {
+                    (0, _) => "by a direct solve at every frequency".to_string(),
+                    (a, b) if a == b => "by modal superposition of the state-space modes, one eigen-decomposition per speed (checked against the direct solve to 1e-9 near every lightly damped pole and at the ends of the range)".to_string(),
+                    (a, b) => format!("by modal superposition at {a} of the {b} speeds (checked against the direct solve to 1e-9) and a direct solve at every frequency where the expansion does not apply"),
+                },
                 num::short(prom)
             )),
             Block::Table(Table { caption: "Receptance peaks".into(), columns: vec!["Receptance".into(), "Speed (rpm)".into(), "Peaks (Hz)".into()], rows }),

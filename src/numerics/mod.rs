@@ -163,6 +163,91 @@ pub fn solve_harmonic(sys: &SecondOrder, s: C64, f: &[C64]) -> Vec<C64> {
     (0..sys.n()).map(|i| x[(i, 0)]).collect()
 }
 
+/// Receptances from one eigen-decomposition (modal superposition of the state-space modes): with
+/// A = V·Λ·V⁻¹ the state matrix and B = [0; M⁻¹/w0] its force input, H(s) = V_q·(sI − Λ)⁻¹·V⁻¹·B, so each
+/// frequency costs 2n terms per receptance instead of an n×n solve. Exact for viscous and gyroscopic
+/// damping; hysteretic damping (K_h) has no frequency-independent state matrix and is not offered here.
+pub struct ModalReceptance {
+    poles: Vec<C64>,
+    /// V_q: the displacement rows of the right eigenvectors (n × 2n).
+    right: Mat<C64>,
+    /// V⁻¹·B restricted to the excitation coordinates (2n × inputs).
+    left: Mat<C64>,
+}
+
+impl ModalReceptance {
+    /// The decomposition of `sys` for excitations at `inputs`, or `None` when it does not apply (hysteretic
+    /// damping) or the eigenvectors are too close to dependent (a defective eigenvalue such as a rigid-body
+    /// double zero) for the expansion to be accurate.
+    pub fn new(sys: &SecondOrder, inputs: &[usize]) -> Result<Option<ModalReceptance>> {
+        if sys.kh.is_some() {
+            return Ok(None);
+        }
+        let n = sys.n();
+        let StateMatrix::Real(a) = state_matrix(sys)? else { return Ok(None) };
+        let eig = a.eigen().map_err(not_converged)?;
+        let (lam, u) = (eig.S(), eig.U());
+        let poles: Vec<C64> = (0..2 * n).map(|j| lam[j]).collect();
+        let v = Mat::<C64>::from_fn(2 * n, 2 * n, |i, j| u[(i, j)]);
+        let lu = sys.m.partial_piv_lu();
+        let w0 = {
+            let minv_k = lu.solve(&sys.k);
+            (0..n).map(|i| minv_k[(i, i)].abs()).fold(0.0f64, f64::max).sqrt().max(1.0)
+        };
+        let minv = lu.solve(Mat::<f64>::identity(n, n));
+        let b = Mat::<C64>::from_fn(2 * n, inputs.len(), |i, j| {
+            if i < n {
+                C64::new(0.0, 0.0)
+            } else {
+                C64::new(minv[(i - n, inputs[j])] / w0, 0.0)
+            }
+        });
+        let left = v.partial_piv_lu().solve(&b);
+        if !(0..2 * n).all(|i| (0..inputs.len()).all(|j| left[(i, j)].re.is_finite() && left[(i, j)].im.is_finite())) {
+            return Ok(None);
+        }
+        let right = Mat::<C64>::from_fn(n, 2 * n, |i, j| v[(i, j)]);
+        Ok(Some(ModalReceptance { poles, right, left }))
+    }
+
+    /// The receptance columns at ω (rad/s), as [`receptance`] returns them.
+    pub fn at(&self, omega: f64) -> Vec<Vec<C64>> {
+        let s = C64::new(0.0, omega);
+        let (n, m) = (self.right.nrows(), self.left.ncols());
+        let weights: Vec<C64> = self.poles.iter().map(|p| (s - p).inv()).collect();
+        (0..m)
+            .map(|j| {
+                let col: Vec<C64> = (0..self.poles.len()).map(|r| weights[r] * self.left[(r, j)]).collect();
+                (0..n)
+                    .map(|i| {
+                        col.iter().enumerate().fold(C64::new(0.0, 0.0), |acc, (r, c)| acc + self.right[(i, r)] * c)
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// Checks the expansion against the direct solve at `omegas` (e.g. near every lightly damped pole):
+    /// the largest error relative to the largest receptance at each frequency.
+    pub fn check(&self, sys: &SecondOrder, inputs: &[usize], omegas: &[f64]) -> Result<f64> {
+        let mut worst = 0.0f64;
+        for &w in omegas {
+            let direct = receptance(sys, w, inputs)?;
+            let modal = self.at(w);
+            let scale = direct.iter().flatten().fold(0.0f64, |a, c| a.max(c.norm())).max(f64::MIN_POSITIVE);
+            for (a, b) in direct.iter().flatten().zip(modal.iter().flatten()) {
+                worst = worst.max((a - b).norm() / scale);
+            }
+        }
+        Ok(worst)
+    }
+
+    /// The poles of the decomposition (rad/s).
+    pub fn poles(&self) -> &[C64] {
+        &self.poles
+    }
+}
+
 /// Receptance columns at circular frequency ω (rad/s): solves (K − ω²M + iωC + iK_h) x = e_j for every
 /// excitation coordinate j in `inputs`; returns one response vector per input.
 pub fn receptance(sys: &SecondOrder, omega: f64, inputs: &[usize]) -> Result<Vec<Vec<C64>>> {
