@@ -240,6 +240,37 @@ fn nice_range(lo: f64, hi: f64) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
+/// Columns a long line is reduced to before drawing (about twice the plot area's width in pixels).
+const DECIMATE_COLUMNS: usize = 1200;
+
+/// A long line reduced to what a figure can show, keeping its shape: per column of the x range the first,
+/// lowest, highest and last point, in order. Lines of at most 4 points per column are drawn whole; the
+/// data CSV beside the figure keeps every point.
+pub fn decimate(run: Vec<(f64, f64)>, (x0, x1): (f64, f64), columns: usize) -> Vec<(f64, f64)> {
+    if run.len() <= 4 * columns || x1.partial_cmp(&x0) != Some(std::cmp::Ordering::Greater) {
+        return run;
+    }
+    let col = |x: f64| (((x - x0) / (x1 - x0) * columns as f64).floor().max(0.0) as usize).min(columns - 1);
+    let mut out = Vec::with_capacity(4 * columns);
+    let mut i = 0;
+    while i < run.len() {
+        let c = col(run[i].0);
+        let mut j = i;
+        while j + 1 < run.len() && col(run[j + 1].0) == c {
+            j += 1;
+        }
+        let bucket = &run[i..=j];
+        let lo = (0..bucket.len()).min_by(|&a, &b| bucket[a].1.total_cmp(&bucket[b].1)).unwrap_or(0);
+        let hi = (0..bucket.len()).max_by(|&a, &b| bucket[a].1.total_cmp(&bucket[b].1)).unwrap_or(0);
+        let mut keep = vec![0, lo, hi, bucket.len() - 1];
+        keep.sort_unstable();
+        keep.dedup();
+        out.extend(keep.into_iter().map(|k| bucket[k]));
+        i = j + 1;
+    }
+    out
+}
+
 fn xy(p: &XyPlot, out: &mut String) -> DrawResult {
     let pts = p.series.iter().flat_map(|s| s.points.iter()).filter(|(x, y)| x.is_finite() && y.is_finite());
     let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
@@ -293,6 +324,7 @@ fn xy(p: &XyPlot, out: &mut String) -> DrawResult {
             let data: Vec<(f64, f64)> = runs.iter().flatten().copied().collect();
             if matches!(s.style, Style::Line | Style::LinePoints) {
                 for (k, run) in runs.into_iter().enumerate() {
+                    let run = if s.style == Style::Line { decimate(run, (x0, x1), DECIMATE_COLUMNS) } else { run };
                     let a = chart.draw_series(LineSeries::new(run, col.stroke_width(2))).map_err(|e| e.to_string())?;
                     if k == 0 && !s.name.is_empty() {
                         a.label(s.name.clone())
@@ -340,4 +372,26 @@ pub fn escape(s: &str) -> String {
         }
     }
     out
+}
+
+#[cfg(test)]
+mod decimate_tests {
+    use super::decimate;
+
+    #[test]
+    fn a_long_line_keeps_its_extremes_and_ends() {
+        let run: Vec<(f64, f64)> = (0..100_000)
+            .map(|i| (i as f64, ((i * 7919) % 1000) as f64 - if i == 51_234 { 5000.0 } else { 0.0 }))
+            .collect();
+        let d = decimate(run.clone(), (0.0, 100_000.0), 500);
+        assert!(d.len() <= 2000 && d.len() >= 500, "{}", d.len());
+        assert_eq!(d.first(), run.first());
+        assert_eq!(d.last(), run.last());
+        assert!(d.contains(&(51_234.0, run[51_234].1)), "the spike is lost");
+        let max = run.iter().map(|p| p.1).fold(f64::MIN, f64::max);
+        assert!(d.iter().any(|p| p.1 == max));
+        assert!(d.windows(2).all(|w| w[0].0 < w[1].0), "order kept");
+        let short: Vec<(f64, f64)> = (0..100).map(|i| (i as f64, 0.0)).collect();
+        assert_eq!(decimate(short.clone(), (0.0, 100.0), 500), short);
+    }
 }
