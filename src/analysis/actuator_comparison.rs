@@ -33,7 +33,7 @@ pub struct Spec {
     pub frequency_rad_s: S<Grid>,
     /// Random starts per candidate (default 24).
     #[serde(default)]
-    pub starts: Option<usize>,
+    pub starts: Option<S<usize>>,
     /// The primary ranking metric (default `peak_force`, the actuator's rating); the others break ties and
     /// are reported beside it.
     #[serde(default)]
@@ -55,7 +55,9 @@ pub enum RankBy {
 impl Analysis for Spec {
     fn cost(&self, ctx: &CheckCtx) -> Cost {
         let count = self.candidates.len() as f64 * self.frequency_rad_s.value.len() as f64;
-        let (bytes, flops) = budget::solve_cost(count, ctx.dofs(), 12.0);
+        // Each candidate is solved from every start (≈ 50 Levenberg–Marquardt steps, a solve per pole).
+        let solving = self.candidates.len() as f64 * (self.starts.as_ref().map_or(24, |s| s.value) as f64 + 1.0) * 50.0 * self.assign_poles.value.len().max(1) as f64;
+        let (bytes, flops) = budget::solve_cost(count + solving, ctx.dofs(), 12.0);
         Cost::of(&self.frequency_rad_s, "frequency_rad_s", bytes, flops, format!("{} candidates × {} frequencies of a {} DOF model", self.candidates.len(), self.frequency_rad_s.value.len(), ctx.dofs()))
     }
 
@@ -64,6 +66,9 @@ impl Analysis for Spec {
             return Err(ctx.error(ctx.kind, "kind", "`actuator_comparison` needs a `gear:`", None));
         };
         let m = model::build(g);
+        if let Some(s) = self.starts.as_ref().filter(|s| s.value > 10_000) {
+            return Err(ctx.error(s, "starts", format!("at most 10000 starts, got {}", s.value), None));
+        }
         if self.candidates.len() < 2 {
             return Err(ctx.error(ctx.kind, "candidates", "needs at least two candidate actuator sets to compare", None));
         }
@@ -108,7 +113,7 @@ impl Analysis for Spec {
             let ha: Vec<_> = poles.iter().map(|&mu| control::actuated_receptance(&sys, &lp.inputs, mu)).collect::<Result<_>>()?;
             let scale = control::scales(&ha, &poles);
             let mut starts = vec![Gains { stiffness: vec![0.0; m], damping: vec![0.0; m] }];
-            starts.extend(control::random_starts(&lp, scale, self.starts.unwrap_or(24), 1));
+            starts.extend(control::random_starts(&lp, scale, self.starts.as_ref().map_or(24, |s| s.value), 1));
             let (sols, scale) = control::solve(&sys, &lp, &poles, &starts, 1e-9)?;
             let judged: Vec<(Solution, bool)> = sols.into_iter().map(|s| {
                 let st = control::closed_loop_poles(&sys, &lp, &s.gains).map(|p| is_stable(&p)).unwrap_or(false);

@@ -122,7 +122,7 @@ pub struct Spec {
     pub initial_gains: Option<GainsSpec>,
     /// Number of random starts besides zero gains and `initial_gains` (default 24).
     #[serde(default)]
-    pub starts: Option<usize>,
+    pub starts: Option<S<usize>>,
     /// Seed of the random starts (default 1).
     #[serde(default)]
     pub seed: Option<u64>,
@@ -416,6 +416,10 @@ impl Analysis for Spec {
         let sweep = self.speed_sweep_rpm.as_ref().map_or(0, |s| s.value.len()) as f64;
         let (b1, f1) = budget::solve_cost(speeds * freqs.max(1.0), n, 6.0 * self.actuators.len() as f64);
         let (b2, f2) = budget::eigen_cost(speeds * (sweep + 50.0), n);
+        // The solver: from every start, ≈ 50 Levenberg–Marquardt steps, each a receptance solve per pole.
+        let solving = if self.gains.is_some() { 0.0 } else { speeds * (self.starts.as_ref().map_or(24, |s| s.value) as f64 + 2.0) * 50.0 * self.poles().len().max(1) as f64 };
+        let (_, f3) = budget::solve_cost(solving, n, 0.0);
+        let f2 = f2 + f3;
         let detail = format!("{speeds:.0} speeds × ({freqs:.0} frequencies + {sweep:.0} sweep speeds) of a {n} DOF model");
         match (&self.frequency_rad_s, &self.speed_sweep_rpm) {
             (Some(f), _) if f1 >= f2 => Cost::of(f, "frequency_rad_s", b1 + b2, f1 + f2, detail),
@@ -490,10 +494,8 @@ impl Analysis for Spec {
         if let Some(g) = &self.initial_gains {
             g.check(ctx, "initial_gains", m)?;
         }
-        if let Some(s) = self.starts {
-            if s > 10_000 {
-                return Err(ctx.error(ctx.kind, "starts", "at most 10000 starts", None));
-            }
+        if let Some(s) = self.starts.as_ref().filter(|s| s.value > 10_000) {
+            return Err(ctx.error(s, "starts", format!("at most 10000 starts, got {}", s.value), None));
         }
         if let Some(f) = &self.frequency_rad_s {
             check_grid(ctx, f, "frequency_rad_s", 0.0, 1e8, 200_000, "rad/s")?;
@@ -554,7 +556,7 @@ impl Analysis for Spec {
                 starts.push(zero);
                 let ha: Vec<Mat<C64>> = poles.iter().map(|&mu| control::actuated_receptance(&sys, &lp.inputs, mu)).collect::<Result<_>>()?;
                 let scale = control::scales(&ha, &poles);
-                starts.extend(control::random_starts(&lp, scale, self.starts.unwrap_or(24), self.seed.unwrap_or(1)));
+                starts.extend(control::random_starts(&lp, scale, self.starts.as_ref().map_or(24, |s| s.value), self.seed.unwrap_or(1)));
                 let (sols, scale) = control::solve(&sys, &lp, &poles, &starts, 1e-9)?;
                 if sols.is_empty() {
                     return Err(Error::Numerical(format!(
@@ -654,7 +656,7 @@ impl Analysis for Spec {
                 cols.extend(labels.iter().map(|l| format!("G {l} (N/m)")));
                 cols.extend(labels.iter().map(|l| format!("F {l} (N·s/m)")));
                 blocks.push(Block::Table(Table {
-                    caption: format!("Other real solutions found ({} starts; the diagonal-gain equations are multi-affine and have several) ({title})", self.starts.unwrap_or(24) + 1 + usize::from(self.initial_gains.is_some())),
+                    caption: format!("Other real solutions found ({} starts; the diagonal-gain equations are multi-affine and have several) ({title})", self.starts.as_ref().map_or(24, |s| s.value) + 1 + usize::from(self.initial_gains.is_some())),
                     columns: cols,
                     rows: others.iter().enumerate().map(|(i, (g, st))| {
                         let mut r = vec![(i + 1).to_string(), if *st { "yes".into() } else { "no".into() }];
