@@ -421,3 +421,25 @@ fn a_silent_channel_has_no_mesh_peak_rather_than_one_at_minus_3000_db() {
     assert!(!html.contains("-3000") && !html.contains("−3000"));
     assert!(r.contains("the PSD is zero near the mesh frequency"), "the silent channel is not explained");
 }
+
+#[test]
+fn a_report_written_before_the_marker_is_replaced_but_not_with_user_files_in_it() {
+    let t = tempfile::tempdir().unwrap();
+    let p = project(t.path());
+    let s = p.join("spec.yaml");
+    let out = t.path().join("old");
+    assert!(gearlab(&["run", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]).status.success());
+    // What an earlier gearlab left: the same files, no marker.
+    std::fs::remove_file(out.join(gearlab::report::MARKER)).unwrap();
+    std::fs::remove_dir_all(out.join("tables")).unwrap();
+    std::fs::create_dir_all(out.join("tables")).unwrap();
+    std::fs::write(out.join("tables/table-1.csv"), "a\n1\n").unwrap();
+    assert!(gearlab(&["run", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]).status.success());
+    assert!(out.join(gearlab::report::MARKER).is_file() && !out.join("tables/table-1.csv").exists());
+    // The same with a file of the user's in it: refused, nothing touched.
+    std::fs::remove_file(out.join(gearlab::report::MARKER)).unwrap();
+    std::fs::write(out.join("notes.md"), "mine").unwrap();
+    let o = gearlab(&["run", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]);
+    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
+    assert_eq!(std::fs::read_to_string(out.join("notes.md")).unwrap(), "mine");
+}

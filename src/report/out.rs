@@ -19,6 +19,23 @@ pub fn is_report_dir(dir: &Path) -> bool {
     dir.join(MARKER).symlink_metadata().is_ok_and(|m| m.is_file())
 }
 
+/// A report folder written by gearlab before the marker existed: an `index.html` and a `results.json` that
+/// begin as gearlab writes them, and nothing but what that version wrote (so a folder with anything of the
+/// user's in it is never taken for one).
+fn is_legacy_report(dir: &Path) -> bool {
+    use std::io::Read;
+    let begins = |f: &str, sig: &[u8]| {
+        let mut head = vec![0u8; sig.len()];
+        std::fs::File::open(dir.join(f)).and_then(|mut h| h.read_exact(&mut head)).is_ok() && head == sig
+    };
+    let known = ["index.html", "results.json", "tables", "figures", "recordings", "study"];
+    let only_known = std::fs::read_dir(dir)
+        .is_ok_and(|rd| rd.filter_map(|e| e.ok()).all(|e| known.contains(&e.file_name().to_string_lossy().as_ref())));
+    only_known
+        && begins("index.html", super::GALLERY_SIGNATURE.as_bytes())
+        && begins("results.json", b"{\n  \"gearlab_version\"")
+}
+
 fn is_empty_dir(dir: &Path) -> bool {
     std::fs::read_dir(dir).is_ok_and(|mut d| d.next().is_none())
 }
@@ -74,7 +91,7 @@ pub fn check_out(out: &Path, inputs: &[PathBuf]) -> Result<()> {
             return refuse("is a file, not a report folder; gearlab never replaces a file with a report".into())
         }
         Ok(_) => {
-            if !is_report_dir(&target) && !is_empty_dir(&target) {
+            if !is_report_dir(&target) && !is_empty_dir(&target) && !is_legacy_report(&target) {
                 return refuse(format!(
                     "is a folder that gearlab did not write (it has no {MARKER} file), and the report would \
                      replace everything in it; give a new folder, e.g. `--out {}`",
@@ -202,8 +219,8 @@ pub fn write(rendered: &Rendered, out: &Path) -> Result<()> {
         });
     }
     if exchange(&tmp, &target) {
-        // `tmp` now holds the previous report (it had the marker, or was empty).
-        if is_report_dir(&tmp) || is_empty_dir(&tmp) {
+        // `tmp` now holds the previous report (it had the marker, was empty, or was a legacy report).
+        if is_report_dir(&tmp) || is_empty_dir(&tmp) || is_legacy_report(&tmp) {
             let _ = std::fs::remove_dir_all(&tmp);
         }
         return Ok(());
