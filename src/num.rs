@@ -62,6 +62,11 @@ pub fn json(x: f64) -> Option<f64> {
     x.is_finite().then_some(x)
 }
 
+/// A speed in rpm as an angular velocity in rad/s (2π/60 per rpm): the one conversion every analysis uses.
+pub fn rad_s(rpm: f64) -> f64 {
+    rpm * std::f64::consts::TAU / 60.0
+}
+
 /// "1 group", "3 groups": a count with the right number.
 pub fn count(n: usize, one: &str, many: &str) -> String {
     format!("{n} {}", if n == 1 { one } else { many })

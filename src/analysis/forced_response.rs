@@ -271,7 +271,7 @@ impl Analysis for Spec {
         let frame = self.frame();
         let sp = self.speeds(g)?;
         let rpm = sp.carrier;
-        let omega_c = rpm * std::f64::consts::TAU / 60.0;
+        let omega_c = crate::num::rad_s(rpm);
         let teeth = g.teeth.ok_or_else(|| Error::Numerical("no teeth".into()))?;
         let fm = kinematics::mesh_hz(teeth, &sp);
         let wm = std::f64::consts::TAU * fm;

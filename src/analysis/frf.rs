@@ -175,7 +175,7 @@ impl Analysis for Spec {
         let mut h: Vec<Vec<Vec<C64>>> = Vec::new();
         let mut methods = Vec::new();
         for &rpm in &speeds {
-            let sys = m.system(frame, rpm * std::f64::consts::TAU / 60.0, self.coriolis.unwrap_or(true));
+            let sys = m.system(frame, crate::num::rad_s(rpm), self.coriolis.unwrap_or(true));
             let modal = modal_expansion(&sys, &inputs, &freqs)?;
             methods.push(if modal.is_some() { "modal" } else { "direct" });
             let cols: Vec<Vec<Vec<C64>>> = {

@@ -315,7 +315,7 @@ impl Analysis for Spec {
 
         // Torques and powers: lossless, equilibrium T_c + T_s + T_r = 0, power balance Σ T·Ω = 0.
         if let Some(p) = &self.input_power_w {
-            let w = |rpm: f64| rpm * std::f64::consts::TAU / 60.0;
+            let w = crate::num::rad_s;
             let t_in = p.value / w(sp.of(input));
             let t_out = -p.value / w(sp.of(output));
             let t_fix = -(t_in + t_out);

@@ -126,7 +126,7 @@ impl Analysis for Spec {
 
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
         let (frame, rpm) = (self.frame(), self.speed());
-        let omega = rpm * std::f64::consts::TAU / 60.0;
+        let omega = crate::num::rad_s(rpm);
         let coriolis = self.coriolis.unwrap_or(true);
         let mut cases = Vec::new();
         let mut solver = Solver::Symmetric;

@@ -35,12 +35,9 @@ pub struct Spec {
     pub search_step_rpm: Option<S<f64>>,
 }
 
-fn rad_s(rpm: f64) -> f64 {
-    rpm * std::f64::consts::TAU / 60.0
-}
 
 fn modes_at(m: &GearModel, rpm: f64, coriolis: bool) -> Result<Vec<Mode>> {
-    Ok(modes::solve(m, &m.system(Frame::Rotating, rad_s(rpm), coriolis), 1e-6)?.0)
+    Ok(modes::solve(m, &m.system(Frame::Rotating, crate::num::rad_s(rpm), coriolis), 1e-6)?.0)
 }
 
 /// Right-half-plane modes: (is_real, growth rate Re(s), the mode).
@@ -103,7 +100,7 @@ impl Analysis for Spec {
         let speeds = self.speeds_rpm.value.values();
         let per_speed: Vec<Vec<Mode>> = speeds.iter().map(|&s| modes_at(&m, s, coriolis)).collect::<Result<_>>()?;
         let all_poles = |rpm: f64| -> Result<Vec<num_complex::Complex<f64>>> {
-            let mut p: Vec<_> = crate::model::cyclic::eigenvalues_at(&m, Frame::Rotating, rad_s(rpm), coriolis)?;
+            let mut p: Vec<_> = crate::model::cyclic::eigenvalues_at(&m, Frame::Rotating, crate::num::rad_s(rpm), coriolis)?;
             // Parts below 1e-11 of the largest pole are rounding (the rigid-body double zero splits by
             // ~√ε·|A| in any method): written as 0 so reports do not carry noise.
             let scale = p.iter().fold(1.0f64, |a, s| a.max(s.norm()));
@@ -161,7 +158,7 @@ impl Analysis for Spec {
         blocks.push(Block::Text(summary));
         let rigid: Vec<_> = flagged.iter().filter(|f| f.2.starts_with("divergence") && f.3 == ModeType::Rotational && f.0 > 0.0).collect();
         if !rigid.is_empty() {
-            let ratios: Vec<String> = rigid.iter().map(|f| format!("s = +{} s⁻¹ at {} rpm ({}·Ω)", num::sig(f.1.re, 3), num::short(f.0), num::fixed(f.1.re / rad_s(f.0), 3))).collect();
+            let ratios: Vec<String> = rigid.iter().map(|f| format!("s = +{} s⁻¹ at {} rpm ({}·Ω)", num::sig(f.1.re, 3), num::short(f.0), num::fixed(f.1.re / crate::num::rad_s(f.0), 3))).collect();
             blocks.push(Block::Text(format!(
                 "The divergent pole belongs to the rigid-body rotational mode: {}. Its cause is the centripetal term −Ω²·m_p acting on the planets' tangential motion, which this mode carries with no restoring stiffness (no torsional support on carrier and sun). This contradicts the thesis's statement (section 4.9) that the system is stable up to 2000 rpm. Physically it is an artefact: the centrifugal preload m_p·Ω²·r_c of the planet pins turns with the carrier and cancels it. Set `gear.centrifugal_preload: true` to include that geometric stiffness, under which this pole vanishes (the relative planet-damping model alone, `gear.planet_damping: relative`, does not remove it).",
                 ratios.join("; ")

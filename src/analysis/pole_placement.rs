@@ -188,7 +188,7 @@ pub(crate) fn plant_system(plant: &Plant, frame: Frame, rpm: f64, coriolis: bool
     match plant {
         Plant::Gear(g) => {
             let m = model::build(g);
-            let s = m.system(frame, rpm * std::f64::consts::TAU / 60.0, coriolis);
+            let s = m.system(frame, crate::num::rad_s(rpm), coriolis);
             Ok((Some(m), s))
         }
         Plant::System(s) => Ok((None, s.clone())),
@@ -536,7 +536,7 @@ impl Analysis for Spec {
         let mut first_gains: Option<Gains> = None;
         let freqs = self.frequency_rad_s.as_ref().map(|f| f.value.values());
         for rpm in self.speeds() {
-            let omega = rpm * std::f64::consts::TAU / 60.0;
+            let omega = crate::num::rad_s(rpm);
             let (model, sys) = plant_system(ctx.plant, frame, rpm, coriolis)?;
             let n = sys.n();
             let lp = control_loop(model.as_ref(), n, &self.actuators, if frame == Frame::Rotating { omega } else { 0.0 }, self.feedback());
@@ -767,7 +767,7 @@ impl Analysis for Spec {
             let mut im_pts = Vec::new();
             for &rpm in &speeds {
                 let (model, sys) = plant_system(ctx.plant, Frame::Rotating, rpm, coriolis)?;
-                let lp = control_loop(model.as_ref(), sys.n(), &self.actuators, rpm * std::f64::consts::TAU / 60.0, self.feedback());
+                let lp = control_loop(model.as_ref(), sys.n(), &self.actuators, crate::num::rad_s(rpm), self.feedback());
                 let p = control::closed_loop_poles(&sys, &lp, g)?;
                 for q in p.iter().filter(|q| q.im > 0.0) {
                     re_pts.push((rpm, q.re));

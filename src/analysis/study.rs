@@ -297,7 +297,7 @@ impl Spec {
     fn inner(&self) -> Inner {
         let frame = self.analysis.frame.as_ref().map(|f| f.value.frame()).unwrap_or(Frame::Fixed);
         let rpm = self.analysis.speed_rpm.as_ref().map(|s| s.value).unwrap_or(0.0);
-        Inner { frame, omega: rpm * std::f64::consts::TAU / 60.0, coriolis: self.analysis.coriolis.unwrap_or(true) }
+        Inner { frame, omega: crate::num::rad_s(rpm), coriolis: self.analysis.coriolis.unwrap_or(true) }
     }
 
     fn design(&self) -> Design {

@@ -342,11 +342,11 @@ mod tests {
             assert_eq!(blocks.sizes().iter().sum::<usize>(), m.n());
             assert!(blocks.sizes().iter().all(|&s| s < m.n()), "{planets}: {:?}", blocks.sizes());
             for rpm in [0.0, 1000.0, 6000.0] {
-                let sys = m.system(Frame::Rotating, rpm * std::f64::consts::TAU / 60.0, true);
+                let sys = m.system(Frame::Rotating, crate::num::rad_s(rpm), true);
                 let dense = sorted(numerics::state_space(&sys).unwrap().into_iter().map(|p| p.s).collect());
                 let scale = dense.iter().fold(1.0f64, |a, s| a.max(s.norm()));
                 let fast = sorted(eigenvalues(&m, &sys).unwrap());
-                let at = sorted(eigenvalues_at(&m, Frame::Rotating, rpm * std::f64::consts::TAU / 60.0, true).unwrap());
+                let at = sorted(eigenvalues_at(&m, Frame::Rotating, crate::num::rad_s(rpm), true).unwrap());
                 assert_eq!(fast.len(), at.len());
                 for (a, b) in fast.iter().zip(&at) {
                     assert!((a - b).norm() <= 1e-9 * a.norm().max(1e-6 * scale) || a.norm() < 1e-6 * scale);
@@ -361,7 +361,7 @@ mod tests {
                     assert!((a - b).norm() <= 1e-9 * a.norm(), "N={planets} {rpm} rpm: {a} vs {b}");
                 }
                 // Each block pole's shape is an eigenvector of the full quadratic problem.
-                let at = state_space_at(&m, Frame::Rotating, rpm * std::f64::consts::TAU / 60.0, true).unwrap();
+                let at = state_space_at(&m, Frame::Rotating, crate::num::rad_s(rpm), true).unwrap();
                 for p in state_space(&m, &sys).unwrap().into_iter().chain(at) {
                     let d = numerics::dynamic_stiffness(&sys, p.s);
                     let x = faer::Mat::<C64>::from_fn(m.n(), 1, |i, _| p.shape[i]);

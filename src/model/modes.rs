@@ -401,7 +401,7 @@ pub fn sweep(
     let solved: Vec<Vec<Mode>> = grid
         .par_iter()
         .map(|&rpm| {
-            let om = rpm * std::f64::consts::TAU / 60.0;
+            let om = crate::num::rad_s(rpm);
             let r = solve_at(model, frame, om, coriolis, 1e-6).map(|(m, _)| m);
             tick();
             r
