@@ -190,7 +190,7 @@ impl Analysis for Spec {
         let mut b = 0;
         let mut sorted: Vec<usize> = (0..nb).collect();
         sorted.sort_by(|&i, &j| first[i].frequency_hz.total_cmp(&first[j].frequency_hz));
-        let tol = self.split_rel_tol.as_ref().map(|t| t.value).unwrap_or(1e-6);
+        let tol = self.split_rel_tol.as_ref().map(|t| t.value).unwrap_or(modes::MULTIPLICITY_REL_TOL);
         while b < nb {
             let lead = &first[sorted[b]];
             let mut mult = 1;

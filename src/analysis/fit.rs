@@ -101,7 +101,7 @@ pub(crate) fn undamped_modes(g: &GearParams) -> Result<Vec<modes::Mode>> {
     let mut sys = m.system(Frame::Fixed, 0.0, true);
     sys.c = faer::Mat::zeros(sys.n(), sys.n());
     sys.kh = None;
-    Ok(modes::solve(&m, &sys, 1e-6)?.0)
+    Ok(modes::solve(&m, &sys, modes::MULTIPLICITY_REL_TOL)?.0)
 }
 
 /// Undamped natural frequencies (Hz, ascending) of a gear.

@@ -402,7 +402,7 @@ impl Analysis for Spec {
             }
             // A time history is a response only where the model is stable: any right-half-plane pole grows
             // from rest and dominates the record; the coordinates its mode moves are marked.
-            let (poles, _) = crate::model::modes::solve(&m, &sys_td(&sys, &c_td), 1e-6)?;
+            let (poles, _) = crate::model::modes::solve(&m, &sys_td(&sys, &c_td), crate::model::modes::MULTIPLICITY_REL_TOL)?;
             let stab = crate::model::modes::stabilities(&poles);
             let growing: Vec<(&crate::model::modes::Mode, crate::model::modes::Stability)> =
                 poles.iter().zip(stab).filter(|(_, s)| s.unstable()).collect();

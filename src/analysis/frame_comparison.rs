@@ -48,7 +48,7 @@ impl Analysis for Spec {
             speeds.extend(s.value.values().into_iter().filter(|v| *v != 0.0));
         }
         let coriolis = self.coriolis.unwrap_or(true);
-        let (fixed, _) = modes::solve(&m, &m.system(Frame::Fixed, 0.0, true), 1e-6)?;
+        let (fixed, _) = modes::solve(&m, &m.system(Frame::Fixed, 0.0, true), modes::MULTIPLICITY_REL_TOL)?;
         // Track the rotating-frame branches from the fixed-frame modes so each row is one physical mode.
         let mut rot = modes::sweep(&m, Frame::Rotating, &speeds, coriolis, 25.0, &|| {})?;
         let f0: Vec<f64> = fixed.iter().map(|x| x.frequency_hz).collect();

@@ -65,7 +65,7 @@ impl Spec {
         self.speed_rpm.as_ref().map(|s| s.value).unwrap_or(0.0)
     }
     fn tol(&self) -> f64 {
-        self.multiplicity_rel_tol.as_ref().map(|t| t.value).unwrap_or(1e-6)
+        self.multiplicity_rel_tol.as_ref().map(|t| t.value).unwrap_or(modes::MULTIPLICITY_REL_TOL)
     }
 }
 

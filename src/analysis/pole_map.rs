@@ -37,7 +37,7 @@ pub struct Spec {
 
 
 fn modes_at(m: &GearModel, rpm: f64, coriolis: bool) -> Result<Vec<Mode>> {
-    Ok(modes::solve(m, &m.system(Frame::Rotating, crate::num::rad_s(rpm), coriolis), 1e-6)?.0)
+    Ok(modes::solve(m, &m.system(Frame::Rotating, crate::num::rad_s(rpm), coriolis), modes::MULTIPLICITY_REL_TOL)?.0)
 }
 
 /// Right-half-plane modes: (is_real, growth rate Re(s), the mode).

@@ -140,7 +140,7 @@ impl Analysis for Spec {
         let modes_hz: Vec<f64> = match (ctx.plant, self.mark_modes.unwrap_or(true)) {
             (Plant::Gear(g), true) => {
                 let m = model::build(g);
-                modes::solve(&m, &m.system(Frame::Fixed, 0.0, true), 1e-6)?.0.iter().map(|md| md.frequency_hz).filter(|f| *f > 0.0).collect()
+                modes::solve(&m, &m.system(Frame::Fixed, 0.0, true), modes::MULTIPLICITY_REL_TOL)?.0.iter().map(|md| md.frequency_hz).filter(|f| *f > 0.0).collect()
             }
             _ => vec![],
         };

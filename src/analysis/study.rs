@@ -259,7 +259,7 @@ struct Inner {
 impl Inner {
     fn modes(&self, gear: &GearParams) -> Result<Vec<(ModeType, f64)>> {
         let m = model::build(gear);
-        let (modes, _) = modes::solve(&m, &m.system(self.frame, self.omega, self.coriolis), 1e-6)?;
+        let (modes, _) = modes::solve(&m, &m.system(self.frame, self.omega, self.coriolis), modes::MULTIPLICITY_REL_TOL)?;
         let mut out = Vec::new();
         let mut j = 0;
         while j < modes.len() {

@@ -127,6 +127,10 @@ pub struct Mode {
     pub real_pair: bool,
 }
 
+/// Frequencies within this relative difference are one repeated mode (its multiplicity): numerically
+/// equal, as exactly repeated planetary-gear modes are to rounding. The default of every analysis.
+pub const MULTIPLICITY_REL_TOL: f64 = 1e-6;
+
 /// Relative energy below which a group of coordinates counts as "at rest" in a mode.
 const REST: f64 = 1e-6;
 
@@ -402,7 +406,7 @@ pub fn sweep(
         .par_iter()
         .map(|&rpm| {
             let om = crate::num::rad_s(rpm);
-            let r = solve_at(model, frame, om, coriolis, 1e-6).map(|(m, _)| m);
+            let r = solve_at(model, frame, om, coriolis, MULTIPLICITY_REL_TOL).map(|(m, _)| m);
             tick();
             r
         })
