@@ -443,3 +443,18 @@ fn a_report_written_before_the_marker_is_replaced_but_not_with_user_files_in_it(
     assert_eq!(o.status.code(), Some(2), "{}", err(&o));
     assert_eq!(std::fs::read_to_string(out.join("notes.md")).unwrap(), "mine");
 }
+
+#[test]
+fn the_budget_counts_the_coordinates_the_model_has() {
+    // The budget sizes its estimates by Plant::dofs without building the model: it must be the model's n.
+    let plan = gearlab::plan(Path::new("specs/lin-parker-1999.yaml")).unwrap();
+    for planets in [2.0, 3.0, 6.0, 64.0] {
+        for remove in [false, true] {
+            let mut g = plan.gear().unwrap().clone();
+            g.set("gear.planets", planets).unwrap();
+            g.remove_ring = remove;
+            let n = gearlab::model::build(&g).n();
+            assert_eq!(gearlab::spec::Plant::Gear(g).dofs(), n, "{planets} planets, ring removed: {remove}");
+        }
+    }
+}

@@ -197,6 +197,7 @@ fn diverging_coordinates_are_flagged_and_the_preload_model_agrees_with_the_stead
     assert_eq!(up.len(), 1);
     assert_eq!(up[0]["stability"], "divergence");
     assert_eq!(up[0]["mode_type"], "rotational");
+    // The issue and conventions.md: the thesis model's rigid-body pole is +3.28 s⁻¹ at 100 rpm.
     assert!((up[0]["pole"][0].as_f64().unwrap() - 3.28).abs() < 0.01, "{}", up[0]["pole"]);
     let amps = td["amplitudes"].as_array().unwrap();
     assert_eq!(amps.len(), 15);

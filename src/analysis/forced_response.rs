@@ -447,13 +447,15 @@ impl Analysis for Spec {
                 if sys.kh.is_some() { format!(" The hysteretic (loss-factor) damping i·K_h is integrated as the equivalent viscous damping K_h/ω at ω = {} rad/s ({} Hz), the lowest excited frequency: exact for the steady response at that frequency, an approximation for the transient and for higher harmonics.", num::sig(w_eq, 6), num::fixed(w_eq / std::f64::consts::TAU, 2)) } else { String::new() }
             )));
             if !growing.is_empty() {
-                let list: Vec<String> = growing.iter().map(|(md, st)| format!("s = {} {} {}i s⁻¹ ({}, {} mode{})", num::sig(md.pole.re, 4), if md.pole.im < 0.0 { "−" } else { "+" }, num::sig(md.pole.im.abs(), 4), st.word(), md.kind.name(), if md.frequency_hz > 0.0 { format!(" at {} Hz", num::fixed(md.frequency_hz, 2)) } else { String::new() })).collect();
+                let list: Vec<String> = growing.iter().map(|(md, st)| format!("s = {} s⁻¹ ({}, {} mode{})", super::pole_placement::fmt_pole(md.pole), st.word(), md.kind.name(), if md.frequency_hz > 0.0 { format!(" at {} Hz", num::fixed(md.frequency_hz, 2)) } else { String::new() })).collect();
+                let marked = idx.iter().any(|&i| diverges(i));
                 let rate = growing.iter().map(|g| g.0.pole.re).fold(0.0, f64::max);
                 blocks.push(Block::Text(format!(
-                    "Warning: the model is unstable at this operating point — {}. Its motion grows as e^({}·t) from rest, so over {} s the record is dominated by it: the coordinates this mode moves are marked \"diverges\" below instead of showing an amplitude after the transient, which does not exist. {}",
+                    "Warning: the model is unstable at this operating point — {}. Its motion grows as e^({}·t) from rest, so over {} s it dominates every coordinate it moves: {} {}",
                     list.join("; "),
                     num::sig(rate, 4),
                     num::short(dur),
+                    if marked { "those are marked \"diverges\" below instead of showing an amplitude after the transient, which does not exist." } else { "none of the coordinates listed here moves in it, so their amplitudes below are responses; unlisted ones it moves (rotations) grow." },
                     if growing.iter().any(|g| g.1 == crate::model::modes::Stability::Divergence && g.0.kind == crate::model::modes::ModeType::Rotational) && !g.centrifugal_preload { "The divergent rotational pole is the thesis model's centripetal artefact (see the pole map); `gear.centrifugal_preload: true` adds the pins' geometric stiffness that removes it." } else { "" }
                 )));
             }

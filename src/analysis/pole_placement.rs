@@ -396,7 +396,8 @@ fn nearest(p: C64, set: &[C64]) -> C64 {
     set.iter().copied().min_by(|a, b| (a - p).norm().total_cmp(&(b - p).norm())).unwrap_or(p)
 }
 
-fn fmt_pole(p: C64) -> String {
+/// A pole for reports: `a ± bi` (its conjugate implied) or a real `a`.
+pub(crate) fn fmt_pole(p: C64) -> String {
     if p.im.abs() > 0.0 {
         format!("{} ± {}i", num::sig(p.re, 5), num::sig(p.im.abs(), 5))
     } else {

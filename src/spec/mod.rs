@@ -262,7 +262,8 @@ fn indentation_slip(source: &Source, message: &str, pos: Pos, path: &str) -> Opt
     let lines: Vec<&str> = source.text.lines().collect();
     let indent = |l: &str| l.len() - l.trim_start_matches(' ').len();
     let sibling = lines.get(pos.line.checked_sub(1)? as usize).map(|l| indent(l))?;
-    let (i, line) = lines.iter().enumerate().find(|(_, l)| {
+    // The slipped key follows the last sibling that was read (where the mapping is reported to end).
+    let (i, line) = lines.iter().enumerate().skip(pos.line as usize).find(|(_, l)| {
         let t = l.trim_start_matches(' ');
         (t.starts_with(&format!("{field}:")) || t.starts_with(&format!("- {field}:"))) && indent(l) != sibling
     })?;
@@ -538,14 +539,22 @@ pub enum Plant {
     None,
 }
 
-impl CheckCtx<'_> {
-    /// The number of coordinates (DOFs) of the model (0 without a gear or system).
+impl Plant {
+    /// The number of coordinates (DOFs) of the model, 3·(N + 3) for a gear (less 3 without the ring),
+    /// without building it.
     pub fn dofs(&self) -> usize {
-        match self.plant {
-            Plant::Gear(g) => crate::model::build(g).n(),
+        match self {
+            Plant::Gear(g) => 3 * (g.planet_count() + if g.remove_ring { 2 } else { 3 }),
             Plant::System(s) => s.n(),
             Plant::None => 0,
         }
+    }
+}
+
+impl CheckCtx<'_> {
+    /// The number of coordinates (DOFs) of the model (0 without a gear or system).
+    pub fn dofs(&self) -> usize {
+        self.plant.dofs()
     }
 
     /// The gear, or an error at the analysis's kind when the spec has a plain `system:`.
