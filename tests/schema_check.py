@@ -7,7 +7,7 @@ s=json.load(open(sys.argv[1]))
 jsonschema.Draft7Validator.check_schema(s)
 v=jsonschema.Draft7Validator(s)
 bad=0
-for f in sorted(glob.glob('sys.argv[2] + "/*.yaml"')):
+for f in sorted(glob.glob(sys.argv[2] + "/*.yaml")):
     d=yaml.load(open(f),Loader=L)
     errs=list(v.iter_errors(d))
     if errs:
