@@ -433,6 +433,59 @@ impl Check {
     }
 }
 
+/// The report's table of an analysis's expectations: one row per selector on the page; the data CSV has one
+/// row per compared value (`selector, line, element`, the expected and computed value as a number or as
+/// text, the tolerances, and whether the selector passed).
+pub fn table(checks: &[Check]) -> crate::present::Table {
+    use crate::present::{Cell, Column, Datum, Table, Tidy};
+    let passed = checks.iter().filter(|c| c.pass).count();
+    let rows = checks.iter().map(|c| c.row().into_iter().map(Cell::text).collect()).collect();
+    let split = |v: Option<&Value>| match v {
+        Some(Value::Number(n)) => (n.as_f64().map_or(Datum::Missing, Datum::Num), Datum::Missing),
+        Some(Value::String(s)) => (Datum::Missing, Datum::Text(s.clone())),
+        Some(other) => (Datum::Missing, Datum::Text(other.to_string())),
+        None => (Datum::Missing, Datum::Missing),
+    };
+    let mut tidy = Vec::new();
+    for c in checks {
+        for i in 0..c.want.len().max(c.got.len()) {
+            let (wn, wt) = split(c.want.get(i));
+            let (gn, gt) = split(c.got.get(i));
+            tidy.push(vec![
+                Datum::Text(c.selector.clone()),
+                Datum::Num(c.line as f64),
+                Datum::Num(i as f64),
+                wn,
+                wt,
+                gn,
+                gt,
+                Datum::Num(c.rel_tol),
+                Datum::Num(c.abs_tol),
+                Datum::Text(c.pass.to_string()),
+            ]);
+        }
+    }
+    let columns = ["Selector", "Expected", "Computed", "Tolerance", "Result"].map(Column::new).to_vec();
+    Table::new(format!("Expectations from the spec's `expect:` block: {passed} of {} pass", checks.len()), columns, rows)
+        .with_tidy(Tidy {
+            columns: [
+                "selector",
+                "line",
+                "element",
+                "expected_number",
+                "expected_text",
+                "computed_number",
+                "computed_text",
+                "rel_tol",
+                "abs_tol",
+                "pass",
+            ]
+            .map(String::from)
+            .to_vec(),
+            rows: tidy,
+        })
+}
+
 /// A failed expectation as an error (for messages on the terminal).
 pub fn failure(id: &str, c: &Check) -> Error {
     Error::Usage(format!(

@@ -17,6 +17,7 @@ pub mod model;
 pub mod num;
 pub mod numerics;
 pub mod plot;
+pub mod present;
 pub mod progress;
 pub mod recording;
 pub mod report;

@@ -67,6 +67,11 @@ pub fn rad_s(rpm: f64) -> f64 {
     rpm * std::f64::consts::TAU / 60.0
 }
 
+/// An angular velocity in rad/s as a speed in rpm (the inverse of [`rad_s`]).
+pub fn rpm(rad_s: f64) -> f64 {
+    rad_s * 60.0 / std::f64::consts::TAU
+}
+
 /// "1 group", "3 groups": a count with the right number.
 pub fn count(n: usize, one: &str, many: &str) -> String {
     format!("{n} {}", if n == 1 { one } else { many })
@@ -82,6 +87,67 @@ pub fn csv_cell(s: &str) -> String {
         format!("\"{}\"", s.replace('"', "\"\""))
     } else {
         s
+    }
+}
+
+/// An axis label as an ASCII snake_case CSV header with its unit: "Frequency (Hz)" → `frequency_hz`,
+/// "Acceleration (m/s²)" → `acceleration_m_s2`, "ζ at 0 rpm (–)" → `zeta_at_0_rpm`.
+pub fn snake(label: &str) -> String {
+    let mut out = String::new();
+    for c in label.chars() {
+        let rep: &str = match c {
+            'ζ' => "zeta",
+            'η' => "eta",
+            'ω' | 'Ω' => "omega",
+            'ψ' => "psi",
+            'ρ' => "rho",
+            'ε' => "epsilon",
+            'μ' => "u",
+            'α' => "alpha",
+            'δ' => "delta",
+            'φ' => "phi",
+            'θ' => "theta",
+            '²' => "2",
+            '³' => "3",
+            '⁻' => "_inv_",
+            '¹' => "",
+            '%' => "percent",
+            '°' => "deg",
+            '±' => "pm",
+            _ if c.is_ascii_alphanumeric() => {
+                out.push(c.to_ascii_lowercase());
+                continue;
+            }
+            _ => "_",
+        };
+        out.push_str(rep);
+    }
+    let mut s = String::new();
+    for part in out.split('_').filter(|p| !p.is_empty()) {
+        if !s.is_empty() {
+            s.push('_');
+        }
+        s.push_str(part);
+    }
+    if s.is_empty() {
+        "value".into()
+    } else {
+        s
+    }
+}
+
+/// A number for a data CSV: the shortest text that reads back as the same f64 (plain for integers and for
+/// magnitudes from 1e-5 to 1e15, otherwise with an exponent, `1.25e-9`); empty for a missing (non-finite)
+/// value.
+pub fn data_cell(x: f64) -> String {
+    if !x.is_finite() {
+        return String::new();
+    }
+    let a = x.abs();
+    if a == 0.0 || (1e-5..1e15).contains(&a) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
     }
 }
 
@@ -101,5 +167,17 @@ mod tests {
         assert_eq!(short(90.0), "90");
         assert_eq!(short(0.432), "0.432");
         assert_eq!(short(1.25e7), "1.25e7");
+    }
+
+    #[test]
+    fn data_cells_round_trip() {
+        for x in [0.0, -0.0, 1.0, 3.0, 1.0 / 3.0, 1e-9, 2.5e-300, 6.02e23, 123456.789, -4.2e-6, f64::MAX, f64::MIN_POSITIVE] {
+            let s = data_cell(x);
+            assert_eq!(s.parse::<f64>().unwrap(), x, "{s}");
+            assert!(s.len() < 26, "{s}");
+        }
+        assert_eq!(data_cell(2.0), "2");
+        assert_eq!(data_cell(1e-9), "1e-9");
+        assert_eq!(data_cell(f64::NAN), "");
     }
 }

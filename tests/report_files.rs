@@ -77,9 +77,9 @@ fn every_figure_has_a_numeric_data_csv_with_snake_case_headers() {
         }
         assert!(n > 0, "{spec}: no figure data");
     }
-    assert_eq!(gearlab::report::snake("Frequency (Hz)"), "frequency_hz");
-    assert_eq!(gearlab::report::snake("Acceleration (m/s²)"), "acceleration_m_s2");
-    assert_eq!(gearlab::report::snake("ζ at 0 rpm (–)"), "zeta_at_0_rpm");
+    assert_eq!(gearlab::num::snake("Frequency (Hz)"), "frequency_hz");
+    assert_eq!(gearlab::num::snake("Acceleration (m/s²)"), "acceleration_m_s2");
+    assert_eq!(gearlab::num::snake("ζ at 0 rpm (–)"), "zeta_at_0_rpm");
 }
 
 #[test]

@@ -3,7 +3,7 @@
 //! the frequency range) and peak control force, and the recommended location stated.
 
 use super::pole_placement::{control_loop, effort, excitation_vector, feedback_flags, is_stable, plant_system, select, ExcitationSpec, Feedback};
-use super::{Analysis, Block, Output, RunCtx, Table};
+use super::{Analysis, Block, Cell, Datum, Output, RunCtx, Table, Tidy};
 use crate::error::{Error, Result};
 use crate::model::control::{self, Gains, Solution};
 use crate::model::{self, Frame};
@@ -13,8 +13,8 @@ use crate::plot::{Plot, Series, Style, XyPlot};
 use crate::spec::budget::{self, Cost};
 use crate::spec::values::{check_grid, CoordSpec, Grid};
 use crate::spec::{CheckCtx, Plant, S};
-use serde::Deserialize;
-use serde_json::json;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 
 /// `actuator_comparison` parameters.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
@@ -41,7 +41,7 @@ pub struct Spec {
 }
 
 /// Ranking metrics.
-#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq, schemars::JsonSchema)]
+#[derive(Debug, Clone, Copy, Deserialize, Serialize, PartialEq, Eq, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum RankBy {
     /// Largest control force over the frequency range.
@@ -102,10 +102,8 @@ impl Analysis for Spec {
         let freqs = self.frequency_rad_s.value.values();
         let (model, sys) = plant_system(ctx.plant, Frame::Fixed, 0.0, true)?;
         let n = sys.n();
-        let mut rows = Vec::new();
-        let mut results = Vec::new();
-        let mut plots = Vec::new();
-        for (ci, cand) in self.candidates.iter().enumerate() {
+        let mut cands = Vec::new();
+        for cand in &self.candidates {
             let lp = control_loop(model.as_ref(), n, cand, 0.0, fb);
             let labels: Vec<String> = lp.inputs.iter().map(|&i| model.as_ref().map(|m| m.dofs[i].label()).unwrap_or_default()).collect();
             let name = labels.join(" + ");
@@ -129,53 +127,152 @@ impl Analysis for Spec {
             let total_active: f64 = e.active.iter().map(|a| a.iter().zip(&dw).map(|(p, d)| p.abs() * d).sum::<f64>()).sum();
             let peak_force = e.force.iter().flatten().fold(0.0f64, |a, b| a.max(*b));
             let ms: f64 = e.mean_square.iter().map(|a| a.iter().zip(&dw).map(|(p, d)| p * d).sum::<f64>()).sum();
-            rows.push((ci, name.clone(), g.clone(), total_active, peak_force, ms, judged[pick].1));
-            results.push(json!({"actuators": labels, "gains": {"stiffness": g.stiffness, "damping": g.damping}, "stable": judged[pick].1, "total_active_power": total_active, "peak_force_n": peak_force, "integrated_mean_square_force": ms, "solutions_found": judged.len()}));
-            plots.push(Series { name: name.clone(), colour: ci, points: freqs.iter().enumerate().map(|(i, &w)| (w, e.active.iter().map(|a| a[i].abs()).sum::<f64>())).collect(), style: Style::Line });
+            cands.push(Candidate {
+                actuators: labels,
+                gains: GainsResult { stiffness: g.stiffness, damping: g.damping },
+                stable: judged[pick].1,
+                total_active_power: total_active,
+                peak_force_n: peak_force,
+                integrated_mean_square_force: ms,
+                solutions_found: judged.len(),
+                active_power_w: (0..freqs.len()).map(|i| e.active.iter().map(|a| a[i].abs()).sum::<f64>()).collect(),
+            });
         }
         let rank_by = self.rank_by.unwrap_or(RankBy::PeakForce);
-        let key = |r: &(usize, String, Gains, f64, f64, f64, bool), by: RankBy| match by {
-            RankBy::PeakForce => r.4,
-            RankBy::ActivePower => r.3,
-            RankBy::MeanSquareForce => r.5,
+        let mut order: Vec<usize> = (0..cands.len()).collect();
+        order.sort_by(|&a, &b| cands[a].metric(rank_by).total_cmp(&cands[b].metric(rank_by)).then(cands[a].total_active_power.total_cmp(&cands[b].total_active_power)).then(cands[a].peak_force_n.total_cmp(&cands[b].peak_force_n)));
+        let r = Results {
+            recommended: cands[order[0]].name(),
+            candidates: cands,
+            ranking: order,
+            rank_by: rank_by.words().into(),
+            ranked_by: rank_by,
+            assign_poles: self.assign_poles.value.clone(),
+            frequencies_rad_s: freqs,
         };
-        let mut order: Vec<usize> = (0..rows.len()).collect();
-        order.sort_by(|&a, &b| {
-            key(&rows[a], rank_by).total_cmp(&key(&rows[b], rank_by)).then(rows[a].3.total_cmp(&rows[b].3)).then(rows[a].4.total_cmp(&rows[b].4))
-        });
-        let best = &rows[order[0]];
-        let metric_name = |by: RankBy| match by {
+        Output::new(&r, present(&r))
+    }
+}
+
+impl RankBy {
+    fn words(self) -> &'static str {
+        match self {
             RankBy::PeakForce => "peak control force",
             RankBy::ActivePower => "total active control power",
             RankBy::MeanSquareForce => "integrated mean-square control force",
-        };
-        let mut verdicts = Vec::new();
-        for by in [RankBy::PeakForce, RankBy::ActivePower, RankBy::MeanSquareForce] {
-            let w = (0..rows.len()).min_by(|&a, &b| key(&rows[a], by).total_cmp(&key(&rows[b], by))).expect("candidates");
-            let worst = (0..rows.len()).max_by(|&a, &b| key(&rows[a], by).total_cmp(&key(&rows[b], by))).expect("candidates");
-            let ratio = key(&rows[worst], by) / key(&rows[w], by).max(1e-300);
-            verdicts.push(format!("by {} {} is best ({}× less than {})", metric_name(by), rows[w].1, num::sig(ratio, 3), rows[worst].1));
         }
-        let mut data = serde_json::Map::new();
-        data.insert("candidates".into(), json!(results));
-        data.insert("ranking".into(), json!(order));
-        data.insert("recommended".into(), json!(best.1));
-        data.insert("rank_by".into(), json!(metric_name(rank_by)));
-        let blocks = vec![
-            Block::Text(format!(
-                "Each candidate receives the same assigned poles ({}); gains by the pole-placement selection rule; effort over {} to {} rad/s. Ranked by {}: recommended location {}. The metrics need not agree: {}. (The thesis, section 7.7, concludes that the carrier, with the softer bearing, is the better place.)",
-                self.assign_poles.value.join(", "), num::short(freqs[0]), num::short(freqs[freqs.len() - 1]), metric_name(rank_by), best.1, verdicts.join("; ")
-            )),
-            Block::Table(Table {
-                caption: "Candidate actuator locations, best first".into(),
-                columns: vec!["Rank".into(), "Actuators".into(), "Displacement gains (N/m)".into(), "Velocity gains (N·s/m)".into(), "Total active power (W·rad/s)".into(), "Peak force (N)".into(), "∫ mean-square force dω (N²·rad/s)".into(), "Stable".into()],
-                rows: order.iter().enumerate().map(|(r, &i)| {
-                    let (_, name, g, ta, pf, ms, st) = &rows[i];
-                    vec![(r + 1).to_string(), name.clone(), g.stiffness.iter().map(|x| num::sig(*x, 5)).collect::<Vec<_>>().join(", "), g.damping.iter().map(|x| num::sig(*x, 5)).collect::<Vec<_>>().join(", "), num::sig(*ta, 4), num::sig(*pf, 4), num::sig(*ms, 4), if *st { "yes".into() } else { "no".into() }]
-                }).collect(),
-            }),
-            Block::Figures { caption: "Total |active control power| of each candidate against frequency".into(), plots: vec![Plot::Xy(XyPlot::new("Active control power by actuator location", "Frequency (rad/s)", "Σ |P_active| (W)", plots))] },
-        ];
-        Ok(Output { data, blocks })
     }
+}
+
+/// The candidates with the same assigned poles, ranked.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Results {
+    /// One per candidate, in spec order.
+    pub candidates: Vec<Candidate>,
+    /// Candidate indices, best first.
+    pub ranking: Vec<usize>,
+    /// The best candidate's actuators.
+    pub recommended: String,
+    /// The ranking metric in words.
+    pub rank_by: String,
+    /// The ranking metric.
+    pub ranked_by: RankBy,
+    /// The poles assigned with every candidate.
+    pub assign_poles: Vec<String>,
+    /// The frequencies of the effort, rad/s.
+    pub frequencies_rad_s: Vec<f64>,
+}
+
+/// The gains.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct GainsResult {
+    /// Displacement gains, N/m.
+    pub stiffness: Vec<f64>,
+    /// Velocity gains, N·s/m.
+    pub damping: Vec<f64>,
+}
+
+/// One candidate set of actuators.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Candidate {
+    /// Its actuators (`body.dir`).
+    pub actuators: Vec<String>,
+    /// The selected gains.
+    pub gains: GainsResult,
+    /// Whether the closed loop is stable.
+    pub stable: bool,
+    /// ∫ Σ |P_active| dω, W·rad/s.
+    pub total_active_power: f64,
+    /// The largest control force, N.
+    pub peak_force_n: f64,
+    /// ∫ Σ mean-square force dω, N²·rad/s.
+    pub integrated_mean_square_force: f64,
+    /// Gain sets that assign the poles.
+    pub solutions_found: usize,
+    /// Σ |P_active| at each frequency, W.
+    pub active_power_w: Vec<f64>,
+}
+
+impl Candidate {
+    fn name(&self) -> String {
+        self.actuators.join(" + ")
+    }
+    fn metric(&self, by: RankBy) -> f64 {
+        match by {
+            RankBy::PeakForce => self.peak_force_n,
+            RankBy::ActivePower => self.total_active_power,
+            RankBy::MeanSquareForce => self.integrated_mean_square_force,
+        }
+    }
+}
+
+/// The text with the verdict of every metric, the ranking table (one row per actuator as data) and the
+/// power figure.
+pub fn present(r: &Results) -> Vec<Block> {
+    let c = &r.candidates;
+    let freqs = &r.frequencies_rad_s;
+    let mut verdicts = Vec::new();
+    for by in [RankBy::PeakForce, RankBy::ActivePower, RankBy::MeanSquareForce] {
+        let key = |i: usize| c[i].metric(by);
+        let (Some(w), Some(worst)) = ((0..c.len()).min_by(|&a, &b| key(a).total_cmp(&key(b))), (0..c.len()).max_by(|&a, &b| key(a).total_cmp(&key(b)))) else { continue };
+        let ratio = key(worst) / key(w).max(1e-300);
+        verdicts.push(format!("by {} {} is best ({}× less than {})", by.words(), c[w].name(), num::sig(ratio, 3), c[worst].name()));
+    }
+    let list = |v: &[f64]| v.iter().map(|x| num::sig(*x, 5)).collect::<Vec<_>>().join(", ");
+    let rows = r
+        .ranking
+        .iter()
+        .enumerate()
+        .map(|(k, &i)| {
+            let x = &c[i];
+            vec![Cell::int(k + 1), Cell::text(x.name()), Cell::text(list(&x.gains.stiffness)), Cell::text(list(&x.gains.damping)), Cell::sig(x.total_active_power, 4), Cell::sig(x.peak_force_n, 4), Cell::sig(x.integrated_mean_square_force, 4), Cell::flag(x.stable, "yes", "no")]
+        })
+        .collect();
+    let mut tidy = Vec::new();
+    for (k, &i) in r.ranking.iter().enumerate() {
+        let x = &c[i];
+        for (j, a) in x.actuators.iter().enumerate() {
+            let gain = |v: &[f64]| v.get(j).map_or(Datum::Missing, |g| Datum::Num(*g));
+            tidy.push(vec![Datum::Num((k + 1) as f64), Datum::Text(x.name()), Datum::Text(a.clone()), gain(&x.gains.stiffness), gain(&x.gains.damping), Datum::Num(x.total_active_power), Datum::Num(x.peak_force_n), Datum::Num(x.integrated_mean_square_force), Datum::Text(x.stable.to_string())]);
+        }
+    }
+    let series = c.iter().enumerate().map(|(ci, x)| Series { name: x.name(), colour: ci, points: freqs.iter().copied().zip(x.active_power_w.iter().copied()).collect(), style: Style::Line }).collect();
+    vec![
+        Block::Text(format!(
+            "Each candidate receives the same assigned poles ({}); gains by the pole-placement selection rule; effort over {} to {} rad/s. Ranked by {}: recommended location {}. The metrics need not agree: {}. (The thesis, section 7.7, concludes that the carrier, with the softer bearing, is the better place.)",
+            r.assign_poles.join(", "), num::short(freqs[0]), num::short(freqs[freqs.len() - 1]), r.rank_by, r.recommended, verdicts.join("; ")
+        )),
+        Block::Table(
+            Table::new(
+                "Candidate actuator locations, best first",
+                vec!["Rank".into(), "Actuators".into(), "Displacement gains (N/m)".into(), "Velocity gains (N·s/m)".into(), "Total active power (W·rad/s)".into(), "Peak force (N)".into(), "∫ mean-square force dω (N²·rad/s)".into(), "Stable".into()],
+                rows,
+            )
+            .with_tidy(Tidy {
+                columns: ["rank", "candidate", "actuator", "displacement_gain_n_per_m", "velocity_gain_n_s_per_m", "total_active_power_w_rad_s", "peak_force_n", "integrated_mean_square_force_n2_rad_s", "stable"].map(String::from).to_vec(),
+                rows: tidy,
+            }),
+        ),
+        Block::Figures { caption: "Total |active control power| of each candidate against frequency".into(), plots: vec![Plot::Xy(XyPlot::new("Active control power by actuator location", "Frequency (rad/s)", "Σ |P_active| (W)", series))] },
+    ]
 }

@@ -12,8 +12,8 @@ use crate::num;
 use crate::numerics::C64;
 use crate::plot::{Plot, Series, Style, XyPlot};
 use crate::spec::{CheckCtx, S};
-use serde::Deserialize;
-use serde_json::json;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 
 /// `bearing_stiffness` parameters.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
@@ -92,39 +92,81 @@ impl Analysis for Spec {
             (f, 20.0 * (C64::new(k - mass * w * w, k * eta).inv().norm()).max(1e-300).log10())
         }).collect();
         let meas: Vec<(f64, f64)> = m.f.iter().zip(&m.h).map(|(&f, h)| (f, 20.0 * h.norm().max(1e-300).log10())).collect();
-        let mut data = serde_json::Map::new();
-        data.insert("stiffness_n_per_m".into(), json!(k));
-        data.insert("mass_kg".into(), json!(mass));
-        data.insert("loss_factor".into(), json!(eta));
-        data.insert("natural_frequency_hz".into(), json!(fn_hz));
-        data.insert("mean_receptance_stiffness_n_per_m".into(), json!(thesis_k));
-        let blocks = vec![
-            Block::Text(format!(
-                "Dynamic stiffness D = 1/H fitted as k − m·ω² over the stiffness band {}–{} Hz{} ({} points{}).",
-                num::short(self.stiffness_band_hz.value[0]), num::short(self.stiffness_band_hz.value[1]),
-                self.mass_band_hz.as_ref().map(|b| format!(" and the mass band {}–{} Hz", num::short(b.value[0]), num::short(b.value[1]))).unwrap_or_default(),
-                pts.len(),
-                if m.complex { ", real part; loss factor from an SDOF fit around the resonance peak" } else { ", magnitudes" }
-            )),
-            Block::Table(Table {
-                caption: "Identified single-degree-of-freedom parameters".into(),
-                columns: vec!["Quantity".into(), "Value".into()],
-                rows: vec![
-                    vec!["Stiffness k (N/m)".into(), num::sig(k, 5)],
-                    vec!["Effective mass m (kg)".into(), num::sig(mass, 5)],
-                    vec!["Natural frequency √(k/m)/2π (Hz)".into(), num::fixed(fn_hz, 2)],
-                    vec!["Loss factor η (–)".into(), num::sig(eta, 4)],
-                    vec!["Thesis's estimate: 1 / mean |H| over the stiffness band (N/m)".into(), num::sig(thesis_k, 5)],
-                ],
-            }),
-            Block::Figures {
-                caption: "Measured receptance with the identified SDOF model (cf. figure 4-8)".into(),
-                plots: vec![Plot::Xy(XyPlot::new("Point receptance", "Frequency (Hz)", "Receptance (dB re 1 m/N)", vec![
-                    Series { name: "measured".into(), colour: 0, points: meas, style: Style::Line },
-                    Series { name: "SDOF model".into(), colour: 1, points: model, style: Style::Line },
-                ]))],
-            },
-        ];
-        Ok(Output { data, blocks })
+        let r = Results {
+            stiffness_n_per_m: k,
+            mass_kg: mass,
+            loss_factor: eta,
+            natural_frequency_hz: fn_hz,
+            mean_receptance_stiffness_n_per_m: thesis_k,
+            stiffness_band_hz: self.stiffness_band_hz.value,
+            mass_band_hz: self.mass_band_hz.as_ref().map(|b| b.value),
+            points_fitted: pts.len(),
+            complex: m.complex,
+            frequencies_hz: m.f.clone(),
+            measured_db: meas.iter().map(|p| p.1).collect(),
+            model_db: model.iter().map(|p| p.1).collect(),
+        };
+        Output::new(&r, present(&r))
     }
+}
+
+/// The identified single-degree-of-freedom bearing.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Results {
+    /// Stiffness k, N/m.
+    pub stiffness_n_per_m: f64,
+    /// Effective mass m, kg.
+    pub mass_kg: f64,
+    /// Loss factor η.
+    pub loss_factor: f64,
+    /// √(k/m)/2π, Hz (0 without a mass line).
+    pub natural_frequency_hz: f64,
+    /// The thesis's estimate: 1 / mean |H| over the stiffness band, N/m.
+    pub mean_receptance_stiffness_n_per_m: f64,
+    /// The stiffness band, Hz.
+    pub stiffness_band_hz: [f64; 2],
+    /// The mass band, Hz.
+    pub mass_band_hz: Option<[f64; 2]>,
+    /// FRF points in the fit.
+    pub points_fitted: usize,
+    /// Whether the FRF is complex (else magnitudes only).
+    pub complex: bool,
+    /// The measured frequencies, Hz.
+    pub frequencies_hz: Vec<f64>,
+    /// Measured magnitude, dB re 1 m/N.
+    pub measured_db: Vec<f64>,
+    /// The SDOF model's magnitude, dB re 1 m/N.
+    pub model_db: Vec<f64>,
+}
+
+/// The text, the parameters and the overlay.
+pub fn present(r: &Results) -> Vec<Block> {
+    let (k, mass, fn_hz, eta, thesis_k) = (r.stiffness_n_per_m, r.mass_kg, r.natural_frequency_hz, r.loss_factor, r.mean_receptance_stiffness_n_per_m);
+    let xy = |v: &[f64]| r.frequencies_hz.iter().copied().zip(v.iter().copied()).collect::<Vec<_>>();
+    vec![
+        Block::Text(format!(
+            "Dynamic stiffness D = 1/H fitted as k − m·ω² over the stiffness band {}–{} Hz{} ({} points{}).",
+            num::short(r.stiffness_band_hz[0]), num::short(r.stiffness_band_hz[1]),
+            r.mass_band_hz.map(|b| format!(" and the mass band {}–{} Hz", num::short(b[0]), num::short(b[1]))).unwrap_or_default(),
+            r.points_fitted,
+            if r.complex { ", real part; loss factor from an SDOF fit around the resonance peak" } else { ", magnitudes" }
+        )),
+        Block::Table(Table::quantities(
+            "Identified single-degree-of-freedom parameters",
+            vec![
+                ("Stiffness k (N/m)".into(), "stiffness_n_per_m", k, num::sig(k, 5)),
+                ("Effective mass m (kg)".into(), "mass_kg", mass, num::sig(mass, 5)),
+                ("Natural frequency √(k/m)/2π (Hz)".into(), "natural_frequency_hz", fn_hz, num::fixed(fn_hz, 2)),
+                ("Loss factor η (–)".into(), "loss_factor", eta, num::sig(eta, 4)),
+                ("Thesis's estimate: 1 / mean |H| over the stiffness band (N/m)".into(), "mean_receptance_stiffness_n_per_m", thesis_k, num::sig(thesis_k, 5)),
+            ],
+        )),
+        Block::Figures {
+            caption: "Measured receptance with the identified SDOF model (cf. figure 4-8)".into(),
+            plots: vec![Plot::Xy(XyPlot::new("Point receptance", "Frequency (Hz)", "Receptance (dB re 1 m/N)", vec![
+                Series { name: "measured".into(), colour: 0, points: xy(&r.measured_db), style: Style::Line },
+                Series { name: "SDOF model".into(), colour: 1, points: xy(&r.model_db), style: Style::Line },
+            ]))],
+        },
+    ]
 }

@@ -5,9 +5,9 @@
 //! (carrier orders, mesh harmonics) cross a branch.
 
 use super::modal::type_colour;
-use super::{Analysis, Block, Output, RunCtx, Table};
+use super::{Analysis, Block, Cell, Column, Datum, Output, RunCtx, Table, Tidy};
 use crate::error::Result;
-use crate::model::modes::{self, Mode};
+use crate::model::modes;
 use crate::model::{self, Frame};
 use crate::num;
 use crate::plot::{Plot, Series, Style, XyPlot};
@@ -15,8 +15,8 @@ use crate::progress::Progress;
 use crate::spec::budget::{self, Cost};
 use crate::spec::values::{check_grid, Grid};
 use crate::spec::{CheckCtx, S};
-use serde::Deserialize;
-use serde_json::json;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 
 /// `campbell` parameters.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
@@ -225,125 +225,248 @@ impl Analysis for Spec {
         }
         crossings.sort_by(|a, b| a.2.total_cmp(&b.2));
 
-        let mut data = serde_json::Map::new();
-        data.insert("frame".into(), json!("rotating"));
-        data.insert("coriolis".into(), json!(coriolis));
-        data.insert("speeds_rpm".into(), json!(grid));
-        data.insert(
-            "branches".into(),
-            json!((0..nb).map(|b| json!({"type": first[b].kind, "frequency_hz_at_start": num::json(first[b].frequency_hz), "frequencies_hz": freq(b).into_iter().map(num::json).collect::<Vec<_>>()})).collect::<Vec<_>>()),
-        );
-        data.insert(
-            "splits".into(),
-            json!(splits.iter().map(|(mem, f0, kind, at_top, d)| json!({"branches": mem, "type": kind, "frequency_hz_at_start": f0, "frequencies_hz_at_top": at_top, "split_hz": d})).collect::<Vec<_>>()),
-        );
-        data.insert(
-            "crossings".into(),
-            json!(crossings.iter().map(|(n, b, s, f)| json!({"excitation": n, "branch": b, "speed_rpm": s, "frequency_hz": f})).collect::<Vec<_>>()),
-        );
-
-        let mut blocks = vec![Block::Text(format!(
-            "Rotating frame{}, {} speeds from {} to {} rpm; {} branches tracked by mode-shape correlation (MAC) with steps of at most {} rpm.",
-            if coriolis { " with Coriolis and centripetal terms" } else { " with centripetal terms only" },
-            grid.len(),
-            num::short(grid[0]),
-            num::short(grid[top]),
-            nb,
-            num::short(step)
-        ))];
-        let top_rpm = grid[top];
-        let split_rows: Vec<Vec<String>> = splits
-            .iter()
-            .map(|(mem, f0, kind, at_top, d)| {
-                let mut f = at_top.clone();
-                f.sort_by(f64::total_cmp);
-                vec![
-                    num::fixed(*f0, 1),
-                    kind.name().into(),
-                    mem.len().to_string(),
-                    f.iter().map(|x| num::fixed(*x, 1)).collect::<Vec<_>>().join(" / "),
-                    num::fixed(*d, 2),
-                ]
-            })
-            .collect();
-        if !split_rows.is_empty() {
-            let all_trans = splits.iter().all(|s| s.2 == modes::ModeType::Translational);
-            blocks.push(Block::Text(format!(
-                "{} of repeated (or, with split_rel_tol, close) frequencies at {} rpm; at {} rpm they split as listed{}.",
-                num::count(splits.len(), "group", "groups"),
-                num::short(grid[0]),
-                num::short(top_rpm),
-                if all_trans { " — every one of them a translational pair, as the thesis states (3.4.3)" } else { "" }
-            )));
-            blocks.push(Block::Table(Table {
-                caption: format!("Splitting of repeated modes between {} and {} rpm", num::short(grid[0]), num::short(top_rpm)),
-                columns: vec![format!("Frequency at {} rpm (Hz)", num::short(grid[0])), "Type".into(), "Modes in group".into(), format!("Frequencies at {} rpm (Hz)", num::short(top_rpm)), "Split (Hz)".into()],
-                rows: split_rows,
-            }));
-        }
-        if let Some(t) = &self.table_speeds_rpm {
-            let idx: Vec<usize> = t.value.iter().filter_map(|s| grid.iter().position(|g| (g - s).abs() <= 1e-9 * s.abs().max(1.0))).collect();
-            let mut columns = vec!["Branch".to_string(), "Type".into(), format!("At {} rpm (Hz)", num::short(grid[0]))];
-            for &i in &idx {
-                columns.push(format!("At {} rpm (Hz)", num::short(grid[i])));
-                columns.push("Change (%)".into());
-            }
-            let mut order: Vec<usize> = (0..nb).collect();
-            order.sort_by(|&a, &b| first[a].frequency_hz.total_cmp(&first[b].frequency_hz));
-            let rows = order
+        let table = self.table_speeds_rpm.as_ref().map(|t| {
+            t.value
                 .iter()
-                .map(|&b| {
-                    let f0 = first[b].frequency_hz;
-                    let mut r = vec![(b + 1).to_string(), first[b].kind.name().into(), num::fixed(f0, 2)];
-                    for &i in &idx {
-                        let f = tracked[i][b].frequency_hz;
-                        r.push(num::fixed(f, 2));
-                        r.push(if f0 > 0.0 { num::fixed(100.0 * (f - f0) / f0, 3) } else { "—".into() });
-                    }
-                    r
-                })
-                .collect();
-            blocks.push(Block::Table(Table { caption: "Branches at selected speeds and their change from the first speed".into(), columns, rows }));
-            data.insert(
-                "table".into(),
-                json!(idx.iter().map(|&i| json!({"speed_rpm": grid[i], "frequencies_hz": (0..nb).map(|b| num::json(tracked[i][b].frequency_hz)).collect::<Vec<_>>()})).collect::<Vec<_>>()),
-            );
-        }
-        if !crossings.is_empty() {
-            blocks.push(Block::Table(Table {
-                caption: "Critical speeds: where an excitation line crosses a branch".into(),
-                columns: vec!["Excitation".into(), "Branch".into(), "Type".into(), "Speed (rpm)".into(), "Frequency (Hz)".into()],
-                rows: crossings.iter().map(|(n, b, s, f)| vec![n.clone(), (b + 1).to_string(), first[*b].kind.name().into(), num::fixed(*s, 1), num::fixed(*f, 2)]).collect(),
-            }));
-        }
-        let fmax = self.max_frequency_hz.as_ref().map(|f| f.value);
-        let mut plots = vec![Plot::Xy(self.map(&grid, &tracked, &lines, None, fmax))];
-        if let Some(z) = &self.zoom {
-            plots.push(Plot::Xy(self.map(&grid, &tracked, &lines, Some(z), fmax)));
-        }
-        blocks.push(Block::Figures { caption: "Campbell diagram: tracked branches coloured by mode type (blue rotational, red translational, green planet), excitation lines in brown".into(), plots });
-        Ok(Output { data, blocks })
+                .filter_map(|s| grid.iter().position(|g| (g - s).abs() <= 1e-9 * s.abs().max(1.0)))
+                .map(|i| SpeedRow { speed_rpm: grid[i], frequencies_hz: (0..nb).map(|b| num::json(tracked[i][b].frequency_hz)).collect() })
+                .collect()
+        });
+        let r = Results {
+            frame: Frame::Rotating,
+            coriolis,
+            speeds_rpm: grid.clone(),
+            branches: (0..nb).map(|b| Branch { kind: first[b].kind, frequency_hz_at_start: num::json(first[b].frequency_hz), frequencies_hz: freq(b).into_iter().map(num::json).collect() }).collect(),
+            splits: splits.into_iter().map(|(branches, f0, kind, at_top, d)| Split { branches, kind, frequency_hz_at_start: f0, frequencies_hz_at_top: at_top, split_hz: d }).collect(),
+            crossings: crossings.into_iter().map(|(excitation, branch, speed_rpm, frequency_hz)| Crossing { excitation, branch, speed_rpm, frequency_hz }).collect(),
+            table,
+            max_step_rpm: step,
+            excitations: lines.into_iter().map(|(name, carrier_order)| ExcitationLine { name, carrier_order }).collect(),
+            zoom: self.zoom.as_ref().map(|z| Window { speed_rpm: z.speed_rpm.value, frequency_hz: z.frequency_hz.value }),
+            max_frequency_hz: self.max_frequency_hz.as_ref().map(|f| f.value),
+        };
+        Output::new(&r, present(&r))
     }
 }
 
-impl Spec {
-    fn map(&self, grid: &[f64], tracked: &[Vec<Mode>], lines: &[(String, f64)], zoom: Option<&ZoomSpec>, fmax: Option<f64>) -> XyPlot {
-        let nb = tracked[0].len();
-        let mut series: Vec<Series> = (0..nb)
-            .map(|b| Series {
-                name: format!("branch {} ({})", b + 1, tracked[0][b].kind.name()),
-                colour: type_colour(tracked[0][b].kind),
-                points: grid.iter().zip(tracked).map(|(&s, ms)| (s, ms[b].frequency_hz)).collect(),
-                style: Style::Line,
+/// Tracked branches against carrier speed, how repeated modes split, and where excitation lines cross.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Results {
+    /// The frame (always the rotating frame).
+    pub frame: Frame,
+    /// Whether the Coriolis term is kept.
+    pub coriolis: bool,
+    /// The carrier speeds of the map, rpm.
+    pub speeds_rpm: Vec<f64>,
+    /// Every branch, tracked by mode shape.
+    pub branches: Vec<Branch>,
+    /// The repeated (or close) groups at the first speed and how they split at the last.
+    pub splits: Vec<Split>,
+    /// Critical speeds: where an excitation line crosses a branch, by speed.
+    pub crossings: Vec<Crossing>,
+    /// The branches at the `table_speeds_rpm`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub table: Option<Vec<SpeedRow>>,
+    /// The largest speed step of the tracking, rpm.
+    pub max_step_rpm: f64,
+    /// The excitation lines drawn.
+    pub excitations: Vec<ExcitationLine>,
+    /// The zoomed map's window.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub zoom: Option<Window>,
+    /// The highest frequency of the full map, Hz.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_frequency_hz: Option<f64>,
+}
+
+/// One tracked branch.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Branch {
+    /// Its Lin & Parker type at the first speed.
+    #[serde(rename = "type")]
+    pub kind: modes::ModeType,
+    /// Its frequency at the first speed, Hz.
+    pub frequency_hz_at_start: Option<f64>,
+    /// Its frequency at each speed, Hz.
+    pub frequencies_hz: Vec<Option<f64>>,
+}
+
+/// A repeated group and its splitting.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Split {
+    /// The branches of the group (0-based).
+    pub branches: Vec<usize>,
+    /// Their type.
+    #[serde(rename = "type")]
+    pub kind: modes::ModeType,
+    /// Their frequency at the first speed, Hz.
+    pub frequency_hz_at_start: f64,
+    /// Their frequencies at the last speed, Hz.
+    pub frequencies_hz_at_top: Vec<f64>,
+    /// Highest minus lowest at the last speed, Hz.
+    pub split_hz: f64,
+}
+
+/// An excitation line crossing a branch.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Crossing {
+    /// The line's name, e.g. `2× mesh (Z_ring = 100)`.
+    pub excitation: String,
+    /// The branch (0-based).
+    pub branch: usize,
+    /// The critical speed, rpm.
+    pub speed_rpm: f64,
+    /// The frequency there, Hz.
+    pub frequency_hz: f64,
+}
+
+/// Every branch at one listed speed.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct SpeedRow {
+    /// The speed, rpm.
+    pub speed_rpm: f64,
+    /// Each branch's frequency, Hz.
+    pub frequencies_hz: Vec<Option<f64>>,
+}
+
+/// An excitation line f = order × f_carrier.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct ExcitationLine {
+    /// Its name.
+    pub name: String,
+    /// Its order in carrier rotations.
+    pub carrier_order: f64,
+}
+
+/// A zoom window.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Window {
+    /// Speeds, rpm.
+    pub speed_rpm: [f64; 2],
+    /// Frequencies, Hz.
+    pub frequency_hz: [f64; 2],
+}
+
+/// The text, the tables of splits, listed speeds and crossings, and the maps.
+pub fn present(r: &Results) -> Vec<Block> {
+    let grid = &r.speeds_rpm;
+    let top = grid.len() - 1;
+    let nb = r.branches.len();
+    let at = |v: Option<f64>| v.unwrap_or(f64::NAN);
+    let mut blocks = vec![Block::Text(format!(
+        "Rotating frame{}, {} speeds from {} to {} rpm; {} branches tracked by mode-shape correlation (MAC) with steps of at most {} rpm.",
+        if r.coriolis { " with Coriolis and centripetal terms" } else { " with centripetal terms only" },
+        grid.len(),
+        num::short(grid[0]),
+        num::short(grid[top]),
+        nb,
+        num::short(r.max_step_rpm)
+    ))];
+    let top_rpm = grid[top];
+    if !r.splits.is_empty() {
+        let all_trans = r.splits.iter().all(|s| s.kind == modes::ModeType::Translational);
+        blocks.push(Block::Text(format!(
+            "{} of repeated (or, with split_rel_tol, close) frequencies at {} rpm; at {} rpm they split as listed{}.",
+            num::count(r.splits.len(), "group", "groups"),
+            num::short(grid[0]),
+            num::short(top_rpm),
+            if all_trans { " — every one of them a translational pair, as the thesis states (3.4.3)" } else { "" }
+        )));
+        let rows = r
+            .splits
+            .iter()
+            .map(|sp| {
+                let mut f = sp.frequencies_hz_at_top.clone();
+                f.sort_by(f64::total_cmp);
+                vec![Cell::fixed(sp.frequency_hz_at_start, 1), Cell::text(sp.kind.name()), Cell::int(sp.branches.len()), Cell::text(f.iter().map(|x| num::fixed(*x, 1)).collect::<Vec<_>>().join(" / ")), Cell::fixed(sp.split_hz, 2)]
             })
             .collect();
-        for (name, order) in lines {
-            series.push(Series { name: name.clone(), colour: 5, points: vec![(grid[0], order * grid[0] / 60.0), (grid[grid.len() - 1], order * grid[grid.len() - 1] / 60.0)], style: Style::Line });
-        }
-        let mut p = XyPlot::new(if zoom.is_some() { "Campbell diagram (zoom)" } else { "Campbell diagram" }, "Carrier speed (rpm)", "Frequency (Hz)", series);
-        p.x_range = Some(zoom.map(|z| (z.speed_rpm.value[0], z.speed_rpm.value[1])).unwrap_or((grid[0], grid[grid.len() - 1])));
-        let top = tracked.iter().flatten().fold(0.0f64, |a, m| a.max(m.frequency_hz));
-        p.y_range = Some(zoom.map(|z| (z.frequency_hz.value[0], z.frequency_hz.value[1])).unwrap_or((0.0, fmax.unwrap_or(top * 1.05).max(1e-9))));
-        p
+        let tidy = Tidy {
+            columns: ["group", "frequency_hz_at_start", "type", "branch", "frequency_hz_at_top", "split_hz"].map(String::from).to_vec(),
+            rows: r
+                .splits
+                .iter()
+                .enumerate()
+                .flat_map(|(g, sp)| {
+                    sp.branches.iter().zip(&sp.frequencies_hz_at_top).map(move |(b, f)| {
+                        vec![Datum::Num((g + 1) as f64), Datum::Num(sp.frequency_hz_at_start), Datum::Text(sp.kind.name().into()), Datum::Num((b + 1) as f64), Datum::Num(*f), Datum::Num(sp.split_hz)]
+                    })
+                })
+                .collect(),
+        };
+        blocks.push(Block::Table(
+            Table::new(
+                format!("Splitting of repeated modes between {} and {} rpm", num::short(grid[0]), num::short(top_rpm)),
+                vec![Column::new(format!("Frequency at {} rpm (Hz)", num::short(grid[0]))), "Type".into(), "Modes in group".into(), Column::new(format!("Frequencies at {} rpm (Hz)", num::short(top_rpm))), "Split (Hz)".into()],
+                rows,
+            )
+            .with_tidy(tidy),
+        ));
     }
+    if let Some(table) = &r.table {
+        let mut columns = vec![Column::new("Branch"), Column::new("Type"), Column::keyed(format!("At {} rpm (Hz)", num::short(grid[0])), "frequency_hz_at_start")];
+        let mut order: Vec<usize> = (0..nb).collect();
+        order.sort_by(|&a, &b| at(r.branches[a].frequency_hz_at_start).total_cmp(&at(r.branches[b].frequency_hz_at_start)));
+        for row in table {
+            columns.push(Column::new(format!("At {} rpm (Hz)", num::short(row.speed_rpm))));
+            columns.push(Column::new(format!("Change at {} rpm (%)", num::short(row.speed_rpm))));
+        }
+        let rows = order
+            .iter()
+            .map(|&b| {
+                let f0 = at(r.branches[b].frequency_hz_at_start);
+                let mut cells = vec![Cell::int(b + 1), Cell::text(r.branches[b].kind.name()), Cell::fixed(f0, 2)];
+                for row in table {
+                    let f = at(row.frequencies_hz[b]);
+                    cells.push(Cell::fixed(f, 2));
+                    cells.push(if f0 > 0.0 { Cell::fixed(100.0 * (f - f0) / f0, 3) } else { Cell::missing("—") });
+                }
+                cells
+            })
+            .collect();
+        let mut table = Table::new("Branches at selected speeds and their change from the first speed", columns, rows);
+        // The page says "Change (%)" under each speed's column; the data names the speed.
+        for c in table.columns.iter_mut().filter(|c| c.label.starts_with("Change at")) {
+            c.label = "Change (%)".into();
+        }
+        blocks.push(Block::Table(table));
+    }
+    if !r.crossings.is_empty() {
+        blocks.push(Block::Table(Table::new(
+            "Critical speeds: where an excitation line crosses a branch",
+            vec!["Excitation".into(), "Branch".into(), "Type".into(), "Speed (rpm)".into(), "Frequency (Hz)".into()],
+            r.crossings.iter().map(|c| vec![Cell::text(c.excitation.clone()), Cell::int(c.branch + 1), Cell::text(r.branches[c.branch].kind.name()), Cell::fixed(c.speed_rpm, 1), Cell::fixed(c.frequency_hz, 2)]).collect(),
+        )));
+    }
+    let mut plots = vec![Plot::Xy(map(r, None))];
+    if let Some(z) = &r.zoom {
+        plots.push(Plot::Xy(map(r, Some(z))));
+    }
+    blocks.push(Block::Figures { caption: "Campbell diagram: tracked branches coloured by mode type (blue rotational, red translational, green planet), excitation lines in brown".into(), plots });
+    blocks
+}
+
+fn map(r: &Results, zoom: Option<&Window>) -> XyPlot {
+    let grid = &r.speeds_rpm;
+    let at = |v: &Option<f64>| v.unwrap_or(f64::NAN);
+    let mut series: Vec<Series> = r
+        .branches
+        .iter()
+        .enumerate()
+        .map(|(b, br)| Series {
+            name: format!("branch {} ({})", b + 1, br.kind.name()),
+            colour: type_colour(br.kind),
+            points: grid.iter().zip(&br.frequencies_hz).map(|(&s, f)| (s, at(f))).collect(),
+            style: Style::Line,
+        })
+        .collect();
+    for l in &r.excitations {
+        let order = l.carrier_order;
+        series.push(Series { name: l.name.clone(), colour: 5, points: vec![(grid[0], order * grid[0] / 60.0), (grid[grid.len() - 1], order * grid[grid.len() - 1] / 60.0)], style: Style::Line });
+    }
+    let mut p = XyPlot::new(if zoom.is_some() { "Campbell diagram (zoom)" } else { "Campbell diagram" }, "Carrier speed (rpm)", "Frequency (Hz)", series);
+    p.x_range = Some(zoom.map(|z| (z.speed_rpm[0], z.speed_rpm[1])).unwrap_or((grid[0], grid[grid.len() - 1])));
+    let top = r.branches.iter().flat_map(|b| b.frequencies_hz.iter()).fold(0.0f64, |a, f| a.max(f.unwrap_or(0.0)));
+    p.y_range = Some(zoom.map(|z| (z.frequency_hz[0], z.frequency_hz[1])).unwrap_or((0.0, r.max_frequency_hz.unwrap_or(top * 1.05).max(1e-9))));
+    p
 }

@@ -2,7 +2,7 @@
 //! carrier speeds in the rotating frame (thesis 4.7.1, figure 4-14). Modes are tracked across speed, so
 //! "mode m" is the same physical mode in every column.
 
-use super::{Analysis, Block, Output, RunCtx, Table};
+use super::{Analysis, Block, Cell, Column, Datum, Output, RunCtx, Table, Tidy};
 use crate::error::Result;
 use crate::model::{self, modes, Frame};
 use crate::num;
@@ -10,8 +10,8 @@ use crate::plot::{Plot, Series, Style, XyPlot};
 use crate::spec::budget::{self, Cost};
 use crate::spec::values::{check_grid, Grid};
 use crate::spec::{CheckCtx, S};
-use serde::Deserialize;
-use serde_json::json;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 
 /// `damping_vs_speed` parameters.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
@@ -38,6 +38,42 @@ impl Analysis for Spec {
     }
 
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
+        let r = self.compute(ctx)?;
+        Output::new(&r, present(&r))
+    }
+}
+
+/// The damping ratio of every mode at every speed.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Results {
+    /// The frame of the poles (always the rotating frame).
+    pub frame: Frame,
+    /// The carrier speeds, rpm.
+    pub speeds_rpm: Vec<f64>,
+    /// The modes, in order of frequency at the first speed, each tracked across speed.
+    pub modes: Vec<TrackedMode>,
+}
+
+/// One mode tracked across speed.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct TrackedMode {
+    /// Its natural frequency at the first speed, Hz.
+    pub frequency_hz_at_0: Option<f64>,
+    /// Its Lin & Parker type at the first speed.
+    #[serde(rename = "type")]
+    pub kind: modes::ModeType,
+    /// Its natural frequency at each speed, Hz.
+    pub frequencies_hz: Vec<Option<f64>>,
+    /// Its damping ratio ζ = −Re(s)/|s| at each speed.
+    pub damping_ratio: Vec<Option<f64>>,
+    /// How its pole behaves at each speed.
+    pub stability: Vec<modes::Stability>,
+    /// Whether its pole pair is real at each speed (no oscillation, so no damping ratio to show).
+    pub real_pole: Vec<bool>,
+}
+
+impl Spec {
+    fn compute(&self, ctx: &RunCtx) -> Result<Results> {
         let m = model::build(ctx.gear()?);
         let speeds = self.speeds_rpm.value.values();
         let coriolis = self.coriolis.unwrap_or(true);
@@ -46,53 +82,72 @@ impl Analysis for Spec {
         let first = &tracked[0];
         let mut order: Vec<usize> = (0..first.len()).collect();
         order.sort_by(|&a, &b| first[a].frequency_hz.total_cmp(&first[b].frequency_hz).then(first[b].damping_ratio.total_cmp(&first[a].damping_ratio)));
-        let zeta = |s: usize, b: usize| tracked[s][b].damping_ratio;
-        let mut data = serde_json::Map::new();
-        data.insert("frame".into(), json!("rotating"));
-        data.insert("speeds_rpm".into(), json!(speeds));
-        data.insert(
-            "modes".into(),
-            json!(order
-                .iter()
-                .map(|&b| json!({
-                    "frequency_hz_at_0": num::json(first[b].frequency_hz),
-                    "type": first[b].kind,
-                    "frequencies_hz": (0..speeds.len()).map(|s| num::json(tracked[s][b].frequency_hz)).collect::<Vec<_>>(),
-                    "damping_ratio": (0..speeds.len()).map(|s| num::json(zeta(s, b))).collect::<Vec<_>>(),
-                    "stability": (0..speeds.len()).map(|s| stab[s][b]).collect::<Vec<_>>(),
-                }))
-                .collect::<Vec<_>>()),
-        );
-        let mut columns = vec!["Mode".to_string(), format!("Frequency at {} rpm (Hz)", num::short(speeds[0])), "Type".into()];
-        columns.extend(speeds.iter().map(|s| format!("ζ at {} rpm (–)", num::short(*s))));
-        let rows = order
+        let modes = order
+            .iter()
+            .map(|&b| TrackedMode {
+                frequency_hz_at_0: num::json(first[b].frequency_hz),
+                kind: first[b].kind,
+                frequencies_hz: tracked.iter().map(|ms| num::json(ms[b].frequency_hz)).collect(),
+                damping_ratio: tracked.iter().map(|ms| num::json(ms[b].damping_ratio)).collect(),
+                stability: stab.iter().map(|st| st[b]).collect(),
+                real_pole: tracked.iter().map(|ms| ms[b].real_pair).collect(),
+            })
+            .collect();
+        Ok(Results { frame: Frame::Rotating, speeds_rpm: speeds, modes })
+    }
+}
+
+/// The text, the mode × speed table (in long form as data) and the figure.
+pub fn present(r: &Results) -> Vec<Block> {
+    let speeds = &r.speeds_rpm;
+    let at = |v: Option<f64>| v.unwrap_or(f64::NAN);
+    let mut columns = vec![Column::keyed("Mode", "mode"), Column::keyed(format!("Frequency at {} rpm (Hz)", num::short(speeds[0])), "frequency_hz_at_first_speed"), Column::keyed("Type", "type")];
+    columns.extend(speeds.iter().map(|s| Column::new(format!("ζ at {} rpm (–)", num::short(*s)))));
+    let shown = |md: &TrackedMode, s: usize| match md.stability[s] {
+        st @ (modes::Stability::RigidBody | modes::Stability::Divergence) if md.real_pole[s] => Cell::missing(st.word()),
+        _ => Cell::fixed(at(md.damping_ratio[s]), 5),
+    };
+    let rows = r
+        .modes
+        .iter()
+        .enumerate()
+        .map(|(i, md)| {
+            let mut row = vec![Cell::int(i + 1), Cell::fixed(at(md.frequency_hz_at_0), 2), Cell::text(md.kind.name())];
+            row.extend((0..speeds.len()).map(|s| shown(md, s)));
+            row
+        })
+        .collect();
+    let tidy = Tidy {
+        columns: ["mode", "type", "speed_rpm", "frequency_hz", "damping_ratio", "stability"].map(String::from).to_vec(),
+        rows: r
+            .modes
             .iter()
             .enumerate()
-            .map(|(i, &b)| {
-                let mut r = vec![(i + 1).to_string(), num::fixed(first[b].frequency_hz, 2), first[b].kind.name().into()];
-                for (s, ms) in tracked.iter().enumerate() {
-                    let md = &ms[b];
-                    r.push(match stab[s][b] {
-                        st @ (modes::Stability::RigidBody | modes::Stability::Divergence) if md.real_pair => st.word().into(),
-                        _ => num::fixed(md.damping_ratio, 5),
-                    });
-                }
-                r
+            .flat_map(|(i, md)| {
+                speeds.iter().enumerate().map(move |(s, &rpm)| {
+                    vec![
+                        Datum::Num((i + 1) as f64),
+                        Datum::Text(md.kind.name().into()),
+                        Datum::Num(rpm),
+                        Datum::Num(at(md.frequencies_hz[s])),
+                        shown(md, s).data.into_iter().next().unwrap_or(Datum::Missing),
+                        Datum::Text(md.stability[s].word().into()),
+                    ]
+                })
             })
-            .collect();
-        let series = (0..speeds.len())
-            .map(|s| Series {
-                name: format!("{} rpm", num::short(speeds[s])),
-                colour: s,
-                points: order.iter().enumerate().filter(|(_, &b)| !tracked[s][b].real_pair).map(|(i, &b)| ((i + 1) as f64, zeta(s, b))).collect(),
-                style: Style::LinePoints,
-            })
-            .collect();
-        let blocks = vec![
-            Block::Text("Modal damping ratios ζ = −Re(s)/|s| (eq. 4.24) from the rotating-frame state-space poles; modes are numbered by frequency at the first speed and tracked across speed by their shapes. A real pole pair has no damping ratio to show where it is a rigid-body pole (|s| below 1e-6 of the largest pole) or a divergence (a positive real pole, see the pole map); the same classification is used by every analysis of the report.".into()),
-            Block::Table(Table { caption: "Modal damping ratio of every mode against carrier speed".into(), columns, rows }),
-            Block::Figures { caption: "Modal damping ratio against mode number, one line per carrier speed (cf. thesis figure 4-14)".into(), plots: vec![Plot::Xy(XyPlot::new("Modal damping ratio against carrier speed", "Mode number", "Damping ratio ζ (–)", series))] },
-        ];
-        Ok(Output { data, blocks })
-    }
+            .collect(),
+    };
+    let series = (0..speeds.len())
+        .map(|s| Series {
+            name: format!("{} rpm", num::short(speeds[s])),
+            colour: s,
+            points: r.modes.iter().enumerate().filter(|(_, md)| !md.real_pole[s]).map(|(i, md)| ((i + 1) as f64, at(md.damping_ratio[s]))).collect(),
+            style: Style::LinePoints,
+        })
+        .collect();
+    vec![
+        Block::Text("Modal damping ratios ζ = −Re(s)/|s| (eq. 4.24) from the rotating-frame state-space poles; modes are numbered by frequency at the first speed and tracked across speed by their shapes. A real pole pair has no damping ratio to show where it is a rigid-body pole (|s| below 1e-6 of the largest pole) or a divergence (a positive real pole, see the pole map); the same classification is used by every analysis of the report.".into()),
+        Block::Table(Table::new("Modal damping ratio of every mode against carrier speed", columns, rows).with_tidy(tidy)),
+        Block::Figures { caption: "Modal damping ratio against mode number, one line per carrier speed (cf. thesis figure 4-14)".into(), plots: vec![Plot::Xy(XyPlot::new("Modal damping ratio against carrier speed", "Mode number", "Damping ratio ζ (–)", series))] },
+    ]
 }

@@ -5,7 +5,7 @@
 //! parameters: Nelder–Mead (argmin) in the scaled coordinates from the best grid point, because ε is cheap,
 //! non-smooth where the pairing switches, and gradient-free simplex steps cope with that.
 
-use super::{Analysis, Block, Output, RunCtx, Table};
+use super::{Analysis, Block, Cell, Column, Output, RunCtx, Table};
 use crate::error::{Error, Result};
 use crate::model::{self, modes, Frame, GearParams};
 use crate::num;
@@ -15,8 +15,8 @@ use crate::spec::{CheckCtx, S};
 use argmin::core::{CostFunction, Executor};
 use argmin::solver::brent::BrentOpt;
 use argmin::solver::neldermead::NelderMead;
-use serde::Deserialize;
-use serde_json::json;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 
 /// One fitted parameter.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
@@ -328,89 +328,224 @@ impl Analysis for Spec {
                 (probe(0.1) - eps).abs().max((probe(-0.1) - eps).abs()) < 1e-9 * eps.max(1e-12)
             })
             .collect();
-        let mut data = serde_json::Map::new();
-        data.insert(
-            "parameters".into(),
-            json!(self.parameters.iter().zip(&values).zip(&at_bound).map(|((p, v), b)| json!({"path": p.path.value, "tie": p.tie.iter().map(|t| t.value.clone()).collect::<Vec<_>>(), "value": v, "lower": p.bounds.value[0], "upper": p.bounds.value[1], "at_bound": b})).collect::<Vec<_>>()),
-        );
-        data.insert("objective".into(), json!(eps));
-        data.insert("residuals".into(), json!(pairs.iter().map(|(m, p, i)| json!({"measured_hz": m, "predicted_hz": p, "mode": i})).collect::<Vec<_>>()));
-        let mut blocks = vec![Block::Text(format!(
-            "Minimising ε = Σ(ω_exp − ω_pred)²/ω_pred² (eq. 4.19) over {} measured frequencies{}, pairing {}. {}",
-            self.measured_hz.value.len(),
-            if base.remove_ring { " with the ring removed from the model (thesis 4.5)" } else { "" },
-            match &self.pairing {
-                Some(PairingSpec::Modes { .. }) => "by the given mode numbers",
-                _ => "each measured frequency with the nearest predicted one",
-            },
-            if np == 1 { format!("A {gp}-point grid over the bounds, then Brent's method.") } else { format!("Per-axis {gp}-point grids, then Nelder–Mead.") }
-        ))];
-        let mut rows: Vec<Vec<String>> = self.parameters.iter().zip(&values).zip(&at_bound).map(|((p, v), b)| {
-            let mut name = p.path.value.clone();
-            if !p.tie.is_empty() {
-                name.push_str(&format!(" (= {})", p.tie.iter().map(|t| t.value.as_str()).collect::<Vec<_>>().join(", ")));
-            }
-            vec![name, num::sig(*v, 4), format!("[{}, {}]", num::sig(p.bounds.value[0], 3), num::sig(p.bounds.value[1], 3)), if *b { "AT A BOUND: widen the bounds".into() } else { "inside".into() }]
-        }).collect();
+        let parameters = self
+            .parameters
+            .iter()
+            .zip(&values)
+            .zip(at_bound.iter().zip(&flat))
+            .map(|((p, v), (b, fl))| FittedParameter { path: p.path.value.clone(), tie: p.tie.iter().map(|t| t.value.clone()).collect(), value: *v, lower: p.bounds.value[0], upper: p.bounds.value[1], at_bound: *b, flat: *fl })
+            .collect();
         // The decade grid the thesis effectively used (10⁶, 10⁷, …), for one log-scaled parameter.
+        let mut decade_grid = None;
         if np == 1 && self.parameters[0].scale.unwrap_or(Scale::Log) == Scale::Log {
             let [lo, hi] = self.parameters[0].bounds.value;
             let decades: Vec<f64> = (lo.log10().ceil() as i32..=hi.log10().floor() as i32).map(|e| 10f64.powi(e)).collect();
-            if let Some((d, e)) = decades.iter().map(|&d| (d, pr.eval(&[d]).map(|r| r.0).unwrap_or(f64::INFINITY))).min_by(|a, b| a.1.total_cmp(&b.1)) {
-                data.insert("decade_grid".into(), json!({"value": d, "objective": e}));
-                rows.push(vec![format!("{} on a decade grid", self.parameters[0].path.value), num::sig(d, 4), "ε = ".to_string() + &num::sig(e, 4), "what a grid of powers of ten returns".into()]);
-            }
+            decade_grid = decades.iter().map(|&d| (d, pr.eval(&[d]).map(|r| r.0).unwrap_or(f64::INFINITY))).min_by(|a, b| a.1.total_cmp(&b.1)).map(|(value, objective)| DecadeGrid { value, objective: num::json(objective) });
         }
-        blocks.push(Block::Table(Table { caption: format!("Fitted parameters (ε = {})", num::sig(eps, 4)), columns: vec!["Parameter".into(), "Value".into(), "Bounds".into(), "Note".into()], rows }));
-        if flat.iter().any(|f| *f) {
-            blocks.push(Block::Text("Warning: the objective is flat around the minimum for some parameter: the measured frequencies do not determine it.".into()));
-        }
-        blocks.push(Block::Table(Table {
-            caption: "Measured against predicted frequencies at the fit".into(),
-            columns: vec!["Measured (Hz)".into(), "Predicted (Hz)".into(), "Mode".into(), "Difference (%)".into(), "Contribution to ε".into()],
-            rows: pairs.iter().map(|(m, p, i)| vec![num::fixed(*m, 2), num::fixed(*p, 2), i.to_string(), num::fixed(100.0 * (m - p) / p, 2), num::sig((m - p).powi(2) / (p * p), 3)]).collect(),
-        }));
         // Every model frequency across the measured range at the fit, so missing modes are visible.
         let all = frequencies(&pr.gear(&values)?)?;
         let top = self.measured_hz.value.iter().fold(0.0f64, |a, b| a.max(*b));
         let listed: Vec<f64> = all.iter().copied().filter(|f| *f > 0.0 && *f <= 1.5 * top).collect();
-        data.insert("model_frequencies_hz".into(), json!(listed));
-        blocks.push(Block::Text(format!("Model frequencies up to 1.5× the highest measured one at the fit: {} Hz.", listed.iter().map(|f| num::fixed(*f, 1)).collect::<Vec<_>>().join(", "))));
+        let mut evaluated = None;
         if let Some(at) = &self.evaluate_at {
-            let mut ev_json = Vec::new();
+            let mut ev = Vec::new();
             for &v in &at.value {
                 let mut vals = values.clone();
                 vals[0] = v;
                 let (e, pp) = pr.eval(&vals)?;
-                blocks.push(Block::Table(Table {
-                    caption: format!("Paired predictions at {} = {} (ε = {})", self.parameters[0].path.value, num::sig(v, 4), num::sig(e, 4)),
-                    columns: vec!["Measured (Hz)".into(), "Predicted (Hz)".into(), "Mode".into()],
-                    rows: pp.iter().map(|(m, p, i)| vec![num::fixed(*m, 2), num::fixed(*p, 1), i.to_string()]).collect(),
-                }));
-                ev_json.push(json!({"value": v, "objective": e, "predicted_hz": pp.iter().map(|q| q.1).collect::<Vec<_>>()}));
+                ev.push(Evaluated { value: v, objective: e, predicted_hz: pp.iter().map(|q| q.1).collect(), measured_hz: pp.iter().map(|q| q.0).collect(), modes: pp.iter().map(|q| q.2).collect() });
             }
-            data.insert("evaluated".into(), json!(ev_json));
+            evaluated = Some(ev);
         }
+        let mut curve_out = None;
         if let Some(costs) = curve {
             let xs: Vec<f64> = grid.iter().map(|&u| pr.to_value(0, u)).collect();
-            let mut series = vec![Series { name: format!("all {} frequencies", self.measured_hz.value.len()), colour: 1, points: xs.iter().copied().zip(costs.iter().copied()).collect(), style: Style::Line }];
-            let mut curves_json = vec![json!({"subset": (1..=self.measured_hz.value.len()).collect::<Vec<_>>(), "objective": costs})];
-            for (ci, sub) in self.curves.iter().flat_map(|c| c.value.iter()).enumerate() {
+            let mut subsets = vec![Subset { subset: (1..=self.measured_hz.value.len()).collect(), objective: costs.iter().map(|c| num::json(*c)).collect() }];
+            for sub in self.curves.iter().flat_map(|c| c.value.iter()) {
                 let p = Problem { spec: self, base: &base, subset: Some(sub.clone()) };
-                let c: Vec<f64> = grid.iter().map(|&u| p.cost(&vec![u]).unwrap_or(f64::INFINITY)).collect();
-                series.push(Series { name: format!("frequencies {}", sub.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(", ")), colour: 2 + ci, points: xs.iter().copied().zip(c.iter().copied()).collect(), style: Style::Line });
-                curves_json.push(json!({"subset": sub, "objective": c}));
+                subsets.push(Subset { subset: sub.clone(), objective: grid.iter().map(|&u| num::json(p.cost(&vec![u]).unwrap_or(f64::INFINITY))).collect() });
             }
-            let log_x: Vec<Series> = series.into_iter().map(|mut s| {
-                s.points = s.points.into_iter().map(|(x, y)| (x.log10(), y)).collect();
-                s
-            }).collect();
-            data.insert("curve".into(), json!({"values": xs, "objective": curves_json[0]["objective"], "subsets": curves_json}));
-            blocks.push(Block::Figures {
-                caption: "The objective ε against the parameter (cf. figure 4-13), one line per set of measured frequencies".into(),
-                plots: vec![Plot::Xy(XyPlot::new("Fit objective", format!("log10({})", self.parameters[0].path.value), "ε (–)", log_x))],
-            });
+            curve_out = Some(Curve { values: xs, objective: subsets[0].objective.clone(), subsets });
         }
-        Ok(Output { data, blocks })
+        let r = Results {
+            parameters,
+            objective: eps,
+            residuals: pairs.iter().map(|(m, p, i)| Residual { measured_hz: *m, predicted_hz: *p, mode: *i }).collect(),
+            decade_grid,
+            model_frequencies_hz: listed,
+            evaluated,
+            curve: curve_out,
+            ring_removed: base.remove_ring,
+            paired_by_modes: matches!(&self.pairing, Some(PairingSpec::Modes { .. })),
+            grid_points: gp,
+        };
+        Output::new(&r, present(&r))
     }
 }
+
+/// The fitted parameters, the residuals and the objective's curves.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Results {
+    /// The parameters at the minimum.
+    pub parameters: Vec<FittedParameter>,
+    /// ε = Σ(ω_exp − ω_pred)²/ω_pred² at the minimum.
+    pub objective: f64,
+    /// Measured against predicted frequencies at the minimum.
+    pub residuals: Vec<Residual>,
+    /// The best power of ten (one log-scaled parameter).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub decade_grid: Option<DecadeGrid>,
+    /// Model frequencies up to 1.5× the highest measured one at the fit, Hz.
+    pub model_frequencies_hz: Vec<f64>,
+    /// The pairings at the `evaluate_at` values.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub evaluated: Option<Vec<Evaluated>>,
+    /// ε over the grid (one parameter).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub curve: Option<Curve>,
+    /// Whether the ring is removed from the model (thesis 4.5).
+    pub ring_removed: bool,
+    /// Whether measured frequencies are paired by mode number (else with the nearest prediction).
+    pub paired_by_modes: bool,
+    /// Grid points per parameter.
+    pub grid_points: usize,
+}
+
+/// A fitted parameter.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct FittedParameter {
+    /// Its spec path.
+    pub path: String,
+    /// Paths tied to it.
+    pub tie: Vec<String>,
+    /// The value at the minimum.
+    pub value: f64,
+    /// Lower bound.
+    pub lower: f64,
+    /// Upper bound.
+    pub upper: f64,
+    /// Whether the minimum is at a bound.
+    pub at_bound: bool,
+    /// Whether ε is flat around the minimum (the frequencies do not determine it).
+    pub flat: bool,
+}
+
+/// A measured frequency and its predicted partner.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Residual {
+    /// Measured, Hz.
+    pub measured_hz: f64,
+    /// Predicted, Hz.
+    pub predicted_hz: f64,
+    /// The predicted mode's number.
+    pub mode: usize,
+}
+
+/// The best power of ten.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct DecadeGrid {
+    /// The value.
+    pub value: f64,
+    /// ε there.
+    pub objective: Option<f64>,
+}
+
+/// The pairing at one parameter value.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Evaluated {
+    /// The first parameter's value.
+    pub value: f64,
+    /// ε there.
+    pub objective: f64,
+    /// Predicted partners, Hz.
+    pub predicted_hz: Vec<f64>,
+    /// The measured frequencies, Hz.
+    pub measured_hz: Vec<f64>,
+    /// The predicted modes' numbers.
+    pub modes: Vec<usize>,
+}
+
+/// ε over the grid.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Curve {
+    /// Parameter values.
+    pub values: Vec<f64>,
+    /// ε with every measured frequency (null where the model cannot be solved).
+    pub objective: Vec<Option<f64>>,
+    /// ε with each subset of measured frequencies.
+    pub subsets: Vec<Subset>,
+}
+
+/// ε with a subset of the measured frequencies.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Subset {
+    /// Measured frequencies used (1-based).
+    pub subset: Vec<usize>,
+    /// ε at each grid value.
+    pub objective: Vec<Option<f64>>,
+}
+
+/// The text, the tables and the objective figure.
+pub fn present(r: &Results) -> Vec<Block> {
+    let np = r.parameters.len();
+    let gp = r.grid_points;
+    let mut blocks = vec![Block::Text(format!(
+        "Minimising ε = Σ(ω_exp − ω_pred)²/ω_pred² (eq. 4.19) over {} measured frequencies{}, pairing {}. {}",
+        r.residuals.len(),
+        if r.ring_removed { " with the ring removed from the model (thesis 4.5)" } else { "" },
+        if r.paired_by_modes { "by the given mode numbers" } else { "each measured frequency with the nearest predicted one" },
+        if np == 1 { format!("A {gp}-point grid over the bounds, then Brent's method.") } else { format!("Per-axis {gp}-point grids, then Nelder–Mead.") }
+    ))];
+    let mut rows: Vec<Vec<Cell>> = r
+        .parameters
+        .iter()
+        .map(|p| {
+            let mut name = p.path.clone();
+            if !p.tie.is_empty() {
+                name.push_str(&format!(" (= {})", p.tie.join(", ")));
+            }
+            vec![Cell::text(name), Cell::sig(p.value, 4), Cell::values(&[p.lower, p.upper], format!("[{}, {}]", num::sig(p.lower, 3), num::sig(p.upper, 3))), Cell::text(if p.at_bound { "AT A BOUND: widen the bounds" } else { "inside" })]
+        })
+        .collect();
+    if let (Some(d), Some(p)) = (&r.decade_grid, r.parameters.first()) {
+        let e = d.objective.unwrap_or(f64::NAN);
+        rows.push(vec![Cell::text(format!("{} on a decade grid", p.path)), Cell::sig(d.value, 4), Cell { text: format!("ε = {}", num::sig(e, 4)), data: vec![super::Datum::Missing, super::Datum::Missing] }, Cell::text("what a grid of powers of ten returns")]);
+    }
+    blocks.push(Block::Table(Table::new(format!("Fitted parameters (ε = {})", num::sig(r.objective, 4)), vec!["Parameter".into(), "Value".into(), Column::split("Bounds", &["lower", "upper"]), "Note".into()], rows)));
+    if r.parameters.iter().any(|p| p.flat) {
+        blocks.push(Block::Text("Warning: the objective is flat around the minimum for some parameter: the measured frequencies do not determine it.".into()));
+    }
+    blocks.push(Block::Table(Table::new(
+        "Measured against predicted frequencies at the fit",
+        vec!["Measured (Hz)".into(), "Predicted (Hz)".into(), "Mode".into(), "Difference (%)".into(), Column::keyed("Contribution to ε", "contribution_to_objective")],
+        r.residuals.iter().map(|x| vec![Cell::fixed(x.measured_hz, 2), Cell::fixed(x.predicted_hz, 2), Cell::int(x.mode), Cell::fixed(100.0 * (x.measured_hz - x.predicted_hz) / x.predicted_hz, 2), Cell::sig((x.measured_hz - x.predicted_hz).powi(2) / (x.predicted_hz * x.predicted_hz), 3)]).collect(),
+    )));
+    blocks.push(Block::Text(format!("Model frequencies up to 1.5× the highest measured one at the fit: {} Hz.", r.model_frequencies_hz.iter().map(|f| num::fixed(*f, 1)).collect::<Vec<_>>().join(", "))));
+    let path = r.parameters.first().map(|p| p.path.as_str()).unwrap_or_default();
+    for ev in r.evaluated.iter().flatten() {
+        blocks.push(Block::Table(Table::new(
+            format!("Paired predictions at {path} = {} (ε = {})", num::sig(ev.value, 4), num::sig(ev.objective, 4)),
+            vec!["Measured (Hz)".into(), "Predicted (Hz)".into(), "Mode".into()],
+            (0..ev.modes.len()).map(|k| vec![Cell::fixed(ev.measured_hz[k], 2), Cell::fixed(ev.predicted_hz[k], 1), Cell::int(ev.modes[k])]).collect(),
+        )));
+    }
+    if let Some(c) = &r.curve {
+        let series = c
+            .subsets
+            .iter()
+            .enumerate()
+            .map(|(ci, sub)| Series {
+                name: if ci == 0 { format!("all {} frequencies", r.residuals.len()) } else { format!("frequencies {}", sub.subset.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(", ")) },
+                colour: if ci == 0 { 1 } else { 1 + ci },
+                points: c.values.iter().map(|x| x.log10()).zip(sub.objective.iter().map(|o| o.unwrap_or(f64::INFINITY))).collect(),
+                style: Style::Line,
+            })
+            .collect();
+        blocks.push(Block::Figures {
+            caption: "The objective ε against the parameter (cf. figure 4-13), one line per set of measured frequencies".into(),
+            plots: vec![Plot::Xy(XyPlot::new("Fit objective", format!("log10({path})"), "ε (–)", series))],
+        });
+    }
+    blocks
+}
+

@@ -6,7 +6,8 @@
 
 use super::kinematics::{self, InputSpec, Member, Speeds};
 use super::modal::{check_isotropic, FrameSpec};
-use super::{Analysis, Block, Output, RunCtx, Table};
+use super::{Analysis, Block, Cell, Column, Output, RunCtx, Table};
+use crate::model::modes::{ModeType, Stability};
 use crate::error::{Error, Result};
 use crate::model::excitation::{mesh_phase, te_force, ForceConvention, MeshKind, MeshSense, Phasing};
 use crate::model::{self, Frame};
@@ -20,8 +21,8 @@ use crate::spec::budget::{self, Cost};
 use crate::spec::{CheckCtx, S};
 use faer::linalg::solvers::Solve;
 use faer::Mat;
-use serde::Deserialize;
-use serde_json::json;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 
 /// `transmission_error:` — e(t) = E·sin(h·ω_m·t) on chosen meshes and planets.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
@@ -302,47 +303,34 @@ impl Analysis for Spec {
             steady.push((h, w, xs));
             forces.push(f);
         }
-        let mut data = serde_json::Map::new();
-        data.insert("frame".into(), json!(frame.name()));
-        data.insert("speed_rpm".into(), json!(rpm));
-        data.insert("fixed".into(), json!(self.fixed().name()));
-        data.insert("speeds_rpm".into(), json!({"carrier": sp.carrier, "sun": sp.sun, "ring": sp.ring}));
-        data.insert("mesh_frequency_hz".into(), json!(fm));
-        if let Some(sense) = phases {
-            let lead = |mesh| planets.iter().map(|&n| mesh_phase(g, mesh, n, sense)).collect::<Vec<_>>();
-            data.insert("mesh_phase_lead_cycles".into(), json!({"ring_planet": lead(MeshKind::RingPlanet), "sun_planet": lead(MeshKind::SunPlanet)}));
-        }
-        data.insert("force_convention".into(), json!(convention));
-        let mut ss_json = Vec::new();
-        let mut ss_rows = Vec::new();
-        for (h, w, xs) in &steady {
-            for (k, &i) in idx.iter().enumerate() {
-                let x = xs[i];
-                ss_json.push(json!({"body": m.dofs[i].body.name(), "dir": m.dofs[i].dir.name(!m.dofs[i].body.is_central()), "harmonic": h, "frequency_hz": w / std::f64::consts::TAU, "amplitude_m": x.norm(), "phase_rad": x.arg(), "acceleration_amplitude_m_s2": w * w * x.norm()}));
-                ss_rows.push(vec![labels[k].clone(), h.to_string(), num::fixed(w / std::f64::consts::TAU, 2), num::sig(x.norm(), 4), num::fixed(x.arg(), 4), num::sig(w * w * x.norm(), 4)]);
-            }
-        }
-        data.insert("steady_state".into(), json!(ss_json));
-        let mut blocks = vec![Block::Text(format!(
-            "Transmission error e(t) = {} m·sin(h·ω_m·t) on the {} mesh(es) of planet(s) {}, {}, with the {} force vector{}; {} at carrier {} rpm (sun {} rpm, ring {} rpm; counter-clockwise positive), mesh frequency f_m = Z_ring·|Ω_r − Ω_c|/60 = {} Hz.",
-            num::sig(te.amplitude_m.value, 4),
-            meshes.iter().map(|m| if *m == MeshKind::SunPlanet { "sun–planet" } else { "ring–planet" }).collect::<Vec<_>>().join(" and "),
-            planets.iter().map(|p| p.to_string()).collect::<Vec<_>>().join(", "),
-            if phasing == Phasing::Mesh { format!("each planet shifted by its mesh phase (ring meshes {} and sun meshes {} planet 1 by Z·ψ_n/2π of a mesh cycle, as the meshes turn at these speeds)", lead_word(sense.ring), lead_word(sense.sun)) } else { "all planets in phase".to_string() },
-            if convention == ForceConvention::Consistent { "consistent (F = −k·e·b, from the mesh deflection)" } else { "thesis-printed (eqs. 5.3–5.5)" },
-            if convention == ForceConvention::Printed { ", which is not consistent with the model's mesh deflections" } else { "" },
-            if frame == Frame::Rotating { "rotating frame".to_string() } else { "fixed frame (no speed terms in the equations, eq. 3.23; the speed sets only the mesh frequency)".to_string() },
-            num::short(rpm),
-            num::short(sp.sun),
-            num::short(sp.ring),
-            num::fixed(fm, 2)
-        ))];
-        blocks.push(Block::Table(Table {
-            caption: "Steady-state response (exact, frequency domain): x(t) = A·sin(h·ω_m·t + φ)".into(),
-            columns: vec!["Coordinate".into(), "Harmonic".into(), "Frequency (Hz)".into(), "Amplitude A (m)".into(), "Phase φ (rad)".into(), "Acceleration amplitude (m/s²)".into()],
-            rows: ss_rows,
-        }));
-
+        let dofs = &m.dofs;
+        let steady_state = steady
+            .iter()
+            .flat_map(|(h, w, xs)| {
+                idx.iter().zip(&labels).map(move |(&i, l)| {
+                    let x = xs[i];
+                    SteadyState { coordinate: l.clone(), body: dofs[i].body.name(), dir: dofs[i].dir.name(!dofs[i].body.is_central()).into(), harmonic: *h, frequency_hz: w / std::f64::consts::TAU, amplitude_m: x.norm(), phase_rad: x.arg(), acceleration_amplitude_m_s2: w * w * x.norm() }
+                })
+            })
+            .collect();
+        let mut r = Results {
+            frame,
+            speed_rpm: rpm,
+            fixed: self.fixed(),
+            speeds_rpm: TrainSpeeds { carrier: sp.carrier, sun: sp.sun, ring: sp.ring },
+            mesh_frequency_hz: fm,
+            mesh_phase_lead_cycles: phases.map(|sense| {
+                let lead = |mesh| planets.iter().map(|&n| mesh_phase(g, mesh, n, sense)).collect::<Vec<_>>();
+                Leads { ring_planet: lead(MeshKind::RingPlanet), sun_planet: lead(MeshKind::SunPlanet) }
+            }),
+            force_convention: convention,
+            steady_state,
+            time_domain: None,
+            transmission_error: TeResult { amplitude_m: te.amplitude_m.value, meshes: meshes.clone(), planets: planets.clone(), phasing },
+            ring_mesh_sense: sense.ring,
+            sun_mesh_sense: sense.sun,
+            centrifugal_preload: g.centrifugal_preload,
+        };
         if let Some(td) = &self.time_domain {
             let (dur, fs) = (td.duration_s.value, td.sample_rate_hz.value);
             let ns = (dur * fs).round() as usize;
@@ -410,85 +398,297 @@ impl Analysis for Spec {
             let frac = td.fit_fraction.as_ref().map(|f| f.value).unwrap_or(0.25);
             let from = ((1.0 - frac) * ns as f64) as usize;
             let ws: Vec<f64> = steady.iter().map(|s| s.1).collect();
-            let mut amp_rows = Vec::new();
-            let mut amp_json = Vec::new();
+            let mut amplitudes = Vec::new();
             for (k, &i) in idx.iter().enumerate() {
                 let fit = fit_sines(&times[from..], &disp[k][from..], &ws);
                 for (hk, (h, _, xs)) in steady.iter().enumerate() {
                     let (a_td, a_ss) = (fit[hk].norm(), xs[i].norm());
-                    if diverges(i) {
-                        amp_rows.push(vec![labels[k].clone(), h.to_string(), num::sig(a_ss, 5), "diverges".into(), "—".into()]);
-                        amp_json.push(json!({"coordinate": labels[k], "harmonic": h, "steady_state_m": a_ss, "time_domain_m": null, "difference_percent": null, "diverges": true}));
-                        continue;
-                    }
+                    let d = diverges(i);
                     let diff = if a_ss > 0.0 { 100.0 * (a_td - a_ss) / a_ss } else { 0.0 };
-                    amp_rows.push(vec![labels[k].clone(), h.to_string(), num::sig(a_ss, 5), num::sig(a_td, 5), num::fixed(diff, 3)]);
-                    amp_json.push(json!({"coordinate": labels[k], "harmonic": h, "steady_state_m": a_ss, "time_domain_m": a_td, "difference_percent": diff, "diverges": false}));
+                    amplitudes.push(Amplitude { coordinate: labels[k].clone(), harmonic: *h, steady_state_m: a_ss, time_domain_m: (!d).then_some(a_td), difference_percent: (!d).then_some(diff), diverges: d });
                 }
             }
             let welch = Welch::for_resolution(fs, td.psd_resolution_hz.as_ref().map(|r| r.value).unwrap_or(2.0));
             let freqs = welch.frequencies();
             let psds: Vec<Vec<f64>> = acc.iter().map(|a| welch.psd(a)).collect();
             let peak = |p: &[f64]| freqs.iter().zip(p).skip(1).fold((0.0, 0.0), |b, (f, v)| if *v > b.1 { (*f, *v) } else { b });
-            data.insert(
-                "time_domain".into(),
-                json!({
-                    "duration_s": dur, "sample_rate_hz": fs, "fit_from_s": times[from],
-                    "hysteretic_equivalent_viscous_at_rad_s": sys.kh.as_ref().map(|_| w_eq),
-                    "unstable_poles": growing.iter().map(|(md, st)| json!({"pole": [md.pole.re, md.pole.im], "stability": st, "mode_type": md.kind, "frequency_hz": md.frequency_hz})).collect::<Vec<_>>(),
-                    "amplitude_after_transient_m": amp_json.iter().map(|a| a["time_domain_m"].clone()).collect::<Vec<_>>(),
-                    "amplitudes": amp_json,
-                    "psd": {"frequencies_hz": freqs, "resolution_hz": welch.fs / welch.nperseg as f64, "channels": labels.iter().zip(&psds).map(|(l, p)| json!({"coordinate": l, "psd_m2_s4_per_hz": p, "peak_hz": peak(p).0})).collect::<Vec<_>>()},
-                }),
-            );
-            blocks.push(Block::Text(format!(
-                "Time domain: eq. 5.1 integrated from rest for {} s by Dormand–Prince 5(4) (rtol 1e-8), sampled at {} Hz. The steady amplitude is fitted by least squares over the last {} % of the record and compared with the exact steady state.{}",
-                num::short(dur), num::short(fs), num::short(100.0 * frac),
-                if sys.kh.is_some() { format!(" The hysteretic (loss-factor) damping i·K_h is integrated as the equivalent viscous damping K_h/ω at ω = {} rad/s ({} Hz), the lowest excited frequency: exact for the steady response at that frequency, an approximation for the transient and for higher harmonics.", num::sig(w_eq, 6), num::fixed(w_eq / std::f64::consts::TAU, 2)) } else { String::new() }
-            )));
-            if !growing.is_empty() {
-                let list: Vec<String> = growing.iter().map(|(md, st)| format!("s = {} s⁻¹ ({}, {} mode{})", super::pole_placement::fmt_pole(md.pole), st.word(), md.kind.name(), if md.frequency_hz > 0.0 { format!(" at {} Hz", num::fixed(md.frequency_hz, 2)) } else { String::new() })).collect();
-                let marked = idx.iter().any(|&i| diverges(i));
-                let rate = growing.iter().map(|g| g.0.pole.re).fold(0.0, f64::max);
-                blocks.push(Block::Text(format!(
-                    "Warning: the model is unstable at this operating point — {}. Its motion grows as e^({}·t) from rest, so over {} s it dominates every coordinate it moves: {} {}",
-                    list.join("; "),
-                    num::sig(rate, 4),
-                    num::short(dur),
-                    if marked { "those are marked \"diverges\" below instead of showing an amplitude after the transient, which does not exist." } else { "none of the coordinates listed here moves in it, so their amplitudes below are responses; unlisted ones it moves (rotations) grow." },
-                    if growing.iter().any(|g| g.1 == crate::model::modes::Stability::Divergence && g.0.kind == crate::model::modes::ModeType::Rotational) && !g.centrifugal_preload { "The divergent rotational pole is the thesis model's centripetal artefact (see the pole map); `gear.centrifugal_preload: true` adds the pins' geometric stiffness that removes it." } else { "" }
-                )));
-            }
-            blocks.push(Block::Table(Table { caption: "Steady-state against time-domain amplitude after the transient".into(), columns: vec!["Coordinate".into(), "Harmonic".into(), "Steady state (m)".into(), "Time domain (m)".into(), "Difference (%)".into()], rows: amp_rows }));
-            let show = ns.min((0.25 * fs) as usize).max(2);
-            let hist = labels.iter().zip(&acc).enumerate().map(|(k, (l, a))| Plot::Xy(XyPlot::new(format!("Acceleration {l}, first {} s", num::short(show as f64 / fs)), "Time (s)", "Acceleration (m/s²)", vec![Series { name: l.clone(), colour: k, points: times.iter().copied().zip(a.iter().copied()).take(show).collect(), style: Style::Line }]))).collect();
-            blocks.push(Block::Figures { caption: "Acceleration from rest: the transient at the natural frequencies, then the steady mesh response".into(), plots: hist });
-            let psd_plots = labels
-                .iter()
-                .zip(&psds)
-                .enumerate()
-                .map(|(k, (l, p))| {
-                    Plot::Xy(XyPlot::new(format!("PSD of acceleration {l}"), "Frequency (Hz)", "PSD (dB re 1 (m/s²)²/Hz)", vec![Series { name: l.clone(), colour: k, points: freqs.iter().copied().zip(p.iter().map(|v| 10.0 * v.max(1e-300).log10())).skip(1).collect(), style: Style::Line }]))
-                })
-                .collect();
-            blocks.push(Block::Figures { caption: format!("Welch PSDs of the accelerations (Hamming, 50 % overlap, {} Hz resolution; cf. thesis figures 5-15, 5-16): the mesh frequency dominates, the transient shows the natural frequencies", num::short(welch.fs / welch.nperseg as f64)), plots: psd_plots });
-            if td.write_recording.unwrap_or(false) {
-                let mut csv = String::from("t");
-                for l in &labels {
-                    csv.push(',');
-                    csv.push_str(&l.replace('.', "_"));
-                }
-                csv.push('\n');
-                for (s, t) in times.iter().enumerate() {
-                    csv.push_str(&format!("{t}"));
-                    for a in &acc {
-                        csv.push_str(&format!(",{}", a[s]));
-                    }
-                    csv.push('\n');
-                }
-                blocks.push(Block::File { path: "recordings/accelerations.csv".into(), caption: "Simulated accelerations (m/s²) as a recording, time in s".into(), contents: csv.into_bytes() });
-            }
+            r.time_domain = Some(TimeDomain {
+                duration_s: dur,
+                sample_rate_hz: fs,
+                fit_from_s: times[from],
+                fit_fraction: frac,
+                hysteretic_equivalent_viscous_at_rad_s: sys.kh.as_ref().map(|_| w_eq),
+                unstable_poles: growing.iter().map(|(md, st)| GrowingPole { pole: [md.pole.re, md.pole.im], stability: *st, mode_type: md.kind, frequency_hz: md.frequency_hz }).collect(),
+                amplitude_after_transient_m: amplitudes.iter().map(|a| a.time_domain_m).collect(),
+                amplitudes,
+                psd: Psd {
+                    resolution_hz: welch.fs / welch.nperseg as f64,
+                    channels: labels.iter().zip(&psds).map(|(l, p)| PsdChannel { coordinate: l.clone(), psd_m2_s4_per_hz: p.clone(), peak_hz: peak(p).0 }).collect(),
+                    frequencies_hz: freqs,
+                },
+                times,
+                accelerations: acc,
+                write_recording: td.write_recording.unwrap_or(false),
+            });
         }
-        Ok(Output { data, blocks })
+        Output::new(&r, present(&r))
     }
+}
+
+/// Steady state and, with `time_domain`, the response from rest.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Results {
+    /// The frame of the equations.
+    pub frame: Frame,
+    /// Carrier speed, rpm.
+    pub speed_rpm: f64,
+    /// The fixed member.
+    pub fixed: Member,
+    /// The members' speeds, rpm.
+    pub speeds_rpm: TrainSpeeds,
+    /// Mesh frequency, Hz.
+    pub mesh_frequency_hz: f64,
+    /// Each excited planet's mesh lead over planet 1, cycles (with `phasing: mesh`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mesh_phase_lead_cycles: Option<Leads>,
+    /// The force vector's convention.
+    pub force_convention: ForceConvention,
+    /// The exact steady state per coordinate and harmonic.
+    pub steady_state: Vec<SteadyState>,
+    /// The time-domain response (with `time_domain`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub time_domain: Option<TimeDomain>,
+    /// The excitation.
+    pub transmission_error: TeResult,
+    /// The sign of Ω_c − Ω_r (ring meshes lead or lag).
+    pub ring_mesh_sense: f64,
+    /// The sign of Ω_c − Ω_s (sun meshes lead or lag).
+    pub sun_mesh_sense: f64,
+    /// Whether the pins' centrifugal preload is modelled.
+    pub centrifugal_preload: bool,
+}
+
+/// The members' speeds, rpm.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct TrainSpeeds {
+    /// Carrier.
+    pub carrier: f64,
+    /// Sun.
+    pub sun: f64,
+    /// Ring.
+    pub ring: f64,
+}
+
+/// Mesh leads, cycles.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Leads {
+    /// Ring–planet meshes.
+    pub ring_planet: Vec<f64>,
+    /// Sun–planet meshes.
+    pub sun_planet: Vec<f64>,
+}
+
+/// The transmission error as applied.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct TeResult {
+    /// Amplitude, m.
+    pub amplitude_m: f64,
+    /// The meshes carrying it.
+    pub meshes: Vec<MeshKind>,
+    /// The planets carrying it.
+    pub planets: Vec<usize>,
+    /// How the planets are phased.
+    pub phasing: Phasing,
+}
+
+/// x(t) = A·sin(h·ω_m·t + φ) of one coordinate.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct SteadyState {
+    /// `body.dir`.
+    pub coordinate: String,
+    /// The body.
+    pub body: String,
+    /// The direction.
+    pub dir: String,
+    /// The mesh harmonic h.
+    pub harmonic: u32,
+    /// h·f_m, Hz.
+    pub frequency_hz: f64,
+    /// Amplitude A, m.
+    pub amplitude_m: f64,
+    /// Phase φ, rad.
+    pub phase_rad: f64,
+    /// (h·ω_m)²·A, m/s².
+    pub acceleration_amplitude_m_s2: f64,
+}
+
+/// The response from rest.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct TimeDomain {
+    /// Simulated time, s.
+    pub duration_s: f64,
+    /// Output sample rate, Hz.
+    pub sample_rate_hz: f64,
+    /// The steady amplitude is fitted from this time on, s.
+    pub fit_from_s: f64,
+    /// The fraction of the record fitted.
+    pub fit_fraction: f64,
+    /// The frequency at which hysteretic damping is integrated as viscous K_h/ω, rad/s.
+    pub hysteretic_equivalent_viscous_at_rad_s: Option<f64>,
+    /// The growing poles of the model at this operating point.
+    pub unstable_poles: Vec<GrowingPole>,
+    /// The time-domain amplitude of each entry of `amplitudes`, m (null where it diverges).
+    pub amplitude_after_transient_m: Vec<Option<f64>>,
+    /// Steady-state against time-domain amplitude.
+    pub amplitudes: Vec<Amplitude>,
+    /// Welch PSDs of the accelerations.
+    pub psd: Psd,
+    /// Sample times, s (in the recording file, not in results.json).
+    #[serde(skip)]
+    pub times: Vec<f64>,
+    /// Accelerations per coordinate, m/s² (in the recording file, not in results.json).
+    #[serde(skip)]
+    pub accelerations: Vec<Vec<f64>>,
+    /// Whether the accelerations are written as a recording.
+    pub write_recording: bool,
+}
+
+/// A growing pole.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct GrowingPole {
+    /// [Re(s) 1/s, Im(s) rad/s].
+    pub pole: [f64; 2],
+    /// How it grows.
+    pub stability: Stability,
+    /// Its mode's type.
+    pub mode_type: ModeType,
+    /// Its frequency, Hz.
+    pub frequency_hz: f64,
+}
+
+/// One coordinate and harmonic after the transient.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Amplitude {
+    /// `body.dir`.
+    pub coordinate: String,
+    /// The harmonic.
+    pub harmonic: u32,
+    /// Exact steady amplitude, m.
+    pub steady_state_m: f64,
+    /// Fitted time-domain amplitude, m (null where a growing mode moves the coordinate).
+    pub time_domain_m: Option<f64>,
+    /// (time domain − steady state)/steady state, %.
+    pub difference_percent: Option<f64>,
+    /// Whether a growing mode moves the coordinate.
+    pub diverges: bool,
+}
+
+/// Welch PSDs.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Psd {
+    /// Frequencies, Hz.
+    pub frequencies_hz: Vec<f64>,
+    /// Resolution, Hz.
+    pub resolution_hz: f64,
+    /// One per coordinate.
+    pub channels: Vec<PsdChannel>,
+}
+
+/// The PSD of one coordinate's acceleration.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct PsdChannel {
+    /// `body.dir`.
+    pub coordinate: String,
+    /// PSD, (m/s²)²/Hz.
+    pub psd_m2_s4_per_hz: Vec<f64>,
+    /// Its highest peak above 0 Hz, Hz.
+    pub peak_hz: f64,
+}
+
+/// The text, tables, histories, PSDs and the recording file.
+pub fn present(r: &Results) -> Vec<Block> {
+    let te = &r.transmission_error;
+    let (rpm, sp) = (r.speed_rpm, &r.speeds_rpm);
+    let mut blocks = vec![Block::Text(format!(
+        "Transmission error e(t) = {} m·sin(h·ω_m·t) on the {} mesh(es) of planet(s) {}, {}, with the {} force vector{}; {} at carrier {} rpm (sun {} rpm, ring {} rpm; counter-clockwise positive), mesh frequency f_m = Z_ring·|Ω_r − Ω_c|/60 = {} Hz.",
+        num::sig(te.amplitude_m, 4),
+        te.meshes.iter().map(|m| if *m == MeshKind::SunPlanet { "sun–planet" } else { "ring–planet" }).collect::<Vec<_>>().join(" and "),
+        te.planets.iter().map(|p| p.to_string()).collect::<Vec<_>>().join(", "),
+        if te.phasing == Phasing::Mesh { format!("each planet shifted by its mesh phase (ring meshes {} and sun meshes {} planet 1 by Z·ψ_n/2π of a mesh cycle, as the meshes turn at these speeds)", lead_word(r.ring_mesh_sense), lead_word(r.sun_mesh_sense)) } else { "all planets in phase".to_string() },
+        if r.force_convention == ForceConvention::Consistent { "consistent (F = −k·e·b, from the mesh deflection)" } else { "thesis-printed (eqs. 5.3–5.5)" },
+        if r.force_convention == ForceConvention::Printed { ", which is not consistent with the model's mesh deflections" } else { "" },
+        if r.frame == Frame::Rotating { "rotating frame".to_string() } else { "fixed frame (no speed terms in the equations, eq. 3.23; the speed sets only the mesh frequency)".to_string() },
+        num::short(rpm),
+        num::short(sp.sun),
+        num::short(sp.ring),
+        num::fixed(r.mesh_frequency_hz, 2)
+    ))];
+    blocks.push(Block::Table(Table::new(
+        "Steady-state response (exact, frequency domain): x(t) = A·sin(h·ω_m·t + φ)",
+        vec!["Coordinate".into(), "Harmonic".into(), "Frequency (Hz)".into(), Column::keyed("Amplitude A (m)", "amplitude_m"), Column::keyed("Phase φ (rad)", "phase_rad"), Column::keyed("Acceleration amplitude (m/s²)", "acceleration_amplitude_m_s2")],
+        r.steady_state.iter().map(|x| vec![Cell::text(x.coordinate.clone()), Cell::int(x.harmonic as usize), Cell::fixed(x.frequency_hz, 2), Cell::sig(x.amplitude_m, 4), Cell::fixed(x.phase_rad, 4), Cell::sig(x.acceleration_amplitude_m_s2, 4)]).collect(),
+    )));
+    let Some(td) = &r.time_domain else { return blocks };
+    let (dur, fs) = (td.duration_s, td.sample_rate_hz);
+    blocks.push(Block::Text(format!(
+        "Time domain: eq. 5.1 integrated from rest for {} s by Dormand–Prince 5(4) (rtol 1e-8), sampled at {} Hz. The steady amplitude is fitted by least squares over the last {} % of the record and compared with the exact steady state.{}",
+        num::short(dur), num::short(fs), num::short(100.0 * td.fit_fraction),
+        match td.hysteretic_equivalent_viscous_at_rad_s { Some(w_eq) => format!(" The hysteretic (loss-factor) damping i·K_h is integrated as the equivalent viscous damping K_h/ω at ω = {} rad/s ({} Hz), the lowest excited frequency: exact for the steady response at that frequency, an approximation for the transient and for higher harmonics.", num::sig(w_eq, 6), num::fixed(w_eq / std::f64::consts::TAU, 2)), None => String::new() }
+    )));
+    let growing = &td.unstable_poles;
+    if !growing.is_empty() {
+        let list: Vec<String> = growing.iter().map(|p| format!("s = {} s⁻¹ ({}, {} mode{})", super::pole_placement::fmt_pole(C64::new(p.pole[0], p.pole[1])), p.stability.word(), p.mode_type.name(), if p.frequency_hz > 0.0 { format!(" at {} Hz", num::fixed(p.frequency_hz, 2)) } else { String::new() })).collect();
+        let marked = td.amplitudes.iter().any(|a| a.diverges);
+        let rate = growing.iter().map(|p| p.pole[0]).fold(0.0, f64::max);
+        blocks.push(Block::Text(format!(
+            "Warning: the model is unstable at this operating point — {}. Its motion grows as e^({}·t) from rest, so over {} s it dominates every coordinate it moves: {} {}",
+            list.join("; "),
+            num::sig(rate, 4),
+            num::short(dur),
+            if marked { "those are marked \"diverges\" below instead of showing an amplitude after the transient, which does not exist." } else { "none of the coordinates listed here moves in it, so their amplitudes below are responses; unlisted ones it moves (rotations) grow." },
+            if growing.iter().any(|p| p.stability == Stability::Divergence && p.mode_type == ModeType::Rotational) && !r.centrifugal_preload { "The divergent rotational pole is the thesis model's centripetal artefact (see the pole map); `gear.centrifugal_preload: true` adds the pins' geometric stiffness that removes it." } else { "" }
+        )));
+    }
+    let amp_rows = td
+        .amplitudes
+        .iter()
+        .map(|a| match (a.time_domain_m, a.difference_percent) {
+            (Some(t), Some(d)) => vec![Cell::text(a.coordinate.clone()), Cell::int(a.harmonic as usize), Cell::sig(a.steady_state_m, 5), Cell::sig(t, 5), Cell::fixed(d, 3)],
+            _ => vec![Cell::text(a.coordinate.clone()), Cell::int(a.harmonic as usize), Cell::sig(a.steady_state_m, 5), Cell::missing("diverges"), Cell::missing("—")],
+        })
+        .collect();
+    blocks.push(Block::Table(Table::new("Steady-state against time-domain amplitude after the transient", vec!["Coordinate".into(), "Harmonic".into(), Column::keyed("Steady state (m)", "steady_state_m"), Column::keyed("Time domain (m)", "time_domain_m"), "Difference (%)".into()], amp_rows)));
+    let labels: Vec<&String> = td.psd.channels.iter().map(|c| &c.coordinate).collect();
+    let ns = td.times.len();
+    let show = ns.min((0.25 * fs) as usize).max(2);
+    let hist = labels.iter().zip(&td.accelerations).enumerate().map(|(k, (l, a))| Plot::Xy(XyPlot::new(format!("Acceleration {l}, first {} s", num::short(show as f64 / fs)), "Time (s)", "Acceleration (m/s²)", vec![Series { name: l.to_string(), colour: k, points: td.times.iter().copied().zip(a.iter().copied()).take(show).collect(), style: Style::Line }]))).collect();
+    blocks.push(Block::Figures { caption: "Acceleration from rest: the transient at the natural frequencies, then the steady mesh response".into(), plots: hist });
+    let freqs = &td.psd.frequencies_hz;
+    let psd_plots = td
+        .psd
+        .channels
+        .iter()
+        .enumerate()
+        .map(|(k, c)| {
+            Plot::Xy(XyPlot::new(format!("PSD of acceleration {}", c.coordinate), "Frequency (Hz)", "PSD (dB re 1 (m/s²)²/Hz)", vec![Series { name: c.coordinate.clone(), colour: k, points: freqs.iter().copied().zip(c.psd_m2_s4_per_hz.iter().map(|v| 10.0 * v.max(1e-300).log10())).skip(1).collect(), style: Style::Line }]))
+        })
+        .collect();
+    blocks.push(Block::Figures { caption: format!("Welch PSDs of the accelerations (Hamming, 50 % overlap, {} Hz resolution; cf. thesis figures 5-15, 5-16): the mesh frequency dominates, the transient shows the natural frequencies", num::short(td.psd.resolution_hz)), plots: psd_plots });
+    if td.write_recording {
+        let mut csv = String::from("t");
+        for l in &labels {
+            csv.push(',');
+            csv.push_str(&l.replace('.', "_"));
+        }
+        csv.push('\n');
+        for (s, t) in td.times.iter().enumerate() {
+            csv.push_str(&format!("{t}"));
+            for a in &td.accelerations {
+                csv.push_str(&format!(",{}", a[s]));
+            }
+            csv.push('\n');
+        }
+        blocks.push(Block::File { path: "recordings/accelerations.csv".into(), caption: "Simulated accelerations (m/s²) as a recording, time in s".into(), contents: csv.into_bytes() });
+    }
+    blocks
 }

@@ -2,15 +2,15 @@
 //! several carrier speeds, with absolute and relative differences per mode type (thesis 3.4, 4.8, 5.2): the
 //! frames agree at 0 rpm and, with speed, only the translational modes split.
 
-use super::{Analysis, Block, Output, RunCtx, Table};
+use super::{Analysis, Block, Cell, Column, Output, RunCtx, Table};
 use crate::error::Result;
 use crate::model::{self, modes, Frame};
 use crate::num;
 use crate::spec::budget::{self, Cost};
 use crate::spec::values::{check_grid, Grid};
 use crate::spec::{CheckCtx, S};
-use serde::Deserialize;
-use serde_json::json;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 
 /// `frame_comparison` parameters.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
@@ -42,6 +42,62 @@ impl Analysis for Spec {
     }
 
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
+        let r = self.compute(ctx)?;
+        Output::new(&r, present(&r))
+    }
+}
+
+/// Fixed- and rotating-frame natural frequencies, mode by mode.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Results {
+    /// The rotating-frame carrier speeds, rpm (0 first).
+    pub speeds_rpm: Vec<f64>,
+    /// The fixed-frame modes in order of frequency, each with its tracked rotating-frame branch.
+    pub modes: Vec<ComparedMode>,
+    /// The largest |relative difference| per mode type, at each speed.
+    pub max_relative_difference: Vec<MaxDifference>,
+}
+
+/// One fixed-frame mode and its rotating-frame branch.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct ComparedMode {
+    /// Its Lin & Parker type.
+    #[serde(rename = "type")]
+    pub kind: modes::ModeType,
+    /// Its fixed-frame natural frequency, Hz.
+    pub fixed_hz: Option<f64>,
+    /// Its rotating-frame frequency at each speed.
+    pub rotating: Vec<RotatingFrequency>,
+}
+
+/// A rotating-frame frequency at one speed.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct RotatingFrequency {
+    /// Carrier speed, rpm.
+    pub speed_rpm: f64,
+    /// Rotating-frame natural frequency, Hz.
+    pub frequency_hz: Option<f64>,
+    /// Rotating minus fixed frequency, Hz.
+    pub difference_hz: Option<f64>,
+    /// The difference over the fixed frequency (null for a rigid-body mode at 0 Hz).
+    pub relative_difference: Option<f64>,
+}
+
+/// The largest |relative difference| of each mode type at one speed.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct MaxDifference {
+    /// Carrier speed, rpm.
+    pub speed_rpm: f64,
+    /// Over the rotational modes.
+    pub rotational: f64,
+    /// Over the translational modes.
+    pub translational: f64,
+    /// Over the planet modes.
+    pub planet: f64,
+}
+
+impl Spec {
+    fn compute(&self, ctx: &RunCtx) -> Result<Results> {
         let m = model::build(ctx.gear()?);
         let mut speeds = vec![0.0];
         if let Some(s) = &self.speeds_rpm {
@@ -56,45 +112,56 @@ impl Analysis for Spec {
             *r = modes::track(&fixed, &f0, std::mem::take(r));
         }
         // At 0 rpm the two frames are the same equations: the tracked order matches by construction.
-        let mut columns = vec!["Mode".to_string(), "Type".into(), "Fixed frame (Hz)".into()];
-        for s in &speeds {
-            columns.push(format!("Rotating, {} rpm (Hz)", num::short(*s)));
-            columns.push("Difference (Hz)".into());
-            columns.push("Difference (%)".into());
-        }
-        let mut rows = Vec::new();
-        let mut json_modes = Vec::new();
         let mut max_rel = vec![[0.0f64; 4]; speeds.len()];
+        let mut out = Vec::new();
         for (i, md) in fixed.iter().enumerate() {
-            let mut r = vec![(i + 1).to_string(), md.kind.name().into(), num::fixed(md.frequency_hz, 2)];
-            let mut fr = Vec::new();
+            let mut rotating = Vec::new();
             for (k, rr) in rot.iter().enumerate() {
                 let f = rr[i].frequency_hz;
                 let d = f - md.frequency_hz;
-                let rel = if md.frequency_hz > 0.0 { d / md.frequency_hz } else { 0.0 };
+                let rel = (md.frequency_hz > 0.0).then(|| d / md.frequency_hz);
                 let t = md.kind as usize;
-                max_rel[k][t] = max_rel[k][t].max(rel.abs());
-                r.push(num::fixed(f, 2));
-                r.push(num::fixed(d, 3));
-                r.push(if md.frequency_hz > 0.0 { num::fixed(100.0 * rel, 4) } else { "—".into() });
-                fr.push(json!({"speed_rpm": speeds[k], "frequency_hz": num::json(f), "difference_hz": num::json(d), "relative_difference": num::json(rel)}));
+                max_rel[k][t] = max_rel[k][t].max(rel.unwrap_or(0.0).abs());
+                rotating.push(RotatingFrequency { speed_rpm: speeds[k], frequency_hz: num::json(f), difference_hz: num::json(d), relative_difference: rel.and_then(num::json) });
             }
-            rows.push(r);
-            json_modes.push(json!({"type": md.kind, "fixed_hz": num::json(md.frequency_hz), "rotating": fr}));
+            out.push(ComparedMode { kind: md.kind, fixed_hz: num::json(md.frequency_hz), rotating });
         }
-        let mut data = serde_json::Map::new();
-        data.insert("speeds_rpm".into(), json!(speeds));
-        data.insert("modes".into(), json!(json_modes));
-        let summary: Vec<String> = speeds
-            .iter()
-            .zip(&max_rel)
-            .map(|(s, mr)| format!("at {} rpm the largest relative difference is {} % (rotational), {} % (translational), {} % (planet)", num::short(*s), num::sig(100.0 * mr[0], 3), num::sig(100.0 * mr[1], 3), num::sig(100.0 * mr[2], 3)))
-            .collect();
-        data.insert("max_relative_difference".into(), json!(speeds.iter().zip(&max_rel).map(|(s, mr)| json!({"speed_rpm": s, "rotational": mr[0], "translational": mr[1], "planet": mr[2]})).collect::<Vec<_>>()));
-        let blocks = vec![
-            Block::Text(format!("Fixed frame (eq. 3.23) against the rotating frame (eq. 3.50) with its speed terms; rows are the fixed-frame modes and each rotating-frame frequency is the branch tracked from it by mode shape. By mode type, {}.", summary.join("; "))),
-            Block::Table(Table { caption: "Natural frequencies in the fixed and the rotating frame".into(), columns, rows }),
-        ];
-        Ok(Output { data, blocks })
+        let max_relative_difference = speeds.iter().zip(&max_rel).map(|(s, mr)| MaxDifference { speed_rpm: *s, rotational: mr[0], translational: mr[1], planet: mr[2] }).collect();
+        Ok(Results { speeds_rpm: speeds, modes: out, max_relative_difference })
     }
+}
+
+/// The text with the largest differences per mode type, and the table.
+pub fn present(r: &Results) -> Vec<Block> {
+    let at = |v: Option<f64>| v.unwrap_or(f64::NAN);
+    let mut columns = vec![Column::new("Mode"), Column::new("Type"), Column::keyed("Fixed frame (Hz)", "fixed_hz")];
+    for s in &r.speeds_rpm {
+        let k = num::short(*s).replace('-', "minus_").replace('.', "_");
+        columns.push(Column::keyed(format!("Rotating, {} rpm (Hz)", num::short(*s)), &format!("rotating_{k}_rpm_hz")));
+        columns.push(Column::keyed("Difference (Hz)", &format!("difference_{k}_rpm_hz")));
+        columns.push(Column::keyed("Difference (%)", &format!("difference_{k}_rpm_percent")));
+    }
+    let rows = r
+        .modes
+        .iter()
+        .enumerate()
+        .map(|(i, md)| {
+            let mut row = vec![Cell::int(i + 1), Cell::text(md.kind.name()), Cell::fixed(at(md.fixed_hz), 2)];
+            for f in &md.rotating {
+                row.push(Cell::fixed(at(f.frequency_hz), 2));
+                row.push(Cell::fixed(at(f.difference_hz), 3));
+                row.push(Cell::fixed(f.relative_difference.map_or(f64::NAN, |x| 100.0 * x), 4));
+            }
+            row
+        })
+        .collect();
+    let summary: Vec<String> = r
+        .max_relative_difference
+        .iter()
+        .map(|m| format!("at {} rpm the largest relative difference is {} % (rotational), {} % (translational), {} % (planet)", num::short(m.speed_rpm), num::sig(100.0 * m.rotational, 3), num::sig(100.0 * m.translational, 3), num::sig(100.0 * m.planet, 3)))
+        .collect();
+    vec![
+        Block::Text(format!("Fixed frame (eq. 3.23) against the rotating frame (eq. 3.50) with its speed terms; rows are the fixed-frame modes and each rotating-frame frequency is the branch tracked from it by mode shape. By mode type, {}.", summary.join("; "))),
+        Block::Table(Table::new("Natural frequencies in the fixed and the rotating frame", columns, rows)),
+    ]
 }

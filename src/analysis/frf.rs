@@ -4,7 +4,7 @@
 //! enter the dynamic stiffness K − ω²M + iω·C + i·K_h.
 
 use super::modal::{check_frame_speed, FrameSpec};
-use super::{Analysis, Block, Output, RunCtx, Table};
+use super::{Analysis, Block, Cell, Datum, Output, RunCtx, Table, Tidy};
 use crate::error::Result;
 use crate::model::{self, Frame};
 use crate::num;
@@ -14,8 +14,8 @@ use crate::progress::Progress;
 use crate::spec::budget::{self, Cost};
 use crate::spec::values::{check_grid, CoordSpec, Grid};
 use crate::spec::{CheckCtx, S};
-use serde::Deserialize;
-use serde_json::json;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 
 /// `frf` parameters.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
@@ -177,7 +177,7 @@ impl Analysis for Spec {
         for &rpm in &speeds {
             let sys = m.system(frame, crate::num::rad_s(rpm), self.coriolis.unwrap_or(true));
             let modal = modal_expansion(&sys, &inputs, &freqs)?;
-            methods.push(if modal.is_some() { "modal" } else { "direct" });
+            methods.push(if modal.is_some() { Method::Modal } else { Method::Direct });
             let cols: Vec<Vec<Vec<C64>>> = {
                 use rayon::prelude::*;
                 freqs
@@ -200,47 +200,121 @@ impl Analysis for Spec {
         }
         drop(bar);
         let db = |c: C64| 20.0 * c.norm().max(1e-300).log10();
-        let mut data = serde_json::Map::new();
-        data.insert("frame".into(), json!(frame.name()));
-        data.insert("speeds_rpm".into(), json!(speeds));
-        data.insert("frequencies_hz".into(), json!(freqs));
-        data.insert("method".into(), json!(methods));
-        let mut json_curves = Vec::new();
-        let mut rows = Vec::new();
-        let mut plots = Vec::new();
-        for (ci, (_, _, label)) in curves.iter().enumerate() {
-            let mut per_speed = Vec::new();
-            let mut series = Vec::new();
-            for (si, &rpm) in speeds.iter().enumerate() {
-                let mags: Vec<f64> = h[si][ci].iter().map(|&c| db(c)).collect();
-                let phase: Vec<Option<f64>> = h[si][ci].iter().map(|c| num::json(c.arg().to_degrees())).collect();
-                let pk = peaks(&freqs, &mags, prom);
-                rows.push(vec![label.clone(), num::short(rpm), pk.iter().map(|p| num::fixed(p.0, 2)).collect::<Vec<_>>().join(", ")]);
-                per_speed.push(json!({"speed_rpm": rpm, "peaks_hz": pk.iter().map(|p| p.0).collect::<Vec<_>>(), "peaks_db": pk.iter().map(|p| p.1).collect::<Vec<_>>(), "magnitude_db": mags.iter().map(|&x| num::json(x)).collect::<Vec<_>>(), "phase_deg": phase}));
-                series.push(Series { name: format!("{} rpm", num::short(rpm)), colour: si, points: freqs.iter().copied().zip(mags).collect(), style: Style::Line });
-            }
-            json_curves.push(json!({"label": label, "speeds": per_speed}));
-            plots.push(Plot::Xy(XyPlot::new(format!("Receptance {label}"), "Frequency (Hz)", "Receptance (dB re 1 m/N)", series)));
-        }
-        data.insert("curves".into(), json!(json_curves));
-        let blocks = vec![
-            Block::Text(format!(
-                "Receptances H = x/F = (K − ω²M + iωC + iK_h)⁻¹ in the {} frame{}; {} frequencies from {} to {} Hz, {}. Peaks are local maxima at least {} dB prominent, refined by a parabola.",
-                frame.name(),
-                if frame == Frame::Rotating { " (Coriolis, damping cross and centripetal terms at each speed)" } else { "" },
-                freqs.len(),
-                num::short(freqs[0]),
-                num::short(freqs[freqs.len() - 1]),
-                match (methods.iter().filter(|m| **m == "modal").count(), methods.len()) {
-                    (0, _) => "by a direct solve at every frequency".to_string(),
-                    (a, b) if a == b => "by modal superposition of the state-space modes, one eigen-decomposition per speed (checked against the direct solve to 1e-9 near every lightly damped pole and at the ends of the range)".to_string(),
-                    (a, b) => format!("by modal superposition at {a} of the {b} speeds (checked against the direct solve to 1e-9) and a direct solve at every frequency where the expansion does not apply"),
-                },
-                num::short(prom)
-            )),
-            Block::Table(Table { caption: "Receptance peaks".into(), columns: vec!["Receptance".into(), "Speed (rpm)".into(), "Peaks (Hz)".into()], rows }),
-            Block::Figures { caption: "Receptance magnitude, one colour per carrier speed (cf. thesis figures 4-16 to 4-19)".into(), plots },
-        ];
-        Ok(Output { data, blocks })
+        let curves = curves
+            .iter()
+            .enumerate()
+            .map(|(ci, (_, _, label))| Curve {
+                label: label.clone(),
+                speeds: speeds
+                    .iter()
+                    .enumerate()
+                    .map(|(si, &rpm)| {
+                        let mags: Vec<f64> = h[si][ci].iter().map(|&c| db(c)).collect();
+                        let pk = peaks(&freqs, &mags, prom);
+                        CurveAtSpeed {
+                            speed_rpm: rpm,
+                            peaks_hz: pk.iter().map(|p| p.0).collect(),
+                            peaks_db: pk.iter().map(|p| p.1).collect(),
+                            magnitude_db: mags.iter().map(|&x| num::json(x)).collect(),
+                            phase_deg: h[si][ci].iter().map(|c| num::json(c.arg().to_degrees())).collect(),
+                        }
+                    })
+                    .collect(),
+            })
+            .collect();
+        let r = Results { frame, speeds_rpm: speeds, frequencies_hz: freqs, method: methods, curves, peak_prominence_db: prom };
+        Output::new(&r, present(&r))
     }
+}
+
+/// How the receptances at one speed were computed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, JsonSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum Method {
+    /// Modal superposition of the state-space modes (checked against the direct solve).
+    Modal,
+    /// A direct solve of the dynamic stiffness at every frequency.
+    Direct,
+}
+
+/// Receptance curves at every speed, with their peaks.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Results {
+    /// The frame of the equations.
+    pub frame: Frame,
+    /// The carrier speeds, rpm.
+    pub speeds_rpm: Vec<f64>,
+    /// The frequencies, Hz.
+    pub frequencies_hz: Vec<f64>,
+    /// How each speed's receptances were computed.
+    pub method: Vec<Method>,
+    /// One curve per receptance asked for.
+    pub curves: Vec<Curve>,
+    /// The least prominence of a listed peak, dB.
+    pub peak_prominence_db: f64,
+}
+
+/// One receptance.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Curve {
+    /// `response / excitation` coordinates (one label for a point receptance).
+    pub label: String,
+    /// At each speed.
+    pub speeds: Vec<CurveAtSpeed>,
+}
+
+/// One receptance at one speed.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct CurveAtSpeed {
+    /// Carrier speed, rpm.
+    pub speed_rpm: f64,
+    /// Peak frequencies, Hz.
+    pub peaks_hz: Vec<f64>,
+    /// Peak magnitudes, dB re 1 m/N.
+    pub peaks_db: Vec<f64>,
+    /// Magnitude at each frequency, dB re 1 m/N.
+    pub magnitude_db: Vec<Option<f64>>,
+    /// Phase at each frequency, degrees.
+    pub phase_deg: Vec<Option<f64>>,
+}
+
+/// The text, the table of peaks (one row per peak as data) and the magnitude plots.
+pub fn present(r: &Results) -> Vec<Block> {
+    let freqs = &r.frequencies_hz;
+    let mut rows = Vec::new();
+    let mut tidy = Vec::new();
+    let mut plots = Vec::new();
+    for c in &r.curves {
+        let mut series = Vec::new();
+        for (si, cs) in c.speeds.iter().enumerate() {
+            rows.push(vec![Cell::text(c.label.clone()), Cell::short(cs.speed_rpm), Cell::values(&cs.peaks_hz, cs.peaks_hz.iter().map(|p| num::fixed(*p, 2)).collect::<Vec<_>>().join(", "))]);
+            for (k, (f, d)) in cs.peaks_hz.iter().zip(&cs.peaks_db).enumerate() {
+                tidy.push(vec![Datum::Text(c.label.clone()), Datum::Num(cs.speed_rpm), Datum::Num((k + 1) as f64), Datum::Num(*f), Datum::Num(*d)]);
+            }
+            series.push(Series { name: format!("{} rpm", num::short(cs.speed_rpm)), colour: si, points: freqs.iter().copied().zip(cs.magnitude_db.iter().map(|x| x.unwrap_or(f64::NAN))).collect(), style: Style::Line });
+        }
+        plots.push(Plot::Xy(XyPlot::new(format!("Receptance {}", c.label), "Frequency (Hz)", "Receptance (dB re 1 m/N)", series)));
+    }
+    let methods = &r.method;
+    vec![
+        Block::Text(format!(
+            "Receptances H = x/F = (K − ω²M + iωC + iK_h)⁻¹ in the {} frame{}; {} frequencies from {} to {} Hz, {}. Peaks are local maxima at least {} dB prominent, refined by a parabola.",
+            r.frame.name(),
+            if r.frame == Frame::Rotating { " (Coriolis, damping cross and centripetal terms at each speed)" } else { "" },
+            freqs.len(),
+            num::short(freqs[0]),
+            num::short(freqs[freqs.len() - 1]),
+            match (methods.iter().filter(|m| **m == Method::Modal).count(), methods.len()) {
+                (0, _) => "by a direct solve at every frequency".to_string(),
+                (a, b) if a == b => "by modal superposition of the state-space modes, one eigen-decomposition per speed (checked against the direct solve to 1e-9 near every lightly damped pole and at the ends of the range)".to_string(),
+                (a, b) => format!("by modal superposition at {a} of the {b} speeds (checked against the direct solve to 1e-9) and a direct solve at every frequency where the expansion does not apply"),
+            },
+            num::short(r.peak_prominence_db)
+        )),
+        Block::Table(
+            Table::new("Receptance peaks", vec!["Receptance".into(), "Speed (rpm)".into(), "Peaks (Hz)".into()], rows)
+                .with_tidy(Tidy { columns: ["receptance", "speed_rpm", "peak", "frequency_hz", "magnitude_db"].map(String::from).to_vec(), rows: tidy }),
+        ),
+        Block::Figures { caption: "Receptance magnitude, one colour per carrier speed (cf. thesis figures 4-16 to 4-19)".into(), plots },
+    ]
 }

@@ -9,16 +9,16 @@
 //! the base pitch πM·cos α (1.791 and 1.903 for this rig). And its eq. 4.7 (T_c = −T_s) breaks the power
 //! balance; torques here follow from power conservation and equilibrium.
 
-use super::{Analysis, Block, Output, RunCtx, Table};
+use super::{Analysis, Block, Cell, Column, Datum, Output, RunCtx, Table, Tidy};
 use crate::error::Result;
 use crate::model::{GearParams, Teeth};
 use crate::num;
 use crate::spec::{CheckCtx, S};
-use serde::Deserialize;
-use serde_json::json;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 
 /// A member of the gear train.
-#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq, schemars::JsonSchema)]
+#[derive(Debug, Clone, Copy, Deserialize, Serialize, PartialEq, Eq, schemars::JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum Member {
     /// Carrier.
@@ -207,209 +207,493 @@ impl Analysis for Spec {
     }
 
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
+        let r = self.compute(ctx)?;
+        Output::new(&r, present(&r))
+    }
+}
+
+/// Speeds, frequencies, checks, sidebands, torques, geometry and operating points of the train.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Results {
+    /// The numbers of teeth.
+    pub teeth: TeethResult,
+    /// The number of planets.
+    pub planets: usize,
+    /// The planets' angles, degrees.
+    pub planet_angles_deg: Vec<f64>,
+    /// The fixed member.
+    pub fixed: Member,
+    /// The driven member and its speed.
+    pub input: InputResult,
+    /// The output member.
+    pub output: Member,
+    /// Every member's speed, rpm (signed, counter-clockwise positive).
+    pub speeds_rpm: MemberSpeeds,
+    /// Speed ratios (null where the member divided by does not turn).
+    pub ratios: Ratios,
+    /// Mesh frequency Z_ring·|Ω_r − Ω_c|/60, Hz.
+    pub mesh_frequency_hz: f64,
+    /// Planet-pass frequency at a fixed transducer N·|Ω_c|/60, Hz.
+    pub planet_pass_frequency_hz: f64,
+    /// Planet-pass frequency relative to the ring N·|Ω_r − Ω_c|/60, Hz.
+    pub planet_pass_relative_to_ring_hz: f64,
+    /// Tooth-count, assembly and phasing checks.
+    pub checks: Checks,
+    /// Mesh harmonics and their sidebands.
+    pub sidebands: Vec<Harmonic>,
+    /// The sideband orders k listed (1…k).
+    pub sideband_orders: u32,
+    /// Torques, N·m (with `input_power_w`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub torques_nm: Option<Torques>,
+    /// Input and output power, W (with `input_power_w`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub powers_w: Option<Powers>,
+    /// The gear module, mm (with `gear.module_mm`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub module_mm: Option<f64>,
+    /// Transverse contact ratios (with `gear.module_mm`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub contact_ratio: Option<ContactRatios>,
+    /// Diameters (with `gear.module_mm`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub diameters_mm: Option<Vec<Diameters>>,
+    /// The planet centre circle's radius, mm (with `gear.module_mm`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub planet_centre_radius_mm: Option<f64>,
+    /// The circular pitch πm, mm (with `gear.module_mm`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub circular_pitch_mm: Option<f64>,
+    /// Measured operating points and the mesh frequencies eq. 6.1 gives for them.
+    pub operating_points: Vec<OperatingPoint>,
+    /// Eq. 6.1 as a line: mesh frequency against carrier speed.
+    pub mesh_line: Vec<[f64; 2]>,
+}
+
+/// Numbers of teeth.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct TeethResult {
+    /// Sun.
+    pub sun: u32,
+    /// Planet.
+    pub planet: u32,
+    /// Ring.
+    pub ring: u32,
+}
+
+/// The driven member.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct InputResult {
+    /// Which.
+    pub member: Member,
+    /// Its speed, rpm.
+    pub rpm: f64,
+}
+
+/// Every member's speed, rpm.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct MemberSpeeds {
+    /// Carrier.
+    pub carrier: f64,
+    /// Sun.
+    pub sun: f64,
+    /// Ring.
+    pub ring: f64,
+    /// Planet, absolute.
+    pub planet_absolute: f64,
+    /// Planet relative to the carrier.
+    pub planet_relative: f64,
+}
+
+/// Speed ratios (null where the member divided by does not turn).
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Ratios {
+    /// Input over output.
+    pub input_to_output: Option<f64>,
+    /// Carrier over sun.
+    pub carrier_to_sun: Option<f64>,
+    /// Sun over carrier.
+    pub sun_to_carrier: Option<f64>,
+    /// Carrier over planet (absolute).
+    pub carrier_to_planet: Option<f64>,
+    /// Planet (absolute) over carrier.
+    pub planet_to_carrier: Option<f64>,
+}
+
+/// Tooth-count, assembly and phasing checks.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Checks {
+    /// Z_ring = Z_sun + 2·Z_planet.
+    pub ring_equals_sun_plus_two_planets: bool,
+    /// Every planet can be assembled at its angle.
+    pub equal_spacing_assembly: bool,
+    /// Whether each planet can be assembled at its angle.
+    pub assembles: Vec<bool>,
+    /// Whether the planets mesh in phase.
+    pub planets_in_phase: bool,
+    /// Each planet's ring-mesh lead over planet 1, cycles.
+    pub mesh_phase_ring: Vec<f64>,
+    /// Each planet's sun-mesh lead over planet 1, cycles.
+    pub mesh_phase_sun: Vec<f64>,
+    /// Whether the planets are equally spaced.
+    pub equally_spaced: bool,
+    /// The sign of Ω_c − Ω_r: the ring meshes lead (+1) or lag (−1).
+    pub ring_mesh_sense: f64,
+    /// The sign of Ω_c − Ω_s: the sun meshes lead (+1) or lag (−1).
+    pub sun_mesh_sense: f64,
+}
+
+/// A mesh harmonic and its sidebands.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Harmonic {
+    /// The harmonic h.
+    pub harmonic: u32,
+    /// h·f_m, Hz.
+    pub frequency_hz: f64,
+    /// Sidebands by the rotation that modulates.
+    pub sidebands: Vec<Sidebands>,
+}
+
+/// Sidebands h·f_m ± k·f_rot of one rotation.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Sidebands {
+    /// `carrier`, `sun (relative)` or `planet (relative)`.
+    pub rotation: String,
+    /// h·f_m − f, h·f_m + f, h·f_m − 2f, … Hz (none when the member does not turn).
+    pub frequencies_hz: Vec<f64>,
+}
+
+/// Torques, N·m (equilibrium and power balance, lossless).
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Torques {
+    /// Carrier.
+    pub carrier: f64,
+    /// Sun.
+    pub sun: f64,
+    /// Ring.
+    pub ring: f64,
+}
+
+/// Powers, W.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Powers {
+    /// In.
+    pub input: f64,
+    /// Out (negative: delivered).
+    pub output: f64,
+}
+
+/// Contact ratios.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct ContactRatios {
+    /// Sun–planet.
+    pub sun_planet: f64,
+    /// Ring–planet.
+    pub ring_planet: f64,
+}
+
+/// A gear's diameters, mm.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Diameters {
+    /// Which gear.
+    pub gear: String,
+    /// Pitch.
+    pub pitch: f64,
+    /// Tip.
+    pub tip: f64,
+    /// Root.
+    pub root: f64,
+    /// Base.
+    pub base: f64,
+}
+
+/// A table of measured operating points.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct OperatingPoint {
+    /// Its caption.
+    pub label: String,
+    /// Which member's speed was measured.
+    pub member: Member,
+    /// The measured speeds, rpm.
+    pub rpm: Vec<f64>,
+    /// The carrier speeds they give, rpm.
+    pub carrier_rpm: Vec<f64>,
+    /// Mesh frequencies from eq. 6.1, Hz.
+    pub mesh_frequency_hz: Vec<f64>,
+    /// Mesh frequencies read off the spectra, Hz.
+    pub measured_mesh_hz: Option<Vec<f64>>,
+}
+
+impl Spec {
+    fn compute(&self, ctx: &RunCtx) -> Result<Results> {
         let g = ctx.gear()?;
         let t = teeth(g).ok_or_else(|| crate::error::Error::Numerical("no teeth".into()))?;
         let n = g.planet_count();
         let (fixed, input, rpm) = (self.fixed.value, self.input.member.value, self.input.rpm.value);
-        let sp = speeds(t, fixed, input, rpm).ok_or_else(|| crate::error::Error::Numerical("inconsistent members".into()))?;
+        let inconsistent = || crate::error::Error::Numerical("inconsistent members".into());
+        let sp = speeds(t, fixed, input, rpm).ok_or_else(inconsistent)?;
         let fm = mesh_hz(t, &sp);
         // The planets ride on the carrier: a fixed transducer sees them pass at N·|Ω_c| (none in a star
         // train); relative to the ring they pass at N·|Ω_r − Ω_c|.
         let fc = sp.carrier.abs() / 60.0;
         let fpp = n as f64 * fc;
         let fpp_ring = n as f64 * (sp.ring - sp.carrier).abs() / 60.0;
-        let output = [Member::Carrier, Member::Sun, Member::Ring].into_iter().find(|m| *m != fixed && *m != input).expect("three members");
-        let mut data = serde_json::Map::new();
-        data.insert("fixed".into(), json!(fixed.name()));
-        data.insert("input".into(), json!({"member": input.name(), "rpm": rpm}));
-        data.insert("output".into(), json!(output.name()));
-        data.insert("speeds_rpm".into(), json!({"carrier": sp.carrier, "sun": sp.sun, "ring": sp.ring, "planet_absolute": sp.planet, "planet_relative": sp.planet_relative()}));
+        let output = [Member::Carrier, Member::Sun, Member::Ring].into_iter().find(|m| *m != fixed && *m != input).ok_or_else(inconsistent)?;
         // A ratio to a member that does not turn does not exist: null in JSON, "—" in the report.
         let ratio = |a: f64, b: f64| (b != 0.0).then(|| a / b);
-        let shown = |r: Option<f64>, d: usize| r.map_or_else(|| "—".to_string(), |v| num::fixed(v, d));
-        let io = ratio(sp.of(input), sp.of(output));
-        data.insert("ratios".into(), json!({"input_to_output": io, "carrier_to_sun": ratio(sp.carrier, sp.sun), "sun_to_carrier": ratio(sp.sun, sp.carrier), "carrier_to_planet": ratio(sp.carrier, sp.planet), "planet_to_carrier": ratio(sp.planet, sp.carrier)}));
-        data.insert("mesh_frequency_hz".into(), json!(fm));
-        data.insert("planet_pass_frequency_hz".into(), json!(fpp));
-        data.insert("planet_pass_relative_to_ring_hz".into(), json!(fpp_ring));
-        let mut blocks = Vec::new();
-        let speed_rows = vec![
-            vec!["Carrier".into(), num::fixed(sp.carrier, 3), num::fixed(sp.carrier / 60.0, 4)],
-            vec!["Sun".into(), num::fixed(sp.sun, 3), num::fixed(sp.sun / 60.0, 4)],
-            vec!["Ring".into(), num::fixed(sp.ring, 3), num::fixed(sp.ring / 60.0, 4)],
-            vec!["Planet (absolute)".into(), num::fixed(sp.planet, 3), num::fixed(sp.planet / 60.0, 4)],
-            vec!["Planet (relative to the carrier)".into(), num::fixed(sp.planet_relative(), 3), num::fixed(sp.planet_relative() / 60.0, 4)],
-        ];
-        let kind = match fixed {
-            Member::Ring => "planetary (ring fixed)",
-            Member::Sun => "solar (sun fixed)",
-            _ => "star (carrier fixed)",
-        };
-        blocks.push(Block::Text(format!(
-            "A {kind} train with Z_sun = {}, Z_planet = {}, Z_ring = {} and {n} planets; the {} is driven at {} rpm and the {} is the output: input/output speed ratio {}. Speed ratios: carrier/sun = {}, sun/carrier = {}, carrier/planet = {} (planet/carrier = {}); — where the member divided by does not turn. Mesh frequency f_m = Z_ring·|Ω_r − Ω_c|/60 = {} Hz; planet-pass frequency at a fixed transducer N·|Ω_c|/60 = {} Hz (relative to the ring N·|Ω_r − Ω_c|/60 = {} Hz).",
-            t.sun, t.planet, t.ring, input.name(), num::short(rpm), output.name(), shown(io, 4),
-            shown(ratio(sp.carrier, sp.sun), 4), shown(ratio(sp.sun, sp.carrier), 3), shown(ratio(sp.carrier, sp.planet), 3), shown(ratio(sp.planet, sp.carrier), 3),
-            num::fixed(fm, 2), num::fixed(fpp, 3), num::fixed(fpp_ring, 3)
-        )));
-        blocks.push(Block::Table(Table { caption: "Speeds of the members (signed, counter-clockwise positive)".into(), columns: vec!["Member".into(), "Speed (rpm)".into(), "Rotation frequency (Hz)".into()], rows: speed_rows }));
+        let ratios = Ratios { input_to_output: ratio(sp.of(input), sp.of(output)), carrier_to_sun: ratio(sp.carrier, sp.sun), sun_to_carrier: ratio(sp.sun, sp.carrier), carrier_to_planet: ratio(sp.carrier, sp.planet), planet_to_carrier: ratio(sp.planet, sp.carrier) };
 
         // Tooth-count and assembly conditions, mesh phasing (section 6.5.6), for any planet angles.
-        let ok_teeth = t.ring == t.sun + 2 * t.planet;
         let angles = g.planet_angles_deg();
         let whole = |x: f64| (x - x.round()).abs() < 1e-9 * x.abs().max(1.0);
         // Planet n assembles at ψ_n when (Z_s + Z_r)·ψ_n/2π is whole; the planets mesh in phase when
         // Z_r·ψ_n/2π and Z_s·ψ_n/2π are whole for every n.
         let assembles: Vec<bool> = angles.iter().map(|a| whole((t.sun + t.ring) as f64 * a / 360.0)).collect();
-        let assembly = assembles.iter().all(|&b| b);
-        let in_phase = angles.iter().all(|a| whole(t.ring as f64 * a / 360.0) && whole(t.sun as f64 * a / 360.0));
         let sense = crate::model::excitation::MeshSense::from_speeds(sp.carrier, sp.sun, sp.ring);
-        let phases: Vec<(f64, f64)> = (1..=n)
-            .map(|k| {
-                (
-                    crate::model::excitation::mesh_phase(g, crate::model::excitation::MeshKind::RingPlanet, k, sense),
-                    crate::model::excitation::mesh_phase(g, crate::model::excitation::MeshKind::SunPlanet, k, sense),
-                )
-            })
-            .collect();
-        let equal = matches!(g.planets, crate::model::Planets::Equal(_));
-        blocks.push(Block::Text(format!(
-            "Checks: Z_ring = Z_sun + 2·Z_planet is {} ({} vs {}); planet n can be assembled at ψ_n when (Z_sun + Z_ring)·ψ_n/360° is whole: {}{}. The planets mesh {}.",
-            if ok_teeth { "satisfied" } else { "NOT satisfied" }, t.ring, t.sun + 2 * t.planet,
-            if assembly { "yes for every planet".to_string() } else { format!("no for planet(s) {}", assembles.iter().enumerate().filter(|(_, b)| !**b).map(|(i, _)| (i + 1).to_string()).collect::<Vec<_>>().join(", ")) },
-            if equal { format!(" (for {n} equally spaced planets: (Z_sun + Z_ring)/N = {}/{n} = {})", t.sun + t.ring, num::short((t.sun + t.ring) as f64 / n as f64)) } else { String::new() },
-            if in_phase { "in phase (Z_ring·ψ_n/360° and Z_sun·ψ_n/360° whole for every planet: all at the same point of the mesh cycle)" } else { "out of phase (sequentially phased): their mesh forces partly cancel" }
-        )));
-        blocks.push(Block::Table(Table {
-            caption: format!("Mesh phase of each planet: its lead over planet 1 as a fraction of a mesh cycle, for the directions the meshes turn here (ring meshes {} by Z_ring·ψ_n/360°, sun meshes {} by Z_sun·ψ_n/360°)", if sense.ring >= 0.0 { "lead" } else { "lag" }, if sense.sun >= 0.0 { "lead" } else { "lag" }),
-            columns: vec!["Planet".into(), "Angle (°)".into(), "Ring–planet lead (cycles)".into(), "Sun–planet lead (cycles)".into(), "Assembles".into()],
-            rows: phases.iter().enumerate().map(|(i, (r, s))| vec![(i + 1).to_string(), num::short(angles[i]), num::fixed(*r, 3), num::fixed(*s, 3), if assembles[i] { "yes".into() } else { "no".into() }]).collect(),
-        }));
-        data.insert("checks".into(), json!({"ring_equals_sun_plus_two_planets": ok_teeth, "equal_spacing_assembly": assembly, "assembles": assembles, "planets_in_phase": in_phase, "mesh_phase_ring": phases.iter().map(|p| p.0).collect::<Vec<_>>(), "mesh_phase_sun": phases.iter().map(|p| p.1).collect::<Vec<_>>()}));
+        let phase = |k: usize, kind| crate::model::excitation::mesh_phase(g, kind, k, sense);
+        let checks = Checks {
+            ring_equals_sun_plus_two_planets: t.ring == t.sun + 2 * t.planet,
+            equal_spacing_assembly: assembles.iter().all(|&b| b),
+            planets_in_phase: angles.iter().all(|a| whole(t.ring as f64 * a / 360.0) && whole(t.sun as f64 * a / 360.0)),
+            assembles,
+            mesh_phase_ring: (1..=n).map(|k| phase(k, crate::model::excitation::MeshKind::RingPlanet)).collect(),
+            mesh_phase_sun: (1..=n).map(|k| phase(k, crate::model::excitation::MeshKind::SunPlanet)).collect(),
+            equally_spaced: matches!(g.planets, crate::model::Planets::Equal(_)),
+            ring_mesh_sense: sense.ring,
+            sun_mesh_sense: sense.sun,
+        };
 
         // Sidebands.
         let h_max = self.mesh_harmonics.as_ref().map_or(3, |h| h.value).max(1);
         let k_max = self.sideband_orders.as_ref().map_or(3, |k| k.value);
         let f_sun_rel = (sp.sun - sp.carrier).abs() / 60.0;
         let f_pl_rel = sp.planet_relative().abs() / 60.0;
-        let mut sb_rows = Vec::new();
-        let mut sb_json = Vec::new();
-        for h in 1..=h_max {
-            let fh = h as f64 * fm;
-            let mut row = vec![h.to_string(), num::fixed(fh, 2)];
-            let mut lists = Vec::new();
-            for (name, f) in [("carrier", fc), ("sun (relative)", f_sun_rel), ("planet (relative)", f_pl_rel)] {
-                // A member that does not turn modulates nothing: no sidebands (a star train's carrier).
-                let v: Vec<f64> = if f > 0.0 { (1..=k_max).flat_map(|k| [fh - k as f64 * f, fh + k as f64 * f]).collect() } else { Vec::new() };
-                row.push(if v.is_empty() { "—".into() } else { v.iter().map(|x| num::fixed(*x, 1)).collect::<Vec<_>>().join(", ") });
-                lists.push(json!({"rotation": name, "frequencies_hz": v}));
-            }
-            sb_rows.push(row);
-            sb_json.push(json!({"harmonic": h, "frequency_hz": fh, "sidebands": lists}));
-        }
-        data.insert("sidebands".into(), json!(sb_json));
-        blocks.push(Block::Table(Table {
-            caption: format!("Mesh harmonics h·f_m and their sidebands h·f_m ± k·f_rot, k = 1…{k_max} (the carrier, which carries the planets, at its absolute rotation — none when it is fixed; sun and planet relative to the carrier; multiples of N·f_carrier are planet-pass sidebands)"),
-            columns: vec!["h".into(), "h·f_m (Hz)".into(), "± k·f_carrier (Hz)".into(), "± k·f_sun,rel (Hz)".into(), "± k·f_planet,rel (Hz)".into()],
-            rows: sb_rows,
-        }));
+        let sidebands = (1..=h_max)
+            .map(|h| {
+                let fh = h as f64 * fm;
+                let sidebands = [("carrier", fc), ("sun (relative)", f_sun_rel), ("planet (relative)", f_pl_rel)]
+                    .into_iter()
+                    .map(|(name, f)| Sidebands {
+                        rotation: name.into(),
+                        // A member that does not turn modulates nothing: no sidebands (a star train's carrier).
+                        frequencies_hz: if f > 0.0 { (1..=k_max).flat_map(|k| [fh - k as f64 * f, fh + k as f64 * f]).collect() } else { Vec::new() },
+                    })
+                    .collect();
+                Harmonic { harmonic: h, frequency_hz: fh, sidebands }
+            })
+            .collect();
 
         // Torques and powers: lossless, equilibrium T_c + T_s + T_r = 0, power balance Σ T·Ω = 0.
-        if let Some(p) = &self.input_power_w {
-            let w = crate::num::rad_s;
-            let t_in = p.value / w(sp.of(input));
-            let t_out = -p.value / w(sp.of(output));
-            let t_fix = -(t_in + t_out);
-            data.insert("torques_nm".into(), json!({input.name(): t_in, output.name(): t_out, fixed.name(): t_fix}));
-            data.insert("powers_w".into(), json!({"input": p.value, "output": -p.value}));
-            blocks.push(Block::Table(Table {
-                caption: format!("Torques for {} W input (lossless; eq. 4.5 for the input; the thesis's eq. 4.7, T_c = −T_s, would break the power balance)", num::short(p.value)),
-                columns: vec!["Member".into(), "Role".into(), "Torque (N·m)".into(), "Power (W)".into()],
-                rows: vec![
-                    vec![input.name().into(), "input".into(), num::sig(t_in, 5), num::short(p.value)],
-                    vec![output.name().into(), "output".into(), num::sig(t_out, 5), num::short(-p.value)],
-                    vec![fixed.name().into(), "reaction (fixed)".into(), num::sig(t_fix, 5), "0".into()],
-                ],
-            }));
-        }
+        let (torques_nm, powers_w) = match &self.input_power_w {
+            Some(p) => {
+                let w = crate::num::rad_s;
+                let t_in = p.value / w(sp.of(input));
+                let t_out = -p.value / w(sp.of(output));
+                let t_fix = -(t_in + t_out);
+                let of = |m: Member| if m == input { t_in } else if m == output { t_out } else { t_fix };
+                (Some(Torques { carrier: of(Member::Carrier), sun: of(Member::Sun), ring: of(Member::Ring) }), Some(Powers { input: p.value, output: -p.value }))
+            }
+            None => (None, None),
+        };
+
+        let mut r = Results {
+            teeth: TeethResult { sun: t.sun, planet: t.planet, ring: t.ring },
+            planets: n,
+            planet_angles_deg: angles,
+            fixed,
+            input: InputResult { member: input, rpm },
+            output,
+            speeds_rpm: MemberSpeeds { carrier: sp.carrier, sun: sp.sun, ring: sp.ring, planet_absolute: sp.planet, planet_relative: sp.planet_relative() },
+            ratios,
+            mesh_frequency_hz: fm,
+            planet_pass_frequency_hz: fpp,
+            planet_pass_relative_to_ring_hz: fpp_ring,
+            checks,
+            sidebands,
+            sideband_orders: k_max,
+            torques_nm,
+            powers_w,
+            module_mm: None,
+            contact_ratio: None,
+            diameters_mm: None,
+            planet_centre_radius_mm: None,
+            circular_pitch_mm: None,
+            operating_points: Vec::new(),
+            mesh_line: Vec::new(),
+        };
 
         // Geometry and contact ratios.
         if let Some(m) = g.module_mm {
             let (a_s, a_r) = (g.alpha_sun_deg.to_radians(), g.alpha_ring_deg.to_radians());
             let d = |z: u32| m * z as f64;
-            let geo = [
-                ("Sun", d(t.sun), d(t.sun) + 2.0 * m, d(t.sun) - 2.5 * m, d(t.sun) * a_s.cos()),
-                ("Planet", d(t.planet), d(t.planet) + 2.0 * m, d(t.planet) - 2.5 * m, d(t.planet) * a_s.cos()),
-                ("Ring (internal)", d(t.ring), d(t.ring) - 2.0 * m, d(t.ring) + 2.5 * m, d(t.ring) * a_r.cos()),
-            ];
+            let dia = |gear: &str, pitch: f64, tip: f64, root: f64, base: f64| Diameters { gear: gear.into(), pitch, tip, root, base };
+            r.diameters_mm = Some(vec![
+                dia("Sun", d(t.sun), d(t.sun) + 2.0 * m, d(t.sun) - 2.5 * m, d(t.sun) * a_s.cos()),
+                dia("Planet", d(t.planet), d(t.planet) + 2.0 * m, d(t.planet) - 2.5 * m, d(t.planet) * a_s.cos()),
+                dia("Ring (internal)", d(t.ring), d(t.ring) - 2.0 * m, d(t.ring) + 2.5 * m, d(t.ring) * a_r.cos()),
+            ]);
             let (cr_s, cr_r) = contact_ratios(t, m, g.alpha_sun_deg, g.alpha_ring_deg);
-            data.insert("contact_ratio".into(), json!({"sun_planet": cr_s, "ring_planet": cr_r}));
-            data.insert("diameters_mm".into(), json!(geo.iter().map(|(n, p, a, r, b)| json!({"gear": n, "pitch": p, "tip": a, "root": r, "base": b})).collect::<Vec<_>>()));
-            let centre = (d(t.sun) + d(t.planet)) / 2.0;
-            data.insert("planet_centre_radius_mm".into(), json!(centre));
-            data.insert("circular_pitch_mm".into(), json!(std::f64::consts::PI * m));
-            blocks.push(Block::Table(Table {
-                caption: format!("Diameters for module {} mm, standard full-depth teeth (addendum m, dedendum 1.25m; cf. Tables 4-1 and 4-2)", num::short(m)),
-                columns: vec!["Gear".into(), "Pitch (mm)".into(), "Tip (mm)".into(), "Root (mm)".into(), "Base (mm)".into()],
-                rows: geo.iter().map(|(n, p, a, r, b)| vec![n.to_string(), num::fixed(*p, 2), num::fixed(*a, 2), num::fixed(*r, 3), num::fixed(*b, 2)]).collect(),
-            }));
-            blocks.push(Block::Text(format!(
-                "Tooth thickness πm/2 = {} mm, tooth depth 2.25m = {} mm, planet centre circle diameter D_s + D_p = {} mm (Table 4-2's c). Contact ratios (path of contact ÷ base pitch πm·cos α): sun–planet {}, ring–planet {}. The thesis's section 4.3.4 prints 3.125 and 3.29: its lengths of path are computed with diameters where radii belong and divided by πM instead of the base pitch; those values are impossible for standard 20° teeth, which have contact ratios below 2.",
-                num::fixed(std::f64::consts::PI * m / 2.0, 3), num::fixed(2.25 * m, 3), num::fixed(2.0 * centre, 1), num::fixed(cr_s, 3), num::fixed(cr_r, 3)
-            )));
+            r.module_mm = Some(m);
+            r.contact_ratio = Some(ContactRatios { sun_planet: cr_s, ring_planet: cr_r });
+            r.planet_centre_radius_mm = Some((d(t.sun) + d(t.planet)) / 2.0);
+            r.circular_pitch_mm = Some(std::f64::consts::PI * m);
         }
 
-        // Operating points (Tables 6-1…6-4).
-        let mut op_json = Vec::new();
-        for op in &self.operating_points {
-            let mut rows = Vec::new();
-            let mut preds = Vec::new();
-            for (i, &r) in op.rpm.value.iter().enumerate() {
-                // The carrier speed that gives the measured member speed, with the same fixed member.
-                let unit = speeds(t, fixed, input, 1.0).expect("checked");
-                let per = unit.of(op.member.value);
-                // Tachometers read magnitudes: a measured planet speed is |Ω_p|.
-                let s = speeds(t, fixed, input, r / per.abs()).expect("checked");
-                let f = mesh_hz(t, &s);
-                preds.push(f);
-                let mut row = vec![num::short(r), num::fixed(s.carrier, 2), num::fixed(f, 2)];
-                if let Some(mm) = &op.measured_mesh_hz {
-                    let meas = mm.value[i];
-                    row.push(num::short(meas));
-                    row.push(num::fixed(100.0 * (meas - f) / f, 2));
-                }
-                rows.push(row);
-            }
-            let mut columns = vec![format!("{} speed (rpm)", op.member.value.name()), "Carrier speed (rpm)".into(), "Mesh frequency from eq. 6.1 (Hz)".into()];
-            if op.measured_mesh_hz.is_some() {
-                columns.push("Measured (Hz)".into());
-                columns.push("Difference (%)".into());
-            }
-            op_json.push(json!({"label": op.label, "member": op.member.value.name(), "rpm": op.rpm.value, "mesh_frequency_hz": preds, "measured_mesh_hz": op.measured_mesh_hz.as_ref().map(|m| m.value.clone())}));
-            blocks.push(Block::Table(Table { caption: format!("{}: mesh frequencies from the measured speeds", op.label), columns, rows }));
-        }
-        data.insert("operating_points".into(), json!(op_json));
-        // Mesh frequency against carrier speed: eq. 6.1 as a line, the measured points of each table.
-        let mut series = Vec::new();
-        let unit = speeds(t, fixed, input, 1.0).expect("checked");
+        // Operating points (Tables 6-1…6-4): the carrier speed that gives the measured member speed, with
+        // the same fixed member (tachometers read magnitudes: a measured planet speed is |Ω_p|).
+        let unit = speeds(t, fixed, input, 1.0).ok_or_else(inconsistent)?;
         let mut cmax = 1.5 * sp.carrier.abs();
-        for (k, op) in self.operating_points.iter().enumerate() {
+        for op in &self.operating_points {
             let per = unit.of(op.member.value);
-            if let Some(mm) = &op.measured_mesh_hz {
-                let pts: Vec<(f64, f64)> = op.rpm.value.iter().zip(&mm.value).map(|(r, f)| ((r / per.abs()) * unit.carrier.signum(), *f)).collect();
-                cmax = pts.iter().fold(cmax, |a, p| a.max(1.1 * p.0.abs()));
-                series.push(crate::plot::Series { name: format!("measured, {}", op.label), colour: k + 1, points: pts, style: crate::plot::Style::Points });
+            let at: Vec<Speeds> = op.rpm.value.iter().map(|&x| speeds(t, fixed, input, x / per.abs()).ok_or_else(inconsistent)).collect::<Result<_>>()?;
+            if op.measured_mesh_hz.is_some() {
+                cmax = at.iter().fold(cmax, |a, s| a.max(1.1 * s.carrier.abs()));
+            }
+            r.operating_points.push(OperatingPoint {
+                label: op.label.clone(),
+                member: op.member.value,
+                rpm: op.rpm.value.clone(),
+                carrier_rpm: at.iter().map(|s| s.carrier).collect(),
+                mesh_frequency_hz: at.iter().map(|s| mesh_hz(t, s)).collect(),
+                measured_mesh_hz: op.measured_mesh_hz.as_ref().map(|m| m.value.clone()),
+            });
+        }
+        // Mesh frequency against carrier speed: eq. 6.1 as a line.
+        r.mesh_line = (0..=50)
+            .map(|i| {
+                let c = cmax * i as f64 / 50.0;
+                let s = speeds(t, fixed, input, c / unit.carrier.abs().max(1e-300)).ok_or_else(inconsistent)?;
+                Ok([c, mesh_hz(t, &s)])
+            })
+            .collect::<Result<_>>()?;
+        Ok(r)
+    }
+}
+
+/// The text and tables of speeds, checks, phases, sidebands, torques, diameters, operating points and the
+/// mesh-frequency figure.
+pub fn present(r: &Results) -> Vec<Block> {
+    let t = &r.teeth;
+    let n = r.planets;
+    let sp = &r.speeds_rpm;
+    let (fixed, input, output) = (r.fixed, r.input.member, r.output);
+    let shown = |v: Option<f64>, d: usize| v.map_or_else(|| "—".to_string(), |v| num::fixed(v, d));
+    let ra = &r.ratios;
+    let mut blocks = Vec::new();
+    let kind = match fixed {
+        Member::Ring => "planetary (ring fixed)",
+        Member::Sun => "solar (sun fixed)",
+        _ => "star (carrier fixed)",
+    };
+    blocks.push(Block::Text(format!(
+        "A {kind} train with Z_sun = {}, Z_planet = {}, Z_ring = {} and {n} planets; the {} is driven at {} rpm and the {} is the output: input/output speed ratio {}. Speed ratios: carrier/sun = {}, sun/carrier = {}, carrier/planet = {} (planet/carrier = {}); — where the member divided by does not turn. Mesh frequency f_m = Z_ring·|Ω_r − Ω_c|/60 = {} Hz; planet-pass frequency at a fixed transducer N·|Ω_c|/60 = {} Hz (relative to the ring N·|Ω_r − Ω_c|/60 = {} Hz).",
+        t.sun, t.planet, t.ring, input.name(), num::short(r.input.rpm), output.name(), shown(ra.input_to_output, 4),
+        shown(ra.carrier_to_sun, 4), shown(ra.sun_to_carrier, 3), shown(ra.carrier_to_planet, 3), shown(ra.planet_to_carrier, 3),
+        num::fixed(r.mesh_frequency_hz, 2), num::fixed(r.planet_pass_frequency_hz, 3), num::fixed(r.planet_pass_relative_to_ring_hz, 3)
+    )));
+    let speed_row = |name: &str, v: f64| vec![Cell::text(name), Cell::fixed(v, 3), Cell::fixed(v / 60.0, 4)];
+    blocks.push(Block::Table(Table::new(
+        "Speeds of the members (signed, counter-clockwise positive)",
+        vec!["Member".into(), "Speed (rpm)".into(), "Rotation frequency (Hz)".into()],
+        vec![
+            speed_row("Carrier", sp.carrier),
+            speed_row("Sun", sp.sun),
+            speed_row("Ring", sp.ring),
+            speed_row("Planet (absolute)", sp.planet_absolute),
+            speed_row("Planet (relative to the carrier)", sp.planet_relative),
+        ],
+    )));
+    let c = &r.checks;
+    blocks.push(Block::Text(format!(
+        "Checks: Z_ring = Z_sun + 2·Z_planet is {} ({} vs {}); planet n can be assembled at ψ_n when (Z_sun + Z_ring)·ψ_n/360° is whole: {}{}. The planets mesh {}.",
+        if c.ring_equals_sun_plus_two_planets { "satisfied" } else { "NOT satisfied" }, t.ring, t.sun + 2 * t.planet,
+        if c.equal_spacing_assembly { "yes for every planet".to_string() } else { format!("no for planet(s) {}", c.assembles.iter().enumerate().filter(|(_, b)| !**b).map(|(i, _)| (i + 1).to_string()).collect::<Vec<_>>().join(", ")) },
+        if c.equally_spaced { format!(" (for {n} equally spaced planets: (Z_sun + Z_ring)/N = {}/{n} = {})", t.sun + t.ring, num::short((t.sun + t.ring) as f64 / n as f64)) } else { String::new() },
+        if c.planets_in_phase { "in phase (Z_ring·ψ_n/360° and Z_sun·ψ_n/360° whole for every planet: all at the same point of the mesh cycle)" } else { "out of phase (sequentially phased): their mesh forces partly cancel" }
+    )));
+    blocks.push(Block::Table(Table::new(
+        format!("Mesh phase of each planet: its lead over planet 1 as a fraction of a mesh cycle, for the directions the meshes turn here (ring meshes {} by Z_ring·ψ_n/360°, sun meshes {} by Z_sun·ψ_n/360°)", if c.ring_mesh_sense >= 0.0 { "lead" } else { "lag" }, if c.sun_mesh_sense >= 0.0 { "lead" } else { "lag" }),
+        vec!["Planet".into(), Column::keyed("Angle (°)", "angle_deg"), Column::keyed("Ring–planet lead (cycles)", "ring_planet_lead_cycles"), Column::keyed("Sun–planet lead (cycles)", "sun_planet_lead_cycles"), "Assembles".into()],
+        (0..n).map(|i| vec![Cell::int(i + 1), Cell::short(r.planet_angles_deg[i]), Cell::fixed(c.mesh_phase_ring[i], 3), Cell::fixed(c.mesh_phase_sun[i], 3), Cell::flag(c.assembles[i], "yes", "no")]).collect(),
+    )));
+
+    // Sidebands: one row per harmonic on the page; one row per sideband as data.
+    let k_max = r.sideband_orders;
+    let mut rows = Vec::new();
+    let mut tidy = Vec::new();
+    for h in &r.sidebands {
+        let mut row = vec![Cell::int(h.harmonic as usize), Cell::fixed(h.frequency_hz, 2)];
+        for sb in &h.sidebands {
+            row.push(if sb.frequencies_hz.is_empty() { Cell::missing("—") } else { Cell::text(sb.frequencies_hz.iter().map(|x| num::fixed(*x, 1)).collect::<Vec<_>>().join(", ")) });
+            for (j, f) in sb.frequencies_hz.iter().enumerate() {
+                let k = j / 2 + 1;
+                tidy.push(vec![Datum::Num(h.harmonic as f64), Datum::Num(h.frequency_hz), Datum::Text(sb.rotation.clone()), Datum::Num(if j % 2 == 0 { -(k as f64) } else { k as f64 }), Datum::Num(*f)]);
             }
         }
-        let line: Vec<(f64, f64)> = (0..=50).map(|i| {
-            let c = cmax * i as f64 / 50.0;
-            let s = speeds(t, fixed, input, c / unit.carrier.abs().max(1e-300)).expect("checked");
-            (c, mesh_hz(t, &s))
-        }).collect();
-        series.insert(0, crate::plot::Series { name: "eq. 6.1: Z_ring·|Ω_r − Ω_c|/60".into(), colour: 0, points: line, style: crate::plot::Style::Line });
-        blocks.push(Block::Figures {
-            caption: "Mesh frequency against carrier speed: eq. 6.1 and the frequencies read off the measured spectra".into(),
-            plots: vec![crate::plot::Plot::Xy(crate::plot::XyPlot::new("Mesh frequency against carrier speed", "Carrier speed (rpm)", "Mesh frequency (Hz)", series))],
-        });
-        Ok(Output { data, blocks })
+        rows.push(row);
     }
+    blocks.push(Block::Table(
+        Table::new(
+            format!("Mesh harmonics h·f_m and their sidebands h·f_m ± k·f_rot, k = 1…{k_max} (the carrier, which carries the planets, at its absolute rotation — none when it is fixed; sun and planet relative to the carrier; multiples of N·f_carrier are planet-pass sidebands)"),
+            vec!["h".into(), "h·f_m (Hz)".into(), "± k·f_carrier (Hz)".into(), "± k·f_sun,rel (Hz)".into(), "± k·f_planet,rel (Hz)".into()],
+            rows,
+        )
+        .with_tidy(Tidy { columns: ["harmonic", "harmonic_hz", "rotation", "order", "sideband_hz"].map(String::from).to_vec(), rows: tidy }),
+    ));
+
+    if let (Some(tq), Some(p)) = (&r.torques_nm, &r.powers_w) {
+        let of = |m: Member| match m {
+            Member::Carrier => tq.carrier,
+            Member::Sun => tq.sun,
+            _ => tq.ring,
+        };
+        blocks.push(Block::Table(Table::new(
+            format!("Torques for {} W input (lossless; eq. 4.5 for the input; the thesis's eq. 4.7, T_c = −T_s, would break the power balance)", num::short(p.input)),
+            vec!["Member".into(), "Role".into(), Column::keyed("Torque (N·m)", "torque_n_m"), "Power (W)".into()],
+            vec![
+                vec![Cell::text(input.name()), Cell::text("input"), Cell::sig(of(input), 5), Cell::short(p.input)],
+                vec![Cell::text(output.name()), Cell::text("output"), Cell::sig(of(output), 5), Cell::short(p.output)],
+                vec![Cell::text(fixed.name()), Cell::text("reaction (fixed)"), Cell::sig(of(fixed), 5), Cell::short(0.0)],
+            ],
+        )));
+    }
+
+    if let (Some(m), Some(geo), Some(cr), Some(centre)) = (r.module_mm, &r.diameters_mm, &r.contact_ratio, r.planet_centre_radius_mm) {
+        blocks.push(Block::Table(Table::new(
+            format!("Diameters for module {} mm, standard full-depth teeth (addendum m, dedendum 1.25m; cf. Tables 4-1 and 4-2)", num::short(m)),
+            vec!["Gear".into(), "Pitch (mm)".into(), "Tip (mm)".into(), "Root (mm)".into(), "Base (mm)".into()],
+            geo.iter().map(|d| vec![Cell::text(d.gear.clone()), Cell::fixed(d.pitch, 2), Cell::fixed(d.tip, 2), Cell::fixed(d.root, 3), Cell::fixed(d.base, 2)]).collect(),
+        )));
+        blocks.push(Block::Text(format!(
+            "Tooth thickness πm/2 = {} mm, tooth depth 2.25m = {} mm, planet centre circle diameter D_s + D_p = {} mm (Table 4-2's c). Contact ratios (path of contact ÷ base pitch πm·cos α): sun–planet {}, ring–planet {}. The thesis's section 4.3.4 prints 3.125 and 3.29: its lengths of path are computed with diameters where radii belong and divided by πM instead of the base pitch; those values are impossible for standard 20° teeth, which have contact ratios below 2.",
+            num::fixed(std::f64::consts::PI * m / 2.0, 3), num::fixed(2.25 * m, 3), num::fixed(2.0 * centre, 1), num::fixed(cr.sun_planet, 3), num::fixed(cr.ring_planet, 3)
+        )));
+    }
+
+    let mut series = vec![crate::plot::Series { name: "eq. 6.1: Z_ring·|Ω_r − Ω_c|/60".into(), colour: 0, points: r.mesh_line.iter().map(|p| (p[0], p[1])).collect(), style: crate::plot::Style::Line }];
+    for (k, op) in r.operating_points.iter().enumerate() {
+        let mut rows = Vec::new();
+        for i in 0..op.rpm.len() {
+            let f = op.mesh_frequency_hz[i];
+            let mut row = vec![Cell::short(op.rpm[i]), Cell::fixed(op.carrier_rpm[i], 2), Cell::fixed(f, 2)];
+            if let Some(mm) = &op.measured_mesh_hz {
+                row.push(Cell::short(mm[i]));
+                row.push(Cell::fixed(100.0 * (mm[i] - f) / f, 2));
+            }
+            rows.push(row);
+        }
+        let mut columns = vec![Column::keyed(format!("{} speed (rpm)", op.member.name()), "measured_speed_rpm"), "Carrier speed (rpm)".into(), Column::keyed("Mesh frequency from eq. 6.1 (Hz)", "mesh_frequency_hz")];
+        if let Some(mm) = &op.measured_mesh_hz {
+            columns.push(Column::keyed("Measured (Hz)", "measured_mesh_hz"));
+            columns.push("Difference (%)".into());
+            // Measured points against the carrier speed they give.
+            series.push(crate::plot::Series { name: format!("measured, {}", op.label), colour: k + 1, points: op.carrier_rpm.iter().copied().zip(mm.iter().copied()).collect(), style: crate::plot::Style::Points });
+        }
+        blocks.push(Block::Table(Table::new(format!("{}: mesh frequencies from the measured speeds", op.label), columns, rows)));
+    }
+    blocks.push(Block::Figures {
+        caption: "Mesh frequency against carrier speed: eq. 6.1 and the frequencies read off the measured spectra".into(),
+        plots: vec![crate::plot::Plot::Xy(crate::plot::XyPlot::new("Mesh frequency against carrier speed", "Carrier speed (rpm)", "Mesh frequency (Hz)", series))],
+    });
+    blocks
 }

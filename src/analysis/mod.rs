@@ -1,12 +1,13 @@
 //! Stage 3: analyses. Each kind is one file here implementing [`Analysis`] and one line in the
 //! [`kinds!`] registry below, which generates the kind names and the kind-first deserializer.
 //!
-//! An analysis returns numbers (`data`, written to results.json verbatim) and presentation blocks
-//! (tables and figures as plain data); only `plot` and `report` turn those into markup.
+//! Each kind's file holds its `Spec` (parameters), its `Results` (a typed result, `Serialize +
+//! JsonSchema`: results.json is its serialisation), the solver that computes it, and a `present` step that
+//! builds the report's blocks (text, tables, figures as [`crate::present`] data) from the result alone;
+//! only `plot` and `report` turn those into markup.
 
 use crate::error::Result;
 use crate::model::GearParams;
-use crate::plot::Plot;
 use crate::spec::CheckCtx;
 
 /// What every analysis kind implements.
@@ -101,49 +102,27 @@ impl RunCtx<'_> {
     }
 }
 
-/// A table: column headers carry their units; cells are already formatted (by `num`).
-#[derive(Debug, Clone, serde::Serialize)]
-pub struct Table {
-    /// Caption.
-    pub caption: String,
-    /// Column headers, with units.
-    pub columns: Vec<String>,
-    /// Rows of formatted cells.
-    pub rows: Vec<Vec<String>>,
-}
-
-/// A presentation block of an analysis's section, in display order.
-#[derive(Debug, Clone)]
-pub enum Block {
-    /// A paragraph of plain text.
-    Text(String),
-    /// A table.
-    Table(Table),
-    /// A file written beside the report (e.g. a simulated recording), linked from it.
-    File {
-        /// Path relative to the report folder.
-        path: String,
-        /// What it is.
-        caption: String,
-        /// Contents.
-        contents: Vec<u8>,
-    },
-    /// A group of figures shown side by side, with one caption.
-    Figures {
-        /// Caption of the group.
-        caption: String,
-        /// The plots.
-        plots: Vec<Plot>,
-    },
-}
+pub use crate::present::{Block, Cell, Column, Datum, Table, Tidy};
 
 /// The result of an analysis.
 #[derive(Debug, Clone)]
 pub struct Output {
-    /// Kind-specific numbers for results.json (after `id` and `kind`).
+    /// The kind's typed result serialised: its object in results.json (after `id` and `kind`).
     pub data: serde_json::Map<String, serde_json::Value>,
-    /// What the report shows.
+    /// What the report shows, built by the kind's `present` from the typed result.
     pub blocks: Vec<Block>,
+}
+
+impl Output {
+    /// The output of a kind: its typed result (results.json is its serialisation and nothing else) and
+    /// the blocks its `present` step built from it.
+    pub fn new<R: serde::Serialize>(result: &R, blocks: Vec<Block>) -> Result<Output> {
+        match serde_json::to_value(result) {
+            Ok(serde_json::Value::Object(data)) => Ok(Output { data, blocks }),
+            Ok(_) => Err(crate::error::Error::Numerical("a result did not serialise to an object".into())),
+            Err(e) => Err(crate::error::Error::Numerical(format!("a result did not serialise: {e}"))),
+        }
+    }
 }
 
 mod measured_frf;
@@ -153,6 +132,11 @@ macro_rules! kinds {
         $(pub mod $name;)*
         /// Every analysis kind, as written in specs.
         pub const KIND_NAMES: &[&str] = &[$(stringify!($name)),*];
+        /// The JSON Schema of every kind's result (its object in results.json, without `id` and `kind`),
+        /// by kind name.
+        pub(crate) fn result_schemas(g: &mut schemars::SchemaGenerator) -> Vec<(&'static str, schemars::Schema)> {
+            vec![$((stringify!($name), <$name::Results as schemars::JsonSchema>::json_schema(g))),*]
+        }
         /// The JSON Schema of every kind's parameters, by kind name.
         pub(crate) fn kind_schemas(g: &mut schemars::SchemaGenerator) -> Vec<(&'static str, schemars::Schema)> {
             vec![$((stringify!($name), <$name::Spec as schemars::JsonSchema>::json_schema(g))),*]

@@ -2,7 +2,7 @@
 //! (thesis 3.4, 4.8, 5.2), in the fixed or rotating frame at one carrier speed, optionally repeated
 //! `over` a parameter (Table 3-2's layout: one column per value).
 
-use super::{Analysis, Block, Output, RunCtx, Table};
+use super::{Analysis, Block, Cell, Column, Datum, Output, RunCtx, Table, Tidy};
 use crate::error::Result;
 use crate::model::modes::{self, Mode, ModeType, Solver};
 use crate::model::{self, BodyId, Dir, Frame, GearModel};
@@ -10,8 +10,8 @@ use crate::num;
 use crate::plot::{BodyDraw, ModeShape, Plot, Series, Shape, Style, XyPlot};
 use crate::spec::budget::{self, Cost};
 use crate::spec::{CheckCtx, S};
-use serde::Deserialize;
-use serde_json::{json, Value};
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 
 /// `modal` parameters.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
@@ -125,6 +125,128 @@ impl Analysis for Spec {
     }
 
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
+        let r = self.compute(ctx)?;
+        Output::new(&r, present(&r))
+    }
+}
+
+/// Natural frequencies, damping ratios, types and shapes, for the gear or for each `over` value.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Results {
+    /// The frame of the equations.
+    pub frame: Frame,
+    /// Carrier speed, rpm.
+    pub speed_rpm: f64,
+    /// Whether the Coriolis term is kept.
+    pub coriolis: bool,
+    /// Which eigensolver gave the modes.
+    pub solver: Solver,
+    /// The degrees of freedom, in the order of each shape's components (without `over`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub dofs: Option<Vec<String>>,
+    /// The planets' angles, degrees (without `over`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub planet_angles_deg: Option<Vec<f64>>,
+    /// The modes in frequency order (without `over`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub modes: Option<Vec<ModeResult>>,
+    /// The parameter `over` varies.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub over: Option<OverPath>,
+    /// One case per `over` value.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cases: Option<Vec<OverCase>>,
+    /// The mode numbers whose shapes are drawn.
+    pub shapes_drawn: Vec<usize>,
+    /// With `over`: the index of the case whose shapes are drawn.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shapes_case: Option<usize>,
+}
+
+/// The parameter of an `over` sweep.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct OverPath {
+    /// Its spec path, e.g. `gear.planets`.
+    pub path: String,
+}
+
+/// The modes at one `over` value.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct OverCase {
+    /// The parameter's value.
+    pub value: Option<f64>,
+    /// The degrees of freedom.
+    pub dofs: Vec<String>,
+    /// The planets' angles, degrees.
+    pub planet_angles_deg: Vec<f64>,
+    /// The modes in frequency order.
+    pub modes: Vec<ModeResult>,
+}
+
+/// One mode.
+#[derive(Debug, Clone, Serialize, JsonSchema)]
+pub struct ModeResult {
+    /// Mode number (1-based, frequency order).
+    pub index: usize,
+    /// Natural frequency, Hz (damped: Im(s)/2π).
+    pub frequency_hz: Option<f64>,
+    /// Damping ratio ζ = −Re(s)/|s|.
+    pub damping_ratio: Option<f64>,
+    /// How its pole behaves.
+    pub stability: modes::Stability,
+    /// Its Lin & Parker type.
+    #[serde(rename = "type")]
+    pub kind: ModeType,
+    /// How many modes share its frequency.
+    pub multiplicity: usize,
+    /// The pole s [Re 1/s, Im rad/s].
+    pub pole: [Option<f64>; 2],
+    /// Whether its pole pair is real (no oscillation).
+    pub real_pole: bool,
+    /// The shape (real part), largest component +1, in the order of `dofs`.
+    pub shape: Vec<Option<f64>>,
+    /// The shape's imaginary part, when it has one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shape_imag: Option<Vec<Option<f64>>>,
+}
+
+impl ModeResult {
+    fn frequency(&self) -> f64 {
+        self.frequency_hz.unwrap_or(f64::NAN)
+    }
+}
+
+/// The typed modes of one solve.
+pub fn mode_results(modes: &[Mode]) -> Vec<ModeResult> {
+    let stab = modes::stabilities(modes);
+    modes
+        .iter()
+        .enumerate()
+        .map(|(i, m)| ModeResult {
+            index: i + 1,
+            frequency_hz: num::json(m.frequency_hz),
+            damping_ratio: num::json(m.damping_ratio),
+            stability: stab[i],
+            kind: m.kind,
+            multiplicity: m.multiplicity,
+            pole: [num::json(m.pole.re), num::json(m.pole.im)],
+            real_pole: m.real_pair,
+            shape: m.shape.iter().map(|c| num::json(c.re)).collect(),
+            shape_imag: m.shape.iter().any(|c| c.im != 0.0).then(|| m.shape.iter().map(|c| num::json(c.im)).collect()),
+        })
+        .collect()
+}
+
+fn dof_labels(m: &GearModel) -> Vec<String> {
+    m.dofs.iter().map(|d| d.label()).collect()
+}
+
+fn angles_deg(m: &GearModel) -> Vec<f64> {
+    m.psi.iter().map(|p| p.to_degrees()).collect()
+}
+
+impl Spec {
+    fn compute(&self, ctx: &RunCtx) -> Result<Results> {
         let (frame, rpm) = (self.frame(), self.speed());
         let omega = crate::num::rad_s(rpm);
         let coriolis = self.coriolis.unwrap_or(true);
@@ -138,50 +260,54 @@ impl Analysis for Spec {
             }
             cases.push((case.value, m, modes));
         }
-        let mut data = serde_json::Map::new();
-        data.insert("frame".into(), json!(frame.name()));
-        data.insert("speed_rpm".into(), json!(rpm));
-        data.insert("coriolis".into(), json!(coriolis));
-        data.insert("solver".into(), json!(solver));
-        let mut blocks = vec![Block::Text(describe(frame, rpm, coriolis, solver))];
+        let mut r = Results { frame, speed_rpm: rpm, coriolis, solver, dofs: None, planet_angles_deg: None, modes: None, over: None, cases: None, shapes_drawn: Vec::new(), shapes_case: None };
         match ctx.over {
             None => {
                 let (_, m, modes) = &cases[0];
-                data.insert("dofs".into(), json!(m.dofs.iter().map(|d| d.label()).collect::<Vec<_>>()));
-                data.insert("modes".into(), modes_json(modes));
-                blocks.push(Block::Table(modes_table(modes, "Natural frequencies and mode types", solver)));
-                blocks.push(shapes_block(m, modes, self.shape_list(modes.len())));
+                r.dofs = Some(dof_labels(m));
+                r.planet_angles_deg = Some(angles_deg(m));
+                r.modes = Some(mode_results(modes));
+                r.shapes_drawn = self.shape_list(modes.len());
             }
             Some((path, _)) => {
-                data.insert("over".into(), json!({"path": path}));
-                let arr: Vec<Value> = cases
-                    .iter()
-                    .map(|(v, m, modes)| json!({"value": v, "dofs": m.dofs.iter().map(|d| d.label()).collect::<Vec<_>>(), "modes": modes_json(modes)}))
-                    .collect();
-                data.insert("cases".into(), Value::Array(arr));
-                blocks.push(Block::Table(over_table(path, &cases)));
-                blocks.push(Block::Figures { caption: format!("Natural frequencies against {path}, by mode type"), plots: vec![over_plot(path, &cases)] });
                 let want = self.shapes_case.as_ref().map(|s| s.value);
-                let pick = cases.iter().find(|(v, _, _)| want.is_none() || *v == want).unwrap_or(&cases[0]);
-                let (v, m, modes) = pick;
-                blocks.push(Block::Text(format!("Mode shapes below are for {path} = {}.", num::short(v.unwrap_or(0.0)))));
-                blocks.push(shapes_block(m, modes, self.shape_list(modes.len())));
-                for (v, _, modes) in &cases {
-                    blocks.push(Block::Table(modes_table(modes, &format!("All modes for {path} = {}", num::short(v.unwrap_or(0.0))), solver)));
-                }
+                let pick = cases.iter().position(|(v, _, _)| want.is_none() || *v == want).unwrap_or(0);
+                r.shapes_drawn = self.shape_list(cases[pick].2.len());
+                r.shapes_case = Some(pick);
+                r.over = Some(OverPath { path: path.clone() });
+                r.cases = Some(cases.iter().map(|(v, m, modes)| OverCase { value: *v, dofs: dof_labels(m), planet_angles_deg: angles_deg(m), modes: mode_results(modes) }).collect());
             }
         }
-        Ok(Output { data, blocks })
+        Ok(r)
     }
-}
 
-impl Spec {
     fn shape_list(&self, n: usize) -> Vec<usize> {
         match &self.shapes {
             Some(s) => s.value.iter().map(|&i| i as usize).filter(|&i| i <= n).collect(),
             None => (1..=n.min(6)).collect(),
         }
     }
+}
+
+/// The text, the tables of modes, the `over` table and figure, and the mode shapes.
+pub fn present(r: &Results) -> Vec<Block> {
+    let mut blocks = vec![Block::Text(describe(r.frame, r.speed_rpm, r.coriolis, r.solver))];
+    if let (Some(dofs), Some(angles), Some(modes)) = (&r.dofs, &r.planet_angles_deg, &r.modes) {
+        blocks.push(Block::Table(modes_table(modes, "Natural frequencies and mode types", r.solver)));
+        blocks.push(shapes_block(dofs, angles, modes, &r.shapes_drawn));
+    }
+    if let (Some(over), Some(cases)) = (&r.over, &r.cases) {
+        let path = &over.path;
+        blocks.push(Block::Table(over_table(path, cases)));
+        blocks.push(Block::Figures { caption: format!("Natural frequencies against {path}, by mode type"), plots: vec![over_plot(path, cases)] });
+        let pick = &cases[r.shapes_case.unwrap_or(0).min(cases.len() - 1)];
+        blocks.push(Block::Text(format!("Mode shapes below are for {path} = {}.", num::short(pick.value.unwrap_or(0.0)))));
+        blocks.push(shapes_block(&pick.dofs, &pick.planet_angles_deg, &pick.modes, &r.shapes_drawn));
+        for c in cases {
+            blocks.push(Block::Table(modes_table(&c.modes, &format!("All modes for {path} = {}", num::short(c.value.unwrap_or(0.0))), r.solver)));
+        }
+    }
+    blocks
 }
 
 fn describe(frame: Frame, rpm: f64, coriolis: bool, solver: Solver) -> String {
@@ -200,61 +326,35 @@ fn describe(frame: Frame, rpm: f64, coriolis: bool, solver: Solver) -> String {
     format!("{frame_txt} {solver_txt} Mode types follow Lin & Parker: rotational (central members do not translate), translational (central members do not rotate), planet (central members at rest).")
 }
 
-fn modes_json(modes: &[Mode]) -> Value {
-    let stab = modes::stabilities(modes);
-    Value::Array(
-        modes
-            .iter()
-            .enumerate()
-            .map(|(i, m)| {
-                let mut o = serde_json::Map::new();
-                o.insert("index".into(), json!(i + 1));
-                o.insert("frequency_hz".into(), json!(num::json(m.frequency_hz)));
-                o.insert("damping_ratio".into(), json!(num::json(m.damping_ratio)));
-                o.insert("stability".into(), json!(stab[i]));
-                o.insert("type".into(), json!(m.kind));
-                o.insert("multiplicity".into(), json!(m.multiplicity));
-                o.insert("pole".into(), json!([num::json(m.pole.re), num::json(m.pole.im)]));
-                o.insert("shape".into(), json!(m.shape.iter().map(|c| num::json(c.re)).collect::<Vec<_>>()));
-                if m.shape.iter().any(|c| c.im != 0.0) {
-                    o.insert("shape_imag".into(), json!(m.shape.iter().map(|c| num::json(c.im)).collect::<Vec<_>>()));
-                }
-                Value::Object(o)
-            })
-            .collect(),
-    )
-}
-
-fn modes_table(modes: &[Mode], caption: &str, solver: Solver) -> Table {
-    let mut columns = vec!["Mode".to_string(), "Frequency (Hz)".into()];
+/// The table of modes (shared with the kinds that list modes).
+pub fn modes_table(modes: &[ModeResult], caption: &str, solver: Solver) -> Table {
+    let mut columns = vec![Column::new("Mode"), Column::new("Frequency (Hz)")];
     if solver == Solver::StateSpace {
-        columns.push("Damping ratio (–)".into());
-        columns.push("Stability".into());
+        columns.push(Column::keyed("Damping ratio (–)", "damping_ratio"));
+        columns.push(Column::new("Stability"));
     }
-    columns.extend(["Type".to_string(), "Multiplicity".into()]);
-    let stab = modes::stabilities(modes);
+    columns.extend([Column::new("Type"), Column::new("Multiplicity")]);
     let rows = modes
         .iter()
-        .enumerate()
-        .map(|(i, m)| {
-            let mut r = vec![(i + 1).to_string(), num::fixed(m.frequency_hz, 2)];
+        .map(|m| {
+            let mut r = vec![Cell::int(m.index), Cell::fixed(m.frequency(), 2)];
             if solver == Solver::StateSpace {
                 // A rigid-body or divergent real pair has no damping ratio to show.
-                let none = m.real_pair && matches!(stab[i], modes::Stability::RigidBody | modes::Stability::Divergence);
-                r.push(if none { "—".into() } else { num::fixed(m.damping_ratio, 5) });
-                r.push(stab[i].word().into());
+                let none = m.real_pole && matches!(m.stability, modes::Stability::RigidBody | modes::Stability::Divergence);
+                r.push(if none { Cell::missing("—") } else { Cell::fixed(m.damping_ratio.unwrap_or(f64::NAN), 5) });
+                r.push(Cell::text(m.stability.word()));
             }
-            r.push(m.kind.name().into());
-            r.push(m.multiplicity.to_string());
+            r.push(Cell::text(m.kind.name()));
+            r.push(Cell::int(m.multiplicity));
             r
         })
         .collect();
-    Table { caption: caption.into(), columns, rows }
+    Table::new(caption, columns, rows)
 }
 
 /// Distinct frequencies of one type (one entry per multiplicity group).
-fn distinct(modes: &[Mode], kind: ModeType) -> Vec<&Mode> {
-    let mut out: Vec<&Mode> = Vec::new();
+fn distinct(modes: &[ModeResult], kind: ModeType) -> Vec<&ModeResult> {
+    let mut out: Vec<&ModeResult> = Vec::new();
     let mut i = 0;
     while i < modes.len() {
         let m = &modes[i];
@@ -269,33 +369,42 @@ fn distinct(modes: &[Mode], kind: ModeType) -> Vec<&Mode> {
 
 const TYPES: [ModeType; 4] = [ModeType::Rotational, ModeType::Translational, ModeType::Planet, ModeType::Mixed];
 
-/// Table 3-2's layout: rows grouped by mode type, one column per `over` value, each distinct frequency once.
-fn over_table(path: &str, cases: &[(Option<f64>, GearModel, Vec<Mode>)]) -> Table {
-    let mut columns = vec!["Mode type".to_string(), "Multiplicity".into()];
-    columns.extend(cases.iter().map(|(v, _, _)| format!("{} = {} (Hz)", param_label(path), num::short(v.unwrap_or(0.0)))));
+/// Table 3-2's layout: rows grouped by mode type, one column per `over` value, each distinct frequency once;
+/// as data, one row per value, type and distinct frequency.
+fn over_table(path: &str, cases: &[OverCase]) -> Table {
+    let mut columns = vec![Column::keyed("Mode type", "type"), Column::keyed("Multiplicity", "multiplicity")];
+    columns.extend(cases.iter().map(|c| Column::new(format!("{} = {} (Hz)", param_label(path), num::short(c.value.unwrap_or(0.0))))));
     let mut rows = Vec::new();
+    let mut tidy = Vec::new();
     for kind in TYPES {
-        let lists: Vec<Vec<&Mode>> = cases.iter().map(|(_, _, m)| distinct(m, kind)).collect();
+        let lists: Vec<Vec<&ModeResult>> = cases.iter().map(|c| distinct(&c.modes, kind)).collect();
         let len = lists.iter().map(|l| l.len()).max().unwrap_or(0);
         for r in 0..len {
             let mults: std::collections::BTreeSet<usize> = lists.iter().filter_map(|l| l.get(r)).map(|m| m.multiplicity).collect();
             let mult = mults.iter().map(|m| m.to_string()).collect::<Vec<_>>().join("/");
-            let mut row = vec![if r == 0 { kind.name().to_string() } else { String::new() }, mult];
-            row.extend(lists.iter().map(|l| l.get(r).map(|m| num::fixed(m.frequency_hz, 1)).unwrap_or_default()));
+            let mut row = vec![Cell::text(if r == 0 { kind.name() } else { "" }), Cell::text(mult)];
+            row.extend(lists.iter().map(|l| l.get(r).map(|m| Cell::fixed(m.frequency(), 1)).unwrap_or_else(|| Cell::missing(""))));
             rows.push(row);
+            for (c, l) in cases.iter().zip(&lists) {
+                if let Some(m) = l.get(r) {
+                    tidy.push(vec![Datum::Num(c.value.unwrap_or(f64::NAN)), Datum::Text(kind.name().into()), Datum::Num((r + 1) as f64), Datum::Num(m.multiplicity as f64), Datum::Num(m.frequency())]);
+                }
+            }
         }
     }
-    Table { caption: format!("Distinct natural frequencies by mode type for each value of {path} (the layout of thesis Table 3-2)"), columns, rows }
+    let value_key = num::snake(path);
+    Table::new(format!("Distinct natural frequencies by mode type for each value of {path} (the layout of thesis Table 3-2)"), columns, rows)
+        .with_tidy(Tidy { columns: vec![value_key, "type".into(), "rank".into(), "multiplicity".into(), "frequency_hz".into()], rows: tidy })
 }
 
-fn over_plot(path: &str, cases: &[(Option<f64>, GearModel, Vec<Mode>)]) -> Plot {
+fn over_plot(path: &str, cases: &[OverCase]) -> Plot {
     let series = TYPES
         .iter()
         .enumerate()
         .filter_map(|(ci, &kind)| {
             let points: Vec<(f64, f64)> = cases
                 .iter()
-                .flat_map(|(v, _, m)| distinct(m, kind).into_iter().map(move |mm| (v.unwrap_or(0.0), mm.frequency_hz)))
+                .flat_map(|c| distinct(&c.modes, kind).into_iter().map(move |mm| (c.value.unwrap_or(0.0), mm.frequency())))
                 .collect();
             (!points.is_empty()).then(|| Series { name: kind.name().into(), colour: ci, points, style: Style::Points })
         })
@@ -317,22 +426,24 @@ pub fn type_colour(kind: ModeType) -> usize {
     TYPES.iter().position(|&t| t == kind).unwrap_or(3)
 }
 
-fn shapes_block(m: &GearModel, modes: &[Mode], which: Vec<usize>) -> Block {
-    let plots = which.iter().filter_map(|&i| modes.get(i - 1).map(|mode| Plot::ModeShape(drawing(m, mode, i)))).collect();
+fn shapes_block(dofs: &[String], angles_deg: &[f64], modes: &[ModeResult], which: &[usize]) -> Block {
+    let plots = which.iter().filter_map(|&i| modes.get(i - 1).map(|mode| Plot::ModeShape(drawing(dofs, angles_deg, mode)))).collect();
     Block::Figures {
         caption: "Mode shapes: undeformed gear in grey, displaced gear in colour (carrier as the polygon through the planet pins, radial ticks show rotation; schematic radii, displacements scaled to the largest component)".into(),
         plots,
     }
 }
 
-/// A schematic drawing of the gear displaced by a mode.
-pub fn drawing(m: &GearModel, mode: &Mode, index: usize) -> ModeShape {
+/// A schematic drawing of the gear displaced by a mode, from the degrees of freedom (`sun.x`,
+/// `planet1.tangential`, …), the planets' angles and the mode's shape.
+pub fn drawing(dofs: &[String], angles_deg: &[f64], mode: &ModeResult) -> ModeShape {
     const R_PIN: f64 = 0.62;
     const R_SUN: f64 = 0.3;
     const R_PLANET: f64 = 0.28;
     const SCALE: f64 = 0.14;
-    let q = |b: BodyId, d: Dir| m.index(b, d).map(|i| mode.shape[i].re).unwrap_or(0.0);
-    let big = mode.shape.iter().fold(0.0f64, |a, c| a.max(c.re.abs())).max(1e-300);
+    let index = |b: BodyId, d: Dir| dofs.iter().position(|l| *l == model::Dof { body: b, dir: d }.label());
+    let q = |b: BodyId, d: Dir| index(b, d).and_then(|i| mode.shape.get(i).copied().flatten()).unwrap_or(0.0);
+    let big = mode.shape.iter().fold(0.0f64, |a, c| a.max(c.unwrap_or(0.0).abs())).max(1e-300);
     let k = SCALE / big;
     let colour = type_colour(mode.kind);
     let mut bodies = Vec::new();
@@ -345,13 +456,14 @@ pub fn drawing(m: &GearModel, mode: &Mode, index: usize) -> ModeShape {
         turn: k * q(b, Dir::U) / radius.max(R_PIN),
         colour,
     };
-    if m.index(BodyId::Ring, Dir::X).is_some() {
+    if index(BodyId::Ring, Dir::X).is_some() {
         bodies.push(central(BodyId::Ring, 1.0, Shape::Circle));
     }
     bodies.push(central(BodyId::Carrier, R_PIN, Shape::Carrier));
     bodies.push(central(BodyId::Sun, R_SUN, Shape::Circle));
     let mut pins = Vec::new();
-    for (n, &psi) in m.psi.iter().enumerate() {
+    for (n, &deg) in angles_deg.iter().enumerate() {
+        let psi = deg.to_radians();
         let b = BodyId::Planet(n + 1);
         let (zeta, eta) = (q(b, Dir::X), q(b, Dir::Y));
         let (s, c) = psi.sin_cos();
@@ -369,7 +481,7 @@ pub fn drawing(m: &GearModel, mode: &Mode, index: usize) -> ModeShape {
     }
     // Central circles' ticks start at angle 0; planets' ticks point outwards.
     ModeShape {
-        title: format!("Mode {index}: {} Hz", num::fixed(mode.frequency_hz, 1)),
+        title: format!("Mode {}: {} Hz", mode.index, num::fixed(mode.frequency(), 1)),
         subtitle: format!("{} mode, multiplicity {}", mode.kind.name(), mode.multiplicity),
         bodies,
         pins,

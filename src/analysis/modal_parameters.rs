@@ -6,7 +6,7 @@
 //! η = (ω_b² − ω_a²) / (ω_r²·(tan(θ_a/2) + tan(θ_b/2))); the modal constant A = D·ω_r²·η.
 
 use super::measured_frf::FrfFile;
-use super::{Analysis, Block, Output, RunCtx, Table};
+use super::{Analysis, Block, Cell, Column, Output, RunCtx, Table};
 use crate::error::{Error, Result};
 use crate::num;
 use crate::numerics::C64;
@@ -15,8 +15,8 @@ use crate::spec::recordings::Ordered;
 use crate::spec::{CheckCtx, S};
 use faer::linalg::solvers::{Solve, SolveLstsq};
 use faer::Mat;
-use serde::Deserialize;
-use serde_json::json;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 
 /// `modal_parameters` parameters.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
@@ -181,36 +181,98 @@ impl Analysis for Spec {
 
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
         let m = self.frf.load(ctx.spec_path, ctx.limits.file_bytes)?;
-        let mut rows = Vec::new();
-        let mut out = Vec::new();
-        let mut plots = Vec::new();
-        for (bi, (name, [lo, hi])) in self.bands.value.0.iter().enumerate() {
+        let mut modes = Vec::new();
+        for (name, [lo, hi]) in &self.bands.value.0 {
             let idx: Vec<usize> = (0..m.f.len()).filter(|&k| m.f[k] >= *lo && m.f[k] <= *hi).collect();
             let f: Vec<f64> = idx.iter().map(|&k| m.f[k]).collect();
             let h: Vec<C64> = idx.iter().map(|&k| m.h[k]).collect();
             let c = circle_fit(&f, &h).map_err(|e| Error::Numerical(format!("band `{name}`: {e}")))?;
-            rows.push(vec![name.clone(), format!("{}–{}", num::short(*lo), num::short(*hi)), num::fixed(c.frequency_hz, 2), num::sig(c.loss_factor, 4), num::sig(c.diameter, 4), num::fixed(c.phase_rad.to_degrees(), 1), num::sig(c.modal_constant, 4)]);
-            out.push(json!({"band": name, "natural_frequency_hz": c.frequency_hz, "loss_factor": c.loss_factor, "modal_diameter": c.diameter, "phase_deg": c.phase_rad.to_degrees(), "modal_constant": c.modal_constant}));
-            let circle: Vec<(f64, f64)> = (0..=72).map(|i| {
-                let t = std::f64::consts::TAU * i as f64 / 72.0;
-                (c.centre.re + c.radius * t.cos(), c.centre.im + c.radius * t.sin())
-            }).collect();
-            plots.push(Plot::Xy(XyPlot::new(format!("Nyquist plot, {name}"), "Re H (m/N)", "Im H (m/N)", vec![
-                Series { name: "measured".into(), colour: bi, points: h.iter().map(|z| (z.re, z.im)).collect(), style: Style::Points },
-                Series { name: "fitted circle".into(), colour: 7, points: circle, style: Style::Line },
-            ])));
+            modes.push(BandFit {
+                band: name.clone(),
+                natural_frequency_hz: c.frequency_hz,
+                loss_factor: c.loss_factor,
+                modal_diameter: c.diameter,
+                phase_deg: c.phase_rad.to_degrees(),
+                modal_constant: c.modal_constant,
+                band_hz: [*lo, *hi],
+                circle_centre: [c.centre.re, c.centre.im],
+                circle_radius: c.radius,
+                receptance_real: h.iter().map(|z| z.re).collect(),
+                receptance_imag: h.iter().map(|z| z.im).collect(),
+            });
         }
-        let mut data = serde_json::Map::new();
-        data.insert("modes".into(), json!(out));
-        Ok(Output {
-            data,
-            blocks: vec![
-                Block::Text("Per band: a least-squares (Kåsa) circle through the receptance points gives the modal diameter and its phase; the natural frequency and loss factor come from a linear least-squares fit of H = A/(ω_r²(1 + iη) − ω²) + R through the same points (exact for a hysteretic mode with a constant residual, and free of the frequency-grid limit of the classic angle-spacing estimate, which is used only if that fit fails).".into()),
-                Block::Table(Table { caption: "Modal parameters by circle fit (cf. Tables 5-1 to 5-8)".into(), columns: vec!["Band".into(), "Range (Hz)".into(), "Natural frequency (Hz)".into(), "Loss factor (–)".into(), "Modal diameter (m/N)".into(), "Phase (°)".into(), "Modal constant A (1/kg)".into()], rows }),
-                Block::Figures { caption: "Nyquist plots with the fitted circles (cf. figures 5-3, 5-4)".into(), plots },
-            ],
-        })
+        let r = Results { modes };
+        Output::new(&r, present(&r))
     }
+}
+
+/// The circle fit of every band.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Results {
+    /// One per band.
+    pub modes: Vec<BandFit>,
+}
+
+/// The circle fit of one band.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct BandFit {
+    /// The band's name.
+    pub band: String,
+    /// Natural frequency, Hz.
+    pub natural_frequency_hz: f64,
+    /// Loss factor η.
+    pub loss_factor: f64,
+    /// The circle's diameter, m/N.
+    pub modal_diameter: f64,
+    /// The phase of the resonance point seen from the centre, degrees.
+    pub phase_deg: f64,
+    /// Modal constant A = D·ω_r²·η, 1/kg.
+    pub modal_constant: f64,
+    /// The band, Hz.
+    pub band_hz: [f64; 2],
+    /// The circle's centre [Re, Im], m/N.
+    pub circle_centre: [f64; 2],
+    /// The circle's radius, m/N.
+    pub circle_radius: f64,
+    /// The band's receptance, real part, m/N.
+    pub receptance_real: Vec<f64>,
+    /// The band's receptance, imaginary part, m/N.
+    pub receptance_imag: Vec<f64>,
+}
+
+/// The text, the table and the Nyquist plots.
+pub fn present(r: &Results) -> Vec<Block> {
+    let rows = r
+        .modes
+        .iter()
+        .map(|c| vec![Cell::text(c.band.clone()), Cell::values(&c.band_hz, format!("{}–{}", num::short(c.band_hz[0]), num::short(c.band_hz[1]))), Cell::fixed(c.natural_frequency_hz, 2), Cell::sig(c.loss_factor, 4), Cell::sig(c.modal_diameter, 4), Cell::fixed(c.phase_deg, 1), Cell::sig(c.modal_constant, 4)])
+        .collect();
+    let plots = r
+        .modes
+        .iter()
+        .enumerate()
+        .map(|(bi, c)| {
+            let circle: Vec<(f64, f64)> = (0..=72)
+                .map(|i| {
+                    let t = std::f64::consts::TAU * i as f64 / 72.0;
+                    (c.circle_centre[0] + c.circle_radius * t.cos(), c.circle_centre[1] + c.circle_radius * t.sin())
+                })
+                .collect();
+            Plot::Xy(XyPlot::new(format!("Nyquist plot, {}", c.band), "Re H (m/N)", "Im H (m/N)", vec![
+                Series { name: "measured".into(), colour: bi, points: c.receptance_real.iter().copied().zip(c.receptance_imag.iter().copied()).collect(), style: Style::Points },
+                Series { name: "fitted circle".into(), colour: 7, points: circle, style: Style::Line },
+            ]))
+        })
+        .collect();
+    vec![
+        Block::Text("Per band: a least-squares (Kåsa) circle through the receptance points gives the modal diameter and its phase; the natural frequency and loss factor come from a linear least-squares fit of H = A/(ω_r²(1 + iη) − ω²) + R through the same points (exact for a hysteretic mode with a constant residual, and free of the frequency-grid limit of the classic angle-spacing estimate, which is used only if that fit fails).".into()),
+        Block::Table(Table::new(
+            "Modal parameters by circle fit (cf. Tables 5-1 to 5-8)",
+            vec!["Band".into(), Column::split("Range (Hz)", &["band_low_hz", "band_high_hz"]), Column::keyed("Natural frequency (Hz)", "natural_frequency_hz"), Column::keyed("Loss factor (–)", "loss_factor"), Column::keyed("Modal diameter (m/N)", "modal_diameter_m_per_n"), Column::keyed("Phase (°)", "phase_deg"), Column::keyed("Modal constant A (1/kg)", "modal_constant_per_kg")],
+            rows,
+        )),
+        Block::Figures { caption: "Nyquist plots with the fitted circles (cf. figures 5-3, 5-4)".into(), plots },
+    ]
 }
 
 #[cfg(test)]

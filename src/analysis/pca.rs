@@ -5,7 +5,7 @@
 //! eigenvector components; per frequency band, the dominant component and the channel it relates to.
 
 use super::spectra::{check_recordings, check_welch, gear_markers};
-use super::{Analysis, Block, Output, RunCtx, Table};
+use super::{Analysis, Block, Cell, Column, Output, RunCtx, Table};
 use crate::error::{Error, Result};
 use crate::num;
 use crate::numerics::spectral::Welch;
@@ -14,8 +14,8 @@ use crate::plot::{Plot, Series, Style, XyPlot};
 use crate::spec::recordings::Ordered;
 use crate::spec::{CheckCtx, S};
 use faer::{Mat, Side};
-use serde::Deserialize;
-use serde_json::json;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 
 /// `pca` parameters.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
@@ -130,21 +130,9 @@ impl Analysis for Spec {
         let p = pca(&w, &chans)?;
         let m = names.len();
         let f = &p.frequencies;
-        let mut data = serde_json::Map::new();
-        data.insert("recording".into(), json!(r.id));
-        data.insert("frequencies_hz".into(), json!(f));
-        data.insert("channels".into(), json!(names));
-        data.insert("eigenvalues".into(), json!(p.eigenvalues));
-        data.insert("virtual_coherence".into(), json!(p.virtual_coherence));
-        data.insert("eigenvector_abs".into(), json!(p.vectors_abs));
-        let mut blocks = vec![Block::Text(format!(
-            "Cross-spectral matrix of {} channels of `{}` by Welch ({} samples per segment, {} Hz resolution, Hamming, 50 % overlap), eigen-decomposed at each of {} frequencies; principal components in descending order of eigenvalue. Virtual coherence γ²_ij = |v_ij|²·λ_j/S_ii (eq. 6.5) sums to 1 over the components for each channel.",
-            m, r.id, w.nperseg, num::short(w.fs / w.nperseg as f64), f.len()
-        ))];
         // Band summary (section 6.5.7).
-        let mut band_json = Vec::new();
+        let mut bands = Vec::new();
         if let Some(b) = &self.bands {
-            let mut rows = Vec::new();
             for (name, [lo, hi]) in &b.value.0 {
                 let idx: Vec<usize> = (0..f.len()).filter(|&k| f[k] >= *lo && f[k] <= *hi).collect();
                 if idx.is_empty() {
@@ -155,44 +143,116 @@ impl Analysis for Spec {
                 let (dom, dshare) = share.iter().enumerate().fold((0, 0.0), |a, (j, s)| if *s > a.1 { (j, *s) } else { a });
                 // The channel the component relates to: the largest power share |v_ij|²·λ_j over the band.
                 let power: Vec<f64> = (0..m).map(|i| idx.iter().map(|&k| p.vectors_abs[dom][i][k].powi(2) * p.eigenvalues[k][dom]).sum::<f64>()).collect();
-                let ch = (0..m).max_by(|&a, &b2| power[a].total_cmp(&power[b2])).expect("channels");
+                let Some(ch) = (0..m).max_by(|&a, &b2| power[a].total_cmp(&power[b2])) else { continue };
                 let vcm = idx.iter().map(|&k| p.virtual_coherence[ch][dom][k]).sum::<f64>() / idx.len() as f64;
                 // The frequency in the band where the dominant component peaks.
-                let kpk = idx.iter().copied().max_by(|&a, &b2| p.eigenvalues[a][dom].total_cmp(&p.eigenvalues[b2][dom])).expect("non-empty");
-                rows.push(vec![name.clone(), format!("{}–{}", num::short(*lo), num::short(*hi)), format!("PC{}", dom + 1), num::fixed(100.0 * dshare / total, 1), names[ch].clone(), num::fixed(vcm, 3), num::fixed(f[kpk], 1)]);
-                band_json.push(json!({"band": name, "from_hz": lo, "to_hz": hi, "dominant_component": dom + 1, "share": dshare / total, "channel": names[ch], "mean_virtual_coherence": vcm, "peak_hz": f[kpk]}));
+                let Some(kpk) = idx.iter().copied().max_by(|&a, &b2| p.eigenvalues[a][dom].total_cmp(&p.eigenvalues[b2][dom])) else { continue };
+                bands.push(Band { band: name.clone(), from_hz: *lo, to_hz: *hi, dominant_component: dom + 1, share: dshare / total, channel: names[ch].clone(), mean_virtual_coherence: vcm, peak_hz: f[kpk] });
             }
-            blocks.push(Block::Table(Table {
-                caption: "Per band: the dominant principal component (share of the summed eigenvalues), the channel carrying most of its power (largest |v_ij|²·λ_j) with their mean virtual coherence, and where it peaks (cf. thesis 6.5.7)".into(),
-                columns: vec!["Band".into(), "Range (Hz)".into(), "Dominant".into(), "Share (%)".into(), "Channel".into(), "Mean virtual coherence".into(), "Peak (Hz)".into()],
-                rows,
-            }));
         }
-        data.insert("bands".into(), json!(band_json));
-        let fmax = self.max_frequency_hz.as_ref().map(|x| x.value).unwrap_or(w.fs / 2.0);
-        let markers = gear_markers(ctx.plant, r, 2);
-        let mut ev_plot = XyPlot::new("Principal-component spectra (eigenvalues)", "Frequency (Hz)", "Eigenvalue (dB re 1 unit²/Hz)", (0..m).map(|j| Series { name: format!("PC{}", j + 1), colour: j, points: f.iter().enumerate().skip(1).map(|(k, x)| (*x, 10.0 * p.eigenvalues[k][j].max(1e-300).log10())).collect(), style: Style::Line }).collect());
-        ev_plot.x_range = Some((0.0, fmax));
-        ev_plot.markers = markers.clone();
-        blocks.push(Block::Figures { caption: "Eigenvalues of the cross-spectral matrix in descending order (cf. figure 6-18b)".into(), plots: vec![Plot::Xy(ev_plot)] });
-        let vc_plots = (0..m)
-            .map(|i| {
-                let mut pl = XyPlot::new(format!("Virtual coherence with {}", names[i]), "Frequency (Hz)", "Virtual coherence (–)", (0..m).map(|j| Series { name: format!("PC{}", j + 1), colour: j, points: f.iter().copied().zip(p.virtual_coherence[i][j].iter().copied()).skip(1).collect(), style: Style::Line }).collect());
-                pl.x_range = Some((0.0, fmax));
-                pl.y_range = Some((0.0, 1.05));
-                Plot::Xy(pl)
-            })
-            .collect();
-        blocks.push(Block::Figures { caption: "Virtual coherence of each principal component with each channel (cf. figures 6-19, 6-20)".into(), plots: vc_plots });
-        let vec_plots = (0..m.min(2))
-            .map(|j| {
-                let mut pl = XyPlot::new(format!("|eigenvector| of PC{}", j + 1), "Frequency (Hz)", "|v_ij| (–)", (0..m).map(|i| Series { name: names[i].clone(), colour: i, points: f.iter().copied().zip(p.vectors_abs[j][i].iter().copied()).skip(1).collect(), style: Style::Line }).collect());
-                pl.x_range = Some((0.0, fmax));
-                pl.y_range = Some((0.0, 1.05));
-                Plot::Xy(pl)
-            })
-            .collect();
-        blocks.push(Block::Figures { caption: "Absolute eigenvector components of the first principal components (cf. figures 6-21, 6-22)".into(), plots: vec_plots });
-        Ok(Output { data, blocks })
+        let res = Results {
+            recording: r.id.clone(),
+            frequencies_hz: f.clone(),
+            channels: names,
+            eigenvalues: p.eigenvalues,
+            virtual_coherence: p.virtual_coherence,
+            eigenvector_abs: p.vectors_abs,
+            bands,
+            nperseg: w.nperseg,
+            resolution_hz: w.fs / w.nperseg as f64,
+            markers: gear_markers(ctx.plant, r, 2).into_iter().map(|(frequency_hz, label)| super::spectra::Marker { frequency_hz, label }).collect(),
+            max_frequency_hz: self.max_frequency_hz.as_ref().map(|x| x.value).unwrap_or(w.fs / 2.0),
+        };
+        Output::new(&res, present(&res))
     }
+}
+
+/// Principal components of the channels' cross-spectral matrix.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Results {
+    /// The recording.
+    pub recording: String,
+    /// The frequencies, Hz.
+    pub frequencies_hz: Vec<f64>,
+    /// The channels, in order.
+    pub channels: Vec<String>,
+    /// Per frequency, the eigenvalues in descending order, unit²/Hz.
+    pub eigenvalues: Vec<Vec<f64>>,
+    /// virtual_coherence[channel][component][frequency].
+    pub virtual_coherence: Vec<Vec<Vec<f64>>>,
+    /// eigenvector_abs[component][channel][frequency].
+    pub eigenvector_abs: Vec<Vec<Vec<f64>>>,
+    /// The band summaries.
+    pub bands: Vec<Band>,
+    /// Samples per Welch segment.
+    pub nperseg: usize,
+    /// Frequency resolution, Hz.
+    pub resolution_hz: f64,
+    /// Frequencies marked on the plots.
+    pub markers: Vec<super::spectra::Marker>,
+    /// The plots' upper frequency, Hz.
+    pub max_frequency_hz: f64,
+}
+
+/// The dominant component of one band.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Band {
+    /// Its name.
+    pub band: String,
+    /// Low edge, Hz.
+    pub from_hz: f64,
+    /// High edge, Hz.
+    pub to_hz: f64,
+    /// The dominant component (1-based).
+    pub dominant_component: usize,
+    /// Its share of the summed eigenvalues.
+    pub share: f64,
+    /// The channel carrying most of its power.
+    pub channel: String,
+    /// Their mean virtual coherence.
+    pub mean_virtual_coherence: f64,
+    /// Where the component peaks, Hz.
+    pub peak_hz: f64,
+}
+
+/// The text, the band table and the three figures.
+pub fn present(p: &Results) -> Vec<Block> {
+    let (f, names) = (&p.frequencies_hz, &p.channels);
+    let m = names.len();
+    let mut blocks = vec![Block::Text(format!(
+        "Cross-spectral matrix of {} channels of `{}` by Welch ({} samples per segment, {} Hz resolution, Hamming, 50 % overlap), eigen-decomposed at each of {} frequencies; principal components in descending order of eigenvalue. Virtual coherence γ²_ij = |v_ij|²·λ_j/S_ii (eq. 6.5) sums to 1 over the components for each channel.",
+        m, p.recording, p.nperseg, num::short(p.resolution_hz), f.len()
+    ))];
+    if !p.bands.is_empty() {
+        blocks.push(Block::Table(Table::new(
+            "Per band: the dominant principal component (share of the summed eigenvalues), the channel carrying most of its power (largest |v_ij|²·λ_j) with their mean virtual coherence, and where it peaks (cf. thesis 6.5.7)",
+            vec!["Band".into(), Column::split("Range (Hz)", &["from_hz", "to_hz"]), Column::keyed("Dominant", "dominant_component"), Column::keyed("Share (%)", "share_percent"), "Channel".into(), "Mean virtual coherence".into(), "Peak (Hz)".into()],
+            p.bands.iter().map(|b| vec![Cell::text(b.band.clone()), Cell::values(&[b.from_hz, b.to_hz], format!("{}–{}", num::short(b.from_hz), num::short(b.to_hz))), Cell::num(b.dominant_component as f64, format!("PC{}", b.dominant_component)), Cell::fixed(100.0 * b.share, 1), Cell::text(b.channel.clone()), Cell::fixed(b.mean_virtual_coherence, 3), Cell::fixed(b.peak_hz, 1)]).collect(),
+        )));
+    }
+    let fmax = p.max_frequency_hz;
+    let markers: Vec<(f64, String)> = p.markers.iter().map(|m| (m.frequency_hz, m.label.clone())).collect();
+    let mut ev_plot = XyPlot::new("Principal-component spectra (eigenvalues)", "Frequency (Hz)", "Eigenvalue (dB re 1 unit²/Hz)", (0..m).map(|j| Series { name: format!("PC{}", j + 1), colour: j, points: f.iter().enumerate().skip(1).map(|(k, x)| (*x, 10.0 * p.eigenvalues[k][j].max(1e-300).log10())).collect(), style: Style::Line }).collect());
+    ev_plot.x_range = Some((0.0, fmax));
+    ev_plot.markers = markers;
+    blocks.push(Block::Figures { caption: "Eigenvalues of the cross-spectral matrix in descending order (cf. figure 6-18b)".into(), plots: vec![Plot::Xy(ev_plot)] });
+    let vc_plots = (0..m)
+        .map(|i| {
+            let mut pl = XyPlot::new(format!("Virtual coherence with {}", names[i]), "Frequency (Hz)", "Virtual coherence (–)", (0..m).map(|j| Series { name: format!("PC{}", j + 1), colour: j, points: f.iter().copied().zip(p.virtual_coherence[i][j].iter().copied()).skip(1).collect(), style: Style::Line }).collect());
+            pl.x_range = Some((0.0, fmax));
+            pl.y_range = Some((0.0, 1.05));
+            Plot::Xy(pl)
+        })
+        .collect();
+    blocks.push(Block::Figures { caption: "Virtual coherence of each principal component with each channel (cf. figures 6-19, 6-20)".into(), plots: vc_plots });
+    let vec_plots = (0..m.min(2))
+        .map(|j| {
+            let mut pl = XyPlot::new(format!("|eigenvector| of PC{}", j + 1), "Frequency (Hz)", "|v_ij| (–)", (0..m).map(|i| Series { name: names[i].clone(), colour: i, points: f.iter().copied().zip(p.eigenvector_abs[j][i].iter().copied()).skip(1).collect(), style: Style::Line }).collect());
+            pl.x_range = Some((0.0, fmax));
+            pl.y_range = Some((0.0, 1.05));
+            Plot::Xy(pl)
+        })
+        .collect();
+    blocks.push(Block::Figures { caption: "Absolute eigenvector components of the first principal components (cf. figures 6-21, 6-22)".into(), plots: vec_plots });
+    blocks
 }

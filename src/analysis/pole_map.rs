@@ -6,7 +6,7 @@
 //! a real divergent pole s ≈ +0.3·Ω for every Ω > 0 (the −Ω²·m_p centripetal term acts on a mode with no
 //! stiffness). The report shows and explains it; `gear.centrifugal_preload: true` removes it.
 
-use super::{Analysis, Block, Output, RunCtx, Table};
+use super::{Analysis, Block, Cell, Column, Output, RunCtx, Table};
 use crate::error::Result;
 use crate::model::modes::{self, Mode, ModeType, Stability};
 use crate::model::{self, Frame, GearModel};
@@ -15,8 +15,8 @@ use crate::plot::{Plot, Series, Style, XyPlot};
 use crate::spec::budget::{self, Cost};
 use crate::spec::values::{check_grid, Grid};
 use crate::spec::{CheckCtx, S};
-use serde::Deserialize;
-use serde_json::json;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 
 /// `pole_map` parameters.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
@@ -118,11 +118,11 @@ impl Analysis for Spec {
         let poles: Vec<Vec<[f64; 2]>> = speeds.iter().map(|&s| all_poles(s).map(|v| v.iter().map(|c| [c.re, c.im]).collect())).collect::<Result<_>>()?;
 
         // Flag and classify right-half-plane poles.
-        let mut flagged = Vec::new();
+        let mut unstable_poles = Vec::new();
         for (k, ms) in per_speed.iter().enumerate() {
             for (md, st) in unstable(ms) {
-                let kind = if st == Stability::Divergence { "divergence (real pole)" } else { "flutter (oscillatory)" };
-                flagged.push((speeds[k], md.pole, kind, md.kind, md.frequency_hz));
+                let kind = if st == Stability::Divergence { Instability::Divergence } else { Instability::Flutter };
+                unstable_poles.push(UnstablePole { speed_rpm: speeds[k], pole: [md.pole.re, md.pole.im], kind, mode_type: md.kind, frequency_hz: md.frequency_hz });
             }
         }
         let top = speeds.iter().copied().fold(0.0f64, f64::max);
@@ -130,61 +130,130 @@ impl Analysis for Spec {
         let step = self.search_step_rpm.as_ref().map(|s| s.value).unwrap_or(10.0);
         let oscillatory = threshold(0.0, to, step, &|s| Ok(unstable(&modes_at(&m, s, coriolis)?).iter().any(|u| u.1 == Stability::Flutter)))?;
         let divergence = threshold(0.0, to, step, &|s| Ok(unstable(&modes_at(&m, s, coriolis)?).iter().any(|u| u.1 == Stability::Divergence)))?;
-
-        let mut data = serde_json::Map::new();
-        data.insert("frame".into(), json!("rotating"));
-        data.insert("speeds_rpm".into(), json!(speeds));
-        data.insert("poles".into(), json!(poles));
-        data.insert(
-            "unstable".into(),
-            json!(flagged.iter().map(|(s, p, k, t, f)| json!({"speed_rpm": s, "pole": [p.re, p.im], "kind": k, "mode_type": t, "frequency_hz": f})).collect::<Vec<_>>()),
-        );
-        data.insert("stability".into(), json!({"search_to_rpm": to, "first_oscillatory_instability_rpm": oscillatory, "first_divergence_rpm": divergence}));
-
-        let mut blocks = vec![Block::Text(format!(
-            "Poles s of the rotating-frame equations{} at {} speeds. A pole with Re(s) > 0 grows: a real one is a divergence, a complex one a flutter-type instability.",
-            if coriolis { " with Coriolis, damping cross and centripetal terms" } else { "" },
-            speeds.len()
-        ))];
-        let mut summary = match oscillatory {
-            Some(s) => format!("The first oscillatory pole crosses into the right half-plane at {} rpm (bisection to 0.01 rpm).", num::fixed(s, 1)),
-            None => format!("No oscillatory pole crosses into the right half-plane up to {} rpm.", num::short(to)),
+        let r = Results {
+            frame: Frame::Rotating,
+            coriolis,
+            speeds_rpm: speeds,
+            poles,
+            unstable: unstable_poles,
+            stability: Thresholds { search_to_rpm: to, search_step_rpm: step, first_oscillatory_instability_rpm: oscillatory, first_divergence_rpm: divergence },
         };
-        match divergence {
-            Some(s) if s < step => summary.push_str(&format!(" A real pole is positive at every speed above 0 rpm: a divergence (resolved down to {} rpm, where its growth rate reaches the numerical resolution).", num::sig(s, 2))),
-            Some(s) => summary.push_str(&format!(" A real divergent pole appears at {} rpm.", num::fixed(s, 1))),
-            None => summary.push_str(&format!(" No real pole becomes positive up to {} rpm.", num::short(to))),
-        }
-        blocks.push(Block::Text(summary));
-        let rigid: Vec<_> = flagged.iter().filter(|f| f.2.starts_with("divergence") && f.3 == ModeType::Rotational && f.0 > 0.0).collect();
-        if !rigid.is_empty() {
-            let ratios: Vec<String> = rigid.iter().map(|f| format!("s = +{} s⁻¹ at {} rpm ({}·Ω)", num::sig(f.1.re, 3), num::short(f.0), num::fixed(f.1.re / crate::num::rad_s(f.0), 3))).collect();
-            blocks.push(Block::Text(format!(
-                "The divergent pole belongs to the rigid-body rotational mode: {}. Its cause is the centripetal term −Ω²·m_p acting on the planets' tangential motion, which this mode carries with no restoring stiffness (no torsional support on carrier and sun). This contradicts the thesis's statement (section 4.9) that the system is stable up to 2000 rpm. Physically it is an artefact: the centrifugal preload m_p·Ω²·r_c of the planet pins turns with the carrier and cancels it. Set `gear.centrifugal_preload: true` to include that geometric stiffness, under which this pole vanishes (the relative planet-damping model alone, `gear.planet_damping: relative`, does not remove it).",
-                ratios.join("; ")
-            )));
-        }
-        if !flagged.is_empty() {
-            blocks.push(Block::Table(Table {
-                caption: "Right-half-plane poles at the listed speeds".into(),
-                columns: vec!["Speed (rpm)".into(), "Re(s) (1/s)".into(), "Im(s) (rad/s)".into(), "Instability".into(), "Mode type".into()],
-                rows: flagged.iter().map(|(s, p, k, t, _)| vec![num::short(*s), num::sig(p.re, 4), num::fixed(p.im, 2), k.to_string(), t.name().into()]).collect(),
-            }));
-        }
-        let series: Vec<Series> = speeds
-            .iter()
-            .zip(&poles)
-            .enumerate()
-            .map(|(k, (s, p))| Series { name: format!("{} rpm", num::short(*s)), colour: k, points: p.iter().filter(|q| q[1] >= 0.0).map(|q| (q[0], q[1])).collect(), style: Style::Points })
-            .collect();
-        let mut zoom = XyPlot::new("Poles near the imaginary axis", "Re(s) (1/s)", "Im(s) (rad/s)", series.clone());
-        let reach = flagged.iter().fold(30.0f64, |a, f| a.max(1.2 * f.1.re));
-        zoom.x_range = Some((-reach, reach));
-        let mut ims: Vec<f64> = poles.iter().flatten().map(|q| q[1]).filter(|&im| im > 0.0).collect();
-        ims.sort_by(f64::total_cmp);
-        zoom.y_range = Some((0.0, ims.get(ims.len() / 2).copied().unwrap_or(1.0) * 1.2));
-        let full = XyPlot::new("Poles in the s-plane (upper half)", "Re(s) (1/s)", "Im(s) (rad/s)", series);
-        blocks.push(Block::Figures { caption: "Pole maps: all poles with Im(s) ≥ 0, one colour per carrier speed (cf. thesis figure 4-21)".into(), plots: vec![Plot::Xy(full), Plot::Xy(zoom)] });
-        Ok(Output { data, blocks })
+        Output::new(&r, present(&r))
     }
+}
+
+/// The poles at every speed, the growing ones, and the threshold speeds.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Results {
+    /// The frame of the poles (always the rotating frame).
+    pub frame: Frame,
+    /// Whether the Coriolis term is kept.
+    pub coriolis: bool,
+    /// The carrier speeds, rpm.
+    pub speeds_rpm: Vec<f64>,
+    /// Every pole [Re(s) 1/s, Im(s) rad/s] at each speed, by Im(s) then Re(s).
+    pub poles: Vec<Vec<[f64; 2]>>,
+    /// The growing poles at the listed speeds.
+    pub unstable: Vec<UnstablePole>,
+    /// The threshold speeds found by a scan and bisection.
+    pub stability: Thresholds,
+}
+
+/// How a pole grows.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+pub enum Instability {
+    /// A real pole: grows without oscillating.
+    #[serde(rename = "divergence (real pole)")]
+    Divergence,
+    /// A complex pole: an oscillation that grows.
+    #[serde(rename = "flutter (oscillatory)")]
+    Flutter,
+}
+
+impl Instability {
+    fn words(self) -> &'static str {
+        match self {
+            Instability::Divergence => "divergence (real pole)",
+            Instability::Flutter => "flutter (oscillatory)",
+        }
+    }
+}
+
+/// A growing pole.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct UnstablePole {
+    /// Carrier speed, rpm.
+    pub speed_rpm: f64,
+    /// The pole [Re(s) 1/s, Im(s) rad/s].
+    pub pole: [f64; 2],
+    /// How it grows.
+    pub kind: Instability,
+    /// The Lin & Parker type of its mode.
+    pub mode_type: ModeType,
+    /// Its frequency, Hz.
+    pub frequency_hz: f64,
+}
+
+/// The threshold speeds.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Thresholds {
+    /// The search ran from 0 to this speed, rpm.
+    pub search_to_rpm: f64,
+    /// Its scan step, rpm (refined by bisection to 0.01 rpm).
+    pub search_step_rpm: f64,
+    /// The lowest speed with a growing complex pole, rpm (null: none up to `search_to_rpm`).
+    pub first_oscillatory_instability_rpm: Option<f64>,
+    /// The lowest speed with a growing real pole, rpm (null: none up to `search_to_rpm`).
+    pub first_divergence_rpm: Option<f64>,
+}
+
+/// The text, the table of growing poles and the two pole maps.
+pub fn present(r: &Results) -> Vec<Block> {
+    let (speeds, poles, flagged) = (&r.speeds_rpm, &r.poles, &r.unstable);
+    let (to, step) = (r.stability.search_to_rpm, r.stability.search_step_rpm);
+    let mut blocks = vec![Block::Text(format!(
+        "Poles s of the rotating-frame equations{} at {} speeds. A pole with Re(s) > 0 grows: a real one is a divergence, a complex one a flutter-type instability.",
+        if r.coriolis { " with Coriolis, damping cross and centripetal terms" } else { "" },
+        speeds.len()
+    ))];
+    let mut summary = match r.stability.first_oscillatory_instability_rpm {
+        Some(s) => format!("The first oscillatory pole crosses into the right half-plane at {} rpm (bisection to 0.01 rpm).", num::fixed(s, 1)),
+        None => format!("No oscillatory pole crosses into the right half-plane up to {} rpm.", num::short(to)),
+    };
+    match r.stability.first_divergence_rpm {
+        Some(s) if s < step => summary.push_str(&format!(" A real pole is positive at every speed above 0 rpm: a divergence (resolved down to {} rpm, where its growth rate reaches the numerical resolution).", num::sig(s, 2))),
+        Some(s) => summary.push_str(&format!(" A real divergent pole appears at {} rpm.", num::fixed(s, 1))),
+        None => summary.push_str(&format!(" No real pole becomes positive up to {} rpm.", num::short(to))),
+    }
+    blocks.push(Block::Text(summary));
+    let rigid: Vec<_> = flagged.iter().filter(|f| f.kind == Instability::Divergence && f.mode_type == ModeType::Rotational && f.speed_rpm > 0.0).collect();
+    if !rigid.is_empty() {
+        let ratios: Vec<String> = rigid.iter().map(|f| format!("s = +{} s⁻¹ at {} rpm ({}·Ω)", num::sig(f.pole[0], 3), num::short(f.speed_rpm), num::fixed(f.pole[0] / crate::num::rad_s(f.speed_rpm), 3))).collect();
+        blocks.push(Block::Text(format!(
+            "The divergent pole belongs to the rigid-body rotational mode: {}. Its cause is the centripetal term −Ω²·m_p acting on the planets' tangential motion, which this mode carries with no restoring stiffness (no torsional support on carrier and sun). This contradicts the thesis's statement (section 4.9) that the system is stable up to 2000 rpm. Physically it is an artefact: the centrifugal preload m_p·Ω²·r_c of the planet pins turns with the carrier and cancels it. Set `gear.centrifugal_preload: true` to include that geometric stiffness, under which this pole vanishes (the relative planet-damping model alone, `gear.planet_damping: relative`, does not remove it).",
+            ratios.join("; ")
+        )));
+    }
+    if !flagged.is_empty() {
+        blocks.push(Block::Table(Table::new(
+            "Right-half-plane poles at the listed speeds",
+            vec![Column::keyed("Speed (rpm)", "speed_rpm"), Column::keyed("Re(s) (1/s)", "pole_real_per_s"), Column::keyed("Im(s) (rad/s)", "pole_imag_rad_s"), Column::keyed("Instability", "instability"), Column::keyed("Mode type", "mode_type")],
+            flagged.iter().map(|f| vec![Cell::short(f.speed_rpm), Cell::sig(f.pole[0], 4), Cell::fixed(f.pole[1], 2), Cell::text(f.kind.words()), Cell::text(f.mode_type.name())]).collect(),
+        )));
+    }
+    let series: Vec<Series> = speeds
+        .iter()
+        .zip(poles)
+        .enumerate()
+        .map(|(k, (s, p))| Series { name: format!("{} rpm", num::short(*s)), colour: k, points: p.iter().filter(|q| q[1] >= 0.0).map(|q| (q[0], q[1])).collect(), style: Style::Points })
+        .collect();
+    let mut zoom = XyPlot::new("Poles near the imaginary axis", "Re(s) (1/s)", "Im(s) (rad/s)", series.clone());
+    let reach = flagged.iter().fold(30.0f64, |a, f| a.max(1.2 * f.pole[0]));
+    zoom.x_range = Some((-reach, reach));
+    let mut ims: Vec<f64> = poles.iter().flatten().map(|q| q[1]).filter(|&im| im > 0.0).collect();
+    ims.sort_by(f64::total_cmp);
+    zoom.y_range = Some((0.0, ims.get(ims.len() / 2).copied().unwrap_or(1.0) * 1.2));
+    let full = XyPlot::new("Poles in the s-plane (upper half)", "Re(s) (1/s)", "Im(s) (rad/s)", series);
+    blocks.push(Block::Figures { caption: "Pole maps: all poles with Im(s) ≥ 0, one colour per carrier speed (cf. thesis figure 4-21)".into(), plots: vec![Plot::Xy(full), Plot::Xy(zoom)] });
+    blocks
 }

@@ -6,7 +6,7 @@
 //! excitation. Also the forward problem: closed-loop poles from given gains, and against speed.
 
 use super::modal::FrameSpec;
-use super::{Analysis, Block, Output, RunCtx, Table};
+use super::{Analysis, Block, Cell, Column, Output, RunCtx, Table};
 use crate::error::{Error, Result};
 use crate::model::control::{self, ControlLoop, Gains, Solution};
 use crate::model::excitation::{te_force, ForceConvention, MeshKind};
@@ -18,8 +18,8 @@ use crate::spec::budget::{self, Cost};
 use crate::spec::values::{check_grid, CoordSpec, Grid};
 use crate::spec::{CheckCtx, Plant, S};
 use faer::Mat;
-use serde::Deserialize;
-use serde_json::{json, Value};
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 
 /// `gains: {stiffness: [...], damping: [...]}` (diagonals).
 #[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
@@ -274,7 +274,7 @@ pub(crate) fn actuation_at(sys: &SecondOrder, lp: &ControlLoop, g: &Gains, f: &[
 /// force is Z = e^{iΩt}·z = A₊·e^{i(ω+Ω)t} + A₋·e^{−i(ω−Ω)t}, A₊ = (U_x + iU_y)/2i, A₋ = −(Ū_x + iŪ_y)/2i:
 /// lines at ω + Ω and |ω − Ω| with amplitudes |U_x + iU_y|/2 and |U_x − iU_y|/2 in each fixed direction
 /// (for a counter-clockwise carrier, Ω > 0).
-#[derive(Debug, Clone, serde::Serialize)]
+#[derive(Debug, Clone, serde::Serialize, schemars::JsonSchema)]
 pub struct FixedFrameForce {
     /// Excitation frequency ω, rad/s.
     pub frequency_rad_s: f64,
@@ -533,7 +533,6 @@ impl Analysis for Spec {
         let coriolis = self.coriolis.unwrap_or(true);
         let poles = self.poles();
         let mut cases = Vec::new();
-        let mut blocks = Vec::new();
         let mut first_gains: Option<Gains> = None;
         let freqs = self.frequency_rad_s.as_ref().map(|f| f.value.values());
         for rpm in self.speeds() {
@@ -607,188 +606,392 @@ impl Analysis for Spec {
                 }
             }
             moved.sort_by(|a, b| a.0.im.total_cmp(&b.0.im));
-            let mut case = serde_json::Map::new();
-            case.insert("frame".into(), json!(frame.name()));
-            case.insert("speed_rpm".into(), json!(rpm));
-            case.insert("actuators".into(), json!(labels));
-            case.insert("gains".into(), json!({"stiffness": chosen.stiffness, "damping": chosen.damping}));
-            case.insert("selection".into(), json!(rule));
-            case.insert("assigned_poles".into(), json!(poles.iter().map(|p| [p.re, p.im]).collect::<Vec<_>>()));
-            case.insert("achieved_poles".into(), json!(achieved.iter().map(|p| [p.re, p.im]).collect::<Vec<_>>()));
-            case.insert("closed_loop_poles".into(), json!(closed.iter().map(|p| [p.re, p.im]).collect::<Vec<_>>()));
-            case.insert("open_loop_poles".into(), json!(open.iter().map(|p| [p.re, p.im]).collect::<Vec<_>>()));
-            case.insert("stable".into(), json!(stable));
-            case.insert("moved_poles".into(), json!(moved.iter().map(|(o, c)| json!({"open": [o.re, o.im], "closed": [c.re, c.im]})).collect::<Vec<_>>()));
-            case.insert("other_solutions".into(), json!(others.iter().map(|(g, st)| json!({"stiffness": g.stiffness, "damping": g.damping, "stable": st})).collect::<Vec<_>>()));
-
-            let title = match frame {
-                Frame::Fixed => "fixed frame".to_string(),
-                Frame::Rotating => format!("rotating frame, {} rpm", num::short(rpm)),
+            let mut case = Case {
+                frame,
+                speed_rpm: rpm,
+                actuators: labels,
+                gains: GainsResult { stiffness: chosen.stiffness.clone(), damping: chosen.damping.clone() },
+                selection: rule,
+                assigned_poles: poles.iter().map(|p| [p.re, p.im]).collect(),
+                achieved_poles: achieved.iter().map(|p| [p.re, p.im]).collect(),
+                closed_loop_poles: closed.iter().map(|p| [p.re, p.im]).collect(),
+                open_loop_poles: open.iter().map(|p| [p.re, p.im]).collect(),
+                stable,
+                moved_poles: moved.iter().map(|(o, c)| MovedPole { open: [o.re, o.im], closed: [c.re, c.im] }).collect(),
+                other_solutions: others.iter().map(|(g, st)| OtherSolution { stiffness: g.stiffness.clone(), damping: g.damping.clone(), stable: *st }).collect(),
+                starts_tried: self.starts.as_ref().map_or(24, |s| s.value) + 1 + usize::from(self.initial_gains.is_some()),
+                effort: None,
             };
-            blocks.push(Block::Text(format!(
-                "{}: actuators on {} with collocated sensors; gains chosen as {}. Closed loop {}.",
-                title[..1].to_uppercase() + &title[1..],
-                labels.join(", "),
-                rule,
-                if stable { "stable (no pole with Re(s) > 0)" } else { "UNSTABLE: some closed-loop pole has Re(s) > 0 (see the pole map)" }
-            )));
-            let mut grows = vec![vec!["Displacement gain G (N/m)".to_string()], vec!["Velocity gain F (N·s/m)".to_string()]];
-            for a in 0..lp.m() {
-                grows[0].push(num::sig(chosen.stiffness[a], 6));
-                grows[1].push(num::sig(chosen.damping[a], 6));
-            }
-            let mut gcols = vec!["Gain".to_string()];
-            gcols.extend(labels.iter().cloned());
-            blocks.push(Block::Table(Table { caption: format!("Feedback gains ({title})"), columns: gcols.clone(), rows: grows }));
-            if !poles.is_empty() {
-                blocks.push(Block::Table(Table {
-                    caption: format!("Assigned against achieved poles, from the closed-loop state matrix (eq. {}) ({title})", if frame == Frame::Fixed { "7.32" } else { "7.37" }),
-                    columns: vec!["Assigned (rad/s)".into(), "Achieved (rad/s)".into(), "Relative error".into()],
-                    rows: poles.iter().zip(&achieved).map(|(p, a)| vec![fmt_pole(*p), fmt_pole(*a), num::sig((a - p).norm() / p.norm(), 2)]).collect(),
-                }));
-            }
-            blocks.push(Block::Table(Table {
-                caption: format!("Open-loop poles moved by the control ({title})"),
-                columns: vec!["Open loop (rad/s)".into(), "Closed loop (rad/s)".into()],
-                rows: moved.iter().map(|(o, c)| vec![fmt_pole(*o), fmt_pole(*c)]).collect(),
-            }));
-            if !others.is_empty() {
-                let mut cols = vec!["#".to_string(), "Stable".into()];
-                cols.extend(labels.iter().map(|l| format!("G {l} (N/m)")));
-                cols.extend(labels.iter().map(|l| format!("F {l} (N·s/m)")));
-                blocks.push(Block::Table(Table {
-                    caption: format!("Other real solutions found ({} starts; the diagonal-gain equations are multi-affine and have several) ({title})", self.starts.as_ref().map_or(24, |s| s.value) + 1 + usize::from(self.initial_gains.is_some())),
-                    columns: cols,
-                    rows: others.iter().enumerate().map(|(i, (g, st))| {
-                        let mut r = vec![(i + 1).to_string(), if *st { "yes".into() } else { "no".into() }];
-                        r.extend(g.stiffness.iter().map(|x| num::sig(*x, 5)));
-                        r.extend(g.damping.iter().map(|x| num::sig(*x, 5)));
-                        r
-                    }).collect(),
-                }));
-            }
-            // s-plane: open against closed loop (figures 7-8, 7-14, 7-21).
-            let pts = |v: &[C64]| v.iter().filter(|p| p.im >= 0.0).map(|p| (p.re, p.im)).collect::<Vec<_>>();
-            let mut series = vec![
-                Series { name: "open loop".into(), colour: 0, points: pts(&open), style: Style::Points },
-                Series { name: "closed loop".into(), colour: 1, points: pts(&closed), style: Style::Points },
-            ];
-            if !poles.is_empty() {
-                series.push(Series { name: "assigned".into(), colour: 2, points: pts(&poles), style: Style::Points });
-            }
-            let mut plots = vec![Plot::Xy(XyPlot::new(format!("Poles, {title}"), "Re(s) (1/s)", "Im(s) (rad/s)", series.clone()))];
-            let top = poles.iter().fold(0.0f64, |a, p| a.max(p.im)).max(1.0) * 1.5;
-            let mut zoom = XyPlot::new(format!("Poles near the assigned ones, {title}"), "Re(s) (1/s)", "Im(s) (rad/s)", series);
-            let left = closed.iter().chain(&open).filter(|p| p.im >= 0.0 && p.im <= top).fold(-1.0f64, |a, p| a.min(p.re));
-            zoom.x_range = Some((1.2 * left, 0.2 * -left));
-            zoom.y_range = Some((0.0, top));
-            plots.push(Plot::Xy(zoom));
-            blocks.push(Block::Figures { caption: format!("Open-loop and closed-loop poles in the s-plane ({title})"), plots });
-
             if let (Some(freqs), Some(ex)) = (&freqs, &self.excitation) {
                 let (f, per, desc) = excitation_vector(ctx.plant, model.as_ref(), n, ex);
                 let e = effort(&sys, &lp, &chosen, &f, freqs, per);
                 let at_poles: Vec<Vec<[f64; 6]>> = poles.iter().map(|p| effort_at(&sys, &lp, &chosen, &f, p.im.abs())).collect();
-                let mut rows = Vec::new();
-                for (p, vals) in poles.iter().zip(&at_poles) {
-                    for (a, v) in vals.iter().enumerate() {
-                        rows.push(vec![num::fixed(p.im.abs(), 2), labels[a].clone(), num::sig(v[0], 4), num::sig(v[1], 4), num::sig(v[2], 5), num::sig(v[2] / e.per, 4), num::sig(v[5], 4), num::sig(v[3], 4), num::sig(v[4], 4)]);
-                    }
-                }
-                blocks.push(Block::Text(format!("Control effort under {desc}.")));
-                blocks.push(Block::Table(Table {
-                    caption: format!("Control effort at the assigned pole frequencies ({title})"),
-                    columns: vec!["ω (rad/s)".into(), "Actuator".into(), "|y| open loop (m)".into(), "|y| closed loop (m)".into(), "|u| (N)".into(), "|u| / (k·E)".into(), "Mean-square force (N²)".into(), "Active power (W)".into(), "Reactive power (W)".into()],
-                    rows,
-                }));
-                let plot_per = |title_: &str, ylab: &str, data: &[Vec<f64>], extra: Option<&[Vec<f64>]>| -> Vec<Plot> {
-                    (0..lp.m())
-                        .map(|a| {
-                            let mut s = vec![Series { name: if extra.is_some() { "closed loop".into() } else { labels[a].clone() }, colour: 1, points: freqs.iter().copied().zip(data[a].iter().copied()).collect(), style: Style::Line }];
-                            if let Some(x) = extra {
-                                s.insert(0, Series { name: "open loop".into(), colour: 0, points: freqs.iter().copied().zip(x[a].iter().copied()).collect(), style: Style::Line });
-                            }
-                            Plot::Xy(XyPlot::new(format!("{title_}, {}", labels[a]), "Frequency (rad/s)", ylab, s))
-                        })
-                        .collect()
-                };
-                let db = |v: &Vec<Vec<f64>>| v.iter().map(|c| c.iter().map(|x| 20.0 * x.max(1e-300).log10()).collect()).collect::<Vec<Vec<f64>>>();
-                blocks.push(Block::Figures { caption: format!("Displacement at the actuated coordinates with and without control, dB re 1 m ({title}; cf. figures 7-7, 7-13, 7-19)"), plots: plot_per("Displacement", "Displacement (dB re 1 m)", &db(&e.closed), Some(&db(&e.open))) });
-                blocks.push(Block::Figures { caption: format!("Control force amplitude |u| ({title}; cf. figures 7-9, 7-15)"), plots: plot_per("Control force", "|u| (N)", &e.force, None) });
-                blocks.push(Block::Figures { caption: format!("Active control power (negative: the actuator absorbs energy) ({title}; cf. figures 7-10, 7-12, 7-16)"), plots: plot_per("Active power", "Power (W)", &e.active, None) });
                 let pairs = if frame == Frame::Rotating && omega != 0.0 { xy_pairs(model.as_ref(), &lp) } else { Vec::new() };
-                let mut fixed_json = Vec::new();
+                let mut fixed_frame_actuators = Vec::new();
                 for (body, ax, ay) in &pairs {
                     let at = |w: f64| {
                         let (y, u) = actuation_at(&sys, &lp, &chosen, &f, w);
                         fixed_frame_force(w, omega, (u[*ax], u[*ay]), (y[*ax], y[*ay]))
                     };
-                    let at_poles: Vec<FixedFrameForce> = poles.iter().map(|p| at(p.im.abs())).collect();
+                    let at_assigned_poles: Vec<FixedFrameForce> = poles.iter().map(|p| at(p.im.abs())).collect();
                     let sweep: Vec<FixedFrameForce> = freqs.iter().map(|&w| at(w)).collect();
-                    blocks.push(Block::Table(Table {
-                        caption: format!("Fixed-frame forces of the {body} actuators (where stationary actuators stand): the rotating-frame force turned by the carrier angle Ωt, Ω = {} rad/s, gives lines at ω + Ω and |ω − Ω| ({title})", num::sig(omega, 5)),
-                        columns: vec!["ω (rad/s)".into(), "ω + Ω (rad/s)".into(), "Amplitude (N)".into(), "|ω − Ω| (rad/s)".into(), "Amplitude (N)".into(), "Peak per direction (N)".into(), "RMS per direction (N)".into(), "Mean power, fixed frame (W)".into(), "Mean power, rotating frame (W)".into()],
-                        rows: at_poles.iter().map(|x| vec![num::fixed(x.frequency_rad_s, 2), num::fixed(x.lines[0].0, 2), num::sig(x.lines[0].1, 5), num::fixed(x.lines[1].0, 2), num::sig(x.lines[1].1, 5), num::sig(x.peak_n, 5), num::sig(x.rms_n, 5), num::sig(x.mean_power_w, 4), num::sig(x.rotating_mean_power_w, 4)]).collect(),
-                    }));
-                    blocks.push(Block::Figures {
-                        caption: format!("Spectrum of the fixed-frame force of the {body} actuators: each excitation frequency ω gives a line at ω + Ω and one at |ω − Ω| ({title})"),
-                        plots: vec![Plot::Xy(XyPlot::new(format!("Fixed-frame {body} actuator force, {title}"), "Frequency in the fixed frame (rad/s)", "Amplitude per direction (N)", vec![
-                            Series { name: "ω + Ω line".into(), colour: 0, points: sweep.iter().map(|x| x.lines[0]).collect(), style: Style::Line },
-                            Series { name: "|ω − Ω| line".into(), colour: 1, points: sweep.iter().map(|x| x.lines[1]).collect(), style: Style::Line },
-                        ]))],
+                    fixed_frame_actuators.push(FixedFrameActuators {
+                        body: body.clone(),
+                        carrier_rad_s: omega,
+                        at_assigned_poles,
+                        sweep: FixedSweep { lines_plus: sweep.iter().map(|x| x.lines[0]).collect(), lines_minus: sweep.iter().map(|x| x.lines[1]).collect(), peak_n: sweep.iter().map(|x| x.peak_n).collect(), mean_power_w: sweep.iter().map(|x| x.mean_power_w).collect() },
                     });
-                    fixed_json.push(json!({"body": body, "carrier_rad_s": omega, "at_assigned_poles": at_poles, "sweep": {"lines_plus": sweep.iter().map(|x| x.lines[0]).collect::<Vec<_>>(), "lines_minus": sweep.iter().map(|x| x.lines[1]).collect::<Vec<_>>(), "peak_n": sweep.iter().map(|x| x.peak_n).collect::<Vec<_>>(), "mean_power_w": sweep.iter().map(|x| x.mean_power_w).collect::<Vec<_>>()}}));
                 }
-                if !pairs.is_empty() {
-                    blocks.push(Block::Text("Frames: the gains, displacements, |u| and powers above are in the rotating frame, where the equations are written; actuators cannot turn with the gear (sections 1.4, 7.8), so the fixed-frame table and spectrum give the force a stationary actuator must apply — the same force vector turned by the carrier angle — and the power it delivers.".into()));
-                }
-                case.insert(
-                    "effort".into(),
-                    json!({
-                        "fixed_frame_actuators": fixed_json,
-                        "excitation": desc,
-                        "frequencies_rad_s": freqs,
-                        "open_loop_displacement_m": e.open, "closed_loop_displacement_m": e.closed,
-                        "force_n": e.force, "mean_square_force": e.mean_square, "active_power": e.active, "reactive_power": e.reactive,
-                        "at_assigned_poles": poles.iter().zip(&at_poles).map(|(p, v)| json!({"frequency_rad_s": p.im.abs(), "force_n": v.iter().map(|x| x[2]).collect::<Vec<_>>(), "mean_square_force": v.iter().map(|x| x[5]).collect::<Vec<_>>(), "active_power": v.iter().map(|x| x[3]).collect::<Vec<_>>(), "reactive_power": v.iter().map(|x| x[4]).collect::<Vec<_>>()})).collect::<Vec<_>>(),
-                    }),
-                );
+                case.effort = Some(EffortResult {
+                    fixed_frame_actuators,
+                    excitation: desc,
+                    per_unit_force_n: e.per,
+                    frequencies_rad_s: freqs.clone(),
+                    open_loop_displacement_m: e.open,
+                    closed_loop_displacement_m: e.closed,
+                    force_n: e.force,
+                    mean_square_force: e.mean_square,
+                    active_power: e.active,
+                    reactive_power: e.reactive,
+                    at_assigned_poles: poles
+                        .iter()
+                        .zip(&at_poles)
+                        .map(|(p, v)| EffortAtPole {
+                            frequency_rad_s: p.im.abs(),
+                            force_n: v.iter().map(|x| x[2]).collect(),
+                            mean_square_force: v.iter().map(|x| x[5]).collect(),
+                            active_power: v.iter().map(|x| x[3]).collect(),
+                            reactive_power: v.iter().map(|x| x[4]).collect(),
+                            open_loop_displacement_m: v.iter().map(|x| x[0]).collect(),
+                            closed_loop_displacement_m: v.iter().map(|x| x[1]).collect(),
+                        })
+                        .collect(),
+                });
             }
             if first_gains.is_none() {
                 first_gains = Some(chosen.clone());
             }
-            cases.push(Value::Object(case));
+            cases.push(case);
         }
-        let mut data = serde_json::Map::new();
-        data.insert("cases".into(), json!(cases));
+        let mut speed_sweep = None;
         if let (Some(sw), Some(g)) = (&self.speed_sweep_rpm, &first_gains) {
-            let speeds = sw.value.values();
             let mut sweep = Vec::new();
-            let mut re_pts = Vec::new();
-            let mut im_pts = Vec::new();
-            for &rpm in &speeds {
+            for rpm in sw.value.values() {
                 let (model, sys) = plant_system(ctx.plant, Frame::Rotating, rpm, coriolis)?;
                 let lp = control_loop(model.as_ref(), sys.n(), &self.actuators, crate::num::rad_s(rpm), self.feedback());
                 let p = control::closed_loop_poles(&sys, &lp, g)?;
-                for q in p.iter().filter(|q| q.im > 0.0) {
-                    re_pts.push((rpm, q.re));
-                    im_pts.push((rpm, q.im));
-                }
-                sweep.push(json!({"speed_rpm": rpm, "poles": p.iter().map(|q| [q.re, q.im]).collect::<Vec<_>>()}));
+                sweep.push(SweepPoint { speed_rpm: rpm, poles: p.iter().map(|q| [q.re, q.im]).collect() });
             }
-            data.insert("speed_sweep".into(), json!(sweep));
-            blocks.push(Block::Figures {
-                caption: "Closed-loop poles against carrier speed at fixed gains (cf. figure 7-18)".into(),
-                plots: vec![
-                    Plot::Xy(XyPlot::new("Real part of the closed-loop poles", "Carrier speed (rpm)", "Re(s) (1/s)", vec![Series { name: "poles".into(), colour: 1, points: re_pts, style: Style::Points }])),
-                    Plot::Xy(XyPlot::new("Imaginary part of the closed-loop poles", "Carrier speed (rpm)", "Im(s) (rad/s)", vec![Series { name: "poles".into(), colour: 0, points: im_pts, style: Style::Points }])),
-                ],
-            });
+            speed_sweep = Some(sweep);
         }
-        if frame == Frame::Rotating {
-            blocks.insert(0, Block::Text("Rotating frame: the control law is u = −(G + Ω·F·J + s·F)·D·q (eq. 7.24), J coupling the x and y velocity gains of each actuated central body. The same constant diagonal gains cannot be time-invariant in both frames when they are anisotropic; like the thesis, this uses the same B, G and F in both.".into()));
+        let r = Results { cases, speed_sweep };
+        Output::new(&r, present(&r))
+    }
+}
+
+/// Gains, assigned and achieved poles and control effort at each speed.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Results {
+    /// One case per speed.
+    pub cases: Vec<Case>,
+    /// The closed-loop poles against speed at the first case's gains.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub speed_sweep: Option<Vec<SweepPoint>>,
+}
+
+/// The gains.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct GainsResult {
+    /// Displacement gains G, N/m.
+    pub stiffness: Vec<f64>,
+    /// Velocity gains F, N·s/m.
+    pub damping: Vec<f64>,
+}
+
+/// Pole placement at one speed.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Case {
+    /// The frame of the equations.
+    pub frame: Frame,
+    /// Carrier speed, rpm.
+    pub speed_rpm: f64,
+    /// The actuated coordinates.
+    pub actuators: Vec<String>,
+    /// The chosen gains.
+    pub gains: GainsResult,
+    /// How they were chosen.
+    pub selection: String,
+    /// Assigned poles [Re 1/s, Im rad/s].
+    pub assigned_poles: Vec<[f64; 2]>,
+    /// The closed-loop pole nearest each assigned one.
+    pub achieved_poles: Vec<[f64; 2]>,
+    /// Every closed-loop pole.
+    pub closed_loop_poles: Vec<[f64; 2]>,
+    /// Every open-loop pole.
+    pub open_loop_poles: Vec<[f64; 2]>,
+    /// Whether the closed loop is stable.
+    pub stable: bool,
+    /// Open-loop poles the control moved, with where they went.
+    pub moved_poles: Vec<MovedPole>,
+    /// The other real solutions found.
+    pub other_solutions: Vec<OtherSolution>,
+    /// Starting points tried.
+    pub starts_tried: usize,
+    /// Control effort (with `frequency_rad_s` and `excitation`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub effort: Option<EffortResult>,
+}
+
+/// An open-loop pole and the closed-loop pole it became.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct MovedPole {
+    /// Open loop [Re, Im].
+    pub open: [f64; 2],
+    /// Closed loop [Re, Im].
+    pub closed: [f64; 2],
+}
+
+/// Another gain set that assigns the poles.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct OtherSolution {
+    /// Displacement gains, N/m.
+    pub stiffness: Vec<f64>,
+    /// Velocity gains, N·s/m.
+    pub damping: Vec<f64>,
+    /// Whether its closed loop is stable.
+    pub stable: bool,
+}
+
+/// Control effort over frequency, per actuator.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct EffortResult {
+    /// Fixed-frame forces of x/y actuator pairs (rotating frame at speed).
+    pub fixed_frame_actuators: Vec<FixedFrameActuators>,
+    /// The excitation in words.
+    pub excitation: String,
+    /// The force that normalises |u| (k·E for a transmission error), N.
+    pub per_unit_force_n: f64,
+    /// Frequencies, rad/s.
+    pub frequencies_rad_s: Vec<f64>,
+    /// |y| open loop per actuator and frequency, m.
+    pub open_loop_displacement_m: Vec<Vec<f64>>,
+    /// |y| closed loop, m.
+    pub closed_loop_displacement_m: Vec<Vec<f64>>,
+    /// |u|, N.
+    pub force_n: Vec<Vec<f64>>,
+    /// Mean-square force, N².
+    pub mean_square_force: Vec<Vec<f64>>,
+    /// Active power, W.
+    pub active_power: Vec<Vec<f64>>,
+    /// Reactive power, W.
+    pub reactive_power: Vec<Vec<f64>>,
+    /// At the assigned poles' frequencies.
+    pub at_assigned_poles: Vec<EffortAtPole>,
+}
+
+/// Effort at one assigned pole's frequency, per actuator.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct EffortAtPole {
+    /// |Im(pole)|, rad/s.
+    pub frequency_rad_s: f64,
+    /// |u|, N.
+    pub force_n: Vec<f64>,
+    /// Mean-square force, N².
+    pub mean_square_force: Vec<f64>,
+    /// Active power, W.
+    pub active_power: Vec<f64>,
+    /// Reactive power, W.
+    pub reactive_power: Vec<f64>,
+    /// |y| open loop, m.
+    pub open_loop_displacement_m: Vec<f64>,
+    /// |y| closed loop, m.
+    pub closed_loop_displacement_m: Vec<f64>,
+}
+
+/// The fixed-frame forces of one body's x/y actuators.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct FixedFrameActuators {
+    /// The body.
+    pub body: String,
+    /// Carrier speed Ω, rad/s.
+    pub carrier_rad_s: f64,
+    /// At the assigned poles' frequencies.
+    pub at_assigned_poles: Vec<FixedFrameForce>,
+    /// Over the frequencies.
+    pub sweep: FixedSweep,
+}
+
+/// Fixed-frame force lines over frequency.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct FixedSweep {
+    /// (ω + Ω rad/s, amplitude N).
+    pub lines_plus: Vec<(f64, f64)>,
+    /// (|ω − Ω| rad/s, amplitude N).
+    pub lines_minus: Vec<(f64, f64)>,
+    /// Peak force per direction, N.
+    pub peak_n: Vec<f64>,
+    /// Mean power, W.
+    pub mean_power_w: Vec<f64>,
+}
+
+/// The closed-loop poles at one speed.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct SweepPoint {
+    /// Carrier speed, rpm.
+    pub speed_rpm: f64,
+    /// Poles [Re, Im].
+    pub poles: Vec<[f64; 2]>,
+}
+
+/// A pole pair as two data columns: Re(s) and Im(s).
+fn pole_cell(p: C64) -> Cell {
+    Cell::values(&[p.re, p.im], fmt_pole(p))
+}
+
+fn c64(p: &[f64; 2]) -> C64 {
+    C64::new(p[0], p[1])
+}
+
+/// The text, tables and figures of every case and the speed sweep.
+pub fn present(r: &Results) -> Vec<Block> {
+    let mut blocks = Vec::new();
+    for case in &r.cases {
+        present_case(case, &mut blocks);
+    }
+    if let Some(sweep) = &r.speed_sweep {
+        let up = |k: usize| sweep.iter().flat_map(|p| p.poles.iter().filter(|q| q[1] > 0.0).map(move |q| (p.speed_rpm, q[k]))).collect::<Vec<_>>();
+        blocks.push(Block::Figures {
+            caption: "Closed-loop poles against carrier speed at fixed gains (cf. figure 7-18)".into(),
+            plots: vec![
+                Plot::Xy(XyPlot::new("Real part of the closed-loop poles", "Carrier speed (rpm)", "Re(s) (1/s)", vec![Series { name: "poles".into(), colour: 1, points: up(0), style: Style::Points }])),
+                Plot::Xy(XyPlot::new("Imaginary part of the closed-loop poles", "Carrier speed (rpm)", "Im(s) (rad/s)", vec![Series { name: "poles".into(), colour: 0, points: up(1), style: Style::Points }])),
+            ],
+        });
+    }
+    if r.cases.first().is_some_and(|c| c.frame == Frame::Rotating) {
+        blocks.insert(0, Block::Text("Rotating frame: the control law is u = −(G + Ω·F·J + s·F)·D·q (eq. 7.24), J coupling the x and y velocity gains of each actuated central body. The same constant diagonal gains cannot be time-invariant in both frames when they are anisotropic; like the thesis, this uses the same B, G and F in both.".into()));
+    }
+    blocks
+}
+
+fn present_case(case: &Case, blocks: &mut Vec<Block>) {
+    let (frame, labels) = (case.frame, &case.actuators);
+    let poles: Vec<C64> = case.assigned_poles.iter().map(c64).collect();
+    let achieved: Vec<C64> = case.achieved_poles.iter().map(c64).collect();
+    let title = match frame {
+        Frame::Fixed => "fixed frame".to_string(),
+        Frame::Rotating => format!("rotating frame, {} rpm", num::short(case.speed_rpm)),
+    };
+    blocks.push(Block::Text(format!(
+        "{}: actuators on {} with collocated sensors; gains chosen as {}. Closed loop {}.",
+        title[..1].to_uppercase() + &title[1..],
+        labels.join(", "),
+        case.selection,
+        if case.stable { "stable (no pole with Re(s) > 0)" } else { "UNSTABLE: some closed-loop pole has Re(s) > 0 (see the pole map)" }
+    )));
+    let mut grows = vec![vec![Cell::text("Displacement gain G (N/m)")], vec![Cell::text("Velocity gain F (N·s/m)")]];
+    for a in 0..labels.len() {
+        grows[0].push(Cell::sig(case.gains.stiffness[a], 6));
+        grows[1].push(Cell::sig(case.gains.damping[a], 6));
+    }
+    let mut gcols = vec![Column::new("Gain")];
+    gcols.extend(labels.iter().map(|l| Column::new(l.clone())));
+    blocks.push(Block::Table(Table::new(format!("Feedback gains ({title})"), gcols, grows)));
+    if !poles.is_empty() {
+        blocks.push(Block::Table(Table::new(
+            format!("Assigned against achieved poles, from the closed-loop state matrix (eq. {}) ({title})", if frame == Frame::Fixed { "7.32" } else { "7.37" }),
+            vec![Column::split("Assigned (rad/s)", &["assigned_real_per_s", "assigned_imag_rad_s"]), Column::split("Achieved (rad/s)", &["achieved_real_per_s", "achieved_imag_rad_s"]), "Relative error".into()],
+            poles.iter().zip(&achieved).map(|(p, a)| vec![pole_cell(*p), pole_cell(*a), Cell::sig((a - p).norm() / p.norm(), 2)]).collect(),
+        )));
+    }
+    blocks.push(Block::Table(Table::new(
+        format!("Open-loop poles moved by the control ({title})"),
+        vec![Column::split("Open loop (rad/s)", &["open_real_per_s", "open_imag_rad_s"]), Column::split("Closed loop (rad/s)", &["closed_real_per_s", "closed_imag_rad_s"])],
+        case.moved_poles.iter().map(|m| vec![pole_cell(c64(&m.open)), pole_cell(c64(&m.closed))]).collect(),
+    )));
+    if !case.other_solutions.is_empty() {
+        let mut cols = vec![Column::keyed("#", "solution"), Column::new("Stable")];
+        cols.extend(labels.iter().map(|l| Column::new(format!("G {l} (N/m)"))));
+        cols.extend(labels.iter().map(|l| Column::new(format!("F {l} (N·s/m)"))));
+        blocks.push(Block::Table(Table::new(
+            format!("Other real solutions found ({} starts; the diagonal-gain equations are multi-affine and have several) ({title})", case.starts_tried),
+            cols,
+            case.other_solutions
+                .iter()
+                .enumerate()
+                .map(|(i, g)| {
+                    let mut r = vec![Cell::int(i + 1), Cell::flag(g.stable, "yes", "no")];
+                    r.extend(g.stiffness.iter().map(|x| Cell::sig(*x, 5)));
+                    r.extend(g.damping.iter().map(|x| Cell::sig(*x, 5)));
+                    r
+                })
+                .collect(),
+        )));
+    }
+    // s-plane: open against closed loop (figures 7-8, 7-14, 7-21).
+    let pts = |v: &[[f64; 2]]| v.iter().filter(|p| p[1] >= 0.0).map(|p| (p[0], p[1])).collect::<Vec<_>>();
+    let mut series = vec![
+        Series { name: "open loop".into(), colour: 0, points: pts(&case.open_loop_poles), style: Style::Points },
+        Series { name: "closed loop".into(), colour: 1, points: pts(&case.closed_loop_poles), style: Style::Points },
+    ];
+    if !poles.is_empty() {
+        series.push(Series { name: "assigned".into(), colour: 2, points: pts(&case.assigned_poles), style: Style::Points });
+    }
+    let mut plots = vec![Plot::Xy(XyPlot::new(format!("Poles, {title}"), "Re(s) (1/s)", "Im(s) (rad/s)", series.clone()))];
+    let top = poles.iter().fold(0.0f64, |a, p| a.max(p.im)).max(1.0) * 1.5;
+    let mut zoom = XyPlot::new(format!("Poles near the assigned ones, {title}"), "Re(s) (1/s)", "Im(s) (rad/s)", series);
+    let left = case.closed_loop_poles.iter().chain(&case.open_loop_poles).filter(|p| p[1] >= 0.0 && p[1] <= top).fold(-1.0f64, |a, p| a.min(p[0]));
+    zoom.x_range = Some((1.2 * left, 0.2 * -left));
+    zoom.y_range = Some((0.0, top));
+    plots.push(Plot::Xy(zoom));
+    blocks.push(Block::Figures { caption: format!("Open-loop and closed-loop poles in the s-plane ({title})"), plots });
+
+    let Some(e) = &case.effort else { return };
+    let freqs = &e.frequencies_rad_s;
+    let mut rows = Vec::new();
+    for at in &e.at_assigned_poles {
+        for a in 0..labels.len() {
+            rows.push(vec![Cell::fixed(at.frequency_rad_s, 2), Cell::text(labels[a].clone()), Cell::sig(at.open_loop_displacement_m[a], 4), Cell::sig(at.closed_loop_displacement_m[a], 4), Cell::sig(at.force_n[a], 5), Cell::sig(at.force_n[a] / e.per_unit_force_n, 4), Cell::sig(at.mean_square_force[a], 4), Cell::sig(at.active_power[a], 4), Cell::sig(at.reactive_power[a], 4)]);
         }
-        Ok(Output { data, blocks })
+    }
+    blocks.push(Block::Text(format!("Control effort under {}.", e.excitation)));
+    blocks.push(Block::Table(Table::new(
+        format!("Control effort at the assigned pole frequencies ({title})"),
+        vec![Column::keyed("ω (rad/s)", "omega_rad_s"), "Actuator".into(), Column::keyed("|y| open loop (m)", "displacement_open_loop_m"), Column::keyed("|y| closed loop (m)", "displacement_closed_loop_m"), Column::keyed("|u| (N)", "force_n"), Column::keyed("|u| / (k·E)", "force_per_unit_excitation"), Column::keyed("Mean-square force (N²)", "mean_square_force_n2"), Column::keyed("Active power (W)", "active_power_w"), Column::keyed("Reactive power (W)", "reactive_power_w")],
+        rows,
+    )));
+    let plot_per = |title_: &str, ylab: &str, data: &[Vec<f64>], extra: Option<&[Vec<f64>]>| -> Vec<Plot> {
+        (0..labels.len())
+            .map(|a| {
+                let mut s = vec![Series { name: if extra.is_some() { "closed loop".into() } else { labels[a].clone() }, colour: 1, points: freqs.iter().copied().zip(data[a].iter().copied()).collect(), style: Style::Line }];
+                if let Some(x) = extra {
+                    s.insert(0, Series { name: "open loop".into(), colour: 0, points: freqs.iter().copied().zip(x[a].iter().copied()).collect(), style: Style::Line });
+                }
+                Plot::Xy(XyPlot::new(format!("{title_}, {}", labels[a]), "Frequency (rad/s)", ylab, s))
+            })
+            .collect()
+    };
+    let db = |v: &Vec<Vec<f64>>| v.iter().map(|c| c.iter().map(|x| 20.0 * x.max(1e-300).log10()).collect()).collect::<Vec<Vec<f64>>>();
+    blocks.push(Block::Figures { caption: format!("Displacement at the actuated coordinates with and without control, dB re 1 m ({title}; cf. figures 7-7, 7-13, 7-19)"), plots: plot_per("Displacement", "Displacement (dB re 1 m)", &db(&e.closed_loop_displacement_m), Some(&db(&e.open_loop_displacement_m))) });
+    blocks.push(Block::Figures { caption: format!("Control force amplitude |u| ({title}; cf. figures 7-9, 7-15)"), plots: plot_per("Control force", "|u| (N)", &e.force_n, None) });
+    blocks.push(Block::Figures { caption: format!("Active control power (negative: the actuator absorbs energy) ({title}; cf. figures 7-10, 7-12, 7-16)"), plots: plot_per("Active power", "Power (W)", &e.active_power, None) });
+    for fa in &e.fixed_frame_actuators {
+        let (body, omega) = (&fa.body, fa.carrier_rad_s);
+        blocks.push(Block::Table(Table::new(
+            format!("Fixed-frame forces of the {body} actuators (where stationary actuators stand): the rotating-frame force turned by the carrier angle Ωt, Ω = {} rad/s, gives lines at ω + Ω and |ω − Ω| ({title})", num::sig(omega, 5)),
+            vec![Column::keyed("ω (rad/s)", "omega_rad_s"), Column::keyed("ω + Ω (rad/s)", "sum_line_rad_s"), Column::keyed("Amplitude (N)", "sum_line_amplitude_n"), Column::keyed("|ω − Ω| (rad/s)", "difference_line_rad_s"), Column::keyed("Amplitude (N)", "difference_line_amplitude_n"), Column::keyed("Peak per direction (N)", "peak_per_direction_n"), Column::keyed("RMS per direction (N)", "rms_per_direction_n"), Column::keyed("Mean power, fixed frame (W)", "mean_power_fixed_frame_w"), Column::keyed("Mean power, rotating frame (W)", "mean_power_rotating_frame_w")],
+            fa.at_assigned_poles.iter().map(|x| vec![Cell::fixed(x.frequency_rad_s, 2), Cell::fixed(x.lines[0].0, 2), Cell::sig(x.lines[0].1, 5), Cell::fixed(x.lines[1].0, 2), Cell::sig(x.lines[1].1, 5), Cell::sig(x.peak_n, 5), Cell::sig(x.rms_n, 5), Cell::sig(x.mean_power_w, 4), Cell::sig(x.rotating_mean_power_w, 4)]).collect(),
+        )));
+        blocks.push(Block::Figures {
+            caption: format!("Spectrum of the fixed-frame force of the {body} actuators: each excitation frequency ω gives a line at ω + Ω and one at |ω − Ω| ({title})"),
+            plots: vec![Plot::Xy(XyPlot::new(format!("Fixed-frame {body} actuator force, {title}"), "Frequency in the fixed frame (rad/s)", "Amplitude per direction (N)", vec![
+                Series { name: "ω + Ω line".into(), colour: 0, points: fa.sweep.lines_plus.clone(), style: Style::Line },
+                Series { name: "|ω − Ω| line".into(), colour: 1, points: fa.sweep.lines_minus.clone(), style: Style::Line },
+            ]))],
+        });
+    }
+    if !e.fixed_frame_actuators.is_empty() {
+        blocks.push(Block::Text("Frames: the gains, displacements, |u| and powers above are in the rotating frame, where the equations are written; actuators cannot turn with the gear (sections 1.4, 7.8), so the fixed-frame table and spectrum give the force a stationary actuator must apply — the same force vector turned by the carrier angle — and the power it delivers.".into()));
     }
 }
 

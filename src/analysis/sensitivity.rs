@@ -3,7 +3,7 @@
 //! repeated frequency, the eigenvalues of that form over the whole group), checked against central finite
 //! differences; and the frequencies against a parameter over a range.
 
-use super::{Analysis, Block, Output, RunCtx, Table};
+use super::{Analysis, Block, Cell, Column, Output, RunCtx, Table};
 use crate::error::{Error, Result};
 use crate::model::{self, Frame, GearParams};
 use crate::num;
@@ -13,8 +13,8 @@ use crate::spec::budget::{self, Cost};
 use crate::spec::values::{check_grid, Grid};
 use crate::spec::{CheckCtx, S};
 use faer::{Mat, Side};
-use serde::Deserialize;
-use serde_json::json;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 
 /// `sensitivity` parameters.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
@@ -115,7 +115,6 @@ impl Analysis for Spec {
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
         let g = ctx.gear()?;
         let mut rows = Vec::new();
-        let mut json_rows = Vec::new();
         let mut worst = 0.0f64;
         for p in &self.parameters.value {
             let (w2, d) = derivatives(g, p)?;
@@ -137,22 +136,14 @@ impl Analysis for Spec {
                 if f > 1e-6 {
                     worst = worst.max((an - fd).abs() / big);
                 }
-                let norm = an * p0 / f.max(1e-300);
-                rows.push(vec![p.clone(), (i + 1).to_string(), num::fixed(f, 2), num::sig(an, 4), num::sig(fd, 4), if f > 0.0 { num::fixed(norm, 4) } else { "—".into() }]);
-                json_rows.push(json!({"parameter": p, "mode": i + 1, "frequency_hz": f, "dfdp": an, "dfdp_finite_difference": fd, "normalised": if f > 0.0 { norm } else { 0.0 }}));
+                rows.push(Derivative { parameter: p.clone(), mode: i + 1, frequency_hz: f, dfdp: an, dfdp_finite_difference: fd, normalised: (f > 0.0).then(|| an * p0 / f) });
             }
         }
-        let mut data = serde_json::Map::new();
-        data.insert("derivatives".into(), json!(json_rows));
-        data.insert("max_relative_difference_to_finite_differences".into(), json!(worst));
-        let mut blocks = vec![
-            Block::Text(format!("Analytic derivatives dλ = φᵀ(dK − λ·dM)φ of the undamped fixed-frame problem, df = dλ/(4π√λ); the normalised sensitivity (p/f)·df/dp is the % change of the frequency per % change of the parameter. Central finite differences (±0.01 %) agree to {} of the largest sensitivity.", num::sig(worst, 2))),
-            Block::Table(Table { caption: "Sensitivity of every natural frequency".into(), columns: vec!["Parameter".into(), "Mode".into(), "Frequency (Hz)".into(), "df/dp analytic (Hz per unit)".into(), "df/dp finite difference".into(), "(p/f)·df/dp (–)".into()], rows }),
-        ];
+        let mut range = None;
         if let Some(r) = &self.range {
             let p = &self.parameters.value[0];
             let xs = r.value.values();
-            let mut curves: Vec<Vec<(f64, f64)>> = Vec::new();
+            let mut curves: Vec<Vec<f64>> = Vec::new();
             for &x in &xs {
                 let mut gg = g.clone();
                 gg.set(p, x).map_err(Error::Numerical)?;
@@ -161,13 +152,75 @@ impl Analysis for Spec {
                     curves = vec![Vec::new(); f.len()];
                 }
                 for (i, v) in f.iter().enumerate() {
-                    curves[i].push((x.log10(), *v));
+                    curves[i].push(*v);
                 }
             }
-            data.insert("range".into(), json!({"parameter": p, "values": xs, "frequencies_hz": curves.iter().map(|c| c.iter().map(|q| q.1).collect::<Vec<_>>()).collect::<Vec<_>>()}));
-            let series = curves.into_iter().enumerate().map(|(i, pts)| Series { name: format!("mode {}", i + 1), colour: i, points: pts, style: Style::Line }).collect();
-            blocks.push(Block::Figures { caption: format!("Natural frequencies (sorted) against {p} (cf. figure 5-14)"), plots: vec![Plot::Xy(XyPlot::new("Frequencies against the parameter", format!("log10({p})"), "Frequency (Hz)", series))] });
+            range = Some(Range { parameter: p.clone(), values: xs, frequencies_hz: curves });
         }
-        Ok(Output { data, blocks })
+        let r = Results { derivatives: rows, max_relative_difference_to_finite_differences: worst, range };
+        Output::new(&r, present(&r))
     }
+}
+
+/// Frequency derivatives, checked by finite differences, and the frequencies over a range.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Results {
+    /// One per parameter and mode.
+    pub derivatives: Vec<Derivative>,
+    /// The largest |analytic − finite difference| over the largest sensitivity to the same parameter.
+    pub max_relative_difference_to_finite_differences: f64,
+    /// The frequencies against the first parameter (with `range`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub range: Option<Range>,
+}
+
+/// df/dp of one mode.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Derivative {
+    /// The parameter path.
+    pub parameter: String,
+    /// Mode number.
+    pub mode: usize,
+    /// Its frequency, Hz.
+    pub frequency_hz: f64,
+    /// Analytic df/dp, Hz per parameter unit.
+    pub dfdp: f64,
+    /// Central finite difference, Hz per parameter unit.
+    pub dfdp_finite_difference: f64,
+    /// (p/f)·df/dp (null for a rigid-body mode).
+    pub normalised: Option<f64>,
+}
+
+/// Frequencies against one parameter.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Range {
+    /// The parameter path.
+    pub parameter: String,
+    /// Its values.
+    pub values: Vec<f64>,
+    /// Per mode (sorted), the frequency at each value, Hz.
+    pub frequencies_hz: Vec<Vec<f64>>,
+}
+
+/// The text, the table and the range figure.
+pub fn present(r: &Results) -> Vec<Block> {
+    let rows = r
+        .derivatives
+        .iter()
+        .map(|d| vec![Cell::text(d.parameter.clone()), Cell::int(d.mode), Cell::fixed(d.frequency_hz, 2), Cell::sig(d.dfdp, 4), Cell::sig(d.dfdp_finite_difference, 4), d.normalised.map_or_else(|| Cell::missing("—"), |x| Cell::fixed(x, 4))])
+        .collect();
+    let mut blocks = vec![
+        Block::Text(format!("Analytic derivatives dλ = φᵀ(dK − λ·dM)φ of the undamped fixed-frame problem, df = dλ/(4π√λ); the normalised sensitivity (p/f)·df/dp is the % change of the frequency per % change of the parameter. Central finite differences (±0.01 %) agree to {} of the largest sensitivity.", num::sig(r.max_relative_difference_to_finite_differences, 2))),
+        Block::Table(Table::new(
+            "Sensitivity of every natural frequency",
+            vec!["Parameter".into(), "Mode".into(), "Frequency (Hz)".into(), Column::keyed("df/dp analytic (Hz per unit)", "dfdp_hz_per_unit"), Column::keyed("df/dp finite difference", "dfdp_finite_difference_hz_per_unit"), Column::keyed("(p/f)·df/dp (–)", "normalised_sensitivity")],
+            rows,
+        )),
+    ];
+    if let Some(rg) = &r.range {
+        let p = &rg.parameter;
+        let series = rg.frequencies_hz.iter().enumerate().map(|(i, f)| Series { name: format!("mode {}", i + 1), colour: i, points: rg.values.iter().map(|x| x.log10()).zip(f.iter().copied()).collect(), style: Style::Line }).collect();
+        blocks.push(Block::Figures { caption: format!("Natural frequencies (sorted) against {p} (cf. figure 5-14)"), plots: vec![Plot::Xy(XyPlot::new("Frequencies against the parameter", format!("log10({p})"), "Frequency (Hz)", series))] });
+    }
+    blocks
 }

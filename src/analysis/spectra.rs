@@ -3,7 +3,8 @@
 //! the rotation and mesh frequencies (eq. 6.1) from the gear's teeth and each recording's `carrier_rpm`, mesh
 //! sidebands, and the gear's natural frequencies; a table of the detected mesh peaks.
 
-use super::{Analysis, Block, Output, RunCtx, Table};
+use super::{Analysis, Block, Cell, Column, Output, RunCtx, Table};
+use std::collections::BTreeMap;
 use crate::error::Result;
 use crate::model::{self, modes, Frame};
 use crate::num;
@@ -11,8 +12,8 @@ use crate::numerics::spectral::Welch;
 use crate::plot::{Plot, Series, Style, XyPlot};
 use crate::recording::Recording;
 use crate::spec::{CheckCtx, Plant, S};
-use serde::Deserialize;
-use serde_json::json;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 
 /// `spectra` parameters.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
@@ -144,98 +145,211 @@ impl Analysis for Spec {
             }
             _ => vec![],
         };
-        let mut data = serde_json::Map::new();
-        let mut rec_json = Vec::new();
-        let mut rows = Vec::new();
-        let mut per_channel: Vec<Vec<Series>> = vec![Vec::new(); channels.len()];
-        let mut freqs_out = Vec::new();
-        let mut welch_used = None;
-        for (ri, r) in recs.iter().enumerate() {
+        let mut out = Vec::new();
+        for r in &recs {
             let w = self.welch(r.sample_rate_hz);
             let f = w.frequencies();
             let fm = mesh_hz(ctx.plant, r);
-            let mut chans = serde_json::Map::new();
-            let mut mesh_json = serde_json::Map::new();
-            for (ci, c) in channels.iter().enumerate() {
-                let x = r.channel(c).expect("checked");
+            let mut chans = BTreeMap::new();
+            let mut peaks = BTreeMap::new();
+            for c in &channels {
+                let x = r.channel(c).ok_or_else(|| crate::error::Error::Numerical(format!("recording `{}` has no channel `{c}`", r.id)))?;
                 let p = w.psd(x);
-                let db: Vec<f64> = p.iter().map(|v| 10.0 * v.max(1e-300).log10()).collect();
+                let db = |k: usize| 10.0 * p[k].max(1e-300).log10();
                 if let Some(fm) = fm {
                     let (lo, hi) = (0.95 * fm, 1.05 * fm);
                     let band = f.iter().enumerate().filter(|(_, v)| **v >= lo && **v <= hi).max_by(|a, b| p[a.0].total_cmp(&p[b.0]));
                     if band.is_some_and(|(k, _)| p[k] <= 0.0) {
                         // No power in the band (a silent channel): there is no peak to report, not one at −3000 dB.
-                        mesh_json.insert(c.clone(), json!({"frequency_hz": null, "level_db": null, "predicted_hz": fm, "note": "the PSD is zero near the mesh frequency"}));
-                        rows.push(vec![r.id.clone(), c.clone(), num::fixed(fm, 2), "—".into(), "no signal".into(), String::new()]);
+                        peaks.insert(c.clone(), MeshPeak { frequency_hz: None, level_db: None, predicted_hz: fm, note: Some("the PSD is zero near the mesh frequency".into()), near_modes: Vec::new() });
                     } else if let Some((k, _)) = band {
-                        mesh_json.insert(c.clone(), json!({"frequency_hz": f[k], "level_db": db[k], "predicted_hz": fm}));
-                        let near: Vec<String> = modes_hz
+                        let near_modes = modes_hz
                             .iter()
                             .filter(|m| **m < f[f.len() - 1])
                             .take(6)
                             .map(|m| {
                                 let (lo, hi) = (0.97 * m, 1.03 * m);
                                 let k = f.iter().enumerate().filter(|(_, v)| **v >= lo && **v <= hi).max_by(|a, b| p[a.0].total_cmp(&p[b.0])).map(|x| x.0).unwrap_or(0);
-                                format!("{} Hz: {} dB at {}", num::fixed(*m, 1), num::fixed(db[k], 1), num::fixed(f[k], 1))
+                                NearMode { natural_frequency_hz: *m, level_db: db(k), at_hz: f[k] }
                             })
                             .collect();
-                        rows.push(vec![r.id.clone(), c.clone(), num::fixed(fm, 2), num::fixed(f[k], 2), num::fixed(db[k], 1), near.join("; ")]);
+                        peaks.insert(c.clone(), MeshPeak { frequency_hz: Some(f[k]), level_db: Some(db(k)), predicted_hz: fm, note: None, near_modes });
                     }
                 }
-                // Zero PSD values have no level in dB: left out of the plot rather than drawn at −3000 dB.
-                per_channel[ci].push(Series { name: r.id.clone(), colour: ri, points: f.iter().copied().zip(db.iter().copied()).zip(&p).skip(1).filter(|(_, v)| **v > 0.0).map(|(x, _)| x).collect(), style: Style::Line });
-                chans.insert(c.clone(), json!(p.iter().map(|v| num::json(*v)).collect::<Vec<_>>()));
+                chans.insert(c.clone(), p.iter().map(|v| num::json(*v)).collect());
             }
-            rec_json.push(json!({"id": r.id, "sample_rate_hz": r.sample_rate_hz, "achieved_rate_hz": r.achieved_rate_hz, "condition": r.condition, "channels": chans, "mesh_peak": mesh_json}));
-            if ri == 0 {
-                freqs_out = f;
-                welch_used = Some(w);
-            }
+            out.push(RecordingPsd { id: r.id.clone(), source: r.source.clone(), sample_rate_hz: r.sample_rate_hz, achieved_rate_hz: r.achieved_rate_hz, condition: r.condition.clone(), frequencies_hz: f, channels: chans, mesh_peak: peaks });
         }
-        let w = welch_used.expect("one recording");
-        data.insert("frequencies_hz".into(), json!(freqs_out));
-        data.insert("welch".into(), json!({"window": if w.symmetric { "hamming (symmetric)" } else { "hamming (periodic, scipy)" }, "nperseg": w.nperseg, "noverlap": w.noverlap, "detrend": if w.detrend { "constant" } else { "none" }, "scaling": "density", "onesided": true}));
-        data.insert("recordings".into(), json!(rec_json));
-        let mut blocks = vec![Block::Text(format!(
-            "Welch power spectral densities: {} Hamming window of {} samples ({} Hz resolution at {} Hz), {} samples overlap, {}, one-sided density scaling — scipy.signal.welch's definition. Recordings: {}.",
-            if w.symmetric { "symmetric (MATLAB)" } else { "periodic (scipy)" },
-            w.nperseg,
-            num::short(w.fs / w.nperseg as f64),
-            num::short(w.fs),
-            w.noverlap,
-            if w.detrend { "segment means removed" } else { "no detrending" },
-            recs.iter().map(|r| {
-                let cond: Vec<String> = r.condition.iter().map(|(k, v)| format!("{k} {}", num::short(*v))).collect();
-                let rate = r.achieved_rate_hz.map(|a| format!(", raw rate {} Hz resampled to {} Hz", num::sig(a, 6), num::short(r.sample_rate_hz))).unwrap_or_default();
-                format!("{} ({}{}{})", r.id, r.source, if cond.is_empty() { String::new() } else { format!(", {}", cond.join(", ")) }, rate)
-            }).collect::<Vec<_>>().join("; ")
-        ))];
-        if !rows.is_empty() {
-            blocks.push(Block::Table(Table {
-                caption: "Mesh-frequency peak (largest PSD within ±5 % of eq. 6.1) and the PSD near the model's natural frequencies".into(),
-                columns: vec!["Recording".into(), "Channel".into(), "Predicted f_m (Hz)".into(), "Peak (Hz)".into(), "Level (dB re 1 unit²/Hz)".into(), "Near natural frequencies".into()],
-                rows,
-            }));
-        }
+        let w = self.welch(recs[0].sample_rate_hz);
         let fmax = self.max_frequency_hz.as_ref().map(|m| m.value).unwrap_or(w.fs / 2.0);
-        let mut markers: Vec<(f64, String)> = recs.first().map(|r| gear_markers(ctx.plant, r, self.mesh_harmonics.as_ref().map_or(2, |h| h.value))).unwrap_or_default();
-        markers.extend(modes_hz.iter().filter(|m| **m <= fmax).map(|m| (*m, String::new())));
-        let plots = channels
-            .iter()
-            .zip(per_channel)
-            .map(|(c, series)| {
-                let mut p = XyPlot::new(format!("PSD, {c}"), "Frequency (Hz)", "PSD (dB re 1 unit²/Hz)", series);
-                let lo = p.series.iter().flat_map(|s| s.points.iter().filter(|q| q.0 <= fmax).map(|q| q.1)).fold(f64::INFINITY, f64::min);
-                let hi = p.series.iter().flat_map(|s| s.points.iter().filter(|q| q.0 <= fmax).map(|q| q.1)).fold(f64::NEG_INFINITY, f64::max);
-                p.x_range = Some((0.0, fmax));
-                if lo.is_finite() && hi.is_finite() {
-                    p.y_range = Some((lo - 3.0, hi + 6.0));
-                }
-                p.markers = markers.clone();
-                Plot::Xy(p)
-            })
-            .collect();
-        blocks.push(Block::Figures { caption: "PSDs, one colour per recording; grey lines: carrier (f_c) and sun (f_s) rotation, mesh frequency and harmonics (labelled), natural frequencies of the model (unlabelled)".into(), plots });
-        Ok(Output { data, blocks })
+        let mut markers: Vec<Marker> = recs.first().map(|r| gear_markers(ctx.plant, r, self.mesh_harmonics.as_ref().map_or(2, |h| h.value))).unwrap_or_default().into_iter().map(|(frequency_hz, label)| Marker { frequency_hz, label }).collect();
+        markers.extend(modes_hz.iter().filter(|m| **m <= fmax).map(|m| Marker { frequency_hz: *m, label: String::new() }));
+        let r = Results {
+            frequencies_hz: out[0].frequencies_hz.clone(),
+            welch: WelchResult { window: if w.symmetric { "hamming (symmetric)" } else { "hamming (periodic, scipy)" }.into(), nperseg: w.nperseg, noverlap: w.noverlap, detrend: if w.detrend { "constant" } else { "none" }.into(), scaling: "density".into(), onesided: true, sample_rate_hz: w.fs },
+            recordings: out,
+            channels,
+            markers,
+            max_frequency_hz: fmax,
+        };
+        Output::new(&r, present(&r))
     }
+}
+
+/// Welch PSDs of the recordings, mesh peaks and the markers drawn.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Results {
+    /// The frequencies of the first recording's PSDs, Hz.
+    pub frequencies_hz: Vec<f64>,
+    /// The Welch settings (of the first recording).
+    pub welch: WelchResult,
+    /// One per recording.
+    pub recordings: Vec<RecordingPsd>,
+    /// The channels analysed, in order.
+    pub channels: Vec<String>,
+    /// Frequencies marked on the plots (rotation, mesh and its harmonics labelled; natural frequencies not).
+    pub markers: Vec<Marker>,
+    /// The plots' upper frequency, Hz.
+    pub max_frequency_hz: f64,
+}
+
+/// Welch's settings.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct WelchResult {
+    /// The window.
+    pub window: String,
+    /// Samples per segment.
+    pub nperseg: usize,
+    /// Samples of overlap.
+    pub noverlap: usize,
+    /// `constant` or `none`.
+    pub detrend: String,
+    /// Always `density`.
+    pub scaling: String,
+    /// Always true.
+    pub onesided: bool,
+    /// Sample rate, Hz.
+    pub sample_rate_hz: f64,
+}
+
+/// The PSDs of one recording.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct RecordingPsd {
+    /// Its id.
+    pub id: String,
+    /// Where it came from.
+    pub source: String,
+    /// Its sample rate, Hz.
+    pub sample_rate_hz: f64,
+    /// The raw rate before resampling, Hz.
+    pub achieved_rate_hz: Option<f64>,
+    /// Its operating condition (e.g. `carrier_rpm`).
+    pub condition: BTreeMap<String, f64>,
+    /// Its PSD frequencies, Hz.
+    pub frequencies_hz: Vec<f64>,
+    /// PSD per channel, unit²/Hz.
+    pub channels: BTreeMap<String, Vec<Option<f64>>>,
+    /// The mesh peak per channel (with teeth and `carrier_rpm`).
+    pub mesh_peak: BTreeMap<String, MeshPeak>,
+}
+
+/// The largest PSD within ±5 % of the predicted mesh frequency.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct MeshPeak {
+    /// Its frequency, Hz (null without power in the band).
+    pub frequency_hz: Option<f64>,
+    /// Its level, dB re 1 unit²/Hz.
+    pub level_db: Option<f64>,
+    /// Eq. 6.1's mesh frequency, Hz.
+    pub predicted_hz: f64,
+    /// Why there is no peak.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub note: Option<String>,
+    /// The PSD near the model's first natural frequencies.
+    pub near_modes: Vec<NearMode>,
+}
+
+/// The largest PSD within ±3 % of a natural frequency.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct NearMode {
+    /// The model's natural frequency, Hz.
+    pub natural_frequency_hz: f64,
+    /// The level there, dB re 1 unit²/Hz.
+    pub level_db: f64,
+    /// Where, Hz.
+    pub at_hz: f64,
+}
+
+/// A frequency marked on the plots.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Marker {
+    /// Hz.
+    pub frequency_hz: f64,
+    /// Its label (empty for a natural frequency).
+    pub label: String,
+}
+
+/// The text, the mesh-peak table and the PSD plots.
+pub fn present(r: &Results) -> Vec<Block> {
+    let w = &r.welch;
+    let mut rows = Vec::new();
+    let mut per_channel: Vec<Vec<Series>> = vec![Vec::new(); r.channels.len()];
+    for (ri, rec) in r.recordings.iter().enumerate() {
+        for (ci, c) in r.channels.iter().enumerate() {
+            if let Some(pk) = rec.mesh_peak.get(c) {
+                match (pk.frequency_hz, pk.level_db) {
+                    (Some(f), Some(l)) => {
+                        let near: Vec<String> = pk.near_modes.iter().map(|m| format!("{} Hz: {} dB at {}", num::fixed(m.natural_frequency_hz, 1), num::fixed(m.level_db, 1), num::fixed(m.at_hz, 1))).collect();
+                        rows.push(vec![Cell::text(rec.id.clone()), Cell::text(c.clone()), Cell::fixed(pk.predicted_hz, 2), Cell::fixed(f, 2), Cell::fixed(l, 1), Cell::text(near.join("; "))]);
+                    }
+                    _ => rows.push(vec![Cell::text(rec.id.clone()), Cell::text(c.clone()), Cell::fixed(pk.predicted_hz, 2), Cell::missing("—"), Cell::missing("no signal"), Cell::text("")]),
+                }
+            }
+            let p = rec.channels.get(c).map(Vec::as_slice).unwrap_or_default();
+            // Zero PSD values have no level in dB: left out of the plot rather than drawn at −3000 dB.
+            let points = rec.frequencies_hz.iter().zip(p).skip(1).filter_map(|(f, v)| v.filter(|v| *v > 0.0).map(|v| (*f, 10.0 * v.log10()))).collect();
+            per_channel[ci].push(Series { name: rec.id.clone(), colour: ri, points, style: Style::Line });
+        }
+    }
+    let mut blocks = vec![Block::Text(format!(
+        "Welch power spectral densities: {} Hamming window of {} samples ({} Hz resolution at {} Hz), {} samples overlap, {}, one-sided density scaling — scipy.signal.welch's definition. Recordings: {}.",
+        if w.window.contains("symmetric") { "symmetric (MATLAB)" } else { "periodic (scipy)" },
+        w.nperseg,
+        num::short(w.sample_rate_hz / w.nperseg as f64),
+        num::short(w.sample_rate_hz),
+        w.noverlap,
+        if w.detrend == "constant" { "segment means removed" } else { "no detrending" },
+        r.recordings.iter().map(|rec| {
+            let cond: Vec<String> = rec.condition.iter().map(|(k, v)| format!("{k} {}", num::short(*v))).collect();
+            let rate = rec.achieved_rate_hz.map(|a| format!(", raw rate {} Hz resampled to {} Hz", num::sig(a, 6), num::short(rec.sample_rate_hz))).unwrap_or_default();
+            format!("{} ({}{}{})", rec.id, rec.source, if cond.is_empty() { String::new() } else { format!(", {}", cond.join(", ")) }, rate)
+        }).collect::<Vec<_>>().join("; ")
+    ))];
+    if !rows.is_empty() {
+        blocks.push(Block::Table(Table::new(
+            "Mesh-frequency peak (largest PSD within ±5 % of eq. 6.1) and the PSD near the model's natural frequencies",
+            vec!["Recording".into(), "Channel".into(), Column::keyed("Predicted f_m (Hz)", "predicted_mesh_hz"), Column::keyed("Peak (Hz)", "peak_hz"), Column::keyed("Level (dB re 1 unit²/Hz)", "level_db"), Column::keyed("Near natural frequencies", "near_natural_frequencies")],
+            rows,
+        )));
+    }
+    let fmax = r.max_frequency_hz;
+    let markers: Vec<(f64, String)> = r.markers.iter().map(|m| (m.frequency_hz, m.label.clone())).collect();
+    let plots = r
+        .channels
+        .iter()
+        .zip(per_channel)
+        .map(|(c, series)| {
+            let mut p = XyPlot::new(format!("PSD, {c}"), "Frequency (Hz)", "PSD (dB re 1 unit²/Hz)", series);
+            let lo = p.series.iter().flat_map(|s| s.points.iter().filter(|q| q.0 <= fmax).map(|q| q.1)).fold(f64::INFINITY, f64::min);
+            let hi = p.series.iter().flat_map(|s| s.points.iter().filter(|q| q.0 <= fmax).map(|q| q.1)).fold(f64::NEG_INFINITY, f64::max);
+            p.x_range = Some((0.0, fmax));
+            if lo.is_finite() && hi.is_finite() {
+                p.y_range = Some((lo - 3.0, hi + 6.0));
+            }
+            p.markers = markers.clone();
+            Plot::Xy(p)
+        })
+        .collect();
+    blocks.push(Block::Figures { caption: "PSDs, one colour per recording; grey lines: carrier (f_c) and sun (f_s) rotation, mesh frequency and harmonics (labelled), natural frequencies of the model (unlabelled)".into(), plots });
+    blocks
 }

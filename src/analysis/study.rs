@@ -10,7 +10,8 @@
 
 use super::kinematics::{self, Member};
 use super::modal::{type_colour, FrameSpec};
-use super::{Analysis, Block, Output, RunCtx, Table};
+use super::{Analysis, Block, Cell, Column, Datum, Output, RunCtx, Table};
+use schemars::JsonSchema;
 use crate::error::{Error, Result};
 use crate::model::modes::{self, ModeType};
 use crate::model::{self, Frame, GearParams};
@@ -831,253 +832,85 @@ impl Spec {
             }
         }
 
-        // results.json
         let label = |s: &ModeStats| mode_label(s.key.1, s.key.2);
-        let grid_json = |g: usize| -> Value {
-            let mut o = serde_json::Map::new();
-            for (&a, &v) in grid_axes.iter().zip(&design.grid[g]) {
-                o.insert(design.axes[a].path(), json!(v));
-            }
-            Value::Object(o)
-        };
+        let grid_map = |g: usize| -> BTreeMap<String, f64> { grid_axes.iter().zip(&design.grid[g]).map(|(&a, &v)| (design.axes[a].path(), v)).collect() };
         let has_grid = !grid_axes.is_empty();
-        let mut data = serde_json::Map::new();
-        data.insert("samples".into(), json!(design.samples));
-        data.insert("cases".into(), json!(cases.len()));
-        data.insert("seed".into(), json!(design.seed));
-        data.insert("frame".into(), json!(inner.frame.name()));
-        data.insert(
-            "parameters".into(),
-            json!(design.axes.iter().map(|a| json!({"path": a.path(), "label": a.label(), "distribution": a.describe()})).collect::<Vec<_>>()),
-        );
-        data.insert("margin".into(), json!(margin));
-        let modes_json: Vec<Value> = stats
+        let grid_of = |s: &ModeStats| has_grid.then(|| grid_map(s.key.0));
+        let modes = stats
             .iter()
-            .map(|s| {
-                let mut o = serde_json::Map::new();
-                if has_grid {
-                    o.insert("grid".into(), grid_json(s.key.0));
-                }
-                o.insert("type".into(), json!(s.key.1));
-                o.insert("order".into(), json!(s.key.2));
-                o.insert("count".into(), json!(s.values.len()));
-                o.insert("nominal_hz".into(), s.nominal.map(|v| json!(num::json(v))).unwrap_or(Value::Null));
-                for (k, v) in [("mean_hz", s.mean), ("std_hz", s.std), ("q05_hz", s.q[0]), ("q50_hz", s.q[1]), ("q95_hz", s.q[2]), ("min_hz", s.min), ("max_hz", s.max)] {
-                    o.insert(k.into(), json!(num::json(v)));
-                }
-                Value::Object(o)
+            .map(|s| ModeSummary {
+                grid: grid_of(s),
+                kind: s.key.1,
+                order: s.key.2,
+                count: s.values.len(),
+                nominal_hz: s.nominal.and_then(num::json),
+                mean_hz: num::json(s.mean),
+                std_hz: num::json(s.std),
+                q05_hz: num::json(s.q[0]),
+                q50_hz: num::json(s.q[1]),
+                q95_hz: num::json(s.q[2]),
+                min_hz: num::json(s.min),
+                max_hz: num::json(s.max),
             })
             .collect();
-        data.insert("modes".into(), Value::Array(modes_json));
-        let mut infl_json = Vec::new();
+        let mut influence_out = Vec::new();
         for (mi, s) in stats.iter().enumerate() {
             let total: f64 = influence[mi].iter().map(|r| r * r).sum();
             for (ai, &a) in random.iter().enumerate() {
                 let r = influence[mi][ai];
-                let mut o = serde_json::Map::new();
-                if has_grid {
-                    o.insert("grid".into(), grid_json(s.key.0));
-                }
-                o.insert("path".into(), json!(design.axes[a].path()));
-                o.insert("mode".into(), json!(label(s)));
-                o.insert("value".into(), json!(num::json(r)));
-                o.insert("share".into(), json!(num::json(if total > 0.0 { r * r / total } else { 0.0 })));
-                infl_json.push(Value::Object(o));
+                influence_out.push(Influence { grid: grid_of(s), path: design.axes[a].path(), mode: label(s), value: num::json(r), share: num::json(if total > 0.0 { r * r / total } else { 0.0 }) });
             }
         }
-        data.insert("influence".into(), Value::Array(infl_json));
-        let res_json: Vec<Value> = risks
+        let resonance = risks
             .iter()
             .map(|r| {
                 let s = &stats[r.mode];
-                let mut o = serde_json::Map::new();
-                if has_grid {
-                    o.insert("grid".into(), grid_json(s.key.0));
-                }
-                o.insert("mode".into(), json!(label(s)));
-                o.insert("harmonic".into(), json!(harmonics[r.harmonic].name));
-                o.insert("probability".into(), json!(num::json(r.probability)));
-                o.insert("worst_rpm".into(), json!(num::json(r.worst_rpm)));
-                o.insert("peak_probability".into(), json!(num::json(r.peak_probability)));
-                Value::Object(o)
+                Resonance { grid: grid_of(s), mode: label(s), harmonic: harmonics[r.harmonic].name.clone(), probability: num::json(r.probability), worst_rpm: num::json(r.worst_rpm), peak_probability: num::json(r.peak_probability) }
             })
             .collect();
-        data.insert("resonance".into(), Value::Array(res_json));
         let n_cases = cases.len().max(1) as f64;
         let any: Vec<f64> = any_hit.iter().map(|h| h.iter().filter(|&&b| b).count() as f64 / n_cases).collect();
-        if !harmonics.is_empty() {
-            data.insert(
-                "any_mode".into(),
-                json!(harmonics.iter().zip(&any).map(|(h, p)| json!({"harmonic": h.name, "probability": num::json(*p)})).collect::<Vec<_>>()),
-            );
-        }
         let observed = self.observations(&stats, &harmonics, margin);
-        if !observed.is_empty() {
-            data.insert("observed".into(), Value::Array(observed.iter().map(|o| o.json.clone()).collect()));
-        }
-
-        // The report.
-        let mut blocks = Vec::new();
-        blocks.push(Block::Text(format!(
-            "{} case{} ({} grid combination{} × {} sample{}, seed {}); for each case the {} modes are solved and \
-             every distinct natural frequency is tracked by its mode type and its order within that type \
-             (\"translational 3\" is the third translational frequency), not by its place in the sorted list. \
-             Rigid-body (0 Hz) modes are left out. Quantiles interpolate linearly between order statistics; \
-             influence is Spearman's rank correlation ρ between a parameter and a frequency, and its share is \
-             ρ² over the sum of ρ² of that mode.",
-            cases.len(),
-            if cases.len() == 1 { "" } else { "s" },
-            design.grid.len(),
-            if design.grid.len() == 1 { "" } else { "s" },
-            design.samples,
-            if design.samples == 1 { "" } else { "s" },
-            design.seed,
-            match inner.frame {
-                Frame::Fixed => "fixed-frame".to_string(),
-                Frame::Rotating => format!("rotating-frame ({} rpm)", num::short(inner.omega * 60.0 / std::f64::consts::TAU)),
-            }
-        )));
-        blocks.push(Block::Table(Table {
-            caption: "Varied parameters".into(),
-            columns: vec!["Parameter".into(), "Nominal".into(), "Variation".into(), "Drawn: min".into(), "Drawn: max".into()],
-            rows: design
-                .axes
-                .iter()
-                .enumerate()
-                .map(|(a, ax)| {
-                    let (lo, hi) = cases.iter().map(|c| c.1[a]).fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| (l.min(v), h.max(v)));
-                    let nominal = gear.get(&ax.paths[0]).map(|v| num::sig(v, 4)).unwrap_or_default();
-                    vec![ax.label(), nominal, ax.describe(), num::sig(lo, 4), num::sig(hi, 4)]
-                })
-                .collect(),
-        }));
-        let mut cols: Vec<String> = Vec::new();
-        if has_grid {
-            cols.push("Grid".into());
-        }
-        cols.extend(["Mode".to_string(), "Nominal (Hz)".into(), "Mean (Hz)".into(), "Std (Hz)".into(), "5 % (Hz)".into(), "50 % (Hz)".into(), "95 % (Hz)".into()]);
-        if !random.is_empty() {
-            cols.push("Most influential (ρ)".into());
-        }
-        let grid_text = |g: usize| -> String {
-            grid_axes.iter().zip(&design.grid[g]).map(|(&a, v)| format!("{} = {}", design.axes[a].label(), num::short(*v))).collect::<Vec<_>>().join(", ")
-        };
-        let rows = stats
+        let highlighted = self.highlighted(&stats, &risks, &observed);
+        let parameters = design
+            .axes
             .iter()
             .enumerate()
-            .map(|(mi, s)| {
-                let mut r = Vec::new();
-                if has_grid {
-                    r.push(grid_text(s.key.0));
-                }
-                r.push(label(s));
-                r.push(s.nominal.map(|v| num::fixed(v, 1)).unwrap_or_default());
-                r.extend([s.mean, s.std, s.q[0], s.q[1], s.q[2]].iter().map(|v| num::fixed(*v, 1)));
-                if !random.is_empty() {
-                    let best = (0..random.len()).max_by(|&a, &b| influence[mi][a].abs().total_cmp(&influence[mi][b].abs()).then(b.cmp(&a)));
-                    r.push(best.map(|b| format!("{} ({})", design.axes[random[b]].label(), num::fixed(influence[mi][b], 2))).unwrap_or_default());
-                }
-                r
+            .map(|(a, ax)| {
+                let (lo, hi) = cases.iter().map(|c| c.1[a]).fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| (l.min(v), h.max(v)));
+                Parameter { path: ax.path(), label: ax.label(), distribution: ax.describe(), nominal: gear.get(&ax.paths[0]).ok(), drawn_min: num::json(lo), drawn_max: num::json(hi) }
             })
             .collect();
-        blocks.push(Block::Table(Table { caption: "Natural frequencies over the cases, by mode type and order".into(), columns: cols, rows }));
-        if let Some((lo, hi)) = self.range() {
-            blocks.push(Block::Figures {
-                caption: format!("Campbell interference map over the operating range: each mode's 5–95 % band (two lines in its type's colour: blue rotational, red translational, green planet), excitation harmonics in brown (mesh) and pink (carrier); resonance counts within ±{} % of a natural frequency", num::short(margin * 100.0)),
-                plots: vec![interference_plot(&stats, &harmonics, &self.observed, (lo, hi))],
-            });
-            blocks.push(Block::Text(risk_text(&stats, &harmonics, &risks, &any, margin, &grid_text, has_grid)));
-            let hit: Vec<&Risk> = risks.iter().filter(|r| r.probability > 0.0).collect();
-            if !hit.is_empty() {
-                let mut cols = Vec::new();
-                if has_grid {
-                    cols.push("Grid".to_string());
-                }
-                cols.extend(["Mode".to_string(), "Harmonic".into(), "Probability (%)".into(), "Worst speed (rpm)".into(), "Probability at the worst speed (%)".into(), "Mode 5–95 % (Hz)".into()]);
-                let rows = hit
-                    .iter()
-                    .map(|r| {
-                        let s = &stats[r.mode];
-                        let mut row = Vec::new();
-                        if has_grid {
-                            row.push(grid_text(s.key.0));
-                        }
-                        row.extend([label(s), harmonics[r.harmonic].name.clone(), num::fixed(100.0 * r.probability, 2), num::fixed(r.worst_rpm, 1), num::fixed(100.0 * r.peak_probability, 2), format!("{}–{}", num::fixed(s.q[0], 1), num::fixed(s.q[2], 1))]);
-                        row
-                    })
-                    .collect();
-                blocks.push(Block::Table(Table { caption: "Resonance risk: the probability that a harmonic comes within the margin of the mode somewhere in the operating range, and the speed where that is most likely".into(), columns: cols, rows }));
-                let plots = hit
-                    .iter()
-                    .take(6)
-                    .map(|r| {
-                        let s = &stats[r.mode];
-                        let pts: Vec<(f64, f64)> = speeds.iter().zip(&r.at_speed).map(|(&x, &p)| (x, 100.0 * p)).collect();
-                        let mut p = XyPlot::new(format!("{} × {}", label(s), harmonics[r.harmonic].name), "Carrier speed (rpm)", "Probability of resonance (%)", vec![Series { name: String::new(), colour: type_colour(s.key.1), points: pts, style: Style::Line }]);
-                        p.x_range = Some((lo, hi));
-                        p.y_range = Some((0.0, (100.0 * r.peak_probability * 1.15).clamp(1.0, 100.0)));
-                        Plot::Xy(p)
-                    })
-                    .collect();
-                blocks.push(Block::Figures { caption: "Probability of resonance against carrier speed".into(), plots });
-            }
-        }
-        for o in &observed {
-            blocks.push(Block::Text(o.text.clone()));
-        }
-        let shown = self.highlighted(&stats, &risks, &observed);
-        if !shown.is_empty() {
-            blocks.push(Block::Figures { caption: "Distribution of the natural frequencies of the highlighted modes (30 equal bins between the smallest and largest value)".into(), plots: shown.iter().map(|&mi| histogram(&stats[mi])).collect() });
-            if !random.is_empty() {
-                for &mi in &shown {
-                    let s = &stats[mi];
-                    let step = s.values.len().div_ceil(500).max(1);
-                    let plots = random
-                        .iter()
-                        .enumerate()
-                        .map(|(ai, &a)| {
-                            let pts: Vec<(f64, f64)> = s.values.iter().step_by(step).map(|v| (cases[v.0].1[a], v.1)).collect();
-                            let mut p = XyPlot::new(format!("{}: ρ = {}", label(s), num::fixed(influence[mi][ai], 2)), design.axes[a].label(), "Frequency (Hz)", vec![Series { name: String::new(), colour: type_colour(s.key.1), points: pts, style: Style::Dots }]);
-                            p.y_range = Some(pad(s.min, s.max));
-                            Plot::Xy(p)
-                        })
-                        .collect();
-                    blocks.push(Block::Figures { caption: format!("{} against each random parameter ({})", label(s), if step == 1 { "every case".to_string() } else { format!("one case in {step} shown") }), plots });
-                }
-            }
-        }
-        if !random.is_empty() {
-            let mut cols = vec!["Mode".to_string()];
-            if has_grid {
-                cols.insert(0, "Grid".into());
-            }
-            for &a in &random {
-                cols.push(format!("ρ: {}", design.axes[a].label()));
-                cols.push("share (%)".into());
-            }
-            let rows = stats
-                .iter()
-                .enumerate()
-                .map(|(mi, s)| {
-                    let total: f64 = influence[mi].iter().map(|r| r * r).sum();
-                    let mut row = Vec::new();
-                    if has_grid {
-                        row.push(grid_text(s.key.0));
-                    }
-                    row.push(label(s));
-                    for r in &influence[mi] {
-                        row.push(num::fixed(*r, 3));
-                        row.push(num::fixed(if total > 0.0 { 100.0 * r * r / total } else { 0.0 }, 1));
-                    }
-                    row
-                })
-                .collect();
-            blocks.push(Block::Table(Table { caption: "Influence of each random parameter on each mode (Spearman's ρ and its share of Σρ²)".into(), columns: cols, rows }));
-        }
-        if self.write_samples.unwrap_or(false) {
-            blocks.push(samples_csv(&design, &cases));
-        }
-        Ok(Output { data, blocks })
+        let r = Results {
+            samples: design.samples,
+            cases: cases.len(),
+            seed: design.seed,
+            frame: inner.frame,
+            parameters,
+            margin,
+            modes,
+            influence: influence_out,
+            resonance,
+            any_mode: (!harmonics.is_empty()).then(|| harmonics.iter().zip(&any).map(|(h, p)| AnyMode { harmonic: h.name.clone(), probability: num::json(*p) }).collect()),
+            observed: (!observed.is_empty()).then(|| observed.iter().map(|o| o.result.clone()).collect()),
+            speed_rpm: num::rpm(inner.omega),
+            speed_range_rpm: self.range().map(|(a, b)| [a, b]),
+            detail: Detail {
+                design,
+                cases,
+                stats,
+                influence,
+                risks,
+                harmonics,
+                speeds,
+                any,
+                observed,
+                highlighted,
+                observed_points: self.observed.iter().map(|o| (o.carrier_rpm.value, o.frequency_hz.value)).collect(),
+                write_samples: self.write_samples.unwrap_or(false),
+            },
+        };
+        Output::new(&r, present(&r))
     }
 
     fn highlighted(&self, stats: &[ModeStats], risks: &[Risk], observed: &[Observation]) -> Vec<usize> {
@@ -1121,23 +954,363 @@ impl Spec {
                     _ => "No modes to compare with.".into(),
                 };
                 let text = format!("Observed: {what}. {exc_text} {verdict}");
-                let json = json!({
-                    "carrier_rpm": rpm,
-                    "frequency_hz": f0,
-                    "nearest_mode": nearest.map(|i| mode_label(stats[i].key.1, stats[i].key.2)),
-                    "modes_within_margin": within.iter().filter(|w| w.1 > 0.0).map(|&(mi, p)| json!({"mode": mode_label(stats[mi].key.1, stats[mi].key.2), "probability": num::json(p)})).collect::<Vec<_>>(),
-                    "explained": best.is_some_and(|b| b.1 > 0.0),
-                });
-                Observation { nearest, text, json }
+                let result = ObservedResult {
+                    carrier_rpm: rpm,
+                    frequency_hz: f0,
+                    nearest_mode: nearest.map(|i| mode_label(stats[i].key.1, stats[i].key.2)),
+                    modes_within_margin: within.iter().filter(|w| w.1 > 0.0).map(|&(mi, p)| WithinMargin { mode: mode_label(stats[mi].key.1, stats[mi].key.2), probability: num::json(p) }).collect(),
+                    explained: best.is_some_and(|b| b.1 > 0.0),
+                };
+                Observation { nearest, text, result }
             })
             .collect()
     }
 }
 
+/// The summary of a study (its object in results.json), with the per-case detail its figures and the
+/// samples file need.
+#[derive(Serialize, JsonSchema)]
+pub struct Results {
+    /// Random samples per grid combination.
+    pub samples: u64,
+    /// Cases in all.
+    pub cases: usize,
+    /// The random seed.
+    pub seed: u64,
+    /// The frame of every case's modes.
+    pub frame: Frame,
+    /// The varied parameters.
+    pub parameters: Vec<Parameter>,
+    /// The resonance margin (relative).
+    pub margin: f64,
+    /// Statistics of every tracked mode.
+    pub modes: Vec<ModeSummary>,
+    /// Spearman's ρ of each random parameter with each mode.
+    pub influence: Vec<Influence>,
+    /// The resonance risk of each mode under each harmonic.
+    pub resonance: Vec<Resonance>,
+    /// The probability that a harmonic meets any mode.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub any_mode: Option<Vec<AnyMode>>,
+    /// The observed resonances and whether the model explains them.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub observed: Option<Vec<ObservedResult>>,
+    /// The carrier speed of the rotating-frame cases, rpm.
+    pub speed_rpm: f64,
+    /// The operating range, rpm.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub speed_range_rpm: Option<[f64; 2]>,
+    /// Every case and the statistics' working data (for the figures and `study/samples.csv`; not in
+    /// results.json).
+    #[serde(skip)]
+    #[schemars(skip)]
+    detail: Detail,
+}
+
+/// A varied parameter.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Parameter {
+    /// Its path(s).
+    pub path: String,
+    /// Its name in tables and plots.
+    pub label: String,
+    /// How it is drawn.
+    pub distribution: String,
+    /// The spec's value.
+    pub nominal: Option<f64>,
+    /// The smallest value drawn.
+    pub drawn_min: Option<f64>,
+    /// The largest value drawn.
+    pub drawn_max: Option<f64>,
+}
+
+/// Statistics of one tracked mode over the cases.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct ModeSummary {
+    /// The grid combination (with grid axes).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub grid: Option<BTreeMap<String, f64>>,
+    /// Its type.
+    #[serde(rename = "type")]
+    pub kind: ModeType,
+    /// Its order within the type (1-based).
+    pub order: usize,
+    /// Cases it appears in.
+    pub count: usize,
+    /// At the spec's values, Hz.
+    pub nominal_hz: Option<f64>,
+    /// Mean, Hz.
+    pub mean_hz: Option<f64>,
+    /// Standard deviation, Hz.
+    pub std_hz: Option<f64>,
+    /// 5 % quantile, Hz.
+    pub q05_hz: Option<f64>,
+    /// Median, Hz.
+    pub q50_hz: Option<f64>,
+    /// 95 % quantile, Hz.
+    pub q95_hz: Option<f64>,
+    /// Smallest, Hz.
+    pub min_hz: Option<f64>,
+    /// Largest, Hz.
+    pub max_hz: Option<f64>,
+}
+
+/// Spearman's ρ of one parameter with one mode.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Influence {
+    /// The grid combination (with grid axes).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub grid: Option<BTreeMap<String, f64>>,
+    /// The parameter.
+    pub path: String,
+    /// The mode, e.g. `translational 3`.
+    pub mode: String,
+    /// ρ.
+    pub value: Option<f64>,
+    /// ρ² over the mode's Σρ².
+    pub share: Option<f64>,
+}
+
+/// The resonance risk of one mode under one harmonic.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Resonance {
+    /// The grid combination (with grid axes).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub grid: Option<BTreeMap<String, f64>>,
+    /// The mode.
+    pub mode: String,
+    /// The harmonic.
+    pub harmonic: String,
+    /// The fraction of cases in which it comes within the margin somewhere in the range.
+    pub probability: Option<f64>,
+    /// The speed where that is most likely, rpm.
+    pub worst_rpm: Option<f64>,
+    /// The fraction there.
+    pub peak_probability: Option<f64>,
+}
+
+/// The probability that a harmonic meets any mode.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct AnyMode {
+    /// The harmonic.
+    pub harmonic: String,
+    /// The fraction of cases.
+    pub probability: Option<f64>,
+}
+
+/// An observed resonance against the model.
+#[derive(Debug, Clone, Serialize, JsonSchema)]
+pub struct ObservedResult {
+    /// Carrier speed, rpm.
+    pub carrier_rpm: f64,
+    /// Frequency, Hz.
+    pub frequency_hz: f64,
+    /// The mode whose median is nearest.
+    pub nearest_mode: Option<String>,
+    /// The modes within the margin in some case.
+    pub modes_within_margin: Vec<WithinMargin>,
+    /// Whether some mode comes within the margin.
+    pub explained: bool,
+}
+
+/// A mode within the margin of an observation.
+#[derive(Debug, Clone, Serialize, JsonSchema)]
+pub struct WithinMargin {
+    /// The mode.
+    pub mode: String,
+    /// The fraction of cases.
+    pub probability: Option<f64>,
+}
+
+struct Detail {
+    design: Design,
+    cases: Vec<CaseResult>,
+    stats: Vec<ModeStats>,
+    influence: Vec<Vec<f64>>,
+    risks: Vec<Risk>,
+    harmonics: Vec<Harmonic>,
+    speeds: Vec<f64>,
+    any: Vec<f64>,
+    observed: Vec<Observation>,
+    highlighted: Vec<usize>,
+    observed_points: Vec<(f64, f64)>,
+    write_samples: bool,
+}
+
+/// The text, tables and figures of a study, from its result.
+pub fn present(r: &Results) -> Vec<Block> {
+    let d = &r.detail;
+    let (design, cases, stats, influence, risks, harmonics, speeds, any, observed) = (&d.design, &d.cases, &d.stats, &d.influence, &d.risks, &d.harmonics, &d.speeds, &d.any, &d.observed);
+    let margin = r.margin;
+    let random = design.random_axes();
+    let grid_axes = design.grid_axes();
+    let has_grid = !grid_axes.is_empty();
+    let label = |s: &ModeStats| mode_label(s.key.1, s.key.2);
+    let mut blocks = Vec::new();
+    blocks.push(Block::Text(format!(
+        "{} case{} ({} grid combination{} × {} sample{}, seed {}); for each case the {} modes are solved and \
+         every distinct natural frequency is tracked by its mode type and its order within that type \
+         (\"translational 3\" is the third translational frequency), not by its place in the sorted list. \
+         Rigid-body (0 Hz) modes are left out. Quantiles interpolate linearly between order statistics; \
+         influence is Spearman's rank correlation ρ between a parameter and a frequency, and its share is \
+         ρ² over the sum of ρ² of that mode.",
+        cases.len(),
+        if cases.len() == 1 { "" } else { "s" },
+        design.grid.len(),
+        if design.grid.len() == 1 { "" } else { "s" },
+        design.samples,
+        if design.samples == 1 { "" } else { "s" },
+        design.seed,
+        match r.frame {
+            Frame::Fixed => "fixed-frame".to_string(),
+            Frame::Rotating => format!("rotating-frame ({} rpm)", num::short(r.speed_rpm)),
+        }
+    )));
+    blocks.push(Block::Table(Table::new(
+        "Varied parameters",
+        vec!["Parameter".into(), "Nominal".into(), "Variation".into(), Column::keyed("Drawn: min", "drawn_min"), Column::keyed("Drawn: max", "drawn_max")],
+        r.parameters
+            .iter()
+            .map(|p| vec![Cell::text(p.label.clone()), p.nominal.map_or_else(|| Cell::missing(""), |v| Cell::sig(v, 4)), Cell::text(p.distribution.clone()), Cell::sig(p.drawn_min.unwrap_or(f64::NAN), 4), Cell::sig(p.drawn_max.unwrap_or(f64::NAN), 4)])
+            .collect(),
+    )));
+    let mut cols: Vec<Column> = Vec::new();
+    if has_grid {
+        cols.push("Grid".into());
+    }
+    cols.extend([Column::new("Mode"), "Nominal (Hz)".into(), "Mean (Hz)".into(), "Std (Hz)".into(), Column::keyed("5 % (Hz)", "q05_hz"), Column::keyed("50 % (Hz)", "q50_hz"), Column::keyed("95 % (Hz)", "q95_hz")]);
+    if !random.is_empty() {
+        cols.push(Column::split("Most influential (ρ)", &["most_influential", "rho"]));
+    }
+    let grid_text = |g: usize| -> String {
+        grid_axes.iter().zip(&design.grid[g]).map(|(&a, v)| format!("{} = {}", design.axes[a].label(), num::short(*v))).collect::<Vec<_>>().join(", ")
+    };
+    let rows = stats
+        .iter()
+        .enumerate()
+        .map(|(mi, s)| {
+            let mut r = Vec::new();
+            if has_grid {
+                r.push(Cell::text(grid_text(s.key.0)));
+            }
+            r.push(Cell::text(label(s)));
+            r.push(s.nominal.map_or_else(|| Cell::missing(""), |v| Cell::fixed(v, 1)));
+            r.extend([s.mean, s.std, s.q[0], s.q[1], s.q[2]].iter().map(|v| Cell::fixed(*v, 1)));
+            if !random.is_empty() {
+                let best = (0..random.len()).max_by(|&a, &b| influence[mi][a].abs().total_cmp(&influence[mi][b].abs()).then(b.cmp(&a)));
+                r.push(match best {
+                    Some(b) => Cell { text: format!("{} ({})", design.axes[random[b]].label(), num::fixed(influence[mi][b], 2)), data: vec![Datum::Text(design.axes[random[b]].label()), Datum::Num(influence[mi][b])] },
+                    None => Cell::missing(""),
+                });
+            }
+            r
+        })
+        .collect();
+    blocks.push(Block::Table(Table::new("Natural frequencies over the cases, by mode type and order", cols, rows)));
+    if let Some([lo, hi]) = r.speed_range_rpm {
+        blocks.push(Block::Figures {
+            caption: format!("Campbell interference map over the operating range: each mode's 5–95 % band (two lines in its type's colour: blue rotational, red translational, green planet), excitation harmonics in brown (mesh) and pink (carrier); resonance counts within ±{} % of a natural frequency", num::short(margin * 100.0)),
+            plots: vec![interference_plot(stats, harmonics, &d.observed_points, (lo, hi))],
+        });
+        blocks.push(Block::Text(risk_text(stats, harmonics, risks, any, margin, &grid_text, has_grid)));
+        let hit: Vec<&Risk> = risks.iter().filter(|r| r.probability > 0.0).collect();
+        if !hit.is_empty() {
+            let mut cols: Vec<Column> = Vec::new();
+            if has_grid {
+                cols.push("Grid".into());
+            }
+            cols.extend([Column::new("Mode"), "Harmonic".into(), "Probability (%)".into(), "Worst speed (rpm)".into(), "Probability at the worst speed (%)".into(), Column::split("Mode 5–95 % (Hz)", &["q05_hz", "q95_hz"])]);
+            let rows = hit
+                .iter()
+                .map(|r| {
+                    let s = &stats[r.mode];
+                    let mut row = Vec::new();
+                    if has_grid {
+                        row.push(Cell::text(grid_text(s.key.0)));
+                    }
+                    row.extend([Cell::text(label(s)), Cell::text(harmonics[r.harmonic].name.clone()), Cell::fixed(100.0 * r.probability, 2), Cell::fixed(r.worst_rpm, 1), Cell::fixed(100.0 * r.peak_probability, 2), Cell::values(&[s.q[0], s.q[2]], format!("{}–{}", num::fixed(s.q[0], 1), num::fixed(s.q[2], 1)))]);
+                    row
+                })
+                .collect();
+            blocks.push(Block::Table(Table::new("Resonance risk: the probability that a harmonic comes within the margin of the mode somewhere in the operating range, and the speed where that is most likely", cols, rows)));
+            let plots = hit
+                .iter()
+                .take(6)
+                .map(|r| {
+                    let s = &stats[r.mode];
+                    let pts: Vec<(f64, f64)> = speeds.iter().zip(&r.at_speed).map(|(&x, &p)| (x, 100.0 * p)).collect();
+                    let mut p = XyPlot::new(format!("{} × {}", label(s), harmonics[r.harmonic].name), "Carrier speed (rpm)", "Probability of resonance (%)", vec![Series { name: String::new(), colour: type_colour(s.key.1), points: pts, style: Style::Line }]);
+                    p.x_range = Some((lo, hi));
+                    p.y_range = Some((0.0, (100.0 * r.peak_probability * 1.15).clamp(1.0, 100.0)));
+                    Plot::Xy(p)
+                })
+                .collect();
+            blocks.push(Block::Figures { caption: "Probability of resonance against carrier speed".into(), plots });
+        }
+    }
+    for o in observed {
+        blocks.push(Block::Text(o.text.clone()));
+    }
+    let shown = &d.highlighted;
+    if !shown.is_empty() {
+        blocks.push(Block::Figures { caption: "Distribution of the natural frequencies of the highlighted modes (30 equal bins between the smallest and largest value)".into(), plots: shown.iter().map(|&mi| histogram(&stats[mi])).collect() });
+        if !random.is_empty() {
+            for &mi in shown {
+                let s = &stats[mi];
+                let step = s.values.len().div_ceil(500).max(1);
+                let plots = random
+                    .iter()
+                    .enumerate()
+                    .map(|(ai, &a)| {
+                        let pts: Vec<(f64, f64)> = s.values.iter().step_by(step).map(|v| (cases[v.0].1[a], v.1)).collect();
+                        let mut p = XyPlot::new(format!("{}: ρ = {}", label(s), num::fixed(influence[mi][ai], 2)), design.axes[a].label(), "Frequency (Hz)", vec![Series { name: String::new(), colour: type_colour(s.key.1), points: pts, style: Style::Dots }]);
+                        p.y_range = Some(pad(s.min, s.max));
+                        Plot::Xy(p)
+                    })
+                    .collect();
+                blocks.push(Block::Figures { caption: format!("{} against each random parameter ({})", label(s), if step == 1 { "every case".to_string() } else { format!("one case in {step} shown") }), plots });
+            }
+        }
+    }
+    if !random.is_empty() {
+        let mut cols = vec![Column::new("Mode")];
+        if has_grid {
+            cols.insert(0, "Grid".into());
+        }
+        for &a in &random {
+            let key = num::snake(&design.axes[a].label());
+            cols.push(Column::keyed(format!("ρ: {}", design.axes[a].label()), &format!("rho_{key}")));
+            cols.push(Column::keyed("share (%)", &format!("share_{key}_percent")));
+        }
+        let rows = stats
+            .iter()
+            .enumerate()
+            .map(|(mi, s)| {
+                let total: f64 = influence[mi].iter().map(|r| r * r).sum();
+                let mut row = Vec::new();
+                if has_grid {
+                    row.push(Cell::text(grid_text(s.key.0)));
+                }
+                row.push(Cell::text(label(s)));
+                for r in &influence[mi] {
+                    row.push(Cell::fixed(*r, 3));
+                    row.push(Cell::fixed(if total > 0.0 { 100.0 * r * r / total } else { 0.0 }, 1));
+                }
+                row
+            })
+            .collect();
+        blocks.push(Block::Table(Table::new("Influence of each random parameter on each mode (Spearman's ρ and its share of Σρ²)", cols, rows)));
+    }
+    if d.write_samples {
+        blocks.push(samples_csv(design, cases));
+    }
+blocks
+}
+
 struct Observation {
     nearest: Option<usize>,
     text: String,
-    json: Value,
+    result: ObservedResult,
 }
 
 fn cap(s: &str) -> String {
@@ -1171,7 +1344,7 @@ fn risk_text(stats: &[ModeStats], harmonics: &[Harmonic], risks: &[Risk], any: &
     format!("Over the operating range, {}.", parts.join("; "))
 }
 
-fn interference_plot(stats: &[ModeStats], harmonics: &[Harmonic], observed: &[ObservedSpec], (lo, hi): (f64, f64)) -> Plot {
+fn interference_plot(stats: &[ModeStats], harmonics: &[Harmonic], observed: &[(f64, f64)], (lo, hi): (f64, f64)) -> Plot {
     let top = harmonics.iter().map(|h| h.hz(hi)).fold(0.0f64, f64::max) * 1.15;
     let mut series = Vec::new();
     let mut named = std::collections::BTreeSet::new();
@@ -1185,7 +1358,7 @@ fn interference_plot(stats: &[ModeStats], harmonics: &[Harmonic], observed: &[Ob
         series.push(Series { name: h.name.clone(), colour: if h.mesh { 5 } else { 6 }, points: vec![(lo, h.hz(lo)), (hi, h.hz(hi))], style: Style::Line });
     }
     if !observed.is_empty() {
-        series.push(Series { name: "observed".into(), colour: 4, points: observed.iter().map(|o| (o.carrier_rpm.value, o.frequency_hz.value)).collect(), style: Style::Points });
+        series.push(Series { name: "observed".into(), colour: 4, points: observed.to_vec(), style: Style::Points });
     }
     let mut p = XyPlot::new("Natural-frequency bands and excitation harmonics", "Carrier speed (rpm)", "Frequency (Hz)", series);
     p.x_range = Some((lo, hi));

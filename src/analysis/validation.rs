@@ -2,13 +2,13 @@
 //! model's frequencies and mode types, the measured frequency paired with each by mode number or nearest,
 //! and the difference |predicted − measured| / measured in %.
 
-use super::{Analysis, Block, Output, RunCtx, Table};
+use super::{Analysis, Block, Cell, Column, Output, RunCtx, Table};
 use crate::error::Result;
 use crate::model::{self, Frame};
 use crate::num;
 use crate::spec::{CheckCtx, S};
-use serde::Deserialize;
-use serde_json::json;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 
 /// One measured frequency, attached to a predicted mode number.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
@@ -66,67 +66,115 @@ impl Analysis for Spec {
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
         let m = model::build(ctx.gear()?);
         let ms = super::fit::undamped_modes(ctx.gear()?)?;
-        let mut rows = Vec::new();
-        let mut json_rows = Vec::new();
-        for (i, md) in ms.iter().enumerate() {
-            let meas = self.measured.iter().find(|x| x.mode.value == i + 1).map(|x| x.hz.value);
-            let diff = meas.map(|x| 100.0 * (md.frequency_hz - x).abs() / x);
-            rows.push(vec![(i + 1).to_string(), num::fixed(md.frequency_hz, 2), md.kind.name().into(), meas.map(|x| num::fixed(x, 2)).unwrap_or_else(|| "—".into()), diff.map(|d| num::fixed(d, 2)).unwrap_or_default()]);
-            json_rows.push(json!({"mode": i + 1, "predicted_hz": md.frequency_hz, "type": md.kind, "measured_hz": meas, "difference_percent": diff}));
-        }
-        let mut data = serde_json::Map::new();
-        data.insert("rows".into(), json!(json_rows));
-        let diffs: Vec<f64> = json_rows.iter().filter_map(|r| r["difference_percent"].as_f64()).collect();
+        let rows: Vec<Row> = ms
+            .iter()
+            .enumerate()
+            .map(|(i, md)| {
+                let meas = self.measured.iter().find(|x| x.mode.value == i + 1).map(|x| x.hz.value);
+                Row { mode: i + 1, predicted_hz: md.frequency_hz, kind: md.kind, measured_hz: meas, difference_percent: meas.map(|x| 100.0 * (md.frequency_hz - x).abs() / x) }
+            })
+            .collect();
+        let diffs: Vec<f64> = rows.iter().filter_map(|r| r.difference_percent).collect();
         let mean = diffs.iter().sum::<f64>() / diffs.len().max(1) as f64;
-        data.insert("mean_difference_percent".into(), json!(mean));
-        let pts: Vec<(f64, f64)> = json_rows.iter().filter_map(|r| Some((r["measured_hz"].as_f64()?, r["predicted_hz"].as_f64()?))).collect();
-        let top = pts.iter().fold(1.0f64, |a, p| a.max(p.0).max(p.1)) * 1.05;
-        let plot = crate::plot::XyPlot::new(
-            "Predicted against measured natural frequencies",
-            "Measured (Hz)",
-            "Predicted (Hz)",
-            vec![
-                crate::plot::Series { name: "equality".into(), colour: 7, points: vec![(0.0, 0.0), (top, top)], style: crate::plot::Style::Line },
-                crate::plot::Series { name: "modes".into(), colour: 0, points: pts, style: crate::plot::Style::Points },
-            ],
-        );
-        let mut overlays = Vec::new();
+        let mut receptances = Vec::new();
         let sys = m.system(Frame::Fixed, 0.0, true);
         for o in &self.receptances {
             let meas = o.frf.load(ctx.spec_path, ctx.limits.file_bytes)?;
             let Some(i) = o.at.index(&m) else { continue };
-            let mut pred = Vec::new();
-            for &f in &meas.f {
-                if f <= 0.0 {
-                    continue;
-                }
-                let h = crate::numerics::receptance(&sys, std::f64::consts::TAU * f, &[i])?;
-                pred.push((f, 20.0 * h[0][i].norm().max(1e-300).log10()));
-            }
-            let label = m.dofs[i].label();
-            overlays.push(crate::plot::Plot::Xy(crate::plot::XyPlot::new(
-                format!("Point receptance {label}"),
+            let db = |h: crate::numerics::C64| 20.0 * h.norm().max(1e-300).log10();
+            let model_db = meas
+                .f
+                .iter()
+                .map(|&f| if f > 0.0 { crate::numerics::receptance(&sys, std::f64::consts::TAU * f, &[i]).map(|h| Some(db(h[0][i]))) } else { Ok(None) })
+                .collect::<Result<_>>()?;
+            receptances.push(Overlaid { coordinate: m.dofs[i].label(), frequencies_hz: meas.f.clone(), measured_db: meas.h.iter().map(|h| db(*h)).collect(), model_db });
+        }
+        let r = Results { rows, mean_difference_percent: mean, receptances };
+        Output::new(&r, present(&r))
+    }
+}
+
+/// Predicted against measured natural frequencies and receptances.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Results {
+    /// One row per predicted mode.
+    pub rows: Vec<Row>,
+    /// The mean |difference| over the measured modes, %.
+    pub mean_difference_percent: f64,
+    /// The measured receptances beside the model's.
+    pub receptances: Vec<Overlaid>,
+}
+
+/// One predicted mode and the frequency measured for it.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Row {
+    /// Mode number.
+    pub mode: usize,
+    /// Predicted (undamped, fixed frame), Hz.
+    pub predicted_hz: f64,
+    /// Its type.
+    #[serde(rename = "type")]
+    pub kind: crate::model::modes::ModeType,
+    /// Measured, Hz.
+    pub measured_hz: Option<f64>,
+    /// |predicted − measured|/measured, %.
+    pub difference_percent: Option<f64>,
+}
+
+/// A measured point receptance and the model's at the same frequencies.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Overlaid {
+    /// `body.dir`.
+    pub coordinate: String,
+    /// The measured frequencies, Hz.
+    pub frequencies_hz: Vec<f64>,
+    /// Measured magnitude, dB re 1 m/N.
+    pub measured_db: Vec<f64>,
+    /// The model's magnitude, dB re 1 m/N (null at 0 Hz).
+    pub model_db: Vec<Option<f64>>,
+}
+
+/// The text, the table (Table 5-9's layout) and the figures.
+pub fn present(r: &Results) -> Vec<Block> {
+    let rows = r
+        .rows
+        .iter()
+        .map(|x| vec![Cell::int(x.mode), Cell::fixed(x.predicted_hz, 2), Cell::text(x.kind.name()), x.measured_hz.map_or_else(|| Cell::missing("—"), |v| Cell::fixed(v, 2)), x.difference_percent.map_or_else(|| Cell::missing(""), |d| Cell::fixed(d, 2))])
+        .collect();
+    let pts: Vec<(f64, f64)> = r.rows.iter().filter_map(|x| Some((x.measured_hz?, x.predicted_hz))).collect();
+    let top = pts.iter().fold(1.0f64, |a, p| a.max(p.0).max(p.1)) * 1.05;
+    let plot = crate::plot::XyPlot::new(
+        "Predicted against measured natural frequencies",
+        "Measured (Hz)",
+        "Predicted (Hz)",
+        vec![
+            crate::plot::Series { name: "equality".into(), colour: 7, points: vec![(0.0, 0.0), (top, top)], style: crate::plot::Style::Line },
+            crate::plot::Series { name: "modes".into(), colour: 0, points: pts, style: crate::plot::Style::Points },
+        ],
+    );
+    let overlays: Vec<crate::plot::Plot> = r
+        .receptances
+        .iter()
+        .map(|o| {
+            crate::plot::Plot::Xy(crate::plot::XyPlot::new(
+                format!("Point receptance {}", o.coordinate),
                 "Frequency (Hz)",
                 "Receptance (dB re 1 m/N)",
                 vec![
-                    crate::plot::Series { name: "measured".into(), colour: 0, points: meas.f.iter().zip(&meas.h).map(|(f, h)| (*f, 20.0 * h.norm().max(1e-300).log10())).collect(), style: crate::plot::Style::Line },
-                    crate::plot::Series { name: "model".into(), colour: 1, points: pred, style: crate::plot::Style::Line },
+                    crate::plot::Series { name: "measured".into(), colour: 0, points: o.frequencies_hz.iter().copied().zip(o.measured_db.iter().copied()).collect(), style: crate::plot::Style::Line },
+                    crate::plot::Series { name: "model".into(), colour: 1, points: o.frequencies_hz.iter().zip(&o.model_db).filter_map(|(f, d)| Some((*f, (*d)?))).collect(), style: crate::plot::Style::Line },
                 ],
-            )));
-        }
-        let mut blocks = vec![Block::Figures { caption: "Predicted against measured frequencies; points on the line agree".into(), plots: vec![crate::plot::Plot::Xy(plot)] }];
-        if !overlays.is_empty() {
-            blocks.push(Block::Figures { caption: "Measured against predicted point receptances (fixed frame, the spec's damping; cf. figures 5-10 to 5-13)".into(), plots: overlays });
-        }
-        Ok(Output {
-            data,
-            blocks: vec![
-                Block::Text(format!("Undamped fixed-frame predictions against {} measured natural frequencies; mean difference {} %.", diffs.len(), num::fixed(mean, 2))),
-                Block::Table(Table { caption: "Predicted and measured natural frequencies (the layout of thesis Table 5-9)".into(), columns: vec!["Mode".into(), "Predicted (Hz)".into(), "Type".into(), "Measured (Hz)".into(), "Difference (%)".into()], rows }),
-            ]
-            .into_iter()
-            .chain(blocks)
-            .collect(),
+            ))
         })
+        .collect();
+    let measured = r.rows.iter().filter(|x| x.difference_percent.is_some()).count();
+    let mut blocks = vec![
+        Block::Text(format!("Undamped fixed-frame predictions against {measured} measured natural frequencies; mean difference {} %.", num::fixed(r.mean_difference_percent, 2))),
+        Block::Table(Table::new("Predicted and measured natural frequencies (the layout of thesis Table 5-9)", vec!["Mode".into(), Column::keyed("Predicted (Hz)", "predicted_hz"), "Type".into(), Column::keyed("Measured (Hz)", "measured_hz"), "Difference (%)".into()], rows)),
+        Block::Figures { caption: "Predicted against measured frequencies; points on the line agree".into(), plots: vec![crate::plot::Plot::Xy(plot)] },
+    ];
+    if !overlays.is_empty() {
+        blocks.push(Block::Figures { caption: "Measured against predicted point receptances (fixed frame, the spec's damping; cf. figures 5-10 to 5-13)".into(), plots: overlays });
     }
+    blocks
 }

@@ -89,7 +89,7 @@ impl Dof {
 }
 
 /// Reference frame of the equations of motion.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum Frame {
     /// Ground-fixed frame, eq. 3.23 (no speed terms).

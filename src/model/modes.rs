@@ -99,7 +99,7 @@ pub fn stabilities(modes: &[Mode]) -> Vec<Stability> {
 }
 
 /// Which eigensolver produced the modes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum Solver {
     /// Symmetric-definite generalized problem (undamped, non-gyroscopic).

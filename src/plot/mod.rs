@@ -1,6 +1,7 @@
 //! Figures as plain data, and the one SVG writer (plotters, SVG backend only: no font metrics, so the
 //! output is byte-identical on every machine).
 
+use crate::num;
 use plotters::prelude::*;
 
 /// Colours, one per mode type (and reused for series), consistent across every figure of a report.
@@ -369,6 +370,40 @@ pub fn escape(s: &str) -> String {
             '"' => out.push_str("&quot;"),
             '\'' => out.push_str("&#39;"),
             c => out.push(c),
+        }
+    }
+    out
+}
+
+/// The numbers a plot shows, as a tidy CSV: one row per point (`series`, x, y) for a chart, one row per
+/// body for a mode-shape drawing.
+pub fn data_csv(p: &Plot) -> String {
+    let mut out = String::new();
+    match p {
+        Plot::Xy(x) => {
+            let (xs, ys) = (num::snake(&x.x_label), num::snake(&x.y_label));
+            let ys = if ys == xs { format!("{ys}_y") } else { ys };
+            out.push_str(&format!("series,{xs},{ys}\n"));
+            for s in &x.series {
+                for (a, b) in &s.points {
+                    out.push_str(&format!("{},{},{}\n", num::csv_cell(&s.name), num::data_cell(*a), num::data_cell(*b)));
+                }
+            }
+        }
+        Plot::ModeShape(m) => {
+            out.push_str("body,centre_x,centre_y,radius,shift_x,shift_y,turn_rad\n");
+            for b in &m.bodies {
+                out.push_str(&format!(
+                    "{},{},{},{},{},{},{}\n",
+                    num::csv_cell(&b.name),
+                    num::data_cell(b.centre.0),
+                    num::data_cell(b.centre.1),
+                    num::data_cell(b.radius),
+                    num::data_cell(b.shift.0),
+                    num::data_cell(b.shift.1),
+                    num::data_cell(b.turn)
+                ));
+            }
         }
     }
     out

@@ -2,7 +2,8 @@
 //! temporary folder beside the target and renamed into place, so a crash never leaves a half-written
 //! report and never destroys the previous good one.
 
-use crate::analysis::{Block, Output, Table};
+use crate::analysis::Output;
+use crate::present::{Block, Cell, Column, Datum, Table, Tidy};
 use crate::error::{Error, Result};
 use crate::model::{Axis, GearParams};
 use crate::num;
@@ -132,98 +133,108 @@ struct SectionView {
 }
 
 fn parameter_table(g: &GearParams) -> Table {
-    let axis = |a: &Axis, m: f64| -> (String, String) {
-        (num::sig(a.k, 4), if a.c(m) == 0.0 { "0".into() } else { num::sig(a.c(m), 4) })
-    };
+    let axis = |a: &Axis, m: f64| -> (Cell, Cell) { (Cell::sig(a.k, 4), Cell::sig(a.c(m), 4)) };
     let mut rows = Vec::new();
     for (name, b) in [("carrier", &g.carrier), ("ring", &g.ring), ("sun", &g.sun), ("planet", &g.planet)] {
         if name == "ring" && g.remove_ring {
-            rows.push(vec![
-                name.into(),
-                "removed from the model".into(),
-                String::new(),
-                String::new(),
-                String::new(),
-                String::new(),
-                String::new(),
-                String::new(),
-                String::new(),
-            ]);
+            let mut r = vec![Cell::text(name), Cell::missing("removed from the model")];
+            r.extend((0..7).map(|_| Cell::missing("")));
+            rows.push(r);
             continue;
         }
         let (kx, cx) = axis(&b.x, b.mass);
         let (ky, cy) = axis(&b.y, b.mass);
         let (ku, cu) = axis(&b.u, b.mass);
-        rows.push(vec![name.into(), num::sig(b.mass, 4), num::sig(b.inertia_r2, 4), kx, ky, cx, cy, ku, cu]);
+        rows.push(vec![Cell::text(name), Cell::sig(b.mass, 4), Cell::sig(b.inertia_r2, 4), kx, ky, cx, cy, ku, cu]);
     }
-    Table {
-        caption: "Body parameters (for planets x is the radial and y the tangential pin direction)".into(),
-        columns: [
-            "Body",
-            "Mass (kg)",
-            "I/r² (kg)",
-            "k_x (N/m)",
-            "k_y (N/m)",
-            "c_x (N·s/m)",
-            "c_y (N·s/m)",
-            "k_u (N/m)",
-            "c_u (N·s/m)",
-        ]
-        .map(String::from)
-        .to_vec(),
+    let col = Column::keyed;
+    Table::new(
+        "Body parameters (for planets x is the radial and y the tangential pin direction)",
+        vec![
+            col("Body", "body"),
+            col("Mass (kg)", "mass_kg"),
+            col("I/r² (kg)", "inertia_over_radius2_kg"),
+            col("k_x (N/m)", "k_x_n_per_m"),
+            col("k_y (N/m)", "k_y_n_per_m"),
+            col("c_x (N·s/m)", "c_x_n_s_per_m"),
+            col("c_y (N·s/m)", "c_y_n_s_per_m"),
+            col("k_u (N/m)", "k_u_n_per_m"),
+            col("c_u (N·s/m)", "c_u_n_s_per_m"),
+        ],
         rows,
-    }
+    )
 }
 
+/// The gear layout as shown (one parameter per row) and as data (`parameter,value` with the value a
+/// number and the parameter's unit in its name).
 fn gear_table(g: &GearParams) -> Table {
     let angles: Vec<String> = g.planet_angles_deg().iter().map(|a| num::short(*a)).collect();
     let mut rows = vec![
-        vec!["Planets".into(), format!("{} at {}°", g.planet_count(), angles.join("°, "))],
-        vec![
+        (
+            "Planets".to_string(),
+            format!("{} at {}°", g.planet_count(), angles.join("°, ")),
+            vec![("planets".to_string(), g.planet_count() as f64)],
+        ),
+        (
             "Pressure angle, sun–planet / ring–planet (°)".into(),
             format!("{} / {}", num::sig(g.alpha_sun_deg, 4), num::sig(g.alpha_ring_deg, 4)),
-        ],
-        vec!["Sun–planet mesh stiffness (N/m)".into(), num::sig(g.sun_planet.k, 4)],
+            vec![
+                ("pressure_angle_sun_planet_deg".into(), g.alpha_sun_deg),
+                ("pressure_angle_ring_planet_deg".into(), g.alpha_ring_deg),
+            ],
+        ),
+        (
+            "Sun–planet mesh stiffness (N/m)".into(),
+            num::sig(g.sun_planet.k, 4),
+            vec![("sun_planet_mesh_stiffness_n_per_m".into(), g.sun_planet.k)],
+        ),
     ];
+    rows.extend(
+        g.planet_angles_deg().iter().enumerate().map(|(i, a)| (String::new(), String::new(), vec![(format!("planet_{}_angle_deg", i + 1), *a)])),
+    );
     if !g.remove_ring {
-        rows.push(vec!["Ring–planet mesh stiffness (N/m)".into(), num::sig(g.ring_planet.k, 4)]);
+        rows.push((
+            "Ring–planet mesh stiffness (N/m)".into(),
+            num::sig(g.ring_planet.k, 4),
+            vec![("ring_planet_mesh_stiffness_n_per_m".into(), g.ring_planet.k)],
+        ));
     }
-    for (name, m) in [("Sun–planet", &g.sun_planet), ("Ring–planet", &g.ring_planet)] {
+    for (name, key, m) in [("Sun–planet", "sun_planet", &g.sun_planet), ("Ring–planet", "ring_planet", &g.ring_planet)] {
         if m.c != 0.0 {
-            rows.push(vec![format!("{name} mesh damping (N·s/m)"), num::sig(m.c, 4)]);
+            rows.push((format!("{name} mesh damping (N·s/m)"), num::sig(m.c, 4), vec![(format!("{key}_mesh_damping_n_s_per_m"), m.c)]));
         }
         if m.loss_factor != 0.0 {
-            rows.push(vec![format!("{name} mesh loss factor"), num::sig(m.loss_factor, 4)]);
+            rows.push((format!("{name} mesh loss factor"), num::sig(m.loss_factor, 4), vec![(format!("{key}_mesh_loss_factor"), m.loss_factor)]));
         }
     }
-    Table { caption: "Gear layout and meshes".into(), columns: vec!["Parameter".into(), "Value".into()], rows }
+    let tidy = Tidy {
+        columns: vec!["parameter".into(), "value".into()],
+        rows: rows.iter().flat_map(|(_, _, d)| d.iter().map(|(k, v)| vec![Datum::Text(k.clone()), Datum::Num(*v)])).collect(),
+    };
+    let shown = rows.into_iter().filter(|(l, _, _)| !l.is_empty()).map(|(l, v, _)| vec![Cell::text(l), Cell::text(v)]).collect();
+    Table::new("Gear layout and meshes", vec!["Parameter".into(), "Value".into()], shown).with_tidy(tidy)
 }
 
 fn system_table(s: &crate::model::SecondOrder) -> Table {
     let n = s.n();
-    let row = |name: &str, a: &faer::Mat<f64>, i: usize| -> Vec<String> {
-        let mut r = vec![if i == 0 { name.to_string() } else { String::new() }];
-        r.extend((0..n).map(|j| num::sig(a[(i, j)], 5)));
-        r
-    };
     let mut rows = Vec::new();
-    for (name, a) in [("M (kg)", &s.m), ("C (N·s/m)", &s.c), ("K (N/m)", &s.k)] {
-        rows.extend((0..n).map(|i| row(name, a, i)));
+    let mut tidy = Vec::new();
+    for (name, key, a) in [("M (kg)", "m", &s.m), ("C (N·s/m)", "c", &s.c), ("K (N/m)", "k", &s.k)] {
+        for i in 0..n {
+            let mut r = vec![if i == 0 { Cell::text(name) } else { Cell::text("") }];
+            r.extend((0..n).map(|j| Cell::sig(a[(i, j)], 5)));
+            rows.push(r);
+            tidy.extend((0..n).map(|j| {
+                vec![Datum::Text(key.into()), Datum::Num((i + 1) as f64), Datum::Num((j + 1) as f64), Datum::Num(a[(i, j)])]
+            }));
+        }
     }
-    let mut columns = vec!["Matrix".to_string()];
-    columns.extend((1..=n).map(|j| format!("q{j}")));
-    Table { caption: "System matrices".into(), columns, rows }
-}
-
-fn csv(t: &Table) -> String {
-    let cell = num::csv_cell;
-    let mut out = t.columns.iter().map(|c| cell(c)).collect::<Vec<_>>().join(",");
-    out.push('\n');
-    for r in &t.rows {
-        out.push_str(&r.iter().map(|c| cell(c)).collect::<Vec<_>>().join(","));
-        out.push('\n');
-    }
-    out
+    let mut columns = vec![Column::new("Matrix")];
+    columns.extend((1..=n).map(|j| Column::new(format!("q{j}"))));
+    Table::new("System matrices", columns, rows).with_tidy(Tidy {
+        columns: ["matrix", "row", "column", "value_si"].map(String::from).to_vec(),
+        rows: tidy,
+    })
 }
 
 /// Pretty JSON with arrays of plain values on one line: readable, diffable, and a third of the size of
@@ -370,95 +381,6 @@ fn slug(id: &str, taken: &mut std::collections::BTreeSet<String>) -> String {
     name
 }
 
-/// An axis label as an ASCII snake_case CSV header with its unit: "Frequency (Hz)" → `frequency_hz`,
-/// "Acceleration (m/s²)" → `acceleration_m_s2`, "ζ at 0 rpm (–)" → `zeta_at_0_rpm`.
-pub fn snake(label: &str) -> String {
-    let mut out = String::new();
-    for c in label.chars() {
-        let rep: &str = match c {
-            'ζ' => "zeta",
-            'η' => "eta",
-            'ω' | 'Ω' => "omega",
-            'ψ' => "psi",
-            'ρ' => "rho",
-            'ε' => "epsilon",
-            'μ' => "u",
-            'α' => "alpha",
-            'δ' => "delta",
-            'φ' => "phi",
-            'θ' => "theta",
-            '²' => "2",
-            '³' => "3",
-            '⁻' => "_inv_",
-            '¹' => "",
-            '%' => "percent",
-            '°' => "deg",
-            '±' => "pm",
-            _ if c.is_ascii_alphanumeric() => {
-                out.push(c.to_ascii_lowercase());
-                continue;
-            }
-            _ => "_",
-        };
-        out.push_str(rep);
-    }
-    let mut s = String::new();
-    for part in out.split('_').filter(|p| !p.is_empty()) {
-        if !s.is_empty() {
-            s.push('_');
-        }
-        s.push_str(part);
-    }
-    if s.is_empty() {
-        "value".into()
-    } else {
-        s
-    }
-}
-
-/// A number for a data CSV: shortest round-trip text; empty for a missing (non-finite) value.
-fn data_cell(x: f64) -> String {
-    if x.is_finite() {
-        format!("{x}")
-    } else {
-        String::new()
-    }
-}
-
-/// The numbers a plot shows, as a tidy CSV: one row per point (`series`, x, y) for a chart, one row per
-/// body for a mode-shape drawing.
-pub fn plot_csv(p: &plot::Plot) -> String {
-    let mut out = String::new();
-    match p {
-        plot::Plot::Xy(x) => {
-            let (xs, ys) = (snake(&x.x_label), snake(&x.y_label));
-            let ys = if ys == xs { format!("{ys}_y") } else { ys };
-            out.push_str(&format!("series,{xs},{ys}\n"));
-            for s in &x.series {
-                for (a, b) in &s.points {
-                    out.push_str(&format!("{},{},{}\n", num::csv_cell(&s.name), data_cell(*a), data_cell(*b)));
-                }
-            }
-        }
-        plot::Plot::ModeShape(m) => {
-            out.push_str("body,centre_x,centre_y,radius,shift_x,shift_y,turn_rad\n");
-            for b in &m.bodies {
-                out.push_str(&format!(
-                    "{},{},{},{},{},{},{}\n",
-                    num::csv_cell(&b.name),
-                    data_cell(b.centre.0),
-                    data_cell(b.centre.1),
-                    data_cell(b.radius),
-                    data_cell(b.shift.0),
-                    data_cell(b.shift.1),
-                    data_cell(b.turn)
-                ));
-            }
-        }
-    }
-    out
-}
-
 /// Renders the report's files: index.html, results.json, and per analysis (in a folder named by its id,
 /// so no two analyses write the same path and adding one renames no other file)
 /// `tables/<id>/table-K.csv`, `figures/<id>/figure-K-J.svg` with the numbers of each plot in
@@ -469,7 +391,7 @@ pub fn render(r: &Report) -> Result<Rendered> {
     let (mut table_no, mut fig_no) = (0usize, 0usize);
     let mut table_view = |t: &Table, dir: &str, key: usize, files: &mut Vec<(String, Vec<u8>)>| {
         table_no += 1;
-        let c = csv(t);
+        let c = t.csv();
         let name = format!("tables/{dir}/table-{key}.csv");
         files.push((name.clone(), c.clone().into_bytes()));
         BlockView {
@@ -477,8 +399,8 @@ pub fn render(r: &Report) -> Result<Rendered> {
             text: String::new(),
             number: table_no,
             caption: t.caption.clone(),
-            columns: t.columns.clone(),
-            rows: t.rows.clone(),
+            columns: t.labels(),
+            rows: t.texts(),
             svgs: vec![],
             csv: name,
             files: vec![],
@@ -503,20 +425,7 @@ pub fn render(r: &Report) -> Result<Rendered> {
         let mut blocks = Vec::new();
         let passed = a.expectations.iter().filter(|c| c.pass).count();
         if !a.expectations.is_empty() {
-            let t = Table {
-                caption: format!(
-                    "Expectations from the spec's `expect:` block: {passed} of {} pass",
-                    a.expectations.len()
-                ),
-                columns: vec![
-                    "Selector".into(),
-                    "Expected".into(),
-                    "Computed".into(),
-                    "Tolerance".into(),
-                    "Result".into(),
-                ],
-                rows: a.expectations.iter().map(|c| c.row()).collect(),
-            };
+            let t = crate::expect::table(&a.expectations);
             blocks.push(table_view(&t, &dir, 0, &mut files));
         }
         if let Ok(out) = &a.result {
@@ -565,7 +474,7 @@ pub fn render(r: &Report) -> Result<Rendered> {
                             files.push((n.clone(), s.clone().into_bytes()));
                         }
                         for (n, p) in data.iter().zip(plots) {
-                            files.push((n.clone(), plot_csv(p).into_bytes()));
+                            files.push((n.clone(), plot::data_csv(p).into_bytes()));
                         }
                         BlockView {
                             kind: "figures",
