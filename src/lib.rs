@@ -433,6 +433,12 @@ pub fn new_spec(name: &Path) -> Result<PathBuf> {
     Ok(path)
 }
 
+/// `gearlab schema --results`: the JSON Schema (draft-07) of results.json, generated from every kind's
+/// typed result.
+pub fn results_schema() -> String {
+    serde_json::to_string_pretty(&report::results_schema()).unwrap_or_default()
+}
+
 /// `gearlab schema`: the JSON Schema (draft-07) of a spec, generated from the spec types.
 pub fn schema() -> String {
     let g = schemars::generate::SchemaSettings::draft07().into_generator();

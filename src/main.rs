@@ -67,8 +67,13 @@ enum Cmd {
         /// The name (or path) of the new spec.
         name: PathBuf,
     },
-    /// Print the JSON Schema (draft-07) of the spec, for editors with yaml-language-server.
-    Schema,
+    /// Print the JSON Schema (draft-07) of the spec, for editors with yaml-language-server; with
+    /// `--results`, the schema of a report's results.json.
+    Schema {
+        /// The schema of results.json instead of the spec's.
+        #[arg(long)]
+        results: bool,
+    },
     /// Parse and check a spec without computing anything.
     Validate {
         /// The spec file.
@@ -207,8 +212,8 @@ fn main() -> ExitCode {
             say(&p.display().to_string());
             tell(&format!("wrote {}; run it with `gearlab run {}`", p.display(), p.display()));
         }),
-        Cmd::Schema => {
-            say(&gearlab::schema());
+        Cmd::Schema { results } => {
+            say(&if results { gearlab::results_schema() } else { gearlab::schema() });
             Ok(())
         }
         Cmd::Validate { spec } => gearlab::plan(&spec).map(|p| {
