@@ -158,9 +158,156 @@ fn scalar_ok(v: &Value) -> bool {
     matches!(v, Value::Number(_) | Value::String(_) | Value::Bool(_))
 }
 
+/// The schemas a selector step may land on: `$ref`s resolved, `anyOf`/`oneOf` alternatives and `allOf`
+/// parts (draft-07's wrapper of a described `$ref`) expanded, and `null` (a missing value) left out.
+fn alternatives<'a>(root: &'a Value, s: &'a Value, out: &mut Vec<&'a Value>) {
+    if let Some(r) = s.get("$ref").and_then(Value::as_str) {
+        if let Some(d) = r.strip_prefix("#/definitions/").and_then(|n| root.get("definitions")?.get(n)) {
+            alternatives(root, d, out);
+        }
+        return;
+    }
+    let mut split = false;
+    for key in ["anyOf", "oneOf", "allOf"] {
+        if let Some(Value::Array(alts)) = s.get(key) {
+            split = true;
+            for a in alts {
+                alternatives(root, a, out);
+            }
+        }
+    }
+    if !split && s.get("type") != Some(&json!("null")) {
+        out.push(s);
+    }
+}
+
+fn of_type(s: &Value, t: &str) -> bool {
+    match s.get("type") {
+        Some(Value::String(x)) => x == t,
+        Some(Value::Array(xs)) => xs.iter().any(|x| x == t),
+        None => t == "object" && s.get("properties").is_some(),
+        _ => false,
+    }
+}
+
+/// Resolves a parsed selector against the schema of the analysis's results (`object`, with `$ref`s into
+/// `root`): every field must exist and every index must be possible for a fixed-length list; the error
+/// says which step is wrong, what is there and, for a misspelt field, the nearest name.
+fn resolve(steps: &[Step], root: &Value, object: &Value) -> Result<(), String> {
+    let mut cur = Vec::new();
+    alternatives(root, object, &mut cur);
+    let mut many = false;
+    let mut at = String::new();
+    for s in steps {
+        let mut next = Vec::new();
+        match s {
+            Step::Field(f) => {
+                let mut names = Vec::new();
+                for c in &cur {
+                    match c.get("properties").and_then(|p| p.get(f)) {
+                        Some(p) => alternatives(root, p, &mut next),
+                        None => match c.get("additionalProperties") {
+                            Some(ap) if ap.is_object() => alternatives(root, ap, &mut next),
+                            _ => names.extend(
+                                c.get("properties")
+                                    .and_then(Value::as_object)
+                                    .into_iter()
+                                    .flat_map(|p| p.keys().cloned()),
+                            ),
+                        },
+                    }
+                }
+                if next.is_empty() {
+                    names.sort();
+                    names.dedup();
+                    if names.is_empty() {
+                        return Err(format!("`{at}` is a value or a list, not an object: it has no field `{f}`"));
+                    }
+                    let here =
+                        if at.is_empty() { "this kind's results have".to_string() } else { format!("`{at}` has") };
+                    let mean = crate::spec::closest(f, names.iter().map(String::as_str))
+                        .map(|m| format!(" — {m}"))
+                        .unwrap_or_default();
+                    return Err(format!("{here} no field `{f}`{mean} (fields: {})", names.join(", ")));
+                }
+            }
+            Step::Index(_) | Step::Range(..) | Step::All | Step::Filter(..) => {
+                let lists: Vec<&Value> = cur.iter().copied().filter(|c| of_type(c, "array")).collect();
+                if lists.is_empty() {
+                    // An index after a selection of several values applies to that selection.
+                    if many && matches!(s, Step::Index(_) | Step::Range(..)) {
+                        next = cur.clone();
+                        if matches!(s, Step::Index(_)) {
+                            many = false;
+                        }
+                    } else {
+                        return Err(format!("`{at}` is not a list, so it takes no `[…]`"));
+                    }
+                }
+                for l in lists {
+                    let len =
+                        l.get("maxItems").and_then(Value::as_u64).filter(|_| l.get("minItems") == l.get("maxItems"));
+                    match (s, len) {
+                        (Step::Index(i), Some(n)) if *i as u64 >= n => {
+                            return Err(format!(
+                                "`{at}` always has {n} elements, so `[{i}]` selects nothing (indices run from 0 to {})",
+                                n - 1
+                            ))
+                        }
+                        (Step::Range(_, hi), Some(n)) if *hi as u64 > n => {
+                            return Err(format!("`{at}` always has {n} elements, so a range cannot end at {hi}"))
+                        }
+                        _ => {}
+                    }
+                    match l.get("items") {
+                        Some(Value::Array(each)) => each.iter().for_each(|x| alternatives(root, x, &mut next)),
+                        Some(x) => alternatives(root, x, &mut next),
+                        None => {}
+                    }
+                }
+                if let Step::Filter(f, _) = s {
+                    if !next.iter().any(|c| c.get("properties").and_then(|p| p.get(f)).is_some()) {
+                        let names: Vec<String> = next
+                            .iter()
+                            .filter_map(|c| c.get("properties").and_then(Value::as_object))
+                            .flat_map(|p| p.keys().cloned())
+                            .collect();
+                        let mean = crate::spec::closest(f, names.iter().map(String::as_str))
+                            .map(|m| format!(" — {m}"))
+                            .unwrap_or_default();
+                        return Err(format!(
+                            "the elements of `{at}` have no field `{f}` to filter on{mean} (fields: {})",
+                            names.join(", ")
+                        ));
+                    }
+                }
+            }
+        }
+        many |= matches!(s, Step::Range(..) | Step::All | Step::Filter(..));
+        at = match s {
+            Step::Field(f) if at.is_empty() => f.clone(),
+            Step::Field(f) => format!("{at}.{f}"),
+            Step::Index(i) => format!("{at}[{i}]"),
+            Step::Range(a, b) => format!("{at}[{a}..{b}]"),
+            Step::All => format!("{at}[*]"),
+            Step::Filter(f, v) => format!("{at}[{f}={v}]"),
+        };
+        cur = next;
+    }
+    Ok(())
+}
+
 impl ExpectSpec {
-    /// Checks selector syntax, values and tolerances; `at` is the analysis path (e.g. `analyses[2]`).
-    pub fn check(&self, src: &Source, at: &str) -> crate::error::Result<Expectations> {
+    /// Checks selector syntax, values and tolerances; `at` is the analysis path (e.g. `analyses[2]`);
+    /// with `schema` (the results schema and the kind's variant, see
+    /// [`crate::analysis::result_schema_of`]) every selector is also resolved against the fields the kind's
+    /// results have, so a misspelt field fails here, before anything is computed.
+    pub fn check(
+        &self,
+        src: &Source,
+        at: &str,
+        schema: Option<(&Value, &Value)>,
+    ) -> crate::error::Result<Expectations> {
         let tol = |t: &Option<S<f64>>, name: &str, default: f64| -> crate::error::Result<f64> {
             match t {
                 None => Ok(default),
@@ -185,6 +332,16 @@ impl ExpectSpec {
             let steps = parse_selector(sel).map_err(|m| {
                 src.error(v, &path, format!("the selector {m}"), Some("select fields of this analysis's results.json, e.g. `modes[0..6].frequency_hz`, `modes[2].type`, `cases[*].value`".into()))
             })?;
+            if let Some((root, object)) = schema {
+                resolve(&steps, root, object).map_err(|m| {
+                    src.error(
+                        v,
+                        &path,
+                        format!("the selector `{sel}` does not fit this kind's results: {m}"),
+                        Some("`gearlab schema --results` lists every field of every kind".into()),
+                    )
+                })?;
+            }
             let (mut want, mut rt, mut at_) = (v.value.clone(), rel, abs);
             if let Value::Object(o) = &v.value {
                 for k in o.keys() {
@@ -466,24 +623,28 @@ pub fn table(checks: &[Check]) -> crate::present::Table {
         }
     }
     let columns = ["Selector", "Expected", "Computed", "Tolerance", "Result"].map(Column::new).to_vec();
-    Table::new(format!("Expectations from the spec's `expect:` block: {passed} of {} pass", checks.len()), columns, rows)
-        .with_tidy(Tidy {
-            columns: [
-                "selector",
-                "line",
-                "element",
-                "expected_number",
-                "expected_text",
-                "computed_number",
-                "computed_text",
-                "rel_tol",
-                "abs_tol",
-                "pass",
-            ]
-            .map(String::from)
-            .to_vec(),
-            rows: tidy,
-        })
+    Table::new(
+        format!("Expectations from the spec's `expect:` block: {passed} of {} pass", checks.len()),
+        columns,
+        rows,
+    )
+    .with_tidy(Tidy {
+        columns: [
+            "selector",
+            "line",
+            "element",
+            "expected_number",
+            "expected_text",
+            "computed_number",
+            "computed_text",
+            "rel_tol",
+            "abs_tol",
+            "pass",
+        ]
+        .map(String::from)
+        .to_vec(),
+        rows: tidy,
+    })
 }
 
 /// A failed expectation as an error (for messages on the terminal).

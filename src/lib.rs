@@ -436,7 +436,7 @@ pub fn new_spec(name: &Path) -> Result<PathBuf> {
 /// `gearlab schema --results`: the JSON Schema (draft-07) of results.json, generated from every kind's
 /// typed result.
 pub fn results_schema() -> String {
-    serde_json::to_string_pretty(&report::results_schema()).unwrap_or_default()
+    serde_json::to_string_pretty(&analysis::results_schema()).unwrap_or_default()
 }
 
 /// `gearlab schema`: the JSON Schema (draft-07) of a spec, generated from the spec types.

@@ -171,7 +171,9 @@ mod tests {
 
     #[test]
     fn data_cells_round_trip() {
-        for x in [0.0, -0.0, 1.0, 3.0, 1.0 / 3.0, 1e-9, 2.5e-300, 6.02e23, 123456.789, -4.2e-6, f64::MAX, f64::MIN_POSITIVE] {
+        for x in
+            [0.0, -0.0, 1.0, 3.0, 1.0 / 3.0, 1e-9, 2.5e-300, 6.02e23, 123456.789, -4.2e-6, f64::MAX, f64::MIN_POSITIVE]
+        {
             let s = data_cell(x);
             assert_eq!(s.parse::<f64>().unwrap(), x, "{s}");
             assert!(s.len() < 26, "{s}");

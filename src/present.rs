@@ -66,7 +66,10 @@ impl Cell {
     /// Several numbers shown together (e.g. a complex pole "−0.02 ± 431i", a list "43.9, 162.9") and
     /// written one per data column of the cell's column.
     pub fn values(values: &[f64], text: String) -> Cell {
-        Cell { text, data: values.iter().map(|&v| if v.is_finite() { Datum::Num(v) } else { Datum::Missing }).collect() }
+        Cell {
+            text,
+            data: values.iter().map(|&v| if v.is_finite() { Datum::Num(v) } else { Datum::Missing }).collect(),
+        }
     }
     /// A boolean, shown as `yes`/`no` words of the caller's choice and written as `true`/`false`.
     pub fn flag(b: bool, yes: &str, no: &str) -> Cell {
@@ -252,9 +255,17 @@ mod tests {
     fn a_table_writes_full_precision_one_value_per_cell() {
         let t = Table::new(
             "t",
-            vec![Column::new("Frequency (Hz)"), Column::split("Pole (1/s)", &["pole_re_per_s", "pole_im_rad_s"]), "Type".into()],
             vec![
-                vec![Cell::fixed(1.0 / 3.0, 2), Cell::values(&[-0.5, 431.25], "−0.5 ± 431i".into()), Cell::text("planet, radial")],
+                Column::new("Frequency (Hz)"),
+                Column::split("Pole (1/s)", &["pole_re_per_s", "pole_im_rad_s"]),
+                "Type".into(),
+            ],
+            vec![
+                vec![
+                    Cell::fixed(1.0 / 3.0, 2),
+                    Cell::values(&[-0.5, 431.25], "−0.5 ± 431i".into()),
+                    Cell::text("planet, radial"),
+                ],
                 vec![Cell::fixed(f64::NAN, 2), Cell::missing("divergent"), Cell::text("=cmd")],
             ],
         );

@@ -94,3 +94,73 @@ fn a_non_finite_value_is_null_never_zero() {
     let v: serde_json::Value = serde_json::json!({"x": f64::NAN});
     assert_eq!(v.to_string(), "{\"x\":null}");
 }
+
+/// Every data CSV of every published report (`tables/` and the figure data): RFC 4180 with ASCII snake_case
+/// headers, unique within the file, every row as wide as the header, and each column either numeric (every
+/// non-empty cell an f64) or text (none is) — never a number with a unit, a "—" or a pasted "a ± bi".
+#[test]
+fn every_table_and_figure_csv_of_the_shipped_reports_parses_into_numeric_columns() {
+    let mut files = Vec::new();
+    for report in std::fs::read_dir("reports").unwrap() {
+        let report = report.unwrap().path();
+        for top in ["tables", "figures"] {
+            let Ok(dirs) = std::fs::read_dir(report.join(top)) else { continue };
+            for d in dirs {
+                for f in std::fs::read_dir(d.unwrap().path()).unwrap() {
+                    let p = f.unwrap().path();
+                    if p.extension().is_some_and(|e| e == "csv") {
+                        files.push(p);
+                    }
+                }
+            }
+        }
+    }
+    assert!(files.len() > 200, "only {} CSVs", files.len());
+    let mut numeric_columns = 0;
+    for p in &files {
+        let mut r = csv::ReaderBuilder::new().has_headers(true).from_path(p).unwrap();
+        let header: Vec<String> = r.headers().unwrap().iter().map(String::from).collect();
+        let mut seen = std::collections::BTreeSet::new();
+        for h in &header {
+            let ok = h.starts_with(|c: char| c.is_ascii_lowercase())
+                && h.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_');
+            assert!(ok, "{}: header {h:?} is not ASCII snake_case", p.display());
+            assert!(seen.insert(h), "{}: header {h:?} twice", p.display());
+        }
+        let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
+        for (j, h) in header.iter().enumerate() {
+            let cells: Vec<&str> = rows.iter().map(|row| row.get(j).unwrap_or("")).filter(|c| !c.is_empty()).collect();
+            let nums = cells.iter().filter(|c| c.parse::<f64>().is_ok_and(f64::is_finite)).count();
+            assert!(
+                nums == 0 || nums == cells.len(),
+                "{}: column {h} mixes numbers and text: {:?}",
+                p.display(),
+                cells.iter().filter(|c| c.parse::<f64>().is_err()).take(3).collect::<Vec<_>>()
+            );
+            numeric_columns += usize::from(nums > 0);
+            for c in &cells {
+                assert!(
+                    !c.starts_with('\'') && !c.contains('±') && !c.contains('—'),
+                    "{}: {h} holds {c:?}",
+                    p.display()
+                );
+            }
+        }
+    }
+    assert!(numeric_columns > 500, "only {numeric_columns} numeric columns");
+}
+
+/// A table's data CSV holds the numbers of results.json at full precision (the page rounds them).
+#[test]
+fn table_csvs_hold_full_precision_numbers() {
+    let results: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string("reports/test-rig/results.json").unwrap()).unwrap();
+    let modal = results["analyses"].as_array().unwrap().iter().find(|a| a["id"] == "modes").unwrap();
+    let want: Vec<f64> =
+        modal["modes"].as_array().unwrap().iter().map(|m| m["frequency_hz"].as_f64().unwrap()).collect();
+    let mut r = csv::Reader::from_path("reports/test-rig/tables/modes/table-1.csv").unwrap();
+    let col = r.headers().unwrap().iter().position(|h| h == "frequency_hz").unwrap();
+    let got: Vec<f64> = r.records().map(|x| x.unwrap()[col].parse().unwrap()).collect();
+    assert_eq!(got, want, "bit-identical to results.json");
+    assert!(want.iter().any(|f| (f * 100.0).fract() != 0.0), "the test needs frequencies the page rounds");
+}

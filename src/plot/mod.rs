@@ -386,7 +386,12 @@ pub fn data_csv(p: &Plot) -> String {
             out.push_str(&format!("series,{xs},{ys}\n"));
             for s in &x.series {
                 for (a, b) in &s.points {
-                    out.push_str(&format!("{},{},{}\n", num::csv_cell(&s.name), num::data_cell(*a), num::data_cell(*b)));
+                    out.push_str(&format!(
+                        "{},{},{}\n",
+                        num::csv_cell(&s.name),
+                        num::data_cell(*a),
+                        num::data_cell(*b)
+                    ));
                 }
             }
         }

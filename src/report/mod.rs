@@ -3,11 +3,11 @@
 //! report and never destroys the previous good one.
 
 use crate::analysis::Output;
-use crate::present::{Block, Cell, Column, Datum, Table, Tidy};
 use crate::error::{Error, Result};
 use crate::model::{Axis, GearParams};
 use crate::num;
 use crate::plot;
+use crate::present::{Block, Cell, Column, Datum, Table, Tidy};
 use minijinja::{context, Environment, UndefinedBehavior};
 use serde::Serialize;
 use serde_json::{json, Value};
@@ -36,106 +36,6 @@ pub fn analysis_json(id: &str, kind: &str, out: &Output) -> Value {
     o.insert("kind".into(), json!(kind));
     o.extend(out.data.clone());
     Value::Object(o)
-}
-
-/// The JSON Schema (draft-07) of results.json, generated from every kind's typed result: the top-level
-/// object, and one variant per kind for the analyses (its result's fields with `id`, `kind` and
-/// `expectations`), or an analysis that failed (`id`, `kind`, `error`). Every object is closed
-/// (`additionalProperties: false`) except the maps keyed by name (channels, grid values).
-pub fn results_schema() -> Value {
-    let mut g = schemars::generate::SchemaSettings::draft07().into_generator();
-    let expectation = json!({
-        "type": "object",
-        "description": "One `expect:` selector and what it found",
-        "required": ["selector", "expected", "got", "rel_tol", "abs_tol", "pass"],
-        "properties": {
-            "selector": {"type": "string"},
-            "expected": {"type": "array"},
-            "got": {"type": "array"},
-            "rel_tol": {"type": "number"},
-            "abs_tol": {"type": "number"},
-            "pass": {"type": "boolean"}
-        }
-    });
-    let expectations = json!({"type": "array", "items": expectation});
-    let mut variants: Vec<Value> = crate::analysis::result_schemas(&mut g)
-        .into_iter()
-        .map(|(name, s)| {
-            let mut v = s.to_value();
-            if let Some(o) = v.as_object_mut() {
-                let props = o.entry("properties").or_insert_with(|| json!({}));
-                if let Some(p) = props.as_object_mut() {
-                    let mut with = serde_json::Map::new();
-                    with.insert("id".into(), json!({"type": "string", "description": "The analysis's id"}));
-                    with.insert("kind".into(), json!({"const": name}));
-                    with.extend(std::mem::take(p));
-                    with.insert("expectations".into(), expectations.clone());
-                    *p = with;
-                }
-                let req = o.entry("required").or_insert_with(|| json!([]));
-                if let Some(r) = req.as_array_mut() {
-                    r.insert(0, json!("kind"));
-                    r.insert(0, json!("id"));
-                }
-                o.insert("title".into(), json!(format!("kind: {name}")));
-            }
-            v
-        })
-        .collect();
-    variants.push(json!({
-        "title": "an analysis that failed",
-        "type": "object",
-        "required": ["id", "kind", "error"],
-        "properties": {
-            "id": {"type": "string"},
-            "kind": {"enum": crate::analysis::KIND_NAMES},
-            "error": {"type": "string", "description": "Why it failed (the other analyses still ran)"},
-            "expectations": expectations
-        }
-    }));
-    let mut schema = json!({
-        "$schema": "http://json-schema.org/draft-07/schema#",
-        "title": "gearlab results",
-        "description": "results.json of a gearlab report: every number the report shows",
-        "type": "object",
-        "required": ["gearlab_version", "title", "spec", "spec_sha256", "analyses"],
-        "properties": {
-            "gearlab_version": {"type": "string"},
-            "title": {"type": "string"},
-            "spec": {"type": "string", "description": "The spec's file name"},
-            "spec_sha256": {"type": "string", "pattern": "^[0-9a-f]{64}$"},
-            "expectations": {
-                "type": "object",
-                "required": ["passed", "total"],
-                "properties": {"passed": {"type": "integer", "minimum": 0}, "total": {"type": "integer", "minimum": 0}}
-            },
-            "analyses": {"type": "array", "items": {"oneOf": variants}}
-        }
-    });
-    let defs: serde_json::Map<String, Value> =
-        g.take_definitions(true).into_iter().collect();
-    if !defs.is_empty() {
-        schema["definitions"] = Value::Object(defs);
-    }
-    close_objects(&mut schema);
-    schema
-}
-
-/// Sets `additionalProperties: false` on every object schema that lists its properties and says nothing
-/// about others (schemars leaves them open).
-fn close_objects(v: &mut Value) {
-    match v {
-        Value::Object(o) => {
-            if o.contains_key("properties") && !o.contains_key("additionalProperties") {
-                o.insert("additionalProperties".into(), Value::Bool(false));
-            }
-            for (_, x) in o.iter_mut() {
-                close_objects(x);
-            }
-        }
-        Value::Array(a) => a.iter_mut().for_each(close_objects),
-        _ => {}
-    }
 }
 
 /// Everything a report shows.
@@ -290,7 +190,10 @@ fn gear_table(g: &GearParams) -> Table {
         ),
     ];
     rows.extend(
-        g.planet_angles_deg().iter().enumerate().map(|(i, a)| (String::new(), String::new(), vec![(format!("planet_{}_angle_deg", i + 1), *a)])),
+        g.planet_angles_deg()
+            .iter()
+            .enumerate()
+            .map(|(i, a)| (String::new(), String::new(), vec![(format!("planet_{}_angle_deg", i + 1), *a)])),
     );
     if !g.remove_ring {
         rows.push((
@@ -299,19 +202,35 @@ fn gear_table(g: &GearParams) -> Table {
             vec![("ring_planet_mesh_stiffness_n_per_m".into(), g.ring_planet.k)],
         ));
     }
-    for (name, key, m) in [("Sun–planet", "sun_planet", &g.sun_planet), ("Ring–planet", "ring_planet", &g.ring_planet)] {
+    for (name, key, m) in [("Sun–planet", "sun_planet", &g.sun_planet), ("Ring–planet", "ring_planet", &g.ring_planet)]
+    {
         if m.c != 0.0 {
-            rows.push((format!("{name} mesh damping (N·s/m)"), num::sig(m.c, 4), vec![(format!("{key}_mesh_damping_n_s_per_m"), m.c)]));
+            rows.push((
+                format!("{name} mesh damping (N·s/m)"),
+                num::sig(m.c, 4),
+                vec![(format!("{key}_mesh_damping_n_s_per_m"), m.c)],
+            ));
         }
         if m.loss_factor != 0.0 {
-            rows.push((format!("{name} mesh loss factor"), num::sig(m.loss_factor, 4), vec![(format!("{key}_mesh_loss_factor"), m.loss_factor)]));
+            rows.push((
+                format!("{name} mesh loss factor"),
+                num::sig(m.loss_factor, 4),
+                vec![(format!("{key}_mesh_loss_factor"), m.loss_factor)],
+            ));
         }
     }
     let tidy = Tidy {
         columns: vec!["parameter".into(), "value".into()],
-        rows: rows.iter().flat_map(|(_, _, d)| d.iter().map(|(k, v)| vec![Datum::Text(k.clone()), Datum::Num(*v)])).collect(),
+        rows: rows
+            .iter()
+            .flat_map(|(_, _, d)| d.iter().map(|(k, v)| vec![Datum::Text(k.clone()), Datum::Num(*v)]))
+            .collect(),
     };
-    let shown = rows.into_iter().filter(|(l, _, _)| !l.is_empty()).map(|(l, v, _)| vec![Cell::text(l), Cell::text(v)]).collect();
+    let shown = rows
+        .into_iter()
+        .filter(|(l, _, _)| !l.is_empty())
+        .map(|(l, v, _)| vec![Cell::text(l), Cell::text(v)])
+        .collect();
     Table::new("Gear layout and meshes", vec!["Parameter".into(), "Value".into()], shown).with_tidy(tidy)
 }
 
@@ -325,16 +244,19 @@ fn system_table(s: &crate::model::SecondOrder) -> Table {
             r.extend((0..n).map(|j| Cell::sig(a[(i, j)], 5)));
             rows.push(r);
             tidy.extend((0..n).map(|j| {
-                vec![Datum::Text(key.into()), Datum::Num((i + 1) as f64), Datum::Num((j + 1) as f64), Datum::Num(a[(i, j)])]
+                vec![
+                    Datum::Text(key.into()),
+                    Datum::Num((i + 1) as f64),
+                    Datum::Num((j + 1) as f64),
+                    Datum::Num(a[(i, j)]),
+                ]
             }));
         }
     }
     let mut columns = vec![Column::new("Matrix")];
     columns.extend((1..=n).map(|j| Column::new(format!("q{j}"))));
-    Table::new("System matrices", columns, rows).with_tidy(Tidy {
-        columns: ["matrix", "row", "column", "value_si"].map(String::from).to_vec(),
-        rows: tidy,
-    })
+    Table::new("System matrices", columns, rows)
+        .with_tidy(Tidy { columns: ["matrix", "row", "column", "value_si"].map(String::from).to_vec(), rows: tidy })
 }
 
 /// Pretty JSON with arrays of plain values on one line: readable, diffable, and a third of the size of

@@ -312,18 +312,27 @@ pub(crate) fn closest<'a>(got: &str, candidates: impl Iterator<Item = &'a str>) 
     (best.0 <= 2 + got.len() / 4).then(|| format!("did you mean `{}`?", best.1))
 }
 
-/// Levenshtein distance (short keys only).
+/// Edit distance with adjacent transpositions (optimal string alignment; short keys only): `mdoes` is one
+/// edit from `modes`.
 fn strsim(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut prev: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut cur = vec![i + 1];
-        for (j, &cb) in b.iter().enumerate() {
-            cur.push((prev[j] + usize::from(ca != cb)).min(prev[j + 1] + 1).min(cur[j] + 1));
-        }
-        prev = cur;
+    let (a, b): (Vec<char>, Vec<char>) = (a.chars().collect(), b.chars().collect());
+    let mut d = vec![vec![0usize; b.len() + 1]; a.len() + 1];
+    for (i, row) in d.iter_mut().enumerate() {
+        row[0] = i;
     }
-    prev[b.len()]
+    for j in 0..=b.len() {
+        d[0][j] = j;
+    }
+    for i in 1..=a.len() {
+        for j in 1..=b.len() {
+            let cost = usize::from(a[i - 1] != b[j - 1]);
+            d[i][j] = (d[i - 1][j] + 1).min(d[i][j - 1] + 1).min(d[i - 1][j - 1] + cost);
+            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
+                d[i][j] = d[i][j].min(d[i - 2][j - 2] + 1);
+            }
+        }
+    }
+    d[a.len()][b.len()]
 }
 
 /// Options of [`check`] from outside the spec (the command line).
@@ -473,7 +482,8 @@ fn check_analysis(
             Some(hint),
         ));
     };
-    let expect = a.expect.as_ref().map(|e| e.check(source, at)).transpose()?;
+    let expect =
+        a.expect.as_ref().map(|e| e.check(source, at, crate::analysis::result_schema_of(&a.kind.value))).transpose()?;
     if !inp.plant_ok || (!inp.recs_ok && !params.needs_gear()) {
         return Ok(None);
     }
