@@ -14,8 +14,8 @@
 //! abs_tol); strings and booleans must be equal.
 
 use crate::error::{Error, Pos};
+use crate::input::{Source, S};
 use crate::num;
-use crate::spec::{Source, S};
 use serde::de::{self, MapAccess, Visitor};
 use serde::{Deserialize, Deserializer};
 use serde_json::{json, Value};
@@ -225,7 +225,7 @@ fn resolve(steps: &[Step], root: &Value, object: &Value) -> Result<(), String> {
                     }
                     let here =
                         if at.is_empty() { "this kind's results have".to_string() } else { format!("`{at}` has") };
-                    let mean = crate::spec::closest(f, names.iter().map(String::as_str))
+                    let mean = crate::input::closest(f, names.iter().map(String::as_str))
                         .map(|m| format!(" — {m}"))
                         .unwrap_or_default();
                     return Err(format!("{here} no field `{f}`{mean} (fields: {})", names.join(", ")));
@@ -272,7 +272,7 @@ fn resolve(steps: &[Step], root: &Value, object: &Value) -> Result<(), String> {
                             .filter_map(|c| c.get("properties").and_then(Value::as_object))
                             .flat_map(|p| p.keys().cloned())
                             .collect();
-                        let mean = crate::spec::closest(f, names.iter().map(String::as_str))
+                        let mean = crate::input::closest(f, names.iter().map(String::as_str))
                             .map(|m| format!(" — {m}"))
                             .unwrap_or_default();
                         return Err(format!(

@@ -1,18 +1,25 @@
 //! gearlab: planetary-gear vibration experiments from a YAML spec to a self-contained HTML report.
 //!
 //! The pipeline, one module per stage:
-//! 1. [`spec`] — `load` a YAML file into `*Spec` types (every value keeps its line and column), then
-//!    `check` it once into a validated [`spec::Plan`].
+//! 1. [`spec`] — `load` a YAML file into `*Spec` types (every value keeps its line and column, see
+//!    [`input`]), then `check` it once into a validated [`spec::Plan`]; `expect:` selectors are resolved
+//!    against each kind's results schema then.
 //! 2. [`model`] — `build` the Lin & Parker lumped-parameter matrices (M, K, C, G, K_d, K_Ω) of the gear;
 //!    `system` forms the equations of motion in the fixed or rotating frame at a carrier speed.
-//! 3. [`analysis`] — each kind (one file, one registry line) turns the model into numbers, tables and
-//!    figures; [`numerics`] is the only place that calls the linear-algebra library.
-//! 4. [`report`] — `render` results into results.json, index.html (minijinja templates, SVG from
-//!    [`plot`]), CSV and SVG files, and `write` them atomically.
+//! 3. [`analysis`] — each kind (one file, one registry line) computes a typed result (`Results`:
+//!    results.json is its serialisation) and presents it as blocks of [`present`] (text, tables with
+//!    their data, figures); [`numerics`] is the only place that calls the linear-algebra library.
+//! 4. [`report`] — `render` the blocks into index.html (minijinja templates, SVG from [`plot`]), results.json,
+//!    the tidy CSVs and files, and `write` them atomically.
+//!
+//! Layers, top to bottom (a module uses only modules below it; `tests/layering.rs` reads every
+//! `crate::` path and fails on one that points up or sideways):
+//! report → spec → expect → analysis → present → plot → input → model → recording → numerics → progress → num → error
 
 pub mod analysis;
 pub mod error;
 pub mod expect;
+pub mod input;
 pub mod model;
 pub mod num;
 pub mod numerics;

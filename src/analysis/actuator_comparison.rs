@@ -10,9 +10,9 @@ use crate::model::{self, Frame};
 use crate::num;
 use crate::numerics::C64;
 use crate::plot::{Plot, Series, Style, XyPlot};
-use crate::spec::budget::{self, Cost};
-use crate::spec::values::{check_grid, CoordSpec, Grid};
-use crate::spec::{CheckCtx, Plant, S};
+use crate::input::budget::{self, Cost};
+use crate::input::values::{check_grid, CoordSpec, Grid};
+use crate::input::{CheckCtx, Plant, S};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 

@@ -11,7 +11,7 @@ use crate::error::{Error, Result};
 use crate::num;
 use crate::numerics::C64;
 use crate::plot::{Plot, Series, Style, XyPlot};
-use crate::spec::{CheckCtx, S};
+use crate::input::{CheckCtx, S};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 

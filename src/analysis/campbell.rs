@@ -12,9 +12,9 @@ use crate::model::{self, Frame};
 use crate::num;
 use crate::plot::{Plot, Series, Style, XyPlot};
 use crate::progress::Progress;
-use crate::spec::budget::{self, Cost};
-use crate::spec::values::{check_grid, Grid};
-use crate::spec::{CheckCtx, S};
+use crate::input::budget::{self, Cost};
+use crate::input::values::{check_grid, Grid};
+use crate::input::{CheckCtx, S};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 

@@ -7,9 +7,9 @@ use crate::error::Result;
 use crate::model::{self, modes, Frame};
 use crate::num;
 use crate::plot::{Plot, Series, Style, XyPlot};
-use crate::spec::budget::{self, Cost};
-use crate::spec::values::{check_grid, Grid};
-use crate::spec::{CheckCtx, S};
+use crate::input::budget::{self, Cost};
+use crate::input::values::{check_grid, Grid};
+use crate::input::{CheckCtx, S};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 

@@ -10,8 +10,8 @@ use crate::error::{Error, Result};
 use crate::model::{self, modes, Frame, GearParams};
 use crate::num;
 use crate::plot::{Plot, Series, Style, XyPlot};
-use crate::spec::budget::{self, Cost};
-use crate::spec::{CheckCtx, S};
+use crate::input::budget::{self, Cost};
+use crate::input::{CheckCtx, S};
 use argmin::core::{CostFunction, Executor};
 use argmin::solver::brent::BrentOpt;
 use argmin::solver::neldermead::NelderMead;
@@ -99,7 +99,7 @@ pub struct Spec {
 pub(crate) fn undamped_modes(g: &GearParams) -> Result<Vec<modes::Mode>> {
     let m = model::build(g);
     let mut sys = m.system(Frame::Fixed, 0.0, true);
-    sys.c = faer::Mat::zeros(sys.n(), sys.n());
+    sys.c = crate::numerics::Mat::zeros(sys.n(), sys.n());
     sys.kh = None;
     Ok(modes::solve(&m, &sys, modes::MULTIPLICITY_REL_TOL)?.0)
 }
@@ -246,7 +246,7 @@ impl Analysis for Spec {
             for v in [lo, hi] {
                 let mut t = g.clone();
                 let _ = t.set(&p.path.value, v);
-                if let Err(e) = crate::spec::validate_params(&t) {
+                if let Err(e) = crate::input::validate_params(&t) {
                     return Err(ctx.error(&p.bounds, &format!("parameters[{i}].bounds"), format!("{v} is not allowed: {e}"), None));
                 }
             }

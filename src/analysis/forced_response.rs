@@ -16,11 +16,10 @@ use crate::numerics::ode::{integrate_with, Tolerances};
 use crate::numerics::spectral::Welch;
 use crate::numerics::C64;
 use crate::plot::{Plot, Series, Style, XyPlot};
-use crate::spec::values::CoordSpec;
-use crate::spec::budget::{self, Cost};
-use crate::spec::{CheckCtx, S};
-use faer::linalg::solvers::Solve;
-use faer::Mat;
+use crate::input::values::CoordSpec;
+use crate::input::budget::{self, Cost};
+use crate::input::{CheckCtx, S};
+use crate::numerics::{Lu, Mat, Scale};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -163,7 +162,7 @@ fn fit_sines(t: &[f64], x: &[f64], ws: &[f64]) -> Vec<C64> {
     let b = Mat::<f64>::from_fn(t.len(), 1, |i, _| x[i]);
     let ata = a.transpose() * &a;
     let atb = a.transpose() * &b;
-    let sol = ata.partial_piv_lu().solve(&atb);
+    let sol = crate::numerics::solve(&ata, &atb);
     // x ≈ s·sin + c·cos = Im((s + i·c)·e^{iwt}).
     (0..ws.len()).map(|k| C64::new(sol[(2 * k, 0)], sol[(2 * k + 1, 0)])).collect()
 }
@@ -335,13 +334,13 @@ impl Analysis for Spec {
             let (dur, fs) = (td.duration_s.value, td.sample_rate_hz.value);
             let ns = (dur * fs).round() as usize;
             let times: Vec<f64> = (1..=ns).map(|i| i as f64 / fs).collect();
-            let lu = sys.m.partial_piv_lu();
+            let lu = Lu::new(&sys.m);
             let mk = lu.solve(&sys.k);
             // Hysteretic damping i·K_h has no time-domain form; at the excitation frequency ω it is the
             // viscous C_eq = K_h/ω (exact for a steady sinusoid at ω), taken at the lowest excited harmonic.
             let w_eq = steady.iter().map(|s| s.1).fold(f64::INFINITY, f64::min);
             let c_td = match &sys.kh {
-                Some(kh) => &sys.c + kh * faer::Scale(1.0 / w_eq),
+                Some(kh) => &sys.c + kh * Scale(1.0 / w_eq),
                 None => sys.c.clone(),
             };
             let mc = lu.solve(&c_td);

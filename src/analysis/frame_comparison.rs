@@ -6,9 +6,9 @@ use super::{Analysis, Block, Cell, Column, Output, RunCtx, Table};
 use crate::error::Result;
 use crate::model::{self, modes, Frame};
 use crate::num;
-use crate::spec::budget::{self, Cost};
-use crate::spec::values::{check_grid, Grid};
-use crate::spec::{CheckCtx, S};
+use crate::input::budget::{self, Cost};
+use crate::input::values::{check_grid, Grid};
+use crate::input::{CheckCtx, S};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 

@@ -11,9 +11,9 @@ use crate::num;
 use crate::numerics::{self, C64};
 use crate::plot::{Plot, Series, Style, XyPlot};
 use crate::progress::Progress;
-use crate::spec::budget::{self, Cost};
-use crate::spec::values::{check_grid, CoordSpec, Grid};
-use crate::spec::{CheckCtx, S};
+use crate::input::budget::{self, Cost};
+use crate::input::values::{check_grid, CoordSpec, Grid};
+use crate::input::{CheckCtx, S};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -138,7 +138,7 @@ impl Analysis for Spec {
         if let Some(s) = &self.speeds_rpm {
             check_grid(ctx, s, "speeds_rpm", -1e6, 1e6, 100, "rpm")?;
             for v in s.value.values() {
-                let sp = crate::spec::S { value: v, referenced: s.referenced, defined: s.defined };
+                let sp = crate::input::S { value: v, referenced: s.referenced, defined: s.defined };
                 check_frame_speed(ctx, frame, Some(&sp))?;
             }
         }

@@ -13,7 +13,7 @@ use super::{Analysis, Block, Cell, Column, Datum, Output, RunCtx, Table, Tidy};
 use crate::error::Result;
 use crate::model::{GearParams, Teeth};
 use crate::num;
-use crate::spec::{CheckCtx, S};
+use crate::input::{CheckCtx, S};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 

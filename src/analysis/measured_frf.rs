@@ -2,9 +2,9 @@
 //! receptance; shared by `bearing_stiffness` and `modal_parameters`.
 
 use crate::error::{Error, Result};
+use crate::input::{CheckCtx, S};
 use crate::numerics::C64;
 use crate::recording::{read_csv, ReadSpec};
-use crate::spec::{CheckCtx, S};
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
 
@@ -75,7 +75,7 @@ impl FrfFile {
             ));
         }
         // The same resolution as recordings: links resolved before the containment check, regular files only.
-        crate::spec::recordings::resolve(ctx.source, &self.file, &at, false)?;
+        crate::input::resolve(ctx.source, &self.file, &at, false)?;
         self.load(&ctx.source.path, ctx.limits.file_bytes).map(|_| ())
     }
 

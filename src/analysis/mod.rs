@@ -7,17 +7,17 @@
 //! only `plot` and `report` turn those into markup.
 
 use crate::error::Result;
+use crate::input::CheckCtx;
 use crate::model::GearParams;
-use crate::spec::CheckCtx;
 
 /// What every analysis kind implements.
 pub trait Analysis {
     /// Validates the kind's parameters against the gear (called once, by `spec::check`).
     fn check(&self, ctx: &CheckCtx) -> Result<()>;
     /// What the analysis will cost (memory, work), estimated at check time from the spec and the model's
-    /// size; [`crate::spec::CheckCtx::within_budget`] refuses a cost over the budget.
-    fn cost(&self, _ctx: &CheckCtx) -> crate::spec::budget::Cost {
-        crate::spec::budget::Cost::default()
+    /// size; [`crate::input::CheckCtx::within_budget`] refuses a cost over the budget.
+    fn cost(&self, _ctx: &CheckCtx) -> crate::input::budget::Cost {
+        crate::input::budget::Cost::default()
     }
     /// The files the analysis reads (relative to the spec's folder resolved), so that no report replaces them.
     fn inputs(&self, _spec_path: &std::path::Path) -> Vec<std::path::PathBuf> {
@@ -58,7 +58,7 @@ pub trait Analysis {
 /// What `run` receives.
 pub struct RunCtx<'a> {
     /// The gear or system as specified.
-    pub plant: &'a crate::spec::Plant,
+    pub plant: &'a crate::input::Plant,
     /// The loaded recordings.
     pub recordings: &'a [crate::recording::Recording],
     /// The spec file (data paths are relative to its folder).
@@ -66,7 +66,7 @@ pub struct RunCtx<'a> {
     /// `over`: the parameter path and its values.
     pub over: Option<&'a (String, Vec<f64>)>,
     /// The work budget.
-    pub limits: &'a crate::spec::budget::Limits,
+    pub limits: &'a crate::input::budget::Limits,
 }
 
 /// One case of an analysis: the gear with the `over` value applied.
@@ -81,7 +81,7 @@ impl RunCtx<'_> {
     /// The gear (checked to exist by the analysis's `check`).
     pub fn gear(&self) -> Result<&GearParams> {
         match self.plant {
-            crate::spec::Plant::Gear(g) => Ok(g),
+            crate::input::Plant::Gear(g) => Ok(g),
             _ => Err(crate::error::Error::Numerical("this analysis needs a gear".into())),
         }
     }
@@ -254,13 +254,16 @@ macro_rules! kinds {
         pub(crate) fn kind_schemas(g: &mut schemars::SchemaGenerator) -> Vec<(&'static str, schemars::Schema)> {
             vec![$((stringify!($name), <$name::Spec as schemars::JsonSchema>::json_schema(g))),*]
         }
-        /// Deserializes the parameters of `kind` from the rest of its map.
-        pub(crate) fn deserialize_kind<'de, A: serde::de::MapAccess<'de>>(
+        /// Deserializes the parameters of `kind` from the rest of its map (the spec loader passes the map
+        /// after `kind`, so errors inside keep their exact position).
+        pub fn deserialize_kind<'de, M: serde::de::MapAccess<'de>>(
             kind: &str,
-            rest: crate::spec::analyses::Rest<'_, A>,
-        ) -> std::result::Result<Box<dyn Analysis>, A::Error> {
+            rest: M,
+        ) -> std::result::Result<Box<dyn Analysis>, M::Error> {
+            use serde::Deserialize;
+            let d = || serde::de::value::MapAccessDeserializer::new(rest);
             match kind {
-                $(stringify!($name) => Ok(Box::new(crate::spec::analyses::kind_params::<$name::Spec, A>(rest)?)),)*
+                $(stringify!($name) => Ok(Box::new($name::Spec::deserialize(d())?)),)*
                 other => Err(serde::de::Error::custom(format!("unknown analysis kind `{other}`"))),
             }
         }

@@ -8,8 +8,8 @@ use crate::model::modes::{self, Mode, ModeType, Solver};
 use crate::model::{self, BodyId, Dir, Frame, GearModel};
 use crate::num;
 use crate::plot::{BodyDraw, ModeShape, Plot, Series, Shape, Style, XyPlot};
-use crate::spec::budget::{self, Cost};
-use crate::spec::{CheckCtx, S};
+use crate::input::budget::{self, Cost};
+use crate::input::{CheckCtx, S};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 

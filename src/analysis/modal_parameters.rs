@@ -11,10 +11,9 @@ use crate::error::{Error, Result};
 use crate::num;
 use crate::numerics::C64;
 use crate::plot::{Plot, Series, Style, XyPlot};
-use crate::spec::recordings::Ordered;
-use crate::spec::{CheckCtx, S};
-use faer::linalg::solvers::{Solve, SolveLstsq};
-use faer::Mat;
+use crate::input::Ordered;
+use crate::input::{CheckCtx, S};
+use crate::numerics::Mat;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -63,7 +62,7 @@ pub fn rational_fit(f: &[f64], h: &[C64]) -> Result<(f64, f64, C64)> {
     // Columns to unit norm, then QR least squares (the normal equations lose the small modes).
     let norms: Vec<f64> = (0..3).map(|j| (0..n).map(|i| a[(i, j)].norm_sqr()).sum::<f64>().sqrt().max(1e-300)).collect();
     let an = Mat::<C64>::from_fn(n, 3, |i, j| a[(i, j)] / norms[j]);
-    let y = an.qr().solve_lstsq(&b);
+    let y = crate::numerics::least_squares_complex(&an, &b);
     let x = Mat::<C64>::from_fn(3, 1, |j, _| y[(j, 0)] / norms[j]);
     let lam = x[(0, 0)] * scale;
     if !(lam.re > 0.0 && lam.re.is_finite() && lam.im.is_finite()) {
@@ -86,7 +85,7 @@ pub fn circle_fit(f: &[f64], h: &[C64]) -> Result<CircleFit> {
         _ => 1.0,
     });
     let b = Mat::<f64>::from_fn(n, 1, |i, _| -(h[i].norm_sqr()));
-    let sol = (a.transpose() * &a).partial_piv_lu().solve(&(a.transpose() * &b));
+    let sol = crate::numerics::solve(&(a.transpose() * &a), &(a.transpose() * &b));
     let centre = C64::new(-sol[(0, 0)] / 2.0, -sol[(1, 0)] / 2.0);
     let radius = (centre.norm_sqr() - sol[(2, 0)]).max(0.0).sqrt();
     let w2: Vec<f64> = f.iter().map(|x| (std::f64::consts::TAU * x).powi(2)).collect();

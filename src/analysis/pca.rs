@@ -11,9 +11,9 @@ use crate::num;
 use crate::numerics::spectral::Welch;
 use crate::numerics::C64;
 use crate::plot::{Plot, Series, Style, XyPlot};
-use crate::spec::recordings::Ordered;
-use crate::spec::{CheckCtx, S};
-use faer::{Mat, Side};
+use crate::input::Ordered;
+use crate::input::{CheckCtx, S};
+use crate::numerics::Mat;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -62,10 +62,9 @@ pub fn pca(w: &Welch, channels: &[&[f64]]) -> Result<Pca> {
     let mut vecs = Vec::with_capacity(nf);
     for f in 0..nf {
         let a = Mat::<C64>::from_fn(m, m, |i, j| s[i][j][f]);
-        let e = a.self_adjoint_eigen(Side::Lower).map_err(|e| Error::Numerical(format!("eigensolver failed at {} Hz: {e:?}", freqs[f])))?;
-        // faer sorts ascending; principal components are descending.
-        let lam: Vec<f64> = (0..m).rev().map(|j| e.S()[j].re.max(0.0)).collect();
-        let u = e.U();
+        let (values, u) = crate::numerics::hermitian_eigen(&a).map_err(|e| Error::Numerical(format!("at {} Hz: {e}", freqs[f])))?;
+        // Ascending from the solver; principal components are descending.
+        let lam: Vec<f64> = (0..m).rev().map(|j| values[j].max(0.0)).collect();
         let cols: Vec<Vec<C64>> = (0..m).rev().map(|j| (0..m).map(|i| u[(i, j)]).collect()).collect();
         for i in 0..m {
             let sii = s[i][i][f].re;
@@ -85,7 +84,7 @@ impl Analysis for Spec {
         false
     }
 
-    fn cost(&self, ctx: &CheckCtx) -> crate::spec::budget::Cost {
+    fn cost(&self, ctx: &CheckCtx) -> crate::input::budget::Cost {
         let Some(r) = ctx.recordings.iter().find(|r| r.id == self.recording.value) else { return Default::default() };
         let m = self.channels.as_ref().map_or(r.channels.len(), |c| c.value.len()) as f64;
         let nf = (r.sample_rate_hz / self.resolution_hz.value.max(1e-300) / 2.0 + 1.0).min(1e12);
@@ -94,7 +93,7 @@ impl Analysis for Spec {
         let bytes = nf * m * m * (16.0 * 3.0 + 8.0 * 2.0);
         let segments = r.channels.first().map_or(0.0, |c| c.1.len() as f64) / (nf * 2.0) * 2.0;
         let flops = nf * (30.0 * m.powi(3) + segments * m * m * 8.0);
-        crate::spec::budget::Cost::of(&self.resolution_hz, "resolution_hz", bytes, flops, format!("{nf:.0} frequencies × {m:.0}² channel pairs"))
+        crate::input::budget::Cost::of(&self.resolution_hz, "resolution_hz", bytes, flops, format!("{nf:.0} frequencies × {m:.0}² channel pairs"))
     }
 
     fn check(&self, ctx: &CheckCtx) -> Result<()> {

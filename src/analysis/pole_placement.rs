@@ -14,10 +14,10 @@ use crate::model::{self, Dir, Frame, GearModel, SecondOrder};
 use crate::num;
 use crate::numerics::C64;
 use crate::plot::{Plot, Series, Style, XyPlot};
-use crate::spec::budget::{self, Cost};
-use crate::spec::values::{check_grid, CoordSpec, Grid};
-use crate::spec::{CheckCtx, Plant, S};
-use faer::Mat;
+use crate::input::budget::{self, Cost};
+use crate::input::values::{check_grid, CoordSpec, Grid};
+use crate::input::{CheckCtx, Plant, S};
+use crate::numerics::Mat;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -950,8 +950,8 @@ fn present_case(case: &Case, blocks: &mut Vec<Block>) {
     let freqs = &e.frequencies_rad_s;
     let mut rows = Vec::new();
     for at in &e.at_assigned_poles {
-        for a in 0..labels.len() {
-            rows.push(vec![Cell::fixed(at.frequency_rad_s, 2), Cell::text(labels[a].clone()), Cell::sig(at.open_loop_displacement_m[a], 4), Cell::sig(at.closed_loop_displacement_m[a], 4), Cell::sig(at.force_n[a], 5), Cell::sig(at.force_n[a] / e.per_unit_force_n, 4), Cell::sig(at.mean_square_force[a], 4), Cell::sig(at.active_power[a], 4), Cell::sig(at.reactive_power[a], 4)]);
+        for (a, label) in labels.iter().enumerate() {
+            rows.push(vec![Cell::fixed(at.frequency_rad_s, 2), Cell::text(label.clone()), Cell::sig(at.open_loop_displacement_m[a], 4), Cell::sig(at.closed_loop_displacement_m[a], 4), Cell::sig(at.force_n[a], 5), Cell::sig(at.force_n[a] / e.per_unit_force_n, 4), Cell::sig(at.mean_square_force[a], 4), Cell::sig(at.active_power[a], 4), Cell::sig(at.reactive_power[a], 4)]);
         }
     }
     blocks.push(Block::Text(format!("Control effort under {}.", e.excitation)));

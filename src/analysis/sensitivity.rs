@@ -9,10 +9,10 @@ use crate::model::{self, Frame, GearParams};
 use crate::num;
 use crate::numerics::sym_definite;
 use crate::plot::{Plot, Series, Style, XyPlot};
-use crate::spec::budget::{self, Cost};
-use crate::spec::values::{check_grid, Grid};
-use crate::spec::{CheckCtx, S};
-use faer::{Mat, Side};
+use crate::input::budget::{self, Cost};
+use crate::input::values::{check_grid, Grid};
+use crate::input::{CheckCtx, S};
+use crate::numerics::{Mat, Scale};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -44,8 +44,8 @@ pub fn derivatives(g: &GearParams, path: &str) -> Result<(Vec<f64>, Vec<f64>)> {
     gp.set(path, p0 + h).map_err(Error::Numerical)?;
     gm.set(path, p0 - h).map_err(Error::Numerical)?;
     let ((kp, mp), (km, mm)) = (matrices(&gp), matrices(&gm));
-    let dk = (&kp - &km) * faer::Scale(0.5 / h);
-    let dm = (&mp - &mm) * faer::Scale(0.5 / h);
+    let dk = (&kp - &km) * Scale(0.5 / h);
+    let dm = (&mp - &mm) * Scale(0.5 / h);
     let n = k.nrows();
     let top = r.omega2.iter().fold(0.0f64, |a, b| a.max(b.abs()));
     let mut d = vec![0.0; n];
@@ -67,8 +67,8 @@ pub fn derivatives(g: &GearParams, path: &str) -> Result<(Vec<f64>, Vec<f64>)> {
             }
             s
         });
-        let g = (&g + g.transpose()) * faer::Scale(0.5);
-        let ev = g.self_adjoint_eigenvalues(Side::Lower).map_err(|e| Error::Numerical(format!("{e:?}")))?;
+        let g = (&g + g.transpose()) * Scale(0.5);
+        let ev = crate::numerics::symmetric_eigenvalues(&g)?;
         for (a, v) in ev.into_iter().enumerate() {
             d[i + a] = v;
         }

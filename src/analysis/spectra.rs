@@ -11,7 +11,7 @@ use crate::num;
 use crate::numerics::spectral::Welch;
 use crate::plot::{Plot, Series, Style, XyPlot};
 use crate::recording::Recording;
-use crate::spec::{CheckCtx, Plant, S};
+use crate::input::{CheckCtx, Plant, S};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 

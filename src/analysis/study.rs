@@ -17,8 +17,8 @@ use crate::model::modes::{self, ModeType};
 use crate::model::{self, Frame, GearParams};
 use crate::num;
 use crate::plot::{Plot, Series, Style, XyPlot};
-use crate::spec::budget::Cost;
-use crate::spec::{validate_params, CheckCtx, S};
+use crate::input::budget::Cost;
+use crate::input::{validate_params, CheckCtx, S};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
@@ -327,7 +327,7 @@ impl Spec {
             .collect();
         let sizes: Vec<u64> =
             axes.iter().filter_map(|a| if let Draw::Grid(v) = &a.draw { Some(v.len() as u64) } else { None }).collect();
-        let grid_total = crate::spec::budget::checked_count(&sizes);
+        let grid_total = crate::input::budget::checked_count(&sizes);
         let mut grid = vec![Vec::new()];
         if grid_total.is_some_and(|g| g <= MAX_GRID) {
             for a in &axes {

@@ -6,7 +6,7 @@ use super::{Analysis, Block, Cell, Column, Output, RunCtx, Table};
 use crate::error::Result;
 use crate::model::{self, Frame};
 use crate::num;
-use crate::spec::{CheckCtx, S};
+use crate::input::{CheckCtx, S};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -27,7 +27,7 @@ pub struct Overlay {
     /// The measured FRF.
     pub frf: super::measured_frf::FrfFile,
     /// The coordinate it was measured at (point receptance).
-    pub at: crate::spec::values::CoordSpec,
+    pub at: crate::input::values::CoordSpec,
 }
 
 /// `validation` parameters.

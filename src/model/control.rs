@@ -11,9 +11,8 @@
 
 use super::SecondOrder;
 use crate::error::{Error, Result};
+use crate::numerics::Mat;
 use crate::numerics::{self, C64};
-use faer::linalg::solvers::Solve;
-use faer::Mat;
 use nalgebra::{DMatrix, DVector, Dyn, Owned};
 
 /// Diagonal feedback gains.
@@ -109,7 +108,7 @@ pub fn actuated_receptance(sys: &SecondOrder, inputs: &[usize], mu: C64) -> Resu
     let n = sys.n();
     let d = numerics::dynamic_stiffness(sys, mu);
     let rhs = Mat::<C64>::from_fn(n, inputs.len(), |i, j| C64::new(f64::from(i == inputs[j]), 0.0));
-    let x = d.partial_piv_lu().solve(&rhs);
+    let x = numerics::solve_complex(&d, &rhs);
     let h = Mat::from_fn(inputs.len(), inputs.len(), |a, b| x[(inputs[a], b)]);
     if (0..inputs.len()).any(|a| (0..inputs.len()).any(|b| !(h[(a, b)].re.is_finite() && h[(a, b)].im.is_finite()))) {
         return Err(Error::Numerical(format!(

@@ -11,8 +11,8 @@
 
 use super::{BodyId, Dir, Frame, GearModel, SecondOrder, SpeedTerms};
 use crate::error::Result;
+use crate::numerics::Mat;
 use crate::numerics::{self, Pole, C64};
-use faer::Mat;
 
 /// Relative size below which an entry of TᵀAT counts as zero (rounding of an exact zero is ~1e-16).
 const ZERO: f64 = 1e-12;
@@ -314,19 +314,19 @@ mod tests {
     use super::*;
     use crate::model::{build, GearParams};
 
+    /// Lin & Parker's gear; damped: viscous bearings (c = 500 N·s/m on carrier, sun and planets) and a
+    /// sun–planet loss factor 0.02.
     fn gear(planets: usize, damped: bool) -> GearParams {
-        let text = format!(
-            "title: t\ngear:\n  planets: {planets}\n  pressure_angle_deg: 24.6\n  carrier: {{mass: 5.43, inertia_r2: 6.29, bearing: {{k: 1.0e8{c}}}}}\n  ring: {{mass: 2.35, inertia_r2: 3.0, bearing: {{k: 1.0e8}}, torsion: {{k: 1.0e9}}}}\n  sun: {{mass: 0.4, inertia_r2: 0.39, bearing: {{k: 1.0e8{c}}}}}\n  planet: {{mass: 0.66, inertia_r2: 0.61, bearing: {{k: 1.0e8{c}}}}}\n  mesh: {{sun_planet: {{k: 5.0e8{l}}}, ring_planet: {{k: 5.0e8}}}}\nanalyses:\n  - {{id: m, kind: modal}}\n",
-            c = if damped { ", c: 500" } else { "" },
-            l = if damped { ", loss_factor: 0.02" } else { "" },
-        );
-        let src = crate::spec::Source { path: "t.yaml".into(), text };
-        let plan = crate::spec::check(
-            crate::spec::Source { path: src.path.clone(), text: src.text.clone() },
-            crate::spec::parse(&src).unwrap(),
-        )
-        .unwrap();
-        plan.gear().unwrap().clone()
+        let mut g = crate::model::tests::lin_parker(planets);
+        if damped {
+            for b in [&mut g.carrier, &mut g.sun, &mut g.planet] {
+                for a in [&mut b.x, &mut b.y] {
+                    a.damping = crate::model::Damping::Coefficient(500.0);
+                }
+            }
+            g.sun_planet.loss_factor = 0.02;
+        }
+        g
     }
 
     fn sorted(mut v: Vec<C64>) -> Vec<C64> {
@@ -364,7 +364,7 @@ mod tests {
                 let at = state_space_at(&m, Frame::Rotating, crate::num::rad_s(rpm), true).unwrap();
                 for p in state_space(&m, &sys).unwrap().into_iter().chain(at) {
                     let d = numerics::dynamic_stiffness(&sys, p.s);
-                    let x = faer::Mat::<C64>::from_fn(m.n(), 1, |i, _| p.shape[i]);
+                    let x = Mat::<C64>::from_fn(m.n(), 1, |i, _| p.shape[i]);
                     let r = &d * &x;
                     let rn = (0..m.n()).map(|i| r[(i, 0)].norm()).fold(0.0f64, f64::max);
                     let dn = (0..m.n())

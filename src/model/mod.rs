@@ -16,7 +16,7 @@ mod params;
 
 pub use params::{Axis, Body, Damping, GearParams, Mesh, PlanetDamping, Planets, Teeth};
 
-use faer::Mat;
+use crate::numerics::{Mat, Scale};
 
 /// Which body a degree of freedom belongs to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -195,9 +195,9 @@ impl SpeedTerms<'_> {
             Frame::Fixed => SecondOrder { m: self.m.clone(), c: self.c.clone(), k: self.k.clone(), kh },
             Frame::Rotating => {
                 let g = if coriolis { omega } else { 0.0 };
-                let c = self.c + self.g * faer::Scale(g);
-                let k = self.k + self.kd * faer::Scale(omega) - self.k_omega * faer::Scale(omega * omega)
-                    + self.k_preload * faer::Scale(omega * omega);
+                let c = self.c + self.g * Scale(g);
+                let k = self.k + self.kd * Scale(omega) - self.k_omega * Scale(omega * omega)
+                    + self.k_preload * Scale(omega * omega);
                 SecondOrder { m: self.m.clone(), c, k, kh }
             }
         }
@@ -361,7 +361,7 @@ pub fn build(p: &GearParams) -> GearModel {
     // can differ in the last bit), so the symmetric solver is chosen and results are reproducible.
     for a in [&mut k, &mut kh, &mut c] {
         let t = a.transpose().to_owned();
-        *a = (&*a + &t) * faer::Scale(0.5);
+        *a = (&*a + &t) * Scale(0.5);
     }
     let anisotropic_central =
         [&p.carrier, &p.ring, &p.sun].iter().any(|b| b.x.k != b.y.k || b.x.c(b.mass) != b.y.c(b.mass));

@@ -102,7 +102,7 @@ fn matrices_have_the_right_symmetry() {
             ("G", &m.g, -1.0),
             ("K_d", &m.kd, -1.0),
         ] {
-            let asym = &a.transpose().to_owned() - &(a * faer::Scale(sign));
+            let asym = &a.transpose().to_owned() - &(a * crate::numerics::Scale(sign));
             assert!(
                 max_abs(&asym) <= 1e-12 * max_abs(a).max(1.0),
                 "{name} is not {} for N = {n}",

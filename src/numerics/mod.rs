@@ -1,12 +1,63 @@
 //! The only module that talks to faer: eigenproblems and linear solves. Everything above works with plain
-//! `Vec`s of `f64`/[`C64`] and `faer::Mat`.
+//! `Vec`s of `f64`/[`C64`] and the dense matrix type [`Mat`] (re-exported here with [`Scale`]), and calls
+//! the decompositions through the functions below (a test in `tests/layering.rs` keeps it so).
 
 pub mod ode;
 pub mod spectral;
 
 use crate::error::{Error, Result};
-use faer::linalg::solvers::Solve;
-use faer::{Mat, Side};
+use faer::linalg::solvers::{Solve, SolveLstsq};
+use faer::Side;
+pub use faer::{Mat, Scale};
+
+/// A·X = B by LU with partial pivoting (a singular A gives non-finite entries, which callers check).
+pub fn solve(a: &Mat<f64>, b: &Mat<f64>) -> Mat<f64> {
+    a.partial_piv_lu().solve(b)
+}
+
+/// A·X = B for complex A and B by LU with partial pivoting.
+pub fn solve_complex(a: &Mat<C64>, b: &Mat<C64>) -> Mat<C64> {
+    a.partial_piv_lu().solve(b)
+}
+
+/// An LU factorisation (partial pivoting) kept to solve with several right-hand sides.
+pub struct Lu(faer::linalg::solvers::PartialPivLu<f64>);
+
+impl Lu {
+    /// Factorises A.
+    pub fn new(a: &Mat<f64>) -> Lu {
+        Lu(a.partial_piv_lu())
+    }
+    /// A⁻¹·B.
+    pub fn solve(&self, b: &Mat<f64>) -> Mat<f64> {
+        self.0.solve(b)
+    }
+}
+
+/// The least-squares solution of A·x ≈ b (complex, by Householder QR).
+pub fn least_squares_complex(a: &Mat<C64>, b: &Mat<C64>) -> Mat<C64> {
+    a.qr().solve_lstsq(b)
+}
+
+/// The eigenvalues of a real symmetric matrix (its lower triangle is read), ascending.
+pub fn symmetric_eigenvalues(a: &Mat<f64>) -> Result<Vec<f64>> {
+    a.self_adjoint_eigenvalues(Side::Lower)
+        .map_err(|e| Error::Numerical(format!("symmetric eigensolver failed: {e:?}")))
+}
+
+/// The eigen-decomposition of a Hermitian matrix (its lower triangle is read): eigenvalues ascending and
+/// the orthonormal eigenvectors as columns.
+pub fn hermitian_eigen(a: &Mat<C64>) -> Result<(Vec<f64>, Mat<C64>)> {
+    let e = a
+        .self_adjoint_eigen(Side::Lower)
+        .map_err(|e| Error::Numerical(format!("Hermitian eigensolver failed: {e:?}")))?;
+    Ok(((0..a.nrows()).map(|j| e.S()[j].re).collect(), e.U().to_owned()))
+}
+
+/// Whether a real symmetric matrix (its lower triangle) is positive definite (a Cholesky factor exists).
+pub fn positive_definite(a: &Mat<f64>) -> bool {
+    a.llt(Side::Lower).is_ok()
+}
 
 /// A linear second-order system M q'' + C q' + (K + i·K_h) q = f; K_h is the hysteretic part.
 #[derive(Debug, Clone)]

@@ -44,7 +44,7 @@ impl OverSpec {
                     if msg.contains("not a parameter") { (&self.path, "path") } else { (&self.path, "values") };
                 return Err(src.error(at_value.0, format!("{at}.{}", at_value.1), msg, None));
             }
-            if let Err(msg) = super::gear::validate_params(&g) {
+            if let Err(msg) = crate::input::validate_params(&g) {
                 return Err(src.error(
                     &self.values,
                     format!("{at}.values"),
@@ -194,7 +194,7 @@ impl<'de> Visitor<'de> for ItemVisitor {
 }
 
 /// The rest of an analysis map after `kind`, with the common keys filtered out.
-pub(crate) struct Rest<'a, A> {
+struct Rest<'a, A> {
     map: &'a mut A,
     common: &'a mut Common,
 }
@@ -218,9 +218,4 @@ impl<'de, A: MapAccess<'de>> MapAccess<'de> for Rest<'_, A> {
     fn next_value_seed<V: DeserializeSeed<'de>>(&mut self, seed: V) -> Result<V::Value, A::Error> {
         self.map.next_value_seed(seed)
     }
-}
-
-/// Deserializes a kind's own struct from the rest of the map (used by the registry).
-pub(crate) fn kind_params<'de, T: Deserialize<'de>, A: MapAccess<'de>>(rest: Rest<'_, A>) -> Result<T, A::Error> {
-    T::deserialize(de::value::MapAccessDeserializer::new(rest))
 }

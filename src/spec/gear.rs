@@ -2,6 +2,7 @@
 
 use super::{Source, MAX_PLANETS, S};
 use crate::error::Result;
+use crate::input::conditioning;
 use crate::model::{Axis, Body, Damping, GearParams, Mesh, PlanetDamping, Planets, Teeth};
 use serde::de::{self, MapAccess, Visitor};
 use serde::{Deserialize, Deserializer};
@@ -532,113 +533,4 @@ impl GearSpec {
         }
         Ok(p)
     }
-}
-
-/// Checks a gear after a parameter was changed by `over`, a fit or a study: the same rules as the spec.
-pub fn validate_params(p: &GearParams) -> std::result::Result<(), String> {
-    let bodies = [("carrier", &p.carrier), ("ring", &p.ring), ("sun", &p.sun), ("planet", &p.planet)];
-    for (name, b) in bodies {
-        if !(b.mass.is_finite() && b.mass > 0.0 && b.inertia_r2.is_finite() && b.inertia_r2 > 0.0) {
-            return Err(format!("the {name}'s mass and inertia_r2 must be positive"));
-        }
-        for a in [&b.x, &b.y, &b.u] {
-            let c = a.c(b.mass);
-            if !(a.k.is_finite() && a.k >= 0.0 && c.is_finite() && c >= 0.0 && a.loss_factor >= 0.0) {
-                return Err(format!("the {name}'s stiffness, damping and loss factor must be non-negative"));
-            }
-        }
-    }
-    for m in [&p.sun_planet, &p.ring_planet] {
-        if !(m.k.is_finite() && m.k >= 0.0 && m.c >= 0.0 && m.loss_factor >= 0.0) {
-            return Err("mesh stiffness and damping must be non-negative".into());
-        }
-    }
-    for a in [p.alpha_sun_deg, p.alpha_ring_deg] {
-        if !(a.is_finite() && (0.0..90.0).contains(&a)) {
-            return Err("pressure angles must be from 0 to 90 degrees".into());
-        }
-    }
-    conditioning(p).map_err(|(m, _)| m)
-}
-
-/// The largest stiffness/mass ratio (ω², s⁻²) a model may have: ω = 1e15 rad/s is no mechanical mode,
-/// and beyond it the eigenproblem's entries approach the range of double precision.
-pub const MAX_OMEGA2: f64 = 1e30;
-/// The largest spread of stiffness/mass ratios: double precision resolves about 16 digits of the largest
-/// eigenvalue, so with a wider spread the lowest modes are rounding noise (reported as 0 Hz).
-pub const MAX_RATIO_SPREAD: f64 = 1e14;
-
-/// Refuses physically absurd but finite parameters (a stiffness 1e200, a mass 1e-30) whose eigenproblem
-/// double precision cannot resolve, with the ratio that makes it meaningless.
-/// The error names the body whose parameter is furthest from the others (where to point).
-fn conditioning(p: &GearParams) -> std::result::Result<(), (String, &'static str)> {
-    let mut bodies = vec![("carrier", &p.carrier), ("sun", &p.sun), ("planet", &p.planet)];
-    if !p.remove_ring {
-        bodies.push(("ring", &p.ring));
-    }
-    type Entry = (String, f64, &'static str);
-    let mut masses: Vec<Entry> = Vec::new();
-    let mut stiff: Vec<Entry> = Vec::new();
-    for (name, b) in &bodies {
-        masses.push((format!("the {name}'s mass"), b.mass, name));
-        masses.push((format!("the {name}'s inertia_r2"), b.inertia_r2, name));
-        for (d, a) in [("x", &b.x), ("y", &b.y), ("u", &b.u)] {
-            stiff.push((format!("the {name}'s {d} stiffness"), a.k, name));
-        }
-    }
-    stiff.push(("the sun–planet mesh stiffness".into(), p.sun_planet.k, "mesh"));
-    if !p.remove_ring {
-        stiff.push(("the ring–planet mesh stiffness".into(), p.ring_planet.k, "mesh"));
-    }
-    let pos = |v: &[Entry]| -> Vec<Entry> { v.iter().filter(|x| x.1 > 0.0).cloned().collect() };
-    let (masses, stiff) = (pos(&masses), pos(&stiff));
-    let by = |v: &[Entry], max: bool| -> Option<Entry> {
-        v.iter().cloned().reduce(|a, b| if (b.1 > a.1) == max { b } else { a })
-    };
-    // Point at the parameter furthest (in decades) from the median of its kind.
-    let median = |v: &[Entry]| -> f64 {
-        let mut x: Vec<f64> = v.iter().map(|e| e.1.ln()).collect();
-        x.sort_by(f64::total_cmp);
-        x[x.len() / 2]
-    };
-    let culprit = |k: &Entry, m: &Entry| -> &'static str {
-        if (k.1.ln() - median(&stiff)).abs() >= (m.1.ln() - median(&masses)).abs() {
-            k.2
-        } else {
-            m.2
-        }
-    };
-    let (Some(kmax), Some(kmin), Some(mmin), Some(mmax)) =
-        (by(&stiff, true), by(&stiff, false), by(&masses, false), by(&masses, true))
-    else {
-        return Ok(());
-    };
-    let hi = kmax.1 / mmin.1;
-    if hi.is_nan() || hi > MAX_OMEGA2 {
-        return Err((format!(
-            "{} ({:e}) over {} ({:e}) is a stiffness/mass ratio of {hi:e} s⁻² (a natural frequency near {:.1e} Hz), beyond the {MAX_OMEGA2:e} s⁻² a mechanical model can have",
-            kmax.0,
-            kmax.1,
-            mmin.0,
-            mmin.1,
-            hi.sqrt() / std::f64::consts::TAU
-        ), culprit(&kmax, &mmin)));
-    }
-    let lo = kmin.1 / mmax.1;
-    if hi / lo > MAX_RATIO_SPREAD {
-        let c = if (kmin.1.ln() - median(&stiff)).abs() > (kmax.1.ln() - median(&stiff)).abs() {
-            culprit(&kmin, &mmax)
-        } else {
-            culprit(&kmax, &mmin)
-        };
-        return Err((format!(
-            "the stiffness/mass ratios span {:.1e} ({} over {} to {} over {}); double precision resolves about 16 digits, so beyond {MAX_RATIO_SPREAD:e} the lowest modes would be rounding noise",
-            hi / lo,
-            kmin.0,
-            mmax.0,
-            kmax.0,
-            mmin.0
-        ), c));
-    }
-    Ok(())
 }

@@ -3,57 +3,26 @@
 //! of the pipeline trusts.
 
 pub(crate) mod analyses;
-pub mod budget;
 mod gear;
 pub mod recordings;
 mod system;
-pub mod values;
 
+pub use crate::input::validate_params;
+pub use crate::input::{budget, closest, values, CheckCtx, Plant, Source, S};
 pub use analyses::{AnalysisSpec, OverSpec};
-pub use gear::{validate_params, GearSpec};
+pub use gear::GearSpec;
 pub use system::SystemSpec;
 
 use crate::analysis::Analysis;
-use crate::error::{snippet, Diagnostic, Error, Pos, Result};
+use crate::error::{Error, Pos, Result};
 use crate::model::GearParams;
 use serde::Deserialize;
-use serde_saphyr::{Location, Spanned};
+
 use std::cell::RefCell;
 use std::path::{Path, PathBuf};
 
 /// The largest number of planets a spec may ask for.
 pub use crate::model::MAX_PLANETS;
-
-/// A value with its position in the spec (serde-saphyr's `Spanned`, plus a JSON Schema that is the
-/// value's own).
-#[derive(Debug, Clone, PartialEq)]
-pub struct S<T> {
-    /// The value.
-    pub value: T,
-    /// Where it is referenced (an alias's use, or the value itself).
-    pub referenced: Location,
-    /// Where it is defined.
-    pub defined: Location,
-}
-
-impl<'de, T: Deserialize<'de>> Deserialize<'de> for S<T> {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
-        let s = Spanned::<T>::deserialize(d)?;
-        Ok(S { value: s.value, referenced: s.referenced, defined: s.defined })
-    }
-}
-
-impl<T: schemars::JsonSchema> schemars::JsonSchema for S<T> {
-    fn inline_schema() -> bool {
-        true
-    }
-    fn schema_name() -> std::borrow::Cow<'static, str> {
-        T::schema_name()
-    }
-    fn json_schema(g: &mut schemars::SchemaGenerator) -> schemars::Schema {
-        g.subschema_for::<T>()
-    }
-}
 
 /// The whole spec file.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
@@ -81,45 +50,6 @@ pub struct SpecFile {
     /// The work budget (memory, floating-point work, data-file size) over the defaults.
     #[serde(default)]
     pub limits: Option<budget::LimitsSpec>,
-}
-
-/// A parsed spec with its source, for positions in later errors.
-pub struct Source {
-    /// Path as given by the user.
-    pub path: PathBuf,
-    /// File contents.
-    pub text: String,
-}
-
-impl Source {
-    /// A diagnostic at the position of a spanned value.
-    pub fn error<T>(
-        &self,
-        at: &S<T>,
-        path: impl Into<String>,
-        message: impl Into<String>,
-        hint: Option<String>,
-    ) -> Error {
-        self.error_at(Pos::from_location(&at.referenced), path, message, hint)
-    }
-
-    /// A diagnostic at a position.
-    pub fn error_at(
-        &self,
-        pos: Pos,
-        path: impl Into<String>,
-        message: impl Into<String>,
-        hint: Option<String>,
-    ) -> Error {
-        Error::Spec(Box::new(Diagnostic {
-            file: self.path.display().to_string(),
-            pos,
-            path: path.into(),
-            message: message.into(),
-            hint,
-            snippet: snippet(&self.text, pos),
-        }))
-    }
 }
 
 /// One analysis, validated.
@@ -306,35 +236,6 @@ fn did_you_mean(message: &str) -> Option<String> {
     closest(got, list.split([',', ' ', '`']).filter(|s| !s.is_empty() && *s != "one" && *s != "of" && *s != "or"))
 }
 
-/// "did you mean `x`?" for the candidate closest to `got`, if it is close enough.
-pub(crate) fn closest<'a>(got: &str, candidates: impl Iterator<Item = &'a str>) -> Option<String> {
-    let best = candidates.map(|c| (strsim(got, c), c)).min()?;
-    (best.0 <= 2 + got.len() / 4).then(|| format!("did you mean `{}`?", best.1))
-}
-
-/// Edit distance with adjacent transpositions (optimal string alignment; short keys only): `mdoes` is one
-/// edit from `modes`.
-fn strsim(a: &str, b: &str) -> usize {
-    let (a, b): (Vec<char>, Vec<char>) = (a.chars().collect(), b.chars().collect());
-    let mut d = vec![vec![0usize; b.len() + 1]; a.len() + 1];
-    for (i, row) in d.iter_mut().enumerate() {
-        row[0] = i;
-    }
-    for j in 0..=b.len() {
-        d[0][j] = j;
-    }
-    for i in 1..=a.len() {
-        for j in 1..=b.len() {
-            let cost = usize::from(a[i - 1] != b[j - 1]);
-            d[i][j] = (d[i - 1][j] + 1).min(d[i][j - 1] + 1).min(d[i - 1][j - 1] + cost);
-            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
-                d[i][j] = d[i][j].min(d[i - 2][j - 2] + 1);
-            }
-        }
-    }
-    d[a.len()][b.len()]
-}
-
 /// Options of [`check`] from outside the spec (the command line).
 #[derive(Debug, Clone, Copy, Default)]
 pub struct CheckOptions {
@@ -517,85 +418,6 @@ fn check_analysis(
     let cases = over.as_ref().map_or(1, |o: &(String, Vec<f64>)| o.1.len());
     ctx.within_budget(&params.cost(&ctx).times(cases as f64, &format!("{cases} `over` values")))?;
     Ok(Some(PlannedAnalysis { id: a.id.value, kind: a.kind.value, over, analysis: params, expect }))
-}
-
-/// What an analysis's `check` receives.
-pub struct CheckCtx<'a> {
-    /// The spec source, to build located errors.
-    pub source: &'a Source,
-    /// The validated gear or system.
-    pub plant: &'a Plant,
-    /// The analysis's path, e.g. `analyses[2]`.
-    pub at: &'a str,
-    /// The analysis's `kind` (for errors about the analysis as a whole).
-    pub kind: &'a S<String>,
-    /// The loaded recordings.
-    pub recordings: &'a [crate::recording::Recording],
-    /// The work budget.
-    pub limits: &'a budget::Limits,
-    /// `over`: the parameter path and its values.
-    pub over: Option<&'a (String, Vec<f64>)>,
-}
-
-/// What the analyses run on: a gear, or a plain second-order system.
-#[derive(Debug, Clone)]
-#[allow(clippy::large_enum_variant)] // a plan holds exactly one plant
-pub enum Plant {
-    /// A planetary gear.
-    Gear(GearParams),
-    /// `system: {mass, damping, stiffness}`.
-    System(crate::model::SecondOrder),
-    /// Neither: a signals-only spec (recordings and signal analyses).
-    None,
-}
-
-impl Plant {
-    /// The number of coordinates (DOFs) of the model, 3·(N + 3) for a gear (less 3 without the ring),
-    /// without building it.
-    pub fn dofs(&self) -> usize {
-        match self {
-            Plant::Gear(g) => 3 * (g.planet_count() + if g.remove_ring { 2 } else { 3 }),
-            Plant::System(s) => s.n(),
-            Plant::None => 0,
-        }
-    }
-}
-
-impl CheckCtx<'_> {
-    /// The number of coordinates (DOFs) of the model (0 without a gear or system).
-    pub fn dofs(&self) -> usize {
-        self.plant.dofs()
-    }
-
-    /// The gear, or an error at the analysis's kind when the spec has a plain `system:`.
-    pub fn gear(&self) -> Result<&GearParams> {
-        match self.plant {
-            Plant::Gear(g) => Ok(g),
-            Plant::None => Err(self.error(
-                self.kind,
-                "kind",
-                format!("`{}` needs a `gear:`, and this spec has none", self.kind.value),
-                Some("describe the gear: planets, pressure_angle_deg, carrier, ring, sun, planet, mesh; without a gear only `spectra`, `pca`, `bearing_stiffness` and `modal_parameters` run".into()),
-            )),
-            Plant::System(_) => Err(self.error(
-                self.kind,
-                "kind",
-                format!("`{}` needs a `gear:`; this spec has a plain `system:`", self.kind.value),
-                Some("plain systems support `pole_placement`".into()),
-            )),
-        }
-    }
-
-    /// An error at a spanned value of this analysis; `field` is appended to the analysis path.
-    pub fn error<T>(
-        &self,
-        at: &S<T>,
-        field: &str,
-        message: impl Into<String>,
-        hint: impl Into<Option<String>>,
-    ) -> Error {
-        self.source.error(at, format!("{}.{field}", self.at), message, hint.into())
-    }
 }
 
 /// A string as a YAML scalar: plain when safe, double-quoted (JSON escapes are valid YAML) otherwise.

@@ -2,13 +2,13 @@
 
 use super::{Source, S};
 use crate::error::{Error, Result};
+use crate::input::{resolve, Ordered};
 use crate::recording::simulate::{self, Source as Sig};
 use crate::recording::{self, ReadSpec, Recording};
-use serde::de::{self, MapAccess, Visitor};
+use serde::de::{self, Visitor};
 use serde::{Deserialize, Deserializer};
 use std::collections::BTreeMap;
 use std::fmt;
-use std::path::{Path, PathBuf};
 
 /// A column reference: a header name or a 1-based column number.
 #[derive(Debug, Clone, PartialEq)]
@@ -20,15 +20,6 @@ impl schemars::JsonSchema for Column {
     }
     fn json_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
         schemars::json_schema!({"description": "A column name or a 1-based column number", "type": ["string", "integer"]})
-    }
-}
-
-impl<T: schemars::JsonSchema> schemars::JsonSchema for Ordered<T> {
-    fn schema_name() -> std::borrow::Cow<'static, str> {
-        format!("Map_of_{}", T::schema_name()).into()
-    }
-    fn json_schema(g: &mut schemars::SchemaGenerator) -> schemars::Schema {
-        schemars::json_schema!({"type": "object", "additionalProperties": g.subschema_for::<T>()})
     }
 }
 
@@ -51,33 +42,6 @@ impl<'de> Deserialize<'de> for Column {
             }
         }
         d.deserialize_any(V)
-    }
-}
-
-/// A map that keeps the order of the YAML (channel order matters in reports).
-#[derive(Debug, Clone, Default)]
-pub struct Ordered<T>(pub Vec<(String, T)>);
-
-impl<'de, T: Deserialize<'de>> Deserialize<'de> for Ordered<T> {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        struct V<T>(std::marker::PhantomData<T>);
-        impl<'de, T: Deserialize<'de>> Visitor<'de> for V<T> {
-            type Value = Ordered<T>;
-            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-                f.write_str("a map")
-            }
-            fn visit_map<A: MapAccess<'de>>(self, mut m: A) -> Result<Ordered<T>, A::Error> {
-                let mut v: Vec<(String, T)> = Vec::new();
-                while let Some((k, x)) = m.next_entry::<String, T>()? {
-                    if v.iter().any(|e| e.0 == k) {
-                        return Err(de::Error::custom(format!("duplicate key `{k}`")));
-                    }
-                    v.push((k, x));
-                }
-                Ok(Ordered(v))
-            }
-        }
-        d.deserialize_map(V(std::marker::PhantomData))
     }
 }
 
@@ -212,48 +176,6 @@ fn rate(src: &Source, v: &S<f64>, path: &str) -> Result<f64> {
         ));
     }
     Ok(fs)
-}
-
-/// Resolves a data file relative to the spec (links resolved before the containment check), refusing to
-/// leave the spec's folder unless allowed, and anything but a regular file (a FIFO, device or folder is
-/// refused before it is opened). `at` is the field path of the file.
-pub(crate) fn resolve(src: &Source, f: &S<String>, at: &str, allow: bool) -> Result<PathBuf> {
-    let given = Path::new(&f.value);
-    let base = src.path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let path = if given.is_absolute() { given.to_path_buf() } else { base.join(given) };
-    let canon = path.canonicalize().map_err(|e| {
-        src.error(
-            f,
-            at.to_string(),
-            format!("cannot open `{}`: {e}", path.display()),
-            Some("the path is relative to the spec's folder".into()),
-        )
-    })?;
-    if !given.is_absolute() && !allow {
-        let root = base.canonicalize().map_err(|e| Error::io(base, "cannot resolve the spec's folder", e))?;
-        if !canon.starts_with(&root) {
-            return Err(src.error(
-                f,
-                at.to_string(),
-                format!("`{}` lies outside the spec's folder", f.value),
-                Some(
-                    "move the data next to the spec, give an absolute path, or set `allow_outside_spec_folder: true`"
-                        .into(),
-                ),
-            ));
-        }
-    }
-    if !canon.is_file() {
-        return Err(src.error(
-            f,
-            at.to_string(),
-            format!("`{}` is not a regular file (a folder, FIFO or device)", f.value),
-            Some("give a data file; gearlab does not read pipes or devices".into()),
-        ));
-    }
-    // Read (and report) the path as the user wrote it, relative to where gearlab runs: messages stay the
-    // same on every machine.
-    Ok(path)
 }
 
 impl RecordingSpec {

@@ -4,7 +4,7 @@
 use super::{Source, S};
 use crate::error::Result;
 use crate::model::SecondOrder;
-use faer::{Mat, Side};
+use crate::numerics::Mat;
 use serde::Deserialize;
 
 /// `system: {mass, damping, stiffness}` (square matrices, rows as lists).
@@ -49,7 +49,7 @@ impl SystemSpec {
     pub fn check(&self, src: &Source) -> Result<SecondOrder> {
         let m = matrix(src, &self.mass, "mass", None)?;
         let n = m.nrows();
-        if m.llt(Side::Lower).is_err() {
+        if !crate::numerics::positive_definite(&m) {
             return Err(src.error(
                 &self.mass,
                 "system.mass",
