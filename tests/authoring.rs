@@ -58,11 +58,19 @@ fn a_failed_expectation_is_reported_and_exits_4_unless_no_fail() {
     assert!(html.contains(&gearlab::spec_hash(&std::fs::read_to_string(&s).unwrap())), "spec hash missing");
     let o = gearlab(&["run", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "--no-fail", "-q"]);
     assert_eq!(o.status.code(), Some(0));
-    // A selector that matches nothing fails with the fields that exist.
+    // A selector naming a field the kind's results do not have is a spec error (exit 2) before anything
+    // runs, with the nearest field and the fields that exist; the report folder is left as it was.
+    let before = std::fs::read_to_string(out.join("results.json")).unwrap();
     let s = spec_with(t.path(), "      mode[0].frequency_hz: 0\n");
     let o = gearlab(&["run", s.to_str().unwrap(), "--out", out.to_str().unwrap()]);
-    assert_eq!(o.status.code(), Some(4));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("`mode` does not exist (fields here: id, kind, frame"));
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("no field `mode` — did you mean `modes`? (fields: "), "{err}");
+    assert_eq!(std::fs::read_to_string(out.join("results.json")).unwrap(), before);
+    // One that fits the schema but selects nothing in this result still fails at the run (exit 4).
+    let s = spec_with(t.path(), "      modes[40].frequency_hz: 0\n");
+    let o = gearlab(&["run", s.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(4), "{}", String::from_utf8_lossy(&o.stderr));
 }
 
 #[test]
