@@ -21,7 +21,7 @@ analyses:
       # Figures 3-20/3-21: all six translational pairs split with speed.
       splits[*].type: [translational, translational, translational, translational, translational, translational]
     kind: campbell
-    speed_rpm: {from: 0, to: 20000, points: 201}
+    speeds_rpm: {from: 0, to: 20000, points: 201}
     table_speeds_rpm: [1000, 2000, 5000, 20000]
     max_step_rpm: 50
     zoom: {speed_rpm: [0, 5000], frequency_hz: [600, 1200]}

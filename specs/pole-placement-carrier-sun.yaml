@@ -42,7 +42,7 @@ analyses:
   - id: carrier-sun-rotating
     kind: pole_placement
     frame: rotating
-    speed_rpm: [100]
+    speeds_rpm: [100]
     actuators: [{body: carrier, dir: x}, {body: carrier, dir: y}, {body: sun, dir: x}, {body: sun, dir: y}]
     gains: {stiffness: [0.12366e6, 0.12871e6, 0.011549e6, 0.28533e6], damping: [49.8991, 49.8148, 68.0236, 93.6318]}
   - id: printed-gains-as-printed

@@ -35,20 +35,20 @@ analyses:
   - id: carrier-rotating-forward
     kind: pole_placement
     frame: rotating
-    speed_rpm: [100, 500, 1000]
+    speeds_rpm: [100, 500, 1000]
     actuators: [{body: carrier, dir: x}, {body: carrier, dir: y}]
     gains: {stiffness: [-493260.6, -404534.0], damping: [303.527, 12.0084]}
   - id: carrier-rotating-100
     kind: pole_placement
     frame: rotating
-    speed_rpm: [100]
+    speeds_rpm: [100]
     actuators: [{body: carrier, dir: x}, {body: carrier, dir: y}]
     assign_poles: ["-7.0025 ± 264.78i", "-16.271 ± 800.31i"]
     initial_gains: {stiffness: [-0.49335e6, -0.40455e6], damping: [303.41, 12.0221]}
   - id: carrier-rotating-500
     kind: pole_placement
     frame: rotating
-    speed_rpm: [500]
+    speeds_rpm: [500]
     actuators: [{body: carrier, dir: x}, {body: carrier, dir: y}]
     assign_poles: ["-7.0617 ± 259.58i", "-30.819 ± 809.75i"]
     initial_gains: {stiffness: [-4.9322e5, -4.0468e5], damping: [303.51, 12.0025]}
@@ -58,7 +58,7 @@ analyses:
   - id: carrier-rotating-1000
     kind: pole_placement
     frame: rotating
-    speed_rpm: [1000]
+    speeds_rpm: [1000]
     actuators: [{body: carrier, dir: x}, {body: carrier, dir: y}]
     assign_poles: ["-7.2383 ± 242.82i", "-58.474 ± 853.38i"]
     initial_gains: {stiffness: [-4.9332e5, -4.0455e5], damping: [303.46, 12.0327]}

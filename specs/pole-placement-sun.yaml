@@ -37,13 +37,13 @@ analyses:
   - id: sun-rotating-forward
     kind: pole_placement
     frame: rotating
-    speed_rpm: [100, 500, 1000]
+    speeds_rpm: [100, 500, 1000]
     actuators: [{body: sun, dir: x}, {body: sun, dir: y}]
     gains: {stiffness: [281616.9, -870762.8], damping: [34.9932, 9.4773]}
   - id: sun-rotating-100
     kind: pole_placement
     frame: rotating
-    speed_rpm: [100]
+    speeds_rpm: [100]
     actuators: [{body: sun, dir: x}, {body: sun, dir: y}]
     assign_poles: ["-6.9108 ± 264.18i", "-15.659 ± 800.2i"]
     initial_gains: {stiffness: [0.28161e6, -0.87076e6], damping: [34.9977, 9.4808]}
@@ -52,7 +52,7 @@ analyses:
   - id: sun-rotating-500
     kind: pole_placement
     frame: rotating
-    speed_rpm: [500]
+    speeds_rpm: [500]
     actuators: [{body: sun, dir: x}, {body: sun, dir: y}]
     # Table 7-1 prints 249.18, a transposition of 249.81.
     assign_poles: ["-6.3618 ± 249.81i", "-15.579 ± 804.89i"]
@@ -60,7 +60,7 @@ analyses:
   - id: sun-rotating-1000
     kind: pole_placement
     frame: rotating
-    speed_rpm: [1000]
+    speeds_rpm: [1000]
     actuators: [{body: sun, dir: x}, {body: sun, dir: y}]
     assign_poles: ["-6.2341 ± 219i", "-15.35 ± 819i"]
     initial_gains: {stiffness: [2.8163e5, -8.7075e5], damping: [34.9992, 9.4797]}

@@ -55,7 +55,7 @@ analyses:
       - {body: planet1, dir: u}
   - id: campbell-zoom
     kind: campbell
-    speed_rpm: {from: 0, to: 2000, points: 81}
+    speeds_rpm: {from: 0, to: 2000, points: 81}
     split_rel_tol: 0.01
     zoom: {speed_rpm: [0, 2000], frequency_hz: [140, 185]}
     max_frequency_hz: 400

@@ -133,12 +133,14 @@ pub struct RunSummary {
     pub report: report::Report,
     /// How many analyses failed.
     pub failed: usize,
+    /// The spec's warnings (deprecated spellings), `file:line:col: `path`: message`.
+    pub warnings: Vec<String>,
 }
 
 impl RunSummary {
     fn new(out: PathBuf, report: report::Report) -> RunSummary {
         let failed = report.analyses.iter().filter(|a| a.result.is_err()).count();
-        RunSummary { out, report, failed }
+        RunSummary { out, report, failed, warnings: Vec::new() }
     }
 
     /// The expectations that failed, with their analysis ids.
@@ -163,7 +165,9 @@ pub fn run_with(spec_path: &Path, out: Option<&Path>, opts: spec::CheckOptions) 
     let out = out.map(Path::to_path_buf).unwrap_or_else(|| default_out(spec_path));
     report::check_out(&out, &plan.inputs())?;
     let report = execute(&plan);
-    write_report(report, out)
+    let mut s = write_report(report, out)?;
+    s.warnings = plan.warnings;
+    Ok(s)
 }
 
 /// How a partial result begins: a file that begins otherwise is not replaced by `--shard`.

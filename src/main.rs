@@ -119,6 +119,9 @@ struct Opts {
 
 /// Prints one line per analysis (status, time, expectations) to stderr.
 fn print_summary(spec: &std::path::Path, s: &gearlab::RunSummary, seconds: f64) {
+    for w in &s.warnings {
+        tell(&format!("warning: {w}"));
+    }
     for a in &s.report.analyses {
         let passed = a.expectations.iter().filter(|c| c.pass).count();
         let exp = if a.expectations.is_empty() {
@@ -217,6 +220,9 @@ fn main() -> ExitCode {
             Ok(())
         }
         Cmd::Validate { spec } => gearlab::plan(&spec).map(|p| {
+            for w in &p.warnings {
+                tell(&format!("warning: {w}"));
+            }
             say(&format!("{}: valid ({} analyses)", spec.display(), p.analyses.len()));
         }),
         Cmd::Publish { specs, quiet, no_fail, stamp } => gearlab::specs_in(&specs).and_then(|list| {

@@ -164,3 +164,39 @@ fn the_shipped_gallery_is_current() {
     }
     assert!(!g.contains("fail\">"), "a shipped report fails an expectation");
 }
+
+/// One operating-point vocabulary: the old list spelling `speed_rpm` of `campbell` is still read with a
+/// warning at its line (exit 0), and a speed without `frame` means the rotating frame in every kind.
+#[test]
+fn an_old_spelling_warns_and_a_speed_implies_the_rotating_frame() {
+    let t = tempfile::tempdir().unwrap();
+    let p = t.path().join("old.yaml");
+    std::fs::write(
+        &p,
+        format!(
+            "title: old spelling\n{GEAR}analyses:\n  - id: map\n    kind: campbell\n    speed_rpm: {{from: 0, to: 1000, points: 3}}\n  - id: spin\n    kind: modal\n    speed_rpm: 500\n"
+        ),
+    )
+    .unwrap();
+    let o = gearlab(&["validate", p.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    let err = String::from_utf8_lossy(&o.stderr);
+    let line = GEAR.lines().count() + 5;
+    assert!(
+        err.contains(&format!(
+            "warning: {}:{line}:16: `analyses[0].speed_rpm`: `speed_rpm` is the old spelling of `speeds_rpm`",
+            p.display()
+        )),
+        "{err}"
+    );
+    let out = t.path().join("r");
+    let o = gearlab(&["run", p.to_str().unwrap(), "--out", out.to_str().unwrap(), "--json", "-q"]);
+    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    let r: Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(r["analyses"][0]["speeds_rpm"], serde_json::json!([0.0, 500.0, 1000.0]));
+    assert_eq!(r["analyses"][1]["frame"], "rotating", "a speed without `frame` is the rotating frame");
+    // The same spec in the current spelling gives the same numbers and no warning.
+    std::fs::write(&p, std::fs::read_to_string(&p).unwrap().replace("    speed_rpm: {", "    speeds_rpm: {")).unwrap();
+    let o = gearlab(&["validate", p.to_str().unwrap()]);
+    assert!(!String::from_utf8_lossy(&o.stderr).contains("warning"));
+}

@@ -22,8 +22,10 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
-    /// The carrier speeds (rpm), e.g. `{from: 0, to: 20000, points: 201}`.
-    pub speed_rpm: S<Grid>,
+    /// The carrier speeds (rpm), e.g. `{from: 0, to: 20000, points: 201}` (`speed_rpm`, the old spelling,
+    /// is still read, with a warning).
+    #[serde(alias = "speed_rpm")]
+    pub speeds_rpm: S<Grid>,
     /// Keep the Coriolis term (default true).
     #[serde(default)]
     pub coriolis: Option<bool>,
@@ -76,7 +78,7 @@ pub struct ZoomSpec {
 impl Spec {
     /// The largest speed step of the tracking sweep, rpm.
     fn step(&self) -> f64 {
-        let default_step = match &self.speed_rpm.value {
+        let default_step = match &self.speeds_rpm.value {
             Grid::Range { from, to, points } => ((to - from) / (*points as f64 - 1.0)).abs(),
             Grid::List(_) => 100.0,
         };
@@ -84,7 +86,7 @@ impl Spec {
     }
 
     fn grid(&self) -> Vec<f64> {
-        let mut g = self.speed_rpm.value.values();
+        let mut g = self.speeds_rpm.value.values();
         if let Some(t) = &self.table_speeds_rpm {
             g.extend(t.value.iter().copied());
         }
@@ -122,14 +124,16 @@ impl Analysis for Spec {
         let step = self.step();
         let count = budget::refined_count(&grid, step);
         let (bytes, flops) = budget::eigen_cost(count, ctx.dofs());
-        let field = if self.max_step_rpm.is_some() { "max_step_rpm" } else { "speed_rpm" };
-        let at = self.max_step_rpm.as_ref().map_or(self.speed_rpm.referenced, |s| s.referenced);
+        let field = if self.max_step_rpm.is_some() { "max_step_rpm" } else { ctx.field_name(&self.speeds_rpm, "speed_rpm", "speeds_rpm") };
+        let at = self.max_step_rpm.as_ref().map_or(self.speeds_rpm.referenced, |s| s.referenced);
         Cost::of(&S { value: (), referenced: at, defined: at }, field, bytes, flops, format!("{count:.0} speeds (tracking steps of at most {step} rpm) × {} modes of a {} DOF model", 2 * ctx.dofs(), ctx.dofs()))
     }
 
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
-        check_grid(ctx, &self.speed_rpm, "speed_rpm", -1e6, 1e6, 200_000, "rpm")?;
-        super::modal::check_isotropic(ctx, &self.speed_rpm, "speed_rpm")?;
+        ctx.deprecated_key(&self.speeds_rpm, "speed_rpm", "speeds_rpm");
+        let name = ctx.field_name(&self.speeds_rpm, "speed_rpm", "speeds_rpm");
+        check_grid(ctx, &self.speeds_rpm, name, -1e6, 1e6, 200_000, "rpm")?;
+        super::modal::check_isotropic(ctx, &self.speeds_rpm, name)?;
         if let Some(t) = &self.table_speeds_rpm {
             if let Some(x) = t.value.iter().find(|x| !x.is_finite() || x.abs() > 1e6) {
                 return Err(ctx.error(t, "table_speeds_rpm", format!("{x} is not a carrier speed in rpm"), None));

@@ -66,8 +66,8 @@ pub struct TimeSpec {
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
-    /// `rotating` (default, as section 5.3) or `fixed` (no speed terms in the equations; the speed sets
-    /// only the mesh frequency).
+    /// `rotating` (as section 5.3) or `fixed` (no speed terms in the equations; the speed sets only the
+    /// mesh frequency); default: rotating when the carrier turns, fixed otherwise.
     #[serde(default)]
     pub frame: Option<S<FrameSpec>>,
     /// Carrier speed, rpm, counter-clockwise positive (ring or sun fixed); or give `input`.
@@ -119,8 +119,9 @@ impl Spec {
         kinematics::speeds(t, self.fixed(), member, rpm.value).ok_or_else(|| Error::Numerical("inconsistent members".into()))
     }
 
-    fn frame(&self) -> Frame {
-        self.frame.as_ref().map(|f| f.value.frame()).unwrap_or(Frame::Rotating)
+    fn frame(&self, g: &crate::model::GearParams) -> Frame {
+        let carrier = self.speeds(g).map_or(0.0, |s| s.carrier);
+        crate::input::values::frame_or_default(self.frame.as_ref(), &[carrier])
     }
     fn harmonics(&self) -> Vec<(u32, f64)> {
         let h = self.harmonics.as_ref().map(|h| h.value.clone()).unwrap_or_else(|| vec![1]);
@@ -213,7 +214,7 @@ impl Analysis for Spec {
             return Err(ctx.error(rpm, field, "at 0 rpm there is no mesh excitation", Some("give the operating speed, e.g. 100".into())));
         }
         let carrier_rpm = self.speeds(ctx.gear()?)?.carrier;
-        if self.frame() == Frame::Rotating && carrier_rpm != 0.0 {
+        if self.frame(ctx.gear()?) == Frame::Rotating && carrier_rpm != 0.0 {
             check_isotropic(ctx, rpm, field)?;
         }
         positive(ctx, &self.transmission_error.amplitude_m, "transmission_error.amplitude_m", "amplitude in m")?;
@@ -268,7 +269,7 @@ impl Analysis for Spec {
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
         let g = ctx.gear()?;
         let m = model::build(g);
-        let frame = self.frame();
+        let frame = self.frame(g);
         let sp = self.speeds(g)?;
         let rpm = sp.carrier;
         let omega_c = crate::num::rad_s(rpm);

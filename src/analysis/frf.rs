@@ -21,7 +21,7 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
-    /// `rotating` (default) or `fixed`.
+    /// `fixed` or `rotating` (default: rotating when some speed is not 0, fixed otherwise).
     #[serde(default)]
     pub frame: Option<S<FrameSpec>>,
     /// Carrier speeds, rpm (default [0]).
@@ -55,7 +55,7 @@ pub struct TransferSpec {
 
 impl Spec {
     fn frame(&self) -> Frame {
-        self.frame.as_ref().map(|f| f.value.frame()).unwrap_or(Frame::Rotating)
+        crate::input::values::frame_or_default(self.frame.as_ref(), &self.speeds())
     }
     fn speeds(&self) -> Vec<f64> {
         self.speeds_rpm.as_ref().map(|g| g.value.values()).unwrap_or_else(|| vec![0.0])

@@ -17,7 +17,7 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
-    /// `fixed` (default) or `rotating`.
+    /// `fixed` or `rotating` (default: rotating when `speed_rpm` is not 0, fixed otherwise).
     #[serde(default)]
     pub frame: Option<S<FrameSpec>>,
     /// Carrier speed in rpm (rotating frame only; default 0).
@@ -37,29 +37,11 @@ pub struct Spec {
     pub shapes_case: Option<S<f64>>,
 }
 
-/// The frame as written in specs.
-#[derive(Debug, Clone, Copy, Deserialize, PartialEq, schemars::JsonSchema)]
-#[serde(rename_all = "lowercase")]
-pub enum FrameSpec {
-    /// Fixed frame.
-    Fixed,
-    /// Rotating frame.
-    Rotating,
-}
-
-impl FrameSpec {
-    /// The model's frame.
-    pub fn frame(self) -> Frame {
-        match self {
-            FrameSpec::Fixed => Frame::Fixed,
-            FrameSpec::Rotating => Frame::Rotating,
-        }
-    }
-}
+pub use crate::input::values::FrameSpec;
 
 impl Spec {
     fn frame(&self) -> Frame {
-        self.frame.as_ref().map(|f| f.value.frame()).unwrap_or(Frame::Fixed)
+        crate::input::values::frame_or_default(self.frame.as_ref(), &[self.speed()])
     }
     fn speed(&self) -> f64 {
         self.speed_rpm.as_ref().map(|s| s.value).unwrap_or(0.0)

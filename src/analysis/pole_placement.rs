@@ -100,12 +100,13 @@ pub struct ExcitationSpec {
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
-    /// `fixed` (default) or `rotating`.
+    /// `fixed` or `rotating` (default: rotating when some speed is not 0, fixed otherwise).
     #[serde(default)]
     pub frame: Option<S<FrameSpec>>,
-    /// Rotating frame: carrier speeds, rpm (one case each).
-    #[serde(default)]
-    pub speed_rpm: Option<S<Grid>>,
+    /// Carrier speeds, rpm (one case each; rotating frame). `speed_rpm`, the old spelling, is still read,
+    /// with a warning.
+    #[serde(default, alias = "speed_rpm")]
+    pub speeds_rpm: Option<S<Grid>>,
     /// Actuated coordinates (sensors collocated).
     pub actuators: Vec<CoordSpec>,
     /// Poles to assign, rad/s, e.g. "-7 ± 265i" (conjugates implied).
@@ -167,12 +168,12 @@ pub fn parse_pole(s: &str) -> Option<(C64, bool)> {
 
 impl Spec {
     fn frame(&self) -> Frame {
-        self.frame.as_ref().map(|f| f.value.frame()).unwrap_or(Frame::Fixed)
+        crate::input::values::frame_or_default(self.frame.as_ref(), &self.speeds_rpm.as_ref().map(|s| s.value.values()).unwrap_or_default())
     }
     fn speeds(&self) -> Vec<f64> {
         match self.frame() {
             Frame::Fixed => vec![0.0],
-            Frame::Rotating => self.speed_rpm.as_ref().map(|s| s.value.values()).unwrap_or_else(|| vec![0.0]),
+            Frame::Rotating => self.speeds_rpm.as_ref().map(|s| s.value.values()).unwrap_or_else(|| vec![0.0]),
         }
     }
     fn feedback(&self) -> (bool, bool) {
@@ -412,7 +413,7 @@ impl Analysis for Spec {
 
     fn cost(&self, ctx: &CheckCtx) -> Cost {
         let n = ctx.dofs();
-        let speeds = self.speed_rpm.as_ref().map_or(1, |s| s.value.len()) as f64;
+        let speeds = self.speeds_rpm.as_ref().map_or(1, |s| s.value.len()) as f64;
         let freqs = self.frequency_rad_s.as_ref().map_or(0, |f| f.value.len()) as f64;
         let sweep = self.speed_sweep_rpm.as_ref().map_or(0, |s| s.value.len()) as f64;
         let (b1, f1) = budget::solve_cost(speeds * freqs.max(1.0), n, 6.0 * self.actuators.len() as f64);
@@ -444,11 +445,18 @@ impl Analysis for Spec {
             let Plant::Gear(_) = ctx.plant else {
                 return Err(ctx.error(ctx.kind, "frame", "a plain system has no rotating frame", None));
             };
-            if let Some(s) = &self.speed_rpm {
-                check_grid(ctx, s, "speed_rpm", -1e6, 1e6, 100, "rpm")?;
+            if let Some(s) = &self.speeds_rpm {
+                let name = ctx.field_name(s, "speed_rpm", "speeds_rpm");
+                check_grid(ctx, s, name, -1e6, 1e6, 100, "rpm")?;
                 if s.value.values().iter().any(|v| *v != 0.0) {
-                    super::modal::check_isotropic(ctx, s, "speed_rpm")?;
+                    super::modal::check_isotropic(ctx, s, name)?;
                 }
+            }
+        }
+        if let Some(s) = &self.speeds_rpm {
+            ctx.deprecated_key(s, "speed_rpm", "speeds_rpm");
+            if frame == Frame::Fixed && s.value.values().iter().any(|v| *v != 0.0) {
+                return Err(ctx.error(s, ctx.field_name(s, "speed_rpm", "speeds_rpm"), "the fixed-frame equations (eq. 3.23) have no speed terms, so these speeds would be ignored", Some("drop `frame: fixed` (a speed implies the rotating frame) or the speeds".into())));
             }
         }
         if self.actuators.is_empty() {

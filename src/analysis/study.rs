@@ -102,7 +102,7 @@ pub enum DistSpec {
 pub struct InnerSpec {
     /// Must be `modal`.
     pub kind: S<String>,
-    /// `fixed` (default) or `rotating`.
+    /// `fixed` or `rotating` (default: rotating when `speed_rpm` is not 0, fixed otherwise).
     #[serde(default)]
     pub frame: Option<S<FrameSpec>>,
     /// Carrier speed, rpm (rotating frame).
@@ -296,8 +296,8 @@ impl Spec {
     }
 
     fn inner(&self) -> Inner {
-        let frame = self.analysis.frame.as_ref().map(|f| f.value.frame()).unwrap_or(Frame::Fixed);
         let rpm = self.analysis.speed_rpm.as_ref().map(|s| s.value).unwrap_or(0.0);
+        let frame = crate::input::values::frame_or_default(self.analysis.frame.as_ref(), &[rpm]);
         Inner { frame, omega: crate::num::rad_s(rpm), coriolis: self.analysis.coriolis.unwrap_or(true) }
     }
 
@@ -461,8 +461,7 @@ impl Analysis for Spec {
         if self.analysis.kind.value != "modal" {
             return Err(ctx.error(&self.analysis.kind, "analysis.kind", format!("a study runs `modal` for every case; `{}` is not supported here", self.analysis.kind.value), Some("use `analysis: {kind: modal, frame: fixed}`; the resonance risk over speed comes from `operating_range`".into())));
         }
-        let frame = self.analysis.frame.as_ref().map(|f| f.value.frame()).unwrap_or(Frame::Fixed);
-        super::modal::check_frame_speed(ctx, frame, self.analysis.speed_rpm.as_ref())?;
+        super::modal::check_frame_speed(ctx, self.inner().frame, self.analysis.speed_rpm.as_ref())?;
         if let Some(m) = &self.margin {
             if !(m.value > 0.0 && m.value < 0.5) {
                 return Err(ctx.error(m, "margin", format!("must be a relative margin between 0 and 0.5, got {}", m.value), Some("0.05 counts excitations within ±5 % of a natural frequency".into())));

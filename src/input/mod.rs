@@ -102,6 +102,8 @@ pub struct CheckCtx<'a> {
     pub limits: &'a budget::Limits,
     /// `over`: the parameter path and its values.
     pub over: Option<&'a (String, Vec<f64>)>,
+    /// Warnings collected while checking (a deprecated spelling): printed on the terminal, never fatal.
+    pub warnings: &'a std::cell::RefCell<Vec<String>>,
 }
 
 /// What the analyses run on: a gear, or a plain second-order system.
@@ -151,6 +153,50 @@ impl CheckCtx<'_> {
                 Some("plain systems support `pole_placement`".into()),
             )),
         }
+    }
+
+    /// The key a value was written under (the name before its `:`), to tell an old spelling read through
+    /// a serde alias from the current one; `None` when it cannot be read (e.g. an alias `*a`).
+    pub fn written_key<T>(&self, at: &S<T>) -> Option<String> {
+        let pos = Pos::from_location(&at.referenced);
+        let line_start: usize =
+            self.source.text.split_inclusive('\n').take(pos.line.saturating_sub(1) as usize).map(str::len).sum();
+        let line = self.source.text.get(line_start..)?.lines().next()?;
+        let col = line.char_indices().nth(pos.column.saturating_sub(1) as usize).map_or(line.len(), |(i, _)| i);
+        let before = self.source.text.get(..line_start + col)?;
+        let before = before.trim_end().strip_suffix(':')?.trim_end();
+        let key: String = before.chars().rev().take_while(|c| c.is_ascii_alphanumeric() || *c == '_').collect();
+        (!key.is_empty()).then(|| key.chars().rev().collect())
+    }
+
+    /// The name a field was written under: `old` when the spec used that deprecated spelling, else `new`
+    /// (so errors name what the user wrote).
+    pub fn field_name<T>(&self, at: &S<T>, old: &'static str, new: &'static str) -> &'static str {
+        if self.written_key(at).as_deref() == Some(old) {
+            old
+        } else {
+            new
+        }
+    }
+
+    /// Warns when `at` was written under `old`, the deprecated spelling of `new` (read through a serde alias).
+    pub fn deprecated_key<T>(&self, at: &S<T>, old: &str, new: &str) {
+        if self.written_key(at).as_deref() == Some(old) {
+            self.warn(at, old, format!("`{old}` is the old spelling of `{new}` (a list of speeds); it is still read in this release, write `{new}`"));
+        }
+    }
+
+    /// A warning at a spanned value of this analysis, as `file:line:col: `path`: message`.
+    pub fn warn<T>(&self, at: &S<T>, field: &str, message: impl Into<String>) {
+        let pos = Pos::from_location(&at.referenced);
+        self.warnings.borrow_mut().push(format!(
+            "{}:{}:{}: `{}.{field}`: {}",
+            self.source.path.display(),
+            pos.line,
+            pos.column,
+            self.at,
+            message.into()
+        ));
     }
 
     /// An error at a spanned value of this analysis; `field` is appended to the analysis path.

@@ -254,3 +254,35 @@ impl CoordSpec {
         Ok((model.dofs[i].body, model.dofs[i].dir))
     }
 }
+
+/// The frame as written in specs.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, schemars::JsonSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum FrameSpec {
+    /// Fixed frame.
+    Fixed,
+    /// Rotating frame.
+    Rotating,
+}
+
+impl FrameSpec {
+    /// The model's frame.
+    pub fn frame(self) -> crate::model::Frame {
+        match self {
+            FrameSpec::Fixed => crate::model::Frame::Fixed,
+            FrameSpec::Rotating => crate::model::Frame::Rotating,
+        }
+    }
+}
+
+/// The frame of an operating point: the one default of every kind with a `frame` option. The frame given,
+/// else the rotating frame when the carrier turns at some speed of the operating point and the fixed frame
+/// when it does not (at 0 rpm the rotating-frame equations, eq. 3.50, are the fixed-frame ones, eq. 3.23,
+/// so the default never changes a result; it only spares writing `frame: rotating` beside a speed).
+pub fn frame_or_default(frame: Option<&S<FrameSpec>>, carrier_rpm: &[f64]) -> crate::model::Frame {
+    match frame {
+        Some(f) => f.value.frame(),
+        None if carrier_rpm.iter().any(|s| *s != 0.0) => crate::model::Frame::Rotating,
+        None => crate::model::Frame::Fixed,
+    }
+}

@@ -84,6 +84,8 @@ pub struct Plan {
     pub analyses: Vec<PlannedAnalysis>,
     /// The work budget in force.
     pub limits: budget::Limits,
+    /// Warnings (deprecated spellings), each `file:line:col: `path`: message`.
+    pub warnings: Vec<String>,
 }
 
 impl Plan {
@@ -308,9 +310,18 @@ pub fn check_with(source: Source, spec: SpecFile, opts: CheckOptions) -> Result<
     }
     let mut analyses = Vec::new();
     let mut seen = std::collections::BTreeSet::new();
+    let warnings = std::cell::RefCell::new(Vec::new());
     for (i, a) in spec.analyses.into_iter().enumerate() {
         let at = format!("analyses[{i}]");
-        let ctx = Inputs { source: &source, plant: &plant, plant_ok, recs: &recs, recs_ok, limits: &limits };
+        let ctx = Inputs {
+            source: &source,
+            plant: &plant,
+            plant_ok,
+            recs: &recs,
+            recs_ok,
+            limits: &limits,
+            warnings: &warnings,
+        };
         match check_analysis(&ctx, a, &at, &mut seen) {
             Ok(Some(p)) => analyses.push(p),
             Ok(None) => {}
@@ -327,6 +338,7 @@ pub fn check_with(source: Source, spec: SpecFile, opts: CheckOptions) -> Result<
             recordings: recs,
             source,
             limits,
+            warnings: warnings.into_inner(),
         }),
         1 => Err(errors.remove(0)),
         _ => Err(Error::Many(errors)),
@@ -335,6 +347,7 @@ pub fn check_with(source: Source, spec: SpecFile, opts: CheckOptions) -> Result<
 
 /// What every analysis is checked against.
 struct Inputs<'a> {
+    warnings: &'a std::cell::RefCell<Vec<String>>,
     source: &'a Source,
     plant: &'a Plant,
     /// False when the gear (or system) had errors: analyses that need it are not checked.
@@ -410,6 +423,7 @@ fn check_analysis(
         recordings: inp.recs,
         limits: inp.limits,
         over: over.as_ref(),
+        warnings: inp.warnings,
     };
     if params.needs_gear() {
         ctx.gear()?;
