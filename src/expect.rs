@@ -284,14 +284,7 @@ fn resolve(steps: &[Step], root: &Value, object: &Value) -> Result<(), String> {
             }
         }
         many |= matches!(s, Step::Range(..) | Step::All | Step::Filter(..));
-        at = match s {
-            Step::Field(f) if at.is_empty() => f.clone(),
-            Step::Field(f) => format!("{at}.{f}"),
-            Step::Index(i) => format!("{at}[{i}]"),
-            Step::Range(a, b) => format!("{at}[{a}..{b}]"),
-            Step::All => format!("{at}[*]"),
-            Step::Filter(f, v) => format!("{at}[{f}={v}]"),
-        };
+        at = extend(&at, s);
         cur = next;
     }
     Ok(())
@@ -408,6 +401,18 @@ pub struct Check {
     pub worst_rel: f64,
 }
 
+/// The selector `at` extended by one step, as written (`modes[2]`, `modes[type=planet].frequency_hz`).
+fn extend(at: &str, s: &Step) -> String {
+    match s {
+        Step::Field(f) if at.is_empty() => f.clone(),
+        Step::Field(f) => format!("{at}.{f}"),
+        Step::Index(i) => format!("{at}[{i}]"),
+        Step::Range(a, b) => format!("{at}[{a}..{b}]"),
+        Step::All => format!("{at}[*]"),
+        Step::Filter(f, v) => format!("{at}[{f}={v}]"),
+    }
+}
+
 /// `[i]` or `[a..b]` of a list; `what` says what the list is, for errors ("`x` has 3 elements").
 fn slice<'a>(list: &[&'a Value], s: &Step, what: &str) -> Result<Vec<&'a Value>, String> {
     match *s {
@@ -462,14 +467,7 @@ fn select<'a>(v: &'a Value, steps: &[Step]) -> Result<(Vec<&'a Value>, bool), St
             }
         }
         many |= matches!(s, Step::Range(..) | Step::All | Step::Filter(..));
-        at = match s {
-            Step::Field(f) if at.is_empty() => f.clone(),
-            Step::Field(f) => format!("{at}.{f}"),
-            Step::Index(i) => format!("{at}[{i}]"),
-            Step::Range(a, b) => format!("{at}[{a}..{b}]"),
-            Step::All => format!("{at}[*]"),
-            Step::Filter(f, v) => format!("{at}[{f}={v}]"),
-        };
+        at = extend(&at, s);
         cur = next;
     }
     Ok((cur, many))

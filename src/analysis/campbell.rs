@@ -13,7 +13,7 @@ use crate::num;
 use crate::plot::{Plot, Series, Style, XyPlot};
 use crate::progress::Progress;
 use crate::input::budget::{self, Cost};
-use crate::input::values::{check_grid, Grid};
+use crate::input::values::{check_grid, Grid, OperatingPoint};
 use crate::input::{CheckCtx, S};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -237,9 +237,7 @@ impl Analysis for Spec {
                 .collect()
         });
         let r = Results {
-            frame: Frame::Rotating,
-            coriolis,
-            speeds_rpm: grid.clone(),
+            at: OperatingPoint { frame: Frame::Rotating, coriolis, speeds_rpm: grid.clone() },
             branches: (0..nb).map(|b| Branch { kind: first[b].kind, frequency_hz_at_start: num::json(first[b].frequency_hz), frequencies_hz: freq(b).into_iter().map(num::json).collect() }).collect(),
             splits: splits.into_iter().map(|(branches, f0, kind, at_top, d)| Split { branches, kind, frequency_hz_at_start: f0, frequencies_hz_at_top: at_top, split_hz: d }).collect(),
             crossings: crossings.into_iter().map(|(excitation, branch, speed_rpm, frequency_hz)| Crossing { excitation, branch, speed_rpm, frequency_hz }).collect(),
@@ -256,12 +254,9 @@ impl Analysis for Spec {
 /// Tracked branches against carrier speed, how repeated modes split, and where excitation lines cross.
 #[derive(Debug, Serialize, JsonSchema)]
 pub struct Results {
-    /// The frame (always the rotating frame).
-    pub frame: Frame,
-    /// Whether the Coriolis term is kept.
-    pub coriolis: bool,
-    /// The carrier speeds of the map, rpm.
-    pub speeds_rpm: Vec<f64>,
+    /// The frame (always the rotating frame), the speeds and the Coriolis switch.
+    #[serde(flatten)]
+    pub at: OperatingPoint,
     /// Every branch, tracked by mode shape.
     pub branches: Vec<Branch>,
     /// The repeated (or close) groups at the first speed and how they split at the last.
@@ -353,13 +348,13 @@ pub struct Window {
 
 /// The text, the tables of splits, listed speeds and crossings, and the maps.
 pub fn present(r: &Results) -> Vec<Block> {
-    let grid = &r.speeds_rpm;
+    let grid = &r.at.speeds_rpm;
     let top = grid.len() - 1;
     let nb = r.branches.len();
     let at = |v: Option<f64>| v.unwrap_or(f64::NAN);
     let mut blocks = vec![Block::Text(format!(
         "Rotating frame{}, {} speeds from {} to {} rpm; {} branches tracked by mode-shape correlation (MAC) with steps of at most {} rpm.",
-        if r.coriolis { " with Coriolis and centripetal terms" } else { " with centripetal terms only" },
+        if r.at.coriolis { " with Coriolis and centripetal terms" } else { " with centripetal terms only" },
         grid.len(),
         num::short(grid[0]),
         num::short(grid[top]),
@@ -451,7 +446,7 @@ pub fn present(r: &Results) -> Vec<Block> {
 }
 
 fn map(r: &Results, zoom: Option<&Window>) -> XyPlot {
-    let grid = &r.speeds_rpm;
+    let grid = &r.at.speeds_rpm;
     let at = |v: &Option<f64>| v.unwrap_or(f64::NAN);
     let mut series: Vec<Series> = r
         .branches

@@ -8,7 +8,7 @@ use crate::model::{self, modes, Frame};
 use crate::num;
 use crate::plot::{Plot, Series, Style, XyPlot};
 use crate::input::budget::{self, Cost};
-use crate::input::values::{check_grid, Grid};
+use crate::input::values::{check_grid, Grid, OperatingPoint};
 use crate::input::{CheckCtx, S};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -46,10 +46,9 @@ impl Analysis for Spec {
 /// The damping ratio of every mode at every speed.
 #[derive(Debug, Serialize, JsonSchema)]
 pub struct Results {
-    /// The frame of the poles (always the rotating frame).
-    pub frame: Frame,
-    /// The carrier speeds, rpm.
-    pub speeds_rpm: Vec<f64>,
+    /// The frame (always the rotating frame), the speeds and the Coriolis switch.
+    #[serde(flatten)]
+    pub at: OperatingPoint,
     /// The modes, in order of frequency at the first speed, each tracked across speed.
     pub modes: Vec<TrackedMode>,
 }
@@ -93,13 +92,13 @@ impl Spec {
                 real_pole: tracked.iter().map(|ms| ms[b].real_pair).collect(),
             })
             .collect();
-        Ok(Results { frame: Frame::Rotating, speeds_rpm: speeds, modes })
+        Ok(Results { at: OperatingPoint { frame: Frame::Rotating, coriolis, speeds_rpm: speeds }, modes })
     }
 }
 
 /// The text, the mode × speed table (in long form as data) and the figure.
 pub fn present(r: &Results) -> Vec<Block> {
-    let speeds = &r.speeds_rpm;
+    let speeds = &r.at.speeds_rpm;
     let at = |v: Option<f64>| v.unwrap_or(f64::NAN);
     let mut columns = vec![Column::keyed("Mode", "mode"), Column::keyed(format!("Frequency at {} rpm (Hz)", num::short(speeds[0])), "frequency_hz_at_first_speed"), Column::keyed("Type", "type")];
     columns.extend(speeds.iter().map(|s| Column::new(format!("ζ at {} rpm (–)", num::short(*s)))));

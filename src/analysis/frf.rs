@@ -12,7 +12,7 @@ use crate::numerics::{self, C64};
 use crate::plot::{Plot, Series, Style, XyPlot};
 use crate::progress::Progress;
 use crate::input::budget::{self, Cost};
-use crate::input::values::{check_grid, CoordSpec, Grid};
+use crate::input::values::{check_grid, CoordSpec, Grid, OperatingPoint};
 use crate::input::{CheckCtx, S};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -222,7 +222,7 @@ impl Analysis for Spec {
                     .collect(),
             })
             .collect();
-        let r = Results { frame, speeds_rpm: speeds, frequencies_hz: freqs, method: methods, curves, peak_prominence_db: prom };
+        let r = Results { at: OperatingPoint { frame, coriolis: self.coriolis.unwrap_or(true), speeds_rpm: speeds }, frequencies_hz: freqs, method: methods, curves, peak_prominence_db: prom };
         Output::new(&r, present(&r))
     }
 }
@@ -240,10 +240,9 @@ pub enum Method {
 /// Receptance curves at every speed, with their peaks.
 #[derive(Debug, Serialize, JsonSchema)]
 pub struct Results {
-    /// The frame of the equations.
-    pub frame: Frame,
-    /// The carrier speeds, rpm.
-    pub speeds_rpm: Vec<f64>,
+    /// The frame of the equations, the speeds and the Coriolis switch.
+    #[serde(flatten)]
+    pub at: OperatingPoint,
     /// The frequencies, Hz.
     pub frequencies_hz: Vec<f64>,
     /// How each speed's receptances were computed.
@@ -299,8 +298,8 @@ pub fn present(r: &Results) -> Vec<Block> {
     vec![
         Block::Text(format!(
             "Receptances H = x/F = (K − ω²M + iωC + iK_h)⁻¹ in the {} frame{}; {} frequencies from {} to {} Hz, {}. Peaks are local maxima at least {} dB prominent, refined by a parabola.",
-            r.frame.name(),
-            if r.frame == Frame::Rotating { " (Coriolis, damping cross and centripetal terms at each speed)" } else { "" },
+            r.at.frame.name(),
+            if r.at.frame == Frame::Rotating { " (Coriolis, damping cross and centripetal terms at each speed)" } else { "" },
             freqs.len(),
             num::short(freqs[0]),
             num::short(freqs[freqs.len() - 1]),

@@ -13,7 +13,7 @@ use crate::model::{self, Frame, GearModel};
 use crate::num;
 use crate::plot::{Plot, Series, Style, XyPlot};
 use crate::input::budget::{self, Cost};
-use crate::input::values::{check_grid, Grid};
+use crate::input::values::{check_grid, Grid, OperatingPoint};
 use crate::input::{CheckCtx, S};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -131,9 +131,7 @@ impl Analysis for Spec {
         let oscillatory = threshold(0.0, to, step, &|s| Ok(unstable(&modes_at(&m, s, coriolis)?).iter().any(|u| u.1 == Stability::Flutter)))?;
         let divergence = threshold(0.0, to, step, &|s| Ok(unstable(&modes_at(&m, s, coriolis)?).iter().any(|u| u.1 == Stability::Divergence)))?;
         let r = Results {
-            frame: Frame::Rotating,
-            coriolis,
-            speeds_rpm: speeds,
+            at: OperatingPoint { frame: Frame::Rotating, coriolis, speeds_rpm: speeds },
             poles,
             unstable: unstable_poles,
             stability: Thresholds { search_to_rpm: to, search_step_rpm: step, first_oscillatory_instability_rpm: oscillatory, first_divergence_rpm: divergence },
@@ -145,12 +143,9 @@ impl Analysis for Spec {
 /// The poles at every speed, the growing ones, and the threshold speeds.
 #[derive(Debug, Serialize, JsonSchema)]
 pub struct Results {
-    /// The frame of the poles (always the rotating frame).
-    pub frame: Frame,
-    /// Whether the Coriolis term is kept.
-    pub coriolis: bool,
-    /// The carrier speeds, rpm.
-    pub speeds_rpm: Vec<f64>,
+    /// The frame (always the rotating frame), the speeds and the Coriolis switch.
+    #[serde(flatten)]
+    pub at: OperatingPoint,
     /// Every pole [Re(s) 1/s, Im(s) rad/s] at each speed, by Im(s) then Re(s).
     pub poles: Vec<Vec<[f64; 2]>>,
     /// The growing poles at the listed speeds.
@@ -209,11 +204,11 @@ pub struct Thresholds {
 
 /// The text, the table of growing poles and the two pole maps.
 pub fn present(r: &Results) -> Vec<Block> {
-    let (speeds, poles, flagged) = (&r.speeds_rpm, &r.poles, &r.unstable);
+    let (speeds, poles, flagged) = (&r.at.speeds_rpm, &r.poles, &r.unstable);
     let (to, step) = (r.stability.search_to_rpm, r.stability.search_step_rpm);
     let mut blocks = vec![Block::Text(format!(
         "Poles s of the rotating-frame equations{} at {} speeds. A pole with Re(s) > 0 grows: a real one is a divergence, a complex one a flutter-type instability.",
-        if r.coriolis { " with Coriolis, damping cross and centripetal terms" } else { "" },
+        if r.at.coriolis { " with Coriolis, damping cross and centripetal terms" } else { "" },
         speeds.len()
     ))];
     let mut summary = match r.stability.first_oscillatory_instability_rpm {

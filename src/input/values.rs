@@ -286,3 +286,15 @@ pub fn frame_or_default(frame: Option<&S<FrameSpec>>, carrier_rpm: &[f64]) -> cr
         None => crate::model::Frame::Fixed,
     }
 }
+
+/// The operating point of a result: the frame of the equations, the carrier speeds and whether the
+/// Coriolis term is kept — three fields spelt the same in every kind's results (flattened into them).
+#[derive(Debug, Clone, PartialEq, serde::Serialize, schemars::JsonSchema)]
+pub struct OperatingPoint {
+    /// The frame of the equations.
+    pub frame: crate::model::Frame,
+    /// Whether the Coriolis term Ω·G is kept.
+    pub coriolis: bool,
+    /// The carrier speeds, rpm.
+    pub speeds_rpm: Vec<f64>,
+}
