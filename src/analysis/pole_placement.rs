@@ -592,22 +592,11 @@ impl Analysis for Spec {
             let up = |v: Vec<crate::numerics::Pole>| v.into_iter().filter(|p| p.s.im >= 0.0).collect::<Vec<_>>();
             let uo = up(crate::numerics::state_space(&sys)?);
             let uc = up(crate::numerics::state_space(&lp.closed(&sys, &chosen))?);
-            let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
-            for (i, o) in uo.iter().enumerate() {
-                for (j, c) in uc.iter().enumerate() {
-                    let score = model::modes::mac(&o.shape, &c.shape) - 0.5 * (o.s - c.s).norm() / o.s.norm().max(1.0);
-                    pairs.push((score, i, j));
-                }
-            }
-            pairs.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
-            let (mut used_o, mut used_c) = (vec![false; uo.len()], vec![false; uc.len()]);
+            let pairs = model::modes::greedy_pairs(uo.len(), uc.len(), |i, j| {
+                model::modes::mac(&uo[i].shape, &uc[j].shape) - 0.5 * (uo[i].s - uc[j].s).norm() / uo[i].s.norm().max(1.0)
+            });
             let mut moved = Vec::new();
-            for (_, i, j) in pairs {
-                if used_o[i] || used_c[j] {
-                    continue;
-                }
-                used_o[i] = true;
-                used_c[j] = true;
+            for (i, j) in pairs {
                 // Moved: by more than 0.1 % (the control also nudges far poles by tiny amounts).
                 if (uo[i].s - uc[j].s).norm() > 1e-3 * uo[i].s.norm().max(1.0) {
                     moved.push((uo[i].s, uc[j].s));

@@ -342,35 +342,44 @@ pub fn mac(a: &[C64], b: &[C64]) -> f64 {
     }
 }
 
-/// Orders `next` so that entry i continues branch i of `prev`: pairs are taken greedily by descending
-/// score, the MAC of the shapes less a penalty for the jump from the frequency each branch was heading to
-/// (`predicted`, e.g. linearly extrapolated), so crossing branches go straight through and veering ones
-/// follow their shapes.
-pub fn track(prev: &[Mode], predicted: &[f64], next: Vec<Mode>) -> Vec<Mode> {
-    let n = prev.len().min(next.len());
-    let fscale = prev.iter().chain(next.iter()).fold(0.0f64, |a, m| a.max(m.frequency_hz)).max(1e-9);
-    let mut pairs = Vec::with_capacity(prev.len() * next.len());
-    for (i, p) in prev.iter().enumerate() {
-        for (j, q) in next.iter().enumerate() {
-            let jump = (predicted[i] - q.frequency_hz).abs() / fscale;
-            pairs.push((mac(&p.shape, &q.shape) - 10.0 * jump, i, j));
+/// Pairs each of `a` items with one of `b` items greedily by descending `score(i, j)` (ties by i, then j):
+/// the one pairing rule of mode tracking and of open/closed-loop pole matching. Returns (i, j) in the order
+/// taken, at most min(a, b) pairs.
+pub fn greedy_pairs(a: usize, b: usize, score: impl Fn(usize, usize) -> f64) -> Vec<(usize, usize)> {
+    let mut pairs = Vec::with_capacity(a * b);
+    for i in 0..a {
+        for j in 0..b {
+            pairs.push((score(i, j), i, j));
         }
     }
-    pairs.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
-    let mut taken_i = vec![false; prev.len()];
-    let mut taken_j = vec![false; next.len()];
-    let mut order = vec![usize::MAX; prev.len()];
-    let mut left = n;
+    pairs.sort_by(|x, y| y.0.total_cmp(&x.0).then(x.1.cmp(&y.1)).then(x.2.cmp(&y.2)));
+    let (mut taken_i, mut taken_j) = (vec![false; a], vec![false; b]);
+    let mut out = Vec::with_capacity(a.min(b));
     for (_, i, j) in pairs {
-        if left == 0 {
+        if out.len() == a.min(b) {
             break;
         }
         if !taken_i[i] && !taken_j[j] {
             taken_i[i] = true;
             taken_j[j] = true;
-            order[i] = j;
-            left -= 1;
+            out.push((i, j));
         }
+    }
+    out
+}
+
+/// Orders `next` so that entry i continues branch i of `prev`: pairs are taken greedily by descending
+/// score, the MAC of the shapes less a penalty for the jump from the frequency each branch was heading to
+/// (`predicted`, e.g. linearly extrapolated), so crossing branches go straight through and veering ones
+/// follow their shapes.
+pub fn track(prev: &[Mode], predicted: &[f64], next: Vec<Mode>) -> Vec<Mode> {
+    let fscale = prev.iter().chain(next.iter()).fold(0.0f64, |a, m| a.max(m.frequency_hz)).max(1e-9);
+    let mut order = vec![usize::MAX; prev.len()];
+    for (i, j) in greedy_pairs(prev.len(), next.len(), |i, j| {
+        let jump = (predicted[i] - next[j].frequency_hz).abs() / fscale;
+        mac(&prev[i].shape, &next[j].shape) - 10.0 * jump
+    }) {
+        order[i] = j;
     }
     let mut slots: Vec<Option<Mode>> = next.into_iter().map(Some).collect();
     order.into_iter().filter(|&j| j != usize::MAX).map(|j| slots[j].take().expect("each mode assigned once")).collect()
