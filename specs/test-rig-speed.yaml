@@ -59,3 +59,7 @@ analyses:
     split_rel_tol: 0.01
     zoom: {speed_rpm: [0, 2000], frequency_hz: [140, 185]}
     max_frequency_hz: 400
+    # Carrier orders and mesh harmonics (Z_ring = 185, the rig's ring): the mesh lines leave the frame
+    # within the first few hundred rpm; every crossing with a branch is a critical speed, numbered on the
+    # diagrams as in the table.
+    excitations: {carrier_orders: [1, 2, 3], mesh_harmonics: [1, 2, 3], ring_teeth: 185}

@@ -10,7 +10,7 @@ use crate::error::Result;
 use crate::model::modes;
 use crate::model::{self, Frame};
 use crate::num;
-use crate::plot::{Plot, Series, Style, XyPlot};
+use crate::plot::{Mark, Plot, RefLine, Series, Style, XyPlot};
 use crate::progress::Progress;
 use crate::input::budget::{self, Cost};
 use crate::input::values::{check_grid, Grid, OperatingPoint};
@@ -432,23 +432,28 @@ pub fn present(r: &Results) -> Vec<Block> {
     }
     if !r.crossings.is_empty() {
         blocks.push(Block::Table(Table::new(
-            "Critical speeds: where an excitation line crosses a branch",
-            vec!["Excitation".into(), "Branch".into(), "Type".into(), "Speed (rpm)".into(), "Frequency (Hz)".into()],
-            r.crossings.iter().map(|c| vec![Cell::text(c.excitation.clone()), Cell::int(c.branch + 1), Cell::text(r.branches[c.branch].kind.name()), Cell::fixed(c.speed_rpm, 1), Cell::fixed(c.frequency_hz, 2)]).collect(),
+            "Critical speeds: where an excitation line crosses a branch (numbered as marked on the diagrams)",
+            vec![Column::keyed("#", "crossing"), "Excitation".into(), "Branch".into(), "Type".into(), "Speed (rpm)".into(), "Frequency (Hz)".into()],
+            r.crossings.iter().enumerate().map(|(k, c)| vec![Cell::int(k + 1), Cell::text(c.excitation.clone()), Cell::int(c.branch + 1), Cell::text(r.branches[c.branch].kind.name()), Cell::fixed(c.speed_rpm, 1), Cell::fixed(c.frequency_hz, 2)]).collect(),
         )));
     }
     let mut plots = vec![Plot::Xy(map(r, None))];
     if let Some(z) = &r.zoom {
         plots.push(Plot::Xy(map(r, Some(z))));
     }
-    blocks.push(Block::Figures { caption: "Campbell diagram: tracked branches coloured by mode type (blue rotational, red translational, green planet), excitation lines in brown".into(), plots });
+    let caption = if r.excitations.is_empty() {
+        "Campbell diagram: tracked branches coloured by mode type (blue rotational, red translational, green planet)".to_string()
+    } else {
+        "Campbell diagram: tracked branches coloured by mode type (blue rotational, red translational, green planet); excitation lines dashed and named where they leave the frame (mesh harmonics brown, carrier orders pink); critical speeds circled and numbered as in the crossing table".to_string()
+    };
+    blocks.push(Block::Figures { caption, plots });
     blocks
 }
 
 fn map(r: &Results, zoom: Option<&Window>) -> XyPlot {
     let grid = &r.at.speeds_rpm;
     let at = |v: &Option<f64>| v.unwrap_or(f64::NAN);
-    let mut series: Vec<Series> = r
+    let series: Vec<Series> = r
         .branches
         .iter()
         .enumerate()
@@ -459,11 +464,19 @@ fn map(r: &Results, zoom: Option<&Window>) -> XyPlot {
             style: Style::Line,
         })
         .collect();
-    for l in &r.excitations {
-        let order = l.carrier_order;
-        series.push(Series { name: l.name.clone(), colour: 5, points: vec![(grid[0], order * grid[0] / 60.0), (grid[grid.len() - 1], order * grid[grid.len() - 1] / 60.0)], style: Style::Line });
-    }
     let mut p = XyPlot::new(if zoom.is_some() { "Campbell diagram (zoom)" } else { "Campbell diagram" }, "Carrier speed (rpm)", "Frequency (Hz)", series);
+    // Excitation lines f = order·f_c: clipped to the frame, each with its own dash and its name where it
+    // leaves the frame; carrier orders pink, mesh harmonics brown.
+    let (s0, s1) = (grid[0], grid[grid.len() - 1]);
+    p.lines = r
+        .excitations
+        .iter()
+        .enumerate()
+        .map(|(k, l)| RefLine { name: l.name.clone(), from: (s0, l.carrier_order * s0 / 60.0), to: (s1, l.carrier_order * s1 / 60.0), colour: if l.name.contains("mesh") { 5 } else { 6 }, dash: k })
+        .collect();
+    p.legend = false;
+    // Critical speeds, numbered as in the crossing table.
+    p.marks = r.crossings.iter().enumerate().map(|(k, c)| Mark { at: (c.speed_rpm, c.frequency_hz), label: (k + 1).to_string() }).collect();
     p.x_range = Some(zoom.map(|z| (z.speed_rpm[0], z.speed_rpm[1])).unwrap_or((grid[0], grid[grid.len() - 1])));
     let top = r.branches.iter().flat_map(|b| b.frequencies_hz.iter()).fold(0.0f64, |a, f| a.max(f.unwrap_or(0.0)));
     p.y_range = Some(zoom.map(|z| (z.frequency_hz[0], z.frequency_hz[1])).unwrap_or((0.0, r.max_frequency_hz.unwrap_or(top * 1.05).max(1e-9))));

@@ -543,7 +543,7 @@ pub fn present(r: &Results) -> Vec<Block> {
             .collect();
         blocks.push(Block::Figures {
             caption: "The objective ε against the parameter (cf. figure 4-13), one line per set of measured frequencies".into(),
-            plots: vec![Plot::Xy(XyPlot::new("Fit objective", format!("log10({path})"), "ε (–)", series))],
+            plots: vec![Plot::Xy(XyPlot::new("Fit objective", format!("log10 {}", crate::model::param_axis_label(path, path)), "ε (–)", series))],
         });
     }
     blocks

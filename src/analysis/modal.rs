@@ -391,7 +391,7 @@ fn over_plot(path: &str, cases: &[OverCase]) -> Plot {
             (!points.is_empty()).then(|| Series { name: kind.name().into(), colour: ci, points, style: Style::Points })
         })
         .collect();
-    Plot::Xy(XyPlot::new("Natural frequencies by mode type", path, "Frequency (Hz)", series))
+    Plot::Xy(XyPlot::new("Natural frequencies by mode type", model::param_axis_label(path, path), "Frequency (Hz)", series))
 }
 
 /// A short label for a parameter path in table headers: `gear.planets` reads as N.

@@ -928,11 +928,11 @@ fn present_case(case: &Case, blocks: &mut Vec<Block>) {
     // s-plane: open against closed loop (figures 7-8, 7-14, 7-21).
     let pts = |v: &[[f64; 2]]| v.iter().filter(|p| p[1] >= 0.0).map(|p| (p[0], p[1])).collect::<Vec<_>>();
     let mut series = vec![
-        Series { name: "open loop".into(), colour: 0, points: pts(&case.open_loop_poles), style: Style::Points },
-        Series { name: "closed loop".into(), colour: 1, points: pts(&case.closed_loop_poles), style: Style::Points },
+        Series { name: "open loop".into(), colour: 0, points: pts(&case.open_loop_poles), style: Style::Hollow },
+        Series { name: "closed loop".into(), colour: 1, points: pts(&case.closed_loop_poles), style: Style::Cross },
     ];
     if !poles.is_empty() {
-        series.push(Series { name: "assigned".into(), colour: 2, points: pts(&case.assigned_poles), style: Style::Points });
+        series.push(Series { name: "assigned".into(), colour: 2, points: pts(&case.assigned_poles), style: Style::Diamond });
     }
     let mut plots = vec![Plot::Xy(XyPlot::new(format!("Poles, {title}"), "Re(s) (1/s)", "Im(s) (rad/s)", series.clone()))];
     let top = poles.iter().fold(0.0f64, |a, p| a.max(p.im)).max(1.0) * 1.5;
@@ -941,7 +941,7 @@ fn present_case(case: &Case, blocks: &mut Vec<Block>) {
     zoom.x_range = Some((1.2 * left, 0.2 * -left));
     zoom.y_range = Some((0.0, top));
     plots.push(Plot::Xy(zoom));
-    blocks.push(Block::Figures { caption: format!("Open-loop and closed-loop poles in the s-plane ({title})"), plots });
+    blocks.push(Block::Figures { caption: format!("Open-loop (○), closed-loop (×) and assigned (◇) poles in the s-plane ({title})"), plots });
 
     let Some(e) = &case.effort else { return };
     let freqs = &e.frequencies_rad_s;

@@ -220,7 +220,7 @@ pub fn present(r: &Results) -> Vec<Block> {
     if let Some(rg) = &r.range {
         let p = &rg.parameter;
         let series = rg.frequencies_hz.iter().enumerate().map(|(i, f)| Series { name: format!("mode {}", i + 1), colour: i, points: rg.values.iter().map(|x| x.log10()).zip(f.iter().copied()).collect(), style: Style::Line }).collect();
-        blocks.push(Block::Figures { caption: format!("Natural frequencies (sorted) against {p} (cf. figure 5-14)"), plots: vec![Plot::Xy(XyPlot::new("Frequencies against the parameter", format!("log10({p})"), "Frequency (Hz)", series))] });
+        blocks.push(Block::Figures { caption: format!("Natural frequencies (sorted) against {p} (cf. figure 5-14)"), plots: vec![Plot::Xy(XyPlot::new("Frequencies against the parameter", format!("log10 {}", crate::model::param_axis_label(p, p)), "Frequency (Hz)", series))] });
     }
     blocks
 }

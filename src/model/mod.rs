@@ -14,7 +14,7 @@ use excitation::MeshKind;
 pub mod modes;
 mod params;
 
-pub use params::{Axis, Body, Damping, GearParams, Mesh, PlanetDamping, Planets, Teeth};
+pub use params::{param_axis_label, unit_of, Axis, Body, Damping, GearParams, Mesh, PlanetDamping, Planets, Teeth};
 
 use crate::numerics::{Mat, Scale};
 

@@ -138,6 +138,28 @@ pub const SETTABLE: &str = "gear.planets, gear.pressure_angle_deg, gear.pressure
 gear.{carrier,ring,sun,planet}.{mass,inertia_r2}, gear.{carrier,ring,sun,planet}.bearing.{k,kx,ky,c,cx,cy,damping_ratio,loss_factor}, \
 gear.{carrier,ring,sun,planet}.torsion.{k,c,damping_ratio,loss_factor}, gear.mesh.{sun_planet,ring_planet}.{k,c,loss_factor}";
 
+/// The unit of a settable parameter path (`gear.mesh.sun_planet.k` → `N/m`), from its last part.
+pub fn unit_of(path: &str) -> &'static str {
+    let last = path.rsplit('.').next().unwrap_or(path);
+    match last {
+        "planets" | "damping_ratio" | "loss_factor" => "–",
+        "k" | "kx" | "ky" => "N/m",
+        "c" | "cx" | "cy" => "N·s/m",
+        "mass" | "inertia_r2" => "kg",
+        "sun" | "ring" | "pressure_angle_deg" => "°",
+        _ => "–",
+    }
+}
+
+/// A parameter as an axis label: its name (or the spec path) with its unit, e.g. `Planets N (–)`,
+/// `gear.mesh.sun_planet.k (N/m)`, `mesh stiffness k_sp (N/m)` for a label the user gave.
+pub fn param_axis_label(name: &str, path: &str) -> String {
+    if path == "gear.planets" && name == path {
+        return "Planets N (–)".into();
+    }
+    format!("{name} ({})", unit_of(path))
+}
+
 impl GearParams {
     /// Planet angles in degrees.
     pub fn planet_angles_deg(&self) -> Vec<f64> {

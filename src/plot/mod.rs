@@ -77,6 +77,37 @@ pub enum Style {
     LinePoints,
     /// Small markers only (scatter plots of many points).
     Dots,
+    /// Open circles ○ (e.g. open-loop poles).
+    Hollow,
+    /// Crosses × (e.g. closed-loop poles).
+    Cross,
+    /// Open diamonds ◇ (e.g. assigned poles).
+    Diamond,
+}
+
+/// A straight reference line (an excitation order on a Campbell diagram): drawn dashed, clipped to the
+/// frame (never dropped when it leaves it), and labelled where it leaves the frame or ends.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RefLine {
+    /// Its label, e.g. "2× mesh".
+    pub name: String,
+    /// Its two ends in data coordinates.
+    pub from: (f64, f64),
+    /// The other end.
+    pub to: (f64, f64),
+    /// Colour index into [`PALETTE`].
+    pub colour: usize,
+    /// Dash pattern index (each line of a figure its own).
+    pub dash: usize,
+}
+
+/// A numbered mark on a chart (a critical speed): an open circle with its number beside it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mark {
+    /// Where, in data coordinates.
+    pub at: (f64, f64),
+    /// The label, e.g. "3" (the row of the crossing table).
+    pub label: String,
 }
 
 /// One series of an x–y chart.
@@ -109,6 +140,13 @@ pub struct XyPlot {
     pub y_range: Option<(f64, f64)>,
     /// Vertical marker lines (x, label), drawn thin and grey.
     pub markers: Vec<(f64, String)>,
+    /// Reference lines (excitation orders), clipped to the frame and labelled at their ends.
+    pub lines: Vec<RefLine>,
+    /// Numbered marks (critical speeds).
+    pub marks: Vec<Mark>,
+    /// Whether to draw a legend of the named series (default true; a Campbell diagram says its colours
+    /// in the caption instead).
+    pub legend: bool,
 }
 
 impl XyPlot {
@@ -127,8 +165,134 @@ impl XyPlot {
             x_range: None,
             y_range: None,
             markers: Vec::new(),
+            lines: Vec::new(),
+            marks: Vec::new(),
+            legend: true,
         }
     }
+}
+
+/// The part of the segment a–b inside the window (Liang–Barsky), or `None` when it misses it.
+pub fn clip_segment(a: (f64, f64), b: (f64, f64), x: (f64, f64), y: (f64, f64)) -> Option<((f64, f64), (f64, f64))> {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    for (p, q) in [(-dx, a.0 - x.0), (dx, x.1 - a.0), (-dy, a.1 - y.0), (dy, y.1 - a.1)] {
+        if p == 0.0 {
+            if q < 0.0 {
+                return None;
+            }
+        } else {
+            let t = q / p;
+            if p < 0.0 {
+                t0 = t0.max(t);
+            } else {
+                t1 = t1.min(t);
+            }
+        }
+    }
+    if t0 > t1 || t0.is_nan() || t1.is_nan() || ![a.0, a.1, b.0, b.1].iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    Some(((a.0 + t0 * dx, a.1 + t0 * dy), (a.0 + t1 * dx, a.1 + t1 * dy)))
+}
+
+/// A tick label for `v` on an axis spanning `span`: as many decimals as the tick spacing (about a tenth of
+/// the span) needs, never `-0`; beyond 10⁵ (or below 10⁻³) in engineering form, `2.5×10⁷`.
+pub fn tick_label(v: f64, span: f64) -> String {
+    if !v.is_finite() {
+        return String::new();
+    }
+    // Rounded to a hundredth of the finest tick spacing plotters uses (about a fiftieth of the span), so
+    // rounding noise (1e-17 for 0) never shows, then trailing zeros dropped.
+    let step = (span.abs() / 50.0).max(f64::MIN_POSITIVE);
+    let unit = 10f64.powi(step.log10().floor() as i32 - 1);
+    let decimals = (-(unit.log10().round())).max(0.0) as usize;
+    let big = v.abs().max(span.abs());
+    if v != 0.0 && !(1e-3..1e5).contains(&big) {
+        let e = v.abs().log10().floor() as i32;
+        let digits = ((e as f64 - (span.abs() / 10.0).max(f64::MIN_POSITIVE).log10().floor()).max(0.0) as usize).min(6);
+        let m = v / 10f64.powi(e);
+        let m = format!("{m:.digits$}");
+        let sup: String = e
+            .to_string()
+            .chars()
+            .map(|c| match c {
+                '-' => '⁻',
+                d => ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'][d.to_digit(10).unwrap_or(0) as usize],
+            })
+            .collect();
+        return format!("{m}×10{sup}");
+    }
+    let mut t = format!("{:.decimals$}", (v / unit).round() * unit);
+    if t.contains('.') {
+        t = t.trim_end_matches('0').trim_end_matches('.').to_string();
+    }
+    if t.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+        "0".into()
+    } else {
+        t
+    }
+}
+
+/// The width (px) of a label in the sans-serif font at `size` px, estimated (no font metrics: SVG text is
+/// laid out by the viewer): 0.6·size per character.
+fn text_width(s: &str, size: i32) -> i32 {
+    (0.6 * size as f64 * s.chars().count() as f64).ceil() as i32
+}
+
+/// Places label boxes so that none overlaps one placed before it.
+struct Placer {
+    boxes: Vec<(i32, i32, i32, i32)>,
+    /// The vertical extent labels stay in (the plotting area, px).
+    y_range: (i32, i32),
+}
+
+impl Placer {
+    /// The top-left corner nearest `want` (moving in steps of the box height, down first) at which a
+    /// `w`×`h` box overlaps no earlier one; it is remembered.
+    fn place(&mut self, want: (i32, i32), w: i32, h: i32) -> (i32, i32) {
+        let free = |x: i32, y: i32, boxes: &[(i32, i32, i32, i32)]| {
+            boxes.iter().all(|&(bx, by, bw, bh)| x + w <= bx || bx + bw <= x || y + h <= by || by + bh <= y)
+        };
+        let mut at = want;
+        for k in 0..40 {
+            let dy = if k % 2 == 0 { (k / 2) * h } else { -((k + 1) / 2) * h };
+            let y = (want.1 + dy).clamp(self.y_range.0, (self.y_range.1 - h).max(self.y_range.0));
+            if free(want.0, y, &self.boxes) {
+                at = (want.0, y);
+                break;
+            }
+        }
+        self.boxes.push((at.0, at.1, w, h));
+        at
+    }
+}
+
+/// Dash and gap lengths (px) of the reference lines' patterns.
+const DASHES: [(u32, u32); 6] = [(10, 4), (4, 3), (14, 5), (2, 3), (7, 2), (20, 6)];
+
+/// Splits a polyline into runs clipped to the window: a segment that leaves the frame ends on its edge
+/// (the curve reaches the frame instead of stopping at its last point inside), one that misses it is
+/// dropped, a non-finite point breaks the line.
+fn clip_polyline(points: &[(f64, f64)], x: (f64, f64), y: (f64, f64)) -> Vec<Vec<(f64, f64)>> {
+    let mut out: Vec<Vec<(f64, f64)>> = Vec::new();
+    let mut open = false;
+    for w in points.windows(2) {
+        match clip_segment(w[0], w[1], x, y) {
+            Some((a, b)) => {
+                let joins = open && out.last().and_then(|r| r.last()).is_some_and(|l| *l == a);
+                if !joins {
+                    out.push(vec![a]);
+                }
+                out.last_mut().expect("a run").push(b);
+                // The run goes on only when the segment ended inside, where the next one starts.
+                open = b == w[1];
+            }
+            None => open = false,
+        }
+    }
+    out.retain(|r| r.len() >= 2);
+    out
 }
 
 /// Splits a polyline into the runs of points inside the window (so lines never leave the plot area).
@@ -292,8 +456,13 @@ fn xy(p: &XyPlot, out: &mut String) -> DrawResult {
             .y_label_area_size(64)
             .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(|e| e.to_string())?;
+        let (xs, ys) = (x1 - x0, y1 - y0);
+        let fx = move |v: &f64| tick_label(*v, xs);
+        let fy = move |v: &f64| tick_label(*v, ys);
         chart
             .configure_mesh()
+            .x_label_formatter(&fx)
+            .y_label_formatter(&fy)
             .x_desc(&p.x_label)
             .y_desc(&p.y_label)
             .label_style((FONT, 13))
@@ -319,12 +488,31 @@ fn xy(p: &XyPlot, out: &mut String) -> DrawResult {
                     .map_err(|e| e.to_string())?;
             }
         }
+        // Labels of reference lines and marks are placed in pixels, each moved down (then up) until its box
+        // overlaps no label placed before it.
+        let area = chart.plotting_area().get_pixel_range();
+        let mut placed = Placer { boxes: Vec::new(), y_range: (area.1.start, area.1.end) };
+        let mut labels: Vec<(String, (i32, i32), RGBColor)> = Vec::new();
+        for l in &p.lines {
+            let Some((a, b)) = clip_segment(l.from, l.to, (x0, x1), (y0, y1)) else { continue };
+            let col = PALETTE[l.colour % PALETTE.len()];
+            let (dash, gap) = DASHES[l.dash % DASHES.len()];
+            chart
+                .draw_series(DashedLineSeries::new(vec![a, b], dash, gap, col.stroke_width(2)))
+                .map_err(|e| e.to_string())?;
+            // The label where the line leaves the frame (or ends), pulled inside: left of the right edge,
+            // below the top edge.
+            let (px, py) = chart.backend_coord(&b);
+            let w = text_width(&l.name, 11);
+            let at_right = (b.0 - x1).abs() <= 1e-9 * (x1 - x0).abs().max(1e-300);
+            let want = if at_right { (px - w - 4, py - 14) } else { (px + 3, py + 3) };
+            labels.push((l.name.clone(), placed.place(want, w, 13), col));
+        }
         for s in &p.series {
             let col = PALETTE[s.colour % PALETTE.len()];
-            let runs = runs_inside(&s.points, (x0, x1), (y0, y1));
-            let data: Vec<(f64, f64)> = runs.iter().flatten().copied().collect();
+            let data: Vec<(f64, f64)> = runs_inside(&s.points, (x0, x1), (y0, y1)).into_iter().flatten().collect();
             if matches!(s.style, Style::Line | Style::LinePoints) {
-                for (k, run) in runs.into_iter().enumerate() {
+                for (k, run) in clip_polyline(&s.points, (x0, x1), (y0, y1)).into_iter().enumerate() {
                     let run = if s.style == Style::Line { decimate(run, (x0, x1), DECIMATE_COLUMNS) } else { run };
                     let a = chart.draw_series(LineSeries::new(run, col.stroke_width(2))).map_err(|e| e.to_string())?;
                     if k == 0 && !s.name.is_empty() {
@@ -342,9 +530,55 @@ fn xy(p: &XyPlot, out: &mut String) -> DrawResult {
                     ann.label(s.name.clone()).legend(move |(x, y)| Circle::new((x + 8, y), 4, col.filled()));
                 }
             }
+            let stroke = col.stroke_width(2);
+            let ann = match s.style {
+                Style::Hollow => Some(
+                    chart.draw_series(data.iter().map(|&q| Circle::new(q, 5, stroke))).map_err(|e| e.to_string())?,
+                ),
+                Style::Cross => {
+                    Some(chart.draw_series(data.iter().map(|&q| Cross::new(q, 4, stroke))).map_err(|e| e.to_string())?)
+                }
+                Style::Diamond => Some(
+                    chart
+                        .draw_series(data.iter().map(|&q| {
+                            EmptyElement::at(q)
+                                + PathElement::new(vec![(0, -7), (7, 0), (0, 7), (-7, 0), (0, -7)], stroke)
+                        }))
+                        .map_err(|e| e.to_string())?,
+                ),
+                _ => None,
+            };
+            if let (Some(ann), false) = (ann, s.name.is_empty()) {
+                let style = s.style;
+                ann.label(s.name.clone()).legend(move |(x, y)| -> DynElement<'static, SVGBackend, (i32, i32)> {
+                    let c = (x + 8, y);
+                    match style {
+                        Style::Hollow => Circle::new(c, 5, stroke).into_dyn(),
+                        Style::Cross => Cross::new(c, 4, stroke).into_dyn(),
+                        _ => PathElement::new(
+                            vec![(c.0, c.1 - 7), (c.0 + 7, c.1), (c.0, c.1 + 7), (c.0 - 7, c.1), (c.0, c.1 - 7)],
+                            stroke,
+                        )
+                        .into_dyn(),
+                    }
+                });
+            }
+        }
+        let ink = RGBColor(20, 20, 20);
+        for m in &p.marks {
+            if !(m.at.0 >= x0 && m.at.0 <= x1 && m.at.1 >= y0 && m.at.1 <= y1) {
+                continue;
+            }
+            chart.draw_series(std::iter::once(Circle::new(m.at, 6, ink.stroke_width(2)))).map_err(|e| e.to_string())?;
+            let (px, py) = chart.backend_coord(&m.at);
+            let w = text_width(&m.label, 11);
+            labels.push((m.label.clone(), placed.place((px + 7, py - 16), w, 13), ink));
+        }
+        for (text, at, col) in labels {
+            root.draw(&Text::new(text, at, (FONT, 11).into_font().color(&col))).map_err(|e| e.to_string())?;
         }
         let named = p.series.iter().filter(|s| !s.name.is_empty()).count();
-        if named > 1 && named <= 16 {
+        if p.legend && named > 1 && named <= 16 {
             chart
                 .configure_series_labels()
                 .position(SeriesLabelPosition::UpperLeft)
@@ -384,15 +618,20 @@ pub fn data_csv(p: &Plot) -> String {
             let (xs, ys) = (num::snake(&x.x_label), num::snake(&x.y_label));
             let ys = if ys == xs { format!("{ys}_y") } else { ys };
             out.push_str(&format!("series,{xs},{ys}\n"));
+            let mut row = |name: &str, (a, b): (f64, f64)| {
+                out.push_str(&format!("{},{},{}\n", num::csv_cell(name), num::data_cell(a), num::data_cell(b)))
+            };
             for s in &x.series {
-                for (a, b) in &s.points {
-                    out.push_str(&format!(
-                        "{},{},{}\n",
-                        num::csv_cell(&s.name),
-                        num::data_cell(*a),
-                        num::data_cell(*b)
-                    ));
+                for &p in &s.points {
+                    row(&s.name, p);
                 }
+            }
+            for l in &x.lines {
+                row(&l.name, l.from);
+                row(&l.name, l.to);
+            }
+            for m in &x.marks {
+                row(&format!("mark {}", m.label), m.at);
             }
         }
         Plot::ModeShape(m) => {
@@ -412,6 +651,41 @@ pub fn data_csv(p: &Plot) -> String {
         }
     }
     out
+}
+
+#[cfg(test)]
+mod clip_tests {
+    use super::{clip_polyline, clip_segment, tick_label};
+
+    #[test]
+    fn tick_labels_never_read_minus_zero_and_use_engineering_form_for_large_values() {
+        assert_eq!(tick_label(-0.0, 1.0), "0");
+        assert_eq!(tick_label(-1e-17, 0.4), "0");
+        assert_eq!(tick_label(0.25, 1.0), "0.25");
+        assert_eq!(tick_label(400.0, 400.0), "400");
+        assert_eq!(tick_label(1500.0, 2000.0), "1500");
+        assert_eq!(tick_label(1.05e7, 1e6), "1.05×10⁷");
+        assert_eq!(tick_label(2e-4, 5e-4), "2.0×10⁻⁴");
+        assert_eq!(tick_label(142.5, 45.0), "142.5");
+    }
+
+    #[test]
+    fn a_line_that_leaves_the_frame_is_cut_at_its_edge_never_dropped() {
+        let w = ((0.0, 10.0), (0.0, 10.0));
+        // 1× line from (0, 0) to (100, 50): leaves through the right edge at y = 5.
+        assert_eq!(clip_segment((0.0, 0.0), (100.0, 50.0), w.0, w.1), Some(((0.0, 0.0), (10.0, 5.0))));
+        // Steep line: leaves through the top at x = 1.
+        assert_eq!(clip_segment((0.0, 0.0), (100.0, 1000.0), w.0, w.1), Some(((0.0, 0.0), (1.0, 10.0))));
+        // Both ends outside, crossing the frame.
+        assert_eq!(clip_segment((-5.0, 5.0), (15.0, 5.0), w.0, w.1), Some(((0.0, 5.0), (10.0, 5.0))));
+        assert_eq!(clip_segment((20.0, 0.0), (30.0, 5.0), w.0, w.1), None);
+        // A curve that goes out and comes back is two runs, each reaching the edge.
+        let runs = clip_polyline(&[(0.0, 5.0), (5.0, 15.0), (10.0, 5.0)], w.0, w.1);
+        assert_eq!(runs, vec![vec![(0.0, 5.0), (2.5, 10.0)], vec![(7.5, 10.0), (10.0, 5.0)]]);
+        // A curve inside stays one run with every point.
+        assert_eq!(clip_polyline(&[(1.0, 1.0), (2.0, 2.0), (3.0, 1.0)], w.0, w.1).len(), 1);
+        assert!(clip_polyline(&[(1.0, f64::NAN), (2.0, 2.0)], w.0, w.1).is_empty());
+    }
 }
 
 #[cfg(test)]
