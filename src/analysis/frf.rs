@@ -282,17 +282,21 @@ pub fn present(r: &Results) -> Vec<Block> {
     let freqs = &r.frequencies_hz;
     let mut rows = Vec::new();
     let mut tidy = Vec::new();
-    let mut plots = Vec::new();
+    let mut bode = Vec::new();
     for c in &r.curves {
         let mut series = Vec::new();
+        let mut phase = Vec::new();
         for (si, cs) in c.speeds.iter().enumerate() {
             rows.push(vec![Cell::text(c.label.clone()), Cell::short(cs.speed_rpm), Cell::values(&cs.peaks_hz, cs.peaks_hz.iter().map(|p| num::fixed(*p, 2)).collect::<Vec<_>>().join(", "))]);
             for (k, (f, d)) in cs.peaks_hz.iter().zip(&cs.peaks_db).enumerate() {
                 tidy.push(vec![Datum::Text(c.label.clone()), Datum::Num(cs.speed_rpm), Datum::Num((k + 1) as f64), Datum::Num(*f), Datum::Num(*d)]);
             }
             series.push(Series { name: format!("{} rpm", num::short(cs.speed_rpm)), colour: si, points: freqs.iter().copied().zip(cs.magnitude_db.iter().map(|x| x.unwrap_or(f64::NAN))).collect(), style: Style::Line });
+            phase.push(Series { name: format!("{} rpm", num::short(cs.speed_rpm)), colour: si, points: wrapped(freqs, &cs.phase_deg), style: Style::Line });
         }
-        plots.push(Plot::Xy(XyPlot::new(format!("Receptance {}", c.label), "Frequency (Hz)", "Receptance (dB re 1 m/N)", series)));
+        let mut ph = XyPlot::new(format!("Phase of {}", c.label), "Frequency (Hz)", "Phase (°)", phase);
+        ph.y_range = Some((-180.0, 180.0));
+        bode.push((c.label.clone(), vec![Plot::Xy(XyPlot::new(format!("Receptance {}", c.label), "Frequency (Hz)", "Receptance (dB re 1 m/N)", series)), Plot::Xy(ph)]));
     }
     let methods = &r.method;
     vec![
@@ -314,6 +318,24 @@ pub fn present(r: &Results) -> Vec<Block> {
             Table::new("Receptance peaks", vec!["Receptance".into(), "Speed (rpm)".into(), "Peaks (Hz)".into()], rows)
                 .with_tidy(Tidy { columns: ["receptance", "speed_rpm", "peak", "frequency_hz", "magnitude_db"].map(String::from).to_vec(), rows: tidy }),
         ),
-        Block::Figures { caption: "Receptance magnitude, one colour per carrier speed (cf. thesis figures 4-16 to 4-19)".into(), plots },
     ]
+    .into_iter()
+    .chain(bode.into_iter().map(|(label, plots)| Block::Figures { caption: format!("Receptance {label}: magnitude and phase (Bode), one colour per carrier speed (cf. thesis figures 4-16 to 4-19)"), plots }))
+    .collect()
+}
+
+/// A phase curve (degrees, wrapped to ±180°) broken where it wraps, so no vertical line joins +180° and
+/// −180°.
+fn wrapped(freqs: &[f64], phase: &[Option<f64>]) -> Vec<(f64, f64)> {
+    let mut out = Vec::with_capacity(freqs.len());
+    let mut last: Option<f64> = None;
+    for (f, p) in freqs.iter().zip(phase) {
+        let p = p.unwrap_or(f64::NAN);
+        if last.is_some_and(|l| (p - l).abs() > 180.0) {
+            out.push((f64::NAN, f64::NAN));
+        }
+        out.push((*f, p));
+        last = p.is_finite().then_some(p);
+    }
+    out
 }

@@ -622,7 +622,8 @@ pub fn data_csv(p: &Plot) -> String {
                 out.push_str(&format!("{},{},{}\n", num::csv_cell(name), num::data_cell(a), num::data_cell(b)))
             };
             for s in &x.series {
-                for &p in &s.points {
+                // A point with neither coordinate is a break in the line, not data.
+                for &p in s.points.iter().filter(|p| p.0.is_finite() || p.1.is_finite()) {
                     row(&s.name, p);
                 }
             }
