@@ -1,6 +1,6 @@
 //! Figures as the field draws them, checked on the SVGs of the shipped reports: a lint over every figure
-//! (no polyline of fewer than two points, no NaN, infinity or `-0` label, every chart's axes labelled with
-//! units), and the Campbell diagram of `test-rig-speed`: every excitation line that passes through a
+//! (no polyline of fewer than two points, no NaN, infinity or `-0` label, no tick label three times, every
+//! chart's axes labelled with units), and the Campbell diagram of `test-rig-speed`: every excitation line that passes through a
 //! panel is drawn there with its name, and every critical speed of the crossing table inside a panel is
 //! circled.
 
@@ -60,6 +60,16 @@ fn every_figure_of_every_shipped_report_passes_the_lint() {
             {
                 bad.push(format!("{}: label {s:?}", f.display()));
             }
+        }
+        // A tick value may stand on both axes, not three times: more is a duplicated tick label.
+        let mut count = std::collections::BTreeMap::new();
+        for s in
+            t.iter().filter(|s| !s.is_empty() && s.chars().all(|c| c.is_ascii_digit() || "-.×⁻⁰¹²³⁴⁵⁶⁷⁸⁹".contains(c)))
+        {
+            *count.entry(s.as_str()).or_insert(0) += 1;
+        }
+        for (s, n) in count.into_iter().filter(|(_, n)| *n > 2) {
+            bad.push(format!("{}: tick label {s:?} {n} times", f.display()));
         }
         // A chart (640 × 420) has a title and two axis labels with units in parentheses.
         if svg.starts_with("<svg width=\"640\"") {

@@ -391,7 +391,9 @@ fn over_plot(path: &str, cases: &[OverCase]) -> Plot {
             (!points.is_empty()).then(|| Series { name: kind.name().into(), colour: ci, points, style: Style::Points })
         })
         .collect();
-    Plot::Xy(XyPlot::new("Natural frequencies by mode type", model::param_axis_label(path, path), "Frequency (Hz)", series))
+    let mut p = XyPlot::new("Natural frequencies by mode type", model::param_axis_label(path, path), "Frequency (Hz)", series);
+    p.x_integer = path == "gear.planets";
+    Plot::Xy(p)
 }
 
 /// A short label for a parameter path in table headers: `gear.planets` reads as N.

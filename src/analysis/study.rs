@@ -1318,7 +1318,8 @@ fn cap(s: &str) -> String {
 }
 
 fn pad(lo: f64, hi: f64) -> (f64, f64) {
-    let d = (hi - lo).max(1e-9 * hi.abs().max(1.0));
+    // A mode that barely moves gets a ±0.05 % window, so its ticks stay distinct and short.
+    let d = (hi - lo).max(1e-3 * hi.abs().max(1e-9));
     (lo - 0.05 * d, hi + 0.05 * d)
 }
 

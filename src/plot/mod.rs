@@ -4,13 +4,15 @@
 use crate::num;
 use plotters::prelude::*;
 
-/// Colours, one per mode type (and reused for series), consistent across every figure of a report.
+/// Colours, one per mode type (rotational, translational, planet, mixed; reused for series), consistent
+/// across every figure of every report. The first five are Okabe & Ito's colour-blind-safe set (blue,
+/// vermillion, bluish green, reddish purple, orange), so the three mode types stay apart for deuteranopes.
 pub const PALETTE: [RGBColor; 8] = [
-    RGBColor(31, 119, 180),
-    RGBColor(214, 39, 40),
-    RGBColor(44, 160, 44),
-    RGBColor(148, 103, 189),
-    RGBColor(255, 127, 14),
+    RGBColor(0, 114, 178),
+    RGBColor(213, 94, 0),
+    RGBColor(0, 158, 115),
+    RGBColor(204, 121, 167),
+    RGBColor(230, 159, 0),
     RGBColor(140, 86, 75),
     RGBColor(227, 119, 194),
     RGBColor(23, 190, 207),
@@ -144,6 +146,8 @@ pub struct XyPlot {
     pub lines: Vec<RefLine>,
     /// Numbered marks (critical speeds).
     pub marks: Vec<Mark>,
+    /// Whether the x values are whole numbers (a planet count): only whole ticks are labelled.
+    pub x_integer: bool,
     /// Whether to draw a legend of the named series (default true; a Campbell diagram says its colours
     /// in the caption instead).
     pub legend: bool,
@@ -168,6 +172,7 @@ impl XyPlot {
             lines: Vec::new(),
             marks: Vec::new(),
             legend: true,
+            x_integer: false,
         }
     }
 }
@@ -457,7 +462,8 @@ fn xy(p: &XyPlot, out: &mut String) -> DrawResult {
             .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(|e| e.to_string())?;
         let (xs, ys) = (x1 - x0, y1 - y0);
-        let fx = move |v: &f64| tick_label(*v, xs);
+        let whole = p.x_integer;
+        let fx = move |v: &f64| if whole && (v - v.round()).abs() > 1e-9 { String::new() } else { tick_label(*v, xs) };
         let fy = move |v: &f64| tick_label(*v, ys);
         chart
             .configure_mesh()
