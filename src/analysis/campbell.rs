@@ -442,9 +442,9 @@ pub fn present(r: &Results) -> Vec<Block> {
         plots.push(Plot::Xy(map(r, Some(z))));
     }
     let caption = if r.excitations.is_empty() {
-        "Campbell diagram: tracked branches coloured by mode type (blue rotational, red translational, green planet)".to_string()
+        "Campbell diagram: tracked branches coloured by mode type (blue rotational, vermillion translational, green planet)".to_string()
     } else {
-        "Campbell diagram: tracked branches coloured by mode type (blue rotational, red translational, green planet); excitation lines dashed and named where they leave the frame (mesh harmonics brown, carrier orders pink); critical speeds circled and numbered as in the crossing table".to_string()
+        "Campbell diagram: tracked branches coloured by mode type (blue rotational, vermillion translational, green planet); excitation lines dashed and named where they leave the frame (mesh harmonics brown, carrier orders pink); critical speeds circled and numbered as in the crossing table".to_string()
     };
     blocks.push(Block::Figures { caption, plots });
     blocks

@@ -1208,7 +1208,7 @@ pub fn present(r: &Results) -> Vec<Block> {
     blocks.push(Block::Table(Table::new("Natural frequencies over the cases, by mode type and order", cols, rows)));
     if let Some([lo, hi]) = r.speed_range_rpm {
         blocks.push(Block::Figures {
-            caption: format!("Campbell interference map over the operating range: each mode's 5–95 % band (two lines in its type's colour: blue rotational, red translational, green planet), excitation harmonics in brown (mesh) and pink (carrier); resonance counts within ±{} % of a natural frequency", num::short(margin * 100.0)),
+            caption: format!("Campbell interference map over the operating range: each mode's 5–95 % band (two lines in its type's colour: blue rotational, vermillion translational, green planet), excitation harmonics in brown (mesh) and pink (carrier); resonance counts within ±{} % of a natural frequency", num::short(margin * 100.0)),
             plots: vec![interference_plot(stats, harmonics, &d.observed_points, (lo, hi))],
         });
         blocks.push(Block::Text(risk_text(stats, harmonics, risks, any, margin, &grid_text, has_grid)));
