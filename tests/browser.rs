@@ -175,7 +175,16 @@ fn shipped_reports_render_in_a_real_browser() {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).parent().unwrap().join("browser");
     std::fs::create_dir_all(&dir).unwrap();
     let mut problems = Vec::new();
-    for name in ["test-rig", "test-rig-uncertainty", "pole-placement-carrier", "test-rig-speed"] {
+    // Every shipped report, at 1280 and 390 px; the screenshots stay in target/browser/ (CI artefacts).
+    let mut names: Vec<String> = std::fs::read_dir("reports")
+        .unwrap()
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.join("index.html").is_file())
+        .filter_map(|p| p.file_name().map(|n| n.to_string_lossy().to_string()))
+        .collect();
+    names.sort();
+    assert!(names.len() >= 18, "only {} shipped reports", names.len());
+    for name in &names {
         problems.extend(check(&bin, &dir, &Path::new("reports").join(name).join("index.html"), name, true));
     }
     problems.extend(check(&bin, &dir, Path::new("reports/index.html"), "gallery", false));
