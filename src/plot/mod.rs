@@ -476,29 +476,26 @@ fn xy(p: &XyPlot, out: &mut String) -> DrawResult {
             .light_line_style(RGBColor(235, 235, 235))
             .draw()
             .map_err(|e| e.to_string())?;
+        // Labels of markers, reference lines and marks are placed in pixels, each moved down (then up)
+        // until its box overlaps no label placed before it (markers' labels at f_c and f_s no longer
+        // overprint each other).
+        let area = chart.plotting_area().get_pixel_range();
+        let mut placed = Placer { boxes: Vec::new(), y_range: (area.1.start, area.1.end) };
+        let mut labels: Vec<(String, (i32, i32), RGBColor)> = Vec::new();
+        let grey = RGBColor(150, 150, 150);
         for (x, label) in &p.markers {
             if *x < x0 || *x > x1 {
                 continue;
             }
-            let grey = RGBColor(150, 150, 150);
             chart
                 .draw_series(LineSeries::new(vec![(*x, y0), (*x, y1)], grey.stroke_width(1)))
                 .map_err(|e| e.to_string())?;
             if !label.is_empty() {
-                chart
-                    .draw_series(std::iter::once(Text::new(
-                        label.clone(),
-                        (*x, y1),
-                        (FONT, 10).into_font().color(&grey),
-                    )))
-                    .map_err(|e| e.to_string())?;
+                let (px, py) = chart.backend_coord(&(*x, y1));
+                let w = text_width(label, 10);
+                labels.push((label.clone(), placed.place((px + 2, py + 2), w, 12), grey));
             }
         }
-        // Labels of reference lines and marks are placed in pixels, each moved down (then up) until its box
-        // overlaps no label placed before it.
-        let area = chart.plotting_area().get_pixel_range();
-        let mut placed = Placer { boxes: Vec::new(), y_range: (area.1.start, area.1.end) };
-        let mut labels: Vec<(String, (i32, i32), RGBColor)> = Vec::new();
         for l in &p.lines {
             let Some((a, b)) = clip_segment(l.from, l.to, (x0, x1), (y0, y1)) else { continue };
             let col = PALETTE[l.colour % PALETTE.len()];
@@ -581,7 +578,8 @@ fn xy(p: &XyPlot, out: &mut String) -> DrawResult {
             labels.push((m.label.clone(), placed.place((px + 7, py - 16), w, 13), ink));
         }
         for (text, at, col) in labels {
-            root.draw(&Text::new(text, at, (FONT, 11).into_font().color(&col))).map_err(|e| e.to_string())?;
+            let size = if col == grey { 10 } else { 11 };
+            root.draw(&Text::new(text, at, (FONT, size).into_font().color(&col))).map_err(|e| e.to_string())?;
         }
         let named = p.series.iter().filter(|s| !s.name.is_empty()).count();
         if p.legend && named > 1 && named <= 16 {
