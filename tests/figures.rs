@@ -82,7 +82,7 @@ fn every_figure_of_every_shipped_report_passes_the_lint() {
     assert!(bad.is_empty(), "{} problems:\n{}", bad.len(), bad[..bad.len().min(20)].join("\n"));
 }
 
-/// Where the line f = order·rpm/60 over [s0, s1] meets the window, if it does.
+/// Whether the line f = order·rpm/60 over [s0, s1] passes through the window.
 fn meets(order: f64, (s0, s1): (f64, f64), (x0, x1): (f64, f64), (y0, y1): (f64, f64)) -> bool {
     // On [max(s0, x0), min(s1, x1)] the line runs from order·a/60 to order·b/60 (monotone).
     let (a, b) = (s0.max(x0), s1.min(x1));

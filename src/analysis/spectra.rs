@@ -146,8 +146,10 @@ impl Analysis for Spec {
             _ => vec![],
         };
         let mut out = Vec::new();
+        let mut first = None;
         for r in &recs {
             let w = self.welch(r.sample_rate_hz);
+            first.get_or_insert(w);
             let f = w.frequencies();
             let fm = mesh_hz(ctx.plant, r);
             let mut chans = BTreeMap::new();
@@ -180,7 +182,7 @@ impl Analysis for Spec {
             }
             out.push(RecordingPsd { id: r.id.clone(), source: r.source.clone(), sample_rate_hz: r.sample_rate_hz, achieved_rate_hz: r.achieved_rate_hz, condition: r.condition.clone(), frequencies_hz: f, channels: chans, mesh_peak: peaks });
         }
-        let w = self.welch(recs[0].sample_rate_hz);
+        let w = first.ok_or_else(|| crate::error::Error::Numerical("no recording".into()))?;
         let fmax = self.max_frequency_hz.as_ref().map(|m| m.value).unwrap_or(w.fs / 2.0);
         let mut markers: Vec<Marker> = recs.first().map(|r| gear_markers(ctx.plant, r, self.mesh_harmonics.as_ref().map_or(2, |h| h.value))).unwrap_or_default().into_iter().map(|(frequency_hz, label)| Marker { frequency_hz, label }).collect();
         markers.extend(modes_hz.iter().filter(|m| **m <= fmax).map(|m| Marker { frequency_hz: *m, label: String::new() }));

@@ -210,7 +210,7 @@ pub fn dynamic_stiffness(sys: &SecondOrder, s: C64) -> Mat<C64> {
 /// The response x to a harmonic force F·e^{st}: (s²M + sC + K + iK_h)·x = F.
 pub fn solve_harmonic(sys: &SecondOrder, s: C64, f: &[C64]) -> Vec<C64> {
     let rhs = Mat::<C64>::from_fn(sys.n(), 1, |i, _| f[i]);
-    let x = dynamic_stiffness(sys, s).partial_piv_lu().solve(&rhs);
+    let x = solve_complex(&dynamic_stiffness(sys, s), &rhs);
     (0..sys.n()).map(|i| x[(i, 0)]).collect()
 }
 
@@ -253,7 +253,7 @@ impl ModalReceptance {
                 C64::new(minv[(i - n, inputs[j])] / w0, 0.0)
             }
         });
-        let left = v.partial_piv_lu().solve(&b);
+        let left = solve_complex(&v, &b);
         if !(0..2 * n).all(|i| (0..inputs.len()).all(|j| left[(i, j)].re.is_finite() && left[(i, j)].im.is_finite())) {
             return Ok(None);
         }

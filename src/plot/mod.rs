@@ -281,16 +281,15 @@ const DASHES: [(u32, u32); 6] = [(10, 4), (4, 3), (14, 5), (2, 3), (7, 2), (20, 
 /// dropped, a non-finite point breaks the line.
 fn clip_polyline(points: &[(f64, f64)], x: (f64, f64), y: (f64, f64)) -> Vec<Vec<(f64, f64)>> {
     let mut out: Vec<Vec<(f64, f64)>> = Vec::new();
+    // Whether the last run ended inside the window, at the point the next segment starts from.
     let mut open = false;
     for w in points.windows(2) {
         match clip_segment(w[0], w[1], x, y) {
             Some((a, b)) => {
-                let joins = open && out.last().and_then(|r| r.last()).is_some_and(|l| *l == a);
-                if !joins {
+                if !open {
                     out.push(vec![a]);
                 }
                 out.last_mut().expect("a run").push(b);
-                // The run goes on only when the segment ended inside, where the next one starts.
                 open = b == w[1];
             }
             None => open = false,
