@@ -1,6 +1,7 @@
 //! Figures as the field draws them, checked on the SVGs of the shipped reports: a lint over every figure
 //! (no polyline of fewer than two points, no NaN, infinity or `-0` label, no tick label three times, every
-//! chart's axes labelled with units), and the Campbell diagram of `test-rig-speed`: every excitation line that passes through a
+//! chart's axes labelled with units, no two texts overlapping, no legend over plotted points, no empty
+//! panel, coordinates with sub-pixel precision in a scalable picture), and the Campbell diagram of `test-rig-speed`: every excitation line that passes through a
 //! panel is drawn there with its name, and every critical speed of the crossing table inside a panel is
 //! circled.
 
@@ -25,7 +26,7 @@ fn svgs() -> Vec<PathBuf> {
     out
 }
 
-/// The texts of an SVG written by plotters (`<text …>\nTEXT\n</text>`).
+/// The texts of an SVG (`<text …>TEXT</text>`).
 fn texts(svg: &str) -> Vec<String> {
     svg.split("<text")
         .skip(1)
@@ -61,25 +62,150 @@ fn every_figure_of_every_shipped_report_passes_the_lint() {
                 bad.push(format!("{}: label {s:?}", f.display()));
             }
         }
-        // A tick value may stand on both axes, not three times: more is a duplicated tick label.
-        let mut count = std::collections::BTreeMap::new();
-        for s in
-            t.iter().filter(|s| !s.is_empty() && s.chars().all(|c| c.is_ascii_digit() || "-.×⁻⁰¹²³⁴⁵⁶⁷⁸⁹".contains(c)))
-        {
-            *count.entry(s.as_str()).or_insert(0) += 1;
-        }
-        for (s, n) in count.into_iter().filter(|(_, n)| *n > 2) {
-            bad.push(format!("{}: tick label {s:?} {n} times", f.display()));
-        }
-        // A chart (640 × 420) has a title and two axis labels with units in parentheses.
-        if svg.starts_with("<svg width=\"640\"") {
-            let with_units = t.iter().filter(|s| s.contains('(') && s.ends_with(')')).count();
-            if with_units < 2 {
-                bad.push(format!("{}: axes without labels with units ({with_units} found)", f.display()));
+        // No axis labels a value twice: the ticks of each axis (x labels are centred, y labels end at the
+        // axis; a colour bar has its own group) are distinct.
+        for class in ["ticks", "colour-bar"] {
+            for g in svg.split(&format!("<g class=\"{class}\">")).skip(1) {
+                let body = g.split("</g>").next().unwrap_or("");
+                for anchor in ["middle", "end", "start"] {
+                    let mut seen = std::collections::BTreeSet::new();
+                    for tb in body.split("<text").skip(1).filter(|x| attr(x, "text-anchor") == Some(anchor)) {
+                        let label = tb.split_once('>').map_or("", |x| x.1.split("</text>").next().unwrap_or(""));
+                        if !seen.insert(label.to_string()) {
+                            bad.push(format!("{}: tick label {label:?} twice on one axis", f.display()));
+                        }
+                    }
+                }
             }
+        }
+        // A chart has a title and two axis labels with units in parentheses.
+        let chart = svg.contains("class=\"chart\"");
+        if chart {
+            // One x label and a y label per panel (and a colour bar's), each with its unit.
+            let labels: Vec<String> = svg
+                .split("<g class=\"axis-label\">")
+                .skip(1)
+                .flat_map(|g| texts(g.split("</g>").next().unwrap_or("")))
+                .collect();
+            let panels = svg.matches("<g class=\"data\">").count();
+            if labels.len() < panels + 1 {
+                bad.push(format!("{}: {} axis labels for {panels} panels", f.display(), labels.len()));
+            }
+            for l in labels.iter().filter(|s| !(s.contains('(') && s.ends_with(')'))) {
+                bad.push(format!("{}: axis label {l:?} has no unit", f.display()));
+            }
+        }
+        if !svg.contains(" viewBox=\"0 0 ") {
+            bad.push(format!("{}: no viewBox (the figure does not scale)", f.display()));
+        }
+        // Two texts overlap: boxes estimated from font size, anchor and length (0.6 em a character, as
+        // the writer assumes; a rotated text stands upright).
+        let boxes = text_boxes(&svg);
+        for (i, a) in boxes.iter().enumerate() {
+            for b in &boxes[i + 1..] {
+                if overlap(a.1, b.1) > 0.5 {
+                    bad.push(format!("{}: texts {:?} and {:?} overlap", f.display(), a.0, b.0));
+                }
+            }
+        }
+        if chart {
+            // Every panel draws something.
+            for g in svg.split("<g class=\"data\">").skip(1) {
+                let body = g.split("</g>").next().unwrap_or("");
+                if !["<polyline", "<circle", "<path", "<line"].iter().any(|e| body.contains(e)) {
+                    bad.push(format!("{}: an empty panel", f.display()));
+                }
+            }
+            // A legend covers no plotted point.
+            let points = data_points(&svg);
+            for l in svg.split("<rect class=\"legend\"").skip(1) {
+                let num = |n: &str| attr(l, n).and_then(|v| v.parse::<f64>().ok()).unwrap_or(f64::NAN);
+                let (x, y, w, h) = (num("x"), num("y"), num("width"), num("height"));
+                if let Some(p) = points.iter().find(|p| p.0 > x && p.0 < x + w && p.1 > y && p.1 < y + h) {
+                    bad.push(format!("{}: the legend covers the plotted point {p:?}", f.display()));
+                }
+            }
+        }
+        // Coordinates are written with sub-pixel precision somewhere (curves, circles).
+        if chart
+            && svg.contains("<polyline")
+            && !svg.split("points=\"").skip(1).any(|p| p.split('"').next().unwrap_or("").contains('.'))
+        {
+            bad.push(format!("{}: whole-pixel coordinates only", f.display()));
         }
     }
     assert!(bad.is_empty(), "{} problems:\n{}", bad.len(), bad[..bad.len().min(20)].join("\n"));
+}
+
+/// Each text's content and box (x0, y0, x1, y1), from its x, y (baseline), font size and anchor.
+fn text_boxes(svg: &str) -> Vec<(String, (f64, f64, f64, f64))> {
+    let mut out = Vec::new();
+    for t in svg.split("<text").skip(1) {
+        let Some((head, rest)) = t.split_once('>') else { continue };
+        let text = rest.split("</text>").next().unwrap_or("").trim();
+        let num = |n: &str| attr(head, n).and_then(|v| v.parse::<f64>().ok());
+        let (Some(x), Some(y), Some(size)) = (num("x"), num("y"), num("font-size")) else { continue };
+        let w =
+            0.6 * size * text.replace("&amp;", "&").replace("&lt;", "<").replace("&gt;", ">").chars().count() as f64;
+        let (a, b) = match attr(head, "text-anchor") {
+            Some("middle") => (x - w / 2.0, x + w / 2.0),
+            Some("end") => (x - w, x),
+            _ => (x, x + w),
+        };
+        let (top, bottom) = (y - 0.8 * size, y + 0.2 * size);
+        let bx = if head.contains("rotate(-90") {
+            (x - 0.8 * size, y - (b - x), x + 0.2 * size, y - (a - x))
+        } else {
+            (a, top, b, bottom)
+        };
+        out.push((text.to_string(), bx));
+    }
+    out
+}
+
+/// The area two boxes share (px²).
+fn overlap(a: (f64, f64, f64, f64), b: (f64, f64, f64, f64)) -> f64 {
+    let w = a.2.min(b.2) - a.0.max(b.0);
+    let h = a.3.min(b.3) - a.1.max(b.1);
+    if w > 0.0 && h > 0.0 {
+        w * h
+    } else {
+        0.0
+    }
+}
+
+/// The plotted points of a chart: polyline vertices and circle centres inside its data groups.
+fn data_points(svg: &str) -> Vec<(f64, f64)> {
+    let mut out = Vec::new();
+    for g in svg.split("<g class=\"data\">").skip(1) {
+        let body = g.split("</g>").next().unwrap_or("");
+        for p in body.split("<polyline").skip(1) {
+            for q in attr(p, "points").unwrap_or("").split_whitespace() {
+                if let Some((x, y)) = q.split_once(',') {
+                    out.push((x.parse().unwrap_or(f64::NAN), y.parse().unwrap_or(f64::NAN)));
+                }
+            }
+        }
+        for c in body.split("<circle").skip(1) {
+            let num = |n: &str| attr(c, n).and_then(|v| v.parse::<f64>().ok()).unwrap_or(f64::NAN);
+            out.push((num("cx"), num("cy")));
+        }
+    }
+    out
+}
+
+#[test]
+fn the_lint_finds_overlapping_texts_a_legend_over_data_and_an_empty_panel() {
+    let two = "<svg class=\"chart\" viewBox=\"0 0 10 10\"><text x=\"10\" y=\"20\" font-size=\"12\" text-anchor=\"start\">1500 rpm</text><text x=\"40\" y=\"24\" font-size=\"12\" text-anchor=\"middle\">f_c</text></svg>";
+    let b = text_boxes(two);
+    assert_eq!(b.len(), 2);
+    assert!(overlap(b[0].1, b[1].1) > 0.5, "{b:?}");
+    let apart = two.replace("y=\"24\"", "y=\"44\"");
+    let b = text_boxes(&apart);
+    assert_eq!(overlap(b[0].1, b[1].1), 0.0);
+    let pts =
+        data_points("<g class=\"data\">\n<polyline points=\"1,2 3.5,4\"/>\n<circle cx=\"7\" cy=\"8\" r=\"2\"/>\n</g>");
+    assert_eq!(pts, vec![(1.0, 2.0), (3.5, 4.0), (7.0, 8.0)]);
 }
 
 /// Whether the line f = order·rpm/60 over [s0, s1] passes through the window.

@@ -537,13 +537,15 @@ pub fn present(r: &Results) -> Vec<Block> {
             .map(|(ci, sub)| Series {
                 name: if ci == 0 { format!("all {} frequencies", r.residuals.len()) } else { format!("frequencies {}", sub.subset.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(", ")) },
                 colour: if ci == 0 { 1 } else { 1 + ci },
-                points: c.values.iter().map(|x| x.log10()).zip(sub.objective.iter().map(|o| o.unwrap_or(f64::INFINITY))).collect(),
+                points: c.values.iter().copied().zip(sub.objective.iter().map(|o| o.unwrap_or(f64::INFINITY))).collect(),
                 style: Style::Line,
             })
             .collect();
+        let mut plot = XyPlot::new("Fit objective", crate::model::param_axis_label(path, path), "ε (–)", series);
+        plot.x_log = XyPlot::spans_decades(c.values.iter().copied());
         blocks.push(Block::Figures {
             caption: "The objective ε against the parameter (cf. figure 4-13), one line per set of measured frequencies".into(),
-            plots: vec![Plot::Xy(XyPlot::new("Fit objective", format!("log10 {}", crate::model::param_axis_label(path, path)), "ε (–)", series))],
+            plots: vec![Plot::Xy(plot)],
         });
     }
     blocks

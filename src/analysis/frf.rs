@@ -286,6 +286,7 @@ pub fn present(r: &Results) -> Vec<Block> {
     for c in &r.curves {
         let mut series = Vec::new();
         let mut phase = Vec::new();
+        let mut peaks = Vec::new();
         for (si, cs) in c.speeds.iter().enumerate() {
             rows.push(vec![Cell::text(c.label.clone()), Cell::short(cs.speed_rpm), Cell::values(&cs.peaks_hz, cs.peaks_hz.iter().map(|p| num::fixed(*p, 2)).collect::<Vec<_>>().join(", "))]);
             for (k, (f, d)) in cs.peaks_hz.iter().zip(&cs.peaks_db).enumerate() {
@@ -293,10 +294,17 @@ pub fn present(r: &Results) -> Vec<Block> {
             }
             series.push(Series { name: format!("{} rpm", num::short(cs.speed_rpm)), colour: si, points: freqs.iter().copied().zip(cs.magnitude_db.iter().map(|x| x.unwrap_or(f64::NAN))).collect(), style: Style::Line });
             phase.push(Series { name: format!("{} rpm", num::short(cs.speed_rpm)), colour: si, points: wrapped(freqs, &cs.phase_deg), style: Style::Line });
+            peaks.push(Series { name: format!("peaks, {} rpm", num::short(cs.speed_rpm)), colour: si, points: cs.peaks_hz.iter().copied().zip(cs.peaks_db.iter().copied()).collect(), style: Style::Peak });
         }
+        series.append(&mut peaks);
+        let mut mag = XyPlot::new(format!("Receptance {}", c.label), "Frequency (Hz)", "Receptance (dB re 1 m/N)", series);
         let mut ph = XyPlot::new(format!("Phase of {}", c.label), "Frequency (Hz)", "Phase (°)", phase);
         ph.y_range = Some((-180.0, 180.0));
-        bode.push((c.label.clone(), vec![Plot::Xy(XyPlot::new(format!("Receptance {}", c.label), "Frequency (Hz)", "Receptance (dB re 1 m/N)", series)), Plot::Xy(ph)]));
+        // A log-frequency axis where the band spans a decade or more (the Bode convention).
+        let log = freqs[0] > 0.0 && freqs[freqs.len() - 1] >= 10.0 * freqs[0];
+        mag.x_log = log;
+        ph.x_log = log;
+        bode.push((c.label.clone(), vec![Plot::Stack(vec![mag, ph])]));
     }
     let methods = &r.method;
     vec![
@@ -320,7 +328,7 @@ pub fn present(r: &Results) -> Vec<Block> {
         ),
     ]
     .into_iter()
-    .chain(bode.into_iter().map(|(label, plots)| Block::Figures { caption: format!("Receptance {label}: magnitude and phase (Bode), one colour per carrier speed (cf. thesis figures 4-16 to 4-19)"), plots }))
+    .chain(bode.into_iter().map(|(label, plots)| Block::Figures { caption: format!("Receptance {label}: magnitude in dB with its peaks (▽) above the phase on one frequency axis (Bode), one colour per carrier speed (cf. thesis figures 4-16 to 4-19)"), plots }))
     .collect()
 }
 

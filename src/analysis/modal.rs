@@ -349,7 +349,7 @@ fn distinct(modes: &[ModeResult], kind: ModeType) -> Vec<&ModeResult> {
     out
 }
 
-const TYPES: [ModeType; 4] = [ModeType::Rotational, ModeType::Translational, ModeType::Planet, ModeType::Mixed];
+pub(crate) const TYPES: [ModeType; 4] = [ModeType::Rotational, ModeType::Translational, ModeType::Planet, ModeType::Mixed];
 
 /// Table 3-2's layout: rows grouped by mode type, one column per `over` value, each distinct frequency once;
 /// as data, one row per value, type and distinct frequency.

@@ -11,7 +11,7 @@ use crate::error::Result;
 use crate::model::modes::{self, Mode, ModeType, Stability};
 use crate::model::{self, Frame, GearModel};
 use crate::num;
-use crate::plot::{Plot, Series, Style, XyPlot};
+use crate::plot::{Plot, Series, Shades, Style, XyPlot};
 use crate::input::budget::{self, Cost};
 use crate::input::values::{check_grid, Grid, OperatingPoint};
 use crate::input::{CheckCtx, S};
@@ -242,13 +242,25 @@ pub fn present(r: &Results) -> Vec<Block> {
         .enumerate()
         .map(|(k, (s, p))| Series { name: format!("{} rpm", num::short(*s)), colour: k, points: p.iter().filter(|q| q[1] >= 0.0).map(|q| (q[0], q[1])).collect(), style: Style::Points })
         .collect();
+    let shades = (speeds.len() > 1).then(|| Shades { label: "Carrier speed (rpm)".into(), values: speeds.to_vec() });
     let mut zoom = XyPlot::new("Poles near the imaginary axis", "Re(s) (1/s)", "Im(s) (rad/s)", series.clone());
     let reach = flagged.iter().fold(30.0f64, |a, f| a.max(1.2 * f.pole[0]));
     zoom.x_range = Some((-reach, reach));
     let mut ims: Vec<f64> = poles.iter().flatten().map(|q| q[1]).filter(|&im| im > 0.0).collect();
     ims.sort_by(f64::total_cmp);
     zoom.y_range = Some((0.0, ims.get(ims.len() / 2).copied().unwrap_or(1.0) * 1.2));
-    let full = XyPlot::new("Poles in the s-plane (upper half)", "Re(s) (1/s)", "Im(s) (rad/s)", series);
-    blocks.push(Block::Figures { caption: "Pole maps: all poles with Im(s) ≥ 0, one colour per carrier speed (cf. thesis figure 4-21)".into(), plots: vec![Plot::Xy(full), Plot::Xy(zoom)] });
+    let mut full = XyPlot::new("Poles in the s-plane (upper half)", "Re(s) (1/s)", "Im(s) (rad/s)", series);
+    for p in [&mut full, &mut zoom] {
+        p.s_plane = true;
+        p.shades = shades.clone();
+    }
+    let plots: Vec<Plot> = [full, zoom].into_iter().map(Plot::Xy).filter(Plot::shows_data).collect();
+    blocks.push(Block::Figures {
+        caption: format!(
+            "Pole maps: all poles with Im(s) ≥ 0{}, with lines of constant damping ratio ζ and arcs of constant |s| (cf. thesis figure 4-21)",
+            if shades.is_some() { ", coloured by carrier speed (colour bar)" } else { "" }
+        ),
+        plots,
+    });
     blocks
 }

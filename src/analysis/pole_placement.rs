@@ -934,13 +934,24 @@ fn present_case(case: &Case, blocks: &mut Vec<Block>) {
     if !poles.is_empty() {
         series.push(Series { name: "assigned".into(), colour: 2, points: pts(&case.assigned_poles), style: Style::Diamond });
     }
-    let mut plots = vec![Plot::Xy(XyPlot::new(format!("Poles, {title}"), "Re(s) (1/s)", "Im(s) (rad/s)", series.clone()))];
-    let top = poles.iter().fold(0.0f64, |a, p| a.max(p.im)).max(1.0) * 1.5;
-    let mut zoom = XyPlot::new(format!("Poles near the assigned ones, {title}"), "Re(s) (1/s)", "Im(s) (rad/s)", series);
-    let left = case.closed_loop_poles.iter().chain(&case.open_loop_poles).filter(|p| p[1] >= 0.0 && p[1] <= top).fold(-1.0f64, |a, p| a.min(p[0]));
-    zoom.x_range = Some((1.2 * left, 0.2 * -left));
-    zoom.y_range = Some((0.0, top));
-    plots.push(Plot::Xy(zoom));
+    let mut full = XyPlot::new(format!("Poles, {title}"), "Re(s) (1/s)", "Im(s) (rad/s)", series.clone());
+    full.s_plane = true;
+    let mut plots = vec![Plot::Xy(full)];
+    // The zoom is ranged around the assigned poles, so the closed-loop poles on them and the open-loop
+    // ones they moved from can be told apart.
+    // The window holds each assigned pole with the open- and closed-loop poles nearest it (where the pole
+    // came from and where it went).
+    let assigned = pts(&case.assigned_poles);
+    let nearest = |set: &[(f64, f64)], a: (f64, f64)| set.iter().copied().min_by(|p, q| (p.0 - a.0).hypot(p.1 - a.1).total_cmp(&(q.0 - a.0).hypot(q.1 - a.1)));
+    let (open, closed) = (pts(&case.open_loop_poles), pts(&case.closed_loop_poles));
+    let around: Vec<(f64, f64)> = assigned.iter().flat_map(|&a| [Some(a), nearest(&open, a), nearest(&closed, a)]).flatten().collect();
+    if let Some((x, y)) = crate::plot::zoom_window(&around, 0.02) {
+        let mut zoom = XyPlot::new(format!("Poles near the assigned ones, {title}"), "Re(s) (1/s)", "Im(s) (rad/s)", series);
+        zoom.x_range = Some(x);
+        zoom.y_range = Some(y);
+        zoom.s_plane = true;
+        plots.push(Plot::Xy(zoom));
+    }
     blocks.push(Block::Figures { caption: format!("Open-loop (○), closed-loop (×) and assigned (◇) poles in the s-plane ({title})"), plots });
 
     let Some(e) = &case.effort else { return };

@@ -5,6 +5,7 @@
 
 use super::{Analysis, Block, Cell, Column, Output, RunCtx, Table};
 use crate::error::{Error, Result};
+use crate::model::modes::ModeType;
 use crate::model::{self, Frame, GearParams};
 use crate::num;
 use crate::numerics::sym_definite;
@@ -144,18 +145,21 @@ impl Analysis for Spec {
             let p = &self.parameters.value[0];
             let xs = r.value.values();
             let mut curves: Vec<Vec<f64>> = Vec::new();
+            let mut types: Vec<Vec<ModeType>> = Vec::new();
             for &x in &xs {
                 let mut gg = g.clone();
                 gg.set(p, x).map_err(Error::Numerical)?;
-                let f = super::fit::frequencies(&gg)?;
+                let f = super::fit::undamped_modes(&gg)?;
                 if curves.is_empty() {
                     curves = vec![Vec::new(); f.len()];
+                    types = vec![Vec::new(); f.len()];
                 }
-                for (i, v) in f.iter().enumerate() {
-                    curves[i].push(*v);
+                for (i, m) in f.iter().enumerate() {
+                    curves[i].push(m.frequency_hz);
+                    types[i].push(m.kind);
                 }
             }
-            range = Some(Range { parameter: p.clone(), values: xs, frequencies_hz: curves });
+            range = Some(Range { parameter: p.clone(), values: xs, frequencies_hz: curves, mode_types: types });
         }
         let r = Results { derivatives: rows, max_relative_difference_to_finite_differences: worst, range };
         Output::new(&r, present(&r))
@@ -200,6 +204,8 @@ pub struct Range {
     pub values: Vec<f64>,
     /// Per mode (sorted), the frequency at each value, Hz.
     pub frequencies_hz: Vec<Vec<f64>>,
+    /// Per mode (sorted), its type at each value (a sorted mode changes type where branches veer).
+    pub mode_types: Vec<Vec<ModeType>>,
 }
 
 /// The text, the table and the range figure.
@@ -219,8 +225,22 @@ pub fn present(r: &Results) -> Vec<Block> {
     ];
     if let Some(rg) = &r.range {
         let p = &rg.parameter;
-        let series = rg.frequencies_hz.iter().enumerate().map(|(i, f)| Series { name: format!("mode {}", i + 1), colour: i, points: rg.values.iter().map(|x| x.log10()).zip(f.iter().copied()).collect(), style: Style::Line }).collect();
-        blocks.push(Block::Figures { caption: format!("Natural frequencies (sorted) against {p} (cf. figure 5-14)"), plots: vec![Plot::Xy(XyPlot::new("Frequencies against the parameter", format!("log10 {}", crate::model::param_axis_label(p, p)), "Frequency (Hz)", series))] });
+        // One series per mode type (the colours of every figure), each point where a sorted mode has it.
+        let series = super::modal::TYPES
+            .iter()
+            .filter_map(|&kind| {
+                let points: Vec<(f64, f64)> = rg
+                    .frequencies_hz
+                    .iter()
+                    .zip(&rg.mode_types)
+                    .flat_map(|(f, t)| rg.values.iter().zip(f).zip(t).filter(|(_, t)| **t == kind).map(|((x, f), _)| (*x, *f)))
+                    .collect();
+                (!points.is_empty()).then(|| Series { name: kind.name().into(), colour: super::modal::type_colour(kind), points, style: Style::Dots })
+            })
+            .collect();
+        let mut plot = XyPlot::new("Frequencies against the parameter", crate::model::param_axis_label(p, p), "Frequency (Hz)", series);
+        plot.x_log = XyPlot::spans_decades(rg.values.iter().copied());
+        blocks.push(Block::Figures { caption: format!("Natural frequencies against {p}, coloured by mode type (cf. figure 5-14)"), plots: vec![Plot::Xy(plot)] });
     }
     blocks
 }

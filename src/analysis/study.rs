@@ -1264,6 +1264,7 @@ pub fn present(r: &Results) -> Vec<Block> {
                         let pts: Vec<(f64, f64)> = s.values.iter().step_by(step).map(|v| (cases[v.0].1[a], v.1)).collect();
                         let mut p = XyPlot::new(format!("{}: ρ = {}", label(s), num::fixed(influence[mi][ai], 2)), crate::model::param_axis_label(&design.axes[a].label(), &design.axes[a].paths[0]), "Frequency (Hz)", vec![Series { name: String::new(), colour: type_colour(s.key.1), points: pts, style: Style::Dots }]);
                         p.y_range = Some(pad(s.min, s.max));
+                        p.x_log = XyPlot::spans_decades(p.series[0].points.iter().map(|q| q.0));
                         Plot::Xy(p)
                     })
                     .collect();

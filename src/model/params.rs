@@ -151,12 +151,53 @@ pub fn unit_of(path: &str) -> &'static str {
     }
 }
 
-/// A parameter as an axis label: its name (or the spec path) with its unit, e.g. `Planets N (–)`,
-/// `gear.mesh.sun_planet.k (N/m)`, `mesh stiffness k_sp (N/m)` for a label the user gave.
+/// The name of a settable parameter path in words: `gear.mesh.sun_planet.k` reads "Sun–planet mesh
+/// stiffness", `gear.planet.bearing.kx` "Planet bearing stiffness, x"; an unknown path is returned as it is.
+pub fn param_name(path: &str) -> String {
+    let parts: Vec<&str> = path.split('.').collect();
+    let body = |b: &str| match b {
+        "carrier" => Some("Carrier"),
+        "ring" => Some("Ring"),
+        "sun" => Some("Sun"),
+        "planet" => Some("Planet"),
+        _ => None,
+    };
+    let quantity = |f: &str| match f {
+        "k" | "kx" | "ky" => Some("stiffness"),
+        "c" | "cx" | "cy" => Some("damping"),
+        "damping_ratio" => Some("damping ratio"),
+        "loss_factor" => Some("loss factor"),
+        _ => None,
+    };
+    let axis = |f: &str| match f.chars().last() {
+        Some(c @ ('x' | 'y')) if f.len() == 2 => format!(", {c}"),
+        _ => String::new(),
+    };
+    let named = match parts.as_slice() {
+        ["gear", "planets"] => Some("Planets N".to_string()),
+        ["gear", "pressure_angle_deg"] => Some("Pressure angle".to_string()),
+        ["gear", "pressure_angle_deg", m] => body(m).map(|b| format!("{b} pressure angle")),
+        ["gear", "mesh", m, f] => {
+            let mesh = match *m {
+                "sun_planet" => Some("Sun–planet"),
+                "ring_planet" => Some("Ring–planet"),
+                _ => None,
+            };
+            mesh.zip(quantity(f)).map(|(m, q)| format!("{m} mesh {q}"))
+        }
+        ["gear", b, "mass"] => body(b).map(|b| format!("{b} mass")),
+        ["gear", b, "inertia_r2"] => body(b).map(|b| format!("{b} inertia I/r²")),
+        ["gear", b, "bearing", f] => body(b).zip(quantity(f)).map(|(b, q)| format!("{b} bearing {q}{}", axis(f))),
+        ["gear", b, "torsion", f] => body(b).zip(quantity(f)).map(|(b, q)| format!("{b} torsional {q}")),
+        _ => None,
+    };
+    named.unwrap_or_else(|| path.to_string())
+}
+
+/// A parameter as an axis label: its name (the words for a spec path, or the label the user gave) with
+/// its unit, e.g. `Planets N (–)`, `Sun–planet mesh stiffness (N/m)`, `mesh stiffness k_sp (N/m)`.
 pub fn param_axis_label(name: &str, path: &str) -> String {
-    if path == "gear.planets" && name == path {
-        return "Planets N (–)".into();
-    }
+    let name = if name == path { param_name(path) } else { name.to_string() };
     format!("{name} ({})", unit_of(path))
 }
 
@@ -318,5 +359,24 @@ impl GearParams {
             "sun" => &self.sun,
             _ => &self.planet,
         }
+    }
+}
+
+#[cfg(test)]
+mod name_tests {
+    use super::{param_axis_label, param_name};
+
+    #[test]
+    fn parameter_paths_read_as_words_with_units() {
+        assert_eq!(
+            param_axis_label("gear.mesh.sun_planet.k", "gear.mesh.sun_planet.k"),
+            "Sun–planet mesh stiffness (N/m)"
+        );
+        assert_eq!(param_axis_label("gear.planets", "gear.planets"), "Planets N (–)");
+        assert_eq!(param_name("gear.planet.bearing.kx"), "Planet bearing stiffness, x");
+        assert_eq!(param_name("gear.sun.torsion.k"), "Sun torsional stiffness");
+        assert_eq!(param_name("gear.ring.mass"), "Ring mass");
+        assert_eq!(param_axis_label("k_sp", "gear.mesh.sun_planet.k"), "k_sp (N/m)");
+        assert_eq!(param_name("gear.nonsense"), "gear.nonsense");
     }
 }

@@ -1,22 +1,15 @@
-//! Figures as plain data, and the one SVG writer (plotters, SVG backend only: no font metrics, so the
-//! output is byte-identical on every machine).
+//! Figures as plain data, and their SVG: [`chart`] lays charts and mode shapes out, [`svg`] is the one
+//! place that writes SVG markup (fractional coordinates, `viewBox`, system fonts; no font metrics are
+//! needed, so the output is byte-identical on every machine).
+//!
+//! plotters was the first writer; it was replaced because its SVG backend takes whole-pixel coordinates
+//! (enlarged curves were staircases), a log axis needs a different chart type, and it has no animation.
+
+mod chart;
+pub mod svg;
 
 use crate::num;
-use plotters::prelude::*;
-
-/// Colours, one per mode type (rotational, translational, planet, mixed; reused for series), consistent
-/// across every figure of every report. The first five are Okabe & Ito's colour-blind-safe set (blue,
-/// vermillion, bluish green, reddish purple, orange), so the three mode types stay apart for deuteranopes.
-pub const PALETTE: [RGBColor; 8] = [
-    RGBColor(0, 114, 178),
-    RGBColor(213, 94, 0),
-    RGBColor(0, 158, 115),
-    RGBColor(204, 121, 167),
-    RGBColor(230, 159, 0),
-    RGBColor(140, 86, 75),
-    RGBColor(227, 119, 194),
-    RGBColor(23, 190, 207),
-];
+pub use chart::{sequential, PALETTE};
 
 /// A figure.
 #[derive(Debug, Clone)]
@@ -25,6 +18,20 @@ pub enum Plot {
     ModeShape(ModeShape),
     /// An x–y chart.
     Xy(XyPlot),
+    /// Charts stacked on the first one's x axis (a Bode plot: magnitude above, phase below).
+    Stack(Vec<XyPlot>),
+}
+
+impl Plot {
+    /// Whether the plot draws anything: a chart with no finite point inside its ranges is an empty panel
+    /// and is not drawn.
+    pub fn shows_data(&self) -> bool {
+        match self {
+            Plot::ModeShape(m) => !m.bodies.is_empty(),
+            Plot::Xy(p) => p.shows_data(),
+            Plot::Stack(v) => v.iter().any(XyPlot::shows_data),
+        }
+    }
 }
 
 /// What a body looks like in a mode-shape drawing.
@@ -85,6 +92,31 @@ pub enum Style {
     Cross,
     /// Open diamonds ◇ (e.g. assigned poles).
     Diamond,
+    /// A small open triangle above the point (a peak of a curve).
+    Peak,
+}
+
+/// A sequential colour scale for the series of a chart (one value per series, e.g. the carrier speed of
+/// each set of poles), drawn as a colour bar beside the chart instead of a legend.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Shades {
+    /// The scale's label with unit, e.g. "Carrier speed (rpm)".
+    pub label: String,
+    /// One value per series.
+    pub values: Vec<f64>,
+}
+
+impl Shades {
+    /// The range of the values.
+    pub fn range(&self) -> (f64, f64) {
+        let lo = self.values.iter().copied().filter(|v| v.is_finite()).fold(f64::INFINITY, f64::min);
+        let hi = self.values.iter().copied().filter(|v| v.is_finite()).fold(f64::NEG_INFINITY, f64::max);
+        if lo.is_finite() {
+            (lo, hi)
+        } else {
+            (0.0, 1.0)
+        }
+    }
 }
 
 /// A straight reference line (an excitation order on a Campbell diagram): drawn dashed, clipped to the
@@ -151,6 +183,14 @@ pub struct XyPlot {
     /// Whether to draw a legend of the named series (default true; a Campbell diagram says its colours
     /// in the caption instead).
     pub legend: bool,
+    /// Logarithmic x axis (positive values only; others break the line).
+    pub x_log: bool,
+    /// Logarithmic y axis.
+    pub y_log: bool,
+    /// A colour scale over the series instead of palette colours and a legend.
+    pub shades: Option<Shades>,
+    /// The s-plane grid of a pole map (lines of constant damping ratio, arcs of constant |s|).
+    pub s_plane: bool,
 }
 
 impl XyPlot {
@@ -173,7 +213,31 @@ impl XyPlot {
             marks: Vec::new(),
             legend: true,
             x_integer: false,
+            x_log: false,
+            y_log: false,
+            shades: None,
+            s_plane: false,
         }
+    }
+
+    /// Whether a finite point of a series lies inside the chart's ranges (where they are fixed).
+    pub fn shows_data(&self) -> bool {
+        let inside = |v: f64, r: Option<(f64, f64)>, log: bool| {
+            v.is_finite() && (!log || v > 0.0) && r.is_none_or(|(a, b)| v >= a.min(b) && v <= a.max(b))
+        };
+        self.series
+            .iter()
+            .flat_map(|s| s.points.iter())
+            .any(|&(x, y)| inside(x, self.x_range, self.x_log) && inside(y, self.y_range, self.y_log))
+    }
+
+    /// The x values span more than two decades (a log axis reads better).
+    pub fn spans_decades(values: impl IntoIterator<Item = f64>) -> bool {
+        let (lo, hi) = values
+            .into_iter()
+            .filter(|v| v.is_finite() && *v > 0.0)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+        lo.is_finite() && hi / lo > 100.0
     }
 }
 
@@ -218,15 +282,7 @@ pub fn tick_label(v: f64, span: f64) -> String {
         let digits = ((e as f64 - (span.abs() / 10.0).max(f64::MIN_POSITIVE).log10().floor()).max(0.0) as usize).min(6);
         let m = v / 10f64.powi(e);
         let m = format!("{m:.digits$}");
-        let sup: String = e
-            .to_string()
-            .chars()
-            .map(|c| match c {
-                '-' => '⁻',
-                d => ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'][d.to_digit(10).unwrap_or(0) as usize],
-            })
-            .collect();
-        return format!("{m}×10{sup}");
+        return format!("{m}×10{}", superscript(e));
     }
     let mut t = format!("{:.decimals$}", (v / unit).round() * unit);
     if t.contains('.') {
@@ -239,42 +295,40 @@ pub fn tick_label(v: f64, span: f64) -> String {
     }
 }
 
-/// The width (px) of a label in the sans-serif font at `size` px, estimated (no font metrics: SVG text is
-/// laid out by the viewer): 0.6·size per character.
-fn text_width(s: &str, size: i32) -> i32 {
-    (0.6 * size as f64 * s.chars().count() as f64).ceil() as i32
-}
-
-/// Places label boxes so that none overlaps one placed before it.
-struct Placer {
-    boxes: Vec<(i32, i32, i32, i32)>,
-    /// The vertical extent labels stay in (the plotting area, px).
-    y_range: (i32, i32),
-}
-
-impl Placer {
-    /// The top-left corner nearest `want` (moving in steps of the box height, down first) at which a
-    /// `w`×`h` box overlaps no earlier one; it is remembered.
-    fn place(&mut self, want: (i32, i32), w: i32, h: i32) -> (i32, i32) {
-        let free = |x: i32, y: i32, boxes: &[(i32, i32, i32, i32)]| {
-            boxes.iter().all(|&(bx, by, bw, bh)| x + w <= bx || bx + bw <= x || y + h <= by || by + bh <= y)
-        };
-        let mut at = want;
-        for k in 0..40 {
-            let dy = if k % 2 == 0 { (k / 2) * h } else { -((k + 1) / 2) * h };
-            let y = (want.1 + dy).clamp(self.y_range.0, (self.y_range.1 - h).max(self.y_range.0));
-            if free(want.0, y, &self.boxes) {
-                at = (want.0, y);
-                break;
-            }
-        }
-        self.boxes.push((at.0, at.1, w, h));
-        at
+/// The window of a zoom panel around `points`: their bounding box widened on each side by 15 % of its
+/// size on that axis, and at least by `rel` × the largest |point| (so one point gets a neighbourhood); a
+/// box that stays above 0 on y keeps 0 as its floor. `None` for no finite point.
+pub fn zoom_window(points: &[(f64, f64)], rel: f64) -> Option<((f64, f64), (f64, f64))> {
+    let pts: Vec<&(f64, f64)> = points.iter().filter(|p| p.0.is_finite() && p.1.is_finite()).collect();
+    let first = pts.first()?;
+    let (mut x0, mut x1, mut y0, mut y1) = (first.0, first.0, first.1, first.1);
+    let mut size = 0.0f64;
+    for p in &pts {
+        x0 = x0.min(p.0);
+        x1 = x1.max(p.0);
+        y0 = y0.min(p.1);
+        y1 = y1.max(p.1);
+        size = size.max(p.0.hypot(p.1));
     }
+    let min = (rel * size).max(f64::MIN_POSITIVE.sqrt());
+    let hx = (0.15 * (x1 - x0)).max(min);
+    let hy = (0.15 * (y1 - y0)).max(min);
+    Some(((x0 - hx, x1 + hx), ((y0 - hy).max(if y0 >= 0.0 { 0.0 } else { f64::NEG_INFINITY }), y1 + hy)))
+}
+
+/// An exponent in superscript digits.
+pub(crate) fn superscript(e: i32) -> String {
+    e.to_string()
+        .chars()
+        .map(|c| match c {
+            '-' => '⁻',
+            d => ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'][d.to_digit(10).unwrap_or(0) as usize],
+        })
+        .collect()
 }
 
 /// Dash and gap lengths (px) of the reference lines' patterns.
-const DASHES: [(u32, u32); 6] = [(10, 4), (4, 3), (14, 5), (2, 3), (7, 2), (20, 6)];
+const DASHES: [(f64, f64); 6] = [(10.0, 4.0), (4.0, 3.0), (14.0, 5.0), (2.0, 3.0), (7.0, 2.0), (20.0, 6.0)];
 
 /// Splits a polyline into runs clipped to the window: a segment that leaves the frame ends on its edge
 /// (the curve reaches the frame instead of stopping at its last point inside), one that misses it is
@@ -299,102 +353,9 @@ fn clip_polyline(points: &[(f64, f64)], x: (f64, f64), y: (f64, f64)) -> Vec<Vec
     out
 }
 
-/// Splits a polyline into the runs of points inside the window (so lines never leave the plot area).
-fn runs_inside(points: &[(f64, f64)], x: (f64, f64), y: (f64, f64)) -> Vec<Vec<(f64, f64)>> {
-    let mut out = vec![Vec::new()];
-    for &(px, py) in points {
-        if px.is_finite() && py.is_finite() && px >= x.0 && px <= x.1 && py >= y.0 && py <= y.1 {
-            out.last_mut().expect("never empty").push((px, py));
-        } else if !out.last().expect("never empty").is_empty() {
-            out.push(Vec::new());
-        }
-    }
-    out.retain(|r| !r.is_empty());
-    out
-}
-
-const FONT: &str = "sans-serif";
-
 /// Renders a plot to an SVG string.
 pub fn svg(plot: &Plot) -> String {
-    let mut out = String::new();
-    let r = match plot {
-        Plot::ModeShape(m) => mode_shape(m, &mut out),
-        Plot::Xy(p) => xy(p, &mut out),
-    };
-    match r {
-        Ok(()) => out,
-        Err(e) => format!("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"300\" height=\"40\"><text x=\"4\" y=\"20\">plot failed: {}</text></svg>", escape(&e)),
-    }
-}
-
-fn circle_points(c: (f64, f64), r: f64) -> Vec<(f64, f64)> {
-    (0..=72)
-        .map(|i| {
-            let t = std::f64::consts::TAU * i as f64 / 72.0;
-            (c.0 + r * t.cos(), c.1 + r * t.sin())
-        })
-        .collect()
-}
-
-type DrawResult = Result<(), String>;
-
-fn mode_shape(m: &ModeShape, out: &mut String) -> DrawResult {
-    let size = (320u32, 350u32);
-    {
-        let root = SVGBackend::with_string(out, size).into_drawing_area();
-        let (top, body) = root.split_vertically(46);
-        top.draw(&Text::new(m.title.clone(), (10, 6), (FONT, 16).into_font().color(&BLACK)))
-            .map_err(|e| e.to_string())?;
-        top.draw(&Text::new(m.subtitle.clone(), (10, 26), (FONT, 13).into_font().color(&RGBColor(90, 90, 90))))
-            .map_err(|e| e.to_string())?;
-        let mut chart = ChartBuilder::on(&body)
-            .margin(6)
-            .build_cartesian_2d(-1.2f64..1.2f64, -1.2f64..1.2f64)
-            .map_err(|e| e.to_string())?;
-        let grey = RGBColor(190, 190, 190);
-        // Undeformed gear, light grey.
-        for b in &m.bodies {
-            if b.shape == Shape::Circle {
-                chart
-                    .draw_series(LineSeries::new(circle_points(b.centre, b.radius), grey.stroke_width(1)))
-                    .map_err(|e| e.to_string())?;
-            }
-        }
-        for b in &m.bodies {
-            let col = PALETTE[b.colour % PALETTE.len()];
-            let c = (b.centre.0 + b.shift.0, b.centre.1 + b.shift.1);
-            match b.shape {
-                Shape::Circle => {
-                    chart
-                        .draw_series(LineSeries::new(circle_points(c, b.radius), col.stroke_width(2)))
-                        .map_err(|e| e.to_string())?;
-                    // A radial tick shows the rotation.
-                    let tick = vec![c, (c.0 + b.radius * b.turn.cos(), c.1 + b.radius * b.turn.sin())];
-                    chart.draw_series(LineSeries::new(tick, col.stroke_width(2))).map_err(|e| e.to_string())?;
-                }
-                Shape::Carrier => {
-                    let (s, co) = b.turn.sin_cos();
-                    let mut pts: Vec<(f64, f64)> =
-                        m.pins.iter().map(|&(x, y)| (c.0 + co * x - s * y, c.1 + s * x + co * y)).collect();
-                    let nominal: Vec<(f64, f64)> = m.pins.iter().copied().chain(m.pins.first().copied()).collect();
-                    chart.draw_series(LineSeries::new(nominal, grey.stroke_width(1))).map_err(|e| e.to_string())?;
-                    if let Some(&p) = pts.first() {
-                        pts.push(p);
-                    }
-                    for &p in &pts {
-                        chart
-                            .draw_series(LineSeries::new(vec![c, p], col.stroke_width(1)))
-                            .map_err(|e| e.to_string())?;
-                    }
-                    chart.draw_series(LineSeries::new(pts, col.stroke_width(2))).map_err(|e| e.to_string())?;
-                    chart.draw_series(std::iter::once(Circle::new(c, 3, col.filled()))).map_err(|e| e.to_string())?;
-                }
-            }
-        }
-        root.present().map_err(|e| e.to_string())?;
-    }
-    Ok(())
+    chart::render(plot)
 }
 
 fn nice_range(lo: f64, hi: f64) -> (f64, f64) {
@@ -440,176 +401,9 @@ pub fn decimate(run: Vec<(f64, f64)>, (x0, x1): (f64, f64), columns: usize) -> V
     out
 }
 
-fn xy(p: &XyPlot, out: &mut String) -> DrawResult {
-    let pts = p.series.iter().flat_map(|s| s.points.iter()).filter(|(x, y)| x.is_finite() && y.is_finite());
-    let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
-    for &(x, y) in pts {
-        x0 = x0.min(x);
-        x1 = x1.max(x);
-        y0 = y0.min(y);
-        y1 = y1.max(y);
-    }
-    let (x0, x1) = p.x_range.unwrap_or_else(|| nice_range(x0, x1));
-    let (y0, y1) = p.y_range.unwrap_or_else(|| nice_range(y0.min(0.0), y1));
-    {
-        let root = SVGBackend::with_string(out, (640, 420)).into_drawing_area();
-        let mut chart = ChartBuilder::on(&root)
-            .caption(&p.title, (FONT, 17))
-            .margin(12)
-            .x_label_area_size(44)
-            .y_label_area_size(64)
-            .build_cartesian_2d(x0..x1, y0..y1)
-            .map_err(|e| e.to_string())?;
-        let (xs, ys) = (x1 - x0, y1 - y0);
-        let whole = p.x_integer;
-        let fx = move |v: &f64| if whole && (v - v.round()).abs() > 1e-9 { String::new() } else { tick_label(*v, xs) };
-        let fy = move |v: &f64| tick_label(*v, ys);
-        chart
-            .configure_mesh()
-            .x_label_formatter(&fx)
-            .y_label_formatter(&fy)
-            .x_desc(&p.x_label)
-            .y_desc(&p.y_label)
-            .label_style((FONT, 13))
-            .axis_desc_style((FONT, 14))
-            .light_line_style(RGBColor(235, 235, 235))
-            .draw()
-            .map_err(|e| e.to_string())?;
-        // Labels of markers, reference lines and marks are placed in pixels, each moved down (then up)
-        // until its box overlaps no label placed before it (markers' labels at f_c and f_s no longer
-        // overprint each other).
-        let area = chart.plotting_area().get_pixel_range();
-        let mut placed = Placer { boxes: Vec::new(), y_range: (area.1.start, area.1.end) };
-        let mut labels: Vec<(String, (i32, i32), RGBColor)> = Vec::new();
-        let grey = RGBColor(150, 150, 150);
-        for (x, label) in &p.markers {
-            if *x < x0 || *x > x1 {
-                continue;
-            }
-            chart
-                .draw_series(LineSeries::new(vec![(*x, y0), (*x, y1)], grey.stroke_width(1)))
-                .map_err(|e| e.to_string())?;
-            if !label.is_empty() {
-                let (px, py) = chart.backend_coord(&(*x, y1));
-                let w = text_width(label, 10);
-                labels.push((label.clone(), placed.place((px + 2, py + 2), w, 12), grey));
-            }
-        }
-        for l in &p.lines {
-            let Some((a, b)) = clip_segment(l.from, l.to, (x0, x1), (y0, y1)) else { continue };
-            let col = PALETTE[l.colour % PALETTE.len()];
-            let (dash, gap) = DASHES[l.dash % DASHES.len()];
-            chart
-                .draw_series(DashedLineSeries::new(vec![a, b], dash, gap, col.stroke_width(2)))
-                .map_err(|e| e.to_string())?;
-            // The label where the line leaves the frame (or ends), pulled inside: left of the right edge,
-            // below the top edge.
-            let (px, py) = chart.backend_coord(&b);
-            let w = text_width(&l.name, 11);
-            let at_right = (b.0 - x1).abs() <= 1e-9 * (x1 - x0).abs().max(1e-300);
-            let want = if at_right { (px - w - 4, py - 14) } else { (px + 3, py + 3) };
-            labels.push((l.name.clone(), placed.place(want, w, 13), col));
-        }
-        for s in &p.series {
-            let col = PALETTE[s.colour % PALETTE.len()];
-            let data: Vec<(f64, f64)> = runs_inside(&s.points, (x0, x1), (y0, y1)).into_iter().flatten().collect();
-            if matches!(s.style, Style::Line | Style::LinePoints) {
-                for (k, run) in clip_polyline(&s.points, (x0, x1), (y0, y1)).into_iter().enumerate() {
-                    let run = if s.style == Style::Line { decimate(run, (x0, x1), DECIMATE_COLUMNS) } else { run };
-                    let a = chart.draw_series(LineSeries::new(run, col.stroke_width(2))).map_err(|e| e.to_string())?;
-                    if k == 0 && !s.name.is_empty() {
-                        a.label(s.name.clone())
-                            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], col.stroke_width(2)));
-                    }
-                }
-            }
-            if matches!(s.style, Style::Points | Style::LinePoints | Style::Dots) {
-                let r = if s.style == Style::Dots { 2 } else { 4 };
-                let ann = chart
-                    .draw_series(data.iter().map(|&q| Circle::new(q, r, col.filled())))
-                    .map_err(|e| e.to_string())?;
-                if matches!(s.style, Style::Points | Style::Dots) && !s.name.is_empty() {
-                    ann.label(s.name.clone()).legend(move |(x, y)| Circle::new((x + 8, y), 4, col.filled()));
-                }
-            }
-            let stroke = col.stroke_width(2);
-            let ann = match s.style {
-                Style::Hollow => Some(
-                    chart.draw_series(data.iter().map(|&q| Circle::new(q, 5, stroke))).map_err(|e| e.to_string())?,
-                ),
-                Style::Cross => {
-                    Some(chart.draw_series(data.iter().map(|&q| Cross::new(q, 4, stroke))).map_err(|e| e.to_string())?)
-                }
-                Style::Diamond => Some(
-                    chart
-                        .draw_series(data.iter().map(|&q| {
-                            EmptyElement::at(q)
-                                + PathElement::new(vec![(0, -7), (7, 0), (0, 7), (-7, 0), (0, -7)], stroke)
-                        }))
-                        .map_err(|e| e.to_string())?,
-                ),
-                _ => None,
-            };
-            if let (Some(ann), false) = (ann, s.name.is_empty()) {
-                let style = s.style;
-                ann.label(s.name.clone()).legend(move |(x, y)| -> DynElement<'static, SVGBackend, (i32, i32)> {
-                    let c = (x + 8, y);
-                    match style {
-                        Style::Hollow => Circle::new(c, 5, stroke).into_dyn(),
-                        Style::Cross => Cross::new(c, 4, stroke).into_dyn(),
-                        _ => PathElement::new(
-                            vec![(c.0, c.1 - 7), (c.0 + 7, c.1), (c.0, c.1 + 7), (c.0 - 7, c.1), (c.0, c.1 - 7)],
-                            stroke,
-                        )
-                        .into_dyn(),
-                    }
-                });
-            }
-        }
-        let ink = RGBColor(20, 20, 20);
-        for m in &p.marks {
-            if !(m.at.0 >= x0 && m.at.0 <= x1 && m.at.1 >= y0 && m.at.1 <= y1) {
-                continue;
-            }
-            chart.draw_series(std::iter::once(Circle::new(m.at, 6, ink.stroke_width(2)))).map_err(|e| e.to_string())?;
-            let (px, py) = chart.backend_coord(&m.at);
-            let w = text_width(&m.label, 11);
-            labels.push((m.label.clone(), placed.place((px + 7, py - 16), w, 13), ink));
-        }
-        for (text, at, col) in labels {
-            let size = if col == grey { 10 } else { 11 };
-            root.draw(&Text::new(text, at, (FONT, size).into_font().color(&col))).map_err(|e| e.to_string())?;
-        }
-        let named = p.series.iter().filter(|s| !s.name.is_empty()).count();
-        if p.legend && named > 1 && named <= 16 {
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::UpperLeft)
-                .background_style(WHITE.mix(0.85))
-                .border_style(RGBColor(200, 200, 200))
-                .label_font((FONT, 13))
-                .draw()
-                .map_err(|e| e.to_string())?;
-        }
-        root.present().map_err(|e| e.to_string())?;
-    }
-    Ok(())
-}
-
 /// HTML-escapes text (for the few places that write markup outside the templates).
 pub fn escape(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&#39;"),
-            c => out.push(c),
-        }
-    }
-    out
+    svg::escape(s)
 }
 
 /// The numbers a plot shows, as a tidy CSV: one row per point (`series`, x, y) for a chart, one row per
@@ -617,25 +411,43 @@ pub fn escape(s: &str) -> String {
 pub fn data_csv(p: &Plot) -> String {
     let mut out = String::new();
     match p {
-        Plot::Xy(x) => {
-            let (xs, ys) = (num::snake(&x.x_label), num::snake(&x.y_label));
-            let ys = if ys == xs { format!("{ys}_y") } else { ys };
-            out.push_str(&format!("series,{xs},{ys}\n"));
-            let mut row = |name: &str, (a, b): (f64, f64)| {
-                out.push_str(&format!("{},{},{}\n", num::csv_cell(name), num::data_cell(a), num::data_cell(b)))
+        Plot::Xy(_) | Plot::Stack(_) => {
+            let panels: Vec<&XyPlot> = match p {
+                Plot::Xy(x) => vec![x],
+                Plot::Stack(v) => v.iter().collect(),
+                Plot::ModeShape(_) => unreachable!("matched above"),
             };
-            for s in &x.series {
-                // A point with neither coordinate is a break in the line, not data.
-                for &p in s.points.iter().filter(|p| p.0.is_finite() || p.1.is_finite()) {
-                    row(&s.name, p);
+            // One y column per panel (a Bode plot: magnitude and phase); a row fills its panel's column.
+            let xs = panels.first().map_or("x".to_string(), |x| num::snake(&x.x_label));
+            let mut ys: Vec<String> = Vec::new();
+            for x in &panels {
+                let mut y = num::snake(&x.y_label);
+                while y == xs || ys.contains(&y) {
+                    y.push_str("_y");
                 }
+                ys.push(y);
             }
-            for l in &x.lines {
-                row(&l.name, l.from);
-                row(&l.name, l.to);
-            }
-            for m in &x.marks {
-                row(&format!("mark {}", m.label), m.at);
+            out.push_str(&format!("series,{xs},{}\n", ys.join(",")));
+            let width = ys.len();
+            let mut row = |k: usize, name: &str, (a, b): (f64, f64)| {
+                let cells: Vec<String> =
+                    (0..width).map(|j| if j == k { num::data_cell(b) } else { String::new() }).collect();
+                out.push_str(&format!("{},{},{}\n", num::csv_cell(name), num::data_cell(a), cells.join(",")))
+            };
+            for (k, x) in panels.iter().enumerate() {
+                for s in &x.series {
+                    // A point with neither coordinate is a break in the line, not data.
+                    for &p in s.points.iter().filter(|p| p.0.is_finite() || p.1.is_finite()) {
+                        row(k, &s.name, p);
+                    }
+                }
+                for l in &x.lines {
+                    row(k, &l.name, l.from);
+                    row(k, &l.name, l.to);
+                }
+                for m in &x.marks {
+                    row(k, &format!("mark {}", m.label), m.at);
+                }
             }
         }
         Plot::ModeShape(m) => {

@@ -485,10 +485,26 @@ pub fn render(r: &Report) -> Result<Rendered> {
                             data: vec![],
                         }
                     }
+                    Block::Figures { caption, plots } if !plots.iter().any(plot::Plot::shows_data) => BlockView {
+                        kind: "text",
+                        text: format!(
+                            "{caption}: no point falls inside the figure's range, so the figure is not drawn."
+                        ),
+                        number: 0,
+                        caption: String::new(),
+                        columns: vec![],
+                        rows: vec![],
+                        svgs: vec![],
+                        csv: String::new(),
+                        files: vec![],
+                        data: vec![],
+                    },
                     Block::Figures { caption, plots } => {
+                        // A panel with nothing inside its range is not drawn.
+                        let plots: Vec<&plot::Plot> = plots.iter().filter(|p| p.shows_data()).collect();
                         fig_no += 1;
                         f_key += 1;
-                        let svgs: Vec<String> = plots.iter().map(plot::svg).collect();
+                        let svgs: Vec<String> = plots.iter().map(|p| plot::svg(p)).collect();
                         let stem = |j: usize| format!("figures/{dir}/figure-{f_key}-{}", j + 1);
                         let names: Vec<String> = (0..svgs.len()).map(|j| format!("{}.svg", stem(j))).collect();
                         let data: Vec<String> = (0..svgs.len()).map(|j| format!("{}.csv", stem(j))).collect();

@@ -1,0 +1,763 @@
+//! Charts (one panel, or panels stacked on one x axis as in a Bode plot) and mode-shape drawings, written
+//! with [`super::svg`]. Layout is computed here, in pixels of the picture's natural size: margins from the
+//! widest tick label, the legend below the data (never over it), a colour bar beside it, labels inside the
+//! data area moved until they overlap no other.
+
+use super::svg::{text_width, Anchor, Rgb, Stroke, Svg};
+use super::{
+    clip_polyline, clip_segment, decimate, tick_label, ModeShape, Plot, Shape, Style, XyPlot, DECIMATE_COLUMNS,
+};
+
+/// Width of every chart, px.
+const W: f64 = 640.0;
+const INK: Rgb = Rgb(20, 20, 20);
+const MUTED: Rgb = Rgb(90, 90, 90);
+const GRID: Rgb = Rgb(232, 232, 232);
+const MINOR: Rgb = Rgb(244, 244, 244);
+const MARKER: Rgb = Rgb(150, 150, 150);
+const TICK: f64 = 12.0;
+
+/// Colours, one per mode type (rotational, translational, planet, mixed; reused for series), consistent
+/// across every figure of every report. The first five are Okabe & Ito's colour-blind-safe set (blue,
+/// vermillion, bluish green, reddish purple, orange), so the three mode types stay apart for deuteranopes.
+pub const PALETTE: [Rgb; 8] = [
+    Rgb(0, 114, 178),
+    Rgb(213, 94, 0),
+    Rgb(0, 158, 115),
+    Rgb(204, 121, 167),
+    Rgb(230, 159, 0),
+    Rgb(140, 86, 75),
+    Rgb(86, 180, 233),
+    Rgb(60, 60, 60),
+];
+
+/// A sequential colour scale (viridis, without its palest yellow so every colour reads on white) at
+/// `t` ∈ [0, 1].
+pub fn sequential(t: f64) -> Rgb {
+    const STOPS: [(u8, u8, u8); 8] = [
+        (68, 1, 84),
+        (71, 45, 123),
+        (59, 82, 139),
+        (44, 114, 142),
+        (33, 145, 140),
+        (40, 174, 128),
+        (94, 201, 98),
+        (160, 210, 50),
+    ];
+    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.0 } * (STOPS.len() - 1) as f64;
+    let k = (t.floor() as usize).min(STOPS.len() - 2);
+    let f = t - k as f64;
+    let mix = |a: u8, b: u8| (a as f64 + f * (b as f64 - a as f64)).round() as u8;
+    let (a, b) = (STOPS[k], STOPS[k + 1]);
+    Rgb(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+}
+
+/// One axis: its data range, whether it is logarithmic, and the pixels its ends map to.
+#[derive(Debug, Clone, Copy)]
+struct Axis {
+    lo: f64,
+    hi: f64,
+    log: bool,
+    p0: f64,
+    p1: f64,
+}
+
+impl Axis {
+    /// The value in axis space (log10 on a log axis; not finite where a log axis has no place for it).
+    fn u(&self, v: f64) -> f64 {
+        if !self.log {
+            v
+        } else if v > 0.0 {
+            v.log10()
+        } else {
+            f64::NAN
+        }
+    }
+    fn window(&self) -> (f64, f64) {
+        (self.u(self.lo), self.u(self.hi))
+    }
+    fn px_u(&self, u: f64) -> f64 {
+        let (a, b) = self.window();
+        self.p0 + (u - a) / (b - a) * (self.p1 - self.p0)
+    }
+    fn px(&self, v: f64) -> f64 {
+        self.px_u(self.u(v))
+    }
+    fn contains(&self, v: f64) -> bool {
+        let (a, b) = self.window();
+        let u = self.u(v);
+        u >= a.min(b) && u <= a.max(b)
+    }
+}
+
+/// The smallest of 1, 2, 2.5, 5 (× a power of ten) at least `raw` (1, 2, 5 for whole-number axes).
+fn nice_step(raw: f64, integer: bool) -> f64 {
+    if !(raw.is_finite() && raw > 0.0) {
+        return 1.0;
+    }
+    let e = 10f64.powf(raw.log10().floor());
+    let steps: &[f64] = if integer { &[1.0, 2.0, 5.0, 10.0] } else { &[1.0, 2.0, 2.5, 5.0, 10.0] };
+    let s = steps.iter().map(|m| m * e).find(|s| *s >= raw * (1.0 - 1e-9)).unwrap_or(10.0 * e);
+    if integer {
+        s.max(1.0).round()
+    } else {
+        s
+    }
+}
+
+/// Linear ticks: about `target` of them at a nice step, on the axis (an angle in degrees steps by 15°,
+/// 30°, 45°, 90° or 180°).
+fn linear_ticks(lo: f64, hi: f64, target: usize, integer: bool) -> Vec<f64> {
+    linear_ticks_in(lo, hi, target, integer, false)
+}
+
+fn linear_ticks_in(lo: f64, hi: f64, target: usize, integer: bool, degrees: bool) -> Vec<f64> {
+    let raw = (hi - lo) / target.max(1) as f64;
+    let step = match [15.0, 30.0, 45.0, 90.0, 180.0].into_iter().find(|s| *s >= raw) {
+        Some(s) if degrees && raw > 5.0 => s,
+        _ => nice_step(raw, integer),
+    };
+    let (k0, k1) = ((lo / step - 1e-9).ceil(), (hi / step + 1e-9).floor());
+    if !(k0.is_finite() && k1.is_finite()) || k1 - k0 > 200.0 {
+        return vec![];
+    }
+    (k0 as i64..=k1 as i64).map(|k| k as f64 * step).collect()
+}
+
+/// A label on a log axis: plain between 10⁻³ and 10⁵, else `10ⁿ` or `2×10ⁿ`.
+fn log_label(v: f64) -> String {
+    if (1e-3..1e5).contains(&v) {
+        return tick_label(v, v);
+    }
+    let e = v.log10().floor();
+    let m = (v / 10f64.powf(e)).round();
+    let sup = super::superscript(e as i32);
+    if m == 1.0 {
+        format!("10{sup}")
+    } else {
+        format!("{m}×10{sup}")
+    }
+}
+
+/// Labelled ticks (value, label) and unlabelled minor ones.
+type Ticks = (Vec<(f64, String)>, Vec<f64>);
+
+/// Ticks of an axis: labelled ones (value, label) and unlabelled minor ones (log axes).
+fn ticks(a: &Axis, target: usize, integer: bool, min_gap: impl Fn(&str) -> f64) -> Ticks {
+    ticks_in(a, target, integer, false, min_gap)
+}
+
+fn ticks_in(a: &Axis, target: usize, integer: bool, degrees: bool, min_gap: impl Fn(&str) -> f64) -> Ticks {
+    let (lo, hi) = (a.lo.min(a.hi), a.lo.max(a.hi));
+    let spaced = |t: &[(f64, String)]| {
+        t.windows(2).all(|w| (a.px(w[1].0) - a.px(w[0].0)).abs() >= (min_gap(&w[0].1) + min_gap(&w[1].1)) / 2.0)
+    };
+    if a.log {
+        let (d0, d1) = (lo.log10().floor() as i32, hi.log10().ceil() as i32);
+        let mut all = Vec::new();
+        for d in d0..=d1 {
+            for m in 1..=9 {
+                let v = m as f64 * 10f64.powi(d);
+                if v >= lo * (1.0 - 1e-12) && v <= hi * (1.0 + 1e-12) {
+                    all.push((m, v));
+                }
+            }
+        }
+        for keep in [&[1][..], &[1, 2, 5], &[1, 2, 3, 4, 5, 6, 7, 8, 9]] {
+            let major: Vec<(f64, String)> =
+                all.iter().filter(|(m, _)| keep.contains(m)).map(|&(_, v)| (v, log_label(v))).collect();
+            if major.len() >= 3 || keep.len() == 9 {
+                let mut major = major;
+                // Too many decades: every second one labelled.
+                while !spaced(&major) && major.len() > 2 {
+                    major = major.into_iter().step_by(2).collect();
+                }
+                let minor = all.iter().map(|x| x.1).filter(|v| !major.iter().any(|m| m.0 == *v)).collect();
+                return (major, minor);
+            }
+        }
+        return (vec![], vec![]);
+    }
+    let mut target = target;
+    loop {
+        let t: Vec<(f64, String)> = linear_ticks_in(lo, hi, target, integer, degrees)
+            .into_iter()
+            .map(|v| (v, tick_label(v, hi - lo)))
+            .collect();
+        if target <= 2 || spaced(&t) {
+            return (t, vec![]);
+        }
+        target -= 1;
+    }
+}
+
+/// The range an axis shows for data in [lo, hi]: padded 5 % (a constant gets a small symmetric range),
+/// from zero when the data are of one sign and zero is nearer than their spread; on a log axis padded by
+/// 3 % of the decades shown.
+fn auto_range(lo: f64, hi: f64, log: bool, towards_zero: bool) -> (f64, f64) {
+    if !(lo.is_finite() && hi.is_finite()) {
+        return if log { (1.0, 10.0) } else { (0.0, 1.0) };
+    }
+    if log {
+        let (a, b) = (lo.log10(), hi.log10());
+        let pad = if b > a { 0.03 * (b - a) } else { 0.1 };
+        return (10f64.powf(a - pad), 10f64.powf(b + pad));
+    }
+    let (mut lo, mut hi) = (lo, hi);
+    if towards_zero {
+        if lo > 0.0 && lo < hi - lo {
+            lo = 0.0;
+        } else if hi < 0.0 && -hi < hi - lo {
+            hi = 0.0;
+        }
+    }
+    super::nice_range(lo, hi)
+}
+
+/// Places label boxes (top-left, size) inside a region so that none overlaps another.
+struct Placer {
+    boxes: Vec<(f64, f64, f64, f64)>,
+    region: (f64, f64, f64, f64),
+}
+
+impl Placer {
+    fn free(&self, b: (f64, f64, f64, f64)) -> bool {
+        self.boxes.iter().all(|&(x, y, w, h)| b.0 + b.2 <= x || x + w <= b.0 || b.1 + b.3 <= y || y + h <= b.1)
+    }
+    /// Where a `w`×`h` box goes: the free spot nearest `want` (moving down, then up, then sideways), kept
+    /// inside the region; `None` when there is none.
+    fn place(&mut self, want: (f64, f64), w: f64, h: f64) -> Option<(f64, f64)> {
+        let (rx, ry, rw, rh) = self.region;
+        // Near the point only (three box heights up or down, one box width aside): a label further away
+        // would name the wrong thing.
+        for dx in [0.0, -(w + 6.0), w + 6.0] {
+            for k in 0..7 {
+                let dy = if k % 2 == 0 { (k / 2) as f64 * h } else { -(((k + 1) / 2) as f64) * h };
+                let x = (want.0 + dx).clamp(rx, (rx + rw - w).max(rx));
+                let y = (want.1 + dy).clamp(ry, (ry + rh - h).max(ry));
+                if self.free((x, y, w, h)) {
+                    self.boxes.push((x, y, w, h));
+                    return Some((x, y));
+                }
+            }
+        }
+        None
+    }
+}
+
+/// A text inside the data area, placed by `placer` near `want` (the top-left of its box); dropped when no
+/// free place is left (the table beside the figure lists every one).
+fn place_text(svg: &mut Svg, placer: &mut Placer, want: (f64, f64), s: &str, size: f64, colour: Rgb) {
+    // Boxes a little larger than the text, so neighbouring labels ("21" and "15") never read as one.
+    let (w, h) = (text_width(s, size) + 4.0, size * 1.2);
+    if let Some((x, y)) = placer.place(want, w, h) {
+        svg.text((x, y + 0.9 * size), s, size, Anchor::Start, colour, false);
+    }
+}
+
+fn series_colour(p: &XyPlot, i: usize) -> Rgb {
+    match &p.shades {
+        Some(sh) => {
+            let (lo, hi) = sh.range();
+            let v = sh.values.get(i).copied().unwrap_or(lo);
+            sequential(if hi > lo { (v - lo) / (hi - lo) } else { 0.5 })
+        }
+        None => PALETTE[p.series[i].colour % PALETTE.len()],
+    }
+}
+
+/// Draws one marker of a style at a pixel point.
+fn marker(svg: &mut Svg, style: Style, c: (f64, f64), col: Rgb) {
+    let s = Stroke::solid(col, 1.6);
+    match style {
+        Style::Points | Style::LinePoints => svg.circle(c, 3.5, None, Some(col)),
+        Style::Dots => svg.circle(c, 1.8, None, Some(col)),
+        Style::Hollow => svg.circle(c, 5.0, Some(s), None),
+        Style::Cross => {
+            svg.line((c.0 - 4.2, c.1 - 4.2), (c.0 + 4.2, c.1 + 4.2), s);
+            svg.line((c.0 - 4.2, c.1 + 4.2), (c.0 + 4.2, c.1 - 4.2), s);
+        }
+        Style::Diamond => svg.marker_path(c, &[(0.0, -6.5), (6.5, 0.0), (0.0, 6.5), (-6.5, 0.0)], s),
+        Style::Peak => svg.marker_path(c, &[(0.0, -3.0), (-4.0, -10.0), (4.0, -10.0)], s),
+        Style::Line => {}
+    }
+}
+
+/// The legend's swatch of a series at `at` (its left middle).
+fn swatch(svg: &mut Svg, style: Style, at: (f64, f64), col: Rgb) {
+    if matches!(style, Style::Line | Style::LinePoints) {
+        svg.line(at, (at.0 + 22.0, at.1), Stroke::solid(col, 2.0));
+    }
+    if style != Style::Line {
+        marker(svg, style, (at.0 + 11.0, at.1 + if style == Style::Peak { 6.0 } else { 0.0 }), col);
+    }
+}
+
+/// The series of a chart as the legend lists them (named ones; a colour scale replaces the legend).
+fn legend_items(p: &XyPlot) -> Vec<(String, Style, Rgb)> {
+    if !p.legend || p.shades.is_some() {
+        return vec![];
+    }
+    let items: Vec<(String, Style, Rgb)> = p
+        .series
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| !s.name.is_empty() && s.style != Style::Peak)
+        .map(|(i, s)| (s.name.clone(), s.style, series_colour(p, i)))
+        .collect();
+    if items.len() > 1 {
+        items
+    } else {
+        vec![]
+    }
+}
+
+/// Lays legend items out in rows within `width`: each item's offset from the legend's top-left.
+fn legend_layout(items: &[(String, Style, Rgb)], width: f64) -> (Vec<(f64, f64)>, f64) {
+    let (mut x, mut y, mut at) = (0.0, 0.0, Vec::new());
+    for (name, _, _) in items {
+        let w = 30.0 + text_width(name, 12.0) + 14.0;
+        if x > 0.0 && x + w > width {
+            x = 0.0;
+            y += 18.0;
+        }
+        at.push((x, y));
+        x += w;
+    }
+    (at, if items.is_empty() { 0.0 } else { y + 18.0 })
+}
+
+/// The finite data of a chart's series on each axis (positive only for a log axis).
+fn extent(p: &XyPlot, on_x: bool, log: bool) -> (f64, f64) {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for s in &p.series {
+        for &(x, y) in &s.points {
+            if !(x.is_finite() && y.is_finite()) {
+                continue;
+            }
+            let v = if on_x { x } else { y };
+            if log && v <= 0.0 {
+                continue;
+            }
+            lo = lo.min(v);
+            hi = hi.max(v);
+        }
+    }
+    (lo, hi)
+}
+
+/// Splits a title that does not fit into two lines at the space nearest its middle.
+fn title_lines(t: &str, size: f64) -> Vec<String> {
+    if text_width(t, size) <= W - 24.0 {
+        return vec![t.to_string()];
+    }
+    let mid = t.chars().count() / 2;
+    let cut = t
+        .char_indices()
+        .filter(|(_, c)| *c == ' ')
+        .map(|(i, _)| i)
+        .min_by_key(|i| (t[..*i].chars().count() as i64 - mid as i64).abs());
+    match cut {
+        Some(i) => vec![t[..i].to_string(), t[i + 1..].to_string()],
+        None => vec![t.to_string()],
+    }
+}
+
+/// A chart of one or more panels sharing the first panel's x axis (labels on the bottom one).
+pub(super) fn chart(panels: &[&XyPlot]) -> String {
+    let first = panels[0];
+    let x_log = first.x_log;
+    let (x0, x1) = match first.x_range {
+        Some(r) => r,
+        None => {
+            let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+            for p in panels {
+                let (a, b) = extent(p, true, x_log);
+                lo = lo.min(a);
+                hi = hi.max(b);
+            }
+            auto_range(lo, hi, x_log, false)
+        }
+    };
+    let (x0, x1) = if x_log && x0 <= 0.0 { (extent(first, true, true).0.min(x1 / 10.0), x1) } else { (x0, x1) };
+    let heights: Vec<f64> = if panels.len() == 1 {
+        vec![300.0]
+    } else {
+        (0..panels.len()).map(|k| if k == 0 { 220.0 } else { 130.0 }).collect()
+    };
+    // y axes (pixels set below, once the margins are known).
+    let mut y_axes: Vec<Axis> = panels
+        .iter()
+        .map(|p| {
+            let (lo, hi) = p.y_range.unwrap_or_else(|| {
+                let (a, b) = extent(p, false, p.y_log);
+                let (lo, hi) = auto_range(a, b, p.y_log, true);
+                // Room above the highest point for a peak's marker.
+                let room =
+                    if p.series.iter().any(|s| s.style == Style::Peak) && !p.y_log { 0.06 * (hi - lo) } else { 0.0 };
+                (lo, hi + room)
+            });
+            Axis { lo, hi, log: p.y_log, p0: 0.0, p1: 0.0 }
+        })
+        .collect();
+    let title_size = 15.0;
+    let title = title_lines(&first.title, title_size);
+    let top = 14.0 + 19.0 * title.len() as f64;
+    let mut y = top;
+    for (a, h) in y_axes.iter_mut().zip(&heights) {
+        a.p0 = y + h;
+        a.p1 = y;
+        y += h + 14.0;
+    }
+    let y_ticks: Vec<Ticks> = y_axes
+        .iter()
+        .zip(&heights)
+        .zip(panels)
+        .map(|((a, h), p)| {
+            ticks_in(a, ((h / 50.0).round() as usize).max(4), false, p.y_label.ends_with("(°)"), |_| TICK * 1.6)
+        })
+        .collect();
+    let widest = y_ticks.iter().flat_map(|t| t.0.iter()).map(|t| text_width(&t.1, TICK)).fold(0.0, f64::max);
+    let left = (widest + 34.0).max(58.0);
+    // A colour scale beside the data.
+    let bar = first.shades.as_ref().map(|sh| {
+        let (lo, hi) = sh.range();
+        let a = Axis { lo, hi, log: false, p0: y_axes[0].p0, p1: y_axes[0].p1 };
+        let (t, _) = if hi > lo {
+            ticks(&a, 5, false, |_| TICK * 1.6)
+        } else {
+            (vec![(lo, tick_label(lo, lo.abs().max(1.0)))], vec![])
+        };
+        let w = t.iter().map(|x| text_width(&x.1, 11.0)).fold(0.0, f64::max);
+        (a, t, w)
+    });
+    let right = 18.0 + bar.as_ref().map_or(0.0, |b| 12.0 + 6.0 + b.2 + 24.0);
+    let x_axis = Axis { lo: x0, hi: x1, log: x_log, p0: left, p1: W - right };
+    let (x_major, x_minor) = ticks(&x_axis, 7, first.x_integer, |s| text_width(s, TICK) + 10.0);
+    let bottom_of_data = y - 14.0;
+    let items = legend_items(first);
+    let (item_at, legend_h) = legend_layout(&items, W - left - 8.0);
+    let legend_top = bottom_of_data + 48.0;
+    let height = legend_top + if legend_h > 0.0 { legend_h + 10.0 } else { -4.0 };
+    let mut svg = Svg::new(W, height, "chart", &first.title);
+    for (k, line) in title.iter().enumerate() {
+        svg.text((W / 2.0, 14.0 + 15.0 + 19.0 * k as f64 - 4.0), line, title_size, Anchor::Middle, INK, false);
+    }
+    for (k, p) in panels.iter().enumerate() {
+        let ya = y_axes[k];
+        panel(&mut svg, p, &x_axis, &ya, (&x_major, &x_minor), &y_ticks[k], k + 1 == panels.len(), left);
+        if k == 0 {
+            if let (Some((a, t, w)), Some(sh)) = (&bar, &first.shades) {
+                colour_bar(&mut svg, a, t, *w, &sh.label, W - right + 12.0);
+            }
+        }
+    }
+    svg.axis_label(((x_axis.p0 + x_axis.p1) / 2.0, bottom_of_data + 40.0), &first.x_label, 13.0, false);
+    if !items.is_empty() {
+        let lw = item_at.iter().zip(&items).map(|(a, i)| a.0 + 30.0 + text_width(&i.0, 12.0)).fold(0.0, f64::max);
+        svg.group("legend");
+        svg.rect(
+            "legend",
+            (left - 4.0, legend_top - 4.0),
+            (lw + 12.0, legend_h + 6.0),
+            Some(Stroke::solid(Rgb(210, 210, 210), 1.0)),
+            None,
+        );
+        for ((name, style, col), at) in items.iter().zip(&item_at) {
+            let c = (left + 2.0 + at.0, legend_top + at.1 + 6.0);
+            swatch(&mut svg, *style, c, *col);
+            svg.text((c.0 + 28.0, c.1 + 4.2), name, 12.0, Anchor::Start, INK, false);
+        }
+        svg.close();
+    }
+    svg.finish()
+}
+
+/// The colour bar of a sequential scale at `x`, beside the first panel.
+fn colour_bar(svg: &mut Svg, a: &Axis, t: &[(f64, String)], widest: f64, label: &str, x: f64) {
+    svg.group("colour-bar");
+    let n = 40;
+    let (top, bottom) = (a.p1, a.p0);
+    for k in 0..n {
+        let (y0, y1) =
+            (bottom - (bottom - top) * k as f64 / n as f64, bottom - (bottom - top) * (k + 1) as f64 / n as f64);
+        svg.rect("scale", (x, y1), (12.0, y0 - y1 + 0.3), None, Some(sequential((k as f64 + 0.5) / n as f64)));
+    }
+    svg.rect("scale-frame", (x, top), (12.0, bottom - top), Some(Stroke::solid(MARKER, 0.8)), None);
+    for (v, s) in t {
+        let py = if a.hi > a.lo { a.px(*v) } else { (top + bottom) / 2.0 };
+        svg.line((x + 12.0, py), (x + 15.0, py), Stroke::solid(INK, 1.0));
+        svg.text((x + 18.0, py + 4.0), s, 11.0, Anchor::Start, INK, false);
+    }
+    svg.axis_label((x + 18.0 + widest + 14.0, (top + bottom) / 2.0), label, 12.0, true);
+    svg.close();
+}
+
+/// One panel: frame, grid, ticks, axis label, data and the labels inside it.
+#[allow(clippy::too_many_arguments)]
+fn panel(
+    svg: &mut Svg,
+    p: &XyPlot,
+    xa: &Axis,
+    ya: &Axis,
+    xt: (&[(f64, String)], &[f64]),
+    yt: &Ticks,
+    x_labels: bool,
+    left: f64,
+) {
+    let (l, r, t, b) = (xa.p0, xa.p1, ya.p1, ya.p0);
+    svg.group("grid");
+    for v in xt.1 {
+        svg.line((xa.px(*v), t), (xa.px(*v), b), Stroke::solid(MINOR, 1.0));
+    }
+    for v in &yt.1 {
+        svg.line((l, ya.px(*v)), (r, ya.px(*v)), Stroke::solid(MINOR, 1.0));
+    }
+    for (v, _) in xt.0 {
+        svg.line((xa.px(*v), t), (xa.px(*v), b), Stroke::solid(GRID, 1.0));
+    }
+    for (v, _) in &yt.0 {
+        svg.line((l, ya.px(*v)), (r, ya.px(*v)), Stroke::solid(GRID, 1.0));
+    }
+    svg.close();
+    let mut placer = Placer { boxes: Vec::new(), region: (l + 2.0, t + 2.0, r - l - 4.0, b - t - 4.0) };
+    if p.s_plane {
+        s_plane_grid(svg, xa, ya, &mut placer);
+    }
+    svg.rect("frame", (l, t), (r - l, b - t), Some(Stroke::solid(Rgb(120, 120, 120), 1.0)), None);
+    svg.group("ticks");
+    for (v, s) in &yt.0 {
+        let y = ya.px(*v);
+        svg.line((l - 4.0, y), (l, y), Stroke::solid(INK, 1.0));
+        svg.text((l - 7.0, y + 4.0), s, TICK, Anchor::End, INK, false);
+    }
+    for (v, s) in xt.0 {
+        let x = xa.px(*v);
+        svg.line((x, b), (x, b + 4.0), Stroke::solid(INK, 1.0));
+        if x_labels {
+            // The end labels are kept inside the picture.
+            let w = text_width(s, TICK);
+            let anchor_x = x.clamp(w / 2.0 + 2.0, W - w / 2.0 - 2.0);
+            svg.text((anchor_x, b + 18.0), s, TICK, Anchor::Middle, INK, false);
+        }
+    }
+    svg.close();
+    let widest = yt.0.iter().map(|t| text_width(&t.1, TICK)).fold(0.0, f64::max);
+    svg.axis_label((l - 7.0 - widest - 10.0, (t + b) / 2.0), &p.y_label, 13.0, true);
+    let _ = left;
+    let wx = xa.window();
+    let wy = ya.window();
+    let to_px = |q: (f64, f64)| (xa.px_u(q.0), ya.px_u(q.1));
+    let axis_space = |q: &(f64, f64)| (xa.u(q.0), ya.u(q.1));
+    svg.group("data");
+    for (x, label) in &p.markers {
+        if !xa.contains(*x) {
+            continue;
+        }
+        let px = xa.px(*x);
+        svg.line((px, t), (px, b), Stroke::solid(MARKER, 1.0));
+        if !label.is_empty() {
+            place_text(svg, &mut placer, (px + 2.0, t + 2.0), label, 10.0, MARKER);
+        }
+    }
+    for line in &p.lines {
+        let Some((a, e)) = clip_segment(axis_space(&line.from), axis_space(&line.to), wx, wy) else { continue };
+        let col = PALETTE[line.colour % PALETTE.len()];
+        let (dash, gap) = super::DASHES[line.dash % super::DASHES.len()];
+        svg.line(to_px(a), to_px(e), Stroke { colour: col, width: 1.8, dash: Some((dash, gap)) });
+        let (px, py) = to_px(e);
+        let w = text_width(&line.name, 11.0);
+        let at_right = (e.0 - wx.1).abs() <= 1e-9 * (wx.1 - wx.0).abs().max(1e-300);
+        let want = if at_right { (px - w - 4.0, py - 15.0) } else { (px + 3.0, py + 3.0) };
+        place_text(svg, &mut placer, want, &line.name, 11.0, col);
+    }
+    for (i, s) in p.series.iter().enumerate() {
+        let col = series_colour(p, i);
+        let pts: Vec<(f64, f64)> = s.points.iter().map(axis_space).collect();
+        if matches!(s.style, Style::Line | Style::LinePoints) {
+            for run in clip_polyline(&pts, wx, wy) {
+                let run = if s.style == Style::Line { decimate(run, wx, DECIMATE_COLUMNS) } else { run };
+                let px: Vec<(f64, f64)> = run.into_iter().map(to_px).collect();
+                svg.polyline(&px, Stroke::solid(col, 1.8));
+            }
+        }
+        if s.style != Style::Line {
+            for q in pts.iter().filter(|q| {
+                q.0 >= wx.0.min(wx.1) && q.0 <= wx.0.max(wx.1) && q.1 >= wy.0.min(wy.1) && q.1 <= wy.0.max(wy.1)
+            }) {
+                marker(svg, s.style, to_px(*q), col);
+            }
+        }
+    }
+    for m in &p.marks {
+        if !(xa.contains(m.at.0) && ya.contains(m.at.1)) {
+            continue;
+        }
+        let c = (xa.px(m.at.0), ya.px(m.at.1));
+        svg.circle(c, 6.0, Some(Stroke::solid(INK, 1.6)), None);
+        place_text(svg, &mut placer, (c.0 + 7.0, c.1 - 18.0), &m.label, 11.0, INK);
+    }
+    svg.close();
+}
+
+/// The s-plane grid of a pole map: rays of constant damping ratio ζ from the origin and arcs of constant
+/// |s|, light grey, each ray labelled where it leaves the frame.
+fn s_plane_grid(svg: &mut Svg, xa: &Axis, ya: &Axis, placer: &mut Placer) {
+    let (wx, wy) = (xa.window(), ya.window());
+    if xa.log || ya.log {
+        return;
+    }
+    let grey = Rgb(200, 200, 200);
+    let dash = Stroke { colour: grey, width: 1.0, dash: Some((3.0, 3.0)) };
+    svg.group("s-plane");
+    let reach = wx.0.abs().max(wx.1.abs()).hypot(wy.0.abs().max(wy.1.abs())) * 2.0;
+    let mut last_exit: Option<(f64, f64)> = None;
+    for zeta in [0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 0.7] {
+        let dir = (-zeta, (1.0f64 - zeta * zeta).sqrt());
+        let Some((a, e)) = clip_segment((0.0, 0.0), (dir.0 * reach, dir.1 * reach), wx, wy) else { continue };
+        let (pa, pe) = ((xa.px_u(a.0), ya.px_u(a.1)), (xa.px_u(e.0), ya.px_u(e.1)));
+        // Rays that leave the frame within 40 px of the last one are not drawn (they would read as one).
+        if last_exit.is_some_and(|l| (l.0 - pe.0).hypot(l.1 - pe.1) < 40.0) || (pa.0 - pe.0).hypot(pa.1 - pe.1) < 30.0 {
+            continue;
+        }
+        last_exit = Some(pe);
+        svg.line(pa, pe, dash);
+        let s = format!("ζ = {}", tick_label(zeta, zeta));
+        place_text(svg, placer, (pe.0 + 2.0, pe.1 + 2.0), &s, 10.0, MARKER);
+    }
+    // Arcs of constant |s| at the y axis's nice values.
+    for r in linear_ticks(0.0, wy.1.max(-wy.0), 5, false).into_iter().filter(|r| *r > 0.0) {
+        let arc: Vec<(f64, f64)> = (0..=180)
+            .map(|k| {
+                let th = std::f64::consts::PI * k as f64 / 180.0;
+                (r * th.cos(), r * th.sin())
+            })
+            .collect();
+        for run in clip_polyline(&arc, wx, wy) {
+            let px: Vec<(f64, f64)> = run.into_iter().map(|q| (xa.px_u(q.0), ya.px_u(q.1))).collect();
+            svg.polyline(&px, Stroke::solid(Rgb(225, 225, 225), 1.0));
+        }
+    }
+    svg.close();
+}
+
+/// A mode-shape drawing: the undeformed gear in grey and the displaced one in colour, animated (SMIL, no
+/// script) through one cycle of the mode; where animation does not run (print, static viewers) the
+/// displaced shape is what shows.
+pub(super) fn mode_shape(m: &ModeShape) -> String {
+    let (w, h) = (320.0, 350.0);
+    let mut svg = Svg::new(w, h, "mode-shape", &format!("{} {}", m.title, m.subtitle));
+    svg.text((10.0, 21.0), &m.title, 15.0, Anchor::Start, INK, false);
+    svg.text((10.0, 39.0), &m.subtitle, 12.0, Anchor::Start, MUTED, false);
+    let side = (w - 12.0).min(h - 52.0);
+    let (cx, cy) = (w / 2.0, 48.0 + side / 2.0);
+    let s = side / 2.4;
+    let at = |p: (f64, f64)| (cx + p.0 * s, cy - p.1 * s);
+    let grey = Stroke::solid(Rgb(190, 190, 190), 1.0);
+    svg.group("undeformed");
+    for b in &m.bodies {
+        match b.shape {
+            Shape::Circle => svg.circle(at(b.centre), b.radius * s, Some(grey), None),
+            Shape::Carrier => svg.polygon(&m.pins.iter().map(|&q| at(q)).collect::<Vec<_>>(), grey),
+        }
+    }
+    svg.close();
+    // One cycle in 12 steps: the displacement scaled by cos φ.
+    let phases: Vec<f64> = (0..=12).map(|k| (std::f64::consts::TAU * k as f64 / 12.0).cos()).collect();
+    for b in &m.bodies {
+        let col = PALETTE[b.colour % PALETTE.len()];
+        let c = at(b.centre);
+        let (dx, dy) = (b.shift.0 * s, -b.shift.1 * s);
+        let deg = -b.turn.to_degrees();
+        let rot = |f: f64| format!("{} {} {}", super::svg::n(deg * f), super::svg::n(c.0), super::svg::n(c.1));
+        svg.group_transform(
+            "body",
+            &format!("translate({} {}) rotate({})", super::svg::n(dx), super::svg::n(dy), rot(1.0)),
+        );
+        svg.animate(
+            "translate",
+            &phases.iter().map(|f| format!("{} {}", super::svg::n(dx * f), super::svg::n(dy * f))).collect::<Vec<_>>(),
+            2.4,
+            false,
+        );
+        svg.animate("rotate", &phases.iter().map(|f| rot(*f)).collect::<Vec<_>>(), 2.4, true);
+        match b.shape {
+            Shape::Circle => {
+                svg.circle(c, b.radius * s, Some(Stroke::solid(col, 2.0)), None);
+                // A radial tick shows the rotation.
+                svg.line(c, (c.0 + b.radius * s, c.1), Stroke::solid(col, 2.0));
+            }
+            Shape::Carrier => {
+                let pins: Vec<(f64, f64)> = m.pins.iter().map(|&q| at(q)).collect();
+                for &q in &pins {
+                    svg.line(c, q, Stroke::solid(col, 1.0));
+                }
+                svg.polygon(&pins, Stroke::solid(col, 2.0));
+                svg.circle(c, 3.0, None, Some(col));
+            }
+        }
+        svg.close();
+    }
+    svg.finish()
+}
+
+/// Renders a plot.
+pub(super) fn render(p: &Plot) -> String {
+    match p {
+        Plot::ModeShape(m) => mode_shape(m),
+        Plot::Xy(x) => chart(&[x]),
+        Plot::Stack(v) if !v.is_empty() => chart(&v.iter().collect::<Vec<_>>()),
+        Plot::Stack(_) => Svg::new(W, 40.0, "chart", "empty").finish(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ticks_are_nice_distinct_and_whole_on_integer_axes() {
+        let a = Axis { lo: 9.5e6, hi: 1.25e7, log: false, p0: 60.0, p1: 620.0 };
+        let (t, _) = ticks(&a, 7, false, |s| text_width(s, TICK) + 10.0);
+        let labels: Vec<&str> = t.iter().map(|x| x.1.as_str()).collect();
+        let mut d = labels.clone();
+        d.dedup();
+        assert_eq!(d.len(), labels.len(), "{labels:?}");
+        assert!(labels.iter().all(|l| l.contains("×10")), "{labels:?}");
+        let a = Axis { lo: 2.7, hi: 6.3, log: false, p0: 60.0, p1: 620.0 };
+        let (t, _) = ticks(&a, 7, true, |_| 20.0);
+        assert_eq!(t.iter().map(|x| x.0).collect::<Vec<_>>(), vec![3.0, 4.0, 5.0, 6.0]);
+        let a = Axis { lo: 1.0, hi: 2000.0, log: true, p0: 60.0, p1: 620.0 };
+        let (t, minor) = ticks(&a, 7, false, |_| 20.0);
+        assert_eq!(t.iter().map(|x| x.1.as_str()).collect::<Vec<_>>(), vec!["1", "10", "100", "1000"]);
+        assert!(minor.contains(&2.0) && minor.contains(&2000.0));
+        assert_eq!(log_label(1e6), "10⁶");
+        assert_eq!(log_label(2e-5), "2×10⁻⁵");
+    }
+
+    #[test]
+    fn ranges_start_from_zero_only_when_it_is_near() {
+        assert_eq!(auto_range(100.0, 1000.0, false, true).0, -50.0);
+        let (lo, hi) = auto_range(310.8, 310.8, false, true);
+        assert!(lo < 310.8 && hi > 310.8 && lo > 250.0);
+        let (lo, hi) = auto_range(-150.0, -80.0, false, true);
+        assert!(lo < -150.0 && hi > -80.0 && hi < -70.0);
+    }
+
+    #[test]
+    fn labels_never_overlap_and_are_dropped_when_there_is_no_room() {
+        let mut p = Placer { boxes: vec![], region: (0.0, 0.0, 100.0, 30.0) };
+        let a = p.place((10.0, 10.0), 20.0, 10.0).unwrap();
+        let b = p.place((10.0, 10.0), 20.0, 10.0).unwrap();
+        assert_ne!(a, b);
+        for _ in 0..20 {
+            let _ = p.place((10.0, 10.0), 20.0, 10.0);
+        }
+        for (i, x) in p.boxes.iter().enumerate() {
+            for y in &p.boxes[i + 1..] {
+                assert!(x.0 + x.2 <= y.0 || y.0 + y.2 <= x.0 || x.1 + x.3 <= y.1 || y.1 + y.3 <= x.1, "{x:?} {y:?}");
+            }
+        }
+        assert!(p.place((10.0, 10.0), 20.0, 10.0).is_none());
+    }
+}
