@@ -270,3 +270,28 @@ fn the_campbell_diagram_draws_every_excitation_line_and_circles_every_critical_s
     }
     assert!(left_the_frame >= 3, "the mesh lines leave the frame and are still drawn");
 }
+
+#[test]
+fn a_psd_can_be_drawn_over_a_log_frequency_axis() {
+    let t = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string("specs/spinning-test.yaml").unwrap();
+    let text = text.replacen("    max_frequency_hz: 450\n", "    max_frequency_hz: 450\n    log_frequency: true\n", 1);
+    assert!(text.contains("log_frequency: true"));
+    let spec = t.path().join("log.yaml");
+    std::fs::write(&spec, text).unwrap();
+    let out = t.path().join("out");
+    let s = gearlab::run(&spec, Some(&out)).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(s.failed, 0);
+    let dir = std::fs::read_dir(out.join("figures"))
+        .unwrap()
+        .map(|d| d.unwrap().path())
+        .find(|p| p.ends_with("spectra"))
+        .expect("spectra figures");
+    let svg = std::fs::read_to_string(dir.join("figure-1-1.svg")).unwrap();
+    let ticks: Vec<String> = svg.split("<g class=\"ticks\">").nth(1).map(texts).unwrap_or_default();
+    // Decades (1, 10, 100) label the log axis; a linear 0–450 Hz axis would read 0, 100, 200, ….
+    for want in ["1", "10", "100"] {
+        assert!(ticks.iter().any(|s| s == want), "{want} missing from {ticks:?}");
+    }
+    assert!(!ticks.iter().any(|s| s == "200"), "{ticks:?}");
+}

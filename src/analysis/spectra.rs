@@ -44,6 +44,9 @@ pub struct Spec {
     /// Plot up to this frequency (default Nyquist).
     #[serde(default)]
     pub max_frequency_hz: Option<S<f64>>,
+    /// Plot over a logarithmic frequency axis, from the first frequency above 0 (default false: linear).
+    #[serde(default)]
+    pub log_frequency: Option<bool>,
 }
 
 pub(crate) fn check_recordings<'a>(ctx: &CheckCtx<'a>, ids: &S<Vec<String>>, field: &str) -> Result<Vec<&'a Recording>> {
@@ -193,6 +196,7 @@ impl Analysis for Spec {
             channels,
             markers,
             max_frequency_hz: fmax,
+            log_frequency: self.log_frequency.unwrap_or(false),
         };
         Output::new(&r, present(&r))
     }
@@ -213,6 +217,8 @@ pub struct Results {
     pub markers: Vec<Marker>,
     /// The plots' upper frequency, Hz.
     pub max_frequency_hz: f64,
+    /// Whether the plots' frequency axis is logarithmic.
+    pub log_frequency: bool,
 }
 
 /// Welch's settings.
@@ -345,6 +351,11 @@ pub fn present(r: &Results) -> Vec<Block> {
             let lo = p.series.iter().flat_map(|s| s.points.iter().filter(|q| q.0 <= fmax).map(|q| q.1)).fold(f64::INFINITY, f64::min);
             let hi = p.series.iter().flat_map(|s| s.points.iter().filter(|q| q.0 <= fmax).map(|q| q.1)).fold(f64::NEG_INFINITY, f64::max);
             p.x_range = Some((0.0, fmax));
+            if r.log_frequency {
+                let first = r.frequencies_hz.iter().copied().find(|f| *f > 0.0).unwrap_or(fmax / 100.0);
+                p.x_range = Some((first, fmax));
+                p.x_log = true;
+            }
             if lo.is_finite() && hi.is_finite() {
                 p.y_range = Some((lo - 3.0, hi + 6.0));
             }
