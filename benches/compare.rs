@@ -324,6 +324,48 @@ fn main() {
         });
     }
 
+    // 6. A modal analysis of the test rig as one call: from the spec's text to results.json (Rust) and to
+    // typed results with NumPy arrays (Python package), per call, best of five batches of 200.
+    eprintln!("6. modal of the test rig, Rust call against the Python package");
+    let rig_text = std::fs::read_to_string("specs/test-rig.yaml").expect("shipped spec");
+    let modes_only = ["modes".to_string()];
+    let one_call = || {
+        let mut plan =
+            gearlab::plan_text(Path::new("specs/test-rig.yaml"), rig_text.clone(), Default::default()).expect("plans");
+        gearlab::select_analyses(&mut plan, &modes_only).expect("has modes");
+        gearlab::execute(&plan).results_json_text()
+    };
+    let calls = 200;
+    let mut t6 = f64::INFINITY;
+    for _ in 0..5 {
+        let t = Instant::now();
+        for _ in 0..calls {
+            std::hint::black_box(one.install(one_call));
+        }
+        t6 = t6.min(t.elapsed().as_secs_f64() / calls as f64);
+    }
+    let python = std::env::var("GEARLAB_PYTHON").unwrap_or_else(|_| "target/py-venv/bin/python".into());
+    let py: Option<Value> = Command::new(&python)
+        .args(["bench/python_call.py", &calls.to_string()])
+        .env("RAYON_NUM_THREADS", "1")
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .and_then(|o| serde_json::from_slice(&o.stdout).ok());
+    rows.push(Row {
+        workload: "6. modal of the test rig, one call: spec text → results (Rust) / → NumPy arrays (Python), 1 core"
+            .into(),
+        gearlab_s: t6,
+        peer_s: py.as_ref().and_then(|v| v["seconds"].as_f64()),
+        peer_name: "the same run from Python (`gearlab` package)".into(),
+        note: match &py {
+            Some(_) => "here the ratio is the Python package's overhead (target ≤ 1.5×)".into(),
+            None => {
+                format!("Python package not found at {python} (`pip install ./python` there, or set GEARLAB_PYTHON)")
+            }
+        },
+    });
+
     // The table.
     let cpu = std::fs::read_to_string("/proc/cpuinfo")
         .ok()

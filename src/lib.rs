@@ -54,6 +54,34 @@ pub fn plan_with(path: &Path, opts: spec::CheckOptions) -> Result<spec::Plan> {
     spec::check_with(source, parsed, opts)
 }
 
+/// Loads and validates a spec from its text (`name` stands for its file in messages, and relative paths
+/// of data files are read from its folder).
+pub fn plan_text(name: &Path, text: String, opts: spec::CheckOptions) -> Result<spec::Plan> {
+    let source = input::Source { path: name.to_path_buf(), text };
+    let parsed = spec::parse(&source)?;
+    spec::check_with(source, parsed, opts)
+}
+
+/// Keeps only the analyses with these ids, in the spec's order; an id the spec lacks is an error naming
+/// the ids it has.
+pub fn select_analyses(plan: &mut spec::Plan, ids: &[String]) -> Result<()> {
+    for id in ids {
+        if !plan.analyses.iter().any(|a| &a.id == id) {
+            let have: Vec<&str> = plan.analyses.iter().map(|a| a.id.as_str()).collect();
+            return Err(Error::Spec(Box::new(error::Diagnostic {
+                file: plan.source.path.display().to_string(),
+                pos: Default::default(),
+                path: "analyses".into(),
+                message: format!("no analysis with id `{id}`"),
+                hint: Some(format!("ids: {}", have.join(", "))),
+                snippet: None,
+            })));
+        }
+    }
+    plan.analyses.retain(|a| ids.contains(&a.id));
+    Ok(())
+}
+
 /// Runs every analysis of a plan; an analysis that fails is recorded and the others still run.
 pub fn execute(plan: &spec::Plan) -> report::Report {
     execute_with(plan, None)

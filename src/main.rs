@@ -143,7 +143,11 @@ fn print_summary(spec: &std::path::Path, s: &gearlab::RunSummary, seconds: f64) 
 fn run_one(spec: &std::path::Path, out: Option<&std::path::Path>, o: Opts) -> Result<gearlab::RunSummary, Error> {
     gearlab::progress::set_quiet(o.quiet);
     let t = std::time::Instant::now();
-    let s = gearlab::run_with(spec, out, gearlab::spec::CheckOptions { max_memory_mib: o.max_memory })?;
+    let s = gearlab::run_with(
+        spec,
+        out,
+        gearlab::spec::CheckOptions { max_memory_mib: o.max_memory, ..Default::default() },
+    )?;
     if !o.quiet {
         print_summary(spec, &s, t.elapsed().as_secs_f64());
     }

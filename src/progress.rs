@@ -1,23 +1,44 @@
-//! Progress bars for long analyses: shown on a terminal (stderr), silent otherwise or with `--quiet`.
+//! Progress bars for long analyses: shown on a terminal (stderr), silent otherwise or with `--quiet`;
+//! asked for explicitly (Python's `progress=True`), shown also where stderr is no terminal (a notebook) as a
+//! line at every tenth of the work.
 
 use std::io::IsTerminal;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 static QUIET: AtomicBool = AtomicBool::new(false);
+static ALWAYS: AtomicBool = AtomicBool::new(false);
 
 /// Silences every progress bar (`--quiet`).
 pub fn set_quiet(q: bool) {
     QUIET.store(q, Ordering::Relaxed);
 }
 
-/// A progress bar, or nothing when stderr is not a terminal.
-pub struct Progress(Option<indicatif::ProgressBar>);
+/// Shows progress even where stderr is not a terminal (as lines), unless quiet.
+pub fn set_always(on: bool) {
+    ALWAYS.store(on, Ordering::Relaxed);
+}
+
+/// A progress bar, progress lines, or nothing.
+pub struct Progress(Shown);
+
+enum Shown {
+    Nothing,
+    Bar(indicatif::ProgressBar),
+    Lines { label: String, len: usize, done: AtomicUsize },
+}
 
 impl Progress {
     /// A bar of `len` steps labelled `label`.
     pub fn new(len: usize, label: &str) -> Progress {
-        if QUIET.load(Ordering::Relaxed) || !std::io::stderr().is_terminal() || len < 50 {
-            return Progress(None);
+        if QUIET.load(Ordering::Relaxed) || len < 50 {
+            return Progress(Shown::Nothing);
+        }
+        if !std::io::stderr().is_terminal() {
+            return Progress(if ALWAYS.load(Ordering::Relaxed) {
+                Shown::Lines { label: label.to_string(), len, done: AtomicUsize::new(0) }
+            } else {
+                Shown::Nothing
+            });
         }
         let bar = indicatif::ProgressBar::new(len as u64);
         if let Ok(style) =
@@ -26,19 +47,27 @@ impl Progress {
             bar.set_style(style.progress_chars("=> "));
         }
         bar.set_message(label.to_string());
-        Progress(Some(bar))
+        Progress(Shown::Bar(bar))
     }
     /// One step done (callable from several threads).
     pub fn tick(&self) {
-        if let Some(b) = &self.0 {
-            b.inc(1);
+        match &self.0 {
+            Shown::Nothing => {}
+            Shown::Bar(b) => b.inc(1),
+            Shown::Lines { label, len, done } => {
+                let k = done.fetch_add(1, Ordering::Relaxed) + 1;
+                // A line as each tenth completes.
+                if k * 10 / len != (k - 1) * 10 / len {
+                    eprintln!("  {label}: {k}/{len}");
+                }
+            }
         }
     }
 }
 
 impl Drop for Progress {
     fn drop(&mut self) {
-        if let Some(b) = &self.0 {
+        if let Shown::Bar(b) = &self.0 {
             b.finish_and_clear();
         }
     }

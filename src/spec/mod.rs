@@ -238,11 +238,49 @@ fn did_you_mean(message: &str) -> Option<String> {
     closest(got, list.split([',', ' ', '`']).filter(|s| !s.is_empty() && *s != "one" && *s != "of" && *s != "or"))
 }
 
-/// Options of [`check`] from outside the spec (the command line).
-#[derive(Debug, Clone, Copy, Default)]
+/// Options of [`check`] from outside the spec (the command line, the Python package).
+#[derive(Debug, Clone, Default)]
 pub struct CheckOptions {
     /// `--max-memory`, MiB: overrides `limits.memory_mib`.
     pub max_memory_mib: Option<f64>,
+    /// Parameter values set over the spec's gear (the paths of `over:`), in order, before the analyses
+    /// are checked against it (Python's `Spec.with_value`).
+    pub overrides: Vec<(String, f64)>,
+}
+
+/// Sets each override on the gear and checks the result as `over:` checks its cases.
+fn apply_overrides(source: &Source, plant: Plant, overrides: &[(String, f64)]) -> Result<Plant> {
+    if overrides.is_empty() {
+        return Ok(plant);
+    }
+    let Plant::Gear(mut g) = plant else {
+        return Err(Error::Spec(Box::new(crate::error::Diagnostic {
+            file: source.path.display().to_string(),
+            pos: Default::default(),
+            path: overrides[0].0.clone(),
+            message: "a parameter value can only be set on a spec with a `gear:`".into(),
+            hint: None,
+            snippet: None,
+        })));
+    };
+    for (path, value) in overrides {
+        let fail = |message: String| {
+            Error::Spec(Box::new(crate::error::Diagnostic {
+                file: source.path.display().to_string(),
+                pos: Default::default(),
+                path: path.clone(),
+                message,
+                hint: None,
+                snippet: None,
+            }))
+        };
+        if !value.is_finite() {
+            return Err(fail(format!("the value must be a finite number, got {value}")));
+        }
+        g.set(path, *value).map_err(fail)?;
+        crate::input::validate_params(&g).map_err(|m| fail(format!("with {path} = {value}: {m}")))?;
+    }
+    Ok(Plant::Gear(g))
 }
 
 /// Validates a parsed spec into a [`Plan`].
@@ -272,6 +310,7 @@ pub fn check_with(source: Source, spec: SpecFile, opts: CheckOptions) -> Result<
         // A signals-only or data-only spec: analyses that need a gear say so at their `kind`.
         (None, None) => Ok(Plant::None),
     };
+    let plant = plant.and_then(|p| apply_overrides(&source, p, &opts.overrides));
     let (plant, plant_ok) = match plant {
         Ok(p) => (p, true),
         Err(e) => {

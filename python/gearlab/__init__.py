@@ -1,0 +1,333 @@
+"""gearlab from Python: planetary-gear vibration experiments (Lin & Parker model) with typed results.
+
+The same core as the ``gearlab`` command line: a spec is checked and run by it, results are the typed
+results of each analysis kind (their numeric fields as NumPy arrays), and reports are written with the
+CLI's safety rules.
+
+    >>> import gearlab
+    >>> spec = gearlab.load("specs/test-rig.yaml")
+    >>> report = spec.with_value("gear.mesh.sun_planet.k", 2e8).run(analyses=["modes"])
+    >>> report["modes"].modes[0].frequency_hz
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+from collections.abc import Mapping
+from typing import Any, Iterable, Iterator, NoReturn, Optional, Sequence, Union
+
+import numpy as np
+
+from . import _native
+
+__all__ = [
+    "GearlabError",
+    "SpecError",
+    "AnalysisError",
+    "OutputError",
+    "Spec",
+    "Report",
+    "Result",
+    "Records",
+    "load",
+    "loads",
+    "results_schema",
+    "__version__",
+]
+
+__version__: str = _native.__version__
+
+PathLike = Union[str, "os.PathLike[str]"]
+
+
+class GearlabError(Exception):
+    """Every error gearlab raises. ``str(e)`` is the message the CLI prints."""
+
+
+class SpecError(GearlabError, ValueError):
+    """A spec (or a value set on it) is malformed or asks for something impossible.
+
+    ``file``, ``line`` and ``column`` locate it (1-based; ``None`` where unknown), ``path`` is the field
+    (``gear.carrier.mass``, ``analyses[1].frame``) and ``hint`` says what is allowed.
+    """
+
+    def __init__(
+        self,
+        message: str,
+        file: Optional[str] = None,
+        line: Optional[int] = None,
+        column: Optional[int] = None,
+        path: Optional[str] = None,
+        hint: Optional[str] = None,
+    ) -> None:
+        super().__init__(message)
+        self.file = file
+        self.line = line
+        self.column = column
+        self.path = path
+        self.hint = hint
+
+
+class AnalysisError(GearlabError, RuntimeError):
+    """An analysis failed (a numerical method did not converge, a matrix was singular, ...)."""
+
+    def __init__(self, message: str, analysis: Optional[str] = None) -> None:
+        super().__init__(message)
+        self.analysis = analysis
+
+
+class OutputError(GearlabError, OSError):
+    """A report could not be written, or gearlab refused to write it (it never replaces a folder it did
+    not create)."""
+
+
+def _raise(e: Exception) -> NoReturn:
+    kind, message, file, line, column, path, hint = e.args
+    if kind == "spec":
+        raise SpecError(message, file, line, column, path, hint) from None
+    if kind == "output":
+        raise OutputError(message) from None
+    raise AnalysisError(message) from None
+
+
+def _number(x: Any) -> bool:
+    return x is None or (isinstance(x, (int, float)) and not isinstance(x, bool))
+
+
+def _array(v: Any) -> Any:
+    """A JSON value with its numeric lists as NumPy arrays: a list of numbers (``null`` read as NaN) is a
+    1-D array, int64 when every entry is a whole JSON integer and float64 otherwise; a list of such lists
+    of one length is a 2-D array; objects become :class:`Result`; everything else stays as it is."""
+    if isinstance(v, dict):
+        return Result(v)
+    if isinstance(v, list) and v and all(isinstance(x, dict) for x in v):
+        return Records(Result(x) for x in v)
+    if isinstance(v, list):
+        if v and all(_number(x) for x in v) and any(x is not None for x in v):
+            if all(isinstance(x, int) for x in v):
+                return np.asarray(v, dtype=np.int64)
+            return np.asarray([np.nan if x is None else x for x in v], dtype=np.float64)
+        if (
+            v
+            and all(isinstance(r, list) and r and all(_number(x) for x in r) for r in v)
+            and len({len(r) for r in v}) == 1
+            and any(x is not None for r in v for x in r)
+        ):
+            return np.asarray([[np.nan if x is None else x for x in r] for r in v], dtype=np.float64)
+        return [_array(x) for x in v]
+    return v
+
+
+class Records(list):
+    """A list of results of one shape (the modes of a modal analysis, the branches of a Campbell
+    diagram): a field by attribute gives that field of every entry, as an array where it is numeric
+    (``modes.frequency_hz`` is a float64 array, one entry per mode; ``branches.frequencies_hz`` a
+    branch × speed array)."""
+
+    def __getattr__(self, key: str) -> Any:
+        if key.startswith("_") or not self:
+            raise AttributeError(key)
+        if not all(key in r for r in self):
+            raise AttributeError(f"no field `{key}` in every entry; fields: {', '.join(self[0])}")
+        return _array([r.to_dict()[key] for r in self])
+
+
+class Result(Mapping):
+    """One typed result (an analysis's, or a nested part of it): its fields by attribute or by key, as
+    results.json names them; numeric lists are NumPy arrays (see :func:`_array`)."""
+
+    def __init__(self, data: dict) -> None:
+        self._data = data
+        self._cache: dict = {}
+
+    def __getitem__(self, key: str) -> Any:
+        if key not in self._cache:
+            self._cache[key] = _array(self._data[key])
+        return self._cache[key]
+
+    def __getattr__(self, key: str) -> Any:
+        if key.startswith("_"):
+            raise AttributeError(key)
+        try:
+            return self[key]
+        except KeyError:
+            raise AttributeError(f"no field `{key}`; fields: {', '.join(self._data)}") from None
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._data)
+
+    def __len__(self) -> int:
+        return len(self._data)
+
+    def __dir__(self) -> Iterable[str]:
+        return list(self._data) + ["to_dict"]
+
+    def to_dict(self) -> dict:
+        """The plain JSON value (as in results.json)."""
+        return self._data
+
+    def __repr__(self) -> str:
+        head = ", ".join(list(self._data)[:8])
+        more = ", …" if len(self._data) > 8 else ""
+        kind = f"{self._data['kind']} " if "kind" in self._data else ""
+        return f"<gearlab.Result {kind}{{{head}{more}}}>"
+
+
+class Report:
+    """The outcome of :meth:`Spec.run`: each analysis's typed result by id, results.json as a dict, and
+    the HTML report on request."""
+
+    def __init__(self, native: Any) -> None:
+        self._native = native
+        self._dict: dict = json.loads(native.results_json())
+        self._failed = dict(native.failures())
+        self._by_id = {a["id"]: a for a in self._dict["analyses"]}
+        self._html: Optional[str] = None
+
+    @property
+    def ids(self) -> list:
+        """The analysis ids, in the spec's order."""
+        return list(self._by_id)
+
+    @property
+    def failed(self) -> dict:
+        """The analyses that failed: id → message."""
+        return dict(self._failed)
+
+    def __getitem__(self, id: str) -> Result:
+        if id in self._failed:
+            raise AnalysisError(f"analysis `{id}` failed: {self._failed[id]}", analysis=id)
+        if id not in self._by_id:
+            raise KeyError(f"no analysis `{id}`; ids: {', '.join(self._by_id)}")
+        return Result(self._by_id[id])
+
+    def __contains__(self, id: object) -> bool:
+        return id in self._by_id
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._by_id)
+
+    def __len__(self) -> int:
+        return len(self._by_id)
+
+    def to_dict(self) -> dict:
+        """results.json as a dict (equal to the file the CLI writes for the same spec)."""
+        return json.loads(self._native.results_json())
+
+    def html(self) -> str:
+        """index.html's text: one self-contained page (inline CSS and SVG, no script)."""
+        if self._html is None:
+            try:
+                self._html = self._native.html()
+            except _native.NativeError as e:
+                _raise(e)
+        return self._html
+
+    def write(self, out: PathLike) -> str:
+        """Writes the report folder (index.html, results.json, CSVs, SVGs) and returns its path. An
+        existing folder is replaced only when it is a gearlab report or empty: anything else raises
+        :class:`OutputError` and nothing is written."""
+        try:
+            return self._native.write(os.fspath(out))
+        except _native.NativeError as e:
+            _raise(e)
+
+    def _repr_html_(self) -> str:
+        return _inline(self.html())
+
+    def analysis_html(self, id: str) -> str:
+        """One analysis's section of the report, as a self-contained page (for Jupyter)."""
+        page = self.html()
+        m = re.search(r'<section id="a-' + re.escape(id) + r'">.*?</section>', page, re.S)
+        if m is None:
+            raise KeyError(f"no analysis `{id}`; ids: {', '.join(self._by_id)}")
+        head = page[: page.index("<body")]
+        return _inline(head + "<body><main>" + m.group(0) + "</main></body></html>")
+
+    def __repr__(self) -> str:
+        return f"<gearlab.Report {self._dict['title']!r}: {', '.join(self._by_id)}>"
+
+
+def _inline(page: str) -> str:
+    """A page shown inside a notebook cell: an iframe of its own, so its styles stay in it."""
+    escaped = page.replace("&", "&amp;").replace('"', "&quot;")
+    return f'<iframe srcdoc="{escaped}" style="width:100%;height:640px;border:0"></iframe>'
+
+
+class Spec:
+    """A spec's text (with values set on it by :meth:`with_value`), checked and run by the gearlab core.
+
+    ``name`` stands for the spec's file in messages and results.json, and data files named in the spec are
+    read relative to its folder.
+    """
+
+    def __init__(self, text: str, name: str = "spec.yaml", overrides: Sequence[tuple] = ()) -> None:
+        self.text = text
+        self.name = name
+        self.overrides = tuple((str(p), float(v)) for p, v in overrides)
+
+    @classmethod
+    def from_dict(cls, d: Mapping, name: str = "spec.yaml") -> "Spec":
+        """A spec from a dict shaped like the YAML (JSON is YAML, so the core reads it as written)."""
+        return cls(json.dumps(d, indent=1), name)
+
+    def validate(self) -> dict:
+        """Checks the spec as ``gearlab run`` does before computing anything; raises :class:`SpecError`.
+        Returns its title, analyses (id and kind) and warnings."""
+        try:
+            return json.loads(_native.check(self.name, self.text, list(self.overrides)))
+        except _native.NativeError as e:
+            _raise(e)
+
+    def with_value(self, path: str, value: float) -> "Spec":
+        """A copy with one parameter set (the paths of ``over:``, e.g. ``gear.mesh.sun_planet.k``);
+        checked when the copy is validated or run."""
+        return Spec(self.text, self.name, self.overrides + ((path, value),))
+
+    def run(
+        self,
+        analyses: Optional[Sequence[str]] = None,
+        out: Optional[PathLike] = None,
+        progress: bool = False,
+    ) -> Report:
+        """Runs the spec's analyses (or only those named), with the GIL released; writes the report to
+        ``out`` when given. ``progress=True`` shows progress on stderr (lines where it is no terminal)."""
+        if isinstance(analyses, str):
+            analyses = [analyses]
+        try:
+            native = _native.run(
+                self.name,
+                self.text,
+                list(self.overrides),
+                None if analyses is None else list(analyses),
+                bool(progress),
+            )
+        except _native.NativeError as e:
+            _raise(e)
+        report = Report(native)
+        if out is not None:
+            report.write(out)
+        return report
+
+    def __repr__(self) -> str:
+        sets = "".join(f", {p}={v!r}" for p, v in self.overrides)
+        return f"<gearlab.Spec {self.name}{sets}>"
+
+
+def load(path: PathLike) -> Spec:
+    """Reads a spec file (its folder is where relative data paths are read from)."""
+    p = os.fspath(path)
+    with open(p, encoding="utf-8") as f:
+        return Spec(f.read(), p)
+
+
+def loads(text: str, name: str = "spec.yaml") -> Spec:
+    """A spec from YAML text."""
+    return Spec(text, name)
+
+
+def results_schema() -> dict:
+    """The JSON Schema (draft-07) of results.json, as ``gearlab schema --results`` prints it."""
+    return json.loads(_native.results_schema())
