@@ -121,6 +121,24 @@ struct BlockView {
     data: Vec<String>,
 }
 
+impl BlockView {
+    /// A paragraph.
+    fn text(text: String) -> BlockView {
+        BlockView {
+            kind: "text",
+            text,
+            number: 0,
+            caption: String::new(),
+            columns: vec![],
+            rows: vec![],
+            svgs: vec![],
+            csv: String::new(),
+            files: vec![],
+            data: vec![],
+        }
+    }
+}
+
 #[derive(Serialize)]
 struct SectionView {
     anchor: String,
@@ -453,18 +471,7 @@ pub fn render(r: &Report) -> Result<Rendered> {
         if let Ok(out) = &a.result {
             for b in &out.blocks {
                 blocks.push(match b {
-                    Block::Text(t) => BlockView {
-                        kind: "text",
-                        text: t.clone(),
-                        number: 0,
-                        caption: String::new(),
-                        columns: vec![],
-                        rows: vec![],
-                        svgs: vec![],
-                        csv: String::new(),
-                        files: vec![],
-                        data: vec![],
-                    },
+                    Block::Text(t) => BlockView::text(t.clone()),
                     Block::Table(t) => {
                         t_key += 1;
                         table_view(t, &dir, t_key, &mut files)
@@ -485,20 +492,9 @@ pub fn render(r: &Report) -> Result<Rendered> {
                             data: vec![],
                         }
                     }
-                    Block::Figures { caption, plots } if !plots.iter().any(plot::Plot::shows_data) => BlockView {
-                        kind: "text",
-                        text: format!(
-                            "{caption}: no point falls inside the figure's range, so the figure is not drawn."
-                        ),
-                        number: 0,
-                        caption: String::new(),
-                        columns: vec![],
-                        rows: vec![],
-                        svgs: vec![],
-                        csv: String::new(),
-                        files: vec![],
-                        data: vec![],
-                    },
+                    Block::Figures { caption, plots } if !plots.iter().any(plot::Plot::shows_data) => BlockView::text(
+                        format!("{caption}: no point falls inside the figure's range, so the figure is not drawn."),
+                    ),
                     Block::Figures { caption, plots } => {
                         // A panel with nothing inside its range is not drawn.
                         let plots: Vec<&plot::Plot> = plots.iter().filter(|p| p.shows_data()).collect();
