@@ -242,3 +242,102 @@ fn pca_names_the_carrier_at_rotation_and_the_planet_at_the_mesh() {
         assert!(v.windows(2).all(|w| w[0] >= w[1]));
     }
 }
+
+fn read(
+    path: &std::path::Path,
+    time: Option<&str>,
+    chans: &[(String, String)],
+    resample_hz: Option<f64>,
+) -> gearlab::error::Result<gearlab::recording::Recording> {
+    let spec = ReadSpec {
+        time_column: time,
+        sample_rate_hz: None,
+        channels: chans,
+        resample_hz,
+        max_rows: 1 << 20,
+        max_bytes: 1 << 30,
+    };
+    load("r", path, &spec, BTreeMap::new())
+}
+
+#[test]
+fn european_and_quoted_csv_exports_read_as_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let chans = vec![("a".to_string(), "acc, m/s2".to_string())];
+    // `;` with decimal commas (a European spreadsheet export).
+    let eu = dir.path().join("eu.csv");
+    std::fs::write(&eu, "\"time, s\";\"acc, m/s2\"\n0,000;1,5\n0,010;-2,25\n0,020;3e-1\n").unwrap();
+    let r = read(&eu, Some("time, s"), &chans, None).unwrap();
+    // (The time column is resampled onto its own mean rate by interpolation: equal to rounding.)
+    let close = |a: &[f64], b: &[f64]| a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-12);
+    assert!(close(&r.channels[0].1, &[1.5, -2.25, 0.3]), "{:?}", r.channels[0].1);
+    assert!((r.sample_rate_hz - 100.0).abs() < 1e-9);
+    // Quoted headers that hold the separator, with `,` separating; a quoted number; "" inside quotes.
+    let q = dir.path().join("q.csv");
+    std::fs::write(&q, "\"time, s\",\"acc, m/s2\",\"note \"\"x\"\"\"\n0,1,7\n0.01,\"2\",8\n0.02,3,9\n").unwrap();
+    let r = read(&q, Some("time, s"), &chans, None).unwrap();
+    assert!(close(&r.channels[0].1, &[1.0, 2.0, 3.0]), "{:?}", r.channels[0].1);
+    let named = vec![("n".to_string(), "note \"x\"".to_string())];
+    assert!(close(&read(&q, Some("1"), &named, None).unwrap().channels[0].1, &[7.0, 8.0, 9.0]));
+    // Tabs.
+    let tab = dir.path().join("t.tsv");
+    std::fs::write(&tab, "t\tacc, m/s2\n0\t1\n0.5\t2\n1\t3\n").unwrap();
+    assert!(close(&read(&tab, Some("t"), &chans, None).unwrap().channels[0].1, &[1.0, 2.0, 3.0]));
+    // A row with a field too many names the separator it was split by; an open quote is located.
+    let bad = dir.path().join("bad.csv");
+    std::fs::write(&bad, "t;acc, m/s2\n0;1\n1;2;3\n").unwrap();
+    let e = read(&bad, Some("t"), &chans, None).unwrap_err().to_string();
+    assert!(
+        e.contains("bad.csv:3:1") && e.contains("has 3 fields where the first row has 2 (fields separated by `;`)"),
+        "{e}"
+    );
+    std::fs::write(&bad, "t,\"acc, m/s2\n0,1\n").unwrap();
+    let e = read(&bad, Some("t"), &chans, None).unwrap_err().to_string();
+    assert!(e.contains("bad.csv:1:1") && e.contains("quoted field is not closed"), "{e}");
+}
+
+/// The amplitude of the tone at `f` in x sampled at `fs` (least-squares fit of a sine and a cosine).
+fn amplitude(x: &[f64], fs: f64, f: f64) -> f64 {
+    let (mut c, mut s) = (0.0, 0.0);
+    for (k, v) in x.iter().enumerate() {
+        let p = std::f64::consts::TAU * f * k as f64 / fs;
+        c += v * p.cos();
+        s += v * p.sin();
+    }
+    2.0 * c.hypot(s) / x.len() as f64
+}
+
+#[test]
+fn resampling_to_a_lower_rate_does_not_alias() {
+    // A 3 kHz tone and a 1 kHz tone recorded at 10 kHz (time column), resampled to 4 kHz: the 3 kHz tone is
+    // above the new Nyquist frequency (2 kHz) and must not fold onto 1 kHz; the 1 kHz tone stays.
+    let dir = tempfile::tempdir().unwrap();
+    let fs = 10_000.0;
+    let mut text = String::from("t,a,b\n");
+    for k in 0..20_000 {
+        let t = k as f64 / fs;
+        text.push_str(&format!(
+            "{t},{},{}\n",
+            (std::f64::consts::TAU * 3000.0 * t).sin(),
+            (std::f64::consts::TAU * 1000.0 * t).sin()
+        ));
+    }
+    let p = dir.path().join("tone.csv");
+    std::fs::write(&p, text).unwrap();
+    let chans = vec![("a".to_string(), "a".to_string()), ("b".to_string(), "b".to_string())];
+    let r = read(&p, Some("t"), &chans, Some(4000.0)).unwrap();
+    assert_eq!(r.sample_rate_hz, 4000.0);
+    let (a, b) = (&r.channels[0].1, &r.channels[1].1);
+    // Away from the ends (the filter's half-length).
+    let (a, b) = (&a[100..a.len() - 100], &b[100..b.len() - 100]);
+    assert!(amplitude(a, 4000.0, 1000.0) < 1e-3, "3 kHz folded onto 1 kHz: {}", amplitude(a, 4000.0, 1000.0));
+    assert!((amplitude(b, 4000.0, 1000.0) - 1.0).abs() < 1e-3, "1 kHz kept: {}", amplitude(b, 4000.0, 1000.0));
+    // Linear interpolation, as before, would have folded it (the reason for the band-limited path).
+    let t: Vec<f64> = (0..20_000).map(|k| k as f64 / fs).collect();
+    let raw: Vec<f64> = t.iter().map(|t| (std::f64::consts::TAU * 3000.0 * t).sin()).collect();
+    let lin = resample(&t, &raw, 4000.0);
+    assert!(amplitude(&lin[100..lin.len() - 100], 4000.0, 1000.0) > 0.1);
+    // A constant stays exact to the ends.
+    let c = gearlab::recording::resample_band_limited(&t, &vec![2.5; t.len()], 4000.0);
+    assert!(c.iter().all(|v| (v - 2.5).abs() < 1e-12));
+}

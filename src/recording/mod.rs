@@ -1,7 +1,9 @@
-//! Measured (or simulated) multichannel recordings (thesis chapter 6): CSV (header or not; comma, semicolon
-//! or whitespace separated) and WAV files, read in one streaming pass that keeps only the requested columns;
+//! Measured (or simulated) multichannel recordings (thesis chapter 6): CSV (header or not; comma, semicolon,
+//! tab or whitespace separated, found on the first row; RFC 4180 quotes; decimal commas with `;` or tab) and
+//! WAV files, read in one streaming pass that keeps only the requested columns;
 //! irregular time stamps resampled onto a uniform grid by linear interpolation (as MATLAB's interp1 in the
-//! thesis), with the achieved against the nominal rate reported.
+//! thesis) where the rate rises and by band-limited interpolation where it falls (no aliasing), with the
+//! achieved against the nominal rate reported.
 
 pub mod simulate;
 
@@ -95,14 +97,100 @@ fn file_error(path: &Path, line: u64, message: impl Into<String>, hint: Option<&
     }))
 }
 
-fn split(line: &str) -> Vec<&str> {
-    if line.contains(',') {
-        line.split(',').map(str::trim).collect()
-    } else if line.contains(';') {
-        line.split(';').map(str::trim).collect()
-    } else {
-        line.split_whitespace().collect()
+/// How the fields of a CSV row are separated: found once, on the first row, and kept for the file.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Sep {
+    /// A character (`,`, `;`, tab).
+    Char(char),
+    /// Runs of spaces or tabs.
+    Whitespace,
+}
+
+impl Sep {
+    /// The separator of a row: `;` where it has one outside quotes (the European export, whose numbers may
+    /// then have decimal commas), else a tab, else `,`, else whitespace.
+    fn detect(line: &str) -> Sep {
+        let mut quoted = false;
+        let (mut semi, mut tab, mut comma) = (false, false, false);
+        for c in line.chars() {
+            match c {
+                '"' => quoted = !quoted,
+                ';' if !quoted => semi = true,
+                '\t' if !quoted => tab = true,
+                ',' if !quoted => comma = true,
+                _ => {}
+            }
+        }
+        if semi {
+            Sep::Char(';')
+        } else if tab {
+            Sep::Char('\t')
+        } else if comma {
+            Sep::Char(',')
+        } else {
+            Sep::Whitespace
+        }
     }
+
+    fn name(self) -> &'static str {
+        match self {
+            Sep::Char(';') => "`;`",
+            Sep::Char('\t') => "tab",
+            Sep::Char(_) => "`,`",
+            Sep::Whitespace => "spaces",
+        }
+    }
+}
+
+/// The fields of a row (RFC 4180 quoting: a field in double quotes may hold the separator, `""` is one
+/// quote), trimmed; `Err` for a quote left open.
+fn split(line: &str, sep: Sep) -> std::result::Result<Vec<String>, &'static str> {
+    if sep == Sep::Whitespace {
+        return Ok(line.split_whitespace().map(|f| f.trim_matches('"').to_string()).collect());
+    }
+    let Sep::Char(sep) = sep else { unreachable!("handled above") };
+    let mut out = Vec::new();
+    let mut field = String::new();
+    let mut chars = line.chars().peekable();
+    let mut quoted = false;
+    let mut was_quoted = false;
+    while let Some(c) = chars.next() {
+        match c {
+            '"' if quoted && chars.peek() == Some(&'"') => {
+                field.push('"');
+                chars.next();
+            }
+            '"' if quoted => quoted = false,
+            '"' if field.trim().is_empty() => {
+                field.clear();
+                quoted = true;
+                was_quoted = true;
+            }
+            c if c == sep && !quoted => {
+                out.push(if was_quoted { std::mem::take(&mut field) } else { field.trim().to_string() });
+                field.clear();
+                was_quoted = false;
+            }
+            c => field.push(c),
+        }
+    }
+    if quoted {
+        return Err("a quoted field is not closed on this line (fields may not span lines)");
+    }
+    out.push(if was_quoted { field } else { field.trim().to_string() });
+    Ok(out)
+}
+
+/// A number of a data field: `1.5`, `-2e-3`, and with a `;` or tab separator also `1,5` (a decimal comma).
+fn number(f: &str, sep: Sep) -> Option<f64> {
+    let f = f.trim();
+    if let Ok(v) = f.parse::<f64>() {
+        return Some(v);
+    }
+    if sep != Sep::Char(',') && f.matches(',').count() == 1 && !f.contains('.') {
+        return f.replace(',', ".").parse::<f64>().ok();
+    }
+    None
 }
 
 /// The time stamps (if the file has a time column) and the channel columns, in `ReadSpec::channels` order.
@@ -115,6 +203,7 @@ pub fn read_csv(path: &Path, spec: &ReadSpec) -> Result<Columns> {
     let mut reader = std::io::BufReader::with_capacity(1 << 20, file);
     let max_line = MAX_LINE_BYTES;
     let mut header: Option<Vec<String>> = None;
+    let mut sep: Option<Sep> = None;
     let mut idx: Vec<usize> = Vec::new();
     let mut t_idx: Option<usize> = None;
     let mut time = Vec::new();
@@ -171,15 +260,14 @@ pub fn read_csv(path: &Path, spec: &ReadSpec) -> Result<Columns> {
         if text.trim().is_empty() || text.trim_start().starts_with('#') {
             continue;
         }
-        let fields = split(text);
+        let sep = *sep.get_or_insert_with(|| Sep::detect(text));
+        let fields =
+            split(text, sep).map_err(|m| file_error(path, lineno, m, Some("close the quote, or remove it")))?;
         if header.is_none() && idx.is_empty() {
             // The first row: a header if any field is not a number.
-            let is_header = fields.iter().any(|f| f.parse::<f64>().is_err());
-            let names: Vec<String> = if is_header {
-                fields.iter().map(|f| f.trim_matches('"').to_string()).collect()
-            } else {
-                (1..=fields.len()).map(|i| i.to_string()).collect()
-            };
+            let is_header = fields.iter().any(|f| number(f, sep).is_none());
+            let names: Vec<String> =
+                if is_header { fields.clone() } else { (1..=fields.len()).map(|i| i.to_string()).collect() };
             width = names.len();
             let find = |c: &str| -> Option<usize> {
                 names
@@ -221,13 +309,17 @@ pub fn read_csv(path: &Path, spec: &ReadSpec) -> Result<Columns> {
             return Err(file_error(
                 path,
                 lineno,
-                format!("has {} fields where the first row has {width}", fields.len()),
-                Some("every row needs the same number of columns"),
+                format!(
+                    "has {} fields where the first row has {width} (fields separated by {})",
+                    fields.len(),
+                    sep.name()
+                ),
+                Some("every row needs the same number of columns; quote a field that holds the separator"),
             ));
         }
         let num = |k: usize| -> Result<f64> {
-            let f = fields[k];
-            match f.parse::<f64>() {
+            let f = fields[k].as_str();
+            match number(f, sep).ok_or(()) {
                 Ok(v) if v.is_finite() && v.abs() <= MAX_ABS_SAMPLE => Ok(v),
                 Ok(v) if v.is_finite() => Err(file_error(
                     path,
@@ -379,6 +471,61 @@ pub fn resample(t: &[f64], x: &[f64], fs: f64) -> Vec<f64> {
     out
 }
 
+/// Resamples (t, x) onto t0 + k/fs: linear interpolation where the new rate is at least the raw one
+/// (MATLAB's interp1, as in the thesis); below it, a band-limited interpolation ([`resample_band_limited`]),
+/// since linear interpolation would fold everything above the new Nyquist frequency into the band.
+pub fn resample_to(t: &[f64], x: &[f64], fs: f64, raw_rate: f64) -> Vec<f64> {
+    if fs < raw_rate * (1.0 - 1e-9) {
+        resample_band_limited(t, x, fs)
+    } else {
+        resample(t, x, fs)
+    }
+}
+
+/// Band-limited resampling of (t, x), time stamps increasing and possibly irregular, onto t0 + k/fs: each
+/// new sample is the raw samples weighted by a Blackman-windowed sinc low-pass with its cutoff at 0.45·fs
+/// (16 zero crossings; below −70 dB from 0.58·fs on), each weight times the raw sample's share of time and
+/// the sum normalised, so a constant stays exact and the ends are not pulled to zero. A tone above the new
+/// Nyquist frequency does not fold into the band.
+pub fn resample_band_limited(t: &[f64], x: &[f64], fs: f64) -> Vec<f64> {
+    let (t0, t1) = (t[0], t[t.len() - 1]);
+    let n = resampled_len(t0, t1, fs, usize::MAX).unwrap_or(0);
+    let fc = 0.45 * fs;
+    let half = 8.0 / fc;
+    // Each raw sample's share of time (trapezoid).
+    let share: Vec<f64> = (0..t.len())
+        .map(|k| {
+            let a = if k == 0 { t[0] } else { 0.5 * (t[k - 1] + t[k]) };
+            let b = if k + 1 == t.len() { t[k] } else { 0.5 * (t[k] + t[k + 1]) };
+            (b - a).max(0.0)
+        })
+        .collect();
+    let mut out = Vec::with_capacity(n);
+    let mut lo = 0usize;
+    for k in 0..n {
+        let tk = t0 + k as f64 / fs;
+        while lo + 1 < t.len() && t[lo] < tk - half {
+            lo += 1;
+        }
+        let (mut num, mut den) = (0.0, 0.0);
+        let mut j = lo;
+        while j < t.len() && t[j] <= tk + half {
+            let tau = tk - t[j];
+            let arg = 2.0 * fc * tau;
+            let sinc =
+                if arg.abs() < 1e-12 { 1.0 } else { (std::f64::consts::PI * arg).sin() / (std::f64::consts::PI * arg) };
+            let u = tau / half;
+            let w = 0.42 + 0.5 * (std::f64::consts::PI * u).cos() + 0.08 * (2.0 * std::f64::consts::PI * u).cos();
+            let h = sinc * w * share[j];
+            num += h * x[j];
+            den += h;
+            j += 1;
+        }
+        out.push(if den.abs() > 0.0 { num / den } else { x[lo] });
+    }
+    out
+}
+
 /// Loads a recording file into uniformly sampled channels.
 pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, f64>) -> Result<Recording> {
     let is_wav = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("wav"));
@@ -407,7 +554,7 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
                 let span = (cols[0].len() - 1) as f64 / fs;
                 bounded(0.0, span, r, "resampling")?;
                 let t: Vec<f64> = (0..cols[0].len()).map(|k| k as f64 / fs).collect();
-                (r, Some(fs), cols.iter().map(|c| resample(&t, c, r)).collect())
+                (r, Some(fs), cols.iter().map(|c| resample_to(&t, c, r, fs)).collect())
             }
             _ => (fs, None, cols),
         }
@@ -431,7 +578,7 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
                 }
                 let fs = spec.resample_hz.unwrap_or(achieved);
                 bounded(t0, t1, fs, "resampling")?;
-                (fs, Some(achieved), cols.iter().map(|c| resample(&t, c, fs)).collect())
+                (fs, Some(achieved), cols.iter().map(|c| resample_to(&t, c, fs, achieved)).collect())
             }
             None => {
                 let fs = spec.sample_rate_hz.unwrap_or(1.0);
@@ -439,7 +586,7 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
                     Some(r) if (r - fs).abs() > 1e-9 * fs => {
                         bounded(0.0, (cols[0].len() - 1) as f64 / fs, r, "resampling")?;
                         let t: Vec<f64> = (0..cols[0].len()).map(|k| k as f64 / fs).collect();
-                        (r, None, cols.iter().map(|c| resample(&t, c, r)).collect())
+                        (r, None, cols.iter().map(|c| resample_to(&t, c, r, fs)).collect())
                     }
                     _ => (fs, None, cols),
                 }
