@@ -330,7 +330,8 @@ fn resampling_to_a_lower_rate_does_not_alias() {
     let (a, b) = (&r.channels[0].1, &r.channels[1].1);
     // Away from the ends (the filter's half-length).
     let (a, b) = (&a[100..a.len() - 100], &b[100..b.len() - 100]);
-    assert!(amplitude(a, 4000.0, 1000.0) < 1e-3, "3 kHz folded onto 1 kHz: {}", amplitude(a, 4000.0, 1000.0));
+    // Below −80 dB of the tone.
+    assert!(amplitude(a, 4000.0, 1000.0) < 1e-4, "3 kHz folded onto 1 kHz: {}", amplitude(a, 4000.0, 1000.0));
     assert!((amplitude(b, 4000.0, 1000.0) - 1.0).abs() < 1e-3, "1 kHz kept: {}", amplitude(b, 4000.0, 1000.0));
     // Linear interpolation, as before, would have folded it (the reason for the band-limited path).
     let t: Vec<f64> = (0..20_000).map(|k| k as f64 / fs).collect();
