@@ -145,6 +145,7 @@ fn random_bytes_as_csv_never_panic() {
             resample_hz: Some(100.0),
             max_rows: 1000,
             max_bytes: 1 << 20,
+            dialect: Default::default(),
         };
         let r = std::panic::catch_unwind(|| gearlab::recording::load("r", &p, &spec, Default::default()).map(|_| ()));
         assert!(r.is_ok(), "case {case}: the CSV reader panicked on {:?}", String::from_utf8_lossy(&b));

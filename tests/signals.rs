@@ -161,6 +161,7 @@ fn csv_dialects_and_wav_load_alike() {
             resample_hz: None,
             max_rows: 1000,
             max_bytes: 1 << 30,
+            dialect: Default::default(),
         };
         loaded.push(load("r", &file, &spec, BTreeMap::new()).unwrap());
     }
@@ -199,6 +200,7 @@ fn csv_dialects_and_wav_load_alike() {
             resample_hz: None,
             max_rows: 1000,
             max_bytes: 1 << 30,
+            dialect: Default::default(),
         },
         BTreeMap::new(),
     )
@@ -256,6 +258,7 @@ fn read(
         resample_hz,
         max_rows: 1 << 20,
         max_bytes: 1 << 30,
+        dialect: Default::default(),
     };
     load("r", path, &spec, BTreeMap::new())
 }
@@ -341,4 +344,34 @@ fn resampling_to_a_lower_rate_does_not_alias() {
     // A constant stays exact to the ends.
     let c = gearlab::recording::resample_band_limited(&t, &vec![2.5; t.len()], 4000.0);
     assert!(c.iter().all(|v| (v - 2.5).abs() < 1e-12));
+}
+
+#[test]
+fn a_stated_dialect_overrides_the_guess() {
+    let dir = tempfile::tempdir().unwrap();
+    let chans = vec![("a".to_string(), "a".to_string())];
+    let p = dir.path().join("s.txt");
+    // `;` and decimal commas stated rather than guessed.
+    std::fs::write(&p, "t;a\n0;1,5\n0,5;2,5\n1;3,5\n").unwrap();
+    let with = |delimiter: Option<char>, decimal_comma: Option<bool>| {
+        let spec = ReadSpec {
+            time_column: Some("t"),
+            sample_rate_hz: None,
+            channels: &chans,
+            resample_hz: None,
+            max_rows: 100,
+            max_bytes: 1 << 20,
+            dialect: gearlab::recording::Dialect { delimiter, decimal_comma },
+        };
+        load("r", &p, &spec, BTreeMap::new())
+    };
+    let r = with(Some(';'), Some(true)).unwrap();
+    assert!((r.channels[0].1[1] - 2.5).abs() < 1e-12 && (r.sample_rate_hz - 2.0).abs() < 1e-12);
+    // `decimal: point` refuses `1,5`, naming the row and column.
+    let e = with(Some(';'), Some(false)).unwrap_err().to_string();
+    assert!(e.contains("s.txt:2:1") && e.contains("column 2 holds `1,5`"), "{e}");
+    // `decimal: comma` refuses `1.5`.
+    std::fs::write(&p, "t;a\n0;1.5\n1;2\n").unwrap();
+    let e = with(Some(';'), Some(true)).unwrap_err().to_string();
+    assert!(e.contains("holds `1.5`"), "{e}");
 }

@@ -8,7 +8,6 @@ straight from the typed modal results.
 """
 
 import pathlib
-import sys
 
 import numpy as np
 
@@ -30,22 +29,25 @@ try:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 except ImportError:
+    plt = None
+
+if plt is None:
     print("matplotlib is not installed; the first rows of the sweep:")
     for k, f in zip(stiffness[:5], freqs[:5]):
         print(f"k_sp = {k:9.3g} N/m: " + " ".join(f"{x:8.2f}" for x in f[1:7]) + " Hz")
-    sys.exit(0)
-
-colours = {"rotational": "#0072b2", "translational": "#d55e00", "planet": "#009e73", "mixed": "#cc79a7"}
-fig, ax = plt.subplots(figsize=(7, 4.5), dpi=150)
-for kind, colour in colours.items():
-    sel = types == kind
-    if sel.any():
-        ax.scatter(np.broadcast_to(stiffness[:, None], freqs.shape)[sel], freqs[sel], s=6, color=colour, label=kind)
-ax.set_xscale("log")
-ax.set_xlabel("Sun–planet mesh stiffness (N/m)")
-ax.set_ylabel("Natural frequency (Hz)")
-ax.set_title("Test rig: natural frequencies against the sun–planet mesh stiffness")
-ax.legend(frameon=False)
-fig.tight_layout()
-fig.savefig("mesh_stiffness_sweep.png")
-print("mesh_stiffness_sweep.png")
+else:
+    colours = {"rotational": "#0072b2", "translational": "#d55e00", "planet": "#009e73", "mixed": "#cc79a7"}
+    fig, ax = plt.subplots(figsize=(7, 4.5), dpi=150)
+    for kind, colour in colours.items():
+        sel = types == kind
+        if sel.any():
+            x = np.broadcast_to(stiffness[:, None], freqs.shape)[sel]
+            ax.scatter(x, freqs[sel], s=6, color=colour, label=kind)
+    ax.set_xscale("log")
+    ax.set_xlabel("Sun–planet mesh stiffness (N/m)")
+    ax.set_ylabel("Natural frequency (Hz)")
+    ax.set_title("Test rig: natural frequencies against the sun–planet mesh stiffness")
+    ax.legend(frameon=False)
+    fig.tight_layout()
+    fig.savefig("mesh_stiffness_sweep.png")
+    print("mesh_stiffness_sweep.png")

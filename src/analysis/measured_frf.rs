@@ -94,6 +94,7 @@ impl FrfFile {
             resample_hz: None,
             max_rows: 10_000_000,
             max_bytes,
+            dialect: Default::default(),
         };
         let (f, c) = read_csv(&path, &spec)?;
         let f = f.unwrap_or_default();

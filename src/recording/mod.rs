@@ -52,6 +52,18 @@ pub struct ReadSpec<'a> {
     pub max_rows: usize,
     /// Largest file accepted, bytes.
     pub max_bytes: u64,
+    /// The CSV dialect where the spec states it (default: found on the first row).
+    pub dialect: Dialect,
+}
+
+/// A CSV dialect stated in the spec; what is not stated is found on the file's first row.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Dialect {
+    /// The separator: `,`, `;`, a tab, or `' '` for runs of spaces and tabs.
+    pub delimiter: Option<char>,
+    /// Whether numbers have a decimal comma (`1,5`): `Some(true)` always, `Some(false)` never, `None` where
+    /// the separator is not `,` and a field reads so.
+    pub decimal_comma: Option<bool>,
 }
 
 /// The largest magnitude a sample may have: beyond it squares and sums overflow (a PSD of ±1e308 is
@@ -181,16 +193,17 @@ fn split(line: &str, sep: Sep) -> std::result::Result<Vec<String>, &'static str>
     Ok(out)
 }
 
-/// A number of a data field: `1.5`, `-2e-3`, and with a `;` or tab separator also `1,5` (a decimal comma).
-fn number(f: &str, sep: Sep) -> Option<f64> {
+/// A number of a data field: `1.5`, `-2e-3`, and with a `;` or tab separator also `1,5` (a decimal comma);
+/// `decimal_comma` stated in the spec forces (`Some(true)`: `1.5` is then not a number) or forbids it.
+fn number(f: &str, sep: Sep, decimal_comma: Option<bool>) -> Option<f64> {
     let f = f.trim();
-    if let Ok(v) = f.parse::<f64>() {
-        return Some(v);
+    let comma =
+        || (f.matches(',').count() == 1 && !f.contains('.')).then(|| f.replace(',', ".").parse::<f64>().ok()).flatten();
+    match decimal_comma {
+        Some(true) => f.parse::<f64>().ok().filter(|_| !f.contains('.')).or_else(comma),
+        Some(false) => f.parse::<f64>().ok(),
+        None => f.parse::<f64>().ok().or_else(|| if sep != Sep::Char(',') { comma() } else { None }),
     }
-    if sep != Sep::Char(',') && f.matches(',').count() == 1 && !f.contains('.') {
-        return f.replace(',', ".").parse::<f64>().ok();
-    }
-    None
 }
 
 /// The time stamps (if the file has a time column) and the channel columns, in `ReadSpec::channels` order.
@@ -260,12 +273,17 @@ pub fn read_csv(path: &Path, spec: &ReadSpec) -> Result<Columns> {
         if text.trim().is_empty() || text.trim_start().starts_with('#') {
             continue;
         }
-        let sep = *sep.get_or_insert_with(|| Sep::detect(text));
+        let sep = *sep.get_or_insert_with(|| match spec.dialect.delimiter {
+            Some(' ') => Sep::Whitespace,
+            Some(c) => Sep::Char(c),
+            None => Sep::detect(text),
+        });
+        let dc = spec.dialect.decimal_comma;
         let fields =
             split(text, sep).map_err(|m| file_error(path, lineno, m, Some("close the quote, or remove it")))?;
         if header.is_none() && idx.is_empty() {
             // The first row: a header if any field is not a number.
-            let is_header = fields.iter().any(|f| number(f, sep).is_none());
+            let is_header = fields.iter().any(|f| number(f, sep, dc).is_none());
             let names: Vec<String> =
                 if is_header { fields.clone() } else { (1..=fields.len()).map(|i| i.to_string()).collect() };
             width = names.len();
@@ -279,7 +297,14 @@ pub fn read_csv(path: &Path, spec: &ReadSpec) -> Result<Columns> {
                 match find(col) {
                     Some(i) => idx.push(i),
                     None => {
-                        let have = if is_header { names.join(", ") } else { format!("columns 1 to {}", names.len()) };
+                        let mut have =
+                            if is_header { names.join(", ") } else { format!("columns 1 to {}", names.len()) };
+                        if names.len() == 1 && names[0].contains([',', ';', '\t']) {
+                            have.push_str(&format!(
+                                " (one column when split by {}: is `delimiter:` right?)",
+                                sep.name()
+                            ));
+                        }
                         return Err(file_error(
                             path,
                             lineno,
@@ -319,7 +344,7 @@ pub fn read_csv(path: &Path, spec: &ReadSpec) -> Result<Columns> {
         }
         let num = |k: usize| -> Result<f64> {
             let f = fields[k].as_str();
-            match number(f, sep).ok_or(()) {
+            match number(f, sep, dc).ok_or(()) {
                 Ok(v) if v.is_finite() && v.abs() <= MAX_ABS_SAMPLE => Ok(v),
                 Ok(v) if v.is_finite() => Err(file_error(
                     path,

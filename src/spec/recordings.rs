@@ -57,6 +57,33 @@ pub enum SourceKind {
     Noise,
 }
 
+/// `delimiter:` of a CSV recording.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq, schemars::JsonSchema)]
+pub enum Delimiter {
+    /// `,`
+    #[serde(rename = ",")]
+    Comma,
+    /// `;`
+    #[serde(rename = ";")]
+    Semicolon,
+    /// A tab.
+    #[serde(rename = "tab")]
+    Tab,
+    /// Runs of spaces or tabs.
+    #[serde(rename = "space")]
+    Space,
+}
+
+/// `decimal:` of a CSV recording.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq, schemars::JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Decimal {
+    /// `1.5`
+    Point,
+    /// `1,5`
+    Comma,
+}
+
 /// `am: {frequency_hz, depth}`.
 #[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
@@ -141,6 +168,13 @@ pub struct RecordingSpec {
     /// Allow a relative path that leaves the spec's folder (`..`).
     #[serde(default)]
     pub allow_outside_spec_folder: Option<bool>,
+    /// A CSV's field separator (default: found on its first row: `;`, else a tab, else `,`, else spaces).
+    #[serde(default)]
+    pub delimiter: Option<S<Delimiter>>,
+    /// A CSV's decimal mark (default: a point, and a comma where the separator is not `,` and a field
+    /// reads so).
+    #[serde(default)]
+    pub decimal: Option<S<Decimal>>,
 }
 
 /// The largest number of samples per channel accepted (about 100 MB of CSV per channel).
@@ -221,7 +255,33 @@ impl RecordingSpec {
                 let rs = self.resample_hz.as_ref().map(|s| rate(src, s, &format!("{at}.resample_hz"))).transpose()?;
                 let chans: Vec<(String, String)> = ch.value.0.iter().map(|(n, c)| (n.clone(), c.0.clone())).collect();
                 let tc = self.time_column.as_ref().map(|t| t.value.0.clone());
+                let delimiter = self.delimiter.as_ref().map(|d| match d.value {
+                    Delimiter::Comma => ',',
+                    Delimiter::Semicolon => ';',
+                    Delimiter::Tab => '\t',
+                    Delimiter::Space => ' ',
+                });
+                let decimal_comma = self.decimal.as_ref().map(|d| d.value == Decimal::Comma);
+                if let Some(d) = self.delimiter.as_ref().filter(|_| is_wav) {
+                    return Err(src.error(
+                        d,
+                        format!("{at}.delimiter"),
+                        "applies to CSV files, not to a .wav file",
+                        None,
+                    ));
+                }
+                if let (Some(d), Some(true)) = (&self.decimal, decimal_comma) {
+                    if delimiter == Some(',') {
+                        return Err(src.error(
+                            d,
+                            format!("{at}.decimal"),
+                            "a decimal comma needs a separator other than `,`",
+                            Some("give `delimiter: \";\"` (the usual partner of decimal commas) or `tab`".into()),
+                        ));
+                    }
+                }
                 let spec = ReadSpec {
+                    dialect: recording::Dialect { delimiter, decimal_comma },
                     time_column: tc.as_deref(),
                     sample_rate_hz: fs,
                     channels: &chans,
