@@ -307,6 +307,11 @@ pub fn present(r: &Results) -> Vec<Block> {
         bode.push((c.label.clone(), vec![Plot::Stack(vec![mag, ph])]));
     }
     let methods = &r.method;
+    let uff = Block::File {
+        path: "receptances.uff".into(),
+        caption: "The model's receptances as UFF 58 (complex, one function per receptance and speed; nodes: carrier 1, ring 2, sun 3, planet n 3 + n; directions x 1, y 2 (radial 1, tangential 2 for planets), u 6), for test software to overlay on measurements".into(),
+        contents: uff_file(r).into_bytes(),
+    };
     vec![
         Block::Text(format!(
             "Receptances H = x/F = (K − ω²M + iωC + iK_h)⁻¹ in the {} frame{}; {} frequencies from {} to {} Hz, {}. Peaks are local maxima at least {} dB prominent, refined by a parabola.",
@@ -328,8 +333,61 @@ pub fn present(r: &Results) -> Vec<Block> {
         ),
     ]
     .into_iter()
+    .chain(std::iter::once(uff))
     .chain(bode.into_iter().map(|(label, plots)| Block::Figures { caption: format!("Receptance {label}: magnitude in dB with its peaks (▽) above the phase on one frequency axis (Bode), one colour per carrier speed (cf. thesis figures 4-16 to 4-19)"), plots }))
     .collect()
+}
+
+/// A coordinate `body.dir` as a UFF entity, node and direction.
+fn uff_dof(c: &str) -> (String, i64, i32) {
+    let (body, dir) = c.split_once('.').unwrap_or((c, ""));
+    let node = match body {
+        "carrier" => 1,
+        "ring" => 2,
+        "sun" => 3,
+        p => p.strip_prefix("planet").and_then(|n| n.parse::<i64>().ok()).map_or(0, |n| 3 + n),
+    };
+    let dir = match dir {
+        "x" | "radial" => 1,
+        "y" | "tangential" => 2,
+        "u" => 6,
+        _ => 0,
+    };
+    (body.chars().take(10).collect(), node, dir)
+}
+
+/// The receptances as UFF 58: magnitude and phase back to complex values (frequencies where either is
+/// undefined, such as 0 Hz, are left out).
+fn uff_file(r: &Results) -> String {
+    use crate::recording::uff::Function;
+    let mut out = Vec::new();
+    for c in &r.curves {
+        let (resp, exc) = c.label.split_once(" / ").unwrap_or((&c.label, &c.label));
+        for cs in &c.speeds {
+            let (mut x, mut y) = (Vec::new(), Vec::new());
+            for ((f, m), p) in r.frequencies_hz.iter().zip(&cs.magnitude_db).zip(&cs.phase_deg) {
+                if let (Some(m), Some(p)) = (m, p) {
+                    x.push(*f);
+                    y.push(C64::from_polar(10f64.powf(m / 20.0), p.to_radians()));
+                }
+            }
+            if x.is_empty() {
+                continue;
+            }
+            out.push(Function {
+                id: [format!("{} at {} rpm", c.label, num::short(cs.speed_rpm)), "gearlab model receptance".into(), "NONE".into(), "NONE".into(), "NONE".into()],
+                function_type: 4,
+                response: uff_dof(resp),
+                reference: uff_dof(exc),
+                x,
+                y,
+                complex: true,
+                even: true,
+                axes: crate::recording::uff::receptance_axes(),
+            });
+        }
+    }
+    crate::recording::uff::write(&out)
 }
 
 /// A phase curve (degrees, wrapped to ±180°) broken where it wraps, so no vertical line joins +180° and

@@ -1,5 +1,6 @@
-//! A measured FRF read from a CSV file (frequency, real and imaginary parts or magnitude), converted to
-//! receptance; shared by `bearing_stiffness` and `modal_parameters`.
+//! A measured FRF read from a CSV file (frequency, real and imaginary parts or magnitude) or from a UFF file
+//! (dataset 58, function type 4), converted to receptance; shared by `bearing_stiffness` and
+//! `modal_parameters`.
 
 use crate::error::{Error, Result};
 use crate::input::{CheckCtx, S};
@@ -20,14 +21,19 @@ pub enum Quantity {
     Accelerance,
 }
 
-/// `frf: {file, frequency, real, imag | magnitude, quantity}`.
+/// `frf: {file, frequency, real, imag | magnitude, quantity}` for a CSV file, `frf: {file, function}` for a
+/// UFF file.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct FrfFile {
-    /// CSV file relative to the spec.
+    /// CSV or UFF (`.uff`, `.unv`) file relative to the spec.
     pub file: S<String>,
-    /// Frequency column (Hz).
-    pub frequency: String,
+    /// Frequency column (Hz) of a CSV file.
+    #[serde(default)]
+    pub frequency: Option<String>,
+    /// Which FRF of a UFF file: its name (ID line 1) or 1-based number among the FRFs (default the first).
+    #[serde(default)]
+    pub function: Option<String>,
     /// Real-part column.
     #[serde(default)]
     pub real: Option<String>,
@@ -61,7 +67,26 @@ impl FrfFile {
 
     /// Checks the columns and that the file reads.
     pub fn check(&self, ctx: &CheckCtx, field: &str) -> Result<()> {
-        if !matches!((&self.real, &self.imag, &self.magnitude), (Some(_), Some(_), None) | (None, None, Some(_))) {
+        if self.is_uff() {
+            if self.frequency.is_some() || self.real.is_some() || self.imag.is_some() || self.magnitude.is_some() {
+                return Err(ctx.error(
+                    &self.file,
+                    field,
+                    "a UFF file names its FRF with `function`, not columns",
+                    Some("e.g. `frf: {file: hammer.uff, function: 2}`".into()),
+                ));
+            }
+        } else if self.function.is_some() {
+            return Err(ctx.error(
+                &self.file,
+                field,
+                "`function` chooses an FRF of a UFF file; a CSV file has columns",
+                None,
+            ));
+        } else if self.frequency.is_none() {
+            return Err(ctx.error(&self.file, field, "give the `frequency` column", None));
+        } else if !matches!((&self.real, &self.imag, &self.magnitude), (Some(_), Some(_), None) | (None, None, Some(_)))
+        {
             return Err(ctx.error(&self.file, field, "give `real` and `imag` columns, or `magnitude`", None));
         }
         let p = Path::new(&self.file.value);
@@ -79,8 +104,81 @@ impl FrfFile {
         self.load(&ctx.source.path, ctx.limits.file_bytes).map(|_| ())
     }
 
+    /// Whether the file gives phases (real and imaginary parts, or a UFF FRF, which is complex).
+    pub fn has_phase(&self) -> bool {
+        self.is_uff() || self.real.is_some()
+    }
+
+    fn is_uff(&self) -> bool {
+        let p = Path::new(&self.file.value);
+        p.extension().is_some_and(|e| e.eq_ignore_ascii_case("uff") || e.eq_ignore_ascii_case("unv"))
+    }
+
+    /// Reads an FRF of a UFF file; its quantity from the numerator's data type (8 displacement, 11
+    /// velocity, 12 acceleration) unless `quantity` says it.
+    fn load_uff(&self, path: &Path, max_bytes: u64) -> Result<(Vec<f64>, Vec<C64>, Quantity)> {
+        let bad = |m: String, hint: Option<String>| {
+            Error::Spec(Box::new(crate::error::Diagnostic {
+                file: path.display().to_string(),
+                pos: Default::default(),
+                path: String::new(),
+                message: m,
+                hint,
+                snippet: None,
+            }))
+        };
+        let meta = std::fs::metadata(path).map_err(|e| Error::io(path, "cannot open the FRF file", e))?;
+        if !meta.is_file() || meta.len() > max_bytes {
+            return Err(bad(format!("is not a regular file of at most {} MiB", max_bytes >> 20), None));
+        }
+        let text = std::fs::read_to_string(path)
+            .map_err(|_| bad("this is not a text (UFF) file".into(), Some("export ASCII UFF 58".into())))?;
+        let all = crate::recording::uff::read(path, &text)?;
+        let frfs: Vec<&crate::recording::uff::Function> = all.iter().filter(|f| f.function_type == 4).collect();
+        let names: Vec<String> = frfs.iter().map(|f| f.id[0].trim().to_string()).collect();
+        let k = match &self.function {
+            None => 0,
+            Some(want) => names
+                .iter()
+                .position(|n| n == want)
+                .or_else(|| want.parse::<usize>().ok().filter(|&k| k >= 1 && k <= frfs.len()).map(|k| k - 1))
+                .ok_or_else(|| {
+                    bad(
+                        format!("no FRF `{want}` in the file"),
+                        Some(format!("its FRFs: {} (or 1 to {})", names.join(", "), frfs.len())),
+                    )
+                })?,
+        };
+        let f = frfs.get(k).ok_or_else(|| bad("the file holds no FRF (UFF 58 function type 4)".into(), None))?;
+        let from_file = match f.axes[1].data_type {
+            8 => Some(Quantity::Receptance),
+            11 => Some(Quantity::Mobility),
+            12 => Some(Quantity::Accelerance),
+            _ => None,
+        };
+        let q = match (self.quantity, from_file) {
+            (Some(a), Some(b)) if a != b => {
+                return Err(bad(
+                    format!("`quantity` says {a:?} but the file's ordinate is {b:?}").to_lowercase(),
+                    Some("leave `quantity` out to take the file's".into()),
+                ))
+            }
+            (Some(a), _) => a,
+            (None, Some(b)) => b,
+            (None, None) => Quantity::Receptance,
+        };
+        Ok((f.x.clone(), f.y.clone(), q))
+    }
+
     /// Reads the file.
     pub fn load(&self, spec_path: &Path, max_bytes: u64) -> Result<Measured> {
+        if self.is_uff() {
+            let (f, mut h, q) = self.load_uff(&self.path(spec_path), max_bytes)?;
+            for (v, fk) in h.iter_mut().zip(&f) {
+                *v = to_receptance(*v, *fk, q);
+            }
+            return Ok(Measured { f, h, complex: true });
+        }
         let cols: Vec<(String, String)> = match (&self.real, &self.imag, &self.magnitude) {
             (Some(r), Some(i), _) => vec![("re".into(), r.clone()), ("im".into(), i.clone())],
             (_, _, Some(m)) => vec![("mag".into(), m.clone())],
@@ -88,7 +186,7 @@ impl FrfFile {
         };
         let path = self.path(spec_path);
         let spec = ReadSpec {
-            time_column: Some(&self.frequency),
+            time_column: self.frequency.as_deref(),
             sample_rate_hz: None,
             channels: &cols,
             resample_hz: None,
@@ -102,17 +200,33 @@ impl FrfFile {
         let mut h: Vec<C64> =
             (0..f.len()).map(|k| if complex { C64::new(c[0][k], c[1][k]) } else { C64::new(c[0][k], 0.0) }).collect();
         for (k, v) in h.iter_mut().enumerate() {
-            let w = std::f64::consts::TAU * f[k];
-            match self.quantity.unwrap_or(Quantity::Receptance) {
-                Quantity::Receptance => {}
-                // x = v/(iω) = a/(−ω²).
-                Quantity::Mobility => *v = if w > 0.0 { *v / C64::new(0.0, w) } else { C64::new(0.0, 0.0) },
-                Quantity::Accelerance => *v = if w > 0.0 { -*v / (w * w) } else { C64::new(0.0, 0.0) },
-            }
+            *v = to_receptance(*v, f[k], self.quantity.unwrap_or(Quantity::Receptance));
             if !complex {
                 *v = C64::new(v.norm(), 0.0);
             }
         }
         Ok(Measured { f, h, complex })
+    }
+}
+
+/// A mobility or accelerance at `f` Hz as receptance: x = v/(iω) = a/(−ω²) (0 at 0 Hz).
+fn to_receptance(v: C64, f: f64, q: Quantity) -> C64 {
+    let w = std::f64::consts::TAU * f;
+    match q {
+        Quantity::Receptance => v,
+        Quantity::Mobility => {
+            if w > 0.0 {
+                v / C64::new(0.0, w)
+            } else {
+                C64::new(0.0, 0.0)
+            }
+        }
+        Quantity::Accelerance => {
+            if w > 0.0 {
+                -v / (w * w)
+            } else {
+                C64::new(0.0, 0.0)
+            }
+        }
     }
 }

@@ -164,8 +164,8 @@ impl Analysis for Spec {
 
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         self.frf.check(ctx, "frf")?;
-        if self.frf.real.is_none() {
-            return Err(ctx.error(&self.frf.file, "frf", "a circle fit needs the phase: give `real` and `imag` columns", None));
+        if !self.frf.has_phase() {
+            return Err(ctx.error(&self.frf.file, "frf", "a circle fit needs the phase: give `real` and `imag` columns (or a UFF file)", None));
         }
         for (name, [lo, hi]) in &self.bands.value.0 {
             if !(lo.is_finite() && *lo >= 0.0 && lo < hi) {

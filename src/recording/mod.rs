@@ -6,6 +6,7 @@
 //! achieved against the nominal rate reported.
 
 pub mod simulate;
+pub mod uff;
 
 use crate::error::{Diagnostic, Error, Pos, Result};
 use std::collections::BTreeMap;
@@ -551,6 +552,82 @@ pub fn resample_band_limited(t: &[f64], x: &[f64], fs: f64) -> Vec<f64> {
     out
 }
 
+/// Time stamps, the sample rate where they are even, and the channels.
+type UffTime = (Vec<f64>, Option<f64>, Vec<Vec<f64>>);
+
+/// The time-response functions (UFF 58, function type 1) of a UFF file chosen by `spec.channels` (by the
+/// function's name, its ID line 1, or its 1-based number among the time responses): their common time
+/// stamps, the sample rate when the abscissa is even, and the channels.
+fn read_uff_time(path: &Path, spec: &ReadSpec) -> Result<UffTime> {
+    use std::io::Read;
+    let mut text = String::new();
+    open_data(path, spec.max_bytes)?
+        .read_to_string(&mut text)
+        .map_err(|_| file_error(path, 0, "this is not a text (UFF) file", Some("export ASCII UFF 58")))?;
+    let all = uff::read(path, &text)?;
+    let times: Vec<&uff::Function> = all.iter().filter(|f| f.function_type == 1).collect();
+    if times.is_empty() {
+        return Err(file_error(
+            path,
+            0,
+            "the file holds no time response (UFF 58 function type 1)",
+            Some("FRFs from UFF are read by `frf: {file}` of the analyses that take one"),
+        ));
+    }
+    let names: Vec<String> = times.iter().map(|f| f.id[0].trim().to_string()).collect();
+    let mut picked = Vec::new();
+    for (name, col) in spec.channels {
+        let k = names
+            .iter()
+            .position(|n| n == col)
+            .or_else(|| col.parse::<usize>().ok().filter(|&k| k >= 1 && k <= times.len()).map(|k| k - 1));
+        match k {
+            Some(k) => picked.push(times[k]),
+            None => {
+                return Err(file_error(
+                    path,
+                    0,
+                    format!("channel `{name}` asks for `{col}`, which is not a time response of the file"),
+                    Some(&format!("the file's time responses: {} (or 1 to {})", names.join(", "), times.len())),
+                ))
+            }
+        }
+    }
+    let first = picked[0];
+    if first.x.len() > spec.max_rows {
+        return Err(file_error(
+            path,
+            0,
+            format!("has more than {} samples", spec.max_rows),
+            Some("split the recording or raise the limit"),
+        ));
+    }
+    for f in &picked[1..] {
+        if f.x != first.x {
+            return Err(file_error(
+                path,
+                0,
+                format!("the time responses `{}` and `{}` are sampled differently", first.id[0].trim(), f.id[0].trim()),
+                Some("channels of one recording share their time axis"),
+            ));
+        }
+    }
+    if first.x.len() < 2 || first.x.windows(2).any(|w| w[1] <= w[0]) {
+        return Err(file_error(path, 0, "the time axis has fewer than two samples or is not increasing", None));
+    }
+    let rate = first.even.then(|| (first.x.len() - 1) as f64 / (first.x[first.x.len() - 1] - first.x[0]));
+    if let Some(r) = rate.filter(|r| !(r.is_finite() && *r <= MAX_SAMPLE_RATE_HZ)) {
+        return Err(file_error(
+            path,
+            0,
+            format!("a sample rate of {r:e} Hz, which no instrument records"),
+            Some("the abscissa must be in seconds"),
+        ));
+    }
+    let cols = picked.iter().map(|f| f.y.iter().map(|v| v.re).collect()).collect();
+    Ok((first.x.clone(), rate, cols))
+}
+
 /// Loads a recording file into uniformly sampled channels.
 pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, f64>) -> Result<Recording> {
     let is_wav = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("wav"));
@@ -572,7 +649,25 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
             )),
         }
     };
-    let (fs, achieved, cols) = if is_wav {
+    let is_uff = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("uff") || e.eq_ignore_ascii_case("unv"));
+    let (fs, achieved, cols) = if is_uff {
+        let (t, even_rate, cols) = read_uff_time(path, spec)?;
+        match even_rate {
+            Some(fs) => match spec.resample_hz {
+                Some(r) if (r - fs).abs() > 1e-9 * fs => {
+                    bounded(t[0], t[t.len() - 1], r, "resampling")?;
+                    (r, Some(fs), cols.iter().map(|c| resample_to(&t, c, r, fs)).collect())
+                }
+                _ => (fs, None, cols),
+            },
+            None => {
+                let achieved = (t.len() - 1) as f64 / (t[t.len() - 1] - t[0]);
+                let fs = spec.resample_hz.unwrap_or(achieved);
+                bounded(t[0], t[t.len() - 1], fs, "resampling")?;
+                (fs, Some(achieved), cols.iter().map(|c| resample_to(&t, c, fs, achieved)).collect())
+            }
+        }
+    } else if is_wav {
         let (fs, cols) = read_wav(path, spec)?;
         match spec.resample_hz {
             Some(r) if (r - fs).abs() > 1e-9 * fs => {

@@ -144,7 +144,7 @@ pub struct SimulateSpec {
 pub struct RecordingSpec {
     /// Its id.
     pub id: S<String>,
-    /// A CSV or WAV file, relative to the spec's folder.
+    /// A CSV, WAV or UFF (`.uff`/`.unv`, datasets 58 of time responses) file, relative to the spec's folder.
     #[serde(default)]
     pub file: Option<S<String>>,
     /// Or simulated signals.
@@ -242,7 +242,10 @@ impl RecordingSpec {
                     return Err(src.error(ch, format!("{at}.channels"), "needs at least one channel", None));
                 }
                 let is_wav = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("wav"));
-                if !is_wav && self.time_column.is_none() && self.sample_rate_hz.is_none() {
+                // A UFF file's time responses carry their own time axis.
+                let is_uff =
+                    path.extension().is_some_and(|e| e.eq_ignore_ascii_case("uff") || e.eq_ignore_ascii_case("unv"));
+                if !is_wav && !is_uff && self.time_column.is_none() && self.sample_rate_hz.is_none() {
                     return Err(src.error(
                         f,
                         format!("{at}.time_column"),

@@ -1,0 +1,425 @@
+//! Universal File Format, dataset 58 (function at nodal DOF), ASCII: what Simcenter Testlab, LMS, B&K and
+//! m+p export for time histories and FRFs. A file is a sequence of datasets, each between lines holding
+//! `-1` in columns 5–6, the first line after the opening `-1` giving the dataset type; datasets of other
+//! types (151 header, 164 units, 55 modes) are skipped. Record layout (fixed columns) as in the SDRC
+//! "Universal Dataset Number 58" description:
+//!
+//! 1–5: ID lines (80A); 6: function type, id, version, load case, response entity/node/direction, reference
+//! entity/node/direction — `2(I5,I10),2(1X,10A1,I10,I4)`; 7: ordinate data type (2 real single, 4 real
+//! double, 5 complex single, 6 complex double), number of values, abscissa spacing (1 even, 0 uneven),
+//! abscissa minimum, increment, z value — `3I10,3E13.5`; 8–11: abscissa, ordinate numerator, ordinate
+//! denominator and z axis: data type, length/force/temperature unit exponents, label, units —
+//! `I10,3I5,2(1X,20A1)`; 12: the values (for uneven spacing each preceded by its abscissa; complex values
+//! as real, imaginary).
+//!
+//! Numbers are read as tokens rather than by column, so fields that touch (`-1.2E+00-3.4E+00`) split
+//! correctly; binary 58b is refused with a located error.
+
+use crate::error::{Diagnostic, Error, Pos, Result};
+use crate::numerics::C64;
+use std::fmt::Write;
+use std::path::Path;
+
+/// The most values a dataset may announce (a file's size is bounded before it is read, too).
+pub const MAX_VALUES: usize = 20_000_000;
+
+/// A number in Fortran `E` form, right-aligned in `width`: `-1.234567890123E+00`.
+fn e(v: f64, width: usize, decimals: usize) -> String {
+    let t = format!("{v:.decimals$E}");
+    let (m, x) = t.split_once('E').unwrap_or((&t, "0"));
+    let x: i32 = x.parse().unwrap_or(0);
+    format!("{:>width$}", format!("{m}E{}{:02}", if x < 0 { '-' } else { '+' }, x.abs()))
+}
+
+/// One axis's description (records 8–11).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct AxisInfo {
+    /// Specific data type: 0 unknown, 1 general, 8 displacement, 11 velocity, 12 acceleration, 13 force,
+    /// 17 time, 18 frequency, …
+    pub data_type: i32,
+    /// Length unit exponent.
+    pub length_exp: i32,
+    /// Force unit exponent.
+    pub force_exp: i32,
+    /// Temperature unit exponent.
+    pub temperature_exp: i32,
+    /// Label.
+    pub label: String,
+    /// Units label.
+    pub units: String,
+}
+
+/// The axes of a receptance: frequency (Hz), displacement (m) over force (N).
+pub fn receptance_axes() -> [AxisInfo; 4] {
+    [
+        AxisInfo { data_type: 18, label: "Frequency".into(), units: "Hz".into(), ..Default::default() },
+        AxisInfo { data_type: 8, length_exp: 1, label: "Displacement".into(), units: "m".into(), ..Default::default() },
+        AxisInfo { data_type: 13, force_exp: 1, label: "Force".into(), units: "N".into(), ..Default::default() },
+        AxisInfo::default(),
+    ]
+}
+
+/// One dataset 58.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Function {
+    /// ID lines 1–5 (line 1 usually names the function).
+    pub id: [String; 5],
+    /// Function type: 1 time response, 2 auto spectrum, 3 cross spectrum, 4 FRF, …
+    pub function_type: i32,
+    /// Response entity name, node and direction (±1…±6 for X…RZ).
+    pub response: (String, i64, i32),
+    /// Reference entity name, node and direction.
+    pub reference: (String, i64, i32),
+    /// The abscissa of each value.
+    pub x: Vec<f64>,
+    /// The values (imaginary parts 0 for a real function).
+    pub y: Vec<C64>,
+    /// Whether the ordinate is complex.
+    pub complex: bool,
+    /// Whether the abscissa was written as minimum and increment.
+    pub even: bool,
+    /// Abscissa, numerator, denominator and z-axis descriptions.
+    pub axes: [AxisInfo; 4],
+}
+
+fn bad(path: &Path, line: usize, message: impl Into<String>) -> Error {
+    Error::Spec(Box::new(Diagnostic {
+        file: path.display().to_string(),
+        pos: Pos { line: line.max(1) as u64, column: 1 },
+        path: String::new(),
+        message: message.into(),
+        hint: Some("a UFF file of datasets 58 (ASCII), as test software exports them".into()),
+        snippet: None,
+    }))
+}
+
+/// Characters `a..b` of a line (0-based, clipped), trimmed.
+fn cols(line: &str, a: usize, b: usize) -> &str {
+    let n = line.len();
+    if a >= n || !line.is_char_boundary(a.min(n)) || !line.is_char_boundary(b.min(n)) {
+        return "";
+    }
+    line[a..b.min(n)].trim()
+}
+
+/// The numbers of a data line, as tokens (Fortran `D` exponents read too).
+fn numbers(line: &str) -> std::result::Result<Vec<f64>, String> {
+    let mut out = Vec::new();
+    let b = line.as_bytes();
+    let mut i = 0;
+    while i < b.len() {
+        if b[i] == b' ' {
+            i += 1;
+            continue;
+        }
+        let start = i;
+        if b[i] == b'+' || b[i] == b'-' {
+            i += 1;
+        }
+        while i < b.len() && (b[i].is_ascii_digit() || b[i] == b'.') {
+            i += 1;
+        }
+        if i < b.len() && matches!(b[i], b'E' | b'e' | b'D' | b'd') {
+            i += 1;
+            if i < b.len() && (b[i] == b'+' || b[i] == b'-') {
+                i += 1;
+            }
+            while i < b.len() && b[i].is_ascii_digit() {
+                i += 1;
+            }
+        }
+        let tok = line[start..i].replace(['D', 'd'], "E");
+        match tok.parse::<f64>() {
+            Ok(v) if v.is_finite() && i > start => out.push(v),
+            _ => return Err(format!("`{}` is not a number", &line[start..(i.max(start + 1)).min(line.len())])),
+        }
+    }
+    Ok(out)
+}
+
+/// Reads every dataset 58 of a UFF file's text, in file order.
+pub fn read(path: &Path, text: &str) -> Result<Vec<Function>> {
+    let lines: Vec<&str> = text.lines().map(|l| l.trim_end_matches('\r')).collect();
+    let delim = |l: &str| l.trim() == "-1";
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < lines.len() {
+        if !delim(lines[i]) {
+            if lines[i].trim().is_empty() {
+                i += 1;
+                continue;
+            }
+            return Err(bad(path, i + 1, "expected `-1`, the start of a dataset"));
+        }
+        let start = i + 1;
+        let Some(kind_line) = lines.get(start) else { break };
+        let end = (start + 1..lines.len())
+            .find(|&k| delim(lines[k]))
+            .ok_or_else(|| bad(path, start + 1, "the dataset has no closing `-1` line (a truncated file?)"))?;
+        let kind = kind_line.split_whitespace().next().unwrap_or("");
+        match kind {
+            "58" => out.push(read58(path, &lines, start + 1, end)?),
+            "58b" => {
+                return Err(bad(path, start + 1, "binary dataset 58b is not read yet; export ASCII 58 instead"));
+            }
+            _ if kind.parse::<u32>().is_ok() => {}
+            _ => return Err(bad(path, start + 1, format!("`{kind}` is not a dataset number"))),
+        }
+        i = end + 1;
+    }
+    if out.is_empty() {
+        return Err(bad(path, 1, "the file holds no dataset 58 (function at nodal DOF)"));
+    }
+    Ok(out)
+}
+
+/// Records 1–12 of one dataset 58: `lines[a..b]`.
+fn read58(path: &Path, lines: &[&str], a: usize, b: usize) -> Result<Function> {
+    if b < a + 11 {
+        return Err(bad(path, b + 1, format!("a dataset 58 needs 11 header records, this one has {}", b - a)));
+    }
+    let int = |k: usize, s: &str, what: &str| -> Result<i64> {
+        if s.is_empty() {
+            return Ok(0);
+        }
+        s.parse::<i64>().map_err(|_| bad(path, k + 1, format!("{what}: `{s}` is not a whole number")))
+    };
+    let real = |k: usize, s: &str, what: &str| -> Result<f64> {
+        s.replace(['D', 'd'], "E")
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| bad(path, k + 1, format!("{what}: `{s}` is not a number")))
+    };
+    let id: [String; 5] = std::array::from_fn(|k| lines[a + k].trim_end().to_string());
+    let r6 = lines[a + 5];
+    let function_type = int(a + 5, cols(r6, 0, 5), "function type")? as i32;
+    let response = (
+        cols(r6, 31, 41).to_string(),
+        int(a + 5, cols(r6, 41, 51), "response node")?,
+        int(a + 5, cols(r6, 51, 55), "response direction")? as i32,
+    );
+    let reference = (
+        cols(r6, 56, 66).to_string(),
+        int(a + 5, cols(r6, 66, 76), "reference node")?,
+        int(a + 5, cols(r6, 76, 80), "reference direction")? as i32,
+    );
+    let r7 = lines[a + 6];
+    let ord = int(a + 6, cols(r7, 0, 10), "ordinate data type")?;
+    let n = int(a + 6, cols(r7, 10, 20), "number of values")?;
+    let spacing = int(a + 6, cols(r7, 20, 30), "abscissa spacing")?;
+    let complex = match ord {
+        2 | 4 => false,
+        5 | 6 => true,
+        _ => return Err(bad(path, a + 7, format!("ordinate data type {ord}; 2, 4 (real) or 5, 6 (complex) are read"))),
+    };
+    if !(1..=MAX_VALUES as i64).contains(&n) {
+        return Err(bad(path, a + 7, format!("{n} values; from 1 to {} are read", MAX_VALUES)));
+    }
+    let n = n as usize;
+    let even = match spacing {
+        1 => true,
+        0 => false,
+        _ => return Err(bad(path, a + 7, format!("abscissa spacing {spacing}; 1 (even) or 0 (uneven)"))),
+    };
+    let (x0, dx) = if even {
+        (real(a + 6, cols(r7, 30, 43), "abscissa minimum")?, real(a + 6, cols(r7, 43, 56), "abscissa increment")?)
+    } else {
+        (0.0, 0.0)
+    };
+    let axes: [AxisInfo; 4] = {
+        let mut v = Vec::new();
+        for k in 0..4 {
+            let r = lines[a + 7 + k];
+            v.push(AxisInfo {
+                data_type: int(a + 7 + k, cols(r, 0, 10), "data type")? as i32,
+                length_exp: int(a + 7 + k, cols(r, 10, 15), "length exponent")? as i32,
+                force_exp: int(a + 7 + k, cols(r, 15, 20), "force exponent")? as i32,
+                temperature_exp: int(a + 7 + k, cols(r, 20, 25), "temperature exponent")? as i32,
+                label: cols(r, 26, 46).to_string(),
+                units: cols(r, 47, 67).to_string(),
+            });
+        }
+        v.try_into().map_err(|_| bad(path, a + 8, "axis records"))?
+    };
+    let per = (if complex { 2 } else { 1 }) + usize::from(!even);
+    let mut vals = Vec::with_capacity(n * per);
+    for (k, l) in lines.iter().enumerate().take(b).skip(a + 11) {
+        vals.extend(numbers(l).map_err(|m| bad(path, k + 1, m))?);
+        if vals.len() > n * per {
+            break;
+        }
+    }
+    if vals.len() != n * per {
+        return Err(bad(
+            path,
+            b,
+            format!("the dataset announces {n} values ({} numbers) but holds {}", n * per, vals.len()),
+        ));
+    }
+    let (mut x, mut y) = (Vec::with_capacity(n), Vec::with_capacity(n));
+    for k in 0..n {
+        let v = &vals[k * per..(k + 1) * per];
+        let (xk, rest) = if even { (x0 + k as f64 * dx, v) } else { (v[0], &v[1..]) };
+        x.push(xk);
+        y.push(if complex { C64::new(rest[0], rest[1]) } else { C64::new(rest[0], 0.0) });
+    }
+    Ok(Function { id, function_type, response, reference, x, y, complex, even, axes })
+}
+
+/// Writes datasets 58 (ASCII, double precision) as read by [`read`] and by other UFF readers.
+pub fn write(functions: &[Function]) -> String {
+    let mut s = String::new();
+    for f in functions {
+        let _ = writeln!(s, "{:>6}\n{:>6}", -1, 58);
+        for l in &f.id {
+            let l: String = l.chars().take(80).collect();
+            let _ = writeln!(s, "{}", if l.is_empty() { "NONE".to_string() } else { l });
+        }
+        let name = |n: &str| format!("{:<10}", n.chars().take(10).collect::<String>());
+        let _ = writeln!(
+            s,
+            "{:>5}{:>10}{:>5}{:>10} {}{:>10}{:>4} {}{:>10}{:>4}",
+            f.function_type,
+            1,
+            1,
+            0,
+            name(&f.response.0),
+            f.response.1,
+            f.response.2,
+            name(&f.reference.0),
+            f.reference.1,
+            f.reference.2
+        );
+        let dx = if f.x.len() > 1 { (f.x[f.x.len() - 1] - f.x[0]) / (f.x.len() - 1) as f64 } else { 0.0 };
+        // Even spacing is written as minimum and increment in E13.5 (six digits): only where those give the
+        // abscissa back to 1e-12; otherwise every abscissa is written beside its value.
+        let six = |v: f64| e(v, 13, 5).trim().parse::<f64>().unwrap_or(f64::NAN);
+        let even = f.even
+            && f.x.len() > 1
+            && f.x
+                .iter()
+                .enumerate()
+                .all(|(k, x)| (six(f.x[0]) + k as f64 * six(dx) - x).abs() <= 1e-12 * x.abs().max(dx.abs()));
+        let _ = writeln!(
+            s,
+            "{:>10}{:>10}{:>10}{}{}{}",
+            if f.complex { 6 } else { 4 },
+            f.y.len(),
+            i32::from(even),
+            e(if even { f.x[0] } else { 0.0 }, 13, 5),
+            e(if even { dx } else { 0.0 }, 13, 5),
+            e(0.0, 13, 5)
+        );
+        for a in &f.axes {
+            let _ = writeln!(
+                s,
+                "{:>10}{:>5}{:>5}{:>5} {:<20} {:<20}",
+                a.data_type,
+                a.length_exp,
+                a.force_exp,
+                a.temperature_exp,
+                a.label.chars().take(20).collect::<String>(),
+                a.units.chars().take(20).collect::<String>()
+            );
+        }
+        // Four E20.12 a line; uneven: the abscissa before each value.
+        let mut row = 0;
+        let mut put = |s: &mut String, v: f64| {
+            s.push_str(&e(v, 20, 12));
+            row += 1;
+            if row == 4 {
+                s.push('\n');
+                row = 0;
+            }
+        };
+        for (x, y) in f.x.iter().zip(&f.y) {
+            if !even {
+                put(&mut s, *x);
+            }
+            put(&mut s, y.re);
+            if f.complex {
+                put(&mut s, y.im);
+            }
+        }
+        if row != 0 {
+            s.push('\n');
+        }
+        let _ = writeln!(s, "{:>6}", -1);
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn frf() -> Function {
+        Function {
+            id: ["sun.x / sun.x".into(), "model receptance".into(), String::new(), String::new(), String::new()],
+            function_type: 4,
+            response: ("sun".into(), 3, 1),
+            reference: ("sun".into(), 3, 1),
+            x: (0..7).map(|k| 10.0 + 2.5 * k as f64).collect(),
+            y: (0..7).map(|k| C64::new(1e-7 / (1.0 + k as f64), -3e-8 * k as f64)).collect(),
+            complex: true,
+            even: true,
+            axes: receptance_axes(),
+        }
+    }
+
+    #[test]
+    fn a_written_dataset_reads_back_exactly_even_and_uneven_real_and_complex() {
+        let p = Path::new("t.uff");
+        let mut uneven = frf();
+        uneven.x[3] = 17.9;
+        uneven.even = false;
+        let mut time = frf();
+        time.function_type = 1;
+        time.complex = false;
+        time.y.iter_mut().for_each(|v| v.im = 0.0);
+        let all = vec![frf(), uneven, time];
+        let text = write(&all);
+        assert!(text.contains("E+01") && text.contains("E-07"), "{text}");
+        for l in text.lines() {
+            assert!(l.len() <= 80, "{l:?}");
+        }
+        let back = read(p, &text).unwrap();
+        assert_eq!(back.len(), 3);
+        for (a, b) in all.iter().zip(&back) {
+            assert_eq!(a.function_type, b.function_type);
+            assert_eq!((&a.response, &a.reference), (&b.response, &b.reference));
+            assert_eq!(a.complex, b.complex);
+            for (x, y) in a.x.iter().zip(&b.x) {
+                assert!((x - y).abs() <= 1e-11 * x.abs(), "{x} {y}");
+            }
+            for (x, y) in a.y.iter().zip(&b.y) {
+                assert!((x - y).norm() <= 1e-11 * x.norm(), "{x} {y}");
+            }
+            assert_eq!(a.axes[1].units, b.axes[1].units);
+        }
+        assert!(back[0].even && !back[1].even);
+    }
+
+    #[test]
+    fn touching_fields_and_truncated_files() {
+        assert_eq!(numbers("-1.25000E+00-2.50000E-01 3.0D+00").unwrap(), vec![-1.25, -0.25, 3.0]);
+        assert!(numbers("1.0E+00 abc").is_err());
+        let p = Path::new("t.uff");
+        let text = write(&[frf()]);
+        let cut: String = text.lines().take(14).map(|l| format!("{l}\n")).collect();
+        let e = read(p, &cut).unwrap_err().to_string();
+        assert!(e.contains("no closing `-1`"), "{e}");
+        let short = text.replacen("         6         7", "         6         9", 1);
+        let e = read(p, &short).unwrap_err().to_string();
+        assert!(e.contains("announces 9 values"), "{e}");
+        let e = read(
+            p,
+            "    -1\n    58b     1     1          11        1000     0     0           0           0\n    -1\n",
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains("58b"), "{e}");
+        assert!(read(p, "    -1\n   151\nx\n    -1\n").unwrap_err().to_string().contains("no dataset 58"));
+    }
+}

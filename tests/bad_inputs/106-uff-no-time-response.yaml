@@ -1,0 +1,7 @@
+title: a UFF recording that cannot be read
+recordings:
+  - id: r
+    file: data/frf-only.uff
+    channels: {a: carrier_radial}
+analyses:
+  - {id: psd, kind: spectra, recordings: [r], resolution_hz: 10}
