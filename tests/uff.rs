@@ -17,6 +17,27 @@ fn oscillator(f: f64) -> C64 {
     C64::new(1.0, 0.0) / C64::new(K - M * w * w, C * w)
 }
 
+/// Runs a Python script on a file with pyuff: its output, or `None` where pyuff is missing (a failure
+/// when `GEARLAB_REQUIRE_PYUFF` is set, with Python's error).
+fn pyuff(script: &str, path: &Path) -> Option<std::process::Output> {
+    let out = std::process::Command::new("python3").args(["-c", script, path.to_str().unwrap()]).output();
+    match out {
+        Ok(o) if o.status.success() => Some(o),
+        other => {
+            let why = match &other {
+                Ok(o) => String::from_utf8_lossy(&o.stderr).to_string(),
+                Err(e) => e.to_string(),
+            };
+            assert!(
+                std::env::var("GEARLAB_REQUIRE_PYUFF").is_err(),
+                "GEARLAB_REQUIRE_PYUFF is set but pyuff did not run: {why}"
+            );
+            eprintln!("pyuff not available ({why}): checked by gearlab's reader only");
+            None
+        }
+    }
+}
+
 #[test]
 fn pyuffs_frf_reads_back_to_its_formula() {
     let p = Path::new("tests/fixtures/pyuff-frf.uff");
@@ -113,18 +134,14 @@ fn gearlabs_uff_is_read_by_pyuff_with_the_same_numbers() {
     std::fs::write(&path, &text).unwrap();
     // Gearlab's own reader first (always).
     let back = uff::read(&path, &text).unwrap();
-    for (a, b) in f.y.iter().zip(&back[0].y) {
+    for ((a, b), (xa, xb)) in f.y.iter().zip(&back[0].y).zip(f.x.iter().zip(&back[0].x)) {
         assert!((a - b).norm() <= 1e-11 * a.norm());
+        assert!((xa - xb).abs() <= 5e-6 * xa);
     }
     // A step of 1/3 Hz does not survive six digits: the abscissa is written per value.
     assert!(!back[0].even);
     let script = "import sys, json, pyuff\nd = pyuff.UFF(sys.argv[1]).read_sets(0)\nprint(json.dumps({'x': list(map(float, d['x'])), 're': [float(v.real) for v in d['data']], 'im': [float(v.imag) for v in d['data']], 'func_type': int(d['func_type']), 'rsp_node': int(d['rsp_node'])}))";
-    let out = std::process::Command::new("python3").args(["-c", script, path.to_str().unwrap()]).output();
-    let Some(out) = out.ok().filter(|o| o.status.success()) else {
-        eprintln!("pyuff not available: gearlab's UFF was checked by its own reader only");
-        assert!(std::env::var("GEARLAB_REQUIRE_PYUFF").is_err(), "GEARLAB_REQUIRE_PYUFF is set but pyuff did not run");
-        return;
-    };
+    let Some(out) = pyuff(script, &path) else { return };
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["func_type"], 4);
     assert_eq!(v["rsp_node"], 3);
@@ -134,6 +151,46 @@ fn gearlabs_uff_is_read_by_pyuff_with_the_same_numbers() {
         let re = v["re"][k].as_f64().unwrap();
         let im = v["im"][k].as_f64().unwrap();
         assert!((C64::new(re, im) - a).norm() <= 1e-11 * a.norm(), "{k}");
-        assert!((xs[k].as_f64().unwrap() - f.x[k]).abs() <= 1e-11 * f.x[k]);
+        // The uneven abscissa has the six digits the format gives it.
+        assert!((xs[k].as_f64().unwrap() - f.x[k]).abs() <= 5e-6 * f.x[k]);
+    }
+}
+
+#[test]
+fn the_modal_reports_modes_are_read_by_pyuff_as_dataset_55() {
+    let t = tempfile::tempdir().unwrap();
+    let out = t.path().join("rig");
+    let s = gearlab::run(Path::new("specs/test-rig.yaml"), Some(&out)).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(s.failed, 0);
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    let a = &r["analyses"][0];
+    let modes = a["modes"].as_array().unwrap();
+    let dofs: Vec<&str> = a["dofs"].as_array().unwrap().iter().map(|d| d.as_str().unwrap()).collect();
+    let path = out.join(format!("files/{}/modes.uff", a["id"].as_str().unwrap()));
+    let text = std::fs::read_to_string(&path).unwrap();
+    assert_eq!(text.lines().filter(|l| l.trim() == "55").count(), modes.len());
+    let script = "import sys, json, pyuff\nu = pyuff.UFF(sys.argv[1])\nsets = u.read_sets()\nsets = sets if isinstance(sets, list) else [sets]\nprint(json.dumps([{'type': int(d['type']), 'freq': float(d.get('freq', 0.0)), 'nodes': [int(n) for n in d['node_nums']], 'r2': [float(getattr(v, 'real', v)) for v in d['r2']], 'r6': [float(getattr(v, 'real', v)) for v in d['r6']]} for d in sets]))";
+    let Some(run) = pyuff(script, &path) else { return };
+    let sets: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
+    let sets = sets.as_array().unwrap();
+    assert_eq!(sets.len(), modes.len());
+    for (m, d) in modes.iter().zip(sets) {
+        assert_eq!(d["type"], 55);
+        let f = m["frequency_hz"].as_f64().unwrap_or(0.0);
+        assert!((d["freq"].as_f64().unwrap() - f).abs() <= 1e-5 * f.max(1e-3), "{f} against {}", d["freq"]);
+        // sun.y (node 3, direction 2) and planet1.u (node 4, RZ) as written.
+        let nodes: Vec<i64> = d["nodes"].as_array().unwrap().iter().map(|n| n.as_i64().unwrap()).collect();
+        for (want_dof, field, node) in [("sun.y", "r2", 3), ("planet1.u", "r6", 4)] {
+            let k = dofs.iter().position(|x| *x == want_dof).unwrap();
+            let want = m["shape"][k].as_f64().unwrap_or(0.0);
+            let j = nodes.iter().position(|n| *n == node).unwrap();
+            let got = d[field][j].as_f64().unwrap();
+            assert!(
+                (got - want).abs() <= 1e-5 * want.abs().max(1e-6),
+                "mode {}: {want_dof} {got} against {want}",
+                m["index"]
+            );
+        }
     }
 }

@@ -338,24 +338,6 @@ pub fn present(r: &Results) -> Vec<Block> {
     .collect()
 }
 
-/// A coordinate `body.dir` as a UFF entity, node and direction.
-fn uff_dof(c: &str) -> (String, i64, i32) {
-    let (body, dir) = c.split_once('.').unwrap_or((c, ""));
-    let node = match body {
-        "carrier" => 1,
-        "ring" => 2,
-        "sun" => 3,
-        p => p.strip_prefix("planet").and_then(|n| n.parse::<i64>().ok()).map_or(0, |n| 3 + n),
-    };
-    let dir = match dir {
-        "x" | "radial" => 1,
-        "y" | "tangential" => 2,
-        "u" => 6,
-        _ => 0,
-    };
-    (body.chars().take(10).collect(), node, dir)
-}
-
 /// The receptances as UFF 58: magnitude and phase back to complex values (frequencies where either is
 /// undefined, such as 0 Hz, are left out).
 fn uff_file(r: &Results) -> String {
@@ -377,8 +359,8 @@ fn uff_file(r: &Results) -> String {
             out.push(Function {
                 id: [format!("{} at {} rpm", c.label, num::short(cs.speed_rpm)), "gearlab model receptance".into(), "NONE".into(), "NONE".into(), "NONE".into()],
                 function_type: 4,
-                response: uff_dof(resp),
-                reference: uff_dof(exc),
+                response: crate::recording::uff::gear_dof(resp),
+                reference: crate::recording::uff::gear_dof(exc),
                 x,
                 y,
                 complex: true,

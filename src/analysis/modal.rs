@@ -277,6 +277,11 @@ pub fn present(r: &Results) -> Vec<Block> {
     if let (Some(dofs), Some(angles), Some(modes)) = (&r.dofs, &r.planet_angles_deg, &r.modes) {
         blocks.push(Block::Table(modes_table(modes, "Natural frequencies and mode types", r.solver)));
         blocks.push(shapes_block(dofs, angles, modes, &r.shapes_drawn));
+        blocks.push(Block::File {
+            path: "modes.uff".into(),
+            caption: "The modes as UFF 55 (normal modes, or complex modes with their poles where the shapes are complex; nodes carrier 1, ring 2, sun 3, planet n 3 + n; x (radial) and y (tangential) as X and Y, u = r·θ in metres as RZ), for test software to compare with identified modes".into(),
+            contents: uff55(dofs, modes).into_bytes(),
+        });
     }
     if let (Some(over), Some(cases)) = (&r.over, &r.cases) {
         let path = &over.path;
@@ -290,6 +295,44 @@ pub fn present(r: &Results) -> Vec<Block> {
         }
     }
     blocks
+}
+
+/// The modes as UFF 55, one node per body.
+fn uff55(dofs: &[String], modes: &[ModeResult]) -> String {
+    use crate::numerics::C64;
+    use crate::recording::uff::{gear_dof, write55, Mode as UffMode};
+    let coords: Vec<(i64, usize)> = dofs
+        .iter()
+        .map(|d| {
+            let (_, node, dir) = gear_dof(d);
+            (node, (dir.max(1) - 1) as usize)
+        })
+        .collect();
+    let mut nodes: Vec<i64> = coords.iter().map(|c| c.0).collect();
+    nodes.dedup();
+    let list: Vec<UffMode> = modes
+        .iter()
+        .map(|m| {
+            let part = |v: &Option<Vec<Option<f64>>>, k: usize| v.as_ref().and_then(|v| v.get(k).copied().flatten()).unwrap_or(0.0);
+            let imag = m.shape_imag.clone();
+            let values = nodes
+                .iter()
+                .map(|&n| {
+                    let mut v = [C64::new(0.0, 0.0); 6];
+                    for (k, c) in coords.iter().enumerate().filter(|(_, c)| c.0 == n) {
+                        v[c.1.min(5)] = C64::new(m.shape.get(k).copied().flatten().unwrap_or(0.0), part(&imag, k));
+                    }
+                    (n, v)
+                })
+                .collect();
+            let pole = match (&m.shape_imag, m.pole) {
+                (Some(_), [Some(re), Some(im)]) => Some(C64::new(re, im)),
+                _ => None,
+            };
+            UffMode { number: m.index, frequency_hz: m.frequency_hz.unwrap_or(0.0), damping_ratio: m.damping_ratio.unwrap_or(0.0), pole, nodes: values }
+        })
+        .collect();
+    write55("gearlab model modes", &list)
 }
 
 fn describe(frame: Frame, rpm: f64, coriolis: bool, solver: Solver) -> String {

@@ -267,7 +267,9 @@ fn read58(path: &Path, lines: &[&str], a: usize, b: usize) -> Result<Function> {
     Ok(Function { id, function_type, response, reference, x, y, complex, even, axes })
 }
 
-/// Writes datasets 58 (ASCII, double precision) as read by [`read`] and by other UFF readers.
+/// Writes datasets 58 (ASCII, double precision) as read by [`read`] and by other UFF readers: even
+/// spacing as `4E20.12` lines; uneven as the format lays it out, each abscissa in `E13.5` (six digits)
+/// before its value in `E20.12`.
 pub fn write(functions: &[Function]) -> String {
     let mut s = String::new();
     for f in functions {
@@ -323,27 +325,128 @@ pub fn write(functions: &[Function]) -> String {
                 a.units.chars().take(20).collect::<String>()
             );
         }
-        // Four E20.12 a line; uneven: the abscissa before each value.
-        let mut row = 0;
-        let mut put = |s: &mut String, v: f64| {
-            s.push_str(&e(v, 20, 12));
-            row += 1;
-            if row == 4 {
-                s.push('\n');
-                row = 0;
+        if even {
+            // Four E20.12 a line (two complex values).
+            let nums: Vec<f64> =
+                f.y.iter().flat_map(|y| if f.complex { vec![y.re, y.im] } else { vec![y.re] }).collect();
+            for line in nums.chunks(4) {
+                let _ = writeln!(s, "{}", line.iter().map(|v| e(*v, 20, 12)).collect::<String>());
             }
-        };
-        for (x, y) in f.x.iter().zip(&f.y) {
-            if !even {
-                put(&mut s, *x);
+        } else if f.complex {
+            // Uneven complex: `E13.5,2E20.12`, one value a line (the format gives the abscissa six digits).
+            for (x, y) in f.x.iter().zip(&f.y) {
+                let _ = writeln!(s, "{}{}{}", e(*x, 13, 5), e(y.re, 20, 12), e(y.im, 20, 12));
             }
-            put(&mut s, y.re);
-            if f.complex {
-                put(&mut s, y.im);
+        } else {
+            // Uneven real: `2(E13.5,E20.12)`.
+            let pairs: Vec<(f64, f64)> = f.x.iter().zip(&f.y).map(|(x, y)| (*x, y.re)).collect();
+            for line in pairs.chunks(2) {
+                let _ = writeln!(
+                    s,
+                    "{}",
+                    line.iter().map(|(x, v)| format!("{}{}", e(*x, 13, 5), e(*v, 20, 12))).collect::<String>()
+                );
             }
         }
-        if row != 0 {
-            s.push('\n');
+        let _ = writeln!(s, "{:>6}", -1);
+    }
+    s
+}
+
+/// A gear coordinate `body.dir` (`carrier.x`, `planet2.tangential`, `sun.u`) as a UFF entity name, node
+/// and direction: nodes carrier 1, ring 2, sun 3, planet n 3 + n; directions x (radial) 1, y (tangential)
+/// 2, u 6 (the rotational coordinate u = r·θ, in metres, where test software expects RZ).
+pub fn gear_dof(c: &str) -> (String, i64, i32) {
+    let (body, dir) = c.split_once('.').unwrap_or((c, ""));
+    let node = match body {
+        "carrier" => 1,
+        "ring" => 2,
+        "sun" => 3,
+        p => p.strip_prefix("planet").and_then(|n| n.parse::<i64>().ok()).map_or(0, |n| 3 + n),
+    };
+    let dir = match dir {
+        "x" | "radial" => 1,
+        "y" | "tangential" => 2,
+        "u" => 6,
+        _ => 0,
+    };
+    (body.chars().take(10).collect(), node, dir)
+}
+
+/// One mode for dataset 55 (data at nodes): its number, frequency, damping ratio, pole (for a complex
+/// mode) and the six components of each node.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mode {
+    /// Mode number.
+    pub number: usize,
+    /// Natural frequency, Hz.
+    pub frequency_hz: f64,
+    /// Viscous damping ratio.
+    pub damping_ratio: f64,
+    /// The pole s (complex modes), 1/s and rad/s.
+    pub pole: Option<C64>,
+    /// Node number and its x, y, z, rx, ry, rz components.
+    pub nodes: Vec<(i64, [C64; 6])>,
+}
+
+/// Writes modes as datasets 55: normal modes (analysis type 2, real) or, where a mode has a pole and a
+/// complex shape, complex eigenvalue modes (analysis type 3), 6 DOF per node, E13.5 as the format says.
+pub fn write55(title: &str, modes: &[Mode]) -> String {
+    let mut s = String::new();
+    for m in modes {
+        let complex = m.pole.is_some();
+        let _ = writeln!(s, "{:>6}\n{:>6}", -1, 55);
+        let _ = writeln!(s, "{}", title.chars().take(80).collect::<String>());
+        let _ = writeln!(s, "mode {} at {} Hz", m.number, m.frequency_hz);
+        for _ in 0..3 {
+            let _ = writeln!(s, "NONE");
+        }
+        // Record 6: model type 1 (structural), analysis type, data characteristic 2 (6 DOF), specific
+        // data type 8 (displacement), data type 2 (real) or 5 (complex), 6 values a node.
+        let _ = writeln!(
+            s,
+            "{:>10}{:>10}{:>10}{:>10}{:>10}{:>10}",
+            1,
+            if complex { 3 } else { 2 },
+            2,
+            8,
+            if complex { 5 } else { 2 },
+            6
+        );
+        if let Some(p) = m.pole {
+            let _ = writeln!(s, "{:>10}{:>10}{:>10}{:>10}", 2, 6, 1, m.number);
+            let _ = writeln!(
+                s,
+                "{}{}{}{}{}{}",
+                e(p.re, 13, 5),
+                e(p.im, 13, 5),
+                e(1.0, 13, 5),
+                e(0.0, 13, 5),
+                e(0.0, 13, 5),
+                e(0.0, 13, 5)
+            );
+        } else {
+            let _ = writeln!(s, "{:>10}{:>10}{:>10}{:>10}", 2, 4, 1, m.number);
+            let _ = writeln!(
+                s,
+                "{}{}{}{}",
+                e(m.frequency_hz, 13, 5),
+                e(1.0, 13, 5),
+                e(m.damping_ratio, 13, 5),
+                e(0.0, 13, 5)
+            );
+        }
+        for (node, v) in &m.nodes {
+            let _ = writeln!(s, "{node:>10}");
+            if complex {
+                for half in v.chunks(3) {
+                    let line: String = half.iter().map(|c| format!("{}{}", e(c.re, 13, 5), e(c.im, 13, 5))).collect();
+                    let _ = writeln!(s, "{line}");
+                }
+            } else {
+                let line: String = v.iter().map(|c| e(c.re, 13, 5)).collect();
+                let _ = writeln!(s, "{line}");
+            }
         }
         let _ = writeln!(s, "{:>6}", -1);
     }
