@@ -194,3 +194,38 @@ fn the_modal_reports_modes_are_read_by_pyuff_as_dataset_55() {
         }
     }
 }
+
+#[test]
+fn a_simulated_recording_is_written_as_uff_with_the_csvs_samples() {
+    let t = tempfile::tempdir().unwrap();
+    let out = t.path().join("forced");
+    let s = gearlab::run(Path::new("specs/test-rig-forced.yaml"), Some(&out)).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(s.failed, 0);
+    let dir = std::fs::read_dir(out.join("files"))
+        .unwrap()
+        .map(|d| d.unwrap().path().join("recordings"))
+        .find(|p| p.join("accelerations.uff").is_file())
+        .expect("a UFF recording");
+    let chans = vec![("a".to_string(), "carrier_x".to_string()), ("b".to_string(), "sun_y".to_string())];
+    let read = |file: &str, time: Option<&str>| {
+        let spec = gearlab::recording::ReadSpec {
+            time_column: time,
+            sample_rate_hz: None,
+            channels: &chans,
+            resample_hz: None,
+            max_rows: 1 << 22,
+            max_bytes: 1 << 28,
+            dialect: Default::default(),
+        };
+        gearlab::recording::load("r", &dir.join(file), &spec, BTreeMap::new()).unwrap()
+    };
+    let (u, c) = (read("accelerations.uff", None), read("accelerations.csv", Some("t")));
+    assert!((u.sample_rate_hz - c.sample_rate_hz).abs() <= 1e-9 * c.sample_rate_hz);
+    for ((_, a), (_, b)) in u.channels.iter().zip(&c.channels) {
+        assert_eq!(a.len(), b.len());
+        let scale = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for (x, y) in a.iter().zip(b) {
+            assert!((x - y).abs() <= 1e-11 * scale, "{x} against {y}");
+        }
+    }
+}

@@ -689,6 +689,33 @@ pub fn present(r: &Results) -> Vec<Block> {
             csv.push('\n');
         }
         blocks.push(Block::File { path: "recordings/accelerations.csv".into(), caption: "Simulated accelerations (m/s²) as a recording, time in s".into(), contents: csv.into_bytes() });
+        blocks.push(Block::File { path: "recordings/accelerations.uff".into(), caption: "The same accelerations as UFF 58 time responses (one function per coordinate, named as the CSV's columns)".into(), contents: accelerations_uff(&labels, &td.times, &td.accelerations).into_bytes() });
     }
     blocks
+}
+
+/// Simulated accelerations as UFF 58 time responses (function type 1, real, the time axis as written).
+fn accelerations_uff(labels: &[&String], times: &[f64], accelerations: &[Vec<f64>]) -> String {
+    use crate::recording::uff::{gear_dof, AxisInfo, Function};
+    let functions: Vec<Function> = labels
+        .iter()
+        .zip(accelerations)
+        .map(|(l, a)| Function {
+            id: [l.replace('.', "_"), "gearlab simulated acceleration".into(), "NONE".into(), "NONE".into(), "NONE".into()],
+            function_type: 1,
+            response: gear_dof(l),
+            reference: ("NONE".into(), 0, 0),
+            x: times.to_vec(),
+            y: a.iter().map(|v| crate::numerics::C64::new(*v, 0.0)).collect(),
+            complex: false,
+            even: true,
+            axes: [
+                AxisInfo { data_type: 17, label: "Time".into(), units: "s".into(), ..Default::default() },
+                AxisInfo { data_type: 12, length_exp: 1, label: "Acceleration".into(), units: "m/s^2".into(), ..Default::default() },
+                AxisInfo::default(),
+                AxisInfo::default(),
+            ],
+        })
+        .collect();
+    crate::recording::uff::write(&functions)
 }
