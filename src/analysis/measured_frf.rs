@@ -127,13 +127,7 @@ impl FrfFile {
                 snippet: None,
             }))
         };
-        let meta = std::fs::metadata(path).map_err(|e| Error::io(path, "cannot open the FRF file", e))?;
-        if !meta.is_file() || meta.len() > max_bytes {
-            return Err(bad(format!("is not a regular file of at most {} MiB", max_bytes >> 20), None));
-        }
-        let text = std::fs::read_to_string(path)
-            .map_err(|_| bad("this is not a text (UFF) file".into(), Some("export ASCII UFF 58".into())))?;
-        let all = crate::recording::uff::read(path, &text)?;
+        let all = crate::recording::read_uff(path, max_bytes)?;
         let frfs: Vec<&crate::recording::uff::Function> = all.iter().filter(|f| f.function_type == 4).collect();
         let names: Vec<String> = frfs.iter().map(|f| f.id[0].trim().to_string()).collect();
         let k = match &self.function {

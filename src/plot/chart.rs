@@ -445,7 +445,7 @@ pub(super) fn chart(panels: &[&XyPlot]) -> String {
     }
     for (k, p) in panels.iter().enumerate() {
         let ya = y_axes[k];
-        panel(&mut svg, p, &x_axis, &ya, (&x_major, &x_minor), &y_ticks[k], k + 1 == panels.len(), left);
+        panel(&mut svg, p, &x_axis, &ya, (&x_major, &x_minor), &y_ticks[k], k + 1 == panels.len());
         if k == 0 {
             if let (Some((a, t, w)), Some(sh)) = (&bar, &first.shades) {
                 colour_bar(&mut svg, a, t, *w, &sh.label, W - right + 12.0);
@@ -495,16 +495,7 @@ fn colour_bar(svg: &mut Svg, a: &Axis, t: &[(f64, String)], widest: f64, label: 
 
 /// One panel: frame, grid, ticks, axis label, data and the labels inside it.
 #[allow(clippy::too_many_arguments)]
-fn panel(
-    svg: &mut Svg,
-    p: &XyPlot,
-    xa: &Axis,
-    ya: &Axis,
-    xt: (&[(f64, String)], &[f64]),
-    yt: &Ticks,
-    x_labels: bool,
-    left: f64,
-) {
+fn panel(svg: &mut Svg, p: &XyPlot, xa: &Axis, ya: &Axis, xt: (&[(f64, String)], &[f64]), yt: &Ticks, x_labels: bool) {
     let (l, r, t, b) = (xa.p0, xa.p1, ya.p1, ya.p0);
     svg.group("grid");
     for v in xt.1 {
@@ -544,7 +535,6 @@ fn panel(
     svg.close();
     let widest = yt.0.iter().map(|t| text_width(&t.1, TICK)).fold(0.0, f64::max);
     svg.axis_label((l - 7.0 - widest - 10.0, (t + b) / 2.0), &p.y_label, 13.0, true);
-    let _ = left;
     let wx = xa.window();
     let wy = ya.window();
     let to_px = |q: (f64, f64)| (xa.px_u(q.0), ya.px_u(q.1));

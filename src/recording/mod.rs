@@ -552,6 +552,16 @@ pub fn resample_band_limited(t: &[f64], x: &[f64], fs: f64) -> Vec<f64> {
     out
 }
 
+/// Every dataset 58 of a UFF file of at most `max_bytes` (checked before it is read, as for CSV).
+pub fn read_uff(path: &Path, max_bytes: u64) -> Result<Vec<uff::Function>> {
+    use std::io::Read;
+    let mut text = String::new();
+    open_data(path, max_bytes)?
+        .read_to_string(&mut text)
+        .map_err(|_| file_error(path, 0, "this is not a text (UFF) file", Some("export ASCII UFF 58")))?;
+    uff::read(path, &text)
+}
+
 /// Time stamps, the sample rate where they are even, and the channels.
 type UffTime = (Vec<f64>, Option<f64>, Vec<Vec<f64>>);
 
@@ -559,12 +569,7 @@ type UffTime = (Vec<f64>, Option<f64>, Vec<Vec<f64>>);
 /// function's name, its ID line 1, or its 1-based number among the time responses): their common time
 /// stamps, the sample rate when the abscissa is even, and the channels.
 fn read_uff_time(path: &Path, spec: &ReadSpec) -> Result<UffTime> {
-    use std::io::Read;
-    let mut text = String::new();
-    open_data(path, spec.max_bytes)?
-        .read_to_string(&mut text)
-        .map_err(|_| file_error(path, 0, "this is not a text (UFF) file", Some("export ASCII UFF 58")))?;
-    let all = uff::read(path, &text)?;
+    let all = read_uff(path, spec.max_bytes)?;
     let times: Vec<&uff::Function> = all.iter().filter(|f| f.function_type == 1).collect();
     if times.is_empty() {
         return Err(file_error(
