@@ -95,6 +95,7 @@ fn run_ctx<'a>(plan: &'a spec::Plan, a: &'a spec::PlannedAnalysis) -> RunCtx<'a>
         spec_path: &plan.source.path,
         over: a.over.as_ref(),
         limits: &plan.limits,
+        peers: plan,
     }
 }
 

@@ -34,7 +34,7 @@ impl Analysis for Spec {
     }
 
     fn inputs(&self, spec_path: &std::path::Path) -> Vec<std::path::PathBuf> {
-        vec![self.frf.path(spec_path)]
+        self.frf.path(spec_path).into_iter().collect()
     }
 
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
@@ -50,7 +50,7 @@ impl Analysis for Spec {
     }
 
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
-        let m = self.frf.load(ctx.spec_path, ctx.limits.file_bytes)?;
+        let m = self.frf.load(ctx)?;
         let inside = |b: &[f64; 2]| (0..m.f.len()).filter(|&k| m.f[k] >= b[0] && m.f[k] <= b[1] && m.f[k] > 0.0).collect::<Vec<_>>();
         let sb = inside(&self.stiffness_band_hz.value);
         let mb = self.mass_band_hz.as_ref().map(|b| inside(&b.value)).unwrap_or_default();
@@ -81,7 +81,9 @@ impl Analysis for Spec {
             let fp = m.f[pk];
             let idx: Vec<usize> = (0..m.f.len()).filter(|&i| m.f[i] >= 0.94 * fp && m.f[i] <= 1.06 * fp).collect();
             let (f, h): (Vec<f64>, Vec<C64>) = idx.iter().map(|&i| (m.f[i], m.h[i])).unzip();
-            super::modal_parameters::rational_fit(&f, &h).map(|r| r.1).unwrap_or(0.0)
+            super::modal_parameters::rational_fit(&f, &h)
+                .map(|r| m.corrected_loss_factor(r.1, r.0.sqrt() / std::f64::consts::TAU))
+                .unwrap_or(0.0)
         } else {
             0.0
         };
@@ -102,6 +104,7 @@ impl Analysis for Spec {
             mass_band_hz: self.mass_band_hz.as_ref().map(|b| b.value),
             points_fitted: pts.len(),
             complex: m.complex,
+            exponential_window_s: m.exponential_window_s,
             frequencies_hz: m.f.clone(),
             measured_db: meas.iter().map(|p| p.1).collect(),
             model_db: model.iter().map(|p| p.1).collect(),
@@ -131,6 +134,8 @@ pub struct Results {
     pub points_fitted: usize,
     /// Whether the FRF is complex (else magnitudes only).
     pub complex: bool,
+    /// The exponential window of an estimated FRF, s: its added loss factor 2/(τ·ω) is taken out of η.
+    pub exponential_window_s: Option<f64>,
     /// The measured frequencies, Hz.
     pub frequencies_hz: Vec<f64>,
     /// Measured magnitude, dB re 1 m/N.
@@ -150,7 +155,7 @@ pub fn present(r: &Results) -> Vec<Block> {
             r.mass_band_hz.map(|b| format!(" and the mass band {}–{} Hz", num::short(b[0]), num::short(b[1]))).unwrap_or_default(),
             r.points_fitted,
             if r.complex { ", real part; loss factor from an SDOF fit around the resonance peak" } else { ", magnitudes" }
-        )),
+        ) + &r.exponential_window_s.map(|t| format!(" The FRF was estimated with an exponential window (τ = {} s), which adds 2/(τ·ω_n) = {} to the loss factor at the natural frequency; it is taken out of η.", num::short(t), num::sig(crate::numerics::estimate::exponential_correction(r.natural_frequency_hz.max(1e-9), t), 3))).unwrap_or_default()),
         Block::Table(Table::quantities(
             "Identified single-degree-of-freedom parameters",
             vec![
@@ -164,8 +169,8 @@ pub fn present(r: &Results) -> Vec<Block> {
         Block::Figures {
             caption: "Measured receptance with the identified SDOF model (cf. figure 4-8)".into(),
             plots: vec![Plot::Xy(XyPlot::new("Point receptance", "Frequency (Hz)", "Receptance (dB re 1 m/N)", vec![
-                Series { name: "measured".into(), colour: 0, points: xy(&r.measured_db), style: Style::Line },
                 Series { name: "SDOF model".into(), colour: 1, points: xy(&r.model_db), style: Style::Line },
+                Series { name: if r.exponential_window_s.is_some() { "estimated (windowed)".into() } else { "measured".into() }, colour: 0, points: xy(&r.measured_db), style: Style::Line },
             ]))],
         },
     ]

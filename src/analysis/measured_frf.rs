@@ -1,6 +1,6 @@
 //! A measured FRF read from a CSV file (frequency, real and imaginary parts or magnitude) or from a UFF file
-//! (dataset 58, function type 4), converted to receptance; shared by `bearing_stiffness` and
-//! `modal_parameters`.
+//! (dataset 58, function type 4), or estimated by a `frf_estimate` analysis of the same spec, converted to
+//! receptance; shared by `bearing_stiffness` and `modal_parameters`.
 
 use crate::error::{Error, Result};
 use crate::input::{CheckCtx, S};
@@ -10,7 +10,7 @@ use serde::Deserialize;
 use std::path::{Path, PathBuf};
 
 /// What the file holds.
-#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq, schemars::JsonSchema)]
+#[derive(Debug, Clone, Copy, Deserialize, serde::Serialize, PartialEq, Eq, schemars::JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum Quantity {
     /// Displacement per force, m/N.
@@ -22,12 +22,19 @@ pub enum Quantity {
 }
 
 /// `frf: {file, frequency, real, imag | magnitude, quantity}` for a CSV file, `frf: {file, function}` for a
-/// UFF file.
+/// UFF file, `frf: {estimate, response}` for an FRF a `frf_estimate` analysis estimates.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct FrfFile {
     /// CSV or UFF (`.uff`, `.unv`) file relative to the spec.
-    pub file: S<String>,
+    #[serde(default)]
+    pub file: Option<S<String>>,
+    /// Or the id of a `frf_estimate` analysis of this spec.
+    #[serde(default)]
+    pub estimate: Option<S<String>>,
+    /// With `estimate`: which response channel (default its only one).
+    #[serde(default)]
+    pub response: Option<S<String>>,
     /// Frequency column (Hz) of a CSV file.
     #[serde(default)]
     pub frequency: Option<String>,
@@ -56,21 +63,105 @@ pub struct Measured {
     pub h: Vec<C64>,
     /// True when phases are known.
     pub complex: bool,
+    /// The time constant of an exponential window the FRF was estimated with, s: it adds 2/(τ·ω) to the
+    /// loss factor of a mode at ω, which the analyses take away again.
+    pub exponential_window_s: Option<f64>,
+}
+
+impl Measured {
+    /// A loss factor identified at `f_hz` with the exponential window's share taken out.
+    pub fn corrected_loss_factor(&self, eta: f64, f_hz: f64) -> f64 {
+        match self.exponential_window_s {
+            Some(tau) if f_hz > 0.0 => eta - crate::numerics::estimate::exponential_correction(f_hz, tau),
+            _ => eta,
+        }
+    }
 }
 
 impl FrfFile {
-    /// The file, relative to the spec's folder.
-    pub fn path(&self, ctx_spec: &Path) -> PathBuf {
+    /// The file, relative to the spec's folder (none for an estimated FRF).
+    pub fn path(&self, ctx_spec: &Path) -> Option<PathBuf> {
         let base = ctx_spec.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-        base.join(&self.file.value)
+        self.file.as_ref().map(|f| base.join(&f.value))
+    }
+
+    /// The file's name as written (`estimate` for an estimated FRF).
+    fn file_value(&self) -> &str {
+        self.file.as_ref().map_or("", |f| f.value.as_str())
+    }
+
+    /// Checks an estimated FRF's analysis and channel.
+    fn check_estimate(&self, ctx: &CheckCtx, field: &str, id: &S<String>) -> Result<()> {
+        if self.file.is_some()
+            || self.frequency.is_some()
+            || self.real.is_some()
+            || self.imag.is_some()
+            || self.magnitude.is_some()
+            || self.function.is_some()
+            || self.quantity.is_some()
+        {
+            return Err(ctx.error(
+                id,
+                field,
+                "an estimated FRF takes `estimate` and `response` only (the file's fields do not apply)",
+                None,
+            ));
+        }
+        let Some((_, responses)) = ctx.estimates.iter().find(|e| e.0 == id.value) else {
+            let have: Vec<&str> = ctx.estimates.iter().map(|e| e.0.as_str()).collect();
+            return Err(ctx.error(
+                id,
+                &format!("{field}.estimate"),
+                format!("no `frf_estimate` analysis `{}` in this spec", id.value),
+                Some(if have.is_empty() {
+                    "add a `kind: frf_estimate` analysis with that id".to_string()
+                } else {
+                    format!("frf_estimate analyses: {}", have.join(", "))
+                }),
+            ));
+        };
+        match &self.response {
+            Some(r) if !responses.contains(&r.value) => Err(ctx.error(
+                r,
+                &format!("{field}.response"),
+                format!("`{}` estimates no FRF of `{}`", id.value, r.value),
+                Some(format!("its responses: {}", responses.join(", "))),
+            )),
+            None if responses.len() > 1 => Err(ctx.error(
+                id,
+                &format!("{field}.response"),
+                format!("`{}` estimates several FRFs; say which `response`", id.value),
+                Some(format!("its responses: {}", responses.join(", "))),
+            )),
+            _ => Ok(()),
+        }
     }
 
     /// Checks the columns and that the file reads.
     pub fn check(&self, ctx: &CheckCtx, field: &str) -> Result<()> {
+        if let Some(id) = &self.estimate {
+            return self.check_estimate(ctx, field, id);
+        }
+        if let Some(r) = &self.response {
+            return Err(ctx.error(
+                r,
+                &format!("{field}.response"),
+                "`response` chooses the channel of an estimated FRF (`estimate`)",
+                None,
+            ));
+        }
+        let Some(file) = &self.file else {
+            return Err(ctx.error(
+                ctx.kind,
+                field,
+                "give the FRF's `file`, or `estimate` with the id of a `frf_estimate` analysis",
+                None,
+            ));
+        };
         if self.is_uff() {
             if self.frequency.is_some() || self.real.is_some() || self.imag.is_some() || self.magnitude.is_some() {
                 return Err(ctx.error(
-                    &self.file,
+                    file,
                     field,
                     "a UFF file names its FRF with `function`, not columns",
                     Some("e.g. `frf: {file: hammer.uff, function: 2}`".into()),
@@ -78,39 +169,39 @@ impl FrfFile {
             }
         } else if self.function.is_some() {
             return Err(ctx.error(
-                &self.file,
+                file,
                 field,
                 "`function` chooses an FRF of a UFF file; a CSV file has columns",
                 None,
             ));
         } else if self.frequency.is_none() {
-            return Err(ctx.error(&self.file, field, "give the `frequency` column", None));
+            return Err(ctx.error(file, field, "give the `frequency` column", None));
         } else if !matches!((&self.real, &self.imag, &self.magnitude), (Some(_), Some(_), None) | (None, None, Some(_)))
         {
-            return Err(ctx.error(&self.file, field, "give `real` and `imag` columns, or `magnitude`", None));
+            return Err(ctx.error(file, field, "give `real` and `imag` columns, or `magnitude`", None));
         }
-        let p = Path::new(&self.file.value);
+        let p = Path::new(&file.value);
         let at = format!("{}.{field}.file", ctx.at);
         if p.is_absolute() {
             return Err(ctx.error(
-                &self.file,
+                file,
                 &format!("{field}.file"),
                 "the FRF file must lie in the spec's folder (no absolute path)",
                 None,
             ));
         }
         // The same resolution as recordings: links resolved before the containment check, regular files only.
-        crate::input::resolve(ctx.source, &self.file, &at, false)?;
-        self.load(&ctx.source.path, ctx.limits.file_bytes).map(|_| ())
+        crate::input::resolve(ctx.source, file, &at, false)?;
+        self.load_file(&ctx.source.path, ctx.limits.file_bytes).map(|_| ())
     }
 
-    /// Whether the file gives phases (real and imaginary parts, or a UFF FRF, which is complex).
+    /// Whether the FRF has phases (real and imaginary parts, a UFF FRF or an estimate, which are complex).
     pub fn has_phase(&self) -> bool {
-        self.is_uff() || self.real.is_some()
+        self.estimate.is_some() || self.is_uff() || self.real.is_some()
     }
 
     fn is_uff(&self) -> bool {
-        let p = Path::new(&self.file.value);
+        let p = Path::new(self.file_value());
         p.extension().is_some_and(|e| e.eq_ignore_ascii_case("uff") || e.eq_ignore_ascii_case("unv"))
     }
 
@@ -164,21 +255,39 @@ impl FrfFile {
         Ok((f.x.clone(), f.y.clone(), q))
     }
 
+    /// The FRF: estimated by the analysis `estimate` names, or read from the file.
+    pub fn load(&self, ctx: &super::RunCtx) -> Result<Measured> {
+        match &self.estimate {
+            Some(id) => {
+                let a = ctx
+                    .peers
+                    .analysis(&id.value)
+                    .ok_or_else(|| Error::Numerical(format!("no analysis `{}`", id.value)))?;
+                let response = match &self.response {
+                    Some(r) => r.value.clone(),
+                    None => a.estimated_responses().and_then(|r| r.first().cloned()).unwrap_or_default(),
+                };
+                a.estimated_frf(ctx, &response)
+            }
+            None => self.load_file(ctx.spec_path, ctx.limits.file_bytes),
+        }
+    }
+
     /// Reads the file.
-    pub fn load(&self, spec_path: &Path, max_bytes: u64) -> Result<Measured> {
+    fn load_file(&self, spec_path: &Path, max_bytes: u64) -> Result<Measured> {
+        let path = self.path(spec_path).ok_or_else(|| Error::Numerical("the FRF has no file".into()))?;
         if self.is_uff() {
-            let (f, mut h, q) = self.load_uff(&self.path(spec_path), max_bytes)?;
+            let (f, mut h, q) = self.load_uff(&path, max_bytes)?;
             for (v, fk) in h.iter_mut().zip(&f) {
                 *v = to_receptance(*v, *fk, q);
             }
-            return Ok(Measured { f, h, complex: true });
+            return Ok(Measured { f, h, complex: true, exponential_window_s: None });
         }
         let cols: Vec<(String, String)> = match (&self.real, &self.imag, &self.magnitude) {
             (Some(r), Some(i), _) => vec![("re".into(), r.clone()), ("im".into(), i.clone())],
             (_, _, Some(m)) => vec![("mag".into(), m.clone())],
             _ => return Err(Error::Numerical("no FRF columns".into())),
         };
-        let path = self.path(spec_path);
         let spec = ReadSpec {
             time_column: self.frequency.as_deref(),
             sample_rate_hz: None,
@@ -199,7 +308,7 @@ impl FrfFile {
                 *v = C64::new(v.norm(), 0.0);
             }
         }
-        Ok(Measured { f, h, complex })
+        Ok(Measured { f, h, complex, exponential_window_s: None })
     }
 }
 

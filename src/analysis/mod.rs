@@ -29,6 +29,15 @@ pub trait Analysis {
     }
     /// Runs the analysis.
     fn run(&self, ctx: &RunCtx) -> Result<Output>;
+    /// The response channels whose FRFs the analysis estimates, for other analyses to take as
+    /// `frf: {estimate: <id>, response: <channel>}` (only `frf_estimate` has any).
+    fn estimated_responses(&self) -> Option<Vec<String>> {
+        None
+    }
+    /// The estimated receptance of `response` (with [`Analysis::estimated_responses`]).
+    fn estimated_frf(&self, _ctx: &RunCtx, _response: &str) -> Result<measured_frf::Measured> {
+        Err(crate::error::Error::Numerical("this analysis estimates no FRF".into()))
+    }
     /// Whether the kind shards (`run --shard K/N`); one that does not runs whole at `merge`.
     fn shards(&self) -> bool {
         false
@@ -67,6 +76,14 @@ pub struct RunCtx<'a> {
     pub over: Option<&'a (String, Vec<f64>)>,
     /// The work budget.
     pub limits: &'a crate::input::budget::Limits,
+    /// The spec's other analyses, by id (an estimated FRF is another analysis's result).
+    pub peers: &'a dyn Peers,
+}
+
+/// The analyses of a spec, found by id.
+pub trait Peers {
+    /// The analysis with this id, if the spec has one.
+    fn analysis(&self, id: &str) -> Option<&dyn Analysis>;
 }
 
 /// One case of an analysis: the gear with the `over` value applied.
@@ -238,7 +255,7 @@ pub fn result_schema_of(kind: &str) -> Option<(&'static serde_json::Value, &'sta
     Some((root, variant))
 }
 
-mod measured_frf;
+pub mod measured_frf;
 
 macro_rules! kinds {
     ($($name:ident),* $(,)?) => {
@@ -290,4 +307,5 @@ kinds!(
     bearing_stiffness,
     modal_parameters,
     study,
+    frf_estimate,
 );

@@ -159,13 +159,13 @@ impl Analysis for Spec {
     }
 
     fn inputs(&self, spec_path: &std::path::Path) -> Vec<std::path::PathBuf> {
-        vec![self.frf.path(spec_path)]
+        self.frf.path(spec_path).into_iter().collect()
     }
 
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         self.frf.check(ctx, "frf")?;
         if !self.frf.has_phase() {
-            return Err(ctx.error(&self.frf.file, "frf", "a circle fit needs the phase: give `real` and `imag` columns (or a UFF file)", None));
+            return Err(ctx.error(self.frf.file.as_ref().map_or(ctx.kind, |f| f), "frf", "a circle fit needs the phase: give `real` and `imag` columns (or a UFF file)", None));
         }
         for (name, [lo, hi]) in &self.bands.value.0 {
             if !(lo.is_finite() && *lo >= 0.0 && lo < hi) {
@@ -179,7 +179,7 @@ impl Analysis for Spec {
     }
 
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
-        let m = self.frf.load(ctx.spec_path, ctx.limits.file_bytes)?;
+        let m = self.frf.load(ctx)?;
         let mut modes = Vec::new();
         for (name, [lo, hi]) in &self.bands.value.0 {
             let idx: Vec<usize> = (0..m.f.len()).filter(|&k| m.f[k] >= *lo && m.f[k] <= *hi).collect();
@@ -189,7 +189,7 @@ impl Analysis for Spec {
             modes.push(BandFit {
                 band: name.clone(),
                 natural_frequency_hz: c.frequency_hz,
-                loss_factor: c.loss_factor,
+                loss_factor: m.corrected_loss_factor(c.loss_factor, c.frequency_hz),
                 modal_diameter: c.diameter,
                 phase_deg: c.phase_rad.to_degrees(),
                 modal_constant: c.modal_constant,
@@ -200,7 +200,7 @@ impl Analysis for Spec {
                 receptance_imag: h.iter().map(|z| z.im).collect(),
             });
         }
-        let r = Results { modes };
+        let r = Results { modes, exponential_window_s: m.exponential_window_s };
         Output::new(&r, present(&r))
     }
 }
@@ -210,6 +210,9 @@ impl Analysis for Spec {
 pub struct Results {
     /// One per band.
     pub modes: Vec<BandFit>,
+    /// The exponential window of an estimated FRF, s, whose added loss factor 2/(τ·ω_r) is taken out of
+    /// each mode's (the circle and the modal constant are the windowed FRF's).
+    pub exponential_window_s: Option<f64>,
 }
 
 /// The circle fit of one band.
@@ -264,7 +267,7 @@ pub fn present(r: &Results) -> Vec<Block> {
         })
         .collect();
     vec![
-        Block::Text("Per band: a least-squares (Kåsa) circle through the receptance points gives the modal diameter and its phase; the natural frequency and loss factor come from a linear least-squares fit of H = A/(ω_r²(1 + iη) − ω²) + R through the same points (exact for a hysteretic mode with a constant residual, and free of the frequency-grid limit of the classic angle-spacing estimate, which is used only if that fit fails).".into()),
+        Block::Text("Per band: a least-squares (Kåsa) circle through the receptance points gives the modal diameter and its phase; the natural frequency and loss factor come from a linear least-squares fit of H = A/(ω_r²(1 + iη) − ω²) + R through the same points (exact for a hysteretic mode with a constant residual, and free of the frequency-grid limit of the classic angle-spacing estimate, which is used only if that fit fails).".to_string() + &r.exponential_window_s.map(|t| format!(" The FRF was estimated with an exponential window (τ = {} s): it adds 2/(τ·ω_r) to each mode's loss factor, which is taken out of the loss factors listed (the circles are the windowed FRF's).", num::short(t))).unwrap_or_default()),
         Block::Table(Table::new(
             "Modal parameters by circle fit (cf. Tables 5-1 to 5-8)",
             vec!["Band".into(), Column::split("Range (Hz)", &["band_low_hz", "band_high_hz"]), Column::keyed("Natural frequency (Hz)", "natural_frequency_hz"), Column::keyed("Loss factor (–)", "loss_factor"), Column::keyed("Modal diameter (m/N)", "modal_diameter_m_per_n"), Column::keyed("Phase (°)", "phase_deg"), Column::keyed("Modal constant A (1/kg)", "modal_constant_per_kg")],

@@ -43,7 +43,7 @@ pub struct Spec {
 
 impl Analysis for Spec {
     fn inputs(&self, spec_path: &std::path::Path) -> Vec<std::path::PathBuf> {
-        self.receptances.iter().map(|o| o.frf.path(spec_path)).collect()
+        self.receptances.iter().filter_map(|o| o.frf.path(spec_path)).collect()
     }
 
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
@@ -79,7 +79,7 @@ impl Analysis for Spec {
         let mut receptances = Vec::new();
         let sys = m.system(Frame::Fixed, 0.0, true);
         for o in &self.receptances {
-            let meas = o.frf.load(ctx.spec_path, ctx.limits.file_bytes)?;
+            let meas = o.frf.load(ctx)?;
             let Some(i) = o.at.index(&m) else { continue };
             let db = |h: crate::numerics::C64| 20.0 * h.norm().max(1e-300).log10();
             let model_db = meas

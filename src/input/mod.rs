@@ -104,6 +104,8 @@ pub struct CheckCtx<'a> {
     pub over: Option<&'a (String, Vec<f64>)>,
     /// Warnings collected while checking (a deprecated spelling): printed on the terminal, never fatal.
     pub warnings: &'a std::cell::RefCell<Vec<String>>,
+    /// The FRFs other analyses estimate (`frf_estimate`): (analysis id, its response channels).
+    pub estimates: &'a [(String, Vec<String>)],
 }
 
 /// What the analyses run on: a gear, or a plain second-order system.

@@ -2,6 +2,7 @@
 //! `Vec`s of `f64`/[`C64`] and the dense matrix type [`Mat`] (re-exported here with [`Scale`]), and calls
 //! the decompositions through the functions below (a test in `tests/layering.rs` keeps it so).
 
+pub mod estimate;
 pub mod ode;
 pub mod spectral;
 
@@ -296,6 +297,12 @@ impl ModalReceptance {
     /// The poles of the decomposition (rad/s).
     pub fn poles(&self) -> &[C64] {
         &self.poles
+    }
+
+    /// The residues of the receptances of `rows` to input `j` (its index in `inputs`): H_ij(s) =
+    /// Σ_r R[i][r] / (s − λ_r) with λ_r = [`ModalReceptance::poles`].
+    pub fn residues(&self, j: usize, rows: &[usize]) -> Vec<Vec<C64>> {
+        rows.iter().map(|&i| (0..self.poles.len()).map(|r| self.right[(i, r)] * self.left[(r, j)]).collect()).collect()
     }
 }
 

@@ -5,6 +5,7 @@
 //! thesis) where the rate rises and by band-limited interpolation where it falls (no aliasing), with the
 //! achieved against the nominal rate reported.
 
+pub mod hammer;
 pub mod simulate;
 pub mod uff;
 

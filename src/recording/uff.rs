@@ -51,9 +51,20 @@ pub struct AxisInfo {
 
 /// The axes of a receptance: frequency (Hz), displacement (m) over force (N).
 pub fn receptance_axes() -> [AxisInfo; 4] {
+    frf_axes(8)
+}
+
+/// The axes of an FRF over frequency (Hz) of displacement (data type 8, m), velocity (11, m/s) or
+/// acceleration (12, m/s²) over force (N).
+pub fn frf_axes(data_type: i32) -> [AxisInfo; 4] {
+    let (label, units) = match data_type {
+        11 => ("Velocity", "m/s"),
+        12 => ("Acceleration", "m/s^2"),
+        _ => ("Displacement", "m"),
+    };
     [
         AxisInfo { data_type: 18, label: "Frequency".into(), units: "Hz".into(), ..Default::default() },
-        AxisInfo { data_type: 8, length_exp: 1, label: "Displacement".into(), units: "m".into(), ..Default::default() },
+        AxisInfo { data_type, length_exp: 1, label: label.into(), units: units.into(), ..Default::default() },
         AxisInfo { data_type: 13, force_exp: 1, label: "Force".into(), units: "N".into(), ..Default::default() },
         AxisInfo::default(),
     ]

@@ -88,6 +88,12 @@ pub struct Plan {
     pub warnings: Vec<String>,
 }
 
+impl crate::analysis::Peers for Plan {
+    fn analysis(&self, id: &str) -> Option<&dyn Analysis> {
+        self.analyses.iter().find(|a| a.id == id).map(|a| a.analysis.as_ref())
+    }
+}
+
 impl Plan {
     /// Every file the plan reads: the spec, recordings and data files of analyses.
     pub fn inputs(&self) -> Vec<PathBuf> {
@@ -331,7 +337,12 @@ pub fn check_with(source: Source, spec: SpecFile, opts: CheckOptions) -> Result<
             ));
             continue;
         }
-        match r.load(&source, &format!("recordings[{i}]"), &limits) {
+        if r.hammer_test.is_some() && !plant_ok {
+            // Simulated on the model, whose own errors are already reported.
+            recs_ok = false;
+            continue;
+        }
+        match r.load(&source, &format!("recordings[{i}]"), &limits, &plant) {
             Ok(rec) => recs.push(rec),
             Err(e) => {
                 errors.push(e);
@@ -349,6 +360,12 @@ pub fn check_with(source: Source, spec: SpecFile, opts: CheckOptions) -> Result<
     }
     let mut analyses = Vec::new();
     let mut seen = std::collections::BTreeSet::new();
+    // The FRFs that `frf_estimate` analyses offer to others, by analysis id.
+    let estimates: Vec<(String, Vec<String>)> = spec
+        .analyses
+        .iter()
+        .filter_map(|a| Some((a.id.value.clone(), a.params.as_ref()?.estimated_responses()?)))
+        .collect();
     let warnings = std::cell::RefCell::new(Vec::new());
     for (i, a) in spec.analyses.into_iter().enumerate() {
         let at = format!("analyses[{i}]");
@@ -360,6 +377,7 @@ pub fn check_with(source: Source, spec: SpecFile, opts: CheckOptions) -> Result<
             recs_ok,
             limits: &limits,
             warnings: &warnings,
+            estimates: &estimates,
         };
         match check_analysis(&ctx, a, &at, &mut seen) {
             Ok(Some(p)) => analyses.push(p),
@@ -395,6 +413,7 @@ struct Inputs<'a> {
     /// False when a recording had errors.
     recs_ok: bool,
     limits: &'a budget::Limits,
+    estimates: &'a [(String, Vec<String>)],
 }
 
 /// Checks one analysis; `Ok(None)` when it cannot be checked because the gear or a recording it needs
@@ -463,6 +482,7 @@ fn check_analysis(
         limits: inp.limits,
         over: over.as_ref(),
         warnings: inp.warnings,
+        estimates: inp.estimates,
     };
     if params.needs_gear() {
         ctx.gear()?;

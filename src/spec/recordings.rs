@@ -138,6 +138,99 @@ pub struct SimulateSpec {
     pub mixing: S<Ordered<Vec<f64>>>,
 }
 
+/// What the response channels of a simulated hammer test measure.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq, schemars::JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum MeasureSpec {
+    /// Displacement, m.
+    Displacement,
+    /// Velocity, m/s.
+    Velocity,
+    /// Acceleration, m/s² (accelerometers; the default).
+    Acceleration,
+}
+
+/// `noise:` of a hammer test: RMS as a fraction of each channel's peak (its instrument range).
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct NoiseSpec {
+    /// On the force (default 0.001: 60 dB below the peak).
+    #[serde(default)]
+    pub force: Option<S<f64>>,
+    /// On each response (default 0.001).
+    #[serde(default)]
+    pub response: Option<S<f64>>,
+}
+
+/// `double_hit:` a second impact after one of the hits.
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct DoubleHitSpec {
+    /// Which hit (1-based).
+    pub hit: S<usize>,
+    /// Time after it, s.
+    pub delay_s: S<f64>,
+    /// Its peak as a fraction of the first impact's.
+    pub ratio: S<f64>,
+}
+
+/// `overload:` one response channel clipped during one hit (an input range set too low).
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct OverloadSpec {
+    /// Which hit (1-based).
+    pub hit: S<usize>,
+    /// Which response channel.
+    pub channel: S<String>,
+    /// The range as a fraction of the channel's peak in that hit (e.g. 0.6).
+    pub level: S<f64>,
+}
+
+/// `hammer_test:` an impact test simulated on the spec's model (stationary, fixed frame): half-sine force
+/// pulses at one coordinate, responses at others, noise, and on request a double hit or an overload.
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct HammerSpec {
+    /// Where the hammer strikes, e.g. `{body: carrier, dir: x}` or `{dof: 1}`.
+    pub excitation: crate::input::values::CoordSpec,
+    /// Response channel name → coordinate.
+    pub responses: S<Ordered<crate::input::values::CoordSpec>>,
+    /// The force channel's name (default `force`).
+    #[serde(default)]
+    pub force_channel: Option<S<String>>,
+    /// What the responses measure (default acceleration).
+    #[serde(default)]
+    pub measure: Option<MeasureSpec>,
+    /// Sample rate, Hz.
+    pub sample_rate_hz: S<f64>,
+    /// Number of impacts (default 5).
+    #[serde(default)]
+    pub hits: Option<S<usize>>,
+    /// Time between impacts, s (the first comes after a tenth of it).
+    pub spacing_s: S<f64>,
+    /// Width of the half-sine pulse, s (default 0.5e-3: a medium tip, force down 3 dB near 1.2 kHz).
+    #[serde(default)]
+    pub pulse_width_s: Option<S<f64>>,
+    /// Peak force, N (default 200).
+    #[serde(default)]
+    pub peak_n: Option<S<f64>>,
+    /// Each peak varies uniformly by ± this fraction (default 0.1).
+    #[serde(default)]
+    pub peak_variation: Option<S<f64>>,
+    /// Noise RMS as fractions of the channels' peaks.
+    #[serde(default)]
+    pub noise: Option<NoiseSpec>,
+    /// A double hit.
+    #[serde(default)]
+    pub double_hit: Option<DoubleHitSpec>,
+    /// An overloaded response channel.
+    #[serde(default)]
+    pub overload: Option<OverloadSpec>,
+    /// Seed (default 1).
+    #[serde(default)]
+    pub seed: Option<u64>,
+}
+
 /// One recording.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
@@ -150,6 +243,9 @@ pub struct RecordingSpec {
     /// Or simulated signals.
     #[serde(default)]
     pub simulate: Option<SimulateSpec>,
+    /// Or a simulated impact-hammer test on the spec's gear or system.
+    #[serde(default)]
+    pub hammer_test: Option<HammerSpec>,
     /// Time column (name or number); or give `sample_rate_hz`.
     #[serde(default)]
     pub time_column: Option<S<Column>>,
@@ -214,7 +310,13 @@ fn rate(src: &Source, v: &S<f64>, path: &str) -> Result<f64> {
 
 impl RecordingSpec {
     /// Validates and loads (or simulates) the recording.
-    pub fn load(&self, src: &Source, at: &str, limits: &super::budget::Limits) -> Result<Recording> {
+    pub fn load(
+        &self,
+        src: &Source,
+        at: &str,
+        limits: &super::budget::Limits,
+        plant: &crate::input::Plant,
+    ) -> Result<Recording> {
         let condition = self.condition.clone().unwrap_or_default();
         if let Some((k, v)) = condition.iter().find(|(_, v)| !v.is_finite()) {
             return Err(src.error(
@@ -223,6 +325,25 @@ impl RecordingSpec {
                 format!("must be a finite number, got {v}"),
                 None,
             ));
+        }
+        if let Some(h) = &self.hammer_test {
+            if let Some(f) = &self.file {
+                return Err(src.error(
+                    f,
+                    format!("{at}.file"),
+                    "give one of `file`, `simulate` or `hammer_test`",
+                    None,
+                ));
+            }
+            if self.simulate.is_some() {
+                return Err(src.error(
+                    &self.id,
+                    format!("{at}.simulate"),
+                    "give one of `file`, `simulate` or `hammer_test`",
+                    None,
+                ));
+            }
+            return self.hammer(h, src, at, limits, plant, condition);
         }
         match (&self.file, &self.simulate) {
             (Some(f), None) => {
@@ -435,7 +556,243 @@ impl RecordingSpec {
             (Some(f), Some(_)) => {
                 Err(src.error(f, format!("{at}.file"), "give either `file` or `simulate`, not both", None))
             }
-            (None, None) => Err(src.error(&self.id, at, "needs `file` or `simulate`", None)),
+            (None, None) => Err(src.error(&self.id, at, "needs `file`, `simulate` or `hammer_test`", None)),
         }
+    }
+
+    /// Simulates the hammer test on the spec's model.
+    fn hammer(
+        &self,
+        h: &HammerSpec,
+        src: &Source,
+        at: &str,
+        limits: &super::budget::Limits,
+        plant: &crate::input::Plant,
+        condition: BTreeMap<String, f64>,
+    ) -> Result<Recording> {
+        use crate::input::Plant;
+        use crate::recording::hammer;
+        let at = format!("{at}.hammer_test");
+        let warnings = std::cell::RefCell::new(Vec::new());
+        let ctx = crate::input::CheckCtx {
+            source: src,
+            plant,
+            at: &at,
+            kind: &self.id,
+            recordings: &[],
+            limits,
+            over: None,
+            warnings: &warnings,
+            estimates: &[],
+        };
+        let (model, sys) =
+            match plant {
+                Plant::Gear(g) => {
+                    let m = crate::model::build(g);
+                    let sys = m.system(crate::model::Frame::Fixed, 0.0, false);
+                    (Some(m), sys)
+                }
+                Plant::System(s) => (None, s.clone()),
+                Plant::None => return Err(src.error(
+                    &self.id,
+                    at,
+                    "a hammer test is simulated on the spec's model, and this spec has neither `gear:` nor `system:`",
+                    None,
+                )),
+            };
+        let n = sys.n();
+        let input = h.excitation.resolve_in(&ctx, model.as_ref(), n, "excitation")?;
+        let mut outputs = Vec::new();
+        for (name, c) in &h.responses.value.0 {
+            outputs.push(c.resolve_in(&ctx, model.as_ref(), n, &format!("responses.{name}"))?);
+        }
+        if outputs.is_empty() {
+            return Err(src.error(
+                &h.responses,
+                format!("{at}.responses"),
+                "needs at least one response channel",
+                None,
+            ));
+        }
+        let force_name = h.force_channel.as_ref().map_or("force".to_string(), |f| f.value.clone());
+        if let Some(f) = h.force_channel.as_ref().filter(|_| h.responses.value.0.iter().any(|r| r.0 == force_name)) {
+            return Err(src.error(
+                f,
+                format!("{at}.force_channel"),
+                format!("`{force_name}` is also a response channel"),
+                None,
+            ));
+        }
+        if h.force_channel.is_none() && h.responses.value.0.iter().any(|r| r.0 == force_name) {
+            return Err(src.error(
+                &h.responses,
+                format!("{at}.responses.force"),
+                "`force` is the force channel's name",
+                Some("rename the response, or give `force_channel:` another name".into()),
+            ));
+        }
+        let fs = rate(src, &h.sample_rate_hz, &format!("{at}.sample_rate_hz"))?;
+        let spacing = positive(src, &h.spacing_s, &format!("{at}.spacing_s"), "time in s")?;
+        let hits = h.hits.as_ref().map_or(5, |v| v.value);
+        if let Some(v) = h.hits.as_ref().filter(|v| !(1..=10_000).contains(&v.value)) {
+            return Err(src.error(
+                v,
+                format!("{at}.hits"),
+                format!("must be 1 to 10000 impacts, got {}", v.value),
+                None,
+            ));
+        }
+        let width = match &h.pulse_width_s {
+            Some(v) => positive(src, v, &format!("{at}.pulse_width_s"), "time in s")?,
+            None => 0.5e-3,
+        };
+        if width * fs < 3.0 || width > 0.5 * spacing {
+            let field = h.pulse_width_s.as_ref().map_or(&h.sample_rate_hz, |v| v);
+            return Err(src.error(
+                field,
+                format!("{at}.pulse_width_s"),
+                format!(
+                    "a pulse of {} ms must span at least three samples ({:.3} ms at {fs} Hz) and at most half the spacing",
+                    width * 1e3,
+                    3e3 / fs
+                ),
+                Some("raise `sample_rate_hz` or widen the pulse (a softer tip)".into()),
+            ));
+        }
+        let peak = match &h.peak_n {
+            Some(v) => positive(src, v, &format!("{at}.peak_n"), "force in N")?,
+            None => 200.0,
+        };
+        let fraction = |v: &Option<S<f64>>, field: &str, default: f64, max: f64| -> Result<f64> {
+            match v {
+                Some(x) if x.value.is_finite() && x.value >= 0.0 && x.value <= max => Ok(x.value),
+                Some(x) => Err(src.error(
+                    x,
+                    format!("{at}.{field}"),
+                    format!("must be a fraction from 0 to {max}, got {}", x.value),
+                    None,
+                )),
+                None => Ok(default),
+            }
+        };
+        let variation = fraction(&h.peak_variation, "peak_variation", 0.1, 0.9)?;
+        let none = NoiseSpec { force: None, response: None };
+        let noise = h.noise.as_ref().unwrap_or(&none);
+        let force_noise = fraction(&noise.force, "noise.force", 0.001, 1.0)?;
+        let response_noise = fraction(&noise.response, "noise.response", 0.001, 1.0)?;
+        let hit_index = |v: &S<usize>, field: &str| -> Result<usize> {
+            if (1..=hits).contains(&v.value) {
+                Ok(v.value - 1)
+            } else {
+                Err(src.error(
+                    v,
+                    format!("{at}.{field}"),
+                    format!("hit {} does not exist; hits are 1 to {hits}", v.value),
+                    None,
+                ))
+            }
+        };
+        let double_hit = match &h.double_hit {
+            Some(d) => {
+                let j = hit_index(&d.hit, "double_hit.hit")?;
+                let delay = positive(src, &d.delay_s, &format!("{at}.double_hit.delay_s"), "time in s")?;
+                if delay <= width || delay + width >= 0.9 * spacing {
+                    return Err(src.error(
+                        &d.delay_s,
+                        format!("{at}.double_hit.delay_s"),
+                        format!(
+                            "the second impact must follow the first pulse ({} ms) within the hit's record",
+                            width * 1e3
+                        ),
+                        None,
+                    ));
+                }
+                let r = d.ratio.value;
+                if !(r.is_finite() && r > 0.0 && r <= 2.0) {
+                    return Err(src.error(
+                        &d.ratio,
+                        format!("{at}.double_hit.ratio"),
+                        format!("must be above 0 and at most 2, got {r}"),
+                        None,
+                    ));
+                }
+                Some((j, delay, r))
+            }
+            None => None,
+        };
+        let overload = match &h.overload {
+            Some(o) => {
+                let j = hit_index(&o.hit, "overload.hit")?;
+                let Some(ch) = h.responses.value.0.iter().position(|r| r.0 == o.channel.value) else {
+                    return Err(src.error(
+                        &o.channel,
+                        format!("{at}.overload.channel"),
+                        format!("`{}` is not a response channel", o.channel.value),
+                        Some(format!(
+                            "the responses: {}",
+                            h.responses.value.0.iter().map(|r| r.0.as_str()).collect::<Vec<_>>().join(", ")
+                        )),
+                    ));
+                };
+                let l = o.level.value;
+                if !(l.is_finite() && l > 0.0 && l < 1.0) {
+                    return Err(src.error(
+                        &o.level,
+                        format!("{at}.overload.level"),
+                        format!("must be a fraction between 0 and 1, got {l}"),
+                        None,
+                    ));
+                }
+                Some((j, ch, l))
+            }
+            None => None,
+        };
+        let test = hammer::Test {
+            sample_rate_hz: fs,
+            hits,
+            spacing_s: spacing,
+            pulse_width_s: width,
+            peak_n: peak,
+            peak_variation: variation,
+            force_noise,
+            response_noise,
+            double_hit,
+            overload,
+            measure: match h.measure.unwrap_or(MeasureSpec::Acceleration) {
+                MeasureSpec::Displacement => hammer::Measure::Displacement,
+                MeasureSpec::Velocity => hammer::Measure::Velocity,
+                MeasureSpec::Acceleration => hammer::Measure::Acceleration,
+            },
+            seed: h.seed.unwrap_or(1),
+        };
+        let max = max_samples(limits, outputs.len() + 1);
+        let samples = hits as f64 * spacing * fs;
+        if !(samples >= 16.0 && samples <= max as f64) {
+            return Err(src.error(
+                &h.spacing_s,
+                format!("{at}.spacing_s"),
+                format!("{hits} hits × {spacing} s at {fs} Hz is {samples:.0} samples; allowed 16 to {max}"),
+                None,
+            ));
+        }
+        let (force, responses) = hammer::simulate(&sys, input, &outputs, &test).map_err(|e| {
+            src.error(
+                &h.sample_rate_hz,
+                at.clone(),
+                e.to_string().trim_start_matches("numerical error: ").to_string(),
+                None,
+            )
+        })?;
+        let mut channels = vec![(force_name, force)];
+        channels.extend(h.responses.value.0.iter().map(|r| r.0.clone()).zip(responses));
+        Ok(Recording {
+            id: self.id.value.clone(),
+            sample_rate_hz: fs,
+            achieved_rate_hz: None,
+            channels,
+            condition,
+            source: "simulated hammer test".into(),
+            file: None,
+        })
     }
 }

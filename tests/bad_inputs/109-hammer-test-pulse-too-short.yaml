@@ -1,0 +1,15 @@
+title: a hammer pulse shorter than three samples
+system:
+  mass: [[1.0]]
+  stiffness: [[5.0e5]]
+  damping: [[14.1]]
+recordings:
+  - id: h
+    hammer_test:
+      excitation: {dof: 1}
+      responses: {acc: {dof: 1}}
+      sample_rate_hz: 10000
+      spacing_s: 1.0
+      pulse_width_s: 0.0002
+analyses:
+  - {id: psd, kind: spectra, recordings: [h], resolution_hz: 10}
