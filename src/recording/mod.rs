@@ -6,6 +6,7 @@
 //! achieved against the nominal rate reported.
 
 pub mod hammer;
+pub mod mat;
 pub mod simulate;
 pub mod uff;
 
@@ -78,7 +79,7 @@ pub const MAX_SAMPLE_RATE_HZ: f64 = 1e7;
 
 /// Opens a data file that must be a regular file of at most `max_bytes` (checked before it is opened, so a
 /// FIFO or a device never blocks and a huge file is refused at once).
-fn open_data(path: &Path, max_bytes: u64) -> Result<std::fs::File> {
+pub(crate) fn open_data(path: &Path, max_bytes: u64) -> Result<std::fs::File> {
     let meta = std::fs::metadata(path).map_err(|e| Error::io(path, "cannot open the data file", e))?;
     if !meta.is_file() {
         return Err(file_error(
@@ -99,7 +100,7 @@ fn open_data(path: &Path, max_bytes: u64) -> Result<std::fs::File> {
     std::fs::File::open(path).map_err(|e| Error::io(path, "cannot open the data file", e))
 }
 
-fn file_error(path: &Path, line: u64, message: impl Into<String>, hint: Option<&str>) -> Error {
+pub(crate) fn file_error(path: &Path, line: u64, message: impl Into<String>, hint: Option<&str>) -> Error {
     let line = line.max(1);
     Error::Spec(Box::new(Diagnostic {
         file: path.display().to_string(),
@@ -634,6 +635,131 @@ fn read_uff_time(path: &Path, spec: &ReadSpec) -> Result<UffTime> {
     Ok((first.x.clone(), rate, cols))
 }
 
+/// The time variable (if `spec.time_column` names one) and the channels of a MAT-file: each a variable
+/// holding a vector, or `name:k` for column k (1-based) of a matrix.
+fn read_mat_columns(path: &Path, spec: &ReadSpec) -> Result<Columns> {
+    let vars = mat::read_file(path, spec.max_bytes, spec.max_rows.saturating_mul(64))?;
+    let numeric: Vec<&mat::Variable> = vars.iter().filter(|v| v.is_numeric()).collect();
+    let list = || {
+        vars.iter()
+            .map(|v| {
+                format!(
+                    "{} ({}×{} {}{})",
+                    v.name,
+                    v.dims.0,
+                    v.dims.1,
+                    v.class,
+                    if v.complex { ", complex" } else { "" }
+                )
+            })
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let pick = |what: &str, col: &str| -> Result<Vec<f64>> {
+        let (name, k) = match col.rsplit_once(':') {
+            Some((n, k)) if k.parse::<usize>().is_ok_and(|k| k >= 1) => (n, k.parse::<usize>().unwrap_or(1) - 1),
+            _ => (col, 0),
+        };
+        let Some(v) = vars.iter().find(|v| v.name == name) else {
+            return Err(file_error(
+                path,
+                0,
+                format!("{what} asks for the variable `{name}`, which is not in the file"),
+                Some(&format!("the file holds: {}", list())),
+            ));
+        };
+        if !v.is_numeric() {
+            return Err(file_error(
+                path,
+                0,
+                format!(
+                    "{what} asks for `{name}`, a {}{} variable, not real numbers",
+                    v.class,
+                    if v.complex { " (complex)" } else { "" }
+                ),
+                Some(&format!(
+                    "numeric variables: {}",
+                    numeric.iter().map(|v| v.name.as_str()).collect::<Vec<_>>().join(", ")
+                )),
+            ));
+        }
+        let (r, c) = v.dims;
+        let matrix_without_column = r > 1 && c > 1 && !col.contains(':');
+        match v.column(k) {
+            Some(x) if !matrix_without_column => {
+                if x.len() > spec.max_rows {
+                    return Err(file_error(
+                        path,
+                        0,
+                        format!("`{name}` has more than {} samples", spec.max_rows),
+                        Some("split the recording or raise the limit"),
+                    ));
+                }
+                if let Some(bad) = x.iter().find(|v| !(v.is_finite() && v.abs() <= MAX_ABS_SAMPLE)) {
+                    return Err(file_error(
+                        path,
+                        0,
+                        format!("`{name}` holds {bad}, not a finite sample"),
+                        Some("NaN and infinite samples are not allowed in recordings"),
+                    ));
+                }
+                Ok(x.to_vec())
+            }
+            _ => Err(file_error(
+                path,
+                0,
+                format!("{what} asks for `{col}`, but `{name}` is {r}×{c}"),
+                Some(&format!("give a column of the matrix as `{name}:k` with k from 1 to {c}")),
+            )),
+        }
+    };
+    let mut cols = Vec::new();
+    for (name, col) in spec.channels {
+        cols.push(pick(&format!("channel `{name}`"), col)?);
+    }
+    if let Some(c) = cols.iter().position(|c| c.len() != cols[0].len()) {
+        return Err(file_error(
+            path,
+            0,
+            format!(
+                "the channels `{}` ({} samples) and `{}` ({} samples) differ in length",
+                spec.channels[0].0,
+                cols[0].len(),
+                spec.channels[c].0,
+                cols[c].len()
+            ),
+            Some("channels of one recording are sampled together"),
+        ));
+    }
+    let time = match spec.time_column {
+        Some(t) => {
+            let t = pick("the time column", t)?;
+            if t.len() != cols[0].len() {
+                return Err(file_error(
+                    path,
+                    0,
+                    format!("the time has {} samples, the channels {}", t.len(), cols[0].len()),
+                    None,
+                ));
+            }
+            if let Some(k) = (1..t.len()).find(|&k| t[k] <= t[k - 1]) {
+                return Err(file_error(
+                    path,
+                    0,
+                    format!("time is not increasing at sample {} ({} after {})", k + 1, t[k], t[k - 1]),
+                    Some("sort the samples by time and remove duplicates"),
+                ));
+            }
+            Some(t)
+        }
+        None => None,
+    };
+    if cols[0].len() < 2 {
+        return Err(file_error(path, 0, "a recording needs at least two samples", None));
+    }
+    Ok((time, cols))
+}
+
 /// Loads a recording file into uniformly sampled channels.
 pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, f64>) -> Result<Recording> {
     let is_wav = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("wav"));
@@ -685,7 +811,8 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
             _ => (fs, None, cols),
         }
     } else {
-        let (time, cols) = read_csv(path, spec)?;
+        let is_mat = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("mat"));
+        let (time, cols) = if is_mat { read_mat_columns(path, spec)? } else { read_csv(path, spec)? };
         match time {
             Some(t) => {
                 let (t0, t1) = (t[0], t[t.len() - 1]);

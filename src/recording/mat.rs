@@ -1,0 +1,336 @@
+//! MATLAB MAT-files, level 5 (what `save` writes up to `-v7`, and `scipy.io.savemat`), read as described in
+//! MathWorks' "MAT-File Format" (R2024): a 128-byte header (text, subsystem offset, version 0x0100 and the
+//! endian indicator `IM`/`MI`), then data elements, each an 8-byte tag (type, bytes) or a small element
+//! (bytes in the tag's upper half, up to four bytes of data in its lower word), padded to 8 bytes; a
+//! `miCOMPRESSED` element (15) is one zlib stream holding one element (MATLAB's default since v7). A
+//! `miMATRIX` (14) holds the array flags (class, complex bit), the dimensions, the name and the real (and
+//! imaginary) parts in any numeric storage type, column by column.
+//!
+//! Numeric arrays (double, single, integer classes) of one or two dimensions are read into `f64`; other
+//! classes (char, struct, cell, sparse, objects) are listed by name and class so an error can say what the
+//! file holds. v7.3 files are HDF5 and are refused with a located error.
+
+use crate::error::{Error, Result};
+use std::path::Path;
+
+/// One variable of a MAT-file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Variable {
+    /// Its name.
+    pub name: String,
+    /// MATLAB's class name: `double`, `single`, `int16`, …, `char`, `struct`, `cell`, `sparse`, ….
+    pub class: &'static str,
+    /// Rows and columns (a variable of more dimensions has its trailing ones folded into the columns).
+    pub dims: (usize, usize),
+    /// The values, column by column, for numeric real classes (empty otherwise).
+    pub data: Vec<f64>,
+    /// Whether it is complex (its values are then not read).
+    pub complex: bool,
+}
+
+impl Variable {
+    /// Whether it holds real numbers gearlab can read.
+    pub fn is_numeric(&self) -> bool {
+        matches!(
+            self.class,
+            "double" | "single" | "int8" | "uint8" | "int16" | "uint16" | "int32" | "uint32" | "int64" | "uint64"
+        ) && !self.complex
+    }
+
+    /// Column `c` (0-based) of a matrix, or the whole of a vector for `c = 0`.
+    pub fn column(&self, c: usize) -> Option<&[f64]> {
+        let (r, n) = self.dims;
+        if r == 1 || n == 1 {
+            return (c == 0).then_some(&self.data[..]);
+        }
+        (c < n).then(|| &self.data[c * r..(c + 1) * r])
+    }
+}
+
+fn class_name(c: u8) -> &'static str {
+    match c {
+        1 => "cell",
+        2 => "struct",
+        3 => "object",
+        4 => "char",
+        5 => "sparse",
+        6 => "double",
+        7 => "single",
+        8 => "int8",
+        9 => "uint8",
+        10 => "int16",
+        11 => "uint16",
+        12 => "int32",
+        13 => "uint32",
+        14 => "int64",
+        15 => "uint64",
+        16 => "function handle",
+        17 => "opaque",
+        _ => "unknown",
+    }
+}
+
+/// A cursor over the bytes of one level of elements.
+struct Reader<'a> {
+    b: &'a [u8],
+    at: usize,
+    big: bool,
+    /// Offset of `b` in the file (for messages), or `None` inside a decompressed element.
+    base: Option<usize>,
+}
+
+impl Reader<'_> {
+    fn bad(&self, path: &Path, what: impl Into<String>) -> Error {
+        let at = match self.base {
+            Some(b) => format!(" (at byte {})", b + self.at),
+            None => " (inside a compressed variable)".to_string(),
+        };
+        super::file_error(
+            path,
+            0,
+            format!("{}{at}", what.into()),
+            Some("save it again with `save -v7` or scipy.io.savemat"),
+        )
+    }
+
+    fn u32_at(&self, i: usize) -> Option<u32> {
+        let s: [u8; 4] = self.b.get(i..i + 4)?.try_into().ok()?;
+        Some(if self.big { u32::from_be_bytes(s) } else { u32::from_le_bytes(s) })
+    }
+
+    /// The next element: (type, data).
+    fn element(&mut self, path: &Path) -> Result<Option<(u32, &[u8])>> {
+        if self.at >= self.b.len() {
+            return Ok(None);
+        }
+        let first = self.u32_at(self.at).ok_or_else(|| self.bad(path, "the file ends inside an element's tag"))?;
+        // Small element: bytes in the upper 16 bits (on either byte order's reading of the word).
+        let small = first >> 16;
+        if small != 0 {
+            let (ty, n) = (first & 0xffff, small as usize);
+            if n > 4 {
+                return Err(self.bad(path, format!("a small element announces {n} bytes (at most 4)")));
+            }
+            let data = &self.b[self.at + 4..self.at + 4 + n];
+            self.at += 8;
+            return Ok(Some((ty, data)));
+        }
+        let n =
+            self.u32_at(self.at + 4).ok_or_else(|| self.bad(path, "the file ends inside an element's tag"))? as usize;
+        let start = self.at + 8;
+        if n > self.b.len().saturating_sub(start) {
+            return Err(self.bad(
+                path,
+                format!(
+                    "an element announces {n} bytes but only {} follow: the file is truncated",
+                    self.b.len().saturating_sub(start)
+                ),
+            ));
+        }
+        let data = &self.b[start..start + n];
+        // Compressed elements are not padded; all others to 8 bytes.
+        self.at = if first == 15 { start + n } else { start + n.div_ceil(8) * 8 };
+        Ok(Some((first, data)))
+    }
+}
+
+/// The numbers of a numeric element of storage type `ty`.
+fn numbers(ty: u32, d: &[u8], big: bool, max: usize) -> Option<Vec<f64>> {
+    let size = match ty {
+        1 | 2 => 1,
+        3 | 4 => 2,
+        5..=7 => 4,
+        9 | 12 | 13 => 8,
+        _ => return None,
+    };
+    let n = d.len() / size;
+    if n > max {
+        return None;
+    }
+    let mut out = Vec::with_capacity(n);
+    for c in d.chunks_exact(size) {
+        let mut a = [0u8; 8];
+        if big {
+            a[..size].copy_from_slice(c);
+            a[..size].reverse();
+        } else {
+            a[..size].copy_from_slice(c);
+        }
+        out.push(match ty {
+            1 => a[0] as i8 as f64,
+            2 => a[0] as f64,
+            3 => i16::from_le_bytes([a[0], a[1]]) as f64,
+            4 => u16::from_le_bytes([a[0], a[1]]) as f64,
+            5 => i32::from_le_bytes([a[0], a[1], a[2], a[3]]) as f64,
+            6 => u32::from_le_bytes([a[0], a[1], a[2], a[3]]) as f64,
+            7 => f32::from_le_bytes([a[0], a[1], a[2], a[3]]) as f64,
+            9 => f64::from_le_bytes(a),
+            12 => i64::from_le_bytes(a) as f64,
+            _ => u64::from_le_bytes(a) as f64,
+        });
+    }
+    Some(out)
+}
+
+/// One `miMATRIX` element's variable.
+fn matrix(path: &Path, d: &[u8], big: bool, max: usize) -> Result<Variable> {
+    let mut r = Reader { b: d, at: 0, big, base: None };
+    let bad = |m: &str| {
+        super::file_error(
+            path,
+            0,
+            format!("a variable is malformed: {m}"),
+            Some("save it again with `save -v7` or scipy.io.savemat"),
+        )
+    };
+    let Some((6, flags)) = r.element(path)? else { return Err(bad("no array flags")) };
+    if flags.len() < 8 {
+        return Err(bad("short array flags"));
+    }
+    let f0 = if big {
+        u32::from_be_bytes(flags[..4].try_into().unwrap_or_default())
+    } else {
+        u32::from_le_bytes(flags[..4].try_into().unwrap_or_default())
+    };
+    let class = class_name((f0 & 0xff) as u8);
+    let complex = f0 & 0x0800 != 0;
+    let Some((5, dims)) = r.element(path)? else { return Err(bad("no dimensions")) };
+    let dims = numbers(5, dims, big, 64).ok_or_else(|| bad("unreadable dimensions"))?;
+    if dims.is_empty() {
+        return Err(bad("no dimensions"));
+    }
+    let rows = dims[0] as usize;
+    let cols = dims[1..].iter().product::<f64>() as usize;
+    let name = match r.element(path)? {
+        Some((1, n)) | Some((16, n)) => String::from_utf8_lossy(n).to_string(),
+        _ => return Err(bad("no name")),
+    };
+    let mut v = Variable { name, class, dims: (rows, cols), data: Vec::new(), complex };
+    if v.is_numeric() {
+        let Some((ty, real)) = r.element(path)? else { return Err(bad(&format!("`{}` has no values", v.name))) };
+        let data = numbers(ty, real, big, max)
+            .ok_or_else(|| bad(&format!("`{}` holds values of storage type {ty}, or more than {max}", v.name)))?;
+        if data.len() != rows.saturating_mul(cols) {
+            return Err(bad(&format!("`{}` is {rows}×{cols} but holds {} values", v.name, data.len())));
+        }
+        v.data = data;
+    }
+    Ok(v)
+}
+
+/// Every variable of a level-5 MAT-file's bytes, numeric ones with at most `max` values each read in full.
+pub fn read(path: &Path, bytes: &[u8], max: usize) -> Result<Vec<Variable>> {
+    if bytes.len() < 128 {
+        return Err(super::file_error(path, 0, "is too short for a MAT-file (no 128-byte header)", None));
+    }
+    if bytes.starts_with(b"MATLAB 7.3")
+        || bytes.starts_with(b"\x89HDF")
+        || bytes.get(512..520).is_some_and(|s| s.starts_with(b"\x89HDF"))
+    {
+        return Err(super::file_error(
+            path,
+            0,
+            "is a MAT-file v7.3 (HDF5), which gearlab does not read",
+            Some("save it with `save(file, '-v7')` (or scipy.io.savemat)"),
+        ));
+    }
+    let big = match &bytes[126..128] {
+        b"IM" => false,
+        b"MI" => true,
+        _ => {
+            return Err(super::file_error(
+                path,
+                0,
+                "is not a MAT-file level 5 (no endian indicator at bytes 126–127)",
+                Some("a MAT-file level 5 starts with `MATLAB 5.0 MAT-file` and ends its header with `IM`"),
+            ));
+        }
+    };
+    let mut r = Reader { b: &bytes[128..], at: 0, big, base: Some(128) };
+    let mut out = Vec::new();
+    while let Some((ty, data)) = r.element(path)? {
+        match ty {
+            14 => out.push(matrix(path, data, big, max)?),
+            15 => {
+                use std::io::Read;
+                // The inflated element is bounded by the values allowed (and its tag).
+                let limit = (max as u64).saturating_mul(8).saturating_add(1 << 16);
+                let mut inflated = Vec::new();
+                flate2::read::ZlibDecoder::new(data)
+                    .take(limit + 1)
+                    .read_to_end(&mut inflated)
+                    .map_err(|e| r.bad(path, format!("a compressed variable does not inflate: {e}")))?;
+                if inflated.len() as u64 > limit {
+                    return Err(r.bad(path, format!("a compressed variable inflates to more than {limit} bytes")));
+                }
+                let mut inner = Reader { b: &inflated, at: 0, big, base: None };
+                if let Some((14, d)) = inner.element(path)? {
+                    out.push(matrix(path, d, big, max)?);
+                }
+            }
+            _ => {}
+        }
+    }
+    Ok(out)
+}
+
+/// The variables of a MAT-file (of at most `max_bytes`, checked before it is read).
+pub fn read_file(path: &Path, max_bytes: u64, max_values: usize) -> Result<Vec<Variable>> {
+    use std::io::Read;
+    let mut bytes = Vec::new();
+    super::open_data(path, max_bytes)?
+        .read_to_end(&mut bytes)
+        .map_err(|e| Error::io(path, "cannot read the MAT-file", e))?;
+    read(path, &bytes, max_values)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A level-5 file with one uncompressed double matrix, written by hand from the format description.
+    fn file(name: &str, rows: u32, cols: u32, data: &[f64]) -> Vec<u8> {
+        let mut h = b"MATLAB 5.0 MAT-file, written by hand".to_vec();
+        h.resize(116, b' ');
+        h.extend([0u8; 8]);
+        h.extend([0x00, 0x01]);
+        h.extend(b"IM");
+        let mut m = Vec::new();
+        let el = |m: &mut Vec<u8>, ty: u32, d: &[u8]| {
+            m.extend(ty.to_le_bytes());
+            m.extend((d.len() as u32).to_le_bytes());
+            m.extend(d);
+            while !m.len().is_multiple_of(8) {
+                m.push(0);
+            }
+        };
+        el(&mut m, 6, &[6, 0, 0, 0, 0, 0, 0, 0]);
+        el(&mut m, 5, &[rows.to_le_bytes(), cols.to_le_bytes()].concat());
+        el(&mut m, 1, name.as_bytes());
+        el(&mut m, 9, &data.iter().flat_map(|v| v.to_le_bytes()).collect::<Vec<u8>>());
+        el(&mut h, 14, &m);
+        h
+    }
+
+    #[test]
+    fn a_hand_written_matrix_reads_column_by_column() {
+        let b = file("data", 2, 3, &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
+        let v = read(Path::new("x.mat"), &b, 100).unwrap();
+        assert_eq!(v.len(), 1);
+        assert_eq!((v[0].name.as_str(), v[0].class, v[0].dims), ("data", "double", (2, 3)));
+        assert_eq!(v[0].column(1).unwrap(), &[3.0, 4.0]);
+        assert!(v[0].column(3).is_none());
+    }
+
+    #[test]
+    fn a_truncated_file_is_an_error_not_a_panic() {
+        let b = file("data", 2, 3, &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
+        for cut in [0, 100, 131, 140, 170, b.len() - 1] {
+            let r = read(Path::new("x.mat"), &b[..cut], 100);
+            assert!(r.is_err(), "cut at {cut}");
+        }
+        let mut wrong = b.clone();
+        wrong[126] = b'X';
+        assert!(read(Path::new("x.mat"), &wrong, 100).unwrap_err().to_string().contains("not a MAT-file"));
+    }
+}
