@@ -1,6 +1,8 @@
 //! Instrument data files written by independent writers, read back exactly: MAT-files level 5 by
-//! `scipy.io.savemat` (`tests/fixtures/make_mat.py`, uncompressed and compressed); and the located errors
-//! of variables that cannot be a recording.
+//! `scipy.io.savemat` (`tests/fixtures/make_mat.py`, uncompressed and compressed); Axivity `.cwa` files by
+//! a writer that follows Open Movement's layout (`tests/fixtures/make_cwa.py`), read the same by gearlab as
+//! by Open Movement's own loader (its readings stored in `tests/fixtures/cwa.json`); and the located errors
+//! of files and variables that cannot be a recording.
 
 use gearlab::recording::{self, ReadSpec};
 use std::collections::BTreeMap;
@@ -69,4 +71,67 @@ fn mat_variables_that_are_no_channel_are_named_with_what_the_file_holds() {
     assert!(e.contains("`both` is 200×2") && e.contains("`both:k`"), "{e}");
     let e = err(&[("a", "both:3")]);
     assert!(e.contains("`both` is 200×2"), "{e}");
+}
+
+#[test]
+fn cwa_files_read_as_open_movements_loader_reads_them() {
+    let fx: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string("tests/fixtures/cwa.json").unwrap()).unwrap();
+    let true_rate = fx["true_rate_hz"].as_f64().unwrap();
+    for (name, per) in [("ax3-packed.cwa", 120usize), ("ax3-unpacked.cwa", 80)] {
+        let p = format!("tests/fixtures/{name}");
+        let c = gearlab::recording::cwa::read_file(Path::new(&p), 1 << 20, 1 << 20).unwrap();
+        assert_eq!((c.device, c.configured_rate_hz), ("AX3", 1600.0));
+        let n = fx[name]["samples"].as_u64().unwrap() as usize;
+        assert_eq!(c.time.len(), n);
+        let om = &fx[name]["openmovement"];
+        let last_anchor = n - per;
+        for (j, i) in om["index"].as_array().unwrap().iter().enumerate() {
+            let i = i.as_u64().unwrap() as usize;
+            for axis in 0..3 {
+                let want = om["accel_g"][j][axis].as_f64().unwrap();
+                assert!(
+                    (c.channels[axis].1[i] / gearlab::recording::cwa::G - want).abs() < 1e-12,
+                    "{name} sample {i} axis {axis}"
+                );
+            }
+            // openmovement holds the last block's samples at its time stamp (np.interp does not
+            // extrapolate); gearlab continues at the last blocks' rate. Between the anchors they agree, to the
+            // 2.4e-7 s that openmovement's f64 Unix times (~1.7e9 s) resolve.
+            if i <= last_anchor {
+                let want = om["time"][j].as_f64().unwrap();
+                assert!((c.time[i] - want).abs() < 1e-6, "{name} time of sample {i}: {} vs {want}", c.time[i]);
+            }
+        }
+        // The achieved rate is the logger's, not the configured 1600 Hz: to the 1/32768 s the time stamps
+        // keep over the file's span (0.9 s: 0.05 Hz), twice over for the writer's floor.
+        let achieved = (n - 1) as f64 / c.time[n - 1];
+        let tol = 2.0 * true_rate / 32768.0 / c.time[n - 1];
+        assert!((achieved - true_rate).abs() < tol, "{name}: {achieved} Hz");
+        // As a recording: the achieved rate reported, resampled to the configured rate as in the thesis.
+        let ch = chans(&[("x", "x"), ("z", "3")]);
+        let mut s = spec(&ch, None, None);
+        s.resample_hz = Some(1600.0);
+        let r = recording::load("a", Path::new(&p), &s, BTreeMap::new()).unwrap();
+        assert!((r.achieved_rate_hz.unwrap() - true_rate).abs() < tol);
+        assert_eq!(r.sample_rate_hz, 1600.0);
+        // z: 1 g of gravity plus 0.1 g at 3.1 Hz, in m/s².
+        let mean = r.channels[1].1.iter().sum::<f64>() / r.channels[1].1.len() as f64;
+        assert!((mean / gearlab::recording::cwa::G - 1.0).abs() < 0.05, "{mean}");
+        let e = {
+            let ch = chans(&[("a", "gx")]);
+            recording::load("a", Path::new(&p), &spec(&ch, None, None), BTreeMap::new()).unwrap_err().to_string()
+        };
+        assert!(e.contains("its axes: x, y, z"), "{e}");
+    }
+}
+
+#[test]
+fn a_corrupt_cwa_block_is_located() {
+    let mut b = std::fs::read("tests/fixtures/ax3-packed.cwa").unwrap();
+    b[1024 + 512 * 3 + 100] ^= 0x10;
+    let e = gearlab::recording::cwa::read(Path::new("x.cwa"), &b, 1 << 20).unwrap_err().to_string();
+    assert!(e.contains("block 4 (byte 2560): fails its checksum"), "{e}");
+    let e = gearlab::recording::cwa::read(Path::new("x.cwa"), &b[..3000], 1 << 20).unwrap_err().to_string();
+    assert!(e.contains("not whole 512-byte blocks"), "{e}");
 }

@@ -5,6 +5,7 @@
 //! thesis) where the rate rises and by band-limited interpolation where it falls (no aliasing), with the
 //! achieved against the nominal rate reported.
 
+pub mod cwa;
 pub mod hammer;
 pub mod mat;
 pub mod simulate;
@@ -760,6 +761,32 @@ fn read_mat_columns(path: &Path, spec: &ReadSpec) -> Result<Columns> {
     Ok((time, cols))
 }
 
+/// The time base and the chosen axes of an Axivity `.cwa` file (`x`, `y`, `z` in m/s², `gx`, `gy`, `gz` in
+/// rad/s, or their 1-based numbers).
+fn read_cwa_columns(path: &Path, spec: &ReadSpec) -> Result<Columns> {
+    let c = cwa::read_file(path, spec.max_bytes, spec.max_rows)?;
+    let names: Vec<&str> = c.channels.iter().map(|c| c.0).collect();
+    let mut cols = Vec::new();
+    for (name, col) in spec.channels {
+        let k = names
+            .iter()
+            .position(|n| n == col)
+            .or_else(|| col.parse::<usize>().ok().filter(|&k| k >= 1 && k <= names.len()).map(|k| k - 1));
+        match k {
+            Some(k) => cols.push(c.channels[k].1.clone()),
+            None => {
+                return Err(file_error(
+                    path,
+                    0,
+                    format!("channel `{name}` asks for `{col}`, which this {} file does not have", c.device),
+                    Some(&format!("its axes: {} (or 1 to {})", names.join(", "), names.len())),
+                ))
+            }
+        }
+    }
+    Ok((Some(c.time), cols))
+}
+
 /// Loads a recording file into uniformly sampled channels.
 pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, f64>) -> Result<Recording> {
     let is_wav = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("wav"));
@@ -812,7 +839,14 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
         }
     } else {
         let is_mat = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("mat"));
-        let (time, cols) = if is_mat { read_mat_columns(path, spec)? } else { read_csv(path, spec)? };
+        let is_cwa = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("cwa"));
+        let (time, cols) = if is_mat {
+            read_mat_columns(path, spec)?
+        } else if is_cwa {
+            read_cwa_columns(path, spec)?
+        } else {
+            read_csv(path, spec)?
+        };
         match time {
             Some(t) => {
                 let (t0, t1) = (t[0], t[t.len() - 1]);

@@ -237,7 +237,8 @@ pub struct HammerSpec {
 pub struct RecordingSpec {
     /// Its id.
     pub id: S<String>,
-    /// A CSV, WAV or UFF (`.uff`/`.unv`, datasets 58 of time responses) file, relative to the spec's folder.
+    /// A CSV, WAV, UFF (`.uff`/`.unv`, datasets 58 of time responses), MATLAB (`.mat`, level 5) or Axivity
+    /// (`.cwa`) file, relative to the spec's folder.
     #[serde(default)]
     pub file: Option<S<String>>,
     /// Or simulated signals.
@@ -366,7 +367,26 @@ impl RecordingSpec {
                 // A UFF file's time responses carry their own time axis.
                 let is_uff =
                     path.extension().is_some_and(|e| e.eq_ignore_ascii_case("uff") || e.eq_ignore_ascii_case("unv"));
-                if !is_wav && !is_uff && self.time_column.is_none() && self.sample_rate_hz.is_none() {
+                let is_cwa = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("cwa"));
+                if is_cwa {
+                    if let Some(t) = &self.time_column {
+                        return Err(src.error(
+                            t,
+                            format!("{at}.time_column"),
+                            "a .cwa file carries its own time base (the loggers' block time stamps)",
+                            None,
+                        ));
+                    }
+                    if let Some(r) = &self.sample_rate_hz {
+                        return Err(src.error(
+                            r,
+                            format!("{at}.sample_rate_hz"),
+                            "a .cwa file carries its own time base; `resample_hz` puts it on a uniform grid",
+                            None,
+                        ));
+                    }
+                }
+                if !is_wav && !is_uff && !is_cwa && self.time_column.is_none() && self.sample_rate_hz.is_none() {
                     return Err(src.error(
                         f,
                         format!("{at}.time_column"),
@@ -386,11 +406,13 @@ impl RecordingSpec {
                     Delimiter::Space => ' ',
                 });
                 let decimal_comma = self.decimal.as_ref().map(|d| d.value == Decimal::Comma);
-                if let Some(d) = self.delimiter.as_ref().filter(|_| is_wav) {
+                let is_csv =
+                    !is_wav && !is_uff && !is_cwa && !path.extension().is_some_and(|e| e.eq_ignore_ascii_case("mat"));
+                if let Some(d) = self.delimiter.as_ref().filter(|_| !is_csv) {
                     return Err(src.error(
                         d,
                         format!("{at}.delimiter"),
-                        "applies to CSV files, not to a .wav file",
+                        "applies to CSV files, not to this binary or UFF file",
                         None,
                     ));
                 }
