@@ -2,7 +2,8 @@
 //! `scipy.io.savemat` (`tests/fixtures/make_mat.py`, uncompressed and compressed); Axivity `.cwa` files by
 //! a writer that follows Open Movement's layout (`tests/fixtures/make_cwa.py`), read the same by gearlab as
 //! by Open Movement's own loader (its readings stored in `tests/fixtures/cwa.json`); and the located errors
-//! of files and variables that cannot be a recording.
+//! of files and variables that cannot be a recording; NI TDMS files by nptdms (`tests/fixtures/make_tdms.py`:
+//! waveform timing, units, two segments, several storage types).
 
 use gearlab::recording::{self, ReadSpec};
 use std::collections::BTreeMap;
@@ -10,6 +11,7 @@ use std::path::Path;
 
 fn spec<'a>(channels: &'a [(String, String)], time: Option<&'a str>, rate: Option<f64>) -> ReadSpec<'a> {
     ReadSpec {
+        format: None,
         time_column: time,
         sample_rate_hz: rate,
         channels,
@@ -134,4 +136,43 @@ fn a_corrupt_cwa_block_is_located() {
     assert!(e.contains("block 4 (byte 2560): fails its checksum"), "{e}");
     let e = gearlab::recording::cwa::read(Path::new("x.cwa"), &b[..3000], 1 << 20).unwrap_err().to_string();
     assert!(e.contains("not whole 512-byte blocks"), "{e}");
+}
+
+#[test]
+fn nptdms_files_read_back_with_their_timing_and_units() {
+    let p = Path::new("tests/fixtures/nptdms.tdms");
+    let all = gearlab::recording::tdms::read_file(p, 1 << 20, 1 << 20).unwrap();
+    let names: Vec<String> = all.iter().map(|c| format!("{}/{}", c.group, c.name)).collect();
+    assert_eq!(names, ["rig/acc_x", "rig/acc_y", "rig/acc_g", "rig/counts", "rig/untimed", "other/acc_x"]);
+    assert!(all.iter().all(|c| c.data.len() == 300), "both segments are read");
+    let c = chans(&[("x", "rig/acc_x"), ("y", "acc_y"), ("g", "acc_g"), ("counts", "counts")]);
+    let r = recording::load("t", p, &spec(&c, None, None), BTreeMap::new()).unwrap();
+    assert_eq!(r.sample_rate_hz, 2000.0);
+    for k in 0..300 {
+        let t = k as f64 / 2000.0;
+        let ch = |i: usize| r.channels[i].1[k];
+        assert!((ch(0) - x(t)).abs() <= 1e-15, "x[{k}]");
+        assert!((ch(1) - y(t)).abs() <= 3e-8, "y[{k}]");
+        // Stored in g, read in m/s².
+        assert!((ch(2) - x(t)).abs() <= 1e-15, "g[{k}]");
+        assert_eq!(ch(3), (1000.0 * x(t)).round(), "counts[{k}]");
+    }
+    let err = |c: &[(&str, &str)]| {
+        let c = chans(c);
+        recording::load("t", p, &spec(&c, None, None), BTreeMap::new()).unwrap_err().to_string()
+    };
+    let e = err(&[("a", "acc_x")]);
+    assert!(e.contains("a name several groups use") && e.contains("rig/acc_x, other/acc_x"), "{e}");
+    let e = err(&[("a", "untimed")]);
+    assert!(e.contains("has no timing"), "{e}");
+    let e = err(&[("a", "other/acc_x")]);
+    assert!(e.contains("`furlong`, a unit gearlab does not convert"), "{e}");
+    let e = err(&[("a", "acc_z")]);
+    assert!(e.contains("not a numeric channel") && e.contains("(or 1 to 6)"), "{e}");
+    // Truncated: a located error, never a panic.
+    let b = std::fs::read(p).unwrap();
+    for cut in [10, 27, 100, b.len() / 2, b.len() - 3] {
+        let r = gearlab::recording::tdms::read(p, &b[..cut], 1 << 20);
+        assert!(r.is_err(), "cut at {cut}");
+    }
 }

@@ -139,6 +139,7 @@ fn random_bytes_as_csv_never_panic() {
         let p = tmp.path().join("r.csv");
         std::fs::write(&p, &b).unwrap();
         let spec = gearlab::recording::ReadSpec {
+            format: None,
             time_column: Some("1"),
             sample_rate_hz: None,
             channels: &chans,

@@ -155,6 +155,7 @@ fn csv_dialects_and_wav_load_alike() {
         (write("space.txt", "  ", false), &numbered, "1"),
     ] {
         let spec = ReadSpec {
+            format: None,
             time_column: Some(tc),
             sample_rate_hz: None,
             channels: cols,
@@ -194,6 +195,7 @@ fn csv_dialects_and_wav_load_alike() {
         "w",
         &wav,
         &ReadSpec {
+            format: None,
             time_column: None,
             sample_rate_hz: None,
             channels: &chans,
@@ -252,6 +254,7 @@ fn read(
     resample_hz: Option<f64>,
 ) -> gearlab::error::Result<gearlab::recording::Recording> {
     let spec = ReadSpec {
+        format: None,
         time_column: time,
         sample_rate_hz: None,
         channels: chans,
@@ -355,6 +358,7 @@ fn a_stated_dialect_overrides_the_guess() {
     std::fs::write(&p, "t;a\n0;1,5\n0,5;2,5\n1;3,5\n").unwrap();
     let with = |delimiter: Option<char>, decimal_comma: Option<bool>| {
         let spec = ReadSpec {
+            format: None,
             time_column: Some("t"),
             sample_rate_hz: None,
             channels: &chans,

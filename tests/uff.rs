@@ -60,6 +60,7 @@ fn pyuffs_frf_reads_back_to_its_formula() {
 fn pyuffs_time_response_is_a_recording() {
     let chans = vec![("radial".to_string(), "carrier_radial".to_string())];
     let spec = gearlab::recording::ReadSpec {
+        format: None,
         time_column: None,
         sample_rate_hz: None,
         channels: &chans,
@@ -209,6 +210,7 @@ fn a_simulated_recording_is_written_as_uff_with_the_csvs_samples() {
     let chans = vec![("a".to_string(), "carrier_x".to_string()), ("b".to_string(), "sun_y".to_string())];
     let read = |file: &str, time: Option<&str>| {
         let spec = gearlab::recording::ReadSpec {
+            format: None,
             time_column: time,
             sample_rate_hz: None,
             channels: &chans,

@@ -289,6 +289,7 @@ impl FrfFile {
             _ => return Err(Error::Numerical("no FRF columns".into())),
         };
         let spec = ReadSpec {
+            format: None,
             time_column: self.frequency.as_deref(),
             sample_rate_hz: None,
             channels: &cols,

@@ -1,6 +1,7 @@
 //! Measured (or simulated) multichannel recordings (thesis chapter 6): CSV (header or not; comma, semicolon,
 //! tab or whitespace separated, found on the first row; RFC 4180 quotes; decimal commas with `;` or tab) and
-//! WAV files, read in one streaming pass that keeps only the requested columns;
+//! WAV files, read in one streaming pass that keeps only the requested columns; UFF 58 time responses,
+//! MATLAB level-5 MAT-files, NI TDMS and Axivity `.cwa` files, with units converted to SI ([`si_factor`]);
 //! irregular time stamps resampled onto a uniform grid by linear interpolation (as MATLAB's interp1 in the
 //! thesis) where the rate rises and by band-limited interpolation where it falls (no aliasing), with the
 //! achieved against the nominal rate reported.
@@ -9,6 +10,7 @@ pub mod cwa;
 pub mod hammer;
 pub mod mat;
 pub mod simulate;
+pub mod tdms;
 pub mod uff;
 
 use crate::error::{Diagnostic, Error, Pos, Result};
@@ -42,8 +44,57 @@ impl Recording {
     }
 }
 
+/// A data file's format: stated in the spec (`format:`) or taken from its extension.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize, schemars::JsonSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum Format {
+    /// Text columns (any other extension).
+    Csv,
+    /// RIFF WAVE.
+    Wav,
+    /// Universal File Format, datasets 58 (`.uff`, `.unv`).
+    Uff,
+    /// MATLAB MAT-file level 5.
+    Mat,
+    /// NI TDMS.
+    Tdms,
+    /// Axivity AX3/AX6.
+    Cwa,
+}
+
+impl Format {
+    /// The format `stated`, else the one `path`'s extension names (CSV for any other).
+    pub fn of(path: &Path, stated: Option<Format>) -> Format {
+        stated.unwrap_or_else(|| {
+            let ext = path.extension().map(|e| e.to_string_lossy().to_ascii_lowercase()).unwrap_or_default();
+            match ext.as_str() {
+                "wav" => Format::Wav,
+                "uff" | "unv" => Format::Uff,
+                "mat" => Format::Mat,
+                "tdms" => Format::Tdms,
+                "cwa" => Format::Cwa,
+                _ => Format::Csv,
+            }
+        })
+    }
+
+    /// Its name in messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            Format::Csv => "CSV",
+            Format::Wav => "WAV",
+            Format::Uff => "UFF",
+            Format::Mat => "MAT",
+            Format::Tdms => "TDMS",
+            Format::Cwa => "CWA",
+        }
+    }
+}
+
 /// How to read a file.
 pub struct ReadSpec<'a> {
+    /// The format (default: from the extension).
+    pub format: Option<Format>,
     /// Time column (name or 1-based number), or `None` with `sample_rate_hz`.
     pub time_column: Option<&'a str>,
     /// Sample rate for files without a time column.
@@ -632,7 +683,21 @@ fn read_uff_time(path: &Path, spec: &ReadSpec) -> Result<UffTime> {
             Some("the abscissa must be in seconds"),
         ));
     }
-    let cols = picked.iter().map(|f| f.y.iter().map(|v| v.re).collect()).collect();
+    let mut cols = Vec::new();
+    for f in &picked {
+        // The ordinate's units label, to SI ("NONE" or blank: taken as SI).
+        let unit = f.axes[1].units.trim();
+        let k = if unit.is_empty() || unit.eq_ignore_ascii_case("none") { Some(1.0) } else { si_factor(unit) };
+        let Some(k) = k else {
+            return Err(file_error(
+                path,
+                0,
+                format!("the time response `{}` is in `{unit}`, a unit gearlab does not convert", f.id[0].trim()),
+                Some("units read: g, m/s^2, mm/s^2, m/s, mm/s, in/s, m, mm, um, in, N, kN, lbf, V, mV, Pa, rad/s, deg/s, rpm"),
+            ));
+        };
+        cols.push(f.y.iter().map(|v| v.re * k).collect());
+    }
     Ok((first.x.clone(), rate, cols))
 }
 
@@ -787,9 +852,158 @@ fn read_cwa_columns(path: &Path, spec: &ReadSpec) -> Result<Columns> {
     Ok((Some(c.time), cols))
 }
 
+/// The factor that takes a value in `unit` to SI (m, m/s, m/s², N, rad/s, V, Pa, s), for the units
+/// instrument files name; `None` for a unit gearlab does not know (refused rather than guessed).
+pub fn si_factor(unit: &str) -> Option<f64> {
+    let u = unit.trim();
+    Some(match u {
+        "" | "m/s^2" | "m/s2" | "m/s²" | "m s^-2" | "m/(s^2)" | "m/s/s" => 1.0,
+        "g" | "gn" | "g_n" | "g0" => cwa::G,
+        "mm/s^2" | "mm/s2" | "mm/s²" => 1e-3,
+        "m/s" | "m s^-1" => 1.0,
+        "mm/s" => 1e-3,
+        "in/s" | "ips" => 0.0254,
+        "m" => 1.0,
+        "mm" => 1e-3,
+        "um" | "µm" | "μm" | "micron" => 1e-6,
+        "in" => 0.0254,
+        "N" | "newton" => 1.0,
+        "kN" => 1e3,
+        "lbf" => 4.448_221_615_260_5,
+        "V" | "Volts" | "volts" => 1.0,
+        "mV" => 1e-3,
+        "Pa" => 1.0,
+        "rad/s" => 1.0,
+        "deg/s" | "°/s" | "dps" => std::f64::consts::PI / 180.0,
+        "rpm" | "RPM" | "rev/min" => std::f64::consts::TAU / 60.0,
+        "s" => 1.0,
+        "ms" => 1e-3,
+        _ => return None,
+    })
+}
+
+/// The sample rate and the chosen channels of a TDMS file: each `group/channel`, a channel name that is
+/// unique in the file, or a 1-based number among its numeric channels; timing from `wf_increment` (or the
+/// spec's `sample_rate_hz`), values converted to SI from `unit_string`.
+fn read_tdms_columns(path: &Path, spec: &ReadSpec) -> Result<(f64, Vec<Vec<f64>>)> {
+    let all = tdms::read_file(path, spec.max_bytes, spec.max_rows)?;
+    let numeric: Vec<&tdms::Channel> = all.iter().filter(|c| c.numeric && !c.data.is_empty()).collect();
+    let names = || numeric.iter().map(|c| format!("{}/{}", c.group, c.name)).collect::<Vec<_>>().join(", ");
+    let mut picked = Vec::new();
+    for (name, col) in spec.channels {
+        let by_path = numeric.iter().find(|c| format!("{}/{}", c.group, c.name) == *col);
+        let by_name: Vec<&&tdms::Channel> = numeric.iter().filter(|c| c.name == *col).collect();
+        let c = match (by_path, by_name.len()) {
+            (Some(c), _) => *c,
+            (None, 1) => *by_name[0],
+            (None, 0) => match col.parse::<usize>().ok().filter(|&k| k >= 1 && k <= numeric.len()) {
+                Some(k) => numeric[k - 1],
+                None => {
+                    return Err(file_error(
+                        path,
+                        0,
+                        format!("channel `{name}` asks for `{col}`, which is not a numeric channel of the file"),
+                        Some(&format!("its channels: {} (or 1 to {})", names(), numeric.len())),
+                    ))
+                }
+            },
+            (None, _) => {
+                return Err(file_error(
+                    path,
+                    0,
+                    format!("channel `{name}` asks for `{col}`, a name several groups use"),
+                    Some(&format!(
+                        "name it with its group: {}",
+                        by_name.iter().map(|c| format!("{}/{}", c.group, c.name)).collect::<Vec<_>>().join(", ")
+                    )),
+                ))
+            }
+        };
+        picked.push(c);
+    }
+    let first = picked[0];
+    for c in &picked[1..] {
+        if c.data.len() != first.data.len() {
+            return Err(file_error(
+                path,
+                0,
+                format!(
+                    "the channels `{}/{}` ({} values) and `{}/{}` ({} values) differ in length",
+                    first.group,
+                    first.name,
+                    first.data.len(),
+                    c.group,
+                    c.name,
+                    c.data.len()
+                ),
+                Some("channels of one recording are sampled together"),
+            ));
+        }
+    }
+    let rate = match spec.sample_rate_hz {
+        Some(r) => r,
+        None => {
+            let inc = |c: &tdms::Channel| c.num("wf_increment").filter(|v| v.is_finite() && *v > 0.0);
+            let Some(dt) = inc(first) else {
+                return Err(file_error(
+                    path,
+                    0,
+                    format!(
+                        "the channel `{}/{}` has no timing (no positive `wf_increment` property)",
+                        first.group, first.name
+                    ),
+                    Some("give `sample_rate_hz` in the spec, or write the channel as a waveform"),
+                ));
+            };
+            if let Some(c) = picked.iter().find(|c| inc(c).is_none_or(|d| (d - dt).abs() > 1e-9 * dt)) {
+                return Err(file_error(
+                    path,
+                    0,
+                    format!(
+                        "the channels `{}/{}` and `{}/{}` are sampled at different rates",
+                        first.group, first.name, c.group, c.name
+                    ),
+                    None,
+                ));
+            }
+            1.0 / dt
+        }
+    };
+    if !(rate.is_finite() && rate <= MAX_SAMPLE_RATE_HZ) {
+        return Err(file_error(
+            path,
+            0,
+            format!("a sample rate of {rate:e} Hz, which no instrument records"),
+            Some("`wf_increment` must be in seconds"),
+        ));
+    }
+    let mut cols = Vec::new();
+    for c in picked {
+        let unit = c.text("unit_string").unwrap_or("");
+        let Some(k) = si_factor(unit) else {
+            return Err(file_error(
+                path,
+                0,
+                format!("the channel `{}/{}` is in `{unit}`, a unit gearlab does not convert", c.group, c.name),
+                Some("units read: g, m/s^2, mm/s^2, m/s, mm/s, in/s, m, mm, um, in, N, kN, lbf, V, mV, Pa, rad/s, deg/s, rpm"),
+            ));
+        };
+        if let Some(v) = c.data.iter().find(|v| !(v.is_finite() && (**v * k).abs() <= MAX_ABS_SAMPLE)) {
+            return Err(file_error(
+                path,
+                0,
+                format!("the channel `{}/{}` holds {v}, not a finite sample", c.group, c.name),
+                None,
+            ));
+        }
+        cols.push(c.data.iter().map(|v| v * k).collect());
+    }
+    Ok((rate, cols))
+}
+
 /// Loads a recording file into uniformly sampled channels.
 pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, f64>) -> Result<Recording> {
-    let is_wav = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("wav"));
+    let format = Format::of(path, spec.format);
     let names: Vec<String> = spec.channels.iter().map(|c| c.0.clone()).collect();
     // The resampled length is bounded before anything is allocated for it.
     let bounded = |t0: f64, t1: f64, fs: f64, what: &str| -> Result<()> {
@@ -808,8 +1022,7 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
             )),
         }
     };
-    let is_uff = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("uff") || e.eq_ignore_ascii_case("unv"));
-    let (fs, achieved, cols) = if is_uff {
+    let (fs, achieved, cols) = if format == Format::Uff {
         let (t, even_rate, cols) = read_uff_time(path, spec)?;
         match even_rate {
             Some(fs) => match spec.resample_hz {
@@ -826,8 +1039,11 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
                 (fs, Some(achieved), cols.iter().map(|c| resample_to(&t, c, fs, achieved)).collect())
             }
         }
-    } else if is_wav {
-        let (fs, cols) = read_wav(path, spec)?;
+    } else if matches!(format, Format::Wav | Format::Tdms) {
+        let (fs, cols) = if format == Format::Wav { read_wav(path, spec)? } else { read_tdms_columns(path, spec)? };
+        if cols[0].len() < 2 {
+            return Err(file_error(path, 0, "a recording needs at least two samples", None));
+        }
         match spec.resample_hz {
             Some(r) if (r - fs).abs() > 1e-9 * fs => {
                 let span = (cols[0].len() - 1) as f64 / fs;
@@ -838,11 +1054,9 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
             _ => (fs, None, cols),
         }
     } else {
-        let is_mat = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("mat"));
-        let is_cwa = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("cwa"));
-        let (time, cols) = if is_mat {
+        let (time, cols) = if format == Format::Mat {
             read_mat_columns(path, spec)?
-        } else if is_cwa {
+        } else if format == Format::Cwa {
             read_cwa_columns(path, spec)?
         } else {
             read_csv(path, spec)?

@@ -237,8 +237,8 @@ pub struct HammerSpec {
 pub struct RecordingSpec {
     /// Its id.
     pub id: S<String>,
-    /// A CSV, WAV, UFF (`.uff`/`.unv`, datasets 58 of time responses), MATLAB (`.mat`, level 5) or Axivity
-    /// (`.cwa`) file, relative to the spec's folder.
+    /// A CSV, WAV, UFF (`.uff`/`.unv`, datasets 58 of time responses), MATLAB (`.mat`, level 5), NI TDMS
+    /// (`.tdms`) or Axivity (`.cwa`) file, relative to the spec's folder.
     #[serde(default)]
     pub file: Option<S<String>>,
     /// Or simulated signals.
@@ -265,6 +265,9 @@ pub struct RecordingSpec {
     /// Allow a relative path that leaves the spec's folder (`..`).
     #[serde(default)]
     pub allow_outside_spec_folder: Option<bool>,
+    /// The file's format (default: from its extension: .csv/.txt, .wav, .uff/.unv, .mat, .tdms, .cwa).
+    #[serde(default)]
+    pub format: Option<S<recording::Format>>,
     /// A CSV's field separator (default: found on its first row: `;`, else a tab, else `,`, else spaces).
     #[serde(default)]
     pub delimiter: Option<S<Delimiter>>,
@@ -363,12 +366,8 @@ impl RecordingSpec {
                 if ch.value.0.is_empty() {
                     return Err(src.error(ch, format!("{at}.channels"), "needs at least one channel", None));
                 }
-                let is_wav = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("wav"));
-                // A UFF file's time responses carry their own time axis.
-                let is_uff =
-                    path.extension().is_some_and(|e| e.eq_ignore_ascii_case("uff") || e.eq_ignore_ascii_case("unv"));
-                let is_cwa = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("cwa"));
-                if is_cwa {
+                let format = recording::Format::of(&path, self.format.as_ref().map(|f| f.value));
+                if format == recording::Format::Cwa {
                     if let Some(t) = &self.time_column {
                         return Err(src.error(
                             t,
@@ -386,7 +385,11 @@ impl RecordingSpec {
                         ));
                     }
                 }
-                if !is_wav && !is_uff && !is_cwa && self.time_column.is_none() && self.sample_rate_hz.is_none() {
+                // WAV, UFF, TDMS and CWA files carry their own timing.
+                if matches!(format, recording::Format::Csv | recording::Format::Mat)
+                    && self.time_column.is_none()
+                    && self.sample_rate_hz.is_none()
+                {
                     return Err(src.error(
                         f,
                         format!("{at}.time_column"),
@@ -406,13 +409,11 @@ impl RecordingSpec {
                     Delimiter::Space => ' ',
                 });
                 let decimal_comma = self.decimal.as_ref().map(|d| d.value == Decimal::Comma);
-                let is_csv =
-                    !is_wav && !is_uff && !is_cwa && !path.extension().is_some_and(|e| e.eq_ignore_ascii_case("mat"));
-                if let Some(d) = self.delimiter.as_ref().filter(|_| !is_csv) {
+                if let Some(d) = self.delimiter.as_ref().filter(|_| format != recording::Format::Csv) {
                     return Err(src.error(
                         d,
                         format!("{at}.delimiter"),
-                        "applies to CSV files, not to this binary or UFF file",
+                        format!("applies to CSV files, not to a {} file", format.name()),
                         None,
                     ));
                 }
@@ -427,6 +428,7 @@ impl RecordingSpec {
                     }
                 }
                 let spec = ReadSpec {
+                    format: Some(format),
                     dialect: recording::Dialect { delimiter, decimal_comma },
                     time_column: tc.as_deref(),
                     sample_rate_hz: fs,

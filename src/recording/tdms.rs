@@ -1,0 +1,379 @@
+//! NI TDMS files (LabVIEW, DAQmx loggers), read as NI's "TDMS File Format Internal Structure" describes
+//! them: segments of a 28-byte lead-in (`TDSm`, table-of-contents flags, version, next-segment and raw-data
+//! offsets), metadata (objects by path `/'group'/'channel'`, each with a raw-data index — new, "same as
+//! before" or none — and properties) and raw data in chunks, channel after channel or interleaved, either
+//! byte order. The object list carries over from segment to segment unless a segment starts a new one, as
+//! appended files do. Numeric channels (integer and floating types) are read into `f64`; a channel's
+//! `wf_increment` and `wf_start_offset` give its timing and `unit_string` its unit. DAQmx raw data (scaled
+//! by the driver's own tables) is refused with a located error.
+
+use crate::error::{Error, Result};
+use std::path::Path;
+
+/// A property value.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Prop {
+    /// Any numeric type.
+    Num(f64),
+    /// A string.
+    Text(String),
+    /// A boolean.
+    Bool(bool),
+    /// A time stamp: seconds since 1904-01-01 UTC and 2⁻⁶⁴ fractions.
+    Time(i64, u64),
+}
+
+/// One channel.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Channel {
+    /// Its group.
+    pub group: String,
+    /// Its name.
+    pub name: String,
+    /// Its values (numeric channels).
+    pub data: Vec<f64>,
+    /// Whether its data type is numeric (else `data` is empty).
+    pub numeric: bool,
+    /// Its properties, last value of each.
+    pub props: Vec<(String, Prop)>,
+}
+
+impl Channel {
+    /// A numeric property.
+    pub fn num(&self, name: &str) -> Option<f64> {
+        self.props.iter().rev().find(|p| p.0 == name).and_then(|p| if let Prop::Num(v) = p.1 { Some(v) } else { None })
+    }
+
+    /// A text property.
+    pub fn text(&self, name: &str) -> Option<&str> {
+        self.props.iter().rev().find(|p| p.0 == name).and_then(|p| {
+            if let Prop::Text(v) = &p.1 {
+                Some(v.as_str())
+            } else {
+                None
+            }
+        })
+    }
+}
+
+const TOC_META: u32 = 1 << 1;
+const TOC_NEW_LIST: u32 = 1 << 2;
+const TOC_RAW: u32 = 1 << 3;
+const TOC_INTERLEAVED: u32 = 1 << 5;
+const TOC_BIG_ENDIAN: u32 = 1 << 6;
+const TOC_DAQMX: u32 = 1 << 7;
+
+/// Size in bytes of a fixed-size data type, and whether it is numeric.
+fn type_size(t: u32) -> Option<(usize, bool)> {
+    Some(match t {
+        1 | 5 => (1, true),
+        2 | 6 => (2, true),
+        3 | 7 | 9 => (4, true),
+        4 | 8 | 10 => (8, true),
+        0x21 => (1, false),
+        0x44 => (16, false),
+        0x08000c => (8, false),
+        0x10000d => (16, false),
+        _ => return None,
+    })
+}
+
+struct Cur<'a> {
+    b: &'a [u8],
+    at: usize,
+    big: bool,
+}
+
+impl Cur<'_> {
+    fn take(&mut self, n: usize) -> Option<&[u8]> {
+        let s = self.b.get(self.at..self.at.checked_add(n)?)?;
+        self.at += n;
+        Some(s)
+    }
+    fn u32(&mut self) -> Option<u32> {
+        let s: [u8; 4] = self.take(4)?.try_into().ok()?;
+        Some(if self.big { u32::from_be_bytes(s) } else { u32::from_le_bytes(s) })
+    }
+    fn u64(&mut self) -> Option<u64> {
+        let s: [u8; 8] = self.take(8)?.try_into().ok()?;
+        Some(if self.big { u64::from_be_bytes(s) } else { u64::from_le_bytes(s) })
+    }
+    fn string(&mut self) -> Option<String> {
+        let n = self.u32()? as usize;
+        Some(String::from_utf8_lossy(self.take(n)?).to_string())
+    }
+    /// One value of a numeric type.
+    fn number(&mut self, t: u32) -> Option<f64> {
+        let (n, _) = type_size(t)?;
+        let raw = self.take(n)?;
+        let mut a = [0u8; 8];
+        a[..n].copy_from_slice(raw);
+        if self.big {
+            a[..n].reverse();
+        }
+        Some(match t {
+            1 => a[0] as i8 as f64,
+            5 => a[0] as f64,
+            2 => i16::from_le_bytes([a[0], a[1]]) as f64,
+            6 => u16::from_le_bytes([a[0], a[1]]) as f64,
+            3 => i32::from_le_bytes([a[0], a[1], a[2], a[3]]) as f64,
+            7 => u32::from_le_bytes([a[0], a[1], a[2], a[3]]) as f64,
+            9 => f32::from_le_bytes([a[0], a[1], a[2], a[3]]) as f64,
+            4 => i64::from_le_bytes(a) as f64,
+            8 => u64::from_le_bytes(a) as f64,
+            10 => f64::from_le_bytes(a),
+            _ => return None,
+        })
+    }
+}
+
+/// A channel's path `/'group'/'channel'` split into its parts (`''` is a quote).
+fn parts(path: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut cur = String::new();
+    let mut quoted = false;
+    let mut chars = path.chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            '\'' if quoted && chars.peek() == Some(&'\'') => {
+                cur.push('\'');
+                chars.next();
+            }
+            '\'' => {
+                if quoted {
+                    out.push(std::mem::take(&mut cur));
+                }
+                quoted = !quoted;
+            }
+            c if quoted => cur.push(c),
+            _ => {}
+        }
+    }
+    out
+}
+
+/// Every channel of a TDMS file's bytes (numeric channels with at most `max` values each).
+pub fn read(path: &Path, b: &[u8], max: usize) -> Result<Vec<Channel>> {
+    let bad = |at: usize, m: String| {
+        super::file_error(
+            path,
+            0,
+            format!("{m} (segment at byte {at})"),
+            Some("a .tdms file as LabVIEW or nptdms writes it"),
+        )
+    };
+    if !b.starts_with(b"TDSm") {
+        return Err(super::file_error(path, 0, "is not a TDMS file (no `TDSm` segment at its start)", None));
+    }
+    // Channels by path; the active list of (path, data type, values per chunk).
+    let mut channels: Vec<(String, Channel)> = Vec::new();
+    let mut list: Vec<(String, u32, u64)> = Vec::new();
+    // The last raw-data index each object had, for "same as before".
+    let mut known: Vec<(String, u32, u64)> = Vec::new();
+    let mut at = 0usize;
+    while at < b.len() {
+        let lead = b
+            .get(at..at + 28)
+            .ok_or_else(|| bad(at, "the file ends inside a segment's lead-in: it is truncated".into()))?;
+        if &lead[0..4] != b"TDSm" {
+            return Err(bad(at, "a segment does not start with `TDSm`".into()));
+        }
+        let toc = u32::from_le_bytes([lead[4], lead[5], lead[6], lead[7]]);
+        let big = toc & TOC_BIG_ENDIAN != 0;
+        let mut c = Cur { b, at: at + 12, big };
+        let (next, raw_off) = (c.u64().unwrap_or(0), c.u64().unwrap_or(0));
+        let start = at + 28;
+        // An unfinished last segment (next offset all ones) runs to the end of the file.
+        let end = if next == u64::MAX { b.len() } else { start.saturating_add(next as usize) };
+        if end > b.len() || raw_off > next && next != u64::MAX {
+            return Err(bad(
+                at,
+                format!("a segment announces {next} bytes but {} follow: the file is truncated", b.len() - start),
+            ));
+        }
+        if toc & TOC_DAQMX != 0 {
+            return Err(bad(at, "holds DAQmx raw data, which only NI's driver scales".into())
+                .map_hint("export the channels as scaled data (TDMS without DAQmx raw data, or CSV)"));
+        }
+        if toc & TOC_NEW_LIST != 0 {
+            list.clear();
+        }
+        if toc & TOC_META != 0 {
+            let mut m = Cur { b: &b[..end], at: start, big };
+            let short = |at: usize| bad(at, "the metadata ends early: the file is truncated or corrupt".into());
+            let n = m.u32().ok_or_else(|| short(at))?;
+            for _ in 0..n {
+                let p = m.string().ok_or_else(|| short(at))?;
+                let idx = m.u32().ok_or_else(|| short(at))?;
+                match idx {
+                    0xFFFF_FFFF => {}
+                    0 => {
+                        // Same index as before: the object (re)joins the list with it.
+                        let Some(k) = known.iter().find(|k| k.0 == p).cloned() else {
+                            return Err(bad(at, format!("`{p}` reuses a raw-data index it never had")));
+                        };
+                        match list.iter_mut().find(|l| l.0 == p) {
+                            Some(l) => *l = k,
+                            None => list.push(k),
+                        }
+                    }
+                    0x6912_0000 | 0x6913_0000 => {
+                        return Err(bad(at, "holds DAQmx raw data, which only NI's driver scales".into()));
+                    }
+                    _ => {
+                        let t = m.u32().ok_or_else(|| short(at))?;
+                        let _dim = m.u32().ok_or_else(|| short(at))?;
+                        let count = m.u64().ok_or_else(|| short(at))?;
+                        if t == 0x20 {
+                            let _total = m.u64().ok_or_else(|| short(at))?;
+                        }
+                        match list.iter_mut().find(|l| l.0 == p) {
+                            Some(l) => *l = (p.clone(), t, count),
+                            None => list.push((p.clone(), t, count)),
+                        }
+                        match known.iter_mut().find(|l| l.0 == p) {
+                            Some(l) => *l = (p.clone(), t, count),
+                            None => known.push((p.clone(), t, count)),
+                        }
+                    }
+                }
+                let np = m.u32().ok_or_else(|| short(at))?;
+                let mut props = Vec::new();
+                for _ in 0..np {
+                    let name = m.string().ok_or_else(|| short(at))?;
+                    let t = m.u32().ok_or_else(|| short(at))?;
+                    let v = match t {
+                        0x20 => Prop::Text(m.string().ok_or_else(|| short(at))?),
+                        0x21 => Prop::Bool(m.take(1).ok_or_else(|| short(at))?[0] != 0),
+                        0x44 => {
+                            let frac = m.u64().ok_or_else(|| short(at))?;
+                            let secs = m.u64().ok_or_else(|| short(at))? as i64;
+                            Prop::Time(secs, frac)
+                        }
+                        _ => Prop::Num(m.number(t).ok_or_else(|| {
+                            bad(at, format!("property `{name}` of `{p}` has the unknown type 0x{t:x}"))
+                        })?),
+                    };
+                    props.push((name, v));
+                }
+                let pp = parts(&p);
+                if pp.len() == 2 {
+                    match channels.iter_mut().find(|c| c.0 == p) {
+                        Some(c) => c.1.props.extend(props),
+                        None => channels.push((
+                            p.clone(),
+                            Channel {
+                                group: pp[0].clone(),
+                                name: pp[1].clone(),
+                                data: Vec::new(),
+                                numeric: true,
+                                props,
+                            },
+                        )),
+                    }
+                }
+            }
+        }
+        if toc & TOC_RAW != 0 && !list.is_empty() {
+            let mut r = Cur { b: &b[..end], at: start + raw_off as usize, big };
+            let mut chunk = 0usize;
+            for (p, t, n) in &list {
+                let (size, _) = type_size(*t)
+                    .ok_or_else(|| bad(at, format!("`{p}` has data type 0x{t:x}, which is not numeric")))?;
+                chunk = chunk.saturating_add(size.saturating_mul(*n as usize));
+            }
+            let bytes = end - (start + raw_off as usize);
+            let chunks = bytes.checked_div(chunk).unwrap_or(0);
+            for _ in 0..chunks {
+                if toc & TOC_INTERLEAVED != 0 {
+                    let rows = list.first().map_or(0, |l| l.2);
+                    for _ in 0..rows {
+                        for (p, t, _) in &list {
+                            push(&mut channels, p, *t, &mut r, max).map_err(|m| bad(at, m))?;
+                        }
+                    }
+                } else {
+                    for (p, t, n) in &list {
+                        for _ in 0..*n {
+                            push(&mut channels, p, *t, &mut r, max).map_err(|m| bad(at, m))?;
+                        }
+                    }
+                }
+            }
+        }
+        if next == u64::MAX {
+            break;
+        }
+        at = end;
+    }
+    Ok(channels.into_iter().map(|c| c.1).collect())
+}
+
+/// Appends one value to a channel (a non-numeric type marks the channel and skips the value).
+fn push(
+    channels: &mut [(String, Channel)],
+    p: &str,
+    t: u32,
+    r: &mut Cur,
+    max: usize,
+) -> std::result::Result<(), String> {
+    let Some(ch) = channels.iter_mut().find(|c| c.0 == p) else {
+        return Err(format!("raw data for `{p}`, which is no channel"));
+    };
+    let (size, numeric) = type_size(t).ok_or_else(|| format!("`{p}` has data type 0x{t:x}"))?;
+    if !numeric {
+        ch.1.numeric = false;
+        r.take(size).ok_or("the raw data ends early")?;
+        return Ok(());
+    }
+    let v = r.number(t).ok_or("the raw data ends early: the file is truncated")?;
+    if ch.1.data.len() >= max {
+        return Err(format!("`{p}` holds more than {max} values"));
+    }
+    ch.1.data.push(v);
+    Ok(())
+}
+
+trait Hint {
+    fn map_hint(self, hint: &str) -> Self;
+}
+
+impl Hint for Error {
+    fn map_hint(self, hint: &str) -> Self {
+        match self {
+            Error::Spec(mut d) => {
+                d.hint = Some(hint.to_string());
+                Error::Spec(d)
+            }
+            other => other,
+        }
+    }
+}
+
+/// Reads a TDMS file of at most `max_bytes` (checked before it is read).
+pub fn read_file(path: &Path, max_bytes: u64, max: usize) -> Result<Vec<Channel>> {
+    use std::io::Read;
+    let mut bytes = Vec::new();
+    super::open_data(path, max_bytes)?
+        .read_to_end(&mut bytes)
+        .map_err(|e| Error::io(path, "cannot read the TDMS file", e))?;
+    read(path, &bytes, max)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn paths_split_into_group_and_channel() {
+        assert_eq!(parts("/'Group'/'Ch 1'"), vec!["Group", "Ch 1"]);
+        assert_eq!(parts("/'it''s'/'a/b'"), vec!["it's", "a/b"]);
+        assert_eq!(parts("/"), Vec::<String>::new());
+    }
+
+    #[test]
+    fn a_file_that_is_not_tdms_is_refused() {
+        let e = read(Path::new("x.tdms"), b"hello world, this is not a TDMS file at all", 10).unwrap_err().to_string();
+        assert!(e.contains("not a TDMS file"), "{e}");
+    }
+}
