@@ -339,6 +339,9 @@ fn resampling_to_a_lower_rate_does_not_alias() {
     // Below −80 dB of the tone.
     assert!(amplitude(a, 4000.0, 1000.0) < 1e-4, "3 kHz folded onto 1 kHz: {}", amplitude(a, 4000.0, 1000.0));
     assert!((amplitude(b, 4000.0, 1000.0) - 1.0).abs() < 1e-3, "1 kHz kept: {}", amplitude(b, 4000.0, 1000.0));
+    // The removed tone is reported; the 1 kHz channel lost nothing and is not.
+    assert_eq!(r.warnings.len(), 1, "{:?}", r.warnings);
+    assert!(r.warnings[0].starts_with("channel `a`: 100.0 % of its power lies above 2000 Hz"), "{}", r.warnings[0]);
     // Linear interpolation, as before, would have folded it (the reason for the band-limited path).
     let t: Vec<f64> = (0..20_000).map(|k| k as f64 / fs).collect();
     let raw: Vec<f64> = t.iter().map(|t| (std::f64::consts::TAU * 3000.0 * t).sin()).collect();

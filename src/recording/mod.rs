@@ -35,6 +35,8 @@ pub struct Recording {
     pub source: String,
     /// The file read, if any.
     pub file: Option<std::path::PathBuf>,
+    /// What the reading noticed (content removed by the anti-aliasing filter of a rate reduction).
+    pub warnings: Vec<String>,
 }
 
 impl Recording {
@@ -1001,9 +1003,42 @@ fn read_tdms_columns(path: &Path, spec: &ReadSpec) -> Result<(f64, Vec<Vec<f64>>
     Ok((rate, cols))
 }
 
+/// Every channel resampled ([`resample_to`]); a rate reduction that removes more than 1 % of a channel's
+/// power (content above the new Nyquist frequency, which linear interpolation would have folded into the
+/// band) is noted.
+fn resample_all(
+    t: &[f64],
+    cols: &[Vec<f64>],
+    fs: f64,
+    raw_rate: f64,
+    names: &[String],
+    notes: &mut Vec<String>,
+) -> Vec<Vec<f64>> {
+    let power = |x: &[f64]| x.iter().map(|v| v * v).sum::<f64>() / x.len().max(1) as f64;
+    cols.iter()
+        .zip(names)
+        .map(|(c, name)| {
+            let y = resample_to(t, c, fs, raw_rate);
+            if fs < raw_rate * (1.0 - 1e-9) {
+                let (p0, p1) = (power(c), power(&y));
+                if p0 > 0.0 && p1 < 0.99 * p0 {
+                    notes.push(format!(
+                        "channel `{name}`: {:.1} % of its power lies above {} Hz, the Nyquist frequency of the new rate {} Hz, and is removed by the anti-aliasing filter (not folded into the band)",
+                        100.0 * (1.0 - p1 / p0),
+                        crate::num::short(fs / 2.0),
+                        crate::num::short(fs)
+                    ));
+                }
+            }
+            y
+        })
+        .collect()
+}
+
 /// Loads a recording file into uniformly sampled channels.
 pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, f64>) -> Result<Recording> {
     let format = Format::of(path, spec.format);
+    let mut notes = Vec::new();
     let names: Vec<String> = spec.channels.iter().map(|c| c.0.clone()).collect();
     // The resampled length is bounded before anything is allocated for it.
     let bounded = |t0: f64, t1: f64, fs: f64, what: &str| -> Result<()> {
@@ -1028,7 +1063,7 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
             Some(fs) => match spec.resample_hz {
                 Some(r) if (r - fs).abs() > 1e-9 * fs => {
                     bounded(t[0], t[t.len() - 1], r, "resampling")?;
-                    (r, Some(fs), cols.iter().map(|c| resample_to(&t, c, r, fs)).collect())
+                    (r, Some(fs), resample_all(&t, &cols, r, fs, &names, &mut notes))
                 }
                 _ => (fs, None, cols),
             },
@@ -1036,7 +1071,7 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
                 let achieved = (t.len() - 1) as f64 / (t[t.len() - 1] - t[0]);
                 let fs = spec.resample_hz.unwrap_or(achieved);
                 bounded(t[0], t[t.len() - 1], fs, "resampling")?;
-                (fs, Some(achieved), cols.iter().map(|c| resample_to(&t, c, fs, achieved)).collect())
+                (fs, Some(achieved), resample_all(&t, &cols, fs, achieved, &names, &mut notes))
             }
         }
     } else if matches!(format, Format::Wav | Format::Tdms) {
@@ -1049,7 +1084,7 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
                 let span = (cols[0].len() - 1) as f64 / fs;
                 bounded(0.0, span, r, "resampling")?;
                 let t: Vec<f64> = (0..cols[0].len()).map(|k| k as f64 / fs).collect();
-                (r, Some(fs), cols.iter().map(|c| resample_to(&t, c, r, fs)).collect())
+                (r, Some(fs), resample_all(&t, &cols, r, fs, &names, &mut notes))
             }
             _ => (fs, None, cols),
         }
@@ -1079,7 +1114,7 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
                 }
                 let fs = spec.resample_hz.unwrap_or(achieved);
                 bounded(t0, t1, fs, "resampling")?;
-                (fs, Some(achieved), cols.iter().map(|c| resample_to(&t, c, fs, achieved)).collect())
+                (fs, Some(achieved), resample_all(&t, &cols, fs, achieved, &names, &mut notes))
             }
             None => {
                 let fs = spec.sample_rate_hz.unwrap_or(1.0);
@@ -1087,7 +1122,7 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
                     Some(r) if (r - fs).abs() > 1e-9 * fs => {
                         bounded(0.0, (cols[0].len() - 1) as f64 / fs, r, "resampling")?;
                         let t: Vec<f64> = (0..cols[0].len()).map(|k| k as f64 / fs).collect();
-                        (r, None, cols.iter().map(|c| resample_to(&t, c, r, fs)).collect())
+                        (r, None, resample_all(&t, &cols, r, fs, &names, &mut notes))
                     }
                     _ => (fs, None, cols),
                 }
@@ -1102,5 +1137,6 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
         condition,
         source: path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default(),
         file: Some(path.to_path_buf()),
+        warnings: notes,
     })
 }

@@ -325,6 +325,7 @@ pub fn check_with(source: Source, spec: SpecFile, opts: CheckOptions) -> Result<
         }
     };
     let mut recs = Vec::new();
+    let mut early_warnings: Vec<String> = Vec::new();
     let mut rec_ids = std::collections::BTreeSet::new();
     let mut recs_ok = true;
     for (i, r) in spec.recordings.iter().enumerate() {
@@ -343,7 +344,21 @@ pub fn check_with(source: Source, spec: SpecFile, opts: CheckOptions) -> Result<
             continue;
         }
         match r.load(&source, &format!("recordings[{i}]"), &limits, &plant) {
-            Ok(rec) => recs.push(rec),
+            Ok(rec) => {
+                let at = r
+                    .resample_hz
+                    .as_ref()
+                    .map_or(Pos::from_location(&r.id.referenced), |v| Pos::from_location(&v.referenced));
+                for w in &rec.warnings {
+                    early_warnings.push(format!(
+                        "{}:{}:{}: `recordings[{i}]`: {w}",
+                        source.path.display(),
+                        at.line,
+                        at.column
+                    ));
+                }
+                recs.push(rec)
+            }
             Err(e) => {
                 errors.push(e);
                 recs_ok = false;
@@ -366,7 +381,7 @@ pub fn check_with(source: Source, spec: SpecFile, opts: CheckOptions) -> Result<
         .iter()
         .filter_map(|a| Some((a.id.value.clone(), a.params.as_ref()?.estimated_responses()?)))
         .collect();
-    let warnings = std::cell::RefCell::new(Vec::new());
+    let warnings = std::cell::RefCell::new(early_warnings);
     for (i, a) in spec.analyses.into_iter().enumerate() {
         let at = format!("analyses[{i}]");
         let ctx = Inputs {

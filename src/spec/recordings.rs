@@ -575,6 +575,7 @@ impl RecordingSpec {
                     condition,
                     source: "simulated".into(),
                     file: None,
+                    warnings: Vec::new(),
                 })
             }
             (Some(f), Some(_)) => {
@@ -817,6 +818,7 @@ impl RecordingSpec {
             condition,
             source: "simulated hammer test".into(),
             file: None,
+            warnings: Vec::new(),
         })
     }
 }
