@@ -231,3 +231,42 @@ fn a_simulated_recording_is_written_as_uff_with_the_csvs_samples() {
         }
     }
 }
+
+#[test]
+fn pyuffs_binary_58b_reads_back_exactly() {
+    // The FRF and the time response of the ASCII fixtures as binary 58b (doubles) in one file, the time
+    // response in g: binary keeps every bit, so the FRF is the formula to rounding, and the time response
+    // comes back in m/s².
+    let p = Path::new("tests/fixtures/pyuff-58b.uff");
+    let all = uff::read_bytes(p, &std::fs::read(p).unwrap()).unwrap();
+    assert_eq!(all.len(), 2);
+    let (f, t) = (&all[0], &all[1]);
+    assert_eq!((f.function_type, f.complex, f.x.len()), (4, true, 400));
+    for (x, y) in f.x.iter().zip(&f.y) {
+        let want = oscillator(*x);
+        assert!((y - want).norm() <= 1e-14 * want.norm(), "{x}: {y} against {want}");
+    }
+    assert_eq!((t.function_type, t.axes[1].units.as_str()), (1, "g"));
+    let chans = vec![("radial".to_string(), "carrier_radial".to_string())];
+    let spec = gearlab::recording::ReadSpec {
+        format: None,
+        time_column: None,
+        sample_rate_hz: None,
+        channels: &chans,
+        resample_hz: None,
+        max_rows: 1 << 20,
+        max_bytes: 1 << 24,
+        dialect: Default::default(),
+    };
+    let r = gearlab::recording::load("r", p, &spec, BTreeMap::new()).unwrap();
+    assert!((r.sample_rate_hz - 1000.0).abs() < 1e-6);
+    for (k, v) in r.channels[0].1.iter().enumerate() {
+        let tk = k as f64 / 1000.0;
+        let want = (-3.0 * tk).exp() * (std::f64::consts::TAU * 85.0 * tk).sin();
+        assert!((v - want).abs() <= 1e-14, "{k}: {v} against {want}");
+    }
+    // Cut inside the payload: a located error.
+    let b = std::fs::read(p).unwrap();
+    let e = uff::read_bytes(p, &b[..2000]).unwrap_err().to_string();
+    assert!(e.contains("truncated"), "{e}");
+}

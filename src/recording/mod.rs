@@ -608,14 +608,13 @@ pub fn resample_band_limited(t: &[f64], x: &[f64], fs: f64) -> Vec<f64> {
     out
 }
 
-/// Every dataset 58 of a UFF file of at most `max_bytes` (checked before it is read, as for CSV).
+/// Every dataset 58 (ASCII or binary 58b) of a UFF file of at most `max_bytes` (checked before it is read,
+/// as for CSV).
 pub fn read_uff(path: &Path, max_bytes: u64) -> Result<Vec<uff::Function>> {
     use std::io::Read;
-    let mut text = String::new();
-    open_data(path, max_bytes)?
-        .read_to_string(&mut text)
-        .map_err(|_| file_error(path, 0, "this is not a text (UFF) file", Some("export ASCII UFF 58")))?;
-    uff::read(path, &text)
+    let mut bytes = Vec::new();
+    open_data(path, max_bytes)?.read_to_end(&mut bytes).map_err(|e| Error::io(path, "cannot read the UFF file", e))?;
+    uff::read_bytes(path, &bytes)
 }
 
 /// Time stamps, the sample rate where they are even, and the channels.

@@ -13,7 +13,8 @@
 //! as real, imaginary).
 //!
 //! Numbers are read as tokens rather than by column, so fields that touch (`-1.2E+00-3.4E+00`) split
-//! correctly; binary 58b is refused with a located error.
+//! correctly. Binary 58b (the same records 1–11, then the values as IEEE numbers) is read from the file's
+//! bytes ([`read_bytes`]).
 
 use crate::error::{Diagnostic, Error, Pos, Result};
 use crate::numerics::C64;
@@ -99,7 +100,7 @@ fn bad(path: &Path, line: usize, message: impl Into<String>) -> Error {
         pos: Pos { line: line.max(1) as u64, column: 1 },
         path: String::new(),
         message: message.into(),
-        hint: Some("a UFF file of datasets 58 (ASCII), as test software exports them".into()),
+        hint: Some("a UFF file of datasets 58 (ASCII or binary 58b), as test software exports them".into()),
         snippet: None,
     }))
 }
@@ -148,6 +149,143 @@ fn numbers(line: &str) -> std::result::Result<Vec<f64>, String> {
     Ok(out)
 }
 
+/// Reads every dataset 58 of a UFF file, ASCII or binary (58b: the ASCII records 1–11, then the values as
+/// IEEE numbers of the stated byte order, `n bytes` of them, then the closing `-1`), in file order.
+pub fn read_bytes(path: &Path, b: &[u8]) -> Result<Vec<Function>> {
+    // A file without a 58b dataset is text.
+    let has_binary = b.windows(3).any(|w| w == b"58b");
+    if !has_binary {
+        let text = std::str::from_utf8(b).map_err(|_| bad(path, 1, "this is not a text (UFF) file"))?;
+        return read(path, text);
+    }
+    let mut out = Vec::new();
+    let mut pos = 0usize;
+    let mut line = 0usize;
+    // The next line (without its end) and where the one after starts.
+    let next = |pos: usize| -> (String, usize) {
+        let end = b[pos..].iter().position(|&c| c == b'\n').map_or(b.len(), |k| pos + k);
+        (String::from_utf8_lossy(&b[pos..end]).trim_end_matches('\r').to_string(), (end + 1).min(b.len()))
+    };
+    while pos < b.len() {
+        let (l, after) = next(pos);
+        line += 1;
+        if l.trim().is_empty() {
+            pos = after;
+            continue;
+        }
+        if l.trim() != "-1" {
+            return Err(bad(path, line, "expected `-1`, the start of a dataset"));
+        }
+        pos = after;
+        if pos >= b.len() {
+            break;
+        }
+        let (kind_line, after) = next(pos);
+        line += 1;
+        pos = after;
+        let kind = kind_line.split_whitespace().next().unwrap_or("").to_string();
+        if kind == "58b" {
+            let field =
+                |a: usize, z: usize| kind_line.get(a..z.min(kind_line.len())).unwrap_or("").trim().parse::<i64>().ok();
+            let (order, fp, n_lines, stated) = (field(7, 13), field(13, 19), field(19, 31), field(31, 43));
+            let (Some(order), Some(n_lines), Some(_)) = (order, n_lines, stated) else {
+                return Err(bad(path, line, "the 58b line does not give byte order, number of ASCII lines and bytes"));
+            };
+            if !(order == 1 || order == 2) || fp.is_some_and(|f| f != 2 && f != 0) || n_lines != 11 {
+                return Err(bad(path, line, format!("58b with byte order {order}, floating-point format {fp:?} and {n_lines} ASCII lines; byte order 1 or 2, IEEE (2) and 11 lines are read")));
+            }
+            let first = line + 1;
+            let mut header = Vec::new();
+            for _ in 0..11 {
+                if pos >= b.len() {
+                    return Err(bad(path, line, "the file ends inside a 58b header"));
+                }
+                let (h, after) = next(pos);
+                header.push(h);
+                line += 1;
+                pos = after;
+            }
+            // The payload's size follows from record 7 (values, real or complex, even or not): writers
+            // disagree on the 58b line's byte count (pyuff counts one number per value even for complex
+            // data), so the records decide and the count is only checked against the file's end.
+            let rec7 = header.get(6).map(String::as_str).unwrap_or("");
+            let num = |a: usize, z: usize| rec7.get(a..z.min(rec7.len())).and_then(|s| s.trim().parse::<i64>().ok());
+            let (ord, count, spacing) = (num(0, 10).unwrap_or(0), num(10, 20).unwrap_or(0), num(20, 30).unwrap_or(1));
+            let size = if matches!(ord, 2 | 5) { 4 } else { 8 };
+            let per = (if matches!(ord, 5 | 6) { 2 } else { 1 }) + usize::from(spacing == 0);
+            let n_bytes =
+                usize::try_from(count).ok().filter(|c| (1..=MAX_VALUES).contains(c)).map_or(0, |c| c * per * size);
+            if n_bytes > b.len() - pos {
+                return Err(bad(
+                    path,
+                    line,
+                    format!(
+                        "the 58b dataset holds {n_bytes} bytes of values but {} follow: the file is truncated",
+                        b.len() - pos
+                    ),
+                ));
+            }
+            let payload = &b[pos..pos + n_bytes];
+            pos += n_bytes;
+            let vals: Vec<f64> = payload
+                .chunks_exact(size)
+                .map(|c| match (size, order) {
+                    (4, 1) => f32::from_le_bytes([c[0], c[1], c[2], c[3]]) as f64,
+                    (4, _) => f32::from_be_bytes([c[0], c[1], c[2], c[3]]) as f64,
+                    (_, 1) => f64::from_le_bytes(c.try_into().unwrap_or_default()),
+                    _ => f64::from_be_bytes(c.try_into().unwrap_or_default()),
+                })
+                .collect();
+            if vals.iter().any(|v| !v.is_finite()) {
+                return Err(bad(path, line, "the 58b values hold NaN or infinity"));
+            }
+            let refs: Vec<&str> = header.iter().map(String::as_str).collect();
+            out.push(read58(path, &refs, 0, 11, first - 1, Some(vals))?);
+            // The closing `-1` (after the payload, perhaps on the same line).
+            let (rest, after) = next(pos);
+            if rest.trim() != "-1" {
+                let (l2, after2) = next(after);
+                if !(rest.trim().is_empty() && l2.trim() == "-1") {
+                    return Err(bad(path, line + 1, "a 58b dataset must close with `-1` right after its bytes"));
+                }
+                pos = after2;
+                line += 2;
+            } else {
+                pos = after;
+                line += 1;
+            }
+            continue;
+        }
+        // An ASCII dataset: its lines up to the closing `-1`.
+        let from = line;
+        let mut lines = vec![kind_line.clone()];
+        loop {
+            if pos >= b.len() {
+                return Err(bad(path, from, "the dataset has no closing `-1` line (a truncated file?)"));
+            }
+            let (l, after) = next(pos);
+            line += 1;
+            pos = after;
+            if l.trim() == "-1" {
+                break;
+            }
+            lines.push(l);
+        }
+        match kind.as_str() {
+            "58" => {
+                let refs: Vec<&str> = lines.iter().map(String::as_str).collect();
+                out.push(read58(path, &refs, 1, refs.len(), from - 1, None)?);
+            }
+            k if k.parse::<u32>().is_ok() => {}
+            k => return Err(bad(path, from, format!("`{k}` is not a dataset number"))),
+        }
+    }
+    if out.is_empty() {
+        return Err(bad(path, 1, "the file holds no dataset 58 (function at nodal DOF)"));
+    }
+    Ok(out)
+}
+
 /// Reads every dataset 58 of a UFF file's text, in file order.
 pub fn read(path: &Path, text: &str) -> Result<Vec<Function>> {
     let lines: Vec<&str> = text.lines().map(|l| l.trim_end_matches('\r')).collect();
@@ -169,9 +307,9 @@ pub fn read(path: &Path, text: &str) -> Result<Vec<Function>> {
             .ok_or_else(|| bad(path, start + 1, "the dataset has no closing `-1` line (a truncated file?)"))?;
         let kind = kind_line.split_whitespace().next().unwrap_or("");
         match kind {
-            "58" => out.push(read58(path, &lines, start + 1, end)?),
+            "58" => out.push(read58(path, &lines, start + 1, end, 0, None)?),
             "58b" => {
-                return Err(bad(path, start + 1, "binary dataset 58b is not read yet; export ASCII 58 instead"));
+                return Err(bad(path, start + 1, "a binary dataset 58b in text; read the file's bytes (`read_bytes`)"));
             }
             _ if kind.parse::<u32>().is_ok() => {}
             _ => return Err(bad(path, start + 1, format!("`{kind}` is not a dataset number"))),
@@ -184,8 +322,10 @@ pub fn read(path: &Path, text: &str) -> Result<Vec<Function>> {
     Ok(out)
 }
 
-/// Records 1–12 of one dataset 58: `lines[a..b]`.
-fn read58(path: &Path, lines: &[&str], a: usize, b: usize) -> Result<Function> {
+/// Records 1–12 of one dataset 58: `lines[a..b]`, line numbers in messages counted from `base`; the values
+/// are read from records 12 on, or given (`binary`, the payload of a dataset 58b).
+fn read58(path: &Path, lines: &[&str], a: usize, b: usize, base: usize, binary: Option<Vec<f64>>) -> Result<Function> {
+    let bad = |path: &Path, line: usize, m: String| bad(path, base + line, m);
     if b < a + 11 {
         return Err(bad(path, b + 1, format!("a dataset 58 needs 11 header records, this one has {}", b - a)));
     }
@@ -251,16 +391,22 @@ fn read58(path: &Path, lines: &[&str], a: usize, b: usize) -> Result<Function> {
                 units: cols(r, 47, 67).to_string(),
             });
         }
-        v.try_into().map_err(|_| bad(path, a + 8, "axis records"))?
+        v.try_into().map_err(|_| bad(path, a + 8, "axis records".to_string()))?
     };
     let per = (if complex { 2 } else { 1 }) + usize::from(!even);
-    let mut vals = Vec::with_capacity(n * per);
-    for (k, l) in lines.iter().enumerate().take(b).skip(a + 11) {
-        vals.extend(numbers(l).map_err(|m| bad(path, k + 1, m))?);
-        if vals.len() > n * per {
-            break;
+    let vals = match binary {
+        Some(v) => v,
+        None => {
+            let mut vals = Vec::with_capacity(n * per);
+            for (k, l) in lines.iter().enumerate().take(b).skip(a + 11) {
+                vals.extend(numbers(l).map_err(|m| bad(path, k + 1, m))?);
+                if vals.len() > n * per {
+                    break;
+                }
+            }
+            vals
         }
-    }
+    };
     if vals.len() != n * per {
         return Err(bad(
             path,
