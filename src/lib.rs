@@ -139,6 +139,7 @@ fn execute_with(plan: &spec::Plan, parts: Option<&BTreeMap<String, Vec<Value>>>)
         spec_sha256: spec_hash(&plan.source.text),
         plant: plan.plant.clone(),
         analyses,
+        recording_files: plan.recordings.iter().flat_map(|r| r.files.iter().cloned()).collect(),
     }
 }
 

@@ -164,3 +164,73 @@ fn table_csvs_hold_full_precision_numbers() {
     assert_eq!(got, want, "bit-identical to results.json");
     assert!(want.iter().any(|f| (f * 100.0).fract() != 0.0), "the test needs frequencies the page rounds");
 }
+
+#[test]
+fn simulated_recordings_are_written_as_csv_and_uff_that_read_back_the_same() {
+    // `write: true` on a simulated recording and on a simulated hammer test: recordings/<id>.csv and .uff
+    // beside the report, linked from it, and the UFF file read back as a recording gives the CSV's samples.
+    let t = tempfile::tempdir().unwrap();
+    let spec = t.path().join("w.yaml");
+    std::fs::write(
+        &spec,
+        r#"title: written recordings
+system:
+  mass: [[1.0]]
+  stiffness: [[5.0e5]]
+  damping: [[14.1]]
+recordings:
+  - id: tones
+    write: true
+    simulate:
+      sample_rate_hz: 1000
+      duration_s: 0.5
+      sources: [{name: a, kind: sine, frequency_hz: 50, amplitude: 1.0}, {name: n, kind: noise, amplitude: 0.1}]
+      mixing: {ch1: [1.0, 1.0], ch2: [0.5, 0.0]}
+  - id: hammer
+    write: true
+    hammer_test:
+      excitation: {dof: 1}
+      responses: {acc: {dof: 1}}
+      sample_rate_hz: 5000
+      hits: 2
+      spacing_s: 0.5
+      pulse_width_s: 0.001
+analyses:
+  - {id: psd, kind: spectra, recordings: [tones], resolution_hz: 10}
+"#,
+    )
+    .unwrap();
+    let out = t.path().join("o");
+    run(&spec, &out);
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap().replace("&#x2f;", "/");
+    for (id, chans) in [("tones", vec!["ch1", "ch2"]), ("hammer", vec!["force", "acc"])] {
+        let csv = out.join(format!("recordings/{id}.csv"));
+        let uff = out.join(format!("recordings/{id}.uff"));
+        assert!(csv.is_file() && uff.is_file(), "{id}");
+        assert!(html.contains(&format!("href=\"recordings/{id}.uff\"")), "{id} linked");
+        let pairs: Vec<(String, String)> = chans.iter().map(|c| (c.to_string(), c.to_string())).collect();
+        let read = |p: &Path, time: Option<&str>| {
+            let s = gearlab::recording::ReadSpec {
+                format: None,
+                time_column: time,
+                sample_rate_hz: None,
+                channels: &pairs,
+                resample_hz: None,
+                max_rows: 1 << 20,
+                max_bytes: 1 << 26,
+                dialect: Default::default(),
+            };
+            gearlab::recording::load(id, p, &s, Default::default()).unwrap()
+        };
+        let (a, b) = (read(&csv, Some("t")), read(&uff, None));
+        assert!((a.sample_rate_hz - b.sample_rate_hz).abs() < 1e-6 * a.sample_rate_hz, "{id}");
+        for (ca, cb) in a.channels.iter().zip(&b.channels) {
+            assert_eq!(ca.1.len(), cb.1.len(), "{id}");
+            let top = ca.1.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            for (x, y) in ca.1.iter().zip(&cb.1) {
+                // UFF 58 ASCII keeps 12 significant digits.
+                assert!((x - y).abs() <= 1e-11 * top, "{id} {}: {x} vs {y}", ca.0);
+            }
+        }
+    }
+}

@@ -675,19 +675,8 @@ pub fn present(r: &Results) -> Vec<Block> {
         .collect();
     blocks.push(Block::Figures { caption: format!("Welch PSDs of the accelerations (Hamming, 50 % overlap, {} Hz resolution; cf. thesis figures 5-15, 5-16): the mesh frequency dominates, the transient shows the natural frequencies", num::short(td.psd.resolution_hz)), plots: psd_plots });
     if td.write_recording {
-        let mut csv = String::from("t");
-        for l in &labels {
-            csv.push(',');
-            csv.push_str(&l.replace('.', "_"));
-        }
-        csv.push('\n');
-        for (s, t) in td.times.iter().enumerate() {
-            csv.push_str(&format!("{t}"));
-            for a in &td.accelerations {
-                csv.push_str(&format!(",{}", a[s]));
-            }
-            csv.push('\n');
-        }
+        let names: Vec<String> = labels.iter().map(|l| l.replace('.', "_")).collect();
+        let csv = crate::recording::csv_text(&names, &td.times, &td.accelerations);
         blocks.push(Block::File { path: "recordings/accelerations.csv".into(), caption: "Simulated accelerations (m/s²) as a recording, time in s".into(), contents: csv.into_bytes() });
         blocks.push(Block::File { path: "recordings/accelerations.uff".into(), caption: "The same accelerations as UFF 58 time responses (one function per coordinate, named as the CSV's columns)".into(), contents: accelerations_uff(&labels, &td.times, &td.accelerations).into_bytes() });
     }
@@ -696,26 +685,7 @@ pub fn present(r: &Results) -> Vec<Block> {
 
 /// Simulated accelerations as UFF 58 time responses (function type 1, real, the time axis as written).
 fn accelerations_uff(labels: &[&String], times: &[f64], accelerations: &[Vec<f64>]) -> String {
-    use crate::recording::uff::{gear_dof, AxisInfo, Function};
-    let functions: Vec<Function> = labels
-        .iter()
-        .zip(accelerations)
-        .map(|(l, a)| Function {
-            id: [l.replace('.', "_"), "gearlab simulated acceleration".into(), "NONE".into(), "NONE".into(), "NONE".into()],
-            function_type: 1,
-            response: gear_dof(l),
-            reference: ("NONE".into(), 0, 0),
-            x: times.to_vec(),
-            y: a.iter().map(|v| crate::numerics::C64::new(*v, 0.0)).collect(),
-            complex: false,
-            even: true,
-            axes: [
-                AxisInfo { data_type: 17, label: "Time".into(), units: "s".into(), ..Default::default() },
-                AxisInfo { data_type: 12, length_exp: 1, label: "Acceleration".into(), units: "m/s^2".into(), ..Default::default() },
-                AxisInfo::default(),
-                AxisInfo::default(),
-            ],
-        })
-        .collect();
-    crate::recording::uff::write(&functions)
+    let names: Vec<String> = labels.iter().map(|l| l.replace('.', "_")).collect();
+    let dofs: Vec<(String, i64, i32)> = labels.iter().map(|l| crate::recording::uff::gear_dof(l)).collect();
+    crate::recording::uff_text(&names, &dofs, &[(12, "Acceleration", "m/s^2")], times, accelerations, "gearlab simulated acceleration")
 }

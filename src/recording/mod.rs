@@ -37,9 +37,38 @@ pub struct Recording {
     pub file: Option<std::path::PathBuf>,
     /// What the reading noticed (content removed by the anti-aliasing filter of a rate reduction).
     pub warnings: Vec<String>,
+    /// A simulated recording's files to write beside the report (`write: true`): (name, caption, contents).
+    pub files: Vec<(String, String, Vec<u8>)>,
 }
 
 impl Recording {
+    /// With `write`, the recording's files for the report: `recordings/<id>.csv` and `recordings/<id>.uff`
+    /// (each channel with its UFF DOF and axis, the last of `axes` for the rest).
+    pub fn written(mut self, write: bool, dofs: &[(String, i64, i32)], axes: &[(i32, &str, &str)]) -> Recording {
+        if !write {
+            return self;
+        }
+        let n = self.channels.first().map_or(0, |c| c.1.len());
+        let times: Vec<f64> = (0..n).map(|k| k as f64 / self.sample_rate_hz).collect();
+        let names: Vec<String> = self.channels.iter().map(|c| c.0.clone()).collect();
+        let cols: Vec<Vec<f64>> = self.channels.iter().map(|c| c.1.clone()).collect();
+        let csv = csv_text(&names, &times, &cols);
+        let uff =
+            uff_text(&names, dofs, axes, &times, &cols, &format!("gearlab {} recording {}", self.source, self.id));
+        let stem = format!("recordings/{}", self.id);
+        self.files.push((
+            format!("{stem}.csv"),
+            format!("The {} recording `{}` as CSV (t in s)", self.source, self.id),
+            csv.into_bytes(),
+        ));
+        self.files.push((
+            format!("{stem}.uff"),
+            format!("The {} recording `{}` as UFF 58 time responses, one function per channel", self.source, self.id),
+            uff.into_bytes(),
+        ));
+        self
+    }
+
     /// A channel by name.
     pub fn channel(&self, name: &str) -> Option<&[f64]> {
         self.channels.iter().find(|c| c.0 == name).map(|c| c.1.as_slice())
@@ -91,6 +120,69 @@ impl Format {
             Format::Cwa => "CWA",
         }
     }
+}
+
+/// Channels sampled at `times` as a CSV recording: a `t` column (s) and one column per channel, every
+/// number in full (shortest round-trip) precision.
+pub fn csv_text(names: &[String], times: &[f64], channels: &[Vec<f64>]) -> String {
+    let mut csv = String::from("t");
+    for n in names {
+        csv.push(',');
+        csv.push_str(n);
+    }
+    csv.push('\n');
+    for (s, t) in times.iter().enumerate() {
+        csv.push_str(&format!("{t}"));
+        for c in channels {
+            csv.push_str(&format!(",{}", c[s]));
+        }
+        csv.push('\n');
+    }
+    csv
+}
+
+/// Channels sampled at `times` as UFF 58 time responses (function type 1, real, even abscissa), one per
+/// channel named by ID line 1, with each channel's response DOF and ordinate axis (`units` as labelled).
+pub fn uff_text(
+    names: &[String],
+    dofs: &[(String, i64, i32)],
+    axes: &[(i32, &str, &str)],
+    times: &[f64],
+    channels: &[Vec<f64>],
+    what: &str,
+) -> String {
+    use uff::{AxisInfo, Function};
+    let functions: Vec<Function> = names
+        .iter()
+        .enumerate()
+        .map(|(k, n)| {
+            let (data_type, label, units) = axes[k.min(axes.len() - 1)];
+            Function {
+                id: [n.clone(), what.to_string(), "NONE".into(), "NONE".into(), "NONE".into()],
+                function_type: 1,
+                response: dofs.get(k).cloned().unwrap_or(("NONE".into(), 0, 0)),
+                reference: ("NONE".into(), 0, 0),
+                x: times.to_vec(),
+                y: channels[k].iter().map(|v| crate::numerics::C64::new(*v, 0.0)).collect(),
+                complex: false,
+                even: true,
+                axes: [
+                    AxisInfo { data_type: 17, label: "Time".into(), units: "s".into(), ..Default::default() },
+                    AxisInfo {
+                        data_type,
+                        length_exp: i32::from(data_type != 13 && data_type != 0),
+                        force_exp: i32::from(data_type == 13),
+                        label: label.into(),
+                        units: units.into(),
+                        ..Default::default()
+                    },
+                    AxisInfo::default(),
+                    AxisInfo::default(),
+                ],
+            }
+        })
+        .collect();
+    uff::write(&functions)
 }
 
 /// How to read a file.
@@ -1137,5 +1229,6 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
         source: path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default(),
         file: Some(path.to_path_buf()),
         warnings: notes,
+        files: Vec::new(),
     })
 }

@@ -56,6 +56,8 @@ pub struct Report {
     pub plant: crate::spec::Plant,
     /// Per-analysis outcomes.
     pub analyses: Vec<AnalysisReport>,
+    /// Files of simulated recordings to write beside the report: (name, caption, contents).
+    pub recording_files: Vec<(String, String, Vec<u8>)>,
 }
 
 pub use crate::plot::escape;
@@ -457,6 +459,22 @@ pub fn render(r: &Report) -> Result<Rendered> {
         crate::spec::Plant::System(s) => vec![table_view(&system_table(s), "gear", 1, &mut files)],
         crate::spec::Plant::None => vec![],
     };
+    let mut params = params;
+    for (name, caption, contents) in &r.recording_files {
+        files.push((name.clone(), contents.clone()));
+        params.push(BlockView {
+            kind: "file",
+            text: caption.clone(),
+            number: 0,
+            caption: String::new(),
+            columns: vec![],
+            rows: vec![],
+            svgs: vec![],
+            csv: name.clone(),
+            files: vec![],
+            data: vec![],
+        });
+    }
     let mut taken = std::collections::BTreeSet::from(["gear".to_string()]);
     let mut sections = Vec::new();
     for a in &r.analyses {

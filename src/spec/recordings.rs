@@ -247,6 +247,10 @@ pub struct RecordingSpec {
     /// Or a simulated impact-hammer test on the spec's gear or system.
     #[serde(default)]
     pub hammer_test: Option<HammerSpec>,
+    /// Write a simulated recording beside the report as `recordings/<id>.csv` and `.uff` (UFF 58 time
+    /// responses), for other tools or for a later spec to read (default false).
+    #[serde(default)]
+    pub write: Option<S<bool>>,
     /// Time column (name or number); or give `sample_rate_hz`.
     #[serde(default)]
     pub time_column: Option<S<Column>>,
@@ -348,6 +352,14 @@ impl RecordingSpec {
                 ));
             }
             return self.hammer(h, src, at, limits, plant, condition);
+        }
+        if let (Some(w), Some(_)) = (self.write.as_ref().filter(|w| w.value), &self.file) {
+            return Err(src.error(
+                w,
+                format!("{at}.write"),
+                "only simulated recordings are written; a file recording is read, never copied",
+                None,
+            ));
         }
         match (&self.file, &self.simulate) {
             (Some(f), None) => {
@@ -576,7 +588,9 @@ impl RecordingSpec {
                     source: "simulated".into(),
                     file: None,
                     warnings: Vec::new(),
-                })
+                    files: Vec::new(),
+                }
+                .written(self.write.as_ref().is_some_and(|w| w.value), &[], &[(1, "Signal", "NONE")]))
             }
             (Some(f), Some(_)) => {
                 Err(src.error(f, format!("{at}.file"), "give either `file` or `simulate`, not both", None))
@@ -808,6 +822,20 @@ impl RecordingSpec {
                 None,
             )
         })?;
+        // The UFF DOFs and axes of the written files: the force at the excitation, responses at theirs.
+        let dof_of = |i: usize| match &model {
+            Some(m) => crate::recording::uff::gear_dof(&m.dofs[i].label()),
+            None => ("dof".to_string(), i as i64 + 1, 1),
+        };
+        let mut dofs = vec![dof_of(input)];
+        dofs.extend(outputs.iter().map(|&o| dof_of(o)));
+        let response_axis = match test.measure {
+            hammer::Measure::Displacement => (8, "Displacement", "m"),
+            hammer::Measure::Velocity => (11, "Velocity", "m/s"),
+            hammer::Measure::Acceleration => (12, "Acceleration", "m/s^2"),
+        };
+        let mut axes = vec![(13, "Force", "N")];
+        axes.extend(outputs.iter().map(|_| response_axis));
         let mut channels = vec![(force_name, force)];
         channels.extend(h.responses.value.0.iter().map(|r| r.0.clone()).zip(responses));
         Ok(Recording {
@@ -819,6 +847,8 @@ impl RecordingSpec {
             source: "simulated hammer test".into(),
             file: None,
             warnings: Vec::new(),
-        })
+            files: Vec::new(),
+        }
+        .written(self.write.as_ref().is_some_and(|w| w.value), &dofs, &axes))
     }
 }
