@@ -38,6 +38,20 @@ fn pyuff(script: &str, path: &Path) -> Option<std::process::Output> {
     }
 }
 
+/// How the tests read a UFF file's time responses as a recording.
+fn read_spec(chans: &[(String, String)]) -> gearlab::recording::ReadSpec<'_> {
+    gearlab::recording::ReadSpec {
+        format: None,
+        time_column: None,
+        sample_rate_hz: None,
+        channels: chans,
+        resample_hz: None,
+        max_rows: 1 << 20,
+        max_bytes: 1 << 24,
+        dialect: Default::default(),
+    }
+}
+
 #[test]
 fn pyuffs_frf_reads_back_to_its_formula() {
     let p = Path::new("tests/fixtures/pyuff-frf.uff");
@@ -59,16 +73,7 @@ fn pyuffs_frf_reads_back_to_its_formula() {
 #[test]
 fn pyuffs_time_response_is_a_recording() {
     let chans = vec![("radial".to_string(), "carrier_radial".to_string())];
-    let spec = gearlab::recording::ReadSpec {
-        format: None,
-        time_column: None,
-        sample_rate_hz: None,
-        channels: &chans,
-        resample_hz: None,
-        max_rows: 1 << 20,
-        max_bytes: 1 << 24,
-        dialect: Default::default(),
-    };
+    let spec = read_spec(&chans);
     let r = gearlab::recording::load("r", Path::new("tests/fixtures/pyuff-time.uff"), &spec, BTreeMap::new()).unwrap();
     assert!((r.sample_rate_hz - 1000.0).abs() < 1e-6, "{}", r.sample_rate_hz);
     let x = &r.channels[0].1;
@@ -248,16 +253,7 @@ fn pyuffs_binary_58b_reads_back_exactly() {
     }
     assert_eq!((t.function_type, t.axes[1].units.as_str()), (1, "g"));
     let chans = vec![("radial".to_string(), "carrier_radial".to_string())];
-    let spec = gearlab::recording::ReadSpec {
-        format: None,
-        time_column: None,
-        sample_rate_hz: None,
-        channels: &chans,
-        resample_hz: None,
-        max_rows: 1 << 20,
-        max_bytes: 1 << 24,
-        dialect: Default::default(),
-    };
+    let spec = read_spec(&chans);
     let r = gearlab::recording::load("r", p, &spec, BTreeMap::new()).unwrap();
     assert!((r.sample_rate_hz - 1000.0).abs() < 1e-6);
     for (k, v) in r.channels[0].1.iter().enumerate() {

@@ -20,17 +20,7 @@ use crate::recording::Recording;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-/// What the response channels measure.
-#[derive(Debug, Clone, Copy, Deserialize, Serialize, PartialEq, Eq, JsonSchema)]
-#[serde(rename_all = "lowercase")]
-pub enum Measure {
-    /// Displacement, m.
-    Displacement,
-    /// Velocity, m/s.
-    Velocity,
-    /// Acceleration, m/s² (accelerometers; the default).
-    Acceleration,
-}
+pub use crate::recording::hammer::Measure;
 
 /// The estimator the FRF used downstream is taken from.
 #[derive(Debug, Clone, Copy, Deserialize, Serialize, PartialEq, Eq, JsonSchema)]
@@ -367,17 +357,12 @@ impl Spec {
     }
 
     fn conversion_between(&self, w: f64, output: Quantity) -> C64 {
-        let order = |m: Measure| match m {
-            Measure::Displacement => 0,
-            Measure::Velocity => 1,
-            Measure::Acceleration => 2,
-        };
         let out = match output {
             Quantity::Receptance => 0,
             Quantity::Mobility => 1,
             Quantity::Accelerance => 2,
         };
-        let d = out - order(self.measure.unwrap_or(Measure::Acceleration));
+        let d = out - self.measure.unwrap_or(Measure::Acceleration).order();
         let sigma = if self.segment.is_none() { self.exponential_window_s.as_ref().map_or(0.0, |t| 1.0 / t.value) } else { 0.0 };
         C64::new(sigma, w).powi(d)
     }
@@ -695,11 +680,8 @@ pub fn present(r: &Results) -> Vec<Block> {
         });
     }
     if let Some(x) = &r.example {
-        let (label, unit) = match r.measure {
-            Measure::Displacement => ("Displacement", "m"),
-            Measure::Velocity => ("Velocity", "m/s"),
-            Measure::Acceleration => ("Acceleration", "m/s²"),
-        };
+        let (_, label, unit) = r.measure.axis();
+        let unit = unit.replace("^2", "²");
         // Drawn through 500 columns of first, lowest, highest and last points (the impact stays); every
         // sample is in results.json.
         let span = (0.0, x.time_s.last().copied().unwrap_or(1.0));

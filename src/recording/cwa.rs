@@ -14,7 +14,7 @@
 //! the thesis found (section 6.2) — comes from the file. Accelerations are converted from g to m/s², gyro
 //! rates from °/s to rad/s.
 
-use crate::error::{Error, Result};
+use crate::error::Result;
 use std::path::Path;
 
 /// Standard gravity, m/s² per g.
@@ -209,11 +209,7 @@ pub fn read(path: &Path, b: &[u8], max: usize) -> Result<Cwa> {
 
 /// Reads a `.cwa` file of at most `max_bytes` (checked before it is read).
 pub fn read_file(path: &Path, max_bytes: u64, max: usize) -> Result<Cwa> {
-    use std::io::Read;
-    let mut bytes = Vec::new();
-    super::open_data(path, max_bytes)?
-        .read_to_end(&mut bytes)
-        .map_err(|e| Error::io(path, "cannot read the .cwa file", e))?;
+    let bytes = super::read_all(path, max_bytes, "cannot read the .cwa file")?;
     read(path, &bytes, max)
 }
 

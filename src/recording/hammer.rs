@@ -15,15 +15,36 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 use realfft::RealFftPlanner;
 
-/// What the response channels measure.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// What response channels measure (of a simulated test, or of a recording an FRF is estimated from).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize, serde::Serialize, schemars::JsonSchema)]
+#[serde(rename_all = "lowercase")]
 pub enum Measure {
-    /// m.
+    /// Displacement, m.
     Displacement,
-    /// m/s.
+    /// Velocity, m/s.
     Velocity,
-    /// m/s².
+    /// Acceleration, m/s² (accelerometers; the default).
     Acceleration,
+}
+
+impl Measure {
+    /// Times differentiated from displacement: 0, 1, 2.
+    pub fn order(self) -> i32 {
+        match self {
+            Measure::Displacement => 0,
+            Measure::Velocity => 1,
+            Measure::Acceleration => 2,
+        }
+    }
+
+    /// UFF 58 data type, axis label and SI unit.
+    pub fn axis(self) -> (i32, &'static str, &'static str) {
+        match self {
+            Measure::Displacement => (8, "Displacement", "m"),
+            Measure::Velocity => (11, "Velocity", "m/s"),
+            Measure::Acceleration => (12, "Acceleration", "m/s^2"),
+        }
+    }
 }
 
 /// The test.

@@ -352,11 +352,7 @@ impl Hint for Error {
 
 /// Reads a TDMS file of at most `max_bytes` (checked before it is read).
 pub fn read_file(path: &Path, max_bytes: u64, max: usize) -> Result<Vec<Channel>> {
-    use std::io::Read;
-    let mut bytes = Vec::new();
-    super::open_data(path, max_bytes)?
-        .read_to_end(&mut bytes)
-        .map_err(|e| Error::io(path, "cannot read the TDMS file", e))?;
+    let bytes = super::read_all(path, max_bytes, "cannot read the TDMS file")?;
     read(path, &bytes, max)
 }
 

@@ -139,6 +139,11 @@ impl BlockView {
             data: vec![],
         }
     }
+
+    /// A link to a file beside the report, with its caption.
+    fn file(name: String, caption: String) -> BlockView {
+        BlockView { kind: "file", csv: name, ..BlockView::text(caption) }
+    }
 }
 
 #[derive(Serialize)]
@@ -462,18 +467,7 @@ pub fn render(r: &Report) -> Result<Rendered> {
     let mut params = params;
     for (name, caption, contents) in &r.recording_files {
         files.push((name.clone(), contents.clone()));
-        params.push(BlockView {
-            kind: "file",
-            text: caption.clone(),
-            number: 0,
-            caption: String::new(),
-            columns: vec![],
-            rows: vec![],
-            svgs: vec![],
-            csv: name.clone(),
-            files: vec![],
-            data: vec![],
-        });
+        params.push(BlockView::file(name.clone(), caption.clone()));
     }
     let mut taken = std::collections::BTreeSet::from(["gear".to_string()]);
     let mut sections = Vec::new();
@@ -497,18 +491,7 @@ pub fn render(r: &Report) -> Result<Rendered> {
                     Block::File { path, caption, contents } => {
                         let name = format!("files/{dir}/{path}");
                         files.push((name.clone(), contents.clone()));
-                        BlockView {
-                            kind: "file",
-                            text: caption.clone(),
-                            number: 0,
-                            caption: String::new(),
-                            columns: vec![],
-                            rows: vec![],
-                            svgs: vec![],
-                            csv: name,
-                            files: vec![],
-                            data: vec![],
-                        }
+                        BlockView::file(name, caption.clone())
                     }
                     Block::Figures { caption, plots } if !plots.iter().any(plot::Plot::shows_data) => BlockView::text(
                         format!("{caption}: no point falls inside the figure's range, so the figure is not drawn."),

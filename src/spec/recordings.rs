@@ -138,18 +138,6 @@ pub struct SimulateSpec {
     pub mixing: S<Ordered<Vec<f64>>>,
 }
 
-/// What the response channels of a simulated hammer test measure.
-#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq, schemars::JsonSchema)]
-#[serde(rename_all = "snake_case")]
-pub enum MeasureSpec {
-    /// Displacement, m.
-    Displacement,
-    /// Velocity, m/s.
-    Velocity,
-    /// Acceleration, m/s² (accelerometers; the default).
-    Acceleration,
-}
-
 /// `noise:` of a hammer test: RMS as a fraction of each channel's peak (its instrument range).
 #[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
@@ -200,7 +188,7 @@ pub struct HammerSpec {
     pub force_channel: Option<S<String>>,
     /// What the responses measure (default acceleration).
     #[serde(default)]
-    pub measure: Option<MeasureSpec>,
+    pub measure: Option<crate::recording::hammer::Measure>,
     /// Sample rate, Hz.
     pub sample_rate_hz: S<f64>,
     /// Number of impacts (default 5).
@@ -797,11 +785,7 @@ impl RecordingSpec {
             response_noise,
             double_hit,
             overload,
-            measure: match h.measure.unwrap_or(MeasureSpec::Acceleration) {
-                MeasureSpec::Displacement => hammer::Measure::Displacement,
-                MeasureSpec::Velocity => hammer::Measure::Velocity,
-                MeasureSpec::Acceleration => hammer::Measure::Acceleration,
-            },
+            measure: h.measure.unwrap_or(hammer::Measure::Acceleration),
             seed: h.seed.unwrap_or(1),
         };
         let max = max_samples(limits, outputs.len() + 1);
@@ -829,11 +813,7 @@ impl RecordingSpec {
         };
         let mut dofs = vec![dof_of(input)];
         dofs.extend(outputs.iter().map(|&o| dof_of(o)));
-        let response_axis = match test.measure {
-            hammer::Measure::Displacement => (8, "Displacement", "m"),
-            hammer::Measure::Velocity => (11, "Velocity", "m/s"),
-            hammer::Measure::Acceleration => (12, "Acceleration", "m/s^2"),
-        };
+        let response_axis = test.measure.axis();
         let mut axes = vec![(13, "Force", "N")];
         axes.extend(outputs.iter().map(|_| response_axis));
         let mut channels = vec![(force_name, force)];
