@@ -266,3 +266,44 @@ fn pyuffs_binary_58b_reads_back_exactly() {
     let e = uff::read_bytes(p, &b[..2000]).unwrap_err().to_string();
     assert!(e.contains("truncated"), "{e}");
 }
+
+#[test]
+fn pyuffs_modes_pair_with_the_model_by_frequency_in_validation() {
+    // Three normal modes written by pyuff as datasets 55 (test mode numbers 1-3, not in frequency order):
+    // read back to their printed digits, then paired with the test rig's predicted modes by nearest
+    // frequency (35.3 → 34.7 Hz, 45.2 → 46.1 Hz, 106.9 → 105.7 Hz).
+    let p = Path::new("tests/fixtures/pyuff-modes.uff");
+    let modes = uff::read_modes(p, &std::fs::read(p).unwrap()).unwrap();
+    let f: Vec<(usize, f64, f64)> = modes.iter().map(|m| (m.number, m.frequency_hz, m.damping_ratio)).collect();
+    assert_eq!(f, [(1, 106.9, 0.012), (2, 35.3, 0.010), (3, 45.2, 0.011)]);
+    for m in &modes {
+        assert_eq!(m.nodes.len(), 3);
+        for (node, v) in &m.nodes {
+            let c = (m.number as f64 * *node as f64).cos();
+            // E13.5: six significant digits.
+            for (got, want) in [(v[0].re, c), (v[1].re, 0.5 * c), (v[5].re, 0.25 * c)] {
+                assert!(
+                    (got - want).abs() <= 5e-6 * want.abs().max(1e-6),
+                    "mode {} node {node}: {got} vs {want}",
+                    m.number
+                );
+            }
+        }
+    }
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::copy(p, dir.path().join("modes.uff")).unwrap();
+    let text = std::fs::read_to_string("specs/test-rig.yaml").unwrap();
+    let head = &text[..text.find("analyses:").unwrap()];
+    let spec = dir.path().join("v.yaml");
+    std::fs::write(
+        &spec,
+        format!("{head}analyses:\n  - id: v\n    kind: validation\n    measured_modes: {{file: modes.uff}}\n"),
+    )
+    .unwrap();
+    let plan = gearlab::plan(&spec).unwrap();
+    let r = gearlab::execute(&plan).results_json();
+    let rows = r["analyses"][0]["rows"].as_array().unwrap();
+    let paired: Vec<(u64, f64)> =
+        rows.iter().filter_map(|x| Some((x["mode"].as_u64()?, x["measured_hz"].as_f64()?))).collect();
+    assert_eq!(paired, [(2, 35.3), (4, 45.2), (5, 106.9)]);
+}

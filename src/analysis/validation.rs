@@ -30,12 +30,73 @@ pub struct Overlay {
     pub at: crate::input::values::CoordSpec,
 }
 
+/// How measured modes of a file are paired with the predicted ones.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq, schemars::JsonSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum Pairing {
+    /// Each measured mode with the nearest predicted frequency not yet taken, closest pairs first.
+    Nearest,
+    /// By the file's mode numbers.
+    Number,
+}
+
+/// `measured_modes: {file, pairing}`: modes from a UFF file (datasets 55, as test software exports them).
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ModesFile {
+    /// The UFF file, relative to the spec.
+    pub file: S<String>,
+    /// `nearest` (default) or `number`.
+    #[serde(default)]
+    pub pairing: Option<Pairing>,
+}
+
+impl ModesFile {
+    fn path(&self, spec_path: &std::path::Path) -> std::path::PathBuf {
+        let base = spec_path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(std::path::Path::new("."));
+        base.join(&self.file.value)
+    }
+
+    /// The measured (mode number, frequency) pairs: predicted mode (1-based) and measured Hz.
+    fn pairs(&self, spec_path: &std::path::Path, max_bytes: u64, predicted: &[f64]) -> Result<Vec<(usize, f64)>> {
+        let p = self.path(spec_path);
+        let bytes = crate::recording::read_data_file(&p, max_bytes, "cannot read the modes file")?;
+        let modes = crate::recording::uff::read_modes(&p, &bytes)?;
+        Ok(match self.pairing.unwrap_or(Pairing::Nearest) {
+            Pairing::Number => modes.iter().filter(|m| (1..=predicted.len()).contains(&m.number)).map(|m| (m.number, m.frequency_hz)).collect(),
+            Pairing::Nearest => {
+                let mut cand: Vec<(f64, usize, usize)> = Vec::new();
+                for (mi, m) in modes.iter().enumerate() {
+                    for (pi, f) in predicted.iter().enumerate() {
+                        cand.push(((f - m.frequency_hz).abs() / m.frequency_hz.max(1e-9), mi, pi));
+                    }
+                }
+                cand.sort_by(|a, b| a.0.total_cmp(&b.0));
+                let (mut used_m, mut used_p) = (vec![false; modes.len()], vec![false; predicted.len()]);
+                let mut out = Vec::new();
+                for (_, mi, pi) in cand {
+                    if !used_m[mi] && !used_p[pi] {
+                        used_m[mi] = true;
+                        used_p[pi] = true;
+                        out.push((pi + 1, modes[mi].frequency_hz));
+                    }
+                }
+                out
+            }
+        })
+    }
+}
+
 /// `validation` parameters.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
     /// Measured frequencies by mode.
+    #[serde(default)]
     pub measured: Vec<Measured>,
+    /// Or measured modes from a UFF file (datasets 55).
+    #[serde(default)]
+    pub measured_modes: Option<ModesFile>,
     /// Measured receptances overlaid on the model's (fixed frame, the spec's damping).
     #[serde(default)]
     pub receptances: Vec<Overlay>,
@@ -43,7 +104,9 @@ pub struct Spec {
 
 impl Analysis for Spec {
     fn inputs(&self, spec_path: &std::path::Path) -> Vec<std::path::PathBuf> {
-        self.receptances.iter().filter_map(|o| o.frf.path(spec_path)).collect()
+        let mut v: Vec<std::path::PathBuf> = self.receptances.iter().filter_map(|o| o.frf.path(spec_path)).collect();
+        v.extend(self.measured_modes.as_ref().map(|m| m.path(spec_path)));
+        v
     }
 
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
@@ -56,6 +119,22 @@ impl Analysis for Spec {
                 return Err(ctx.error(&m.hz, &format!("measured[{i}].hz"), "must be a positive frequency in Hz", None));
             }
         }
+        match (&self.measured_modes, self.measured.is_empty()) {
+            (Some(m), false) => return Err(ctx.error(&m.file, "measured_modes", "give `measured` or `measured_modes`, not both", None)),
+            (None, true) => return Err(ctx.error(ctx.kind, "measured", "give the measured frequencies (`measured: [{mode, hz}]`) or a UFF file of modes (`measured_modes: {file}`)", None)),
+            (Some(m), true) => {
+                crate::input::resolve(ctx.source, &m.file, &format!("{}.measured_modes.file", ctx.at), false)?;
+                let predicted: Vec<f64> = super::fit::undamped_modes(ctx.gear()?)?.iter().map(|m| m.frequency_hz).collect();
+                m.pairs(&ctx.source.path, ctx.limits.file_bytes, &predicted).map_err(|e| match e {
+                    crate::error::Error::Spec(mut d) if d.path.is_empty() => {
+                        d.path = format!("{}.measured_modes.file", ctx.at);
+                        crate::error::Error::Spec(d)
+                    }
+                    other => other,
+                })?;
+            }
+            (None, false) => {}
+        }
         for (i, o) in self.receptances.iter().enumerate() {
             o.frf.check(ctx, &format!("receptances[{i}].frf"))?;
             o.at.resolve(ctx, &model::build(ctx.gear()?), &format!("receptances[{i}].at"))?;
@@ -66,11 +145,15 @@ impl Analysis for Spec {
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
         let m = model::build(ctx.gear()?);
         let ms = super::fit::undamped_modes(ctx.gear()?)?;
+        let pairs: Vec<(usize, f64)> = match &self.measured_modes {
+            Some(m) => m.pairs(ctx.spec_path, ctx.limits.file_bytes, &ms.iter().map(|m| m.frequency_hz).collect::<Vec<_>>())?,
+            None => self.measured.iter().map(|x| (x.mode.value, x.hz.value)).collect(),
+        };
         let rows: Vec<Row> = ms
             .iter()
             .enumerate()
             .map(|(i, md)| {
-                let meas = self.measured.iter().find(|x| x.mode.value == i + 1).map(|x| x.hz.value);
+                let meas = pairs.iter().find(|x| x.0 == i + 1).map(|x| x.1);
                 Row { mode: i + 1, predicted_hz: md.frequency_hz, kind: md.kind, measured_hz: meas, difference_percent: meas.map(|x| 100.0 * (md.frequency_hz - x).abs() / x) }
             })
             .collect();

@@ -209,7 +209,7 @@ pub fn read(path: &Path, b: &[u8], max: usize) -> Result<Cwa> {
 
 /// Reads a `.cwa` file of at most `max_bytes` (checked before it is read).
 pub fn read_file(path: &Path, max_bytes: u64, max: usize) -> Result<Cwa> {
-    let bytes = super::read_all(path, max_bytes, "cannot read the .cwa file")?;
+    let bytes = super::read_data_file(path, max_bytes, "cannot read the .cwa file")?;
     read(path, &bytes, max)
 }
 

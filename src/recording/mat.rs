@@ -276,7 +276,7 @@ pub fn read(path: &Path, bytes: &[u8], max: usize) -> Result<Vec<Variable>> {
 
 /// The variables of a MAT-file (of at most `max_bytes`, checked before it is read).
 pub fn read_file(path: &Path, max_bytes: u64, max_values: usize) -> Result<Vec<Variable>> {
-    let bytes = super::read_all(path, max_bytes, "cannot read the MAT-file")?;
+    let bytes = super::read_data_file(path, max_bytes, "cannot read the MAT-file")?;
     read(path, &bytes, max_values)
 }
 

@@ -246,8 +246,8 @@ pub(crate) fn open_data(path: &Path, max_bytes: u64) -> Result<std::fs::File> {
     std::fs::File::open(path).map_err(|e| Error::io(path, "cannot open the data file", e))
 }
 
-/// A whole data file of at most `max_bytes` (checked before it is opened), for the binary formats.
-pub(crate) fn read_all(path: &Path, max_bytes: u64, what: &'static str) -> Result<Vec<u8>> {
+/// A whole data file of at most `max_bytes` (checked before it is opened: regular files only).
+pub fn read_data_file(path: &Path, max_bytes: u64, what: &'static str) -> Result<Vec<u8>> {
     use std::io::Read;
     let mut bytes = Vec::new();
     open_data(path, max_bytes)?.read_to_end(&mut bytes).map_err(|e| Error::io(path, what, e))?;
@@ -711,7 +711,7 @@ pub fn resample_band_limited(t: &[f64], x: &[f64], fs: f64) -> Vec<f64> {
 /// Every dataset 58 (ASCII or binary 58b) of a UFF file of at most `max_bytes` (checked before it is read,
 /// as for CSV).
 pub fn read_uff(path: &Path, max_bytes: u64) -> Result<Vec<uff::Function>> {
-    uff::read_bytes(path, &read_all(path, max_bytes, "cannot read the UFF file")?)
+    uff::read_bytes(path, &read_data_file(path, max_bytes, "cannot read the UFF file")?)
 }
 
 /// Time stamps, the sample rate where they are even, and the channels.

@@ -352,7 +352,7 @@ impl Hint for Error {
 
 /// Reads a TDMS file of at most `max_bytes` (checked before it is read).
 pub fn read_file(path: &Path, max_bytes: u64, max: usize) -> Result<Vec<Channel>> {
-    let bytes = super::read_all(path, max_bytes, "cannot read the TDMS file")?;
+    let bytes = super::read_data_file(path, max_bytes, "cannot read the TDMS file")?;
     read(path, &bytes, max)
 }
 

@@ -95,14 +95,23 @@ pub struct Function {
 }
 
 fn bad(path: &Path, line: usize, message: impl Into<String>) -> Error {
+    bad_with(path, line, message, "a UFF file of datasets 58 (ASCII or binary 58b), as test software exports them")
+}
+
+fn bad_with(path: &Path, line: usize, message: impl Into<String>, hint: &str) -> Error {
     Error::Spec(Box::new(Diagnostic {
         file: path.display().to_string(),
         pos: Pos { line: line.max(1) as u64, column: 1 },
         path: String::new(),
         message: message.into(),
-        hint: Some("a UFF file of datasets 58 (ASCII or binary 58b), as test software exports them".into()),
+        hint: Some(hint.into()),
         snippet: None,
     }))
+}
+
+/// An error in a dataset 55.
+fn bad55(path: &Path, line: usize, message: impl Into<String>) -> Error {
+    bad_with(path, line, message, "a UFF file of datasets 55 (modes), as modal analysis software exports them")
 }
 
 /// Characters `a..b` of a line (0-based, clipped), trimmed.
@@ -544,6 +553,109 @@ pub struct Mode {
     pub pole: Option<C64>,
     /// Node number and its x, y, z, rx, ry, rz components.
     pub nodes: Vec<(i64, [C64; 6])>,
+}
+
+/// Reads every dataset 55 (data at nodes) of a UFF file that holds modes — normal modes (analysis type 2:
+/// record 8 frequency, modal mass, viscous and hysteretic damping ratios) or complex eigenvalue modes (3:
+/// record 8 the pole's real and imaginary parts) — with their node values (3 or 6 per node, real or complex);
+/// other datasets are skipped. Modes come in file order.
+pub fn read_modes(path: &Path, b: &[u8]) -> Result<Vec<Mode>> {
+    let text = String::from_utf8_lossy(b);
+    let lines: Vec<&str> = text.lines().map(|l| l.trim_end_matches('\r')).collect();
+    let delim = |l: &str| l.trim() == "-1";
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < lines.len() {
+        if !delim(lines[i]) {
+            i += 1;
+            continue;
+        }
+        let start = i + 1;
+        let Some(kind) = lines.get(start).map(|l| l.split_whitespace().next().unwrap_or("")) else { break };
+        let Some(end) = (start + 1..lines.len()).find(|&k| delim(lines[k])) else {
+            return Err(bad55(path, start + 1, "the dataset has no closing `-1` line (a truncated file?)"));
+        };
+        if kind == "55" {
+            out.push(read55(path, &lines, start + 1, end)?);
+        }
+        i = end + 1;
+    }
+    if out.is_empty() {
+        return Err(bad55(path, 1, "the file holds no modes (UFF dataset 55, normal or complex eigenvalue modes)"));
+    }
+    Ok(out)
+}
+
+/// One dataset 55 of modes: `lines[a..b]`.
+fn read55(path: &Path, lines: &[&str], a: usize, b: usize) -> Result<Mode> {
+    if b < a + 8 {
+        return Err(bad55(path, b + 1, "a dataset 55 needs 8 header records"));
+    }
+    let nums = |k: usize| numbers(lines[k]).map_err(|m| bad55(path, k + 1, m));
+    let r6 = nums(a + 5)?;
+    if r6.len() < 6 {
+        return Err(bad55(path, a + 6, "record 6 needs model type, analysis type, data characteristic, specific data type, data type and values per node"));
+    }
+    let (analysis, data_type, per_node) = (r6[1] as i64, r6[4] as i64, r6[5] as usize);
+    if !(analysis == 2 || analysis == 3) {
+        return Err(bad55(
+            path,
+            a + 6,
+            format!("analysis type {analysis}; normal modes (2) and complex eigenvalue modes (3) are read"),
+        ));
+    }
+    let complex = match data_type {
+        2 | 4 => false,
+        5 | 6 => true,
+        _ => return Err(bad55(path, a + 6, format!("data type {data_type}; 2, 4 (real) or 5, 6 (complex)"))),
+    };
+    if !(per_node == 3 || per_node == 6) {
+        return Err(bad55(path, a + 6, format!("{per_node} values a node; 3 or 6 are read")));
+    }
+    let r7 = nums(a + 6)?;
+    let number = r7.get(3).copied().unwrap_or(0.0) as usize;
+    let r8 = nums(a + 7)?;
+    let (frequency_hz, damping_ratio, pole) = if analysis == 2 {
+        let f = *r8.first().ok_or_else(|| bad55(path, a + 8, "record 8 has no frequency"))?;
+        (f, r8.get(2).copied().unwrap_or(0.0), None)
+    } else {
+        let (re, im) = (r8.first().copied().unwrap_or(0.0), r8.get(1).copied().unwrap_or(0.0));
+        let p = C64::new(re, im);
+        let wn = p.norm();
+        (wn / std::f64::consts::TAU, if wn > 0.0 { -re / wn } else { 0.0 }, Some(p))
+    };
+    if !(frequency_hz.is_finite() && frequency_hz >= 0.0) {
+        return Err(bad55(path, a + 8, format!("mode {number} has the frequency {frequency_hz}")));
+    }
+    let mut nodes = Vec::new();
+    let mut k = a + 8;
+    let want = per_node * if complex { 2 } else { 1 };
+    while k < b {
+        let node = nums(k)?;
+        let Some(&n) = node.first() else {
+            k += 1;
+            continue;
+        };
+        let mut vals = Vec::new();
+        k += 1;
+        while vals.len() < want && k < b {
+            vals.extend(nums(k)?);
+            k += 1;
+        }
+        if vals.len() != want {
+            return Err(bad55(
+                path,
+                k,
+                format!("node {n} of mode {number} has {} values where {want} are announced", vals.len()),
+            ));
+        }
+        let mut v = [C64::new(0.0, 0.0); 6];
+        for (j, c) in v.iter_mut().take(per_node).enumerate() {
+            *c = if complex { C64::new(vals[2 * j], vals[2 * j + 1]) } else { C64::new(vals[j], 0.0) };
+        }
+        nodes.push((n as i64, v));
+    }
+    Ok(Mode { number, frequency_hz, damping_ratio, pole, nodes })
 }
 
 /// Writes modes as datasets 55: normal modes (analysis type 2, real) or, where a mode has a pole and a
