@@ -295,35 +295,49 @@ pub fn read_bytes(path: &Path, b: &[u8]) -> Result<Vec<Function>> {
     Ok(out)
 }
 
-/// Reads every dataset 58 of a UFF file's text, in file order.
-pub fn read(path: &Path, text: &str) -> Result<Vec<Function>> {
-    let lines: Vec<&str> = text.lines().map(|l| l.trim_end_matches('\r')).collect();
+/// The datasets of a UFF file's lines: (dataset type, first line after the type line, closing `-1` line),
+/// each between `-1` lines; `strict` refuses text between datasets (for 58, whose files hold nothing else).
+fn datasets<'a>(
+    path: &Path,
+    lines: &[&'a str],
+    strict: bool,
+    bad: fn(&Path, usize, &str) -> Error,
+) -> Result<Vec<(&'a str, usize, usize)>> {
     let delim = |l: &str| l.trim() == "-1";
     let mut out = Vec::new();
     let mut i = 0;
     while i < lines.len() {
         if !delim(lines[i]) {
-            if lines[i].trim().is_empty() {
-                i += 1;
-                continue;
+            if strict && !lines[i].trim().is_empty() {
+                return Err(bad(path, i + 1, "expected `-1`, the start of a dataset"));
             }
-            return Err(bad(path, i + 1, "expected `-1`, the start of a dataset"));
+            i += 1;
+            continue;
         }
         let start = i + 1;
         let Some(kind_line) = lines.get(start) else { break };
-        let end = (start + 1..lines.len())
-            .find(|&k| delim(lines[k]))
-            .ok_or_else(|| bad(path, start + 1, "the dataset has no closing `-1` line (a truncated file?)"))?;
-        let kind = kind_line.split_whitespace().next().unwrap_or("");
+        let Some(end) = (start + 1..lines.len()).find(|&k| delim(lines[k])) else {
+            return Err(bad(path, start + 1, "the dataset has no closing `-1` line (a truncated file?)"));
+        };
+        out.push((kind_line.split_whitespace().next().unwrap_or(""), start + 1, end));
+        i = end + 1;
+    }
+    Ok(out)
+}
+
+/// Reads every dataset 58 of a UFF file's text, in file order.
+pub fn read(path: &Path, text: &str) -> Result<Vec<Function>> {
+    let lines: Vec<&str> = text.lines().map(|l| l.trim_end_matches('\r')).collect();
+    let mut out = Vec::new();
+    for (kind, a, end) in datasets(path, &lines, true, |p, l, m| bad(p, l, m))? {
         match kind {
-            "58" => out.push(read58(path, &lines, start + 1, end, 0, None)?),
+            "58" => out.push(read58(path, &lines, a, end, 0, None)?),
             "58b" => {
-                return Err(bad(path, start + 1, "a binary dataset 58b in text; read the file's bytes (`read_bytes`)"));
+                return Err(bad(path, a, "a binary dataset 58b in text; read the file's bytes (`read_bytes`)"));
             }
             _ if kind.parse::<u32>().is_ok() => {}
-            _ => return Err(bad(path, start + 1, format!("`{kind}` is not a dataset number"))),
+            _ => return Err(bad(path, a, format!("`{kind}` is not a dataset number"))),
         }
-        i = end + 1;
     }
     if out.is_empty() {
         return Err(bad(path, 1, "the file holds no dataset 58 (function at nodal DOF)"));
@@ -562,23 +576,11 @@ pub struct Mode {
 pub fn read_modes(path: &Path, b: &[u8]) -> Result<Vec<Mode>> {
     let text = String::from_utf8_lossy(b);
     let lines: Vec<&str> = text.lines().map(|l| l.trim_end_matches('\r')).collect();
-    let delim = |l: &str| l.trim() == "-1";
     let mut out = Vec::new();
-    let mut i = 0;
-    while i < lines.len() {
-        if !delim(lines[i]) {
-            i += 1;
-            continue;
-        }
-        let start = i + 1;
-        let Some(kind) = lines.get(start).map(|l| l.split_whitespace().next().unwrap_or("")) else { break };
-        let Some(end) = (start + 1..lines.len()).find(|&k| delim(lines[k])) else {
-            return Err(bad55(path, start + 1, "the dataset has no closing `-1` line (a truncated file?)"));
-        };
+    for (kind, a, end) in datasets(path, &lines, false, |p, l, m| bad55(p, l, m))? {
         if kind == "55" {
-            out.push(read55(path, &lines, start + 1, end)?);
+            out.push(read55(path, &lines, a, end)?);
         }
-        i = end + 1;
     }
     if out.is_empty() {
         return Err(bad55(path, 1, "the file holds no modes (UFF dataset 55, normal or complex eigenvalue modes)"));
