@@ -169,8 +169,9 @@ pub fn present(r: &Results) -> Vec<Block> {
         Block::Figures {
             caption: "Measured receptance with the identified SDOF model (cf. figure 4-8)".into(),
             plots: vec![Plot::Xy(XyPlot::new("Point receptance", "Frequency (Hz)", "Receptance (dB re 1 m/N)", vec![
-                Series { name: "SDOF model".into(), colour: 1, points: xy(&r.model_db), style: Style::Line },
+                // The smooth model over the noisy measurement, so both show where they coincide.
                 Series { name: if r.exponential_window_s.is_some() { "estimated (windowed)".into() } else { "measured".into() }, colour: 0, points: xy(&r.measured_db), style: Style::Line },
+                Series { name: "SDOF model".into(), colour: 1, points: xy(&r.model_db), style: Style::Line },
             ]))],
         },
     ]

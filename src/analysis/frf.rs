@@ -356,17 +356,15 @@ fn uff_file(r: &Results) -> String {
             if x.is_empty() {
                 continue;
             }
-            out.push(Function {
-                id: [format!("{} at {} rpm", c.label, num::short(cs.speed_rpm)), "gearlab model receptance".into(), "NONE".into(), "NONE".into(), "NONE".into()],
-                function_type: 4,
-                response: crate::recording::uff::gear_dof(resp),
-                reference: crate::recording::uff::gear_dof(exc),
+            out.push(Function::frf(
+                format!("{} at {} rpm", c.label, num::short(cs.speed_rpm)),
+                "gearlab model receptance",
+                crate::recording::uff::gear_dof(resp),
+                crate::recording::uff::gear_dof(exc),
                 x,
                 y,
-                complex: true,
-                even: true,
-                axes: crate::recording::uff::receptance_axes(),
-            });
+                8,
+            ));
         }
     }
     crate::recording::uff::write(&out)

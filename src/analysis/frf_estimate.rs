@@ -357,12 +357,7 @@ impl Spec {
     }
 
     fn conversion_between(&self, w: f64, output: Quantity) -> C64 {
-        let out = match output {
-            Quantity::Receptance => 0,
-            Quantity::Mobility => 1,
-            Quantity::Accelerance => 2,
-        };
-        let d = out - self.measure.unwrap_or(Measure::Acceleration).order();
+        let d = output.order() - self.measure.unwrap_or(Measure::Acceleration).order();
         let sigma = if self.segment.is_none() { self.exponential_window_s.as_ref().map_or(0.0, |t| 1.0 / t.value) } else { 0.0 };
         C64::new(sigma, w).powi(d)
     }
@@ -722,7 +717,7 @@ fn break_wraps(p: &[(f64, f64)]) -> Vec<(f64, f64)> {
 
 /// The FRFs of the estimator passed on, as UFF 58 (function type 4).
 fn uff_file(r: &Results) -> String {
-    use crate::recording::uff::{frf_axes, Function};
+    use crate::recording::uff::Function;
     let data_type = match r.output {
         Quantity::Receptance => 8,
         Quantity::Mobility => 11,
@@ -744,17 +739,9 @@ fn uff_file(r: &Results) -> String {
                     y.push(C64::new(*a, *b));
                 }
             }
-            let even = x.len() == r.frequencies_hz.len();
-            (!x.is_empty()).then(|| Function {
-                id: [format!("{} / {}", h.response, h.reference), format!("gearlab {} estimate", format!("{:?}", r.estimator).to_uppercase()), "NONE".into(), "NONE".into(), "NONE".into()],
-                function_type: 4,
-                response: (h.response.clone(), 1, 1),
-                reference: (h.reference.clone(), 1, 1),
-                x,
-                y,
-                complex: true,
-                even,
-                axes: frf_axes(data_type),
+            (!x.is_empty()).then(|| {
+                let what = format!("gearlab {} estimate", format!("{:?}", r.estimator).to_uppercase());
+                Function::frf(format!("{} / {}", h.response, h.reference), &what, (h.response.clone(), 1, 1), (h.reference.clone(), 1, 1), x, y, data_type)
             })
         })
         .collect();

@@ -78,6 +78,17 @@ impl Measured {
     }
 }
 
+impl Quantity {
+    /// Times differentiated from receptance: 0, 1, 2.
+    pub fn order(self) -> i32 {
+        match self {
+            Quantity::Receptance => 0,
+            Quantity::Mobility => 1,
+            Quantity::Accelerance => 2,
+        }
+    }
+}
+
 impl FrfFile {
     /// The file, relative to the spec's folder (none for an estimated FRF).
     pub fn path(&self, ctx_spec: &Path) -> Option<PathBuf> {
@@ -313,24 +324,12 @@ impl FrfFile {
     }
 }
 
-/// A mobility or accelerance at `f` Hz as receptance: x = v/(iω) = a/(−ω²) (0 at 0 Hz).
+/// A mobility or accelerance at `f` Hz as receptance: x = v/(iω) = a/(iω)² (0 at 0 Hz).
 fn to_receptance(v: C64, f: f64, q: Quantity) -> C64 {
     let w = std::f64::consts::TAU * f;
-    match q {
-        Quantity::Receptance => v,
-        Quantity::Mobility => {
-            if w > 0.0 {
-                v / C64::new(0.0, w)
-            } else {
-                C64::new(0.0, 0.0)
-            }
-        }
-        Quantity::Accelerance => {
-            if w > 0.0 {
-                -v / (w * w)
-            } else {
-                C64::new(0.0, 0.0)
-            }
-        }
+    match q.order() {
+        0 => v,
+        _ if w > 0.0 => v / C64::new(0.0, w).powi(q.order()),
+        _ => C64::new(0.0, 0.0),
     }
 }

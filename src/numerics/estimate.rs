@@ -447,7 +447,6 @@ mod tests {
 
     #[test]
     fn impacts_double_hits_and_clipping_are_found() {
-        let fs = 1000.0;
         let mut f = vec![0.0; 3000];
         let pulse = |f: &mut Vec<f64>, at: usize, peak: f64| {
             for i in 0..5 {
@@ -464,7 +463,6 @@ mod tests {
         assert_eq!(hits[0].start, 90);
         assert_eq!(hits[0].double_hit, None);
         assert_eq!(hits[1].double_hit, Some(20));
-        let _ = fs;
         let mut x: Vec<f64> = (0..100).map(|i| (i as f64 * 0.3).sin()).collect();
         assert!(!clipped(&x));
         x.iter_mut().for_each(|v| *v = v.clamp(-0.8, 0.8));
@@ -473,13 +471,22 @@ mod tests {
 
     #[test]
     fn the_exponential_window_adds_its_decay_rate() {
-        // x(t)·e^(−t/τ) is the impulse response of the same mode with σ + 1/τ.
-        let (fn_hz, zeta, tau) = (50.0, 0.01, 0.1);
-        let w = std::f64::consts::TAU * fn_hz;
-        let sigma = zeta * w + 1.0 / tau;
-        let zeta_windowed = sigma / w; // ω_d barely changes at these dampings
-        let eta_added = 2.0 * (zeta_windowed - zeta);
-        assert!((exponential_correction(fn_hz, tau) - eta_added).abs() < 1e-15);
+        // A decaying oscillation e^(−σt)·sin(ω_d t) times the window: one period later (an exact number of
+        // samples) it has decayed by e^(−(σ + 1/τ)·T), so the window adds 1/τ to σ; at ω_n that is the loss
+        // factor 2/(τ·ω_n) that `exponential_correction` takes out.
+        let (fd, zeta, tau, fs) = (50.0, 0.01, 0.1, 5000.0);
+        let wd = std::f64::consts::TAU * fd;
+        let wn = wd / (1.0f64 - zeta * zeta).sqrt();
+        let sigma = zeta * wn;
+        let n = 1000;
+        let w = exponential_window(n, tau, fs);
+        let x: Vec<f64> =
+            (0..n).map(|k| (-sigma * k as f64 / fs).exp() * (wd * k as f64 / fs + 0.3).sin() * w[k]).collect();
+        let period = (fs / fd) as usize;
+        let sigma_w = -(x[period + 25] / x[25]).ln() * fs / period as f64;
+        assert!((sigma_w - sigma - 1.0 / tau).abs() < 1e-9, "{sigma_w}");
+        let eta_added = 2.0 * (sigma_w - sigma) / wn;
+        assert!((exponential_correction(wn / std::f64::consts::TAU, tau) - eta_added).abs() < 1e-9);
     }
 
     #[test]

@@ -1131,6 +1131,13 @@ fn resample_all(
         .collect()
 }
 
+/// How a file's samples are timed: a rate (and whether, once resampled, it is reported as the achieved
+/// one), or time stamps (with the hint for an absurd mean rate, where the reader has not checked it).
+enum Timing {
+    Rate(f64, bool),
+    Stamps(Vec<f64>, Option<&'static str>),
+}
+
 /// Loads a recording file into uniformly sampled channels.
 pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, f64>) -> Result<Recording> {
     let format = Format::of(path, spec.format);
@@ -1153,76 +1160,60 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
             )),
         }
     };
-    let (fs, achieved, cols) = if format == Format::Uff {
-        let (t, even_rate, cols) = read_uff_time(path, spec)?;
-        match even_rate {
-            Some(fs) => match spec.resample_hz {
-                Some(r) if (r - fs).abs() > 1e-9 * fs => {
-                    bounded(t[0], t[t.len() - 1], r, "resampling")?;
-                    (r, Some(fs), resample_all(&t, &cols, r, fs, &names, &mut notes))
-                }
-                _ => (fs, None, cols),
-            },
-            None => {
-                let achieved = (t.len() - 1) as f64 / (t[t.len() - 1] - t[0]);
-                let fs = spec.resample_hz.unwrap_or(achieved);
-                bounded(t[0], t[t.len() - 1], fs, "resampling")?;
-                (fs, Some(achieved), resample_all(&t, &cols, fs, achieved, &names, &mut notes))
+    let (timing, cols) = match format {
+        Format::Uff => {
+            let (t, even_rate, cols) = read_uff_time(path, spec)?;
+            (even_rate.map_or(Timing::Stamps(t, None), |fs| Timing::Rate(fs, true)), cols)
+        }
+        Format::Wav | Format::Tdms => {
+            let (fs, cols) = if format == Format::Wav { read_wav(path, spec)? } else { read_tdms_columns(path, spec)? };
+            if cols[0].len() < 2 {
+                return Err(file_error(path, 0, "a recording needs at least two samples", None));
             }
+            (Timing::Rate(fs, true), cols)
         }
-    } else if matches!(format, Format::Wav | Format::Tdms) {
-        let (fs, cols) = if format == Format::Wav { read_wav(path, spec)? } else { read_tdms_columns(path, spec)? };
-        if cols[0].len() < 2 {
-            return Err(file_error(path, 0, "a recording needs at least two samples", None));
+        Format::Mat | Format::Cwa | Format::Csv => {
+            let (time, cols) = match format {
+                Format::Mat => read_mat_columns(path, spec)?,
+                Format::Cwa => read_cwa_columns(path, spec)?,
+                _ => read_csv(path, spec)?,
+            };
+            let timing = match time {
+                Some(t) => Timing::Stamps(t, Some("the time column must be in seconds; check `time_column`")),
+                None => Timing::Rate(spec.sample_rate_hz.unwrap_or(1.0), false),
+            };
+            (timing, cols)
         }
-        match spec.resample_hz {
+    };
+    // Onto the uniform grid of the recording's rate, the resampled length bounded before anything is
+    // allocated for it.
+    let (fs, achieved, cols) = match timing {
+        Timing::Rate(fs, report) => match spec.resample_hz {
             Some(r) if (r - fs).abs() > 1e-9 * fs => {
-                let span = (cols[0].len() - 1) as f64 / fs;
-                bounded(0.0, span, r, "resampling")?;
+                bounded(0.0, (cols[0].len() - 1) as f64 / fs, r, "resampling")?;
                 let t: Vec<f64> = (0..cols[0].len()).map(|k| k as f64 / fs).collect();
-                (r, Some(fs), resample_all(&t, &cols, r, fs, &names, &mut notes))
+                (r, report.then_some(fs), resample_all(&t, &cols, r, fs, &names, &mut notes))
             }
             _ => (fs, None, cols),
-        }
-    } else {
-        let (time, cols) = if format == Format::Mat {
-            read_mat_columns(path, spec)?
-        } else if format == Format::Cwa {
-            read_cwa_columns(path, spec)?
-        } else {
-            read_csv(path, spec)?
-        };
-        match time {
-            Some(t) => {
-                let (t0, t1) = (t[0], t[t.len() - 1]);
-                let achieved = (t.len() - 1) as f64 / (t1 - t0);
-                if !(achieved.is_finite() && achieved <= MAX_SAMPLE_RATE_HZ) {
-                    return Err(file_error(
-                        path,
-                        0,
-                        format!(
-                            "the {} time stamps span {:e} s: a mean rate of {achieved:e} Hz, which no instrument records",
-                            t.len(),
-                            t1 - t0
-                        ),
-                        Some("the time column must be in seconds; check `time_column`"),
-                    ));
-                }
-                let fs = spec.resample_hz.unwrap_or(achieved);
-                bounded(t0, t1, fs, "resampling")?;
-                (fs, Some(achieved), resample_all(&t, &cols, fs, achieved, &names, &mut notes))
+        },
+        Timing::Stamps(t, hint) => {
+            let (t0, t1) = (t[0], t[t.len() - 1]);
+            let achieved = (t.len() - 1) as f64 / (t1 - t0);
+            if let Some(hint) = hint.filter(|_| !(achieved.is_finite() && achieved <= MAX_SAMPLE_RATE_HZ)) {
+                return Err(file_error(
+                    path,
+                    0,
+                    format!(
+                        "the {} time stamps span {:e} s: a mean rate of {achieved:e} Hz, which no instrument records",
+                        t.len(),
+                        t1 - t0
+                    ),
+                    Some(hint),
+                ));
             }
-            None => {
-                let fs = spec.sample_rate_hz.unwrap_or(1.0);
-                match spec.resample_hz {
-                    Some(r) if (r - fs).abs() > 1e-9 * fs => {
-                        bounded(0.0, (cols[0].len() - 1) as f64 / fs, r, "resampling")?;
-                        let t: Vec<f64> = (0..cols[0].len()).map(|k| k as f64 / fs).collect();
-                        (r, None, resample_all(&t, &cols, r, fs, &names, &mut notes))
-                    }
-                    _ => (fs, None, cols),
-                }
-            }
+            let fs = spec.resample_hz.unwrap_or(achieved);
+            bounded(t0, t1, fs, "resampling")?;
+            (fs, Some(achieved), resample_all(&t, &cols, fs, achieved, &names, &mut notes))
         }
     };
     Ok(Recording {

@@ -447,6 +447,37 @@ fn read58(path: &Path, lines: &[&str], a: usize, b: usize, base: usize, binary: 
     Ok(Function { id, function_type, response, reference, x, y, complex, even, axes })
 }
 
+impl Function {
+    /// A complex FRF (function type 4) named `name` (ID line 1) and described by `what` (ID line 2), of the
+    /// ordinate data type `data_type` (8 displacement, 11 velocity, 12 acceleration) over force; written with
+    /// an even abscissa when the frequencies are evenly spaced.
+    pub fn frf(
+        name: String,
+        what: &str,
+        response: (String, i64, i32),
+        reference: (String, i64, i32),
+        x: Vec<f64>,
+        y: Vec<C64>,
+        data_type: i32,
+    ) -> Function {
+        let even = x.len() < 3 || {
+            let dx = x[1] - x[0];
+            x.windows(2).all(|w| ((w[1] - w[0]) - dx).abs() <= 1e-9 * dx.abs().max(f64::MIN_POSITIVE))
+        };
+        Function {
+            id: [name, what.to_string(), "NONE".into(), "NONE".into(), "NONE".into()],
+            function_type: 4,
+            response,
+            reference,
+            x,
+            y,
+            complex: true,
+            even,
+            axes: frf_axes(data_type),
+        }
+    }
+}
+
 /// Writes datasets 58 (ASCII, double precision) as read by [`read`] and by other UFF readers: even
 /// spacing as `4E20.12` lines; uneven as the format lays it out, each abscissa in `E13.5` (six digits)
 /// before its value in `E20.12`.
