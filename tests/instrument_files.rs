@@ -1,5 +1,6 @@
 //! Instrument data files written by independent writers, read back exactly: MAT-files level 5 by
-//! `scipy.io.savemat` (`tests/fixtures/make_mat.py`, uncompressed and compressed); Axivity `.cwa` files by
+//! `scipy.io.savemat` and v7.3 (HDF5) by `hdf5storage` and h5py (`tests/fixtures/make_mat.py`, uncompressed
+//! and compressed); Axivity `.cwa` files by
 //! a writer that follows Open Movement's layout (`tests/fixtures/make_cwa.py`), read the same by gearlab as
 //! by Open Movement's own loader (its readings stored in `tests/fixtures/cwa.json`); and the located errors
 //! of files and variables that cannot be a recording; NI TDMS files by nptdms (`tests/fixtures/make_tdms.py`:
@@ -36,7 +37,9 @@ fn y(t: f64) -> f64 {
 
 #[test]
 fn scipys_mat_files_read_back_exactly() {
-    for file in ["tests/fixtures/scipy-v5.mat", "tests/fixtures/scipy-v5-compressed.mat"] {
+    for file in
+        ["tests/fixtures/scipy-v5.mat", "tests/fixtures/scipy-v5-compressed.mat", "tests/fixtures/hdf5storage-v73.mat"]
+    {
         let c = chans(&[("x", "acc_x"), ("y", "acc_y"), ("counts", "counts"), ("bx", "both:1"), ("by", "both:2")]);
         let r = recording::load("m", Path::new(file), &spec(&c, Some("t"), None), BTreeMap::new()).unwrap();
         assert!((r.sample_rate_hz - 1000.0).abs() < 1e-9, "{file}: {}", r.sample_rate_hz);
@@ -54,25 +57,55 @@ fn scipys_mat_files_read_back_exactly() {
     }
 }
 
+/// MATLAB's default v7.3 storage: a chunked, shuffled, gzip-compressed, Fletcher-32 checked dataset.
+#[test]
+fn a_compressed_chunked_v73_variable_reads_back_exactly() {
+    let c = chans(&[("s", "long")]);
+    let f = Path::new("tests/fixtures/hdf5storage-v73.mat");
+    let r = recording::load("m", f, &spec(&c, None, Some(1000.0)), BTreeMap::new()).unwrap();
+    let s = &r.channels[0].1;
+    assert_eq!(s.len(), 2000);
+    for (k, v) in s.iter().enumerate() {
+        let want = (std::f64::consts::TAU * 85.0 * k as f64 / 1000.0).sin();
+        assert!((v - want).abs() <= 1e-15, "long[{k}] = {v}, want {want}");
+    }
+    // A damaged compressed chunk is a located error, not a panic or wrong numbers.
+    let mut bytes = std::fs::read(f).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let n = bytes.len();
+    for b in &mut bytes[n - 600..n - 400] {
+        *b ^= 0x5a;
+    }
+    let bad = dir.path().join("bad.mat");
+    std::fs::write(&bad, &bytes).unwrap();
+    let e = recording::load("m", &bad, &spec(&c, None, Some(1000.0)), BTreeMap::new()).unwrap_err().to_string();
+    assert!(e.contains("bad.mat") && e.contains("v7.3"), "{e}");
+}
+
 #[test]
 fn mat_variables_that_are_no_channel_are_named_with_what_the_file_holds() {
-    let f = Path::new("tests/fixtures/scipy-v5-compressed.mat");
-    let err = |c: &[(&str, &str)]| {
-        let c = chans(c);
-        recording::load("m", f, &spec(&c, None, Some(1000.0)), BTreeMap::new()).unwrap_err().to_string()
-    };
-    let e = err(&[("a", "acc_z")]);
-    assert!(e.contains("`acc_z`, which is not in the file") && e.contains("acc_x (1×200 double)"), "{e}");
-    let e = err(&[("a", "info")]);
-    assert!(e.contains("a struct variable, not real numbers"), "{e}");
-    let e = err(&[("a", "units")]);
-    assert!(e.contains("a char variable"), "{e}");
-    let e = err(&[("a", "z")]);
-    assert!(e.contains("(complex)"), "{e}");
-    let e = err(&[("a", "both")]);
-    assert!(e.contains("`both` is 200×2") && e.contains("`both:k`"), "{e}");
-    let e = err(&[("a", "both:3")]);
-    assert!(e.contains("`both` is 200×2"), "{e}");
+    for (file, shape) in [("scipy-v5-compressed.mat", "1×200"), ("hdf5storage-v73.mat", "1×200")] {
+        let f = format!("tests/fixtures/{file}");
+        let err = |c: &[(&str, &str)]| {
+            let c = chans(c);
+            recording::load("m", Path::new(&f), &spec(&c, None, Some(1000.0)), BTreeMap::new()).unwrap_err().to_string()
+        };
+        let e = err(&[("a", "acc_z")]);
+        assert!(
+            e.contains("`acc_z`, which is not in the file") && e.contains(&format!("acc_x ({shape} double)")),
+            "{e}"
+        );
+        let e = err(&[("a", "info")]);
+        assert!(e.contains("a struct variable, not real numbers"), "{e}");
+        let e = err(&[("a", "units")]);
+        assert!(e.contains("a char variable"), "{e}");
+        let e = err(&[("a", "z")]);
+        assert!(e.contains("(complex)"), "{e}");
+        let e = err(&[("a", "both")]);
+        assert!(e.contains("`both` is 200×2") && e.contains("`both:k`"), "{e}");
+        let e = err(&[("a", "both:3")]);
+        assert!(e.contains("`both` is 200×2"), "{e}");
+    }
 }
 
 #[test]

@@ -181,3 +181,69 @@ fn a_numerical_failure_is_reported_and_the_other_analyses_still_run() {
     let html = std::fs::read_to_string(out.join("index.html")).unwrap();
     assert!(html.contains("This analysis failed"));
 }
+
+#[test]
+fn damaged_instrument_files_never_panic() {
+    // Bounded fuzz over every reader of a binary or fixed-width format (MAT v5 and v7.3/HDF5, TDMS, CWA,
+    // UFF 58b and 58/55 ASCII): random byte replacements, deletions, duplicated runs and truncations of the
+    // independent writers' fixtures; reading must return a recording or an error, never panic or hang.
+    let cases: usize = std::env::var("GEARLAB_FUZZ_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(300);
+    let tmp = tempfile::tempdir().unwrap();
+    let files: [(&str, Option<&str>, &str); 7] = [
+        ("scipy-v5-compressed.mat", Some("t"), "acc_x"),
+        ("scipy-v5.mat", Some("t"), "both:2"),
+        ("hdf5storage-v73.mat", Some("t"), "acc_x"),
+        ("nptdms.tdms", None, "rig/acc_x"),
+        ("ax3-packed.cwa", None, "x"),
+        ("pyuff-58b.uff", None, "carrier_radial"),
+        ("pyuff-time.uff", None, "carrier_radial"),
+    ];
+    let load = |p: &Path, time: Option<&str>, chan: &str| {
+        let chans = vec![("a".to_string(), chan.to_string())];
+        let spec = gearlab::recording::ReadSpec {
+            format: None,
+            time_column: time,
+            sample_rate_hz: None,
+            channels: &chans,
+            resample_hz: None,
+            max_rows: 1 << 16,
+            max_bytes: 1 << 22,
+            dialect: Default::default(),
+        };
+        gearlab::recording::load("r", p, &spec, Default::default()).map(|_| ())
+    };
+    // Undamaged, each selection reads (so the fuzz reaches the readers' insides).
+    for (name, time, chan) in files {
+        let p = Path::new("tests/fixtures").join(name);
+        assert!(load(&p, time, chan).is_ok(), "{name}: {:?}", load(&p, time, chan));
+    }
+    let mut rng = Rng(2026);
+    for case in 0..cases {
+        let (name, time, chan) = files[case % files.len()];
+        let mut b = std::fs::read(Path::new("tests/fixtures").join(name)).unwrap();
+        match rng.next() % 4 {
+            0 => b.truncate(rng.next() as usize % b.len()),
+            1 => {
+                for _ in 0..1 + rng.next() % 8 {
+                    let at = rng.next() as usize % b.len();
+                    b[at] = rng.next() as u8;
+                }
+            }
+            2 => {
+                let at = rng.next() as usize % b.len();
+                let len = (1 + rng.next() as usize % 64).min(b.len() - at);
+                b.drain(at..at + len);
+            }
+            _ => {
+                let at = rng.next() as usize % b.len();
+                let len = (1 + rng.next() as usize % 64).min(b.len() - at);
+                let run: Vec<u8> = b[at..at + len].to_vec();
+                b.splice(at..at, run);
+            }
+        }
+        let p = tmp.path().join(name);
+        std::fs::write(&p, &b).unwrap();
+        let r = std::panic::catch_unwind(|| load(&p, time, chan));
+        assert!(r.is_ok(), "case {case}: the reader of {name} panicked on a damaged copy");
+    }
+}

@@ -8,7 +8,15 @@
 //!
 //! Numeric arrays (double, single, integer classes) of one or two dimensions are read into `f64`; other
 //! classes (char, struct, cell, sparse, objects) are listed by name and class so an error can say what the
-//! file holds. v7.3 files are HDF5 and are refused with a located error.
+//! file holds.
+//!
+//! v7.3 files (`save -v7.3`, hdf5storage) are HDF5 behind a 512-byte user block holding the same text
+//! header; they are read with the pure-Rust `hdf5-reader` crate as MathWorks and hdf5storage lay them out:
+//! every variable is a dataset (or a group, for a struct) of the root group, its class in the string
+//! attribute `MATLAB_class`, its dimensions reversed (HDF5's row-major `[columns, rows]` over the same
+//! bytes as MATLAB's column-major `rows × columns`), a complex array a compound of `real` and `imag`, and
+//! an empty one a dataset of its dimensions flagged `MATLAB_empty`. Chunked, gzip-compressed, shuffled
+//! and Fletcher-32 checked datasets (MATLAB's default for v7.3) are decoded by the crate.
 
 use crate::error::{Error, Result};
 use std::path::Path;
@@ -227,12 +235,7 @@ pub fn read(path: &Path, bytes: &[u8], max: usize) -> Result<Vec<Variable>> {
         || bytes.starts_with(b"\x89HDF")
         || bytes.get(512..520).is_some_and(|s| s.starts_with(b"\x89HDF"))
     {
-        return Err(super::file_error(
-            path,
-            0,
-            "is a MAT-file v7.3 (HDF5), which gearlab does not read",
-            Some("save it with `save(file, '-v7')` (or scipy.io.savemat)"),
-        ));
+        return read_v73(path, bytes, max);
     }
     let big = match &bytes[126..128] {
         b"IM" => false,
@@ -271,6 +274,117 @@ pub fn read(path: &Path, bytes: &[u8], max: usize) -> Result<Vec<Variable>> {
             _ => {}
         }
     }
+    Ok(out)
+}
+
+/// MATLAB's class of a v7.3 `MATLAB_class` attribute, as the level-5 reader names it.
+fn class_of(name: &str) -> &'static str {
+    const NAMES: [&str; 18] = [
+        "cell",
+        "struct",
+        "object",
+        "char",
+        "sparse",
+        "double",
+        "single",
+        "int8",
+        "uint8",
+        "int16",
+        "uint16",
+        "int32",
+        "uint32",
+        "int64",
+        "uint64",
+        "logical",
+        "function_handle",
+        "opaque",
+    ];
+    NAMES.iter().find(|n| **n == name).copied().unwrap_or("unknown")
+}
+
+/// The numbers of `n` elements of an HDF5 integer or float type, in the type's byte order.
+fn hdf5_numbers(raw: &[u8], dtype: &hdf5_reader::Datatype, n: usize) -> Option<Vec<f64>> {
+    use hdf5_reader::{ByteOrder, Datatype};
+    let (size, kind, order) = match dtype {
+        Datatype::FixedPoint { size, signed, byte_order } => (*size as usize, u8::from(*signed), *byte_order),
+        Datatype::FloatingPoint { size, byte_order } => (*size as usize, 2, *byte_order),
+        _ => return None,
+    };
+    if !matches!(size, 1 | 2 | 4 | 8) || raw.len() != n.checked_mul(size)? || (kind == 2 && size < 4) {
+        return None;
+    }
+    Some(
+        raw.chunks_exact(size)
+            .map(|c| {
+                let mut a = [0u8; 8];
+                a[..size].copy_from_slice(c);
+                if matches!(order, ByteOrder::BigEndian) {
+                    a[..size].reverse();
+                }
+                let u = u64::from_le_bytes(a);
+                match (kind, size) {
+                    (2, 4) => f32::from_bits(u as u32) as f64,
+                    (2, _) => f64::from_bits(u),
+                    (1, _) => ((u << (64 - 8 * size)) as i64 >> (64 - 8 * size)) as f64,
+                    _ => u as f64,
+                }
+            })
+            .collect(),
+    )
+}
+
+/// Every variable of a MAT-file v7.3 (HDF5), numeric real ones with at most `max` values each read in full.
+fn read_v73(path: &Path, bytes: &[u8], max: usize) -> Result<Vec<Variable>> {
+    let hint = Some("save it again with `save -v7.3` (or `-v7`), or with hdf5storage.savemat");
+    let bad = |what: String| super::file_error(path, 0, what, hint);
+    let hdf = |e: hdf5_reader::error::Error| {
+        bad(format!("is a MAT-file v7.3 of {} bytes whose HDF5 structure cannot be read: {e}", bytes.len()))
+    };
+    // Reads are bounded by the values allowed (complex: two numbers of 8 bytes each).
+    let budget = max.saturating_mul(16).max(1 << 16);
+    let options = hdf5_reader::OpenOptions::default().with_max_read_bytes(budget).with_max_chunk_bytes(budget);
+    let file = hdf5_reader::Hdf5File::from_bytes_with_options(bytes, options).map_err(hdf)?;
+    let root = file.root_group().map_err(hdf)?;
+    let (groups, datasets) = root.members().map_err(hdf)?;
+    let class_attr = |a: Option<hdf5_reader::Attribute>| {
+        a.and_then(|a| a.read_string().ok()).map(|s| class_of(s.trim_end_matches('\0'))).unwrap_or("unknown")
+    };
+    let mut out = Vec::new();
+    for g in groups {
+        // `#refs#` holds the elements of cell arrays and `#subsystem#` MATLAB's objects: not variables.
+        if g.name().starts_with('#') {
+            continue;
+        }
+        let class = class_attr(g.attribute("MATLAB_class").ok());
+        out.push(Variable { name: g.name().to_string(), class, dims: (1, 1), data: Vec::new(), complex: false });
+    }
+    for d in datasets {
+        let name = d.name().rsplit('/').next().unwrap_or(d.name()).to_string();
+        let class = class_attr(d.attribute("MATLAB_class").ok());
+        let empty = d.attribute("MATLAB_empty").ok().and_then(|a| a.read_scalar::<u8>().ok()).unwrap_or(0) != 0;
+        let shape = d.shape().to_vec();
+        let complex = matches!(d.dtype(), hdf5_reader::Datatype::Compound { fields, .. }
+            if fields.len() == 2 && fields[0].name == "real" && fields[1].name == "imag");
+        let (rows, cols) = match (empty, shape.as_slice()) {
+            (true, _) => (0, 0),
+            (_, []) => (1, 1),
+            (_, [n]) => (*n as usize, 1),
+            (_, [rest @ .., r]) => (*r as usize, rest.iter().product::<u64>() as usize),
+        };
+        let mut v = Variable { name, class, dims: (rows, cols), data: Vec::new(), complex };
+        if v.is_numeric() && !empty {
+            let n = rows.saturating_mul(cols);
+            if n > max {
+                return Err(bad(format!("`{}` holds {n} values, more than the {max} allowed", v.name)));
+            }
+            let raw = d.read_raw_bytes().map_err(hdf)?;
+            v.data = hdf5_numbers(&raw, d.dtype(), n).ok_or_else(|| {
+                bad(format!("`{}` (class {class}) is stored as HDF5 type {:?}, not numbers", v.name, d.dtype()))
+            })?;
+        }
+        out.push(v);
+    }
+    out.sort_by(|a, b| a.name.cmp(&b.name));
     Ok(out)
 }
 
