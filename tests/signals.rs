@@ -299,7 +299,25 @@ fn european_and_quoted_csv_exports_read_as_written() {
     );
     std::fs::write(&bad, "t,\"acc, m/s2\n0,1\n").unwrap();
     let e = read(&bad, Some("t"), &chans, None).unwrap_err().to_string();
-    assert!(e.contains("bad.csv:1:1") && e.contains("quoted field is not closed"), "{e}");
+    assert!(e.contains("bad.csv:1:1") && e.contains("quoted field opened on this line is not closed"), "{e}");
+    // RFC 4180: a quoted header may hold a line break (exports that put the unit on a second line), and a
+    // byte-order mark before it is not part of the first name.
+    let multi = dir.path().join("multi.csv");
+    std::fs::write(&multi, "\u{feff}t,\"acc\n(m/s2)\"\n0,1\n0.5,2\n1,3\n").unwrap();
+    let named = vec![("a".to_string(), "acc\n(m/s2)".to_string())];
+    let r = read(&multi, Some("t"), &named, None).unwrap();
+    assert!(close(&r.channels[0].1, &[1.0, 2.0, 3.0]) && (r.sample_rate_hz - 2.0).abs() < 1e-12);
+    // Columns aligned with runs of spaces (instrument text exports): found on the first row.
+    let ws = dir.path().join("ws.txt");
+    std::fs::write(&ws, "# exported\n  t     acc\n  0     1\n  0.5   2\n  1     3   \n").unwrap();
+    let named = vec![("a".to_string(), "acc".to_string())];
+    let r = read(&ws, Some("t"), &named, None).unwrap();
+    assert!(close(&r.channels[0].1, &[1.0, 2.0, 3.0]) && (r.sample_rate_hz - 2.0).abs() < 1e-12);
+    let named = vec![("a".to_string(), "acc\n(m/s2)".to_string())];
+    // A row past a wrapped header is located on its own line.
+    std::fs::write(&multi, "t,\"acc\n(m/s2)\"\n0,1\n0.5,x\n").unwrap();
+    let e = read(&multi, Some("t"), &named, None).unwrap_err().to_string();
+    assert!(e.contains("multi.csv:4:1") && e.contains("column 2 holds `x`"), "{e}");
 }
 
 /// The amplitude of the tone at `f` in x sampled at `fs` (least-squares fit of a sine and a cosine).

@@ -311,45 +311,6 @@ impl Sep {
     }
 }
 
-/// The fields of a row (RFC 4180 quoting: a field in double quotes may hold the separator, `""` is one
-/// quote), trimmed; `Err` for a quote left open.
-fn split(line: &str, sep: Sep) -> std::result::Result<Vec<String>, &'static str> {
-    if sep == Sep::Whitespace {
-        return Ok(line.split_whitespace().map(|f| f.trim_matches('"').to_string()).collect());
-    }
-    let Sep::Char(sep) = sep else { unreachable!("handled above") };
-    let mut out = Vec::new();
-    let mut field = String::new();
-    let mut chars = line.chars().peekable();
-    let mut quoted = false;
-    let mut was_quoted = false;
-    while let Some(c) = chars.next() {
-        match c {
-            '"' if quoted && chars.peek() == Some(&'"') => {
-                field.push('"');
-                chars.next();
-            }
-            '"' if quoted => quoted = false,
-            '"' if field.trim().is_empty() => {
-                field.clear();
-                quoted = true;
-                was_quoted = true;
-            }
-            c if c == sep && !quoted => {
-                out.push(if was_quoted { std::mem::take(&mut field) } else { field.trim().to_string() });
-                field.clear();
-                was_quoted = false;
-            }
-            c => field.push(c),
-        }
-    }
-    if quoted {
-        return Err("a quoted field is not closed on this line (fields may not span lines)");
-    }
-    out.push(if was_quoted { field } else { field.trim().to_string() });
-    Ok(out)
-}
-
 /// A number of a data field: `1.5`, `-2e-3`, and with a `;` or tab separator also `1,5` (a decimal comma);
 /// `decimal_comma` stated in the spec forces (`Some(true)`: `1.5` is then not a number) or forbids it.
 fn number(f: &str, sep: Sep, decimal_comma: Option<bool>) -> Option<f64> {
@@ -366,14 +327,134 @@ fn number(f: &str, sep: Sep, decimal_comma: Option<bool>) -> Option<f64> {
 /// The time stamps (if the file has a time column) and the channel columns, in `ReadSpec::channels` order.
 pub type Columns = (Option<Vec<f64>>, Vec<Vec<f64>>);
 
-/// Reads a CSV file: returns (time or None, columns in `spec.channels` order).
-pub fn read_csv(path: &Path, spec: &ReadSpec) -> Result<Columns> {
-    use std::io::Read;
+/// A reader that refuses a line longer than `max` bytes as it streams (so one endless line is refused at the
+/// limit, not buffered whole by the CSV parser), and drops a leading UTF-8 byte-order mark (spreadsheet
+/// exports), which is not part of the first header.
+struct LineLimit<R> {
+    inner: R,
+    max: usize,
+    since_newline: usize,
+    line: u64,
+    /// The line found too long, if any (the error the parser returns is then this one's).
+    too_long: std::rc::Rc<std::cell::Cell<Option<u64>>>,
+    start: bool,
+}
+
+impl<R: BufRead> std::io::Read for LineLimit<R> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        if self.start {
+            self.start = false;
+            let head = self.inner.fill_buf()?;
+            if head.starts_with(&[0xef, 0xbb, 0xbf]) {
+                self.inner.consume(3);
+            }
+        }
+        let n = self.inner.read(buf)?;
+        for &b in &buf[..n] {
+            if b == b'\n' {
+                self.since_newline = 0;
+                self.line += 1;
+            } else {
+                self.since_newline += 1;
+                if self.since_newline > self.max {
+                    self.too_long.set(Some(self.line));
+                    return Err(std::io::Error::other("line too long"));
+                }
+            }
+        }
+        Ok(n)
+    }
+}
+
+/// The separator a CSV file is split by: the stated one, or the one found on its first row that is
+/// neither blank nor a `#` comment.
+fn csv_separator(path: &Path, spec: &ReadSpec) -> Result<Sep> {
+    match spec.dialect.delimiter {
+        Some(' ') => return Ok(Sep::Whitespace),
+        Some(c) => return Ok(Sep::Char(c)),
+        None => {}
+    }
     let file = open_data(path, spec.max_bytes)?;
-    let mut reader = std::io::BufReader::with_capacity(1 << 20, file);
-    let max_line = MAX_LINE_BYTES;
+    let too_long = std::rc::Rc::new(std::cell::Cell::new(None));
+    let mut r = std::io::BufReader::new(LineLimit {
+        inner: std::io::BufReader::with_capacity(1 << 16, file),
+        max: MAX_LINE_BYTES,
+        since_newline: 0,
+        line: 1,
+        too_long: too_long.clone(),
+        start: true,
+    });
+    let mut raw = Vec::new();
+    loop {
+        raw.clear();
+        if let Err(e) = r.read_until(b'\n', &mut raw) {
+            return Err(match too_long.get() {
+                Some(line) => line_too_long(path, line),
+                None => Error::io(path, "cannot read the recording", e),
+            });
+        }
+        if raw.is_empty() {
+            return Ok(Sep::Char(','));
+        }
+        let text = String::from_utf8_lossy(&raw);
+        let text = text.trim();
+        if !text.is_empty() && !text.starts_with('#') {
+            return Ok(Sep::detect(text));
+        }
+    }
+}
+
+fn line_too_long(path: &Path, line: u64) -> Error {
+    file_error(
+        path,
+        line,
+        format!("the line is longer than {} kiB; this is not a CSV of numbers", MAX_LINE_BYTES >> 10),
+        Some("give a CSV of numbers, or a .wav file"),
+    )
+}
+
+/// Reads a CSV file (RFC 4180 through the `csv` crate: quoted fields may hold the separator, `""` and line
+/// breaks): returns (time or None, columns in `spec.channels` order).
+pub fn read_csv(path: &Path, spec: &ReadSpec) -> Result<Columns> {
+    let sep = csv_separator(path, spec)?;
+    let dc = spec.dialect.decimal_comma;
+    let file = open_data(path, spec.max_bytes)?;
+    let too_long = std::rc::Rc::new(std::cell::Cell::new(None));
+    let delimiter = match sep {
+        Sep::Char(c) if c.is_ascii() => c as u8,
+        Sep::Char(c) => {
+            return Err(file_error(
+                path,
+                0,
+                format!("the delimiter `{c}` is not an ASCII character"),
+                Some("use `,`, `;`, a tab or ' '"),
+            ));
+        }
+        Sep::Whitespace => b' ',
+    };
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .delimiter(delimiter)
+        .comment(Some(b'#'))
+        .trim(csv::Trim::All)
+        .from_reader(LineLimit {
+            inner: std::io::BufReader::with_capacity(1 << 20, file),
+            max: MAX_LINE_BYTES,
+            since_newline: 0,
+            line: 1,
+            too_long: too_long.clone(),
+            start: true,
+        });
+    let not_text = |line: u64, what: &str| {
+        file_error(
+            path,
+            line,
+            format!("this is not a text (CSV) file: {what}"),
+            Some("give a CSV of numbers, or a .wav file"),
+        )
+    };
     let mut header: Option<Vec<String>> = None;
-    let mut sep: Option<Sep> = None;
     let mut idx: Vec<usize> = Vec::new();
     let mut t_idx: Option<usize> = None;
     let mut time = Vec::new();
@@ -383,61 +464,37 @@ pub fn read_csv(path: &Path, spec: &ReadSpec) -> Result<Columns> {
     let mut last_line = 1u64;
     // The file line of each time stamp, to point at a non-increasing one.
     let mut time_lines: Vec<u64> = Vec::new();
-    let mut raw = Vec::new();
-    let mut lineno = 0u64;
+    let mut record = csv::ByteRecord::new();
     loop {
-        raw.clear();
-        let got = (&mut reader)
-            .take(max_line as u64 + 1)
-            .read_until(b'\n', &mut raw)
-            .map_err(|e| Error::io(path, "cannot read the recording", e))?;
-        if got == 0 {
-            break;
+        match reader.read_byte_record(&mut record) {
+            Ok(false) => break,
+            Ok(true) => {}
+            Err(e) => {
+                return Err(match (too_long.get(), e.kind()) {
+                    (Some(line), _) => line_too_long(path, line),
+                    (None, csv::ErrorKind::Io(_)) => {
+                        Error::io(path, "cannot read the recording", std::io::Error::other(e.to_string()))
+                    }
+                    (None, _) => file_error(path, e.position().map_or(0, |p| p.line()), e.to_string(), None),
+                });
+            }
         }
-        lineno += 1;
-        if raw.len() > max_line && raw.last() != Some(&b'\n') {
-            return Err(file_error(
-                path,
-                lineno,
-                format!("the line is longer than {} kiB; this is not a CSV of numbers", max_line >> 10),
-                Some("give a CSV of numbers, or a .wav file"),
-            ));
+        let lineno = record.position().map_or(last_line, |p| p.line());
+        let mut fields = Vec::with_capacity(record.len());
+        for f in record.iter() {
+            if f.contains(&0) {
+                return Err(not_text(lineno, "it contains NUL bytes"));
+            }
+            let f = std::str::from_utf8(f).map_err(|_| not_text(lineno, "the line is not UTF-8"))?;
+            // Runs of spaces separate once.
+            if sep == Sep::Whitespace && f.is_empty() {
+                continue;
+            }
+            fields.push(f.to_string());
         }
-        if raw.last() == Some(&b'\n') {
-            raw.pop();
-        }
-        if lineno == 1 && raw.starts_with(&[0xef, 0xbb, 0xbf]) {
-            // A UTF-8 byte-order mark (spreadsheet exports) is not part of the first header.
-            raw.drain(..3);
-        }
-        let Ok(text) = std::str::from_utf8(&raw) else {
-            return Err(file_error(
-                path,
-                lineno,
-                "this is not a text (CSV) file: the line is not UTF-8",
-                Some("give a CSV of numbers, or a .wav file"),
-            ));
-        };
-        if text.contains('\0') {
-            return Err(file_error(
-                path,
-                lineno,
-                "this is not a text (CSV) file: it contains NUL bytes",
-                Some("give a CSV of numbers, or a .wav file"),
-            ));
-        }
-        let text = text.trim_end_matches('\r');
-        if text.trim().is_empty() || text.trim_start().starts_with('#') {
+        if fields.iter().all(|f| f.is_empty()) {
             continue;
         }
-        let sep = *sep.get_or_insert_with(|| match spec.dialect.delimiter {
-            Some(' ') => Sep::Whitespace,
-            Some(c) => Sep::Char(c),
-            None => Sep::detect(text),
-        });
-        let dc = spec.dialect.decimal_comma;
-        let fields =
-            split(text, sep).map_err(|m| file_error(path, lineno, m, Some("close the quote, or remove it")))?;
         if header.is_none() && idx.is_empty() {
             // The first row: a header if any field is not a number.
             let is_header = fields.iter().any(|f| number(f, sep, dc).is_none());
@@ -450,9 +507,21 @@ pub fn read_csv(path: &Path, spec: &ReadSpec) -> Result<Columns> {
                     .position(|n| n == c)
                     .or_else(|| c.parse::<usize>().ok().filter(|&k| k >= 1 && k <= names.len()).map(|k| k - 1))
             };
+            // A header whose last field runs over lines and swallowed what should be the data: a quote
+            // left open (a closed one holding line breaks is fine).
+            let open_quote = || {
+                Err(file_error(
+                    path,
+                    lineno,
+                    "a quoted field opened on this line is not closed (it runs on to the end of the file)",
+                    Some("close the quote, or remove it"),
+                ))
+            };
+            let swallowed = names.last().is_some_and(|n| n.contains('\n'));
             for (name, col) in spec.channels {
                 match find(col) {
                     Some(i) => idx.push(i),
+                    None if swallowed => return open_quote(),
                     None => {
                         let mut have =
                             if is_header { names.join(", ") } else { format!("columns 1 to {}", names.len()) };
@@ -472,6 +541,9 @@ pub fn read_csv(path: &Path, spec: &ReadSpec) -> Result<Columns> {
                 }
             }
             if let Some(tc) = spec.time_column {
+                if swallowed && find(tc).is_none() {
+                    return open_quote();
+                }
                 t_idx = Some(find(tc).ok_or_else(|| {
                     file_error(
                         path,
@@ -481,13 +553,13 @@ pub fn read_csv(path: &Path, spec: &ReadSpec) -> Result<Columns> {
                     )
                 })?);
             }
+            header = Some(names);
             if is_header {
-                header = Some(names);
                 continue;
             }
-            header = Some(names);
         }
         if fields.len() != width {
+            let open = fields.iter().any(|f| f.contains('\n'));
             return Err(file_error(
                 path,
                 lineno,
@@ -496,7 +568,11 @@ pub fn read_csv(path: &Path, spec: &ReadSpec) -> Result<Columns> {
                     fields.len(),
                     sep.name()
                 ),
-                Some("every row needs the same number of columns; quote a field that holds the separator"),
+                Some(if open {
+                    "a quoted field runs over several lines here: is a quote left open?"
+                } else {
+                    "every row needs the same number of columns; quote a field that holds the separator"
+                }),
             ));
         }
         let num = |k: usize| -> Result<f64> {
