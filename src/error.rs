@@ -96,6 +96,18 @@ pub enum Error {
 }
 
 impl Error {
+    /// A data file's located error with the spec field that named the file (`recordings[0].file`), where
+    /// the reader left the field out; other errors unchanged.
+    pub(crate) fn in_field(self, field: impl FnOnce() -> String) -> Error {
+        match self {
+            Error::Spec(mut d) if d.path.is_empty() => {
+                d.path = field();
+                Error::Spec(d)
+            }
+            other => other,
+        }
+    }
+
     /// Shorthand for an I/O error.
     pub(crate) fn io(path: impl Into<PathBuf>, what: &'static str, source: std::io::Error) -> Error {
         Error::Io { path: path.into(), what, source }

@@ -96,6 +96,67 @@ fn pyuffs_time_response_is_a_recording() {
     assert!(e.contains("the file's time responses: carrier_radial"), "{e}");
 }
 
+/// The circle fit of a UFF FRF file's first FRF: its results.json mode.
+fn circle_fit(fixture: &str) -> serde_json::Value {
+    let t = tempfile::tempdir().unwrap();
+    std::fs::copy(fixture, t.path().join("hammer.uff")).unwrap();
+    let spec = t.path().join("fit.yaml");
+    std::fs::write(
+        &spec,
+        "title: circle fit of a UFF FRF\nanalyses:\n  - id: fit\n    kind: modal_parameters\n    frf: {file: hammer.uff, function: \"sun.x / sun.x receptance\"}\n    bands: {mode 1: [90, 112]}\n",
+    )
+    .unwrap();
+    let out = t.path().join("out");
+    let s = gearlab::run(&spec, Some(&out)).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(s.failed, 0);
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    r["analyses"][0]["modes"][0].clone()
+}
+
+/// A file as test software writes it: a header (dataset 151) and units (164, millimetres) before an FRF in
+/// mm/N and a time response in mm/s² whose unit labels are blank, so the units are those of dataset 164
+/// with the axes' unit exponents.
+#[test]
+fn dataset_164_units_and_the_151_header_are_applied() {
+    let p = Path::new("tests/fixtures/pyuff-header-units.uff");
+    let bytes = std::fs::read(p).unwrap();
+    let h = uff::header(&bytes).expect("a dataset 151");
+    assert_eq!((h.model.as_str(), h.description.as_str()), ("planetary test rig", "hammer test, carrier, run 3"));
+    assert_eq!((h.written_by.as_str(), h.written.as_str()), ("Simcenter Testlab", "15-May-24 11:03:55"));
+    let all = uff::read_bytes(p, &bytes).unwrap();
+    let u = all[0].units.as_ref().expect("dataset 164 applies to the functions after it");
+    assert_eq!((u.code, u.description.as_str(), u.length, u.force), (9, "mm user units", 1000.0, 1.0));
+    assert_eq!(all[0].ordinate_si(), Ok(1e-3));
+    // The FRF: the circle fit gives the same mode as from the SI file, to the 12 digits pyuff writes.
+    let (si, mm) = (circle_fit("tests/fixtures/pyuff-frf.uff"), circle_fit("tests/fixtures/pyuff-header-units.uff"));
+    let fields = si.as_object().unwrap().iter().filter(|(_, v)| v.is_f64()).collect::<Vec<_>>();
+    assert!(fields.len() >= 3, "{si}");
+    for (k, v) in fields {
+        let (a, b) = (v.as_f64().unwrap(), mm[k].as_f64().unwrap());
+        assert!((a - b).abs() <= 1e-9 * a.abs().max(1e-300), "{k}: {a} (SI file) against {b} (mm file)");
+    }
+    // The time response: in m/s² as the formula gives it; the header in the recording's source.
+    let chans = vec![("radial".to_string(), "carrier_radial".to_string())];
+    let r = gearlab::recording::load("r", p, &read_spec(&chans), BTreeMap::new()).unwrap();
+    assert_eq!(r.source, "pyuff-header-units.uff: hammer test, carrier, run 3, Simcenter Testlab, 15-May-24 11:03:55");
+    let x = &r.channels[0].1;
+    assert_eq!(x.len(), 500);
+    for (k, v) in x.iter().enumerate() {
+        let t = k as f64 / 1000.0;
+        let want = (-3.0 * t).exp() * (std::f64::consts::TAU * 85.0 * t).sin();
+        assert!((v - want).abs() <= 1e-11, "{k}: {v} against {want}");
+    }
+    // A label gearlab does not know is refused, naming it, rather than taken as SI.
+    let text = String::from_utf8(bytes).unwrap().replacen(
+        " NONE                \n        13",
+        " furlong/N           \n        13",
+        1,
+    );
+    let f = uff::read(p, &text).unwrap();
+    assert_eq!(f[0].ordinate_si(), Err("furlong/N".to_string()));
+}
+
 #[test]
 fn a_uff_frf_feeds_the_circle_fit() {
     let t = tempfile::tempdir().unwrap();
@@ -133,6 +194,7 @@ fn gearlabs_uff_is_read_by_pyuff_with_the_same_numbers() {
         complex: true,
         even: true,
         axes: uff::receptance_axes(),
+        units: None,
     };
     let text = uff::write(std::slice::from_ref(&f));
     let t = tempfile::tempdir().unwrap();
@@ -146,11 +208,14 @@ fn gearlabs_uff_is_read_by_pyuff_with_the_same_numbers() {
     }
     // A step of 1/3 Hz does not survive six digits: the abscissa is written per value.
     assert!(!back[0].even);
-    let script = "import sys, json, pyuff\nd = pyuff.UFF(sys.argv[1]).read_sets(0)\nprint(json.dumps({'x': list(map(float, d['x'])), 're': [float(v.real) for v in d['data']], 'im': [float(v.imag) for v in d['data']], 'func_type': int(d['func_type']), 'rsp_node': int(d['rsp_node'])}))";
+    let script = "import sys, json, pyuff\ns = pyuff.UFF(sys.argv[1]).read_sets()\nh = [x for x in s if x['type'] == 151][0]\nu = [x for x in s if x['type'] == 164][0]\nd = [x for x in s if x['type'] == 58][0]\nprint(json.dumps({'program': h['program'].strip(), 'units': [int(u['units_code']), float(u['length']), float(u['force'])], 'x': list(map(float, d['x'])), 're': [float(v.real) for v in d['data']], 'im': [float(v.imag) for v in d['data']], 'func_type': int(d['func_type']), 'rsp_node': int(d['rsp_node'])}))";
     let Some(out) = pyuff(script, &path) else { return };
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["func_type"], 4);
     assert_eq!(v["rsp_node"], 3);
+    // The header and units datasets that open the file: written by gearlab, SI.
+    assert!(v["program"].as_str().unwrap().starts_with("gearlab "), "{}", v["program"]);
+    assert_eq!(v["units"], serde_json::json!([1, 1.0, 1.0]));
     let xs = v["x"].as_array().unwrap();
     assert_eq!(xs.len(), 300);
     for (k, a) in f.y.iter().enumerate() {
@@ -176,7 +241,7 @@ fn the_modal_reports_modes_are_read_by_pyuff_as_dataset_55() {
     let path = out.join(format!("files/{}/modes.uff", a["id"].as_str().unwrap()));
     let text = std::fs::read_to_string(&path).unwrap();
     assert_eq!(text.lines().filter(|l| l.trim() == "55").count(), modes.len());
-    let script = "import sys, json, pyuff\nu = pyuff.UFF(sys.argv[1])\nsets = u.read_sets()\nsets = sets if isinstance(sets, list) else [sets]\nprint(json.dumps([{'type': int(d['type']), 'freq': float(d.get('freq', 0.0)), 'nodes': [int(n) for n in d['node_nums']], 'r2': [float(getattr(v, 'real', v)) for v in d['r2']], 'r6': [float(getattr(v, 'real', v)) for v in d['r6']]} for d in sets]))";
+    let script = "import sys, json, pyuff\nu = pyuff.UFF(sys.argv[1])\nsets = u.read_sets()\nsets = [d for d in (sets if isinstance(sets, list) else [sets]) if d['type'] == 55]\nprint(json.dumps([{'type': int(d['type']), 'freq': float(d.get('freq', 0.0)), 'nodes': [int(n) for n in d['node_nums']], 'r2': [float(getattr(v, 'real', v)) for v in d['r2']], 'r6': [float(getattr(v, 'real', v)) for v in d['r6']]} for d in sets]))";
     let Some(run) = pyuff(script, &path) else { return };
     let sets: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
     let sets = sets.as_array().unwrap();

@@ -203,7 +203,7 @@ impl FrfFile {
         }
         // The same resolution as recordings: links resolved before the containment check, regular files only.
         crate::input::resolve(ctx.source, file, &at, false)?;
-        self.load_file(&ctx.source.path, ctx.limits.file_bytes).map(|_| ())
+        self.load_file(&ctx.source.path, ctx.limits.file_bytes).map(|_| ()).map_err(|e| e.in_field(|| at))
     }
 
     /// Whether the FRF has phases (real and imaginary parts, a UFF FRF or an estimate, which are complex).
@@ -219,16 +219,7 @@ impl FrfFile {
     /// Reads an FRF of a UFF file; its quantity from the numerator's data type (8 displacement, 11
     /// velocity, 12 acceleration) unless `quantity` says it.
     fn load_uff(&self, path: &Path, max_bytes: u64) -> Result<(Vec<f64>, Vec<C64>, Quantity)> {
-        let bad = |m: String, hint: Option<String>| {
-            Error::Spec(Box::new(crate::error::Diagnostic {
-                file: path.display().to_string(),
-                pos: Default::default(),
-                path: String::new(),
-                message: m,
-                hint,
-                snippet: None,
-            }))
-        };
+        let bad = |m: String, hint: Option<String>| crate::recording::file_error(path, 0, m, hint.as_deref());
         let all = crate::recording::read_uff(path, max_bytes)?;
         let frfs: Vec<&crate::recording::uff::Function> = all.iter().filter(|f| f.function_type == 4).collect();
         let names: Vec<String> = frfs.iter().map(|f| f.id[0].trim().to_string()).collect();
@@ -263,7 +254,14 @@ impl FrfFile {
             (None, Some(b)) => b,
             (None, None) => Quantity::Receptance,
         };
-        Ok((f.x.clone(), f.y.clone(), q))
+        // To SI by the ordinate's units (labels, or the file's dataset 164 and the unit exponents).
+        let k = f.ordinate_si().map_err(|unit| {
+            bad(
+                format!("the FRF `{}` is in `{unit}`, a unit gearlab does not convert", f.id[0].trim()),
+                Some(crate::recording::UNITS_READ.into()),
+            )
+        })?;
+        Ok((f.x.clone(), f.y.iter().map(|v| v * k).collect(), q))
     }
 
     /// The FRF: estimated by the analysis `estimate` names, or read from the file.

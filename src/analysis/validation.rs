@@ -125,13 +125,8 @@ impl Analysis for Spec {
             (Some(m), true) => {
                 crate::input::resolve(ctx.source, &m.file, &format!("{}.measured_modes.file", ctx.at), false)?;
                 let predicted: Vec<f64> = super::fit::undamped_modes(ctx.gear()?)?.iter().map(|m| m.frequency_hz).collect();
-                m.pairs(&ctx.source.path, ctx.limits.file_bytes, &predicted).map_err(|e| match e {
-                    crate::error::Error::Spec(mut d) if d.path.is_empty() => {
-                        d.path = format!("{}.measured_modes.file", ctx.at);
-                        crate::error::Error::Spec(d)
-                    }
-                    other => other,
-                })?;
+                m.pairs(&ctx.source.path, ctx.limits.file_bytes, &predicted)
+                    .map_err(|e| e.in_field(|| format!("{}.measured_modes.file", ctx.at)))?;
             }
             (None, false) => {}
         }

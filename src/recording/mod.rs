@@ -179,6 +179,7 @@ pub fn uff_text(
                     AxisInfo::default(),
                     AxisInfo::default(),
                 ],
+                units: None,
             }
         })
         .collect();
@@ -790,14 +791,17 @@ pub fn read_uff(path: &Path, max_bytes: u64) -> Result<Vec<uff::Function>> {
     uff::read_bytes(path, &read_data_file(path, max_bytes, "cannot read the UFF file")?)
 }
 
-/// Time stamps, the sample rate where they are even, and the channels.
-type UffTime = (Vec<f64>, Option<f64>, Vec<Vec<f64>>);
+/// Time stamps, the sample rate where they are even, the channels, and the file's header (dataset 151) in
+/// one line.
+type UffTime = (Vec<f64>, Option<f64>, Vec<Vec<f64>>, Option<String>);
 
 /// The time-response functions (UFF 58, function type 1) of a UFF file chosen by `spec.channels` (by the
 /// function's name, its ID line 1, or its 1-based number among the time responses): their common time
 /// stamps, the sample rate when the abscissa is even, and the channels.
 fn read_uff_time(path: &Path, spec: &ReadSpec) -> Result<UffTime> {
-    let all = read_uff(path, spec.max_bytes)?;
+    let bytes = read_data_file(path, spec.max_bytes, "cannot read the UFF file")?;
+    let all = uff::read_bytes(path, &bytes)?;
+    let header = uff::header(&bytes).map(|h| h.summary()).filter(|s| !s.is_empty());
     let times: Vec<&uff::Function> = all.iter().filter(|f| f.function_type == 1).collect();
     if times.is_empty() {
         return Err(file_error(
@@ -859,20 +863,18 @@ fn read_uff_time(path: &Path, spec: &ReadSpec) -> Result<UffTime> {
     }
     let mut cols = Vec::new();
     for f in &picked {
-        // The ordinate's units label, to SI ("NONE" or blank: taken as SI).
-        let unit = f.axes[1].units.trim();
-        let k = if unit.is_empty() || unit.eq_ignore_ascii_case("none") { Some(1.0) } else { si_factor(unit) };
-        let Some(k) = k else {
-            return Err(file_error(
+        // The ordinate's units label (or the file's dataset 164 with the axis's exponents), to SI.
+        let k = f.ordinate_si().map_err(|unit| {
+            file_error(
                 path,
                 0,
                 format!("the time response `{}` is in `{unit}`, a unit gearlab does not convert", f.id[0].trim()),
-                Some("units read: g, m/s^2, mm/s^2, m/s, mm/s, in/s, m, mm, um, in, N, kN, lbf, V, mV, Pa, rad/s, deg/s, rpm"),
-            ));
-        };
+                Some(UNITS_READ),
+            )
+        })?;
         cols.push(f.y.iter().map(|v| v.re * k).collect());
     }
-    Ok((first.x.clone(), rate, cols))
+    Ok((first.x.clone(), rate, cols, header))
 }
 
 /// The time variable (if `spec.time_column` names one) and the channels of a MAT-file: each a variable
@@ -1026,6 +1028,10 @@ fn read_cwa_columns(path: &Path, spec: &ReadSpec) -> Result<Columns> {
     Ok((Some(c.time), cols))
 }
 
+/// The units [`si_factor`] converts, for hints.
+pub const UNITS_READ: &str =
+    "units read: g, m/s^2, mm/s^2, m/s, mm/s, in/s, m, mm, um, in, N, kN, lbf, V, mV, Pa, rad/s, deg/s, rpm";
+
 /// The factor that takes a value in `unit` to SI (m, m/s, m/s², N, rad/s, V, Pa, s), for the units
 /// instrument files name; `None` for a unit gearlab does not know (refused rather than guessed).
 pub fn si_factor(unit: &str) -> Option<f64> {
@@ -1159,7 +1165,7 @@ fn read_tdms_columns(path: &Path, spec: &ReadSpec) -> Result<(f64, Vec<Vec<f64>>
                 path,
                 0,
                 format!("the channel `{}/{}` is in `{unit}`, a unit gearlab does not convert", c.group, c.name),
-                Some("units read: g, m/s^2, mm/s^2, m/s, mm/s, in/s, m, mm, um, in, N, kN, lbf, V, mV, Pa, rad/s, deg/s, rpm"),
+                Some(UNITS_READ),
             ));
         };
         if let Some(v) = c.data.iter().find(|v| !(v.is_finite() && (**v * k).abs() <= MAX_ABS_SAMPLE)) {
@@ -1236,9 +1242,11 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
             )),
         }
     };
+    let mut provenance = None;
     let (timing, cols) = match format {
         Format::Uff => {
-            let (t, even_rate, cols) = read_uff_time(path, spec)?;
+            let (t, even_rate, cols, header) = read_uff_time(path, spec)?;
+            provenance = header;
             (even_rate.map_or(Timing::Stamps(t, None), |fs| Timing::Rate(fs, true)), cols)
         }
         Format::Wav | Format::Tdms => {
@@ -1298,7 +1306,13 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
         achieved_rate_hz: achieved,
         channels: names.into_iter().zip(cols).collect(),
         condition,
-        source: path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default(),
+        source: {
+            let name = path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default();
+            match provenance {
+                Some(p) => format!("{name}: {p}"),
+                None => name,
+            }
+        },
         file: Some(path.to_path_buf()),
         warnings: notes,
         files: Vec::new(),

@@ -1,7 +1,10 @@
 //! Universal File Format, dataset 58 (function at nodal DOF), ASCII: what Simcenter Testlab, LMS, B&K and
 //! m+p export for time histories and FRFs. A file is a sequence of datasets, each between lines holding
-//! `-1` in columns 5–6, the first line after the opening `-1` giving the dataset type; datasets of other
-//! types (151 header, 164 units, 55 modes) are skipped. Record layout (fixed columns) as in the SDRC
+//! `-1` in columns 5–6, the first line after the opening `-1` giving the dataset type. Dataset 151 (the
+//! header: model, description, programs and dates) is read for the recording's provenance ([`header`]);
+//! dataset 164 (units: code, description, and the factors that divide file values into SI) applies to the
+//! datasets 58 after it ([`Function::units`], [`Function::ordinate_si`]); 55 (modes) is read by
+//! [`read_modes`]; others are skipped. Record layout (fixed columns) as in the SDRC
 //! "Universal Dataset Number 58" description:
 //!
 //! 1–5: ID lines (80A); 6: function type, id, version, load case, response entity/node/direction, reference
@@ -71,6 +74,84 @@ pub fn frf_axes(data_type: i32) -> [AxisInfo; 4] {
     ]
 }
 
+/// Dataset 164, units: record 1 `I10,20A1,I10` (code, description, temperature mode 1 absolute / 2
+/// relative), record 2 `3D25.17` (length, force and temperature factors), record 3 `D25.17` (temperature
+/// offset). "To convert from universal file units to SI divide by the appropriate factor": a file in
+/// millimetres has the length factor 1000.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Units {
+    /// Units code (1 SI metre/newton, 2 BG foot/pound, 3 MG metre/kgf, 4 BA foot/poundal, 5 MM mm/milli-newton,
+    /// 6 CM cm/centi-newton, 7 IN inch/pound, 8 GM mm/kgf, 9 user).
+    pub code: i32,
+    /// Its description.
+    pub description: String,
+    /// Temperature mode (1 absolute, 2 relative).
+    pub temperature_mode: i32,
+    /// Length, force and temperature factors (file units per SI unit).
+    pub length: f64,
+    /// Force factor.
+    pub force: f64,
+    /// Temperature factor.
+    pub temperature: f64,
+    /// Temperature offset.
+    pub temperature_offset: f64,
+}
+
+impl Units {
+    /// SI (code 1), as gearlab writes.
+    pub fn si() -> Units {
+        Units {
+            code: 1,
+            description: "SI - mks (Newton)".into(),
+            temperature_mode: 2,
+            length: 1.0,
+            force: 1.0,
+            temperature: 1.0,
+            temperature_offset: 273.15,
+        }
+    }
+}
+
+/// Dataset 151, the header: records 1–3 and 6 (`80A1`: model file name, its description, the program that
+/// created the database, the program that wrote the universal file) and the dates of records 4, 5 and 7
+/// (`10A1,10A1`: date, time).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Header {
+    /// Model file name.
+    pub model: String,
+    /// Model file description.
+    pub description: String,
+    /// Program which created the database.
+    pub program: String,
+    /// Date and time the database was created.
+    pub created: String,
+    /// Program which wrote the universal file.
+    pub written_by: String,
+    /// Date and time the universal file was written.
+    pub written: String,
+}
+
+impl Header {
+    /// One line for a report: the description (or model), the program that wrote the file and when.
+    pub fn summary(&self) -> String {
+        let real = |s: &str| !s.is_empty() && !s.eq_ignore_ascii_case("none");
+        let mut parts: Vec<String> = Vec::new();
+        if real(&self.description) {
+            parts.push(self.description.clone());
+        } else if real(&self.model) {
+            parts.push(self.model.clone());
+        }
+        let by = if real(&self.written_by) { &self.written_by } else { &self.program };
+        if real(by) {
+            parts.push(by.clone());
+        }
+        if real(&self.written) {
+            parts.push(self.written.clone());
+        }
+        parts.join(", ")
+    }
+}
+
 /// One dataset 58.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Function {
@@ -92,6 +173,8 @@ pub struct Function {
     pub even: bool,
     /// Abscissa, numerator, denominator and z-axis descriptions.
     pub axes: [AxisInfo; 4],
+    /// The units (dataset 164) in force where the dataset stands: the last one before it in the file.
+    pub units: Option<Units>,
 }
 
 fn bad(path: &Path, line: usize, message: impl Into<String>) -> Error {
@@ -158,6 +241,112 @@ fn numbers(line: &str) -> std::result::Result<Vec<f64>, String> {
     Ok(out)
 }
 
+/// Dataset 164 of `lines[a..b]` (records 1–3 after the type line).
+fn read164(path: &Path, lines: &[&str], a: usize, b: usize) -> Result<Units> {
+    let hint = "a dataset 164: `I10,20A1,I10` (code, description, temperature mode), then `3D25.17` (length, \
+                force and temperature factors) and `D25.17` (temperature offset)";
+    if b < a + 2 {
+        return Err(bad_with(path, a, "a dataset 164 needs its code and factor records", hint));
+    }
+    let r1 = lines[a];
+    let code = cols(r1, 0, 10)
+        .parse::<i32>()
+        .map_err(|_| bad_with(path, a + 1, "the units code is not a whole number", hint))?;
+    let nums = numbers(&lines[a + 1..b.min(a + 3)].join(" ")).map_err(|m| bad_with(path, a + 2, m, hint))?;
+    let positive = |v: Option<&f64>| v.copied().filter(|v| v.is_finite() && *v > 0.0);
+    let (Some(length), Some(force), Some(temperature)) =
+        (positive(nums.first()), positive(nums.get(1)), positive(nums.get(2)))
+    else {
+        return Err(bad_with(path, a + 2, "the length, force and temperature factors must be positive numbers", hint));
+    };
+    Ok(Units {
+        code,
+        description: cols(r1, 10, 30).to_string(),
+        temperature_mode: cols(r1, 30, 40).parse().unwrap_or(0),
+        length,
+        force,
+        temperature,
+        temperature_offset: nums.get(3).copied().filter(|v| v.is_finite()).unwrap_or(0.0),
+    })
+}
+
+/// Dataset 151 of `lines[a..b]`: text records, each whatever the writer put (missing ones blank).
+fn read151(lines: &[&str], a: usize, b: usize) -> Header {
+    let rec = |k: usize| if a + k < b { lines[a + k].trim().to_string() } else { String::new() };
+    let date = |k: usize| {
+        let l = if a + k < b { lines[a + k] } else { "" };
+        format!("{} {}", cols(l, 0, 10), cols(l, 10, 20)).trim().to_string()
+    };
+    Header {
+        model: rec(0),
+        description: rec(1),
+        program: rec(2),
+        created: date(3),
+        written_by: rec(5),
+        written: date(6),
+    }
+}
+
+/// The header (dataset 151) of a UFF file's bytes, where the file has one among its text datasets.
+pub fn header(b: &[u8]) -> Option<Header> {
+    // The header comes first; a binary payload later in the file is not scanned as text.
+    let head = &b[..b.len().min(64 * 1024)];
+    let text = String::from_utf8_lossy(head);
+    let lines: Vec<&str> = text.lines().map(|l| l.trim_end_matches('\r')).collect();
+    let mut i = 0;
+    while i + 1 < lines.len() {
+        if lines[i].trim() == "-1" {
+            let kind = lines[i + 1].split_whitespace().next().unwrap_or("");
+            let end = (i + 2..lines.len()).find(|&k| lines[k].trim() == "-1")?;
+            if kind == "151" {
+                return Some(read151(&lines, i + 2, end));
+            }
+            if kind.starts_with("58") {
+                return None;
+            }
+            i = end + 1;
+        } else {
+            i += 1;
+        }
+    }
+    None
+}
+
+/// The SI factor of an axis: from its units label where it names a unit ([`super::si_factor`]), else from
+/// the file's dataset 164 and the axis's unit exponents, else 1 (a blank or `NONE` label, no 164: SI).
+/// `Err` names a label gearlab does not convert.
+fn axis_si(a: &AxisInfo, units: Option<&Units>) -> std::result::Result<f64, String> {
+    let label = a.units.trim();
+    if !(label.is_empty() || label.eq_ignore_ascii_case("none")) {
+        return super::si_factor(label).ok_or_else(|| label.to_string());
+    }
+    Ok(units.map_or(1.0, |u| {
+        1.0 / (u.length.powi(a.length_exp) * u.force.powi(a.force_exp) * u.temperature.powi(a.temperature_exp))
+    }))
+}
+
+impl Function {
+    /// The factor that turns the ordinate into SI: the numerator's over the denominator's (an FRF's force,
+    /// where the denominator has a data type), each by [`axis_si`]. `Err` names the unit not converted.
+    pub fn ordinate_si(&self) -> std::result::Result<f64, String> {
+        let num = axis_si(&self.axes[1], self.units.as_ref()).or_else(|label| {
+            // An FRF's whole unit on the numerator (`g/N`, `m/s^2/N`, `(m/s^2)/N`).
+            let (a, b) = label.rsplit_once('/').ok_or_else(|| label.clone())?;
+            let a = a.trim().trim_start_matches('(').trim_end_matches(')');
+            match (super::si_factor(a), super::si_factor(b)) {
+                (Some(a), Some(b)) => Ok(a / b),
+                _ => Err(label),
+            }
+        })?;
+        let den = if self.axes[2].data_type != 0 || !self.axes[2].units.trim().is_empty() {
+            axis_si(&self.axes[2], self.units.as_ref())?
+        } else {
+            1.0
+        };
+        Ok(num / den)
+    }
+}
+
 /// Reads every dataset 58 of a UFF file, ASCII or binary (58b: the ASCII records 1–11, then the values as
 /// IEEE numbers of the stated byte order, `n bytes` of them, then the closing `-1`), in file order.
 pub fn read_bytes(path: &Path, b: &[u8]) -> Result<Vec<Function>> {
@@ -168,6 +357,7 @@ pub fn read_bytes(path: &Path, b: &[u8]) -> Result<Vec<Function>> {
         return read(path, text);
     }
     let mut out = Vec::new();
+    let mut units: Option<Units> = None;
     let mut pos = 0usize;
     let mut line = 0usize;
     // The next line (without its end) and where the one after starts.
@@ -249,7 +439,7 @@ pub fn read_bytes(path: &Path, b: &[u8]) -> Result<Vec<Function>> {
                 return Err(bad(path, line, "the 58b values hold NaN or infinity"));
             }
             let refs: Vec<&str> = header.iter().map(String::as_str).collect();
-            out.push(read58(path, &refs, 0, 11, first - 1, Some(vals))?);
+            out.push(Function { units: units.clone(), ..read58(path, &refs, 0, 11, first - 1, Some(vals))? });
             // The closing `-1` (after the payload, perhaps on the same line).
             let (rest, after) = next(pos);
             if rest.trim() != "-1" {
@@ -280,10 +470,12 @@ pub fn read_bytes(path: &Path, b: &[u8]) -> Result<Vec<Function>> {
             }
             lines.push(l);
         }
+        let refs: Vec<&str> = lines.iter().map(String::as_str).collect();
         match kind.as_str() {
-            "58" => {
-                let refs: Vec<&str> = lines.iter().map(String::as_str).collect();
-                out.push(read58(path, &refs, 1, refs.len(), from - 1, None)?);
+            "58" => out.push(Function { units: units.clone(), ..read58(path, &refs, 1, refs.len(), from - 1, None)? }),
+            "164" => {
+                let base: Vec<&str> = std::iter::repeat_n("", from - 1).chain(refs.iter().copied()).collect();
+                units = Some(read164(path, &base, from, base.len())?);
             }
             k if k.parse::<u32>().is_ok() => {}
             k => return Err(bad(path, from, format!("`{k}` is not a dataset number"))),
@@ -329,9 +521,11 @@ fn datasets<'a>(
 pub fn read(path: &Path, text: &str) -> Result<Vec<Function>> {
     let lines: Vec<&str> = text.lines().map(|l| l.trim_end_matches('\r')).collect();
     let mut out = Vec::new();
+    let mut units = None;
     for (kind, a, end) in datasets(path, &lines, true, |p, l, m| bad(p, l, m))? {
         match kind {
-            "58" => out.push(read58(path, &lines, a, end, 0, None)?),
+            "58" => out.push(Function { units: units.clone(), ..read58(path, &lines, a, end, 0, None)? }),
+            "164" => units = Some(read164(path, &lines, a, end)?),
             "58b" => {
                 return Err(bad(path, a, "a binary dataset 58b in text; read the file's bytes (`read_bytes`)"));
             }
@@ -444,7 +638,7 @@ fn read58(path: &Path, lines: &[&str], a: usize, b: usize, base: usize, binary: 
         x.push(xk);
         y.push(if complex { C64::new(rest[0], rest[1]) } else { C64::new(rest[0], 0.0) });
     }
-    Ok(Function { id, function_type, response, reference, x, y, complex, even, axes })
+    Ok(Function { id, function_type, response, reference, x, y, complex, even, axes, units: None })
 }
 
 impl Function {
@@ -474,15 +668,50 @@ impl Function {
             complex: true,
             even,
             axes: frf_axes(data_type),
+            units: None,
         }
     }
+}
+
+/// Datasets 151 (header: `description`, written by gearlab; no dates, so reruns are byte-identical) and 164
+/// (SI units), which open every UFF file gearlab writes.
+pub fn write_header(description: &str) -> String {
+    let mut s = String::new();
+    let text = |t: &str| {
+        let t: String = t.chars().take(80).collect();
+        if t.trim().is_empty() {
+            "NONE".to_string()
+        } else {
+            t
+        }
+    };
+    let program = format!("gearlab {}", env!("CARGO_PKG_VERSION"));
+    let _ = writeln!(s, "{:>6}\n{:>6}", -1, 151);
+    for l in ["NONE", description, &program] {
+        let _ = writeln!(s, "{}", text(l));
+    }
+    // Records 4 and 5: date, time (blank), database version, subversion and file type.
+    for _ in 0..2 {
+        let _ = writeln!(s, "{:20}{:>10}{:>10}{:>10}", "", 0, 0, 0);
+    }
+    let _ = writeln!(s, "{}", text(&program));
+    let _ = writeln!(s, "{:20}", "");
+    let _ = writeln!(s, "{:>6}", -1);
+    let u = Units::si();
+    let _ = writeln!(s, "{:>6}\n{:>6}", -1, 164);
+    let _ = writeln!(s, "{:>10}{:<20}{:>10}", u.code, u.description, u.temperature_mode);
+    let d = |v: f64| e(v, 25, 16).replace('E', "D");
+    let _ = writeln!(s, "{}{}{}", d(u.length), d(u.force), d(u.temperature));
+    let _ = writeln!(s, "{}", d(u.temperature_offset));
+    let _ = writeln!(s, "{:>6}", -1);
+    s
 }
 
 /// Writes datasets 58 (ASCII, double precision) as read by [`read`] and by other UFF readers: even
 /// spacing as `4E20.12` lines; uneven as the format lays it out, each abscissa in `E13.5` (six digits)
 /// before its value in `E20.12`.
 pub fn write(functions: &[Function]) -> String {
-    let mut s = String::new();
+    let mut s = write_header(functions.first().map_or("", |f| f.id[1].as_str()));
     for f in functions {
         let _ = writeln!(s, "{:>6}\n{:>6}", -1, 58);
         for l in &f.id {
@@ -694,7 +923,7 @@ fn read55(path: &Path, lines: &[&str], a: usize, b: usize) -> Result<Mode> {
 /// Writes modes as datasets 55: normal modes (analysis type 2, real) or, where a mode has a pole and a
 /// complex shape, complex eigenvalue modes (analysis type 3), 6 DOF per node, E13.5 as the format says.
 pub fn write55(title: &str, modes: &[Mode]) -> String {
-    let mut s = String::new();
+    let mut s = write_header(title);
     for m in modes {
         let complex = m.pole.is_some();
         let _ = writeln!(s, "{:>6}\n{:>6}", -1, 55);
@@ -770,6 +999,7 @@ mod tests {
             complex: true,
             even: true,
             axes: receptance_axes(),
+            units: None,
         }
     }
 

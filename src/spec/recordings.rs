@@ -1,7 +1,7 @@
 //! The `recordings:` section: measured files or simulated signals, validated and loaded once.
 
 use super::{Source, S};
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::input::{resolve, Ordered};
 use crate::recording::simulate::{self, Source as Sig};
 use crate::recording::{self, ReadSpec, Recording};
@@ -437,13 +437,8 @@ impl RecordingSpec {
                     max_rows: max_samples(limits, chans.len()),
                     max_bytes: limits.file_bytes,
                 };
-                recording::load(&self.id.value, &path, &spec, condition).map_err(|e| match e {
-                    Error::Spec(mut d) if d.path.is_empty() => {
-                        d.path = format!("{at}.file");
-                        Error::Spec(d)
-                    }
-                    other => other,
-                })
+                recording::load(&self.id.value, &path, &spec, condition)
+                    .map_err(|e| e.in_field(|| format!("{at}.file")))
             }
             (None, Some(sim)) => {
                 let fs = rate(src, &sim.sample_rate_hz, &format!("{at}.simulate.sample_rate_hz"))?;
