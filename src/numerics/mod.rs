@@ -3,6 +3,7 @@
 //! the decompositions through the functions below (a test in `tests/layering.rs` keeps it so).
 
 pub mod estimate;
+pub mod floquet;
 pub mod ode;
 pub mod spectral;
 
