@@ -308,4 +308,5 @@ kinds!(
     modal_parameters,
     study,
     frf_estimate,
+    parametric_stability,
 );

@@ -9,6 +9,7 @@
 pub mod control;
 pub mod cyclic;
 pub mod excitation;
+pub mod mesh_variation;
 
 use excitation::MeshKind;
 pub mod modes;

@@ -99,7 +99,9 @@ fn is_constant_piece(a: &dyn Fn(f64) -> Mat<f64>, t0: f64, t1: f64) -> bool {
 pub fn multipliers(phi: &Mat<f64>) -> Result<Vec<C64>> {
     let n = phi.nrows();
     if (0..n).any(|i| (0..n).any(|j| !phi[(i, j)].is_finite())) {
-        return Err(Error::Numerical("the monodromy matrix is not finite (the solution overflows in one period)".into()));
+        return Err(Error::Numerical(
+            "the monodromy matrix is not finite (the solution overflows in one period)".into(),
+        ));
     }
     let m = nalgebra::DMatrix::<f64>::from_fn(n, n, |i, j| phi[(i, j)]);
     let schur = nalgebra::linalg::Schur::try_new(m, f64::EPSILON, 1000 * n.max(1))
@@ -125,7 +127,13 @@ mod tests {
             for i in 0..2 {
                 for j in 0..2 {
                     // Rounding grows with the phase wt (100 rad in the third case).
-                    let scale = (if i == j { 1.0 } else if i == 0 { 1.0 / w } else { w }) * (1.0 + w * t);
+                    let scale = (if i == j {
+                        1.0
+                    } else if i == 0 {
+                        1.0 / w
+                    } else {
+                        w
+                    }) * (1.0 + w * t);
                     assert!((e[(i, j)] - want[i][j]).abs() <= 1e-11 * scale, "w {w} t {t}: {:?}", e);
                 }
             }
@@ -163,7 +171,9 @@ mod tests {
         for eps in [0.02, 0.05, 0.1] {
             let upper = edge(eps, 0.25 + eps, 0.25);
             let lower = edge(eps, 0.25 - eps, 0.25);
-            for (got, want) in [(upper, 0.25 + eps / 2.0 - eps * eps / 8.0), (lower, 0.25 - eps / 2.0 - eps * eps / 8.0)] {
+            for (got, want) in
+                [(upper, 0.25 + eps / 2.0 - eps * eps / 8.0), (lower, 0.25 - eps / 2.0 - eps * eps / 8.0)]
+            {
                 assert!((got - want).abs() <= 0.1 * eps.powi(3) + 1e-9, "ε {eps}: edge {got}, expected {want}");
             }
         }

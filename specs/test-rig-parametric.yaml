@@ -1,0 +1,35 @@
+# Parametric instability of the thesis's test rig under time-varying mesh stiffness (beyond the thesis,
+# which keeps the mesh stiffness constant): teeth of Table 4-3, textbook contact ratios (1.791 / 1.903).
+title: Test rig parametric stability (time-varying mesh stiffness)
+description: >
+  Floquet multipliers of the two-planet test rig (sun 95, planet 45, ring 185 teeth, module 1.5 mm) with
+  rectangular mesh-stiffness waves from the contact ratios, over mesh frequencies up to 6.2 kHz (carrier
+  speeds up to 2,000 rpm with the ring fixed: f_mesh = 185 × rpm / 60) and peak-to-peak variations up to
+  40 % of the mean, with the planets phased by the tooth counts (Z_s·ψ_n and Z_r·ψ_n: planet 2's meshes half
+  a cycle behind planet 1's), against the same gear with both planets meshing in phase; undamped and with
+  mesh damping.
+reproduces: "Not a thesis table: Floquet stability (tests/parametric.rs checks the multipliers against a direct time integration)"
+gear:
+  planets: 2
+  pressure_angle_deg: 20
+  teeth: {sun: 95, planet: 45, ring: 185}
+  module_mm: 1.5
+  carrier: {mass: 1.00, inertia_r2: 2.41, bearing: {k: 0.965e6}}
+  ring:    {mass: 4.30, inertia_r2: 6.22, bearing: {k: 1.64e7}, torsion: {k: 2.54e8}}
+  sun:     {mass: 2.00, inertia_r2: 1.00, bearing: {k: 1.02e6}}
+  # Planet mass 0.432 kg (printed 0.43), see test-rig.yaml.
+  planet:  {mass: 0.432, inertia_r2: 0.23, bearing: {k: 3.82e4}}
+  # Mesh damping (not in the thesis): about 2 % of critical in the mesh-dominated modes.
+  mesh:    {sun_planet: {k: 1.25e7, c: 100}, ring_planet: {k: 1.25e7, c: 100}}
+analyses:
+  - id: damped
+    kind: parametric_stability
+    mesh_frequency_hz: {from: 20, to: 6200, points: 619}
+    variation: {from: 0.05, to: 0.4, points: 8}
+    fixed: ring
+    input: sun
+  - id: undamped
+    kind: parametric_stability
+    mesh_frequency_hz: {from: 20, to: 6200, points: 619}
+    variation: {from: 0.05, to: 0.4, points: 8}
+    damping: false

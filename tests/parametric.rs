@@ -1,0 +1,150 @@
+//! `parametric_stability` against an independent computation: the monodromy matrix of the full gear model
+//! (all coordinates, no modal reduction) integrated column by column with the Dormand–Prince integrator,
+//! piece by piece between the mesh-stiffness waves' switching times, gives the same largest Floquet
+//! multiplier as the analysis's modal, exact-exponential product; and constant mesh stiffness is stable.
+
+use gearlab::model::excitation::MeshSense;
+use gearlab::model::mesh_variation::{Variation, Waveform};
+use gearlab::numerics::{floquet, ode, Mat};
+use std::path::Path;
+
+/// The shipped spec's gear with one analysis over `freqs` and `variations`.
+fn spec(dir: &Path, freqs: &[f64], variations: &[f64], extra: &str) -> std::path::PathBuf {
+    let s = std::fs::read_to_string("specs/test-rig-parametric.yaml").unwrap();
+    let gear = &s[s.find("gear:").unwrap()..s.find("analyses:").unwrap()];
+    let list = |v: &[f64]| v.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(", ");
+    let text = format!(
+        "title: parametric check\n{gear}analyses:\n  - id: s\n    kind: parametric_stability\n    mesh_frequency_hz: [{}]\n    variation: [{}]\n{extra}",
+        list(freqs),
+        list(variations)
+    );
+    let p = dir.join("p.yaml");
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+fn run(p: &Path) -> serde_json::Value {
+    let out = p.parent().unwrap().join("out");
+    let s = gearlab::run(p, Some(&out)).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(s.failed, 0);
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    r["analyses"][0].clone()
+}
+
+/// The largest multiplier of the full model by direct integration of M q'' + C q' + K(t) q = 0.
+fn direct(p: &Path, f: f64, v: f64, damped: bool, phased: bool) -> f64 {
+    let plan = gearlab::plan(p).unwrap();
+    let gearlab::input::Plant::Gear(g) = &plan.plant else { panic!("a gear") };
+    let m = gearlab::model::build(g);
+    let n = m.n();
+    let t = g.teeth.unwrap();
+    let (cr_s, cr_r) =
+        gearlab::analysis::kinematics::contact_ratios(t, g.module_mm.unwrap(), g.alpha_sun_deg, g.alpha_ring_deg);
+    // Ring fixed, sun driven: the carrier turns the sun's way, slower.
+    let sp = gearlab::analysis::kinematics::speeds(
+        t,
+        gearlab::analysis::kinematics::Member::Ring,
+        gearlab::analysis::kinematics::Member::Sun,
+        1.0,
+    )
+    .unwrap();
+    let sense = phased.then(|| MeshSense::from_speeds(sp.carrier, sp.sun, sp.ring));
+    let var = Variation::new(&m, g, Waveform::Rectangular, (cr_s, cr_r), v, sense, 0.0);
+    let period = 1.0 / f;
+    let breaks: Vec<f64> = var.breakpoints().iter().map(|x| x * period).collect();
+    let mut phi = Mat::<f64>::zeros(2 * n, 2 * n);
+    for col in 0..2 * n {
+        let mut y: Vec<f64> = (0..2 * n).map(|i| f64::from(i == col)).collect();
+        for w in breaks.windows(2) {
+            if w[1] <= w[0] {
+                continue;
+            }
+            let k = var.stiffness(&m.k, 0.5 * (w[0] + w[1]) / period);
+            let mut rhs = |_t: f64, y: &[f64], dy: &mut [f64]| {
+                for i in 0..n {
+                    dy[i] = y[n + i];
+                    let mut acc = 0.0;
+                    for j in 0..n {
+                        acc -= k[(i, j)] * y[j] + if damped { m.c[(i, j)] * y[n + j] } else { 0.0 };
+                    }
+                    dy[n + i] = acc / m.m[(i, i)];
+                }
+            };
+            let tol = ode::Tolerances { rtol: 1e-11, atol: 1e-14, max_steps: 2_000_000 };
+            y = ode::integrate(&mut rhs, w[0], &y, &[w[1]], tol).unwrap().pop().unwrap();
+        }
+        for i in 0..2 * n {
+            phi[(i, col)] = y[i];
+        }
+    }
+    floquet::multipliers(&phi).unwrap().iter().map(|z| z.norm()).fold(0.0, f64::max)
+}
+
+#[test]
+fn the_largest_multiplier_matches_a_direct_integration_of_the_full_model() {
+    let dir = tempfile::tempdir().unwrap();
+    // Mesh frequencies inside unstable regions of the undamped chart (2·f9 near 310 Hz, f4 + f8 near
+    // 400 Hz, 2·f11 near 1,220 Hz) and one between them.
+    let freqs = [310.0, 400.0, 1220.0, 1600.0];
+    let p = spec(dir.path(), &freqs, &[0.4], "    damping: false\n    compare_in_phase: false\n");
+    let r = run(&p);
+    let mut unstable = 0;
+    for (k, f) in freqs.iter().enumerate() {
+        let got = r["chart"][0][k]["max_multiplier"].as_f64().unwrap();
+        let want = direct(&p, *f, 0.4, false, true);
+        // The direct product keeps the train's rigid-body mode (a double multiplier 1) that the analysis
+        // leaves out: it does not change the largest multiplier where that is above 1 + 1e-6.
+        assert!((got - want).abs() <= 2e-7 * want.max(1.0), "{f} Hz: analysis {got}, direct {want}");
+        unstable += usize::from(got > 1.0 + 1e-6);
+    }
+    assert!(unstable >= 3, "{r}");
+    // Damped, with the planets in phase: the same agreement.
+    let p = spec(dir.path(), &[400.0, 1220.0], &[0.4], "    phasing: in_phase\n");
+    let r = run(&p);
+    for (k, f) in [400.0, 1220.0].iter().enumerate() {
+        let got = r["chart"][0][k]["max_multiplier"].as_f64().unwrap();
+        let want = direct(&p, *f, 0.4, true, false);
+        assert!((got - want).abs() <= 2e-7 * want.max(1.0), "{f} Hz in phase, damped: analysis {got}, direct {want}");
+    }
+}
+
+#[test]
+fn constant_mesh_stiffness_is_never_parametrically_unstable() {
+    let dir = tempfile::tempdir().unwrap();
+    let freqs: Vec<f64> = (1..=40).map(|k| 50.0 * k as f64).collect();
+    for (extra, damped) in [("    damping: false\n", false), ("", true)] {
+        let r = run(&spec(dir.path(), &freqs, &[0.0], extra));
+        for (k, p) in r["chart"][0].as_array().unwrap().iter().enumerate() {
+            let mu = p["max_multiplier"].as_f64().unwrap();
+            if damped {
+                // Mesh dampers leave undamped the modes no mesh deflects (|μ| = 1): none is outside.
+                assert!(mu <= 1.0 + 1e-9, "{} Hz damped: {mu}", freqs[k]);
+            } else {
+                assert!((mu - 1.0).abs() < 1e-9, "{} Hz undamped: {mu}", freqs[k]);
+            }
+        }
+        assert!(r["regions"].as_array().unwrap().is_empty());
+    }
+}
+
+#[test]
+fn a_primary_instability_lies_at_twice_a_natural_frequency_and_widens_with_the_variation() {
+    // Around 2·f11 (f11 = 1237.1 Hz, translational): the unstable band grows with the variation and
+    // contains 2·f11/2 = f11 (the k = 2 primary of the rectangular wave's second harmonic) at every level.
+    let dir = tempfile::tempdir().unwrap();
+    let freqs: Vec<f64> = (0..=60).map(|k| 1150.0 + 3.0 * k as f64).collect();
+    let r = run(&spec(dir.path(), &freqs, &[0.1, 0.2, 0.4], "    damping: false\n    compare_in_phase: false\n"));
+    let widths: Vec<usize> = (0..3)
+        .map(|v| r["chart"][v].as_array().unwrap().iter().filter(|p| p["unstable"].as_bool().unwrap()).count())
+        .collect();
+    assert!(widths[0] >= 1 && widths[0] < widths[1] && widths[1] < widths[2], "{widths:?}");
+    let region = r["regions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|g| g["resonance"]["label"].as_str().unwrap().starts_with("2·f11"))
+        .expect("the 2·f11 region");
+    let (a, b) = (region["from_hz"].as_f64().unwrap(), region["to_hz"].as_f64().unwrap());
+    assert!(a <= 1237.2 && 1237.2 <= b, "{a}–{b} Hz");
+}
