@@ -148,3 +148,85 @@ fn a_primary_instability_lies_at_twice_a_natural_frequency_and_widens_with_the_v
     let (a, b) = (region["from_hz"].as_f64().unwrap(), region["to_hz"].as_f64().unwrap());
     assert!(a <= 1237.2 && 1237.2 <= b, "{a}–{b} Hz");
 }
+
+/// Parker's phasing rule against the forced response: the modal forces of the l-th harmonic of the
+/// mesh-phased transmission-error forces vanish (to rounding) on every mode family the rule excludes, for
+/// the Lin & Parker gear with 3, 4 and 5 equally spaced planets and tooth counts that give all three cases.
+#[test]
+fn the_phasing_rule_says_which_mode_families_the_mesh_harmonics_excite() {
+    use gearlab::model::excitation::{te_force, ForceConvention, MeshKind};
+    use gearlab::model::modes::{self, ModeType};
+    // (N, Z_s, Z_p, Z_r): (Z_s + Z_r)/N whole (the planets assemble equally spaced), Z_r = Z_s + 2·Z_p.
+    for (n, zs, zp, zr) in [(3u32, 31u32, 20u32, 71u32), (4, 31, 19, 69), (5, 31, 19, 69)] {
+        let dir = tempfile::tempdir().unwrap();
+        let s = std::fs::read_to_string("specs/lin-parker-1999.yaml").unwrap();
+        let gear = &s[s.find("gear:").unwrap()..s.find("analyses:").unwrap()];
+        let gear =
+            gear.replacen("planets: 4", &format!("planets: {n}\n  teeth: {{sun: {zs}, planet: {zp}, ring: {zr}}}"), 1);
+        let p = dir.path().join("g.yaml");
+        std::fs::write(&p, format!("title: phasing\n{gear}analyses:\n  - {{id: k, kind: kinematics, fixed: ring, input: {{member: sun, rpm: 1000}}, mesh_harmonics: 8}}\n")).unwrap();
+        let plan = gearlab::plan(&p).unwrap();
+        let gearlab::input::Plant::Gear(g) = &plan.plant else { panic!("a gear") };
+        let m = gearlab::model::build(g);
+        let mut sys = m.system(gearlab::model::Frame::Fixed, 0.0, true);
+        sys.c = Mat::zeros(m.n(), m.n());
+        sys.kh = None;
+        let (all, _) = modes::solve(&m, &sys, modes::MULTIPLICITY_REL_TOL).unwrap();
+        let t = g.teeth.unwrap();
+        let sp = gearlab::analysis::kinematics::speeds(
+            t,
+            gearlab::analysis::kinematics::Member::Ring,
+            gearlab::analysis::kinematics::Member::Sun,
+            1000.0,
+        )
+        .unwrap();
+        let sense = MeshSense::from_speeds(sp.carrier, sp.sun, sp.ring);
+        let planets: Vec<usize> = (1..=n as usize).collect();
+        // The kinematics report's table says the same.
+        let out = dir.path().join("out");
+        assert_eq!(gearlab::run(&p, Some(&out)).unwrap().failed, 0);
+        let r: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+        let table = r["analyses"][0]["phasing_rules"].as_array().unwrap().clone();
+        for l in 1..=8u32 {
+            let rule = gearlab::analysis::kinematics::phasing_rule(l, zs, n as usize);
+            assert_eq!(serde_json::to_value(rule).unwrap(), table[l as usize - 1]);
+            let f = te_force(
+                &m,
+                g,
+                &[MeshKind::SunPlanet, MeshKind::RingPlanet],
+                &planets,
+                1e-6,
+                l,
+                Some(sense),
+                ForceConvention::Consistent,
+                false,
+            );
+            let modal = |md: &modes::Mode| {
+                let dot: gearlab::numerics::C64 = md.shape.iter().zip(&f).map(|(a, b)| a.conj() * b).sum();
+                dot.norm() / md.shape.iter().map(|a| a.norm_sqr()).sum::<f64>().sqrt()
+            };
+            let top = all.iter().map(modal).fold(0.0, f64::max);
+            assert!(top > 0.0);
+            for (family, allowed) in [
+                (ModeType::Rotational, rule.rotational),
+                (ModeType::Translational, rule.translational),
+                (ModeType::Planet, rule.planet),
+            ] {
+                let most =
+                    all.iter().filter(|md| md.kind == family && md.frequency_hz > 1.0).map(modal).fold(0.0, f64::max);
+                if allowed {
+                    assert!(
+                        most > 1e-3 * top,
+                        "N {n}, l {l}: {family:?} modes should be excited ({most:e} of {top:e})"
+                    );
+                } else {
+                    assert!(
+                        most <= 1e-9 * top,
+                        "N {n}, l {l}: {family:?} modes should get no force ({most:e} of {top:e})"
+                    );
+                }
+            }
+        }
+    }
+}

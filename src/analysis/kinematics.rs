@@ -241,6 +241,10 @@ pub struct Results {
     pub checks: Checks,
     /// Mesh harmonics and their sidebands.
     pub sidebands: Vec<Harmonic>,
+    /// Which mode families each mesh harmonic can excite (equally spaced planets that assemble; see
+    /// [`phasing_rule`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub phasing_rules: Option<Vec<PhasingRule>>,
     /// The sideband orders k listed (1…k).
     pub sideband_orders: u32,
     /// Torques, N·m (with `input_power_w`).
@@ -318,6 +322,32 @@ pub struct Ratios {
     pub carrier_to_planet: Option<f64>,
     /// Planet (absolute) over carrier.
     pub planet_to_carrier: Option<f64>,
+}
+
+/// Which mode families a mesh harmonic can excite.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+pub struct PhasingRule {
+    /// The mesh harmonic l.
+    pub harmonic: u32,
+    /// Rotational modes (l·Z_s/N whole).
+    pub rotational: bool,
+    /// Translational modes ((l·Z_s ± 1)/N whole).
+    pub translational: bool,
+    /// Planet modes (neither; they exist for N ≥ 4).
+    pub planet: bool,
+}
+
+/// Parker's planet-phasing rule ("A physical explanation for the effectiveness of planet phasing to
+/// suppress planetary gear vibration", J. Sound Vib. 236, 2000) for N equally spaced planets and Z_s sun
+/// teeth: the l-th mesh harmonic of the sun and ring mesh forces excites only rotational modes where
+/// l·Z_s/N is whole, only translational modes where (l·Z_s ± 1)/N is, and only planet modes otherwise;
+/// the other families get no modal force at all.
+pub fn phasing_rule(harmonic: u32, sun_teeth: u32, planets: usize) -> PhasingRule {
+    let n = planets as u64;
+    let r = (harmonic as u64 * sun_teeth as u64) % n;
+    let rotational = r == 0;
+    let translational = n > 1 && (r == 1 || r == n - 1);
+    PhasingRule { harmonic, rotational, translational, planet: !rotational && !translational }
 }
 
 /// Tooth-count, assembly and phasing checks.
@@ -468,6 +498,8 @@ impl Spec {
         let k_max = self.sideband_orders.as_ref().map_or(3, |k| k.value);
         let f_sun_rel = (sp.sun - sp.carrier).abs() / 60.0;
         let f_pl_rel = sp.planet_relative().abs() / 60.0;
+        // The rule holds for equally spaced planets that can be assembled so ((Z_s + Z_r)/N whole).
+        let phasing_rules = (matches!(g.planets, crate::model::Planets::Equal(_)) && checks.equal_spacing_assembly).then(|| (1..=h_max).map(|l| phasing_rule(l, t.sun, n)).collect());
         let sidebands = (1..=h_max)
             .map(|h| {
                 let fh = h as f64 * fm;
@@ -510,6 +542,7 @@ impl Spec {
             planet_pass_relative_to_ring_hz: fpp_ring,
             checks,
             sidebands,
+            phasing_rules,
             sideband_orders: k_max,
             torques_nm,
             powers_w,
@@ -616,6 +649,15 @@ pub fn present(r: &Results) -> Vec<Block> {
         vec!["Planet".into(), Column::keyed("Angle (°)", "angle_deg"), Column::keyed("Ring–planet lead (cycles)", "ring_planet_lead_cycles"), Column::keyed("Sun–planet lead (cycles)", "sun_planet_lead_cycles"), "Assembles".into()],
         (0..n).map(|i| vec![Cell::int(i + 1), Cell::short(r.planet_angles_deg[i]), Cell::fixed(c.mesh_phase_ring[i], 3), Cell::fixed(c.mesh_phase_sun[i], 3), Cell::flag(c.assembles[i], "yes", "no")]).collect(),
     )));
+
+    if let Some(rules) = &r.phasing_rules {
+        let yes = |b: bool| Cell::flag(b, "excited", "—");
+        blocks.push(Block::Table(Table::new(
+            format!("Planet phasing: the mode families each mesh harmonic can excite ({n} equally spaced planets, Z_sun = {}; Parker 2000: rotational where l·Z_sun/N is whole, translational where (l·Z_sun ± 1)/N is, planet modes otherwise; the others get no modal force)", t.sun),
+            vec![Column::keyed("Harmonic l", "harmonic"), Column::keyed("l·Z_sun mod N", "l_z_sun_mod_n"), Column::keyed("Rotational", "rotational"), Column::keyed("Translational", "translational"), Column::keyed("Planet", "planet")],
+            rules.iter().map(|p| vec![Cell::int(p.harmonic as usize), Cell::int(((p.harmonic as u64 * t.sun as u64) % n as u64) as usize), yes(p.rotational), yes(p.translational), yes(p.planet)]).collect(),
+        )));
+    }
 
     // Sidebands: one row per harmonic on the page; one row per sideband as data.
     let k_max = r.sideband_orders;
