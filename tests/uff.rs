@@ -159,20 +159,7 @@ fn dataset_164_units_and_the_151_header_are_applied() {
 
 #[test]
 fn a_uff_frf_feeds_the_circle_fit() {
-    let t = tempfile::tempdir().unwrap();
-    std::fs::copy("tests/fixtures/pyuff-frf.uff", t.path().join("hammer.uff")).unwrap();
-    let spec = t.path().join("fit.yaml");
-    std::fs::write(
-        &spec,
-        "title: circle fit of a UFF FRF\nanalyses:\n  - id: fit\n    kind: modal_parameters\n    frf: {file: hammer.uff, function: \"sun.x / sun.x receptance\"}\n    bands: {mode 1: [90, 112]}\n",
-    )
-    .unwrap();
-    let out = t.path().join("out");
-    let s = gearlab::run(&spec, Some(&out)).unwrap_or_else(|e| panic!("{e}"));
-    assert_eq!(s.failed, 0);
-    let r: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
-    let m = &r["analyses"][0]["modes"][0];
+    let m = &circle_fit("tests/fixtures/pyuff-frf.uff");
     let fn_hz = (K / M).sqrt() / std::f64::consts::TAU;
     let eta = C * (K / M).sqrt() / K;
     let got_f = m["natural_frequency_hz"].as_f64().unwrap();
