@@ -309,4 +309,5 @@ kinds!(
     study,
     frf_estimate,
     parametric_stability,
+    mesh_forces,
 );

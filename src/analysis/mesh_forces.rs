@@ -1,0 +1,504 @@
+//! `kind: mesh_forces` — dynamic mesh forces under a mean input torque with time-varying mesh stiffness
+//! (beyond the thesis): the dynamic factor (peak dynamic over static mesh force) of the sun–planet and
+//! ring–planet meshes, the planet load-sharing factor, and tooth separation, against carrier speed or load.
+//!
+//! The sun carries the input torque T and the carrier the output torque −T·(1 + Z_r/Z_s) (ring fixed), so
+//! the train's rigid-body rotation has no net force. The static deflection q_s of the mean system under
+//! those torques (u = r_b·θ: a force T/r_b on u_s and the carrier's torque over the planet-centre radius on
+//! u_c) sets the loaded flank of every mesh, s_m = sign(b_m·q_s). With δ_m = s_m·b_m·q the mesh carries
+//! f_m = k_m(t)·δ_m while δ_m > 0; with `separation` it carries nothing while the teeth are apart
+//! (0 ≥ δ_m ≥ −backlash) and k_m(t)·(δ_m + backlash) on the back flank beyond the backlash; without it the
+//! contact stays linear. The equations M·q'' + C·q' + (K̄ − Σ k̄_m·b_m·b_mᵀ)·q + Σ s_m·f_m·b_m = F are
+//! integrated by Dormand–Prince 5(4) from the static deflection, piece by piece between the switching
+//! times of the stiffness waves ([`crate::model::mesh_variation`], as in `parametric_stability`), over
+//! `cycles` mesh cycles; the peaks and the separation are taken over the last `record_cycles`. The speed
+//! sets the mesh frequency f_mesh = Z_r·|Ω_c|/60; the speed terms of the rotating frame are left out.
+
+use super::{Analysis, Block, Cell, Column, Datum, Output, RunCtx, Table, Tidy};
+use crate::analysis::kinematics::{self, Member};
+use crate::error::{Error, Result};
+use crate::input::budget::Cost;
+use crate::input::values::{check_grid, Grid};
+use crate::input::{CheckCtx, S};
+use crate::model::excitation::{MeshKind, MeshSense};
+use crate::model::mesh_variation::{Variation, Waveform};
+use crate::model::{self, BodyId, Dir};
+use crate::numerics::ode::{integrate, Tolerances};
+use crate::numerics::Scale;
+use crate::plot::{Plot, Series, Style, XyPlot};
+use rayon::prelude::*;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+/// Output samples per mesh cycle over the recorded cycles.
+const SAMPLES_PER_CYCLE: usize = 96;
+
+/// `mesh_forces` parameters.
+#[derive(Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Spec {
+    /// Carrier speeds, rpm (ring fixed, sun driven).
+    pub carrier_rpm: S<Grid>,
+    /// Sun input torques, N·m.
+    pub torque_nm: S<Grid>,
+    /// Peak-to-peak mesh-stiffness variation over the mean (default 0.3).
+    #[serde(default)]
+    pub variation: Option<S<f64>>,
+    /// `rectangular` (default) or `sine`.
+    #[serde(default)]
+    pub waveform: Option<S<Waveform>>,
+    /// Let the teeth separate (default true); false keeps the contact linear.
+    #[serde(default)]
+    pub separation: Option<bool>,
+    /// Backlash, m: beyond it the back flanks touch (default: none, the teeth never meet on the back).
+    #[serde(default)]
+    pub backlash_m: Option<S<f64>>,
+    /// Transmission error of every mesh, m: a sinusoid at the mesh frequency, each mesh at its mesh phase,
+    /// independent of the load (default 0). It adds to the loaded-flank deflection (it presses the teeth
+    /// together where positive).
+    #[serde(default)]
+    pub transmission_error_m: Option<S<f64>>,
+    /// Mesh cycles integrated (default 300).
+    #[serde(default)]
+    pub cycles: Option<S<u32>>,
+    /// The last cycles over which peaks and separation are taken (default 60).
+    #[serde(default)]
+    pub record_cycles: Option<S<u32>>,
+}
+
+impl Spec {
+    fn cycles(&self) -> (u32, u32) {
+        (self.cycles.as_ref().map_or(300, |c| c.value), self.record_cycles.as_ref().map_or(60, |c| c.value))
+    }
+    fn variation(&self) -> f64 {
+        self.variation.as_ref().map_or(0.3, |v| v.value)
+    }
+    fn waveform(&self) -> Waveform {
+        self.waveform.as_ref().map_or(Waveform::Rectangular, |w| w.value)
+    }
+}
+
+impl Analysis for Spec {
+    fn cost(&self, ctx: &CheckCtx) -> Cost {
+        let Ok(g) = ctx.gear() else { return Cost::default() };
+        let m = model::build(g);
+        let points = (self.carrier_rpm.value.values().len() * self.torque_nm.value.values().len()) as f64;
+        let (cycles, _) = self.cycles();
+        // Steps per cycle: the output samples or the stability bound at the highest natural frequency.
+        let fm = self.carrier_rpm.value.values().iter().map(|r| r.abs()).fold(1.0, f64::max) / 60.0 * g.teeth.map_or(100.0, |t| t.ring as f64);
+        let steps = points * cycles as f64 * (SAMPLES_PER_CYCLE as f64).max(crate::input::budget::omega_max(&m) / fm / 3.0);
+        let s = 2.0 * m.n() as f64;
+        Cost::of(&self.carrier_rpm, "carrier_rpm", points * 4096.0, steps * 7.0 * 2.0 * s * s, format!("{points:.0} time simulations of {cycles} mesh cycles"))
+    }
+
+    fn check(&self, ctx: &CheckCtx) -> Result<()> {
+        let g = ctx.gear()?;
+        check_grid(ctx, &self.carrier_rpm, "carrier_rpm", -1e5, 1e5, 200, "rpm")?;
+        check_grid(ctx, &self.torque_nm, "torque_nm", -1e7, 1e7, 200, "N·m")?;
+        if self.carrier_rpm.value.values().contains(&0.0) {
+            return Err(ctx.error(&self.carrier_rpm, "carrier_rpm", "a speed of 0 has no mesh cycle", None));
+        }
+        if self.torque_nm.value.values().contains(&0.0) {
+            return Err(ctx.error(&self.torque_nm, "torque_nm", "a torque of 0 leaves the meshes unloaded: no static mesh force to compare with", None));
+        }
+        let (Some(_), Some(_)) = (g.teeth, g.module_mm) else {
+            return Err(ctx.error(&self.torque_nm, "torque_nm", "mesh forces need the teeth and the module (base radii, contact ratios, mesh phases)", Some("add `teeth: {sun: …, planet: …, ring: …}` and `module_mm` to `gear:`".into())));
+        };
+        if let Some(v) = &self.variation {
+            let probe = Variation { waveform: self.waveform(), contact_ratio: contact(g), peak_to_peak: v.value, meshes: Vec::new() };
+            if !(v.value.is_finite() && v.value >= 0.0) || probe.min_factor() <= 0.0 {
+                return Err(ctx.error(v, "variation", format!("must be a peak-to-peak variation ≥ 0 that keeps the single-contact stiffness positive, got {}", v.value), None));
+            }
+        }
+        if let Some(e) = &self.transmission_error_m {
+            if !(e.value.is_finite() && (0.0..1e-3).contains(&e.value)) {
+                return Err(ctx.error(e, "transmission_error_m", format!("must be an amplitude in m from 0 to 0.001, got {}", e.value), None));
+            }
+        }
+        if let Some(b) = &self.backlash_m {
+            if !(b.value.is_finite() && b.value > 0.0 && b.value < 1e-2) {
+                return Err(ctx.error(b, "backlash_m", format!("must be a backlash in m between 0 and 0.01, got {}", b.value), None));
+            }
+        }
+        let (c, r) = self.cycles();
+        if let Some(cy) = &self.cycles {
+            if !(10..=100_000).contains(&c) {
+                return Err(ctx.error(cy, "cycles", format!("must be 10 to 100000 mesh cycles, got {c}"), None));
+            }
+        }
+        if let Some(rc) = &self.record_cycles {
+            if r == 0 || r >= c {
+                return Err(ctx.error(rc, "record_cycles", format!("must be at least 1 and fewer than the {c} cycles integrated, got {r}"), None));
+            }
+        }
+        if g.planet_count() == 0 {
+            return Err(ctx.error(&self.torque_nm, "torque_nm", "the gear has no planet, so no mesh", None));
+        }
+        Ok(())
+    }
+
+    fn run(&self, ctx: &RunCtx) -> Result<Output> {
+        let r = self.compute(ctx)?;
+        Output::new(&r, present(&r))
+    }
+}
+
+fn contact(g: &model::GearParams) -> (f64, f64) {
+    match (g.teeth, g.module_mm) {
+        (Some(t), Some(m)) => kinematics::contact_ratios(t, m, g.alpha_sun_deg, g.alpha_ring_deg),
+        _ => (1.5, 1.5),
+    }
+}
+
+/// The results at every operating point.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Results {
+    /// Peak-to-peak stiffness variation over the mean.
+    pub variation: f64,
+    /// Whether the teeth may separate.
+    pub separation: bool,
+    /// Backlash, m (none: the back flanks never touch).
+    pub backlash_m: Option<f64>,
+    /// Transmission error amplitude, m.
+    pub transmission_error_m: f64,
+    /// Static mesh force per N·m of input torque (sun–planet, ring–planet, the mean over planets), N.
+    pub static_force_per_nm: [f64; 2],
+    /// The points, speeds in the outer and torques in the inner order.
+    pub points: Vec<PointResult>,
+}
+
+/// One operating point.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct PointResult {
+    /// Carrier speed, rpm.
+    pub carrier_rpm: f64,
+    /// Sun input torque, N·m.
+    pub torque_nm: f64,
+    /// Mesh frequency, Hz.
+    pub mesh_frequency_hz: f64,
+    /// Sun–planet meshes.
+    pub sun_planet: MeshResult,
+    /// Ring–planet meshes.
+    pub ring_planet: MeshResult,
+}
+
+/// One mesh kind's results (over its planets).
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct MeshResult {
+    /// Static mesh force of each planet, N.
+    pub static_force_n: Vec<f64>,
+    /// Peak dynamic mesh force of each planet, N.
+    pub peak_force_n: Vec<f64>,
+    /// Dynamic factor: the largest peak over the static force.
+    pub dynamic_factor: f64,
+    /// Load-sharing factor: the largest planet peak over the mean of the planets' peaks.
+    pub load_sharing_factor: f64,
+    /// The largest fraction of the recorded time any of these meshes spends with its teeth apart.
+    pub separation_fraction: f64,
+    /// Whether some mesh touched on its back flank.
+    pub back_contact: bool,
+}
+
+struct MeshState {
+    kind: MeshKind,
+    b: Vec<(usize, f64)>,
+    sign: f64,
+    k_mean: f64,
+    phase: f64,
+}
+
+impl Spec {
+    fn compute(&self, ctx: &RunCtx) -> Result<Results> {
+        let g = ctx.gear()?;
+        let m = model::build(g);
+        let n = m.n();
+        let t = g.teeth.ok_or_else(|| Error::Numerical("no teeth".into()))?;
+        let module = g.module_mm.ok_or_else(|| Error::Numerical("no module".into()))? * 1e-3;
+        let sp = kinematics::speeds(t, Member::Ring, Member::Sun, 1.0).ok_or_else(|| Error::Numerical("inconsistent members".into()))?;
+        let sense = MeshSense::from_speeds(sp.carrier, sp.sun, sp.ring);
+        let cr = contact(g);
+        let var = Variation::new(&m, g, self.waveform(), cr, self.variation(), Some(sense), 0.0);
+        // Forces per N·m of sun torque: T/r_b,sun on u_s, the carrier's −T·(1 + Z_r/Z_s) over r_c on u_c.
+        let r_bs = module * t.sun as f64 / 2.0 * g.alpha_sun_deg.to_radians().cos();
+        let r_c = module * (t.sun + t.planet) as f64 / 2.0;
+        let mut f_unit = vec![0.0; n];
+        let (us, uc) = (m.index(BodyId::Sun, Dir::U), m.index(BodyId::Carrier, Dir::U));
+        let (Some(us), Some(uc)) = (us, uc) else { return Err(Error::Numerical("the model has no sun or carrier rotation".into())) };
+        f_unit[us] = 1.0 / r_bs;
+        f_unit[uc] = -(1.0 + t.ring as f64 / t.sun as f64) / r_c;
+        // Static deflection of the mean system by modal superposition over the elastic modes; the torques
+        // must leave every rigid-body mode unforced.
+        let sm = crate::numerics::sym_definite(&m.k, &m.m)?;
+        let w2max = sm.omega2.iter().copied().fold(0.0, f64::max).max(1.0);
+        let fmax = f_unit.iter().map(|v| v.abs()).fold(0.0, f64::max);
+        let mut q_unit = vec![0.0; n];
+        for j in 0..n {
+            let phi: Vec<f64> = (0..n).map(|i| sm.shapes[(i, j)]).collect();
+            let gen: f64 = phi.iter().zip(&f_unit).map(|(a, b)| a * b).sum();
+            if sm.omega2[j] <= 1e-10 * w2max {
+                let size = phi.iter().map(|v| v.abs()).fold(0.0, f64::max);
+                if gen.abs() > 1e-9 * fmax * size {
+                    return Err(Error::Numerical("the input and output torques drive a rigid-body mode (a member without support that the train does not hold)".into()));
+                }
+                continue;
+            }
+            for i in 0..n {
+                q_unit[i] += phi[i] * gen / sm.omega2[j];
+            }
+        }
+        let meshes: Vec<MeshState> = var
+            .meshes
+            .iter()
+            .map(|ms| {
+                let d: f64 = ms.b.iter().map(|&(i, c)| c * q_unit[i]).sum();
+                MeshState { kind: ms.kind, b: ms.b.clone(), sign: if d >= 0.0 { 1.0 } else { -1.0 }, k_mean: ms.k_mean, phase: ms.phase }
+            })
+            .collect();
+        let static_unit: Vec<f64> = meshes.iter().map(|ms| ms.k_mean * ms.sign * ms.b.iter().map(|&(i, c)| c * q_unit[i]).sum::<f64>()).collect();
+        let mean_of = |kind: MeshKind| {
+            let v: Vec<f64> = meshes.iter().zip(&static_unit).filter(|(ms, _)| ms.kind == kind).map(|(_, f)| *f).collect();
+            v.iter().sum::<f64>() / v.len().max(1) as f64
+        };
+        // K̄ without the meshes: the mesh forces are added by the contact law.
+        let mut k_rest = m.k.clone();
+        for ms in &meshes {
+            for &(i, bi) in &ms.b {
+                for &(j, bj) in &ms.b {
+                    k_rest[(i, j)] -= ms.k_mean * bi * bj;
+                }
+            }
+        }
+        let separation = self.separation.unwrap_or(true);
+        let te = self.transmission_error_m.as_ref().map_or(0.0, |e| e.value);
+        let backlash = self.backlash_m.as_ref().map(|b| b.value);
+        let (cycles, record) = self.cycles();
+        let breaks = var.breakpoints();
+        let has_kh = (0..n).any(|i| m.kh[(i, i)] != 0.0);
+        let minv: Vec<f64> = (0..n).map(|i| 1.0 / m.m[(i, i)]).collect();
+        let grid: Vec<(f64, f64)> = self
+            .carrier_rpm
+            .value
+            .values()
+            .into_iter()
+            .flat_map(|rpm| self.torque_nm.value.values().into_iter().map(move |tq| (rpm, tq)))
+            .collect();
+        let points = grid
+            .par_iter()
+            .map(|&(rpm, torque)| {
+                let fm = t.ring as f64 * rpm.abs() / 60.0;
+                let period = 1.0 / fm;
+                let c = if has_kh { &m.c + &m.kh * Scale(1.0 / (std::f64::consts::TAU * fm)) } else { m.c.clone() };
+                let force: Vec<f64> = f_unit.iter().map(|v| v * torque).collect();
+                // The contact law and its force on the coordinates.
+                let law = |d: f64| -> f64 {
+                    if !separation || d > 0.0 {
+                        d
+                    } else {
+                        match backlash {
+                            Some(bl) if d < -bl => d + bl,
+                            _ => 0.0,
+                        }
+                    }
+                };
+                // Loaded-flank deflections with the transmission error added.
+                let error = |ms: &MeshState, time: f64| te * (std::f64::consts::TAU * (time / period + ms.phase)).sin();
+                let deflections = |q: &[f64], time: f64| -> Vec<f64> { meshes.iter().map(|ms| ms.sign * ms.b.iter().map(|&(i, cf)| cf * q[i]).sum::<f64>() + error(ms, time)).collect() };
+                let factors = |x: f64| -> Vec<f64> { meshes.iter().map(|ms| var.factor(ms.kind, x + ms.phase)).collect() };
+                let mut y: Vec<f64> = q_unit.iter().map(|v| v * torque).chain(std::iter::repeat_n(0.0, n)).collect();
+                let scale = q_unit.iter().map(|v| (v * torque).abs()).fold(0.0, f64::max).max(1e-30);
+                let tol = Tolerances { rtol: 1e-8, atol: 1e-8 * scale, max_steps: 50_000_000 };
+                let mut peaks = vec![0.0f64; meshes.len()];
+                let mut apart = vec![0usize; meshes.len()];
+                let mut back = false;
+                let mut samples = 0usize;
+                for cyc in 0..cycles {
+                    let recording = cyc >= cycles - record;
+                    for w in breaks.windows(2) {
+                        if w[1] <= w[0] {
+                            continue;
+                        }
+                        let (t0, t1) = ((cyc as f64 + w[0]) * period, (cyc as f64 + w[1]) * period);
+                        let kf = factors(0.5 * (w[0] + w[1]));
+                        let mut rhs = |time: f64, y: &[f64], dy: &mut [f64]| {
+                            let (q, v) = y.split_at(n);
+                            let mut acc = force.clone();
+                            for i in 0..n {
+                                let mut s = 0.0;
+                                for j in 0..n {
+                                    s += k_rest[(i, j)] * q[j] + c[(i, j)] * v[j];
+                                }
+                                acc[i] -= s;
+                            }
+                            for (mi, ms) in meshes.iter().enumerate() {
+                                let d = ms.sign * ms.b.iter().map(|&(i, cf)| cf * q[i]).sum::<f64>() + error(ms, time);
+                                let f = kf[mi] * ms.k_mean * law(d);
+                                for &(i, cf) in &ms.b {
+                                    acc[i] -= ms.sign * f * cf;
+                                }
+                            }
+                            dy[..n].copy_from_slice(v);
+                            for i in 0..n {
+                                dy[n + i] = acc[i] * minv[i];
+                            }
+                        };
+                        let times: Vec<f64> = if recording {
+                            let k0 = (w[0] * SAMPLES_PER_CYCLE as f64).ceil() as usize;
+                            let k1 = (w[1] * SAMPLES_PER_CYCLE as f64).ceil() as usize;
+                            (k0..k1).map(|k| (cyc as f64 + k as f64 / SAMPLES_PER_CYCLE as f64) * period).filter(|&s| s >= t0 && s < t1).chain(std::iter::once(t1)).collect()
+                        } else {
+                            vec![t1]
+                        };
+                        let ys = integrate(&mut rhs, t0, &y, &times, tol)?;
+                        if recording {
+                            for (yk, &tk) in ys[..ys.len() - 1].iter().zip(&times) {
+                                let d = deflections(&yk[..n], tk);
+                                for (mi, dm) in d.iter().enumerate() {
+                                    let f = kf[mi] * meshes[mi].k_mean * law(*dm);
+                                    peaks[mi] = peaks[mi].max(f);
+                                    if separation && *dm <= 0.0 {
+                                        apart[mi] += 1;
+                                        back |= backlash.is_some_and(|bl| *dm < -bl);
+                                    }
+                                }
+                                samples += 1;
+                            }
+                        }
+                        y = ys.last().cloned().unwrap_or_default();
+                        if y.iter().any(|v| !v.is_finite()) {
+                            return Err(Error::Numerical(format!("the response diverged at {rpm} rpm, {torque} N·m")));
+                        }
+                    }
+                }
+                let per_kind = |kind: MeshKind| {
+                    let idx: Vec<usize> = (0..meshes.len()).filter(|&i| meshes[i].kind == kind).collect();
+                    let stat: Vec<f64> = idx.iter().map(|&i| static_unit[i] * torque).collect();
+                    let pk: Vec<f64> = idx.iter().map(|&i| peaks[i]).collect();
+                    let top = pk.iter().copied().fold(0.0, f64::max);
+                    let mean_pk = pk.iter().sum::<f64>() / pk.len().max(1) as f64;
+                    let st_mean = mean_of(kind) * torque;
+                    MeshResult {
+                        dynamic_factor: if st_mean != 0.0 { top / st_mean.abs() } else { 0.0 },
+                        load_sharing_factor: if mean_pk > 0.0 { top / mean_pk } else { 1.0 },
+                        separation_fraction: idx.iter().map(|&i| apart[i] as f64 / samples.max(1) as f64).fold(0.0, f64::max),
+                        back_contact: back && idx.iter().any(|&i| apart[i] > 0),
+                        static_force_n: stat,
+                        peak_force_n: pk,
+                    }
+                };
+                Ok(PointResult {
+                    carrier_rpm: rpm,
+                    torque_nm: torque,
+                    mesh_frequency_hz: fm,
+                    sun_planet: per_kind(MeshKind::SunPlanet),
+                    ring_planet: per_kind(MeshKind::RingPlanet),
+                })
+            })
+            .collect::<Result<Vec<_>>>()?;
+        Ok(Results {
+            variation: self.variation(),
+            separation,
+            backlash_m: backlash,
+            transmission_error_m: te,
+            static_force_per_nm: [mean_of(MeshKind::SunPlanet).abs(), mean_of(MeshKind::RingPlanet).abs()],
+            points,
+        })
+    }
+}
+
+/// The text, the table of every point and the figures against the grid that varies.
+pub fn present(r: &Results) -> Vec<Block> {
+    let by_torque = {
+        let first = r.points.first().map_or(0.0, |p| p.carrier_rpm);
+        r.points.iter().all(|p| p.carrier_rpm == first) && r.points.len() > 1
+    };
+    let (x_label, x_of): (&str, fn(&PointResult) -> f64) =
+        if by_torque { ("Sun input torque (N·m)", |p| p.torque_nm) } else { ("Carrier speed (rpm)", |p| p.carrier_rpm) };
+    let text = format!(
+        "Dynamic mesh forces under a mean input torque on the sun (ring fixed, carrier output), with rectangular-wave mesh stiffness ({:.0} % peak to peak) and a transmission error of {} µm at the mesh frequency, both phased from planet to planet by the tooth counts, integrated by Dormand–Prince from the static deflection. The stiffness variation alone scales with the load; the transmission error does not, so at light load it can open the teeth. {} The static mesh force is {:.4} N (sun–planet) and {:.4} N (ring–planet) per N·m of input torque. Dynamic factor: the largest peak mesh force over the static force; load-sharing factor: the largest planet's peak over the planets' mean peak; separation: the fraction of the recorded time the teeth are apart.",
+        100.0 * r.variation,
+        crate::num::short(r.transmission_error_m * 1e6),
+        if r.separation {
+            match r.backlash_m {
+                Some(b) => format!("The teeth may separate, and touch on the back flank beyond a backlash of {} µm.", crate::num::short(b * 1e6)),
+                None => "The teeth may separate (no force while apart; no back-flank contact).".to_string(),
+            }
+        } else {
+            "The contact is kept linear (no separation).".to_string()
+        },
+        r.static_force_per_nm[0],
+        r.static_force_per_nm[1],
+    );
+    let rows: Vec<Vec<Cell>> = r
+        .points
+        .iter()
+        .map(|p| {
+            vec![
+                Cell::short(p.carrier_rpm),
+                Cell::short(p.torque_nm),
+                Cell::fixed(p.mesh_frequency_hz, 1),
+                Cell::fixed(p.sun_planet.dynamic_factor, 3),
+                Cell::fixed(p.ring_planet.dynamic_factor, 3),
+                Cell::fixed(p.sun_planet.load_sharing_factor, 3),
+                Cell::fixed(p.ring_planet.load_sharing_factor, 3),
+                Cell::fixed(100.0 * p.sun_planet.separation_fraction, 1),
+                Cell::fixed(100.0 * p.ring_planet.separation_fraction, 1),
+            ]
+        })
+        .collect();
+    let tidy = Tidy {
+        columns: ["carrier_rpm", "torque_nm", "mesh_frequency_hz", "mesh", "planet", "static_force_n", "peak_force_n"].map(String::from).to_vec(),
+        rows: r
+            .points
+            .iter()
+            .flat_map(|p| {
+                [("sun_planet", &p.sun_planet), ("ring_planet", &p.ring_planet)].into_iter().flat_map(move |(name, mr)| {
+                    mr.static_force_n.iter().zip(&mr.peak_force_n).enumerate().map(move |(i, (s, k))| {
+                        vec![Datum::Num(p.carrier_rpm), Datum::Num(p.torque_nm), Datum::Num(p.mesh_frequency_hz), Datum::Text(name.into()), Datum::Num((i + 1) as f64), Datum::Num(*s), Datum::Num(*k)]
+                    })
+                })
+            })
+            .collect(),
+    };
+    let table = Table::new(
+        "Dynamic factor DF (peak over static mesh force), load-sharing factor LSF (largest planet peak over the planets' mean peak) and the time the teeth spend apart, of the sun–planet and ring–planet meshes at every operating point",
+        vec![
+            Column::keyed("Carrier (rpm)", "carrier_rpm"),
+            Column::keyed("Torque (N·m)", "torque_nm"),
+            Column::keyed("f_mesh (Hz)", "mesh_frequency_hz"),
+            Column::keyed("DF sun (–)", "dynamic_factor_sun"),
+            Column::keyed("DF ring (–)", "dynamic_factor_ring"),
+            Column::keyed("LSF sun (–)", "load_sharing_sun"),
+            Column::keyed("LSF ring (–)", "load_sharing_ring"),
+            Column::keyed("Apart sun (%)", "separation_sun_percent"),
+            Column::keyed("Apart ring (%)", "separation_ring_percent"),
+        ],
+        rows,
+    )
+    .with_tidy(tidy);
+    let line = |name: &str, colour: usize, f: &dyn Fn(&PointResult) -> f64| Series {
+        name: name.into(),
+        colour,
+        points: r.points.iter().map(|p| (x_of(p), f(p))).collect(),
+        style: Style::LinePoints,
+    };
+    let mut df = XyPlot::new(
+        "Dynamic factor",
+        x_label,
+        "Peak over static mesh force (–)",
+        vec![line("sun–planet", 0, &|p| p.sun_planet.dynamic_factor), line("ring–planet", 1, &|p| p.ring_planet.dynamic_factor)],
+    );
+    df.x_log = by_torque && r.points.iter().all(|p| p.torque_nm > 0.0);
+    let mut sep = XyPlot::new(
+        "Tooth separation",
+        x_label,
+        "Time with the teeth apart (%)",
+        vec![line("sun–planet", 0, &|p| 100.0 * p.sun_planet.separation_fraction), line("ring–planet", 1, &|p| 100.0 * p.ring_planet.separation_fraction)],
+    );
+    sep.x_log = df.x_log;
+    sep.y_range = Some((0.0, 100.0));
+    vec![
+        Block::Text(text),
+        Block::Table(table),
+        Block::Figures { caption: format!("Dynamic factor of the sun–planet and ring–planet meshes and the time their teeth spend apart, against {}", if by_torque { "the input torque" } else { "carrier speed" }), plots: vec![Plot::Xy(df), Plot::Xy(sep)] },
+    ]
+}
