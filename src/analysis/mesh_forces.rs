@@ -143,11 +143,9 @@ impl Analysis for Spec {
     }
 }
 
+/// The gear's contact ratios (checked to exist: `check` requires teeth and module).
 fn contact(g: &model::GearParams) -> (f64, f64) {
-    match (g.teeth, g.module_mm) {
-        (Some(t), Some(m)) => kinematics::contact_ratios(t, m, g.alpha_sun_deg, g.alpha_ring_deg),
-        _ => (1.5, 1.5),
-    }
+    super::parametric_stability::gear_contact_ratios(g).unwrap_or((1.5, 1.5))
 }
 
 /// The results at every operating point.

@@ -96,10 +96,7 @@ impl Spec {
     fn contact_ratios(&self, g: &GearParams) -> Option<(f64, f64)> {
         match &self.contact_ratio {
             Some(c) => Some((c.sun.value, c.ring.value)),
-            None => match (g.teeth, g.module_mm) {
-                (Some(t), Some(m)) => Some(kinematics::contact_ratios(t, m, g.alpha_sun_deg, g.alpha_ring_deg)),
-                _ => None,
-            },
+            None => gear_contact_ratios(g),
         }
     }
 
@@ -120,6 +117,15 @@ impl Spec {
             Waveform::Rectangular => 4 * n + 1,
             Waveform::Sine => 64,
         }
+    }
+}
+
+/// The textbook contact ratios (sun–planet, ring–planet) of a gear with teeth and a module (standard
+/// full-depth teeth); `None` without them.
+pub(crate) fn gear_contact_ratios(g: &GearParams) -> Option<(f64, f64)> {
+    match (g.teeth, g.module_mm) {
+        (Some(t), Some(m)) => Some(kinematics::contact_ratios(t, m, g.alpha_sun_deg, g.alpha_ring_deg)),
+        _ => None,
     }
 }
 
