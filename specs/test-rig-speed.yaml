@@ -10,6 +10,8 @@ reproduces: Thesis figures 4-14, 4-16 to 4-21
 gear:
   planets: 2
   pressure_angle_deg: 20
+  # Teeth of Table 4-3: the Campbell crossings say which mesh harmonics the planet phasing lets excite them.
+  teeth: {sun: 95, planet: 45, ring: 185}
   # Damping coefficients as printed in Table 4-6 ("using 0.01 as the damping ratio").
   carrier: {mass: 1.00, inertia_r2: 2.41, bearing: {k: 0.965e6, c: 19.65}}
   # Torsional stiffness 2.54e8 enters directly in u (N/m); torsional damping 661 = 2·0.01·√(2.54e8·4.30).

@@ -238,13 +238,15 @@ fn the_campbell_diagram_draws_every_excitation_line_and_circles_every_critical_s
         assert!(names.contains(&want), "{names:?}");
     }
     assert!(names.iter().filter(|n| n.contains("× mesh")).count() >= 3, "1×, 2× and 3× mesh: {names:?}");
-    let crossings: Vec<(f64, f64)> = a["crossings"]
-        .as_array()
-        .unwrap()
+    // Every crossing is circled except those the planet phasing suppresses (listed in the table only).
+    let all = a["crossings"].as_array().unwrap();
+    let crossings: Vec<(f64, f64)> = all
         .iter()
+        .filter(|c| c["excitable"].as_bool() != Some(false))
         .map(|c| (c["speed_rpm"].as_f64().unwrap(), c["frequency_hz"].as_f64().unwrap()))
         .collect();
     assert!(crossings.len() > 10, "the mesh lines cross the branches");
+    assert!(all.len() > crossings.len(), "the test rig's tooth counts suppress some crossings");
     let full = (0.0, a["max_frequency_hz"].as_f64().unwrap());
     let z = &a["zoom"];
     let zoom = (
@@ -265,7 +267,7 @@ fn the_campbell_diagram_draws_every_excitation_line_and_circles_every_critical_s
         }
         let inside = crossings.iter().filter(|(s, f)| *s >= x.0 && *s <= x.1 && *f >= y.0 && *f <= y.1).count();
         let circles = svg.split("<circle").skip(1).filter(|c| attr(c, "r") == Some("6")).count();
-        assert_eq!(circles, inside, "panel {}: every crossing inside it circled", k + 1);
+        assert_eq!(circles, inside, "panel {}: every excitable crossing inside it circled", k + 1);
         assert!(inside > 0, "panel {} shows critical speeds", k + 1);
     }
     assert!(left_the_frame >= 3, "the mesh lines leave the frame and are still drawn");

@@ -230,3 +230,39 @@ fn the_phasing_rule_says_which_mode_families_the_mesh_harmonics_excite() {
         }
     }
 }
+
+/// The Campbell diagram's crossings carry the phasing rule: a mesh harmonic's crossing with a branch is
+/// excitable exactly when the rule lets that harmonic excite the branch's family (test rig, N = 2,
+/// Z_s = 95: odd harmonics translational modes only, even ones rotational only); carrier orders have none.
+#[test]
+fn campbell_crossings_say_which_the_planet_phasing_suppresses() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = std::fs::read_to_string("specs/test-rig-speed.yaml").unwrap();
+    let gear = &s[s.find("gear:").unwrap()..s.find("analyses:").unwrap()];
+    let p = dir.path().join("c.yaml");
+    std::fs::write(&p, format!("title: campbell phasing\n{gear}analyses:\n  - id: c\n    kind: campbell\n    speeds_rpm: {{from: 0, to: 500, points: 101}}\n    excitations: {{carrier_orders: [1, 2], mesh_harmonics: [1, 2, 3]}}\n")).unwrap();
+    let r = run(&p);
+    let (mut suppressed, mut excitable) = (0, 0);
+    for c in r["crossings"].as_array().unwrap() {
+        let name = c["excitation"].as_str().unwrap();
+        let kind = r["branches"][c["branch"].as_u64().unwrap() as usize]["type"].as_str().unwrap();
+        if name.contains("carrier") {
+            assert!(c["excitable"].is_null(), "{c}");
+            continue;
+        }
+        let h: u32 = name.split('×').next().unwrap().trim().parse().unwrap();
+        let rule = gearlab::analysis::kinematics::phasing_rule(h, 95, 2);
+        let want = match kind {
+            "rotational" => rule.rotational,
+            "translational" => rule.translational,
+            _ => rule.planet,
+        };
+        assert_eq!(c["excitable"].as_bool(), Some(want), "{c} ({kind})");
+        if want {
+            excitable += 1
+        } else {
+            suppressed += 1
+        }
+    }
+    assert!(suppressed > 0 && excitable > 0, "{suppressed} suppressed, {excitable} excitable");
+}

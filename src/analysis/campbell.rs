@@ -95,15 +95,16 @@ impl Spec {
         g
     }
     /// The excitation lines: (name, order in carrier rotations); `gear_ring` is `gear.teeth.ring`.
-    fn lines(&self, gear_ring: Option<u32>) -> Vec<(String, f64)> {
+    /// The excitation lines: (name, order in carrier rotations, the mesh harmonic for a mesh line).
+    fn lines(&self, gear_ring: Option<u32>) -> Vec<(String, f64, Option<f64>)> {
         let mut v = Vec::new();
         if let Some(e) = &self.excitations {
             for &k in &e.carrier_orders {
-                v.push((format!("{}× carrier", num::short(k)), k));
+                v.push((format!("{}× carrier", num::short(k)), k, None));
             }
             if let (Some(z), Some(h)) = (e.ring_teeth.as_ref().map(|z| z.value).or(gear_ring), &e.mesh_harmonics) {
                 for &h in &h.value {
-                    v.push((format!("{}× mesh (Z_ring = {z})", num::short(h)), h * z as f64));
+                    v.push((format!("{}× mesh (Z_ring = {z})", num::short(h)), h * z as f64, Some(h)));
                 }
             }
         }
@@ -211,10 +212,26 @@ impl Analysis for Spec {
             b += mult;
         }
 
-        let lines = self.lines(ctx.gear()?.teeth.map(|t| t.ring));
+        let g = ctx.gear()?;
+        let lines = self.lines(g.teeth.map(|t| t.ring));
+        // Parker's phasing rule for equally spaced planets that assemble: which mode families a whole mesh
+        // harmonic can excite at all (`kinematics::phasing_rule`).
+        let rule = |h: Option<f64>| {
+            let (Some(h), Some(t), crate::model::Planets::Equal(n)) = (h, g.teeth, &g.planets) else { return None };
+            let whole = h > 0.0 && h.fract() == 0.0 && h <= 1e6;
+            (whole && *n > 0 && ((t.sun + t.ring) as usize).is_multiple_of(*n)).then(|| super::kinematics::phasing_rule(h as u32, t.sun, *n))
+        };
+        let excitable = |h: Option<f64>, kind: modes::ModeType| {
+            rule(h).map(|r| match kind {
+                modes::ModeType::Rotational => r.rotational,
+                modes::ModeType::Translational => r.translational,
+                modes::ModeType::Planet => r.planet,
+                modes::ModeType::Mixed => true,
+            })
+        };
         let mut crossings = Vec::new();
-        for (name, order) in &lines {
-            for bi in 0..nb {
+        for (name, order, harmonic) in &lines {
+            for (bi, branch) in first.iter().enumerate().take(nb) {
                 let f = freq(bi);
                 for k in 1..grid.len() {
                     let line = |s: f64| order * s / 60.0;
@@ -222,7 +239,7 @@ impl Analysis for Spec {
                     if f[k - 1] > 0.0 && f[k] > 0.0 && d0 != 0.0 && d0.signum() != d1.signum() {
                         let t = d0 / (d0 - d1);
                         let s = grid[k - 1] + t * (grid[k] - grid[k - 1]);
-                        crossings.push((name.clone(), bi, s, line(s)));
+                        crossings.push((name.clone(), bi, s, line(s), excitable(*harmonic, branch.kind)));
                     }
                 }
             }
@@ -240,10 +257,10 @@ impl Analysis for Spec {
             at: OperatingPoint { frame: Frame::Rotating, coriolis, speeds_rpm: grid.clone() },
             branches: (0..nb).map(|b| Branch { kind: first[b].kind, frequency_hz_at_start: num::json(first[b].frequency_hz), frequencies_hz: freq(b).into_iter().map(num::json).collect() }).collect(),
             splits: splits.into_iter().map(|(branches, f0, kind, at_top, d)| Split { branches, kind, frequency_hz_at_start: f0, frequencies_hz_at_top: at_top, split_hz: d }).collect(),
-            crossings: crossings.into_iter().map(|(excitation, branch, speed_rpm, frequency_hz)| Crossing { excitation, branch, speed_rpm, frequency_hz }).collect(),
+            crossings: crossings.into_iter().map(|(excitation, branch, speed_rpm, frequency_hz, excitable)| Crossing { excitation, branch, speed_rpm, frequency_hz, excitable }).collect(),
             table,
             max_step_rpm: step,
-            excitations: lines.into_iter().map(|(name, carrier_order)| ExcitationLine { name, carrier_order }).collect(),
+            excitations: lines.into_iter().map(|(name, carrier_order, _)| ExcitationLine { name, carrier_order }).collect(),
             zoom: self.zoom.as_ref().map(|z| Window { speed_rpm: z.speed_rpm.value, frequency_hz: z.frequency_hz.value }),
             max_frequency_hz: self.max_frequency_hz.as_ref().map(|f| f.value),
         };
@@ -317,6 +334,10 @@ pub struct Crossing {
     pub speed_rpm: f64,
     /// The frequency there, Hz.
     pub frequency_hz: f64,
+    /// Whether the planet phasing lets this mesh harmonic excite the branch's mode family at all
+    /// (`kinematics::phasing_rule`); null for carrier orders and where the rule does not apply (unequally
+    /// spaced planets, planets that cannot be assembled equally spaced, no teeth).
+    pub excitable: Option<bool>,
 }
 
 /// Every branch at one listed speed.
@@ -432,9 +453,20 @@ pub fn present(r: &Results) -> Vec<Block> {
     }
     if !r.crossings.is_empty() {
         blocks.push(Block::Table(Table::new(
-            "Critical speeds: where an excitation line crosses a branch (numbered as marked on the diagrams)",
-            vec![Column::keyed("#", "crossing"), "Excitation".into(), "Branch".into(), "Type".into(), "Speed (rpm)".into(), "Frequency (Hz)".into()],
-            r.crossings.iter().enumerate().map(|(k, c)| vec![Cell::int(k + 1), Cell::text(c.excitation.clone()), Cell::int(c.branch + 1), Cell::text(r.branches[c.branch].kind.name()), Cell::fixed(c.speed_rpm, 1), Cell::fixed(c.frequency_hz, 2)]).collect(),
+            "Critical speeds: where an excitation line crosses a branch (numbered as marked on the diagrams); planet phasing: whether the mesh harmonic can excite the branch's mode family at all (Parker's rule for equally spaced planets: rotational where l·Z_sun/N is whole, translational where (l·Z_sun ± 1)/N is, planet modes otherwise); suppressed crossings are not marked",
+            vec![Column::keyed("#", "crossing"), "Excitation".into(), "Branch".into(), "Type".into(), "Speed (rpm)".into(), "Frequency (Hz)".into(), Column::keyed("Planet phasing", "phasing")],
+            r.crossings
+                .iter()
+                .enumerate()
+                .map(|(k, c)| {
+                    let phasing = match c.excitable {
+                        Some(true) => Cell::text("excitable"),
+                        Some(false) => Cell::text("suppressed"),
+                        None => Cell::missing("—"),
+                    };
+                    vec![Cell::int(k + 1), Cell::text(c.excitation.clone()), Cell::int(c.branch + 1), Cell::text(r.branches[c.branch].kind.name()), Cell::fixed(c.speed_rpm, 1), Cell::fixed(c.frequency_hz, 2), phasing]
+                })
+                .collect(),
         )));
     }
     let mut plots = vec![Plot::Xy(map(r, None))];
@@ -444,7 +476,7 @@ pub fn present(r: &Results) -> Vec<Block> {
     let caption = if r.excitations.is_empty() {
         "Campbell diagram: tracked branches coloured by mode type (blue rotational, vermillion translational, green planet)".to_string()
     } else {
-        "Campbell diagram: tracked branches coloured by mode type (blue rotational, vermillion translational, green planet); excitation lines dashed and named where they leave the frame (mesh harmonics brown, carrier orders pink); critical speeds circled and numbered as in the crossing table".to_string()
+        "Campbell diagram: tracked branches coloured by mode type (blue rotational, vermillion translational, green planet); excitation lines dashed and named where they leave the frame (mesh harmonics brown, carrier orders pink); critical speeds circled and numbered as in the crossing table (those the planet phasing suppresses are listed there, not circled)".to_string()
     };
     blocks.push(Block::Figures { caption, plots });
     blocks
@@ -476,7 +508,8 @@ fn map(r: &Results, zoom: Option<&Window>) -> XyPlot {
         .collect();
     p.legend = false;
     // Critical speeds, numbered as in the crossing table.
-    p.marks = r.crossings.iter().enumerate().map(|(k, c)| Mark { at: (c.speed_rpm, c.frequency_hz), label: (k + 1).to_string() }).collect();
+    // Crossings the planet phasing suppresses are listed, not marked: the mesh cannot excite them.
+    p.marks = r.crossings.iter().enumerate().filter(|(_, c)| c.excitable != Some(false)).map(|(k, c)| Mark { at: (c.speed_rpm, c.frequency_hz), label: (k + 1).to_string() }).collect();
     p.x_range = Some(zoom.map(|z| (z.speed_rpm[0], z.speed_rpm[1])).unwrap_or((grid[0], grid[grid.len() - 1])));
     let top = r.branches.iter().flat_map(|b| b.frequencies_hz.iter()).fold(0.0f64, |a, f| a.max(f.unwrap_or(0.0)));
     p.y_range = Some(zoom.map(|z| (z.frequency_hz[0], z.frequency_hz[1])).unwrap_or((0.0, r.max_frequency_hz.unwrap_or(top * 1.05).max(1e-9))));
