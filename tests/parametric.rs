@@ -266,3 +266,29 @@ fn campbell_crossings_say_which_the_planet_phasing_suppresses() {
     }
     assert!(suppressed > 0 && excitable > 0, "{suppressed} suppressed, {excitable} excitable");
 }
+
+/// The forced-response report carries the same check: with mesh phasing on the Lin & Parker gear with four
+/// planets, every harmonic's excluded families get no modal force and its allowed ones do.
+#[test]
+fn the_forced_response_reports_the_phasing_rule_with_its_modal_forces() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = std::fs::read_to_string("specs/lin-parker-1999.yaml").unwrap();
+    let gear = &s[s.find("gear:").unwrap()..s.find("analyses:").unwrap()];
+    let gear = gear.replacen("planets: 4", "planets: 4\n  teeth: {sun: 31, planet: 19, ring: 69}", 1);
+    let p = dir.path().join("f.yaml");
+    std::fs::write(&p, format!("title: forced phasing\n{gear}analyses:\n  - id: f\n    kind: forced_response\n    frame: fixed\n    speed_rpm: 1000\n    transmission_error: {{amplitude_m: 1.0e-6, phasing: mesh}}\n    harmonics: [1, 2, 3, 4]\n    responses: [{{body: sun, dir: x}}]\n")).unwrap();
+    let r = run(&p);
+    let checks = r["phasing_check"].as_array().expect("a phasing check");
+    assert_eq!(checks.len(), 4);
+    for c in checks {
+        let rule = &c["rule"];
+        for (k, family) in ["rotational", "translational", "planet"].iter().enumerate() {
+            let v = c["relative_modal_force"][k].as_f64().unwrap();
+            if rule[family].as_bool().unwrap() {
+                assert!(v > 1e-3, "{c}");
+            } else {
+                assert!(v <= 1e-9, "{c}");
+            }
+        }
+    }
+}

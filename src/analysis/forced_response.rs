@@ -99,6 +99,46 @@ pub struct Spec {
 }
 
 impl Spec {
+    /// Parker's rule per harmonic against the modal forces of `forces` (with mesh phasing on equally
+    /// spaced planets that assemble, every planet excited).
+    fn phasing_check(
+        &self,
+        g: &crate::model::GearParams,
+        forces: &[Vec<C64>],
+        harmonics: &[(u32, f64)],
+        planets: &[usize],
+        phasing: Phasing,
+    ) -> Result<Option<Vec<PhasingCheck>>> {
+        let (Some(t), crate::model::Planets::Equal(n)) = (g.teeth, &g.planets) else { return Ok(None) };
+        if phasing != Phasing::Mesh || *n == 0 || !((t.sun + t.ring) as usize).is_multiple_of(*n) || planets.len() != *n {
+            return Ok(None);
+        }
+        let modes = super::fit::undamped_modes(g)?;
+        let top_f = modes.iter().map(|md| md.frequency_hz).fold(0.0, f64::max);
+        let elastic: Vec<&crate::model::modes::Mode> = modes.iter().filter(|md| md.frequency_hz > 1e-6 * top_f.max(1.0)).collect();
+        Ok(Some(
+            harmonics
+                .iter()
+                .zip(forces)
+                .map(|(&(h, _), f)| {
+                    let modal = |md: &crate::model::modes::Mode| {
+                        let dot: C64 = md.shape.iter().zip(f).map(|(a, b)| a.conj() * b).sum();
+                        dot.norm() / md.shape.iter().map(|a| a.norm_sqr()).sum::<f64>().sqrt().max(f64::MIN_POSITIVE)
+                    };
+                    let top = elastic.iter().map(|md| modal(md)).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+                    let family = |k: ModeType| {
+                        let v: Vec<f64> = elastic.iter().filter(|md| md.kind == k).map(|md| modal(md) / top).collect();
+                        (!v.is_empty()).then(|| v.into_iter().fold(0.0, f64::max))
+                    };
+                    PhasingCheck {
+                        rule: kinematics::phasing_rule(h, t.sun, *n),
+                        relative_modal_force: [family(ModeType::Rotational), family(ModeType::Translational), family(ModeType::Planet)],
+                    }
+                })
+                .collect(),
+        ))
+    }
+
     /// The driven member, its speed, and where to point an error about it.
     fn drive(&self) -> Option<(Member, &S<f64>)> {
         match (&self.speed_rpm, &self.input) {
@@ -330,6 +370,7 @@ impl Analysis for Spec {
             ring_mesh_sense: sense.ring,
             sun_mesh_sense: sense.sun,
             centrifugal_preload: g.centrifugal_preload,
+            phasing_check: self.phasing_check(g, &forces, &harmonics, &planets, phasing)?,
         };
         if let Some(td) = &self.time_domain {
             let (dur, fs) = (td.duration_s.value, td.sample_rate_hz.value);
@@ -466,6 +507,21 @@ pub struct Results {
     pub sun_mesh_sense: f64,
     /// Whether the pins' centrifugal preload is modelled.
     pub centrifugal_preload: bool,
+    /// With mesh phasing on equally spaced planets that assemble, every planet excited: Parker's rule for
+    /// each harmonic and the modal forces it gives each mode family, as a check that the rule holds.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub phasing_check: Option<Vec<PhasingCheck>>,
+}
+
+/// One harmonic's phasing rule against the modal forces of the computed force vector.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct PhasingCheck {
+    /// The rule (`kinematics::phasing_rule`).
+    pub rule: kinematics::PhasingRule,
+    /// The largest modal force |φᴴF|/|φ| on rotational, translational and planet modes (undamped modes at
+    /// zero speed), over the largest on any mode: zero to rounding for a family the rule excludes; null
+    /// for a family the gear has no elastic mode of.
+    pub relative_modal_force: [Option<f64>; 3],
 }
 
 /// The members' speeds, rpm.
@@ -628,6 +684,19 @@ pub fn present(r: &Results) -> Vec<Block> {
         vec!["Coordinate".into(), "Harmonic".into(), "Frequency (Hz)".into(), Column::keyed("Amplitude A (m)", "amplitude_m"), Column::keyed("Phase φ (rad)", "phase_rad"), Column::keyed("Acceleration amplitude (m/s²)", "acceleration_amplitude_m_s2")],
         r.steady_state.iter().map(|x| vec![Cell::text(x.coordinate.clone()), Cell::int(x.harmonic as usize), Cell::fixed(x.frequency_hz, 2), Cell::sig(x.amplitude_m, 4), Cell::fixed(x.phase_rad, 4), Cell::sig(x.acceleration_amplitude_m_s2, 4)]).collect(),
     )));
+    if let Some(pc) = &r.phasing_check {
+        let cell = |allowed: bool, v: Option<f64>| match v {
+            None => Cell::missing("no such modes"),
+            Some(x) => Cell::num(x, format!("{} ({})", num::sig(x, 3), if allowed { "excited" } else { "excluded" })),
+        };
+        blocks.push(Block::Table(Table::new(
+            "Planet phasing against the force vector: for each harmonic, Parker's rule (rotational modes where h·Z_sun/N is whole, translational where (h·Z_sun ± 1)/N is, planet modes otherwise) and the largest modal force on each family over the largest on any mode (undamped modes at zero speed): a family the rule excludes gets no force, to rounding",
+            vec![Column::keyed("Harmonic", "harmonic"), Column::keyed("Rotational", "rotational_relative_modal_force"), Column::keyed("Translational", "translational_relative_modal_force"), Column::keyed("Planet", "planet_relative_modal_force")],
+            pc.iter()
+                .map(|c| vec![Cell::int(c.rule.harmonic as usize), cell(c.rule.rotational, c.relative_modal_force[0]), cell(c.rule.translational, c.relative_modal_force[1]), cell(c.rule.planet, c.relative_modal_force[2])])
+                .collect(),
+        )));
+    }
     let Some(td) = &r.time_domain else { return blocks };
     let (dur, fs) = (td.duration_s, td.sample_rate_hz);
     blocks.push(Block::Text(format!(
