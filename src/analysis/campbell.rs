@@ -216,18 +216,9 @@ impl Analysis for Spec {
         let lines = self.lines(g.teeth.map(|t| t.ring));
         // Parker's phasing rule for equally spaced planets that assemble: which mode families a whole mesh
         // harmonic can excite at all (`kinematics::phasing_rule`).
-        let rule = |h: Option<f64>| {
-            let (Some(h), Some(t), crate::model::Planets::Equal(n)) = (h, g.teeth, &g.planets) else { return None };
-            let whole = h > 0.0 && h.fract() == 0.0 && h <= 1e6;
-            (whole && *n > 0 && ((t.sun + t.ring) as usize).is_multiple_of(*n)).then(|| super::kinematics::phasing_rule(h as u32, t.sun, *n))
-        };
         let excitable = |h: Option<f64>, kind: modes::ModeType| {
-            rule(h).map(|r| match kind {
-                modes::ModeType::Rotational => r.rotational,
-                modes::ModeType::Translational => r.translational,
-                modes::ModeType::Planet => r.planet,
-                modes::ModeType::Mixed => true,
-            })
+            let h = h.filter(|h| *h > 0.0 && h.fract() == 0.0 && *h <= 1e6)?;
+            super::kinematics::gear_phasing_rule(g, h as u32).map(|r| r.excites(kind))
         };
         let mut crossings = Vec::new();
         for (name, order, harmonic) in &lines {

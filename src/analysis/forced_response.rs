@@ -109,18 +109,16 @@ impl Spec {
         planets: &[usize],
         phasing: Phasing,
     ) -> Result<Option<Vec<PhasingCheck>>> {
-        let (Some(t), crate::model::Planets::Equal(n)) = (g.teeth, &g.planets) else { return Ok(None) };
-        if phasing != Phasing::Mesh || *n == 0 || !((t.sun + t.ring) as usize).is_multiple_of(*n) || planets.len() != *n {
-            return Ok(None);
-        }
+        let rules: Option<Vec<kinematics::PhasingRule>> = harmonics.iter().map(|&(h, _)| kinematics::gear_phasing_rule(g, h)).collect();
+        let Some(rules) = rules.filter(|_| phasing == Phasing::Mesh && planets.len() == g.planet_count()) else { return Ok(None) };
         let modes = super::fit::undamped_modes(g)?;
         let top_f = modes.iter().map(|md| md.frequency_hz).fold(0.0, f64::max);
         let elastic: Vec<&crate::model::modes::Mode> = modes.iter().filter(|md| md.frequency_hz > 1e-6 * top_f.max(1.0)).collect();
         Ok(Some(
-            harmonics
-                .iter()
+            rules
+                .into_iter()
                 .zip(forces)
-                .map(|(&(h, _), f)| {
+                .map(|(rule, f)| {
                     let modal = |md: &crate::model::modes::Mode| {
                         let dot: C64 = md.shape.iter().zip(f).map(|(a, b)| a.conj() * b).sum();
                         dot.norm() / md.shape.iter().map(|a| a.norm_sqr()).sum::<f64>().sqrt().max(f64::MIN_POSITIVE)
@@ -131,7 +129,7 @@ impl Spec {
                         (!v.is_empty()).then(|| v.into_iter().fold(0.0, f64::max))
                     };
                     PhasingCheck {
-                        rule: kinematics::phasing_rule(h, t.sun, *n),
+                        rule,
                         relative_modal_force: [family(ModeType::Rotational), family(ModeType::Translational), family(ModeType::Planet)],
                     }
                 })

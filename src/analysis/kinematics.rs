@@ -350,6 +350,27 @@ pub fn phasing_rule(harmonic: u32, sun_teeth: u32, planets: usize) -> PhasingRul
     PhasingRule { harmonic, rotational, translational, planet: !rotational && !translational }
 }
 
+/// [`phasing_rule`] for the gear's mesh harmonic `harmonic`, where the rule applies: teeth known, planets
+/// equally spaced and able to assemble so ((Z_s + Z_r)/N whole).
+pub fn gear_phasing_rule(g: &GearParams, harmonic: u32) -> Option<PhasingRule> {
+    let (Some(t), crate::model::Planets::Equal(n)) = (g.teeth, &g.planets) else { return None };
+    (*n > 0 && ((t.sun + t.ring) as usize).is_multiple_of(*n)).then(|| phasing_rule(harmonic, t.sun, *n))
+}
+
+impl PhasingRule {
+    /// Whether the harmonic can excite modes of this family (a mixed mode, of unequally spaced planets, can
+    /// be excited by any).
+    pub fn excites(&self, kind: crate::model::modes::ModeType) -> bool {
+        use crate::model::modes::ModeType;
+        match kind {
+            ModeType::Rotational => self.rotational,
+            ModeType::Translational => self.translational,
+            ModeType::Planet => self.planet,
+            ModeType::Mixed => true,
+        }
+    }
+}
+
 /// Tooth-count, assembly and phasing checks.
 #[derive(Debug, Serialize, JsonSchema)]
 pub struct Checks {
@@ -498,8 +519,7 @@ impl Spec {
         let k_max = self.sideband_orders.as_ref().map_or(3, |k| k.value);
         let f_sun_rel = (sp.sun - sp.carrier).abs() / 60.0;
         let f_pl_rel = sp.planet_relative().abs() / 60.0;
-        // The rule holds for equally spaced planets that can be assembled so ((Z_s + Z_r)/N whole).
-        let phasing_rules = (matches!(g.planets, crate::model::Planets::Equal(_)) && checks.equal_spacing_assembly).then(|| (1..=h_max).map(|l| phasing_rule(l, t.sun, n)).collect());
+        let phasing_rules: Option<Vec<PhasingRule>> = (1..=h_max).map(|l| gear_phasing_rule(g, l)).collect();
         let sidebands = (1..=h_max)
             .map(|h| {
                 let fh = h as f64 * fm;

@@ -271,7 +271,7 @@ impl Spec {
         let backlash = self.backlash_m.as_ref().map(|b| b.value);
         let (cycles, record) = self.cycles();
         let breaks = var.breakpoints();
-        let has_kh = (0..n).any(|i| m.kh[(i, i)] != 0.0);
+        let has_kh = m.has_hysteresis();
         let minv: Vec<f64> = (0..n).map(|i| 1.0 / m.m[(i, i)]).collect();
         let grid: Vec<(f64, f64)> = self
             .carrier_rpm
@@ -298,9 +298,10 @@ impl Spec {
                         }
                     }
                 };
-                // Loaded-flank deflections with the transmission error added.
-                let error = |ms: &MeshState, time: f64| te * (std::f64::consts::TAU * (time / period + ms.phase)).sin();
-                let deflections = |q: &[f64], time: f64| -> Vec<f64> { meshes.iter().map(|ms| ms.sign * ms.b.iter().map(|&(i, cf)| cf * q[i]).sum::<f64>() + error(ms, time)).collect() };
+                // A mesh's loaded-flank deflection with the transmission error added.
+                let deflection = |ms: &MeshState, q: &[f64], time: f64| {
+                    ms.sign * ms.b.iter().map(|&(i, cf)| cf * q[i]).sum::<f64>() + te * (std::f64::consts::TAU * (time / period + ms.phase)).sin()
+                };
                 let factors = |x: f64| -> Vec<f64> { meshes.iter().map(|ms| var.factor(ms.kind, x + ms.phase)).collect() };
                 let mut y: Vec<f64> = q_unit.iter().map(|v| v * torque).chain(std::iter::repeat_n(0.0, n)).collect();
                 let scale = q_unit.iter().map(|v| (v * torque).abs()).fold(0.0, f64::max).max(1e-30);
@@ -328,8 +329,7 @@ impl Spec {
                                 acc[i] -= s;
                             }
                             for (mi, ms) in meshes.iter().enumerate() {
-                                let d = ms.sign * ms.b.iter().map(|&(i, cf)| cf * q[i]).sum::<f64>() + error(ms, time);
-                                let f = kf[mi] * ms.k_mean * law(d);
+                                let f = kf[mi] * ms.k_mean * law(deflection(ms, q, time));
                                 for &(i, cf) in &ms.b {
                                     acc[i] -= ms.sign * f * cf;
                                 }
@@ -349,13 +349,13 @@ impl Spec {
                         let ys = integrate(&mut rhs, t0, &y, &times, tol)?;
                         if recording {
                             for (yk, &tk) in ys[..ys.len() - 1].iter().zip(&times) {
-                                let d = deflections(&yk[..n], tk);
-                                for (mi, dm) in d.iter().enumerate() {
-                                    let f = kf[mi] * meshes[mi].k_mean * law(*dm);
+                                for (mi, ms) in meshes.iter().enumerate() {
+                                    let dm = deflection(ms, &yk[..n], tk);
+                                    let f = kf[mi] * ms.k_mean * law(dm);
                                     peaks[mi] = peaks[mi].max(f);
-                                    if separation && *dm <= 0.0 {
+                                    if separation && dm <= 0.0 {
                                         apart[mi] += 1;
-                                        back |= backlash.is_some_and(|bl| *dm < -bl);
+                                        back |= backlash.is_some_and(|bl| dm < -bl);
                                     }
                                 }
                                 samples += 1;

@@ -347,16 +347,16 @@ fn runs(row: &[Point]) -> Vec<(usize, usize)> {
     out
 }
 
-/// The state matrix [[0, ω_s·I], [−M⁻¹K/ω_s, −M⁻¹C]] of the scaled state (q, q'/ω_s), which keeps the
-/// exponential's scaling from growing with the stiffness.
-fn state(minv: &[f64], k: &Mat<f64>, c: &Mat<f64>, ws: f64) -> Mat<f64> {
-    let n = minv.len();
+/// The state matrix [[0, ω_s·I], [−K/ω_s, −C]] of the scaled modal state (y, y'/ω_s) (unit modal masses),
+/// which keeps the exponential's scaling from growing with the stiffness.
+fn state(k: &Mat<f64>, c: &Mat<f64>, ws: f64) -> Mat<f64> {
+    let n = k.nrows();
     let mut a = Mat::<f64>::zeros(2 * n, 2 * n);
     for i in 0..n {
         a[(i, n + i)] = ws;
         for j in 0..n {
-            a[(n + i, j)] = -minv[i] * k[(i, j)] / ws;
-            a[(n + i, n + j)] = -minv[i] * c[(i, j)];
+            a[(n + i, j)] = -k[(i, j)] / ws;
+            a[(n + i, n + j)] = -c[(i, j)];
         }
     }
     a
@@ -381,12 +381,12 @@ impl Spec {
         let sm = crate::numerics::sym_definite(&m.k, &m.m)?;
         let w2max = sm.omega2.iter().copied().fold(0.0, f64::max).max(1.0);
         let probe = Variation::new(&m, g, self.waveform(), cr, 0.0, None, 0.0);
-        let c_full = if has_kh_of(&m) { &m.c + &m.kh } else { m.c.clone() };
         let coupled = |j: usize| {
             let col: Vec<f64> = (0..n).map(|i| sm.shapes[(i, j)]).collect();
             let size = col.iter().map(|v| v.abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
             let mesh = probe.meshes.iter().any(|ms| ms.b.iter().map(|&(i, c)| c * col[i]).sum::<f64>().abs() > 1e-9 * size);
-            let damper = (0..n).any(|i| (0..n).map(|k| c_full[(i, k)] * col[k]).sum::<f64>().abs() > 1e-12 * size * (0..n).map(|k| c_full[(i, k)].abs()).sum::<f64>().max(f64::MIN_POSITIVE));
+            // (A hysteretic stiffness η·k·b·bᵀ vanishes on such a mode with its stiffness.)
+            let damper = (0..n).any(|i| (0..n).map(|k| m.c[(i, k)] * col[k]).sum::<f64>().abs() > 1e-12 * size * (0..n).map(|k| m.c[(i, k)].abs()).sum::<f64>().max(f64::MIN_POSITIVE));
             mesh || damper
         };
         let keep: Vec<usize> = (0..n).filter(|&j| sm.omega2[j] > 1e-10 * w2max || coupled(j)).collect();
@@ -395,9 +395,8 @@ impl Spec {
         let lambda = Mat::<f64>::from_fn(r_n, r_n, |i, j| if i == j { sm.omega2[keep[i]].max(0.0) } else { 0.0 });
         let project = |a: &Mat<f64>| phi.transpose() * a * &phi;
         let (c_modal, kh_modal) = (project(&m.c), project(&m.kh));
-        let minv = vec![1.0; r_n];
         let ws = w2max.sqrt().max(1.0);
-        let has_kh = has_kh_of(&m);
+        let has_kh = m.has_hysteresis();
         let chart = |sense: Option<MeshSense>| -> Result<Vec<Vec<Point>>> {
             vs.iter()
                 .map(|&v| {
@@ -432,7 +431,7 @@ impl Spec {
                             } else {
                                 c_modal.clone()
                             };
-                            let a = |t: f64| state(&minv, &k_at(t / period), &c, ws);
+                            let a = |t: f64| state(&k_at(t / period), &c, ws);
                             let times: Vec<f64> = breaks.iter().map(|x| x * period).collect();
                             let steps = match self.waveform() {
                                 Waveform::Rectangular => 1,
@@ -488,10 +487,6 @@ impl Spec {
             regions,
         })
     }
-}
-
-fn has_kh_of(m: &model::GearModel) -> bool {
-    (0..m.n()).any(|i| m.kh[(i, i)] != 0.0)
 }
 
 /// The regions of the in-phase chart (at the largest variation) that the phased chart does not have.

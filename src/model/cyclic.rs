@@ -154,7 +154,7 @@ impl Blocks {
         if blocks.len() < 2 {
             return None;
         }
-        let has_kh = (0..n).any(|i| model.kh[(i, i)] != 0.0);
+        let has_kh = model.has_hysteresis();
         let parts = blocks
             .iter()
             .map(|idx| Parts {

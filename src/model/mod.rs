@@ -156,10 +156,15 @@ impl GearModel {
         self.dofs.iter().position(|d| d.body == body && d.dir == dir)
     }
 
+    /// Whether some loss factor gives the model hysteretic stiffness K_h.
+    pub fn has_hysteresis(&self) -> bool {
+        (0..self.n()).any(|i| self.kh[(i, i)] != 0.0)
+    }
+
     /// The equations of motion in `frame` at carrier speed `omega` (rad/s); `coriolis = false` drops the
     /// velocity-proportional speed term Ω·G (the thesis's eq. 3.72 reading).
     pub fn system(&self, frame: Frame, omega: f64, coriolis: bool) -> SecondOrder {
-        let has_kh = (0..self.n()).any(|i| self.kh[(i, i)] != 0.0);
+        let has_kh = self.has_hysteresis();
         SpeedTerms {
             m: &self.m,
             c: &self.c,

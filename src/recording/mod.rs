@@ -337,8 +337,29 @@ struct LineLimit<R> {
     since_newline: usize,
     line: u64,
     /// The line found too long, if any (the error the parser returns is then this one's).
-    too_long: std::rc::Rc<std::cell::Cell<Option<u64>>>,
+    too_long: TooLong,
     start: bool,
+}
+
+/// Where a [`LineLimit`] records the line it found too long.
+type TooLong = std::rc::Rc<std::cell::Cell<Option<u64>>>;
+
+impl LineLimit<std::io::BufReader<std::fs::File>> {
+    /// A data file (bounded by `max_bytes`, regular files only) behind a line limit of [`MAX_LINE_BYTES`],
+    /// buffered by `capacity` bytes, and the cell that names the line found too long.
+    fn open(path: &Path, max_bytes: u64, capacity: usize) -> Result<(Self, TooLong)> {
+        let file = open_data(path, max_bytes)?;
+        let too_long = TooLong::default();
+        let limit = LineLimit {
+            inner: std::io::BufReader::with_capacity(capacity, file),
+            max: MAX_LINE_BYTES,
+            since_newline: 0,
+            line: 1,
+            too_long: too_long.clone(),
+            start: true,
+        };
+        Ok((limit, too_long))
+    }
 }
 
 impl<R: BufRead> std::io::Read for LineLimit<R> {
@@ -375,16 +396,8 @@ fn csv_separator(path: &Path, spec: &ReadSpec) -> Result<Sep> {
         Some(c) => return Ok(Sep::Char(c)),
         None => {}
     }
-    let file = open_data(path, spec.max_bytes)?;
-    let too_long = std::rc::Rc::new(std::cell::Cell::new(None));
-    let mut r = std::io::BufReader::new(LineLimit {
-        inner: std::io::BufReader::with_capacity(1 << 16, file),
-        max: MAX_LINE_BYTES,
-        since_newline: 0,
-        line: 1,
-        too_long: too_long.clone(),
-        start: true,
-    });
+    let (limit, too_long) = LineLimit::open(path, spec.max_bytes, 1 << 16)?;
+    let mut r = std::io::BufReader::new(limit);
     let mut raw = Vec::new();
     loop {
         raw.clear();
@@ -419,8 +432,7 @@ fn line_too_long(path: &Path, line: u64) -> Error {
 pub fn read_csv(path: &Path, spec: &ReadSpec) -> Result<Columns> {
     let sep = csv_separator(path, spec)?;
     let dc = spec.dialect.decimal_comma;
-    let file = open_data(path, spec.max_bytes)?;
-    let too_long = std::rc::Rc::new(std::cell::Cell::new(None));
+    let (limit, too_long) = LineLimit::open(path, spec.max_bytes, 1 << 20)?;
     let delimiter = match sep {
         Sep::Char(c) if c.is_ascii() => c as u8,
         Sep::Char(c) => {
@@ -439,14 +451,7 @@ pub fn read_csv(path: &Path, spec: &ReadSpec) -> Result<Columns> {
         .delimiter(delimiter)
         .comment(Some(b'#'))
         .trim(csv::Trim::All)
-        .from_reader(LineLimit {
-            inner: std::io::BufReader::with_capacity(1 << 20, file),
-            max: MAX_LINE_BYTES,
-            since_newline: 0,
-            line: 1,
-            too_long: too_long.clone(),
-            start: true,
-        });
+        .from_reader(limit);
     let not_text = |line: u64, what: &str| {
         file_error(
             path,

@@ -241,8 +241,10 @@ fn numbers(line: &str) -> std::result::Result<Vec<f64>, String> {
     Ok(out)
 }
 
-/// Dataset 164 of `lines[a..b]` (records 1–3 after the type line).
-fn read164(path: &Path, lines: &[&str], a: usize, b: usize) -> Result<Units> {
+/// Dataset 164 of `lines[a..b]` (records 1–3 after the type line), line numbers in messages counted from
+/// `base` (as for [`read58`]).
+fn read164(path: &Path, lines: &[&str], a: usize, b: usize, base: usize) -> Result<Units> {
+    let bad_with = |path: &Path, line: usize, m: &str, hint: &str| bad_with(path, base + line, m, hint);
     let hint = "a dataset 164: `I10,20A1,I10` (code, description, temperature mode), then `3D25.17` (length, \
                 force and temperature factors) and `D25.17` (temperature offset)";
     if b < a + 2 {
@@ -252,7 +254,7 @@ fn read164(path: &Path, lines: &[&str], a: usize, b: usize) -> Result<Units> {
     let code = cols(r1, 0, 10)
         .parse::<i32>()
         .map_err(|_| bad_with(path, a + 1, "the units code is not a whole number", hint))?;
-    let nums = numbers(&lines[a + 1..b.min(a + 3)].join(" ")).map_err(|m| bad_with(path, a + 2, m, hint))?;
+    let nums = numbers(&lines[a + 1..b.min(a + 3)].join(" ")).map_err(|m| bad_with(path, a + 2, &m, hint))?;
     let positive = |v: Option<&f64>| v.copied().filter(|v| v.is_finite() && *v > 0.0);
     let (Some(length), Some(force), Some(temperature)) =
         (positive(nums.first()), positive(nums.get(1)), positive(nums.get(2)))
@@ -474,8 +476,7 @@ pub fn read_bytes(path: &Path, b: &[u8]) -> Result<Vec<Function>> {
         match kind.as_str() {
             "58" => out.push(Function { units: units.clone(), ..read58(path, &refs, 1, refs.len(), from - 1, None)? }),
             "164" => {
-                let base: Vec<&str> = std::iter::repeat_n("", from - 1).chain(refs.iter().copied()).collect();
-                units = Some(read164(path, &base, from, base.len())?);
+                units = Some(read164(path, &refs, 1, refs.len(), from - 1)?);
             }
             k if k.parse::<u32>().is_ok() => {}
             k => return Err(bad(path, from, format!("`{k}` is not a dataset number"))),
@@ -525,7 +526,7 @@ pub fn read(path: &Path, text: &str) -> Result<Vec<Function>> {
     for (kind, a, end) in datasets(path, &lines, true, |p, l, m| bad(p, l, m))? {
         match kind {
             "58" => out.push(Function { units: units.clone(), ..read58(path, &lines, a, end, 0, None)? }),
-            "164" => units = Some(read164(path, &lines, a, end)?),
+            "164" => units = Some(read164(path, &lines, a, end, 0)?),
             "58b" => {
                 return Err(bad(path, a, "a binary dataset 58b in text; read the file's bytes (`read_bytes`)"));
             }
