@@ -71,11 +71,71 @@ fn without_separation_the_dynamic_part_does_not_scale_with_the_load() {
 #[test]
 fn teeth_separate_only_at_light_load() {
     let a = run(
-        "  - {id: load, kind: mesh_forces, carrier_rpm: [100], torque_nm: [0.2, 1, 24], transmission_error_m: 5e-6}\n",
+        "  - {id: load, kind: mesh_forces, carrier_rpm: [100], torque_nm: [0.2, 0.5, 24], transmission_error_m: 5e-6}\n",
     );
     let pts = a[0]["points"].as_array().unwrap();
     let sep = |k: usize| num(&pts[k]["sun_planet"]["separation_fraction"]);
     let df = |k: usize| num(&pts[k]["sun_planet"]["dynamic_factor"]);
     assert!(sep(0) > sep(1) && sep(1) > 0.0 && sep(2) == 0.0, "{pts:?}");
     assert!(df(0) > df(1) && df(1) > df(2) && df(2) > 1.0, "{pts:?}");
+    // The report states where separation starts: between the last torque that separates and the next.
+    let onset = &a[0]["separation_onset"][0];
+    assert_eq!((num(&onset["separates_up_to_nm"]), num(&onset["in_contact_from_nm"])), (0.5, 24.0), "{onset}");
+    // The history shown is that of the largest torque at which the teeth separate, and it has force-free spans.
+    let h = &a[0]["history"];
+    assert_eq!(num(&h["torque_nm"]), 0.5);
+    assert!(h["meshes"].as_array().unwrap().iter().any(|m| m["force_n"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|f| num(f) == 0.0)));
+}
+
+#[test]
+fn with_constant_stiffness_the_time_domain_forces_are_the_forced_response_steady_state() {
+    // Constant stiffness, linear contact, a 2 µm error on every mesh at its mesh phase: after integrating 300
+    // mesh cycles, each mesh's dynamic force (peak less static) is the amplitude of the exact steady state
+    // that `forced_response` (fixed frame, the same phasing) gives for the same error. Tolerance 1 %; the
+    // 96 samples per cycle alone can miss a peak by 1 − cos(π/96) ≈ 5e-4.
+    let speeds = [100.0, 700.0, 1500.0];
+    let mut specs = String::from("  - {id: td, kind: mesh_forces, carrier_rpm: [100, 700, 1500], torque_nm: [10], variation: 0, transmission_error_m: 2e-6, separation: false}\n");
+    for s in speeds {
+        specs.push_str(&format!("  - {{id: fr{s}, kind: forced_response, frame: fixed, speed_rpm: {s}, transmission_error: {{amplitude_m: 2e-6, phasing: mesh}}, responses: [{{body: sun, dir: x}}]}}\n"));
+    }
+    let a = run(&specs);
+    let pts = a[0]["points"].as_array().unwrap();
+    for (k, s) in speeds.iter().enumerate() {
+        let fr = a[1 + k]["steady_mesh_forces"].as_array().unwrap();
+        assert_eq!(fr.len(), 4);
+        for f in fr {
+            let (mesh, planet) = (f["mesh"].as_str().unwrap(), f["planet"].as_u64().unwrap() as usize - 1);
+            let m = &pts[k][mesh];
+            let dynamic = num(&m["peak_force_n"][planet]) - num(&m["static_force_n"][planet]);
+            let want = num(&f["amplitude_n"]);
+            assert!(
+                (dynamic - want).abs() <= 0.01 * want,
+                "{s} rpm, {mesh} {}: time domain {dynamic} N against steady state {want} N",
+                planet + 1
+            );
+        }
+    }
+}
+
+#[test]
+fn without_separation_doubling_the_torque_and_the_error_doubles_every_force() {
+    let a = run("  - {id: one, kind: mesh_forces, carrier_rpm: [100, 400], torque_nm: [3], transmission_error_m: 2e-6, separation: false}\n  - {id: two, kind: mesh_forces, carrier_rpm: [100, 400], torque_nm: [6], transmission_error_m: 4e-6, separation: false}\n");
+    let (p1, p2) = (a[0]["points"].as_array().unwrap(), a[1]["points"].as_array().unwrap());
+    for (x, y) in p1.iter().zip(p2) {
+        for mesh in ["sun_planet", "ring_planet"] {
+            assert_eq!(num(&x[mesh]["separation_fraction"]), 0.0);
+            for key in ["static_force_n", "peak_force_n"] {
+                for (f1, f2) in x[mesh][key].as_array().unwrap().iter().zip(y[mesh][key].as_array().unwrap()) {
+                    assert!((num(f2) - 2.0 * num(f1)).abs() <= 1e-7 * num(f2), "{mesh} {key}: {f1} and {f2}");
+                }
+            }
+            assert!((num(&x[mesh]["dynamic_factor"]) - num(&y[mesh]["dynamic_factor"])).abs() < 1e-7);
+        }
+    }
+    // The dynamic part is not trivially small: the variation and the error raise the peaks well above static.
+    assert!(num(&p1[0]["sun_planet"]["dynamic_factor"]) > 1.05);
 }

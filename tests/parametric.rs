@@ -50,7 +50,7 @@ fn direct(p: &Path, f: f64, v: f64, damped: bool, phased: bool) -> f64 {
     )
     .unwrap();
     let sense = phased.then(|| MeshSense::from_speeds(sp.carrier, sp.sun, sp.ring));
-    let var = Variation::new(&m, g, Waveform::Rectangular, (cr_s, cr_r), v, sense, 0.0);
+    let var = Variation::new(&m, g, Variation::shape(Waveform::Rectangular, (cr_s, cr_r), v, &[]), sense, 0.0);
     let period = 1.0 / f;
     let breaks: Vec<f64> = var.breakpoints().iter().map(|x| x * period).collect();
     let mut phi = Mat::<f64>::zeros(2 * n, 2 * n);

@@ -341,6 +341,7 @@ impl Analysis for Spec {
             steady.push((h, w, xs));
             forces.push(f);
         }
+        let steady_mesh_forces = if convention == ForceConvention::Consistent { steady_mesh_forces(&m, g, &steady, &harmonics, te.amplitude_m.value, &meshes, &planets, phases) } else { Vec::new() };
         let dofs = &m.dofs;
         let steady_state = steady
             .iter()
@@ -363,6 +364,7 @@ impl Analysis for Spec {
             }),
             force_convention: convention,
             steady_state,
+            steady_mesh_forces,
             time_domain: None,
             transmission_error: TeResult { amplitude_m: te.amplitude_m.value, meshes: meshes.clone(), planets: planets.clone(), phasing },
             ring_mesh_sense: sense.ring,
@@ -494,6 +496,8 @@ pub struct Results {
     pub force_convention: ForceConvention,
     /// The exact steady state per coordinate and harmonic.
     pub steady_state: Vec<SteadyState>,
+    /// The elastic force of every mesh at each harmonic, k·(b·x + e) (the consistent convention only).
+    pub steady_mesh_forces: Vec<SteadyMeshForce>,
     /// The time-domain response (with `time_domain`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub time_domain: Option<TimeDomain>,
@@ -574,6 +578,61 @@ pub struct SteadyState {
     pub phase_rad: f64,
     /// (h·ω_m)²·A, m/s².
     pub acceleration_amplitude_m_s2: f64,
+}
+
+/// f(t) = F·sin(h·ω_m·t + φ), the elastic force of one mesh: k times its deflection b·x plus its error.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct SteadyMeshForce {
+    /// Which mesh.
+    pub mesh: MeshKind,
+    /// Its planet (1-based).
+    pub planet: usize,
+    /// The mesh harmonic h.
+    pub harmonic: u32,
+    /// Amplitude F, N.
+    pub amplitude_n: f64,
+    /// Phase φ, rad.
+    pub phase_rad: f64,
+}
+
+/// The elastic force k·(b·x̂ + ê) of every mesh of the gear at each harmonic of the steady state, with ê
+/// the mesh's own error (zero on meshes and planets without one): the force vector −k·e·b of
+/// [`te_force`] is the mesh force of a deflection b·x + e.
+#[allow(clippy::too_many_arguments)]
+fn steady_mesh_forces(
+    m: &model::GearModel,
+    g: &model::GearParams,
+    steady: &[(u32, f64, Vec<C64>)],
+    harmonics: &[(u32, f64)],
+    amplitude: f64,
+    meshes: &[MeshKind],
+    planets: &[usize],
+    phases: Option<MeshSense>,
+) -> Vec<SteadyMeshForce> {
+    let mut out = Vec::new();
+    for ((h, _, xs), &(_, rel)) in steady.iter().zip(harmonics) {
+        for kind in [MeshKind::SunPlanet, MeshKind::RingPlanet] {
+            let k = match kind {
+                MeshKind::SunPlanet => g.sun_planet.k,
+                MeshKind::RingPlanet => g.ring_planet.k,
+            };
+            for n in 1..=g.planet_count() {
+                let b = crate::model::excitation::mesh_vector(m, g, kind, n);
+                if b.is_empty() || k == 0.0 {
+                    continue;
+                }
+                let e = if meshes.contains(&kind) && planets.contains(&n) {
+                    let phase = phases.map_or(0.0, |sense| mesh_phase(g, kind, n, sense));
+                    C64::from_polar(amplitude * rel, std::f64::consts::TAU * *h as f64 * phase)
+                } else {
+                    C64::new(0.0, 0.0)
+                };
+                let f = (b.iter().map(|&(i, c)| xs[i] * c).sum::<C64>() + e) * k;
+                out.push(SteadyMeshForce { mesh: kind, planet: n, harmonic: *h, amplitude_n: f.norm(), phase_rad: if f.norm() > 0.0 { f.arg() } else { 0.0 } });
+            }
+        }
+    }
+    out
 }
 
 /// The response from rest.
@@ -682,6 +741,13 @@ pub fn present(r: &Results) -> Vec<Block> {
         vec!["Coordinate".into(), "Harmonic".into(), "Frequency (Hz)".into(), Column::keyed("Amplitude A (m)", "amplitude_m"), Column::keyed("Phase φ (rad)", "phase_rad"), Column::keyed("Acceleration amplitude (m/s²)", "acceleration_amplitude_m_s2")],
         r.steady_state.iter().map(|x| vec![Cell::text(x.coordinate.clone()), Cell::int(x.harmonic as usize), Cell::fixed(x.frequency_hz, 2), Cell::sig(x.amplitude_m, 4), Cell::fixed(x.phase_rad, 4), Cell::sig(x.acceleration_amplitude_m_s2, 4)]).collect(),
     )));
+    if !r.steady_mesh_forces.is_empty() {
+        blocks.push(Block::Table(Table::new(
+            "Steady-state dynamic mesh forces: the elastic force k·(b·x + e) of every mesh, f(t) = F·sin(h·ω_m·t + φ)",
+            vec!["Mesh".into(), "Planet".into(), "Harmonic".into(), Column::keyed("Amplitude F (N)", "mesh_force_amplitude_n"), Column::keyed("Phase φ (rad)", "mesh_force_phase_rad")],
+            r.steady_mesh_forces.iter().map(|f| vec![Cell::text(if f.mesh == MeshKind::SunPlanet { "sun–planet" } else { "ring–planet" }), Cell::int(f.planet), Cell::int(f.harmonic as usize), Cell::sig(f.amplitude_n, 4), Cell::fixed(f.phase_rad, 4)]).collect(),
+        )));
+    }
     if let Some(pc) = &r.phasing_check {
         let cell = |allowed: bool, v: Option<f64>| match v {
             None => Cell::missing("no such modes"),

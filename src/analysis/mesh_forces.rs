@@ -9,7 +9,8 @@
 //! f_m = k_m(t)·δ_m while δ_m > 0; with `separation` it carries nothing while the teeth are apart
 //! (0 ≥ δ_m ≥ −backlash) and k_m(t)·(δ_m + backlash) on the back flank beyond the backlash; without it the
 //! contact stays linear. The equations M·q'' + C·q' + (K̄ − Σ k̄_m·b_m·b_mᵀ)·q + Σ s_m·f_m·b_m = F are
-//! integrated by Dormand–Prince 5(4) from the static deflection, piece by piece between the switching
+//! integrated by Dormand–Prince 5(4) from the steady state of the mean linear system (the static
+//! deflection plus the exact response to the transmission error), piece by piece between the switching
 //! times of the stiffness waves ([`crate::model::mesh_variation`], as in `parametric_stability`), over
 //! `cycles` mesh cycles; the peaks and the separation are taken over the last `record_cycles`. The speed
 //! sets the mesh frequency f_mesh = Z_r·|Ω_c|/60; the speed terms of the rotating frame are left out.
@@ -21,10 +22,11 @@ use crate::input::budget::Cost;
 use crate::input::values::{check_grid, Grid};
 use crate::input::{CheckCtx, S};
 use crate::model::excitation::{MeshKind, MeshSense};
+use super::parametric_stability::{FourierTerm, Wave};
 use crate::model::mesh_variation::{Variation, Waveform};
 use crate::model::{self, BodyId, Dir};
 use crate::numerics::ode::{integrate, Tolerances};
-use crate::numerics::Scale;
+use crate::numerics::{Scale, C64};
 use crate::plot::{Plot, Series, Style, XyPlot};
 use rayon::prelude::*;
 use schemars::JsonSchema;
@@ -32,6 +34,9 @@ use serde::{Deserialize, Serialize};
 
 /// Output samples per mesh cycle over the recorded cycles.
 const SAMPLES_PER_CYCLE: usize = 96;
+
+/// Mesh cycles drawn in the time-history figure (the last ones integrated).
+const SHOWN_CYCLES: u32 = 3;
 
 /// `mesh_forces` parameters.
 #[derive(Debug, Deserialize, JsonSchema)]
@@ -44,9 +49,12 @@ pub struct Spec {
     /// Peak-to-peak mesh-stiffness variation over the mean (default 0.3).
     #[serde(default)]
     pub variation: Option<S<f64>>,
-    /// `rectangular` (default) or `sine`.
+    /// `rectangular` (default), `sine` or `fourier` (the harmonics in `fourier:`).
     #[serde(default)]
     pub waveform: Option<S<Waveform>>,
+    /// The harmonics of a `fourier` wave, scaled to the peak-to-peak `variation`.
+    #[serde(default)]
+    pub fourier: Option<S<Vec<FourierTerm>>>,
     /// Let the teeth separate (default true); false keeps the contact linear.
     #[serde(default)]
     pub separation: Option<bool>,
@@ -73,8 +81,8 @@ impl Spec {
     fn variation(&self) -> f64 {
         self.variation.as_ref().map_or(0.3, |v| v.value)
     }
-    fn waveform(&self) -> Waveform {
-        self.waveform.as_ref().map_or(Waveform::Rectangular, |w| w.value)
+    fn wave(&self) -> Wave<'_> {
+        Wave { waveform: &self.waveform, fourier: &self.fourier }
     }
 }
 
@@ -104,8 +112,9 @@ impl Analysis for Spec {
         let (Some(_), Some(_)) = (g.teeth, g.module_mm) else {
             return Err(ctx.error(&self.torque_nm, "torque_nm", "mesh forces need the teeth and the module (base radii, contact ratios, mesh phases)", Some("add `teeth: {sun: …, planet: …, ring: …}` and `module_mm` to `gear:`".into())));
         };
+        self.wave().check(ctx)?;
         if let Some(v) = &self.variation {
-            let probe = Variation { waveform: self.waveform(), contact_ratio: contact(g), peak_to_peak: v.value, meshes: Vec::new() };
+            let probe = self.wave().shape(contact(g), v.value);
             if !(v.value.is_finite() && v.value >= 0.0) || probe.min_factor() <= 0.0 {
                 return Err(ctx.error(v, "variation", format!("must be a peak-to-peak variation ≥ 0 that keeps the single-contact stiffness positive, got {}", v.value), None));
             }
@@ -151,6 +160,8 @@ fn contact(g: &model::GearParams) -> (f64, f64) {
 /// The results at every operating point.
 #[derive(Debug, Serialize, JsonSchema)]
 pub struct Results {
+    /// The stiffness waveform.
+    pub waveform: Waveform,
     /// Peak-to-peak stiffness variation over the mean.
     pub variation: f64,
     /// Whether the teeth may separate.
@@ -163,6 +174,49 @@ pub struct Results {
     pub static_force_per_nm: [f64; 2],
     /// The points, speeds in the outer and torques in the inner order.
     pub points: Vec<PointResult>,
+    /// Per carrier speed with several torques: up to which torque the teeth separate.
+    pub separation_onset: Vec<Onset>,
+    /// The mesh forces over the last cycles at one point: where the teeth only just separate (the largest
+    /// torque with separation), or the largest dynamic factor where they never separate.
+    pub history: History,
+}
+
+/// Where separation starts at one speed.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Onset {
+    /// Carrier speed, rpm.
+    pub carrier_rpm: f64,
+    /// The largest torque of the grid at which some mesh separates, N·m (none: no separation).
+    pub separates_up_to_nm: Option<f64>,
+    /// The next torque of the grid, at and above which the teeth stay together, N·m (none: they separate
+    /// at every torque given).
+    pub in_contact_from_nm: Option<f64>,
+}
+
+/// Mesh forces against time at one operating point.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct History {
+    /// Carrier speed, rpm.
+    pub carrier_rpm: f64,
+    /// Sun input torque, N·m.
+    pub torque_nm: f64,
+    /// Time from the start of the shown cycles, s.
+    pub time_s: Vec<f64>,
+    /// Each mesh's force.
+    pub meshes: Vec<MeshHistory>,
+}
+
+/// One mesh's force against time.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct MeshHistory {
+    /// Which mesh.
+    pub mesh: MeshKind,
+    /// Its planet (1-based).
+    pub planet: usize,
+    /// Its static force, N.
+    pub static_force_n: f64,
+    /// Its force at each time, N.
+    pub force_n: Vec<f64>,
 }
 
 /// One operating point.
@@ -215,7 +269,7 @@ impl Spec {
         let sp = kinematics::speeds(t, Member::Ring, Member::Sun, 1.0).ok_or_else(|| Error::Numerical("inconsistent members".into()))?;
         let sense = MeshSense::from_speeds(sp.carrier, sp.sun, sp.ring);
         let cr = contact(g);
-        let var = Variation::new(&m, g, self.waveform(), cr, self.variation(), Some(sense), 0.0);
+        let var = Variation::new(&m, g, self.wave().shape(cr, self.variation()), Some(sense), 0.0);
         // Forces per N·m of sun torque: T/r_b,sun on u_s, the carrier's −T·(1 + Z_r/Z_s) over r_c on u_c.
         let r_bs = module * t.sun as f64 / 2.0 * g.alpha_sun_deg.to_radians().cos();
         let r_c = module * (t.sun + t.planet) as f64 / 2.0;
@@ -273,6 +327,7 @@ impl Spec {
         let breaks = var.breakpoints();
         let has_kh = m.has_hysteresis();
         let minv: Vec<f64> = (0..n).map(|i| 1.0 / m.m[(i, i)]).collect();
+        let sys = m.system(model::Frame::Fixed, 0.0, false);
         let grid: Vec<(f64, f64)> = self
             .carrier_rpm
             .value
@@ -303,13 +358,35 @@ impl Spec {
                     ms.sign * ms.b.iter().map(|&(i, cf)| cf * q[i]).sum::<f64>() + te * (std::f64::consts::TAU * (time / period + ms.phase)).sin()
                 };
                 let factors = |x: f64| -> Vec<f64> { meshes.iter().map(|ms| var.factor(ms.kind, x + ms.phase)).collect() };
+                // Start on the steady state of the mean, linear system: the static deflection plus the
+                // exact response to the transmission error, X = H(iω)·F with F = −Σ s_m·k̄_m·e·e^{i2πγ_m}·b_m
+                // (the Im convention), so lightly damped modes carry no start-up transient.
                 let mut y: Vec<f64> = q_unit.iter().map(|v| v * torque).chain(std::iter::repeat_n(0.0, n)).collect();
+                if te != 0.0 {
+                    let w = std::f64::consts::TAU * fm;
+                    let mut f = vec![C64::new(0.0, 0.0); n];
+                    for ms in &meshes {
+                        let e = C64::from_polar(te, std::f64::consts::TAU * ms.phase);
+                        for &(i, cf) in &ms.b {
+                            f[i] -= e * (ms.sign * ms.k_mean * cf);
+                        }
+                    }
+                    let x = crate::numerics::solve_harmonic(&sys, C64::new(0.0, w), &f);
+                    if x.iter().all(|c| c.re.is_finite() && c.im.is_finite()) {
+                        for i in 0..n {
+                            y[i] += x[i].im;
+                            y[n + i] = w * x[i].re;
+                        }
+                    }
+                }
                 let scale = q_unit.iter().map(|v| (v * torque).abs()).fold(0.0, f64::max).max(1e-30);
                 let tol = Tolerances { rtol: 1e-8, atol: 1e-8 * scale, max_steps: 50_000_000 };
                 let mut peaks = vec![0.0f64; meshes.len()];
                 let mut apart = vec![0usize; meshes.len()];
                 let mut back = false;
                 let mut samples = 0usize;
+                let mut shown: (Vec<f64>, Vec<Vec<f64>>) = (Vec::new(), vec![Vec::new(); meshes.len()]);
+                let shown_from = (cycles - record.min(SHOWN_CYCLES)) as f64 * period;
                 for cyc in 0..cycles {
                     let recording = cyc >= cycles - record;
                     for w in breaks.windows(2) {
@@ -349,10 +426,17 @@ impl Spec {
                         let ys = integrate(&mut rhs, t0, &y, &times, tol)?;
                         if recording {
                             for (yk, &tk) in ys[..ys.len() - 1].iter().zip(&times) {
+                                let show = tk >= shown_from - 1e-9 * period;
+                                if show {
+                                    shown.0.push(tk - shown_from);
+                                }
                                 for (mi, ms) in meshes.iter().enumerate() {
                                     let dm = deflection(ms, &yk[..n], tk);
                                     let f = kf[mi] * ms.k_mean * law(dm);
                                     peaks[mi] = peaks[mi].max(f);
+                                    if show {
+                                        shown.1[mi].push(f);
+                                    }
                                     if separation && dm <= 0.0 {
                                         apart[mi] += 1;
                                         back |= backlash.is_some_and(|bl| dm < -bl);
@@ -383,22 +467,78 @@ impl Spec {
                         peak_force_n: pk,
                     }
                 };
-                Ok(PointResult {
+                let history = History {
                     carrier_rpm: rpm,
                     torque_nm: torque,
-                    mesh_frequency_hz: fm,
-                    sun_planet: per_kind(MeshKind::SunPlanet),
-                    ring_planet: per_kind(MeshKind::RingPlanet),
-                })
+                    time_s: shown.0,
+                    meshes: meshes
+                        .iter()
+                        .zip(shown.1)
+                        .enumerate()
+                        .map(|(mi, (ms, force_n))| MeshHistory { mesh: ms.kind, planet: var.meshes[mi].planet, static_force_n: static_unit[mi] * torque, force_n })
+                        .collect(),
+                };
+                Ok((
+                    PointResult {
+                        carrier_rpm: rpm,
+                        torque_nm: torque,
+                        mesh_frequency_hz: fm,
+                        sun_planet: per_kind(MeshKind::SunPlanet),
+                        ring_planet: per_kind(MeshKind::RingPlanet),
+                    },
+                    history,
+                ))
             })
             .collect::<Result<Vec<_>>>()?;
+        let (points, histories): (Vec<PointResult>, Vec<History>) = points.into_iter().unzip();
+        let sep_of = |p: &PointResult| p.sun_planet.separation_fraction.max(p.ring_planet.separation_fraction);
+        let df_of = |p: &PointResult| p.sun_planet.dynamic_factor.max(p.ring_planet.dynamic_factor);
+        // The point shown: where the teeth only just separate (the separating point of the largest torque,
+        // then the least separation), else the largest dynamic factor (the first of equals).
+        let separating: Vec<usize> = (0..points.len()).filter(|&i| sep_of(&points[i]) > 0.0).collect();
+        let shown = if separating.is_empty() {
+            (0..points.len()).reduce(|a, b| if df_of(&points[b]) > df_of(&points[a]) { b } else { a }).unwrap_or(0)
+        } else {
+            separating
+                .into_iter()
+                .reduce(|a, b| {
+                    let key = |i: usize| (points[i].torque_nm.abs(), -sep_of(&points[i]));
+                    if key(b) > key(a) {
+                        b
+                    } else {
+                        a
+                    }
+                })
+                .unwrap_or(0)
+        };
+        let history = histories.into_iter().nth(shown).ok_or_else(|| Error::Numerical("no operating point".into()))?;
+        let mut separation_onset = Vec::new();
+        for rpm in self.carrier_rpm.value.values() {
+            let mut at: Vec<&PointResult> = points.iter().filter(|p| p.carrier_rpm == rpm).collect();
+            if at.len() < 2 {
+                continue;
+            }
+            at.sort_by(|a, b| a.torque_nm.abs().total_cmp(&b.torque_nm.abs()));
+            let last = at.iter().rposition(|p| sep_of(p) > 0.0);
+            separation_onset.push(Onset {
+                carrier_rpm: rpm,
+                separates_up_to_nm: last.map(|i| at[i].torque_nm),
+                in_contact_from_nm: match last {
+                    None => Some(at[0].torque_nm),
+                    Some(i) => at.get(i + 1).map(|p| p.torque_nm),
+                },
+            });
+        }
         Ok(Results {
+            waveform: self.wave().form(),
             variation: self.variation(),
             separation,
             backlash_m: backlash,
             transmission_error_m: te,
             static_force_per_nm: [mean_of(MeshKind::SunPlanet).abs(), mean_of(MeshKind::RingPlanet).abs()],
             points,
+            separation_onset,
+            history,
         })
     }
 }
@@ -412,7 +552,12 @@ pub fn present(r: &Results) -> Vec<Block> {
     let (x_label, x_of): (&str, fn(&PointResult) -> f64) =
         if by_torque { ("Sun input torque (N·m)", |p| p.torque_nm) } else { ("Carrier speed (rpm)", |p| p.carrier_rpm) };
     let text = format!(
-        "Dynamic mesh forces under a mean input torque on the sun (ring fixed, carrier output), with rectangular-wave mesh stiffness ({:.0} % peak to peak) and a transmission error of {} µm at the mesh frequency, both phased from planet to planet by the tooth counts, integrated by Dormand–Prince from the static deflection. The stiffness variation alone scales with the load; the transmission error does not, so at light load it can open the teeth. {} The static mesh force is {:.4} N (sun–planet) and {:.4} N (ring–planet) per N·m of input torque. Dynamic factor: the largest peak mesh force over the static force; load-sharing factor: the largest planet's peak over the planets' mean peak; separation: the fraction of the recorded time the teeth are apart.",
+        "Dynamic mesh forces under a mean input torque on the sun (ring fixed, carrier output), with {} mesh stiffness ({:.0} % peak to peak) and a transmission error of {} µm at the mesh frequency, both phased from planet to planet by the tooth counts, integrated by Dormand–Prince from the steady state of the mean linear system. The stiffness variation alone scales with the load; the transmission error does not, so at light load it can open the teeth. {} The static mesh force is {:.4} N (sun–planet) and {:.4} N (ring–planet) per N·m of input torque. Dynamic factor: the largest peak mesh force over the static force; load-sharing factor: the largest planet's peak over the planets' mean peak; separation: the fraction of the recorded time the teeth are apart.",
+        match r.waveform {
+            Waveform::Rectangular => "rectangular-wave",
+            Waveform::Sine => "sinusoidal",
+            Waveform::Fourier => "Fourier-series",
+        },
         100.0 * r.variation,
         crate::num::short(r.transmission_error_m * 1e6),
         if r.separation {
@@ -426,6 +571,15 @@ pub fn present(r: &Results) -> Vec<Block> {
         r.static_force_per_nm[0],
         r.static_force_per_nm[1],
     );
+    let mut text = text;
+    for o in &r.separation_onset {
+        let rpm = crate::num::short(o.carrier_rpm);
+        text.push_str(&match (o.separates_up_to_nm, o.in_contact_from_nm) {
+            (None, _) => format!(" At {rpm} rpm the teeth stay in contact at every torque given."),
+            (Some(t), None) => format!(" At {rpm} rpm the teeth separate at every torque given, up to {} N·m.", crate::num::short(t)),
+            (Some(t), Some(c)) => format!(" At {rpm} rpm the teeth separate at {} N·m and below and stay in contact from {} N·m: separation starts between the two.", crate::num::short(t), crate::num::short(c)),
+        });
+    }
     let rows: Vec<Vec<Cell>> = r
         .points
         .iter()
@@ -494,9 +648,52 @@ pub fn present(r: &Results) -> Vec<Block> {
     );
     sep.x_log = df.x_log;
     sep.y_range = Some((0.0, 100.0));
+    let h = &r.history;
+    let period_ms = h.time_s.get(1).map_or(1.0, |dt| dt * 1e3 * SAMPLES_PER_CYCLE as f64);
+    let mut hist_series: Vec<Series> = Vec::new();
+    for (mi, mh) in h.meshes.iter().enumerate() {
+        let sun = mh.mesh == MeshKind::SunPlanet;
+        hist_series.push(Series {
+            name: format!("{} {}", if sun { "sun–planet" } else { "ring–planet" }, mh.planet),
+            colour: mi,
+            points: h.time_s.iter().zip(&mh.force_n).map(|(t, f)| (t * 1e3, *f)).collect(),
+            style: Style::Line,
+        });
+    }
+    let statics: Vec<f64> = h.meshes.iter().map(|mh| mh.static_force_n).collect();
+    let mut hist = XyPlot::new(
+        format!("Mesh forces at {} rpm, {} N·m", crate::num::short(h.carrier_rpm), crate::num::short(h.torque_nm)),
+        "Time (ms)",
+        "Mesh force (N)",
+        hist_series,
+    );
+    // The static forces as dashed lines, one per distinct value.
+    let mut levels: Vec<(String, f64)> = Vec::new();
+    for mh in &h.meshes {
+        if !levels.iter().any(|(_, f)| (f - mh.static_force_n).abs() <= 1e-6 * f.abs()) {
+            levels.push((String::new(), mh.static_force_n));
+        }
+    }
+    let t_end = h.time_s.last().map_or(1.0, |t| t * 1e3);
+    for (k, (_, f)) in levels.iter().enumerate() {
+        let name = if levels.len() == 1 { "static force".to_string() } else { format!("static force {}", crate::num::sig(*f, 4)) };
+        hist.lines.push(crate::plot::RefLine { name, from: (0.0, *f), to: (t_end, *f), colour: 7, dash: k + 1 });
+    }
+    let top = h.meshes.iter().flat_map(|mh| mh.force_n.iter().copied()).chain(statics.iter().copied()).fold(0.0, f64::max);
+    hist.y_range = Some((0.0, top * 1.08 + 1e-12));
     vec![
         Block::Text(text),
         Block::Table(table),
+        Block::Figures {
+            caption: format!(
+                "Mesh forces over the last {} mesh cycles ({} ms each) at the operating point with {}; dashed: the static forces ({} N). A force of zero: the teeth are apart",
+                (h.time_s.len() / SAMPLES_PER_CYCLE).max(1),
+                crate::num::sig(period_ms, 3),
+                if r.points.iter().any(|p| p.sun_planet.separation_fraction.max(p.ring_planet.separation_fraction) > 0.0) { "the largest torque at which the teeth separate" } else { "the largest dynamic factor" },
+                levels.iter().map(|(_, f)| crate::num::sig(*f, 4)).collect::<Vec<_>>().join(", "),
+            ),
+            plots: vec![Plot::Xy(hist)],
+        },
         Block::Figures { caption: format!("Dynamic factor of the sun–planet and ring–planet meshes and the time their teeth spend apart, against {}", if by_torque { "the input torque" } else { "carrier speed" }), plots: vec![Plot::Xy(df), Plot::Xy(sep)] },
     ]
 }

@@ -43,6 +43,93 @@ pub struct ContactRatios {
     pub ring: S<f64>,
 }
 
+/// One harmonic of a `fourier` stiffness wave: a·cos(2π·order·x + φ) over the mesh cycle x ∈ [0, 1).
+#[derive(Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct FourierTerm {
+    /// Its order: a whole multiple of the mesh frequency (1, 2, …).
+    pub order: S<f64>,
+    /// Its amplitude relative to the other harmonics (the wave is scaled to the peak-to-peak `variation`).
+    pub amplitude: S<f64>,
+    /// Its phase φ, degrees (default 0).
+    #[serde(default)]
+    pub phase_deg: Option<S<f64>>,
+}
+
+/// The stiffness wave of an analysis: `waveform:` and, for `waveform: fourier`, its harmonics.
+#[derive(Clone, Copy)]
+pub(crate) struct Wave<'a> {
+    pub waveform: &'a Option<S<Waveform>>,
+    pub fourier: &'a Option<S<Vec<FourierTerm>>>,
+}
+
+impl Wave<'_> {
+    /// The waveform: as given; `fourier` where only harmonics are given; rectangular otherwise.
+    pub fn form(&self) -> Waveform {
+        match (self.waveform, self.fourier) {
+            (Some(w), _) => w.value,
+            (None, Some(_)) => Waveform::Fourier,
+            (None, None) => Waveform::Rectangular,
+        }
+    }
+
+    /// The harmonics as (order, amplitude, phase in rad).
+    pub fn terms(&self) -> Vec<(u32, f64, f64)> {
+        self.fourier.as_ref().map_or_else(Vec::new, |f| {
+            f.value.iter().map(|t| (t.order.value as u32, t.amplitude.value, t.phase_deg.as_ref().map_or(0.0, |p| p.value).to_radians())).collect()
+        })
+    }
+
+    /// The shape alone at a peak-to-peak variation, to check the lowest stiffness.
+    pub fn shape(&self, contact_ratio: (f64, f64), peak_to_peak: f64) -> Variation {
+        Variation::shape(self.form(), contact_ratio, peak_to_peak, &self.terms())
+    }
+
+    /// Located errors for a harmonic list that does not fit the waveform or does not repeat every mesh cycle.
+    pub fn check(&self, ctx: &CheckCtx) -> Result<()> {
+        let example = "give `fourier: [{order: 1, amplitude: 1}, {order: 2, amplitude: 0.3, phase_deg: 90}]`";
+        match (self.waveform, self.fourier) {
+            (Some(w), None) if w.value == Waveform::Fourier => {
+                return Err(ctx.error(w, "waveform", "`waveform: fourier` needs the harmonics of the wave", Some(example.into())));
+            }
+            (Some(w), Some(f)) if w.value != Waveform::Fourier => {
+                return Err(ctx.error(f, "fourier", format!("harmonics are only used by `waveform: fourier`, and this analysis has `waveform: {}`", if w.value == Waveform::Sine { "sine" } else { "rectangular" }), Some("remove `fourier:`, or set `waveform: fourier`".into())));
+            }
+            _ => {}
+        }
+        let Some(f) = self.fourier else { return Ok(()) };
+        if f.value.is_empty() || f.value.len() > 100 {
+            return Err(ctx.error(f, "fourier", format!("must list 1 to 100 harmonics, got {}", f.value.len()), Some(example.into())));
+        }
+        for (i, t) in f.value.iter().enumerate() {
+            let o = t.order.value;
+            if !(o.is_finite() && (1.0..=100.0).contains(&o)) {
+                return Err(ctx.error(&t.order, &format!("fourier[{i}].order"), format!("must be a harmonic of the mesh frequency from 1 to 100, got {o}"), None));
+            }
+            if o.fract() != 0.0 {
+                return Err(ctx.error(
+                    &t.order,
+                    &format!("fourier[{i}].order"),
+                    format!("must be a whole multiple of the mesh frequency, got {o}: a stiffness at {o} × f_mesh does not repeat every mesh cycle, so the equations are not periodic over the mesh period"),
+                    Some("a wave that repeats only every few mesh cycles (a hunting-tooth pattern) has no place in a one-period analysis: give the harmonics of the mesh frequency".into()),
+                ));
+            }
+            if !(t.amplitude.value.is_finite() && t.amplitude.value >= 0.0) {
+                return Err(ctx.error(&t.amplitude, &format!("fourier[{i}].amplitude"), format!("must be a relative amplitude ≥ 0 (a sign is a phase of 180°), got {}", t.amplitude.value), None));
+            }
+            if let Some(p) = &t.phase_deg {
+                if !(p.value.is_finite() && p.value.abs() <= 3600.0) {
+                    return Err(ctx.error(p, &format!("fourier[{i}].phase_deg"), format!("must be a phase in degrees, got {}", p.value), None));
+                }
+            }
+        }
+        if crate::model::mesh_variation::normalise(&self.terms()).is_none() {
+            return Err(ctx.error(f, "fourier", "every amplitude is zero: the wave does not vary", None));
+        }
+        Ok(())
+    }
+}
+
 /// `parametric_stability` parameters.
 #[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
@@ -51,9 +138,13 @@ pub struct Spec {
     pub mesh_frequency_hz: S<Grid>,
     /// Peak-to-peak mesh-stiffness variation over the mean (e.g. 0.2 for ±10 %).
     pub variation: S<Grid>,
-    /// `rectangular` (default: single and double tooth contact from the contact ratio) or `sine`.
+    /// `rectangular` (default: single and double tooth contact from the contact ratio), `sine`, or
+    /// `fourier` (the harmonics in `fourier:`).
     #[serde(default)]
     pub waveform: Option<S<Waveform>>,
+    /// The harmonics of a `fourier` wave, scaled to each peak-to-peak `variation`.
+    #[serde(default)]
+    pub fourier: Option<S<Vec<FourierTerm>>>,
     /// Contact ratios; default from the teeth and module for standard full-depth teeth.
     #[serde(default)]
     pub contact_ratio: Option<ContactRatios>,
@@ -80,8 +171,22 @@ pub struct Spec {
 }
 
 impl Spec {
+    fn wave(&self) -> Wave<'_> {
+        Wave { waveform: &self.waveform, fourier: &self.fourier }
+    }
+
     fn waveform(&self) -> Waveform {
-        self.waveform.as_ref().map_or(Waveform::Rectangular, |w| w.value)
+        self.wave().form()
+    }
+
+    /// Magnus steps per piece: one on the constant pieces of a rectangular wave, 64 per period of the
+    /// highest harmonic of a smooth wave.
+    fn steps(&self) -> usize {
+        match self.waveform() {
+            Waveform::Rectangular => 1,
+            Waveform::Sine => 64,
+            Waveform::Fourier => 64 * self.wave().terms().iter().map(|t| t.0 as usize).max().unwrap_or(1),
+        }
     }
 
     fn phasing(&self, g: &GearParams) -> Phasing {
@@ -115,7 +220,7 @@ impl Spec {
         let n = g.planet_count();
         match self.waveform() {
             Waveform::Rectangular => 4 * n + 1,
-            Waveform::Sine => 64,
+            _ => self.steps(),
         }
     }
 }
@@ -145,6 +250,7 @@ impl Analysis for Spec {
         let g = ctx.gear()?;
         check_grid(ctx, &self.mesh_frequency_hz, "mesh_frequency_hz", 1e-3, 1e6, 2000, "Hz")?;
         check_grid(ctx, &self.variation, "variation", 0.0, 1.99, 200, "fractions of the mean stiffness")?;
+        self.wave().check(ctx)?;
         if self.mesh_frequency_hz.value.values().iter().any(|f| *f <= 0.0) {
             return Err(ctx.error(&self.mesh_frequency_hz, "mesh_frequency_hz", "mesh frequencies must be positive", None));
         }
@@ -158,7 +264,7 @@ impl Analysis for Spec {
                 r
             }
             (None, Some(r)) => r,
-            (_, None) if self.waveform() == Waveform::Sine => (1.5, 1.5),
+            (_, None) if self.waveform() != Waveform::Rectangular => (1.5, 1.5),
             (_, None) => {
                 return Err(ctx.error(
                     &self.variation,
@@ -192,13 +298,13 @@ impl Analysis for Spec {
         }
         // Teeth never pull: the lowest stiffness over the cycle stays positive.
         let top = self.variation.value.values().into_iter().fold(0.0, f64::max);
-        let probe = Variation { waveform: self.waveform(), contact_ratio: cr, peak_to_peak: top, meshes: Vec::new() };
+        let probe = self.wave().shape(cr, top);
         if probe.min_factor() <= 0.0 {
             return Err(ctx.error(
                 &self.variation,
                 "variation",
                 format!("a peak-to-peak variation of {top} makes the single-contact stiffness {:.3} of the mean: not positive", probe.min_factor()),
-                Some("keep the variation below 1/d for a rectangular wave (d: the contact ratio less its whole part) and below 2 for a sine".into()),
+                Some("keep the variation below 1/d for a rectangular wave (d: the contact ratio less its whole part), below 2 for a sine, and below 1/(the lowest value of a Fourier wave scaled to a peak to peak of 1)".into()),
             ));
         }
         if g.planet_count() == 0 || (g.sun_planet.k == 0.0 && g.ring_planet.k == 0.0) {
@@ -380,7 +486,7 @@ impl Spec {
         // multiplier 1 (a Jordan block: drift, not growth) would otherwise read as a marginal instability.
         let sm = crate::numerics::sym_definite(&m.k, &m.m)?;
         let w2max = sm.omega2.iter().copied().fold(0.0, f64::max).max(1.0);
-        let probe = Variation::new(&m, g, self.waveform(), cr, 0.0, None, 0.0);
+        let probe = Variation::new(&m, g, self.wave().shape(cr, 0.0), None, 0.0);
         let coupled = |j: usize| {
             let col: Vec<f64> = (0..n).map(|i| sm.shapes[(i, j)]).collect();
             let size = col.iter().map(|v| v.abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
@@ -400,7 +506,7 @@ impl Spec {
         let chart = |sense: Option<MeshSense>| -> Result<Vec<Vec<Point>>> {
             vs.iter()
                 .map(|&v| {
-                    let var = Variation::new(&m, g, self.waveform(), cr, v, sense, srp);
+                    let var = Variation::new(&m, g, self.wave().shape(cr, v), sense, srp);
                     let p: Vec<Vec<f64>> = var
                         .meshes
                         .iter()
@@ -433,10 +539,7 @@ impl Spec {
                             };
                             let a = |t: f64| state(&k_at(t / period), &c, ws);
                             let times: Vec<f64> = breaks.iter().map(|x| x * period).collect();
-                            let steps = match self.waveform() {
-                                Waveform::Rectangular => 1,
-                                Waveform::Sine => 64,
-                            };
+                            let steps = self.steps();
                             let phi = floquet::monodromy(&a, &times, steps);
                             let mu = floquet::multipliers(&phi)?;
                             let top = mu.iter().map(|z| z.norm()).fold(0.0, f64::max);
@@ -472,7 +575,7 @@ impl Spec {
                 Ok(Region { from_hz: fs[a], to_hz: fs[b], max_multiplier, max_growth_rate_per_s, resonance, also_in_phase: also })
             })
             .collect::<Result<Vec<Region>>>()?;
-        let var = Variation::new(&m, g, self.waveform(), cr, 0.0, if phasing == Phasing::Mesh { sense } else { None }, srp);
+        let var = Variation::new(&m, g, self.wave().shape(cr, 0.0), if phasing == Phasing::Mesh { sense } else { None }, srp);
         Ok(Results {
             waveform: self.waveform(),
             contact_ratio: [cr.0, cr.1],
@@ -509,7 +612,7 @@ pub fn present(r: &Results) -> Vec<Block> {
     let top = r.variation.last().copied().unwrap_or(0.0);
     let mut text = format!(
         "Floquet multipliers of the gear with time-varying mesh stiffness ({} wave, contact ratios {:.3} sun–planet and {:.3} ring–planet, {}), over one mesh period, at {} mesh frequencies × {} stiffness variations. A multiplier outside the unit circle (by more than {UNSTABLE_ABOVE:e}) is a parametric instability: the response grows without an external force. The planets' meshes are {}.",
-        match r.waveform { Waveform::Rectangular => "rectangular", Waveform::Sine => "sine" },
+        match r.waveform { Waveform::Rectangular => "rectangular", Waveform::Sine => "sine", Waveform::Fourier => "Fourier" },
         r.contact_ratio[0],
         r.contact_ratio[1],
         if r.damped { "with the gear's damping" } else { "undamped" },

@@ -5,7 +5,8 @@
 //! pairs for the fraction d = c − ⌊c⌋ of the cycle and ⌊c⌋ pairs for the rest. With the mean stiffness k̄
 //! (the gear's mesh stiffness) and a peak-to-peak variation v·k̄ the rectangular wave is
 //! k = k̄·(1 + v·(1 − d)) on 0 ≤ x < d and k̄·(1 − v·d) on d ≤ x < 1, whose mean is k̄. The `sine` wave is the
-//! first harmonic alone, k̄·(1 + v/2·cos 2πx).
+//! first harmonic alone, k̄·(1 + v/2·cos 2πx). The `fourier` wave is a given sum of harmonics of the mesh
+//! frequency, Σ a_j·cos(2π·j·x + φ_j), scaled so that its peak to peak over the cycle is v.
 //!
 //! Planet n's mesh leads planet 1's by its mesh phase γ (a fraction of a cycle, [`super::excitation::mesh_phase`],
 //! from Z·ψ_n and the direction the mesh turns), so its stiffness is k(x + γ); the ring meshes are shifted
@@ -24,6 +25,46 @@ pub enum Waveform {
     Rectangular,
     /// The first harmonic only.
     Sine,
+    /// Given harmonics of the mesh frequency (`fourier:`), scaled to the peak-to-peak variation.
+    Fourier,
+}
+
+/// One harmonic of a `fourier` stiffness wave, relative to the others.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Harmonic {
+    /// Its order j (a whole multiple of the mesh frequency).
+    pub order: u32,
+    /// Its amplitude a_j, scaled so that the wave's peak to peak is 1.
+    pub amplitude: f64,
+    /// Its phase φ_j, rad.
+    pub phase: f64,
+}
+
+/// Samples of a Fourier wave over the cycle when finding its peaks: 64 per period of the highest harmonic,
+/// at least 4096 (the sampled extremes are within (π/64)²/2 ≈ 1.2e-3 of the amplitude, relative).
+fn shape_samples(h: &[Harmonic]) -> usize {
+    (64 * h.iter().map(|t| t.order as usize).max().unwrap_or(1)).max(4096)
+}
+
+fn shape_at(h: &[Harmonic], x: f64) -> f64 {
+    h.iter().map(|t| t.amplitude * (std::f64::consts::TAU * t.order as f64 * x + t.phase).cos()).sum()
+}
+
+/// The harmonics (order, amplitude, phase in rad) scaled to a peak to peak of 1, with the lowest value of
+/// the scaled wave; `None` where the wave is flat.
+pub fn normalise(terms: &[(u32, f64, f64)]) -> Option<(Vec<Harmonic>, f64)> {
+    let h: Vec<Harmonic> =
+        terms.iter().map(|&(order, amplitude, phase)| Harmonic { order, amplitude, phase }).collect();
+    let n = shape_samples(&h);
+    let (lo, hi) = (0..n)
+        .map(|i| shape_at(&h, i as f64 / n as f64))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+    let pp = hi - lo;
+    let top = h.iter().map(|t| t.amplitude.abs()).fold(0.0, f64::max);
+    if !(pp > 1e-9 * top && pp.is_finite()) {
+        return None;
+    }
+    Some((h.iter().map(|t| Harmonic { amplitude: t.amplitude / pp, ..*t }).collect(), lo / pp))
 }
 
 /// One mesh of the gear with its variation.
@@ -50,6 +91,8 @@ pub struct Variation {
     pub contact_ratio: (f64, f64),
     /// Peak-to-peak variation over the mean stiffness.
     pub peak_to_peak: f64,
+    /// The harmonics of a `fourier` wave (peak to peak 1) and its lowest value; empty otherwise.
+    pub fourier: (Vec<Harmonic>, f64),
     /// The meshes.
     pub meshes: Vec<Mesh>,
 }
@@ -60,14 +103,28 @@ fn duty(c: f64) -> f64 {
 }
 
 impl Variation {
+    /// A variation of no mesh: the shape alone, to check its values.
+    pub fn shape(
+        waveform: Waveform,
+        contact_ratio: (f64, f64),
+        peak_to_peak: f64,
+        fourier: &[(u32, f64, f64)],
+    ) -> Variation {
+        Variation {
+            waveform,
+            contact_ratio,
+            peak_to_peak,
+            fourier: normalise(fourier).unwrap_or_default(),
+            meshes: Vec::new(),
+        }
+    }
+
     /// The meshes of `model` with their phases: from the tooth counts where `sense` is given (mesh
     /// phasing), all in phase otherwise; the ring meshes shifted by `sun_ring_phase` (cycles).
     pub fn new(
         model: &GearModel,
         p: &GearParams,
-        waveform: Waveform,
-        contact_ratio: (f64, f64),
-        peak_to_peak: f64,
+        shape: Variation,
         sense: Option<MeshSense>,
         sun_ring_phase: f64,
     ) -> Variation {
@@ -87,7 +144,7 @@ impl Variation {
                 meshes.push(Mesh { kind, planet: n, k_mean, phase: (own + shift).rem_euclid(1.0) + 0.0, b });
             }
         }
-        Variation { waveform, contact_ratio, peak_to_peak, meshes }
+        Variation { meshes, ..shape }
     }
 
     fn ratio(&self, kind: MeshKind) -> f64 {
@@ -102,6 +159,7 @@ impl Variation {
         let v = self.peak_to_peak;
         match self.waveform {
             Waveform::Sine => 1.0 + 0.5 * v * (std::f64::consts::TAU * x).cos(),
+            Waveform::Fourier => 1.0 + v * shape_at(&self.fourier.0, x),
             Waveform::Rectangular => {
                 let d = duty(self.ratio(kind));
                 if d == 0.0 {
@@ -121,13 +179,14 @@ impl Variation {
             .iter()
             .map(|&k| match self.waveform {
                 Waveform::Sine => 1.0 - 0.5 * self.peak_to_peak,
+                Waveform::Fourier => 1.0 + self.peak_to_peak * self.fourier.1,
                 Waveform::Rectangular => 1.0 - self.peak_to_peak * duty(self.ratio(k)),
             })
             .fold(f64::INFINITY, f64::min)
     }
 
     /// The cycle positions in [0, 1] at which some mesh's rectangular wave switches, with 0 and 1: the
-    /// stiffness matrix is constant between them. The sine wave has none but 0 and 1.
+    /// stiffness matrix is constant between them. The smooth waves have none but 0 and 1.
     pub fn breakpoints(&self) -> Vec<f64> {
         let mut x = vec![0.0, 1.0];
         if self.waveform == Waveform::Rectangular {
@@ -169,12 +228,7 @@ mod tests {
 
     #[test]
     fn the_rectangular_wave_keeps_the_mean_and_switches_at_the_contact_ratio() {
-        let v = Variation {
-            waveform: Waveform::Rectangular,
-            contact_ratio: (1.6, 1.85),
-            peak_to_peak: 0.4,
-            meshes: Vec::new(),
-        };
+        let v = Variation::shape(Waveform::Rectangular, (1.6, 1.85), 0.4, &[]);
         for (kind, d) in [(MeshKind::SunPlanet, 0.6), (MeshKind::RingPlanet, 0.85)] {
             let n = 100_000;
             let mean = (0..n).map(|i| v.factor(kind, (i as f64 + 0.5) / n as f64)).sum::<f64>() / n as f64;
@@ -183,5 +237,25 @@ mod tests {
             assert!((hi - lo - 0.4).abs() < 1e-12, "peak to peak {}", hi - lo);
         }
         assert!((v.min_factor() - (1.0 - 0.4 * 0.85)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_fourier_wave_keeps_the_mean_and_its_peak_to_peak() {
+        // 1 + v·(cos 2πx + 0.5·cos(4πx + 1))/pp: mean 1, peak to peak v, lowest value as sampled finely.
+        let v = Variation::shape(Waveform::Fourier, (1.5, 1.5), 0.3, &[(1, 1.0, 0.0), (2, 0.5, 1.0)]);
+        let n = 200_000;
+        let xs: Vec<f64> = (0..n).map(|i| v.factor(MeshKind::SunPlanet, i as f64 / n as f64)).collect();
+        let mean = xs.iter().sum::<f64>() / n as f64;
+        let (lo, hi) = xs.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
+        assert!((mean - 1.0).abs() < 1e-12, "{mean}");
+        assert!((hi - lo - 0.3).abs() < 0.3 * 2e-3, "peak to peak {}", hi - lo);
+        assert!((v.min_factor() - lo).abs() < 0.3 * 2e-3, "{} against {lo}", v.min_factor());
+        // A single harmonic is the sine wave.
+        let one = Variation::shape(Waveform::Fourier, (1.5, 1.5), 0.3, &[(1, 2.0, 0.0)]);
+        let sine = Variation::shape(Waveform::Sine, (1.5, 1.5), 0.3, &[]);
+        for x in [0.0, 0.1, 0.37, 0.8] {
+            assert!((one.factor(MeshKind::RingPlanet, x) - sine.factor(MeshKind::RingPlanet, x)).abs() < 1e-12);
+        }
+        assert!(normalise(&[(3, 0.0, 0.0)]).is_none());
     }
 }
