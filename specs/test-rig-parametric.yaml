@@ -3,8 +3,8 @@
 title: Test rig parametric stability (time-varying mesh stiffness)
 description: >
   Floquet multipliers of the two-planet test rig (sun 95, planet 45, ring 185 teeth, module 1.5 mm) with
-  rectangular mesh-stiffness waves from the contact ratios, over mesh frequencies up to 6.2 kHz (carrier
-  speeds up to 2,000 rpm with the ring fixed: f_mesh = 185 × rpm / 60) and peak-to-peak variations up to
+  rectangular mesh-stiffness waves from the contact ratios, over carrier speeds from 10 to 2,000 rpm with
+  the ring fixed (mesh frequencies up to 6.2 kHz: f_mesh = 185 × rpm / 60) and peak-to-peak variations up to
   40 % of the mean, with the planets phased by the tooth counts (Z_s·ψ_n and Z_r·ψ_n: planet 2's meshes half
   a cycle behind planet 1's), against the same gear with both planets meshing in phase; undamped and with
   mesh damping.
@@ -24,12 +24,12 @@ gear:
 analyses:
   - id: damped
     kind: parametric_stability
-    mesh_frequency_hz: {from: 20, to: 6200, points: 619}
+    carrier_rpm: {from: 10, to: 2000, points: 597}
     variation: {from: 0.05, to: 0.4, points: 8}
     fixed: ring
     input: sun
   - id: undamped
     kind: parametric_stability
-    mesh_frequency_hz: {from: 20, to: 6200, points: 619}
+    carrier_rpm: {from: 10, to: 2000, points: 597}
     variation: {from: 0.05, to: 0.4, points: 8}
     damping: false

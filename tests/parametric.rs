@@ -292,3 +292,47 @@ fn the_forced_response_reports_the_phasing_rule_with_its_modal_forces() {
         }
     }
 }
+
+#[test]
+fn a_chart_over_carrier_speed_is_the_chart_at_its_mesh_frequencies() {
+    // Ring fixed: f_mesh = Z_r·Ω_c/60 = 185·rpm/60. The two charts agree point for point, and the region
+    // bounds carry their speeds.
+    let dir = tempfile::tempdir().unwrap();
+    let rpm = [60.0, 150.0, 480.0];
+    let hz: Vec<f64> = rpm.iter().map(|r| 185.0 * r / 60.0).collect();
+    let by_hz = run(&spec(dir.path(), &hz, &[0.4], "    damping: false\n"));
+    let dir2 = tempfile::tempdir().unwrap();
+    let p = spec(dir2.path(), &[1.0], &[0.4], "    damping: false\n");
+    let text = std::fs::read_to_string(&p).unwrap().replace("mesh_frequency_hz: [1]", "carrier_rpm: [60, 150, 480]");
+    std::fs::write(&p, text).unwrap();
+    let by_rpm = run(&p);
+    for k in 0..3 {
+        let (a, b) = (&by_hz["chart"][0][k], &by_rpm["chart"][0][k]);
+        assert!((by_rpm["mesh_frequency_hz"][k].as_f64().unwrap() - hz[k]).abs() < 1e-9 * hz[k]);
+        assert_eq!(by_rpm["carrier_rpm"][k].as_f64().unwrap(), rpm[k]);
+        let (ma, mb) = (a["max_multiplier"].as_f64().unwrap(), b["max_multiplier"].as_f64().unwrap());
+        assert!((ma - mb).abs() <= 1e-12 * ma, "{ma} against {mb}");
+    }
+    for g in by_rpm["regions"].as_array().unwrap() {
+        let [lo, hi] = [0, 1].map(|i| g["rpm"][i].as_f64().unwrap());
+        assert!((lo * 185.0 / 60.0 - g["from_hz"].as_f64().unwrap()).abs() < 1e-9 && hi >= lo);
+    }
+}
+
+#[test]
+fn a_one_harmonic_fourier_wave_is_the_sine_wave() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = [300.0, 323.0, 640.0];
+    let sine = run(&spec(dir.path(), &f, &[0.3], "    waveform: sine\n    damping: false\n"));
+    let dir2 = tempfile::tempdir().unwrap();
+    let fourier =
+        run(&spec(dir2.path(), &f, &[0.3], "    fourier: [{order: 1, amplitude: 2.5}]\n    damping: false\n"));
+    assert_eq!(fourier["waveform"], "fourier");
+    for k in 0..3 {
+        let (a, b) = (
+            sine["chart"][0][k]["max_multiplier"].as_f64().unwrap(),
+            fourier["chart"][0][k]["max_multiplier"].as_f64().unwrap(),
+        );
+        assert!((a - b).abs() <= 1e-12 * a, "{a} against {b}");
+    }
+}

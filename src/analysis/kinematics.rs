@@ -727,8 +727,18 @@ pub fn present(r: &Results) -> Vec<Block> {
             geo.iter().map(|d| vec![Cell::text(d.gear.clone()), Cell::fixed(d.pitch, 2), Cell::fixed(d.tip, 2), Cell::fixed(d.root, 3), Cell::fixed(d.base, 2)]).collect(),
         )));
         blocks.push(Block::Text(format!(
-            "Tooth thickness πm/2 = {} mm, tooth depth 2.25m = {} mm, planet centre circle diameter D_s + D_p = {} mm (Table 4-2's c). Contact ratios (path of contact ÷ base pitch πm·cos α): sun–planet {}, ring–planet {}. The thesis's section 4.3.4 prints 3.125 and 3.29: its lengths of path are computed with diameters where radii belong and divided by πM instead of the base pitch; those values are impossible for standard 20° teeth, which have contact ratios below 2.",
-            num::fixed(std::f64::consts::PI * m / 2.0, 3), num::fixed(2.25 * m, 3), num::fixed(2.0 * centre, 1), num::fixed(cr.sun_planet, 3), num::fixed(cr.ring_planet, 3)
+            "Tooth thickness πm/2 = {} mm, tooth depth 2.25m = {} mm, planet centre circle diameter D_s + D_p = {} mm (Table 4-2's c). Contact ratios (path of contact ÷ base pitch πm·cos α): sun–planet {}, ring–planet {}.{}",
+            num::fixed(std::f64::consts::PI * m / 2.0, 3),
+            num::fixed(2.25 * m, 3),
+            num::fixed(2.0 * centre, 1),
+            num::fixed(cr.sun_planet, 3),
+            num::fixed(cr.ring_planet, 3),
+            // The thesis's own rig (Table 4-3's teeth): say why its printed contact ratios differ.
+            if (r.teeth.sun, r.teeth.planet, r.teeth.ring) == (95, 45, 185) {
+                " The thesis's section 4.3.4 prints 3.125 and 3.29 for these gears: its lengths of path are computed with diameters where radii belong and divided by πM instead of the base pitch; those values are impossible for standard 20° teeth, which have contact ratios below 2."
+            } else {
+                ""
+            }
         )));
     }
 

@@ -55,6 +55,10 @@ pub struct Spec {
     /// The harmonics of a `fourier` wave, scaled to the peak-to-peak `variation`.
     #[serde(default)]
     pub fourier: Option<S<Vec<FourierTerm>>>,
+    /// The ring meshes' phase behind the sun meshes, a fraction of a mesh cycle (default 0; a property of
+    /// the tooth geometry).
+    #[serde(default)]
+    pub sun_ring_phase: Option<S<f64>>,
     /// Let the teeth separate (default true); false keeps the contact linear.
     #[serde(default)]
     pub separation: Option<bool>,
@@ -124,6 +128,11 @@ impl Analysis for Spec {
                 return Err(ctx.error(e, "transmission_error_m", format!("must be an amplitude in m from 0 to 0.001, got {}", e.value), None));
             }
         }
+        if let Some(p) = &self.sun_ring_phase {
+            if !(p.value.is_finite() && (0.0..1.0).contains(&p.value)) {
+                return Err(ctx.error(p, "sun_ring_phase", format!("must be a fraction of a mesh cycle in [0, 1), got {}", p.value), None));
+            }
+        }
         if let Some(b) = &self.backlash_m {
             if !(b.value.is_finite() && b.value > 0.0 && b.value < 1e-2) {
                 return Err(ctx.error(b, "backlash_m", format!("must be a backlash in m between 0 and 0.01, got {}", b.value), None));
@@ -170,6 +179,8 @@ pub struct Results {
     pub backlash_m: Option<f64>,
     /// Transmission error amplitude, m.
     pub transmission_error_m: f64,
+    /// The ring meshes' phase behind the sun meshes, cycles.
+    pub sun_ring_phase: f64,
     /// Static mesh force per N·m of input torque (sun–planet, ring–planet, the mean over planets), N.
     pub static_force_per_nm: [f64; 2],
     /// The points, speeds in the outer and torques in the inner order.
@@ -269,7 +280,7 @@ impl Spec {
         let sp = kinematics::speeds(t, Member::Ring, Member::Sun, 1.0).ok_or_else(|| Error::Numerical("inconsistent members".into()))?;
         let sense = MeshSense::from_speeds(sp.carrier, sp.sun, sp.ring);
         let cr = contact(g);
-        let var = Variation::new(&m, g, self.wave().shape(cr, self.variation()), Some(sense), 0.0);
+        let var = Variation::new(&m, g, self.wave().shape(cr, self.variation()), Some(sense), self.sun_ring_phase.as_ref().map_or(0.0, |p| p.value));
         // Forces per N·m of sun torque: T/r_b,sun on u_s, the carrier's −T·(1 + Z_r/Z_s) over r_c on u_c.
         let r_bs = module * t.sun as f64 / 2.0 * g.alpha_sun_deg.to_radians().cos();
         let r_c = module * (t.sun + t.planet) as f64 / 2.0;
@@ -535,6 +546,7 @@ impl Spec {
             separation,
             backlash_m: backlash,
             transmission_error_m: te,
+            sun_ring_phase: self.sun_ring_phase.as_ref().map_or(0.0, |p| p.value),
             static_force_per_nm: [mean_of(MeshKind::SunPlanet).abs(), mean_of(MeshKind::RingPlanet).abs()],
             points,
             separation_onset,

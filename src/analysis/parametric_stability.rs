@@ -134,8 +134,13 @@ impl Wave<'_> {
 #[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Spec {
-    /// Mesh frequencies, Hz.
-    pub mesh_frequency_hz: S<Grid>,
+    /// Mesh frequencies, Hz; or give `carrier_rpm`.
+    #[serde(default)]
+    pub mesh_frequency_hz: Option<S<Grid>>,
+    /// Carrier speeds, rpm (positive), instead of `mesh_frequency_hz`: the mesh frequency follows from the
+    /// teeth and the fixed member, f_mesh = Z_ring·|Ω_ring − Ω_carrier|/60, and the chart is drawn against speed.
+    #[serde(default)]
+    pub carrier_rpm: Option<S<Grid>>,
     /// Peak-to-peak mesh-stiffness variation over the mean (e.g. 0.2 for ±10 %).
     pub variation: S<Grid>,
     /// `rectangular` (default: single and double tooth contact from the contact ratio), `sine`, or
@@ -189,6 +194,37 @@ impl Spec {
         }
     }
 
+    /// The swept grid and its field name.
+    fn axis(&self) -> Option<(&S<Grid>, &'static str)> {
+        match (&self.mesh_frequency_hz, &self.carrier_rpm) {
+            (Some(f), _) => Some((f, "mesh_frequency_hz")),
+            (None, Some(r)) => Some((r, "carrier_rpm")),
+            (None, None) => None,
+        }
+    }
+
+    /// Mesh frequency per carrier rpm with the spec's fixed and driven members (`None` without teeth or
+    /// with a carrier that does not turn).
+    fn hz_per_rpm(&self, g: &GearParams) -> Option<f64> {
+        let t = g.teeth?;
+        let (fixed, input) = self.members();
+        let sp = kinematics::speeds(t, fixed, input, 1.0)?;
+        (sp.carrier != 0.0).then(|| kinematics::mesh_hz(t, &sp) / sp.carrier.abs())
+    }
+
+    /// The mesh frequencies, Hz, and with `carrier_rpm` the carrier speeds.
+    fn frequencies(&self, g: &GearParams) -> (Vec<f64>, Option<Vec<f64>>) {
+        match (&self.mesh_frequency_hz, &self.carrier_rpm) {
+            (Some(f), _) => (f.value.values(), None),
+            (None, Some(r)) => {
+                let rpm = r.value.values();
+                let per = self.hz_per_rpm(g).unwrap_or(1.0);
+                (rpm.iter().map(|x| x * per).collect(), Some(rpm))
+            }
+            (None, None) => (Vec::new(), None),
+        }
+    }
+
     fn phasing(&self, g: &GearParams) -> Phasing {
         self.phasing.as_ref().map_or(if g.teeth.is_some() { Phasing::Mesh } else { Phasing::InPhase }, |p| p.value)
     }
@@ -237,28 +273,54 @@ pub(crate) fn gear_contact_ratios(g: &GearParams) -> Option<(f64, f64)> {
 impl Analysis for Spec {
     fn cost(&self, ctx: &CheckCtx) -> Cost {
         let Ok(g) = ctx.gear() else { return Cost::default() };
-        let points = (self.mesh_frequency_hz.value.values().len() * self.variation.value.values().len()) as f64
+        let Some((axis, field)) = self.axis() else { return Cost::default() };
+        let points = (axis.value.values().len() * self.variation.value.values().len()) as f64
             * if self.compare(g) { 2.0 } else { 1.0 };
         let s = 2.0 * ctx.dofs() as f64;
         // Per piece: a Padé exponential (≈ 10 products with the squarings) and the product into Φ.
         let flops = points * self.pieces(g) as f64 * 11.0 * 2.0 * s.powi(3);
         let bytes = points * 64.0 + 64.0 * s * s * 8.0;
-        Cost::of(&self.mesh_frequency_hz, "mesh_frequency_hz", bytes, flops, format!("{points:.0} monodromy matrices of {s:.0} states"))
+        Cost::of(axis, field, bytes, flops, format!("{points:.0} monodromy matrices of {s:.0} states"))
     }
 
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         let g = ctx.gear()?;
-        check_grid(ctx, &self.mesh_frequency_hz, "mesh_frequency_hz", 1e-3, 1e6, 2000, "Hz")?;
+        match (&self.mesh_frequency_hz, &self.carrier_rpm) {
+            (Some(_), Some(r)) => return Err(ctx.error(r, "carrier_rpm", "give the mesh frequencies or the carrier speeds, not both", None)),
+            (None, None) => {
+                return Err(ctx.error(
+                    &self.variation,
+                    "mesh_frequency_hz",
+                    "the chart needs its mesh frequencies or carrier speeds",
+                    Some("add `mesh_frequency_hz: {from: 20, to: 6000, points: 300}` or `carrier_rpm: {from: 10, to: 2000, points: 200}`".into()),
+                ))
+            }
+            (Some(f), None) => {
+                check_grid(ctx, f, "mesh_frequency_hz", 1e-3, 1e6, 2000, "Hz")?;
+                if f.value.values().iter().any(|f| *f <= 0.0) {
+                    return Err(ctx.error(f, "mesh_frequency_hz", "mesh frequencies must be positive", None));
+                }
+            }
+            (None, Some(r)) => {
+                check_grid(ctx, r, "carrier_rpm", 1e-3, 1e6, 2000, "rpm")?;
+                if r.value.values().iter().any(|f| *f <= 0.0) {
+                    return Err(ctx.error(r, "carrier_rpm", "carrier speeds must be positive (the direction follows from `fixed` and `input`)", None));
+                }
+                if g.teeth.is_none() {
+                    return Err(ctx.error(r, "carrier_rpm", "carrier speeds need the numbers of teeth to give the mesh frequency", Some("add `teeth: {sun: …, planet: …, ring: …}` to `gear:`, or give `mesh_frequency_hz`".into())));
+                }
+                if self.members().0 == Member::Carrier {
+                    return Err(ctx.error(r, "carrier_rpm", "with `fixed: carrier` (a star train) the carrier does not turn", Some("give `mesh_frequency_hz` instead".into())));
+                }
+            }
+        }
         check_grid(ctx, &self.variation, "variation", 0.0, 1.99, 200, "fractions of the mean stiffness")?;
         self.wave().check(ctx)?;
-        if self.mesh_frequency_hz.value.values().iter().any(|f| *f <= 0.0) {
-            return Err(ctx.error(&self.mesh_frequency_hz, "mesh_frequency_hz", "mesh frequencies must be positive", None));
-        }
         let cr = match (&self.contact_ratio, self.contact_ratios(g)) {
             (Some(c), Some(r)) => {
                 for (v, f) in [(&c.sun, "contact_ratio.sun"), (&c.ring, "contact_ratio.ring")] {
                     if !(v.value.is_finite() && (1.0..=5.0).contains(&v.value)) {
-                        return Err(ctx.error(v, f, format!("must be a contact ratio from 1 to 5, got {}", v.value), None));
+                        return Err(ctx.error(v, f, format!("must be a contact ratio from 1 to 5, got {}: below 1 no tooth pair is in contact for part of each mesh cycle", v.value), None));
                     }
                 }
                 r
@@ -304,7 +366,7 @@ impl Analysis for Spec {
                 &self.variation,
                 "variation",
                 format!("a peak-to-peak variation of {top} makes the single-contact stiffness {:.3} of the mean: not positive", probe.min_factor()),
-                Some("keep the variation below 1/d for a rectangular wave (d: the contact ratio less its whole part), below 2 for a sine, and below 1/(the lowest value of a Fourier wave scaled to a peak to peak of 1)".into()),
+                Some("keep the variation below 1/d for a rectangular wave (d: the contact ratio less its whole part), below 2 for a sine, and below 1/|m| for a Fourier wave (m: its lowest value when scaled to a peak to peak of 1)".into()),
             ));
         }
         if g.planet_count() == 0 || (g.sun_planet.k == 0.0 && g.ring_planet.k == 0.0) {
@@ -336,6 +398,9 @@ pub struct Results {
     pub modes: Vec<MeanMode>,
     /// Mesh frequencies, Hz.
     pub mesh_frequency_hz: Vec<f64>,
+    /// The carrier speeds of those mesh frequencies, rpm (with `carrier_rpm`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub carrier_rpm: Option<Vec<f64>>,
     /// Peak-to-peak variations over the mean.
     pub variation: Vec<f64>,
     /// The chart with the spec's phasing: one row per variation, one entry per mesh frequency.
@@ -387,6 +452,9 @@ pub struct Region {
     pub from_hz: f64,
     /// Highest.
     pub to_hz: f64,
+    /// The carrier speeds of `from_hz` and `to_hz`, rpm (with `carrier_rpm`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rpm: Option<[f64; 2]>,
     /// The largest multiplier in it.
     pub max_multiplier: f64,
     /// The largest growth rate in it, 1/s (the response grows as e^{rate·t}).
@@ -478,7 +546,7 @@ impl Spec {
         let damped = self.damping.unwrap_or(true);
         let sense = self.sense(g);
         let srp = self.sun_ring_phase.as_ref().map_or(0.0, |p| p.value);
-        let fs = self.mesh_frequency_hz.value.values();
+        let (fs, rpm) = self.frequencies(g);
         let vs = self.variation.value.values();
         // Modal coordinates of the mean system, q = Φ·y (Φᵀ·M·Φ = I): K(t) becomes Λ + Σ (k_m(t) − k̄_m)·p_m·p_mᵀ
         // with p_m = Φᵀ·b_m. A rigid-body mode that no mesh deflects and no damper touches (the gear
@@ -572,7 +640,7 @@ impl Spec {
                 let max_growth_rate_per_s = phased[last][a..=b].iter().map(|p| p.growth_rate_per_s).fold(f64::NEG_INFINITY, f64::max);
                 let also = in_phase.as_ref().map(|ip| ip[last][a..=b].iter().any(|p| p.unstable));
                 let resonance = nearest(&modes, centre).ok_or_else(|| Error::Numerical("the gear has no elastic mode".into()))?;
-                Ok(Region { from_hz: fs[a], to_hz: fs[b], max_multiplier, max_growth_rate_per_s, resonance, also_in_phase: also })
+                Ok(Region { from_hz: fs[a], to_hz: fs[b], rpm: rpm.as_ref().map(|r| [r[a], r[b]]), max_multiplier, max_growth_rate_per_s, resonance, also_in_phase: also })
             })
             .collect::<Result<Vec<Region>>>()?;
         let var = Variation::new(&m, g, self.wave().shape(cr, 0.0), if phasing == Phasing::Mesh { sense } else { None }, srp);
@@ -584,6 +652,7 @@ impl Spec {
             meshes: var.meshes.iter().map(|ms| MeshPhase { mesh: ms.kind, planet: ms.planet, phase: ms.phase }).collect(),
             modes,
             mesh_frequency_hz: fs,
+            carrier_rpm: rpm,
             variation: vs,
             chart: phased,
             in_phase_chart: in_phase,
@@ -609,6 +678,10 @@ fn suppressed(r: &Results) -> Vec<(f64, f64, Resonance)> {
 /// Text, the mesh phases, the regions, the chart and the growth rate at the largest variation.
 pub fn present(r: &Results) -> Vec<Block> {
     let pct = |v: f64| 100.0 * v;
+    // With `carrier_rpm` the figures are drawn against the carrier speed (the mesh frequency is proportional).
+    let per = r.carrier_rpm.as_ref().and_then(|rpm| (r.mesh_frequency_hz[0] > 0.0).then(|| rpm[0] / r.mesh_frequency_hz[0]));
+    let to_x = |f: f64| per.map_or(f, |p| f * p);
+    let x_label = if per.is_some() { "Carrier speed (rpm)" } else { "Mesh frequency (Hz)" };
     let top = r.variation.last().copied().unwrap_or(0.0);
     let mut text = format!(
         "Floquet multipliers of the gear with time-varying mesh stiffness ({} wave, contact ratios {:.3} sun–planet and {:.3} ring–planet, {}), over one mesh period, at {} mesh frequencies × {} stiffness variations. A multiplier outside the unit circle (by more than {UNSTABLE_ABOVE:e}) is a parametric instability: the response grows without an external force. The planets' meshes are {}.",
@@ -620,6 +693,9 @@ pub fn present(r: &Results) -> Vec<Block> {
         r.variation.len(),
         match r.phasing { Phasing::Mesh => "phased by the tooth counts (mesh phasing)", Phasing::InPhase => "all in phase" },
     );
+    if let Some(p) = per {
+        text.push_str(&format!(" The mesh frequencies are those of carrier speeds from {} to {} rpm (f_mesh = {} Hz per rpm from the teeth and the fixed member).", num::short(to_x(r.mesh_frequency_hz[0])), num::short(to_x(*r.mesh_frequency_hz.last().unwrap_or(&0.0))), num::sig(1.0 / p, 5)));
+    }
     let sup = suppressed(r);
     if r.in_phase_chart.is_some() {
         text.push_str(&format!(
@@ -649,7 +725,7 @@ pub fn present(r: &Results) -> Vec<Block> {
         .regions
         .iter()
         .map(|g| {
-            vec![
+            let mut row = vec![
                 Cell::fixed(g.from_hz, 1),
                 Cell::fixed(g.to_hz, 1),
                 Cell::fixed(g.max_multiplier, 6),
@@ -661,11 +737,15 @@ pub fn present(r: &Results) -> Vec<Block> {
                     Some(false) => "phasing only",
                     None => "—",
                 }),
-            ]
+            ];
+            if per.is_some() {
+                row.splice(2..2, [Cell::fixed(to_x(g.from_hz), 1), Cell::fixed(to_x(g.to_hz), 1)]);
+            }
+            row
         })
         .collect();
     for (a, b, res) in &sup {
-        region_rows.push(vec![
+        let mut row = vec![
             Cell::fixed(*a, 1),
             Cell::fixed(*b, 1),
             Cell::missing("stable"),
@@ -673,19 +753,27 @@ pub fn present(r: &Results) -> Vec<Block> {
             Cell::text(&res.label),
             Cell::fixed(res.mesh_frequency_hz, 1),
             Cell::text("suppressed"),
-        ]);
+        ];
+        if per.is_some() {
+            row.splice(2..2, [Cell::fixed(to_x(*a), 1), Cell::fixed(to_x(*b), 1)]);
+        }
+        region_rows.push(row);
+    }
+    let mut region_columns = vec![
+        Column::keyed("From (Hz)", "from_hz"),
+        Column::keyed("To (Hz)", "to_hz"),
+        Column::keyed("Largest |μ| (–)", "max_multiplier"),
+        Column::keyed("Largest growth rate (1/s)", "max_growth_rate_per_s"),
+        Column::keyed("Nearest resonance", "resonance"),
+        Column::keyed("(f_i + f_j)/k (Hz)", "resonance_hz"),
+        Column::keyed("Planets in phase", "phasing_effect"),
+    ];
+    if per.is_some() {
+        region_columns.splice(2..2, [Column::keyed("From (rpm)", "from_rpm"), Column::keyed("To (rpm)", "to_rpm")]);
     }
     let regions = Table::new(
         format!("Unstable regions at {:.0} % peak-to-peak variation and the mean-system modes they involve; last column: whether the gear with every planet in phase is unstable there too (\"phasing only\": the tooth counts bring it), or \"suppressed\": a region of the in-phase gear that the tooth counts remove", pct(top)),
-        vec![
-            Column::keyed("From (Hz)", "from_hz"),
-            Column::keyed("To (Hz)", "to_hz"),
-            Column::keyed("Largest |μ| (–)", "max_multiplier"),
-            Column::keyed("Largest growth rate (1/s)", "max_growth_rate_per_s"),
-            Column::keyed("Nearest resonance", "resonance"),
-            Column::keyed("(f_i + f_j)/k (Hz)", "resonance_hz"),
-            Column::keyed("Planets in phase", "phasing_effect"),
-        ],
+        region_columns,
         region_rows,
     );
     // Every point of the chart(s) as tidy data.
@@ -694,29 +782,34 @@ pub fn present(r: &Results) -> Vec<Block> {
         let Some(ch) = ch else { continue };
         for (vi, row) in ch.iter().enumerate() {
             for (fi, p) in row.iter().enumerate() {
-                tidy_rows.push(vec![
+                let mut row = vec![
                     Datum::Text(name.into()),
                     Datum::Num(r.mesh_frequency_hz[fi]),
                     Datum::Num(r.variation[vi]),
                     Datum::Num(p.max_multiplier),
                     Datum::Num(p.growth_rate_per_s),
                     Datum::Text(if p.unstable { "unstable" } else { "stable" }.into()),
-                ]);
+                ];
+                if let Some(rpm) = &r.carrier_rpm {
+                    row.insert(1, Datum::Num(rpm[fi]));
+                }
+                tidy_rows.push(row);
             }
         }
     }
-    let regions = regions.with_tidy(Tidy {
-        columns: ["phasing", "mesh_frequency_hz", "variation", "max_multiplier", "growth_rate_per_s", "stability"].map(String::from).to_vec(),
-        rows: tidy_rows,
-    });
+    let mut tidy_columns: Vec<String> = ["phasing", "mesh_frequency_hz", "variation", "max_multiplier", "growth_rate_per_s", "stability"].map(String::from).to_vec();
+    if r.carrier_rpm.is_some() {
+        tidy_columns.insert(1, "carrier_rpm".into());
+    }
+    let regions = regions.with_tidy(Tidy { columns: tidy_columns, rows: tidy_rows });
     let dots = |ch: &[Vec<Point>]| -> Vec<(f64, f64)> {
         ch.iter()
             .enumerate()
             .flat_map(|(vi, row)| row.iter().enumerate().filter(|(_, p)| p.unstable).map(move |(fi, _)| (fi, vi)))
-            .map(|(fi, vi)| (r.mesh_frequency_hz[fi], pct(r.variation[vi])))
+            .map(|(fi, vi)| (to_x(r.mesh_frequency_hz[fi]), pct(r.variation[vi])))
             .collect()
     };
-    let fr = (r.mesh_frequency_hz[0], *r.mesh_frequency_hz.last().unwrap_or(&1.0));
+    let fr = (to_x(r.mesh_frequency_hz[0]), to_x(*r.mesh_frequency_hz.last().unwrap_or(&1.0)));
     // The in-phase chart first, open, so the phased chart's filled markers stay visible on top.
     let mut series = Vec::new();
     if let Some(ip) = &r.in_phase_chart {
@@ -728,7 +821,7 @@ pub fn present(r: &Results) -> Vec<Block> {
         points: dots(&r.chart),
         style: Style::Points,
     });
-    let mut chart = XyPlot::new("Parametric stability chart", "Mesh frequency (Hz)", "Peak-to-peak stiffness variation (%)", series);
+    let mut chart = XyPlot::new("Parametric stability chart", x_label, "Peak-to-peak stiffness variation (%)", series);
     chart.x_range = Some(fr);
     chart.y_range = Some((0.0, pct(top).max(1e-9) * 1.05));
     // Vertical lines at the primary resonances 2·f_i (k = 1) that a region of either chart lies at: the
@@ -739,7 +832,7 @@ pub fn present(r: &Results) -> Vec<Block> {
         .map(|g| &g.resonance)
         .chain(sup.iter().map(|(_, _, res)| res))
         .filter(|res| res.i == res.j && res.k == 1)
-        .map(|res| (res.mesh_frequency_hz, format!("2·f{}", res.i)))
+        .map(|res| (to_x(res.mesh_frequency_hz), format!("2·f{}", res.i)))
         .filter(|(x, _)| *x >= fr.0 && *x <= fr.1)
         .collect();
     primary.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -749,14 +842,14 @@ pub fn present(r: &Results) -> Vec<Block> {
     let mut growth = vec![Series {
         name: match r.phasing { Phasing::Mesh => "mesh phasing".into(), Phasing::InPhase => "in phase".into() },
         colour: 0,
-        points: r.mesh_frequency_hz.iter().zip(&r.chart[last]).map(|(f, p)| (*f, p.growth_rate_per_s)).collect(),
+        points: r.mesh_frequency_hz.iter().zip(&r.chart[last]).map(|(f, p)| (to_x(*f), p.growth_rate_per_s)).collect(),
         style: Style::Line,
     }];
     if let Some(ip) = &r.in_phase_chart {
         growth.push(Series {
             name: "planets in phase".into(),
             colour: 1,
-            points: r.mesh_frequency_hz.iter().zip(&ip[last]).map(|(f, p)| (*f, p.growth_rate_per_s)).collect(),
+            points: r.mesh_frequency_hz.iter().zip(&ip[last]).map(|(f, p)| (to_x(*f), p.growth_rate_per_s)).collect(),
             style: Style::Line,
         });
     }
@@ -764,7 +857,7 @@ pub fn present(r: &Results) -> Vec<Block> {
     let hi = growth.iter().flat_map(|s| s.points.iter().map(|p| p.1)).fold(0.0, f64::max);
     let mut rate = XyPlot::new(
         format!("Floquet growth rate at {:.0} % variation", pct(top)),
-        "Mesh frequency (Hz)",
+        x_label,
         "Growth rate ln|μ|max·f_mesh (1/s)",
         growth,
     );
@@ -790,7 +883,7 @@ pub fn present(r: &Results) -> Vec<Block> {
             plots: vec![Plot::Xy(chart)],
         },
         Block::Figures {
-            caption: "Growth rate of the largest Floquet multiplier against mesh frequency at the largest variation (above 0: unstable; below: the slowest decay)".into(),
+            caption: format!("Growth rate of the largest Floquet multiplier against {} at the largest variation (above 0: unstable; below: the slowest decay)", if per.is_some() { "carrier speed" } else { "mesh frequency" }),
             plots: vec![Plot::Xy(rate)],
         },
     ]
