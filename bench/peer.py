@@ -169,4 +169,26 @@ for case in pp["cases"]:
     res.append({"name": case["name"], "seconds": t, "converged": bool(ier == 1), "evaluations": int(info["nfev"]), "max_rel_diff_to_gearlab": diff})
 out["pole_placement"] = res
 
+# 7. FRF: numpy's solve of the dynamic stiffness per frequency for the 12 excitation columns, every speed.
+fr = inp["frf"]
+idx = np.array(fr["inputs"])
+omega = np.array(fr["omega"])
+systems = [(np.array(s["M"]), np.array(s["C"]), np.array(s["K"])) for s in fr["systems"]]
+
+
+def frf_loop():
+    res = []
+    for Ms, Cs, Ks in systems:
+        E = np.zeros((Ms.shape[0], len(idx)))
+        E[idx, np.arange(len(idx))] = 1.0
+        res.append([np.linalg.solve(Ks - w * w * Ms + 1j * w * Cs, E)[idx, np.arange(len(idx))] for w in omega])
+    return res
+
+
+out["frf_solve_loop"], fv = best(frf_loop, 3)
+g = np.array(fr["gearlab"])
+g = g[..., 0] + 1j * g[..., 1]
+fv = np.array(fv)
+out["frf_max_rel_diff_to_gearlab"] = float((np.abs(fv - g).max(axis=2) / np.abs(fv).max(axis=2)).max())
+
 print(json.dumps(out))

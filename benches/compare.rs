@@ -4,7 +4,9 @@
 //! 10,000 speeds, eigenvalues only and with eigenvectors + mode-type classification + tracking;
 //! 2. 10,000 undamped symmetric modal solves of the same gear; 3. PCA of 4 × 96,000 samples at 1 Hz
 //! resolution; 4. receptance pole placement with 2 and 4 actuators on the test rig; 5. `gearlab publish`
-//! of every shipped spec: wall time and peak memory.
+//! of every shipped spec: wall time and peak memory; 6. the Python package's overhead; 7. the test rig's
+//! FRF by modal superposition against numpy's solve per frequency; 8. a design study with a Campbell sweep
+//! inside each case.
 //!
 //! gearlab runs on one thread first (rayon and faer pinned to one), then on all cores for workload 1. The
 //! peer, `bench/peer.py`, gets the same matrices through `target/bench/inputs.json` and runs with
@@ -211,8 +213,73 @@ fn main() {
         pp_inputs.push(json!({"name": name, "inputs": inputs, "poles": poles.iter().map(|p| [p.re, p.im]).collect::<Vec<_>>(), "start": [start.stiffness, start.damping], "gearlab_gains": g.map(|g| [g.stiffness, g.damping])}));
     }
 
+    // 7. FRF of the test rig by modal superposition: 12 driving-point receptances × 800 frequencies × 5
+    // speeds (specs/test-rig-speed.yaml's `receptances`), one state-space eigen-decomposition per speed, with
+    // the check against the direct solve near every lightly damped pole that `frf` makes.
+    eprintln!("7. FRF of the test rig, 12 receptances × 800 frequencies × 5 speeds");
+    let speed_plan = gearlab::plan(Path::new("specs/test-rig-speed.yaml")).expect("shipped spec");
+    let speed_model = model::build(speed_plan.gear().expect("a gear"));
+    let frf_inputs: Vec<usize> = (0..12.min(speed_model.n())).collect();
+    let frf_speeds = [0.0, 500.0, 1000.0, 1500.0, 2000.0];
+    let frf_w: Vec<f64> = (0..800).map(|i| std::f64::consts::TAU * (1.0 + 399.0 * i as f64 / 799.0)).collect();
+    let frf_systems: Vec<_> = frf_speeds
+        .iter()
+        .map(|r| speed_model.system(Frame::Rotating, r * std::f64::consts::TAU / 60.0, true))
+        .collect();
+    let frf = || -> Vec<Vec<Vec<C64>>> {
+        frf_systems
+            .iter()
+            .map(|sys| {
+                let e = numerics::ModalReceptance::new(sys, &frf_inputs).expect("decomposes").expect("viscous damping");
+                let near =
+                    |w: f64| frf_w.iter().copied().min_by(|a, b| (a - w).abs().total_cmp(&(b - w).abs())).unwrap_or(w);
+                let mut check: Vec<f64> = vec![frf_w[0], frf_w[frf_w.len() - 1]];
+                check.extend(e.poles().iter().filter(|p| p.im > 0.0 && -p.re < 0.2 * p.norm()).map(|p| near(p.im)));
+                check.sort_by(f64::total_cmp);
+                check.dedup();
+                assert!(e.check(sys, &frf_inputs, &check).expect("solves") < 1e-9);
+                frf_w.iter().map(|&w| e.at(w).iter().enumerate().map(|(j, col)| col[frf_inputs[j]]).collect()).collect()
+            })
+            .collect()
+    };
+    let (t7, frf_vals) = one.install(|| time(3, frf));
+    // Against the direct solve at every point, relative to the largest receptance at that frequency.
+    let mut frf_worst = 0.0f64;
+    for (sys, vals) in frf_systems.iter().zip(&frf_vals) {
+        for (&w, v) in frf_w.iter().zip(vals) {
+            let direct = numerics::receptance(sys, w, &frf_inputs).expect("solves");
+            let top = direct.iter().enumerate().map(|(j, c)| c[frf_inputs[j]].norm()).fold(0.0, f64::max);
+            for (j, c) in direct.iter().enumerate() {
+                frf_worst = frf_worst.max((c[frf_inputs[j]] - v[j]).norm() / top);
+            }
+        }
+    }
+
+    // 8. A design study with `kind: campbell` inside: the test rig, random mesh and bearing stiffnesses,
+    // 200 speeds per case, on all cores, as `gearlab run` (report included).
+    let study_samples = if quick { 20 } else { 200 };
+    eprintln!("8. study of {study_samples} samples × 200 speeds with kind: campbell, {cores} cores");
+    let rig_spec = std::fs::read_to_string("specs/test-rig.yaml").expect("shipped spec");
+    let gear = &rig_spec[rig_spec.find("gear:").expect("gear")..rig_spec.find("analyses:").expect("analyses")];
+    let study_spec = out.join("study-campbell.yaml");
+    std::fs::write(
+        &study_spec,
+        format!("title: campbell study benchmark\n{gear}analyses:\n  - id: s\n    kind: study\n    vary:\n      - {{paths: [gear.mesh.sun_planet.k, gear.mesh.ring_planet.k], dist: {{lognormal: {{median: 1.25e7, cv: 0.2}}}}}}\n      - {{path: gear.planet.bearing.k, dist: {{uniform: [3.0e4, 4.6e4]}}}}\n    samples: {study_samples}\n    seed: 5\n    analysis: {{kind: campbell, speed_rpm: {{from: 0, to: 2000, points: 200}}}}\n    operating_range: {{carrier_rpm: [20, 2000], harmonics: {{mesh: [1, 2], carrier: [1]}}}}\n"),
+    )
+    .expect("write the study spec");
+    let bin = std::env::var("GEARLAB_BIN").unwrap_or_else(|_| "target/release/gearlab".into());
+    let study_out = out.join("study-campbell");
+    let _ = std::fs::remove_dir_all(&study_out);
+    let t = Instant::now();
+    let st = Command::new(&bin)
+        .args(["run", study_spec.to_str().expect("utf-8"), "--out", study_out.to_str().expect("utf-8"), "-q"])
+        .status();
+    let t8 = t.elapsed().as_secs_f64();
+    let study_ok = st.map(|s| s.success()).unwrap_or(false);
+
     // Inputs for the peer.
     let inputs = json!({
+        "frf": {"systems": frf_systems.iter().map(|s| json!({"M": mat_json(&s.m), "C": mat_json(&s.c), "K": mat_json(&s.k)})).collect::<Vec<_>>(), "inputs": frf_inputs, "omega": frf_w, "gearlab": frf_vals.iter().map(|v| v.iter().map(|r| r.iter().map(|c| [c.re, c.im]).collect::<Vec<_>>()).collect::<Vec<_>>()).collect::<Vec<_>>()},
         "campbell": {"M": mat_json(&m6.m), "C": mat_json(&m6.c), "G": mat_json(&m6.g), "K": mat_json(&m6.k), "Kd": mat_json(&m6.kd), "Komega": mat_json(&m6.k_omega), "Kpre": mat_json(&m6.k_preload), "rpm": rpm, "first_frequencies_hz": vals[rpm.len() / 2]},
         "modal": {"M": mat_json(&sys0.m), "K": mat_json(&sys0.k), "reps": modal_n},
         "pca": {"file": out.join("pca.json"), "resolution_hz": 1.0},
@@ -364,6 +431,31 @@ fn main() {
                 format!("Python package not found at {python} (`pip install ./python` there, or set GEARLAB_PYTHON)")
             }
         },
+    });
+
+    rows.push(Row {
+        workload: "7. FRF of the test rig, 12 receptances × 800 frequencies × 5 speeds, 1 core".into(),
+        gearlab_s: t7,
+        peer_s: p("frf_solve_loop"),
+        peer_name: "numpy.linalg.solve per frequency (12 columns)".into(),
+        note: format!(
+            "modal superposition, one eigen-decomposition per speed (checked near every lightly damped pole); max diff to gearlab's direct solve {:.1e}, to numpy's {}, relative to the largest receptance at each frequency; target 10×",
+            frf_worst,
+            p("frf_max_rel_diff_to_gearlab").map(|x| format!("{x:.1e}")).unwrap_or("—".into())
+        ),
+    });
+    let per_solve = t8 / (study_samples as f64 * 200.0);
+    rows.push(Row {
+        workload: format!("8. study, {study_samples} samples × 200 speeds, kind: campbell inside (test rig), {cores} cores"),
+        gearlab_s: t8,
+        peer_s: None,
+        peer_name: "—".into(),
+        note: format!(
+            "{}whole `gearlab run` with report; {:.1} µs per case and speed; 10,000 samples would take ≈ {:.0} s (target < 60 s)",
+            if study_ok { "" } else { "FAILED; " },
+            1e6 * per_solve,
+            per_solve * 10_000.0 * 200.0
+        ),
     });
 
     // The table.

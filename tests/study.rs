@@ -428,3 +428,108 @@ fn the_shipped_uncertainty_study_cannot_explain_the_355_hz_resonance() {
         assert!((mode(st, label)["nominal_hz"].as_f64().unwrap() - hz).abs() < 0.05, "{label}");
     }
 }
+
+const CAMPBELL: &str = r#"  - id: c
+    kind: study
+    vary:
+      - {path: gear.planet.bearing.k, values: [3.82e4, 6.0e4]}
+    analysis: {kind: campbell, speed_rpm: {from: 0, to: 1500, points: 61}}
+    operating_range: {carrier_rpm: [50, 1400], harmonics: {mesh: [1], carrier: [2]}}
+  - id: cb
+    kind: campbell
+    speeds_rpm: {from: 0, to: 1500, points: 61}
+    excitations: {mesh_harmonics: [1], carrier_orders: [2]}
+"#;
+
+#[test]
+fn a_campbell_study_finds_the_critical_speeds_the_campbell_analysis_finds() {
+    // A pure grid of two planet-bearing stiffnesses, the first the spec's own: the study's critical speeds
+    // of that grid point (one case, so every quantile is the speed) are the first crossings in the
+    // operating range that the `campbell` analysis of the same gear, swept over the same speeds, lists.
+    let t = tempfile::tempdir().unwrap();
+    let s = spec(t.path(), "campbell", CAMPBELL);
+    let out = t.path().join("out");
+    let run = gearlab(&["run", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let r = results(&out);
+    let st = study(&r);
+    let cb = &r["analyses"][1];
+    assert_eq!(st["campbell_speeds_rpm"].as_array().unwrap().len(), 61);
+    let crit: Vec<&Value> = st["critical_speeds"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|c| c["grid"]["gear.planet.bearing.k"] == 3.82e4)
+        .collect();
+    assert!(crit.len() >= 5, "{crit:?}");
+    let crossings = cb["crossings"].as_array().unwrap();
+    for c in &crit {
+        let speed = c["q50_rpm"].as_f64().unwrap();
+        assert_eq!(c["samples"], 1);
+        assert_eq!(c["q05_rpm"], c["q95_rpm"]);
+        let is_mesh = c["harmonic"].as_str().unwrap().contains("mesh");
+        let hit = crossings.iter().any(|x| {
+            x["excitation"].as_str().unwrap().contains("mesh") == is_mesh
+                && (x["speed_rpm"].as_f64().unwrap() - speed).abs() <= 1e-9 * speed
+        });
+        assert!(
+            hit,
+            "the study's critical speed {speed} rpm ({}, {}) is not a crossing of the campbell analysis",
+            c["mode"], c["harmonic"]
+        );
+    }
+    // And every crossing of the analysis inside the range is the first of its branch there, or a later one.
+    let inside = crossings
+        .iter()
+        .filter(|x| {
+            (50.0..=1400.0).contains(&x["speed_rpm"].as_f64().unwrap()) && x["frequency_hz"].as_f64().unwrap() > 0.0
+        })
+        .count();
+    assert!(inside >= crit.len(), "{inside} crossings in the range, {} critical speeds", crit.len());
+    // Stiffer planet bearings raise the lowest rotational branch, so twice the carrier speed meets it later.
+    let first = |k: f64, mode: &str| {
+        st["critical_speeds"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|c| c["grid"]["gear.planet.bearing.k"] == k && c["mode"] == mode && c["harmonic"] == "2× carrier")
+            .map(|c| c["q50_rpm"].as_f64().unwrap())
+    };
+    let (a, b) = (first(3.82e4, "rotational 1"), first(6.0e4, "rotational 1"));
+    assert!(a.is_some() && b.is_some() && b > a, "{a:?} {b:?}");
+}
+
+#[test]
+fn a_sharded_campbell_study_merges_to_the_single_run() {
+    let t = tempfile::tempdir().unwrap();
+    let s = spec(
+        t.path(),
+        "cs",
+        r#"  - id: c
+    kind: study
+    vary:
+      - {paths: [gear.mesh.sun_planet.k, gear.mesh.ring_planet.k], dist: {lognormal: {median: 1.25e7, cv: 0.2}}}
+    samples: 9
+    seed: 3
+    analysis: {kind: campbell, speed_rpm: {from: 0, to: 1200, points: 25}}
+    operating_range: {carrier_rpm: [77, 1100], harmonics: {mesh: [1, 2]}}
+"#,
+    );
+    let whole = t.path().join("whole");
+    assert!(gearlab(&["run", s.to_str().unwrap(), "--out", whole.to_str().unwrap(), "-q"]).status.success());
+    let parts = t.path().join("parts");
+    let mut files = Vec::new();
+    for k in 0..3 {
+        let c = gearlab(&["run", s.to_str().unwrap(), "--shard", &format!("{k}/3"), "--out", parts.to_str().unwrap()]);
+        assert!(c.status.success(), "{}", String::from_utf8_lossy(&c.stderr));
+        files.push(String::from_utf8(c.stdout).unwrap().trim().to_string());
+    }
+    let merged = t.path().join("merged");
+    let mut args = vec!["merge", merged.to_str().unwrap(), "--spec", s.to_str().unwrap(), "-q"];
+    args.extend(files.iter().map(String::as_str));
+    let m = gearlab(&args);
+    assert!(m.status.success(), "{}", String::from_utf8_lossy(&m.stderr));
+    assert!(std::fs::read(whole.join("results.json")).unwrap() == std::fs::read(merged.join("results.json")).unwrap());
+    let r = results(&whole);
+    assert!(!study(&r)["critical_speeds"].as_array().unwrap().is_empty());
+}

@@ -18,6 +18,7 @@ use crate::model::{self, Frame, GearParams};
 use crate::num;
 use crate::plot::{Plot, Series, Style, XyPlot};
 use crate::input::budget::Cost;
+use crate::input::values::{check_grid, Grid};
 use crate::input::{validate_params, CheckCtx, S};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -44,7 +45,8 @@ pub struct Spec {
     /// Seed of the random draws (default 0).
     #[serde(default)]
     pub seed: Option<u64>,
-    /// The analysis run for every case: `{kind: modal, frame, speed_rpm, coriolis}`.
+    /// The analysis run for every case: `{kind: modal, frame, speed_rpm, coriolis}`, or
+    /// `{kind: campbell, speed_rpm: {from, to, points}, coriolis}` (tracked branches over speed).
     pub analysis: InnerSpec,
     /// The operating range and the excitation harmonics for the resonance risk.
     #[serde(default)]
@@ -100,14 +102,15 @@ pub enum DistSpec {
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct InnerSpec {
-    /// Must be `modal`.
+    /// `modal` (the modes at one speed) or `campbell` (the modes tracked over carrier speed, rotating frame).
     pub kind: S<String>,
     /// `fixed` or `rotating` (default: rotating when `speed_rpm` is not 0, fixed otherwise).
     #[serde(default)]
     pub frame: Option<S<FrameSpec>>,
-    /// Carrier speed, rpm (rotating frame).
+    /// Carrier speed, rpm: one value for `modal` (rotating frame); the swept speeds for `campbell`, e.g.
+    /// `{from: 0, to: 2000, points: 200}`, which must cover `operating_range`.
     #[serde(default)]
-    pub speed_rpm: Option<S<f64>>,
+    pub speed_rpm: Option<S<Grid>>,
     /// Keep the Coriolis term (default true).
     #[serde(default)]
     pub coriolis: Option<bool>,
@@ -248,17 +251,33 @@ impl Design {
 /// The natural frequencies of one case: distinct frequencies (one per multiplicity group) with their
 /// types, ascending; rigid-body (0 Hz) modes left out.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq, schemars::JsonSchema)]
-pub struct CaseResult(pub u64, pub Vec<f64>, pub Vec<(ModeType, f64)>);
+pub struct CaseResult(pub u64, pub Vec<f64>, pub Vec<(ModeType, f64)>, #[serde(default)] pub Vec<Band>);
+
+/// With `kind: campbell`: a speed band in the operating range where branch `0` (an index into the case's
+/// modes) is within the margin of excitation `1` (an index into the harmonics), from `2` to `3` rpm, and the
+/// critical speed `4` where the line crosses the branch inside the band (none where the band only grazes it).
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq, schemars::JsonSchema)]
+pub struct Band(pub usize, pub usize, pub f64, pub f64, pub Option<f64>);
+
+/// A case's modes (type, frequency) and, with `kind: campbell`, its speed bands near the excitations.
+type Tracked = (Vec<(ModeType, f64)>, Vec<Band>);
 
 /// What the per-case analysis needs.
 struct Inner {
     frame: Frame,
     omega: f64,
     coriolis: bool,
+    /// With `kind: campbell`: the swept speeds, rpm, and the largest tracking step.
+    sweep: Option<(Vec<f64>, f64)>,
 }
 
 impl Inner {
+    /// The natural frequencies with their types, ascending: at the speed for `modal`; every elastic branch
+    /// at the first swept speed for `campbell`, with its bands near the excitations over the range.
     fn modes(&self, gear: &GearParams) -> Result<Vec<(ModeType, f64)>> {
+        if self.sweep.is_some() {
+            return self.campbell(gear, &[], None, 0.0).map(|c| c.0);
+        }
         let m = model::build(gear);
         let (modes, _) = modes::solve(&m, &m.system(self.frame, self.omega, self.coriolis), modes::MULTIPLICITY_REL_TOL)?;
         let mut out = Vec::new();
@@ -271,6 +290,69 @@ impl Inner {
             j += md.multiplicity.max(1);
         }
         Ok(out)
+    }
+
+    /// The tracked branches of `gear` over the swept speeds: the elastic ones (positive frequency at the
+    /// first speed) ascending by that frequency, and for each excitation the bands of the operating range
+    /// `range` where |f_b(Ω) − h(Ω)| ≤ margin·f_b(Ω), with f_b interpolated linearly between swept speeds.
+    fn campbell(&self, gear: &GearParams, harmonics: &[Harmonic], range: Option<(f64, f64)>, margin: f64) -> Result<Tracked> {
+        let Some((speeds, step)) = &self.sweep else { return Ok((Vec::new(), Vec::new())) };
+        let m = model::build(gear);
+        let tracked = modes::sweep(&m, Frame::Rotating, speeds, self.coriolis, *step, &|| {})?;
+        let first = &tracked[0];
+        let mut elastic: Vec<usize> = (0..first.len()).filter(|&b| first[b].frequency_hz > 0.0).collect();
+        elastic.sort_by(|&a, &b| first[a].frequency_hz.total_cmp(&first[b].frequency_hz).then(a.cmp(&b)));
+        let modes: Vec<(ModeType, f64)> = elastic.iter().map(|&b| (first[b].kind, first[b].frequency_hz)).collect();
+        let mut bands = Vec::new();
+        let Some((lo, hi)) = range else { return Ok((modes, bands)) };
+        for (bi, &b) in elastic.iter().enumerate() {
+            let f: Vec<f64> = tracked.iter().map(|ms| ms[b].frequency_hz).collect();
+            for (hi_, h) in harmonics.iter().enumerate() {
+                let rate = h.order * h.beta;
+                if rate <= 0.0 {
+                    continue;
+                }
+                // g(Ω) = |f − rate·Ω| − margin·f ≤ 0 inside a band; d(Ω) = f − rate·Ω changes sign at a crossing.
+                let at = |k: usize| (f[k] - rate * speeds[k], margin * f[k]);
+                let mut open: Option<f64> = None;
+                let mut crossing: Option<f64> = None;
+                for k in 0..speeds.len() {
+                    let (d, w) = at(k);
+                    let inside = d.abs() <= w;
+                    if k > 0 {
+                        let (d0, w0) = at(k - 1);
+                        let (s0, s1) = (speeds[k - 1], speeds[k]);
+                        let lerp = |a: f64, b: f64| if a == b { s1 } else { s0 + (s1 - s0) * a / (a - b) };
+                        if d0 != 0.0 && d0.signum() != d.signum() {
+                            crossing = crossing.or(Some(lerp(d0, d)));
+                        }
+                        let was = d0.abs() <= w0;
+                        if !was && inside {
+                            // Entering: where |d| − w changes sign.
+                            open = Some(lerp(d0.abs() - w0, d.abs() - w));
+                        } else if was && !inside {
+                            let end = lerp(d0.abs() - w0, d.abs() - w);
+                            push_band(&mut bands, bi, hi_, open.take().unwrap_or(s0), end, crossing.take(), lo, hi);
+                        }
+                    } else if inside {
+                        open = Some(speeds[0]);
+                    }
+                }
+                if let Some(a) = open {
+                    push_band(&mut bands, bi, hi_, a, *speeds.last().unwrap_or(&a), crossing, lo, hi);
+                }
+            }
+        }
+        Ok((modes, bands))
+    }
+}
+
+/// Keeps the part of a band inside the operating range [lo, hi] (its crossing only if inside too).
+#[allow(clippy::too_many_arguments)]
+fn push_band(bands: &mut Vec<Band>, branch: usize, harmonic: usize, a: f64, b: f64, crossing: Option<f64>, lo: f64, hi: f64) {
+    let (a, b) = (a.max(lo), b.min(hi));
+    if a <= b {
+        bands.push(Band(branch, harmonic, a, b, crossing.filter(|c| (lo..=hi).contains(c))));
     }
 }
 
@@ -295,10 +377,24 @@ impl Spec {
         self.margin.as_ref().map(|m| m.value).unwrap_or(0.05)
     }
 
+    fn is_campbell(&self) -> bool {
+        self.analysis.kind.value == "campbell"
+    }
+
     fn inner(&self) -> Inner {
-        let rpm = self.analysis.speed_rpm.as_ref().map(|s| s.value).unwrap_or(0.0);
+        let speeds = self.analysis.speed_rpm.as_ref().map(|s| s.value.values()).unwrap_or_default();
+        let rpm = speeds.first().copied().unwrap_or(0.0);
+        let coriolis = self.analysis.coriolis.unwrap_or(true);
+        if self.is_campbell() {
+            // Track in steps no larger than the grid's own, at most 100 rpm (as `campbell` does).
+            let step = match self.analysis.speed_rpm.as_ref().map(|s| &s.value) {
+                Some(Grid::Range { from, to, points }) => ((to - from) / (*points as f64 - 1.0).max(1.0)).abs().min(100.0),
+                _ => 100.0,
+            };
+            return Inner { frame: Frame::Rotating, omega: crate::num::rad_s(rpm), coriolis, sweep: Some((speeds, step.max(1e-6))) };
+        }
         let frame = crate::input::values::frame_or_default(self.analysis.frame.as_ref(), &[rpm]);
-        Inner { frame, omega: crate::num::rad_s(rpm), coriolis: self.analysis.coriolis.unwrap_or(true) }
+        Inner { frame, omega: crate::num::rad_s(rpm), coriolis, sweep: None }
     }
 
     fn design(&self) -> Design {
@@ -368,6 +464,8 @@ impl Spec {
         let base = ctx.gear()?;
         let design = self.design();
         let inner = self.inner();
+        let harmonics = self.harmonics(base);
+        let (range, margin) = (self.range(), self.margin());
         let total = design.cases();
         let mine: Vec<u64> = (k..total).step_by(n as usize).collect();
         let bar = crate::progress::Progress::new(mine.len(), "study");
@@ -377,11 +475,53 @@ impl Spec {
                 let gear = design.gear(base, &values).map_err(|e| {
                     Error::Numerical(format!("case {c} ({}): {e}", describe_values(&design, &values)))
                 })?;
-                let modes = inner.modes(&gear)?;
+                let (modes, bands) = if inner.sweep.is_some() { inner.campbell(&gear, &harmonics, range, margin)? } else { (inner.modes(&gear)?, Vec::new()) };
                 bar.tick();
-                Ok(CaseResult(c, values, modes))
+                Ok(CaseResult(c, values, modes, bands))
             })
             .collect()
+    }
+}
+
+impl Spec {
+    /// The inner analysis's speed: one value for `modal` (checked as `modal` checks it); a sweep in the
+    /// rotating frame for `campbell` that covers the operating range.
+    fn check_speeds(&self, ctx: &CheckCtx) -> Result<()> {
+        let sp = self.analysis.speed_rpm.as_ref();
+        let one = |s: &S<Grid>, v: f64| S { value: v, referenced: s.referenced, defined: s.defined };
+        if !self.is_campbell() {
+            let Some(s) = sp else { return Ok(()) };
+            let v = s.value.values();
+            if v.len() != 1 {
+                return Err(ctx.error(s, "analysis.speed_rpm", format!("`kind: modal` solves at one speed, got {} values", v.len()), Some("give one speed, or use `kind: campbell` to track the modes over a speed range".into())));
+            }
+            return super::modal::check_frame_speed(ctx, self.inner().frame, Some(&one(s, v[0])));
+        }
+        let Some(s) = sp else {
+            return Err(ctx.error(&self.analysis.kind, "analysis.speed_rpm", "`kind: campbell` needs the swept carrier speeds", Some("add `speed_rpm: {from: 0, to: 2000, points: 200}`".into())));
+        };
+        check_grid(ctx, s, "analysis.speed_rpm", -1e6, 1e6, 5000, "rpm")?;
+        let v = s.value.values();
+        if v.len() < 2 || v.windows(2).any(|w| w[1] <= w[0]) {
+            return Err(ctx.error(s, "analysis.speed_rpm", "a Campbell sweep needs two or more speeds in ascending order", None));
+        }
+        if let Some(f) = self.analysis.frame.as_ref().filter(|f| f.value.frame() == Frame::Fixed) {
+            return Err(ctx.error(f, "analysis.frame", "a Campbell sweep runs in the rotating frame: the fixed-frame equations have no speed terms", Some("drop `frame`".into())));
+        }
+        if v.iter().any(|x| *x != 0.0) {
+            super::modal::check_isotropic(ctx, s, "analysis.speed_rpm")?;
+        }
+        if let (Some(r), Some((lo, hi))) = (&self.operating_range, self.range()) {
+            if lo < v[0] || hi > v[v.len() - 1] {
+                return Err(ctx.error(
+                    &r.carrier_rpm,
+                    "operating_range.carrier_rpm",
+                    format!("the operating range {}–{} rpm reaches beyond the Campbell sweep ({}–{} rpm)", num::short(lo), num::short(hi), num::short(v[0]), num::short(v[v.len() - 1])),
+                    Some("widen `analysis.speed_rpm` to cover the operating range".into()),
+                ));
+            }
+        }
+        Ok(())
     }
 }
 
@@ -458,10 +598,10 @@ impl Analysis for Spec {
                 _ => ctx.error(&self.vary, "vary", msg, None),
             });
         }
-        if self.analysis.kind.value != "modal" {
-            return Err(ctx.error(&self.analysis.kind, "analysis.kind", format!("a study runs `modal` for every case; `{}` is not supported here", self.analysis.kind.value), Some("use `analysis: {kind: modal, frame: fixed}`; the resonance risk over speed comes from `operating_range`".into())));
+        if !matches!(self.analysis.kind.value.as_str(), "modal" | "campbell") {
+            return Err(ctx.error(&self.analysis.kind, "analysis.kind", format!("a study runs `modal` or `campbell` for every case; `{}` is not supported here", self.analysis.kind.value), Some("use `analysis: {kind: modal, frame: fixed}`, or `{kind: campbell, speed_rpm: {from: 0, to: 2000, points: 200}}` for speed-dependent frequencies".into())));
         }
-        super::modal::check_frame_speed(ctx, self.inner().frame, self.analysis.speed_rpm.as_ref())?;
+        self.check_speeds(ctx)?;
         if let Some(m) = &self.margin {
             if !(m.value > 0.0 && m.value < 0.5) {
                 return Err(ctx.error(m, "margin", format!("must be a relative margin between 0 and 0.5, got {}", m.value), Some("0.05 counts excitations within ±5 % of a natural frequency".into())));
@@ -520,7 +660,13 @@ impl Analysis for Spec {
         // values kept for the statistics, with their sorted copies (≈ 32·n + 16 per axis + 96 bytes; a
         // 10-million-case study of the 18-DOF rig was measured at 3.8 GiB, this estimates 6.4 GiB).
         let bytes = cases * (32.0 * n + self.vary.value.len() as f64 * 16.0 + 96.0);
-        let flops = cases * 30.0 * states.powi(3);
+        let mut flops = cases * 30.0 * states.powi(3);
+        if let Some((speeds, step)) = &self.inner().sweep {
+            // Per swept (and refined) speed: an eigenproblem with vectors (≈ 60·s³) and the tracking MACs.
+            let span = speeds.last().copied().unwrap_or(0.0) - speeds.first().copied().unwrap_or(0.0);
+            let solves = (speeds.len() as f64).max(span / step + 1.0);
+            flops = cases * solves * (60.0 * states.powi(3) + 4.0 * states.powi(3));
+        }
         match &self.samples {
             Some(s) => Cost::of(s, "samples", bytes, flops, format!("{} cases of a {} DOF model", cases, n)),
             None => Cost::of(&self.vary, "vary", bytes, flops, format!("{} cases of a {} DOF model", cases, n)),
@@ -563,11 +709,18 @@ impl Analysis for Spec {
         for i in picks {
             let c = &cases[i];
             let gear = design.gear(base, &c.1).map_err(|e| format!("case {}: {e}", c.0))?;
-            let modes = inner.modes(&gear).map_err(|e| format!("case {}: {e}", c.0))?;
+            let (modes, bands) = if inner.sweep.is_some() {
+                inner.campbell(&gear, &self.harmonics(base), self.range(), self.margin()).map_err(|e| format!("case {}: {e}", c.0))?
+            } else {
+                (inner.modes(&gear).map_err(|e| format!("case {}: {e}", c.0))?, Vec::new())
+            };
+            let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.abs().max(1.0);
             let agree = modes.len() == c.2.len()
-                && modes.iter().zip(&c.2).all(|(a, b)| a.0 == b.0 && (a.1 - b.1).abs() <= 1e-9 * a.1.abs().max(1.0));
+                && modes.iter().zip(&c.2).all(|(a, b)| a.0 == b.0 && close(a.1, b.1))
+                && bands.len() == c.3.len()
+                && bands.iter().zip(&c.3).all(|(a, b)| a.0 == b.0 && a.1 == b.1 && close(a.2, b.2) && close(a.3, b.3) && a.4.is_some() == b.4.is_some() && close(a.4.unwrap_or(0.0), b.4.unwrap_or(0.0)));
             if !agree {
-                return Err(format!("case {}: its frequencies differ from the model's (recomputed to check the part)", c.0));
+                return Err(format!("case {}: its frequencies or speed bands differ from the model's (recomputed to check the part)", c.0));
             }
         }
         Ok(())
@@ -710,6 +863,19 @@ struct Risk {
 
 const SPEED_POINTS: usize = 241;
 
+/// With `kind: campbell`: the critical speeds of one tracked mode and excitation over the cases.
+struct CriticalSpeeds {
+    mode: usize,
+    harmonic: usize,
+    /// Cases in which the line crosses the branch inside the operating range.
+    samples: usize,
+    probability: f64,
+    /// 5 %, 50 % and 95 % quantiles of the (first) critical speed, rpm.
+    q: [f64; 3],
+    min: f64,
+    max: f64,
+}
+
 impl Spec {
     fn summarise(&self, ctx: &RunCtx, cases: Vec<CaseResult>) -> Result<Output> {
         let gear = ctx.gear()?;
@@ -788,6 +954,13 @@ impl Spec {
             Some((lo, hi)) => (0..SPEED_POINTS).map(|j| lo + (hi - lo) * j as f64 / (SPEED_POINTS - 1) as f64).collect(),
             None => Vec::new(),
         };
+        // With `kind: campbell`: each case's branch index of a tracked (type, order), for its bands.
+        let branch_of: Vec<BTreeMap<(ModeType, usize), usize>> = if inner.sweep.is_some() {
+            cases.iter().map(|c| by_type_order(&c.2).into_iter().enumerate().map(|(i, (k, o, _))| ((k, o), i)).collect()).collect()
+        } else {
+            Vec::new()
+        };
+        let mut critical: Vec<CriticalSpeeds> = Vec::new();
         if let Some((lo, hi)) = self.range() {
             let ds = (hi - lo) / (SPEED_POINTS - 1) as f64;
             for (mi, s) in stats.iter().enumerate() {
@@ -798,11 +971,27 @@ impl Spec {
                     }
                     let mut hits = 0usize;
                     let mut diff = vec![0i64; SPEED_POINTS + 1];
+                    let mut crossings: Vec<f64> = Vec::new();
                     for &(ci, f) in &s.values {
-                        let (a, b) = (f * (1.0 - margin) / rate, f * (1.0 + margin) / rate);
-                        if b >= lo && a <= hi {
-                            hits += 1;
-                            any_hit[hi_][ci] = true;
+                        // The speed bands within the margin: from the tracked branch (campbell), or from the
+                        // one frequency f (modal: f·(1 ± margin)/rate).
+                        let bands: Vec<(f64, f64)> = match branch_of.get(ci).and_then(|m| m.get(&(s.key.1, s.key.2))) {
+                            Some(&b) => {
+                                let mine: Vec<&Band> = cases[ci].3.iter().filter(|x| x.0 == b && x.1 == hi_).collect();
+                                if let Some(c) = mine.iter().filter_map(|x| x.4).reduce(f64::min) {
+                                    crossings.push(c);
+                                }
+                                mine.iter().map(|x| (x.2, x.3)).collect()
+                            }
+                            None if branch_of.is_empty() => vec![(f * (1.0 - margin) / rate, f * (1.0 + margin) / rate)],
+                            None => Vec::new(),
+                        };
+                        let mut hit = false;
+                        for (a, b) in bands {
+                            if !(b >= lo && a <= hi) {
+                                continue;
+                            }
+                            hit = true;
                             let j0 = ((a - lo) / ds).ceil().max(0.0) as usize;
                             let j1 = (((b - lo) / ds).floor() as i64).min(SPEED_POINTS as i64 - 1);
                             if j1 >= 0 && j0 as i64 <= j1 {
@@ -810,6 +999,23 @@ impl Spec {
                                 diff[j1 as usize + 1] -= 1;
                             }
                         }
+                        if hit {
+                            hits += 1;
+                            any_hit[hi_][ci] = true;
+                        }
+                    }
+                    if !crossings.is_empty() {
+                        let count = crossings.len();
+                        crossings.sort_by(f64::total_cmp);
+                        critical.push(CriticalSpeeds {
+                            mode: mi,
+                            harmonic: hi_,
+                            samples: count,
+                            probability: count as f64 / s.values.len() as f64,
+                            q: [quantile(&crossings, 0.05), quantile(&crossings, 0.5), quantile(&crossings, 0.95)],
+                            min: crossings[0],
+                            max: crossings[count - 1],
+                        });
                     }
                     let n = s.values.len() as f64;
                     let mut run = 0i64;
@@ -894,6 +1100,27 @@ impl Spec {
             observed: (!observed.is_empty()).then(|| observed.iter().map(|o| o.result.clone()).collect()),
             speed_rpm: num::rpm(inner.omega),
             speed_range_rpm: self.range().map(|(a, b)| [a, b]),
+            campbell_speeds_rpm: inner.sweep.as_ref().map(|(v, _)| v.clone()),
+            critical_speeds: inner.sweep.is_some().then(|| {
+                critical
+                    .iter()
+                    .map(|c| {
+                        let s = &stats[c.mode];
+                        CriticalSpeedSummary {
+                            grid: grid_of(s),
+                            mode: label(s),
+                            harmonic: harmonics[c.harmonic].name.clone(),
+                            samples: c.samples,
+                            probability: num::json(c.probability),
+                            q05_rpm: num::json(c.q[0]),
+                            q50_rpm: num::json(c.q[1]),
+                            q95_rpm: num::json(c.q[2]),
+                            min_rpm: num::json(c.min),
+                            max_rpm: num::json(c.max),
+                        }
+                    })
+                    .collect()
+            }),
             detail: Detail {
                 design,
                 cases,
@@ -907,6 +1134,8 @@ impl Spec {
                 highlighted,
                 observed_points: self.observed.iter().map(|o| (o.carrier_rpm.value, o.frequency_hz.value)).collect(),
                 write_samples: self.write_samples.unwrap_or(false),
+                sweep: inner.sweep.map(|(v, _)| v),
+                critical,
             },
         };
         Output::new(&r, present(&r))
@@ -999,6 +1228,14 @@ pub struct Results {
     /// The operating range, rpm.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub speed_range_rpm: Option<[f64; 2]>,
+    /// With `kind: campbell`: the swept carrier speeds, rpm (the modes are tracked over them; `modes`
+    /// gives each branch at the first).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub campbell_speeds_rpm: Option<Vec<f64>>,
+    /// With `kind: campbell`: per tracked branch and excitation, how often and at which speeds the line
+    /// crosses the branch inside the operating range.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub critical_speeds: Option<Vec<CriticalSpeedSummary>>,
     /// Every case and the statistics' working data (for the figures and `study/samples.csv`; not in
     /// results.json).
     #[serde(skip)]
@@ -1088,6 +1325,32 @@ pub struct Resonance {
     pub peak_probability: Option<f64>,
 }
 
+/// With `kind: campbell`: where one excitation line crosses one tracked branch in the operating range.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct CriticalSpeedSummary {
+    /// The grid combination (with grid axes).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub grid: Option<BTreeMap<String, f64>>,
+    /// The tracked branch (type and order at the first swept speed).
+    pub mode: String,
+    /// The excitation.
+    pub harmonic: String,
+    /// Cases in which the line crosses the branch inside the operating range.
+    pub samples: usize,
+    /// Their fraction of the cases.
+    pub probability: Option<f64>,
+    /// 5 % quantile of the critical speed (the first crossing in the range), rpm.
+    pub q05_rpm: Option<f64>,
+    /// Median, rpm.
+    pub q50_rpm: Option<f64>,
+    /// 95 % quantile, rpm.
+    pub q95_rpm: Option<f64>,
+    /// Lowest, rpm.
+    pub min_rpm: Option<f64>,
+    /// Highest, rpm.
+    pub max_rpm: Option<f64>,
+}
+
 /// The probability that a harmonic meets any mode.
 #[derive(Debug, Serialize, JsonSchema)]
 pub struct AnyMode {
@@ -1134,6 +1397,9 @@ struct Detail {
     highlighted: Vec<usize>,
     observed_points: Vec<(f64, f64)>,
     write_samples: bool,
+    /// The swept speeds with `kind: campbell`.
+    sweep: Option<Vec<f64>>,
+    critical: Vec<CriticalSpeeds>,
 }
 
 /// The text, tables and figures of a study, from its result.
@@ -1160,11 +1426,18 @@ pub fn present(r: &Results) -> Vec<Block> {
         design.samples,
         if design.samples == 1 { "" } else { "s" },
         design.seed,
-        match r.frame {
-            Frame::Fixed => "fixed-frame".to_string(),
-            Frame::Rotating => format!("rotating-frame ({} rpm)", num::short(r.speed_rpm)),
+        match (&d.sweep, r.frame) {
+            (Some(v), _) => format!("rotating-frame modes are tracked over {} carrier speeds from {} to {} rpm (Campbell sweep, MAC tracking; frequencies below are each branch's at {} rpm, and every repeated mode's branches count separately as they split with speed); the", v.len(), num::short(v[0]), num::short(v[v.len() - 1]), num::short(v[0])),
+            (None, Frame::Fixed) => "fixed-frame".to_string(),
+            (None, Frame::Rotating) => format!("rotating-frame ({} rpm)", num::short(r.speed_rpm)),
         }
     )));
+    if d.sweep.is_some() {
+        blocks.push(Block::Text(format!(
+            "The resonance risk uses the speed-dependent frequencies: a case counts at a speed where an excitation line lies within ±{} % of the tracked branch there (Coriolis splitting and centripetal softening included), and a critical speed is where the line crosses the branch.",
+            num::short(margin * 100.0)
+        )));
+    }
     blocks.push(Block::Table(Table::new(
         "Varied parameters",
         vec!["Parameter".into(), "Nominal".into(), "Variation".into(), Column::keyed("Drawn: min", "drawn_min"), Column::keyed("Drawn: max", "drawn_max")],
@@ -1206,11 +1479,13 @@ pub fn present(r: &Results) -> Vec<Block> {
         })
         .collect();
     blocks.push(Block::Table(Table::new("Natural frequencies over the cases, by mode type and order", cols, rows)));
-    if let Some([lo, hi]) = r.speed_range_rpm {
+    if let Some([lo, hi]) = r.speed_range_rpm.filter(|_| d.sweep.is_none()) {
         blocks.push(Block::Figures {
             caption: format!("Campbell interference map over the operating range: each mode's 5–95 % band (two lines in its type's colour: blue rotational, vermillion translational, green planet), excitation harmonics in brown (mesh) and pink (carrier); resonance counts within ±{} % of a natural frequency", num::short(margin * 100.0)),
             plots: vec![interference_plot(stats, harmonics, &d.observed_points, (lo, hi))],
         });
+    }
+    if let Some([lo, hi]) = r.speed_range_rpm {
         blocks.push(Block::Text(risk_text(stats, harmonics, risks, any, margin, &grid_text, has_grid)));
         let hit: Vec<&Risk> = risks.iter().filter(|r| r.probability > 0.0).collect();
         if !hit.is_empty() {
@@ -1245,6 +1520,31 @@ pub fn present(r: &Results) -> Vec<Block> {
                 })
                 .collect();
             blocks.push(Block::Figures { caption: "Probability of resonance against carrier speed".into(), plots });
+        }
+    }
+    if let Some(cs) = &r.critical_speeds {
+        let mut cols: Vec<Column> = Vec::new();
+        if has_grid {
+            cols.push("Grid".into());
+        }
+        cols.extend([Column::new("Branch"), "Excitation".into(), Column::keyed("Cases crossing (%)", "probability_percent"), Column::keyed("5 % (rpm)", "q05_rpm"), Column::keyed("50 % (rpm)", "q50_rpm"), Column::keyed("95 % (rpm)", "q95_rpm"), Column::split("Range (rpm)", &["min_rpm", "max_rpm"])]);
+        let rows: Vec<Vec<Cell>> = d
+            .critical
+            .iter()
+            .zip(cs)
+            .map(|(c, x)| {
+                let mut row = Vec::new();
+                if has_grid {
+                    row.push(Cell::text(grid_text(stats[c.mode].key.0)));
+                }
+                row.extend([Cell::text(x.mode.clone()), Cell::text(x.harmonic.clone()), Cell::fixed(100.0 * c.probability, 2), Cell::fixed(c.q[0], 1), Cell::fixed(c.q[1], 1), Cell::fixed(c.q[2], 1), Cell::values(&[c.min, c.max], format!("{}–{}", num::fixed(c.min, 1), num::fixed(c.max, 1)))]);
+                row
+            })
+            .collect();
+        if rows.is_empty() {
+            blocks.push(Block::Text("No excitation line crosses a tracked branch inside the operating range in any case.".into()));
+        } else {
+            blocks.push(Block::Table(Table::new("Critical speeds: where each excitation line crosses each tracked branch inside the operating range (the first crossing of a case), over the cases that have one", cols, rows)));
         }
     }
     for o in observed {

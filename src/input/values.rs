@@ -7,7 +7,8 @@ use serde::de::{self, MapAccess, SeqAccess, Visitor};
 use serde::{Deserialize, Deserializer};
 use std::fmt;
 
-/// A list of values, `[0, 500, 1000]`, or an evenly spaced range, `{from: 0, to: 2000, points: 5}`.
+/// A list of values, `[0, 500, 1000]`, or an evenly spaced range, `{from: 0, to: 2000, points: 5}`; a
+/// single number is a list of one.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Grid {
     /// Explicit values.
@@ -29,8 +30,9 @@ impl schemars::JsonSchema for Grid {
     }
     fn json_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
         schemars::json_schema!({
-            "description": "A list of values, or an evenly spaced range {from, to, points}",
+            "description": "A list of values, or an evenly spaced range {from, to, points}, or one value",
             "oneOf": [
+                {"type": "number"},
                 {"type": "array", "items": {"type": "number"}},
                 {"type": "object", "additionalProperties": false, "required": ["from", "to", "points"],
                  "properties": {"from": {"type": "number"}, "to": {"type": "number"}, "points": {"type": "integer", "minimum": 2}}}
@@ -46,6 +48,15 @@ impl<'de> Deserialize<'de> for Grid {
             type Value = Grid;
             fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
                 f.write_str("a list of numbers or a range {from, to, points}")
+            }
+            fn visit_f64<E: de::Error>(self, x: f64) -> Result<Grid, E> {
+                Ok(Grid::List(vec![x]))
+            }
+            fn visit_i64<E: de::Error>(self, x: i64) -> Result<Grid, E> {
+                Ok(Grid::List(vec![x as f64]))
+            }
+            fn visit_u64<E: de::Error>(self, x: u64) -> Result<Grid, E> {
+                Ok(Grid::List(vec![x as f64]))
             }
             fn visit_seq<A: SeqAccess<'de>>(self, mut s: A) -> Result<Grid, A::Error> {
                 let mut v = Vec::new();

@@ -12,4 +12,4 @@ analyses:
     kind: study
     vary:
       - {path: gear.sun.bearing.k, dist: {uniform: [1.0e8, 2.0e8]}}
-    analysis: {kind: campbell}
+    analysis: {kind: frf}
