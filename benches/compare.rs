@@ -259,7 +259,8 @@ fn main() {
     // 200 speeds per case, on all cores, as `gearlab run` (report included).
     let study_samples = if quick { 20 } else { 200 };
     eprintln!("8. study of {study_samples} samples × 200 speeds with kind: campbell, {cores} cores");
-    let rig_spec = std::fs::read_to_string("specs/test-rig.yaml").expect("shipped spec");
+    // The rig with its teeth (Table 4-3), for the mesh harmonics.
+    let rig_spec = std::fs::read_to_string("specs/test-rig-speed.yaml").expect("shipped spec");
     let gear = &rig_spec[rig_spec.find("gear:").expect("gear")..rig_spec.find("analyses:").expect("analyses")];
     let study_spec = out.join("study-campbell.yaml");
     std::fs::write(

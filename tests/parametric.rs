@@ -336,3 +336,60 @@ fn a_one_harmonic_fourier_wave_is_the_sine_wave() {
         assert!((a - b).abs() <= 1e-12 * a, "{a} against {b}");
     }
 }
+
+#[test]
+fn the_forced_response_of_an_excluded_family_is_zero_on_the_central_members() {
+    // Parker's rule in the response itself: under mesh phasing, harmonic l gives the central members no
+    // translation unless (l·Z_s ± 1)/N is whole and no rotation unless l·Z_s/N is whole, to 1e-10 of the
+    // largest response of any coordinate (planets included); and where the rule allows them, they move.
+    for (n, zs, zp, zr) in
+        [(3u32, 31u32, 20u32, 71u32), (4, 31, 19, 69), (5, 31, 19, 69), (4, 39, 51, 141), (6, 33, 21, 75)]
+    {
+        let dir = tempfile::tempdir().unwrap();
+        let s = std::fs::read_to_string("specs/lin-parker-1999.yaml").unwrap();
+        let gear = &s[s.find("gear:").unwrap()..s.find("analyses:").unwrap()];
+        let gear =
+            gear.replacen("planets: 4", &format!("planets: {n}\n  teeth: {{sun: {zs}, planet: {zp}, ring: {zr}}}"), 1);
+        let mut responses = Vec::new();
+        for b in ["carrier", "ring", "sun"] {
+            for d in ["x", "y", "u"] {
+                responses.push(format!("{{body: {b}, dir: {d}}}"));
+            }
+        }
+        for p in 1..=n {
+            for d in ["radial", "tangential", "u"] {
+                responses.push(format!("{{body: planet{p}, dir: {d}}}"));
+            }
+        }
+        let p = dir.path().join("f.yaml");
+        std::fs::write(&p, format!("title: forced phasing\n{gear}analyses:\n  - id: f\n    kind: forced_response\n    frame: fixed\n    speed_rpm: 700\n    transmission_error: {{amplitude_m: 1.0e-6, phasing: mesh}}\n    harmonics: [1, 2, 3, 4, 5, 6]\n    responses: [{}]\n", responses.join(", "))).unwrap();
+        let r = run(&p);
+        let ss = r["steady_state"].as_array().unwrap();
+        for l in 1..=6u32 {
+            let rule = gearlab::analysis::kinematics::phasing_rule(l, zs, n as usize);
+            let at: Vec<&serde_json::Value> = ss.iter().filter(|x| x["harmonic"] == l).collect();
+            let top = at.iter().map(|x| x["amplitude_m"].as_f64().unwrap()).fold(0.0, f64::max);
+            assert!(top > 0.0);
+            let central = |dirs: &[&str]| {
+                at.iter()
+                    .filter(|x| {
+                        ["carrier", "ring", "sun"].contains(&x["body"].as_str().unwrap())
+                            && dirs.contains(&x["dir"].as_str().unwrap())
+                    })
+                    .map(|x| x["amplitude_m"].as_f64().unwrap())
+                    .fold(0.0, f64::max)
+            };
+            let (trans, rot) = (central(&["x", "y"]), central(&["u"]));
+            if rule.translational {
+                assert!(trans > 1e-4 * top, "N {n}, Z_s {zs}, l {l}: central translation {trans:e} of {top:e}");
+            } else {
+                assert!(trans <= 1e-10 * top, "N {n}, Z_s {zs}, l {l}: central translation {trans:e} of {top:e}");
+            }
+            if rule.rotational {
+                assert!(rot > 1e-4 * top, "N {n}, Z_s {zs}, l {l}: central rotation {rot:e} of {top:e}");
+            } else {
+                assert!(rot <= 1e-10 * top, "N {n}, Z_s {zs}, l {l}: central rotation {rot:e} of {top:e}");
+            }
+        }
+    }
+}

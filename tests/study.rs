@@ -509,7 +509,7 @@ fn a_sharded_campbell_study_merges_to_the_single_run() {
     kind: study
     vary:
       - {paths: [gear.mesh.sun_planet.k, gear.mesh.ring_planet.k], dist: {lognormal: {median: 1.25e7, cv: 0.2}}}
-    samples: 9
+    samples: 11
     seed: 3
     analysis: {kind: campbell, speed_rpm: {from: 0, to: 1200, points: 25}}
     operating_range: {carrier_rpm: [77, 1100], harmonics: {mesh: [1, 2]}}
@@ -519,8 +519,8 @@ fn a_sharded_campbell_study_merges_to_the_single_run() {
     assert!(gearlab(&["run", s.to_str().unwrap(), "--out", whole.to_str().unwrap(), "-q"]).status.success());
     let parts = t.path().join("parts");
     let mut files = Vec::new();
-    for k in 0..3 {
-        let c = gearlab(&["run", s.to_str().unwrap(), "--shard", &format!("{k}/3"), "--out", parts.to_str().unwrap()]);
+    for k in 0..8 {
+        let c = gearlab(&["run", s.to_str().unwrap(), "--shard", &format!("{k}/8"), "--out", parts.to_str().unwrap()]);
         assert!(c.status.success(), "{}", String::from_utf8_lossy(&c.stderr));
         files.push(String::from_utf8(c.stdout).unwrap().trim().to_string());
     }
