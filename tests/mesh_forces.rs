@@ -126,6 +126,8 @@ fn without_separation_doubling_the_torque_and_the_error_doubles_every_force() {
     let a = run("  - {id: one, kind: mesh_forces, carrier_rpm: [100, 400], torque_nm: [3], transmission_error_m: 2e-6, separation: false}\n  - {id: two, kind: mesh_forces, carrier_rpm: [100, 400], torque_nm: [6], transmission_error_m: 4e-6, separation: false}\n");
     let (p1, p2) = (a[0]["points"].as_array().unwrap(), a[1]["points"].as_array().unwrap());
     for (x, y) in p1.iter().zip(p2) {
+        // Linear contact with damped mesh modes: the forces repeat every mesh cycle.
+        assert_eq!((x["period_cycles"].as_u64(), y["period_cycles"].as_u64()), (Some(1), Some(1)), "{x}");
         for mesh in ["sun_planet", "ring_planet"] {
             assert_eq!(num(&x[mesh]["separation_fraction"]), 0.0);
             for key in ["static_force_n", "peak_force_n"] {

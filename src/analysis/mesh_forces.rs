@@ -38,6 +38,14 @@ const SAMPLES_PER_CYCLE: usize = 96;
 /// Mesh cycles drawn in the time-history figure (the last ones integrated).
 const SHOWN_CYCLES: u32 = 3;
 
+/// The longest period, in mesh cycles, looked for in the recorded response.
+const MAX_PERIOD: usize = 8;
+
+/// The recorded mesh forces repeat after p cycles where every sample is within this fraction of the
+/// largest peak of the one p cycles before: 1 %, above the ~0.1 % that an undamped bearing mode's free
+/// vibration from the start leaves on the test rig, well below the tens of percent of a chaotic response.
+const PERIOD_TOL: f64 = 1e-2;
+
 /// `mesh_forces` parameters.
 #[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
@@ -239,6 +247,10 @@ pub struct PointResult {
     pub torque_nm: f64,
     /// Mesh frequency, Hz.
     pub mesh_frequency_hz: f64,
+    /// The number of mesh cycles after which every mesh force repeats over the record (to 1 % of the
+    /// largest peak), up to 8; none: the response has not settled or is not periodic (separating teeth can
+    /// make it chaotic), so its peaks depend on the record.
+    pub period_cycles: Option<u32>,
     /// Sun–planet meshes.
     pub sun_planet: MeshResult,
     /// Ring–planet meshes.
@@ -264,6 +276,8 @@ pub struct MeshResult {
 
 struct MeshState {
     kind: MeshKind,
+    /// (sin, cos) of 2π·phase: the error sin(2π(t/T + phase)) from one sine and cosine of 2πt/T.
+    rot: (f64, f64),
     b: Vec<(usize, f64)>,
     sign: f64,
     k_mean: f64,
@@ -314,7 +328,7 @@ impl Spec {
             .iter()
             .map(|ms| {
                 let d: f64 = ms.b.iter().map(|&(i, c)| c * q_unit[i]).sum();
-                MeshState { kind: ms.kind, b: ms.b.clone(), sign: if d >= 0.0 { 1.0 } else { -1.0 }, k_mean: ms.k_mean, phase: ms.phase }
+                MeshState { kind: ms.kind, rot: (std::f64::consts::TAU * ms.phase).sin_cos(), b: ms.b.clone(), sign: if d >= 0.0 { 1.0 } else { -1.0 }, k_mean: ms.k_mean, phase: ms.phase }
             })
             .collect();
         let static_unit: Vec<f64> = meshes.iter().map(|ms| ms.k_mean * ms.sign * ms.b.iter().map(|&(i, c)| c * q_unit[i]).sum::<f64>()).collect();
@@ -353,6 +367,14 @@ impl Spec {
                 let period = 1.0 / fm;
                 let c = if has_kh { &m.c + &m.kh * Scale(1.0 / (std::f64::consts::TAU * fm)) } else { m.c.clone() };
                 let force: Vec<f64> = f_unit.iter().map(|v| v * torque).collect();
+                // Row-major [K_rest C], n × 2n, for the right-hand side.
+                let mut kc = vec![0.0; 2 * n * n];
+                for i in 0..n {
+                    for j in 0..n {
+                        kc[i * 2 * n + j] = k_rest[(i, j)];
+                        kc[i * 2 * n + n + j] = c[(i, j)];
+                    }
+                }
                 // The contact law and its force on the coordinates.
                 let law = |d: f64| -> f64 {
                     if !separation || d > 0.0 {
@@ -397,6 +419,7 @@ impl Spec {
                 let mut back = false;
                 let mut samples = 0usize;
                 let mut shown: (Vec<f64>, Vec<Vec<f64>>) = (Vec::new(), vec![Vec::new(); meshes.len()]);
+                let mut recorded: Vec<Vec<f64>> = vec![Vec::with_capacity(record as usize * SAMPLES_PER_CYCLE); meshes.len()];
                 let shown_from = (cycles - record.min(SHOWN_CYCLES)) as f64 * period;
                 for cyc in 0..cycles {
                     let recording = cyc >= cycles - record;
@@ -407,24 +430,24 @@ impl Spec {
                         let (t0, t1) = ((cyc as f64 + w[0]) * period, (cyc as f64 + w[1]) * period);
                         let kf = factors(0.5 * (w[0] + w[1]));
                         let mut rhs = |time: f64, y: &[f64], dy: &mut [f64]| {
-                            let (q, v) = y.split_at(n);
-                            let mut acc = force.clone();
+                            let q = &y[..n];
+                            // The linear part, one contiguous dot product per row: [K_rest C]·[q; v].
                             for i in 0..n {
-                                let mut s = 0.0;
-                                for j in 0..n {
-                                    s += k_rest[(i, j)] * q[j] + c[(i, j)] * v[j];
-                                }
-                                acc[i] -= s;
+                                let row = &kc[i * 2 * n..(i + 1) * 2 * n];
+                                dy[n + i] = force[i] - row.iter().zip(y).map(|(a, b)| a * b).sum::<f64>();
                             }
+                            let (sn, cs) = (std::f64::consts::TAU * time / period).sin_cos();
                             for (mi, ms) in meshes.iter().enumerate() {
-                                let f = kf[mi] * ms.k_mean * law(deflection(ms, q, time));
+                                let e = te * (sn * ms.rot.1 + cs * ms.rot.0);
+                                let d = ms.sign * ms.b.iter().map(|&(i, cf)| cf * q[i]).sum::<f64>() + e;
+                                let f = kf[mi] * ms.k_mean * law(d);
                                 for &(i, cf) in &ms.b {
-                                    acc[i] -= ms.sign * f * cf;
+                                    dy[n + i] -= ms.sign * f * cf;
                                 }
                             }
-                            dy[..n].copy_from_slice(v);
+                            dy[..n].copy_from_slice(&y[n..]);
                             for i in 0..n {
-                                dy[n + i] = acc[i] * minv[i];
+                                dy[n + i] *= minv[i];
                             }
                         };
                         let times: Vec<f64> = if recording {
@@ -448,6 +471,7 @@ impl Spec {
                                     if show {
                                         shown.1[mi].push(f);
                                     }
+                                    recorded[mi].push(f);
                                     if separation && dm <= 0.0 {
                                         apart[mi] += 1;
                                         back |= backlash.is_some_and(|bl| dm < -bl);
@@ -462,6 +486,14 @@ impl Spec {
                         }
                     }
                 }
+                // The period of the recorded forces: the fewest cycles after which every sample repeats.
+                let scale = peaks.iter().copied().fold(0.0, f64::max).max(1e-300);
+                let period_cycles = (1..=MAX_PERIOD.min(record as usize - 1))
+                    .find(|&p| {
+                        let lag = p * SAMPLES_PER_CYCLE;
+                        recorded.iter().all(|r| (lag..r.len()).all(|k| (r[k] - r[k - lag]).abs() <= PERIOD_TOL * scale))
+                    })
+                    .map(|p| p as u32);
                 let per_kind = |kind: MeshKind| {
                     let idx: Vec<usize> = (0..meshes.len()).filter(|&i| meshes[i].kind == kind).collect();
                     let stat: Vec<f64> = idx.iter().map(|&i| static_unit[i] * torque).collect();
@@ -494,6 +526,7 @@ impl Spec {
                         carrier_rpm: rpm,
                         torque_nm: torque,
                         mesh_frequency_hz: fm,
+                        period_cycles,
                         sun_planet: per_kind(MeshKind::SunPlanet),
                         ring_planet: per_kind(MeshKind::RingPlanet),
                     },
@@ -584,6 +617,16 @@ pub fn present(r: &Results) -> Vec<Block> {
         r.static_force_per_nm[1],
     );
     let mut text = text;
+    let aperiodic: Vec<&PointResult> = r.points.iter().filter(|p| p.period_cycles.is_none()).collect();
+    if !aperiodic.is_empty() {
+        text.push_str(&format!(
+            " At {} of the {} operating points the mesh forces do not repeat within {MAX_PERIOD} mesh cycles over the record, to 1 % of their peak ({}): where the teeth separate the response can be chaotic, so there the peaks, dynamic factors and separation times are those of this record and change with its length or with rounding (a longer `record_cycles` gives a better estimate of the largest peak).",
+            aperiodic.len(),
+            r.points.len(),
+            aperiodic.iter().take(6).map(|p| format!("{} rpm, {} N·m", crate::num::short(p.carrier_rpm), crate::num::short(p.torque_nm))).collect::<Vec<_>>().join("; ")
+                + if aperiodic.len() > 6 { "; …" } else { "" }
+        ));
+    }
     for o in &r.separation_onset {
         let rpm = crate::num::short(o.carrier_rpm);
         text.push_str(&match (o.separates_up_to_nm, o.in_contact_from_nm) {
@@ -606,6 +649,10 @@ pub fn present(r: &Results) -> Vec<Block> {
                 Cell::fixed(p.ring_planet.load_sharing_factor, 3),
                 Cell::fixed(100.0 * p.sun_planet.separation_fraction, 1),
                 Cell::fixed(100.0 * p.ring_planet.separation_fraction, 1),
+                match p.period_cycles {
+                    Some(k) => Cell::int(k as usize),
+                    None => Cell::missing("not periodic"),
+                },
             ]
         })
         .collect();
@@ -624,7 +671,7 @@ pub fn present(r: &Results) -> Vec<Block> {
             .collect(),
     };
     let table = Table::new(
-        "Dynamic factor DF (peak over static mesh force), load-sharing factor LSF (largest planet peak over the planets' mean peak) and the time the teeth spend apart, of the sun–planet and ring–planet meshes at every operating point",
+        "Dynamic factor DF (peak over static mesh force), load-sharing factor LSF (largest planet peak over the planets' mean peak) and the time the teeth spend apart, of the sun–planet and ring–planet meshes at every operating point, and the period of the response in mesh cycles",
         vec![
             Column::keyed("Carrier (rpm)", "carrier_rpm"),
             Column::keyed("Torque (N·m)", "torque_nm"),
@@ -635,6 +682,7 @@ pub fn present(r: &Results) -> Vec<Block> {
             Column::keyed("LSF ring (–)", "load_sharing_ring"),
             Column::keyed("Apart sun (%)", "separation_sun_percent"),
             Column::keyed("Apart ring (%)", "separation_ring_percent"),
+            Column::keyed("Period (cycles)", "period_cycles"),
         ],
         rows,
     )
