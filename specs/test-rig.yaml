@@ -41,3 +41,14 @@ analyses:
     kind: modal
     frame: fixed
     shapes: []
+  - id: sensors
+    kind: mac
+    # Beyond the thesis: which modes chapter 6's rotating two-axis accelerometers (on the carrier, the sun
+    # and planet 1) can tell apart by shape, and which they cannot see.
+    sensors:
+      - {body: carrier, dir: x, channel: carrier x}
+      - {body: carrier, dir: y, channel: carrier y}
+      - {body: sun, dir: x, channel: sun x}
+      - {body: sun, dir: y, channel: sun y}
+      - {body: planet1, dir: radial, channel: planet radial}
+      - {body: planet1, dir: tangential, channel: planet tangential}

@@ -310,4 +310,5 @@ kinds!(
     frf_estimate,
     parametric_stability,
     mesh_forces,
+    mac,
 );

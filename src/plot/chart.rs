@@ -691,9 +691,75 @@ pub(super) fn mode_shape(m: &ModeShape) -> String {
     svg.finish()
 }
 
+/// A matrix of values in [0, 1]: square cells on the sequential scale (1 darkest, 0 lightest),
+/// row and column labels, the value in each cell where it fits, and a colour bar.
+pub(super) fn matrix(m: &super::MatrixPlot) -> String {
+    let (nr, nc) = (m.rows.len().max(1), m.columns.len().max(1));
+    let label_w = m.rows.iter().map(|r| text_width(r, TICK)).fold(0.0, f64::max) + 10.0;
+    let left = 28.0 + label_w;
+    let top = 34.0;
+    let bar_w = 70.0;
+    let cell = ((W - left - bar_w - 16.0) / nc as f64).min(440.0 / nr as f64).clamp(6.0, 48.0);
+    let (gw, gh) = (cell * nc as f64, cell * nr as f64);
+    let h = top + gh + 44.0;
+    let w = left + gw + bar_w + 16.0;
+    let mut svg = Svg::new(w, h, "matrix", &m.title);
+    svg.text((left + gw / 2.0, 20.0), &m.title, 15.0, Anchor::Middle, INK, false);
+    svg.group("cells");
+    for (i, row) in m.values.iter().enumerate() {
+        for (j, &v) in row.iter().enumerate() {
+            let at = (left + j as f64 * cell, top + i as f64 * cell);
+            let fill = v.is_finite().then(|| sequential(1.0 - v));
+            svg.rect(
+                "cell",
+                at,
+                (cell, cell),
+                Some(Stroke::solid(Rgb(255, 255, 255), 0.5)),
+                fill.or(Some(Rgb(255, 255, 255))),
+            );
+            let t = format!("{:.2}", v);
+            if v.is_finite() && cell >= text_width(&t, 10.0) + 4.0 {
+                let ink = if v > 0.55 { Rgb(255, 255, 255) } else { INK };
+                svg.text((at.0 + cell / 2.0, at.1 + cell / 2.0 + 3.5), &t, 10.0, Anchor::Middle, ink, false);
+            }
+        }
+    }
+    svg.close();
+    // Labels every k-th row and column so they never overlap.
+    let every = |n: usize, room: f64| ((room / cell).ceil() as usize).max(1).min(n.max(1));
+    let kc = every(nc, m.columns.iter().map(|c| text_width(c, TICK)).fold(0.0, f64::max) + 4.0);
+    for (j, c) in m.columns.iter().enumerate().filter(|(j, _)| j % kc == 0) {
+        svg.text((left + (j as f64 + 0.5) * cell, top + gh + 14.0), c, TICK, Anchor::Middle, MUTED, false);
+    }
+    let kr = every(nr, TICK + 2.0);
+    for (i, r) in m.rows.iter().enumerate().filter(|(i, _)| i % kr == 0) {
+        svg.text((left - 5.0, top + (i as f64 + 0.5) * cell + 4.0), r, TICK, Anchor::End, MUTED, false);
+    }
+    svg.axis_label((left + gw / 2.0, top + gh + 34.0), &m.x_label, 13.0, false);
+    svg.axis_label((14.0, top + gh / 2.0), &m.y_label, 13.0, true);
+    // The colour bar: 0 at the bottom, 1 at the top.
+    let (bx, bh) = (left + gw + 18.0, gh.clamp(60.0, 220.0));
+    let steps = 24;
+    for k in 0..steps {
+        let v = 1.0 - (k as f64 + 0.5) / steps as f64;
+        svg.rect(
+            "bar",
+            (bx, top + k as f64 * bh / steps as f64),
+            (12.0, bh / steps as f64 + 0.5),
+            None,
+            Some(sequential(1.0 - v)),
+        );
+    }
+    svg.text((bx + 16.0, top + 9.0), "1", TICK, Anchor::Start, MUTED, false);
+    svg.text((bx + 16.0, top + bh), "0", TICK, Anchor::Start, MUTED, false);
+    svg.text((bx + 16.0, top + bh / 2.0 + 4.0), &m.scale_label, TICK, Anchor::Start, INK, false);
+    svg.finish()
+}
+
 /// Renders a plot.
 pub(super) fn render(p: &Plot) -> String {
     match p {
+        Plot::Matrix(m) => matrix(m),
         Plot::ModeShape(m) => mode_shape(m),
         Plot::Xy(x) => chart(&[x]),
         Plot::Stack(v) if !v.is_empty() => chart(&v.iter().collect::<Vec<_>>()),

@@ -20,6 +20,28 @@ pub enum Plot {
     Xy(XyPlot),
     /// Charts stacked on the first one's x axis (a Bode plot: magnitude above, phase below).
     Stack(Vec<XyPlot>),
+    /// A matrix of values in [0, 1] as coloured cells (a MAC matrix).
+    Matrix(MatrixPlot),
+}
+
+/// A matrix of values in [0, 1] drawn as cells on a sequential colour scale, with a colour bar; the value
+/// is written in each cell where it fits.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MatrixPlot {
+    /// Title.
+    pub title: String,
+    /// What the columns are, e.g. "Model mode".
+    pub x_label: String,
+    /// What the rows are.
+    pub y_label: String,
+    /// Column labels (short: a number).
+    pub columns: Vec<String>,
+    /// Row labels.
+    pub rows: Vec<String>,
+    /// `values[row][column]`, each in [0, 1] (NaN: no value, drawn blank).
+    pub values: Vec<Vec<f64>>,
+    /// The colour bar's label, e.g. "MAC".
+    pub scale_label: String,
 }
 
 impl Plot {
@@ -30,6 +52,7 @@ impl Plot {
             Plot::ModeShape(m) => !m.bodies.is_empty(),
             Plot::Xy(p) => p.shows_data(),
             Plot::Stack(v) => v.iter().any(XyPlot::shows_data),
+            Plot::Matrix(m) => m.values.iter().any(|r| r.iter().any(|v| v.is_finite())),
         }
     }
 }
@@ -415,7 +438,7 @@ pub fn data_csv(p: &Plot) -> String {
             let panels: Vec<&XyPlot> = match p {
                 Plot::Xy(x) => vec![x],
                 Plot::Stack(v) => v.iter().collect(),
-                Plot::ModeShape(_) => unreachable!("matched above"),
+                Plot::ModeShape(_) | Plot::Matrix(_) => unreachable!("matched above"),
             };
             // One y column per panel (a Bode plot: magnitude and phase); a row fills its panel's column.
             let xs = panels.first().map_or("x".to_string(), |x| num::snake(&x.x_label));
@@ -447,6 +470,20 @@ pub fn data_csv(p: &Plot) -> String {
                 }
                 for m in &x.marks {
                     row(k, &format!("mark {}", m.label), m.at);
+                }
+            }
+        }
+        Plot::Matrix(m) => {
+            // Row and column headers: the axis names, told apart where they are the same (`…_i`, `…_j`).
+            let (mut r, mut c) = (num::snake(&m.y_label), num::snake(&m.x_label));
+            if r == c {
+                r.push_str("_i");
+                c.push_str("_j");
+            }
+            out.push_str(&format!("{r},{c},{}\n", num::snake(&m.scale_label)));
+            for (r, row) in m.rows.iter().zip(&m.values) {
+                for (c, v) in m.columns.iter().zip(row) {
+                    out.push_str(&format!("{},{},{}\n", num::csv_cell(r), num::csv_cell(c), num::data_cell(*v)));
                 }
             }
         }
