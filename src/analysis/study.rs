@@ -1412,9 +1412,24 @@ pub fn present(r: &Results) -> Vec<Block> {
     let has_grid = !grid_axes.is_empty();
     let label = |s: &ModeStats| mode_label(s.key.1, s.key.2);
     let mut blocks = Vec::new();
+    let how = match (&d.sweep, r.frame) {
+        (Some(v), _) => format!(
+            "the rotating-frame modes are tracked over {} carrier speeds from {} to {} rpm (Campbell sweep, MAC tracking) and every branch is followed across the cases by its mode type and its order within that type at {} rpm (a repeated mode's branches count separately, as they split with speed)",
+            v.len(),
+            num::short(v[0]),
+            num::short(v[v.len() - 1]),
+            num::short(v[0])
+        ),
+        (None, frame) => format!(
+            "the {} modes are solved and every distinct natural frequency is tracked by its mode type and its order within that type",
+            match frame {
+                Frame::Fixed => "fixed-frame".to_string(),
+                Frame::Rotating => format!("rotating-frame ({} rpm)", num::short(r.speed_rpm)),
+            }
+        ),
+    };
     blocks.push(Block::Text(format!(
-        "{} case{} ({} grid combination{} × {} sample{}, seed {}); for each case the {} modes are solved and \
-         every distinct natural frequency is tracked by its mode type and its order within that type \
+        "{} case{} ({} grid combination{} × {} sample{}, seed {}); for each case {how} \
          (\"translational 3\" is the third translational frequency), not by its place in the sorted list. \
          Rigid-body (0 Hz) modes are left out. Quantiles interpolate linearly between order statistics; \
          influence is Spearman's rank correlation ρ between a parameter and a frequency, and its share is \
@@ -1426,11 +1441,6 @@ pub fn present(r: &Results) -> Vec<Block> {
         design.samples,
         if design.samples == 1 { "" } else { "s" },
         design.seed,
-        match (&d.sweep, r.frame) {
-            (Some(v), _) => format!("rotating-frame modes are tracked over {} carrier speeds from {} to {} rpm (Campbell sweep, MAC tracking; frequencies below are each branch's at {} rpm, and every repeated mode's branches count separately as they split with speed); the", v.len(), num::short(v[0]), num::short(v[v.len() - 1]), num::short(v[0])),
-            (None, Frame::Fixed) => "fixed-frame".to_string(),
-            (None, Frame::Rotating) => format!("rotating-frame ({} rpm)", num::short(r.speed_rpm)),
-        }
     )));
     if d.sweep.is_some() {
         blocks.push(Block::Text(format!(
