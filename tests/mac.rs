@@ -42,6 +42,10 @@ fn mass_weighted_at_every_coordinate_the_auto_mac_is_the_identity() {
         }
     }
     assert!(r["alike"].as_array().unwrap().is_empty());
+    // Every coordinate sees all of every mode, in the same (mass) measure as the MAC.
+    for md in r["modes"].as_array().unwrap() {
+        assert!((md["seen"].as_f64().unwrap() - 1.0).abs() < 1e-12, "{md}");
+    }
 }
 
 #[test]

@@ -122,7 +122,9 @@ impl Analysis for Spec {
             None => vec![None; idx.len()],
         };
         let weighting = self.weighting.unwrap_or(Weighting::None);
-        let w: Vec<f64> = idx.iter().map(|&i| if weighting == Weighting::Mass { m.m[(i, i)] } else { 1.0 }).collect();
+        // The weight of every coordinate, and of the sensors' ones.
+        let w_all: Vec<f64> = (0..m.n()).map(|i| if weighting == Weighting::Mass { m.m[(i, i)] } else { 1.0 }).collect();
+        let w: Vec<f64> = idx.iter().map(|&i| w_all[i]).collect();
         let top = self.max_frequency_hz.as_ref().map_or(f64::INFINITY, |f| f.value);
         let all = super::fit::undamped_modes(g)?;
         let fmax = all.iter().map(|md| md.frequency_hz).fold(0.0, f64::max);
@@ -133,7 +135,7 @@ impl Analysis for Spec {
         let at: Vec<Vec<C64>> = kept.iter().map(|md| idx.iter().map(|&i| md.shape[i]).collect()).collect();
         let matrix = mac_matrix(&at, &at, &w);
         let size = |v: &[C64]| v.iter().zip(&w).map(|(c, w)| w * c.norm_sqr()).sum::<f64>().sqrt();
-        let whole = |md: &modes::Mode| md.shape.iter().map(|c| c.norm_sqr()).sum::<f64>().sqrt();
+        let whole = |md: &modes::Mode| md.shape.iter().zip(&w_all).map(|(c, w)| w * c.norm_sqr()).sum::<f64>().sqrt();
         let seen: Vec<f64> = kept.iter().zip(&at).map(|(md, v)| size(v) / whole(md).max(1e-300)).collect();
         let thr = self.threshold();
         let alike: Vec<Alike> = matrix

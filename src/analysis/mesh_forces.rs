@@ -386,10 +386,12 @@ impl Spec {
                         }
                     }
                 };
-                // A mesh's loaded-flank deflection with the transmission error added.
-                let deflection = |ms: &MeshState, q: &[f64], time: f64| {
-                    ms.sign * ms.b.iter().map(|&(i, cf)| cf * q[i]).sum::<f64>() + te * (std::f64::consts::TAU * (time / period + ms.phase)).sin()
+                // A mesh's loaded-flank deflection with the transmission error te·sin(2π(t/T + γ)) added, from
+                // (sin, cos) of 2πt/T: one sine per evaluation serves every mesh.
+                let deflection = |ms: &MeshState, q: &[f64], (sn, cs): (f64, f64)| {
+                    ms.sign * ms.b.iter().map(|&(i, cf)| cf * q[i]).sum::<f64>() + te * (sn * ms.rot.1 + cs * ms.rot.0)
                 };
+                let cycle = |time: f64| (std::f64::consts::TAU * time / period).sin_cos();
                 let factors = |x: f64| -> Vec<f64> { meshes.iter().map(|ms| var.factor(ms.kind, x + ms.phase)).collect() };
                 // Start on the steady state of the mean, linear system: the static deflection plus the
                 // exact response to the transmission error, X = H(iω)·F with F = −Σ s_m·k̄_m·e·e^{i2πγ_m}·b_m
@@ -414,13 +416,10 @@ impl Spec {
                 }
                 let scale = q_unit.iter().map(|v| (v * torque).abs()).fold(0.0, f64::max).max(1e-30);
                 let tol = Tolerances { rtol: 1e-8, atol: 1e-8 * scale, max_steps: 50_000_000 };
-                let mut peaks = vec![0.0f64; meshes.len()];
                 let mut apart = vec![0usize; meshes.len()];
                 let mut back = false;
-                let mut samples = 0usize;
-                let mut shown: (Vec<f64>, Vec<Vec<f64>>) = (Vec::new(), vec![Vec::new(); meshes.len()]);
+                // Every mesh's force at the output samples of the recorded cycles.
                 let mut recorded: Vec<Vec<f64>> = vec![Vec::with_capacity(record as usize * SAMPLES_PER_CYCLE); meshes.len()];
-                let shown_from = (cycles - record.min(SHOWN_CYCLES)) as f64 * period;
                 for cyc in 0..cycles {
                     let recording = cyc >= cycles - record;
                     for w in breaks.windows(2) {
@@ -436,11 +435,9 @@ impl Spec {
                                 let row = &kc[i * 2 * n..(i + 1) * 2 * n];
                                 dy[n + i] = force[i] - row.iter().zip(y).map(|(a, b)| a * b).sum::<f64>();
                             }
-                            let (sn, cs) = (std::f64::consts::TAU * time / period).sin_cos();
+                            let at = cycle(time);
                             for (mi, ms) in meshes.iter().enumerate() {
-                                let e = te * (sn * ms.rot.1 + cs * ms.rot.0);
-                                let d = ms.sign * ms.b.iter().map(|&(i, cf)| cf * q[i]).sum::<f64>() + e;
-                                let f = kf[mi] * ms.k_mean * law(d);
+                                let f = kf[mi] * ms.k_mean * law(deflection(ms, q, at));
                                 for &(i, cf) in &ms.b {
                                     dy[n + i] -= ms.sign * f * cf;
                                 }
@@ -460,24 +457,15 @@ impl Spec {
                         let ys = integrate(&mut rhs, t0, &y, &times, tol)?;
                         if recording {
                             for (yk, &tk) in ys[..ys.len() - 1].iter().zip(&times) {
-                                let show = tk >= shown_from - 1e-9 * period;
-                                if show {
-                                    shown.0.push(tk - shown_from);
-                                }
+                                let at = cycle(tk);
                                 for (mi, ms) in meshes.iter().enumerate() {
-                                    let dm = deflection(ms, &yk[..n], tk);
-                                    let f = kf[mi] * ms.k_mean * law(dm);
-                                    peaks[mi] = peaks[mi].max(f);
-                                    if show {
-                                        shown.1[mi].push(f);
-                                    }
-                                    recorded[mi].push(f);
+                                    let dm = deflection(ms, &yk[..n], at);
+                                    recorded[mi].push(kf[mi] * ms.k_mean * law(dm));
                                     if separation && dm <= 0.0 {
                                         apart[mi] += 1;
                                         back |= backlash.is_some_and(|bl| dm < -bl);
                                     }
                                 }
-                                samples += 1;
                             }
                         }
                         y = ys.last().cloned().unwrap_or_default();
@@ -486,6 +474,8 @@ impl Spec {
                         }
                     }
                 }
+                let samples = recorded.first().map_or(0, Vec::len);
+                let peaks: Vec<f64> = recorded.iter().map(|r| r.iter().copied().fold(0.0, f64::max)).collect();
                 // The period of the recorded forces: the fewest cycles after which every sample repeats.
                 let scale = peaks.iter().copied().fold(0.0, f64::max).max(1e-300);
                 let period_cycles = (1..=MAX_PERIOD.min(record as usize - 1))
@@ -510,15 +500,17 @@ impl Spec {
                         peak_force_n: pk,
                     }
                 };
+                // The last cycles of the record, timed from their start.
+                let shown = samples.min(SHOWN_CYCLES as usize * SAMPLES_PER_CYCLE);
                 let history = History {
                     carrier_rpm: rpm,
                     torque_nm: torque,
-                    time_s: shown.0,
+                    time_s: (0..shown).map(|k| k as f64 / SAMPLES_PER_CYCLE as f64 * period).collect(),
                     meshes: meshes
                         .iter()
-                        .zip(shown.1)
+                        .zip(&recorded)
                         .enumerate()
-                        .map(|(mi, (ms, force_n))| MeshHistory { mesh: ms.kind, planet: var.meshes[mi].planet, static_force_n: static_unit[mi] * torque, force_n })
+                        .map(|(mi, (ms, r))| MeshHistory { mesh: ms.kind, planet: var.meshes[mi].planet, static_force_n: static_unit[mi] * torque, force_n: r[samples - shown..].to_vec() })
                         .collect(),
                 };
                 Ok((
