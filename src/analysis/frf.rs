@@ -41,6 +41,21 @@ pub struct Spec {
     /// Minimum prominence of a listed peak, dB (default 1).
     #[serde(default)]
     pub peak_prominence_db: Option<S<f64>>,
+    /// Complex noise on every receptance, to make synthetic measurements: each value times
+    /// 1 + level·(n₁ + i·n₂)/√2 with n₁, n₂ standard normal (seeded, so reruns are identical).
+    #[serde(default)]
+    pub noise: Option<Noise>,
+}
+
+/// `noise: {level, seed}`.
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Noise {
+    /// The relative RMS of the complex noise, e.g. 0.01 for 1 %.
+    pub level: S<f64>,
+    /// The seed of the random stream (default 1).
+    #[serde(default)]
+    pub seed: Option<u64>,
 }
 
 /// A transfer receptance.
@@ -59,6 +74,15 @@ impl Spec {
     }
     fn speeds(&self) -> Vec<f64> {
         self.speeds_rpm.as_ref().map(|g| g.value.values()).unwrap_or_else(|| vec![0.0])
+    }
+    /// The names under which the receptances are offered to other analyses (`frf: {estimate: <id>,
+    /// response: <name>}`): the coordinates as written, `response / excitation` for a transfer.
+    fn offered(&self) -> Vec<String> {
+        self.points
+            .iter()
+            .map(|p| p.written())
+            .chain(self.transfers.iter().map(|t| format!("{} / {}", t.response.written(), t.excitation.written())))
+            .collect()
     }
     /// (response, excitation) DOF indices and labels.
     fn curves(&self, ctx_gear: &crate::model::GearParams) -> Vec<(usize, usize, String)> {
@@ -151,54 +175,34 @@ impl Analysis for Spec {
             t.response.resolve(ctx, &m, &format!("transfers[{i}].response"))?;
             t.excitation.resolve(ctx, &m, &format!("transfers[{i}].excitation"))?;
         }
+        if let Some(nz) = &self.noise {
+            if !(nz.level.value.is_finite() && (0.0..=1.0).contains(&nz.level.value)) {
+                return Err(ctx.error(&nz.level, "noise.level", format!("must be a relative noise level from 0 to 1 (0.01 for 1 %), got {}", nz.level.value), None));
+            }
+        }
         if self.points.is_empty() && self.transfers.is_empty() {
             return Err(ctx.error(&self.frequency_hz, "points", "no receptance asked for", Some("list `points: [{body: sun, dir: x}]` or `transfers: [{response: …, excitation: …}]`".into())));
         }
         Ok(())
     }
 
+    fn estimated_responses(&self) -> Option<Vec<String>> {
+        (self.speeds().len() == 1).then(|| self.offered())
+    }
+
+    fn estimated_frf(&self, ctx: &RunCtx, response: &str) -> Result<super::measured_frf::Measured> {
+        let c = self.offered().iter().position(|r| r == response).ok_or_else(|| crate::error::Error::Numerical(format!("no receptance `{response}`")))?;
+        let (h, _) = self.receptances(ctx)?;
+        Ok(super::measured_frf::Measured { f: self.frequency_hz.value.values(), h: h[0][c].clone(), complex: true, exponential_window_s: None })
+    }
+
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
-        let m = model::build(ctx.gear()?);
         let frame = self.frame();
         let speeds = self.speeds();
         let freqs = self.frequency_hz.value.values();
         let curves = self.curves(ctx.gear()?);
-        let inputs: Vec<usize> = {
-            let mut v: Vec<usize> = curves.iter().map(|c| c.1).collect();
-            v.sort_unstable();
-            v.dedup();
-            v
-        };
         let prom = self.peak_prominence_db.as_ref().map(|p| p.value).unwrap_or(1.0);
-        let bar = Progress::new(speeds.len() * freqs.len(), "frf");
-        // h[speed][curve][frequency]
-        let mut h: Vec<Vec<Vec<C64>>> = Vec::new();
-        let mut methods = Vec::new();
-        for &rpm in &speeds {
-            let sys = m.system(frame, crate::num::rad_s(rpm), self.coriolis.unwrap_or(true));
-            let modal = modal_expansion(&sys, &inputs, &freqs)?;
-            methods.push(if modal.is_some() { Method::Modal } else { Method::Direct });
-            let cols: Vec<Vec<Vec<C64>>> = {
-                use rayon::prelude::*;
-                freqs
-                    .par_iter()
-                    .map(|&f| {
-                        let w = f * std::f64::consts::TAU;
-                        let r = match &modal {
-                            Some(e) => Ok(e.at(w)),
-                            None => numerics::receptance(&sys, w, &inputs),
-                        };
-                        bar.tick();
-                        r
-                    })
-                    .collect::<Result<_>>()?
-            };
-            h.push(curves.iter().map(|(r, e, _)| {
-                let j = inputs.iter().position(|i| i == e).expect("input listed");
-                cols.iter().map(|c| c[j][*r]).collect()
-            }).collect());
-        }
-        drop(bar);
+        let (h, methods) = self.receptances(ctx)?;
         let db = |c: C64| 20.0 * c.norm().max(1e-300).log10();
         let curves = curves
             .iter()
@@ -222,8 +226,71 @@ impl Analysis for Spec {
                     .collect(),
             })
             .collect();
-        let r = Results { at: OperatingPoint { frame, coriolis: self.coriolis.unwrap_or(true), speeds_rpm: speeds }, frequencies_hz: freqs, method: methods, curves, peak_prominence_db: prom };
+        let r = Results { at: OperatingPoint { frame, coriolis: self.coriolis.unwrap_or(true), speeds_rpm: speeds }, frequencies_hz: freqs, method: methods, curves, peak_prominence_db: prom, noise: self.noise.as_ref().map(|n| NoiseResult { level: n.level.value, seed: n.seed.unwrap_or(1) }) };
         Output::new(&r, present(&r))
+    }
+}
+
+/// Receptances h[speed][curve][frequency].
+type Receptances = Vec<Vec<Vec<C64>>>;
+
+impl Spec {
+    /// The receptances h[speed][curve][frequency] (with the noise, if asked for) and how each speed's
+    /// were computed.
+    fn receptances(&self, ctx: &RunCtx) -> Result<(Receptances, Vec<Method>)> {
+        let m = model::build(ctx.gear()?);
+        let frame = self.frame();
+        let speeds = self.speeds();
+        let freqs = self.frequency_hz.value.values();
+        let curves = self.curves(ctx.gear()?);
+        let inputs: Vec<usize> = {
+            let mut v: Vec<usize> = curves.iter().map(|c| c.1).collect();
+            v.sort_unstable();
+            v.dedup();
+            v
+        };
+        let bar = Progress::new(speeds.len() * freqs.len(), "frf");
+        let mut h: Vec<Vec<Vec<C64>>> = Vec::new();
+        let mut methods = Vec::new();
+        for &rpm in &speeds {
+            let sys = m.system(frame, crate::num::rad_s(rpm), self.coriolis.unwrap_or(true));
+            let modal = modal_expansion(&sys, &inputs, &freqs)?;
+            methods.push(if modal.is_some() { Method::Modal } else { Method::Direct });
+            let cols: Vec<Vec<Vec<C64>>> = {
+                use rayon::prelude::*;
+                freqs
+                    .par_iter()
+                    .map(|&f| {
+                        let w = f * std::f64::consts::TAU;
+                        let r = match &modal {
+                            Some(e) => Ok(e.at(w)),
+                            None => numerics::receptance(&sys, w, &inputs),
+                        };
+                        bar.tick();
+                        r
+                    })
+                    .collect::<Result<_>>()?
+            };
+            h.push(
+                curves
+                    .iter()
+                    .map(|(r, e, _)| {
+                        let j = inputs.iter().position(|i| i == e).expect("input listed");
+                        cols.iter().map(|c| c[j][*r]).collect()
+                    })
+                    .collect(),
+            );
+        }
+        if let Some(nz) = &self.noise {
+            use rand::SeedableRng;
+            use rand_distr::{Distribution, StandardNormal};
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(nz.seed.unwrap_or(1));
+            for v in h.iter_mut().flatten().flatten() {
+                let (a, b): (f64, f64) = (StandardNormal.sample(&mut rng), StandardNormal.sample(&mut rng));
+                *v *= C64::new(1.0, 0.0) + C64::new(a, b) * (nz.level.value / std::f64::consts::SQRT_2);
+            }
+        }
+        Ok((h, methods))
     }
 }
 
@@ -251,6 +318,17 @@ pub struct Results {
     pub curves: Vec<Curve>,
     /// The least prominence of a listed peak, dB.
     pub peak_prominence_db: f64,
+    /// The synthetic noise on the receptances, if any.
+    pub noise: Option<NoiseResult>,
+}
+
+/// The noise put on synthetic receptances.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct NoiseResult {
+    /// Relative RMS of the complex noise.
+    pub level: f64,
+    /// The seed.
+    pub seed: u64,
 }
 
 /// One receptance.
@@ -326,7 +404,7 @@ pub fn present(r: &Results) -> Vec<Block> {
                 (a, b) => format!("by modal superposition at {a} of the {b} speeds (checked against the direct solve to 1e-9) and a direct solve at every frequency where the expansion does not apply"),
             },
             num::short(r.peak_prominence_db)
-        )),
+        ) + &r.noise.as_ref().map(|n| format!(" Synthetic measurements: every receptance carries complex noise of {} % RMS (each value times 1 + {}·(n₁ + i·n₂)/√2, n₁ and n₂ standard normal, seed {}), here and in the UFF file.", num::short(100.0 * n.level), num::short(n.level), n.seed)).unwrap_or_default()),
         Block::Table(
             Table::new("Receptance peaks", vec!["Receptance".into(), "Speed (rpm)".into(), "Peaks (Hz)".into()], rows)
                 .with_tidy(Tidy { columns: ["receptance", "speed_rpm", "peak", "frequency_hz", "magnitude_db"].map(String::from).to_vec(), rows: tidy }),

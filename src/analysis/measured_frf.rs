@@ -1,5 +1,5 @@
 //! A measured FRF read from a CSV file (frequency, real and imaginary parts or magnitude) or from a UFF file
-//! (dataset 58, function type 4), or estimated by a `frf_estimate` analysis of the same spec, converted to
+//! (dataset 58, function type 4), or estimated by a `frf_estimate` analysis of the same spec (or computed, optionally with synthetic noise, by a `frf` analysis at one speed), converted to
 //! receptance; shared by `bearing_stiffness` and `modal_parameters`.
 
 use crate::error::{Error, Result};
@@ -29,7 +29,7 @@ pub struct FrfFile {
     /// CSV or UFF (`.uff`, `.unv`) file relative to the spec.
     #[serde(default)]
     pub file: Option<S<String>>,
-    /// Or the id of a `frf_estimate` analysis of this spec.
+    /// Or the id of a `frf_estimate` analysis of this spec (or of a `frf` analysis at one speed: its receptances, the synthetic measurements of a test).
     #[serde(default)]
     pub estimate: Option<S<String>>,
     /// With `estimate`: which response channel (default its only one).
@@ -123,11 +123,11 @@ impl FrfFile {
             return Err(ctx.error(
                 id,
                 &format!("{field}.estimate"),
-                format!("no `frf_estimate` analysis `{}` in this spec", id.value),
+                format!("no analysis `{}` in this spec gives FRFs", id.value),
                 Some(if have.is_empty() {
-                    "add a `kind: frf_estimate` analysis with that id".to_string()
+                    "FRFs come from a `kind: frf_estimate` analysis, or a `kind: frf` analysis at one speed; add one with that id".to_string()
                 } else {
-                    format!("frf_estimate analyses: {}", have.join(", "))
+                    format!("analyses that give FRFs (frf_estimate, frf at one speed): {}", have.join(", "))
                 }),
             ));
         };

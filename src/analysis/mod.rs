@@ -38,6 +38,15 @@ pub trait Analysis {
     fn estimated_frf(&self, _ctx: &RunCtx, _response: &str) -> Result<measured_frf::Measured> {
         Err(crate::error::Error::Numerical("this analysis estimates no FRF".into()))
     }
+    /// Whether the analysis identifies modes with shapes at model coordinates, for `validation` to pair
+    /// by MAC (`modal_identification` whose channels all name their coordinate).
+    fn identifies_modes(&self) -> bool {
+        false
+    }
+    /// The identified modes (with [`Analysis::identifies_modes`]).
+    fn identified_modes(&self, _ctx: &RunCtx) -> Result<modal_identification::IdentifiedModes> {
+        Err(crate::error::Error::Numerical("this analysis identifies no modes".into()))
+    }
     /// Whether the kind shards (`run --shard K/N`); one that does not runs whole at `merge`.
     fn shards(&self) -> bool {
         false
@@ -311,4 +320,5 @@ kinds!(
     parametric_stability,
     mesh_forces,
     mac,
+    modal_identification,
 );

@@ -106,6 +106,9 @@ pub struct CheckCtx<'a> {
     pub warnings: &'a std::cell::RefCell<Vec<String>>,
     /// The FRFs other analyses estimate (`frf_estimate`): (analysis id, its response channels).
     pub estimates: &'a [(String, Vec<String>)],
+    /// The analyses that identify modes with shapes at model coordinates (`modal_identification` whose
+    /// channels all name their coordinate), by id.
+    pub identifications: &'a [String],
 }
 
 /// What the analyses run on: a gear, or a plain second-order system.

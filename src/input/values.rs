@@ -202,6 +202,18 @@ impl CoordSpec {
         }
     }
 
+    /// The coordinate as the spec writes it: `body.dir` or `dof N` (the name under which an analysis
+    /// offers an FRF at it, known before the model is built).
+    pub fn written(&self) -> String {
+        match (&self.body, &self.dir, &self.dof) {
+            (Some(b), Some(d), _) => format!("{}.{}", b.value, d.value),
+            (_, _, Some(n)) => format!("dof {}", n.value),
+            (Some(b), None, None) => b.value.clone(),
+            (None, Some(d), None) => d.value.clone(),
+            (None, None, None) => String::new(),
+        }
+    }
+
     /// The DOF index in `model`, if the coordinate exists (checked once by [`CoordSpec::resolve`]).
     pub fn index(&self, model: &GearModel) -> Option<usize> {
         self.lookup_in(Some(model), model.n()).ok()

@@ -4,6 +4,7 @@
 
 pub mod estimate;
 pub mod floquet;
+pub mod identify;
 pub mod ode;
 pub mod spectral;
 
@@ -39,6 +40,18 @@ impl Lu {
 /// The least-squares solution of A·x ≈ b (complex, by Householder QR).
 pub fn least_squares_complex(a: &Mat<C64>, b: &Mat<C64>) -> Mat<C64> {
     a.qr().solve_lstsq(b)
+}
+
+/// The least-squares solution of A·x ≈ b (real, by Householder QR).
+pub fn least_squares(a: &Mat<f64>, b: &Mat<f64>) -> Mat<f64> {
+    a.qr().solve_lstsq(b)
+}
+
+/// The eigenvalues and right eigenvectors (columns) of a general real matrix.
+pub fn real_eigen(a: &Mat<f64>) -> Result<(Vec<C64>, Mat<C64>)> {
+    let e = a.eigen().map_err(not_converged)?;
+    let (s, u) = (e.S(), e.U());
+    Ok(((0..a.nrows()).map(|j| s[j]).collect(), u.to_owned()))
 }
 
 /// The eigenvalues of a real symmetric matrix (its lower triangle is read), ascending.

@@ -431,7 +431,22 @@ pub(super) fn chart(panels: &[&XyPlot]) -> String {
         let w = t.iter().map(|x| text_width(&x.1, 11.0)).fold(0.0, f64::max);
         (a, t, w)
     });
-    let right = 18.0 + bar.as_ref().map_or(0.0, |b| 12.0 + 6.0 + b.2 + 24.0);
+    // A backdrop's own axis at the right of the first panel.
+    let back =
+        first.backdrop.as_ref().filter(|b| b.points.iter().any(|q| q.0.is_finite() && q.1.is_finite())).map(|b| {
+            let (lo, hi) = b
+                .points
+                .iter()
+                .filter(|q| q.1.is_finite())
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |a, q| (a.0.min(q.1), a.1.max(q.1)));
+            let (lo, hi) = auto_range(lo, hi, false, false);
+            let a = Axis { lo, hi, log: false, p0: y_axes[0].p0, p1: y_axes[0].p1 };
+            let t = ticks_in(&a, ((heights[0] / 50.0).round() as usize).max(4), false, false, |_| TICK * 1.6);
+            let w = t.0.iter().map(|x| text_width(&x.1, TICK)).fold(0.0, f64::max);
+            (a, t, w)
+        });
+    let right =
+        18.0 + bar.as_ref().map_or(0.0, |b| 12.0 + 6.0 + b.2 + 24.0) + back.as_ref().map_or(0.0, |b| 7.0 + b.2 + 20.0);
     let x_axis = Axis { lo: x0, hi: x1, log: x_log, p0: left, p1: W - right };
     let (x_major, x_minor) = ticks(&x_axis, 7, first.x_integer, |s| text_width(s, TICK) + 10.0);
     let bottom_of_data = y - 14.0;
@@ -445,6 +460,11 @@ pub(super) fn chart(panels: &[&XyPlot]) -> String {
     }
     for (k, p) in panels.iter().enumerate() {
         let ya = y_axes[k];
+        if k == 0 {
+            if let (Some((a, t, w)), Some(b)) = (&back, &first.backdrop) {
+                backdrop(&mut svg, b, &x_axis, a, &t.0, *w);
+            }
+        }
         panel(&mut svg, p, &x_axis, &ya, (&x_major, &x_minor), &y_ticks[k], k + 1 == panels.len());
         if k == 0 {
             if let (Some((a, t, w)), Some(sh)) = (&bar, &first.shades) {
@@ -471,6 +491,28 @@ pub(super) fn chart(panels: &[&XyPlot]) -> String {
         svg.close();
     }
     svg.finish()
+}
+
+/// A backdrop curve in light grey (decimated like a line series) with its axis, ticks and label at the
+/// right of the panel; drawn before the panel's grid-free data so the data lies on top.
+fn backdrop(svg: &mut Svg, b: &super::Backdrop, xa: &Axis, a: &Axis, t: &[(f64, String)], widest: f64) {
+    svg.group("backdrop");
+    let grey = Rgb(175, 175, 175);
+    let (wx, wy) = (xa.window(), a.window());
+    let pts: Vec<(f64, f64)> = b.points.iter().map(|q| (xa.u(q.0), a.u(q.1))).collect();
+    for run in clip_polyline(&pts, wx, wy) {
+        let px: Vec<(f64, f64)> =
+            decimate(run, wx, DECIMATE_COLUMNS).into_iter().map(|q| (xa.px_u(q.0), a.px_u(q.1))).collect();
+        svg.polyline(&px, Stroke::solid(grey, 1.3));
+    }
+    let x = xa.p1;
+    for (v, s) in t {
+        let py = a.px(*v);
+        svg.line((x, py), (x + 4.0, py), Stroke::solid(INK, 1.0));
+        svg.text((x + 7.0, py + 4.0), s, TICK, Anchor::Start, Rgb(110, 110, 110), false);
+    }
+    svg.axis_label((x + 7.0 + widest + 12.0, (a.p0 + a.p1) / 2.0), &b.label, 12.0, true);
+    svg.close();
 }
 
 /// The colour bar of a sequential scale at `x`, beside the first panel.

@@ -214,6 +214,18 @@ pub struct XyPlot {
     pub shades: Option<Shades>,
     /// The s-plane grid of a pole map (lines of constant damping ratio, arcs of constant |s|).
     pub s_plane: bool,
+    /// A curve drawn behind the data in light grey on its own axis at the right (the summed FRF behind a
+    /// stabilisation diagram).
+    pub backdrop: Option<Backdrop>,
+}
+
+/// A curve behind a chart's data, on its own right-hand axis.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Backdrop {
+    /// Its axis label with unit, e.g. "Summed FRF (dB re 1 m/N)".
+    pub label: String,
+    /// The curve, in the chart's x and its own y.
+    pub points: Vec<(f64, f64)>,
 }
 
 impl XyPlot {
@@ -240,6 +252,7 @@ impl XyPlot {
             y_log: false,
             shades: None,
             s_plane: false,
+            backdrop: None,
         }
     }
 

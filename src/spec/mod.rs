@@ -381,6 +381,13 @@ pub fn check_with(source: Source, spec: SpecFile, opts: CheckOptions) -> Result<
         .iter()
         .filter_map(|a| Some((a.id.value.clone(), a.params.as_ref()?.estimated_responses()?)))
         .collect();
+    // The analyses that identify modes at model coordinates, for `validation` to pair by MAC.
+    let identifications: Vec<String> = spec
+        .analyses
+        .iter()
+        .filter(|a| a.params.as_ref().is_some_and(|p| p.identifies_modes()))
+        .map(|a| a.id.value.clone())
+        .collect();
     let warnings = std::cell::RefCell::new(early_warnings);
     for (i, a) in spec.analyses.into_iter().enumerate() {
         let at = format!("analyses[{i}]");
@@ -393,6 +400,7 @@ pub fn check_with(source: Source, spec: SpecFile, opts: CheckOptions) -> Result<
             limits: &limits,
             warnings: &warnings,
             estimates: &estimates,
+            identifications: &identifications,
         };
         match check_analysis(&ctx, a, &at, &mut seen) {
             Ok(Some(p)) => analyses.push(p),
@@ -429,6 +437,7 @@ struct Inputs<'a> {
     recs_ok: bool,
     limits: &'a budget::Limits,
     estimates: &'a [(String, Vec<String>)],
+    identifications: &'a [String],
 }
 
 /// Checks one analysis; `Ok(None)` when it cannot be checked because the gear or a recording it needs
@@ -498,6 +507,7 @@ fn check_analysis(
         over: over.as_ref(),
         warnings: inp.warnings,
         estimates: inp.estimates,
+        identifications: inp.identifications,
     };
     if params.needs_gear() {
         ctx.gear()?;

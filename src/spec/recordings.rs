@@ -606,6 +606,7 @@ impl RecordingSpec {
             over: None,
             warnings: &warnings,
             estimates: &[],
+            identifications: &[],
         };
         let (model, sys) =
             match plant {

@@ -1,0 +1,116 @@
+//! `kind: modal_identification` on synthetic FRFs of the test rig (the model's receptances with 1 % complex
+//! noise, `specs/test-rig-identification.yaml`), against the model's own poles and against an independent
+//! implementation of the same method (Python's sdypy-EMA, where Python has it):
+//! - the close pair 162.49/162.93 Hz (0.44 Hz apart, half-power bandwidths 1.6 Hz) is separated by the
+//!   two-reference carrier test, each frequency within 0.05 Hz and each damping ratio within 10 % of the
+//!   model's;
+//! - every mode the tests can see (12 of the 14 elastic modes below 2000 Hz; the other two move only the
+//!   sun or only the ring, which none of the shipped tests excites) is identified, within 0.05 Hz and 10 %,
+//!   and `validation` pairs each with the right model mode by MAC;
+//! - on the single-reference FRFs over 20–2000 Hz, sdypy-EMA's LSCF finds the same frequencies within 0.1 %.
+
+use std::path::Path;
+
+fn results(spec: &Path, out: &Path) -> serde_json::Value {
+    let s = gearlab::run(spec, Some(out)).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(s.failed, 0);
+    serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap()
+}
+
+fn analysis<'a>(r: &'a serde_json::Value, id: &str) -> &'a serde_json::Value {
+    r["analyses"].as_array().unwrap().iter().find(|a| a["id"] == id).unwrap_or_else(|| panic!("no analysis {id}"))
+}
+
+fn modes(a: &serde_json::Value) -> Vec<(f64, f64)> {
+    a["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| (m["frequency_hz"].as_f64().unwrap(), m["damping_ratio"].as_f64().unwrap()))
+        .collect()
+}
+
+#[test]
+fn every_visible_mode_is_identified_and_paired_by_mac_with_its_model_mode() {
+    let dir = tempfile::tempdir().unwrap();
+    let r = results(Path::new("specs/test-rig-identification.yaml"), &dir.path().join("out"));
+    // The model's damped poles (loss factor 0.01 on every spring): frequency and damping ratio.
+    let model = modes(analysis(&r, "modes"));
+    let elastic: Vec<(f64, f64)> = model.into_iter().filter(|m| m.0 > 1.0).collect();
+    assert_eq!(elastic.len(), 14);
+    let mut found = Vec::new();
+    for id in ["identify-low", "identify-high", "identify-carrier"] {
+        for (f, z) in modes(analysis(&r, id)) {
+            let (mf, mz) = *elastic.iter().min_by(|a, b| (a.0 - f).abs().total_cmp(&(b.0 - f).abs())).unwrap();
+            assert!((f - mf).abs() <= 0.05, "{id}: {f} Hz against the model's {mf} Hz");
+            assert!((z - mz).abs() <= 0.1 * mz, "{id}: ζ = {z} at {f} Hz against the model's {mz}");
+            found.push(mf);
+        }
+    }
+    // The close pair, separated by the two-reference test.
+    let pair = modes(analysis(&r, "identify-carrier"));
+    assert_eq!(pair.len(), 2, "{pair:?}");
+    assert!(pair[1].0 - pair[0].0 > 0.3, "{pair:?}");
+    found.sort_by(f64::total_cmp);
+    found.dedup();
+    assert_eq!(found.len(), 12, "{found:?}");
+    // validation: each identified frequency beside the model mode it was paired with by MAC, the right one.
+    let v = analysis(&r, "against-model");
+    let mut paired = 0;
+    for row in v["rows"].as_array().unwrap() {
+        if let Some(m) = row["measured_hz"].as_f64() {
+            let p = row["predicted_hz"].as_f64().unwrap();
+            assert!((m - p).abs() < 0.06, "{row}");
+            assert!(row["mac"].as_f64().unwrap() >= 0.8, "{row}");
+            paired += 1;
+        }
+    }
+    assert_eq!(paired, 12);
+    // The fits: the channels of the fits inside one band are within the noise (1 %) and a few percent.
+    for c in analysis(&r, "identify-carrier")["channels"].as_array().unwrap() {
+        assert!(c["fit_error_percent"].as_f64().unwrap() < 2.0, "{c}");
+    }
+}
+
+/// The single-reference test over 20–2000 Hz, identified by gearlab and by sdypy-EMA from the UFF file
+/// gearlab wrote: the same frequencies within 0.1 %.
+#[test]
+fn lscf_agrees_with_sdypy_ema_on_the_same_frfs() {
+    let spec = std::fs::read_to_string("specs/test-rig-identification.yaml").unwrap();
+    let head = &spec[..spec.find("  - id: carrier-test").unwrap()];
+    let ident = spec[spec.find("  - id: identify-low").unwrap()..spec.find("  - id: identify-high").unwrap()]
+        .replace("identify-low", "wide")
+        .replace("band_hz: [20, 130]", "band_hz: [20, 2000]")
+        .replace("max_order: 40", "max_order: 60");
+    let ident = &ident[..ident.find("    expect:").unwrap()];
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("wide.yaml");
+    std::fs::write(&p, format!("{head}{ident}")).unwrap();
+    let out = dir.path().join("out");
+    let r = results(&p, &out);
+    let ours = modes(analysis(&r, "wide"));
+    assert!(ours.len() >= 8, "{ours:?}");
+    let list: Vec<String> = ours.iter().map(|m| m.0.to_string()).collect();
+    let uff = out.join("files/planet-test/receptances.uff");
+    let py = std::process::Command::new("python3")
+        .args(["tests/oracles/sdypy_lscf.py", uff.to_str().unwrap(), "20", "2000", "60", &list.join(",")])
+        .output();
+    let o = match py {
+        Ok(o) if o.status.success() => o,
+        other => {
+            let why = match &other {
+                Ok(o) => String::from_utf8_lossy(&o.stderr).to_string(),
+                Err(e) => e.to_string(),
+            };
+            assert!(std::env::var("GEARLAB_REQUIRE_SDYPY").is_err(), "GEARLAB_REQUIRE_SDYPY is set but sdypy-EMA did not run: {why}");
+            eprintln!("sdypy-EMA not available ({why}): the comparison was skipped");
+            return;
+        }
+    };
+    let theirs: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let tf: Vec<f64> = theirs["frequency_hz"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+    assert_eq!(tf.len(), ours.len());
+    for ((f, _), g) in ours.iter().zip(&tf) {
+        assert!((f - g).abs() <= 1e-3 * g, "gearlab {f} Hz, sdypy-EMA {g} Hz");
+    }
+}
