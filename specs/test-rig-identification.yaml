@@ -26,10 +26,10 @@ analyses:
     shapes: []
   - id: planet-test
     # The "measurement": the hammer on planet 1 (tangential), accelerometers on the sun, the carrier,
-    # planet 1 and the ring; 0.25 Hz lines, 1 % complex noise.
+    # planet 1 and the ring; 1 Hz lines, 1 % complex noise.
     kind: frf
     frame: fixed
-    frequency_hz: {from: 20, to: 2000, points: 7921}
+    frequency_hz: {from: 20, to: 2000, points: 1981}
     transfers:
       - {response: {body: sun, dir: x}, excitation: {body: planet1, dir: tangential}}
       - {response: {body: carrier, dir: y}, excitation: {body: planet1, dir: tangential}}

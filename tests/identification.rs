@@ -102,7 +102,10 @@ fn lscf_agrees_with_sdypy_ema_on_the_same_frfs() {
                 Ok(o) => String::from_utf8_lossy(&o.stderr).to_string(),
                 Err(e) => e.to_string(),
             };
-            assert!(std::env::var("GEARLAB_REQUIRE_SDYPY").is_err(), "GEARLAB_REQUIRE_SDYPY is set but sdypy-EMA did not run: {why}");
+            assert!(
+                std::env::var("GEARLAB_REQUIRE_SDYPY").is_err(),
+                "GEARLAB_REQUIRE_SDYPY is set but sdypy-EMA did not run: {why}"
+            );
             eprintln!("sdypy-EMA not available ({why}): the comparison was skipped");
             return;
         }
@@ -113,4 +116,31 @@ fn lscf_agrees_with_sdypy_ema_on_the_same_frfs() {
     for ((f, _), g) in ours.iter().zip(&tf) {
         assert!((f - g).abs() <= 1e-3 * g, "gearlab {f} Hz, sdypy-EMA {g} Hz");
     }
+}
+
+/// A band without a mode (500–900 Hz of the rig, where the FRFs hold only the tails of the modes outside
+/// and the noise) has no stable pole: the analysis fails with a message naming the band and what to change,
+/// and the others still run.
+#[test]
+fn a_band_with_no_stable_pole_is_a_clear_error() {
+    let spec = std::fs::read_to_string("specs/test-rig-identification.yaml").unwrap();
+    let head = &spec[..spec.find("  - id: carrier-test").unwrap()];
+    let ident = spec[spec.find("  - id: identify-low").unwrap()..spec.find("  - id: identify-high").unwrap()]
+        .replace("identify-low", "empty")
+        .replace("band_hz: [20, 130]", "band_hz: [500, 900]");
+    let ident = &ident[..ident.find("    expect:").unwrap()];
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("empty.yaml");
+    std::fs::write(&p, format!("{head}{ident}")).unwrap();
+    let out = dir.path().join("out");
+    let s = gearlab::run(&p, Some(&out)).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(s.failed, 1);
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    let e = analysis(&r, "empty")["error"].as_str().unwrap().to_string();
+    assert!(
+        e.contains("`band_hz` [500, 900]: no pole in the band is stable over 5 successive orders up to order 40"),
+        "{e}"
+    );
+    assert!(analysis(&r, "planet-test")["error"].is_null());
 }

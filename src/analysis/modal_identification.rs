@@ -193,8 +193,11 @@ impl Analysis for Spec {
             let field = format!("frfs[{i}].frf");
             c.frf.check(ctx, &field)?;
             if !c.frf.has_phase() {
-                let at = c.frf.file.as_ref().map_or(&self.frfs, |_| &self.frfs);
-                return Err(ctx.error(at, &field, "modal identification needs complex FRFs: give `real` and `imag` columns (or a UFF file, or an estimated FRF)", None));
+                let msg = "modal identification needs complex FRFs: give `real` and `imag` columns (or a UFF file, or an estimated FRF)";
+                return Err(match &c.frf.file {
+                    Some(f) => ctx.error(f, &field, msg, None),
+                    None => ctx.error(&self.frfs, &field, msg, None),
+                });
             }
             if let Some(at) = &c.at {
                 match &model {
@@ -210,9 +213,12 @@ impl Analysis for Spec {
         let (outs, refs, at) = self.layout();
         for (i, pair) in at.iter().enumerate() {
             if at[..i].contains(pair) {
-                let c = &list[i];
-                let here = c.channel.as_ref().map_or(&self.frfs, |_| &self.frfs);
-                return Err(ctx.error(here, &format!("frfs[{i}]"), format!("channel `{}` to reference `{}` is given twice", outs[pair.0], refs[pair.1]), Some("name each FRF's `channel` (and `reference`) so that each pair appears once".into())));
+                let msg = format!("channel `{}` to reference `{}` is given twice", outs[pair.0], refs[pair.1]);
+                let hint = Some("name each FRF's `channel` (and `reference`) so that each pair appears once".to_string());
+                return Err(match &list[i].channel {
+                    Some(c) => ctx.error(c, &format!("frfs[{i}].channel"), msg, hint),
+                    None => ctx.error(&self.frfs, &format!("frfs[{i}]"), msg, hint),
+                });
             }
         }
         if at.len() != outs.len() * refs.len() {
@@ -609,7 +615,7 @@ impl Spec {
                 let counts: Vec<usize> = (0..status.len()).map(|k| (0..status[k].len()).filter(|&i| chosen(k, i)).count()).collect();
                 let best = counts.iter().copied().max().unwrap_or(0);
                 if best == 0 {
-                    return Err(Error::Numerical(format!("no pole in the band {lo}–{hi} Hz is stable over {min_orders} successive orders up to order {p}: raise max_order, widen the band, or loosen `stability`")));
+                    return Err(Error::Numerical(format!("`band_hz` [{lo}, {hi}]: no pole in the band is stable over {min_orders} successive orders up to order {p} (`max_order`): raise max_order, move or widen the band, or loosen `stability`")));
                 }
                 let k = counts.iter().rposition(|&c| c == best).unwrap_or(0);
                 (Selection::Automatic, Some(k + 1), (0..orders[k].len()).filter(|&i| chosen(k, i)).map(|i| (k, i)).collect())
@@ -874,7 +880,7 @@ pub fn present(r: &Results) -> Vec<Block> {
     let styles = [(Status::New, Style::Dots, 7usize), (Status::Frequency, Style::Hollow, 0), (Status::Damping, Style::Diamond, 2), (Status::Vector, Style::Cross, 4), (Status::Stable, Style::Points, 3)];
     let series: Vec<Series> = styles
         .iter()
-        .filter(|(s, _, _)| m > 1 || *s != Status::Vector)
+        .filter(|(s, _, _)| r.diagram.iter().any(|d| d.status == *s))
         .map(|(s, style, colour)| Series { name: s.name().into(), colour: *colour, points: r.diagram.iter().filter(|d| d.status == *s).map(|d| (d.frequency_hz, d.order as f64)).collect(), style: *style })
         .collect();
     let mut diag = XyPlot::new("Stabilisation diagram", "Frequency (Hz)", "Model order (–)", series);
@@ -883,7 +889,7 @@ pub fn present(r: &Results) -> Vec<Block> {
     diag.backdrop = Some(Backdrop { label: "Summed FRF (dB re 1 m/N)".into(), points: r.frequencies_hz.iter().copied().zip(r.summed_frf_db.iter().copied()).collect() });
     diag.marks = r.modes.iter().map(|md| Mark { at: (md.frequency_hz, md.order as f64), label: md.mode.to_string() }).collect();
     blocks.push(Block::Figures {
-        caption: format!("Stabilisation diagram: the poles of every model order (● stable in every criterion, ○ frequency only, ◇ frequency and damping{}, · new), the summed FRF behind on the right-hand axis, and the selected poles circled with their mode numbers", if m > 1 { ", × frequency and vector" } else { "" }),
+        caption: format!("Stabilisation diagram: the poles of every model order (● stable in every criterion, ○ frequency only{}, · new), the summed FRF behind on the right-hand axis, and the selected poles circled with their mode numbers", if m > 1 { ", ◇ frequency and damping, × frequency and vector" } else { "" }),
         plots: vec![Plot::Xy(diag)],
     });
     let fits: Vec<Plot> = r
@@ -895,9 +901,9 @@ pub fn present(r: &Results) -> Vec<Block> {
                 format!("{} / {}: measured and synthesised ({} % error)", c.channel, c.reference, num::fixed(c.fit_error_percent, 2)),
                 "Frequency (Hz)",
                 "Receptance (dB re 1 m/N)",
-                vec![Series { name: "measured".into(), colour: 0, points: pts(&c.measured_db), style: Style::Line }, Series { name: "synthesised".into(), colour: 1, points: pts(&c.synthesised_db), style: Style::Line }],
+                vec![Series { name: "measured".into(), colour: 0, points: pts(&c.measured_db), style: Style::Dots }, Series { name: "synthesised".into(), colour: 1, points: pts(&c.synthesised_db), style: Style::Line }],
             );
-            let mut ph = XyPlot::new("", "Frequency (Hz)", "Phase (°)", vec![Series { name: "measured".into(), colour: 0, points: pts(&c.measured_phase_deg), style: Style::Line }, Series { name: "synthesised".into(), colour: 1, points: pts(&c.synthesised_phase_deg), style: Style::Line }]);
+            let mut ph = XyPlot::new("", "Frequency (Hz)", "Phase (°)", vec![Series { name: "measured".into(), colour: 0, points: pts(&c.measured_phase_deg), style: Style::Dots }, Series { name: "synthesised".into(), colour: 1, points: pts(&c.synthesised_phase_deg), style: Style::Line }]);
             ph.y_range = Some((-180.0, 180.0));
             ph.legend = false;
             Plot::Stack(vec![mag, ph])
