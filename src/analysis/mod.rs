@@ -321,4 +321,5 @@ kinds!(
     mesh_forces,
     mac,
     modal_identification,
+    run_up,
 );

@@ -7,6 +7,7 @@ pub mod floquet;
 pub mod identify;
 pub mod ode;
 pub mod spectral;
+pub mod tracking;
 
 use crate::error::{Error, Result};
 use faer::linalg::solvers::{Solve, SolveLstsq};

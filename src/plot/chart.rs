@@ -420,8 +420,13 @@ pub(super) fn chart(panels: &[&XyPlot]) -> String {
     let widest = y_ticks.iter().flat_map(|t| t.0.iter()).map(|t| text_width(&t.1, TICK)).fold(0.0, f64::max);
     let left = (widest + 34.0).max(58.0);
     // A colour scale beside the data.
-    let bar = first.shades.as_ref().map(|sh| {
-        let (lo, hi) = sh.range();
+    let scale = first
+        .shades
+        .as_ref()
+        .map(|sh| (sh.range(), sh.label.clone()))
+        .or_else(|| first.raster.as_ref().map(|r| (r.range, r.label.clone())));
+    let bar = scale.as_ref().map(|((lo, hi), _)| {
+        let (lo, hi) = (*lo, *hi);
         let a = Axis { lo, hi, log: false, p0: y_axes[0].p0, p1: y_axes[0].p1 };
         let (t, _) = if hi > lo {
             ticks(&a, 5, false, |_| TICK * 1.6)
@@ -467,8 +472,8 @@ pub(super) fn chart(panels: &[&XyPlot]) -> String {
         }
         panel(&mut svg, p, &x_axis, &ya, (&x_major, &x_minor), &y_ticks[k], k + 1 == panels.len());
         if k == 0 {
-            if let (Some((a, t, w)), Some(sh)) = (&bar, &first.shades) {
-                colour_bar(&mut svg, a, t, *w, &sh.label, W - right + 12.0);
+            if let (Some((a, t, w)), Some((_, label))) = (&bar, &scale) {
+                colour_bar(&mut svg, a, t, *w, label, W - right + 12.0);
             }
         }
     }
@@ -515,6 +520,38 @@ fn backdrop(svg: &mut Svg, b: &super::Backdrop, xa: &Axis, a: &Axis, t: &[(f64, 
     svg.close();
 }
 
+/// A colour map as a PNG over its cells' extent (clipped to the data window): each cell on the sequential
+/// scale of its range, rows top first.
+fn raster(svg: &mut Svg, r: &super::Raster, xa: &Axis, ya: &Axis) {
+    let (nr, nc) = (r.y.len(), r.x.len());
+    if nr < 2 || nc < 2 || r.values.len() != nr || r.values.iter().any(|v| v.len() != nc) || xa.log || ya.log {
+        return;
+    }
+    let (lo, hi) = r.range;
+    let span = if hi > lo { hi - lo } else { 1.0 };
+    let mut px = Vec::with_capacity(nr * nc);
+    for row in r.values.iter().rev() {
+        for v in row {
+            let t = if v.is_finite() { ((v - lo) / span).clamp(0.0, 1.0) } else { 0.0 };
+            let c = sequential(t);
+            px.push([c.0, c.1, c.2]);
+        }
+    }
+    // The cells' outer edges: half a step beyond the first and last centres.
+    let half = |v: &[f64], first: bool| {
+        if first {
+            v[0] - 0.5 * (v[1] - v[0])
+        } else {
+            v[v.len() - 1] + 0.5 * (v[v.len() - 1] - v[v.len() - 2])
+        }
+    };
+    let (x0, x1) = (xa.px(half(&r.x, true)), xa.px(half(&r.x, false)));
+    let (y0, y1) = (ya.px(half(&r.y, false)), ya.px(half(&r.y, true)));
+    svg.group("raster");
+    svg.image_png((x0, y0), (x1 - x0, y1 - y0), &super::svg::png(nc, nr, &px));
+    svg.close();
+}
+
 /// The colour bar of a sequential scale at `x`, beside the first panel.
 fn colour_bar(svg: &mut Svg, a: &Axis, t: &[(f64, String)], widest: f64, label: &str, x: f64) {
     svg.group("colour-bar");
@@ -554,6 +591,9 @@ fn panel(svg: &mut Svg, p: &XyPlot, xa: &Axis, ya: &Axis, xt: (&[(f64, String)],
     }
     svg.close();
     let mut placer = Placer { boxes: Vec::new(), region: (l + 2.0, t + 2.0, r - l - 4.0, b - t - 4.0) };
+    if let Some(ras) = &p.raster {
+        raster(svg, ras, xa, ya);
+    }
     if p.s_plane {
         s_plane_grid(svg, xa, ya, &mut placer);
     }
@@ -626,8 +666,10 @@ fn panel(svg: &mut Svg, p: &XyPlot, xa: &Axis, ya: &Axis, xt: (&[(f64, String)],
             continue;
         }
         let c = (xa.px(m.at.0), ya.px(m.at.1));
-        svg.circle(c, 6.0, Some(Stroke::solid(INK, 1.6)), None);
-        place_text(svg, &mut placer, (c.0 + 7.0, c.1 - 18.0), &m.label, 11.0, INK);
+        // White over a colour map's dark cells, ink elsewhere.
+        let ink = if p.raster.is_some() { Rgb(255, 255, 255) } else { INK };
+        svg.circle(c, 6.0, Some(Stroke::solid(ink, 1.6)), None);
+        place_text(svg, &mut placer, (c.0 + 7.0, c.1 - 18.0), &m.label, 11.0, ink);
     }
     svg.close();
 }
@@ -739,14 +781,17 @@ pub(super) fn matrix(m: &super::MatrixPlot) -> String {
     let (nr, nc) = (m.rows.len().max(1), m.columns.len().max(1));
     let label_w = m.rows.iter().map(|r| text_width(r, TICK)).fold(0.0, f64::max) + 10.0;
     let left = 28.0 + label_w;
-    let top = 34.0;
     let bar_w = 70.0;
     let cell = ((W - left - bar_w - 16.0) / nc as f64).min(440.0 / nr as f64).clamp(6.0, 48.0);
     let (gw, gh) = (cell * nc as f64, cell * nr as f64);
+    // A small grid moves down so that its (vertical) y label stays below the title.
+    let top = 34.0 + ((text_width(&m.y_label, 13.0) - gh) / 2.0 + 6.0).max(0.0);
     let h = top + gh + 44.0;
-    let w = left + gw + bar_w + 16.0;
+    let w = (left + gw + bar_w + 16.0).max(text_width(&m.title, 15.0) + 40.0);
     let mut svg = Svg::new(w, h, "matrix", &m.title);
-    svg.text((left + gw / 2.0, 20.0), &m.title, 15.0, Anchor::Middle, INK, false);
+    let centre =
+        (left + gw / 2.0).max(text_width(&m.title, 15.0) / 2.0 + 20.0).min(w - text_width(&m.title, 15.0) / 2.0 - 4.0);
+    svg.text((centre, 20.0), &m.title, 15.0, Anchor::Middle, INK, false);
     svg.group("cells");
     for (i, row) in m.values.iter().enumerate() {
         for (j, &v) in row.iter().enumerate() {

@@ -217,6 +217,24 @@ pub struct XyPlot {
     /// A curve drawn behind the data in light grey on its own axis at the right (the summed FRF behind a
     /// stabilisation diagram).
     pub backdrop: Option<Backdrop>,
+    /// A colour map filling the data window under the series (a speed–frequency map), with its colour bar.
+    pub raster: Option<Box<Raster>>,
+}
+
+/// A colour map of values on a regular grid: cell centres `x` (columns) and `y` (rows, ascending), drawn
+/// on the sequential scale from `range.0` (dark) to `range.1` (light).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Raster {
+    /// The colour bar's label with unit, e.g. "Acceleration (dB re 1 m/s²)".
+    pub label: String,
+    /// Column centres, ascending.
+    pub x: Vec<f64>,
+    /// Row centres, ascending.
+    pub y: Vec<f64>,
+    /// values[row][column].
+    pub values: Vec<Vec<f64>>,
+    /// The values at the two ends of the scale (below and above are clipped).
+    pub range: (f64, f64),
 }
 
 /// A curve behind a chart's data, on its own right-hand axis.
@@ -253,6 +271,7 @@ impl XyPlot {
             shades: None,
             s_plane: false,
             backdrop: None,
+            raster: None,
         }
     }
 
@@ -261,10 +280,12 @@ impl XyPlot {
         let inside = |v: f64, r: Option<(f64, f64)>, log: bool| {
             v.is_finite() && (!log || v > 0.0) && r.is_none_or(|(a, b)| v >= a.min(b) && v <= a.max(b))
         };
-        self.series
-            .iter()
-            .flat_map(|s| s.points.iter())
-            .any(|&(x, y)| inside(x, self.x_range, self.x_log) && inside(y, self.y_range, self.y_log))
+        self.raster.as_ref().is_some_and(|r| r.values.iter().flatten().any(|v| v.is_finite()))
+            || self
+                .series
+                .iter()
+                .flat_map(|s| s.points.iter())
+                .any(|&(x, y)| inside(x, self.x_range, self.x_log) && inside(y, self.y_range, self.y_log))
     }
 
     /// The x values span more than two decades (a log axis reads better).
@@ -463,8 +484,11 @@ pub fn data_csv(p: &Plot) -> String {
                 }
                 ys.push(y);
             }
-            out.push_str(&format!("series,{xs},{}\n", ys.join(",")));
-            let width = ys.len();
+            let raster = panels.first().and_then(|x| x.raster.as_ref());
+            // A colour map's value gets its own last column.
+            let extra = raster.map(|r| format!(",{}", num::snake(&r.label))).unwrap_or_default();
+            out.push_str(&format!("series,{xs},{}{extra}\n", ys.join(",")));
+            let width = ys.len() + usize::from(raster.is_some());
             let mut row = |k: usize, name: &str, (a, b): (f64, f64)| {
                 let cells: Vec<String> =
                     (0..width).map(|j| if j == k { num::data_cell(b) } else { String::new() }).collect();
@@ -483,6 +507,21 @@ pub fn data_csv(p: &Plot) -> String {
                 }
                 for m in &x.marks {
                     row(k, &format!("mark {}", m.label), m.at);
+                }
+            }
+            // A colour map's cells: x, the first panel's y, and the value in the last column.
+            if let Some(r) = raster {
+                let gap = ",".repeat(ys.len() - 1);
+                for (y, vals) in r.y.iter().zip(&r.values) {
+                    for (x, v) in r.x.iter().zip(vals) {
+                        out.push_str(&format!(
+                            "{},{},{}{gap},{}\n",
+                            num::csv_cell(&r.label),
+                            num::data_cell(*x),
+                            num::data_cell(*y),
+                            num::data_cell(*v)
+                        ));
+                    }
                 }
             }
         }

@@ -112,6 +112,19 @@ impl Svg {
         Svg { out, open: 0 }
     }
 
+    /// A raster picture (PNG) stretched over the rectangle at `at` of `size`.
+    pub fn image_png(&mut self, at: (f64, f64), size: (f64, f64), png: &[u8]) {
+        let _ = writeln!(
+            self.out,
+            "<image x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" preserveAspectRatio=\"none\" href=\"data:image/png;base64,{}\"/>",
+            n(at.0),
+            n(at.1),
+            n(size.0),
+            n(size.1),
+            base64(png)
+        );
+    }
+
     /// Opens a group with a class (closed by [`Svg::close`]).
     pub fn group(&mut self, class: &str) {
         let _ = writeln!(self.out, "<g class=\"{class}\">");
@@ -281,5 +294,82 @@ mod tests {
         assert!(!out.contains("<polyline"), "one point draws nothing");
         assert!(out.contains(">x &amp; y</text>") && out.contains("<title>a &lt;b&gt;</title>"));
         assert!(out.contains("viewBox=\"0 0 100 50\""));
+    }
+}
+
+/// Standard base64 (RFC 4648, with padding).
+pub fn base64(b: &[u8]) -> String {
+    const A: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let mut out = String::with_capacity(b.len().div_ceil(3) * 4);
+    for c in b.chunks(3) {
+        let v =
+            (u32::from(c[0]) << 16) | (u32::from(*c.get(1).unwrap_or(&0)) << 8) | u32::from(*c.get(2).unwrap_or(&0));
+        for k in 0..4 {
+            if k <= c.len() {
+                out.push(A[((v >> (18 - 6 * k)) & 63) as usize] as char);
+            } else {
+                out.push('=');
+            }
+        }
+    }
+    out
+}
+
+/// An 8-bit RGB PNG of `w`×`h` pixels (rows top first), zlib-compressed.
+pub fn png(w: usize, h: usize, rgb: &[[u8; 3]]) -> Vec<u8> {
+    use std::io::Write as _;
+    fn crc(data: &[u8]) -> u32 {
+        let mut c = 0xffff_ffffu32;
+        for &b in data {
+            c ^= u32::from(b);
+            for _ in 0..8 {
+                c = if c & 1 != 0 { 0xedb8_8320 ^ (c >> 1) } else { c >> 1 };
+            }
+        }
+        !c
+    }
+    fn chunk(out: &mut Vec<u8>, kind: &[u8; 4], data: &[u8]) {
+        out.extend_from_slice(&(data.len() as u32).to_be_bytes());
+        let mut body = kind.to_vec();
+        body.extend_from_slice(data);
+        out.extend_from_slice(&body);
+        out.extend_from_slice(&crc(&body).to_be_bytes());
+    }
+    let mut raw = Vec::with_capacity(h * (3 * w + 1));
+    for row in 0..h {
+        raw.push(0u8);
+        for px in &rgb[row * w..(row + 1) * w] {
+            raw.extend_from_slice(px);
+        }
+    }
+    let mut z = flate2::write::ZlibEncoder::new(Vec::new(), flate2::Compression::default());
+    let _ = z.write_all(&raw);
+    let idat = z.finish().unwrap_or_default();
+    let mut out = vec![0x89, b'P', b'N', b'G', 0x0d, 0x0a, 0x1a, 0x0a];
+    let mut ihdr = Vec::new();
+    ihdr.extend_from_slice(&(w as u32).to_be_bytes());
+    ihdr.extend_from_slice(&(h as u32).to_be_bytes());
+    ihdr.extend_from_slice(&[8, 2, 0, 0, 0]);
+    chunk(&mut out, b"IHDR", &ihdr);
+    chunk(&mut out, b"IDAT", &idat);
+    chunk(&mut out, b"IEND", &[]);
+    out
+}
+
+#[cfg(test)]
+mod png_tests {
+    #[test]
+    fn base64_matches_rfc_4648_vectors() {
+        for (a, b) in [
+            ("", ""),
+            ("f", "Zg=="),
+            ("fo", "Zm8="),
+            ("foo", "Zm9v"),
+            ("foob", "Zm9vYg=="),
+            ("fooba", "Zm9vYmE="),
+            ("foobar", "Zm9vYmFy"),
+        ] {
+            assert_eq!(super::base64(a.as_bytes()), b);
+        }
     }
 }

@@ -9,6 +9,7 @@
 pub mod cwa;
 pub mod hammer;
 pub mod mat;
+pub mod runup;
 pub mod simulate;
 pub mod tdms;
 pub mod uff;
