@@ -119,72 +119,61 @@ pub fn lanczos(x: &[f64], fs: f64, t: f64) -> f64 {
     s
 }
 
-/// The amplitudes of `orders` in blocks of `revs` revolutions of an angle-resampled signal (`per_rev`
-/// samples a revolution), Hann-windowed, hopping by a quarter block; with the block's centre revolution.
-/// An order's amplitude is that of the sinusoid (peak), read at its bin (orders are multiples of 1/revs).
-pub fn order_amplitudes(y: &[f64], per_rev: usize, revs: usize, orders: &[f64]) -> Vec<(f64, Vec<f64>)> {
-    let len = per_rev * revs;
-    if y.len() < len || len < 4 {
+/// Amplitude spectra of Hann-windowed frames of `len` samples hopping by `hop` (the amplitude of a
+/// sinusoid at its bin: 2|X|/Σw), bins 0..`bins`; with each frame's first sample.
+fn hann_frames(x: &[f64], len: usize, hop: usize, bins: usize) -> Vec<(usize, Vec<f64>)> {
+    if x.len() < len || len < 4 || hop == 0 {
         return Vec::new();
     }
-    let hop = (len / 4).max(1);
     let w: Vec<f64> = (0..len).map(|i| 0.5 - 0.5 * (std::f64::consts::TAU * i as f64 / len as f64).cos()).collect();
     let sw: f64 = w.iter().sum();
     let mut planner = RealFftPlanner::<f64>::new();
     let fft = planner.plan_fft_forward(len);
     let mut buf = fft.make_input_vec();
     let mut spec = fft.make_output_vec();
+    let bins = bins.min(spec.len());
     let mut out = Vec::new();
     let mut start = 0;
-    while start + len <= y.len() {
-        for i in 0..len {
-            buf[i] = y[start + i] * w[i];
+    while start + len <= x.len() {
+        for (b, (v, wi)) in buf.iter_mut().zip(x[start..start + len].iter().zip(&w)) {
+            *b = v * wi;
         }
         if fft.process(&mut buf, &mut spec).is_err() {
             break;
         }
-        let amps = orders
-            .iter()
-            .map(|o| {
-                let bin = (o * revs as f64).round() as usize;
-                spec.get(bin).map_or(0.0, |z: &C64| 2.0 * z.norm() / sw)
-            })
-            .collect();
-        out.push(((start + len / 2) as f64 / per_rev as f64, amps));
+        out.push((start, spec[..bins].iter().map(|z: &C64| 2.0 * z.norm() / sw).collect()));
         start += hop;
     }
     out
+}
+
+/// The amplitudes of `orders` in blocks of `revs` revolutions of an angle-resampled signal (`per_rev`
+/// samples a revolution), Hann-windowed, hopping by a quarter block; with the block's centre revolution.
+/// An order's amplitude is that of the sinusoid (peak), read at its bin (orders are multiples of 1/revs).
+pub fn order_amplitudes(y: &[f64], per_rev: usize, revs: usize, orders: &[f64]) -> Vec<(f64, Vec<f64>)> {
+    let len = per_rev * revs;
+    let bins: Vec<usize> = orders.iter().map(|o| (o * revs as f64).round() as usize).collect();
+    let top = bins.iter().copied().max().unwrap_or(0) + 1;
+    hann_frames(y, len, (len / 4).max(1), top)
+        .into_iter()
+        .map(|(start, spec)| {
+            (
+                (start + len / 2) as f64 / per_rev as f64,
+                bins.iter().map(|&b| spec.get(b).copied().unwrap_or(0.0)).collect(),
+            )
+        })
+        .collect()
 }
 
 /// Short-time amplitude spectra of `x` (rate fs): Hann windows of `len` samples hopping by `hop`, the
 /// amplitude of a sinusoid at each bin up to `fmax`. Returns the window centres (s), the bin frequencies
 /// and the spectra [frame][bin].
 pub fn stft(x: &[f64], fs: f64, len: usize, hop: usize, fmax: f64) -> (Vec<f64>, Vec<f64>, Vec<Vec<f64>>) {
-    if x.len() < len || len < 4 || hop == 0 {
-        return (Vec::new(), Vec::new(), Vec::new());
-    }
-    let w: Vec<f64> = (0..len).map(|i| 0.5 - 0.5 * (std::f64::consts::TAU * i as f64 / len as f64).cos()).collect();
-    let sw: f64 = w.iter().sum();
     let nb = ((fmax / fs * len as f64).floor() as usize).min(len / 2) + 1;
+    let frames = hann_frames(x, len, hop, nb);
     let freqs: Vec<f64> = (0..nb).map(|k| k as f64 * fs / len as f64).collect();
-    let mut planner = RealFftPlanner::<f64>::new();
-    let fft = planner.plan_fft_forward(len);
-    let mut buf = fft.make_input_vec();
-    let mut spec = fft.make_output_vec();
-    let (mut times, mut frames) = (Vec::new(), Vec::new());
-    let mut start = 0;
-    while start + len <= x.len() {
-        for i in 0..len {
-            buf[i] = x[start + i] * w[i];
-        }
-        if fft.process(&mut buf, &mut spec).is_err() {
-            break;
-        }
-        frames.push(spec[..nb].iter().map(|z| 2.0 * z.norm() / sw).collect());
-        times.push((start as f64 + len as f64 / 2.0) / fs);
-        start += hop;
-    }
-    (times, freqs, frames)
+    let times = frames.iter().map(|(s, _)| (*s as f64 + len as f64 / 2.0) / fs).collect();
+    (times, freqs, frames.into_iter().map(|f| f.1).collect())
 }
 
 #[cfg(test)]

@@ -627,6 +627,30 @@ impl RecordingSpec {
         }
     }
 
+    /// The context in which a simulated recording resolves its coordinates (`{body, dir}` errors located
+    /// at `at`).
+    fn coordinate_ctx<'a>(
+        &'a self,
+        src: &'a Source,
+        at: &'a str,
+        limits: &'a super::budget::Limits,
+        plant: &'a crate::input::Plant,
+        warnings: &'a std::cell::RefCell<Vec<String>>,
+    ) -> crate::input::CheckCtx<'a> {
+        crate::input::CheckCtx {
+            source: src,
+            plant,
+            at,
+            kind: &self.id,
+            recordings: &[],
+            limits,
+            over: None,
+            warnings,
+            estimates: &[],
+            identifications: &[],
+        }
+    }
+
     /// Simulates the run-up on the spec's gear.
     fn run_up(
         &self,
@@ -656,18 +680,7 @@ impl RecordingSpec {
             ));
         };
         let warnings = std::cell::RefCell::new(Vec::new());
-        let ctx = crate::input::CheckCtx {
-            source: src,
-            plant,
-            at: &at,
-            kind: &self.id,
-            recordings: &[],
-            limits,
-            over: None,
-            warnings: &warnings,
-            estimates: &[],
-            identifications: &[],
-        };
+        let ctx = self.coordinate_ctx(src, &at, limits, plant, &warnings);
         let m = crate::model::build(g);
         let n = m.n();
         let mut outputs = Vec::new();
@@ -826,18 +839,7 @@ impl RecordingSpec {
         use crate::recording::hammer;
         let at = format!("{at}.hammer_test");
         let warnings = std::cell::RefCell::new(Vec::new());
-        let ctx = crate::input::CheckCtx {
-            source: src,
-            plant,
-            at: &at,
-            kind: &self.id,
-            recordings: &[],
-            limits,
-            over: None,
-            warnings: &warnings,
-            estimates: &[],
-            identifications: &[],
-        };
+        let ctx = self.coordinate_ctx(src, &at, limits, plant, &warnings);
         let (model, sys) =
             match plant {
                 Plant::Gear(g) => {
