@@ -2,12 +2,16 @@
 # by the circle fit of chapter 5): the rig of Table 4-6 with a loss factor of 0.01 on every spring, so that
 # every mode has η = 0.01 (ζ ≈ 0.005), and receptances with 1 % complex noise. The rig's translational
 # pairs are close: 162.49 and 162.93 Hz, the carrier moving in y and in x, 0.44 Hz apart with half-power
-# bandwidths of 1.6 Hz, which a one-mode circle fit merges into one.
+# bandwidths of 1.6 Hz, which a one-mode circle fit merges into one. Three of the 14 elastic modes move one
+# central member alone (the sun at 113.66 Hz, the carrier at 162.49/162.93 Hz, the ring at 310.82 Hz), so
+# no single test of four FRFs sees every mode: three tests of four FRFs each (a planet hammer, the carrier
+# in x and y, the sun and the ring) together identify all 14.
 title: Test rig, modal identification (LSCF, stabilisation diagram, MAC) from synthetic FRFs
 description: >
   Multi-mode identification by the least-squares complex-frequency method on the model's receptances with
-  1 % noise: a single-reference test (a hammer on planet 1, four accelerometers) over 20 to 2000 Hz, and a
-  two-reference test on the carrier that separates the close 162.5/162.9 Hz pair. The identified shapes are
+  1 % noise: a single-reference test (a hammer on planet 1, four accelerometers) over 20 to 2000 Hz in two
+  bands, a two-reference test on the carrier that separates the close 162.5/162.9 Hz pair, and a
+  two-reference test on the sun and the ring for the modes that move them alone: all 14 elastic modes. The identified shapes are
   paired with the model's by MAC and compared with the predictions as in Table 5-9.
 reproduces: Beyond the thesis (section 5.1 identifies one mode per band); Table 4-7's frequencies
 gear:
@@ -47,6 +51,18 @@ analyses:
       - {response: {body: carrier, dir: x}, excitation: {body: carrier, dir: y}}
       - {response: {body: carrier, dir: y}, excitation: {body: carrier, dir: y}}
     noise: {level: 0.01, seed: 8}
+  - id: central-test
+    # Two references on the sun and the ring (x) and two responses (y): the modes that move the sun alone
+    # (113.66 Hz) and the ring alone (310.82 Hz), which no planet or carrier test excites.
+    kind: frf
+    frame: fixed
+    frequency_hz: {from: 100, to: 400, points: 1201}
+    transfers:
+      - {response: {body: sun, dir: y}, excitation: {body: sun, dir: x}}
+      - {response: {body: ring, dir: y}, excitation: {body: sun, dir: x}}
+      - {response: {body: sun, dir: y}, excitation: {body: ring, dir: x}}
+      - {response: {body: ring, dir: y}, excitation: {body: ring, dir: x}}
+    noise: {level: 0.01, seed: 9}
   - id: identify-low
     # Two bands, as in practice: over 20 to 2000 Hz the low modes crowd near z = 1 of the z-domain basis.
     kind: modal_identification
@@ -89,8 +105,22 @@ analyses:
       # Table 4-7's close pair, separated: each frequency within 0.05 Hz, each damping ratio within 10 %.
       modes[*].frequency_hz: {value: [162.49, 162.93], abs_tol: 0.05}
       modes[*].damping_ratio: {value: [0.005, 0.005], rel_tol: 0.1}
+  - id: identify-central
+    kind: modal_identification
+    band_hz: [100, 400]
+    # Up to order 24: from order 30 on a spurious pole, stable over 20 orders, settles 0.9 Hz below the
+    # 298.7 Hz mode (the MAC leaves it unpaired).
+    max_order: 24
+    frfs:
+      - {channel: sun y, reference: hammer sun, at: {body: sun, dir: y}, frf: {estimate: central-test, response: sun.y / sun.x}}
+      - {channel: ring y, reference: hammer sun, at: {body: ring, dir: y}, frf: {estimate: central-test, response: ring.y / sun.x}}
+      - {channel: sun y, reference: hammer ring, at: {body: sun, dir: y}, frf: {estimate: central-test, response: sun.y / ring.x}}
+      - {channel: ring y, reference: hammer ring, at: {body: ring, dir: y}, frf: {estimate: central-test, response: ring.y / ring.x}}
+    expect:
+      modes[*].frequency_hz: {value: [105.74, 113.66, 298.67, 310.82], abs_tol: 0.05}
+      modes[*].damping_ratio: {value: [0.005, 0.005, 0.005, 0.005], rel_tol: 0.1}
   - id: against-model
-    # The identified modes of the three fits paired with the model's by shape (MAC at each fit's channels)
+    # The identified modes of the four fits paired with the model's by shape (MAC at each fit's channels)
     # and compared as in Table 5-9.
     kind: validation
-    measured_modes: {identification: [identify-low, identify-high, identify-carrier], pairing: mac}
+    measured_modes: {identification: [identify-low, identify-high, identify-carrier, identify-central], pairing: mac}

@@ -4,9 +4,9 @@
 //! - the close pair 162.49/162.93 Hz (0.44 Hz apart, half-power bandwidths 1.6 Hz) is separated by the
 //!   two-reference carrier test, each frequency within 0.05 Hz and each damping ratio within 10 % of the
 //!   model's;
-//! - every mode the tests can see (12 of the 14 elastic modes below 2000 Hz; the other two move only the
-//!   sun or only the ring, which none of the shipped tests excites) is identified, within 0.05 Hz and 10 %,
-//!   and `validation` pairs each with the right model mode by MAC;
+//! - all 14 elastic modes below 2000 Hz are identified by the four tests of the spec (three of the modes
+//!   move one central member alone, so no single set of four FRFs sees every mode), each within 0.05 Hz
+//!   and 10 %, and `validation` pairs each with the right model mode by MAC;
 //! - on the single-reference FRFs over 20–2000 Hz, sdypy-EMA's LSCF finds the same frequencies within 0.1 %.
 
 use std::path::Path;
@@ -31,7 +31,7 @@ fn modes(a: &serde_json::Value) -> Vec<(f64, f64)> {
 }
 
 #[test]
-fn every_visible_mode_is_identified_and_paired_by_mac_with_its_model_mode() {
+fn all_fourteen_modes_are_identified_and_paired_by_mac_with_their_model_modes() {
     let dir = tempfile::tempdir().unwrap();
     let r = results(Path::new("specs/test-rig-identification.yaml"), &dir.path().join("out"));
     // The model's damped poles (loss factor 0.01 on every spring): frequency and damping ratio.
@@ -39,7 +39,7 @@ fn every_visible_mode_is_identified_and_paired_by_mac_with_its_model_mode() {
     let elastic: Vec<(f64, f64)> = model.into_iter().filter(|m| m.0 > 1.0).collect();
     assert_eq!(elastic.len(), 14);
     let mut found = Vec::new();
-    for id in ["identify-low", "identify-high", "identify-carrier"] {
+    for id in ["identify-low", "identify-high", "identify-carrier", "identify-central"] {
         for (f, z) in modes(analysis(&r, id)) {
             let (mf, mz) = *elastic.iter().min_by(|a, b| (a.0 - f).abs().total_cmp(&(b.0 - f).abs())).unwrap();
             assert!((f - mf).abs() <= 0.05, "{id}: {f} Hz against the model's {mf} Hz");
@@ -53,7 +53,7 @@ fn every_visible_mode_is_identified_and_paired_by_mac_with_its_model_mode() {
     assert!(pair[1].0 - pair[0].0 > 0.3, "{pair:?}");
     found.sort_by(f64::total_cmp);
     found.dedup();
-    assert_eq!(found.len(), 12, "{found:?}");
+    assert_eq!(found.len(), 14, "{found:?}");
     // validation: each identified frequency beside the model mode it was paired with by MAC, the right one.
     let v = analysis(&r, "against-model");
     let mut paired = 0;
@@ -65,7 +65,7 @@ fn every_visible_mode_is_identified_and_paired_by_mac_with_its_model_mode() {
             paired += 1;
         }
     }
-    assert_eq!(paired, 12);
+    assert_eq!(paired, 14);
     // The fits: the channels of the fits inside one band are within the noise (1 %) and a few percent.
     for c in analysis(&r, "identify-carrier")["channels"].as_array().unwrap() {
         assert!(c["fit_error_percent"].as_f64().unwrap() < 2.0, "{c}");
