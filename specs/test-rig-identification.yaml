@@ -124,3 +124,13 @@ analyses:
     # and compared as in Table 5-9.
     kind: validation
     measured_modes: {identification: [identify-low, identify-high, identify-carrier, identify-central], pairing: mac}
+  - id: update
+    # Model updating from the identified modes: the planet bearing stiffness fitted to the 14 identified
+    # frequencies, each paired with its model mode by MAC at the starting parameters (eq. 4.19).
+    kind: fit
+    parameters:
+      - {path: gear.planet.bearing.k, bounds: [1.0e4, 1.0e5]}
+    measured_modes: {identification: [identify-low, identify-high, identify-carrier, identify-central], pairing: mac}
+    expect:
+      # The FRFs were computed with k = 3.82e4 N/m (Table 4-6); 1 % noise moves it by less than 1 %.
+      parameters[0].value: {value: 3.82e4, rel_tol: 0.01}

@@ -6,7 +6,8 @@
 //!   model's;
 //! - all 14 elastic modes below 2000 Hz are identified by the four tests of the spec (three of the modes
 //!   move one central member alone, so no single set of four FRFs sees every mode), each within 0.05 Hz
-//!   and 10 %, and `validation` pairs each with the right model mode by MAC;
+//!   and 10 %, `validation` pairs each with the right model mode by MAC, and `fit` recovers the planet
+//!   bearing stiffness from the MAC-paired frequencies;
 //! - on the single-reference FRFs over 20–2000 Hz, sdypy-EMA's LSCF finds the same frequencies within 0.1 %.
 
 use std::path::Path;
@@ -66,6 +67,11 @@ fn all_fourteen_modes_are_identified_and_paired_by_mac_with_their_model_modes() 
         }
     }
     assert_eq!(paired, 14);
+    // Model updating: the planet bearing stiffness fitted to the MAC-paired frequencies is the one the
+    // FRFs were made with (3.82e4 N/m) within 0.1 %.
+    let k = analysis(&r, "update")["parameters"][0]["value"].as_f64().unwrap();
+    assert!((k - 3.82e4).abs() < 1e-3 * 3.82e4, "{k}");
+    assert_eq!(analysis(&r, "update")["residuals"].as_array().unwrap().len(), 14);
     // The fits: the channels of the fits inside one band are within the noise (1 %) and a few percent.
     for c in analysis(&r, "identify-carrier")["channels"].as_array().unwrap() {
         assert!(c["fit_error_percent"].as_f64().unwrap() < 2.0, "{c}");

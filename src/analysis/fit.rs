@@ -76,7 +76,12 @@ pub struct Spec {
     /// The parameters.
     pub parameters: Vec<ParamSpec>,
     /// Measured natural frequencies, Hz.
-    pub measured_hz: S<Vec<f64>>,
+    #[serde(default)]
+    pub measured_hz: Option<S<Vec<f64>>>,
+    /// Or identified modes paired with the model's by MAC at the starting parameters (`{identification:
+    /// [<modal_identification ids>], pairing: mac}`): their frequencies, each with its model mode.
+    #[serde(default)]
+    pub measured_modes: Option<super::validation::ModesFile>,
     /// Pairing rule (default nearest).
     #[serde(default)]
     pub pairing: Option<PairingSpec>,
@@ -136,6 +141,9 @@ struct Problem<'a> {
     spec: &'a Spec,
     base: &'a GearParams,
     subset: Option<Vec<usize>>,
+    /// The measured frequencies and, where given or paired by MAC, their mode numbers.
+    measured: &'a [f64],
+    modes: Option<&'a [usize]>,
 }
 
 impl Problem<'_> {
@@ -161,16 +169,13 @@ impl Problem<'_> {
     fn eval(&self, values: &[f64]) -> Result<(f64, Pairs)> {
         let f = frequencies(&self.gear(values)?)?;
         let measured: Vec<f64> = match &self.subset {
-            Some(s) => s.iter().map(|&i| self.spec.measured_hz.value[i - 1]).collect(),
-            None => self.spec.measured_hz.value.clone(),
+            Some(s) => s.iter().map(|&i| self.measured[i - 1]).collect(),
+            None => self.measured.to_vec(),
         };
-        let modes = match &self.spec.pairing {
-            Some(PairingSpec::Modes { modes }) => Some(match &self.subset {
-                Some(s) => s.iter().map(|&i| modes[i - 1]).collect::<Vec<_>>(),
-                None => modes.clone(),
-            }),
-            _ => None,
-        };
+        let modes = self.modes.map(|modes| match &self.subset {
+            Some(s) => s.iter().map(|&i| modes[i - 1]).collect::<Vec<_>>(),
+            None => modes.to_vec(),
+        });
         let pairs = pair(&measured, &f, modes.as_deref());
         Ok((epsilon(&pairs), pairs))
     }
@@ -198,6 +203,36 @@ impl CostFunction for OneD<'_> {
 }
 
 impl Spec {
+    /// The parameters' paths and bounds, and the model variant.
+    fn check_parameters(&self, ctx: &CheckCtx, g: &GearParams) -> Result<()> {
+        for (i, p) in self.parameters.iter().enumerate() {
+            for path in std::iter::once(&p.path).chain(&p.tie) {
+                let mut t = g.clone();
+                if let Err(e) = t.set(&path.value, p.bounds.value[0]) {
+                    return Err(ctx.error(path, &format!("parameters[{i}].path"), e, None));
+                }
+            }
+            let [lo, hi] = p.bounds.value;
+            let log = p.scale.unwrap_or(Scale::Log) == Scale::Log;
+            if !(lo.is_finite() && hi.is_finite() && lo < hi) || (log && lo <= 0.0) {
+                return Err(ctx.error(&p.bounds, &format!("parameters[{i}].bounds"), format!("needs [lower, upper] with lower < upper{}", if log { " and lower > 0 on a log scale" } else { "" }), None));
+            }
+            for v in [lo, hi] {
+                let mut t = g.clone();
+                let _ = t.set(&p.path.value, v);
+                if let Err(e) = crate::input::validate_params(&t) {
+                    return Err(ctx.error(&p.bounds, &format!("parameters[{i}].bounds"), format!("{v} is not allowed: {e}"), None));
+                }
+            }
+        }
+        for r in self.model.iter().flat_map(|m| &m.remove) {
+            if r.value != "ring" {
+                return Err(ctx.error(r, "model.remove", format!("cannot remove `{}`", r.value), Some("only `ring` can be removed".into())));
+            }
+        }
+        Ok(())
+    }
+
     fn variant(&self, g: &GearParams) -> GearParams {
         let mut g = g.clone();
         if self.model.as_ref().is_some_and(|m| m.remove.iter().any(|r| r.value == "ring")) {
@@ -228,49 +263,43 @@ impl Analysis for Spec {
             }
         }
         let g = self.variant(ctx.gear()?);
+        let measured_hz = match (&self.measured_hz, &self.measured_modes) {
+            (Some(m), None) => m,
+            (Some(m), Some(_)) => return Err(ctx.error(m, "measured_hz", "give `measured_hz` or `measured_modes`, not both", None)),
+            (None, Some(mm)) => {
+                mm.check(ctx)?;
+                if mm.identification.is_none() {
+                    return Err(ctx.error(mm.file.as_ref().unwrap_or(ctx.kind), "measured_modes", "a fit takes identified modes (`identification: <id>`), paired by MAC", Some("or give `measured_hz`".into())));
+                }
+                if self.pairing.is_some() || self.curves.is_some() {
+                    return Err(ctx.error(ctx.kind, "measured_modes", "identified modes are paired by MAC: leave out `pairing` and `curves`", None));
+                }
+                if self.parameters.is_empty() {
+                    return Err(ctx.error(ctx.kind, "parameters", "no parameter to fit", None));
+                }
+                return self.check_parameters(ctx, &g);
+            }
+            (None, None) => return Err(ctx.error(ctx.kind, "measured_hz", "give the measured frequencies (`measured_hz`) or identified modes (`measured_modes: {identification: <id>}`)", None)),
+        };
         if self.parameters.is_empty() {
-            return Err(ctx.error(&self.measured_hz, "parameters", "no parameter to fit", None));
+            return Err(ctx.error(measured_hz, "parameters", "no parameter to fit", None));
         }
-        for (i, p) in self.parameters.iter().enumerate() {
-            for path in std::iter::once(&p.path).chain(&p.tie) {
-                let mut t = g.clone();
-                if let Err(e) = t.set(&path.value, p.bounds.value[0]) {
-                    return Err(ctx.error(path, &format!("parameters[{i}].path"), e, None));
-                }
-            }
-            let [lo, hi] = p.bounds.value;
-            let log = p.scale.unwrap_or(Scale::Log) == Scale::Log;
-            if !(lo.is_finite() && hi.is_finite() && lo < hi) || (log && lo <= 0.0) {
-                return Err(ctx.error(&p.bounds, &format!("parameters[{i}].bounds"), format!("needs [lower, upper] with lower < upper{}", if log { " and lower > 0 on a log scale" } else { "" }), None));
-            }
-            for v in [lo, hi] {
-                let mut t = g.clone();
-                let _ = t.set(&p.path.value, v);
-                if let Err(e) = crate::input::validate_params(&t) {
-                    return Err(ctx.error(&p.bounds, &format!("parameters[{i}].bounds"), format!("{v} is not allowed: {e}"), None));
-                }
-            }
-        }
-        if self.measured_hz.value.is_empty() || self.measured_hz.value.iter().any(|f| !(f.is_finite() && *f > 0.0)) {
-            return Err(ctx.error(&self.measured_hz, "measured_hz", "needs positive frequencies in Hz", None));
+        self.check_parameters(ctx, &g)?;
+        if measured_hz.value.is_empty() || measured_hz.value.iter().any(|f| !(f.is_finite() && *f > 0.0)) {
+            return Err(ctx.error(measured_hz, "measured_hz", "needs positive frequencies in Hz", None));
         }
         let n = model::build(&g).n();
         match &self.pairing {
-            Some(PairingSpec::Word(w)) if w != "nearest" => return Err(ctx.error(&self.measured_hz, "pairing", format!("unknown pairing `{w}`"), Some("`nearest`, or `{modes: [2, 5, 6]}`".into()))),
-            Some(PairingSpec::Modes { modes }) if modes.len() != self.measured_hz.value.len() || modes.iter().any(|&m| m < 1 || m > n) => {
-                return Err(ctx.error(&self.measured_hz, "pairing.modes", format!("needs one mode number (1 to {n}) per measured frequency"), None));
+            Some(PairingSpec::Word(w)) if w != "nearest" => return Err(ctx.error(measured_hz, "pairing", format!("unknown pairing `{w}`"), Some("`nearest`, or `{modes: [2, 5, 6]}`".into()))),
+            Some(PairingSpec::Modes { modes }) if modes.len() != measured_hz.value.len() || modes.iter().any(|&m| m < 1 || m > n) => {
+                return Err(ctx.error(measured_hz, "pairing.modes", format!("needs one mode number (1 to {n}) per measured frequency"), None));
             }
             _ => {}
         }
         if let Some(c) = &self.curves {
-            let nm = self.measured_hz.value.len();
+            let nm = measured_hz.value.len();
             if c.value.iter().flatten().any(|&i| i < 1 || i > nm) || c.value.iter().any(|s| s.is_empty()) {
                 return Err(ctx.error(c, "curves", format!("subsets of measured frequencies are lists of numbers 1 to {nm}"), None));
-            }
-        }
-        for r in self.model.iter().flat_map(|m| &m.remove) {
-            if r.value != "ring" {
-                return Err(ctx.error(r, "model.remove", format!("cannot remove `{}`", r.value), Some("only `ring` can be removed".into())));
             }
         }
         Ok(())
@@ -279,7 +308,27 @@ impl Analysis for Spec {
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
         let base = self.variant(ctx.gear()?);
         let np = self.parameters.len();
-        let pr = Problem { spec: self, base: &base, subset: None };
+        // The measured frequencies and their mode numbers: given, or identified and paired by MAC with the
+        // model at the starting parameters.
+        let (measured, modes): (Vec<f64>, Option<Vec<usize>>) = match (&self.measured_modes, &self.measured_hz) {
+            (Some(mm), _) => {
+                let mut p = mm.pairs(Some(ctx), ctx.spec_path, ctx.limits.file_bytes, &undamped_modes(&base)?)?;
+                if p.is_empty() {
+                    return Err(Error::Numerical("no identified mode pairs with a model mode by MAC (raise the threshold or the frequency window)".into()));
+                }
+                p.sort_by_key(|x| x.0);
+                (p.iter().map(|x| x.1).collect(), Some(p.iter().map(|x| x.0).collect()))
+            }
+            (None, Some(m)) => (
+                m.value.clone(),
+                match &self.pairing {
+                    Some(PairingSpec::Modes { modes }) => Some(modes.clone()),
+                    _ => None,
+                },
+            ),
+            (None, None) => return Err(Error::Numerical("no measured frequencies".into())),
+        };
+        let pr = Problem { spec: self, base: &base, subset: None, measured: &measured, modes: modes.as_deref() };
         let gp = self.grid_points.as_ref().map_or(61, |g| g.value).max(5);
         // Coarse grid (full for one parameter; per-axis through the centre otherwise).
         let grid: Vec<f64> = (0..gp).map(|i| i as f64 / (gp - 1) as f64).collect();
@@ -311,7 +360,7 @@ impl Analysis for Spec {
                 simplex.push(v);
             }
             let solver = NelderMead::new(simplex).with_sd_tolerance(1e-12).map_err(|e| Error::Numerical(e.to_string()))?;
-            let res = Executor::new(Problem { spec: self, base: &base, subset: None }, solver).configure(|s| s.max_iters(2000)).run().map_err(|e| Error::Numerical(format!("Nelder–Mead failed: {e}")))?;
+            let res = Executor::new(Problem { spec: self, base: &base, subset: None, measured: &measured, modes: modes.as_deref() }, solver).configure(|s| s.max_iters(2000)).run().map_err(|e| Error::Numerical(format!("Nelder–Mead failed: {e}")))?;
             (res.state().best_param.clone().unwrap_or(x0).into_iter().map(|u| u.clamp(0.0, 1.0)).collect(), None)
         };
         let values: Vec<f64> = best_u.iter().enumerate().map(|(k, &u)| pr.to_value(k, u)).collect();
@@ -344,7 +393,7 @@ impl Analysis for Spec {
         }
         // Every model frequency across the measured range at the fit, so missing modes are visible.
         let all = frequencies(&pr.gear(&values)?)?;
-        let top = self.measured_hz.value.iter().fold(0.0f64, |a, b| a.max(*b));
+        let top = measured.iter().fold(0.0f64, |a, b| a.max(*b));
         let listed: Vec<f64> = all.iter().copied().filter(|f| *f > 0.0 && *f <= 1.5 * top).collect();
         let mut evaluated = None;
         if let Some(at) = &self.evaluate_at {
@@ -360,9 +409,9 @@ impl Analysis for Spec {
         let mut curve_out = None;
         if let Some(costs) = curve {
             let xs: Vec<f64> = grid.iter().map(|&u| pr.to_value(0, u)).collect();
-            let mut subsets = vec![Subset { subset: (1..=self.measured_hz.value.len()).collect(), objective: costs.iter().map(|c| num::json(*c)).collect() }];
+            let mut subsets = vec![Subset { subset: (1..=measured.len()).collect(), objective: costs.iter().map(|c| num::json(*c)).collect() }];
             for sub in self.curves.iter().flat_map(|c| c.value.iter()) {
-                let p = Problem { spec: self, base: &base, subset: Some(sub.clone()) };
+                let p = Problem { spec: self, base: &base, subset: Some(sub.clone()), measured: &measured, modes: modes.as_deref() };
                 subsets.push(Subset { subset: sub.clone(), objective: grid.iter().map(|&u| num::json(p.cost(&vec![u]).unwrap_or(f64::INFINITY))).collect() });
             }
             curve_out = Some(Curve { values: xs, objective: subsets[0].objective.clone(), subsets });
@@ -376,7 +425,8 @@ impl Analysis for Spec {
             evaluated,
             curve: curve_out,
             ring_removed: base.remove_ring,
-            paired_by_modes: matches!(&self.pairing, Some(PairingSpec::Modes { .. })),
+            paired_by_modes: modes.is_some(),
+            paired_by_mac: self.measured_modes.is_some(),
             grid_points: gp,
         };
         Output::new(&r, present(&r))
@@ -407,6 +457,9 @@ pub struct Results {
     pub ring_removed: bool,
     /// Whether measured frequencies are paired by mode number (else with the nearest prediction).
     pub paired_by_modes: bool,
+    /// Whether the mode numbers come from pairing identified shapes with the model's by MAC (at the
+    /// starting parameters).
+    pub paired_by_mac: bool,
     /// Grid points per parameter.
     pub grid_points: usize,
 }
@@ -493,7 +546,7 @@ pub fn present(r: &Results) -> Vec<Block> {
         "Minimising ε = Σ(ω_exp − ω_pred)²/ω_pred² (eq. 4.19) over {} measured frequencies{}, pairing {}. {}",
         r.residuals.len(),
         if r.ring_removed { " with the ring removed from the model (thesis 4.5)" } else { "" },
-        if r.paired_by_modes { "by the given mode numbers" } else { "each measured frequency with the nearest predicted one" },
+        if r.paired_by_mac { "each identified mode with the model mode its shape matches (MAC at the measured coordinates, at the starting parameters)" } else if r.paired_by_modes { "by the given mode numbers" } else { "each measured frequency with the nearest predicted one" },
         if np == 1 { format!("A {gp}-point grid over the bounds, then Brent's method.") } else { format!("Per-axis {gp}-point grids, then Nelder–Mead.") }
     ))];
     let mut rows: Vec<Vec<Cell>> = r

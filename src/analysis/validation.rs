@@ -101,7 +101,7 @@ impl ModesFile {
     }
 
     /// The measured modes paired with the predicted ones (`predicted`: the model's undamped modes).
-    fn pairs(&self, ctx: Option<&RunCtx>, spec_path: &std::path::Path, max_bytes: u64, predicted: &[crate::model::modes::Mode]) -> Result<Vec<Paired>> {
+    pub(crate) fn pairs(&self, ctx: Option<&RunCtx>, spec_path: &std::path::Path, max_bytes: u64, predicted: &[crate::model::modes::Mode]) -> Result<Vec<Paired>> {
         if let Some(id) = &self.identification {
             let ctx = ctx.ok_or_else(|| crate::error::Error::Numerical("the identification runs with the analyses".into()))?;
             // Every identification's modes with their MAC against every predicted mode at its channels.
@@ -153,7 +153,7 @@ impl ModesFile {
     }
 
     /// Checks the source of the modes and the pairing.
-    fn check(&self, ctx: &CheckCtx) -> Result<()> {
+    pub(crate) fn check(&self, ctx: &CheckCtx) -> Result<()> {
         let field = "measured_modes";
         match (&self.file, &self.identification) {
             (Some(f), Some(_)) => return Err(ctx.error(f, field, "give a UFF `file` of modes or an `identification`, not both", None)),
