@@ -19,18 +19,36 @@ use crate::recording::Recording;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-/// `tacho:` the channel that measures the carrier's angle.
+/// `tacho:` the channel that gives the carrier's angle: a pulse tacho (`pulses_per_rev`), or a channel that
+/// holds the carrier's speed in rpm (`kind: speed`, a given speed profile).
 #[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Tacho {
     /// The tacho channel of the recording.
     pub channel: S<String>,
-    /// Pulses per carrier revolution.
-    pub pulses_per_rev: S<usize>,
+    /// `pulses` (default) or `speed` (the channel is the carrier speed in rpm).
+    #[serde(default)]
+    pub kind: Option<S<TachoKind>>,
+    /// Pulses per carrier revolution (a pulse tacho).
+    #[serde(default)]
+    pub pulses_per_rev: Option<S<usize>>,
     /// The trigger level, in the channel's unit (default: halfway between its lowest and highest value).
     #[serde(default)]
     pub level: Option<S<f64>>,
 }
+
+/// What a tacho channel holds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum TachoKind {
+    /// Pulses, rising through a level once per 1/pulses_per_rev revolution.
+    Pulses,
+    /// The carrier's speed, rpm.
+    Speed,
+}
+
+/// The virtual pulses per revolution of a speed channel's integrated angle.
+const SPEED_PULSES: usize = 64;
 
 /// `run_up` parameters.
 #[derive(Debug, Deserialize, JsonSchema)]
@@ -87,6 +105,19 @@ impl Spec {
         }
         v
     }
+    fn kind(&self) -> TachoKind {
+        self.tacho.kind.as_ref().map_or(TachoKind::Pulses, |k| k.value)
+    }
+    /// The pulse times, the pulses per revolution and the trigger level (none for a speed channel).
+    fn pulses(&self, x: &[f64], fs: f64) -> (Vec<f64>, usize, Option<f64>) {
+        match self.kind() {
+            TachoKind::Speed => (tracking::pulses_from_speed(x, fs, SPEED_PULSES), SPEED_PULSES, None),
+            TachoKind::Pulses => {
+                let level = self.level(x);
+                (tracking::rising_edges(x, fs, level), self.tacho.pulses_per_rev.as_ref().map_or(1, |p| p.value), Some(level))
+            }
+        }
+    }
     fn level(&self, x: &[f64]) -> f64 {
         self.tacho.level.as_ref().map_or_else(
             || {
@@ -112,24 +143,24 @@ impl Analysis for Spec {
         let Some(x) = rec.channel(&self.tacho.channel.value) else {
             return Err(ctx.error(&self.tacho.channel, "tacho.channel", format!("recording `{}` has no channel `{}`", rec.id, self.tacho.channel.value), Some(format!("its channels: {}", names.join(", ")))));
         };
-        let ppr = self.tacho.pulses_per_rev.value;
-        if !(1..=4096).contains(&ppr) {
-            return Err(ctx.error(&self.tacho.pulses_per_rev, "tacho.pulses_per_rev", format!("must be 1 to 4096, got {ppr}"), None));
+        match (self.kind(), &self.tacho.pulses_per_rev) {
+            (TachoKind::Pulses, None) => return Err(ctx.error(&self.tacho.channel, "tacho.pulses_per_rev", "a pulse tacho needs its pulses per revolution", Some("or `kind: speed` for a channel in rpm".into()))),
+            (TachoKind::Pulses, Some(p)) if !(1..=4096).contains(&p.value) => return Err(ctx.error(p, "tacho.pulses_per_rev", format!("must be 1 to 4096, got {}", p.value), None)),
+            (TachoKind::Speed, Some(p)) => return Err(ctx.error(p, "tacho.pulses_per_rev", "a speed channel has no pulses (leave `pulses_per_rev` out)", None)),
+            _ => {}
         }
         if let Some(l) = &self.tacho.level {
-            if !l.value.is_finite() {
-                return Err(ctx.error(l, "tacho.level", "must be a finite level", None));
+            if !l.value.is_finite() || self.kind() == TachoKind::Speed {
+                return Err(ctx.error(l, "tacho.level", "a finite level, for a pulse tacho only", None));
             }
         }
-        let level = self.level(x);
-        let pulses = tracking::rising_edges(x, rec.sample_rate_hz, level);
+        let (pulses, ppr, level) = self.pulses(x, rec.sample_rate_hz);
         if pulses.len() < 3 {
-            return Err(ctx.error(
-                &self.tacho.channel,
-                "tacho.channel",
-                format!("the tacho channel `{}` has {} pulse{} (rising through {}); a run-up needs at least 3", self.tacho.channel.value, pulses.len(), if pulses.len() == 1 { "" } else { "s" }, num::short(level)),
-                Some("check the channel and `tacho.level` (the signal must rise through it once a pulse)".into()),
-            ));
+            let msg = match level {
+                Some(level) => format!("the tacho channel `{}` has {} pulse{} (rising through {}); a run-up needs at least 3", self.tacho.channel.value, pulses.len(), if pulses.len() == 1 { "" } else { "s" }, num::short(level)),
+                None => format!("the speed channel `{}` turns the carrier by {:.3} revolutions; a run-up needs at least {:.3}", self.tacho.channel.value, pulses.len() as f64 / ppr as f64, 3.0 / ppr as f64),
+            };
+            return Err(ctx.error(&self.tacho.channel, "tacho.channel", msg, Some("check the channel and `tacho.level` (the signal must rise through it once a pulse), or its `kind`".into())));
         }
         let responses = self.responses(rec);
         if responses.is_empty() {
@@ -200,9 +231,7 @@ impl Analysis for Spec {
         let rec = self.recording(ctx.recordings).ok_or_else(|| Error::Numerical("no recording".into()))?;
         let fs = rec.sample_rate_hz;
         let x = rec.channel(&self.tacho.channel.value).ok_or_else(|| Error::Numerical("no tacho channel".into()))?;
-        let ppr = self.tacho.pulses_per_rev.value;
-        let level = self.level(x);
-        let pulses = tracking::rising_edges(x, fs, level);
+        let (pulses, ppr, level) = self.pulses(x, fs);
         let angle = tracking::Angle::new(&pulses, ppr).ok_or_else(|| Error::Numerical("the tacho has fewer than 3 increasing pulses".into()))?;
         let (t0, t1) = angle.span();
         let responses = self.responses(rec);
@@ -215,10 +244,22 @@ impl Analysis for Spec {
         let bar = crate::progress::Progress::new(responses.len(), "order tracking");
         let times: Vec<f64> = (0..revs * per_rev).map(|j| angle.time_of(j as f64 / per_rev as f64)).collect();
         let mut cuts: Vec<Vec<(f64, Vec<f64>)>> = Vec::new();
+        let map_top = 1.25 * top_order;
+        let mut order_power: Vec<Vec<f64>> = Vec::new();
         for r in &responses {
             let sig = rec.channel(r).unwrap_or(&[]);
             let y: Vec<f64> = times.iter().map(|&t| tracking::lanczos(sig, fs, t)).collect();
-            cuts.push(tracking::order_amplitudes(&y, per_rev, block, &orders.iter().map(|o| o.0).collect::<Vec<_>>()));
+            let spectra = tracking::order_spectra(&y, per_rev, block, map_top);
+            cuts.push(tracking::pick_orders(&spectra, block, &orders.iter().map(|o| o.0).collect::<Vec<_>>()));
+            if order_power.is_empty() {
+                order_power = spectra.iter().map(|(_, s)| s.iter().map(|a| a * a).collect()).collect();
+            } else {
+                for (p, (_, s)) in order_power.iter_mut().zip(&spectra) {
+                    for (a, b) in p.iter_mut().zip(s) {
+                        *a += b * b;
+                    }
+                }
+            }
             bar.tick();
         }
         drop(bar);
@@ -317,9 +358,23 @@ impl Analysis for Spec {
                 map_db.push(power[best.0].chunks(stride).map(|c| db(c.iter().copied().fold(0.0, f64::max))).collect());
             }
         }
+        // The order map: the blocks' order spectra on a uniform speed grid, columns pooled to at most 400.
+        let order_bins: Vec<f64> = order_power.first().map_or(Vec::new(), |s| (0..s.len()).map(|b| b as f64 / block as f64).collect());
+        let ostride = order_bins.len().div_ceil(400).max(1);
+        let ocols: Vec<f64> = order_bins.chunks(ostride).map(|c| c.iter().sum::<f64>() / c.len() as f64).collect();
+        let (mut orpm, mut odb) = (Vec::new(), Vec::new());
+        if rmax > rmin && !order_power.is_empty() {
+            for i in 0..rows {
+                let want = rmin + (rmax - rmin) * i as f64 / (rows - 1) as f64;
+                let Some(best) = (0..block_rpm.len()).min_by(|&a, &b| (block_rpm[a] - want).abs().total_cmp(&(block_rpm[b] - want).abs())) else { continue };
+                orpm.push(want);
+                odb.push(order_power[best].chunks(ostride).map(|c| db(c.iter().copied().fold(0.0, f64::max))).collect());
+            }
+        }
         let r = Results {
+            order_map: OrderMap { rpm: orpm, order: ocols, db: odb },
             recording: rec.id.clone(),
-            tacho: TachoResult { channel: self.tacho.channel.value.clone(), pulses_per_rev: ppr, level, pulses: pulses.len(), revolutions: revs },
+            tacho: TachoResult { channel: self.tacho.channel.value.clone(), kind: self.kind(), pulses_per_rev: ppr, level, pulses: pulses.len(), revolutions: revs },
             speed: Speed { time_s: pulses.iter().step_by(ppr.max(1)).copied().collect(), rpm: pulses.iter().step_by(ppr.max(1)).map(|&t| angle.rpm(t)).collect() },
             samples_per_rev: per_rev,
             block_revolutions: block,
@@ -370,6 +425,8 @@ pub struct Results {
     pub crossings: Vec<Crossing>,
     /// The speed–frequency map.
     pub map: SpeedMap,
+    /// The speed–order map (order spectra of the blocks).
+    pub order_map: OrderMap,
     /// The model's undamped natural frequencies (fixed frame), Hz.
     pub model_hz: Vec<f64>,
 }
@@ -379,10 +436,12 @@ pub struct Results {
 pub struct TachoResult {
     /// Channel.
     pub channel: String,
-    /// Pulses per revolution.
+    /// Pulses or a speed.
+    pub kind: TachoKind,
+    /// Pulses per revolution (of a speed channel: the virtual pulses of its integrated angle).
     pub pulses_per_rev: usize,
-    /// Trigger level.
-    pub level: f64,
+    /// Trigger level (a pulse tacho).
+    pub level: Option<f64>,
     /// Pulses found.
     pub pulses: usize,
     /// Whole revolutions tracked.
@@ -472,6 +531,17 @@ pub struct Crossing {
     pub difference_percent: Option<f64>,
 }
 
+/// The speed–order map.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct OrderMap {
+    /// Row speeds, rpm.
+    pub rpm: Vec<f64>,
+    /// Column orders (of the carrier).
+    pub order: Vec<f64>,
+    /// Amplitude, dB re 1 m/s² (power mean over the channels) [row][column].
+    pub db: Vec<Vec<f64>>,
+}
+
 /// The speed–frequency map.
 #[derive(Debug, Serialize, JsonSchema)]
 pub struct SpeedMap {
@@ -490,12 +560,14 @@ pub fn present(r: &Results) -> Vec<Block> {
     let (rmin, rmax) = r.speed.rpm.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |a, v| (a.0.min(*v), a.1.max(*v)));
     let excited: Vec<&Crossing> = r.crossings.iter().filter(|c| c.excited).collect();
     let confirmed = excited.iter().filter(|c| c.measured_rpm.is_some()).count();
+    let source = match (r.tacho.kind, r.tacho.level) {
+        (TachoKind::Pulses, Some(l)) => format!("the tacho `{}` ({} pulses a revolution, rising through {})", r.tacho.channel, r.tacho.pulses_per_rev, num::short(l)),
+        _ => format!("the speed channel `{}` (rpm, integrated to the carrier angle, {} virtual pulses a revolution)", r.tacho.channel, r.tacho.pulses_per_rev),
+    };
     let mut text = format!(
-        "Recording `{}`: the tacho `{}` ({} pulses a revolution, rising through {}) gives {} pulses, {} whole carrier revolutions from {} to {} rpm. Each response is resampled at {} samples a revolution (band-limited, Lanczos), and order spectra of {}-revolution blocks (Hann, a quarter block apart) give the order cuts. The ring is fixed: the l-th mesh harmonic is carrier order {}·l.",
+        "Recording `{}`: {} gives {} pulses, {} whole carrier revolutions from {} to {} rpm. Each response is resampled at {} samples a revolution (band-limited, Lanczos), and order spectra of {}-revolution blocks (Hann, a quarter block apart) give the order cuts. The ring is fixed: the l-th mesh harmonic is carrier order {}·l.",
         r.recording,
-        r.tacho.channel,
-        r.tacho.pulses_per_rev,
-        num::short(r.tacho.level),
+        source,
         r.tacho.pulses,
         r.tacho.revolutions,
         num::fixed(rmin, 0),
@@ -552,6 +624,24 @@ pub fn present(r: &Results) -> Vec<Block> {
         p.legend = false;
         blocks.push(Block::Figures {
             caption: format!("Speed–frequency map (colour: acceleration amplitude in dB re 1 m/s², {} s windows, the top 60 dB), with the tracked orders (dashed), the model's natural frequencies (grey verticals) and the crossings the transmission error excites circled, numbered as in the table", num::short(r.map.window_s)),
+            plots: vec![Plot::Xy(p)],
+        });
+    }
+    if r.order_map.rpm.len() >= 2 && r.order_map.order.len() >= 2 {
+        let om = &r.order_map;
+        let top = om.db.iter().flatten().copied().filter(|v| v.is_finite()).fold(f64::NEG_INFINITY, f64::max);
+        let (o0, o1) = (om.order[0], om.order[om.order.len() - 1]);
+        let (y0, y1) = (om.rpm[0], om.rpm[om.rpm.len() - 1]);
+        let dy = 0.5 * (y1 - y0) / (om.rpm.len() - 1) as f64;
+        let dx = 0.5 * (o1 - o0) / (om.order.len() - 1) as f64;
+        let mut p = XyPlot::new("Order map of the run-up", "Carrier order (–)", "Carrier speed (rpm)", Vec::new());
+        p.x_range = Some((o0 - dx, o1 + dx));
+        p.y_range = Some((y0 - dy, y1 + dy));
+        p.raster = Some(Box::new(Raster { label: "Acceleration (dB re 1 m/s²)".into(), x: om.order.clone(), y: om.rpm.clone(), values: om.db.clone(), range: (top - 60.0, top) }));
+        p.markers = r.orders.iter().map(|o| (o.order, o.label.clone())).collect();
+        p.legend = false;
+        blocks.push(Block::Figures {
+            caption: format!("Order map: the order spectra of the {}-revolution blocks against carrier speed (colour: dB re 1 m/s², the top 60 dB), the tracked orders marked; an order excitation is a vertical line, a resonance a spot on it", r.block_revolutions),
             plots: vec![Plot::Xy(p)],
         });
     }

@@ -19,6 +19,29 @@ pub fn rising_edges(x: &[f64], fs: f64, level: f64) -> Vec<f64> {
     out
 }
 
+/// Pulse times of a virtual `ppr`-pulse tacho from a speed channel (rpm, sampled at fs): the angle is the
+/// speed's running integral (trapezoids), and a pulse falls wherever it passes a whole 1/ppr revolution
+/// (interpolated linearly within the sample). A speed that falls below zero turns the angle back; only
+/// forward passes count.
+pub fn pulses_from_speed(rpm: &[f64], fs: f64, ppr: usize) -> Vec<f64> {
+    let mut out = Vec::new();
+    let mut a = 0.0f64;
+    let mut next = 1.0f64;
+    for k in 1..rpm.len() {
+        let step = 0.5 * (rpm[k - 1] + rpm[k]) / 60.0 / fs * ppr as f64;
+        if !step.is_finite() {
+            continue;
+        }
+        let b = a + step;
+        while step > 0.0 && b >= next {
+            out.push((k as f64 - 1.0 + (next - a) / step) / fs);
+            next += 1.0;
+        }
+        a = b;
+    }
+    out
+}
+
 /// The shaft angle (revolutions) through the pulse times: pulse k at k/ppr revolutions, a cubic Hermite
 /// curve between pulses with slopes from the neighbouring intervals (exact for a constant acceleration).
 pub struct Angle {
@@ -147,22 +170,29 @@ fn hann_frames(x: &[f64], len: usize, hop: usize, bins: usize) -> Vec<(usize, Ve
     out
 }
 
-/// The amplitudes of `orders` in blocks of `revs` revolutions of an angle-resampled signal (`per_rev`
-/// samples a revolution), Hann-windowed, hopping by a quarter block; with the block's centre revolution.
-/// An order's amplitude is that of the sinusoid (peak), read at its bin (orders are multiples of 1/revs).
-pub fn order_amplitudes(y: &[f64], per_rev: usize, revs: usize, orders: &[f64]) -> Vec<(f64, Vec<f64>)> {
+/// Order spectra of blocks of `revs` revolutions of an angle-resampled signal (`per_rev` samples a
+/// revolution), Hann-windowed, hopping by a quarter block, up to order `max_order` (bins 1/revs apart):
+/// the amplitude (peak) of each order, with the block's centre revolution.
+pub fn order_spectra(y: &[f64], per_rev: usize, revs: usize, max_order: f64) -> Vec<(f64, Vec<f64>)> {
     let len = per_rev * revs;
-    let bins: Vec<usize> = orders.iter().map(|o| (o * revs as f64).round() as usize).collect();
-    let top = bins.iter().copied().max().unwrap_or(0) + 1;
-    hann_frames(y, len, (len / 4).max(1), top)
+    let bins = (max_order * revs as f64).ceil() as usize + 1;
+    hann_frames(y, len, (len / 4).max(1), bins)
         .into_iter()
-        .map(|(start, spec)| {
-            (
-                (start + len / 2) as f64 / per_rev as f64,
-                bins.iter().map(|&b| spec.get(b).copied().unwrap_or(0.0)).collect(),
-            )
-        })
+        .map(|(start, spec)| ((start + len / 2) as f64 / per_rev as f64, spec))
         .collect()
+}
+
+/// The amplitudes of `orders` in the blocks of [`order_spectra`] (orders are read at their bins, multiples
+/// of 1/revs).
+pub fn order_amplitudes(y: &[f64], per_rev: usize, revs: usize, orders: &[f64]) -> Vec<(f64, Vec<f64>)> {
+    let top = orders.iter().copied().fold(0.0, f64::max);
+    pick_orders(&order_spectra(y, per_rev, revs, top), revs, orders)
+}
+
+/// Each block's amplitudes at `orders` from its order spectrum.
+pub fn pick_orders(spectra: &[(f64, Vec<f64>)], revs: usize, orders: &[f64]) -> Vec<(f64, Vec<f64>)> {
+    let bins: Vec<usize> = orders.iter().map(|o| (o * revs as f64).round() as usize).collect();
+    spectra.iter().map(|(c, spec)| (*c, bins.iter().map(|&b| spec.get(b).copied().unwrap_or(0.0)).collect())).collect()
 }
 
 /// Short-time amplitude spectra of `x` (rate fs): Hann windows of `len` samples hopping by `hop`, the
