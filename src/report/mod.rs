@@ -493,6 +493,8 @@ pub fn render(r: &Report) -> Result<Rendered> {
                         files.push((name.clone(), contents.clone()));
                         BlockView::file(name, caption.clone())
                     }
+                    // No figure asked for (e.g. `shapes: []`): nothing to say.
+                    Block::Figures { plots, .. } if plots.is_empty() => continue,
                     Block::Figures { caption, plots } if !plots.iter().any(plot::Plot::shows_data) => BlockView::text(
                         format!("{caption}: no point falls inside the figure's range, so the figure is not drawn."),
                     ),
