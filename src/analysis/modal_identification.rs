@@ -165,7 +165,7 @@ impl Analysis for Spec {
         !self.frfs.value.is_empty() && self.frfs.value.iter().all(|c| c.at.is_some())
     }
 
-    fn cost(&self, ctx: &CheckCtx) -> Cost {
+    fn cost(&self, _ctx: &CheckCtx) -> Cost {
         let (outs, refs, _) = self.layout();
         let (l, m, p) = (outs.len() as f64, refs.len() as f64, self.max_order() as f64);
         // Lag sums over (assumed ≤ 100,000) frequencies, then per order the reduced normal matrix and the
@@ -173,7 +173,6 @@ impl Analysis for Spec {
         let nf = 1e5;
         let flops = nf * (2.0 * p + 1.0) * l * (m + m * m) * 8.0 + (1..=self.max_order()).map(|q| { let q = q as f64; l * m * m * (q + 1.0).powi(3) * 4.0 + 25.0 * (m * q).powi(3) }).sum::<f64>();
         let bytes = 16.0 * (l * m * m * (2.0 * p + 1.0) + (m * p).powi(2) * 4.0);
-        let _ = ctx;
         match &self.max_order {
             Some(o) => Cost::of(o, "max_order", bytes, flops, format!("{} orders × {} channels × {} references", p, l, m)),
             None => Cost::of(&self.frfs, "frfs", bytes, flops, format!("{} orders × {} channels × {} references", p, l, m)),
@@ -923,7 +922,6 @@ pub fn present(r: &Results) -> Vec<Block> {
         );
         blocks.push(Block::Text(text));
         let id_names: Vec<String> = r.modes.iter().map(|md| format!("{} ({} Hz)", md.mode, num::fixed(md.frequency_hz, 1))).collect();
-        let model_names: Vec<String> = cmp.model_modes.iter().map(|md| format!("{} ({} Hz)", md.mode, num::fixed(md.frequency_hz, 1))).collect();
         let tidy = Tidy {
             columns: ["identified_mode", "model_mode", "mac"].map(String::from).to_vec(),
             rows: cmp.mac.iter().enumerate().flat_map(|(i, row)| row.iter().enumerate().map(move |(j, v)| vec![Datum::Num((i + 1) as f64), Datum::Num((j + 1) as f64), Datum::Num(*v)])).collect(),
@@ -940,7 +938,6 @@ pub fn present(r: &Results) -> Vec<Block> {
                 Plot::Matrix(MatrixPlot { title: "Auto-MAC of the model at the channels".into(), x_label: "Model mode (–)".into(), y_label: "Model mode (–)".into(), columns: short.clone(), rows: short, values: cmp.auto_mac.clone(), scale_label: "MAC".into() }),
             ],
         });
-        let _ = model_names;
     }
     blocks
 }

@@ -68,11 +68,10 @@ impl Angle {
                 };
                 let (ta, tb, tc) = (pulses[a], pulses[b], pulses[c]);
                 let t = pulses[k];
-                // d/dt of the Lagrange parabola through (ta, 0), (tb, step), (tc, 2·step).
-                let la = (2.0 * t - tb - tc) / ((ta - tb) * (ta - tc));
+                // d/dt of the Lagrange parabola through (ta, 0), (tb, step), (tc, 2·step) (the first term is 0).
                 let lb = (2.0 * t - ta - tc) / ((tb - ta) * (tb - tc));
                 let lc = (2.0 * t - ta - tb) / ((tc - ta) * (tc - tb));
-                step * (lb + 2.0 * lc) + 0.0 * la
+                step * (lb + 2.0 * lc)
             })
             .collect();
         Some(Angle { t: pulses.to_vec(), slope, ppr: ppr as f64 })
