@@ -45,6 +45,11 @@ pub struct Spec {
     /// 1 + level·(n₁ + i·n₂)/√2 with n₁, n₂ standard normal (seeded, so reruns are identical).
     #[serde(default)]
     pub noise: Option<Noise>,
+    /// The receptances once computed (the analysis's own run and every analysis that takes them share one
+    /// computation).
+    #[serde(skip)]
+    #[schemars(skip)]
+    computed: std::sync::OnceLock<(Receptances, Vec<Method>)>,
 }
 
 /// `noise: {level, seed}`.
@@ -238,6 +243,15 @@ impl Spec {
     /// The receptances h[speed][curve][frequency] (with the noise, if asked for) and how each speed's
     /// were computed.
     fn receptances(&self, ctx: &RunCtx) -> Result<(Receptances, Vec<Method>)> {
+        if let Some(r) = self.computed.get() {
+            return Ok(r.clone());
+        }
+        let r = self.compute(ctx)?;
+        Ok(self.computed.get_or_init(|| r).clone())
+    }
+
+    /// Computes [`Spec::receptances`].
+    fn compute(&self, ctx: &RunCtx) -> Result<(Receptances, Vec<Method>)> {
         let m = model::build(ctx.gear()?);
         let frame = self.frame();
         let speeds = self.speeds();

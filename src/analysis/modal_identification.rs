@@ -91,6 +91,10 @@ pub struct Spec {
     /// anti-resonances count as much as strong resonances).
     #[serde(default)]
     pub weighting: Option<WeightingSpec>,
+    /// The modes once identified (the analysis's own run, `validation` and `fit` share one fit).
+    #[serde(skip)]
+    #[schemars(skip)]
+    identified: std::sync::OnceLock<std::sync::Arc<Results>>,
 }
 
 /// `weighting:` of the LSCF fit.
@@ -275,12 +279,12 @@ impl Analysis for Spec {
     }
 
     fn run(&self, ctx: &RunCtx) -> Result<Output> {
-        let r = self.identify(ctx)?;
-        Output::new(&r, present(&r))
+        let r = self.identified(ctx)?;
+        Output::new(&*r, present(&r))
     }
 
     fn identified_modes(&self, ctx: &RunCtx) -> Result<IdentifiedModes> {
-        let r = self.identify(ctx)?;
+        let r = self.identified(ctx)?;
         let gm = model::build(ctx.gear()?);
         Ok(IdentifiedModes {
             coordinates: self.coordinates(&gm)?,
@@ -537,6 +541,15 @@ fn mpc(v: &[C64]) -> f64 {
 }
 
 impl Spec {
+    /// The identification, computed once.
+    fn identified(&self, ctx: &RunCtx) -> Result<std::sync::Arc<Results>> {
+        if let Some(r) = self.identified.get() {
+            return Ok(r.clone());
+        }
+        let r = std::sync::Arc::new(self.identify(ctx)?);
+        Ok(self.identified.get_or_init(|| r).clone())
+    }
+
     /// Loads the FRFs, fits every order, classifies and selects the poles, fits the residues.
     fn identify(&self, ctx: &RunCtx) -> Result<Results> {
         let (outs, refs, layout) = self.layout();
@@ -647,6 +660,10 @@ impl Spec {
         // LSFD per FRF; residues[o][j][r].
         let mut fits = Vec::new();
         let mut residues = vec![vec![Vec::new(); m]; l];
+        let gm = match ctx.plant {
+            crate::input::Plant::Gear(g) => Some(model::build(g)),
+            _ => None,
+        };
         for (&(o, j), c) in layout.iter().zip(&self.frfs.value) {
             let (res, lr, ur) = identify::lsfd(&f, &h[o][j], &lambdas, residuals)?;
             let syn = identify::synthesise(&f, &lambdas, &res, lr, ur);
@@ -654,10 +671,7 @@ impl Spec {
             let den: f64 = h[o][j].iter().map(|b| b.norm_sqr()).sum();
             let db = |z: &C64| 20.0 * z.norm().max(1e-300).log10();
             let deg = |z: &C64| z.arg().to_degrees();
-            let coordinate = match (&c.at, ctx.plant) {
-                (Some(a), crate::input::Plant::Gear(g)) => a.index(&model::build(g)).map(|i| model::build(g).dofs[i].label()),
-                _ => None,
-            };
+            let coordinate = c.at.as_ref().zip(gm.as_ref()).and_then(|(a, gm)| a.index(gm).map(|i| gm.dofs[i].label()));
             fits.push(ChannelFit {
                 channel: outs[o].clone(),
                 reference: refs[j].clone(),
