@@ -54,15 +54,12 @@ fn speeds() -> Vec<f64> {
 
 fn campbell_eigenvalues(m: &GearModel, rpm: &[f64]) -> Vec<Vec<f64>> {
     use rayon::prelude::*;
-    rpm.par_iter()
-        .map(|&r| {
-            let sys = m.system(Frame::Rotating, r * std::f64::consts::TAU / 60.0, true);
-            let mut f: Vec<f64> = model::cyclic::eigenvalues(m, &sys)
-                .expect("converges")
-                .iter()
-                .filter(|s| s.im > 0.0)
-                .map(|s| s.im / std::f64::consts::TAU)
-                .collect();
+    let omegas: Vec<f64> = rpm.iter().map(|r| r * std::f64::consts::TAU / 60.0).collect();
+    model::cyclic::eigenvalue_sweep(m, Frame::Rotating, &omegas, true)
+        .expect("converges")
+        .into_par_iter()
+        .map(|s| {
+            let mut f: Vec<f64> = s.iter().filter(|s| s.im > 0.0).map(|s| s.im / std::f64::consts::TAU).collect();
             f.sort_by(f64::total_cmp);
             f
         })
@@ -238,7 +235,9 @@ fn main() {
                 check.sort_by(f64::total_cmp);
                 check.dedup();
                 assert!(e.check(sys, &frf_inputs, &check).expect("solves") < 1e-9);
-                frf_w.iter().map(|&w| e.at(w).iter().enumerate().map(|(j, col)| col[frf_inputs[j]]).collect()).collect()
+                let pairs: Vec<(usize, usize)> = frf_inputs.iter().enumerate().map(|(j, &i)| (i, j)).collect();
+                let curves = e.curves(&frf_w, &pairs);
+                (0..frf_w.len()).map(|k| curves.iter().map(|c| c[k]).collect()).collect()
             })
             .collect()
     };
@@ -325,7 +324,7 @@ fn main() {
         ),
     });
     rows.push(Row {
-        workload: format!("1a'. same, {cores} cores (rayon over speeds)"),
+        workload: format!("1a'. same, {cores} cores (segments of {} speeds in parallel)", model::cyclic::SEGMENT),
         gearlab_s: t1p,
         peer_s: p("campbell_eigvals_loop"),
         peer_name: "numpy.linalg.eigvals, loop".into(),

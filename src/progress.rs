@@ -49,6 +49,14 @@ impl Progress {
         bar.set_message(label.to_string());
         Progress(Shown::Bar(bar))
     }
+    /// `k` steps done at once.
+    pub fn add(&self, k: usize) {
+        match &self.0 {
+            Shown::Bar(b) => b.inc(k as u64),
+            _ => (0..k).for_each(|_| self.tick()),
+        }
+    }
+
     /// One step done (callable from several threads).
     pub fn tick(&self) {
         match &self.0 {

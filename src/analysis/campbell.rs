@@ -203,7 +203,9 @@ impl Analysis for Spec {
                 mult += 1;
             }
             if mult >= 2 && lead.frequency_hz > 0.0 {
-                let members: Vec<usize> = sorted[b..(b + mult).min(nb)].to_vec();
+                // In branch order: at the first speed the members' frequencies differ only by rounding.
+                let mut members: Vec<usize> = sorted[b..(b + mult).min(nb)].to_vec();
+                members.sort_unstable();
                 let at_top: Vec<f64> = members.iter().map(|&i| tracked[top][i].frequency_hz).collect();
                 let lo = at_top.iter().copied().fold(f64::INFINITY, f64::min);
                 let hi = at_top.iter().copied().fold(f64::NEG_INFINITY, f64::max);

@@ -270,30 +270,31 @@ impl Spec {
             let sys = m.system(frame, crate::num::rad_s(rpm), self.coriolis.unwrap_or(true));
             let modal = modal_expansion(&sys, &inputs, &freqs)?;
             methods.push(if modal.is_some() { Method::Modal } else { Method::Direct });
-            let cols: Vec<Vec<Vec<C64>>> = {
-                use rayon::prelude::*;
-                freqs
-                    .par_iter()
-                    .map(|&f| {
-                        let w = f * std::f64::consts::TAU;
-                        let r = match &modal {
-                            Some(e) => Ok(e.at(w)),
-                            None => numerics::receptance(&sys, w, &inputs),
-                        };
-                        bar.tick();
-                        r
-                    })
-                    .collect::<Result<_>>()?
-            };
-            h.push(
-                curves
-                    .iter()
-                    .map(|(r, e, _)| {
-                        let j = inputs.iter().position(|i| i == e).expect("input listed");
-                        cols.iter().map(|c| c[j][*r]).collect()
-                    })
-                    .collect(),
-            );
+            let pairs: Vec<(usize, usize)> = curves
+                .iter()
+                .map(|(r, e, _)| (*r, inputs.iter().position(|i| i == e).expect("input listed")))
+                .collect();
+            let ws: Vec<f64> = freqs.iter().map(|f| f * std::f64::consts::TAU).collect();
+            h.push(match &modal {
+                // By modal superposition: only the asked-for receptances, a few µs for the whole grid.
+                Some(e) => {
+                    let c = e.curves(&ws, &pairs);
+                    bar.add(ws.len());
+                    c
+                }
+                None => {
+                    use rayon::prelude::*;
+                    let cols: Vec<Vec<Vec<C64>>> = ws
+                        .par_iter()
+                        .map(|&w| {
+                            let r = numerics::receptance(&sys, w, &inputs);
+                            bar.tick();
+                            r
+                        })
+                        .collect::<Result<_>>()?;
+                    pairs.iter().map(|&(r, j)| cols.iter().map(|c| c[j][r]).collect()).collect()
+                }
+            });
         }
         if let Some(nz) = &self.noise {
             use rand::SeedableRng;

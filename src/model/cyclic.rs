@@ -1,45 +1,62 @@
 //! Cyclic symmetry of equally spaced, identical planets (Lin & Parker 1999): in a basis of discrete
 //! Fourier components over the planets, the equations of motion split into independent blocks — the
-//! rotational (k = 0, with the central members' u), translational (k = 1, with their x and y) and planet
+//! rotational (k = 0, with the central members' u), translational (k = ±1, with their x ± iy) and planet
 //! (other k) subspaces — in the fixed and the rotating frame alike, gyroscopic terms included.
 //!
-//! The basis T is orthogonal and exact; the blocks are found numerically from the model's matrices (which
-//! entries of TᵀAT are non-zero), so whatever breaks the symmetry (unequal spacing, a coupling the theory
-//! does not foresee) merges blocks instead of being dropped. Every system is checked to be block-diagonal
-//! in T before the blocks are used; otherwise the caller solves it densely. A 54-state eigenproblem of a
-//! six-planet gear becomes problems of 24, 12, 12 and 6 states: about a ninth of the flops.
+//! The basis is the *complex* Fourier basis: planet components e^{ikψ}/√N and central x ± iy over √2, so
+//! that a component k and its mirror N − k fall into different blocks that are complex conjugates of each
+//! other. Only one of each such pair is solved; the other's poles and shapes are the conjugates (without
+//! hysteretic damping, which breaks that symmetry: then both are solved). A block that is its own
+//! conjugate (k = 0, k = N/2, or any block that a broken symmetry merges) is written in the real cos/sin
+//! basis instead and solved in real arithmetic. The blocks are found numerically from the model's
+//! matrices (which entries of VᴴAV are non-zero), so whatever breaks the symmetry merges blocks instead of
+//! being dropped; a system that is not block-diagonal is solved densely by the caller. For six planets the
+//! 54-state eigenproblem becomes a complex 12-state problem (k = 1, whose mirror k = 5 follows by
+//! conjugation), a real 12-state one (k = 0), a 6-state one for k = 2 (k = 4 by conjugation) and a 6-state
+//! one for k = 3.
+//!
+//! Over a speed sweep each block is continued from one speed to the next by Newton's method
+//! ([`crate::numerics::quadratic`]) and solved densely again wherever the continuation cannot be trusted.
 
-use super::{BodyId, Dir, Frame, GearModel, SecondOrder, SpeedTerms};
-use crate::error::Result;
+use super::{BodyId, Dir, Frame, GearModel, SecondOrder};
+use crate::error::{Error, Result};
+use crate::numerics::quadratic::{self, Matrices, Quadratic, Workspace};
 use crate::numerics::Mat;
 use crate::numerics::{self, Pole, C64};
 
-/// Relative size below which an entry of TᵀAT counts as zero (rounding of an exact zero is ~1e-16).
+/// Relative size below which an entry of VᴴAV counts as zero (rounding of an exact zero is ~1e-16).
 const ZERO: f64 = 1e-12;
 
 /// The Fourier basis and the blocks it splits the model into.
 #[derive(Debug, Clone)]
 pub struct Blocks {
-    /// Orthogonal basis: column j is the j-th new coordinate in the model's coordinates.
-    t: Mat<f64>,
-    /// The blocks: indices into T's columns.
-    blocks: Vec<Vec<usize>>,
-    /// The model's matrices in the Fourier basis, block by block (for systems at any speed without
-    /// transforming again).
-    parts: Vec<Parts>,
+    /// Unitary basis: column j is the j-th new coordinate in the model's coordinates.
+    v: Mat<C64>,
+    blocks: Vec<Block>,
 }
 
-/// One block of the model's matrices.
+/// One block: its columns of the basis, its conjugate partner, and the model's matrices in it.
+#[derive(Debug, Clone)]
+struct Block {
+    idx: Vec<usize>,
+    /// The block whose matrices are this one's conjugates (None for a block that is its own conjugate).
+    partner: Option<usize>,
+    /// The non-zero entries of the block's basis columns: (model row, column within the block, value).
+    map: Vec<(usize, usize, C64)>,
+    parts: Parts,
+}
+
+/// One block of the model's speed-independent matrices, column-major; the speed terms are linear:
+/// C(Ω) = C + Ω·G, K(Ω) = K + Ω·K_d + Ω²·(K_pre − K_Ω), and K_h is added as i·K_h.
 #[derive(Debug, Clone)]
 struct Parts {
-    m: Mat<f64>,
-    k: Mat<f64>,
-    kh: Option<Mat<f64>>,
-    c: Mat<f64>,
-    g: Mat<f64>,
-    kd: Mat<f64>,
-    k_omega: Mat<f64>,
-    k_preload: Mat<f64>,
+    m: Vec<C64>,
+    c: Vec<C64>,
+    g: Vec<C64>,
+    k: Vec<C64>,
+    kd: Vec<C64>,
+    k2: Vec<C64>,
+    kh: Option<Vec<C64>>,
 }
 
 fn equally_spaced(psi: &[f64]) -> bool {
@@ -50,23 +67,37 @@ fn equally_spaced(psi: &[f64]) -> bool {
     })
 }
 
-fn transform(t: &Mat<f64>, a: &Mat<f64>) -> Mat<f64> {
-    t.transpose() * a * t
+/// VᴴAV for a real A.
+fn transform(v: &Mat<C64>, a: &Mat<f64>) -> Mat<C64> {
+    let ac = Mat::<C64>::from_fn(a.nrows(), a.ncols(), |i, j| C64::new(a[(i, j)], 0.0));
+    v.adjoint() * ac * v
 }
 
-/// The square sub-matrix of `a` on the indices `idx`.
-fn sub(a: &Mat<f64>, idx: &[usize]) -> Mat<f64> {
-    Mat::from_fn(idx.len(), idx.len(), |i, j| a[(idx[i], idx[j])])
-}
-
-fn max_abs(a: &Mat<f64>) -> f64 {
+fn max_abs(a: &Mat<C64>) -> f64 {
     let mut m = 0.0f64;
     for j in 0..a.ncols() {
         for i in 0..a.nrows() {
-            m = m.max(a[(i, j)].abs());
+            m = m.max(a[(i, j)].norm());
         }
     }
     m
+}
+
+/// The sub-matrix of `a` on `idx`, column-major, with rounding noise below `ZERO·max|a|` set to zero.
+fn sub(a: &Mat<C64>, idx: &[usize]) -> Vec<C64> {
+    let tol = ZERO * max_abs(a);
+    let clean = |x: f64| if x.abs() <= tol { 0.0 } else { x };
+    let b = idx.len();
+    (0..b * b)
+        .map(|e| {
+            let z = a[(idx[e % b], idx[e / b])];
+            C64::new(clean(z.re), clean(z.im))
+        })
+        .collect()
+}
+
+fn is_real(a: &[C64]) -> bool {
+    a.iter().all(|z| z.im == 0.0)
 }
 
 impl Blocks {
@@ -77,42 +108,65 @@ impl Blocks {
             return None;
         }
         let n = model.n();
+        // The real basis T (columns), and the pairs (cos, sin) or (x, y) that the complex basis combines.
         let mut cols: Vec<Vec<f64>> = Vec::new();
-        let planet_dof = |p: usize, d: Dir| model.index(BodyId::Planet(p + 1), d);
+        let mut pairs: Vec<(usize, usize)> = Vec::new();
+        let unit = |i: usize| {
+            let mut c = vec![0.0; n];
+            c[i] = 1.0;
+            c
+        };
         for (i, dof) in model.dofs.iter().enumerate() {
-            if !matches!(dof.body, BodyId::Planet(_)) {
-                let mut c = vec![0.0; n];
-                c[i] = 1.0;
-                cols.push(c);
+            if dof.body.is_central() && dof.dir != Dir::Y {
+                cols.push(unit(i));
+                if dof.dir == Dir::X {
+                    let iy = model.index(dof.body, Dir::Y)?;
+                    pairs.push((cols.len() - 1, cols.len()));
+                    cols.push(unit(iy));
+                }
             }
         }
+        let planet_dof = |p: usize, d: Dir| model.index(BodyId::Planet(p + 1), d);
         let nf = np as f64;
         for d in [Dir::X, Dir::Y, Dir::U] {
             let idx: Vec<usize> = (0..np).filter_map(|p| planet_dof(p, d)).collect();
             if idx.len() != np {
                 return None;
             }
-            let mut push = |f: &dyn Fn(usize) -> f64| {
+            let column = |f: &dyn Fn(usize) -> f64| {
                 let mut c = vec![0.0; n];
                 for (p, &i) in idx.iter().enumerate() {
                     c[i] = f(p);
                 }
-                cols.push(c);
+                c
             };
-            push(&|_| 1.0 / nf.sqrt());
+            cols.push(column(&|_| 1.0 / nf.sqrt()));
             for k in 1..np.div_ceil(2) {
                 let w = std::f64::consts::TAU * k as f64 / nf;
-                push(&|p| (2.0 / nf).sqrt() * (w * p as f64).cos());
-                push(&|p| (2.0 / nf).sqrt() * (w * p as f64).sin());
+                pairs.push((cols.len(), cols.len() + 1));
+                cols.push(column(&|p| (2.0 / nf).sqrt() * (w * p as f64).cos()));
+                cols.push(column(&|p| (2.0 / nf).sqrt() * (w * p as f64).sin()));
             }
             if np.is_multiple_of(2) {
-                push(&|p| if p % 2 == 0 { 1.0 } else { -1.0 } / nf.sqrt());
+                cols.push(column(&|p| if p % 2 == 0 { 1.0 } else { -1.0 } / nf.sqrt()));
             }
         }
         if cols.len() != n {
             return None;
         }
-        let t = Mat::from_fn(n, n, |i, j| cols[j][i]);
+        // The complex basis U: (a ± i·b)/√2 on each pair; conj maps each column to its mirror.
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        let mut ucols: Vec<Vec<C64>> = cols.iter().map(|c| c.iter().map(|&x| C64::new(x, 0.0)).collect()).collect();
+        let mut mirror: Vec<usize> = (0..n).collect();
+        for &(a, b) in &pairs {
+            ucols[a] = (0..n).map(|i| C64::new(cols[a][i], cols[b][i]) * h).collect();
+            ucols[b] = (0..n).map(|i| C64::new(cols[a][i], -cols[b][i]) * h).collect();
+            mirror[a] = b;
+            mirror[b] = a;
+        }
+        let u = Mat::<C64>::from_fn(n, n, |i, j| ucols[j][i]);
+        let model_mats =
+            [&model.m, &model.k, &model.kh, &model.c, &model.g, &model.kd, &model.k_omega, &model.k_preload];
         // Connected components of the union of the transformed matrices' patterns.
         let mut parent: Vec<usize> = (0..n).collect();
         fn find(p: &mut [usize], i: usize) -> usize {
@@ -123,103 +177,135 @@ impl Blocks {
             p[i] = r;
             r
         }
-        let transformed: Vec<Mat<f64>> =
-            [&model.m, &model.k, &model.kh, &model.c, &model.g, &model.kd, &model.k_omega, &model.k_preload]
-                .iter()
-                .map(|a| transform(&t, a))
-                .collect();
-        for ta in &transformed {
-            let tol = ZERO * max_abs(ta);
+        for a in model_mats {
+            let ta = transform(&u, a);
+            let tol = ZERO * max_abs(&ta);
             for i in 0..n {
                 for j in 0..n {
-                    if ta[(i, j)].abs() > tol {
+                    if ta[(i, j)].norm() > tol {
                         let (ri, rj) = (find(&mut parent, i), find(&mut parent, j));
                         parent[ri] = rj;
                     }
                 }
             }
         }
-        let mut blocks: Vec<Vec<usize>> = Vec::new();
+        let mut groups: Vec<Vec<usize>> = Vec::new();
         let mut root_of: Vec<Option<usize>> = vec![None; n];
         for i in 0..n {
             let r = find(&mut parent, i);
             match root_of[r] {
-                Some(b) => blocks[b].push(i),
+                Some(b) => groups[b].push(i),
                 None => {
-                    root_of[r] = Some(blocks.len());
-                    blocks.push(vec![i]);
+                    root_of[r] = Some(groups.len());
+                    groups.push(vec![i]);
                 }
             }
         }
-        if blocks.len() < 2 {
+        if groups.len() < 2 {
             return None;
         }
+        // A group that is its own mirror goes back to the real columns (the same span, real matrices).
+        let group_of: Vec<usize> = {
+            let mut g = vec![0; n];
+            for (b, idx) in groups.iter().enumerate() {
+                for &i in idx {
+                    g[i] = b;
+                }
+            }
+            g
+        };
+        let self_mirror: Vec<bool> =
+            groups.iter().map(|idx| idx.iter().all(|&i| group_of[mirror[i]] == group_of[i])).collect();
+        let v = Mat::<C64>::from_fn(
+            n,
+            n,
+            |i, j| if self_mirror[group_of[j]] { C64::new(cols[j][i], 0.0) } else { u[(i, j)] },
+        );
+        let t: Vec<Mat<C64>> = model_mats.iter().map(|a| transform(&v, a)).collect();
         let has_kh = model.has_hysteresis();
-        let parts = blocks
+        let blocks = groups
             .iter()
-            .map(|idx| Parts {
-                m: sub(&transformed[0], idx),
-                k: sub(&transformed[1], idx),
-                kh: has_kh.then(|| sub(&transformed[2], idx)),
-                c: sub(&transformed[3], idx),
-                g: sub(&transformed[4], idx),
-                kd: sub(&transformed[5], idx),
-                k_omega: sub(&transformed[6], idx),
-                k_preload: sub(&transformed[7], idx),
+            .enumerate()
+            .map(|(b, idx)| {
+                let mut map = Vec::new();
+                for (jl, &j) in idx.iter().enumerate() {
+                    for i in 0..n {
+                        if v[(i, j)] != C64::new(0.0, 0.0) {
+                            map.push((i, jl, v[(i, j)]));
+                        }
+                    }
+                }
+                let k2: Vec<C64> = sub(&t[7], idx).iter().zip(sub(&t[6], idx)).map(|(p, o)| p - o).collect();
+                Block {
+                    idx: idx.clone(),
+                    partner: (!self_mirror[b]).then(|| group_of[mirror[idx[0]]]),
+                    map,
+                    parts: Parts {
+                        m: sub(&t[0], idx),
+                        k: sub(&t[1], idx),
+                        kh: has_kh.then(|| sub(&t[2], idx)),
+                        c: sub(&t[3], idx),
+                        g: sub(&t[4], idx),
+                        kd: sub(&t[5], idx),
+                        k2,
+                    },
+                }
             })
             .collect();
-        Some(Blocks { t, blocks, parts })
-    }
-
-    /// The blocks of `model.system(frame, omega, coriolis)`, formed from the stored transformed matrices
-    /// exactly as [`GearModel::system`] forms the full system.
-    fn system(&self, frame: Frame, omega: f64, coriolis: bool) -> Vec<SecondOrder> {
-        self.parts
-            .iter()
-            .map(|p| {
-                SpeedTerms {
-                    m: &p.m,
-                    c: &p.c,
-                    g: &p.g,
-                    k: &p.k,
-                    kd: &p.kd,
-                    k_omega: &p.k_omega,
-                    k_preload: &p.k_preload,
-                    kh: p.kh.as_ref(),
-                }
-                .at(frame, omega, coriolis)
-            })
-            .collect()
+        Some(Blocks { v, blocks })
     }
 
     /// The sizes of the blocks (DOFs).
     pub fn sizes(&self) -> Vec<usize> {
-        self.blocks.iter().map(|b| b.len()).collect()
+        self.blocks.iter().map(|b| b.idx.len()).collect()
     }
 
-    /// The system in the Fourier basis, split into its blocks; `None` when it is not block-diagonal there
-    /// (e.g. a closed loop that breaks the symmetry).
-    fn split(&self, sys: &SecondOrder) -> Option<Vec<SecondOrder>> {
+    /// Whether block `b` is solved, or follows from its partner by conjugation (`conjugate`: no
+    /// hysteresis, so the partner's problem is the conjugate one).
+    fn solved(&self, b: usize, conjugate: bool) -> bool {
+        !conjugate || self.blocks[b].partner.is_none_or(|p| p > b)
+    }
+
+    /// Block `b`'s problem at a speed, formed exactly as [`GearModel::system`] forms the full system.
+    fn quadratic(&self, b: usize, frame: Frame, omega: f64, coriolis: bool) -> Quadratic {
+        let p = &self.blocks[b].parts;
+        let (gs, w1, w2) = match frame {
+            Frame::Fixed => (0.0, 0.0, 0.0),
+            Frame::Rotating => (if coriolis { omega } else { 0.0 }, omega, omega * omega),
+        };
+        let c: Vec<C64> = p.c.iter().zip(&p.g).map(|(c, g)| c + g * gs).collect();
+        let mut k: Vec<C64> = (0..p.k.len()).map(|e| p.k[e] + p.kd[e] * w1 + p.k2[e] * w2).collect();
+        if let Some(kh) = &p.kh {
+            for (k, h) in k.iter_mut().zip(kh) {
+                *k += C64::new(-h.im, h.re);
+            }
+        }
+        quadratic_of(self.blocks[b].idx.len(), p.m.clone(), c, k)
+    }
+
+    /// The systems' blocks in the basis, or `None` when `sys` is not block-diagonal there (e.g. a closed
+    /// loop that breaks the symmetry).
+    fn split(&self, sys: &SecondOrder) -> Option<Vec<Quadratic>> {
         let n = sys.n();
-        if n != self.t.nrows() {
+        if n != self.v.nrows() {
             return None;
         }
         let mut owner = vec![0usize; n];
-        for (b, idx) in self.blocks.iter().enumerate() {
-            for &i in idx {
+        for (b, blk) in self.blocks.iter().enumerate() {
+            for &i in &blk.idx {
                 owner[i] = b;
             }
         }
-        let mats: Vec<Mat<f64>> = [Some(&sys.m), Some(&sys.c), Some(&sys.k), sys.kh.as_ref()]
+        let mats: Vec<Mat<C64>> = [Some(&sys.m), Some(&sys.c), Some(&sys.k), sys.kh.as_ref()]
             .into_iter()
             .flatten()
-            .map(|a| transform(&self.t, a))
+            .map(|a| transform(&self.v, a))
             .collect();
         for ta in &mats {
             let tol = ZERO * max_abs(ta);
             for i in 0..n {
                 for j in 0..n {
-                    if owner[i] != owner[j] && ta[(i, j)].abs() > tol {
+                    if owner[i] != owner[j] && ta[(i, j)].norm() > tol {
                         return None;
                     }
                 }
@@ -228,59 +314,114 @@ impl Blocks {
         Some(
             self.blocks
                 .iter()
-                .map(|idx| SecondOrder {
-                    m: sub(&mats[0], idx),
-                    c: sub(&mats[1], idx),
-                    k: sub(&mats[2], idx),
-                    kh: sys.kh.as_ref().map(|_| sub(&mats[3], idx)),
+                .map(|blk| {
+                    let mut k = sub(&mats[2], &blk.idx);
+                    if sys.kh.is_some() {
+                        for (k, h) in k.iter_mut().zip(sub(&mats[3], &blk.idx)) {
+                            *k += C64::new(-h.im, h.re);
+                        }
+                    }
+                    quadratic_of(blk.idx.len(), sub(&mats[0], &blk.idx), sub(&mats[1], &blk.idx), k)
                 })
                 .collect(),
         )
     }
 
+    /// Block `b`'s carried poles (see [`quadratic::carried`]) and the ones they imply (conjugates, and
+    /// the partner's), mapped to the model's coordinates when `shapes`; in the order: carried, then
+    /// implied.
+    fn expand(&self, b: usize, q: &Quadratic, carried: &[Pole], conjugate: bool, shapes: bool, out: &mut Vec<Pole>) {
+        let map = |p: &Pole| -> Vec<C64> {
+            if !shapes {
+                return Vec::new();
+            }
+            let mut s = vec![C64::new(0.0, 0.0); self.v.nrows()];
+            for &(i, j, v) in &self.blocks[b].map {
+                s[i] += v * p.shape[j];
+            }
+            s
+        };
+        let start = out.len();
+        for p in carried {
+            out.push(Pole { s: p.s, shape: map(p) });
+        }
+        let conj = |p: &Pole| Pole { s: p.s.conj(), shape: p.shape.iter().map(|z| z.conj()).collect() };
+        // A real problem's other half: the conjugates of its complex poles.
+        if q.is_real() {
+            for i in start..start + carried.len() {
+                if out[i].s.im != 0.0 {
+                    let m = conj(&out[i]);
+                    out.push(m);
+                }
+            }
+        }
+        // The unsolved partner's poles: the conjugates of all of this block's.
+        if conjugate && self.blocks[b].partner.is_some() {
+            for i in start..out.len() {
+                let m = conj(&out[i]);
+                out.push(m);
+            }
+        }
+    }
+
+    /// All 2n poles from the blocks' problems (`qs[b]` for every block; those of unsolved partners are
+    /// ignored), densely.
+    fn poles_of(&self, qs: &[Quadratic], conjugate: bool, shapes: bool) -> Result<Vec<Pole>> {
+        let mut out = Vec::with_capacity(2 * self.v.nrows());
+        for (b, q) in qs.iter().enumerate() {
+            if self.solved(b, conjugate) {
+                let carried = quadratic::carried(q, q.dense(shapes)?);
+                self.expand(b, q, &carried, conjugate, shapes, &mut out);
+            }
+        }
+        check_count(out, 2 * self.v.nrows())
+    }
+
     /// All 2n eigenpairs of `sys` block by block (shapes in the model's coordinates), or `None` when `sys`
     /// is not block-diagonal in the Fourier basis.
     pub fn state_space(&self, sys: &SecondOrder) -> Option<Result<Vec<Pole>>> {
-        let parts = self.split(sys)?;
-        Some(self.poles_of(&parts))
-    }
-
-    /// The eigenpairs of the blocks, shapes mapped back to the model's coordinates.
-    fn poles_of(&self, parts: &[SecondOrder]) -> Result<Vec<Pole>> {
-        let n = self.t.nrows();
-        let mut out = Vec::with_capacity(2 * n);
-        for (idx, part) in self.blocks.iter().zip(parts) {
-            let poles = numerics::state_space(part)?;
-            for p in poles {
-                let shape: Vec<C64> = (0..n)
-                    .map(|i| idx.iter().zip(&p.shape).fold(C64::new(0.0, 0.0), |acc, (&j, v)| acc + v * self.t[(i, j)]))
-                    .collect();
-                out.push(Pole { s: p.s, shape });
-            }
-        }
-        Ok(out)
+        let qs = self.split(sys)?;
+        Some(self.poles_of(&qs, sys.kh.is_none(), true))
     }
 
     /// The 2n eigenvalues of `sys` block by block, or `None` when it is not block-diagonal.
     pub fn eigenvalues(&self, sys: &SecondOrder) -> Option<Result<Vec<C64>>> {
-        let parts = self.split(sys)?;
-        Some(eigenvalues_of(&parts))
+        let qs = self.split(sys)?;
+        Some(self.poles_of(&qs, sys.kh.is_none(), false).map(|p| p.into_iter().map(|p| p.s).collect()))
+    }
+
+    fn has_kh(&self) -> bool {
+        self.blocks.iter().any(|b| b.parts.kh.is_some())
+    }
+
+    fn at(&self, frame: Frame, omega: f64, coriolis: bool) -> Vec<Quadratic> {
+        (0..self.blocks.len()).map(|b| self.quadratic(b, frame, omega, coriolis)).collect()
     }
 }
 
-fn eigenvalues_of(parts: &[SecondOrder]) -> Result<Vec<C64>> {
-    let mut out = Vec::new();
-    for part in parts {
-        out.extend(numerics::state_space_eigenvalues(part)?);
+fn quadratic_of(n: usize, m: Vec<C64>, c: Vec<C64>, k: Vec<C64>) -> Quadratic {
+    let mats = if is_real(&m) && is_real(&c) && is_real(&k) {
+        let re = |a: Vec<C64>| a.into_iter().map(|z| z.re).collect();
+        Matrices::Real { m: re(m), c: re(c), k: re(k) }
+    } else {
+        Matrices::Complex { m, c, k }
+    };
+    Quadratic { n, mats }
+}
+
+fn check_count(poles: Vec<Pole>, n: usize) -> Result<Vec<Pole>> {
+    if poles.len() == n {
+        Ok(poles)
+    } else {
+        Err(Error::Numerical(format!("the cyclic blocks gave {} poles instead of {n}", poles.len())))
     }
-    Ok(out)
 }
 
 /// The poles of `model.system(frame, omega, coriolis)`: block by block from the stored blocks when the
 /// planets make the model cyclic (no transform per speed), densely otherwise.
 pub fn state_space_at(model: &GearModel, frame: Frame, omega: f64, coriolis: bool) -> Result<Vec<Pole>> {
     match &model.cyclic {
-        Some(b) => b.poles_of(&b.system(frame, omega, coriolis)),
+        Some(b) => b.poles_of(&b.at(frame, omega, coriolis), !b.has_kh(), true),
         None => numerics::state_space(&model.system(frame, omega, coriolis)),
     }
 }
@@ -288,7 +429,9 @@ pub fn state_space_at(model: &GearModel, frame: Frame, omega: f64, coriolis: boo
 /// The eigenvalues of `model.system(frame, omega, coriolis)`, block by block when possible.
 pub fn eigenvalues_at(model: &GearModel, frame: Frame, omega: f64, coriolis: bool) -> Result<Vec<C64>> {
     match &model.cyclic {
-        Some(b) => eigenvalues_of(&b.system(frame, omega, coriolis)),
+        Some(b) => {
+            Ok(b.poles_of(&b.at(frame, omega, coriolis), !b.has_kh(), false)?.into_iter().map(|p| p.s).collect())
+        }
         None => numerics::state_space_eigenvalues(&model.system(frame, omega, coriolis)),
     }
 }
@@ -307,6 +450,130 @@ pub fn eigenvalues(model: &GearModel, sys: &SecondOrder) -> Result<Vec<C64>> {
         Some(r) => r,
         None => numerics::state_space_eigenvalues(sys),
     }
+}
+
+/// Continuation of a cyclic model's poles along a sequence of speeds: each block is continued from the
+/// last speed by Newton's method from a linear prediction, and solved densely at the first speed and
+/// wherever its continuation is refused. One per thread; nothing is allocated per speed but the output.
+pub struct Continuation<'a> {
+    blocks: &'a Blocks,
+    frame: Frame,
+    coriolis: bool,
+    conjugate: bool,
+    /// Per solved block: the carried poles at the last speed, and the eigenvalues and speed before.
+    state: Vec<Option<Carried>>,
+    ws: Workspace,
+    predicted: Vec<C64>,
+}
+
+struct Carried {
+    poles: Vec<Pole>,
+    omega: f64,
+    /// The poles at the speed before (for a linear prediction of eigenvalues and shapes), and a buffer
+    /// of the same size, so that a step copies instead of allocating.
+    before: Vec<Pole>,
+    before_omega: Option<f64>,
+    spare: Vec<Pole>,
+}
+
+impl<'a> Continuation<'a> {
+    pub fn new(blocks: &'a Blocks, frame: Frame, coriolis: bool) -> Continuation<'a> {
+        Continuation {
+            blocks,
+            frame,
+            coriolis,
+            conjugate: !blocks.has_kh(),
+            state: (0..blocks.blocks.len()).map(|_| None).collect(),
+            ws: Workspace::default(),
+            predicted: Vec::new(),
+        }
+    }
+
+    /// Forgets the last speed: the next is solved densely.
+    pub fn reset(&mut self) {
+        self.state.iter_mut().for_each(|s| *s = None);
+    }
+
+    /// All 2n poles at `omega` (shapes in the model's coordinates when `shapes`), and for each whether
+    /// its block was continued from the last speed: such a pole is at the same place in the list as the
+    /// pole of the same branch was at the last speed (each block always fills the same places).
+    pub fn step(&mut self, omega: f64, shapes: bool) -> Result<(Vec<Pole>, Vec<bool>)> {
+        let blocks = self.blocks;
+        let mut out = Vec::with_capacity(2 * blocks.v.nrows());
+        let mut flags = Vec::with_capacity(2 * blocks.v.nrows());
+        for b in 0..blocks.blocks.len() {
+            if !blocks.solved(b, self.conjugate) {
+                continue;
+            }
+            let q = blocks.quadratic(b, self.frame, omega, self.coriolis);
+            let ok = match &mut self.state[b] {
+                Some(st) => {
+                    self.predicted.clear();
+                    st.spare.clone_from(&st.poles);
+                    match st.before_omega {
+                        Some(w0) if st.omega != w0 => {
+                            let r = (omega - st.omega) / (st.omega - w0);
+                            for (p, p0) in st.poles.iter_mut().zip(&st.before) {
+                                self.predicted.push(p.s + (p.s - p0.s) * r);
+                                for (x, x0) in p.shape.iter_mut().zip(&p0.shape) {
+                                    *x += (*x - x0) * r;
+                                }
+                            }
+                        }
+                        _ => self.predicted.extend(st.poles.iter().map(|p| p.s)),
+                    }
+                    let ok = q.continue_poles(&mut st.poles, &self.predicted, &mut self.ws);
+                    if ok {
+                        std::mem::swap(&mut st.before, &mut st.spare);
+                        st.before_omega = Some(st.omega);
+                        st.omega = omega;
+                    }
+                    ok
+                }
+                None => false,
+            };
+            if !ok {
+                let poles = quadratic::carried(&q, q.dense(true)?);
+                match &mut self.state[b] {
+                    Some(st) => {
+                        st.poles = poles;
+                        st.omega = omega;
+                        st.before_omega = None;
+                    }
+                    None => {
+                        self.state[b] =
+                            Some(Carried { poles, omega, before: Vec::new(), before_omega: None, spare: Vec::new() })
+                    }
+                }
+            }
+            let st = self.state[b].as_ref().expect("set above");
+            blocks.expand(b, &q, &st.poles, self.conjugate, shapes, &mut out);
+            flags.resize(out.len(), ok);
+        }
+        Ok((check_count(out, 2 * blocks.v.nrows())?, flags))
+    }
+}
+
+/// Speeds per segment of a sweep: each segment is continued on one thread from a dense solve at its
+/// first speed, and the segments are solved in parallel. A fixed length, so results do not depend on the
+/// number of threads.
+pub const SEGMENT: usize = 128;
+
+/// The eigenvalues of `model.system(frame, ω, coriolis)` at every ω of `omegas`, by continuation in
+/// segments solved in parallel (densely, speed by speed, when the model is not cyclic).
+pub fn eigenvalue_sweep(model: &GearModel, frame: Frame, omegas: &[f64], coriolis: bool) -> Result<Vec<Vec<C64>>> {
+    use rayon::prelude::*;
+    let Some(blocks) = &model.cyclic else {
+        return omegas.par_iter().map(|&w| eigenvalues_at(model, frame, w, coriolis)).collect();
+    };
+    let parts: Vec<Vec<Vec<C64>>> = omegas
+        .par_chunks(SEGMENT)
+        .map(|seg| {
+            let mut c = Continuation::new(blocks, frame, coriolis);
+            seg.iter().map(|&w| Ok(c.step(w, false)?.0.into_iter().map(|p| p.s).collect())).collect::<Result<_>>()
+        })
+        .collect::<Result<_>>()?;
+    Ok(parts.into_iter().flatten().collect())
 }
 
 #[cfg(test)]
@@ -376,6 +643,90 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Each of `a` within `tol` (relative) of some `b` and back, both of the same length; poles below
+    /// 1e-6 of the largest (the rigid-body double zero, split by rounding) only checked to be that small.
+    /// A real pole close to another (the two halves of a split Jordan block: the rigid-body rotation's
+    /// ±σ at low speed) is sensitive to rounding as ε·|A|²/gap in any solver (two dense solvers differ by
+    /// that much), so it is held to 100 times that instead when it is larger.
+    fn same_set(a: &[C64], b: &[C64], tol: f64, what: &str) {
+        assert_eq!(a.len(), b.len(), "{what}");
+        let scale = a.iter().fold(1.0f64, |x, s| x.max(s.norm()));
+        for (x, y) in [(a, b), (b, a)] {
+            for (i, p) in x.iter().enumerate() {
+                let d = y.iter().map(|q| (p - q).norm()).fold(f64::INFINITY, f64::min);
+                let gap = x
+                    .iter()
+                    .enumerate()
+                    .filter(|&(j, _)| j != i)
+                    .map(|(_, q)| (p - q).norm())
+                    .fold(f64::INFINITY, f64::min);
+                let sensitive =
+                    if p.im.abs() <= 1e-7 * scale { 100.0 * f64::EPSILON * scale * scale / gap } else { 0.0 };
+                if p.norm() < 1e-6 * scale {
+                    assert!(d < 1e-5 * scale, "{what}: {p}");
+                } else {
+                    assert!(
+                        d <= (tol * p.norm()).max(sensitive),
+                        "{what}: {p} is {:.2e} from the nearest",
+                        d / p.norm()
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn continuation_gives_the_dense_poles_and_shapes_at_every_speed_of_a_sweep() {
+        for (planets, damped) in [(6, false), (3, true), (4, false), (5, true), (2, false), (6, true)] {
+            let m = build(&gear(planets, damped));
+            let blocks = m.cyclic.as_ref().unwrap();
+            // 300 speeds over 0–6000 rpm: three segments, so the joins are crossed too.
+            let omegas: Vec<f64> = (0..300).map(|i| crate::num::rad_s(20.0 * i as f64)).collect();
+            let values = eigenvalue_sweep(&m, Frame::Rotating, &omegas, true).unwrap();
+            let mut c = Continuation::new(blocks, Frame::Rotating, true);
+            for (k, &w) in omegas.iter().enumerate() {
+                if k % SEGMENT == 0 {
+                    c.reset();
+                }
+                let sys = m.system(Frame::Rotating, w, true);
+                let dense: Vec<C64> = numerics::state_space(&sys).unwrap().into_iter().map(|p| p.s).collect();
+                let what = format!("N={planets} damped={damped} speed {k}");
+                same_set(&dense, &values[k], 1e-9, &what);
+                let (poles, _) = c.step(w, true).unwrap();
+                same_set(&dense, &poles.iter().map(|p| p.s).collect::<Vec<_>>(), 1e-9, &what);
+                for p in poles.iter().step_by(3) {
+                    let d = numerics::dynamic_stiffness(&sys, p.s);
+                    let x = Mat::<C64>::from_fn(m.n(), 1, |i, _| p.shape[i]);
+                    let r = &d * &x;
+                    let rn = (0..m.n()).map(|i| r[(i, 0)].norm()).fold(0.0f64, f64::max);
+                    let dn = (0..m.n())
+                        .flat_map(|i| (0..m.n()).map(move |j| (i, j)))
+                        .map(|(i, j)| d[(i, j)].norm())
+                        .fold(0.0f64, f64::max);
+                    let xn = p.shape.iter().map(|c| c.norm()).fold(0.0f64, f64::max);
+                    assert!(rn <= 1e-9 * dn * xn, "{what}, pole {}: residual {rn}", p.s);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_complex_basis_halves_the_translational_block_and_solves_each_mirror_pair_once() {
+        let m = build(&gear(6, false));
+        let b = m.cyclic.as_ref().unwrap();
+        let mut sizes = b.sizes();
+        sizes.sort();
+        // k = 0 (central u + planets' k = 0), k = ±1 (central x ± iy + planets' ±1), k = ±2, k = 3.
+        assert_eq!(sizes, vec![3, 3, 3, 6, 6, 6]);
+        let solved = (0..b.blocks.len()).filter(|&i| b.solved(i, true)).count();
+        assert_eq!(solved, 4);
+        // With hysteretic damping the mirror blocks are not conjugates: all are solved.
+        let h = build(&gear(6, true));
+        let hb = h.cyclic.as_ref().unwrap();
+        assert!(hb.has_kh());
+        assert_eq!((0..hb.blocks.len()).filter(|&i| hb.solved(i, false)).count(), hb.blocks.len());
     }
 
     #[test]

@@ -275,25 +275,33 @@ fn mode_from(model: &GearModel, pole: C64, f: f64, zeta: f64, mut shape: Vec<C64
 /// real poles (paired in descending order), whose frequency is 0 and whose damping ratio follows from
 /// s₁s₂ = ωₙ², s₁ + s₂ = −2ζωₙ (−1 marks a divergent pair with a positive pole).
 pub fn from_poles(model: &GearModel, poles: Vec<numerics::Pole>) -> Vec<Mode> {
+    from_poles_sourced(model, poles).0
+}
+
+/// [`from_poles`], with the poles each mode came from: (i, i) for the complex pole i, (i, j) for the
+/// real pair i, j.
+fn from_poles_sourced(model: &GearModel, poles: Vec<numerics::Pole>) -> (Vec<Mode>, Vec<(usize, usize)>) {
     let scale = poles.iter().fold(0.0f64, |a, p| a.max(p.s.norm())).max(1.0);
     // A double zero (rigid-body) eigenvalue is a Jordan block: rounding splits it by ~√ε·|A|.
     let is_real = |s: C64| s.im.abs() <= 1e-7 * scale;
     let mut modes = Vec::new();
+    let mut sources = Vec::new();
     let mut reals = Vec::new();
-    for p in poles {
+    for (i, p) in poles.into_iter().enumerate() {
         if is_real(p.s) {
-            reals.push(p);
+            reals.push((i, p));
         } else if p.s.im > 0.0 {
             let zeta = if p.s.norm() > 0.0 { -p.s.re / p.s.norm() } else { 0.0 };
             modes.push(mode_from(model, p.s, p.s.im / std::f64::consts::TAU, zeta, p.shape, false));
+            sources.push((i, i));
         }
     }
-    reals.sort_by(|a, b| b.s.re.total_cmp(&a.s.re));
+    reals.sort_by(|a, b| b.1.s.re.total_cmp(&a.1.s.re));
     for pair in reals.chunks(2) {
-        let s1 = C64::new(pair[0].s.re, 0.0);
+        let s1 = C64::new(pair[0].1.s.re, 0.0);
         let zeta = match pair {
             [a, b] => {
-                let (p, q) = (a.s.re, b.s.re);
+                let (p, q) = (a.1.s.re, b.1.s.re);
                 if p > 1e-9 * scale || q > 1e-9 * scale {
                     -1.0
                 } else if p * q > 0.0 {
@@ -304,9 +312,10 @@ pub fn from_poles(model: &GearModel, poles: Vec<numerics::Pole>) -> Vec<Mode> {
             }
             _ => 1.0,
         };
-        modes.push(mode_from(model, s1, 0.0, zeta, pair[0].shape.clone(), true));
+        sources.push((pair[0].0, pair.last().map_or(pair[0].0, |p| p.0)));
+        modes.push(mode_from(model, s1, 0.0, zeta, pair[0].1.shape.clone(), true));
     }
-    modes
+    (modes, sources)
 }
 
 /// Sets multiplicities: consecutive modes whose frequencies agree within `rel_tol` (relative to the larger;
@@ -373,16 +382,69 @@ pub fn greedy_pairs(a: usize, b: usize, score: impl Fn(usize, usize) -> f64) -> 
 /// (`predicted`, e.g. linearly extrapolated), so crossing branches go straight through and veering ones
 /// follow their shapes.
 pub fn track(prev: &[Mode], predicted: &[f64], next: Vec<Mode>) -> Vec<Mode> {
-    let fscale = prev.iter().chain(next.iter()).fold(0.0f64, |a, m| a.max(m.frequency_hz)).max(1e-9);
+    let order = track_order(prev, predicted, &next);
+    let mut slots: Vec<Option<Mode>> = next.into_iter().map(Some).collect();
+    order.into_iter().map(|j| slots[j].take().expect("each mode assigned once")).collect()
+}
+
+/// The order of [`track`]: entry i is the index in `next` of the mode that continues branch i.
+fn track_order(prev: &[Mode], predicted: &[f64], next: &[Mode]) -> Vec<usize> {
     let mut order = vec![usize::MAX; prev.len()];
-    for (i, j) in greedy_pairs(prev.len(), next.len(), |i, j| {
+    let all: Vec<usize> = (0..prev.len().max(next.len())).collect();
+    track_among(prev, predicted, next, &all[..prev.len()], &all[..next.len()], &mut order);
+    order.into_iter().filter(|&j| j != usize::MAX).collect()
+}
+
+/// [`track`]'s pairing restricted to the branches `slots` of `prev` and the modes `cands` of `next`
+/// (the frequency scale of the jump penalty is still that of all modes): sets `order[slot]`.
+fn track_among(prev: &[Mode], predicted: &[f64], next: &[Mode], slots: &[usize], cands: &[usize], order: &mut [usize]) {
+    let fscale = prev.iter().chain(next.iter()).fold(0.0f64, |a, m| a.max(m.frequency_hz)).max(1e-9);
+    for (i, j) in greedy_pairs(slots.len(), cands.len(), |i, j| {
+        let (i, j) = (slots[i], cands[j]);
         let jump = (predicted[i] - next[j].frequency_hz).abs() / fscale;
         mac(&prev[i].shape, &next[j].shape) - 10.0 * jump
     }) {
-        order[i] = j;
+        order[slots[i]] = cands[j];
     }
-    let mut slots: Vec<Option<Mode>> = next.into_iter().map(Some).collect();
-    order.into_iter().filter(|&j| j != usize::MAX).map(|j| slots[j].take().expect("each mode assigned once")).collect()
+}
+
+/// For each mode of a sweep's speed, the poles it came from where its branch was continued from the
+/// last speed (see [`continued_at`]).
+type Sources = Vec<Option<(usize, usize)>>;
+
+/// The modes of a cyclic model at one speed of a sweep, from its continuation: sorted and grouped as
+/// [`solve_at`] gives them, with each mode's source poles where the continuation kept its branch (the
+/// same sources then mean the same branch as at the last speed).
+fn continued_at(
+    model: &GearModel,
+    c: &mut super::cyclic::Continuation,
+    omega: f64,
+    rel_tol: f64,
+) -> Result<(Vec<Mode>, Sources)> {
+    let (poles, kept) = c.step(omega, true)?;
+    let (modes, sources) = from_poles_sourced(model, poles);
+    let mut order: Vec<usize> = (0..modes.len()).collect();
+    order.sort_by(|&a, &b| {
+        modes[a].frequency_hz.total_cmp(&modes[b].frequency_hz).then(modes[b].pole.re.total_cmp(&modes[a].pole.re))
+    });
+    let mut slots: Vec<Option<Mode>> = modes.into_iter().map(Some).collect();
+    let mut sorted: Vec<Mode> = order.iter().map(|&i| slots[i].take().expect("each mode once")).collect();
+    group(&mut sorted, rel_tol);
+    let sources = order.iter().map(|&i| sources[i]).map(|(a, b)| (kept[a] && kept[b]).then_some((a, b))).collect();
+    Ok((sorted, sources))
+}
+
+/// Whether `model.system(frame, omega, coriolis)` is conservative and symmetric (then [`solve_at`] uses
+/// the symmetric solver), without forming it where the answer is plain.
+fn conservative_at(model: &GearModel, frame: super::Frame, omega: f64, coriolis: bool) -> bool {
+    let zero = |a: &numerics::Mat<f64>| (0..a.ncols()).all(|j| (0..a.nrows()).all(|i| a[(i, j)] == 0.0));
+    if model.has_hysteresis() || !zero(&model.c) {
+        return false;
+    }
+    if frame == super::Frame::Rotating && coriolis && omega != 0.0 && !zero(&model.g) {
+        return false;
+    }
+    model.system(frame, omega, coriolis).is_conservative_symmetric()
 }
 
 /// Modes at each carrier speed (rpm) of `speeds`, tracked as branches: `result[s][b]` is branch b at
@@ -411,32 +473,85 @@ pub fn sweep(
         at.push(grid.len());
         grid.push(s);
     }
-    let solved: Vec<Vec<Mode>> = grid
-        .par_iter()
-        .map(|&rpm| {
-            let om = crate::num::rad_s(rpm);
-            let r = solve_at(model, frame, om, coriolis, MULTIPLICITY_REL_TOL).map(|(m, _)| m);
-            tick();
-            r
+    // Solved in segments on parallel threads, each continued from a dense solve at its first speed (see
+    // `cyclic::Continuation`); a model without cyclic blocks, and any speed where the system is
+    // conservative and symmetric, is solved speed by speed.
+    let solved: Vec<(Vec<Mode>, Sources)> = grid
+        .par_chunks(super::cyclic::SEGMENT)
+        .map(|seg| {
+            let mut cont = model.cyclic.as_ref().map(|b| super::cyclic::Continuation::new(b, frame, coriolis));
+            seg.iter()
+                .map(|&rpm| {
+                    let om = crate::num::rad_s(rpm);
+                    let r = match &mut cont {
+                        Some(c) if !conservative_at(model, frame, om, coriolis) => {
+                            continued_at(model, c, om, MULTIPLICITY_REL_TOL)?
+                        }
+                        _ => {
+                            if let Some(c) = &mut cont {
+                                c.reset();
+                            }
+                            let modes = solve_at(model, frame, om, coriolis, MULTIPLICITY_REL_TOL)?.0;
+                            let none = vec![None; modes.len()];
+                            (modes, none)
+                        }
+                    };
+                    tick();
+                    Ok(r)
+                })
+                .collect::<Result<Vec<_>>>()
         })
-        .collect::<Result<_>>()?;
+        .collect::<Result<Vec<_>>>()?
+        .into_iter()
+        .flatten()
+        .collect();
+    // Branches: a mode whose poles were continued from the last speed follows the branch of the same
+    // source poles; the others (the first speed of each segment, the blocks solved densely) are paired
+    // with the remaining branches by MAC and predicted frequency.
     let mut tracked: Vec<Vec<Mode>> = Vec::with_capacity(grid.len());
-    for (k, modes) in solved.into_iter().enumerate() {
-        let next = if k == 0 {
-            modes
+    let mut slot_sources: Vec<Option<(usize, usize)>> = Vec::new();
+    for (k, (modes, sources)) in solved.into_iter().enumerate() {
+        let order: Vec<usize> = if k == 0 {
+            (0..modes.len()).collect()
         } else {
             let prev = &tracked[k - 1];
-            let predicted: Vec<f64> = if k >= 2 {
-                let pp = &tracked[k - 2];
-                let r = (grid[k] - grid[k - 1]) / (grid[k - 1] - grid[k - 2]).abs().max(1e-12)
-                    * (grid[k - 1] - grid[k - 2]).signum();
-                prev.iter().zip(pp).map(|(a, b)| a.frequency_hz + r * (a.frequency_hz - b.frequency_hz)).collect()
-            } else {
-                prev.iter().map(|m| m.frequency_hz).collect()
-            };
-            track(prev, &predicted, modes)
+            let mut order = vec![usize::MAX; prev.len()];
+            let mut at = vec![usize::MAX; 2 * model.n() + 1];
+            for (j, s) in sources.iter().enumerate() {
+                if let Some((a, _)) = s {
+                    if *a < at.len() {
+                        at[*a] = j;
+                    }
+                }
+            }
+            let mut taken = vec![false; modes.len()];
+            for (i, s) in slot_sources.iter().enumerate() {
+                if let Some(s) = s {
+                    let j = at.get(s.0).copied().unwrap_or(usize::MAX);
+                    if j != usize::MAX && sources[j] == Some(*s) && !taken[j] {
+                        order[i] = j;
+                        taken[j] = true;
+                    }
+                }
+            }
+            let slots: Vec<usize> = (0..prev.len()).filter(|&i| order[i] == usize::MAX).collect();
+            if !slots.is_empty() {
+                let cands: Vec<usize> = (0..modes.len()).filter(|&j| !taken[j]).collect();
+                let predicted: Vec<f64> = if k >= 2 {
+                    let pp = &tracked[k - 2];
+                    let r = (grid[k] - grid[k - 1]) / (grid[k - 1] - grid[k - 2]).abs().max(1e-12)
+                        * (grid[k - 1] - grid[k - 2]).signum();
+                    prev.iter().zip(pp).map(|(a, b)| a.frequency_hz + r * (a.frequency_hz - b.frequency_hz)).collect()
+                } else {
+                    prev.iter().map(|m| m.frequency_hz).collect()
+                };
+                track_among(prev, &predicted, &modes, &slots, &cands, &mut order);
+            }
+            order.into_iter().filter(|&j| j != usize::MAX).collect()
         };
-        tracked.push(next);
+        slot_sources = order.iter().map(|&j| sources[j]).collect();
+        let mut slots: Vec<Option<Mode>> = modes.into_iter().map(Some).collect();
+        tracked.push(order.into_iter().map(|j| slots[j].take().expect("each mode assigned once")).collect());
     }
     canonical_order(&mut tracked);
     Ok(at.into_iter().map(|i| tracked[i].clone()).collect())

@@ -6,6 +6,7 @@ pub mod estimate;
 pub mod floquet;
 pub mod identify;
 pub mod ode;
+pub mod quadratic;
 pub mod spectral;
 pub mod tracking;
 
@@ -214,6 +215,33 @@ pub fn state_space_eigenvalues(sys: &SecondOrder) -> Result<Vec<C64>> {
     }
 }
 
+/// All 2n eigenpairs (shapes left empty when `vectors` is false) of (s²M + sC + K)·x = 0 with complex
+/// matrices (a block of the complex Fourier basis), through the same balanced state matrix as
+/// [`state_space`].
+pub fn complex_state_space(m: &Mat<C64>, c: &Mat<C64>, k: &Mat<C64>, vectors: bool) -> Result<Vec<Pole>> {
+    let n = m.nrows();
+    let lu = m.partial_piv_lu();
+    let minv_k = lu.solve(k);
+    let minv_c = lu.solve(c);
+    if !(0..n).all(|i| (0..n).all(|j| minv_k[(i, j)].is_finite() && minv_c[(i, j)].is_finite())) {
+        return Err(Error::Numerical("the mass matrix is singular".into()));
+    }
+    let w0 = (0..n).map(|i| minv_k[(i, i)].norm()).fold(0.0f64, f64::max).sqrt().max(1.0);
+    let a = Mat::<C64>::from_fn(2 * n, 2 * n, |i, j| match (i < n, j < n) {
+        (true, true) => C64::new(0.0, 0.0),
+        (true, false) => C64::new(w0 * f64::from(i + n == j), 0.0),
+        (false, true) => -minv_k[(i - n, j)] / w0,
+        (false, false) => -minv_c[(i - n, j - n)],
+    });
+    if !vectors {
+        let s = a.eigenvalues().map_err(not_converged)?;
+        return Ok(s.into_iter().map(|s| Pole { s, shape: Vec::new() }).collect());
+    }
+    let eig = a.eigen().map_err(not_converged)?;
+    let (s, u) = (eig.S(), eig.U());
+    Ok((0..2 * n).map(|j| Pole { s: s[j], shape: (0..n).map(|i| u[(i, j)]).collect() }).collect())
+}
+
 /// The dynamic stiffness s²M + sC + K + iK_h at a complex frequency s (s = iω for harmonic motion).
 pub fn dynamic_stiffness(sys: &SecondOrder, s: C64) -> Mat<C64> {
     let n = sys.n();
@@ -292,6 +320,27 @@ impl ModalReceptance {
                     .collect()
             })
             .collect()
+    }
+
+    /// The receptances H[out, inputs[col]] for the `pairs` (out, col) at every ω of `omegas` (rad/s), one
+    /// curve per pair: each pair's 2n residues are formed once, so each frequency costs 2n reciprocals and
+    /// 2n multiply–adds per pair, whatever the size of the model.
+    pub fn curves(&self, omegas: &[f64], pairs: &[(usize, usize)]) -> Vec<Vec<C64>> {
+        let np = self.poles.len();
+        let residues: Vec<C64> =
+            pairs.iter().flat_map(|&(o, c)| (0..np).map(move |r| self.right[(o, r)] * self.left[(r, c)])).collect();
+        let mut out: Vec<Vec<C64>> = pairs.iter().map(|_| Vec::with_capacity(omegas.len())).collect();
+        let mut weights = vec![C64::new(0.0, 0.0); np];
+        for &w in omegas {
+            let s = C64::new(0.0, w);
+            for (x, p) in weights.iter_mut().zip(&self.poles) {
+                *x = (s - p).inv();
+            }
+            for (curve, res) in out.iter_mut().zip(residues.chunks_exact(np.max(1))) {
+                curve.push(res.iter().zip(&weights).fold(C64::new(0.0, 0.0), |acc, (r, x)| acc + r * x));
+            }
+        }
+        out
     }
 
     /// Checks the expansion against the direct solve at `omegas` (e.g. near every lightly damped pole):
