@@ -44,6 +44,8 @@ struct Block {
     /// The non-zero entries of the block's basis columns: (model row, column within the block, value).
     map: Vec<(usize, usize, C64)>,
     parts: Parts,
+    /// Whether its problem is real at every speed (every part real, no hysteresis).
+    real: bool,
 }
 
 /// One block of the model's speed-independent matrices, column-major; the speed terms are linear:
@@ -236,19 +238,23 @@ impl Blocks {
                     }
                 }
                 let k2: Vec<C64> = sub(&t[7], idx).iter().zip(sub(&t[6], idx)).map(|(p, o)| p - o).collect();
+                let parts = Parts {
+                    m: sub(&t[0], idx),
+                    k: sub(&t[1], idx),
+                    kh: has_kh.then(|| sub(&t[2], idx)),
+                    c: sub(&t[3], idx),
+                    g: sub(&t[4], idx),
+                    kd: sub(&t[5], idx),
+                    k2,
+                };
+                let real = parts.kh.is_none()
+                    && [&parts.m, &parts.c, &parts.g, &parts.k, &parts.kd, &parts.k2].iter().all(|a| is_real(a));
                 Block {
+                    real,
                     idx: idx.clone(),
                     partner: (!self_mirror[b]).then(|| group_of[mirror[idx[0]]]),
                     map,
-                    parts: Parts {
-                        m: sub(&t[0], idx),
-                        k: sub(&t[1], idx),
-                        kh: has_kh.then(|| sub(&t[2], idx)),
-                        c: sub(&t[3], idx),
-                        g: sub(&t[4], idx),
-                        kd: sub(&t[5], idx),
-                        k2,
-                    },
+                    parts,
                 }
             })
             .collect();
@@ -280,7 +286,37 @@ impl Blocks {
                 *k += C64::new(-h.im, h.re);
             }
         }
-        quadratic_of(self.blocks[b].idx.len(), p.m.clone(), c, k)
+        let n = self.blocks[b].idx.len();
+        if self.blocks[b].real {
+            let re = |a: Vec<C64>| a.into_iter().map(|z| z.re).collect();
+            Quadratic { n, mats: Matrices::Real { m: re(p.m.clone()), c: re(c), k: re(k) } }
+        } else {
+            Quadratic { n, mats: Matrices::Complex { m: p.m.clone(), c, k } }
+        }
+    }
+
+    /// [`Blocks::quadratic`] into `q`, reusing its storage.
+    fn quadratic_into(&self, b: usize, frame: Frame, omega: f64, coriolis: bool, q: &mut Quadratic) {
+        let p = &self.blocks[b].parts;
+        let (gs, w1, w2) = match frame {
+            Frame::Fixed => (0.0, 0.0, 0.0),
+            Frame::Rotating => (if coriolis { omega } else { 0.0 }, omega, omega * omega),
+        };
+        let kh = |e: usize| p.kh.as_ref().map_or(C64::new(0.0, 0.0), |h| C64::new(-h[e].im, h[e].re));
+        match &mut q.mats {
+            Matrices::Real { c, k, .. } => {
+                for e in 0..p.k.len() {
+                    c[e] = (p.c[e] + p.g[e] * gs).re;
+                    k[e] = (p.k[e] + p.kd[e] * w1 + p.k2[e] * w2 + kh(e)).re;
+                }
+            }
+            Matrices::Complex { c, k, .. } => {
+                for e in 0..p.k.len() {
+                    c[e] = p.c[e] + p.g[e] * gs;
+                    k[e] = p.k[e] + p.kd[e] * w1 + p.k2[e] * w2 + kh(e);
+                }
+            }
+        }
     }
 
     /// The systems' blocks in the basis, or `None` when `sys` is not block-diagonal there (e.g. a closed
@@ -330,36 +366,50 @@ impl Blocks {
     /// Block `b`'s carried poles (see [`quadratic::carried`]) and the ones they imply (conjugates, and
     /// the partner's), mapped to the model's coordinates when `shapes`; in the order: carried, then
     /// implied.
-    fn expand(&self, b: usize, q: &Quadratic, carried: &[Pole], conjugate: bool, shapes: bool, out: &mut Vec<Pole>) {
-        let map = |p: &Pole| -> Vec<C64> {
-            if !shapes {
+    fn expand(&self, b: usize, q: &Quadratic, carried: &[Pole], conjugate: bool, shapes: Shapes, out: &mut Vec<Pole>) {
+        let wanted = |s: C64| match shapes {
+            Shapes::None => false,
+            Shapes::All => true,
+            Shapes::Upper(tol) => s.im >= -tol,
+        };
+        let map = |p: &Pole, conj: bool| -> Vec<C64> {
+            let s = if conj { p.s.conj() } else { p.s };
+            if !wanted(s) {
                 return Vec::new();
             }
-            let mut s = vec![C64::new(0.0, 0.0); self.v.nrows()];
+            let mut x = vec![C64::new(0.0, 0.0); self.v.nrows()];
             for &(i, j, v) in &self.blocks[b].map {
-                s[i] += v * p.shape[j];
+                x[i] += v * p.shape[j];
             }
-            s
+            if conj {
+                x.iter_mut().for_each(|z| *z = z.conj());
+            }
+            x
         };
-        let start = out.len();
-        for p in carried {
-            out.push(Pole { s: p.s, shape: map(p) });
-        }
-        let conj = |p: &Pole| Pole { s: p.s.conj(), shape: p.shape.iter().map(|z| z.conj()).collect() };
         // A real problem's other half: the conjugates of its complex poles.
-        if q.is_real() {
-            for i in start..start + carried.len() {
-                if out[i].s.im != 0.0 {
-                    let m = conj(&out[i]);
-                    out.push(m);
+        let real = q.is_real();
+        // The unsolved partner's poles: the conjugates of all of this block's.
+        let partner = conjugate && self.blocks[b].partner.is_some();
+        for conj in [false, true] {
+            for p in carried {
+                if !conj || real {
+                    if conj && p.s.im == 0.0 {
+                        continue;
+                    }
+                    out.push(Pole { s: if conj { p.s.conj() } else { p.s }, shape: map(p, conj) });
                 }
             }
         }
-        // The unsolved partner's poles: the conjugates of all of this block's.
-        if conjugate && self.blocks[b].partner.is_some() {
-            for i in start..out.len() {
-                let m = conj(&out[i]);
-                out.push(m);
+        if partner {
+            for conj in [true, false] {
+                for p in carried {
+                    if conj || real {
+                        if !conj && p.s.im == 0.0 {
+                            continue;
+                        }
+                        out.push(Pole { s: if conj { p.s.conj() } else { p.s }, shape: map(p, conj) });
+                    }
+                }
             }
         }
     }
@@ -371,6 +421,7 @@ impl Blocks {
         for (b, q) in qs.iter().enumerate() {
             if self.solved(b, conjugate) {
                 let carried = quadratic::carried(q, q.dense(shapes)?);
+                let shapes = if shapes { Shapes::All } else { Shapes::None };
                 self.expand(b, q, &carried, conjugate, shapes, &mut out);
             }
         }
@@ -452,6 +503,16 @@ pub fn eigenvalues(model: &GearModel, sys: &SecondOrder) -> Result<Vec<C64>> {
     }
 }
 
+/// Which poles of a [`Continuation::step`] get their shapes (in the model's coordinates).
+#[derive(Debug, Clone, Copy)]
+pub enum Shapes {
+    None,
+    All,
+    /// Those with Im s ≥ −tol (what [`crate::model::modes::from_poles`] reads: the upper half-plane and
+    /// the real axis).
+    Upper(f64),
+}
+
 /// Continuation of a cyclic model's poles along a sequence of speeds: each block is continued from the
 /// last speed by Newton's method from a linear prediction, and solved densely at the first speed and
 /// wherever its continuation is refused. One per thread; nothing is allocated per speed but the output.
@@ -464,6 +525,9 @@ pub struct Continuation<'a> {
     state: Vec<Option<Carried>>,
     ws: Workspace,
     predicted: Vec<C64>,
+    /// Per block: its problem at the current speed (rewritten in place), and whether it was continued.
+    qs: Vec<Quadratic>,
+    kept: Vec<bool>,
 }
 
 struct Carried {
@@ -486,6 +550,8 @@ impl<'a> Continuation<'a> {
             state: (0..blocks.blocks.len()).map(|_| None).collect(),
             ws: Workspace::default(),
             predicted: Vec::new(),
+            qs: Vec::new(),
+            kept: Vec::new(),
         }
     }
 
@@ -494,22 +560,33 @@ impl<'a> Continuation<'a> {
         self.state.iter_mut().for_each(|s| *s = None);
     }
 
-    /// All 2n poles at `omega` (shapes in the model's coordinates when `shapes`), and for each whether
-    /// its block was continued from the last speed: such a pole is at the same place in the list as the
-    /// pole of the same branch was at the last speed (each block always fills the same places).
-    pub fn step(&mut self, omega: f64, shapes: bool) -> Result<(Vec<Pole>, Vec<bool>)> {
+    /// All 2n poles at `omega`, with the shapes `wanted` (in the model's coordinates), and for each
+    /// whether its block was continued from the last speed: such a pole is at the same place in the list
+    /// as the pole of the same branch was at the last speed (each block always fills the same places).
+    pub fn step(&mut self, omega: f64, wanted: Wanted) -> Result<(Vec<Pole>, Vec<bool>)> {
         let blocks = self.blocks;
-        let mut out = Vec::with_capacity(2 * blocks.v.nrows());
-        let mut flags = Vec::with_capacity(2 * blocks.v.nrows());
-        for b in 0..blocks.blocks.len() {
+        let nb = blocks.blocks.len();
+        if self.qs.len() != nb {
+            self.qs = (0..nb).map(|b| blocks.quadratic(b, self.frame, omega, self.coriolis)).collect();
+            self.kept = vec![false; nb];
+        }
+        let mut top = 0.0f64;
+        for b in 0..nb {
             if !blocks.solved(b, self.conjugate) {
                 continue;
             }
-            let q = blocks.quadratic(b, self.frame, omega, self.coriolis);
+            blocks.quadratic_into(b, self.frame, omega, self.coriolis, &mut self.qs[b]);
+            let q = &self.qs[b];
             let ok = match &mut self.state[b] {
                 Some(st) => {
                     self.predicted.clear();
-                    st.spare.clone_from(&st.poles);
+                    for (d, p) in st.spare.iter_mut().zip(&st.poles) {
+                        d.s = p.s;
+                        d.shape.clone_from(&p.shape);
+                    }
+                    if st.spare.len() != st.poles.len() {
+                        st.spare.clone_from(&st.poles);
+                    }
                     match st.before_omega {
                         Some(w0) if st.omega != w0 => {
                             let r = (omega - st.omega) / (st.omega - w0);
@@ -533,7 +610,7 @@ impl<'a> Continuation<'a> {
                 None => false,
             };
             if !ok {
-                let poles = quadratic::carried(&q, q.dense(true)?);
+                let poles = quadratic::carried(q, q.dense(true)?);
                 match &mut self.state[b] {
                     Some(st) => {
                         st.poles = poles;
@@ -546,12 +623,37 @@ impl<'a> Continuation<'a> {
                     }
                 }
             }
+            self.kept[b] = ok;
             let st = self.state[b].as_ref().expect("set above");
-            blocks.expand(b, &q, &st.poles, self.conjugate, shapes, &mut out);
-            flags.resize(out.len(), ok);
+            top = st.poles.iter().fold(top, |a, p| a.max(p.s.norm()));
+        }
+        let shapes = match wanted {
+            Wanted::Eigenvalues => Shapes::None,
+            Wanted::All => Shapes::All,
+            // `from_poles` counts |Im s| ≤ 1e-7·max(|s|max, 1) as real; twice that, to be safe.
+            Wanted::Modes => Shapes::Upper(2e-7 * top.max(1.0)),
+        };
+        let mut out = Vec::with_capacity(2 * blocks.v.nrows());
+        let mut flags = Vec::with_capacity(2 * blocks.v.nrows());
+        for b in 0..nb {
+            if let (true, Some(st)) = (blocks.solved(b, self.conjugate), &self.state[b]) {
+                blocks.expand(b, &self.qs[b], &st.poles, self.conjugate, shapes, &mut out);
+                flags.resize(out.len(), self.kept[b]);
+            }
         }
         Ok((check_count(out, 2 * blocks.v.nrows())?, flags))
     }
+}
+
+/// What a [`Continuation::step`] gives beside the eigenvalues.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Wanted {
+    /// No shapes.
+    Eigenvalues,
+    /// The shapes that [`crate::model::modes::from_poles`] reads (upper half-plane and real axis).
+    Modes,
+    /// Every pole's shape.
+    All,
 }
 
 /// Speeds per segment of a sweep: each segment is continued on one thread from a dense solve at its
@@ -570,7 +672,9 @@ pub fn eigenvalue_sweep(model: &GearModel, frame: Frame, omegas: &[f64], corioli
         .par_chunks(SEGMENT)
         .map(|seg| {
             let mut c = Continuation::new(blocks, frame, coriolis);
-            seg.iter().map(|&w| Ok(c.step(w, false)?.0.into_iter().map(|p| p.s).collect())).collect::<Result<_>>()
+            seg.iter()
+                .map(|&w| Ok(c.step(w, Wanted::Eigenvalues)?.0.into_iter().map(|p| p.s).collect()))
+                .collect::<Result<_>>()
         })
         .collect::<Result<_>>()?;
     Ok(parts.into_iter().flatten().collect())
@@ -694,7 +798,7 @@ mod tests {
                 let dense: Vec<C64> = numerics::state_space(&sys).unwrap().into_iter().map(|p| p.s).collect();
                 let what = format!("N={planets} damped={damped} speed {k}");
                 same_set(&dense, &values[k], 1e-9, &what);
-                let (poles, _) = c.step(w, true).unwrap();
+                let (poles, _) = c.step(w, Wanted::All).unwrap();
                 same_set(&dense, &poles.iter().map(|p| p.s).collect::<Vec<_>>(), 1e-9, &what);
                 for p in poles.iter().step_by(3) {
                     let d = numerics::dynamic_stiffness(&sys, p.s);

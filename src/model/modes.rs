@@ -168,8 +168,8 @@ pub fn normalise(shape: &mut [C64]) {
         return;
     }
     // Ties in magnitude (symmetric planets) are broken by the lowest index for determinism.
-    let max = big.norm();
-    let first = shape.iter().copied().find(|c| c.norm() >= max * (1.0 - 1e-9)).unwrap_or(big);
+    let max = big.norm() * (1.0 - 1e-9);
+    let first = shape.iter().copied().find(|c| c.norm_sqr() >= max * max).unwrap_or(big);
     let inv = first.inv();
     for c in shape.iter_mut() {
         *c *= inv;
@@ -421,7 +421,7 @@ fn continued_at(
     omega: f64,
     rel_tol: f64,
 ) -> Result<(Vec<Mode>, Sources)> {
-    let (poles, kept) = c.step(omega, true)?;
+    let (poles, kept) = c.step(omega, super::cyclic::Wanted::Modes)?;
     let (modes, sources) = from_poles_sourced(model, poles);
     let mut order: Vec<usize> = (0..modes.len()).collect();
     order.sort_by(|&a, &b| {
@@ -554,5 +554,7 @@ pub fn sweep(
         tracked.push(order.into_iter().map(|j| slots[j].take().expect("each mode assigned once")).collect());
     }
     canonical_order(&mut tracked);
-    Ok(at.into_iter().map(|i| tracked[i].clone()).collect())
+    // The requested speeds (increasing indices into the refined grid), moved out.
+    let mut rows: Vec<Option<Vec<Mode>>> = tracked.into_iter().map(Some).collect();
+    Ok(at.into_iter().map(|i| rows[i].take().expect("each requested speed once")).collect())
 }

@@ -111,16 +111,16 @@ impl Quadratic {
             let scale = pred.norm().max(1e-6 * top);
             // The distance to the nearest other predicted eigenvalue: Newton's error after a correction
             // Δ is about |Δ|²/gap.
-            let mut gap = f64::INFINITY;
+            let mut gap2 = f64::INFINITY;
             for (j, &q) in predicted.iter().enumerate() {
                 if j != i {
-                    gap = gap.min((pred - q).norm());
+                    gap2 = gap2.min((pred - q).norm_sqr());
                 }
                 if real && q.im != 0.0 {
-                    gap = gap.min((pred - q.conj()).norm());
+                    gap2 = gap2.min((pred - q.conj()).norm_sqr());
                 }
             }
-            let gap = gap.min(scale);
+            let gap = gap2.sqrt().min(scale);
             let Some(s) = (match &self.mats {
                 Matrices::Real { m, c, k } => newton(self.n, m, c, k, pred, &mut p.shape, scale, gap, ws),
                 Matrices::Complex { m, c, k } => newton(self.n, m, c, k, pred, &mut p.shape, scale, gap, ws),
@@ -135,15 +135,16 @@ impl Quadratic {
         }
         // Distinct, and each the continuation of its own branch.
         for (i, (p, &pred)) in poles.iter().zip(predicted).enumerate() {
-            let mut gap = f64::INFINITY;
+            let mut gap2 = f64::INFINITY;
             for (j, q) in poles.iter().enumerate() {
                 if j != i {
-                    gap = gap.min((p.s - q.s).norm());
+                    gap2 = gap2.min((p.s - q.s).norm_sqr());
                 }
                 if real && q.s.im != 0.0 {
-                    gap = gap.min((p.s - q.s.conj()).norm());
+                    gap2 = gap2.min((p.s - q.s.conj()).norm_sqr());
                 }
             }
+            let gap = gap2.sqrt();
             if gap <= DISTINCT * top || (p.s - pred).norm() > BASIN * gap {
                 return false;
             }
