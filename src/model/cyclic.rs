@@ -537,6 +537,9 @@ struct Carried {
     /// of the same size, so that a step copies instead of allocating.
     before: Vec<Pole>,
     before_omega: Option<f64>,
+    /// The poles two speeds back (for a quadratic prediction).
+    earlier: Vec<Pole>,
+    earlier_omega: Option<f64>,
     spare: Vec<Pole>,
 }
 
@@ -587,13 +590,27 @@ impl<'a> Continuation<'a> {
                     if st.spare.len() != st.poles.len() {
                         st.spare.clone_from(&st.poles);
                     }
-                    match st.before_omega {
-                        Some(w0) if st.omega != w0 => {
-                            let r = (omega - st.omega) / (st.omega - w0);
-                            for (p, p0) in st.poles.iter_mut().zip(&st.before) {
-                                self.predicted.push(p.s + (p.s - p0.s) * r);
-                                for (x, x0) in p.shape.iter_mut().zip(&p0.shape) {
-                                    *x += (*x - x0) * r;
+                    match (st.before_omega, st.earlier_omega) {
+                        // Quadratic through the last three speeds (Lagrange), eigenvalues and shapes (the
+                        // shapes' scaling wᴴx = 1 to the last one keeps them smooth from speed to speed).
+                        (Some(w1), Some(w2)) if st.omega != w1 && w1 != w2 && st.omega != w2 => {
+                            let w0 = st.omega;
+                            let l0 = (omega - w1) * (omega - w2) / ((w0 - w1) * (w0 - w2));
+                            let l1 = (omega - w0) * (omega - w2) / ((w1 - w0) * (w1 - w2));
+                            let l2 = (omega - w0) * (omega - w1) / ((w2 - w0) * (w2 - w1));
+                            for ((p, p1), p2) in st.poles.iter_mut().zip(&st.before).zip(&st.earlier) {
+                                self.predicted.push(p.s * l0 + p1.s * l1 + p2.s * l2);
+                                for ((x, x1), x2) in p.shape.iter_mut().zip(&p1.shape).zip(&p2.shape) {
+                                    *x = *x * l0 + x1 * l1 + x2 * l2;
+                                }
+                            }
+                        }
+                        (Some(w1), _) if st.omega != w1 => {
+                            let r = (omega - st.omega) / (st.omega - w1);
+                            for (p, p1) in st.poles.iter_mut().zip(&st.before) {
+                                self.predicted.push(p.s + (p.s - p1.s) * r);
+                                for (x, x1) in p.shape.iter_mut().zip(&p1.shape) {
+                                    *x += (*x - x1) * r;
                                 }
                             }
                         }
@@ -601,6 +618,8 @@ impl<'a> Continuation<'a> {
                     }
                     let ok = q.continue_poles(&mut st.poles, &self.predicted, &mut self.ws);
                     if ok {
+                        std::mem::swap(&mut st.earlier, &mut st.before);
+                        st.earlier_omega = st.before_omega;
                         std::mem::swap(&mut st.before, &mut st.spare);
                         st.before_omega = Some(st.omega);
                         st.omega = omega;
@@ -616,10 +635,18 @@ impl<'a> Continuation<'a> {
                         st.poles = poles;
                         st.omega = omega;
                         st.before_omega = None;
+                        st.earlier_omega = None;
                     }
                     None => {
-                        self.state[b] =
-                            Some(Carried { poles, omega, before: Vec::new(), before_omega: None, spare: Vec::new() })
+                        self.state[b] = Some(Carried {
+                            poles,
+                            omega,
+                            before: Vec::new(),
+                            before_omega: None,
+                            earlier: Vec::new(),
+                            earlier_omega: None,
+                            spare: Vec::new(),
+                        })
                     }
                 }
             }

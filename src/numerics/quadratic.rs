@@ -289,18 +289,25 @@ fn lu_solve(ld: usize, a: &mut [C64], b: &mut [C64]) -> bool {
             }
             b.swap(col, p);
         }
+        // The multipliers, stored in the column; then the trailing columns updated column by column
+        // (contiguous inner loops).
         let inv = a[col + col * ld].inv();
+        let bc = b[col];
         for r in col + 1..n {
             let f = a[r + col * ld] * inv;
-            if f == C64::new(0.0, 0.0) {
+            a[r + col * ld] = f;
+            b[r] -= f * bc;
+        }
+        for j in col + 1..n {
+            let v = a[col + j * ld];
+            if v == C64::new(0.0, 0.0) {
                 continue;
             }
-            for j in col + 1..n {
-                let v = a[col + j * ld];
-                a[r + j * ld] -= f * v;
+            let (head, tail) = a.split_at_mut(j * ld);
+            let lcol = &head[col * ld + col + 1..col * ld + n];
+            for (x, &f) in tail[col + 1..n].iter_mut().zip(lcol) {
+                *x -= f * v;
             }
-            let bc = b[col];
-            b[r] -= f * bc;
         }
     }
     for col in (0..n).rev() {
