@@ -367,7 +367,7 @@ pub fn present(r: &Results) -> Vec<Block> {
     let nb = r.branches.len();
     let at = |v: Option<f64>| v.unwrap_or(f64::NAN);
     let mut blocks = vec![Block::Text(format!(
-        "Rotating frame{}, {} speeds from {} to {} rpm; {} branches tracked by mode-shape correlation (MAC) with steps of at most {} rpm.",
+        "Rotating frame{}, {} speeds from {} to {} rpm; {} branches followed from speed to speed by continuation of each eigenpair, and by mode-shape correlation (MAC) where branches come close or a block is solved afresh, with steps of at most {} rpm.",
         if r.at.coriolis { " with Coriolis and centripetal terms" } else { " with centripetal terms only" },
         grid.len(),
         num::short(grid[0]),

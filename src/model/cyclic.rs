@@ -616,7 +616,15 @@ impl<'a> Continuation<'a> {
                         }
                         _ => self.predicted.extend(st.poles.iter().map(|p| p.s)),
                     }
-                    let ok = q.continue_poles(&mut st.poles, &self.predicted, &mut self.ws);
+                    // Continued, and each shape still the one before (MAC ≥ 0.95): where shapes turn fast
+                    // (near a veering) the block is solved densely and its branches paired by the tracker
+                    // (MAC and predicted frequency).
+                    let ok = q.continue_poles(&mut st.poles, &self.predicted, &mut self.ws)
+                        && st
+                            .poles
+                            .iter()
+                            .zip(&st.spare)
+                            .all(|(p, p0)| crate::model::modes::mac(&p.shape, &p0.shape) >= SAME_SHAPE);
                     if ok {
                         std::mem::swap(&mut st.earlier, &mut st.before);
                         st.earlier_omega = st.before_omega;
@@ -682,6 +690,10 @@ pub enum Wanted {
     /// Every pole's shape.
     All,
 }
+
+/// The smallest MAC between a continued shape and the shape at the last speed for the continuation to
+/// keep the branch (see [`Continuation::step`]).
+const SAME_SHAPE: f64 = 0.95;
 
 /// Speeds per segment of a sweep: each segment is continued on one thread from a dense solve at its
 /// first speed, and the segments are solved in parallel. A fixed length, so results do not depend on the

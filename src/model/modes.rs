@@ -448,7 +448,8 @@ fn conservative_at(model: &GearModel, frame: super::Frame, omega: f64, coriolis:
 }
 
 /// Modes at each carrier speed (rpm) of `speeds`, tracked as branches: `result[s][b]` is branch b at
-/// speed s. Between requested speeds the sweep is refined to steps of at most `max_step_rpm` so tracking
+/// speed s. The shapes serve the tracking and are not kept (`shape` is empty), so that long sweeps stay
+/// small. Between requested speeds the sweep is refined to steps of at most `max_step_rpm` so tracking
 /// never has to jump far. `tick` is called once per solved speed (for progress bars).
 pub fn sweep(
     model: &GearModel,
@@ -480,26 +481,43 @@ pub fn sweep(
         .par_chunks(super::cyclic::SEGMENT)
         .map(|seg| {
             let mut cont = model.cyclic.as_ref().map(|b| super::cyclic::Continuation::new(b, frame, coriolis));
-            seg.iter()
-                .map(|&rpm| {
-                    let om = crate::num::rad_s(rpm);
-                    let r = match &mut cont {
-                        Some(c) if !conservative_at(model, frame, om, coriolis) => {
-                            continued_at(model, c, om, MULTIPLICITY_REL_TOL)?
+            let mut rows: Vec<(Vec<Mode>, Sources)> = Vec::with_capacity(seg.len());
+            for &rpm in seg {
+                let om = crate::num::rad_s(rpm);
+                let r = match &mut cont {
+                    Some(c) if !conservative_at(model, frame, om, coriolis) => {
+                        continued_at(model, c, om, MULTIPLICITY_REL_TOL)?
+                    }
+                    _ => {
+                        if let Some(c) = &mut cont {
+                            c.reset();
                         }
-                        _ => {
-                            if let Some(c) = &mut cont {
-                                c.reset();
-                            }
-                            let modes = solve_at(model, frame, om, coriolis, MULTIPLICITY_REL_TOL)?.0;
-                            let none = vec![None; modes.len()];
-                            (modes, none)
-                        }
+                        let modes = solve_at(model, frame, om, coriolis, MULTIPLICITY_REL_TOL)?.0;
+                        let none = vec![None; modes.len()];
+                        (modes, none)
+                    }
+                };
+                // The last row's shapes are needed only where tracking will pair by MAC: for its modes
+                // not continued from the row before (paired there), and those whose branch is not
+                // continued into this row (paired here).
+                let n = rows.len();
+                if n >= 1 {
+                    let before: &[Option<(usize, usize)>] = if n >= 2 { &rows[n - 2].1 } else { &[] };
+                    let keeps = |src: &Option<(usize, usize)>| match src {
+                        None => true,
+                        Some(s) => !before.contains(&Some(*s)) || !r.1.contains(&Some(*s)),
                     };
-                    tick();
-                    Ok(r)
-                })
-                .collect::<Result<Vec<_>>>()
+                    let keep: Vec<bool> = rows[n - 1].1.iter().map(keeps).collect();
+                    for (m, k) in rows[n - 1].0.iter_mut().zip(keep) {
+                        if !k {
+                            m.shape = Vec::new();
+                        }
+                    }
+                }
+                rows.push(r);
+                tick();
+            }
+            Ok(rows)
         })
         .collect::<Result<Vec<_>>>()?
         .into_iter()
@@ -552,6 +570,12 @@ pub fn sweep(
         slot_sources = order.iter().map(|&j| sources[j]).collect();
         let mut slots: Vec<Option<Mode>> = modes.into_iter().map(Some).collect();
         tracked.push(order.into_iter().map(|j| slots[j].take().expect("each mode assigned once")).collect());
+        if k > 0 {
+            tracked[k - 1].iter_mut().for_each(|m| m.shape = Vec::new());
+        }
+    }
+    if let Some(last) = tracked.last_mut() {
+        last.iter_mut().for_each(|m| m.shape = Vec::new());
     }
     canonical_order(&mut tracked);
     // The requested speeds (increasing indices into the refined grid), moved out.

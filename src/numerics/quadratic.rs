@@ -20,6 +20,9 @@ const MAX_STEPS: usize = 6;
 /// The largest move from the prediction, as a fraction of the distance to the nearest other eigenvalue,
 /// for the converged eigenvalue to count as the continuation of its branch.
 const BASIN: f64 = 0.2;
+/// The largest move of an eigenvalue over one step, as a fraction of its distance to the nearest other
+/// eigenvalue of its block, for the step to count as continuing its branch.
+const MOVE: f64 = 0.25;
 /// Eigenvalues closer than this (relative to the block's largest) count as not distinct.
 const DISTINCT: f64 = 1e-7;
 /// The largest relative rounding sensitivity of a continued eigenvalue (see `continue_poles`).
@@ -45,6 +48,8 @@ pub struct Workspace {
     a: Vec<C64>,
     b: Vec<C64>,
     w: Vec<C64>,
+    /// The eigenvalues at the last speed.
+    last: Vec<C64>,
 }
 
 impl Workspace {
@@ -106,6 +111,8 @@ impl Quadratic {
         if top == 0.0 || !top.is_finite() {
             return false;
         }
+        ws.last.clear();
+        ws.last.extend(poles.iter().map(|p| p.s));
         for (i, (p, &pred)) in poles.iter_mut().zip(predicted).enumerate() {
             let was_real = p.s.im == 0.0;
             let scale = pred.norm().max(1e-6 * top);
@@ -145,7 +152,9 @@ impl Quadratic {
                 }
             }
             let gap = gap2.sqrt();
-            if gap <= DISTINCT * top || (p.s - pred).norm() > BASIN * gap {
+            // Two branches of one block near each other (a veering): left to the dense solve and the
+            // tracker's pairing by shape, as everywhere branches come close.
+            if gap <= DISTINCT * top || (p.s - pred).norm() > BASIN * gap || (p.s - ws.last[i]).norm() > MOVE * gap {
                 return false;
             }
             // A small eigenvalue close to another (the two halves of a split Jordan block, such as the
