@@ -35,6 +35,18 @@ rss = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0
 out["publish"] = {"seconds": dt, "max_rss_mb": rss, "ok": r.returncode == 0, "specs": len([f for f in os.listdir("specs") if f.endswith(".yaml")])}
 shutil.rmtree(tmp)
 
+# 1c. A whole gearlab run of the Campbell spec (report included), in a fresh child interpreter so that its
+# RUSAGE_CHILDREN peak is this run's alone.
+if "campbell_run" in inp:
+    cr = inp["campbell_run"]
+    code = ("import json, resource, subprocess, sys, time; t = time.perf_counter(); "
+            "r = subprocess.run(sys.argv[1:], capture_output=True); dt = time.perf_counter() - t; "
+            "print(json.dumps({'seconds': dt, 'ok': r.returncode == 0, "
+            "'max_rss_mb': resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0}))")
+    r = subprocess.run([sys.executable, "-c", code, gearlab, "run", cr["spec"], "--out", cr["out"], "-q"],
+                       capture_output=True, text=True)
+    out["campbell_run"] = json.loads(r.stdout) if r.returncode == 0 else {"seconds": 0.0, "ok": False, "max_rss_mb": 0.0}
+
 # 1. Campbell: the balanced state matrix of the rotating-frame system at each speed, as gearlab forms it.
 c = inp["campbell"]
 M, C, G, K, Kd, Ko, Kp = (np.array(c[k]) for k in ("M", "C", "G", "K", "Kd", "Komega", "Kpre"))
@@ -96,7 +108,12 @@ def eig_track_loop():
     return tracked
 
 
+def eig_loop():
+    return [np.linalg.eig(state(o)) for o in oms]
+
+
 out["campbell_eigvals_loop"], ev = best(eigvals_loop)
+out["campbell_eig_loop"], _ = best(eig_loop, 1)
 out["campbell_eigvals_batched"], _ = best(eigvals_batched)
 out["campbell_eig_track_loop"], _ = best(eig_track_loop, 1)
 mid = ev[len(ev) // 2]

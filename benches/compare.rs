@@ -277,9 +277,24 @@ fn main() {
     let t8 = t.elapsed().as_secs_f64();
     let study_ok = st.map(|s| s.success()).unwrap_or(false);
 
+    // 1c. A whole `gearlab run` of a 10,000-speed N = 6 Campbell (report included), run by the peer script
+    // (wall time and peak memory of the child), beside numpy's bare eig loop over the same speeds.
+    let lp = std::fs::read_to_string("specs/lin-parker-1999.yaml").expect("shipped spec");
+    let lp_gear = lp[lp.find("gear:").expect("gear")..lp.find("analyses:").expect("analyses")]
+        .replace("planets: 4", "planets: 6");
+    let campbell_spec = out.join("campbell-10000.yaml");
+    std::fs::write(
+        &campbell_spec,
+        format!("title: Campbell benchmark, six planets, {speeds_n} speeds\n{lp_gear}analyses:\n  - id: campbell\n    kind: campbell\n    speeds_rpm: {{from: 0, to: 10000, points: {speeds_n}}}\n"),
+    )
+    .expect("write the Campbell spec");
+    let campbell_out = out.join("campbell-10000");
+    let _ = std::fs::remove_dir_all(&campbell_out);
+
     // Inputs for the peer.
     let inputs = json!({
         "frf": {"systems": frf_systems.iter().map(|s| json!({"M": mat_json(&s.m), "C": mat_json(&s.c), "K": mat_json(&s.k)})).collect::<Vec<_>>(), "inputs": frf_inputs, "omega": frf_w, "gearlab": frf_vals.iter().map(|v| v.iter().map(|r| r.iter().map(|c| [c.re, c.im]).collect::<Vec<_>>()).collect::<Vec<_>>()).collect::<Vec<_>>()},
+        "campbell_run": {"spec": campbell_spec, "out": campbell_out},
         "campbell": {"M": mat_json(&m6.m), "C": mat_json(&m6.c), "G": mat_json(&m6.g), "K": mat_json(&m6.k), "Kd": mat_json(&m6.kd), "Komega": mat_json(&m6.k_omega), "Kpre": mat_json(&m6.k_preload), "rpm": rpm, "first_frequencies_hz": vals[rpm.len() / 2]},
         "modal": {"M": mat_json(&sys0.m), "K": mat_json(&sys0.k), "reps": modal_n},
         "pca": {"file": out.join("pca.json"), "resolution_hz": 1.0},
@@ -328,22 +343,37 @@ fn main() {
         gearlab_s: t1p,
         peer_s: p("campbell_eigvals_loop"),
         peer_name: "numpy.linalg.eigvals, loop".into(),
-        note: format!("{}; {:.2}× the 1-core time", per(t1p, rpm.len()), t1 / t1p),
+        note: format!("{}; {:.2}× the 1-core rate (target ≥ 1.8×)", per(t1p, rpm.len()), t1 / t1p),
     });
     rows.push(Row {
         workload: "1b. Campbell, eigenvectors + types + tracking, 1 core".into(),
         gearlab_s: t1v,
         peer_s: p("campbell_eig_track_loop"),
         peer_name: "numpy.linalg.eig + MAC tracking, loop".into(),
-        note: format!("{}; dense floor {:.1} µs (vectors); target 20 µs", per(t1v, rpm.len()), 1e6 * floor_vecs),
+        note: format!("{}; targets ≤ 80 µs and ≥ 10×", per(t1v, rpm.len())),
     });
     rows.push(Row {
         workload: format!("1b'. same, {cores} cores"),
         gearlab_s: t1vp,
         peer_s: p("campbell_eig_track_loop"),
         peer_name: "numpy.linalg.eig + MAC tracking, loop".into(),
-        note: format!("{}; {:.2}× the 1-core time", per(t1vp, rpm.len()), t1v / t1vp),
+        note: format!("{}; {:.2}× the 1-core rate (target ≥ 1.8×)", per(t1vp, rpm.len()), t1v / t1vp),
     });
+    if let Some(cr) = peer.get("campbell_run") {
+        rows.push(Row {
+            workload: format!(
+                "1c. whole `gearlab run` of a {speeds_n}-speed N=6 Campbell, report included, {cores} cores"
+            ),
+            gearlab_s: cr["seconds"].as_f64().unwrap_or(0.0),
+            peer_s: p("campbell_eig_loop"),
+            peer_name: "numpy.linalg.eig, bare loop".into(),
+            note: format!(
+                "peak memory {:.0} MB{}; target ≥ 5×",
+                cr["max_rss_mb"].as_f64().unwrap_or(0.0),
+                if cr["ok"].as_bool() == Some(true) { "" } else { "; THE RUN FAILED" }
+            ),
+        });
+    }
     rows.push(Row {
         workload: format!("2. modal N=6, {modal_n} × eigh(K, M), 1 core"),
         gearlab_s: t2,
