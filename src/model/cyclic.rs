@@ -856,6 +856,23 @@ mod tests {
     }
 
     #[test]
+    fn a_sweep_over_several_segments_is_the_same_on_one_thread_and_on_two() {
+        let m = build(&gear(5, true));
+        let speeds: Vec<f64> = (0..3 * SEGMENT + 7).map(|i| 10.0 * i as f64).collect();
+        let on = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+            pool.install(|| crate::model::modes::sweep(&m, Frame::Rotating, &speeds, true, 10.0, &|| {}).unwrap())
+        };
+        let (a, b) = (on(1), on(2));
+        for (x, y) in a.iter().zip(&b) {
+            for (p, q) in x.iter().zip(y) {
+                assert_eq!(p.pole, q.pole);
+                assert_eq!(p.kind, q.kind);
+            }
+        }
+    }
+
+    #[test]
     fn the_complex_basis_halves_the_translational_block_and_solves_each_mirror_pair_once() {
         let m = build(&gear(6, false));
         let b = m.cyclic.as_ref().unwrap();

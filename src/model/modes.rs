@@ -447,6 +447,59 @@ fn conservative_at(model: &GearModel, frame: super::Frame, omega: f64, coriolis:
     model.system(frame, omega, coriolis).is_conservative_symmetric()
 }
 
+/// `modes` in `order` (entry i: the index in `modes` of branch i).
+fn reorder(modes: Vec<Mode>, order: &[usize]) -> Vec<Mode> {
+    let mut slots: Vec<Option<Mode>> = modes.into_iter().map(Some).collect();
+    order.iter().map(|&j| slots[j].take().expect("each mode assigned once")).collect()
+}
+
+/// One tracking step: the order of `modes` that continues the branches of `prev`. A mode whose poles were
+/// continued from the last speed follows the branch of the same source poles; the others (the first speed
+/// of a segment, a block solved densely) are paired with the remaining branches by MAC and predicted
+/// frequency (linear through `before` and `prev`; `speeds` ends with those of before, prev and modes).
+fn track_step(
+    prev: &[Mode],
+    before: Option<&[Mode]>,
+    slot_sources: &[Option<(usize, usize)>],
+    modes: &[Mode],
+    sources: &[Option<(usize, usize)>],
+    speeds: &[f64],
+) -> Vec<usize> {
+    let mut order = vec![usize::MAX; prev.len()];
+    let mut at: std::collections::BTreeMap<usize, usize> = std::collections::BTreeMap::new();
+    for (j, s) in sources.iter().enumerate() {
+        if let Some((a, _)) = s {
+            at.insert(*a, j);
+        }
+    }
+    let mut taken = vec![false; modes.len()];
+    for (i, s) in slot_sources.iter().enumerate() {
+        if let Some(s) = s {
+            if let Some(&j) = at.get(&s.0) {
+                if sources[j] == Some(*s) && !taken[j] {
+                    order[i] = j;
+                    taken[j] = true;
+                }
+            }
+        }
+    }
+    let slots: Vec<usize> = (0..prev.len()).filter(|&i| order[i] == usize::MAX).collect();
+    if !slots.is_empty() {
+        let cands: Vec<usize> = (0..modes.len()).filter(|&j| !taken[j]).collect();
+        let n = speeds.len();
+        let predicted: Vec<f64> = match before {
+            Some(pp) if n >= 3 => {
+                let (s0, s1, s2) = (speeds[n - 3], speeds[n - 2], speeds[n - 1]);
+                let r = (s2 - s1) / (s1 - s0).abs().max(1e-12) * (s1 - s0).signum();
+                prev.iter().zip(pp).map(|(a, b)| a.frequency_hz + r * (a.frequency_hz - b.frequency_hz)).collect()
+            }
+            _ => prev.iter().map(|m| m.frequency_hz).collect(),
+        };
+        track_among(prev, &predicted, modes, &slots, &cands, &mut order);
+    }
+    order.into_iter().filter(|&j| j != usize::MAX).collect()
+}
+
 /// Modes at each carrier speed (rpm) of `speeds`, tracked as branches: `result[s][b]` is branch b at
 /// speed s. The shapes serve the tracking and are not kept (`shape` is empty), so that long sweeps stay
 /// small. Between requested speeds the sweep is refined to steps of at most `max_step_rpm` so tracking
@@ -474,12 +527,13 @@ pub fn sweep(
         at.push(grid.len());
         grid.push(s);
     }
-    // Solved in segments on parallel threads, each continued from a dense solve at its first speed (see
-    // `cyclic::Continuation`); a model without cyclic blocks, and any speed where the system is
-    // conservative and symmetric, is solved speed by speed.
-    let solved: Vec<(Vec<Mode>, Sources)> = grid
+    // Solved and tracked in segments on parallel threads, each continued from a dense solve at its first
+    // speed (see `cyclic::Continuation`; a model without cyclic blocks, and any speed where the system is
+    // conservative and symmetric, is solved speed by speed), then stitched with one pairing at each join.
+    let solved: Vec<Vec<Vec<Mode>>> = grid
         .par_chunks(super::cyclic::SEGMENT)
-        .map(|seg| {
+        .enumerate()
+        .map(|(si, seg)| {
             let mut cont = model.cyclic.as_ref().map(|b| super::cyclic::Continuation::new(b, frame, coriolis));
             let mut rows: Vec<(Vec<Mode>, Sources)> = Vec::with_capacity(seg.len());
             for &rpm in seg {
@@ -517,65 +571,56 @@ pub fn sweep(
                 rows.push(r);
                 tick();
             }
-            Ok(rows)
-        })
-        .collect::<Result<Vec<_>>>()?
-        .into_iter()
-        .flatten()
-        .collect();
-    // Branches: a mode whose poles were continued from the last speed follows the branch of the same
-    // source poles; the others (the first speed of each segment, the blocks solved densely) are paired
-    // with the remaining branches by MAC and predicted frequency.
-    let mut tracked: Vec<Vec<Mode>> = Vec::with_capacity(grid.len());
-    let mut slot_sources: Vec<Option<(usize, usize)>> = Vec::new();
-    for (k, (modes, sources)) in solved.into_iter().enumerate() {
-        let order: Vec<usize> = if k == 0 {
-            (0..modes.len()).collect()
-        } else {
-            let prev = &tracked[k - 1];
-            let mut order = vec![usize::MAX; prev.len()];
-            let mut at = vec![usize::MAX; 2 * model.n() + 1];
-            for (j, s) in sources.iter().enumerate() {
-                if let Some((a, _)) = s {
-                    if *a < at.len() {
-                        at[*a] = j;
-                    }
-                }
-            }
-            let mut taken = vec![false; modes.len()];
-            for (i, s) in slot_sources.iter().enumerate() {
-                if let Some(s) = s {
-                    let j = at.get(s.0).copied().unwrap_or(usize::MAX);
-                    if j != usize::MAX && sources[j] == Some(*s) && !taken[j] {
-                        order[i] = j;
-                        taken[j] = true;
-                    }
-                }
-            }
-            let slots: Vec<usize> = (0..prev.len()).filter(|&i| order[i] == usize::MAX).collect();
-            if !slots.is_empty() {
-                let cands: Vec<usize> = (0..modes.len()).filter(|&j| !taken[j]).collect();
-                let predicted: Vec<f64> = if k >= 2 {
-                    let pp = &tracked[k - 2];
-                    let r = (grid[k] - grid[k - 1]) / (grid[k - 1] - grid[k - 2]).abs().max(1e-12)
-                        * (grid[k - 1] - grid[k - 2]).signum();
-                    prev.iter().zip(pp).map(|(a, b)| a.frequency_hz + r * (a.frequency_hz - b.frequency_hz)).collect()
+            // Branches within the segment, in the segment's own order (that of its first speed).
+            let first = si * super::cyclic::SEGMENT;
+            let mut tracked: Vec<Vec<Mode>> = Vec::with_capacity(rows.len());
+            let mut slot_sources: Sources = Vec::new();
+            for (k, (modes, sources)) in rows.into_iter().enumerate() {
+                let order = if k == 0 {
+                    (0..modes.len()).collect()
                 } else {
-                    prev.iter().map(|m| m.frequency_hz).collect()
+                    let before = (k >= 2).then(|| tracked[k - 2].as_slice());
+                    track_step(
+                        &tracked[k - 1],
+                        before,
+                        &slot_sources,
+                        &modes,
+                        &sources,
+                        &grid[first + k - 2.min(k)..=first + k],
+                    )
                 };
-                track_among(prev, &predicted, &modes, &slots, &cands, &mut order);
+                slot_sources = order.iter().map(|&j| sources[j]).collect();
+                tracked.push(reorder(modes, &order));
+                // Shapes stay on the segment's first and last speeds, for the pairing at its joins.
+                if k >= 2 {
+                    tracked[k - 1].iter_mut().for_each(|m| m.shape = Vec::new());
+                }
             }
-            order.into_iter().filter(|&j| j != usize::MAX).collect()
-        };
-        slot_sources = order.iter().map(|&j| sources[j]).collect();
-        let mut slots: Vec<Option<Mode>> = modes.into_iter().map(Some).collect();
-        tracked.push(order.into_iter().map(|j| slots[j].take().expect("each mode assigned once")).collect());
+            Ok(tracked)
+        })
+        .collect::<Result<Vec<_>>>()?;
+    // The segments stitched: each one's first speed paired with the last of the one before by MAC and
+    // predicted frequency, and that order applied to the whole segment.
+    let mut tracked: Vec<Vec<Mode>> = Vec::with_capacity(grid.len());
+    for seg in solved {
+        let k = tracked.len();
+        let order: Option<Vec<usize>> = (k > 0).then(|| {
+            let before = (k >= 2).then(|| tracked[k - 2].as_slice());
+            let none = vec![None; seg[0].len()];
+            track_step(&tracked[k - 1], before, &none, &seg[0], &none, &grid[k - 2.min(k)..=k])
+        });
+        for row in seg {
+            tracked.push(match &order {
+                Some(o) => reorder(row, o),
+                None => row,
+            });
+        }
         if k > 0 {
             tracked[k - 1].iter_mut().for_each(|m| m.shape = Vec::new());
         }
     }
-    if let Some(last) = tracked.last_mut() {
-        last.iter_mut().for_each(|m| m.shape = Vec::new());
+    for row in tracked.iter_mut() {
+        row.iter_mut().for_each(|m| m.shape = Vec::new());
     }
     canonical_order(&mut tracked);
     // The requested speeds (increasing indices into the refined grid), moved out.
