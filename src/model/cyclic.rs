@@ -744,6 +744,18 @@ mod tests {
         v
     }
 
+    /// The pole's shape is an eigenvector of the full quadratic problem: |D(s)x| ≤ 1e-9·|D(s)|·|x|.
+    fn assert_eigenvector(sys: &SecondOrder, p: &Pole, what: &str) {
+        let n = sys.n();
+        let d = numerics::dynamic_stiffness(sys, p.s);
+        let x = Mat::<C64>::from_fn(n, 1, |i, _| p.shape[i]);
+        let r = &d * &x;
+        let rn = (0..n).map(|i| r[(i, 0)].norm()).fold(0.0f64, f64::max);
+        let dn = (0..n).flat_map(|i| (0..n).map(move |j| (i, j))).map(|(i, j)| d[(i, j)].norm()).fold(0.0f64, f64::max);
+        let xn = p.shape.iter().map(|c| c.norm()).fold(0.0f64, f64::max);
+        assert!(rn <= 1e-9 * dn * xn, "{what}, pole {}: residual {rn}", p.s);
+    }
+
     #[test]
     fn blocks_give_the_dense_poles_to_1e_9_and_the_same_shapes() {
         for (planets, damped) in [(6, false), (3, true), (4, false), (5, true), (2, false)] {
@@ -773,16 +785,7 @@ mod tests {
                 // Each block pole's shape is an eigenvector of the full quadratic problem.
                 let at = state_space_at(&m, Frame::Rotating, crate::num::rad_s(rpm), true).unwrap();
                 for p in state_space(&m, &sys).unwrap().into_iter().chain(at) {
-                    let d = numerics::dynamic_stiffness(&sys, p.s);
-                    let x = Mat::<C64>::from_fn(m.n(), 1, |i, _| p.shape[i]);
-                    let r = &d * &x;
-                    let rn = (0..m.n()).map(|i| r[(i, 0)].norm()).fold(0.0f64, f64::max);
-                    let dn = (0..m.n())
-                        .flat_map(|i| (0..m.n()).map(move |j| (i, j)))
-                        .map(|(i, j)| d[(i, j)].norm())
-                        .fold(0.0f64, f64::max);
-                    let xn = p.shape.iter().map(|c| c.norm()).fold(0.0f64, f64::max);
-                    assert!(rn <= 1e-9 * dn * xn, "N={planets} {rpm} rpm, pole {}: residual {rn}", p.s);
+                    assert_eigenvector(&sys, &p, &format!("N={planets} {rpm} rpm"));
                 }
             }
         }
@@ -840,16 +843,7 @@ mod tests {
                 let (poles, _) = c.step(w, Wanted::All).unwrap();
                 same_set(&dense, &poles.iter().map(|p| p.s).collect::<Vec<_>>(), 1e-9, &what);
                 for p in poles.iter().step_by(3) {
-                    let d = numerics::dynamic_stiffness(&sys, p.s);
-                    let x = Mat::<C64>::from_fn(m.n(), 1, |i, _| p.shape[i]);
-                    let r = &d * &x;
-                    let rn = (0..m.n()).map(|i| r[(i, 0)].norm()).fold(0.0f64, f64::max);
-                    let dn = (0..m.n())
-                        .flat_map(|i| (0..m.n()).map(move |j| (i, j)))
-                        .map(|(i, j)| d[(i, j)].norm())
-                        .fold(0.0f64, f64::max);
-                    let xn = p.shape.iter().map(|c| c.norm()).fold(0.0f64, f64::max);
-                    assert!(rn <= 1e-9 * dn * xn, "{what}, pole {}: residual {rn}", p.s);
+                    assert_eigenvector(&sys, p, &what);
                 }
             }
         }
