@@ -662,10 +662,16 @@ impl Analysis for Spec {
         let bytes = cases * (32.0 * n + self.vary.value.len() as f64 * 16.0 + 96.0);
         let mut flops = cases * 30.0 * states.powi(3);
         if let Some((speeds, step)) = &self.inner().sweep {
-            // Per swept (and refined) speed: an eigenproblem with vectors (≈ 60·s³) and the tracking MACs.
+            // Per swept (and refined) speed: the sweep's solve (continued cyclic blocks, or a dense
+            // eigenproblem with vectors) and the tracking MACs.
             let span = speeds.last().copied().unwrap_or(0.0) - speeds.first().copied().unwrap_or(0.0);
             let solves = (speeds.len() as f64).max(span / step + 1.0);
-            flops = cases * solves * (60.0 * states.powi(3) + 4.0 * states.powi(3));
+            let per_speed = ctx
+                .gear()
+                .ok()
+                .map(|g| crate::model::cyclic::sweep_flops_per_speed(&crate::model::build(g)))
+                .unwrap_or(60.0 * states.powi(3));
+            flops = cases * solves * (per_speed + 4.0 * n * n * n);
         }
         match &self.samples {
             Some(s) => Cost::of(s, "samples", bytes, flops, format!("{} cases of a {} DOF model", cases, n)),

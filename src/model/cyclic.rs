@@ -700,6 +700,26 @@ const SAME_SHAPE: f64 = 0.95;
 /// number of threads.
 pub const SEGMENT: usize = 128;
 
+/// An upper estimate of the floating-point work per speed of a sweep with vectors (for budgets): for a
+/// cyclic model, each solved block continued (three Newton steps per carried pole, each an LU of size
+/// b + 1 and the forming of T(λ)) at three quarters of the speeds and solved densely (≈ 60·(2b)³, four
+/// times that in complex arithmetic) at the rest; for any other model the dense solve of all 2n states.
+pub fn sweep_flops_per_speed(model: &GearModel) -> f64 {
+    let dense = |states: f64| 60.0 * states.powi(3);
+    let Some(blocks) = &model.cyclic else { return dense(2.0 * model.n() as f64) };
+    let conjugate = !blocks.has_kh();
+    (0..blocks.blocks.len())
+        .filter(|&b| blocks.solved(b, conjugate))
+        .map(|b| {
+            let blk = &blocks.blocks[b];
+            let n = blk.idx.len() as f64;
+            let (carried, scale) = if blk.real { (n, 1.0) } else { (2.0 * n, 4.0) };
+            let newton = 3.0 * carried * (8.0 / 3.0 * (n + 1.0).powi(3) + 30.0 * n * n);
+            0.75 * newton + 0.25 * scale * dense(2.0 * n)
+        })
+        .sum()
+}
+
 /// The eigenvalues of `model.system(frame, ω, coriolis)` at every ω of `omegas`, by continuation in
 /// segments solved in parallel (densely, speed by speed, when the model is not cyclic).
 pub fn eigenvalue_sweep(model: &GearModel, frame: Frame, omegas: &[f64], coriolis: bool) -> Result<Vec<Vec<C64>>> {
