@@ -533,3 +533,19 @@ fn a_sharded_campbell_study_merges_to_the_single_run() {
     let r = results(&whole);
     assert!(!study(&r)["critical_speeds"].as_array().unwrap().is_empty());
 }
+
+#[test]
+fn the_ten_thousand_sample_campbell_study_of_issue_20_fits_the_default_budget() {
+    // 10,000 samples × 200 speeds of the test rig with a Campbell sweep in each case: the budget counts the
+    // continued cyclic blocks (≈ 5e11 flops), not a dense eigenproblem per speed (3.5e12, over the 3e12
+    // default), so the study is accepted; ten times as many samples are still refused.
+    let text = std::fs::read_to_string("specs/test-rig-speed.yaml").unwrap();
+    let gear = &text[text.find("gear:").unwrap()..text.find("analyses:").unwrap()];
+    let study = "analyses:\n  - id: s\n    kind: study\n    vary:\n      - {path: gear.planet.bearing.k, dist: {uniform: [3.0e4, 4.6e4]}}\n    samples: 10000\n    seed: 5\n    analysis: {kind: campbell, speed_rpm: {from: 0, to: 2000, points: 200}}\n    operating_range: {carrier_rpm: [20, 2000], harmonics: {mesh: [1]}}\n";
+    let spec = format!("title: budget\n{gear}{study}");
+    let plan = gearlab::plan_text(Path::new("budget.yaml"), spec.clone(), Default::default());
+    assert!(plan.is_ok(), "{:?}", plan.err().map(|e| e.to_string()));
+    let dense = spec.replace("samples: 10000", "samples: 100000");
+    let err = gearlab::plan_text(Path::new("budget.yaml"), dense, Default::default()).err().expect("over the budget");
+    assert!(err.to_string().contains("over the budget"), "{err}");
+}
