@@ -274,25 +274,18 @@ impl Blocks {
 
     /// Block `b`'s problem at a speed, formed exactly as [`GearModel::system`] forms the full system.
     fn quadratic(&self, b: usize, frame: Frame, omega: f64, coriolis: bool) -> Quadratic {
-        let p = &self.blocks[b].parts;
-        let (gs, w1, w2) = match frame {
-            Frame::Fixed => (0.0, 0.0, 0.0),
-            Frame::Rotating => (if coriolis { omega } else { 0.0 }, omega, omega * omega),
-        };
-        let c: Vec<C64> = p.c.iter().zip(&p.g).map(|(c, g)| c + g * gs).collect();
-        let mut k: Vec<C64> = (0..p.k.len()).map(|e| p.k[e] + p.kd[e] * w1 + p.k2[e] * w2).collect();
-        if let Some(kh) = &p.kh {
-            for (k, h) in k.iter_mut().zip(kh) {
-                *k += C64::new(-h.im, h.re);
-            }
-        }
-        let n = self.blocks[b].idx.len();
-        if self.blocks[b].real {
-            let re = |a: Vec<C64>| a.into_iter().map(|z| z.re).collect();
-            Quadratic { n, mats: Matrices::Real { m: re(p.m.clone()), c: re(c), k: re(k) } }
+        let blk = &self.blocks[b];
+        let (n, m) = (blk.idx.len(), &blk.parts.m);
+        let mats = if blk.real {
+            let z = vec![0.0; n * n];
+            Matrices::Real { m: m.iter().map(|x| x.re).collect(), c: z.clone(), k: z }
         } else {
-            Quadratic { n, mats: Matrices::Complex { m: p.m.clone(), c, k } }
-        }
+            let z = vec![C64::new(0.0, 0.0); n * n];
+            Matrices::Complex { m: m.clone(), c: z.clone(), k: z }
+        };
+        let mut q = Quadratic { n, mats };
+        self.quadratic_into(b, frame, omega, coriolis, &mut q);
+        q
     }
 
     /// [`Blocks::quadratic`] into `q`, reusing its storage.

@@ -383,8 +383,7 @@ pub fn greedy_pairs(a: usize, b: usize, score: impl Fn(usize, usize) -> f64) -> 
 /// follow their shapes.
 pub fn track(prev: &[Mode], predicted: &[f64], next: Vec<Mode>) -> Vec<Mode> {
     let order = track_order(prev, predicted, &next);
-    let mut slots: Vec<Option<Mode>> = next.into_iter().map(Some).collect();
-    order.into_iter().map(|j| slots[j].take().expect("each mode assigned once")).collect()
+    reorder(next, &order)
 }
 
 /// The order of [`track`]: entry i is the index in `next` of the mode that continues branch i.
@@ -427,8 +426,7 @@ fn continued_at(
     order.sort_by(|&a, &b| {
         modes[a].frequency_hz.total_cmp(&modes[b].frequency_hz).then(modes[b].pole.re.total_cmp(&modes[a].pole.re))
     });
-    let mut slots: Vec<Option<Mode>> = modes.into_iter().map(Some).collect();
-    let mut sorted: Vec<Mode> = order.iter().map(|&i| slots[i].take().expect("each mode once")).collect();
+    let mut sorted = reorder(modes, &order);
     group(&mut sorted, rel_tol);
     let sources = order.iter().map(|&i| sources[i]).map(|(a, b)| (kept[a] && kept[b]).then_some((a, b))).collect();
     Ok((sorted, sources))
