@@ -123,15 +123,29 @@ fn many(errors: &[Error]) -> String {
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 
 /// Renders `line` of `source` with a caret under `column`, compiler style.
+/// Characters of the line shown on either side of an error's column.
+const SNIPPET_HALF_WIDTH: usize = 60;
+
 pub(crate) fn snippet(source: &str, pos: Pos) -> Option<String> {
     if pos.line == 0 {
         return None;
     }
-    let text = source.lines().nth(pos.line as usize - 1)?;
+    let line = source.lines().nth(pos.line as usize - 1)?;
     let num = pos.line.to_string();
     let pad = " ".repeat(num.len());
-    let caret_at: usize =
-        text.chars().take(pos.column.saturating_sub(1) as usize).map(|c| if c == '\t' { 4 } else { 1 }).sum();
+    // A long line (a 100 MB list on one line) is shown around the column only, `…` where it is cut.
+    let col = pos.column.saturating_sub(1) as usize;
+    let count = line.chars().count();
+    let (from, to) = if count <= 2 * SNIPPET_HALF_WIDTH {
+        (0, count)
+    } else {
+        let from = col.saturating_sub(SNIPPET_HALF_WIDTH).min(count.saturating_sub(2 * SNIPPET_HALF_WIDTH));
+        (from, (from + 2 * SNIPPET_HALF_WIDTH).min(count))
+    };
+    let cut: String = line.chars().skip(from).take(to - from).collect();
+    let text = format!("{}{cut}{}", if from > 0 { "…" } else { "" }, if to < count { "…" } else { "" });
+    let caret_at: usize = usize::from(from > 0)
+        + line.chars().skip(from).take(col.saturating_sub(from)).map(|c| if c == '\t' { 4 } else { 1 }).sum::<usize>();
     let shown = text.replace('\t', "    ");
     Some(format!("{pad} |\n{num} | {shown}\n{pad} | {}^", " ".repeat(caret_at)))
 }

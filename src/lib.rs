@@ -78,7 +78,9 @@ pub fn select_analyses(plan: &mut spec::Plan, ids: &[String]) -> Result<()> {
             })));
         }
     }
-    plan.analyses.retain(|a| ids.contains(&a.id));
+    // The others stay in the plan (not run), so a selected analysis that takes another's result (an
+    // estimated FRF, an identification for validation) still has it.
+    plan.run_only = Some(ids.to_vec());
     Ok(())
 }
 
@@ -111,6 +113,7 @@ fn execute_with(plan: &spec::Plan, parts: Option<&BTreeMap<String, Vec<Value>>>)
     let analyses = plan
         .analyses
         .iter()
+        .filter(|a| plan.run_only.as_ref().is_none_or(|ids| ids.contains(&a.id)))
         .map(|a| {
             let ctx = run_ctx(plan, a);
             let t = std::time::Instant::now();
@@ -139,7 +142,13 @@ fn execute_with(plan: &spec::Plan, parts: Option<&BTreeMap<String, Vec<Value>>>)
         spec_sha256: spec_hash(&plan.source.text),
         plant: plan.plant.clone(),
         analyses,
-        recording_files: plan.recordings.iter().flat_map(|r| r.files.iter().cloned()).collect(),
+        recording_files: plan
+            .recordings
+            .iter()
+            .flat_map(|r| {
+                r.files.iter().map(|(ext, caption, bytes)| (r.id.clone(), ext.clone(), caption.clone(), bytes.clone()))
+            })
+            .collect(),
     }
 }
 

@@ -48,6 +48,18 @@ pub fn short(x: f64) -> String {
     }
 }
 
+/// A value read from a file, for an error message: [`short`], or in words where it is not finite
+/// ("not a number", "infinite", "minus infinite"), so a message never shows NaN.
+pub fn told(x: f64) -> String {
+    if x.is_nan() {
+        "not a number".into()
+    } else if x.is_infinite() {
+        if x > 0.0 { "infinite" } else { "minus infinite" }.into()
+    } else {
+        short(x)
+    }
+}
+
 fn trim_zeros(m: &str) -> &str {
     if m.contains('.') {
         m.trim_end_matches('0').trim_end_matches('.')

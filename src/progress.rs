@@ -1,6 +1,11 @@
 //! Progress bars for long analyses: shown on a terminal (stderr), silent otherwise or with `--quiet`;
 //! asked for explicitly (Python's `progress=True`), shown also where stderr is no terminal (a notebook) as a
 //! line at every tenth of the work.
+//!
+//! Every step of a long loop is also where a run can be stopped: a caller that runs the core on threads of
+//! its own (the Python package, for Ctrl-C) gives those threads a [`Cancel`] token ([`Cancel::enter`]);
+//! once it is set, the next step of any loop on them unwinds with [`Cancelled`], which the caller catches.
+//! Nothing is written by the loops themselves, so nothing is left half-written.
 
 use std::io::IsTerminal;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -16,6 +21,44 @@ pub fn set_quiet(q: bool) {
 /// Shows progress even where stderr is not a terminal (as lines), unless quiet.
 pub fn set_always(on: bool) {
     ALWAYS.store(on, Ordering::Relaxed);
+}
+
+/// A run's stop request, shared by the threads that compute it.
+#[derive(Debug, Clone, Default)]
+pub struct Cancel(std::sync::Arc<AtomicBool>);
+
+/// The payload a stopped run unwinds with (see [`Cancel`]).
+#[derive(Debug, Clone, Copy)]
+pub struct Cancelled;
+
+thread_local! {
+    static TOKEN: std::cell::RefCell<Option<Cancel>> = const { std::cell::RefCell::new(None) };
+}
+
+impl Cancel {
+    /// Asks the run to stop at its next step.
+    pub fn set(&self) {
+        self.0.store(true, Ordering::Relaxed);
+    }
+
+    /// Whether the run was asked to stop.
+    pub fn is_set(&self) -> bool {
+        self.0.load(Ordering::Relaxed)
+    }
+
+    /// Makes this the token of the current thread (a pool's start handler calls it on each worker).
+    pub fn enter(&self) {
+        TOKEN.with(|t| *t.borrow_mut() = Some(self.clone()));
+    }
+}
+
+/// A step of a long loop where the run may stop: unwinds with [`Cancelled`] when this thread's run was
+/// asked to stop (a no-op on threads without a token, such as the command line's).
+pub fn check() {
+    let stop = TOKEN.with(|t| t.borrow().as_ref().is_some_and(Cancel::is_set));
+    if stop {
+        std::panic::resume_unwind(Box::new(Cancelled));
+    }
 }
 
 /// A progress bar, progress lines, or nothing.
@@ -51,6 +94,7 @@ impl Progress {
     }
     /// `k` steps done at once.
     pub fn add(&self, k: usize) {
+        check();
         match &self.0 {
             Shown::Bar(b) => b.inc(k as u64),
             _ => (0..k).for_each(|_| self.tick()),
@@ -59,6 +103,7 @@ impl Progress {
 
     /// One step done (callable from several threads).
     pub fn tick(&self) {
+        check();
         match &self.0 {
             Shown::Nothing => {}
             Shown::Bar(b) => b.inc(1),

@@ -174,7 +174,7 @@ fn a_corrupt_cwa_block_is_located() {
 #[test]
 fn nptdms_files_read_back_with_their_timing_and_units() {
     let p = Path::new("tests/fixtures/nptdms.tdms");
-    let all = gearlab::recording::tdms::read_file(p, 1 << 20, 1 << 20).unwrap();
+    let all = gearlab::recording::tdms::read_file(p, 1 << 20, 1 << 20, 1 << 24).unwrap();
     let names: Vec<String> = all.iter().map(|c| format!("{}/{}", c.group, c.name)).collect();
     assert_eq!(names, ["rig/acc_x", "rig/acc_y", "rig/acc_g", "rig/counts", "rig/untimed", "other/acc_x"]);
     assert!(all.iter().all(|c| c.data.len() == 300), "both segments are read");

@@ -429,19 +429,52 @@ fn a_report_written_before_the_marker_is_replaced_but_not_with_user_files_in_it(
     let s = p.join("spec.yaml");
     let out = t.path().join("old");
     assert!(gearlab(&["run", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]).status.success());
-    // What an earlier gearlab left: the same files, no marker.
-    std::fs::remove_file(out.join(gearlab::report::MARKER)).unwrap();
-    std::fs::remove_dir_all(out.join("tables")).unwrap();
-    std::fs::create_dir_all(out.join("tables")).unwrap();
-    std::fs::write(out.join("tables/table-1.csv"), "a\n1\n").unwrap();
+    // What gearlab wrote before the marker existed: its index.html and results.json, and flat
+    // `tables/table-N.csv`, `figures/figure-N-M.svg`, `recordings/accelerations.csv`, `study/samples.csv`.
+    let legacy = |out: &Path| {
+        let keep = ["index.html", "results.json"];
+        for e in std::fs::read_dir(out).unwrap() {
+            let e = e.unwrap();
+            if !keep.contains(&e.file_name().to_str().unwrap()) {
+                let p = e.path();
+                if p.is_dir() {
+                    std::fs::remove_dir_all(p).unwrap()
+                } else {
+                    std::fs::remove_file(p).unwrap()
+                }
+            }
+        }
+        for (f, text) in [
+            ("tables/table-1.csv", "a\n1\n"),
+            ("figures/figure-1-1.svg", "<svg/>"),
+            ("recordings/accelerations.csv", "t,a\n"),
+            ("study/samples.csv", "a\n"),
+        ] {
+            std::fs::create_dir_all(out.join(f).parent().unwrap()).unwrap();
+            std::fs::write(out.join(f), text).unwrap();
+        }
+    };
+    legacy(&out);
     assert!(gearlab(&["run", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]).status.success());
     assert!(out.join(gearlab::report::MARKER).is_file() && !out.join("tables/table-1.csv").exists());
-    // The same with a file of the user's in it: refused, nothing touched.
+    // The same with a file of the user's in it, at the top or deep inside gearlab's own folders: refused,
+    // nothing touched (the whole tree is checked, not its top-level names).
+    for mine in ["notes.md", "figures/my-annotated-plot.png", "tables/measurements-2019.csv", "tables/x/table-1.csv"] {
+        legacy(&out);
+        std::fs::create_dir_all(out.join(mine).parent().unwrap()).unwrap();
+        std::fs::write(out.join(mine), "mine").unwrap();
+        let o = gearlab(&["run", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]);
+        assert_eq!(o.status.code(), Some(2), "{mine}: {}", err(&o));
+        assert_eq!(std::fs::read_to_string(out.join(mine)).unwrap(), "mine", "{mine} was lost");
+        assert!(out.join("tables/table-1.csv").is_file(), "{mine}: the old report was touched");
+        std::fs::remove_file(out.join(mine)).unwrap();
+    }
+    // A folder in the current layout whose marker was removed is not an old report either.
+    legacy(&out);
+    assert!(gearlab(&["run", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]).status.success());
     std::fs::remove_file(out.join(gearlab::report::MARKER)).unwrap();
-    std::fs::write(out.join("notes.md"), "mine").unwrap();
     let o = gearlab(&["run", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]);
     assert_eq!(o.status.code(), Some(2), "{}", err(&o));
-    assert_eq!(std::fs::read_to_string(out.join("notes.md")).unwrap(), "mine");
 }
 
 #[test]

@@ -57,6 +57,15 @@ impl Analysis for Spec {
         if sb.len() < 2 {
             return Err(Error::Numerical("fewer than two FRF points in the stiffness band".into()));
         }
+        // The stiffness is the dynamic stiffness 1/H: a receptance of zero (a dead channel, a blank column)
+        // at a point of the bands has none, and would read as a stiffness of 0 or infinity.
+        if let Some(&k) = sb.iter().chain(&mb).find(|&&k| !(m.h[k].norm() > 0.0 && m.h[k].norm().is_finite())) {
+            return Err(Error::Numerical(format!(
+                "the receptance is {} at {} Hz, inside the bands: a stiffness is its inverse, so this FRF gives none (a dead channel or a blank column?)",
+                crate::num::short(m.h[k].norm()),
+                crate::num::short(m.f[k])
+            )));
+        }
         let d: Vec<C64> = m.h.iter().map(|h| if h.norm() > 0.0 { h.inv() } else { C64::new(0.0, 0.0) }).collect();
         // Least squares for Re D (or |D|, signed by side of resonance) = k − m ω².
         let sign = |k: usize| if mb.contains(&k) { -1.0 } else { 1.0 };

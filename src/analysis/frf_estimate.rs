@@ -418,6 +418,17 @@ impl Analysis for Spec {
         if let Some(c) = self.responses.value.iter().find(|c| self.references.value.contains(c)) {
             return Err(ctx.error(&self.responses, "responses", format!("`{c}` is also a reference"), None));
         }
+        // A force channel that never varies has no spectrum: every FRF over it would be 0/0.
+        for c in &self.references.value {
+            for r in recs.iter() {
+                let x = r.channel(c).unwrap_or_default();
+                let first = x.first().copied().unwrap_or(0.0);
+                if x.iter().all(|v| *v == first) {
+                    let what = if first == 0.0 { "is zero throughout".to_string() } else { format!("is constant ({}) throughout", crate::num::short(first)) };
+                    return Err(ctx.error(&self.references, "references", format!("the force channel `{c}` of recording `{}` {what}: it has no spectrum to divide by", r.id), Some("check the channel mapping (is the force on another column?) and the hammer's cable".into())));
+                }
+            }
+        }
         if let Some(e) = self.estimator.as_ref().filter(|e| e.value == EstimatorSpec::H2 && self.references.value.len() > 1) {
             return Err(ctx.error(e, "estimator", "H2 is defined for one reference; with several use h1 or hv", None));
         }

@@ -104,9 +104,22 @@ impl Analysis for Spec {
         let m = model::build(g);
         let points = (self.carrier_rpm.value.values().len() * self.torque_nm.value.values().len()) as f64;
         let (cycles, _) = self.cycles();
-        // Steps per cycle: the output samples or the stability bound at the highest natural frequency.
-        let fm = self.carrier_rpm.value.values().iter().map(|r| r.abs()).fold(1.0, f64::max) / 60.0 * g.teeth.map_or(100.0, |t| t.ring as f64);
-        let steps = points * cycles as f64 * (SAMPLES_PER_CYCLE as f64).max(crate::input::budget::omega_max(&m) / fm / 3.0);
+        // Steps per cycle at each speed: the output samples or the stability bound at the highest natural
+        // frequency, whichever is more; a slow speed has long mesh cycles and so many steps in each (the
+        // estimate takes every speed as it is, so 0.01 rpm is counted, not floored).
+        let teeth = g.teeth.map_or(100.0, |t| t.ring as f64);
+        let w_max = crate::input::budget::omega_max(&m);
+        let torques = self.torque_nm.value.values().len() as f64;
+        let steps: f64 = self
+            .carrier_rpm
+            .value
+            .values()
+            .iter()
+            .map(|r| {
+                let fm = (r.abs() / 60.0 * teeth).max(f64::MIN_POSITIVE);
+                torques * cycles as f64 * (SAMPLES_PER_CYCLE as f64).max(w_max / fm / 3.0)
+            })
+            .sum();
         let s = 2.0 * m.n() as f64;
         Cost::of(&self.carrier_rpm, "carrier_rpm", points * 4096.0, steps * 7.0 * 2.0 * s * s, format!("{points:.0} time simulations of {cycles} mesh cycles"))
     }

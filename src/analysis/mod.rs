@@ -11,7 +11,7 @@ use crate::input::CheckCtx;
 use crate::model::GearParams;
 
 /// What every analysis kind implements.
-pub trait Analysis {
+pub trait Analysis: Send + Sync {
     /// Validates the kind's parameters against the gear (called once, by `spec::check`).
     fn check(&self, ctx: &CheckCtx) -> Result<()>;
     /// What the analysis will cost (memory, work), estimated at check time from the spec and the model's

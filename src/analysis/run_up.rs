@@ -47,6 +47,9 @@ pub enum TachoKind {
     Speed,
 }
 
+/// The highest carrier speed a speed channel may read, rpm (as for every speed of a spec).
+const MAX_TACHO_RPM: f64 = 1e5;
+
 /// The virtual pulses per revolution of a speed channel's integrated angle.
 const SPEED_PULSES: usize = 64;
 
@@ -152,6 +155,21 @@ impl Analysis for Spec {
         if let Some(l) = &self.tacho.level {
             if !l.value.is_finite() || self.kind() == TachoKind::Speed {
                 return Err(ctx.error(l, "tacho.level", "a finite level, for a pulse tacho only", None));
+            }
+        }
+        if self.kind() == TachoKind::Speed {
+            // Read as it is before any pulse is made of it: every sample a forward speed the model can turn
+            // at (so the virtual pulses, SPEED_PULSES a revolution, stay within what the samples can carry).
+            let bad = x.iter().enumerate().find(|(_, v)| !(v.is_finite() && **v >= 0.0 && **v <= MAX_TACHO_RPM));
+            if let Some((k, v)) = bad {
+                let t = k as f64 / rec.sample_rate_hz;
+                let msg = if v.is_finite() && *v < 0.0 {
+                    format!("the speed channel `{}` reads {} rpm at t = {} s: the carrier turns backwards there, and a run-up is tracked in one direction", self.tacho.channel.value, num::short(*v), num::short(t))
+                } else {
+                    format!("the speed channel `{}` reads {} rpm at t = {} s; speeds are 0 to {MAX_TACHO_RPM} rpm", self.tacho.channel.value, num::short(*v), num::short(t))
+                };
+                let hint = if v.is_finite() && *v < 0.0 { "give the speed's magnitude (a run-up the other way has the same orders), or cut the recording where it reverses" } else { "check the channel's unit (rpm) and the recording" };
+                return Err(ctx.error(&self.tacho.channel, "tacho.channel", msg, Some(hint.into())));
             }
         }
         let (pulses, ppr, level) = self.pulses(x, rec.sample_rate_hz);

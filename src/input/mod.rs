@@ -6,6 +6,7 @@
 //! so neither imports the other's internals.
 
 pub mod budget;
+pub mod names;
 pub mod values;
 
 use crate::error::{snippet, Diagnostic, Error, Pos, Result};

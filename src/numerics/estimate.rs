@@ -168,10 +168,20 @@ impl Spectra {
             Estimator::Hv => {
                 if ni == 1 {
                     // The smallest eigenvector of [[Gff, Gfy], [Gyf, Gyy]] in closed form.
+                    // Hv = (Gyy − Gff + √D) / (2·Gyf), D = (Gff − Gyy)² + 4|Gfy|², cancels catastrophically
+                    // where Gff ≫ Gyy (a receptance in SI units, |H| ~ 1e-8); multiplied out by its conjugate
+                    // it is 2·Gfy / (Gff − Gyy + √D), which subtracts nothing there. Each form is used where
+                    // its sum has terms of one sign.
                     let (gf, gy, gfy) = (self.gff(k, 0), self.gyy(k, o), self.gfy(k, 0, o));
-                    let gyf = gfy.conj();
-                    let num = gy - gf + ((gf - gy).powi(2) + 4.0 * gfy.norm_sqr()).sqrt();
-                    (gyf.norm() > 0.0).then(|| vec![C64::new(num, 0.0) / (2.0 * gyf)])?
+                    let root = (gf - gy).hypot(2.0 * gfy.norm());
+                    if gfy.norm() == 0.0 {
+                        return None;
+                    }
+                    if gf >= gy {
+                        vec![2.0 * gfy / (gf - gy + root)]
+                    } else {
+                        vec![C64::new(gy - gf + root, 0.0) / (2.0 * gfy.conj())]
+                    }
                 } else {
                     let c = Mat::<C64>::from_fn(ni + 1, ni + 1, |i, j| match (i < ni, j < ni) {
                         (true, true) => self.gff[k][i * ni + j],
@@ -358,6 +368,26 @@ mod tests {
 
     fn dft(h: &[f64], n: usize, k: usize) -> C64 {
         (0..h.len()).map(|j| C64::from_polar(h[j], -std::f64::consts::TAU * (j * k) as f64 / n as f64)).sum()
+    }
+
+    #[test]
+    fn hv_of_a_receptance_in_si_units_is_exact() {
+        // A noise-free record of a tiny receptance (|H| from 1e-12 to 1e3 m/N): Hv must equal H to 1e-9
+        // (the textbook form (Gyy − Gff + √D)/(2·Gyf) loses every digit where |H| ≪ 1).
+        let n = 64;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
+        let f: Vec<f64> = (0..4 * n).map(|_| rng.random::<f64>() - 0.5).collect();
+        let ones = vec![1.0; n];
+        for scale in [1e-12, 1e-8, 1e-3, 1.0, 1e3] {
+            let h = [0.5 * scale, -0.3 * scale, 0.2 * scale, 0.1 * scale];
+            let y: Vec<f64> = (0..4).flat_map(|r| circ(&f[r * n..(r + 1) * n], &h)).collect();
+            let s = Spectra::of_records(&[&f], &[&y], &[0, n, 2 * n, 3 * n], n, &ones, &ones, 100.0);
+            for k in 1..n / 2 {
+                let want = dft(&h, n, k);
+                let got = s.frf(k, 0, Estimator::Hv).unwrap()[0];
+                assert!((got - want).norm() <= 1e-9 * want.norm(), "scale {scale}, bin {k}: {got} against {want}");
+            }
+        }
     }
 
     #[test]

@@ -67,6 +67,8 @@ pub fn monodromy(a: &dyn Fn(f64) -> Mat<f64>, breaks: &[f64], steps: usize) -> M
     let mut phi = Mat::<f64>::identity(n, n);
     let g = 3f64.sqrt() / 6.0;
     for w in breaks.windows(2) {
+        // A run may be stopped between pieces (Ctrl-C from Python).
+        crate::progress::check();
         let (t0, t1) = (w[0], w[1]);
         if t1 <= t0 {
             continue;

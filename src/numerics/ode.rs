@@ -67,6 +67,10 @@ pub fn integrate_with(
         }
         while t < target {
             steps += 1;
+            // A run may be stopped between steps (Ctrl-C from Python); every 256 steps is often enough.
+            if steps.is_multiple_of(256) {
+                crate::progress::check();
+            }
             if steps > tol.max_steps {
                 return Err(Error::Numerical(format!("the integrator needed more than {} steps (stopped at t = {t:.6} s); the problem may be too stiff for an explicit method", tol.max_steps)));
             }

@@ -214,6 +214,20 @@ fn auto_range(lo: f64, hi: f64, log: bool, towards_zero: bool) -> (f64, f64) {
     super::nice_range(lo, hi)
 }
 
+/// An axis range that has width: finite ends in order, a range of one value widened as [`auto_range`]
+/// widens a constant (and, on a log axis, positive ends).
+fn spread(lo: f64, hi: f64, log: bool) -> (f64, f64) {
+    let ok = lo.is_finite() && hi.is_finite() && hi > lo && (!log || lo > 0.0);
+    if ok {
+        return (lo, hi);
+    }
+    let (a, b) = (lo.min(hi), lo.max(hi));
+    if log {
+        return if a > 0.0 && a.is_finite() { auto_range(a, b, true, false) } else { (1.0, 10.0) };
+    }
+    super::nice_range(a, b)
+}
+
 /// Places label boxes (top-left, size) inside a region so that none overlaps another.
 struct Placer {
     boxes: Vec<(f64, f64, f64, f64)>,
@@ -380,6 +394,8 @@ pub(super) fn chart(panels: &[&XyPlot]) -> String {
         }
     };
     let (x0, x1) = if x_log && x0 <= 0.0 { (extent(first, true, true).0.min(x1 / 10.0), x1) } else { (x0, x1) };
+    // A range of one value (a sweep at one speed, a stated range with equal ends) is widened around it.
+    let (x0, x1) = spread(x0, x1, x_log);
     let heights: Vec<f64> = if panels.len() == 1 {
         vec![300.0]
     } else {
@@ -397,6 +413,7 @@ pub(super) fn chart(panels: &[&XyPlot]) -> String {
                     if p.series.iter().any(|s| s.style == Style::Peak) && !p.y_log { 0.06 * (hi - lo) } else { 0.0 };
                 (lo, hi + room)
             });
+            let (lo, hi) = spread(lo, hi, p.y_log);
             Axis { lo, hi, log: p.y_log, p0: 0.0, p1: 0.0 }
         })
         .collect();

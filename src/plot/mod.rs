@@ -328,11 +328,20 @@ pub fn tick_label(v: f64, span: f64) -> String {
     if !v.is_finite() {
         return String::new();
     }
+    // An axis of one value (a Campbell at one speed) has no span: the value's own size stands for it.
+    let span = if span.is_finite() && span.abs() > 0.0 {
+        span
+    } else if v != 0.0 {
+        v.abs()
+    } else {
+        1.0
+    };
     // Rounded to a hundredth of the finest tick spacing plotters uses (about a fiftieth of the span), so
-    // rounding noise (1e-17 for 0) never shows, then trailing zeros dropped.
+    // rounding noise (1e-17 for 0) never shows, then trailing zeros dropped; never more than 17 decimals
+    // (what an f64 holds).
     let step = (span.abs() / 50.0).max(f64::MIN_POSITIVE);
     let unit = 10f64.powi(step.log10().floor() as i32 - 1);
-    let decimals = (-(unit.log10().round())).max(0.0) as usize;
+    let decimals = ((-(unit.log10().round())).max(0.0) as usize).min(17);
     let big = v.abs().max(span.abs());
     if v != 0.0 && !(1e-3..1e5).contains(&big) {
         let e = v.abs().log10().floor() as i32;
@@ -565,6 +574,10 @@ mod clip_tests {
     #[test]
     fn tick_labels_never_read_minus_zero_and_use_engineering_form_for_large_values() {
         assert_eq!(tick_label(-0.0, 1.0), "0");
+        // An axis of one value: no span.
+        assert_eq!(tick_label(1000.0, 0.0), "1000");
+        assert_eq!(tick_label(0.0, 0.0), "0");
+        assert_eq!(tick_label(1.5, f64::NAN), "1.5");
         assert_eq!(tick_label(-1e-17, 0.4), "0");
         assert_eq!(tick_label(0.25, 1.0), "0.25");
         assert_eq!(tick_label(400.0, 400.0), "400");

@@ -43,7 +43,8 @@ pub fn n(v: f64) -> String {
 /// Escapes text for markup.
 pub fn escape(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
+    // Hidden characters (NUL, bidirectional overrides) shown as their code points: what is drawn is there.
+    for c in crate::input::names::visible(s).chars() {
         match c {
             '&' => out.push_str("&amp;"),
             '<' => out.push_str("&lt;"),

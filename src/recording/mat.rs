@@ -119,7 +119,10 @@ impl Reader<'_> {
             if n > 4 {
                 return Err(self.bad(path, format!("a small element announces {n} bytes (at most 4)")));
             }
-            let data = &self.b[self.at + 4..self.at + 4 + n];
+            let data = self
+                .b
+                .get(self.at + 4..self.at + 4 + n)
+                .ok_or_else(|| self.bad(path, "the file ends inside a small element"))?;
             self.at += 8;
             return Ok(Some((ty, data)));
         }
@@ -202,13 +205,17 @@ fn matrix(path: &Path, d: &[u8], big: bool, max: usize) -> Result<Variable> {
     };
     let class = class_name((f0 & 0xff) as u8);
     let complex = f0 & 0x0800 != 0;
-    let Some((5, dims)) = r.element(path)? else { return Err(bad("no dimensions")) };
-    let dims = numbers(5, dims, big, 64).ok_or_else(|| bad("unreadable dimensions"))?;
+    // miINT32 as the format says, or miUINT32 as some writers store them (scipy reads both).
+    let Some((dims_type @ (5 | 6), dims)) = r.element(path)? else { return Err(bad("no dimensions")) };
+    let dims = numbers(dims_type, dims, big, 64).ok_or_else(|| bad("unreadable dimensions"))?;
+    if dims.iter().any(|&d| d < 0.0) {
+        return Err(bad("a negative dimension"));
+    }
     if dims.is_empty() {
         return Err(bad("no dimensions"));
     }
     let rows = dims[0] as usize;
-    let cols = dims[1..].iter().product::<f64>() as usize;
+    let cols = dims[1..].iter().product::<f64>().min(usize::MAX as f64) as usize;
     let name = match r.element(path)? {
         Some((1, n)) | Some((16, n)) => String::from_utf8_lossy(n).to_string(),
         _ => return Err(bad("no name")),
@@ -226,8 +233,32 @@ fn matrix(path: &Path, d: &[u8], big: bool, max: usize) -> Result<Variable> {
     Ok(v)
 }
 
-/// Every variable of a level-5 MAT-file's bytes, numeric ones with at most `max` values each read in full.
+/// Whether the bytes begin as a MATLAB level-4 MAT-file does: a matrix header whose type word `MOPT`
+/// (little- or big-endian) has M ≤ 4, O = 0, P ≤ 5, T ≤ 2, then rows, columns, imaginary flag (0 or 1)
+/// and the name's length.
+fn is_level4(b: &[u8]) -> bool {
+    let word = |i: usize, big: bool| -> Option<u32> {
+        let s: [u8; 4] = b.get(i..i + 4)?.try_into().ok()?;
+        Some(if big { u32::from_be_bytes(s) } else { u32::from_le_bytes(s) })
+    };
+    [false, true].iter().any(|&big| {
+        let (Some(t), Some(imag), Some(len)) = (word(0, big), word(12, big), word(16, big)) else { return false };
+        let (m, o, p, kind) = (t / 1000, t / 100 % 10, t / 10 % 10, t % 10);
+        t < 5000 && m <= 4 && o == 0 && p <= 5 && kind <= 2 && imag <= 1 && (1..=4096).contains(&len)
+    })
+}
+
+/// Every variable of a level-5 MAT-file's bytes, numeric ones read in full with at most `max` values in
+/// all (the budget of the whole file, so many variables cannot add up past it).
 pub fn read(path: &Path, bytes: &[u8], max: usize) -> Result<Vec<Variable>> {
+    if !bytes.starts_with(b"MATLAB") && is_level4(bytes) {
+        return Err(super::file_error(
+            path,
+            0,
+            "is a MATLAB level-4 MAT-file, which gearlab does not read",
+            Some("save it again with `save -v7` (level 5) or scipy.io.savemat"),
+        ));
+    }
     if bytes.len() < 128 {
         return Err(super::file_error(path, 0, "is too short for a MAT-file (no 128-byte header)", None));
     }
@@ -250,31 +281,47 @@ pub fn read(path: &Path, bytes: &[u8], max: usize) -> Result<Vec<Variable>> {
         }
     };
     let mut r = Reader { b: &bytes[128..], at: 0, big, base: Some(128) };
-    let mut out = Vec::new();
+    let mut out: Vec<Variable> = Vec::new();
+    let left = |out: &[Variable]| max.saturating_sub(out.iter().map(|v| v.data.len()).sum());
     while let Some((ty, data)) = r.element(path)? {
         match ty {
-            14 => out.push(matrix(path, data, big, max)?),
+            14 => out.push(matrix(path, data, big, left(&out))?),
             15 => {
-                use std::io::Read;
-                // The inflated element is bounded by the values allowed (and its tag).
-                let limit = (max as u64).saturating_mul(8).saturating_add(1 << 16);
-                let mut inflated = Vec::new();
-                flate2::read::ZlibDecoder::new(data)
-                    .take(limit + 1)
-                    .read_to_end(&mut inflated)
-                    .map_err(|e| r.bad(path, format!("a compressed variable does not inflate: {e}")))?;
-                if inflated.len() as u64 > limit {
-                    return Err(r.bad(path, format!("a compressed variable inflates to more than {limit} bytes")));
-                }
+                let inflated = inflate(data, left(&out)).map_err(|m| r.bad(path, m))?;
                 let mut inner = Reader { b: &inflated, at: 0, big, base: None };
                 if let Some((14, d)) = inner.element(path)? {
-                    out.push(matrix(path, d, big, max)?);
+                    let v = matrix(path, d, big, left(&out))?;
+                    out.push(v);
                 }
             }
             _ => {}
         }
     }
     Ok(out)
+}
+
+/// One `miCOMPRESSED` element's zlib stream inflated, streaming, stopped at the bytes `max` values (and a
+/// variable's tags and name) can take: a small file that inflates to gigabytes is refused once it passes
+/// the budget, before that much is held.
+fn inflate(data: &[u8], max: usize) -> std::result::Result<Vec<u8>, String> {
+    use std::io::Read;
+    let limit = (max as u64).saturating_mul(8).saturating_add(1 << 16);
+    let mut inflated = Vec::new();
+    let mut z = flate2::read::ZlibDecoder::new(data).take(limit + 1);
+    let mut chunk = vec![0u8; 1 << 16];
+    loop {
+        let n = z.read(&mut chunk).map_err(|e| format!("a compressed variable does not inflate: {e}"))?;
+        if n == 0 {
+            break;
+        }
+        if (inflated.len() + n) as u64 > limit {
+            return Err(format!(
+                "a compressed variable inflates to more than {limit} bytes, past the memory budget of the recording"
+            ));
+        }
+        inflated.extend_from_slice(&chunk[..n]);
+    }
+    Ok(inflated)
 }
 
 /// MATLAB's class of a v7.3 `MATLAB_class` attribute, as the level-5 reader names it.
@@ -374,8 +421,12 @@ fn read_v73(path: &Path, bytes: &[u8], max: usize) -> Result<Vec<Variable>> {
         let mut v = Variable { name, class, dims: (rows, cols), data: Vec::new(), complex };
         if v.is_numeric() && !empty {
             let n = rows.saturating_mul(cols);
-            if n > max {
-                return Err(bad(format!("`{}` holds {n} values, more than the {max} allowed", v.name)));
+            let left = max.saturating_sub(out.iter().map(|v: &Variable| v.data.len()).sum());
+            if n > left {
+                return Err(bad(format!(
+                    "`{}` holds {n} values, more than the {left} the memory budget leaves for it",
+                    v.name
+                )));
             }
             let raw = d.read_raw_bytes().map_err(hdf)?;
             v.data = hdf5_numbers(&raw, d.dtype(), n).ok_or_else(|| {

@@ -38,12 +38,13 @@ pub struct Recording {
     pub file: Option<std::path::PathBuf>,
     /// What the reading noticed (content removed by the anti-aliasing filter of a rate reduction).
     pub warnings: Vec<String>,
-    /// A simulated recording's files to write beside the report (`write: true`): (name, caption, contents).
+    /// A simulated recording's files to write beside the report (`write: true`): (extension, caption,
+    /// contents); the report names them `recordings/<id>.<extension>`.
     pub files: Vec<(String, String, Vec<u8>)>,
 }
 
 impl Recording {
-    /// With `write`, the recording's files for the report: `recordings/<id>.csv` and `recordings/<id>.uff`
+    /// With `write`, the recording's files for the report: CSV and UFF (named `recordings/<id>.csv`, `.uff`)
     /// (each channel with its UFF DOF and axis, the last of `axes` for the rest).
     pub fn written(mut self, write: bool, dofs: &[(String, i64, i32)], axes: &[(i32, &str, &str)]) -> Recording {
         if !write {
@@ -56,14 +57,14 @@ impl Recording {
         let csv = csv_text(&names, &times, &cols);
         let uff =
             uff_text(&names, dofs, axes, &times, &cols, &format!("gearlab {} recording {}", self.source, self.id));
-        let stem = format!("recordings/{}", self.id);
+        // The report names the files (`recordings/<id>.<ext>`, through its one rule for names from ids).
         self.files.push((
-            format!("{stem}.csv"),
+            "csv".into(),
             format!("The {} recording `{}` as CSV (t in s)", self.source, self.id),
             csv.into_bytes(),
         ));
         self.files.push((
-            format!("{stem}.uff"),
+            "uff".into(),
             format!("The {} recording `{}` as UFF 58 time responses, one function per channel", self.source, self.id),
             uff.into_bytes(),
         ));
@@ -123,13 +124,14 @@ impl Format {
     }
 }
 
-/// Channels sampled at `times` as a CSV recording: a `t` column (s) and one column per channel, every
-/// number in full (shortest round-trip) precision.
+/// Channels sampled at `times` as a CSV recording: a `t` column (s) and one column per channel (its name
+/// a CSV cell by [`crate::num::csv_cell`]), every number in full (shortest round-trip) precision.
 pub fn csv_text(names: &[String], times: &[f64], channels: &[Vec<f64>]) -> String {
     let mut csv = String::from("t");
     for n in names {
         csv.push(',');
-        csv.push_str(n);
+        // Quoted where it must be (RFC 4180), never a formula a spreadsheet would run.
+        csv.push_str(&crate::num::csv_cell(n));
     }
     csv.push('\n');
     for (s, t) in times.iter().enumerate() {
@@ -225,9 +227,63 @@ pub const MAX_LINE_BYTES: usize = 1 << 20;
 /// The highest sample rate accepted, Hz (instrument DAQs stay far below).
 pub const MAX_SAMPLE_RATE_HZ: f64 = 1e7;
 
+/// A data file opened for reading that refuses to yield more than its budget: the size is counted while
+/// reading, not taken from the file's metadata (which says 0 for `/proc` files and may change while a file
+/// grows), so no file is read past `limits: {file_mib}`.
+pub(crate) struct Bounded {
+    file: std::fs::File,
+    /// Bytes still allowed.
+    left: u64,
+    /// The budget, for the message.
+    max: u64,
+}
+
+impl std::io::Read for Bounded {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        if buf.is_empty() {
+            return Ok(0);
+        }
+        // One byte more than allowed is asked for, so a file of exactly the budget reads whole.
+        let want = (buf.len() as u64).min(self.left.saturating_add(1)) as usize;
+        let n = self.file.read(&mut buf[..want])?;
+        if n as u64 > self.left {
+            return Err(std::io::Error::other(TooLarge(self.max)));
+        }
+        self.left -= n as u64;
+        Ok(n)
+    }
+}
+
+/// A file read past its budget of this many bytes (the error inside the reader's `io::Error`).
+#[derive(Debug)]
+pub(crate) struct TooLarge(u64);
+
+impl std::fmt::Display for TooLarge {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        let max = self.0;
+        let size = if max >= 1 << 20 { format!("{} MiB", max >> 20) } else { format!("{max} bytes") };
+        write!(f, "the file is larger than the {size} allowed (counted while reading)")
+    }
+}
+
+impl std::error::Error for TooLarge {}
+
+/// The located error for an `io::Error` of reading `path`: a [`TooLarge`] says so with the way out.
+pub(crate) fn read_error(path: &Path, what: &'static str, e: std::io::Error) -> Error {
+    match e.get_ref().and_then(|i| i.downcast_ref::<TooLarge>()) {
+        Some(t) => file_error(
+            path,
+            0,
+            t.to_string(),
+            Some("split the file, or raise the limit with `limits: {file_mib: N}` in the spec"),
+        ),
+        None => Error::io(path, what, e),
+    }
+}
+
 /// Opens a data file that must be a regular file of at most `max_bytes` (checked before it is opened, so a
-/// FIFO or a device never blocks and a huge file is refused at once).
-pub(crate) fn open_data(path: &Path, max_bytes: u64) -> Result<std::fs::File> {
+/// FIFO or a device never blocks and a huge file is refused at once, and counted again while it is read).
+pub(crate) fn open_data(path: &Path, max_bytes: u64) -> Result<Bounded> {
     let meta = std::fs::metadata(path).map_err(|e| Error::io(path, "cannot open the data file", e))?;
     if !meta.is_file() {
         return Err(file_error(
@@ -245,14 +301,16 @@ pub(crate) fn open_data(path: &Path, max_bytes: u64) -> Result<std::fs::File> {
             Some("split the file, or raise the limit with `limits: {file_mib: N}` in the spec"),
         ));
     }
-    std::fs::File::open(path).map_err(|e| Error::io(path, "cannot open the data file", e))
+    let file = std::fs::File::open(path).map_err(|e| Error::io(path, "cannot open the data file", e))?;
+    Ok(Bounded { file, left: max_bytes, max: max_bytes })
 }
 
-/// A whole data file of at most `max_bytes` (checked before it is opened: regular files only).
+/// A whole data file of at most `max_bytes` (checked before it is opened: regular files only; and counted
+/// while it is read).
 pub fn read_data_file(path: &Path, max_bytes: u64, what: &'static str) -> Result<Vec<u8>> {
     use std::io::Read;
     let mut bytes = Vec::new();
-    open_data(path, max_bytes)?.read_to_end(&mut bytes).map_err(|e| Error::io(path, what, e))?;
+    open_data(path, max_bytes)?.read_to_end(&mut bytes).map_err(|e| read_error(path, what, e))?;
     Ok(bytes)
 }
 
@@ -345,7 +403,7 @@ struct LineLimit<R> {
 /// Where a [`LineLimit`] records the line it found too long.
 type TooLong = std::rc::Rc<std::cell::Cell<Option<u64>>>;
 
-impl LineLimit<std::io::BufReader<std::fs::File>> {
+impl LineLimit<std::io::BufReader<Bounded>> {
     /// A data file (bounded by `max_bytes`, regular files only) behind a line limit of [`MAX_LINE_BYTES`],
     /// buffered by `capacity` bytes, and the cell that names the line found too long.
     fn open(path: &Path, max_bytes: u64, capacity: usize) -> Result<(Self, TooLong)> {
@@ -820,9 +878,19 @@ fn read_uff_time(path: &Path, spec: &ReadSpec) -> Result<UffTime> {
     let names: Vec<String> = times.iter().map(|f| f.id[0].trim().to_string()).collect();
     let mut picked = Vec::new();
     for (name, col) in spec.channels {
-        let k = names
-            .iter()
-            .position(|n| n == col)
+        let same: Vec<usize> = (0..names.len()).filter(|&k| names[k] == *col).collect();
+        if same.len() > 1 {
+            let c: Vec<String> = same
+                .iter()
+                .map(|k| {
+                    format!("{} (response node {} direction {})", k + 1, times[*k].response.1, times[*k].response.2)
+                })
+                .collect();
+            return Err(ambiguous(path, &format!("channel `{name}`"), col, "time responses", &c));
+        }
+        let k = same
+            .first()
+            .copied()
             .or_else(|| col.parse::<usize>().ok().filter(|&k| k >= 1 && k <= times.len()).map(|k| k - 1));
         match k {
             Some(k) => picked.push(times[k]),
@@ -886,7 +954,9 @@ fn read_uff_time(path: &Path, spec: &ReadSpec) -> Result<UffTime> {
 /// The time variable (if `spec.time_column` names one) and the channels of a MAT-file: each a variable
 /// holding a vector, or `name:k` for column k (1-based) of a matrix.
 fn read_mat_columns(path: &Path, spec: &ReadSpec) -> Result<Columns> {
-    let vars = mat::read_file(path, spec.max_bytes, spec.max_rows.saturating_mul(64))?;
+    // The values of every variable together within the recording's memory budget (`max_rows` is that
+    // budget over 16 bytes for each requested channel and the time column, so this is the budget over 8).
+    let vars = mat::read_file(path, spec.max_bytes, spec.max_rows.saturating_mul(2 * (spec.channels.len() + 1)))?;
     let numeric: Vec<&mat::Variable> = vars.iter().filter(|v| v.is_numeric()).collect();
     let list = || {
         vars.iter()
@@ -908,7 +978,17 @@ fn read_mat_columns(path: &Path, spec: &ReadSpec) -> Result<Columns> {
             Some((n, k)) if k.parse::<usize>().is_ok_and(|k| k >= 1) => (n, k.parse::<usize>().unwrap_or(1) - 1),
             _ => (col, 0),
         };
-        let Some(v) = vars.iter().find(|v| v.name == name) else {
+        let same: Vec<&mat::Variable> = vars.iter().filter(|v| v.name == name).collect();
+        if same.len() > 1 {
+            // Two variables of one name (a file appended to by hand): which one is meant cannot be told.
+            let c: Vec<String> = same
+                .iter()
+                .enumerate()
+                .map(|(i, v)| format!("#{} ({}×{} {})", i + 1, v.dims.0, v.dims.1, v.class))
+                .collect();
+            return Err(ambiguous(path, what, name, "variables (save them under distinct names)", &c));
+        }
+        let Some(v) = same.first().copied() else {
             return Err(file_error(
                 path,
                 0,
@@ -1072,12 +1152,34 @@ pub fn si_factor(unit: &str) -> Option<f64> {
 /// unique in the file, or a 1-based number among its numeric channels; timing from `wf_increment` (or the
 /// spec's `sample_rate_hz`), values converted to SI from `unit_string`.
 fn read_tdms_columns(path: &Path, spec: &ReadSpec) -> Result<(f64, Vec<Vec<f64>>)> {
-    let all = tdms::read_file(path, spec.max_bytes, spec.max_rows)?;
+    // All channels together within the recording's memory budget (as for MAT-files).
+    let all = tdms::read_file(
+        path,
+        spec.max_bytes,
+        spec.max_rows,
+        spec.max_rows.saturating_mul(2 * (spec.channels.len() + 1)),
+    )?;
     let numeric: Vec<&tdms::Channel> = all.iter().filter(|c| c.numeric && !c.data.is_empty()).collect();
     let names = || numeric.iter().map(|c| format!("{}/{}", c.group, c.name)).collect::<Vec<_>>().join(", ");
     let mut picked = Vec::new();
     for (name, col) in spec.channels {
-        let by_path = numeric.iter().find(|c| format!("{}/{}", c.group, c.name) == *col);
+        // `group/channel`, or the TDMS object path `/'group'/'channel'` (which names a channel whose group
+        // or name holds a `/` apart from another).
+        let object = |c: &tdms::Channel| format!("/'{}'/'{}'", c.group.replace('\'', "''"), c.name.replace('\'', "''"));
+        let by_object: Vec<&&tdms::Channel> = numeric.iter().filter(|c| object(c) == *col).collect();
+        let by_paths: Vec<&&tdms::Channel> =
+            numeric.iter().filter(|c| format!("{}/{}", c.group, c.name) == *col).collect();
+        if by_object.is_empty() && by_paths.len() > 1 {
+            let c: Vec<String> = by_paths.iter().map(|c| format!("\"{}\"", object(c))).collect();
+            return Err(ambiguous(
+                path,
+                &format!("channel `{name}`"),
+                col,
+                "channels (a `/` inside a group or channel name)",
+                &c,
+            ));
+        }
+        let by_path = by_object.first().or(by_paths.first()).copied();
         let by_name: Vec<&&tdms::Channel> = numeric.iter().filter(|c| c.name == *col).collect();
         let c = match (by_path, by_name.len()) {
             (Some(c), _) => *c,
@@ -1219,6 +1321,115 @@ fn resample_all(
         .collect()
 }
 
+/// The error for a channel asked for by a name that several of the file's channels have: a lookup never
+/// takes the first of them silently; `candidates` are the ways to name each one apart.
+fn ambiguous(path: &Path, what: &str, col: &str, kind: &str, candidates: &[String]) -> Error {
+    file_error(
+        path,
+        0,
+        format!("{what} asks for `{col}`, a name {} {kind} of the file have", candidates.len()),
+        Some(&format!("name one of them: {}", candidates.join(", "))),
+    )
+}
+
+/// The lowest sample rate accepted, Hz (one sample in about eleven days: slow loggers stay above it).
+pub const MIN_SAMPLE_RATE_HZ: f64 = 1e-6;
+/// The largest step between two time stamps, in multiples of their median step, before the stamps are
+/// taken for a glitch or a gap (a logger paused, a stamp mistyped) rather than jitter.
+pub const MAX_STEP_RATIO: f64 = 100.0;
+
+/// Every sample of every channel a finite number within ±[`MAX_ABS_SAMPLE`] (after conversion to SI,
+/// so an absurd unit factor is caught too), for every reader alike; the error names the file and the
+/// channel.
+fn check_samples(path: &Path, names: &[String], cols: &[Vec<f64>]) -> Result<()> {
+    for (name, c) in names.iter().zip(cols) {
+        if let Some((k, v)) = c.iter().enumerate().find(|(_, v)| !(v.is_finite() && v.abs() <= MAX_ABS_SAMPLE)) {
+            return Err(file_error(
+                path,
+                0,
+                format!(
+                    "channel `{name}`: sample {} is {} (in SI units), not a measured value (at most ±{} is read)",
+                    k + 1,
+                    crate::num::told(*v),
+                    crate::num::short(MAX_ABS_SAMPLE)
+                ),
+                Some("the file is damaged, or its unit or scale factor is wrong"),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// A sample rate a file gives (its header, or its time stamps' mean), within what instruments record;
+/// the error names the file, the rate and where it came from (`what`), and says what to check (`hint`).
+fn check_rate(path: &Path, rate: f64, what: &str, hint: &str) -> Result<()> {
+    if rate.is_finite() && (MIN_SAMPLE_RATE_HZ..=MAX_SAMPLE_RATE_HZ).contains(&rate) {
+        return Ok(());
+    }
+    Err(file_error(
+        path,
+        0,
+        format!(
+            "{what} give a sample rate of {} Hz, which no instrument records (read: {} Hz to {} Hz)",
+            crate::num::told(rate),
+            crate::num::short(MIN_SAMPLE_RATE_HZ),
+            crate::num::short(MAX_SAMPLE_RATE_HZ)
+        ),
+        Some(hint),
+    ))
+}
+
+/// Time stamps that are a time base: increasing, finite, with a mean rate instruments record, and no step
+/// more than [`MAX_STEP_RATIO`] times the median step (one glitched stamp would otherwise stretch the whole
+/// recording onto a grid of microhertz); the error names the samples and the times.
+fn check_stamps(path: &Path, t: &[f64], hint: &str) -> Result<()> {
+    let short = crate::num::told;
+    if let Some(k) = (1..t.len()).find(|&k| !(t[k].is_finite() && t[k - 1].is_finite() && t[k] > t[k - 1])) {
+        return Err(file_error(
+            path,
+            0,
+            format!(
+                "the time stamps are not increasing at sample {} ({} s after {} s)",
+                k + 1,
+                short(t[k]),
+                short(t[k - 1])
+            ),
+            Some("sort the samples by time and remove duplicates"),
+        ));
+    }
+    let span = t[t.len() - 1] - t[0];
+    check_rate(
+        path,
+        (t.len() - 1) as f64 / span,
+        &format!("the {} time stamps over {} s", t.len(), short(span)),
+        hint,
+    )?;
+    if t.len() >= 3 {
+        let mut steps: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).collect();
+        let (k, &widest) = steps.iter().enumerate().max_by(|a, b| a.1.total_cmp(b.1)).unwrap_or((0, &0.0));
+        let mid = steps.len() / 2;
+        let median = *steps.select_nth_unstable_by(mid, f64::total_cmp).1;
+        if widest > MAX_STEP_RATIO * median {
+            return Err(file_error(
+                path,
+                0,
+                format!(
+                    "the time stamps jump by {} s from sample {} ({} s) to sample {} ({} s), {} times their median step of {} s: a glitched stamp or a gap in the recording",
+                    short(widest),
+                    k + 1,
+                    short(t[k]),
+                    k + 2,
+                    short(t[k + 1]),
+                    short((widest / median).round()),
+                    short(median)
+                ),
+                Some("correct the stamp, or split the recording at the gap into two recordings"),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// How a file's samples are timed: a rate (and whether, once resampled, it is reported as the achieved
 /// one), or time stamps (with the hint for an absurd mean rate, where the reader has not checked it).
 enum Timing {
@@ -1275,6 +1486,17 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
             (timing, cols)
         }
     };
+    // Whatever the reader, the samples and the time base are checked alike, and blamed on the file.
+    check_samples(path, &names, &cols)?;
+    match &timing {
+        Timing::Rate(fs, _) => check_rate(
+            path,
+            *fs,
+            "the file's header and the spec",
+            "check the file's sample interval (seconds) or `sample_rate_hz`",
+        )?,
+        Timing::Stamps(t, hint) => check_stamps(path, t, hint.unwrap_or("the time axis must be in seconds"))?,
+    }
     // Onto the uniform grid of the recording's rate, the resampled length bounded before anything is
     // allocated for it.
     let (fs, achieved, cols) = match timing {
@@ -1289,18 +1511,7 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
         Timing::Stamps(t, hint) => {
             let (t0, t1) = (t[0], t[t.len() - 1]);
             let achieved = (t.len() - 1) as f64 / (t1 - t0);
-            if let Some(hint) = hint.filter(|_| !(achieved.is_finite() && achieved <= MAX_SAMPLE_RATE_HZ)) {
-                return Err(file_error(
-                    path,
-                    0,
-                    format!(
-                        "the {} time stamps span {:e} s: a mean rate of {achieved:e} Hz, which no instrument records",
-                        t.len(),
-                        t1 - t0
-                    ),
-                    Some(hint),
-                ));
-            }
+            let _ = hint;
             let fs = spec.resample_hz.unwrap_or(achieved);
             bounded(t0, t1, fs, "resampling")?;
             (fs, Some(achieved), resample_all(&t, &cols, fs, achieved, &names, &mut notes))

@@ -8,7 +8,19 @@
 //! by the driver's own tables) is refused with a located error.
 
 use crate::error::{Error, Result};
+use std::collections::HashMap;
 use std::path::Path;
+
+/// Puts `entry` into the object list: in its place where its path is there, else at the end.
+fn set(list: &mut Vec<(String, u32, u64)>, at: &mut HashMap<String, usize>, entry: (String, u32, u64)) {
+    match at.get(&entry.0) {
+        Some(&k) => list[k] = entry,
+        None => {
+            at.insert(entry.0.clone(), list.len());
+            list.push(entry);
+        }
+    }
+}
 
 /// A property value.
 #[derive(Debug, Clone, PartialEq)]
@@ -154,6 +166,11 @@ fn parts(path: &str) -> Vec<String> {
 
 /// Every channel of a TDMS file's bytes (numeric channels with at most `max` values each).
 pub fn read(path: &Path, b: &[u8], max: usize) -> Result<Vec<Channel>> {
+    read_within(path, b, max, max.saturating_mul(64))
+}
+
+/// [`read`] with at most `total` values in all channels together (the memory budget).
+pub fn read_within(path: &Path, b: &[u8], max: usize, total: usize) -> Result<Vec<Channel>> {
     let bad = |at: usize, m: String| {
         super::file_error(
             path,
@@ -165,11 +182,16 @@ pub fn read(path: &Path, b: &[u8], max: usize) -> Result<Vec<Channel>> {
     if !b.starts_with(b"TDSm") {
         return Err(super::file_error(path, 0, "is not a TDMS file (no `TDSm` segment at its start)", None));
     }
-    // Channels by path; the active list of (path, data type, values per chunk).
+    // Channels by path; the active list of (path, data type, values per chunk). Each has a map from path
+    // to position, so a file of many objects is read in time linear in its size.
     let mut channels: Vec<(String, Channel)> = Vec::new();
+    let mut channel_at: HashMap<String, usize> = HashMap::new();
     let mut list: Vec<(String, u32, u64)> = Vec::new();
+    let mut list_at: HashMap<String, usize> = HashMap::new();
     // The last raw-data index each object had, for "same as before".
-    let mut known: Vec<(String, u32, u64)> = Vec::new();
+    let mut known: HashMap<String, (u32, u64)> = HashMap::new();
+    // Values read in all channels together, against `total`.
+    let mut held = 0usize;
     let mut at = 0usize;
     while at < b.len() {
         let lead = b
@@ -185,7 +207,8 @@ pub fn read(path: &Path, b: &[u8], max: usize) -> Result<Vec<Channel>> {
         let start = at + 28;
         // An unfinished last segment (next offset all ones) runs to the end of the file.
         let end = if next == u64::MAX { b.len() } else { start.saturating_add(next as usize) };
-        if end > b.len() || raw_off > next && next != u64::MAX {
+        let raw_at = usize::try_from(raw_off).ok().and_then(|o| start.checked_add(o));
+        if end > b.len() || raw_off > next && next != u64::MAX || raw_at.is_none_or(|r| r > end) {
             return Err(bad(
                 at,
                 format!("a segment announces {next} bytes but {} follow: the file is truncated", b.len() - start),
@@ -197,6 +220,7 @@ pub fn read(path: &Path, b: &[u8], max: usize) -> Result<Vec<Channel>> {
         }
         if toc & TOC_NEW_LIST != 0 {
             list.clear();
+            list_at.clear();
         }
         if toc & TOC_META != 0 {
             let mut m = Cur { b: &b[..end], at: start, big };
@@ -209,13 +233,10 @@ pub fn read(path: &Path, b: &[u8], max: usize) -> Result<Vec<Channel>> {
                     0xFFFF_FFFF => {}
                     0 => {
                         // Same index as before: the object (re)joins the list with it.
-                        let Some(k) = known.iter().find(|k| k.0 == p).cloned() else {
+                        let Some(&(t, count)) = known.get(&p) else {
                             return Err(bad(at, format!("`{p}` reuses a raw-data index it never had")));
                         };
-                        match list.iter_mut().find(|l| l.0 == p) {
-                            Some(l) => *l = k,
-                            None => list.push(k),
-                        }
+                        set(&mut list, &mut list_at, (p.clone(), t, count));
                     }
                     0x6912_0000 | 0x6913_0000 => {
                         return Err(bad(at, "holds DAQmx raw data, which only NI's driver scales".into()));
@@ -227,14 +248,8 @@ pub fn read(path: &Path, b: &[u8], max: usize) -> Result<Vec<Channel>> {
                         if t == 0x20 {
                             let _total = m.u64().ok_or_else(|| short(at))?;
                         }
-                        match list.iter_mut().find(|l| l.0 == p) {
-                            Some(l) => *l = (p.clone(), t, count),
-                            None => list.push((p.clone(), t, count)),
-                        }
-                        match known.iter_mut().find(|l| l.0 == p) {
-                            Some(l) => *l = (p.clone(), t, count),
-                            None => known.push((p.clone(), t, count)),
-                        }
+                        set(&mut list, &mut list_at, (p.clone(), t, count));
+                        known.insert(p.clone(), (t, count));
                     }
                 }
                 let np = m.u32().ok_or_else(|| short(at))?;
@@ -258,44 +273,59 @@ pub fn read(path: &Path, b: &[u8], max: usize) -> Result<Vec<Channel>> {
                 }
                 let pp = parts(&p);
                 if pp.len() == 2 {
-                    match channels.iter_mut().find(|c| c.0 == p) {
-                        Some(c) => c.1.props.extend(props),
-                        None => channels.push((
-                            p.clone(),
-                            Channel {
-                                group: pp[0].clone(),
-                                name: pp[1].clone(),
-                                data: Vec::new(),
-                                numeric: true,
-                                props,
-                            },
-                        )),
+                    match channel_at.get(&p) {
+                        Some(&k) => channels[k].1.props.extend(props),
+                        None => {
+                            channel_at.insert(p.clone(), channels.len());
+                            channels.push((
+                                p.clone(),
+                                Channel {
+                                    group: pp[0].clone(),
+                                    name: pp[1].clone(),
+                                    data: Vec::new(),
+                                    numeric: true,
+                                    props,
+                                },
+                            ))
+                        }
                     }
                 }
             }
         }
         if toc & TOC_RAW != 0 && !list.is_empty() {
-            let mut r = Cur { b: &b[..end], at: start + raw_off as usize, big };
+            let raw_at = raw_at.unwrap_or(end);
+            let mut r = Cur { b: &b[..end], at: raw_at, big };
             let mut chunk = 0usize;
             for (p, t, n) in &list {
                 let (size, _) = type_size(*t)
                     .ok_or_else(|| bad(at, format!("`{p}` has data type 0x{t:x}, which is not numeric")))?;
-                chunk = chunk.saturating_add(size.saturating_mul(*n as usize));
+                chunk = chunk.saturating_add(size.saturating_mul(usize::try_from(*n).unwrap_or(usize::MAX)));
             }
-            let bytes = end - (start + raw_off as usize);
+            let bytes = end - raw_at;
             let chunks = bytes.checked_div(chunk).unwrap_or(0);
+            // Every value read is a byte of the file or more, so the values are bounded by the file; the
+            // budget of all channels together is checked before they are read.
+            let values = chunks.saturating_mul(list.iter().map(|l| l.2 as usize).fold(0, usize::saturating_add));
+            if held.saturating_add(values) > total {
+                return Err(bad(
+                    at,
+                    format!("the segment holds {values} values, past the memory budget of {total} for the file"),
+                ));
+            }
+            held += values;
+            let index: Vec<Option<usize>> = list.iter().map(|l| channel_at.get(&l.0).copied()).collect();
             for _ in 0..chunks {
                 if toc & TOC_INTERLEAVED != 0 {
                     let rows = list.first().map_or(0, |l| l.2);
                     for _ in 0..rows {
-                        for (p, t, _) in &list {
-                            push(&mut channels, p, *t, &mut r, max).map_err(|m| bad(at, m))?;
+                        for ((p, t, _), k) in list.iter().zip(&index) {
+                            push(&mut channels, *k, p, *t, &mut r, max).map_err(|m| bad(at, m))?;
                         }
                     }
                 } else {
-                    for (p, t, n) in &list {
+                    for ((p, t, n), k) in list.iter().zip(&index) {
                         for _ in 0..*n {
-                            push(&mut channels, p, *t, &mut r, max).map_err(|m| bad(at, m))?;
+                            push(&mut channels, *k, p, *t, &mut r, max).map_err(|m| bad(at, m))?;
                         }
                     }
                 }
@@ -312,12 +342,13 @@ pub fn read(path: &Path, b: &[u8], max: usize) -> Result<Vec<Channel>> {
 /// Appends one value to a channel (a non-numeric type marks the channel and skips the value).
 fn push(
     channels: &mut [(String, Channel)],
+    k: Option<usize>,
     p: &str,
     t: u32,
     r: &mut Cur,
     max: usize,
 ) -> std::result::Result<(), String> {
-    let Some(ch) = channels.iter_mut().find(|c| c.0 == p) else {
+    let Some(ch) = k.and_then(|k| channels.get_mut(k)) else {
         return Err(format!("raw data for `{p}`, which is no channel"));
     };
     let (size, numeric) = type_size(t).ok_or_else(|| format!("`{p}` has data type 0x{t:x}"))?;
@@ -351,9 +382,9 @@ impl Hint for Error {
 }
 
 /// Reads a TDMS file of at most `max_bytes` (checked before it is read).
-pub fn read_file(path: &Path, max_bytes: u64, max: usize) -> Result<Vec<Channel>> {
+pub fn read_file(path: &Path, max_bytes: u64, max: usize, total: usize) -> Result<Vec<Channel>> {
     let bytes = super::read_data_file(path, max_bytes, "cannot read the TDMS file")?;
-    read(path, &bytes, max)
+    read_within(path, &bytes, max, total)
 }
 
 #[cfg(test)]

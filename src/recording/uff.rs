@@ -197,13 +197,26 @@ fn bad55(path: &Path, line: usize, message: impl Into<String>) -> Error {
     bad_with(path, line, message, "a UFF file of datasets 55 (modes), as modal analysis software exports them")
 }
 
-/// Characters `a..b` of a line (0-based, clipped), trimmed.
+/// Characters `a..b` of a line (0-based, clipped), trimmed. Fields are counted in characters, as the
+/// format's fixed columns are (one byte a character in the Latin-1 files test software writes; a UTF-8 `µ`
+/// is one character too), never sliced inside one.
 fn cols(line: &str, a: usize, b: usize) -> &str {
-    let n = line.len();
-    if a >= n || !line.is_char_boundary(a.min(n)) || !line.is_char_boundary(b.min(n)) {
-        return "";
+    let at = |k: usize| line.char_indices().nth(k).map_or(line.len(), |(i, _)| i);
+    let (from, to) = (at(a), at(b));
+    line.get(from..to.max(from)).unwrap_or("").trim()
+}
+
+/// A UFF file's text: UTF-8 where the bytes are UTF-8, else Latin-1 (ISO 8859-1, each byte one character:
+/// what Windows acquisition software writes, e.g. a `²` or `µ` in a unit label). `None` for a file with
+/// NUL or other control bytes that no text file has (a binary file).
+pub fn text(b: &[u8]) -> Option<std::borrow::Cow<'_, str>> {
+    if b.iter().any(|&c| c < 0x20 && !matches!(c, b'\n' | b'\r' | b'\t' | 0x0c | 0x1a)) {
+        return None;
     }
-    line[a..b.min(n)].trim()
+    match std::str::from_utf8(b) {
+        Ok(t) => Some(std::borrow::Cow::Borrowed(t)),
+        Err(_) => Some(std::borrow::Cow::Owned(b.iter().map(|&c| c as char).collect())),
+    }
 }
 
 /// The numbers of a data line, as tokens (Fortran `D` exponents read too).
@@ -235,7 +248,12 @@ fn numbers(line: &str) -> std::result::Result<Vec<f64>, String> {
         let tok = line[start..i].replace(['D', 'd'], "E");
         match tok.parse::<f64>() {
             Ok(v) if v.is_finite() && i > start => out.push(v),
-            _ => return Err(format!("`{}` is not a number", &line[start..(i.max(start + 1)).min(line.len())])),
+            _ => {
+                // The token as written: up to the next space, whole characters (a `µ` is not cut).
+                let word = line[start..].split(' ').next().unwrap_or("");
+                let word: String = word.chars().take(40).collect();
+                return Err(format!("`{word}` is not a number"));
+            }
         }
     }
     Ok(out)
@@ -293,7 +311,7 @@ fn read151(lines: &[&str], a: usize, b: usize) -> Header {
 pub fn header(b: &[u8]) -> Option<Header> {
     // The header comes first; a binary payload later in the file is not scanned as text.
     let head = &b[..b.len().min(64 * 1024)];
-    let text = String::from_utf8_lossy(head);
+    let text = text(head).unwrap_or_else(|| String::from_utf8_lossy(head));
     let lines: Vec<&str> = text.lines().map(|l| l.trim_end_matches('\r')).collect();
     let mut i = 0;
     while i + 1 < lines.len() {
@@ -355,8 +373,8 @@ pub fn read_bytes(path: &Path, b: &[u8]) -> Result<Vec<Function>> {
     // A file without a 58b dataset is text.
     let has_binary = b.windows(3).any(|w| w == b"58b");
     if !has_binary {
-        let text = std::str::from_utf8(b).map_err(|_| bad(path, 1, "this is not a text (UFF) file"))?;
-        return read(path, text);
+        let text = text(b).ok_or_else(|| bad(path, 1, "this is not a text (UFF) file: it holds control bytes"))?;
+        return read(path, &text);
     }
     let mut out = Vec::new();
     let mut units: Option<Units> = None;
@@ -365,7 +383,8 @@ pub fn read_bytes(path: &Path, b: &[u8]) -> Result<Vec<Function>> {
     // The next line (without its end) and where the one after starts.
     let next = |pos: usize| -> (String, usize) {
         let end = b[pos..].iter().position(|&c| c == b'\n').map_or(b.len(), |k| pos + k);
-        (String::from_utf8_lossy(&b[pos..end]).trim_end_matches('\r').to_string(), (end + 1).min(b.len()))
+        let l = text(&b[pos..end]).map_or_else(|| String::from_utf8_lossy(&b[pos..end]).to_string(), |t| t.to_string());
+        (l.trim_end_matches('\r').to_string(), (end + 1).min(b.len()))
     };
     while pos < b.len() {
         let (l, after) = next(pos);
@@ -835,7 +854,7 @@ pub struct Mode {
 /// record 8 the pole's real and imaginary parts) — with their node values (3 or 6 per node, real or complex);
 /// other datasets are skipped. Modes come in file order.
 pub fn read_modes(path: &Path, b: &[u8]) -> Result<Vec<Mode>> {
-    let text = String::from_utf8_lossy(b);
+    let text = text(b).ok_or_else(|| bad55(path, 1, "this is not a text (UFF) file: it holds control bytes"))?;
     let lines: Vec<&str> = text.lines().map(|l| l.trim_end_matches('\r')).collect();
     let mut out = Vec::new();
     for (kind, a, end) in datasets(path, &lines, false, |p, l, m| bad55(p, l, m))? {

@@ -56,8 +56,9 @@ pub struct Report {
     pub plant: crate::spec::Plant,
     /// Per-analysis outcomes.
     pub analyses: Vec<AnalysisReport>,
-    /// Files of simulated recordings to write beside the report: (name, caption, contents).
-    pub recording_files: Vec<(String, String, Vec<u8>)>,
+    /// Files of simulated recordings to write beside the report: (recording id, extension, caption,
+    /// contents), named `recordings/<id>.<extension>`.
+    pub recording_files: Vec<(String, String, String, Vec<u8>)>,
 }
 
 pub use crate::plot::escape;
@@ -323,6 +324,15 @@ pub fn json_text(v: &Value, indent: usize, out: &mut String) {
 fn env() -> Environment<'static> {
     let mut env = Environment::new();
     env.set_undefined_behavior(UndefinedBehavior::Strict);
+    // HTML-escaped as by default, and every hidden character of the user's text (NUL, bidirectional
+    // overrides, zero-width marks) shown as its code point, so the page shows what the spec holds.
+    env.set_formatter(|out, state, value| {
+        if value.is_safe() || value.as_str().is_none() {
+            return minijinja::escape_formatter(out, state, value);
+        }
+        let shown = crate::input::names::visible(value.as_str().unwrap_or_default());
+        minijinja::escape_formatter(out, state, &minijinja::Value::from(shown.as_ref()))
+    });
     env.add_template("report.html", include_str!("../../templates/report.html")).expect("built-in template parses");
     env.add_template("block.html", include_str!("../../templates/block.html")).expect("built-in template parses");
     env.add_template("style.css", include_str!("../../templates/style.css")).expect("built-in template parses");
@@ -418,7 +428,11 @@ fn slug(id: &str, taken: &mut std::collections::BTreeSet<String>) -> String {
         s = s.replace("--", "-");
     }
     let s = s.trim_matches('-').to_string();
-    let base = if s.is_empty() || s == "gear" { format!("analysis-{s}") } else { s };
+    let base = match s.as_str() {
+        "" => "analysis".to_string(),
+        "gear" => "analysis-gear".to_string(),
+        _ => s,
+    };
     let mut name = base.clone();
     let mut k = 2;
     while !taken.insert(name.clone()) {
@@ -465,7 +479,11 @@ pub fn render(r: &Report) -> Result<Rendered> {
         crate::spec::Plant::None => vec![],
     };
     let mut params = params;
-    for (name, caption, contents) in &r.recording_files {
+    for (id, ext, caption, contents) in &r.recording_files {
+        // Checked at validate time; checked again here so no id can name a file outside the folder.
+        let stem = crate::input::names::file_stem(id)
+            .map_err(|why| Error::Usage(format!("recording `{id}` cannot be written: {why}")))?;
+        let name = format!("recordings/{stem}.{ext}");
         files.push((name.clone(), contents.clone()));
         params.push(BlockView::file(name.clone(), caption.clone()));
     }
@@ -530,10 +548,8 @@ pub fn render(r: &Report) -> Result<Rendered> {
             }
         }
         sections.push(SectionView {
-            anchor: format!(
-                "a-{}",
-                a.id.chars().map(|c| if c.is_ascii_alphanumeric() { c } else { '-' }).collect::<String>()
-            ),
+            // The section's folder name is unique among the report's, so its anchor is too.
+            anchor: format!("a-{dir}"),
             id: a.id.clone(),
             kind: a.kind.clone(),
             error: a.result.as_ref().err().cloned(),

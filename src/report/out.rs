@@ -3,8 +3,8 @@
 //! when it carries the marker (or is an empty folder), never when it is a file, a link, a folder that
 //! holds an input of the run, or any other folder. The new report is written into a hidden sibling and
 //! swapped into place (an atomic exchange where the system has one), so a report stays at `--out` at every
-//! instant; what a killed run leaves behind (`.NAME.tmp-PID`, `.NAME.old-PID`) is cleaned, or restored, by
-//! the next run into the same place.
+//! instant; what a killed run leaves behind (`.NAME.tmp-PID-N`, `.NAME.old-PID-N`, N unique per writer in
+//! the process, so two threads never share one) is cleaned, or restored, by the next run into the same place.
 
 use crate::error::{Error, Result};
 use std::path::{Path, PathBuf};
@@ -20,20 +20,70 @@ pub fn is_report_dir(dir: &Path) -> bool {
 }
 
 /// A report folder written by gearlab before the marker existed: an `index.html` and a `results.json` that
-/// begin as gearlab writes them, and nothing but what that version wrote (so a folder with anything of the
-/// user's in it is never taken for one).
+/// begin as gearlab writes them, and, at every depth, nothing but the files that version wrote
+/// ([`legacy_name`]): so a folder with anything of the user's in it, even deep in `figures/`, is never
+/// taken for one.
 fn is_legacy_report(dir: &Path) -> bool {
     use std::io::Read;
     let begins = |f: &str, sig: &[u8]| {
         let mut head = vec![0u8; sig.len()];
         std::fs::File::open(dir.join(f)).and_then(|mut h| h.read_exact(&mut head)).is_ok() && head == sig
     };
-    let known = ["index.html", "results.json", "tables", "figures", "recordings", "study"];
-    let only_known = std::fs::read_dir(dir)
-        .is_ok_and(|rd| rd.filter_map(|e| e.ok()).all(|e| known.contains(&e.file_name().to_string_lossy().as_ref())));
-    only_known
+    only_legacy_files(dir, "")
         && begins("index.html", super::GALLERY_SIGNATURE.as_bytes())
         && begins("results.json", b"{\n  \"gearlab_version\"")
+}
+
+/// Whether a path (relative, `/`-separated) is one that gearlab wrote before the marker: `index.html`,
+/// `results.json`, `tables/table-N.csv`, `figures/figure-N-M.svg`, `recordings/accelerations.csv`,
+/// `study/samples.csv` (its folders: `tables`, `figures`, `recordings`, `study`).
+fn legacy_name(rel: &str, is_dir: bool) -> bool {
+    let numbered = |s: &str, parts: usize| {
+        let v: Vec<&str> = s.split('-').collect();
+        v.len() == parts && v.iter().all(|p| !p.is_empty() && p.bytes().all(|b| b.is_ascii_digit()))
+    };
+    if is_dir {
+        return matches!(rel, "tables" | "figures" | "recordings" | "study");
+    }
+    match rel.split_once('/') {
+        None => matches!(rel, "index.html" | "results.json"),
+        Some(("tables", f)) => {
+            f.strip_prefix("table-").and_then(|f| f.strip_suffix(".csv")).is_some_and(|n| numbered(n, 1))
+        }
+        Some(("figures", f)) => {
+            f.strip_prefix("figure-").and_then(|f| f.strip_suffix(".svg")).is_some_and(|n| numbered(n, 2))
+        }
+        Some(("recordings", f)) => f == "accelerations.csv",
+        Some(("study", f)) => f == "samples.csv",
+        _ => false,
+    }
+}
+
+/// Whether every entry under `dir` (its path `rel` in the report) is a regular file or folder that
+/// [`legacy_name`] allows; links and anything else make it not a legacy report.
+fn only_legacy_files(dir: &Path, rel: &str) -> bool {
+    let Ok(rd) = std::fs::read_dir(dir) else { return false };
+    let mut count = 0usize;
+    for e in rd {
+        count += 1;
+        // A report of that version had a few hundred files at most.
+        if count > 100_000 {
+            return false;
+        }
+        let Ok(e) = e else { return false };
+        let Ok(name) = e.file_name().into_string() else { return false };
+        let path = if rel.is_empty() { name } else { format!("{rel}/{name}") };
+        let Ok(t) = e.file_type() else { return false };
+        let ok = if t.is_dir() {
+            legacy_name(&path, true) && only_legacy_files(&e.path(), &path)
+        } else {
+            t.is_file() && legacy_name(&path, false)
+        };
+        if !ok {
+            return false;
+        }
+    }
+    true
 }
 
 fn is_empty_dir(dir: &Path) -> bool {
@@ -101,8 +151,18 @@ pub fn check_out(out: &Path, inputs: &[PathBuf]) -> Result<()> {
         }
     }
     for i in inputs {
-        let Ok(ic) = i.canonicalize() else { continue };
-        if ic.starts_with(&target) {
+        // An input as it resolves now, and (an absolute path) as it was given: a file that has gone since
+        // the run still counts where it was. A relative input that no longer resolves cannot be placed,
+        // so the write is refused rather than the input skipped.
+        let now = i.canonicalize().ok();
+        if now.is_none() && !i.is_absolute() {
+            return refuse(format!(
+                "an input of this command, {}, cannot be found from the current folder any more, so gearlab cannot tell whether the report would replace it",
+                i.display()
+            ));
+        }
+        let within = |p: &Path| p.starts_with(&target);
+        if now.as_deref().is_some_and(within) || (i.is_absolute() && within(i)) {
             return refuse(format!("holds {}, an input of this command, which the report would replace", i.display()));
         }
     }
@@ -118,7 +178,15 @@ fn alive(pid: u32) -> bool {
     }
 }
 
-/// The `.NAME.<tag>-PID` siblings of `name` in `parent` whose process has ended.
+/// A name for a hidden sibling of `name` that no other writer uses at the same time: `.NAME.<tag>-PID-N`,
+/// N counted in this process (threads of one process share its id).
+fn sibling(parent: &Path, name: &str, tag: &str) -> PathBuf {
+    static N: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let n = N.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    parent.join(format!(".{name}.{tag}-{}-{n}", std::process::id()))
+}
+
+/// The `.NAME.<tag>-PID[-N]` siblings of `name` in `parent` whose process has ended.
 fn stale(parent: &Path, name: &str, tag: &str) -> Vec<PathBuf> {
     let prefix = format!(".{name}.{tag}-");
     let Ok(rd) = std::fs::read_dir(parent) else { return Vec::new() };
@@ -126,7 +194,8 @@ fn stale(parent: &Path, name: &str, tag: &str) -> Vec<PathBuf> {
         .filter_map(|e| e.ok())
         .filter_map(|e| {
             let f = e.file_name().to_string_lossy().to_string();
-            let pid: u32 = f.strip_prefix(&prefix)?.parse().ok()?;
+            let rest = f.strip_prefix(&prefix)?;
+            let pid: u32 = rest.split('-').next()?.parse().ok()?;
             (pid != std::process::id() && !alive(pid)).then(|| e.path())
         })
         .collect();
@@ -188,7 +257,15 @@ pub fn write(rendered: &Rendered, out: &Path) -> Result<()> {
     std::fs::create_dir_all(parent).map_err(|e| Error::io(parent, "cannot create the output folder", e))?;
     recover(parent, &name, &target);
     check_out(&target, &[])?;
-    let tmp = parent.join(format!(".{name}.tmp-{}", std::process::id()));
+    // Every file lands inside the folder: a path from the analyses or from an id is a plain relative name.
+    if let Some((rel, _)) = rendered.files.iter().find(|(rel, _)| !crate::input::names::is_confined(rel)) {
+        return Err(Error::Usage(format!(
+            "output folder {}: the report would write `{}`, which is not a plain name inside it; nothing was written",
+            out.display(),
+            crate::input::names::visible(rel)
+        )));
+    }
+    let tmp = sibling(parent, &name, "tmp");
     if tmp.symlink_metadata().is_ok() {
         if !is_report_dir(&tmp) {
             return Err(Error::Usage(format!("{} exists and gearlab did not write it; remove it", tmp.display())));
@@ -227,7 +304,7 @@ pub fn write(rendered: &Rendered, out: &Path) -> Result<()> {
     }
     // No atomic exchange: move the old report aside only now that the new one is complete, and put it
     // back if the new one cannot take its place (a later run restores it if this one is killed between).
-    let old = parent.join(format!(".{name}.old-{}", std::process::id()));
+    let old = sibling(parent, &name, "old");
     if let Err(e) = std::fs::rename(&target, &old) {
         let _ = std::fs::remove_dir_all(&tmp);
         return Err(Error::io(out, "cannot move the previous report aside", e));
@@ -261,7 +338,7 @@ pub fn write_file_atomic(path: &Path, bytes: &[u8], signature: &[u8]) -> Result<
             )));
         }
     }
-    let tmp = dir.join(format!(".{name}.tmp-{}", std::process::id()));
+    let tmp = sibling(dir, &name, "tmp");
     std::fs::write(&tmp, bytes).map_err(|e| {
         let _ = std::fs::remove_file(&tmp);
         Error::io(&tmp, "cannot write", e)

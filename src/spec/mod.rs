@@ -86,6 +86,9 @@ pub struct Plan {
     pub limits: budget::Limits,
     /// Warnings (deprecated spellings), each `file:line:col: `path`: message`.
     pub warnings: Vec<String>,
+    /// The analyses run (`None`: all); the others stay in the plan, so an analysis that takes another's
+    /// result (an estimated FRF, an identification) still finds it.
+    pub run_only: Option<Vec<String>>,
 }
 
 impl crate::analysis::Peers for Plan {
@@ -147,7 +150,165 @@ pub fn read_text(path: &Path, max: u64, what: &'static str) -> Result<String> {
 }
 
 /// Parses spec text (YAML) into [`SpecFile`], with errors carrying file, line, column and field path.
+/// Every block with an error is reported in one run (as a compiler does): after an error, the block that
+/// holds it — an item of a top-level list (`analyses`, `recordings`) or else a top-level key — is set aside
+/// (its lines read as comments, so every line keeps its number) and the rest is parsed again, up to
+/// [`MAX_PARSE_ERRORS`] errors. Errors within one block are reported one at a time.
 pub fn parse(source: &Source) -> Result<SpecFile> {
+    let first = match parse_once(source) {
+        Ok(spec) => return Ok(spec),
+        Err(e) => e,
+    };
+    let mut errors = vec![first];
+    let mut text = source.text.clone();
+    // The lines of the blocks set aside, and the top-level key lines above them: an error there follows
+    // from the setting aside (a list left empty), not from the user's text.
+    let mut aside: Vec<Aside> = Vec::new();
+    while errors.len() < MAX_PARSE_ERRORS {
+        // Only after an error in the data (a wrong type, an unknown or missing field) is the rest still
+        // YAML that reads as the user meant; after a syntax error it is not.
+        let Some(line) = errors.last().filter(|e| is_data_error(e)).and_then(error_line) else { break };
+        let Some((masked, block)) = mask_block(&text, line) else { break };
+        text = masked;
+        aside.push(block);
+        match parse_once(&Source { path: source.path.clone(), text: text.clone() }) {
+            Ok(_) => break,
+            Err(e) => {
+                let follows = !is_data_error(&e)
+                    || error_line(&e)
+                        .is_none_or(|l| aside.iter().any(|a| l == a.top + 1 || (a.from + 1..=a.to).contains(&l)));
+                if follows {
+                    break;
+                }
+                // Positions and snippets are of the user's own text (the masked lines are comments).
+                let e = match e {
+                    Error::Spec(mut d) => {
+                        d.snippet = crate::error::snippet(&source.text, d.pos);
+                        d.path = unshift(&d.path, &aside);
+                        Error::Spec(d)
+                    }
+                    other => other,
+                };
+                if errors.iter().any(|x| x.to_string() == e.to_string()) {
+                    break;
+                }
+                errors.push(e);
+            }
+        }
+    }
+    if errors.len() == 1 {
+        return Err(errors.remove(0));
+    }
+    Err(Error::Many(errors))
+}
+
+/// Whether a parse error is one of the data, at a field (not of the YAML's syntax, not of the document).
+fn is_data_error(e: &Error) -> bool {
+    let Error::Spec(d) = e else { return false };
+    let data = [
+        "unknown field",
+        "missing field",
+        "invalid type",
+        "invalid value",
+        "invalid length",
+        "unknown variant",
+        "expected a number",
+        "expected a whole number",
+        "expected a single value",
+        "unknown analysis kind",
+    ];
+    !d.path.is_empty() && d.path != "." && data.iter().any(|p| d.message.starts_with(p))
+}
+
+/// The most parse errors one run reports.
+pub const MAX_PARSE_ERRORS: usize = 20;
+
+/// The 1-based line of a located spec error.
+fn error_line(e: &Error) -> Option<usize> {
+    match e {
+        Error::Spec(d) if d.pos.line > 0 => Some(d.pos.line as usize),
+        _ => None,
+    }
+}
+
+/// `text` with the block holding `line` (1-based) turned into comment lines — the item of a block list
+/// under a top-level key, or the whole top-level key — and that block; `None` where the line is in no such
+/// block (a document-level error).
+fn mask_block(text: &str, line: usize) -> Option<(String, Aside)> {
+    let lines: Vec<&str> = text.lines().collect();
+    let idx = line.checked_sub(1).filter(|&i| i < lines.len())?;
+    let content = |l: &str| !l.trim().is_empty() && !l.trim_start().starts_with('#');
+    // Indentation in spaces; a line that starts with a tab is never at the top level.
+    let indent = |l: &str| if l.starts_with('\t') { usize::MAX } else { l.len() - l.trim_start_matches(' ').len() };
+    // The top-level key: the last line at column 1 with content at or before the error line.
+    let top = (0..=idx).rev().find(|&i| content(lines[i]) && indent(lines[i]) == 0)?;
+    let top_end = (top + 1..lines.len()).find(|&i| content(lines[i]) && indent(lines[i]) == 0).unwrap_or(lines.len());
+    // Within it, a block list's item: the last `- ` line at the list's indentation at or before the line.
+    let item_indent = (top + 1..top_end).find(|&i| content(lines[i])).and_then(|i| {
+        let t = lines[i].trim_start_matches(' ');
+        (t.starts_with("- ") || t == "-").then(|| indent(lines[i]))
+    });
+    let mut item = None;
+    let (from, to) = match item_indent {
+        Some(w) => {
+            let is_item = |i: usize| {
+                content(lines[i]) && indent(lines[i]) == w && lines[i].trim_start_matches(' ').starts_with('-')
+            };
+            match (top + 1..=idx).rev().find(|&i| is_item(i)) {
+                Some(start) => {
+                    item = Some((top + 1..start).filter(|&i| is_item(i)).count());
+                    (start, (start + 1..top_end).find(|&i| is_item(i)).unwrap_or(top_end))
+                }
+                None => (top, top_end),
+            }
+        }
+        None => (top, top_end),
+    };
+    let key = lines[top].split(':').next().unwrap_or("").trim().to_string();
+    let mut out = String::with_capacity(text.len());
+    for (i, l) in lines.iter().enumerate() {
+        if (from..to).contains(&i) && content(l) {
+            out.push('#');
+            out.push_str(&" ".repeat(l.len().saturating_sub(1)));
+        } else {
+            out.push_str(l);
+        }
+        out.push('\n');
+    }
+    Some((out, Aside { top, from, to, list_item: item.map(|k| (key, k)) }))
+}
+
+/// A block [`mask_block`] set aside: its top-level key's line, its first and one past its last line
+/// (0-based), and, for an item of a list, the list's key and the item's index in the user's text.
+struct Aside {
+    top: usize,
+    from: usize,
+    to: usize,
+    list_item: Option<(String, usize)>,
+}
+
+/// A field path of the text with items set aside (`analyses[1]` where `analyses[0]` is set aside) as it
+/// is in the user's text (`analyses[2]`).
+fn unshift(path: &str, aside: &[Aside]) -> String {
+    for key in aside.iter().filter_map(|a| a.list_item.as_ref().map(|l| &l.0)) {
+        let Some(rest) = path.strip_prefix(&format!("{key}[")) else { continue };
+        let Some((k, tail)) = rest.split_once(']') else { continue };
+        let Ok(mut k) = k.parse::<usize>() else { continue };
+        let mut gone: Vec<usize> =
+            aside.iter().filter_map(|a| a.list_item.as_ref().filter(|l| &l.0 == key).map(|l| l.1)).collect();
+        gone.sort_unstable();
+        for g in gone {
+            if g <= k {
+                k += 1;
+            }
+        }
+        return format!("{key}[{k}]{tail}");
+    }
+    path.to_string()
+}
+
+/// One parse of the text, stopping at its first error.
+fn parse_once(source: &Source) -> Result<SpecFile> {
     let opts = serde_saphyr::options! { strict_booleans: true };
     let path = RefCell::new(String::new());
     let text = source.text.as_str();
@@ -174,6 +335,15 @@ pub fn parse(source: &Source) -> Result<SpecFile> {
             }
         }
         message = message.replace(", set DuplicateKeyPolicy in Options if acceptable", "");
+        // The YAML reader's own limits, said in words (it prints its Rust value, `Nodes { nodes: 250001 }`).
+        if let Some(rest) = message.strip_prefix("budget breached: ") {
+            let what = rest.split_whitespace().next().unwrap_or("").to_ascii_lowercase();
+            let count: String = rest.chars().filter(|c| c.is_ascii_digit()).collect();
+            message = format!(
+                "the spec is too large to read: more than {} YAML {what} (a spec is a short text; give long data in a file)",
+                count.parse::<u64>().map_or(count.clone(), |n| n.saturating_sub(1).to_string())
+            );
+        }
         if message == "invalid floating point" {
             message = "expected a number".into();
         }
@@ -221,6 +391,10 @@ fn indentation_slip(source: &Source, message: &str, pos: Pos, path: &str) -> Opt
 
 /// A hint for common parse errors.
 fn hint_for(message: &str) -> Option<String> {
+    // A misspelt field first: its list of fields may hold any word (`stable`, `table_speeds_rpm`).
+    if message.starts_with("unknown field") || message.starts_with("unknown variant") {
+        return did_you_mean(message);
+    }
     if message.contains("expected a number")
         || message.contains("expected f64")
         || message.contains("invalid type: string")
@@ -228,10 +402,8 @@ fn hint_for(message: &str) -> Option<String> {
         Some("numbers are plain SI values without units, e.g. `k: 1.0e8` for 100 MN/m".into())
     } else if message.contains("duplicate mapping key") {
         Some("each key may appear once in a mapping".into())
-    } else if message.contains("tab") {
+    } else if message.starts_with("tabs disallowed") || message.contains("tab character") {
         Some("indent YAML with spaces, not tabs".into())
-    } else if message.contains("unknown field") || message.contains("unknown variant") {
-        did_you_mean(message)
     } else {
         None
     }
@@ -329,6 +501,26 @@ pub fn check_with(source: Source, spec: SpecFile, opts: CheckOptions) -> Result<
     let mut rec_ids = std::collections::BTreeSet::new();
     let mut recs_ok = true;
     for (i, r) in spec.recordings.iter().enumerate() {
+        // An id names the recording's files (`write: true`) and is shown in the page: one rule for both.
+        let written = r.write.as_ref().is_some_and(|w| w.value);
+        let id_rule = if written {
+            crate::input::names::file_stem(&r.id.value).err()
+        } else {
+            crate::input::names::id_problem(&r.id.value)
+        };
+        if let Some(why) = id_rule {
+            errors.push(source.error(
+                &r.id,
+                format!("recordings[{i}].id"),
+                why,
+                Some(if written {
+                    "a written recording's id is its file name in the report's `recordings/` folder: use letters, digits, `-`, `_`, e.g. `run-1`".into()
+                } else {
+                    "use letters, digits, `-` and `_`, e.g. `run-1`".into()
+                }),
+            ));
+            continue;
+        }
         if !rec_ids.insert(r.id.value.clone()) {
             errors.push(source.error(
                 &r.id,
@@ -419,6 +611,7 @@ pub fn check_with(source: Source, spec: SpecFile, opts: CheckOptions) -> Result<
             source,
             limits,
             warnings: warnings.into_inner(),
+            run_only: None,
         }),
         1 => Err(errors.remove(0)),
         _ => Err(Error::Many(errors)),
@@ -449,12 +642,12 @@ fn check_analysis(
     seen: &mut std::collections::BTreeSet<String>,
 ) -> Result<Option<PlannedAnalysis>> {
     let source = inp.source;
-    if a.id.value.trim().is_empty() {
+    if let Some(why) = crate::input::names::id_problem(&a.id.value) {
         return Err(source.error(
             &a.id,
             format!("{at}.id"),
-            "the id is empty",
-            Some("give each analysis a short unique id, e.g. `modes`".into()),
+            why,
+            Some("give each analysis a short unique id of visible characters, e.g. `modes`".into()),
         ));
     }
     if !seen.insert(a.id.value.clone()) {
