@@ -12,7 +12,10 @@ CLI's safety rules.
 
 from __future__ import annotations
 
+import copy
 import json
+import math
+import numbers
 import os
 import re
 from collections.abc import Mapping
@@ -107,17 +110,24 @@ def _array(v: Any) -> Any:
     if isinstance(v, list):
         if v and all(_number(x) for x in v) and any(x is not None for x in v):
             if all(isinstance(x, int) for x in v):
-                return np.asarray(v, dtype=np.int64)
-            return np.asarray([np.nan if x is None else x for x in v], dtype=np.float64)
+                return _frozen(np.asarray(v, dtype=np.int64))
+            return _frozen(np.asarray([np.nan if x is None else x for x in v], dtype=np.float64))
         if (
             v
             and all(isinstance(r, list) and r and all(_number(x) for x in r) for r in v)
             and len({len(r) for r in v}) == 1
             and any(x is not None for r in v for x in r)
         ):
-            return np.asarray([[np.nan if x is None else x for x in r] for r in v], dtype=np.float64)
+            return _frozen(np.asarray([[np.nan if x is None else x for x in r] for r in v], dtype=np.float64))
         return [_array(x) for x in v]
     return v
+
+
+def _frozen(a: np.ndarray) -> np.ndarray:
+    """A result's array, read-only: a result is what the run computed, so writing into it raises instead
+    of changing what later reads of the same result return (``a.copy()`` gives a writable one)."""
+    a.flags.writeable = False
+    return a
 
 
 class Records(list):
@@ -165,8 +175,8 @@ class Result(Mapping):
         return list(self._data) + ["to_dict"]
 
     def to_dict(self) -> dict:
-        """The plain JSON value (as in results.json)."""
-        return self._data
+        """The plain JSON value (as in results.json), a copy of its own: changing it changes no result."""
+        return copy.deepcopy(self._data)
 
     def __repr__(self) -> str:
         head = ", ".join(list(self._data)[:8])
@@ -186,6 +196,20 @@ class Report:
         self._by_id = {a["id"]: a for a in self._dict["analyses"]}
         self._html: Optional[str] = None
 
+    def __getstate__(self) -> dict:
+        # A report travels (pickle, multiprocessing, copy.deepcopy) as its rendered files, results.json,
+        # its failures and its inputs: a copy writes the same folder, with the same checks.
+        return {
+            "files": [(name, bytes(data)) for name, data in self._native.files()],
+            "json": self._native.results_json(),
+            "failures": list(self._native.failures()),
+            "inputs": list(self._native.inputs()),
+        }
+
+    def __setstate__(self, state: dict) -> None:
+        native = _native.NativeReport(state["files"], state["json"], state["failures"], state["inputs"])
+        self.__init__(native)  # type: ignore[misc]
+
     @property
     def ids(self) -> list:
         """The analysis ids, in the spec's order."""
@@ -201,7 +225,7 @@ class Report:
             raise AnalysisError(f"analysis `{id}` failed: {self._failed[id]}", analysis=id)
         if id not in self._by_id:
             raise KeyError(f"no analysis `{id}`; ids: {', '.join(self._by_id)}")
-        return Result(self._by_id[id])
+        return Result(copy.deepcopy(self._by_id[id]))
 
     def __contains__(self, id: object) -> bool:
         return id in self._by_id
@@ -263,15 +287,26 @@ class Spec:
     read relative to its folder.
     """
 
-    def __init__(self, text: str, name: str = "spec.yaml", overrides: Sequence[tuple] = ()) -> None:
+    def __init__(self, text: str, name: PathLike = "spec.yaml", overrides: Sequence[tuple] = ()) -> None:
+        if not isinstance(text, str):
+            raise SpecError(f"a spec is YAML text (str), got {type(text).__name__}", path="")
         self.text = text
-        self.name = name
-        self.overrides = tuple((str(p), float(v)) for p, v in overrides)
+        # Absolute from the start: data files named in the spec are read from its folder, and a report
+        # written after an `os.chdir` still knows which files were its inputs.
+        self.name = os.path.abspath(_path_name(name))
+        self.overrides = tuple((str(p), _value(str(p), v)) for p, v in overrides)
 
     @classmethod
-    def from_dict(cls, d: Mapping, name: str = "spec.yaml") -> "Spec":
-        """A spec from a dict shaped like the YAML (JSON is YAML, so the core reads it as written)."""
-        return cls(json.dumps(d, indent=1), name)
+    def from_dict(cls, d: Mapping, name: PathLike = "spec.yaml") -> "Spec":
+        """A spec from a dict shaped like the YAML. Values are plain JSON values: numbers (NumPy numeric
+        scalars and arrays are taken as numbers and lists), strings, booleans, lists (tuples too) and
+        dicts with string keys; anything else (bytes, complex, NaN or infinity, a non-string key, a dict
+        that contains itself) raises :class:`SpecError` with the ``path`` of the value."""
+        if not isinstance(d, Mapping):
+            raise SpecError(f"a spec is a mapping, got {type(d).__name__}", path="")
+        plain = _plain(d, "", set())
+        _numbers_not_text(plain, _spec_schema(), _spec_schema(), "")
+        return cls(json.dumps(plain, indent=1, allow_nan=False), name)
 
     def validate(self) -> dict:
         """Checks the spec as ``gearlab run`` does before computing anything; raises :class:`SpecError`.
@@ -283,8 +318,14 @@ class Spec:
 
     def with_value(self, path: str, value: float) -> "Spec":
         """A copy with one parameter set (the paths of ``over:``, e.g. ``gear.mesh.sun_planet.k``);
-        checked when the copy is validated or run."""
-        return Spec(self.text, self.name, self.overrides + ((path, value),))
+        checked when the copy is validated or run. The value is a real number: an ``int``, a ``float`` or
+        a NumPy numeric scalar; a bool, a string, bytes or a complex number raises :class:`SpecError`
+        with the ``path``."""
+        if not isinstance(path, str):
+            raise SpecError(f"a parameter path is a str such as `gear.carrier.mass`, got {type(path).__name__}", path="")
+        copy_ = Spec(self.text, self.name, self.overrides)
+        copy_.overrides = self.overrides + ((path, _value(path, value)),)
+        return copy_
 
     def run(
         self,
@@ -296,6 +337,8 @@ class Spec:
         ``out`` when given. ``progress=True`` shows progress on stderr (lines where it is no terminal)."""
         if isinstance(analyses, str):
             analyses = [analyses]
+        if analyses is not None and not all(isinstance(a, str) for a in analyses):
+            raise SpecError("analyses are given by their ids (str)", path="analyses")
         try:
             native = _native.run(
                 self.name,
@@ -303,6 +346,7 @@ class Spec:
                 list(self.overrides),
                 None if analyses is None else list(analyses),
                 bool(progress),
+                None if out is None else os.path.abspath(os.fspath(out)),
             )
         except _native.NativeError as e:
             _raise(e)
@@ -317,15 +361,156 @@ class Spec:
 
 
 def load(path: PathLike) -> Spec:
-    """Reads a spec file (its folder is where relative data paths are read from)."""
-    p = os.fspath(path)
+    """Reads a spec file (its folder is where relative data paths are read from; the path is made
+    absolute now, so a later ``os.chdir`` changes neither)."""
+    p = os.path.abspath(_path_name(path))
     with open(p, encoding="utf-8") as f:
         return Spec(f.read(), p)
 
 
-def loads(text: str, name: str = "spec.yaml") -> Spec:
-    """A spec from YAML text."""
+def loads(text: str, name: PathLike = "spec.yaml") -> Spec:
+    """A spec from YAML text; ``name`` (a str or a path) stands for its file: data files are read from
+    its folder, taken from the current folder now."""
     return Spec(text, name)
+
+
+def _path_name(name: Any) -> str:
+    """A spec's name as a str (a str or an ``os.PathLike``); a :class:`SpecError` for anything else."""
+    try:
+        name = os.fspath(name)
+    except TypeError:
+        raise SpecError(f"a spec's name is a str or a path, got {type(name).__name__}", path="") from None
+    if isinstance(name, bytes):
+        raise SpecError("a spec's name is a str or a path, got bytes", path="")
+    return name
+
+
+def _value(path: str, v: Any) -> float:
+    """A parameter value as the core takes it: a finite real number (int, float, NumPy integer or float
+    scalar); anything else is a :class:`SpecError` naming the path and what was given."""
+    if isinstance(v, (bool, np.bool_)) or not isinstance(v, (numbers.Integral, numbers.Real)):
+        raise SpecError(
+            f"`{path}` takes a number (int or float), got {type(v).__name__} {_shown(v)}",
+            path=path,
+            hint="give the value in SI units as a number, e.g. 2e8",
+        )
+    try:
+        x = float(v)
+    except OverflowError:
+        raise SpecError(f"`{path}`: {_shown(v)} is too large for a floating-point number", path=path) from None
+    if not math.isfinite(x):
+        raise SpecError(f"`{path}` takes a finite number, got {x}", path=path)
+    return x
+
+
+_SCHEMA: Optional[dict] = None
+
+
+def _spec_schema() -> dict:
+    """The spec's JSON Schema (read once)."""
+    global _SCHEMA
+    if _SCHEMA is None:
+        _SCHEMA = json.loads(_native.spec_schema())
+    return _SCHEMA
+
+
+def _numeric_only(schema: dict, root: dict, depth: int = 0) -> bool:
+    """Whether every value the schema allows (other than null) is a number."""
+    if depth > 20:
+        return False
+    if "$ref" in schema:
+        name = schema["$ref"].rsplit("/", 1)[-1]
+        return _numeric_only(root.get("definitions", {}).get(name, {}), root, depth + 1)
+    for key in ("anyOf", "oneOf"):
+        if key in schema:
+            branches = [b for b in schema[key] if b.get("type") != "null"]
+            return bool(branches) and all(_numeric_only(b, root, depth + 1) for b in branches)
+    t = schema.get("type")
+    types = set(t) if isinstance(t, list) else {t}
+    types.discard("null")
+    return bool(types) and types <= {"number", "integer"}
+
+
+def _resolve(schema: dict, root: dict) -> list:
+    """The object or array schemas a value may match (through `$ref`, `anyOf`, `oneOf`)."""
+    if "$ref" in schema:
+        name = schema["$ref"].rsplit("/", 1)[-1]
+        return _resolve(root.get("definitions", {}).get(name, {}), root)
+    out = []
+    for key in ("anyOf", "oneOf", "allOf"):
+        for b in schema.get(key, []):
+            out += _resolve(b, root)
+    return out + [schema]
+
+
+def _numbers_not_text(v: Any, schema: dict, root: dict, path: str) -> None:
+    """A :class:`SpecError` where a string stands for a field that takes only numbers (``"mass": "5.43"``:
+    a number in quotes is text, and a typed caller means a number)."""
+    if isinstance(v, str):
+        if _numeric_only(schema, root):
+            raise SpecError(
+                f"`{path}` takes a number, got the text {_shown(v)}",
+                path=path,
+                hint="give the number itself, not in quotes, e.g. 5.43",
+            )
+        return
+    for s in _resolve(schema, root):
+        if isinstance(v, dict) and "properties" in s:
+            props = s["properties"]
+            const = props.get("kind", {}).get("const") if isinstance(props.get("kind"), dict) else None
+            if const is not None and v.get("kind") != const:
+                continue  # another analysis kind's fields
+            extra = s.get("additionalProperties")
+            for k, x in v.items():
+                sub = props.get(k, extra if isinstance(extra, dict) else None)
+                if sub is not None:
+                    _numbers_not_text(x, sub, root, f"{path}.{k}" if path else k)
+        elif isinstance(v, list) and isinstance(s.get("items"), dict):
+            for i, x in enumerate(v):
+                _numbers_not_text(x, s["items"], root, f"{path}[{i}]")
+
+
+def _shown(v: Any) -> str:
+    """A value for a message, at most 60 characters."""
+    r = repr(v)
+    return r if len(r) <= 60 else r[:57] + "…"
+
+
+def _plain(v: Any, path: str, seen: set) -> Any:
+    """``v`` as plain JSON (see :meth:`Spec.from_dict`), or a :class:`SpecError` at its ``path``."""
+    at = path or "(the spec)"
+    if isinstance(v, (dict, list, tuple, np.ndarray)) or isinstance(v, Mapping):
+        if id(v) in seen:
+            raise SpecError(f"`{at}` contains itself", path=path)
+        seen = seen | {id(v)}
+    if isinstance(v, Mapping):
+        out = {}
+        for k, x in v.items():
+            if not isinstance(k, str):
+                raise SpecError(f"`{at}` has the key {_shown(k)}; keys are str", path=path)
+            out[k] = _plain(x, f"{path}.{k}" if path else k, seen)
+        return out
+    if isinstance(v, np.ndarray):
+        v = v.tolist()
+    if isinstance(v, (list, tuple)):
+        return [_plain(x, f"{path}[{i}]", seen) for i, x in enumerate(v)]
+    if v is None or isinstance(v, (str, bool)):
+        return v
+    if isinstance(v, np.bool_):
+        return bool(v)
+    if isinstance(v, (numbers.Integral, numbers.Real)):
+        if isinstance(v, numbers.Integral):
+            if abs(int(v)) > 2**63:
+                raise SpecError(f"`{at}` is {_shown(v)}, too large for a number of the spec", path=path)
+            return int(v)
+        x = float(v)
+        if not math.isfinite(x):
+            raise SpecError(f"`{at}` is {x}; values are finite numbers", path=path)
+        return x
+    raise SpecError(
+        f"`{at}` is {type(v).__name__} {_shown(v)}; a spec holds numbers, strings, booleans, lists and maps",
+        path=path,
+    )
 
 
 def results_schema() -> dict:

@@ -1,12 +1,15 @@
 //! `gearlab._native`: the thin PyO3 layer of the Python package. Everything numerical, every check and
-//! every file written is the core crate's (the CLI's); this module moves text in and results out, releases
-//! the GIL while the core works, and turns the core's errors into one exception type whose arguments the
-//! Python layer (`gearlab/__init__.py`) maps onto `SpecError`, `AnalysisError` and `OutputError`.
+//! every file written is the core crate's (the CLI's); this module moves text in and results out, runs the
+//! core on a thread and a thread pool of the run's own (so the GIL is free, Ctrl-C stops the run within a
+//! loop step, and a process made by `fork` computes with fresh threads), and turns the core's errors into
+//! one exception type whose arguments the Python layer (`gearlab/__init__.py`) maps onto `SpecError`,
+//! `AnalysisError` and `OutputError`.
 
 use gearlab::error::Error;
 use pyo3::create_exception;
 use pyo3::exceptions::PyException;
 use pyo3::prelude::*;
+use pyo3::types::PyBytes;
 use std::path::{Path, PathBuf};
 
 create_exception!(
@@ -16,10 +19,22 @@ create_exception!(
     "An error of the gearlab core: args are (kind, message, file, line, column, path, hint)."
 );
 
+/// The longest message handed to Python, in characters: a spec of one 100 MB line must not give an
+/// exception of 100 MB (the core already cuts snippets; this bounds anything else that quotes input).
+const MAX_MESSAGE_CHARS: usize = 4000;
+
+/// `s` cut to `max` characters (on a character boundary), saying how much was cut.
+fn bounded(s: String, max: usize) -> String {
+    match s.char_indices().nth(max) {
+        None => s,
+        Some((i, _)) => format!("{}… ({} more characters)", &s[..i], s[i..].chars().count()),
+    }
+}
+
 /// The core's error as a Python exception: (kind, message, file, line, column, path, hint), with the
-/// message exactly as the CLI prints it.
+/// message as the CLI prints it (bounded in length).
 fn py_err(e: Error) -> PyErr {
-    let message = e.to_string();
+    let message = bounded(e.to_string(), MAX_MESSAGE_CHARS);
     let first = match &e {
         Error::Spec(d) => Some(d.as_ref().clone()),
         Error::Many(v) => v.iter().find_map(|x| match x {
@@ -39,7 +54,7 @@ fn py_err(e: Error) -> PyErr {
             (d.pos.line > 0).then_some(d.pos.line),
             (d.pos.line > 0).then_some(d.pos.column),
             (!d.path.is_empty()).then_some(d.path),
-            d.hint,
+            d.hint.map(|h| bounded(h, MAX_MESSAGE_CHARS)),
         ),
         None => (None, None, None, None, None),
     };
@@ -64,28 +79,78 @@ fn check(py: Python<'_>, name: &str, text: String, overrides: Vec<(String, f64)>
     .map_err(py_err)
 }
 
-/// A finished run: the core's report, kept to render or write on request.
+/// What a report holds: the core's report (rendered on request), or its rendered files (a report that
+/// came back through pickle).
+enum Held {
+    Live(Box<gearlab::report::Report>),
+    Stored { files: Vec<(String, Vec<u8>)>, json: String, failures: Vec<(String, String)> },
+}
+
+/// A finished run: its report, kept to render or write on request, and the files it read (resolved when
+/// it ran, so a later change of the working folder cannot hide them from the write's check).
 #[pyclass(module = "gearlab._native")]
 struct NativeReport {
-    report: gearlab::report::Report,
+    held: Held,
     inputs: Vec<PathBuf>,
+}
+
+impl NativeReport {
+    fn rendered(&self) -> gearlab::error::Result<gearlab::report::Rendered> {
+        match &self.held {
+            Held::Live(r) => gearlab::report::render(r),
+            Held::Stored { files, .. } => Ok(gearlab::report::Rendered { files: files.clone() }),
+        }
+    }
 }
 
 #[pymethods]
 impl NativeReport {
+    /// A report from its rendered files, results.json's text, its failures and its inputs (pickle).
+    #[new]
+    fn new(
+        files: Vec<(String, Vec<u8>)>,
+        json: String,
+        failures: Vec<(String, String)>,
+        inputs: Vec<String>,
+    ) -> NativeReport {
+        NativeReport {
+            held: Held::Stored { files, json, failures },
+            inputs: inputs.into_iter().map(PathBuf::from).collect(),
+        }
+    }
+
     /// results.json's text, exactly as the CLI writes it.
     fn results_json(&self) -> String {
-        self.report.results_json_text()
+        match &self.held {
+            Held::Live(r) => r.results_json_text(),
+            Held::Stored { json, .. } => json.clone(),
+        }
     }
 
     /// The ids of the analyses that failed, with their messages.
     fn failures(&self) -> Vec<(String, String)> {
-        self.report.analyses.iter().filter_map(|a| a.result.as_ref().err().map(|e| (a.id.clone(), e.clone()))).collect()
+        match &self.held {
+            Held::Live(r) => {
+                r.analyses.iter().filter_map(|a| a.result.as_ref().err().map(|e| (a.id.clone(), e.clone()))).collect()
+            }
+            Held::Stored { failures, .. } => failures.clone(),
+        }
+    }
+
+    /// The rendered files of the report folder: (relative path, bytes).
+    fn files<'py>(&self, py: Python<'py>) -> PyResult<Vec<(String, Bound<'py, PyBytes>)>> {
+        let rendered = py.detach(|| self.rendered()).map_err(py_err)?;
+        Ok(rendered.files.into_iter().map(|(n, b)| (n, PyBytes::new(py, &b))).collect())
+    }
+
+    /// The inputs (absolute paths) the write is checked against.
+    fn inputs(&self) -> Vec<String> {
+        self.inputs.iter().map(|p| p.display().to_string()).collect()
     }
 
     /// index.html's text (self-contained: inline CSS and SVG).
     fn html(&self, py: Python<'_>) -> PyResult<String> {
-        let rendered = py.detach(|| gearlab::report::render(&self.report)).map_err(py_err)?;
+        let rendered = py.detach(|| self.rendered()).map_err(py_err)?;
         let page = rendered.files.iter().find(|(n, _)| n == "index.html").map(|(_, b)| b.clone()).unwrap_or_default();
         Ok(String::from_utf8_lossy(&page).into_owned())
     }
@@ -96,7 +161,7 @@ impl NativeReport {
         let out = PathBuf::from(out);
         py.detach(|| -> gearlab::error::Result<()> {
             gearlab::report::check_out(&out, &self.inputs)?;
-            let rendered = gearlab::report::render(&self.report)?;
+            let rendered = self.rendered()?;
             gearlab::report::write(&rendered, &out)
         })
         .map_err(py_err)?;
@@ -104,10 +169,20 @@ impl NativeReport {
     }
 }
 
-/// Plans and runs a spec's text (only the analyses named, when some are), with the GIL released; progress
-/// lines on stderr when asked.
+/// The inputs of a plan that are files now, as absolute resolved paths (a spec given as text has no file).
+fn resolved_inputs(plan: &gearlab::spec::Plan) -> Vec<PathBuf> {
+    plan.inputs().iter().filter_map(|p| p.canonicalize().ok()).collect()
+}
+
+/// What the run thread sends back.
+type Outcome = std::thread::Result<gearlab::error::Result<(gearlab::report::Report, Vec<PathBuf>)>>;
+
+/// Plans and runs a spec's text (only the analyses named, when some are), on a thread of its own with a
+/// thread pool of its own: the GIL is released, Ctrl-C (any Python signal handler's exception) stops the
+/// run at its next loop step and is raised here, and after `fork` the child builds its own threads. With
+/// `out`, the output folder is checked before anything is computed. Progress lines on stderr when asked.
 #[pyfunction]
-#[pyo3(signature = (name, text, overrides, analyses=None, progress=false))]
+#[pyo3(signature = (name, text, overrides, analyses=None, progress=false, out=None))]
 fn run(
     py: Python<'_>,
     name: &str,
@@ -115,22 +190,84 @@ fn run(
     overrides: Vec<(String, f64)>,
     analyses: Option<Vec<String>>,
     progress: bool,
+    out: Option<String>,
 ) -> PyResult<NativeReport> {
     let name = PathBuf::from(name);
-    let (report, inputs) = py
-        .detach(move || -> gearlab::error::Result<_> {
-            let mut plan = gearlab::plan_text(Path::new(&name), text, options(overrides))?;
-            if let Some(ids) = &analyses {
-                gearlab::select_analyses(&mut plan, ids)?;
-            }
-            gearlab::progress::set_always(progress);
-            gearlab::progress::set_quiet(!progress);
-            let report = gearlab::execute(&plan);
-            gearlab::progress::set_always(false);
-            Ok((report, plan.inputs()))
+    let cancel = gearlab::progress::Cancel::default();
+    let (tx, rx) = std::sync::mpsc::channel::<Outcome>();
+    // Waited on with the GIL released, so shared with the waiting closure behind a lock.
+    let rx = std::sync::Mutex::new(rx);
+    let token = cancel.clone();
+    let worker = std::thread::Builder::new()
+        .name("gearlab-run".into())
+        .spawn(move || {
+            token.enter();
+            let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| -> gearlab::error::Result<_> {
+                let mut plan = gearlab::plan_text(Path::new(&name), text, options(overrides))?;
+                if let Some(ids) = &analyses {
+                    gearlab::select_analyses(&mut plan, ids)?;
+                }
+                let inputs = resolved_inputs(&plan);
+                if let Some(out) = &out {
+                    gearlab::report::check_out(Path::new(out), &inputs)?;
+                }
+                gearlab::progress::set_always(progress);
+                gearlab::progress::set_quiet(!progress);
+                let pool_token = token.clone();
+                let pool = rayon::ThreadPoolBuilder::new()
+                    .thread_name(|k| format!("gearlab-{k}"))
+                    .start_handler(move |_| pool_token.enter())
+                    .build()
+                    .map_err(|e| Error::Usage(format!("cannot start the run's threads: {e}")))?;
+                let report = pool.install(|| gearlab::execute(&plan));
+                gearlab::progress::set_always(false);
+                Ok((report, inputs))
+            }));
+            let _ = tx.send(outcome);
         })
-        .map_err(py_err)?;
-    Ok(NativeReport { report, inputs })
+        .map_err(|e| py_err(Error::Usage(format!("cannot start the run's thread: {e}"))))?;
+    let outcome = loop {
+        match py.detach(|| {
+            rx.lock().map_or(Err(std::sync::mpsc::RecvTimeoutError::Disconnected), |r| {
+                r.recv_timeout(std::time::Duration::from_millis(50))
+            })
+        }) {
+            Ok(o) => break o,
+            Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {
+                if let Err(interrupt) = py.check_signals() {
+                    // Stop the run at its next step and wait for its threads: nothing is left running
+                    // or half-written when the exception reaches the caller.
+                    cancel.set();
+                    py.detach(|| {
+                        let _ = worker.join();
+                    });
+                    return Err(interrupt);
+                }
+            }
+            Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => {
+                return Err(py_err(Error::Numerical("the run's thread ended without a result".into())));
+            }
+        }
+    };
+    let _ = worker.join();
+    match outcome {
+        Ok(Ok((report, inputs))) => Ok(NativeReport { held: Held::Live(Box::new(report)), inputs }),
+        Ok(Err(e)) => Err(py_err(e)),
+        Err(payload) => {
+            let what = payload
+                .downcast_ref::<String>()
+                .cloned()
+                .or_else(|| payload.downcast_ref::<&str>().map(|s| s.to_string()))
+                .unwrap_or_else(|| "an internal error".into());
+            Err(py_err(Error::Numerical(format!("the run stopped on an internal error (a bug in gearlab): {what}"))))
+        }
+    }
+}
+
+/// The JSON Schema of the spec (draft-07), as text (what editors validate specs with).
+#[pyfunction]
+fn spec_schema() -> String {
+    gearlab::schema()
 }
 
 /// The JSON Schema of results.json (draft-07), as text.
@@ -147,6 +284,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(check, m)?)?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(results_schema, m)?)?;
+    m.add_function(wrap_pyfunction!(spec_schema, m)?)?;
     m.add_class::<NativeReport>()?;
     Ok(())
 }

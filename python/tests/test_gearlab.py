@@ -80,11 +80,13 @@ def test_a_spec_error_is_a_spec_error_with_its_line_and_column(tmp_path, monkeyp
     text = "title: bad\ngear:\n  planets: 3\n  carrier: {mass: 1.0}\nanalyses: [{id: m, kind: modal}]\n"
     with pytest.raises(gearlab.SpecError) as e:
         gearlab.loads(text, "bad.yaml").validate()
-    # Line 4, column 13: the first key of the carrier's mapping, which lacks `inertia_r2`.
-    assert (e.value.file, e.value.line, e.value.column) == ("bad.yaml", 4, 13)
+    # Line 4, column 13: the first key of the carrier's mapping, which lacks `inertia_r2`. The name is
+    # made absolute when the spec is loaded (from the folder it was loaded in).
+    where = str(ROOT / "bad.yaml")
+    assert (e.value.file, e.value.line, e.value.column) == (where, 4, 13)
     assert e.value.path == "gear.carrier"
-    assert str(e.value).startswith("bad.yaml:4:13: `gear.carrier`: missing field `inertia_r2`")
-    message = str(e.value)
+    assert str(e.value).startswith(where + ":4:13: `gear.carrier`: missing field `inertia_r2`")
+    message = str(e.value).replace(where, "bad.yaml")
     # An unknown analysis id names the ones there are.
     with pytest.raises(gearlab.SpecError, match="ids: modes, modes-fixed"):
         gearlab.load("specs/test-rig.yaml").run(analyses=["nope"])

@@ -240,6 +240,48 @@ fn exchange(a: &Path, b: &Path) -> bool {
     }
 }
 
+/// A writer's claim on a report folder while it fills and swaps it: the file `.NAME.lock` beside it,
+/// created only if absent and holding the writer's process id, removed when the claim is dropped. A second
+/// writer to the same folder at the same time (another process, or another thread of this one) is refused
+/// with a clear error instead of racing; a claim left by a process that has ended is taken over.
+struct Claim(PathBuf);
+
+impl Drop for Claim {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_file(&self.0);
+    }
+}
+
+fn claim(parent: &Path, name: &str, out: &Path) -> Result<Claim> {
+    use std::io::Write;
+    let lock = parent.join(format!(".{name}.lock"));
+    for _ in 0..3 {
+        match std::fs::OpenOptions::new().write(true).create_new(true).open(&lock) {
+            Ok(mut f) => {
+                let _ = write!(f, "{}", std::process::id());
+                return Ok(Claim(lock));
+            }
+            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
+                let owner = std::fs::read_to_string(&lock).ok().and_then(|s| s.trim().parse::<u32>().ok());
+                match owner {
+                    Some(pid) if pid != std::process::id() && !alive(pid) => {
+                        let _ = std::fs::remove_file(&lock);
+                    }
+                    _ => {
+                        return Err(Error::Usage(format!(
+                            "output folder {}: another gearlab run is writing a report there now ({} is held); nothing was written",
+                            out.display(),
+                            lock.display()
+                        )))
+                    }
+                }
+            }
+            Err(e) => return Err(Error::io(&lock, "cannot claim the output folder", e)),
+        }
+    }
+    Err(Error::Usage(format!("output folder {}: cannot claim it for writing; nothing was written", out.display())))
+}
+
 /// Files of a rendered report, relative to its folder.
 pub struct Rendered {
     /// (relative path, contents).
@@ -255,6 +297,7 @@ pub fn write(rendered: &Rendered, out: &Path) -> Result<()> {
     };
     let name = name.to_string_lossy().to_string();
     std::fs::create_dir_all(parent).map_err(|e| Error::io(parent, "cannot create the output folder", e))?;
+    let _claim = claim(parent, &name, out)?;
     recover(parent, &name, &target);
     check_out(&target, &[])?;
     // Every file lands inside the folder: a path from the analyses or from an id is a plain relative name.
