@@ -124,7 +124,7 @@ pub type Result<T, E = Error> = std::result::Result<T, E>;
 
 /// Renders `line` of `source` with a caret under `column`, compiler style.
 /// Characters of the line shown on either side of an error's column.
-const SNIPPET_HALF_WIDTH: usize = 60;
+const SNIPPET_HALF_WIDTH: usize = 100;
 
 pub(crate) fn snippet(source: &str, pos: Pos) -> Option<String> {
     if pos.line == 0 {

@@ -435,3 +435,49 @@ fn a_spec_with_several_mistakes_gets_them_all_with_fitting_hints() {
     assert!(!e.contains("tabs"), "{e}");
     assert!(e.contains("`analyses[2]`: missing field `kind`"), "{e}");
 }
+
+#[test]
+fn resampling_is_budgeted_and_its_path_does_not_flip_on_a_few_ppm() {
+    // Cause 8: the work of a rate reduction is counted against the work budget at validate time. (c): a
+    // logger's achieved rate a few ppm either side of the asked-for rate takes one path (interpolation
+    // within 2 % of the raw rate), so the two recordings agree.
+    let mut csv = String::from("a\n");
+    for k in 0..200_000 {
+        csv.push_str(&format!("{}\n", (k as f64 * 0.01).sin()));
+    }
+    let (t, p) = spec(&format!(
+        "limits: {{work_gflop: 0.001}}\n{}",
+        reading("x.csv", "sample_rate_hz: 100000, resample_hz: 1000, ", "a: a")
+    ));
+    std::fs::write(t.path().join("x.csv"), &csv).unwrap();
+    refused(&gearlab_in(t.path(), &["validate", p.to_str().unwrap()]), "over the work budget");
+
+    let load = |rate: f64| {
+        let dir = tempfile::tempdir().unwrap();
+        let mut text = String::from("t,a\n");
+        for k in 0..5000 {
+            let t = k as f64 / rate;
+            text.push_str(&format!("{t},{}\n", (std::f64::consts::TAU * 50.0 * t).sin()));
+        }
+        let p = dir.path().join("r.csv");
+        std::fs::write(&p, text).unwrap();
+        let chans = vec![("a".to_string(), "a".to_string())];
+        let spec = gearlab::recording::ReadSpec {
+            format: None,
+            time_column: Some("t"),
+            sample_rate_hz: None,
+            channels: &chans,
+            resample_hz: Some(1000.0),
+            max_rows: 1 << 20,
+            max_bytes: 1 << 26,
+            max_flops: 3e12,
+            dialect: Default::default(),
+        };
+        gearlab::recording::load("r", &p, &spec, Default::default()).unwrap()
+    };
+    let (below, above) = (load(1000.0 * (1.0 - 3e-6)), load(1000.0 * (1.0 + 3e-6)));
+    let n = below.channels[0].1.len().min(above.channels[0].1.len());
+    let d = (0..n).map(|k| (below.channels[0].1[k] - above.channels[0].1[k]).abs()).fold(0.0, f64::max);
+    assert!(d < 1e-3, "the two sides of 1000 Hz differ by {d}");
+    assert!(below.warnings.is_empty() && above.warnings.is_empty());
+}

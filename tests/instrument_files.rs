@@ -19,6 +19,7 @@ fn spec<'a>(channels: &'a [(String, String)], time: Option<&'a str>, rate: Optio
         resample_hz: None,
         max_rows: 1 << 20,
         max_bytes: 1 << 24,
+        max_flops: 3e12,
         dialect: Default::default(),
     }
 }

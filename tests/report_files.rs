@@ -218,6 +218,7 @@ analyses:
                 resample_hz: None,
                 max_rows: 1 << 20,
                 max_bytes: 1 << 26,
+                max_flops: 3e12,
                 dialect: Default::default(),
             };
             gearlab::recording::load(id, p, &s, Default::default()).unwrap()

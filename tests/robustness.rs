@@ -146,6 +146,7 @@ fn random_bytes_as_csv_never_panic() {
             resample_hz: Some(100.0),
             max_rows: 1000,
             max_bytes: 1 << 20,
+            max_flops: 3e12,
             dialect: Default::default(),
         };
         let r = std::panic::catch_unwind(|| gearlab::recording::load("r", &p, &spec, Default::default()).map(|_| ()));
@@ -183,11 +184,32 @@ fn a_numerical_failure_is_reported_and_the_other_analyses_still_run() {
 }
 
 #[test]
+fn damaged_instrument_files_never_panic_abort_or_hang_under_2_gib() {
+    // The fuzz below, in a process of its own under a 2 GiB address-space limit and a time limit, so an
+    // allocation before a size check (an abort) or a hang fails the test instead of passing unseen.
+    let exe = std::env::current_exe().unwrap();
+    let o = std::process::Command::new("sh")
+        .arg("-c")
+        .arg(format!(
+            "ulimit -v 2097152; exec timeout 900 '{}' --ignored --exact damaged_instrument_files_never_panic --nocapture",
+            exe.display()
+        ))
+        .output()
+        .unwrap();
+    let out = format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
+    assert!(o.status.success(), "exit {:?} (124: a hang, 134: an abort):\n{out}", o.status.code());
+    assert!(out.contains("1 passed"), "the fuzz did not run:\n{out}");
+}
+
+#[test]
+#[ignore = "run by damaged_instrument_files_never_panic_abort_or_hang_under_2_gib, under an address-space limit"]
 fn damaged_instrument_files_never_panic() {
     // Bounded fuzz over every reader of a binary or fixed-width format (MAT v5 and v7.3/HDF5, TDMS, CWA,
-    // UFF 58b and 58/55 ASCII): random byte replacements, deletions, duplicated runs and truncations of the
-    // independent writers' fixtures; reading must return a recording or an error, never panic or hang.
-    let cases: usize = std::env::var("GEARLAB_FUZZ_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(300);
+    // UFF 58b and 58/55 ASCII): random byte replacements, deletions, duplicated runs, truncations and huge
+    // declared sizes (a 4- or 8-byte field set to 2^31 − 1, 2^32 − 1, 2^63 or 2^64 − 1, in either byte
+    // order) of the independent writers' fixtures, read with a small and with the default budget; reading
+    // must return a recording or an error, never panic. Run longer with GEARLAB_FUZZ_CASES.
+    let cases: usize = std::env::var("GEARLAB_FUZZ_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(600);
     let tmp = tempfile::tempdir().unwrap();
     let files: [(&str, Option<&str>, &str); 7] = [
         ("scipy-v5-compressed.mat", Some("t"), "acc_x"),
@@ -198,16 +220,19 @@ fn damaged_instrument_files_never_panic() {
         ("pyuff-58b.uff", None, "carrier_radial"),
         ("pyuff-time.uff", None, "carrier_radial"),
     ];
+    let budgets = std::cell::Cell::new((1usize << 16, 1u64 << 22));
     let load = |p: &Path, time: Option<&str>, chan: &str| {
         let chans = vec![("a".to_string(), chan.to_string())];
+        let (max_rows, max_bytes) = budgets.get();
         let spec = gearlab::recording::ReadSpec {
             format: None,
             time_column: time,
             sample_rate_hz: None,
             channels: &chans,
             resample_hz: None,
-            max_rows: 1 << 16,
-            max_bytes: 1 << 22,
+            max_rows,
+            max_bytes,
+            max_flops: 3e12,
             dialect: Default::default(),
         };
         gearlab::recording::load("r", p, &spec, Default::default()).map(|_| ())
@@ -220,8 +245,26 @@ fn damaged_instrument_files_never_panic() {
     let mut rng = Rng(2026);
     for case in 0..cases {
         let (name, time, chan) = files[case % files.len()];
+        // Every other case with the default budget of a spec (1 GiB of memory for one channel: 20 M
+        // samples), the rest with a small one.
+        budgets.set(if case.is_multiple_of(2) { (1 << 16, 1 << 22) } else { (20_000_000, 2 << 30) });
         let mut b = std::fs::read(Path::new("tests/fixtures").join(name)).unwrap();
-        match rng.next() % 4 {
+        match rng.next() % 5 {
+            4 => {
+                // A declared size made huge: a 4- or 8-byte field, either byte order.
+                let huge: [u64; 4] = [0x7FFF_FFFF, 0xFFFF_FFFF, 1 << 63, u64::MAX];
+                let v = huge[rng.next() as usize % 4];
+                let wide = rng.next().is_multiple_of(2);
+                let bytes: Vec<u8> = match (wide, rng.next().is_multiple_of(2)) {
+                    (true, true) => v.to_le_bytes().to_vec(),
+                    (true, false) => v.to_be_bytes().to_vec(),
+                    (false, true) => (v as u32).to_le_bytes().to_vec(),
+                    (false, false) => (v as u32).to_be_bytes().to_vec(),
+                };
+                let at = rng.next() as usize % b.len().saturating_sub(bytes.len()).max(1);
+                let end = (at + bytes.len()).min(b.len());
+                b[at..end].copy_from_slice(&bytes[..end - at]);
+            }
             0 => b.truncate(rng.next() as usize % b.len()),
             1 => {
                 for _ in 0..1 + rng.next() % 8 {
@@ -243,7 +286,7 @@ fn damaged_instrument_files_never_panic() {
         }
         let p = tmp.path().join(name);
         std::fs::write(&p, &b).unwrap();
-        let r = std::panic::catch_unwind(|| load(&p, time, chan));
+        let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| load(&p, time, chan)));
         assert!(r.is_ok(), "case {case}: the reader of {name} panicked on a damaged copy");
     }
 }

@@ -162,6 +162,7 @@ fn csv_dialects_and_wav_load_alike() {
             resample_hz: None,
             max_rows: 1000,
             max_bytes: 1 << 30,
+            max_flops: 3e12,
             dialect: Default::default(),
         };
         loaded.push(load("r", &file, &spec, BTreeMap::new()).unwrap());
@@ -202,6 +203,7 @@ fn csv_dialects_and_wav_load_alike() {
             resample_hz: None,
             max_rows: 1000,
             max_bytes: 1 << 30,
+            max_flops: 3e12,
             dialect: Default::default(),
         },
         BTreeMap::new(),
@@ -261,6 +263,7 @@ fn read(
         resample_hz,
         max_rows: 1 << 20,
         max_bytes: 1 << 30,
+        max_flops: 3e12,
         dialect: Default::default(),
     };
     load("r", path, &spec, BTreeMap::new())
@@ -386,6 +389,7 @@ fn a_stated_dialect_overrides_the_guess() {
             resample_hz: None,
             max_rows: 100,
             max_bytes: 1 << 20,
+            max_flops: 3e12,
             dialect: gearlab::recording::Dialect { delimiter, decimal_comma },
         };
         load("r", &p, &spec, BTreeMap::new())

@@ -48,6 +48,7 @@ fn read_spec(chans: &[(String, String)]) -> gearlab::recording::ReadSpec<'_> {
         resample_hz: None,
         max_rows: 1 << 20,
         max_bytes: 1 << 24,
+        max_flops: 3e12,
         dialect: Default::default(),
     }
 }
@@ -274,6 +275,7 @@ fn a_simulated_recording_is_written_as_uff_with_the_csvs_samples() {
             resample_hz: None,
             max_rows: 1 << 22,
             max_bytes: 1 << 28,
+            max_flops: 3e12,
             dialect: Default::default(),
         };
         gearlab::recording::load("r", &dir.join(file), &spec, BTreeMap::new()).unwrap()

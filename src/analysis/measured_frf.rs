@@ -305,6 +305,8 @@ impl FrfFile {
             resample_hz: None,
             max_rows: 10_000_000,
             max_bytes,
+            // Read, never resampled: no work beyond the reading.
+            max_flops: f64::INFINITY,
             dialect: Default::default(),
         };
         let (f, c) = read_csv(&path, &spec)?;

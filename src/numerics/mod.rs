@@ -7,6 +7,7 @@ pub mod floquet;
 pub mod identify;
 pub mod ode;
 pub mod quadratic;
+pub mod resample;
 pub mod spectral;
 pub mod tracking;
 

@@ -205,6 +205,8 @@ pub struct ReadSpec<'a> {
     pub max_rows: usize,
     /// Largest file accepted, bytes.
     pub max_bytes: u64,
+    /// Work budget of the resampling, floating-point operations (checked before it is done).
+    pub max_flops: f64,
     /// The CSV dialect where the spec states it (default: found on the first row).
     pub dialect: Dialect,
 }
@@ -794,59 +796,92 @@ pub fn resample(t: &[f64], x: &[f64], fs: f64) -> Vec<f64> {
     out
 }
 
-/// Resamples (t, x) onto t0 + k/fs: linear interpolation where the new rate is at least the raw one
-/// (MATLAB's interp1, as in the thesis); below it, a band-limited interpolation ([`resample_band_limited`]),
-/// since linear interpolation would fold everything above the new Nyquist frequency into the band.
-pub fn resample_to(t: &[f64], x: &[f64], fs: f64, raw_rate: f64) -> Vec<f64> {
-    if fs < raw_rate * (1.0 - 1e-9) {
-        resample_band_limited(t, x, fs)
+/// Below this fraction of the raw rate a new rate is reached by band-limited resampling; at or above it,
+/// by linear interpolation (what folds then lies within the top 2 % below the new Nyquist frequency). The
+/// margin keeps the choice away from the few ppm by which a logger's achieved rate differs from its
+/// nominal one, so the same file at 999.997 or 1000.003 Hz, resampled to 1000 Hz, takes the same path.
+pub const BAND_LIMIT_BELOW: f64 = 0.98;
+
+/// Whether resampling from `raw_rate` to `fs` takes the band-limited path ([`BAND_LIMIT_BELOW`]).
+pub fn band_limited(fs: f64, raw_rate: f64) -> bool {
+    fs < BAND_LIMIT_BELOW * raw_rate
+}
+
+/// Resamples (t, x) onto t0 + k/fs: linear interpolation where the new rate is at least
+/// [`BAND_LIMIT_BELOW`] of the raw one (MATLAB's interp1, as in the thesis); below it, band-limited
+/// ([`resample_band_limited`]), since linear interpolation would fold everything above the new Nyquist
+/// frequency into the band.
+pub fn resample_to(t: &[f64], x: &[f64], fs: f64, raw_rate: f64) -> (Vec<f64>, Option<String>) {
+    if band_limited(fs, raw_rate) {
+        resample_band_limited_noted(t, x, fs)
     } else {
-        resample(t, x, fs)
+        (resample(t, x, fs), None)
     }
 }
 
-/// Band-limited resampling of (t, x), time stamps increasing and possibly irregular, onto t0 + k/fs: each
-/// new sample is the raw samples weighted by a Blackman-windowed sinc low-pass with its cutoff at 0.45·fs
-/// (16 zero crossings; below −70 dB from 0.58·fs on), each weight times the raw sample's share of time and
-/// the sum normalised, so a constant stays exact and the ends are not pulled to zero. A tone above the new
-/// Nyquist frequency does not fold into the band.
-pub fn resample_band_limited(t: &[f64], x: &[f64], fs: f64) -> Vec<f64> {
-    let (t0, t1) = (t[0], t[t.len() - 1]);
-    let n = resampled_len(t0, t1, fs, usize::MAX).unwrap_or(0);
-    let fc = 0.45 * fs;
-    let half = 8.0 / fc;
-    // Each raw sample's share of time (trapezoid).
-    let share: Vec<f64> = (0..t.len())
-        .map(|k| {
-            let a = if k == 0 { t[0] } else { 0.5 * (t[k - 1] + t[k]) };
-            let b = if k + 1 == t.len() { t[k] } else { 0.5 * (t[k] + t[k + 1]) };
-            (b - a).max(0.0)
-        })
-        .collect();
-    let mut out = Vec::with_capacity(n);
-    let mut lo = 0usize;
-    for k in 0..n {
-        let tk = t0 + k as f64 / fs;
-        while lo + 1 < t.len() && t[lo] < tk - half {
-            lo += 1;
-        }
-        let (mut num, mut den) = (0.0, 0.0);
-        let mut j = lo;
-        while j < t.len() && t[j] <= tk + half {
-            let tau = tk - t[j];
-            let arg = 2.0 * fc * tau;
-            let sinc =
-                if arg.abs() < 1e-12 { 1.0 } else { (std::f64::consts::PI * arg).sin() / (std::f64::consts::PI * arg) };
-            let u = tau / half;
-            let w = 0.42 + 0.5 * (std::f64::consts::PI * u).cos() + 0.08 * (2.0 * std::f64::consts::PI * u).cos();
-            let h = sinc * w * share[j];
-            num += h * x[j];
-            den += h;
-            j += 1;
-        }
-        out.push(if den.abs() > 0.0 { num / den } else { x[lo] });
+/// Whether time stamps are regular: each within 1e-9 of a step of its place on the grid of their mean rate.
+fn regular(t: &[f64]) -> bool {
+    let n = t.len();
+    if n < 3 {
+        return true;
     }
-    out
+    let step = (t[n - 1] - t[0]) / (n - 1) as f64;
+    t.iter().enumerate().all(|(k, v)| (v - (t[0] + k as f64 * step)).abs() <= 1e-9 * step)
+}
+
+/// Band-limited resampling of (t, x), time stamps increasing and possibly irregular, onto t0 + k/fs
+/// ([`crate::numerics::resample`]): irregular stamps are first interpolated onto the grid of their mean rate
+/// by a natural cubic spline, then a Kaiser-windowed sinc low-pass (passband to 0.4·fs, −100 dB from fs/2)
+/// takes them to the new rate. A constant stays exact to the ends, and nothing above the new Nyquist
+/// frequency folds into the band by more than −100 dB (for irregular stamps, the spline's error on a tone
+/// of f Hz, at most 5/384·(2π·f·h)⁴ of it for the longest step h, comes on top).
+pub fn resample_band_limited(t: &[f64], x: &[f64], fs: f64) -> Vec<f64> {
+    resample_band_limited_noted(t, x, fs).0
+}
+
+/// [`resample_band_limited`], and the note for irregular stamps the reconstruction could not take
+/// (a cubic spline stood in: [`spline_note`]).
+fn resample_band_limited_noted(t: &[f64], x: &[f64], fs: f64) -> (Vec<f64>, Option<String>) {
+    use crate::numerics::resample as rs;
+    let n = t.len();
+    if n < 2 {
+        return (x.to_vec(), None);
+    }
+    let rate = (n - 1) as f64 / (t[n - 1] - t[0]);
+    let low_pass = rs::LowPass::new(fs);
+    if regular(t) {
+        return (low_pass.apply(x, rate), None);
+    }
+    match rs::reconstruct(t, x, rate, rs::RECON_MAX_ITER) {
+        Some(u) => (low_pass.apply(&u, rate), None),
+        None => (low_pass.apply(&rs::spline_to_grid(t, x, rate), rate), spline_note(t, fs)),
+    }
+}
+
+/// The work of resampling `channels` channels of `n` samples at `raw_rate` to `fs`, floating-point
+/// operations (what the budget is checked against before it is done).
+pub fn resampling_flops(n: usize, channels: usize, fs: f64, raw_rate: f64) -> f64 {
+    use crate::numerics::resample as rs;
+    let per = if band_limited(fs, raw_rate) {
+        rs::LowPass::new(fs).flops(n, raw_rate) + rs::reconstruct_flops(n, rs::RECON_MAX_ITER)
+    } else {
+        10.0 * (n as f64 + (n as f64 / raw_rate * fs))
+    };
+    per * channels as f64
+}
+
+/// The note for irregular stamps the reconstruction could not take onto a regular grid, so a cubic spline
+/// stood in: its bound 5/384·(2π·f·h)⁴ at the top of the band (0.4·fs) for the longest step h.
+fn spline_note(t: &[f64], fs: f64) -> Option<String> {
+    let h = t.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
+    let top = crate::numerics::resample::PASSBAND * fs;
+    let e = crate::numerics::resample::spline_error(top, h);
+    Some(format!(
+        "the time stamps are too unevenly spread (steps up to {} s) for a band-limited reconstruction; they were interpolated by a cubic spline before the rate was reduced, whose error at the top of the band ({} Hz) may reach {:.3} % of a tone there (less below it, as the fourth power of the frequency), and content far above the band may fold in",
+        crate::num::short(h),
+        crate::num::short(top),
+        100.0 * e.min(1.0)
+    ))
 }
 
 /// Every dataset 58 (ASCII or binary 58b) of a UFF file of at most `max_bytes` (checked before it is read,
@@ -1304,8 +1339,11 @@ fn resample_all(
     cols.iter()
         .zip(names)
         .map(|(c, name)| {
-            let y = resample_to(t, c, fs, raw_rate);
-            if fs < raw_rate * (1.0 - 1e-9) {
+            let (y, note) = resample_to(t, c, fs, raw_rate);
+            if let Some(note) = note.filter(|n| !notes.contains(n)) {
+                notes.push(note);
+            }
+            if band_limited(fs, raw_rate) {
                 let (p0, p1) = (power(c), power(&y));
                 if p0 > 0.0 && p1 < 0.99 * p0 {
                     notes.push(format!(
@@ -1443,7 +1481,25 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
     let mut notes = Vec::new();
     let names: Vec<String> = spec.channels.iter().map(|c| c.0.clone()).collect();
     // The resampled length is bounded before anything is allocated for it.
-    let bounded = |t0: f64, t1: f64, fs: f64, what: &str| -> Result<()> {
+    // ... and its work, within the spec's work budget, before it is done.
+    let bounded = |t0: f64, t1: f64, n: usize, fs: f64, raw: f64| -> Result<()> {
+        let what = "resampling";
+        let flops = resampling_flops(n, spec.channels.len(), fs, raw);
+        if flops > spec.max_flops {
+            return Err(file_error(
+                path,
+                0,
+                format!(
+                    "{what} {} channels of {n} samples from {} Hz to {} Hz needs about {} floating-point operations, over the work budget of {}",
+                    spec.channels.len(),
+                    crate::num::short(raw),
+                    crate::num::short(fs),
+                    crate::num::short(flops),
+                    crate::num::short(spec.max_flops)
+                ),
+                Some("reduce the rate in a tool of your acquisition system first, or raise the budget with `limits: {work_gflop: N}`"),
+            ));
+        }
         match resampled_len(t0, t1, fs, spec.max_rows) {
             Some(_) => Ok(()),
             None => Err(file_error(
@@ -1502,7 +1558,7 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
     let (fs, achieved, cols) = match timing {
         Timing::Rate(fs, report) => match spec.resample_hz {
             Some(r) if (r - fs).abs() > 1e-9 * fs => {
-                bounded(0.0, (cols[0].len() - 1) as f64 / fs, r, "resampling")?;
+                bounded(0.0, (cols[0].len() - 1) as f64 / fs, cols[0].len(), r, fs)?;
                 let t: Vec<f64> = (0..cols[0].len()).map(|k| k as f64 / fs).collect();
                 (r, report.then_some(fs), resample_all(&t, &cols, r, fs, &names, &mut notes))
             }
@@ -1513,7 +1569,7 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
             let achieved = (t.len() - 1) as f64 / (t1 - t0);
             let _ = hint;
             let fs = spec.resample_hz.unwrap_or(achieved);
-            bounded(t0, t1, fs, "resampling")?;
+            bounded(t0, t1, t.len(), fs, achieved)?;
             (fs, Some(achieved), resample_all(&t, &cols, fs, achieved, &names, &mut notes))
         }
     };

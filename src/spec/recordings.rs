@@ -481,6 +481,7 @@ impl RecordingSpec {
                     resample_hz: rs,
                     max_rows: max_samples(limits, chans.len()),
                     max_bytes: limits.file_bytes,
+                    max_flops: limits.flops,
                 };
                 recording::load(&self.id.value, &path, &spec, condition)
                     .map_err(|e| e.in_field(|| format!("{at}.file")))
