@@ -281,6 +281,16 @@ fn bessel_i0(x: f64) -> f64 {
 mod tests {
     use super::*;
 
+    /// Where a tone of `f` Hz lands after sampling at `fs` (folded into 0..fs/2).
+    pub(super) fn alias_of(f: f64, fs: f64) -> f64 {
+        let r = f % fs;
+        if r > fs / 2.0 {
+            fs - r
+        } else {
+            r
+        }
+    }
+
     pub(super) fn tone_of(x: &[f64], fs: f64, f: f64) -> f64 {
         tone(x, fs, f)
     }
@@ -335,15 +345,7 @@ mod tests {
             let x: Vec<f64> = (0..n).map(|k| (std::f64::consts::TAU * f * k as f64 / rate).sin()).collect();
             let y = lp.apply(&x, rate);
             let y = &y[100..y.len() - 100];
-            // Where the tone lands after sampling at fs (folded into 0..fs/2).
-            let alias = {
-                let r = f % fs;
-                if r > fs / 2.0 {
-                    fs - r
-                } else {
-                    r
-                }
-            };
+            let alias = alias_of(f, fs);
             let a = tone(y, fs, alias);
             if want > 0.0 {
                 assert!((a - want).abs() < 1e-4, "{f} Hz kept at {a}");
@@ -380,14 +382,7 @@ mod jitter_tests {
             let rate = (n - 1) as f64 / (t[n - 1] - t[0]);
             let y = lp.apply(&reconstruct(&t, &x, rate, 400).unwrap(), rate);
             let y = &y[100..y.len() - 100];
-            let alias = {
-                let r = f % fs;
-                if r > fs / 2.0 {
-                    fs - r
-                } else {
-                    r
-                }
-            };
+            let alias = super::tests::alias_of(f, fs);
             let a = super::tests::tone_of(y, fs, alias);
             if f < PASSBAND * fs {
                 assert!((a - 1.0).abs() < 1e-3, "{f} Hz kept at {a}");
