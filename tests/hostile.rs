@@ -481,3 +481,12 @@ fn resampling_is_budgeted_and_its_path_does_not_flip_on_a_few_ppm() {
     assert!(d < 1e-3, "the two sides of 1000 Hz differ by {d}");
     assert!(below.warnings.is_empty() && above.warnings.is_empty());
 }
+
+#[test]
+fn a_mat_v73_file_declaring_more_than_the_budget_in_unwritten_chunks_is_refused_before_allocation() {
+    // Cause 3: a 2.6 kB v7.3 file (h5py, tests/fixtures/make_sparse_v73.py) declares 250 M doubles in chunks
+    // that were never written; the count is checked against the memory budget before any is read.
+    let (t, p) = spec(&reading("x.mat", "time_column: t, ", "a: x"));
+    std::fs::copy("tests/fixtures/v73-never-written.mat", t.path().join("x.mat")).unwrap();
+    refused(&gearlab_in(t.path(), &["validate", p.to_str().unwrap()]), "the memory budget leaves for it");
+}
