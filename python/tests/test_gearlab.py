@@ -120,7 +120,7 @@ def test_with_value_in_a_loop_gives_the_frequencies_of_over():
 
 
 def test_the_gil_is_released_during_a_long_campbell_sweep():
-    text = (ROOT / "specs" / "campbell-four-planet.yaml").read_text().replace("points: 201", "points: 4001", 1)
+    text = (ROOT / "specs" / "campbell-four-planet.yaml").read_text().replace("points: 201", "points: 20001", 1)
     spec = gearlab.loads(text, "specs/campbell-four-planet.yaml")
     counts = []
     done = threading.Event()
