@@ -382,9 +382,17 @@ fn charts_of_one_speed_are_drawn_without_nan() {
         let (t, p) = spec(&format!("title: t\n{gear}analyses:\n  - {{id: c, kind: campbell, speeds_rpm: {speeds}}}\n"));
         let o = gearlab_in(t.path(), &["run", p.to_str().unwrap(), "--out", "out", "-q"]);
         assert!(o.status.success(), "{}", err(&o));
-        for e in std::fs::read_dir(t.path().join("out/figures/c")).unwrap() {
-            let svg = std::fs::read_to_string(e.unwrap().path()).unwrap();
+        let figures: Vec<PathBuf> = std::fs::read_dir(t.path().join("out/figures/c"))
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.extension().is_some_and(|x| x == "svg"))
+            .collect();
+        assert!(!figures.is_empty());
+        for f in figures {
+            let svg = std::fs::read_to_string(f).unwrap();
             assert!(!svg.contains("NaN") && !svg.contains("inf"), "NaN in a figure");
+            // Each branch's one point is drawn (as a dot), not an empty chart.
+            assert!(svg.matches("<circle").count() >= 10, "the branches are not drawn");
         }
     }
 }

@@ -663,6 +663,17 @@ fn panel(svg: &mut Svg, p: &XyPlot, xa: &Axis, ya: &Axis, xt: (&[(f64, String)],
     for (i, s) in p.series.iter().enumerate() {
         let col = series_colour(p, i);
         let pts: Vec<(f64, f64)> = s.points.iter().map(axis_space).collect();
+        let inside = |q: &(f64, f64)| {
+            q.0 >= wx.0.min(wx.1) && q.0 <= wx.0.max(wx.1) && q.1 >= wy.0.min(wy.1) && q.1 <= wy.0.max(wy.1)
+        };
+        if s.style == Style::Line && !pts.is_empty() && pts.iter().all(|q| *q == pts[0]) {
+            // A curve of one point (a sweep at one speed, or at copies of one speed) has no segment to
+            // draw: it is drawn as a dot, where a polyline would show nothing.
+            if inside(&pts[0]) {
+                svg.circle(to_px(pts[0]), 2.5, None, Some(col));
+            }
+            continue;
+        }
         if matches!(s.style, Style::Line | Style::LinePoints) {
             for run in clip_polyline(&pts, wx, wy) {
                 let run = if s.style == Style::Line { decimate(run, wx, DECIMATE_COLUMNS) } else { run };
@@ -671,9 +682,7 @@ fn panel(svg: &mut Svg, p: &XyPlot, xa: &Axis, ya: &Axis, xt: (&[(f64, String)],
             }
         }
         if s.style != Style::Line {
-            for q in pts.iter().filter(|q| {
-                q.0 >= wx.0.min(wx.1) && q.0 <= wx.0.max(wx.1) && q.1 >= wy.0.min(wy.1) && q.1 <= wy.0.max(wy.1)
-            }) {
+            for q in pts.iter().filter(|q| inside(q)) {
                 marker(svg, s.style, to_px(*q), col);
             }
         }
