@@ -496,6 +496,11 @@ def _plain(v: Any, path: str, seen: set) -> Any:
         return [_plain(x, f"{path}[{i}]", seen) for i, x in enumerate(v)]
     if v is None or isinstance(v, (str, bool)):
         return v
+    if isinstance(v, os.PathLike):
+        # A data file's path (pathlib.Path) as its text.
+        p = os.fspath(v)
+        if isinstance(p, str):
+            return p
     if isinstance(v, np.bool_):
         return bool(v)
     if isinstance(v, (numbers.Integral, numbers.Real)):
