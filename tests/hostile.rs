@@ -358,19 +358,16 @@ fn samples_beyond_any_measurement_are_refused_for_every_reader() {
 #[test]
 fn the_file_size_limit_is_counted_while_reading() {
     // Cause 5: a file whose metadata says 0 bytes (as /proc files do) is read only up to the limit.
+    // A file of size 0 in its metadata whose reads give more: refused by the count, not the metadata.
+    assert_eq!(std::fs::metadata("/proc/self/maps").unwrap().len(), 0, "the premise: /proc reports size 0");
+    let e =
+        gearlab::recording::read_data_file(Path::new("/proc/self/maps"), 16, "cannot read").unwrap_err().to_string();
+    assert!(e.contains("counted while reading"), "{e}");
+    // A file of exactly the limit reads whole.
     let t = tempfile::tempdir().unwrap();
-    let p = t.path().join("big.uff");
-    std::fs::write(&p, vec![b' '; 3 << 20]).unwrap();
-    // The reader's own bound, below the file's size (as if the metadata had said less).
-    let e = gearlab::recording::read_data_file(&p, 1 << 20, "cannot read").unwrap_err().to_string();
-    assert!(e.contains("larger than the 1 MiB allowed"), "{e}");
-    if Path::new("/proc/self/pagemap").exists() {
-        // A real file of size 0 in its metadata and endless in its reads.
-        let e = gearlab::recording::read_data_file(Path::new("/proc/self/maps"), 16, "cannot read")
-            .unwrap_err()
-            .to_string();
-        assert!(e.contains("counted while reading"), "{e}");
-    }
+    let p = t.path().join("exact.uff");
+    std::fs::write(&p, vec![b' '; 4096]).unwrap();
+    assert_eq!(gearlab::recording::read_data_file(&p, 4096, "cannot read").unwrap().len(), 4096);
 }
 
 #[test]
@@ -497,4 +494,24 @@ fn a_mat_v73_file_declaring_more_than_the_budget_in_unwritten_chunks_is_refused_
     let (t, p) = spec(&reading("x.mat", "time_column: t, ", "a: x"));
     std::fs::copy("tests/fixtures/v73-never-written.mat", t.path().join("x.mat")).unwrap();
     refused(&gearlab_in(t.path(), &["validate", p.to_str().unwrap()]), "the memory budget leaves for it");
+}
+
+#[test]
+fn a_run_up_speed_channel_turning_backwards_or_at_1e9_rpm_is_refused_before_pulses_are_made() {
+    // Causes 3 and 9: a speed channel of 1e9 rpm would make 1e9 virtual pulses a second; one that turns
+    // backwards was refused as "turns the carrier by 0.000 revolutions".
+    let rig = std::fs::read_to_string("specs/test-rig-run-up.yaml").unwrap();
+    let gear = &rig[rig.find("gear:").unwrap()..rig.find("recordings:").unwrap()];
+    for (rpm, want) in [(-600.0, "the carrier turns backwards there"), (1e9, "speeds are 0 to 100000 rpm")] {
+        let mut csv = String::from("t,rpm,acc\n");
+        for k in 0..20_000 {
+            let t = k as f64 / 10_000.0;
+            csv.push_str(&format!("{t},{},{}\n", rpm * (0.5 + t), (std::f64::consts::TAU * 300.0 * t).sin()));
+        }
+        let (t, p) = spec(&format!(
+            "title: t\n{gear}recordings:\n  - {{id: r, file: x.csv, time_column: t, channels: {{rpm: rpm, acc: acc}}}}\nanalyses:\n  - {{id: u, kind: run_up, recording: r, tacho: {{channel: rpm, kind: speed}}, responses: [acc]}}\n"
+        ));
+        std::fs::write(t.path().join("x.csv"), csv).unwrap();
+        refused(&gearlab_in(t.path(), &["validate", p.to_str().unwrap()]), want);
+    }
 }

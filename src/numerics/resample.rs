@@ -189,15 +189,18 @@ pub struct LowPass {
 }
 
 impl LowPass {
+    /// The kernel's half-length in output samples: Kaiser's length for a transition of
+    /// (0.5 − PASSBAND)·fs, N = (A − 8)/(2.285·Δω) with Δω in rad per output sample.
+    fn half_samples() -> f64 {
+        let dw = std::f64::consts::TAU * (0.5 - PASSBAND);
+        let taps = ((STOPBAND_DB - 8.0) / (2.285 * dw)).ceil() + 1.0;
+        (taps / 2.0).ceil()
+    }
+
     /// The low-pass for a new rate `fs`.
     pub fn new(fs: f64) -> LowPass {
-        let a = STOPBAND_DB;
-        let beta = 0.1102 * (a - 8.7);
-        // Kaiser's length for a transition of (0.5 − PASSBAND)·fs: N = (A − 8)/(2.285·Δω), Δω in rad per
-        // output sample.
-        let dw = std::f64::consts::TAU * (0.5 - PASSBAND);
-        let taps = ((a - 8.0) / (2.285 * dw)).ceil() + 1.0;
-        let half_samples = (taps / 2.0).ceil();
+        let beta = 0.1102 * (STOPBAND_DB - 8.7);
+        let half_samples = Self::half_samples();
         let half = half_samples / fs;
         let fc = 0.5 * (PASSBAND + 0.5) * fs;
         let len = half_samples as usize * TABLE_PER_SAMPLE + 1;
@@ -229,11 +232,11 @@ impl LowPass {
         self.table[k] + w * (self.table[k + 1] - self.table[k])
     }
 
-    /// Floating-point operations to reduce `n` regular samples at `rate` to this rate (about eight per
-    /// tap: the table look-up, the interpolation and the two sums).
-    pub fn flops(&self, n: usize, rate: f64) -> f64 {
-        let outputs = n as f64 / rate * self.fs + 1.0;
-        outputs * (2.0 * self.half * rate + 1.0) * 8.0
+    /// Floating-point operations to reduce `n` regular samples at `rate` to `fs` (about eight per tap: the
+    /// table look-up, the interpolation and the two sums), without building the kernel.
+    pub fn flops(fs: f64, n: usize, rate: f64) -> f64 {
+        let outputs = n as f64 / rate * fs + 1.0;
+        outputs * (2.0 * Self::half_samples() / fs * rate + 1.0) * 8.0
     }
 
     /// `x`, regular samples at `rate` from t = 0, low-passed and sampled at k/fs for k = 0.. while within

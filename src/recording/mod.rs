@@ -211,6 +211,15 @@ pub struct ReadSpec<'a> {
     pub dialect: Dialect,
 }
 
+impl ReadSpec<'_> {
+    /// The values a reader may hold for the whole file, all channels and variables together: the
+    /// recording's memory budget over 8 bytes (`max_rows` is that budget over 16 bytes for each requested
+    /// channel and the time column).
+    fn max_values(&self) -> usize {
+        self.max_rows.saturating_mul(2 * (self.channels.len() + 1))
+    }
+}
+
 /// A CSV dialect stated in the spec; what is not stated is found on the file's first row.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Dialect {
@@ -830,11 +839,10 @@ fn regular(t: &[f64]) -> bool {
 }
 
 /// Band-limited resampling of (t, x), time stamps increasing and possibly irregular, onto t0 + k/fs
-/// ([`crate::numerics::resample`]): irregular stamps are first interpolated onto the grid of their mean rate
-/// by a natural cubic spline, then a Kaiser-windowed sinc low-pass (passband to 0.4·fs, −100 dB from fs/2)
-/// takes them to the new rate. A constant stays exact to the ends, and nothing above the new Nyquist
-/// frequency folds into the band by more than −100 dB (for irregular stamps, the spline's error on a tone
-/// of f Hz, at most 5/384·(2π·f·h)⁴ of it for the longest step h, comes on top).
+/// ([`crate::numerics::resample`]): irregular stamps are first reconstructed onto the grid of their mean
+/// rate (band-limited least squares; a cubic spline where that does not converge), then a Kaiser-windowed
+/// sinc low-pass (passband to 0.4·fs, −100 dB from fs/2) takes them to the new rate. A constant stays exact
+/// to the ends, and nothing above the new Nyquist frequency folds into the band by more than −100 dB.
 pub fn resample_band_limited(t: &[f64], x: &[f64], fs: f64) -> Vec<f64> {
     resample_band_limited_noted(t, x, fs).0
 }
@@ -863,7 +871,7 @@ fn resample_band_limited_noted(t: &[f64], x: &[f64], fs: f64) -> (Vec<f64>, Opti
 pub fn resampling_flops(n: usize, channels: usize, fs: f64, raw_rate: f64) -> f64 {
     use crate::numerics::resample as rs;
     let per = if band_limited(fs, raw_rate) {
-        rs::LowPass::new(fs).flops(n, raw_rate) + rs::reconstruct_flops(n, rs::RECON_MAX_ITER)
+        rs::LowPass::flops(fs, n, raw_rate) + rs::reconstruct_flops(n, rs::RECON_MAX_ITER)
     } else {
         10.0 * (n as f64 + (n as f64 / raw_rate * fs))
     };
@@ -989,9 +997,7 @@ fn read_uff_time(path: &Path, spec: &ReadSpec) -> Result<UffTime> {
 /// The time variable (if `spec.time_column` names one) and the channels of a MAT-file: each a variable
 /// holding a vector, or `name:k` for column k (1-based) of a matrix.
 fn read_mat_columns(path: &Path, spec: &ReadSpec) -> Result<Columns> {
-    // The values of every variable together within the recording's memory budget (`max_rows` is that
-    // budget over 16 bytes for each requested channel and the time column, so this is the budget over 8).
-    let vars = mat::read_file(path, spec.max_bytes, spec.max_rows.saturating_mul(2 * (spec.channels.len() + 1)))?;
+    let vars = mat::read_file(path, spec.max_bytes, spec.max_values())?;
     let numeric: Vec<&mat::Variable> = vars.iter().filter(|v| v.is_numeric()).collect();
     let list = || {
         vars.iter()
@@ -1187,13 +1193,7 @@ pub fn si_factor(unit: &str) -> Option<f64> {
 /// unique in the file, or a 1-based number among its numeric channels; timing from `wf_increment` (or the
 /// spec's `sample_rate_hz`), values converted to SI from `unit_string`.
 fn read_tdms_columns(path: &Path, spec: &ReadSpec) -> Result<(f64, Vec<Vec<f64>>)> {
-    // All channels together within the recording's memory budget (as for MAT-files).
-    let all = tdms::read_file(
-        path,
-        spec.max_bytes,
-        spec.max_rows,
-        spec.max_rows.saturating_mul(2 * (spec.channels.len() + 1)),
-    )?;
+    let all = tdms::read_file(path, spec.max_bytes, spec.max_rows, spec.max_values())?;
     let numeric: Vec<&tdms::Channel> = all.iter().filter(|c| c.numeric && !c.data.is_empty()).collect();
     let names = || numeric.iter().map(|c| format!("{}/{}", c.group, c.name)).collect::<Vec<_>>().join(", ");
     let mut picked = Vec::new();
@@ -1564,10 +1564,9 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
             }
             _ => (fs, None, cols),
         },
-        Timing::Stamps(t, hint) => {
+        Timing::Stamps(t, _) => {
             let (t0, t1) = (t[0], t[t.len() - 1]);
             let achieved = (t.len() - 1) as f64 / (t1 - t0);
-            let _ = hint;
             let fs = spec.resample_hz.unwrap_or(achieved);
             bounded(t0, t1, t.len(), fs, achieved)?;
             (fs, Some(achieved), resample_all(&t, &cols, fs, achieved, &names, &mut notes))
