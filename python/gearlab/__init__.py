@@ -13,6 +13,7 @@ CLI's safety rules.
 from __future__ import annotations
 
 import copy
+import html
 import json
 import math
 import numbers
@@ -264,7 +265,10 @@ class Report:
     def analysis_html(self, id: str) -> str:
         """One analysis's section of the report, as a self-contained page (for Jupyter)."""
         page = self.html()
-        m = re.search(r'<section id="a-' + re.escape(id) + r'">.*?</section>', page, re.S)
+        # The section's anchor is the report's own (unique) slug of the id: found through the contents link.
+        links = re.findall(r'<a href="#(a-[^"]+)">(.*?)</a>', page)
+        anchor = next((a for a, text in links if html.unescape(text) == id), "a-" + id)
+        m = re.search(r'<section id="' + re.escape(anchor) + r'">.*?</section>', page, re.S)
         if m is None:
             raise KeyError(f"no analysis `{id}`; ids: {', '.join(self._by_id)}")
         head = page[: page.index("<body")]

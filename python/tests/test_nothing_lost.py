@@ -292,3 +292,14 @@ def test_two_threads_run_two_specs_at_once():
         t.join()
     assert len(results) == 2
     assert results[0].to_dict() == results[1].to_dict()
+
+
+def test_one_analysis_of_an_id_that_slugs_shows_inline():
+    # Section anchors are the report's unique slugs; analysis_html finds them through the contents.
+    gear = RIG.read_text()
+    gear = gear[gear.index("gear:") : gear.index("analyses:")]
+    ids = ["a b", "a/b", "a.b"]
+    text = "title: t\n" + gear + "analyses:\n" + "".join(f'  - {{id: "{i}", kind: modal}}\n' for i in ids)
+    r = gearlab.loads(text, ROOT / "specs" / "x.yaml").run()
+    pages = [r.analysis_html(i) for i in ids]
+    assert len(set(pages)) == 3
