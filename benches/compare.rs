@@ -159,7 +159,7 @@ fn main() {
     std::fs::write(out.join("pca.json"), json!({"fs": fs, "channels": channels}).to_string()).expect("write");
     let refs: Vec<&[f64]> = channels.iter().map(|c| c.as_slice()).collect();
     let w = Welch::for_resolution(fs, 1.0);
-    let (t3, pca) = one.install(|| time(3, || gearlab::analysis::pca::pca(&w, &refs).expect("pca")));
+    let (t3, pca) = one.install(|| time(3, || gearlab::analysis::signals::pca::pca(&w, &refs).expect("pca")));
     std::hint::black_box(&pca);
 
     // 4. Pole placement on the test rig, fixed frame: sun (2 actuators) and carrier + sun (4).

@@ -78,9 +78,59 @@ pub enum Error {
         #[source]
         source: std::io::Error,
     },
-    /// A numerical method failed (eigen-solver, singular matrix, non-convergence).
+    /// A numerical method did not converge (an eigen-solver, an integrator, an optimiser).
+    #[error("{message}")]
+    NotConverged {
+        /// The method, e.g. `eigensolver (real Schur)`, `integrator`, `Nelder–Mead`.
+        method: &'static str,
+        /// The iterations or steps it was allowed, where it counts them.
+        iterations: Option<u64>,
+        /// What happened, in words.
+        message: String,
+    },
+    /// A matrix that must be invertible (or positive definite) is not.
+    #[error("{message}")]
+    Singular {
+        /// Which matrix, e.g. `mass matrix`, `dynamic stiffness`, `open-loop receptance`.
+        matrix: &'static str,
+        /// What happened, in words.
+        message: String,
+    },
+    /// An identification found no pole stable over the required successive orders.
+    #[error("{message}")]
+    NoStablePole {
+        /// The band searched, Hz.
+        band_hz: [f64; 2],
+        /// The highest model order tried.
+        max_order: usize,
+        /// What happened and what to change, in words.
+        message: String,
+    },
+    /// A response or a solution grew without bound or became non-finite.
     #[error("{0}")]
-    Numerical(String),
+    Diverged(String),
+    /// The data holds too little for the method (points in a band, frequency lines, tacho pulses, pairs).
+    #[error("{0}")]
+    InsufficientData(String),
+    /// The method does not apply to this model or these inputs (a rigid-body mode where an impulse response
+    /// must decay, no elastic mode, equations that do not match the unknowns).
+    #[error("{0}")]
+    Unsupported(String),
+    /// A model parameter could not be set to a value (an optimiser's trial value, a study's case).
+    #[error("{0}")]
+    Parameter(String),
+    /// An error in one place of a larger run: a study's case, a band, a frequency, an analysis.
+    #[error("{place}: {source}")]
+    At {
+        /// Where, e.g. `case 3 (gear.sun.mass = 0.4)` or `band \`first\``.
+        place: String,
+        /// The error there.
+        #[source]
+        source: Box<Error>,
+    },
+    /// Something gearlab's checks should have made impossible (a bug in gearlab, not in the spec).
+    #[error("{0}")]
+    Internal(String),
     /// A report template failed to render (a bug in a template, not in the user's spec).
     #[error("report template: {0}")]
     Template(String),
@@ -105,6 +155,43 @@ impl Error {
                 Error::Spec(d)
             }
             other => other,
+        }
+    }
+
+    /// [`Error::NotConverged`].
+    pub fn not_converged(method: &'static str, iterations: Option<u64>, message: impl Into<String>) -> Error {
+        Error::NotConverged { method, iterations, message: message.into() }
+    }
+
+    /// [`Error::Singular`].
+    pub fn singular(matrix: &'static str, message: impl Into<String>) -> Error {
+        Error::Singular { matrix, message: message.into() }
+    }
+
+    /// This error at a place of a larger run (a case, a band, an analysis).
+    pub fn at(self, place: impl Into<String>) -> Error {
+        Error::At { place: place.into(), source: Box::new(self) }
+    }
+
+    /// What kind of error this is, as one word for callers that tell them apart (the Python package's
+    /// exception classes, results.json's `failure`): the kind of the innermost error of an [`Error::At`].
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Error::Spec(_) | Error::Many(_) => "spec",
+            Error::Io { .. } => "io",
+            Error::NotConverged { .. } => "not_converged",
+            Error::Singular { .. } => "singular",
+            Error::NoStablePole { .. } => "no_stable_pole",
+            Error::Diverged(_) => "diverged",
+            Error::InsufficientData(_) => "insufficient_data",
+            Error::Unsupported(_) => "unsupported",
+            Error::Parameter(_) => "parameter",
+            Error::At { source, .. } => source.kind(),
+            Error::Internal(_) => "internal",
+            Error::Template(_) => "template",
+            Error::Usage(_) => "usage",
+            Error::ExpectationsFailed(_) => "expectations_failed",
+            Error::AnalysesFailed(_) => "analyses_failed",
         }
     }
 

@@ -96,8 +96,10 @@ fn run_ctx<'a>(plan: &'a spec::Plan, a: &'a spec::PlannedAnalysis) -> RunCtx<'a>
         recordings: &plan.recordings,
         spec_path: &plan.source.path,
         over: a.over.as_ref(),
+        files: &plan.files,
         limits: &plan.limits,
         peers: plan,
+        reporter: &progress::Terminal,
     }
 }
 
@@ -117,11 +119,11 @@ fn execute_with(plan: &spec::Plan, parts: Option<&BTreeMap<String, Vec<Value>>>)
         .map(|a| {
             let ctx = run_ctx(plan, a);
             let t = std::time::Instant::now();
-            let result = match parts.and_then(|p| p.get(&a.id)) {
-                Some(p) => a.analysis.run_merged(&ctx, p),
-                None => a.analysis.run(&ctx),
+            let result = match (parts.and_then(|p| p.get(&a.id)), a.analysis.sharded()) {
+                (Some(p), Some(s)) => s.run_merged(&ctx, p),
+                _ => a.analysis.run(&ctx),
             }
-            .map_err(|e| e.to_string());
+            .map_err(report::Failure::from);
             let seconds = t.elapsed().as_secs_f64();
             let expectations = match &a.expect {
                 None => Vec::new(),
@@ -212,16 +214,7 @@ pub fn run_with(spec_path: &Path, out: Option<&Path>, opts: spec::CheckOptions) 
 /// How a partial result begins: a file that begins otherwise is not replaced by `--shard`.
 const PART_SIGNATURE: &[u8] = b"{\"gearlab\":\"";
 
-/// The shipped specs in a folder, sorted by name.
-pub fn specs_in(dir: &Path) -> Result<Vec<PathBuf>> {
-    let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
-        .map_err(|e| Error::io(dir, "cannot list specs", e))?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "yaml" || x == "yml"))
-        .collect();
-    v.sort();
-    Ok(v)
-}
+pub use spec::specs_in;
 
 /// A partial result written by `gearlab run --shard K/N`.
 #[derive(Debug, Serialize, Deserialize)]
@@ -264,9 +257,8 @@ pub fn run_shard(spec_path: &Path, k: u64, n: u64, out_dir: Option<&Path>) -> Re
     let mut analyses = BTreeMap::new();
     for a in &plan.analyses {
         let ctx = run_ctx(&plan, a);
-        if a.analysis.shards() {
-            let part =
-                a.analysis.run_part(&ctx, k, n).map_err(|e| Error::Numerical(format!("analysis `{}`: {e}", a.id)))?;
+        if let Some(s) = a.analysis.sharded() {
+            let part = s.run_part(&ctx, k, n).map_err(|e| e.at(format!("analysis `{}`", a.id)))?;
             analyses.insert(a.id.clone(), part);
         }
     }
@@ -276,7 +268,7 @@ pub fn run_shard(spec_path: &Path, k: u64, n: u64, out_dir: Option<&Path>) -> Re
             spec_path.display()
         )));
     }
-    let spec = std::fs::canonicalize(spec_path).map_err(|e| Error::io(spec_path, "cannot resolve the spec path", e))?;
+    let spec = spec::canonical(spec_path)?;
     let part = Part {
         gearlab: env!("CARGO_PKG_VERSION").into(),
         spec,
@@ -295,7 +287,7 @@ pub fn run_shard(spec_path: &Path, k: u64, n: u64, out_dir: Option<&Path>) -> Re
     let width = (n - 1).to_string().len();
     let file = dir.join(format!("part-{k:0width$}-of-{n}.json"));
     let text = serde_json::to_string(&part)
-        .map_err(|e| Error::Numerical(format!("cannot serialise the partial result: {e}")))?;
+        .map_err(|e| Error::Internal(format!("cannot serialise the partial result: {e}")))?;
     report::write_file_atomic(&file, text.as_bytes(), PART_SIGNATURE)?;
     Ok(file)
 }
@@ -371,7 +363,7 @@ pub fn merge(out: &Path, spec_path: &Path, part_files: &[PathBuf]) -> Result<Run
     let mut merged: BTreeMap<String, Vec<Value>> = BTreeMap::new();
     for (f, p) in &parts {
         if let Some(id) =
-            p.analyses.keys().find(|id| !plan.analyses.iter().any(|a| a.analysis.shards() && &a.id == *id))
+            p.analyses.keys().find(|id| !plan.analyses.iter().any(|a| a.analysis.sharded().is_some() && &a.id == *id))
         {
             return Err(Error::Usage(format!(
                 "{}: holds analysis `{id}`, which this spec does not shard",
@@ -379,7 +371,7 @@ pub fn merge(out: &Path, spec_path: &Path, part_files: &[PathBuf]) -> Result<Run
             )));
         }
     }
-    for a in plan.analyses.iter().filter(|a| a.analysis.shards()) {
+    for (a, s) in plan.analyses.iter().filter_map(|a| Some((a, a.analysis.sharded()?))) {
         let ctx = run_ctx(&plan, a);
         let mut v = Vec::new();
         for (f, p) in &parts {
@@ -387,8 +379,7 @@ pub fn merge(out: &Path, spec_path: &Path, part_files: &[PathBuf]) -> Result<Run
                 .analyses
                 .get(&a.id)
                 .ok_or_else(|| Error::Usage(format!("{}: holds no part of analysis `{}`", f.display(), a.id)))?;
-            a.analysis
-                .verify_part(&ctx, p.shard, p.of, part)
+            s.verify_part(&ctx, p.shard, p.of, part)
                 .map_err(|m| Error::Usage(format!("{}: analysis `{}`: {m}", f.display(), a.id)))?;
             v.push(part.clone());
         }
@@ -469,17 +460,7 @@ pub fn new_spec(name: &Path) -> Result<PathBuf> {
     let text = include_str!("../templates/starter.yaml")
         .replace("__FILE__", &path.display().to_string())
         .replace("__TITLE__", &spec::yaml_string(&title));
-    if let Some(d) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(d).map_err(|e| Error::io(d, "cannot create the folder", e))?;
-    }
-    // create_new: never overwrite, even if the file appeared since the check.
-    use std::io::Write;
-    let mut f = std::fs::OpenOptions::new()
-        .write(true)
-        .create_new(true)
-        .open(&path)
-        .map_err(|e| Error::io(&path, "cannot create the spec", e))?;
-    f.write_all(text.as_bytes()).map_err(|e| Error::io(&path, "cannot write the spec", e))?;
+    report::create_new(&path, text.as_bytes())?;
     Ok(path)
 }
 

@@ -61,6 +61,23 @@ pub fn check() {
     }
 }
 
+/// Where an analysis's progress goes: passed to it in its run context, so that its computation never
+/// reaches for the terminal itself.
+pub trait Reporter: Sync {
+    /// A bar of `len` steps labelled `label`.
+    fn bar(&self, len: usize, label: &str) -> Progress;
+}
+
+/// Progress on the terminal (a bar), as lines where `set_always` asks for them off a terminal, or nothing
+/// when quiet.
+pub struct Terminal;
+
+impl Reporter for Terminal {
+    fn bar(&self, len: usize, label: &str) -> Progress {
+        Progress::new(len, label)
+    }
+}
+
 /// A progress bar, progress lines, or nothing.
 pub struct Progress(Shown);
 

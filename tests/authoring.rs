@@ -118,7 +118,7 @@ fn the_schema_covers_every_kind_and_the_committed_copy_is_current() {
         .iter()
         .map(|v| v["properties"]["kind"]["const"].as_str().unwrap())
         .collect();
-    assert_eq!(kinds, gearlab::analysis::KIND_NAMES);
+    assert_eq!(kinds, *gearlab::analysis::KIND_NAMES);
     // Unknown keys are errors in editors too.
     assert_eq!(s["additionalProperties"], false);
     for v in analysis["oneOf"].as_array().unwrap() {

@@ -1,6 +1,8 @@
 //! The module layering that `src/lib.rs` states ("Layers, top to bottom: a → b → …"): every `crate::`
-//! path in a module's code (comments left out) must point to a module below it, so there are no cycles;
-//! and only `numerics` names the linear-algebra library (faer), everything else goes through it.
+//! path in a module's code (comments left out) must point to a module below it; inside a layer, no two
+//! modules (files) use each other in a circle; every analysis kind is a leaf (it uses no other kind); only
+//! the input boundary and the report writer name `std::fs`; analyses print nothing and show progress only
+//! through their run context; and only `numerics` names the linear-algebra library (faer).
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -155,4 +157,252 @@ fn the_checker_sees_a_violation() {
         "use crate::report; \n let a = \"\";"
     );
     assert!(layers().len() > 8);
+}
+
+/// A source file's module path: `src/analysis/speed/campbell.rs` → `analysis::speed::campbell`,
+/// `src/analysis/speed/mod.rs` → `analysis::speed`.
+fn module_path(p: &Path) -> String {
+    let rel = p.strip_prefix("src").unwrap().with_extension("");
+    let mut parts: Vec<String> = rel.components().map(|c| c.as_os_str().to_string_lossy().to_string()).collect();
+    if parts.last().is_some_and(|l| l == "mod") {
+        parts.pop();
+    }
+    parts.join("::")
+}
+
+/// The `use` trees and paths of a file's code, as full paths of the modules they name: `crate::a::b::X`,
+/// `super::x::Y` and `use super::{a, b::C}` resolved against `module` (the file's module path). A path is
+/// reported by its longest prefix that is a module of `known`.
+fn references(module: &str, code: &str, known: &std::collections::BTreeSet<String>) -> Vec<(usize, String)> {
+    let own: Vec<&str> = if module.is_empty() { vec![] } else { module.split("::").collect() };
+    let mut out = Vec::new();
+    for (n, line) in code.lines().enumerate() {
+        let chars: Vec<char> = line.chars().collect();
+        let mut i = 0;
+        while i < chars.len() {
+            let rest: String = chars[i..].iter().collect();
+            let starts_word = i == 0 || !(chars[i - 1].is_alphanumeric() || chars[i - 1] == '_' || chars[i - 1] == ':');
+            let (base, skip): (Vec<String>, usize) = if starts_word && rest.starts_with("crate::") {
+                (vec![], 7)
+            } else if starts_word && rest.starts_with("super::") {
+                let mut up = 0;
+                let mut r = rest.as_str();
+                while let Some(x) = r.strip_prefix("super::") {
+                    up += 1;
+                    r = x;
+                }
+                if up > own.len() {
+                    i += 1;
+                    continue;
+                }
+                (own[..own.len() - up].iter().map(|s| s.to_string()).collect(), rest.len() - r.len())
+            } else {
+                i += 1;
+                continue;
+            };
+            // The path after the prefix, with one level of `{a, b::c}` groups.
+            let tail: String = chars[i + skip..].iter().collect();
+            let mut paths = Vec::new();
+            let head: String = tail.chars().take_while(|c| c.is_alphanumeric() || *c == '_' || *c == ':').collect();
+            let head = head.trim_end_matches(':').to_string();
+            let after = &tail[head.len()..];
+            let after = after.strip_prefix("::").unwrap_or(after);
+            if after.starts_with('{') && (tail[head.len()..].starts_with("::{") || head.is_empty()) {
+                let inner: String = after[1..].chars().take_while(|c| *c != '}').collect();
+                for item in inner.split(',') {
+                    let item = item.trim().split(" as ").next().unwrap_or("").trim().trim_start_matches('{');
+                    if !item.is_empty() {
+                        paths.push(if head.is_empty() { item.to_string() } else { format!("{head}::{item}") });
+                    }
+                }
+            } else {
+                paths.push(head.clone());
+            }
+            for p in paths {
+                let mut full = base.clone();
+                full.extend(p.split("::").filter(|s| !s.is_empty() && *s != "self").map(|s| s.to_string()));
+                // The longest prefix that is a module.
+                while !full.is_empty() && !known.contains(&full.join("::")) {
+                    full.pop();
+                }
+                if !full.is_empty() {
+                    out.push((n + 1, full.join("::")));
+                }
+            }
+            i += skip + head.len().max(1);
+        }
+    }
+    out
+}
+
+/// Every source file with its module path and code.
+fn sources() -> Vec<(PathBuf, String, String)> {
+    let mut all = Vec::new();
+    files(Path::new("src"), &mut all);
+    all.sort();
+    all.into_iter()
+        .filter(|f| !f.ends_with("tests.rs"))
+        .map(|f| (f.clone(), module_path(&f), without_tests(&code(&std::fs::read_to_string(&f).unwrap()))))
+        .collect()
+}
+
+/// The code before a file's `#[cfg(test)] mod tests` (unit tests may use what the code may not, e.g. a
+/// sibling module to build a case).
+fn without_tests(code: &str) -> String {
+    let lines: Vec<&str> = code.lines().collect();
+    let end = (0..lines.len())
+        .find(|&i| {
+            lines[i].trim() == "#[cfg(test)]"
+                && lines.get(i + 1).is_some_and(|l| l.trim_start().starts_with("mod tests"))
+        })
+        .unwrap_or(lines.len());
+    lines[..end].join("\n")
+}
+
+/// The analysis kinds by module path, from the chapters' `kinds!(…)` lines.
+fn kind_modules(srcs: &[(PathBuf, String, String)]) -> std::collections::BTreeSet<String> {
+    let mut kinds = std::collections::BTreeSet::new();
+    for (f, m, text) in srcs {
+        if !(m.starts_with("analysis::") && f.ends_with("mod.rs")) {
+            continue;
+        }
+        if let Some(i) = text.find("kinds!(") {
+            let list: String = text[i + 7..].chars().take_while(|c| *c != ')').collect();
+            kinds.extend(list.split(',').map(|k| k.trim()).filter(|k| !k.is_empty()).map(|k| format!("{m}::{k}")));
+        }
+    }
+    kinds
+}
+
+/// Kind → kind uses and circles of modules: `(file, line, message)`.
+fn structure_violations(srcs: &[(PathBuf, String, String)]) -> Vec<String> {
+    let known: std::collections::BTreeSet<String> = srcs.iter().map(|s| s.1.clone()).collect();
+    let kinds = kind_modules(srcs);
+    let mut bad = Vec::new();
+    let mut edges: BTreeMap<String, std::collections::BTreeSet<String>> = BTreeMap::new();
+    for (f, m, text) in srcs {
+        for (line, target) in references(m, text, &known) {
+            if &target == m {
+                continue;
+            }
+            let kind_of = |x: &str| kinds.iter().find(|k| x == k.as_str() || x.starts_with(&format!("{k}::"))).cloned();
+            if let (Some(a), Some(b)) = (kind_of(m), kind_of(&target)) {
+                if a != b {
+                    bad.push(format!(
+                        "{}:{line}: kind `{a}` uses kind `{b}` (a kind is a leaf: move what both need below them)",
+                        f.display()
+                    ));
+                }
+            }
+            // A module using its own sub-modules (a facade's re-exports) is containment, not a circle.
+            if !target.starts_with(&format!("{m}::")) && !m.is_empty() {
+                edges.entry(m.clone()).or_default().insert(target);
+            }
+        }
+    }
+    // Circles: modules that reach themselves (Tarjan's strongly connected components, written plainly).
+    let nodes: Vec<String> = known.iter().cloned().collect();
+    let reach = |from: &str| {
+        let mut seen = std::collections::BTreeSet::new();
+        let mut stack = vec![from.to_string()];
+        while let Some(x) = stack.pop() {
+            for y in edges.get(&x).into_iter().flatten() {
+                if seen.insert(y.clone()) {
+                    stack.push(y.clone());
+                }
+            }
+        }
+        seen
+    };
+    let reaches: BTreeMap<&String, std::collections::BTreeSet<String>> = nodes.iter().map(|n| (n, reach(n))).collect();
+    let mut reported = std::collections::BTreeSet::new();
+    for n in &nodes {
+        if reaches[n].contains(n) && !reported.contains(n) {
+            let circle: Vec<String> =
+                nodes.iter().filter(|o| reaches[n].contains(*o) && reaches[*o].contains(n)).cloned().collect();
+            reported.extend(circle.iter().cloned());
+            bad.push(format!("modules use each other in a circle: {}", circle.join(" ⇄ ")));
+        }
+    }
+    bad
+}
+
+#[test]
+fn every_kind_is_a_leaf_and_no_modules_form_a_circle() {
+    let srcs = sources();
+    let kinds = kind_modules(&srcs);
+    assert_eq!(
+        kinds.len(),
+        gearlab::analysis::KIND_NAMES.len(),
+        "every kind is found in a chapter's kinds!(…): {kinds:?}"
+    );
+    let bad = structure_violations(&srcs);
+    assert!(bad.is_empty(), "structure violations:\n{}", bad.join("\n"));
+}
+
+#[test]
+fn the_structure_check_finds_a_planted_kind_import_and_a_planted_circle() {
+    let mut srcs = sources();
+    // A kind that imports another (both spellings), and two model files that use each other.
+    let plant = |srcs: &mut Vec<(PathBuf, String, String)>, module: &str, extra: &str| {
+        let s = srcs.iter_mut().find(|s| s.1 == module).unwrap();
+        s.2.push_str(extra);
+    };
+    plant(&mut srcs, "analysis::speed::campbell", "\nuse crate::analysis::modal::modal::Spec;\n");
+    plant(&mut srcs, "analysis::speed::pole_map", "\nuse super::{damping_vs_speed::Results, common};\n");
+    plant(&mut srcs, "model::cyclic", "\nuse super::modes::Mode;\n");
+    plant(&mut srcs, "model::modes", "\nfn f() { crate::model::cyclic::x(); }\n");
+    let bad = structure_violations(&srcs);
+    let has = |s: &str| bad.iter().any(|b| b.contains(s));
+    assert!(has("kind `analysis::speed::campbell` uses kind `analysis::modal::modal`"), "{bad:?}");
+    assert!(has("kind `analysis::speed::pole_map` uses kind `analysis::speed::damping_vs_speed`"), "{bad:?}");
+    assert!(has("model::cyclic ⇄ model::modes"), "{bad:?}");
+    assert_eq!(bad.len(), 3, "{bad:?}");
+}
+
+/// Files that may name `std::fs`: the input boundary (the spec loader, the data loader, the format
+/// readers) and the report writer.
+const FS_ALLOWED: &[&str] = &["src/spec/mod.rs", "src/input/files.rs", "src/recording/", "src/report/out.rs"];
+
+fn fs_violations(srcs: &[(PathBuf, String, String)]) -> Vec<String> {
+    let mut bad = Vec::new();
+    for (f, m, text) in srcs {
+        let name = f.display().to_string();
+        let fs_ok = FS_ALLOWED.iter().any(|a| name == *a || (a.ends_with('/') && name.starts_with(a)));
+        for (n, line) in text.lines().enumerate() {
+            if !fs_ok && (line.contains("std::fs") || line.contains("fs::") && !line.contains("_fs::")) {
+                bad.push(format!(
+                    "{name}:{}: names the file system outside the input boundary and the report writer",
+                    n + 1
+                ));
+            }
+            if m.starts_with("analysis") {
+                for (word, why) in [
+                    ("println!", "prints"),
+                    ("eprintln!", "prints"),
+                    ("print!", "prints"),
+                    ("eprint!", "prints"),
+                    ("Progress::new", "makes its own progress bar (use ctx.bar)"),
+                    ("File::open", "opens a file"),
+                ] {
+                    if line.contains(word) {
+                        bad.push(format!("{name}:{}: an analysis {why}", n + 1));
+                    }
+                }
+            }
+        }
+    }
+    bad
+}
+
+#[test]
+fn only_the_input_boundary_and_the_report_writer_touch_files_and_analyses_stay_quiet() {
+    let bad = fs_violations(&sources());
+    assert!(bad.is_empty(), "{}", bad.join("\n"));
+    // Planted: a kind that reads a file and prints.
+    let mut srcs = sources();
+    let s = srcs.iter_mut().find(|s| s.1 == "analysis::modal::modal").unwrap();
+    s.2.push_str("\nfn f() { let _ = std::fs::read(\"x\"); println!(\"x\"); }\n");
+    let bad = fs_violations(&srcs);
+    assert_eq!(bad.len(), 2, "{bad:?}");
 }

@@ -40,12 +40,12 @@ fn direct(p: &Path, f: f64, v: f64, damped: bool, phased: bool) -> f64 {
     let n = m.n();
     let t = g.teeth.unwrap();
     let (cr_s, cr_r) =
-        gearlab::analysis::kinematics::contact_ratios(t, g.module_mm.unwrap(), g.alpha_sun_deg, g.alpha_ring_deg);
+        gearlab::model::kinematics::contact_ratios(t, g.module_mm.unwrap(), g.alpha_sun_deg, g.alpha_ring_deg);
     // Ring fixed, sun driven: the carrier turns the sun's way, slower.
-    let sp = gearlab::analysis::kinematics::speeds(
+    let sp = gearlab::model::kinematics::speeds(
         t,
-        gearlab::analysis::kinematics::Member::Ring,
-        gearlab::analysis::kinematics::Member::Sun,
+        gearlab::model::kinematics::Member::Ring,
+        gearlab::model::kinematics::Member::Sun,
         1.0,
     )
     .unwrap();
@@ -173,10 +173,10 @@ fn the_phasing_rule_says_which_mode_families_the_mesh_harmonics_excite() {
         sys.kh = None;
         let (all, _) = modes::solve(&m, &sys, modes::MULTIPLICITY_REL_TOL).unwrap();
         let t = g.teeth.unwrap();
-        let sp = gearlab::analysis::kinematics::speeds(
+        let sp = gearlab::model::kinematics::speeds(
             t,
-            gearlab::analysis::kinematics::Member::Ring,
-            gearlab::analysis::kinematics::Member::Sun,
+            gearlab::model::kinematics::Member::Ring,
+            gearlab::model::kinematics::Member::Sun,
             1000.0,
         )
         .unwrap();
@@ -189,7 +189,7 @@ fn the_phasing_rule_says_which_mode_families_the_mesh_harmonics_excite() {
             serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
         let table = r["analyses"][0]["phasing_rules"].as_array().unwrap().clone();
         for l in 1..=8u32 {
-            let rule = gearlab::analysis::kinematics::phasing_rule(l, zs, n as usize);
+            let rule = gearlab::model::kinematics::phasing_rule(l, zs, n as usize);
             assert_eq!(serde_json::to_value(rule).unwrap(), table[l as usize - 1]);
             let f = te_force(
                 &m,
@@ -251,7 +251,7 @@ fn campbell_crossings_say_which_the_planet_phasing_suppresses() {
             continue;
         }
         let h: u32 = name.split('×').next().unwrap().trim().parse().unwrap();
-        let rule = gearlab::analysis::kinematics::phasing_rule(h, 95, 2);
+        let rule = gearlab::model::kinematics::phasing_rule(h, 95, 2);
         let want = match kind {
             "rotational" => rule.rotational,
             "translational" => rule.translational,
@@ -366,7 +366,7 @@ fn the_forced_response_of_an_excluded_family_is_zero_on_the_central_members() {
         let r = run(&p);
         let ss = r["steady_state"].as_array().unwrap();
         for l in 1..=6u32 {
-            let rule = gearlab::analysis::kinematics::phasing_rule(l, zs, n as usize);
+            let rule = gearlab::model::kinematics::phasing_rule(l, zs, n as usize);
             let at: Vec<&serde_json::Value> = ss.iter().filter(|x| x["harmonic"] == l).collect();
             let top = at.iter().map(|x| x["amplitude_m"].as_f64().unwrap()).fold(0.0, f64::max);
             assert!(top > 0.0);

@@ -1,9 +1,9 @@
 //! Recordings and signal analyses (thesis chapter 6): readers, resampling, the PCA oracle, and the shipped
 //! specs `spinning-test` and `pca-carrier-planet`.
 
-use gearlab::analysis::pca::pca;
+use gearlab::analysis::signals::pca::pca;
+use gearlab::model::simulate::signals::{mix, sources, Source};
 use gearlab::numerics::spectral::Welch;
-use gearlab::recording::simulate::{mix, sources, Source};
 use gearlab::recording::{load, resample, ReadSpec};
 use serde_json::Value;
 use std::collections::BTreeMap;

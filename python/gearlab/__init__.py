@@ -31,6 +31,14 @@ __all__ = [
     "SpecError",
     "AnalysisError",
     "OutputError",
+    "NotConvergedError",
+    "SingularError",
+    "NoStablePoleError",
+    "DivergedError",
+    "InsufficientDataError",
+    "UnsupportedError",
+    "ParameterError",
+    "InternalError",
     "Spec",
     "Report",
     "Result",
@@ -82,6 +90,53 @@ class AnalysisError(GearlabError, RuntimeError):
         self.analysis = analysis
 
 
+class NotConvergedError(AnalysisError):
+    """A numerical method did not converge (an eigen-solver, an integrator, an optimiser)."""
+
+
+class SingularError(AnalysisError):
+    """A matrix that must be invertible (or positive definite) is not: an undamped resonance, a
+    rigid-body mode, a singular mass matrix, coinciding poles."""
+
+
+class NoStablePoleError(AnalysisError):
+    """An identification found no pole stable over the required successive orders in its band."""
+
+
+class DivergedError(AnalysisError):
+    """A response or a solution grew without bound or became non-finite."""
+
+
+class InsufficientDataError(AnalysisError):
+    """The data holds too little for the method (points in a band, frequency lines, tacho pulses)."""
+
+
+class UnsupportedError(AnalysisError):
+    """The method does not apply to this model or these inputs."""
+
+
+class ParameterError(AnalysisError):
+    """A model parameter could not be set to a value (an optimiser's trial, a study's case)."""
+
+
+class InternalError(AnalysisError):
+    """Something gearlab's checks should have made impossible: a bug in gearlab, please report it."""
+
+
+#: The exception class of each kind of analysis error (``Error::kind`` in the core, ``failure`` of a
+#: failed analysis in results.json).
+_ANALYSIS_ERRORS = {
+    "not_converged": NotConvergedError,
+    "singular": SingularError,
+    "no_stable_pole": NoStablePoleError,
+    "diverged": DivergedError,
+    "insufficient_data": InsufficientDataError,
+    "unsupported": UnsupportedError,
+    "parameter": ParameterError,
+    "internal": InternalError,
+}
+
+
 class OutputError(GearlabError, OSError):
     """A report could not be written, or gearlab refused to write it (it never replaces a folder it did
     not create)."""
@@ -91,9 +146,9 @@ def _raise(e: Exception) -> NoReturn:
     kind, message, file, line, column, path, hint = e.args
     if kind == "spec":
         raise SpecError(message, file, line, column, path, hint) from None
-    if kind == "output":
+    if kind in ("io", "usage", "output"):
         raise OutputError(message) from None
-    raise AnalysisError(message) from None
+    raise _ANALYSIS_ERRORS.get(kind, AnalysisError)(message) from None
 
 
 def _number(x: Any) -> bool:
@@ -223,7 +278,8 @@ class Report:
 
     def __getitem__(self, id: str) -> Result:
         if id in self._failed:
-            raise AnalysisError(f"analysis `{id}` failed: {self._failed[id]}", analysis=id)
+            cls = _ANALYSIS_ERRORS.get(self._by_id.get(id, {}).get("failure", ""), AnalysisError)
+            raise cls(f"analysis `{id}` failed: {self._failed[id]}", analysis=id)
         if id not in self._by_id:
             raise KeyError(f"no analysis `{id}`; ids: {', '.join(self._by_id)}")
         return Result(copy.deepcopy(self._by_id[id]))

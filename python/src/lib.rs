@@ -43,11 +43,9 @@ fn py_err(e: Error) -> PyErr {
         }),
         _ => None,
     };
-    let kind = match &e {
-        Error::Spec(_) | Error::Many(_) => "spec",
-        Error::Io { .. } | Error::Usage(_) => "output",
-        _ => "analysis",
-    };
+    // The kind of error, one word (`spec`, `io`, `usage`, `not_converged`, `singular`, …): the package's
+    // exception class.
+    let kind = e.kind();
     let (file, line, column, path, hint) = match first {
         Some(d) => (
             Some(d.file),
@@ -130,9 +128,11 @@ impl NativeReport {
     /// The ids of the analyses that failed, with their messages.
     fn failures(&self) -> Vec<(String, String)> {
         match &self.held {
-            Held::Live(r) => {
-                r.analyses.iter().filter_map(|a| a.result.as_ref().err().map(|e| (a.id.clone(), e.clone()))).collect()
-            }
+            Held::Live(r) => r
+                .analyses
+                .iter()
+                .filter_map(|a| a.result.as_ref().err().map(|e| (a.id.clone(), e.message.clone())))
+                .collect(),
             Held::Stored { failures, .. } => failures.clone(),
         }
     }
@@ -245,7 +245,7 @@ fn run(
                 }
             }
             Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => {
-                return Err(py_err(Error::Numerical("the run's thread ended without a result".into())));
+                return Err(py_err(Error::Internal("the run's thread ended without a result".into())));
             }
         }
     };
@@ -259,7 +259,7 @@ fn run(
                 .cloned()
                 .or_else(|| payload.downcast_ref::<&str>().map(|s| s.to_string()))
                 .unwrap_or_else(|| "an internal error".into());
-            Err(py_err(Error::Numerical(format!("the run stopped on an internal error (a bug in gearlab): {what}"))))
+            Err(py_err(Error::Internal(format!("the run stopped on an internal error (a bug in gearlab): {what}"))))
         }
     }
 }

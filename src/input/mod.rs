@@ -6,6 +6,7 @@
 //! so neither imports the other's internals.
 
 pub mod budget;
+pub mod files;
 pub mod names;
 pub mod values;
 
@@ -110,6 +111,8 @@ pub struct CheckCtx<'a> {
     /// The analyses that identify modes with shapes at model coordinates (`modal_identification` whose
     /// channels all name their coordinate), by id.
     pub identifications: &'a [String],
+    /// The loader of the data files the analyses name (each read once, here at check time).
+    pub files: &'a files::Files,
 }
 
 /// What the analyses run on: a gear, or a plain second-order system.

@@ -321,3 +321,13 @@ pub struct OperatingPoint {
     /// The carrier speeds, rpm.
     pub speeds_rpm: Vec<f64>,
 }
+
+/// `input: {member, rpm}`.
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct InputSpec {
+    /// The driven member.
+    pub member: S<crate::model::kinematics::Member>,
+    /// Its speed, rpm.
+    pub rpm: S<f64>,
+}

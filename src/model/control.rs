@@ -111,9 +111,12 @@ pub fn actuated_receptance(sys: &SecondOrder, inputs: &[usize], mu: C64) -> Resu
     let x = numerics::solve_complex(&d, &rhs);
     let h = Mat::from_fn(inputs.len(), inputs.len(), |a, b| x[(inputs[a], b)]);
     if (0..inputs.len()).any(|a| (0..inputs.len()).any(|b| !(h[(a, b)].re.is_finite() && h[(a, b)].im.is_finite()))) {
-        return Err(Error::Numerical(format!(
-            "the open-loop receptance is singular at the assigned pole {mu}: it coincides with an open-loop pole"
-        )));
+        return Err(Error::singular(
+            "open-loop receptance",
+            format!(
+                "the open-loop receptance is singular at the assigned pole {mu}: it coincides with an open-loop pole"
+            ),
+        ));
     }
     Ok(h)
 }
@@ -233,7 +236,7 @@ pub fn solve(
     tol: f64,
 ) -> Result<(Vec<Solution>, (f64, f64))> {
     if 2 * poles.len() != lp.unknowns() {
-        return Err(Error::Numerical(format!(
+        return Err(Error::Unsupported(format!(
             "{} pole pairs give {} equations for {} unknown gains",
             poles.len(),
             2 * poles.len(),

@@ -457,7 +457,7 @@ fn check_count(poles: Vec<Pole>, n: usize) -> Result<Vec<Pole>> {
     if poles.len() == n {
         Ok(poles)
     } else {
-        Err(Error::Numerical(format!("the cyclic blocks gave {} poles instead of {n}", poles.len())))
+        Err(Error::Internal(format!("the cyclic blocks gave {} poles instead of {n}", poles.len())))
     }
 }
 
@@ -617,7 +617,7 @@ impl<'a> Continuation<'a> {
                             .poles
                             .iter()
                             .zip(&st.spare)
-                            .all(|(p, p0)| crate::model::modes::mac(&p.shape, &p0.shape) >= SAME_SHAPE);
+                            .all(|(p, p0)| crate::numerics::mac::mac(&p.shape, &p0.shape) >= SAME_SHAPE);
                     if ok {
                         std::mem::swap(&mut st.earlier, &mut st.before);
                         st.earlier_omega = st.before_omega;

@@ -9,7 +9,9 @@
 pub mod control;
 pub mod cyclic;
 pub mod excitation;
+pub mod kinematics;
 pub mod mesh_variation;
+pub mod simulate;
 
 use excitation::MeshKind;
 pub mod modes;

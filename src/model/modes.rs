@@ -3,6 +3,9 @@
 
 use super::{GearModel, SecondOrder};
 use crate::error::Result;
+use crate::model;
+use crate::model::Frame;
+use crate::model::GearParams;
 use crate::numerics::{self, C64};
 
 /// The Lin & Parker mode classes, decided by which central-member coordinates move.
@@ -336,47 +339,6 @@ pub fn group(modes: &mut [Mode], rel_tol: f64) {
     }
 }
 
-/// Modal assurance criterion of two (complex) shapes: |aᴴb|² / (|a|²|b|²), 1 for the same shape.
-pub fn mac(a: &[C64], b: &[C64]) -> f64 {
-    let (mut ab, mut aa, mut bb) = (C64::new(0.0, 0.0), 0.0, 0.0);
-    for (x, y) in a.iter().zip(b) {
-        ab += x.conj() * y;
-        aa += x.norm_sqr();
-        bb += y.norm_sqr();
-    }
-    if aa == 0.0 || bb == 0.0 {
-        0.0
-    } else {
-        ab.norm_sqr() / (aa * bb)
-    }
-}
-
-/// Pairs each of `a` items with one of `b` items greedily by descending `score(i, j)` (ties by i, then j):
-/// the one pairing rule of mode tracking and of open/closed-loop pole matching. Returns (i, j) in the order
-/// taken, at most min(a, b) pairs.
-pub fn greedy_pairs(a: usize, b: usize, score: impl Fn(usize, usize) -> f64) -> Vec<(usize, usize)> {
-    let mut pairs = Vec::with_capacity(a * b);
-    for i in 0..a {
-        for j in 0..b {
-            pairs.push((score(i, j), i, j));
-        }
-    }
-    pairs.sort_by(|x, y| y.0.total_cmp(&x.0).then(x.1.cmp(&y.1)).then(x.2.cmp(&y.2)));
-    let (mut taken_i, mut taken_j) = (vec![false; a], vec![false; b]);
-    let mut out = Vec::with_capacity(a.min(b));
-    for (_, i, j) in pairs {
-        if out.len() == a.min(b) {
-            break;
-        }
-        if !taken_i[i] && !taken_j[j] {
-            taken_i[i] = true;
-            taken_j[j] = true;
-            out.push((i, j));
-        }
-    }
-    out
-}
-
 /// Orders `next` so that entry i continues branch i of `prev`: pairs are taken greedily by descending
 /// score, the MAC of the shapes less a penalty for the jump from the frequency each branch was heading to
 /// (`predicted`, e.g. linearly extrapolated), so crossing branches go straight through and veering ones
@@ -398,10 +360,10 @@ fn track_order(prev: &[Mode], predicted: &[f64], next: &[Mode]) -> Vec<usize> {
 /// (the frequency scale of the jump penalty is still that of all modes): sets `order[slot]`.
 fn track_among(prev: &[Mode], predicted: &[f64], next: &[Mode], slots: &[usize], cands: &[usize], order: &mut [usize]) {
     let fscale = prev.iter().chain(next.iter()).fold(0.0f64, |a, m| a.max(m.frequency_hz)).max(1e-9);
-    for (i, j) in greedy_pairs(slots.len(), cands.len(), |i, j| {
+    for (i, j) in crate::numerics::mac::greedy_pairs(slots.len(), cands.len(), |i, j| {
         let (i, j) = (slots[i], cands[j]);
         let jump = (predicted[i] - next[j].frequency_hz).abs() / fscale;
-        mac(&prev[i].shape, &next[j].shape) - 10.0 * jump
+        crate::numerics::mac::mac(&prev[i].shape, &next[j].shape) - 10.0 * jump
     }) {
         order[slots[i]] = cands[j];
     }
@@ -624,4 +586,19 @@ pub fn sweep(
     // The requested speeds (increasing indices into the refined grid), moved out.
     let mut rows: Vec<Option<Vec<Mode>>> = tracked.into_iter().map(Some).collect();
     Ok(at.into_iter().map(|i| rows[i].take().expect("each requested speed once")).collect())
+}
+
+/// The undamped fixed-frame modes of a gear (the natural frequencies that fits and validations compare:
+/// the thesis's predictions are undamped).
+pub(crate) fn undamped_modes(g: &GearParams) -> Result<Vec<Mode>> {
+    let m = model::build(g);
+    let mut sys = m.system(Frame::Fixed, 0.0, true);
+    sys.c = crate::numerics::Mat::zeros(sys.n(), sys.n());
+    sys.kh = None;
+    Ok(solve(&m, &sys, MULTIPLICITY_REL_TOL)?.0)
+}
+
+/// Undamped natural frequencies (Hz, ascending) of a gear.
+pub(crate) fn frequencies(g: &GearParams) -> Result<Vec<f64>> {
+    Ok(undamped_modes(g)?.into_iter().map(|md| md.frequency_hz).collect())
 }

@@ -101,13 +101,18 @@ fn is_constant_piece(a: &dyn Fn(f64) -> Mat<f64>, t0: f64, t1: f64) -> bool {
 pub fn multipliers(phi: &Mat<f64>) -> Result<Vec<C64>> {
     let n = phi.nrows();
     if (0..n).any(|i| (0..n).any(|j| !phi[(i, j)].is_finite())) {
-        return Err(Error::Numerical(
+        return Err(Error::Diverged(
             "the monodromy matrix is not finite (the solution overflows in one period)".into(),
         ));
     }
     let m = nalgebra::DMatrix::<f64>::from_fn(n, n, |i, j| phi[(i, j)]);
-    let schur = nalgebra::linalg::Schur::try_new(m, f64::EPSILON, 1000 * n.max(1))
-        .ok_or_else(|| Error::Numerical("eigensolver (real Schur) of the monodromy matrix did not converge".into()))?;
+    let schur = nalgebra::linalg::Schur::try_new(m, f64::EPSILON, 1000 * n.max(1)).ok_or_else(|| {
+        Error::not_converged(
+            "eigensolver (real Schur)",
+            None,
+            "eigensolver (real Schur) of the monodromy matrix did not converge",
+        )
+    })?;
     Ok(schur.complex_eigenvalues().iter().map(|c| C64::new(c.re, c.im)).collect())
 }
 

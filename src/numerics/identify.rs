@@ -89,7 +89,7 @@ pub fn plscf(d: &Frfs, max_order: usize) -> Result<Vec<Vec<Pole>>> {
     let fmax = d.f.last().copied().unwrap_or(0.0);
     let fmin = d.f.first().copied().unwrap_or(0.0);
     if l == 0 || m == 0 || nf < 2 || fmax <= 0.0 {
-        return Err(Error::Numerical("the identification needs FRFs with at least two frequencies".into()));
+        return Err(Error::InsufficientData("the identification needs FRFs with at least two frequencies".into()));
     }
     let dt = 0.5 / fmax;
     let p = max_order;
@@ -220,7 +220,7 @@ pub fn lsfd(f: &[f64], h: &[C64], poles: &[C64], residuals: bool) -> Result<(Vec
     let cols = 2 * np + extra;
     let nf = f.len();
     if nf * 2 < cols {
-        return Err(Error::Numerical(format!(
+        return Err(Error::InsufficientData(format!(
             "the band holds {nf} frequencies, too few for {np} modes and the residuals"
         )));
     }
@@ -256,7 +256,7 @@ pub fn lsfd(f: &[f64], h: &[C64], poles: &[C64], residuals: bool) -> Result<(Vec
     let val = |c: usize| x[(c, 0)] / norms[c] * scale;
     let res: Vec<C64> = (0..np).map(|r| C64::new(val(2 * r), val(2 * r + 1))).collect();
     if !res.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
-        return Err(Error::Numerical("the residue fit is singular (two selected poles coincide?)".into()));
+        return Err(Error::singular("residue fit", "the residue fit is singular (two selected poles coincide?)"));
     }
     let (lr, ur) = if residuals { (val(2 * np), val(2 * np + 1)) } else { (0.0, 0.0) };
     Ok((res, lr, ur))

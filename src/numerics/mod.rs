@@ -5,6 +5,7 @@
 pub mod estimate;
 pub mod floquet;
 pub mod identify;
+pub mod mac;
 pub mod ode;
 pub mod quadratic;
 pub mod resample;
@@ -59,16 +60,17 @@ pub fn real_eigen(a: &Mat<f64>) -> Result<(Vec<C64>, Mat<C64>)> {
 
 /// The eigenvalues of a real symmetric matrix (its lower triangle is read), ascending.
 pub fn symmetric_eigenvalues(a: &Mat<f64>) -> Result<Vec<f64>> {
-    a.self_adjoint_eigenvalues(Side::Lower)
-        .map_err(|e| Error::Numerical(format!("symmetric eigensolver failed: {e:?}")))
+    a.self_adjoint_eigenvalues(Side::Lower).map_err(|e| {
+        Error::not_converged("symmetric eigensolver", None, format!("symmetric eigensolver failed: {e:?}"))
+    })
 }
 
 /// The eigen-decomposition of a Hermitian matrix (its lower triangle is read): eigenvalues ascending and
 /// the orthonormal eigenvectors as columns.
 pub fn hermitian_eigen(a: &Mat<C64>) -> Result<(Vec<f64>, Mat<C64>)> {
-    let e = a
-        .self_adjoint_eigen(Side::Lower)
-        .map_err(|e| Error::Numerical(format!("Hermitian eigensolver failed: {e:?}")))?;
+    let e = a.self_adjoint_eigen(Side::Lower).map_err(|e| {
+        Error::not_converged("Hermitian eigensolver", None, format!("Hermitian eigensolver failed: {e:?}"))
+    })?;
     Ok(((0..a.nrows()).map(|j| e.S()[j].re).collect(), e.U().to_owned()))
 }
 
@@ -119,7 +121,8 @@ pub struct SymModes {
 /// Solves K φ = ω² M φ for symmetric K and symmetric positive-definite M (Cholesky of M, then a
 /// symmetric eigenproblem: the standard reduction, since faer has no generalized symmetric solver).
 pub fn sym_definite(k: &Mat<f64>, m: &Mat<f64>) -> Result<SymModes> {
-    let llt = m.llt(Side::Lower).map_err(|_| Error::Numerical("the mass matrix is not positive definite".into()))?;
+    let llt =
+        m.llt(Side::Lower).map_err(|_| Error::singular("mass matrix", "the mass matrix is not positive definite"))?;
     let l = llt.L().to_owned();
     // A = L⁻¹ K L⁻ᵀ = L⁻¹ (L⁻¹ K)ᵀ, since K is symmetric.
     let mut x = k.clone();
@@ -128,9 +131,9 @@ pub fn sym_definite(k: &Mat<f64>, m: &Mat<f64>) -> Result<SymModes> {
     l.solve_lower_triangular_in_place(a.as_mut());
     // Symmetrise against rounding so the solver sees an exactly symmetric matrix.
     let a = (&a + a.transpose()) * faer::Scale(0.5);
-    let evd = a
-        .self_adjoint_eigen(Side::Lower)
-        .map_err(|e| Error::Numerical(format!("symmetric eigensolver failed: {e:?}")))?;
+    let evd = a.self_adjoint_eigen(Side::Lower).map_err(|e| {
+        Error::not_converged("symmetric eigensolver", None, format!("symmetric eigensolver failed: {e:?}"))
+    })?;
     let omega2: Vec<f64> = (0..a.nrows()).map(|i| evd.S()[i]).collect();
     let mut shapes = evd.U().to_owned();
     l.transpose().solve_upper_triangular_in_place(shapes.as_mut());
@@ -160,7 +163,7 @@ fn state_matrix(sys: &SecondOrder) -> Result<StateMatrix> {
     let minv_k = lu.solve(&sys.k);
     let minv_c = lu.solve(&sys.c);
     if !(0..n).all(|i| (0..n).all(|j| minv_k[(i, j)].is_finite() && minv_c[(i, j)].is_finite())) {
-        return Err(Error::Numerical("the mass matrix is singular".into()));
+        return Err(Error::singular("mass matrix", "the mass matrix is singular"));
     }
     let w0 = (0..n).map(|i| minv_k[(i, i)].abs()).fold(0.0f64, f64::max).sqrt().max(1.0);
     Ok(match &sys.kh {
@@ -183,7 +186,7 @@ fn state_matrix(sys: &SecondOrder) -> Result<StateMatrix> {
 }
 
 fn not_converged(e: impl std::fmt::Debug) -> Error {
-    Error::Numerical(format!("eigensolver did not converge: {e:?}"))
+    Error::not_converged("eigensolver", None, format!("eigensolver did not converge: {e:?}"))
 }
 
 /// All 2n eigenpairs of M q'' + C q' + (K + iK_h) q = 0 through the state matrix (eq. 3.71b); complex
@@ -208,8 +211,9 @@ pub fn state_space_eigenvalues(sys: &SecondOrder) -> Result<Vec<C64>> {
         StateMatrix::Real(a) => {
             let n = a.nrows();
             let m = nalgebra::DMatrix::<f64>::from_fn(n, n, |i, j| a[(i, j)]);
-            let schur = nalgebra::linalg::Schur::try_new(m, f64::EPSILON, 1000 * n.max(1))
-                .ok_or_else(|| Error::Numerical("eigensolver (real Schur) did not converge".into()))?;
+            let schur = nalgebra::linalg::Schur::try_new(m, f64::EPSILON, 1000 * n.max(1)).ok_or_else(|| {
+                Error::not_converged("eigensolver (real Schur)", None, "eigensolver (real Schur) did not converge")
+            })?;
             Ok(schur.complex_eigenvalues().iter().map(|c| C64::new(c.re, c.im)).collect())
         }
         StateMatrix::Complex(a) => a.eigenvalues().map_err(not_converged),
@@ -225,7 +229,7 @@ pub fn complex_state_space(m: &Mat<C64>, c: &Mat<C64>, k: &Mat<C64>, vectors: bo
     let minv_k = lu.solve(k);
     let minv_c = lu.solve(c);
     if !(0..n).all(|i| (0..n).all(|j| minv_k[(i, j)].is_finite() && minv_c[(i, j)].is_finite())) {
-        return Err(Error::Numerical("the mass matrix is singular".into()));
+        return Err(Error::singular("mass matrix", "the mass matrix is singular"));
     }
     let w0 = (0..n).map(|i| minv_k[(i, i)].norm()).fold(0.0f64, f64::max).sqrt().max(1.0);
     let a = Mat::<C64>::from_fn(2 * n, 2 * n, |i, j| match (i < n, j < n) {
@@ -384,10 +388,13 @@ pub fn receptance(sys: &SecondOrder, omega: f64, inputs: &[usize]) -> Result<Vec
     let dmax = (0..n).flat_map(|i| (0..n).map(move |j| (i, j))).fold(0.0f64, |a, (i, j)| a.max(d[(i, j)].norm()));
     let xmax = cols.iter().flatten().fold(0.0f64, |a, c| a.max(c.norm()));
     if cols.iter().flatten().any(|c| !(c.re.is_finite() && c.im.is_finite())) || xmax * dmax > 1e12 {
-        return Err(Error::Numerical(format!(
-            "the dynamic stiffness is singular at {:.6} Hz (an undamped resonance or a rigid-body mode at 0 Hz)",
-            omega / std::f64::consts::TAU
-        )));
+        return Err(Error::singular(
+            "dynamic stiffness",
+            format!(
+                "the dynamic stiffness is singular at {:.6} Hz (an undamped resonance or a rigid-body mode at 0 Hz)",
+                omega / std::f64::consts::TAU
+            ),
+        ));
     }
     Ok(cols)
 }

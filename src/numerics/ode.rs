@@ -63,7 +63,7 @@ pub fn integrate_with(
     let mut steps = 0usize;
     for &target in times {
         if target < t {
-            return Err(Error::Numerical("output times must be ascending".into()));
+            return Err(Error::Internal("output times must be ascending".into()));
         }
         while t < target {
             steps += 1;
@@ -72,7 +72,7 @@ pub fn integrate_with(
                 crate::progress::check();
             }
             if steps > tol.max_steps {
-                return Err(Error::Numerical(format!("the integrator needed more than {} steps (stopped at t = {t:.6} s); the problem may be too stiff for an explicit method", tol.max_steps)));
+                return Err(Error::not_converged("integrator", None, format!("the integrator needed more than {} steps (stopped at t = {t:.6} s); the problem may be too stiff for an explicit method", tol.max_steps)));
             }
             let last = target - t <= h * (1.0 + 1e-12);
             let hh = if last { target - t } else { h };
@@ -101,7 +101,7 @@ pub fn integrate_with(
             }
             let err = (err / n as f64).sqrt();
             if !err.is_finite() {
-                return Err(Error::Numerical("the solution became non-finite".into()));
+                return Err(Error::Diverged("the solution became non-finite".into()));
             }
             if err <= 1.0 {
                 t = if last { target } else { t + hh };

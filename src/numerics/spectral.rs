@@ -101,3 +101,25 @@ impl Welch {
         self.csd_matrix(&[x]).remove(0).remove(0).into_iter().map(|c| c.re).collect()
     }
 }
+
+/// Peaks of a magnitude curve (dB): local maxima at least `prominence` dB above the lowest point between
+/// them and the next higher curve point on each side, refined by a parabola through three points.
+pub fn peaks(f: &[f64], db: &[f64], prominence: f64) -> Vec<(f64, f64)> {
+    let mut out = Vec::new();
+    for i in 1..db.len().saturating_sub(1) {
+        if !(db[i] > db[i - 1] && db[i] >= db[i + 1]) {
+            continue;
+        }
+        let left = db[..i].iter().rev().take_while(|&&x| x <= db[i]).fold(db[i], |a, &x| a.min(x));
+        let right = db[i + 1..].iter().take_while(|&&x| x <= db[i]).fold(db[i], |a, &x| a.min(x));
+        if db[i] - left.max(right) < prominence {
+            continue;
+        }
+        let (a, b, c) = (db[i - 1], db[i], db[i + 1]);
+        let den = a - 2.0 * b + c;
+        let t = if den != 0.0 { (0.5 * (a - c) / den).clamp(-0.5, 0.5) } else { 0.0 };
+        let h = f[i + 1] - f[i];
+        out.push((f[i] + t * h, b - 0.25 * (a - c) * t));
+    }
+    out
+}

@@ -15,6 +15,9 @@
 //! rates from °/s to rad/s.
 
 use crate::error::Result;
+use crate::recording::file_error;
+use crate::recording::Columns;
+use crate::recording::ReadSpec;
 use std::path::Path;
 
 /// Standard gravity, m/s² per g.
@@ -234,4 +237,35 @@ mod tests {
         let e = read(Path::new("x.cwa"), &[0u8; 2048], 100).unwrap_err().to_string();
         assert!(e.contains("not an Axivity"), "{e}");
     }
+}
+
+/// The time base and the chosen axes of an Axivity `.cwa` file (`x`, `y`, `z` in m/s², `gx`, `gy`, `gz` in
+/// rad/s, or their 1-based numbers).
+pub(super) fn read_cwa_columns(path: &Path, spec: &ReadSpec) -> Result<Columns> {
+    let c = read_file(path, spec.max_bytes, spec.max_rows)?;
+    let names: Vec<&str> = c.channels.iter().map(|c| c.0).collect();
+    let mut cols = Vec::new();
+    for (name, col) in spec.channels {
+        let k = names
+            .iter()
+            .position(|n| n == col)
+            .or_else(|| col.parse::<usize>().ok().filter(|&k| k >= 1 && k <= names.len()).map(|k| k - 1));
+        match k {
+            Some(k) => cols.push(c.channels[k].1.clone()),
+            None => {
+                return Err(file_error(
+                    path,
+                    0,
+                    format!("channel `{name}` asks for `{col}`, which this {} file does not have", c.device),
+                    Some(&format!("its axes: {} (or 1 to {})", names.join(", "), names.len())),
+                ))
+            }
+        }
+    }
+    Ok((Some(c.time), cols))
+}
+
+/// A CWA recording.
+pub(super) fn read_recording(path: &Path, spec: &ReadSpec) -> Result<super::Raw> {
+    Ok(super::Raw::columns(read_cwa_columns(path, spec)?, spec))
 }

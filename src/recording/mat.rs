@@ -19,6 +19,11 @@
 //! and Fletcher-32 checked datasets (MATLAB's default for v7.3) are decoded by the crate.
 
 use crate::error::{Error, Result};
+use crate::recording::ambiguous;
+use crate::recording::file_error;
+use crate::recording::Columns;
+use crate::recording::ReadSpec;
+use crate::recording::MAX_ABS_SAMPLE;
 use std::path::Path;
 
 /// One variable of a MAT-file.
@@ -494,4 +499,144 @@ mod tests {
         wrong[126] = b'X';
         assert!(read(Path::new("x.mat"), &wrong, 100).unwrap_err().to_string().contains("not a MAT-file"));
     }
+}
+
+/// The time variable (if `spec.time_column` names one) and the channels of a MAT-file: each a variable
+/// holding a vector, or `name:k` for column k (1-based) of a matrix.
+pub(super) fn read_mat_columns(path: &Path, spec: &ReadSpec) -> Result<Columns> {
+    let vars = read_file(path, spec.max_bytes, spec.max_values())?;
+    let numeric: Vec<&Variable> = vars.iter().filter(|v| v.is_numeric()).collect();
+    let list = || {
+        vars.iter()
+            .map(|v| {
+                format!(
+                    "{} ({}×{} {}{})",
+                    v.name,
+                    v.dims.0,
+                    v.dims.1,
+                    v.class,
+                    if v.complex { ", complex" } else { "" }
+                )
+            })
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let pick = |what: &str, col: &str| -> Result<Vec<f64>> {
+        let (name, k) = match col.rsplit_once(':') {
+            Some((n, k)) if k.parse::<usize>().is_ok_and(|k| k >= 1) => (n, k.parse::<usize>().unwrap_or(1) - 1),
+            _ => (col, 0),
+        };
+        let same: Vec<&Variable> = vars.iter().filter(|v| v.name == name).collect();
+        if same.len() > 1 {
+            // Two variables of one name (a file appended to by hand): which one is meant cannot be told.
+            let c: Vec<String> = same
+                .iter()
+                .enumerate()
+                .map(|(i, v)| format!("#{} ({}×{} {})", i + 1, v.dims.0, v.dims.1, v.class))
+                .collect();
+            return Err(ambiguous(path, what, name, "variables (save them under distinct names)", &c));
+        }
+        let Some(v) = same.first().copied() else {
+            return Err(file_error(
+                path,
+                0,
+                format!("{what} asks for the variable `{name}`, which is not in the file"),
+                Some(&format!("the file holds: {}", list())),
+            ));
+        };
+        if !v.is_numeric() {
+            return Err(file_error(
+                path,
+                0,
+                format!(
+                    "{what} asks for `{name}`, a {}{} variable, not real numbers",
+                    v.class,
+                    if v.complex { " (complex)" } else { "" }
+                ),
+                Some(&format!(
+                    "numeric variables: {}",
+                    numeric.iter().map(|v| v.name.as_str()).collect::<Vec<_>>().join(", ")
+                )),
+            ));
+        }
+        let (r, c) = v.dims;
+        let matrix_without_column = r > 1 && c > 1 && !col.contains(':');
+        match v.column(k) {
+            Some(x) if !matrix_without_column => {
+                if x.len() > spec.max_rows {
+                    return Err(file_error(
+                        path,
+                        0,
+                        format!("`{name}` has more than {} samples", spec.max_rows),
+                        Some("split the recording or raise the limit"),
+                    ));
+                }
+                if let Some(bad) = x.iter().find(|v| !(v.is_finite() && v.abs() <= MAX_ABS_SAMPLE)) {
+                    return Err(file_error(
+                        path,
+                        0,
+                        format!("`{name}` holds {bad}, not a finite sample"),
+                        Some("NaN and infinite samples are not allowed in recordings"),
+                    ));
+                }
+                Ok(x.to_vec())
+            }
+            _ => Err(file_error(
+                path,
+                0,
+                format!("{what} asks for `{col}`, but `{name}` is {r}×{c}"),
+                Some(&format!("give a column of the matrix as `{name}:k` with k from 1 to {c}")),
+            )),
+        }
+    };
+    let mut cols = Vec::new();
+    for (name, col) in spec.channels {
+        cols.push(pick(&format!("channel `{name}`"), col)?);
+    }
+    if let Some(c) = cols.iter().position(|c| c.len() != cols[0].len()) {
+        return Err(file_error(
+            path,
+            0,
+            format!(
+                "the channels `{}` ({} samples) and `{}` ({} samples) differ in length",
+                spec.channels[0].0,
+                cols[0].len(),
+                spec.channels[c].0,
+                cols[c].len()
+            ),
+            Some("channels of one recording are sampled together"),
+        ));
+    }
+    let time = match spec.time_column {
+        Some(t) => {
+            let t = pick("the time column", t)?;
+            if t.len() != cols[0].len() {
+                return Err(file_error(
+                    path,
+                    0,
+                    format!("the time has {} samples, the channels {}", t.len(), cols[0].len()),
+                    None,
+                ));
+            }
+            if let Some(k) = (1..t.len()).find(|&k| t[k] <= t[k - 1]) {
+                return Err(file_error(
+                    path,
+                    0,
+                    format!("time is not increasing at sample {} ({} after {})", k + 1, t[k], t[k - 1]),
+                    Some("sort the samples by time and remove duplicates"),
+                ));
+            }
+            Some(t)
+        }
+        None => None,
+    };
+    if cols[0].len() < 2 {
+        return Err(file_error(path, 0, "a recording needs at least two samples", None));
+    }
+    Ok((time, cols))
+}
+
+/// A MAT-file recording.
+pub(super) fn read_recording(path: &Path, spec: &ReadSpec) -> Result<super::Raw> {
+    Ok(super::Raw::columns(read_mat_columns(path, spec)?, spec))
 }

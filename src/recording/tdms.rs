@@ -8,6 +8,13 @@
 //! by the driver's own tables) is refused with a located error.
 
 use crate::error::{Error, Result};
+use crate::recording::ambiguous;
+use crate::recording::file_error;
+use crate::recording::si_factor;
+use crate::recording::ReadSpec;
+use crate::recording::MAX_ABS_SAMPLE;
+use crate::recording::MAX_SAMPLE_RATE_HZ;
+use crate::recording::UNITS_READ;
 use std::collections::HashMap;
 use std::path::Path;
 
@@ -403,4 +410,143 @@ mod tests {
         let e = read(Path::new("x.tdms"), b"hello world, this is not a TDMS file at all", 10).unwrap_err().to_string();
         assert!(e.contains("not a TDMS file"), "{e}");
     }
+}
+
+/// The sample rate and the chosen channels of a TDMS file: each `group/channel`, a channel name that is
+/// unique in the file, or a 1-based number among its numeric channels; timing from `wf_increment` (or the
+/// spec's `sample_rate_hz`), values converted to SI from `unit_string`.
+pub(super) fn read_tdms_columns(path: &Path, spec: &ReadSpec) -> Result<(f64, Vec<Vec<f64>>)> {
+    let all = read_file(path, spec.max_bytes, spec.max_rows, spec.max_values())?;
+    let numeric: Vec<&Channel> = all.iter().filter(|c| c.numeric && !c.data.is_empty()).collect();
+    let names = || numeric.iter().map(|c| format!("{}/{}", c.group, c.name)).collect::<Vec<_>>().join(", ");
+    let mut picked = Vec::new();
+    for (name, col) in spec.channels {
+        // `group/channel`, or the TDMS object path `/'group'/'channel'` (which names a channel whose group
+        // or name holds a `/` apart from another).
+        let object = |c: &Channel| format!("/'{}'/'{}'", c.group.replace('\'', "''"), c.name.replace('\'', "''"));
+        let by_object: Vec<&&Channel> = numeric.iter().filter(|c| object(c) == *col).collect();
+        let by_paths: Vec<&&Channel> = numeric.iter().filter(|c| format!("{}/{}", c.group, c.name) == *col).collect();
+        if by_object.is_empty() && by_paths.len() > 1 {
+            let c: Vec<String> = by_paths.iter().map(|c| format!("\"{}\"", object(c))).collect();
+            return Err(ambiguous(
+                path,
+                &format!("channel `{name}`"),
+                col,
+                "channels (a `/` inside a group or channel name)",
+                &c,
+            ));
+        }
+        let by_path = by_object.first().or(by_paths.first()).copied();
+        let by_name: Vec<&&Channel> = numeric.iter().filter(|c| c.name == *col).collect();
+        let c = match (by_path, by_name.len()) {
+            (Some(c), _) => *c,
+            (None, 1) => *by_name[0],
+            (None, 0) => match col.parse::<usize>().ok().filter(|&k| k >= 1 && k <= numeric.len()) {
+                Some(k) => numeric[k - 1],
+                None => {
+                    return Err(file_error(
+                        path,
+                        0,
+                        format!("channel `{name}` asks for `{col}`, which is not a numeric channel of the file"),
+                        Some(&format!("its channels: {} (or 1 to {})", names(), numeric.len())),
+                    ))
+                }
+            },
+            (None, _) => {
+                return Err(file_error(
+                    path,
+                    0,
+                    format!("channel `{name}` asks for `{col}`, a name several groups use"),
+                    Some(&format!(
+                        "name it with its group: {}",
+                        by_name.iter().map(|c| format!("{}/{}", c.group, c.name)).collect::<Vec<_>>().join(", ")
+                    )),
+                ))
+            }
+        };
+        picked.push(c);
+    }
+    let first = picked[0];
+    for c in &picked[1..] {
+        if c.data.len() != first.data.len() {
+            return Err(file_error(
+                path,
+                0,
+                format!(
+                    "the channels `{}/{}` ({} values) and `{}/{}` ({} values) differ in length",
+                    first.group,
+                    first.name,
+                    first.data.len(),
+                    c.group,
+                    c.name,
+                    c.data.len()
+                ),
+                Some("channels of one recording are sampled together"),
+            ));
+        }
+    }
+    let rate = match spec.sample_rate_hz {
+        Some(r) => r,
+        None => {
+            let inc = |c: &Channel| c.num("wf_increment").filter(|v| v.is_finite() && *v > 0.0);
+            let Some(dt) = inc(first) else {
+                return Err(file_error(
+                    path,
+                    0,
+                    format!(
+                        "the channel `{}/{}` has no timing (no positive `wf_increment` property)",
+                        first.group, first.name
+                    ),
+                    Some("give `sample_rate_hz` in the spec, or write the channel as a waveform"),
+                ));
+            };
+            if let Some(c) = picked.iter().find(|c| inc(c).is_none_or(|d| (d - dt).abs() > 1e-9 * dt)) {
+                return Err(file_error(
+                    path,
+                    0,
+                    format!(
+                        "the channels `{}/{}` and `{}/{}` are sampled at different rates",
+                        first.group, first.name, c.group, c.name
+                    ),
+                    None,
+                ));
+            }
+            1.0 / dt
+        }
+    };
+    if !(rate.is_finite() && rate <= MAX_SAMPLE_RATE_HZ) {
+        return Err(file_error(
+            path,
+            0,
+            format!("a sample rate of {rate:e} Hz, which no instrument records"),
+            Some("`wf_increment` must be in seconds"),
+        ));
+    }
+    let mut cols = Vec::new();
+    for c in picked {
+        let unit = c.text("unit_string").unwrap_or("");
+        let Some(k) = si_factor(unit) else {
+            return Err(file_error(
+                path,
+                0,
+                format!("the channel `{}/{}` is in `{unit}`, a unit gearlab does not convert", c.group, c.name),
+                Some(UNITS_READ),
+            ));
+        };
+        if let Some(v) = c.data.iter().find(|v| !(v.is_finite() && (**v * k).abs() <= MAX_ABS_SAMPLE)) {
+            return Err(file_error(
+                path,
+                0,
+                format!("the channel `{}/{}` holds {v}, not a finite sample", c.group, c.name),
+                None,
+            ));
+        }
+        cols.push(c.data.iter().map(|v| v * k).collect());
+    }
+    Ok((rate, cols))
+}
+
+/// A TDMS recording.
+pub(super) fn read_recording(path: &Path, spec: &ReadSpec) -> Result<super::Raw> {
+    super::Raw::sampled(path, read_tdms_columns(path, spec)?)
 }

@@ -21,6 +21,12 @@
 
 use crate::error::{Diagnostic, Error, Pos, Result};
 use crate::numerics::C64;
+use crate::recording::ambiguous;
+use crate::recording::file_error;
+use crate::recording::read_data_file;
+use crate::recording::ReadSpec;
+use crate::recording::MAX_SAMPLE_RATE_HZ;
+use crate::recording::UNITS_READ;
 use std::fmt::Write;
 use std::path::Path;
 
@@ -1077,4 +1083,108 @@ mod tests {
         assert!(e.contains("58b"), "{e}");
         assert!(read(p, "    -1\n   151\nx\n    -1\n").unwrap_err().to_string().contains("no dataset 58"));
     }
+}
+
+/// Time stamps, the sample rate where they are even, the channels, and the file's header (dataset 151) in
+/// one line.
+pub(super) type UffTime = (Vec<f64>, Option<f64>, Vec<Vec<f64>>, Option<String>);
+
+/// The time-response functions (UFF 58, function type 1) of a UFF file chosen by `spec.channels` (by the
+/// function's name, its ID line 1, or its 1-based number among the time responses): their common time
+/// stamps, the sample rate when the abscissa is even, and the channels.
+pub(super) fn read_uff_time(path: &Path, spec: &ReadSpec) -> Result<UffTime> {
+    let bytes = read_data_file(path, spec.max_bytes, "cannot read the UFF file")?;
+    let all = read_bytes(path, &bytes)?;
+    let header = header(&bytes).map(|h| h.summary()).filter(|s| !s.is_empty());
+    let times: Vec<&Function> = all.iter().filter(|f| f.function_type == 1).collect();
+    if times.is_empty() {
+        return Err(file_error(
+            path,
+            0,
+            "the file holds no time response (UFF 58 function type 1)",
+            Some("FRFs from UFF are read by `frf: {file}` of the analyses that take one"),
+        ));
+    }
+    let names: Vec<String> = times.iter().map(|f| f.id[0].trim().to_string()).collect();
+    let mut picked = Vec::new();
+    for (name, col) in spec.channels {
+        let same: Vec<usize> = (0..names.len()).filter(|&k| names[k] == *col).collect();
+        if same.len() > 1 {
+            let c: Vec<String> = same
+                .iter()
+                .map(|k| {
+                    format!("{} (response node {} direction {})", k + 1, times[*k].response.1, times[*k].response.2)
+                })
+                .collect();
+            return Err(ambiguous(path, &format!("channel `{name}`"), col, "time responses", &c));
+        }
+        let k = same
+            .first()
+            .copied()
+            .or_else(|| col.parse::<usize>().ok().filter(|&k| k >= 1 && k <= times.len()).map(|k| k - 1));
+        match k {
+            Some(k) => picked.push(times[k]),
+            None => {
+                return Err(file_error(
+                    path,
+                    0,
+                    format!("channel `{name}` asks for `{col}`, which is not a time response of the file"),
+                    Some(&format!("the file's time responses: {} (or 1 to {})", names.join(", "), times.len())),
+                ))
+            }
+        }
+    }
+    let first = picked[0];
+    if first.x.len() > spec.max_rows {
+        return Err(file_error(
+            path,
+            0,
+            format!("has more than {} samples", spec.max_rows),
+            Some("split the recording or raise the limit"),
+        ));
+    }
+    for f in &picked[1..] {
+        if f.x != first.x {
+            return Err(file_error(
+                path,
+                0,
+                format!("the time responses `{}` and `{}` are sampled differently", first.id[0].trim(), f.id[0].trim()),
+                Some("channels of one recording share their time axis"),
+            ));
+        }
+    }
+    if first.x.len() < 2 || first.x.windows(2).any(|w| w[1] <= w[0]) {
+        return Err(file_error(path, 0, "the time axis has fewer than two samples or is not increasing", None));
+    }
+    let rate = first.even.then(|| (first.x.len() - 1) as f64 / (first.x[first.x.len() - 1] - first.x[0]));
+    if let Some(r) = rate.filter(|r| !(r.is_finite() && *r <= MAX_SAMPLE_RATE_HZ)) {
+        return Err(file_error(
+            path,
+            0,
+            format!("a sample rate of {r:e} Hz, which no instrument records"),
+            Some("the abscissa must be in seconds"),
+        ));
+    }
+    let mut cols = Vec::new();
+    for f in &picked {
+        // The ordinate's units label (or the file's dataset 164 with the axis's exponents), to SI.
+        let k = f.ordinate_si().map_err(|unit| {
+            file_error(
+                path,
+                0,
+                format!("the time response `{}` is in `{unit}`, a unit gearlab does not convert", f.id[0].trim()),
+                Some(UNITS_READ),
+            )
+        })?;
+        cols.push(f.y.iter().map(|v| v.re * k).collect());
+    }
+    Ok((first.x.clone(), rate, cols, header))
+}
+
+/// A UFF recording (datasets 58 of time responses): at the files' common rate where they have one, else
+/// at their time stamps.
+pub(super) fn read_recording(path: &Path, spec: &ReadSpec) -> Result<super::Raw> {
+    let (t, even_rate, cols, header) = read_uff_time(path, spec)?;
+    let timing = even_rate.map_or(super::Timing::Stamps(t, None), |fs| super::Timing::Rate(fs, true));
+    Ok(super::Raw { timing, cols, provenance: header })
 }

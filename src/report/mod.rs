@@ -13,7 +13,28 @@ use serde::Serialize;
 use serde_json::{json, Value};
 
 mod out;
-pub use out::{check_out, is_report_dir, write, write_file_atomic, Rendered, MARKER};
+pub use out::{check_out, create_new, is_report_dir, write, write_file_atomic, Rendered, MARKER};
+
+/// Why an analysis failed: what kind of error ([`crate::error::Error::kind`]) and its message.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Failure {
+    /// The error's kind, e.g. `not_converged`, `singular`, `no_stable_pole`.
+    pub kind: &'static str,
+    /// The message, as the CLI prints it.
+    pub message: String,
+}
+
+impl From<crate::error::Error> for Failure {
+    fn from(e: crate::error::Error) -> Failure {
+        Failure { kind: e.kind(), message: e.to_string() }
+    }
+}
+
+impl std::fmt::Display for Failure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.message)
+    }
+}
 
 /// The outcome of one analysis.
 pub struct AnalysisReport {
@@ -22,7 +43,7 @@ pub struct AnalysisReport {
     /// Its kind.
     pub kind: String,
     /// Its output, or the error that stopped it (the other analyses still run).
-    pub result: std::result::Result<Output, String>,
+    pub result: std::result::Result<Output, Failure>,
     /// Its `expect:` checks.
     pub expectations: Vec<crate::expect::Check>,
     /// Wall time of the analysis, s (shown on the terminal only: reports stay reproducible).
@@ -72,7 +93,7 @@ impl Report {
             .map(|a| {
                 let mut o = match &a.result {
                     Ok(out) => analysis_json(&a.id, &a.kind, out),
-                    Err(e) => json!({"id": a.id, "kind": a.kind, "error": e}),
+                    Err(e) => json!({"id": a.id, "kind": a.kind, "error": e.message, "failure": e.kind}),
                 };
                 if !a.expectations.is_empty() {
                     o["expectations"] = Value::Array(a.expectations.iter().map(|c| c.json()).collect());
@@ -552,7 +573,7 @@ pub fn render(r: &Report) -> Result<Rendered> {
             anchor: format!("a-{dir}"),
             id: a.id.clone(),
             kind: a.kind.clone(),
-            error: a.result.as_ref().err().cloned(),
+            error: a.result.as_ref().err().map(|e| e.message.clone()),
             expect_passed: passed,
             expect_total: a.expectations.len(),
             blocks,

@@ -362,6 +362,21 @@ pub fn write(rendered: &Rendered, out: &Path) -> Result<()> {
 }
 
 /// Writes one file atomically: to a temporary name beside it, then renamed into place. An existing file
+/// Creates `gearlab new`'s starter spec (and its folder) with `bytes`, never replacing a file: it is opened
+/// with `create_new`, so a file that appeared since any check is not overwritten.
+pub fn create_new(path: &Path, bytes: &[u8]) -> Result<()> {
+    use std::io::Write;
+    if let Some(d) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(d).map_err(|e| Error::io(d, "cannot create the folder", e))?;
+    }
+    let mut f = std::fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .open(path)
+        .map_err(|e| Error::io(path, "cannot create the spec", e))?;
+    f.write_all(bytes).map_err(|e| Error::io(path, "cannot write the spec", e))
+}
+
 /// is replaced only when it begins with `signature` (a file gearlab wrote); anything else is an error.
 pub fn write_file_atomic(path: &Path, bytes: &[u8], signature: &[u8]) -> Result<()> {
     let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));

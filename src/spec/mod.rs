@@ -86,6 +86,8 @@ pub struct Plan {
     pub limits: budget::Limits,
     /// Warnings (deprecated spellings), each `file:line:col: `path`: message`.
     pub warnings: Vec<String>,
+    /// The data files the analyses name, read once while the spec was checked.
+    pub files: crate::input::files::Loaded,
     /// The analyses run (`None`: all); the others stay in the plan, so an analysis that takes another's
     /// result (an estimated FRF, an identification) still finds it.
     pub run_only: Option<Vec<String>>,
@@ -571,16 +573,17 @@ pub fn check_with(source: Source, spec: SpecFile, opts: CheckOptions) -> Result<
     let estimates: Vec<(String, Vec<String>)> = spec
         .analyses
         .iter()
-        .filter_map(|a| Some((a.id.value.clone(), a.params.as_ref()?.estimated_responses()?)))
+        .filter_map(|a| Some((a.id.value.clone(), a.params.as_ref()?.frf_source()?.responses())))
         .collect();
     // The analyses that identify modes at model coordinates, for `validation` to pair by MAC.
     let identifications: Vec<String> = spec
         .analyses
         .iter()
-        .filter(|a| a.params.as_ref().is_some_and(|p| p.identifies_modes()))
+        .filter(|a| a.params.as_ref().is_some_and(|p| p.mode_source().is_some()))
         .map(|a| a.id.value.clone())
         .collect();
     let warnings = std::cell::RefCell::new(early_warnings);
+    let files = crate::input::files::Files::default();
     for (i, a) in spec.analyses.into_iter().enumerate() {
         let at = format!("analyses[{i}]");
         let ctx = Inputs {
@@ -593,6 +596,7 @@ pub fn check_with(source: Source, spec: SpecFile, opts: CheckOptions) -> Result<
             warnings: &warnings,
             estimates: &estimates,
             identifications: &identifications,
+            files: &files,
         };
         match check_analysis(&ctx, a, &at, &mut seen) {
             Ok(Some(p)) => analyses.push(p),
@@ -611,6 +615,7 @@ pub fn check_with(source: Source, spec: SpecFile, opts: CheckOptions) -> Result<
             source,
             limits,
             warnings: warnings.into_inner(),
+            files: files.into_loaded(),
             run_only: None,
         }),
         1 => Err(errors.remove(0)),
@@ -631,6 +636,7 @@ struct Inputs<'a> {
     limits: &'a budget::Limits,
     estimates: &'a [(String, Vec<String>)],
     identifications: &'a [String],
+    files: &'a crate::input::files::Files,
 }
 
 /// Checks one analysis; `Ok(None)` when it cannot be checked because the gear or a recording it needs
@@ -701,6 +707,7 @@ fn check_analysis(
         warnings: inp.warnings,
         estimates: inp.estimates,
         identifications: inp.identifications,
+        files: inp.files,
     };
     if params.needs_gear() {
         ctx.gear()?;
@@ -709,6 +716,22 @@ fn check_analysis(
     let cases = over.as_ref().map_or(1, |o: &(String, Vec<f64>)| o.1.len());
     ctx.within_budget(&params.cost(&ctx).times(cases as f64, &format!("{cases} `over` values")))?;
     Ok(Some(PlannedAnalysis { id: a.id.value, kind: a.kind.value, over, analysis: params, expect }))
+}
+
+/// The specs in a folder (`.yaml`, `.yml`), sorted by name.
+pub fn specs_in(dir: &Path) -> Result<Vec<PathBuf>> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map_err(|e| Error::io(dir, "cannot list specs", e))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "yaml" || x == "yml"))
+        .collect();
+    v.sort();
+    Ok(v)
+}
+
+/// The spec's absolute path, links resolved (a partial result names the spec it came from).
+pub fn canonical(spec_path: &Path) -> Result<PathBuf> {
+    std::fs::canonicalize(spec_path).map_err(|e| Error::io(spec_path, "cannot resolve the spec path", e))
 }
 
 /// A string as a YAML scalar: plain when safe, double-quoted (JSON escapes are valid YAML) otherwise.

@@ -3,7 +3,7 @@
 use super::{Source, S};
 use crate::error::Result;
 use crate::input::{resolve, Ordered};
-use crate::recording::simulate::{self, Source as Sig};
+use crate::model::simulate::signals::{self as simulate, Source as Sig};
 use crate::recording::{self, ReadSpec, Recording};
 use serde::de::{self, Visitor};
 use serde::{Deserialize, Deserializer};
@@ -188,7 +188,7 @@ pub struct HammerSpec {
     pub force_channel: Option<S<String>>,
     /// What the responses measure (default acceleration).
     #[serde(default)]
-    pub measure: Option<crate::recording::hammer::Measure>,
+    pub measure: Option<crate::model::simulate::hammer::Measure>,
     /// Sample rate, Hz.
     pub sample_rate_hz: S<f64>,
     /// Number of impacts (default 5).
@@ -637,6 +637,7 @@ impl RecordingSpec {
         limits: &'a super::budget::Limits,
         plant: &'a crate::input::Plant,
         warnings: &'a std::cell::RefCell<Vec<String>>,
+        files: &'a crate::input::files::Files,
     ) -> crate::input::CheckCtx<'a> {
         crate::input::CheckCtx {
             source: src,
@@ -649,6 +650,7 @@ impl RecordingSpec {
             warnings,
             estimates: &[],
             identifications: &[],
+            files,
         }
     }
 
@@ -681,7 +683,8 @@ impl RecordingSpec {
             ));
         };
         let warnings = std::cell::RefCell::new(Vec::new());
-        let ctx = self.coordinate_ctx(src, &at, limits, plant, &warnings);
+        let files = crate::input::files::Files::default();
+        let ctx = self.coordinate_ctx(src, &at, limits, plant, &warnings, &files);
         let m = crate::model::build(g);
         let n = m.n();
         let mut outputs = Vec::new();
@@ -788,7 +791,7 @@ impl RecordingSpec {
             false,
         );
         let sys = m.system(crate::model::Frame::Fixed, 0.0, false);
-        let test = crate::recording::runup::RunUp {
+        let test = crate::model::simulate::runup::RunUp {
             sample_rate_hz: fs,
             duration_s: duration,
             rpm: (a, b),
@@ -797,14 +800,15 @@ impl RecordingSpec {
             noise,
             seed: r.seed.unwrap_or(1),
         };
-        let (acc, tacho_signal) = crate::recording::runup::simulate(&sys, &force, &outputs, &test).map_err(|e| {
-            src.error(
-                &r.duration_s,
-                at.clone(),
-                e.to_string().trim_start_matches("numerical error: ").to_string(),
-                None,
-            )
-        })?;
+        let (acc, tacho_signal) =
+            crate::model::simulate::runup::simulate(&sys, &force, &outputs, &test).map_err(|e| {
+                src.error(
+                    &r.duration_s,
+                    at.clone(),
+                    e.to_string().trim_start_matches("numerical error: ").to_string(),
+                    None,
+                )
+            })?;
         let mut dofs: Vec<(String, i64, i32)> =
             outputs.iter().map(|&o| crate::recording::uff::gear_dof(&m.dofs[o].label())).collect();
         dofs.push(("tacho".into(), 1, 0));
@@ -837,10 +841,11 @@ impl RecordingSpec {
         condition: BTreeMap<String, f64>,
     ) -> Result<Recording> {
         use crate::input::Plant;
-        use crate::recording::hammer;
+        use crate::model::simulate::hammer;
         let at = format!("{at}.hammer_test");
         let warnings = std::cell::RefCell::new(Vec::new());
-        let ctx = self.coordinate_ctx(src, &at, limits, plant, &warnings);
+        let files = crate::input::files::Files::default();
+        let ctx = self.coordinate_ctx(src, &at, limits, plant, &warnings, &files);
         let (model, sys) =
             match plant {
                 Plant::Gear(g) => {

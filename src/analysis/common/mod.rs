@@ -1,0 +1,85 @@
+//! What analyses of several chapters share: the frame and speed checks, the colours of the mode types, the
+//! reading and writing of poles, and measured FRFs.
+
+pub mod measured_frf;
+
+use crate::error::Result;
+use crate::input::{CheckCtx, S};
+use crate::model::modes::ModeType;
+use crate::model::{self, Frame};
+use crate::num;
+use crate::numerics::C64;
+
+/// The rotating frame at non-zero speed needs isotropic central bearings: anisotropic ones make the
+/// equations time-periodic. Shared by every analysis that uses the rotating frame.
+pub(crate) fn check_isotropic<T>(ctx: &CheckCtx, at: &S<T>, field: &str) -> Result<()> {
+    if model::build(ctx.gear()?).anisotropic_central {
+        return Err(ctx.error(at, field, "anisotropic central bearings make the rotating-frame equations time-periodic, not time-invariant", Some("use isotropic bearings (`k`, `c`) in the rotating frame, or `frame: fixed` (the thesis evaluates anisotropic cases only in the fixed frame)".into())));
+    }
+    Ok(())
+}
+
+/// Checks frame/speed combinations shared by every analysis that solves modes at a speed.
+pub(crate) fn check_frame_speed(ctx: &CheckCtx, frame: Frame, speed: Option<&S<f64>>) -> Result<()> {
+    let Some(s) = speed else { return Ok(()) };
+    if !s.value.is_finite() || s.value.abs() > 1e6 {
+        return Err(ctx.error(
+            s,
+            "speed_rpm",
+            format!("must be a finite carrier speed up to 1e6 rpm, got {}", s.value),
+            None,
+        ));
+    }
+    if frame == Frame::Fixed && s.value != 0.0 {
+        return Err(ctx.error(
+            s,
+            "speed_rpm",
+            "the fixed-frame equations (eq. 3.23) have no speed terms",
+            Some("use `frame: rotating` to include Coriolis and centripetal terms, or drop `speed_rpm`".into()),
+        ));
+    }
+    if frame == Frame::Rotating && s.value != 0.0 {
+        check_isotropic(ctx, s, "speed_rpm")?;
+    }
+    Ok(())
+}
+
+pub(crate) const TYPES: [ModeType; 4] =
+    [ModeType::Rotational, ModeType::Translational, ModeType::Planet, ModeType::Mixed];
+
+/// Colour index of a mode type, the same in every figure.
+pub fn type_colour(kind: ModeType) -> usize {
+    TYPES.iter().position(|&t| t == kind).unwrap_or(3)
+}
+
+/// Parses "-7 ± 265i", "-7+-265i", "-7 + 265i", "-2.5" (a real pole) into s.
+pub fn parse_pole(s: &str) -> Option<(C64, bool)> {
+    let t: String = s.chars().filter(|c| !c.is_whitespace()).collect();
+    let t = t.replace('j', "i").replace("+-", "±").replace("-+", "±");
+    let (re, im, pair) = if let Some((a, b)) = t.split_once('±') {
+        (a.to_string(), b.trim_end_matches('i').to_string(), true)
+    } else if t.ends_with('i') {
+        let body = &t[..t.len() - 1];
+        let pos = body
+            .char_indices()
+            .skip(1)
+            .filter(|(_, c)| *c == '+' || *c == '-')
+            .filter(|(i, _)| !body[..*i].ends_with(['e', 'E']))
+            .map(|(i, _)| i)
+            .last()?;
+        (body[..pos].to_string(), body[pos..].trim_start_matches('+').to_string(), true)
+    } else {
+        (t.clone(), "0".into(), false)
+    };
+    let (re, im): (f64, f64) = (re.parse().ok()?, im.parse().ok()?);
+    (re.is_finite() && im.is_finite()).then_some((C64::new(re, im.abs()), pair && im != 0.0))
+}
+
+/// A pole for reports: `a ± bi` (its conjugate implied) or a real `a`.
+pub(crate) fn fmt_pole(p: C64) -> String {
+    if p.im.abs() > 0.0 {
+        format!("{} ± {}i", num::sig(p.re, 5), num::sig(p.im.abs(), 5))
+    } else {
+        num::sig(p.re, 5)
+    }
+}

@@ -1,0 +1,208 @@
+//! What the identification chapter's kinds share: the one-mode rational fit of a measured FRF and the
+//! measured modes (a UFF file of modes, or an identification of this spec) with their pairing.
+
+use crate::analysis::RunCtx;
+use crate::error::{Error, Result};
+use crate::input::{CheckCtx, S};
+use crate::numerics::{Mat, C64};
+use serde::Deserialize;
+
+/// SDOF-plus-residual fit H = A/(λ − ω²) + R with λ = ω_r²(1 + iη), linear in (λ, C = A + λR, R):
+/// H·λ − C + R·ω² = H·ω², solved in least squares. Returns (ω_r², η, A).
+pub fn rational_fit(f: &[f64], h: &[C64]) -> Result<(f64, f64, C64)> {
+    let n = h.len();
+    let w2: Vec<f64> = f.iter().map(|x| (std::f64::consts::TAU * x).powi(2)).collect();
+    let scale = w2.iter().fold(0.0f64, |a, b| a.max(*b)).max(1e-300);
+    // Columns scaled to comparable size (ω² by its maximum).
+    let a = Mat::<C64>::from_fn(n, 3, |i, j| match j {
+        0 => h[i],
+        1 => C64::new(-1.0 / scale, 0.0),
+        _ => C64::new(w2[i] / scale, 0.0),
+    });
+    let b = Mat::<C64>::from_fn(n, 1, |i, _| h[i] * (w2[i] / scale));
+    // Columns to unit norm, then QR least squares (the normal equations lose the small modes).
+    let norms: Vec<f64> = (0..3).map(|j| (0..n).map(|i| a[(i, j)].norm_sqr()).sum::<f64>().sqrt().max(1e-300)).collect();
+    let an = Mat::<C64>::from_fn(n, 3, |i, j| a[(i, j)] / norms[j]);
+    let y = crate::numerics::least_squares_complex(&an, &b);
+    let x = Mat::<C64>::from_fn(3, 1, |j, _| y[(j, 0)] / norms[j]);
+    let lam = x[(0, 0)] * scale;
+    if !(lam.re > 0.0 && lam.re.is_finite() && lam.im.is_finite()) {
+        return Err(Error::InsufficientData("the SDOF fit found no resonance in the band".into()));
+    }
+    let r = x[(2, 0)];
+    Ok((lam.re, lam.im / lam.re, x[(1, 0)] - lam * r))
+}
+
+/// How measured modes of a file are paired with the predicted ones.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq, schemars::JsonSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum Pairing {
+    /// Each measured mode with the nearest predicted frequency not yet taken, closest pairs first.
+    Nearest,
+    /// By the file's mode numbers.
+    Number,
+    /// By the MAC of the identified shapes with the model's at the channels' coordinates (each mode once,
+    /// highest MAC first, at or above `mac_threshold`, the frequencies within `mac_frequency_window`):
+    /// the modes of a `modal_identification` analysis (`identification: <id>`).
+    Mac,
+}
+
+/// `measured_modes: {file, pairing}`: modes from a UFF file (datasets 55, as test software exports them);
+/// or `{identification, pairing: mac}`: the modes a `modal_identification` analysis of this spec
+/// identified, paired by their shapes.
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ModesFile {
+    /// The UFF file, relative to the spec.
+    #[serde(default)]
+    pub file: Option<S<String>>,
+    /// Or the id of a `modal_identification` analysis whose channels name their model coordinates, or a
+    /// list of them (e.g. one per band).
+    #[serde(default)]
+    pub identification: Option<S<Ids>>,
+    /// `nearest` (default for a file), `number`, or `mac` (default for an identification).
+    #[serde(default)]
+    pub pairing: Option<S<Pairing>>,
+    /// The least MAC of a pair (default 0.8).
+    #[serde(default)]
+    pub mac_threshold: Option<S<f64>>,
+    /// The largest relative frequency difference of a MAC pair (default 0.2).
+    #[serde(default)]
+    pub mac_frequency_window: Option<S<f64>>,
+}
+
+/// One analysis id or several.
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
+#[serde(untagged)]
+pub enum Ids {
+    /// One id.
+    One(String),
+    /// Several.
+    Many(Vec<String>),
+}
+
+impl Ids {
+    fn list(&self) -> Vec<String> {
+        match self {
+            Ids::One(s) => vec![s.clone()],
+            Ids::Many(v) => v.clone(),
+        }
+    }
+}
+
+/// A measured mode paired with a predicted one: (predicted mode, 1-based; measured Hz; MAC if by shape).
+pub(crate) type Paired = (usize, f64, Option<f64>);
+
+impl ModesFile {
+    pub(crate) fn path(&self, spec_path: &std::path::Path) -> Option<std::path::PathBuf> {
+        let base = spec_path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(std::path::Path::new("."));
+        self.file.as_ref().map(|f| base.join(&f.value))
+    }
+
+    fn pairing(&self) -> Pairing {
+        self.pairing.as_ref().map(|p| p.value).unwrap_or(if self.identification.is_some() { Pairing::Mac } else { Pairing::Nearest })
+    }
+
+    /// The measured modes paired with the predicted ones (`predicted`: the model's undamped modes).
+    /// `modes_of` gives the modes of a file: read by the loader at check time, the loaded ones at run time.
+    pub(crate) fn pairs(
+        &self,
+        ctx: Option<&RunCtx>,
+        modes_of: impl Fn(&std::path::Path) -> Result<Vec<crate::recording::uff::Mode>>,
+        spec_path: &std::path::Path,
+        predicted: &[crate::model::modes::Mode],
+    ) -> Result<Vec<Paired>> {
+        if let Some(id) = &self.identification {
+            let ctx = ctx.ok_or_else(|| crate::error::Error::Internal("the identification runs with the analyses".into()))?;
+            // Every identification's modes with their MAC against every predicted mode at its channels.
+            let (mut freq, mut mac) = (Vec::new(), Vec::new());
+            for name in id.value.list() {
+                let a = ctx.peers.analysis(&name).ok_or_else(|| crate::error::Error::Internal(format!("no analysis `{name}`")))?;
+                let found = a.mode_source().ok_or_else(|| Error::Internal(format!("analysis `{name}` identifies no modes")))?.identified_modes(ctx)?;
+                let at = |v: &[crate::numerics::C64]| -> Vec<crate::numerics::C64> { found.coordinates.iter().map(|&i| v[i]).collect() };
+                let ident: Vec<Vec<crate::numerics::C64>> = found.modes.iter().map(|m| m.2.clone()).collect();
+                let model: Vec<Vec<crate::numerics::C64>> = predicted.iter().map(|m| at(&m.shape)).collect();
+                mac.extend(crate::numerics::mac::mac_matrix(&ident, &model, None));
+                freq.extend(found.modes.iter().map(|m| m.0));
+            }
+            let thr = self.mac_threshold.as_ref().map_or(0.8, |t| t.value);
+            let window = self.mac_frequency_window.as_ref().map_or(0.2, |w| w.value);
+            let fmax = predicted.iter().map(|m| m.frequency_hz).fold(0.0, f64::max);
+            let pairs = crate::numerics::mac::pair_by_mac(&mac, thr, |i, j| {
+                let (fi, fp) = (freq[i], predicted[j].frequency_hz);
+                fp > 1e-6 * fmax.max(1.0) && (fp - fi).abs() <= window * fi
+            });
+            return Ok(pairs.into_iter().map(|(i, j, v)| (j + 1, freq[i], Some(v))).collect());
+        }
+        let Some(p) = self.path(spec_path) else { return Ok(Vec::new()) };
+        let modes = modes_of(&p)?;
+        let predicted: Vec<f64> = predicted.iter().map(|m| m.frequency_hz).collect();
+        Ok(match self.pairing() {
+            Pairing::Number => modes.iter().filter(|m| (1..=predicted.len()).contains(&m.number)).map(|m| (m.number, m.frequency_hz, None)).collect(),
+            Pairing::Nearest | Pairing::Mac => {
+                let mut cand: Vec<(f64, usize, usize)> = Vec::new();
+                for (mi, m) in modes.iter().enumerate() {
+                    for (pi, f) in predicted.iter().enumerate() {
+                        cand.push(((f - m.frequency_hz).abs() / m.frequency_hz.max(1e-9), mi, pi));
+                    }
+                }
+                cand.sort_by(|a, b| a.0.total_cmp(&b.0));
+                let (mut used_m, mut used_p) = (vec![false; modes.len()], vec![false; predicted.len()]);
+                let mut out = Vec::new();
+                for (_, mi, pi) in cand {
+                    if !used_m[mi] && !used_p[pi] {
+                        used_m[mi] = true;
+                        used_p[pi] = true;
+                        out.push((pi + 1, modes[mi].frequency_hz, None));
+                    }
+                }
+                out
+            }
+        })
+    }
+
+    /// Checks the source of the modes and the pairing.
+    pub(crate) fn check(&self, ctx: &CheckCtx) -> Result<()> {
+        let field = "measured_modes";
+        match (&self.file, &self.identification) {
+            (Some(f), Some(_)) => return Err(ctx.error(f, field, "give a UFF `file` of modes or an `identification`, not both", None)),
+            (None, None) => return Err(ctx.error(ctx.kind, field, "give a UFF `file` of modes (datasets 55) or the id of a `modal_identification` analysis (`identification`)", None)),
+            (Some(f), None) => {
+                if let Some(p) = self.pairing.as_ref().filter(|p| p.value == Pairing::Mac) {
+                    return Err(ctx.error(p, &format!("{field}.pairing"), "pairing by MAC takes the shapes of a `modal_identification` analysis (`identification: <id>`); a UFF file's modes pair by `nearest` frequency or mode `number`", None));
+                }
+                crate::input::resolve(ctx.source, f, &format!("{}.{field}.file", ctx.at), false)?;
+                let predicted = crate::model::modes::undamped_modes(ctx.gear()?)?;
+                self.pairs(None, |p| ctx.files.load_modes(p, ctx.limits.file_bytes), &ctx.source.path, &predicted).map_err(|e| e.in_field(|| format!("{}.{field}.file", ctx.at)))?;
+            }
+            (None, Some(id)) => {
+                let ids = id.value.list();
+                if ids.is_empty() {
+                    return Err(ctx.error(id, &format!("{field}.identification"), "lists no analysis", None));
+                }
+                if let Some(missing) = ids.iter().find(|i| !ctx.identifications.contains(i)) {
+                    return Err(ctx.error(
+                        id,
+                        &format!("{field}.identification"),
+                        format!("no `modal_identification` analysis `{missing}` whose channels all name their model coordinate (`at`)"),
+                        Some(if ctx.identifications.is_empty() { "add one, with `at: {body, dir}` on every channel".to_string() } else { format!("such analyses: {}", ctx.identifications.join(", ")) }),
+                    ));
+                }
+                if let Some(p) = self.pairing.as_ref().filter(|p| p.value != Pairing::Mac) {
+                    return Err(ctx.error(p, &format!("{field}.pairing"), "identified modes are paired by their shapes: `pairing: mac` (or leave it out)", None));
+                }
+            }
+        }
+        if let Some(t) = &self.mac_threshold {
+            if !(t.value > 0.0 && t.value <= 1.0) {
+                return Err(ctx.error(t, &format!("{field}.mac_threshold"), format!("must be a MAC between 0 and 1, got {}", t.value), None));
+            }
+        }
+        if let Some(w) = &self.mac_frequency_window {
+            if !(w.value > 0.0 && w.value.is_finite()) {
+                return Err(ctx.error(w, &format!("{field}.mac_frequency_window"), format!("must be a positive fraction (0.2 for 20 %), got {}", w.value), None));
+            }
+        }
+        Ok(())
+    }
+}

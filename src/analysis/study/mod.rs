@@ -1,0 +1,4 @@
+//! Studies: a grid of parameter cases over speed, each run through the registry, summarised as
+//! resonance risks and margins.
+
+kinds!(study);

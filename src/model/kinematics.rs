@@ -1,0 +1,169 @@
+//! Gear kinematics shared by every analysis: the speeds of the members (Willis' equation), the mesh
+//! frequency (the one function for it), contact ratios and Parker's planet-phasing rule.
+
+use super::{GearParams, Teeth};
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+/// A member of the gear train.
+#[derive(Debug, Clone, Copy, Deserialize, Serialize, PartialEq, Eq, schemars::JsonSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum Member {
+    /// Carrier.
+    Carrier,
+    /// Sun.
+    Sun,
+    /// Ring.
+    Ring,
+    /// A planet (absolute speed); only as an operating-point reading.
+    Planet,
+}
+
+impl Member {
+    /// The spec word.
+    pub fn name(self) -> &'static str {
+        match self {
+            Member::Carrier => "carrier",
+            Member::Sun => "sun",
+            Member::Ring => "ring",
+            Member::Planet => "planet",
+        }
+    }
+}
+
+/// Speeds (rpm) of every member.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Speeds {
+    /// Carrier.
+    pub carrier: f64,
+    /// Sun.
+    pub sun: f64,
+    /// Ring.
+    pub ring: f64,
+    /// Planet, absolute.
+    pub planet: f64,
+}
+
+impl Speeds {
+    /// The speed of one member (planet: absolute).
+    pub fn of(&self, m: Member) -> f64 {
+        match m {
+            Member::Carrier => self.carrier,
+            Member::Sun => self.sun,
+            Member::Ring => self.ring,
+            Member::Planet => self.planet,
+        }
+    }
+
+    /// Planet spin relative to the carrier.
+    pub fn planet_relative(&self) -> f64 {
+        self.planet - self.carrier
+    }
+}
+
+/// Solves Willis' equation Z_s(Ω_s − Ω_c) = −Z_r(Ω_r − Ω_c) for the member that is neither fixed nor
+/// driven; the planet follows from Z_p(Ω_p − Ω_c) = Z_r(Ω_r − Ω_c).
+pub fn speeds(t: Teeth, fixed: Member, input: Member, rpm: f64) -> Option<Speeds> {
+    let (zs, zr) = (t.sun as f64, t.ring as f64);
+    let (mut c, mut s, mut r) = (None, None, None);
+    for (m, v) in [(fixed, 0.0), (input, rpm)] {
+        match m {
+            Member::Carrier => c = Some(v),
+            Member::Sun => s = Some(v),
+            Member::Ring => r = Some(v),
+            Member::Planet => return None,
+        }
+    }
+    let (c, s, r) = match (c, s, r) {
+        (Some(c), Some(s), None) => (c, s, c - zs * (s - c) / zr),
+        (Some(c), None, Some(r)) => (c, c - zr * (r - c) / zs, r),
+        (None, Some(s), Some(r)) => ((zs * s + zr * r) / (zs + zr), s, r),
+        _ => return None,
+    };
+    let p = c + zr * (r - c) / t.planet as f64;
+    Some(Speeds { carrier: c, sun: s, ring: r, planet: p })
+}
+
+/// Mesh frequency Z_r·|Ω_r − Ω_c|/60 in Hz (eqs. 4.4, 6.1).
+pub fn mesh_hz(t: Teeth, s: &Speeds) -> f64 {
+    mesh_frequency_hz(t.ring, s.ring - s.carrier)
+}
+
+/// The mesh frequency in Hz of a ring of `ring_teeth` turning at `ring_rpm_relative` to the carrier,
+/// Z_r·|Ω_r − Ω_c|/60: the one formula of it (with the ring fixed, Ω_r − Ω_c is minus the carrier speed).
+pub fn mesh_frequency_hz(ring_teeth: u32, ring_rpm_relative: f64) -> f64 {
+    ring_teeth as f64 * ring_rpm_relative.abs() / 60.0
+}
+
+/// Textbook transverse contact ratios (sun–planet, ring–planet) for standard full-depth teeth
+/// (addendum = m): path of contact over the base pitch πm·cos α; the ring's tip circle is D_r − 2m.
+pub fn contact_ratios(t: Teeth, m: f64, alpha_sun_deg: f64, alpha_ring_deg: f64) -> (f64, f64) {
+    let (rs, rp, rr) = (m * t.sun as f64 / 2.0, m * t.planet as f64 / 2.0, m * t.ring as f64 / 2.0);
+    let path_ext = |r1: f64, r2: f64, a: f64| {
+        ((r1 + m).powi(2) - (r1 * a.cos()).powi(2)).sqrt() + ((r2 + m).powi(2) - (r2 * a.cos()).powi(2)).sqrt()
+            - (r1 + r2) * a.sin()
+    };
+    let (a_s, a_r) = (alpha_sun_deg.to_radians(), alpha_ring_deg.to_radians());
+    let sun = path_ext(rs, rp, a_s) / (std::f64::consts::PI * m * a_s.cos());
+    let ring_path = ((rp + m).powi(2) - (rp * a_r.cos()).powi(2)).sqrt()
+        - ((rr - m).powi(2) - (rr * a_r.cos()).powi(2)).sqrt()
+        + (rr - rp) * a_r.sin();
+    let ring = ring_path / (std::f64::consts::PI * m * a_r.cos());
+    (sun, ring)
+}
+
+/// Which mode families a mesh harmonic can excite.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+pub struct PhasingRule {
+    /// The mesh harmonic l.
+    pub harmonic: u32,
+    /// Rotational modes (l·Z_s/N whole).
+    pub rotational: bool,
+    /// Translational modes ((l·Z_s ± 1)/N whole).
+    pub translational: bool,
+    /// Planet modes (neither; they exist for N ≥ 4).
+    pub planet: bool,
+}
+
+/// Parker's planet-phasing rule ("A physical explanation for the effectiveness of planet phasing to
+/// suppress planetary gear vibration", J. Sound Vib. 236, 2000) for N equally spaced planets and Z_s sun
+/// teeth: the l-th mesh harmonic of the sun and ring mesh forces excites only rotational modes where
+/// l·Z_s/N is whole, only translational modes where (l·Z_s ± 1)/N is, and only planet modes otherwise;
+/// the other families get no modal force at all.
+pub fn phasing_rule(harmonic: u32, sun_teeth: u32, planets: usize) -> PhasingRule {
+    let n = planets as u64;
+    let r = (harmonic as u64 * sun_teeth as u64) % n;
+    let rotational = r == 0;
+    let translational = n > 1 && (r == 1 || r == n - 1);
+    PhasingRule { harmonic, rotational, translational, planet: !rotational && !translational }
+}
+
+/// [`phasing_rule`] for the gear's mesh harmonic `harmonic`, where the rule applies: teeth known, planets
+/// equally spaced and able to assemble so ((Z_s + Z_r)/N whole).
+pub fn gear_phasing_rule(g: &GearParams, harmonic: u32) -> Option<PhasingRule> {
+    let (Some(t), super::Planets::Equal(n)) = (g.teeth, &g.planets) else { return None };
+    (*n > 0 && ((t.sun + t.ring) as usize).is_multiple_of(*n)).then(|| phasing_rule(harmonic, t.sun, *n))
+}
+
+impl PhasingRule {
+    /// Whether the harmonic can excite modes of this family (a mixed mode, of unequally spaced planets, can
+    /// be excited by any).
+    pub fn excites(&self, kind: super::modes::ModeType) -> bool {
+        use super::modes::ModeType;
+        match kind {
+            ModeType::Rotational => self.rotational,
+            ModeType::Translational => self.translational,
+            ModeType::Planet => self.planet,
+            ModeType::Mixed => true,
+        }
+    }
+}
+
+/// The textbook contact ratios (sun–planet, ring–planet) of a gear with teeth and a module (standard
+/// full-depth teeth); `None` without them.
+pub(crate) fn gear_contact_ratios(g: &GearParams) -> Option<(f64, f64)> {
+    match (g.teeth, g.module_mm) {
+        (Some(t), Some(m)) => Some(contact_ratios(t, m, g.alpha_sun_deg, g.alpha_ring_deg)),
+        _ => None,
+    }
+}

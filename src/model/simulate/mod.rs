@@ -1,0 +1,7 @@
+//! Simulated measurements: what a test on the model would record — a hammer test (impacts and the
+//! responses), a run-up (a swept-speed response with its tacho) and synthetic signals (sources mixed into
+//! channels). The spec's `recordings:` ask for them; the file loader never simulates.
+
+pub mod hammer;
+pub mod runup;
+pub mod signals;
