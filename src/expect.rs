@@ -193,6 +193,7 @@ fn of_type(s: &Value, t: &str) -> bool {
 /// Resolves a parsed selector against the schema of the analysis's results (`object`, with `$ref`s into
 /// `root`): every field must exist and every index must be possible for a fixed-length list; the error
 /// says which step is wrong, what is there and, for a misspelt field, the nearest name.
+#[allow(clippy::too_many_lines)] // 93 lines: to be split (issue #34, item 7)
 fn resolve(steps: &[Step], root: &Value, object: &Value) -> Result<(), String> {
     let mut cur = Vec::new();
     alternatives(root, object, &mut cur);

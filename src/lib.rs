@@ -16,6 +16,9 @@
 //! `crate::` path and fails on one that points up or sideways):
 //! report → spec → expect → analysis → present → plot → input → model → recording → numerics → progress → num → error
 
+// No function over 80 lines in the library (clippy.toml); those still longer say so where they stand.
+#![deny(clippy::too_many_lines)]
+
 pub mod analysis;
 pub mod error;
 pub mod expect;
@@ -296,6 +299,7 @@ pub fn run_shard(spec_path: &Path, k: u64, n: u64, out_dir: Option<&Path>) -> Re
 /// (by the SHA-256 of the spec the merge command is given — never a path taken from a part), that each
 /// holds only its own cases with the inputs the seeded design gives and physical numbers, then writes the
 /// same report as an unsharded run into `out`.
+#[allow(clippy::too_many_lines)] // 89 lines: to be split (issue #34, item 7)
 pub fn merge(out: &Path, spec_path: &Path, part_files: &[PathBuf]) -> Result<RunSummary> {
     if part_files.is_empty() {
         return Err(Error::Usage("merge: give the partial results (part-*.json) to merge".into()));

@@ -1,5 +1,7 @@
 //! The `gearlab` command line: parses arguments, calls the library, prints errors, chooses the exit code.
 
+#![deny(clippy::too_many_lines)]
+
 use clap::{Parser, Subcommand};
 use gearlab::error::Error;
 use std::path::PathBuf;

@@ -148,5 +148,6 @@ fn a_band_with_no_stable_pole_is_a_clear_error() {
         e.contains("`band_hz` [500, 900]: no pole in the band is stable over 5 successive orders up to order 40"),
         "{e}"
     );
+    assert_eq!(analysis(&r, "empty")["failure"], "no_stable_pole");
     assert!(analysis(&r, "planet-test")["error"].is_null());
 }

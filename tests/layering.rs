@@ -406,3 +406,60 @@ fn only_the_input_boundary_and_the_report_writer_touch_files_and_analyses_stay_q
     let bad = fs_violations(&srcs);
     assert_eq!(bad.len(), 2, "{bad:?}");
 }
+
+/// The source files still over the 800-line limit (their unit tests not counted), with their length when
+/// the limit came: each may only shrink, and leaves this list once it is under the limit (issue #34).
+const LONG_FILES: &[(&str, usize)] = &[
+    ("src/analysis/identification/modal_identification.rs", 931),
+    ("src/analysis/mesh/parametric_stability.rs", 806),
+    ("src/analysis/response/forced_response.rs", 835),
+    ("src/analysis/study/study.rs", 1758),
+    ("src/plot/chart.rs", 884),
+    ("src/recording/uff.rs", 1119),
+    ("src/spec/recordings.rs", 1072),
+];
+
+/// The longest a source file may be, in lines before its `#[cfg(test)] mod tests`.
+const MAX_FILE_LINES: usize = 800;
+
+#[test]
+fn no_source_file_is_over_800_lines_and_the_long_ones_only_shrink() {
+    let mut all = Vec::new();
+    files(Path::new("src"), &mut all);
+    let mut bad = Vec::new();
+    for f in all.iter().filter(|f| !f.ends_with("tests.rs")) {
+        let text = std::fs::read_to_string(f).unwrap();
+        let lines: Vec<&str> = text.lines().collect();
+        let n = (0..lines.len())
+            .find(|&i| {
+                lines[i].trim() == "#[cfg(test)]" && lines.get(i + 1).is_some_and(|l| l.starts_with("mod tests"))
+            })
+            .unwrap_or(lines.len());
+        let name = f.display().to_string();
+        match LONG_FILES.iter().find(|(p, _)| *p == name) {
+            Some((_, was)) if n > *was => bad.push(format!("{name}: {n} lines, more than the {was} it had; split it")),
+            Some(_) if n <= MAX_FILE_LINES => {
+                bad.push(format!("{name}: {n} lines, under the limit now: take it off LONG_FILES"))
+            }
+            Some(_) => {}
+            None if n > MAX_FILE_LINES => bad.push(format!("{name}: {n} lines, over the {MAX_FILE_LINES}-line limit")),
+            None => {}
+        }
+    }
+    assert!(bad.is_empty(), "{}", bad.join("\n"));
+}
+
+/// The functions still over clippy's 80-line limit (clippy.toml) carry `#[allow(clippy::too_many_lines)]`;
+/// there are no more of them than when the limit came, so the count only falls.
+#[test]
+fn the_functions_over_80_lines_only_become_fewer() {
+    let mut all = Vec::new();
+    files(Path::new("src"), &mut all);
+    let allowed: usize = all
+        .iter()
+        .map(|f| std::fs::read_to_string(f).unwrap().matches("#[allow(clippy::too_many_lines)]").count())
+        .sum();
+    assert!(allowed <= 52, "{allowed} functions are allowed over 80 lines, more than the 52 when the limit came");
+    let lib = std::fs::read_to_string("src/lib.rs").unwrap();
+    assert!(lib.contains("#![deny(clippy::too_many_lines)]"), "the library denies long functions");
+}

@@ -212,3 +212,41 @@ fn the_schema_rejects_a_wrong_type_an_unknown_field_and_a_wrong_kind() {
     bad["analyses"][0]["modes"][0]["frequency_hz"] = Value::Null;
     assert!(errors_of(&schema, &bad).is_empty(), "a missing (non-finite) frequency is null and allowed");
 }
+
+/// A failed analysis's `failure` is one of the schema's kinds, for every kind of error the core has (the
+/// Python package maps the same words to its exception classes).
+#[test]
+fn every_kind_of_error_is_a_failure_the_schema_names() {
+    use gearlab::error::Error;
+    let schema = gearlab::analysis::results_schema();
+    let failed = schema["properties"]["analyses"]["items"]["oneOf"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|v| v["properties"].get("failure").is_some())
+        .expect("a variant for a failed analysis");
+    let kinds: Vec<&str> =
+        failed["properties"]["failure"]["enum"].as_array().unwrap().iter().map(|k| k.as_str().unwrap()).collect();
+    let inner = || Box::new(Error::Diverged("x".into()));
+    let all = [
+        Error::not_converged("eigensolver", Some(10), "x"),
+        Error::singular("mass matrix", "x"),
+        Error::NoStablePole { band_hz: [1.0, 2.0], max_order: 40, message: "x".into() },
+        Error::Diverged("x".into()),
+        Error::InsufficientData("x".into()),
+        Error::Unsupported("x".into()),
+        Error::Parameter("x".into()),
+        Error::Internal("x".into()),
+        Error::Usage("x".into()),
+        Error::Template("x".into()),
+        Error::Io { path: "f".into(), what: "reading", source: std::io::Error::other("x") },
+        Error::At { place: "case 3".into(), source: inner() },
+    ];
+    for e in &all {
+        assert!(kinds.contains(&e.kind()), "`{}` is not in the schema's failure kinds {kinds:?}", e.kind());
+    }
+    // A place wraps the message and keeps the kind of the error there.
+    let at = Error::Diverged("the response grew".into()).at("case 3 (gear.sun.mass = 0.4)");
+    assert_eq!(at.kind(), "diverged");
+    assert_eq!(at.to_string(), "case 3 (gear.sun.mass = 0.4): the response grew");
+}

@@ -178,6 +178,8 @@ fn a_numerical_failure_is_reported_and_the_other_analyses_still_run() {
     let results: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
     assert!(results["analyses"][0]["error"].as_str().unwrap().contains("rigid-body"));
+    // The kind of failure, for callers that tell them apart (the Python package's SingularError).
+    assert_eq!(results["analyses"][0]["failure"], "singular");
     assert_eq!(results["analyses"][1]["modes"].as_array().unwrap().len(), 15);
     let html = std::fs::read_to_string(out.join("index.html")).unwrap();
     assert!(html.contains("This analysis failed"));

@@ -198,3 +198,27 @@ def test_the_example_runs(capsys, tmp_path, monkeypatch):
     runpy.run_path(str(ROOT / "python" / "examples" / "mesh_stiffness_sweep.py"), run_name="__main__")
     out = capsys.readouterr().out
     assert "mesh_stiffness_sweep.png" in out or "k_sp =" in out
+
+
+def test_a_failed_analysis_raises_the_exception_class_of_its_kind_of_error():
+    # The undamped gear's dynamic stiffness is singular at 0 Hz (its rigid-body mode): the FRF fails with a
+    # singular matrix, the modal analysis still runs.
+    text = (ROOT / "specs" / "lin-parker-two-planet.yaml").read_text().split("analyses:")[0] + (
+        "analyses:\n"
+        "  - {id: h, kind: frf, frame: fixed, frequency_hz: [0, 100], points: [{body: sun, dir: u}]}\n"
+        "  - {id: modes, kind: modal}\n"
+    )
+    report = gearlab.loads(text, "specs/undamped.yaml").run()
+    assert set(report.failed) == {"h"}
+    with pytest.raises(gearlab.SingularError) as e:
+        report["h"]
+    assert isinstance(e.value, gearlab.AnalysisError) and e.value.analysis == "h"
+    assert "singular at 0" in str(e.value)
+    assert report.to_dict()["analyses"][0]["failure"] == "singular"
+    assert len(report["modes"].modes) == 15
+    # Every kind of failure the core names has its class, each an AnalysisError.
+    schema = gearlab.results_schema()
+    failed = next(v for v in schema["properties"]["analyses"]["items"]["oneOf"] if "failure" in v["properties"])
+    for kind in failed["properties"]["failure"]["enum"]:
+        if kind not in ("spec", "io", "template", "usage"):
+            assert issubclass(gearlab._ANALYSIS_ERRORS[kind], gearlab.AnalysisError), kind

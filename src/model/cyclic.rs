@@ -104,6 +104,7 @@ fn is_real(a: &[C64]) -> bool {
 
 impl Blocks {
     /// The blocks of a model with two or more equally spaced planets, if there is more than one.
+    #[allow(clippy::too_many_lines)] // 150 lines: to be split (issue #34, item 7)
     pub fn of(model: &GearModel) -> Option<Blocks> {
         let np = model.psi.len();
         if np < 2 || !equally_spaced(&model.psi) {
@@ -559,6 +560,7 @@ impl<'a> Continuation<'a> {
     /// All 2n poles at `omega`, with the shapes `wanted` (in the model's coordinates), and for each
     /// whether its block was continued from the last speed: such a pole is at the same place in the list
     /// as the pole of the same branch was at the last speed (each block always fills the same places).
+    #[allow(clippy::too_many_lines)] // 104 lines: to be split (issue #34, item 7)
     pub fn step(&mut self, omega: f64, wanted: Wanted) -> Result<(Vec<Pole>, Vec<bool>)> {
         let blocks = self.blocks;
         let nb = blocks.blocks.len();

@@ -243,6 +243,7 @@ pub fn mesh_deflection(
 }
 
 /// Builds the model of `p`.
+#[allow(clippy::too_many_lines)] // 111 lines: to be split (issue #34, item 7)
 pub fn build(p: &GearParams) -> GearModel {
     let psi: Vec<f64> = p.planet_angles_deg().iter().map(|a| a.to_radians()).collect();
     let mut bodies = vec![BodyId::Carrier];

@@ -464,6 +464,7 @@ fn track_step(
 /// speed s. The shapes serve the tracking and are not kept (`shape` is empty), so that long sweeps stay
 /// small. Between requested speeds the sweep is refined to steps of at most `max_step_rpm` so tracking
 /// never has to jump far. `tick` is called once per solved speed (for progress bars).
+#[allow(clippy::too_many_lines)] // 102 lines: to be split (issue #34, item 7)
 pub fn sweep(
     model: &GearModel,
     frame: super::Frame,

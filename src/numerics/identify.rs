@@ -84,6 +84,7 @@ impl Frfs<'_> {
 /// The poles of every model order 1..=`max_order` (orders of the matrix polynomial; each gives up to
 /// order·references poles), physical ones only: positive frequency inside the band, stable, damping ratio
 /// below 1. Returns, per order, its poles ascending in frequency.
+#[allow(clippy::too_many_lines)] // 117 lines: to be split (issue #34, item 7)
 pub fn plscf(d: &Frfs, max_order: usize) -> Result<Vec<Vec<Pole>>> {
     let (l, m, nf) = (d.outputs(), d.references(), d.f.len());
     let fmax = d.f.last().copied().unwrap_or(0.0);

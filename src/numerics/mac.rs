@@ -242,7 +242,7 @@ mod tests {
         // Weights: a weight of 0 on a coordinate leaves it out.
         let w = [1.0, 0.0, 1.0];
         let cut = |v: &[C64]| vec![v[0], v[2]];
-        let mw = mac_matrix(&[a.clone()], &[b.clone()], Some(&w));
+        let mw = mac_matrix(std::slice::from_ref(&a), std::slice::from_ref(&b), Some(&w));
         assert!((mw[0][0] - mac(&cut(&a), &cut(&b))).abs() < 1e-15);
     }
 }

@@ -281,6 +281,69 @@ fn bessel_i0(x: f64) -> f64 {
 }
 
 #[cfg(test)]
+mod jitter_tests {
+    use super::*;
+
+    #[test]
+    fn jittered_stamps_keep_in_band_tones_and_fold_nothing_in() {
+        // Stamps at a mean 10 kHz with ±0.3-sample uniform jitter (as logger files have), reduced to 500 Hz
+        // (band to 200 Hz): in-band tones within 0.1 %, tones above the new Nyquist frequency (up to 0.3 of
+        // the raw rate) folded in below −100 dB, and the power of broadband content in the band kept to
+        // 0.2 % (a cubic spline in place of the reconstruction gives 0.7–1.4 % more).
+        let (raw, fs) = (10_000.0, 500.0);
+        let mut seed = 7u64;
+        let mut rnd = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let n = 100_000;
+        let t: Vec<f64> = (0..n).map(|k| (k as f64 + 0.6 * (rnd() - 0.5)) / raw).collect();
+        let lp = LowPass::new(fs);
+        for f in [20.0, 180.0, 300.0, 700.0, 1500.0, 3000.0] {
+            let x: Vec<f64> = t.iter().map(|t| (std::f64::consts::TAU * f * t).sin()).collect();
+            let rate = (n - 1) as f64 / (t[n - 1] - t[0]);
+            let y = lp.apply(&reconstruct(&t, &x, rate, 400).unwrap(), rate);
+            let y = &y[100..y.len() - 100];
+            let alias = super::tests::alias_of(f, fs);
+            let a = super::tests::tone_of(y, fs, alias);
+            if f < PASSBAND * fs {
+                assert!((a - 1.0).abs() < 1e-3, "{f} Hz kept at {a}");
+            } else {
+                // Measured: −119, −127, −145 and −143 dB at 300, 700, 1500 and 3000 Hz (a cubic spline
+                // in place of the reconstruction folds 3 kHz in at −75 dB: its error grows as f⁴).
+                eprintln!("{f} Hz folds in at {:.1} dB", 20.0 * a.log10());
+                assert!(a <= 1e-5, "{f} Hz folds in at {:.1} dB", 20.0 * a.log10());
+            }
+        }
+        // Broadband content (60 tones of random frequency up to 0.45 of the raw rate, random phase): the
+        // power that comes out in the band is the power of the tones in the band.
+        // (None in the low-pass's transition band from 0.4·fs to 0.5·fs, where "in the band" is not defined.)
+        let tones: Vec<(f64, f64)> = (0..60)
+            .map(|_| {
+                let f = rnd() * 0.45 * raw;
+                (if (0.38 * fs..0.52 * fs).contains(&f) { f + 0.2 * fs } else { f }, rnd() * std::f64::consts::TAU)
+            })
+            .collect();
+        let x: Vec<f64> =
+            t.iter().map(|t| tones.iter().map(|(f, p)| (std::f64::consts::TAU * f * t + p).sin()).sum()).collect();
+        let rate = (n - 1) as f64 / (t[n - 1] - t[0]);
+        let y = lp.apply(&reconstruct(&t, &x, rate, 400).unwrap(), rate);
+        let y = &y[100..y.len() - 100];
+        let inside: Vec<f64> = tones.iter().filter(|(f, _)| *f < PASSBAND * fs).map(|t| t.0).collect();
+        let power = y.iter().map(|v| v * v).sum::<f64>() / y.len() as f64;
+        let want = inside.len() as f64 * 0.5;
+        let spline = lp.apply(&spline_to_grid(&t, &x, rate), rate);
+        let spline = &spline[100..spline.len() - 100];
+        let spline_power = spline.iter().map(|v| v * v).sum::<f64>() / spline.len() as f64;
+        eprintln!(
+            "broadband: {} tones in the band, power {power:.5} (spline {spline_power:.5}), in the band {want}",
+            inside.len()
+        );
+        assert!((power / want - 1.0).abs() < 2e-3, "in-band power {power} against {want}");
+    }
+}
+
+#[cfg(test)]
 mod tests {
     use super::*;
 
@@ -358,68 +421,5 @@ mod tests {
         }
         // A constant is exact, to the ends.
         assert!(lp.apply(&vec![2.5; 10_000], rate).iter().all(|v| (v - 2.5).abs() < 1e-12));
-    }
-}
-
-#[cfg(test)]
-mod jitter_tests {
-    use super::*;
-
-    #[test]
-    fn jittered_stamps_keep_in_band_tones_and_fold_nothing_in() {
-        // Stamps at a mean 10 kHz with ±0.3-sample uniform jitter (as logger files have), reduced to 500 Hz
-        // (band to 200 Hz): in-band tones within 0.1 %, tones above the new Nyquist frequency (up to 0.3 of
-        // the raw rate) folded in below −100 dB, and the power of broadband content in the band kept to
-        // 0.2 % (a cubic spline in place of the reconstruction gives 0.7–1.4 % more).
-        let (raw, fs) = (10_000.0, 500.0);
-        let mut seed = 7u64;
-        let mut rnd = || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
-        let n = 100_000;
-        let t: Vec<f64> = (0..n).map(|k| (k as f64 + 0.6 * (rnd() - 0.5)) / raw).collect();
-        let lp = LowPass::new(fs);
-        for f in [20.0, 180.0, 300.0, 700.0, 1500.0, 3000.0] {
-            let x: Vec<f64> = t.iter().map(|t| (std::f64::consts::TAU * f * t).sin()).collect();
-            let rate = (n - 1) as f64 / (t[n - 1] - t[0]);
-            let y = lp.apply(&reconstruct(&t, &x, rate, 400).unwrap(), rate);
-            let y = &y[100..y.len() - 100];
-            let alias = super::tests::alias_of(f, fs);
-            let a = super::tests::tone_of(y, fs, alias);
-            if f < PASSBAND * fs {
-                assert!((a - 1.0).abs() < 1e-3, "{f} Hz kept at {a}");
-            } else {
-                // Measured: −119, −127, −145 and −143 dB at 300, 700, 1500 and 3000 Hz (a cubic spline
-                // in place of the reconstruction folds 3 kHz in at −75 dB: its error grows as f⁴).
-                eprintln!("{f} Hz folds in at {:.1} dB", 20.0 * a.log10());
-                assert!(a <= 1e-5, "{f} Hz folds in at {:.1} dB", 20.0 * a.log10());
-            }
-        }
-        // Broadband content (60 tones of random frequency up to 0.45 of the raw rate, random phase): the
-        // power that comes out in the band is the power of the tones in the band.
-        // (None in the low-pass's transition band from 0.4·fs to 0.5·fs, where "in the band" is not defined.)
-        let tones: Vec<(f64, f64)> = (0..60)
-            .map(|_| {
-                let f = rnd() * 0.45 * raw;
-                (if (0.38 * fs..0.52 * fs).contains(&f) { f + 0.2 * fs } else { f }, rnd() * std::f64::consts::TAU)
-            })
-            .collect();
-        let x: Vec<f64> =
-            t.iter().map(|t| tones.iter().map(|(f, p)| (std::f64::consts::TAU * f * t + p).sin()).sum()).collect();
-        let rate = (n - 1) as f64 / (t[n - 1] - t[0]);
-        let y = lp.apply(&reconstruct(&t, &x, rate, 400).unwrap(), rate);
-        let y = &y[100..y.len() - 100];
-        let inside: Vec<f64> = tones.iter().filter(|(f, _)| *f < PASSBAND * fs).map(|t| t.0).collect();
-        let power = y.iter().map(|v| v * v).sum::<f64>() / y.len() as f64;
-        let want = inside.len() as f64 * 0.5;
-        let spline = lp.apply(&spline_to_grid(&t, &x, rate), rate);
-        let spline = &spline[100..spline.len() - 100];
-        let spline_power = spline.iter().map(|v| v * v).sum::<f64>() / spline.len() as f64;
-        eprintln!(
-            "broadband: {} tones in the band, power {power:.5} (spline {spline_power:.5}), in the band {want}",
-            inside.len()
-        );
-        assert!((power / want - 1.0).abs() < 2e-3, "in-band power {power} against {want}");
     }
 }

@@ -378,6 +378,7 @@ fn title_lines(t: &str, size: f64) -> Vec<String> {
 }
 
 /// A chart of one or more panels sharing the first panel's x axis (labels on the bottom one).
+#[allow(clippy::too_many_lines)] // 129 lines: to be split (issue #34, item 7)
 pub(super) fn chart(panels: &[&XyPlot]) -> String {
     let first = panels[0];
     let x_log = first.x_log;
@@ -591,6 +592,7 @@ fn colour_bar(svg: &mut Svg, a: &Axis, t: &[(f64, String)], widest: f64, label: 
 
 /// One panel: frame, grid, ticks, axis label, data and the labels inside it.
 #[allow(clippy::too_many_arguments)]
+#[allow(clippy::too_many_lines)] // 102 lines: to be split (issue #34, item 7)
 fn panel(svg: &mut Svg, p: &XyPlot, xa: &Axis, ya: &Axis, xt: (&[(f64, String)], &[f64]), yt: &Ticks, x_labels: bool) {
     let (l, r, t, b) = (xa.p0, xa.p1, ya.p1, ya.p0);
     svg.group("grid");

@@ -474,6 +474,7 @@ pub fn escape(s: &str) -> String {
 
 /// The numbers a plot shows, as a tidy CSV: one row per point (`series`, x, y) for a chart, one row per
 /// body for a mode-shape drawing.
+#[allow(clippy::too_many_lines)] // 85 lines: to be split (issue #34, item 7)
 pub fn data_csv(p: &Plot) -> String {
     let mut out = String::new();
     match p {

@@ -277,27 +277,6 @@ impl Svg {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn coordinates_are_sub_pixel_and_never_minus_zero() {
-        assert_eq!(n(1.234_56), "1.23");
-        assert_eq!(n(-0.001), "0");
-        assert_eq!(n(10.0), "10");
-        assert_eq!(n(2.5), "2.5");
-        assert_eq!(n(f64::NAN), "0");
-        let mut s = Svg::new(100.0, 50.0, "chart", "a <b>");
-        s.polyline(&[(0.0, 0.0)], Stroke::solid(Rgb(0, 0, 0), 1.0));
-        s.text((1.0, 2.0), "x & y", 12.0, Anchor::Middle, Rgb(0, 0, 0), false);
-        let out = s.finish();
-        assert!(!out.contains("<polyline"), "one point draws nothing");
-        assert!(out.contains(">x &amp; y</text>") && out.contains("<title>a &lt;b&gt;</title>"));
-        assert!(out.contains("viewBox=\"0 0 100 50\""));
-    }
-}
-
 /// Standard base64 (RFC 4648, with padding).
 pub fn base64(b: &[u8]) -> String {
     const A: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -372,5 +351,26 @@ mod png_tests {
         ] {
             assert_eq!(super::base64(a.as_bytes()), b);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn coordinates_are_sub_pixel_and_never_minus_zero() {
+        assert_eq!(n(1.234_56), "1.23");
+        assert_eq!(n(-0.001), "0");
+        assert_eq!(n(10.0), "10");
+        assert_eq!(n(2.5), "2.5");
+        assert_eq!(n(f64::NAN), "0");
+        let mut s = Svg::new(100.0, 50.0, "chart", "a <b>");
+        s.polyline(&[(0.0, 0.0)], Stroke::solid(Rgb(0, 0, 0), 1.0));
+        s.text((1.0, 2.0), "x & y", 12.0, Anchor::Middle, Rgb(0, 0, 0), false);
+        let out = s.finish();
+        assert!(!out.contains("<polyline"), "one point draws nothing");
+        assert!(out.contains(">x &amp; y</text>") && out.contains("<title>a &lt;b&gt;</title>"));
+        assert!(out.contains("viewBox=\"0 0 100 50\""));
     }
 }

@@ -186,6 +186,7 @@ pub(super) fn line_too_long(path: &Path, line: u64) -> Error {
 
 /// Reads a CSV file (RFC 4180 through the `csv` crate: quoted fields may hold the separator, `""` and line
 /// breaks): returns (time or None, columns in `spec.channels` order).
+#[allow(clippy::too_many_lines)] // 201 lines: to be split (issue #34, item 7)
 pub fn read_csv(path: &Path, spec: &ReadSpec) -> Result<Columns> {
     let sep = csv_separator(path, spec)?;
     let dc = spec.dialect.decimal_comma;

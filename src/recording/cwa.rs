@@ -64,6 +64,7 @@ fn u32le(b: &[u8], i: usize) -> u32 {
 }
 
 /// The samples of a `.cwa` file's bytes (at most `max` samples).
+#[allow(clippy::too_many_lines)] // 139 lines: to be split (issue #34, item 7)
 pub fn read(path: &Path, b: &[u8], max: usize) -> Result<Cwa> {
     let bad = |block: Option<usize>, m: String| {
         let at = block.map(|k| format!("block {} (byte {}): ", k + 1, 1024 + 512 * k)).unwrap_or_default();
@@ -216,29 +217,6 @@ pub fn read_file(path: &Path, max_bytes: u64, max: usize) -> Result<Cwa> {
     read(path, &bytes, max)
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn packed_date_times_count_seconds_from_2000() {
-        // 2000-01-01 00:00:00 and 2024-02-29 12:34:56 (a leap day).
-        let pack = |y: u32, mo: u32, d: u32, h: u32, mi: u32, s: u32| {
-            ((y - 2000) << 26) | (mo << 22) | (d << 17) | (h << 12) | (mi << 6) | s
-        };
-        assert_eq!(seconds(pack(2000, 1, 1, 0, 0, 0)), Some(0));
-        // 2024-02-29 is day 8825 after 2000-01-01 (datetime(2024,2,29) - datetime(2000,1,1)).
-        assert_eq!(seconds(pack(2024, 2, 29, 12, 34, 56)), Some(8825 * 86400 + 12 * 3600 + 34 * 60 + 56));
-        assert_eq!(seconds(pack(2024, 13, 1, 0, 0, 0)), None);
-    }
-
-    #[test]
-    fn a_file_without_its_header_is_refused() {
-        let e = read(Path::new("x.cwa"), &[0u8; 2048], 100).unwrap_err().to_string();
-        assert!(e.contains("not an Axivity"), "{e}");
-    }
-}
-
 /// The time base and the chosen axes of an Axivity `.cwa` file (`x`, `y`, `z` in m/s², `gx`, `gy`, `gz` in
 /// rad/s, or their 1-based numbers).
 pub(super) fn read_cwa_columns(path: &Path, spec: &ReadSpec) -> Result<Columns> {
@@ -268,4 +246,27 @@ pub(super) fn read_cwa_columns(path: &Path, spec: &ReadSpec) -> Result<Columns> 
 /// A CWA recording.
 pub(super) fn read_recording(path: &Path, spec: &ReadSpec) -> Result<super::Raw> {
     Ok(super::Raw::columns(read_cwa_columns(path, spec)?, spec))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn packed_date_times_count_seconds_from_2000() {
+        // 2000-01-01 00:00:00 and 2024-02-29 12:34:56 (a leap day).
+        let pack = |y: u32, mo: u32, d: u32, h: u32, mi: u32, s: u32| {
+            ((y - 2000) << 26) | (mo << 22) | (d << 17) | (h << 12) | (mi << 6) | s
+        };
+        assert_eq!(seconds(pack(2000, 1, 1, 0, 0, 0)), Some(0));
+        // 2024-02-29 is day 8825 after 2000-01-01 (datetime(2024,2,29) - datetime(2000,1,1)).
+        assert_eq!(seconds(pack(2024, 2, 29, 12, 34, 56)), Some(8825 * 86400 + 12 * 3600 + 34 * 60 + 56));
+        assert_eq!(seconds(pack(2024, 13, 1, 0, 0, 0)), None);
+    }
+
+    #[test]
+    fn a_file_without_its_header_is_refused() {
+        let e = read(Path::new("x.cwa"), &[0u8; 2048], 100).unwrap_err().to_string();
+        assert!(e.contains("not an Axivity"), "{e}");
+    }
 }

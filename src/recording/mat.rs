@@ -450,59 +450,9 @@ pub fn read_file(path: &Path, max_bytes: u64, max_values: usize) -> Result<Vec<V
     read(path, &bytes, max_values)
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// A level-5 file with one uncompressed double matrix, written by hand from the format description.
-    fn file(name: &str, rows: u32, cols: u32, data: &[f64]) -> Vec<u8> {
-        let mut h = b"MATLAB 5.0 MAT-file, written by hand".to_vec();
-        h.resize(116, b' ');
-        h.extend([0u8; 8]);
-        h.extend([0x00, 0x01]);
-        h.extend(b"IM");
-        let mut m = Vec::new();
-        let el = |m: &mut Vec<u8>, ty: u32, d: &[u8]| {
-            m.extend(ty.to_le_bytes());
-            m.extend((d.len() as u32).to_le_bytes());
-            m.extend(d);
-            while !m.len().is_multiple_of(8) {
-                m.push(0);
-            }
-        };
-        el(&mut m, 6, &[6, 0, 0, 0, 0, 0, 0, 0]);
-        el(&mut m, 5, &[rows.to_le_bytes(), cols.to_le_bytes()].concat());
-        el(&mut m, 1, name.as_bytes());
-        el(&mut m, 9, &data.iter().flat_map(|v| v.to_le_bytes()).collect::<Vec<u8>>());
-        el(&mut h, 14, &m);
-        h
-    }
-
-    #[test]
-    fn a_hand_written_matrix_reads_column_by_column() {
-        let b = file("data", 2, 3, &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
-        let v = read(Path::new("x.mat"), &b, 100).unwrap();
-        assert_eq!(v.len(), 1);
-        assert_eq!((v[0].name.as_str(), v[0].class, v[0].dims), ("data", "double", (2, 3)));
-        assert_eq!(v[0].column(1).unwrap(), &[3.0, 4.0]);
-        assert!(v[0].column(3).is_none());
-    }
-
-    #[test]
-    fn a_truncated_file_is_an_error_not_a_panic() {
-        let b = file("data", 2, 3, &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
-        for cut in [0, 100, 131, 140, 170, b.len() - 1] {
-            let r = read(Path::new("x.mat"), &b[..cut], 100);
-            assert!(r.is_err(), "cut at {cut}");
-        }
-        let mut wrong = b.clone();
-        wrong[126] = b'X';
-        assert!(read(Path::new("x.mat"), &wrong, 100).unwrap_err().to_string().contains("not a MAT-file"));
-    }
-}
-
 /// The time variable (if `spec.time_column` names one) and the channels of a MAT-file: each a variable
 /// holding a vector, or `name:k` for column k (1-based) of a matrix.
+#[allow(clippy::too_many_lines)] // 129 lines: to be split (issue #34, item 7)
 pub(super) fn read_mat_columns(path: &Path, spec: &ReadSpec) -> Result<Columns> {
     let vars = read_file(path, spec.max_bytes, spec.max_values())?;
     let numeric: Vec<&Variable> = vars.iter().filter(|v| v.is_numeric()).collect();
@@ -639,4 +589,55 @@ pub(super) fn read_mat_columns(path: &Path, spec: &ReadSpec) -> Result<Columns> 
 /// A MAT-file recording.
 pub(super) fn read_recording(path: &Path, spec: &ReadSpec) -> Result<super::Raw> {
     Ok(super::Raw::columns(read_mat_columns(path, spec)?, spec))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A level-5 file with one uncompressed double matrix, written by hand from the format description.
+    fn file(name: &str, rows: u32, cols: u32, data: &[f64]) -> Vec<u8> {
+        let mut h = b"MATLAB 5.0 MAT-file, written by hand".to_vec();
+        h.resize(116, b' ');
+        h.extend([0u8; 8]);
+        h.extend([0x00, 0x01]);
+        h.extend(b"IM");
+        let mut m = Vec::new();
+        let el = |m: &mut Vec<u8>, ty: u32, d: &[u8]| {
+            m.extend(ty.to_le_bytes());
+            m.extend((d.len() as u32).to_le_bytes());
+            m.extend(d);
+            while !m.len().is_multiple_of(8) {
+                m.push(0);
+            }
+        };
+        el(&mut m, 6, &[6, 0, 0, 0, 0, 0, 0, 0]);
+        el(&mut m, 5, &[rows.to_le_bytes(), cols.to_le_bytes()].concat());
+        el(&mut m, 1, name.as_bytes());
+        el(&mut m, 9, &data.iter().flat_map(|v| v.to_le_bytes()).collect::<Vec<u8>>());
+        el(&mut h, 14, &m);
+        h
+    }
+
+    #[test]
+    fn a_hand_written_matrix_reads_column_by_column() {
+        let b = file("data", 2, 3, &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
+        let v = read(Path::new("x.mat"), &b, 100).unwrap();
+        assert_eq!(v.len(), 1);
+        assert_eq!((v[0].name.as_str(), v[0].class, v[0].dims), ("data", "double", (2, 3)));
+        assert_eq!(v[0].column(1).unwrap(), &[3.0, 4.0]);
+        assert!(v[0].column(3).is_none());
+    }
+
+    #[test]
+    fn a_truncated_file_is_an_error_not_a_panic() {
+        let b = file("data", 2, 3, &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
+        for cut in [0, 100, 131, 140, 170, b.len() - 1] {
+            let r = read(Path::new("x.mat"), &b[..cut], 100);
+            assert!(r.is_err(), "cut at {cut}");
+        }
+        let mut wrong = b.clone();
+        wrong[126] = b'X';
+        assert!(read(Path::new("x.mat"), &wrong, 100).unwrap_err().to_string().contains("not a MAT-file"));
+    }
 }

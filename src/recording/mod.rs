@@ -407,6 +407,7 @@ pub(super) enum Timing {
 }
 
 /// Loads a recording file into uniformly sampled channels.
+#[allow(clippy::too_many_lines)] // 81 lines: to be split (issue #34, item 7)
 pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, f64>) -> Result<Recording> {
     let format = Format::of(path, spec.format);
     let mut notes = Vec::new();

@@ -177,6 +177,7 @@ pub fn read(path: &Path, b: &[u8], max: usize) -> Result<Vec<Channel>> {
 }
 
 /// [`read`] with at most `total` values in all channels together (the memory budget).
+#[allow(clippy::too_many_lines)] // 158 lines: to be split (issue #34, item 7)
 pub fn read_within(path: &Path, b: &[u8], max: usize, total: usize) -> Result<Vec<Channel>> {
     let bad = |at: usize, m: String| {
         super::file_error(
@@ -394,27 +395,10 @@ pub fn read_file(path: &Path, max_bytes: u64, max: usize, total: usize) -> Resul
     read_within(path, &bytes, max, total)
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn paths_split_into_group_and_channel() {
-        assert_eq!(parts("/'Group'/'Ch 1'"), vec!["Group", "Ch 1"]);
-        assert_eq!(parts("/'it''s'/'a/b'"), vec!["it's", "a/b"]);
-        assert_eq!(parts("/"), Vec::<String>::new());
-    }
-
-    #[test]
-    fn a_file_that_is_not_tdms_is_refused() {
-        let e = read(Path::new("x.tdms"), b"hello world, this is not a TDMS file at all", 10).unwrap_err().to_string();
-        assert!(e.contains("not a TDMS file"), "{e}");
-    }
-}
-
 /// The sample rate and the chosen channels of a TDMS file: each `group/channel`, a channel name that is
 /// unique in the file, or a 1-based number among its numeric channels; timing from `wf_increment` (or the
 /// spec's `sample_rate_hz`), values converted to SI from `unit_string`.
+#[allow(clippy::too_many_lines)] // 126 lines: to be split (issue #34, item 7)
 pub(super) fn read_tdms_columns(path: &Path, spec: &ReadSpec) -> Result<(f64, Vec<Vec<f64>>)> {
     let all = read_file(path, spec.max_bytes, spec.max_rows, spec.max_values())?;
     let numeric: Vec<&Channel> = all.iter().filter(|c| c.numeric && !c.data.is_empty()).collect();
@@ -549,4 +533,22 @@ pub(super) fn read_tdms_columns(path: &Path, spec: &ReadSpec) -> Result<(f64, Ve
 /// A TDMS recording.
 pub(super) fn read_recording(path: &Path, spec: &ReadSpec) -> Result<super::Raw> {
     super::Raw::sampled(path, read_tdms_columns(path, spec)?)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn paths_split_into_group_and_channel() {
+        assert_eq!(parts("/'Group'/'Ch 1'"), vec!["Group", "Ch 1"]);
+        assert_eq!(parts("/'it''s'/'a/b'"), vec!["it's", "a/b"]);
+        assert_eq!(parts("/"), Vec::<String>::new());
+    }
+
+    #[test]
+    fn a_file_that_is_not_tdms_is_refused() {
+        let e = read(Path::new("x.tdms"), b"hello world, this is not a TDMS file at all", 10).unwrap_err().to_string();
+        assert!(e.contains("not a TDMS file"), "{e}");
+    }
 }

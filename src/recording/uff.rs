@@ -375,6 +375,7 @@ impl Function {
 
 /// Reads every dataset 58 of a UFF file, ASCII or binary (58b: the ASCII records 1–11, then the values as
 /// IEEE numbers of the stated byte order, `n bytes` of them, then the closing `-1`), in file order.
+#[allow(clippy::too_many_lines)] // 128 lines: to be split (issue #34, item 7)
 pub fn read_bytes(path: &Path, b: &[u8]) -> Result<Vec<Function>> {
     // A file without a 58b dataset is text.
     let has_binary = b.windows(3).any(|w| w == b"58b");
@@ -567,6 +568,7 @@ pub fn read(path: &Path, text: &str) -> Result<Vec<Function>> {
 
 /// Records 1–12 of one dataset 58: `lines[a..b]`, line numbers in messages counted from `base`; the values
 /// are read from records 12 on, or given (`binary`, the payload of a dataset 58b).
+#[allow(clippy::too_many_lines)] // 97 lines: to be split (issue #34, item 7)
 fn read58(path: &Path, lines: &[&str], a: usize, b: usize, base: usize, binary: Option<Vec<f64>>) -> Result<Function> {
     let bad = |path: &Path, line: usize, m: String| bad(path, base + line, m);
     if b < a + 11 {
@@ -1010,81 +1012,6 @@ pub fn write55(title: &str, modes: &[Mode]) -> String {
     s
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn frf() -> Function {
-        Function {
-            id: ["sun.x / sun.x".into(), "model receptance".into(), String::new(), String::new(), String::new()],
-            function_type: 4,
-            response: ("sun".into(), 3, 1),
-            reference: ("sun".into(), 3, 1),
-            x: (0..7).map(|k| 10.0 + 2.5 * k as f64).collect(),
-            y: (0..7).map(|k| C64::new(1e-7 / (1.0 + k as f64), -3e-8 * k as f64)).collect(),
-            complex: true,
-            even: true,
-            axes: receptance_axes(),
-            units: None,
-        }
-    }
-
-    #[test]
-    fn a_written_dataset_reads_back_exactly_even_and_uneven_real_and_complex() {
-        let p = Path::new("t.uff");
-        let mut uneven = frf();
-        uneven.x[3] = 17.9;
-        uneven.even = false;
-        let mut time = frf();
-        time.function_type = 1;
-        time.complex = false;
-        time.y.iter_mut().for_each(|v| v.im = 0.0);
-        let all = vec![frf(), uneven, time];
-        let text = write(&all);
-        assert!(text.contains("E+01") && text.contains("E-07"), "{text}");
-        for l in text.lines() {
-            assert!(l.len() <= 80, "{l:?}");
-        }
-        let back = read(p, &text).unwrap();
-        assert_eq!(back.len(), 3);
-        for (a, b) in all.iter().zip(&back) {
-            assert_eq!(a.function_type, b.function_type);
-            assert_eq!((&a.response, &a.reference), (&b.response, &b.reference));
-            assert_eq!(a.complex, b.complex);
-            for (x, y) in a.x.iter().zip(&b.x) {
-                assert!((x - y).abs() <= 1e-11 * x.abs(), "{x} {y}");
-            }
-            for (x, y) in a.y.iter().zip(&b.y) {
-                assert!((x - y).norm() <= 1e-11 * x.norm(), "{x} {y}");
-            }
-            assert_eq!(a.axes[1].units, b.axes[1].units);
-        }
-        assert!(back[0].even && !back[1].even);
-    }
-
-    #[test]
-    fn touching_fields_and_truncated_files() {
-        assert_eq!(numbers("-1.25000E+00-2.50000E-01 3.0D+00").unwrap(), vec![-1.25, -0.25, 3.0]);
-        assert!(numbers("1.0E+00 abc").is_err());
-        let p = Path::new("t.uff");
-        let text = write(&[frf()]);
-        let cut: String = text.lines().take(14).map(|l| format!("{l}\n")).collect();
-        let e = read(p, &cut).unwrap_err().to_string();
-        assert!(e.contains("no closing `-1`"), "{e}");
-        let short = text.replacen("         6         7", "         6         9", 1);
-        let e = read(p, &short).unwrap_err().to_string();
-        assert!(e.contains("announces 9 values"), "{e}");
-        let e = read(
-            p,
-            "    -1\n    58b     1     1          11        1000     0     0           0           0\n    -1\n",
-        )
-        .unwrap_err()
-        .to_string();
-        assert!(e.contains("58b"), "{e}");
-        assert!(read(p, "    -1\n   151\nx\n    -1\n").unwrap_err().to_string().contains("no dataset 58"));
-    }
-}
-
 /// Time stamps, the sample rate where they are even, the channels, and the file's header (dataset 151) in
 /// one line.
 pub(super) type UffTime = (Vec<f64>, Option<f64>, Vec<Vec<f64>>, Option<String>);
@@ -1092,6 +1019,7 @@ pub(super) type UffTime = (Vec<f64>, Option<f64>, Vec<Vec<f64>>, Option<String>)
 /// The time-response functions (UFF 58, function type 1) of a UFF file chosen by `spec.channels` (by the
 /// function's name, its ID line 1, or its 1-based number among the time responses): their common time
 /// stamps, the sample rate when the abscissa is even, and the channels.
+#[allow(clippy::too_many_lines)] // 85 lines: to be split (issue #34, item 7)
 pub(super) fn read_uff_time(path: &Path, spec: &ReadSpec) -> Result<UffTime> {
     let bytes = read_data_file(path, spec.max_bytes, "cannot read the UFF file")?;
     let all = read_bytes(path, &bytes)?;
@@ -1187,4 +1115,79 @@ pub(super) fn read_recording(path: &Path, spec: &ReadSpec) -> Result<super::Raw>
     let (t, even_rate, cols, header) = read_uff_time(path, spec)?;
     let timing = even_rate.map_or(super::Timing::Stamps(t, None), |fs| super::Timing::Rate(fs, true));
     Ok(super::Raw { timing, cols, provenance: header })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn frf() -> Function {
+        Function {
+            id: ["sun.x / sun.x".into(), "model receptance".into(), String::new(), String::new(), String::new()],
+            function_type: 4,
+            response: ("sun".into(), 3, 1),
+            reference: ("sun".into(), 3, 1),
+            x: (0..7).map(|k| 10.0 + 2.5 * k as f64).collect(),
+            y: (0..7).map(|k| C64::new(1e-7 / (1.0 + k as f64), -3e-8 * k as f64)).collect(),
+            complex: true,
+            even: true,
+            axes: receptance_axes(),
+            units: None,
+        }
+    }
+
+    #[test]
+    fn a_written_dataset_reads_back_exactly_even_and_uneven_real_and_complex() {
+        let p = Path::new("t.uff");
+        let mut uneven = frf();
+        uneven.x[3] = 17.9;
+        uneven.even = false;
+        let mut time = frf();
+        time.function_type = 1;
+        time.complex = false;
+        time.y.iter_mut().for_each(|v| v.im = 0.0);
+        let all = vec![frf(), uneven, time];
+        let text = write(&all);
+        assert!(text.contains("E+01") && text.contains("E-07"), "{text}");
+        for l in text.lines() {
+            assert!(l.len() <= 80, "{l:?}");
+        }
+        let back = read(p, &text).unwrap();
+        assert_eq!(back.len(), 3);
+        for (a, b) in all.iter().zip(&back) {
+            assert_eq!(a.function_type, b.function_type);
+            assert_eq!((&a.response, &a.reference), (&b.response, &b.reference));
+            assert_eq!(a.complex, b.complex);
+            for (x, y) in a.x.iter().zip(&b.x) {
+                assert!((x - y).abs() <= 1e-11 * x.abs(), "{x} {y}");
+            }
+            for (x, y) in a.y.iter().zip(&b.y) {
+                assert!((x - y).norm() <= 1e-11 * x.norm(), "{x} {y}");
+            }
+            assert_eq!(a.axes[1].units, b.axes[1].units);
+        }
+        assert!(back[0].even && !back[1].even);
+    }
+
+    #[test]
+    fn touching_fields_and_truncated_files() {
+        assert_eq!(numbers("-1.25000E+00-2.50000E-01 3.0D+00").unwrap(), vec![-1.25, -0.25, 3.0]);
+        assert!(numbers("1.0E+00 abc").is_err());
+        let p = Path::new("t.uff");
+        let text = write(&[frf()]);
+        let cut: String = text.lines().take(14).map(|l| format!("{l}\n")).collect();
+        let e = read(p, &cut).unwrap_err().to_string();
+        assert!(e.contains("no closing `-1`"), "{e}");
+        let short = text.replacen("         6         7", "         6         9", 1);
+        let e = read(p, &short).unwrap_err().to_string();
+        assert!(e.contains("announces 9 values"), "{e}");
+        let e = read(
+            p,
+            "    -1\n    58b     1     1          11        1000     0     0           0           0\n    -1\n",
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains("58b"), "{e}");
+        assert!(read(p, "    -1\n   151\nx\n    -1\n").unwrap_err().to_string().contains("no dataset 58"));
+    }
 }

@@ -468,6 +468,7 @@ fn slug(id: &str, taken: &mut std::collections::BTreeSet<String>) -> String {
 /// `tables/<id>/table-K.csv`, `figures/<id>/figure-K-J.svg` with the numbers of each plot in
 /// `figures/<id>/figure-K-J.csv`, and `files/<id>/…` (e.g. a simulated recording). The gear's own tables are
 /// `tables/gear/`. Table and figure numbers in the page run through the report.
+#[allow(clippy::too_many_lines)] // 133 lines: to be split (issue #34, item 7)
 pub fn render(r: &Report) -> Result<Rendered> {
     let mut files = Vec::new();
     let (mut table_no, mut fig_no) = (0usize, 0usize);

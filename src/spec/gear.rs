@@ -368,6 +368,7 @@ impl MeshSpec {
 
 impl GearSpec {
     /// Validates the gear.
+    #[allow(clippy::too_many_lines)] // 163 lines: to be split (issue #34, item 7)
     pub fn check(&self, src: &Source) -> Result<GearParams> {
         let planets = match (&self.planets, &self.planet_angles_deg) {
             (Some(n), None) => {

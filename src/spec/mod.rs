@@ -471,6 +471,7 @@ pub fn check(source: Source, spec: SpecFile) -> Result<Plan> {
 /// [`check`] with options from the command line. Independent errors are all reported (as a compiler
 /// does): the gear, each recording and each analysis is checked on its own; an analysis that needs a gear
 /// whose check failed is skipped, since its errors would follow from the gear's.
+#[allow(clippy::too_many_lines)] // 144 lines: to be split (issue #34, item 7)
 pub fn check_with(source: Source, spec: SpecFile, opts: CheckOptions) -> Result<Plan> {
     let mut errors: Vec<Error> = Vec::new();
     let limits = match &spec.limits {

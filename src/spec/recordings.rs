@@ -340,6 +340,7 @@ fn rate(src: &Source, v: &S<f64>, path: &str) -> Result<f64> {
 
 impl RecordingSpec {
     /// Validates and loads (or simulates) the recording.
+    #[allow(clippy::too_many_lines)] // 278 lines: to be split (issue #34, item 7)
     pub fn load(
         &self,
         src: &Source,
@@ -655,6 +656,7 @@ impl RecordingSpec {
     }
 
     /// Simulates the run-up on the spec's gear.
+    #[allow(clippy::too_many_lines)] // 163 lines: to be split (issue #34, item 7)
     fn run_up(
         &self,
         r: &RunUpSpec,
@@ -831,6 +833,7 @@ impl RecordingSpec {
     }
 
     /// Simulates the hammer test on the spec's model.
+    #[allow(clippy::too_many_lines)] // 223 lines: to be split (issue #34, item 7)
     fn hammer(
         &self,
         h: &HammerSpec,

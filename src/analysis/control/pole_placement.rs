@@ -205,6 +205,7 @@ impl Kind for Spec {
         }
     }
 
+    #[allow(clippy::too_many_lines)] // 103 lines: to be split (issue #34, item 7)
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         let frame = self.frame();
         let (model, n) = match ctx.plant {
@@ -311,6 +312,7 @@ impl Kind for Spec {
         Ok(())
     }
 
+    #[allow(clippy::too_many_lines)] // 143 lines: to be split (issue #34, item 7)
     fn compute(&self, ctx: &RunCtx) -> Result<Results> {
         let frame = self.frame();
         let coriolis = self.coriolis.unwrap_or(true);
@@ -646,6 +648,7 @@ pub fn present(r: &Results) -> Vec<Block> {
     blocks
 }
 
+#[allow(clippy::too_many_lines)] // 123 lines: to be split (issue #34, item 7)
 fn present_case(case: &Case, blocks: &mut Vec<Block>) {
     let (frame, labels) = (case.frame, &case.actuators);
     let poles: Vec<C64> = case.assigned_poles.iter().map(c64).collect();

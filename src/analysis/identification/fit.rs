@@ -299,6 +299,7 @@ impl Kind for Spec {
         Ok(())
     }
 
+    #[allow(clippy::too_many_lines)] // 118 lines: to be split (issue #34, item 7)
     fn compute(&self, ctx: &RunCtx) -> Result<Results> {
         let base = self.variant(ctx.gear()?);
         let np = self.parameters.len();

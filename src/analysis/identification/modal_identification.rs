@@ -181,6 +181,7 @@ impl Kind for Spec {
         }
     }
 
+    #[allow(clippy::too_many_lines)] // 91 lines: to be split (issue #34, item 7)
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         let list = &self.frfs.value;
         if list.is_empty() || list.len() > MAX_CHANNELS {
@@ -532,6 +533,7 @@ impl Spec {
     }
 
     /// Loads the FRFs, fits every order, classifies and selects the poles, fits the residues.
+    #[allow(clippy::too_many_lines)] // 176 lines: to be split (issue #34, item 7)
     fn identify(&self, ctx: &RunCtx) -> Result<Results> {
         let (outs, refs, layout) = self.layout();
         let [lo, hi] = self.band_hz.value;
@@ -768,6 +770,7 @@ impl Spec {
 }
 
 /// The text, the tables and the figures.
+#[allow(clippy::too_many_lines)] // 153 lines: to be split (issue #34, item 7)
 pub fn present(r: &Results) -> Vec<Block> {
     let (lo, hi) = (r.band_hz[0], r.band_hz[1]);
     let m = r.references.len();

@@ -336,6 +336,7 @@ pub struct OperatingPoint {
 }
 
 impl Spec {
+    #[allow(clippy::too_many_lines)] // 124 lines: to be split (issue #34, item 7)
     fn solve(&self, ctx: &RunCtx) -> Result<Results> {
         let g = ctx.gear()?;
         let t = teeth(g).ok_or_else(|| crate::error::Error::Internal("no teeth".into()))?;
@@ -485,6 +486,7 @@ impl Spec {
 
 /// The text and tables of speeds, checks, phases, sidebands, torques, diameters, operating points and the
 /// mesh-frequency figure.
+#[allow(clippy::too_many_lines)] // 134 lines: to be split (issue #34, item 7)
 pub fn present(r: &Results) -> Vec<Block> {
     let t = &r.teeth;
     let n = r.planets;

@@ -303,6 +303,7 @@ struct MeshState {
 }
 
 impl Spec {
+    #[allow(clippy::too_many_lines)] // 274 lines: to be split (issue #34, item 7)
     fn solve(&self, ctx: &RunCtx) -> Result<Results> {
         let g = ctx.gear()?;
         let m = model::build(g);
@@ -599,6 +600,7 @@ impl Spec {
 }
 
 /// The text, the table of every point and the figures against the grid that varies.
+#[allow(clippy::too_many_lines)] // 165 lines: to be split (issue #34, item 7)
 pub fn present(r: &Results) -> Vec<Block> {
     let by_torque = {
         let first = r.points.first().map_or(0.0, |p| p.carrier_rpm);

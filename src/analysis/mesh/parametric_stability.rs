@@ -196,6 +196,7 @@ impl Kind for Spec {
         Cost::of(axis, field, bytes, flops, format!("{points:.0} monodromy matrices of {s:.0} states"))
     }
 
+    #[allow(clippy::too_many_lines)] // 88 lines: to be split (issue #34, item 7)
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         let g = ctx.gear()?;
         match (&self.mesh_frequency_hz, &self.carrier_rpm) {
@@ -449,6 +450,7 @@ fn state(k: &Mat<f64>, c: &Mat<f64>, ws: f64) -> Mat<f64> {
 }
 
 impl Spec {
+    #[allow(clippy::too_many_lines)] // 115 lines: to be split (issue #34, item 7)
     fn solve(&self, ctx: &RunCtx) -> Result<Results> {
         let g = ctx.gear()?;
         let m = model::build(g);
@@ -588,6 +590,7 @@ fn suppressed(r: &Results) -> Vec<(f64, f64, Resonance)> {
 }
 
 /// Text, the mesh phases, the regions, the chart and the growth rate at the largest variation.
+#[allow(clippy::too_many_lines)] // 205 lines: to be split (issue #34, item 7)
 pub fn present(r: &Results) -> Vec<Block> {
     let pct = |v: f64| 100.0 * v;
     // With `carrier_rpm` the figures are drawn against the carrier speed (the mesh frequency is proportional).

@@ -312,6 +312,7 @@ impl Kind for Spec {
         Ok(())
     }
 
+    #[allow(clippy::too_many_lines)] // 160 lines: to be split (issue #34, item 7)
     fn compute(&self, ctx: &RunCtx) -> Result<Results> {
         let g = ctx.gear()?;
         let m = model::build(g);
@@ -727,6 +728,7 @@ pub struct PsdChannel {
 }
 
 /// The text, tables, histories, PSDs and the recording file.
+#[allow(clippy::too_many_lines)] // 94 lines: to be split (issue #34, item 7)
 pub fn present(r: &Results) -> Vec<Block> {
     let te = &r.transmission_error;
     let (rpm, sp) = (r.speed_rpm, &r.speeds_rpm);

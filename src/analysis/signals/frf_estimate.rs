@@ -232,6 +232,7 @@ impl Spec {
         }
     }
 
+    #[allow(clippy::too_many_lines)] // 101 lines: to be split (issue #34, item 7)
     fn estimate(&self, recs: &[&Recording]) -> Result<Estimate> {
         let fs = recs[0].sample_rate_hz;
         let shortest = recs.iter().map(|r| r.channels.first().map_or(0, |c| c.1.len())).min().unwrap_or(0);
@@ -405,6 +406,7 @@ impl Kind for Spec {
         Some(self)
     }
 
+    #[allow(clippy::too_many_lines)] // 102 lines: to be split (issue #34, item 7)
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         let recs = super::common::check_recordings(ctx, &self.recordings, "recordings")?;
         let fs = recs[0].sample_rate_hz;
@@ -597,6 +599,7 @@ fn unit(q: Quantity) -> &'static str {
 }
 
 /// The text, the records, the coherence summary, the Bode plots with coherence and the UFF file.
+#[allow(clippy::too_many_lines)] // 119 lines: to be split (issue #34, item 7)
 pub fn present(r: &Results) -> Vec<Block> {
     let q = format!("{:?}", r.output).to_lowercase();
     let mut blocks = vec![Block::Text(format!(

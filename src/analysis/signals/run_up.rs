@@ -139,6 +139,7 @@ impl Kind for Spec {
         present(r)
     }
 
+    #[allow(clippy::too_many_lines)] // 104 lines: to be split (issue #34, item 7)
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         let g = ctx.gear()?;
         let Some(teeth) = g.teeth else {
@@ -249,6 +250,7 @@ impl Kind for Spec {
         Ok(())
     }
 
+    #[allow(clippy::too_many_lines)] // 150 lines: to be split (issue #34, item 7)
     fn compute(&self, ctx: &RunCtx) -> Result<Results> {
         let g = ctx.gear()?;
         let teeth = g.teeth.ok_or_else(|| Error::Internal("the gear has no teeth".into()))?;
@@ -580,6 +582,7 @@ pub struct SpeedMap {
 }
 
 /// The text, the tables and the figures.
+#[allow(clippy::too_many_lines)] // 106 lines: to be split (issue #34, item 7)
 pub fn present(r: &Results) -> Vec<Block> {
     let (rmin, rmax) = r.speed.rpm.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |a, v| (a.0.min(*v), a.1.max(*v)));
     let excited: Vec<&Crossing> = r.crossings.iter().filter(|c| c.excited).collect();

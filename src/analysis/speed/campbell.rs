@@ -366,6 +366,7 @@ pub struct Window {
 }
 
 /// The text, the tables of splits, listed speeds and crossings, and the maps.
+#[allow(clippy::too_many_lines)] // 110 lines: to be split (issue #34, item 7)
 pub fn present(r: &Results) -> Vec<Block> {
     let grid = &r.at.speeds_rpm;
     let top = grid.len() - 1;

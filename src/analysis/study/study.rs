@@ -537,6 +537,7 @@ impl Kind for Spec {
         present(r)
     }
 
+    #[allow(clippy::too_many_lines)] // 110 lines: to be split (issue #34, item 7)
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         let gear = ctx.gear()?;
         if self.vary.value.is_empty() {
@@ -893,6 +894,7 @@ struct CriticalSpeeds {
 }
 
 impl Spec {
+    #[allow(clippy::too_many_lines)] // 250 lines: to be split (issue #34, item 7)
     fn summarise(&self, ctx: &RunCtx, cases: Vec<CaseResult>) -> Result<Results> {
         let gear = ctx.gear()?;
         let design = self.design();
@@ -1419,6 +1421,7 @@ struct Detail {
 }
 
 /// The text, tables and figures of a study, from its result.
+#[allow(clippy::too_many_lines)] // 211 lines: to be split (issue #34, item 7)
 pub fn present(r: &Results) -> Vec<Block> {
     let d = &r.detail;
     let (design, cases, stats, influence, risks, harmonics, speeds, any, observed) = (&d.design, &d.cases, &d.stats, &d.influence, &d.risks, &d.harmonics, &d.speeds, &d.any, &d.observed);

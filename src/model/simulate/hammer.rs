@@ -93,6 +93,7 @@ impl Test {
 }
 
 /// The force and the responses at `outputs` to impacts at coordinate `input` of `sys`.
+#[allow(clippy::too_many_lines)] // 100 lines: to be split (issue #34, item 7)
 pub fn simulate(sys: &SecondOrder, input: usize, outputs: &[usize], t: &Test) -> Result<(Vec<f64>, Vec<Vec<f64>>)> {
     let fs = t.sample_rate_hz;
     let n = t.samples();
