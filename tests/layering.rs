@@ -411,11 +411,8 @@ fn only_the_input_boundary_and_the_report_writer_touch_files_and_analyses_stay_q
 /// the limit came: each may only shrink, and leaves this list once it is under the limit (issue #34).
 const LONG_FILES: &[(&str, usize)] = &[
     ("src/analysis/identification/modal_identification.rs", 931),
-    ("src/analysis/mesh/parametric_stability.rs", 806),
-    ("src/analysis/response/forced_response.rs", 835),
     ("src/analysis/study/study.rs", 1758),
     ("src/plot/chart.rs", 884),
-    ("src/recording/uff.rs", 1119),
     ("src/spec/recordings.rs", 1072),
 ];
 

@@ -116,6 +116,21 @@ pub fn multipliers(phi: &Mat<f64>) -> Result<Vec<C64>> {
     Ok(schur.complex_eigenvalues().iter().map(|c| C64::new(c.re, c.im)).collect())
 }
 
+/// The state matrix [[0, ω_s·I], [−K/ω_s, −C]] of the scaled modal state (y, y'/ω_s) (unit modal masses),
+/// which keeps the exponential's scaling from growing with the stiffness.
+pub fn state(k: &Mat<f64>, c: &Mat<f64>, ws: f64) -> Mat<f64> {
+    let n = k.nrows();
+    let mut a = Mat::<f64>::zeros(2 * n, 2 * n);
+    for i in 0..n {
+        a[(i, n + i)] = ws;
+        for j in 0..n {
+            a[(n + i, j)] = -k[(i, j)] / ws;
+            a[(n + i, n + j)] = -c[(i, j)];
+        }
+    }
+    a
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -24,7 +24,15 @@ fn from_parts(ab: C64, na: f64, nb: f64, floor: f64) -> f64 {
 /// Modal assurance criterion of two (complex) shapes: |aᴴb|² / (|a|²|b|²), 1 for the same shape, 0 where
 /// either is zero.
 pub fn mac(a: &[C64], b: &[C64]) -> f64 {
-    from_parts(dot(a, b, None), dot(a, a, None).re, dot(b, b, None).re, 0.0)
+    // One pass (mode tracking calls this for every pair at every speed); the norms are the real parts
+    // [`dot`] gives, bit for bit.
+    let (mut ab, mut aa, mut bb) = (C64::new(0.0, 0.0), 0.0, 0.0);
+    for (x, y) in a.iter().zip(b) {
+        ab += x.conj() * y;
+        aa += x.norm_sqr();
+        bb += y.norm_sqr();
+    }
+    from_parts(ab, aa, bb, 0.0)
 }
 
 /// MAC_ij of the shapes `a[i]` and `b[j]` (each at the same coordinates) with weights `w` (`None`: all 1);

@@ -123,3 +123,23 @@ pub fn peaks(f: &[f64], db: &[f64], prominence: f64) -> Vec<(f64, f64)> {
     }
     out
 }
+
+/// Least-squares amplitude and phase of a sinusoid at `w` (rad/s) in samples (t, x), with the other listed
+/// frequencies fitted alongside so harmonics do not leak into each other.
+pub fn fit_sines(t: &[f64], x: &[f64], ws: &[f64]) -> Vec<C64> {
+    let m = 2 * ws.len();
+    let a = super::Mat::<f64>::from_fn(t.len(), m, |i, j| {
+        let w = ws[j / 2];
+        if j % 2 == 0 {
+            (w * t[i]).sin()
+        } else {
+            (w * t[i]).cos()
+        }
+    });
+    let b = super::Mat::<f64>::from_fn(t.len(), 1, |i, _| x[i]);
+    let ata = a.transpose() * &a;
+    let atb = a.transpose() * &b;
+    let sol = crate::numerics::solve(&ata, &atb);
+    // x ≈ s·sin + c·cos = Im((s + i·c)·e^{iwt}).
+    (0..ws.len()).map(|k| C64::new(sol[(2 * k, 0)], sol[(2 * k + 1, 0)])).collect()
+}

@@ -31,6 +31,7 @@ use serde::{Deserialize, Serialize};
 use crate::analysis::mesh::common::FourierTerm;
 use crate::analysis::mesh::common::Wave;
 use crate::model::kinematics::gear_contact_ratios;
+use crate::numerics::floquet::state;
 
 /// A multiplier this far outside the unit circle is an instability (rounding of an undamped system's
 /// multipliers, which lie on the circle, stays below 1e-9; a rigid-body mode's double multiplier 1 below 1e-7).
@@ -432,21 +433,6 @@ fn runs(row: &[Point]) -> Vec<(usize, usize)> {
         out.push((s, row.len() - 1));
     }
     out
-}
-
-/// The state matrix [[0, ω_s·I], [−K/ω_s, −C]] of the scaled modal state (y, y'/ω_s) (unit modal masses),
-/// which keeps the exponential's scaling from growing with the stiffness.
-fn state(k: &Mat<f64>, c: &Mat<f64>, ws: f64) -> Mat<f64> {
-    let n = k.nrows();
-    let mut a = Mat::<f64>::zeros(2 * n, 2 * n);
-    for i in 0..n {
-        a[(i, n + i)] = ws;
-        for j in 0..n {
-            a[(n + i, j)] = -k[(i, j)] / ws;
-            a[(n + i, n + j)] = -c[(i, j)];
-        }
-    }
-    a
 }
 
 impl Spec {

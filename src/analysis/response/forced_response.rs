@@ -24,6 +24,9 @@ use crate::input::{CheckCtx, S};
 use crate::numerics::{Lu, Mat, Scale};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
+use crate::analysis::response::common::SteadyMeshForce;
+use crate::analysis::response::common::steady_mesh_forces;
+use crate::numerics::spectral::fit_sines;
 
 /// `transmission_error:` — e(t) = E·sin(h·ω_m·t) on chosen meshes and planets.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
@@ -190,22 +193,6 @@ fn positive(ctx: &CheckCtx, v: &S<f64>, field: &str, what: &str) -> Result<()> {
 /// hysteretic part turned into its viscous equivalent).
 fn sys_td(sys: &crate::model::SecondOrder, c: &Mat<f64>) -> crate::model::SecondOrder {
     crate::model::SecondOrder { m: sys.m.clone(), c: c.clone(), k: sys.k.clone(), kh: None }
-}
-
-/// Least-squares amplitude and phase of a sinusoid at `w` (rad/s) in samples (t, x), with the other listed
-/// frequencies fitted alongside so harmonics do not leak into each other.
-fn fit_sines(t: &[f64], x: &[f64], ws: &[f64]) -> Vec<C64> {
-    let m = 2 * ws.len();
-    let a = Mat::<f64>::from_fn(t.len(), m, |i, j| {
-        let w = ws[j / 2];
-        if j % 2 == 0 { (w * t[i]).sin() } else { (w * t[i]).cos() }
-    });
-    let b = Mat::<f64>::from_fn(t.len(), 1, |i, _| x[i]);
-    let ata = a.transpose() * &a;
-    let atb = a.transpose() * &b;
-    let sol = crate::numerics::solve(&ata, &atb);
-    // x ≈ s·sin + c·cos = Im((s + i·c)·e^{iwt}).
-    (0..ws.len()).map(|k| C64::new(sol[(2 * k, 0)], sol[(2 * k + 1, 0)])).collect()
 }
 
 impl Kind for Spec {
@@ -587,61 +574,6 @@ pub struct SteadyState {
     pub phase_rad: f64,
     /// (h·ω_m)²·A, m/s².
     pub acceleration_amplitude_m_s2: f64,
-}
-
-/// f(t) = F·sin(h·ω_m·t + φ), the elastic force of one mesh: k times its deflection b·x plus its error.
-#[derive(Debug, Serialize, JsonSchema)]
-pub struct SteadyMeshForce {
-    /// Which mesh.
-    pub mesh: MeshKind,
-    /// Its planet (1-based).
-    pub planet: usize,
-    /// The mesh harmonic h.
-    pub harmonic: u32,
-    /// Amplitude F, N.
-    pub amplitude_n: f64,
-    /// Phase φ, rad.
-    pub phase_rad: f64,
-}
-
-/// The elastic force k·(b·x̂ + ê) of every mesh of the gear at each harmonic of the steady state, with ê
-/// the mesh's own error (zero on meshes and planets without one): the force vector −k·e·b of
-/// [`te_force`] is the mesh force of a deflection b·x + e.
-#[allow(clippy::too_many_arguments)]
-fn steady_mesh_forces(
-    m: &model::GearModel,
-    g: &model::GearParams,
-    steady: &[(u32, f64, Vec<C64>)],
-    harmonics: &[(u32, f64)],
-    amplitude: f64,
-    meshes: &[MeshKind],
-    planets: &[usize],
-    phases: Option<MeshSense>,
-) -> Vec<SteadyMeshForce> {
-    let mut out = Vec::new();
-    for ((h, _, xs), &(_, rel)) in steady.iter().zip(harmonics) {
-        for kind in [MeshKind::SunPlanet, MeshKind::RingPlanet] {
-            let k = match kind {
-                MeshKind::SunPlanet => g.sun_planet.k,
-                MeshKind::RingPlanet => g.ring_planet.k,
-            };
-            for n in 1..=g.planet_count() {
-                let b = crate::model::excitation::mesh_vector(m, g, kind, n);
-                if b.is_empty() || k == 0.0 {
-                    continue;
-                }
-                let e = if meshes.contains(&kind) && planets.contains(&n) {
-                    let phase = phases.map_or(0.0, |sense| mesh_phase(g, kind, n, sense));
-                    C64::from_polar(amplitude * rel, std::f64::consts::TAU * *h as f64 * phase)
-                } else {
-                    C64::new(0.0, 0.0)
-                };
-                let f = (b.iter().map(|&(i, c)| xs[i] * c).sum::<C64>() + e) * k;
-                out.push(SteadyMeshForce { mesh: kind, planet: n, harmonic: *h, amplitude_n: f.norm(), phase_rad: if f.norm() > 0.0 { f.arg() } else { 0.0 } });
-            }
-        }
-    }
-    out
 }
 
 /// The response from rest.
