@@ -1,12 +1,12 @@
 //! gearlab: planetary-gear vibration experiments from a YAML spec to a self-contained HTML report.
 //!
 //! The pipeline, one module per stage:
-//! 1. [`spec`] — `load` a YAML file into `*Spec` types (every value keeps its line and column, see
-//!    [`input`]), then `check` it once into a validated [`spec::Plan`]; `expect:` selectors are resolved
-//!    against each kind's results schema then.
+//! 1. [`plan`] — `load` a YAML spec into `*Spec` types (every value keeps its line and column, see
+//!    [`input`]), then `check` it once into a validated [`plan::Plan`], reading every data file it names
+//!    once; `expect:` selectors are resolved against each kind's results schema then.
 //! 2. [`model`] — `build` the Lin & Parker lumped-parameter matrices (M, K, C, G, K_d, K_Ω) of the gear;
 //!    `system` forms the equations of motion in the fixed or rotating frame at a carrier speed.
-//! 3. [`analysis`] — each kind (one file, one registry line) computes a typed result (`Results`:
+//! 3. [`analysis`] — each kind (one file in its chapter, one word in the chapter's registry) computes a typed result (`Results`:
 //!    results.json is its serialisation) and presents it as blocks of [`present`] (text, tables with
 //!    their data, figures); [`numerics`] is the only place that calls the linear-algebra library.
 //! 4. [`report`] — `render` the blocks into index.html (minijinja templates, SVG from [`plot`]), results.json,
@@ -14,7 +14,7 @@
 //!
 //! Layers, top to bottom (a module uses only modules below it; `tests/layering.rs` reads every
 //! `crate::` path and fails on one that points up or sideways):
-//! report → spec → expect → analysis → present → plot → input → model → recording → numerics → progress → num → error
+//! report → plan → expect → analysis → present → plot → input → model → recording → numerics → progress → num → error
 
 // No function over 80 lines in the library (clippy.toml); those still longer say so where they stand.
 #![deny(clippy::too_many_lines)]
@@ -26,12 +26,15 @@ pub mod input;
 pub mod model;
 pub mod num;
 pub mod numerics;
+pub mod plan;
 pub mod plot;
 pub mod present;
 pub mod progress;
 pub mod recording;
 pub mod report;
-pub mod spec;
+/// The spec stage under its earlier name (`gearlab::spec::Plan`, `gearlab::spec::load`): the folder is
+/// `src/plan/`, a name that does not read as a test folder.
+pub use plan as spec;
 
 use analysis::RunCtx;
 use error::{Error, Result};

@@ -362,7 +362,7 @@ fn the_structure_check_finds_a_planted_kind_import_and_a_planted_circle() {
 
 /// Files that may name `std::fs`: the input boundary (the spec loader, the data loader, the format
 /// readers) and the report writer.
-const FS_ALLOWED: &[&str] = &["src/spec/mod.rs", "src/input/files.rs", "src/recording/", "src/report/out.rs"];
+const FS_ALLOWED: &[&str] = &["src/plan/mod.rs", "src/input/files.rs", "src/recording/", "src/report/out.rs"];
 
 fn fs_violations(srcs: &[(PathBuf, String, String)]) -> Vec<String> {
     let mut bad = Vec::new();
@@ -413,7 +413,7 @@ const LONG_FILES: &[(&str, usize)] = &[
     ("src/analysis/identification/modal_identification.rs", 931),
     ("src/analysis/study/study.rs", 1758),
     ("src/plot/chart.rs", 884),
-    ("src/spec/recordings.rs", 1072),
+    ("src/plan/recordings.rs", 1072),
 ];
 
 /// The longest a source file may be, in lines before its `#[cfg(test)] mod tests`.

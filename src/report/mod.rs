@@ -74,7 +74,7 @@ pub struct Report {
     /// SHA-256 of the spec's text.
     pub spec_sha256: String,
     /// The gear or system.
-    pub plant: crate::spec::Plant,
+    pub plant: crate::plan::Plant,
     /// Per-analysis outcomes.
     pub analyses: Vec<AnalysisReport>,
     /// Files of simulated recordings to write beside the report: (recording id, extension, caption,
@@ -491,14 +491,14 @@ pub fn render(r: &Report) -> Result<Rendered> {
         }
     };
     let params = match &r.plant {
-        crate::spec::Plant::Gear(g) => {
+        crate::plan::Plant::Gear(g) => {
             vec![
                 table_view(&gear_table(g), "gear", 1, &mut files),
                 table_view(&parameter_table(g), "gear", 2, &mut files),
             ]
         }
-        crate::spec::Plant::System(s) => vec![table_view(&system_table(s), "gear", 1, &mut files)],
-        crate::spec::Plant::None => vec![],
+        crate::plan::Plant::System(s) => vec![table_view(&system_table(s), "gear", 1, &mut files)],
+        crate::plan::Plant::None => vec![],
     };
     let mut params = params;
     for (id, ext, caption, contents) in &r.recording_files {
