@@ -298,19 +298,9 @@ pub fn run_shard(spec_path: &Path, k: u64, n: u64, out_dir: Option<&Path>) -> Re
     Ok(file)
 }
 
-/// `gearlab merge OUT --spec SPEC PART...`: checks that the parts are every shard of this spec exactly once
-/// (by the SHA-256 of the spec the merge command is given — never a path taken from a part), that each
-/// holds only its own cases with the inputs the seeded design gives and physical numbers, then writes the
-/// same report as an unsharded run into `out`.
-#[allow(clippy::too_many_lines)] // 89 lines: to be split (issue #34, item 7)
-pub fn merge(out: &Path, spec_path: &Path, part_files: &[PathBuf]) -> Result<RunSummary> {
-    if part_files.is_empty() {
-        return Err(Error::Usage("merge: give the partial results (part-*.json) to merge".into()));
-    }
-    let plan = plan(spec_path)?;
-    let mut inputs = plan.inputs();
-    inputs.extend(part_files.iter().cloned());
-    report::check_out(out, &inputs)?;
+/// The partial results of `merge`, read and checked to be this spec's and one run's: every shard of the
+/// same count once, in shard order.
+fn read_parts(plan: &spec::Plan, spec_path: &Path, part_files: &[PathBuf]) -> Result<Vec<(PathBuf, Part)>> {
     let hash = spec_hash(&plan.source.text);
     let short = |h: &str| h.chars().take(12).collect::<String>();
     let mut parts: Vec<(PathBuf, Part)> = Vec::new();
@@ -367,6 +357,22 @@ pub fn merge(out: &Path, spec_path: &Path, part_files: &[PathBuf]) -> Result<Run
         )));
     }
     parts.sort_by_key(|p| p.1.shard);
+    Ok(parts)
+}
+
+/// `gearlab merge OUT --spec SPEC PART...`: checks that the parts are every shard of this spec exactly once
+/// (by the SHA-256 of the spec the merge command is given — never a path taken from a part), that each
+/// holds only its own cases with the inputs the seeded design gives and physical numbers, then writes the
+/// same report as an unsharded run into `out`.
+pub fn merge(out: &Path, spec_path: &Path, part_files: &[PathBuf]) -> Result<RunSummary> {
+    if part_files.is_empty() {
+        return Err(Error::Usage("merge: give the partial results (part-*.json) to merge".into()));
+    }
+    let plan = plan(spec_path)?;
+    let mut inputs = plan.inputs();
+    inputs.extend(part_files.iter().cloned());
+    report::check_out(out, &inputs)?;
+    let parts = read_parts(&plan, spec_path, part_files)?;
     let mut merged: BTreeMap<String, Vec<Value>> = BTreeMap::new();
     for (f, p) in &parts {
         if let Some(id) =

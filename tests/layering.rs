@@ -447,7 +447,7 @@ fn no_source_file_is_over_800_lines_and_the_long_ones_only_shrink() {
 }
 
 /// The functions still over clippy's 80-line limit (clippy.toml) carry `#[allow(clippy::too_many_lines)]`;
-/// there are no more of them than when the limit came, so the count only falls.
+/// there are no more of them than are left (52 when the limit came, 50 now), so the count only falls.
 #[test]
 fn the_functions_over_80_lines_only_become_fewer() {
     let mut all = Vec::new();
@@ -456,7 +456,10 @@ fn the_functions_over_80_lines_only_become_fewer() {
         .iter()
         .map(|f| std::fs::read_to_string(f).unwrap().matches("#[allow(clippy::too_many_lines)]").count())
         .sum();
-    assert!(allowed <= 52, "{allowed} functions are allowed over 80 lines, more than the 52 when the limit came");
+    assert!(
+        allowed <= 50,
+        "{allowed} functions are allowed over 80 lines, more than the 50 left (52 when the limit came)"
+    );
     let lib = std::fs::read_to_string("src/lib.rs").unwrap();
     assert!(lib.contains("#![deny(clippy::too_many_lines)]"), "the library denies long functions");
 }

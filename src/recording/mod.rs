@@ -406,47 +406,48 @@ pub(super) enum Timing {
     Stamps(Vec<f64>, Option<&'static str>),
 }
 
+/// Resampling `n` samples over `t0..=t1` from `raw` Hz to `fs` Hz: its length bounded before anything is
+/// allocated for it, and its work within the spec's work budget before it is done.
+fn check_resampling(path: &Path, spec: &ReadSpec, (t0, t1): (f64, f64), n: usize, fs: f64, raw: f64) -> Result<()> {
+    let what = "resampling";
+    let flops = resampling_flops(n, spec.channels.len(), fs, raw);
+    if flops > spec.max_flops {
+        return Err(file_error(
+            path,
+            0,
+            format!(
+                "{what} {} channels of {n} samples from {} Hz to {} Hz needs about {} floating-point operations, over the work budget of {}",
+                spec.channels.len(),
+                crate::num::short(raw),
+                crate::num::short(fs),
+                crate::num::short(flops),
+                crate::num::short(spec.max_flops)
+            ),
+            Some("reduce the rate in a tool of your acquisition system first, or raise the budget with `limits: {work_gflop: N}`"),
+        ));
+    }
+    match resampled_len(t0, t1, fs, spec.max_rows) {
+        Some(_) => Ok(()),
+        None => Err(file_error(
+            path,
+            0,
+            format!(
+                "{what}: {} s at {fs} Hz would be {:.3e} samples; at most {} are allowed",
+                t1 - t0,
+                ((t1 - t0) * fs).floor() + 1.0,
+                spec.max_rows
+            ),
+            Some("choose a lower `resample_hz`, or check the time stamps"),
+        )),
+    }
+}
+
 /// Loads a recording file into uniformly sampled channels.
-#[allow(clippy::too_many_lines)] // 81 lines: to be split (issue #34, item 7)
 pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, f64>) -> Result<Recording> {
     let format = Format::of(path, spec.format);
     let mut notes = Vec::new();
     let names: Vec<String> = spec.channels.iter().map(|c| c.0.clone()).collect();
-    // The resampled length is bounded before anything is allocated for it.
-    // ... and its work, within the spec's work budget, before it is done.
-    let bounded = |t0: f64, t1: f64, n: usize, fs: f64, raw: f64| -> Result<()> {
-        let what = "resampling";
-        let flops = resampling_flops(n, spec.channels.len(), fs, raw);
-        if flops > spec.max_flops {
-            return Err(file_error(
-                path,
-                0,
-                format!(
-                    "{what} {} channels of {n} samples from {} Hz to {} Hz needs about {} floating-point operations, over the work budget of {}",
-                    spec.channels.len(),
-                    crate::num::short(raw),
-                    crate::num::short(fs),
-                    crate::num::short(flops),
-                    crate::num::short(spec.max_flops)
-                ),
-                Some("reduce the rate in a tool of your acquisition system first, or raise the budget with `limits: {work_gflop: N}`"),
-            ));
-        }
-        match resampled_len(t0, t1, fs, spec.max_rows) {
-            Some(_) => Ok(()),
-            None => Err(file_error(
-                path,
-                0,
-                format!(
-                    "{what}: {} s at {fs} Hz would be {:.3e} samples; at most {} are allowed",
-                    t1 - t0,
-                    ((t1 - t0) * fs).floor() + 1.0,
-                    spec.max_rows
-                ),
-                Some("choose a lower `resample_hz`, or check the time stamps"),
-            )),
-        }
-    };
+    let bounded = |t0: f64, t1: f64, n: usize, fs: f64, raw: f64| check_resampling(path, spec, (t0, t1), n, fs, raw);
     let Raw { timing, cols, provenance } = format.read(path, spec)?;
     // Whatever the reader, the samples and the time base are checked alike, and blamed on the file.
     check_samples(path, &names, &cols)?;
