@@ -410,7 +410,7 @@ fn only_the_input_boundary_and_the_report_writer_touch_files_and_analyses_stay_q
 /// The source files still over the 800-line limit (their unit tests not counted), with their length when
 /// the limit came: each may only shrink, and leaves this list once it is under the limit (issue #34).
 const LONG_FILES: &[(&str, usize)] = &[
-    ("src/analysis/identification/modal_identification.rs", 931),
+    ("src/analysis/identification/modal_identification.rs", 924),
     ("src/analysis/study/study.rs", 1758),
     ("src/plot/chart.rs", 884),
     ("src/plan/recordings.rs", 1072),
@@ -447,7 +447,7 @@ fn no_source_file_is_over_800_lines_and_the_long_ones_only_shrink() {
 }
 
 /// The functions still over clippy's 80-line limit (clippy.toml) carry `#[allow(clippy::too_many_lines)]`;
-/// there are no more of them than are left (52 when the limit came, 50 now), so the count only falls.
+/// there are no more of them than are left (52 when the limit came, 48 now), so the count only falls.
 #[test]
 fn the_functions_over_80_lines_only_become_fewer() {
     let mut all = Vec::new();

@@ -1,6 +1,6 @@
-//! The modal assurance criterion and the pairing of modes: one MAC (of two shapes, or a matrix of them,
-//! optionally weighted), the greedy pairing of mode tracking, and the optimal (Hungarian) pairing of
-//! identified with model modes by MAC.
+//! The modal assurance criterion, the modal phase collinearity and the pairing of modes: one MAC (of two
+//! shapes, or a matrix of them, optionally weighted), the MPC of a shape, the greedy pairing of mode
+//! tracking, and the optimal (Hungarian) pairing of identified with model modes by MAC.
 
 use super::C64;
 
@@ -168,6 +168,22 @@ pub fn pair_by_mac(
         .filter_map(|(i, j)| j.map(|j| (i, j, mac[i][j])))
         .filter(|&(i, j, v)| eligible(i, j, v) && v > 0.0)
         .collect()
+}
+
+/// Modal phase collinearity of a complex shape (Pappa et al.): 1 for a real (normal) mode.
+pub fn mpc(v: &[C64]) -> f64 {
+    let (sxx, syy, sxy) =
+        v.iter().fold((0.0, 0.0, 0.0), |a, z| (a.0 + z.re * z.re, a.1 + z.im * z.im, a.2 + z.re * z.im));
+    // The eigenvalues of the 2×2 covariance [[sxx, sxy], [sxy, syy]] give the collinearity directly.
+    let tr = sxx + syy;
+    let det = sxx * syy - sxy * sxy;
+    let disc = (tr * tr / 4.0 - det).max(0.0).sqrt();
+    let (a, b) = (tr / 2.0 + disc, tr / 2.0 - disc);
+    if a <= 0.0 {
+        1.0
+    } else {
+        ((a - b) / (a + b)).powi(2)
+    }
 }
 
 #[cfg(test)]

@@ -8,7 +8,7 @@
 //! the model's with pairing by MAC.
 
 use crate::analysis::common::measured_frf::FrfFile;
-use crate::numerics::mac::{mac_matrix, pair_by_mac};
+use crate::numerics::mac::{mac_matrix, mpc, pair_by_mac};
 use crate::analysis::{IdentifiedModes, ModeSource, Kind, Block, Cell, Column, Datum, RunCtx, Table, Tidy};
 use crate::error::{Error, Result};
 use crate::input::budget::Cost;
@@ -181,58 +181,13 @@ impl Kind for Spec {
         }
     }
 
-    #[allow(clippy::too_many_lines)] // 91 lines: to be split (issue #34, item 7)
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         let list = &self.frfs.value;
         if list.is_empty() || list.len() > MAX_CHANNELS {
             return Err(ctx.error(&self.frfs, "frfs", format!("must list 1 to {MAX_CHANNELS} FRFs, got {}", list.len()), None));
         }
-        let model = match ctx.plant {
-            crate::input::Plant::Gear(g) => Some(model::build(g)),
-            _ => None,
-        };
-        for (i, c) in list.iter().enumerate() {
-            let field = format!("frfs[{i}].frf");
-            c.frf.check(ctx, &field)?;
-            if !c.frf.has_phase() {
-                let msg = "modal identification needs complex FRFs: give `real` and `imag` columns (or a UFF file, or an estimated FRF)";
-                return Err(match &c.frf.file {
-                    Some(f) => ctx.error(f, &field, msg, None),
-                    None => ctx.error(&self.frfs, &field, msg, None),
-                });
-            }
-            if let Some(at) = &c.at {
-                match &model {
-                    Some(m) => {
-                        at.resolve(ctx, m, &format!("frfs[{i}].at"))?;
-                    }
-                    None => {
-                        return Err(ctx.error(&self.frfs, &format!("frfs[{i}].at"), "a channel's model coordinate (`at`) needs a `gear:` in the spec", Some("leave `at` out to identify without the model".into())));
-                    }
-                }
-            }
-        }
-        let (outs, refs, at) = self.layout();
-        for (i, pair) in at.iter().enumerate() {
-            if at[..i].contains(pair) {
-                let msg = format!("channel `{}` to reference `{}` is given twice", outs[pair.0], refs[pair.1]);
-                let hint = Some("name each FRF's `channel` (and `reference`) so that each pair appears once".to_string());
-                return Err(match &list[i].channel {
-                    Some(c) => ctx.error(c, &format!("frfs[{i}].channel"), msg, hint),
-                    None => ctx.error(&self.frfs, &format!("frfs[{i}]"), msg, hint),
-                });
-            }
-        }
-        if at.len() != outs.len() * refs.len() {
-            let missing: Vec<String> = (0..outs.len()).flat_map(|o| (0..refs.len()).map(move |j| (o, j))).filter(|p| !at.contains(p)).map(|(o, j)| format!("{} to {}", outs[o], refs[j])).collect();
-            return Err(ctx.error(&self.frfs, "frfs", format!("a polyreference fit needs every channel's FRF to every reference; missing {}", missing.join(", ")), None));
-        }
-        // Every channel with a coordinate names a different one; all or none have one.
-        let with_at = list.iter().filter(|c| c.at.is_some()).count();
-        if with_at != 0 && with_at != list.len() {
-            let i = list.iter().position(|c| c.at.is_none()).unwrap_or(0);
-            return Err(ctx.error(&self.frfs, &format!("frfs[{i}].at"), "give every channel its model coordinate (`at`), or none", Some("the MAC with the model compares shapes at all the channels".into())));
-        }
+        self.check_channels(ctx)?;
+        let (_, refs, _) = self.layout();
         let [lo, hi] = self.band_hz.value;
         if !(lo.is_finite() && hi.is_finite() && lo >= 0.0 && lo < hi) {
             return Err(ctx.error(&self.band_hz, "band_hz", format!("needs [low, high] in Hz with 0 ≤ low < high, got [{lo}, {hi}]"), None));
@@ -502,28 +457,66 @@ pub struct MacPair {
     pub difference_percent: f64,
 }
 
-/// Modal phase collinearity of a complex shape (Pappa et al.): 1 for a real (normal) mode.
-fn mpc(v: &[C64]) -> f64 {
-    let (sxx, syy, sxy) = v.iter().fold((0.0, 0.0, 0.0), |a, z| (a.0 + z.re * z.re, a.1 + z.im * z.im, a.2 + z.re * z.im));
-    // The eigenvalues of the 2×2 covariance [[sxx, sxy], [sxy, syy]] give the collinearity directly.
-    let tr = sxx + syy;
-    let det = sxx * syy - sxy * sxy;
-    let disc = (tr * tr / 4.0 - det).max(0.0).sqrt();
-    let (a, b) = (tr / 2.0 + disc, tr / 2.0 - disc);
-    if a <= 0.0 {
-        1.0
-    } else {
-        ((a - b) / (a + b)).powi(2)
-    }
-}
-
 impl Spec {
-    /// The identification, computed once.
+    /// Checks the channels: each FRF complex and readable, its model coordinate (all or none), every
+    /// channel's FRF to every reference once.
+    fn check_channels(&self, ctx: &CheckCtx) -> Result<()> {
+        let list = &self.frfs.value;
+        let model = match ctx.plant {
+            crate::input::Plant::Gear(g) => Some(model::build(g)),
+            _ => None,
+        };
+        for (i, c) in list.iter().enumerate() {
+            let field = format!("frfs[{i}].frf");
+            c.frf.check(ctx, &field)?;
+            if !c.frf.has_phase() {
+                let msg = "modal identification needs complex FRFs: give `real` and `imag` columns (or a UFF file, or an estimated FRF)";
+                return Err(match &c.frf.file {
+                    Some(f) => ctx.error(f, &field, msg, None),
+                    None => ctx.error(&self.frfs, &field, msg, None),
+                });
+            }
+            if let Some(at) = &c.at {
+                match &model {
+                    Some(m) => {
+                        at.resolve(ctx, m, &format!("frfs[{i}].at"))?;
+                    }
+                    None => {
+                        return Err(ctx.error(&self.frfs, &format!("frfs[{i}].at"), "a channel's model coordinate (`at`) needs a `gear:` in the spec", Some("leave `at` out to identify without the model".into())));
+                    }
+                }
+            }
+        }
+        let (outs, refs, at) = self.layout();
+        for (i, pair) in at.iter().enumerate() {
+            if at[..i].contains(pair) {
+                let msg = format!("channel `{}` to reference `{}` is given twice", outs[pair.0], refs[pair.1]);
+                let hint = Some("name each FRF's `channel` (and `reference`) so that each pair appears once".to_string());
+                return Err(match &list[i].channel {
+                    Some(c) => ctx.error(c, &format!("frfs[{i}].channel"), msg, hint),
+                    None => ctx.error(&self.frfs, &format!("frfs[{i}]"), msg, hint),
+                });
+            }
+        }
+        if at.len() != outs.len() * refs.len() {
+            let missing: Vec<String> = (0..outs.len()).flat_map(|o| (0..refs.len()).map(move |j| (o, j))).filter(|p| !at.contains(p)).map(|(o, j)| format!("{} to {}", outs[o], refs[j])).collect();
+            return Err(ctx.error(&self.frfs, "frfs", format!("a polyreference fit needs every channel's FRF to every reference; missing {}", missing.join(", ")), None));
+        }
+        // Every channel with a coordinate names a different one; all or none have one.
+        let with_at = list.iter().filter(|c| c.at.is_some()).count();
+        if with_at != 0 && with_at != list.len() {
+            let i = list.iter().position(|c| c.at.is_none()).unwrap_or(0);
+            return Err(ctx.error(&self.frfs, &format!("frfs[{i}].at"), "give every channel its model coordinate (`at`), or none", Some("the MAC with the model compares shapes at all the channels".into())));
+        }
+        Ok(())
+    }
+
     /// Whether the identified modes have shapes at model coordinates (every channel names its coordinate).
     fn identifies_modes(&self) -> bool {
         !self.frfs.value.is_empty() && self.frfs.value.iter().all(|c| c.at.is_some())
     }
 
+    /// The identification, computed once.
     fn identified(&self, ctx: &RunCtx) -> Result<std::sync::Arc<Results>> {
         if let Some(r) = self.identified.get() {
             return Ok(r.clone());

@@ -93,6 +93,40 @@ pub struct Spec {
 }
 
 impl Spec {
+    /// Checks the chart's axis: mesh frequencies or carrier speeds (with what those need), not both.
+    fn check_axis(&self, ctx: &CheckCtx, g: &GearParams) -> Result<()> {
+    match (&self.mesh_frequency_hz, &self.carrier_rpm) {
+        (Some(_), Some(r)) => return Err(ctx.error(r, "carrier_rpm", "give the mesh frequencies or the carrier speeds, not both", None)),
+        (None, None) => {
+            return Err(ctx.error(
+                &self.variation,
+                "mesh_frequency_hz",
+                "the chart needs its mesh frequencies or carrier speeds",
+                Some("add `mesh_frequency_hz: {from: 20, to: 6000, points: 300}` or `carrier_rpm: {from: 10, to: 2000, points: 200}`".into()),
+            ))
+        }
+        (Some(f), None) => {
+            check_grid(ctx, f, "mesh_frequency_hz", 1e-3, 1e6, 2000, "Hz")?;
+            if f.value.values().iter().any(|f| *f <= 0.0) {
+                return Err(ctx.error(f, "mesh_frequency_hz", "mesh frequencies must be positive", None));
+            }
+        }
+        (None, Some(r)) => {
+            check_grid(ctx, r, "carrier_rpm", 1e-3, 1e6, 2000, "rpm")?;
+            if r.value.values().iter().any(|f| *f <= 0.0) {
+                return Err(ctx.error(r, "carrier_rpm", "carrier speeds must be positive (the direction follows from `fixed` and `input`)", None));
+            }
+            if g.teeth.is_none() {
+                return Err(ctx.error(r, "carrier_rpm", "carrier speeds need the numbers of teeth to give the mesh frequency", Some("add `teeth: {sun: …, planet: …, ring: …}` to `gear:`, or give `mesh_frequency_hz`".into())));
+            }
+            if self.members().0 == Member::Carrier {
+                return Err(ctx.error(r, "carrier_rpm", "with `fixed: carrier` (a star train) the carrier does not turn", Some("give `mesh_frequency_hz` instead".into())));
+            }
+        }
+    }
+        Ok(())
+    }
+
     fn wave(&self) -> Wave<'_> {
         Wave { waveform: &self.waveform, fourier: &self.fourier }
     }
@@ -197,38 +231,9 @@ impl Kind for Spec {
         Cost::of(axis, field, bytes, flops, format!("{points:.0} monodromy matrices of {s:.0} states"))
     }
 
-    #[allow(clippy::too_many_lines)] // 88 lines: to be split (issue #34, item 7)
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         let g = ctx.gear()?;
-        match (&self.mesh_frequency_hz, &self.carrier_rpm) {
-            (Some(_), Some(r)) => return Err(ctx.error(r, "carrier_rpm", "give the mesh frequencies or the carrier speeds, not both", None)),
-            (None, None) => {
-                return Err(ctx.error(
-                    &self.variation,
-                    "mesh_frequency_hz",
-                    "the chart needs its mesh frequencies or carrier speeds",
-                    Some("add `mesh_frequency_hz: {from: 20, to: 6000, points: 300}` or `carrier_rpm: {from: 10, to: 2000, points: 200}`".into()),
-                ))
-            }
-            (Some(f), None) => {
-                check_grid(ctx, f, "mesh_frequency_hz", 1e-3, 1e6, 2000, "Hz")?;
-                if f.value.values().iter().any(|f| *f <= 0.0) {
-                    return Err(ctx.error(f, "mesh_frequency_hz", "mesh frequencies must be positive", None));
-                }
-            }
-            (None, Some(r)) => {
-                check_grid(ctx, r, "carrier_rpm", 1e-3, 1e6, 2000, "rpm")?;
-                if r.value.values().iter().any(|f| *f <= 0.0) {
-                    return Err(ctx.error(r, "carrier_rpm", "carrier speeds must be positive (the direction follows from `fixed` and `input`)", None));
-                }
-                if g.teeth.is_none() {
-                    return Err(ctx.error(r, "carrier_rpm", "carrier speeds need the numbers of teeth to give the mesh frequency", Some("add `teeth: {sun: …, planet: …, ring: …}` to `gear:`, or give `mesh_frequency_hz`".into())));
-                }
-                if self.members().0 == Member::Carrier {
-                    return Err(ctx.error(r, "carrier_rpm", "with `fixed: carrier` (a star train) the carrier does not turn", Some("give `mesh_frequency_hz` instead".into())));
-                }
-            }
-        }
+        self.check_axis(ctx, g)?;
         check_grid(ctx, &self.variation, "variation", 0.0, 1.99, 200, "fractions of the mean stiffness")?;
         self.wave().check(ctx)?;
         let cr = match (&self.contact_ratio, self.contact_ratios(g)) {
