@@ -1,6 +1,8 @@
-//! A measured FRF read from a CSV file (frequency, real and imaginary parts or magnitude) or from a UFF file
-//! (dataset 58, function type 4), or estimated by a `frf_estimate` analysis of the same spec (or computed, optionally with synthetic noise, by a `frf` analysis at one speed), converted to
-//! receptance; shared by `bearing_stiffness` and `modal_parameters`.
+//! A measured FRF as a spec names it: a CSV file (frequency, real and imaginary parts or magnitude), a
+//! UFF file (dataset 58, function type 4), or an FRF another analysis of the spec estimates (`frf_estimate`,
+//! or `frf` at one speed: its receptances, the synthetic measurements of a test). The file is read once at
+//! plan time by the input boundary ([`crate::input::files`]); `load` takes that reading, or asks the analysis
+//! that estimates it. The identification chapter's kinds take their FRFs through it.
 
 use crate::error::{Error, Result};
 use crate::input::files::FrfRead;
