@@ -173,6 +173,24 @@ impl Error {
         Error::At { place: place.into(), source: Box::new(self) }
     }
 
+    /// The words [`Error::kind`] gives for an error that can stop one analysis (all but the two run-level
+    /// summaries, `expectations_failed` and `analyses_failed`): the results schema's `failure` values, and
+    /// the Python package's exception classes.
+    pub const FAILURE_KINDS: &'static [&'static str] = &[
+        "not_converged",
+        "singular",
+        "no_stable_pole",
+        "diverged",
+        "insufficient_data",
+        "unsupported",
+        "parameter",
+        "internal",
+        "spec",
+        "io",
+        "template",
+        "usage",
+    ];
+
     /// What kind of error this is, as one word for callers that tell them apart (the Python package's
     /// exception classes, results.json's `failure`): the kind of the innermost error of an [`Error::At`].
     pub fn kind(&self) -> &'static str {

@@ -56,7 +56,7 @@ pub fn results_schema() -> serde_json::Value {
             "kind": {"enum": *KIND_NAMES},
             "error": {"type": "string", "description": "Why it failed (the other analyses still ran)"},
             "failure": {
-                "enum": ["not_converged", "singular", "no_stable_pole", "diverged", "insufficient_data", "unsupported", "parameter", "internal", "spec", "io", "template", "usage"],
+                "enum": crate::error::Error::FAILURE_KINDS,
                 "description": "What kind of error it was (the Python package's exception class)"
             },
             "expectations": expectations
