@@ -167,3 +167,62 @@ pub(crate) fn gear_contact_ratios(g: &GearParams) -> Option<(f64, f64)> {
         _ => None,
     }
 }
+
+/// A characteristic frequency of a planetary gear with the ring fixed, at a fixed sensor.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct FaultFrequency {
+    /// What it is.
+    pub name: String,
+    /// Its symbol on the figures.
+    pub symbol: String,
+    /// Hz.
+    pub frequency_hz: f64,
+    /// Multiples of the carrier's rotation frequency.
+    pub carrier_order: f64,
+}
+
+/// The characteristic frequencies of a gear of `planets` planets with the ring fixed and the carrier at
+/// `carrier_rpm`: rotations (f_c; the sun's f_s and relative f_sr = f_c·Z_r/Z_s; a planet's relative
+/// f_pr = f_c·Z_r/Z_p), the mesh f_m = Z_r·f_c, the planet pass N·f_c, and where local faults repeat: a
+/// sun tooth meets the N planets N·f_sr times a second, a planet tooth the sun and the ring f_pr times
+/// each (2·f_pr with both flanks damaged), a ring tooth is passed N·f_c times (Randall 1982; McFadden &
+/// Smith 1985).
+pub fn fault_frequencies(t: Teeth, planets: usize, carrier_rpm: f64) -> Vec<FaultFrequency> {
+    let fc = carrier_rpm.abs() / 60.0;
+    let (zs, zp, zr) = (t.sun as f64, t.planet as f64, t.ring as f64);
+    let n = planets as f64;
+    let f = |name: &str, symbol: &str, order: f64| FaultFrequency {
+        name: name.into(),
+        symbol: symbol.into(),
+        frequency_hz: order * fc,
+        carrier_order: order,
+    };
+    vec![
+        f("carrier rotation", "f_c", 1.0),
+        f("sun rotation", "f_s", 1.0 + zr / zs),
+        f("sun rotation relative to the carrier", "f_sr", zr / zs),
+        f("planet rotation relative to the carrier", "f_pr", zr / zp),
+        f("planet pass", "N·f_c", n),
+        f("mesh", "f_m", zr),
+        f("sun local fault", "N·f_sr", n * zr / zs),
+        f("planet local fault, one flank", "f_pr", zr / zp),
+        f("planet local fault, both flanks", "2f_pr", 2.0 * zr / zp),
+        f("ring local fault", "N·f_c", n),
+    ]
+}
+
+/// Whether a fixed sensor on the ring sees carrier order `order` from N equally spaced, identical planets
+/// of a healthy gear (McFadden & Smith 1985): planet n's vibration is its mesh harmonics Σ_p A_p·e^{ip·Z_r(θ_c + ψ_n)}
+/// through the window w(θ_c + ψ_n − φ) = Σ_q W_q·e^{iq(θ_c + ψ_n − φ)}, and Σ_n e^{i(pZ_r + q)ψ_n} is N where
+/// (pZ_r + q)/N is whole and 0 otherwise: only multiples of N·f_c survive.
+pub fn healthy_sensor_line(order: i64, planets: usize) -> bool {
+    planets > 0 && order.rem_euclid(planets as i64) == 0
+}
+
+/// Whether a sun local fault adds the line j·f_sr + q·f_c at a fixed ring sensor: the fault meets planet n
+/// at θ_sr = ψ_n, so its excitation of planet n is Σ_j F_j·e^{ij(θ_sr − ψ_n)}, and through the window the sum
+/// over the planets Σ_n e^{i(q − j)ψ_n} leaves only q ≡ j (mod N) (Inalpolat & Kahraman 2009 for the
+/// modulation sidebands of a faulty sun).
+pub fn sun_fault_line(j: i64, q: i64, planets: usize) -> bool {
+    planets > 0 && (q - j).rem_euclid(planets as i64) == 0
+}

@@ -2,6 +2,7 @@
 //! `Vec`s of `f64`/[`C64`] and the dense matrix type [`Mat`] (re-exported here with [`Scale`]), and calls
 //! the decompositions through the functions below (a test in `tests/layering.rs` keeps it so).
 
+pub mod condition;
 pub mod estimate;
 pub mod floquet;
 pub mod identify;
@@ -11,6 +12,7 @@ pub mod quadratic;
 pub mod resample;
 pub mod spectral;
 pub mod tracking;
+pub mod transient;
 
 use crate::error::{Error, Result};
 use faer::linalg::solvers::{Solve, SolveLstsq};

@@ -4,7 +4,10 @@
 
 pub(crate) mod analyses;
 mod gear;
+pub mod gear_test;
 pub mod recordings;
+pub mod run_up;
+mod simulated;
 mod system;
 
 pub use crate::input::validate_params;

@@ -219,37 +219,6 @@ pub struct HammerSpec {
     pub seed: Option<u64>,
 }
 
-/// `run_up:` a run-up simulated on the spec's gear (fixed frame, stationary matrices, ring fixed, the
-/// carrier's speed ramping): the first-harmonic transmission error on every mesh (with the planets' mesh
-/// phasing) at the mesh frequency, accelerations at the response coordinates and a carrier tacho.
-#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
-#[serde(deny_unknown_fields)]
-pub struct RunUpSpec {
-    /// The carrier's speed at the start and the end of the linear ramp, rpm.
-    pub carrier_rpm: S<[f64; 2]>,
-    /// Duration of the ramp, s.
-    pub duration_s: S<f64>,
-    /// Sample rate, Hz.
-    pub sample_rate_hz: S<f64>,
-    /// Amplitude of the transmission error on every sun–planet and ring–planet mesh, µm (default 1).
-    #[serde(default)]
-    pub transmission_error_um: Option<S<f64>>,
-    /// Response channel name → coordinate (accelerations in the fixed frame).
-    pub responses: S<Ordered<crate::input::values::CoordSpec>>,
-    /// The tacho channel's name (default `tacho`).
-    #[serde(default)]
-    pub tacho_channel: Option<S<String>>,
-    /// Tacho pulses per carrier revolution (default 1).
-    #[serde(default)]
-    pub pulses_per_rev: Option<S<usize>>,
-    /// Noise RMS on each acceleration as a fraction of its RMS (default 0.001).
-    #[serde(default)]
-    pub noise: Option<S<f64>>,
-    /// Seed (default 1).
-    #[serde(default)]
-    pub seed: Option<u64>,
-}
-
 /// One recording.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
@@ -268,7 +237,11 @@ pub struct RecordingSpec {
     pub hammer_test: Option<HammerSpec>,
     /// Or a simulated run-up of the spec's gear.
     #[serde(default)]
-    pub run_up: Option<RunUpSpec>,
+    pub run_up: Option<super::run_up::RunUpSpec>,
+    /// Or a simulated test of the spec's gear at a constant speed under load, healthy or faulty, seen by
+    /// sensors on the ring and its members.
+    #[serde(default)]
+    pub gear_test: Option<super::gear_test::GearTestSpec>,
     /// Write a simulated recording beside the report as `recordings/<id>.csv` and `.uff` (UFF 58 time
     /// responses), for other tools or for a later spec to read (default false).
     #[serde(default)]
@@ -303,40 +276,8 @@ pub struct RecordingSpec {
     pub decimal: Option<S<Decimal>>,
 }
 
-/// The largest number of samples per channel accepted (about 100 MB of CSV per channel).
-pub const MAX_SAMPLES: usize = 20_000_000;
-
-/// The most samples per channel the memory budget allows for `channels` channels (raw and resampled, and
-/// a time column), at most [`MAX_SAMPLES`].
-fn max_samples(limits: &super::budget::Limits, channels: usize) -> usize {
-    let per_sample = 8.0 * 2.0 * (channels as f64 + 1.0);
-    ((limits.memory_bytes / per_sample) as usize).min(MAX_SAMPLES)
-}
-
-fn positive(src: &Source, v: &S<f64>, path: &str, what: &str) -> Result<f64> {
-    if v.value.is_finite() && v.value > 0.0 {
-        Ok(v.value)
-    } else {
-        Err(src.error(v, path, format!("must be a positive {what}, got {}", v.value), None))
-    }
-}
-
-/// A sample rate: positive and at most [`recording::MAX_SAMPLE_RATE_HZ`].
-fn rate(src: &Source, v: &S<f64>, path: &str) -> Result<f64> {
-    let fs = positive(src, v, path, "sample rate in Hz")?;
-    if fs > recording::MAX_SAMPLE_RATE_HZ {
-        return Err(src.error(
-            v,
-            path,
-            format!(
-                "{fs} Hz is beyond the {:e} Hz that any vibration instrument records",
-                recording::MAX_SAMPLE_RATE_HZ
-            ),
-            Some("sample rates are in Hz, e.g. 1600".into()),
-        ));
-    }
-    Ok(fs)
-}
+pub use super::simulated::MAX_SAMPLES;
+use super::simulated::{max_samples, positive, rate};
 
 impl RecordingSpec {
     /// Validates and loads (or simulates) the recording.
@@ -357,34 +298,46 @@ impl RecordingSpec {
                 None,
             ));
         }
+        let given = [
+            self.file.is_some(),
+            self.simulate.is_some(),
+            self.hammer_test.is_some(),
+            self.run_up.is_some(),
+            self.gear_test.is_some(),
+        ];
+        if given.iter().filter(|g| **g).count() > 1 {
+            return Err(src.error(
+                &self.id,
+                at,
+                "give one of `file`, `simulate`, `hammer_test`, `run_up` or `gear_test`",
+                None,
+            ));
+        }
         if let Some(r) = &self.run_up {
-            if self.file.is_some() || self.simulate.is_some() || self.hammer_test.is_some() {
-                return Err(src.error(
-                    &r.duration_s,
-                    format!("{at}.run_up"),
-                    "give one of `file`, `simulate`, `hammer_test` or `run_up`",
-                    None,
-                ));
-            }
-            return self.run_up(r, src, at, limits, plant, condition);
+            return super::run_up::load(
+                r,
+                &self.id,
+                self.write.as_ref().is_some_and(|w| w.value),
+                src,
+                at,
+                limits,
+                plant,
+                condition,
+            );
+        }
+        if let Some(r) = &self.gear_test {
+            return super::gear_test::load(
+                r,
+                &self.id,
+                self.write.as_ref().is_some_and(|w| w.value),
+                src,
+                at,
+                limits,
+                plant,
+                condition,
+            );
         }
         if let Some(h) = &self.hammer_test {
-            if let Some(f) = &self.file {
-                return Err(src.error(
-                    f,
-                    format!("{at}.file"),
-                    "give one of `file`, `simulate` or `hammer_test`",
-                    None,
-                ));
-            }
-            if self.simulate.is_some() {
-                return Err(src.error(
-                    &self.id,
-                    format!("{at}.simulate"),
-                    "give one of `file`, `simulate` or `hammer_test`",
-                    None,
-                ));
-            }
             return self.hammer(h, src, at, limits, plant, condition);
         }
         if let (Some(w), Some(_)) = (self.write.as_ref().filter(|w| w.value), &self.file) {
@@ -625,211 +578,10 @@ impl RecordingSpec {
             (Some(f), Some(_)) => {
                 Err(src.error(f, format!("{at}.file"), "give either `file` or `simulate`, not both", None))
             }
-            (None, None) => Err(src.error(&self.id, at, "needs `file`, `simulate`, `hammer_test` or `run_up`", None)),
-        }
-    }
-
-    /// The context in which a simulated recording resolves its coordinates (`{body, dir}` errors located
-    /// at `at`).
-    fn coordinate_ctx<'a>(
-        &'a self,
-        src: &'a Source,
-        at: &'a str,
-        limits: &'a super::budget::Limits,
-        plant: &'a crate::input::Plant,
-        warnings: &'a std::cell::RefCell<Vec<String>>,
-        files: &'a crate::input::files::Files,
-    ) -> crate::input::CheckCtx<'a> {
-        crate::input::CheckCtx {
-            source: src,
-            plant,
-            at,
-            kind: &self.id,
-            recordings: &[],
-            limits,
-            over: None,
-            warnings,
-            estimates: &[],
-            identifications: &[],
-            files,
-        }
-    }
-
-    /// Simulates the run-up on the spec's gear.
-    #[allow(clippy::too_many_lines)] // 163 lines: to be split (issue #34, item 7)
-    fn run_up(
-        &self,
-        r: &RunUpSpec,
-        src: &Source,
-        at: &str,
-        limits: &super::budget::Limits,
-        plant: &crate::input::Plant,
-        condition: BTreeMap<String, f64>,
-    ) -> Result<Recording> {
-        use crate::model::excitation::{te_force, ForceConvention, MeshKind, MeshSense};
-        let at = format!("{at}.run_up");
-        let crate::input::Plant::Gear(g) = plant else {
-            return Err(src.error(
-                &r.duration_s,
-                at,
-                "a run-up is simulated on the spec's `gear:`, and this spec has none",
-                None,
-            ));
-        };
-        let Some(teeth) = g.teeth else {
-            return Err(src.error(
-                &r.carrier_rpm,
-                format!("{at}.carrier_rpm"),
-                "a run-up needs the gear's teeth (the mesh frequency and the planets' mesh phases)",
-                Some("add `teeth: {sun: …, planet: …, ring: …}` to `gear:`".into()),
-            ));
-        };
-        let warnings = std::cell::RefCell::new(Vec::new());
-        let files = crate::input::files::Files::default();
-        let ctx = self.coordinate_ctx(src, &at, limits, plant, &warnings, &files);
-        let m = crate::model::build(g);
-        let n = m.n();
-        let mut outputs = Vec::new();
-        for (name, c) in &r.responses.value.0 {
-            outputs.push(c.resolve_in(&ctx, Some(&m), n, &format!("responses.{name}"))?);
-        }
-        if outputs.is_empty() {
-            return Err(src.error(
-                &r.responses,
-                format!("{at}.responses"),
-                "needs at least one response channel",
-                None,
-            ));
-        }
-        let tacho = r.tacho_channel.as_ref().map_or("tacho".to_string(), |t| t.value.clone());
-        if r.responses.value.0.iter().any(|x| x.0 == tacho) {
-            let field = r.tacho_channel.as_ref().map_or(&r.duration_s, |_| &r.duration_s);
-            return Err(src.error(
-                field,
-                format!("{at}.responses.{tacho}"),
-                format!("`{tacho}` is the tacho channel's name"),
-                Some("rename the response, or give `tacho_channel:` another name".into()),
-            ));
-        }
-        let [a, b] = r.carrier_rpm.value;
-        if !(a.is_finite() && b.is_finite() && a > 0.0 && b > 0.0 && a != b && a.max(b) <= 1e5) {
-            return Err(src.error(
-                &r.carrier_rpm,
-                format!("{at}.carrier_rpm"),
-                format!("needs two different positive speeds up to 100000 rpm, got [{a}, {b}]"),
-                None,
-            ));
-        }
-        let fs = rate(src, &r.sample_rate_hz, &format!("{at}.sample_rate_hz"))?;
-        let duration = positive(src, &r.duration_s, &format!("{at}.duration_s"), "time in s")?;
-        let order = teeth.ring as f64;
-        let top = order * a.max(b) / 60.0;
-        if fs < 2.5 * top {
-            return Err(src.error(
-                &r.sample_rate_hz,
-                format!("{at}.sample_rate_hz"),
-                format!(
-                    "{fs} Hz samples the mesh frequency ({top:.0} Hz at {} rpm) fewer than 2.5 times a cycle",
-                    a.max(b)
-                ),
-                Some(format!("at least {:.0} Hz", (2.5 * top).ceil())),
-            ));
-        }
-        let ppr = r.pulses_per_rev.as_ref().map_or(1, |p| p.value);
-        if let Some(p) = r
-            .pulses_per_rev
-            .as_ref()
-            .filter(|p| !(1..=4096).contains(&p.value) || fs < 4.0 * p.value as f64 * a.max(b) / 60.0)
-        {
-            return Err(src.error(
-                p,
-                format!("{at}.pulses_per_rev"),
-                format!(
-                    "must be 1 to 4096 with at least 4 samples a pulse ({} at {fs} Hz), got {}",
-                    (fs * 60.0 / (4.0 * a.max(b))).floor(),
-                    p.value
-                ),
-                None,
-            ));
-        }
-        let max = max_samples(limits, outputs.len() + 1);
-        let samples = duration * fs;
-        if !(samples >= 64.0 && samples <= max as f64) {
-            return Err(src.error(
-                &r.duration_s,
-                format!("{at}.duration_s"),
-                format!("{duration} s at {fs} Hz is {samples:.0} samples; allowed 64 to {max}"),
-                None,
-            ));
-        }
-        let noise = match &r.noise {
-            Some(v) if v.value.is_finite() && (0.0..=1.0).contains(&v.value) => v.value,
-            Some(v) => {
-                return Err(src.error(
-                    v,
-                    format!("{at}.noise"),
-                    format!("must be a fraction from 0 to 1, got {}", v.value),
-                    None,
-                ))
+            (None, None) => {
+                Err(src.error(&self.id, at, "needs `file`, `simulate`, `hammer_test`, `run_up` or `gear_test`", None))
             }
-            None => 0.001,
-        };
-        let te = match &r.transmission_error_um {
-            Some(v) => positive(src, v, &format!("{at}.transmission_error_um"), "amplitude in µm")?,
-            None => 1.0,
-        };
-        let planets: Vec<usize> = (1..=g.planet_count()).collect();
-        // Ring fixed, carrier turning: the sun turns at 1 + Z_r/Z_s times the carrier.
-        let sense = MeshSense::from_speeds(1.0, 1.0 + teeth.ring as f64 / teeth.sun as f64, 0.0);
-        let force = te_force(
-            &m,
-            g,
-            &[MeshKind::SunPlanet, MeshKind::RingPlanet],
-            &planets,
-            te * 1e-6,
-            1,
-            Some(sense),
-            ForceConvention::Consistent,
-            false,
-        );
-        let sys = m.system(crate::model::Frame::Fixed, 0.0, false);
-        let test = crate::model::simulate::runup::RunUp {
-            sample_rate_hz: fs,
-            duration_s: duration,
-            rpm: (a, b),
-            order,
-            pulses_per_rev: ppr,
-            noise,
-            seed: r.seed.unwrap_or(1),
-        };
-        let (acc, tacho_signal) =
-            crate::model::simulate::runup::simulate(&sys, &force, &outputs, &test).map_err(|e| {
-                src.error(
-                    &r.duration_s,
-                    at.clone(),
-                    e.to_string().trim_start_matches("numerical error: ").to_string(),
-                    None,
-                )
-            })?;
-        let mut dofs: Vec<(String, i64, i32)> =
-            outputs.iter().map(|&o| crate::recording::uff::gear_dof(&m.dofs[o].label())).collect();
-        dofs.push(("tacho".into(), 1, 0));
-        let mut axes: Vec<(i32, &str, &str)> = outputs.iter().map(|_| (12, "Acceleration", "m/s^2")).collect();
-        axes.push((1, "Tacho", "V"));
-        let mut channels: Vec<(String, Vec<f64>)> = r.responses.value.0.iter().map(|x| x.0.clone()).zip(acc).collect();
-        channels.push((tacho, tacho_signal));
-        Ok(Recording {
-            id: self.id.value.clone(),
-            sample_rate_hz: fs,
-            achieved_rate_hz: None,
-            channels,
-            condition,
-            source: "simulated run-up".into(),
-            file: None,
-            warnings: Vec::new(),
-            files: Vec::new(),
         }
-        .written(self.write.as_ref().is_some_and(|w| w.value), &dofs, &axes))
     }
 
     /// Simulates the hammer test on the spec's model.
@@ -848,7 +600,7 @@ impl RecordingSpec {
         let at = format!("{at}.hammer_test");
         let warnings = std::cell::RefCell::new(Vec::new());
         let files = crate::input::files::Files::default();
-        let ctx = self.coordinate_ctx(src, &at, limits, plant, &warnings, &files);
+        let ctx = super::simulated::coordinate_ctx(&self.id, src, &at, limits, plant, &warnings, &files);
         let (model, sys) =
             match plant {
                 Plant::Gear(g) => {

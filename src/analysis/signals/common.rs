@@ -5,7 +5,8 @@ use crate::error::Result;
 use crate::input::{CheckCtx, Plant, S};
 use crate::recording::Recording;
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
+use crate::numerics::tracking;
 use crate::num;
 
 pub(crate) fn check_recordings<'a>(ctx: &CheckCtx<'a>, ids: &S<Vec<String>>, field: &str) -> Result<Vec<&'a Recording>> {
@@ -57,4 +58,60 @@ pub struct Marker {
     pub frequency_hz: f64,
     /// Its label (empty for a natural frequency).
     pub label: String,
+}
+
+/// `tacho:` the channel that gives the carrier's angle: a pulse tacho (`pulses_per_rev`), or a channel that
+/// holds the carrier's speed in rpm (`kind: speed`, a given speed profile).
+#[derive(Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Tacho {
+    /// The tacho channel of the recording.
+    pub channel: S<String>,
+    /// `pulses` (default) or `speed` (the channel is the carrier speed in rpm).
+    #[serde(default)]
+    pub kind: Option<S<TachoKind>>,
+    /// Pulses per carrier revolution (a pulse tacho).
+    #[serde(default)]
+    pub pulses_per_rev: Option<S<usize>>,
+    /// The trigger level, in the channel's unit (default: halfway between its lowest and highest value).
+    #[serde(default)]
+    pub level: Option<S<f64>>,
+}
+
+/// What a tacho channel holds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum TachoKind {
+    /// Pulses, rising through a level once per 1/pulses_per_rev revolution.
+    Pulses,
+    /// The carrier's speed, rpm.
+    Speed,
+}
+
+/// The virtual pulses per revolution of a speed channel's integrated angle.
+pub(crate) const SPEED_PULSES: usize = 64;
+
+impl Tacho {
+    pub fn kind(&self) -> TachoKind {
+        self.kind.as_ref().map_or(TachoKind::Pulses, |k| k.value)
+    }
+    /// The pulse times, the pulses per revolution and the trigger level (none for a speed channel).
+    pub fn pulses(&self, x: &[f64], fs: f64) -> (Vec<f64>, usize, Option<f64>) {
+        match self.kind() {
+            TachoKind::Speed => (tracking::pulses_from_speed(x, fs, SPEED_PULSES), SPEED_PULSES, None),
+            TachoKind::Pulses => {
+                let level = self.level(x);
+                (tracking::rising_edges(x, fs, level), self.pulses_per_rev.as_ref().map_or(1, |p| p.value), Some(level))
+            }
+        }
+    }
+    pub fn level(&self, x: &[f64]) -> f64 {
+        self.level.as_ref().map_or_else(
+            || {
+                let (lo, hi) = x.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |a, v| (a.0.min(*v), a.1.max(*v)));
+                0.5 * (lo + hi)
+            },
+            |l| l.value,
+        )
+    }
 }

@@ -3,4 +3,4 @@
 
 pub mod common;
 
-kinds!(spectra, pca, frf_estimate, run_up);
+kinds!(spectra, pca, frf_estimate, run_up, condition_monitoring);

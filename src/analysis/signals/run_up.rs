@@ -16,42 +16,12 @@ use crate::num;
 use crate::numerics::tracking;
 use crate::plot::{Mark, Plot, Raster, RefLine, Series, Style, XyPlot};
 use crate::recording::Recording;
+use super::common::{Tacho, TachoKind};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-/// `tacho:` the channel that gives the carrier's angle: a pulse tacho (`pulses_per_rev`), or a channel that
-/// holds the carrier's speed in rpm (`kind: speed`, a given speed profile).
-#[derive(Debug, Deserialize, JsonSchema)]
-#[serde(deny_unknown_fields)]
-pub struct Tacho {
-    /// The tacho channel of the recording.
-    pub channel: S<String>,
-    /// `pulses` (default) or `speed` (the channel is the carrier speed in rpm).
-    #[serde(default)]
-    pub kind: Option<S<TachoKind>>,
-    /// Pulses per carrier revolution (a pulse tacho).
-    #[serde(default)]
-    pub pulses_per_rev: Option<S<usize>>,
-    /// The trigger level, in the channel's unit (default: halfway between its lowest and highest value).
-    #[serde(default)]
-    pub level: Option<S<f64>>,
-}
-
-/// What a tacho channel holds.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
-#[serde(rename_all = "snake_case")]
-pub enum TachoKind {
-    /// Pulses, rising through a level once per 1/pulses_per_rev revolution.
-    Pulses,
-    /// The carrier's speed, rpm.
-    Speed,
-}
-
 /// The highest carrier speed a speed channel may read, rpm (as for every speed of a spec).
 const MAX_TACHO_RPM: f64 = 1e5;
-
-/// The virtual pulses per revolution of a speed channel's integrated angle.
-const SPEED_PULSES: usize = 64;
 
 /// `run_up` parameters.
 #[derive(Debug, Deserialize, JsonSchema)]
@@ -108,28 +78,6 @@ impl Spec {
         }
         v
     }
-    fn kind(&self) -> TachoKind {
-        self.tacho.kind.as_ref().map_or(TachoKind::Pulses, |k| k.value)
-    }
-    /// The pulse times, the pulses per revolution and the trigger level (none for a speed channel).
-    fn pulses(&self, x: &[f64], fs: f64) -> (Vec<f64>, usize, Option<f64>) {
-        match self.kind() {
-            TachoKind::Speed => (tracking::pulses_from_speed(x, fs, SPEED_PULSES), SPEED_PULSES, None),
-            TachoKind::Pulses => {
-                let level = self.level(x);
-                (tracking::rising_edges(x, fs, level), self.tacho.pulses_per_rev.as_ref().map_or(1, |p| p.value), Some(level))
-            }
-        }
-    }
-    fn level(&self, x: &[f64]) -> f64 {
-        self.tacho.level.as_ref().map_or_else(
-            || {
-                let (lo, hi) = x.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |a, v| (a.0.min(*v), a.1.max(*v)));
-                0.5 * (lo + hi)
-            },
-            |l| l.value,
-        )
-    }
 }
 
 impl Kind for Spec {
@@ -153,18 +101,18 @@ impl Kind for Spec {
         let Some(x) = rec.channel(&self.tacho.channel.value) else {
             return Err(ctx.error(&self.tacho.channel, "tacho.channel", format!("recording `{}` has no channel `{}`", rec.id, self.tacho.channel.value), Some(format!("its channels: {}", names.join(", ")))));
         };
-        match (self.kind(), &self.tacho.pulses_per_rev) {
+        match (self.tacho.kind(), &self.tacho.pulses_per_rev) {
             (TachoKind::Pulses, None) => return Err(ctx.error(&self.tacho.channel, "tacho.pulses_per_rev", "a pulse tacho needs its pulses per revolution", Some("or `kind: speed` for a channel in rpm".into()))),
             (TachoKind::Pulses, Some(p)) if !(1..=4096).contains(&p.value) => return Err(ctx.error(p, "tacho.pulses_per_rev", format!("must be 1 to 4096, got {}", p.value), None)),
             (TachoKind::Speed, Some(p)) => return Err(ctx.error(p, "tacho.pulses_per_rev", "a speed channel has no pulses (leave `pulses_per_rev` out)", None)),
             _ => {}
         }
         if let Some(l) = &self.tacho.level {
-            if !l.value.is_finite() || self.kind() == TachoKind::Speed {
+            if !l.value.is_finite() || self.tacho.kind() == TachoKind::Speed {
                 return Err(ctx.error(l, "tacho.level", "a finite level, for a pulse tacho only", None));
             }
         }
-        if self.kind() == TachoKind::Speed {
+        if self.tacho.kind() == TachoKind::Speed {
             // Read as it is before any pulse is made of it: every sample a forward speed the model can turn
             // at (so the virtual pulses, SPEED_PULSES a revolution, stay within what the samples can carry).
             let bad = x.iter().enumerate().find(|(_, v)| !(v.is_finite() && **v >= 0.0 && **v <= MAX_TACHO_RPM));
@@ -179,7 +127,7 @@ impl Kind for Spec {
                 return Err(ctx.error(&self.tacho.channel, "tacho.channel", msg, Some(hint.into())));
             }
         }
-        let (pulses, ppr, level) = self.pulses(x, rec.sample_rate_hz);
+        let (pulses, ppr, level) = self.tacho.pulses(x, rec.sample_rate_hz);
         if pulses.len() < 3 {
             let msg = match level {
                 Some(level) => format!("the tacho channel `{}` has {} pulse{} (rising through {}); a run-up needs at least 3", self.tacho.channel.value, pulses.len(), if pulses.len() == 1 { "" } else { "s" }, num::short(level)),
@@ -257,7 +205,7 @@ impl Kind for Spec {
         let rec = self.recording(ctx.recordings).ok_or_else(|| Error::Internal("no recording".into()))?;
         let fs = rec.sample_rate_hz;
         let x = rec.channel(&self.tacho.channel.value).ok_or_else(|| Error::Internal("no tacho channel".into()))?;
-        let (pulses, ppr, level) = self.pulses(x, fs);
+        let (pulses, ppr, level) = self.tacho.pulses(x, fs);
         let angle = tracking::Angle::new(&pulses, ppr).ok_or_else(|| Error::InsufficientData("the tacho has fewer than 3 increasing pulses".into()))?;
         let (t0, t1) = angle.span();
         let responses = self.responses(rec);
@@ -400,7 +348,7 @@ impl Kind for Spec {
         let r = Results {
             order_map: OrderMap { rpm: orpm, order: ocols, db: odb },
             recording: rec.id.clone(),
-            tacho: TachoResult { channel: self.tacho.channel.value.clone(), kind: self.kind(), pulses_per_rev: ppr, level, pulses: pulses.len(), revolutions: revs },
+            tacho: TachoResult { channel: self.tacho.channel.value.clone(), kind: self.tacho.kind(), pulses_per_rev: ppr, level, pulses: pulses.len(), revolutions: revs },
             speed: Speed { time_s: pulses.iter().step_by(ppr.max(1)).copied().collect(), rpm: pulses.iter().step_by(ppr.max(1)).map(|&t| angle.rpm(t)).collect() },
             samples_per_rev: per_rev,
             block_revolutions: block,

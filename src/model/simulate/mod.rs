@@ -4,4 +4,5 @@
 
 pub mod hammer;
 pub mod runup;
+pub mod sensors;
 pub mod signals;
