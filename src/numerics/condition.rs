@@ -481,6 +481,35 @@ pub fn envelope_spectrum(x: &[f64], fs: f64, band: (f64, f64), fmax: f64) -> (Ve
     ((0..bins).map(|k| k as f64 * df).collect(), spec[..bins].iter().map(|z| 2.0 * z.norm() / sw).collect())
 }
 
+/// Principal components of the rows of `z` (observations × variables, centred here): the share of the
+/// variance of each component (descending) and every row's scores on them.
+pub fn principal_components(z: &[Vec<f64>]) -> crate::error::Result<(Vec<f64>, Vec<Vec<f64>>)> {
+    let (n, m) = (z.len(), z.first().map_or(0, |r| r.len()));
+    if n < 2 || m == 0 {
+        return Ok((vec![0.0; m], vec![vec![0.0; m]; n]));
+    }
+    let mean: Vec<f64> = (0..m).map(|j| z.iter().map(|r| r[j]).sum::<f64>() / n as f64).collect();
+    let cov = super::Mat::<C64>::from_fn(m, m, |a, b| {
+        C64::new(z.iter().map(|r| (r[a] - mean[a]) * (r[b] - mean[b])).sum::<f64>() / (n - 1) as f64, 0.0)
+    });
+    let (values, vectors) = super::hermitian_eigen(&cov)?;
+    let order: Vec<usize> = (0..m).rev().collect();
+    let total: f64 = values.iter().map(|v| v.max(0.0)).sum::<f64>().max(f64::MIN_POSITIVE);
+    let explained = order.iter().map(|&j| values[j].max(0.0) / total).collect();
+    // Each eigenvector real, its largest component positive (the solver leaves a phase free).
+    let real: Vec<Vec<f64>> = order
+        .iter()
+        .map(|&j| {
+            let top = (0..m).max_by(|&a, &b| vectors[(a, j)].norm().total_cmp(&vectors[(b, j)].norm())).unwrap_or(0);
+            let phase = vectors[(top, j)].conj() / vectors[(top, j)].norm().max(f64::MIN_POSITIVE);
+            (0..m).map(|i| (vectors[(i, j)] * phase).re).collect()
+        })
+        .collect();
+    let scores =
+        z.iter().map(|r| real.iter().map(|v| (0..m).map(|i| (r[i] - mean[i]) * v[i]).sum()).collect()).collect();
+    Ok((explained, scores))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -228,140 +228,268 @@ impl Kind for Spec {
         Ok(())
     }
 
-    #[allow(clippy::too_many_lines)] // new in #37: to be split as #34 item 7 asks
     fn compute(&self, ctx: &RunCtx) -> Result<Results> {
         let Plant::Gear(g) = ctx.plant else { return Err(Error::Internal("no gear".into())) };
-        let t = g.teeth.ok_or_else(|| Error::Internal("no teeth".into()))?;
-        let planets = g.planet_count();
-        let who = self.averaged(planets).map_err(Error::Internal)?;
-        let (ratio, mesh) = self.member(g, who);
-        let meshing = Meshing { mesh, shaft: self.shaft_orders.as_ref().map_or(2, |s| s.value) };
-        let per_rev = self.per_rev(mesh);
-        let blocks = self.blocks.as_ref().map_or(4, |b| b.value);
-        let sigma = self.threshold_sigma.as_ref().map_or(3.0, |k| k.value);
-        let find = |id: &String| ctx.recordings.iter().find(|r| &r.id == id).ok_or_else(|| Error::Internal(format!("recording `{id}` vanished")));
-        let psi: Vec<f64> = g.planet_angles_deg().iter().map(|a| a.to_radians()).collect();
-        let window = |tacho_rev: f64| -> f64 {
-            match who {
-                Averaged::Planet(n) => {
-                    let phi = self.sensor_angle_deg.as_ref().map_or(0.0, |a| a.value).to_radians();
-                    let width = self.window_deg.as_ref().map_or(360.0 / planets as f64, |w| w.value).to_radians();
-                    crate::model::simulate::sensors::window(std::f64::consts::TAU * tacho_rev + psi[n - 1] - phi, width)
-                }
-                _ => 1.0,
-            }
-        };
-        let angle_of = |r: &Recording| -> Result<Angle> {
-            let tacho = r.channel(&self.tacho.channel.value).ok_or_else(|| Error::Internal("no tacho".into()))?;
-            let (pulses, ppr, _) = self.tacho.pulses(tacho, r.sample_rate_hz);
-            Angle::new(&pulses, ppr).ok_or_else(|| Error::InsufficientData(format!("recording `{}`: the tacho has fewer than 3 increasing pulses", r.id)))
-        };
-        let average = |r: &Recording, angle: &Angle, revs: std::ops::Range<usize>| -> Result<cm::Tsa> {
-            let x = r.channel(&self.channel.value).ok_or_else(|| Error::Internal("no channel".into()))?;
-            cm::tsa(x, r.sample_rate_hz, &MemberAngle { tacho: angle, ratio }, per_rev, &window, revs)
-                .ok_or_else(|| Error::InsufficientData(format!("recording `{}`: fewer than two revolutions of the {} to average", r.id, who.name())))
-        };
-        let revolutions = |a: &Angle| MemberAngle { tacho: a, ratio }.revolutions();
-        let base_angles: Vec<(&Recording, Angle)> = self.baseline.value.iter().map(|id| Ok((find(id)?, angle_of(find(id)?)?))).collect::<Result<_>>()?;
-        let shortest = base_angles.iter().map(|(_, a)| revolutions(a)).min().unwrap_or(0);
-        let block_revs = self.block_revolutions.as_ref().map_or(shortest / blocks, |b| b.value).max(2);
-        let bar = ctx.bar(base_angles.len() * blocks + self.recordings.value.len() * 3, "condition monitoring");
-        // The baseline's blocks: their variances normalise NA4 and NB4, their indicators give the spread.
-        let mut base_tsa = Vec::new();
-        for (r, a) in &base_angles {
-            for b in 0..blocks {
-                base_tsa.push(average(r, a, b * block_revs..(b + 1) * block_revs)?.average);
-                bar.tick();
-            }
-        }
-        let nb = base_tsa.len().max(1) as f64;
-        let parts: Vec<Baseline> = base_tsa.iter().map(|x| cm::baseline_of(x, meshing)).collect();
-        let base = Baseline {
-            residual_variance: parts.iter().map(|b| b.residual_variance).sum::<f64>() / nb,
-            envelope_variance: parts.iter().map(|b| b.envelope_variance).sum::<f64>() / nb,
-        };
-        let block_values: Vec<[f64; 12]> = base_tsa.iter().map(|x| values(&cm::indicators(x, meshing, base))).collect();
-        let thresholds: Vec<Threshold> = (0..12)
-            .map(|i| {
-                let v: Vec<f64> = block_values.iter().map(|b| b[i]).collect();
-                let mean = v.iter().sum::<f64>() / v.len().max(1) as f64;
-                let sd = (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (v.len().max(2) - 1) as f64).sqrt();
-                Threshold { indicator: INDICATORS[i].into(), baseline_mean: mean, baseline_sd: sd, threshold: mean + sigma * sd }
-            })
-            .collect();
+        let s = self.setup(g)?;
+        let bar = ctx.bar(self.baseline.value.len() * s.blocks + self.recordings.value.len() * 3, "condition monitoring");
+        let (base, block_revs, base_blocks) = self.baseline(ctx, &s, &bar)?;
+        let thresholds = thresholds(&base_blocks, s.sigma);
         let mut out = Vec::new();
-        let mut top_fault = 0.0f64;
-        let mut freqs: Vec<FaultFrequency> = Vec::new();
+        let mut blocks: Vec<(String, Vec<[f64; 12]>)> = Vec::new();
         for id in &self.recordings.value {
-            let r = find(id)?;
-            let angle = angle_of(r)?;
-            let tsa = average(r, &angle, 0..usize::MAX)?;
-            bar.tick();
-            // The indicators: the mean over blocks of as many revolutions as the baseline's.
-            let count = (revolutions(&angle) / block_revs).max(1);
-            let mut v = [0.0; 12];
-            for b in 0..count {
-                let part = values(&cm::indicators(&average(r, &angle, b * block_revs..(b + 1) * block_revs)?.average, meshing, base));
-                for (acc, x) in v.iter_mut().zip(part) {
-                    *acc += x / count as f64;
-                }
-            }
-            bar.tick();
-            let rpm = speed_rpm(self, r);
-            let ff = fault_frequencies(t, planets, rpm);
-            top_fault = top_fault.max(ff.iter().filter(|f| f.name.contains("fault")).map(|f| f.frequency_hz).fold(0.0, f64::max));
-            if freqs.is_empty() {
-                freqs = ff;
-            }
-            let x = r.channel(&self.channel.value).ok_or_else(|| Error::Internal("no channel".into()))?;
-            let x = &x[..x.len().min(MAX_ENVELOPE_SAMPLES)];
-            let fs = r.sample_rate_hz;
-            let kg = cm::kurtogram(x, LEVELS);
-            let band = self.envelope_band_hz.as_ref().map_or_else(|| kg.band(fs), |b| (b.value[0], b.value[1]));
-            let fmax = self.max_envelope_hz.as_ref().map_or(4.0 * top_fault, |f| f.value).min(fs / 2.0);
-            let (ef, ea) = cm::envelope_spectrum(x, fs, band, fmax);
-            bar.tick();
-            let exceeded: Vec<String> = (0..12).filter(|&i| v[i] > thresholds[i].threshold).map(|i| INDICATORS[i].to_string()).collect();
-            out.push(RecordingResult {
-                recording: id.clone(),
-                carrier_rpm: rpm,
-                revolutions: tsa.revolutions,
-                blocks: count,
-                effective_averages: tsa.effective_averages,
-                noise_reduction_db: 10.0 * tsa.effective_averages.max(1.0).log10(),
-                asynchronous_rms: tsa.asynchronous_rms,
-                indicators: INDICATORS.iter().zip(v).map(|(n, value)| IndicatorValue { indicator: (*n).into(), value }).collect(),
-                exceeded: exceeded.clone(),
-                verdict: if exceeded.is_empty() { "healthy".into() } else { "alarm".into() },
-                tsa: tsa.average.clone(),
-                difference: cm::difference(&tsa.average, meshing),
-                kurtogram: Kurtogram {
-                    frame_lengths: kg.frames.clone(),
-                    spectral_kurtosis: kg.sk.clone(),
-                    best_frame_length: kg.frames.get(kg.best.0).copied().unwrap_or(0),
-                    best_sk: kg.sk.get(kg.best.0).and_then(|r| r.get(kg.best.1)).copied().unwrap_or(0.0),
-                },
-                envelope_band_hz: [band.0, band.1],
-                envelope_frequencies_hz: ef,
-                envelope_amplitude: ea,
-                sample_rate_hz: fs,
-            });
+            let (res, parts) = self.judge(find(ctx, id)?, &s, base, block_revs, &thresholds, &bar)?;
+            out.push(res);
+            blocks.push((id.clone(), parts));
         }
+        let freqs = fault_frequencies(s.teeth, s.planets, out.first().map_or(0.0, |x| x.carrier_rpm));
         Ok(Results {
             channel: self.channel.value.clone(),
-            average: who.name(),
-            mesh_cycles_per_rev: mesh,
-            samples_per_rev: per_rev,
-            shaft_orders: meshing.shaft,
-            threshold_sigma: sigma,
+            average: s.who.name(),
+            mesh_cycles_per_rev: s.meshing.mesh,
+            samples_per_rev: s.per_rev,
+            shaft_orders: s.meshing.shaft,
+            threshold_sigma: s.sigma,
             baseline: self.baseline.value.clone(),
-            blocks,
+            blocks: s.blocks,
             block_revolutions: block_revs,
+            coverage: coverage(&s, self.window_deg.as_ref().map(|w| w.value)),
+            indicator_pca: indicator_pca(&self.baseline.value, &base_blocks, s.blocks, &blocks, &thresholds)?,
+            sidebands: sidebands(&s),
             thresholds,
             fault_frequencies: freqs,
             recordings: out,
         })
     }
+}
+
+/// What every average of an analysis shares.
+struct Setup {
+    who: Averaged,
+    teeth: crate::model::Teeth,
+    planets: usize,
+    ratio: f64,
+    meshing: Meshing,
+    per_rev: usize,
+    blocks: usize,
+    sigma: f64,
+    /// A planet's window: the sensor's angle and the window's width, rad, and the planets' angles.
+    window: Option<(f64, f64, Vec<f64>)>,
+}
+
+fn find<'a>(ctx: &RunCtx<'a>, id: &str) -> Result<&'a Recording> {
+    ctx.recordings.iter().find(|r| r.id == id).ok_or_else(|| Error::Internal(format!("recording `{id}` vanished")))
+}
+
+impl Spec {
+    fn setup(&self, g: &crate::model::GearParams) -> Result<Setup> {
+        let teeth = g.teeth.ok_or_else(|| Error::Internal("no teeth".into()))?;
+        let planets = g.planet_count();
+        let who = self.averaged(planets).map_err(Error::Internal)?;
+        let (ratio, mesh) = self.member(g, who);
+        let window = matches!(who, Averaged::Planet(_)).then(|| {
+            let phi = self.sensor_angle_deg.as_ref().map_or(0.0, |a| a.value).to_radians();
+            let width = self.window_deg.as_ref().map_or(360.0 / planets as f64, |w| w.value).to_radians();
+            (phi, width, g.planet_angles_deg().iter().map(|a| a.to_radians()).collect())
+        });
+        Ok(Setup {
+            who,
+            teeth,
+            planets,
+            ratio,
+            meshing: Meshing { mesh, shaft: self.shaft_orders.as_ref().map_or(2, |s| s.value) },
+            per_rev: self.per_rev(mesh),
+            blocks: self.blocks.as_ref().map_or(4, |b| b.value),
+            sigma: self.threshold_sigma.as_ref().map_or(3.0, |k| k.value),
+            window,
+        })
+    }
+
+    fn angle_of(&self, r: &Recording) -> Result<Angle> {
+        let tacho = r.channel(&self.tacho.channel.value).ok_or_else(|| Error::Internal("no tacho".into()))?;
+        let (pulses, ppr, _) = self.tacho.pulses(tacho, r.sample_rate_hz);
+        Angle::new(&pulses, ppr).ok_or_else(|| Error::InsufficientData(format!("recording `{}`: the tacho has fewer than 3 increasing pulses", r.id)))
+    }
+
+    /// The average of the member's revolutions `revs` of `r`.
+    fn average(&self, s: &Setup, r: &Recording, angle: &Angle, revs: std::ops::Range<usize>) -> Result<cm::Tsa> {
+        let x = r.channel(&self.channel.value).ok_or_else(|| Error::Internal("no channel".into()))?;
+        let weight = |tacho_rev: f64| match (&s.window, s.who) {
+            (Some((phi, width, psi)), Averaged::Planet(n)) => {
+                crate::model::simulate::sensors::window(std::f64::consts::TAU * tacho_rev + psi[n - 1] - phi, *width)
+            }
+            _ => 1.0,
+        };
+        cm::tsa(x, r.sample_rate_hz, &MemberAngle { tacho: angle, ratio: s.ratio }, s.per_rev, &weight, revs)
+            .ok_or_else(|| Error::InsufficientData(format!("recording `{}`: fewer than two revolutions of the {} to average", r.id, s.who.name())))
+    }
+
+    /// The baseline: the blocks' variances normalise NA4 and NB4, their indicators give the spread.
+    fn baseline(&self, ctx: &RunCtx, s: &Setup, bar: &crate::progress::Progress) -> Result<(Baseline, usize, Vec<[f64; 12]>)> {
+        let angles: Vec<(&Recording, Angle)> =
+            self.baseline.value.iter().map(|id| find(ctx, id).and_then(|r| Ok((r, self.angle_of(r)?)))).collect::<Result<_>>()?;
+        let shortest = angles.iter().map(|(_, a)| MemberAngle { tacho: a, ratio: s.ratio }.revolutions()).min().unwrap_or(0);
+        let block_revs = self.block_revolutions.as_ref().map_or(shortest / s.blocks, |b| b.value).max(2);
+        let mut averages = Vec::new();
+        for (r, a) in &angles {
+            for b in 0..s.blocks {
+                averages.push(self.average(s, r, a, b * block_revs..(b + 1) * block_revs)?.average);
+                bar.tick();
+            }
+        }
+        let nb = averages.len().max(1) as f64;
+        let parts: Vec<Baseline> = averages.iter().map(|x| cm::baseline_of(x, s.meshing)).collect();
+        let base = Baseline {
+            residual_variance: parts.iter().map(|b| b.residual_variance).sum::<f64>() / nb,
+            envelope_variance: parts.iter().map(|b| b.envelope_variance).sum::<f64>() / nb,
+        };
+        let values = averages.iter().map(|x| values(&cm::indicators(x, s.meshing, base))).collect();
+        Ok((base, block_revs, values))
+    }
+
+    /// One recording: its average over every revolution (the figure's), its indicators (the mean over
+    /// blocks of the baseline's length), the verdict, the kurtogram and the envelope spectrum.
+    fn judge(
+        &self,
+        r: &Recording,
+        s: &Setup,
+        base: Baseline,
+        block_revs: usize,
+        thresholds: &[Threshold],
+        bar: &crate::progress::Progress,
+    ) -> Result<(RecordingResult, Vec<[f64; 12]>)> {
+        let angle = self.angle_of(r)?;
+        let tsa = self.average(s, r, &angle, 0..usize::MAX)?;
+        bar.tick();
+        let count = (MemberAngle { tacho: &angle, ratio: s.ratio }.revolutions() / block_revs).max(1);
+        let parts: Vec<[f64; 12]> = (0..count)
+            .map(|b| Ok(values(&cm::indicators(&self.average(s, r, &angle, b * block_revs..(b + 1) * block_revs)?.average, s.meshing, base))))
+            .collect::<Result<_>>()?;
+        let v: Vec<f64> = (0..12).map(|i| parts.iter().map(|p| p[i]).sum::<f64>() / count as f64).collect();
+        bar.tick();
+        let rpm = speed_rpm(self, r);
+        let (kurtogram, band, (ef, ea)) = self.envelope(r, s, rpm)?;
+        bar.tick();
+        let exceeded: Vec<String> = (0..12).filter(|&i| v[i] > thresholds[i].threshold).map(|i| INDICATORS[i].to_string()).collect();
+        let result = RecordingResult {
+            recording: r.id.clone(),
+            carrier_rpm: rpm,
+            revolutions: tsa.revolutions,
+            blocks: count,
+            effective_averages: tsa.effective_averages,
+            noise_reduction_db: 10.0 * tsa.effective_averages.max(1.0).log10(),
+            asynchronous_rms: tsa.asynchronous_rms,
+            indicators: INDICATORS.iter().zip(&v).map(|(n, value)| IndicatorValue { indicator: (*n).into(), value: *value }).collect(),
+            verdict: if exceeded.is_empty() { "healthy".into() } else { "alarm".into() },
+            exceeded,
+            difference: cm::difference(&tsa.average, s.meshing),
+            order_amplitudes: cm::orders(&tsa.average).iter().map(|a| a.norm()).collect(),
+            tsa: tsa.average,
+            kurtogram,
+            envelope_band_hz: [band.0, band.1],
+            envelope_frequencies_hz: ef,
+            envelope_amplitude: ea,
+            sample_rate_hz: r.sample_rate_hz,
+        };
+        Ok((result, parts))
+    }
+
+    /// The kurtogram of the raw channel, the envelope's band and its spectrum.
+    #[allow(clippy::type_complexity)]
+    fn envelope(&self, r: &Recording, s: &Setup, rpm: f64) -> Result<(Kurtogram, (f64, f64), (Vec<f64>, Vec<f64>))> {
+        let x = r.channel(&self.channel.value).ok_or_else(|| Error::Internal("no channel".into()))?;
+        let x = &x[..x.len().min(MAX_ENVELOPE_SAMPLES)];
+        let fs = r.sample_rate_hz;
+        let kg = cm::kurtogram(x, LEVELS);
+        let band = self.envelope_band_hz.as_ref().map_or_else(|| kg.band(fs), |b| (b.value[0], b.value[1]));
+        let top_fault = fault_frequencies(s.teeth, s.planets, rpm)
+            .iter()
+            .filter(|f| f.name.contains("fault"))
+            .map(|f| f.frequency_hz)
+            .fold(0.0, f64::max);
+        let fmax = self.max_envelope_hz.as_ref().map_or(4.0 * top_fault, |f| f.value).min(fs / 2.0);
+        let k = Kurtogram {
+            best_frame_length: kg.frames.get(kg.best.0).copied().unwrap_or(0),
+            best_sk: kg.sk.get(kg.best.0).and_then(|r| r.get(kg.best.1)).copied().unwrap_or(0.0),
+            best_frequency_hz: kg.frames.get(kg.best.0).map_or(0.0, |n| kg.best.1 as f64 * fs / *n as f64),
+            frame_lengths: kg.frames,
+            spectral_kurtosis: kg.sk,
+        };
+        Ok((k, band, cm::envelope_spectrum(x, fs, band, fmax)))
+    }
+}
+
+/// Each indicator's mean + k·σ over the baseline's blocks.
+fn thresholds(blocks: &[[f64; 12]], sigma: f64) -> Vec<Threshold> {
+    (0..12)
+        .map(|i| {
+            let v: Vec<f64> = blocks.iter().map(|b| b[i]).collect();
+            let mean = v.iter().sum::<f64>() / v.len().max(1) as f64;
+            let sd = (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (v.len().max(2) - 1) as f64).sqrt();
+            Threshold { indicator: INDICATORS[i].into(), baseline_mean: mean, baseline_sd: sd, threshold: mean + sigma * sd }
+        })
+        .collect()
+}
+
+/// Principal components of the blocks' indicators, each standardised by the baseline's mean and σ and
+/// compressed by asinh (so that one gross fault does not hide the others; linear within ±1σ,
+/// logarithmic beyond): the share of the variance of the first two and every block's scores on them.
+fn indicator_pca(
+    baseline: &[String],
+    base_blocks: &[[f64; 12]],
+    per_baseline: usize,
+    judged: &[(String, Vec<[f64; 12]>)],
+    th: &[Threshold],
+) -> Result<IndicatorPca> {
+    let mut rows: Vec<(String, Vec<f64>)> = Vec::new();
+    for (k, b) in base_blocks.iter().enumerate() {
+        rows.push((baseline[k / per_baseline.max(1)].clone(), b.to_vec()));
+    }
+    for (id, parts) in judged {
+        if !baseline.contains(id) {
+            rows.extend(parts.iter().map(|p| (id.clone(), p.to_vec())));
+        }
+    }
+    let z: Vec<Vec<f64>> = rows
+        .iter()
+        .map(|(_, v)| v.iter().zip(th).map(|(x, t)| if t.baseline_sd > 0.0 { ((x - t.baseline_mean) / t.baseline_sd).asinh() } else { 0.0 }).collect())
+        .collect();
+    let (explained, scores) = cm::principal_components(&z)?;
+    Ok(IndicatorPca {
+        explained: explained.into_iter().take(2).collect(),
+        scores: rows.iter().zip(scores).map(|((id, _), s)| PcaScore { recording: id.clone(), pc1: s[0], pc2: s[1] }).collect(),
+    })
+}
+
+/// Which teeth a planet's windowed average covers: the planet's tooth at the ring mesh as the planet
+/// passes the window's centre moves by Z_r (mod Z_p) each carrier revolution, so it lands on
+/// Z_p/gcd(Z_r, Z_p) of the teeth; the window, W/2π of a carrier revolution wide, sweeps Z_r·W/2π teeth
+/// through the mesh on each pass, which covers every tooth when it is at least gcd(Z_r, Z_p).
+fn coverage(s: &Setup, window_deg: Option<f64>) -> Option<Coverage> {
+    let Averaged::Planet(_) = s.who else { return None };
+    let (zr, zp) = (s.teeth.ring as u64, s.teeth.planet as u64);
+    let g = gcd(zr, zp);
+    let width = window_deg.unwrap_or(360.0 / s.planets as f64);
+    let swept = zr as f64 * width / 360.0;
+    Some(Coverage { teeth_at_window_centre: (zp / g) as usize, teeth_swept_per_pass: swept, every_tooth: swept >= g as f64 })
+}
+
+fn gcd(a: u64, b: u64) -> u64 {
+    if b == 0 { a.max(1) } else { gcd(b, a % b) }
+}
+
+/// The carrier orders about the first two mesh harmonics, and whether a fixed sensor sees them from a
+/// healthy gear with equally spaced planets; `None` where the planets are not.
+fn sidebands(s: &Setup) -> Vec<Sideband> {
+    let (zr, n) = (s.teeth.ring as i64, s.planets as i64);
+    (1..=2)
+        .flat_map(|p| (-n..=n).map(move |q| (p, q)))
+        .map(|(p, q)| Sideband {
+            mesh_harmonic: p as u32,
+            offset: q,
+            carrier_order: p * zr + q,
+            healthy: crate::model::kinematics::healthy_sensor_line(p * zr + q, s.planets),
+        })
+        .collect()
 }
 
 /// The mean carrier speed from the tacho, rpm.
@@ -397,10 +525,60 @@ pub struct Results {
     pub block_revolutions: usize,
     /// The thresholds.
     pub thresholds: Vec<Threshold>,
+    /// A planet's average: which of its teeth it covers.
+    pub coverage: Option<Coverage>,
+    /// Principal components of the blocks' standardised indicators.
+    pub indicator_pca: IndicatorPca,
+    /// The lines about the mesh harmonics a healthy gear shows at a fixed sensor.
+    pub sidebands: Vec<Sideband>,
     /// The gear's characteristic frequencies at the first recording's speed.
     pub fault_frequencies: Vec<FaultFrequency>,
     /// Each recording.
     pub recordings: Vec<RecordingResult>,
+}
+
+/// Which teeth a planet's windowed average covers.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Coverage {
+    /// Teeth met at the window's centre, Z_p / gcd(Z_r, Z_p).
+    pub teeth_at_window_centre: usize,
+    /// Teeth swept through the mesh while the planet is in the window, Z_r·W/2π.
+    pub teeth_swept_per_pass: f64,
+    /// Whether the passes cover every tooth.
+    pub every_tooth: bool,
+}
+
+/// The PCA of the indicators.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct IndicatorPca {
+    /// The share of the variance of PC1 and PC2.
+    pub explained: Vec<f64>,
+    /// Every block's scores.
+    pub scores: Vec<PcaScore>,
+}
+
+/// One block's principal-component scores.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct PcaScore {
+    /// Its recording.
+    pub recording: String,
+    /// Score on PC1.
+    pub pc1: f64,
+    /// Score on PC2.
+    pub pc2: f64,
+}
+
+/// A line about a mesh harmonic at a fixed sensor.
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct Sideband {
+    /// The mesh harmonic p.
+    pub mesh_harmonic: u32,
+    /// The offset q in carrier orders.
+    pub offset: i64,
+    /// The carrier order p·Z_r + q.
+    pub carrier_order: i64,
+    /// Whether a healthy gear with equally spaced planets shows it ((p·Z_r + q)/N whole).
+    pub healthy: bool,
 }
 
 /// One indicator's threshold.
@@ -436,6 +614,8 @@ pub struct Kurtogram {
     pub best_frame_length: usize,
     /// The maximum.
     pub best_sk: f64,
+    /// Where it is, Hz.
+    pub best_frequency_hz: f64,
 }
 
 /// One recording's condition.
@@ -465,6 +645,8 @@ pub struct RecordingResult {
     pub tsa: Vec<f64>,
     /// Its difference signal.
     pub difference: Vec<f64>,
+    /// The amplitudes of its orders 0…N/2 (the order spectrum).
+    pub order_amplitudes: Vec<f64>,
     /// The kurtogram of the raw channel.
     pub kurtogram: Kurtogram,
     /// The envelope's band, Hz.
@@ -478,29 +660,52 @@ pub struct RecordingResult {
 }
 
 /// The text, the tables and the figures.
-#[allow(clippy::too_many_lines)] // new in #37: to be split as #34 item 7 asks
 pub fn present(r: &Results) -> Vec<Block> {
-    let mut blocks = vec![Block::Text(format!(
-        "Time-synchronous average of the {} over its revolutions{} ({} samples a revolution, {} mesh cycles), from the carrier tacho with the ring fixed. Regular signal: shaft orders 1–{}, the mesh harmonics and their first-order sidebands; the difference signal is the average less the regular signal, the residual less shaft orders and mesh harmonics only. Indicators are taken from averages of {} revolutions each (a recording's value is the mean over its blocks), since the noise left in an average changes them; thresholds are the mean + {}σ of the indicators of {} such blocks of each baseline recording ({}); NA4 and NB4 are normalised by the baseline's variances. Envelope spectra of the raw channel `{}` in the band of the kurtogram's maximum (spectral kurtosis over Hann frames of 2⁴–2¹⁰ samples).",
+    let mut blocks = vec![Block::Text(method_text(r))];
+    blocks.extend(tables(r));
+    blocks.push(tsa_figure(r));
+    blocks.push(order_figure(r));
+    blocks.push(trend_figure(r));
+    blocks.push(pca_figure(r));
+    blocks.push(kurtogram_figure(r));
+    blocks.push(envelope_figure(r));
+    blocks
+}
+
+fn method_text(r: &Results) -> String {
+    let cover = r.coverage.as_ref().map_or(String::new(), |c| {
+        format!(
+            " The planet's tooth at the window's centre steps by Z_r teeth each carrier revolution and so lands on {} of its teeth; the window sweeps {} teeth through the mesh on each pass, {}.",
+            c.teeth_at_window_centre,
+            num::sig(c.teeth_swept_per_pass, 3),
+            if c.every_tooth { "so every tooth is averaged" } else { "so some teeth are never averaged: widen the window" }
+        )
+    });
+    format!(
+        "Time-synchronous average of the {} over its revolutions{} ({} samples a revolution, {} mesh cycles), from the carrier tacho with the ring fixed.{} Regular signal: shaft orders 1–{}, the mesh harmonics and their first-order sidebands; the difference signal is the average less the regular signal, the residual less shaft orders and mesh harmonics only. Indicators are taken from averages of {} revolutions each (a recording's value is the mean over its blocks), since the noise left in an average changes them; thresholds are the mean + {}σ of the indicators of {} such blocks of each baseline recording ({}); NA4 and NB4 are normalised by the baseline's variances. Envelope spectra of the raw channel `{}` in the band of the kurtogram's maximum (spectral kurtosis over Hann frames of 2⁴–2¹⁰ samples).",
         r.average,
         if r.average == "sun" { " relative to the carrier" } else { "" },
         r.samples_per_rev,
         r.mesh_cycles_per_rev,
+        cover,
         r.shaft_orders,
         r.block_revolutions,
         num::short(r.threshold_sigma),
         r.blocks,
         r.baseline.join(", "),
         r.channel
-    ))];
-    blocks.push(Block::Table(Table::new(
-        "Verdict of each recording: the averaged revolutions, the noise reduction of the average (10·log₁₀ of the effective number of averages) and the indicators above their thresholds",
+    )
+}
+
+fn tables(r: &Results) -> Vec<Block> {
+    let verdicts = Table::new(
+        "Verdict of each recording: the averaged revolutions, the noise reduction of the average (10·log₁₀ of the effective number of averages) and how many indicators are above their thresholds (results.json lists them)",
         vec!["Recording".into(), "Carrier (rpm)".into(), "Revolutions".into(), Column::keyed("Noise reduction (dB)", "noise_reduction_db"), Column::split("Envelope band (Hz)", &["band_from_hz", "band_to_hz"]), "Verdict".into(), Column::keyed("Indicators above threshold", "indicators_above")],
         r.recordings
             .iter()
             .map(|x| vec![Cell::text(x.recording.clone()), Cell::fixed(x.carrier_rpm, 1), Cell::int(x.revolutions), Cell::fixed(x.noise_reduction_db, 1), Cell::values(&x.envelope_band_hz, format!("{}–{}", num::short(x.envelope_band_hz[0]), num::short(x.envelope_band_hz[1]))), Cell::text(x.verdict.clone()), Cell::text(if x.exceeded.is_empty() { "none".to_string() } else { format!("{} of {}", x.exceeded.len(), INDICATORS.len()) })])
             .collect(),
-    )));
+    );
     let mut rows = Vec::new();
     for (i, th) in r.thresholds.iter().enumerate() {
         for x in &r.recordings {
@@ -508,18 +713,27 @@ pub fn present(r: &Results) -> Vec<Block> {
             rows.push(vec![Cell::text(th.indicator.clone()), Cell::text(x.recording.clone()), Cell::num(v, num::sig(v, 4)), Cell::num(th.threshold, num::sig(th.threshold, 4)), Cell::text(if v > th.threshold { "above" } else { "below" })]);
         }
     }
-    blocks.push(Block::Table(Table::new(
+    let indicators = Table::new(
         "Condition indicators of each recording against the baseline's thresholds (mean + kσ of its blocks)",
         vec!["Indicator".into(), "Recording".into(), "Value".into(), "Threshold".into(), "Against threshold".into()],
         rows,
-    )));
-    blocks.push(Block::Table(Table::new(
+    );
+    let freqs = Table::new(
         "The gear's characteristic frequencies at the first recording's speed (ring fixed)",
         vec!["Frequency".into(), "Symbol".into(), Column::keyed("Hz", "frequency_hz"), "Carrier orders".into()],
         r.fault_frequencies.iter().map(|f| vec![Cell::text(f.name.clone()), Cell::text(f.symbol.clone()), Cell::num(f.frequency_hz, num::sig(f.frequency_hz, 5)), Cell::num(f.carrier_order, num::sig(f.carrier_order, 5))]).collect(),
-    )));
+    );
+    let sidebands = Table::new(
+        "Lines about the mesh harmonics at a fixed ring sensor (McFadden & Smith 1985): with equally spaced, identical planets a healthy gear shows carrier order p·Z_r + q only where it is a multiple of the planet count; a local fault fills in the others",
+        vec![Column::keyed("Mesh harmonic p", "mesh_harmonic"), Column::keyed("Offset q", "offset"), Column::keyed("Carrier order", "carrier_order"), Column::keyed("Healthy gear shows it", "healthy")],
+        r.sidebands.iter().map(|b| vec![Cell::int(b.mesh_harmonic as usize), Cell::num(b.offset as f64, format!("{:+}", b.offset)), Cell::num(b.carrier_order as f64, b.carrier_order.to_string()), Cell::text(if b.healthy { "yes" } else { "no" })]).collect(),
+    );
+    vec![Block::Table(verdicts), Block::Table(indicators), Block::Table(freqs), Block::Table(sidebands)]
+}
+
+fn tsa_figure(r: &Results) -> Block {
     let z = r.mesh_cycles_per_rev as f64;
-    let tsa_plots = r
+    let plots = r
         .recordings
         .iter()
         .map(|x| {
@@ -530,7 +744,25 @@ pub fn present(r: &Results) -> Vec<Block> {
             Plot::Xy(p)
         })
         .collect();
-    blocks.push(Block::Figures { caption: format!("Time-synchronous averages of the {} over one revolution and their difference signals: a local tooth fault shows as an impulse each time a planet meets the faulty tooth", r.average), plots: tsa_plots });
+    Block::Figures { caption: format!("Time-synchronous averages of the {} over one revolution and their difference signals: a local tooth fault shows as an impulse each time a planet meets the faulty tooth", r.average), plots }
+}
+
+fn order_figure(r: &Results) -> Block {
+    let z = r.mesh_cycles_per_rev;
+    let top = (2 * z + z / 2).max(8);
+    let series = r
+        .recordings
+        .iter()
+        .enumerate()
+        .map(|(c, x)| Series { name: x.recording.clone(), colour: c, points: x.order_amplitudes.iter().enumerate().skip(1).take(top).map(|(k, a)| (k as f64, *a)).filter(|p| p.1 > 0.0).collect(), style: Style::Line })
+        .collect();
+    let mut p = XyPlot::new(format!("Order spectra of the {} averages", r.average), format!("Order (per {} revolution)", r.average), format!("{} amplitude (m/s²)", r.channel), series);
+    p.y_log = true;
+    p.markers = (1..=2).map(|h| ((h * z) as f64, if h == 1 { "mesh".to_string() } else { format!("{h}× mesh") })).collect();
+    Block::Figures { caption: format!("Order spectra of the averages: the mesh harmonics (orders {z}, {}) and, with a local fault, the sidebands and low orders it fills in", 2 * z), plots: vec![Plot::Xy(p)] }
+}
+
+fn trend_figure(r: &Results) -> Block {
     let trend = XyPlot {
         x_integer: true,
         y_log: true,
@@ -549,8 +781,28 @@ pub fn present(r: &Results) -> Vec<Block> {
                 .collect(),
         )
     };
-    blocks.push(Block::Figures { caption: format!("Trend of the indicators over the recordings ({}), each over its threshold on a log scale: above 1 is an alarm", r.recordings.iter().map(|x| x.recording.as_str()).collect::<Vec<_>>().join(", ")), plots: vec![Plot::Xy(trend)] });
-    let kg_plots = r
+    Block::Figures { caption: format!("Trend of the indicators over the recordings ({}), each over its threshold on a log scale: above 1 is an alarm", r.recordings.iter().map(|x| x.recording.as_str()).collect::<Vec<_>>().join(", ")), plots: vec![Plot::Xy(trend)] }
+}
+
+fn pca_figure(r: &Results) -> Block {
+    let mut ids: Vec<&str> = Vec::new();
+    for s in &r.indicator_pca.scores {
+        if !ids.contains(&s.recording.as_str()) {
+            ids.push(&s.recording);
+        }
+    }
+    let series = ids
+        .iter()
+        .enumerate()
+        .map(|(c, id)| Series { name: (*id).into(), colour: c, points: r.indicator_pca.scores.iter().filter(|s| s.recording == *id).map(|s| (s.pc1, s.pc2)).collect(), style: Style::Points })
+        .collect();
+    let share = |k: usize| r.indicator_pca.explained.get(k).map_or(0.0, |v| 100.0 * v);
+    let p = XyPlot::new("Indicators in principal components", format!("PC1, {:.0} % of the variance (–)", share(0)), format!("PC2, {:.0} % (–)", share(1)), series);
+    Block::Figures { caption: format!("Principal components of the twelve indicators of every block of {} revolutions, each standardised by the baseline's mean and σ and compressed by asinh (linear within ±1σ, logarithmic beyond): the healthy blocks gather together and each fault stands apart from them", r.block_revolutions), plots: vec![Plot::Xy(p)] }
+}
+
+fn kurtogram_figure(r: &Results) -> Block {
+    let plots = r
         .recordings
         .iter()
         .filter_map(|x| {
@@ -567,27 +819,29 @@ pub fn present(r: &Results) -> Vec<Block> {
                 .map(|(n, row)| xs.iter().map(|f| row[((f * *n as f64 / fs).round() as usize).min(row.len() - 1)]).collect())
                 .collect();
             let top = values.iter().flatten().copied().fold(0.0f64, f64::max).max(1e-3);
-            let mut p = XyPlot::new(format!("{}: kurtogram", x.recording), "Frequency (Hz)", "Frame length (log₂ samples)", vec![]);
+            let best = (k.best_frequency_hz, (k.best_frame_length.max(1) as f64).log2());
+            let mut p = XyPlot::new(format!("{}: kurtogram", x.recording), "Frequency (Hz)", "Frame length (log₂ samples)", vec![Series { name: format!("maximum, SK {}", num::sig(k.best_sk, 3)), colour: 3, points: vec![best], style: Style::Hollow }]);
             let (y0, y1) = (ys.first().copied().unwrap_or(0.0) - 0.5, ys.last().copied().unwrap_or(1.0) + 0.5);
             p.x_range = Some((0.0, fs / 2.0));
             p.y_range = Some((y0, y1));
             p.raster = Some(Box::new(Raster { label: "Spectral kurtosis (–)".into(), x: xs, y: ys, values, range: (0.0, top) }));
-            p.legend = false;
             Some(Plot::Xy(p))
         })
         .collect();
-    blocks.push(Block::Figures { caption: "Kurtograms of the raw channel: the spectral kurtosis over frequency and frame length; the envelope's band is taken at the maximum".into(), plots: kg_plots });
+    Block::Figures { caption: "Kurtograms of the raw channel: the spectral kurtosis over frequency and frame length; the envelope's band is taken at the maximum (○)".into(), plots }
+}
+
+fn envelope_figure(r: &Results) -> Block {
     let markers: Vec<(f64, String)> = r.fault_frequencies.iter().filter(|f| f.name.contains("fault") && !f.name.contains("both")).map(|f| (f.frequency_hz, f.symbol.clone())).collect();
-    let env_plots = r
+    let plots = r
         .recordings
         .iter()
         .map(|x| {
-            let mut p = XyPlot::new(format!("{}: envelope spectrum", x.recording), "Frequency (Hz)", format!("Envelope amplitude (m/s²), band {}–{} Hz", num::short(x.envelope_band_hz[0]), num::short(x.envelope_band_hz[1])), vec![Series { name: "envelope".into(), colour: 0, points: x.envelope_frequencies_hz.iter().copied().zip(x.envelope_amplitude.iter().copied()).skip(1).collect(), style: Style::Line }]);
+            let mut p = XyPlot::new(format!("{}: envelope of {}–{} Hz", x.recording, num::short(x.envelope_band_hz[0]), num::short(x.envelope_band_hz[1])), "Frequency (Hz)", "Envelope amplitude (m/s²)", vec![Series { name: "envelope".into(), colour: 0, points: x.envelope_frequencies_hz.iter().copied().zip(x.envelope_amplitude.iter().copied()).skip(1).collect(), style: Style::Line }]);
             p.markers = markers.clone();
             p.legend = false;
             Plot::Xy(p)
         })
         .collect();
-    blocks.push(Block::Figures { caption: "Envelope spectra with the local-fault frequencies marked (N·f_sr: a sun tooth, f_pr: a planet tooth, N·f_c: a ring tooth)".into(), plots: env_plots });
-    blocks
+    Block::Figures { caption: "Envelope spectra with the local-fault frequencies marked (N·f_sr: a sun tooth, f_pr: a planet tooth, N·f_c: a ring tooth)".into(), plots }
 }
