@@ -111,7 +111,6 @@ pub fn modes(sys: &SecondOrder) -> Result<ModalReceptance> {
 
 /// The recorded sensor signals (m/s²) and the tacho (V) of `test` on the model `m` of `p`, whose
 /// equations in the carrier frame at the test's speed are `sys`, with their modes `modal`.
-#[allow(clippy::too_many_lines)] // new in #37: to be split as #34 item 7 asks
 pub fn simulate(
     m: &GearModel,
     p: &GearParams,
@@ -124,28 +123,8 @@ pub fn simulate(
     let omega = test.carrier_rpm * std::f64::consts::TAU / 60.0;
     let h = 1.0 / test.sample_rate_hz;
     let total = test.settle + test.samples;
-    let meshes: Vec<MeshOf> = [MeshKind::SunPlanet, MeshKind::RingPlanet]
-        .iter()
-        .flat_map(|&kind| {
-            let k = match kind {
-                MeshKind::SunPlanet => p.sun_planet.k,
-                MeshKind::RingPlanet => p.ring_planet.k,
-            };
-            (1..=planets).map(move |pl| (kind, pl, k))
-        })
-        .map(|(kind, pl, k)| (kind, pl, k, mesh_vector(m, p, kind, pl)))
-        .collect();
-    let te_at = |step: usize| -> Vec<f64> {
-        let th = omega * step as f64 * h;
-        let errs: Vec<(f64, f64)> = (0..planets).map(|pl| test.geometry.te(&test.faults, pl, th)).collect();
-        meshes
-            .iter()
-            .map(|(kind, pl, _, _)| match kind {
-                MeshKind::SunPlanet => errs[pl - 1].0,
-                MeshKind::RingPlanet => errs[pl - 1].1,
-            })
-            .collect()
-    };
+    let meshes = meshes_of(m, p);
+    let te_at = |step: usize| errors_at(test, &meshes, omega * step as f64 * h);
     // The stepper forms the force at sample k before it reports sample k (and k + 1 after): the last
     // force and errors formed are those of the sample being reported.
     let last_f = std::cell::RefCell::new(vec![0.0; n]);
@@ -163,17 +142,7 @@ pub fn simulate(
     };
     let minv: Vec<f64> = (0..n).map(|i| 1.0 / sys.m[(i, i)]).collect();
     let ring_xy = (m.index(BodyId::Ring, Dir::X), m.index(BodyId::Ring, Dir::Y));
-    let central: Vec<Option<(usize, usize, bool)>> = (0..n)
-        .map(|i| {
-            let d = &m.dofs[i];
-            let planet = matches!(d.body, BodyId::Planet(_));
-            match (planet, d.dir, m.index(d.body, Dir::X), m.index(d.body, Dir::Y)) {
-                (false, Dir::X, Some(x), Some(y)) => Some((x, y, false)),
-                (false, Dir::Y, Some(x), Some(y)) => Some((x, y, true)),
-                _ => None,
-            }
-        })
-        .collect();
+    let central = central_pairs(m);
     let ring_meshes: Vec<usize> = (0..meshes.len()).filter(|&j| meshes[j].0 == MeshKind::RingPlanet).collect();
     let mut channels = vec![vec![0.0; test.samples]; test.sensors.len()];
     let mut forces = vec![vec![0.0; test.samples]; planets];
@@ -186,13 +155,7 @@ pub fn simulate(
         let s = k - test.settle;
         let f = last_f.borrow();
         let errors = last_e.borrow();
-        for i in 0..n {
-            let mut r = f[i];
-            for j in 0..n {
-                r -= sys.c[(i, j)] * qd[j] + sys.k[(i, j)] * q[j];
-            }
-            acc[i] = r * minv[i];
-        }
+        accelerations(sys, &minv, &f, q, qd, &mut acc);
         let th = omega * k as f64 * h;
         // z̈ + 2iΩż − Ω²z rotated by the carrier angle: the fixed-frame acceleration of a central member.
         let fixed = |x: usize, y: usize| {
@@ -232,6 +195,51 @@ pub fn simulate(
         }
     };
     modal.respond(h, total, &mut force, &mut record);
+    let tacho = finish(m, test, &mut forces, &ring_part, &mut channels);
+    Ok((channels, tacho))
+}
+
+/// Every mesh of the model: sun–planet ones, then ring–planet ones, planet by planet.
+fn meshes_of(m: &GearModel, p: &GearParams) -> Vec<MeshOf> {
+    let planets = m.psi.len();
+    [MeshKind::SunPlanet, MeshKind::RingPlanet]
+        .iter()
+        .flat_map(|&kind| {
+            let k = match kind {
+                MeshKind::SunPlanet => p.sun_planet.k,
+                MeshKind::RingPlanet => p.ring_planet.k,
+            };
+            (1..=planets).map(move |pl| (kind, pl, k))
+        })
+        .map(|(kind, pl, k)| (kind, pl, k, mesh_vector(m, p, kind, pl)))
+        .collect()
+}
+
+/// For each coordinate that is a central member's x or y: its member's (x, y) indices and whether it is y.
+fn central_pairs(m: &GearModel) -> Vec<Option<(usize, usize, bool)>> {
+    (0..m.n())
+        .map(|i| {
+            let d = &m.dofs[i];
+            let planet = matches!(d.body, BodyId::Planet(_));
+            match (planet, d.dir, m.index(d.body, Dir::X), m.index(d.body, Dir::Y)) {
+                (false, Dir::X, Some(x), Some(y)) => Some((x, y, false)),
+                (false, Dir::Y, Some(x), Some(y)) => Some((x, y, true)),
+                _ => None,
+            }
+        })
+        .collect()
+}
+
+/// The ring sensors' windowed mesh forces added to their ring part, the noise, and the tacho.
+fn finish(
+    m: &GearModel,
+    test: &GearTest,
+    forces: &mut [Vec<f64>],
+    ring_part: &[Vec<f64>],
+    channels: &mut [Vec<f64>],
+) -> Vec<f64> {
+    let omega = test.carrier_rpm * std::f64::consts::TAU / 60.0;
+    let h = 1.0 / test.sample_rate_hz;
     for f in forces.iter_mut() {
         let mean = f.iter().sum::<f64>() / f.len().max(1) as f64;
         f.iter_mut().for_each(|v| *v -= mean);
@@ -259,11 +267,34 @@ pub fn simulate(
         }
     }
     let revs_per_s = test.carrier_rpm.abs() / 60.0;
-    let tacho = (0..test.samples)
+    (0..test.samples)
         .map(|s| {
             let t = (s + test.settle) as f64 * h;
             2.5 + 2.5 * (std::f64::consts::TAU * revs_per_s * t * test.pulses_per_rev as f64).sin()
         })
-        .collect();
-    Ok((channels, tacho))
+        .collect()
+}
+
+/// Each mesh's loaded transmission error at carrier angle θ_c, in the order of `meshes`.
+fn errors_at(test: &GearTest, meshes: &[MeshOf], theta_c: f64) -> Vec<f64> {
+    let errs: Vec<(f64, f64)> =
+        (0..test.geometry.psi.len()).map(|pl| test.geometry.te(&test.faults, pl, theta_c)).collect();
+    meshes
+        .iter()
+        .map(|(kind, pl, _, _)| match kind {
+            MeshKind::SunPlanet => errs[pl - 1].0,
+            MeshKind::RingPlanet => errs[pl - 1].1,
+        })
+        .collect()
+}
+
+/// q̈ = M⁻¹(f − C·q̇ − K·q) for a diagonal M (its inverse `minv`).
+fn accelerations(sys: &SecondOrder, minv: &[f64], f: &[f64], q: &[f64], qd: &[f64], acc: &mut [f64]) {
+    for (i, a) in acc.iter_mut().enumerate() {
+        let mut r = f[i];
+        for j in 0..q.len() {
+            r -= sys.c[(i, j)] * qd[j] + sys.k[(i, j)] * q[j];
+        }
+        *a = r * minv[i];
+    }
 }
