@@ -153,7 +153,6 @@ fn fraction(src: &Source, v: &S<f64>, at: &str, max: f64, why: &str) -> Result<f
 }
 
 /// One fault, checked against the gear (`teeth`: sun, planet, ring; `contact`: the meshes' ratios).
-#[allow(clippy::too_many_lines)] // new in #37: to be split as #34 item 7 asks
 fn fault_of(
     src: &Source,
     f: &FaultSpec,
@@ -229,8 +228,15 @@ fn fault_of(
         Member::Ring => contact.1,
         Member::Planet(_) => contact.0.min(contact.1),
     };
+    let damage = damage_of(src, f, at, eps)?;
+    Ok((Some(ToothFault { member, tooth: tooth.value - 1, damage }), None))
+}
+
+/// Simulates the gear test on the spec's gear.
+/// A tooth's damage (`crack`, `spall` or `broken`) on a member whose meshes have the contact ratio ε.
+fn damage_of(src: &Source, f: &FaultSpec, at: &str, eps: f64) -> Result<ToothDamage> {
     let limit = crate::model::faults::max_loss(eps);
-    let damage = if let Some(c) = &f.crack {
+    Ok(if let Some(c) = &f.crack {
         let why = format!(
             "a tooth pair cannot lose more than its whole stiffness, and a mesh of contact ratio {eps:.3} keeps 5 %"
         );
@@ -266,13 +272,10 @@ fn fault_of(
             ));
         }
         ToothDamage::StiffnessLoss(1.0)
-    };
-    Ok((Some(ToothFault { member, tooth: tooth.value - 1, damage }), None))
+    })
 }
 
-/// Simulates the gear test on the spec's gear.
 #[allow(clippy::too_many_arguments)]
-#[allow(clippy::too_many_lines)] // new in #37: to be split as #34 item 7 asks
 pub(super) fn load(
     r: &GearTestSpec,
     id: &S<String>,
@@ -296,13 +299,66 @@ pub(super) fn load(
         (g.teeth, g.module_mm, crate::model::kinematics::gear_contact_ratios(g))
     else {
         return Err(src.error(
-                &r.carrier_rpm,
-                format!("{at}.carrier_rpm"),
-                "a gear test needs the gear's teeth and module (the mesh counts, the contact ratios and the static mesh load)",
-                Some("add `teeth: {sun: …, planet: …, ring: …}` and `module_mm:` to `gear:`".into()),
-            ));
+            &r.carrier_rpm,
+            format!("{at}.carrier_rpm"),
+            "a gear test needs the gear's teeth and module (the mesh counts, the contact ratios and the static mesh load)",
+            Some("add `teeth: {sun: …, planet: …, ring: …}` and `module_mm:` to `gear:`".into()),
+        ));
     };
     let planets = g.planet_count();
+    let (rpm, torque, fs, duration) = operating_point(src, r, &at, t)?;
+    let teeth = (t.sun, t.planet, t.ring);
+    let mut faults = Faults::default();
+    for (i, f) in r.faults.iter().flatten().enumerate() {
+        let (tooth, ecc) = fault_of(src, f, &format!("{at}.faults[{i}]"), planets, teeth, contact)?;
+        faults.teeth.extend(tooth);
+        faults.eccentricities.extend(ecc);
+    }
+    let m = crate::model::build(g);
+    let warnings = std::cell::RefCell::new(Vec::new());
+    let files = crate::input::files::Files::default();
+    let ctx = coordinate_ctx(id, src, &at, limits, plant, &warnings, &files);
+    let list = sensors_of(src, r, &at, g, &m, &ctx)?;
+    let (tacho, ppr, noise, te) = extras(src, r, &at, fs, rpm)?;
+    // The static mesh load of each planet: the sun torque over N base radii.
+    let base_radius = module_mm * 1e-3 * t.sun as f64 / 2.0 * g.alpha_sun_deg.to_radians().cos();
+    let load = torque / (planets as f64 * base_radius);
+    let geometry = Geometry {
+        teeth,
+        psi: m.psi.clone(),
+        contact,
+        static_deflection: (
+            load / g.sun_planet.k.max(f64::MIN_POSITIVE),
+            load / g.ring_planet.k.max(f64::MIN_POSITIVE),
+        ),
+        healthy_te_m: te,
+    };
+    let sys = m.system(crate::model::Frame::Rotating, rpm * std::f64::consts::TAU / 60.0, true);
+    let modal = sensors::modes(&sys).map_err(|e| {
+        src.error(&r.carrier_rpm, at.clone(), e.to_string().trim_start_matches("numerical error: ").to_string(), None)
+    })?;
+    let (samples, settle) = budget(src, r, &at, limits, &modal, m.n(), planets, list.len(), (fs, duration))?;
+    let test = GearTest {
+        carrier_rpm: rpm,
+        sample_rate_hz: fs,
+        samples,
+        settle,
+        geometry,
+        faults,
+        sensors: list,
+        pulses_per_rev: ppr,
+        noise,
+        seed: r.seed.unwrap_or(1),
+    };
+    let (acc, tacho_signal) = sensors::simulate(&m, g, &sys, &modal, &test)
+        .map_err(|e| src.error(&r.duration_s, at.clone(), e.to_string(), None))?;
+    condition.entry("carrier_rpm".into()).or_insert(rpm);
+    condition.entry("torque_nm".into()).or_insert(torque);
+    Ok(recording(id, write, r, &test, &m, acc, (tacho, tacho_signal), condition))
+}
+
+/// The carrier speed, the torque, the sample rate and the duration, checked.
+fn operating_point(src: &Source, r: &GearTestSpec, at: &str, t: crate::model::Teeth) -> Result<(f64, f64, f64, f64)> {
     let rpm = r.carrier_rpm.value;
     if !(rpm.is_finite() && rpm != 0.0 && rpm.abs() <= 1e5) {
         return Err(src.error(
@@ -327,18 +383,19 @@ pub(super) fn load(
             )),
         ));
     }
-    let teeth = (t.sun, t.planet, t.ring);
-    let mut faults = Faults::default();
-    for (i, f) in r.faults.iter().flatten().enumerate() {
-        let (tooth, ecc) = fault_of(src, f, &format!("{at}.faults[{i}]"), planets, teeth, contact)?;
-        faults.teeth.extend(tooth);
-        faults.eccentricities.extend(ecc);
-    }
-    let m = crate::model::build(g);
-    let n = m.n();
-    let warnings = std::cell::RefCell::new(Vec::new());
-    let files = crate::input::files::Files::default();
-    let ctx = coordinate_ctx(id, src, &at, limits, plant, &warnings, &files);
+    Ok((rpm, torque, fs, duration))
+}
+
+/// The sensors: on the ring or at coordinates.
+fn sensors_of(
+    src: &Source,
+    r: &GearTestSpec,
+    at: &str,
+    g: &crate::model::GearParams,
+    m: &crate::model::GearModel,
+    ctx: &crate::input::CheckCtx,
+) -> Result<Vec<Sensor>> {
+    let (planets, n) = (g.planet_count(), m.n());
     let spacing = 360.0 / planets as f64;
     let mut list = Vec::new();
     for (name, s) in &r.sensors.value.0 {
@@ -366,13 +423,18 @@ pub(super) fn load(
                         return Err(src.error(w, field, "`window_deg` and `gain` belong to a ring sensor (`ring_angle_deg`)", None));
                     }
                     let c = crate::input::values::CoordSpec { body: s.body.clone(), dir: s.dir.clone(), dof: s.dof.clone() };
-                    Sensor::Coordinate(c.resolve_in(&ctx, Some(&m), n, &format!("sensors.{name}"))?)
+                    Sensor::Coordinate(c.resolve_in(ctx, Some(m), n, &format!("sensors.{name}"))?)
                 }
             });
     }
     if list.is_empty() {
         return Err(src.error(&r.sensors, format!("{at}.sensors"), "needs at least one sensor", None));
     }
+    Ok(list)
+}
+
+/// The tacho's name and pulses, the noise and the healthy transmission error, checked.
+fn extras(src: &Source, r: &GearTestSpec, at: &str, fs: f64, rpm: f64) -> Result<(String, usize, f64, f64)> {
     let tacho = r.tacho_channel.as_ref().map_or("tacho".to_string(), |t| t.value.clone());
     if r.sensors.value.0.iter().any(|x| x.0 == tacho) {
         return Err(src.error(
@@ -419,36 +481,34 @@ pub(super) fn load(
         }
         None => 0.5e-6,
     };
-    // The static mesh load of each planet: the sun torque over N base radii.
-    let base_radius = module_mm * 1e-3 * t.sun as f64 / 2.0 * g.alpha_sun_deg.to_radians().cos();
-    let load = torque / (planets as f64 * base_radius);
-    let geometry = Geometry {
-        teeth,
-        psi: m.psi.clone(),
-        contact,
-        static_deflection: (
-            load / g.sun_planet.k.max(f64::MIN_POSITIVE),
-            load / g.ring_planet.k.max(f64::MIN_POSITIVE),
-        ),
-        healthy_te_m: te,
-    };
-    let omega = rpm * std::f64::consts::TAU / 60.0;
-    let sys = m.system(crate::model::Frame::Rotating, omega, true);
-    let modal = sensors::modes(&sys).map_err(|e| {
-        src.error(&r.carrier_rpm, at.clone(), e.to_string().trim_start_matches("numerical error: ").to_string(), None)
-    })?;
+    Ok((tacho, ppr, noise, te))
+}
+
+/// The samples recorded and those of settling before them, within the budgets.
+#[allow(clippy::too_many_arguments)]
+fn budget(
+    src: &Source,
+    r: &GearTestSpec,
+    at: &str,
+    limits: &super::budget::Limits,
+    modal: &crate::numerics::ModalReceptance,
+    n: usize,
+    planets: usize,
+    sensors: usize,
+    (fs, duration): (f64, f64),
+) -> Result<(usize, usize)> {
     let settle_s = 25.0 / modal.slowest_decay();
     if settle_s.is_nan() || settle_s > MAX_SETTLE_S {
         return Err(src.error(
                 &r.carrier_rpm,
-                at,
+                at.to_string(),
                 format!("the slowest mode decays by e⁻²⁵ only after {settle_s:.0} s (more than {MAX_SETTLE_S} s of transient before the record)"),
                 Some("give the bearings and meshes more damping".into()),
             ));
     }
     let samples = duration * fs;
     let settle = (settle_s * fs).ceil();
-    let max = max_samples(limits, list.len() + 2 + planets);
+    let max = max_samples(limits, sensors + 2 + planets);
     if !(samples >= 64.0 && samples <= max as f64) {
         return Err(src.error(
             &r.duration_s,
@@ -467,22 +527,22 @@ pub(super) fn load(
                 Some("shorten `duration_s`, lower the sample rate, or raise `limits: {work_gflop: …}`".into()),
             ));
     }
-    let test = GearTest {
-        carrier_rpm: rpm,
-        sample_rate_hz: fs,
-        samples: samples.round() as usize,
-        settle: settle as usize,
-        geometry,
-        faults,
-        sensors: list,
-        pulses_per_rev: ppr,
-        noise,
-        seed: r.seed.unwrap_or(1),
-    };
-    let (acc, tacho_signal) = sensors::simulate(&m, g, &sys, &modal, &test)
-        .map_err(|e| src.error(&r.duration_s, at.clone(), e.to_string(), None))?;
-    condition.entry("carrier_rpm".into()).or_insert(rpm);
-    condition.entry("torque_nm".into()).or_insert(torque);
+    Ok((samples.round() as usize, settle as usize))
+}
+
+/// The recording of the test's channels and its tacho.
+#[allow(clippy::too_many_arguments)]
+fn recording(
+    id: &S<String>,
+    write: bool,
+    r: &GearTestSpec,
+    test: &GearTest,
+    m: &crate::model::GearModel,
+    acc: Vec<Vec<f64>>,
+    (tacho, tacho_signal): (String, Vec<f64>),
+    condition: BTreeMap<String, f64>,
+) -> Recording {
+    let fs = test.sample_rate_hz;
     let mut channels: Vec<(String, Vec<f64>)> = r.sensors.value.0.iter().map(|x| x.0.clone()).zip(acc).collect();
     channels.push((tacho, tacho_signal));
     let mut dofs: Vec<(String, i64, i32)> = test
@@ -496,7 +556,7 @@ pub(super) fn load(
     dofs.push(("tacho".into(), 1, 0));
     let mut axes: Vec<(i32, &str, &str)> = test.sensors.iter().map(|_| (12, "Acceleration", "m/s^2")).collect();
     axes.push((1, "Tacho", "V"));
-    Ok(Recording {
+    Recording {
         id: id.value.clone(),
         sample_rate_hz: fs,
         achieved_rate_hz: None,
@@ -507,5 +567,5 @@ pub(super) fn load(
         warnings: Vec::new(),
         files: Vec::new(),
     }
-    .written(write, &dofs, &axes))
+    .written(write, &dofs, &axes)
 }
