@@ -226,3 +226,32 @@ pub fn healthy_sensor_line(order: i64, planets: usize) -> bool {
 pub fn sun_fault_line(j: i64, q: i64, planets: usize) -> bool {
     planets > 0 && (q - j).rem_euclid(planets as i64) == 0
 }
+
+/// Which teeth of a planet an average windowed at a fixed sensor covers (McFadden 1994): the planet's
+/// tooth at the ring mesh as it passes the window's centre moves by Z_r (mod Z_p) each carrier
+/// revolution, so it lands on Z_p/gcd(Z_r, Z_p) of the teeth; a window `window_deg` wide sweeps
+/// Z_r·W/360° teeth through the mesh on each pass, which covers every tooth when it is at least
+/// gcd(Z_r, Z_p). Returns (teeth at the centre, teeth swept a pass, every tooth covered).
+pub fn planet_coverage(t: Teeth, window_deg: f64) -> (usize, f64, bool) {
+    fn gcd(a: u64, b: u64) -> u64 {
+        if b == 0 {
+            a.max(1)
+        } else {
+            gcd(b, a % b)
+        }
+    }
+    let (zr, zp) = (t.ring as u64, t.planet as u64);
+    let g = gcd(zr, zp);
+    let swept = zr as f64 * window_deg / 360.0;
+    ((zp / g) as usize, swept, swept >= g as f64)
+}
+
+/// The carrier orders p·Z_r + q about the mesh harmonics p = 1…`harmonics` (|q| ≤ N), and whether a fixed
+/// sensor sees each from a healthy gear of N equally spaced planets ([`healthy_sensor_line`]).
+pub fn fixed_sensor_lines(ring_teeth: u32, planets: usize, harmonics: u32) -> Vec<(u32, i64, i64, bool)> {
+    let (zr, n) = (ring_teeth as i64, planets as i64);
+    (1..=harmonics)
+        .flat_map(|p| (-n..=n).map(move |q| (p, q)))
+        .map(|(p, q)| (p, q, p as i64 * zr + q, healthy_sensor_line(p as i64 * zr + q, planets)))
+        .collect()
+}

@@ -456,6 +456,21 @@ pub fn kurtogram(x: &[f64], levels: std::ops::RangeInclusive<u32>) -> Kurtogram 
     Kurtogram { frames, sk, best }
 }
 
+/// A kurtogram's rows on the finest row's frequencies (each row's nearest bin), for a colour map: the
+/// frequencies (Hz) and values[row][column]; `None` without rows.
+pub fn kurtogram_grid(frames: &[usize], sk: &[Vec<f64>], fs: f64) -> Option<(Vec<f64>, Vec<Vec<f64>>)> {
+    let finest = *frames.last()?;
+    let xs: Vec<f64> = (0..finest / 2 + 1).map(|c| c as f64 * fs / finest as f64).collect();
+    let values = frames
+        .iter()
+        .zip(sk)
+        .map(|(n, row)| {
+            xs.iter().map(|f| row[((f * *n as f64 / fs).round() as usize).min(row.len().max(1) - 1)]).collect()
+        })
+        .collect();
+    Some((xs, values))
+}
+
 /// The one-sided amplitude spectrum of the envelope of `x`'s band [lo, hi] Hz (the envelope's mean
 /// removed, Hann window, amplitude-corrected): frequencies (Hz) and amplitudes up to `fmax`.
 pub fn envelope_spectrum(x: &[f64], fs: f64, band: (f64, f64), fmax: f64) -> (Vec<f64>, Vec<f64>) {
@@ -479,6 +494,19 @@ pub fn envelope_spectrum(x: &[f64], fs: f64, band: (f64, f64), fmax: f64) -> (Ve
     }
     let bins = ((fmax / df).floor() as usize + 1).min(spec.len());
     ((0..bins).map(|k| k as f64 * df).collect(), spec[..bins].iter().map(|z| 2.0 * z.norm() / sw).collect())
+}
+
+/// The mean and the sample standard deviation (n − 1) of `v`.
+pub fn mean_sd(v: &[f64]) -> (f64, f64) {
+    let mean = v.iter().sum::<f64>() / v.len().max(1) as f64;
+    let sd = (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (v.len().max(2) - 1) as f64).sqrt();
+    (mean, sd)
+}
+
+/// Each value standardised, (v − mean)/σ, and compressed by asinh (linear within ±1σ, logarithmic
+/// beyond); 0 where σ is 0.
+pub fn standardise_asinh(v: &[f64], mean: &[f64], sd: &[f64]) -> Vec<f64> {
+    v.iter().zip(mean.iter().zip(sd)).map(|(x, (m, s))| if *s > 0.0 { ((x - m) / s).asinh() } else { 0.0 }).collect()
 }
 
 /// Principal components of the rows of `z` (observations × variables, centred here): the share of the

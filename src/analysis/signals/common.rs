@@ -114,4 +114,13 @@ impl Tacho {
             |l| l.value,
         )
     }
+
+    /// The mean speed over the pulses of tacho channel `x` (sampled at `fs`), rpm; 0 with fewer than two.
+    pub fn mean_rpm(&self, x: &[f64], fs: f64) -> f64 {
+        let (p, ppr, _) = self.pulses(x, fs);
+        match (p.first(), p.last()) {
+            (Some(a), Some(b)) if b > a => (p.len() - 1) as f64 / ppr as f64 / (b - a) * 60.0,
+            _ => 0.0,
+        }
+    }
 }

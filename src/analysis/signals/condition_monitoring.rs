@@ -124,15 +124,6 @@ impl Spec {
     fn per_rev(&self, mesh: usize) -> usize {
         self.samples_per_rev.as_ref().map_or_else(|| (8 * mesh.max(1)).next_power_of_two(), |s| s.value)
     }
-    fn all_ids(&self) -> Vec<String> {
-        let mut v = self.baseline.value.clone();
-        for id in &self.recordings.value {
-            if !v.contains(id) {
-                v.push(id.clone());
-            }
-        }
-        v
-    }
 }
 
 impl Kind for Spec {
@@ -146,7 +137,7 @@ impl Kind for Spec {
         let samples: f64 = ctx
             .recordings
             .iter()
-            .filter(|r| self.all_ids().contains(&r.id))
+            .filter(|r| self.baseline.value.contains(&r.id) || self.recordings.value.contains(&r.id))
             .map(|r| r.channels.first().map_or(0.0, |c| c.1.len() as f64))
             .sum();
         // Angular resampling (bisection for each angle, 16-tap Lanczos) of the whole record and of its
@@ -183,7 +174,6 @@ impl Kind for Spec {
         let recs = check_recordings(ctx, &self.recordings, "recordings")?;
         let base = check_recordings(ctx, &self.baseline, "baseline")?;
         let (ratio, mesh) = self.member(g, who);
-        let per_rev = self.per_rev(mesh);
         if let Some(s) = self.samples_per_rev.as_ref().filter(|s| !(s.value >= 4 * mesh.max(1) && s.value <= 1 << 16)) {
             return Err(ctx.error(s, "samples_per_rev", format!("must be 4 × the {mesh} mesh cycles a revolution ({}) to 65536, got {}", 4 * mesh, s.value), None));
         }
@@ -194,7 +184,6 @@ impl Kind for Spec {
         if let Some(k) = self.threshold_sigma.as_ref().filter(|k| !(k.value.is_finite() && k.value > 0.0 && k.value <= 10.0)) {
             return Err(ctx.error(k, "threshold_sigma", format!("must be above 0 and at most 10, got {}", k.value), None));
         }
-        let _ = per_rev;
         for (r, is_base) in recs.iter().map(|r| (*r, false)).chain(base.iter().map(|r| (*r, true))) {
             let field = if is_base { "baseline" } else { "recordings" };
             if r.channel(&self.channel.value).is_none() {
@@ -366,7 +355,7 @@ impl Spec {
             .collect::<Result<_>>()?;
         let v: Vec<f64> = (0..12).map(|i| parts.iter().map(|p| p[i]).sum::<f64>() / count as f64).collect();
         bar.tick();
-        let rpm = speed_rpm(self, r);
+        let rpm = r.channel(&self.tacho.channel.value).map_or(0.0, |x| self.tacho.mean_rpm(x, r.sample_rate_hz));
         let (kurtogram, band, (ef, ea)) = self.envelope(r, s, rpm)?;
         bar.tick();
         let exceeded: Vec<String> = (0..12).filter(|&i| v[i] > thresholds[i].threshold).map(|i| INDICATORS[i].to_string()).collect();
@@ -422,9 +411,7 @@ impl Spec {
 fn thresholds(blocks: &[[f64; 12]], sigma: f64) -> Vec<Threshold> {
     (0..12)
         .map(|i| {
-            let v: Vec<f64> = blocks.iter().map(|b| b[i]).collect();
-            let mean = v.iter().sum::<f64>() / v.len().max(1) as f64;
-            let sd = (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (v.len().max(2) - 1) as f64).sqrt();
+            let (mean, sd) = cm::mean_sd(&blocks.iter().map(|b| b[i]).collect::<Vec<_>>());
             Threshold { indicator: INDICATORS[i].into(), baseline_mean: mean, baseline_sd: sd, threshold: mean + sigma * sd }
         })
         .collect()
@@ -449,10 +436,8 @@ fn indicator_pca(
             rows.extend(parts.iter().map(|p| (id.clone(), p.to_vec())));
         }
     }
-    let z: Vec<Vec<f64>> = rows
-        .iter()
-        .map(|(_, v)| v.iter().zip(th).map(|(x, t)| if t.baseline_sd > 0.0 { ((x - t.baseline_mean) / t.baseline_sd).asinh() } else { 0.0 }).collect())
-        .collect();
+    let (mean, sd): (Vec<f64>, Vec<f64>) = th.iter().map(|t| (t.baseline_mean, t.baseline_sd)).unzip();
+    let z: Vec<Vec<f64>> = rows.iter().map(|(_, v)| cm::standardise_asinh(v, &mean, &sd)).collect();
     let (explained, scores) = cm::principal_components(&z)?;
     Ok(IndicatorPca {
         explained: explained.into_iter().take(2).collect(),
@@ -460,46 +445,19 @@ fn indicator_pca(
     })
 }
 
-/// Which teeth a planet's windowed average covers: the planet's tooth at the ring mesh as the planet
-/// passes the window's centre moves by Z_r (mod Z_p) each carrier revolution, so it lands on
-/// Z_p/gcd(Z_r, Z_p) of the teeth; the window, W/2π of a carrier revolution wide, sweeps Z_r·W/2π teeth
-/// through the mesh on each pass, which covers every tooth when it is at least gcd(Z_r, Z_p).
+/// Which teeth a planet's windowed average covers ([`crate::model::kinematics::planet_coverage`]).
 fn coverage(s: &Setup, window_deg: Option<f64>) -> Option<Coverage> {
     let Averaged::Planet(_) = s.who else { return None };
-    let (zr, zp) = (s.teeth.ring as u64, s.teeth.planet as u64);
-    let g = gcd(zr, zp);
     let width = window_deg.unwrap_or(360.0 / s.planets as f64);
-    let swept = zr as f64 * width / 360.0;
-    Some(Coverage { teeth_at_window_centre: (zp / g) as usize, teeth_swept_per_pass: swept, every_tooth: swept >= g as f64 })
-}
-
-fn gcd(a: u64, b: u64) -> u64 {
-    if b == 0 { a.max(1) } else { gcd(b, a % b) }
+    let (centre, swept, every) = crate::model::kinematics::planet_coverage(s.teeth, width);
+    Some(Coverage { teeth_at_window_centre: centre, teeth_swept_per_pass: swept, every_tooth: every })
 }
 
 /// The carrier orders about the first two mesh harmonics, and whether a fixed sensor sees them from a
 /// healthy gear with equally spaced planets; `None` where the planets are not.
 fn sidebands(s: &Setup) -> Vec<Sideband> {
-    let (zr, n) = (s.teeth.ring as i64, s.planets as i64);
-    (1..=2)
-        .flat_map(|p| (-n..=n).map(move |q| (p, q)))
-        .map(|(p, q)| Sideband {
-            mesh_harmonic: p as u32,
-            offset: q,
-            carrier_order: p * zr + q,
-            healthy: crate::model::kinematics::healthy_sensor_line(p * zr + q, s.planets),
-        })
-        .collect()
-}
-
-/// The mean carrier speed from the tacho, rpm.
-fn speed_rpm(s: &Spec, r: &Recording) -> f64 {
-    let Some(x) = r.channel(&s.tacho.channel.value) else { return 0.0 };
-    let (p, ppr, _) = s.tacho.pulses(x, r.sample_rate_hz);
-    match (p.first(), p.last()) {
-        (Some(a), Some(b)) if b > a => (p.len() - 1) as f64 / ppr as f64 / (b - a) * 60.0,
-        _ => 0.0,
-    }
+    let lines = crate::model::kinematics::fixed_sensor_lines(s.teeth.ring, s.planets, 2);
+    lines.into_iter().map(|(p, q, order, healthy)| Sideband { mesh_harmonic: p, offset: q, carrier_order: order, healthy }).collect()
 }
 
 /// Condition of the gear in each recording.
@@ -807,17 +765,9 @@ fn kurtogram_figure(r: &Results) -> Block {
         .iter()
         .filter_map(|x| {
             let k = &x.kurtogram;
-            let finest = *k.frame_lengths.last()?;
-            let cols = finest / 2 + 1;
             let fs = x.sample_rate_hz;
-            let xs: Vec<f64> = (0..cols).map(|c| c as f64 * fs / finest as f64).collect();
+            let (xs, values) = cm::kurtogram_grid(&k.frame_lengths, &k.spectral_kurtosis, fs)?;
             let ys: Vec<f64> = k.frame_lengths.iter().map(|n| (*n as f64).log2()).collect();
-            let values: Vec<Vec<f64>> = k
-                .frame_lengths
-                .iter()
-                .zip(&k.spectral_kurtosis)
-                .map(|(n, row)| xs.iter().map(|f| row[((f * *n as f64 / fs).round() as usize).min(row.len() - 1)]).collect())
-                .collect();
             let top = values.iter().flatten().copied().fold(0.0f64, f64::max).max(1e-3);
             let best = (k.best_frequency_hz, (k.best_frame_length.max(1) as f64).log2());
             let mut p = XyPlot::new(format!("{}: kurtogram", x.recording), "Frequency (Hz)", "Frame length (log₂ samples)", vec![Series { name: format!("maximum, SK {}", num::sig(k.best_sk, 3)), colour: 3, points: vec![best], style: Style::Hollow }]);
