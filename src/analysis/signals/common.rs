@@ -38,6 +38,49 @@ pub(crate) fn check_welch(ctx: &CheckCtx, r: &Recording, res: &S<f64>) -> Result
     Ok(())
 }
 
+/// That a recording has the vibration `channel` and the `tacho`'s channel: the revolutions of a member
+/// turning `ratio` times a tacho revolution that its pulses span.
+pub(crate) fn check_synchronous(ctx: &CheckCtx, r: &Recording, channel: &S<String>, tacho: &Tacho, ratio: f64) -> Result<f64> {
+    if r.channel(&channel.value).is_none() {
+        let have: Vec<&str> = r.channels.iter().map(|c| c.0.as_str()).collect();
+        return Err(ctx.error(channel, "channel", format!("recording `{}` has no channel `{}`", r.id, channel.value), Some(format!("channels: {}", have.join(", ")))));
+    }
+    let Some(x) = r.channel(&tacho.channel.value) else {
+        return Err(ctx.error(&tacho.channel, "tacho.channel", format!("recording `{}` has no tacho channel `{}`: a synchronous average needs a tacho", r.id, tacho.channel.value), None));
+    };
+    let (pulses, ppr, _) = tacho.pulses(x, r.sample_rate_hz);
+    Ok(if pulses.len() >= 3 { (pulses.len() - 1) as f64 / ppr as f64 * ratio } else { 0.0 })
+}
+
+/// A quantity of a recording and its tacho's mean speed.
+type Reading<'a> = &'a dyn Fn(&Recording, f64) -> Option<f64>;
+
+/// How far the speed (and a `torque_nm` condition) of a recording may be from its baseline's for the
+/// baseline's thresholds to hold.
+pub(crate) const SAME_CONDITION: f64 = 0.1;
+
+/// That every recording runs at its baseline's mean speed (from the tacho, rpm) and, where both give one,
+/// its `torque_nm`, within [`SAME_CONDITION`]: indicators and thresholds compare averages of one
+/// operating condition. `speeds`: (recording, in the baseline, rpm).
+pub(crate) fn check_same_condition(ctx: &CheckCtx, field: &S<Vec<String>>, speeds: &[(&Recording, bool, f64)]) -> Result<()> {
+    let base: Vec<&(&Recording, bool, f64)> = speeds.iter().filter(|s| s.1).collect();
+    let mean = |f: Reading| {
+        let v: Vec<f64> = base.iter().filter_map(|(r, _, rpm)| f(r, *rpm)).collect();
+        (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
+    };
+    let quantities: [(&str, &str, Reading); 2] =
+        [("speed", "rpm", &|_, rpm| Some(rpm)), ("torque", "N·m", &|r, _| r.condition.get("torque_nm").copied())];
+    for (what, unit, get) in quantities {
+        let Some(m) = mean(get) else { continue };
+        for (r, _, rpm) in speeds {
+            if let Some(v) = get(r, *rpm).filter(|v| (v - m).abs() > SAME_CONDITION * m.abs()) {
+                return Err(ctx.error(field, "recordings", format!("recording `{}` runs at a {what} of {v:.1} {unit} and the baseline at {m:.1} {unit}: thresholds hold for one operating condition (within {} %)", r.id, 100.0 * SAME_CONDITION), Some("give a baseline recorded at the same speed and load".into())));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Carrier rotation, sun and planet (relative) rotation and mesh frequencies of a recording's condition.
 pub(crate) fn gear_markers(plant: &Plant, r: &Recording, harmonics: u32) -> Vec<(f64, String)> {
     let (Plant::Gear(g), Some(&rpm)) = (plant, r.condition.get("carrier_rpm")) else { return vec![] };

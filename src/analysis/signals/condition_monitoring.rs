@@ -9,7 +9,7 @@
 //! spectrum, with the gear's fault frequencies marked; and the trend of every indicator over the
 //! recordings in the order given.
 
-use super::common::{check_recordings, Tacho};
+use super::common::{check_recordings, check_same_condition, check_synchronous, Tacho};
 use crate::analysis::{Block, Cell, Column, Kind, RunCtx, Table};
 use crate::error::{Error, Result};
 use crate::input::{CheckCtx, Plant, S};
@@ -184,26 +184,19 @@ impl Kind for Spec {
         if let Some(k) = self.threshold_sigma.as_ref().filter(|k| !(k.value.is_finite() && k.value > 0.0 && k.value <= 10.0)) {
             return Err(ctx.error(k, "threshold_sigma", format!("must be above 0 and at most 10, got {}", k.value), None));
         }
+        let mut speeds = Vec::new();
         for (r, is_base) in recs.iter().map(|r| (*r, false)).chain(base.iter().map(|r| (*r, true))) {
-            let field = if is_base { "baseline" } else { "recordings" };
-            if r.channel(&self.channel.value).is_none() {
-                return Err(ctx.error(&self.channel, "channel", format!("recording `{}` has no channel `{}`", r.id, self.channel.value), Some(format!("channels: {}", r.channels.iter().map(|c| c.0.as_str()).collect::<Vec<_>>().join(", ")))));
-            }
-            let Some(x) = r.channel(&self.tacho.channel.value) else {
-                return Err(ctx.error(&self.tacho.channel, "tacho.channel", format!("recording `{}` has no tacho channel `{}`: a synchronous average needs a tacho", r.id, self.tacho.channel.value), None));
-            };
-            let (pulses, ppr, _) = self.tacho.pulses(x, r.sample_rate_hz);
-            let revs = if pulses.len() >= 3 { (pulses.len() - 1) as f64 / ppr as f64 * ratio } else { 0.0 };
-            let need = if is_base { MIN_BLOCK_REVS * blocks as f64 + 1.0 } else { 2.0 + 1.0 };
+            let field = if is_base { &self.baseline } else { &self.recordings };
+            let need = if is_base { MIN_BLOCK_REVS * blocks as f64 + 1.0 } else { 3.0 };
+            let revs = check_synchronous(ctx, r, &self.channel, &self.tacho, ratio)?;
             if revs < need {
-                return Err(ctx.error(
-                    if is_base { &self.baseline } else { &self.recordings },
-                    field,
-                    format!("recording `{}` holds {revs:.1} revolutions of the {}; the average needs at least {need:.0}{}", r.id, who.name(), if is_base { format!(" ({blocks} blocks of {MIN_BLOCK_REVS})") } else { String::new() }),
-                    Some("record longer, or check the tacho's `pulses_per_rev`".into()),
-                ));
+                let blocks = if is_base { format!(" ({blocks} blocks of {MIN_BLOCK_REVS})") } else { String::new() };
+                let msg = format!("recording `{}` holds {revs:.1} revolutions of the {}; the average needs at least {need:.0}{blocks}", r.id, who.name());
+                return Err(ctx.error(field, if is_base { "baseline" } else { "recordings" }, msg, Some("record longer, or check the tacho's `pulses_per_rev`".into())));
             }
+            speeds.push((r, is_base, self.tacho.mean_rpm(r.channel(&self.tacho.channel.value).unwrap_or(&[]), r.sample_rate_hz)));
         }
+        check_same_condition(ctx, &self.recordings, &speeds)?;
         if let Some(b) = &self.envelope_band_hz {
             let fs = recs[0].sample_rate_hz;
             let [lo, hi] = b.value;
