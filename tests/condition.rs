@@ -265,3 +265,52 @@ fn seeded_sun_tooth_finds_the_faults() {
     let h = (f[top] / fsun).round();
     assert!(h >= 1.0 && (f[top] - h * fsun).abs() <= 2.0 * (f[1] - f[0]), "peak at {} Hz, N·f_sr = {fsun} Hz", f[top]);
 }
+
+/// McFadden's windowed average points to the faulty planet: with a spall on planet 2, planet 2's average
+/// (taken while it passes the sensor) carries the fault far above the other planets' averages.
+#[test]
+fn a_planet_average_through_its_window_finds_the_faulty_planet() {
+    let dir = tempfile::tempdir().unwrap();
+    let sensors = "{ring: {ring_angle_deg: 0}}";
+    let mut text =
+        gear_spec("faults: []", sensors).replace("duration_s: 3", "duration_s: 14").replace("noise: 0", "noise: 0.02");
+    let head = text.split("analyses:").next().unwrap().to_string();
+    let faulty = head.split("recordings:").nth(1).unwrap().replace("id: test", "id: faulty").replace(
+        "faults: []",
+        "faults: [{member: planet2, tooth: 5, spall: {depth_um: 20, width: 0.6}}]\n      seed: 2",
+    );
+    text = format!(
+        "{head}{faulty}analyses:\n{}",
+        ["planet1", "planet2", "planet3"]
+            .iter()
+            .map(|p| format!("  - id: {p}\n    kind: condition_monitoring\n    recordings: [faulty]\n    baseline: [test]\n    channel: ring\n    tacho: {{channel: tacho}}\n    average: {p}\n    sensor_angle_deg: 0\n"))
+            .collect::<String>()
+    );
+    let p = dir.path().join("planets.yaml");
+    std::fs::write(&p, &text).unwrap();
+    let plan = gearlab::plan(&p).unwrap_or_else(|e| panic!("{e}\n{text}"));
+    let r = gearlab::execute(&plan);
+    for a in &r.analyses {
+        assert!(a.result.is_ok(), "{}: {:?}", a.id, a.result.as_ref().err());
+    }
+    let j = r.results_json();
+    let value = |id: &str, name: &str| {
+        let a = j["analyses"].as_array().unwrap().iter().find(|a| a["id"] == id).unwrap();
+        let cov = &a["coverage"];
+        assert_eq!(cov["teeth_at_window_centre"], 7, "Z_p/gcd(Z_r, Z_p) = 21/3");
+        assert_eq!(cov["every_tooth"], true);
+        let x = &a["recordings"][0]["indicators"];
+        x.as_array().unwrap().iter().find(|i| i["indicator"] == name).unwrap()["value"].as_f64().unwrap()
+    };
+    // Every planet turns at the same rate, so the others' averages are synchronous with planet 2's fault
+    // too and see it through the central members' motion; the window lets the faulty planet's own mesh
+    // dominate its average: its RMS is over twice, its NA4 (against the healthy variance) over ten times
+    // the other planets'.
+    for (name, factor) in [("RMS", 2.0), ("NA4", 10.0)] {
+        let two = value("planet2", name);
+        for other in ["planet1", "planet3"] {
+            let v = value(other, name);
+            assert!(two > factor * v, "{name}: planet 2 {two}, {other} {v}");
+        }
+    }
+}
