@@ -12,6 +12,9 @@ description: >
   twelve condition indicators against thresholds from two healthy recordings, the kurtogram's band and the
   envelope spectrum with the sun's local-fault frequency N·f_sr marked: the cracked and the broken tooth
   raise the kurtosis-type indicators of the difference signal above the baseline's and show at N·f_sr.
+  The same processing on the carrier accelerometer of chapter 6, the principal components of the blocks'
+  indicators separating the healthy gear from both faults, and the Welch spectra of the ring sensor
+  (the healthy gear's lines only at multiples of N·f_c about the mesh frequency).
 reproduces: Beyond the thesis (chapter 8 proposes seeded faults as future work)
 gear:
   planets: 2
@@ -61,3 +64,20 @@ analyses:
       # The healthy gear stays below every threshold (mean + 3σ of the baseline's blocks); the cracked and
       # the broken tooth raise alarms.
       recordings[*].verdict: [healthy, alarm, alarm]
+  - id: monitor-carrier
+    kind: condition_monitoring
+    recordings: [healthy, cracked, broken]
+    baseline: [healthy-a, healthy-b]
+    channel: carrier x
+    tacho: {channel: tacho, pulses_per_rev: 1}
+    average: sun
+    expect:
+      # The accelerometer on the carrier (chapter 6's) turns with the planets, sees every planet's meshes
+      # alike and finds both faults too.
+      recordings[*].verdict: [healthy, alarm, alarm]
+  - id: spectra
+    kind: spectra
+    recordings: [healthy, broken]
+    channels: [ring]
+    resolution_hz: 0.5
+    max_frequency_hz: 700
