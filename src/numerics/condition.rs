@@ -41,34 +41,29 @@ fn moments(x: &[f64]) -> (f64, [f64; 4]) {
     (mean, m.map(|s| s / n))
 }
 
-/// m_4 / m_2²: 3 for Gaussian noise, 1.5 for a sine, 1 for a square wave; 0 for a constant.
-pub fn kurtosis(x: &[f64]) -> f64 {
+/// The normalised central moment m_k / m_2^(k/2) for k = 4, 6, 8; 0 for a constant.
+fn normalised_moment(x: &[f64], k: usize) -> f64 {
     let (_, m) = moments(x);
     if m[0] > 0.0 {
-        m[1] / (m[0] * m[0])
+        m[k / 2 - 1] / m[0].powi(k as i32 / 2)
     } else {
         0.0
     }
+}
+
+/// m_4 / m_2²: 3 for Gaussian noise, 1.5 for a sine, 1 for a square wave; 0 for a constant.
+pub fn kurtosis(x: &[f64]) -> f64 {
+    normalised_moment(x, 4)
 }
 
 /// m_6 / m_2³ (M6A of a difference signal): 15 for Gaussian noise.
 pub fn sixth_moment(x: &[f64]) -> f64 {
-    let (_, m) = moments(x);
-    if m[0] > 0.0 {
-        m[2] / m[0].powi(3)
-    } else {
-        0.0
-    }
+    normalised_moment(x, 6)
 }
 
 /// m_8 / m_2⁴ (M8A of a difference signal): 105 for Gaussian noise.
 pub fn eighth_moment(x: &[f64]) -> f64 {
-    let (_, m) = moments(x);
-    if m[0] > 0.0 {
-        m[3] / m[0].powi(4)
-    } else {
-        0.0
-    }
+    normalised_moment(x, 8)
 }
 
 /// The variance m_2.

@@ -2,7 +2,9 @@
 //! fixed sensors on the ring and transducers on its members, with a carrier tacho: a recording like the
 //! measured ones ([`crate::model::simulate::sensors`], [`crate::model::faults`]).
 
-use super::simulated::{coordinate_ctx, max_samples, positive, rate};
+use super::simulated::{
+    accelerations_and_tacho, coordinate_ctx, max_samples, positive, pulses_per_rev, rate, tacho_name, unit_fraction,
+};
 use super::{Source, S};
 use crate::error::Result;
 use crate::input::Ordered;
@@ -435,40 +437,15 @@ fn sensors_of(
 
 /// The tacho's name and pulses, the noise and the healthy transmission error, checked.
 fn extras(src: &Source, r: &GearTestSpec, at: &str, fs: f64, rpm: f64) -> Result<(String, usize, f64, f64)> {
-    let tacho = r.tacho_channel.as_ref().map_or("tacho".to_string(), |t| t.value.clone());
-    if r.sensors.value.0.iter().any(|x| x.0 == tacho) {
-        return Err(src.error(
-            &r.sensors,
-            format!("{at}.sensors.{tacho}"),
-            format!("`{tacho}` is the tacho channel's name"),
-            Some("rename the sensor, or give `tacho_channel:` another name".into()),
-        ));
-    }
-    let ppr = r.pulses_per_rev.as_ref().map_or(1, |p| p.value);
-    if let Some(p) = r
-        .pulses_per_rev
-        .as_ref()
-        .filter(|p| !(1..=4096).contains(&p.value) || fs < 4.0 * p.value as f64 * rpm.abs() / 60.0)
-    {
-        return Err(src.error(
-            p,
-            format!("{at}.pulses_per_rev"),
-            format!("must be 1 to 4096 with at least 4 samples a pulse, got {}", p.value),
-            None,
-        ));
-    }
-    let noise = match &r.noise {
-        Some(v) if v.value.is_finite() && (0.0..=1.0).contains(&v.value) => v.value,
-        Some(v) => {
-            return Err(src.error(
-                v,
-                format!("{at}.noise"),
-                format!("must be a fraction from 0 to 1, got {}", v.value),
-                None,
-            ))
-        }
-        None => 0.01,
-    };
+    let tacho = tacho_name(
+        src,
+        r.tacho_channel.as_ref(),
+        r.sensors.value.0.iter().map(|x| &x.0),
+        &r.sensors,
+        (at, "sensors", "sensor"),
+    )?;
+    let ppr = pulses_per_rev(src, r.pulses_per_rev.as_ref(), at, fs, rpm.abs())?;
+    let noise = unit_fraction(src, r.noise.as_ref(), &format!("{at}.noise"), 0.01)?;
     let te = match &r.transmission_error_um {
         Some(v) if v.value.is_finite() && (0.0..=1000.0).contains(&v.value) => v.value * 1e-6,
         Some(v) => {
@@ -539,33 +516,23 @@ fn recording(
     test: &GearTest,
     m: &crate::model::GearModel,
     acc: Vec<Vec<f64>>,
-    (tacho, tacho_signal): (String, Vec<f64>),
+    tacho: (String, Vec<f64>),
     condition: BTreeMap<String, f64>,
 ) -> Recording {
-    let fs = test.sample_rate_hz;
-    let mut channels: Vec<(String, Vec<f64>)> = r.sensors.value.0.iter().map(|x| x.0.clone()).zip(acc).collect();
-    channels.push((tacho, tacho_signal));
-    let mut dofs: Vec<(String, i64, i32)> = test
+    let channels = r
         .sensors
+        .value
+        .0
         .iter()
-        .map(|s| match s {
-            Sensor::Coordinate(o) => crate::recording::uff::gear_dof(&m.dofs[*o].label()),
-            Sensor::Ring { .. } => ("ring".into(), 1, 1),
+        .zip(acc)
+        .zip(&test.sensors)
+        .map(|((x, a), s)| {
+            let dof = match s {
+                Sensor::Coordinate(o) => crate::recording::uff::gear_dof(&m.dofs[*o].label()),
+                Sensor::Ring { .. } => ("ring".into(), 1, 1),
+            };
+            (x.0.clone(), a, dof)
         })
         .collect();
-    dofs.push(("tacho".into(), 1, 0));
-    let mut axes: Vec<(i32, &str, &str)> = test.sensors.iter().map(|_| (12, "Acceleration", "m/s^2")).collect();
-    axes.push((1, "Tacho", "V"));
-    Recording {
-        id: id.value.clone(),
-        sample_rate_hz: fs,
-        achieved_rate_hz: None,
-        channels,
-        condition,
-        source: "simulated gear test".into(),
-        file: None,
-        warnings: Vec::new(),
-        files: Vec::new(),
-    }
-    .written(write, &dofs, &axes)
+    accelerations_and_tacho(id, write, "simulated gear test", test.sample_rate_hz, channels, tacho, condition)
 }

@@ -1,6 +1,8 @@
 //! `run_up:` a run-up simulated on the spec's gear, a recording like the measured ones.
 
-use super::simulated::{coordinate_ctx, max_samples, positive, rate};
+use super::simulated::{
+    accelerations_and_tacho, coordinate_ctx, max_samples, positive, pulses_per_rev, rate, tacho_name, unit_fraction,
+};
 use super::{Source, S};
 use crate::error::Result;
 use crate::input::Ordered;
@@ -82,16 +84,13 @@ pub(super) fn load(
     if outputs.is_empty() {
         return Err(src.error(&r.responses, format!("{at}.responses"), "needs at least one response channel", None));
     }
-    let tacho = r.tacho_channel.as_ref().map_or("tacho".to_string(), |t| t.value.clone());
-    if r.responses.value.0.iter().any(|x| x.0 == tacho) {
-        let field = r.tacho_channel.as_ref().map_or(&r.duration_s, |_| &r.duration_s);
-        return Err(src.error(
-            field,
-            format!("{at}.responses.{tacho}"),
-            format!("`{tacho}` is the tacho channel's name"),
-            Some("rename the response, or give `tacho_channel:` another name".into()),
-        ));
-    }
+    let tacho = tacho_name(
+        src,
+        r.tacho_channel.as_ref(),
+        r.responses.value.0.iter().map(|x| &x.0),
+        &r.duration_s,
+        (&at, "responses", "response"),
+    )?;
     let [a, b] = r.carrier_rpm.value;
     if !(a.is_finite() && b.is_finite() && a > 0.0 && b > 0.0 && a != b && a.max(b) <= 1e5) {
         return Err(src.error(
@@ -116,23 +115,7 @@ pub(super) fn load(
             Some(format!("at least {:.0} Hz", (2.5 * top).ceil())),
         ));
     }
-    let ppr = r.pulses_per_rev.as_ref().map_or(1, |p| p.value);
-    if let Some(p) = r
-        .pulses_per_rev
-        .as_ref()
-        .filter(|p| !(1..=4096).contains(&p.value) || fs < 4.0 * p.value as f64 * a.max(b) / 60.0)
-    {
-        return Err(src.error(
-            p,
-            format!("{at}.pulses_per_rev"),
-            format!(
-                "must be 1 to 4096 with at least 4 samples a pulse ({} at {fs} Hz), got {}",
-                (fs * 60.0 / (4.0 * a.max(b))).floor(),
-                p.value
-            ),
-            None,
-        ));
-    }
+    let ppr = pulses_per_rev(src, r.pulses_per_rev.as_ref(), &at, fs, a.max(b))?;
     let max = max_samples(limits, outputs.len() + 1);
     let samples = duration * fs;
     if !(samples >= 64.0 && samples <= max as f64) {
@@ -143,18 +126,7 @@ pub(super) fn load(
             None,
         ));
     }
-    let noise = match &r.noise {
-        Some(v) if v.value.is_finite() && (0.0..=1.0).contains(&v.value) => v.value,
-        Some(v) => {
-            return Err(src.error(
-                v,
-                format!("{at}.noise"),
-                format!("must be a fraction from 0 to 1, got {}", v.value),
-                None,
-            ))
-        }
-        None => 0.001,
-    };
+    let noise = unit_fraction(src, r.noise.as_ref(), &format!("{at}.noise"), 0.001)?;
     let te = match &r.transmission_error_um {
         Some(v) => positive(src, v, &format!("{at}.transmission_error_um"), "amplitude in µm")?,
         None => 1.0,
@@ -186,23 +158,14 @@ pub(super) fn load(
     let (acc, tacho_signal) = crate::model::simulate::runup::simulate(&sys, &force, &outputs, &test).map_err(|e| {
         src.error(&r.duration_s, at.clone(), e.to_string().trim_start_matches("numerical error: ").to_string(), None)
     })?;
-    let mut dofs: Vec<(String, i64, i32)> =
-        outputs.iter().map(|&o| crate::recording::uff::gear_dof(&m.dofs[o].label())).collect();
-    dofs.push(("tacho".into(), 1, 0));
-    let mut axes: Vec<(i32, &str, &str)> = outputs.iter().map(|_| (12, "Acceleration", "m/s^2")).collect();
-    axes.push((1, "Tacho", "V"));
-    let mut channels: Vec<(String, Vec<f64>)> = r.responses.value.0.iter().map(|x| x.0.clone()).zip(acc).collect();
-    channels.push((tacho, tacho_signal));
-    Ok(Recording {
-        id: id.value.clone(),
-        sample_rate_hz: fs,
-        achieved_rate_hz: None,
-        channels,
-        condition,
-        source: "simulated run-up".into(),
-        file: None,
-        warnings: Vec::new(),
-        files: Vec::new(),
-    }
-    .written(write, &dofs, &axes))
+    let channels = r
+        .responses
+        .value
+        .0
+        .iter()
+        .zip(acc)
+        .zip(&outputs)
+        .map(|((x, a), &o)| (x.0.clone(), a, crate::recording::uff::gear_dof(&m.dofs[o].label())))
+        .collect();
+    Ok(accelerations_and_tacho(id, write, "simulated run-up", fs, channels, (tacho, tacho_signal), condition))
 }
