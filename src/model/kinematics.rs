@@ -219,14 +219,6 @@ pub fn healthy_sensor_line(order: i64, planets: usize) -> bool {
     planets > 0 && order.rem_euclid(planets as i64) == 0
 }
 
-/// Whether a sun local fault adds the line j·f_sr + q·f_c at a fixed ring sensor: the fault meets planet n
-/// at θ_sr = ψ_n, so its excitation of planet n is Σ_j F_j·e^{ij(θ_sr − ψ_n)}, and through the window the sum
-/// over the planets Σ_n e^{i(q − j)ψ_n} leaves only q ≡ j (mod N) (Inalpolat & Kahraman 2009 for the
-/// modulation sidebands of a faulty sun).
-pub fn sun_fault_line(j: i64, q: i64, planets: usize) -> bool {
-    planets > 0 && (q - j).rem_euclid(planets as i64) == 0
-}
-
 /// Which teeth of a planet an average windowed at a fixed sensor covers (McFadden 1994): the planet's
 /// tooth at the ring mesh as it passes the window's centre moves by Z_r (mod Z_p) each carrier
 /// revolution, so it lands on Z_p/gcd(Z_r, Z_p) of the teeth; a window `window_deg` wide sweeps

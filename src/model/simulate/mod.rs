@@ -3,6 +3,7 @@
 //! channels). The spec's `recordings:` ask for them; the file loader never simulates.
 
 pub mod hammer;
+pub mod instruments;
 pub mod runup;
 pub mod sensors;
 pub mod signals;

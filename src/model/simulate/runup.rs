@@ -10,9 +10,6 @@
 
 use crate::error::{Error, Result};
 use crate::numerics::{ModalReceptance, SecondOrder, C64};
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
-use rand_distr::{Distribution, StandardNormal};
 
 /// A run-up test.
 #[derive(Debug, Clone)]
@@ -124,20 +121,9 @@ pub fn simulate(sys: &SecondOrder, force: &[C64], outputs: &[usize], t: &RunUp) 
                 + e.conj() * if gm.norm() > 1e-12 * l.norm().max(1.0) { (em - d) / gm } else { C64::new(h, 0.0) * d };
         }
     }
-    let mut rng = ChaCha8Rng::seed_from_u64(t.seed);
-    if t.noise > 0.0 {
-        for a in acc.iter_mut() {
-            let rms = (a.iter().map(|x| x * x).sum::<f64>() / a.len().max(1) as f64).sqrt();
-            for x in a.iter_mut() {
-                let z: f64 = StandardNormal.sample(&mut rng);
-                *x += t.noise * rms * z;
-            }
-        }
-    }
+    super::instruments::add_noise(&mut acc, t.noise, t.seed);
     // The tacho: a magnetic pickup's sine from 0 to 5 V, rising through 2.5 V at each pulse.
-    let tacho: Vec<f64> = (0..ns)
-        .map(|k| 2.5 + 2.5 * (std::f64::consts::TAU * t.revolutions(k as f64 * h) * t.pulses_per_rev as f64).sin())
-        .collect();
+    let tacho = super::instruments::pickup(ns, t.pulses_per_rev, |k| t.revolutions(k as f64 * h));
     Ok((acc, tacho))
 }
 

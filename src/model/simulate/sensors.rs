@@ -23,9 +23,6 @@ use super::super::faults::{Faults, Geometry};
 use super::super::{BodyId, Dir, GearModel, GearParams};
 use crate::error::{Error, Result};
 use crate::numerics::{ModalReceptance, SecondOrder};
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
-use rand_distr::{Distribution, StandardNormal};
 
 /// One transducer.
 #[derive(Debug, Clone, PartialEq)]
@@ -256,23 +253,9 @@ fn finish(
             }
         }
     }
-    let mut rng = ChaCha8Rng::seed_from_u64(test.seed);
-    if test.noise > 0.0 {
-        for a in channels.iter_mut() {
-            let rms = (a.iter().map(|x| x * x).sum::<f64>() / a.len().max(1) as f64).sqrt();
-            for x in a.iter_mut() {
-                let z: f64 = StandardNormal.sample(&mut rng);
-                *x += test.noise * rms * z;
-            }
-        }
-    }
+    super::instruments::add_noise(channels, test.noise, test.seed);
     let revs_per_s = test.carrier_rpm.abs() / 60.0;
-    (0..test.samples)
-        .map(|s| {
-            let t = (s + test.settle) as f64 * h;
-            2.5 + 2.5 * (std::f64::consts::TAU * revs_per_s * t * test.pulses_per_rev as f64).sin()
-        })
-        .collect()
+    super::instruments::pickup(test.samples, test.pulses_per_rev, |s| revs_per_s * (s + test.settle) as f64 * h)
 }
 
 /// Each mesh's loaded transmission error at carrier angle θ_c, in the order of `meshes`.
