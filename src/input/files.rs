@@ -193,6 +193,12 @@ fn read_uff_frf(read: &FrfRead, max_bytes: u64) -> Result<(Vec<f64>, Vec<C64>, Q
     let bad = |m: String, hint: Option<String>| crate::recording::file_error(path, 0, m, hint.as_deref());
     let all = crate::recording::read_uff(path, max_bytes)?;
     let frfs: Vec<&crate::recording::uff::Function> = all.iter().filter(|f| f.function_type == 4).collect();
+    if frfs.is_empty() {
+        return Err(bad(
+            "the file holds no FRF (UFF 58 function type 4)".into(),
+            Some(format!("it holds {}", crate::recording::uff::function_types(&all))),
+        ));
+    }
     let names: Vec<String> = frfs.iter().map(|f| f.id[0].trim().to_string()).collect();
     let k = match &read.function {
         None => 0,
@@ -208,11 +214,28 @@ fn read_uff_frf(read: &FrfRead, max_bytes: u64) -> Result<(Vec<f64>, Vec<C64>, Q
             })?,
     };
     let f = frfs.get(k).ok_or_else(|| bad("the file holds no FRF (UFF 58 function type 4)".into(), None))?;
+    // From the numerator's data type, else from the dimension of its unit over the denominator's
+    // (`m/N`, `in/s/lbf`, `(1/N)*(m/s²)`).
+    let from_units = || {
+        use crate::recording::units::{parse, Unit};
+        let label = |a: &crate::recording::uff::AxisInfo| {
+            let u = a.units.trim();
+            if u.is_empty() || u.eq_ignore_ascii_case("none") {
+                Some(Unit::ONE)
+            } else {
+                parse(u)
+            }
+        };
+        let u = label(&f.axes[1])?.times(label(&f.axes[2])?.pow(-1)?)?;
+        [Quantity::Receptance, Quantity::Mobility, Quantity::Accelerance]
+            .into_iter()
+            .find(|q| Some(q.order()) == u.frf_order())
+    };
     let from_file = match f.axes[1].data_type {
         8 => Some(Quantity::Receptance),
         11 => Some(Quantity::Mobility),
         12 => Some(Quantity::Accelerance),
-        _ => None,
+        _ => from_units(),
     };
     let q = match (read.quantity, from_file) {
         (Some(a), Some(b)) if a != b => {

@@ -8,20 +8,31 @@
 //! then accelerometer), 26 the index of the sample the time stamp belongs to, 28 the sample count, 30 the
 //! samples, and a 16-bit word sum of zero over the block.
 //!
-//! The time base is the loggers' own: each block's time stamp anchors one sample, and every sample's time
-//! is interpolated between the anchors of neighbouring blocks (extrapolated with the neighbouring rate
-//! before the first and after the last), so the achieved rate — which drifts from the configured one, as
-//! the thesis found (section 6.2) — comes from the file. Accelerations are converted from g to m/s², gyro
-//! rates from °/s to rad/s.
+//! The time base is the loggers' own. Each block's time stamp anchors one sample; [`Cwa::time`] gives
+//! every sample the time Open Movement's loader gives it, interpolated between the anchors of neighbouring
+//! blocks (and, where the loader holds the last samples at the last anchor, extrapolated at the last
+//! blocks' rate). As a recording, the samples are taken as they were sampled: evenly, by the sensor's own
+//! clock, at the anchors' mean rate [`Cwa::rate_hz`] (the thesis's "number of the sampled data points
+//! divided by the sampled time", section 6.2), which differs from the configured rate. They are not
+//! interpolated onto a grid of that rate: an AX3 of older firmware stamps whole seconds only, so the
+//! anchors jitter by up to a sample and the local rate between neighbouring blocks by ±1/120 (98 to 99.5 Hz
+//! on a 100 Hz logger), and linear interpolation through that jitter loses up to 14 % of the power at a
+//! tenth of the rate (−12 % at 12 Hz of a 98.5 Hz recording, measured on Open Movement's own example file).
+//! Where the anchors depart from one steady rate by more than [`MAX_CLOCK_DEPARTURE_S`] (a pause in
+//! logging, a clock reset), the time stamps are used instead and resampled, so a gap is found and named.
+//! Accelerations are converted from g to m/s², gyro rates from °/s to rad/s.
 
 use crate::error::Result;
 use crate::recording::file_error;
-use crate::recording::Columns;
 use crate::recording::ReadSpec;
 use std::path::Path;
 
 /// Standard gravity, m/s² per g.
 pub const G: f64 = 9.80665;
+
+/// The largest departure of the block time stamps from one steady rate, s, for which the samples are taken
+/// as evenly spaced (a logger's clock drifts by tens of milliseconds over minutes; a pause is seconds).
+pub const MAX_CLOCK_DEPARTURE_S: f64 = 1.0;
 
 /// A `.cwa` file's samples.
 #[derive(Debug, Clone, PartialEq)]
@@ -30,8 +41,13 @@ pub struct Cwa {
     pub device: &'static str,
     /// The configured rate, Hz.
     pub configured_rate_hz: f64,
-    /// Time of every sample from the first, s.
+    /// Time of every sample from the first, s, as Open Movement's loader gives it.
     pub time: Vec<f64>,
+    /// The rate of the sensor's clock: samples between the first and the last block time stamp over the
+    /// time between them, Hz (the configured rate where the file has one block).
+    pub rate_hz: f64,
+    /// The largest departure of a block's time stamp from the steady rate `rate_hz`, s.
+    pub clock_departure_s: f64,
     /// Channels by name: `x`, `y`, `z` (m/s²), and for six axes `gx`, `gy`, `gz` (rad/s).
     pub channels: Vec<(&'static str, Vec<f64>)>,
 }
@@ -205,10 +221,14 @@ pub fn read(path: &Path, b: &[u8], max: usize) -> Result<Cwa> {
     }
     let t0 = time[0];
     time.iter_mut().for_each(|t| *t -= t0);
+    let (first, last) = (anchors[0], anchors[anchors.len() - 1]);
+    let rate_hz = if anchors.len() > 1 { (last.0 - first.0) / (last.1 - first.1) } else { configured };
+    let clock_departure_s =
+        anchors.iter().map(|a| (a.1 - first.1 - (a.0 - first.0) / rate_hz).abs()).fold(0.0, f64::max);
     let (n_axes, _) = axes.unwrap_or((3, true));
     let names: &[&'static str] = if n_axes == 6 { &["x", "y", "z", "gx", "gy", "gz"] } else { &["x", "y", "z"] };
     let channels = names.iter().enumerate().map(|(c, name)| (*name, raw.iter().map(|v| v[c]).collect())).collect();
-    Ok(Cwa { device, configured_rate_hz: configured, time, channels })
+    Ok(Cwa { device, configured_rate_hz: configured, time, rate_hz, clock_departure_s, channels })
 }
 
 /// Reads a `.cwa` file of at most `max_bytes` (checked before it is read).
@@ -217,9 +237,9 @@ pub fn read_file(path: &Path, max_bytes: u64, max: usize) -> Result<Cwa> {
     read(path, &bytes, max)
 }
 
-/// The time base and the chosen axes of an Axivity `.cwa` file (`x`, `y`, `z` in m/s², `gx`, `gy`, `gz` in
+/// The file and the chosen axes of an Axivity `.cwa` file (`x`, `y`, `z` in m/s², `gx`, `gy`, `gz` in
 /// rad/s, or their 1-based numbers).
-pub(super) fn read_cwa_columns(path: &Path, spec: &ReadSpec) -> Result<Columns> {
+fn read_cwa_columns(path: &Path, spec: &ReadSpec) -> Result<(Cwa, Vec<Vec<f64>>)> {
     let c = read_file(path, spec.max_bytes, spec.max_rows)?;
     let names: Vec<&str> = c.channels.iter().map(|c| c.0).collect();
     let mut cols = Vec::new();
@@ -240,12 +260,25 @@ pub(super) fn read_cwa_columns(path: &Path, spec: &ReadSpec) -> Result<Columns> 
             }
         }
     }
-    Ok((Some(c.time), cols))
+    Ok((c, cols))
 }
 
-/// A CWA recording.
+/// A CWA recording: the samples evenly spaced at the sensor clock's rate, or on their time stamps where
+/// the clock departs from a steady rate by more than [`MAX_CLOCK_DEPARTURE_S`].
 pub(super) fn read_recording(path: &Path, spec: &ReadSpec) -> Result<super::Raw> {
-    Ok(super::Raw::columns(read_cwa_columns(path, spec)?, spec))
+    let (c, cols) = read_cwa_columns(path, spec)?;
+    if c.clock_departure_s > MAX_CLOCK_DEPARTURE_S {
+        return Ok(super::Raw::columns((Some(c.time), cols), spec));
+    }
+    let mut raw = super::Raw::sampled(path, (c.rate_hz, cols))?;
+    raw.provenance = Some(format!(
+        "{}, configured at {} Hz; its clock ran at {} Hz (the block time stamps' mean rate; steady to {} ms)",
+        c.device,
+        crate::num::short(c.configured_rate_hz),
+        crate::num::sig(c.rate_hz, 6),
+        crate::num::short(1e3 * c.clock_departure_s)
+    ));
+    Ok(raw)
 }
 
 #[cfg(test)]

@@ -253,16 +253,101 @@ fn is_level4(b: &[u8]) -> bool {
     })
 }
 
+/// Every variable of a level-4 MAT-file (MATLAB 4, `save -v4`, Octave and scipy's `format='4'`), as
+/// MathWorks' "MAT-File Format" describes it: matrices one after the other, each a header of five 32-bit
+/// words (type MOPT, rows, columns, imaginary flag, the name's length with its NUL), the name, then the
+/// real part and, if flagged, the imaginary part, column by column in the storage type P (0 double,
+/// 1 single, 2 int32, 3 int16, 4 uint16, 5 uint8), little-endian for M = 0 and big-endian for M = 1. T = 0
+/// is a numeric matrix (class double: level 4 has no other), 1 text (class char), 2 sparse (its triplets,
+/// class sparse); none of these last two is read. At most `max` values in all.
+fn read_level4(path: &Path, bytes: &[u8], max: usize) -> Result<Vec<Variable>> {
+    let bad = |at: usize, m: String| {
+        super::file_error(
+            path,
+            0,
+            format!("a MATLAB level-4 variable at byte {at} {m}"),
+            Some("save it again with `save -v7` or scipy.io.savemat"),
+        )
+    };
+    let mut out = Vec::new();
+    let mut at = 0;
+    let mut values = 0usize;
+    while at < bytes.len() {
+        let head = bytes.get(at..at + 20).ok_or_else(|| bad(at, "is cut short inside its header".into()))?;
+        let le = |i: usize| u32::from_le_bytes(head[4 * i..4 * i + 4].try_into().unwrap_or_default());
+        // The byte order is the one in which the type word reads as MOPT with M of 0 or 1.
+        let big = le(0) > 9999;
+        let word = |i: usize| {
+            let w: [u8; 4] = head[4 * i..4 * i + 4].try_into().unwrap_or_default();
+            if big {
+                u32::from_be_bytes(w)
+            } else {
+                u32::from_le_bytes(w)
+            }
+        };
+        let t = word(0);
+        let (m, p, kind) = (t / 1000, t / 10 % 10, t % 10);
+        if m > 1 || t / 100 % 10 != 0 || p > 5 || kind > 2 {
+            let what = match m {
+                2 => "VAX D-float".to_string(),
+                3 => "VAX G-float".to_string(),
+                4 => "Cray".to_string(),
+                _ => format!("type word {t}"),
+            };
+            return Err(bad(
+                at,
+                format!("is stored as {what}, which gearlab does not read (IEEE little- or big-endian only)"),
+            ));
+        }
+        if (m == 1) != big {
+            return Err(bad(at, format!("says byte order M = {m} in a word of the other order")));
+        }
+        let (rows, cols, imag, namlen) = (word(1) as usize, word(2) as usize, word(3), word(4) as usize);
+        if imag > 1 || namlen == 0 || namlen > 4096 {
+            return Err(bad(at, format!("has an imaginary flag {imag} and a name of {namlen} bytes")));
+        }
+        let name_bytes =
+            bytes.get(at + 20..at + 20 + namlen).ok_or_else(|| bad(at, "is cut short in its name".into()))?;
+        let name = String::from_utf8_lossy(name_bytes.split(|&c| c == 0).next().unwrap_or_default()).to_string();
+        let size = [8usize, 4, 4, 2, 2, 1][p as usize];
+        let n = rows.checked_mul(cols).ok_or_else(|| bad(at, format!("`{name}` is {rows}×{cols}")))?;
+        let part = n.checked_mul(size).ok_or_else(|| bad(at, format!("`{name}` is {rows}×{cols}")))?;
+        let data_at = at + 20 + namlen;
+        let end = data_at.checked_add(part * (1 + imag as usize)).filter(|&e| e <= bytes.len()).ok_or_else(|| {
+            bad(at, format!("`{name}` is {rows}×{cols} but the file ends before its values: the file is truncated"))
+        })?;
+        let class = ["double", "char", "sparse"][kind as usize];
+        let mut v = Variable { name, class, dims: (rows, cols), data: Vec::new(), complex: imag == 1 };
+        if v.is_numeric() {
+            if values + n > max {
+                return Err(bad(
+                    at,
+                    format!("`{}` holds {n} values, more than the {} the memory budget leaves", v.name, max - values),
+                ));
+            }
+            // Storage types of level 4 as level-5 types: double 9, single 7, int32 5, int16 3, uint16 4, uint8 2.
+            let ty = [9u32, 7, 5, 3, 4, 2][p as usize];
+            v.data = numbers(ty, &bytes[data_at..data_at + part], big, n).unwrap_or_default();
+            values += n;
+        } else if kind == 2 && rows >= 1 && cols >= 3 && p <= 1 {
+            // A sparse matrix is its triplets (row, column, value), the last row its size.
+            let ty = [9u32, 7][p as usize];
+            let col = |c: usize| numbers(ty, &bytes[data_at + (c * rows + rows - 1) * size..][..size], big, 1);
+            if let (Some(r), Some(c)) = (col(0), col(1)) {
+                v.dims = (r[0].max(0.0) as usize, c[0].max(0.0) as usize);
+            }
+        }
+        out.push(v);
+        at = end;
+    }
+    Ok(out)
+}
+
 /// Every variable of a level-5 MAT-file's bytes, numeric ones read in full with at most `max` values in
 /// all (the budget of the whole file, so many variables cannot add up past it).
 pub fn read(path: &Path, bytes: &[u8], max: usize) -> Result<Vec<Variable>> {
     if !bytes.starts_with(b"MATLAB") && is_level4(bytes) {
-        return Err(super::file_error(
-            path,
-            0,
-            "is a MATLAB level-4 MAT-file, which gearlab does not read",
-            Some("save it again with `save -v7` (level 5) or scipy.io.savemat"),
-        ));
+        return read_level4(path, bytes, max);
     }
     if bytes.len() < 128 {
         return Err(super::file_error(path, 0, "is too short for a MAT-file (no 128-byte header)", None));
@@ -385,6 +470,73 @@ fn hdf5_numbers(raw: &[u8], dtype: &hdf5_reader::Datatype, n: usize) -> Option<V
     )
 }
 
+/// The raw bytes of a dataset whose object header (version 1, at `address` from the HDF5 base) holds a
+/// data layout message of version 1 or 2 (HDF5 1.6 and older, MATLAB R2007a–R2010), contiguous or compact:
+/// the layout of the HDF5 File Format Specification, section IV.A.2.i (version, dimensionality, class,
+/// five reserved bytes, the data address for contiguous storage, the dimensions as 32-bit sizes whose last
+/// is the element size, and for compact storage the data's size and the data). `None` where the header is
+/// not of that form or the data lies outside the file.
+fn old_layout_data(bytes: &[u8], address: u64) -> Option<Vec<u8>> {
+    // The superblock is at 0 or after a user block of 512 · 2^k bytes (MATLAB writes 512).
+    let base = std::iter::once(0usize)
+        .chain((0..20).map(|k| 512usize << k))
+        .take_while(|&b| b + 8 <= bytes.len())
+        .find(|&b| bytes[b..].starts_with(b"\x89HDF\r\n\x1a\n"))?;
+    let sb = &bytes[base..];
+    let offset_size = match sb.get(8)? {
+        0 | 1 => *sb.get(13)? as usize,
+        _ => *sb.get(9)? as usize,
+    };
+    if !matches!(offset_size, 2 | 4 | 8) {
+        return None;
+    }
+    let word = |b: &[u8], i: usize, n: usize| -> Option<u64> {
+        let mut a = [0u8; 8];
+        a[..n].copy_from_slice(b.get(i..i + n)?);
+        Some(u64::from_le_bytes(a))
+    };
+    let at = |a: u64| base.checked_add(usize::try_from(a).ok()?);
+    // The version-1 object header: its messages from byte 16, and those of its continuation blocks.
+    let oh = at(address)?;
+    if *bytes.get(oh)? != 1 {
+        return None;
+    }
+    let mut blocks = vec![(oh + 16, word(bytes, oh + 8, 4)? as usize)];
+    let mut k = 0;
+    while k < blocks.len() && k < 64 {
+        let (start, len) = blocks[k];
+        let mut p = start;
+        while p + 8 <= start.checked_add(len)?.min(bytes.len()) {
+            let (ty, size) = (word(bytes, p, 2)?, word(bytes, p + 2, 2)? as usize);
+            let m = bytes.get(p + 8..p + 8 + size)?;
+            match ty {
+                0x10 => blocks.push((at(word(m, 0, offset_size)?)?, word(m, offset_size, offset_size)? as usize)),
+                8 if matches!(m.first(), Some(1 | 2)) => {
+                    let (ndims, class) = (*m.get(1)? as usize, *m.get(2)?);
+                    let dims_at = if class == 0 { 8 } else { 8 + offset_size };
+                    let dims: Vec<u64> = (0..ndims).map(|i| word(m, dims_at + 4 * i, 4)).collect::<Option<_>>()?;
+                    let size = dims.iter().try_fold(1u64, |s, d| s.checked_mul(*d))? as usize;
+                    return match class {
+                        0 => {
+                            let n = word(m, dims_at + 4 * ndims, 4)? as usize;
+                            m.get(dims_at + 4 * ndims + 4..dims_at + 4 * ndims + 4 + n).map(<[u8]>::to_vec)
+                        }
+                        1 => {
+                            let a = at(word(m, 8, offset_size)?)?;
+                            bytes.get(a..a.checked_add(size)?).map(<[u8]>::to_vec)
+                        }
+                        _ => None,
+                    };
+                }
+                _ => {}
+            }
+            p += 8 + size;
+        }
+        k += 1;
+    }
+    None
+}
+
 /// Every variable of a MAT-file v7.3 (HDF5), numeric real ones with at most `max` values each read in full.
 fn read_v73(path: &Path, bytes: &[u8], max: usize) -> Result<Vec<Variable>> {
     let hint = Some("save it again with `save -v7.3` (or `-v7`), or with hdf5storage.savemat");
@@ -433,7 +585,12 @@ fn read_v73(path: &Path, bytes: &[u8], max: usize) -> Result<Vec<Variable>> {
                     v.name
                 )));
             }
-            let raw = d.read_raw_bytes().map_err(hdf)?;
+            // HDF5 1.6-era files (MATLAB R2007a–R2010) store layout messages of version 1 or 2, which the
+            // crate misreads; their contiguous and compact data are found from the message itself.
+            let raw = match d.read_raw_bytes() {
+                Ok(raw) => raw,
+                Err(e) => old_layout_data(bytes, d.address()).ok_or_else(|| hdf(e))?,
+            };
             v.data = hdf5_numbers(&raw, d.dtype(), n).ok_or_else(|| {
                 bad(format!("`{}` (class {class}) is stored as HDF5 type {:?}, not numbers", v.name, d.dtype()))
             })?;

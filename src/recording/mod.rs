@@ -13,6 +13,7 @@ mod grid;
 pub mod mat;
 pub mod tdms;
 pub mod uff;
+pub mod units;
 mod wav;
 
 use checks::{ambiguous, check_rate, check_samples, check_stamps};
@@ -22,7 +23,7 @@ use grid::resample_all;
 pub use grid::{
     band_limited, resample, resample_band_limited, resample_to, resampled_len, resampling_flops, BAND_LIMIT_BELOW,
 };
-pub use wav::read_wav;
+pub use wav::{read_wav, read_wav_file, WavFormat};
 
 use crate::error::{Diagnostic, Error, Pos, Result};
 use std::collections::BTreeMap;
@@ -142,6 +143,8 @@ pub(super) struct Raw {
     timing: Timing,
     cols: Vec<Vec<f64>>,
     provenance: Option<String>,
+    /// What the reader noticed that the report should say (a data chunk cut short).
+    warnings: Vec<String>,
 }
 
 impl Raw {
@@ -151,7 +154,7 @@ impl Raw {
             Some(t) => Timing::Stamps(t, Some("the time column must be in seconds; check `time_column`")),
             None => Timing::Rate(spec.sample_rate_hz.unwrap_or(1.0), false),
         };
-        Raw { timing, cols, provenance: None }
+        Raw { timing, cols, provenance: None, warnings: Vec::new() }
     }
 
     /// Channels at the file's rate (WAV, TDMS): at least two samples.
@@ -159,7 +162,7 @@ impl Raw {
         if cols[0].len() < 2 {
             return Err(file_error(path, 0, "a recording needs at least two samples", None));
         }
-        Ok(Raw { timing: Timing::Rate(fs, true), cols, provenance: None })
+        Ok(Raw { timing: Timing::Rate(fs, true), cols, provenance: None, warnings: Vec::new() })
     }
 }
 
@@ -365,38 +368,14 @@ pub fn read_uff(path: &Path, max_bytes: u64) -> Result<Vec<uff::Function>> {
     uff::read_bytes(path, &read_data_file(path, max_bytes, "cannot read the UFF file")?)
 }
 
-/// The units [`si_factor`] converts, for hints.
-pub const UNITS_READ: &str =
-    "units read: g, m/s^2, mm/s^2, m/s, mm/s, in/s, m, mm, um, in, N, kN, lbf, V, mV, Pa, rad/s, deg/s, rpm";
+/// The units [`si_factor`] converts, for hints (the whole table: [`units::UNITS`], and README).
+pub const UNITS_READ: &str = "units read: m, mm, µm, in, mil, s, ms, g, mg, m/s^2, ips, N, kN, lbf, kgf, Pa, kPa, bar, psi, V, mV, rad, deg, rev, rpm, dps, and their products, quotients and powers (`m/s^2/N`, `(1/N)*(m/s²)`, `g/lbf`, `m s^-2`, `mm/s2`)";
 
-/// The factor that takes a value in `unit` to SI (m, m/s, m/s², N, rad/s, V, Pa, s), for the units
-/// instrument files name; `None` for a unit gearlab does not know (refused rather than guessed).
+/// The factor that takes a value in `unit` to SI (m, m/s, m/s², N, rad/s, V, Pa, s, and their
+/// compounds), for the units instrument files name ([`units::parse`]); `None` for a unit gearlab does not
+/// know (refused rather than guessed).
 pub fn si_factor(unit: &str) -> Option<f64> {
-    let u = unit.trim();
-    Some(match u {
-        "" | "m/s^2" | "m/s2" | "m/s²" | "m s^-2" | "m/(s^2)" | "m/s/s" => 1.0,
-        "g" | "gn" | "g_n" | "g0" => cwa::G,
-        "mm/s^2" | "mm/s2" | "mm/s²" => 1e-3,
-        "m/s" | "m s^-1" => 1.0,
-        "mm/s" => 1e-3,
-        "in/s" | "ips" => 0.0254,
-        "m" => 1.0,
-        "mm" => 1e-3,
-        "um" | "µm" | "μm" | "micron" => 1e-6,
-        "in" => 0.0254,
-        "N" | "newton" => 1.0,
-        "kN" => 1e3,
-        "lbf" => 4.448_221_615_260_5,
-        "V" | "Volts" | "volts" => 1.0,
-        "mV" => 1e-3,
-        "Pa" => 1.0,
-        "rad/s" => 1.0,
-        "deg/s" | "°/s" | "dps" => std::f64::consts::PI / 180.0,
-        "rpm" | "RPM" | "rev/min" => std::f64::consts::TAU / 60.0,
-        "s" => 1.0,
-        "ms" => 1e-3,
-        _ => return None,
-    })
+    units::parse(unit).map(|u| u.factor)
 }
 
 /// How a file's samples are timed: a rate (and whether, once resampled, it is reported as the achieved
@@ -448,7 +427,8 @@ pub fn load(id: &str, path: &Path, spec: &ReadSpec, condition: BTreeMap<String, 
     let mut notes = Vec::new();
     let names: Vec<String> = spec.channels.iter().map(|c| c.0.clone()).collect();
     let bounded = |t0: f64, t1: f64, n: usize, fs: f64, raw: f64| check_resampling(path, spec, (t0, t1), n, fs, raw);
-    let Raw { timing, cols, provenance } = format.read(path, spec)?;
+    let Raw { timing, cols, provenance, warnings } = format.read(path, spec)?;
+    notes.extend(warnings);
     // Whatever the reader, the samples and the time base are checked alike, and blamed on the file.
     check_samples(path, &names, &cols)?;
     match &timing {

@@ -20,9 +20,11 @@
 //! bytes ([`read_bytes`]).
 
 mod modes;
+mod types;
 mod write;
 
 pub use modes::{read_modes, write55, Mode};
+pub use types::{function_type_name, function_types};
 pub use write::{gear_dof, write, write_header};
 
 use crate::error::{Diagnostic, Error, Pos, Result};
@@ -524,7 +526,10 @@ pub fn read(path: &Path, text: &str) -> Result<Vec<Function>> {
     let lines: Vec<&str> = text.lines().map(|l| l.trim_end_matches('\r')).collect();
     let mut out = Vec::new();
     let mut units = None;
-    for (kind, a, end) in datasets(path, &lines, true, |p, l, m| bad(p, l, m))? {
+    let sets = datasets(path, &lines, true, |p, l, m| bad(p, l, m))?;
+    let mut kinds: Vec<&str> = sets.iter().map(|s| s.0).collect();
+    kinds.dedup();
+    for (kind, a, end) in sets {
         match kind {
             "58" => out.push(Function { units: units.clone(), ..read58(path, &lines, a, end, 0, None)? }),
             "164" => units = Some(read164(path, &lines, a, end, 0)?),
@@ -536,7 +541,12 @@ pub fn read(path: &Path, text: &str) -> Result<Vec<Function>> {
         }
     }
     if out.is_empty() {
-        return Err(bad(path, 1, "the file holds no dataset 58 (function at nodal DOF)"));
+        return Err(bad_with(
+            path,
+            1,
+            format!("the file holds no dataset 58 (function at nodal DOF); its datasets: {}", kinds.join(", ")),
+            "recordings and FRFs are datasets 58; modes (datasets 55) are read by `measured_modes`; geometry (15, 2411, 2412) is not read",
+        ));
     }
     Ok(out)
 }
@@ -746,7 +756,7 @@ pub(super) fn read_uff_time(path: &Path, spec: &ReadSpec) -> Result<UffTime> {
 pub(super) fn read_recording(path: &Path, spec: &ReadSpec) -> Result<super::Raw> {
     let (t, even_rate, cols, header) = read_uff_time(path, spec)?;
     let timing = even_rate.map_or(super::Timing::Stamps(t, None), |fs| super::Timing::Rate(fs, true));
-    Ok(super::Raw { timing, cols, provenance: header })
+    Ok(super::Raw { timing, cols, provenance: header, warnings: Vec::new() })
 }
 
 #[cfg(test)]

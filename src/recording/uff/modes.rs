@@ -16,7 +16,7 @@ use std::path::Path;
 pub struct Mode {
     /// Mode number.
     pub number: usize,
-    /// Natural frequency, Hz.
+    /// Undamped natural frequency, Hz: record 8's frequency of a normal mode, |λ|/2π of a complex one.
     pub frequency_hz: f64,
     /// Viscous damping ratio.
     pub damping_ratio: f64,
@@ -80,6 +80,8 @@ fn read55(path: &Path, lines: &[&str], a: usize, b: usize) -> Result<Mode> {
     } else {
         let (re, im) = (r8.first().copied().unwrap_or(0.0), r8.get(1).copied().unwrap_or(0.0));
         let p = C64::new(re, im);
+        // The undamped natural frequency |λ|/2π (what the model's undamped modes are compared with; the
+        // damped one is Im λ/2π) and ζ = −Re λ/|λ|.
         let wn = p.norm();
         (wn / std::f64::consts::TAU, if wn > 0.0 { -re / wn } else { 0.0 }, Some(p))
     };

@@ -19,15 +19,8 @@ impl Function {
     /// The factor that turns the ordinate into SI: the numerator's over the denominator's (an FRF's force,
     /// where the denominator has a data type), each by [`axis_si`]. `Err` names the unit not converted.
     pub fn ordinate_si(&self) -> std::result::Result<f64, String> {
-        let num = axis_si(&self.axes[1], self.units.as_ref()).or_else(|label| {
-            // An FRF's whole unit on the numerator (`g/N`, `m/s^2/N`, `(m/s^2)/N`).
-            let (a, b) = label.rsplit_once('/').ok_or_else(|| label.clone())?;
-            let a = a.trim().trim_start_matches('(').trim_end_matches(')');
-            match (crate::recording::si_factor(a), crate::recording::si_factor(b)) {
-                (Some(a), Some(b)) => Ok(a / b),
-                _ => Err(label),
-            }
-        })?;
+        // A label may hold an FRF's whole unit on the numerator (`g/N`, `(1/N)*(m/s²)`).
+        let num = axis_si(&self.axes[1], self.units.as_ref())?;
         let den = if self.axes[2].data_type != 0 || !self.axes[2].units.trim().is_empty() {
             axis_si(&self.axes[2], self.units.as_ref())?
         } else {
