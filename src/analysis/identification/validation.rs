@@ -203,7 +203,7 @@ pub fn present(r: &Results) -> Vec<Block> {
         .collect();
     let measured = r.rows.iter().filter(|x| x.difference_percent.is_some()).count();
     let mut blocks = vec![
-        Block::Text(format!("Undamped fixed-frame predictions against {measured} measured natural frequencies{}; mean difference {} %. Both sides are undamped natural frequencies: the model's from its mass and stiffness, a measured complex mode's |λ|/2π (its damped frequency Im λ/2π is lower by the factor √(1 − ζ²)).", if by_mac { ", each identified mode paired with the model mode whose shape it matches best at the measured coordinates (MAC)" } else { "" }, num::fixed(r.mean_difference_percent, 2))),
+        Block::Text(format!("Undamped fixed-frame predictions against {measured} measured natural frequencies{}; mean difference {} %.{}", if by_mac { ", each identified mode paired with the model mode whose shape it matches best at the measured coordinates (MAC)" } else { "" }, num::fixed(r.mean_difference_percent, 2), if by_mac { " Both sides are undamped natural frequencies: the model's from its mass and stiffness, an identified mode's |λ|/2π (its damped frequency Im λ/2π is lower by the factor √(1 − ζ²))." } else { "" })),
         Block::Table(Table::new("Predicted and measured natural frequencies (the layout of thesis Table 5-9)", {
             let mut cols = vec!["Mode".into(), Column::keyed("Predicted (Hz)", "predicted_hz"), "Type".into(), Column::keyed("Measured (Hz)", "measured_hz"), "Difference (%)".into()];
             if by_mac {
