@@ -1,7 +1,8 @@
 //! Real files of the field, written by software no one here wrote, read as their own software reads them
 //! (`tests/fixtures/corpus/`, its sources and licences in `SOURCES.md`): every WAV and MAT-file of scipy's
 //! test suite against `scipy.io.wavfile` and `scipy.io.loadmat` (v7.3 against h5py), pyuff's exports of
-//! Testlab, m+p, Simcenter and other software against pyuff, and Open Movement's own AX3 example recording
+//! Testlab, m+p, Simcenter and other software against pyuff, LabVIEW and DAQmx TDMS files of npTDMS's test
+//! data against npTDMS, and Open Movement's own AX3 example recording
 //! against Open Movement's loader. What the reference readers give is in `oracle.json`
 //! (`make_oracle.py`; CI recomputes it with `--check`).
 //!
@@ -250,6 +251,24 @@ fn a_compound_frf_unit_converts_and_names_its_quantity() {
     }
     let e = Files::default().load_frf(&read("sample_dataset58_psd.uff"), 1 << 20).unwrap_err().to_string();
     assert!(e.contains("holds no FRF") && e.contains("1 × power spectral density (type 9)"), "{e}");
+}
+
+/// LabVIEW's and DAQmx's TDMS files as npTDMS reads them, scaled: a DAQmx log of raw ADC codes with its
+/// linear scale to volts, big-endian waveforms, digital lines, time stamps.
+#[test]
+fn tdms_files_read_as_nptdms_reads_them() {
+    let o = oracle();
+    for (key, path) in files(&o, "nptdms") {
+        let got = recording::tdms::read_file(&path, 1 << 26, 1 << 24, 1 << 24).unwrap_or_else(|e| panic!("{key}: {e}"));
+        for w in o[&key]["channels"].as_array().unwrap() {
+            let (g, n) = (w["group"].as_str().unwrap(), w["channel"].as_str().unwrap());
+            let c = got.iter().find(|c| c.group == g && c.name == n).unwrap_or_else(|| panic!("{key}: no {g}/{n}"));
+            if w.get("values").is_some() {
+                assert!(c.numeric && c.unread.is_none(), "{key}: {g}/{n}");
+                same(&format!("{key}: {g}/{n}"), &c.data, w);
+            }
+        }
+    }
 }
 
 /// Open Movement's own AX3 example (firmware that stamps whole seconds): the samples exactly as its loader

@@ -9,6 +9,7 @@
 mod checks;
 mod csv;
 pub mod cwa;
+mod daqmx;
 mod grid;
 pub mod mat;
 pub mod tdms;

@@ -7,7 +7,8 @@
 //! `wf_increment` and `wf_start_offset` give its timing and `unit_string` its unit. DAQmx raw data (scaled
 //! by the driver's own tables) is refused with a located error.
 
-use crate::error::{Error, Result};
+use super::daqmx;
+use crate::error::Result;
 use crate::recording::ambiguous;
 use crate::recording::file_error;
 use crate::recording::si_factor;
@@ -55,6 +56,8 @@ pub struct Channel {
     pub numeric: bool,
     /// Its properties, last value of each.
     pub props: Vec<(String, Prop)>,
+    /// Why its values are not read, where they are not (an NI scale gearlab does not apply).
+    pub unread: Option<String>,
 }
 
 impl Channel {
@@ -80,7 +83,6 @@ const TOC_NEW_LIST: u32 = 1 << 2;
 const TOC_RAW: u32 = 1 << 3;
 const TOC_INTERLEAVED: u32 = 1 << 5;
 const TOC_BIG_ENDIAN: u32 = 1 << 6;
-const TOC_DAQMX: u32 = 1 << 7;
 
 /// Size in bytes of a fixed-size data type, and whether it is numeric.
 fn type_size(t: u32) -> Option<(usize, bool)> {
@@ -97,23 +99,24 @@ fn type_size(t: u32) -> Option<(usize, bool)> {
     })
 }
 
-struct Cur<'a> {
-    b: &'a [u8],
-    at: usize,
-    big: bool,
+/// A cursor over a file's bytes in its byte order.
+pub(super) struct Cur<'a> {
+    pub(super) b: &'a [u8],
+    pub(super) at: usize,
+    pub(super) big: bool,
 }
 
 impl Cur<'_> {
-    fn take(&mut self, n: usize) -> Option<&[u8]> {
+    pub(super) fn take(&mut self, n: usize) -> Option<&[u8]> {
         let s = self.b.get(self.at..self.at.checked_add(n)?)?;
         self.at += n;
         Some(s)
     }
-    fn u32(&mut self) -> Option<u32> {
+    pub(super) fn u32(&mut self) -> Option<u32> {
         let s: [u8; 4] = self.take(4)?.try_into().ok()?;
         Some(if self.big { u32::from_be_bytes(s) } else { u32::from_le_bytes(s) })
     }
-    fn u64(&mut self) -> Option<u64> {
+    pub(super) fn u64(&mut self) -> Option<u64> {
         let s: [u8; 8] = self.take(8)?.try_into().ok()?;
         Some(if self.big { u64::from_be_bytes(s) } else { u64::from_le_bytes(s) })
     }
@@ -122,7 +125,7 @@ impl Cur<'_> {
         Some(String::from_utf8_lossy(self.take(n)?).to_string())
     }
     /// One value of a numeric type.
-    fn number(&mut self, t: u32) -> Option<f64> {
+    pub(super) fn number(&mut self, t: u32) -> Option<f64> {
         let (n, _) = type_size(t)?;
         let raw = self.take(n)?;
         let mut a = [0u8; 8];
@@ -200,6 +203,9 @@ pub fn read_within(path: &Path, b: &[u8], max: usize, total: usize) -> Result<Ve
     let mut known: HashMap<String, (u32, u64)> = HashMap::new();
     // Values read in all channels together, against `total`.
     let mut held = 0usize;
+    // DAQmx objects' raw-data indexes, and their scalers' values by channel (scaled at the end).
+    let mut daq_index: HashMap<String, daqmx::Index> = HashMap::new();
+    let mut daq_values: HashMap<usize, daqmx::ScalerValues> = HashMap::new();
     let mut at = 0usize;
     while at < b.len() {
         let lead = b
@@ -222,10 +228,6 @@ pub fn read_within(path: &Path, b: &[u8], max: usize, total: usize) -> Result<Ve
                 format!("a segment announces {next} bytes but {} follow: the file is truncated", b.len() - start),
             ));
         }
-        if toc & TOC_DAQMX != 0 {
-            return Err(bad(at, "holds DAQmx raw data, which only NI's driver scales".into())
-                .map_hint("export the channels as scaled data (TDMS without DAQmx raw data, or CSV)"));
-        }
         if toc & TOC_NEW_LIST != 0 {
             list.clear();
             list_at.clear();
@@ -246,8 +248,11 @@ pub fn read_within(path: &Path, b: &[u8], max: usize, total: usize) -> Result<Ve
                         };
                         set(&mut list, &mut list_at, (p.clone(), t, count));
                     }
-                    0x6912_0000 | 0x6913_0000 => {
-                        return Err(bad(at, "holds DAQmx raw data, which only NI's driver scales".into()));
+                    daqmx::FORMAT_CHANGING | daqmx::DIGITAL_LINE => {
+                        let ix = daqmx::index(&mut m, idx).map_err(|e| bad(at, e))?;
+                        set(&mut list, &mut list_at, (p.clone(), DAQMX_RAW, ix.count));
+                        known.insert(p.clone(), (DAQMX_RAW, ix.count));
+                        daq_index.insert(p.clone(), ix);
                     }
                     _ => {
                         let t = m.u32().ok_or_else(|| short(at))?;
@@ -293,6 +298,7 @@ pub fn read_within(path: &Path, b: &[u8], max: usize, total: usize) -> Result<Ve
                                     data: Vec::new(),
                                     numeric: true,
                                     props,
+                                    unread: None,
                                 },
                             ))
                         }
@@ -300,7 +306,11 @@ pub fn read_within(path: &Path, b: &[u8], max: usize, total: usize) -> Result<Ve
                 }
             }
         }
-        if toc & TOC_RAW != 0 && !list.is_empty() {
+        if toc & TOC_RAW != 0 && list.iter().any(|l| l.1 == DAQMX_RAW) {
+            let raw_at = raw_at.unwrap_or(end);
+            daqmx_segment(&list, &daq_index, &channel_at, (&b[raw_at..end], big), (&mut held, total), &mut daq_values)
+                .map_err(|m| bad(at, m))?;
+        } else if toc & TOC_RAW != 0 && !list.is_empty() {
             let raw_at = raw_at.unwrap_or(end);
             let mut r = Cur { b: &b[..end], at: raw_at, big };
             let mut chunk = 0usize;
@@ -344,7 +354,60 @@ pub fn read_within(path: &Path, b: &[u8], max: usize, total: usize) -> Result<Ve
         }
         at = end;
     }
+    // NI scaling (DAQmx scalers, and any channel stored unscaled with its scales).
+    for (k, (_, c)) in channels.iter_mut().enumerate() {
+        let scalers = daq_values.remove(&k).unwrap_or_default();
+        match daqmx::scaled(&c.props, &c.data, &scalers) {
+            Ok(Some(v)) => c.data = v,
+            Ok(None) => {}
+            Err(why) => {
+                c.data.clear();
+                c.unread = Some(why);
+            }
+        }
+    }
     Ok(channels.into_iter().map(|c| c.1).collect())
+}
+
+/// The data type code that marks a DAQmx object in the list.
+const DAQMX_RAW: u32 = 0xFFFF_FFFF;
+
+/// One segment's raw data of DAQmx objects: every chunk's scaler values appended to their channels'
+/// (`out`, by channel position), the values counted against the file's budget (`held` of `total`).
+fn daqmx_segment(
+    list: &[(String, u32, u64)],
+    index: &HashMap<String, daqmx::Index>,
+    channel_at: &HashMap<String, usize>,
+    (raw, big): (&[u8], bool),
+    (held, total): (&mut usize, usize),
+    out: &mut HashMap<usize, daqmx::ScalerValues>,
+) -> std::result::Result<(), String> {
+    let ixs: Vec<&daqmx::Index> = list
+        .iter()
+        .map(|l| index.get(&l.0).ok_or_else(|| format!("`{}` mixes DAQmx and other raw data in one segment", l.0)))
+        .collect::<std::result::Result<_, _>>()?;
+    let chunk = daqmx::chunk_bytes(&ixs).ok_or("DAQmx objects of one segment disagree on their raw buffers")?;
+    let chunks = raw.len().checked_div(chunk).unwrap_or(0);
+    let per: usize = ixs.iter().map(|ix| ix.count as usize).fold(0, usize::saturating_add);
+    let values = chunks.saturating_mul(per);
+    if held.saturating_add(values) > total {
+        return Err(format!("the segment holds {values} values, past the memory budget of {total} for the file"));
+    }
+    *held += values;
+    for c in 0..chunks {
+        let data = daqmx::read_chunk(&ixs, &raw[c * chunk..(c + 1) * chunk], big).ok_or("a DAQmx chunk is short")?;
+        for ((p, _, _), scalers) in list.iter().zip(data) {
+            let k = *channel_at.get(p).ok_or_else(|| format!("raw data for `{p}`, which is no channel"))?;
+            let slot = out.entry(k).or_default();
+            for (id, v) in scalers {
+                match slot.iter_mut().find(|s| s.0 == id) {
+                    Some(s) => s.1.extend(v),
+                    None => slot.push((id, v)),
+                }
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Appends one value to a channel (a non-numeric type marks the channel and skips the value).
@@ -371,22 +434,6 @@ fn push(
     }
     ch.1.data.push(v);
     Ok(())
-}
-
-trait Hint {
-    fn map_hint(self, hint: &str) -> Self;
-}
-
-impl Hint for Error {
-    fn map_hint(self, hint: &str) -> Self {
-        match self {
-            Error::Spec(mut d) => {
-                d.hint = Some(hint.to_string());
-                Error::Spec(d)
-            }
-            other => other,
-        }
-    }
 }
 
 /// Reads a TDMS file of at most `max_bytes` (checked before it is read).
@@ -425,6 +472,24 @@ pub(super) fn read_tdms_columns(path: &Path, spec: &ReadSpec) -> Result<(f64, Ve
         let c = match (by_path, by_name.len()) {
             (Some(c), _) => *c,
             (None, 1) => *by_name[0],
+            (None, 0)
+                if all
+                    .iter()
+                    .any(|c| c.unread.is_some() && (c.name == *col || format!("{}/{}", c.group, c.name) == *col)) =>
+            {
+                let c = all
+                    .iter()
+                    .find(|c| c.unread.is_some() && (c.name == *col || format!("{}/{}", c.group, c.name) == *col));
+                return Err(file_error(
+                    path,
+                    0,
+                    format!(
+                        "channel `{name}` asks for `{col}`, whose values are stored unscaled with {}",
+                        c.and_then(|c| c.unread.as_deref()).unwrap_or("")
+                    ),
+                    Some("let DAQmx or LabVIEW store the channel scaled, or export it scaled (CSV)"),
+                ));
+            }
             (None, 0) => match col.parse::<usize>().ok().filter(|&k| k >= 1 && k <= numeric.len()) {
                 Some(k) => numeric[k - 1],
                 None => {
