@@ -9,7 +9,6 @@
 mod checks;
 mod csv;
 pub mod cwa;
-mod daqmx;
 mod grid;
 pub mod mat;
 pub mod tdms;

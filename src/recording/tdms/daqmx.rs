@@ -15,7 +15,7 @@
 //! Σ cᵢ xⁱ. The last scale's output is the channel's value. Other scale types (thermocouple, RTD, strain,
 //! thermistor, table) are refused by name.
 
-use super::tdms::{Cur, Prop};
+use super::{Cur, Prop};
 
 /// The 16-bit magic of a DAQmx raw-data index.
 pub(super) const FORMAT_CHANGING: u32 = 0x1269;

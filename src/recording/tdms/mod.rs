@@ -7,7 +7,7 @@
 //! `wf_increment` and `wf_start_offset` give its timing and `unit_string` its unit. DAQmx raw data (scaled
 //! by the driver's own tables) is refused with a located error.
 
-use super::daqmx;
+mod daqmx;
 use crate::error::Result;
 use crate::recording::ambiguous;
 use crate::recording::file_error;
