@@ -152,40 +152,21 @@ impl Reader<'_> {
 
 /// The numbers of a numeric element of storage type `ty`.
 fn numbers(ty: u32, d: &[u8], big: bool, max: usize) -> Option<Vec<f64>> {
-    let size = match ty {
-        1 | 2 => 1,
-        3 | 4 => 2,
-        5..=7 => 4,
-        9 | 12 | 13 => 8,
+    use super::numbers::{value, Stored};
+    let kind = match ty {
+        1 | 2 => Stored::Int { size: 1, signed: ty == 1 },
+        3 | 4 => Stored::Int { size: 2, signed: ty == 3 },
+        5 | 6 => Stored::Int { size: 4, signed: ty == 5 },
+        7 => Stored::Float { size: 4 },
+        9 => Stored::Float { size: 8 },
+        12 | 13 => Stored::Int { size: 8, signed: ty == 12 },
         _ => return None,
     };
-    let n = d.len() / size;
+    let n = d.len() / kind.size();
     if n > max {
         return None;
     }
-    let mut out = Vec::with_capacity(n);
-    for c in d.chunks_exact(size) {
-        let mut a = [0u8; 8];
-        if big {
-            a[..size].copy_from_slice(c);
-            a[..size].reverse();
-        } else {
-            a[..size].copy_from_slice(c);
-        }
-        out.push(match ty {
-            1 => a[0] as i8 as f64,
-            2 => a[0] as f64,
-            3 => i16::from_le_bytes([a[0], a[1]]) as f64,
-            4 => u16::from_le_bytes([a[0], a[1]]) as f64,
-            5 => i32::from_le_bytes([a[0], a[1], a[2], a[3]]) as f64,
-            6 => u32::from_le_bytes([a[0], a[1], a[2], a[3]]) as f64,
-            7 => f32::from_le_bytes([a[0], a[1], a[2], a[3]]) as f64,
-            9 => f64::from_le_bytes(a),
-            12 => i64::from_le_bytes(a) as f64,
-            _ => u64::from_le_bytes(a) as f64,
-        });
-    }
-    Some(out)
+    Some(d.chunks_exact(kind.size()).map(|c| value(kind, c, big)).collect())
 }
 
 /// One `miMATRIX` element's variable.
@@ -441,33 +422,24 @@ fn class_of(name: &str) -> &'static str {
 
 /// The numbers of `n` elements of an HDF5 integer or float type, in the type's byte order.
 fn hdf5_numbers(raw: &[u8], dtype: &hdf5_reader::Datatype, n: usize) -> Option<Vec<f64>> {
+    use super::numbers::{value, Stored};
     use hdf5_reader::{ByteOrder, Datatype};
-    let (size, kind, order) = match dtype {
-        Datatype::FixedPoint { size, signed, byte_order } => (*size as usize, u8::from(*signed), *byte_order),
-        Datatype::FloatingPoint { size, byte_order } => (*size as usize, 2, *byte_order),
+    let (kind, order) = match dtype {
+        Datatype::FixedPoint { size, signed, byte_order } => {
+            (Stored::Int { size: *size as usize, signed: *signed }, *byte_order)
+        }
+        Datatype::FloatingPoint { size, byte_order } => (Stored::Float { size: *size as usize }, *byte_order),
         _ => return None,
     };
-    if !matches!(size, 1 | 2 | 4 | 8) || raw.len() != n.checked_mul(size)? || (kind == 2 && size < 4) {
+    let size = kind.size();
+    if !matches!(size, 1 | 2 | 4 | 8)
+        || raw.len() != n.checked_mul(size)?
+        || (matches!(kind, Stored::Float { .. }) && size < 4)
+    {
         return None;
     }
-    Some(
-        raw.chunks_exact(size)
-            .map(|c| {
-                let mut a = [0u8; 8];
-                a[..size].copy_from_slice(c);
-                if matches!(order, ByteOrder::BigEndian) {
-                    a[..size].reverse();
-                }
-                let u = u64::from_le_bytes(a);
-                match (kind, size) {
-                    (2, 4) => f32::from_bits(u as u32) as f64,
-                    (2, _) => f64::from_bits(u),
-                    (1, _) => ((u << (64 - 8 * size)) as i64 >> (64 - 8 * size)) as f64,
-                    _ => u as f64,
-                }
-            })
-            .collect(),
-    )
+    let big = matches!(order, ByteOrder::BigEndian);
+    Some(raw.chunks_exact(size).map(|c| value(kind, c, big)).collect())
 }
 
 /// The raw bytes of a dataset whose object header (version 1, at `address` from the HDF5 base) holds a

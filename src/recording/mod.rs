@@ -11,6 +11,7 @@ mod csv;
 pub mod cwa;
 mod grid;
 pub mod mat;
+mod numbers;
 pub mod tdms;
 pub mod uff;
 pub mod units;

@@ -126,26 +126,16 @@ impl Cur<'_> {
     }
     /// One value of a numeric type.
     pub(super) fn number(&mut self, t: u32) -> Option<f64> {
-        let (n, _) = type_size(t)?;
-        let raw = self.take(n)?;
-        let mut a = [0u8; 8];
-        a[..n].copy_from_slice(raw);
-        if self.big {
-            a[..n].reverse();
-        }
-        Some(match t {
-            1 => a[0] as i8 as f64,
-            5 => a[0] as f64,
-            2 => i16::from_le_bytes([a[0], a[1]]) as f64,
-            6 => u16::from_le_bytes([a[0], a[1]]) as f64,
-            3 => i32::from_le_bytes([a[0], a[1], a[2], a[3]]) as f64,
-            7 => u32::from_le_bytes([a[0], a[1], a[2], a[3]]) as f64,
-            9 => f32::from_le_bytes([a[0], a[1], a[2], a[3]]) as f64,
-            4 => i64::from_le_bytes(a) as f64,
-            8 => u64::from_le_bytes(a) as f64,
-            10 => f64::from_le_bytes(a),
+        use crate::recording::numbers::{value, Stored};
+        let kind = match t {
+            1..=4 => Stored::Int { size: 1 << (t - 1), signed: true },
+            5..=8 => Stored::Int { size: 1 << (t - 5), signed: false },
+            9 => Stored::Float { size: 4 },
+            10 => Stored::Float { size: 8 },
             _ => return None,
-        })
+        };
+        let big = self.big;
+        Some(value(kind, self.take(kind.size())?, big))
     }
 }
 
