@@ -448,7 +448,7 @@ pub fn url_path_segment(s: &str) -> String {
 
 /// `gearlab new NAME`: writes a commented starter spec (`NAME.yaml` unless NAME ends in .yaml/.yml);
 /// refuses to overwrite. Returns its path.
-pub fn new_spec(name: &Path) -> Result<PathBuf> {
+pub fn new_spec(name: &Path) -> Result<(PathBuf, Option<PathBuf>)> {
     if name.to_string_lossy().chars().any(char::is_control) {
         return Err(Error::Usage(format!(
             "{:?}: a spec name may not hold line breaks or other control characters",
@@ -474,7 +474,11 @@ pub fn new_spec(name: &Path) -> Result<PathBuf> {
         .replace("__FILE__", &path.display().to_string())
         .replace("__TITLE__", &spec::yaml_string(&title));
     report::create_new(&path, text.as_bytes())?;
-    Ok(path)
+    // The schema its first line names, for the editor, beside it where none is there yet (an existing one
+    // is the user's: never replaced).
+    let schema_path = path.with_file_name("gearlab.schema.json");
+    let schema_written = !schema_path.exists() && report::create_new(&schema_path, schema().as_bytes()).is_ok();
+    Ok((path, schema_written.then_some(schema_path)))
 }
 
 /// `gearlab schema --results`: the JSON Schema (draft-07) of results.json, generated from every kind's

@@ -64,7 +64,7 @@ enum Cmd {
         #[arg(long, short)]
         quiet: bool,
     },
-    /// Write a commented starter spec NAME.yaml (never overwrites a file).
+    /// Write a commented starter spec NAME.yaml, and gearlab.schema.json beside it where none is (never overwrites a file).
     New {
         /// The name (or path) of the new spec.
         name: PathBuf,
@@ -217,8 +217,11 @@ fn main() -> ExitCode {
                 verdict(&s, false)
             })
         }
-        Cmd::New { name } => gearlab::new_spec(&name).map(|p| {
+        Cmd::New { name } => gearlab::new_spec(&name).map(|(p, schema)| {
             say(&p.display().to_string());
+            if let Some(s) = schema {
+                tell(&format!("wrote {} (the schema its first line names, for editor completion)", s.display()));
+            }
             tell(&format!("wrote {}; run it with `gearlab run {}`", p.display(), p.display()));
         }),
         Cmd::Schema { results } => {

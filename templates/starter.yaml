@@ -1,7 +1,8 @@
 # yaml-language-server: $schema=gearlab.schema.json
 # A gearlab spec: the gear, then the analyses to run. `gearlab run __FILE__` writes the report.
-# Numbers are plain SI values (kg, N/m, N·s/m, rpm, Hz); `gearlab schema > gearlab.schema.json` gives
-# editors completion and inline errors for every key.
+# Numbers are plain SI values (kg, N/m, N·s/m, rpm, Hz). `gearlab new` wrote gearlab.schema.json beside
+# this file (where none was there), which gives editors completion and inline errors for every key; after
+# an upgrade, `gearlab schema > gearlab.schema.json` refreshes it.
 title: __TITLE__
 description: >
   What this study is about, shown under the title of the report.
@@ -32,7 +33,7 @@ analyses:
   # Frequencies against carrier speed in the rotating frame (Campbell diagram).
   - id: campbell
     kind: campbell
-    speed_rpm: {from: 0, to: 6000, points: 61}
+    speeds_rpm: {from: 0, to: 6000, points: 61}
   # Repeat an analysis for several values of one parameter:
   # - id: planets
   #   kind: modal

@@ -95,8 +95,17 @@ fn new_writes_a_commented_starter_that_runs_and_never_overwrites() {
     assert!(text.starts_with("# yaml-language-server: $schema="));
     assert!(text.contains("title: my first gear\n"));
     assert!(text.lines().filter(|l| l.trim_start().starts_with('#')).count() >= 10, "not commented");
+    // The schema its modeline names is beside it, the same as `gearlab schema` prints.
+    let schema = std::fs::read_to_string(t.path().join("gearlab.schema.json")).unwrap();
+    assert_eq!(schema, String::from_utf8(gearlab(&["schema"]).stdout).unwrap().trim_end());
+    // It runs without a warning (no old spellings).
     let run = gearlab(&["run", file.to_str().unwrap(), "--out", t.path().join("r").to_str().unwrap(), "-q"]);
     assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    assert!(!String::from_utf8_lossy(&run.stderr).contains("warning"), "{}", String::from_utf8_lossy(&run.stderr));
+    // A second spec in the folder leaves the schema there alone (it may be the user's).
+    std::fs::write(t.path().join("gearlab.schema.json"), "{}").unwrap();
+    assert!(gearlab(&["new", t.path().join("second").to_str().unwrap()]).status.success());
+    assert_eq!(std::fs::read_to_string(t.path().join("gearlab.schema.json")).unwrap(), "{}");
     let again = gearlab(&["new", file.to_str().unwrap()]);
     assert_eq!(again.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&again.stderr).contains("exists"));
