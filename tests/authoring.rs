@@ -209,3 +209,24 @@ fn an_old_spelling_warns_and_a_speed_implies_the_rotating_frame() {
     let o = gearlab(&["validate", p.to_str().unwrap()]);
     assert!(!String::from_utf8_lossy(&o.stderr).contains("warning"));
 }
+
+/// Values that pass every check but whose size says a unit slipped get a located warning, and the run goes
+/// on: a module written in metres, a carrier in grams as kilograms.
+#[test]
+fn implausible_sizes_are_warned_of_where_they_stand() {
+    let t = tempfile::tempdir().unwrap();
+    let spec = t.path().join("slip.yaml");
+    std::fs::write(
+        &spec,
+        "title: slip\ngear:\n  planets: 3\n  pressure_angle_deg: 20\n  module_mm: 0.0015\n  carrier: {mass: 5430, inertia_r2: 6.29, bearing: {k: 1.0e8}}\n  ring: {mass: 2.35, inertia_r2: 3.0, bearing: {k: 1.0e8}, torsion: {k: 1.0e9}}\n  sun: {mass: 0.40, inertia_r2: 0.39, bearing: {k: 1.0e8}}\n  planet: {mass: 0.66, inertia_r2: 0.61, bearing: {k: 1.0e8}}\n  mesh: {sun_planet: {k: 5.0e8}, ring_planet: {k: 5.0e8}}\nanalyses:\n  - {id: m, kind: modal, frame: fixed}\n",
+    )
+    .unwrap();
+    let o = gearlab(&["validate", spec.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(e.contains("slip.yaml:5:14: `gear.module_mm`: a module of 0.0015 mm is outside any gear's"), "{e}");
+    assert!(e.contains("slip.yaml:6:19: `gear.carrier.mass`: the carrier's 5430 kg is 13575× the sun's 0.4 kg"), "{e}");
+    // The shipped starter has neither.
+    let ok = gearlab(&["validate", "specs/test-rig.yaml"]);
+    assert!(!String::from_utf8_lossy(&ok.stderr).contains("outside any gear"));
+}

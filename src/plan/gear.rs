@@ -367,6 +367,54 @@ impl MeshSpec {
 }
 
 impl GearSpec {
+    /// Values that are valid but whose size suggests a unit slip, as located warnings: a module far outside
+    /// any gear's (0.1 to 100 mm; `0.0015` is metres), and members whose masses differ by more than 1000×
+    /// (grams or tonnes written as kilograms). Nothing is changed; the run goes on.
+    pub fn plausibility(&self, src: &Source, p: &GearParams) -> Vec<String> {
+        let at = |v: &S<f64>, field: &str, m: String| {
+            let pos = crate::error::Pos::from_location(&v.referenced);
+            format!("{}:{}:{}: `gear.{field}`: {m}", src.path.display(), pos.line, pos.column)
+        };
+        let mut out = Vec::new();
+        if let (Some(m), Some(spec)) = (p.module_mm, &self.module_mm) {
+            if !(0.1..=100.0).contains(&m) {
+                out.push(at(
+                    spec,
+                    "module_mm",
+                    format!(
+                        "a module of {} mm is outside any gear's (0.1 to 100 mm){}",
+                        crate::num::short(m),
+                        if m < 0.1 { "; it is given in mm: 1.5 mm is written 1.5, not 0.0015" } else { "" }
+                    ),
+                ));
+            }
+        }
+        let bodies = [
+            ("carrier", &p.carrier, &self.carrier),
+            ("ring", &p.ring, &self.ring),
+            ("sun", &p.sun, &self.sun),
+            ("planet", &p.planet, &self.planet),
+        ];
+        let light = bodies.iter().filter(|b| b.1.mass > 0.0).min_by(|a, b| a.1.mass.total_cmp(&b.1.mass));
+        if let Some((lname, l, _)) = light {
+            for (name, b, spec) in &bodies {
+                if b.mass > 1000.0 * l.mass {
+                    out.push(at(
+                        &spec.mass,
+                        &format!("{name}.mass"),
+                        format!(
+                            "the {name}'s {} kg is {}× the {lname}'s {} kg; check the unit (kg, not g)",
+                            crate::num::short(b.mass),
+                            crate::num::short((b.mass / l.mass).round()),
+                            crate::num::short(l.mass)
+                        ),
+                    ));
+                }
+            }
+        }
+        out
+    }
+
     /// Validates the gear.
     #[allow(clippy::too_many_lines)] // 163 lines: to be split (issue #34, item 7)
     pub fn check(&self, src: &Source) -> Result<GearParams> {

@@ -503,7 +503,10 @@ pub fn check_with(source: Source, spec: SpecFile, opts: CheckOptions) -> Result<
         }
     };
     let mut recs = Vec::new();
-    let mut early_warnings: Vec<String> = Vec::new();
+    let mut early_warnings: Vec<String> = match (&spec.gear, &plant) {
+        (Some(g), Plant::Gear(p)) => g.plausibility(&source, p),
+        _ => Vec::new(),
+    };
     let mut rec_ids = std::collections::BTreeSet::new();
     let mut recs_ok = true;
     for (i, r) in spec.recordings.iter().enumerate() {
