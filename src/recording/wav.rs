@@ -283,10 +283,12 @@ pub fn read_wav_file(path: &Path, spec: &ReadSpec) -> Result<(WavFormat, Vec<Vec
     }
     let cap = if to_end { 1 << 16 } else { frames as usize };
     let mut cols: Vec<Vec<f64>> = idx.iter().map(|_| Vec::with_capacity(cap)).collect();
-    let mut buf = vec![0u8; frame * 4096];
+    // About 1 MiB of frames at a time, whatever the frame (up to 65535 bytes).
+    let per = ((1usize << 20) / frame).clamp(1, 4096);
+    let mut buf = vec![0u8; frame * per];
     let mut read = 0u64;
     while read < frames {
-        let want = ((frames - read) as usize).min(4096);
+        let want = usize::try_from(frames - read).unwrap_or(usize::MAX).min(per);
         let got =
             c.fill(&mut buf[..want * frame]).map_err(|e| super::read_error(path, "cannot read the WAV file", e))?;
         let whole = got / frame;
