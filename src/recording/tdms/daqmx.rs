@@ -16,6 +16,7 @@
 //! thermistor, table) are refused by name.
 
 use super::{Cur, Prop};
+use crate::recording::numbers::{value, Stored};
 
 /// The 16-bit magic of a DAQmx raw-data index.
 pub(super) const FORMAT_CHANGING: u32 = 0x1269;
@@ -46,14 +47,19 @@ pub(super) struct Index {
     widths: Vec<usize>,
 }
 
-fn type_size(t: u32) -> Option<usize> {
+/// How a DAQmx scaler's data type is stored (0 u8, 1 i8, 2 u16, 3 i16, 4 u32, 5 i32, 6 u64, 7 i64, 8 f32,
+/// 9 f64, as npTDMS's `DAQMX_TYPES`).
+fn stored(t: u32) -> Option<Stored> {
     Some(match t {
-        0 | 1 => 1,
-        2 | 3 => 2,
-        4 | 5 | 8 => 4,
-        6 | 7 | 9 => 8,
+        0..=7 => Stored::Int { size: 1 << (t / 2), signed: t % 2 == 1 },
+        8 => Stored::Float { size: 4 },
+        9 => Stored::Float { size: 8 },
         _ => return None,
     })
+}
+
+fn type_size(t: u32) -> Option<usize> {
+    stored(t).map(Stored::size)
 }
 
 /// The raw-data index after its header `kind` ([`FORMAT_CHANGING`] or [`DIGITAL_LINE`]).
@@ -146,8 +152,7 @@ pub(super) fn read_chunk(list: &[&Index], raw: &[u8], big: bool) -> Option<Vec<S
                     let values = (0..n.min(ix.count as usize))
                         .map(|r| {
                             let at = starts[s.buffer] + r * w + byte;
-                            let mut c = Cur { b: &raw[at..at + size], at: 0, big };
-                            let v = c.number(tdms_type(s.ty)).unwrap_or(0.0);
+                            let v = stored(s.ty).map_or(0.0, |k| value(k, &raw[at..at + size], big));
                             if s.digital {
                                 ((v as u64 >> (s.offset % 8)) & 1) as f64
                             } else {
@@ -161,22 +166,6 @@ pub(super) fn read_chunk(list: &[&Index], raw: &[u8], big: bool) -> Option<Vec<S
         })
         .collect();
     Some(out)
-}
-
-/// The TDMS data type of a DAQmx scaler type (for [`Cur::number`]).
-fn tdms_type(t: u32) -> u32 {
-    match t {
-        0 => 5,
-        1 => 1,
-        2 => 6,
-        3 => 2,
-        4 => 7,
-        5 => 3,
-        6 => 8,
-        7 => 4,
-        8 => 9,
-        _ => 10,
-    }
 }
 
 /// The channel's values after its NI scaling: `raw` (its stored values), `scalers` (DAQmx scaler values
