@@ -496,3 +496,93 @@ pub fn schema() -> String {
     }
     serde_json::to_string_pretty(&s).unwrap_or_default()
 }
+
+/// The specs `gearlab test` and `publish` take from paths: a folder gives its specs (sorted by name), a
+/// file itself; each spec once.
+pub fn specs_of(paths: &[PathBuf]) -> Result<Vec<PathBuf>> {
+    let mut v: Vec<PathBuf> = Vec::new();
+    for p in paths {
+        let more = if p.is_dir() { specs_in(p)? } else { vec![p.clone()] };
+        for s in more {
+            if !v.contains(&s) {
+                v.push(s);
+            }
+        }
+    }
+    Ok(v)
+}
+
+/// The golden report folder of a spec: `<golden>/<name>` with `--golden`, else where `run` writes it.
+pub fn golden_dir(spec: &Path, golden: Option<&Path>) -> PathBuf {
+    match golden {
+        Some(g) => g.join(spec.file_stem().unwrap_or_default()),
+        None => default_out(spec),
+    }
+}
+
+/// `gearlab test`: reruns a spec (nothing is written) and compares its results with its golden report's,
+/// number by number with the spec's `regression:` tolerances. A golden report that is missing is an
+/// error unless `missing_ok` (`--accept` writes it).
+pub fn test_spec(spec: &Path, golden: Option<&Path>, missing_ok: bool) -> report::regress::SpecTest {
+    let t = std::time::Instant::now();
+    let dir = golden_dir(spec, golden);
+    let outcome = (|| {
+        let plan = plan(spec)?;
+        let old = report::read_golden(&dir)?;
+        if old.is_none() && !missing_ok {
+            return Err(Error::Usage(format!(
+                "no golden report at {}: write it with `gearlab publish` or `gearlab test --accept {}`",
+                dir.display(),
+                spec.display()
+            )));
+        }
+        let report = execute(&plan);
+        let new = report.results_json();
+        let reg = &plan.regression;
+        let comparison = old.as_ref().map(|g| expect::regression::compare(g, &new, reg));
+        Ok(report::regress::Tested {
+            comparison,
+            golden: old,
+            new,
+            report,
+            inputs: plan.inputs(),
+            rtol: reg.rtol,
+            atol: reg.atol,
+            ignored: reg.ignored().into_iter().map(str::to_string).collect(),
+        })
+    })();
+    report::regress::SpecTest { spec: spec.to_path_buf(), golden: dir, seconds: t.elapsed().as_secs_f64(), outcome }
+}
+
+/// `gearlab test --accept`: writes the new report of a spec whose results differ from its golden report
+/// (or that has none) over the golden folder, by the rules of every report write (only a folder gearlab
+/// wrote is replaced). Returns the folder written, or `None` where the results hold.
+pub fn accept(t: &report::regress::SpecTest) -> Result<Option<PathBuf>> {
+    use report::regress::Status;
+    let tested = match (&t.outcome, t.status()) {
+        (_, Status::Holds) => return Ok(None),
+        (Err(e), _) => return Err(Error::Usage(format!("{}: not accepted: {e}", t.spec.display()))),
+        (Ok(tested), _) => tested,
+    };
+    report::check_out(&t.golden, &tested.inputs)?;
+    let rendered = report::render(&tested.report)?;
+    report::write(&rendered, &t.golden)?;
+    Ok(Some(t.golden.clone()))
+}
+
+/// `gearlab test --report DIR`: the difference report (an index and a page per spec that moved), written
+/// as a report folder. Returns its index page.
+pub fn write_difference_report(tests: &[report::regress::SpecTest], dir: &Path) -> Result<PathBuf> {
+    let mut inputs: Vec<PathBuf> = tests.iter().map(|t| t.spec.clone()).collect();
+    inputs.extend(tests.iter().filter_map(|t| t.outcome.as_ref().ok()).flat_map(|t| t.inputs.iter().cloned()));
+    report::check_out(dir, &inputs)?;
+    report::write(&report::regress::difference_report(tests)?, dir)?;
+    Ok(dir.join("index.html"))
+}
+
+/// `gearlab test --junit FILE`: JUnit XML of the tests (a file that exists is replaced only when gearlab
+/// wrote it).
+pub fn write_junit(tests: &[report::regress::SpecTest], file: &Path) -> Result<()> {
+    let xml = report::regress::junit(tests)?;
+    report::write_file_atomic(file, xml.as_bytes(), report::regress::JUNIT_SIGNATURE.as_bytes())
+}

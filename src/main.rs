@@ -81,6 +81,33 @@ enum Cmd {
         /// The spec file.
         spec: PathBuf,
     },
+    /// Rerun specs and compare their results number by number with their golden reports (exit 0: all
+    /// hold, 1: a value moved or a golden report is missing, 2: an error).
+    Test {
+        /// Specs, or folders of specs (default: specs/).
+        paths: Vec<PathBuf>,
+        /// The folder of golden reports, one folder per spec named after it (default: the report folder
+        /// `publish` and `run` write, reports/<name> beside specs/).
+        #[arg(long, value_name = "DIR")]
+        golden: Option<PathBuf>,
+        /// Write the new report over the golden one of every spec that differs (or has none), and print
+        /// what was replaced.
+        #[arg(long)]
+        accept: bool,
+        /// Write a difference report into DIR: an index, and a page per spec that moved with the changed
+        /// numbers and figures drawn over their golden curves.
+        #[arg(long, value_name = "DIR")]
+        report: Option<PathBuf>,
+        /// Write JUnit XML into FILE (one test suite per spec, one test case per analysis).
+        #[arg(long, value_name = "FILE")]
+        junit: Option<PathBuf>,
+        /// Print a machine-readable summary (JSON) to stdout.
+        #[arg(long)]
+        json: bool,
+        /// Print nothing but errors and moved values.
+        #[arg(long, short)]
+        quiet: bool,
+    },
     /// Regenerate the report of every spec in a folder (default specs/) into reports/, and the gallery
     /// reports/index.html.
     Publish {
@@ -193,9 +220,127 @@ fn verdict(s: &gearlab::RunSummary, no_fail: bool) -> Result<(), Error> {
     Ok(())
 }
 
+/// Options of `gearlab test`.
+struct TestOpts {
+    golden: Option<PathBuf>,
+    accept: bool,
+    report: Option<PathBuf>,
+    junit: Option<PathBuf>,
+    json: bool,
+    quiet: bool,
+}
+
+/// `gearlab test`: the exit code (0 all hold, 1 a regression, 2 an error).
+fn test_cmd(paths: Vec<PathBuf>, o: TestOpts) -> u8 {
+    use gearlab::report::regress::Status;
+    use rayon::prelude::*;
+    use std::io::IsTerminal;
+    let paths = if paths.is_empty() { vec![PathBuf::from("specs")] } else { paths };
+    let specs = match gearlab::specs_of(&paths) {
+        Ok(s) if s.is_empty() => {
+            tell_fmt!(
+                "error: no specs (.yaml, .yml) in {}",
+                paths.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", ")
+            );
+            return 2;
+        }
+        Ok(s) => s,
+        Err(e) => {
+            tell_fmt!("error: {e}");
+            return 2;
+        }
+    };
+    // The analyses' own bars stay quiet: one bar over the specs, on a terminal only.
+    gearlab::progress::set_quiet(true);
+    let bar = (!o.quiet && std::io::stderr().is_terminal()).then(|| {
+        let b = indicatif::ProgressBar::new(specs.len() as u64);
+        if let Ok(st) =
+            indicatif::ProgressStyle::with_template("  testing {bar:40} {pos}/{len} specs {elapsed_precise}")
+        {
+            b.set_style(st.progress_chars("=> "));
+        }
+        b
+    });
+    let tests: Vec<_> = specs
+        .par_iter()
+        .map(|s| {
+            let t = gearlab::test_spec(s, o.golden.as_deref(), o.accept);
+            if let Some(b) = &bar {
+                b.inc(1);
+            }
+            t
+        })
+        .collect();
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    let mut code = 0u8;
+    for t in &tests {
+        let st = t.status();
+        if !(o.quiet && st == Status::Holds) && !(o.accept && st != Status::Error) {
+            t.lines().iter().for_each(|l| tell(l));
+        }
+        code = code.max(match st {
+            Status::Holds => 0,
+            Status::Moved | Status::NoGolden => 1,
+            Status::Error => 2,
+        });
+    }
+    let mut write_err = |r: Result<(), Error>| {
+        if let Err(e) = r {
+            tell_fmt!("error: {e}");
+            code = 2;
+        }
+    };
+    if let Some(dir) = &o.report {
+        write_err(
+            gearlab::write_difference_report(&tests, dir).map(|p| tell_fmt!("difference report: {}", p.display())),
+        );
+    }
+    if let Some(f) = &o.junit {
+        write_err(gearlab::write_junit(&tests, f));
+    }
+    if o.accept {
+        let mut accepted = 0;
+        for t in &tests {
+            match gearlab::accept(t) {
+                Ok(Some(dir)) => {
+                    accepted += 1;
+                    let was = if t.status() == Status::NoGolden { "wrote" } else { "replaced" };
+                    tell_fmt!("accepted {}: {was} {}", t.spec.display(), dir.display());
+                    t.lines().iter().skip(1).for_each(|l| tell(l));
+                }
+                Ok(None) => {}
+                Err(e) => write_err(Err(e)),
+            }
+        }
+        code = if code == 2 { 2 } else { 0 };
+        if !o.quiet {
+            tell_fmt!("{accepted} of {} golden reports accepted; the others hold", tests.len());
+        }
+    } else if !o.quiet {
+        let n = |st: Status| tests.iter().filter(|t| t.status() == st).count();
+        tell_fmt!(
+            "{} specs: {} hold, {} moved, {} without a golden report, {} errors",
+            tests.len(),
+            n(Status::Holds),
+            n(Status::Moved),
+            n(Status::NoGolden),
+            n(Status::Error)
+        );
+    }
+    if o.json {
+        say(&serde_json::to_string_pretty(&gearlab::report::regress::json_summary(&tests)).unwrap_or_default());
+    }
+    code
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.cmd {
+        Cmd::Test { paths, golden, accept, report, junit, json, quiet } => {
+            return ExitCode::from(test_cmd(paths, TestOpts { golden, accept, report, junit, json, quiet }));
+        }
         Cmd::Run { spec, out, quiet, shard: Some(shard), .. } => {
             gearlab::progress::set_quiet(quiet);
             gearlab::parse_shard(&shard).and_then(|(k, n)| gearlab::run_shard(&spec, k, n, out.as_deref())).map(|f| {

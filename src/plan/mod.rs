@@ -53,6 +53,10 @@ pub struct SpecFile {
     /// The work budget (memory, floating-point work, data-file size) over the defaults.
     #[serde(default)]
     pub limits: Option<budget::LimitsSpec>,
+    /// How `gearlab test` compares this spec's report with its golden report: tolerances and quantities
+    /// left out.
+    #[serde(default)]
+    pub regression: Option<crate::expect::regression::RegressionSpec>,
 }
 
 /// One analysis, validated.
@@ -94,6 +98,8 @@ pub struct Plan {
     /// The analyses run (`None`: all); the others stay in the plan, so an analysis that takes another's
     /// result (an estimated FRF, an identification) still finds it.
     pub run_only: Option<Vec<String>>,
+    /// How `gearlab test` compares its report with the golden one.
+    pub regression: crate::expect::regression::Regression,
 }
 
 impl crate::analysis::Peers for Plan {
@@ -591,6 +597,14 @@ pub fn check_with(source: Source, spec: SpecFile, opts: CheckOptions) -> Result<
         .collect();
     let warnings = std::cell::RefCell::new(early_warnings);
     let files = crate::input::files::Files::default();
+    let ids: Vec<(String, String)> = spec.analyses.iter().map(|a| (a.id.value.clone(), a.kind.value.clone())).collect();
+    let regression = match &spec.regression {
+        None => Default::default(),
+        Some(r) => r.check(&source, &ids).unwrap_or_else(|e| {
+            errors.push(e);
+            Default::default()
+        }),
+    };
     for (i, a) in spec.analyses.into_iter().enumerate() {
         let at = format!("analyses[{i}]");
         let ctx = Inputs {
@@ -624,6 +638,7 @@ pub fn check_with(source: Source, spec: SpecFile, opts: CheckOptions) -> Result<
             warnings: warnings.into_inner(),
             files: files.into_loaded(),
             run_only: None,
+            regression,
         }),
         1 => Err(errors.remove(0)),
         _ => Err(Error::Many(errors)),

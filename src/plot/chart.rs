@@ -276,6 +276,7 @@ fn series_colour(p: &XyPlot, i: usize) -> Rgb {
             let v = sh.values.get(i).copied().unwrap_or(lo);
             sequential(if hi > lo { (v - lo) / (hi - lo) } else { 0.5 })
         }
+        None if p.series[i].colour == super::GOLDEN => Rgb(185, 185, 185),
         None => PALETTE[p.series[i].colour % PALETTE.len()],
     }
 }

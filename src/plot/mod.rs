@@ -167,6 +167,10 @@ pub struct Mark {
     pub label: String,
 }
 
+/// The colour of a reference drawn under the data in light grey (the golden curves of a difference
+/// report), in place of a [`PALETTE`] index.
+pub const GOLDEN: usize = usize::MAX;
+
 /// One series of an x–y chart.
 #[derive(Debug, Clone)]
 pub struct Series {

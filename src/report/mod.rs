@@ -13,7 +13,8 @@ use serde::Serialize;
 use serde_json::{json, Value};
 
 mod out;
-pub use out::{check_out, create_new, is_report_dir, write, write_file_atomic, Rendered, MARKER};
+pub mod regress;
+pub use out::{check_out, create_new, is_report_dir, read_golden, write, write_file_atomic, Rendered, MARKER};
 
 /// Why an analysis failed: what kind of error ([`crate::error::Error::kind`]) and its message.
 #[derive(Debug, Clone, PartialEq)]
@@ -358,6 +359,10 @@ fn env() -> Environment<'static> {
     env.add_template("block.html", include_str!("../../templates/block.html")).expect("built-in template parses");
     env.add_template("style.css", include_str!("../../templates/style.css")).expect("built-in template parses");
     env.add_template("gallery.html", include_str!("../../templates/gallery.html")).expect("built-in template parses");
+    env.add_template("difference.html", include_str!("../../templates/difference.html"))
+        .expect("built-in template parses");
+    env.add_template("difference-index.html", include_str!("../../templates/difference-index.html"))
+        .expect("built-in template parses");
     env
 }
 

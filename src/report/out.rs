@@ -406,3 +406,44 @@ pub fn write_file_atomic(path: &Path, bytes: &[u8], signature: &[u8]) -> Result<
         Error::io(path, "cannot move the new file into place", e)
     })
 }
+
+/// The largest golden results.json `gearlab test` reads (a shipped spec's is a few MB).
+const GOLDEN_BUDGET: u64 = 1 << 30;
+
+/// The golden results of a report folder for `gearlab test`: `None` where the folder does not exist; an
+/// error where it is not a report folder gearlab wrote (no marker), or its results.json is missing, too
+/// large, not JSON or not gearlab results.
+pub fn read_golden(dir: &Path) -> Result<Option<serde_json::Value>> {
+    match dir.symlink_metadata() {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+        Err(e) => return Err(Error::io(dir, "cannot inspect the golden report folder", e)),
+        Ok(m) if !m.is_dir() => return Err(Error::Usage(format!(
+            "golden report {}: is not a folder (a report folder `gearlab publish` or `gearlab run` wrote is expected)",
+            dir.display()
+        ))),
+        Ok(_) => {}
+    }
+    if !is_report_dir(dir) && !is_legacy_report(dir) {
+        return Err(Error::Usage(format!(
+            "golden report {}: is not a report folder gearlab wrote (it has no {MARKER} file); give the folder `gearlab publish` writes, or `--golden DIR` with one folder per spec",
+            dir.display()
+        )));
+    }
+    let path = dir.join("results.json");
+    let size = std::fs::metadata(&path).map_err(|e| Error::io(&path, "cannot read the golden results", e))?.len();
+    if size > GOLDEN_BUDGET {
+        return Err(Error::Usage(format!(
+            "golden results {}: {size} bytes, over the {} bytes gearlab test reads",
+            path.display(),
+            GOLDEN_BUDGET
+        )));
+    }
+    let text = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, "cannot read the golden results", e))?;
+    let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| {
+        Error::Usage(format!("golden results {}:{}:{}: not JSON: {e}", path.display(), e.line(), e.column()))
+    })?;
+    if let Some(why) = crate::expect::regression::not_results(&v) {
+        return Err(Error::Usage(format!("golden results {}: not gearlab results: {why}", path.display())));
+    }
+    Ok(Some(v))
+}

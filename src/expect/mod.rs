@@ -13,6 +13,8 @@
 //! `[a..b]` elements a to b−1, `[*]` every element, `[field=value]` the elements whose field equals value. Numbers pass when |got − want| ≤ max(rel_tol·|want|,
 //! abs_tol); strings and booleans must be equal.
 
+pub mod regression;
+
 use crate::error::{Error, Pos};
 use crate::input::{Source, S};
 use crate::num;
