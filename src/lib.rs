@@ -492,7 +492,9 @@ pub fn schema() -> String {
     let g = schemars::generate::SchemaSettings::draft07().into_generator();
     let mut s = g.into_root_schema_for::<spec::SpecFile>().to_value();
     if let Some(o) = s.as_object_mut() {
+        o.insert("$id".into(), serde_json::json!(format!("urn:gearlab:schema:spec:{}", env!("CARGO_PKG_VERSION"))));
         o.insert("title".into(), serde_json::json!("gearlab spec"));
+        o.insert("x-gearlab-version".into(), serde_json::json!(env!("CARGO_PKG_VERSION")));
     }
     serde_json::to_string_pretty(&s).unwrap_or_default()
 }

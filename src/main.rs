@@ -12,9 +12,12 @@ macro_rules! tell_fmt {
     ($($t:tt)*) => { tell(&format!($($t)*)) };
 }
 
+/// `gearlab --version`: the version and the commit it was built from.
+const VERSION: &str = concat!(env!("CARGO_PKG_VERSION"), " (commit ", env!("GEARLAB_COMMIT"), ")");
+
 /// Planetary-gear vibration experiments: YAML spec in, HTML report out.
 #[derive(Parser)]
-#[command(name = "gearlab", version, about)]
+#[command(name = "gearlab", version = VERSION, about)]
 struct Cli {
     #[command(subcommand)]
     cmd: Cmd,
@@ -108,6 +111,13 @@ enum Cmd {
         #[arg(long, short)]
         quiet: bool,
     },
+    /// Print a shell completion script (e.g. `gearlab completions bash > ~/.local/share/bash-completion/completions/gearlab`).
+    Completions {
+        /// The shell.
+        shell: clap_complete::Shell,
+    },
+    /// Print the manual page (roff; e.g. `gearlab man > ~/.local/share/man/man1/gearlab.1`).
+    Man,
     /// Regenerate the report of every spec in a folder (default specs/) into reports/, and the gallery
     /// reports/index.html.
     Publish {
@@ -338,6 +348,22 @@ fn test_cmd(paths: Vec<PathBuf>, o: TestOpts) -> u8 {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.cmd {
+        Cmd::Completions { shell } => {
+            let mut out = Vec::new();
+            clap_complete::generate(shell, &mut <Cli as clap::CommandFactory>::command(), "gearlab", &mut out);
+            say(String::from_utf8_lossy(&out).trim_end());
+            Ok(())
+        }
+        Cmd::Man => {
+            let mut out = Vec::new();
+            match clap_mangen::Man::new(<Cli as clap::CommandFactory>::command()).render(&mut out) {
+                Ok(()) => {
+                    say(String::from_utf8_lossy(&out).trim_end());
+                    Ok(())
+                }
+                Err(e) => Err(Error::Usage(format!("cannot render the manual page: {e}"))),
+            }
+        }
         Cmd::Test { paths, golden, accept, report, junit, json, quiet } => {
             return ExitCode::from(test_cmd(paths, TestOpts { golden, accept, report, junit, json, quiet }));
         }

@@ -272,9 +272,8 @@ fn place_text(svg: &mut Svg, placer: &mut Placer, want: (f64, f64), s: &str, siz
 fn series_colour(p: &XyPlot, i: usize) -> Rgb {
     match &p.shades {
         Some(sh) => {
-            let (lo, hi) = sh.range();
-            let v = sh.values.get(i).copied().unwrap_or(lo);
-            sequential(if hi > lo { (v - lo) / (hi - lo) } else { 0.5 })
+            let ((lo, hi), v) = (sh.range(), sh.values.get(i).copied());
+            sequential(if hi > lo { (v.unwrap_or(lo) - lo) / (hi - lo) } else { 0.5 })
         }
         None if p.series[i].colour == super::GOLDEN => Rgb(185, 185, 185),
         None => PALETTE[p.series[i].colour % PALETTE.len()],

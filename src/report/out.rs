@@ -417,10 +417,12 @@ pub fn read_golden(dir: &Path) -> Result<Option<serde_json::Value>> {
     match dir.symlink_metadata() {
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
         Err(e) => return Err(Error::io(dir, "cannot inspect the golden report folder", e)),
-        Ok(m) if !m.is_dir() => return Err(Error::Usage(format!(
+        Ok(m) if !m.is_dir() => {
+            return Err(Error::Usage(format!(
             "golden report {}: is not a folder (a report folder `gearlab publish` or `gearlab run` wrote is expected)",
             dir.display()
-        ))),
+        )))
+        }
         Ok(_) => {}
     }
     if !is_report_dir(dir) && !is_legacy_report(dir) {
