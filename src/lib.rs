@@ -14,7 +14,7 @@
 //!
 //! Layers, top to bottom (a module uses only modules below it; `tests/layering.rs` reads every
 //! `crate::` path and fails on one that points up or sideways):
-//! report → plan → expect → analysis → present → plot → input → model → recording → numerics → progress → num → error
+//! watch → report → plan → expect → analysis → present → plot → input → model → recording → numerics → progress → num → error
 
 // No function over 80 lines in the library (clippy.toml); those still longer say so where they stand.
 #![deny(clippy::too_many_lines)]
@@ -484,7 +484,13 @@ pub fn new_spec(name: &Path) -> Result<(PathBuf, Option<PathBuf>)> {
 /// `gearlab schema --results`: the JSON Schema (draft-07) of results.json, generated from every kind's
 /// typed result.
 pub fn results_schema() -> String {
-    serde_json::to_string_pretty(&analysis::results_schema()).unwrap_or_default()
+    let mut s = analysis::results_schema();
+    if let Some(o) = s.as_object_mut() {
+        let v = env!("CARGO_PKG_VERSION");
+        o.insert("$id".into(), serde_json::json!(format!("urn:gearlab:schema:results:{v}")));
+        o.insert("x-gearlab-version".into(), serde_json::json!(v));
+    }
+    serde_json::to_string_pretty(&s).unwrap_or_default()
 }
 
 /// `gearlab schema`: the JSON Schema (draft-07) of a spec, generated from the spec types.
@@ -587,4 +593,117 @@ pub fn write_difference_report(tests: &[report::regress::SpecTest], dir: &Path) 
 pub fn write_junit(tests: &[report::regress::SpecTest], file: &Path) -> Result<()> {
     let xml = report::regress::junit(tests)?;
     report::write_file_atomic(file, xml.as_bytes(), report::regress::JUNIT_SIGNATURE.as_bytes())
+}
+
+/// What `gearlab watch` keeps between reruns: each analysis's report under the key of what it depends on
+/// ([`analysis_keys`]), so an edit reruns only the analyses whose inputs changed.
+#[derive(Default)]
+pub struct Cache {
+    by_key: std::collections::HashMap<String, report::AnalysisReport>,
+}
+
+/// One rerun of `gearlab watch`.
+pub struct Rerun {
+    /// The run, as `run` gives it.
+    pub summary: RunSummary,
+    /// The ids of the analyses computed (the others came from the cache).
+    pub computed: Vec<String>,
+    /// Every file the run read (the spec and its data files), for the watcher.
+    pub inputs: Vec<PathBuf>,
+}
+
+/// The key of each analysis of a plan: a hash of the spec's model sections (everything but the analyses
+/// and the report's texts), the analysis's own entry, the length and modification time of its data files
+/// and of the recordings' files, and the keys of the analyses whose ids its entry names (whose results it
+/// takes), so that a change to any of them changes it.
+pub fn analysis_keys(plan: &spec::Plan) -> Vec<String> {
+    let yaml: Value = serde_saphyr::from_str(&plan.source.text).unwrap_or(Value::Null);
+    let mut common = yaml.clone();
+    if let Some(o) = common.as_object_mut() {
+        for k in ["analyses", "title", "description", "reproduces", "regression"] {
+            o.remove(k);
+        }
+    }
+    let stamps = |files: Vec<PathBuf>| -> String {
+        files.iter().map(|f| format!("{}:{:?};", f.display(), input::files::stamp(f))).collect()
+    };
+    let recordings = stamps(plan.recordings.iter().filter_map(|r| r.file.clone()).collect());
+    let items: Vec<Value> = yaml.get("analyses").and_then(Value::as_array).cloned().unwrap_or_default();
+    let item = |id: &str| items.iter().find(|i| i.get("id").and_then(Value::as_str) == Some(id)).cloned();
+    let own: Vec<String> = plan
+        .analyses
+        .iter()
+        .map(|a| {
+            let text = format!(
+                "{}|{common}|{recordings}|{}|{}",
+                env!("CARGO_PKG_VERSION"),
+                item(&a.id).unwrap_or(Value::Null),
+                stamps(a.analysis.inputs(&plan.source.path))
+            );
+            spec_hash(&text)
+        })
+        .collect();
+    // The analyses an entry names by id (a string value anywhere in it equal to the id).
+    fn names(v: &Value, id: &str) -> bool {
+        match v {
+            Value::String(s) => s == id,
+            Value::Array(a) => a.iter().any(|x| names(x, id)),
+            Value::Object(o) => o.values().any(|x| names(x, id)),
+            _ => false,
+        }
+    }
+    let mut keys = own.clone();
+    for _ in 0..plan.analyses.len().min(8) {
+        keys = plan
+            .analyses
+            .iter()
+            .enumerate()
+            .map(|(i, a)| {
+                let entry = item(&a.id).unwrap_or(Value::Null);
+                let deps: String = plan
+                    .analyses
+                    .iter()
+                    .enumerate()
+                    .filter(|(j, b)| *j != i && names(&entry, &b.id))
+                    .map(|(j, _)| keys[j].as_str())
+                    .collect();
+                spec_hash(&format!("{}{deps}", own[i]))
+            })
+            .collect();
+    }
+    keys
+}
+
+/// `gearlab watch`: plans the spec, computes the analyses whose key is not in the cache, takes the others
+/// from it, and writes the report into `out` as `run` does (the same nothing-lost rules).
+pub fn run_cached(spec_path: &Path, out: &Path, cache: &mut Cache) -> Result<Rerun> {
+    let mut plan = plan(spec_path)?;
+    let inputs = plan.inputs();
+    report::check_out(out, &inputs)?;
+    let keys = analysis_keys(&plan);
+    let computed: Vec<String> = plan
+        .analyses
+        .iter()
+        .zip(&keys)
+        .filter(|(_, k)| !cache.by_key.contains_key(*k))
+        .map(|(a, _)| a.id.clone())
+        .collect();
+    plan.run_only = Some(computed.clone());
+    let mut report = execute(&plan);
+    let mut fresh = std::mem::take(&mut report.analyses);
+    let mut kept = std::collections::HashMap::new();
+    for (a, k) in plan.analyses.iter().zip(&keys) {
+        let r = match cache.by_key.remove(k) {
+            Some(r) => Some(r),
+            None => fresh.iter().position(|r| r.id == a.id).map(|i| fresh.remove(i)),
+        };
+        if let Some(r) = r {
+            kept.insert(k.clone(), r.clone());
+            report.analyses.push(r);
+        }
+    }
+    cache.by_key = kept;
+    let mut summary = write_report(report, out.to_path_buf())?;
+    summary.warnings = plan.warnings;
+    Ok(Rerun { summary, computed, inputs })
 }

@@ -2,6 +2,8 @@
 
 #![deny(clippy::too_many_lines)]
 
+mod watch;
+
 use clap::{Parser, Subcommand};
 use gearlab::error::Error;
 use std::path::PathBuf;
@@ -110,6 +112,21 @@ enum Cmd {
         /// Print nothing but errors and moved values.
         #[arg(long, short)]
         quiet: bool,
+    },
+    /// Rerun a spec on every save of it or of a data file it reads (only the analyses whose inputs changed)
+    /// and serve its report with live reload on http://127.0.0.1:PORT.
+    Watch {
+        /// The spec file.
+        spec: PathBuf,
+        /// Output folder (default: as `run`).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// The port to serve on.
+        #[arg(long, default_value_t = 8765)]
+        port: u16,
+        /// The address to serve on (default loopback only; `0.0.0.0` shows the report to the network).
+        #[arg(long, default_value = "127.0.0.1")]
+        bind: String,
     },
     /// Print a shell completion script (e.g. `gearlab completions bash > ~/.local/share/bash-completion/completions/gearlab`).
     Completions {
@@ -240,26 +257,10 @@ struct TestOpts {
     quiet: bool,
 }
 
-/// `gearlab test`: the exit code (0 all hold, 1 a regression, 2 an error).
-fn test_cmd(paths: Vec<PathBuf>, o: TestOpts) -> u8 {
-    use gearlab::report::regress::Status;
+/// Reruns and compares the specs in parallel, with one bar over them on a terminal.
+fn run_tests(specs: &[PathBuf], o: &TestOpts) -> Vec<gearlab::report::regress::SpecTest> {
     use rayon::prelude::*;
     use std::io::IsTerminal;
-    let paths = if paths.is_empty() { vec![PathBuf::from("specs")] } else { paths };
-    let specs = match gearlab::specs_of(&paths) {
-        Ok(s) if s.is_empty() => {
-            tell_fmt!(
-                "error: no specs (.yaml, .yml) in {}",
-                paths.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", ")
-            );
-            return 2;
-        }
-        Ok(s) => s,
-        Err(e) => {
-            tell_fmt!("error: {e}");
-            return 2;
-        }
-    };
     // The analyses' own bars stay quiet: one bar over the specs, on a terminal only.
     gearlab::progress::set_quiet(true);
     let bar = (!o.quiet && std::io::stderr().is_terminal()).then(|| {
@@ -284,10 +285,57 @@ fn test_cmd(paths: Vec<PathBuf>, o: TestOpts) -> u8 {
     if let Some(b) = bar {
         b.finish_and_clear();
     }
+    tests
+}
+
+/// `gearlab test --accept`: writes the goldens of the specs that differ; 2 where one could not be written.
+fn accept_all(tests: &[gearlab::report::regress::SpecTest], quiet: bool) -> u8 {
+    use gearlab::report::regress::Status;
+    let (mut accepted, mut code) = (0, 0u8);
+    for t in tests {
+        match gearlab::accept(t) {
+            Ok(Some(dir)) => {
+                accepted += 1;
+                let was = if t.status() == Status::NoGolden { "wrote" } else { "replaced" };
+                tell_fmt!("accepted {}: {was} {}", t.spec.display(), dir.display());
+                t.lines().iter().skip(1).for_each(|l| tell(l));
+            }
+            Ok(None) => {}
+            Err(e) => {
+                tell_fmt!("error: {e}");
+                code = 2;
+            }
+        }
+    }
+    if !quiet {
+        tell_fmt!("{accepted} of {} golden reports accepted; the others hold", tests.len());
+    }
+    code
+}
+
+/// `gearlab test`: the exit code (0 all hold, 1 a regression, 2 an error).
+fn test_cmd(paths: Vec<PathBuf>, o: TestOpts) -> u8 {
+    use gearlab::report::regress::Status;
+    let paths = if paths.is_empty() { vec![PathBuf::from("specs")] } else { paths };
+    let specs = match gearlab::specs_of(&paths) {
+        Ok(s) if s.is_empty() => {
+            tell_fmt!(
+                "error: no specs (.yaml, .yml) in {}",
+                paths.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", ")
+            );
+            return 2;
+        }
+        Ok(s) => s,
+        Err(e) => {
+            tell_fmt!("error: {e}");
+            return 2;
+        }
+    };
+    let tests = run_tests(&specs, &o);
     let mut code = 0u8;
     for t in &tests {
         let st = t.status();
-        if !(o.quiet && st == Status::Holds) && !(o.accept && st != Status::Error) {
+        if !(o.quiet && st == Status::Holds || o.accept && st != Status::Error) {
             t.lines().iter().for_each(|l| tell(l));
         }
         code = code.max(match st {
@@ -311,23 +359,8 @@ fn test_cmd(paths: Vec<PathBuf>, o: TestOpts) -> u8 {
         write_err(gearlab::write_junit(&tests, f));
     }
     if o.accept {
-        let mut accepted = 0;
-        for t in &tests {
-            match gearlab::accept(t) {
-                Ok(Some(dir)) => {
-                    accepted += 1;
-                    let was = if t.status() == Status::NoGolden { "wrote" } else { "replaced" };
-                    tell_fmt!("accepted {}: {was} {}", t.spec.display(), dir.display());
-                    t.lines().iter().skip(1).for_each(|l| tell(l));
-                }
-                Ok(None) => {}
-                Err(e) => write_err(Err(e)),
-            }
-        }
-        code = if code == 2 { 2 } else { 0 };
-        if !o.quiet {
-            tell_fmt!("{accepted} of {} golden reports accepted; the others hold", tests.len());
-        }
+        let accepted = accept_all(&tests, o.quiet);
+        code = if code == 2 { 2 } else { accepted };
     } else if !o.quiet {
         let n = |st: Status| tests.iter().filter(|t| t.status() == st).count();
         tell_fmt!(
@@ -345,25 +378,56 @@ fn test_cmd(paths: Vec<PathBuf>, o: TestOpts) -> u8 {
     code
 }
 
+/// `gearlab completions SHELL` (`Some`) and `gearlab man` (`None`): generated from the same definitions.
+fn generated(shell: Option<clap_complete::Shell>) -> Result<(), Error> {
+    let mut out = Vec::new();
+    let cmd = <Cli as clap::CommandFactory>::command();
+    match shell {
+        Some(sh) => clap_complete::generate(sh, &mut cmd.clone(), "gearlab", &mut out),
+        None => clap_mangen::Man::new(cmd)
+            .render(&mut out)
+            .map_err(|e| Error::Usage(format!("cannot render the manual page: {e}")))?,
+    }
+    say(String::from_utf8_lossy(&out).trim_end());
+    Ok(())
+}
+
+/// `gearlab publish`: every spec of a folder into reports/, then the gallery.
+fn publish(specs: &std::path::Path, quiet: bool, no_fail: bool, stamp: bool) -> Result<(), Error> {
+    let list = gearlab::specs_in(specs)?;
+    gearlab::report::set_stamp(stamp);
+    let mut first_err = None;
+    let mut done = Vec::new();
+    for s in &list {
+        match run_one(s, None, Opts { quiet, json: false, max_memory: None }) {
+            Ok(summary) => {
+                if let Err(e) = verdict(&summary, no_fail) {
+                    tell(&format!("error: {}: {e}", s.display()));
+                    first_err.get_or_insert(e);
+                }
+                done.push((s.clone(), summary));
+            }
+            Err(e) => {
+                tell(&format!("error: {e}"));
+                first_err.get_or_insert(e);
+            }
+        }
+    }
+    let gallery = gearlab::write_gallery(&done)?;
+    if !quiet {
+        say(&gallery.display().to_string());
+    }
+    first_err.map_or(Ok(()), Err)
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.cmd {
-        Cmd::Completions { shell } => {
-            let mut out = Vec::new();
-            clap_complete::generate(shell, &mut <Cli as clap::CommandFactory>::command(), "gearlab", &mut out);
-            say(String::from_utf8_lossy(&out).trim_end());
-            Ok(())
+        Cmd::Watch { spec, out, port, bind } => {
+            return ExitCode::from(watch::watch(&spec, watch::WatchOpts { out, port, bind }));
         }
-        Cmd::Man => {
-            let mut out = Vec::new();
-            match clap_mangen::Man::new(<Cli as clap::CommandFactory>::command()).render(&mut out) {
-                Ok(()) => {
-                    say(String::from_utf8_lossy(&out).trim_end());
-                    Ok(())
-                }
-                Err(e) => Err(Error::Usage(format!("cannot render the manual page: {e}"))),
-            }
-        }
+        Cmd::Completions { shell } => generated(Some(shell)),
+        Cmd::Man => generated(None),
         Cmd::Test { paths, golden, accept, report, junit, json, quiet } => {
             return ExitCode::from(test_cmd(paths, TestOpts { golden, accept, report, junit, json, quiet }));
         }
@@ -405,31 +469,7 @@ fn main() -> ExitCode {
             }
             say(&format!("{}: valid ({} analyses)", spec.display(), p.analyses.len()));
         }),
-        Cmd::Publish { specs, quiet, no_fail, stamp } => gearlab::specs_in(&specs).and_then(|list| {
-            gearlab::report::set_stamp(stamp);
-            let mut first_err = None;
-            let mut done = Vec::new();
-            for s in &list {
-                match run_one(s, None, Opts { quiet, json: false, max_memory: None }) {
-                    Ok(summary) => {
-                        if let Err(e) = verdict(&summary, no_fail) {
-                            tell(&format!("error: {}: {e}", s.display()));
-                            first_err.get_or_insert(e);
-                        }
-                        done.push((s.clone(), summary));
-                    }
-                    Err(e) => {
-                        tell(&format!("error: {e}"));
-                        first_err.get_or_insert(e);
-                    }
-                }
-            }
-            let gallery = gearlab::write_gallery(&done)?;
-            if !quiet {
-                say(&gallery.display().to_string());
-            }
-            first_err.map_or(Ok(()), Err)
-        }),
+        Cmd::Publish { specs, quiet, no_fail, stamp } => publish(&specs, quiet, no_fail, stamp),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

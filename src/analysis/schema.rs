@@ -64,8 +64,6 @@ pub fn results_schema() -> serde_json::Value {
     }));
     let mut schema = json!({
         "$schema": "http://json-schema.org/draft-07/schema#",
-        "$id": format!("urn:gearlab:schema:results:{}", env!("CARGO_PKG_VERSION")),
-        "x-gearlab-version": env!("CARGO_PKG_VERSION"),
         "title": "gearlab results",
         "description": "results.json of a gearlab report: every number the report shows",
         "type": "object",

@@ -267,3 +267,10 @@ fn to_receptance(v: C64, f: f64, q: Quantity) -> C64 {
         _ => C64::new(0.0, 0.0),
     }
 }
+
+/// What a data file is now, for `gearlab watch` to tell whether it changed: its length and modification
+/// time (`None` where it cannot be read).
+pub fn stamp(path: &Path) -> Option<(u64, std::time::SystemTime)> {
+    let m = std::fs::metadata(path).ok()?;
+    Some((m.len(), m.modified().ok()?))
+}

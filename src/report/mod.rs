@@ -14,7 +14,9 @@ use serde_json::{json, Value};
 
 mod out;
 pub mod regress;
-pub use out::{check_out, create_new, is_report_dir, read_golden, write, write_file_atomic, Rendered, MARKER};
+pub use out::{
+    check_out, create_new, is_report_dir, read_golden, read_report_file, write, write_file_atomic, Rendered, MARKER,
+};
 
 /// Why an analysis failed: what kind of error ([`crate::error::Error::kind`]) and its message.
 #[derive(Debug, Clone, PartialEq)]
@@ -38,6 +40,7 @@ impl std::fmt::Display for Failure {
 }
 
 /// The outcome of one analysis.
+#[derive(Clone)]
 pub struct AnalysisReport {
     /// Its id.
     pub id: String,

@@ -449,3 +449,23 @@ pub fn read_golden(dir: &Path) -> Result<Option<serde_json::Value>> {
     }
     Ok(Some(v))
 }
+
+/// The largest file `gearlab watch` serves from a report folder.
+const SERVE_BUDGET: u64 = 1 << 30;
+
+/// A file of a report folder gearlab wrote, for `gearlab watch` to serve: `rel` is a plain relative path
+/// inside it (no `..`, no absolute path, no link on the way); `None` for anything else or a missing file.
+pub fn read_report_file(dir: &Path, rel: &str) -> Option<Vec<u8>> {
+    if !crate::input::names::is_confined(rel) || !is_report_dir(dir) {
+        return None;
+    }
+    let mut p = dir.to_path_buf();
+    for part in rel.split('/') {
+        p.push(part);
+        if p.symlink_metadata().ok()?.file_type().is_symlink() {
+            return None;
+        }
+    }
+    let m = p.symlink_metadata().ok()?;
+    (m.is_file() && m.len() <= SERVE_BUDGET).then(|| std::fs::read(&p).ok()).flatten()
+}

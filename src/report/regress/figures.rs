@@ -113,6 +113,58 @@ fn pattern(steps: &[Step]) -> String {
     s
 }
 
+type Member<'a> = (Vec<&'a Value>, &'a Value);
+
+/// Adds a series: golden ones grey, new ones in the palette; the first of each side named in the legend.
+fn add(plot: &mut XyPlot, side: usize, k: usize, points: Vec<(f64, f64)>, style: Style) {
+    let name = match (side, k) {
+        (0, 0) => "golden",
+        (1, 0) => "new",
+        _ => "",
+    };
+    let colour = if side == 0 { GOLDEN } else { k % 8 };
+    plot.series.push(Series { name: name.into(), colour, points, style });
+}
+
+/// The members of a family of curves into `plot`, golden under new, each over its abscissa; returns the
+/// panel of the change new − golden (where a golden member has the same abscissa).
+fn curves(plot: &mut XyPlot, g: &[Member], n: &[Member], own: &str) -> Option<XyPlot> {
+    let curve = |(chain, v): &Member| -> Option<(String, Vec<f64>, Vec<f64>)> {
+        let y = numbers(v)?;
+        let (xk, x) =
+            abscissa(chain, own, y.len()).unwrap_or(("index".into(), (0..y.len()).map(|i| i as f64).collect()));
+        Some((xk, x, y))
+    };
+    let mut change = XyPlot::new("", "", format!("new − golden ({own})"), Vec::new());
+    change.legend = false;
+    for (side, members) in [(0, g), (1, n)] {
+        for (k, m) in members.iter().take(MAX_MEMBERS).enumerate() {
+            let Some((xk, x, y)) = curve(m) else { continue };
+            if side == 1 {
+                plot.x_label = xk.clone();
+                change.x_label = xk;
+                if let Some((_, gx, gy)) = g.get(k).and_then(curve).filter(|(_, gx, _)| *gx == x) {
+                    let pts =
+                        gx.iter().zip(gy.iter().zip(&y)).map(|(x, (a, b))| (*x, b - a)).filter(|p| p.1.is_finite());
+                    change.series.push(Series {
+                        name: String::new(),
+                        colour: k % 8,
+                        points: pts.collect(),
+                        style: Style::Line,
+                    });
+                }
+            }
+            add(plot, side, k, x.into_iter().zip(y).filter(|p| p.1.is_finite()).collect(), Style::Line);
+        }
+    }
+    let ys = plot.series.iter().flat_map(|s| s.points.iter().map(|p| p.1));
+    plot.y_log = plot.series.iter().all(|s| s.points.iter().all(|p| p.1 > 0.0)) && {
+        let (lo, hi) = ys.fold((f64::INFINITY, 0.0f64), |(a, b), y| (a.min(y), b.max(y)));
+        hi / lo > 1e3
+    };
+    change.shows_data().then_some(change)
+}
+
 /// A chart of one family, golden under new (for curves, with the change new − golden in a panel below,
 /// since a change of a fraction of a per cent leaves the two curves on top of each other); `None` where
 /// its members are not numbers.
@@ -121,15 +173,6 @@ fn family(golden: &Value, new: &Value, steps: &[Step]) -> Option<Plot> {
     let own = last_field(steps);
     let title = pattern(steps);
     let mut plot = XyPlot::new(title.clone(), "index", own.clone(), Vec::new());
-    let mut add = |side: usize, k: usize, points: Vec<(f64, f64)>, style: Style| {
-        let name = match (side, k) {
-            (0, 0) => "golden",
-            (1, 0) => "new",
-            _ => "",
-        };
-        let colour = if side == 0 { GOLDEN } else { k % 8 };
-        plot.series.push(Series { name: name.into(), colour, points, style });
-    };
     let first = n.first().or(g.first())?.1;
     // Pairs are complex numbers where the quantity is a pole (`[re, im]`); other two-number lists (a
     // split's two frequencies) are left to the table.
@@ -143,58 +186,24 @@ fn family(golden: &Value, new: &Value, steps: &[Step]) -> Option<Plot> {
         for (side, members) in [(0, &g), (1, &n)] {
             let pts: Vec<(f64, f64)> =
                 members.iter().filter_map(|(_, v)| pairs(&Value::Array(vec![(*v).clone()]))).flatten().collect();
-            add(side, 0, pts, if side == 0 { Style::Hollow } else { Style::Cross });
+            add(&mut plot, side, 0, pts, if side == 0 { Style::Hollow } else { Style::Cross });
         }
         plot.x_label = format!("{own}[0]");
         plot.y_label = format!("{own}[1]");
     } else if numbers(first).is_some_and(|x| x.len() > 2) {
-        let curve = |(chain, v): &(Vec<&Value>, &Value)| -> Option<(String, Vec<f64>, Vec<f64>)> {
-            let y = numbers(v)?;
-            let (xk, x) =
-                abscissa(chain, &own, y.len()).unwrap_or(("index".into(), (0..y.len()).map(|i| i as f64).collect()));
-            Some((xk, x, y))
-        };
-        let mut change = XyPlot::new("", "", format!("new − golden ({own})"), Vec::new());
-        change.legend = false;
-        for (side, members) in [(0, &g), (1, &n)] {
-            for (k, m) in members.iter().take(MAX_MEMBERS).enumerate() {
-                let Some((xk, x, y)) = curve(m) else { continue };
-                if side == 1 {
-                    plot.x_label = xk.clone();
-                    change.x_label = xk;
-                    // The change, where the golden member has the same abscissa.
-                    if let Some((_, gx, gy)) = g.get(k).and_then(curve).filter(|(_, gx, _)| *gx == x) {
-                        let pts =
-                            gx.iter().zip(gy.iter().zip(&y)).map(|(x, (a, b))| (*x, b - a)).filter(|p| p.1.is_finite());
-                        change.series.push(Series {
-                            name: String::new(),
-                            colour: k % 8,
-                            points: pts.collect(),
-                            style: Style::Line,
-                        });
-                    }
-                }
-                add(side, k, x.into_iter().zip(y).filter(|p| p.1.is_finite()).collect(), Style::Line);
-            }
-        }
-        delta = change.shows_data().then_some(change);
-        let ys = plot.series.iter().flat_map(|s| s.points.iter().map(|p| p.1));
-        plot.y_log = plot.series.iter().all(|s| s.points.iter().all(|p| p.1 > 0.0)) && {
-            let (lo, hi) = ys.fold((f64::INFINITY, 0.0f64), |(a, b), y| (a.min(y), b.max(y)));
-            hi / lo > 1e3
-        };
+        delta = curves(&mut plot, &g, &n, &own);
     } else if pairs(first).is_some_and(|p| !p.is_empty()) {
         for (side, members) in [(0, &g), (1, &n)] {
             let pts: Vec<(f64, f64)> =
                 members.iter().take(MAX_MEMBERS * 8).filter_map(|(_, v)| pairs(v)).flatten().collect();
-            add(side, 0, pts, if side == 0 { Style::Hollow } else { Style::Cross });
+            add(&mut plot, side, 0, pts, if side == 0 { Style::Hollow } else { Style::Cross });
         }
         plot.x_label = format!("{own}[…][0]");
         plot.y_label = format!("{own}[…][1]");
     } else if first.is_number() && g.len().max(n.len()) > 2 {
         for (side, members) in [(0, &g), (1, &n)] {
             let pts = members.iter().enumerate().filter_map(|(i, (_, v))| Some((i as f64, v.as_f64()?))).collect();
-            add(side, 0, pts, if side == 0 { Style::Hollow } else { Style::Cross });
+            add(&mut plot, side, 0, pts, if side == 0 { Style::Hollow } else { Style::Cross });
         }
         plot.x_label = format!("place in {title}");
         plot.x_integer = true;
@@ -217,7 +226,7 @@ pub fn overlays(golden: Option<&Value>, new: Option<&Value>, diffs: &[&Differenc
     for d in diffs.iter().filter(|d| d.change == Change::Moved && !d.path.is_empty()) {
         let mut s = steps(&d.path, true);
         // A single number of a list of objects: the family is that field over the list.
-        if d.of == 1 && !s.iter().any(|x| *x == Step::All) {
+        if d.of == 1 && !s.contains(&Step::All) {
             continue;
         }
         // A pair (a complex number, `[re, im]`) in a list: the family is the lists of pairs.
