@@ -223,3 +223,40 @@ fn the_browser_checks_catch_a_broken_page() {
         assert!(problems.contains(want), "`{want}` not caught:\n{problems}");
     }
 }
+
+#[test]
+fn the_difference_report_of_gearlab_test_renders_in_a_real_browser() {
+    let Some(bin) = browser() else {
+        assert!(
+            std::env::var_os("GEARLAB_REQUIRE_BROWSER").is_none(),
+            "GEARLAB_REQUIRE_BROWSER is set but no Chromium"
+        );
+        eprintln!("SKIPPED: no Chromium on PATH");
+        return;
+    };
+    // A spec with a Campbell diagram, FRFs and a pole map, its golden published, then a stiffness changed.
+    let t = tempfile::tempdir().unwrap();
+    let d = t.path();
+    std::fs::create_dir(d.join("specs")).unwrap();
+    let text = std::fs::read_to_string("specs/test-rig-speed.yaml").unwrap();
+    std::fs::write(d.join("specs/rig.yaml"), &text).unwrap();
+    let gearlab =
+        |args: &[&str]| Command::new(env!("CARGO_BIN_EXE_gearlab")).current_dir(d).args(args).output().unwrap();
+    assert!(gearlab(&["publish", "-q", "specs"]).status.success());
+    let at = text.find("sun_planet: {k: ").expect("a sun-planet stiffness") + "sun_planet: {k: ".len();
+    let end = at + text[at..].find('}').unwrap();
+    let k: f64 = text[at..end].trim().parse().unwrap();
+    std::fs::write(d.join("specs/rig.yaml"), format!("{}{:e}{}", &text[..at], k * 1.01, &text[end..])).unwrap();
+    let o = gearlab(&["test", "specs", "--report", "diff"]);
+    assert_eq!(o.status.code(), Some(1), "{}", String::from_utf8_lossy(&o.stderr));
+    let page = d.join("diff/1-rig.html");
+    let html = std::fs::read_to_string(&page).unwrap();
+    for quantity in ["branches[*].frequencies_hz", "poles[*]", "new − golden"] {
+        assert!(html.contains(quantity), "the difference page draws {quantity}");
+    }
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).parent().unwrap().join("browser");
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut problems = check(&bin, &dir, &page, "difference-page", false);
+    problems.extend(check(&bin, &dir, &d.join("diff/index.html"), "difference-index", false));
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}

@@ -296,7 +296,39 @@ fn row(d: &Difference) -> Row {
 struct Section {
     title: String,
     rows: Vec<Row>,
+    /// Rows left out of the table (all are in the CSV).
+    more: usize,
     figures: Vec<String>,
+}
+
+/// Rows a section's table shows (every difference is in the page's CSV).
+const ROWS: usize = 40;
+
+/// Every difference of a spec as a tidy CSV: one row per value or list, golden and new as stored.
+fn differences_csv(c: &Comparison) -> String {
+    let cell = |v: &Value| match v {
+        Value::Number(n) => n.as_f64().map(crate::num::data_cell).unwrap_or_default(),
+        Value::String(s) => crate::num::csv_cell(s),
+        Value::Null => String::new(),
+        other => crate::num::csv_cell(&other.to_string()),
+    };
+    let mut out = String::from("analysis,path,change,golden,new,relative_change,index,moved,of\n");
+    for d in &c.differences {
+        let change =
+            serde_json::to_value(d.change).ok().and_then(|v| v.as_str().map(str::to_string)).unwrap_or_default();
+        out.push_str(&format!(
+            "{},{},{change},{},{},{},{},{},{}\n",
+            crate::num::csv_cell(d.analysis.as_deref().unwrap_or("")),
+            crate::num::csv_cell(&d.path),
+            cell(&d.golden),
+            cell(&d.new),
+            d.rel.map(crate::num::data_cell).unwrap_or_default(),
+            d.index.map(|i| i.to_string()).unwrap_or_default(),
+            d.moved,
+            d.of
+        ));
+    }
+    out
 }
 
 #[derive(serde::Serialize)]
@@ -312,8 +344,8 @@ fn analysis_of<'a>(v: Option<&'a Value>, id: &str) -> Option<&'a Value> {
     v?.get("analyses")?.as_array()?.iter().find(|a| a["id"] == id)
 }
 
-/// The page of one spec whose results moved.
-fn page(s: &SpecTest, t: &Tested, c: &Comparison) -> Result<String> {
+/// The page of one spec whose results moved (`csv`: the name of its CSV of every difference).
+fn page(s: &SpecTest, t: &Tested, c: &Comparison, csv: &str) -> Result<String> {
     let env = super::env();
     let sections: Vec<Section> = grouped(c)
         .into_iter()
@@ -327,7 +359,13 @@ fn page(s: &SpecTest, t: &Tested, c: &Comparison) -> Result<String> {
                 }
                 None => Vec::new(),
             };
-            Section { title: analysis_label(id, t), rows: diffs.iter().map(|d| row(d)).collect(), figures }
+            let more = diffs.len().saturating_sub(ROWS);
+            Section {
+                title: analysis_label(id, t),
+                rows: diffs.iter().take(ROWS).map(|d| row(d)).collect(),
+                more,
+                figures,
+            }
         })
         .collect();
     env.get_template("difference.html")
@@ -347,6 +385,7 @@ fn page(s: &SpecTest, t: &Tested, c: &Comparison) -> Result<String> {
                 ignored => t.ignored.clone(),
                 schema => c.schema.clone(),
                 sections => minijinja::value::Serde(&sections),
+                csv => csv,
             })
         })
         .map_err(|e| Error::Template(format!("{e:#}")))
@@ -361,8 +400,10 @@ pub fn difference_report(tests: &[SpecTest]) -> Result<Rendered> {
             (Status::Holds, _) => ("ok", 0),
             (Status::Moved, Ok(t)) => {
                 let c = t.comparison.as_ref().ok_or_else(|| Error::Template("no comparison".into()))?;
-                let file = format!("{}-{}.html", i + 1, crate::num::snake(&s.name()));
-                files.push((file.clone(), page(s, t, c)?.into_bytes()));
+                let stem = format!("{}-{}", i + 1, crate::num::snake(&s.name()));
+                let (file, csv) = (format!("{stem}.html"), format!("{stem}.csv"));
+                files.push((file.clone(), page(s, t, c, &csv)?.into_bytes()));
+                files.push((csv, differences_csv(c).into_bytes()));
                 entries.push(Entry {
                     name: s.name(),
                     spec: s.spec.display().to_string(),

@@ -76,8 +76,17 @@ fn pairs(v: &Value) -> Option<Vec<(f64, f64)>> {
         .collect()
 }
 
-/// The abscissa of a list of `len` numbers held by the innermost of `chain`: (its field name, values).
+/// The abscissa of a list of `len` numbers held by the innermost of `chain`: (its field name, values). A
+/// grid (evenly or geometrically spaced, as speeds and frequencies are laid out) is preferred over any
+/// other rising list, which may be a quantity of its own (a mode's frequencies over speed).
 fn abscissa(chain: &[&Value], own: &str, len: usize) -> Option<(String, Vec<f64>)> {
+    let grid = |x: &[f64]| {
+        let even = |d: &[f64]| d.iter().all(|v| (v - d[0]).abs() <= 1e-6 * d[0].abs().max(1e-300));
+        let steps: Vec<f64> = x.windows(2).map(|w| w[1] - w[0]).collect();
+        let ratios: Vec<f64> = x.windows(2).filter(|w| w[0] > 0.0).map(|w| w[1] / w[0]).collect();
+        even(&steps) || (ratios.len() == steps.len() && even(&ratios))
+    };
+    let mut rising = None;
     for c in chain.iter().rev() {
         let Some(o) = c.as_object() else { continue };
         for (k, v) in o {
@@ -85,11 +94,14 @@ fn abscissa(chain: &[&Value], own: &str, len: usize) -> Option<(String, Vec<f64>
                 continue;
             }
             if let Some(x) = numbers(v).filter(|x| x.len() == len && x.windows(2).all(|w| w[1] > w[0])) {
-                return Some((k.clone(), x));
+                if grid(&x) {
+                    return Some((k.clone(), x));
+                }
+                rising.get_or_insert((k.clone(), x));
             }
         }
     }
-    None
+    rising
 }
 
 /// The last field name of a path (`curves[2].speeds[0].magnitude` → `magnitude`).
