@@ -78,7 +78,8 @@ fn indicators_and_spectral_kurtosis_agree_with_numpy() {
         }
     };
     use std::io::Write;
-    child.stdin.take().unwrap().write_all(input.to_string().as_bytes()).unwrap();
+    // A python3 without numpy exits before reading: its status (below) says so, not the broken pipe.
+    let _ = child.stdin.take().unwrap().write_all(input.to_string().as_bytes());
     let o = child.wait_with_output().unwrap();
     if !o.status.success() {
         let why = String::from_utf8_lossy(&o.stderr);
