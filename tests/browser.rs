@@ -7,19 +7,10 @@
 //! fails; elsewhere the test says that it was skipped. GEARLAB_CHROMIUM names another binary.
 
 use serde_json::Value;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
-fn browser() -> Option<PathBuf> {
-    if let Some(p) = std::env::var_os("GEARLAB_CHROMIUM") {
-        return Some(PathBuf::from(p));
-    }
-    let path = std::env::var_os("PATH")?;
-    ["chromium", "chromium-browser", "google-chrome", "google-chrome-stable"]
-        .iter()
-        .flat_map(|b| std::env::split_paths(&path).map(move |d| d.join(b)))
-        .find(|p| p.is_file())
-}
+mod common;
 
 fn chromium(bin: &Path, profile: &Path, args: &[&str]) -> std::process::Output {
     Command::new(bin)
@@ -162,16 +153,7 @@ fn check(bin: &Path, dir: &Path, report: &Path, name: &str, has_toc: bool) -> Ve
 
 #[test]
 fn shipped_reports_render_in_a_real_browser() {
-    let Some(bin) = browser() else {
-        assert!(
-            std::env::var_os("GEARLAB_REQUIRE_BROWSER").is_none(),
-            "GEARLAB_REQUIRE_BROWSER is set but no Chromium was found (apt-get install chromium)"
-        );
-        eprintln!(
-            "SKIPPED: no Chromium on PATH (apt-get install chromium, or GEARLAB_CHROMIUM=...); .ci/run installs it"
-        );
-        return;
-    };
+    let Some(bin) = common::browser_or_skip() else { return };
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).parent().unwrap().join("browser");
     std::fs::create_dir_all(&dir).unwrap();
     let mut problems = Vec::new();
@@ -193,14 +175,7 @@ fn shipped_reports_render_in_a_real_browser() {
 
 #[test]
 fn the_browser_checks_catch_a_broken_page() {
-    let Some(bin) = browser() else {
-        assert!(
-            std::env::var_os("GEARLAB_REQUIRE_BROWSER").is_none(),
-            "GEARLAB_REQUIRE_BROWSER is set but no Chromium was found"
-        );
-        eprintln!("SKIPPED: no Chromium on PATH");
-        return;
-    };
+    let Some(bin) = common::browser_or_skip() else { return };
     let t = tempfile::tempdir().unwrap();
     let page = t.path().join("index.html");
     std::fs::write(
@@ -226,14 +201,7 @@ fn the_browser_checks_catch_a_broken_page() {
 
 #[test]
 fn the_difference_report_of_gearlab_test_renders_in_a_real_browser() {
-    let Some(bin) = browser() else {
-        assert!(
-            std::env::var_os("GEARLAB_REQUIRE_BROWSER").is_none(),
-            "GEARLAB_REQUIRE_BROWSER is set but no Chromium"
-        );
-        eprintln!("SKIPPED: no Chromium on PATH");
-        return;
-    };
+    let Some(bin) = common::browser_or_skip() else { return };
     // A spec with a Campbell diagram, FRFs and a pole map, its golden published, then a stiffness changed.
     let t = tempfile::tempdir().unwrap();
     let d = t.path();

@@ -8,6 +8,8 @@ use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
+mod common;
+
 struct Watch {
     child: Child,
     log: PathBuf,
@@ -140,27 +142,9 @@ fn a_port_in_use_is_a_clear_error() {
     assert!(err.contains(&format!("port {port}")) && err.contains("--port"), "{err}");
 }
 
-fn browser() -> Option<PathBuf> {
-    if let Some(p) = std::env::var_os("GEARLAB_CHROMIUM") {
-        return Some(PathBuf::from(p));
-    }
-    let path = std::env::var_os("PATH")?;
-    ["chromium", "chromium-browser", "google-chrome"]
-        .iter()
-        .flat_map(|b| std::env::split_paths(&path).map(move |d| d.join(b)))
-        .find(|p| p.is_file())
-}
-
 #[test]
 fn a_headless_chromium_page_reloads_after_a_save() {
-    let Some(bin) = browser() else {
-        assert!(
-            std::env::var_os("GEARLAB_REQUIRE_BROWSER").is_none(),
-            "GEARLAB_REQUIRE_BROWSER is set but no Chromium"
-        );
-        eprintln!("SKIPPED: no Chromium");
-        return;
-    };
+    let Some(bin) = common::browser_or_skip() else { return };
     let t = tempfile::tempdir().unwrap();
     let d = t.path();
     std::fs::copy("specs/test-rig.yaml", d.join("spec.yaml")).unwrap();

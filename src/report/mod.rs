@@ -358,6 +358,7 @@ fn env() -> Environment<'static> {
         let shown = crate::input::names::visible(value.as_str().unwrap_or_default());
         minijinja::escape_formatter(out, state, &minijinja::Value::from(shown.as_ref()))
     });
+    env.add_template("head.html", include_str!("../../templates/head.html")).expect("built-in template parses");
     env.add_template("report.html", include_str!("../../templates/report.html")).expect("built-in template parses");
     env.add_template("block.html", include_str!("../../templates/block.html")).expect("built-in template parses");
     env.add_template("style.css", include_str!("../../templates/style.css")).expect("built-in template parses");
