@@ -377,6 +377,25 @@ fn title_lines(t: &str, size: f64) -> Vec<String> {
     }
 }
 
+/// The narrowest a chart's data window can be (its widest margins taken off), px.
+const MIN_DATA_WIDTH: f64 = W - 260.0;
+
+/// For an equal-aspect chart, before the margins are known: the y range widened about its centre so that
+/// its units per pixel are at least those x needs at the narrowest data window, so that x (set by
+/// [`square_x`] once the width is known) only ever widens.
+fn widen_y_to_square(y: &mut Axis, (x0, x1): (f64, f64), height: f64) {
+    let per_px = ((y.hi - y.lo) / height).max((x1 - x0) / MIN_DATA_WIDTH);
+    let c = 0.5 * (y.lo + y.hi);
+    (y.lo, y.hi) = (c - 0.5 * per_px * height, c + 0.5 * per_px * height);
+}
+
+/// The x range of an equal-aspect chart of data width `width` px: y's units per pixel, about x's centre.
+fn square_x(y: &Axis, (x0, x1): (f64, f64), width: f64) -> (f64, f64) {
+    let per_px = (y.hi - y.lo) / (y.p0 - y.p1).abs().max(1.0);
+    let c = 0.5 * (x0 + x1);
+    (c - 0.5 * per_px * width, c + 0.5 * per_px * width)
+}
+
 /// A chart of one or more panels sharing the first panel's x axis (labels on the bottom one).
 #[allow(clippy::too_many_lines)] // 129 lines: to be split (issue #34, item 7)
 pub(super) fn chart(panels: &[&XyPlot]) -> String {
@@ -418,6 +437,10 @@ pub(super) fn chart(panels: &[&XyPlot]) -> String {
             Axis { lo, hi, log: p.y_log, p0: 0.0, p1: 0.0 }
         })
         .collect();
+    let square = panels.len() == 1 && first.equal_aspect && !first.x_log && !first.y_log;
+    if square {
+        widen_y_to_square(&mut y_axes[0], (x0, x1), heights[0]);
+    }
     let title_size = 15.0;
     let title = title_lines(&first.title, title_size);
     let top = 14.0 + 19.0 * title.len() as f64;
@@ -470,6 +493,7 @@ pub(super) fn chart(panels: &[&XyPlot]) -> String {
         });
     let right =
         18.0 + bar.as_ref().map_or(0.0, |b| 12.0 + 6.0 + b.2 + 24.0) + back.as_ref().map_or(0.0, |b| 7.0 + b.2 + 20.0);
+    let (x0, x1) = if square { square_x(&y_axes[0], (x0, x1), W - right - left) } else { (x0, x1) };
     let x_axis = Axis { lo: x0, hi: x1, log: x_log, p0: left, p1: W - right };
     let (x_major, x_minor) = ticks(&x_axis, 7, first.x_integer, |s| text_width(s, TICK) + 10.0);
     let bottom_of_data = y - 14.0;
@@ -904,6 +928,21 @@ mod tests {
         assert!(minor.contains(&2.0) && minor.contains(&2000.0));
         assert_eq!(log_label(1e6), "10⁶");
         assert_eq!(log_label(2e-5), "2×10⁻⁵");
+    }
+
+    #[test]
+    fn an_equal_aspect_chart_has_one_scale_and_keeps_its_data() {
+        // A tall, narrow circle's extent and a wide one: both end with equal units per pixel on x and y,
+        // and ranges that still hold the data.
+        for (xs, ys) in [((-1.0, 1.0), (-5.0, 5.0)), ((-50.0, 50.0), (-1.0, 1.0))] {
+            let mut y = Axis { lo: ys.0, hi: ys.1, log: false, p0: 314.0, p1: 14.0 };
+            widen_y_to_square(&mut y, xs, 300.0);
+            for width in [MIN_DATA_WIDTH, W - 58.0 - 18.0] {
+                let (a, b) = square_x(&y, xs, width);
+                assert!(((b - a) / width - (y.hi - y.lo) / 300.0).abs() < 1e-12);
+                assert!(a <= xs.0 && b >= xs.1 && y.lo <= ys.0 && y.hi >= ys.1);
+            }
+        }
     }
 
     #[test]

@@ -223,6 +223,9 @@ pub struct XyPlot {
     pub backdrop: Option<Backdrop>,
     /// A colour map filling the data window under the series (a speed–frequency map), with its colour bar.
     pub raster: Option<Box<Raster>>,
+    /// One unit on x as long as one on y (a Nyquist plot, where a circle must stay a circle): the ranges
+    /// are widened about the data's centre, never narrowed (single panels on linear axes).
+    pub equal_aspect: bool,
 }
 
 /// A colour map of values on a regular grid: cell centres `x` (columns) and `y` (rows, ascending), drawn
@@ -276,6 +279,7 @@ impl XyPlot {
             s_plane: false,
             backdrop: None,
             raster: None,
+            equal_aspect: false,
         }
     }
 

@@ -241,10 +241,13 @@ pub fn present(r: &Results) -> Vec<Block> {
                     (c.circle_centre[0] + c.circle_radius * t.cos(), c.circle_centre[1] + c.circle_radius * t.sin())
                 })
                 .collect();
-            Plot::Xy(XyPlot::new(format!("Nyquist plot, {}", c.band), "Re H (m/N)", "Im H (m/N)", vec![
-                Series { name: "measured".into(), colour: bi, points: c.receptance_real.iter().copied().zip(c.receptance_imag.iter().copied()).collect(), style: Style::Points },
-                Series { name: "fitted circle".into(), colour: 7, points: circle, style: Style::Line },
-            ]))
+            Plot::Xy(XyPlot {
+                equal_aspect: true,
+                ..XyPlot::new(format!("Nyquist plot, {}", c.band), "Re H (m/N)", "Im H (m/N)", vec![
+                    Series { name: "measured".into(), colour: bi, points: c.receptance_real.iter().copied().zip(c.receptance_imag.iter().copied()).collect(), style: Style::Points },
+                    Series { name: "fitted circle".into(), colour: 7, points: circle, style: Style::Line },
+                ])
+            })
         })
         .collect();
     vec![
