@@ -146,12 +146,14 @@ pub fn present(r: &Results) -> Vec<Block> {
             name: format!("{} rpm", num::short(speeds[s])),
             colour: s,
             points: r.modes.iter().enumerate().filter(|(_, md)| !md.real_pole[s]).map(|(i, md)| ((i + 1) as f64, at(md.damping_ratio[s]))).collect(),
-            style: Style::LinePoints,
+            style: Style::Points,
         })
         .collect();
+    // Modes are discrete: whole-number ticks and markers only (a line between mode 3 and mode 4 means nothing).
+    let chart = XyPlot { x_integer: true, ..XyPlot::new("Modal damping ratio of each mode at each carrier speed", "Mode number (–)", "Damping ratio ζ (–)", series) };
     vec![
         Block::Text("Modal damping ratios ζ = −Re(s)/|s| (eq. 4.24) from the rotating-frame state-space poles; modes are numbered by frequency at the first speed and tracked across speed by their shapes. A real pole pair has no damping ratio to show where it is a rigid-body pole (|s| below 1e-6 of the largest pole) or a divergence (a positive real pole, see the pole map); the same classification is used by every analysis of the report.".into()),
         Block::Table(Table::new("Modal damping ratio of every mode against carrier speed", columns, rows).with_tidy(tidy)),
-        Block::Figures { caption: "Modal damping ratio against mode number, one line per carrier speed (cf. thesis figure 4-14)".into(), plots: vec![Plot::Xy(XyPlot::new("Modal damping ratio against carrier speed", "Mode number (–)", "Damping ratio ζ (–)", series))] },
+        Block::Figures { caption: "Modal damping ratio against mode number, one marker colour per carrier speed (cf. thesis figure 4-14)".into(), plots: vec![Plot::Xy(chart)] },
     ]
 }
