@@ -206,3 +206,19 @@ impl ModesFile {
         Ok(())
     }
 }
+
+/// The labels of a MAC matrix's modes: each mode's natural frequency in Hz, to whole hertz from 100 Hz and
+/// three significant figures below, with more decimals where two modes would share a label (the figure's
+/// data CSV is keyed by them), so the matrix reads in the units the modes are known by.
+pub fn frequency_labels(frequencies_hz: impl IntoIterator<Item = f64>) -> Vec<String> {
+    let f: Vec<f64> = frequencies_hz.into_iter().collect();
+    let at = |extra: usize| -> Vec<String> {
+        f.iter()
+            .map(|&x| if x.abs() >= 100.0 { crate::num::fixed(x, extra) } else { crate::num::sig(x, 3 + extra) })
+            .collect()
+    };
+    (0..4)
+        .map(at)
+        .find(|l| l.iter().collect::<std::collections::HashSet<_>>().len() == l.len())
+        .unwrap_or_else(|| at(4))
+}

@@ -262,13 +262,13 @@ pub fn present(r: &Results) -> Vec<Block> {
         rows: r.mac.iter().enumerate().flat_map(|(i, row)| row.iter().enumerate().map(move |(j, v)| vec![Datum::Num((i + 1) as f64), Datum::Num((j + 1) as f64), Datum::Num(*v)])).collect(),
     };
     blocks.push(Block::Table(Table::new("The auto-MAC matrix at the sensors (row mode i, column mode j) and how much of each mode the sensors see", columns, rows).with_tidy(tidy)));
-    let names: Vec<String> = (1..=r.modes.len()).map(|k| k.to_string()).collect();
+    let names = super::common::frequency_labels(r.modes.iter().map(|md| md.frequency_hz));
     blocks.push(Block::Figures {
-        caption: "Auto-MAC of the model's modes at the sensors (1 dark: alike; 0 light: orthogonal at the sensors), modes numbered by frequency as in the table".into(),
+        caption: "Auto-MAC of the model's modes at the sensors (1 dark: alike; 0 light: orthogonal at the sensors), each mode labelled by its natural frequency (its number is in the table)".into(),
         plots: vec![Plot::Matrix(MatrixPlot {
             title: "Auto-MAC at the sensors".into(),
-            x_label: "Model mode (–)".into(),
-            y_label: "Model mode (–)".into(),
+            x_label: "Model mode (Hz)".into(),
+            y_label: "Model mode (Hz)".into(),
             columns: names.clone(),
             rows: names,
             values: r.mac.clone(),
