@@ -618,7 +618,9 @@ pub struct Rerun {
 /// takes), so that a change to any of them changes it.
 pub fn analysis_keys(plan: &spec::Plan) -> Vec<String> {
     let yaml: Value = serde_saphyr::from_str(&plan.source.text).unwrap_or(Value::Null);
-    let mut common = yaml.clone();
+    // Where the text does not read as plain data here, the whole text stands for the model, so any edit
+    // reruns everything rather than reusing a result it should not.
+    let mut common = if yaml.is_object() { yaml.clone() } else { Value::String(plan.source.text.clone()) };
     if let Some(o) = common.as_object_mut() {
         for k in ["analyses", "title", "description", "reproduces", "regression"] {
             o.remove(k);
@@ -635,8 +637,9 @@ pub fn analysis_keys(plan: &spec::Plan) -> Vec<String> {
         .iter()
         .map(|a| {
             let text = format!(
-                "{}|{common}|{recordings}|{}|{}",
+                "{}|{}|{common}|{recordings}|{}|{}",
                 env!("CARGO_PKG_VERSION"),
+                a.id,
                 item(&a.id).unwrap_or(Value::Null),
                 stamps(a.analysis.inputs(&plan.source.path))
             );

@@ -238,3 +238,24 @@ fn completions_man_page_version_and_schema_ids() {
         assert_eq!(s["x-gearlab-version"], env!("CARGO_PKG_VERSION"));
     }
 }
+
+#[test]
+fn watch_keys_change_with_what_an_analysis_reads_and_only_that() {
+    let text = std::fs::read_to_string("specs/test-rig-speed.yaml").unwrap();
+    let keys = |t: &str| {
+        let plan =
+            gearlab::plan_text(Path::new("specs/test-rig-speed.yaml"), t.to_string(), Default::default()).unwrap();
+        gearlab::analysis_keys(&plan)
+    };
+    let base = keys(&text);
+    assert_eq!(base.len(), 5);
+    assert_eq!(base.iter().collect::<std::collections::HashSet<_>>().len(), 5, "every analysis has its own key");
+    // A comment and the title change nothing; one analysis's entry changes its key only; the gear all.
+    assert_eq!(keys(&text.replacen("analyses:", "# a note\nanalyses:", 1)), base);
+    assert_eq!(keys(&text.replacen("title: ", "title: Edited ", 1)), base);
+    let one = keys(&text.replacen("speeds_rpm: [500, 1000, 2000]", "speeds_rpm: [500, 1000, 1900]", 1));
+    assert_eq!(one.iter().zip(&base).filter(|(a, b)| a != b).count(), 1);
+    assert_ne!(one[0], base[0]);
+    let gear = keys(&text.replacen("sun_planet: {k: 1.25e7}", "sun_planet: {k: 1.3e7}", 1));
+    assert!(gear.iter().zip(&base).all(|(a, b)| a != b));
+}
