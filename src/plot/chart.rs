@@ -17,6 +17,9 @@ const MINOR: Rgb = Rgb(244, 244, 244);
 const MARKER: Rgb = Rgb(150, 150, 150);
 const TICK: f64 = 12.0;
 
+mod ranges;
+use ranges::{auto_range, extent, spread, square_x, widen_y_to_square};
+
 /// Colours, one per mode type (rotational, translational, planet, mixed; reused for series), consistent
 /// across every figure of every report. The first five are Okabe & Ito's colour-blind-safe set (blue,
 /// vermillion, bluish green, reddish purple, orange), so the three mode types stay apart for deuteranopes.
@@ -191,43 +194,6 @@ fn ticks_in(a: &Axis, target: usize, integer: bool, degrees: bool, min_gap: impl
     }
 }
 
-/// The range an axis shows for data in [lo, hi]: padded 5 % (a constant gets a small symmetric range),
-/// from zero when the data are of one sign and zero is nearer than their spread; on a log axis padded by
-/// 3 % of the decades shown.
-fn auto_range(lo: f64, hi: f64, log: bool, towards_zero: bool) -> (f64, f64) {
-    if !(lo.is_finite() && hi.is_finite()) {
-        return if log { (1.0, 10.0) } else { (0.0, 1.0) };
-    }
-    if log {
-        let (a, b) = (lo.log10(), hi.log10());
-        let pad = if b > a { 0.03 * (b - a) } else { 0.1 };
-        return (10f64.powf(a - pad), 10f64.powf(b + pad));
-    }
-    let (mut lo, mut hi) = (lo, hi);
-    if towards_zero {
-        if lo > 0.0 && lo < hi - lo {
-            lo = 0.0;
-        } else if hi < 0.0 && -hi < hi - lo {
-            hi = 0.0;
-        }
-    }
-    super::nice_range(lo, hi)
-}
-
-/// An axis range that has width: finite ends in order, a range of one value widened as [`auto_range`]
-/// widens a constant (and, on a log axis, positive ends).
-fn spread(lo: f64, hi: f64, log: bool) -> (f64, f64) {
-    let ok = lo.is_finite() && hi.is_finite() && hi > lo && (!log || lo > 0.0);
-    if ok {
-        return (lo, hi);
-    }
-    let (a, b) = (lo.min(hi), lo.max(hi));
-    if log {
-        return if a > 0.0 && a.is_finite() { auto_range(a, b, true, false) } else { (1.0, 10.0) };
-    }
-    super::nice_range(a, b)
-}
-
 /// Places label boxes (top-left, size) inside a region so that none overlaps another.
 struct Placer {
     boxes: Vec<(f64, f64, f64, f64)>,
@@ -341,25 +307,6 @@ fn legend_layout(items: &[(String, Style, Rgb)], width: f64) -> (Vec<(f64, f64)>
     (at, if items.is_empty() { 0.0 } else { y + 18.0 })
 }
 
-/// The finite data of a chart's series on each axis (positive only for a log axis).
-fn extent(p: &XyPlot, on_x: bool, log: bool) -> (f64, f64) {
-    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for s in &p.series {
-        for &(x, y) in &s.points {
-            if !(x.is_finite() && y.is_finite()) {
-                continue;
-            }
-            let v = if on_x { x } else { y };
-            if log && v <= 0.0 {
-                continue;
-            }
-            lo = lo.min(v);
-            hi = hi.max(v);
-        }
-    }
-    (lo, hi)
-}
-
 /// Splits a title that does not fit into two lines at the space nearest its middle.
 fn title_lines(t: &str, size: f64) -> Vec<String> {
     if text_width(t, size) <= W - 24.0 {
@@ -375,25 +322,6 @@ fn title_lines(t: &str, size: f64) -> Vec<String> {
         Some(i) => vec![t[..i].to_string(), t[i + 1..].to_string()],
         None => vec![t.to_string()],
     }
-}
-
-/// The narrowest a chart's data window can be (its widest margins taken off), px.
-const MIN_DATA_WIDTH: f64 = W - 260.0;
-
-/// For an equal-aspect chart, before the margins are known: the y range widened about its centre so that
-/// its units per pixel are at least those x needs at the narrowest data window, so that x (set by
-/// [`square_x`] once the width is known) only ever widens.
-fn widen_y_to_square(y: &mut Axis, (x0, x1): (f64, f64), height: f64) {
-    let per_px = ((y.hi - y.lo) / height).max((x1 - x0) / MIN_DATA_WIDTH);
-    let c = 0.5 * (y.lo + y.hi);
-    (y.lo, y.hi) = (c - 0.5 * per_px * height, c + 0.5 * per_px * height);
-}
-
-/// The x range of an equal-aspect chart of data width `width` px: y's units per pixel, about x's centre.
-fn square_x(y: &Axis, (x0, x1): (f64, f64), width: f64) -> (f64, f64) {
-    let per_px = (y.hi - y.lo) / (y.p0 - y.p1).abs().max(1.0);
-    let c = 0.5 * (x0 + x1);
-    (c - 0.5 * per_px * width, c + 0.5 * per_px * width)
 }
 
 /// A chart of one or more panels sharing the first panel's x axis (labels on the bottom one).
@@ -937,7 +865,7 @@ mod tests {
         for (xs, ys) in [((-1.0, 1.0), (-5.0, 5.0)), ((-50.0, 50.0), (-1.0, 1.0))] {
             let mut y = Axis { lo: ys.0, hi: ys.1, log: false, p0: 314.0, p1: 14.0 };
             widen_y_to_square(&mut y, xs, 300.0);
-            for width in [MIN_DATA_WIDTH, W - 58.0 - 18.0] {
+            for width in [ranges::MIN_DATA_WIDTH, W - 58.0 - 18.0] {
                 let (a, b) = square_x(&y, xs, width);
                 assert!(((b - a) / width - (y.hi - y.lo) / 300.0).abs() < 1e-12);
                 assert!(a <= xs.0 && b >= xs.1 && y.lo <= ys.0 && y.hi >= ys.1);

@@ -910,8 +910,7 @@ pub fn present(r: &Results) -> Vec<Block> {
         cols.extend(cmp.model_modes.iter().map(|md| Column::new(md.mode.to_string())));
         let rows: Vec<Vec<Cell>> = cmp.mac.iter().zip(&id_names).map(|(row, n)| std::iter::once(Cell::text(n.clone())).chain(row.iter().map(|v| Cell::fixed(*v, 2))).collect()).collect();
         blocks.push(Block::Table(Table::new("MAC of the identified modes (rows) with the model's (columns) at the channels", cols, rows).with_tidy(tidy)));
-        let short = super::common::frequency_labels(cmp.model_modes.iter().map(|md| md.frequency_hz));
-        let identified = super::common::frequency_labels(r.modes.iter().map(|md| md.frequency_hz));
+        let (short, identified) = (super::common::frequency_labels(cmp.model_modes.iter().map(|md| md.frequency_hz)), super::common::frequency_labels(r.modes.iter().map(|md| md.frequency_hz)));
         blocks.push(Block::Figures {
             caption: "MAC of the identified with the model's modes, and the auto-MAC of the model's modes at the same coordinates (which model modes these channels can tell apart), each mode labelled by its natural frequency; 1 dark, 0 light".into(),
             plots: vec![
