@@ -15,6 +15,9 @@ gear:
   sun:     {mass: 0.40, inertia_r2: 0.39, bearing: {k: 1.0e8}}
   planet:  {mass: 0.66, inertia_r2: 0.61, bearing: {k: 1.0e8}}
   mesh:    {sun_planet: {k: 5.0e8}, ring_planet: {k: 5.0e8}}
+  # The thesis's model, which its printed values come from: no geometric stiffness of the pins'
+  # centrifugal preload (gearlab's default adds it; its rigid-body mode then no longer diverges).
+  centrifugal_preload: false
 analyses:
   - id: campbell
     expect:

@@ -15,6 +15,9 @@ gear:
   # Planet mass 0.432 kg (printed 0.43) reproduces the chapter 7 poles to all printed digits.
   planet:  {mass: 0.432, inertia_r2: 0.23, bearing: {k: 3.82e4, c: 2.56}}
   mesh:    {sun_planet: {k: 1.25e7}, ring_planet: {k: 1.25e7}}
+  # The thesis's model, which its printed values come from: no geometric stiffness of the pins'
+  # centrifugal preload (gearlab's default adds it; its rigid-body mode then no longer diverges).
+  centrifugal_preload: false
 analyses:
   - id: carrier-fixed
     expect:

@@ -20,6 +20,10 @@ gear:
   # Planet mass 0.432 kg (printed 0.43) reproduces Tables 4-7 and 7-1.
   planet:  {mass: 0.432, inertia_r2: 0.23, bearing: {k: 3.82e4, c: 2.56}}
   mesh:    {sun_planet: {k: 1.25e7}, ring_planet: {k: 1.25e7}}
+  # The thesis's model, to test its section 4.9 stability claim and reproduce its figures: without the
+  # geometric stiffness of the pins' centrifugal preload, which gearlab adds by default and under which the
+  # divergence below is gone (tests/truthful_physics.rs).
+  centrifugal_preload: false
 analyses:
   - id: frames
     kind: frame_comparison

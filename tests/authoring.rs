@@ -102,6 +102,11 @@ fn new_writes_a_commented_starter_that_runs_and_never_overwrites() {
     let run = gearlab(&["run", file.to_str().unwrap(), "--out", t.path().join("r").to_str().unwrap(), "-q"]);
     assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
     assert!(!String::from_utf8_lossy(&run.stderr).contains("warning"), "{}", String::from_utf8_lossy(&run.stderr));
+    // Its pole map shows no growing pole: the default model has no spurious divergence, and it is damped.
+    let r: Value = serde_json::from_str(&std::fs::read_to_string(t.path().join("r/results.json")).unwrap()).unwrap();
+    let poles = r["analyses"].as_array().unwrap().iter().find(|a| a["kind"] == "pole_map").expect("a pole map");
+    assert_eq!(poles["unstable"], serde_json::json!([]), "{}", poles["unstable"]);
+    assert!(poles["stability"]["first_divergence_rpm"].is_null(), "{}", poles["stability"]);
     // A second spec in the folder leaves the schema there alone (it may be the user's).
     std::fs::write(t.path().join("gearlab.schema.json"), "{}").unwrap();
     assert!(gearlab(&["new", t.path().join("second").to_str().unwrap()]).status.success());
@@ -226,7 +231,34 @@ fn implausible_sizes_are_warned_of_where_they_stand() {
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(e.contains("slip.yaml:5:14: `gear.module_mm`: a module of 0.0015 mm is outside any gear's"), "{e}");
     assert!(e.contains("slip.yaml:6:19: `gear.carrier.mass`: the carrier's 5430 kg is 13575× the sun's 0.4 kg"), "{e}");
-    // The shipped starter has neither.
-    let ok = gearlab(&["validate", "specs/test-rig.yaml"]);
-    assert!(!String::from_utf8_lossy(&ok.stderr).contains("outside any gear"));
+    // Stiffnesses in N/mm: a mesh of 5e5 N/mm written 5e5, a planet pin of 38.2 N/mm written 38.2.
+    let text = std::fs::read_to_string(&spec).unwrap();
+    let text = text
+        .replace("module_mm: 0.0015", "module_mm: 1.5")
+        .replace("mass: 5430", "mass: 5.43")
+        .replace("sun_planet: {k: 5.0e8}", "sun_planet: {k: 5.0e4}")
+        .replace(
+            "planet: {mass: 0.66, inertia_r2: 0.61, bearing: {k: 1.0e8}}",
+            "planet: {mass: 0.66, inertia_r2: 0.61, bearing: {k: 38.2}}",
+        );
+    std::fs::write(&spec, text).unwrap();
+    let o = gearlab(&["validate", spec.to_str().unwrap()]);
+    assert!(o.status.success());
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(e.contains("slip.yaml:10:26: `gear.mesh.sun_planet.k`: a mesh stiffness of 50000 N/m is far below"), "{e}");
+    assert!(e.contains("50000 N/mm is written 5e7"), "{e}");
+    assert!(e.contains("slip.yaml:9:55: `gear.planet.bearing.k`: a support stiffness of 38.2 N/m"), "{e}");
+    assert_eq!(e.matches("warning").count(), 2, "{e}");
+    // No shipped spec and not the starter has any.
+    for s in std::fs::read_dir("specs").unwrap() {
+        let s = s.unwrap().path();
+        if s.extension().is_some_and(|e| e == "yaml") {
+            let ok = gearlab(&["validate", s.to_str().unwrap()]);
+            let e = String::from_utf8_lossy(&ok.stderr);
+            assert!(
+                !e.contains("far below") && !e.contains("outside any gear") && !e.contains("check the unit"),
+                "{e}"
+            );
+        }
+    }
 }

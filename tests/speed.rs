@@ -134,7 +134,14 @@ fn the_thesis_stability_claim_is_false_in_its_own_model() {
     assert!((osc - 2840.0).abs() < 10.0, "{osc}");
     assert!(st["first_divergence_rpm"].as_f64().unwrap() < 10.0);
     // With the centrifugal preload of the pins the divergence disappears over the listed speeds.
-    let dir = variant("test-rig-speed", "centrifugal_preload: true");
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string("specs/test-rig-speed.yaml").unwrap();
+    assert!(text.contains("\n  centrifugal_preload: false\n"));
+    std::fs::write(
+        dir.path().join("spec.yaml"),
+        text.replace("\n  centrifugal_preload: false\n", "\n  centrifugal_preload: true\n"),
+    )
+    .unwrap();
     let r = run(&dir.path().join("spec.yaml"));
     let p = analysis(&r, "poles");
     assert!(p["unstable"].as_array().unwrap().is_empty(), "{}", p["unstable"]);

@@ -180,12 +180,9 @@ fn rig_forced(preload: bool) -> String {
         .chain((1..=2).flat_map(|n| ["x", "y", "u"].map(|d| format!("      - {{body: planet{n}, dir: {d}}}"))))
         .collect();
     let (i, j) = (s.find("    responses:").unwrap(), s.find("    time_domain:").unwrap());
-    let mut s = format!("{}    responses:\n{}\n{}", &s[..i], coords.join("\n"), &s[j..])
+    let s = format!("{}    responses:\n{}\n{}", &s[..i], coords.join("\n"), &s[j..])
         .replace("write_recording: true", "write_recording: false");
-    if preload {
-        s = s.replace("  mesh:    {sun_planet", "  centrifugal_preload: true\n  mesh:    {sun_planet");
-    }
-    s
+    s.replace("  mesh:    {sun_planet", &format!("  centrifugal_preload: {preload}\n  mesh:    {{sun_planet"))
 }
 
 #[test]
@@ -267,11 +264,8 @@ fn every_analysis_names_the_same_pole_the_same_way() {
     let rig = std::fs::read_to_string("specs/test-rig-forced.yaml").unwrap();
     let gear = &rig[rig.find("gear:").unwrap()..rig.find("analyses:").unwrap()];
     for preload in [false, true] {
-        let g = if preload {
-            gear.replace("  mesh:    {sun_planet", "  centrifugal_preload: true\n  mesh:    {sun_planet")
-        } else {
-            gear.to_string()
-        };
+        let g = gear
+            .replace("  mesh:    {sun_planet", &format!("  centrifugal_preload: {preload}\n  mesh:    {{sun_planet"));
         let mut text = format!("title: words\n{g}analyses:\n");
         for rpm in [0, 3000] {
             text.push_str(&format!("  - {{id: m{rpm}, kind: modal, frame: rotating, speed_rpm: {rpm}}}\n"));
@@ -467,4 +461,46 @@ fn a_loss_factor_is_integrated_as_its_viscous_equivalent_at_the_mesh_frequency()
     }
     let html = std::fs::read_to_string(t.path().join("o/index.html")).unwrap().replace("&#x2f;", "/");
     assert!(html.contains("equivalent viscous damping K_h/ω"));
+}
+
+#[test]
+fn a_mesh_damping_ratio_is_a_coefficient_on_the_mesh_equivalent_mass() {
+    let t = tempfile::tempdir().unwrap();
+    let analyses = "analyses:\n  - {id: m, kind: modal, frame: fixed}\n";
+    let with_ratio = GEAR4.replace(
+        "mesh:    {sun_planet: {k: 5.0e8, c: 200}, ring_planet: {k: 5.0e8, c: 200}}",
+        "mesh:    {sun_planet: {k: 5.0e8, damping_ratio: 0.05}, ring_planet: {k: 5.0e8, damping_ratio: 0.03}}",
+    );
+    assert_ne!(with_ratio, GEAR4);
+    // m_e = J_a·J_b/(J_a + J_b) from the members' I/r² (sun 0.39, ring 3.00, planet 0.61 kg), by hand.
+    let c_sp = 2.0 * 0.05 * (5.0e8_f64 * 0.39 * 0.61 / (0.39 + 0.61)).sqrt();
+    let c_rp = 2.0 * 0.03 * (5.0e8_f64 * 3.00 * 0.61 / (3.00 + 0.61)).sqrt();
+    let p = write(t.path(), "ratio", &format!("title: ratio\n{with_ratio}{analyses}"));
+    let g = gearlab::plan(&p).unwrap().gear().unwrap().clone();
+    assert!((g.mesh_c(MeshKind::SunPlanet) - c_sp).abs() < 1e-9 * c_sp, "{}", g.mesh_c(MeshKind::SunPlanet));
+    assert!((g.mesh_c(MeshKind::RingPlanet) - c_rp).abs() < 1e-9 * c_rp);
+    assert!((g.get("gear.mesh.sun_planet.damping_ratio").unwrap() - 0.05).abs() < 1e-15);
+    assert!((g.get("gear.mesh.sun_planet.c").unwrap() - c_sp).abs() < 1e-9 * c_sp);
+    // The same gear with the coefficients written out gives the same poles, and reads back the ratios.
+    let with_c = GEAR4.replace(
+        "mesh:    {sun_planet: {k: 5.0e8, c: 200}, ring_planet: {k: 5.0e8, c: 200}}",
+        &format!("mesh:    {{sun_planet: {{k: 5.0e8, c: {c_sp:.17e}}}, ring_planet: {{k: 5.0e8, c: {c_rp:.17e}}}}}"),
+    );
+    let q = write(t.path(), "coefficient", &format!("title: c\n{with_c}{analyses}"));
+    let h = gearlab::plan(&q).unwrap().gear().unwrap().clone();
+    assert!((h.get("gear.mesh.ring_planet.damping_ratio").unwrap() - 0.03).abs() < 1e-12);
+    let (a, b) = (results(&p, &t.path().join("a")), results(&q, &t.path().join("b")));
+    let modes = |r: &Value| r["analyses"][0]["modes"].as_array().unwrap().clone();
+    let (ma, mb) = (modes(&a), modes(&b));
+    assert_eq!(ma.len(), mb.len());
+    for (x, y) in ma.iter().zip(&mb) {
+        let (za, zb) = (x["damping_ratio"].as_f64().unwrap(), y["damping_ratio"].as_f64().unwrap());
+        assert!((za - zb).abs() <= 1e-9 * za.abs().max(1e-6), "{x} against {y}");
+    }
+    assert!(ma.iter().any(|m| m["damping_ratio"].as_f64().unwrap() > 0.01));
+    // Both at once is refused, naming the field.
+    let both = GEAR4.replace("{k: 5.0e8, c: 200}, ring", "{k: 5.0e8, c: 200, damping_ratio: 0.05}, ring");
+    let r = write(t.path(), "both", &format!("title: both\n{both}{analyses}"));
+    let e = gearlab::plan(&r).err().expect("refused").to_string();
+    assert!(e.contains("gear.mesh.sun_planet") && e.contains("not both"), "{e}");
 }

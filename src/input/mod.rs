@@ -11,6 +11,7 @@ pub mod names;
 pub mod values;
 
 use crate::error::{snippet, Diagnostic, Error, Pos, Result};
+use crate::model::excitation::MeshKind;
 use crate::model::GearParams;
 use serde::de::{self, MapAccess, Visitor};
 use serde::{Deserialize, Deserializer};
@@ -341,8 +342,8 @@ pub fn validate_params(p: &GearParams) -> std::result::Result<(), String> {
             }
         }
     }
-    for m in [&p.sun_planet, &p.ring_planet] {
-        if !(m.k.is_finite() && m.k >= 0.0 && m.c >= 0.0 && m.loss_factor >= 0.0) {
+    for (m, kind) in [(&p.sun_planet, MeshKind::SunPlanet), (&p.ring_planet, MeshKind::RingPlanet)] {
+        if !(m.k.is_finite() && m.k >= 0.0 && p.mesh_c(kind) >= 0.0 && m.loss_factor >= 0.0) {
             return Err("mesh stiffness and damping must be non-negative".into());
         }
     }

@@ -327,7 +327,7 @@ pub fn build(p: &GearParams) -> GearModel {
             let b = mesh_deflection(&at, mesh, ps, alpha, i + 1);
             add(&mut k, par.k, &b);
             add(&mut kh, par.k * par.loss_factor, &b);
-            add(&mut c, par.c, &b);
+            add(&mut c, p.mesh_c(mesh), &b);
         }
         // Planet pin deflections: radial δ_nr and tangential δ_nt, relative to the carrier.
         let b_r = [(cx, ps.cos()), (cy, ps.sin()), (z, -1.0)];

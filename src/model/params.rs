@@ -61,10 +61,31 @@ pub struct Body {
 pub struct Mesh {
     /// Mesh stiffness, N/m.
     pub k: f64,
-    /// Viscous mesh damping, N·s/m.
-    pub c: f64,
+    /// Viscous mesh damping: a coefficient in N·s/m, or a damping ratio on the mesh's equivalent mass.
+    pub damping: Damping,
     /// Hysteretic loss factor.
     pub loss_factor: f64,
+}
+
+impl Mesh {
+    /// An undamped mesh of stiffness `k`.
+    pub fn spring(k: f64) -> Mesh {
+        Mesh { k, damping: Damping::None, loss_factor: 0.0 }
+    }
+    /// The viscous coefficient along the line of action (N·s/m) of a mesh between members whose inertias
+    /// are `j_a` and `j_b` (I/r², kg). A damping ratio ζ gives c = 2ζ√(k·m_e) with the mesh's equivalent
+    /// mass m_e = I_a·I_b/(I_a·r_b² + I_b·r_a²) = J_a·J_b/(J_a + J_b), as in Kahraman & Singh (1990) and
+    /// Parker, Agashe & Vijayakar (2000); zero when either inertia is zero.
+    pub fn c(&self, j_a: f64, j_b: f64) -> f64 {
+        match self.damping {
+            Damping::None => 0.0,
+            Damping::Coefficient(c) => c,
+            Damping::Ratio(z) => {
+                let m_e = if j_a > 0.0 && j_b > 0.0 { j_a * j_b / (j_a + j_b) } else { 0.0 };
+                2.0 * z * (self.k * m_e).sqrt()
+            }
+        }
+    }
 }
 
 /// How the planets are placed.
@@ -136,7 +157,7 @@ pub struct GearParams {
 /// Every numeric path that [`GearParams::set`] accepts, for error messages.
 pub const SETTABLE: &str = "gear.planets, gear.pressure_angle_deg, gear.pressure_angle_deg.{sun,ring}, \
 gear.{carrier,ring,sun,planet}.{mass,inertia_r2}, gear.{carrier,ring,sun,planet}.bearing.{k,kx,ky,c,cx,cy,damping_ratio,loss_factor}, \
-gear.{carrier,ring,sun,planet}.torsion.{k,c,damping_ratio,loss_factor}, gear.mesh.{sun_planet,ring_planet}.{k,c,loss_factor}";
+gear.{carrier,ring,sun,planet}.torsion.{k,c,damping_ratio,loss_factor}, gear.mesh.{sun_planet,ring_planet}.{k,c,damping_ratio,loss_factor}";
 
 /// The unit of a settable parameter path (`gear.mesh.sun_planet.k` → `N/m`), from its last part.
 pub fn unit_of(path: &str) -> &'static str {
@@ -202,6 +223,16 @@ pub fn param_axis_label(name: &str, path: &str) -> String {
 }
 
 impl GearParams {
+    /// The viscous damping coefficient of one mesh along its line of action (N·s/m), a damping ratio
+    /// resolved on the equivalent mass of that mesh's member and a planet ([`Mesh::c`]).
+    pub fn mesh_c(&self, mesh: super::excitation::MeshKind) -> f64 {
+        use super::excitation::MeshKind;
+        match mesh {
+            MeshKind::SunPlanet => self.sun_planet.c(self.sun.inertia_r2, self.planet.inertia_r2),
+            MeshKind::RingPlanet => self.ring_planet.c(self.ring.inertia_r2, self.planet.inertia_r2),
+        }
+    }
+
     /// Planet angles in degrees.
     pub fn planet_angles_deg(&self) -> Vec<f64> {
         match &self.planets {
@@ -260,7 +291,8 @@ impl GearParams {
                 };
                 match field {
                     "k" => m.k = value,
-                    "c" => m.c = value,
+                    "c" => m.damping = Damping::Coefficient(value),
+                    "damping_ratio" => m.damping = Damping::Ratio(value),
                     "loss_factor" => m.loss_factor = value,
                     _ => return Err(unknown()),
                 }
@@ -315,10 +347,28 @@ impl GearParams {
             ["pressure_angle_deg"] | ["pressure_angle_deg", "sun"] => self.alpha_sun_deg,
             ["pressure_angle_deg", "ring"] => self.alpha_ring_deg,
             ["mesh", mesh, field] => {
-                let m = if mesh == "sun_planet" { &self.sun_planet } else { &self.ring_planet };
+                use super::excitation::MeshKind;
+                let (m, kind) = if mesh == "sun_planet" {
+                    (&self.sun_planet, MeshKind::SunPlanet)
+                } else {
+                    (&self.ring_planet, MeshKind::RingPlanet)
+                };
                 match field {
                     "k" => m.k,
-                    "c" => m.c,
+                    "c" => self.mesh_c(kind),
+                    "damping_ratio" => match m.damping {
+                        Damping::Ratio(z) => z,
+                        // ζ = c/(2√(k·m_e)): c of a unit damping ratio is 2√(k·m_e).
+                        _ => {
+                            let unit = Mesh { damping: Damping::Ratio(1.0), ..*m };
+                            let c1 = GearParams { sun_planet: unit, ring_planet: unit, ..self.clone() }.mesh_c(kind);
+                            if c1 > 0.0 {
+                                self.mesh_c(kind) / c1
+                            } else {
+                                0.0
+                            }
+                        }
+                    },
                     _ => m.loss_factor,
                 }
             }

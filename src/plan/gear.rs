@@ -36,7 +36,8 @@ pub struct GearSpec {
     /// `ground` (the thesis's model, default) or `relative` (planet dampers on the pin deflections).
     #[serde(default)]
     pub planet_damping: Option<PlanetDampingSpec>,
-    /// Add the centrifugal preload's geometric stiffness on the planet pins (default false, as the thesis).
+    /// Add the centrifugal preload's geometric stiffness on the planet pins (default true; `false` is the
+    /// thesis's model, whose rigid-body mode diverges in the rotating frame at every speed).
     #[serde(default)]
     pub centrifugal_preload: Option<bool>,
     /// Numbers of teeth `{sun, planet, ring}` (kinematics, mesh frequency).
@@ -217,6 +218,10 @@ pub struct MeshSpec {
     /// Viscous damping along the line of action, N·s/m.
     #[serde(default)]
     pub c: Option<S<f64>>,
+    /// Viscous damping as a damping ratio on the mesh's equivalent mass, c = 2ζ√(k·m_e) with
+    /// m_e = J_a·J_b/(J_a + J_b) from the two members' I/r² (instead of `c`).
+    #[serde(default)]
+    pub damping_ratio: Option<S<f64>>,
     /// Hysteretic loss factor.
     #[serde(default)]
     pub loss_factor: Option<S<f64>>,
@@ -358,9 +363,24 @@ impl BodySpec {
 
 impl MeshSpec {
     fn check(&self, src: &Source, at: &str) -> Result<Mesh> {
+        let c = opt(src, &self.c, &format!("{at}.c"), "damping in N·s/m")?;
+        let z = opt(src, &self.damping_ratio, &format!("{at}.damping_ratio"), "a damping ratio, e.g. 0.02")?;
+        let damping = match (c, z) {
+            (None, None) => Damping::None,
+            (Some(c), None) => Damping::Coefficient(c),
+            (None, Some(z)) => Damping::Ratio(z),
+            (Some(_), Some(_)) => {
+                return Err(src.error(
+                    self.c.as_ref().expect("c is set"),
+                    at,
+                    "give either `c` or `damping_ratio`, not both",
+                    Some("a mesh's damping: `c` in N·s/m, or `damping_ratio` on its equivalent mass".into()),
+                ))
+            }
+        };
         Ok(Mesh {
             k: number(src, &self.k, &format!("{at}.k"), false, "mesh stiffness in N/m")?,
-            c: opt(src, &self.c, &format!("{at}.c"), "damping in N·s/m")?.unwrap_or(0.0),
+            damping,
             loss_factor: opt(src, &self.loss_factor, &format!("{at}.loss_factor"), "a loss factor")?.unwrap_or(0.0),
         })
     }
@@ -407,6 +427,68 @@ impl GearSpec {
                             crate::num::short(b.mass),
                             crate::num::short((b.mass / l.mass).round()),
                             crate::num::short(l.mass)
+                        ),
+                    ));
+                }
+            }
+        }
+        out.extend(self.stiffness_plausibility(src));
+        out
+    }
+
+    /// Stiffnesses far below any gear's, the trace of N/mm or N/µm written as N/m: meshes under 10⁵ N/m
+    /// (real meshes are 10⁷ to 10¹⁰ N/m, about 14 N/(mm·µm) per mm of face width; ISO 6336-1) or over 10¹¹ N/m,
+    /// and supports under 10³ N/m (a bearing of 1 N/mm is already soft).
+    fn stiffness_plausibility(&self, src: &Source) -> Vec<String> {
+        let at = |v: &S<f64>, field: &str, m: String| {
+            let pos = crate::error::Pos::from_location(&v.referenced);
+            format!("{}:{}:{}: `gear.{field}`: {m}", src.path.display(), pos.line, pos.column)
+        };
+        let short = crate::num::short;
+        let mut out = Vec::new();
+        let meshes = [("sun_planet", Some(&self.mesh.sun_planet)), ("ring_planet", self.mesh.ring_planet.as_ref())];
+        for (name, m) in meshes {
+            let Some(m) = m else { continue };
+            let k = m.k.value;
+            if k > 0.0 && k < 1e5 {
+                out.push(at(
+                    &m.k,
+                    &format!("mesh.{name}.k"),
+                    format!(
+                        "a mesh stiffness of {} N/m is far below any gear mesh's (10⁷ to 10¹⁰ N/m); stiffnesses are \
+                         in N/m: {} N/mm is written {}",
+                        short(k),
+                        short(k),
+                        short(k * 1e3)
+                    ),
+                ));
+            } else if k > 1e11 {
+                out.push(at(
+                    &m.k,
+                    &format!("mesh.{name}.k"),
+                    format!("a mesh stiffness of {} N/m is far above any gear mesh's (10⁷ to 10¹⁰ N/m)", short(k)),
+                ));
+            }
+        }
+        let bodies = [("carrier", &self.carrier), ("ring", &self.ring), ("sun", &self.sun), ("planet", &self.planet)];
+        for (name, b) in bodies {
+            let ks = b.bearing.iter().flat_map(|s| [("k", &s.k), ("kx", &s.kx), ("ky", &s.ky)]);
+            let torsion = b.torsion.iter().map(|t| ("k", &t.k)).collect::<Vec<_>>();
+            for (group, (field, v)) in ks
+                .map(|(f, v)| ("bearing", (f, v.as_ref())))
+                .chain(torsion.into_iter().map(|(f, v)| ("torsion", (f, Some(v)))))
+            {
+                let Some(v) = v else { continue };
+                if v.value > 0.0 && v.value < 1e3 {
+                    out.push(at(
+                        v,
+                        &format!("{name}.{group}.{field}"),
+                        format!(
+                            "a support stiffness of {} N/m is far below any bearing's (10⁵ to 10¹⁰ N/m); stiffnesses \
+                             are in N/m: {} N/mm is written {}",
+                            short(v.value),
+                            short(v.value),
+                            short(v.value * 1e3)
                         ),
                     ));
                 }
@@ -507,7 +589,7 @@ impl GearSpec {
         }
         let ring_planet = match &self.mesh.ring_planet {
             Some(m) => m.check(src, "gear.mesh.ring_planet")?,
-            None if remove_ring => Mesh { k: 0.0, c: 0.0, loss_factor: 0.0 },
+            None if remove_ring => Mesh::spring(0.0),
             None => {
                 return Err(src.error(
                     &self.mesh.sun_planet.k,
@@ -532,7 +614,7 @@ impl GearSpec {
                 Some(PlanetDampingSpec::Relative) => PlanetDamping::Relative,
                 _ => PlanetDamping::Ground,
             },
-            centrifugal_preload: self.centrifugal_preload.unwrap_or(false),
+            centrifugal_preload: self.centrifugal_preload.unwrap_or(true),
             teeth: match &self.teeth {
                 None => None,
                 Some(t) => {

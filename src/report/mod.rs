@@ -4,7 +4,8 @@
 
 use crate::analysis::Output;
 use crate::error::{Error, Result};
-use crate::model::{Axis, GearParams};
+use crate::model::excitation::MeshKind;
+use crate::model::{Axis, Damping, GearParams};
 use crate::num;
 use crate::plot;
 use crate::present::{Block, Cell, Column, Datum, Table, Tidy};
@@ -253,13 +254,20 @@ fn gear_table(g: &GearParams) -> Table {
             vec![("ring_planet_mesh_stiffness_n_per_m".into(), g.ring_planet.k)],
         ));
     }
-    for (name, key, m) in [("Sun–planet", "sun_planet", &g.sun_planet), ("Ring–planet", "ring_planet", &g.ring_planet)]
-    {
-        if m.c != 0.0 {
+    for (name, key, m, kind) in [
+        ("Sun–planet", "sun_planet", &g.sun_planet, MeshKind::SunPlanet),
+        ("Ring–planet", "ring_planet", &g.ring_planet, MeshKind::RingPlanet),
+    ] {
+        let c = g.mesh_c(kind);
+        if c != 0.0 {
+            let ratio = match m.damping {
+                Damping::Ratio(z) => format!(" (ζ = {} on the mesh's equivalent mass)", num::sig(z, 3)),
+                _ => String::new(),
+            };
             rows.push((
                 format!("{name} mesh damping (N·s/m)"),
-                num::sig(m.c, 4),
-                vec![(format!("{key}_mesh_damping_n_s_per_m"), m.c)],
+                format!("{}{ratio}", num::sig(c, 4)),
+                vec![(format!("{key}_mesh_damping_n_s_per_m"), c)],
             ));
         }
         if m.loss_factor != 0.0 {
