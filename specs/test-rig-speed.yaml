@@ -69,3 +69,5 @@ analyses:
     # within the first few hundred rpm; every crossing with a branch is a critical speed, numbered on the
     # diagrams as in the table.
     excitations: {carrier_orders: [1, 2, 3], mesh_harmonics: [1, 2, 3], ring_teeth: 185}
+    # The carrier speeds of the rig's measured recordings (chapter 6: 89 to 117 rpm).
+    operating_range_rpm: [85, 120]

@@ -108,6 +108,16 @@ fn every_figure_of_every_shipped_report_passes_the_lint() {
                 }
             }
         }
+        // No text covers a mark or a marker: a text box and a circle's box (r ≥ 3 px) share more than
+        // 2 px² (a label touching its circle is allowed, one over it is not).
+        for (label, tb) in &boxes {
+            for (c, r) in circles(&svg).into_iter().filter(|c| c.1 >= 3.0) {
+                let cb = (c.0 - r, c.1 - r, c.0 + r, c.1 + r);
+                if overlap(*tb, cb) > 2.0 {
+                    bad.push(format!("{}: text {label:?} covers the marker at {c:?}", f.display()));
+                }
+            }
+        }
         if chart {
             // Every panel draws something.
             for g in svg.split("<g class=\"data\">").skip(1) {
@@ -172,6 +182,19 @@ fn overlap(a: (f64, f64, f64, f64), b: (f64, f64, f64, f64)) -> f64 {
     } else {
         0.0
     }
+}
+
+/// The circles of a chart's data (marks and markers): centre and radius.
+fn circles(svg: &str) -> Vec<((f64, f64), f64)> {
+    let mut out = Vec::new();
+    for g in svg.split("<g class=\"data\">").skip(1) {
+        let body = g.split("</g>").next().unwrap_or("");
+        for c in body.split("<circle").skip(1) {
+            let num = |n: &str| attr(c, n).and_then(|v| v.parse::<f64>().ok()).unwrap_or(f64::NAN);
+            out.push(((num("cx"), num("cy")), num("r")));
+        }
+    }
+    out
 }
 
 /// The plotted points of a chart: polyline vertices and circle centres inside its data groups.
@@ -248,13 +271,18 @@ fn the_campbell_diagram_draws_every_excitation_line_and_circles_every_critical_s
     assert!(crossings.len() > 10, "the mesh lines cross the branches");
     assert!(all.len() > crossings.len(), "the test rig's tooth counts suppress some crossings");
     let full = (0.0, a["max_frequency_hz"].as_f64().unwrap());
-    let z = &a["zoom"];
-    let zoom = (
-        (z["speed_rpm"][0].as_f64().unwrap(), z["speed_rpm"][1].as_f64().unwrap()),
-        (z["frequency_hz"][0].as_f64().unwrap(), z["frequency_hz"][1].as_f64().unwrap()),
-    );
+    let window = |z: &Value| {
+        (
+            (z["speed_rpm"][0].as_f64().unwrap(), z["speed_rpm"][1].as_f64().unwrap()),
+            (z["frequency_hz"][0].as_f64().unwrap(), z["frequency_hz"][1].as_f64().unwrap()),
+        )
+    };
+    // The full map, the automatic zoom over the crowded speeds (the mesh crossings below 60 rpm), the
+    // spec's zoom.
+    let crowd = window(&a["crossing_zoom"]);
+    assert!(crowd.0 .1 - crowd.0 .0 < 0.1 * (span.1 - span.0), "{crowd:?}");
     let mut left_the_frame = 0;
-    for (k, (x, y)) in [(span, full), zoom].into_iter().enumerate() {
+    for (k, (x, y)) in [(span, full), crowd, window(&a["zoom"])].into_iter().enumerate() {
         let svg = std::fs::read_to_string(dir.join(format!("figures/{id}/figure-1-{}.svg", k + 1))).unwrap();
         let t = texts(&svg);
         for (name, order) in &lines {
@@ -265,11 +293,33 @@ fn the_campbell_diagram_draws_every_excitation_line_and_circles_every_critical_s
                 left_the_frame += 1;
             }
         }
-        let inside = crossings.iter().filter(|(s, f)| *s >= x.0 && *s <= x.1 && *f >= y.0 && *f <= y.1).count();
+        let inside: Vec<usize> = (0..crossings.len())
+            .filter(|&i| {
+                let (s, f) = crossings[i];
+                s >= x.0 && s <= x.1 && f >= y.0 && f <= y.1
+            })
+            .collect();
         let circles = svg.split("<circle").skip(1).filter(|c| attr(c, "r") == Some("6")).count();
-        assert_eq!(circles, inside, "panel {}: every excitable crossing inside it circled", k + 1);
-        assert!(inside > 0, "panel {} shows critical speeds", k + 1);
+        assert_eq!(circles, inside.len(), "panel {}: every excitable crossing inside it circled", k + 1);
+        assert!(!inside.is_empty(), "panel {} shows critical speeds", k + 1);
+        // In the zoom over the crowd every circle carries its number (1-based over the marked crossings).
+        if k == 1 {
+            for i in &inside {
+                assert!(t.iter().any(|s| *s == (i + 1).to_string()), "crossing {} has no number in the zoom", i + 1);
+            }
+        }
     }
+    // The table numbers the marked crossings 1, 2, 3, … and the suppressed ones not at all.
+    let csv = std::fs::read_dir(dir.join(format!("tables/{id}")))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .find(|p| std::fs::read_to_string(p).unwrap().starts_with("crossing,"))
+        .expect("the crossing table");
+    let text = std::fs::read_to_string(csv).unwrap();
+    let numbers: Vec<&str> = text.lines().skip(1).map(|l| l.split(',').next().unwrap()).collect();
+    let given: Vec<usize> = numbers.iter().filter_map(|n| n.parse().ok()).collect();
+    assert_eq!(given, (1..=crossings.len()).collect::<Vec<_>>());
+    assert_eq!(numbers.iter().filter(|n| n.is_empty()).count(), all.len() - crossings.len(), "{numbers:?}");
     assert!(left_the_frame >= 3, "the mesh lines leave the frame and are still drawn");
 }
 

@@ -4,9 +4,7 @@
 //! data area moved until they overlap no other.
 
 use super::svg::{text_width, Anchor, Rgb, Stroke, Svg};
-use super::{
-    clip_polyline, clip_segment, decimate, tick_label, ModeShape, Plot, Shape, Style, XyPlot, DECIMATE_COLUMNS,
-};
+use super::{clip_polyline, clip_segment, decimate, tick_label, Plot, Style, XyPlot, DECIMATE_COLUMNS};
 
 /// Width of every chart, px.
 const W: f64 = 640.0;
@@ -15,9 +13,13 @@ const MUTED: Rgb = Rgb(90, 90, 90);
 const GRID: Rgb = Rgb(232, 232, 232);
 const MINOR: Rgb = Rgb(244, 244, 244);
 const MARKER: Rgb = Rgb(150, 150, 150);
+/// The fill of a shaded interval (an operating range): a pale amber that every series reads on.
+const BAND: Rgb = Rgb(253, 240, 208);
 const TICK: f64 = 12.0;
 
+mod drawings;
 mod ranges;
+use drawings::{matrix, mode_shape};
 use ranges::{auto_range, extent, spread, square_x, widen_y_to_square};
 
 /// Colours, one per mode type (rotational, translational, planet, mixed; reused for series), consistent
@@ -204,6 +206,17 @@ impl Placer {
     fn free(&self, b: (f64, f64, f64, f64)) -> bool {
         self.boxes.iter().all(|&(x, y, w, h)| b.0 + b.2 <= x || x + w <= b.0 || b.1 + b.3 <= y || y + h <= b.1)
     }
+    /// Takes the box at exactly (x, y) when it is free and inside the region.
+    fn take(&mut self, (x, y): (f64, f64), w: f64, h: f64) -> bool {
+        let (rx, ry, rw, rh) = self.region;
+        let inside = x >= rx && y >= ry && x + w <= rx + rw && y + h <= ry + rh;
+        if inside && self.free((x, y, w, h)) {
+            self.boxes.push((x, y, w, h));
+            true
+        } else {
+            false
+        }
+    }
     /// Where a `w`×`h` box goes: the free spot nearest `want` (moving down, then up, then sideways), kept
     /// inside the region; `None` when there is none.
     fn place(&mut self, want: (f64, f64), w: f64, h: f64) -> Option<(f64, f64)> {
@@ -275,6 +288,9 @@ fn swatch(svg: &mut Svg, style: Style, at: (f64, f64), col: Rgb) {
 
 /// The series of a chart as the legend lists them (named ones; a colour scale replaces the legend).
 fn legend_items(p: &XyPlot) -> Vec<(String, Style, Rgb)> {
+    if !p.key.is_empty() {
+        return p.key.iter().map(|(name, style, c)| (name.clone(), *style, PALETTE[c % PALETTE.len()])).collect();
+    }
     if !p.legend || p.shades.is_some() {
         return vec![];
     }
@@ -371,7 +387,7 @@ pub(super) fn chart(panels: &[&XyPlot]) -> String {
     }
     let title_size = 15.0;
     let title = title_lines(&first.title, title_size);
-    let top = 14.0 + 19.0 * title.len() as f64;
+    let top = 14.0 + 19.0 * title.len() as f64 + if first.top_axis.is_some() { 40.0 } else { 0.0 };
     let mut y = top;
     for (a, h) in y_axes.iter_mut().zip(&heights) {
         a.p0 = y + h;
@@ -441,6 +457,9 @@ pub(super) fn chart(panels: &[&XyPlot]) -> String {
             }
         }
         panel(&mut svg, p, &x_axis, &ya, (&x_major, &x_minor), &y_ticks[k], k + 1 == panels.len());
+        if let (0, Some(ta)) = (k, &first.top_axis) {
+            top_axis(&mut svg, ta, &x_axis, ya.p1);
+        }
         if k == 0 {
             if let (Some((a, t, w)), Some((_, label))) = (&bar, &scale) {
                 colour_bar(&mut svg, a, t, *w, label, W - right + 12.0);
@@ -547,6 +566,17 @@ fn colour_bar(svg: &mut Svg, a: &Axis, t: &[(f64, String)], widest: f64, label: 
 #[allow(clippy::too_many_lines)] // 102 lines: to be split (issue #34, item 7)
 fn panel(svg: &mut Svg, p: &XyPlot, xa: &Axis, ya: &Axis, xt: (&[(f64, String)], &[f64]), yt: &Ticks, x_labels: bool) {
     let (l, r, t, b) = (xa.p0, xa.p1, ya.p1, ya.p0);
+    // Shaded intervals under the grid.
+    let bands: Vec<(f64, f64, &super::Band)> = p
+        .bands
+        .iter()
+        .map(|band| (xa.px(band.from.max(xa.lo.min(xa.hi))), xa.px(band.to.min(xa.lo.max(xa.hi))), band))
+        .collect();
+    for (a, e, _) in &bands {
+        if e > a {
+            svg.rect("band", (*a, t), (e - a, b - t), None, Some(BAND));
+        }
+    }
     svg.group("grid");
     for v in xt.1 {
         svg.line((xa.px(*v), t), (xa.px(*v), b), Stroke::solid(MINOR, 1.0));
@@ -562,6 +592,26 @@ fn panel(svg: &mut Svg, p: &XyPlot, xa: &Axis, ya: &Axis, xt: (&[(f64, String)],
     }
     svg.close();
     let mut placer = Placer { boxes: Vec::new(), region: (l + 2.0, t + 2.0, r - l - 4.0, b - t - 4.0) };
+    // Every mark's circle, and every marker of a series (up to a few thousand), is kept clear of every
+    // label.
+    for (_, c) in mark_centres(p, xa, ya) {
+        placer.boxes.push((c.0 - MARK_R - 1.0, c.1 - MARK_R - 1.0, 2.0 * MARK_R + 2.0, 2.0 * MARK_R + 2.0));
+    }
+    let markers = p.series.iter().filter(|s| !matches!(s.style, Style::Line | Style::Dots | Style::Peak));
+    let mut kept = 0;
+    for q in markers.flat_map(|s| s.points.iter()).filter(|q| xa.contains(q.0) && ya.contains(q.1)) {
+        if kept == 4000 {
+            break;
+        }
+        let c = (xa.px(q.0), ya.px(q.1));
+        placer.boxes.push((c.0 - 5.0, c.1 - 5.0, 10.0, 10.0));
+        kept += 1;
+    }
+    for (a, e, band) in &bands {
+        if e > a {
+            place_text(svg, &mut placer, (a + 3.0, t + 2.0), &band.label, 10.0, MUTED);
+        }
+    }
     if let Some(ras) = &p.raster {
         raster(svg, ras, xa, ya);
     }
@@ -641,17 +691,91 @@ fn panel(svg: &mut Svg, p: &XyPlot, xa: &Axis, ya: &Axis, xt: (&[(f64, String)],
             }
         }
     }
-    for m in &p.marks {
-        if !(xa.contains(m.at.0) && ya.contains(m.at.1)) {
-            continue;
-        }
-        let c = (xa.px(m.at.0), ya.px(m.at.1));
-        // White over a colour map's dark cells, ink elsewhere.
-        let ink = if p.raster.is_some() { Rgb(255, 255, 255) } else { INK };
-        svg.circle(c, 6.0, Some(Stroke::solid(ink, 1.6)), None);
-        place_text(svg, &mut placer, (c.0 + 7.0, c.1 - 18.0), &m.label, 11.0, ink);
+    marks(svg, p, xa, ya, &mut placer);
+    svg.close();
+}
+
+/// A second x axis along the top edge `y` of the first panel: ticks at round values of scale·x, labelled
+/// above, and its label above them.
+fn top_axis(svg: &mut Svg, ta: &super::TopAxis, xa: &Axis, y: f64) {
+    if !(ta.scale.is_finite() && ta.scale > 0.0) || xa.log {
+        return;
+    }
+    let a = Axis { lo: xa.lo * ta.scale, hi: xa.hi * ta.scale, log: false, p0: xa.p0, p1: xa.p1 };
+    let (major, _) = ticks(&a, 7, false, |s| text_width(s, TICK) + 10.0);
+    svg.group("top-axis");
+    for (v, label) in &major {
+        let x = a.px(*v);
+        svg.line((x, y - 4.0), (x, y), Stroke::solid(INK, 1.0));
+        let w = text_width(label, TICK);
+        svg.text((x.clamp(w / 2.0 + 2.0, W - w / 2.0 - 2.0), y - 8.0), label, TICK, Anchor::Middle, INK, false);
     }
     svg.close();
+    svg.axis_label(((xa.p0 + xa.p1) / 2.0, y - 26.0), &ta.label, 13.0, false);
+}
+
+/// The radius of a mark's circle, px.
+const MARK_R: f64 = 6.0;
+
+/// The marks inside the window and their centres in pixels.
+fn mark_centres<'a>(p: &'a XyPlot, xa: &Axis, ya: &Axis) -> Vec<(&'a super::Mark, (f64, f64))> {
+    p.marks
+        .iter()
+        .filter(|m| xa.contains(m.at.0) && ya.contains(m.at.1))
+        .map(|m| (m, (xa.px(m.at.0), ya.px(m.at.1))))
+        .collect()
+}
+
+/// The numbered marks: every circle first, then each number beside its circle on the first free spot of
+/// rings of growing radius around it (overlapping no other number, circle or label), joined to its circle
+/// by a thin leader where it had to move away; a number with no free spot near its circle is left out
+/// (the table beside the figure lists every one).
+fn marks(svg: &mut Svg, p: &XyPlot, xa: &Axis, ya: &Axis, placer: &mut Placer) {
+    // White over a colour map's dark cells, ink elsewhere.
+    let ink = if p.raster.is_some() { Rgb(255, 255, 255) } else { INK };
+    let shown = mark_centres(p, xa, ya);
+    const R: f64 = MARK_R;
+    for (_, c) in &shown {
+        svg.circle(*c, R, Some(Stroke::solid(ink, 1.6)), None);
+    }
+    let size = 11.0;
+    for (m, c) in &shown {
+        let (w, h) = (text_width(&m.label, size) + 3.0, size * 1.15);
+        let spot = [R + 2.0, R + 10.0, R + 20.0, R + 34.0, R + 50.0].iter().find_map(|&d| {
+            // Up-right first (where a number reads as belonging to its circle), then round the circle.
+            [-45.0f64, 0.0, -90.0, 45.0, -135.0, 90.0, 180.0, 135.0].iter().find_map(|a| {
+                let (dx, dy) = (a.to_radians().cos(), a.to_radians().sin());
+                // The box's nearest corner or edge touches the ring.
+                let x = c.0
+                    + d * dx
+                    + if dx < -0.3 {
+                        -w
+                    } else if dx > 0.3 {
+                        0.0
+                    } else {
+                        -w / 2.0
+                    };
+                let y = c.1
+                    + d * dy
+                    + if dy < -0.3 {
+                        -h
+                    } else if dy > 0.3 {
+                        0.0
+                    } else {
+                        -h / 2.0
+                    };
+                placer.take((x, y), w, h).then_some(((x, y), d))
+            })
+        });
+        let Some(((x, y), d)) = spot else { continue };
+        if d > R + 9.0 {
+            let (bx, by) = ((c.0).clamp(x, x + w), (c.1).clamp(y, y + h));
+            let len = (bx - c.0).hypot(by - c.1).max(1e-9);
+            let from = (c.0 + (bx - c.0) * R / len, c.1 + (by - c.1) * R / len);
+            svg.line(from, (bx, by), Stroke::solid(MARKER, 0.8));
+        }
+        svg.text((x + 1.5, y + 0.88 * size), &m.label, size, Anchor::Start, ink, false);
+    }
 }
 
 /// The s-plane grid of a pole map: rays of constant damping ratio ζ from the origin and arcs of constant
@@ -693,134 +817,6 @@ fn s_plane_grid(svg: &mut Svg, xa: &Axis, ya: &Axis, placer: &mut Placer) {
         }
     }
     svg.close();
-}
-
-/// A mode-shape drawing: the undeformed gear in grey and the displaced one in colour, animated (SMIL, no
-/// script) through one cycle of the mode; where animation does not run (print, static viewers) the
-/// displaced shape is what shows.
-pub(super) fn mode_shape(m: &ModeShape) -> String {
-    let (w, h) = (320.0, 350.0);
-    let mut svg = Svg::new(w, h, "mode-shape", &format!("{} {}", m.title, m.subtitle));
-    svg.text((10.0, 21.0), &m.title, 15.0, Anchor::Start, INK, false);
-    svg.text((10.0, 39.0), &m.subtitle, 12.0, Anchor::Start, MUTED, false);
-    let side = (w - 12.0).min(h - 52.0);
-    let (cx, cy) = (w / 2.0, 48.0 + side / 2.0);
-    let s = side / 2.4;
-    let at = |p: (f64, f64)| (cx + p.0 * s, cy - p.1 * s);
-    let grey = Stroke::solid(Rgb(190, 190, 190), 1.0);
-    svg.group("undeformed");
-    for b in &m.bodies {
-        match b.shape {
-            Shape::Circle => svg.circle(at(b.centre), b.radius * s, Some(grey), None),
-            Shape::Carrier => svg.polygon(&m.pins.iter().map(|&q| at(q)).collect::<Vec<_>>(), grey),
-        }
-    }
-    svg.close();
-    // One cycle in 12 steps: the displacement scaled by cos φ.
-    let phases: Vec<f64> = (0..=12).map(|k| (std::f64::consts::TAU * k as f64 / 12.0).cos()).collect();
-    for b in &m.bodies {
-        let col = PALETTE[b.colour % PALETTE.len()];
-        let c = at(b.centre);
-        let (dx, dy) = (b.shift.0 * s, -b.shift.1 * s);
-        let deg = -b.turn.to_degrees();
-        let rot = |f: f64| format!("{} {} {}", super::svg::n(deg * f), super::svg::n(c.0), super::svg::n(c.1));
-        svg.group_transform(
-            "body",
-            &format!("translate({} {}) rotate({})", super::svg::n(dx), super::svg::n(dy), rot(1.0)),
-        );
-        svg.animate(
-            "translate",
-            &phases.iter().map(|f| format!("{} {}", super::svg::n(dx * f), super::svg::n(dy * f))).collect::<Vec<_>>(),
-            2.4,
-            false,
-        );
-        svg.animate("rotate", &phases.iter().map(|f| rot(*f)).collect::<Vec<_>>(), 2.4, true);
-        match b.shape {
-            Shape::Circle => {
-                svg.circle(c, b.radius * s, Some(Stroke::solid(col, 2.0)), None);
-                // A radial tick shows the rotation.
-                svg.line(c, (c.0 + b.radius * s, c.1), Stroke::solid(col, 2.0));
-            }
-            Shape::Carrier => {
-                let pins: Vec<(f64, f64)> = m.pins.iter().map(|&q| at(q)).collect();
-                for &q in &pins {
-                    svg.line(c, q, Stroke::solid(col, 1.0));
-                }
-                svg.polygon(&pins, Stroke::solid(col, 2.0));
-                svg.circle(c, 3.0, None, Some(col));
-            }
-        }
-        svg.close();
-    }
-    svg.finish()
-}
-
-/// A matrix of values in [0, 1]: square cells on the sequential scale (1 darkest, 0 lightest),
-/// row and column labels, the value in each cell where it fits, and a colour bar.
-pub(super) fn matrix(m: &super::MatrixPlot) -> String {
-    let (nr, nc) = (m.rows.len().max(1), m.columns.len().max(1));
-    let label_w = m.rows.iter().map(|r| text_width(r, TICK)).fold(0.0, f64::max) + 10.0;
-    let left = 28.0 + label_w;
-    let bar_w = 70.0;
-    let cell = ((W - left - bar_w - 16.0) / nc as f64).min(440.0 / nr as f64).clamp(6.0, 48.0);
-    let (gw, gh) = (cell * nc as f64, cell * nr as f64);
-    // A small grid moves down so that its (vertical) y label stays below the title.
-    let top = 34.0 + ((text_width(&m.y_label, 13.0) - gh) / 2.0 + 6.0).max(0.0);
-    let h = top + gh + 44.0;
-    let w = (left + gw + bar_w + 16.0).max(text_width(&m.title, 15.0) + 40.0);
-    let mut svg = Svg::new(w, h, "matrix", &m.title);
-    let centre =
-        (left + gw / 2.0).max(text_width(&m.title, 15.0) / 2.0 + 20.0).min(w - text_width(&m.title, 15.0) / 2.0 - 4.0);
-    svg.text((centre, 20.0), &m.title, 15.0, Anchor::Middle, INK, false);
-    svg.group("cells");
-    for (i, row) in m.values.iter().enumerate() {
-        for (j, &v) in row.iter().enumerate() {
-            let at = (left + j as f64 * cell, top + i as f64 * cell);
-            let fill = v.is_finite().then(|| sequential(1.0 - v));
-            svg.rect(
-                "cell",
-                at,
-                (cell, cell),
-                Some(Stroke::solid(Rgb(255, 255, 255), 0.5)),
-                fill.or(Some(Rgb(255, 255, 255))),
-            );
-            let t = format!("{:.2}", v);
-            if v.is_finite() && cell >= text_width(&t, 10.0) + 4.0 {
-                let ink = if v > 0.55 { Rgb(255, 255, 255) } else { INK };
-                svg.text((at.0 + cell / 2.0, at.1 + cell / 2.0 + 3.5), &t, 10.0, Anchor::Middle, ink, false);
-            }
-        }
-    }
-    svg.close();
-    // Labels every k-th row and column so they never overlap.
-    let every = |n: usize, room: f64| ((room / cell).ceil() as usize).max(1).min(n.max(1));
-    let kc = every(nc, m.columns.iter().map(|c| text_width(c, TICK)).fold(0.0, f64::max) + 4.0);
-    for (j, c) in m.columns.iter().enumerate().filter(|(j, _)| j % kc == 0) {
-        svg.text((left + (j as f64 + 0.5) * cell, top + gh + 14.0), c, TICK, Anchor::Middle, MUTED, false);
-    }
-    let kr = every(nr, TICK + 2.0);
-    for (i, r) in m.rows.iter().enumerate().filter(|(i, _)| i % kr == 0) {
-        svg.text((left - 5.0, top + (i as f64 + 0.5) * cell + 4.0), r, TICK, Anchor::End, MUTED, false);
-    }
-    svg.axis_label((left + gw / 2.0, top + gh + 34.0), &m.x_label, 13.0, false);
-    svg.axis_label((14.0, top + gh / 2.0), &m.y_label, 13.0, true);
-    // The colour bar: 0 at the bottom, 1 at the top.
-    let (bx, bh) = (left + gw + 18.0, gh.clamp(60.0, 220.0));
-    let steps = 24;
-    for k in 0..steps {
-        let v = 1.0 - (k as f64 + 0.5) / steps as f64;
-        svg.rect(
-            "bar",
-            (bx, top + k as f64 * bh / steps as f64),
-            (12.0, bh / steps as f64 + 0.5),
-            None,
-            Some(sequential(1.0 - v)),
-        );
-    }
-    svg.text((bx + 16.0, top + 9.0), "1", TICK, Anchor::Start, MUTED, false);
-    svg.text((bx + 16.0, top + bh), "0", TICK, Anchor::Start, MUTED, false);
-    svg.text((bx + 16.0, top + bh / 2.0 + 4.0), &m.scale_label, TICK, Anchor::Start, INK, false);
-    svg.finish()
 }
 
 /// Renders a plot.

@@ -226,6 +226,34 @@ pub struct XyPlot {
     /// One unit on x as long as one on y (a Nyquist plot, where a circle must stay a circle): the ranges
     /// are widened about the data's centre, never narrowed (single panels on linear axes).
     pub equal_aspect: bool,
+    /// Legend entries standing for families of series or lines (a Campbell diagram's mode types and
+    /// excitation families), drawn in place of the per-series legend: (label, style, colour index).
+    pub key: Vec<(String, Style, usize)>,
+    /// Shaded intervals of x under the data (an operating speed range), each named at its top.
+    pub bands: Vec<Band>,
+    /// A second x axis along the top of the first panel, in a unit proportional to x (the mesh frequency
+    /// over the carrier speed of a Campbell diagram).
+    pub top_axis: Option<TopAxis>,
+}
+
+/// A shaded interval of x.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Band {
+    /// Where it starts and ends, in x.
+    pub from: f64,
+    /// Its end.
+    pub to: f64,
+    /// Its name, written inside at the top, e.g. "operating range".
+    pub label: String,
+}
+
+/// A second x axis: the value `scale`·x at each tick, with its own label and unit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TopAxis {
+    /// Its label with unit, e.g. "Mesh frequency (Hz)".
+    pub label: String,
+    /// Its value per unit of x.
+    pub scale: f64,
 }
 
 /// A colour map of values on a regular grid: cell centres `x` (columns) and `y` (rows, ascending), drawn
@@ -280,6 +308,9 @@ impl XyPlot {
             backdrop: None,
             raster: None,
             equal_aspect: false,
+            key: Vec::new(),
+            bands: Vec::new(),
+            top_axis: None,
         }
     }
 

@@ -268,10 +268,10 @@ impl Status {
     fn name(self) -> &'static str {
         match self {
             Status::New => "new",
-            Status::Frequency => "stable frequency",
-            Status::Damping => "stable frequency and damping",
-            Status::Vector => "stable frequency and vector",
-            Status::Stable => "stable",
+            Status::Frequency => "stable in frequency",
+            Status::Damping => "in frequency and damping",
+            Status::Vector => "in frequency and vector",
+            Status::Stable => "stable in every criterion",
         }
     }
 }
@@ -864,11 +864,11 @@ pub fn present(r: &Results) -> Vec<Block> {
         .collect();
     let mut diag = XyPlot::new("Stabilisation diagram", "Frequency (Hz)", "Model order (–)", series);
     diag.x_range = Some((lo, hi));
-    diag.y_range = Some((0.0, r.max_order as f64 + 1.0));
+    diag.y_range = Some((0.0, (r.max_order as f64 * 1.12).ceil() + 2.0)); // room above for the numbers
     diag.backdrop = Some(Backdrop { label: "Summed FRF (dB re 1 m/N)".into(), points: r.frequencies_hz.iter().copied().zip(r.summed_frf_db.iter().copied()).collect() });
     diag.marks = r.modes.iter().map(|md| Mark { at: (md.frequency_hz, md.order as f64), label: md.mode.to_string() }).collect();
     blocks.push(Block::Figures {
-        caption: format!("Stabilisation diagram: the poles of every model order (● stable in every criterion, ○ frequency only{}, · new), the summed FRF behind on the right-hand axis, and the selected poles circled with their mode numbers", if m > 1 { ", ◇ frequency and damping, × frequency and vector" } else { "" }),
+        caption: format!("Stabilisation diagram: the poles of every model order (● reddish purple: stable in every criterion; ○ blue: stable in frequency only{}; · grey: new), the summed FRF behind in light grey on the right-hand axis, and the selected poles circled in black with their mode numbers", if m > 1 { "; ◇ green: in frequency and damping; × orange: in frequency and vector" } else { "" }),
         plots: vec![Plot::Xy(diag)],
     });
     let fits: Vec<Plot> = r

@@ -10,7 +10,7 @@ use crate::error::Result;
 use crate::model::modes;
 use crate::model::{self, Frame};
 use crate::num;
-use crate::plot::{Mark, Plot, RefLine, Series, Style, XyPlot};
+use crate::plot::{Band, Mark, Plot, RefLine, Series, Style, TopAxis, XyPlot};
 use crate::input::budget::{self, Cost};
 use crate::input::values::{check_grid, Grid, OperatingPoint};
 use crate::input::{CheckCtx, S};
@@ -47,6 +47,18 @@ pub struct Spec {
     /// Highest frequency shown in the full map (default: all branches).
     #[serde(default)]
     pub max_frequency_hz: Option<S<f64>>,
+    /// The carrier speeds the gear runs at in service, `[low, high]` rpm: shaded on the diagrams, and the
+    /// critical speeds inside it named in the text and marked in the table.
+    #[serde(default)]
+    pub operating_range_rpm: Option<S<[f64; 2]>>,
+    /// A second axis along the top in mesh frequency Z_ring·f_c (Hz), default on where mesh harmonics are
+    /// drawn.
+    #[serde(default)]
+    pub mesh_frequency_axis: Option<bool>,
+    /// Add a zoom panel over the speeds where the critical speeds crowd (default true): where half of them
+    /// lie within a tenth of the speed range.
+    #[serde(default)]
+    pub crossing_zoom: Option<bool>,
 }
 
 /// Excitation lines: multiples of the carrier rotation frequency and of the mesh frequency Z_ring·f_c.
@@ -64,14 +76,16 @@ pub struct ExcitationsSpec {
     pub ring_teeth: Option<S<u32>>,
 }
 
-/// `zoom: {speed_rpm: [a, b], frequency_hz: [lo, hi]}`.
+/// `zoom: {speed_rpm: [a, b], frequency_hz: [lo, hi]}` (or `{rpm: [a, b], hz: [lo, hi]}`).
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ZoomSpec {
-    /// Speed window.
+    /// Speed window, rpm.
+    #[serde(alias = "rpm")]
     pub speed_rpm: S<[f64; 2]>,
-    /// Frequency window.
-    pub frequency_hz: S<[f64; 2]>,
+    /// Frequency window, Hz (default: the full map's).
+    #[serde(default, alias = "hz")]
+    pub frequency_hz: Option<S<[f64; 2]>>,
 }
 
 impl Spec {
@@ -109,6 +123,36 @@ impl Spec {
         }
         v
     }
+}
+
+/// The speed window where the critical speeds `at` (rpm) crowd: the narrowest interval holding half of
+/// them (at least four), when it is under a tenth of the sweep `s0`..`s1`, widened by a quarter of its width
+/// on each side (to the sweep's start when it nearly reaches it).
+fn crowded(at: &[f64], s0: f64, s1: f64) -> Option<[f64; 2]> {
+    let mut v: Vec<f64> = at.iter().copied().filter(|s| s.is_finite()).collect();
+    v.sort_by(f64::total_cmp);
+    let span = (s1 - s0).abs();
+    let k = v.len().div_ceil(2).max(4);
+    if v.len() < 6 || span <= 0.0 {
+        return None;
+    }
+    let (i, w) = (0..=v.len() - k).map(|i| (i, v[i + k - 1] - v[i])).min_by(|a, b| a.1.total_cmp(&b.1))?;
+    if w >= 0.1 * span {
+        return None;
+    }
+    let pad = 0.25 * w.max(0.01 * span);
+    let (lo, hi) = (s0.min(s1), s0.max(s1));
+    let a = if v[i] - pad - lo < 0.05 * span { lo } else { round_to(v[i] - pad, span, f64::floor) };
+    Some([a, round_to(v[i + k - 1] + pad, span, f64::ceil).min(hi)])
+}
+
+/// `x` rounded (by `how`: floor or ceil) to a round step of about a hundredth of `span` (1, 2 or 5 × 10ⁿ),
+/// so a window reads 0–65 rpm, not 0–64.9239.
+fn round_to(x: f64, span: f64, how: fn(f64) -> f64) -> f64 {
+    let raw = (span / 100.0).max(f64::MIN_POSITIVE);
+    let p = 10f64.powf(raw.log10().floor());
+    let step = [1.0, 2.0, 5.0, 10.0].iter().map(|m| m * p).find(|s| *s >= raw).unwrap_or(10.0 * p);
+    how(x / step) * step
 }
 
 fn check_window(ctx: &CheckCtx, w: &S<[f64; 2]>, field: &str) -> Result<()> {
@@ -162,7 +206,17 @@ impl Kind for Spec {
         }
         if let Some(z) = &self.zoom {
             check_window(ctx, &z.speed_rpm, "zoom.speed_rpm")?;
-            check_window(ctx, &z.frequency_hz, "zoom.frequency_hz")?;
+            if let Some(f) = &z.frequency_hz {
+                check_window(ctx, f, "zoom.frequency_hz")?;
+            }
+        }
+        if let Some(o) = &self.operating_range_rpm {
+            check_window(ctx, o, "operating_range_rpm")?;
+            let g = self.grid();
+            let (lo, hi) = (g[0].min(g[g.len() - 1]), g[0].max(g[g.len() - 1]));
+            if o.value[0] < lo || o.value[1] > hi {
+                return Err(ctx.error(o, "operating_range_rpm", format!("[{}, {}] rpm reaches beyond the swept speeds ({} to {} rpm)", num::short(o.value[0]), num::short(o.value[1]), num::short(lo), num::short(hi)), Some("sweep `speeds_rpm` over the whole operating range".into())));
+            }
         }
         if let Some(s) = &self.max_step_rpm {
             if !(s.value > 0.0 && s.value.is_finite()) {
@@ -243,6 +297,12 @@ impl Kind for Spec {
             }
         }
         crossings.sort_by(|a, b| a.2.total_cmp(&b.2));
+        let operating = self.operating_range_rpm.as_ref().map(|o| o.value);
+        let top_hz = tracked.iter().flatten().map(|m| m.frequency_hz).filter(|f| f.is_finite()).fold(0.0f64, f64::max);
+        let full_hz = self.max_frequency_hz.as_ref().map_or(top_hz * 1.05, |f| f.value).max(1e-9);
+        let marked: Vec<f64> = crossings.iter().filter(|c| c.4 != Some(false) && c.3 <= full_hz).map(|c| c.2).collect();
+        let crossing_zoom = if self.crossing_zoom.unwrap_or(true) { crowded(&marked, grid[0], grid[top]) } else { None };
+        let mesh_axis = self.excitations.as_ref().and_then(|e| e.mesh_harmonics.as_ref().filter(|h| !h.value.is_empty()).and(e.ring_teeth.as_ref().map(|z| z.value).or(g.teeth.map(|t| t.ring))));
 
         let table = self.table_speeds_rpm.as_ref().map(|t| {
             t.value
@@ -255,12 +315,15 @@ impl Kind for Spec {
             at: OperatingPoint { frame: Frame::Rotating, coriolis, speeds_rpm: grid.clone() },
             branches: (0..nb).map(|b| Branch { kind: first[b].kind, frequency_hz_at_start: num::json(first[b].frequency_hz), frequencies_hz: freq(b).into_iter().map(num::json).collect() }).collect(),
             splits: splits.into_iter().map(|(branches, f0, kind, at_top, d)| Split { branches, kind, frequency_hz_at_start: f0, frequencies_hz_at_top: at_top, split_hz: d }).collect(),
-            crossings: crossings.into_iter().map(|(excitation, branch, speed_rpm, frequency_hz, excitable)| Crossing { excitation, branch, speed_rpm, frequency_hz, excitable }).collect(),
+            crossings: crossings.into_iter().map(|(excitation, branch, speed_rpm, frequency_hz, excitable)| Crossing { excitation, branch, speed_rpm, frequency_hz, excitable, in_operating_range: operating.map(|o| speed_rpm >= o[0] && speed_rpm <= o[1]) }).collect(),
             table,
             max_step_rpm: step,
             excitations: lines.into_iter().map(|(name, carrier_order, _)| ExcitationLine { name, carrier_order }).collect(),
-            zoom: self.zoom.as_ref().map(|z| Window { speed_rpm: z.speed_rpm.value, frequency_hz: z.frequency_hz.value }),
+            zoom: self.zoom.as_ref().map(|z| Window { speed_rpm: z.speed_rpm.value, frequency_hz: z.frequency_hz.as_ref().map_or([0.0, full_hz], |f| f.value) }),
+            crossing_zoom: crossing_zoom.map(|w| Window { speed_rpm: w, frequency_hz: [0.0, full_hz] }),
             max_frequency_hz: self.max_frequency_hz.as_ref().map(|f| f.value),
+            operating_range_rpm: operating,
+            mesh_frequency_per_rpm: mesh_axis.filter(|_| self.mesh_frequency_axis.unwrap_or(true)).map(|z| f64::from(z) / 60.0),
         };
         Ok(r)
     }
@@ -288,6 +351,16 @@ pub struct Results {
     /// The zoomed map's window.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub zoom: Option<Window>,
+    /// The window of the automatic zoom over the speeds where half of the marked critical speeds lie
+    /// within a tenth of the speed range.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub crossing_zoom: Option<Window>,
+    /// The operating speed range, rpm.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub operating_range_rpm: Option<[f64; 2]>,
+    /// The mesh frequency per rpm of carrier speed, Z_ring/60 (Hz/rpm), of the diagrams' top axis.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mesh_frequency_per_rpm: Option<f64>,
     /// The highest frequency of the full map, Hz.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub max_frequency_hz: Option<f64>,
@@ -336,6 +409,8 @@ pub struct Crossing {
     /// (`kinematics::phasing_rule`); null for carrier orders and where the rule does not apply (unequally
     /// spaced planets, planets that cannot be assembled equally spaced, no teeth).
     pub excitable: Option<bool>,
+    /// Whether it lies in the operating speed range (null without one).
+    pub in_operating_range: Option<bool>,
 }
 
 /// Every branch at one listed speed.
@@ -450,38 +525,132 @@ pub fn present(r: &Results) -> Vec<Block> {
         }
         blocks.push(Block::Table(table));
     }
-    if !r.crossings.is_empty() {
-        blocks.push(Block::Table(Table::new(
-            "Critical speeds: where an excitation line crosses a branch (numbered as marked on the diagrams); planet phasing: whether the mesh harmonic can excite the branch's mode family at all (Parker's rule for equally spaced planets: rotational where l·Z_sun/N is whole, translational where (l·Z_sun ± 1)/N is, planet modes otherwise); suppressed crossings are not marked",
-            vec![Column::keyed("#", "crossing"), "Excitation".into(), "Branch".into(), "Type".into(), "Speed (rpm)".into(), "Frequency (Hz)".into(), Column::keyed("Planet phasing", "phasing")],
-            r.crossings
-                .iter()
-                .enumerate()
-                .map(|(k, c)| {
-                    let phasing = match c.excitable {
-                        Some(true) => Cell::text("excitable"),
-                        Some(false) => Cell::text("suppressed"),
-                        None => Cell::missing("—"),
-                    };
-                    vec![Cell::int(k + 1), Cell::text(c.excitation.clone()), Cell::int(c.branch + 1), Cell::text(r.branches[c.branch].kind.name()), Cell::fixed(c.speed_rpm, 1), Cell::fixed(c.frequency_hz, 2), phasing]
-                })
-                .collect(),
-        )));
+    let mut plots = vec![Plot::Xy(map(r, None, "Campbell diagram"))];
+    if let Some(z) = &r.crossing_zoom {
+        let title = format!("Campbell diagram, {}–{} rpm: where the critical speeds crowd", num::short(z.speed_rpm[0]), num::short(z.speed_rpm[1]));
+        plots.push(Plot::Xy(map(r, Some(z), &title)));
     }
-    let mut plots = vec![Plot::Xy(map(r, None))];
     if let Some(z) = &r.zoom {
-        plots.push(Plot::Xy(map(r, Some(z))));
+        plots.push(Plot::Xy(map(r, Some(z), "Campbell diagram (zoom)")));
     }
-    let caption = if r.excitations.is_empty() {
-        "Campbell diagram: tracked branches coloured by mode type (blue rotational, vermillion translational, green planet)".to_string()
-    } else {
-        "Campbell diagram: tracked branches coloured by mode type (blue rotational, vermillion translational, green planet); excitation lines dashed and named where they leave the frame (mesh harmonics brown, carrier orders pink); critical speeds circled and numbered as in the crossing table (those the planet phasing suppresses are listed there, not circled)".to_string()
-    };
-    blocks.push(Block::Figures { caption, plots });
+    // The critical speeds in operation in words, the figure, then the table of every crossing.
+    let mut crossing = if r.crossings.is_empty() { Vec::new() } else { crossing_blocks(r) };
+    let table = crossing.pop();
+    blocks.extend(crossing);
+    blocks.push(Block::Figures { caption: caption(r), plots });
+    blocks.extend(table);
     blocks
 }
 
-fn map(r: &Results, zoom: Option<&Window>) -> XyPlot {
+/// The numbers of the critical speeds on the diagrams and in the table: consecutive over those the planet
+/// phasing lets be excited; none for the suppressed ones (listed, not marked).
+fn numbers(r: &Results) -> Vec<Option<usize>> {
+    let mut k = 0;
+    r.crossings
+        .iter()
+        .map(|c| {
+            (c.excitable != Some(false)).then(|| {
+                k += 1;
+                k
+            })
+        })
+        .collect()
+}
+
+/// The full map's highest frequency, Hz.
+fn full_top_hz(r: &Results) -> f64 {
+    let top = r.branches.iter().flat_map(|b| b.frequencies_hz.iter()).fold(0.0f64, |a, f| a.max(f.unwrap_or(0.0)));
+    r.max_frequency_hz.unwrap_or(top * 1.05).max(1e-9)
+}
+
+/// The critical speeds in the operating range, in words, and the table of every crossing.
+fn crossing_blocks(r: &Results) -> Vec<Block> {
+    let numbers = numbers(r);
+    let mut blocks = Vec::new();
+    if let Some([lo, hi]) = r.operating_range_rpm {
+        let inside: Vec<String> = r
+            .crossings
+            .iter()
+            .zip(&numbers)
+            .filter(|(c, n)| c.in_operating_range == Some(true) && n.is_some())
+            .map(|(c, n)| format!("#{} {} on the {} branch {} at {} rpm, {} Hz", n.unwrap_or(0), c.excitation, r.branches[c.branch].kind.name(), c.branch + 1, num::fixed(c.speed_rpm, 0), num::fixed(c.frequency_hz, 1)))
+            .collect();
+        let range = format!("{}–{} rpm", num::short(lo), num::short(hi));
+        blocks.push(Block::Text(if inside.is_empty() {
+            format!("No excitation line crosses a branch it can excite in the operating range {range} (shaded on the diagrams).")
+        } else {
+            let shown = inside.len().min(12);
+            format!(
+                "In the operating range {range} (shaded on the diagrams) the excitation lines cross {}: {}{}.",
+                num::count(inside.len(), "branch", "branches"),
+                inside[..shown].join("; "),
+                if inside.len() > shown { format!("; and {} more in the table", inside.len() - shown) } else { String::new() }
+            )
+        }));
+    }
+    let mut columns = vec![Column::keyed("#", "crossing"), "Excitation".into(), "Branch".into(), "Type".into(), "Speed (rpm)".into(), "Frequency (Hz)".into(), Column::keyed("Planet phasing", "phasing")];
+    if r.operating_range_rpm.is_some() {
+        columns.push(Column::keyed("In operation", "in_operating_range"));
+    }
+    let rows = r
+        .crossings
+        .iter()
+        .zip(&numbers)
+        .map(|(c, n)| {
+            let phasing = match c.excitable {
+                Some(true) => Cell::text("excitable"),
+                Some(false) => Cell::text("suppressed"),
+                None => Cell::missing("—"),
+            };
+            let mut row = vec![n.map_or(Cell::missing("—"), Cell::int), Cell::text(c.excitation.clone()), Cell::int(c.branch + 1), Cell::text(r.branches[c.branch].kind.name()), Cell::fixed(c.speed_rpm, 1), Cell::fixed(c.frequency_hz, 2), phasing];
+            if let Some(i) = c.in_operating_range {
+                row.push(Cell::text(if i { "yes" } else { "no" }));
+            }
+            row
+        })
+        .collect();
+    blocks.push(Block::Table(Table::new(
+        "Critical speeds: where an excitation line crosses a branch (numbered as marked on the diagrams); planet phasing: whether the mesh harmonic can excite the branch's mode family at all (Parker's rule for equally spaced planets: rotational where l·Z_sun/N is whole, translational where (l·Z_sun ± 1)/N is, planet modes otherwise); suppressed crossings are listed without a number and not marked",
+        columns,
+        rows,
+    )));
+    blocks
+}
+
+/// The figure's caption: what the colours, lines and marks are, and what the frame leaves out.
+fn caption(r: &Results) -> String {
+    let mut c = "Campbell diagram: tracked branches coloured by mode type (blue rotational, vermillion translational, green planet)".to_string();
+    if !r.excitations.is_empty() {
+        c.push_str("; excitation lines dashed and named where they leave the frame (mesh harmonics brown, carrier orders reddish purple); critical speeds circled and numbered as in the crossing table (those the planet phasing suppresses are listed there, not circled)");
+    }
+    let top = full_top_hz(r);
+    let s1 = r.at.speeds_rpm[r.at.speeds_rpm.len() - 1];
+    let leaving: Vec<String> = r
+        .excitations
+        .iter()
+        .filter(|l| l.carrier_order * s1 / 60.0 > top && l.carrier_order > 0.0)
+        .map(|l| format!("{} at {} rpm", l.name, num::fixed(60.0 * top / l.carrier_order, 0)))
+        .collect();
+    if !leaving.is_empty() {
+        c.push_str(&format!("; lines leaving the frame at {} Hz: {}", num::short(top), leaving.join(", ")));
+    }
+    let above = r.crossings.iter().zip(numbers(r)).filter(|(x, n)| n.is_some() && x.frequency_hz > top).count();
+    if above > 0 {
+        c.push_str(&format!("; {} above the frame, in the table", num::count(above, "critical speed lies", "critical speeds lie")));
+    }
+    if r.operating_range_rpm.is_some() {
+        c.push_str("; the operating range shaded");
+    }
+    if let Some(z) = &r.crossing_zoom {
+        c.push_str(&format!("; the second panel zooms on {}–{} rpm, where the critical speeds crowd", num::short(z.speed_rpm[0]), num::short(z.speed_rpm[1])));
+    }
+    if r.mesh_frequency_per_rpm.is_some() {
+        c.push_str("; the top axis gives the mesh frequency Z_ring·f_c");
+    }
+    c
+}
+
+fn map(r: &Results, zoom: Option<&Window>, title: &str) -> XyPlot {
     let grid = &r.at.speeds_rpm;
     let at = |v: &Option<f64>| v.unwrap_or(f64::NAN);
     let series: Vec<Series> = r
@@ -495,22 +664,44 @@ fn map(r: &Results, zoom: Option<&Window>) -> XyPlot {
             style: Style::Line,
         })
         .collect();
-    let mut p = XyPlot::new(if zoom.is_some() { "Campbell diagram (zoom)" } else { "Campbell diagram" }, "Carrier speed (rpm)", "Frequency (Hz)", series);
+    let mut p = XyPlot::new(title, "Carrier speed (rpm)", "Frequency (Hz)", series);
     // Excitation lines f = order·f_c: clipped to the frame, each with its own dash and its name where it
-    // leaves the frame; carrier orders pink, mesh harmonics brown.
+    // leaves the frame; carrier orders reddish purple, mesh harmonics brown.
     let (s0, s1) = (grid[0], grid[grid.len() - 1]);
+    let is_mesh = |l: &ExcitationLine| l.name.contains("mesh");
     p.lines = r
         .excitations
         .iter()
         .enumerate()
-        .map(|(k, l)| RefLine { name: l.name.clone(), from: (s0, l.carrier_order * s0 / 60.0), to: (s1, l.carrier_order * s1 / 60.0), colour: if l.name.contains("mesh") { 5 } else { 6 }, dash: k })
+        .map(|(k, l)| RefLine { name: l.name.clone(), from: (s0, l.carrier_order * s0 / 60.0), to: (s1, l.carrier_order * s1 / 60.0), colour: if is_mesh(l) { MESH } else { CARRIER }, dash: k })
         .collect();
+    // One legend for the families: mode types present, the excitation families drawn, critical speeds.
     p.legend = false;
-    // Critical speeds, numbered as in the crossing table.
-    // Crossings the planet phasing suppresses are listed, not marked: the mesh cannot excite them.
-    p.marks = r.crossings.iter().enumerate().filter(|(_, c)| c.excitable != Some(false)).map(|(k, c)| Mark { at: (c.speed_rpm, c.frequency_hz), label: (k + 1).to_string() }).collect();
-    p.x_range = Some(zoom.map(|z| (z.speed_rpm[0], z.speed_rpm[1])).unwrap_or((grid[0], grid[grid.len() - 1])));
-    let top = r.branches.iter().flat_map(|b| b.frequencies_hz.iter()).fold(0.0f64, |a, f| a.max(f.unwrap_or(0.0)));
-    p.y_range = Some(zoom.map(|z| (z.frequency_hz[0], z.frequency_hz[1])).unwrap_or((0.0, r.max_frequency_hz.unwrap_or(top * 1.05).max(1e-9))));
+    for t in [modes::ModeType::Rotational, modes::ModeType::Translational, modes::ModeType::Planet] {
+        if r.branches.iter().any(|b| b.kind == t) {
+            p.key.push((format!("{} branch", t.name()), Style::Line, type_colour(t)));
+        }
+    }
+    if r.excitations.iter().any(is_mesh) {
+        p.key.push(("mesh harmonic".into(), Style::Line, MESH));
+    }
+    if r.excitations.iter().any(|l| !is_mesh(l)) {
+        p.key.push(("carrier order".into(), Style::Line, CARRIER));
+    }
+    if !r.crossings.is_empty() {
+        p.key.push(("critical speed".into(), Style::Hollow, 7));
+    }
+    // Critical speeds, numbered as in the crossing table; suppressed ones are listed, not marked.
+    p.marks = r.crossings.iter().zip(numbers(r)).filter_map(|(c, n)| n.map(|n| Mark { at: (c.speed_rpm, c.frequency_hz), label: n.to_string() })).collect();
+    if let Some([lo, hi]) = r.operating_range_rpm {
+        p.bands.push(Band { from: lo, to: hi, label: "operating range".into() });
+    }
+    p.top_axis = r.mesh_frequency_per_rpm.map(|scale| TopAxis { label: "Mesh frequency (Hz)".into(), scale });
+    p.x_range = Some(zoom.map(|z| (z.speed_rpm[0], z.speed_rpm[1])).unwrap_or((s0, s1)));
+    p.y_range = Some(zoom.map(|z| (z.frequency_hz[0], z.frequency_hz[1])).unwrap_or((0.0, full_top_hz(r))));
     p
 }
+
+/// The palette colours of the mesh-harmonic lines (brown) and the carrier orders (reddish purple).
+const MESH: usize = 5;
+const CARRIER: usize = 3;
