@@ -78,7 +78,29 @@ fn direct(p: &Path, f: f64, v: f64, damped: bool, phased: bool) -> f64 {
             phi[(i, col)] = y[i];
         }
     }
-    floquet::multipliers(&phi).unwrap().iter().map(|z| z.norm()).fold(0.0, f64::max)
+    // The train's rigid-body rotation (carrier and sun have no torsional support; one zero frequency, checked below) is a
+    // solution at rest, x = φ: a multiplier exactly 1 whatever the damping, drift rather than growth,
+    // which the analysis leaves out. Leave it out here too: the one multiplier nearest 1, within 1e-6.
+    let mut mu = floquet::multipliers(&phi).unwrap();
+    if let Some(i) = (0..mu.len()).min_by(|&a, &b| (mu[a] - 1.0).norm().total_cmp(&(mu[b] - 1.0).norm())) {
+        if (mu[i] - 1.0).norm() < 1e-6 {
+            mu.swap_remove(i);
+        }
+    }
+    mu.iter().map(|z| z.norm()).fold(0.0, f64::max)
+}
+
+/// The number of rigid-body modes of the shipped gear: zero natural frequencies of the mean system.
+#[test]
+fn the_shipped_gear_has_one_rigid_body_mode() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = spec(dir.path(), &[400.0], &[0.1], "");
+    let plan = gearlab::plan(&p).unwrap();
+    let gearlab::input::Plant::Gear(g) = &plan.plant else { panic!("a gear") };
+    let m = gearlab::model::build(g);
+    let sm = gearlab::numerics::sym_definite(&m.k, &m.m).unwrap();
+    let top = sm.omega2.iter().copied().fold(0.0, f64::max);
+    assert_eq!(sm.omega2.iter().filter(|w| w.abs() <= 1e-10 * top).count(), 1);
 }
 
 #[test]
@@ -93,19 +115,20 @@ fn the_largest_multiplier_matches_a_direct_integration_of_the_full_model() {
     for (k, f) in freqs.iter().enumerate() {
         let got = r["chart"][0][k]["max_multiplier"].as_f64().unwrap();
         let want = direct(&p, *f, 0.4, false, true);
-        // The direct product keeps the train's rigid-body mode (a double multiplier 1) that the analysis
-        // leaves out: it does not change the largest multiplier where that is above 1 + 1e-6.
+        // Undamped, the rigid-body mode's double multiplier 1 leaves a 1 in both after its drift is
+        // removed: it does not change the largest multiplier where that is above 1 + 1e-6.
         assert!((got - want).abs() <= 2e-7 * want.max(1.0), "{f} Hz: analysis {got}, direct {want}");
         unstable += usize::from(got > 1.0 + 1e-6);
     }
     assert!(unstable >= 3, "{r}");
-    // Damped, with the planets in phase: the same agreement.
+    // Damped, with the planets in phase: the same agreement, below 1 (the margin: the slowest decay).
     let p = spec(dir.path(), &[400.0, 1220.0], &[0.4], "    phasing: in_phase\n");
     let r = run(&p);
     for (k, f) in [400.0, 1220.0].iter().enumerate() {
         let got = r["chart"][0][k]["max_multiplier"].as_f64().unwrap();
         let want = direct(&p, *f, 0.4, true, false);
         assert!((got - want).abs() <= 2e-7 * want.max(1.0), "{f} Hz in phase, damped: analysis {got}, direct {want}");
+        assert!(got < 1.0 - 1e-5, "{f} Hz: the damped gear's margin shows ({got})");
     }
 }
 

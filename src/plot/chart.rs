@@ -410,8 +410,9 @@ pub(super) fn chart(panels: &[&XyPlot]) -> String {
         .as_ref()
         .map(|sh| (sh.range(), sh.label.clone()))
         .or_else(|| first.raster.as_ref().map(|r| (r.range, r.label.clone())));
+    // A scale whose dark end is its larger value (range.0 > range.1) is drawn with the larger value on top.
     let bar = scale.as_ref().map(|((lo, hi), _)| {
-        let (lo, hi) = (*lo, *hi);
+        let (lo, hi) = (lo.min(*hi), lo.max(*hi));
         let a = Axis { lo, hi, log: false, p0: y_axes[0].p0, p1: y_axes[0].p1 };
         let (t, _) = if hi > lo {
             ticks(&a, 5, false, |_| TICK * 1.6)
@@ -457,12 +458,16 @@ pub(super) fn chart(panels: &[&XyPlot]) -> String {
             }
         }
         panel(&mut svg, p, &x_axis, &ya, (&x_major, &x_minor), &y_ticks[k], k + 1 == panels.len());
+        if k > 0 && !p.title.is_empty() && p.title != first.title && p.raster.is_some() {
+            // A lower map panel names itself above its frame's left end (its data fill the frame).
+            svg.text((x_axis.p0, ya.p1 - 3.0), &p.title, 11.0, Anchor::Start, MUTED, false);
+        }
         if let (0, Some(ta)) = (k, &first.top_axis) {
             top_axis(&mut svg, ta, &x_axis, ya.p1);
         }
         if k == 0 {
-            if let (Some((a, t, w)), Some((_, label))) = (&bar, &scale) {
-                colour_bar(&mut svg, a, t, *w, label, W - right + 12.0);
+            if let (Some((a, t, w)), Some(((l, h), label))) = (&bar, &scale) {
+                colour_bar(&mut svg, a, t, *w, label, W - right + 12.0, l > h);
             }
         }
     }
@@ -516,13 +521,14 @@ fn raster(svg: &mut Svg, r: &super::Raster, xa: &Axis, ya: &Axis) {
     if nr < 2 || nc < 2 || r.values.len() != nr || r.values.iter().any(|v| v.len() != nc) || xa.log || ya.log {
         return;
     }
+    // range.0 is the dark end (it may be the larger value); a NaN cell (no value: a stable point of a
+    // stability map) is white, an infinite one takes the scale's end.
     let (lo, hi) = r.range;
-    let span = if hi > lo { hi - lo } else { 1.0 };
+    let span = if hi != lo { hi - lo } else { 1.0 };
     let mut px = Vec::with_capacity(nr * nc);
     for row in r.values.iter().rev() {
         for v in row {
-            let t = if v.is_finite() { ((v - lo) / span).clamp(0.0, 1.0) } else { 0.0 };
-            let c = sequential(t);
+            let c = if v.is_nan() { Rgb(255, 255, 255) } else { sequential(((v - lo) / span).clamp(0.0, 1.0)) };
             px.push([c.0, c.1, c.2]);
         }
     }
@@ -542,14 +548,15 @@ fn raster(svg: &mut Svg, r: &super::Raster, xa: &Axis, ya: &Axis) {
 }
 
 /// The colour bar of a sequential scale at `x`, beside the first panel.
-fn colour_bar(svg: &mut Svg, a: &Axis, t: &[(f64, String)], widest: f64, label: &str, x: f64) {
+fn colour_bar(svg: &mut Svg, a: &Axis, t: &[(f64, String)], widest: f64, label: &str, x: f64, reversed: bool) {
     svg.group("colour-bar");
     let n = 40;
     let (top, bottom) = (a.p1, a.p0);
     for k in 0..n {
         let (y0, y1) =
             (bottom - (bottom - top) * k as f64 / n as f64, bottom - (bottom - top) * (k + 1) as f64 / n as f64);
-        svg.rect("scale", (x, y1), (12.0, y0 - y1 + 0.3), None, Some(sequential((k as f64 + 0.5) / n as f64)));
+        let f = (k as f64 + 0.5) / n as f64;
+        svg.rect("scale", (x, y1), (12.0, y0 - y1 + 0.3), None, Some(sequential(if reversed { 1.0 - f } else { f })));
     }
     svg.rect("scale-frame", (x, top), (12.0, bottom - top), Some(Stroke::solid(MARKER, 0.8)), None);
     for (v, s) in t {

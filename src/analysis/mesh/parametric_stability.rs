@@ -24,13 +24,15 @@ use crate::model::mesh_variation::{Variation, Waveform};
 use crate::model::{self, modes, GearParams};
 use crate::num;
 use crate::numerics::{floquet, Mat, Scale};
-use crate::plot::{Plot, Series, Style, XyPlot};
+use crate::plot::Plot;
 use rayon::prelude::*;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use crate::analysis::mesh::common::FourierTerm;
 use crate::analysis::mesh::common::Wave;
 use crate::model::kinematics::gear_contact_ratios;
+
+mod figures;
 use crate::numerics::floquet::state;
 
 /// A multiplier this far outside the unit circle is an instability (rounding of an undamped system's
@@ -356,7 +358,7 @@ pub struct MeanMode {
 /// One point of the chart.
 #[derive(Debug, Clone, Copy, Serialize, JsonSchema)]
 pub struct Point {
-    /// The largest Floquet multiplier's modulus.
+    /// The largest Floquet multiplier's modulus (the rigid-body drift multiplier 1 left out).
     pub max_multiplier: f64,
     /// The growth rate ln|μ|max·f_mesh, 1/s (negative: decaying).
     pub growth_rate_per_s: f64,
@@ -470,6 +472,11 @@ impl Spec {
         };
         let keep: Vec<usize> = (0..n).filter(|&j| sm.omega2[j] > 1e-10 * w2max || coupled(j)).collect();
         let r_n = keep.len();
+        // A kept rigid-body mode (coupled by a damper, not deflecting any spring of the mean system, so of no
+        // spring at any instant) has the solution x = φ at rest: a multiplier exactly 1 whatever the
+        // damping. It is drift, not growth, and is left out of the largest multiplier (else a damped gear
+        // could never show its margin below 1).
+        let rigid = keep.iter().filter(|&&j| sm.omega2[j] <= 1e-10 * w2max).count();
         let phi = Mat::<f64>::from_fn(n, r_n, |i, j| sm.shapes[(i, keep[j])]);
         let lambda = Mat::<f64>::from_fn(r_n, r_n, |i, j| if i == j { sm.omega2[keep[i]].max(0.0) } else { 0.0 });
         let project = |a: &Mat<f64>| phi.transpose() * a * &phi;
@@ -514,7 +521,13 @@ impl Spec {
                             let times: Vec<f64> = breaks.iter().map(|x| x * period).collect();
                             let steps = self.steps();
                             let phi = floquet::monodromy(&a, &times, steps);
-                            let mu = floquet::multipliers(&phi)?;
+                            let mut mu = floquet::multipliers(&phi)?;
+                            for _ in 0..rigid {
+                                let near = (0..mu.len()).min_by(|&a, &b| (mu[a] - 1.0).norm().total_cmp(&(mu[b] - 1.0).norm()));
+                                if let Some(i) = near.filter(|&i| (mu[i] - 1.0).norm() < 1e-6) {
+                                    mu.swap_remove(i);
+                                }
+                            }
                             let top = mu.iter().map(|z| z.norm()).fold(0.0, f64::max);
                             Ok(Point {
                                 max_multiplier: top,
@@ -611,6 +624,7 @@ pub fn present(r: &Results) -> Vec<Block> {
             sup.len()
         ));
     }
+    text.push_str(&figures::margin_text(r, x_label, per));
     let phase_rows = r
         .meshes
         .iter()
@@ -708,67 +722,7 @@ pub fn present(r: &Results) -> Vec<Block> {
         tidy_columns.insert(1, "carrier_rpm".into());
     }
     let regions = regions.with_tidy(Tidy { columns: tidy_columns, rows: tidy_rows });
-    let dots = |ch: &[Vec<Point>]| -> Vec<(f64, f64)> {
-        ch.iter()
-            .enumerate()
-            .flat_map(|(vi, row)| row.iter().enumerate().filter(|(_, p)| p.unstable).map(move |(fi, _)| (fi, vi)))
-            .map(|(fi, vi)| (to_x(r.mesh_frequency_hz[fi]), pct(r.variation[vi])))
-            .collect()
-    };
-    let fr = (to_x(r.mesh_frequency_hz[0]), to_x(*r.mesh_frequency_hz.last().unwrap_or(&1.0)));
-    // The in-phase chart first, open, so the phased chart's filled markers stay visible on top.
-    let mut series = Vec::new();
-    if let Some(ip) = &r.in_phase_chart {
-        series.push(Series { name: "unstable with the planets in phase".into(), colour: 1, points: dots(ip), style: Style::Hollow });
-    }
-    series.push(Series {
-        name: match r.phasing { Phasing::Mesh => "unstable (mesh phasing)".into(), Phasing::InPhase => "unstable".into() },
-        colour: 0,
-        points: dots(&r.chart),
-        style: Style::Points,
-    });
-    let mut chart = XyPlot::new("Parametric stability chart", x_label, "Peak-to-peak stiffness variation (%)", series);
-    chart.x_range = Some(fr);
-    chart.y_range = Some((0.0, pct(top).max(1e-9) * 1.05));
-    // Vertical lines at the primary resonances 2·f_i (k = 1) that a region of either chart lies at: the
-    // strongest instabilities; the others are named in the table.
-    let mut primary: Vec<(f64, String)> = r
-        .regions
-        .iter()
-        .map(|g| &g.resonance)
-        .chain(sup.iter().map(|(_, _, res)| res))
-        .filter(|res| res.i == res.j && res.k == 1)
-        .map(|res| (to_x(res.mesh_frequency_hz), format!("2·f{}", res.i)))
-        .filter(|(x, _)| *x >= fr.0 && *x <= fr.1)
-        .collect();
-    primary.sort_by(|a, b| a.0.total_cmp(&b.0));
-    primary.dedup_by(|a, b| a.1 == b.1);
-    chart.markers = primary;
-    let last = r.variation.len() - 1;
-    let mut growth = vec![Series {
-        name: match r.phasing { Phasing::Mesh => "mesh phasing".into(), Phasing::InPhase => "in phase".into() },
-        colour: 0,
-        points: r.mesh_frequency_hz.iter().zip(&r.chart[last]).map(|(f, p)| (to_x(*f), p.growth_rate_per_s)).collect(),
-        style: Style::Line,
-    }];
-    if let Some(ip) = &r.in_phase_chart {
-        growth.push(Series {
-            name: "planets in phase".into(),
-            colour: 1,
-            points: r.mesh_frequency_hz.iter().zip(&ip[last]).map(|(f, p)| (to_x(*f), p.growth_rate_per_s)).collect(),
-            style: Style::Line,
-        });
-    }
-    let lo = growth.iter().flat_map(|s| s.points.iter().map(|p| p.1)).fold(0.0, f64::min);
-    let hi = growth.iter().flat_map(|s| s.points.iter().map(|p| p.1)).fold(0.0, f64::max);
-    let mut rate = XyPlot::new(
-        format!("Floquet growth rate at {:.0} % variation", pct(top)),
-        x_label,
-        "Growth rate ln|μ|max·f_mesh (1/s)",
-        growth,
-    );
-    rate.x_range = Some(fr);
-    rate.y_range = Some((lo * 1.05 - 1e-9, hi * 1.05 + 1e-9));
+    let (chart, rate) = figures::charts(r, &sup, x_label, per);
     let modes_text = r
         .modes
         .iter()
@@ -780,14 +734,7 @@ pub fn present(r: &Results) -> Vec<Block> {
         Block::Table(phases),
         Block::Text(format!("Mean-system elastic modes (undamped, mean mesh stiffness): {modes_text}.")),
         Block::Table(regions),
-        Block::Figures {
-            caption: format!(
-                "Stability chart: grid points where some Floquet multiplier lies outside the unit circle (filled: {}{}); vertical lines at the primary resonances 2·f_i of the unstable regions (every region's resonance is in the table)",
-                match r.phasing { Phasing::Mesh => "with mesh phasing", Phasing::InPhase => "planets in phase" },
-                if r.in_phase_chart.is_some() { "; open: with every planet in phase" } else { "" }
-            ),
-            plots: vec![Plot::Xy(chart)],
-        },
+        Block::Figures { caption: figures::chart_caption(r), plots: vec![chart] },
         Block::Figures {
             caption: format!("Growth rate of the largest Floquet multiplier against {} at the largest variation (above 0: unstable; below: the slowest decay)", if per.is_some() { "carrier speed" } else { "mesh frequency" }),
             plots: vec![Plot::Xy(rate)],
