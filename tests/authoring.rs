@@ -262,3 +262,71 @@ fn implausible_sizes_are_warned_of_where_they_stand() {
         }
     }
 }
+
+/// The README's tutorial, run as written: its shell lines in order (with `gearlab` this build), its YAML
+/// blocks written to the file their first line names (or appended where it says so), in an empty folder.
+#[test]
+fn the_readme_tutorial_runs_as_written() {
+    let readme = std::fs::read_to_string("README.md").unwrap();
+    let (a, b) = (readme.find("<!-- tutorial:start -->").unwrap(), readme.find("<!-- tutorial:end -->").unwrap());
+    let tutorial = &readme[a..b];
+    let t = tempfile::tempdir().unwrap();
+    let (mut commands, mut files) = (0, 0);
+    let mut last_stdout = String::new();
+    for block in tutorial.split("```").skip(1).step_by(2) {
+        let (lang, body) = block.split_once('\n').unwrap();
+        // The blocks sit in a numbered list: three spaces of indentation belong to the list.
+        let body: String = body.lines().map(|l| l.strip_prefix("   ").unwrap_or(l)).collect::<Vec<_>>().join("\n");
+        match lang.trim() {
+            "sh" => {
+                for line in body.lines().map(str::trim).filter(|l| !l.is_empty()) {
+                    let words: Vec<&str> = line.split_whitespace().collect();
+                    assert_eq!(words[0], "gearlab", "{line}");
+                    let o = Command::new(env!("CARGO_BIN_EXE_gearlab"))
+                        .args(&words[1..])
+                        .current_dir(t.path())
+                        .output()
+                        .unwrap();
+                    assert!(o.status.success(), "`{line}`: {}", String::from_utf8_lossy(&o.stderr));
+                    assert!(
+                        !String::from_utf8_lossy(&o.stderr).contains("warning"),
+                        "`{line}`: {}",
+                        String::from_utf8_lossy(&o.stderr)
+                    );
+                    last_stdout =
+                        format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
+                    if words[1] == "run" {
+                        let report = t.path().join(String::from_utf8_lossy(&o.stdout).trim());
+                        assert!(report.ends_with("reports/my-gear/index.html") && report.is_file(), "{last_stdout}");
+                    }
+                    commands += 1;
+                }
+            }
+            "yaml" => {
+                let (first, rest) = body.split_once('\n').unwrap();
+                let name = first.trim_start_matches('#').trim();
+                if let Some(target) = name.strip_prefix("append to ") {
+                    let mut text = std::fs::read_to_string(t.path().join(target)).unwrap();
+                    text.push_str(rest);
+                    text.push('\n');
+                    std::fs::write(t.path().join(target), text).unwrap();
+                } else {
+                    std::fs::write(t.path().join(name), format!("{rest}\n")).unwrap();
+                }
+                files += 1;
+            }
+            other => panic!("a block of {other:?} in the tutorial"),
+        }
+    }
+    assert_eq!((commands, files), (3, 2));
+    assert!(last_stdout.contains("1 specs: 1 hold"), "{last_stdout}");
+    // What step 4 promises: the Campbell diagram, its operating range and its named critical speeds.
+    let r: Value =
+        serde_json::from_str(&std::fs::read_to_string(t.path().join("reports/my-gear/results.json")).unwrap()).unwrap();
+    let c = r["analyses"].as_array().unwrap().iter().find(|a| a["kind"] == "campbell").unwrap();
+    assert_eq!(c["operating_range_rpm"], serde_json::json!([600.0, 1500.0]));
+    let inside = c["crossings"].as_array().unwrap().iter().filter(|x| x["in_operating_range"] == true).count();
+    assert!(inside > 0, "the tutorial's gear crosses resonances in operation");
+    let html = std::fs::read_to_string(t.path().join("reports/my-gear/index.html")).unwrap();
+    assert!(html.contains("In the operating range 600–1500 rpm"), "the critical speeds in operation are named");
+}
