@@ -347,3 +347,34 @@ fn a_psd_can_be_drawn_over_a_log_frequency_axis() {
     }
     assert!(!ticks.iter().any(|s| s == "200"), "{ticks:?}");
 }
+
+/// Several recordings overlaid: each marks its own rotation and mesh frequencies (from its own speed) as ▽
+/// on its curve in its colour, and the grey lines are the natural frequencies, labelled n1, n2, ….
+#[test]
+fn overlaid_spectra_mark_each_recording_at_its_own_speed() {
+    let dir = Path::new("reports/spinning-test");
+    let r: Value = serde_json::from_str(&std::fs::read_to_string(dir.join("results.json")).unwrap()).unwrap();
+    let a = r["analyses"].as_array().unwrap().iter().find(|a| a["kind"] == "spectra").unwrap();
+    let recs = a["recordings"].as_array().unwrap();
+    assert!(recs.len() >= 2);
+    let fmax = a["max_frequency_hz"].as_f64().unwrap();
+    let mut mesh = Vec::new();
+    let mut shown = 0;
+    for rec in recs {
+        let rpm = rec["condition"]["carrier_rpm"].as_f64().unwrap();
+        let m = rec["markers"].as_array().unwrap();
+        let fm = m.iter().find(|x| x["label"] == "f_m").unwrap()["frequency_hz"].as_f64().unwrap();
+        // Z_ring = 185: f_m = 185·f_c.
+        assert!((fm - 185.0 * rpm / 60.0).abs() < 1e-9 * fm, "{fm} at {rpm} rpm");
+        mesh.push(fm);
+        shown += m.iter().filter(|x| x["frequency_hz"].as_f64().unwrap() <= fmax).count();
+    }
+    mesh.dedup();
+    assert_eq!(mesh.len(), recs.len(), "each recording at its own speed: {mesh:?}");
+    let svg =
+        std::fs::read_to_string(dir.join(format!("figures/{}/figure-1-1.svg", a["id"].as_str().unwrap()))).unwrap();
+    let data = svg.split("<g class=\"data\">").nth(1).unwrap().split("</g>").next().unwrap();
+    assert_eq!(data.matches("<path").count(), shown, "one ▽ per recording's marker in the window");
+    let t = texts(&svg);
+    assert!(t.iter().any(|s| s == "n1") && !t.iter().any(|s| s == "f_m"), "{t:?}");
+}

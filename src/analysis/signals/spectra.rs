@@ -118,6 +118,7 @@ impl Kind for Spec {
         };
         let mut out = Vec::new();
         let mut first = None;
+        let harmonics = self.mesh_harmonics.as_ref().map_or(2, |h| h.value);
         for r in &recs {
             let w = self.welch(r.sample_rate_hz);
             first.get_or_insert(w);
@@ -151,12 +152,12 @@ impl Kind for Spec {
                 }
                 chans.insert(c.clone(), p.iter().map(|v| num::json(*v)).collect());
             }
-            out.push(RecordingPsd { id: r.id.clone(), source: r.source.clone(), sample_rate_hz: r.sample_rate_hz, achieved_rate_hz: r.achieved_rate_hz, condition: r.condition.clone(), frequencies_hz: f, channels: chans, mesh_peak: peaks });
+            out.push(RecordingPsd { id: r.id.clone(), source: r.source.clone(), sample_rate_hz: r.sample_rate_hz, achieved_rate_hz: r.achieved_rate_hz, condition: r.condition.clone(), frequencies_hz: f, channels: chans, mesh_peak: peaks, markers: gear_markers(ctx.plant, r, harmonics).into_iter().map(|(frequency_hz, label)| Marker { frequency_hz, label }).collect() });
         }
         let w = first.ok_or_else(|| crate::error::Error::Internal("no recording".into()))?;
         let fmax = self.max_frequency_hz.as_ref().map(|m| m.value).unwrap_or(w.fs / 2.0);
-        let mut markers: Vec<Marker> = recs.first().map(|r| gear_markers(ctx.plant, r, self.mesh_harmonics.as_ref().map_or(2, |h| h.value))).unwrap_or_default().into_iter().map(|(frequency_hz, label)| Marker { frequency_hz, label }).collect();
-        markers.extend(modes_hz.iter().filter(|m| **m <= fmax).map(|m| Marker { frequency_hz: *m, label: String::new() }));
+        let mut markers: Vec<Marker> = recs.first().map(|r| gear_markers(ctx.plant, r, harmonics)).unwrap_or_default().into_iter().map(|(frequency_hz, label)| Marker { frequency_hz, label }).collect();
+        markers.extend(modes_hz.iter().enumerate().filter(|(_, m)| **m <= fmax).map(|(i, m)| Marker { frequency_hz: *m, label: format!("n{}", i + 1) }));
         let r = Results {
             frequencies_hz: out[0].frequencies_hz.clone(),
             welch: WelchResult { window: if w.symmetric { "hamming (symmetric)" } else { "hamming (periodic, scipy)" }.into(), nperseg: w.nperseg, noverlap: w.noverlap, detrend: if w.detrend { "constant" } else { "none" }.into(), scaling: "density".into(), onesided: true, sample_rate_hz: w.fs },
@@ -181,7 +182,8 @@ pub struct Results {
     pub recordings: Vec<RecordingPsd>,
     /// The channels analysed, in order.
     pub channels: Vec<String>,
-    /// Frequencies marked on the plots (rotation, mesh and its harmonics labelled; natural frequencies not).
+    /// Frequencies marked on the plots: the first recording's rotation, mesh and harmonics, and the model's
+    /// natural frequencies labelled n1, n2, … (with several recordings each marks its own as ▽ on its curve).
     pub markers: Vec<Marker>,
     /// The plots' upper frequency, Hz.
     pub max_frequency_hz: f64,
@@ -227,6 +229,8 @@ pub struct RecordingPsd {
     pub channels: BTreeMap<String, Vec<Option<f64>>>,
     /// The mesh peak per channel (with teeth and `carrier_rpm`).
     pub mesh_peak: BTreeMap<String, MeshPeak>,
+    /// Its own carrier and sun rotation, mesh frequency and harmonics (from its `carrier_rpm`), Hz.
+    pub markers: Vec<Marker>,
 }
 
 /// The largest PSD within ±5 % of the predicted mesh frequency.
@@ -300,12 +304,16 @@ pub fn present(r: &Results) -> Vec<Block> {
         )));
     }
     let fmax = r.max_frequency_hz;
-    let markers: Vec<(f64, String)> = r.markers.iter().map(|m| (m.frequency_hz, m.label.clone())).collect();
+    // With one recording its rotation and mesh lines are grey lines; with several each recording marks its own
+    // as ▽ on its curve in its colour, and the grey lines are the natural frequencies only.
+    let several = r.recordings.len() > 1;
+    let markers: Vec<(f64, String)> = r.markers.iter().filter(|m| !several || m.label.starts_with('n')).map(|m| (m.frequency_hz, m.label.clone())).collect();
     let plots = r
         .channels
         .iter()
         .zip(per_channel)
-        .map(|(c, series)| {
+        .enumerate()
+        .map(|(ci, (c, series))| {
             let mut p = XyPlot::new(format!("PSD, {c}"), "Frequency (Hz)", "PSD (dB re 1 unit²/Hz)", series);
             let lo = p.series.iter().flat_map(|s| s.points.iter().filter(|q| q.0 <= fmax).map(|q| q.1)).fold(f64::INFINITY, f64::min);
             let hi = p.series.iter().flat_map(|s| s.points.iter().filter(|q| q.0 <= fmax).map(|q| q.1)).fold(f64::NEG_INFINITY, f64::max);
@@ -319,9 +327,19 @@ pub fn present(r: &Results) -> Vec<Block> {
                 p.y_range = Some((lo - 3.0, hi + 6.0));
             }
             p.markers = markers.clone();
+            if several {
+                for (ri, rec) in r.recordings.iter().enumerate() {
+                    let curve = &p.series[ri].points;
+                    let at = |f: f64| curve.iter().min_by(|a, b| (a.0 - f).abs().total_cmp(&(b.0 - f).abs())).map(|q| (f, q.1));
+                    let points = rec.markers.iter().filter(|m| m.frequency_hz <= fmax).filter_map(|m| at(m.frequency_hz)).collect();
+                    p.series.push(Series { name: String::new(), colour: ri, points, style: Style::Peak });
+                }
+            }
+            // One legend, under the first panel.
+            p.legend = ci == 0;
             Plot::Xy(p)
         })
         .collect();
-    blocks.push(Block::Figures { caption: "PSDs, one colour per recording; grey lines: carrier (f_c) and sun (f_s) rotation, mesh frequency and harmonics (labelled), natural frequencies of the model (unlabelled)".into(), plots });
+    blocks.push(Block::Figures { caption: if several { "PSDs, one colour per recording (legend under the first panel); ▽ in a recording's colour: its own carrier and sun rotation, mesh frequency and harmonics (from its speed); grey lines: the model's natural frequencies n1, n2, …" } else { "PSDs; grey lines: carrier (f_c) and sun (f_s) rotation, mesh frequency (f_m) and harmonics, and the model's natural frequencies n1, n2, …" }.into(), plots });
     blocks
 }
