@@ -23,15 +23,6 @@ fn f64s(v: &Value) -> Vec<f64> {
     v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
 }
 
-/// A copy of a shipped spec with one line added after the `mesh:` line of the gear.
-fn variant(spec: &str, extra: &str) -> tempfile::TempDir {
-    let dir = tempfile::tempdir().unwrap();
-    let text = std::fs::read_to_string(format!("specs/{spec}.yaml")).unwrap();
-    let text = text.replacen("\n  mesh:", &format!("\n  {extra}\n  mesh:"), 1);
-    std::fs::write(dir.path().join("spec.yaml"), text).unwrap();
-    dir
-}
-
 #[test]
 fn four_planet_campbell_splits_every_translational_pair_and_nothing_else() {
     let r = run(Path::new("specs/campbell-four-planet.yaml"));

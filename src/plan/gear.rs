@@ -239,6 +239,21 @@ fn number(src: &Source, v: &S<f64>, path: &str, strict: bool, what: &str) -> Res
     }
 }
 
+/// Viscous damping given as `c` (N·s/m) or `damping_ratio`, at most one of them.
+fn viscous(src: &Source, c: &Option<S<f64>>, z: &Option<S<f64>>, at: &str, hint: Option<&str>) -> Result<Damping> {
+    let cv = opt(src, c, &format!("{at}.c"), "damping in N·s/m")?;
+    let zv = opt(src, z, &format!("{at}.damping_ratio"), "a damping ratio, e.g. 0.01")?;
+    Ok(match (cv, zv, c) {
+        (None, None, _) => Damping::None,
+        (Some(c), None, _) => Damping::Coefficient(c),
+        (None, Some(z), _) => Damping::Ratio(z),
+        (Some(_), Some(_), c) => {
+            let first = c.as_ref().expect("c is set");
+            return Err(src.error(first, at, "give either `c` or `damping_ratio`, not both", hint.map(String::from)));
+        }
+    })
+}
+
 fn opt(src: &Source, v: &Option<S<f64>>, path: &str, what: &str) -> Result<Option<f64>> {
     v.as_ref().map(|v| number(src, v, path, false, what)).transpose()
 }
@@ -313,21 +328,7 @@ impl BearingSpec {
 impl TorsionSpec {
     fn check(&self, src: &Source, at: &str) -> Result<Axis> {
         let k = number(src, &self.k, &format!("{at}.k"), false, "torsional stiffness in N/m in the u coordinate")?;
-        let c = opt(src, &self.c, &format!("{at}.c"), "damping in N·s/m")?;
-        let z = opt(src, &self.damping_ratio, &format!("{at}.damping_ratio"), "a damping ratio, e.g. 0.01")?;
-        let damping = match (c, z) {
-            (None, None) => Damping::None,
-            (Some(c), None) => Damping::Coefficient(c),
-            (None, Some(z)) => Damping::Ratio(z),
-            (Some(_), Some(_)) => {
-                return Err(src.error(
-                    self.c.as_ref().expect("c is set"),
-                    at,
-                    "give either `c` or `damping_ratio`, not both",
-                    None,
-                ))
-            }
-        };
+        let damping = viscous(src, &self.c, &self.damping_ratio, at, None)?;
         let loss = opt(src, &self.loss_factor, &format!("{at}.loss_factor"), "a loss factor")?.unwrap_or(0.0);
         Ok(Axis { k, damping, loss_factor: loss })
     }
@@ -363,21 +364,8 @@ impl BodySpec {
 
 impl MeshSpec {
     fn check(&self, src: &Source, at: &str) -> Result<Mesh> {
-        let c = opt(src, &self.c, &format!("{at}.c"), "damping in N·s/m")?;
-        let z = opt(src, &self.damping_ratio, &format!("{at}.damping_ratio"), "a damping ratio, e.g. 0.02")?;
-        let damping = match (c, z) {
-            (None, None) => Damping::None,
-            (Some(c), None) => Damping::Coefficient(c),
-            (None, Some(z)) => Damping::Ratio(z),
-            (Some(_), Some(_)) => {
-                return Err(src.error(
-                    self.c.as_ref().expect("c is set"),
-                    at,
-                    "give either `c` or `damping_ratio`, not both",
-                    Some("a mesh's damping: `c` in N·s/m, or `damping_ratio` on its equivalent mass".into()),
-                ))
-            }
-        };
+        let hint = "a mesh's damping: `c` in N·s/m, or `damping_ratio` on its equivalent mass";
+        let damping = viscous(src, &self.c, &self.damping_ratio, at, Some(hint))?;
         Ok(Mesh {
             k: number(src, &self.k, &format!("{at}.k"), false, "mesh stiffness in N/m")?,
             damping,

@@ -605,14 +605,9 @@ fn panel(svg: &mut Svg, p: &XyPlot, xa: &Axis, ya: &Axis, xt: (&[(f64, String)],
         placer.boxes.push((c.0 - MARK_R - 1.0, c.1 - MARK_R - 1.0, 2.0 * MARK_R + 2.0, 2.0 * MARK_R + 2.0));
     }
     let markers = p.series.iter().filter(|s| !matches!(s.style, Style::Line | Style::Dots | Style::Peak));
-    let mut kept = 0;
-    for q in markers.flat_map(|s| s.points.iter()).filter(|q| xa.contains(q.0) && ya.contains(q.1)) {
-        if kept == 4000 {
-            break;
-        }
+    for q in markers.flat_map(|s| s.points.iter()).filter(|q| xa.contains(q.0) && ya.contains(q.1)).take(4000) {
         let c = (xa.px(q.0), ya.px(q.1));
         placer.boxes.push((c.0 - 5.0, c.1 - 5.0, 10.0, 10.0));
-        kept += 1;
     }
     for (a, e, band) in &bands {
         if e > a {
@@ -753,24 +748,16 @@ fn marks(svg: &mut Svg, p: &XyPlot, xa: &Axis, ya: &Axis, placer: &mut Placer) {
             [-45.0f64, 0.0, -90.0, 45.0, -135.0, 90.0, 180.0, 135.0].iter().find_map(|a| {
                 let (dx, dy) = (a.to_radians().cos(), a.to_radians().sin());
                 // The box's nearest corner or edge touches the ring.
-                let x = c.0
-                    + d * dx
-                    + if dx < -0.3 {
-                        -w
-                    } else if dx > 0.3 {
+                let side = |u: f64, size: f64| {
+                    if u < -0.3 {
+                        -size
+                    } else if u > 0.3 {
                         0.0
                     } else {
-                        -w / 2.0
-                    };
-                let y = c.1
-                    + d * dy
-                    + if dy < -0.3 {
-                        -h
-                    } else if dy > 0.3 {
-                        0.0
-                    } else {
-                        -h / 2.0
-                    };
+                        -size / 2.0
+                    }
+                };
+                let (x, y) = (c.0 + d * dx + side(dx, w), c.1 + d * dy + side(dy, h));
                 placer.take((x, y), w, h).then_some(((x, y), d))
             })
         });

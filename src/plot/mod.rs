@@ -13,6 +13,9 @@ pub use chart::{sequential, PALETTE};
 
 /// A figure.
 #[derive(Debug, Clone)]
+// A report holds tens of plots, each built once and rendered once: the size of the chart variant costs
+// nothing worth boxing it for.
+#[allow(clippy::large_enum_variant)]
 pub enum Plot {
     /// A drawing of the gear displaced by a mode.
     ModeShape(ModeShape),
@@ -233,7 +236,7 @@ pub struct XyPlot {
     pub bands: Vec<Band>,
     /// A second x axis along the top of the first panel, in a unit proportional to x (the mesh frequency
     /// over the carrier speed of a Campbell diagram).
-    pub top_axis: Option<TopAxis>,
+    pub top_axis: Option<Box<TopAxis>>,
 }
 
 /// A shaded interval of x.

@@ -125,6 +125,30 @@ impl Spec {
     }
 }
 
+/// Where each excitation line (name, carrier order, mesh harmonic) crosses each branch between two grid
+/// speeds (linear interpolation of the difference), sorted by speed: (line, branch, rpm, Hz, excitable).
+#[allow(clippy::type_complexity)]
+fn crossings_of(lines: &[(String, f64, Option<f64>)], first: &[modes::Mode], grid: &[f64], freq: &dyn Fn(usize) -> Vec<f64>, excitable: &dyn Fn(Option<f64>, modes::ModeType) -> Option<bool>) -> Vec<(String, usize, f64, f64, Option<bool>)> {
+    let nb = first.len();
+    let mut crossings = Vec::new();
+    for (name, order, harmonic) in lines {
+        for (bi, branch) in first.iter().enumerate().take(nb) {
+            let f = freq(bi);
+            for k in 1..grid.len() {
+                let line = |s: f64| order * s / 60.0;
+                let (d0, d1) = (f[k - 1] - line(grid[k - 1]), f[k] - line(grid[k]));
+                if f[k - 1] > 0.0 && f[k] > 0.0 && d0 != 0.0 && d0.signum() != d1.signum() {
+                    let t = d0 / (d0 - d1);
+                    let s = grid[k - 1] + t * (grid[k] - grid[k - 1]);
+                    crossings.push((name.clone(), bi, s, line(s), excitable(*harmonic, branch.kind)));
+                }
+            }
+        }
+    }
+    crossings.sort_by(|a, b| a.2.total_cmp(&b.2));
+    crossings
+}
+
 /// The speed window where the critical speeds `at` (rpm) crowd: the narrowest interval holding half of
 /// them (at least four), when it is under a tenth of the sweep `s0`..`s1`, widened by a quarter of its width
 /// on each side (to the sweep's start when it nearly reaches it).
@@ -281,22 +305,7 @@ impl Kind for Spec {
             let h = h.filter(|h| *h > 0.0 && h.fract() == 0.0 && *h <= 1e6)?;
             crate::model::kinematics::gear_phasing_rule(g, h as u32).map(|r| r.excites(kind))
         };
-        let mut crossings = Vec::new();
-        for (name, order, harmonic) in &lines {
-            for (bi, branch) in first.iter().enumerate().take(nb) {
-                let f = freq(bi);
-                for k in 1..grid.len() {
-                    let line = |s: f64| order * s / 60.0;
-                    let (d0, d1) = (f[k - 1] - line(grid[k - 1]), f[k] - line(grid[k]));
-                    if f[k - 1] > 0.0 && f[k] > 0.0 && d0 != 0.0 && d0.signum() != d1.signum() {
-                        let t = d0 / (d0 - d1);
-                        let s = grid[k - 1] + t * (grid[k] - grid[k - 1]);
-                        crossings.push((name.clone(), bi, s, line(s), excitable(*harmonic, branch.kind)));
-                    }
-                }
-            }
-        }
-        crossings.sort_by(|a, b| a.2.total_cmp(&b.2));
+        let crossings = crossings_of(&lines, first, &grid, &freq, &excitable);
         let operating = self.operating_range_rpm.as_ref().map(|o| o.value);
         let top_hz = tracked.iter().flatten().map(|m| m.frequency_hz).filter(|f| f.is_finite()).fold(0.0f64, f64::max);
         let full_hz = self.max_frequency_hz.as_ref().map_or(top_hz * 1.05, |f| f.value).max(1e-9);
@@ -696,7 +705,7 @@ fn map(r: &Results, zoom: Option<&Window>, title: &str) -> XyPlot {
     if let Some([lo, hi]) = r.operating_range_rpm {
         p.bands.push(Band { from: lo, to: hi, label: "operating range".into() });
     }
-    p.top_axis = r.mesh_frequency_per_rpm.map(|scale| TopAxis { label: "Mesh frequency (Hz)".into(), scale });
+    p.top_axis = r.mesh_frequency_per_rpm.map(|scale| Box::new(TopAxis { label: "Mesh frequency (Hz)".into(), scale }));
     p.x_range = Some(zoom.map(|z| (z.speed_rpm[0], z.speed_rpm[1])).unwrap_or((s0, s1)));
     p.y_range = Some(zoom.map(|z| (z.frequency_hz[0], z.frequency_hz[1])).unwrap_or((0.0, full_top_hz(r))));
     p
