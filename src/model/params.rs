@@ -80,10 +80,15 @@ impl Mesh {
         match self.damping {
             Damping::None => 0.0,
             Damping::Coefficient(c) => c,
-            Damping::Ratio(z) => {
-                let m_e = if j_a > 0.0 && j_b > 0.0 { j_a * j_b / (j_a + j_b) } else { 0.0 };
-                2.0 * z * (self.k * m_e).sqrt()
-            }
+            Damping::Ratio(z) => 2.0 * z * (self.k * Mesh::equivalent_mass(j_a, j_b)).sqrt(),
+        }
+    }
+    /// The mesh's equivalent mass J_a·J_b/(J_a + J_b), kg (zero when either inertia is zero).
+    pub fn equivalent_mass(j_a: f64, j_b: f64) -> f64 {
+        if j_a > 0.0 && j_b > 0.0 {
+            j_a * j_b / (j_a + j_b)
+        } else {
+            0.0
         }
     }
 }
@@ -348,22 +353,22 @@ impl GearParams {
             ["pressure_angle_deg", "ring"] => self.alpha_ring_deg,
             ["mesh", mesh, field] => {
                 use super::excitation::MeshKind;
-                let (m, kind) = if mesh == "sun_planet" {
-                    (&self.sun_planet, MeshKind::SunPlanet)
+                let (m, kind, member) = if mesh == "sun_planet" {
+                    (&self.sun_planet, MeshKind::SunPlanet, &self.sun)
                 } else {
-                    (&self.ring_planet, MeshKind::RingPlanet)
+                    (&self.ring_planet, MeshKind::RingPlanet, &self.ring)
                 };
                 match field {
                     "k" => m.k,
                     "c" => self.mesh_c(kind),
                     "damping_ratio" => match m.damping {
                         Damping::Ratio(z) => z,
-                        // ζ = c/(2√(k·m_e)): c of a unit damping ratio is 2√(k·m_e).
+                        // ζ = c/(2√(k·m_e)).
                         _ => {
-                            let unit = Mesh { damping: Damping::Ratio(1.0), ..*m };
-                            let c1 = GearParams { sun_planet: unit, ring_planet: unit, ..self.clone() }.mesh_c(kind);
-                            if c1 > 0.0 {
-                                self.mesh_c(kind) / c1
+                            let unit =
+                                2.0 * (m.k * Mesh::equivalent_mass(member.inertia_r2, self.planet.inertia_r2)).sqrt();
+                            if unit > 0.0 {
+                                self.mesh_c(kind) / unit
                             } else {
                                 0.0
                             }
