@@ -1,9 +1,9 @@
 //! `gearlab watch SPEC`: reruns the spec on every save of it or of a data file it reads, rerunning only the
 //! analyses whose inputs changed ([`gearlab::run_cached`]), and serves the report on a loopback address
 //! with live reload: each page served gets a small script that asks the server for the report's version
-//! twice a second and reloads when it changes. The report on disk stays as `run` writes it (no script); an
-//! error (a bad edit, a deleted spec) is shown in the page and on the terminal, and the next good save
-//! recovers. A module of the command line, not of the library.
+//! twice a second and reloads when it changes. The report on disk stays as `run` writes it (with its
+//! datatip script, without the reload); an error (a bad edit, a deleted spec) is shown in the page and on
+//! the terminal, and the next good save recovers. A module of the command line, not of the library.
 
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};

@@ -228,3 +228,117 @@ fn the_difference_report_of_gearlab_test_renders_in_a_real_browser() {
     problems.extend(check(&bin, &dir, &d.join("diff/index.html"), "difference-index", false));
     assert!(problems.is_empty(), "{}", problems.join("\n"));
 }
+
+const DATATIP: &str = r##"<!DOCTYPE html><html><body><pre id="result">pending</pre>
+<script>
+const f = document.createElement('iframe');
+f.style.width = '1280px'; f.style.height = '900px'; f.style.border = '0';
+f.onload = () => {
+  const out = [];
+  try {
+    const d = f.contentDocument, w = f.contentWindow;
+    for (const svg of d.querySelectorAll('figure svg.chart')) {
+      const poly = [...svg.querySelectorAll('g.data g.series polyline')].find(p => p.parentNode.getAttribute('data-name'));
+      if (!poly) continue;
+      const g = poly.closest('g.data');
+      const pts = poly.getAttribute('points').trim().split(/\s+/);
+      const [px, py] = pts[Math.floor(pts.length / 2)].split(',').map(Number);
+      const client = (x, y) => { const p = svg.createSVGPoint(); p.x = x; p.y = y; return p.matrixTransform(svg.getScreenCTM()); };
+      const ev = (type, x, y, extra) => { const c = client(x, y); svg.dispatchEvent(new w.PointerEvent(type, Object.assign({clientX: c.x, clientY: c.y, bubbles: true, pointerType: 'mouse', button: 0, pointerId: 1}, extra || {}))); };
+      ev('pointermove', px, py);
+      const tip = d.querySelector('.gl-tip');
+      const r = {name: poly.parentNode.getAttribute('data-name'), x: g.getAttribute('data-x'), y: g.getAttribute('data-y'), px, py,
+                 tip: tip && !tip.hidden ? [...tip.children].map(c => c.textContent) : null, viewbox: svg.getAttribute('viewBox')};
+      const [x0, , , p0] = g.getAttribute('data-x').split(' ').map(Number);
+      const [, , , q0, q1] = g.getAttribute('data-y').split(' ').map(Number);
+      const xs = g.getAttribute('data-x').split(' ').map(Number);
+      ev('pointerdown', xs[3] + 10, q1 + 10);
+      ev('pointermove', xs[3] + 200, q1 + 120);
+      ev('pointerup', xs[3] + 200, q1 + 120);
+      r.zoomed = svg.getAttribute('viewBox');
+      r.reset_button = !!svg.parentNode.querySelector('.gl-reset');
+      svg.dispatchEvent(new w.MouseEvent('dblclick', {bubbles: true}));
+      r.after_reset = svg.getAttribute('viewBox');
+      out.push(r);
+    }
+    for (const cell of [...d.querySelectorAll('figure svg.matrix g.cell rect')].slice(0, 3)) {
+      cell.dispatchEvent(new w.PointerEvent('pointermove', {bubbles: true}));
+      const tip = d.querySelector('.gl-tip');
+      out.push({matrix: tip && !tip.hidden ? tip.textContent : null, want: cell.parentNode.getAttribute('data-tip')});
+    }
+  } catch (e) { out.push({error: String(e)}); }
+  document.getElementById('result').textContent = JSON.stringify(out);
+};
+f.src = "__URL__";
+document.body.appendChild(f);
+</script></body></html>"##;
+
+/// The value of pixel `p` on a chart axis written as "lo hi log px0 px1" (the SVG's data attributes).
+fn axis_value(axis: &str, p: f64) -> (f64, f64) {
+    let a: Vec<f64> = axis.split(' ').map(|s| s.parse().unwrap()).collect();
+    let (u0, u1) = if a[2] == 1.0 { (a[0].log10(), a[1].log10()) } else { (a[0], a[1]) };
+    let u = u0 + (p - a[3]) / (a[4] - a[3]) * (u1 - u0);
+    if a[2] == 1.0 {
+        (10f64.powf(u), 10f64.powf(u) * 1e-9)
+    } else {
+        (u, (a[1] - a[0]).abs() * 1e-6)
+    }
+}
+
+#[test]
+fn datatips_show_the_values_under_the_pointer_and_a_dragged_rectangle_zooms() {
+    let Some(bin) = common::browser_or_skip() else { return };
+    let t = tempfile::tempdir().unwrap();
+    let (mut checked, mut matrices) = (0, 0);
+    // A linear Campbell diagram, a log-frequency FRF and a MAC matrix.
+    for spec in ["specs/test-rig-speed.yaml", "specs/test-rig-forced.yaml", "specs/test-rig.yaml"] {
+        let out = t.path().join(Path::new(spec).file_stem().unwrap());
+        let o = Command::new(env!("CARGO_BIN_EXE_gearlab"))
+            .args(["run", spec, "--out", out.to_str().unwrap()])
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let report = std::fs::canonicalize(out.join("index.html")).unwrap();
+        let harness = t.path().join("datatip.html");
+        std::fs::write(&harness, DATATIP.replace("__URL__", &format!("file://{}", report.display()))).unwrap();
+        let profile = tempfile::tempdir().unwrap();
+        let args = ["--allow-file-access-from-files", "--virtual-time-budget=20000", "--dump-dom"];
+        let o = chromium(&bin, profile.path(), &[&args[..], &[&format!("file://{}", harness.display())]].concat());
+        let dom = String::from_utf8_lossy(&o.stdout);
+        let json = dom.split("<pre id=\"result\">").nth(1).and_then(|s| s.split("</pre>").next()).unwrap_or("");
+        let json = json.replace("&amp;", "&").replace("&lt;", "<").replace("&gt;", ">").replace("&quot;", "\"");
+        let charts: Vec<Value> = serde_json::from_str(&json).unwrap_or_else(|e| panic!("{spec}: {e}: {json}"));
+        assert!(!charts.is_empty(), "{spec}: no chart with a named curve");
+        for c in &charts {
+            assert!(c.get("error").is_none(), "{spec}: {c}");
+            if let Some(m) = c.get("matrix") {
+                // A MAC cell names its row, column and value.
+                assert_eq!(m, &c["want"], "{spec}: {c}");
+                assert!(
+                    m.as_str().is_some_and(|m| m.contains(" × ") && (m.contains(": 0.") || m.contains(": 1."))),
+                    "{c}"
+                );
+                matrices += 1;
+                continue;
+            }
+            let tip = c["tip"].as_array().unwrap_or_else(|| panic!("{spec}: no tip: {c}"));
+            let tip: Vec<&str> = tip.iter().filter_map(|v| v.as_str()).collect();
+            assert_eq!(tip[0], c["name"].as_str().unwrap(), "{spec}: the tip names its curve: {c}");
+            for (line, axis, p) in [(tip[1], "x", "px"), (tip[2], "y", "py")] {
+                let (want, tol) = axis_value(c[axis].as_str().unwrap(), c[p].as_f64().unwrap());
+                let got: f64 = line.rsplit(": ").next().unwrap().replace('−', "-").parse().unwrap();
+                assert!((got - want).abs() <= 1e-4 * want.abs() + tol, "{spec}: {line} is not {want}: {c}");
+            }
+            let (before, zoomed) = (c["viewbox"].as_str().unwrap(), c["zoomed"].as_str().unwrap());
+            let z: Vec<f64> = zoomed.split(' ').map(|s| s.parse().unwrap()).collect();
+            assert!(
+                (z[2] - 190.0).abs() < 0.1 && (z[3] - 110.0).abs() < 0.1,
+                "{spec}: the zoom is the dragged box: {c}"
+            );
+            assert!(c["reset_button"].as_bool().unwrap(), "{spec}: a zoomed chart offers a reset: {c}");
+            assert_eq!(c["after_reset"].as_str().unwrap(), before, "{spec}: double-click resets the zoom");
+            checked += 1;
+        }
+    }
+    assert!(checked >= 6 && matrices >= 3, "only {checked} charts and {matrices} matrix cells checked");
+}

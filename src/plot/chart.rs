@@ -267,8 +267,8 @@ fn marker(svg: &mut Svg, style: Style, c: (f64, f64), col: Rgb) {
         Style::Dots => svg.circle(c, 1.8, None, Some(col)),
         Style::Hollow => svg.circle(c, 5.0, Some(s), None),
         Style::Cross => {
-            svg.line((c.0 - 4.2, c.1 - 4.2), (c.0 + 4.2, c.1 + 4.2), s);
-            svg.line((c.0 - 4.2, c.1 + 4.2), (c.0 + 4.2, c.1 - 4.2), s);
+            svg.marker_path(c, &[(-4.2, -4.2), (4.2, 4.2)], s);
+            svg.marker_path(c, &[(-4.2, 4.2), (4.2, -4.2)], s);
         }
         Style::Diamond => svg.marker_path(c, &[(0.0, -6.5), (6.5, 0.0), (0.0, 6.5), (-6.5, 0.0)], s),
         Style::Peak => svg.marker_path(c, &[(0.0, -3.0), (-4.0, -10.0), (4.0, -10.0)], s),
@@ -644,13 +644,18 @@ fn panel(svg: &mut Svg, p: &XyPlot, xa: &Axis, ya: &Axis, xt: (&[(f64, String)],
     let wy = ya.window();
     let to_px = |q: (f64, f64)| (xa.px_u(q.0), ya.px_u(q.1));
     let axis_space = |q: &(f64, f64)| (xa.u(q.0), ya.u(q.1));
-    svg.group("data");
+    // The data group names its axes (range, log, pixel ends) and each series its name, for the report's
+    // datatips: the script maps a point's pixels back to values with these.
+    let ax = |a: &Axis| format!("{} {} {} {} {}", a.lo, a.hi, a.log as u8, a.p0, a.p1);
+    svg.group_data("data", &[("x", &ax(xa)), ("y", &ax(ya)), ("xl", &p.x_label), ("yl", &p.y_label)]);
     for (x, label) in &p.markers {
         if !xa.contains(*x) {
             continue;
         }
         let px = xa.px(*x);
+        svg.group_data("series", &[("name", label)]);
         svg.line((px, t), (px, b), Stroke::solid(MARKER, 1.0));
+        svg.close();
         if !label.is_empty() {
             place_text(svg, &mut placer, (px + 2.0, t + 2.0), label, 10.0, MARKER);
         }
@@ -659,7 +664,9 @@ fn panel(svg: &mut Svg, p: &XyPlot, xa: &Axis, ya: &Axis, xt: (&[(f64, String)],
         let Some((a, e)) = clip_segment(axis_space(&line.from), axis_space(&line.to), wx, wy) else { continue };
         let col = PALETTE[line.colour % PALETTE.len()];
         let (dash, gap) = super::DASHES[line.dash % super::DASHES.len()];
+        svg.group_data("series", &[("name", &line.name)]);
         svg.line(to_px(a), to_px(e), Stroke { colour: col, width: 1.8, dash: Some((dash, gap)) });
+        svg.close();
         let (px, py) = to_px(e);
         let w = text_width(&line.name, 11.0);
         let at_right = (e.0 - wx.1).abs() <= 1e-9 * (wx.1 - wx.0).abs().max(1e-300);
@@ -672,15 +679,14 @@ fn panel(svg: &mut Svg, p: &XyPlot, xa: &Axis, ya: &Axis, xt: (&[(f64, String)],
         let inside = |q: &(f64, f64)| {
             q.0 >= wx.0.min(wx.1) && q.0 <= wx.0.max(wx.1) && q.1 >= wy.0.min(wy.1) && q.1 <= wy.0.max(wy.1)
         };
+        svg.group_data("series", &[("name", &s.name)]);
         if s.style == Style::Line && !pts.is_empty() && pts.iter().all(|q| *q == pts[0]) {
             // A curve of one point (a sweep at one speed, or at copies of one speed) has no segment to
             // draw: it is drawn as a dot, where a polyline would show nothing.
             if inside(&pts[0]) {
                 svg.circle(to_px(pts[0]), 2.5, None, Some(col));
             }
-            continue;
-        }
-        if matches!(s.style, Style::Line | Style::LinePoints) {
+        } else if matches!(s.style, Style::Line | Style::LinePoints) {
             for run in clip_polyline(&pts, wx, wy) {
                 let run = if s.style == Style::Line { decimate(run, wx, DECIMATE_COLUMNS) } else { run };
                 let px: Vec<(f64, f64)> = run.into_iter().map(to_px).collect();
@@ -692,6 +698,7 @@ fn panel(svg: &mut Svg, p: &XyPlot, xa: &Axis, ya: &Axis, xt: (&[(f64, String)],
                 marker(svg, s.style, to_px(*q), col);
             }
         }
+        svg.close();
     }
     marks(svg, p, xa, ya, &mut placer);
     svg.close();
@@ -737,8 +744,10 @@ fn marks(svg: &mut Svg, p: &XyPlot, xa: &Axis, ya: &Axis, placer: &mut Placer) {
     let ink = if p.raster.is_some() { Rgb(255, 255, 255) } else { INK };
     let shown = mark_centres(p, xa, ya);
     const R: f64 = MARK_R;
-    for (_, c) in &shown {
+    for (m, c) in &shown {
+        svg.group_data("series", &[("name", &format!("#{}", m.label))]);
         svg.circle(*c, R, Some(Stroke::solid(ink, 1.6)), None);
+        svg.close();
     }
     let size = 11.0;
     for (m, c) in &shown {
@@ -887,5 +896,48 @@ mod tests {
             }
         }
         assert!(p.place((10.0, 10.0), 20.0, 10.0).is_none());
+    }
+
+    #[test]
+    fn a_panel_names_its_axes_so_that_its_pixels_map_back_to_the_data() {
+        // What the report's datatip script does with a chart's data attributes, on a log-x, linear-y chart
+        // of known points: each polyline vertex maps back to its point (to the SVG's 0.01 px rounding).
+        let pts: Vec<(f64, f64)> =
+            (0..40).map(|k| (10f64.powf(0.5 + k as f64 * 0.06), (k as f64 * 0.3).sin() * 7.0)).collect();
+        let series =
+            vec![super::super::Series { name: "curve <1>".into(), colour: 0, points: pts.clone(), style: Style::Line }];
+        let plot = XyPlot { x_log: true, ..XyPlot::new("t", "Frequency (Hz)", "y (m)", series) };
+        let svg = chart(&[&plot]);
+        let attr = |name: &str| {
+            let at = svg.find(&format!("{name}=\"")).unwrap() + name.len() + 2;
+            svg[at..at + svg[at..].find('"').unwrap()].to_string()
+        };
+        assert_eq!(attr("data-name"), "curve &lt;1&gt;");
+        let axis = |s: String| s.split(' ').map(|v| v.parse::<f64>().unwrap()).collect::<Vec<_>>();
+        let (ax, ay) = (axis(attr("data-x")), axis(attr("data-y")));
+        assert_eq!(ax[2], 1.0, "the x axis says it is logarithmic");
+        let back = |a: &[f64], p: f64| {
+            let (u0, u1) = if a[2] == 1.0 { (a[0].log10(), a[1].log10()) } else { (a[0], a[1]) };
+            let u = u0 + (p - a[3]) / (a[4] - a[3]) * (u1 - u0);
+            (if a[2] == 1.0 { 10f64.powf(u) } else { u }, (u1 - u0) / (a[4] - a[3]).abs())
+        };
+        let verts: Vec<(f64, f64)> = attr("points")
+            .split(' ')
+            .map(|v| {
+                let (x, y) = v.split_once(',').unwrap();
+                (x.parse().unwrap(), y.parse().unwrap())
+            })
+            .collect();
+        // (A line may be thinned to the points that change its drawing; each vertex is one of the data.)
+        assert!(verts.len() >= 8);
+        for v in &verts {
+            let ((x, ux), (y, uy)) = (back(&ax, v.0), back(&ay, v.1));
+            let q = pts
+                .iter()
+                .min_by(|a, b| (a.0.log10() - x.log10()).abs().total_cmp(&(b.0.log10() - x.log10()).abs()))
+                .unwrap();
+            assert!((x.log10() - q.0.log10()).abs() <= 0.006 * ux, "{x} vs {}", q.0);
+            assert!((y - q.1).abs() <= 0.006 * uy, "{y} vs {}", q.1);
+        }
     }
 }

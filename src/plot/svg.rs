@@ -132,6 +132,17 @@ impl Svg {
         self.open += 1;
     }
 
+    /// Opens a group with a class and `data-` attributes (names and values, escaped), which the report's
+    /// datatip script reads: a panel's axes, a series' name.
+    pub fn group_data(&mut self, class: &str, data: &[(&str, &str)]) {
+        let mut a = String::new();
+        for (k, v) in data {
+            let _ = write!(a, " data-{k}=\"{}\"", escape(v));
+        }
+        let _ = writeln!(self.out, "<g class=\"{class}\"{a}>");
+        self.open += 1;
+    }
+
     /// Opens a group with a transform.
     pub fn group_transform(&mut self, class: &str, transform: &str) {
         let _ = writeln!(self.out, "<g class=\"{class}\" transform=\"{transform}\">");
@@ -219,14 +230,15 @@ impl Svg {
         );
     }
 
-    /// A path through the points relative to `c` (a marker shape), closed.
+    /// A path through the points relative to `c` (a marker shape), closed; `data-c` names its centre for the
+    /// datatip script.
     pub fn marker_path(&mut self, c: (f64, f64), rel: &[(f64, f64)], s: Stroke) {
         let mut d = String::new();
         for (k, q) in rel.iter().enumerate() {
             let _ = write!(d, "{}{} {}", if k == 0 { "M" } else { " L" }, n(c.0 + q.0), n(c.1 + q.1));
         }
         d.push_str(" Z");
-        let _ = writeln!(self.out, "<path d=\"{d}\" fill=\"none\"{}/>", s.attrs());
+        let _ = writeln!(self.out, "<path d=\"{d}\" data-c=\"{},{}\" fill=\"none\"{}/>", n(c.0), n(c.1), s.attrs());
     }
 
     /// An axis label (centred, `vertical` for a y axis), marked as such for the figure lint.

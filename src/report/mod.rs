@@ -616,6 +616,7 @@ pub fn render(r: &Report) -> Result<Rendered> {
                 params => minijinja::value::Serde(&params),
                 sections => minijinja::value::Serde(&sections),
                 css => css,
+                datatip => include_str!("../../templates/datatip.js"),
             })
         })
         .map_err(|e| Error::Template(format!("{e:#}")))?;

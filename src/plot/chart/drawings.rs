@@ -91,6 +91,10 @@ pub(super) fn matrix(m: &super::super::MatrixPlot) -> String {
         for (j, &v) in row.iter().enumerate() {
             let at = (left + j as f64 * cell, top + i as f64 * cell);
             let fill = v.is_finite().then(|| sequential(1.0 - v));
+            // Each cell names its row, column and value for the report's datatips.
+            let (r, c) = (m.rows.get(i).map_or("", String::as_str), m.columns.get(j).map_or("", String::as_str));
+            let value = if v.is_finite() { format!("{v:.4}") } else { "–".into() };
+            svg.group_data("cell", &[("tip", &format!("{r} × {c}: {value}"))]);
             svg.rect(
                 "cell",
                 at,
@@ -103,6 +107,7 @@ pub(super) fn matrix(m: &super::super::MatrixPlot) -> String {
                 let ink = if v > 0.55 { Rgb(255, 255, 255) } else { INK };
                 svg.text((at.0 + cell / 2.0, at.1 + cell / 2.0 + 3.5), &t, 10.0, Anchor::Middle, ink, false);
             }
+            svg.close();
         }
     }
     svg.close();
