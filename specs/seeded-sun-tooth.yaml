@@ -81,3 +81,5 @@ analyses:
     channels: [ring]
     resolution_hz: 0.5
     max_frequency_hz: 700
+    # The simulated ring accelerometer reads m/s²: shown in g, as test engineers read it.
+    units: {acceleration: g}

@@ -330,3 +330,42 @@ fn the_readme_tutorial_runs_as_written() {
     let html = std::fs::read_to_string(t.path().join("reports/my-gear/index.html")).unwrap();
     assert!(html.contains("In the operating range 600–1500 rpm"), "the critical speeds in operation are named");
 }
+
+/// The README's table of kinds lists every kind once, with exactly the options the spec schema requires
+/// (`required` of its variant, `id` and `kind` aside), and links to the kind's paragraph below it.
+#[test]
+fn the_readme_kinds_table_marks_exactly_the_required_options() {
+    let readme = std::fs::read_to_string("README.md").unwrap();
+    let s: Value = serde_json::from_str(&std::fs::read_to_string("schema/gearlab.schema.json").unwrap()).unwrap();
+    let table = readme
+        .split("| kind | what | required options |")
+        .nth(1)
+        .expect("the kinds table")
+        .split("\n\n")
+        .next()
+        .unwrap();
+    let rows: Vec<&str> = table.lines().skip(2).collect();
+    let mut listed = Vec::new();
+    for v in s["definitions"]["Analysis"]["oneOf"].as_array().unwrap() {
+        let kind = v["properties"]["kind"]["const"].as_str().unwrap();
+        let want: Vec<String> = v["required"]
+            .as_array()
+            .into_iter()
+            .flatten()
+            .filter_map(|r| r.as_str())
+            .filter(|r| !["id", "kind"].contains(r))
+            .map(|r| format!("`{r}`"))
+            .collect();
+        let row = rows
+            .iter()
+            .find(|r| r.starts_with(&format!("| [`{kind}`]")))
+            .unwrap_or_else(|| panic!("no row for `{kind}`"));
+        let got = row.trim_end_matches('|').rsplit('|').next().unwrap().trim();
+        let want = if want.is_empty() { "—".to_string() } else { want.join(", ") };
+        assert_eq!(got, want, "the required options of `{kind}`");
+        let anchor = format!("<a id=\"kind-{}\"></a>**`{kind}`**", kind.replace('_', "-"));
+        assert!(readme.contains(&anchor), "no paragraph for `{kind}`");
+        listed.push(kind);
+    }
+    assert_eq!(rows.len(), listed.len(), "one row per kind");
+}

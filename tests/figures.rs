@@ -373,8 +373,29 @@ fn overlaid_spectra_mark_each_recording_at_its_own_speed() {
     assert_eq!(mesh.len(), recs.len(), "each recording at its own speed: {mesh:?}");
     let svg =
         std::fs::read_to_string(dir.join(format!("figures/{}/figure-1-1.svg", a["id"].as_str().unwrap()))).unwrap();
-    let data = svg.split("<g class=\"data\">").nth(1).unwrap().split("</g>").next().unwrap();
+    let data = first_group(&svg, "<g class=\"data\"");
     assert_eq!(data.matches("<path").count(), shown, "one ▽ per recording's marker in the window");
     let t = texts(&svg);
     assert!(t.iter().any(|s| s == "n1") && !t.iter().any(|s| s == "f_m"), "{t:?}");
+}
+
+/// The first group of an SVG that opens with `open`, up to its matching `</g>` (nested groups within).
+fn first_group<'a>(svg: &'a str, open: &str) -> &'a str {
+    let start = svg.find(open).unwrap();
+    let mut depth = 0;
+    let mut at = start;
+    while let Some(k) = svg[at..].find("<g").into_iter().chain(svg[at..].find("</g>")).min() {
+        let here = at + k;
+        if svg[here..].starts_with("</g>") {
+            depth -= 1;
+            at = here + 4;
+            if depth == 0 {
+                return &svg[start..at];
+            }
+        } else {
+            depth += 1;
+            at = here + 2;
+        }
+    }
+    &svg[start..]
 }

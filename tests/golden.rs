@@ -32,7 +32,15 @@ fn every_shipped_spec_reproduces_its_golden_report() {
         }
         let html = std::fs::read_to_string(out.join("index.html")).unwrap();
         assert!(!html.contains("NaN") && !html.contains("inf<"), "{name}: a non-finite number reached the report");
-        assert!(!html.contains("<script"), "{name}: the report must not need scripts");
+        // One inline script, the datatips (the report reads the same without it), and no network in it.
+        assert_eq!(html.matches("<script").count(), 1, "{name}: scripts beyond the datatips");
+        let script = html.split("<script>").nth(1).and_then(|s| s.split("</script>").next()).unwrap_or("");
+        // (The SVG namespace is a name, not an address it loads.)
+        let script = script.replace("\"http://www.w3.org/2000/svg\"", "");
+        assert!(script.starts_with("\n/* gearlab datatips"), "{name}: the one script is the datatips");
+        for net in ["fetch(", "XMLHttpRequest", "http:", "https:", "import(", "localStorage", "WebSocket", "eval("] {
+            assert!(!script.contains(net), "{name}: the datatip script reaches for `{net}`");
+        }
         for link in ["src=\"http", "href=\"http", "url(http"] {
             assert!(!html.contains(link), "{name}: the report is not self-contained ({link})");
         }

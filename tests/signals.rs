@@ -404,3 +404,67 @@ fn a_stated_dialect_overrides_the_guess() {
     let e = with(Some(';'), Some(true)).unwrap_err().to_string();
     assert!(e.contains("holds `1.5`"), "{e}");
 }
+
+/// `units:` shows a PSD in the unit asked for with the dB reference asked for: PSD in g²/Hz is the SI PSD
+/// over 9.80665² (to 1e-12, relative), a level in dB re (1 µm/s²)²/Hz is 10·log10(P_SI/1e-12) (to 1e-9 dB),
+/// and the axis and table say so; a unit of another quantity is a located error.
+#[test]
+fn spectra_are_shown_in_the_units_and_db_reference_asked_for() {
+    let t = tempfile::tempdir().unwrap();
+    let spec = |units: &str| {
+        format!(
+            "title: t\nrecordings:\n  - id: r\n    simulate: {{sample_rate_hz: 200, duration_s: 4, seed: 3, sources: [{{name: s, kind: sine, frequency_hz: 20, amplitude: 3}}, {{name: n, kind: noise, amplitude: 0.1}}], mixing: {{s: [1, 1]}}}}\nanalyses:\n  - {{id: p, kind: spectra, recordings: [r], resolution_hz: 1{units}}}\n"
+        )
+    };
+    let run = |name: &str, units: &str| {
+        let path = t.path().join(format!("{name}.yaml"));
+        std::fs::write(&path, spec(units)).unwrap();
+        let plan = gearlab::plan(&path).map_err(|e| e.to_string())?;
+        let r = gearlab::execute(&plan);
+        r.analyses[0].result.as_ref().map(|_| r.results_json()).map_err(|e| e.message.clone())
+    };
+    let si = run("si", "").unwrap();
+    let g = run("g", ", units: {acceleration: g, db_reference: 1 µm/s^2}").unwrap();
+    let (a, b) = (&si["analyses"][0], &g["analyses"][0]);
+    let (p_si, p_g) = (f64s(&a["recordings"][0]["channels"]["s"]), f64s(&b["recordings"][0]["channels"]["s"]));
+    assert!(p_si.len() > 50 && p_si.len() == p_g.len());
+    for (x, y) in p_si.iter().zip(&p_g) {
+        assert!((y - x / (9.80665f64 * 9.80665)).abs() <= 1e-12 * x.abs(), "{y} g²/Hz from {x} (m/s²)²/Hz");
+    }
+    assert_eq!(b["units"]["psd_unit"], "g²/Hz");
+    assert_eq!(b["units"]["db_reference"], "1 (µm/s²)²/Hz");
+    // The 20 Hz line's level against the reference, from the SI PSD.
+    let f = f64s(&b["frequencies_hz"]);
+    let k = f.iter().position(|v| (*v - 20.0).abs() < 1e-9).unwrap();
+    let rendered =
+        gearlab::report::render(&gearlab::execute(&gearlab::plan(&t.path().join("g.yaml")).unwrap())).unwrap();
+    let svg = rendered
+        .files
+        .iter()
+        .find(|(n, _)| n.ends_with(".svg"))
+        .map(|(_, b)| String::from_utf8_lossy(b).to_string())
+        .unwrap();
+    assert!(svg.contains("PSD (dB re 1 (µm/s²)²/Hz)"), "the axis names its reference");
+    let csv = rendered
+        .files
+        .iter()
+        .find(|(n, _)| n.ends_with("figure-1-1.csv"))
+        .map(|(_, b)| String::from_utf8_lossy(b).to_string())
+        .unwrap();
+    let at20: f64 = csv
+        .lines()
+        .find(|l| l.split(',').nth(1).is_some_and(|x| x.parse::<f64>().is_ok_and(|x| (x - 20.0).abs() < 1e-9)))
+        .unwrap()
+        .split(',')
+        .nth(2)
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!((at20 - 10.0 * (p_si[k] / 1e-12).log10()).abs() < 1e-9, "{at20} dB");
+    let e = run("bad", ", units: {acceleration: mm/s}").unwrap_err();
+    assert!(e.contains("units.acceleration") && e.contains("not a unit of acceleration"), "{e}");
+}
+
+fn f64s(v: &Value) -> Vec<f64> {
+    v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
+}

@@ -162,7 +162,6 @@ pub struct Results {
 /// The text, the parameters and the overlay.
 pub fn present(r: &Results) -> Vec<Block> {
     let (k, mass, fn_hz, eta, thesis_k) = (r.stiffness_n_per_m, r.mass_kg, r.natural_frequency_hz, r.loss_factor, r.mean_receptance_stiffness_n_per_m);
-    let xy = |v: &[f64]| r.frequencies_hz.iter().copied().zip(v.iter().copied()).collect::<Vec<_>>();
     vec![
         Block::Text(format!(
             "Dynamic stiffness D = 1/H fitted as k − m·ω² over the stiffness band {}–{} Hz{} ({} points{}).",
@@ -182,12 +181,49 @@ pub fn present(r: &Results) -> Vec<Block> {
             ],
         )),
         Block::Figures {
-            caption: "Measured receptance with the identified SDOF model (cf. figure 4-8)".into(),
-            plots: vec![Plot::Xy(XyPlot::new("Point receptance", "Frequency (Hz)", "Receptance (dB re 1 m/N)", vec![
-                // The smooth model over the noisy measurement, so both show where they coincide.
-                Series { name: if r.exponential_window_s.is_some() { "estimated (windowed)".into() } else { "measured".into() }, colour: 0, points: xy(&r.measured_db), style: Style::Line },
-                Series { name: "SDOF model".into(), colour: 1, points: xy(&r.model_db), style: Style::Line },
-            ]))],
+            caption: format!(
+                "Measured receptance with the identified SDOF model (cf. figure 4-8), the bands the fit uses shaded, and the two asymptotes it stands on: the stiffness line 1/k (k = {} N/m) below resonance{}",
+                num::sig(k, 4),
+                if mass > 0.0 { format!(" and the mass line 1/(m·ω²) (m = {} kg, −40 dB per decade) above it; they meet at √(k/m)/2π = {} Hz", num::sig(mass, 4), num::fixed(fn_hz, 1)) } else { String::new() }
+            ),
+            plots: vec![Plot::Xy(figure(r))],
         },
     ]
+}
+
+/// The point receptance with its model, the fit's bands and the stiffness and mass lines (in dB re 1 m/N:
+/// −20·log10 k, and −20·log10(m·ω²), a straight line of −40 dB per decade on the log-frequency axis).
+fn figure(r: &Results) -> XyPlot {
+    let xy = |v: &[f64]| r.frequencies_hz.iter().copied().zip(v.iter().copied()).collect::<Vec<_>>();
+    let (k, mass) = (r.stiffness_n_per_m, r.mass_kg);
+    let mut p = XyPlot::new("Point receptance", "Frequency (Hz)", "Receptance (dB re 1 m/N)", vec![
+        // The smooth model over the noisy measurement, so both show where they coincide.
+        Series { name: if r.exponential_window_s.is_some() { "estimated (windowed)".into() } else { "measured".into() }, colour: 0, points: xy(&r.measured_db), style: Style::Line },
+        Series { name: "SDOF model".into(), colour: 1, points: xy(&r.model_db), style: Style::Line },
+    ]);
+    let (f0, f1) = (r.frequencies_hz.first().copied().unwrap_or(1.0), r.frequencies_hz.last().copied().unwrap_or(1.0));
+    p.x_log = f0 > 0.0 && f1 >= 10.0 * f0;
+    // The receptance's own range: the asymptotes are drawn inside it (clipped), never widen it.
+    let finite = r.measured_db.iter().chain(&r.model_db).copied().filter(|v| v.is_finite());
+    let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |a, v| (a.0.min(v), a.1.max(v)));
+    if hi > lo {
+        p.y_range = Some(((lo / 10.0).floor() * 10.0, (hi / 10.0).ceil() * 10.0));
+    }
+    p.bands.push(crate::plot::Band { from: r.stiffness_band_hz[0], to: r.stiffness_band_hz[1], label: "stiffness band".into() });
+    if let Some(b) = r.mass_band_hz {
+        p.bands.push(crate::plot::Band { from: b[0], to: b[1], label: "mass band".into() });
+    }
+    let db = |x: f64| -20.0 * x.log10();
+    if k > 0.0 {
+        p.lines.push(crate::plot::RefLine { name: "1/k".into(), from: (f0, db(k)), to: (f1, db(k)), colour: 2, dash: 1 });
+    }
+    if mass > 0.0 && p.x_log {
+        let at = |f: f64| db(mass * (std::f64::consts::TAU * f).powi(2));
+        p.lines.push(crate::plot::RefLine { name: "1/(m·ω²)".into(), from: (f0, at(f0)), to: (f1, at(f1)), colour: 3, dash: 2 });
+    } else if mass > 0.0 {
+        // On a linear frequency axis the mass line is a curve.
+        let pts = r.frequencies_hz.iter().filter(|f| **f > 0.0).map(|&f| (f, db(mass * (std::f64::consts::TAU * f).powi(2)))).collect();
+        p.series.push(Series { name: "mass line 1/(m·ω²)".into(), colour: 3, points: pts, style: Style::Line });
+    }
+    p
 }

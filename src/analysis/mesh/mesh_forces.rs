@@ -712,6 +712,22 @@ pub fn present(r: &Results) -> Vec<Block> {
         vec![line("sun–planet", 0, &|p| p.sun_planet.dynamic_factor), line("ring–planet", 1, &|p| p.ring_planet.dynamic_factor)],
     );
     df.x_log = by_torque && r.points.iter().all(|p| p.torque_nm > 0.0);
+    // Where the light-load points (teeth apart, impacts) reach tens while loaded meshes stay near 1, a log
+    // axis shows both; the static force (DF = 1) is the reference line.
+    let dfs = r.points.iter().flat_map(|p| [p.sun_planet.dynamic_factor, p.ring_planet.dynamic_factor]).filter(|v| v.is_finite());
+    let (lo, hi) = dfs.fold((f64::INFINITY, 0.0f64), |a, v| (a.0.min(v), a.1.max(v)));
+    df.y_log = lo > 0.0 && hi >= 8.0 * lo;
+    // The range holds the reference line DF = 1.
+    let base = lo.min(1.0);
+    if hi > 0.0 && base.is_finite() {
+        let span = (hi - base).max(0.1);
+        df.y_range = Some(if df.y_log { (base / 1.15, hi * 1.15) } else { ((base - 0.05 * span).max(0.0), hi + 0.05 * span) });
+    }
+    let xs = r.points.iter().map(x_of).filter(|x| x.is_finite());
+    let (x0, x1) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |a, x| (a.0.min(x), a.1.max(x)));
+    if x1 > x0 {
+        df.lines.push(crate::plot::RefLine { name: "static (DF = 1)".into(), from: (x0, 1.0), to: (x1, 1.0), colour: 7, dash: 1 });
+    }
     let mut sep = XyPlot::new(
         "Tooth separation",
         x_label,
@@ -766,6 +782,6 @@ pub fn present(r: &Results) -> Vec<Block> {
             ),
             plots: vec![Plot::Xy(hist)],
         },
-        Block::Figures { caption: format!("Dynamic factor of the sun–planet and ring–planet meshes and the time their teeth spend apart, against {}", if by_torque { "the input torque" } else { "carrier speed" }), plots: vec![Plot::Xy(df), Plot::Xy(sep)] },
+        Block::Figures { caption: format!("Dynamic factor of the sun–planet and ring–planet meshes{} and the time their teeth spend apart, against {}", if df.y_log { " (logarithmic: the light-load points with the teeth apart are tens of times the loaded ones)" } else { "" }, if by_torque { "the input torque" } else { "carrier speed" }), plots: vec![Plot::Xy(df), Plot::Xy(sep)] },
     ]
 }

@@ -371,8 +371,11 @@ pub fn present(r: &Results) -> Vec<Block> {
         let mut series = Vec::new();
         let mut phase = Vec::new();
         let mut peaks = Vec::new();
+        // One row per receptance, one column per speed (the tidy CSV is long: one row per peak).
+        let mut row = vec![Cell::text(c.label.clone())];
+        row.extend(c.speeds.iter().map(|cs| Cell::values(&cs.peaks_hz, cs.peaks_hz.iter().map(|p| num::fixed(*p, 2)).collect::<Vec<_>>().join(", "))));
+        rows.push(row);
         for (si, cs) in c.speeds.iter().enumerate() {
-            rows.push(vec![Cell::text(c.label.clone()), Cell::short(cs.speed_rpm), Cell::values(&cs.peaks_hz, cs.peaks_hz.iter().map(|p| num::fixed(*p, 2)).collect::<Vec<_>>().join(", "))]);
             for (k, (f, d)) in cs.peaks_hz.iter().zip(&cs.peaks_db).enumerate() {
                 tidy.push(vec![Datum::Text(c.label.clone()), Datum::Num(cs.speed_rpm), Datum::Num((k + 1) as f64), Datum::Num(*f), Datum::Num(*d)]);
             }
@@ -388,8 +391,9 @@ pub fn present(r: &Results) -> Vec<Block> {
         let log = freqs[0] > 0.0 && freqs[freqs.len() - 1] >= 10.0 * freqs[0];
         mag.x_log = log;
         ph.x_log = log;
-        bode.push((c.label.clone(), vec![Plot::Stack(vec![mag, ph])]));
+        bode.push(vec![mag, ph]);
     }
+
     let methods = &r.method;
     let uff = Block::File {
         path: "receptances.uff".into(),
@@ -412,14 +416,44 @@ pub fn present(r: &Results) -> Vec<Block> {
             num::short(r.peak_prominence_db)
         ) + &r.noise.as_ref().map(|n| format!(" Synthetic measurements: every receptance carries complex noise of {} % RMS (each value times 1 + {}·(n₁ + i·n₂)/√2, n₁ and n₂ standard normal, seed {}), here and in the UFF file.", num::short(100.0 * n.level), num::short(n.level), n.seed)).unwrap_or_default()),
         Block::Table(
-            Table::new("Receptance peaks", vec!["Receptance".into(), "Speed (rpm)".into(), "Peaks (Hz)".into()], rows)
+            Table::new("Receptance peaks (Hz) at each carrier speed", std::iter::once("Receptance".to_string()).chain(r.curves.first().into_iter().flat_map(|c| &c.speeds).map(|s| format!("{} rpm", num::short(s.speed_rpm)))).map(Into::into).collect(), rows)
                 .with_tidy(Tidy { columns: ["receptance", "speed_rpm", "peak", "frequency_hz", "magnitude_db"].map(String::from).to_vec(), rows: tidy }),
         ),
     ]
     .into_iter()
     .chain(std::iter::once(uff))
-    .chain(bode.into_iter().map(|(label, plots)| Block::Figures { caption: format!("Receptance {label}: magnitude in dB with its peaks (▽) above the phase on one frequency axis (Bode), one colour per carrier speed (cf. thesis figures 4-16 to 4-19)"), plots }))
+    .chain(small_multiples(r, bode))
     .collect()
+}
+
+/// The receptances' Bode plots as small multiples: one figure, one Bode plot each, on the same magnitude
+/// axis so that they compare at a glance, the speeds' legend under the first only.
+fn small_multiples(r: &Results, bode: Vec<Vec<XyPlot>>) -> Option<Block> {
+    let finite = r.curves.iter().flat_map(|c| &c.speeds).flat_map(|s| s.magnitude_db.iter().flatten()).filter(|v| v.is_finite());
+    let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
+    let shared = (bode.len() > 1 && hi > lo).then(|| ((lo / 10.0).floor() * 10.0, (hi / 10.0).ceil() * 10.0 + 0.06 * (hi - lo)));
+    let several = bode.len() > 1;
+    let plots: Vec<Plot> = bode
+        .into_iter()
+        .enumerate()
+        .map(|(k, mut stack)| {
+            if let Some(range) = shared {
+                stack[0].y_range = Some(range);
+            }
+            if k > 0 {
+                stack.iter_mut().for_each(|p| p.legend = false);
+            }
+            Plot::Stack(stack)
+        })
+        .collect();
+    (!plots.is_empty()).then(|| Block::Figures {
+        caption: if several {
+            format!("Receptances {}: one Bode plot each, magnitude in dB with its peaks (▽) above the phase on one frequency axis, every magnitude on the same scale; one colour per carrier speed, named under the first (cf. thesis figures 4-16 to 4-19)", r.curves.iter().map(|c| c.label.as_str()).collect::<Vec<_>>().join(", "))
+        } else {
+            format!("Receptance {}: magnitude in dB with its peaks (▽) above the phase on one frequency axis (Bode), one colour per carrier speed (cf. thesis figures 4-16 to 4-19)", r.curves.iter().map(|c| c.label.as_str()).collect::<String>())
+        },
+        plots,
+    })
 }
 
 /// The receptances as UFF 58: magnitude and phase back to complex values (frequencies where either is

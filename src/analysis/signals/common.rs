@@ -167,3 +167,134 @@ impl Tacho {
         }
     }
 }
+
+/// `units:` what a kind's channels measure and how their spectra are shown: `{acceleration: g}`,
+/// `{velocity: mm/s, db_reference: 1e-9 m/s}`. The readers deliver SI (a file's units converted; a CSV
+/// or WAV without units read as SI), so the channels are in the quantity's SI unit.
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct UnitsSpec {
+    /// The channels are accelerations, shown in this unit (`g`, `m/s^2`, `mm/s^2`, …).
+    #[serde(default)]
+    pub acceleration: Option<S<String>>,
+    /// The channels are velocities, shown in this unit (`m/s`, `mm/s`, `in/s`, …).
+    #[serde(default)]
+    pub velocity: Option<S<String>>,
+    /// The channels are displacements, shown in this unit (`m`, `mm`, `µm`, …).
+    #[serde(default)]
+    pub displacement: Option<S<String>>,
+    /// The channels are forces, shown in this unit (`N`, `kN`, `lbf`).
+    #[serde(default)]
+    pub force: Option<S<String>>,
+    /// The channels are pressures, shown in this unit (`Pa`, …).
+    #[serde(default)]
+    pub pressure: Option<S<String>>,
+    /// The channels are voltages, shown in this unit (`V`, `mV`).
+    #[serde(default)]
+    pub voltage: Option<S<String>>,
+    /// The reference of the dB levels: a number and a unit of the same quantity (`1 µm/s^2`, `1e-6 m/s^2`,
+    /// `1 g`); default 1 of the unit shown.
+    #[serde(default)]
+    pub db_reference: Option<S<String>>,
+}
+
+/// The units a spectrum is shown in, resolved from [`UnitsSpec`].
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+pub struct ShownUnits {
+    /// What the channels measure: `acceleration`, `velocity`, ….
+    pub quantity: String,
+    /// The unit shown, as given (e.g. `g`).
+    pub unit: String,
+    /// What one of it is in SI (g: 9.80665).
+    pub si_factor: f64,
+    /// The PSD unit shown, e.g. `g²/Hz`.
+    pub psd_unit: String,
+    /// The dB reference of a PSD level, e.g. `1 g²/Hz` or `1 (µm/s²)²/Hz`.
+    pub db_reference: String,
+    /// The reference amplitude in SI (its square per hertz is 0 dB).
+    pub reference_si: f64,
+}
+
+impl ShownUnits {
+    /// A PSD level in dB re the reference, from the PSD in SI units²/Hz.
+    pub fn db(&self, psd_si: f64) -> f64 {
+        10.0 * (psd_si / (self.reference_si * self.reference_si)).max(1e-300).log10()
+    }
+}
+
+/// A unit's text with its powers as superscripts (`m/s^2` → `m/s²`).
+fn pretty(unit: &str) -> String {
+    unit.replace("^-2", "⁻²").replace("^-1", "⁻¹").replace("^2", "²").replace("^3", "³").replace("**2", "²")
+}
+
+/// `u²` for a unit's text: `g²`, `(m/s²)²`.
+fn squared(unit: &str) -> String {
+    if unit.chars().any(|c| matches!(c, '/' | ' ' | '*' | '·' | '^' | '²' | '³' | '⁻')) {
+        format!("({unit})²")
+    } else {
+        format!("{unit}²")
+    }
+}
+
+/// Why a `units:` block is refused: the field at fault (none: the block), its path under `units`, the
+/// message and a hint.
+type UnitsError<'a> = (Option<&'a S<String>>, String, String, Option<String>);
+
+impl UnitsSpec {
+    /// Checks and resolves a `units:` block, with a located error.
+    pub fn resolve(spec: &S<UnitsSpec>, ctx: &CheckCtx) -> Result<ShownUnits> {
+        spec.value.shown().map_err(|(at, field, msg, hint)| match at {
+            Some(at) => ctx.error(at, &field, msg, hint),
+            None => ctx.error(spec, &field, msg, hint),
+        })
+    }
+
+    /// The units: one quantity, a unit of its dimension, a reference of the same dimension.
+    pub fn shown(&self) -> std::result::Result<ShownUnits, UnitsError<'_>> {
+        use crate::recording::units::parse;
+        let given: Vec<(&str, &S<String>, [i8; 4])> = [
+            ("acceleration", &self.acceleration, [1, 0, -2, 0]),
+            ("velocity", &self.velocity, [1, 0, -1, 0]),
+            ("displacement", &self.displacement, [1, 0, 0, 0]),
+            ("force", &self.force, [1, 1, -2, 0]),
+            ("pressure", &self.pressure, [-1, 1, -2, 0]),
+            ("voltage", &self.voltage, [2, 1, -3, -1]),
+        ]
+        .into_iter()
+        .filter_map(|(q, u, d)| u.as_ref().map(|u| (q, u, d)))
+        .collect();
+        let [(quantity, unit, dim)] = given[..] else {
+            let msg = format!("give one quantity and the unit to show it in, got {}", given.len());
+            let hint = "e.g. `units: {acceleration: g}`; quantities: acceleration, velocity, displacement, force, pressure, voltage";
+            return Err((given.get(1).map(|g| g.1), "units".into(), msg, Some(hint.into())));
+        };
+        let u = parse(&unit.value).filter(|u| u.dim == dim).ok_or_else(|| {
+            let msg = format!("`{}` is not a unit of {quantity}", unit.value);
+            (Some(unit), format!("units.{quantity}"), msg, Some(crate::recording::UNITS_READ.to_string()))
+        })?;
+        let (reference_si, reference) = match &self.db_reference {
+            None => (u.factor, format!("1 {}", pretty(&unit.value))),
+            Some(r) => {
+                let text = r.value.trim();
+                let (number, rest) = match text.split_once(char::is_whitespace) {
+                    Some((a, b)) if a.parse::<f64>().is_ok() => (a.parse::<f64>().unwrap_or(1.0), b.trim()),
+                    _ => (1.0, text),
+                };
+                let ru = parse(rest).filter(|ru| ru.dim == dim && number.is_finite() && number > 0.0).ok_or_else(|| {
+                    let msg = format!("`{text}` is not a positive amount of {quantity}");
+                    (Some(r), "units.db_reference".to_string(), msg, Some(format!("e.g. `1 {}`", unit.value)))
+                })?;
+                (number * ru.factor, format!("{} {}", num::short(number), pretty(rest)))
+            }
+        };
+        let (n, ref_unit) = reference.split_once(' ').unwrap_or(("1", ""));
+        Ok(ShownUnits {
+            quantity: quantity.into(),
+            unit: unit.value.clone(),
+            si_factor: u.factor,
+            psd_unit: format!("{}/Hz", squared(&pretty(&unit.value))),
+            db_reference: format!("{n} {}/Hz", squared(ref_unit)),
+            reference_si,
+        })
+    }
+}

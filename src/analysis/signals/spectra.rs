@@ -18,6 +18,7 @@ use crate::analysis::signals::common::Marker;
 use crate::analysis::signals::common::check_recordings;
 use crate::analysis::signals::common::check_welch;
 use crate::analysis::signals::common::gear_markers;
+use crate::analysis::signals::common::{ShownUnits, UnitsSpec};
 
 /// `spectra` parameters.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
@@ -51,6 +52,11 @@ pub struct Spec {
     /// Plot over a logarithmic frequency axis, from the first frequency above 0 (default false: linear).
     #[serde(default)]
     pub log_frequency: Option<bool>,
+    /// What the channels measure and the units and dB reference to show their PSDs in, e.g.
+    /// `{acceleration: g}` or `{acceleration: m/s^2, db_reference: 1 µm/s^2}` (default: the recordings'
+    /// SI values, dB re 1 unit²/Hz).
+    #[serde(default)]
+    pub units: Option<S<UnitsSpec>>,
 }
 
 impl Spec {
@@ -100,6 +106,9 @@ impl Kind for Spec {
                 return Err(ctx.error(o, "overlap", "must be from 0 to 0.95", None));
             }
         }
+        if let Some(u) = &self.units {
+            UnitsSpec::resolve(u, ctx)?;
+        }
         Ok(())
     }
 
@@ -119,6 +128,9 @@ impl Kind for Spec {
         let mut out = Vec::new();
         let mut first = None;
         let harmonics = self.mesh_harmonics.as_ref().map_or(2, |h| h.value);
+        // Checked in `check`: a block that does not resolve never gets here.
+        let shown = self.units.as_ref().and_then(|u| u.value.shown().ok());
+        let scale = shown.as_ref().map_or(1.0, |u| 1.0 / (u.si_factor * u.si_factor));
         for r in &recs {
             let w = self.welch(r.sample_rate_hz);
             first.get_or_insert(w);
@@ -129,7 +141,7 @@ impl Kind for Spec {
             for c in &channels {
                 let x = r.channel(c).ok_or_else(|| crate::error::Error::Internal(format!("recording `{}` has no channel `{c}`", r.id)))?;
                 let p = w.psd(x);
-                let db = |k: usize| 10.0 * p[k].max(1e-300).log10();
+                let db = |k: usize| shown.as_ref().map_or_else(|| 10.0 * p[k].max(1e-300).log10(), |u| u.db(p[k]));
                 if let Some(fm) = fm {
                     let (lo, hi) = (0.95 * fm, 1.05 * fm);
                     let band = f.iter().enumerate().filter(|(_, v)| **v >= lo && **v <= hi).max_by(|a, b| p[a.0].total_cmp(&p[b.0]));
@@ -150,7 +162,7 @@ impl Kind for Spec {
                         peaks.insert(c.clone(), MeshPeak { frequency_hz: Some(f[k]), level_db: Some(db(k)), predicted_hz: fm, note: None, near_modes });
                     }
                 }
-                chans.insert(c.clone(), p.iter().map(|v| num::json(*v)).collect());
+                chans.insert(c.clone(), p.iter().map(|v| num::json(*v * scale)).collect());
             }
             out.push(RecordingPsd { id: r.id.clone(), source: r.source.clone(), sample_rate_hz: r.sample_rate_hz, achieved_rate_hz: r.achieved_rate_hz, condition: r.condition.clone(), frequencies_hz: f, channels: chans, mesh_peak: peaks, markers: gear_markers(ctx.plant, r, harmonics).into_iter().map(|(frequency_hz, label)| Marker { frequency_hz, label }).collect() });
         }
@@ -166,6 +178,7 @@ impl Kind for Spec {
             markers,
             max_frequency_hz: fmax,
             log_frequency: self.log_frequency.unwrap_or(false),
+            units: shown,
         };
         Ok(r)
     }
@@ -189,6 +202,8 @@ pub struct Results {
     pub max_frequency_hz: f64,
     /// Whether the plots' frequency axis is logarithmic.
     pub log_frequency: bool,
+    /// The units the PSDs and levels are in (`units:`); none: the recordings' SI values, dB re 1 unit²/Hz.
+    pub units: Option<ShownUnits>,
 }
 
 /// Welch's settings.
@@ -225,7 +240,7 @@ pub struct RecordingPsd {
     pub condition: BTreeMap<String, f64>,
     /// Its PSD frequencies, Hz.
     pub frequencies_hz: Vec<f64>,
-    /// PSD per channel, unit²/Hz.
+    /// PSD per channel, in the units shown (`units.psd_unit`; without `units:`, SI unit²/Hz).
     pub channels: BTreeMap<String, Vec<Option<f64>>>,
     /// The mesh peak per channel (with teeth and `carrier_rpm`).
     pub mesh_peak: BTreeMap<String, MeshPeak>,
@@ -238,7 +253,7 @@ pub struct RecordingPsd {
 pub struct MeshPeak {
     /// Its frequency, Hz (null without power in the band).
     pub frequency_hz: Option<f64>,
-    /// Its level, dB re 1 unit²/Hz.
+    /// Its level, dB re `units.db_reference` (without `units:`, 1 unit²/Hz).
     pub level_db: Option<f64>,
     /// Eq. 6.1's mesh frequency, Hz.
     pub predicted_hz: f64,
@@ -254,7 +269,7 @@ pub struct MeshPeak {
 pub struct NearMode {
     /// The model's natural frequency, Hz.
     pub natural_frequency_hz: f64,
-    /// The level there, dB re 1 unit²/Hz.
+    /// The level there, dB re `units.db_reference` (without `units:`, 1 unit²/Hz).
     pub level_db: f64,
     /// Where, Hz.
     pub at_hz: f64,
@@ -263,6 +278,9 @@ pub struct NearMode {
 /// The text, the mesh-peak table and the PSD plots.
 pub fn present(r: &Results) -> Vec<Block> {
     let w = &r.welch;
+    // A PSD value as stored (in the units shown) to its level in dB re the reference.
+    let level = |v: f64| r.units.as_ref().map_or_else(|| 10.0 * v.log10(), |u| u.db(v * u.si_factor * u.si_factor));
+    let db_label = format!("dB re {}", r.units.as_ref().map_or("1 unit²/Hz", |u| u.db_reference.as_str()));
     let mut rows = Vec::new();
     let mut per_channel: Vec<Vec<Series>> = vec![Vec::new(); r.channels.len()];
     for (ri, rec) in r.recordings.iter().enumerate() {
@@ -278,18 +296,25 @@ pub fn present(r: &Results) -> Vec<Block> {
             }
             let p = rec.channels.get(c).map(Vec::as_slice).unwrap_or_default();
             // Zero PSD values have no level in dB: left out of the plot rather than drawn at −3000 dB.
-            let points = rec.frequencies_hz.iter().zip(p).skip(1).filter_map(|(f, v)| v.filter(|v| *v > 0.0).map(|v| (*f, 10.0 * v.log10()))).collect();
+            let points = rec.frequencies_hz.iter().zip(p).skip(1).filter_map(|(f, v)| v.filter(|v| *v > 0.0).map(|v| (*f, level(v)))).collect();
             per_channel[ci].push(Series { name: rec.id.clone(), colour: ri, points, style: Style::Line });
         }
     }
     let mut blocks = vec![Block::Text(format!(
-        "Welch power spectral densities: {} Hamming window of {} samples ({} Hz resolution at {} Hz), {} samples overlap, {}, one-sided density scaling — scipy.signal.welch's definition. Recordings: {}.",
+        "Welch power spectral densities: {} Hamming window of {} samples ({} Hz resolution at {} Hz), {} samples overlap, {}, one-sided density scaling — scipy.signal.welch's definition{}. Recordings: {}.",
         if w.window.contains("symmetric") { "symmetric (MATLAB)" } else { "periodic (scipy)" },
         w.nperseg,
         num::short(w.sample_rate_hz / w.nperseg as f64),
         num::short(w.sample_rate_hz),
         w.noverlap,
         if w.detrend == "constant" { "segment means removed" } else { "no detrending" },
+        r.units.as_ref().map_or_else(
+            || "; the recordings' values as read (SI where the file names its units), levels in dB re 1 unit²/Hz".to_string(),
+            |u| {
+                let si = match u.quantity.as_str() { "acceleration" => "m/s²", "velocity" => "m/s", "displacement" => "m", "force" => "N", "pressure" => "Pa", _ => "V" };
+                format!("; the channels are {}s, shown in {} (1 {} = {} {si}), levels in dB re {}", u.quantity, u.psd_unit, u.unit, num::sig(u.si_factor, 6), u.db_reference)
+            }
+        ),
         r.recordings.iter().map(|rec| {
             let cond: Vec<String> = rec.condition.iter().map(|(k, v)| format!("{k} {}", num::short(*v))).collect();
             let rate = rec.achieved_rate_hz.map(|a| format!(", raw rate {} Hz resampled to {} Hz", num::sig(a, 6), num::short(rec.sample_rate_hz))).unwrap_or_default();
@@ -299,22 +324,38 @@ pub fn present(r: &Results) -> Vec<Block> {
     if !rows.is_empty() {
         blocks.push(Block::Table(Table::new(
             "Mesh-frequency peak (largest PSD within ±5 % of eq. 6.1) and the PSD near the model's natural frequencies",
-            vec!["Recording".into(), "Channel".into(), Column::keyed("Predicted f_m (Hz)", "predicted_mesh_hz"), Column::keyed("Peak (Hz)", "peak_hz"), Column::keyed("Level (dB re 1 unit²/Hz)", "level_db"), Column::keyed("Near natural frequencies", "near_natural_frequencies")],
+            vec!["Recording".into(), "Channel".into(), Column::keyed("Predicted f_m (Hz)", "predicted_mesh_hz"), Column::keyed("Peak (Hz)", "peak_hz"), Column::keyed(format!("Level ({db_label})"), "level_db"), Column::keyed("Near natural frequencies", "near_natural_frequencies")],
             rows,
         )));
     }
+    let several = r.recordings.len() > 1;
+    let plots = psd_plots(r, per_channel, &db_label);
+    let maps = colour_maps(r, &level, &db_label);
+    blocks.push(Block::Figures { caption: if several { "PSDs, one colour per recording (legend under the first panel); ▽ in a recording's colour: its own carrier and sun rotation, mesh frequency and harmonics (from its speed); grey lines: the model's natural frequencies n1, n2, …" } else { "PSDs; grey lines: carrier (f_c) and sun (f_s) rotation, mesh frequency (f_m) and harmonics, and the model's natural frequencies n1, n2, …" }.into(), plots });
+    if let Some((key, plots)) = maps {
+        blocks.push(Block::Figures {
+            caption: format!(
+                "The PSDs as a colour map over the recordings' {key} (one band per recording, reaching halfway to its neighbours; colour: {db_label}, the top 60 dB){}",
+                if key == "carrier_rpm" { "; dashed: the carrier and sun rotation and the mesh frequency and harmonics, which move with speed" } else { "" }
+            ),
+            plots,
+        });
+    }
+    blocks
+}
+
+/// One PSD plot per channel: every recording's curve; with one recording its rotation and mesh lines, with
+/// several each recording's own as ▽ on its curve in its colour; one legend, under the first.
+fn psd_plots(r: &Results, per_channel: Vec<Vec<Series>>, db_label: &str) -> Vec<Plot> {
     let fmax = r.max_frequency_hz;
-    // With one recording its rotation and mesh lines are grey lines; with several each recording marks its own
-    // as ▽ on its curve in its colour, and the grey lines are the natural frequencies only.
     let several = r.recordings.len() > 1;
     let markers: Vec<(f64, String)> = r.markers.iter().filter(|m| !several || m.label.starts_with('n')).map(|m| (m.frequency_hz, m.label.clone())).collect();
-    let plots = r
-        .channels
+    r.channels
         .iter()
         .zip(per_channel)
         .enumerate()
         .map(|(ci, (c, series))| {
-            let mut p = XyPlot::new(format!("PSD, {c}"), "Frequency (Hz)", "PSD (dB re 1 unit²/Hz)", series);
+            let mut p = XyPlot::new(format!("PSD, {c}"), "Frequency (Hz)", format!("PSD ({db_label})"), series);
             let lo = p.series.iter().flat_map(|s| s.points.iter().filter(|q| q.0 <= fmax).map(|q| q.1)).fold(f64::INFINITY, f64::min);
             let hi = p.series.iter().flat_map(|s| s.points.iter().filter(|q| q.0 <= fmax).map(|q| q.1)).fold(f64::NEG_INFINITY, f64::max);
             p.x_range = Some((0.0, fmax));
@@ -339,7 +380,87 @@ pub fn present(r: &Results) -> Vec<Block> {
             p.legend = ci == 0;
             Plot::Xy(p)
         })
+        .collect()
+}
+
+/// An axis label for a recording condition: its name with the unit its suffix names.
+fn condition_label(key: &str) -> String {
+    let units = [("_rpm", "rpm"), ("_ohm", "Ω"), ("_nm", "N·m"), ("_hz", "Hz"), ("_kw", "kW"), ("_w", "W"), ("_c", "°C")];
+    match units.iter().find(|(s, _)| key.ends_with(s)) {
+        Some((s, u)) => {
+            let name = key[..key.len() - s.len()].replace('_', " ");
+            let name = if name == "carrier" { "carrier speed".to_string() } else { name };
+            let mut c = name.chars();
+            format!("{}{} ({u})", c.next().map(|c| c.to_uppercase().to_string()).unwrap_or_default(), c.as_str())
+        }
+        None => format!("{} (–)", key.replace('_', " ")),
+    }
+}
+
+/// The condition the recordings differ in, for a colour map: `carrier_rpm` when it differs, else the first
+/// that differs among those every recording has; none with fewer than three recordings.
+fn map_key(r: &Results) -> Option<String> {
+    if r.recordings.len() < 3 {
+        return None;
+    }
+    let keys = r.recordings[0].condition.keys().filter(|k| r.recordings.iter().all(|rec| rec.condition.contains_key(*k)));
+    let varies = |k: &String| {
+        let mut v: Vec<f64> = r.recordings.iter().map(|rec| rec.condition[k]).collect();
+        v.sort_by(f64::total_cmp);
+        v.dedup();
+        v.len() == r.recordings.len()
+    };
+    let keys: Vec<&String> = keys.filter(|k| varies(k)).collect();
+    keys.iter().find(|k| k.as_str() == "carrier_rpm").or(keys.first()).map(|k| k.to_string())
+}
+
+/// One colour map per channel: frequency across, the recordings' condition up, the PSD level as colour,
+/// on a regular grid of rows each taking the nearest recording (so unevenly spaced conditions keep their
+/// places); over carrier speed, the rotation and mesh lines of the gear.
+fn colour_maps(r: &Results, level: &dyn Fn(f64) -> f64, db_label: &str) -> Option<(String, Vec<Plot>)> {
+    let key = map_key(r)?;
+    let mut recs: Vec<(f64, &RecordingPsd)> = r.recordings.iter().map(|rec| (rec.condition[&key], rec)).collect();
+    recs.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let f = &recs[0].1.frequencies_hz;
+    if recs.iter().any(|(_, rec)| rec.frequencies_hz != *f) {
+        return None;
+    }
+    let cols: Vec<usize> = (1..f.len()).filter(|&k| f[k] <= r.max_frequency_hz).collect();
+    let (y0, y1) = (recs[0].0, recs[recs.len() - 1].0);
+    let gap = recs.windows(2).map(|w| w[1].0 - w[0].0).fold(f64::INFINITY, f64::min);
+    let (lo, hi) = (y0 - gap / 2.0, y1 + gap / 2.0);
+    let rows = 120usize;
+    let ys: Vec<f64> = (0..rows).map(|i| lo + (i as f64 + 0.5) * (hi - lo) / rows as f64).collect();
+    let nearest = |y: f64| recs.iter().min_by(|a, b| (a.0 - y).abs().total_cmp(&(b.0 - y).abs())).map(|x| x.1);
+    let plots = r
+        .channels
+        .iter()
+        .map(|c| {
+            let values: Vec<Vec<f64>> = ys
+                .iter()
+                .map(|&y| {
+                    let p = nearest(y).and_then(|rec| rec.channels.get(c));
+                    cols.iter().map(|&k| p.and_then(|p| p[k]).filter(|v| *v > 0.0).map_or(f64::NAN, level)).collect()
+                })
+                .collect();
+            let top = values.iter().flatten().copied().filter(|v| v.is_finite()).fold(f64::NEG_INFINITY, f64::max);
+            let mut p = XyPlot::new(format!("PSD map, {c}"), "Frequency (Hz)", condition_label(&key), Vec::new());
+            let xs: Vec<f64> = cols.iter().map(|&k| f[k]).collect();
+            let dx = 0.5 * (xs[xs.len().saturating_sub(1)] - xs[0]) / (xs.len().max(2) - 1) as f64;
+            p.x_range = Some((xs[0] - dx, xs[xs.len() - 1] + dx));
+            p.y_range = Some((lo, hi));
+            p.raster = Some(Box::new(crate::plot::Raster { label: format!("PSD ({db_label})"), x: xs, y: ys.clone(), values, range: (top - 60.0, top) }));
+            if key == "carrier_rpm" {
+                let first = recs[0].1;
+                let rpm0 = recs[0].0;
+                for (k, m) in first.markers.iter().enumerate().filter(|_| rpm0 > 0.0) {
+                    let per = m.frequency_hz / rpm0;
+                    p.lines.push(crate::plot::RefLine { name: m.label.clone(), from: (per * lo, lo), to: (per * hi, hi), colour: 1, dash: k });
+                }
+            }
+            p.legend = false;
+            Plot::Xy(p)
+        })
         .collect();
-    blocks.push(Block::Figures { caption: if several { "PSDs, one colour per recording (legend under the first panel); ▽ in a recording's colour: its own carrier and sun rotation, mesh frequency and harmonics (from its speed); grey lines: the model's natural frequencies n1, n2, …" } else { "PSDs; grey lines: carrier (f_c) and sun (f_s) rotation, mesh frequency (f_m) and harmonics, and the model's natural frequencies n1, n2, …" }.into(), plots });
-    blocks
+    Some((key, plots))
 }

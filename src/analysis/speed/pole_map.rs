@@ -249,21 +249,37 @@ pub fn present(r: &Results) -> Vec<Block> {
         .map(|(k, (s, p))| Series { name: format!("{} rpm", num::short(*s)), colour: k, points: p.iter().filter(|q| q[1] >= 0.0).map(|q| (q[0], q[1])).collect(), style: Style::Points })
         .collect();
     let shades = (speeds.len() > 1).then(|| Shades { label: "Carrier speed (rpm)".into(), values: speeds.to_vec() });
-    let mut zoom = XyPlot::new("Poles near the imaginary axis", "Re(s) (1/s)", "Im(s) (rad/s)", series.clone());
-    let reach = flagged.iter().fold(30.0f64, |a, f| a.max(1.2 * f.pole[0]));
-    zoom.x_range = Some((-reach, reach));
-    let mut ims: Vec<f64> = poles.iter().flatten().map(|q| q[1]).filter(|&im| im > 0.0).collect();
-    ims.sort_by(f64::total_cmp);
-    zoom.y_range = Some((0.0, ims.get(ims.len() / 2).copied().unwrap_or(1.0) * 1.2));
     let mut full = XyPlot::new("Poles in the s-plane (upper half)", "Re(s) (1/s)", "Im(s) (rad/s)", series);
-    for p in [&mut full, &mut zoom] {
-        p.s_plane = true;
-        p.shades = shades.clone();
+    full.s_plane = true;
+    full.shades = shades.clone();
+    // The lightly damped region, as modal testing reads it: each oscillatory pole's damping ratio
+    // ζ = −Re(s)/|s| against its natural frequency |s|/2π, so poles that the s-plane squeezes onto its
+    // imaginary axis spread apart; a growing pole falls below ζ = 0.
+    let light: Vec<Series> = speeds
+        .iter()
+        .zip(poles)
+        .enumerate()
+        .map(|(k, (s, p))| Series {
+            name: format!("{} rpm", num::short(*s)),
+            colour: k,
+            points: p.iter().filter(|q| q[1] > 0.0).map(|q| (q[0].hypot(q[1]) / std::f64::consts::TAU, -100.0 * q[0] / q[0].hypot(q[1]))).collect(),
+            style: Style::Points,
+        })
+        .collect();
+    let mut zoom = XyPlot::new("Damping ratio against natural frequency", "Natural frequency (Hz)", "Damping ratio ζ (%)", light);
+    zoom.shades = shades.clone();
+    let (f_lo, f_hi) = zoom.series.iter().flat_map(|s| &s.points).fold((f64::INFINITY, 0.0f64), |a, q| (a.0.min(q.0), a.1.max(q.0)));
+    zoom.x_log = f_lo > 0.0 && f_hi >= 10.0 * f_lo;
+    let zetas = zoom.series.iter().flat_map(|s| &s.points).map(|q| q.1);
+    if zetas.fold(f64::INFINITY, f64::min) < 0.0 {
+        let top = zoom.series.iter().flat_map(|s| &s.points).map(|q| q.0).fold(0.0, f64::max);
+        zoom.lines.push(crate::plot::RefLine { name: "ζ = 0: growing below".into(), from: (0.0, 0.0), to: (top * 1.05, 0.0), colour: 0, dash: 1 });
+        zoom.lines[0].from.0 = if zoom.x_log { f_lo / 1.05 } else { 0.0 };
     }
     let plots: Vec<Plot> = [full, zoom].into_iter().map(Plot::Xy).filter(Plot::shows_data).collect();
     blocks.push(Block::Figures {
         caption: format!(
-            "Pole maps: all poles with Im(s) ≥ 0{}, with lines of constant damping ratio ζ and arcs of constant |s| (cf. thesis figure 4-21)",
+            "Pole maps: all poles with Im(s) ≥ 0{} in the s-plane with lines of constant damping ratio ζ and arcs of constant |s| (cf. thesis figure 4-21); beside it the oscillatory poles' damping ratio ζ = −Re(s)/|s| against their natural frequency |s|/2π, where the lightly damped poles the s-plane squeezes onto its imaginary axis spread apart (real poles are in the s-plane and the table only)",
             if shades.is_some() { ", coloured by carrier speed (colour bar)" } else { "" }
         ),
         plots,
