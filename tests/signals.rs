@@ -468,3 +468,43 @@ fn spectra_are_shown_in_the_units_and_db_reference_asked_for() {
 fn f64s(v: &Value) -> Vec<f64> {
     v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
 }
+
+/// PCA's coherence and eigenvector plots are drawn only where the component is above the noise floor: the
+/// floor is the median of the smallest eigenvalue (recomputed here from results.json), and a point of the
+/// virtual-coherence data is empty exactly where its component's eigenvalue is under floor + 10 dB.
+#[test]
+fn pca_plots_leave_out_components_at_the_noise_floor() {
+    let plan = gearlab::plan(Path::new("specs/pca-carrier-planet.yaml")).unwrap();
+    let report = gearlab::execute(&plan);
+    let r = report.results_json();
+    let a = r["analyses"].as_array().unwrap().iter().find(|a| a["kind"] == "pca").unwrap();
+    let ev: Vec<Vec<f64>> = a["eigenvalues"].as_array().unwrap().iter().map(f64s).collect();
+    let mut smallest: Vec<f64> = ev.iter().skip(1).map(|e| *e.last().unwrap()).collect();
+    smallest.sort_by(f64::total_cmp);
+    let floor = smallest[smallest.len() / 2];
+    assert!((a["noise_floor"].as_f64().unwrap() - floor).abs() <= 1e-12 * floor);
+    let threshold = floor * 10f64.powf(a["noise_floor_db"].as_f64().unwrap() / 10.0);
+    let id = a["id"].as_str().unwrap();
+    let rendered = gearlab::report::render(&report).unwrap();
+    let csv = rendered
+        .files
+        .iter()
+        .find(|(n, _)| n == &format!("figures/{id}/figure-2-1.csv"))
+        .map(|(_, b)| String::from_utf8_lossy(b).to_string())
+        .unwrap();
+    let f = f64s(&a["frequencies_hz"]);
+    let (mut shown, mut hidden) = (0, 0);
+    for line in csv.lines().skip(1) {
+        let cells: Vec<&str> = line.split(',').collect();
+        let j: usize = cells[0].trim_start_matches("PC").parse::<usize>().unwrap() - 1;
+        let k = f.iter().position(|x| (x - cells[1].parse::<f64>().unwrap()).abs() < 1e-9).unwrap();
+        let above = ev[k][j] >= threshold;
+        assert_eq!(!cells[2].is_empty(), above, "PC{} at {} Hz: λ = {} against {threshold}", j + 1, f[k], ev[k][j]);
+        if above {
+            shown += 1
+        } else {
+            hidden += 1
+        }
+    }
+    assert!(shown > 100 && hidden > 100, "{shown} shown, {hidden} left out");
+}

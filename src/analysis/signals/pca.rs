@@ -34,6 +34,11 @@ pub struct Spec {
     /// Plot up to this frequency (default Nyquist).
     #[serde(default)]
     pub max_frequency_hz: Option<S<f64>>,
+    /// Draw a component's virtual coherence and eigenvector only where its eigenvalue is at least this many
+    /// dB above the noise floor (the median over frequency of the smallest eigenvalue); default 10, 0 draws
+    /// everything.
+    #[serde(default)]
+    pub noise_floor_db: Option<S<f64>>,
 }
 
 /// The PCA of a set of channels.
@@ -117,6 +122,9 @@ impl Kind for Spec {
                 }
             }
         }
+        if let Some(n) = self.noise_floor_db.as_ref().filter(|n| !(0.0..=200.0).contains(&n.value)) {
+            return Err(ctx.error(n, "noise_floor_db", format!("must be from 0 (draw everything) to 200 dB, got {}", n.value), None));
+        }
         if let Some(b) = &self.bands {
             for (name, [lo, hi]) in &b.value.0 {
                 if !(lo.is_finite() && hi.is_finite() && *lo >= 0.0 && lo < hi && *hi <= r.sample_rate_hz / 2.0) {
@@ -155,7 +163,13 @@ impl Kind for Spec {
                 bands.push(Band { band: name.clone(), from_hz: *lo, to_hz: *hi, dominant_component: dom + 1, share: dshare / total, channel: names[ch].clone(), mean_virtual_coherence: vcm, peak_hz: f[kpk] });
             }
         }
+        // The noise floor: the median over frequency (0 Hz aside) of the smallest eigenvalue.
+        let mut smallest: Vec<f64> = p.eigenvalues.iter().skip(1).filter_map(|e| e.last().copied()).filter(|v| v.is_finite()).collect();
+        smallest.sort_by(f64::total_cmp);
+        let noise_floor = smallest.get(smallest.len() / 2).copied().unwrap_or(0.0);
         let res = Results {
+            noise_floor,
+            noise_floor_db: self.noise_floor_db.as_ref().map_or(10.0, |n| n.value),
             recording: r.id.clone(),
             frequencies_hz: f.clone(),
             channels: names,
@@ -197,6 +211,11 @@ pub struct Results {
     pub markers: Vec<super::common::Marker>,
     /// The plots' upper frequency, Hz.
     pub max_frequency_hz: f64,
+    /// The noise floor: the median over frequency of the smallest eigenvalue, unit²/Hz.
+    pub noise_floor: f64,
+    /// A component's coherence and eigenvector are drawn where its eigenvalue is this many dB above the
+    /// noise floor (0: everywhere).
+    pub noise_floor_db: f64,
 }
 
 /// The dominant component of one band.
@@ -240,24 +259,43 @@ pub fn present(p: &Results) -> Vec<Block> {
     let mut ev_plot = XyPlot::new("Principal-component spectra (eigenvalues)", "Frequency (Hz)", "Eigenvalue (dB re 1 unit²/Hz)", (0..m).map(|j| Series { name: format!("PC{}", j + 1), colour: j, points: f.iter().enumerate().skip(1).map(|(k, x)| (*x, 10.0 * p.eigenvalues[k][j].max(1e-300).log10())).collect(), style: Style::Line }).collect());
     ev_plot.x_range = Some((0.0, fmax));
     ev_plot.markers = markers;
+    // Where a component is at the noise floor its coherence and shape are noise: drawn only above it.
+    let threshold = p.noise_floor * 10f64.powf(p.noise_floor_db / 10.0);
+    let masked = p.noise_floor_db > 0.0 && p.noise_floor > 0.0;
+    let above = |k: usize, j: usize| !masked || p.eigenvalues[k][j] >= threshold;
+    if masked {
+        let db = 10.0 * threshold.log10();
+        ev_plot.lines.push(crate::plot::RefLine { name: format!("noise floor + {} dB", num::short(p.noise_floor_db)), from: (0.0, db), to: (fmax, db), colour: 7, dash: 1 });
+    }
+    let mask_note = if masked {
+        format!("; drawn only where the component's eigenvalue is at least {} dB above the noise floor ({} dB re 1 unit²/Hz, the median of the smallest eigenvalue; dashed in the eigenvalue plot): below it the component is noise and so are its coherence and shape", num::short(p.noise_floor_db), num::fixed(10.0 * p.noise_floor.log10(), 1))
+    } else {
+        String::new()
+    };
     blocks.push(Block::Figures { caption: "Eigenvalues of the cross-spectral matrix in descending order (cf. figure 6-18b)".into(), plots: vec![Plot::Xy(ev_plot)] });
+    let shown = |j: usize, v: &[f64]| -> Vec<(f64, f64)> { f.iter().zip(v).enumerate().skip(1).map(|(k, (x, y))| (*x, if above(k, j) { *y } else { f64::NAN })).collect() };
     let vc_plots = (0..m)
         .map(|i| {
-            let mut pl = XyPlot::new(format!("Virtual coherence with {}", names[i]), "Frequency (Hz)", "Virtual coherence (–)", (0..m).map(|j| Series { name: format!("PC{}", j + 1), colour: j, points: f.iter().copied().zip(p.virtual_coherence[i][j].iter().copied()).skip(1).collect(), style: Style::Line }).collect());
+            let mut pl = XyPlot::new(format!("Virtual coherence with {}", names[i]), "Frequency (Hz)", "Virtual coherence (–)", (0..m).map(|j| Series { name: format!("PC{}", j + 1), colour: j, points: shown(j, &p.virtual_coherence[i][j]), style: Style::Line }).collect());
             pl.x_range = Some((0.0, fmax));
             pl.y_range = Some((0.0, 1.05));
             Plot::Xy(pl)
         })
         .collect();
-    blocks.push(Block::Figures { caption: "Virtual coherence of each principal component with each channel (cf. figures 6-19, 6-20)".into(), plots: vc_plots });
+    blocks.push(Block::Figures { caption: format!("Virtual coherence of each principal component with each channel (cf. figures 6-19, 6-20){mask_note}"), plots: vc_plots });
     let vec_plots = (0..m.min(2))
         .map(|j| {
-            let mut pl = XyPlot::new(format!("|eigenvector| of PC{}", j + 1), "Frequency (Hz)", "|v_ij| (–)", (0..m).map(|i| Series { name: names[i].clone(), colour: i, points: f.iter().copied().zip(p.eigenvector_abs[j][i].iter().copied()).skip(1).collect(), style: Style::Line }).collect());
+            let mut pl = XyPlot::new(format!("|eigenvector| of PC{}", j + 1), "Frequency (Hz)", "|v_ij| (–)", (0..m).map(|i| Series { name: names[i].clone(), colour: i, points: shown(j, &p.eigenvector_abs[j][i]), style: Style::Line }).collect());
             pl.x_range = Some((0.0, fmax));
             pl.y_range = Some((0.0, 1.05));
             Plot::Xy(pl)
         })
+        // A component at the noise floor everywhere has no shape to draw.
+        .filter(Plot::shows_data)
         .collect();
-    blocks.push(Block::Figures { caption: "Absolute eigenvector components of the first principal components (cf. figures 6-21, 6-22)".into(), plots: vec_plots });
+    let vec_plots: Vec<Plot> = vec_plots;
+    if !vec_plots.is_empty() {
+        blocks.push(Block::Figures { caption: format!("Absolute eigenvector components of the first principal components (cf. figures 6-21, 6-22){mask_note}"), plots: vec_plots });
+    }
     blocks
 }
