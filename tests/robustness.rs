@@ -33,7 +33,10 @@ fn user_strings_are_escaped_in_html_and_svg() {
     let out = tmp.path().join("out");
     gearlab::run(&spec, Some(&out)).unwrap();
     let html = std::fs::read_to_string(out.join("index.html")).unwrap();
-    assert!(!html.contains("<script"), "an unescaped <script> reached the report");
+    // The report's own datatip script, byte for byte, is the one script allowed.
+    let own = format!("<script>\n{}\n</script>", include_str!("../templates/datatip.js"));
+    assert!(html.contains(&own), "the datatip script is missing or altered");
+    assert!(!html.replacen(&own, "", 1).contains("<script"), "an unescaped <script> reached the report");
     assert!(html.contains("&lt;script&gt;alert("), "the title is not shown as text");
     for d in std::fs::read_dir(out.join("figures")).unwrap() {
         for e in std::fs::read_dir(d.unwrap().path()).unwrap() {

@@ -89,7 +89,7 @@ fn a_save_reruns_the_changed_analysis_and_the_page_follows_errors_included() {
     let page = get(w.port, "/").unwrap();
     assert!(page.contains("gearlab watch: live reload") && page.contains("<svg"), "{}", &page[..page.len().min(400)]);
     let disk = std::fs::read_to_string(d.join("report/index.html")).unwrap();
-    assert!(!disk.contains("<script"));
+    assert!(!disk.contains("live reload") && disk.matches("<script").count() == 1, "on disk only the datatip script");
     assert!(get(w.port, "/results.json").unwrap().contains("\"gearlab_version\""));
     assert!(
         get(w.port, "/../spec.yaml").is_none_or(|b| b.contains("not found")),
