@@ -83,3 +83,40 @@ analyses:
     operating_range_rpm: [6.9, 12.1]
     mesh_harmonics: [1, 2, 3]
     max_frequency_hz: 1200
+  # ±20 % on every bearing and every mesh stiffness (two factors, each on all of its group at once): how
+  # far the modes move, which group each one answers to, and how often a mesh harmonic meets one over
+  # the operating range.
+  - id: stiffness_study
+    kind: study
+    samples: 400
+    seed: 5
+    vary:
+      - label: bearing stiffness factor
+        scale: true
+        dist: {uniform: [0.8, 1.2]}
+        paths:
+          - train.stages.low_speed.carrier.bearing.k
+          - train.stages.low_speed.ring.bearing.k
+          - train.stages.low_speed.planet.bearing.kx
+          - train.stages.low_speed.planet.bearing.ky
+          - train.stages.intermediate.carrier.bearing.k
+          - train.stages.intermediate.ring.bearing.k
+          - train.stages.intermediate.planet.bearing.kx
+          - train.stages.intermediate.planet.bearing.ky
+          - train.stages.high_speed.wheel.bearing.kx
+          - train.stages.high_speed.wheel.bearing.ky
+          - train.stages.high_speed.pinion.bearing.kx
+          - train.stages.high_speed.pinion.bearing.ky
+      - label: mesh stiffness factor
+        scale: true
+        dist: {uniform: [0.8, 1.2]}
+        paths:
+          - train.stages.low_speed.mesh.sun_planet.k
+          - train.stages.low_speed.mesh.ring_planet.k
+          - train.stages.intermediate.mesh.sun_planet.k
+          - train.stages.intermediate.mesh.ring_planet.k
+          - train.stages.high_speed.mesh.k
+    analysis: {kind: modal}
+    operating_range:
+      input_rpm: [6.9, 12.1]
+      harmonics: {mesh: [1, 2, 3]}

@@ -195,3 +195,69 @@ fn modal_superposition_receptances_equal_the_direct_solve() {
     let frf = r["analyses"].as_array().unwrap().iter().find(|a| a["kind"] == "frf").unwrap();
     assert!(frf["method"].as_array().unwrap().iter().all(|m| m == "modal"), "{}", frf["method"]);
 }
+
+/// A damped stage with teeth and module, as a `gear:` block's body (indented by `pad`).
+fn damped_stage(pad: &str) -> String {
+    [
+        "planets: 4",
+        "pressure_angle_deg: 20",
+        "teeth: {sun: 21, planet: 27, ring: 75}",
+        "module_mm: 2",
+        "carrier: {mass: 5.43, inertia_r2: 6.29, bearing: {k: 1.0e8, damping_ratio: 0.02}}",
+        "ring:    {mass: 2.35, inertia_r2: 3.00, bearing: {k: 1.0e8, damping_ratio: 0.02}, torsion: {k: 1.0e9}}",
+        "sun:     {mass: 0.40, inertia_r2: 0.39, bearing: {k: 1.0e8, damping_ratio: 0.02}}",
+        "planet:  {mass: 0.66, inertia_r2: 0.61, bearing: {k: 1.0e8, damping_ratio: 0.02}}",
+        "mesh:    {sun_planet: {k: 5.0e8, damping_ratio: 0.05}, ring_planet: {k: 5.0e8, damping_ratio: 0.05}}",
+    ]
+    .iter()
+    .map(|l| format!("{pad}{l}\n"))
+    .collect()
+}
+
+#[test]
+fn damping_vs_speed_of_a_one_stage_train_is_the_stage_s() {
+    // The train's input is the carrier (ρ = 1), so its input speed is the stage's carrier speed and its
+    // model is the stage model exactly: every tracked frequency, damping ratio and type must agree.
+    let dir = tempfile::tempdir().unwrap();
+    let analysis = "analyses:\n  - id: d\n    kind: damping_vs_speed\n    speeds_rpm: [0, 3000, 6000, 9000]\n";
+    let gear = dir.path().join("gear.yaml");
+    std::fs::write(&gear, format!("title: stage\ngear:\n{}{analysis}", damped_stage("  "))).unwrap();
+    let train = dir.path().join("train.yaml");
+    let block = format!("title: train\ntrain:\n  input: s.carrier\n  output: s.sun\n  stages:\n    - id: s\n      fixed: ring\n      planetary:\n{}", damped_stage("        "));
+    std::fs::write(&train, format!("{block}{analysis}")).unwrap();
+    let (g, t) = (analysis_of(&run(&gear)), analysis_of(&run(&train)));
+    assert_eq!(t["input"], "s.carrier");
+    let (gm, tm) = (g["modes"].as_array().unwrap(), t["modes"].as_array().unwrap());
+    assert_eq!(gm.len(), tm.len());
+    for (a, b) in gm.iter().zip(tm) {
+        assert_eq!(a["type"], b["type"], "{a} vs {b}");
+        assert_eq!(b.get("stage").is_some(), b["type"] != "rotational", "a confined mode names its stage: {b}");
+    }
+    // The poles at each speed, sorted by frequency: the stage's sweep solves cyclic blocks, the train's the
+    // dense problem, so a split pair may be tracked the other way round; the poles are the same to rounding
+    // (the near-rigid-body ones below 1 Hz excepted, which rounding moves in either solver).
+    let poles = |modes: &[Value], s: usize| -> Vec<(f64, f64)> {
+        let mut v: Vec<(f64, f64)> = modes
+            .iter()
+            .map(|m| (m["frequencies_hz"][s].as_f64().unwrap_or(0.0), m["damping_ratio"][s].as_f64().unwrap_or(0.0)))
+            .filter(|p| p.0 >= 1.0)
+            .collect();
+        v.sort_by(|a, b| a.0.total_cmp(&b.0));
+        v
+    };
+    let mut damped = 0;
+    for s in 0..4 {
+        let (a, b) = (poles(gm, s), poles(tm, s));
+        assert_eq!(a.len(), b.len(), "speed {s}");
+        for (x, y) in a.iter().zip(&b) {
+            assert!((x.0 - y.0).abs() <= 1e-9 * x.0, "speed {s}: {} vs {} Hz", x.0, y.0);
+            assert!((x.1 - y.1).abs() <= 1e-9 * x.1.abs().max(1e-3), "speed {s}: ζ {} vs {}", x.1, y.1);
+            damped += usize::from(y.1 > 1e-3);
+        }
+    }
+    assert!(damped > 20, "the modes are damped ({damped})");
+}
+
+fn analysis_of(r: &Value) -> Value {
+    r["analyses"][0].clone()
+}

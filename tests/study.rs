@@ -549,3 +549,82 @@ fn the_ten_thousand_sample_campbell_study_of_issue_20_fits_the_default_budget() 
     let err = gearlab::plan_text(Path::new("budget.yaml"), dense, Default::default()).err().expect("over the budget");
     assert!(err.to_string().contains("over the budget"), "{err}");
 }
+
+/// The NREL 5 MW gearbox's `train:` block with `analyses`.
+fn nrel(dir: &Path, analyses: &str) -> PathBuf {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/specs/nrel-5mw-gearbox.yaml")).unwrap();
+    let head = &text[..text.find("\nanalyses:").unwrap()];
+    let p = dir.join("nrel.yaml");
+    std::fs::write(&p, format!("{head}\nanalyses:\n{analyses}")).unwrap();
+    p
+}
+
+/// Every stiffness of the NREL train, for one factor on all of them.
+const NREL_STIFFNESSES: &str = "[train.stages.low_speed.carrier.bearing.k, train.stages.low_speed.ring.bearing.k, train.stages.low_speed.ring.torsion.k, train.stages.low_speed.planet.bearing.kx, train.stages.low_speed.planet.bearing.ky, train.stages.low_speed.mesh.sun_planet.k, train.stages.low_speed.mesh.ring_planet.k, train.stages.intermediate.carrier.bearing.k, train.stages.intermediate.ring.bearing.k, train.stages.intermediate.ring.torsion.k, train.stages.intermediate.planet.bearing.kx, train.stages.intermediate.planet.bearing.ky, train.stages.intermediate.mesh.sun_planet.k, train.stages.intermediate.mesh.ring_planet.k, train.stages.high_speed.mesh.k, train.stages.high_speed.wheel.bearing.kx, train.stages.high_speed.wheel.bearing.ky, train.stages.high_speed.pinion.bearing.kx, train.stages.high_speed.pinion.bearing.ky, train.shafts.main_shaft.k, train.shafts.low_speed_shaft.k, train.shafts.intermediate_shaft.k, train.shafts.high_speed_shaft.k]";
+
+#[test]
+fn a_train_study_scaling_every_stiffness_moves_every_mode_by_its_square_root() {
+    // K → s·K with M unchanged (and no damping) gives ω → √s·ω for every mode: the exact answer.
+    let dir = tempfile::tempdir().unwrap();
+    let analyses = format!(
+        "  - {{id: modes, kind: train_modal}}\n  - id: stiffer\n    kind: study\n    vary:\n      - {{label: all stiffnesses, scale: true, values: [1.3], paths: {NREL_STIFFNESSES}}}\n    analysis: {{kind: modal}}\n"
+    );
+    let spec = nrel(dir.path(), &analyses);
+    let out = dir.path().join("out");
+    let o = gearlab(&["run", spec.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let r = results(&out);
+    let modal: Vec<f64> = r["analyses"][0]["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["frequency_hz"].as_f64().unwrap())
+        .filter(|f| *f > 0.0)
+        .collect();
+    let s = &r["analyses"][1];
+    assert_eq!(s["parameters"][0]["nominal"], 1.0, "a factor's nominal is 1");
+    let studied = s["modes"].as_array().unwrap();
+    assert!(studied.len() >= 25, "{} distinct modes", studied.len());
+    for m in studied {
+        let f = m["q50_hz"].as_f64().unwrap();
+        let want =
+            modal.iter().map(|x| x * 1.3f64.sqrt()).min_by(|a, b| (a - f).abs().total_cmp(&(b - f).abs())).unwrap();
+        assert!((f - want).abs() <= 1e-9 * want, "{}: {f} Hz, want √1.3 × a modal frequency = {want}", m["type"]);
+        assert_eq!(m["nominal_hz"].as_f64().unwrap(), f, "the grid value is the nominal case");
+        // A confined mode names its stage; a rotational one none.
+        assert_eq!(m.get("stage").is_some(), m["type"] == "translational", "{m}");
+    }
+}
+
+#[test]
+fn a_stage_mesh_carries_no_resonance_risk_for_a_mode_confined_to_another_stage() {
+    let dir = tempfile::tempdir().unwrap();
+    let analyses = format!(
+        "  - id: s\n    kind: study\n    samples: 60\n    vary:\n      - {{scale: true, dist: {{uniform: [0.8, 1.2]}}, paths: {NREL_STIFFNESSES}}}\n    analysis: {{kind: modal}}\n    operating_range: {{input_rpm: [6.9, 12.1], harmonics: {{mesh: [1, 2, 3, 4, 5, 6]}}}}\n    margin: 0.2\n"
+    );
+    let spec = nrel(dir.path(), &analyses);
+    let out = dir.path().join("out");
+    let o = gearlab(&["run", spec.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let r = results(&out);
+    let s = &r["analyses"][0];
+    let stages = ["low_speed", "intermediate", "high_speed"];
+    let (mut confined, mut whole) = (0, 0);
+    for risk in s["resonance"].as_array().unwrap() {
+        let (mode, harmonic) = (risk["mode"].as_str().unwrap(), risk["harmonic"].as_str().unwrap());
+        let of = |t: &str| stages.iter().find(|st| t.split(' ').any(|w| w == **st)).copied();
+        match of(mode) {
+            Some(st) => {
+                confined += 1;
+                assert_eq!(of(harmonic), Some(st), "{mode} is confined to {st}; {harmonic} cannot reach it");
+            }
+            None => whole += 1,
+        }
+    }
+    assert!(confined > 0 && whole > 0, "both kinds of mode meet a harmonic here ({confined}, {whole})");
+    // Harmonics of every stage's mesh.
+    let names: Vec<&str> = s["any_mode"].as_array().unwrap().iter().map(|a| a["harmonic"].as_str().unwrap()).collect();
+    for st in stages {
+        assert!(names.iter().any(|n| n.contains(st)), "{st} in {names:?}");
+    }
+}

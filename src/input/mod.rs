@@ -169,7 +169,7 @@ impl CheckCtx<'_> {
                 self.kind,
                 "kind",
                 format!("`{}` works on one planetary stage (`gear:`); this spec has a `train:`", self.kind.value),
-                Some("a train runs `train_modal`, `train_campbell` and `train_kinematics`".into()),
+                Some("a train runs `train_modal`, `train_campbell`, `train_kinematics`, `damping_vs_speed` and `study`".into()),
             )),
         }
     }

@@ -131,6 +131,14 @@ impl Plan {
             _ => None,
         }
     }
+
+    /// The train, if the spec describes one.
+    pub fn train(&self) -> Option<&crate::model::train::TrainParams> {
+        match &self.plant {
+            Plant::Train(t) => Some(t),
+            _ => None,
+        }
+    }
 }
 
 /// Reads and parses a spec file.

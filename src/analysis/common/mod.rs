@@ -13,7 +13,11 @@ use crate::numerics::C64;
 /// The rotating frame at non-zero speed needs isotropic central bearings: anisotropic ones make the
 /// equations time-periodic. Shared by every analysis that uses the rotating frame.
 pub(crate) fn check_isotropic<T>(ctx: &CheckCtx, at: &S<T>, field: &str) -> Result<()> {
-    if model::build(ctx.gear()?).anisotropic_central {
+    let anisotropic = match ctx.train() {
+        Ok(t) => t.anisotropic_central(),
+        Err(_) => model::build(ctx.gear()?).anisotropic_central,
+    };
+    if anisotropic {
         return Err(ctx.error(at, field, "anisotropic central bearings make the rotating-frame equations time-periodic, not time-invariant", Some("use isotropic bearings (`k`, `c`) in the rotating frame, or `frame: fixed` (the thesis evaluates anisotropic cases only in the fixed frame)".into())));
     }
     Ok(())

@@ -8,19 +8,21 @@
 //! ChaCha8 seeded with `seed`, stream i, so every case is reproducible on its own: `--shard K/N` computes
 //! the cases with number ≡ K (mod N) and `merge` reassembles exactly the same list, hence the same report.
 
-use crate::model::kinematics::{self, Member};
+use crate::model::kinematics::Member;
 use crate::analysis::common::type_colour;
 use crate::input::values::FrameSpec;
 use crate::analysis::{Sharded, Kind, Block, Cell, Column, Datum, Output, RunCtx, Table};
 use schemars::JsonSchema;
 use crate::error::{Error, Result};
-use crate::model::modes::{self, ModeType};
-use crate::model::{self, Frame, GearParams};
+use crate::model::modes::ModeType;
+use crate::model::Frame;
 use crate::num;
 use crate::plot::{Plot, Series, Style, XyPlot};
 use crate::input::budget::Cost;
 use crate::input::values::{check_grid, Grid};
-use crate::input::{validate_params, CheckCtx, S};
+use crate::input::{CheckCtx, S};
+pub use super::inner::Band;
+use super::inner::{Harmonic, Inner, Subject};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
@@ -82,6 +84,10 @@ pub struct VarySpec {
     /// A short name for tables and plots (default: the path).
     #[serde(default)]
     pub label: Option<String>,
+    /// The drawn value multiplies each path's spec value (e.g. `dist: {uniform: [0.8, 1.2]}` for ±20 % on
+    /// stiffnesses that differ); default false, the value replaces them.
+    #[serde(default)]
+    pub scale: Option<bool>,
 }
 
 /// A distribution.
@@ -117,17 +123,33 @@ pub struct InnerSpec {
     pub coriolis: Option<bool>,
 }
 
-/// `operating_range: {carrier_rpm: [lo, hi], harmonics: {mesh: [...], carrier: [...]}, fixed}`.
+/// `operating_range: {carrier_rpm: [lo, hi], harmonics: {mesh: [...], carrier: [...]}, fixed}`; a train's
+/// `{input_rpm: [lo, hi], harmonics: {mesh: [...]}}`.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct RangeSpec {
-    /// Carrier speed range, rpm.
-    pub carrier_rpm: S<Vec<f64>>,
+    /// Carrier speed range of a gear, rpm.
+    #[serde(default)]
+    pub carrier_rpm: Option<S<Vec<f64>>>,
+    /// Input speed range of a train, rpm.
+    #[serde(default)]
+    pub input_rpm: Option<S<Vec<f64>>>,
     /// Excitation harmonics.
     pub harmonics: HarmonicsSpec,
     /// The fixed member (default ring); the carrier is driven.
     #[serde(default)]
     pub fixed: Option<S<Member>>,
+}
+
+impl RangeSpec {
+    /// The speed range given (`carrier_rpm` or `input_rpm`).
+    fn speeds(&self) -> Option<&S<Vec<f64>>> {
+        self.carrier_rpm.as_ref().or(self.input_rpm.as_ref())
+    }
+    /// Its field name for errors.
+    fn field(&self) -> String {
+        format!("operating_range.{}", if self.input_rpm.is_some() { "input_rpm" } else { "carrier_rpm" })
+    }
 }
 
 /// Harmonic orders of the mesh frequency and of the carrier rotation.
@@ -168,6 +190,8 @@ struct Axis {
     paths: Vec<String>,
     draw: Draw,
     name: Option<String>,
+    /// The value multiplies each path's spec value.
+    scale: bool,
 }
 
 impl Axis {
@@ -180,13 +204,22 @@ impl Axis {
         self.name.clone().unwrap_or_else(|| self.path())
     }
     fn describe(&self) -> String {
-        match &self.draw {
+        let of = if self.scale { "a factor on the spec's values, " } else { "" };
+        of.to_string() + &match &self.draw {
             Draw::Grid(v) => format!("grid: {}", v.iter().map(|x| num::short(*x)).collect::<Vec<_>>().join(", ")),
             Draw::Lognormal { mu, sigma } => {
                 format!("log-normal, median {}, cv {}", num::sig(mu.exp(), 4), num::sig(((sigma * sigma).exp() - 1.0).sqrt(), 3))
             }
             Draw::Uniform(a, b) => format!("uniform on [{}, {}]", num::sig(*a, 4), num::sig(*b, 4)),
         }
+    }
+    /// Sets the axis's value `v` on `s`, a factor on `base`'s values with `scale`.
+    fn apply(&self, s: &mut Subject, base: &Subject, v: f64) -> std::result::Result<(), String> {
+        for p in &self.paths {
+            let x = if self.scale { base.get(p)? * v } else { v };
+            s.set(p, x)?;
+        }
+        Ok(())
     }
 }
 
@@ -236,142 +269,23 @@ impl Design {
             })
             .collect()
     }
-    /// The gear of case `c`.
-    fn gear(&self, base: &GearParams, values: &[f64]) -> std::result::Result<GearParams, String> {
+    /// The gear or train of a case with axis values `values`.
+    fn subject(&self, base: &Subject, values: &[f64]) -> std::result::Result<Subject, String> {
         let mut g = base.clone();
         for (a, &v) in self.axes.iter().zip(values) {
-            for p in &a.paths {
-                g.set(p, v)?;
-            }
+            a.apply(&mut g, base, v)?;
         }
-        validate_params(&g)?;
+        g.validate()?;
         Ok(g)
     }
 }
 
 /// The natural frequencies of one case: distinct frequencies (one per multiplicity group) with their
-/// types, ascending; rigid-body (0 Hz) modes left out.
+/// types, ascending; rigid-body (0 Hz) modes left out; with `kind: campbell` its speed bands; for a train each
+/// mode's stage number (stage index + 1, 0 for a mode of the whole train).
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq, schemars::JsonSchema)]
-pub struct CaseResult(pub u64, pub Vec<f64>, pub Vec<(ModeType, f64)>, #[serde(default)] pub Vec<Band>);
+pub struct CaseResult(pub u64, pub Vec<f64>, pub Vec<(ModeType, f64)>, #[serde(default)] pub Vec<Band>, #[serde(default)] pub Vec<u8>);
 
-/// With `kind: campbell`: a speed band in the operating range where branch `0` (an index into the case's
-/// modes) is within the margin of excitation `1` (an index into the harmonics), from `2` to `3` rpm, and the
-/// critical speed `4` where the line crosses the branch inside the band (none where the band only grazes it).
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq, schemars::JsonSchema)]
-pub struct Band(pub usize, pub usize, pub f64, pub f64, pub Option<f64>);
-
-/// A case's modes (type, frequency) and, with `kind: campbell`, its speed bands near the excitations.
-type Tracked = (Vec<(ModeType, f64)>, Vec<Band>);
-
-/// What the per-case analysis needs.
-struct Inner {
-    frame: Frame,
-    omega: f64,
-    coriolis: bool,
-    /// With `kind: campbell`: the swept speeds, rpm, and the largest tracking step.
-    sweep: Option<(Vec<f64>, f64)>,
-}
-
-impl Inner {
-    /// The natural frequencies with their types, ascending: at the speed for `modal`; every elastic branch
-    /// at the first swept speed for `campbell`, with its bands near the excitations over the range.
-    fn modes(&self, gear: &GearParams) -> Result<Vec<(ModeType, f64)>> {
-        if self.sweep.is_some() {
-            return self.campbell(gear, &[], None, 0.0).map(|c| c.0);
-        }
-        let m = model::build(gear);
-        let (modes, _) = modes::solve(&m, &m.system(self.frame, self.omega, self.coriolis), modes::MULTIPLICITY_REL_TOL)?;
-        let mut out = Vec::new();
-        let mut j = 0;
-        while j < modes.len() {
-            let md = &modes[j];
-            if md.frequency_hz > 0.0 {
-                out.push((md.kind, md.frequency_hz));
-            }
-            j += md.multiplicity.max(1);
-        }
-        Ok(out)
-    }
-
-    /// The tracked branches of `gear` over the swept speeds: the elastic ones (positive frequency at the
-    /// first speed) ascending by that frequency, and for each excitation the bands of the operating range
-    /// `range` where |f_b(Ω) − h(Ω)| ≤ margin·f_b(Ω), with f_b interpolated linearly between swept speeds.
-    fn campbell(&self, gear: &GearParams, harmonics: &[Harmonic], range: Option<(f64, f64)>, margin: f64) -> Result<Tracked> {
-        let Some((speeds, step)) = &self.sweep else { return Ok((Vec::new(), Vec::new())) };
-        let m = model::build(gear);
-        let tracked = modes::sweep(&m, Frame::Rotating, speeds, self.coriolis, *step, &|| {})?;
-        let first = &tracked[0];
-        let mut elastic: Vec<usize> = (0..first.len()).filter(|&b| first[b].frequency_hz > 0.0).collect();
-        elastic.sort_by(|&a, &b| first[a].frequency_hz.total_cmp(&first[b].frequency_hz).then(a.cmp(&b)));
-        let modes: Vec<(ModeType, f64)> = elastic.iter().map(|&b| (first[b].kind, first[b].frequency_hz)).collect();
-        let mut bands = Vec::new();
-        let Some((lo, hi)) = range else { return Ok((modes, bands)) };
-        for (bi, &b) in elastic.iter().enumerate() {
-            let f: Vec<f64> = tracked.iter().map(|ms| ms[b].frequency_hz).collect();
-            for (hi_, h) in harmonics.iter().enumerate() {
-                let rate = h.order * h.beta;
-                if rate <= 0.0 {
-                    continue;
-                }
-                // g(Ω) = |f − rate·Ω| − margin·f ≤ 0 inside a band; d(Ω) = f − rate·Ω changes sign at a crossing.
-                let at = |k: usize| (f[k] - rate * speeds[k], margin * f[k]);
-                let mut open: Option<f64> = None;
-                let mut crossing: Option<f64> = None;
-                for k in 0..speeds.len() {
-                    let (d, w) = at(k);
-                    let inside = d.abs() <= w;
-                    if k > 0 {
-                        let (d0, w0) = at(k - 1);
-                        let (s0, s1) = (speeds[k - 1], speeds[k]);
-                        let lerp = |a: f64, b: f64| if a == b { s1 } else { s0 + (s1 - s0) * a / (a - b) };
-                        if d0 != 0.0 && d0.signum() != d.signum() {
-                            crossing = crossing.or(Some(lerp(d0, d)));
-                        }
-                        let was = d0.abs() <= w0;
-                        if !was && inside {
-                            // Entering: where |d| − w changes sign.
-                            open = Some(lerp(d0.abs() - w0, d.abs() - w));
-                        } else if was && !inside {
-                            let end = lerp(d0.abs() - w0, d.abs() - w);
-                            push_band(&mut bands, bi, hi_, open.take().unwrap_or(s0), end, crossing.take(), lo, hi);
-                        }
-                    } else if inside {
-                        open = Some(speeds[0]);
-                    }
-                }
-                if let Some(a) = open {
-                    push_band(&mut bands, bi, hi_, a, *speeds.last().unwrap_or(&a), crossing, lo, hi);
-                }
-            }
-        }
-        Ok((modes, bands))
-    }
-}
-
-/// Keeps the part of a band inside the operating range [lo, hi] (its crossing only if inside too).
-#[allow(clippy::too_many_arguments)]
-fn push_band(bands: &mut Vec<Band>, branch: usize, harmonic: usize, a: f64, b: f64, crossing: Option<f64>, lo: f64, hi: f64) {
-    let (a, b) = (a.max(lo), b.min(hi));
-    if a <= b {
-        bands.push(Band(branch, harmonic, a, b, crossing.filter(|c| (lo..=hi).contains(c))));
-    }
-}
-
-/// An excitation: order × base frequency, base = β·carrier rpm.
-#[derive(Debug, Clone)]
-struct Harmonic {
-    name: String,
-    order: f64,
-    /// Base frequency per carrier rpm, Hz/rpm.
-    beta: f64,
-    mesh: bool,
-}
-
-impl Harmonic {
-    fn hz(&self, rpm: f64) -> f64 {
-        self.order * self.beta * rpm
-    }
-}
 
 impl Spec {
     fn margin(&self) -> f64 {
@@ -419,7 +333,7 @@ impl Spec {
                     (None, Some(vals)) => Draw::Grid(vals.value.clone()),
                     (None, None) => Draw::Grid(Vec::new()),
                 };
-                Axis { paths, draw, name: v.label.clone() }
+                Axis { paths, draw, name: v.label.clone(), scale: v.scale.unwrap_or(false) }
             })
             .collect();
         let sizes: Vec<u64> =
@@ -438,34 +352,39 @@ impl Spec {
         Design { axes, samples, seed: self.seed.unwrap_or(0), grid, grid_total }
     }
 
-    fn harmonics(&self, gear: &GearParams) -> Vec<Harmonic> {
+    /// The excitations: every mesh's harmonics (a train's named by stage), the carrier's.
+    fn harmonics(&self, subject: &Subject) -> Vec<Harmonic> {
         let Some(r) = &self.operating_range else { return Vec::new() };
         let mut out = Vec::new();
-        if let (Some(h), Some(t)) = (&r.harmonics.mesh, gear.teeth) {
+        if let Some(h) = &r.harmonics.mesh {
             let fixed = r.fixed.as_ref().map(|f| f.value).unwrap_or(Member::Ring);
-            let beta = kinematics::speeds(t, fixed, Member::Carrier, 1.0).map(|s| kinematics::mesh_hz(t, &s)).unwrap_or(0.0);
             for &o in &h.value {
-                out.push(Harmonic { name: format!("{o}× mesh"), order: o as f64, beta, mesh: true });
+                out.extend(subject.meshes(o, fixed));
             }
         }
         if let Some(h) = &r.harmonics.carrier {
             for &o in &h.value {
-                out.push(Harmonic { name: format!("{o}× carrier"), order: o as f64, beta: 1.0 / 60.0, mesh: false });
+                out.push(Harmonic { name: format!("{o}× carrier"), order: o as f64, beta: 1.0 / 60.0, mesh: false, stage: 0 });
             }
         }
         out
     }
 
+    /// The spec's gear or train.
+    fn base(ctx: &RunCtx) -> Result<Subject> {
+        Subject::of(ctx.train().ok(), || ctx.gear())
+    }
+
     fn range(&self) -> Option<(f64, f64)> {
-        self.operating_range.as_ref().map(|r| (r.carrier_rpm.value[0], r.carrier_rpm.value[1]))
+        self.operating_range.as_ref().and_then(|r| r.speeds()).filter(|v| v.value.len() == 2).map(|v| (v.value[0], v.value[1]))
     }
 
     /// Computes the cases with number ≡ k (mod n), in order.
     fn cases(&self, ctx: &RunCtx, k: u64, n: u64) -> Result<Vec<CaseResult>> {
-        let base = ctx.gear()?;
+        let base = Spec::base(ctx)?;
         let design = self.design();
         let inner = self.inner();
-        let harmonics = self.harmonics(base);
+        let harmonics = self.harmonics(&base);
         let (range, margin) = (self.range(), self.margin());
         let total = design.cases();
         let mine: Vec<u64> = (k..total).step_by(n as usize).collect();
@@ -473,12 +392,12 @@ impl Spec {
         mine.par_iter()
             .map(|&c| {
                 let values = design.values(c);
-                let gear = design.gear(base, &values).map_err(|e| {
+                let subject = design.subject(&base, &values).map_err(|e| {
                     Error::Parameter(e).at(format!("case {c} ({})", describe_values(&design, &values)))
                 })?;
-                let (modes, bands) = if inner.sweep.is_some() { inner.campbell(&gear, &harmonics, range, margin)? } else { (inner.modes(&gear)?, Vec::new()) };
+                let ((modes, stages), bands) = if inner.sweep.is_some() { inner.campbell(&subject, &harmonics, range, margin)? } else { (inner.modes(&subject)?, Vec::new()) };
                 bar.tick();
-                Ok(CaseResult(c, values, modes, bands))
+                Ok(CaseResult(c, values, modes, bands, stages))
             })
             .collect()
     }
@@ -513,10 +432,10 @@ impl Spec {
             crate::analysis::common::check_isotropic(ctx, s, "analysis.speed_rpm")?;
         }
         if let (Some(r), Some((lo, hi))) = (&self.operating_range, self.range()) {
-            if lo < v[0] || hi > v[v.len() - 1] {
+            if let (Some(sp), true) = (r.speeds(), lo < v[0] || hi > v[v.len() - 1]) {
                 return Err(ctx.error(
-                    &r.carrier_rpm,
-                    "operating_range.carrier_rpm",
+                    sp,
+                    &r.field(),
                     format!("the operating range {}–{} rpm reaches beyond the Campbell sweep ({}–{} rpm)", num::short(lo), num::short(hi), num::short(v[0]), num::short(v[v.len() - 1])),
                     Some("widen `analysis.speed_rpm` to cover the operating range".into()),
                 ));
@@ -539,7 +458,7 @@ impl Kind for Spec {
 
     #[allow(clippy::too_many_lines)] // 110 lines: to be split (issue #34, item 7)
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
-        let gear = ctx.gear()?;
+        let base = Subject::of(ctx.train().ok(), || ctx.gear())?;
         if self.vary.value.is_empty() {
             return Err(ctx.error(&self.vary, "vary", "lists no parameters", Some("e.g. `- {path: gear.mesh.sun_planet.k, dist: {uniform: [1.0e7, 1.5e7]}}`".into())));
         }
@@ -575,14 +494,17 @@ impl Kind for Spec {
                 (Some(d), Some(_)) => return Err(ctx.error(d, &at, "give either `dist` (a random axis) or `values` (a grid axis), not both", None)),
                 (None, None) => return Err(ctx.error(&self.vary, &at, "needs `dist` (a random axis) or `values` (a grid axis)", Some("e.g. `dist: {lognormal: {median: 1.25e7, cv: 0.2}}`, `dist: {uniform: [3.0e4, 4.6e4]}` or `values: [2, 3, 4]`".into()))),
             }
+            let scale = v.scale.unwrap_or(false);
             for p in &paths {
                 for &x in &probe_values {
-                    let mut g = gear.clone();
-                    if let Err(msg) = g.set(p, x) {
+                    let mut g = base.clone();
+                    let value = if scale { base.get(p).map(|b| b * x) } else { Ok(x) };
+                    if let Err(msg) = value.and_then(|value| g.set(p, value)) {
                         return Err(err_at(msg));
                     }
-                    if let Err(msg) = validate_params(&g) {
-                        return Err(err_at(format!("value {x} is not allowed: {msg}")));
+                    if let Err(msg) = g.validate() {
+                        let what = if scale { format!("factor {x}") } else { format!("value {x}") };
+                        return Err(err_at(format!("{what} is not allowed: {msg}")));
                     }
                 }
             }
@@ -616,9 +538,21 @@ impl Kind for Spec {
             }
         }
         if let Some(r) = &self.operating_range {
-            let v = &r.carrier_rpm.value;
+            let train = matches!(base, Subject::Train(_));
+            let (want, other) = if train { ("input_rpm", &r.carrier_rpm) } else { ("carrier_rpm", &r.input_rpm) };
+            if let Some(o) = other {
+                let what = if train { "a train's operating range is its input speed" } else { "a gear's operating range is its carrier speed" };
+                return Err(ctx.error(o, "operating_range", what, Some(format!("write `{want}: [low, high]`"))));
+            }
+            let Some(speeds) = r.speeds() else {
+                return Err(ctx.error(&self.analysis.kind, "operating_range", format!("needs `{want}: [low, high]`"), None));
+            };
+            let v = &speeds.value;
             if v.len() != 2 || !(v[0].is_finite() && v[1].is_finite() && 0.0 <= v[0] && v[0] < v[1] && v[1] <= 1e6) {
-                return Err(ctx.error(&r.carrier_rpm, "operating_range.carrier_rpm", "needs [low, high] carrier speeds in rpm with 0 ≤ low < high", Some("e.g. `carrier_rpm: [77, 132]`".into())));
+                return Err(ctx.error(speeds, &r.field(), format!("needs [low, high] {} speeds in rpm with 0 ≤ low < high", if train { "input" } else { "carrier" }), Some(format!("e.g. `{want}: [77, 132]`"))));
+            }
+            if let (Some(f), Subject::Train(_)) = (&r.fixed, &base) {
+                return Err(ctx.error(f, "operating_range.fixed", "a train's members are fixed in its stages (`fixed:` of each planetary stage)", Some("drop `fixed`".into())));
             }
             if let Some(f) = &r.fixed {
                 if !matches!(f.value, Member::Ring | Member::Sun) {
@@ -633,9 +567,12 @@ impl Kind for Spec {
                 }
             }
             match (&r.harmonics.mesh, &r.harmonics.carrier) {
-                (None, None) => return Err(ctx.error(&r.carrier_rpm, "operating_range.harmonics", "lists no harmonics", Some("e.g. `harmonics: {mesh: [1, 2], carrier: [1]}`".into()))),
-                (Some(h), _) if gear.teeth.is_none() => {
+                (None, None) => return Err(ctx.error(speeds, "operating_range.harmonics", "lists no harmonics", Some("e.g. `harmonics: {mesh: [1, 2], carrier: [1]}`".into()))),
+                (Some(h), _) if matches!(&base, Subject::Gear(g) if g.teeth.is_none()) => {
                     return Err(ctx.error(h, "operating_range.harmonics.mesh", "mesh harmonics need the numbers of teeth", Some("add `teeth: {sun: 95, planet: 45, ring: 185}` to the gear".into())));
+                }
+                (_, Some(h)) if matches!(base, Subject::Train(_)) => {
+                    return Err(ctx.error(h, "operating_range.harmonics.carrier", "a train has a carrier per planetary stage; its studies take every mesh's harmonics", Some("use `harmonics: {mesh: [1, 2, 3]}`; `train_campbell` draws every member's 1× line".into())));
                 }
                 _ => {}
             }
@@ -654,6 +591,10 @@ impl Kind for Spec {
     fn compute(&self, ctx: &RunCtx) -> Result<Results> {
         let cases = self.cases(ctx, 0, 1)?;
         self.summarise(ctx, cases)
+    }
+
+    fn needs_gear(&self) -> bool {
+        false
     }
 
     fn sharded(&self) -> Option<&dyn Sharded> {
@@ -719,20 +660,21 @@ impl Sharded for Spec {
             }
         }
         // Spot checks: the first, middle and last case recomputed (three eigenproblems) must agree.
-        let base = ctx.gear().map_err(|e| e.to_string())?;
+        let base = Spec::base(ctx).map_err(|e| e.to_string())?;
         let inner = self.inner();
         let mut picks: Vec<usize> = if cases.is_empty() { vec![] } else { vec![0, cases.len() / 2, cases.len() - 1] };
         picks.dedup();
         for i in picks {
             let c = &cases[i];
-            let gear = design.gear(base, &c.1).map_err(|e| format!("case {}: {e}", c.0))?;
-            let (modes, bands) = if inner.sweep.is_some() {
-                inner.campbell(&gear, &self.harmonics(base), self.range(), self.margin()).map_err(|e| format!("case {}: {e}", c.0))?
+            let subject = design.subject(&base, &c.1).map_err(|e| format!("case {}: {e}", c.0))?;
+            let ((modes, stages), bands) = if inner.sweep.is_some() {
+                inner.campbell(&subject, &self.harmonics(&base), self.range(), self.margin()).map_err(|e| format!("case {}: {e}", c.0))?
             } else {
-                (inner.modes(&gear).map_err(|e| format!("case {}: {e}", c.0))?, Vec::new())
+                (inner.modes(&subject).map_err(|e| format!("case {}: {e}", c.0))?, Vec::new())
             };
             let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.abs().max(1.0);
             let agree = modes.len() == c.2.len()
+                && stages == c.4
                 && modes.iter().zip(&c.2).all(|(a, b)| a.0 == b.0 && close(a.1, b.1))
                 && bands.len() == c.3.len()
                 && bands.iter().zip(&c.3).all(|(a, b)| a.0 == b.0 && a.1 == b.1 && close(a.2, b.2) && close(a.3, b.3) && a.4.is_some() == b.4.is_some() && close(a.4.unwrap_or(0.0), b.4.unwrap_or(0.0)));
@@ -767,29 +709,39 @@ impl Sharded for Spec {
     }
 }
 
-/// A mode tracked across cases: grid combination, type and order within the type (1-based).
-type ModeKey = (usize, ModeType, usize);
+/// A mode tracked across cases: grid combination, type, order within the type (1-based) and, in a train,
+/// the stage number (stage index + 1) of a confined mode (0 otherwise; the order counts within the stage).
+type ModeKey = (usize, ModeType, usize, u8);
 
-/// Ascending (type, frequency) pairs with each one's order within its type (1-based): the tracking key.
-fn by_type_order(modes: &[(ModeType, f64)]) -> Vec<(ModeType, usize, f64)> {
-    let mut order: BTreeMap<ModeType, usize> = BTreeMap::new();
+/// Ascending (type, frequency) pairs with each one's order within its type (and a train's stage,
+/// `stages[i]` for mode i), 1-based, and its stage number: the tracking key.
+fn by_type_order(modes: &[(ModeType, f64)], stages: &[u8]) -> Vec<(ModeType, usize, u8, f64)> {
+    let mut order: BTreeMap<(ModeType, u8), usize> = BTreeMap::new();
     modes
         .iter()
-        .map(|&(kind, f)| {
-            let o = order.entry(kind).or_insert(0);
+        .enumerate()
+        .map(|(i, &(kind, f))| {
+            let st = stages.get(i).copied().unwrap_or(0);
+            let o = order.entry((kind, st)).or_insert(0);
             *o += 1;
-            (kind, *o, f)
+            (kind, *o, st, f)
         })
         .collect()
 }
 
-fn mode_label(kind: ModeType, order: usize) -> String {
-    format!("{} {order}", kind.name())
+/// `translational 3`; in a train `low_speed translational 1` for a mode confined to a stage.
+fn mode_label(kind: ModeType, order: usize, stage: u8, stages: &[String]) -> String {
+    match stage.checked_sub(1).and_then(|s| stages.get(s as usize)) {
+        Some(name) => format!("{name} {} {order}", kind.name()),
+        None => format!("{} {order}", kind.name()),
+    }
 }
 
 /// Summary statistics of one tracked mode.
 struct ModeStats {
     key: ModeKey,
+    /// Its name in tables and plots.
+    label: String,
     /// (case position in the case list, frequency), in case order.
     values: Vec<(usize, f64)>,
     mean: f64,
@@ -896,32 +848,32 @@ struct CriticalSpeeds {
 impl Spec {
     #[allow(clippy::too_many_lines)] // 250 lines: to be split (issue #34, item 7)
     fn summarise(&self, ctx: &RunCtx, cases: Vec<CaseResult>) -> Result<Results> {
-        let gear = ctx.gear()?;
+        let base = Spec::base(ctx)?;
+        let stage_names = base.stages();
         let design = self.design();
         let inner = self.inner();
         let margin = self.margin();
         let random = design.random_axes();
         let grid_axes = design.grid_axes();
-        let harmonics = self.harmonics(gear);
-        // Tracked modes: by grid combination, type and order within the type.
+        let harmonics = self.harmonics(&base);
+        // Tracked modes: by grid combination, type and order within the type (and stage).
         let mut by_key: BTreeMap<ModeKey, Vec<(usize, f64)>> = BTreeMap::new();
         for (ci, c) in cases.iter().enumerate() {
             let g = (c.0 / design.samples) as usize;
-            for (kind, o, f) in by_type_order(&c.2) {
-                by_key.entry((g, kind, o)).or_default().push((ci, f));
+            for (kind, o, st, f) in by_type_order(&c.2, &c.4) {
+                by_key.entry((g, kind, o, st)).or_default().push((ci, f));
             }
         }
-        // Nominal frequencies: the spec's gear with each grid combination applied.
+        // Nominal frequencies: the spec's gear or train with each grid combination applied.
         let mut nominal: BTreeMap<ModeKey, f64> = BTreeMap::new();
         for (g, combo) in design.grid.iter().enumerate() {
-            let mut ng = gear.clone();
+            let mut ng = base.clone();
             for (&a, &v) in grid_axes.iter().zip(combo) {
-                for p in &design.axes[a].paths {
-                    ng.set(p, v).map_err(Error::Parameter)?;
-                }
+                design.axes[a].apply(&mut ng, &base, v).map_err(Error::Parameter)?;
             }
-            for (kind, o, f) in by_type_order(&inner.modes(&ng)?) {
-                nominal.insert((g, kind, o), f);
+            let (modes, stages) = inner.modes(&ng)?;
+            for (kind, o, st, f) in by_type_order(&modes, &stages) {
+                nominal.insert((g, kind, o, st), f);
             }
         }
         let mut stats: Vec<ModeStats> = by_key
@@ -938,6 +890,7 @@ impl Spec {
                 sorted.sort_by(f64::total_cmp);
                 ModeStats {
                     key,
+                    label: mode_label(key.1, key.2, key.3, &stage_names),
                     mean,
                     std: var.sqrt(),
                     q: [quantile(&sorted, 0.05), quantile(&sorted, 0.5), quantile(&sorted, 0.95)],
@@ -973,8 +926,8 @@ impl Spec {
             None => Vec::new(),
         };
         // With `kind: campbell`: each case's branch index of a tracked (type, order), for its bands.
-        let branch_of: Vec<BTreeMap<(ModeType, usize), usize>> = if inner.sweep.is_some() {
-            cases.iter().map(|c| by_type_order(&c.2).into_iter().enumerate().map(|(i, (k, o, _))| ((k, o), i)).collect()).collect()
+        let branch_of: Vec<BTreeMap<(ModeType, usize, u8), usize>> = if inner.sweep.is_some() {
+            cases.iter().map(|c| by_type_order(&c.2, &c.4).into_iter().enumerate().map(|(i, (k, o, st, _))| ((k, o, st), i)).collect()).collect()
         } else {
             Vec::new()
         };
@@ -982,7 +935,7 @@ impl Spec {
         if let Some((lo, hi)) = self.range() {
             let ds = (hi - lo) / (SPEED_POINTS - 1) as f64;
             for (mi, s) in stats.iter().enumerate() {
-                for (hi_, h) in harmonics.iter().enumerate() {
+                for (hi_, h) in harmonics.iter().enumerate().filter(|(_, h)| h.reaches(s.key.3)) {
                     let rate = h.order * h.beta; // Hz per rpm
                     if rate <= 0.0 {
                         continue;
@@ -993,7 +946,7 @@ impl Spec {
                     for &(ci, f) in &s.values {
                         // The speed bands within the margin: from the tracked branch (campbell), or from the
                         // one frequency f (modal: f·(1 ± margin)/rate).
-                        let bands: Vec<(f64, f64)> = match branch_of.get(ci).and_then(|m| m.get(&(s.key.1, s.key.2))) {
+                        let bands: Vec<(f64, f64)> = match branch_of.get(ci).and_then(|m| m.get(&(s.key.1, s.key.2, s.key.3))) {
                             Some(&b) => {
                                 let mine: Vec<&Band> = cases[ci].3.iter().filter(|x| x.0 == b && x.1 == hi_).collect();
                                 if let Some(c) = mine.iter().filter_map(|x| x.4).reduce(f64::min) {
@@ -1055,7 +1008,7 @@ impl Spec {
             }
         }
 
-        let label = |s: &ModeStats| mode_label(s.key.1, s.key.2);
+        let label = |s: &ModeStats| s.label.clone();
         let grid_map = |g: usize| -> BTreeMap<String, f64> { grid_axes.iter().zip(&design.grid[g]).map(|(&a, &v)| (design.axes[a].path(), v)).collect() };
         let has_grid = !grid_axes.is_empty();
         let grid_of = |s: &ModeStats| has_grid.then(|| grid_map(s.key.0));
@@ -1065,6 +1018,7 @@ impl Spec {
                 grid: grid_of(s),
                 kind: s.key.1,
                 order: s.key.2,
+                stage: s.key.3.checked_sub(1).and_then(|i| stage_names.get(i as usize).cloned()),
                 count: s.values.len(),
                 nominal_hz: s.nominal.and_then(num::json),
                 mean_hz: num::json(s.mean),
@@ -1101,7 +1055,7 @@ impl Spec {
             .enumerate()
             .map(|(a, ax)| {
                 let (lo, hi) = cases.iter().map(|c| c.1[a]).fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| (l.min(v), h.max(v)));
-                Parameter { path: ax.path(), label: ax.label(), distribution: ax.describe(), nominal: gear.get(&ax.paths[0]).ok(), drawn_min: num::json(lo), drawn_max: num::json(hi) }
+                Parameter { path: ax.path(), label: ax.label(), distribution: ax.describe(), nominal: if ax.scale { Some(1.0) } else { base.get(&ax.paths[0]).ok() }, drawn_min: num::json(lo), drawn_max: num::json(hi) }
             })
             .collect();
         let r = Results {
@@ -1154,6 +1108,7 @@ impl Spec {
                 write_samples: self.write_samples.unwrap_or(false),
                 sweep: inner.sweep.map(|(v, _)| v),
                 critical,
+                stages: stage_names,
             },
         };
         Ok(r)
@@ -1191,11 +1146,11 @@ impl Spec {
                 let verdict = match (best, nearest) {
                     (Some((mi, p)), _) if p > 0.0 => {
                         let s = &stats[mi];
-                        format!("{} lies within ±{} % of {} Hz in {} % of the cases (its 5–95 % band is {}–{} Hz): with this uncertainty the model can explain {what}.", cap(&mode_label(s.key.1, s.key.2)), num::short(margin * 100.0), num::short(f0), num::fixed(100.0 * p, 2), num::fixed(s.q[0], 1), num::fixed(s.q[2], 1))
+                        format!("{} lies within ±{} % of {} Hz in {} % of the cases (its 5–95 % band is {}–{} Hz): with this uncertainty the model can explain {what}.", cap(&s.label), num::short(margin * 100.0), num::short(f0), num::fixed(100.0 * p, 2), num::fixed(s.q[0], 1), num::fixed(s.q[2], 1))
                     }
                     (_, Some(mi)) => {
                         let s = &stats[mi];
-                        format!("No mode comes within ±{} % of {} Hz in any case. The nearest, {}, spans {}–{} Hz over all cases (5–95 %: {}–{} Hz): with this uncertainty the model cannot explain {what}; a mode at that frequency needs parameters outside the varied ranges, or a part of the rig the model leaves out.", num::short(margin * 100.0), num::short(f0), mode_label(s.key.1, s.key.2), num::fixed(s.min, 1), num::fixed(s.max, 1), num::fixed(s.q[0], 1), num::fixed(s.q[2], 1))
+                        format!("No mode comes within ±{} % of {} Hz in any case. The nearest, {}, spans {}–{} Hz over all cases (5–95 %: {}–{} Hz): with this uncertainty the model cannot explain {what}; a mode at that frequency needs parameters outside the varied ranges, or a part of the rig the model leaves out.", num::short(margin * 100.0), num::short(f0), s.label.clone(), num::fixed(s.min, 1), num::fixed(s.max, 1), num::fixed(s.q[0], 1), num::fixed(s.q[2], 1))
                     }
                     _ => "No modes to compare with.".into(),
                 };
@@ -1203,8 +1158,8 @@ impl Spec {
                 let result = ObservedResult {
                     carrier_rpm: rpm,
                     frequency_hz: f0,
-                    nearest_mode: nearest.map(|i| mode_label(stats[i].key.1, stats[i].key.2)),
-                    modes_within_margin: within.iter().filter(|w| w.1 > 0.0).map(|&(mi, p)| WithinMargin { mode: mode_label(stats[mi].key.1, stats[mi].key.2), probability: num::json(p) }).collect(),
+                    nearest_mode: nearest.map(|i| stats[i].label.clone()),
+                    modes_within_margin: within.iter().filter(|w| w.1 > 0.0).map(|&(mi, p)| WithinMargin { mode: stats[mi].label.clone(), probability: num::json(p) }).collect(),
                     explained: best.is_some_and(|b| b.1 > 0.0),
                 };
                 Observation { nearest, text, result }
@@ -1287,8 +1242,11 @@ pub struct ModeSummary {
     /// Its type.
     #[serde(rename = "type")]
     pub kind: ModeType,
-    /// Its order within the type (1-based).
+    /// Its order within the type (1-based; in a train within the type and stage).
     pub order: usize,
+    /// In a train: the stage a translational or planet mode is confined to.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stage: Option<String>,
     /// Cases it appears in.
     pub count: usize,
     /// At the spec's values, Hz.
@@ -1418,6 +1376,8 @@ struct Detail {
     /// The swept speeds with `kind: campbell`.
     sweep: Option<Vec<f64>>,
     critical: Vec<CriticalSpeeds>,
+    /// A train's stage names (none for a gear).
+    stages: Vec<String>,
 }
 
 /// The text, tables and figures of a study, from its result.
@@ -1429,11 +1389,12 @@ pub fn present(r: &Results) -> Vec<Block> {
     let random = design.random_axes();
     let grid_axes = design.grid_axes();
     let has_grid = !grid_axes.is_empty();
-    let label = |s: &ModeStats| mode_label(s.key.1, s.key.2);
+    let label = |s: &ModeStats| s.label.clone();
+    let speed = if d.stages.is_empty() { "carrier" } else { "input" };
     let mut blocks = Vec::new();
     let how = match (&d.sweep, r.frame) {
         (Some(v), _) => format!(
-            "the rotating-frame modes are tracked over {} carrier speeds from {} to {} rpm (Campbell sweep, MAC tracking) and every branch is followed across the cases by its mode type and its order within that type at {} rpm (a repeated mode's branches count separately, as they split with speed)",
+            "the rotating-frame modes are tracked over {} {speed} speeds from {} to {} rpm (Campbell sweep, MAC tracking) and every branch is followed across the cases by its mode type and its order within that type at {} rpm (a repeated mode's branches count separately, as they split with speed)",
             v.len(),
             num::short(v[0]),
             num::short(v[v.len() - 1]),
@@ -1510,8 +1471,12 @@ pub fn present(r: &Results) -> Vec<Block> {
     blocks.push(Block::Table(Table::new("Natural frequencies over the cases, by mode type and order", cols, rows)));
     if let Some([lo, hi]) = r.speed_range_rpm.filter(|_| d.sweep.is_none()) {
         blocks.push(Block::Figures {
-            caption: format!("Campbell interference map over the operating range: each mode's 5–95 % band (two lines in its type's colour: blue rotational, vermillion translational, green planet), excitation harmonics in brown (mesh) and pink (carrier); resonance counts within ±{} % of a natural frequency", num::short(margin * 100.0)),
-            plots: vec![interference_plot(stats, harmonics, &d.observed_points, (lo, hi))],
+            caption: format!("Campbell interference map over the operating range: each mode's 5–95 % band (two lines in its type's colour: blue rotational, vermillion translational, green planet), excitation harmonics in {}; resonance counts within ±{} % of a natural frequency", match (harmonics.iter().any(|h| !h.mesh), harmonics.iter().any(|h| h.stage > 0)) {
+                (true, _) => "brown (mesh) and pink (carrier)",
+                (false, true) => "brown (every stage's mesh)",
+                (false, false) => "brown (mesh)",
+            }, num::short(margin * 100.0)),
+            plots: vec![interference_plot(stats, harmonics, &d.observed_points, (lo, hi), speed)],
         });
     }
     if let Some([lo, hi]) = r.speed_range_rpm {
@@ -1542,13 +1507,13 @@ pub fn present(r: &Results) -> Vec<Block> {
                 .map(|r| {
                     let s = &stats[r.mode];
                     let pts: Vec<(f64, f64)> = speeds.iter().zip(&r.at_speed).map(|(&x, &p)| (x, 100.0 * p)).collect();
-                    let mut p = XyPlot::new(format!("{} × {}", label(s), harmonics[r.harmonic].name), "Carrier speed (rpm)", "Probability of resonance (%)", vec![Series { name: String::new(), colour: type_colour(s.key.1), points: pts, style: Style::Line }]);
+                    let mut p = XyPlot::new(format!("{} × {}", label(s), harmonics[r.harmonic].name), format!("{} speed (rpm)", cap(speed)), "Probability of resonance (%)", vec![Series { name: String::new(), colour: type_colour(s.key.1), points: pts, style: Style::Line }]);
                     p.x_range = Some((lo, hi));
                     p.y_range = Some((0.0, (100.0 * r.peak_probability * 1.15).clamp(1.0, 100.0)));
                     Plot::Xy(p)
                 })
                 .collect();
-            blocks.push(Block::Figures { caption: "Probability of resonance against carrier speed".into(), plots });
+            blocks.push(Block::Figures { caption: format!("Probability of resonance against {speed} speed"), plots });
         }
     }
     if let Some(cs) = &r.critical_speeds {
@@ -1631,7 +1596,7 @@ pub fn present(r: &Results) -> Vec<Block> {
         blocks.push(Block::Table(Table::new("Influence of each random parameter on each mode (Spearman's ρ and its share of Σρ²)", cols, rows)));
     }
     if d.write_samples {
-        blocks.push(samples_csv(design, cases));
+        blocks.push(samples_csv(design, cases, &d.stages));
     }
 blocks
 }
@@ -1662,7 +1627,7 @@ fn risk_text(stats: &[ModeStats], harmonics: &[Harmonic], risks: &[Risk], any: &
             .map(|r| {
                 let s = &stats[r.mode];
                 let g = if has_grid { format!(" [{}]", grid_text(s.key.0)) } else { String::new() };
-                format!("{}{g} {} %", mode_label(s.key.1, s.key.2), num::fixed(100.0 * r.probability, 1))
+                format!("{}{g} {} %", s.label.clone(), num::fixed(100.0 * r.probability, 1))
             })
             .collect();
         parts.push(if hit.is_empty() {
@@ -1674,7 +1639,7 @@ fn risk_text(stats: &[ModeStats], harmonics: &[Harmonic], risks: &[Risk], any: &
     format!("Over the operating range, {}.", parts.join("; "))
 }
 
-fn interference_plot(stats: &[ModeStats], harmonics: &[Harmonic], observed: &[(f64, f64)], (lo, hi): (f64, f64)) -> Plot {
+fn interference_plot(stats: &[ModeStats], harmonics: &[Harmonic], observed: &[(f64, f64)], (lo, hi): (f64, f64), speed: &str) -> Plot {
     let top = harmonics.iter().map(|h| h.hz(hi)).fold(0.0f64, f64::max) * 1.15;
     let mut series = Vec::new();
     let mut named = std::collections::BTreeSet::new();
@@ -1690,7 +1655,7 @@ fn interference_plot(stats: &[ModeStats], harmonics: &[Harmonic], observed: &[(f
     if !observed.is_empty() {
         series.push(Series { name: "observed".into(), colour: 4, points: observed.to_vec(), style: Style::Points });
     }
-    let mut p = XyPlot::new("Natural-frequency bands and excitation harmonics", "Carrier speed (rpm)", "Frequency (Hz)", series);
+    let mut p = XyPlot::new("Natural-frequency bands and excitation harmonics", format!("{} speed (rpm)", cap(speed)), "Frequency (Hz)", series);
     p.x_range = Some((lo, hi));
     p.y_range = Some((0.0, top.max(1.0)));
     Plot::Xy(p)
@@ -1714,18 +1679,18 @@ fn histogram(s: &ModeStats) -> Plot {
     }
     pts.push((hi, 0.0));
     let top = counts.iter().copied().max().unwrap_or(1) as f64;
-    let mut p = XyPlot::new(mode_label(s.key.1, s.key.2), "Frequency (Hz)", "Cases (count)", vec![Series { name: String::new(), colour: type_colour(s.key.1), points: pts, style: Style::Line }]);
+    let mut p = XyPlot::new(s.label.clone(), "Frequency (Hz)", "Cases (count)", vec![Series { name: String::new(), colour: type_colour(s.key.1), points: pts, style: Style::Line }]);
     p.x_range = Some(if flat { (0.99 * lo, 1.01 * hi) } else { pad(lo, hi) });
     p.y_range = Some((0.0, top * 1.1));
     Plot::Xy(p)
 }
 
-fn samples_csv(d: &Design, cases: &[CaseResult]) -> Block {
-    let mut keys: Vec<(ModeType, usize)> = Vec::new();
+fn samples_csv(d: &Design, cases: &[CaseResult], stages: &[String]) -> Block {
+    let mut keys: Vec<(ModeType, usize, u8)> = Vec::new();
     for c in cases {
-        for (k, o, _) in by_type_order(&c.2) {
-            if !keys.contains(&(k, o)) {
-                keys.push((k, o));
+        for (k, o, st, _) in by_type_order(&c.2, &c.4) {
+            if !keys.contains(&(k, o, st)) {
+                keys.push((k, o, st));
             }
         }
     }
@@ -1735,8 +1700,8 @@ fn samples_csv(d: &Design, cases: &[CaseResult]) -> Block {
         out.push(',');
         out.push_str(&num::csv_cell(&a.label()));
     }
-    for (k, o) in &keys {
-        out.push_str(&format!(",{} (Hz)", mode_label(*k, *o)));
+    for &(k, o, st) in &keys {
+        out.push_str(&format!(",{} (Hz)", mode_label(k, o, st, stages)));
     }
     out.push('\n');
     for c in cases {
@@ -1744,7 +1709,7 @@ fn samples_csv(d: &Design, cases: &[CaseResult]) -> Block {
         for v in &c.1 {
             out.push_str(&format!(",{v}"));
         }
-        let row: BTreeMap<(ModeType, usize), f64> = by_type_order(&c.2).into_iter().map(|(k, o, f)| ((k, o), f)).collect();
+        let row: BTreeMap<(ModeType, usize, u8), f64> = by_type_order(&c.2, &c.4).into_iter().map(|(k, o, st, f)| ((k, o, st), f)).collect();
         for key in &keys {
             out.push(',');
             if let Some(f) = row.get(key) {

@@ -197,20 +197,10 @@ impl Kind for Spec {
         // Types from the shapes at the first speed, solved once more with their shapes.
         let sys = t.system(num::rad_s(grid[0]), coriolis);
         let (first, _) = modes::solve(&t.model, &sys, modes::MULTIPLICITY_REL_TOL)?;
-        let elements = energy::elements(&t, p);
         let nb = tracked[0].len();
-        let types: Vec<(ModeType, Option<String>)> = (0..nb)
-            .map(|b| {
-                let f0 = tracked[0][b].frequency_hz;
-                // The first speed's mode of the same frequency (the sweep's first row is that solve).
-                let m = first.iter().min_by(|x, y| (x.frequency_hz - f0).abs().total_cmp(&(y.frequency_hz - f0).abs()));
-                m.map_or((ModeType::Mixed, None), |m| {
-                    let sh = energy::shares(&t, p, &elements, &m.shape);
-                    let (k, s) = energy::classify(&t, p, &sh, &m.shape);
-                    (k, s.map(|s| p.stages[s].name.clone()))
-                })
-            })
-            .collect();
+        let f0: Vec<f64> = tracked[0].iter().map(|b| b.frequency_hz).collect();
+        let types: Vec<(ModeType, Option<String>)> =
+            energy::types_by_frequency(&t, p, &first, &f0).into_iter().map(|(k, s)| (k, s.map(|s| p.stages[s].name.clone()))).collect();
         let branches: Vec<Branch> = (0..nb)
             .map(|b| Branch { kind: types[b].0, stage: types[b].1.clone(), frequencies_hz: tracked.iter().map(|row| num::json(row[b].frequency_hz)).collect() })
             .collect();

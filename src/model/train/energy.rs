@@ -204,3 +204,21 @@ pub fn classify(t: &TrainModel, p: &TrainParams, shares: &Shares, shape: &[C64])
         (ModeType::Mixed, None)
     }
 }
+
+/// The type (and stage of a confined mode) of each of `freqs` (Hz), from the mode of `solved` nearest in
+/// frequency (a branch of a sweep at the speed `solved` was solved at).
+pub fn types_by_frequency(
+    t: &TrainModel,
+    p: &TrainParams,
+    solved: &[modes::Mode],
+    freqs: &[f64],
+) -> Vec<(ModeType, Option<usize>)> {
+    let elements = elements(t, p);
+    freqs
+        .iter()
+        .map(|&f0| {
+            let m = solved.iter().min_by(|x, y| (x.frequency_hz - f0).abs().total_cmp(&(y.frequency_hz - f0).abs()));
+            m.map_or((ModeType::Mixed, None), |m| classify(t, p, &shares(t, p, &elements, &m.shape), &m.shape))
+        })
+        .collect()
+}

@@ -28,6 +28,7 @@
 
 pub mod energy;
 pub mod kinematics;
+pub mod paths;
 
 pub(crate) use super::add;
 use super::{Axis, Body, BodyId, Dir, Dof, GearModel, GearParams, Mesh, SecondOrder};

@@ -260,3 +260,88 @@ fn a_train_that_cannot_turn_or_is_not_driven_is_refused() {
     p.shafts.pop();
     assert!(kinematics::solve(&p).unwrap_err().contains("`generator` is not driven"));
 }
+
+/// Every stiffness path of [`two_stage`] (shafts named by their index in the test's list).
+fn stiffness_paths() -> Vec<String> {
+    let mut v: Vec<String> = Vec::new();
+    for b in ["carrier", "ring", "sun", "planet"] {
+        v.push(format!("train.stages.s1.{b}.bearing.kx"));
+        v.push(format!("train.stages.s1.{b}.bearing.ky"));
+        v.push(format!("train.stages.s1.{b}.torsion.k"));
+    }
+    v.extend(
+        ["train.stages.s1.mesh.sun_planet.k", "train.stages.s1.mesh.ring_planet.k", "train.stages.hs.mesh.k"]
+            .map(String::from),
+    );
+    for g in ["wheel", "pinion"] {
+        v.push(format!("train.stages.hs.{g}.bearing.kx"));
+        v.push(format!("train.stages.hs.{g}.bearing.ky"));
+        v.push(format!("train.stages.hs.{g}.torsion.k"));
+    }
+    v.extend(["train.inertias.rotor.torsion.k", "train.inertias.generator.torsion.k"].map(String::from));
+    v.extend((0..3).map(|i| format!("train.shafts.s{i}.k")));
+    v
+}
+
+#[test]
+fn every_stiffness_path_scales_its_part_of_k() {
+    let mut p = two_stage();
+    for (i, s) in p.shafts.iter_mut().enumerate() {
+        s.name = format!("s{i}");
+    }
+    let k0 = build(&p).model.k;
+    let mut scaled = p.clone();
+    for path in stiffness_paths() {
+        let v = p.get(&path).unwrap();
+        scaled.set(&path, 1.3 * v).unwrap();
+        assert_eq!(scaled.get(&path).unwrap(), 1.3 * v, "{path}");
+    }
+    scaled.validate().unwrap();
+    let k1 = build(&scaled).model.k;
+    let big = (0..k0.nrows())
+        .flat_map(|i| (0..k0.ncols()).map(move |j| (i, j)))
+        .fold(0.0f64, |a, (i, j)| a.max(k0[(i, j)].abs()));
+    for i in 0..k0.nrows() {
+        for j in 0..k0.ncols() {
+            assert!(
+                (k1[(i, j)] - 1.3 * k0[(i, j)]).abs() <= 1e-12 * big,
+                "K[{i},{j}]: {} vs 1.3 × {}",
+                k1[(i, j)],
+                k0[(i, j)]
+            );
+        }
+    }
+    // The masses are untouched.
+    assert_eq!(build(&scaled).model.m, build(&p).model.m);
+}
+
+#[test]
+fn train_paths_read_back_and_refuse_what_they_cannot_vary() {
+    let mut p = two_stage();
+    p.shafts[0].name = "main".into();
+    // A parallel gear's inertia is kg·m² in the spec, I/r_b² inside.
+    let j = p.get("train.stages.hs.pinion.inertia").unwrap();
+    assert!((j - 0.002).abs() < 1e-15, "{j}");
+    p.set("train.stages.hs.pinion.inertia", 0.004).unwrap();
+    assert!((p.get("train.stages.hs.pinion.inertia").unwrap() - 0.004).abs() < 1e-15);
+    p.set("train.stages.hs.mesh.damping_ratio", 0.03).unwrap();
+    assert!((p.get("train.stages.hs.mesh.damping_ratio").unwrap() - 0.03).abs() < 1e-15);
+    p.set("train.shafts.main.c", 12.0).unwrap();
+    assert_eq!(p.shafts[0].c, 12.0);
+    p.set("train.inertias.rotor.inertia", 1.1).unwrap();
+    assert_eq!(p.inertias[0].inertia, 1.1);
+    for bad in [
+        "train.stages.s1.planets",
+        "train.stages.s1.pressure_angle_deg",
+        "train.stages.nope.mesh.k",
+        "train.stages.hs.gear.mass",
+        "train.shafts.other.k",
+        "gear.mesh.sun_planet.k",
+        "train.stages.hs.mesh.kx",
+    ] {
+        let e = p.set(bad, 1.0).unwrap_err();
+        assert!(e.contains(bad), "{bad}: {e}");
+    }
+    p.set("train.stages.hs.wheel.mass", -1.0).unwrap();
+    assert!(p.validate().unwrap_err().contains("hs.wheel"));
+}
