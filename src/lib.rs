@@ -98,7 +98,7 @@ pub fn execute(plan: &spec::Plan) -> report::Report {
 /// What an analysis of a plan runs with.
 fn run_ctx<'a>(plan: &'a spec::Plan, a: &'a spec::PlannedAnalysis) -> RunCtx<'a> {
     RunCtx {
-        plant: &plan.plant,
+        plant: a.stage.as_ref().map_or(&plan.plant, |s| &s.1),
         recordings: &plan.recordings,
         spec_path: &plan.source.path,
         over: a.over.as_ref(),
@@ -129,6 +129,12 @@ fn execute_with(plan: &spec::Plan, parts: Option<&BTreeMap<String, Vec<Value>>>)
                 (Some(p), Some(s)) => s.run_merged(&ctx, p),
                 _ => a.analysis.run(&ctx),
             }
+            .map(|mut out| {
+                if let Some((stage, _)) = &a.stage {
+                    out.blocks.insert(0, analysis::Block::Text(format!("On stage `{stage}` of the train alone, as a gear: the rest of the train is held, each shaft from one of the stage's members a torsional support to the ground (its far end at rest). Speeds here are the stage's carrier speeds; `train_kinematics` gives each carrier's speed per input speed.")));
+                }
+                out
+            })
             .map_err(report::Failure::from);
             let seconds = t.elapsed().as_secs_f64();
             let expectations = match &a.expect {

@@ -628,3 +628,35 @@ fn a_stage_mesh_carries_no_resonance_risk_for_a_mode_confined_to_another_stage()
         assert!(names.iter().any(|n| n.contains(st)), "{st} in {names:?}");
     }
 }
+
+#[test]
+fn a_single_stage_kind_runs_on_one_stage_of_a_train_with_the_rest_held() {
+    let dir = tempfile::tempdir().unwrap();
+    let spec =
+        nrel(dir.path(), "  - {id: train, kind: train_modal}\n  - {id: alone, kind: modal, stage: intermediate}\n");
+    let out = dir.path().join("out");
+    let o = gearlab(&["run", spec.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let r = results(&out);
+    let freqs = |a: &Value, ty: &str, stage: Option<&str>| -> Vec<f64> {
+        a["modes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|m| m["type"] == ty && stage.is_none_or(|s| m["stage"] == s))
+            .map(|m| m["frequency_hz"].as_f64().unwrap())
+            .collect()
+    };
+    // Shafts couple only rotations: the stage's translational modes are the train's, to rounding.
+    let (train, alone) = (
+        freqs(&r["analyses"][0], "translational", Some("intermediate")),
+        freqs(&r["analyses"][1], "translational", None),
+    );
+    assert_eq!(train.len(), alone.len());
+    assert!(!alone.is_empty());
+    for (a, b) in alone.iter().zip(&train) {
+        assert!((a - b).abs() <= 1e-9 * a, "{a} vs {b}");
+    }
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(html.contains("On stage `intermediate` of the train alone"), "the report says what it ran on");
+}

@@ -67,6 +67,8 @@ pub struct AnalysisSpec {
     pub over: Option<OverSpec>,
     /// `expect`, if given.
     pub expect: Option<crate::expect::ExpectSpec>,
+    /// `stage`: on a train, the planetary stage a single-stage kind runs on.
+    pub stage: Option<S<String>>,
     /// The kind's own parameters, already deserialized; `None` for an unknown kind (reported by `check`
     /// at the kind's position).
     pub params: Option<Box<dyn Analysis>>,
@@ -106,6 +108,7 @@ impl schemars::JsonSchema for AnalysisSpec {
                         p.insert("id".into(), serde_json::json!({"type": "string", "description": "A short unique id; the report's section name"}));
                         p.insert("over".into(), over.clone().to_value());
                         p.insert("expect".into(), expect.clone().to_value());
+                        p.insert("stage".into(), serde_json::json!({"type": "string", "description": "On a train: the id of the planetary stage this single-stage kind runs on, alone, the rest of the train held (each shaft to it a torsional support); its speeds are that stage's carrier speeds"}));
                     }
                     let req = o.entry("required").or_insert_with(|| serde_json::json!([]));
                     if let Some(r) = req.as_array_mut() {
@@ -128,13 +131,14 @@ impl schemars::JsonSchema for AnalysisSpec {
 }
 
 /// Keys every analysis accepts, whatever its kind.
-const COMMON: &[&str] = &["id", "kind", "over", "expect"];
+const COMMON: &[&str] = &["id", "kind", "over", "expect", "stage"];
 
 #[derive(Default)]
 struct Common {
     id: Option<S<String>>,
     over: Option<OverSpec>,
     expect: Option<crate::expect::ExpectSpec>,
+    stage: Option<S<String>>,
 }
 
 impl Common {
@@ -143,7 +147,8 @@ impl Common {
             "id" if self.id.is_none() => self.id = Some(map.next_value()?),
             "over" if self.over.is_none() => self.over = Some(map.next_value()?),
             "expect" if self.expect.is_none() => self.expect = Some(map.next_value()?),
-            "id" | "over" | "expect" => return Err(de::Error::custom(format!("duplicate field `{key}`"))),
+            "stage" if self.stage.is_none() => self.stage = Some(map.next_value()?),
+            "id" | "over" | "expect" | "stage" => return Err(de::Error::custom(format!("duplicate field `{key}`"))),
             _ => return Ok(false),
         }
         Ok(true)
@@ -181,7 +186,14 @@ impl<'de> Visitor<'de> for ItemVisitor {
                     None
                 };
                 let id = common.id.take().ok_or_else(|| de::Error::missing_field("id"))?;
-                return Ok(AnalysisSpec { id, kind, over: common.over.take(), expect: common.expect.take(), params });
+                return Ok(AnalysisSpec {
+                    id,
+                    kind,
+                    over: common.over.take(),
+                    expect: common.expect.take(),
+                    stage: common.stage.take(),
+                    params,
+                });
             }
             if !common.take(&key, &mut map)? {
                 return Err(de::Error::custom(format!(

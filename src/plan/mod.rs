@@ -8,6 +8,7 @@ pub mod gear_test;
 pub mod recordings;
 pub mod run_up;
 mod simulated;
+mod stage;
 mod system;
 mod train;
 
@@ -76,6 +77,8 @@ pub struct PlannedAnalysis {
     pub analysis: Box<dyn Analysis>,
     /// Its `expect:` block.
     pub expect: Option<crate::expect::Expectations>,
+    /// With `stage:` on a train: the stage's id and the stage alone as a gear, which it runs on.
+    pub stage: Option<(String, Plant)>,
 }
 
 /// A validated spec: what `run` executes.
@@ -724,9 +727,11 @@ fn check_analysis(
     if !inp.plant_ok || (!inp.recs_ok && !params.needs_gear()) {
         return Ok(None);
     }
+    let stage = stage::plant(inp.source, inp.plant, &a.kind, a.stage.as_ref(), at)?;
+    let plant = stage.as_ref().map_or(inp.plant, |s| &s.1);
     let over = match &a.over {
         None => None,
-        Some(o) => match inp.plant {
+        Some(o) => match plant {
             Plant::Gear(gear) => Some(o.check(source, gear, &format!("{at}.over"))?),
             _ => {
                 return Err(source.error(
@@ -740,7 +745,7 @@ fn check_analysis(
     };
     let ctx = CheckCtx {
         source,
-        plant: inp.plant,
+        plant,
         at,
         kind: &a.kind,
         recordings: inp.recs,
@@ -757,7 +762,7 @@ fn check_analysis(
     params.check(&ctx)?;
     let cases = over.as_ref().map_or(1, |o: &(String, Vec<f64>)| o.1.len());
     ctx.within_budget(&params.cost(&ctx).times(cases as f64, &format!("{cases} `over` values")))?;
-    Ok(Some(PlannedAnalysis { id: a.id.value, kind: a.kind.value, over, analysis: params, expect }))
+    Ok(Some(PlannedAnalysis { id: a.id.value, kind: a.kind.value, over, analysis: params, expect, stage }))
 }
 
 /// The specs in a folder (`.yaml`, `.yml`), sorted by name.

@@ -26,6 +26,7 @@
 //!
 //! A one-stage train is exactly today's stage model (the same matrices, bit for bit).
 
+pub mod alone;
 pub mod energy;
 pub mod kinematics;
 pub mod paths;

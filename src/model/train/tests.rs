@@ -345,3 +345,46 @@ fn train_paths_read_back_and_refuse_what_they_cannot_vary() {
     p.set("train.stages.hs.wheel.mass", -1.0).unwrap();
     assert!(p.validate().unwrap_err().contains("hs.wheel"));
 }
+
+/// Sorted ω² of a gear or train model at rest.
+fn omega2(m: &GearModel) -> Vec<f64> {
+    let sys = m.system(super::super::Frame::Fixed, 0.0, false);
+    let mut w2: Vec<f64> = crate::numerics::sym_definite(&sys.k, &sys.m).unwrap().omega2.to_vec();
+    w2.sort_by(f64::total_cmp);
+    w2
+}
+
+#[test]
+fn a_stage_alone_is_the_stage_in_a_train_whose_rest_is_held() {
+    let p = two_stage();
+    let alone = super::super::build(&alone::stage_alone(&p, 0).unwrap());
+    assert!(alone::stage_alone(&p, 1).is_none(), "a parallel stage is no gear");
+    // The shafts become supports: carrier 2e5/a², sun 8e4/r_bs² on u.
+    let r = p.planetary(0).unwrap().radii;
+    let g = alone::stage_alone(&p, 0).unwrap();
+    assert!((g.carrier.u.k - 2e5 / (r.carrier * r.carrier)).abs() < 1e-9 * g.carrier.u.k);
+    assert!((g.sun.u.k - 8e4 / (r.sun * r.sun)).abs() < 1e-9 * g.sun.u.k);
+    // The limit: every body outside the stage 1e8 times heavier, so it stays at rest at the stage's
+    // frequencies; the train then has the stage alone's modes, plus the heavy bodies' own far below.
+    let mut heavy = p.clone();
+    if let StageKind::Parallel(pp) = &mut heavy.stages[1].kind {
+        for gear in &mut pp.gears {
+            gear.body.mass *= 1e8;
+            gear.body.inertia_r2 *= 1e8;
+        }
+    }
+    for l in &mut heavy.inertias {
+        l.inertia *= 1e8;
+    }
+    let (w_alone, w_train) = (omega2(&alone), omega2(&build(&heavy).model));
+    let elastic: Vec<f64> = w_train.iter().copied().filter(|w| *w > 1e-3 * w_alone[0]).collect();
+    assert_eq!(elastic.len(), w_alone.len(), "{w_alone:?}\n{w_train:?}");
+    for (a, t) in w_alone.iter().zip(&elastic) {
+        assert!((a - t).abs() <= 1e-6 * a, "{a} vs {t}");
+    }
+    // Without the limit, the stage's translational modes are the train's exactly (shafts couple only
+    // rotations) and its rotational ones move.
+    let w_real = omega2(&build(&p).model);
+    let shared = w_alone.iter().filter(|a| w_real.iter().any(|t| (*a - t).abs() <= 1e-9 * *a)).count();
+    assert!(shared >= 2 * 2 && shared < w_alone.len(), "{shared} of {} shared", w_alone.len());
+}
