@@ -102,58 +102,105 @@ fn is_real(a: &[C64]) -> bool {
     a.iter().all(|z| z.im == 0.0)
 }
 
-impl Blocks {
-    /// The blocks of a model with two or more equally spaced planets, if there is more than one.
-    #[allow(clippy::too_many_lines)] // 150 lines: to be split (issue #34, item 7)
-    pub fn of(model: &GearModel) -> Option<Blocks> {
-        let np = model.psi.len();
-        if np < 2 || !equally_spaced(&model.psi) {
+/// The real orthonormal basis of a gear's discrete Fourier components over its planets (two or more,
+/// equally spaced): the central members' x, y, u and the planets' components k = 0…N − 1 of each direction;
+/// and the pairs of columns the complex basis combines.
+#[allow(clippy::type_complexity)]
+fn basis(model: &GearModel) -> Option<(Vec<Vec<f64>>, Vec<(usize, usize)>)> {
+    let np = model.psi.len();
+    if np < 2 || !equally_spaced(&model.psi) {
+        return None;
+    }
+    let n = model.n();
+    // The real basis T (columns), and the pairs (cos, sin) or (x, y) that the complex basis combines.
+    let mut cols: Vec<Vec<f64>> = Vec::new();
+    let mut pairs: Vec<(usize, usize)> = Vec::new();
+    let unit = |i: usize| {
+        let mut c = vec![0.0; n];
+        c[i] = 1.0;
+        c
+    };
+    for (i, dof) in model.dofs.iter().enumerate() {
+        if dof.body.is_central() && dof.dir != Dir::Y {
+            cols.push(unit(i));
+            if dof.dir == Dir::X {
+                let iy = model.index(dof.body, Dir::Y)?;
+                pairs.push((cols.len() - 1, cols.len()));
+                cols.push(unit(iy));
+            }
+        }
+    }
+    let planet_dof = |p: usize, d: Dir| model.index(BodyId::Planet(p + 1), d);
+    let nf = np as f64;
+    for d in [Dir::X, Dir::Y, Dir::U] {
+        let idx: Vec<usize> = (0..np).filter_map(|p| planet_dof(p, d)).collect();
+        if idx.len() != np {
             return None;
         }
-        let n = model.n();
-        // The real basis T (columns), and the pairs (cos, sin) or (x, y) that the complex basis combines.
-        let mut cols: Vec<Vec<f64>> = Vec::new();
-        let mut pairs: Vec<(usize, usize)> = Vec::new();
-        let unit = |i: usize| {
+        let column = |f: &dyn Fn(usize) -> f64| {
             let mut c = vec![0.0; n];
-            c[i] = 1.0;
+            for (p, &i) in idx.iter().enumerate() {
+                c[i] = f(p);
+            }
             c
         };
-        for (i, dof) in model.dofs.iter().enumerate() {
-            if dof.body.is_central() && dof.dir != Dir::Y {
-                cols.push(unit(i));
-                if dof.dir == Dir::X {
-                    let iy = model.index(dof.body, Dir::Y)?;
-                    pairs.push((cols.len() - 1, cols.len()));
-                    cols.push(unit(iy));
-                }
-            }
+        cols.push(column(&|_| 1.0 / nf.sqrt()));
+        for k in 1..np.div_ceil(2) {
+            let w = std::f64::consts::TAU * k as f64 / nf;
+            pairs.push((cols.len(), cols.len() + 1));
+            cols.push(column(&|p| (2.0 / nf).sqrt() * (w * p as f64).cos()));
+            cols.push(column(&|p| (2.0 / nf).sqrt() * (w * p as f64).sin()));
         }
-        let planet_dof = |p: usize, d: Dir| model.index(BodyId::Planet(p + 1), d);
-        let nf = np as f64;
-        for d in [Dir::X, Dir::Y, Dir::U] {
-            let idx: Vec<usize> = (0..np).filter_map(|p| planet_dof(p, d)).collect();
-            if idx.len() != np {
-                return None;
-            }
-            let column = |f: &dyn Fn(usize) -> f64| {
-                let mut c = vec![0.0; n];
-                for (p, &i) in idx.iter().enumerate() {
-                    c[i] = f(p);
-                }
-                c
-            };
-            cols.push(column(&|_| 1.0 / nf.sqrt()));
-            for k in 1..np.div_ceil(2) {
-                let w = std::f64::consts::TAU * k as f64 / nf;
-                pairs.push((cols.len(), cols.len() + 1));
-                cols.push(column(&|p| (2.0 / nf).sqrt() * (w * p as f64).cos()));
-                cols.push(column(&|p| (2.0 / nf).sqrt() * (w * p as f64).sin()));
-            }
-            if np.is_multiple_of(2) {
-                cols.push(column(&|p| if p % 2 == 0 { 1.0 } else { -1.0 } / nf.sqrt()));
-            }
+        if np.is_multiple_of(2) {
+            cols.push(column(&|p| if p % 2 == 0 { 1.0 } else { -1.0 } / nf.sqrt()));
         }
+    }
+    (cols.len() == n).then_some((cols, pairs))
+}
+
+impl Blocks {
+    /// The blocks of a model with two or more equally spaced planets, if there is more than one.
+    pub fn of(model: &GearModel) -> Option<Blocks> {
+        let (cols, pairs) = basis(model)?;
+        Blocks::from_basis(model, &cols, &pairs)
+    }
+
+    /// The blocks of a gear train: each planetary stage's Fourier basis (from its own model, `stages`
+    /// giving each stage's first coordinate and model, as [`crate::model::train::TrainModel`] holds them)
+    /// on its coordinates, every other coordinate (a parallel stage's, a lumped inertia's, a stage without
+    /// the symmetry) as itself. The blocks are then found from the train's matrices as for a gear: the
+    /// shafts couple the stages' rotational (k = 0) blocks with the parallel stages and inertias into one,
+    /// while each stage's translational and planet blocks stay its own.
+    pub fn of_train(model: &GearModel, stages: &[(usize, Option<GearModel>)]) -> Option<Blocks> {
+        let n = model.n();
+        let mut cols: Vec<Vec<f64>> = Vec::new();
+        let mut pairs: Vec<(usize, usize)> = Vec::new();
+        let mut covered = vec![false; n];
+        for (off, gm) in stages {
+            let Some(gm) = gm else { continue };
+            let Some((c, p)) = basis(gm) else { continue };
+            let base = cols.len();
+            pairs.extend(p.iter().map(|&(a, b)| (base + a, base + b)));
+            for col in c {
+                let mut full = vec![0.0; n];
+                full[*off..*off + gm.n()].copy_from_slice(&col);
+                cols.push(full);
+            }
+            covered[*off..*off + gm.n()].iter_mut().for_each(|x| *x = true);
+        }
+        for (i, _) in covered.iter().enumerate().filter(|(_, c)| !**c) {
+            let mut c = vec![0.0; n];
+            c[i] = 1.0;
+            cols.push(c);
+        }
+        Blocks::from_basis(model, &cols, &pairs)
+    }
+
+    /// The blocks in the real orthonormal basis `cols` (columns in the model's coordinates), whose `pairs`
+    /// (cos, sin) or (x, y) the complex basis combines, if there is more than one.
+    #[allow(clippy::too_many_lines)] // 106 lines: to be split (issue #34, item 7)
+    fn from_basis(model: &GearModel, cols: &[Vec<f64>], pairs: &[(usize, usize)]) -> Option<Blocks> {
+        let n = model.n();
         if cols.len() != n {
             return None;
         }
@@ -161,7 +208,7 @@ impl Blocks {
         let h = std::f64::consts::FRAC_1_SQRT_2;
         let mut ucols: Vec<Vec<C64>> = cols.iter().map(|c| c.iter().map(|&x| C64::new(x, 0.0)).collect()).collect();
         let mut mirror: Vec<usize> = (0..n).collect();
-        for &(a, b) in &pairs {
+        for &(a, b) in pairs {
             ucols[a] = (0..n).map(|i| C64::new(cols[a][i], cols[b][i]) * h).collect();
             ucols[b] = (0..n).map(|i| C64::new(cols[a][i], -cols[b][i]) * h).collect();
             mirror[a] = b;
@@ -575,7 +622,11 @@ impl<'a> Continuation<'a> {
             }
             blocks.quadratic_into(b, self.frame, omega, self.coriolis, &mut self.qs[b]);
             let q = &self.qs[b];
+            // Newton costs O(b³) per pole, O(b⁴) for a block of b DOFs, against ≈ 200·b³ for its dense
+            // solve: a large block (a train's coupled rotational block) is solved densely at every speed.
+            let large = q.n > NEWTON_MAX_DOFS;
             let ok = match &mut self.state[b] {
+                _ if large => false,
                 Some(st) => {
                     self.predicted.clear();
                     for (d, p) in st.spare.iter_mut().zip(&st.poles) {
@@ -632,7 +683,7 @@ impl<'a> Continuation<'a> {
                 None => false,
             };
             if !ok {
-                let poles = quadratic::carried(q, q.dense(true)?);
+                let poles = quadratic::carried(q, q.dense(!large || wanted != Wanted::Eigenvalues)?);
                 match &mut self.state[b] {
                     Some(st) => {
                         st.poles = poles;
@@ -685,6 +736,10 @@ pub enum Wanted {
     /// Every pole's shape.
     All,
 }
+
+/// The largest block (DOFs) continued by Newton's method from speed to speed; larger ones are solved
+/// densely, which is then cheaper (measured on the NREL train's 20-DOF block: Newton 2.4 ms per speed).
+const NEWTON_MAX_DOFS: usize = 12;
 
 /// The smallest MAC between a continued shape and the shape at the last speed for the continuation to
 /// keep the branch (see [`Continuation::step`]).

@@ -465,6 +465,8 @@ pub fn build(p: &TrainParams) -> TrainModel {
     }
     // A central bearing of some stage that is anisotropic makes that stage's rotating frame time-periodic.
     train.model.anisotropic_central = p.anisotropic_central();
+    // Each stage's cyclic symmetry splits the train too: its translational and planet blocks are its own.
+    train.model.cyclic = super::cyclic::Blocks::of_train(&train.model, &train.stage_blocks);
     train
 }
 

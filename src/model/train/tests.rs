@@ -388,3 +388,34 @@ fn a_stage_alone_is_the_stage_in_a_train_whose_rest_is_held() {
     let shared = w_alone.iter().filter(|a| w_real.iter().any(|t| (*a - t).abs() <= 1e-9 * *a)).count();
     assert!(shared >= 2 * 2 && shared < w_alone.len(), "{shared} of {} shared", w_alone.len());
 }
+
+#[test]
+fn a_train_splits_into_each_stage_s_blocks_and_gives_the_dense_poles() {
+    let mut p = two_stage();
+    // Damped and with a loss factor, so every block is a general one.
+    p.shafts[0].c = 30.0;
+    let t = build(&p);
+    let sizes = t.model.cyclic.as_ref().expect("the stage's symmetry splits the train").sizes();
+    // Three planets: the stage's translational pair of blocks (its central x, y with the planets' k = ±1
+    // components) apart from the rest, which the shafts join into one block.
+    assert_eq!(sizes.iter().sum::<usize>(), t.n());
+    assert_eq!(sizes.iter().filter(|&&s| s == 6).count(), 2, "{sizes:?}");
+    let mut dense = t.model.clone();
+    dense.cyclic = None;
+    let rpm: Vec<f64> = (0..40).map(|i| 3000.0 * i as f64 / 39.0).collect();
+    let fast = crate::model::modes::sweep(&t.model, super::super::Frame::Rotating, &rpm, true, 80.0, &|| {}).unwrap();
+    let slow = crate::model::modes::sweep(&dense, super::super::Frame::Rotating, &rpm, true, 80.0, &|| {}).unwrap();
+    for (k, (a, b)) in fast.iter().zip(&slow).enumerate() {
+        let sorted = |v: &[crate::model::modes::Mode]| {
+            let mut f: Vec<(f64, f64)> =
+                v.iter().map(|m| (m.frequency_hz, m.damping_ratio)).filter(|x| x.0 > 1.0).collect();
+            f.sort_by(|x, y| x.0.total_cmp(&y.0));
+            f
+        };
+        let (a, b) = (sorted(a), sorted(b));
+        assert_eq!(a.len(), b.len(), "speed {k}");
+        for (x, y) in a.iter().zip(&b) {
+            assert!((x.0 - y.0).abs() <= 1e-9 * x.0 && (x.1 - y.1).abs() <= 1e-9, "speed {k}: {x:?} vs {y:?}");
+        }
+    }
+}
