@@ -48,38 +48,34 @@ if "campbell_run" in inp:
     out["campbell_run"] = json.loads(r.stdout) if r.returncode == 0 else {"seconds": 0.0, "ok": False, "max_rss_mb": 0.0}
 
 # 1. Campbell: the balanced state matrix of the rotating-frame system at each speed, as gearlab forms it.
-c = inp["campbell"]
-M, C, G, K, Kd, Ko, Kp = (np.array(c[k]) for k in ("M", "C", "G", "K", "Kd", "Komega", "Kpre"))
-rpm = np.array(c["rpm"])
-n = M.shape[0]
-Minv = np.linalg.inv(M)
+def make_state(c):
+    M, C, G, K, Kd, Ko, Kp = (np.array(c[k]) for k in ("M", "C", "G", "K", "Kd", "Komega", "Kpre"))
+    n = M.shape[0]
+    Minv = np.linalg.inv(M)
+
+    def state(om):
+        k = K + om * Kd - om * om * Ko + om * om * Kp
+        cc = C + om * G
+        mk, mc = Minv @ k, Minv @ cc
+        w0 = max(1.0, np.sqrt(np.abs(np.diag(mk)).max()))
+        a = np.zeros((2 * n, 2 * n))
+        a[:n, n:] = w0 * np.eye(n)
+        a[n:, :n] = -mk / w0
+        a[n:, n:] = -mc
+        return a
+
+    return state, n, np.array(c["rpm"]) * 2 * np.pi / 60
 
 
-def state(om):
-    k = K + om * Kd - om * om * Ko + om * om * Kp
-    cc = C + om * G
-    mk, mc = Minv @ k, Minv @ cc
-    w0 = max(1.0, np.sqrt(np.abs(np.diag(mk)).max()))
-    a = np.zeros((2 * n, 2 * n))
-    a[:n, n:] = w0 * np.eye(n)
-    a[n:, :n] = -mk / w0
-    a[n:, n:] = -mc
-    return a
+def gear_kinds(v):
+    # The mode-type test on the central members of a stage (coordinates 0–8).
+    central_u = np.abs(v[[2, 5, 8], :]).max(axis=0)
+    central_xy = np.abs(v[[0, 1, 3, 4, 6, 7], :]).max(axis=0)
+    return np.where(central_xy < 1e-6, 0, np.where(central_u < 1e-6, 1, 2))
 
 
-oms = rpm * 2 * np.pi / 60
-
-
-def eigvals_loop():
-    return [np.sort(ev[ev.imag > 0].imag) / (2 * np.pi) for ev in (np.linalg.eigvals(state(o)) for o in oms)]
-
-
-def eigvals_batched():
-    return np.linalg.eigvals(np.stack([state(o) for o in oms]))
-
-
-def eig_track_loop():
-    # eig with vectors, shapes normalised, mode-type test on the central members, MAC tracking.
+def eig_track_loop(state, n, oms, kinds_of):
+    # eig with vectors, shapes normalised, mode types, MAC tracking.
     prev = None
     tracked = []
     for o in oms:
@@ -89,9 +85,7 @@ def eig_track_loop():
         order = np.argsort(s.imag)
         s, v = s[order], v[:, order]
         v = v / v[np.abs(v).argmax(axis=0), np.arange(v.shape[1])]
-        central_u = np.abs(v[[2, 5, 8], :]).max(axis=0)
-        central_xy = np.abs(v[[0, 1, 3, 4, 6, 7], :]).max(axis=0)
-        kinds = np.where(central_xy < 1e-6, 0, np.where(central_u < 1e-6, 1, 2))
+        kinds = kinds_of(v)
         if prev is not None:
             mac = np.abs(prev.conj().T @ v) ** 2 / np.outer((np.abs(prev) ** 2).sum(0), (np.abs(v) ** 2).sum(0))
             perm = np.full(mac.shape[0], -1)
@@ -108,17 +102,37 @@ def eig_track_loop():
     return tracked
 
 
-def eig_loop():
-    return [np.linalg.eig(state(o)) for o in oms]
+def eigvals_loop(state, oms):
+    return [np.sort(ev[ev.imag > 0].imag) / (2 * np.pi) for ev in (np.linalg.eigvals(state(o)) for o in oms)]
 
 
-out["campbell_eigvals_loop"], ev = best(eigvals_loop)
-out["campbell_eig_loop"], _ = best(eig_loop, 1)
-out["campbell_eigvals_batched"], _ = best(eigvals_batched)
-out["campbell_eig_track_loop"], _ = best(eig_track_loop, 1)
-mid = ev[len(ev) // 2]
-want = np.array(c["first_frequencies_hz"])
-out["campbell_max_rel_diff_to_gearlab"] = float(np.max(np.abs(mid - want) / np.maximum(np.abs(want), 1.0)))
+def agreement(ev, c):
+    # The elastic frequencies at the middle speed (above 1 Hz: the rigid-body pair splits by rounding, and
+    # either method may put one of its two poles in the upper half-plane).
+    mid = np.asarray(ev[len(ev) // 2])
+    want = np.array(c["first_frequencies_hz"])
+    a, b = mid[mid > 1.0], want[want > 1.0]
+    if len(a) != len(b):
+        return float("nan")
+    return float(np.max(np.abs(a - b) / b))
+
+
+c = inp["campbell"]
+state, n, oms = make_state(c)
+out["campbell_eigvals_loop"], ev = best(lambda: eigvals_loop(state, oms))
+out["campbell_eig_loop"], _ = best(lambda: [np.linalg.eig(state(o)) for o in oms], 1)
+out["campbell_eigvals_batched"], _ = best(lambda: np.linalg.eigvals(np.stack([state(o) for o in oms])))
+out["campbell_eig_track_loop"], _ = best(lambda: eig_track_loop(state, n, oms, gear_kinds), 1)
+out["campbell_max_rel_diff_to_gearlab"] = agreement(ev, c)
+
+# 9. The NREL 5 MW train: the same loops on its assembled matrices (the mode types by energy are gearlab's
+# extra work, not timed in the peer: its tracking loop is eig + normalising + MAC pairing only).
+if "train" in inp:
+    ct = inp["train"]
+    tstate, tn, toms = make_state(ct)
+    out["train_eigvals_loop"], tev = best(lambda: eigvals_loop(tstate, toms), 1)
+    out["train_eig_track_loop"], _ = best(lambda: eig_track_loop(tstate, tn, toms, lambda v: np.zeros(v.shape[1], dtype=int)), 1)
+    out["train_max_rel_diff_to_gearlab"] = agreement(tev, ct)
 
 # 2. Modal: scipy.linalg.eigh(K, M) with vectors, as many times as gearlab.
 m = inp["modal"]

@@ -291,8 +291,22 @@ fn main() {
     let campbell_out = out.join("campbell-10000");
     let _ = std::fs::remove_dir_all(&campbell_out);
 
+    // 9. The NREL 5 MW train (three stages, 44 DOF, state size 88): Campbell over 10,000 input speeds
+    // 0–12.1 rpm, every planetary stage at its own carrier speed; eigenvalues only, and with eigenvectors
+    // + tracking (the `train_campbell` path), one core and all cores.
+    eprintln!("9. Campbell of the NREL 5 MW train, {speeds_n} speeds");
+    let nrel = gearlab::plan(Path::new("specs/nrel-5mw-gearbox.yaml")).expect("shipped spec");
+    let tm = gearlab::model::train::build(nrel.train().expect("a train"));
+    let train_rpm: Vec<f64> = (0..speeds_n).map(|i| 12.1 * i as f64 / (speeds_n - 1) as f64).collect();
+    let (t9, train_vals) = one.install(|| time(1, || campbell_eigenvalues(&tm.model, &train_rpm)));
+    let (t9v, n9) = one.install(|| time(1, || campbell_tracked(&tm.model, &train_rpm)));
+    let (t9vp, _) = time(1, || campbell_tracked(&tm.model, &train_rpm));
+    assert_eq!(n9, train_rpm.len());
+    let tmm = &tm.model;
+
     // Inputs for the peer.
     let inputs = json!({
+        "train": {"M": mat_json(&tmm.m), "C": mat_json(&tmm.c), "G": mat_json(&tmm.g), "K": mat_json(&tmm.k), "Kd": mat_json(&tmm.kd), "Komega": mat_json(&tmm.k_omega), "Kpre": mat_json(&tmm.k_preload), "rpm": train_rpm, "first_frequencies_hz": train_vals[train_rpm.len() / 2]},
         "frf": {"systems": frf_systems.iter().map(|s| json!({"M": mat_json(&s.m), "C": mat_json(&s.c), "K": mat_json(&s.k)})).collect::<Vec<_>>(), "inputs": frf_inputs, "omega": frf_w, "gearlab": frf_vals.iter().map(|v| v.iter().map(|r| r.iter().map(|c| [c.re, c.im]).collect::<Vec<_>>()).collect::<Vec<_>>()).collect::<Vec<_>>()},
         "campbell_run": {"spec": campbell_spec, "out": campbell_out},
         "campbell": {"M": mat_json(&m6.m), "C": mat_json(&m6.c), "G": mat_json(&m6.g), "K": mat_json(&m6.k), "Kd": mat_json(&m6.kd), "Komega": mat_json(&m6.k_omega), "Kpre": mat_json(&m6.k_preload), "rpm": rpm, "first_frequencies_hz": vals[rpm.len() / 2]},
@@ -486,6 +500,32 @@ fn main() {
             1e6 * per_solve,
             per_solve * 10_000.0 * 200.0
         ),
+    });
+
+    rows.push(Row {
+        workload: format!("9a. Campbell of the NREL 5 MW train (44 DOF), {speeds_n} input speeds, eigenvalues, 1 core"),
+        gearlab_s: t9,
+        peer_s: p("train_eigvals_loop"),
+        peer_name: "numpy.linalg.eigvals, loop".into(),
+        note: format!(
+            "{}; max rel. diff of numpy's frequencies at the middle speed {}",
+            per(t9, train_rpm.len()),
+            p("train_max_rel_diff_to_gearlab").map(|x| format!("{x:.1e}")).unwrap_or("—".into())
+        ),
+    });
+    rows.push(Row {
+        workload: "9b. the same, eigenvectors + tracking (`train_campbell`), 1 core".into(),
+        gearlab_s: t9v,
+        peer_s: p("train_eig_track_loop"),
+        peer_name: "numpy.linalg.eig + MAC tracking, loop".into(),
+        note: format!("{}; target ≥ 5×", per(t9v, train_rpm.len())),
+    });
+    rows.push(Row {
+        workload: format!("9b'. same, {cores} cores"),
+        gearlab_s: t9vp,
+        peer_s: p("train_eig_track_loop"),
+        peer_name: "numpy.linalg.eig + MAC tracking, loop".into(),
+        note: format!("{}; {:.2}× the 1-core rate", per(t9vp, train_rpm.len()), t9v / t9vp),
     });
 
     // The table.

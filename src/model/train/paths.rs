@@ -201,51 +201,48 @@ fn body_axes(b: &mut Body, tail: &[&str], op: Op) -> Option<f64> {
 
 /// One support axis's field (`k`, `c`, `damping_ratio`, `loss_factor`; `kx`, `cy`… for a bearing).
 fn axis(a: &mut Axis, mass: f64, field: &str, op: Op) -> Option<f64> {
-    let c = a.c(mass);
-    let unit = 2.0 * (a.k * mass).sqrt();
-    let old = match field {
-        "k" | "kx" | "ky" => a.k,
-        "c" | "cx" | "cy" => c,
-        "damping_ratio" => match a.damping {
-            Damping::Ratio(z) => z,
-            _ if unit > 0.0 => c / unit,
-            _ => 0.0,
-        },
-        "loss_factor" => a.loss_factor,
-        _ => return None,
+    let (c, unit) = (a.c(mass), 2.0 * (a.k * mass).sqrt());
+    let field = match field {
+        "kx" | "ky" => "k",
+        "cx" | "cy" => "c",
+        f => f,
     };
-    if let Op::Set(v) = op {
-        match field {
-            "k" | "kx" | "ky" => a.k = v,
-            "c" | "cx" | "cy" => a.damping = Damping::Coefficient(v),
-            "damping_ratio" => a.damping = Damping::Ratio(v),
-            _ => a.loss_factor = v,
-        }
-    }
-    Some(old)
+    spring(&mut a.k, &mut a.damping, &mut a.loss_factor, (c, unit), field, op)
 }
 
 /// A parallel mesh's field, `j` its gears' I/r_b² (for a damping ratio).
 fn mesh(m: &mut Mesh, j: (f64, f64), field: &str, op: Op) -> Option<f64> {
-    let c = m.c(j.0, j.1);
-    let unit = 2.0 * (m.k * Mesh::equivalent_mass(j.0, j.1)).sqrt();
+    let (c, unit) = (m.c(j.0, j.1), 2.0 * (m.k * Mesh::equivalent_mass(j.0, j.1)).sqrt());
+    spring(&mut m.k, &mut m.damping, &mut m.loss_factor, (c, unit), field, op)
+}
+
+/// A spring's `k`, `c`, `damping_ratio` or `loss_factor`, read and (with `Op::Set`) written; `c` is its
+/// viscous coefficient and `unit` the coefficient of ζ = 1.
+fn spring(
+    k: &mut f64,
+    damping: &mut Damping,
+    loss: &mut f64,
+    (c, unit): (f64, f64),
+    field: &str,
+    op: Op,
+) -> Option<f64> {
     let old = match field {
-        "k" => m.k,
+        "k" => *k,
         "c" => c,
-        "damping_ratio" => match m.damping {
-            Damping::Ratio(z) => z,
+        "damping_ratio" => match damping {
+            Damping::Ratio(z) => *z,
             _ if unit > 0.0 => c / unit,
             _ => 0.0,
         },
-        "loss_factor" => m.loss_factor,
+        "loss_factor" => *loss,
         _ => return None,
     };
     if let Op::Set(v) = op {
         match field {
-            "k" => m.k = v,
-            "c" => m.damping = Damping::Coefficient(v),
-            "damping_ratio" => m.damping = Damping::Ratio(v),
-            _ => m.loss_factor = v,
+            "k" => *k = v,
+            "c" => *damping = Damping::Coefficient(v),
+            "damping_ratio" => *damping = Damping::Ratio(v),
+            _ => *loss = v,
         }
     }
     Some(old)
