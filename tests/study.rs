@@ -660,3 +660,12 @@ fn a_single_stage_kind_runs_on_one_stage_of_a_train_with_the_rest_held() {
     let html = std::fs::read_to_string(out.join("index.html")).unwrap();
     assert!(html.contains("On stage `intermediate` of the train alone"), "the report says what it ran on");
 }
+
+#[test]
+fn a_ten_thousand_speed_train_campbell_fits_the_default_budget() {
+    // Issue #36: Campbell of 10,000 speeds of the three-stage train, within the default 1 GiB.
+    let dir = tempfile::tempdir().unwrap();
+    let spec = nrel(dir.path(), "  - {id: c, kind: train_campbell, speeds_rpm: {from: 0, to: 12.1, points: 10000}}\n");
+    let o = gearlab(&["validate", spec.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+}

@@ -178,7 +178,11 @@ impl Kind for Spec {
 
     fn cost(&self, ctx: &CheckCtx) -> Cost {
         let count = budget::refined_count(&self.grid(), self.step());
-        let (bytes, flops) = budget::eigen_cost(count, ctx.dofs());
+        let (_, flops) = budget::eigen_cost(count, ctx.dofs());
+        // The sweep keeps no shapes between its segments' joins: per speed its n tracked modes (≈ 100 bytes
+        // each), the branches' frequencies and the figure's points, ≈ 400·n bytes with the report (the
+        // NREL train's 10,000 speeds measured at 175 MB peak, estimated 240 MB).
+        let bytes = 400.0 * count * ctx.dofs() as f64 + 64.0e6;
         Cost::of(&self.speeds_rpm, "speeds_rpm", bytes, flops, format!("{count:.0} speeds × {} modes of a {} DOF train", 2 * ctx.dofs(), ctx.dofs()))
     }
 
