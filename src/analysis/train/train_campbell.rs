@@ -243,6 +243,10 @@ impl Kind for Spec {
     }
 }
 
+/// The fraction of the frequency axis under which an excitation line that never rises above it is left out
+/// of the figure.
+const FLAT: f64 = 0.03;
+
 /// For each line, the branch it comes nearest over the operating range (grid speeds inside it and its
 /// ends), relative to the branch's frequency.
 fn margins(lines: &[Line], branches: &[Branch], grid: &[f64], o: [f64; 2], threshold: f64) -> Vec<Margin> {
@@ -334,7 +338,16 @@ fn present(r: &Results) -> Vec<Block> {
         .map(|(b, br)| Series { name: format!("branch {}", branch_name(r, b)), colour: type_colour(br.kind), points: g.iter().zip(&br.frequencies_hz).map(|(&s, f)| (s, f.unwrap_or(f64::NAN))).collect(), style: Style::Line })
         .collect();
     let mut p = XyPlot::new("Campbell diagram of the train", "Input speed (rpm)", "Frequency (Hz)", series);
-    p.lines = r.excitations.iter().enumerate().map(|(k, l)| RefLine { name: l.name.clone(), from: (s0, l.order * s0 / 60.0), to: (s1, l.order * s1 / 60.0), colour: if l.mesh { 5 } else { 3 }, dash: k }).collect();
+    // A line that stays in the bottom 3 % of the frequency axis over the whole range cannot be read (nor its
+    // label placed) beside the others there: it is left out of the figure and named in the caption.
+    let top = |l: &Line| l.order * s0.abs().max(s1.abs()) / 60.0;
+    let (shown, flat): (Vec<(usize, &Line)>, Vec<(usize, &Line)>) = r.excitations.iter().enumerate().partition(|(_, l)| top(l) >= FLAT * r.max_frequency_hz);
+    p.lines = shown.iter().map(|&(k, l)| RefLine { name: l.name.clone(), from: (s0, l.order * s0 / 60.0), to: (s1, l.order * s1 / 60.0), colour: if l.mesh { 5 } else { 3 }, dash: k }).collect();
+    let flat_note = if flat.is_empty() {
+        String::new()
+    } else {
+        format!("; left out, as they stay below {} % of the frequency axis: {} (their crossings and margins are in the tables)", num::short(FLAT * 100.0), flat.iter().map(|(_, l)| l.name.as_str()).collect::<Vec<_>>().join("; "))
+    };
     p.legend = false;
     for t in [ModeType::Rotational, ModeType::Translational, ModeType::Planet, ModeType::Mixed] {
         if r.branches.iter().any(|b| b.kind == t) {
@@ -342,7 +355,7 @@ fn present(r: &Results) -> Vec<Block> {
         }
     }
     p.key.push(("mesh harmonic".into(), Style::Line, 5));
-    if r.excitations.iter().any(|l| !l.mesh) {
+    if shown.iter().any(|(_, l)| !l.mesh) {
         p.key.push(("member rotation 1×".into(), Style::Line, 3));
     }
     let marked: Vec<&Crossing> = r.crossings.iter().filter(|c| c.in_operating_range != Some(false) && c.frequency_hz <= r.max_frequency_hz).collect();
@@ -357,7 +370,8 @@ fn present(r: &Results) -> Vec<Block> {
     p.y_range = Some((0.0, r.max_frequency_hz));
     blocks.push(Block::Figures {
         caption: format!(
-            "Campbell diagram of the train: branches coloured by mode type (blue rotational, vermillion translational, green planet, grey mixed); mesh harmonics brown and member rotations reddish purple, dashed and named where they leave the frame; {} numbered as in the table",
+            "Campbell diagram of the train: branches coloured by mode type (blue rotational, vermillion translational, green planet, grey mixed); mesh harmonics brown{}, dashed and named where they leave the frame; {} numbered as in the table{flat_note}",
+            if shown.iter().any(|(_, l)| !l.mesh) { " and member rotations reddish purple" } else { "" },
             if r.operating_range_rpm.is_some() { "the critical speeds in the shaded operating range" } else { "every critical speed" }
         ),
         plots: vec![Plot::Xy(p)],
