@@ -341,7 +341,8 @@ fn present(r: &Results) -> Vec<Block> {
     // A line that stays in the bottom 3 % of the frequency axis over the whole range cannot be read (nor its
     // label placed) beside the others there: it is left out of the figure and named in the caption.
     let top = |l: &Line| l.order * s0.abs().max(s1.abs()) / 60.0;
-    let (shown, flat): (Vec<(usize, &Line)>, Vec<(usize, &Line)>) = r.excitations.iter().enumerate().partition(|(_, l)| top(l) >= FLAT * r.max_frequency_hz);
+    type Numbered<'a> = Vec<(usize, &'a Line)>;
+    let (shown, flat): (Numbered, Numbered) = r.excitations.iter().enumerate().partition(|(_, l)| top(l) >= FLAT * r.max_frequency_hz);
     p.lines = shown.iter().map(|&(k, l)| RefLine { name: l.name.clone(), from: (s0, l.order * s0 / 60.0), to: (s1, l.order * s1 / 60.0), colour: if l.mesh { 5 } else { 3 }, dash: k }).collect();
     let flat_note = if flat.is_empty() {
         String::new()
