@@ -3,6 +3,8 @@
 //! equally spaced planets on the simulated gear test, a fault of zero size, and the shipped spec
 //! `seeded-sun-tooth`.
 
+mod common;
+
 use gearlab::numerics::condition::{self as cm, MemberAngle, Meshing};
 use gearlab::numerics::tracking::{rising_edges, Angle};
 use rand::SeedableRng;
@@ -60,37 +62,7 @@ fn indicators_and_spectral_kurtosis_agree_with_numpy() {
         "baseline": [base.residual_variance, base.envelope_variance],
         "sk_signal": sig, "sk_frames": frames,
     });
-    let mut child = match std::process::Command::new("python3")
-        .arg("tests/oracles/condition.py")
-        .stdin(std::process::Stdio::piped())
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-    {
-        Ok(c) => c,
-        Err(e) => {
-            assert!(
-                std::env::var("GEARLAB_REQUIRE_NUMPY").is_err(),
-                "GEARLAB_REQUIRE_NUMPY is set but python3 did not start: {e}"
-            );
-            eprintln!("python3 not available: the numpy comparison was skipped");
-            return;
-        }
-    };
-    use std::io::Write;
-    // A python3 without numpy exits before reading: its status (below) says so, not the broken pipe.
-    let _ = child.stdin.take().unwrap().write_all(input.to_string().as_bytes());
-    let o = child.wait_with_output().unwrap();
-    if !o.status.success() {
-        let why = String::from_utf8_lossy(&o.stderr);
-        assert!(
-            std::env::var("GEARLAB_REQUIRE_NUMPY").is_err(),
-            "GEARLAB_REQUIRE_NUMPY is set but the oracle failed: {why}"
-        );
-        eprintln!("numpy not available ({why}): the comparison was skipped");
-        return;
-    }
-    let theirs: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let Some(theirs) = common::numpy_oracle("tests/oracles/condition.py", &input) else { return };
     for (k, row) in ours.iter().enumerate() {
         for (i, v) in row.iter().enumerate() {
             let t = theirs["indicators"][k][i].as_f64().unwrap();

@@ -2,8 +2,9 @@
 //! by an independent numpy assembly from Lin & Parker's equations (tests/oracles/train.py): M, C, K, G,
 //! K_d and K_Ω at unit input speed agree to 1e-9 of each matrix's largest entry.
 
+mod common;
+
 use gearlab::input::Plant;
-use std::io::Write;
 
 /// A small deterministic generator (xorshift), so the case is random but reproducible.
 struct Rng(u64);
@@ -109,35 +110,7 @@ analyses:
         },
         "rotor_inertia": j_rotor, "generator_inertia": j_gen, "shafts": shafts,
     });
-    let child = std::process::Command::new("python3")
-        .arg("tests/oracles/train.py")
-        .stdin(std::process::Stdio::piped())
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
-        .spawn();
-    let mut child = match child {
-        Ok(c) => c,
-        Err(e) => {
-            assert!(
-                std::env::var("GEARLAB_REQUIRE_NUMPY").is_err(),
-                "GEARLAB_REQUIRE_NUMPY is set but python3 did not start: {e}"
-            );
-            eprintln!("python3 not available: the numpy assembly was not compared");
-            return;
-        }
-    };
-    let _ = child.stdin.take().unwrap().write_all(input.to_string().as_bytes());
-    let o = child.wait_with_output().unwrap();
-    if !o.status.success() {
-        let why = String::from_utf8_lossy(&o.stderr);
-        assert!(
-            std::env::var("GEARLAB_REQUIRE_NUMPY").is_err(),
-            "GEARLAB_REQUIRE_NUMPY is set but the oracle failed: {why}"
-        );
-        eprintln!("numpy not available ({why}): the comparison was skipped");
-        return;
-    }
-    let theirs: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let Some(theirs) = common::numpy_oracle("tests/oracles/train.py", &input) else { return };
     let m = &t.model;
     assert_eq!(m.n(), 6 + 3 * 7 + 2);
     for (name, ours) in [("m", &m.m), ("c", &m.c), ("k", &m.k), ("g", &m.g), ("kd", &m.kd), ("k_omega", &m.k_omega)] {

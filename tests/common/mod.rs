@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 /// Headless Chromium (`GEARLAB_CHROMIUM`, else the first of Debian's and Google's names on PATH).
+#[allow(dead_code)] // not every test binary that shares this module opens a browser
 pub fn browser() -> Option<PathBuf> {
     if let Some(p) = std::env::var_os("GEARLAB_CHROMIUM") {
         return Some(PathBuf::from(p));
@@ -16,6 +17,7 @@ pub fn browser() -> Option<PathBuf> {
 
 /// The browser, or `None` after saying the test was skipped; where `GEARLAB_REQUIRE_BROWSER` is set (CI
 /// installs Chromium) a missing browser fails instead.
+#[allow(dead_code)]
 pub fn browser_or_skip() -> Option<PathBuf> {
     let b = browser();
     if b.is_none() {
@@ -28,4 +30,38 @@ pub fn browser_or_skip() -> Option<PathBuf> {
         );
     }
     b
+}
+
+/// Runs the Python oracle `script` (under `tests/oracles/`) with `input` as JSON on stdin and gives its JSON
+/// answer; `None` (the comparison skipped, said on stderr) where python3 or numpy is missing, unless
+/// GEARLAB_REQUIRE_NUMPY is set (CI), where that fails the test.
+#[allow(dead_code)] // not every test binary that shares this module runs an oracle
+pub fn numpy_oracle(script: &str, input: &serde_json::Value) -> Option<serde_json::Value> {
+    use std::io::Write;
+    use std::process::{Command, Stdio};
+    let required = std::env::var("GEARLAB_REQUIRE_NUMPY").is_ok();
+    let mut child = match Command::new("python3")
+        .arg(script)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+    {
+        Ok(c) => c,
+        Err(e) => {
+            assert!(!required, "GEARLAB_REQUIRE_NUMPY is set but python3 did not start: {e}");
+            eprintln!("python3 not available: the numpy comparison was skipped");
+            return None;
+        }
+    };
+    // A python3 without numpy exits before reading: its status (below) says so, not the broken pipe.
+    let _ = child.stdin.take().unwrap().write_all(input.to_string().as_bytes());
+    let o = child.wait_with_output().unwrap();
+    if !o.status.success() {
+        let why = String::from_utf8_lossy(&o.stderr);
+        assert!(!required, "GEARLAB_REQUIRE_NUMPY is set but the oracle failed: {why}");
+        eprintln!("numpy not available ({why}): the comparison was skipped");
+        return None;
+    }
+    Some(serde_json::from_slice(&o.stdout).unwrap())
 }
