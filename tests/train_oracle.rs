@@ -19,7 +19,16 @@ impl Rng {
 
 #[test]
 fn a_random_two_stage_train_is_assembled_as_numpy_assembles_it() {
-    let mut r = Rng(0x9e37_79b9_7f4a_7c15);
+    compare(false);
+}
+
+#[test]
+fn a_random_train_with_stepped_planets_is_assembled_as_numpy_assembles_it() {
+    compare(true);
+}
+
+fn compare(stepped: bool) {
+    let mut r = Rng(if stepped { 0x2545_f491_4f6c_dd1d } else { 0x9e37_79b9_7f4a_7c15 });
     let mut v = |lo: f64, hi: f64| r.uniform(lo, hi);
     let (alpha, alpha_pair, line) = (v(18.0, 26.0), v(18.0, 25.0), v(-40.0, 40.0));
     let body = |v: &mut dyn FnMut(f64, f64) -> f64| (v(0.5, 8.0), v(0.3, 6.0), v(1e7, 1e9), v(0.0, 200.0));
@@ -28,6 +37,14 @@ fn a_random_two_stage_train_is_assembled_as_numpy_assembles_it() {
     let (wheel, pinion) = ((v(2.0, 9.0), v(0.01, 0.08), v(1e8, 1e9)), (v(0.3, 2.0), v(0.001, 0.01), v(1e8, 1e9)));
     let (k_mesh, j_rotor, j_gen) = (v(1e8, 1e9), v(0.5, 5.0), v(0.01, 0.1));
     let shafts = [v(1e4, 1e6), v(1e4, 1e6), v(1e4, 1e6)];
+    // Stepped planets: a ring-side step of 17 teeth (the ring's module then 2·a/(80 − 17)) at its own
+    // operating pressure angle.
+    let alpha_ring = if stepped { v(19.0, 27.0) } else { alpha };
+    let teeth = if stepped {
+        "{sun: 22, planet: 29, planet_ring_side: 17, ring: 80}"
+    } else {
+        "{sun: 22, planet: 29, ring: 80}"
+    };
     let b = |(m, j, k, c): (f64, f64, f64, f64)| format!("{{mass: {m}, inertia_r2: {j}, bearing: {{k: {k}, c: {c}}}}}");
     let spec = format!(
         "title: oracle
@@ -48,8 +65,8 @@ train:
       fixed: ring
       planetary:
         planets: 4
-        pressure_angle_deg: {alpha}
-        teeth: {{sun: 22, planet: 29, ring: 80}}
+        pressure_angle_deg: {{sun: {alpha}, ring: {alpha_ring}}}
+        teeth: {teeth}
         module_mm: 2
         carrier: {carrier}
         ring: {{mass: {rm}, inertia_r2: {rj}, bearing: {{k: {rk}, c: {rc}}}, torsion: {{k: {ku_ring}}}}}
@@ -100,7 +117,8 @@ analyses:
         |(m, j, k, c): (f64, f64, f64, f64), ku: f64| serde_json::json!({"m": m, "j": j, "k": k, "c": c, "ku": ku});
     let input = serde_json::json!({
         "planetary": {
-            "psi_deg": [0.0, 90.0, 180.0, 270.0], "alpha_deg": alpha, "teeth": [22, 29, 80], "module_mm": 2.0,
+            "psi_deg": [0.0, 90.0, 180.0, 270.0], "alpha_deg": alpha, "teeth": if stepped { serde_json::json!([22, 29, 80, 17]) } else { serde_json::json!([22, 29, 80]) },
+            "alpha_ring_deg": alpha_ring, "module_mm": 2.0,
             "carrier": bj(carrier, 0.0), "ring": bj(ring, ku_ring), "sun": bj(sun, 0.0), "planet": bj(planet, 0.0),
             "k_sp": k_sp, "k_rp": k_rp,
         },

@@ -81,7 +81,7 @@ pub fn mesh_vector(model: &GearModel, p: &GearParams, mesh: MeshKind, n: usize) 
         MeshKind::RingPlanet => p.alpha_ring_deg,
     }
     .to_radians();
-    super::mesh_deflection(&|b, d| model.index(b, d), mesh, model.psi[n - 1], alpha, n)
+    super::mesh_deflection(&|b, d| model.index(b, d), mesh, model.psi[n - 1], alpha, n, p.step())
 }
 
 /// The thesis's printed force vector per unit k·e (eqs. 5.3–5.5, 7.11).

@@ -63,8 +63,13 @@ impl Speeds {
 
 /// Solves Willis' equation Z_s(Ω_s − Ω_c) = −Z_r(Ω_r − Ω_c) for the member that is neither fixed nor
 /// driven; the planet follows from Z_p(Ω_p − Ω_c) = Z_r(Ω_r − Ω_c).
+///
+/// A stepped planet (Z_p1 meshing with the sun, Z_p2 with the ring, on one shaft) turns relative to the
+/// carrier at Ω_p − Ω_c = −(Z_s/Z_p1)(Ω_s − Ω_c) = (Z_r/Z_p2)(Ω_r − Ω_c), so Willis' equation holds with
+/// the ring's teeth taken as Z_r·Z_p1/Z_p2: Z_s(Ω_s − Ω_c) = −Z_r(Z_p1/Z_p2)(Ω_r − Ω_c).
 pub fn speeds(t: Teeth, fixed: Member, input: Member, rpm: f64) -> Option<Speeds> {
-    let (zs, zr) = (t.sun as f64, t.ring as f64);
+    let zs = t.sun as f64;
+    let zr = t.ring as f64 * t.planet as f64 / t.planet_ring_side() as f64;
     let (mut c, mut s, mut r) = (None, None, None);
     for (m, v) in [(fixed, 0.0), (input, rpm)] {
         match m {
@@ -80,7 +85,7 @@ pub fn speeds(t: Teeth, fixed: Member, input: Member, rpm: f64) -> Option<Speeds
         (None, Some(s), Some(r)) => ((zs * s + zr * r) / (zs + zr), s, r),
         _ => return None,
     };
-    let p = c + zr * (r - c) / t.planet as f64;
+    let p = c + t.ring as f64 * (r - c) / t.planet_ring_side() as f64;
     Some(Speeds { carrier: c, sun: s, ring: r, planet: p })
 }
 

@@ -225,6 +225,7 @@ pub fn mesh_deflection(
     psi: f64,
     alpha: f64,
     n: usize,
+    step: f64,
 ) -> Vec<(usize, f64)> {
     let pl = BodyId::Planet(n);
     let (central, coeffs) = match mesh {
@@ -232,9 +233,12 @@ pub fn mesh_deflection(
         MeshKind::SunPlanet => {
             (BodyId::Sun, [-(psi - alpha).sin(), (psi - alpha).cos(), 1.0, -alpha.sin(), -alpha.cos(), 1.0])
         }
-        // δ_rn = −x_r sin(ψ + α_r) + y_r cos(ψ + α_r) + u_r + ζ sin α_r − η cos α_r − u_n
+        // δ_rn = −x_r sin(ψ + α_r) + y_r cos(ψ + α_r) + u_r + ζ sin α_r − η cos α_r − ρ·u_n, where a
+        // stepped planet (u_n = r_bp1·θ_n on its sun-side step) rolls on the ring with its ring-side step's
+        // base radius r_bp2 = ρ·r_bp1 (ρ = 1 for a simple planet). Its translations enter as a simple
+        // planet's: the contact moves with the planet's centre along the same line of action.
         MeshKind::RingPlanet => {
-            (BodyId::Ring, [-(psi + alpha).sin(), (psi + alpha).cos(), 1.0, alpha.sin(), -alpha.cos(), -1.0])
+            (BodyId::Ring, [-(psi + alpha).sin(), (psi + alpha).cos(), 1.0, alpha.sin(), -alpha.cos(), -step])
         }
     };
     if at(central, Dir::X).is_none() {
@@ -329,7 +333,7 @@ pub fn build(p: &GearParams) -> GearModel {
         for (mesh, par, alpha) in
             [(MeshKind::SunPlanet, &p.sun_planet, as_), (MeshKind::RingPlanet, &p.ring_planet, ar)]
         {
-            let b = mesh_deflection(&at, mesh, ps, alpha, i + 1);
+            let b = mesh_deflection(&at, mesh, ps, alpha, i + 1, p.step());
             add(&mut k, par.k, &b);
             add(&mut kh, par.k * par.loss_factor, &b);
             add(&mut c, p.mesh_c(mesh), &b);

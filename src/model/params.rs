@@ -118,10 +118,28 @@ pub enum PlanetDamping {
 pub struct Teeth {
     /// Sun teeth Z_s.
     pub sun: u32,
-    /// Planet teeth Z_p.
+    /// Planet teeth Z_p (of a stepped planet, the step that meshes with the sun).
     pub planet: u32,
     /// Ring teeth Z_r.
     pub ring: u32,
+    /// A stepped (compound) planet's teeth on the step that meshes with the ring, Z_p2; `None` for a
+    /// simple planet.
+    pub planet_ring: Option<u32>,
+}
+
+impl Teeth {
+    /// Simple planets' teeth.
+    pub fn simple(sun: u32, planet: u32, ring: u32) -> Teeth {
+        Teeth { sun, planet, ring, planet_ring: None }
+    }
+    /// The teeth of the planet's step that meshes with the ring (Z_p for a simple planet).
+    pub fn planet_ring_side(&self) -> u32 {
+        self.planet_ring.unwrap_or(self.planet)
+    }
+    /// Whether the planets are stepped.
+    pub fn stepped(&self) -> bool {
+        self.planet_ring.is_some()
+    }
 }
 
 /// The validated gear.
@@ -157,6 +175,10 @@ pub struct GearParams {
     pub teeth: Option<Teeth>,
     /// Module in mm, when given (diameters, contact ratios).
     pub module_mm: Option<f64>,
+    /// A stepped planet's base radius on its ring-side step over its sun-side one, ρ = r_bp2/r_bp1 (its u
+    /// is r_bp1·θ, so the ring mesh sees ρ·u); `None` for simple planets. Only a train's planetary stage
+    /// sets it ([`crate::plan`]), from its centre distance and operating pressure angles.
+    pub planet_step: Option<f64>,
 }
 
 /// Every numeric path that [`GearParams::set`] accepts, for error messages.
@@ -234,8 +256,16 @@ impl GearParams {
         use super::excitation::MeshKind;
         match mesh {
             MeshKind::SunPlanet => self.sun_planet.c(self.sun.inertia_r2, self.planet.inertia_r2),
-            MeshKind::RingPlanet => self.ring_planet.c(self.ring.inertia_r2, self.planet.inertia_r2),
+            // A stepped planet's ring-side roll is ρ·u: its equivalent mass along that line is I/(r_bp1·ρ)².
+            MeshKind::RingPlanet => {
+                self.ring_planet.c(self.ring.inertia_r2, self.planet.inertia_r2 / self.step().powi(2))
+            }
         }
+    }
+
+    /// The planets' step ratio ρ = r_bp2/r_bp1 (1 for simple planets).
+    pub fn step(&self) -> f64 {
+        self.planet_step.unwrap_or(1.0)
     }
 
     /// True when a central member's bearing differs in x and y (stiffness or damping): the rotating-frame

@@ -25,6 +25,7 @@ pub(crate) fn lin_parker(n: usize) -> GearParams {
         centrifugal_preload: false,
         teeth: None,
         module_mm: None,
+        planet_step: None,
     }
 }
 

@@ -58,6 +58,11 @@ pub struct TeethSpec {
     pub planet: u32,
     /// Z_r.
     pub ring: u32,
+    /// A stepped (compound) planet, in a train's planetary stage only: the teeth of its step that meshes
+    /// with the ring, Z_p2 (`planet` is then its sun-side step's). The planet's `inertia_r2` is then
+    /// I/r_bp1², on the sun-side step's base radius.
+    #[serde(default)]
+    pub planet_ring_side: Option<u32>,
 }
 
 /// `planet_damping:` values.
@@ -487,6 +492,14 @@ impl GearSpec {
 
     /// Validates the gear.
     pub fn check(&self, src: &Source) -> Result<GearParams> {
+        if let Some(t) = self.teeth.as_ref().filter(|t| t.value.planet_ring_side.is_some()) {
+            return Err(src.error(
+                t,
+                "gear.teeth.planet_ring_side",
+                "stepped planets are a train's planetary stage: their ring-side base radius follows from the stage's centre distance and its ring–planet pressure angle",
+                Some("write the gear as a one-stage `train:` (`stages: [{id: …, fixed: ring, planetary: {…}}]`), or drop `planet_ring_side`".into()),
+            ));
+        }
         self.check_at(src, "gear")
     }
 
@@ -613,30 +626,27 @@ impl GearSpec {
                 None => None,
                 Some(t) => {
                     let v = t.value;
-                    if v.sun < 3
-                        || v.planet < 3
-                        || v.ring < 3
-                        || v.sun > 100_000
-                        || v.planet > 100_000
-                        || v.ring > 100_000
-                    {
+                    let step = v.planet_ring_side.unwrap_or(v.planet);
+                    if [v.sun, v.planet, v.ring, step].iter().any(|z| !(3..=100_000).contains(z)) {
+                        let stepped = v.planet_ring_side.map_or(String::new(), |z| format!(", planet_ring_side {z}"));
                         return Err(src.error(
                             t,
                             format!("{prefix}.teeth"),
                             format!(
-                                "tooth counts must be from 3 to 100000, got sun {}, planet {}, ring {}",
+                                "tooth counts must be from 3 to 100000, got sun {}, planet {}, ring {}{stepped}",
                                 v.sun, v.planet, v.ring
                             ),
                             None,
                         ));
                     }
-                    Some(Teeth { sun: v.sun, planet: v.planet, ring: v.ring })
+                    Some(Teeth { sun: v.sun, planet: v.planet, ring: v.ring, planet_ring: v.planet_ring_side })
                 }
             },
             module_mm: match &self.module_mm {
                 None => None,
                 Some(m) => Some(number(src, m, &format!("{prefix}.module_mm"), true, "the module in mm, e.g. 1.5")?),
             },
+            planet_step: None,
         };
         if let Err((msg, body)) = conditioning(&p) {
             let (at, path) = match body {

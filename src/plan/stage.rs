@@ -46,5 +46,40 @@ pub(super) fn plant(
         ));
     };
     let gear = crate::model::train::alone::stage_alone(t, i).expect("a planetary stage");
+    if gear.planet_step.is_some() && ONE_MESH_FREQUENCY.contains(&kind.value.as_str()) {
+        return Err(source.error(
+            s,
+            field,
+            format!(
+                "`{}` takes one mesh frequency per stage, and the stepped planets of `{}` mesh with the sun and the ring at two (in the ratio of the steps' teeth)",
+                kind.value, s.value
+            ),
+            Some("the whole-train kinds (`train_campbell`, `train_kinematics`, `study`) list both meshes; `modal`, `frf`, `frame_comparison`, `sensitivity` and `pole_map` run on a stepped stage".into()),
+        ));
+    }
     Ok(Some((s.value.clone(), Plant::Gear(gear))))
+}
+
+/// The single-stage kinds that take the stage's one mesh frequency (Z_r·|Ω_r − Ω_c|) or its transmission
+/// error at it, which a stage of stepped planets does not have.
+const ONE_MESH_FREQUENCY: [&str; 9] = [
+    "kinematics",
+    "campbell",
+    "parametric_stability",
+    "mesh_forces",
+    "forced_response",
+    "spectra",
+    "pca",
+    "condition_monitoring",
+    "run_up",
+];
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn every_kind_refused_on_stepped_planets_is_a_kind() {
+        for k in super::ONE_MESH_FREQUENCY {
+            assert!(crate::analysis::KIND_NAMES.contains(&k), "{k}");
+        }
+    }
 }

@@ -216,12 +216,24 @@ impl StageSpec {
                 Some("the radii that turn rotations into the model's u = r·θ follow from the module".into()),
             ));
         };
-        if !gear.remove_ring && teeth.ring <= teeth.planet {
+        if !gear.remove_ring && teeth.ring <= teeth.planet_ring_side() {
             return Err(src.error(
                 &self.id,
                 format!("{prefix}.teeth"),
-                format!("the ring ({}) must have more teeth than the planet ({})", teeth.ring, teeth.planet),
+                format!(
+                    "the ring ({}) must have more teeth than the planet's step that meshes with it ({})",
+                    teeth.ring,
+                    teeth.planet_ring_side()
+                ),
                 None,
+            ));
+        }
+        if teeth.stepped() && gear.remove_ring {
+            return Err(src.error(
+                &self.id,
+                format!("{prefix}.teeth.planet_ring_side"),
+                "a stepped planet's ring-side step meshes with the ring, which `remove: [ring]` takes away",
+                Some("drop `planet_ring_side` or keep the ring".into()),
             ));
         }
         let fixed = match &self.fixed {
@@ -259,6 +271,16 @@ impl StageSpec {
         // action); the ring–planet line of action then needs r_br − r_bp = a·cos α_r. Otherwise the model's
         // rolling motion would not be Willis' kinematics.
         let beta = a * a_s.cos() / (zs + zp);
+        let mut gear = gear;
+        if teeth.stepped() {
+            // A stepped planet's ring-side mesh has its own base pitch (its own module): its base radii are in
+            // proportion to its teeth with r_br − r_bp2 = a·cos α_r, the same centre distance.
+            let zp2 = f64::from(teeth.planet_ring_side());
+            let beta_r = a * gear.alpha_ring_deg.to_radians().cos() / (zr - zp2);
+            let radii = StageRadii { sun: beta * zs, planet: beta * zp, ring: beta_r * zr, carrier: a };
+            gear.planet_step = Some(beta_r * zp2 / (beta * zp));
+            return Ok(Planetary { gear, fixed, radii });
+        }
         let radii = StageRadii { sun: beta * zs, planet: beta * zp, ring: beta * zr, carrier: a };
         if !gear.remove_ring {
             let want = ((zr - zp) * beta / a).clamp(-1.0, 1.0).acos().to_degrees();

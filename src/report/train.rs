@@ -18,8 +18,16 @@ pub fn tables(t: &TrainParams) -> Vec<Table> {
                 use crate::model::train::Central::{Carrier, Ring, Sun};
                 stages.push(vec![
                     Cell::text(&s.name),
-                    Cell::text(format!("planetary, {} planets, {} fixed", p.gear.planet_count(), p.fixed.name())),
-                    Cell::text(format!("{} / {} / {}", z.sun, z.planet, z.ring)),
+                    Cell::text(format!(
+                        "planetary, {} {}planets, {} fixed",
+                        p.gear.planet_count(),
+                        if z.stepped() { "stepped " } else { "" },
+                        p.fixed.name()
+                    )),
+                    Cell::text(match z.planet_ring {
+                        Some(z2) => format!("{} / {}·{} / {}", z.sun, z.planet, z2, z.ring),
+                        None => format!("{} / {} / {}", z.sun, z.planet, z.ring),
+                    }),
                     Cell::sig(at(Carrier), 6),
                     Cell::sig(at(Sun), 6),
                     if p.gear.remove_ring { Cell::missing("removed") } else { Cell::sig(at(Ring), 6) },
@@ -48,7 +56,7 @@ pub fn tables(t: &TrainParams) -> Vec<Table> {
         vec![
             col("Stage", "stage"),
             col("Type", "type"),
-            col("Teeth", "teeth"),
+            col("Teeth (sun / planet, a stepped planet's sun·ring steps / ring)", "teeth"),
             col("Carrier", "carrier_speed_ratio"),
             col("Sun or gear 1", "sun_speed_ratio"),
             col("Ring or gear 2", "ring_speed_ratio"),

@@ -4,6 +4,11 @@ Reads on stdin the parameters of a train (a parallel pair driven by a rotor, its
 of a planetary stage whose sun drives a generator) and prints its M, C, K, G, K_d and K_Omega at unit input
 speed, assembled here from Lin & Parker (1999), J. Sound Vib. 226(1), eqs. (1)-(5) and the rotating-frame
 terms of their eq. (6), each stage at its own carrier speed, without gearlab's code.
+
+With four teeth [Z_s, Z_p1, Z_r, Z_p2] the planets are stepped: the sun meshes with the step of Z_p1 teeth
+and the ring with the step of Z_p2, on one shaft. The planet's roll coordinate is u = r_bp1*theta on its
+sun-side step, so the ring mesh sees r_bp2*theta = (r_bp2/r_bp1)*u; each mesh's base radii are in proportion
+to its teeth, with r_bs + r_bp1 = a*cos(alpha_s) and r_br - r_bp2 = a*cos(alpha_r) on one centre distance a.
 """
 import json
 import sys
@@ -57,7 +62,14 @@ for i in [body["carrier"], body["ring"], body["sun"]] + [planet(q) for q in rang
     KO[i, i] = KO[i + 1, i + 1] = m * rho**2
     KD[i, i + 1], KD[i + 1, i] = -c * rho, c * rho
 
-a_s, a_r = np.radians(pl["alpha_deg"]), np.radians(pl["alpha_deg"])
+a_s, a_r = np.radians(pl["alpha_deg"]), np.radians(pl["alpha_ring_deg"])
+teeth = pl["teeth"]
+zs, zp, zr = teeth[:3]
+zp2 = teeth[3] if len(teeth) == 4 else zp
+a = pl["module_mm"] * 1e-3 * (zs + zp) / 2
+beta = a * np.cos(a_s) / (zs + zp)
+beta_r = a * np.cos(a_r) / (zr - zp2) if len(teeth) == 4 else beta
+step = beta_r * zp2 / (beta * zp)
 cx, cy, cu = body["carrier"], body["carrier"] + 1, body["carrier"] + 2
 for q, psi in enumerate(np.radians(pl["psi_deg"])):
     z, h, u = planet(q), planet(q) + 1, planet(q) + 2
@@ -65,7 +77,7 @@ for q, psi in enumerate(np.radians(pl["psi_deg"])):
     # Lin & Parker eq. (2): sun-planet and ring-planet mesh deflections.
     spring(K, pl["k_sp"], [(s, -np.sin(psi - a_s)), (s + 1, np.cos(psi - a_s)), (s + 2, 1), (z, -np.sin(a_s)), (h, -np.cos(a_s)), (u, 1)])
     r = body["ring"]
-    spring(K, pl["k_rp"], [(r, -np.sin(psi + a_r)), (r + 1, np.cos(psi + a_r)), (r + 2, 1), (z, np.sin(a_r)), (h, -np.cos(a_r)), (u, -1)])
+    spring(K, pl["k_rp"], [(r, -np.sin(psi + a_r)), (r + 1, np.cos(psi + a_r)), (r + 2, 1), (z, np.sin(a_r)), (h, -np.cos(a_r)), (u, -step)])
     # Eq. (3): the pin's radial and tangential deflections relative to the carrier.
     spring(K, pl["planet"]["k"], [(cx, np.cos(psi)), (cy, np.sin(psi)), (z, -1)])
     spring(K, pl["planet"]["k"], [(cx, -np.sin(psi)), (cy, np.cos(psi)), (h, -1), (cu, 1)])
@@ -86,9 +98,6 @@ spring(K, pa["k_mesh"], [(0, nx), (1, ny), (2, 1), (3, -nx), (4, -ny), (5, 1)])
 
 M[rotor, rotor], M[gen, gen] = p["rotor_inertia"], p["generator_inertia"]
 # Shafts: k·(θ_a − θ_b)², θ = u/r.
-zs, zp, zr = pl["teeth"]
-a = pl["module_mm"] * 1e-3 * (zs + zp) / 2
-beta = a * np.cos(a_s) / (zs + zp)
 r_sun, r_carrier = beta * zs, a
 za, zb = pa["teeth"]
 ap = pa["module_mm"] * 1e-3 * (za + zb) / 2

@@ -162,9 +162,18 @@ pub fn meshes(p: &TrainParams, s: &TrainSpeeds) -> Vec<TrainMesh> {
                 let teeth = pl.gear.teeth.expect("teeth");
                 let c = s.ratio(MemberRef::Central { stage, member: Central::Carrier });
                 let sun = s.ratio(MemberRef::Central { stage, member: Central::Sun });
-                // One mesh frequency for both meshes of a stage: Z_s·|Ω_s − Ω_c| = Z_r·|Ω_r − Ω_c|.
+                // One mesh frequency for both meshes of a stage of simple planets: Z_s·|Ω_s − Ω_c| =
+                // Z_p·|Ω_p − Ω_c| = Z_r·|Ω_r − Ω_c|.
                 let hz = stage_kin::mesh_frequency_hz(teeth.sun, sun - c);
-                v.push(TrainMesh { stage, name: "planet meshes".into(), hz_per_rpm: hz });
+                if teeth.stepped() {
+                    // A stepped planet's two meshes turn at Z_p1·|Ω_p − Ω_c| and Z_p2·|Ω_p − Ω_c|: their
+                    // frequencies are in the ratio Z_p1 : Z_p2.
+                    let ring = hz * f64::from(teeth.planet_ring_side()) / f64::from(teeth.planet);
+                    v.push(TrainMesh { stage, name: "sun–planet mesh".into(), hz_per_rpm: hz });
+                    v.push(TrainMesh { stage, name: "ring–planet mesh".into(), hz_per_rpm: ring });
+                } else {
+                    v.push(TrainMesh { stage, name: "planet meshes".into(), hz_per_rpm: hz });
+                }
             }
             StageKind::Parallel(pp) => {
                 let g0 = s.ratio(MemberRef::Gear { stage, gear: 0 });
@@ -191,11 +200,12 @@ fn planet_speeds(p: &TrainParams, known: &std::collections::HashMap<MemberRef, f
                 let at = |member| known[&MemberRef::Central { stage, member }];
                 let (c, r) = (at(Central::Carrier), if pl.gear.remove_ring { 0.0 } else { at(Central::Ring) });
                 let s = at(Central::Sun);
-                // Z_p(Ω_p − Ω_c) = Z_r(Ω_r − Ω_c) = −Z_s(Ω_s − Ω_c).
+                // Z_p1(Ω_p − Ω_c) = −Z_s(Ω_s − Ω_c) and Z_p2(Ω_p − Ω_c) = Z_r(Ω_r − Ω_c) (Z_p2 = Z_p1 for a
+                // simple planet).
                 if pl.gear.remove_ring {
                     c - f64::from(teeth.sun) * (s - c) / f64::from(teeth.planet)
                 } else {
-                    c + f64::from(teeth.ring) * (r - c) / f64::from(teeth.planet)
+                    c + f64::from(teeth.ring) * (r - c) / f64::from(teeth.planet_ring_side())
                 }
             }
             StageKind::Parallel(_) => 0.0,

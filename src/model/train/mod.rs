@@ -70,7 +70,7 @@ impl Central {
 pub struct StageRadii {
     /// Sun base radius.
     pub sun: f64,
-    /// Planet base radius.
+    /// Planet base radius (of a stepped planet, its sun-side step's).
     pub planet: f64,
     /// Ring base radius.
     pub ring: f64,

@@ -25,6 +25,7 @@ fn gear(planets: usize, teeth: Teeth, alpha: f64, ring_torsion: f64) -> GearPara
         centrifugal_preload: true,
         teeth: Some(teeth),
         module_mm: Some(2.0),
+        planet_step: None,
     }
 }
 
@@ -75,7 +76,7 @@ fn shaft(a: MemberRef, b: MemberRef, k: f64) -> Shaft {
 /// A planetary stage driven at the carrier by a rotor, its sun driving a parallel stage whose pinion drives
 /// a generator.
 fn two_stage() -> TrainParams {
-    let t = Teeth { sun: 21, planet: 27, ring: 75 };
+    let t = Teeth::simple(21, 27, 75);
     TrainParams {
         stages: vec![planetary(gear(3, t, 22.0, 1e9)), pair("hs", [61, 19], 2e8)],
         inertias: vec![lumped("rotor", 0.9), lumped("generator", 0.05)],
@@ -91,7 +92,7 @@ fn two_stage() -> TrainParams {
 
 #[test]
 fn a_one_stage_train_is_the_stage_model_exactly() {
-    let g = gear(4, Teeth { sun: 20, planet: 30, ring: 80 }, 24.6, 1e9);
+    let g = gear(4, Teeth::simple(20, 30, 80), 24.6, 1e9);
     let p = TrainParams {
         stages: vec![planetary(g.clone())],
         inertias: vec![],
@@ -419,3 +420,5 @@ fn a_train_splits_into_each_stage_s_blocks_and_gives_the_dense_poles() {
         }
     }
 }
+
+mod stepped;
