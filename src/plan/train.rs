@@ -216,49 +216,14 @@ impl StageSpec {
                 Some("the radii that turn rotations into the model's u = r·θ follow from the module".into()),
             ));
         };
-        if !gear.remove_ring && teeth.ring <= teeth.planet_ring_side() {
-            return Err(src.error(
-                &self.id,
-                format!("{prefix}.teeth"),
-                format!(
-                    "the ring ({}) must have more teeth than the planet's step that meshes with it ({})",
-                    teeth.ring,
-                    teeth.planet_ring_side()
-                ),
-                None,
-            ));
-        }
-        if teeth.stepped() && gear.remove_ring {
-            return Err(src.error(
-                &self.id,
-                format!("{prefix}.teeth.planet_ring_side"),
-                "a stepped planet's ring-side step meshes with the ring, which `remove: [ring]` takes away",
-                Some("drop `planet_ring_side` or keep the ring".into()),
-            ));
-        }
-        let fixed = match &self.fixed {
-            None => {
-                return Err(src.error(
-                    &self.id,
-                    format!("{at}.fixed"),
-                    "missing `fixed`: which member the housing holds",
-                    Some("`fixed: ring` for the usual stage, `carrier` for a star stage".into()),
-                ))
-            }
-            Some(f) => match f.value.as_str() {
-                "ring" if !gear.remove_ring => Central::Ring,
-                "carrier" => Central::Carrier,
-                "sun" => Central::Sun,
-                other => {
-                    return Err(src.error(
-                        f,
-                        format!("{at}.fixed"),
-                        format!("`{other}` cannot be the fixed member"),
-                        Some("one of `ring`, `carrier`, `sun` (a removed ring cannot be held)".into()),
-                    ))
-                }
-            },
-        };
+        stage_teeth(
+            src,
+            g.teeth.as_ref().map_or(&self.id.referenced, |t| &t.referenced),
+            &prefix,
+            teeth,
+            gear.remove_ring,
+        )?;
+        let fixed = self.fixed_member(src, at, gear.remove_ring)?;
         let (zs, zp, zr) = (f64::from(teeth.sun), f64::from(teeth.planet), f64::from(teeth.ring));
         let a = match &self.centre_distance_mm {
             Some(d) => {
@@ -299,6 +264,66 @@ impl StageSpec {
         }
         Ok(Planetary { gear, fixed, radii })
     }
+
+    /// The member the housing holds.
+    fn fixed_member(&self, src: &Source, at: &str, remove_ring: bool) -> Result<Central> {
+        Ok(match &self.fixed {
+            None => {
+                return Err(src.error(
+                    &self.id,
+                    format!("{at}.fixed"),
+                    "missing `fixed`: which member the housing holds",
+                    Some("`fixed: ring` for the usual stage, `carrier` for a star stage".into()),
+                ))
+            }
+            Some(f) => match f.value.as_str() {
+                "ring" if !remove_ring => Central::Ring,
+                "carrier" => Central::Carrier,
+                "sun" => Central::Sun,
+                other => {
+                    return Err(src.error(
+                        f,
+                        format!("{at}.fixed"),
+                        format!("`{other}` cannot be the fixed member"),
+                        Some("one of `ring`, `carrier`, `sun` (a removed ring cannot be held)".into()),
+                    ))
+                }
+            },
+        })
+    }
+}
+
+/// The teeth of a planetary stage against its ring: the ring larger than the planet's step that meshes with
+/// it, and a stepped planet only with its ring.
+fn stage_teeth(
+    src: &Source,
+    at: &serde_saphyr::Location,
+    prefix: &str,
+    teeth: crate::model::Teeth,
+    remove_ring: bool,
+) -> Result<()> {
+    let at_teeth = crate::error::Pos::from_location(at);
+    if !remove_ring && teeth.ring <= teeth.planet_ring_side() {
+        return Err(src.error_at(
+            at_teeth,
+            format!("{prefix}.teeth"),
+            format!(
+                "the ring ({}) must have more teeth than the planet's step that meshes with it ({})",
+                teeth.ring,
+                teeth.planet_ring_side()
+            ),
+            None,
+        ));
+    }
+    if teeth.stepped() && remove_ring {
+        return Err(src.error_at(
+            at_teeth,
+            format!("{prefix}.teeth.planet_ring_side"),
+            "a stepped planet's ring-side step meshes with the ring, which `remove: [ring]` takes away",
+            Some("drop `planet_ring_side` or keep the ring".into()),
+        ));
+    }
+    Ok(())
 }
 
 impl ParallelSpec {

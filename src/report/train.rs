@@ -10,6 +10,7 @@ pub fn tables(t: &TrainParams) -> Vec<Table> {
     let ratio = |m: MemberRef| speeds.as_ref().map_or(f64::NAN, |s| s.ratio(m));
     let col = Column::keyed;
     let mut stages = Vec::new();
+    let stepped = (0..t.stages.len()).any(|s| t.planetary(s).and_then(|p| p.gear.teeth).is_some_and(|z| z.stepped()));
     for (si, s) in t.stages.iter().enumerate() {
         match &s.kind {
             StageKind::Planetary(p) => {
@@ -48,15 +49,16 @@ pub fn tables(t: &TrainParams) -> Vec<Table> {
     }
     let layout = Table::new(
         format!(
-            "Train stages and their members' speeds per unit speed of the input `{}` (negative: turning against it); `{}` turns {} times the input",
+            "Train stages and their members' speeds per unit speed of the input `{}` (negative: turning against it); `{}` turns {} times the input{}",
             t.member_name(t.input),
             t.member_name(t.output),
-            speeds.as_ref().map_or("–".into(), |s| crate::num::sig(s.ratio(t.output), 6))
+            speeds.as_ref().map_or("–".into(), |s| crate::num::sig(s.ratio(t.output), 6)),
+            if stepped { "; teeth sun / planet / ring, a stepped planet's as sun-side·ring-side step" } else { "" }
         ),
         vec![
             col("Stage", "stage"),
             col("Type", "type"),
-            col("Teeth (sun / planet, a stepped planet's sun·ring steps / ring)", "teeth"),
+            col("Teeth", "teeth"),
             col("Carrier", "carrier_speed_ratio"),
             col("Sun or gear 1", "sun_speed_ratio"),
             col("Ring or gear 2", "ring_speed_ratio"),

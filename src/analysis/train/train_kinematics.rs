@@ -107,12 +107,17 @@ impl Kind for Spec {
 
     fn present(r: &Results) -> Vec<Block> {
         let mut blocks = vec![Block::Text(format!(
-            "At {} rpm of `{}` the train turns `{}` at {} rpm: a total ratio n_in/n_out of 1 : {} (the output {} the input).",
+            "At {} rpm of `{}` the train turns `{}` at {} rpm: a total ratio n_in : n_out of {} (the output {} the input).",
             num::short(r.speed_rpm),
             r.input,
             r.output,
             num::sig(r.speed_rpm * r.output_per_input, 6),
-            num::sig(r.output_per_input.abs(), 6),
+            // A reducer reads i : 1 (8 : 1), a speed increaser 1 : 1/i (the NREL gearbox's 1 : 96.354).
+            if r.output_per_input.abs() < 1.0 {
+                format!("{} : 1", num::sig(1.0 / r.output_per_input.abs(), 6))
+            } else {
+                format!("1 : {}", num::sig(r.output_per_input.abs(), 6))
+            },
             if r.output_per_input < 0.0 { "turning against" } else { "turning with" }
         ))];
         blocks.push(Block::Table(Table::new(
