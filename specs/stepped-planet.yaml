@@ -5,7 +5,7 @@ description: >
   An illustrative compound planetary stage, not a published gear: Lin & Parker's (1999, J. Sound Vib.
   226(1), Table 1; thesis Table 3-1) masses, bearing and mesh stiffnesses, with the planets made
   stepped (Z_p1 = 40 meshing with the sun, Z_p2 = 20 with the ring, module 2 mm on both meshes, standard
-  20° teeth) and a motor and a load on torsional shafts. The ratio sun : carrier is
+  20° teeth), 2 % mesh damping, and a motor and a load on torsional shafts. The ratio sun : carrier is
   1 + Z_r·Z_p1/(Z_s·Z_p2) = 8, twice what a simple planet of the same ring and sun gives; the planets
   assemble equally spaced because (Z_s·Z_p2 + Z_r·Z_p1)/(N·gcd(Z_p1, Z_p2)) = 48 is whole. Its modes
   keep the structure Kiracofe & Parker (2007, J. Vib. Acoust. 129(1), "Structured vibration modes of
@@ -28,7 +28,8 @@ train:
         sun:     {mass: 0.40, inertia_r2: 0.39, bearing: {k: 1.0e8}}
         # A stepped planet's I/r² is on the sun-side step's base radius; both steps together.
         planet:  {mass: 0.95, inertia_r2: 0.82, bearing: {k: 1.0e8}}
-        mesh:    {sun_planet: {k: 5.0e8}, ring_planet: {k: 4.0e8}}
+        # 2 % mesh damping (a damping ratio on each mesh's equivalent mass).
+        mesh:    {sun_planet: {k: 5.0e8, damping_ratio: 0.02}, ring_planet: {k: 4.0e8, damping_ratio: 0.02}}
   inertias:
     - {id: motor, inertia: 0.012}
     - {id: load, inertia: 0.9}
@@ -66,3 +67,13 @@ analyses:
     operating_range_rpm: [1500, 4500]
     mesh_harmonics: [1, 2]
     max_frequency_hz: 3000
+  # The response to a 1 µm transmission error of each mesh: the two meshes turn at two frequencies, so
+  # each is an excitation of its own. The ring's translation (what a housing accelerometer sees) stays 0:
+  # with 4 planets, Z_s = 24 and Z_r = 84 every harmonic's l·Z/N is whole, so by Parker's rule the mesh
+  # phasing excites rotational modes only.
+  - id: te-response
+    kind: train_forced_response
+    speeds_rpm: {from: 100, to: 6000, points: 300}
+    transmission_error: {amplitude_m: 1.0e-6}
+    harmonics: [1, 2]
+    responses: [{body: reducer.ring, dir: x}, {body: reducer.sun, dir: u}, {body: load, dir: u}]
