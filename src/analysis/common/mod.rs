@@ -104,3 +104,53 @@ pub(crate) fn fmt_pole(p: C64) -> String {
         num::sig(p.re, 5)
     }
 }
+
+/// The train's coordinate a spec names: `{body: low_speed.sun, dir: x}` (a planet's `radial`,
+/// `tangential`), `{body: generator, dir: u}` (a lumped inertia's rotation, also `θ`), or `{dof: N}`, among
+/// the train's coordinate `labels` ([`crate::model::train::TrainModel::labels`]).
+pub(crate) fn train_coordinate(
+    labels: &[String],
+    c: &crate::input::values::CoordSpec,
+) -> std::result::Result<usize, String> {
+    if let (Some(d), None, None) = (&c.dof, &c.body, &c.dir) {
+        return (1..=labels.len())
+            .contains(&d.value)
+            .then(|| d.value - 1)
+            .ok_or_else(|| format!("DOF {} does not exist; DOFs are 1 to {}", d.value, labels.len()));
+    }
+    let (Some(b), Some(d)) = (&c.body, &c.dir) else {
+        return Err("a coordinate needs `body` and `dir`, or `dof` alone".into());
+    };
+    let lumped = labels.iter().any(|l| *l == format!("{}.θ", b.value));
+    let planet = labels.iter().any(|l| *l == format!("{}.radial", b.value));
+    let dir = match (d.value.as_str(), lumped, planet) {
+        ("u" | "θ" | "theta", true, _) => "θ",
+        ("x" | "radial", false, true) => "radial",
+        ("y" | "tangential", false, true) => "tangential",
+        (x @ ("x" | "y" | "u"), false, _) => x,
+        (other, ..) => return Err(format!("unknown direction `{other}` of `{}`", b.value)),
+    };
+    labels.iter().position(|l| *l == format!("{}.{dir}", b.value)).ok_or_else(|| {
+        let mut bodies: Vec<&str> = labels.iter().filter_map(|l| l.rsplit_once('.').map(|(b, _)| b)).collect();
+        bodies.dedup();
+        format!("no body `{}` in this train; bodies: {}", b.value, bodies.join(", "))
+    })
+}
+
+/// [`train_coordinate`] with a located error at the coordinate's field.
+pub(crate) fn resolve_train_coordinate(
+    ctx: &CheckCtx,
+    labels: &[String],
+    c: &crate::input::values::CoordSpec,
+    field: &str,
+) -> Result<usize> {
+    train_coordinate(labels, c).map_err(|why| {
+        let hint =
+            Some("write `{body: <stage>.<member>, dir: x}`, `{body: <inertia>, dir: u}` or `{dof: N}`".to_string());
+        match (c.body.as_ref().or(c.dir.as_ref()), &c.dof) {
+            (Some(at), _) => ctx.error(at, field, why, hint),
+            (None, Some(d)) => ctx.error(d, field, why, hint),
+            (None, None) => ctx.error(ctx.kind, field, why, hint),
+        }
+    })
+}

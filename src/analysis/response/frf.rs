@@ -1,7 +1,8 @@
 //! `kind: frf` — receptances (displacement per unit force) between chosen coordinates over a frequency
 //! range, at one or more carrier speeds (thesis 4.8, figures 4-16…4-19), magnitude in dB re 1 m/N and
 //! phase, with the resonance peaks listed. Viscous damping, Coriolis (Ω·G) and hysteretic loss factors all
-//! enter the dynamic stiffness K − ω²M + iω·C + i·K_h.
+//! enter the dynamic stiffness K − ω²M + iω·C + i·K_h. On a gear train the speeds are its input speeds and
+//! every planetary stage is in its own carrier frame; coordinates are the train's (`low_speed.sun.x`).
 
 use crate::analysis::common::check_frame_speed;
 use crate::input::values::FrameSpec;
@@ -91,21 +92,58 @@ impl Spec {
             .collect()
     }
     /// (response, excitation) DOF indices and labels.
-    fn curves(&self, ctx_gear: &crate::model::GearParams) -> Vec<(usize, usize, String)> {
-        let m = model::build(ctx_gear);
-        let idx = |c: &CoordSpec| c.index(&m);
+    fn curves(&self, s: &Subject) -> Vec<(usize, usize, String)> {
         let mut v = Vec::new();
         for p in &self.points {
-            if let Some(i) = idx(p) {
-                v.push((i, i, m.dofs[i].label()));
+            if let Some(i) = s.index(p) {
+                v.push((i, i, s.labels[i].clone()));
             }
         }
         for t in &self.transfers {
-            if let (Some(r), Some(e)) = (idx(&t.response), idx(&t.excitation)) {
-                v.push((r, e, format!("{} / {}", m.dofs[r].label(), m.dofs[e].label())));
+            if let (Some(r), Some(e)) = (s.index(&t.response), s.index(&t.excitation)) {
+                v.push((r, e, format!("{} / {}", s.labels[r], s.labels[e])));
             }
         }
         v
+    }
+}
+
+/// What the receptances are computed on: a gear's model, or a train's (its stages each in their own carrier
+/// frame, its speeds the input's), with the coordinates' labels.
+struct Subject {
+    model: model::GearModel,
+    labels: Vec<String>,
+    /// A train's model, whose bodies name the UFF nodes.
+    train: Option<model::train::TrainModel>,
+}
+
+impl Subject {
+    fn of(plant: &crate::input::Plant) -> Result<Subject> {
+        use crate::input::Plant;
+        match plant {
+            Plant::Train(t) => {
+                let tm = model::train::build(t);
+                Ok(Subject { model: tm.model.clone(), labels: tm.labels(), train: Some(tm) })
+            }
+            Plant::Gear(g) => {
+                let m = model::build(g);
+                Ok(Subject { labels: m.dofs.iter().map(|d| d.label()).collect(), model: m, train: None })
+            }
+            _ => Err(crate::error::Error::Internal("frf runs on a gear or a train".into())),
+        }
+    }
+    fn index(&self, c: &CoordSpec) -> Option<usize> {
+        match self.train {
+            Some(_) => crate::analysis::common::train_coordinate(&self.labels, c).ok(),
+            None => c.index(&self.model),
+        }
+    }
+    /// The equations at `rpm` (a train's input speed: each stage at its carrier's).
+    fn system(&self, frame: Frame, rpm: f64, coriolis: bool) -> crate::model::SecondOrder {
+        match &self.train {
+            Some(t) => t.system(crate::num::rad_s(rpm), coriolis),
+            None => self.model.system(frame, crate::num::rad_s(rpm), coriolis),
+        }
     }
 }
 
@@ -159,23 +197,44 @@ impl Kind for Spec {
         Cost::of(&self.frequency_hz, "frequency_hz", bytes, flops, format!("{speeds:.0} speeds × {freqs:.0} frequencies of a {} DOF model", ctx.dofs()))
     }
 
+    fn needs_gear(&self) -> bool {
+        false
+    }
+
     fn check(&self, ctx: &CheckCtx) -> Result<()> {
         let frame = self.frame();
+        let train = ctx.train().ok();
+        if train.is_none() {
+            ctx.gear()?;
+        }
+        if let (Some(_), Some(f)) = (train, self.frame.as_ref().filter(|f| f.value == FrameSpec::Fixed)) {
+            return Err(ctx.error(f, "frame", "a train's stages each turn in their own carrier frame", Some("drop `frame` (the rotating frames, at the input speeds)".into())));
+        }
         if let Some(s) = &self.speeds_rpm {
             check_grid(ctx, s, "speeds_rpm", -1e6, 1e6, 100, "rpm")?;
             for v in s.value.values() {
                 let sp = crate::input::S { value: v, referenced: s.referenced, defined: s.defined };
-                check_frame_speed(ctx, frame, Some(&sp))?;
+                match train {
+                    Some(t) => crate::analysis::train::common::check_speed(ctx, t, &sp, "speeds_rpm")?,
+                    None => check_frame_speed(ctx, frame, Some(&sp))?,
+                }
             }
         }
         check_grid(ctx, &self.frequency_hz, "frequency_hz", 0.0, 1e7, 100_000, "Hz")?;
-        let m = model::build(ctx.gear()?);
-        for (i, p) in self.points.iter().enumerate() {
-            p.resolve(ctx, &m, &format!("points[{i}]"))?;
-        }
-        for (i, t) in self.transfers.iter().enumerate() {
-            t.response.resolve(ctx, &m, &format!("transfers[{i}].response"))?;
-            t.excitation.resolve(ctx, &m, &format!("transfers[{i}].excitation"))?;
+        let coords = self.points.iter().enumerate().map(|(i, p)| (p, format!("points[{i}]"))).chain(self.transfers.iter().enumerate().flat_map(|(i, t)| [(&t.response, format!("transfers[{i}].response")), (&t.excitation, format!("transfers[{i}].excitation"))]));
+        match train {
+            Some(t) => {
+                let labels = model::train::build(t).labels();
+                for (c, field) in coords {
+                    crate::analysis::common::resolve_train_coordinate(ctx, &labels, c, &field)?;
+                }
+            }
+            None => {
+                let m = model::build(ctx.gear()?);
+                for (c, field) in coords {
+                    c.resolve(ctx, &m, &field)?;
+                }
+            }
         }
         if let Some(nz) = &self.noise {
             if !(nz.level.value.is_finite() && (0.0..=1.0).contains(&nz.level.value)) {
@@ -196,7 +255,8 @@ impl Kind for Spec {
         let frame = self.frame();
         let speeds = self.speeds();
         let freqs = self.frequency_hz.value.values();
-        let curves = self.curves(ctx.gear()?);
+        let subject = Subject::of(ctx.plant)?;
+        let curves = self.curves(&subject);
         let prom = self.peak_prominence_db.as_ref().map(|p| p.value).unwrap_or(1.0);
         let (h, methods) = self.receptances(ctx)?;
         let db = |c: C64| 20.0 * c.norm().max(1e-300).log10();
@@ -222,7 +282,9 @@ impl Kind for Spec {
                     .collect(),
             })
             .collect();
-        let r = Results { at: OperatingPoint { frame, coriolis: self.coriolis.unwrap_or(true), speeds_rpm: speeds }, frequencies_hz: freqs, method: methods, curves, peak_prominence_db: prom, noise: self.noise.as_ref().map(|n| NoiseResult { level: n.level.value, seed: n.seed.unwrap_or(1) }) };
+        let train_bodies = subject.train.as_ref().map(|t| t.bodies.iter().map(|b| b.name.clone()).collect());
+        let frame = if subject.train.is_some() { Frame::Rotating } else { frame };
+        let r = Results { train_bodies, at: OperatingPoint { frame, coriolis: self.coriolis.unwrap_or(true), speeds_rpm: speeds }, frequencies_hz: freqs, method: methods, curves, peak_prominence_db: prom, noise: self.noise.as_ref().map(|n| NoiseResult { level: n.level.value, seed: n.seed.unwrap_or(1) }) };
         Ok(r)
     }
 }
@@ -243,11 +305,11 @@ impl Spec {
 
     /// Computes [`Spec::receptances`].
     fn solve(&self, ctx: &RunCtx) -> Result<(Receptances, Vec<Method>)> {
-        let m = model::build(ctx.gear()?);
+        let subject = Subject::of(ctx.plant)?;
         let frame = self.frame();
         let speeds = self.speeds();
         let freqs = self.frequency_hz.value.values();
-        let curves = self.curves(ctx.gear()?);
+        let curves = self.curves(&subject);
         let inputs: Vec<usize> = {
             let mut v: Vec<usize> = curves.iter().map(|c| c.1).collect();
             v.sort_unstable();
@@ -258,7 +320,7 @@ impl Spec {
         let mut h: Vec<Vec<Vec<C64>>> = Vec::new();
         let mut methods = Vec::new();
         for &rpm in &speeds {
-            let sys = m.system(frame, crate::num::rad_s(rpm), self.coriolis.unwrap_or(true));
+            let sys = subject.system(frame, rpm, self.coriolis.unwrap_or(true));
             let modal = modal_expansion(&sys, &inputs, &freqs)?;
             methods.push(if modal.is_some() { Method::Modal } else { Method::Direct });
             let pairs: Vec<(usize, usize)> = curves
@@ -326,6 +388,9 @@ pub struct Results {
     pub peak_prominence_db: f64,
     /// The synthetic noise on the receptances, if any.
     pub noise: Option<NoiseResult>,
+    /// On a train: its bodies in order, whose positions (from 1) are the UFF file's node numbers.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub train_bodies: Option<Vec<String>>,
 }
 
 /// The noise put on synthetic receptances.
@@ -397,7 +462,10 @@ pub fn present(r: &Results) -> Vec<Block> {
     let methods = &r.method;
     let uff = Block::File {
         path: "receptances.uff".into(),
-        caption: "The model's receptances as UFF 58 (complex, one function per receptance and speed; nodes: carrier 1, ring 2, sun 3, planet n 3 + n; directions x 1, y 2 (radial 1, tangential 2 for planets), u 6), for test software to overlay on measurements".into(),
+        caption: match &r.train_bodies {
+            None => "The model's receptances as UFF 58 (complex, one function per receptance and speed; nodes: carrier 1, ring 2, sun 3, planet n 3 + n; directions x 1, y 2 (radial 1, tangential 2 for planets), u 6), for test software to overlay on measurements".into(),
+            Some(b) => format!("The model's receptances as UFF 58 (complex, one function per receptance and speed; nodes: the train's bodies {}; directions x 1, y 2 (radial 1, tangential 2 for planets), u and θ 6), for test software to overlay on measurements", b.iter().enumerate().map(|(i, b)| format!("{b} {}", i + 1)).collect::<Vec<_>>().join(", ")),
+        },
         contents: uff_file(r).into_bytes(),
     };
     vec![
@@ -416,7 +484,7 @@ pub fn present(r: &Results) -> Vec<Block> {
             num::short(r.peak_prominence_db)
         ) + &r.noise.as_ref().map(|n| format!(" Synthetic measurements: every receptance carries complex noise of {} % RMS (each value times 1 + {}·(n₁ + i·n₂)/√2, n₁ and n₂ standard normal, seed {}), here and in the UFF file.", num::short(100.0 * n.level), num::short(n.level), n.seed)).unwrap_or_default()),
         Block::Table(
-            Table::new("Receptance peaks (Hz) at each carrier speed", std::iter::once("Receptance".to_string()).chain(r.curves.first().into_iter().flat_map(|c| &c.speeds).map(|s| format!("{} rpm", num::short(s.speed_rpm)))).map(Into::into).collect(), rows)
+            Table::new(if r.train_bodies.is_some() { "Receptance peaks (Hz) at each input speed" } else { "Receptance peaks (Hz) at each carrier speed" }, std::iter::once("Receptance".to_string()).chain(r.curves.first().into_iter().flat_map(|c| &c.speeds).map(|s| format!("{} rpm", num::short(s.speed_rpm)))).map(Into::into).collect(), rows)
                 .with_tidy(Tidy { columns: ["receptance", "speed_rpm", "peak", "frequency_hz", "magnitude_db"].map(String::from).to_vec(), rows: tidy }),
         ),
     ]
@@ -460,6 +528,21 @@ fn small_multiples(r: &Results, bode: Vec<Vec<XyPlot>>) -> Option<Block> {
 /// undefined, such as 0 Hz, are left out).
 fn uff_file(r: &Results) -> String {
     use crate::recording::uff::Function;
+    // A train's coordinate `stage.body.dir` is node (its body's position) and direction.
+    let dof = |c: &str| match &r.train_bodies {
+        None => crate::recording::uff::gear_dof(c),
+        Some(bodies) => {
+            let (body, dir) = c.rsplit_once('.').unwrap_or((c, ""));
+            let node = bodies.iter().position(|b| b == body).map_or(0, |i| i as i64 + 1);
+            let dir = match dir {
+                "x" | "radial" => 1,
+                "y" | "tangential" => 2,
+                "u" | "θ" => 6,
+                _ => 0,
+            };
+            (body.chars().take(10).collect(), node, dir)
+        }
+    };
     let mut out = Vec::new();
     for c in &r.curves {
         let (resp, exc) = c.label.split_once(" / ").unwrap_or((&c.label, &c.label));
@@ -477,8 +560,8 @@ fn uff_file(r: &Results) -> String {
             out.push(Function::frf(
                 format!("{} at {} rpm", c.label, num::short(cs.speed_rpm)),
                 "gearlab model receptance",
-                crate::recording::uff::gear_dof(resp),
-                crate::recording::uff::gear_dof(exc),
+                dof(resp),
+                dof(exc),
                 x,
                 y,
                 8,

@@ -277,29 +277,6 @@ fn meshes(t: &TrainModel, p: &TrainParams, src: &Source, rpm: f64, e: f64, phasi
     v
 }
 
-/// The train's coordinate a spec names: `{body: low_speed.sun, dir: x}` (a planet's `radial`,
-/// `tangential`), `{body: generator, dir: u}` (a lumped inertia's rotation, also `θ`), or `{dof: N}`.
-pub(crate) fn coordinate(labels: &[String], c: &CoordSpec) -> std::result::Result<usize, String> {
-    if let (Some(d), None, None) = (&c.dof, &c.body, &c.dir) {
-        return (1..=labels.len()).contains(&d.value).then(|| d.value - 1).ok_or_else(|| format!("DOF {} does not exist; DOFs are 1 to {}", d.value, labels.len()));
-    }
-    let (Some(b), Some(d)) = (&c.body, &c.dir) else { return Err("a coordinate needs `body` and `dir`, or `dof` alone".into()) };
-    let lumped = labels.iter().any(|l| *l == format!("{}.θ", b.value));
-    let planet = labels.iter().any(|l| *l == format!("{}.radial", b.value));
-    let dir = match (d.value.as_str(), lumped, planet) {
-        ("u" | "θ" | "theta", true, _) => "θ",
-        ("x" | "radial", false, true) => "radial",
-        ("y" | "tangential", false, true) => "tangential",
-        (x @ ("x" | "y" | "u"), false, _) => x,
-        (other, ..) => return Err(format!("unknown direction `{other}` of `{}`", b.value)),
-    };
-    labels.iter().position(|l| *l == format!("{}.{dir}", b.value)).ok_or_else(|| {
-        let mut bodies: Vec<&str> = labels.iter().filter_map(|l| l.rsplit_once('.').map(|(b, _)| b)).collect();
-        bodies.dedup();
-        format!("no body `{}` in this train; bodies: {}", b.value, bodies.join(", "))
-    })
-}
-
 impl Kind for Spec {
     type Results = Results;
 
@@ -333,13 +310,7 @@ impl Kind for Spec {
         }
         let labels = train::build(p).labels();
         for (i, c) in self.responses.iter().enumerate() {
-            if let Err(why) = coordinate(&labels, c) {
-                let field = format!("responses[{i}]");
-                return Err(match c.body.as_ref().or(c.dir.as_ref()) {
-                    Some(at) => ctx.error(at, &field, why, Some("write `{body: <stage>.<member>, dir: x}` or `{body: <inertia>, dir: u}`".into())),
-                    None => ctx.error(&self.speeds_rpm, &field, why, None),
-                });
-            }
+            crate::analysis::common::resolve_train_coordinate(ctx, &labels, c, &format!("responses[{i}]"))?;
         }
         Ok(())
     }
@@ -364,7 +335,7 @@ impl Kind for Spec {
         let phasing = self.transmission_error.phasing.unwrap_or(Phasing::Mesh);
         let srcs = sources(p, &self.stages(p), &self.harmonics(), &speeds);
         let labels = t.labels();
-        let coords: Vec<usize> = self.responses.iter().filter_map(|c| coordinate(&labels, c).ok()).collect();
+        let coords: Vec<usize> = self.responses.iter().filter_map(|c| crate::analysis::common::train_coordinate(&labels, c).ok()).collect();
         let bar = ctx.bar(speeds.len(), "train forced response");
         // x[speed][source]: the steady state, None at a zero frequency.
         let solved: Vec<Vec<Option<Vec<C64>>>> = {

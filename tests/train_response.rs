@@ -1,6 +1,9 @@
-//! `train_forced_response`: a one-stage train responds to transmission error exactly as `forced_response`
-//! on the same gear (to 1e-9), and a parallel pair on stiff bearings has the closed-form dynamic factor of
-//! a two-inertia mesh, ω²/|ω_n² − ω²|.
+//! Responses of gear trains:
+//! - `train_forced_response`: a one-stage train responds to transmission error exactly as `forced_response`
+//!   on the same gear (to 1e-9), and a parallel pair on stiff bearings has the closed-form dynamic factor
+//!   of a two-inertia mesh, ω²/|ω_n² − ω²|;
+//! - `frf` on a train: two inertias on a shaft against the closed-form receptances, and a one-stage train
+//!   as its gear.
 
 use serde_json::Value;
 
@@ -84,9 +87,11 @@ analyses:
             })
             .unwrap_or_else(|| panic!("{coordinate} ×{h}"));
         let (a, b) = (f(&s["amplitude_m"]), f(&r["amplitude"][0]));
-        assert!((a - b).abs() <= 1e-9 * a, "{coordinate} ×{h}: forced_response {a}, train {b}");
+        // A response the planets' phasing cancels is rounding in forced_response (1e-21 m) and exactly 0 here
+        // (below 1e-9 of the error).
+        assert!((a - b).abs() <= 1e-9 * a + 1e-9 * 1e-6, "{coordinate} ×{h}: forced_response {a}, train {b}");
         let (pa, pb) = (f(&s["phase_rad"]), f(&r["phase_rad"][0]));
-        assert!((C(pa) - C(pb)).norm() < 1e-7, "{coordinate} ×{h}: phase {pa} vs {pb}");
+        assert!(b == 0.0 || (C(pa) - C(pb)).norm() < 1e-7, "{coordinate} ×{h}: phase {pa} vs {pb}");
         compared += 1;
     }
     assert_eq!(compared, 8);
@@ -156,4 +161,79 @@ analyses:
         let implied = w * w * (1.0 + if w * w < wn2 { 1.0 } else { -1.0 } / got);
         assert!((implied - wn2).abs() <= 1e-6 * wn2, "{} rpm: factor {got} against {want}", f(rpm));
     }
+}
+
+/// `frf` on a train: two inertias on a shaft (motor J₁, load J₂, k) against the closed form of the 2×2
+/// dynamic stiffness, det = ω⁴J₁J₂ − ω²k(J₁ + J₂): H₁₁ = (k − ω²J₂)/det at the motor, H₂₁ = k/det across
+/// (to 1e-8 dB).
+#[test]
+fn frf_on_a_train_gives_the_two_inertia_receptances() {
+    let t = run("title: two inertias
+train:
+  input: motor
+  output: load
+  # A train needs a stage: a small pair hangs on the load by a shaft of 1e-9 N·m/rad, which moves the two
+  # inertias' receptances by ~1e-9/(ω²·J₂) ≈ 5e-11 at 1 Hz and less above.
+  stages:
+    - id: pair
+      parallel:
+        pressure_angle_deg: 20
+        module_mm: 2
+        mesh: {k: 1.0e8}
+        gears:
+          - {name: wheel, teeth: 40, mass: 0.5, inertia: 1.0e-4, bearing: {k: 1.0e8}}
+          - {name: pinion, teeth: 20, mass: 0.2, inertia: 1.0e-5, bearing: {k: 1.0e8}}
+  inertias:
+    - {id: motor, inertia: 0.02}
+    - {id: load, inertia: 0.5}
+  shafts:
+    - {between: [motor, load], k: 4.0e4}
+    - {between: [load, pair.wheel], k: 1.0e-9}
+analyses:
+  - id: h
+    kind: frf
+    frequency_hz: {from: 1, to: 400, points: 57}
+    points: [{body: motor, dir: u}]
+    transfers: [{response: {body: load, dir: θ}, excitation: {body: motor, dir: u}}]
+");
+    let r = &t[0];
+    let (j1, j2, k) = (0.02, 0.5, 4.0e4);
+    assert_eq!(r["curves"][0]["label"], "motor.θ");
+    assert_eq!(r["curves"][1]["label"], "load.θ / motor.θ");
+    for (i, fq) in r["frequencies_hz"].as_array().unwrap().iter().enumerate() {
+        let w2 = (std::f64::consts::TAU * f(fq)).powi(2);
+        let det = w2 * w2 * j1 * j2 - w2 * k * (j1 + j2);
+        for (c, want) in [(0, (k - w2 * j2) / det), (1, k / det)] {
+            let db = f(&r["curves"][c]["speeds"][0]["magnitude_db"][i]);
+            let want_db = 20.0 * want.abs().log10();
+            assert!((db - want_db).abs() < 1e-8, "curve {c} at {} Hz: {db} dB against {want_db} dB", f(fq));
+        }
+    }
+}
+
+/// `frf` on a one-stage train is `frf` on its gear: the same receptances at the same coordinates and
+/// (carrier input) speeds, to 1e-9 dB.
+#[test]
+fn frf_on_a_one_stage_train_is_frf_on_its_gear() {
+    let body = "
+    frequency_hz: {from: 100, to: 5000, points: 200}
+    speeds_rpm: [0, 2000]";
+    let gear = run(&format!("title: gear\ngear:\n    {GEAR}\nanalyses:\n  - id: h\n    kind: frf{body}\n    frame: rotating\n    points: [{{body: sun, dir: x}}, {{body: planet2, dir: tangential}}]\n"));
+    let train = run(&format!(
+        "title: train\ntrain:\n  input: s.carrier\n  output: s.sun\n  stages:\n    - id: s\n      fixed: ring\n      planetary:\n        {}\nanalyses:\n  - id: h\n    kind: frf{body}\n    points: [{{body: s.sun, dir: x}}, {{body: s.planet2, dir: y}}]\n",
+        GEAR.replace("\n    ", "\n        ")
+    ));
+    for c in 0..2 {
+        for s in 0..2 {
+            let (a, b) = (
+                &gear[0]["curves"][c]["speeds"][s]["magnitude_db"],
+                &train[0]["curves"][c]["speeds"][s]["magnitude_db"],
+            );
+            for (x, y) in a.as_array().unwrap().iter().zip(b.as_array().unwrap()) {
+                assert!((f(x) - f(y)).abs() < 1e-9, "curve {c}, speed {s}: {x} vs {y}");
+            }
+        }
+    }
+    assert_eq!(train[0]["curves"][1]["label"], "s.planet2.tangential");
+    assert_eq!(train[0]["frame"], "rotating");
 }
