@@ -237,3 +237,99 @@ fn frf_on_a_one_stage_train_is_frf_on_its_gear() {
     assert_eq!(train[0]["curves"][1]["label"], "s.planet2.tangential");
     assert_eq!(train[0]["frame"], "rotating");
 }
+
+/// A chain through an idler on bearings 1e9 times its meshes is torsional: u_j (masses J_j/r_j²) and a mesh
+/// spring k on u₀ + u₁ and on u₁ + u₂. Each idler mesh's error is an excitation of its own, and the error
+/// E on mesh 0 gives −k·E·b₀ and the mesh forces k·(b₀·u + E) and k·(b₁·u), against the 3×3 solve here (to
+/// 1e-6: the bearings' compliance); `train_kinematics` gives one mesh frequency for the chain, 21·n/60, and
+/// the wheel at +21/55 of the pinion.
+#[test]
+fn an_idler_chain_s_meshes_are_excited_one_at_a_time() {
+    let spec = "title: idler
+train:
+  input: drive.pinion
+  output: drive.wheel
+  stages:
+    - id: drive
+      parallel:
+        module_mm: 2
+        pressure_angle_deg: 20
+        centre_lines_deg: [10, -50]
+        mesh: {k: 2.0e8}
+        gears:
+          - {name: pinion, teeth: 21, mass: 0.4, inertia: 2.0e-4, bearing: {k: 2.0e17}}
+          - {name: idler, teeth: 34, mass: 0.7, inertia: 8.0e-4, bearing: {k: 2.0e17}}
+          - {name: wheel, teeth: 55, mass: 1.6, inertia: 4.0e-3, bearing: {k: 2.0e17}}
+analyses:
+  - id: kin
+    kind: train_kinematics
+    speed_rpm: 3000
+  - id: te
+    kind: train_forced_response
+    speeds_rpm: [500, 1500, 4000, 9000]
+    transmission_error: {amplitude_m: 1.0e-6}
+    responses: [{body: drive.idler, dir: u}]
+  - id: modes
+    kind: train_modal
+";
+    let r = run(spec);
+    // On such bearings the torsional modes are rotational (the bearings' share of their energy is
+    // ~(k/k_b)² ≈ 1e-18), the bearing modes (near √(k_b/m)/2π ≈ 1e8 Hz) mixed.
+    for m in r[2]["modes"].as_array().unwrap() {
+        let want = if f(&m["frequency_hz"]) < 1e6 { "rotational" } else { "mixed" };
+        assert_eq!(m["type"], want, "mode at {} Hz", m["frequency_hz"]);
+    }
+    assert_eq!(r[2]["modes"].as_array().unwrap().len(), 9);
+    let kin = &r[0];
+    assert_eq!(kin["meshes"].as_array().unwrap().len(), 1);
+    assert_eq!(kin["meshes"][0]["mesh"], "pinion–idler–wheel meshes");
+    assert!((f(&kin["meshes"][0]["mesh_hz"]) - 21.0 * 3000.0 / 60.0).abs() < 1e-9);
+    assert!((f(&kin["output_per_input"]) - 21.0 / 55.0).abs() < 1e-12);
+    let te = &r[1];
+    let names: Vec<&str> = te["excitations"].as_array().unwrap().iter().map(|e| e["name"].as_str().unwrap()).collect();
+    assert_eq!(names, ["drive pinion–idler mesh ×1", "drive idler–wheel mesh ×1"]);
+    let (k, e) = (2.0e8, 1.0e-6);
+    let rb = |z: f64| 2e-3 * z * 20f64.to_radians().cos() / 2.0;
+    let m = [(2.0e-4, 21.0), (8.0e-4, 34.0), (4.0e-3, 55.0)].map(|(j, z)| j / (rb(z) * rb(z)));
+    for (s, rpm) in te["speeds_rpm"].as_array().unwrap().iter().enumerate() {
+        let w2 = (std::f64::consts::TAU * 21.0 * f(rpm) / 60.0).powi(2);
+        for (ex, b) in [(0usize, [1.0, 1.0, 0.0]), (1, [0.0, -1.0, -1.0])] {
+            // D = k(b₀b₀ᵀ + b₁b₁ᵀ) − ω²M, D·u = −k·E·b_ex.
+            let d = [[k - w2 * m[0], k, 0.0], [k, 2.0 * k - w2 * m[1], k], [0.0, k, k - w2 * m[2]]];
+            let rhs = b.map(|c| -k * e * c);
+            let u = solve3(d, rhs);
+            let force =
+                [k * (u[0] + u[1] + if ex == 0 { e } else { 0.0 }), k * (-u[1] - u[2] + if ex == 1 { e } else { 0.0 })];
+            let got: Vec<&Value> =
+                te["mesh_forces"].as_array().unwrap().iter().filter(|m| m["excitation"] == ex).collect();
+            assert_eq!(got.len(), 2);
+            for (j, mf) in got.iter().enumerate() {
+                assert_eq!(mf["excited"], j == ex, "mesh {j} under excitation {ex}");
+                let a = f(&mf["amplitude_n"][s]);
+                assert!(
+                    (a - force[j].abs()).abs() <= 1e-6 * force[j].abs(),
+                    "{rpm} rpm, excitation {ex}, mesh {j}: {a} against {}",
+                    force[j].abs()
+                );
+            }
+            let idler = te["responses"].as_array().unwrap().iter().find(|x| x["excitation"] == ex).unwrap();
+            assert!((f(&idler["amplitude"][s]) - u[1].abs()).abs() <= 1e-6 * u[1].abs());
+        }
+    }
+}
+
+/// Cramer's rule for a 3×3 system.
+fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> [f64; 3] {
+    let det = |m: [[f64; 3]; 3]| {
+        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+    };
+    let d = det(a);
+    [0, 1, 2].map(|c| {
+        let mut m = a;
+        for r in 0..3 {
+            m[r][c] = b[r];
+        }
+        det(m) / d
+    })
+}

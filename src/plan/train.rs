@@ -65,12 +65,17 @@ pub struct ParallelSpec {
     /// Centre distance, mm (default m·(Z₁ + Z₂)/2).
     #[serde(default)]
     pub centre_distance_mm: Option<S<f64>>,
-    /// Direction of the centre line from the first gear to the second, degrees from x (default 0).
+    /// Direction of the centre line from the first gear to the second, degrees from x (default 0); with
+    /// idlers, every mesh's (a straight chain).
     #[serde(default)]
     pub centre_line_deg: Option<S<f64>>,
-    /// The mesh.
+    /// With idlers: each mesh's centre line from gear j to gear j + 1, degrees from x, one per mesh
+    /// (instead of `centre_line_deg`).
+    #[serde(default)]
+    pub centre_lines_deg: Option<S<Vec<f64>>>,
+    /// The mesh (every mesh of a chain).
     pub mesh: super::gear::MeshSpec,
-    /// The two gears.
+    /// The gears in mesh order: two, or more with idlers between them (each meshes with the next).
     pub gears: S<Vec<PairGearSpec>>,
 }
 
@@ -338,15 +343,18 @@ impl ParallelSpec {
             ));
         }
         let module = number(src, &self.module_mm, &format!("{at}.module_mm"), true, "the module in mm")?;
-        if self.gears.value.len() != 2 {
+        let g = &self.gears.value;
+        if !(2..=MAX_CHAIN).contains(&g.len()) {
             return Err(src.error(
                 &self.gears,
                 format!("{at}.gears"),
-                format!("a parallel stage has two gears, got {}", self.gears.value.len()),
-                Some("idlers are not modelled yet: give two gears".into()),
+                format!(
+                    "a parallel stage has 2 to {MAX_CHAIN} gears (a pair, or a chain through idlers), got {}",
+                    g.len()
+                ),
+                None,
             ));
         }
-        let g = &self.gears.value;
         let z: Vec<f64> = g.iter().map(|x| f64::from(x.teeth.value)).collect();
         for (i, x) in g.iter().enumerate() {
             if !(3..=100_000).contains(&x.teeth.value) {
@@ -358,55 +366,146 @@ impl ParallelSpec {
                 ));
             }
             id_ok(src, &x.name, &format!("{at}.gears[{i}].name"))?;
+            if let Some(j) = g[..i].iter().position(|y| y.name.value == x.name.value) {
+                return Err(src.error(
+                    &x.name,
+                    format!("{at}.gears[{i}].name"),
+                    format!("gears {j} and {i} are both called `{}`", x.name.value),
+                    None,
+                ));
+            }
         }
-        if g[0].name.value == g[1].name.value {
-            return Err(src.error(
-                &g[1].name,
-                format!("{at}.gears[1].name"),
-                format!("both gears are called `{}`", g[1].name.value),
-                None,
-            ));
+        if g.len() > 2 {
+            if let Some(d) = &self.centre_distance_mm {
+                return Err(src.error(
+                    d,
+                    format!("{at}.centre_distance_mm"),
+                    "a chain through idlers takes each mesh's standard centre distance m·(Z_j + Z_j+1)/2",
+                    Some("drop `centre_distance_mm`".into()),
+                ));
+            }
         }
         let a = match &self.centre_distance_mm {
             Some(d) => number(src, d, &format!("{at}.centre_distance_mm"), true, "the centre distance in mm")?,
             None => module * (z[0] + z[1]) / 2.0,
         } * 1e-3;
         let beta = a * alpha.to_radians().cos() / (z[0] + z[1]);
-        let mut gears = Vec::new();
-        for (i, x) in g.iter().enumerate() {
-            let gat = format!("{at}.gears[{i}]");
-            let r = beta * z[i];
-            let mass = number(src, &x.mass, &format!("{gat}.mass"), true, "a mass in kg")?;
-            let inertia =
-                number(src, &x.inertia, &format!("{gat}.inertia"), true, "a polar moment of inertia in kg·m²")?;
-            let (bx, by) = match &x.bearing {
-                Some(b) => b.check(src, &format!("{gat}.bearing"))?,
-                None => (Axis::spring(0.0), Axis::spring(0.0)),
-            };
-            gears.push(PairGear {
-                name: x.name.value.clone(),
-                teeth: x.teeth.value,
-                base_radius: r,
-                body: Body { mass, inertia_r2: inertia / (r * r), x: bx, y: by, u: Axis::spring(0.0) },
+        let gears = pair_gears(src, at, g, beta)?;
+        let lines = self.centre_lines(src, at, g.len() - 1)?;
+        if let Some(why) = chain_collision(g, &z, module, &lines) {
+            let hint = Some("turn the centre lines apart (`centre_lines_deg`) or change the teeth".to_string());
+            return Err(match &self.centre_lines_deg {
+                Some(l) => src.error(l, format!("{at}.centre_lines_deg"), why, hint),
+                None => src.error(&self.gears, format!("{at}.gears"), format!("{why} on a straight chain"), hint),
             });
         }
-        let [g0, g1]: [PairGear; 2] = gears.try_into().expect("two gears");
-        let line = self.centre_line_deg.as_ref().map_or(0.0, |v| v.value);
-        if !line.is_finite() {
-            return Err(src.error(
-                self.centre_line_deg.as_ref().expect("set"),
-                format!("{at}.centre_line_deg"),
-                "must be a finite angle in degrees",
-                None,
-            ));
-        }
         Ok(Parallel {
-            gears: [g0, g1],
+            gears,
             mesh: self.mesh.check(src, &format!("{at}.mesh"))?,
             pressure_angle_deg: alpha,
-            centre_line_deg: line,
+            centre_lines_deg: lines,
         })
     }
+
+    /// Each mesh's centre line, degrees: `centre_lines_deg`, or `centre_line_deg` (default 0) for all.
+    fn centre_lines(&self, src: &Source, at: &str, meshes: usize) -> Result<Vec<f64>> {
+        match (&self.centre_line_deg, &self.centre_lines_deg) {
+            (Some(one), Some(_)) => Err(src.error(
+                one,
+                format!("{at}.centre_line_deg"),
+                "give `centre_line_deg` (every mesh's) or `centre_lines_deg` (one per mesh), not both",
+                None,
+            )),
+            (_, Some(list)) => {
+                if list.value.len() != meshes {
+                    return Err(src.error(
+                        list,
+                        format!("{at}.centre_lines_deg"),
+                        format!(
+                            "one centre line per mesh: {meshes} for {} gears, got {}",
+                            meshes + 1,
+                            list.value.len()
+                        ),
+                        None,
+                    ));
+                }
+                if let Some(bad) = list.value.iter().find(|v| !v.is_finite()) {
+                    return Err(src.error(
+                        list,
+                        format!("{at}.centre_lines_deg"),
+                        format!("must be finite angles in degrees, got {bad}"),
+                        None,
+                    ));
+                }
+                Ok(list.value.clone())
+            }
+            (one, None) => {
+                let line = one.as_ref().map_or(0.0, |v| v.value);
+                if !line.is_finite() {
+                    return Err(src.error(
+                        one.as_ref().expect("set"),
+                        format!("{at}.centre_line_deg"),
+                        "must be a finite angle in degrees",
+                        None,
+                    ));
+                }
+                Ok(vec![line; meshes])
+            }
+        }
+    }
+}
+
+/// A parallel stage's gears, base radii β·Z (β the base radius per tooth).
+fn pair_gears(src: &Source, at: &str, g: &[PairGearSpec], beta: f64) -> Result<Vec<PairGear>> {
+    let mut gears = Vec::new();
+    for (i, x) in g.iter().enumerate() {
+        let gat = format!("{at}.gears[{i}]");
+        let r = beta * f64::from(x.teeth.value);
+        let mass = number(src, &x.mass, &format!("{gat}.mass"), true, "a mass in kg")?;
+        let inertia = number(src, &x.inertia, &format!("{gat}.inertia"), true, "a polar moment of inertia in kg·m²")?;
+        let (bx, by) = match &x.bearing {
+            Some(b) => b.check(src, &format!("{gat}.bearing"))?,
+            None => (Axis::spring(0.0), Axis::spring(0.0)),
+        };
+        gears.push(PairGear {
+            name: x.name.value.clone(),
+            teeth: x.teeth.value,
+            base_radius: r,
+            body: Body { mass, inertia_r2: inertia / (r * r), x: bx, y: by, u: Axis::spring(0.0) },
+        });
+    }
+    Ok(gears)
+}
+
+/// The most gears of a parallel chain.
+const MAX_CHAIN: usize = 10;
+
+/// Two gears of a chain that would run into each other, if any: every two gears that do not mesh must have
+/// their centres farther apart than the sum of their tip radii (m·Z/2 + m each, standard addendum), the
+/// centres laid out along the centre lines at the standard centre distances.
+fn chain_collision(gears: &[PairGearSpec], z: &[f64], module: f64, lines: &[f64]) -> Option<String> {
+    let mut centres = vec![(0.0_f64, 0.0_f64)];
+    for (j, psi) in lines.iter().enumerate() {
+        let d = module * (z[j] + z[j + 1]) / 2.0;
+        let (x, y) = centres[j];
+        centres.push((x + d * psi.to_radians().cos(), y + d * psi.to_radians().sin()));
+    }
+    for i in 0..z.len() {
+        for j in i + 2..z.len() {
+            let dist = (centres[i].0 - centres[j].0).hypot(centres[i].1 - centres[j].1);
+            let tips = module * (z[i] + z[j]) / 2.0 + 2.0 * module;
+            if dist < tips {
+                return Some(format!(
+                    "gears `{}` and `{}` do not mesh but their centres are {} mm apart, less than their tip radii's sum ({} mm): they would collide",
+                    gears[i].name.value,
+                    gears[j].name.value,
+                    crate::num::sig(dist, 4),
+                    crate::num::sig(tips, 4)
+                ));
+            }
+        }
+    }
+    None
 }
 
 impl TrainSpec {

@@ -36,13 +36,24 @@ pub fn tables(t: &TrainParams) -> Vec<Table> {
             }
             StageKind::Parallel(p) => {
                 let g = |i: usize| ratio(MemberRef::Gear { stage: si, gear: i });
+                let last = p.gears.len() - 1;
+                let idlers: Vec<&str> = p.gears[1..last].iter().map(|g| g.name.as_str()).collect();
                 stages.push(vec![
                     Cell::text(&s.name),
-                    Cell::text(format!("parallel: gear 1 {}, gear 2 {}", p.gears[0].name, p.gears[1].name)),
-                    Cell::text(format!("{} / {}", p.gears[0].teeth, p.gears[1].teeth)),
+                    Cell::text(match idlers.len() {
+                        0 => format!("parallel: gear 1 {}, gear 2 {}", p.gears[0].name, p.gears[1].name),
+                        n => format!(
+                            "parallel: gear 1 {}, {} {}, gear 2 {}",
+                            p.gears[0].name,
+                            if n == 1 { "idler" } else { "idlers" },
+                            idlers.join(", "),
+                            p.gears[last].name
+                        ),
+                    }),
+                    Cell::text(p.gears.iter().map(|g| g.teeth.to_string()).collect::<Vec<_>>().join(" / ")),
                     Cell::missing("—"),
                     Cell::sig(g(0), 6),
-                    Cell::sig(g(1), 6),
+                    Cell::sig(g(last), 6),
                 ]);
             }
         }
@@ -109,17 +120,22 @@ fn parts_table(t: &TrainParams) -> Option<Table> {
                     Cell::missing(""),
                 ]);
             }
-            parts.push(vec![
-                Cell::text(format!("{}: mesh", s.name)),
-                Cell::text(format!(
-                    "k = {} N/m, α = {}°",
-                    crate::num::sig(p.mesh.k, 4),
-                    crate::num::sig(p.pressure_angle_deg, 4)
-                )),
-                Cell::missing(""),
-                Cell::missing(""),
-                Cell::sig(p.mesh.c(p.gears[0].body.inertia_r2, p.gears[1].body.inertia_r2), 4),
-            ]);
+            for j in 0..p.mesh_count() {
+                parts.push(vec![
+                    Cell::text(match p.mesh_count() {
+                        1 => format!("{}: mesh", s.name),
+                        _ => format!("{}: {} mesh", s.name, p.mesh_name(j)),
+                    }),
+                    Cell::text(format!(
+                        "k = {} N/m, α = {}°",
+                        crate::num::sig(p.mesh.k, 4),
+                        crate::num::sig(p.pressure_angle_deg, 4)
+                    )),
+                    Cell::missing(""),
+                    Cell::missing(""),
+                    Cell::sig(p.mesh_c(j), 4),
+                ]);
+            }
         }
     }
     (!parts.is_empty()).then(|| {

@@ -157,7 +157,7 @@ impl Inner {
             if md.frequency_hz > 0.0 {
                 match (&train, &elements) {
                     (Some((t, p)), Some(el)) => {
-                        let (kind, stage) = energy::classify(t, p, &energy::shares(t, p, el, &md.shape), &md.shape);
+                        let (kind, stage) = energy::classify(t, &energy::shares(t, p, el, &md.shape), &md.shape);
                         out.0.push((kind, md.frequency_hz));
                         out.1.push(stage_number(stage));
                     }

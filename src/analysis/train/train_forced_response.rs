@@ -9,7 +9,9 @@
 //! general incommensurate, so their responses are lines at different frequencies: they are reported apart,
 //! one excitation at a time, never summed into one amplitude. Within a planetary stage of simple planets
 //! the sun and ring meshes share the mesh frequency and are excited together, planet 1's two errors in
-//! phase (as `forced_response`), planet n's at its mesh phase (Parker's rule then holds).
+//! phase (as `forced_response`), planet n's at its mesh phase (Parker's rule then holds). The meshes of a
+//! parallel chain through idlers share one frequency but are excited one at a time: their relative phase
+//! depends on the idlers' tooth geometry, which the spec does not hold.
 
 use crate::analysis::{Block, Cell, Column, Kind, RunCtx, Table};
 use crate::error::Result;
@@ -149,6 +151,8 @@ struct Source {
     stage: usize,
     /// The planetary meshes it carries (empty for a parallel stage).
     meshes: Vec<MeshKind>,
+    /// The parallel stage's mesh it carries (none for a planetary stage).
+    pair_mesh: Option<usize>,
 }
 
 /// Every excitation of the excited stages: a stage of simple planets is one (both meshes at one
@@ -157,27 +161,33 @@ fn sources(p: &TrainParams, stages: &[usize], harmonics: &[u32], speeds: &[f64])
     let Ok(s) = kinematics::solve(p) else { return Vec::new() };
     let mut v = Vec::new();
     for m in kinematics::meshes(p, &s).into_iter().filter(|m| stages.contains(&m.stage)) {
-        let meshes = match (&p.stages[m.stage].kind, m.name.as_str()) {
-            (StageKind::Parallel(_), _) => Vec::new(),
-            (_, "sun–planet mesh") => vec![MeshKind::SunPlanet],
-            (_, "ring–planet mesh") => vec![MeshKind::RingPlanet],
-            _ => vec![MeshKind::SunPlanet, MeshKind::RingPlanet],
+        // (mesh name, planetary meshes, parallel mesh): a chain's meshes share one frequency but each is an
+        // excitation of its own (their relative phase is a property of the idlers' teeth, not modelled).
+        let parts: Vec<(String, Vec<MeshKind>, Option<usize>)> = match (&p.stages[m.stage].kind, m.name.as_str()) {
+            (StageKind::Parallel(pp), _) if pp.mesh_count() == 1 => vec![(m.name.clone(), Vec::new(), Some(0))],
+            (StageKind::Parallel(pp), _) => (0..pp.mesh_count()).map(|j| (format!("{} mesh", pp.mesh_name(j)), Vec::new(), Some(j))).collect(),
+            (_, "sun–planet mesh") => vec![(m.name.clone(), vec![MeshKind::SunPlanet], None)],
+            (_, "ring–planet mesh") => vec![(m.name.clone(), vec![MeshKind::RingPlanet], None)],
+            _ => vec![(m.name.clone(), vec![MeshKind::SunPlanet, MeshKind::RingPlanet], None)],
         };
-        for &h in harmonics {
-            let stage = p.stages[m.stage].name.clone();
-            let hz = f64::from(h) * m.hz_per_rpm;
-            v.push(Source {
-                ex: Excitation {
-                    name: format!("{stage} {} ×{h}", m.name),
-                    stage,
-                    mesh: m.name.clone(),
-                    harmonic: h,
-                    hz_per_rpm: hz,
-                    frequency_hz: speeds.iter().map(|r| hz * r.abs()).collect(),
-                },
-                stage: m.stage,
-                meshes: meshes.clone(),
-            });
+        for (mesh, meshes, pair_mesh) in parts {
+            for &h in harmonics {
+                let stage = p.stages[m.stage].name.clone();
+                let hz = f64::from(h) * m.hz_per_rpm;
+                v.push(Source {
+                    ex: Excitation {
+                        name: format!("{stage} {mesh} ×{h}"),
+                        stage,
+                        mesh: mesh.clone(),
+                        harmonic: h,
+                        hz_per_rpm: hz,
+                        frequency_hz: speeds.iter().map(|r| hz * r.abs()).collect(),
+                    },
+                    stage: m.stage,
+                    meshes: meshes.clone(),
+                    pair_mesh,
+                });
+            }
         }
     }
     v
@@ -204,19 +214,13 @@ fn force(t: &TrainModel, p: &TrainParams, src: &Source, rpm: f64, e: f64, phasin
             }
         }
         (StageKind::Parallel(pp), _) => {
-            for (i, c) in parallel_vector(*off, pp) {
+            for (i, c) in pp.mesh_vector(*off, src.pair_mesh.unwrap_or(0)) {
                 f[i] -= C64::new(pp.mesh.k * e * c, 0.0);
             }
         }
         _ => {}
     }
     f
-}
-
-/// A parallel stage's mesh deflection vector at its coordinates from `off`.
-fn parallel_vector(off: usize, pp: &train::Parallel) -> [(usize, f64); 6] {
-    let at = |g: usize| [off + 3 * g, off + 3 * g + 1, off + 3 * g + 2];
-    train::parallel_mesh(at(0), at(1), pp.centre_line_deg.to_radians(), pp.pressure_angle_deg.to_radians())
 }
 
 /// One mesh of the train (a planetary stage's sun–planet or ring–planet meshes of all its planets).
@@ -267,9 +271,11 @@ fn meshes(t: &TrainModel, p: &TrainParams, src: &Source, rpm: f64, e: f64, phasi
                 }
             }
             (StageKind::Parallel(pp), _) => {
-                let own = if si == src.stage { C64::new(e, 0.0) } else { C64::new(0.0, 0.0) };
-                let name = format!("{} {}–{}", st.name, pp.gears[0].name, pp.gears[1].name);
-                v.push(MeshPart { stage: si, name, k: pp.mesh.k, planets: vec![(parallel_vector(*off, pp).to_vec(), own)] });
+                for j in 0..pp.mesh_count() {
+                    let own = if si == src.stage && src.pair_mesh == Some(j) { C64::new(e, 0.0) } else { C64::new(0.0, 0.0) };
+                    let name = format!("{} {}", st.name, pp.mesh_name(j));
+                    v.push(MeshPart { stage: si, name, k: pp.mesh.k, planets: vec![(pp.mesh_vector(*off, j).to_vec(), own)] });
+                }
             }
             _ => {}
         }

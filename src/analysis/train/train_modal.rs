@@ -8,7 +8,7 @@ use crate::error::Result;
 use crate::input::budget::{self, Cost};
 use crate::input::{CheckCtx, S};
 use crate::model::modes::{self, ModeType, Solver};
-use crate::model::train::{self, energy};
+use crate::model::train::{self, energy, StageKind};
 use crate::num;
 use crate::plot::{MatrixPlot, Plot};
 use schemars::JsonSchema;
@@ -83,6 +83,9 @@ pub struct Results {
     pub modes: Vec<TrainMode>,
     /// How many modes the energy maps show.
     pub energy_modes: usize,
+    /// Whether the train has a parallel stage (a mode that moves one is mixed: its mesh couples rotation
+    /// and translation).
+    pub parallel_stages: bool,
 }
 
 impl Kind for Spec {
@@ -122,7 +125,7 @@ impl Kind for Spec {
             .enumerate()
             .map(|(i, m)| {
                 let sh = energy::shares(&t, p, &elements, &m.shape);
-                let (kind, stage) = energy::classify(&t, p, &sh, &m.shape);
+                let (kind, stage) = energy::classify(&t, &sh, &m.shape);
                 TrainMode {
                     number: i + 1,
                     frequency_hz: m.frequency_hz,
@@ -145,6 +148,7 @@ impl Kind for Spec {
             coordinates: t.labels(),
             modes,
             energy_modes: self.shown(),
+            parallel_stages: p.stages.iter().any(|s| matches!(s.kind, StageKind::Parallel(_))),
         })
     }
 
@@ -224,7 +228,7 @@ fn mode_table(r: &Results) -> Block {
 fn present(r: &Results, shown: usize) -> Vec<Block> {
     let count = |k: ModeType| r.modes.iter().filter(|m| m.kind == k).count();
     let mut blocks = vec![Block::Text(format!(
-        "{} modes of the train at {} rpm input speed, every planetary stage in its own carrier frame{}: {} rotational (the whole train twists), {} translational and {} planet modes each confined to one stage (shafts couple only rotations, so Lin & Parker's structure holds inside each stage), {} mixed.",
+        "{} modes of the train at {} rpm input speed, every planetary stage in its own carrier frame{}: {} rotational (the whole train twists), {} translational and {} planet modes each confined to one stage (shafts couple only rotations, so Lin & Parker's structure holds inside each stage), {} mixed{}.",
         r.modes.len(),
         num::short(r.speed_rpm),
         if r.speed_rpm != 0.0 { if r.coriolis { " with Coriolis and centripetal terms" } else { " with centripetal terms only" } } else { "" },
@@ -232,6 +236,7 @@ fn present(r: &Results, shown: usize) -> Vec<Block> {
         count(ModeType::Translational),
         count(ModeType::Planet),
         count(ModeType::Mixed),
+        if r.parallel_stages { " (rotation and translation together: a parallel stage's mesh couples its gears' rotations with their bearings, so a mode that moves a parallel stage is mixed)" } else { "" },
     ))];
     blocks.push(mode_table(r));
     let n = r.modes.len().min(shown);

@@ -70,22 +70,23 @@ pub fn elements(t: &TrainModel, p: &TrainParams) -> Vec<Element> {
                 }
             }
             StageKind::Parallel(pp) => {
-                let dofs: Vec<usize> = (off..off + 6).collect();
-                let mut mesh = Mat::zeros(6, 6);
-                let bm = super::parallel_mesh(
-                    [0, 1, 2],
-                    [3, 4, 5],
-                    pp.centre_line_deg.to_radians(),
-                    pp.pressure_angle_deg.to_radians(),
-                );
-                super::add(&mut mesh, pp.mesh.k, &bm);
-                let mut bearings = Mat::zeros(6, 6);
+                let n = 3 * pp.gears.len();
+                let dofs: Vec<usize> = (off..off + n).collect();
+                for j in 0..pp.mesh_count() {
+                    let mut mesh = Mat::zeros(n, n);
+                    super::add(&mut mesh, pp.mesh.k, &pp.mesh_vector(0, j));
+                    let name = match pp.mesh_count() {
+                        1 => format!("{}: mesh", st.name),
+                        _ => format!("{}: {} mesh", st.name, pp.mesh_name(j)),
+                    };
+                    out.push(Element { name, dofs: dofs.clone(), k: mesh });
+                }
+                let mut bearings = Mat::zeros(n, n);
                 for (g, gear) in pp.gears.iter().enumerate() {
                     for (k, a) in [&gear.body.x, &gear.body.y, &gear.body.u].into_iter().enumerate() {
                         bearings[(3 * g + k, 3 * g + k)] = a.k;
                     }
                 }
-                out.push(Element { name: format!("{}: mesh", st.name), dofs: dofs.clone(), k: mesh });
                 out.push(Element { name: format!("{}: bearings", st.name), dofs, k: bearings });
             }
         }
@@ -174,9 +175,11 @@ pub fn shares(t: &TrainModel, p: &TrainParams, elements: &[Element], shape: &[C6
 use crate::model::modes::REST;
 
 /// The type of a train mode and, for a mode confined to one planetary stage, that stage: a stage's
-/// translational and planet modes keep Lin & Parker's structure inside it; a mode whose central members
-/// translate nowhere is rotational (the whole train twists); anything else is mixed.
-pub fn classify(t: &TrainModel, p: &TrainParams, shares: &Shares, shape: &[C64]) -> (ModeType, Option<usize>) {
+/// translational and planet modes keep Lin & Parker's structure inside it; a mode in which no central
+/// member and no parallel stage's gear translates is rotational (the whole train twists); anything else is
+/// mixed (a parallel stage's mesh along its line of action couples its gears' rotations with their
+/// translations, so a mode that moves a parallel stage is in general mixed).
+pub fn classify(t: &TrainModel, shares: &Shares, shape: &[C64]) -> (ModeType, Option<usize>) {
     if let Some(s) = shares.kinetic.iter().position(|&e| e >= 1.0 - REST) {
         if let Some((off, Some(gm))) = t.stage_blocks.get(s) {
             let sub: Vec<C64> = shape[*off..*off + gm.n()].to_vec();
@@ -192,8 +195,10 @@ pub fn classify(t: &TrainModel, p: &TrainParams, shares: &Shares, shape: &[C64])
         total += e;
         if let BodyId::Member(b) = d.body {
             let body = &t.bodies[b as usize];
-            let planetary_central = body.stage.is_some_and(|s| p.planetary(s).is_some()) && !body.planet;
-            if planetary_central && d.dir != Dir::U {
+            // A planetary stage's central member or a parallel stage's gear (a planet's translations are
+            // the planet modes' and are typed inside its stage).
+            let central = body.stage.is_some() && !body.planet;
+            if central && d.dir != Dir::U {
                 trans += e;
             }
         }
@@ -218,7 +223,7 @@ pub fn types_by_frequency(
         .iter()
         .map(|&f0| {
             let m = solved.iter().min_by(|x, y| (x.frequency_hz - f0).abs().total_cmp(&(y.frequency_hz - f0).abs()));
-            m.map_or((ModeType::Mixed, None), |m| classify(t, p, &shares(t, p, &elements, &m.shape), &m.shape))
+            m.map_or((ModeType::Mixed, None), |m| classify(t, &shares(t, p, &elements, &m.shape), &m.shape))
         })
         .collect()
 }

@@ -1,6 +1,6 @@
 //! Kinematics of a train: every member's speed from the input's, by propagation along the constraints
-//! (Willis' equation per planetary stage with its fixed member at rest, Ω₂ = −(Z₁/Z₂)·Ω₁ per parallel
-//! stage, equal speeds across a shaft), the total ratio, every mesh frequency, and each member's rotation
+//! (Willis' equation per planetary stage with its fixed member at rest, Ω_{j+1} = −(Z_j/Z_{j+1})·Ω_j per
+//! mesh of a parallel stage, equal speeds across a shaft), the total ratio, every mesh frequency, and each member's rotation
 //! frequency, all per unit input speed.
 
 use super::{Central, MemberRef, StageKind, TrainParams};
@@ -34,7 +34,7 @@ pub struct TrainMesh {
 }
 
 /// Every rotating member of the train: each planetary stage's carrier, ring and sun, each parallel stage's
-/// two gears, each lumped inertia.
+/// gears, each lumped inertia.
 pub fn members(p: &TrainParams) -> Vec<MemberRef> {
     let mut v = Vec::new();
     for (stage, s) in p.stages.iter().enumerate() {
@@ -46,8 +46,8 @@ pub fn members(p: &TrainParams) -> Vec<MemberRef> {
                     }
                 }
             }
-            StageKind::Parallel(_) => {
-                v.extend([0, 1].map(|gear| MemberRef::Gear { stage, gear }));
+            StageKind::Parallel(pp) => {
+                v.extend((0..pp.gears.len()).map(|gear| MemberRef::Gear { stage, gear }));
             }
         }
     }
@@ -63,26 +63,8 @@ const CONSISTENT: f64 = 1e-9;
 /// close (a train that cannot turn).
 pub fn solve(p: &TrainParams) -> Result<TrainSpeeds, String> {
     let members = members(p);
-    let mut known: std::collections::HashMap<MemberRef, f64> = std::collections::HashMap::new();
-    let set = |known: &mut std::collections::HashMap<MemberRef, f64>,
-               m: MemberRef,
-               v: f64,
-               why: &str|
-     -> Result<bool, String> {
-        match known.get(&m) {
-            Some(&old) if (old - v).abs() > CONSISTENT * old.abs().max(v.abs()).max(1e-300) => Err(format!(
-                "the train cannot turn: `{}` would turn at {} and at {} times the input speed ({why})",
-                p.member_name(m),
-                crate::num::short(old),
-                crate::num::short(v)
-            )),
-            Some(_) => Ok(false),
-            None => {
-                known.insert(m, v);
-                Ok(true)
-            }
-        }
-    };
+    let mut known = Known::new();
+    let set = |known: &mut Known, m: MemberRef, v: f64, why: &str| set(p, known, m, v, why);
     set(&mut known, p.input, 1.0, "the input")?;
     for (fixed, why) in fixed_members(p)? {
         set(&mut known, fixed, 0.0, why)?;
@@ -101,16 +83,7 @@ pub fn solve(p: &TrainParams) -> Result<TrainSpeeds, String> {
         }
         for (stage, st) in p.stages.iter().enumerate() {
             match &st.kind {
-                StageKind::Parallel(pp) => {
-                    let (z0, z1) = (f64::from(pp.gears[0].teeth), f64::from(pp.gears[1].teeth));
-                    let (g0, g1) = (MemberRef::Gear { stage, gear: 0 }, MemberRef::Gear { stage, gear: 1 });
-                    let why = format!("stage `{}`'s mesh", st.name);
-                    if let Some(&v) = known.get(&g0) {
-                        changed |= set(&mut known, g1, -v * z0 / z1, &why)?;
-                    } else if let Some(&v) = known.get(&g1) {
-                        changed |= set(&mut known, g0, -v * z1 / z0, &why)?;
-                    }
-                }
+                StageKind::Parallel(pp) => changed |= chain(p, &mut known, stage, pp)?,
                 StageKind::Planetary(pl) => {
                     let teeth = pl.gear.teeth.expect("a train's planetary stage has teeth");
                     let driven = [Central::Carrier, Central::Ring, Central::Sun]
@@ -141,6 +114,47 @@ pub fn solve(p: &TrainParams) -> Result<TrainSpeeds, String> {
     }
     let planets = planet_speeds(p, &known);
     Ok(TrainSpeeds { members: members.into_iter().map(|m| (m, known[&m])).collect(), planets })
+}
+
+/// The speeds found so far.
+type Known = std::collections::HashMap<MemberRef, f64>;
+
+/// Records `m` turning at `v` (per unit input speed), true when new; an error when `m` already turns at
+/// another speed (a train that cannot turn).
+fn set(p: &TrainParams, known: &mut Known, m: MemberRef, v: f64, why: &str) -> Result<bool, String> {
+    match known.get(&m) {
+        Some(&old) if (old - v).abs() > CONSISTENT * old.abs().max(v.abs()).max(1e-300) => Err(format!(
+            "the train cannot turn: `{}` would turn at {} and at {} times the input speed ({why})",
+            p.member_name(m),
+            crate::num::short(old),
+            crate::num::short(v)
+        )),
+        Some(_) => Ok(false),
+        None => {
+            known.insert(m, v);
+            Ok(true)
+        }
+    }
+}
+
+/// Propagates speeds along parallel stage `stage`'s chain of meshes, Ω_{j+1} = −(Z_j/Z_{j+1})·Ω_j; true
+/// when a speed was new.
+fn chain(p: &TrainParams, known: &mut Known, stage: usize, pp: &super::Parallel) -> Result<bool, String> {
+    let mut changed = false;
+    for j in 0..pp.mesh_count() {
+        let why = match pp.mesh_count() {
+            1 => format!("stage `{}`'s mesh", p.stages[stage].name),
+            _ => format!("stage `{}`'s {} mesh", p.stages[stage].name, pp.mesh_name(j)),
+        };
+        let (a, b) = (MemberRef::Gear { stage, gear: j }, MemberRef::Gear { stage, gear: j + 1 });
+        let ratio = -f64::from(pp.gears[j].teeth) / f64::from(pp.gears[j + 1].teeth);
+        if let Some(&v) = known.get(&a) {
+            changed |= set(p, known, b, v * ratio, &why)?;
+        } else if let Some(&v) = known.get(&b) {
+            changed |= set(p, known, a, v / ratio, &why)?;
+        }
+    }
+    Ok(changed)
 }
 
 /// The total ratio: input speed over the speed of `output` (infinite when `output` is held).
@@ -178,11 +192,14 @@ pub fn meshes(p: &TrainParams, s: &TrainSpeeds) -> Vec<TrainMesh> {
             StageKind::Parallel(pp) => {
                 let g0 = s.ratio(MemberRef::Gear { stage, gear: 0 });
                 let hz = stage_kin::mesh_frequency_hz(pp.gears[0].teeth, g0);
-                v.push(TrainMesh {
-                    stage,
-                    name: format!("{}–{} mesh", pp.gears[0].name, pp.gears[1].name),
-                    hz_per_rpm: hz,
-                });
+                // Z_j·|Ω_j| is the same for every mesh of a chain: one frequency.
+                let names: Vec<&str> = pp.gears.iter().map(|g| g.name.as_str()).collect();
+                let name = if pp.mesh_count() == 1 {
+                    format!("{} mesh", names.join("–"))
+                } else {
+                    format!("{} meshes", names.join("–"))
+                };
+                v.push(TrainMesh { stage, name, hz_per_rpm: hz });
             }
         }
     }
@@ -190,7 +207,7 @@ pub fn meshes(p: &TrainParams, s: &TrainSpeeds) -> Vec<TrainMesh> {
 }
 
 /// Each planetary stage's planet speed, absolute, from its members' (0 for parallel stages).
-fn planet_speeds(p: &TrainParams, known: &std::collections::HashMap<MemberRef, f64>) -> Vec<f64> {
+fn planet_speeds(p: &TrainParams, known: &Known) -> Vec<f64> {
     p.stages
         .iter()
         .enumerate()

@@ -16,6 +16,19 @@
 //!   η = −x₂sin ψ + y₂cos ψ, ψ the direction of the centre line from gear 1 to gear 2):
 //!   δ = −(x₁ − x₂)·sin(ψ − α) + (y₁ − y₂)·cos(ψ − α) + u₁ + u₂,
 //!   so rolling without deflection is r_b1·θ₁ = −r_b2·θ₂, θ₂/θ₁ = −Z₁/Z₂.
+//! * **Idlers:** a parallel stage may be a chain of gears, each meshing with the next (mesh j between
+//!   gears j and j + 1, its centre line at ψ_j). An idler is driven on one flank and drives on the other
+//!   (its teeth see fully reversed bending), so the loaded line of action alternates: it is the line
+//!   tangent to the base circles on one side of the centre line for gears turning with gear 1 and its
+//!   mirror across the centre line for gears turning against it. Mirroring the derivation above
+//!   (CW rotation positive, the contact on the base circles' other side) gives the compression
+//!   −[δ with α replaced by −α], so mesh j, with s_j = (−1)^j and α_j = s_j·α, has
+//!   δ_j = s_j·[−(x_j − x_{j+1})·sin(ψ_j − α_j) + (y_j − y_{j+1})·cos(ψ_j − α_j) + u_j + u_{j+1}],
+//!   positive in compression on every mesh when gear 1 drives counter-clockwise (the rolling condition
+//!   u_j + u_{j+1} = 0 is unchanged). The mesh forces on an idler then turn it in opposite
+//!   senses (no net torque in steady state), and on a straight chain (every ψ_j equal) their components
+//!   along the centre line cancel while the perpendicular ones add (a bearing load 2·F·cos α). Every mesh
+//!   of a chain turns at the first gear's mesh frequency Z₁·|Ω₁|.
 //! * **Lumped inertia:** one rotation θ (rad) with inertia J (kg·m²), optionally on a torsional support.
 //! * **Shaft:** a torsional spring k_t (N·m/rad) and damper between two members' rotations, with
 //!   potential ½·k_t·(θ_a − θ_b)², θ = u/r for a gear member (r its base radius, the carrier's its centre
@@ -102,17 +115,46 @@ pub struct PairGear {
     pub body: Body,
 }
 
-/// A parallel stage: an external gear pair on housing-fixed bearings.
+/// A parallel stage: an external gear pair, or a chain of gears through idlers, on housing-fixed bearings.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Parallel {
-    /// The two gears; the first is gear 1 of the mesh deflection.
-    pub gears: [PairGear; 2],
-    /// The mesh.
+    /// The gears in mesh order (two, or more with idlers); gear j meshes with gear j + 1.
+    pub gears: Vec<PairGear>,
+    /// Every mesh's stiffness, damping and loss (a chain's meshes share them; a damping ratio is taken on
+    /// each mesh's own pair of gears).
     pub mesh: Mesh,
     /// Transverse operating pressure angle α, degrees.
     pub pressure_angle_deg: f64,
-    /// Direction of the centre line from the first gear to the second, degrees from x.
-    pub centre_line_deg: f64,
+    /// Direction of each mesh's centre line from gear j to gear j + 1, degrees from x (one per mesh).
+    pub centre_lines_deg: Vec<f64>,
+}
+
+impl Parallel {
+    /// The number of meshes (gears − 1).
+    pub fn mesh_count(&self) -> usize {
+        self.gears.len() - 1
+    }
+    /// Mesh j's name, `pinion–idler`.
+    pub fn mesh_name(&self, j: usize) -> String {
+        format!("{}–{}", self.gears[j].name, self.gears[j + 1].name)
+    }
+    /// Mesh j's viscous damping, N·s/m (a ratio taken on its two gears).
+    pub fn mesh_c(&self, j: usize) -> f64 {
+        self.mesh.c(self.gears[j].body.inertia_r2, self.gears[j + 1].body.inertia_r2)
+    }
+    /// Mesh j's deflection vector with the stage's coordinates from `off` (gear g at off + 3g: x, y, u);
+    /// α alternates along a chain (see the module's derivation).
+    pub fn mesh_vector(&self, off: usize, j: usize) -> [(usize, f64); 6] {
+        let at = |g: usize| [off + 3 * g, off + 3 * g + 1, off + 3 * g + 2];
+        let s = if j.is_multiple_of(2) { 1.0 } else { -1.0 };
+        parallel_mesh(
+            at(j),
+            at(j + 1),
+            self.centre_lines_deg[j].to_radians(),
+            (s * self.pressure_angle_deg).to_radians(),
+        )
+        .map(|(i, c)| (i, s * c))
+    }
 }
 
 /// What a stage is.
@@ -149,7 +191,7 @@ pub struct Lumped {
 pub enum MemberRef {
     /// A central member of planetary stage `stage`.
     Central { stage: usize, member: Central },
-    /// Gear `gear` (0 or 1) of parallel stage `stage`.
+    /// Gear `gear` (from 0, in mesh order) of parallel stage `stage`.
     Gear { stage: usize, gear: usize },
     /// Lumped inertia `n`.
     Lumped(usize),
@@ -186,15 +228,15 @@ pub struct TrainParams {
 }
 
 impl TrainParams {
-    /// The number of coordinates: 3·(N + 3) per planetary stage (less 3 without its ring), 6 per parallel
-    /// stage, 1 per lumped inertia.
+    /// The number of coordinates: 3·(N + 3) per planetary stage (less 3 without its ring), 3 per gear of a
+    /// parallel stage, 1 per lumped inertia.
     pub fn dofs(&self) -> usize {
         let stages: usize = self
             .stages
             .iter()
             .map(|s| match &s.kind {
                 StageKind::Planetary(p) => 3 * (p.gear.planet_count() + if p.gear.remove_ring { 2 } else { 3 }),
-                StageKind::Parallel(_) => 6,
+                StageKind::Parallel(pp) => 3 * pp.gears.len(),
             })
             .sum();
         stages + self.inertias.len()
@@ -362,12 +404,14 @@ impl Parts {
         self.support(at[1], &b.y, b.mass);
         self.support(at[2], &b.u, b.mass);
     }
-    /// A parallel stage's mesh between its gears at `at`.
-    fn place_mesh(&mut self, pp: &Parallel, at: [[usize; 3]; 2]) {
-        let bm = parallel_mesh(at[0], at[1], pp.centre_line_deg.to_radians(), pp.pressure_angle_deg.to_radians());
-        add(&mut self.k, pp.mesh.k, &bm);
-        add(&mut self.kh, pp.mesh.k * pp.mesh.loss_factor, &bm);
-        add(&mut self.c, pp.mesh.c(pp.gears[0].body.inertia_r2, pp.gears[1].body.inertia_r2), &bm);
+    /// A parallel stage's meshes, its gears' coordinates from `off`.
+    fn place_meshes(&mut self, pp: &Parallel, off: usize) {
+        for j in 0..pp.mesh_count() {
+            let bm = pp.mesh_vector(off, j);
+            add(&mut self.k, pp.mesh.k, &bm);
+            add(&mut self.kh, pp.mesh.k * pp.mesh.loss_factor, &bm);
+            add(&mut self.c, pp.mesh_c(j), &bm);
+        }
     }
     /// The assembled matrices as a model with `dofs` (no cyclic blocks).
     fn into_model(self, dofs: Vec<Dof>) -> GearModel {
@@ -429,19 +473,15 @@ pub fn build(p: &TrainParams) -> TrainModel {
                 off += gm.n();
             }
             StageKind::Parallel(pp) => {
-                let mut at = [[0usize; 3]; 2];
                 for (g, gear) in pp.gears.iter().enumerate() {
                     let id = push_body(&mut bodies, format!("{}.{}", st.name, gear.name), Some(si), false);
-                    for (k, dir) in [Dir::X, Dir::Y, Dir::U].into_iter().enumerate() {
-                        dofs.push(Dof { body: id, dir });
-                        at[g][k] = off + 3 * g + k;
-                    }
-                    parts.place_gear(at[g], &gear.body);
+                    dofs.extend([Dir::X, Dir::Y, Dir::U].map(|dir| Dof { body: id, dir }));
+                    parts.place_gear([0, 1, 2].map(|k| off + 3 * g + k), &gear.body);
                 }
-                parts.place_mesh(pp, at);
+                parts.place_meshes(pp, off);
                 stage_blocks.push((off, None));
                 carrier_ratio.push(0.0);
-                off += 6;
+                off += 3 * pp.gears.len();
             }
         }
     }

@@ -43,8 +43,8 @@ impl TrainParams {
                     for g in &pp.gears {
                         body_ok(&g.body).map_err(|e| format!("`{}.{}`: {e}", st.name, g.name))?;
                     }
-                    let c = pp.mesh.c(pp.gears[0].body.inertia_r2, pp.gears[1].body.inertia_r2);
-                    if !(nonneg(pp.mesh.k) && nonneg(c) && nonneg(pp.mesh.loss_factor)) {
+                    let c_ok = (0..pp.mesh_count()).all(|j| nonneg(pp.mesh_c(j)));
+                    if !(nonneg(pp.mesh.k) && c_ok && nonneg(pp.mesh.loss_factor)) {
                         return Err(format!("stage `{}`: mesh stiffness and damping must be non-negative", st.name));
                     }
                 }
@@ -83,6 +83,8 @@ impl TrainParams {
                     StageKind::Planetary(p) => planetary(&mut p.gear, rest, op).ok_or_else(unknown)?,
                     StageKind::Parallel(pp) => match rest {
                         ["mesh", field] => {
+                            // A chain's meshes share the mesh spec; its `c` reads (and a ratio scales) on
+                            // the first mesh's pair of gears.
                             let (ja, jb) = (pp.gears[0].body.inertia_r2, pp.gears[1].body.inertia_r2);
                             mesh(&mut pp.mesh, (ja, jb), field, op).ok_or_else(unknown)
                         }

@@ -57,10 +57,10 @@ fn pair(name: &str, z: [u32; 2], k_bearing: f64) -> Stage {
     Stage {
         name: name.into(),
         kind: StageKind::Parallel(Box::new(Parallel {
-            gears: [g("wheel", z[0], 3.0, 0.02), g("pinion", z[1], 0.8, 0.002)],
+            gears: vec![g("wheel", z[0], 3.0, 0.02), g("pinion", z[1], 0.8, 0.002)],
             mesh: Mesh::spring(3e8),
             pressure_angle_deg: alpha,
-            centre_line_deg: 30.0,
+            centre_lines_deg: vec![30.0],
         })),
     }
 }
@@ -421,4 +421,5 @@ fn a_train_splits_into_each_stage_s_blocks_and_gives_the_dense_poles() {
     }
 }
 
+mod idler;
 mod stepped;
