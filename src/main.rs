@@ -186,7 +186,13 @@ fn print_summary(spec: &std::path::Path, s: &gearlab::RunSummary, seconds: f64) 
             format!("  expectations {passed}/{}", a.expectations.len())
         };
         match &a.result {
-            Ok(_) => tell_fmt!("  ok      {:<28} {:<20} {:>8.3} s{exp}", a.id, a.kind, a.seconds),
+            Ok(out) => {
+                tell_fmt!("  ok      {:<28} {:<20} {:>8.3} s{exp}", a.id, a.kind, a.seconds);
+                // A result's own `warning` (e.g. an identification that selected no mode) is said here too.
+                if let Some(w) = out.data.get("warning").and_then(|w| w.as_str()) {
+                    tell_fmt!("  warning {}: {w}", a.id);
+                }
+            }
             Err(e) => tell_fmt!("  FAILED  {:<28} {:<20} {:>8.3} s{exp}: {e}", a.id, a.kind, a.seconds),
         }
     }

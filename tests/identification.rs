@@ -125,10 +125,11 @@ fn lscf_agrees_with_sdypy_ema_on_the_same_frfs() {
 }
 
 /// A band without a mode (500–900 Hz of the rig, where the FRFs hold only the tails of the modes outside
-/// and the noise) has no stable pole: the analysis fails with a message naming the band and what to change,
-/// and the others still run.
+/// and the noise) has no stable pole: the analysis still succeeds, with no mode, every pole of every order
+/// in its diagram and a warning that names the band and what to change; the report says so beside the
+/// diagram, and the others run.
 #[test]
-fn a_band_with_no_stable_pole_is_a_clear_error() {
+fn a_band_with_no_stable_pole_gives_the_diagram_and_a_warning() {
     let spec = std::fs::read_to_string("specs/test-rig-identification.yaml").unwrap();
     let head = &spec[..spec.find("  - id: carrier-test").unwrap()];
     let ident = spec[spec.find("  - id: identify-low").unwrap()..spec.find("  - id: identify-high").unwrap()]
@@ -140,14 +141,20 @@ fn a_band_with_no_stable_pole_is_a_clear_error() {
     std::fs::write(&p, format!("{head}{ident}")).unwrap();
     let out = dir.path().join("out");
     let s = gearlab::run(&p, Some(&out)).unwrap_or_else(|e| panic!("{e}"));
-    assert_eq!(s.failed, 1);
+    assert_eq!(s.failed, 0);
     let r: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
-    let e = analysis(&r, "empty")["error"].as_str().unwrap().to_string();
+    let a = analysis(&r, "empty");
+    assert!(a["error"].is_null(), "{}", a["error"]);
+    let w = a["warning"].as_str().unwrap_or_else(|| panic!("no warning: {a}"));
     assert!(
-        e.contains("`band_hz` [500, 900]: no pole in the band is stable over 5 successive orders up to order 40"),
-        "{e}"
+        w.contains("`band_hz` [500, 900]: no pole in the band is stable over 5 successive orders up to order 40"),
+        "{w}"
     );
-    assert_eq!(analysis(&r, "empty")["failure"], "no_stable_pole");
+    assert_eq!(a["modes"].as_array().unwrap().len(), 0);
+    assert!(a["diagram"].as_array().unwrap().len() > 40, "the diagram keeps every order's poles");
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(html.contains("Warning — no mode was identified"));
+    assert!(html.contains("Stabilisation diagram") || html.contains("stabilisation diagram"));
     assert!(analysis(&r, "planet-test")["error"].is_null());
 }

@@ -307,6 +307,9 @@ pub struct Results {
     /// The identified modes against the model's (when every channel names its coordinate and the spec has
     /// a gear).
     pub model: Option<ModelComparison>,
+    /// Why no mode was identified, when the automatic selection found no pole stable enough (the diagram
+    /// is still drawn and the run goes on).
+    pub warning: Option<String>,
 }
 
 /// The stability tolerances used.
@@ -590,6 +593,7 @@ impl Spec {
             status.push(st);
         }
         // Select.
+        let mut warning = None;
         let (selection, selected_order, picks): (Selection, Option<usize>, Vec<(usize, usize)>) = match &self.poles_hz {
             None => {
                 // Poles in the outer 1 % of the band at either end are left out: there the fit bends to
@@ -603,10 +607,13 @@ impl Spec {
                 let counts: Vec<usize> = (0..status.len()).map(|k| (0..status[k].len()).filter(|&i| chosen(k, i)).count()).collect();
                 let best = counts.iter().copied().max().unwrap_or(0);
                 if best == 0 {
-                    return Err(Error::NoStablePole { band_hz: [lo, hi], max_order: p, message: format!("`band_hz` [{lo}, {hi}]: no pole in the band is stable over {min_orders} successive orders up to order {p} (`max_order`): raise max_order, move or widen the band, or loosen `stability`") });
+                    // Not an error: the stabilisation diagram shows what there is, and the run goes on.
+                    warning = Some(format!("`band_hz` [{lo}, {hi}]: no pole in the band is stable over {min_orders} successive orders up to order {p} (`max_order`), so no mode was selected: read the diagram, then raise max_order, move or widen the band, loosen `stability`, or list the poles in `poles_hz`"));
+                    (Selection::Automatic, None, Vec::new())
+                } else {
+                    let k = counts.iter().rposition(|&c| c == best).unwrap_or(0);
+                    (Selection::Automatic, Some(k + 1), (0..orders[k].len()).filter(|&i| chosen(k, i)).map(|i| (k, i)).collect())
                 }
-                let k = counts.iter().rposition(|&c| c == best).unwrap_or(0);
-                (Selection::Automatic, Some(k + 1), (0..orders[k].len()).filter(|&i| chosen(k, i)).map(|i| (k, i)).collect())
             }
             Some(list) => {
                 let mut v = Vec::new();
@@ -641,7 +648,8 @@ impl Spec {
             _ => None,
         };
         for (&(o, j), c) in layout.iter().zip(&self.frfs.value) {
-            let (res, lr, ur) = identify::lsfd(&f, &h[o][j], &lambdas, residuals)?;
+            // With no pole selected the fit is the residuals alone (never nothing, so the figures have a curve).
+            let (res, lr, ur) = identify::lsfd(&f, &h[o][j], &lambdas, residuals || lambdas.is_empty())?;
             let syn = identify::synthesise(&f, &lambdas, &res, lr, ur);
             let num: f64 = syn.iter().zip(&h[o][j]).map(|(a, b)| (a - b).norm_sqr()).sum();
             let den: f64 = h[o][j].iter().map(|b| b.norm_sqr()).sum();
@@ -710,6 +718,7 @@ impl Spec {
             modes,
             channels: fits,
             model,
+            warning,
         })
     }
 
@@ -784,15 +793,16 @@ pub fn present(r: &Results) -> Vec<Block> {
         num::short(100.0 * r.stability.damping),
         if m > 1 { format!(" and its participation vector's MAC stays at or above {}", num::short(1.0 - r.stability.vector)) } else { String::new() },
     );
-    text.push_str(&match r.selection {
-        Selection::Automatic => format!(
+    text.push_str(&match (&r.selection, &r.warning) {
+        (_, Some(w)) => format!("Warning — no mode was identified: {w}. The stabilisation diagram below shows every pole of every order."),
+        (Selection::Automatic, None) => format!(
             "The poles stable over at least {} successive orders (outside the outer 1 % of the band at either end, where spurious poles gather) were taken at order {}, the lowest order with most of them: {} mode{}.",
             r.stability.min_orders,
             r.selected_order.unwrap_or(0),
             r.modes.len(),
             if r.modes.len() == 1 { "" } else { "s" }
         ),
-        Selection::Listed => format!("The stable pole nearest each listed frequency was taken: {} mode{}.", r.modes.len(), if r.modes.len() == 1 { "" } else { "s" }),
+        (Selection::Listed, None) => format!("The stable pole nearest each listed frequency was taken: {} mode{}.", r.modes.len(), if r.modes.len() == 1 { "" } else { "s" }),
     });
     text.push_str(&format!(
         " Residues by least squares in the frequency domain (LSFD) with the poles fixed{}; the worst fit error of a channel is {} %.",
@@ -833,7 +843,9 @@ pub fn present(r: &Results) -> Vec<Block> {
             c
         })
         .collect();
-    blocks.push(Block::Table(Table::new("Identified modes", columns, rows)));
+    if !r.modes.is_empty() {
+        blocks.push(Block::Table(Table::new("Identified modes", columns, rows)));
+    }
     // Shapes: one row per mode and channel.
     let shape_rows: Vec<Vec<Cell>> = r
         .modes
@@ -845,11 +857,11 @@ pub fn present(r: &Results) -> Vec<Block> {
             })
         })
         .collect();
-    blocks.push(Block::Table(Table::new(
+    blocks.extend((!shape_rows.is_empty()).then(|| Block::Table(Table::new(
         "Mode shapes at the channels (residues scaled so that the largest entry is 1)",
         vec![Column::keyed("Mode", "mode"), Column::keyed("Channel", "channel"), Column::keyed("Re (–)", "re"), Column::keyed("Im (–)", "im"), Column::keyed("|φ| (–)", "magnitude"), Column::keyed("Phase (°)", "phase_deg")],
         shape_rows,
-    )));
+    ))));
     blocks.push(Block::Table(Table::new(
         "The LSFD fit of each FRF",
         vec![Column::keyed("Channel", "channel"), Column::keyed("Reference", "reference"), Column::keyed("Coordinate", "coordinate"), Column::keyed("Fit error (%)", "fit_error_percent"), Column::keyed("Lower residual (N⁻¹·m·s⁻²)", "lower_residual"), Column::keyed("Upper residual (m/N)", "upper_residual")],
