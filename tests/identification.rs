@@ -158,3 +158,71 @@ fn a_band_with_no_stable_pole_gives_the_diagram_and_a_warning() {
     assert!(html.contains("Stabilisation diagram") || html.contains("stabilisation diagram"));
     assert!(analysis(&r, "planet-test")["error"].is_null());
 }
+
+/// A single-reference hammer test with three responses, 1 % complex noise, modes at 95 Hz, a close pair at
+/// 161.8 and 162.2 Hz (0.25 % apart, ζ = 0.5 %) and 231 Hz: `selection: clusters` separates the pair to
+/// 0.05 Hz from a narrow band (150–175 Hz, where the damping estimates jitter by 10–20 % from order to order
+/// and no pole stays damping-stable over 5 successive orders) and from a wide band (50–300 Hz), with every
+/// other mode of the band and nothing else.
+#[test]
+fn clusters_separate_a_close_pair_from_a_narrow_and_a_wide_band() {
+    let dir = tempfile::tempdir().unwrap();
+    let truth = [(95.0, 0.01), (161.8, 0.005), (162.2, 0.005), (231.0, 0.01)];
+    let shapes = [[1.0, 0.6, -0.8], [0.7, -1.0, 0.5], [0.9, 0.8, 1.0], [-0.5, 1.0, 0.7]];
+    let reference = [1.0, 0.8, -0.6, 0.9];
+    // A seeded standard normal stream (xorshift64*, Box–Muller).
+    let mut state = 0x9E37_79B9_7F4A_7C15u64;
+    let mut uniform = move || {
+        state ^= state >> 12;
+        state ^= state << 25;
+        state ^= state >> 27;
+        ((state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    };
+    let mut normal = move || (-2.0 * uniform().ln()).sqrt() * (std::f64::consts::TAU * uniform()).cos();
+    #[allow(clippy::needless_range_loop)] // o is the response, the second index of each mode's shape
+    for o in 0..3 {
+        let mut csv = String::from("frequency_hz,real,imag\n");
+        for k in 0..=1600 {
+            let f = 0.25 * k as f64;
+            let w = std::f64::consts::TAU * f;
+            let mut h = (0.0f64, 0.0f64);
+            for (m, &(fn_, z)) in truth.iter().enumerate() {
+                let wn = std::f64::consts::TAU * fn_;
+                let (re, im) = (wn * wn - w * w, 2.0 * z * wn * w);
+                let a = shapes[m][o] * reference[m] / (re * re + im * im);
+                h = (h.0 + a * re, h.1 - a * im);
+            }
+            let (n1, n2) = (0.01 * normal() / 2f64.sqrt(), 0.01 * normal() / 2f64.sqrt());
+            let h = (h.0 * (1.0 + n1) - h.1 * n2, h.1 * (1.0 + n1) + h.0 * n2);
+            csv.push_str(&format!("{f},{:e},{:e}\n", h.0, h.1));
+        }
+        std::fs::write(dir.path().join(format!("h{o}.csv")), csv).unwrap();
+    }
+    let frfs = (0..3)
+        .map(|o| {
+            format!(
+                "      - {{channel: r{o}, frf: {{file: h{o}.csv, frequency: frequency_hz, real: real, imag: imag}}}}\n"
+            )
+        })
+        .collect::<String>();
+    let spec = format!(
+        "title: close pair\nanalyses:\n  - id: narrow\n    kind: modal_identification\n    band_hz: [150, 175]\n    selection: clusters\n    frfs:\n{frfs}  - id: wide\n    kind: modal_identification\n    band_hz: [50, 300]\n    selection: clusters\n    frfs:\n{frfs}"
+    );
+    let p = dir.path().join("pair.yaml");
+    std::fs::write(&p, spec).unwrap();
+    let out = dir.path().join("out");
+    gearlab::run(&p, Some(&out)).unwrap_or_else(|e| panic!("{e}"));
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    for (id, want) in [("narrow", &[161.8, 162.2][..]), ("wide", &[95.0, 161.8, 162.2, 231.0][..])] {
+        let a = analysis(&r, id);
+        assert!(a["error"].is_null(), "{id}: {}", a["error"]);
+        let got = modes(a);
+        assert_eq!(got.len(), want.len(), "{id}: {got:?}");
+        for ((f, z), w) in got.iter().zip(want) {
+            assert!((f - w).abs() <= 0.05, "{id}: {f} Hz against {w} Hz ({got:?})");
+            let zeta = if *w == 95.0 || *w == 231.0 { 0.01 } else { 0.005 };
+            assert!((z - zeta).abs() <= 0.2 * zeta, "{id}: ζ {z} at {f} Hz against {zeta}");
+        }
+    }
+}

@@ -277,6 +277,79 @@ pub fn synthesise(f: &[f64], poles: &[C64], residues: &[C64], lr: f64, ur: f64) 
         .collect()
 }
 
+/// Clusters of poles across model orders, the way automated modal analysis groups a stabilisation
+/// diagram (after Reynders, Houbrechts & De Roeck 2012, with their rule that one cluster holds at most one
+/// pole of each order, since two poles of one order are two modes). From the highest order down, each
+/// order's candidate poles (`keep(order index, pole index)`) are paired one to one with the clusters so far
+/// by the relative distance |λ − λ̄|/|λ̄| to a cluster's mean pole λ̄, nearest pairs first and only within
+/// `tol`; a pole left over starts a cluster. Clusters of at least `min_size` poles are returned, each as its
+/// (order index, pole index) members, ascending in frequency.
+pub fn cluster_poles(
+    orders: &[Vec<Pole>],
+    keep: impl Fn(usize, usize) -> bool,
+    tol: f64,
+    min_size: usize,
+) -> Vec<Vec<(usize, usize)>> {
+    // (members, Σλ).
+    let mut clusters: Vec<(Vec<(usize, usize)>, C64)> = Vec::new();
+    for k in (0..orders.len()).rev() {
+        let poles: Vec<usize> = (0..orders[k].len()).filter(|&i| keep(k, i)).collect();
+        let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
+        for &i in &poles {
+            let lambda = orders[k][i].lambda;
+            for (c, (members, sum)) in clusters.iter().enumerate() {
+                let mean = sum / members.len() as f64;
+                let d = (lambda - mean).norm() / mean.norm().max(f64::MIN_POSITIVE);
+                if d <= tol {
+                    pairs.push((d, i, c));
+                }
+            }
+        }
+        pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let (mut pole_used, mut cluster_used) = (vec![false; orders[k].len()], vec![false; clusters.len()]);
+        for (_, i, c) in pairs {
+            if !pole_used[i] && !cluster_used[c] {
+                pole_used[i] = true;
+                cluster_used[c] = true;
+                clusters[c].0.push((k, i));
+                clusters[c].1 += orders[k][i].lambda;
+            }
+        }
+        for &i in poles.iter().filter(|&&i| !pole_used[i]) {
+            clusters.push((vec![(k, i)], orders[k][i].lambda));
+        }
+    }
+    let mut out: Vec<(f64, Vec<(usize, usize)>)> = clusters
+        .into_iter()
+        .filter(|(m, _)| m.len() >= min_size)
+        .map(|(m, sum)| ((sum / m.len() as f64).norm(), m))
+        .collect();
+    out.sort_by(|a, b| a.0.total_cmp(&b.0));
+    out.into_iter().map(|(_, m)| m).collect()
+}
+
+/// The member of a cluster that represents it: the pole nearest the members' median frequency and median
+/// damping ratio (relative distances), robust to the stray poles at its edges.
+pub fn representative(orders: &[Vec<Pole>], members: &[(usize, usize)]) -> (usize, usize) {
+    let median = |mut v: Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        let n = v.len();
+        if n % 2 == 1 {
+            v[n / 2]
+        } else {
+            0.5 * (v[n / 2 - 1] + v[n / 2])
+        }
+    };
+    let f = median(members.iter().map(|&(k, i)| orders[k][i].frequency_hz()).collect());
+    let z = median(members.iter().map(|&(k, i)| orders[k][i].damping_ratio()).collect());
+    let dist = |&(k, i): &(usize, usize)| {
+        let p = &orders[k][i];
+        ((p.frequency_hz() - f) / f.max(f64::MIN_POSITIVE)).powi(2)
+            + ((p.damping_ratio() - z) / z.abs().max(1e-12) * 0.01).powi(2)
+    };
+    *members.iter().min_by(|a, b| dist(a).total_cmp(&dist(b))).expect("a cluster has members")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -40,6 +40,22 @@ pub struct Channel {
     pub at: Option<CoordSpec>,
 }
 
+/// The least number of orders a cluster of poles spans to be a mode: `min_orders`, and 40 % of the orders
+/// (a noise pole that the fit places at some orders in a row stays below it).
+fn cluster_size(min_orders: usize, max_order: usize) -> usize {
+    min_orders.max((0.4 * max_order as f64).ceil() as usize)
+}
+
+/// How poles are selected automatically.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum AutoSelection {
+    /// Poles stable over `min_orders` successive orders, at the order that has most.
+    Runs,
+    /// Clusters of frequency-stable poles across orders.
+    Clusters,
+}
+
 /// `stability:` criteria between successive model orders.
 #[derive(Debug, Default, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
@@ -76,6 +92,13 @@ pub struct Spec {
     /// `stability.min_orders` orders at the order that has most).
     #[serde(default)]
     pub poles_hz: Option<S<Vec<f64>>>,
+    /// The automatic selection: `runs` (default: the poles stable over `stability.min_orders` successive
+    /// orders, at the order that has most) or `clusters` (the diagram's frequency-stable poles clustered
+    /// across orders, one pole per order in a cluster, each cluster of at least `min_orders` and of 40 % of
+    /// the orders a mode; robust to damping estimates that jitter from order to order under noise, and it
+    /// separates close modes that the runs merge).
+    #[serde(default)]
+    pub selection: Option<S<AutoSelection>>,
     /// Fit lower and upper residuals (the modes outside the band) with the residues (default true).
     #[serde(default)]
     pub residuals: Option<bool>,
@@ -333,6 +356,8 @@ pub enum Selection {
     Automatic,
     /// The stable pole nearest each frequency of `poles_hz`.
     Listed,
+    /// The representative pole of each cluster of frequency-stable poles across orders.
+    Clusters,
 }
 
 /// One pole of the stabilisation diagram.
@@ -594,7 +619,30 @@ impl Spec {
         }
         // Select.
         let mut warning = None;
+        let clusters = matches!(self.selection.as_ref().map(|s| s.value), Some(AutoSelection::Clusters));
+        let mut cluster_sizes = std::collections::HashMap::new();
         let (selection, selected_order, picks): (Selection, Option<usize>, Vec<(usize, usize)>) = match &self.poles_hz {
+            None if clusters => {
+                let edge = 0.01 * (hi - lo);
+                let keep = |k: usize, i: usize| {
+                    let f = orders[k][i].frequency_hz();
+                    status[k][i].0 != Status::New && f >= lo + edge && f <= hi - edge
+                };
+                let need = cluster_size(min_orders, p);
+                let found = identify::cluster_poles(&orders, keep, tf, need);
+                if found.is_empty() {
+                    warning = Some(format!("`band_hz` [{lo}, {hi}]: no cluster of frequency-stable poles spans {need} orders up to order {p} (`max_order`), so no mode was selected: read the diagram, then raise max_order, move or widen the band, or list the poles in `poles_hz`"));
+                }
+                let picks: Vec<(usize, usize)> = found
+                    .iter()
+                    .map(|m| {
+                        let r = identify::representative(&orders, m);
+                        cluster_sizes.insert(r, m.len());
+                        r
+                    })
+                    .collect();
+                (Selection::Clusters, None, picks)
+            }
             None => {
                 // Poles in the outer 1 % of the band at either end are left out: there the fit bends to
                 // the truncated modes outside, and spurious poles gather.
@@ -689,7 +737,7 @@ impl Spec {
                     damping_ratio: pl.damping_ratio(),
                     pole: [pl.lambda.re, pl.lambda.im],
                     order: k + 1,
-                    stable_orders: status[k][i].1,
+                    stable_orders: cluster_sizes.get(&(k, i)).copied().unwrap_or(status[k][i].1),
                     participation: pl.participation.iter().map(|z| [z.re, z.im]).collect(),
                     mpc: mpc(&psi),
                     shape: psi.iter().zip(&outs).map(|(z, c)| ShapeEntry { channel: c.clone(), re: z.re, im: z.im }).collect(),
@@ -799,6 +847,13 @@ pub fn present(r: &Results) -> Vec<Block> {
             "The poles stable over at least {} successive orders (outside the outer 1 % of the band at either end, where spurious poles gather) were taken at order {}, the lowest order with most of them: {} mode{}.",
             r.stability.min_orders,
             r.selected_order.unwrap_or(0),
+            r.modes.len(),
+            if r.modes.len() == 1 { "" } else { "s" }
+        ),
+        (Selection::Clusters, None) => format!(
+            "The poles stable in frequency against the order below (outside the outer 1 % of the band at either end) were clustered across orders, at most one pole of each order in a cluster and a pole joining the cluster whose mean pole is nearest within {} %; each cluster spanning at least {} orders is a mode, represented by its pole nearest the cluster's median frequency and damping: {} mode{}.",
+            num::short(100.0 * r.stability.frequency),
+            cluster_size(r.stability.min_orders, r.max_order),
             r.modes.len(),
             if r.modes.len() == 1 { "" } else { "s" }
         ),
