@@ -5,7 +5,9 @@ use crate::analysis::RunCtx;
 use crate::error::{Error, Result};
 use crate::input::{CheckCtx, S};
 use crate::numerics::{Mat, C64};
-use serde::Deserialize;
+use crate::numerics::identify::Pole;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 
 /// SDOF-plus-residual fit H = A/(λ − ω²) + R with λ = ω_r²(1 + iη), linear in (λ, C = A + λR, R):
 /// H·λ − C + R·ω² = H·ω², solved in least squares. Returns (ω_r², η, A).
@@ -221,4 +223,110 @@ pub fn frequency_labels(frequencies_hz: impl IntoIterator<Item = f64>) -> Vec<St
         .map(at)
         .find(|l| l.iter().collect::<std::collections::HashSet<_>>().len() == l.len())
         .unwrap_or_else(|| at(4))
+}
+
+/// How a pole compares with the nearest pole of the order below.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Status {
+    /// No pole of the order below within the frequency tolerance.
+    New,
+    /// Frequency stable only.
+    Frequency,
+    /// Frequency and damping stable.
+    Damping,
+    /// Frequency and participation vector stable (damping not).
+    Vector,
+    /// Stable in every criterion.
+    Stable,
+}
+
+impl Status {
+    pub(crate) fn name(self) -> &'static str {
+        match self {
+            Status::New => "new",
+            Status::Frequency => "stable in frequency",
+            Status::Damping => "in frequency and damping",
+            Status::Vector => "in frequency and vector",
+            Status::Stable => "stable in every criterion",
+        }
+    }
+}
+
+/// The least number of orders a cluster of poles spans to be a mode: `min_orders`, and 40 % of the orders
+/// (a noise pole that the fit places at some orders in a row stays below it).
+pub(crate) fn cluster_size(min_orders: usize, max_order: usize) -> usize {
+    min_orders.max((0.4 * max_order as f64).ceil() as usize)
+}
+
+/// How poles are selected automatically.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum AutoSelection {
+    /// Poles stable over `min_orders` successive orders, at the order that has most.
+    Runs,
+    /// Clusters of frequency-stable poles across orders.
+    Clusters,
+}
+
+/// Each order's poles classified against the nearest pole of the order below (frequency, damping and, with
+/// several references, participation-vector tolerances `tol`), with the number of successive orders each
+/// has been stable in every criterion.
+pub(crate) fn statuses(orders: &[Vec<Pole>], tol: (f64, f64, f64), m: usize) -> Vec<Vec<(Status, usize)>> {
+    let (tf, tz, tv) = tol;
+    let mut status: Vec<Vec<(Status, usize)>> = Vec::with_capacity(orders.len());
+    for (k, poles) in orders.iter().enumerate() {
+        let below: &[Pole] = if k == 0 { &[] } else { &orders[k - 1] };
+        let st: Vec<(Status, usize)> = poles
+            .iter()
+            .map(|pl| {
+                let fr = pl.frequency_hz();
+                let near = below.iter().enumerate().min_by(|a, b| (a.1.frequency_hz() - fr).abs().total_cmp(&(b.1.frequency_hz() - fr).abs()));
+                let Some((bi, q)) = near else { return (Status::New, 0) };
+                if (q.frequency_hz() - fr).abs() > tf * fr {
+                    return (Status::New, 0);
+                }
+                let z_ok = (q.damping_ratio() - pl.damping_ratio()).abs() <= tz * pl.damping_ratio().abs().max(1e-12);
+                let v_ok = m == 1 || 1.0 - crate::numerics::mac::mac(&pl.participation, &q.participation) <= tv;
+                let s = match (z_ok, v_ok) {
+                    (true, true) => Status::Stable,
+                    (true, false) => Status::Damping,
+                    (false, true) if m > 1 => Status::Vector,
+                    _ => Status::Frequency,
+                };
+                let run = if s == Status::Stable { 1 + status[k - 1][bi].1 } else { 0 };
+                (s, run)
+            })
+            .collect();
+        status.push(st);
+    }
+    status
+}
+
+/// The automatic selection by clusters ([`crate::numerics::identify::cluster_poles`]): the frequency-stable
+/// poles inside the band less its outer 1 % at either end, clusters of at least `need` poles within the
+/// relative tolerance `tf`; each cluster's representative pole and its size.
+pub(crate) fn cluster_picks(
+    orders: &[Vec<Pole>],
+    status: &[Vec<(Status, usize)>],
+    [lo, hi]: [f64; 2],
+    tf: f64,
+    need: usize,
+) -> (Vec<(usize, usize)>, std::collections::HashMap<(usize, usize), usize>) {
+    use crate::numerics::identify;
+    let edge = 0.01 * (hi - lo);
+    let keep = |k: usize, i: usize| {
+        let f = orders[k][i].frequency_hz();
+        status[k][i].0 != Status::New && f >= lo + edge && f <= hi - edge
+    };
+    let mut sizes = std::collections::HashMap::new();
+    let picks = identify::cluster_poles(orders, keep, tf, need)
+        .iter()
+        .map(|m| {
+            let r = identify::representative(orders, m);
+            sizes.insert(r, m.len());
+            r
+        })
+        .collect();
+    (picks, sizes)
 }

@@ -16,7 +16,8 @@ use crate::input::values::CoordSpec;
 use crate::input::{CheckCtx, S};
 use crate::model;
 use crate::num;
-use crate::numerics::identify::{self, Frfs, Pole};
+use super::common::{cluster_picks, cluster_size, statuses, AutoSelection, Status};
+use crate::numerics::identify::{self, Frfs};
 use crate::numerics::C64;
 use crate::plot::{Backdrop, Mark, MatrixPlot, Plot, Series, Style, XyPlot};
 use schemars::JsonSchema;
@@ -38,22 +39,6 @@ pub struct Channel {
     /// The model coordinate the channel measures, e.g. `{body: sun, dir: x}` (for the MAC with the model).
     #[serde(default)]
     pub at: Option<CoordSpec>,
-}
-
-/// The least number of orders a cluster of poles spans to be a mode: `min_orders`, and 40 % of the orders
-/// (a noise pole that the fit places at some orders in a row stays below it).
-fn cluster_size(min_orders: usize, max_order: usize) -> usize {
-    min_orders.max((0.4 * max_order as f64).ceil() as usize)
-}
-
-/// How poles are selected automatically.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
-#[serde(rename_all = "snake_case")]
-pub enum AutoSelection {
-    /// Poles stable over `min_orders` successive orders, at the order that has most.
-    Runs,
-    /// Clusters of frequency-stable poles across orders.
-    Clusters,
 }
 
 /// `stability:` criteria between successive model orders.
@@ -268,34 +253,6 @@ impl ModeSource for Spec {
             coordinates: self.coordinates(&gm)?,
             modes: r.modes.iter().map(|md| (md.frequency_hz, md.damping_ratio, md.shape.iter().map(|s| C64::new(s.re, s.im)).collect())).collect(),
         })
-    }
-}
-
-/// How a pole compares with the nearest pole of the order below.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, JsonSchema)]
-#[serde(rename_all = "snake_case")]
-pub enum Status {
-    /// No pole of the order below within the frequency tolerance.
-    New,
-    /// Frequency stable only.
-    Frequency,
-    /// Frequency and damping stable.
-    Damping,
-    /// Frequency and participation vector stable (damping not).
-    Vector,
-    /// Stable in every criterion.
-    Stable,
-}
-
-impl Status {
-    fn name(self) -> &'static str {
-        match self {
-            Status::New => "new",
-            Status::Frequency => "stable in frequency",
-            Status::Damping => "in frequency and damping",
-            Status::Vector => "in frequency and vector",
-            Status::Stable => "stable in every criterion",
-        }
     }
 }
 
@@ -590,57 +547,19 @@ impl Spec {
         }
         let weighting = self.weighting.unwrap_or(WeightingSpec::Rms);
         let orders = identify::plscf(&Frfs { f: &f, h: &h, weighting: match weighting { WeightingSpec::Magnitude => identify::Weighting::Magnitude, WeightingSpec::Rms => identify::Weighting::Rms } }, p)?;
-        // Classify each order's poles against the order below, and count successive stable orders.
-        let mut status: Vec<Vec<(Status, usize)>> = Vec::with_capacity(p);
-        for (k, poles) in orders.iter().enumerate() {
-            let below: &[Pole] = if k == 0 { &[] } else { &orders[k - 1] };
-            let st: Vec<(Status, usize)> = poles
-                .iter()
-                .map(|pl| {
-                    let fr = pl.frequency_hz();
-                    let near = below.iter().enumerate().min_by(|a, b| (a.1.frequency_hz() - fr).abs().total_cmp(&(b.1.frequency_hz() - fr).abs()));
-                    let Some((bi, q)) = near else { return (Status::New, 0) };
-                    if (q.frequency_hz() - fr).abs() > tf * fr {
-                        return (Status::New, 0);
-                    }
-                    let z_ok = (q.damping_ratio() - pl.damping_ratio()).abs() <= tz * pl.damping_ratio().abs().max(1e-12);
-                    let v_ok = m == 1 || 1.0 - crate::numerics::mac::mac(&pl.participation, &q.participation) <= tv;
-                    let s = match (z_ok, v_ok) {
-                        (true, true) => Status::Stable,
-                        (true, false) => Status::Damping,
-                        (false, true) if m > 1 => Status::Vector,
-                        _ => Status::Frequency,
-                    };
-                    let run = if s == Status::Stable { 1 + status[k - 1][bi].1 } else { 0 };
-                    (s, run)
-                })
-                .collect();
-            status.push(st);
-        }
+        let status = statuses(&orders, (tf, tz, tv), m);
         // Select.
         let mut warning = None;
         let clusters = matches!(self.selection.as_ref().map(|s| s.value), Some(AutoSelection::Clusters));
         let mut cluster_sizes = std::collections::HashMap::new();
         let (selection, selected_order, picks): (Selection, Option<usize>, Vec<(usize, usize)>) = match &self.poles_hz {
             None if clusters => {
-                let edge = 0.01 * (hi - lo);
-                let keep = |k: usize, i: usize| {
-                    let f = orders[k][i].frequency_hz();
-                    status[k][i].0 != Status::New && f >= lo + edge && f <= hi - edge
-                };
                 let need = cluster_size(min_orders, p);
-                let found = identify::cluster_poles(&orders, keep, tf, need);
-                if found.is_empty() {
+                let (picks, sizes) = cluster_picks(&orders, &status, [lo, hi], tf, need);
+                if picks.is_empty() {
                     warning = Some(format!("`band_hz` [{lo}, {hi}]: no cluster of frequency-stable poles spans {need} orders up to order {p} (`max_order`), so no mode was selected: read the diagram, then raise max_order, move or widen the band, or list the poles in `poles_hz`"));
                 }
-                let picks: Vec<(usize, usize)> = found
-                    .iter()
-                    .map(|m| {
-                        let r = identify::representative(&orders, m);
-                        cluster_sizes.insert(r, m.len());
-                        r
-                    })
-                    .collect();
+                cluster_sizes = sizes;
                 (Selection::Clusters, None, picks)
             }
             None => {

@@ -128,17 +128,12 @@ fn the_rigid_body_mode_turns_every_member_at_its_kinematic_speed() {
     let p = two_stage();
     let t = build(&p);
     let speeds = kinematics::solve(&p).unwrap();
-    let sys = t.system(0.0, false);
-    let r = crate::numerics::sym_definite(&sys.k, &sys.m).unwrap();
-    let top = r.omega2.iter().fold(0.0f64, |a, &b| a.max(b.abs()));
-    let zero: Vec<usize> = (0..t.n()).filter(|&j| r.omega2[j].abs() < 1e-10 * top).collect();
-    assert_eq!(zero.len(), 1, "one rigid-body mode (the ring is held)");
-    let j = zero[0];
+    let mode = rigid_body_mode(&t);
     let (i_in, r_in) = t.rotation(&p, p.input);
-    let theta_in = r.shapes[(i_in, j)] / r_in;
+    let theta_in = mode[i_in] / r_in;
     for (m, ratio) in &speeds.members {
         let (i, rad) = t.rotation(&p, *m);
-        let theta = r.shapes[(i, j)] / rad;
+        let theta = mode[i] / rad;
         assert!(
             (theta / theta_in - ratio).abs() < 1e-9 * ratio.abs().max(1.0),
             "{}: {} against {}",
@@ -150,6 +145,16 @@ fn the_rigid_body_mode_turns_every_member_at_its_kinematic_speed() {
     // Willis: the sun turns 1 + Z_r/Z_s times the carrier; the pinion −61/19 times the wheel.
     assert!((speeds.ratio(MemberRef::Central { stage: 0, member: Central::Sun }) - (1.0 + 75.0 / 21.0)).abs() < 1e-12);
     assert!((kinematics::total_ratio(&speeds, p.output) - 1.0 / (-(1.0 + 75.0 / 21.0) * 61.0 / 19.0)).abs() < 1e-12);
+}
+
+/// The one rigid-body mode of a train (the null vector of K at rest), asserting there is exactly one.
+fn rigid_body_mode(t: &TrainModel) -> Vec<f64> {
+    let sys = t.system(0.0, false);
+    let r = crate::numerics::sym_definite(&sys.k, &sys.m).unwrap();
+    let top = r.omega2.iter().fold(0.0f64, |a, &b| a.max(b.abs()));
+    let zero: Vec<usize> = (0..t.n()).filter(|&j| r.omega2[j].abs() < 1e-10 * top).collect();
+    assert_eq!(zero.len(), 1, "one rigid-body mode");
+    (0..t.n()).map(|i| r.shapes[(i, zero[0])]).collect()
 }
 
 /// ω² of a chain of lumped inertias `j` joined by shafts `k` (k[i] between j[i] and j[i + 1]), sorted.

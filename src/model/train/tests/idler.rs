@@ -48,21 +48,17 @@ fn a_chain_s_rigid_body_mode_turns_each_gear_against_the_last() {
     p.output = MemberRef::Gear { stage: 0, gear: 3 };
     let t = build(&p);
     let speeds = kinematics::solve(&p).unwrap();
-    let sys = t.system(0.0, false);
-    let r = crate::numerics::sym_definite(&sys.k, &sys.m).unwrap();
-    let top = r.omega2.iter().fold(0.0f64, |a, &b| a.max(b.abs()));
-    let zero: Vec<usize> = (0..t.n()).filter(|&j| r.omega2[j].abs() < 1e-10 * top).collect();
-    assert_eq!(zero.len(), 1, "one rigid-body mode");
+    let mode = rigid_body_mode(&t);
     let (i0, r0) = t.rotation(&p, p.input);
-    let theta0 = r.shapes[(i0, zero[0])] / r0;
+    let theta0 = mode[i0] / r0;
     for g in 0..4 {
         let m = MemberRef::Gear { stage: 0, gear: g };
         let (i, rad) = t.rotation(&p, m);
         let want = z[0] as f64 / z[g] as f64 * if g % 2 == 0 { 1.0 } else { -1.0 };
-        assert!((r.shapes[(i, zero[0])] / rad / theta0 - want).abs() < 1e-9, "gear {g}");
+        assert!((mode[i] / rad / theta0 - want).abs() < 1e-9, "gear {g}");
         assert!((speeds.ratio(m) - want).abs() < 1e-12, "kinematics, gear {g}");
         for k in [i - 2, i - 1] {
-            assert!(r.shapes[(k, zero[0])].abs() < 1e-9 * r.shapes[(i0, zero[0])].abs(), "a bearing moves");
+            assert!(mode[k].abs() < 1e-9 * mode[i0].abs(), "a bearing moves");
         }
     }
     let meshes = kinematics::meshes(&p, &speeds);

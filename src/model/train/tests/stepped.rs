@@ -44,21 +44,16 @@ fn a_stepped_stage_s_rigid_body_mode_turns_at_the_stepped_willis_speeds() {
     let sun = speeds.ratio(MemberRef::Central { stage: 0, member: Central::Sun });
     assert!((sun - (1.0 + zr * zp1 / (zs * zp2))).abs() < 1e-12, "{sun}");
     assert!((speeds.planets[0] - (1.0 - zs / zp1 * (sun - 1.0))).abs() < 1e-12);
-    let sys = t.system(0.0, false);
-    let r = crate::numerics::sym_definite(&sys.k, &sys.m).unwrap();
-    let top = r.omega2.iter().fold(0.0f64, |a, &b| a.max(b.abs()));
-    let zero: Vec<usize> = (0..t.n()).filter(|&j| r.omega2[j].abs() < 1e-10 * top).collect();
-    assert_eq!(zero.len(), 1, "one rigid-body mode (the ring is held)");
-    let j = zero[0];
+    let mode = rigid_body_mode(&t);
     let (i_c, r_c) = t.rotation(&p, p.input);
-    let theta_c = r.shapes[(i_c, j)] / r_c;
+    let theta_c = mode[i_c] / r_c;
     let (i_s, r_s) = t.rotation(&p, MemberRef::Central { stage: 0, member: Central::Sun });
-    assert!((r.shapes[(i_s, j)] / r_s / theta_c - sun).abs() < 1e-9 * sun);
+    assert!((mode[i_s] / r_s / theta_c - sun).abs() < 1e-9 * sun);
     // A planet's u = r_bp1·θ_p, θ_p its absolute rotation in the carrier frame.
     let labels = t.labels();
     let i_p = labels.iter().position(|l| l == "s1.planet1.u").unwrap();
     let r_p1 = p.planetary(0).unwrap().radii.planet;
-    let planet = r.shapes[(i_p, j)] / r_p1 / theta_c;
+    let planet = mode[i_p] / r_p1 / theta_c;
     assert!((planet - speeds.planets[0]).abs() < 1e-9 * speeds.planets[0].abs(), "{planet} vs {}", speeds.planets[0]);
 }
 
