@@ -303,6 +303,9 @@ pub(crate) fn statuses(orders: &[Vec<Pole>], tol: (f64, f64, f64), m: usize) -> 
     status
 }
 
+/// Each representative pole's (order index, pole index) and the size of its cluster.
+pub(crate) type ClusterSizes = std::collections::HashMap<(usize, usize), usize>;
+
 /// The automatic selection by clusters ([`crate::numerics::identify::cluster_poles`]): the frequency-stable
 /// poles inside the band less its outer 1 % at either end, clusters of at least `need` poles within the
 /// relative tolerance `tf`; each cluster's representative pole and its size.
@@ -312,7 +315,7 @@ pub(crate) fn cluster_picks(
     [lo, hi]: [f64; 2],
     tf: f64,
     need: usize,
-) -> (Vec<(usize, usize)>, std::collections::HashMap<(usize, usize), usize>) {
+) -> (Vec<(usize, usize)>, ClusterSizes) {
     use crate::numerics::identify;
     let edge = 0.01 * (hi - lo);
     let keep = |k: usize, i: usize| {
