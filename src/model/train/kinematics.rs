@@ -64,10 +64,9 @@ const CONSISTENT: f64 = 1e-9;
 pub fn solve(p: &TrainParams) -> Result<TrainSpeeds, String> {
     let members = members(p);
     let mut known = Known::new();
-    let set = |known: &mut Known, m: MemberRef, v: f64, why: &str| set(p, known, m, v, why);
-    set(&mut known, p.input, 1.0, "the input")?;
+    set(p, &mut known, p.input, 1.0, "the input")?;
     for (fixed, why) in fixed_members(p)? {
-        set(&mut known, fixed, 0.0, why)?;
+        set(p, &mut known, fixed, 0.0, why)?;
     }
     let mut changed = true;
     while changed {
@@ -76,9 +75,9 @@ pub fn solve(p: &TrainParams) -> Result<TrainSpeeds, String> {
             let (a, b) = (s.ends[0], s.ends[1]);
             let why = format!("shaft `{}`", s.name);
             if let Some(&v) = known.get(&a) {
-                changed |= set(&mut known, b, v, &why)?;
+                changed |= set(p, &mut known, b, v, &why)?;
             } else if let Some(&v) = known.get(&b) {
-                changed |= set(&mut known, a, v, &why)?;
+                changed |= set(p, &mut known, a, v, &why)?;
             }
         }
         for (stage, st) in p.stages.iter().enumerate() {
@@ -99,7 +98,7 @@ pub fn solve(p: &TrainParams) -> Result<TrainSpeeds, String> {
                         if member == Central::Ring && pl.gear.remove_ring {
                             continue;
                         }
-                        changed |= set(&mut known, MemberRef::Central { stage, member }, speed, &why)?;
+                        changed |= set(p, &mut known, MemberRef::Central { stage, member }, speed, &why)?;
                     }
                 }
             }
