@@ -215,42 +215,74 @@ fn gearlabs_uff_is_read_by_pyuff_with_the_same_numbers() {
     }
 }
 
+/// The modal report's geometry and modes (UFF 2420, 2411, 82, 55) as pyuff reads them: every mode rebuilt
+/// on the model's coordinates from the nodal translations alone (tests/oracles/uff_geometry.py) has a MAC
+/// of 1 to 1e-9 with the model's mode and the same frequency to the 6 digits of E13.5; the rim nodes move
+/// as rigid bodies (to 1e-5 of the largest translation, the file's rounding); the planets' centres lie on
+/// the pin circle at their angles; the trace lines join nodes the file has. Real modes (test-rig) and
+/// complex ones (the gyroscopic run-up at speed).
 #[test]
-fn the_modal_reports_modes_are_read_by_pyuff_as_dataset_55() {
-    let t = tempfile::tempdir().unwrap();
-    let out = t.path().join("rig");
-    let s = gearlab::run(Path::new("specs/test-rig.yaml"), Some(&out)).unwrap_or_else(|e| panic!("{e}"));
-    assert_eq!(s.failed, 0);
-    let r: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
-    let a = &r["analyses"][0];
-    let modes = a["modes"].as_array().unwrap();
-    let dofs: Vec<&str> = a["dofs"].as_array().unwrap().iter().map(|d| d.as_str().unwrap()).collect();
-    let path = out.join(format!("files/{}/modes.uff", a["id"].as_str().unwrap()));
-    let text = std::fs::read_to_string(&path).unwrap();
-    assert_eq!(text.lines().filter(|l| l.trim() == "55").count(), modes.len());
-    let script = "import sys, json, pyuff\nu = pyuff.UFF(sys.argv[1])\nsets = u.read_sets()\nsets = [d for d in (sets if isinstance(sets, list) else [sets]) if d['type'] == 55]\nprint(json.dumps([{'type': int(d['type']), 'freq': float(d.get('freq', 0.0)), 'nodes': [int(n) for n in d['node_nums']], 'r2': [float(getattr(v, 'real', v)) for v in d['r2']], 'r6': [float(getattr(v, 'real', v)) for v in d['r6']]} for d in sets]))";
-    let Some(run) = pyuff(script, &path) else { return };
-    let sets: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
-    let sets = sets.as_array().unwrap();
-    assert_eq!(sets.len(), modes.len());
-    for (m, d) in modes.iter().zip(sets) {
-        assert_eq!(d["type"], 55);
-        let f = m["frequency_hz"].as_f64().unwrap_or(0.0);
-        assert!((d["freq"].as_f64().unwrap() - f).abs() <= 1e-5 * f.max(1e-3), "{f} against {}", d["freq"]);
-        // sun.y (node 3, direction 2) and planet1.u (node 4, RZ) as written.
-        let nodes: Vec<i64> = d["nodes"].as_array().unwrap().iter().map(|n| n.as_i64().unwrap()).collect();
-        for (want_dof, field, node) in [("sun.y", "r2", 3), ("planet1.u", "r6", 4)] {
-            let k = dofs.iter().position(|x| *x == want_dof).unwrap();
-            let want = m["shape"][k].as_f64().unwrap_or(0.0);
-            let j = nodes.iter().position(|n| *n == node).unwrap();
-            let got = d[field][j].as_f64().unwrap();
-            assert!(
-                (got - want).abs() <= 1e-5 * want.abs().max(1e-6),
-                "mode {}: {want_dof} {got} against {want}",
-                m["index"]
-            );
+fn the_modal_reports_geometry_and_modes_are_read_by_pyuff_to_the_models_shapes() {
+    for (spec, complex) in [("test-rig", false), ("test-rig-run-up", true)] {
+        let t = tempfile::tempdir().unwrap();
+        let out = t.path().join(spec);
+        let s = gearlab::run(Path::new(&format!("specs/{spec}.yaml")), Some(&out)).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(s.failed, 0);
+        let r: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+        let a = r["analyses"].as_array().unwrap().iter().find(|a| a["kind"] == "modal" && a["modes"].is_array()).unwrap();
+        let modes = a["modes"].as_array().unwrap();
+        let dofs: Vec<&str> = a["dofs"].as_array().unwrap().iter().map(|d| d.as_str().unwrap()).collect();
+        let path = out.join(format!("files/{}/modes.uff", a["id"].as_str().unwrap()));
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert_eq!(text.lines().filter(|l| l.trim() == "55").count(), modes.len());
+        let run = std::process::Command::new("python3").args(["tests/oracles/uff_geometry.py", path.to_str().unwrap(), &dofs.join(",")]).output().unwrap();
+        if !run.status.success() {
+            let why = String::from_utf8_lossy(&run.stderr);
+            assert!(std::env::var("GEARLAB_REQUIRE_PYUFF").is_err(), "GEARLAB_REQUIRE_PYUFF is set but pyuff did not run: {why}");
+            eprintln!("pyuff not available ({why}): the geometry is checked by gearlab's tests only");
+            return;
         }
+        let o: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
+        // One global Cartesian system, the identity; every node displaced in it.
+        assert_eq!(o["cs"], serde_json::json!([[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, 0.0]]]));
+        assert_eq!(o["disp_cs"], serde_json::json!([1]));
+        let nodes = o["nodes"].as_object().unwrap();
+        let radii = &a["radii"];
+        for (n, psi) in a["planet_angles_deg"].as_array().unwrap().iter().enumerate() {
+            let p = &nodes[&(4 + n).to_string()];
+            let (psi, rc) = (psi.as_f64().unwrap().to_radians(), radii["carrier"].as_f64().unwrap());
+            assert!((p[0].as_f64().unwrap() - rc * psi.cos()).abs() < 1e-12 && (p[1].as_f64().unwrap() - rc * psi.sin()).abs() < 1e-12, "planet {} at {p}", n + 1);
+        }
+        for line in o["traces"].as_array().unwrap() {
+            for n in line.as_array().unwrap() {
+                let n = n.as_i64().unwrap();
+                assert!(n == 0 || nodes.contains_key(&n.to_string()), "trace line node {n}");
+            }
+        }
+        let got = o["modes"].as_array().unwrap();
+        assert_eq!(got.len(), modes.len());
+        let mut complex_seen = false;
+        for (m, g) in modes.iter().zip(got) {
+            let part = |v: &serde_json::Value, k: usize| v.get(k).and_then(|x| x.as_f64()).unwrap_or(0.0);
+            let want: Vec<C64> = (0..dofs.len()).map(|k| C64::new(part(&m["shape"], k), part(&m["shape_imag"], k))).collect();
+            let have: Vec<C64> = (0..dofs.len()).map(|k| C64::new(part(&g["re"], k), part(&g["im"], k))).collect();
+            let dot: C64 = want.iter().zip(&have).map(|(a, b)| a.conj() * b).sum();
+            let norm = |v: &[C64]| v.iter().map(|c| c.norm_sqr()).sum::<f64>();
+            let mac = dot.norm_sqr() / (norm(&want) * norm(&have));
+            assert!((1.0 - mac).abs() < 1e-9, "{spec} mode {}: MAC {mac}", m["index"]);
+            assert!(g["rigid"].as_f64().unwrap() < 1e-5, "{spec} mode {}: rim departs {} from rigid motion", m["index"], g["rigid"]);
+            let f = if m["shape_imag"].is_array() {
+                complex_seen = true;
+                assert_eq!(g["analysis_type"], 3);
+                let (re, im) = (m["pole"][0].as_f64().unwrap(), m["pole"][1].as_f64().unwrap());
+                re.hypot(im) / std::f64::consts::TAU
+            } else {
+                assert_eq!(g["analysis_type"], 2);
+                m["frequency_hz"].as_f64().unwrap_or(0.0)
+            };
+            assert!((g["freq"].as_f64().unwrap() - f).abs() <= 1e-5 * f.max(1e-3), "{spec} mode {}: {f} Hz against {}", m["index"], g["freq"]);
+        }
+        assert_eq!(complex_seen, complex, "{spec}: complex modes");
     }
 }
 

@@ -10,6 +10,7 @@ pub mod control;
 pub mod cyclic;
 pub mod excitation;
 pub mod faults;
+pub mod geometry;
 pub mod kinematics;
 pub mod mesh_variation;
 pub mod simulate;

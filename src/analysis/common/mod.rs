@@ -1,6 +1,7 @@
 //! What analyses of several chapters share: the frame and speed checks, the colours of the mode types, the
 //! reading and writing of poles, and measured FRFs.
 
+pub mod geometry;
 pub mod measured_frf;
 
 use crate::error::Result;

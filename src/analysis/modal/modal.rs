@@ -116,6 +116,9 @@ pub struct Results {
     /// The modes in frequency order (without `over`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub modes: Option<Vec<ModeResult>>,
+    /// The radii the geometry file places the bodies at (without `over`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub radii: Option<crate::model::geometry::Radii>,
     /// The parameter `over` varies.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub over: Option<OverPath>,
@@ -226,13 +229,14 @@ impl Spec {
             }
             cases.push((case.value, m, modes));
         }
-        let mut r = Results { frame, speed_rpm: rpm, coriolis, solver, dofs: None, planet_angles_deg: None, modes: None, over: None, cases: None, shapes_drawn: Vec::new(), shapes_case: None };
+        let mut r = Results { frame, speed_rpm: rpm, coriolis, solver, dofs: None, planet_angles_deg: None, modes: None, radii: None, over: None, cases: None, shapes_drawn: Vec::new(), shapes_case: None };
         match ctx.over {
             None => {
                 let (_, m, modes) = &cases[0];
                 r.dofs = Some(dof_labels(m));
                 r.planet_angles_deg = Some(angles_deg(m));
                 r.modes = Some(mode_results(modes));
+                r.radii = Some(crate::model::geometry::radii(ctx.gear()?));
                 r.shapes_drawn = self.shape_list(modes.len());
             }
             Some((path, _)) => {
@@ -258,13 +262,13 @@ impl Spec {
 /// The text, the tables of modes, the `over` table and figure, and the mode shapes.
 pub fn present(r: &Results) -> Vec<Block> {
     let mut blocks = vec![Block::Text(describe(r.frame, r.speed_rpm, r.coriolis, r.solver))];
-    if let (Some(dofs), Some(angles), Some(modes)) = (&r.dofs, &r.planet_angles_deg, &r.modes) {
+    if let (Some(dofs), Some(angles), Some(modes), Some(radii)) = (&r.dofs, &r.planet_angles_deg, &r.modes, &r.radii) {
         blocks.push(Block::Table(modes_table(modes, "Natural frequencies and mode types", r.solver)));
         blocks.push(shapes_block(dofs, angles, modes, &r.shapes_drawn));
         blocks.push(Block::File {
             path: "modes.uff".into(),
-            caption: "The modes as UFF 55 (normal modes, or complex modes with their poles where the shapes are complex; nodes carrier 1, ring 2, sun 3, planet n 3 + n; x (radial) and y (tangential) as X and Y, u = r·θ in metres as RZ), for test software to compare with identified modes".into(),
-            contents: uff55(dofs, modes).into_bytes(),
+            caption: format!("The gear's geometry (UFF 2420, 2411 and 82: nodes carrier 1, ring 2, sun 3, planet n 3 + n at their centres, body b's rim nodes 1000·b + 1, … on its base circle, the carrier's at its pins; {}) and the modes as UFF 55 nodal translations in the global axes (normal modes, or complex modes with their poles where the shapes are complex; a body's rotation u = r·θ is its rim's tangential motion), for test software to animate and to compare with identified modes", crate::analysis::common::geometry::radii_text(radii)),
+            contents: uff55(dofs, angles, radii, modes).into_bytes(),
         });
     }
     if let (Some(over), Some(cases)) = (&r.over, &r.cases) {
@@ -281,42 +285,24 @@ pub fn present(r: &Results) -> Vec<Block> {
     blocks
 }
 
-/// The modes as UFF 55, one node per body.
-fn uff55(dofs: &[String], modes: &[ModeResult]) -> String {
+/// The modes as UFF 55 on the gear's geometry (2420, 2411, 82 first).
+fn uff55(dofs: &[String], angles_deg: &[f64], radii: &crate::model::geometry::Radii, modes: &[ModeResult]) -> String {
+    use crate::analysis::common::geometry::{bodies, modes_uff};
     use crate::numerics::C64;
-    use crate::recording::uff::{gear_dof, write55, Mode as UffMode};
-    let coords: Vec<(i64, usize)> = dofs
-        .iter()
-        .map(|d| {
-            let (_, node, dir) = gear_dof(d);
-            (node, (dir.max(1) - 1) as usize)
-        })
-        .collect();
-    let mut nodes: Vec<i64> = coords.iter().map(|c| c.0).collect();
-    nodes.dedup();
-    let list: Vec<UffMode> = modes
+    let ring = dofs.iter().any(|d| d.starts_with("ring."));
+    let list: Vec<_> = modes
         .iter()
         .map(|m| {
-            let part = |v: &Option<Vec<Option<f64>>>, k: usize| v.as_ref().and_then(|v| v.get(k).copied().flatten()).unwrap_or(0.0);
-            let imag = m.shape_imag.clone();
-            let values = nodes
-                .iter()
-                .map(|&n| {
-                    let mut v = [C64::new(0.0, 0.0); 6];
-                    for (k, c) in coords.iter().enumerate().filter(|(_, c)| c.0 == n) {
-                        v[c.1.min(5)] = C64::new(m.shape.get(k).copied().flatten().unwrap_or(0.0), part(&imag, k));
-                    }
-                    (n, v)
-                })
-                .collect();
+            let imag = |k: usize| m.shape_imag.as_ref().and_then(|v| v.get(k).copied().flatten()).unwrap_or(0.0);
+            let shape: Vec<C64> = m.shape.iter().enumerate().map(|(k, v)| C64::new(v.unwrap_or(0.0), imag(k))).collect();
             let pole = match (&m.shape_imag, m.pole) {
                 (Some(_), [Some(re), Some(im)]) => Some(C64::new(re, im)),
                 _ => None,
             };
-            UffMode { number: m.index, frequency_hz: m.frequency_hz.unwrap_or(0.0), damping_ratio: m.damping_ratio.unwrap_or(0.0), pole, nodes: values }
+            (m.index, m.frequency_hz.unwrap_or(0.0), m.damping_ratio.unwrap_or(0.0), pole, shape)
         })
         .collect();
-    write55("gearlab model modes", &list)
+    modes_uff("gearlab model modes", &bodies(angles_deg, radii, ring), dofs, &list)
 }
 
 fn describe(frame: Frame, rpm: f64, coriolis: bool, solver: Solver) -> String {

@@ -19,6 +19,7 @@
 //! correctly. Binary 58b (the same records 1–11, then the values as IEEE numbers) is read from the file's
 //! bytes ([`read_bytes`]).
 
+pub mod geometry;
 mod modes;
 mod types;
 mod write;

@@ -120,9 +120,14 @@ fn read55(path: &Path, lines: &[&str], a: usize, b: usize) -> Result<Mode> {
 }
 
 /// Writes modes as datasets 55: normal modes (analysis type 2, real) or, where a mode has a pole and a
-/// complex shape, complex eigenvalue modes (analysis type 3), 6 DOF per node, E13.5 as the format says.
-pub fn write55(title: &str, modes: &[Mode]) -> String {
+/// complex shape, complex eigenvalue modes (analysis type 3), in E13.5 as the format says: 3 translations
+/// a node (data characteristic 2, one line a node, what every reader takes) where no node of any mode
+/// rotates, else 6 (characteristic 3: translations and rotations). `geometry` (datasets 2420, 2411, 82 of
+/// [`super::geometry::write_geometry`]) goes between the header and the modes.
+pub fn write55(title: &str, geometry: &str, modes: &[Mode]) -> String {
     let mut s = write_header(title);
+    s.push_str(geometry);
+    let per = if modes.iter().all(|m| m.nodes.iter().all(|(_, v)| v[3..].iter().all(|c| c.norm() == 0.0))) { 3 } else { 6 };
     for m in modes {
         let complex = m.pole.is_some();
         let _ = writeln!(s, "{:>6}\n{:>6}", -1, 55);
@@ -131,17 +136,18 @@ pub fn write55(title: &str, modes: &[Mode]) -> String {
         for _ in 0..3 {
             let _ = writeln!(s, "NONE");
         }
-        // Record 6: model type 1 (structural), analysis type, data characteristic 2 (6 DOF), specific
-        // data type 8 (displacement), data type 2 (real) or 5 (complex), 6 values a node.
+        // Record 6: model type 1 (structural), analysis type, data characteristic (2: 3 DOF translation,
+        // 3: 6 DOF translation and rotation), specific data type 8 (displacement), data type 2 (real) or 5
+        // (complex), values a node.
         let _ = writeln!(
             s,
             "{:>10}{:>10}{:>10}{:>10}{:>10}{:>10}",
             1,
             if complex { 3 } else { 2 },
-            2,
+            if per == 3 { 2 } else { 3 },
             8,
             if complex { 5 } else { 2 },
-            6
+            per
         );
         if let Some(p) = m.pole {
             let _ = writeln!(s, "{:>10}{:>10}{:>10}{:>10}", 2, 6, 1, m.number);
@@ -169,12 +175,12 @@ pub fn write55(title: &str, modes: &[Mode]) -> String {
         for (node, v) in &m.nodes {
             let _ = writeln!(s, "{node:>10}");
             if complex {
-                for half in v.chunks(3) {
+                for half in v[..per].chunks(3) {
                     let line: String = half.iter().map(|c| format!("{}{}", e(c.re, 13, 5), e(c.im, 13, 5))).collect();
                     let _ = writeln!(s, "{line}");
                 }
             } else {
-                let line: String = v.iter().map(|c| e(c.re, 13, 5)).collect();
+                let line: String = v[..per].iter().map(|c| e(c.re, 13, 5)).collect();
                 let _ = writeln!(s, "{line}");
             }
         }
