@@ -393,3 +393,52 @@ fn pyuffs_modes_pair_with_the_model_by_frequency_in_validation() {
         rows.iter().filter_map(|x| Some((x["mode"].as_u64()?, x["measured_hz"].as_f64()?))).collect();
     assert_eq!(paired, [(2, 35.3), (4, 45.2), (5, 106.9)]);
 }
+
+/// The identified modes on the geometry and the synthesised FRFs, as pyuff reads them: each identified
+/// mode rebuilt at the channels' coordinates from the nodal translations (tests/oracles/uff_geometry.py)
+/// has a MAC of 1 to 1e-9 with its shape in results.json and the pole's frequency; each synthesised FRF
+/// has the results' magnitude to 1e-6 dB (the file's 12 digits).
+#[test]
+fn identified_modes_and_syntheses_are_read_by_pyuff_to_the_results() {
+    let t = tempfile::tempdir().unwrap();
+    let out = t.path().join("ident");
+    let s = gearlab::run(Path::new("specs/test-rig-identification.yaml"), Some(&out)).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(s.failed, 0);
+    let r: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    let a = r["analyses"].as_array().unwrap().iter().find(|a| a["kind"] == "modal_identification" && a["model"].is_object()).unwrap();
+    let coords: Vec<&str> = a["model"]["coordinates"].as_array().unwrap().iter().map(|c| c.as_str().unwrap()).collect();
+    let dir = out.join(format!("files/{}", a["id"].as_str().unwrap()));
+    let run = std::process::Command::new("python3").args(["tests/oracles/uff_geometry.py", dir.join("identified-modes.uff").to_str().unwrap(), &coords.join(",")]).output().unwrap();
+    if !run.status.success() {
+        let why = String::from_utf8_lossy(&run.stderr);
+        assert!(std::env::var("GEARLAB_REQUIRE_PYUFF").is_err(), "GEARLAB_REQUIRE_PYUFF is set but pyuff did not run: {why}");
+        return;
+    }
+    let o: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
+    let modes = a["modes"].as_array().unwrap();
+    let got = o["modes"].as_array().unwrap();
+    assert_eq!(got.len(), modes.len());
+    for (m, g) in modes.iter().zip(got) {
+        let want: Vec<C64> = m["shape"].as_array().unwrap().iter().map(|e| C64::new(e["re"].as_f64().unwrap(), e["im"].as_f64().unwrap())).collect();
+        let have: Vec<C64> = (0..coords.len()).map(|k| C64::new(g["re"][k].as_f64().unwrap(), g["im"][k].as_f64().unwrap())).collect();
+        let dot: C64 = want.iter().zip(&have).map(|(a, b)| a.conj() * b).sum();
+        let norm = |v: &[C64]| v.iter().map(|c| c.norm_sqr()).sum::<f64>();
+        let mac = dot.norm_sqr() / (norm(&want) * norm(&have));
+        assert!((1.0 - mac).abs() < 1e-9, "mode {}: MAC {mac}", m["mode"]);
+        assert_eq!(g["analysis_type"], 3);
+        let f = m["frequency_hz"].as_f64().unwrap();
+        assert!((g["freq"].as_f64().unwrap() - f).abs() <= 1e-5 * f, "mode {}: {f} Hz against {}", m["mode"], g["freq"]);
+    }
+    let script = "import sys, json, numpy as np, pyuff\ns = [d for d in pyuff.UFF(sys.argv[1]).read_sets() if d['type'] == 58]\nprint(json.dumps([{'name': d['id1'].strip(), 'db': [float(v) for v in 20 * np.log10(np.abs(d['data']))], 'func_type': int(d['func_type'])} for d in s]))";
+    let Some(run) = pyuff(script, &dir.join("synthesised-frfs.uff")) else { return };
+    let sets: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
+    let channels = a["channels"].as_array().unwrap();
+    assert_eq!(sets.as_array().unwrap().len(), channels.len());
+    for (c, d) in channels.iter().zip(sets.as_array().unwrap()) {
+        assert_eq!(d["func_type"], 4);
+        assert_eq!(d["name"], format!("{} / {}", c["channel"].as_str().unwrap(), c["reference"].as_str().unwrap()));
+        for (w, h) in c["synthesised_db"].as_array().unwrap().iter().zip(d["db"].as_array().unwrap()) {
+            assert!((w.as_f64().unwrap() - h.as_f64().unwrap()).abs() < 1e-6, "{}: {w} dB against {h}", d["name"]);
+        }
+    }
+}

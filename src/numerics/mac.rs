@@ -186,9 +186,87 @@ pub fn mpc(v: &[C64]) -> f64 {
     }
 }
 
+/// Mean phase deviation of a complex shape, degrees (Reynders, Houbrechts & De Roeck 2012): the mean
+/// angle, weighted by each component's magnitude, between the components and the straight line through
+/// the origin that fits them best (the principal direction of their real and imaginary parts); 0 for a
+/// real (normal) mode, up to 90° for a fully complex one.
+pub fn mpd_deg(v: &[C64]) -> f64 {
+    let (sxx, syy, sxy) =
+        v.iter().fold((0.0, 0.0, 0.0), |a, z| (a.0 + z.re * z.re, a.1 + z.im * z.im, a.2 + z.re * z.im));
+    // The principal direction: the eigenvector of the largest eigenvalue of [[sxx, sxy], [sxy, syy]].
+    let theta = 0.5 * (2.0 * sxy).atan2(sxx - syy);
+    let (d1, d0) = theta.sin_cos();
+    let (mut num, mut den) = (0.0, 0.0);
+    for z in v {
+        let r = z.norm();
+        if r > 0.0 {
+            num += r * ((z.re * d0 + z.im * d1).abs() / r).min(1.0).acos();
+            den += r;
+        }
+    }
+    if den > 0.0 {
+        (num / den).to_degrees()
+    } else {
+        0.0
+    }
+}
+
+/// Coordinate modal assurance criterion (Lieven & Ewins 1988) of paired shapes (`a[r]` with `b[r]`, each
+/// at the same coordinates): at coordinate i, (Σ_r |a_ir·conj(b_ir)|)² / (Σ_r |a_ir|² · Σ_r |b_ir|²), every
+/// shape first scaled to unit norm so that each pair counts alike. 1 where the pairs agree at the
+/// coordinate, towards 0 where they disagree; 0 where a side has no component there.
+pub fn comac(a: &[Vec<C64>], b: &[Vec<C64>]) -> Vec<f64> {
+    let n = a.iter().chain(b).map(Vec::len).min().unwrap_or(0);
+    let unit = |v: &[C64]| {
+        let s = v.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
+        v.iter().map(|z| if s > 0.0 { z / s } else { *z }).collect::<Vec<C64>>()
+    };
+    let (a, b): (Vec<Vec<C64>>, Vec<Vec<C64>>) = (a.iter().map(|v| unit(v)).collect(), b.iter().map(|v| unit(v)).collect());
+    (0..n)
+        .map(|i| {
+            let cross: f64 = a.iter().zip(&b).map(|(x, y)| (x[i] * y[i].conj()).norm()).sum();
+            let (sa, sb): (f64, f64) = (a.iter().map(|x| x[i].norm_sqr()).sum(), b.iter().map(|y| y[i].norm_sqr()).sum());
+            if sa > 0.0 && sb > 0.0 {
+                cross * cross / (sa * sb)
+            } else {
+                0.0
+            }
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn mpd_is_zero_for_real_shapes_and_the_spread_of_the_phases_otherwise() {
+        let real = [C64::new(1.0, 0.0), C64::new(-0.5, 0.0)];
+        assert!(mpd_deg(&real).abs() < 1e-12);
+        // Turned as a whole: still a straight line.
+        let turned: Vec<C64> = real.iter().map(|z| z * C64::from_polar(1.0, 0.7)).collect();
+        assert!(mpd_deg(&turned).abs() < 1e-6);
+        // Two equal components at ±10°: the line is the real axis, each 10° off it.
+        let spread = [C64::from_polar(1.0, 10f64.to_radians()), C64::from_polar(1.0, -10f64.to_radians())];
+        assert!((mpd_deg(&spread) - 10.0).abs() < 1e-9);
+        // Weighted by magnitude: 0° with weight 3 and 90° with weight 1 around the real axis: 22.5°.
+        let weighted = [C64::new(3.0, 0.0), C64::new(0.0, 1.0)];
+        assert!((mpd_deg(&weighted) - 22.5).abs() < 1e-9);
+    }
+
+    #[test]
+    fn comac_is_one_where_pairs_agree_and_falls_where_one_side_differs() {
+        let a = vec![vec![C64::new(1.0, 0.0), C64::new(1.0, 0.0)], vec![C64::new(1.0, 0.0), C64::new(-1.0, 0.0)]];
+        assert!(comac(&a, &a).iter().all(|v| (v - 1.0).abs() < 1e-12));
+        // The second shape's second component is missing in b: by hand, with unit norms 1/√2 and b's
+        // second shape (1, 0): cross = 1/2 + 0 at coordinate 2, Σ|a|² = 1, Σ|b|² = 1/2 → 0.5; coordinate 1:
+        // cross = 1/2 + 1/√2, Σ|a|² = 1, Σ|b|² = 1/2 + 1 → (1/2 + 1/√2)² / 1.5.
+        let b = vec![a[0].clone(), vec![C64::new(1.0, 0.0), C64::new(0.0, 0.0)]];
+        let c = comac(&a, &b);
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        assert!((c[0] - (0.5 + h).powi(2) / 1.5).abs() < 1e-12, "{c:?}");
+        assert!((c[1] - 0.5).abs() < 1e-12, "{c:?}");
+    }
 
     /// The best total by trying every assignment (rows ≤ columns here).
     fn brute_force(w: &[Vec<f64>]) -> f64 {

@@ -45,6 +45,8 @@ pub struct MatrixPlot {
     pub values: Vec<Vec<f64>>,
     /// The colour bar's label, e.g. "MAC".
     pub scale_label: String,
+    /// Cells outlined as chosen (row, column): the pairs of a correlation.
+    pub marked: Vec<(usize, usize)>,
 }
 
 impl Plot {

@@ -273,6 +273,7 @@ pub fn present(r: &Results) -> Vec<Block> {
             rows: names,
             values: r.mac.clone(),
             scale_label: "MAC".into(),
+            marked: Vec::new(),
         })],
     });
     blocks

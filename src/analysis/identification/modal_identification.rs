@@ -8,8 +8,9 @@
 //! the model's with pairing by MAC.
 
 use crate::analysis::common::measured_frf::FrfFile;
-use crate::numerics::mac::{mac_matrix, mpc, pair_by_mac};
-use crate::analysis::{IdentifiedModes, ModeSource, Kind, Block, Cell, Column, Datum, RunCtx, Table, Tidy};
+use crate::numerics::mac::{mpc, mpd_deg};
+use super::correlation::{ChannelFit, IdentifiedMode, ModelComparison, ShapeEntry};
+use crate::analysis::{IdentifiedModes, ModeSource, Kind, Block, Cell, Column, RunCtx, Table};
 use crate::error::{Error, Result};
 use crate::input::budget::Cost;
 use crate::input::values::CoordSpec;
@@ -19,7 +20,7 @@ use crate::num;
 use super::common::{cluster_picks, cluster_size, statuses, AutoSelection, Status};
 use crate::numerics::identify::{self, Frfs};
 use crate::numerics::C64;
-use crate::plot::{Backdrop, Mark, MatrixPlot, Plot, Series, Style, XyPlot};
+use crate::plot::{Backdrop, Mark, Plot, Series, Style, XyPlot};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -332,116 +333,6 @@ pub struct DiagramPole {
     pub stable_orders: usize,
 }
 
-/// One identified mode.
-#[derive(Debug, Serialize, JsonSchema)]
-pub struct IdentifiedMode {
-    /// Mode number (ascending frequency).
-    pub mode: usize,
-    /// Natural frequency |λ|/2π, Hz.
-    pub frequency_hz: f64,
-    /// Damping ratio −Re λ/|λ|.
-    pub damping_ratio: f64,
-    /// The pole λ [Re, Im], rad/s.
-    pub pole: [f64; 2],
-    /// The model order it was taken at.
-    pub order: usize,
-    /// Successive orders over which it is stable.
-    pub stable_orders: usize,
-    /// The participation vector, one complex entry [Re, Im] per reference (unit norm).
-    pub participation: Vec<[f64; 2]>,
-    /// The mode shape: the residues at the channels (with several references, projected on the
-    /// participation vector), scaled so that the largest entry is 1.
-    pub shape: Vec<ShapeEntry>,
-    /// Modal phase collinearity (1: a real, normal mode; 0: fully complex).
-    pub mpc: f64,
-    /// The residues of each FRF (channel-major, then reference) [Re, Im], m/N·s⁻¹.
-    pub residues: Vec<[f64; 2]>,
-}
-
-/// A mode shape's entry at one channel.
-#[derive(Debug, Serialize, JsonSchema)]
-pub struct ShapeEntry {
-    /// The channel.
-    pub channel: String,
-    /// Real part.
-    pub re: f64,
-    /// Imaginary part.
-    pub im: f64,
-}
-
-/// The LSFD fit of one FRF.
-#[derive(Debug, Serialize, JsonSchema)]
-pub struct ChannelFit {
-    /// The response channel.
-    pub channel: String,
-    /// The reference.
-    pub reference: String,
-    /// The model coordinate it measures, if given.
-    pub coordinate: Option<String>,
-    /// The lower residual LR of the term LR/(iω)², N⁻¹·m·s⁻² (the modes below the band, rigid-body ones).
-    pub lower_residual: f64,
-    /// The upper residual UR (the modes above the band), m/N.
-    pub upper_residual: f64,
-    /// ‖synthesised − measured‖ / ‖measured‖ over the band, %.
-    pub fit_error_percent: f64,
-    /// Measured magnitude, dB re 1 m/N.
-    pub measured_db: Vec<f64>,
-    /// Synthesised magnitude, dB re 1 m/N.
-    pub synthesised_db: Vec<f64>,
-    /// Measured phase, degrees.
-    pub measured_phase_deg: Vec<f64>,
-    /// Synthesised phase, degrees.
-    pub synthesised_phase_deg: Vec<f64>,
-}
-
-/// The identified modes against the model's undamped modes in the band.
-#[derive(Debug, Serialize, JsonSchema)]
-pub struct ModelComparison {
-    /// The channels' model coordinates.
-    pub coordinates: Vec<String>,
-    /// The model's elastic modes in the band.
-    pub model_modes: Vec<ModelMode>,
-    /// MAC[identified][model] at the channels.
-    pub mac: Vec<Vec<f64>>,
-    /// The auto-MAC of the model modes at the channels (which model modes the sensors can tell apart).
-    pub auto_mac: Vec<Vec<f64>>,
-    /// The MAC threshold of a pair.
-    pub threshold: f64,
-    /// The largest relative frequency difference of a pair.
-    pub frequency_window: f64,
-    /// The pairs by MAC (highest first, each mode once, at or above the threshold).
-    pub pairs: Vec<MacPair>,
-}
-
-/// A model mode.
-#[derive(Debug, Serialize, JsonSchema)]
-pub struct ModelMode {
-    /// Mode number among the model's elastic modes in the band.
-    pub mode: usize,
-    /// Natural frequency (undamped, fixed frame), Hz.
-    pub frequency_hz: f64,
-    /// Its type.
-    #[serde(rename = "type")]
-    pub kind: crate::model::modes::ModeType,
-}
-
-/// An identified mode paired with a model mode.
-#[derive(Debug, Clone, Serialize, JsonSchema)]
-pub struct MacPair {
-    /// Identified mode number.
-    pub identified: usize,
-    /// Model mode number (in `model_modes`).
-    pub model: usize,
-    /// Their MAC.
-    pub mac: f64,
-    /// Identified frequency, Hz.
-    pub identified_hz: f64,
-    /// Model frequency, Hz.
-    pub model_hz: f64,
-    /// (model − identified)/identified, %.
-    pub difference_percent: f64,
-}
-
 impl Spec {
     /// Checks the channels: each FRF complex and readable, its model coordinate (all or none), every
     /// channel's FRF to every reference once.
@@ -659,6 +550,7 @@ impl Spec {
                     stable_orders: cluster_sizes.get(&(k, i)).copied().unwrap_or(status[k][i].1),
                     participation: pl.participation.iter().map(|z| [z.re, z.im]).collect(),
                     mpc: mpc(&psi),
+                    mpd_deg: mpd_deg(&psi),
                     shape: psi.iter().zip(&outs).map(|(z, c)| ShapeEntry { channel: c.clone(), re: z.re, im: z.im }).collect(),
                     residues: (0..l).flat_map(|o| (0..m).map(move |j| (o, j))).map(|(o, j)| [residues[o][j][r].re, residues[o][j][r].im]).collect(),
                 }
@@ -670,7 +562,10 @@ impl Spec {
             .flat_map(|(k, ps)| ps.iter().zip(&status[k]).map(move |(pl, s)| DiagramPole { order: k + 1, frequency_hz: pl.frequency_hz(), damping_ratio: pl.damping_ratio(), status: s.0, stable_orders: s.1 }))
             .collect();
         let summed_frf_db: Vec<f64> = (0..f.len()).map(|k| 20.0 * h.iter().flatten().map(|c| c[k].norm()).sum::<f64>().max(1e-300).log10()).collect();
-        let model = self.compare(ctx, &modes)?;
+        let model = match ctx.plant {
+            crate::input::Plant::Gear(g) if self.identifies_modes() => Some(super::correlation::compare(g, &self.coordinates(&model::build(g))?, self.band_hz.value, (self.threshold(), self.mac_frequency_window.as_ref().map_or(0.2, |w| w.value)), &modes)?),
+            _ => None,
+        };
         Ok(Results {
             band_hz: [lo, hi],
             max_order: p,
@@ -698,43 +593,6 @@ impl Spec {
                 c.and_then(|c| c.at.as_ref()).and_then(|a| a.index(gm)).ok_or_else(|| Error::Internal(format!("channel `{}` has no model coordinate", outs[o])))
             })
             .collect()
-    }
-
-    /// The MAC of the identified modes with the model's elastic modes in the band, at the channels.
-    fn compare(&self, ctx: &RunCtx, modes: &[IdentifiedMode]) -> Result<Option<ModelComparison>> {
-        let crate::input::Plant::Gear(g) = ctx.plant else { return Ok(None) };
-        if !self.identifies_modes() {
-            return Ok(None);
-        }
-        let gm = model::build(g);
-        let idx = self.coordinates(&gm)?;
-        let [lo, hi] = self.band_hz.value;
-        let all = crate::model::modes::undamped_modes(g)?;
-        let fmax = all.iter().map(|md| md.frequency_hz).fold(0.0, f64::max);
-        let kept: Vec<&crate::model::modes::Mode> = all.iter().filter(|md| md.frequency_hz > 1e-6 * fmax.max(1.0) && md.frequency_hz >= lo && md.frequency_hz <= hi).collect();
-        let w = vec![1.0; idx.len()];
-        let model_at: Vec<Vec<C64>> = kept.iter().map(|md| idx.iter().map(|&i| md.shape[i]).collect()).collect();
-        let ident: Vec<Vec<C64>> = modes.iter().map(|md| md.shape.iter().map(|s| C64::new(s.re, s.im)).collect()).collect();
-        let mac = mac_matrix(&ident, &model_at, Some(&w));
-        let auto_mac = mac_matrix(&model_at, &model_at, Some(&w));
-        let thr = self.threshold();
-        let window = self.mac_frequency_window.as_ref().map_or(0.2, |w| w.value);
-        let pairs = pair_by_mac(&mac, thr, |i, j| (kept[j].frequency_hz - modes[i].frequency_hz).abs() <= window * modes[i].frequency_hz)
-            .into_iter()
-            .map(|(i, j, v)| {
-                let (fi, fm) = (modes[i].frequency_hz, kept[j].frequency_hz);
-                MacPair { identified: i + 1, model: j + 1, mac: v, identified_hz: fi, model_hz: fm, difference_percent: 100.0 * (fm - fi) / fi }
-            })
-            .collect();
-        Ok(Some(ModelComparison {
-            coordinates: idx.iter().map(|&i| gm.dofs[i].label()).collect(),
-            model_modes: kept.iter().enumerate().map(|(k, md)| ModelMode { mode: k + 1, frequency_hz: md.frequency_hz, kind: md.kind }).collect(),
-            mac,
-            auto_mac,
-            threshold: thr,
-            frequency_window: window,
-            pairs,
-        }))
     }
 }
 
@@ -796,6 +654,7 @@ pub fn present(r: &Results) -> Vec<Block> {
         Column::keyed("Order", "order"),
         Column::keyed("Stable over (orders)", "stable_orders"),
         Column::keyed("MPC (–)", "mpc"),
+        Column::keyed("MPD (°)", "mpd_deg"),
     ];
     if r.model.is_some() {
         columns.extend([Column::keyed("Model mode", "model_mode"), Column::keyed("Model f (Hz)", "model_hz"), Column::keyed("MAC (–)", "mac"), Column::keyed("Δf (%)", "difference_percent")]);
@@ -804,7 +663,7 @@ pub fn present(r: &Results) -> Vec<Block> {
         .modes
         .iter()
         .map(|md| {
-            let mut c = vec![Cell::int(md.mode), Cell::fixed(md.frequency_hz, 2), Cell::sig(100.0 * md.damping_ratio, 3), Cell::int(md.order), Cell::int(md.stable_orders), Cell::fixed(md.mpc, 3)];
+            let mut c = vec![Cell::int(md.mode), Cell::fixed(md.frequency_hz, 2), Cell::sig(100.0 * md.damping_ratio, 3), Cell::int(md.order), Cell::int(md.stable_orders), Cell::fixed(md.mpc, 3), Cell::fixed(md.mpd_deg, 1)];
             if let Some(cmp) = &r.model {
                 match paired(md.mode) {
                     Some(p) => {
@@ -876,35 +735,9 @@ pub fn present(r: &Results) -> Vec<Block> {
         .collect();
     blocks.push(Block::Figures { caption: "Each FRF against the one synthesised from the identified poles, residues and residuals".into(), plots: fits });
     if let Some(cmp) = &r.model {
-        let text = format!(
-            "Against the model: the {} undamped elastic modes of the gear in the band at the channels' coordinates ({}). {} of the {} identified modes pair with a model mode at a MAC of {} or more and a frequency within {} % (highest MAC first, each mode once){}.",
-            cmp.model_modes.len(),
-            cmp.coordinates.join(", "),
-            cmp.pairs.len(),
-            r.modes.len(),
-            num::short(cmp.threshold),
-            num::short(100.0 * cmp.frequency_window),
-            if cmp.pairs.is_empty() { String::new() } else { format!("; their frequencies differ by {} % at most", num::fixed(cmp.pairs.iter().map(|p| p.difference_percent.abs()).fold(0.0, f64::max), 2)) }
-        );
-        blocks.push(Block::Text(text));
-        let id_names: Vec<String> = r.modes.iter().map(|md| format!("{} ({} Hz)", md.mode, num::fixed(md.frequency_hz, 1))).collect();
-        let tidy = Tidy {
-            columns: ["identified_mode", "model_mode", "mac"].map(String::from).to_vec(),
-            rows: cmp.mac.iter().enumerate().flat_map(|(i, row)| row.iter().enumerate().map(move |(j, v)| vec![Datum::Num((i + 1) as f64), Datum::Num((j + 1) as f64), Datum::Num(*v)])).collect(),
-        };
-        let mut cols = vec![Column::keyed("Identified", "identified_mode")];
-        cols.extend(cmp.model_modes.iter().map(|md| Column::new(md.mode.to_string())));
-        let rows: Vec<Vec<Cell>> = cmp.mac.iter().zip(&id_names).map(|(row, n)| std::iter::once(Cell::text(n.clone())).chain(row.iter().map(|v| Cell::fixed(*v, 2))).collect()).collect();
-        blocks.push(Block::Table(Table::new("MAC of the identified modes (rows) with the model's (columns) at the channels", cols, rows).with_tidy(tidy)));
-        let (short, identified) = (super::common::frequency_labels(cmp.model_modes.iter().map(|md| md.frequency_hz)), super::common::frequency_labels(r.modes.iter().map(|md| md.frequency_hz)));
-        blocks.push(Block::Figures {
-            caption: "MAC of the identified with the model's modes, and the auto-MAC of the model's modes at the same coordinates (which model modes these channels can tell apart), each mode labelled by its natural frequency; 1 dark, 0 light".into(),
-            plots: vec![
-                Plot::Matrix(MatrixPlot { title: "Identified against model modes".into(), x_label: "Model mode (Hz)".into(), y_label: "Identified mode (Hz)".into(), columns: short.clone(), rows: identified, values: cmp.mac.clone(), scale_label: "MAC".into() }),
-                Plot::Matrix(MatrixPlot { title: "Auto-MAC of the model at the channels".into(), x_label: "Model mode (Hz)".into(), y_label: "Model mode (Hz)".into(), columns: short.clone(), rows: short, values: cmp.auto_mac.clone(), scale_label: "MAC".into() }),
-            ],
-        });
+        blocks.extend(super::correlation::present(&r.modes, cmp));
     }
+    blocks.extend(super::correlation::files(&r.modes, r.model.as_ref(), &r.channels, &r.frequencies_hz));
     blocks
 }
 

@@ -242,7 +242,7 @@ fn present(r: &Results, shown: usize) -> Vec<Block> {
     let n = r.modes.len().min(shown);
     let columns: Vec<String> = r.modes[..n].iter().map(|m| m.number.to_string()).collect();
     let matrix = |title: &str, rows: &[String], values: Vec<Vec<f64>>| {
-        Plot::Matrix(MatrixPlot { title: title.into(), x_label: "Mode".into(), y_label: String::new(), columns: columns.clone(), rows: rows.to_vec(), values, scale_label: "Share".into() })
+        Plot::Matrix(MatrixPlot { title: title.into(), x_label: "Mode".into(), y_label: String::new(), columns: columns.clone(), rows: rows.to_vec(), values, scale_label: "Share".into(), marked: Vec::new() })
     };
     let kinetic = (0..r.groups.len()).map(|g| r.modes[..n].iter().map(|m| m.kinetic_energy[g]).collect()).collect();
     let strain = (0..r.elements.len())

@@ -111,6 +111,16 @@ pub(super) fn matrix(m: &super::super::MatrixPlot) -> String {
         }
     }
     svg.close();
+    // The chosen cells (a correlation's pairs), outlined in vermilion over the grid (seen on dark and light
+    // cells alike).
+    if !m.marked.is_empty() {
+        svg.group("marked");
+        for &(i, j) in m.marked.iter().filter(|(i, j)| *i < nr && *j < nc) {
+            let at = (left + j as f64 * cell + 1.0, top + i as f64 * cell + 1.0);
+            svg.rect("pair", at, (cell - 2.0, cell - 2.0), Some(Stroke::solid(Rgb(213, 94, 0), 2.5)), None);
+        }
+        svg.close();
+    }
     // Labels every k-th row and column so they never overlap.
     let every = |n: usize, room: f64| ((room / cell).ceil() as usize).max(1).min(n.max(1));
     let kc = every(nc, m.columns.iter().map(|c| text_width(c, TICK)).fold(0.0, f64::max) + 4.0);

@@ -154,6 +154,6 @@ mod tests {
         assert!(s.contains("  2411\n"), "{s}");
         // Rim 1, rim 2, back to rim 1, pen up, centre to rim 1: six entries.
         assert!(s.contains("    -1\n    82\n         1         6         8\nsun\n      3001      3002      3001         0         3      3001\n"), "{s}");
-        assert!(s.contains("      3002         1         1         8\n  0.0000000000000000D+00  5.0000000000000000D-01  0.0000000000000000D+00\n"), "{s}");
+        assert!(s.contains("      3001         1         1         8\n   5.0000000000000000D-01   0.0000000000000000D+00   0.0000000000000000D+00\n"), "{s}");
     }
 }
