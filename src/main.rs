@@ -81,6 +81,16 @@ enum Cmd {
         #[arg(long)]
         results: bool,
     },
+    /// What an instrument file holds (UFF, MAT, TDMS, CWA, WAV, CSV): its datasets, channels or variables
+    /// with their types, lengths, rates, units and reference/response ids, from its headers alone (no
+    /// samples are read, whatever the file's size).
+    Inspect {
+        /// The file.
+        file: PathBuf,
+        /// Print JSON for scripts.
+        #[arg(long)]
+        json: bool,
+    },
     /// Parse and check a spec without computing anything.
     Validate {
         /// The spec file.
@@ -469,6 +479,13 @@ fn main() -> ExitCode {
             say(&if results { gearlab::results_schema() } else { gearlab::schema() });
             Ok(())
         }
+        Cmd::Inspect { file, json } => gearlab::recording::inspect::inspect(&file).map(|i| {
+            if json {
+                say(&serde_json::to_string_pretty(&i).unwrap_or_default());
+            } else {
+                say(gearlab::recording::inspect::text(&i).trim_end());
+            }
+        }),
         Cmd::Validate { spec } => gearlab::plan(&spec).map(|p| {
             for w in &p.warnings {
                 tell(&format!("warning: {w}"));

@@ -409,11 +409,8 @@ fn only_the_input_boundary_and_the_report_writer_touch_files_and_analyses_stay_q
 
 /// The source files still over the 800-line limit (their unit tests not counted), with their length when
 /// the limit came: each may only shrink, and leaves this list once it is under the limit (issue #34).
-const LONG_FILES: &[(&str, usize)] = &[
-    ("src/analysis/study/study.rs", 1758),
-    ("src/plot/chart.rs", 884),
-    ("src/plan/recordings.rs", 823),
-];
+const LONG_FILES: &[(&str, usize)] =
+    &[("src/analysis/study/study.rs", 1758), ("src/plot/chart.rs", 884), ("src/plan/recordings.rs", 823)];
 
 /// The longest a source file may be, in lines before its `#[cfg(test)] mod tests`.
 const MAX_FILE_LINES: usize = 800;

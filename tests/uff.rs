@@ -228,17 +228,25 @@ fn the_modal_reports_geometry_and_modes_are_read_by_pyuff_to_the_models_shapes()
         let out = t.path().join(spec);
         let s = gearlab::run(Path::new(&format!("specs/{spec}.yaml")), Some(&out)).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(s.failed, 0);
-        let r: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
-        let a = r["analyses"].as_array().unwrap().iter().find(|a| a["kind"] == "modal" && a["modes"].is_array()).unwrap();
+        let r: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+        let a =
+            r["analyses"].as_array().unwrap().iter().find(|a| a["kind"] == "modal" && a["modes"].is_array()).unwrap();
         let modes = a["modes"].as_array().unwrap();
         let dofs: Vec<&str> = a["dofs"].as_array().unwrap().iter().map(|d| d.as_str().unwrap()).collect();
         let path = out.join(format!("files/{}/modes.uff", a["id"].as_str().unwrap()));
         let text = std::fs::read_to_string(&path).unwrap();
         assert_eq!(text.lines().filter(|l| l.trim() == "55").count(), modes.len());
-        let run = std::process::Command::new("python3").args(["tests/oracles/uff_geometry.py", path.to_str().unwrap(), &dofs.join(",")]).output().unwrap();
+        let run = std::process::Command::new("python3")
+            .args(["tests/oracles/uff_geometry.py", path.to_str().unwrap(), &dofs.join(",")])
+            .output()
+            .unwrap();
         if !run.status.success() {
             let why = String::from_utf8_lossy(&run.stderr);
-            assert!(std::env::var("GEARLAB_REQUIRE_PYUFF").is_err(), "GEARLAB_REQUIRE_PYUFF is set but pyuff did not run: {why}");
+            assert!(
+                std::env::var("GEARLAB_REQUIRE_PYUFF").is_err(),
+                "GEARLAB_REQUIRE_PYUFF is set but pyuff did not run: {why}"
+            );
             eprintln!("pyuff not available ({why}): the geometry is checked by gearlab's tests only");
             return;
         }
@@ -251,7 +259,12 @@ fn the_modal_reports_geometry_and_modes_are_read_by_pyuff_to_the_models_shapes()
         for (n, psi) in a["planet_angles_deg"].as_array().unwrap().iter().enumerate() {
             let p = &nodes[&(4 + n).to_string()];
             let (psi, rc) = (psi.as_f64().unwrap().to_radians(), radii["carrier"].as_f64().unwrap());
-            assert!((p[0].as_f64().unwrap() - rc * psi.cos()).abs() < 1e-12 && (p[1].as_f64().unwrap() - rc * psi.sin()).abs() < 1e-12, "planet {} at {p}", n + 1);
+            assert!(
+                (p[0].as_f64().unwrap() - rc * psi.cos()).abs() < 1e-12
+                    && (p[1].as_f64().unwrap() - rc * psi.sin()).abs() < 1e-12,
+                "planet {} at {p}",
+                n + 1
+            );
         }
         for line in o["traces"].as_array().unwrap() {
             for n in line.as_array().unwrap() {
@@ -264,13 +277,19 @@ fn the_modal_reports_geometry_and_modes_are_read_by_pyuff_to_the_models_shapes()
         let mut complex_seen = false;
         for (m, g) in modes.iter().zip(got) {
             let part = |v: &serde_json::Value, k: usize| v.get(k).and_then(|x| x.as_f64()).unwrap_or(0.0);
-            let want: Vec<C64> = (0..dofs.len()).map(|k| C64::new(part(&m["shape"], k), part(&m["shape_imag"], k))).collect();
+            let want: Vec<C64> =
+                (0..dofs.len()).map(|k| C64::new(part(&m["shape"], k), part(&m["shape_imag"], k))).collect();
             let have: Vec<C64> = (0..dofs.len()).map(|k| C64::new(part(&g["re"], k), part(&g["im"], k))).collect();
             let dot: C64 = want.iter().zip(&have).map(|(a, b)| a.conj() * b).sum();
             let norm = |v: &[C64]| v.iter().map(|c| c.norm_sqr()).sum::<f64>();
             let mac = dot.norm_sqr() / (norm(&want) * norm(&have));
             assert!((1.0 - mac).abs() < 1e-9, "{spec} mode {}: MAC {mac}", m["index"]);
-            assert!(g["rigid"].as_f64().unwrap() < 1e-5, "{spec} mode {}: rim departs {} from rigid motion", m["index"], g["rigid"]);
+            assert!(
+                g["rigid"].as_f64().unwrap() < 1e-5,
+                "{spec} mode {}: rim departs {} from rigid motion",
+                m["index"],
+                g["rigid"]
+            );
             let f = if m["shape_imag"].is_array() {
                 complex_seen = true;
                 assert_eq!(g["analysis_type"], 3);
@@ -280,7 +299,12 @@ fn the_modal_reports_geometry_and_modes_are_read_by_pyuff_to_the_models_shapes()
                 assert_eq!(g["analysis_type"], 2);
                 m["frequency_hz"].as_f64().unwrap_or(0.0)
             };
-            assert!((g["freq"].as_f64().unwrap() - f).abs() <= 1e-5 * f.max(1e-3), "{spec} mode {}: {f} Hz against {}", m["index"], g["freq"]);
+            assert!(
+                (g["freq"].as_f64().unwrap() - f).abs() <= 1e-5 * f.max(1e-3),
+                "{spec} mode {}: {f} Hz against {}",
+                m["index"],
+                g["freq"]
+            );
         }
         assert_eq!(complex_seen, complex, "{spec}: complex modes");
     }
@@ -404,14 +428,26 @@ fn identified_modes_and_syntheses_are_read_by_pyuff_to_the_results() {
     let out = t.path().join("ident");
     let s = gearlab::run(Path::new("specs/test-rig-identification.yaml"), Some(&out)).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(s.failed, 0);
-    let r: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
-    let a = r["analyses"].as_array().unwrap().iter().find(|a| a["kind"] == "modal_identification" && a["model"].is_object()).unwrap();
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    let a = r["analyses"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|a| a["kind"] == "modal_identification" && a["model"].is_object())
+        .unwrap();
     let coords: Vec<&str> = a["model"]["coordinates"].as_array().unwrap().iter().map(|c| c.as_str().unwrap()).collect();
     let dir = out.join(format!("files/{}", a["id"].as_str().unwrap()));
-    let run = std::process::Command::new("python3").args(["tests/oracles/uff_geometry.py", dir.join("identified-modes.uff").to_str().unwrap(), &coords.join(",")]).output().unwrap();
+    let run = std::process::Command::new("python3")
+        .args(["tests/oracles/uff_geometry.py", dir.join("identified-modes.uff").to_str().unwrap(), &coords.join(",")])
+        .output()
+        .unwrap();
     if !run.status.success() {
         let why = String::from_utf8_lossy(&run.stderr);
-        assert!(std::env::var("GEARLAB_REQUIRE_PYUFF").is_err(), "GEARLAB_REQUIRE_PYUFF is set but pyuff did not run: {why}");
+        assert!(
+            std::env::var("GEARLAB_REQUIRE_PYUFF").is_err(),
+            "GEARLAB_REQUIRE_PYUFF is set but pyuff did not run: {why}"
+        );
         return;
     }
     let o: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
@@ -419,15 +455,26 @@ fn identified_modes_and_syntheses_are_read_by_pyuff_to_the_results() {
     let got = o["modes"].as_array().unwrap();
     assert_eq!(got.len(), modes.len());
     for (m, g) in modes.iter().zip(got) {
-        let want: Vec<C64> = m["shape"].as_array().unwrap().iter().map(|e| C64::new(e["re"].as_f64().unwrap(), e["im"].as_f64().unwrap())).collect();
-        let have: Vec<C64> = (0..coords.len()).map(|k| C64::new(g["re"][k].as_f64().unwrap(), g["im"][k].as_f64().unwrap())).collect();
+        let want: Vec<C64> = m["shape"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|e| C64::new(e["re"].as_f64().unwrap(), e["im"].as_f64().unwrap()))
+            .collect();
+        let have: Vec<C64> =
+            (0..coords.len()).map(|k| C64::new(g["re"][k].as_f64().unwrap(), g["im"][k].as_f64().unwrap())).collect();
         let dot: C64 = want.iter().zip(&have).map(|(a, b)| a.conj() * b).sum();
         let norm = |v: &[C64]| v.iter().map(|c| c.norm_sqr()).sum::<f64>();
         let mac = dot.norm_sqr() / (norm(&want) * norm(&have));
         assert!((1.0 - mac).abs() < 1e-9, "mode {}: MAC {mac}", m["mode"]);
         assert_eq!(g["analysis_type"], 3);
         let f = m["frequency_hz"].as_f64().unwrap();
-        assert!((g["freq"].as_f64().unwrap() - f).abs() <= 1e-5 * f, "mode {}: {f} Hz against {}", m["mode"], g["freq"]);
+        assert!(
+            (g["freq"].as_f64().unwrap() - f).abs() <= 1e-5 * f,
+            "mode {}: {f} Hz against {}",
+            m["mode"],
+            g["freq"]
+        );
     }
     let script = "import sys, json, numpy as np, pyuff\ns = [d for d in pyuff.UFF(sys.argv[1]).read_sets() if d['type'] == 58]\nprint(json.dumps([{'name': d['id1'].strip(), 'db': [float(v) for v in 20 * np.log10(np.abs(d['data']))], 'func_type': int(d['func_type'])} for d in s]))";
     let Some(run) = pyuff(script, &dir.join("synthesised-frfs.uff")) else { return };

@@ -221,11 +221,13 @@ pub fn comac(a: &[Vec<C64>], b: &[Vec<C64>]) -> Vec<f64> {
         let s = v.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
         v.iter().map(|z| if s > 0.0 { z / s } else { *z }).collect::<Vec<C64>>()
     };
-    let (a, b): (Vec<Vec<C64>>, Vec<Vec<C64>>) = (a.iter().map(|v| unit(v)).collect(), b.iter().map(|v| unit(v)).collect());
+    let (a, b): (Vec<Vec<C64>>, Vec<Vec<C64>>) =
+        (a.iter().map(|v| unit(v)).collect(), b.iter().map(|v| unit(v)).collect());
     (0..n)
         .map(|i| {
             let cross: f64 = a.iter().zip(&b).map(|(x, y)| (x[i] * y[i].conj()).norm()).sum();
-            let (sa, sb): (f64, f64) = (a.iter().map(|x| x[i].norm_sqr()).sum(), b.iter().map(|y| y[i].norm_sqr()).sum());
+            let (sa, sb): (f64, f64) =
+                (a.iter().map(|x| x[i].norm_sqr()).sum(), b.iter().map(|y| y[i].norm_sqr()).sum());
             if sa > 0.0 && sb > 0.0 {
                 cross * cross / (sa * sb)
             } else {

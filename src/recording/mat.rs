@@ -170,8 +170,9 @@ fn numbers(ty: u32, d: &[u8], big: bool, max: usize) -> Option<Vec<f64>> {
 }
 
 /// One `miMATRIX` element's variable.
-fn matrix(path: &Path, d: &[u8], big: bool, max: usize) -> Result<Variable> {
-    let mut r = Reader { b: d, at: 0, big, base: None };
+/// A variable's array flags, dimensions and name: its class, whether it is complex, its dimensions and
+/// its name (the reader left at its values).
+fn head(path: &Path, r: &mut Reader, big: bool) -> Result<(&'static str, bool, Vec<f64>, String)> {
     let bad = |m: &str| {
         super::file_error(
             path,
@@ -200,12 +201,34 @@ fn matrix(path: &Path, d: &[u8], big: bool, max: usize) -> Result<Variable> {
     if dims.is_empty() {
         return Err(bad("no dimensions"));
     }
-    let rows = dims[0] as usize;
-    let cols = dims[1..].iter().product::<f64>().min(usize::MAX as f64) as usize;
     let name = match r.element(path)? {
         Some((1, n)) | Some((16, n)) => String::from_utf8_lossy(n).to_string(),
         _ => return Err(bad("no name")),
     };
+    Ok((class, complex, dims, name))
+}
+
+/// A variable's class, dimensions and name from the first bytes of its `miMATRIX` data (what `gearlab
+/// inspect` shows), or `None` where they do not hold them.
+pub(super) fn matrix_header(d: &[u8], big: bool) -> Option<(&'static str, Vec<usize>, String)> {
+    let mut r = Reader { b: d, at: 0, big, base: None };
+    let (class, complex, dims, name) = head(Path::new(""), &mut r, big).ok()?;
+    Some((if complex { "complex" } else { class }, dims.iter().map(|&d| d as usize).collect(), name))
+}
+
+fn matrix(path: &Path, d: &[u8], big: bool, max: usize) -> Result<Variable> {
+    let mut r = Reader { b: d, at: 0, big, base: None };
+    let bad = |m: &str| {
+        super::file_error(
+            path,
+            0,
+            format!("a variable is malformed: {m}"),
+            Some("save it again with `save -v7` or scipy.io.savemat"),
+        )
+    };
+    let (class, complex, dims, name) = head(path, &mut r, big)?;
+    let rows = dims[0] as usize;
+    let cols = dims[1..].iter().product::<f64>().min(usize::MAX as f64) as usize;
     let mut v = Variable { name, class, dims: (rows, cols), data: Vec::new(), complex };
     if v.is_numeric() {
         let Some((ty, real)) = r.element(path)? else { return Err(bad(&format!("`{}` has no values", v.name))) };
@@ -222,7 +245,7 @@ fn matrix(path: &Path, d: &[u8], big: bool, max: usize) -> Result<Variable> {
 /// Whether the bytes begin as a MATLAB level-4 MAT-file does: a matrix header whose type word `MOPT`
 /// (little- or big-endian) has M ≤ 4, O = 0, P ≤ 5, T ≤ 2, then rows, columns, imaginary flag (0 or 1)
 /// and the name's length.
-fn is_level4(b: &[u8]) -> bool {
+pub(super) fn is_level4(b: &[u8]) -> bool {
     let word = |i: usize, big: bool| -> Option<u32> {
         let s: [u8; 4] = b.get(i..i + 4)?.try_into().ok()?;
         Some(if big { u32::from_be_bytes(s) } else { u32::from_le_bytes(s) })

@@ -10,6 +10,7 @@ mod checks;
 mod csv;
 pub mod cwa;
 mod grid;
+pub mod inspect;
 pub mod mat;
 mod numbers;
 pub mod tdms;

@@ -158,6 +158,17 @@ fn fmt_chunk<R: Read>(path: &Path, c: &Chunks<R>, d: &[u8], container: &'static 
 
 /// The header up to the first byte of the samples: the format, the data chunk's length in bytes, and
 /// the reader positioned at its first byte.
+/// A WAV file's format and the bytes of its data the file holds (the data chunk's size, or less where the
+/// file ends first), from its chunks' headers (`gearlab inspect`).
+pub(super) fn format_of(path: &Path, f: std::fs::File) -> Result<(WavFormat, u64, bool)> {
+    use std::io::Seek;
+    let size = f.metadata().map_err(|e| super::read_error(path, "cannot read the WAV file", e))?.len();
+    let (w, n, mut c) = header(path, f)?;
+    let at = c.r.stream_position().map_err(|e| super::read_error(path, "cannot read the WAV file", e))?;
+    let held = n.min(size.saturating_sub(at));
+    Ok((w, held, held < n))
+}
+
 fn header<R: Read>(path: &Path, r: R) -> Result<(WavFormat, u64, Chunks<R>)> {
     let bad = |m: String| file_error(path, 0, m, Some("a RIFF/RIFX/RF64 WAVE file of PCM or float samples"));
     let io = |e: std::io::Error| super::read_error(path, "cannot read the WAV file", e);

@@ -19,15 +19,35 @@ use crate::recording::uff::Mode;
 pub fn bodies(angles_deg: &[f64], radii: &Radii, ring: bool) -> Vec<Body> {
     let even = |n: usize| (0..n).map(|k| k as f64 * std::f64::consts::TAU / n as f64).collect::<Vec<f64>>();
     let pins: Vec<f64> = angles_deg.iter().map(|a| a.to_radians()).collect();
-    let gear = |node: i64, name: &str, centre: [f64; 2], radius: f64, n: usize| Body { node, name: name.into(), centre, radius, rim: even(n), circle: true };
-    let mut out = vec![Body { node: 1, name: "carrier".into(), centre: [0.0, 0.0], radius: radii.carrier, rim: pins.clone(), circle: false }];
+    let gear = |node: i64, name: &str, centre: [f64; 2], radius: f64, n: usize| Body {
+        node,
+        name: name.into(),
+        centre,
+        radius,
+        rim: even(n),
+        circle: true,
+    };
+    let mut out = vec![Body {
+        node: 1,
+        name: "carrier".into(),
+        centre: [0.0, 0.0],
+        radius: radii.carrier,
+        rim: pins.clone(),
+        circle: false,
+    }];
     if ring {
         out.push(gear(2, "ring", [0.0, 0.0], radii.ring, 8));
     }
     out.push(gear(3, "sun", [0.0, 0.0], radii.sun, 8));
     for (n, psi) in pins.iter().enumerate() {
         let (s, c) = psi.sin_cos();
-        out.push(gear(4 + n as i64, &format!("planet{}", n + 1), [radii.carrier * c, radii.carrier * s], radii.planet, 6));
+        out.push(gear(
+            4 + n as i64,
+            &format!("planet{}", n + 1),
+            [radii.carrier * c, radii.carrier * s],
+            radii.planet,
+            6,
+        ));
     }
     out
 }
@@ -64,9 +84,13 @@ pub fn motions(bodies: &[Body], dofs: &[String], shape: &[C64]) -> Vec<Motion> {
         .collect()
 }
 
+/// A mode for [`modes_uff`]: number, frequency (Hz), damping ratio, pole where the shape is complex, and
+/// the shape on the coordinates.
+pub type ModeOut = (usize, f64, f64, Option<C64>, Vec<C64>);
+
 /// One UFF file: the header, the stage's geometry and every mode (`(number, frequency Hz, damping ratio,
 /// pole where the shape is complex, shape on `dofs`)`) as a dataset 55 of nodal translations.
-pub fn modes_uff(title: &str, bodies: &[Body], dofs: &[String], modes: &[(usize, f64, f64, Option<C64>, Vec<C64>)]) -> String {
+pub fn modes_uff(title: &str, bodies: &[Body], dofs: &[String], modes: &[ModeOut]) -> String {
     let mut geometry = String::new();
     write_geometry(&mut geometry, title, bodies);
     let zero = C64::new(0.0, 0.0);
@@ -77,7 +101,10 @@ pub fn modes_uff(title: &str, bodies: &[Body], dofs: &[String], modes: &[(usize,
             frequency_hz: *f,
             damping_ratio: *z,
             pole: *pole,
-            nodes: translations(bodies, &motions(bodies, dofs, shape)).into_iter().map(|(n, v)| (n, [v[0], v[1], v[2], zero, zero, zero])).collect(),
+            nodes: translations(bodies, &motions(bodies, dofs, shape))
+                .into_iter()
+                .map(|(n, v)| (n, [v[0], v[1], v[2], zero, zero, zero]))
+                .collect(),
         })
         .collect();
     crate::recording::uff::write55(title, &geometry, &list)
@@ -87,10 +114,18 @@ pub fn modes_uff(title: &str, bodies: &[Body], dofs: &[String], modes: &[(usize,
 /// …)`.
 pub fn radii_text(r: &Radii) -> String {
     let mm = |v: f64| crate::num::sig(v * 1e3, 4);
-    let list = format!("sun {} mm, planet {} mm, ring {} mm, pin circle {} mm", mm(r.sun), mm(r.planet), mm(r.ring), mm(r.carrier));
+    let list = format!(
+        "sun {} mm, planet {} mm, ring {} mm, pin circle {} mm",
+        mm(r.sun),
+        mm(r.planet),
+        mm(r.ring),
+        mm(r.carrier)
+    );
     match r.source {
         RadiiSource::Module => format!("base radii from the teeth and the module: {list}"),
-        RadiiSource::Teeth => format!("no module given: the teeth's proportions at a ring pitch radius of 100 mm ({list})"),
+        RadiiSource::Teeth => {
+            format!("no module given: the teeth's proportions at a ring pitch radius of 100 mm ({list})")
+        }
         RadiiSource::Schematic => format!("no teeth given: schematic radii ({list})"),
     }
 }

@@ -84,6 +84,28 @@ const TOC_RAW: u32 = 1 << 3;
 const TOC_INTERLEAVED: u32 = 1 << 5;
 const TOC_BIG_ENDIAN: u32 = 1 << 6;
 
+/// A data type's name, as NI's documentation calls it.
+pub fn type_name(t: u32) -> &'static str {
+    match t {
+        1 => "int8",
+        2 => "int16",
+        3 => "int32",
+        4 => "int64",
+        5 => "uint8",
+        6 => "uint16",
+        7 => "uint32",
+        8 => "uint64",
+        9 => "single",
+        10 => "double",
+        0x19 => "single with unit",
+        0x1A => "double with unit",
+        0x20 => "string",
+        0x21 => "boolean",
+        0x44 => "timestamp",
+        _ => "unknown-type",
+    }
+}
+
 /// Size in bytes of a fixed-size data type, and whether it is numeric.
 fn type_size(t: u32) -> Option<(usize, bool)> {
     Some(match t {
@@ -183,18 +205,10 @@ pub fn read_within(path: &Path, b: &[u8], max: usize, total: usize) -> Result<Ve
     if !b.starts_with(b"TDSm") {
         return Err(super::file_error(path, 0, "is not a TDMS file (no `TDSm` segment at its start)", None));
     }
-    // Channels by path; the active list of (path, data type, values per chunk). Each has a map from path
-    // to position, so a file of many objects is read in time linear in its size.
-    let mut channels: Vec<(String, Channel)> = Vec::new();
-    let mut channel_at: HashMap<String, usize> = HashMap::new();
-    let mut list: Vec<(String, u32, u64)> = Vec::new();
-    let mut list_at: HashMap<String, usize> = HashMap::new();
-    // The last raw-data index each object had, for "same as before".
-    let mut known: HashMap<String, (u32, u64)> = HashMap::new();
+    let mut meta = Meta::default();
     // Values read in all channels together, against `total`.
     let mut held = 0usize;
-    // DAQmx objects' raw-data indexes, and their scalers' values by channel (scaled at the end).
-    let mut daq_index: HashMap<String, daqmx::Index> = HashMap::new();
+    // DAQmx objects' scalers' values by channel (scaled at the end).
     let mut daq_values: HashMap<usize, daqmx::ScalerValues> = HashMap::new();
     let mut at = 0usize;
     while at < b.len() {
@@ -204,10 +218,7 @@ pub fn read_within(path: &Path, b: &[u8], max: usize, total: usize) -> Result<Ve
         if &lead[0..4] != b"TDSm" {
             return Err(bad(at, "a segment does not start with `TDSm`".into()));
         }
-        let toc = u32::from_le_bytes([lead[4], lead[5], lead[6], lead[7]]);
-        let big = toc & TOC_BIG_ENDIAN != 0;
-        let mut c = Cur { b, at: at + 12, big };
-        let (next, raw_off) = (c.u64().unwrap_or(0), c.u64().unwrap_or(0));
+        let (toc, big, next, raw_off) = lead_in(lead);
         let start = at + 28;
         // An unfinished last segment (next offset all ones) runs to the end of the file.
         let end = if next == u64::MAX { b.len() } else { start.saturating_add(next as usize) };
@@ -219,92 +230,22 @@ pub fn read_within(path: &Path, b: &[u8], max: usize, total: usize) -> Result<Ve
             ));
         }
         if toc & TOC_NEW_LIST != 0 {
-            list.clear();
-            list_at.clear();
+            meta.list.clear();
+            meta.list_at.clear();
         }
         if toc & TOC_META != 0 {
-            let mut m = Cur { b: &b[..end], at: start, big };
-            let short = |at: usize| bad(at, "the metadata ends early: the file is truncated or corrupt".into());
-            let n = m.u32().ok_or_else(|| short(at))?;
-            for _ in 0..n {
-                let p = m.string().ok_or_else(|| short(at))?;
-                let idx = m.u32().ok_or_else(|| short(at))?;
-                match idx {
-                    0xFFFF_FFFF => {}
-                    0 => {
-                        // Same index as before: the object (re)joins the list with it.
-                        let Some(&(t, count)) = known.get(&p) else {
-                            return Err(bad(at, format!("`{p}` reuses a raw-data index it never had")));
-                        };
-                        set(&mut list, &mut list_at, (p.clone(), t, count));
-                    }
-                    daqmx::FORMAT_CHANGING | daqmx::DIGITAL_LINE => {
-                        let ix = daqmx::index(&mut m, idx).map_err(|e| bad(at, e))?;
-                        set(&mut list, &mut list_at, (p.clone(), DAQMX_RAW, ix.count));
-                        known.insert(p.clone(), (DAQMX_RAW, ix.count));
-                        daq_index.insert(p.clone(), ix);
-                    }
-                    _ => {
-                        let t = m.u32().ok_or_else(|| short(at))?;
-                        let _dim = m.u32().ok_or_else(|| short(at))?;
-                        let count = m.u64().ok_or_else(|| short(at))?;
-                        if t == 0x20 {
-                            let _total = m.u64().ok_or_else(|| short(at))?;
-                        }
-                        set(&mut list, &mut list_at, (p.clone(), t, count));
-                        known.insert(p.clone(), (t, count));
-                    }
-                }
-                let np = m.u32().ok_or_else(|| short(at))?;
-                let mut props = Vec::new();
-                for _ in 0..np {
-                    let name = m.string().ok_or_else(|| short(at))?;
-                    let t = m.u32().ok_or_else(|| short(at))?;
-                    let v = match t {
-                        0x20 => Prop::Text(m.string().ok_or_else(|| short(at))?),
-                        0x21 => Prop::Bool(m.take(1).ok_or_else(|| short(at))?[0] != 0),
-                        0x44 => {
-                            let frac = m.u64().ok_or_else(|| short(at))?;
-                            let secs = m.u64().ok_or_else(|| short(at))? as i64;
-                            Prop::Time(secs, frac)
-                        }
-                        _ => Prop::Num(m.number(t).ok_or_else(|| {
-                            bad(at, format!("property `{name}` of `{p}` has the unknown type 0x{t:x}"))
-                        })?),
-                    };
-                    props.push((name, v));
-                }
-                let pp = parts(&p);
-                if pp.len() == 2 {
-                    match channel_at.get(&p) {
-                        Some(&k) => channels[k].1.props.extend(props),
-                        None => {
-                            channel_at.insert(p.clone(), channels.len());
-                            channels.push((
-                                p.clone(),
-                                Channel {
-                                    group: pp[0].clone(),
-                                    name: pp[1].clone(),
-                                    data: Vec::new(),
-                                    numeric: true,
-                                    props,
-                                    unread: None,
-                                },
-                            ))
-                        }
-                    }
-                }
-            }
+            read_meta(&mut Cur { b: &b[..end], at: start, big }, &mut meta, &|m| bad(at, m))?;
         }
+        let Meta { channels, channel_at, list, daq_index, .. } = &mut meta;
         if toc & TOC_RAW != 0 && list.iter().any(|l| l.1 == DAQMX_RAW) {
             let raw_at = raw_at.unwrap_or(end);
-            daqmx_segment(&list, &daq_index, &channel_at, (&b[raw_at..end], big), (&mut held, total), &mut daq_values)
+            daqmx_segment(list, daq_index, channel_at, (&b[raw_at..end], big), (&mut held, total), &mut daq_values)
                 .map_err(|m| bad(at, m))?;
         } else if toc & TOC_RAW != 0 && !list.is_empty() {
             let raw_at = raw_at.unwrap_or(end);
             let mut r = Cur { b: &b[..end], at: raw_at, big };
             let mut chunk = 0usize;
-            for (p, t, n) in &list {
+            for (p, t, n) in list.iter() {
                 let (size, _) = type_size(*t)
                     .ok_or_else(|| bad(at, format!("`{p}` has data type 0x{t:x}, which is not numeric")))?;
                 chunk = chunk.saturating_add(size.saturating_mul(usize::try_from(*n).unwrap_or(usize::MAX)));
@@ -327,13 +268,13 @@ pub fn read_within(path: &Path, b: &[u8], max: usize, total: usize) -> Result<Ve
                     let rows = list.first().map_or(0, |l| l.2);
                     for _ in 0..rows {
                         for ((p, t, _), k) in list.iter().zip(&index) {
-                            push(&mut channels, *k, p, *t, &mut r, max).map_err(|m| bad(at, m))?;
+                            push(channels, *k, p, *t, &mut r, max).map_err(|m| bad(at, m))?;
                         }
                     }
                 } else {
                     for ((p, t, n), k) in list.iter().zip(&index) {
                         for _ in 0..*n {
-                            push(&mut channels, *k, p, *t, &mut r, max).map_err(|m| bad(at, m))?;
+                            push(channels, *k, p, *t, &mut r, max).map_err(|m| bad(at, m))?;
                         }
                     }
                 }
@@ -345,6 +286,7 @@ pub fn read_within(path: &Path, b: &[u8], max: usize, total: usize) -> Result<Ve
         at = end;
     }
     // NI scaling (DAQmx scalers, and any channel stored unscaled with its scales).
+    let mut channels = meta.channels;
     for (k, (_, c)) in channels.iter_mut().enumerate() {
         let scalers = daq_values.remove(&k).unwrap_or_default();
         match daqmx::scaled(&c.props, &c.data, &scalers) {
@@ -357,6 +299,203 @@ pub fn read_within(path: &Path, b: &[u8], max: usize, total: usize) -> Result<Ve
         }
     }
     Ok(channels.into_iter().map(|c| c.1).collect())
+}
+
+/// A segment's lead-in (28 bytes): its table-of-contents flags, byte order, next-segment and raw-data
+/// offsets.
+fn lead_in(lead: &[u8]) -> (u32, bool, u64, u64) {
+    let toc = u32::from_le_bytes([lead[4], lead[5], lead[6], lead[7]]);
+    let big = toc & TOC_BIG_ENDIAN != 0;
+    let mut c = Cur { b: lead, at: 12, big };
+    (toc, big, c.u64().unwrap_or(0), c.u64().unwrap_or(0))
+}
+
+/// One channel of a file as its metadata describes it, without its values: the channel (no data), its
+/// data type and how many values it holds in all.
+pub struct ChannelInfo {
+    /// The channel, its properties (its `data` empty).
+    pub channel: Channel,
+    /// Its data type code (0x20 string, 0xFFFFFFFF DAQmx raw, else numeric).
+    pub data_type: u32,
+    /// Its values in all segments.
+    pub values: u64,
+}
+
+/// The channels of a TDMS file from its segments' lead-ins and metadata alone, reading no raw data (each
+/// segment's raw data is skipped by its offsets and counted from the object list): what `gearlab inspect`
+/// shows, in time and memory bounded by the metadata, whatever the file's size. A segment's metadata of
+/// more than `max_meta` bytes is refused.
+pub fn inspect_file(path: &Path, max_meta: u64) -> Result<Vec<ChannelInfo>> {
+    use std::io::{Read, Seek, SeekFrom};
+    let fail = |e: std::io::Error| super::read_error(path, "cannot read the TDMS file", e);
+    let mut f = std::fs::File::open(path).map_err(fail)?;
+    let size = f.metadata().map_err(fail)?.len();
+    let bad = |at: u64, m: String| {
+        super::file_error(
+            path,
+            0,
+            format!("{m} (segment at byte {at})"),
+            Some("a .tdms file as LabVIEW or nptdms writes it"),
+        )
+    };
+    let mut meta = Meta::default();
+    let mut counts: HashMap<String, u64> = HashMap::new();
+    let mut at = 0u64;
+    while at < size {
+        let mut lead = [0u8; 28];
+        f.seek(SeekFrom::Start(at)).map_err(fail)?;
+        f.read_exact(&mut lead)
+            .map_err(|_| bad(at, "the file ends inside a segment's lead-in: it is truncated".into()))?;
+        if &lead[0..4] != b"TDSm" {
+            return Err(if at == 0 {
+                super::file_error(path, 0, "is not a TDMS file (no `TDSm` segment at its start)", None)
+            } else {
+                bad(at, "a segment does not start with `TDSm`".into())
+            });
+        }
+        let (toc, big, next, raw_off) = lead_in(&lead);
+        let start = at + 28;
+        let end = if next == u64::MAX { size } else { start.saturating_add(next) };
+        if end > size || raw_off > end - start {
+            return Err(bad(
+                at,
+                format!("a segment announces {next} bytes but {} follow: the file is truncated", size - start),
+            ));
+        }
+        if toc & TOC_NEW_LIST != 0 {
+            meta.list.clear();
+            meta.list_at.clear();
+        }
+        if toc & TOC_META != 0 {
+            if raw_off > max_meta {
+                return Err(bad(at, format!("the segment's metadata is {raw_off} bytes, past the {max_meta} read")));
+            }
+            let mut b = vec![0u8; raw_off as usize];
+            f.read_exact(&mut b).map_err(fail)?;
+            read_meta(&mut Cur { b: &b, at: 0, big }, &mut meta, &|m| bad(at, m))?;
+        }
+        if toc & TOC_RAW != 0 && !meta.list.is_empty() {
+            let bytes = (end - start - raw_off) as usize;
+            let chunk = if meta.list.iter().any(|l| l.1 == DAQMX_RAW) {
+                let ixs: Vec<&daqmx::Index> = meta.list.iter().filter_map(|l| meta.daq_index.get(&l.0)).collect();
+                daqmx::chunk_bytes(&ixs).unwrap_or(0)
+            } else {
+                meta.list
+                    .iter()
+                    .map(|(_, t, n)| type_size(*t).map_or(0, |s| s.0).saturating_mul(*n as usize))
+                    .fold(0, usize::saturating_add)
+            };
+            let chunks = bytes.checked_div(chunk).unwrap_or(0) as u64;
+            for (p, _, n) in &meta.list {
+                *counts.entry(p.clone()).or_default() += chunks.saturating_mul(*n);
+            }
+        }
+        if next == u64::MAX {
+            break;
+        }
+        at = end;
+    }
+    let types: HashMap<String, u32> = meta.known.iter().map(|(p, (t, _))| (p.clone(), *t)).collect();
+    Ok(meta
+        .channels
+        .into_iter()
+        .map(|(p, channel)| ChannelInfo {
+            data_type: types.get(&p).copied().unwrap_or(0xFFFF_FFFF),
+            values: counts.get(&p).copied().unwrap_or(0),
+            channel,
+        })
+        .collect())
+}
+
+/// What a file's metadata has told so far: the channels by path, the active object list of (path, data
+/// type, values per chunk) with each path's position, the last raw-data index of each object (for "same as
+/// before") and the DAQmx objects' indexes.
+#[derive(Default)]
+struct Meta {
+    channels: Vec<(String, Channel)>,
+    channel_at: HashMap<String, usize>,
+    list: Vec<(String, u32, u64)>,
+    list_at: HashMap<String, usize>,
+    known: HashMap<String, (u32, u64)>,
+    daq_index: HashMap<String, daqmx::Index>,
+}
+
+/// One segment's metadata (the cursor at its start): objects, raw-data indexes and properties into `meta`.
+fn read_meta(m: &mut Cur, meta: &mut Meta, bad: &dyn Fn(String) -> crate::error::Error) -> Result<()> {
+    let Meta { channels, channel_at, list, list_at, known, daq_index } = meta;
+    let short = || bad("the metadata ends early: the file is truncated or corrupt".into());
+    let n = m.u32().ok_or_else(&short)?;
+    for _ in 0..n {
+        let p = m.string().ok_or_else(&short)?;
+        let idx = m.u32().ok_or_else(&short)?;
+        match idx {
+            0xFFFF_FFFF => {}
+            0 => {
+                // Same index as before: the object (re)joins the list with it.
+                let Some(&(t, count)) = known.get(&p) else {
+                    return Err(bad(format!("`{p}` reuses a raw-data index it never had")));
+                };
+                set(list, list_at, (p.clone(), t, count));
+            }
+            daqmx::FORMAT_CHANGING | daqmx::DIGITAL_LINE => {
+                let ix = daqmx::index(m, idx).map_err(bad)?;
+                set(list, list_at, (p.clone(), DAQMX_RAW, ix.count));
+                known.insert(p.clone(), (DAQMX_RAW, ix.count));
+                daq_index.insert(p.clone(), ix);
+            }
+            _ => {
+                let t = m.u32().ok_or_else(&short)?;
+                let _dim = m.u32().ok_or_else(&short)?;
+                let count = m.u64().ok_or_else(&short)?;
+                if t == 0x20 {
+                    let _total = m.u64().ok_or_else(&short)?;
+                }
+                set(list, list_at, (p.clone(), t, count));
+                known.insert(p.clone(), (t, count));
+            }
+        }
+        let np = m.u32().ok_or_else(&short)?;
+        let mut props = Vec::new();
+        for _ in 0..np {
+            let name = m.string().ok_or_else(&short)?;
+            let t = m.u32().ok_or_else(&short)?;
+            let v = match t {
+                0x20 => Prop::Text(m.string().ok_or_else(&short)?),
+                0x21 => Prop::Bool(m.take(1).ok_or_else(&short)?[0] != 0),
+                0x44 => {
+                    let frac = m.u64().ok_or_else(&short)?;
+                    let secs = m.u64().ok_or_else(&short)? as i64;
+                    Prop::Time(secs, frac)
+                }
+                _ => Prop::Num(
+                    m.number(t)
+                        .ok_or_else(|| bad(format!("property `{name}` of `{p}` has the unknown type 0x{t:x}")))?,
+                ),
+            };
+            props.push((name, v));
+        }
+        let pp = parts(&p);
+        if pp.len() == 2 {
+            match channel_at.get(&p) {
+                Some(&k) => channels[k].1.props.extend(props),
+                None => {
+                    channel_at.insert(p.clone(), channels.len());
+                    channels.push((
+                        p.clone(),
+                        Channel {
+                            group: pp[0].clone(),
+                            name: pp[1].clone(),
+                            data: Vec::new(),
+                            numeric: true,
+                            props,
+                            unread: None,
+                        },
+                    ))
+                }
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The data type code that marks a DAQmx object in the list.

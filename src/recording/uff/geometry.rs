@@ -131,7 +131,14 @@ mod tests {
     use super::*;
 
     fn wheel() -> Body {
-        Body { node: 3, name: "sun".into(), centre: [0.0, 0.0], radius: 0.5, rim: vec![0.0, std::f64::consts::FRAC_PI_2], circle: true }
+        Body {
+            node: 3,
+            name: "sun".into(),
+            centre: [0.0, 0.0],
+            radius: 0.5,
+            rim: vec![0.0, std::f64::consts::FRAC_PI_2],
+            circle: true,
+        }
     }
 
     #[test]

@@ -20,6 +20,7 @@
 //! bytes ([`read_bytes`]).
 
 pub mod geometry;
+pub(super) mod inspect;
 mod modes;
 mod types;
 mod write;

@@ -127,7 +127,8 @@ fn read55(path: &Path, lines: &[&str], a: usize, b: usize) -> Result<Mode> {
 pub fn write55(title: &str, geometry: &str, modes: &[Mode]) -> String {
     let mut s = write_header(title);
     s.push_str(geometry);
-    let per = if modes.iter().all(|m| m.nodes.iter().all(|(_, v)| v[3..].iter().all(|c| c.norm() == 0.0))) { 3 } else { 6 };
+    let per =
+        if modes.iter().all(|m| m.nodes.iter().all(|(_, v)| v[3..].iter().all(|c| c.norm() == 0.0))) { 3 } else { 6 };
     for m in modes {
         let complex = m.pole.is_some();
         let _ = writeln!(s, "{:>6}\n{:>6}", -1, 55);
