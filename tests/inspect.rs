@@ -4,6 +4,8 @@
 //! writes it named by its type; and a 2 GiB TDMS file (sparse: its raw data never written) inspected from
 //! its metadata.
 
+mod common;
+
 use gearlab::recording::inspect::{inspect, Inspection};
 use std::path::Path;
 
@@ -179,13 +181,7 @@ fn every_uff_58_function_type_written_by_pyuff_is_named_by_its_type() {
     let script = format!(
         "import sys, numpy as np, pyuff\nu = pyuff.UFF(sys.argv[1])\nfor t in {types:?}:\n    d = pyuff.prepare_58(func_type=t, rsp_node=3, rsp_dir=1, ref_node=2, ref_dir=2, ord_data_type=4 if t in (1, 2, 6, 9) else 6, abscissa_spacing=1, abscissa_min=0.0, abscissa_inc=0.5, data=np.arange(1, 11 + t, dtype=float) * (1.0 if t in (1, 2, 6, 9) else (1 + 1j)), id1='fn%d' % t, rsp_ent_name='sun', ref_ent_name='ring')\n    u.write_sets(d, mode='add')\n"
     );
-    let run = std::process::Command::new("python3").args(["-c", &script, p.to_str().unwrap()]).output().unwrap();
-    if !run.status.success() {
-        let why = String::from_utf8_lossy(&run.stderr);
-        assert!(
-            std::env::var("GEARLAB_REQUIRE_PYUFF").is_err(),
-            "GEARLAB_REQUIRE_PYUFF is set but pyuff did not run: {why}"
-        );
+    if common::with_pyuff(&["-c", &script, p.to_str().unwrap()]).is_none() {
         return;
     }
     let i = of(&p);

@@ -17,25 +17,11 @@ fn oscillator(f: f64) -> C64 {
     C64::new(1.0, 0.0) / C64::new(K - M * w * w, C * w)
 }
 
-/// Runs a Python script on a file with pyuff: its output, or `None` where pyuff is missing (a failure
-/// when `GEARLAB_REQUIRE_PYUFF` is set, with Python's error).
+mod common;
+
+/// Runs a Python script on a file with pyuff: its output, or `None` where pyuff is missing.
 fn pyuff(script: &str, path: &Path) -> Option<std::process::Output> {
-    let out = std::process::Command::new("python3").args(["-c", script, path.to_str().unwrap()]).output();
-    match out {
-        Ok(o) if o.status.success() => Some(o),
-        other => {
-            let why = match &other {
-                Ok(o) => String::from_utf8_lossy(&o.stderr).to_string(),
-                Err(e) => e.to_string(),
-            };
-            assert!(
-                std::env::var("GEARLAB_REQUIRE_PYUFF").is_err(),
-                "GEARLAB_REQUIRE_PYUFF is set but pyuff did not run: {why}"
-            );
-            eprintln!("pyuff not available ({why}): checked by gearlab's reader only");
-            None
-        }
-    }
+    common::with_pyuff(&["-c", script, path.to_str().unwrap()])
 }
 
 /// How the tests read a UFF file's time responses as a recording.
@@ -237,19 +223,10 @@ fn the_modal_reports_geometry_and_modes_are_read_by_pyuff_to_the_models_shapes()
         let path = out.join(format!("files/{}/modes.uff", a["id"].as_str().unwrap()));
         let text = std::fs::read_to_string(&path).unwrap();
         assert_eq!(text.lines().filter(|l| l.trim() == "55").count(), modes.len());
-        let run = std::process::Command::new("python3")
-            .args(["tests/oracles/uff_geometry.py", path.to_str().unwrap(), &dofs.join(",")])
-            .output()
-            .unwrap();
-        if !run.status.success() {
-            let why = String::from_utf8_lossy(&run.stderr);
-            assert!(
-                std::env::var("GEARLAB_REQUIRE_PYUFF").is_err(),
-                "GEARLAB_REQUIRE_PYUFF is set but pyuff did not run: {why}"
-            );
-            eprintln!("pyuff not available ({why}): the geometry is checked by gearlab's tests only");
+        let Some(run) = common::with_pyuff(&["tests/oracles/uff_geometry.py", path.to_str().unwrap(), &dofs.join(",")])
+        else {
             return;
-        }
+        };
         let o: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
         // One global Cartesian system, the identity; every node displaced in it.
         assert_eq!(o["cs"], serde_json::json!([[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, 0.0]]]));
@@ -438,18 +415,13 @@ fn identified_modes_and_syntheses_are_read_by_pyuff_to_the_results() {
         .unwrap();
     let coords: Vec<&str> = a["model"]["coordinates"].as_array().unwrap().iter().map(|c| c.as_str().unwrap()).collect();
     let dir = out.join(format!("files/{}", a["id"].as_str().unwrap()));
-    let run = std::process::Command::new("python3")
-        .args(["tests/oracles/uff_geometry.py", dir.join("identified-modes.uff").to_str().unwrap(), &coords.join(",")])
-        .output()
-        .unwrap();
-    if !run.status.success() {
-        let why = String::from_utf8_lossy(&run.stderr);
-        assert!(
-            std::env::var("GEARLAB_REQUIRE_PYUFF").is_err(),
-            "GEARLAB_REQUIRE_PYUFF is set but pyuff did not run: {why}"
-        );
+    let Some(run) = common::with_pyuff(&[
+        "tests/oracles/uff_geometry.py",
+        dir.join("identified-modes.uff").to_str().unwrap(),
+        &coords.join(","),
+    ]) else {
         return;
-    }
+    };
     let o: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
     let modes = a["modes"].as_array().unwrap();
     let got = o["modes"].as_array().unwrap();

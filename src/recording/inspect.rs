@@ -8,34 +8,7 @@ use serde::Serialize;
 use std::io::{BufRead, Read, Seek, SeekFrom};
 use std::path::Path;
 
-/// One dataset, channel or variable.
-#[derive(Debug, Clone, Default, Serialize, PartialEq)]
-pub struct Entry {
-    /// Its name (a UFF ID line 1, a TDMS `group/channel`, a MAT variable, a CSV column).
-    pub name: String,
-    /// What it is: `time response (type 1)`, `int16 samples`, `double matrix`, …
-    pub kind: String,
-    /// Values (samples, spectral lines, nodes, elements).
-    pub length: u64,
-    /// Sample rate, Hz, where it is even and stated.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub rate_hz: Option<f64>,
-    /// The abscissa's meaning, unit and step (UFF).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub abscissa: Option<String>,
-    /// The values' unit.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub units: Option<String>,
-    /// The response (UFF: name, node, direction).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub response: Option<String>,
-    /// The reference (UFF: name, node, direction).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub reference: Option<String>,
-    /// How the values are stored (`real double`, `int16`, `4 complex values a node`, dimensions).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub value_type: Option<String>,
-}
+pub use super::contents::Entry;
 
 /// What a file holds.
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -189,18 +162,7 @@ fn mat(path: &Path, i: &mut Inspection) -> Result<()> {
         );
         return Ok(());
     }
-    let big = match &head[126..128] {
-        b"IM" => false,
-        b"MI" => true,
-        _ => {
-            return Err(super::file_error(
-                path,
-                0,
-                "is not a MAT-file level 5 (no endian indicator at bytes 126–127)",
-                None,
-            ))
-        }
-    };
+    let big = super::mat::level5_big_endian(path, &head[..n])?;
     i.format = "MAT level 5".into();
     i.header = Some(String::from_utf8_lossy(&head[..116]).trim_end_matches([' ', '\0']).to_string());
     let u32_at = |b: &[u8], k: usize| {
@@ -232,23 +194,7 @@ fn mat(path: &Path, i: &mut Inspection) -> Result<()> {
         }
         let mut d = vec![0u8; len.min(4096) as usize];
         f.read_exact(&mut d).map_err(io)?;
-        let body = match ty {
-            14 => Some(d),
-            15 => {
-                let mut out = vec![0u8; 4096];
-                let mut z = flate2::read::ZlibDecoder::new(d.as_slice());
-                let mut got = 0;
-                while got < out.len() {
-                    match z.read(&mut out[got..]) {
-                        Ok(0) | Err(_) => break,
-                        Ok(k) => got += k,
-                    }
-                }
-                out.truncate(got);
-                (u32_at(&out, 0) == Some(14)).then(|| out[8.min(out.len())..].to_vec())
-            }
-            _ => None,
-        };
+        let body = matrix_bytes(ty, d, &u32_at);
         if let Some((class, dims, name)) = body.as_deref().and_then(|b| super::mat::matrix_header(b, big)) {
             i.entries.push(Entry {
                 name,
@@ -263,6 +209,28 @@ fn mat(path: &Path, i: &mut Inspection) -> Result<()> {
         at += 8 + len + if ty == 14 { (8 - len % 8) % 8 } else { 0 };
     }
     Ok(())
+}
+
+/// The first bytes of a level-5 element's `miMATRIX` data: as they are (type 14), or the start of a
+/// compressed element (15) inflated, 4 KiB at most.
+fn matrix_bytes(ty: u32, d: Vec<u8>, u32_at: &dyn Fn(&[u8], usize) -> Option<u32>) -> Option<Vec<u8>> {
+    match ty {
+        14 => Some(d),
+        15 => {
+            let mut out = vec![0u8; 4096];
+            let mut z = flate2::read::ZlibDecoder::new(d.as_slice());
+            let mut got = 0;
+            while got < out.len() {
+                match z.read(&mut out[got..]) {
+                    Ok(0) | Err(_) => break,
+                    Ok(k) => got += k,
+                }
+            }
+            out.truncate(got);
+            (u32_at(&out, 0) == Some(14)).then(|| out[8.min(out.len())..].to_vec())
+        }
+        _ => None,
+    }
 }
 
 /// A level-4 MAT-file's matrices from their 20-byte headers (type MOPT, rows, columns, imaginary flag,

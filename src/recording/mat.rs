@@ -242,6 +242,20 @@ fn matrix(path: &Path, d: &[u8], big: bool, max: usize) -> Result<Variable> {
     Ok(v)
 }
 
+/// Whether a level-5 MAT-file's 128-byte header (`head`) says big-endian (`MI`) or little-endian (`IM`).
+pub(super) fn level5_big_endian(path: &Path, head: &[u8]) -> Result<bool> {
+    match head.get(126..128) {
+        Some(b"IM") => Ok(false),
+        Some(b"MI") => Ok(true),
+        _ => Err(super::file_error(
+            path,
+            0,
+            "is not a MAT-file level 5 (no endian indicator at bytes 126–127)",
+            Some("a MAT-file level 5 starts with `MATLAB 5.0 MAT-file` and ends its header with `IM`"),
+        )),
+    }
+}
+
 /// Whether the bytes begin as a MATLAB level-4 MAT-file does: a matrix header whose type word `MOPT`
 /// (little- or big-endian) has M ≤ 4, O = 0, P ≤ 5, T ≤ 2, then rows, columns, imaginary flag (0 or 1)
 /// and the name's length.
@@ -362,18 +376,7 @@ pub fn read(path: &Path, bytes: &[u8], max: usize) -> Result<Vec<Variable>> {
     {
         return read_v73(path, bytes, max);
     }
-    let big = match &bytes[126..128] {
-        b"IM" => false,
-        b"MI" => true,
-        _ => {
-            return Err(super::file_error(
-                path,
-                0,
-                "is not a MAT-file level 5 (no endian indicator at bytes 126–127)",
-                Some("a MAT-file level 5 starts with `MATLAB 5.0 MAT-file` and ends its header with `IM`"),
-            ));
-        }
-    };
+    let big = level5_big_endian(path, bytes)?;
     let mut r = Reader { b: &bytes[128..], at: 0, big, base: Some(128) };
     let mut out: Vec<Variable> = Vec::new();
     let left = |out: &[Variable]| max.saturating_sub(out.iter().map(|v| v.data.len()).sum());

@@ -7,6 +7,7 @@
 //! achieved against the nominal rate reported.
 
 mod checks;
+pub mod contents;
 mod csv;
 pub mod cwa;
 mod grid;

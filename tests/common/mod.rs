@@ -65,3 +65,25 @@ pub fn numpy_oracle(script: &str, input: &serde_json::Value) -> Option<serde_jso
     }
     Some(serde_json::from_slice(&o.stdout).unwrap())
 }
+
+/// Runs python3 with `args` where pyuff is needed: its output, or `None` where Python or pyuff is missing
+/// (a failure when `GEARLAB_REQUIRE_PYUFF` is set, with Python's error).
+#[allow(dead_code)] // not every test binary that shares this module runs pyuff
+pub fn with_pyuff(args: &[&str]) -> Option<std::process::Output> {
+    let out = std::process::Command::new("python3").args(args).output();
+    match out {
+        Ok(o) if o.status.success() => Some(o),
+        other => {
+            let why = match &other {
+                Ok(o) => String::from_utf8_lossy(&o.stderr).to_string(),
+                Err(e) => e.to_string(),
+            };
+            assert!(
+                std::env::var("GEARLAB_REQUIRE_PYUFF").is_err(),
+                "GEARLAB_REQUIRE_PYUFF is set but pyuff did not run: {why}"
+            );
+            eprintln!("pyuff not available ({why}): checked by gearlab's reader only");
+            None
+        }
+    }
+}

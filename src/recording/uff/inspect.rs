@@ -4,7 +4,7 @@
 
 use super::{bad, cols, function_type_name, text};
 use crate::error::Result;
-use crate::recording::inspect::Entry;
+use crate::recording::contents::Entry;
 use std::io::{BufRead, BufReader, Read, Seek};
 use std::path::Path;
 
@@ -65,23 +65,8 @@ pub fn inspect(path: &Path) -> Result<(Option<String>, Vec<Entry>, Vec<String>)>
         // The rest of the dataset: a 58b's bytes skipped, any other's lines counted up to its `-1`.
         let mut rest = 0usize;
         if binary {
-            let rec7 = lines[6].as_str();
-            let num = |a: usize, z: usize| cols(rec7, a, z).parse::<u64>().unwrap_or(0);
-            let (ord, count, spacing) = (num(0, 10), num(10, 20), num(20, 30));
-            let bytes = count
-                * (if matches!(ord, 2 | 5) { 4 } else { 8 })
-                * ((if matches!(ord, 5 | 6) { 2 } else { 1 }) + u64::from(spacing == 0));
             let pos = r.stream_position().map_err(io)?;
-            if bytes > size - pos {
-                return Err(bad(
-                    path,
-                    lineno,
-                    format!(
-                        "the 58b dataset holds {bytes} bytes of values but {} follow: the file is truncated",
-                        size - pos
-                    ),
-                ));
-            }
+            let bytes = payload_58b(path, &lines[6], size - pos, lineno)?;
             r.seek_relative(bytes as i64).map_err(io)?;
         }
         if want != usize::MAX {
@@ -145,6 +130,24 @@ fn found(
         _ => warnings.push(format!("dataset {kind} at line {at} is not read by gearlab (skipped)")),
     }
     Ok(())
+}
+
+/// The bytes of a 58b dataset's values, from its record 7 (values, real or complex, even or not; writers
+/// disagree on the 58b line's count), checked against the `left` bytes of the file.
+fn payload_58b(path: &Path, rec7: &str, left: u64, lineno: usize) -> Result<u64> {
+    let num = |a: usize, z: usize| cols(rec7, a, z).parse::<u64>().unwrap_or(0);
+    let (ord, count, spacing) = (num(0, 10), num(10, 20), num(20, 30));
+    let bytes = count
+        .saturating_mul(if matches!(ord, 2 | 5) { 4 } else { 8 })
+        .saturating_mul((if matches!(ord, 5 | 6) { 2 } else { 1 }) + u64::from(spacing == 0));
+    if bytes > left {
+        return Err(bad(
+            path,
+            lineno,
+            format!("the 58b dataset holds {bytes} bytes of values but {left} follow: the file is truncated"),
+        ));
+    }
+    Ok(bytes)
 }
 
 /// A dataset 58's entry from its records 1–11.
