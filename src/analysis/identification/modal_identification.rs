@@ -713,7 +713,7 @@ pub fn present(r: &Results) -> Vec<Block> {
     diag.backdrop = Some(Backdrop { label: "Summed FRF (dB re 1 m/N)".into(), points: r.frequencies_hz.iter().copied().zip(r.summed_frf_db.iter().copied()).collect() });
     diag.marks = r.modes.iter().map(|md| Mark { at: (md.frequency_hz, md.order as f64), label: md.mode.to_string() }).collect();
     blocks.push(Block::Figures {
-        caption: format!("Stabilisation diagram: the poles of every model order (● reddish purple: stable in every criterion; ○ blue: stable in frequency only{}; · grey: new), the summed FRF behind in light grey on the right-hand axis, and the selected poles circled in black with their mode numbers", if m > 1 { "; ◇ green: in frequency and damping; × orange: in frequency and vector" } else { "" }),
+        caption: format!("Stabilisation diagram: the poles of every model order (● reddish purple: stable in every criterion; ○ blue: stable in frequency only{}; · grey: new), the summed FRF behind in light grey on the right-hand axis{}", if m > 1 { "; ◇ green: in frequency and damping; × orange: in frequency and vector" } else { "" }, if r.modes.is_empty() { "; no pole was selected" } else { ", and the selected poles circled in black with their mode numbers" }),
         plots: vec![Plot::Xy(diag)],
     });
     let fits: Vec<Plot> = r
