@@ -10,6 +10,8 @@
 //!   bearing stiffness from the MAC-paired frequencies;
 //! - on the single-reference FRFs over 20–2000 Hz, sdypy-EMA's LSCF finds the same frequencies within 0.1 %.
 
+mod common;
+
 use std::path::Path;
 
 fn results(spec: &Path, out: &Path) -> serde_json::Value {
@@ -98,23 +100,9 @@ fn lscf_agrees_with_sdypy_ema_on_the_same_frfs() {
     assert!(ours.len() >= 8, "{ours:?}");
     let list: Vec<String> = ours.iter().map(|m| m.0.to_string()).collect();
     let uff = out.join("files/planet-test/receptances.uff");
-    let py = std::process::Command::new("python3")
-        .args(["tests/oracles/sdypy_lscf.py", uff.to_str().unwrap(), "20", "2000", "60", &list.join(",")])
-        .output();
-    let o = match py {
-        Ok(o) if o.status.success() => o,
-        other => {
-            let why = match &other {
-                Ok(o) => String::from_utf8_lossy(&o.stderr).to_string(),
-                Err(e) => e.to_string(),
-            };
-            assert!(
-                std::env::var("GEARLAB_REQUIRE_SDYPY").is_err(),
-                "GEARLAB_REQUIRE_SDYPY is set but sdypy-EMA did not run: {why}"
-            );
-            eprintln!("sdypy-EMA not available ({why}): the comparison was skipped");
-            return;
-        }
+    let args = ["tests/oracles/sdypy_lscf.py", uff.to_str().unwrap(), "20", "2000", "60", &list.join(",")];
+    let Some(o) = common::with_python("sdypy.EMA", "GEARLAB_REQUIRE_SDYPY", &args) else {
+        return;
     };
     let theirs: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let tf: Vec<f64> = theirs["frequency_hz"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();

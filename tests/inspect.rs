@@ -178,8 +178,10 @@ fn every_uff_58_function_type_written_by_pyuff_is_named_by_its_type() {
     let t = tempfile::tempdir().unwrap();
     let p = t.path().join("types.uff");
     let types = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27];
+    // pyuff writes types 0, 1, 2, 3, 4, 6 and 9 itself; the others are its type-0 dataset with record 6's
+    // first field (I5, the format's fixed columns) set to the type, as acquisition software writes them.
     let script = format!(
-        "import sys, numpy as np, pyuff\nu = pyuff.UFF(sys.argv[1])\nfor t in {types:?}:\n    d = pyuff.prepare_58(func_type=t, rsp_node=3, rsp_dir=1, ref_node=2, ref_dir=2, ord_data_type=4 if t in (1, 2, 6, 9) else 6, abscissa_spacing=1, abscissa_min=0.0, abscissa_inc=0.5, data=np.arange(1, 11 + t, dtype=float) * (1.0 if t in (1, 2, 6, 9) else (1 + 1j)), id1='fn%d' % t, rsp_ent_name='sun', ref_ent_name='ring')\n    u.write_sets(d, mode='add')\n"
+        "import sys, numpy as np, pyuff\nu = pyuff.UFF(sys.argv[1])\nfor t in {types:?}:\n    r = t in (1, 2, 6, 9)\n    n = 10 + t\n    d = pyuff.prepare_58(func_type=t if t in (0, 1, 2, 3, 4, 6, 9) else 0, rsp_node=3, rsp_dir=1, ref_node=2, ref_dir=2, ord_data_type=4 if r else 6, abscissa_spacing=1, abscissa_min=0.0, abscissa_inc=0.5, abscissa_spec_data_type=18, ordinate_spec_data_type=12, orddenom_spec_data_type=13, z_axis_spec_data_type=0, data=np.arange(1, n + 1, dtype=float) * (1.0 if r else (1 + 1j)), x=0.5 * np.arange(n), id1='fn%d' % t, rsp_ent_name='sun', ref_ent_name='ring')\n    u.write_sets(d, mode='add')\nlines = open(sys.argv[1]).read().split('\\n')\nfor k, l in enumerate(lines):\n    if l.startswith('fn'):\n        lines[k + 5] = '%5i' % int(l.split()[0][2:]) + lines[k + 5][5:]\nopen(sys.argv[1], 'w').write('\\n'.join(lines))\n"
     );
     if common::with_pyuff(&["-c", &script, p.to_str().unwrap()]).is_none() {
         return;

@@ -2,6 +2,8 @@
 //! quantities named, JUnit XML, the difference report, `--accept`, and bad goldens refused clearly with
 //! nothing written.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -120,16 +122,10 @@ suites = list(x)\n\
 cases = [c for s in suites for c in s]\n\
 fails = [(s.name, c.name) for s in suites for c in s if c.result and isinstance(c.result[0], junitparser.Failure)]\n\
 print(len(suites), len(cases), fails)\n";
-    let o = Command::new("python3").arg("-c").arg(script).arg(file).output();
-    match o {
-        Ok(o) if o.status.success() => {
-            let out = String::from_utf8_lossy(&o.stdout);
-            assert!(out.trim().starts_with("3 ") && out.contains("[('campbell-four-planet', 'campbell')]"), "{out}");
-        }
-        other => {
-            assert!(std::env::var_os("GEARLAB_REQUIRE_JUNITPARSER").is_none(), "junitparser failed: {other:?}");
-            eprintln!("SKIPPED: python3 with junitparser not available");
-        }
+    let f = file.to_str().unwrap();
+    if let Some(o) = common::with_python("junitparser", "GEARLAB_REQUIRE_JUNITPARSER", &["-c", script, f]) {
+        let out = String::from_utf8_lossy(&o.stdout);
+        assert!(out.trim().starts_with("3 ") && out.contains("[('campbell-four-planet', 'campbell')]"), "{out}");
     }
 }
 

@@ -60,6 +60,10 @@ pub fn numpy_oracle(script: &str, input: &serde_json::Value) -> Option<serde_jso
     if !o.status.success() {
         let why = String::from_utf8_lossy(&o.stderr);
         assert!(!required, "GEARLAB_REQUIRE_NUMPY is set but the oracle failed: {why}");
+        // Where numpy imports, the oracle's failure is the test's, never a silent skip.
+        let importable =
+            Command::new("python3").args(["-c", "import numpy"]).output().is_ok_and(|o| o.status.success());
+        assert!(!importable, "numpy is installed but the oracle {script} failed: {why}");
         eprintln!("numpy not available ({why}): the comparison was skipped");
         return None;
     }
@@ -70,6 +74,14 @@ pub fn numpy_oracle(script: &str, input: &serde_json::Value) -> Option<serde_jso
 /// (a failure when `GEARLAB_REQUIRE_PYUFF` is set, with Python's error).
 #[allow(dead_code)] // not every test binary that shares this module runs pyuff
 pub fn with_pyuff(args: &[&str]) -> Option<std::process::Output> {
+    with_python("pyuff", "GEARLAB_REQUIRE_PYUFF", args)
+}
+
+/// Runs python3 with `args` where the Python `module` is needed: its output, or `None` (said on stderr)
+/// where Python or the module is missing. A failure where `require` is set in the environment (CI), and
+/// wherever the module imports: then the script's failure is the test's, never a silent skip.
+#[allow(dead_code)] // not every test binary that shares this module runs Python
+pub fn with_python(module: &str, require: &str, args: &[&str]) -> Option<std::process::Output> {
     let out = std::process::Command::new("python3").args(args).output();
     match out {
         Ok(o) if o.status.success() => Some(o),
@@ -78,11 +90,13 @@ pub fn with_pyuff(args: &[&str]) -> Option<std::process::Output> {
                 Ok(o) => String::from_utf8_lossy(&o.stderr).to_string(),
                 Err(e) => e.to_string(),
             };
-            assert!(
-                std::env::var("GEARLAB_REQUIRE_PYUFF").is_err(),
-                "GEARLAB_REQUIRE_PYUFF is set but pyuff did not run: {why}"
-            );
-            eprintln!("pyuff not available ({why}): checked by gearlab's reader only");
+            assert!(std::env::var(require).is_err(), "{require} is set but {module} did not run: {why}");
+            let importable = std::process::Command::new("python3")
+                .args(["-c", &format!("import {module}")])
+                .output()
+                .is_ok_and(|o| o.status.success());
+            assert!(!importable, "{module} is installed but the script failed: {why}");
+            eprintln!("{module} not available ({why}): the comparison was skipped");
             None
         }
     }
