@@ -111,6 +111,10 @@ analyses:
     # Up to order 24: from order 30 on a spurious pole, stable over 20 orders, settles 0.9 Hz below the
     # 298.7 Hz mode (the MAC leaves it unpaired).
     max_order: 24
+    # The sun and ring see the 162.5/162.9 Hz pair as one pole that wanders 0.2 Hz from order to order:
+    # clustered (the default) it would count as a mode, and so would a pole settling at 297.8 Hz; the runs
+    # of poles stable in every criterion over 5 orders reject both (the carrier test separates the pair).
+    selection: runs
     frfs:
       - {channel: sun y, reference: hammer sun, at: {body: sun, dir: y}, frf: {estimate: central-test, response: sun.y / sun.x}}
       - {channel: ring y, reference: hammer sun, at: {body: ring, dir: y}, frf: {estimate: central-test, response: ring.y / sun.x}}

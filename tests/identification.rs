@@ -136,7 +136,7 @@ fn a_band_with_no_stable_pole_gives_the_diagram_and_a_warning() {
     assert!(a["error"].is_null(), "{}", a["error"]);
     let w = a["warning"].as_str().unwrap_or_else(|| panic!("no warning: {a}"));
     assert!(
-        w.contains("`band_hz` [500, 900]: no pole in the band is stable over 5 successive orders up to order 40"),
+        w.contains("`band_hz` [500, 900]: no cluster of frequency-stable poles spans 16 orders up to order 40"),
         "{w}"
     );
     assert_eq!(a["modes"].as_array().unwrap().len(), 0);
@@ -148,10 +148,13 @@ fn a_band_with_no_stable_pole_gives_the_diagram_and_a_warning() {
 }
 
 /// A single-reference hammer test with three responses, 1 % complex noise, modes at 95 Hz, a close pair at
-/// 161.8 and 162.2 Hz (0.25 % apart, ζ = 0.5 %) and 231 Hz: `selection: clusters` separates the pair to
-/// 0.05 Hz from a narrow band (150–175 Hz, where the damping estimates jitter by 10–20 % from order to order
-/// and no pole stays damping-stable over 5 successive orders) and from a wide band (50–300 Hz), with every
-/// other mode of the band and nothing else.
+/// 161.8 and 162.2 Hz (0.25 % apart, ζ = 0.5 %) and 231 Hz: the default selection (clusters) separates the
+/// pair to 0.05 Hz from a narrow band (150–175 Hz, where the damping estimates jitter by 10–20 % from order
+/// to order and no pole stays damping-stable over 5 successive orders) and from a wide band (50–300 Hz),
+/// with every other mode of the band and nothing else. sdypy-EMA's LSCF on the same FRFs (written as UFF)
+/// finds the modes outside the pair at gearlab's frequencies to 0.05 Hz and poles of the pair within its
+/// 0.4 Hz span; its selection (the stable pole nearest each frequency asked for) gives the one pole at
+/// 161.9 Hz for both of the pair, as this run shows on stderr.
 #[test]
 fn clusters_separate_a_close_pair_from_a_narrow_and_a_wide_band() {
     let dir = tempfile::tempdir().unwrap();
@@ -167,9 +170,12 @@ fn clusters_separate_a_close_pair_from_a_narrow_and_a_wide_band() {
         ((state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 + 0.5) / (1u64 << 53) as f64
     };
     let mut normal = move || (-2.0 * uniform().ln()).sqrt() * (std::f64::consts::TAU * uniform()).cos();
+    let x: Vec<f64> = (0..=1600).map(|k| 0.25 * k as f64).collect();
+    let mut uff = Vec::new();
     #[allow(clippy::needless_range_loop)] // o is the response, the second index of each mode's shape
     for o in 0..3 {
         let mut csv = String::from("frequency_hz,real,imag\n");
+        let mut y = Vec::new();
         for k in 0..=1600 {
             let f = 0.25 * k as f64;
             let w = std::f64::consts::TAU * f;
@@ -183,9 +189,20 @@ fn clusters_separate_a_close_pair_from_a_narrow_and_a_wide_band() {
             let (n1, n2) = (0.01 * normal() / 2f64.sqrt(), 0.01 * normal() / 2f64.sqrt());
             let h = (h.0 * (1.0 + n1) - h.1 * n2, h.1 * (1.0 + n1) + h.0 * n2);
             csv.push_str(&format!("{f},{:e},{:e}\n", h.0, h.1));
+            y.push(gearlab::numerics::C64::new(h.0, h.1));
         }
         std::fs::write(dir.path().join(format!("h{o}.csv")), csv).unwrap();
+        uff.push(gearlab::recording::uff::Function::frf(
+            format!("r{o}"),
+            "close pair",
+            (format!("r{o}"), o as i64 + 1, 1),
+            ("hammer".into(), 9, 1),
+            x.clone(),
+            y,
+            8,
+        ));
     }
+    std::fs::write(dir.path().join("pair.uff"), gearlab::recording::uff::write(&uff)).unwrap();
     let frfs = (0..3)
         .map(|o| {
             format!(
@@ -194,7 +211,7 @@ fn clusters_separate_a_close_pair_from_a_narrow_and_a_wide_band() {
         })
         .collect::<String>();
     let spec = format!(
-        "title: close pair\nanalyses:\n  - id: narrow\n    kind: modal_identification\n    band_hz: [150, 175]\n    selection: clusters\n    frfs:\n{frfs}  - id: wide\n    kind: modal_identification\n    band_hz: [50, 300]\n    selection: clusters\n    frfs:\n{frfs}"
+        "title: close pair\nanalyses:\n  - id: narrow\n    kind: modal_identification\n    band_hz: [150, 175]\n    frfs:\n{frfs}  - id: wide\n    kind: modal_identification\n    band_hz: [50, 300]\n    frfs:\n{frfs}"
     );
     let p = dir.path().join("pair.yaml");
     std::fs::write(&p, spec).unwrap();
@@ -211,6 +228,22 @@ fn clusters_separate_a_close_pair_from_a_narrow_and_a_wide_band() {
             assert!((f - w).abs() <= 0.05, "{id}: {f} Hz against {w} Hz ({got:?})");
             let zeta = if *w == 95.0 || *w == 231.0 { 0.01 } else { 0.005 };
             assert!((z - zeta).abs() <= 0.2 * zeta, "{id}: ζ {z} at {f} Hz against {zeta}");
+        }
+        // sdypy-EMA's LSCF on the same FRFs and band, to the same order (40 poles), asked for gearlab's modes.
+        let uff = dir.path().join("pair.uff");
+        let (lo, hi) = if id == "narrow" { ("150", "175") } else { ("50", "300") };
+        let list: Vec<String> = got.iter().map(|m| m.0.to_string()).collect();
+        let args = ["tests/oracles/sdypy_lscf.py", uff.to_str().unwrap(), lo, hi, "40", &list.join(",")];
+        let Some(o) = common::with_python("sdypy.EMA", "GEARLAB_REQUIRE_SDYPY", &args) else {
+            return;
+        };
+        let theirs: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        let tf: Vec<f64> = theirs["frequency_hz"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+        eprintln!("{id}: gearlab {:?} Hz, sdypy-EMA {tf:?} Hz", got.iter().map(|m| m.0).collect::<Vec<_>>());
+        assert_eq!(tf.len(), got.len());
+        for ((f, _), g) in got.iter().zip(&tf) {
+            let tol = if (161.0..163.0).contains(f) { 0.4 } else { 0.05 };
+            assert!((f - g).abs() <= tol, "{id}: gearlab {f} Hz, sdypy-EMA {g} Hz");
         }
     }
 }

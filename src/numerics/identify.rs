@@ -328,9 +328,18 @@ pub fn cluster_poles(
     out.into_iter().map(|(_, m)| m).collect()
 }
 
-/// The member of a cluster that represents it: the pole nearest the members' median frequency and median
-/// damping ratio (relative distances), robust to the stray poles at its edges.
-pub fn representative(orders: &[Vec<Pole>], members: &[(usize, usize)]) -> (usize, usize) {
+/// The member of a cluster that represents it: among the members of the highest `rank` (e.g. 2 for a
+/// stable pole in the upper half of the cluster's orders, where the estimates have converged with the
+/// order, 1 for one of the others there, 0 the rest), the pole nearest their median frequency (and, among equals, their median
+/// damping ratio; relative distances): robust to the stray poles at the cluster's edges and to damping
+/// estimates that jitter, or have not yet converged, at the lower orders.
+pub fn representative(
+    orders: &[Vec<Pole>],
+    members: &[(usize, usize)],
+    rank: impl Fn(usize, usize) -> u8,
+) -> (usize, usize) {
+    let top = members.iter().map(|&(k, i)| rank(k, i)).max().unwrap_or(0);
+    let members: Vec<(usize, usize)> = members.iter().copied().filter(|&(k, i)| rank(k, i) == top).collect();
     let median = |mut v: Vec<f64>| {
         v.sort_by(f64::total_cmp);
         let n = v.len();

@@ -308,7 +308,9 @@ pub(crate) type ClusterSizes = std::collections::HashMap<(usize, usize), usize>;
 
 /// The automatic selection by clusters ([`crate::numerics::identify::cluster_poles`]): the frequency-stable
 /// poles inside the band less its outer 1 % at either end, clusters of at least `need` poles within the
-/// relative tolerance `tf`; each cluster's representative pole and its size.
+/// relative frequency tolerance `tf`; each cluster's representative pole ([`crate::numerics::identify::representative`],
+/// from the stable poles of the upper half of its orders) and its size; clusters without a
+/// pole stable in every criterion are left out.
 pub(crate) fn cluster_picks(
     orders: &[Vec<Pole>],
     status: &[Vec<(Status, usize)>],
@@ -325,8 +327,16 @@ pub(crate) fn cluster_picks(
     let mut sizes = std::collections::HashMap::new();
     let picks = identify::cluster_poles(orders, keep, tf, need)
         .iter()
+        // A cluster none of whose poles is stable in every criterion is a pole drifting with the order
+        // (its shape or damping never settles), not a mode.
+        .filter(|m| m.iter().any(|&(k, i)| status[k][i].0 == Status::Stable))
         .map(|m| {
-            let r = identify::representative(orders, m);
+            // The upper half of the cluster's orders first: there the estimates have converged with the order.
+            let mut ks: Vec<usize> = m.iter().map(|&(k, _)| k).collect();
+            ks.sort_unstable();
+            let mid = ks[ks.len() / 2];
+            let rank = |k: usize, i: usize| u8::from(k >= mid) + u8::from(status[k][i].0 == Status::Stable && k >= mid);
+            let r = identify::representative(orders, m, rank);
             sizes.insert(r, m.len());
             r
         })

@@ -74,15 +74,14 @@ pub struct Spec {
     /// The stability criteria.
     #[serde(default)]
     pub stability: Option<Stability>,
-    /// The poles to take, by approximate frequency, Hz (default: automatic, every pole stable over
-    /// `stability.min_orders` orders at the order that has most).
+    /// The poles to take, by approximate frequency, Hz (default: automatic, as `selection` says).
     #[serde(default)]
     pub poles_hz: Option<S<Vec<f64>>>,
-    /// The automatic selection: `runs` (default: the poles stable over `stability.min_orders` successive
-    /// orders, at the order that has most) or `clusters` (the diagram's frequency-stable poles clustered
-    /// across orders, one pole per order in a cluster, each cluster of at least `min_orders` and of 40 % of
-    /// the orders a mode; robust to damping estimates that jitter from order to order under noise, and it
-    /// separates close modes that the runs merge).
+    /// The automatic selection: `clusters` (default: the diagram's frequency-stable poles clustered across
+    /// orders, one pole per order in a cluster, each cluster of at least `min_orders` and of 40 % of the
+    /// orders a mode; robust to damping estimates that jitter from order to order under noise, and it
+    /// separates close modes that the runs merge) or `runs` (the poles stable in every criterion over
+    /// `stability.min_orders` successive orders, at the order that has most).
     #[serde(default)]
     pub selection: Option<S<AutoSelection>>,
     /// Fit lower and upper residuals (the modes outside the band) with the residues (default true).
@@ -441,7 +440,7 @@ impl Spec {
         let status = statuses(&orders, (tf, tz, tv), m);
         // Select.
         let mut warning = None;
-        let clusters = matches!(self.selection.as_ref().map(|s| s.value), Some(AutoSelection::Clusters));
+        let clusters = !matches!(self.selection.as_ref().map(|s| s.value), Some(AutoSelection::Runs));
         let mut cluster_sizes = std::collections::HashMap::new();
         let (selection, selected_order, picks): (Selection, Option<usize>, Vec<(usize, usize)>) = match &self.poles_hz {
             None if clusters => {
