@@ -206,7 +206,8 @@ fn gearlabs_uff_is_read_by_pyuff_with_the_same_numbers() {
 /// of 1 to 1e-9 with the model's mode and the same frequency to the 6 digits of E13.5; the rim nodes move
 /// as rigid bodies (to 1e-5 of the largest translation, the file's rounding); the planets' centres lie on
 /// the pin circle at their angles; the trace lines join nodes the file has. Real modes (test-rig) and
-/// complex ones (the gyroscopic run-up at speed).
+/// complex ones (the gyroscopic run-up at speed). The MAT level-5 twin (`modes.mat`), read by
+/// scipy.io.loadmat, gives the same to double precision (rigid rims and frequencies to 1e-12).
 #[test]
 fn the_modal_reports_geometry_and_modes_are_read_by_pyuff_to_the_models_shapes() {
     for (spec, complex) in [("test-rig", false), ("test-rig-run-up", true)] {
@@ -220,17 +221,34 @@ fn the_modal_reports_geometry_and_modes_are_read_by_pyuff_to_the_models_shapes()
             r["analyses"].as_array().unwrap().iter().find(|a| a["kind"] == "modal" && a["modes"].is_array()).unwrap();
         let modes = a["modes"].as_array().unwrap();
         let dofs: Vec<&str> = a["dofs"].as_array().unwrap().iter().map(|d| d.as_str().unwrap()).collect();
-        let path = out.join(format!("files/{}/modes.uff", a["id"].as_str().unwrap()));
-        let text = std::fs::read_to_string(&path).unwrap();
+        let dir = out.join(format!("files/{}", a["id"].as_str().unwrap()));
+        let text = std::fs::read_to_string(dir.join("modes.uff")).unwrap();
         assert_eq!(text.lines().filter(|l| l.trim() == "55").count(), modes.len());
-        let Some(run) = common::with_pyuff(&["tests/oracles/uff_geometry.py", path.to_str().unwrap(), &dofs.join(",")])
-        else {
-            return;
-        };
-        let o: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
+        // The UFF file (six digits a value) by pyuff, the MAT file (double precision) by scipy.io.loadmat.
+        for (file, digits) in [("modes.uff", 1e-5), ("modes.mat", 1e-12)] {
+            let path = dir.join(file);
+            let args = ["tests/oracles/uff_geometry.py", path.to_str().unwrap(), &dofs.join(",")];
+            let Some(run) = common::with_python("scipy.io, pyuff", "GEARLAB_REQUIRE_PYUFF", &args) else {
+                return;
+            };
+            let o: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
+            assert_shapes(spec, complex, a, &o, digits);
+        }
+    }
+}
+
+/// The geometry and modes the oracle read from one file against the modal results `a`: the planets on
+/// the pin circle, the trace lines' nodes, each mode's MAC with the model's, its rigid rim and frequency
+/// (`digits`: the file's relative precision).
+fn assert_shapes(spec: &str, complex: bool, a: &serde_json::Value, o: &serde_json::Value, digits: f64) {
+    let modes = a["modes"].as_array().unwrap();
+    let dofs: Vec<&str> = a["dofs"].as_array().unwrap().iter().map(|d| d.as_str().unwrap()).collect();
+    if o.get("cs").is_some() {
         // One global Cartesian system, the identity; every node displaced in it.
         assert_eq!(o["cs"], serde_json::json!([[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, 0.0]]]));
         assert_eq!(o["disp_cs"], serde_json::json!([1]));
+    }
+    {
         let nodes = o["nodes"].as_object().unwrap();
         let radii = &a["radii"];
         for (n, psi) in a["planet_angles_deg"].as_array().unwrap().iter().enumerate() {
@@ -262,22 +280,23 @@ fn the_modal_reports_geometry_and_modes_are_read_by_pyuff_to_the_models_shapes()
             let mac = dot.norm_sqr() / (norm(&want) * norm(&have));
             assert!((1.0 - mac).abs() < 1e-9, "{spec} mode {}: MAC {mac}", m["index"]);
             assert!(
-                g["rigid"].as_f64().unwrap() < 1e-5,
+                g["rigid"].as_f64().unwrap() < digits,
                 "{spec} mode {}: rim departs {} from rigid motion",
                 m["index"],
                 g["rigid"]
             );
             let f = if m["shape_imag"].is_array() {
                 complex_seen = true;
-                assert_eq!(g["analysis_type"], 3);
+                assert!(g["analysis_type"] == 3);
                 let (re, im) = (m["pole"][0].as_f64().unwrap(), m["pole"][1].as_f64().unwrap());
                 re.hypot(im) / std::f64::consts::TAU
             } else {
-                assert_eq!(g["analysis_type"], 2);
+                // The MAT file's shapes are complex for all modes where any is.
+                assert!(g["analysis_type"] == 2 || o.get("cs").is_none());
                 m["frequency_hz"].as_f64().unwrap_or(0.0)
             };
             assert!(
-                (g["freq"].as_f64().unwrap() - f).abs() <= 1e-5 * f.max(1e-3),
+                (g["freq"].as_f64().unwrap() - f).abs() <= digits * f.max(1e-3),
                 "{spec} mode {}: {f} Hz against {}",
                 m["index"],
                 g["freq"]
@@ -415,14 +434,31 @@ fn identified_modes_and_syntheses_are_read_by_pyuff_to_the_results() {
         .unwrap();
     let coords: Vec<&str> = a["model"]["coordinates"].as_array().unwrap().iter().map(|c| c.as_str().unwrap()).collect();
     let dir = out.join(format!("files/{}", a["id"].as_str().unwrap()));
-    let Some(run) = common::with_pyuff(&[
-        "tests/oracles/uff_geometry.py",
-        dir.join("identified-modes.uff").to_str().unwrap(),
-        &coords.join(","),
-    ]) else {
-        return;
-    };
-    let o: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
+    for file in ["identified-modes.uff", "identified-modes.mat"] {
+        let path = dir.join(file);
+        let args = ["tests/oracles/uff_geometry.py", path.to_str().unwrap(), &coords.join(",")];
+        let Some(run) = common::with_python("scipy.io, pyuff", "GEARLAB_REQUIRE_PYUFF", &args) else {
+            return;
+        };
+        assert_identified(a, &coords, &serde_json::from_slice(&run.stdout).unwrap());
+    }
+    let script = "import sys, json, numpy as np, pyuff\ns = [d for d in pyuff.UFF(sys.argv[1]).read_sets() if d['type'] == 58]\nprint(json.dumps([{'name': d['id1'].strip(), 'db': [float(v) for v in 20 * np.log10(np.abs(d['data']))], 'func_type': int(d['func_type'])} for d in s]))";
+    let Some(run) = pyuff(script, &dir.join("synthesised-frfs.uff")) else { return };
+    let sets: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
+    let channels = a["channels"].as_array().unwrap();
+    assert_eq!(sets.as_array().unwrap().len(), channels.len());
+    for (c, d) in channels.iter().zip(sets.as_array().unwrap()) {
+        assert_eq!(d["func_type"], 4);
+        assert_eq!(d["name"], format!("{} / {}", c["channel"].as_str().unwrap(), c["reference"].as_str().unwrap()));
+        for (w, h) in c["synthesised_db"].as_array().unwrap().iter().zip(d["db"].as_array().unwrap()) {
+            assert!((w.as_f64().unwrap() - h.as_f64().unwrap()).abs() < 1e-6, "{}: {w} dB against {h}", d["name"]);
+        }
+    }
+}
+
+/// The identified modes the oracle rebuilt from one file against the results: MAC 1 to 1e-9, the
+/// pole's frequency to 1e-5.
+fn assert_identified(a: &serde_json::Value, coords: &[&str], o: &serde_json::Value) {
     let modes = a["modes"].as_array().unwrap();
     let got = o["modes"].as_array().unwrap();
     assert_eq!(got.len(), modes.len());
@@ -447,17 +483,5 @@ fn identified_modes_and_syntheses_are_read_by_pyuff_to_the_results() {
             m["mode"],
             g["freq"]
         );
-    }
-    let script = "import sys, json, numpy as np, pyuff\ns = [d for d in pyuff.UFF(sys.argv[1]).read_sets() if d['type'] == 58]\nprint(json.dumps([{'name': d['id1'].strip(), 'db': [float(v) for v in 20 * np.log10(np.abs(d['data']))], 'func_type': int(d['func_type'])} for d in s]))";
-    let Some(run) = pyuff(script, &dir.join("synthesised-frfs.uff")) else { return };
-    let sets: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
-    let channels = a["channels"].as_array().unwrap();
-    assert_eq!(sets.as_array().unwrap().len(), channels.len());
-    for (c, d) in channels.iter().zip(sets.as_array().unwrap()) {
-        assert_eq!(d["func_type"], 4);
-        assert_eq!(d["name"], format!("{} / {}", c["channel"].as_str().unwrap(), c["reference"].as_str().unwrap()));
-        for (w, h) in c["synthesised_db"].as_array().unwrap().iter().zip(d["db"].as_array().unwrap()) {
-            assert!((w.as_f64().unwrap() - h.as_f64().unwrap()).abs() < 1e-6, "{}: {w} dB against {h}", d["name"]);
-        }
     }
 }

@@ -13,6 +13,7 @@ pub mod cwa;
 mod grid;
 pub mod inspect;
 pub mod mat;
+pub mod mat_out;
 mod numbers;
 pub mod tdms;
 pub mod uff;

@@ -1,4 +1,5 @@
-"""Reads a gearlab modes file (UFF 2420, 2411, 82 and 55) with pyuff and rebuilds each mode on the model's
+"""Reads a gearlab modes file (UFF 2420, 2411, 82 and 55 with pyuff; or its MAT level-5 twin with
+scipy.io.loadmat, where the path ends in .mat) and rebuilds each mode on the model's
 coordinates from the nodal translations alone: a body's x and y from its centre node, its u = r*theta from
 its rim nodes (each rim node's motion relative to the centre, along the rim's tangent), a planet's radial and
 tangential components from its centre's angle. Input (argv): the file and the model's coordinates, comma
@@ -12,12 +13,6 @@ import numpy as np
 import pyuff
 
 path, dofs = sys.argv[1], sys.argv[2].split(",")
-sets = pyuff.UFF(path).read_sets()
-sets = sets if isinstance(sets, list) else [sets]
-nodes = [s for s in sets if s["type"] == 2411][0]
-pos = {int(n): (float(x), float(y), float(z)) for n, x, y, z in zip(nodes["node_nums"], nodes["x"], nodes["y"], nodes["z"])}
-cs = [s for s in sets if s["type"] == 2420]
-traces = [[int(n) for n in s["nodes"]] for s in sets if s["type"] == 82]
 names = {1: "carrier", 2: "ring", 3: "sun"}
 
 
@@ -25,11 +20,47 @@ def body(node):
     return names.get(node, "planet%d" % (node - 3))
 
 
-out = {"nodes": {str(k): v for k, v in pos.items()}, "traces": traces,
-       "cs": [[list(map(float, row)) for row in m] for s in cs for m in s["CS_matrices"]],
-       "disp_cs": sorted(set(int(c) for c in nodes["disp_cs"])), "modes": []}
-for d in [s for s in sets if s["type"] == 55]:
-    vals = {int(n): np.array([d["r1"][k], d["r2"][k], d["r3"][k]], dtype=complex) for k, n in enumerate(d["node_nums"])}
+def from_uff(path):
+    """Nodes, trace lines, coordinate systems and modes (analysis type, frequency, translations) by pyuff."""
+    sets = pyuff.UFF(path).read_sets()
+    sets = sets if isinstance(sets, list) else [sets]
+    nodes = [s for s in sets if s["type"] == 2411][0]
+    pos = {int(n): (float(x), float(y), float(z)) for n, x, y, z in zip(nodes["node_nums"], nodes["x"], nodes["y"], nodes["z"])}
+    cs = [s for s in sets if s["type"] == 2420]
+    out = {"nodes": {str(k): v for k, v in pos.items()}, "traces": [[int(n) for n in s["nodes"]] for s in sets if s["type"] == 82],
+           "cs": [[list(map(float, row)) for row in m] for s in cs for m in s["CS_matrices"]],
+           "disp_cs": sorted(set(int(c) for c in nodes["disp_cs"])), "modes": []}
+    modes = []
+    for d in [s for s in sets if s["type"] == 55]:
+        vals = {int(n): np.array([d["r1"][k], d["r2"][k], d["r3"][k]], dtype=complex) for k, n in enumerate(d["node_nums"])}
+        freq = float(d.get("freq", float("nan")) if d["analysis_type"] == 2 else abs(complex(d["eig"])) / (2 * math.pi))
+        modes.append((int(d["analysis_type"]), freq, vals))
+    return pos, out, modes
+
+
+def from_mat(path):
+    """The same from gearlab's MAT level-5 file, read by scipy.io.loadmat."""
+    from scipy.io import loadmat
+    m = loadmat(path)
+    ids = [int(n) for n in m["node"].ravel()]
+    pos = {n: tuple(float(v) for v in m["node_xyz"][k]) for k, n in enumerate(ids)}
+    dof_node, dof_dir = m["dof_node"].ravel().astype(int), m["dof_dir"].ravel().astype(int)
+    out = {"nodes": {str(k): v for k, v in pos.items()}, "traces": [[int(a), int(b)] for a, b in m["trace_lines"]],
+           "rows": [[int(a), int(b)] for a, b in zip(dof_node, dof_dir)], "modes": []}
+    complex_ = "pole" in m
+    modes = []
+    for j in range(m["shapes"].shape[1]):
+        col = m["shapes"][:, j]
+        vals = {n: np.zeros(3, dtype=complex) for n in ids}
+        for r, (n, d) in enumerate(zip(dof_node, dof_dir)):
+            vals[int(n)][d - 1] = col[r]
+        freq = abs(complex(m["pole"].ravel()[j])) / (2 * math.pi) if complex_ else float(m["frequency_hz"].ravel()[j])
+        modes.append((3 if complex_ else 2, freq, vals))
+    return pos, out, modes
+
+
+pos, out, modes = from_mat(path) if path.endswith(".mat") else from_uff(path)
+for analysis_type, freq, vals in modes:
     shape, worst = {}, 0.0
     scale = max(abs(v).max() for v in vals.values()) or 1.0
     for c in [n for n in vals if n < 1000]:
@@ -57,6 +88,5 @@ for d in [s for s in sets if s["type"] == 55]:
             shape[b + ".x"], shape[b + ".y"] = x, y
         shape[b + ".u"] = u
     v = [complex(shape.get(k, 0.0)) for k in dofs]
-    out["modes"].append({"analysis_type": int(d["analysis_type"]), "freq": float(d.get("freq", float("nan")) if d["analysis_type"] == 2 else abs(complex(d["eig"])) / (2 * math.pi)),
-                         "re": [z.real for z in v], "im": [z.imag for z in v], "rigid": worst})
+    out["modes"].append({"analysis_type": analysis_type, "freq": freq, "re": [z.real for z in v], "im": [z.imag for z in v], "rigid": worst})
 print(json.dumps(out))

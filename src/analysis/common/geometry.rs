@@ -110,6 +110,75 @@ pub fn modes_uff(title: &str, bodies: &[Body], dofs: &[String], modes: &[ModeOut
     crate::recording::uff::write55(title, &geometry, &list)
 }
 
+/// The same geometry and modes as [`modes_uff`] in one MAT level-5 file for MATLAB (`load modes.mat`):
+/// `node` (N × 1 numbers), `node_xyz` (N × 3, m, the global axes), `trace_lines` (segments, L × 2 node
+/// numbers), `dof_node` and `dof_dir` (3N × 1: each row of a shape, direction 1 x, 2 y, 3 z), `mode`,
+/// `frequency_hz`, `damping_ratio` (M × 1), `pole` (M × 1, rad/s, where the shapes are complex; a real
+/// mode's from its frequency and damping ratio) and
+/// `shapes` (3N × M nodal translations, real or complex), in double precision.
+pub fn modes_mat(title: &str, bodies: &[Body], dofs: &[String], modes: &[ModeOut]) -> Vec<u8> {
+    use crate::recording::mat_out::{write, Value};
+    use crate::recording::uff::geometry::{nodes, trace_segments};
+    let at = nodes(bodies);
+    let n = at.len();
+    let segments = trace_segments(bodies);
+    let complex = modes.iter().any(|m| m.3.is_some());
+    let (mut re, mut im) = (Vec::with_capacity(3 * n * modes.len()), Vec::new());
+    for (_, _, _, _, shape) in modes {
+        for (_, v) in translations(bodies, &motions(bodies, dofs, shape)) {
+            re.extend(v.iter().map(|c| c.re));
+            im.extend(v.iter().map(|c| c.im));
+        }
+    }
+    let column = |f: &dyn Fn(&ModeOut) -> f64| Value::column(modes.iter().map(f).collect());
+    let mut vars = vec![
+        ("description", Value::Text(title.into())),
+        ("node", Value::column(at.iter().map(|(k, _)| *k as f64).collect())),
+        (
+            "node_xyz",
+            Value::Real(
+                n,
+                3,
+                [0, 1].iter().flat_map(|&d| at.iter().map(move |(_, p)| p[d])).chain(vec![0.0; n]).collect(),
+            ),
+        ),
+        (
+            "trace_lines",
+            Value::Real(
+                segments.len(),
+                2,
+                [0, 1].iter().flat_map(|&d| segments.iter().map(move |s| s[d] as f64)).collect(),
+            ),
+        ),
+        ("dof_node", Value::column(at.iter().flat_map(|(k, _)| [*k as f64; 3]).collect())),
+        ("dof_dir", Value::column((0..3 * n).map(|k| (k % 3 + 1) as f64).collect())),
+        ("mode", column(&|m| m.0 as f64)),
+        ("frequency_hz", column(&|m| m.1)),
+        ("damping_ratio", column(&|m| m.2)),
+    ];
+    if complex {
+        // A real mode among complex ones: its pole from its frequency and damping ratio.
+        let pole = |m: &ModeOut| {
+            let w = std::f64::consts::TAU * m.1;
+            m.3.unwrap_or(C64::new(-m.2 * w, w * (1.0 - m.2 * m.2).max(0.0).sqrt()))
+        };
+        vars.push((
+            "pole",
+            Value::Complex(
+                modes.len(),
+                1,
+                modes.iter().map(|m| pole(m).re).collect(),
+                modes.iter().map(|m| pole(m).im).collect(),
+            ),
+        ));
+        vars.push(("shapes", Value::Complex(3 * n, modes.len(), re, im)));
+    } else {
+        vars.push(("shapes", Value::Real(3 * n, modes.len(), re)));
+    }
+    // Every name above is a MATLAB identifier and every matrix is filled: the writer cannot refuse them.
+    write(title, &vars).unwrap_or_default()
+}
+
 /// How the geometry's radii were found, for captions: `base radii from the teeth and module (sun 21.1 mm,
 /// …)`.
 pub fn radii_text(r: &Radii) -> String {

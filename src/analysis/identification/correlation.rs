@@ -226,7 +226,7 @@ pub(super) fn present(modes: &[IdentifiedMode], cmp: &ModelComparison) -> Vec<Bl
 /// The identified modes on the gear's geometry (UFF 2420, 2411, 82 and 55: complex modes with their poles,
 /// unmeasured coordinates zero) and the synthesised FRFs (UFF 58), for test software.
 pub(super) fn files(modes: &[IdentifiedMode], model: Option<&ModelComparison>, channels: &[ChannelFit], frequencies_hz: &[f64]) -> Vec<Block> {
-    use crate::analysis::common::geometry::{bodies, modes_uff, radii_text};
+    use crate::analysis::common::geometry::{bodies, modes_mat, modes_uff, radii_text};
     let mut out = Vec::new();
     if let Some(cmp) = model.filter(|_| !modes.is_empty()) {
         let ring = cmp.coordinates.iter().any(|c| c.starts_with("ring.")) || cmp.model_modes.is_empty();
@@ -236,6 +236,11 @@ pub(super) fn files(modes: &[IdentifiedMode], model: Option<&ModelComparison>, c
             path: "identified-modes.uff".into(),
             caption: format!("The identified modes on the gear's geometry (UFF 2420, 2411, 82 as beside the model's modes; {}) as complex UFF 55 nodal translations with their poles, the unmeasured coordinates zero, for test software to animate", radii_text(&cmp.radii)),
             contents: modes_uff("gearlab identified modes", &geometry, &cmp.coordinates, &list).into_bytes(),
+        });
+        out.push(Block::File {
+            path: "identified-modes.mat".into(),
+            caption: "The same geometry and identified modes for MATLAB (MAT level 5, `load identified-modes.mat`): node, node_xyz (m), trace_lines, dof_node and dof_dir, mode, frequency_hz, damping_ratio, pole (rad/s) and shapes (complex nodal translations, a column a mode)".into(),
+            contents: modes_mat("gearlab identified modes", &geometry, &cmp.coordinates, &list),
         });
     }
     let functions: Vec<crate::recording::uff::Function> = channels

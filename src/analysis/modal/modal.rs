@@ -268,7 +268,18 @@ pub fn present(r: &Results) -> Vec<Block> {
         blocks.push(Block::File {
             path: "modes.uff".into(),
             caption: format!("The gear's geometry (UFF 2420, 2411 and 82: nodes carrier 1, ring 2, sun 3, planet n 3 + n at their centres, body b's rim nodes 1000·b + 1, … on its base circle, the carrier's at its pins; {}) and the modes as UFF 55 nodal translations in the global axes (normal modes, or complex modes with their poles where the shapes are complex; a body's rotation u = r·θ is its rim's tangential motion), for test software to animate and to compare with identified modes", crate::analysis::common::geometry::radii_text(radii)),
-            contents: uff55(dofs, angles, radii, modes).into_bytes(),
+            contents: {
+                let (bodies, list) = on_geometry(dofs, angles, radii, modes);
+                crate::analysis::common::geometry::modes_uff("gearlab model modes", &bodies, dofs, &list).into_bytes()
+            },
+        });
+        blocks.push(Block::File {
+            path: "modes.mat".into(),
+            caption: "The same geometry and modes for MATLAB (MAT level 5, `load modes.mat`): node, node_xyz (m), trace_lines (node pairs), dof_node and dof_dir (each row of a shape: 1 x, 2 y, 3 z), mode, frequency_hz, damping_ratio, pole (rad/s, where the shapes are complex) and shapes (nodal translations, a column a mode), in double precision".into(),
+            contents: {
+                let (bodies, list) = on_geometry(dofs, angles, radii, modes);
+                crate::analysis::common::geometry::modes_mat("gearlab model modes", &bodies, dofs, &list)
+            },
         });
     }
     if let (Some(over), Some(cases)) = (&r.over, &r.cases) {
@@ -285,9 +296,14 @@ pub fn present(r: &Results) -> Vec<Block> {
     blocks
 }
 
-/// The modes as UFF 55 on the gear's geometry (2420, 2411, 82 first).
-fn uff55(dofs: &[String], angles_deg: &[f64], radii: &crate::model::geometry::Radii, modes: &[ModeResult]) -> String {
-    use crate::analysis::common::geometry::{bodies, modes_uff};
+/// The gear's bodies and its modes on their coordinates, for the geometry files.
+fn on_geometry(
+    dofs: &[String],
+    angles_deg: &[f64],
+    radii: &crate::model::geometry::Radii,
+    modes: &[ModeResult],
+) -> (Vec<crate::recording::uff::geometry::Body>, Vec<crate::analysis::common::geometry::ModeOut>) {
+    use crate::analysis::common::geometry::bodies;
     use crate::numerics::C64;
     let ring = dofs.iter().any(|d| d.starts_with("ring."));
     let list: Vec<_> = modes
@@ -302,7 +318,7 @@ fn uff55(dofs: &[String], angles_deg: &[f64], radii: &crate::model::geometry::Ra
             (m.index, m.frequency_hz.unwrap_or(0.0), m.damping_ratio.unwrap_or(0.0), pole, shape)
         })
         .collect();
-    modes_uff("gearlab model modes", &bodies(angles_deg, radii, ring), dofs, &list)
+    (bodies(angles_deg, radii, ring), list)
 }
 
 fn describe(frame: Frame, rpm: f64, coriolis: bool, solver: Solver) -> String {

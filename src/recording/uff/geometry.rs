@@ -73,20 +73,7 @@ pub fn write_geometry(s: &mut String, part: &str, bodies: &[Body]) {
         let _ = writeln!(s, "{}{}{}", d(p[0]), d(p[1]), d(0.0));
     }
     let _ = writeln!(s, "{:>6}", -1);
-    for (t, b) in bodies.iter().enumerate() {
-        let mut path: Vec<i64> = Vec::new();
-        if b.circle && !b.rim.is_empty() {
-            path.extend((0..b.rim.len()).map(|k| b.rim_node(k)));
-            path.push(b.rim_node(0));
-            path.extend([0, b.node, b.rim_node(0)]);
-        } else {
-            for k in 0..b.rim.len() {
-                if k > 0 {
-                    path.push(0);
-                }
-                path.extend([b.node, b.rim_node(k)]);
-            }
-        }
+    for (t, (b, path)) in bodies.iter().zip(trace_paths(bodies)).enumerate() {
         if path.is_empty() {
             continue;
         }
@@ -99,6 +86,38 @@ pub fn write_geometry(s: &mut String, part: &str, bodies: &[Body]) {
         }
         let _ = writeln!(s, "{:>6}", -1);
     }
+}
+
+/// Each body's trace line as dataset 82 gives it: node numbers, 0 lifting the pen. A gear: its rim circle
+/// closed, then a spoke from the centre to its first rim node; a carrier: an arm from the centre to each pin.
+pub fn trace_paths(bodies: &[Body]) -> Vec<Vec<i64>> {
+    bodies
+        .iter()
+        .map(|b| {
+            let mut path: Vec<i64> = Vec::new();
+            if b.circle && !b.rim.is_empty() {
+                path.extend((0..b.rim.len()).map(|k| b.rim_node(k)));
+                path.push(b.rim_node(0));
+                path.extend([0, b.node, b.rim_node(0)]);
+            } else {
+                for k in 0..b.rim.len() {
+                    if k > 0 {
+                        path.push(0);
+                    }
+                    path.extend([b.node, b.rim_node(k)]);
+                }
+            }
+            path
+        })
+        .collect()
+}
+
+/// The trace lines as segments (pairs of node numbers), for formats without pen-up entries.
+pub fn trace_segments(bodies: &[Body]) -> Vec<[i64; 2]> {
+    trace_paths(bodies)
+        .iter()
+        .flat_map(|p| p.windows(2).filter(|w| w[0] != 0 && w[1] != 0).map(|w| [w[0], w[1]]).collect::<Vec<_>>())
+        .collect()
 }
 
 /// Every node with its position: each body's centre, then its rim.
