@@ -169,6 +169,7 @@ fn gearlabs_uff_is_read_by_pyuff_with_the_same_numbers() {
         even: true,
         axes: uff::receptance_axes(),
         units: None,
+        verbatim: None,
     };
     let text = uff::write(std::slice::from_ref(&f));
     let t = tempfile::tempdir().unwrap();
@@ -483,5 +484,61 @@ fn assert_identified(a: &serde_json::Value, coords: &[&str], o: &serde_json::Val
             m["mode"],
             g["freq"]
         );
+    }
+}
+
+/// Windows-1252 headers, as Windows acquisition software writes them: pyuff writes two FRFs (ASCII and
+/// binary 58b) with `µ`, `²`, `–`, `’` and `€` in their ID lines, entity names and axis labels, the file
+/// is re-encoded to Windows-1252 (bytes 0x80–0x9F included), and gearlab reads it (each character as
+/// Windows-1252 has it) and writes it back (`uff::write_bytes`): records 1–6 and 8–11 of each dataset come
+/// back byte for byte, in Windows-1252, and the values to their 12 digits.
+#[test]
+fn a_windows_1252_header_round_trips_byte_identical() {
+    let t = tempfile::tempdir().unwrap();
+    let p = t.path().join("cp1252.uff");
+    // pyuff writes UTF-8 text around the binary payload: each text line is re-encoded, the payload kept.
+    let script = "import sys, re, numpy as np, pyuff\nu = pyuff.UFF(sys.argv[1])\nfor b in (0, 1):\n    d = pyuff.prepare_58(binary=b, func_type=4, rsp_node=3, rsp_dir=1, ref_node=9, ref_dir=1, ord_data_type=6, abscissa_spacing=1, abscissa_min=0.0, abscissa_inc=0.5, abscissa_spec_data_type=18, ordinate_spec_data_type=12, orddenom_spec_data_type=13, z_axis_spec_data_type=0, data=(1 + 2j) * np.arange(1, 9), x=0.5 * np.arange(8), id1='Sonnenrad ’%d’ – Messung €' % b, id2='Prüfstand', rsp_ent_name='Sonne–1', ref_ent_name='Hammer’')\n    d.update(abscissa_axis_units_lab='Hz', ordinate_axis_lab='Beschl. µ–Kanal', ordinate_axis_units_lab='m/s²', orddenom_axis_units_lab='N')\n    u.write_sets(d, mode='add')\nraw = open(sys.argv[1], 'rb').read()\nfor s in ('Sonnenrad ’0’ – Messung €', 'Sonnenrad ’1’ – Messung €', 'Prüfstand', 'Sonne–1', 'Hammer’', 'Beschl. µ–Kanal', 'm/s²'):\n    raw = raw.replace(s.encode('utf-8'), s.encode('cp1252'))\nopen(sys.argv[1], 'wb').write(raw)\n";
+    if common::with_pyuff(&["-c", script, p.to_str().unwrap()]).is_none() {
+        return;
+    }
+    let original = std::fs::read(&p).unwrap();
+    assert!(std::str::from_utf8(&original).is_err() && original.contains(&0x96) && original.contains(&0x80));
+    let read = gearlab::recording::read_uff(&p, 1 << 20).unwrap();
+    assert_eq!(read.len(), 2);
+    assert_eq!(read[0].id[0], "Sonnenrad ’0’ – Messung €");
+    assert_eq!(read[1].response.0, "Sonne–1");
+    assert_eq!(read[1].axes[1].units, "m/s²");
+    let written = uff::write_bytes(&read);
+    // Each dataset's records 1–11 in the original (after its `58` or `58b` line) and in the copy.
+    let records = |b: &[u8]| -> Vec<Vec<Vec<u8>>> {
+        let lines: Vec<&[u8]> = b.split(|&c| c == b'\n').collect();
+        (0..lines.len())
+            .filter(|&k| k > 0 && lines[k - 1].trim_ascii() == b"-1" && lines[k].trim_ascii().starts_with(b"58"))
+            .filter(|&k| lines[k].trim_ascii() == b"58" || lines[k].trim_ascii().starts_with(b"58b"))
+            .map(|k| lines[k + 1..k + 12].iter().map(|l| l.strip_suffix(b"\r").unwrap_or(l).to_vec()).collect())
+            .collect()
+    };
+    let (was, now) = (records(&original), records(&written));
+    assert_eq!((was.len(), now.len()), (2, 2));
+    for (w, n) in was.iter().zip(&now) {
+        for k in (0..6).chain(7..11) {
+            assert_eq!(
+                w[k],
+                n[k],
+                "record {}: {:?} against {:?}",
+                k + 1,
+                String::from_utf8_lossy(&w[k]),
+                String::from_utf8_lossy(&n[k])
+            );
+        }
+    }
+    let q = t.path().join("again.uff");
+    std::fs::write(&q, &written).unwrap();
+    let back = gearlab::recording::read_uff(&q, 1 << 20).unwrap();
+    for (a, b) in read.iter().zip(&back) {
+        assert_eq!(a.header58(), b.header58());
+        for (x, y) in a.y.iter().zip(&b.y) {
+            assert!((x - y).norm() <= 1e-12 * x.norm());
+        }
     }
 }

@@ -209,6 +209,7 @@ pub fn uff_text(
                     AxisInfo::default(),
                 ],
                 units: None,
+                verbatim: None,
             }
         })
         .collect();

@@ -19,15 +19,17 @@
 //! correctly. Binary 58b (the same records 1–11, then the values as IEEE numbers) is read from the file's
 //! bytes ([`read_bytes`]).
 
+pub mod encoding;
 pub mod geometry;
 pub(super) mod inspect;
 mod modes;
 mod types;
 mod write;
 
+pub use encoding::{Encoding, Verbatim};
 pub use modes::{read_modes, write55, Mode};
 pub use types::{function_type_name, function_types};
-pub use write::{gear_dof, write, write_header};
+pub use write::{gear_dof, write, write_bytes, write_header};
 
 use crate::error::{Diagnostic, Error, Pos, Result};
 use crate::numerics::C64;
@@ -182,6 +184,45 @@ pub struct Function {
     pub axes: [AxisInfo; 4],
     /// The units (dataset 164) in force where the dataset stands: the last one before it in the file.
     pub units: Option<Units>,
+    /// A read dataset's header records as the file holds them (`None` for a function gearlab made).
+    pub verbatim: Option<Box<Verbatim>>,
+}
+
+/// What records 1–11 of a dataset 58 say besides the values: ID lines, function type, response,
+/// reference and axes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Header58 {
+    /// ID lines 1–5.
+    pub id: [String; 5],
+    /// Function type.
+    pub function_type: i32,
+    /// Response entity, node, direction.
+    pub response: (String, i64, i32),
+    /// Reference entity, node, direction.
+    pub reference: (String, i64, i32),
+    /// Abscissa, numerator, denominator and z axes.
+    pub axes: [AxisInfo; 4],
+}
+
+impl Function {
+    /// Its header fields.
+    pub fn header58(&self) -> Header58 {
+        Header58 {
+            id: self.id.clone(),
+            function_type: self.function_type,
+            response: self.response.clone(),
+            reference: self.reference.clone(),
+            axes: self.axes.clone(),
+        }
+    }
+
+    /// The same function, its verbatim records marked as of the file's `encoding`.
+    fn in_encoding(mut self, encoding: Encoding) -> Function {
+        if let Some(v) = &mut self.verbatim {
+            v.encoding = encoding;
+        }
+        self
+    }
 }
 
 fn bad(path: &Path, line: usize, message: impl Into<String>) -> Error {
@@ -213,17 +254,19 @@ fn cols(line: &str, a: usize, b: usize) -> &str {
     line.get(from..to.max(from)).unwrap_or("").trim()
 }
 
-/// A UFF file's text: UTF-8 where the bytes are UTF-8, else Latin-1 (ISO 8859-1, each byte one character:
-/// what Windows acquisition software writes, e.g. a `²` or `µ` in a unit label). `None` for a file with
-/// NUL or other control bytes that no text file has (a binary file).
+/// A UFF file's text: UTF-8 where the bytes are UTF-8, else Windows-1252 ([`encoding`]: Latin-1 with
+/// 0x80–0x9F printable, each byte one character: what Windows acquisition software writes, e.g. a `²` or
+/// `µ` in a unit label). `None` for a file with NUL or other control bytes that no text file has.
 pub fn text(b: &[u8]) -> Option<std::borrow::Cow<'_, str>> {
+    text_in(b).map(|t| t.0)
+}
+
+/// [`text`] with the encoding found.
+fn text_in(b: &[u8]) -> Option<(std::borrow::Cow<'_, str>, Encoding)> {
     if b.iter().any(|&c| c < 0x20 && !matches!(c, b'\n' | b'\r' | b'\t' | 0x0c | 0x1a)) {
         return None;
     }
-    match std::str::from_utf8(b) {
-        Ok(t) => Some(std::borrow::Cow::Borrowed(t)),
-        Err(_) => Some(std::borrow::Cow::Owned(b.iter().map(|&c| c as char).collect())),
-    }
+    Some(encoding::decode(b))
 }
 
 /// The numbers of a data line, as tokens (Fortran `D` exponents read too).
@@ -359,17 +402,28 @@ pub fn read_bytes(path: &Path, b: &[u8]) -> Result<Vec<Function>> {
     // A file without a 58b dataset is text.
     let has_binary = b.windows(3).any(|w| w == b"58b");
     if !has_binary {
-        let text = text(b).ok_or_else(|| bad(path, 1, "this is not a text (UFF) file: it holds control bytes"))?;
-        return read(path, &text);
+        let (text, enc) =
+            text_in(b).ok_or_else(|| bad(path, 1, "this is not a text (UFF) file: it holds control bytes"))?;
+        return Ok(read(path, &text)?.into_iter().map(|f| f.in_encoding(enc)).collect());
     }
     let mut out = Vec::new();
     let mut units: Option<Units> = None;
     let mut pos = 0usize;
     let mut line = 0usize;
+    // Windows-1252 once a text line is not UTF-8 (ASCII records read and write the same in either).
+    let encoding = std::cell::Cell::new(Encoding::Utf8);
     // The next line (without its end) and where the one after starts.
     let next = |pos: usize| -> (String, usize) {
         let end = b[pos..].iter().position(|&c| c == b'\n').map_or(b.len(), |k| pos + k);
-        let l = text(&b[pos..end]).map_or_else(|| String::from_utf8_lossy(&b[pos..end]).to_string(), |t| t.to_string());
+        let l = match text_in(&b[pos..end]) {
+            Some((t, e)) => {
+                if e == Encoding::Windows1252 {
+                    encoding.set(e);
+                }
+                t.to_string()
+            }
+            None => String::from_utf8_lossy(&b[pos..end]).to_string(),
+        };
         (l.trim_end_matches('\r').to_string(), (end + 1).min(b.len()))
     };
     while pos < b.len() {
@@ -446,7 +500,8 @@ pub fn read_bytes(path: &Path, b: &[u8]) -> Result<Vec<Function>> {
                 return Err(bad(path, line, "the 58b values hold NaN or infinity"));
             }
             let refs: Vec<&str> = header.iter().map(String::as_str).collect();
-            out.push(Function { units: units.clone(), ..read58(path, &refs, 0, 11, first - 1, Some(vals))? });
+            let f = read58(path, &refs, 0, 11, first - 1, Some(vals))?.in_encoding(encoding.get());
+            out.push(Function { units: units.clone(), ..f });
             // The closing `-1` (after the payload, perhaps on the same line).
             let (rest, after) = next(pos);
             if rest.trim() != "-1" {
@@ -479,7 +534,10 @@ pub fn read_bytes(path: &Path, b: &[u8]) -> Result<Vec<Function>> {
         }
         let refs: Vec<&str> = lines.iter().map(String::as_str).collect();
         match kind.as_str() {
-            "58" => out.push(Function { units: units.clone(), ..read58(path, &refs, 1, refs.len(), from - 1, None)? }),
+            "58" => {
+                let f = read58(path, &refs, 1, refs.len(), from - 1, None)?.in_encoding(encoding.get());
+                out.push(Function { units: units.clone(), ..f });
+            }
             "164" => {
                 units = Some(read164(path, &refs, 1, refs.len(), from - 1)?);
             }
@@ -653,7 +711,16 @@ fn read58(path: &Path, lines: &[&str], a: usize, b: usize, base: usize, binary: 
         x.push(xk);
         y.push(if complex { C64::new(rest[0], rest[1]) } else { C64::new(rest[0], 0.0) });
     }
-    Ok(Function { id, function_type, response, reference, x, y, complex, even, axes, units: None })
+    let records = lines[a..a + 11].iter().map(|l| (*l).to_string()).collect();
+    let fields = Header58 {
+        id: id.clone(),
+        function_type,
+        response: response.clone(),
+        reference: reference.clone(),
+        axes: axes.clone(),
+    };
+    let verbatim = Some(Box::new(Verbatim { records, encoding: Encoding::Utf8, fields }));
+    Ok(Function { id, function_type, response, reference, x, y, complex, even, axes, units: None, verbatim })
 }
 
 /// Time stamps, the sample rate where they are even, the channels, and the file's header (dataset 151) in
@@ -777,6 +844,7 @@ mod tests {
             even: true,
             axes: receptance_axes(),
             units: None,
+            verbatim: None,
         }
     }
 

@@ -3,6 +3,7 @@
 use super::Function;
 use crate::numerics::C64;
 use crate::recording::uff::axis_si;
+use crate::recording::uff::encoding::{encode, Encoding};
 use crate::recording::uff::frf_axes;
 use crate::recording::uff::Units;
 use std::fmt::Write;
@@ -58,6 +59,7 @@ impl Function {
             even,
             axes: frf_axes(data_type),
             units: None,
+            verbatim: None,
         }
     }
 }
@@ -86,100 +88,169 @@ pub fn write_header(description: &str) -> String {
     let _ = writeln!(s, "{}", text(&program));
     let _ = writeln!(s, "{:20}", "");
     let _ = writeln!(s, "{:>6}", -1);
-    let u = Units::si();
+    write164(&mut s, &Units::si());
+    s
+}
+
+/// Dataset 164: the units the datasets after it are in.
+fn write164(s: &mut String, u: &Units) {
     let _ = writeln!(s, "{:>6}\n{:>6}", -1, 164);
-    let _ = writeln!(s, "{:>10}{:<20}{:>10}", u.code, u.description, u.temperature_mode);
+    let _ = writeln!(
+        s,
+        "{:>10}{:<20}{:>10}",
+        u.code,
+        u.description.chars().take(20).collect::<String>(),
+        u.temperature_mode
+    );
     let d = |v: f64| e(v, 25, 16).replace('E', "D");
     let _ = writeln!(s, "{}{}{}", d(u.length), d(u.force), d(u.temperature));
     let _ = writeln!(s, "{}", d(u.temperature_offset));
     let _ = writeln!(s, "{:>6}", -1);
-    s
+}
+
+/// [`write`] as the bytes of a file: in Windows-1252 where a function was read from a Windows-1252 file
+/// and every character of the text has a byte there (its records then come back byte for byte), else
+/// UTF-8.
+pub fn write_bytes(functions: &[Function]) -> Vec<u8> {
+    let text = write(functions);
+    let windows = functions.iter().any(|f| f.verbatim.as_ref().is_some_and(|v| v.encoding == Encoding::Windows1252));
+    let encoding = if windows { Encoding::Windows1252 } else { Encoding::Utf8 };
+    encode(&text, encoding).unwrap_or_else(|| text.into_bytes())
 }
 
 /// Writes datasets 58 (ASCII, double precision) as read by [`read`] and by other UFF readers: even
 /// spacing as `4E20.12` lines; uneven as the format lays it out, each abscissa in `E13.5` (six digits)
-/// before its value in `E20.12`.
+/// before its value in `E20.12`. A function read from a file whose header fields are unchanged gets its
+/// records 1–6 and 8–11 back as the file held them (record 7 describes the values as written), after a
+/// dataset 164 of its file's units where those are not SI.
 pub fn write(functions: &[Function]) -> String {
     let mut s = write_header(functions.first().map_or("", |f| f.id[1].as_str()));
+    let mut units = Units::si();
     for f in functions {
+        let u = f.units.clone().unwrap_or_else(Units::si);
+        if u != units {
+            write164(&mut s, &u);
+            units = u;
+        }
         let _ = writeln!(s, "{:>6}\n{:>6}", -1, 58);
-        for l in &f.id {
-            let l: String = l.chars().take(80).collect();
-            let _ = writeln!(s, "{}", if l.is_empty() { "NONE".to_string() } else { l });
-        }
-        let name = |n: &str| format!("{:<10}", n.chars().take(10).collect::<String>());
-        let _ = writeln!(
-            s,
-            "{:>5}{:>10}{:>5}{:>10} {}{:>10}{:>4} {}{:>10}{:>4}",
-            f.function_type,
-            1,
-            1,
-            0,
-            name(&f.response.0),
-            f.response.1,
-            f.response.2,
-            name(&f.reference.0),
-            f.reference.1,
-            f.reference.2
-        );
-        let dx = if f.x.len() > 1 { (f.x[f.x.len() - 1] - f.x[0]) / (f.x.len() - 1) as f64 } else { 0.0 };
-        // Even spacing is written as minimum and increment in E13.5 (six digits): only where those give the
-        // abscissa back to 1e-12; otherwise every abscissa is written beside its value.
-        let six = |v: f64| e(v, 13, 5).trim().parse::<f64>().unwrap_or(f64::NAN);
-        let even = f.even
-            && f.x.len() > 1
-            && f.x
-                .iter()
-                .enumerate()
-                .all(|(k, x)| (six(f.x[0]) + k as f64 * six(dx) - x).abs() <= 1e-12 * x.abs().max(dx.abs()));
-        let _ = writeln!(
-            s,
-            "{:>10}{:>10}{:>10}{}{}{}",
-            if f.complex { 6 } else { 4 },
-            f.y.len(),
-            i32::from(even),
-            e(if even { f.x[0] } else { 0.0 }, 13, 5),
-            e(if even { dx } else { 0.0 }, 13, 5),
-            e(0.0, 13, 5)
-        );
-        for a in &f.axes {
-            let _ = writeln!(
-                s,
-                "{:>10}{:>5}{:>5}{:>5} {:<20} {:<20}",
-                a.data_type,
-                a.length_exp,
-                a.force_exp,
-                a.temperature_exp,
-                a.label.chars().take(20).collect::<String>(),
-                a.units.chars().take(20).collect::<String>()
-            );
-        }
-        if even {
-            // Four E20.12 a line (two complex values).
-            let nums: Vec<f64> =
-                f.y.iter().flat_map(|y| if f.complex { vec![y.re, y.im] } else { vec![y.re] }).collect();
-            for line in nums.chunks(4) {
-                let _ = writeln!(s, "{}", line.iter().map(|v| e(*v, 20, 12)).collect::<String>());
-            }
-        } else if f.complex {
-            // Uneven complex: `E13.5,2E20.12`, one value a line (the format gives the abscissa six digits).
-            for (x, y) in f.x.iter().zip(&f.y) {
-                let _ = writeln!(s, "{}{}{}", e(*x, 13, 5), e(y.re, 20, 12), e(y.im, 20, 12));
+        let verbatim = f.verbatim.as_deref().filter(|v| v.records.len() == 11 && v.fields == f.header58());
+        if let Some(v) = verbatim {
+            for l in &v.records[..6] {
+                let _ = writeln!(s, "{l}");
             }
         } else {
-            // Uneven real: `2(E13.5,E20.12)`.
-            let pairs: Vec<(f64, f64)> = f.x.iter().zip(&f.y).map(|(x, y)| (*x, y.re)).collect();
-            for line in pairs.chunks(2) {
+            header6(&mut s, f);
+        }
+        record7(&mut s, f);
+        if let Some(v) = verbatim {
+            for l in &v.records[7..] {
+                let _ = writeln!(s, "{l}");
+            }
+        } else {
+            for a in &f.axes {
                 let _ = writeln!(
                     s,
-                    "{}",
-                    line.iter().map(|(x, v)| format!("{}{}", e(*x, 13, 5), e(*v, 20, 12))).collect::<String>()
+                    "{:>10}{:>5}{:>5}{:>5} {:<20} {:<20}",
+                    a.data_type,
+                    a.length_exp,
+                    a.force_exp,
+                    a.temperature_exp,
+                    a.label.chars().take(20).collect::<String>(),
+                    a.units.chars().take(20).collect::<String>()
                 );
             }
         }
+        values(&mut s, f);
         let _ = writeln!(s, "{:>6}", -1);
     }
     s
+}
+
+/// Records 1–6: the ID lines, then type, response and reference.
+fn header6(s: &mut String, f: &Function) {
+    for l in &f.id {
+        let l: String = l.chars().take(80).collect();
+        let _ = writeln!(s, "{}", if l.is_empty() { "NONE".to_string() } else { l });
+    }
+    let name = |n: &str| format!("{:<10}", n.chars().take(10).collect::<String>());
+    let _ = writeln!(
+        s,
+        "{:>5}{:>10}{:>5}{:>10} {}{:>10}{:>4} {}{:>10}{:>4}",
+        f.function_type,
+        1,
+        1,
+        0,
+        name(&f.response.0),
+        f.response.1,
+        f.response.2,
+        name(&f.reference.0),
+        f.reference.1,
+        f.reference.2
+    );
+}
+
+/// Whether the abscissa is written as minimum and increment: even spacing whose E13.5 (six digits)
+/// minimum and increment give the abscissa back to 1e-12; otherwise every abscissa is written beside its
+/// value.
+fn written_even(f: &Function) -> bool {
+    let dx = increment(f);
+    let six = |v: f64| e(v, 13, 5).trim().parse::<f64>().unwrap_or(f64::NAN);
+    f.even
+        && f.x.len() > 1
+        && f.x
+            .iter()
+            .enumerate()
+            .all(|(k, x)| (six(f.x[0]) + k as f64 * six(dx) - x).abs() <= 1e-12 * x.abs().max(dx.abs()))
+}
+
+fn increment(f: &Function) -> f64 {
+    if f.x.len() > 1 {
+        (f.x[f.x.len() - 1] - f.x[0]) / (f.x.len() - 1) as f64
+    } else {
+        0.0
+    }
+}
+
+/// Record 7: ordinate data type (double precision), number of values, spacing, minimum, increment, z.
+fn record7(s: &mut String, f: &Function) {
+    let (even, dx) = (written_even(f), increment(f));
+    let _ = writeln!(
+        s,
+        "{:>10}{:>10}{:>10}{}{}{}",
+        if f.complex { 6 } else { 4 },
+        f.y.len(),
+        i32::from(even),
+        e(if even { f.x[0] } else { 0.0 }, 13, 5),
+        e(if even { dx } else { 0.0 }, 13, 5),
+        e(0.0, 13, 5)
+    );
+}
+
+/// Records 12 on: the values (and the abscissa where it is uneven).
+fn values(s: &mut String, f: &Function) {
+    let even = written_even(f);
+    if even {
+        // Four E20.12 a line (two complex values).
+        let nums: Vec<f64> = f.y.iter().flat_map(|y| if f.complex { vec![y.re, y.im] } else { vec![y.re] }).collect();
+        for line in nums.chunks(4) {
+            let _ = writeln!(s, "{}", line.iter().map(|v| e(*v, 20, 12)).collect::<String>());
+        }
+    } else if f.complex {
+        // Uneven complex: `E13.5,2E20.12`, one value a line (the format gives the abscissa six digits).
+        for (x, y) in f.x.iter().zip(&f.y) {
+            let _ = writeln!(s, "{}{}{}", e(*x, 13, 5), e(y.re, 20, 12), e(y.im, 20, 12));
+        }
+    } else {
+        // Uneven real: `2(E13.5,E20.12)`.
+        let pairs: Vec<(f64, f64)> = f.x.iter().zip(&f.y).map(|(x, y)| (*x, y.re)).collect();
+        for line in pairs.chunks(2) {
+            let _ = writeln!(
+                s,
+                "{}",
+                line.iter().map(|(x, v)| format!("{}{}", e(*x, 13, 5), e(*v, 20, 12))).collect::<String>()
+            );
+        }
+    }
 }
 
 /// A gear coordinate `body.dir` (`carrier.x`, `planet2.tangential`, `sun.u`) as a UFF entity name, node
