@@ -239,7 +239,7 @@ pub(super) fn files(modes: &[IdentifiedMode], model: Option<&ModelComparison>, c
         });
         out.push(Block::File {
             path: "identified-modes.mat".into(),
-            caption: "The same geometry and identified modes for MATLAB (MAT level 5, `load identified-modes.mat`): node, node_xyz (m), trace_lines, dof_node and dof_dir, mode, frequency_hz, damping_ratio, pole (rad/s) and shapes (complex nodal translations, a column a mode)".into(),
+            caption: "The same geometry and identified modes for MATLAB (MAT level 5: load identified-modes.mat in MATLAB): node, node_xyz (m), trace_lines, dof_node and dof_dir, mode, frequency_hz, damping_ratio, pole (rad/s) and shapes (complex nodal translations, a column a mode)".into(),
             contents: modes_mat("gearlab identified modes", &geometry, &cmp.coordinates, &list),
         });
     }

@@ -275,7 +275,7 @@ pub fn present(r: &Results) -> Vec<Block> {
         });
         blocks.push(Block::File {
             path: "modes.mat".into(),
-            caption: "The same geometry and modes for MATLAB (MAT level 5, `load modes.mat`): node, node_xyz (m), trace_lines (node pairs), dof_node and dof_dir (each row of a shape: 1 x, 2 y, 3 z), mode, frequency_hz, damping_ratio, pole (rad/s, where the shapes are complex) and shapes (nodal translations, a column a mode), in double precision".into(),
+            caption: "The same geometry and modes for MATLAB (MAT level 5: load modes.mat in MATLAB): node, node_xyz (m), trace_lines (node pairs), dof_node and dof_dir (each row of a shape: 1 x, 2 y, 3 z), mode, frequency_hz, damping_ratio, pole (rad/s, where the shapes are complex) and shapes (nodal translations, a column a mode), in double precision".into(),
             contents: {
                 let (bodies, list) = on_geometry(dofs, angles, radii, modes);
                 crate::analysis::common::geometry::modes_mat("gearlab model modes", &bodies, dofs, &list)
