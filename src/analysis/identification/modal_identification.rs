@@ -627,7 +627,7 @@ pub fn present(r: &Results) -> Vec<Block> {
             if r.modes.len() == 1 { "" } else { "s" }
         ),
         (Selection::Clusters, None) => format!(
-            "The poles stable in frequency against the order below (outside the outer 1 % of the band at either end) were clustered across orders, at most one pole of each order in a cluster and a pole joining the cluster whose mean pole is nearest within {} %; each cluster spanning at least {} orders is a mode, represented by its pole nearest the cluster's median frequency and damping: {} mode{}.",
+            "The poles stable in frequency against the order below (outside the outer 1 % of the band at either end) were clustered across orders, at most one pole of each order in a cluster and a pole joining the cluster whose mean pole is nearest within {} %; each cluster spanning at least {} orders and holding a pole stable in every criterion is a mode, represented by the pole stable in every criterion nearest the median frequency in the upper half of its orders (where the estimates have converged with the order): {} mode{}.",
             num::short(100.0 * r.stability.frequency),
             cluster_size(r.stability.min_orders, r.max_order),
             r.modes.len(),

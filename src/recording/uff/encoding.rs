@@ -2,8 +2,10 @@
 //! acquisition software writes: a `²`, `µ` or `°` in a unit label, a `–` or `’` in an ID line). Windows-1252
 //! is Latin-1 (ISO 8859-1) with printable characters at 0x80–0x9F; its five unassigned bytes there (0x81,
 //! 0x8D, 0x8F, 0x90, 0x9D) are read as the C1 characters of the same number, as the WHATWG encoding
-//! standard does, so every byte is one character and every file is written back byte for byte.
+//! standard does, so every byte is one character and every file is written back byte for byte. And what a
+//! read dataset 58 keeps of its records to write them back.
 
+use super::{AxisInfo, Function};
 use std::borrow::Cow;
 
 /// A UFF file's text encoding.
@@ -58,7 +60,44 @@ pub struct Verbatim {
     /// The file's encoding.
     pub encoding: Encoding,
     /// ID lines, function type, response, reference and axes as read from the records.
-    pub fields: super::Header58,
+    pub fields: Header58,
+}
+
+/// What records 1–11 of a dataset 58 say besides the values: ID lines, function type, response,
+/// reference and axes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Header58 {
+    /// ID lines 1–5.
+    pub id: [String; 5],
+    /// Function type.
+    pub function_type: i32,
+    /// Response entity, node, direction.
+    pub response: (String, i64, i32),
+    /// Reference entity, node, direction.
+    pub reference: (String, i64, i32),
+    /// Abscissa, numerator, denominator and z axes.
+    pub axes: [AxisInfo; 4],
+}
+
+impl Function {
+    /// Its header fields.
+    pub fn header58(&self) -> Header58 {
+        Header58 {
+            id: self.id.clone(),
+            function_type: self.function_type,
+            response: self.response.clone(),
+            reference: self.reference.clone(),
+            axes: self.axes.clone(),
+        }
+    }
+
+    /// The same function, its verbatim records marked as of the file's `encoding`.
+    pub(super) fn in_encoding(mut self, encoding: Encoding) -> Function {
+        if let Some(v) = &mut self.verbatim {
+            v.encoding = encoding;
+        }
+        self
+    }
 }
 
 #[cfg(test)]

@@ -26,7 +26,7 @@ mod modes;
 mod types;
 mod write;
 
-pub use encoding::{Encoding, Verbatim};
+pub use encoding::{Encoding, Header58, Verbatim};
 pub use modes::{read_modes, write55, Mode};
 pub use types::{function_type_name, function_types};
 pub use write::{gear_dof, write, write_bytes, write_header};
@@ -186,43 +186,6 @@ pub struct Function {
     pub units: Option<Units>,
     /// A read dataset's header records as the file holds them (`None` for a function gearlab made).
     pub verbatim: Option<Box<Verbatim>>,
-}
-
-/// What records 1–11 of a dataset 58 say besides the values: ID lines, function type, response,
-/// reference and axes.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Header58 {
-    /// ID lines 1–5.
-    pub id: [String; 5],
-    /// Function type.
-    pub function_type: i32,
-    /// Response entity, node, direction.
-    pub response: (String, i64, i32),
-    /// Reference entity, node, direction.
-    pub reference: (String, i64, i32),
-    /// Abscissa, numerator, denominator and z axes.
-    pub axes: [AxisInfo; 4],
-}
-
-impl Function {
-    /// Its header fields.
-    pub fn header58(&self) -> Header58 {
-        Header58 {
-            id: self.id.clone(),
-            function_type: self.function_type,
-            response: self.response.clone(),
-            reference: self.reference.clone(),
-            axes: self.axes.clone(),
-        }
-    }
-
-    /// The same function, its verbatim records marked as of the file's `encoding`.
-    fn in_encoding(mut self, encoding: Encoding) -> Function {
-        if let Some(v) = &mut self.verbatim {
-            v.encoding = encoding;
-        }
-        self
-    }
 }
 
 fn bad(path: &Path, line: usize, message: impl Into<String>) -> Error {
