@@ -265,21 +265,16 @@ pub fn present(r: &Results) -> Vec<Block> {
     if let (Some(dofs), Some(angles), Some(modes), Some(radii)) = (&r.dofs, &r.planet_angles_deg, &r.modes, &r.radii) {
         blocks.push(Block::Table(modes_table(modes, "Natural frequencies and mode types", r.solver)));
         blocks.push(shapes_block(dofs, angles, modes, &r.shapes_drawn));
+        let (bodies, list) = on_geometry(dofs, angles, radii, modes);
         blocks.push(Block::File {
             path: "modes.uff".into(),
             caption: format!("The gear's geometry (UFF 2420, 2411 and 82: nodes carrier 1, ring 2, sun 3, planet n 3 + n at their centres, body b's rim nodes 1000·b + 1, … on its base circle, the carrier's at its pins; {}) and the modes as UFF 55 nodal translations in the global axes (normal modes, or complex modes with their poles where the shapes are complex; a body's rotation u = r·θ is its rim's tangential motion), for test software to animate and to compare with identified modes", crate::analysis::common::geometry::radii_text(radii)),
-            contents: {
-                let (bodies, list) = on_geometry(dofs, angles, radii, modes);
-                crate::analysis::common::geometry::modes_uff("gearlab model modes", &bodies, dofs, &list).into_bytes()
-            },
+            contents: crate::analysis::common::geometry::modes_uff("gearlab model modes", &bodies, dofs, &list).into_bytes(),
         });
         blocks.push(Block::File {
             path: "modes.mat".into(),
             caption: "The same geometry and modes for MATLAB (MAT level 5: load modes.mat in MATLAB): node, node_xyz (m), trace_lines (node pairs), dof_node and dof_dir (each row of a shape: 1 x, 2 y, 3 z), mode, frequency_hz, damping_ratio, pole (rad/s, where the shapes are complex) and shapes (nodal translations, a column a mode), in double precision".into(),
-            contents: {
-                let (bodies, list) = on_geometry(dofs, angles, radii, modes);
-                crate::analysis::common::geometry::modes_mat("gearlab model modes", &bodies, dofs, &list)
-            },
+            contents: crate::analysis::common::geometry::modes_mat("gearlab model modes", &bodies, dofs, &list),
         });
     }
     if let (Some(over), Some(cases)) = (&r.over, &r.cases) {
