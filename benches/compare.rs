@@ -528,6 +528,74 @@ fn main() {
         note: format!("{}; {:.2}× the 1-core rate", per(t9vp, train_rpm.len()), t9v / t9vp),
     });
 
+    // 10. Reading instrument files from Python: `gearlab.read` beside pyuff and npTDMS on the same 100 MB
+    // files (bench/python_read.py: each reader in a fresh child, best of three, its peak memory).
+    eprintln!("10. reading a 100 MB UFF 58b and TDMS file from Python, beside pyuff and npTDMS");
+    let mb = if quick { "10" } else { "100" };
+    let reads: Option<Value> = Command::new(&python)
+        .args(["bench/python_read.py", mb])
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .and_then(|o| serde_json::from_slice(&o.stdout).ok());
+    for (key, peer_key, peer_name) in
+        [("uff", "pyuff", "pyuff.UFF(path).read_sets()"), ("tdms", "nptdms", "nptdms.TdmsFile.read(path)")]
+    {
+        let Some(r) = reads.as_ref().filter(|r| r.get(key).is_some()) else {
+            rows.push(Row {
+                workload: format!("10. `gearlab.read` of a {mb} MB {} file from Python", key.to_uppercase()),
+                gearlab_s: f64::NAN,
+                peer_s: None,
+                peer_name: peer_name.into(),
+                note: format!("not run: bench/python_read.py needs the Python package, pyuff and npTDMS at {python}"),
+            });
+            continue;
+        };
+        let g = &r[key]["gearlab"];
+        let pr = &r[key][peer_key];
+        let equal = r[format!("{key}_equal")].as_bool().unwrap_or(false);
+        rows.push(Row {
+            workload: format!(
+                "10. `gearlab.read` of a {:.0} MB {} file ({} float64 channels) from Python",
+                r[format!("{key}_mb")].as_f64().unwrap_or(0.0),
+                if key == "uff" { "UFF 58b" } else { "TDMS" },
+                r["functions"]
+            ),
+            gearlab_s: g["seconds"].as_f64().unwrap_or(f64::NAN),
+            peer_s: pr["seconds"].as_f64(),
+            peer_name: peer_name.into(),
+            note: format!(
+                "values {}; peak memory {:.0} MB (peer {:.0} MB){}",
+                if equal { "equal (sum and first values)" } else { "DIFFER" },
+                g["max_rss_mb"].as_f64().unwrap_or(0.0),
+                pr["max_rss_mb"].as_f64().unwrap_or(0.0),
+                if key == "uff" { "; target ≥ 10×" } else { "" }
+            ),
+        });
+    }
+
+    // 11. Two specs from two Python threads at once against the same two in a row, one core per run.
+    eprintln!("11. two Python threads running two specs at once, against the same two in a row");
+    let threads: Option<Value> = Command::new(&python)
+        .args(["bench/python_threads.py"])
+        .env("RAYON_NUM_THREADS", "1")
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .and_then(|o| serde_json::from_slice(&o.stdout).ok());
+    let (serial, parallel) = threads.as_ref().map_or((f64::NAN, f64::NAN), |t| {
+        (t["serial"].as_f64().unwrap_or(f64::NAN), t["threads"].as_f64().unwrap_or(f64::NAN))
+    });
+    rows.push(Row {
+        workload: format!(
+            "11. two 6001-speed Campbell runs from two Python threads at once, one core each ({cores} cores)"
+        ),
+        gearlab_s: parallel,
+        peer_s: Some(serial).filter(|s| s.is_finite()),
+        peer_name: "the same two runs in a row".into(),
+        note: format!("{:.2}× the serial time (target < 0.65×)", parallel / serial),
+    });
+
     // The table.
     let cpu = std::fs::read_to_string("/proc/cpuinfo")
         .ok()

@@ -23,9 +23,18 @@ pub fn set_always(on: bool) {
     ALWAYS.store(on, Ordering::Relaxed);
 }
 
-/// A run's stop request, shared by the threads that compute it.
+/// A run's stop request, shared by the threads that compute it, and (when watched) the progress of its
+/// loops, read by the caller from another thread ([`Cancel::progress`]).
 #[derive(Debug, Clone, Default)]
-pub struct Cancel(std::sync::Arc<AtomicBool>);
+pub struct Cancel(std::sync::Arc<AtomicBool>, Option<std::sync::Arc<std::sync::Mutex<Vec<Watched>>>>);
+
+/// One loop's progress as a watcher sees it.
+#[derive(Debug)]
+struct Watched {
+    label: String,
+    len: usize,
+    done: std::sync::Arc<AtomicUsize>,
+}
 
 /// The payload a stopped run unwinds with (see [`Cancel`]).
 #[derive(Debug, Clone, Copy)]
@@ -44,6 +53,18 @@ impl Cancel {
     /// Whether the run was asked to stop.
     pub fn is_set(&self) -> bool {
         self.0.load(Ordering::Relaxed)
+    }
+
+    /// A token whose loops report their progress to it (instead of the terminal).
+    pub fn watched() -> Cancel {
+        Cancel(Default::default(), Some(Default::default()))
+    }
+
+    /// Each loop started so far: (label, steps done, steps), in the order they started.
+    pub fn progress(&self) -> Vec<(String, usize, usize)> {
+        let Some(bars) = &self.1 else { return Vec::new() };
+        let bars = bars.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+        bars.iter().map(|b| (b.label.clone(), b.done.load(Ordering::Relaxed).min(b.len), b.len)).collect()
     }
 
     /// Makes this the token of the current thread (a pool's start handler calls it on each worker).
@@ -85,12 +106,28 @@ enum Shown {
     Nothing,
     Bar(indicatif::ProgressBar),
     Lines { label: String, len: usize, done: AtomicUsize },
+    Watched(std::sync::Arc<AtomicUsize>),
 }
 
 impl Progress {
     /// A bar of `len` steps labelled `label`.
     pub fn new(len: usize, label: &str) -> Progress {
-        if QUIET.load(Ordering::Relaxed) || len < 50 {
+        if len < 50 {
+            return Progress(Shown::Nothing);
+        }
+        // A watched run's loops report to its token, whatever the terminal.
+        let watched = TOKEN.with(|t| {
+            let t = t.borrow();
+            let bars = t.as_ref().and_then(|c| c.1.clone())?;
+            let done = std::sync::Arc::new(AtomicUsize::new(0));
+            let mut bars = bars.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+            bars.push(Watched { label: label.to_string(), len, done: done.clone() });
+            Some(done)
+        });
+        if let Some(done) = watched {
+            return Progress(Shown::Watched(done));
+        }
+        if QUIET.load(Ordering::Relaxed) {
             return Progress(Shown::Nothing);
         }
         if !std::io::stderr().is_terminal() {
@@ -114,6 +151,9 @@ impl Progress {
         check();
         match &self.0 {
             Shown::Bar(b) => b.inc(k as u64),
+            Shown::Watched(done) => {
+                done.fetch_add(k, Ordering::Relaxed);
+            }
             _ => (0..k).for_each(|_| self.tick()),
         }
     }
@@ -124,6 +164,9 @@ impl Progress {
         match &self.0 {
             Shown::Nothing => {}
             Shown::Bar(b) => b.inc(1),
+            Shown::Watched(done) => {
+                done.fetch_add(1, Ordering::Relaxed);
+            }
             Shown::Lines { label, len, done } => {
                 let k = done.fetch_add(1, Ordering::Relaxed) + 1;
                 // A line as each tenth completes.

@@ -82,9 +82,8 @@ fn the_report_folder_refuses_any_path_that_is_not_a_plain_name_inside_it() {
     // is refused before anything is written.
     let t = tempfile::tempdir().unwrap();
     for bad in ["../x.csv", "recordings/../../x.csv", "/tmp/x.csv", "recordings/.x"] {
-        let r = gearlab::report::Rendered {
-            files: vec![("index.html".into(), b"x".to_vec()), (bad.into(), b"y".to_vec())],
-        };
+        let r =
+            gearlab::report::Rendered::files(vec![("index.html".into(), b"x".to_vec()), (bad.into(), b"y".to_vec())]);
         let out = t.path().join("o");
         let e = gearlab::report::write(&r, &out).unwrap_err().to_string();
         assert!(e.contains("not a plain name inside it"), "{bad}: {e}");

@@ -20,11 +20,14 @@ import numbers
 import os
 import re
 from collections.abc import Mapping
-from typing import Any, Iterable, Iterator, NoReturn, Optional, Sequence, Union
+from typing import Any, Callable, Iterable, Iterator, NoReturn, Optional, Sequence, Union
 
 import numpy as np
 
 from . import _native
+from . import _tables
+from ._files import Channel, DataFile, read
+from ._model import Model, Modes
 
 __all__ = [
     "GearlabError",
@@ -43,8 +46,14 @@ __all__ = [
     "Report",
     "Result",
     "Records",
+    "Model",
+    "Modes",
+    "Channel",
+    "DataFile",
+    "read",
     "load",
     "loads",
+    "run_many",
     "results_schema",
     "__version__",
 ]
@@ -204,9 +213,11 @@ class Result(Mapping):
     """One typed result (an analysis's, or a nested part of it): its fields by attribute or by key, as
     results.json names them; numeric lists are NumPy arrays (see :func:`_array`)."""
 
-    def __init__(self, data: dict) -> None:
+    def __init__(self, data: dict, frames: Optional[Any] = None) -> None:
         self._data = data
         self._cache: dict = {}
+        # An analysis's own result can give its report's tables (a nested part cannot).
+        self._frames = frames
 
     def __getitem__(self, key: str) -> Any:
         if key not in self._cache:
@@ -228,7 +239,52 @@ class Result(Mapping):
         return len(self._data)
 
     def __dir__(self) -> Iterable[str]:
-        return list(self._data) + ["to_dict"]
+        return list(self._data) + ["to_dict", "to_pandas", "to_xarray", "frames", "plot"]
+
+    def plot(self, ax: Any = None) -> Any:
+        """A matplotlib figure of the result, with the report's conventions and colours, on ``ax`` (a new
+        figure when None); returns the Axes. For ``campbell`` and ``train_campbell`` (branches coloured by
+        mode type, excitation lines, crossings, the operating range), ``damping_vs_speed``, ``pole_map``,
+        ``frf`` (magnitude), ``spectra`` (PSD), ``modal_identification`` (the stabilisation diagram with
+        the selected poles) and ``mac``. Needs matplotlib."""
+        from . import _plots
+
+        try:
+            return _plots.plot(self._data, ax)
+        except ValueError as e:
+            raise UnsupportedError(str(e)) from None
+
+    def frames(self) -> dict:
+        """Every data CSV of this analysis in the report, as pandas DataFrames by name: ``table-K`` (the
+        tables, ``table-0`` the ``expect:`` checks), ``figure-K-J`` (each figure panel's numbers) and files
+        that are tables (``study/samples``). Each equals its CSV cell for cell (whole numbers int64, numbers
+        float64 with an empty cell NaN, true/false bool, text categorical); ``df.attrs`` holds the caption
+        and the CSV's path in the report folder. Needs pandas."""
+        if self._frames is None:
+            raise TypeError("only an analysis's own result has tables: report[id].frames()")
+        return self._frames()
+
+    def to_pandas(self, name: Optional[str] = None) -> Any:
+        """One of :meth:`frames` (by name), or the analysis's main table: its first table of results, else
+        its first figure's numbers. Needs pandas."""
+        frames = self.frames()
+        key = _tables.primary(list(frames)) if name is None else name
+        if key is None:
+            raise KeyError("this analysis has no tables in its report")
+        if key not in frames:
+            raise KeyError(f"no table `{key}`; tables: {', '.join(frames)}")
+        return frames[key]
+
+    def to_xarray(self, recording: Optional[str] = None) -> Any:
+        """A gridded result as xarray, with coordinates and units as attributes: ``campbell`` and
+        ``train_campbell`` (speed × branch), ``damping_vs_speed`` (speed × mode: frequency and damping
+        ratio), ``frf`` (speed × frequency × channel: magnitude and phase), ``spectra`` (recording ×
+        channel × frequency), ``study`` (case × mode, from its cases when it writes them). Needs xarray."""
+        frames = self._frames if self._frames is not None else dict
+        try:
+            return _tables.to_xarray(self._data, frames, recording)
+        except ValueError as e:
+            raise UnsupportedError(str(e)) from None
 
     def to_dict(self) -> dict:
         """The plain JSON value (as in results.json), a copy of its own: changing it changes no result."""
@@ -251,19 +307,25 @@ class Report:
         self._failed = dict(native.failures())
         self._by_id = {a["id"]: a for a in self._dict["analyses"]}
         self._html: Optional[str] = None
+        self._files: Optional[dict] = None
+        self._index: Optional[list] = None
+        self._frame_cache: dict = {}
 
     def __getstate__(self) -> dict:
         # A report travels (pickle, multiprocessing, copy.deepcopy) as its rendered files, results.json,
         # its failures and its inputs: a copy writes the same folder, with the same checks.
         return {
             "files": [(name, bytes(data)) for name, data in self._native.files()],
+            "data": list(self._native.data_files()),
             "json": self._native.results_json(),
             "failures": list(self._native.failures()),
             "inputs": list(self._native.inputs()),
         }
 
     def __setstate__(self, state: dict) -> None:
-        native = _native.NativeReport(state["files"], state["json"], state["failures"], state["inputs"])
+        native = _native.NativeReport(
+            state["files"], state.get("data", []), state["json"], state["failures"], state["inputs"]
+        )
         self.__init__(native)  # type: ignore[misc]
 
     @property
@@ -282,7 +344,33 @@ class Report:
             raise cls(f"analysis `{id}` failed: {self._failed[id]}", analysis=id)
         if id not in self._by_id:
             raise KeyError(f"no analysis `{id}`; ids: {', '.join(self._by_id)}")
-        return Result(copy.deepcopy(self._by_id[id]))
+        return Result(copy.deepcopy(self._by_id[id]), frames=lambda: self._frames_of(id))
+
+    def _rendered(self) -> tuple:
+        """The report's files (path → bytes) and data index, rendered once."""
+        if self._files is None or self._index is None:
+            try:
+                self._files = dict(self._native.files())
+                self._index = list(self._native.data_files())
+            except _native.NativeError as e:
+                _raise(e)
+        return self._files, self._index
+
+    def _frames_of(self, id: Optional[str]) -> dict:
+        if id not in self._frame_cache:
+            files, index = self._rendered()
+            self._frame_cache[id] = {
+                _tables.key(path): _tables.frame(files[path], caption, path)
+                for analysis, path, caption in index
+                if analysis == id and path in files
+            }
+        return dict(self._frame_cache[id])
+
+    def tables(self) -> dict:
+        """The gear's own tables (its bodies, supports and meshes; a train's stages) as DataFrames, by
+        name (``table-1``, …), equal to the report's ``tables/gear/`` CSVs, and the CSV of each simulated
+        recording the spec writes (``recordings/<id>.csv``, by its id). Needs pandas."""
+        return self._frames_of(None)
 
     def __contains__(self, id: object) -> bool:
         return id in self._by_id
@@ -387,29 +475,52 @@ class Spec:
         copy_.overrides = self.overrides + ((path, _value(path, value)),)
         return copy_
 
+    def model(self, speed_rpm: float = 0.0, frame: str = "rotating", coriolis: bool = True) -> Model:
+        """The spec's model (its gear, train or ``system:``) at a carrier speed (a train's input speed) in a
+        frame: the matrices the CLI assembles, as NumPy arrays labelled by coordinate (see :class:`Model`),
+        with ``modes()`` and ``frf()`` by the CLI's solvers. Raises :class:`SpecError` for a spec that does
+        not check."""
+        speed = _value("speed_rpm", speed_rpm)
+        if frame not in ("fixed", "rotating"):
+            raise SpecError(f"frame `{frame}`: the frames are `fixed` and `rotating`", path="frame")
+        try:
+            native = _native.model(self.name, self.text, list(self.overrides))
+            return Model(native, speed, frame, bool(coriolis))
+        except _native.NativeError as e:
+            _raise(e)
+
     def run(
         self,
         analyses: Optional[Sequence[str]] = None,
         out: Optional[PathLike] = None,
-        progress: bool = False,
+        progress: Union[bool, Callable[[str, int, int], Any]] = False,
     ) -> Report:
         """Runs the spec's analyses (or only those named), with the GIL released; writes the report to
-        ``out`` when given. ``progress=True`` shows progress on stderr (lines where it is no terminal)."""
+        ``out`` when given. Ctrl-C (KeyboardInterrupt) stops the run at its next step, nothing written.
+
+        ``progress=True`` shows the progress of each long loop: as tqdm bars where tqdm is installed (in a
+        notebook too), else as lines on stderr. A callable is called as ``progress(label, done, total)``
+        whenever a loop advances (from the calling thread, at most every 50 ms); its exception stops the
+        run and is raised here."""
         if isinstance(analyses, str):
             analyses = [analyses]
         if analyses is not None and not all(isinstance(a, str) for a in analyses):
             raise SpecError("analyses are given by their ids (str)", path="analyses")
+        watch, close = _watcher(progress)
         try:
             native = _native.run(
                 self.name,
                 self.text,
                 list(self.overrides),
                 None if analyses is None else list(analyses),
-                bool(progress),
+                progress is True and watch is None,
                 None if out is None else os.path.abspath(os.fspath(out)),
+                watch,
             )
         except _native.NativeError as e:
             _raise(e)
+        finally:
+            close()
         report = Report(native)
         if out is not None:
             report.write(out)
@@ -418,6 +529,57 @@ class Spec:
     def __repr__(self) -> str:
         sets = "".join(f", {p}={v!r}" for p, v in self.overrides)
         return f"<gearlab.Spec {self.name}{sets}>"
+
+
+def _watcher(progress: Any) -> tuple:
+    """The native run's watcher for ``progress`` (None for none or stderr lines) and what closes it."""
+    if callable(progress) and not isinstance(progress, bool):
+        seen: dict = {}
+
+        def call(bars: list) -> None:
+            for k, (label, done, total) in enumerate(bars):
+                if seen.get(k) != done:
+                    seen[k] = done
+                    progress(label, done, total)
+
+        return call, lambda: None
+    if progress is True:
+        try:
+            from tqdm.auto import tqdm
+        except ImportError:
+            return None, lambda: None
+        bars: list = []
+
+        def show(now: list) -> None:
+            for k, (label, done, total) in enumerate(now):
+                if k == len(bars):
+                    bars.append(tqdm(total=total, desc=label, leave=False))
+                bars[k].update(done - bars[k].n)
+
+        return show, lambda: [b.close() for b in bars]
+    if progress is not False and progress is not None:
+        raise SpecError(f"progress is True, False or a callable, got {type(progress).__name__}", path="progress")
+    return None, lambda: None
+
+
+def run_many(
+    specs: Iterable[Union["Spec", PathLike]],
+    workers: Optional[int] = None,
+    analyses: Optional[Sequence[str]] = None,
+) -> list:
+    """Runs several specs (:class:`Spec` objects or spec files) on ``workers`` threads (default: the
+    machine's cores), each with the GIL released, so they compute in parallel; returns their reports in
+    the order given. The first failure (a :class:`SpecError`, an :class:`OutputError`) is raised once every
+    run has stopped; an analysis that fails stays in its report (``report.failed``), as with :meth:`Spec.run`."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    todo = [s if isinstance(s, Spec) else load(s) for s in specs]
+    if workers is not None and (not isinstance(workers, int) or isinstance(workers, bool) or workers < 1):
+        raise SpecError(f"workers is a whole number ≥ 1, got {workers!r}", path="workers")
+    n = workers or os.cpu_count() or 1
+    with ThreadPoolExecutor(max_workers=min(n, max(1, len(todo)))) as pool:
+        futures = [pool.submit(s.run, analyses) for s in todo]
+        return [f.result() for f in futures]
 
 
 def load(path: PathLike) -> Spec:

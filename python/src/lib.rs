@@ -12,6 +12,9 @@ use pyo3::prelude::*;
 use pyo3::types::PyBytes;
 use std::path::{Path, PathBuf};
 
+mod files;
+mod matrices;
+
 create_exception!(
     _native,
     NativeError,
@@ -33,7 +36,7 @@ fn bounded(s: String, max: usize) -> String {
 
 /// The core's error as a Python exception: (kind, message, file, line, column, path, hint), with the
 /// message as the CLI prints it (bounded in length).
-fn py_err(e: Error) -> PyErr {
+pub(crate) fn py_err(e: Error) -> PyErr {
     let message = bounded(e.to_string(), MAX_MESSAGE_CHARS);
     let first = match &e {
         Error::Spec(d) => Some(d.as_ref().clone()),
@@ -81,8 +84,11 @@ fn check(py: Python<'_>, name: &str, text: String, overrides: Vec<(String, f64)>
 /// came back through pickle).
 enum Held {
     Live(Box<gearlab::report::Report>),
-    Stored { files: Vec<(String, Vec<u8>)>, json: String, failures: Vec<(String, String)> },
+    Stored { files: Vec<(String, Vec<u8>)>, data: Vec<DataFile>, json: String, failures: Vec<(String, String)> },
 }
+
+/// A data CSV of a report as Python takes it: (analysis id or None for the gear's tables, path, caption).
+type DataFile = (Option<String>, String, String);
 
 /// A finished run: its report, kept to render or write on request, and the files it read (resolved when
 /// it ran, so a later change of the working folder cannot hide them from the write's check).
@@ -96,31 +102,44 @@ impl NativeReport {
     fn rendered(&self) -> gearlab::error::Result<gearlab::report::Rendered> {
         match &self.held {
             Held::Live(r) => gearlab::report::render(r),
-            Held::Stored { files, .. } => Ok(gearlab::report::Rendered { files: files.clone() }),
+            Held::Stored { files, data, .. } => Ok(gearlab::report::Rendered {
+                files: files.clone(),
+                data: data
+                    .iter()
+                    .map(|(analysis, path, caption)| gearlab::report::DataFile {
+                        analysis: analysis.clone(),
+                        path: path.clone(),
+                        caption: caption.clone(),
+                    })
+                    .collect(),
+            }),
         }
     }
 }
 
 #[pymethods]
 impl NativeReport {
-    /// A report from its rendered files, results.json's text, its failures and its inputs (pickle).
+    /// A report from its rendered files, its data index, results.json's text, its failures and its inputs
+    /// (pickle).
     #[new]
     fn new(
         files: Vec<(String, Vec<u8>)>,
+        data: Vec<DataFile>,
         json: String,
         failures: Vec<(String, String)>,
         inputs: Vec<String>,
     ) -> NativeReport {
         NativeReport {
-            held: Held::Stored { files, json, failures },
+            held: Held::Stored { files, data, json, failures },
             inputs: inputs.into_iter().map(PathBuf::from).collect(),
         }
     }
 
-    /// results.json's text, exactly as the CLI writes it.
-    fn results_json(&self) -> String {
+    /// results.json's text, exactly as the CLI writes it (formed with the GIL released: a large result
+    /// takes a while, and other threads go on).
+    fn results_json(&self, py: Python<'_>) -> String {
         match &self.held {
-            Held::Live(r) => r.results_json_text(),
+            Held::Live(r) => py.detach(|| r.results_json_text()),
             Held::Stored { json, .. } => json.clone(),
         }
     }
@@ -141,6 +160,12 @@ impl NativeReport {
     fn files<'py>(&self, py: Python<'py>) -> PyResult<Vec<(String, Bound<'py, PyBytes>)>> {
         let rendered = py.detach(|| self.rendered()).map_err(py_err)?;
         Ok(rendered.files.into_iter().map(|(n, b)| (n, PyBytes::new(py, &b))).collect())
+    }
+
+    /// The data CSVs among the files: (analysis id or None for the gear's tables, path, caption).
+    fn data_files(&self, py: Python<'_>) -> PyResult<Vec<DataFile>> {
+        let rendered = py.detach(|| self.rendered()).map_err(py_err)?;
+        Ok(rendered.data.into_iter().map(|d| (d.analysis, d.path, d.caption)).collect())
     }
 
     /// The inputs (absolute paths) the write is checked against.
@@ -182,7 +207,8 @@ type Outcome = std::thread::Result<gearlab::error::Result<(gearlab::report::Repo
 /// run at its next loop step and is raised here, and after `fork` the child builds its own threads. With
 /// `out`, the output folder is checked before anything is computed. Progress lines on stderr when asked.
 #[pyfunction]
-#[pyo3(signature = (name, text, overrides, analyses=None, progress=false, out=None))]
+#[pyo3(signature = (name, text, overrides, analyses=None, progress=false, out=None, watch=None))]
+#[allow(clippy::too_many_arguments)] // the Python call's keywords, one each
 fn run(
     py: Python<'_>,
     name: &str,
@@ -191,9 +217,13 @@ fn run(
     analyses: Option<Vec<String>>,
     progress: bool,
     out: Option<String>,
+    watch: Option<Bound<'_, PyAny>>,
 ) -> PyResult<NativeReport> {
     let name = PathBuf::from(name);
-    let cancel = gearlab::progress::Cancel::default();
+    let cancel =
+        if watch.is_some() { gearlab::progress::Cancel::watched() } else { gearlab::progress::Cancel::default() };
+    // What the watcher was last told, so it hears of each change once.
+    let mut told: Vec<(String, usize, usize)> = Vec::new();
     let (tx, rx) = std::sync::mpsc::channel::<Outcome>();
     // Waited on with the GIL released, so shared with the waiting closure behind a lock.
     let rx = std::sync::Mutex::new(rx);
@@ -234,7 +264,11 @@ fn run(
         }) {
             Ok(o) => break o,
             Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {
-                if let Err(interrupt) = py.check_signals() {
+                let heard = match &watch {
+                    Some(w) => tell(w, &cancel, &mut told),
+                    None => Ok(()),
+                };
+                if let Err(interrupt) = py.check_signals().and(heard) {
                     // Stop the run at its next step and wait for its threads: nothing is left running
                     // or half-written when the exception reaches the caller.
                     cancel.set();
@@ -250,6 +284,9 @@ fn run(
         }
     };
     let _ = worker.join();
+    if let (Some(w), Ok(Ok(_))) = (&watch, &outcome) {
+        tell(w, &cancel, &mut told)?;
+    }
     match outcome {
         Ok(Ok((report, inputs))) => Ok(NativeReport { held: Held::Live(Box::new(report)), inputs }),
         Ok(Err(e)) => Err(py_err(e)),
@@ -262,6 +299,32 @@ fn run(
             Err(py_err(Error::Internal(format!("the run stopped on an internal error (a bug in gearlab): {what}"))))
         }
     }
+}
+
+/// Calls the watcher with every loop's (label, done, steps) when something changed since it was last told;
+/// its exception stops the run like Ctrl-C.
+fn tell(
+    watch: &Bound<'_, PyAny>,
+    cancel: &gearlab::progress::Cancel,
+    told: &mut Vec<(String, usize, usize)>,
+) -> PyResult<()> {
+    let now = cancel.progress();
+    if now != *told {
+        watch.call1((now.clone(),))?;
+        *told = now;
+    }
+    Ok(())
+}
+
+/// The model of a spec (its gear, train or system), checked as `run` checks it.
+#[pyfunction]
+fn model(py: Python<'_>, name: &str, text: String, overrides: Vec<(String, f64)>) -> PyResult<matrices::NativeModel> {
+    let name = PathBuf::from(name);
+    py.detach(move || {
+        let plan = gearlab::plan_text(&name, text, options(overrides))?;
+        matrices::NativeModel::of(&plan)
+    })
+    .map_err(py_err)
 }
 
 /// The JSON Schema of the spec (draft-07), as text (what editors validate specs with).
@@ -283,8 +346,11 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_function(wrap_pyfunction!(check, m)?)?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
+    m.add_function(wrap_pyfunction!(model, m)?)?;
+    m.add_function(wrap_pyfunction!(files::read, m)?)?;
     m.add_function(wrap_pyfunction!(results_schema, m)?)?;
     m.add_function(wrap_pyfunction!(spec_schema, m)?)?;
     m.add_class::<NativeReport>()?;
+    m.add_class::<matrices::NativeModel>()?;
     Ok(())
 }

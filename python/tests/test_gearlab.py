@@ -222,3 +222,53 @@ def test_a_failed_analysis_raises_the_exception_class_of_its_kind_of_error():
     for kind in failed["properties"]["failure"]["enum"]:
         if kind not in ("spec", "io", "template", "usage"):
             assert issubclass(gearlab._ANALYSIS_ERRORS[kind], gearlab.AnalysisError), kind
+
+
+def test_a_progress_callback_hears_every_loop_to_its_end():
+    text = (ROOT / "specs" / "campbell-four-planet.yaml").read_text().replace("points: 201", "points: 4001", 1)
+    spec = gearlab.loads(text, ROOT / "specs" / "campbell-four-planet.yaml")
+    heard = []
+    report = spec.run(progress=lambda label, done, total: heard.append((label, done, total)))
+    assert heard, "no progress was reported"
+    labels = {h[0] for h in heard}
+    for label in labels:
+        mine = [h for h in heard if h[0] == label]
+        assert [h[1] for h in mine] == sorted(h[1] for h in mine), f"{label}: progress went back"
+        assert mine[-1][1] == mine[-1][2], f"{label}: the last call was not the end ({mine[-1]})"
+    assert report["campbell"].speeds_rpm.size == 4001
+
+
+def test_an_exception_in_the_progress_callback_stops_the_run():
+    text = (ROOT / "specs" / "campbell-four-planet.yaml").read_text().replace("points: 201", "points: 100000", 1)
+    spec = gearlab.loads("limits: {memory_mib: 8192}\n" + text, ROOT / "specs" / "campbell-four-planet.yaml")
+
+    def stop(label, done, total):
+        if done > 0:
+            raise RuntimeError("enough")
+
+    t0 = time.perf_counter()
+    with pytest.raises(RuntimeError, match="enough"):
+        spec.run(progress=stop)
+    # Far less than the whole sweep (several seconds): it stopped at the next step.
+    assert time.perf_counter() - t0 < 30
+
+
+def test_run_many_gives_each_specs_report_in_order():
+    specs = [ROOT / "specs" / "test-rig.yaml", gearlab.load("specs/campbell-four-planet.yaml")]
+    reports = gearlab.run_many(specs, workers=2)
+    assert [r.to_dict()["title"] for r in reports] == [
+        json.loads((ROOT / "reports" / s / "results.json").read_text())["title"] for s in ("test-rig", "campbell-four-planet")
+    ]
+    assert reports[0].to_dict() == json.loads((ROOT / "reports" / "test-rig" / "results.json").read_text())
+    with pytest.raises(gearlab.SpecError, match="workers"):
+        gearlab.run_many(specs, workers=0)
+    with pytest.raises(gearlab.SpecError, match="progress"):
+        gearlab.load("specs/test-rig.yaml").run(progress="yes")
+
+
+def test_progress_true_shows_tqdm_bars_where_tqdm_is_installed(capfd):
+    pytest.importorskip("tqdm")
+    text = (ROOT / "specs" / "campbell-four-planet.yaml").read_text().replace("points: 201", "points: 4001", 1)
+    gearlab.loads(text, ROOT / "specs" / "campbell-four-planet.yaml").run(progress=True)
+    err = capfd.readouterr().err
+    assert "it/s" in err or "4001/4001" in err, err[-500:]

@@ -17,7 +17,8 @@ mod out;
 pub mod regress;
 mod train;
 pub use out::{
-    check_out, create_new, is_report_dir, read_golden, read_report_file, write, write_file_atomic, Rendered, MARKER,
+    check_out, create_new, is_report_dir, read_golden, read_report_file, write, write_file_atomic, DataFile, Rendered,
+    MARKER,
 };
 
 /// Why an analysis failed: what kind of error ([`crate::error::Error::kind`]) and its message.
@@ -547,6 +548,7 @@ pub fn render(r: &Report) -> Result<Rendered> {
         files.push((name.clone(), contents.clone()));
         params.push(BlockView::file(name.clone(), caption.clone()));
     }
+    let mut data = data_files(None, &params);
     let mut taken = std::collections::BTreeSet::from(["gear".to_string()]);
     let mut sections = Vec::new();
     for a in &r.analyses {
@@ -607,6 +609,7 @@ pub fn render(r: &Report) -> Result<Rendered> {
                 });
             }
         }
+        data.extend(data_files(Some(&a.id), &blocks));
         sections.push(SectionView {
             // The section's folder name is unique among the report's, so its anchor is too.
             anchor: format!("a-{dir}"),
@@ -645,5 +648,25 @@ pub fn render(r: &Report) -> Result<Rendered> {
     json.push('\n');
     files.insert(0, ("results.json".into(), json.into_bytes()));
     files.insert(0, ("index.html".into(), html.into_bytes()));
-    Ok(Rendered { files })
+    Ok(Rendered { files, data })
+}
+
+/// The data CSVs of a section's blocks (its tables, each figure's panels, and files that are CSV tables),
+/// with their captions.
+fn data_files(analysis: Option<&str>, blocks: &[BlockView]) -> Vec<DataFile> {
+    let file = |path: &String, caption: &String| DataFile {
+        analysis: analysis.map(str::to_string),
+        path: path.clone(),
+        caption: caption.clone(),
+    };
+    blocks
+        .iter()
+        .flat_map(|b| match b.kind {
+            "table" => vec![file(&b.csv, &b.caption)],
+            "figures" => b.data.iter().map(|d| file(d, &b.caption)).collect(),
+            // A file beside the report that is a table (a study's every case), its caption as the text.
+            "file" if b.csv.ends_with(".csv") => vec![file(&b.csv, &b.text)],
+            _ => vec![],
+        })
+        .collect()
 }

@@ -286,6 +286,26 @@ fn claim(parent: &Path, name: &str, out: &Path) -> Result<Claim> {
 pub struct Rendered {
     /// (relative path, contents).
     pub files: Vec<(String, Vec<u8>)>,
+    /// What each data CSV among the files holds (the Python package's DataFrames are read from them).
+    pub data: Vec<DataFile>,
+}
+
+/// One data CSV of a report: whose it is and what it holds.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DataFile {
+    /// The analysis's id; `None` for the gear's own tables (`tables/gear/`).
+    pub analysis: Option<String>,
+    /// Its path in the report folder (`tables/<id>/table-K.csv`, `figures/<id>/figure-K-J.csv`).
+    pub path: String,
+    /// The caption of its table or figure on the page.
+    pub caption: String,
+}
+
+impl Rendered {
+    /// Files with no data index (a page of its own, such as the difference report).
+    pub fn files(files: Vec<(String, Vec<u8>)>) -> Rendered {
+        Rendered { files, data: Vec::new() }
+    }
 }
 
 /// Writes the files into `out`: a hidden sibling is filled (the marker first), then swapped into place.

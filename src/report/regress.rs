@@ -437,5 +437,5 @@ pub fn difference_report(tests: &[SpecTest]) -> Result<Rendered> {
         })
         .map_err(|e| Error::Template(format!("{e:#}")))?;
     files.push(("index.html".into(), index.into_bytes()));
-    Ok(Rendered { files })
+    Ok(Rendered::files(files))
 }

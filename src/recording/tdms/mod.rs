@@ -148,17 +148,22 @@ impl Cur<'_> {
     }
     /// One value of a numeric type.
     pub(super) fn number(&mut self, t: u32) -> Option<f64> {
-        use crate::recording::numbers::{value, Stored};
-        let kind = match t {
-            1..=4 => Stored::Int { size: 1 << (t - 1), signed: true },
-            5..=8 => Stored::Int { size: 1 << (t - 5), signed: false },
-            9 => Stored::Float { size: 4 },
-            10 => Stored::Float { size: 8 },
-            _ => return None,
-        };
+        let kind = stored(t)?;
         let big = self.big;
-        Some(value(kind, self.take(kind.size())?, big))
+        Some(crate::recording::numbers::value(kind, self.take(kind.size())?, big))
     }
+}
+
+/// How a numeric data type is stored.
+fn stored(t: u32) -> Option<crate::recording::numbers::Stored> {
+    use crate::recording::numbers::Stored;
+    Some(match t {
+        1..=4 => Stored::Int { size: 1 << (t - 1), signed: true },
+        5..=8 => Stored::Int { size: 1 << (t - 5), signed: false },
+        9 => Stored::Float { size: 4 },
+        10 => Stored::Float { size: 8 },
+        _ => return None,
+    })
 }
 
 /// A channel's path `/'group'/'channel'` split into its parts (`''` is a quote).
@@ -273,9 +278,8 @@ pub fn read_within(path: &Path, b: &[u8], max: usize, total: usize) -> Result<Ve
                     }
                 } else {
                     for ((p, t, n), k) in list.iter().zip(&index) {
-                        for _ in 0..*n {
-                            push(channels, *k, p, *t, &mut r, max).map_err(|m| bad(at, m))?;
-                        }
+                        let n = usize::try_from(*n).unwrap_or(usize::MAX);
+                        push_run(channels, *k, p, *t, &mut r, n, max).map_err(|m| bad(at, m))?;
                     }
                 }
             }
@@ -562,6 +566,36 @@ fn push(
         return Err(format!("`{p}` holds more than {max} values"));
     }
     ch.1.data.push(v);
+    Ok(())
+}
+
+/// Appends a run of `n` successive values to a channel (non-interleaved raw data), decoded together: as
+/// [`push`] value by value, with the channel's bound checked once for the run.
+fn push_run(
+    channels: &mut [(String, Channel)],
+    k: Option<usize>,
+    p: &str,
+    t: u32,
+    r: &mut Cur,
+    n: usize,
+    max: usize,
+) -> std::result::Result<(), String> {
+    let Some(ch) = k.and_then(|k| channels.get_mut(k)) else {
+        return Err(format!("raw data for `{p}`, which is no channel"));
+    };
+    let (size, numeric) = type_size(t).ok_or_else(|| format!("`{p}` has data type 0x{t:x}"))?;
+    let big = r.big;
+    if !numeric {
+        ch.1.numeric = false;
+        size.checked_mul(n).and_then(|b| r.take(b)).ok_or("the raw data ends early")?;
+        return Ok(());
+    }
+    if ch.1.data.len().saturating_add(n) > max {
+        return Err(format!("`{p}` holds more than {max} values"));
+    }
+    let kind = stored(t).ok_or_else(|| format!("`{p}` has data type 0x{t:x}"))?;
+    let bytes = size.checked_mul(n).and_then(|b| r.take(b)).ok_or("the raw data ends early: the file is truncated")?;
+    ch.1.data.extend(bytes.chunks_exact(size).map(|c| crate::recording::numbers::value(kind, c, big)));
     Ok(())
 }
 

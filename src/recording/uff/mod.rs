@@ -667,13 +667,14 @@ fn read58(path: &Path, lines: &[&str], a: usize, b: usize, base: usize, binary: 
             format!("the dataset announces {n} values ({} numbers) but holds {}", n * per, vals.len()),
         ));
     }
-    let (mut x, mut y) = (Vec::with_capacity(n), Vec::with_capacity(n));
-    for k in 0..n {
-        let v = &vals[k * per..(k + 1) * per];
-        let (xk, rest) = if even { (x0 + k as f64 * dx, v) } else { (v[0], &v[1..]) };
-        x.push(xk);
-        y.push(if complex { C64::new(rest[0], rest[1]) } else { C64::new(rest[0], 0.0) });
-    }
+    // Each value's numbers: [x,] re [, im]; the abscissa formed as x0 + k·dx where it is even.
+    let x: Vec<f64> =
+        if even { (0..n).map(|k| x0 + k as f64 * dx).collect() } else { vals.iter().step_by(per).copied().collect() };
+    let skip = usize::from(!even);
+    let y: Vec<C64> = vals
+        .chunks_exact(per)
+        .map(|v| if complex { C64::new(v[skip], v[skip + 1]) } else { C64::new(v[skip], 0.0) })
+        .collect();
     let records = lines[a..a + 11].iter().map(|l| (*l).to_string()).collect();
     let fields = Header58 {
         id: id.clone(),
