@@ -20,7 +20,7 @@ import numbers
 import os
 import re
 from collections.abc import Mapping
-from typing import Any, Callable, Iterable, Iterator, NoReturn, Optional, Sequence, Union
+from typing import Any, Callable, Iterable, List, Iterator, NoReturn, Optional, Sequence, Type, TypeVar, Union
 
 import numpy as np
 
@@ -54,6 +54,7 @@ __all__ = [
     "load",
     "loads",
     "run_many",
+    "results",
     "results_schema",
     "__version__",
 ]
@@ -195,7 +196,11 @@ def _frozen(a: np.ndarray) -> np.ndarray:
     return a
 
 
-class Records(list):
+T = TypeVar("T")
+R = TypeVar("R", bound="Result")
+
+
+class Records(List[T]):
     """A list of results of one shape (the modes of a modal analysis, the branches of a Campbell
     diagram): a field by attribute gives that field of every entry, as an array where it is numeric
     (``modes.frequency_hz`` is a float64 array, one entry per mode; ``branches.frequencies_hz`` a
@@ -222,6 +227,23 @@ class Result(Mapping):
     def __getitem__(self, key: str) -> Any:
         if key not in self._cache:
             self._cache[key] = _array(self._data[key])
+        return self._cache[key]
+
+    def _field(self, key: str, cls: Optional[type] = None, how: Optional[str] = None) -> Any:
+        """A field for a typed property: absent as None; an object as ``cls``, a list of objects as
+        :class:`Records` of ``cls``; anything else as ``self[key]``."""
+        if key not in self._data or self._data[key] is None:
+            return None
+        if cls is None:
+            return self[key]
+        if key not in self._cache:
+            v = self._data[key]
+            if how == "many" and isinstance(v, list):
+                self._cache[key] = Records(cls(x) if isinstance(x, dict) else _array(x) for x in v)
+            elif how == "one" and isinstance(v, dict):
+                self._cache[key] = cls(v)
+            else:
+                self._cache[key] = _array(v)
         return self._cache[key]
 
     def __getattr__(self, key: str) -> Any:
@@ -303,9 +325,19 @@ class Report:
 
     def __init__(self, native: Any) -> None:
         self._native = native
-        self._dict: dict = json.loads(native.results_json())
         self._failed = dict(native.failures())
-        self._by_id = {a["id"]: a for a in self._dict["analyses"]}
+        outline = native.outline()
+        if outline is None:
+            # A report that came back through pickle: its results.json holds everything.
+            whole = json.loads(native.results_json())
+            self._title = whole["title"]
+            self._kinds = {a["id"]: a["kind"] for a in whole["analyses"]}
+            self._parsed: dict = {a["id"]: a for a in whole["analyses"]}
+        else:
+            # Each analysis's results are parsed when first asked for (a sweep's are megabytes of JSON).
+            self._title, kinds = outline
+            self._kinds = dict(kinds)
+            self._parsed = {}
         self._html: Optional[str] = None
         self._files: Optional[dict] = None
         self._index: Optional[list] = None
@@ -328,10 +360,21 @@ class Report:
         )
         self.__init__(native)  # type: ignore[misc]
 
+    def _analysis(self, id: str) -> dict:
+        """An analysis's object of results.json (parsed once)."""
+        if id not in self._parsed:
+            self._parsed[id] = json.loads(self._native.analysis_json(id))
+        return self._parsed[id]
+
+    @property
+    def title(self) -> str:
+        """The spec's title."""
+        return str(self._title)
+
     @property
     def ids(self) -> list:
         """The analysis ids, in the spec's order."""
-        return list(self._by_id)
+        return list(self._kinds)
 
     @property
     def failed(self) -> dict:
@@ -340,11 +383,21 @@ class Report:
 
     def __getitem__(self, id: str) -> Result:
         if id in self._failed:
-            cls = _ANALYSIS_ERRORS.get(self._by_id.get(id, {}).get("failure", ""), AnalysisError)
+            cls = _ANALYSIS_ERRORS.get(self._analysis(id).get("failure", ""), AnalysisError)
             raise cls(f"analysis `{id}` failed: {self._failed[id]}", analysis=id)
-        if id not in self._by_id:
-            raise KeyError(f"no analysis `{id}`; ids: {', '.join(self._by_id)}")
-        return Result(copy.deepcopy(self._by_id[id]), frames=lambda: self._frames_of(id))
+        if id not in self._kinds:
+            raise KeyError(f"no analysis `{id}`; ids: {', '.join(self._kinds)}")
+        data = copy.deepcopy(self._analysis(id))
+        cls = results.KINDS.get(data.get("kind", ""), Result)
+        return cls(data, frames=lambda: self._frames_of(id))
+
+    def result(self, id: str, cls: Type[R]) -> R:
+        """``report[id]`` typed as its kind's class (``gearlab.results.CampbellResult``), for editors and
+        type checkers; a :class:`TypeError` when the analysis is of another kind."""
+        r = self[id]
+        if not isinstance(r, cls):
+            raise TypeError(f"analysis `{id}` is a `{self._kinds[id]}`, not a {cls.__name__}")
+        return r
 
     def _rendered(self) -> tuple:
         """The report's files (path → bytes) and data index, rendered once."""
@@ -373,13 +426,13 @@ class Report:
         return self._frames_of(None)
 
     def __contains__(self, id: object) -> bool:
-        return id in self._by_id
+        return id in self._kinds
 
     def __iter__(self) -> Iterator[str]:
-        return iter(self._by_id)
+        return iter(self._kinds)
 
     def __len__(self) -> int:
-        return len(self._by_id)
+        return len(self._kinds)
 
     def to_dict(self) -> dict:
         """results.json as a dict (equal to the file the CLI writes for the same spec)."""
@@ -414,12 +467,12 @@ class Report:
         anchor = next((a for a, text in links if html.unescape(text) == id), "a-" + id)
         m = re.search(r'<section id="' + re.escape(anchor) + r'">.*?</section>', page, re.S)
         if m is None:
-            raise KeyError(f"no analysis `{id}`; ids: {', '.join(self._by_id)}")
+            raise KeyError(f"no analysis `{id}`; ids: {', '.join(self._kinds)}")
         head = page[: page.index("<body")]
         return _inline(head + "<body><main>" + m.group(0) + "</main></body></html>")
 
     def __repr__(self) -> str:
-        return f"<gearlab.Report {self._dict['title']!r}: {', '.join(self._by_id)}>"
+        return f"<gearlab.Report {self._title!r}: {', '.join(self._kinds)}>"
 
 
 def _inline(page: str) -> str:
@@ -743,3 +796,6 @@ def _plain(v: Any, path: str, seen: set) -> Any:
 def results_schema() -> dict:
     """The JSON Schema (draft-07) of results.json, as ``gearlab schema --results`` prints it."""
     return json.loads(_native.results_schema())
+
+
+from . import results  # noqa: E402  (the typed classes derive from Result and Records, defined above)

@@ -19,15 +19,15 @@ class Channel:
     ``meta`` everything else the file says of it (UFF: ``function_type``, ``response`` and ``reference``
     name/node/direction, axes; TDMS: its properties)."""
 
-    def __init__(self, name: str, meta: str, x: Optional[bytes], y: bytes, complex_: bool, shape: tuple) -> None:
+    def __init__(self, name: str, meta: str, x: Optional[np.ndarray], y: np.ndarray, complex_: bool, shape: tuple) -> None:
         self.name = name
         self.meta: dict = json.loads(meta)
-        values = np.frombuffer(y, dtype="<c16" if complex_ else "<f8")
+        values = np.asarray(y)
         if self.meta.get("order") == "F":
             values = values.reshape(shape, order="F")
         self.values: np.ndarray = values
         if x is not None:
-            self.x: Optional[np.ndarray] = np.frombuffer(x, dtype="<f8")
+            self.x: Optional[np.ndarray] = np.asarray(x)
         elif self.meta.get("dx") is not None:
             # An evenly spaced abscissa, formed as the reader forms it: x0 + k·dx.
             self.x = self.meta["x0"] + np.arange(len(values)) * self.meta["dx"]

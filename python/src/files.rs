@@ -1,16 +1,16 @@
 //! `gearlab.read`: an instrument file through the core's readers (the ones `gearlab run` and `inspect`
-//! use), its arrays as little-endian float64 bytes (NumPy takes them without copying element by element)
-//! and its metadata as JSON.
+//! use), its arrays as NumPy arrays that own the readers' buffers, and its metadata as JSON.
 
 use gearlab::error::{Error, Result};
 use gearlab::numerics::C64;
 use gearlab::recording::{self, uff, Format, ReadSpec};
+use numpy::PyArray1;
 use pyo3::prelude::*;
-use pyo3::types::PyBytes;
 use serde_json::{json, Value};
 use std::path::Path;
 
-/// The values of one array, as the reader gave them (copied once, into the Python bytes object).
+/// The values of one array, as the reader gave them; handed to NumPy without a copy where they are
+/// already float64 or complex128 in memory.
 enum Values {
     Real(Vec<f64>),
     /// A UFF function's values: real parts only, or real and imaginary parts.
@@ -18,32 +18,14 @@ enum Values {
 }
 
 impl Values {
-    fn len(&self) -> usize {
+    /// The values as a NumPy array that owns the reader's buffer (a real UFF function's real parts are
+    /// gathered once).
+    fn array<'py>(self, py: Python<'py>) -> Bound<'py, PyAny> {
         match self {
-            Values::Real(v) => v.len(),
-            Values::Uff(v, complex) => v.len() * if *complex { 2 } else { 1 },
+            Values::Real(v) => PyArray1::from_vec(py, v).into_any(),
+            Values::Uff(v, true) => PyArray1::from_vec(py, v).into_any(),
+            Values::Uff(v, false) => PyArray1::from_vec(py, v.iter().map(|c| c.re).collect::<Vec<f64>>()).into_any(),
         }
-    }
-
-    /// The values as little-endian float64 bytes, written straight into a Python bytes object.
-    fn bytes<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyBytes>> {
-        PyBytes::new_with(py, 8 * self.len(), |buf| {
-            let mut out = buf.chunks_exact_mut(8);
-            let mut put = |x: f64| {
-                if let Some(c) = out.next() {
-                    c.copy_from_slice(&x.to_le_bytes());
-                }
-            };
-            match self {
-                Values::Real(v) => v.iter().for_each(|&x| put(x)),
-                Values::Uff(v, true) => v.iter().for_each(|c| {
-                    put(c.re);
-                    put(c.im);
-                }),
-                Values::Uff(v, false) => v.iter().for_each(|c| put(c.re)),
-            }
-            Ok(())
-        })
     }
 }
 
@@ -213,7 +195,7 @@ pub fn read<'py>(
     max_mib: f64,
 ) -> PyResult<(
     String,
-    Vec<(String, String, Option<Bound<'py, PyBytes>>, Bound<'py, PyBytes>, bool, (usize, usize))>,
+    Vec<(String, String, Option<Bound<'py, PyAny>>, Bound<'py, PyAny>, bool, (usize, usize))>,
     Vec<String>,
 )> {
     let p = Path::new(path).to_path_buf();
@@ -236,8 +218,7 @@ pub fn read<'py>(
         .map_err(crate::py_err)?;
     let mut out = Vec::with_capacity(entries.len());
     for (name, meta, x, y, complex, shape) in entries {
-        let x = x.map(|x| x.bytes(py)).transpose()?;
-        out.push((name, meta, x, y.bytes(py)?, complex, shape));
+        out.push((name, meta, x.map(|x| x.array(py)), y.array(py), complex, shape));
     }
     Ok((format.name().to_string(), out, warnings))
 }

@@ -144,6 +144,27 @@ impl NativeReport {
         }
     }
 
+    /// The report's title and its analyses: (id, kind), in the spec's order (None for a report that came
+    /// back through pickle: its results.json says).
+    fn outline(&self) -> Option<(String, Vec<(String, String)>)> {
+        match &self.held {
+            Held::Live(r) => {
+                Some((r.title.clone(), r.analyses.iter().map(|a| (a.id.clone(), a.kind.clone())).collect()))
+            }
+            Held::Stored { .. } => None,
+        }
+    }
+
+    /// One analysis's object of results.json, as text (None for a report that came back through pickle).
+    fn analysis_json(&self, py: Python<'_>, id: &str) -> Option<String> {
+        match &self.held {
+            Held::Live(r) => py.detach(|| {
+                r.analyses.iter().find(|a| a.id == id).map(|a| serde_json::to_string(&a.json()).unwrap_or_default())
+            }),
+            Held::Stored { .. } => None,
+        }
+    }
+
     /// The ids of the analyses that failed, with their messages.
     fn failures(&self) -> Vec<(String, String)> {
         match &self.held {

@@ -34,6 +34,10 @@ def test_every_shipped_spec_gives_the_clis_results_json(spec):
     golden = json.loads((ROOT / "reports" / spec.stem / "results.json").read_text())
     assert report.to_dict() == golden
     assert report.ids == [a["id"] for a in golden["analyses"]]
+    # Each analysis's result (parsed on its own, when first asked for) is its object of results.json.
+    for a in golden["analyses"]:
+        if a["id"] not in report.failed:
+            assert report[a["id"]].to_dict() == a
 
 
 def test_modal_results_are_arrays_of_the_documented_shape_and_dtype():

@@ -101,7 +101,7 @@ def test_two_threads_writing_one_folder_leave_one_whole_report(tmp_path):
     # or after it, or got a clear OutputError.
     a = gearlab.load(RIG).run(analyses=["modes"])
     b = gearlab.load(ROOT / "specs" / "lin-parker-1999.yaml").run()
-    files = {r._dict["title"]: sorted(n for n, _ in r._native.files()) for r in (a, b)}
+    files = {r.title: sorted(n for n, _ in r._native.files()) for r in (a, b)}
     out = tmp_path / "shared"
     for round_ in range(12):
         errors = []
@@ -120,7 +120,7 @@ def test_two_threads_writing_one_folder_leave_one_whole_report(tmp_path):
         assert len(errors) < 2, errors
         assert all("another gearlab run is writing" in e for e in errors), errors
         title = json.loads((out / "results.json").read_text())["title"]
-        assert title in (a._dict["title"], b._dict["title"])
+        assert title in (a.title, b.title)
         assert html.escape(title, quote=False) in (out / "index.html").read_text(), "index.html of another report"
         have = sorted(
             str(p.relative_to(out)) for p in out.rglob("*") if p.is_file() and p.name != ".gearlab-report"

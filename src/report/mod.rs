@@ -57,6 +57,20 @@ pub struct AnalysisReport {
     pub seconds: f64,
 }
 
+impl AnalysisReport {
+    /// Its object in results.json: its results (or its error) and its expectations.
+    pub fn json(&self) -> Value {
+        let mut o = match &self.result {
+            Ok(out) => analysis_json(&self.id, &self.kind, out),
+            Err(e) => json!({"id": self.id, "kind": self.kind, "error": e.message, "failure": e.kind}),
+        };
+        if !self.expectations.is_empty() {
+            o["expectations"] = Value::Array(self.expectations.iter().map(|c| c.json()).collect());
+        }
+        o
+    }
+}
+
 /// The object of one analysis in results.json (without its expectations).
 pub fn analysis_json(id: &str, kind: &str, out: &Output) -> Value {
     let mut o = serde_json::Map::new();
@@ -94,20 +108,7 @@ pub use crate::plot::escape;
 impl Report {
     /// results.json: every number the report shows.
     pub fn results_json(&self) -> Value {
-        let analyses: Vec<Value> = self
-            .analyses
-            .iter()
-            .map(|a| {
-                let mut o = match &a.result {
-                    Ok(out) => analysis_json(&a.id, &a.kind, out),
-                    Err(e) => json!({"id": a.id, "kind": a.kind, "error": e.message, "failure": e.kind}),
-                };
-                if !a.expectations.is_empty() {
-                    o["expectations"] = Value::Array(a.expectations.iter().map(|c| c.json()).collect());
-                }
-                o
-            })
-            .collect();
+        let analyses: Vec<Value> = self.analyses.iter().map(AnalysisReport::json).collect();
         let (passed, total) = self.expectation_counts();
         let mut top = json!({
             "gearlab_version": env!("CARGO_PKG_VERSION"),

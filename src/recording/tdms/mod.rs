@@ -595,7 +595,14 @@ fn push_run(
     }
     let kind = stored(t).ok_or_else(|| format!("`{p}` has data type 0x{t:x}"))?;
     let bytes = size.checked_mul(n).and_then(|b| r.take(b)).ok_or("the raw data ends early: the file is truncated")?;
-    ch.1.data.extend(bytes.chunks_exact(size).map(|c| crate::recording::numbers::value(kind, c, big)));
+    ch.1.data.reserve(n);
+    match (kind, big) {
+        // The common case, little-endian doubles, without the general decoder's byte shuffling.
+        (crate::recording::numbers::Stored::Float { size: 8 }, false) => {
+            ch.1.data.extend(bytes.chunks_exact(8).map(|c| <[u8; 8]>::try_from(c).map_or(0.0, f64::from_le_bytes)));
+        }
+        _ => ch.1.data.extend(bytes.chunks_exact(size).map(|c| crate::recording::numbers::value(kind, c, big))),
+    }
     Ok(())
 }
 
