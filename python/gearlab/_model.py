@@ -70,8 +70,9 @@ class Model:
     frame (eq. 3.50) ``C = C_0 + Ω·G`` (Ω·G only with ``coriolis``) and ``K = K_0 + Ω·K_d − Ω²·K_omega +
     Ω²·K_preload``, Ω the carrier speed in rad/s (a train's input speed, each stage at its carrier's); in
     the fixed frame (eq. 3.23) they are ``C_0`` and ``K_0``. The speed-free parts are in ``parts`` (``M``,
-    ``C`` = C_0, ``G``, ``K`` = K_0, ``K_d``, ``K_omega``, ``K_preload``, ``K_h``, and for a gear
-    ``K_bearing`` and ``K_mesh`` with K_0 = K_bearing + K_mesh), each a read-only float64 array, rows and
+    ``C`` = C_0, ``G``, ``K`` = K_0, ``K_d``, ``K_omega``, ``K_preload``, ``K_h``, and for a gear or
+    a train ``K_bearing`` (bearings, supports, shafts: all but the meshes) and ``K_mesh`` with
+    K_0 = K_bearing + K_mesh), each a read-only float64 array, rows and
     columns in the order of ``labels`` (``carrier.x``, …, ``planet1.radial``, ``planet1.tangential``,
     ``planet1.u``; SI units: kg, N·s/m, N/m on translations and u = r·θ)."""
 

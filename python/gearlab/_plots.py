@@ -36,6 +36,16 @@ def _nan(values: Any) -> np.ndarray:
     return np.array([np.nan if v is None else v for v in values], dtype=float)
 
 
+def _finish(ax: Any, xlabel: str, ylabel: str, title: str, legend: Optional[str] = "small") -> Any:
+    """Labels, title and (with a font size) the legend of a figure; returns the Axes."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    if legend:
+        ax.legend(fontsize=legend, frameon=False)
+    return ax
+
+
 def _type_legend(ax: Any, types: list) -> None:
     from matplotlib.lines import Line2D
 
@@ -103,9 +113,7 @@ def damping_vs_speed(d: dict, ax: Any) -> Any:
     if diverging:
         ax.plot(diverging, np.zeros(len(diverging)), "x", color="#c00000", ms=7, mew=1.5, label="divergence (real pole)")
     ax.axhline(0, color="black", lw=0.8)
-    ax.set_xlabel("Carrier speed (rpm)")
-    ax.set_ylabel("Damping ratio ζ (%)")
-    ax.set_title("Damping against speed (below zero: flutter)")
+    _finish(ax, "Carrier speed (rpm)", "Damping ratio ζ (%)", "Damping against speed (below zero: flutter)", None)
     _type_legend(ax, types)
     return ax
 
@@ -120,11 +128,7 @@ def pole_map(d: dict, ax: Any) -> Any:
         u = np.array([x["pole"] for x in un], dtype=float).reshape(-1, 2)
         ax.plot(u[:, 0], u[:, 1] / (2 * np.pi), "x", color="#c00000", ms=7, mew=1.5, label="unstable")
     ax.axvline(0, color="black", lw=0.8)
-    ax.set_xlabel("Re s (1/s)")
-    ax.set_ylabel("Im s / 2π (Hz)")
-    ax.set_title("Poles (right of the axis: unstable)")
-    ax.legend(fontsize="small", frameon=False)
-    return ax
+    return _finish(ax, "Re s (1/s)", "Im s / 2π (Hz)", "Poles (right of the axis: unstable)")
 
 
 def frf(d: dict, ax: Any) -> Any:
@@ -136,11 +140,7 @@ def frf(d: dict, ax: Any) -> Any:
             ax.plot(f, _nan(at["magnitude_db"]), color=PALETTE[k % len(PALETTE)], lw=1.0, label=label)
             k += 1
     ax.set_xscale("log")
-    ax.set_xlabel("Frequency (Hz)")
-    ax.set_ylabel("Receptance (dB re 1 m/N)")
-    ax.set_title("Frequency response (magnitude)")
-    ax.legend(fontsize="x-small", frameon=False)
-    return ax
+    return _finish(ax, "Frequency (Hz)", "Receptance (dB re 1 m/N)", "Frequency response (magnitude)", "x-small")
 
 
 def spectra(d: dict, ax: Any) -> Any:
@@ -158,11 +158,7 @@ def spectra(d: dict, ax: Any) -> Any:
     for m in d.get("markers", []):
         ax.axvline(m["frequency_hz"], color=PALETTE[7], lw=0.6, ls=":")
     units = d.get("units") or "unit"
-    ax.set_xlabel("Frequency (Hz)")
-    ax.set_ylabel(f"PSD ({units}²/Hz)")
-    ax.set_title("Power spectral density (Welch)")
-    ax.legend(fontsize="x-small", frameon=False)
-    return ax
+    return _finish(ax, "Frequency (Hz)", f"PSD ({units}²/Hz)", "Power spectral density (Welch)", "x-small")
 
 
 def modal_identification(d: dict, ax: Any) -> Any:
@@ -195,11 +191,8 @@ def mac(d: dict, ax: Any) -> Any:
     labels = [str(x.get("mode", i + 1)) for i, x in enumerate(d.get("modes", []))] or [str(i + 1) for i in range(len(m))]
     ax.set_xticks(range(len(m)), labels, fontsize="x-small")
     ax.set_yticks(range(len(m)), labels, fontsize="x-small")
-    ax.set_xlabel("Mode")
-    ax.set_ylabel("Mode")
-    ax.set_title("MAC")
     ax.figure.colorbar(image, ax=ax, label="MAC")
-    return ax
+    return _finish(ax, "Mode", "Mode", "MAC", legend=None)
 
 
 KINDS = {

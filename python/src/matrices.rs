@@ -12,7 +12,7 @@ use pyo3::prelude::*;
 enum Plant {
     Gear(Box<GearModel>),
     Train(Box<TrainModel>, Box<TrainParams>),
-    System(SecondOrder),
+    System(Box<SecondOrder>),
 }
 
 /// The assembled model of a spec: its speed-free parts and the equations at any speed.
@@ -42,6 +42,21 @@ fn bearing_stiffness(g: &GearParams) -> Mat<f64> {
     free.sun_planet.k = 0.0;
     free.ring_planet.k = 0.0;
     gearlab::model::build(&free).k
+}
+
+/// A train's stiffness without its meshes: bearings, supports and shafts (every mesh stiffness zero).
+fn train_bearing_stiffness(p: &TrainParams) -> Mat<f64> {
+    let mut free = p.clone();
+    for s in &mut free.stages {
+        match &mut s.kind {
+            train::StageKind::Planetary(st) => {
+                st.gear.sun_planet.k = 0.0;
+                st.gear.ring_planet.k = 0.0;
+            }
+            train::StageKind::Parallel(st) => st.mesh.k = 0.0,
+        }
+    }
+    train::build(&free).model.k
 }
 
 fn gear_parts(m: &GearModel, k_bearing: Option<Mat<f64>>) -> Vec<(&'static str, Mat<f64>)> {
@@ -76,7 +91,7 @@ impl NativeModel {
             gearlab::plan::Plant::Train(p) => {
                 let t = train::build(p);
                 let labels = t.labels();
-                let parts = gear_parts(&t.model, None);
+                let parts = gear_parts(&t.model, Some(train_bearing_stiffness(p)));
                 Ok(NativeModel { plant: Plant::Train(Box::new(t), p.clone()), parts, labels })
             }
             gearlab::plan::Plant::System(s) => {
@@ -88,7 +103,7 @@ impl NativeModel {
                     ("K_h", s.kh.clone().unwrap_or_else(|| Mat::zeros(n, n))),
                 ];
                 let labels = (1..=n).map(|i| format!("q{i}")).collect();
-                Ok(NativeModel { plant: Plant::System(s.clone()), parts, labels })
+                Ok(NativeModel { plant: Plant::System(Box::new(s.clone())), parts, labels })
             }
             gearlab::plan::Plant::None => Err(Error::Unsupported(
                 "this spec has no model (no `gear:`, `train:` or `system:`): it analyses recordings only".into(),
@@ -107,15 +122,16 @@ impl NativeModel {
                     "a train's equations are written with each planetary stage in its carrier's frame: `frame` is `rotating`".into(),
                 )),
             },
-            Plant::System(s) => Ok(s.clone()),
+            Plant::System(s) => Ok(s.as_ref().clone()),
         }
     }
 
-    fn gear_model(&self) -> &GearModel {
+    /// The gear model whose coordinates classify modes (a gear's, a train's); none for a `system:`.
+    fn gear_model(&self) -> Option<&GearModel> {
         match &self.plant {
-            Plant::Gear(m) => m,
-            Plant::Train(t, _) => &t.model,
-            Plant::System(_) => unreachable!("checked by the caller"),
+            Plant::Gear(m) => Some(m),
+            Plant::Train(t, _) => Some(&t.model),
+            Plant::System(_) => None,
         }
     }
 }
@@ -158,13 +174,12 @@ impl NativeModel {
 
     /// The modes at a speed, by the solver of the `modal` kind (and `train_modal` for a train).
     fn modes(&self, py: Python<'_>, speed_rpm: f64, frame: &str, coriolis: bool) -> PyResult<ModesOut> {
-        if let Plant::System(_) = self.plant {
+        let Some(model) = self.gear_model() else {
             return Err(crate::py_err(Error::Unsupported(
                 "modes of a `system:` spec come from its `modal` analyses (a system has no gear coordinates to classify)".into(),
             )));
-        }
+        };
         let sys = self.equations(speed_rpm, frame, coriolis).map_err(crate::py_err)?;
-        let model = self.gear_model();
         let found = py
             .detach(|| modes::solve(model, &sys, modes::MULTIPLICITY_REL_TOL).map(|(m, _)| m))
             .map_err(crate::py_err)?;

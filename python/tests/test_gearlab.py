@@ -4,7 +4,6 @@ Run from the repository root after `pip install ./python`: `python -m pytest pyt
 """
 
 import json
-import os
 import pathlib
 import threading
 import time
@@ -29,8 +28,8 @@ def test_the_shipped_specs_are_all_here():
 
 
 @pytest.mark.parametrize("spec", SPECS, ids=[p.stem for p in SPECS])
-def test_every_shipped_spec_gives_the_clis_results_json(spec):
-    report = gearlab.load(os.path.relpath(spec, ROOT)).run()
+def test_every_shipped_spec_gives_the_clis_results_json(spec, shipped):
+    report = shipped(spec)
     golden = json.loads((ROOT / "reports" / spec.stem / "results.json").read_text())
     assert report.to_dict() == golden
     assert report.ids == [a["id"] for a in golden["analyses"]]
@@ -246,15 +245,20 @@ def test_an_exception_in_the_progress_callback_stops_the_run():
     text = (ROOT / "specs" / "campbell-four-planet.yaml").read_text().replace("points: 201", "points: 100000", 1)
     spec = gearlab.loads("limits: {memory_mib: 8192}\n" + text, ROOT / "specs" / "campbell-four-planet.yaml")
 
+    raised = []
+
     def stop(label, done, total):
         if done > 0:
+            raised.append((time.perf_counter(), done, total))
             raise RuntimeError("enough")
 
-    t0 = time.perf_counter()
     with pytest.raises(RuntimeError, match="enough"):
         spec.run(progress=stop)
-    # Far less than the whole sweep (several seconds): it stopped at the next step.
-    assert time.perf_counter() - t0 < 30
+    t1 = time.perf_counter()
+    # The run stopped at its next step, far from the end of its 100,000 speeds, and returned at once.
+    (at, done, total) = raised[0]
+    assert done < total
+    assert t1 - at < 0.5, f"{t1 - at:.2f} s from the callback's exception to the caller"
 
 
 def test_run_many_gives_each_specs_report_in_order():

@@ -161,6 +161,9 @@ def test_a_train_model_gives_the_train_modal_results():
     modes = model.modes()
     assert np.allclose(modes.frequency_hz, [m["frequency_hz"] for m in res["modes"]], rtol=1e-9, atol=1e-9)
     assert modes.type == [m["type"] for m in res["modes"]]
+    # Its stiffness parts: the meshes' and the rest (bearings, supports, shafts) add up to K_0.
+    assert np.allclose(model.K_bearing + model.K_mesh, model.parts["K"], rtol=0, atol=1e-9 * np.abs(model.parts["K"]).max())
+    assert np.abs(model.K_mesh).max() > 0 and np.abs(model.K_bearing).max() > 0
     with pytest.raises(gearlab.UnsupportedError, match="carrier"):
         spec.model(frame="fixed")
 

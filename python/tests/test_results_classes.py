@@ -42,8 +42,8 @@ def same(value, raw):
 
 
 @pytest.mark.parametrize("spec", SPECS, ids=[p.stem for p in SPECS])
-def test_every_result_is_its_kinds_class_and_every_property_reads(spec):
-    report = gearlab.load(os.path.relpath(spec, ROOT)).run()
+def test_every_result_is_its_kinds_class_and_every_property_reads(spec, shipped):
+    report = shipped(spec)
     for id in report.ids:
         if id in report.failed:
             continue

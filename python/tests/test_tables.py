@@ -8,7 +8,6 @@ results.json.
 
 import csv
 import math
-import os
 import pathlib
 
 import numpy as np
@@ -63,8 +62,8 @@ def assert_frame_is_csv(df, rows, where):
 
 
 @pytest.mark.parametrize("spec", SPECS, ids=[p.stem for p in SPECS])
-def test_every_result_to_pandas_equals_its_csvs_cell_by_cell(spec):
-    report = gearlab.load(os.path.relpath(spec, ROOT)).run()
+def test_every_result_to_pandas_equals_its_csvs_cell_by_cell(spec, shipped):
+    report = shipped(spec)
     csvs = published_csvs(spec.stem)
     seen = set()
     for id in report.ids:
