@@ -161,8 +161,15 @@ def test_a_train_model_gives_the_train_modal_results():
     modes = model.modes()
     assert np.allclose(modes.frequency_hz, [m["frequency_hz"] for m in res["modes"]], rtol=1e-9, atol=1e-9)
     assert modes.type == [m["type"] for m in res["modes"]]
-    # Its stiffness parts: the meshes' and the rest (bearings, supports, shafts) add up to K_0.
-    assert np.allclose(model.K_bearing + model.K_mesh, model.parts["K"], rtol=0, atol=1e-9 * np.abs(model.parts["K"]).max())
+    # Its stiffness parts: K_mesh is what the meshes add (a train with both mesh stiffnesses doubled has K_0
+    # larger by exactly K_mesh), K_bearing the rest (bearings, supports, shafts).
+    line = "mesh:    {sun_planet: {k: 5.0e8, damping_ratio: 0.02}, ring_planet: {k: 4.0e8, damping_ratio: 0.02}}"
+    assert line in spec.text
+    doubled = gearlab.loads(spec.text.replace(line, line.replace("5.0e8", "1.0e9").replace("4.0e8", "8.0e8")), spec.name)
+    stiffer = doubled.model(speed_rpm=res["speed_rpm"], coriolis=res["coriolis"])
+    scale = np.abs(model.parts["K"]).max()
+    assert np.allclose(stiffer.parts["K"] - model.parts["K"], model.K_mesh, rtol=0, atol=1e-12 * scale)
+    assert np.allclose(stiffer.K_bearing, model.K_bearing, rtol=0, atol=1e-12 * scale)
     assert np.abs(model.K_mesh).max() > 0 and np.abs(model.K_bearing).max() > 0
     with pytest.raises(gearlab.UnsupportedError, match="carrier"):
         spec.model(frame="fixed")
