@@ -346,9 +346,10 @@ class Report:
     def __getstate__(self) -> dict:
         # A report travels (pickle, multiprocessing, copy.deepcopy) as its rendered files, results.json,
         # its failures and its inputs: a copy writes the same folder, with the same checks.
+        files, data = self._rendered()
         return {
-            "files": [(name, bytes(data)) for name, data in self._native.files()],
-            "data": list(self._native.data_files()),
+            "files": [(name, bytes(b)) for name, b in files.items()],
+            "data": list(data),
             "json": self._native.results_json(),
             "failures": list(self._native.failures()),
             "inputs": list(self._native.inputs()),
@@ -403,8 +404,8 @@ class Report:
         """The report's files (path → bytes) and data index, rendered once."""
         if self._files is None or self._index is None:
             try:
-                self._files = dict(self._native.files())
-                self._index = list(self._native.data_files())
+                files, index = self._native.files_and_data()
+                self._files, self._index = dict(files), list(index)
             except _native.NativeError as e:
                 _raise(e)
         return self._files, self._index

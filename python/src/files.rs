@@ -185,7 +185,7 @@ fn columns_entries(path: &Path, format: Format, max_bytes: u64, max_values: usiz
 }
 
 /// Reads a file by its format (its extension, as for recordings): its format's name, its arrays and what
-/// was skipped. At most `max_mib` MiB of file, and as many values as that many bytes hold eight times over.
+/// was skipped. At most `max_mib` MiB of file, and at most as many values as it has bytes.
 #[pyfunction]
 #[pyo3(signature = (path, max_mib=4096.0))]
 #[allow(clippy::type_complexity)] // the tuple Python unpacks
@@ -203,7 +203,8 @@ pub fn read<'py>(
         return Err(crate::py_err(Error::Usage(format!("max_mib is a positive number of MiB, got {max_mib}"))));
     }
     let max_bytes = (max_mib * 1048576.0) as u64;
-    let max_values = (max_bytes / 8).saturating_mul(8).min(usize::MAX as u64) as usize;
+    // Every value takes at least a byte of the file: a file within its budget holds at most this many.
+    let max_values = usize::try_from(max_bytes).unwrap_or(usize::MAX);
     let format = Format::of(&p, None);
     let (entries, warnings) = py
         .detach(|| -> Result<(Vec<Entry>, Vec<String>)> {

@@ -183,10 +183,13 @@ impl NativeReport {
         Ok(rendered.files.into_iter().map(|(n, b)| (n, PyBytes::new(py, &b))).collect())
     }
 
-    /// The data CSVs among the files: (analysis id or None for the gear's tables, path, caption).
-    fn data_files(&self, py: Python<'_>) -> PyResult<Vec<DataFile>> {
+    /// The rendered files and, from the same rendering, the data CSVs among them: (analysis id or None for
+    /// the gear's tables, path, caption).
+    #[allow(clippy::type_complexity)] // the pair Python unpacks
+    fn files_and_data<'py>(&self, py: Python<'py>) -> PyResult<(Vec<(String, Bound<'py, PyBytes>)>, Vec<DataFile>)> {
         let rendered = py.detach(|| self.rendered()).map_err(py_err)?;
-        Ok(rendered.data.into_iter().map(|d| (d.analysis, d.path, d.caption)).collect())
+        let data = rendered.data.into_iter().map(|d| (d.analysis, d.path, d.caption)).collect();
+        Ok((rendered.files.into_iter().map(|(n, b)| (n, PyBytes::new(py, &b))).collect(), data))
     }
 
     /// The inputs (absolute paths) the write is checked against.
